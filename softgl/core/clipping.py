@@ -1,0 +1,227 @@
+"""Clipping in homogeneous coordinates (GL 2.1 section 2.12).
+
+Every vertex carries one signed distance per clip plane, ``dist (N, P)``, non-negative
+inside. The planes are the view volume's near and far planes (``w + z``, ``w - z``),
+its four side planes widened to a guard band (a triangle poking out of the viewport
+sideways is not cut, only scissored by the rasterizer, as llvmpipe does) and the
+user's glClipPlane planes (``plane . p_eye``). Clipping interpolates the clip-space
+position, the varyings and the distances linearly, which keeps the perspective-
+correct interpolation of what survives exact.
+
+A new vertex on an edge is computed from the edge's two end points in index order,
+so the two triangles sharing a clipped edge get the same point and leave no crack.
+"""
+import numpy as np
+from numba import njit
+
+# Half-width of the guard band in pixels beyond which the side planes clip.
+GUARD_BAND_PIXELS = 1 << 16
+
+
+def plane_distances(p_clip, p_eye, user_planes, viewport_size):
+    """Signed distances ``(N, 6 + U) float64`` of each vertex to each clip plane.
+
+    ``user_planes (U, 4)`` are eye-space planes; ``viewport_size`` (width, height)
+    sizes the guard band.
+    """
+    w = p_clip[:, 3]
+    gx = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[0] * 0.5, 1.0))
+    gy = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[1] * 0.5, 1.0))
+    d = np.empty((len(p_clip), 6 + len(user_planes)))
+    d[:, 0] = w + p_clip[:, 2]
+    d[:, 1] = w - p_clip[:, 2]
+    d[:, 2] = gx * w + p_clip[:, 0]
+    d[:, 3] = gx * w - p_clip[:, 0]
+    d[:, 4] = gy * w + p_clip[:, 1]
+    d[:, 5] = gy * w - p_clip[:, 1]
+    if len(user_planes):
+        d[:, 6:] = p_eye @ np.asarray(user_planes, np.float64).T
+    return d
+
+
+@njit(cache=True)
+def _outcode(dist, v):
+    code = 0
+    for p in range(dist.shape[1]):
+        if not (dist[v, p] >= 0.0):   # NaN counts as outside
+            code |= 1 << p
+    return code
+
+
+@njit(cache=True)
+def _classify(dist, prims):
+    """0: inside, 1: outside, 2: needs clipping."""
+    out = np.empty(prims.shape[0], np.uint8)
+    for i in range(prims.shape[0]):
+        c_or, c_and = 0, -1
+        for k in range(prims.shape[1]):
+            c = _outcode(dist, prims[i, k])
+            c_or |= c
+            c_and &= c
+        out[i] = 0 if c_or == 0 else (1 if c_and != 0 else 2)
+    return out
+
+
+@njit(cache=True)
+def _new_vertex(a, b, p, clip, var, dist, n):
+    """Append the point where edge a-b meets plane p (interpolated in index order)."""
+    if a > b:
+        a, b = b, a
+    t = dist[a, p] / (dist[a, p] - dist[b, p])
+    for k in range(4):
+        clip[n, k] = clip[a, k] + t * (clip[b, k] - clip[a, k])
+    for k in range(var.shape[1]):
+        var[n, k] = var[a, k] + t * (var[b, k] - var[a, k])
+    for k in range(dist.shape[1]):
+        dist[n, k] = dist[a, k] + t * (dist[b, k] - dist[a, k])
+    dist[n, p] = 0.0
+
+
+@njit(cache=True)
+def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0):
+    """Clip the triangles marked 2 in ``cls``; ``clip/var/dist`` have room past row n0."""
+    P = dist.shape[1]
+    maxv = 3 + P
+    out_t = np.empty((int((cls == 2).sum()) * (maxv - 2), 3), np.int32)
+    out_p = np.empty(out_t.shape[0], np.int32)
+    out_e = np.empty(out_t.shape[0], np.uint8)
+    poly = np.empty(maxv + 1, np.int64)
+    pe = np.empty(maxv + 1, np.uint8)
+    nxt = np.empty(maxv + 1, np.int64)
+    ne = np.empty(maxv + 1, np.uint8)
+    n = n0
+    nt = 0
+    for i in range(tris.shape[0]):
+        if cls[i] != 2:
+            continue
+        m = 3
+        for k in range(3):
+            poly[k] = tris[i, k]
+            pe[k] = (eflags[i] >> k) & 1
+        for p in range(P):
+            mm = 0
+            for k in range(m):
+                a, b = poly[k], poly[(k + 1) % m]
+                da, db = dist[a, p], dist[b, p]
+                if da >= 0.0:
+                    nxt[mm] = a
+                    ne[mm] = pe[k]
+                    mm += 1
+                    if db < 0.0:
+                        _new_vertex(a, b, p, clip, var, dist, n)
+                        nxt[mm] = n
+                        ne[mm] = 0      # the edge along the clip plane is not a boundary edge
+                        mm += 1
+                        n += 1
+                elif db >= 0.0:
+                    _new_vertex(a, b, p, clip, var, dist, n)
+                    nxt[mm] = n
+                    ne[mm] = pe[k]
+                    mm += 1
+                    n += 1
+            m = mm
+            for k in range(m):
+                poly[k] = nxt[k]
+                pe[k] = ne[k]
+            if m < 3:
+                break
+        if m < 3:
+            continue
+        for k in range(1, m - 1):
+            out_t[nt, 0], out_t[nt, 1], out_t[nt, 2] = poly[0], poly[k], poly[k + 1]
+            out_p[nt] = prov[i]
+            e = pe[k] << 1
+            if k == 1:
+                e |= pe[0]
+            if k == m - 2:
+                e |= pe[m - 1] << 2
+            out_e[nt] = e
+            nt += 1
+    return out_t[:nt], out_p[:nt], out_e[:nt], n
+
+
+def clip_triangles(p_clip, var, dist, tris, prov, eflags):
+    """Clip triangles to the planes of ``dist``.
+
+    Returns ``(p_clip, var, tris, prov, eflags)`` where new vertices are appended to the
+    vertex arrays and triangles entirely outside are gone. ``eflags`` bit k marks edge
+    k (v_k -> v_k+1) as a polygon boundary edge, for glPolygonMode(GL_LINE).
+    """
+    cls = _classify(dist, tris)
+    if not cls.any():
+        return p_clip, var, tris, prov, eflags
+    keep = cls == 0
+    n_clip = int((cls == 2).sum())
+    if n_clip == 0:
+        return p_clip, var, tris[keep], prov[keep], eflags[keep]
+    n0 = len(p_clip)
+    room = n_clip * 2 * dist.shape[1] + 8
+    clip2 = np.concatenate([p_clip, np.empty((room, 4))])
+    var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
+    dist2 = np.concatenate([dist, np.empty((room, dist.shape[1]))])
+    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0)
+    return (clip2[:n], var2[:n], np.concatenate([tris[keep], t]),
+            np.concatenate([prov[keep], p]), np.concatenate([eflags[keep], e]))
+
+
+@njit(cache=True)
+def _clip_segments(segs, cls, clip, var, dist, n0):
+    out = np.empty((segs.shape[0], 2), np.int32)
+    src = np.empty(segs.shape[0], np.int64)
+    n, ns = n0, 0
+    for i in range(segs.shape[0]):
+        if cls[i] != 2:
+            continue
+        a, b = segs[i, 0], segs[i, 1]
+        t0, t1 = 0.0, 1.0
+        for p in range(dist.shape[1]):
+            da, db = dist[a, p], dist[b, p]
+            if da < 0.0 and db < 0.0:
+                t0, t1 = 1.0, 0.0
+                break
+            if da < 0.0:
+                t0 = max(t0, da / (da - db))
+            elif db < 0.0:
+                t1 = min(t1, da / (da - db))
+        if t0 >= t1:
+            continue
+        ends = np.empty(2, np.int64)
+        for e in range(2):
+            t = t0 if e == 0 else t1
+            if (e == 0 and t == 0.0) or (e == 1 and t == 1.0):
+                ends[e] = a if e == 0 else b
+                continue
+            for k in range(4):
+                clip[n, k] = clip[a, k] + t * (clip[b, k] - clip[a, k])
+            for k in range(var.shape[1]):
+                var[n, k] = var[a, k] + t * (var[b, k] - var[a, k])
+            ends[e] = n
+            n += 1
+        out[ns, 0], out[ns, 1] = ends[0], ends[1]
+        src[ns] = i
+        ns += 1
+    return out[:ns], src[:ns], n
+
+
+def clip_lines(p_clip, var, dist, segs, prov, facing):
+    """Clip line segments ``segs (S, 2)``; returns ``(p_clip, var, segs, prov, facing)``."""
+    cls = _classify(dist, segs)
+    if not cls.any():
+        return p_clip, var, segs, prov, facing
+    keep = cls == 0
+    part = cls == 2
+    if not part.any():
+        return p_clip, var, segs[keep], prov[keep], facing[keep]
+    n0 = len(p_clip)
+    room = 2 * int(part.sum())
+    clip2 = np.concatenate([p_clip, np.empty((room, 4))])
+    var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
+    s, src, n = _clip_segments(segs, cls, clip2, var2, dist, n0)
+    # a clipped segment keeps its provoking vertex and facing
+    return (clip2[:n], var2[:n], np.concatenate([segs[keep], s]),
+            np.concatenate([prov[keep], prov[src]]), np.concatenate([facing[keep], facing[src]]))
+
+
+def clip_points(dist, points):
+    """Keep the points whose vertex is inside every plane."""
+    return points[(dist[points] >= 0).all(axis=1)]

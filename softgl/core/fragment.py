@@ -1,0 +1,215 @@
+"""The fragment stage: colour sum, fog, then GL's per-fragment operations in order.
+
+GL 2.1 sections 3.9-3.10 and 4.1: colour sum -> fog -> (scissor, applied by the
+rasterizer's clip rectangle) -> alpha test -> stencil test -> depth test -> blending
+-> colour mask. A fragment that fails a test changes nothing after it, except the
+stencil operations that GL runs on a stencil or depth failure.
+
+Every function here is a Numba device function called per fragment by the
+rasterizer kernels; they take the packed state of :mod:`softgl.core.state`.
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+from .state import (
+    NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL,
+    FOG_OFF, FOG_LINEAR, FOG_EXP, FOG_EXP2,
+    BF_ZERO, BF_ONE, BF_SRC_COLOR, BF_ONE_MINUS_SRC_COLOR, BF_DST_COLOR, BF_ONE_MINUS_DST_COLOR,
+    BF_SRC_ALPHA, BF_ONE_MINUS_SRC_ALPHA, BF_DST_ALPHA, BF_ONE_MINUS_DST_ALPHA,
+    BF_CONSTANT_COLOR, BF_ONE_MINUS_CONSTANT_COLOR, BF_CONSTANT_ALPHA, BF_ONE_MINUS_CONSTANT_ALPHA,
+    BE_ADD, BE_SUBTRACT, BE_REVERSE_SUBTRACT, BE_MIN,
+    SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP,
+    I_FOG, I_ALPHA_TEST, I_ALPHA_FUNC, I_STENCIL_TEST, I_STENCIL_FUNC, I_STENCIL_REF,
+    I_STENCIL_VALUE_MASK, I_STENCIL_WRITE_MASK, I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB,
+    I_BLEND_SRC_A, I_BLEND_DST_A, I_BLEND_EQ_RGB, I_BLEND_EQ_A, I_COLOR_MASK,
+    F_FOG_R, F_FOG_START, F_FOG_END, F_FOG_DENSITY, F_ALPHA_REF, F_BLEND_R,
+)
+
+
+@njit(cache=True, inline="always")
+def compare(func, a, b):
+    """GL's comparison functions: does ``a func b`` pass?"""
+    if func == LESS:
+        return a < b
+    if func == LEQUAL:
+        return a <= b
+    if func == GREATER:
+        return a > b
+    if func == GEQUAL:
+        return a >= b
+    if func == EQUAL:
+        return a == b
+    if func == NOTEQUAL:
+        return a != b
+    if func == NEVER:
+        return False
+    return True
+
+
+@njit(cache=True)
+def fog_factor(mode, c, start, end, density):
+    """GL 2.1 eq. 3.16-3.18: the fraction of the fragment colour kept at distance c."""
+    if mode == FOG_LINEAR:
+        f = (end - c) / (end - start) if end != start else 1.0
+    elif mode == FOG_EXP:
+        f = math.exp(-density * c)
+    elif mode == FOG_EXP2:
+        dc = density * c
+        f = math.exp(-dc * dc)
+    else:
+        f = 1.0
+    return min(max(f, 0.0), 1.0)
+
+
+@njit(cache=True, inline="always")
+def _stencil_op(op, s, ref):
+    if op == SO_KEEP:
+        return s
+    if op == SO_ZERO:
+        return 0
+    if op == SO_REPLACE:
+        return ref
+    if op == SO_INCR:
+        return min(s + 1, 255)
+    if op == SO_DECR:
+        return max(s - 1, 0)
+    if op == SO_INVERT:
+        return (~s) & 255
+    if op == SO_INCR_WRAP:
+        return (s + 1) & 255
+    return (s - 1) & 255
+
+
+@njit(cache=True)
+def _stencil_update(op, stencil, x, y, ist):
+    s = np.int64(stencil[y, x])
+    new = _stencil_op(op, s, ist[I_STENCIL_REF] & 255)
+    wm = ist[I_STENCIL_WRITE_MASK]
+    stencil[y, x] = np.uint8((s & ~wm) | (new & wm))
+
+
+@njit(cache=True, inline="always")
+def _factor(f, sc, sa, dc, da, cc, ca):
+    """One channel's blend factor (GL 2.1 table 4.2); sc/dc/cc are that channel's values."""
+    if f == BF_ZERO:
+        return 0.0
+    if f == BF_ONE:
+        return 1.0
+    if f == BF_SRC_COLOR:
+        return sc
+    if f == BF_ONE_MINUS_SRC_COLOR:
+        return 1.0 - sc
+    if f == BF_DST_COLOR:
+        return dc
+    if f == BF_ONE_MINUS_DST_COLOR:
+        return 1.0 - dc
+    if f == BF_SRC_ALPHA:
+        return sa
+    if f == BF_ONE_MINUS_SRC_ALPHA:
+        return 1.0 - sa
+    if f == BF_DST_ALPHA:
+        return da
+    if f == BF_ONE_MINUS_DST_ALPHA:
+        return 1.0 - da
+    if f == BF_CONSTANT_COLOR:
+        return cc
+    if f == BF_ONE_MINUS_CONSTANT_COLOR:
+        return 1.0 - cc
+    if f == BF_CONSTANT_ALPHA:
+        return ca
+    if f == BF_ONE_MINUS_CONSTANT_ALPHA:
+        return 1.0 - ca
+    return min(sa, 1.0 - da)  # SRC_ALPHA_SATURATE
+
+
+@njit(cache=True, inline="always")
+def _equation(eq, s, d, fs, fd):
+    if eq == BE_ADD:
+        v = s * fs + d * fd
+    elif eq == BE_SUBTRACT:
+        v = s * fs - d * fd
+    elif eq == BE_REVERSE_SUBTRACT:
+        v = d * fd - s * fs
+    elif eq == BE_MIN:
+        v = min(s, d)
+    else:
+        v = max(s, d)
+    return min(max(v, 0.0), 1.0)
+
+
+@njit(cache=True)
+def blend(src, dst, ist, fst):
+    """GL 2.1 section 4.1.8: ``src`` (RGBA float, clamped) over ``dst`` (RGBA float) in place of src."""
+    sa, da = src[3], dst[3]
+    ca = fst[F_BLEND_R + 3]
+    for k in range(3):
+        fs = _factor(ist[I_BLEND_SRC_RGB], src[k], sa, dst[k], da, fst[F_BLEND_R + k], ca)
+        fd = _factor(ist[I_BLEND_DST_RGB], src[k], sa, dst[k], da, fst[F_BLEND_R + k], ca)
+        src[k] = _equation(ist[I_BLEND_EQ_RGB], src[k], dst[k], fs, fd)
+    sfa = ist[I_BLEND_SRC_A]
+    sfa = BF_ONE if sfa == 14 else sfa  # SRC_ALPHA_SATURATE's alpha factor is 1
+    fs = _factor(sfa, sa, sa, da, da, ca, ca)
+    fd = _factor(ist[I_BLEND_DST_A], sa, sa, da, da, ca, ca)
+    src[3] = _equation(ist[I_BLEND_EQ_A], sa, da, fs, fd)
+
+
+@njit(cache=True)
+def to_unorm8(c):
+    """GL's float -> 8-bit conversion: round(clamp(c) * 255)."""
+    return np.uint8(int(min(max(c, 0.0), 1.0) * 255.0 + 0.5))
+
+
+@njit(cache=True)
+def process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil, dst):
+    """Run one fragment through the colour sum, fog and the per-fragment operations.
+
+    ``rgba`` (4,) is the primary colour after texturing, ``spec`` (3,) the secondary
+    colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the
+    window depth in [0, 1]. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
+    ``rgba`` and ``dst`` (4,) are scratch, allocated once by the caller.
+    """
+    # Colour sum
+    for k in range(3):
+        rgba[k] = min(max(rgba[k] + spec[k], 0.0), 1.0)
+    rgba[3] = min(max(rgba[3], 0.0), 1.0)
+    # Fog (alpha is not fogged)
+    mode = ist[I_FOG]
+    if mode != FOG_OFF:
+        f = fog_factor(mode, fog_c, fst[F_FOG_START], fst[F_FOG_END], fst[F_FOG_DENSITY])
+        for k in range(3):
+            rgba[k] = f * rgba[k] + (1.0 - f) * fst[F_FOG_R + k]
+    # Alpha test
+    if ist[I_ALPHA_TEST]:
+        ref = min(max(fst[F_ALPHA_REF], 0.0), 1.0)
+        if not compare(ist[I_ALPHA_FUNC], np.float32(rgba[3]), np.float32(ref)):
+            return
+    # Stencil test
+    if ist[I_STENCIL_TEST]:
+        vm = ist[I_STENCIL_VALUE_MASK]
+        if not compare(ist[I_STENCIL_FUNC], ist[I_STENCIL_REF] & vm & 255, np.int64(stencil[y, x]) & vm):
+            _stencil_update(ist[I_STENCIL_FAIL], stencil, x, y, ist)
+            return
+    # Depth test
+    zf = np.float32(min(max(z, 0.0), 1.0))
+    if ist[I_DEPTH_TEST]:
+        if not compare(ist[I_DEPTH_FUNC], zf, depth[y, x]):
+            if ist[I_STENCIL_TEST]:
+                _stencil_update(ist[I_STENCIL_ZFAIL], stencil, x, y, ist)
+            return
+        if ist[I_DEPTH_WRITE]:
+            depth[y, x] = zf
+    if ist[I_STENCIL_TEST]:
+        _stencil_update(ist[I_STENCIL_ZPASS], stencil, x, y, ist)
+    # Blending
+    if ist[I_BLEND]:
+        for k in range(4):
+            dst[k] = color[y, x, k] / 255.0
+        blend(rgba, dst, ist, fst)
+    # Colour mask
+    mask = ist[I_COLOR_MASK]
+    for k in range(4):
+        if mask & (1 << k):
+            color[y, x, k] = to_unorm8(rgba[k])

@@ -1,0 +1,50 @@
+"""The framebuffer: RGBA8 colour, float depth and 8-bit stencil, rows bottom first (GL window order)."""
+import numpy as np
+
+
+class Framebuffer:
+    """An offscreen framebuffer of ``width`` x ``height`` pixels.
+
+    Attributes
+    ----------
+    color : (H, W, 4) uint8
+    depth : (H, W) float32, window depth in [0, 1]
+    stencil : (H, W) uint8
+    Row 0 is the bottom row, as GL's window coordinates count.
+    """
+
+    def __init__(self, width, height):
+        width, height = int(width), int(height)
+        if width <= 0 or height <= 0:
+            raise ValueError(f"framebuffer size must be positive, got {width}x{height}")
+        self.width, self.height = width, height
+        self.color = np.zeros((height, width, 4), np.uint8)
+        self.depth = np.ones((height, width), np.float32)
+        self.stencil = np.zeros((height, width), np.uint8)
+
+    def clear(self, rect, color=None, color_mask=(True, True, True, True), depth=None, stencil=None,
+              stencil_mask=0xFF):
+        """Clear the pixels of ``rect = (x0, y0, x1, y1)`` (end exclusive) in the buffers given.
+
+        ``color`` is RGBA in [0, 1] written through ``color_mask``; ``depth`` in [0, 1];
+        ``stencil`` an integer written through ``stencil_mask``.
+        """
+        x0, y0, x1, y1 = rect
+        if x0 >= x1 or y0 >= y1:
+            return
+        if color is not None:
+            c = np.round(np.clip(np.asarray(color, np.float64), 0, 1) * 255).astype(np.uint8)
+            region = self.color[y0:y1, x0:x1]
+            for k in range(4):
+                if color_mask[k]:
+                    region[..., k] = c[k]
+        if depth is not None:
+            self.depth[y0:y1, x0:x1] = np.float32(min(max(depth, 0.0), 1.0))
+        if stencil is not None:
+            m = stencil_mask & 0xFF
+            region = self.stencil[y0:y1, x0:x1]
+            region[...] = (region & ~m) | (int(stencil) & m)
+
+    def image(self):
+        """The colour buffer as an (H, W, 4) uint8 array, top row first."""
+        return self.color[::-1].copy()

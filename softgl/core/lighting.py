@@ -1,0 +1,155 @@
+"""GL's fixed-function lighting, GL 2.1 section 2.14.1, evaluated per vertex in eye space.
+
+    colour = e_m + a_m * a_scene
+           + sum_i att_i * spot_i * (a_m * a_li + (n (.) l) d_m * d_li + f_i (n (.) h)^shininess s_m * s_li)
+
+with ``att = 1 / (k_c + k_l d + k_q d^2)`` for positional lights (1 for directional),
+``spot = max(-l . s, 0)^exponent`` inside the cone (0 outside, 1 for cutoff 180),
+``f_i = 1`` where ``n . l > 0``, and ``h = normalize(l + (0, 0, 1))`` for an infinite
+viewer or ``normalize(l - normalize(V))`` for a local one. With separate specular the
+specular sum is returned apart, as the secondary colour.
+
+Lights are rows of a ``(L, LIGHT_SIZE) float64`` array and materials rows of a
+``(M, 2, MATERIAL_SIZE)`` array (front, back); the slot names are below.
+"""
+import math
+
+import numpy as np
+from numba import njit
+
+# Light slots.
+L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION = 0, 4, 8, 12   # RGBA, RGBA, RGBA, eye-space xyzw
+L_SPOT_DIRECTION = 16      # eye-space xyz, normalised
+L_SPOT_EXPONENT = 19
+L_SPOT_COS_CUTOFF = 20     # cos(cutoff); -2 marks cutoff 180 (no spot)
+L_CONSTANT_ATTENUATION, L_LINEAR_ATTENUATION, L_QUADRATIC_ATTENUATION = 21, 22, 23
+LIGHT_SIZE = 24
+
+# Material slots.
+M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS = 0, 4, 8, 12, 16
+MATERIAL_SIZE = 17
+
+# glColorMaterial modes.
+CM_OFF, CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION, CM_AMBIENT_AND_DIFFUSE = range(6)
+
+DEFAULT_MATERIAL = np.array([0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0, 0, 0, 1, 0, 0, 0, 1, 0.0])
+
+
+def pack_light(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1),
+               position=(0, 0, 1, 0), spot_direction=(0, 0, -1), spot_exponent=0.0, spot_cutoff=180.0,
+               constant_attenuation=1.0, linear_attenuation=0.0, quadratic_attenuation=0.0):
+    """One light as a ``(LIGHT_SIZE,)`` row; position and direction already in eye space."""
+    row = np.zeros(LIGHT_SIZE)
+    row[L_AMBIENT:L_AMBIENT + 4] = ambient
+    row[L_DIFFUSE:L_DIFFUSE + 4] = diffuse
+    row[L_SPECULAR:L_SPECULAR + 4] = specular
+    row[L_POSITION:L_POSITION + 4] = position
+    d = np.asarray(spot_direction, np.float64)[:3]
+    norm = np.linalg.norm(d)
+    row[L_SPOT_DIRECTION:L_SPOT_DIRECTION + 3] = d / norm if norm > 0 else d
+    row[L_SPOT_EXPONENT] = spot_exponent
+    row[L_SPOT_COS_CUTOFF] = -2.0 if spot_cutoff == 180.0 else math.cos(math.radians(spot_cutoff))
+    row[L_CONSTANT_ATTENUATION] = constant_attenuation
+    row[L_LINEAR_ATTENUATION] = linear_attenuation
+    row[L_QUADRATIC_ATTENUATION] = quadratic_attenuation
+    return row
+
+
+def pack_material(ambient=(0.2, 0.2, 0.2, 1), diffuse=(0.8, 0.8, 0.8, 1), specular=(0, 0, 0, 1),
+                  emission=(0, 0, 0, 1), shininess=0.0):
+    """One face's material as a ``(MATERIAL_SIZE,)`` row, GL's defaults."""
+    row = np.empty(MATERIAL_SIZE)
+    row[M_AMBIENT:M_AMBIENT + 4] = ambient
+    row[M_DIFFUSE:M_DIFFUSE + 4] = diffuse
+    row[M_SPECULAR:M_SPECULAR + 4] = specular
+    row[M_EMISSION:M_EMISSION + 4] = emission
+    row[M_SHININESS] = shininess
+    return row
+
+
+@njit(cache=True)
+def _spec_power(n_dot_h, shininess):
+    if n_dot_h <= 0.0:
+        return 1.0 if shininess == 0.0 else 0.0
+    return n_dot_h ** shininess
+
+
+@njit(cache=True)
+def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_ambient,
+                 local_viewer, out, out_spec, separate):
+    """Evaluate the lighting equation for one vertex and one face.
+
+    ``(vx, vy, vz)`` is the eye-space position, ``n`` the (already face-oriented)
+    eye-space normal, ``mat`` a scratch copy of the face's ``(MATERIAL_SIZE,)`` row (the
+    ``cm_mode`` parameter in it is overwritten by ``vcolor``, the vertex colour). Writes RGBA to ``out`` and, when
+    ``separate``, the specular RGB to ``out_spec`` (else it is added into ``out``).
+    """
+    # Material parameters, with glColorMaterial substitution (``mat`` is the caller's scratch copy)
+    if cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE:
+        mat[M_AMBIENT:M_AMBIENT + 4] = vcolor
+    if cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE:
+        mat[M_DIFFUSE:M_DIFFUSE + 4] = vcolor
+    if cm_mode == CM_SPECULAR:
+        mat[M_SPECULAR:M_SPECULAR + 4] = vcolor
+    if cm_mode == CM_EMISSION:
+        mat[M_EMISSION:M_EMISSION + 4] = vcolor
+    amb_src = mat[M_AMBIENT:M_AMBIENT + 4]
+    dif_src = mat[M_DIFFUSE:M_DIFFUSE + 4]
+    spe_src = mat[M_SPECULAR:M_SPECULAR + 4]
+    emi_src = mat[M_EMISSION:M_EMISSION + 4]
+    shininess = mat[M_SHININESS]
+    r = emi_src[0] + amb_src[0] * scene_ambient[0]
+    g = emi_src[1] + amb_src[1] * scene_ambient[1]
+    b = emi_src[2] + amb_src[2] * scene_ambient[2]
+    sr = sg = sb = 0.0
+    # Direction to the viewer for a local viewer
+    if local_viewer:
+        vlen = math.sqrt(vx * vx + vy * vy + vz * vz)
+        ex, ey, ez = (-vx / vlen, -vy / vlen, -vz / vlen) if vlen > 0.0 else (0.0, 0.0, 1.0)
+    else:
+        ex, ey, ez = 0.0, 0.0, 1.0
+    for i in range(lights.shape[0]):
+        L = lights[i]
+        pw = L[L_POSITION + 3]
+        att = 1.0
+        if pw != 0.0:
+            lx, ly, lz = L[L_POSITION] / pw - vx, L[L_POSITION + 1] / pw - vy, L[L_POSITION + 2] / pw - vz
+            d = math.sqrt(lx * lx + ly * ly + lz * lz)
+            if d > 0.0:
+                lx, ly, lz = lx / d, ly / d, lz / d
+            att = 1.0 / (L[L_CONSTANT_ATTENUATION] + L[L_LINEAR_ATTENUATION] * d
+                         + L[L_QUADRATIC_ATTENUATION] * d * d)
+        else:
+            lx, ly, lz = L[L_POSITION], L[L_POSITION + 1], L[L_POSITION + 2]
+            d = math.sqrt(lx * lx + ly * ly + lz * lz)
+            if d > 0.0:
+                lx, ly, lz = lx / d, ly / d, lz / d
+        cos_cutoff = L[L_SPOT_COS_CUTOFF]
+        if cos_cutoff > -1.5:
+            s_dot = -(lx * L[L_SPOT_DIRECTION] + ly * L[L_SPOT_DIRECTION + 1] + lz * L[L_SPOT_DIRECTION + 2])
+            if s_dot < cos_cutoff:
+                continue
+            att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
+        n_dot_l = nx * lx + ny * ly + nz * lz
+        dif = max(n_dot_l, 0.0)
+        r += att * (amb_src[0] * L[L_AMBIENT] + dif * dif_src[0] * L[L_DIFFUSE])
+        g += att * (amb_src[1] * L[L_AMBIENT + 1] + dif * dif_src[1] * L[L_DIFFUSE + 1])
+        b += att * (amb_src[2] * L[L_AMBIENT + 2] + dif * dif_src[2] * L[L_DIFFUSE + 2])
+        if n_dot_l > 0.0:
+            hx, hy, hz = lx + ex, ly + ey, lz + ez
+            hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+            n_dot_h = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
+            p = att * _spec_power(n_dot_h, shininess)
+            sr += p * spe_src[0] * L[L_SPECULAR]
+            sg += p * spe_src[1] * L[L_SPECULAR + 1]
+            sb += p * spe_src[2] * L[L_SPECULAR + 2]
+    if separate:
+        out_spec[0], out_spec[1], out_spec[2] = min(max(sr, 0.0), 1.0), min(max(sg, 0.0), 1.0), min(max(sb, 0.0), 1.0)
+    else:
+        r += sr
+        g += sg
+        b += sb
+    out[0] = min(max(r, 0.0), 1.0)
+    out[1] = min(max(g, 0.0), 1.0)
+    out[2] = min(max(b, 0.0), 1.0)
+    out[3] = min(max(dif_src[3], 0.0), 1.0)

@@ -1,0 +1,162 @@
+"""One draw through the whole pipeline: vertex stage -> assembly -> clipping -> viewport ->
+culling and polygon mode -> rasterization and fragment stage.
+
+Both front ends call :func:`draw` with flat arrays; see :class:`DrawCall`.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import assembly, clipping, rasterizer
+from .state import V_TEX
+from .vertex import Lighting, run_vertex_stage
+
+CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3
+FILL, LINE, POINT = 0, 1, 2
+
+
+@dataclass
+class Geometry:
+    """Transform, culling and polygon-mode state of one draw (GL's defaults)."""
+    eye_from_object: np.ndarray = field(default_factory=lambda: np.eye(4))
+    clip_from_eye: np.ndarray = field(default_factory=lambda: np.eye(4))
+    viewport: tuple = (0, 0, 1, 1)            # x, y, width, height
+    depth_range: tuple = (0.0, 1.0)
+    user_planes: np.ndarray = field(default_factory=lambda: np.zeros((0, 4)))   # eye space, enabled only
+    normalize: bool = False
+    rescale_normal: bool = False
+    cull: int = 0                             # 0 off, else CULL_*
+    front_ccw: bool = True
+    polygon_mode: tuple = (FILL, FILL)        # front, back
+
+
+@dataclass
+class DrawCall:
+    """Vertices and their primitives.
+
+    Attributes
+    ----------
+    mode : int
+        GL primitive mode (0 = GL_POINTS ... 9 = GL_POLYGON).
+    positions : (N, 4) float64, object space.
+    normals : (N, 3) float64
+    colors : (N, 4) float64
+    material_index : (N,) int32, rows of ``Lighting.materials``.
+    elements : (n,) int32 or None
+        Vertex indices in primitive order; None means 0..N-1.
+    texcoords : list of (N, 4) float64 arrays, one per texture unit in use.
+    """
+    mode: int
+    positions: np.ndarray
+    normals: np.ndarray
+    colors: np.ndarray
+    material_index: np.ndarray
+    elements: np.ndarray = None
+    texcoords: list = field(default_factory=list)
+
+
+def window_coordinates(p_clip, viewport, depth_range):
+    """Perspective division and the viewport transform: ``(N, 4)`` = x_w, y_w, z_w, 1 / w_clip."""
+    x, y, w, h = viewport
+    n, f = depth_range
+    win = np.empty((len(p_clip), 4))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_w = np.where(p_clip[:, 3] != 0, 1.0 / p_clip[:, 3], 0.0)
+    win[:, 0] = (p_clip[:, 0] * inv_w + 1.0) * (0.5 * w) + x
+    win[:, 1] = (p_clip[:, 1] * inv_w + 1.0) * (0.5 * h) + y
+    win[:, 2] = p_clip[:, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f)
+    win[:, 3] = inv_w
+    return win
+
+
+def _facing(win, tris, front_ccw):
+    """1 for front-facing triangles (by the sign of their window-space area), else 0."""
+    a, b, c = win[tris[:, 0]], win[tris[:, 1]], win[tris[:, 2]]
+    area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+    ccw = area > 0
+    return (ccw if front_ccw else ~ccw).astype(np.uint8)
+
+
+def _edges_of(tris, eflags, prov):
+    """Boundary edges of triangles as segments, for GL_LINE polygon mode."""
+    segs, src = [], []
+    for k in range(3):
+        sel = np.flatnonzero(eflags & (1 << k))
+        segs.append(np.stack([tris[sel, k], tris[sel, (k + 1) % 3]], 1))
+        src.append(sel)
+    src = np.concatenate(src)
+    order = np.argsort(src, kind="stable")
+    return np.concatenate(segs)[order].astype(np.int32), src[order]
+
+
+def draw(fb, call, geometry, lighting, raster):
+    """Render one draw call into ``fb``.
+
+    Parameters
+    ----------
+    fb : Framebuffer
+    call : DrawCall
+    geometry : Geometry
+    lighting : Lighting
+    raster : RasterState
+        Its ``clip_rect`` must already be viewport-independent (scissor ∩ buffer).
+    """
+    p_eye, p_clip, var = run_vertex_stage(
+        call.positions, call.normals, call.colors, call.material_index,
+        geometry.eye_from_object, geometry.clip_from_eye, lighting,
+        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=len(call.texcoords))
+    for u, tc in enumerate(call.texcoords):
+        var[:, V_TEX + 4 * u:V_TEX + 4 * u + 4] = tc
+    elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
+    prims, prov, eflags = assembly.assemble(call.mode, elements)
+    if len(prims) == 0:
+        return
+    kind = assembly.kind_of(call.mode)
+    vw, vh = geometry.viewport[2], geometry.viewport[3]
+    dist = clipping.plane_distances(p_clip, p_eye, geometry.user_planes, (vw, vh))
+    istate, fstate = raster.pack()
+    if kind == assembly.KIND_POINTS:
+        pts = clipping.clip_points(dist, prims)
+        win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
+        rasterizer.rasterize_points(fb, win, var, pts, istate, fstate)
+        return
+    if kind == assembly.KIND_LINES:
+        facing = np.ones(len(prims), np.uint8)
+        p_clip, var, segs, prov, facing = clipping.clip_lines(p_clip, var, dist, prims, prov, facing)
+        win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
+        rasterizer.rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate)
+        return
+    p_clip, var, tris, prov, eflags = clipping.clip_triangles(p_clip, var, dist, prims, prov, eflags)
+    if len(tris) == 0:
+        return
+    win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
+    facing = _facing(win, tris, geometry.front_ccw)
+    if geometry.cull:
+        keep = np.ones(len(tris), bool)
+        if geometry.cull & CULL_FRONT:
+            keep &= facing == 0
+        if geometry.cull & CULL_BACK:
+            keep &= facing == 1
+        tris, prov, eflags, facing = tris[keep], prov[keep], eflags[keep], facing[keep]
+    mode_front, mode_back = geometry.polygon_mode
+    if mode_front == FILL and mode_back == FILL:
+        rasterizer.rasterize_triangles(fb, win, var, tris, prov, facing, istate, fstate)
+        return
+    # Polygon modes: each triangle drawn as its face's mode says, in submission order per mode
+    face_mode = np.where(facing == 1, mode_front, mode_back)
+    for mode in (FILL, LINE, POINT):
+        sel = face_mode == mode
+        if not sel.any():
+            continue
+        if mode == FILL:
+            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], facing[sel], istate, fstate)
+        elif mode == LINE:
+            segs, src = _edges_of(tris[sel], eflags[sel], prov[sel])
+            rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate)
+        else:
+            t = tris[sel]
+            flags = eflags[sel]
+            # GL draws a polygon's vertices that start a boundary edge
+            pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
+            # a vertex shared by several polygons is drawn once; points take the front colour
+            rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate)

@@ -1,0 +1,295 @@
+"""Rasterization: triangles, lines and points to fragments (GL 2.1 sections 3.4-3.6).
+
+Triangles are scan-converted with exact integer edge functions on vertices snapped
+to 1/256 pixel (as llvmpipe does), pixel centres at half-integers, and a tie rule
+under which two triangles sharing an edge cover each pixel on it exactly once:
+a pixel centre exactly on an edge belongs to the triangle when that edge is a left
+edge or a bottom edge (window y up) — the rule Mesa's llvmpipe follows.
+
+Work is split by horizontal bands of the framebuffer: each thread owns every
+``nthreads``-th band and walks all triangles in submission order, so GL's
+primitive order holds within every pixel and no two threads write one pixel.
+
+Inputs are the post-clip vertices: ``win (N, 4) float64`` = window x, y, z and 1/w_clip,
+and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.state`).
+"""
+import math
+
+import numpy as np
+from numba import njit, prange, get_num_threads
+
+from .fragment import process_fragment
+from .state import (
+    I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_STENCIL_TEST, I_OFFSET_FILL, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
+)
+from .fragment import compare
+
+SUBPIXEL_BITS = 8
+SUBPIXEL = 1 << SUBPIXEL_BITS
+HALF = SUBPIXEL // 2
+BAND_HEIGHT = 16
+
+
+@njit(cache=True, inline="always")
+def _snap(v):
+    return np.int64(math.floor(v * SUBPIXEL + 0.5))
+
+
+@njit(cache=True, parallel=True)
+def _row_bounds(win, tris, cy0, cy1, out):
+    """Per triangle, the first and last pixel row its bounding box covers (empty: first > last)."""
+    for t in prange(tris.shape[0]):
+        y0 = _snap(win[tris[t, 0], 1])
+        y1 = _snap(win[tris[t, 1], 1])
+        y2 = _snap(win[tris[t, 2], 1])
+        lo = (min(y0, min(y1, y2)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS
+        hi = (max(y0, max(y1, y2)) - HALF) >> SUBPIXEL_BITS
+        out[t, 0] = max(lo, cy0)
+        out[t, 1] = min(hi, cy1 - 1)
+
+
+@njit(cache=True, inline="always")
+def _load_colors(var, v, col, spec_col, rgba, spec, sep):
+    for k in range(4):
+        rgba[k] = var[v, col + k]
+    if sep:
+        for k in range(3):
+            spec[k] = var[v, spec_col + k]
+
+
+@njit(cache=True)
+def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
+                     color, depth, stencil, rgba, spec, dst):
+    a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+    xa, ya = _snap(win[a, 0]), _snap(win[a, 1])
+    xb, yb = _snap(win[b, 0]), _snap(win[b, 1])
+    xc, yc = _snap(win[c, 0]), _snap(win[c, 1])
+    area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+    if area == 0:
+        return
+    if area < 0:  # make it counter-clockwise so every edge function is >= 0 inside
+        b, c = c, b
+        xb, yb, xc, yc = xc, yc, xb, yb
+        area = -area
+    x0 = max((min(xa, min(xb, xc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, ist[I_CLIP_X0])
+    x1 = min((max(xa, max(xb, xc)) - HALF) >> SUBPIXEL_BITS, ist[I_CLIP_X1] - 1)
+    y0 = max((min(ya, min(yb, yc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, ylo)
+    y1 = min((max(ya, max(yb, yc)) - HALF) >> SUBPIXEL_BITS, yhi - 1)
+    if x0 > x1 or y0 > y1:
+        return
+
+    # Edge functions E(p) = (q - p0) x (p - p0) for the edges opposite a, b and c, with the
+    # tie bias: a centre on an edge counts only for left edges (going down) and bottom edges.
+    dxa, dya = xc - xb, yc - yb   # edge b -> c, weight of a
+    dxb, dyb = xa - xc, ya - yc   # edge c -> a, weight of b
+    dxc, dyc = xb - xa, yb - ya   # edge a -> b, weight of c
+    bias_a = 0 if (dya < 0 or (dya == 0 and dxa > 0)) else -1
+    bias_b = 0 if (dyb < 0 or (dyb == 0 and dxb > 0)) else -1
+    bias_c = 0 if (dyc < 0 or (dyc == 0 and dxc > 0)) else -1
+    px0 = (np.int64(x0) << SUBPIXEL_BITS) + HALF
+    py0 = (np.int64(y0) << SUBPIXEL_BITS) + HALF
+    ea_row = dxa * (py0 - yb) - dya * (px0 - xb)
+    eb_row = dxb * (py0 - yc) - dyb * (px0 - xc)
+    ec_row = dxc * (py0 - ya) - dyc * (px0 - xa)
+    step_xa, step_xb, step_xc = -dya * SUBPIXEL, -dyb * SUBPIXEL, -dyc * SUBPIXEL
+    step_ya, step_yb, step_yc = dxa * SUBPIXEL, dxb * SUBPIXEL, dxc * SUBPIXEL
+
+    inv_area = 1.0 / area
+    za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
+    wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
+    z_offset = 0.0
+    if ist[I_OFFSET_FILL]:
+        # Polygon offset: factor * max |dz/dx|, |dz/dy| + units * r
+        fx_ab, fy_ab = win[b, 0] - win[a, 0], win[b, 1] - win[a, 1]
+        fx_ac, fy_ac = win[c, 0] - win[a, 0], win[c, 1] - win[a, 1]
+        fa = fx_ab * fy_ac - fx_ac * fy_ab
+        if fa != 0.0:
+            dzdx = ((zb - za) * fy_ac - (zc - za) * fy_ab) / fa
+            dzdy = ((zc - za) * fx_ab - (zb - za) * fx_ac) / fa
+            z_offset = fst[F_OFFSET_FACTOR] * max(abs(dzdx), abs(dzdy))
+        z_offset += fst[F_OFFSET_UNITS] * DEPTH_MRD
+
+    back = ist[I_TWO_SIDED] != 0 and facing[t] == 0
+    col = V_BACK if back else V_FRONT
+    spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
+    sep = ist[I_SEPARATE_SPECULAR] != 0
+    flat = ist[I_FLAT] != 0
+    early_z = ist[I_DEPTH_TEST] != 0 and ist[I_STENCIL_TEST] == 0
+    depth_func = ist[I_DEPTH_FUNC]
+    if not sep:
+        spec[0] = spec[1] = spec[2] = 0.0
+    if flat:
+        pv = prov[t]
+
+    for y in range(y0, y1 + 1):
+        ea = ea_row + bias_a
+        eb = eb_row + bias_b
+        ec = ec_row + bias_c
+        for x in range(x0, x1 + 1):
+            if (ea | eb | ec) >= 0:
+                la = (ea - bias_a) * inv_area
+                lb = (eb - bias_b) * inv_area
+                lc = (ec - bias_c) * inv_area
+                z = la * za + lb * zb + lc * zc + z_offset
+                if early_z and not compare(depth_func, np.float32(min(max(z, 0.0), 1.0)), depth[y, x]):
+                    pass
+                else:
+                    # Perspective-correct barycentrics
+                    pa, pb, pc = la * wa, lb * wb, lc * wc
+                    s = 1.0 / (pa + pb + pc)
+                    pa *= s
+                    pb *= s
+                    pc *= s
+                    if flat:
+                        _load_colors(var, pv, col, spec_col, rgba, spec, sep)
+                    else:
+                        for k in range(4):
+                            rgba[k] = pa * var[a, col + k] + pb * var[b, col + k] + pc * var[c, col + k]
+                        if sep:
+                            for k in range(3):
+                                spec[k] = (pa * var[a, spec_col + k] + pb * var[b, spec_col + k]
+                                           + pc * var[c, spec_col + k])
+                    fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
+                    process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil, dst)
+            ea += step_xa
+            eb += step_xb
+            ec += step_xc
+        ea_row += step_ya
+        eb_row += step_yb
+        ec_row += step_yc
+
+
+@njit(cache=True, parallel=True)
+def _raster_triangles(win, var, tris, prov, facing, rows, ist, fst, color, depth, stencil, nthreads):
+    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
+    nbands = (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT
+    n = tris.shape[0]
+    for th in prange(nthreads):
+        rgba = np.empty(4)
+        spec = np.zeros(3)
+        dst = np.empty(4)
+        for band in range(th, nbands, nthreads):
+            ylo = cy0 + band * BAND_HEIGHT
+            yhi = min(ylo + BAND_HEIGHT, cy1)
+            for t in range(n):
+                if rows[t, 0] < yhi and rows[t, 1] >= ylo and rows[t, 0] <= rows[t, 1]:
+                    _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
+                                     color, depth, stencil, rgba, spec, dst)
+
+
+@njit(cache=True)
+def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil):
+    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major).
+
+    Along the major axis a pixel is drawn when its centre lies in [start, end): the
+    half-open rule that makes connected strips draw each shared endpoint once.
+    """
+    rgba = np.empty(4)
+    frag = np.empty(4)
+    spec = np.zeros(3)
+    dst = np.empty(4)
+    cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
+    width = max(1.0, math.floor(fst[F_LINE_WIDTH] + 0.5))
+    sep = ist[I_SEPARATE_SPECULAR] != 0
+    flat = ist[I_FLAT] != 0
+    for s in range(segs.shape[0]):
+        a, b = segs[s, 0], segs[s, 1]
+        ax, ay, bx, by = win[a, 0], win[a, 1], win[b, 0], win[b, 1]
+        dx, dy = bx - ax, by - ay
+        if dx == 0.0 and dy == 0.0:
+            continue
+        back = ist[I_TWO_SIDED] != 0 and facing[s] == 0
+        col = V_BACK if back else V_FRONT
+        spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
+        x_major = abs(dx) >= abs(dy)
+        if x_major:
+            u0, u1, du = ax, bx, dx
+        else:
+            u0, u1, du = ay, by, dy
+        lo, hi = (u0, u1) if du > 0 else (u1, u0)
+        i0 = math.ceil(lo - 0.5)
+        i1 = math.ceil(hi - 0.5)
+        for i in range(i0, i1):
+            t = (i + 0.5 - u0) / du
+            v = (ay + t * dy) if x_major else (ax + t * dx)
+            j0 = math.ceil(v - width * 0.5 - 0.5)
+            # Perspective-correct parameter
+            pa, pb = (1.0 - t) * win[a, 3], t * win[b, 3]
+            q = pb / (pa + pb)
+            z = (1.0 - t) * win[a, 2] + t * win[b, 2]
+            if flat:
+                _load_colors(var, prov[s], col, spec_col, rgba, spec, sep)
+            else:
+                for k in range(4):
+                    rgba[k] = (1.0 - q) * var[a, col + k] + q * var[b, col + k]
+                if sep:
+                    for k in range(3):
+                        spec[k] = (1.0 - q) * var[a, spec_col + k] + q * var[b, spec_col + k]
+            fog_c = (1.0 - q) * var[a, V_FOG] + q * var[b, V_FOG]
+            for j in range(j0, j0 + int(width)):
+                x, y = (i, j) if x_major else (j, i)
+                if cx0 <= x < cx1 and cy0 <= y < cy1:
+                    frag[:] = rgba
+                    process_fragment(x, y, z, frag, spec, fog_c, ist, fst, color, depth, stencil, dst)
+
+
+@njit(cache=True)
+def _raster_points(win, var, points, ist, fst, color, depth, stencil):
+    """Aliased square points: the pixels whose centres lie in [x - s/2, x + s/2)²."""
+    rgba = np.empty(4)
+    frag = np.empty(4)
+    spec = np.zeros(3)
+    dst = np.empty(4)
+    cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
+    size = max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5))
+    sep = ist[I_SEPARATE_SPECULAR] != 0
+    for p in range(points.shape[0]):
+        v = points[p]
+        px, py = win[v, 0], win[v, 1]
+        _load_colors(var, v, V_FRONT, V_FRONT_SPEC, rgba, spec, sep)
+        i0 = math.ceil(px - size * 0.5 - 0.5)
+        j0 = math.ceil(py - size * 0.5 - 0.5)
+        for j in range(max(j0, cy0), min(j0 + int(size), cy1)):
+            for i in range(max(i0, cx0), min(i0 + int(size), cx1)):
+                frag[:] = rgba
+                process_fragment(i, j, win[v, 2], frag, spec, var[v, V_FOG], ist, fst, color, depth, stencil, dst)
+
+
+def rasterize_triangles(fb, win, var, tris, prov, facing, istate, fstate):
+    """Scan-convert filled triangles into ``fb``.
+
+    Parameters
+    ----------
+    fb : Framebuffer
+    win : (N, 4) float64
+        Window x, y, z and 1 / w_clip per vertex.
+    var : (N, K) float64
+        Varyings per vertex.
+    tris : (T, 3) int32
+        Vertex indices, any winding.
+    prov : (T,) int32
+        Provoking vertex of each triangle (flat shading).
+    facing : (T,) uint8
+        1 where the triangle is front-facing (selects the two-sided colour).
+    istate, fstate : packed state from :meth:`RasterState.pack`.
+    """
+    if len(tris) == 0:
+        return
+    rows = np.empty((len(tris), 2), np.int64)
+    _row_bounds(win, tris, istate[I_CLIP_Y0], istate[I_CLIP_Y1], rows)
+    _raster_triangles(win, var, tris, prov, facing, rows, istate, fstate,
+                      fb.color, fb.depth, fb.stencil, get_num_threads())
+
+
+def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate):
+    """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`."""
+    if len(segs):
+        _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil)
+
+
+def rasterize_points(fb, win, var, points, istate, fstate):
+    """Draw aliased square points ``points (P,) int32`` into ``fb``."""
+    if len(points):
+        _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil)

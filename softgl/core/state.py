@@ -1,0 +1,128 @@
+"""Fixed-function state as two flat arrays that the Numba kernels read.
+
+A kernel cannot take Python objects, so the raster and fragment state of one draw
+is packed into an int64 array (``ISTATE``) and a float64 array (``FSTATE``); the
+names below are the slots. :class:`RasterState` is the Python-side view that the
+front ends fill in; :meth:`RasterState.pack` makes the arrays.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Comparison functions (depth, alpha, stencil): GL_NEVER + k.
+NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
+
+# Fog modes.
+FOG_OFF, FOG_LINEAR, FOG_EXP, FOG_EXP2 = range(4)
+
+# Blend factors.
+(BF_ZERO, BF_ONE, BF_SRC_COLOR, BF_ONE_MINUS_SRC_COLOR, BF_DST_COLOR, BF_ONE_MINUS_DST_COLOR,
+ BF_SRC_ALPHA, BF_ONE_MINUS_SRC_ALPHA, BF_DST_ALPHA, BF_ONE_MINUS_DST_ALPHA,
+ BF_CONSTANT_COLOR, BF_ONE_MINUS_CONSTANT_COLOR, BF_CONSTANT_ALPHA, BF_ONE_MINUS_CONSTANT_ALPHA,
+ BF_SRC_ALPHA_SATURATE) = range(15)
+
+# Blend equations.
+BE_ADD, BE_SUBTRACT, BE_REVERSE_SUBTRACT, BE_MIN, BE_MAX = range(5)
+
+# Stencil operations.
+SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR_WRAP = range(8)
+
+# Integer slots.
+(I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1,          # pixel rectangle: viewport ∩ scissor ∩ buffer
+ I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE,
+ I_FLAT, I_TWO_SIDED, I_FOG,
+ I_COLOR_MASK,                                        # bit 0 red .. bit 3 alpha
+ I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB, I_BLEND_SRC_A, I_BLEND_DST_A, I_BLEND_EQ_RGB, I_BLEND_EQ_A,
+ I_ALPHA_TEST, I_ALPHA_FUNC,
+ I_STENCIL_TEST, I_STENCIL_FUNC, I_STENCIL_REF, I_STENCIL_VALUE_MASK, I_STENCIL_WRITE_MASK,
+ I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
+ I_SEPARATE_SPECULAR,                                 # varyings carry a secondary colour
+ I_OFFSET_FILL, I_OFFSET_LINE, I_OFFSET_POINT,
+ I_COUNT) = range(33)
+
+# Float slots.
+(F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
+ F_ALPHA_REF,
+ F_BLEND_R, F_BLEND_G, F_BLEND_B, F_BLEND_A,
+ F_OFFSET_FACTOR, F_OFFSET_UNITS,
+ F_POINT_SIZE, F_LINE_WIDTH,
+ F_COUNT) = range(17)
+
+# Varying columns: every vertex carries these after the vertex stage.
+V_FRONT = 0          # front primary colour, RGBA
+V_BACK = 4           # back primary colour (two-sided lighting), RGBA
+V_FRONT_SPEC = 8     # front secondary colour, RGB + unused
+V_BACK_SPEC = 12     # back secondary colour
+V_FOG = 16           # fog distance |z_eye|
+V_TEX = 17           # texture coordinates, 4 per unit
+V_BASE = V_TEX       # varyings without texture coordinates
+
+# Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r).
+DEPTH_MRD = 1.0 / (1 << 24)
+
+
+@dataclass
+class RasterState:
+    """Everything the rasterizer and fragment stage need for one draw, GL's defaults."""
+    clip_rect: tuple = (0, 0, 0, 0)          # x0, y0, x1, y1 in pixels, end exclusive
+    depth_test: bool = False
+    depth_func: int = LESS
+    depth_write: bool = True
+    flat: bool = False
+    two_sided: bool = False
+    separate_specular: bool = False
+    fog: int = FOG_OFF
+    fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    fog_start: float = 0.0
+    fog_end: float = 1.0
+    fog_density: float = 1.0
+    color_mask: tuple = (True, True, True, True)
+    blend: bool = False
+    blend_src_rgb: int = BF_ONE
+    blend_dst_rgb: int = BF_ZERO
+    blend_src_alpha: int = BF_ONE
+    blend_dst_alpha: int = BF_ZERO
+    blend_eq_rgb: int = BE_ADD
+    blend_eq_alpha: int = BE_ADD
+    blend_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    alpha_test: bool = False
+    alpha_func: int = ALWAYS
+    alpha_ref: float = 0.0
+    stencil_test: bool = False
+    stencil_func: int = ALWAYS
+    stencil_ref: int = 0
+    stencil_value_mask: int = 0xFF
+    stencil_write_mask: int = 0xFF
+    stencil_ops: tuple = (SO_KEEP, SO_KEEP, SO_KEEP)   # sfail, dpfail, dppass
+    offset_enables: tuple = (False, False, False)    # FILL, LINE, POINT
+    offset_factor: float = 0.0
+    offset_units: float = 0.0
+    point_size: float = 1.0
+    line_width: float = 1.0
+    extra: dict = field(default_factory=dict)
+
+    def pack(self):
+        """Return ``(istate int64[I_COUNT], fstate float64[F_COUNT])`` for the kernels."""
+        i = np.zeros(I_COUNT, np.int64)
+        f = np.zeros(F_COUNT, np.float64)
+        i[I_CLIP_X0:I_CLIP_Y1 + 1] = self.clip_rect
+        i[I_DEPTH_TEST], i[I_DEPTH_FUNC], i[I_DEPTH_WRITE] = self.depth_test, self.depth_func, self.depth_write
+        i[I_FLAT], i[I_TWO_SIDED], i[I_FOG] = self.flat, self.two_sided, self.fog
+        i[I_SEPARATE_SPECULAR] = self.separate_specular
+        i[I_COLOR_MASK] = sum(1 << k for k, m in enumerate(self.color_mask) if m)
+        i[I_BLEND] = self.blend
+        i[I_BLEND_SRC_RGB], i[I_BLEND_DST_RGB] = self.blend_src_rgb, self.blend_dst_rgb
+        i[I_BLEND_SRC_A], i[I_BLEND_DST_A] = self.blend_src_alpha, self.blend_dst_alpha
+        i[I_BLEND_EQ_RGB], i[I_BLEND_EQ_A] = self.blend_eq_rgb, self.blend_eq_alpha
+        i[I_ALPHA_TEST], i[I_ALPHA_FUNC] = self.alpha_test, self.alpha_func
+        i[I_STENCIL_TEST], i[I_STENCIL_FUNC], i[I_STENCIL_REF] = self.stencil_test, self.stencil_func, self.stencil_ref
+        i[I_STENCIL_VALUE_MASK], i[I_STENCIL_WRITE_MASK] = self.stencil_value_mask, self.stencil_write_mask
+        i[I_STENCIL_FAIL:I_STENCIL_ZPASS + 1] = self.stencil_ops
+        i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
+        f[F_FOG_R:F_FOG_A + 1] = self.fog_color
+        f[F_FOG_START], f[F_FOG_END], f[F_FOG_DENSITY] = self.fog_start, self.fog_end, self.fog_density
+        f[F_ALPHA_REF] = self.alpha_ref
+        f[F_BLEND_R:F_BLEND_A + 1] = self.blend_color
+        f[F_OFFSET_FACTOR], f[F_OFFSET_UNITS] = self.offset_factor, self.offset_units
+        f[F_POINT_SIZE], f[F_LINE_WIDTH] = self.point_size, self.line_width
+        return i, f

@@ -1,0 +1,281 @@
+"""GL state of one offscreen context, and the translation of that state into core draws.
+
+The facade's functions (the other modules of this package) read and write a
+:class:`Context`; :meth:`Context.submit` packs the state into the core pipeline's
+``Geometry``, ``Lighting`` and ``RasterState`` and draws. No rendering happens here.
+"""
+import numpy as np
+
+from ..core import lighting as core_lighting
+from ..core import state as cs
+from ..core.framebuffer import Framebuffer
+from ..core.pipeline import Geometry, draw, CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK, FILL, LINE, POINT
+from ..core.vertex import Lighting
+from . import _enums as E
+
+MAX_LIGHTS = 8
+MAX_CLIP_PLANES = 6
+MAX_TEXTURE_UNITS = 4
+STACK_DEPTHS = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
+
+# The context made current by create_context; one holder list so hot functions read it fast.
+CURRENT = [None]
+
+
+class GLError(RuntimeError):
+    """Raised only for misuse no GL error code describes (no current context)."""
+
+
+def current():
+    ctx = CURRENT[0]
+    if ctx is None:
+        raise GLError("no current softgl context: call softgl.gl.create_context(width, height) first")
+    return ctx
+
+
+class Light:
+    """One light's parameters as glLight stores them (position and direction in eye space)."""
+
+    def __init__(self, index):
+        on = 1.0 if index == 0 else 0.0
+        self.ambient = np.array([0.0, 0.0, 0.0, 1.0])
+        self.diffuse = np.array([on, on, on, 1.0])
+        self.specular = np.array([on, on, on, 1.0])
+        self.position = np.array([0.0, 0.0, 1.0, 0.0])
+        self.spot_direction = np.array([0.0, 0.0, -1.0])
+        self.spot_exponent = 0.0
+        self.spot_cutoff = 180.0
+        self.attenuation = np.array([1.0, 0.0, 0.0])   # constant, linear, quadratic
+
+    def packed(self):
+        return core_lighting.pack_light(self.ambient, self.diffuse, self.specular, self.position,
+                                        self.spot_direction, self.spot_exponent, self.spot_cutoff,
+                                        *self.attenuation)
+
+
+CULL_MODES = {E.GL_FRONT: CULL_FRONT, E.GL_BACK: CULL_BACK, E.GL_FRONT_AND_BACK: CULL_FRONT_AND_BACK}
+POLYGON_MODES = {E.GL_FILL: FILL, E.GL_LINE: LINE, E.GL_POINT: POINT}
+COMPARE_FUNCS = {E.GL_NEVER + k: k for k in range(8)}
+FOG_MODES = {E.GL_LINEAR: cs.FOG_LINEAR, E.GL_EXP: cs.FOG_EXP, E.GL_EXP2: cs.FOG_EXP2}
+COLOR_MATERIAL_MODES = {
+    E.GL_AMBIENT: core_lighting.CM_AMBIENT, E.GL_DIFFUSE: core_lighting.CM_DIFFUSE,
+    E.GL_SPECULAR: core_lighting.CM_SPECULAR, E.GL_EMISSION: core_lighting.CM_EMISSION,
+    E.GL_AMBIENT_AND_DIFFUSE: core_lighting.CM_AMBIENT_AND_DIFFUSE,
+}
+BLEND_FACTORS = {
+    E.GL_ZERO: cs.BF_ZERO, E.GL_ONE: cs.BF_ONE, E.GL_SRC_COLOR: cs.BF_SRC_COLOR,
+    E.GL_ONE_MINUS_SRC_COLOR: cs.BF_ONE_MINUS_SRC_COLOR, E.GL_DST_COLOR: cs.BF_DST_COLOR,
+    E.GL_ONE_MINUS_DST_COLOR: cs.BF_ONE_MINUS_DST_COLOR, E.GL_SRC_ALPHA: cs.BF_SRC_ALPHA,
+    E.GL_ONE_MINUS_SRC_ALPHA: cs.BF_ONE_MINUS_SRC_ALPHA, E.GL_DST_ALPHA: cs.BF_DST_ALPHA,
+    E.GL_ONE_MINUS_DST_ALPHA: cs.BF_ONE_MINUS_DST_ALPHA, E.GL_CONSTANT_COLOR: cs.BF_CONSTANT_COLOR,
+    E.GL_ONE_MINUS_CONSTANT_COLOR: cs.BF_ONE_MINUS_CONSTANT_COLOR, E.GL_CONSTANT_ALPHA: cs.BF_CONSTANT_ALPHA,
+    E.GL_ONE_MINUS_CONSTANT_ALPHA: cs.BF_ONE_MINUS_CONSTANT_ALPHA,
+    E.GL_SRC_ALPHA_SATURATE: cs.BF_SRC_ALPHA_SATURATE,
+}
+BLEND_EQUATIONS = {E.GL_FUNC_ADD: cs.BE_ADD, E.GL_FUNC_SUBTRACT: cs.BE_SUBTRACT,
+                   E.GL_FUNC_REVERSE_SUBTRACT: cs.BE_REVERSE_SUBTRACT, E.GL_MIN: cs.BE_MIN, E.GL_MAX: cs.BE_MAX}
+STENCIL_OPS = {E.GL_KEEP: cs.SO_KEEP, E.GL_ZERO: cs.SO_ZERO, E.GL_REPLACE: cs.SO_REPLACE,
+               E.GL_INCR: cs.SO_INCR, E.GL_DECR: cs.SO_DECR, E.GL_INVERT: cs.SO_INVERT,
+               E.GL_INCR_WRAP: cs.SO_INCR_WRAP, E.GL_DECR_WRAP: cs.SO_DECR_WRAP}
+
+CAPABILITIES = {
+    E.GL_LIGHTING, E.GL_DEPTH_TEST, E.GL_CULL_FACE, E.GL_FOG, E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,
+    E.GL_COLOR_MATERIAL, E.GL_SCISSOR_TEST, E.GL_BLEND, E.GL_ALPHA_TEST, E.GL_STENCIL_TEST,
+    E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT, E.GL_DITHER,
+    E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
+    E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_MULTISAMPLE, E.GL_COLOR_LOGIC_OP, E.GL_AUTO_NORMAL,
+    E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q, E.GL_COLOR_SUM,
+    E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D,
+} | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)} | {E.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)}
+DEFAULT_ON = {E.GL_DITHER, E.GL_MULTISAMPLE}
+
+
+class Context:
+    """An OpenGL 1.x context drawing into an offscreen RGBA8 + depth + stencil framebuffer."""
+
+    def __init__(self, width, height):
+        self.fb = Framebuffer(width, height)
+        self.error = E.GL_NO_ERROR
+        self.enabled = set(DEFAULT_ON)
+        # Transforms
+        self.matrix_mode = E.GL_MODELVIEW
+        self.stacks = {E.GL_MODELVIEW: [np.eye(4)], E.GL_PROJECTION: [np.eye(4)]}
+        self.texture_stacks = [[np.eye(4)] for _ in range(MAX_TEXTURE_UNITS)]
+        self.viewport = (0, 0, self.fb.width, self.fb.height)
+        self.depth_range = (0.0, 1.0)
+        self.clip_planes = [np.zeros(4) for _ in range(MAX_CLIP_PLANES)]
+        # Current vertex attributes
+        self.color = (1.0, 1.0, 1.0, 1.0)
+        self.normal = (0.0, 0.0, 1.0)
+        self.texcoord = [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS
+        self.multitex = False       # set once a unit other than 0 gets a texture coordinate
+        self.active_texture = 0
+        self.client_active_texture = 0
+        # Lighting
+        self.lights = [Light(i) for i in range(MAX_LIGHTS)]
+        self.material = np.stack([core_lighting.DEFAULT_MATERIAL.copy(), core_lighting.DEFAULT_MATERIAL.copy()])
+        self.scene_ambient = np.array([0.2, 0.2, 0.2, 1.0])
+        self.local_viewer = False
+        self.two_side = False
+        self.color_control = E.GL_SINGLE_COLOR
+        self.color_material_face = E.GL_FRONT_AND_BACK
+        self.color_material_mode = E.GL_AMBIENT_AND_DIFFUSE
+        self.shade_model = E.GL_SMOOTH
+        # Fog
+        self.fog_mode = E.GL_EXP
+        self.fog_density, self.fog_start, self.fog_end = 1.0, 0.0, 1.0
+        self.fog_color = np.zeros(4)
+        self.fog_index = 0.0
+        self.hints = {}
+        # Rasterization and fragments
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_depth = 1.0
+        self.clear_stencil = 0
+        self.color_mask = (True, True, True, True)
+        self.depth_mask = True
+        self.depth_func = E.GL_LESS
+        self.cull_face_mode = E.GL_BACK
+        self.front_face = E.GL_CCW
+        self.polygon_mode = [E.GL_FILL, E.GL_FILL]
+        self.polygon_offset = (0.0, 0.0)
+        self.scissor_box = (0, 0, self.fb.width, self.fb.height)
+        self.point_size = 1.0
+        self.line_width = 1.0
+        self.blend_func = (E.GL_ONE, E.GL_ZERO, E.GL_ONE, E.GL_ZERO)   # src rgb, dst rgb, src a, dst a
+        self.blend_equation = (E.GL_FUNC_ADD, E.GL_FUNC_ADD)
+        self.blend_color = (0.0, 0.0, 0.0, 0.0)
+        self.alpha_func = (E.GL_ALWAYS, 0.0)
+        self.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
+        self.stencil_op = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
+        self.stencil_writemask = 0xFF
+        # Display lists
+        self.lists = {}
+        self.list_base = 0
+        self.compiling = None       # the list being recorded, or None
+        self.compile_index = 0
+        self.compile_mode = 0
+        self.call_depth = 0
+        # Client arrays
+        self.client_state = set()
+        self.pointers = {}          # array kind -> (size, type, stride, data)
+        self.pack_alignment = 4
+        self.pixel_store = {}
+        self.unpack_alignment = 4
+        # Immediate mode
+        self.prim_mode = None
+        self.v_pos, self.v_normal, self.v_color, self.v_mat = [], [], [], []
+        self.v_tex = [[] for _ in range(MAX_TEXTURE_UNITS)]
+        self.materials_in_begin = None
+
+    # --- errors -------------------------------------------------------------
+    def set_error(self, code):
+        """Record ``code`` unless an earlier error is still pending (GL keeps the first)."""
+        if self.error == E.GL_NO_ERROR:
+            self.error = code
+
+    def is_enabled(self, cap):
+        return cap in self.enabled
+
+    # --- matrices -----------------------------------------------------------
+    def stack(self, mode=None):
+        mode = self.matrix_mode if mode is None else mode
+        if mode == E.GL_TEXTURE:
+            return self.texture_stacks[self.active_texture]
+        return self.stacks[mode]
+
+    @property
+    def modelview(self):
+        return self.stacks[E.GL_MODELVIEW][-1]
+
+    @property
+    def projection(self):
+        return self.stacks[E.GL_PROJECTION][-1]
+
+    # --- state -> core ------------------------------------------------------
+    def lighting_state(self, materials=None):
+        on = E.GL_LIGHTING in self.enabled
+        lights = [l.packed() for i, l in enumerate(self.lights) if E.GL_LIGHT0 + i in self.enabled]
+        cm = E.GL_COLOR_MATERIAL in self.enabled
+        faces = {E.GL_FRONT: 1, E.GL_BACK: 2, E.GL_FRONT_AND_BACK: 3}[self.color_material_face]
+        return Lighting(
+            enabled=on,
+            lights=np.array(lights) if lights else np.zeros((0, core_lighting.LIGHT_SIZE)),
+            materials=self.material[None] if materials is None else materials,
+            scene_ambient=tuple(self.scene_ambient),
+            local_viewer=self.local_viewer,
+            two_sided=on and self.two_side,
+            separate_specular=on and self.color_control == E.GL_SEPARATE_SPECULAR_COLOR,
+            color_material=COLOR_MATERIAL_MODES[self.color_material_mode] if cm else core_lighting.CM_OFF,
+            color_material_faces=faces,
+        )
+
+    def geometry_state(self):
+        planes = [self.clip_planes[i] for i in range(MAX_CLIP_PLANES) if E.GL_CLIP_PLANE0 + i in self.enabled]
+        return Geometry(
+            eye_from_object=self.modelview,
+            clip_from_eye=self.projection,
+            viewport=self.viewport,
+            depth_range=self.depth_range,
+            user_planes=np.array(planes) if planes else np.zeros((0, 4)),
+            normalize=E.GL_NORMALIZE in self.enabled,
+            rescale_normal=E.GL_RESCALE_NORMAL in self.enabled,
+            cull=CULL_MODES[self.cull_face_mode] if E.GL_CULL_FACE in self.enabled else 0,
+            front_ccw=self.front_face == E.GL_CCW,
+            polygon_mode=(POLYGON_MODES[self.polygon_mode[0]], POLYGON_MODES[self.polygon_mode[1]]),
+        )
+
+    def draw_rect(self):
+        """Pixels a draw may touch: viewport ∩ scissor box ∩ framebuffer, (x0, y0, x1, y1)."""
+        vx, vy, vw, vh = self.viewport
+        x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw, self.fb.width), min(vy + vh, self.fb.height)
+        if E.GL_SCISSOR_TEST in self.enabled:
+            sx, sy, sw, sh = self.scissor_box
+            x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+        return (x0, y0, max(x0, x1), max(y0, y1))
+
+    def raster_state(self):
+        en = self.enabled
+        lit = E.GL_LIGHTING in en
+        sf, sref, smask = self.stencil_func
+        return cs.RasterState(
+            clip_rect=self.draw_rect(),
+            depth_test=E.GL_DEPTH_TEST in en,
+            depth_func=COMPARE_FUNCS[self.depth_func],
+            depth_write=self.depth_mask,
+            flat=self.shade_model == E.GL_FLAT,
+            two_sided=lit and self.two_side,
+            separate_specular=lit and self.color_control == E.GL_SEPARATE_SPECULAR_COLOR,
+            fog=FOG_MODES[self.fog_mode] if E.GL_FOG in en else cs.FOG_OFF,
+            fog_color=tuple(self.fog_color), fog_start=self.fog_start, fog_end=self.fog_end,
+            fog_density=self.fog_density,
+            color_mask=self.color_mask,
+            blend=E.GL_BLEND in en,
+            blend_src_rgb=BLEND_FACTORS[self.blend_func[0]], blend_dst_rgb=BLEND_FACTORS[self.blend_func[1]],
+            blend_src_alpha=BLEND_FACTORS[self.blend_func[2]], blend_dst_alpha=BLEND_FACTORS[self.blend_func[3]],
+            blend_eq_rgb=BLEND_EQUATIONS[self.blend_equation[0]], blend_eq_alpha=BLEND_EQUATIONS[self.blend_equation[1]],
+            blend_color=self.blend_color,
+            alpha_test=E.GL_ALPHA_TEST in en, alpha_func=COMPARE_FUNCS[self.alpha_func[0]], alpha_ref=self.alpha_func[1],
+            stencil_test=E.GL_STENCIL_TEST in en, stencil_func=COMPARE_FUNCS[sf], stencil_ref=sref,
+            stencil_value_mask=smask, stencil_write_mask=self.stencil_writemask,
+            stencil_ops=tuple(STENCIL_OPS[o] for o in self.stencil_op),
+            offset_enables=(E.GL_POLYGON_OFFSET_FILL in en, E.GL_POLYGON_OFFSET_LINE in en,
+                            E.GL_POLYGON_OFFSET_POINT in en),
+            offset_factor=self.polygon_offset[0], offset_units=self.polygon_offset[1],
+            point_size=self.point_size, line_width=self.line_width,
+        )
+
+    def submit(self, call, materials=None):
+        """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
+        draw(self.fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state())
+        if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
+            self.track_color_material(call.colors[-1])
+
+    def track_color_material(self, rgba):
+        """GL_COLOR_MATERIAL: the chosen material parameter follows the current colour."""
+        from ..core.lighting import M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION
+        slots = {E.GL_AMBIENT: [M_AMBIENT], E.GL_DIFFUSE: [M_DIFFUSE], E.GL_SPECULAR: [M_SPECULAR],
+                 E.GL_EMISSION: [M_EMISSION], E.GL_AMBIENT_AND_DIFFUSE: [M_AMBIENT, M_DIFFUSE]}[self.color_material_mode]
+        faces = {E.GL_FRONT: [0], E.GL_BACK: [1], E.GL_FRONT_AND_BACK: [0, 1]}[self.color_material_face]
+        for f in faces:
+            for s in slots:
+                self.material[f, s:s + 4] = rgba

@@ -1,0 +1,41 @@
+"""How a GL call reaches the current context: display-list recording and the glBegin/glEnd rule."""
+import functools
+
+from . import _enums as E
+from .context import CURRENT, current
+
+
+def glfunc(listable=True, inside_begin=False):
+    """Make ``impl(ctx, *args)`` a GL entry point ``name(*args)``.
+
+    ``listable`` calls are recorded while a display list is being compiled (and run
+    only under GL_COMPILE_AND_EXECUTE); calls not allowed between glBegin and glEnd
+    set GL_INVALID_OPERATION there and do nothing, as GL 2.1 section 2.6.3 says.
+    """
+    def wrap(impl):
+        @functools.wraps(impl)
+        def entry(*args):
+            c = CURRENT[0] or current()
+            if listable and c.compiling is not None:
+                c.compiling.append((entry, args))
+                if c.compile_mode == E.GL_COMPILE:
+                    return None
+            if not inside_begin and c.prim_mode is not None:
+                c.set_error(E.GL_INVALID_OPERATION)
+                return None
+            return impl(c, *args)
+        entry.impl = impl
+        return entry
+    return wrap
+
+
+def invalid_enum(c):
+    c.set_error(E.GL_INVALID_ENUM)
+
+
+def invalid_value(c):
+    c.set_error(E.GL_INVALID_VALUE)
+
+
+def invalid_operation(c):
+    c.set_error(E.GL_INVALID_OPERATION)

@@ -1,0 +1,329 @@
+"""Capabilities, rasterization and per-fragment state, clearing and reading pixels (GL 2.1 chapters 3-4)."""
+import numpy as np
+
+from . import _enums as E
+from .context import (CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
+                      CULL_MODES, POLYGON_MODES)
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+
+
+@glfunc()
+def glEnable(c, cap):
+    if cap not in CAPABILITIES:
+        return invalid_enum(c)
+    c.enabled.add(cap)
+    if cap == E.GL_COLOR_MATERIAL:
+        c.track_color_material(c.color)
+
+
+@glfunc()
+def glDisable(c, cap):
+    if cap not in CAPABILITIES:
+        return invalid_enum(c)
+    c.enabled.discard(cap)
+
+
+@glfunc(listable=False)
+def glIsEnabled(c, cap):
+    if cap in CAPABILITIES:
+        return cap in c.enabled
+    from .vertices import ARRAY_KINDS, _array_key
+    if cap in ARRAY_KINDS:
+        return _array_key(c, ARRAY_KINDS[cap]) in c.client_state
+    invalid_enum(c)
+    return False
+
+
+@glfunc()
+def glClearColor(c, r, g, b, a):
+    c.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+
+
+@glfunc()
+def glClearDepth(c, depth):
+    c.clear_depth = min(max(float(depth), 0.0), 1.0)
+
+
+glClearDepthf = glClearDepth
+
+
+@glfunc()
+def glClearStencil(c, s):
+    c.clear_stencil = int(s)
+
+
+CLEAR_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT | E.GL_ACCUM_BUFFER_BIT
+
+
+@glfunc()
+def glClear(c, mask):
+    mask = int(mask)
+    if mask & ~CLEAR_BITS:
+        return invalid_value(c)
+    rect = (0, 0, c.fb.width, c.fb.height)
+    if E.GL_SCISSOR_TEST in c.enabled:
+        sx, sy, sw, sh = c.scissor_box
+        rect = (max(sx, 0), max(sy, 0), min(sx + sw, c.fb.width), min(sy + sh, c.fb.height))
+    c.fb.clear(rect,
+               color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
+               depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
+               stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
+               stencil_mask=c.stencil_writemask)
+
+
+@glfunc()
+def glColorMask(c, r, g, b, a):
+    c.color_mask = (bool(r), bool(g), bool(b), bool(a))
+
+
+@glfunc()
+def glDepthMask(c, flag):
+    c.depth_mask = bool(flag)
+
+
+@glfunc()
+def glDepthFunc(c, func):
+    if func not in COMPARE_FUNCS:
+        return invalid_enum(c)
+    c.depth_func = func
+
+
+@glfunc()
+def glCullFace(c, mode):
+    if mode not in CULL_MODES:
+        return invalid_enum(c)
+    c.cull_face_mode = mode
+
+
+@glfunc()
+def glFrontFace(c, mode):
+    if mode not in (E.GL_CW, E.GL_CCW):
+        return invalid_enum(c)
+    c.front_face = mode
+
+
+@glfunc()
+def glPolygonMode(c, face, mode):
+    if face not in (E.GL_FRONT, E.GL_BACK, E.GL_FRONT_AND_BACK) or mode not in POLYGON_MODES:
+        return invalid_enum(c)
+    if face in (E.GL_FRONT, E.GL_FRONT_AND_BACK):
+        c.polygon_mode[0] = mode
+    if face in (E.GL_BACK, E.GL_FRONT_AND_BACK):
+        c.polygon_mode[1] = mode
+
+
+@glfunc()
+def glPolygonOffset(c, factor, units):
+    c.polygon_offset = (float(factor), float(units))
+
+
+@glfunc()
+def glScissor(c, x, y, width, height):
+    if width < 0 or height < 0:
+        return invalid_value(c)
+    c.scissor_box = (int(x), int(y), int(width), int(height))
+
+
+@glfunc()
+def glPointSize(c, size):
+    if not size > 0:
+        return invalid_value(c)
+    c.point_size = float(size)
+
+
+@glfunc()
+def glLineWidth(c, width):
+    if not width > 0:
+        return invalid_value(c)
+    c.line_width = float(width)
+
+
+HINT_TARGETS = {E.GL_FOG_HINT, E.GL_LINE_SMOOTH_HINT, E.GL_POINT_SMOOTH_HINT, E.GL_POLYGON_SMOOTH_HINT,
+                E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_GENERATE_MIPMAP_HINT, E.GL_TEXTURE_COMPRESSION_HINT}
+
+
+@glfunc()
+def glHint(c, target, mode):
+    if target not in HINT_TARGETS or mode not in (E.GL_FASTEST, E.GL_NICEST, E.GL_DONT_CARE):
+        return invalid_enum(c)
+    c.hints[target] = mode
+
+
+# --- fog ------------------------------------------------------------------------
+
+@glfunc()
+def glFogf(c, pname, param):
+    if pname == E.GL_FOG_MODE:
+        if int(param) not in FOG_MODES:
+            return invalid_enum(c)
+        c.fog_mode = int(param)
+    elif pname == E.GL_FOG_DENSITY:
+        if param < 0:
+            return invalid_value(c)
+        c.fog_density = float(param)
+    elif pname == E.GL_FOG_START:
+        c.fog_start = float(param)
+    elif pname == E.GL_FOG_END:
+        c.fog_end = float(param)
+    elif pname == E.GL_FOG_INDEX:
+        c.fog_index = float(param)
+    elif pname == E.GL_FOG_COORD_SRC:
+        if int(param) != E.GL_FRAGMENT_DEPTH:
+            return invalid_enum(c)   # fog coordinates from glFogCoord are not supported
+    else:
+        return invalid_enum(c)
+
+
+@glfunc()
+def glFogfv(c, pname, params):
+    if pname == E.GL_FOG_COLOR:
+        v = np.asarray(params, np.float64).reshape(-1)
+        if v.size < 4:
+            raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
+        c.fog_color = np.clip(v[:4], 0.0, 1.0)
+    else:
+        return glFogf.impl(c, pname, np.asarray(params, np.float64).reshape(-1)[0])
+
+
+glFogi, glFogiv = glFogf, glFogfv
+
+
+# --- fragment tests and blending -------------------------------------------------------
+
+@glfunc()
+def glAlphaFunc(c, func, ref):
+    if func not in COMPARE_FUNCS:
+        return invalid_enum(c)
+    c.alpha_func = (func, min(max(float(ref), 0.0), 1.0))
+
+
+@glfunc()
+def glBlendFunc(c, sfactor, dfactor):
+    if sfactor not in BLEND_FACTORS or dfactor not in BLEND_FACTORS:
+        return invalid_enum(c)
+    c.blend_func = (sfactor, dfactor, sfactor, dfactor)
+
+
+@glfunc()
+def glBlendFuncSeparate(c, src_rgb, dst_rgb, src_alpha, dst_alpha):
+    if any(f not in BLEND_FACTORS for f in (src_rgb, dst_rgb, src_alpha, dst_alpha)):
+        return invalid_enum(c)
+    c.blend_func = (src_rgb, dst_rgb, src_alpha, dst_alpha)
+
+
+@glfunc()
+def glBlendEquation(c, mode):
+    if mode not in BLEND_EQUATIONS:
+        return invalid_enum(c)
+    c.blend_equation = (mode, mode)
+
+
+@glfunc()
+def glBlendEquationSeparate(c, mode_rgb, mode_alpha):
+    if mode_rgb not in BLEND_EQUATIONS or mode_alpha not in BLEND_EQUATIONS:
+        return invalid_enum(c)
+    c.blend_equation = (mode_rgb, mode_alpha)
+
+
+@glfunc()
+def glBlendColor(c, r, g, b, a):
+    c.blend_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+
+
+@glfunc()
+def glStencilFunc(c, func, ref, mask):
+    if func not in COMPARE_FUNCS:
+        return invalid_enum(c)
+    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFF)
+
+
+@glfunc()
+def glStencilOp(c, sfail, dpfail, dppass):
+    if any(o not in STENCIL_OPS for o in (sfail, dpfail, dppass)):
+        return invalid_enum(c)
+    c.stencil_op = (sfail, dpfail, dppass)
+
+
+@glfunc()
+def glStencilMask(c, mask):
+    c.stencil_writemask = int(mask) & 0xFF
+
+
+# --- whole-frame calls ----------------------------------------------------------------
+
+@glfunc(listable=False)
+def glFinish(c):
+    pass  # every draw has completed when its call returns
+
+
+@glfunc(listable=False)
+def glFlush(c):
+    pass
+
+
+@glfunc(listable=False)
+def glPixelStorei(c, pname, param):
+    if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT):
+        if int(param) not in (1, 2, 4, 8):
+            return invalid_value(c)
+        setattr(c, "pack_alignment" if pname == E.GL_PACK_ALIGNMENT else "unpack_alignment", int(param))
+    elif pname in (E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_SKIP_PIXELS,
+                   E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS, E.GL_PACK_SKIP_PIXELS,
+                   E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST):
+        if int(param) < 0:
+            return invalid_value(c)
+        c.pixel_store[pname] = int(param)
+    else:
+        return invalid_enum(c)
+
+
+glPixelStoref = glPixelStorei
+
+READ_FORMATS = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
+                E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
+READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT}
+
+
+@glfunc(listable=False)
+def glReadPixels(c, x, y, width, height, format, type, array=None):
+    """Read a block of pixels, as PyOpenGL returns it.
+
+    GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
+    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array of shape
+    (width, height, components) — or (width, height) for one component — like PyOpenGL.
+    """
+    if format not in READ_FORMATS or type not in READ_TYPES:
+        return invalid_enum(c)
+    if width < 0 or height < 0:
+        return invalid_value(c)
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    fb = c.fb
+    ncomp = READ_FORMATS[format]
+    out = np.zeros((height, width, ncomp), np.float64)
+    # the part of the block inside the framebuffer; the rest is left as zeros (undefined in GL)
+    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + width, fb.width), min(y + height, fb.height)
+    if x0 < x1 and y0 < y1:
+        if format == E.GL_DEPTH_COMPONENT:
+            src = fb.depth[y0:y1, x0:x1, None].astype(np.float64)
+        elif format == E.GL_STENCIL_INDEX:
+            src = fb.stencil[y0:y1, x0:x1, None].astype(np.float64)
+        else:
+            rgba = fb.color[y0:y1, x0:x1].astype(np.float64) / 255.0
+            if format in (E.GL_BGRA, E.GL_BGR):
+                rgba = rgba[..., [2, 1, 0, 3]]
+            pick = {E.GL_RGBA: [0, 1, 2, 3], E.GL_BGRA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_BGR: [0, 1, 2],
+                    E.GL_RED: [0], E.GL_GREEN: [1], E.GL_BLUE: [2], E.GL_ALPHA: [3], E.GL_LUMINANCE: [0]}[format]
+            src = rgba[..., pick]
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = src
+    if type == E.GL_FLOAT:
+        arr = out.astype(np.float32).transpose(1, 0, 2)
+        return arr[..., 0] if ncomp == 1 else arr
+    if format == E.GL_STENCIL_INDEX:
+        data = out.astype(np.uint8)
+    else:
+        data = np.round(out * 255.0).astype(np.uint8)
+    row = width * ncomp
+    pad = (-row) % c.pack_alignment
+    if pad:
+        data = np.concatenate([data.reshape(height, row), np.zeros((height, pad), np.uint8)], 1)
+    return data.tobytes()

@@ -1,0 +1,189 @@
+"""Coordinate transforms: matrix stacks, viewport, depth range, user clip planes (GL 2.1 section 2.11-2.12)."""
+import math
+
+import numpy as np
+
+from . import _enums as E
+from .context import STACK_DEPTHS
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+
+MATRIX_MODES = (E.GL_MODELVIEW, E.GL_PROJECTION, E.GL_TEXTURE)
+
+
+def matrix_from_gl(m):
+    """A GL matrix argument (16 values in column-major order, or PyOpenGL's 4x4) as a 4x4 math matrix."""
+    a = np.asarray(m, np.float64).reshape(-1)
+    if a.size != 16:
+        raise ValueError(f"a GL matrix has 16 values, got {a.size}")
+    return a.reshape(4, 4).T.copy()
+
+
+def _load(c, m):
+    c.stack()[-1] = m
+
+
+def _mult(c, m):
+    s = c.stack()
+    s[-1] = s[-1] @ m
+
+
+@glfunc()
+def glMatrixMode(c, mode):
+    if mode not in MATRIX_MODES:
+        return invalid_enum(c)
+    c.matrix_mode = mode
+
+
+@glfunc()
+def glLoadIdentity(c):
+    _load(c, np.eye(4))
+
+
+@glfunc()
+def glLoadMatrixf(c, m):
+    _load(c, matrix_from_gl(m))
+
+
+@glfunc()
+def glMultMatrixf(c, m):
+    _mult(c, matrix_from_gl(m))
+
+
+@glfunc()
+def glLoadTransposeMatrixf(c, m):
+    _load(c, matrix_from_gl(m).T.copy())
+
+
+@glfunc()
+def glMultTransposeMatrixf(c, m):
+    _mult(c, matrix_from_gl(m).T.copy())
+
+
+glLoadMatrixd, glMultMatrixd = glLoadMatrixf, glMultMatrixf
+glLoadTransposeMatrixd, glMultTransposeMatrixd = glLoadTransposeMatrixf, glMultTransposeMatrixf
+
+
+@glfunc()
+def glPushMatrix(c):
+    s = c.stack()
+    if len(s) >= STACK_DEPTHS[c.matrix_mode]:
+        return c.set_error(E.GL_STACK_OVERFLOW)
+    s.append(s[-1].copy())
+
+
+@glfunc()
+def glPopMatrix(c):
+    s = c.stack()
+    if len(s) <= 1:
+        return c.set_error(E.GL_STACK_UNDERFLOW)
+    s.pop()
+
+
+def translation(x, y, z):
+    m = np.eye(4)
+    m[:3, 3] = x, y, z
+    return m
+
+
+def scaling(x, y, z):
+    return np.diag([float(x), float(y), float(z), 1.0])
+
+
+def rotation(angle_degrees, x, y, z):
+    """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
+    v = np.array([x, y, z], np.float64)
+    n = np.linalg.norm(v)
+    if n == 0:
+        return np.eye(4)
+    x, y, z = v / n
+    a = math.radians(angle_degrees)
+    s, co = math.sin(a), math.cos(a)
+    t = 1 - co
+    m = np.eye(4)
+    m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
+                 [y * x * t + z * s, y * y * t + co, y * z * t - x * s],
+                 [z * x * t - y * s, z * y * t + x * s, z * z * t + co]]
+    return m
+
+
+def frustum(l, r, b, t, n, f):
+    m = np.zeros((4, 4))
+    m[0, 0] = 2 * n / (r - l)
+    m[1, 1] = 2 * n / (t - b)
+    m[0, 2] = (r + l) / (r - l)
+    m[1, 2] = (t + b) / (t - b)
+    m[2, 2] = -(f + n) / (f - n)
+    m[2, 3] = -2 * f * n / (f - n)
+    m[3, 2] = -1
+    return m
+
+
+def ortho(l, r, b, t, n, f):
+    m = np.eye(4)
+    m[0, 0] = 2 / (r - l)
+    m[1, 1] = 2 / (t - b)
+    m[2, 2] = -2 / (f - n)
+    m[0, 3] = -(r + l) / (r - l)
+    m[1, 3] = -(t + b) / (t - b)
+    m[2, 3] = -(f + n) / (f - n)
+    return m
+
+
+@glfunc()
+def glTranslatef(c, x, y, z):
+    _mult(c, translation(x, y, z))
+
+
+@glfunc()
+def glScalef(c, x, y, z):
+    _mult(c, scaling(x, y, z))
+
+
+@glfunc()
+def glRotatef(c, angle, x, y, z):
+    _mult(c, rotation(angle, x, y, z))
+
+
+glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
+
+
+@glfunc()
+def glFrustum(c, left, right, bottom, top, near, far):
+    if near <= 0 or far <= 0 or left == right or bottom == top or near == far:
+        return invalid_value(c)
+    _mult(c, frustum(left, right, bottom, top, near, far))
+
+
+@glfunc()
+def glOrtho(c, left, right, bottom, top, near, far):
+    if left == right or bottom == top or near == far:
+        return invalid_value(c)
+    _mult(c, ortho(left, right, bottom, top, near, far))
+
+
+MAX_VIEWPORT = 16384
+
+
+@glfunc()
+def glViewport(c, x, y, width, height):
+    if width < 0 or height < 0:
+        return invalid_value(c)
+    c.viewport = (int(x), int(y), min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
+
+
+@glfunc()
+def glDepthRange(c, near, far):
+    c.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+
+
+glDepthRangef = glDepthRange
+
+
+@glfunc()
+def glClipPlane(c, plane, equation):
+    i = int(plane) - E.GL_CLIP_PLANE0
+    if not 0 <= i < len(c.clip_planes):
+        return invalid_enum(c)
+    eq = np.asarray(equation, np.float64).reshape(-1)[:4]
+    # stored in eye space: p_eye-plane = p_object-plane * (modelview)^-1
+    c.clip_planes[i] = eq @ np.linalg.inv(c.modelview)

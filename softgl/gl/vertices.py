@@ -1,0 +1,537 @@
+"""Vertex specification: glBegin/glEnd, current attributes, client arrays, draw calls, display lists.
+
+Immediate mode, vertex arrays and display lists all end in one place,
+:func:`_draw`, which hands a :class:`softgl.core.pipeline.DrawCall` to the context.
+"""
+import math
+
+import numpy as np
+
+from ..core.pipeline import DrawCall
+from . import _enums as E
+from .context import CURRENT, MAX_TEXTURE_UNITS, current
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+
+_CUR = CURRENT
+PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
+              E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON}
+
+
+def _finite_array(rows, width):
+    a = np.array(rows, np.float64)
+    return a.reshape(-1, width)
+
+
+def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None):
+    n = len(positions)
+    if material_index is None:
+        material_index = np.zeros(n, np.int32)
+    c.submit(DrawCall(mode=mode, positions=positions, normals=normals, colors=colors,
+                      material_index=material_index, elements=elements, texcoords=texcoords), materials)
+
+
+# --- glBegin / glEnd ---------------------------------------------------------------
+
+@glfunc()
+def glBegin(c, mode):
+    if mode not in PRIMITIVES:
+        return invalid_enum(c)
+    c.prim_mode = mode
+    c.v_pos, c.v_normal, c.v_color = [], [], []
+    c.v_tex = [[] for _ in range(MAX_TEXTURE_UNITS)]
+    c.v_mat = None
+    c.materials_in_begin = None
+
+
+@glfunc(inside_begin=True)
+def glEnd(c):
+    if c.prim_mode is None:
+        return invalid_operation(c)
+    mode, c.prim_mode = c.prim_mode, None
+    n = len(c.v_pos)
+    if n == 0:
+        return
+    pos = _finite_array(c.v_pos, 4)
+    materials = mat_idx = None
+    if c.materials_in_begin is not None:
+        materials = np.array(c.materials_in_begin)
+        mat_idx = np.array(c.v_mat, np.int32)
+        c.materials_in_begin = None
+    tex = [np.array(t, np.float64) for t in c.v_tex if len(t) == n]
+    _draw(c, mode, pos, _finite_array(c.v_normal, 3), _finite_array(c.v_color, 4), tex, mat_idx, materials)
+
+
+def _emit(c, p):
+    """Append one vertex with the current attributes (the glVertex hot path)."""
+    if c.compiling is not None:
+        c.compiling.append((_replay_vertex, (p,)))
+        if c.compile_mode == E.GL_COMPILE:
+            return
+    if c.prim_mode is None:
+        return  # glVertex outside glBegin/glEnd: undefined in GL, ignored here as in Mesa
+    c.v_pos.append(p)
+    c.v_normal.append(c.normal)
+    c.v_color.append(c.color)
+    c.v_tex[0].append(c.texcoord[0])
+    if c.multitex:
+        for u in range(1, MAX_TEXTURE_UNITS):
+            c.v_tex[u].append(c.texcoord[u])
+    if c.v_mat is not None:
+        c.v_mat.append(len(c.materials_in_begin) - 1)
+
+
+def _replay_vertex(p):
+    c = _CUR[0]
+    compiling, c.compiling = c.compiling, None
+    try:
+        _emit(c, p)
+    finally:
+        c.compiling = compiling
+
+
+def glVertex2f(x, y):
+    _emit(_CUR[0] or current(), (x, y, 0.0, 1.0))
+
+
+def glVertex3f(x, y, z):
+    _emit(_CUR[0] or current(), (x, y, z, 1.0))
+
+
+def glVertex4f(x, y, z, w):
+    _emit(_CUR[0] or current(), (x, y, z, w))
+
+
+def glVertex2fv(v):
+    glVertex2f(v[0], v[1])
+
+
+def glVertex3fv(v):
+    glVertex3f(v[0], v[1], v[2])
+
+
+def glVertex4fv(v):
+    glVertex4f(v[0], v[1], v[2], v[3])
+
+
+# --- current attributes ------------------------------------------------------------
+
+def _attr(setter):
+    """Run ``setter(ctx)`` now, and record it in a display list being compiled."""
+    c = _CUR[0] or current()
+    if c.compiling is not None:
+        c.compiling.append((_replay_attr, (setter,)))
+        if c.compile_mode == E.GL_COMPILE:
+            return
+    setter(c)
+
+
+def _replay_attr(setter):
+    setter(_CUR[0])
+
+
+def _set_color(r, g, b, a):
+    def s(c):
+        c.color = (r, g, b, a)
+    _attr(s)
+
+
+def glColor3f(r, g, b):
+    c = _CUR[0]
+    if c is not None and c.compiling is None:
+        c.color = (r, g, b, 1.0)
+    else:
+        _set_color(r, g, b, 1.0)
+
+
+def glColor4f(r, g, b, a):
+    c = _CUR[0]
+    if c is not None and c.compiling is None:
+        c.color = (r, g, b, a)
+    else:
+        _set_color(r, g, b, a)
+
+
+def glNormal3f(x, y, z):
+    c = _CUR[0]
+    if c is not None and c.compiling is None:
+        c.normal = (x, y, z)
+    else:
+        def s(c):
+            c.normal = (x, y, z)
+        _attr(s)
+
+
+def _set_texcoord(unit, s_, t, r, q):
+    def s(c):
+        c.texcoord = c.texcoord[:unit] + [(s_, t, r, q)] + c.texcoord[unit + 1:]
+        if unit:
+            c.multitex = True
+    _attr(s)
+
+
+def glTexCoord1f(s):
+    _set_texcoord(0, s, 0.0, 0.0, 1.0)
+
+
+def glTexCoord2f(s, t):
+    c = _CUR[0]
+    if c is not None and c.compiling is None:
+        c.texcoord[0] = (s, t, 0.0, 1.0)
+    else:
+        _set_texcoord(0, s, t, 0.0, 1.0)
+
+
+def glTexCoord3f(s, t, r):
+    _set_texcoord(0, s, t, r, 1.0)
+
+
+def glTexCoord4f(s, t, r, q):
+    _set_texcoord(0, s, t, r, q)
+
+
+def _unit_of(target):
+    u = int(target) - E.GL_TEXTURE0
+    return u if 0 <= u < MAX_TEXTURE_UNITS else None
+
+
+def _multi(target, coords):
+    u = _unit_of(target)
+    if u is None:
+        return invalid_enum(_CUR[0] or current())
+    full = (tuple(coords) + (0.0, 0.0, 0.0))[:3] + (1.0,) if len(coords) < 4 else tuple(coords[:4])
+    _set_texcoord(u, *full)
+
+
+def glMultiTexCoord1f(target, s):
+    _multi(target, (s,))
+
+
+def glMultiTexCoord2f(target, s, t):
+    _multi(target, (s, t))
+
+
+def glMultiTexCoord3f(target, s, t, r):
+    _multi(target, (s, t, r))
+
+
+def glMultiTexCoord4f(target, s, t, r, q):
+    _multi(target, (s, t, r, q))
+
+
+# Integer and normalised forms: GL 2.1 table 2.9 conversions
+_NORM = {
+    "ub": lambda v: v / 255.0, "b": lambda v: (2 * v + 1) / 255.0, "us": lambda v: v / 65535.0,
+    "s": lambda v: (2 * v + 1) / 65535.0, "ui": lambda v: v / 4294967295.0, "i": lambda v: (2 * v + 1) / 4294967295.0,
+}
+
+
+def _define_variants(ns):
+    """Every type suffix (d, i, s, b, ub, ...) and vector (v) form of the attribute calls."""
+    base = {
+        "glVertex2": (glVertex2f, 2), "glVertex3": (glVertex3f, 3), "glVertex4": (glVertex4f, 4),
+        "glTexCoord1": (glTexCoord1f, 1), "glTexCoord2": (glTexCoord2f, 2),
+        "glTexCoord3": (glTexCoord3f, 3), "glTexCoord4": (glTexCoord4f, 4),
+    }
+    for name, (f, n) in base.items():
+        for suf in ("d", "i", "s"):
+            ns[name + suf] = f
+            ns[name + suf + "v"] = (lambda f: lambda v: f(*tuple(v)))(f)
+        ns[name + "fv"] = (lambda f: lambda v: f(*tuple(v)))(f)
+    for n in (1, 2, 3, 4):
+        f = ns[f"glMultiTexCoord{n}f"]
+        for suf in ("f", "d", "i", "s"):
+            ns[f"glMultiTexCoord{n}{suf}"] = f
+            ns[f"glMultiTexCoord{n}{suf}v"] = (lambda f: lambda target, v: f(target, *tuple(v)))(f)
+    for suf in ("d",):
+        ns["glColor3" + suf], ns["glColor4" + suf], ns["glNormal3" + suf] = glColor3f, glColor4f, glNormal3f
+    for suf in ("f", "d"):
+        ns["glColor3" + suf + "v"] = lambda v: glColor3f(v[0], v[1], v[2])
+        ns["glColor4" + suf + "v"] = lambda v: glColor4f(v[0], v[1], v[2], v[3])
+        ns["glNormal3" + suf + "v"] = lambda v: glNormal3f(v[0], v[1], v[2])
+    for suf, conv in _NORM.items():
+        ns["glColor3" + suf] = (lambda cv: lambda r, g, b: glColor3f(cv(r), cv(g), cv(b)))(conv)
+        ns["glColor4" + suf] = (lambda cv: lambda r, g, b, a: glColor4f(cv(r), cv(g), cv(b), cv(a)))(conv)
+        ns["glColor3" + suf + "v"] = (lambda cv: lambda v: glColor3f(cv(v[0]), cv(v[1]), cv(v[2])))(conv)
+        ns["glColor4" + suf + "v"] = (lambda cv: lambda v: glColor4f(cv(v[0]), cv(v[1]), cv(v[2]), cv(v[3])))(conv)
+        if suf in ("b", "s", "i"):
+            ns["glNormal3" + suf] = (lambda cv: lambda x, y, z: glNormal3f(cv(x), cv(y), cv(z)))(conv)
+            ns["glNormal3" + suf + "v"] = (lambda cv: lambda v: glNormal3f(cv(v[0]), cv(v[1]), cv(v[2])))(conv)
+
+
+_define_variants(globals())
+
+
+# --- client arrays -----------------------------------------------------------------
+
+ARRAY_KINDS = {E.GL_VERTEX_ARRAY: "vertex", E.GL_NORMAL_ARRAY: "normal", E.GL_COLOR_ARRAY: "color",
+               E.GL_TEXTURE_COORD_ARRAY: "texcoord", E.GL_EDGE_FLAG_ARRAY: "edgeflag",
+               E.GL_INDEX_ARRAY: "index", E.GL_SECONDARY_COLOR_ARRAY: "secondary", E.GL_FOG_COORD_ARRAY: "fog"}
+GL_TYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16,
+            E.GL_UNSIGNED_SHORT: np.uint16, E.GL_INT: np.int32, E.GL_UNSIGNED_INT: np.uint32,
+            E.GL_FLOAT: np.float32, E.GL_DOUBLE: np.float64}
+
+
+def _array_key(c, kind):
+    return ("texcoord", c.client_active_texture) if kind == "texcoord" else kind
+
+
+@glfunc(listable=False)
+def glEnableClientState(c, cap):
+    kind = ARRAY_KINDS.get(cap)
+    if kind is None:
+        return invalid_enum(c)
+    c.client_state.add(_array_key(c, kind))
+
+
+@glfunc(listable=False)
+def glDisableClientState(c, cap):
+    kind = ARRAY_KINDS.get(cap)
+    if kind is None:
+        return invalid_enum(c)
+    c.client_state.discard(_array_key(c, kind))
+
+
+@glfunc(listable=False)
+def glClientActiveTexture(c, texture):
+    u = _unit_of(texture)
+    if u is None:
+        return invalid_enum(c)
+    c.client_active_texture = u
+
+
+def _set_pointer(c, key, size, gltype, stride, data, sizes, types):
+    if size not in sizes or stride < 0:
+        return invalid_value(c)
+    if gltype not in types:
+        return invalid_enum(c)
+    c.pointers[key] = (size, gltype, int(stride), data)
+
+
+_FLOATS_INTS = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
+
+
+@glfunc(listable=False)
+def glVertexPointer(c, size, type, stride, pointer):
+    _set_pointer(c, "vertex", size, type, stride, pointer, (2, 3, 4), _FLOATS_INTS)
+
+
+@glfunc(listable=False)
+def glNormalPointer(c, type, stride, pointer):
+    _set_pointer(c, "normal", 3, type, stride, pointer, (3,), (E.GL_BYTE,) + _FLOATS_INTS)
+
+
+@glfunc(listable=False)
+def glColorPointer(c, size, type, stride, pointer):
+    _set_pointer(c, "color", size, type, stride, pointer, (3, 4), tuple(GL_TYPES))
+
+
+@glfunc(listable=False)
+def glTexCoordPointer(c, size, type, stride, pointer):
+    _set_pointer(c, ("texcoord", c.client_active_texture), size, type, stride, pointer, (1, 2, 3, 4), _FLOATS_INTS)
+
+
+def _read_array(c, key, count_needed):
+    """The rows of an enabled client array as float64 ``(rows, size)``, or None if disabled."""
+    if key not in c.client_state or key not in c.pointers:
+        return None
+    size, gltype, stride, data = c.pointers[key]
+    dtype = np.dtype(GL_TYPES[gltype])
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        flat = np.frombuffer(data, dtype)
+    else:
+        flat = np.ascontiguousarray(np.asarray(data, dtype=dtype)).reshape(-1)
+    step = size if stride == 0 else stride // dtype.itemsize
+    if stride % dtype.itemsize or step < size:
+        raise ValueError(f"array stride {stride} does not fit {size} values of {dtype}")
+    rows = (len(flat) - size) // step + 1 if len(flat) >= size else 0
+    if rows < count_needed:
+        raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
+    out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (step * dtype.itemsize, dtype.itemsize))
+    out = out.astype(np.float64)
+    if key == "color" and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
+        out = out / float(np.iinfo(dtype).max)
+    elif key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):
+        out = (2 * out + 1) / float(2 ** (8 * dtype.itemsize) - 1)
+    return out
+
+
+def _expand(rows, width, fill):
+    """Pad ``(n, k)`` rows to ``width`` columns with GL's defaults (``fill``)."""
+    if rows.shape[1] == width:
+        return rows
+    out = np.tile(np.asarray(fill, np.float64), (len(rows), 1))
+    out[:, :rows.shape[1]] = rows
+    return out
+
+
+def _gather_arrays(c, n):
+    """Positions, normals, colours and texcoords for vertices 0..n-1 from the client arrays."""
+    pos = _read_array(c, "vertex", n)
+    if pos is None:
+        return None
+    pos = _expand(pos, 4, (0.0, 0.0, 0.0, 1.0))
+    nrm = _read_array(c, "normal", n)
+    nrm = np.tile(np.asarray(c.normal, np.float64), (n, 1)) if nrm is None else nrm
+    col = _read_array(c, "color", n)
+    col = np.tile(np.asarray(c.color, np.float64), (n, 1)) if col is None else _expand(col, 4, (0, 0, 0, 1.0))
+    tex = []
+    for u in range(MAX_TEXTURE_UNITS):
+        t = _read_array(c, ("texcoord", u), n)
+        if t is None and u == 0:
+            t = np.tile(np.asarray(c.texcoord[0], np.float64), (n, 1))
+        if t is not None:
+            tex.append(_expand(t, 4, (0.0, 0.0, 0.0, 1.0)))
+    return pos, nrm, col, tex
+
+
+def _arrays_draw(c, mode, n, elements, first=0):
+    try:
+        arrays = _gather_arrays(c, first + n if elements is None else n)
+    except ValueError as e:
+        raise ValueError(f"glDraw*: {e}") from None
+    if arrays is None:
+        return  # no vertex array enabled: nothing is drawn
+    pos, nrm, col, tex = arrays
+    if elements is None and first:
+        pos, nrm, col, tex = pos[first:], nrm[first:], col[first:], [t[first:] for t in tex]
+    if c.compiling is not None:
+        # display lists keep the vertex data as it is now, not a reference to the client array
+        c.compiling.append((_replay_draw, (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
+                                           None if elements is None else elements.copy())))
+        if c.compile_mode == E.GL_COMPILE:
+            return
+    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+
+
+def _replay_draw(mode, pos, nrm, col, tex, elements):
+    c = _CUR[0]
+    if c.prim_mode is not None:
+        return invalid_operation(c)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+
+
+@glfunc(listable=False)
+def glDrawArrays(c, mode, first, count):
+    if mode not in PRIMITIVES:
+        return invalid_enum(c)
+    if count < 0 or first < 0:
+        return invalid_value(c)
+    if count == 0:
+        return
+    _arrays_draw(c, mode, int(count), None, int(first))
+
+
+INDEX_TYPES = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_UNSIGNED_INT: np.uint32}
+
+
+@glfunc(listable=False)
+def glDrawElements(c, mode, count, type, indices):
+    if mode not in PRIMITIVES or type not in INDEX_TYPES:
+        return invalid_enum(c)
+    if count < 0:
+        return invalid_value(c)
+    if count == 0:
+        return
+    dtype = INDEX_TYPES[type]
+    if isinstance(indices, (bytes, bytearray, memoryview)):
+        idx = np.frombuffer(indices, dtype)
+    else:
+        idx = np.asarray(indices).reshape(-1)
+        if idx.dtype != dtype:
+            idx = idx.astype(dtype)
+    if len(idx) < count:
+        raise ValueError(f"glDrawElements: {len(idx)} indices given, count is {count}")
+    idx = idx[:count].astype(np.int32)
+    _arrays_draw(c, mode, int(idx.max()) + 1, idx)
+
+
+@glfunc(inside_begin=True)
+def glArrayElement(c, i):
+    arrays = _gather_arrays(c, int(i) + 1)
+    if arrays is None:
+        return
+    pos, nrm, col, tex = arrays
+    if "normal" in c.client_state:
+        c.normal = tuple(nrm[i])
+    if "color" in c.client_state:
+        c.color = tuple(col[i])
+    if tex and ("texcoord", 0) in c.client_state:
+        c.texcoord[0] = tuple(tex[0][i])
+    _emit(c, tuple(pos[i]))
+
+
+# --- display lists -----------------------------------------------------------------
+
+@glfunc(listable=False)
+def glGenLists(c, n):
+    if n < 0:
+        return invalid_value(c)
+    if n == 0:
+        return 0
+    base = max(c.lists, default=0) + 1
+    for i in range(base, base + n):
+        c.lists[i] = []
+    return base
+
+
+@glfunc(listable=False)
+def glNewList(c, index, mode):
+    if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
+        return invalid_enum(c)
+    if index == 0:
+        return invalid_value(c)
+    if c.compiling is not None:
+        return invalid_operation(c)
+    c.compiling, c.compile_index, c.compile_mode = [], int(index), mode
+
+
+@glfunc(listable=False)
+def glEndList(c):
+    if c.compiling is None:
+        return invalid_operation(c)
+    c.lists[c.compile_index] = c.compiling
+    c.compiling = None
+
+
+@glfunc(inside_begin=True)
+def glCallList(c, index):
+    _call_list(c, int(index))
+
+
+def _call_list(c, index):
+    calls = c.lists.get(index)
+    if not calls or c.call_depth >= 64:   # GL_MAX_LIST_NESTING
+        return
+    compiling, c.compiling = c.compiling, None
+    c.call_depth += 1
+    try:
+        for fn, args in calls:
+            fn(*args)
+    finally:
+        c.call_depth -= 1
+        c.compiling = compiling
+
+
+@glfunc(inside_begin=True)
+def glCallLists(c, n, type, lists):
+    arr = np.asarray(lists).reshape(-1)[:n]
+    for i in arr:
+        _call_list(c, c.list_base + int(i))
+
+
+@glfunc()
+def glListBase(c, base):
+    c.list_base = int(base)
+
+
+@glfunc(listable=False)
+def glDeleteLists(c, index, n):
+    if n < 0:
+        return invalid_value(c)
+    for i in range(int(index), int(index) + int(n)):
+        c.lists.pop(i, None)
+
+
+@glfunc(listable=False)
+def glIsList(c, index):
+    return int(index) in c.lists
