@@ -12,10 +12,16 @@ A new vertex on an edge is computed from the edge's two end points in index orde
 so the two triangles sharing a clipped edge get the same point and leave no crack.
 """
 import numpy as np
-from numba import njit
+from numba import njit, prange
 
 # Half-width of the guard band in pixels beyond which the side planes clip.
 GUARD_BAND_PIXELS = 1 << 16
+
+
+def _guard_band(viewport_size):
+    gx = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[0] * 0.5, 1.0))
+    gy = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[1] * 0.5, 1.0))
+    return gx, gy
 
 
 def plane_distances(p_clip, p_eye, user_planes, viewport_size):
@@ -25,8 +31,7 @@ def plane_distances(p_clip, p_eye, user_planes, viewport_size):
     sizes the guard band.
     """
     w = p_clip[:, 3]
-    gx = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[0] * 0.5, 1.0))
-    gy = max(1.0, GUARD_BAND_PIXELS / max(viewport_size[1] * 0.5, 1.0))
+    gx, gy = _guard_band(viewport_size)
     d = np.empty((len(p_clip), 6 + len(user_planes)))
     d[:, 0] = w + p_clip[:, 2]
     d[:, 1] = w - p_clip[:, 2]
@@ -39,27 +44,53 @@ def plane_distances(p_clip, p_eye, user_planes, viewport_size):
     return d
 
 
-@njit(cache=True)
-def _outcode(dist, v):
-    code = 0
-    for p in range(dist.shape[1]):
-        if not (dist[v, p] >= 0.0):   # NaN counts as outside
-            code |= 1 << p
-    return code
+@njit(cache=True, parallel=True)
+def _outcodes(p_clip, p_eye, planes, gx, gy):
+    """Bit p set where a vertex is outside plane p (NaN counts as outside)."""
+    n = p_clip.shape[0]
+    out = np.empty(n, np.int32)
+    for i in prange(n):
+        x, y, z, w = p_clip[i, 0], p_clip[i, 1], p_clip[i, 2], p_clip[i, 3]
+        code = 0
+        if not (w + z >= 0.0):
+            code |= 1
+        if not (w - z >= 0.0):
+            code |= 2
+        if not (gx * w + x >= 0.0):
+            code |= 4
+        if not (gx * w - x >= 0.0):
+            code |= 8
+        if not (gy * w + y >= 0.0):
+            code |= 16
+        if not (gy * w - y >= 0.0):
+            code |= 32
+        for p in range(planes.shape[0]):
+            d = (planes[p, 0] * p_eye[i, 0] + planes[p, 1] * p_eye[i, 1]
+                 + planes[p, 2] * p_eye[i, 2] + planes[p, 3] * p_eye[i, 3])
+            if not (d >= 0.0):
+                code |= 64 << p
+        out[i] = code
+    return out
 
 
-@njit(cache=True)
-def _classify(dist, prims):
+@njit(cache=True, parallel=True)
+def _classify(codes, prims):
     """0: inside, 1: outside, 2: needs clipping."""
     out = np.empty(prims.shape[0], np.uint8)
-    for i in range(prims.shape[0]):
+    for i in prange(prims.shape[0]):
         c_or, c_and = 0, -1
         for k in range(prims.shape[1]):
-            c = _outcode(dist, prims[i, k])
+            c = codes[prims[i, k]]
             c_or |= c
             c_and &= c
         out[i] = 0 if c_or == 0 else (1 if c_and != 0 else 2)
     return out
+
+
+def _codes(p_clip, p_eye, user_planes, viewport_size):
+    gx, gy = _guard_band(viewport_size)
+    planes = np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4)
+    return _outcodes(p_clip, p_eye, planes, gx, gy)
 
 
 @njit(cache=True)
@@ -140,20 +171,22 @@ def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0):
     return out_t[:nt], out_p[:nt], out_e[:nt], n
 
 
-def clip_triangles(p_clip, var, dist, tris, prov, eflags):
-    """Clip triangles to the planes of ``dist``.
+def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport_size):
+    """Clip triangles to the view volume (sides widened to the guard band) and the user planes.
 
-    Returns ``(p_clip, var, tris, prov, eflags)`` where new vertices are appended to the
+    ``user_planes (U, 4)`` are eye-space planes, ``viewport_size`` (width, height) sizes
+    the guard band. Returns ``(p_clip, var, tris, prov, eflags)`` where new vertices are appended to the
     vertex arrays and triangles entirely outside are gone. ``eflags`` bit k marks edge
     k (v_k -> v_k+1) as a polygon boundary edge, for glPolygonMode(GL_LINE).
     """
-    cls = _classify(dist, tris)
+    cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), tris)
     if not cls.any():
         return p_clip, var, tris, prov, eflags
     keep = cls == 0
     n_clip = int((cls == 2).sum())
     if n_clip == 0:
         return p_clip, var, tris[keep], prov[keep], eflags[keep]
+    dist = plane_distances(p_clip, p_eye, user_planes, viewport_size)
     n0 = len(p_clip)
     room = n_clip * 2 * dist.shape[1] + 8
     clip2 = np.concatenate([p_clip, np.empty((room, 4))])
@@ -203,15 +236,16 @@ def _clip_segments(segs, cls, clip, var, dist, n0):
     return out[:ns], src[:ns], n
 
 
-def clip_lines(p_clip, var, dist, segs, prov, facing):
+def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_size):
     """Clip line segments ``segs (S, 2)``; returns ``(p_clip, var, segs, prov, facing)``."""
-    cls = _classify(dist, segs)
+    cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), segs)
     if not cls.any():
         return p_clip, var, segs, prov, facing
     keep = cls == 0
     part = cls == 2
     if not part.any():
         return p_clip, var, segs[keep], prov[keep], facing[keep]
+    dist = plane_distances(p_clip, p_eye, user_planes, viewport_size)
     n0 = len(p_clip)
     room = 2 * int(part.sum())
     clip2 = np.concatenate([p_clip, np.empty((room, 4))])
@@ -222,6 +256,7 @@ def clip_lines(p_clip, var, dist, segs, prov, facing):
             np.concatenate([prov[keep], prov[src]]), np.concatenate([facing[keep], facing[src]]))
 
 
-def clip_points(dist, points):
-    """Keep the points whose vertex is inside every plane."""
-    return points[(dist[points] >= 0).all(axis=1)]
+def clip_points(p_clip, p_eye, points, user_planes):
+    """Keep the points whose vertex is inside the view volume and every user plane."""
+    codes = _outcodes(p_clip, p_eye, np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4), 1.0, 1.0)
+    return points[codes[points] == 0]

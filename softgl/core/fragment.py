@@ -19,7 +19,7 @@ from .state import (
     BF_ZERO, BF_ONE, BF_SRC_COLOR, BF_ONE_MINUS_SRC_COLOR, BF_DST_COLOR, BF_ONE_MINUS_DST_COLOR,
     BF_SRC_ALPHA, BF_ONE_MINUS_SRC_ALPHA, BF_DST_ALPHA, BF_ONE_MINUS_DST_ALPHA,
     BF_CONSTANT_COLOR, BF_ONE_MINUS_CONSTANT_COLOR, BF_CONSTANT_ALPHA, BF_ONE_MINUS_CONSTANT_ALPHA,
-    BE_ADD, BE_SUBTRACT, BE_REVERSE_SUBTRACT, BE_MIN,
+    BF_SRC_ALPHA_SATURATE, BE_ADD, BE_SUBTRACT, BE_REVERSE_SUBTRACT, BE_MIN,
     SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP,
     I_FOG, I_ALPHA_TEST, I_ALPHA_FUNC, I_STENCIL_TEST, I_STENCIL_FUNC, I_STENCIL_REF,
     I_STENCIL_VALUE_MASK, I_STENCIL_WRITE_MASK, I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
@@ -141,50 +141,58 @@ def _equation(eq, s, d, fs, fd):
 
 
 @njit(cache=True)
-def blend(src, dst, ist, fst):
-    """GL 2.1 section 4.1.8: ``src`` (RGBA float, clamped) over ``dst`` (RGBA float) in place of src."""
-    sa, da = src[3], dst[3]
+def blend(sr, sg, sb, sa, dr, dg, db, da, ist, fst):
+    """GL 2.1 section 4.1.8: blend a source colour (clamped to [0, 1]) with the destination's.
+
+    Returns the blended ``(r, g, b, a)``.
+    """
     ca = fst[F_BLEND_R + 3]
-    for k in range(3):
-        fs = _factor(ist[I_BLEND_SRC_RGB], src[k], sa, dst[k], da, fst[F_BLEND_R + k], ca)
-        fd = _factor(ist[I_BLEND_DST_RGB], src[k], sa, dst[k], da, fst[F_BLEND_R + k], ca)
-        src[k] = _equation(ist[I_BLEND_EQ_RGB], src[k], dst[k], fs, fd)
+    src_rgb, dst_rgb, eq_rgb = ist[I_BLEND_SRC_RGB], ist[I_BLEND_DST_RGB], ist[I_BLEND_EQ_RGB]
+    cr, cg, cb = fst[F_BLEND_R], fst[F_BLEND_R + 1], fst[F_BLEND_R + 2]
+    r = _equation(eq_rgb, sr, dr, _factor(src_rgb, sr, sa, dr, da, cr, ca), _factor(dst_rgb, sr, sa, dr, da, cr, ca))
+    g = _equation(eq_rgb, sg, dg, _factor(src_rgb, sg, sa, dg, da, cg, ca), _factor(dst_rgb, sg, sa, dg, da, cg, ca))
+    b = _equation(eq_rgb, sb, db, _factor(src_rgb, sb, sa, db, da, cb, ca), _factor(dst_rgb, sb, sa, db, da, cb, ca))
     sfa = ist[I_BLEND_SRC_A]
-    sfa = BF_ONE if sfa == 14 else sfa  # SRC_ALPHA_SATURATE's alpha factor is 1
-    fs = _factor(sfa, sa, sa, da, da, ca, ca)
-    fd = _factor(ist[I_BLEND_DST_A], sa, sa, da, da, ca, ca)
-    src[3] = _equation(ist[I_BLEND_EQ_A], sa, da, fs, fd)
+    sfa = BF_ONE if sfa == BF_SRC_ALPHA_SATURATE else sfa   # its alpha factor is 1
+    a = _equation(ist[I_BLEND_EQ_A], sa, da, _factor(sfa, sa, sa, da, da, ca, ca),
+                  _factor(ist[I_BLEND_DST_A], sa, sa, da, da, ca, ca))
+    return r, g, b, a
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def to_unorm8(c):
-    """GL's float -> 8-bit conversion: round(clamp(c) * 255)."""
-    return np.uint8(int(min(max(c, 0.0), 1.0) * 255.0 + 0.5))
+    """GL's float -> 8-bit conversion: round(clamp(c) * 255); NaN gives 0."""
+    if not c > 0.0:
+        return np.uint8(0)
+    return np.uint8(int(min(c, 1.0) * 255.0 + 0.5))
+
+
+@njit(cache=True, inline="always")
+def _clamp01(v):
+    return min(max(v, 0.0), 1.0)
 
 
 @njit(cache=True)
-def process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil, dst):
+def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
 
-    ``rgba`` (4,) is the primary colour after texturing, ``spec`` (3,) the secondary
-    colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the
-    window depth in [0, 1]. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
-    ``rgba`` and ``dst`` (4,) are scratch, allocated once by the caller.
+    ``(r, g, b, a)`` is the primary colour after texturing, ``(sr, sg, sb)`` the secondary
+    colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the window
+    depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
     """
     # Colour sum
-    for k in range(3):
-        rgba[k] = min(max(rgba[k] + spec[k], 0.0), 1.0)
-    rgba[3] = min(max(rgba[3], 0.0), 1.0)
+    r, g, b, a = _clamp01(r + sr), _clamp01(g + sg), _clamp01(b + sb), _clamp01(a)
     # Fog (alpha is not fogged)
     mode = ist[I_FOG]
     if mode != FOG_OFF:
         f = fog_factor(mode, fog_c, fst[F_FOG_START], fst[F_FOG_END], fst[F_FOG_DENSITY])
-        for k in range(3):
-            rgba[k] = f * rgba[k] + (1.0 - f) * fst[F_FOG_R + k]
+        r = f * r + (1.0 - f) * fst[F_FOG_R]
+        g = f * g + (1.0 - f) * fst[F_FOG_R + 1]
+        b = f * b + (1.0 - f) * fst[F_FOG_R + 2]
     # Alpha test
     if ist[I_ALPHA_TEST]:
-        ref = min(max(fst[F_ALPHA_REF], 0.0), 1.0)
-        if not compare(ist[I_ALPHA_FUNC], np.float32(rgba[3]), np.float32(ref)):
+        ref = _clamp01(fst[F_ALPHA_REF])
+        if not compare(ist[I_ALPHA_FUNC], np.float32(a), np.float32(ref)):
             return
     # Stencil test
     if ist[I_STENCIL_TEST]:
@@ -193,7 +201,7 @@ def process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil
             _stencil_update(ist[I_STENCIL_FAIL], stencil, x, y, ist)
             return
     # Depth test
-    zf = np.float32(min(max(z, 0.0), 1.0))
+    zf = np.float32(_clamp01(z))
     if ist[I_DEPTH_TEST]:
         if not compare(ist[I_DEPTH_FUNC], zf, depth[y, x]):
             if ist[I_STENCIL_TEST]:
@@ -205,11 +213,15 @@ def process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil
         _stencil_update(ist[I_STENCIL_ZPASS], stencil, x, y, ist)
     # Blending
     if ist[I_BLEND]:
-        for k in range(4):
-            dst[k] = color[y, x, k] / 255.0
-        blend(rgba, dst, ist, fst)
+        r, g, b, a = blend(r, g, b, a, color[y, x, 0] / 255.0, color[y, x, 1] / 255.0,
+                           color[y, x, 2] / 255.0, color[y, x, 3] / 255.0, ist, fst)
     # Colour mask
     mask = ist[I_COLOR_MASK]
-    for k in range(4):
-        if mask & (1 << k):
-            color[y, x, k] = to_unorm8(rgba[k])
+    if mask & 1:
+        color[y, x, 0] = to_unorm8(r)
+    if mask & 2:
+        color[y, x, 1] = to_unorm8(g)
+    if mask & 4:
+        color[y, x, 2] = to_unorm8(b)
+    if mask & 8:
+        color[y, x, 3] = to_unorm8(a)

@@ -35,9 +35,12 @@ class Framebuffer:
         if color is not None:
             c = np.round(np.clip(np.asarray(color, np.float64), 0, 1) * 255).astype(np.uint8)
             region = self.color[y0:y1, x0:x1]
-            for k in range(4):
-                if color_mask[k]:
-                    region[..., k] = c[k]
+            if all(color_mask):
+                region.view(np.uint32)[...] = c.view(np.uint32)[0]   # one packed RGBA8 store per pixel
+            else:
+                for k in range(4):
+                    if color_mask[k]:
+                        region[..., k] = c[k]
         if depth is not None:
             self.depth[y0:y1, x0:x1] = np.float32(min(max(depth, 0.0), 1.0))
         if stencil is not None:

@@ -74,33 +74,33 @@ def _spec_power(n_dot_h, shininess):
     return n_dot_h ** shininess
 
 
-@njit(cache=True)
-def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_ambient,
-                 local_viewer, out, out_spec, separate):
+@njit(cache=True, inline="always")
+def _param(mat, vcolor, from_color, slot, k):
+    return vcolor[k] if from_color else mat[slot + k]
+
+
+@njit(cache=True, inline="always")
+def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_ambient, local_viewer, separate):
     """Evaluate the lighting equation for one vertex and one face.
 
     ``(vx, vy, vz)`` is the eye-space position, ``n`` the (already face-oriented)
-    eye-space normal, ``mat`` a scratch copy of the face's ``(MATERIAL_SIZE,)`` row (the
-    ``cm_mode`` parameter in it is overwritten by ``vcolor``, the vertex colour). Writes RGBA to ``out`` and, when
-    ``separate``, the specular RGB to ``out_spec`` (else it is added into ``out``).
+    eye-space normal, ``mat`` the face's ``(MATERIAL_SIZE,)`` row and ``vcolor`` the vertex
+    colour, which stands in for the ``cm_mode`` material parameter (glColorMaterial).
+    Returns ``(r, g, b, a, sr, sg, sb)``: the primary colour and, when ``separate``, the
+    specular sum apart (else it is in the primary colour and the last three are 0).
     """
-    # Material parameters, with glColorMaterial substitution (``mat`` is the caller's scratch copy)
-    if cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE:
-        mat[M_AMBIENT:M_AMBIENT + 4] = vcolor
-    if cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE:
-        mat[M_DIFFUSE:M_DIFFUSE + 4] = vcolor
-    if cm_mode == CM_SPECULAR:
-        mat[M_SPECULAR:M_SPECULAR + 4] = vcolor
-    if cm_mode == CM_EMISSION:
-        mat[M_EMISSION:M_EMISSION + 4] = vcolor
-    amb_src = mat[M_AMBIENT:M_AMBIENT + 4]
-    dif_src = mat[M_DIFFUSE:M_DIFFUSE + 4]
-    spe_src = mat[M_SPECULAR:M_SPECULAR + 4]
-    emi_src = mat[M_EMISSION:M_EMISSION + 4]
+    c_amb = cm_mode == CM_AMBIENT or cm_mode == CM_AMBIENT_AND_DIFFUSE
+    c_dif = cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE
+    c_spe = cm_mode == CM_SPECULAR
+    c_emi = cm_mode == CM_EMISSION
+    ar, ag, ab = _param(mat, vcolor, c_amb, M_AMBIENT, 0), _param(mat, vcolor, c_amb, M_AMBIENT, 1), _param(mat, vcolor, c_amb, M_AMBIENT, 2)
+    dr, dg, db = _param(mat, vcolor, c_dif, M_DIFFUSE, 0), _param(mat, vcolor, c_dif, M_DIFFUSE, 1), _param(mat, vcolor, c_dif, M_DIFFUSE, 2)
+    da = _param(mat, vcolor, c_dif, M_DIFFUSE, 3)
+    pr, pg, pb = _param(mat, vcolor, c_spe, M_SPECULAR, 0), _param(mat, vcolor, c_spe, M_SPECULAR, 1), _param(mat, vcolor, c_spe, M_SPECULAR, 2)
     shininess = mat[M_SHININESS]
-    r = emi_src[0] + amb_src[0] * scene_ambient[0]
-    g = emi_src[1] + amb_src[1] * scene_ambient[1]
-    b = emi_src[2] + amb_src[2] * scene_ambient[2]
+    r = _param(mat, vcolor, c_emi, M_EMISSION, 0) + ar * scene_ambient[0]
+    g = _param(mat, vcolor, c_emi, M_EMISSION, 1) + ag * scene_ambient[1]
+    b = _param(mat, vcolor, c_emi, M_EMISSION, 2) + ab * scene_ambient[2]
     sr = sg = sb = 0.0
     # Direction to the viewer for a local viewer
     if local_viewer:
@@ -132,24 +132,19 @@ def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_amb
             att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
         n_dot_l = nx * lx + ny * ly + nz * lz
         dif = max(n_dot_l, 0.0)
-        r += att * (amb_src[0] * L[L_AMBIENT] + dif * dif_src[0] * L[L_DIFFUSE])
-        g += att * (amb_src[1] * L[L_AMBIENT + 1] + dif * dif_src[1] * L[L_DIFFUSE + 1])
-        b += att * (amb_src[2] * L[L_AMBIENT + 2] + dif * dif_src[2] * L[L_DIFFUSE + 2])
+        r += att * (ar * L[L_AMBIENT] + dif * dr * L[L_DIFFUSE])
+        g += att * (ag * L[L_AMBIENT + 1] + dif * dg * L[L_DIFFUSE + 1])
+        b += att * (ab * L[L_AMBIENT + 2] + dif * db * L[L_DIFFUSE + 2])
         if n_dot_l > 0.0:
             hx, hy, hz = lx + ex, ly + ey, lz + ez
             hl = math.sqrt(hx * hx + hy * hy + hz * hz)
             n_dot_h = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
             p = att * _spec_power(n_dot_h, shininess)
-            sr += p * spe_src[0] * L[L_SPECULAR]
-            sg += p * spe_src[1] * L[L_SPECULAR + 1]
-            sb += p * spe_src[2] * L[L_SPECULAR + 2]
-    if separate:
-        out_spec[0], out_spec[1], out_spec[2] = min(max(sr, 0.0), 1.0), min(max(sg, 0.0), 1.0), min(max(sb, 0.0), 1.0)
-    else:
-        r += sr
-        g += sg
-        b += sb
-    out[0] = min(max(r, 0.0), 1.0)
-    out[1] = min(max(g, 0.0), 1.0)
-    out[2] = min(max(b, 0.0), 1.0)
-    out[3] = min(max(dif_src[3], 0.0), 1.0)
+            sr += p * pr * L[L_SPECULAR]
+            sg += p * pg * L[L_SPECULAR + 1]
+            sb += p * pb * L[L_SPECULAR + 2]
+    if not separate:
+        r, g, b = r + sr, g + sg, b + sb
+        sr = sg = sb = 0.0
+    return (min(max(r, 0.0), 1.0), min(max(g, 0.0), 1.0), min(max(b, 0.0), 1.0), min(max(da, 0.0), 1.0),
+            min(max(sr, 0.0), 1.0), min(max(sg, 0.0), 1.0), min(max(sb, 0.0), 1.0))

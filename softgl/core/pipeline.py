@@ -6,9 +6,10 @@ Both front ends call :func:`draw` with flat arrays; see :class:`DrawCall`.
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit, prange
 
 from . import assembly, clipping, rasterizer
-from .state import V_TEX
+from .state import I_CULL
 from .vertex import Lighting, run_vertex_stage
 
 CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3
@@ -39,8 +40,8 @@ class DrawCall:
     mode : int
         GL primitive mode (0 = GL_POINTS ... 9 = GL_POLYGON).
     positions : (N, 4) float64, object space.
-    normals : (N, 3) float64
-    colors : (N, 4) float64
+    normals : (N, 3) or (1, 3) float64, one row meaning the same for every vertex.
+    colors : (N, 4) or (1, 4) float64, likewise.
     material_index : (N,) int32, rows of ``Lighting.materials``.
     elements : (n,) int32 or None
         Vertex indices in primitive order; None means 0..N-1.
@@ -55,17 +56,22 @@ class DrawCall:
     texcoords: list = field(default_factory=list)
 
 
+@njit(cache=True, parallel=True)
+def _window_kernel(p_clip, vx, vy, vw, vh, n, f, win):
+    for i in prange(p_clip.shape[0]):
+        w = p_clip[i, 3]
+        inv_w = 1.0 / w if w != 0.0 else 0.0
+        win[i, 0] = (p_clip[i, 0] * inv_w + 1.0) * (0.5 * vw) + vx
+        win[i, 1] = (p_clip[i, 1] * inv_w + 1.0) * (0.5 * vh) + vy
+        win[i, 2] = p_clip[i, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f)
+        win[i, 3] = inv_w
+
+
 def window_coordinates(p_clip, viewport, depth_range):
     """Perspective division and the viewport transform: ``(N, 4)`` = x_w, y_w, z_w, 1 / w_clip."""
-    x, y, w, h = viewport
-    n, f = depth_range
     win = np.empty((len(p_clip), 4))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv_w = np.where(p_clip[:, 3] != 0, 1.0 / p_clip[:, 3], 0.0)
-    win[:, 0] = (p_clip[:, 0] * inv_w + 1.0) * (0.5 * w) + x
-    win[:, 1] = (p_clip[:, 1] * inv_w + 1.0) * (0.5 * h) + y
-    win[:, 2] = p_clip[:, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f)
-    win[:, 3] = inv_w
+    x, y, w, h = viewport
+    _window_kernel(p_clip, float(x), float(y), float(w), float(h), float(depth_range[0]), float(depth_range[1]), win)
     return win
 
 
@@ -77,8 +83,8 @@ def _facing(win, tris, front_ccw):
     return (ccw if front_ccw else ~ccw).astype(np.uint8)
 
 
-def _edges_of(tris, eflags, prov):
-    """Boundary edges of triangles as segments, for GL_LINE polygon mode."""
+def _edges_of(tris, eflags):
+    """Boundary edges of triangles as segments, and the triangle each came from, in order."""
     segs, src = [], []
     for k in range(3):
         sel = np.flatnonzero(eflags & (1 << k))
@@ -99,64 +105,65 @@ def draw(fb, call, geometry, lighting, raster):
     geometry : Geometry
     lighting : Lighting
     raster : RasterState
-        Its ``clip_rect`` must already be viewport-independent (scissor ∩ buffer).
+        Its ``clip_rect`` is the pixel rectangle the draw may touch (viewport ∩ scissor ∩ buffer).
     """
-    p_eye, p_clip, var = run_vertex_stage(
+    p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
         normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=len(call.texcoords))
     for u, tc in enumerate(call.texcoords):
-        var[:, V_TEX + 4 * u:V_TEX + 4 * u + 4] = tc
+        var[:, tex_column + 4 * u:tex_column + 4 * u + 4] = tc
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
     prims, prov, eflags = assembly.assemble(call.mode, elements)
     if len(prims) == 0:
         return
     kind = assembly.kind_of(call.mode)
-    vw, vh = geometry.viewport[2], geometry.viewport[3]
-    dist = clipping.plane_distances(p_clip, p_eye, geometry.user_planes, (vw, vh))
+    planes, vsize = geometry.user_planes, (geometry.viewport[2], geometry.viewport[3])
+    raster.var_tex = tex_column
+    raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
     istate, fstate = raster.pack()
     if kind == assembly.KIND_POINTS:
-        pts = clipping.clip_points(dist, prims)
+        pts = clipping.clip_points(p_clip, p_eye, prims, planes)
         win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
         rasterizer.rasterize_points(fb, win, var, pts, istate, fstate)
         return
     if kind == assembly.KIND_LINES:
         facing = np.ones(len(prims), np.uint8)
-        p_clip, var, segs, prov, facing = clipping.clip_lines(p_clip, var, dist, prims, prov, facing)
+        p_clip, var, segs, prov, facing = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
         win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
         rasterizer.rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate)
         return
-    p_clip, var, tris, prov, eflags = clipping.clip_triangles(p_clip, var, dist, prims, prov, eflags)
+    p_clip, var, tris, prov, eflags = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes, vsize)
     if len(tris) == 0:
         return
     win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
-    facing = _facing(win, tris, geometry.front_ccw)
-    if geometry.cull:
-        keep = np.ones(len(tris), bool)
-        if geometry.cull & CULL_FRONT:
-            keep &= facing == 0
-        if geometry.cull & CULL_BACK:
-            keep &= facing == 1
-        tris, prov, eflags, facing = tris[keep], prov[keep], eflags[keep], facing[keep]
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
-        rasterizer.rasterize_triangles(fb, win, var, tris, prov, facing, istate, fstate)
+        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate)
         return
-    # Polygon modes: each triangle drawn as its face's mode says, in submission order per mode
+    # Polygon modes: cull, then draw each triangle as its face's mode says
+    facing = _facing(win, tris, geometry.front_ccw)
+    keep = np.ones(len(tris), bool)
+    if geometry.cull & CULL_FRONT:
+        keep &= facing == 0
+    if geometry.cull & CULL_BACK:
+        keep &= facing == 1
+    tris, prov, eflags, facing = tris[keep], prov[keep], eflags[keep], facing[keep]
     face_mode = np.where(facing == 1, mode_front, mode_back)
     for mode in (FILL, LINE, POINT):
         sel = face_mode == mode
         if not sel.any():
             continue
         if mode == FILL:
-            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], facing[sel], istate, fstate)
+            istate_fill = istate.copy()
+            istate_fill[I_CULL] = 0
+            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate)
         elif mode == LINE:
-            segs, src = _edges_of(tris[sel], eflags[sel], prov[sel])
+            segs, src = _edges_of(tris[sel], eflags[sel])
             rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate)
         else:
             t = tris[sel]
             flags = eflags[sel]
-            # GL draws a polygon's vertices that start a boundary edge
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
             # a vertex shared by several polygons is drawn once; points take the front colour
             rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate)

@@ -21,7 +21,7 @@ from numba import njit, prange, get_num_threads
 from .fragment import process_fragment
 from .state import (
     I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
-    I_DEPTH_TEST, I_DEPTH_FUNC, I_STENCIL_TEST, I_OFFSET_FILL, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
 from .fragment import compare
@@ -30,6 +30,7 @@ SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
 HALF = SUBPIXEL // 2
 BAND_HEIGHT = 16
+CHUNKS_PER_THREAD = 2   # interleaved band sets per thread; more balances uneven scenes
 
 
 @njit(cache=True, inline="always")
@@ -38,37 +39,74 @@ def _snap(v):
 
 
 @njit(cache=True, parallel=True)
-def _row_bounds(win, tris, cy0, cy1, out):
-    """Per triangle, the first and last pixel row its bounding box covers (empty: first > last)."""
+def _snap_vertices(win, fix):
+    """Window x, y on the 1/256-pixel grid, as int64 (guard-band clipping keeps them small)."""
+    for i in prange(win.shape[0]):
+        fix[i, 0] = _snap(win[i, 0])
+        fix[i, 1] = _snap(win[i, 1])
+
+
+@njit(cache=True, parallel=True)
+def _setup_bands(fix, tris, ist, band_h, out):
+    """Per triangle, the first and last band its pixel rows touch, or -1 when it draws
+    nothing (zero area on the 1/256 grid, culled, or outside the clip rectangle)."""
+    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
+    cull, front_ccw = ist[I_CULL], ist[I_FRONT_CCW] != 0
     for t in prange(tris.shape[0]):
-        y0 = _snap(win[tris[t, 0], 1])
-        y1 = _snap(win[tris[t, 1], 1])
-        y2 = _snap(win[tris[t, 2], 1])
-        lo = (min(y0, min(y1, y2)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS
-        hi = (max(y0, max(y1, y2)) - HALF) >> SUBPIXEL_BITS
-        out[t, 0] = max(lo, cy0)
-        out[t, 1] = min(hi, cy1 - 1)
-
-
-@njit(cache=True, inline="always")
-def _load_colors(var, v, col, spec_col, rgba, spec, sep):
-    for k in range(4):
-        rgba[k] = var[v, col + k]
-    if sep:
-        for k in range(3):
-            spec[k] = var[v, spec_col + k]
+        a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
+        xa, ya, xb, yb, xc, yc = fix[a, 0], fix[a, 1], fix[b, 0], fix[b, 1], fix[c, 0], fix[c, 1]
+        area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        front = (area > 0) == front_ccw
+        lo = max((min(ya, min(yb, yc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, cy0)
+        hi = min((max(ya, max(yb, yc)) - HALF) >> SUBPIXEL_BITS, cy1 - 1)
+        if area == 0 or lo > hi or (cull & 1 and front) or (cull & 2 and not front):
+            out[t, 0] = -1
+            out[t, 1] = -2
+        else:
+            out[t, 0] = (lo - cy0) // band_h
+            out[t, 1] = (hi - cy0) // band_h
 
 
 @njit(cache=True)
-def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
-                     color, depth, stencil, rgba, spec, dst):
+def _bin(bands, nbands):
+    """Counting sort of triangle indices into bands, keeping submission order in each."""
+    start = np.zeros(nbands + 1, np.int64)
+    for t in range(bands.shape[0]):
+        for b in range(bands[t, 0], bands[t, 1] + 1):
+            start[b + 1] += 1
+    for b in range(nbands):
+        start[b + 1] += start[b]
+    fill = start[:-1].copy()
+    items = np.empty(start[nbands], np.int32)
+    for t in range(bands.shape[0]):
+        for b in range(bands[t, 0], bands[t, 1] + 1):
+            items[fill[b]] = t
+            fill[b] += 1
+    return start, items
+
+
+@njit(cache=True, inline="always")
+def _rgba(var, v, col):
+    return var[v, col], var[v, col + 1], var[v, col + 2], var[v, col + 3]
+
+
+@njit(cache=True, inline="always")
+def _rgba3(var, a, b, c, pa, pb, pc, col):
+    """Perspective-weighted RGBA from three vertices."""
+    return (pa * var[a, col] + pb * var[b, col] + pc * var[c, col],
+            pa * var[a, col + 1] + pb * var[b, col + 1] + pc * var[c, col + 1],
+            pa * var[a, col + 2] + pb * var[b, col + 2] + pc * var[c, col + 2],
+            pa * var[a, col + 3] + pb * var[b, col + 3] + pc * var[c, col + 3])
+
+
+@njit(cache=True)
+def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil):
     a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
-    xa, ya = _snap(win[a, 0]), _snap(win[a, 1])
-    xb, yb = _snap(win[b, 0]), _snap(win[b, 1])
-    xc, yc = _snap(win[c, 0]), _snap(win[c, 1])
+    xa, ya, xb, yb, xc, yc = fix[a, 0], fix[a, 1], fix[b, 0], fix[b, 1], fix[c, 0], fix[c, 1]
     area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
     if area == 0:
         return
+    front = (area > 0) == (ist[I_FRONT_CCW] != 0)
     if area < 0:  # make it counter-clockwise so every edge function is >= 0 inside
         b, c = c, b
         xb, yb, xc, yc = xc, yc, xb, yb
@@ -101,7 +139,7 @@ def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
     wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
     z_offset = 0.0
     if ist[I_OFFSET_FILL]:
-        # Polygon offset: factor * max |dz/dx|, |dz/dy| + units * r
+        # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r
         fx_ab, fy_ab = win[b, 0] - win[a, 0], win[b, 1] - win[a, 1]
         fx_ac, fy_ac = win[c, 0] - win[a, 0], win[c, 1] - win[a, 1]
         fa = fx_ab * fy_ac - fx_ac * fy_ab
@@ -111,17 +149,15 @@ def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
             z_offset = fst[F_OFFSET_FACTOR] * max(abs(dzdx), abs(dzdy))
         z_offset += fst[F_OFFSET_UNITS] * DEPTH_MRD
 
-    back = ist[I_TWO_SIDED] != 0 and facing[t] == 0
+    back = ist[I_TWO_SIDED] != 0 and not front
     col = V_BACK if back else V_FRONT
     spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
     sep = ist[I_SEPARATE_SPECULAR] != 0
     flat = ist[I_FLAT] != 0
     early_z = ist[I_DEPTH_TEST] != 0 and ist[I_STENCIL_TEST] == 0
     depth_func = ist[I_DEPTH_FUNC]
-    if not sep:
-        spec[0] = spec[1] = spec[2] = 0.0
-    if flat:
-        pv = prov[t]
+    pv = prov[t]
+    sr = sg = sb = 0.0
 
     for y in range(y0, y1 + 1):
         ea = ea_row + bias_a
@@ -133,26 +169,21 @@ def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
                 lb = (eb - bias_b) * inv_area
                 lc = (ec - bias_c) * inv_area
                 z = la * za + lb * zb + lc * zc + z_offset
-                if early_z and not compare(depth_func, np.float32(min(max(z, 0.0), 1.0)), depth[y, x]):
-                    pass
-                else:
+                if not (early_z and not compare(depth_func, np.float32(min(max(z, 0.0), 1.0)), depth[y, x])):
                     # Perspective-correct barycentrics
                     pa, pb, pc = la * wa, lb * wb, lc * wc
                     s = 1.0 / (pa + pb + pc)
-                    pa *= s
-                    pb *= s
-                    pc *= s
+                    pa, pb, pc = pa * s, pb * s, pc * s
                     if flat:
-                        _load_colors(var, pv, col, spec_col, rgba, spec, sep)
-                    else:
-                        for k in range(4):
-                            rgba[k] = pa * var[a, col + k] + pb * var[b, col + k] + pc * var[c, col + k]
+                        r, g, bl, al = _rgba(var, pv, col)
                         if sep:
-                            for k in range(3):
-                                spec[k] = (pa * var[a, spec_col + k] + pb * var[b, spec_col + k]
-                                           + pc * var[c, spec_col + k])
+                            sr, sg, sb, _ = _rgba(var, pv, spec_col)
+                    else:
+                        r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
+                        if sep:
+                            sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
                     fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
-                    process_fragment(x, y, z, rgba, spec, fog_c, ist, fst, color, depth, stencil, dst)
+                    process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
             ea += step_xa
             eb += step_xb
             ec += step_xc
@@ -162,21 +193,15 @@ def _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
 
 
 @njit(cache=True, parallel=True)
-def _raster_triangles(win, var, tris, prov, facing, rows, ist, fst, color, depth, stencil, nthreads):
+def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h):
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
-    nbands = (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT
-    n = tris.shape[0]
-    for th in prange(nthreads):
-        rgba = np.empty(4)
-        spec = np.zeros(3)
-        dst = np.empty(4)
-        for band in range(th, nbands, nthreads):
-            ylo = cy0 + band * BAND_HEIGHT
-            yhi = min(ylo + BAND_HEIGHT, cy1)
-            for t in range(n):
-                if rows[t, 0] < yhi and rows[t, 1] >= ylo and rows[t, 0] <= rows[t, 1]:
-                    _raster_triangle(t, win, var, tris, prov, facing, ist, fst, ylo, yhi,
-                                     color, depth, stencil, rgba, spec, dst)
+    nbands = start.shape[0] - 1
+    for chunk in prange(nchunks):
+        for band in range(chunk, nbands, nchunks):
+            ylo = cy0 + band * band_h
+            yhi = min(ylo + band_h, cy1)
+            for j in range(start[band], start[band + 1]):
+                _raster_triangle(items[j], win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil)
 
 
 @njit(cache=True)
@@ -186,14 +211,11 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
     Along the major axis a pixel is drawn when its centre lies in [start, end): the
     half-open rule that makes connected strips draw each shared endpoint once.
     """
-    rgba = np.empty(4)
-    frag = np.empty(4)
-    spec = np.zeros(3)
-    dst = np.empty(4)
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     width = max(1.0, math.floor(fst[F_LINE_WIDTH] + 0.5))
     sep = ist[I_SEPARATE_SPECULAR] != 0
     flat = ist[I_FLAT] != 0
+    sr = sg = sb = 0.0
     for s in range(segs.shape[0]):
         a, b = segs[s, 0], segs[s, 1]
         ax, ay, bx, by = win[a, 0], win[a, 1], win[b, 0], win[b, 1]
@@ -220,45 +242,43 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
             q = pb / (pa + pb)
             z = (1.0 - t) * win[a, 2] + t * win[b, 2]
             if flat:
-                _load_colors(var, prov[s], col, spec_col, rgba, spec, sep)
-            else:
-                for k in range(4):
-                    rgba[k] = (1.0 - q) * var[a, col + k] + q * var[b, col + k]
+                r, g, bl, al = _rgba(var, prov[s], col)
                 if sep:
-                    for k in range(3):
-                        spec[k] = (1.0 - q) * var[a, spec_col + k] + q * var[b, spec_col + k]
+                    sr, sg, sb, _ = _rgba(var, prov[s], spec_col)
+            else:
+                r, g, bl, al = _rgba3(var, a, b, b, 1.0 - q, q, 0.0, col)
+                if sep:
+                    sr, sg, sb, _ = _rgba3(var, a, b, b, 1.0 - q, q, 0.0, spec_col)
             fog_c = (1.0 - q) * var[a, V_FOG] + q * var[b, V_FOG]
             for j in range(j0, j0 + int(width)):
                 x, y = (i, j) if x_major else (j, i)
                 if cx0 <= x < cx1 and cy0 <= y < cy1:
-                    frag[:] = rgba
-                    process_fragment(x, y, z, frag, spec, fog_c, ist, fst, color, depth, stencil, dst)
+                    process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
 
 
 @njit(cache=True)
 def _raster_points(win, var, points, ist, fst, color, depth, stencil):
     """Aliased square points: the pixels whose centres lie in [x - s/2, x + s/2)²."""
-    rgba = np.empty(4)
-    frag = np.empty(4)
-    spec = np.zeros(3)
-    dst = np.empty(4)
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     size = max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5))
     sep = ist[I_SEPARATE_SPECULAR] != 0
+    sr = sg = sb = 0.0
     for p in range(points.shape[0]):
         v = points[p]
         px, py = win[v, 0], win[v, 1]
-        _load_colors(var, v, V_FRONT, V_FRONT_SPEC, rgba, spec, sep)
+        r, g, b, a = _rgba(var, v, V_FRONT)
+        if sep:
+            sr, sg, sb, _ = _rgba(var, v, V_FRONT_SPEC)
         i0 = math.ceil(px - size * 0.5 - 0.5)
         j0 = math.ceil(py - size * 0.5 - 0.5)
         for j in range(max(j0, cy0), min(j0 + int(size), cy1)):
             for i in range(max(i0, cx0), min(i0 + int(size), cx1)):
-                frag[:] = rgba
-                process_fragment(i, j, win[v, 2], frag, spec, var[v, V_FOG], ist, fst, color, depth, stencil, dst)
+                process_fragment(i, j, win[v, 2], r, g, b, a, sr, sg, sb, var[v, V_FOG], ist, fst,
+                                 color, depth, stencil)
 
 
-def rasterize_triangles(fb, win, var, tris, prov, facing, istate, fstate):
-    """Scan-convert filled triangles into ``fb``.
+def rasterize_triangles(fb, win, var, tris, prov, istate, fstate):
+    """Scan-convert filled triangles into ``fb``, culling by ``istate[I_CULL]``.
 
     Parameters
     ----------
@@ -268,19 +288,23 @@ def rasterize_triangles(fb, win, var, tris, prov, facing, istate, fstate):
     var : (N, K) float64
         Varyings per vertex.
     tris : (T, 3) int32
-        Vertex indices, any winding.
+        Vertex indices, any winding; the sign of the window-space area gives the facing.
     prov : (T,) int32
         Provoking vertex of each triangle (flat shading).
-    facing : (T,) uint8
-        1 where the triangle is front-facing (selects the two-sided colour).
     istate, fstate : packed state from :meth:`RasterState.pack`.
     """
     if len(tris) == 0:
         return
-    rows = np.empty((len(tris), 2), np.int64)
-    _row_bounds(win, tris, istate[I_CLIP_Y0], istate[I_CLIP_Y1], rows)
-    _raster_triangles(win, var, tris, prov, facing, rows, istate, fstate,
-                      fb.color, fb.depth, fb.stencil, get_num_threads())
+    cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
+    if cy1 <= cy0 or istate[I_CLIP_X1] <= istate[I_CLIP_X0]:
+        return
+    fix = np.empty((len(win), 2), np.int64)
+    _snap_vertices(win, fix)
+    bands = np.empty((len(tris), 2), np.int32)
+    _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
+    start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT)
+    _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
+                      fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT)
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate):

@@ -5,7 +5,7 @@ is packed into an int64 array (``ISTATE``) and a float64 array (``FSTATE``); the
 names below are the slots. :class:`RasterState` is the Python-side view that the
 front ends fill in; :meth:`RasterState.pack` makes the arrays.
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -38,7 +38,10 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
  I_SEPARATE_SPECULAR,                                 # varyings carry a secondary colour
  I_OFFSET_FILL, I_OFFSET_LINE, I_OFFSET_POINT,
- I_COUNT) = range(33)
+ I_CULL,                                              # bit 0 cull front faces, bit 1 back faces
+ I_FRONT_CCW,
+ I_VAR_TEX,                                           # first varying column of texture unit 0
+ I_COUNT) = range(36)
 
 # Float slots.
 (F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
@@ -48,14 +51,23 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  F_POINT_SIZE, F_LINE_WIDTH,
  F_COUNT) = range(17)
 
-# Varying columns: every vertex carries these after the vertex stage.
+# Varying columns that every vertex carries after the vertex stage. The short layout
+# (V_SHORT columns) has the front colour and the fog distance; the long one (V_LONG)
+# adds the back colour and the secondary colours, for two-sided lighting or separate
+# specular. Texture coordinates follow, 4 per unit, from column ISTATE[I_VAR_TEX].
 V_FRONT = 0          # front primary colour, RGBA
-V_BACK = 4           # back primary colour (two-sided lighting), RGBA
-V_FRONT_SPEC = 8     # front secondary colour, RGB + unused
-V_BACK_SPEC = 12     # back secondary colour
-V_FOG = 16           # fog distance |z_eye|
-V_TEX = 17           # texture coordinates, 4 per unit
-V_BASE = V_TEX       # varyings without texture coordinates
+V_FOG = 4            # fog distance |z_eye|
+V_BACK = 5           # back primary colour (two-sided lighting), RGBA
+V_FRONT_SPEC = 9     # front secondary colour, RGB + unused
+V_BACK_SPEC = 13     # back secondary colour
+V_SHORT = 5
+V_LONG = 17
+
+
+def varying_width(long_layout, n_tex):
+    """Columns of the varyings array, and the first texture-coordinate column."""
+    base = V_LONG if long_layout else V_SHORT
+    return base + 4 * n_tex, base
 
 # Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r).
 DEPTH_MRD = 1.0 / (1 << 24)
@@ -99,7 +111,9 @@ class RasterState:
     offset_units: float = 0.0
     point_size: float = 1.0
     line_width: float = 1.0
-    extra: dict = field(default_factory=dict)
+    cull: int = 0
+    front_ccw: bool = True
+    var_tex: int = V_SHORT
 
     def pack(self):
         """Return ``(istate int64[I_COUNT], fstate float64[F_COUNT])`` for the kernels."""
@@ -119,6 +133,7 @@ class RasterState:
         i[I_STENCIL_VALUE_MASK], i[I_STENCIL_WRITE_MASK] = self.stencil_value_mask, self.stencil_write_mask
         i[I_STENCIL_FAIL:I_STENCIL_ZPASS + 1] = self.stencil_ops
         i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
+        i[I_CULL], i[I_FRONT_CCW], i[I_VAR_TEX] = self.cull, self.front_ccw, self.var_tex
         f[F_FOG_R:F_FOG_A + 1] = self.fog_color
         f[F_FOG_START], f[F_FOG_END], f[F_FOG_DENSITY] = self.fog_start, self.fog_end, self.fog_density
         f[F_ALPHA_REF] = self.alpha_ref

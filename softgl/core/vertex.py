@@ -9,10 +9,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, MATERIAL_SIZE
-from .state import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, V_TEX
-
-NORMALS_AS_IS, NORMALS_NORMALIZE = 0, 1
+from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, LIGHT_SIZE
+from .state import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, V_LONG, varying_width
 
 
 @dataclass
@@ -29,7 +27,7 @@ class Lighting:
     color_material : int, a ``CM_*`` mode; ``color_material_faces`` bit 0 front, bit 1 back.
     """
     enabled: bool = False
-    lights: np.ndarray = field(default_factory=lambda: np.zeros((0, 24)))
+    lights: np.ndarray = field(default_factory=lambda: np.zeros((0, LIGHT_SIZE)))
     materials: np.ndarray = field(default_factory=lambda: np.stack([DEFAULT_MATERIAL, DEFAULT_MATERIAL])[None])
     scene_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
     local_viewer: bool = False
@@ -38,57 +36,66 @@ class Lighting:
     color_material: int = CM_OFF
     color_material_faces: int = 3
 
+    @property
+    def long_varyings(self):
+        """Whether vertices need the back and secondary colour columns."""
+        return self.enabled and (self.two_sided or self.separate_specular)
+
 
 @njit(cache=True, parallel=True)
 def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, clip_from_eye,
                    normal_matrix, normalize, lit, lights, scene_ambient, cm_mode, cm_faces,
                    local_viewer, two_sided, separate, p_eye, p_clip, var):
     n = p_obj.shape[0]
+    has_w = p_obj.shape[1] == 4
+    normal_step = 1 if n_obj.shape[0] > 1 else 0   # one row: every vertex has it
+    color_step = 1 if colors.shape[0] > 1 else 0
+    long_layout = var.shape[1] >= V_LONG
     for i in prange(n):
         # Object -> eye -> clip
+        pw = p_obj[i, 3] if has_w else 1.0
         for r in range(4):
             p_eye[i, r] = (eye_from_object[r, 0] * p_obj[i, 0] + eye_from_object[r, 1] * p_obj[i, 1]
-                           + eye_from_object[r, 2] * p_obj[i, 2] + eye_from_object[r, 3] * p_obj[i, 3])
+                           + eye_from_object[r, 2] * p_obj[i, 2] + eye_from_object[r, 3] * pw)
         for r in range(4):
             p_clip[i, r] = (clip_from_eye[r, 0] * p_eye[i, 0] + clip_from_eye[r, 1] * p_eye[i, 1]
                             + clip_from_eye[r, 2] * p_eye[i, 2] + clip_from_eye[r, 3] * p_eye[i, 3])
         var[i, V_FOG] = abs(p_eye[i, 2])
+        ci = i * color_step
         if not lit:
             for k in range(4):
-                c = min(max(colors[i, k], 0.0), 1.0)
+                c = min(max(colors[ci, k], 0.0), 1.0)
                 var[i, V_FRONT + k] = c
-                var[i, V_BACK + k] = c
-            for k in range(4):
-                var[i, V_FRONT_SPEC + k] = 0.0
-                var[i, V_BACK_SPEC + k] = 0.0
+                if long_layout:
+                    var[i, V_BACK + k] = c
+                    var[i, V_FRONT_SPEC + k] = 0.0
+                    var[i, V_BACK_SPEC + k] = 0.0
             continue
-        nx = normal_matrix[0, 0] * n_obj[i, 0] + normal_matrix[0, 1] * n_obj[i, 1] + normal_matrix[0, 2] * n_obj[i, 2]
-        ny = normal_matrix[1, 0] * n_obj[i, 0] + normal_matrix[1, 1] * n_obj[i, 1] + normal_matrix[1, 2] * n_obj[i, 2]
-        nz = normal_matrix[2, 0] * n_obj[i, 0] + normal_matrix[2, 1] * n_obj[i, 1] + normal_matrix[2, 2] * n_obj[i, 2]
+        ni = i * normal_step
+        nx = normal_matrix[0, 0] * n_obj[ni, 0] + normal_matrix[0, 1] * n_obj[ni, 1] + normal_matrix[0, 2] * n_obj[ni, 2]
+        ny = normal_matrix[1, 0] * n_obj[ni, 0] + normal_matrix[1, 1] * n_obj[ni, 1] + normal_matrix[1, 2] * n_obj[ni, 2]
+        nz = normal_matrix[2, 0] * n_obj[ni, 0] + normal_matrix[2, 1] * n_obj[ni, 1] + normal_matrix[2, 2] * n_obj[ni, 2]
         if normalize:
             ln = np.sqrt(nx * nx + ny * ny + nz * nz)
             if ln > 0.0:
                 nx, ny, nz = nx / ln, ny / ln, nz / ln
         w = p_eye[i, 3]
         vx, vy, vz = (p_eye[i, 0] / w, p_eye[i, 1] / w, p_eye[i, 2] / w) if w != 0.0 else (0.0, 0.0, 0.0)
-        mat = np.empty(materials.shape[2])
-        faces = 2 if two_sided else 1
-        for face in range(faces):
-            sgn = 1.0 if face == 0 else -1.0
-            mat[:] = materials[mat_idx[i], face]
-            cm = cm_mode if (cm_faces >> face) & 1 else CM_OFF
-            out = var[i, V_FRONT:V_FRONT + 4] if face == 0 else var[i, V_BACK:V_BACK + 4]
-            out_spec = var[i, V_FRONT_SPEC:V_FRONT_SPEC + 4] if face == 0 else var[i, V_BACK_SPEC:V_BACK_SPEC + 4]
-            light_vertex(vx, vy, vz, sgn * nx, sgn * ny, sgn * nz, mat, colors[i], cm, lights,
-                         scene_ambient, local_viewer, out, out_spec, separate)
-        if not two_sided:
-            for k in range(4):
-                var[i, V_BACK + k] = var[i, V_FRONT + k]
-                var[i, V_BACK_SPEC + k] = var[i, V_FRONT_SPEC + k]
-        if not separate:
-            for k in range(4):
-                var[i, V_FRONT_SPEC + k] = 0.0
-                var[i, V_BACK_SPEC + k] = 0.0
+        m = mat_idx[i]
+        r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, nx, ny, nz, materials[m, 0], colors[ci],
+                                              cm_mode if cm_faces & 1 else CM_OFF, lights, scene_ambient,
+                                              local_viewer, separate)
+        var[i, V_FRONT], var[i, V_FRONT + 1], var[i, V_FRONT + 2], var[i, V_FRONT + 3] = r, g, b, a
+        if long_layout:
+            var[i, V_FRONT_SPEC], var[i, V_FRONT_SPEC + 1], var[i, V_FRONT_SPEC + 2] = sr, sg, sb
+            var[i, V_FRONT_SPEC + 3] = 0.0
+            if two_sided:
+                r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, -nx, -ny, -nz, materials[m, 1], colors[ci],
+                                                      cm_mode if cm_faces & 2 else CM_OFF, lights, scene_ambient,
+                                                      local_viewer, separate)
+            var[i, V_BACK], var[i, V_BACK + 1], var[i, V_BACK + 2], var[i, V_BACK + 3] = r, g, b, a
+            var[i, V_BACK_SPEC], var[i, V_BACK_SPEC + 1], var[i, V_BACK_SPEC + 2] = sr, sg, sb
+            var[i, V_BACK_SPEC + 3] = 0.0
 
 
 def normal_matrix(eye_from_object, rescale=False):
@@ -116,9 +123,10 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
 
     Parameters
     ----------
-    p_object : (N, 4) float64
-    normals : (N, 3) float64
-    colors : (N, 4) float64
+    p_object : (N, 3) or (N, 4) float32 or float64
+    normals : (N, 3) or (1, 3) float32 or float64
+        One row means every vertex has that normal.
+    colors : (N, 4) or (1, 4) float64
         Vertex colours (glColor), used unlit or through glColorMaterial.
     material_index : (N,) int32
         Row of ``lighting.materials`` per vertex.
@@ -133,12 +141,14 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     Returns
     -------
     p_eye, p_clip : (N, 4) float64
-    var : (N, V_TEX + 4 * n_tex) float64
+    var : (N, K) float64, K from :func:`softgl.core.state.varying_width`
+    tex_column : int, the first texture-coordinate column of ``var``
     """
     n = len(p_object)
+    width, tex_column = varying_width(lighting.long_varyings, n_tex)
     p_eye = np.empty((n, 4))
     p_clip = np.empty((n, 4))
-    var = np.zeros((n, V_TEX + 4 * n_tex))
+    var = np.empty((n, width))
     nm = normal_matrix(eye_from_object, rescale and not normalize)
     _vertex_kernel(p_object, normals, colors, material_index, lighting.materials,
                    np.ascontiguousarray(eye_from_object, np.float64), np.ascontiguousarray(clip_from_eye, np.float64),
@@ -146,4 +156,4 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,
                    lighting.color_material_faces, lighting.local_viewer, lighting.two_sided,
                    lighting.separate_specular, p_eye, p_clip, var)
-    return p_eye, p_clip, var
+    return p_eye, p_clip, var, tex_column

@@ -347,12 +347,13 @@ def _read_array(c, key, count_needed):
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
     out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (step * dtype.itemsize, dtype.itemsize))
-    out = out.astype(np.float64)
     if key == "color" and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
-        out = out / float(np.iinfo(dtype).max)
-    elif key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):
-        out = (2 * out + 1) / float(2 ** (8 * dtype.itemsize) - 1)
-    return out
+        return out / float(np.iinfo(dtype).max)
+    if key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):
+        return (2 * out.astype(np.float64) + 1) / float(2 ** (8 * dtype.itemsize) - 1)
+    if dtype in (np.float32, np.float64) and out.flags.c_contiguous:
+        return out   # the core reads float32 and float64 arrays as they are
+    return np.ascontiguousarray(out, np.float64)
 
 
 def _expand(rows, width, fill):
@@ -369,16 +370,16 @@ def _gather_arrays(c, n):
     pos = _read_array(c, "vertex", n)
     if pos is None:
         return None
-    pos = _expand(pos, 4, (0.0, 0.0, 0.0, 1.0))
+    if pos.shape[1] == 2:
+        pos = _expand(pos, 3, (0.0, 0.0, 0.0))
+    # a disabled array gives every vertex the current value: one row, broadcast by the core
     nrm = _read_array(c, "normal", n)
-    nrm = np.tile(np.asarray(c.normal, np.float64), (n, 1)) if nrm is None else nrm
+    nrm = np.array([c.normal], np.float64) if nrm is None else nrm
     col = _read_array(c, "color", n)
-    col = np.tile(np.asarray(c.color, np.float64), (n, 1)) if col is None else _expand(col, 4, (0, 0, 0, 1.0))
+    col = np.array([c.color], np.float64) if col is None else _expand(col, 4, (0, 0, 0, 1.0))
     tex = []
     for u in range(MAX_TEXTURE_UNITS):
         t = _read_array(c, ("texcoord", u), n)
-        if t is None and u == 0:
-            t = np.tile(np.asarray(c.texcoord[0], np.float64), (n, 1))
         if t is not None:
             tex.append(_expand(t, 4, (0.0, 0.0, 0.0, 1.0)))
     return pos, nrm, col, tex
@@ -393,7 +394,8 @@ def _arrays_draw(c, mode, n, elements, first=0):
         return  # no vertex array enabled: nothing is drawn
     pos, nrm, col, tex = arrays
     if elements is None and first:
-        pos, nrm, col, tex = pos[first:], nrm[first:], col[first:], [t[first:] for t in tex]
+        pos, tex = pos[first:], [t[first:] for t in tex]
+        nrm, col = (a if len(a) == 1 else a[first:] for a in (nrm, col))
     if c.compiling is not None:
         # display lists keep the vertex data as it is now, not a reference to the client array
         c.compiling.append((_replay_draw, (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
@@ -441,7 +443,11 @@ def glDrawElements(c, mode, count, type, indices):
             idx = idx.astype(dtype)
     if len(idx) < count:
         raise ValueError(f"glDrawElements: {len(idx)} indices given, count is {count}")
-    idx = idx[:count].astype(np.int32)
+    idx = idx[:count]
+    # indices >= 2**31 cannot address a client array anyway; reinterpret without a copy
+    idx = idx.view(np.int32) if idx.dtype == np.uint32 and idx.flags.c_contiguous else idx.astype(np.int32)
+    if idx.min() < 0:
+        raise ValueError("glDrawElements: an index is 2**31 or larger")
     _arrays_draw(c, mode, int(idx.max()) + 1, idx)
 
 
