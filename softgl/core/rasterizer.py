@@ -18,10 +18,10 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
-from .fragment import process_fragment
+from .fragment import process_fragment, to_unorm8
 from .state import (
     I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
-    I_DEPTH_TEST, I_DEPTH_FUNC, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
 from .fragment import compare
@@ -158,6 +158,9 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
     depth_func = ist[I_DEPTH_FUNC]
     pv = prov[t]
     sr = sg = sb = 0.0
+    # With no fog, alpha, stencil, blending or masks the fragment stage is a depth and colour store
+    simple = (early_z and ist[I_DEPTH_WRITE] != 0 and ist[I_FOG] == 0 and ist[I_ALPHA_TEST] == 0
+              and ist[I_BLEND] == 0 and ist[I_COLOR_MASK] == 15 and not sep)
 
     for y in range(y0, y1 + 1):
         ea = ea_row + bias_a
@@ -182,8 +185,15 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                         r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
                         if sep:
                             sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
-                    fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
-                    process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+                    if simple:
+                        depth[y, x] = np.float32(min(max(z, 0.0), 1.0))
+                        color[y, x, 0] = to_unorm8(r)
+                        color[y, x, 1] = to_unorm8(g)
+                        color[y, x, 2] = to_unorm8(bl)
+                        color[y, x, 3] = to_unorm8(al)
+                    else:
+                        fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
+                        process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
             ea += step_xa
             eb += step_xb
             ec += step_xc
