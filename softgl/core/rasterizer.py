@@ -268,9 +268,10 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
 
 @njit(cache=True)
 def _raster_points(win, var, points, ist, fst, color, depth, stencil):
-    """Aliased square points: the pixels whose centres lie in [x - s/2, x + s/2)²."""
+    """Aliased square points (GL 2.1 section 3.4): a size x size block of pixels centred on
+    the pixel holding the vertex for odd sizes, on the nearest pixel corner for even sizes."""
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
-    size = max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5))
+    size = int(max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5)))
     sep = ist[I_SEPARATE_SPECULAR] != 0
     sr = sg = sb = 0.0
     for p in range(points.shape[0]):
@@ -279,10 +280,14 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil):
         r, g, b, a = _rgba(var, v, V_FRONT)
         if sep:
             sr, sg, sb, _ = _rgba(var, v, V_FRONT_SPEC)
-        i0 = math.ceil(px - size * 0.5 - 0.5)
-        j0 = math.ceil(py - size * 0.5 - 0.5)
-        for j in range(max(j0, cy0), min(j0 + int(size), cy1)):
-            for i in range(max(i0, cx0), min(i0 + int(size), cx1)):
+        if size % 2:
+            i0 = int(math.floor(px)) - (size - 1) // 2
+            j0 = int(math.floor(py)) - (size - 1) // 2
+        else:
+            i0 = int(math.floor(px + 0.5)) - size // 2
+            j0 = int(math.floor(py + 0.5)) - size // 2
+        for j in range(max(j0, cy0), min(j0 + size, cy1)):
+            for i in range(max(i0, cx0), min(i0 + size, cx1)):
                 process_fragment(i, j, win[v, 2], r, g, b, a, sr, sg, sb, var[v, V_FOG], ist, fst,
                                  color, depth, stencil)
 

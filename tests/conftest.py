@@ -1,0 +1,104 @@
+"""Test fixtures: the Mesa llvmpipe reference (PyOpenGL + OSMesa, in this process) and image comparison.
+
+softgl never imports PyOpenGL, so both implementations live side by side here:
+PyOpenGL is pinned to OSMesa before its first import.
+"""
+import os
+import sys
+from pathlib import Path
+
+os.environ["PYOPENGL_PLATFORM"] = "osmesa"
+
+import numpy as np
+import pytest
+
+FAILURES = Path(os.environ.get("SOFTGL_TEST_OUT", Path(__file__).resolve().parent.parent / "test-failures"))
+
+
+def _load_mesa():
+    try:
+        import ctypes
+        from OpenGL import GL, osmesa
+        osmesa.OSMesaCreateContextExt  # noqa: B018 - resolves the library
+    except Exception as e:  # pragma: no cover - reported as a failure, never a skip
+        raise RuntimeError(
+            "the Mesa reference needs PyOpenGL and Debian's libosmesa6: run ./run-tests, "
+            f"which installs both ({type(e).__name__}: {e})") from e
+    return GL, osmesa, ctypes
+
+
+class Mesa:
+    """Draws a GL program on Mesa llvmpipe through OSMesa."""
+
+    def __init__(self):
+        self.GL, self.osmesa, self.ctypes = _load_mesa()
+
+    def render(self, draw, width, height):
+        GL, osmesa, ctypes = self.GL, self.osmesa, self.ctypes
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        if not ctx:
+            raise RuntimeError("OSMesaCreateContextExt failed")
+        buf = (ctypes.c_ubyte * (width * height * 4))()
+        try:
+            if not osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, width, height):
+                raise RuntimeError("OSMesaMakeCurrent failed")
+            GL.glViewport(0, 0, width, height)
+            draw(GL)
+            GL.glFinish()
+            px = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+            return np.frombuffer(bytes(px), np.uint8).reshape(height, width, 4)[::-1].copy()
+        finally:
+            osmesa.OSMesaDestroyContext(ctx)
+
+
+def render_softgl(draw, width, height):
+    from softgl import gl
+    gl.create_context(width, height)
+    gl.glViewport(0, 0, width, height)
+    draw(gl)
+    gl.glFinish()
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    return gl.read_image()
+
+
+def save_failure(name, expected, actual):
+    """Write expected / actual / difference (x8) images for a failed comparison."""
+    from PIL import Image
+    FAILURES.mkdir(parents=True, exist_ok=True)
+    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
+    Image.fromarray(expected).save(FAILURES / f"{name}.expected.png")
+    Image.fromarray(actual).save(FAILURES / f"{name}.actual.png")
+    Image.fromarray(np.clip(d * 8, 0, 255).astype(np.uint8)).save(FAILURES / f"{name}.diff.png")
+    return FAILURES / f"{name}.diff.png"
+
+
+def assert_images_match(name, expected, actual, tol=2, min_share=0.995):
+    """At least ``min_share`` of pixels within ``tol`` of 255 in every RGB channel."""
+    assert expected.shape == actual.shape, f"{name}: shape {actual.shape} != {expected.shape}"
+    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
+    share = float((d <= tol).mean())
+    if share < min_share:
+        where = save_failure(name, expected, actual)
+        pytest.fail(f"{name}: {share:.4%} of pixels within {tol}/255 (need {min_share:.1%}), "
+                    f"max difference {d.max()}; images in {where.parent}")
+    return share
+
+
+@pytest.fixture(scope="session")
+def mesa():
+    return Mesa()
+
+
+@pytest.fixture
+def compare(mesa, request):
+    """``compare(draw, w, h)``: draw on Mesa and softgl, assert they agree; returns both images."""
+    def run(draw, width=96, height=72, tol=2, min_share=0.995, name=None, allow_blank=False):
+        ref = mesa.render(draw, width, height)
+        got = render_softgl(draw, width, height)
+        # a program whose reference is one flat colour would pass whatever softgl drew, unless
+        # drawing nothing is the point (GL_NEVER); then softgl must draw nothing too
+        if not allow_blank:
+            assert len(np.unique(ref[..., :3].reshape(-1, 3), axis=0)) > 1, "the reference image is blank"
+        assert_images_match(name or request.node.name, ref, got, tol, min_share)
+        return ref, got
+    return run
