@@ -161,10 +161,11 @@ def blend(sr, sg, sb, sa, dr, dg, db, da, ist, fst):
 
 @njit(cache=True, inline="always")
 def to_unorm8(c):
-    """GL's float -> 8-bit conversion: round(clamp(c) * 255); NaN gives 0."""
+    """Float -> 8-bit as llvmpipe converts: clamp, multiply by 255 in float32, round half to
+    even (0.3 -> 76, 0.5 -> 128, 0.7 -> 178); NaN gives 0."""
     if not c > 0.0:
         return np.uint8(0)
-    return np.uint8(int(min(c, 1.0) * 255.0 + 0.5))
+    return np.uint8(int(np.rint(np.float32(min(c, 1.0)) * np.float32(255.0))))
 
 
 @njit(cache=True, inline="always")

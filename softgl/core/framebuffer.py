@@ -2,6 +2,12 @@
 import numpy as np
 
 
+def unorm8(values):
+    """Colours in [0, 1] to 8 bits the way the fragment stage stores them (float32, half to even)."""
+    v = np.clip(np.nan_to_num(np.asarray(values, np.float32)), 0, 1) * np.float32(255)
+    return np.rint(v).astype(np.uint8)
+
+
 class Framebuffer:
     """An offscreen framebuffer of ``width`` x ``height`` pixels.
 
@@ -33,7 +39,7 @@ class Framebuffer:
         if x0 >= x1 or y0 >= y1:
             return
         if color is not None:
-            c = np.round(np.clip(np.asarray(color, np.float64), 0, 1) * 255).astype(np.uint8)
+            c = unorm8(color)
             region = self.color[y0:y1, x0:x1]
             if all(color_mask):
                 region.view(np.uint32)[...] = c.view(np.uint32)[0]   # one packed RGBA8 store per pixel
