@@ -16,6 +16,8 @@ from numba import njit, prange
 
 # Half-width of the guard band in pixels beyond which the side planes clip.
 GUARD_BAND_PIXELS = 1 << 16
+# Outcode of a vertex with a NaN or infinite coordinate: every primitive using it is dropped.
+REJECT = 1 << 30
 
 
 def _guard_band(viewport_size):
@@ -51,6 +53,9 @@ def _outcodes(p_clip, p_eye, planes, gx, gy):
     out = np.empty(n, np.int32)
     for i in prange(n):
         x, y, z, w = p_clip[i, 0], p_clip[i, 1], p_clip[i, 2], p_clip[i, 3]
+        if not (np.isfinite(x) and np.isfinite(y) and np.isfinite(z) and np.isfinite(w)):
+            out[i] = REJECT   # GL leaves such vertices undefined; their primitives are dropped
+            continue
         code = 0
         if not (w + z >= 0.0):
             code |= 1
@@ -83,7 +88,7 @@ def _classify(codes, prims):
             c = codes[prims[i, k]]
             c_or |= c
             c_and &= c
-        out[i] = 0 if c_or == 0 else (1 if c_and != 0 else 2)
+        out[i] = 0 if c_or == 0 else (1 if (c_and != 0 or c_or & REJECT) else 2)
     return out
 
 

@@ -241,8 +241,9 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
         else:
             u0, u1, du = ay, by, dy
         lo, hi = (u0, u1) if du > 0 else (u1, u0)
-        i0 = math.ceil(lo - 0.5)
-        i1 = math.ceil(hi - 0.5)
+        # only the part of the major axis inside the clip rectangle
+        i0 = max(math.ceil(lo - 0.5), cx0 if x_major else cy0)
+        i1 = min(math.ceil(hi - 0.5), cx1 if x_major else cy1)
         for i in range(i0, i1):
             t = (i + 0.5 - u0) / du
             v = (ay + t * dy) if x_major else (ax + t * dx)
