@@ -22,6 +22,15 @@ def _ctx(w=W, h=H):
     gl.glLoadIdentity()
 
 
+def _lit_ctx(w=W, h=H, diffuse=(1, 1, 1, 1)):
+    """A context with lighting on, LIGHT0 enabled, no scene ambient and a white diffuse material."""
+    _ctx(w, h)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, diffuse)
+
+
 def _pixel_x(i, w=W):
     return -1.0 + (2 * i + 1) / w     # NDC x of pixel column i's centre
 
@@ -42,13 +51,9 @@ def _points_lit(vertices, normals, row=0):
 
 
 def test_lambert_diffuse_is_kd_times_n_dot_l():
-    _ctx()
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, 1.0, 0.0))
     kd = np.array([0.9, 0.6, 0.3])
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (*kd, 1.0))
+    _lit_ctx(diffuse=(*kd, 1.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.0, 0.0, 1.0, 0.0))
     angles = np.linspace(0, math.pi, 40)
     normals = [(math.sin(a), 0.0, math.cos(a)) for a in angles]
     got = _points_lit([(0, 0, 0, 1)] * len(angles), normals)
@@ -58,11 +63,7 @@ def test_lambert_diffuse_is_kd_times_n_dot_l():
 
 def test_spot_cutoff_and_exponent():
     """piglit-style: (max(-l.s, 0))^e inside the cone, 0 outside, for a spot looking down -z."""
-    _ctx()
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 1, 1, 1))
+    _lit_ctx()
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 0, 1))
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0, 0, -1))
     gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 30.0)
@@ -71,7 +72,6 @@ def test_spot_cutoff_and_exponent():
     angles = np.radians(np.linspace(0, 60, 48))
     verts = [(math.sin(a), 0, -math.cos(a), 1) for a in angles]
     normals = [(-math.sin(a), 0, math.cos(a)) for a in angles]
-    gl.glPushMatrix()
     got = _eye_space_points(verts, normals)
     want = np.where(angles <= np.radians(30.0), np.cos(angles) ** 4, 0.0)
     ok = np.abs(np.degrees(angles) - 30.0) > 0.7      # a vertex right at the cutoff may go either way
@@ -99,35 +99,19 @@ def _eye_space_points(verts, normals):
 
 def test_spot_factor_applies_to_directional_light():
     """piglit infinite-spot-light: a spot cone on a w = 0 light still cuts the light off."""
-    _ctx()
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 1, 1, 1))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))       # l = +z for every vertex
-    normals = [(0, 0, 1)] * 2
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0, 0, -1))   # -l . s = 1: inside
-    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 20.0)
-    inside = _eye_space_points([(0, 0, 0, 1)], normals[:1])[0, 0]
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0, 1, 0))    # -l . s = 0 < cos 20°: outside
-    _ctx()
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
-    gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, (0, 1, 0))
-    gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 20.0)
-    outside = _eye_space_points([(0, 0, 0, 1)], normals[:1])[0, 0]
-    assert inside == pytest.approx(1.0, abs=0.5 / 255)
-    assert outside == 0.0
+    seen = []
+    for direction in ((0, 0, -1), (0, 1, 0)):   # -l . s = 1 (inside), 0 < cos 20° (outside)
+        _lit_ctx()
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))     # l = +z at every vertex
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPOT_DIRECTION, direction)
+        gl.glLightf(gl.GL_LIGHT0, gl.GL_SPOT_CUTOFF, 20.0)
+        seen.append(_eye_space_points([(0, 0, 0, 1)], [(0, 0, 1)])[0, 0])
+    assert seen[0] == pytest.approx(1.0, abs=0.5 / 255)
+    assert seen[1] == 0.0
 
 
 def test_attenuation():
-    _ctx()
-    gl.glEnable(gl.GL_LIGHTING)
-    gl.glEnable(gl.GL_LIGHT0)
-    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
-    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 1, 1, 1))
+    _lit_ctx()
     gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 0, 1))
     kc, kl, kq = 0.5, 0.3, 0.2
     gl.glLightf(gl.GL_LIGHT0, gl.GL_CONSTANT_ATTENUATION, kc)
@@ -167,10 +151,7 @@ def test_two_sided_lighting_with_and_without_separate_specular(separate):
 def test_rescale_normal_restores_unit_normals():
     results = []
     for mode in ("unit", "GL_RESCALE_NORMAL", "none"):
-        _ctx()
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
-        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+        _lit_ctx(diffuse=(0.8, 0.8, 0.8, 1))
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0, 0, 1, 0))
         if mode != "unit":
             gl.glScalef(0.5, 0.5, 0.5)        # uniform scale: normals grow by 2 without rescaling

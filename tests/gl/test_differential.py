@@ -274,14 +274,6 @@ def test_polygon_offset(compare):
 
 # --- lighting ------------------------------------------------------------------------
 
-def _lit_sphere(gl, **light):
-    setup_3d(gl)
-    gl.glEnable(gl.GL_LIGHTING)
-    for k, (pname, value) in enumerate(light.items()):
-        pass
-    sphere(gl)
-
-
 def test_eight_lights_every_parameter(compare):
     def draw(gl):
         setup_3d(gl)
