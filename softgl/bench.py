@@ -29,6 +29,21 @@ def _torus_mesh(nu=NU, nv=NV, R=1.0, r=0.35):
     return np.ascontiguousarray(pos.reshape(-1, 3)), np.ascontiguousarray(nrm.reshape(-1, 3)), idx
 
 
+def _lit_scene_setup(gl, top, eye_distance):
+    """The setup both scenes share: clear, depth test, a frustum, one light."""
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.8, 0.8, -top, top, 1.5, 20)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0, 0, -eye_distance)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+
+
 class MeshScene:
     """1M lit, smooth triangles from vertex arrays at 1920x1080 (one light, specular)."""
     name = "mesh_1m"
@@ -39,18 +54,8 @@ class MeshScene:
         self.triangles = len(self.idx) // 3
 
     def draw(self, gl):
-        gl.glClearColor(0, 0, 0, 1)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.8, 0.8, -0.45, 0.45, 1.5, 20)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glTranslatef(0, 0, -3.2)
+        _lit_scene_setup(gl, 0.45, 3.2)
         gl.glRotatef(50, 1, 0, 0)
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 1, 1, 1))
         gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 32)
         gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
@@ -74,17 +79,7 @@ class ImmediateScene:
 
     def draw(self, gl):
         import math
-        gl.glClearColor(0, 0, 0, 1)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glTranslatef(0, 0, -4)
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
+        _lit_scene_setup(gl, 0.6, 4.0)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 1.0, 2.0, 0.0))
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 1, 1, 1))
         gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 20)
