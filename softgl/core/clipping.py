@@ -26,23 +26,47 @@ def _guard_band(viewport_size):
     return gx, gy
 
 
+@njit(cache=True, inline="always")
+def _distance(p_clip, p_eye, planes, gx, gy, i, p):
+    """Signed distance of vertex i to plane p: near, far, the four guard-band sides, then the user planes."""
+    w = p_clip[i, 3]
+    if p == 0:
+        return w + p_clip[i, 2]
+    if p == 1:
+        return w - p_clip[i, 2]
+    if p == 2:
+        return gx * w + p_clip[i, 0]
+    if p == 3:
+        return gx * w - p_clip[i, 0]
+    if p == 4:
+        return gy * w + p_clip[i, 1]
+    if p == 5:
+        return gy * w - p_clip[i, 1]
+    u = p - 6
+    return (planes[u, 0] * p_eye[i, 0] + planes[u, 1] * p_eye[i, 1]
+            + planes[u, 2] * p_eye[i, 2] + planes[u, 3] * p_eye[i, 3])
+
+
+@njit(cache=True, parallel=True)
+def _distances(p_clip, p_eye, planes, gx, gy, out):
+    for i in prange(p_clip.shape[0]):
+        for p in range(out.shape[1]):
+            out[i, p] = _distance(p_clip, p_eye, planes, gx, gy, i, p)
+
+
+def _user_planes(user_planes):
+    return np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4)
+
+
 def plane_distances(p_clip, p_eye, user_planes, viewport_size):
     """Signed distances ``(N, 6 + U) float64`` of each vertex to each clip plane.
 
     ``user_planes (U, 4)`` are eye-space planes; ``viewport_size`` (width, height)
     sizes the guard band.
     """
-    w = p_clip[:, 3]
-    gx, gy = _guard_band(viewport_size)
-    d = np.empty((len(p_clip), 6 + len(user_planes)))
-    d[:, 0] = w + p_clip[:, 2]
-    d[:, 1] = w - p_clip[:, 2]
-    d[:, 2] = gx * w + p_clip[:, 0]
-    d[:, 3] = gx * w - p_clip[:, 0]
-    d[:, 4] = gy * w + p_clip[:, 1]
-    d[:, 5] = gy * w - p_clip[:, 1]
-    if len(user_planes):
-        d[:, 6:] = p_eye @ np.asarray(user_planes, np.float64).T
+    planes = _user_planes(user_planes)
+    d = np.empty((len(p_clip), 6 + len(planes)))
+    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), d)
     return d
 
 
@@ -57,23 +81,9 @@ def _outcodes(p_clip, p_eye, planes, gx, gy):
             out[i] = REJECT   # GL leaves such vertices undefined; their primitives are dropped
             continue
         code = 0
-        if not (w + z >= 0.0):
-            code |= 1
-        if not (w - z >= 0.0):
-            code |= 2
-        if not (gx * w + x >= 0.0):
-            code |= 4
-        if not (gx * w - x >= 0.0):
-            code |= 8
-        if not (gy * w + y >= 0.0):
-            code |= 16
-        if not (gy * w - y >= 0.0):
-            code |= 32
-        for p in range(planes.shape[0]):
-            d = (planes[p, 0] * p_eye[i, 0] + planes[p, 1] * p_eye[i, 1]
-                 + planes[p, 2] * p_eye[i, 2] + planes[p, 3] * p_eye[i, 3])
-            if not (d >= 0.0):
-                code |= 64 << p
+        for p in range(6 + planes.shape[0]):
+            if not (_distance(p_clip, p_eye, planes, gx, gy, i, p) >= 0.0):
+                code |= 1 << p
         out[i] = code
     return out
 
@@ -93,9 +103,7 @@ def _classify(codes, prims):
 
 
 def _codes(p_clip, p_eye, user_planes, viewport_size):
-    gx, gy = _guard_band(viewport_size)
-    planes = np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4)
-    return _outcodes(p_clip, p_eye, planes, gx, gy)
+    return _outcodes(p_clip, p_eye, _user_planes(user_planes), *_guard_band(viewport_size))
 
 
 @njit(cache=True)
@@ -263,5 +271,5 @@ def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_siz
 
 def clip_points(p_clip, p_eye, points, user_planes):
     """Keep the points whose vertex is inside the view volume and every user plane."""
-    codes = _outcodes(p_clip, p_eye, np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4), 1.0, 1.0)
+    codes = _outcodes(p_clip, p_eye, _user_planes(user_planes), 1.0, 1.0)
     return points[codes[points] == 0]

@@ -55,18 +55,6 @@ def pack_light(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1)
     return row
 
 
-def pack_material(ambient=(0.2, 0.2, 0.2, 1), diffuse=(0.8, 0.8, 0.8, 1), specular=(0, 0, 0, 1),
-                  emission=(0, 0, 0, 1), shininess=0.0):
-    """One face's material as a ``(MATERIAL_SIZE,)`` row, GL's defaults."""
-    row = np.empty(MATERIAL_SIZE)
-    row[M_AMBIENT:M_AMBIENT + 4] = ambient
-    row[M_DIFFUSE:M_DIFFUSE + 4] = diffuse
-    row[M_SPECULAR:M_SPECULAR + 4] = specular
-    row[M_EMISSION:M_EMISSION + 4] = emission
-    row[M_SHININESS] = shininess
-    return row
-
-
 @njit(cache=True)
 def _spec_power(n_dot_h, shininess):
     if n_dot_h <= 0.0:

@@ -6,9 +6,10 @@ under which two triangles sharing an edge cover each pixel on it exactly once:
 a pixel centre exactly on an edge belongs to the triangle when that edge is a left
 edge or a bottom edge (window y up) — the rule Mesa's llvmpipe follows.
 
-Work is split by horizontal bands of the framebuffer: each thread owns every
-``nthreads``-th band and walks all triangles in submission order, so GL's
-primitive order holds within every pixel and no two threads write one pixel.
+Work is split by horizontal bands of the framebuffer: triangles are binned into
+the bands they touch, and each parallel chunk owns an interleaved set of bands and
+walks their triangles in submission order, so GL's primitive order holds within
+every pixel and no two threads write one pixel.
 
 Inputs are the post-clip vertices: ``win (N, 4) float64`` = window x, y, z and 1/w_clip,
 and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.state`).
@@ -18,13 +19,12 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
-from .fragment import process_fragment, to_unorm8
+from .fragment import compare, process_fragment, to_unorm8
 from .state import (
     I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
-from .fragment import compare
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS

@@ -173,9 +173,6 @@ class Context:
         if self.error == E.GL_NO_ERROR:
             self.error = code
 
-    def is_enabled(self, cap):
-        return cap in self.enabled
-
     # --- matrices -----------------------------------------------------------
     def stack(self, mode=None):
         mode = self.matrix_mode if mode is None else mode

@@ -17,9 +17,9 @@ PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRI
               E.GL_TRIANGLE_STRIP, E.GL_TRIANGLE_FAN, E.GL_QUADS, E.GL_QUAD_STRIP, E.GL_POLYGON}
 
 
-def _finite_array(rows, width):
-    a = np.array(rows, np.float64)
-    return a.reshape(-1, width)
+def _rows(values, width):
+    """Immediate-mode attribute tuples as an ``(n, width) float64`` array."""
+    return np.array(values, np.float64).reshape(-1, width)
 
 
 def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None):
@@ -51,14 +51,14 @@ def glEnd(c):
     n = len(c.v_pos)
     if n == 0:
         return
-    pos = _finite_array(c.v_pos, 4)
+    pos = _rows(c.v_pos, 4)
     materials = mat_idx = None
     if c.materials_in_begin is not None:
         materials = np.array(c.materials_in_begin)
         mat_idx = np.array(c.v_mat, np.int32)
         c.materials_in_begin = None
     tex = [np.array(t, np.float64) for t in c.v_tex if len(t) == n]
-    _draw(c, mode, pos, _finite_array(c.v_normal, 3), _finite_array(c.v_color, 4), tex, mat_idx, materials)
+    _draw(c, mode, pos, _rows(c.v_normal, 3), _rows(c.v_color, 4), tex, mat_idx, materials)
 
 
 def _emit(c, p):
