@@ -67,21 +67,35 @@ def _setup_bands(fix, tris, ist, band_h, out):
             out[t, 1] = (hi - cy0) // band_h
 
 
-@njit(cache=True)
-def _bin(bands, nbands):
-    """Counting sort of triangle indices into bands, keeping submission order in each."""
-    start = np.zeros(nbands + 1, np.int64)
-    for t in range(bands.shape[0]):
-        for b in range(bands[t, 0], bands[t, 1] + 1):
-            start[b + 1] += 1
+@njit(cache=True, parallel=True)
+def _bin(bands, nbands, nparts):
+    """Counting sort of triangle indices into bands, keeping submission order in each.
+
+    The triangles are cut into ``nparts`` runs counted and scattered in parallel; within
+    a band, run p's triangles come before run p + 1's, so the order is kept.
+    """
+    n = bands.shape[0]
+    per = (n + nparts - 1) // nparts
+    counts = np.zeros((nparts, nbands), np.int64)
+    for p in prange(nparts):
+        for t in range(p * per, min(n, (p + 1) * per)):
+            for b in range(bands[t, 0], bands[t, 1] + 1):
+                counts[p, b] += 1
+    start = np.empty(nbands + 1, np.int64)
+    fill = np.empty((nparts, nbands), np.int64)
+    total = 0
     for b in range(nbands):
-        start[b + 1] += start[b]
-    fill = start[:-1].copy()
-    items = np.empty(start[nbands], np.int32)
-    for t in range(bands.shape[0]):
-        for b in range(bands[t, 0], bands[t, 1] + 1):
-            items[fill[b]] = t
-            fill[b] += 1
+        start[b] = total
+        for p in range(nparts):
+            fill[p, b] = total
+            total += counts[p, b]
+    start[nbands] = total
+    items = np.empty(total, np.int32)
+    for p in prange(nparts):
+        for t in range(p * per, min(n, (p + 1) * per)):
+            for b in range(bands[t, 0], bands[t, 1] + 1):
+                items[fill[p, b]] = t
+                fill[p, b] += 1
     return start, items
 
 
@@ -318,7 +332,7 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate):
     _snap_vertices(win, fix)
     bands = np.empty((len(tris), 2), np.int32)
     _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
-    start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT)
+    start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
     _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                       fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT)
 
