@@ -8,9 +8,10 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from . import assembly, clipping, rasterizer
+from . import assembly, clipping, rasterizer, texgen
 from .state import I_CULL
-from .vertex import Lighting, run_vertex_stage
+from .texture import pack_units
+from .vertex import Lighting, run_vertex_stage, normal_matrix
 
 CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3
 FILL, LINE, POINT = 0, 1, 2
@@ -45,7 +46,8 @@ class DrawCall:
     material_index : (N,) int32, rows of ``Lighting.materials``.
     elements : (n,) int32 or None
         Vertex indices in primitive order; None means 0..N-1.
-    texcoords : list of (N, 4) float64 arrays, one per texture unit in use.
+    texcoords : list, per texture unit, of (N, 4) or (1, 4) float64 arrays or None
+        (None: (0, 0, 0, 1)).
     """
     mode: int
     positions: np.ndarray
@@ -95,7 +97,33 @@ def _edges_of(tris, eflags):
     return np.concatenate(segs)[order].astype(np.int32), src[order]
 
 
-def draw(fb, call, geometry, lighting, raster):
+NO_TEXTURES = pack_units([])
+
+
+def texture_coordinates(call, units, p_eye, geometry):
+    """Per unit, the (N, 4) coordinates the rasterizer interpolates: given or generated,
+    then through the texture matrix."""
+    n = len(p_eye)
+    n_eye = None
+    out = []
+    for u, unit in enumerate(units):
+        given = call.texcoords[u] if u < len(call.texcoords) and call.texcoords[u] is not None \
+            else np.array([[0.0, 0.0, 0.0, 1.0]])
+        if unit.texture is None:
+            out.append(None)
+            continue
+        if n_eye is None and any(m in texgen.NEEDS_NORMAL for m in unit.gen_modes):
+            nm = normal_matrix(geometry.eye_from_object, geometry.rescale_normal and not geometry.normalize)
+            n_eye = texgen.eye_normals(call.normals, nm, n, geometry.normalize)
+        tc = texgen.generate(given, unit.gen_modes, unit.object_planes, unit.eye_planes,
+                             call.positions, p_eye, n_eye)
+        if unit.matrix is not None:
+            tc = tc @ np.asarray(unit.matrix, np.float64).T
+        out.append(tc)
+    return out
+
+
+def draw(fb, call, geometry, lighting, raster, textures=()):
     """Render one draw call into ``fb``.
 
     Parameters
@@ -106,13 +134,21 @@ def draw(fb, call, geometry, lighting, raster):
     lighting : Lighting
     raster : RasterState
         Its ``clip_rect`` is the pixel rectangle the draw may touch (viewport ∩ scissor ∩ buffer).
+    textures : sequence of :class:`softgl.core.texture.TextureUnit`, unit 0 first
+        Units whose ``texture`` is None do nothing.
     """
+    packed = pack_units(list(textures)) if textures else NO_TEXTURES
+    n_units = packed[4]
     p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
-        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=len(call.texcoords))
-    for u, tc in enumerate(call.texcoords):
-        var[:, tex_column + 4 * u:tex_column + 4 * u + 4] = tc
+        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units)
+    if n_units:
+        for u, tc in enumerate(texture_coordinates(call, textures[:n_units], p_eye, geometry)):
+            cols = slice(tex_column + 4 * u, tex_column + 4 * u + 4)
+            var[:, cols] = 0.0 if tc is None else tc
+    tex_args = packed[:4]
+    raster.tex_units = n_units
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
     prims, prov, eflags = assembly.assemble(call.mode, elements)
     if len(prims) == 0:
@@ -125,13 +161,13 @@ def draw(fb, call, geometry, lighting, raster):
     if kind == assembly.KIND_POINTS:
         pts = clipping.clip_points(p_clip, p_eye, prims, planes)
         win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
-        rasterizer.rasterize_points(fb, win, var, pts, istate, fstate)
+        rasterizer.rasterize_points(fb, win, var, pts, istate, fstate, tex_args)
         return
     if kind == assembly.KIND_LINES:
         facing = np.ones(len(prims), np.uint8)
         p_clip, var, segs, prov, facing = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
         win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
-        rasterizer.rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate)
+        rasterizer.rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, tex_args)
         return
     p_clip, var, tris, prov, eflags = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes, vsize)
     if len(tris) == 0:
@@ -139,7 +175,7 @@ def draw(fb, call, geometry, lighting, raster):
     win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
-        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate)
+        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)
@@ -157,13 +193,13 @@ def draw(fb, call, geometry, lighting, raster):
         if mode == FILL:
             istate_fill = istate.copy()
             istate_fill[I_CULL] = 0
-            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate)
+            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
         elif mode == LINE:
             segs, src = _edges_of(tris[sel], eflags[sel])
-            rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate)
+            rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
         else:
             t = tris[sel]
             flags = eflags[sel]
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
             # a vertex shared by several polygons is drawn once; points take the front colour
-            rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate)
+            rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate, tex_args)

@@ -20,8 +20,9 @@ import numpy as np
 from numba import njit, prange, get_num_threads
 
 from .fragment import compare, process_fragment, to_unorm8
+from .texenv import apply_textures
 from .state import (
-    I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
+    I_TEX_UNITS, I_VAR_TEX, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
@@ -113,8 +114,18 @@ def _rgba3(var, a, b, c, pa, pb, pc, col):
             pa * var[a, col + 3] + pb * var[b, col + 3] + pc * var[c, col + 3])
 
 
+@njit(cache=True, inline="always")
+def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
+    """Perspective-correct barycentrics from the three edge functions at a pixel."""
+    pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
+    total = pa + pb + pc
+    s = 1.0 / total if total != 0.0 else 0.0
+    return pa * s, pb * s, pc * s
+
+
 @njit(cache=True)
-def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil):
+def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil,
+                     texels, levels, ui, uf):
     a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
     xa, ya, xb, yb, xc, yc = fix[a, 0], fix[a, 1], fix[b, 0], fix[b, 1], fix[c, 0], fix[c, 1]
     area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
@@ -147,6 +158,7 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
     ec_row = dxc * (py0 - ya) - dyc * (px0 - xa)
     step_xa, step_xb, step_xc = -dya * SUBPIXEL, -dyb * SUBPIXEL, -dyc * SUBPIXEL
     step_ya, step_yb, step_yc = dxa * SUBPIXEL, dxb * SUBPIXEL, dxc * SUBPIXEL
+    ea0, eb0, ec0 = ea_row, eb_row, ec_row
 
     inv_area = 1.0 / area
     za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
@@ -175,11 +187,14 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
     # With no fog, alpha, stencil, blending or masks the fragment stage is a depth and colour store
     simple = (early_z and ist[I_DEPTH_WRITE] != 0 and ist[I_FOG] == 0 and ist[I_ALPHA_TEST] == 0
               and ist[I_BLEND] == 0 and ist[I_COLOR_MASK] == 15 and not sep)
+    n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
+    w_ref = w_right = w_below = (1.0, 0.0, 0.0)
 
     for y in range(y0, y1 + 1):
         ea = ea_row + bias_a
         eb = eb_row + bias_b
         ec = ec_row + bias_c
+        quad = -1
         for x in range(x0, x1 + 1):
             if (ea | eb | ec) >= 0:
                 la = (ea - bias_a) * inv_area
@@ -199,6 +214,20 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                         r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
                         if sep:
                             sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
+                    if n_units:
+                        if x >> 1 != quad:
+                            # The quad's reference (upper-left in llvmpipe's y-down rows), right and
+                            # lower neighbours, whose differences are the LOD derivatives
+                            quad = x >> 1
+                            qx, qy = x & ~1, (y & ~1) + 1
+                            e_a = ea0 + (qx - x0) * step_xa + (qy - y0) * step_ya
+                            e_b = eb0 + (qx - x0) * step_xb + (qy - y0) * step_yb
+                            e_c = ec0 + (qx - x0) * step_xc + (qy - y0) * step_yc
+                            w_ref = _persp_weights(e_a, e_b, e_c, inv_area, wa, wb, wc)
+                            w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
+                            w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
+                        r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), w_ref, w_right,
+                                                      w_below, tex_col, n_units, texels, levels, ui, uf)
                     if simple:
                         depth[y, x] = np.float32(min(max(z, 0.0), 1.0))
                         color[y, x, 0] = to_unorm8(r)
@@ -217,7 +246,8 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
 
 
 @njit(cache=True, parallel=True)
-def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h):
+def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h,
+                      texels, levels, ui, uf):
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
@@ -225,17 +255,19 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
             ylo = cy0 + band * band_h
             yhi = min(ylo + band_h, cy1)
             for j in range(start[band], start[band + 1]):
-                _raster_triangle(items[j], win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil)
+                _raster_triangle(items[j], win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil,
+                                 texels, levels, ui, uf)
 
 
 @njit(cache=True)
-def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil):
+def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil, texels, levels, ui, uf):
     """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major).
 
     Along the major axis a pixel is drawn when its centre lies in [start, end): the
     half-open rule that makes connected strips draw each shared endpoint once.
     """
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
+    n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     width = max(1.0, math.floor(fst[F_LINE_WIDTH] + 0.5))
     sep = ist[I_SEPARATE_SPECULAR] != 0
     flat = ist[I_FLAT] != 0
@@ -275,6 +307,15 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
                 if sep:
                     sr, sg, sb, _ = _rgba3(var, a, b, b, 1.0 - q, q, 0.0, spec_col)
             fog_c = (1.0 - q) * var[a, V_FOG] + q * var[b, V_FOG]
+            if n_units:
+                # derivatives along the major axis only, as across a one-pixel-wide quad
+                t1 = (i + 1.5 - u0) / du
+                pa1, pb1 = (1.0 - t1) * win[a, 3], t1 * win[b, 3]
+                q1 = pb1 / (pa1 + pb1)
+                w = (1.0 - q, q, 0.0)
+                w1 = (1.0 - q1, q1, 0.0)
+                r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, b, w, w, w1 if x_major else w,
+                                              w if x_major else w1, tex_col, n_units, texels, levels, ui, uf)
             for j in range(j0, j0 + int(width)):
                 x, y = (i, j) if x_major else (j, i)
                 if cx0 <= x < cx1 and cy0 <= y < cy1:
@@ -282,12 +323,13 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil)
 
 
 @njit(cache=True)
-def _raster_points(win, var, points, ist, fst, color, depth, stencil):
+def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, levels, ui, uf):
     """Aliased square points (GL 2.1 section 3.4): a size x size block of pixels centred on
     the pixel holding the vertex for odd sizes, on the nearest pixel corner for even sizes."""
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     size = int(max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5)))
     sep = ist[I_SEPARATE_SPECULAR] != 0
+    n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     sr = sg = sb = 0.0
     for p in range(points.shape[0]):
         v = points[p]
@@ -295,6 +337,9 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil):
         r, g, b, a = _rgba(var, v, V_FRONT)
         if sep:
             sr, sg, sb, _ = _rgba(var, v, V_FRONT_SPEC)
+        if n_units:
+            w = (1.0, 0.0, 0.0)
+            r, g, b, a = apply_textures(r, g, b, a, var, v, v, v, w, w, w, w, tex_col, n_units, texels, levels, ui, uf)
         if size % 2:
             i0 = int(math.floor(px)) - (size - 1) // 2
             j0 = int(math.floor(py)) - (size - 1) // 2
@@ -307,7 +352,7 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil):
                                  color, depth, stencil)
 
 
-def rasterize_triangles(fb, win, var, tris, prov, istate, fstate):
+def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
     """Scan-convert filled triangles into ``fb``, culling by ``istate[I_CULL]``.
 
     Parameters
@@ -322,6 +367,7 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate):
     prov : (T,) int32
         Provoking vertex of each triangle (flat shading).
     istate, fstate : packed state from :meth:`RasterState.pack`.
+    textures : (texels, levels, unit_i, unit_f) from :func:`softgl.core.texture.pack_units`.
     """
     if len(tris) == 0:
         return
@@ -334,16 +380,17 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate):
     _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
     start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
     _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
-                      fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT)
+                      fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
+                      *textures)
 
 
-def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate):
+def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
     """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`."""
     if len(segs):
-        _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil)
+        _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
 
 
-def rasterize_points(fb, win, var, points, istate, fstate):
-    """Draw aliased square points ``points (P,) int32`` into ``fb``."""
+def rasterize_points(fb, win, var, points, istate, fstate, textures):
+    """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`."""
     if len(points):
-        _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil)
+        _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)

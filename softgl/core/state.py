@@ -41,7 +41,8 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_CULL,                                              # bit 0 cull front faces, bit 1 back faces
  I_FRONT_CCW,
  I_VAR_TEX,                                           # first varying column of texture unit 0
- I_COUNT) = range(36)
+ I_TEX_UNITS,                                         # texture units to run (one past the last enabled)
+ I_COUNT) = range(37)
 
 # Float slots.
 (F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
@@ -114,6 +115,7 @@ class RasterState:
     cull: int = 0
     front_ccw: bool = True
     var_tex: int = V_SHORT
+    tex_units: int = 0
 
     def pack(self):
         """Return ``(istate int64[I_COUNT], fstate float64[F_COUNT])`` for the kernels."""
@@ -134,6 +136,7 @@ class RasterState:
         i[I_STENCIL_FAIL:I_STENCIL_ZPASS + 1] = self.stencil_ops
         i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
         i[I_CULL], i[I_FRONT_CCW], i[I_VAR_TEX] = self.cull, self.front_ccw, self.var_tex
+        i[I_TEX_UNITS] = self.tex_units
         f[F_FOG_R:F_FOG_A + 1] = self.fog_color
         f[F_FOG_START], f[F_FOG_END], f[F_FOG_DENSITY] = self.fog_start, self.fog_end, self.fog_density
         f[F_ALPHA_REF] = self.alpha_ref

@@ -16,6 +16,7 @@ from .transforms import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
+from .textures import *  # noqa: F401,F403
 from .vertices import draw_shape  # noqa: F401
 
 

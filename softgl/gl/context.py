@@ -11,6 +11,8 @@ from ..core import state as cs
 from ..core.framebuffer import Framebuffer
 from ..core.pipeline import Geometry, draw, CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK, FILL, LINE, POINT
 from ..core.vertex import Lighting
+from ..core import texture as core_texture
+from ..core import texgen as core_texgen
 from . import _enums as E
 
 MAX_LIGHTS = 8
@@ -82,11 +84,33 @@ CAPABILITIES = {
     E.GL_LIGHTING, E.GL_DEPTH_TEST, E.GL_CULL_FACE, E.GL_FOG, E.GL_NORMALIZE, E.GL_RESCALE_NORMAL,
     E.GL_COLOR_MATERIAL, E.GL_SCISSOR_TEST, E.GL_BLEND, E.GL_ALPHA_TEST, E.GL_STENCIL_TEST,
     E.GL_POLYGON_OFFSET_FILL, E.GL_POLYGON_OFFSET_LINE, E.GL_POLYGON_OFFSET_POINT, E.GL_DITHER,
-    E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
+    E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
     E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_MULTISAMPLE, E.GL_COLOR_LOGIC_OP, E.GL_AUTO_NORMAL,
-    E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q, E.GL_COLOR_SUM,
-    E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D,
+    E.GL_COLOR_SUM, E.GL_POINT_SPRITE,
 } | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)} | {E.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)}
+# Enables that belong to the active texture unit
+UNIT_CAPABILITIES = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
+                     E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q}
+TEXTURE_TARGETS = {E.GL_TEXTURE_1D: core_texture.TEX_1D, E.GL_TEXTURE_2D: core_texture.TEX_2D,
+                   E.GL_TEXTURE_CUBE_MAP: core_texture.TEX_CUBE}
+GEN_ENABLES = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
+GEN_MODES = {E.GL_OBJECT_LINEAR: core_texgen.GEN_OBJECT_LINEAR, E.GL_EYE_LINEAR: core_texgen.GEN_EYE_LINEAR,
+             E.GL_SPHERE_MAP: core_texgen.GEN_SPHERE_MAP, E.GL_REFLECTION_MAP: core_texgen.GEN_REFLECTION_MAP,
+             E.GL_NORMAL_MAP: core_texgen.GEN_NORMAL_MAP}
+
+
+class UnitState:
+    """GL state of one texture unit: enables, bindings, environment and texgen."""
+
+    def __init__(self):
+        self.enabled = set()
+        self.bound = {target: 0 for target in TEXTURE_TARGETS}     # texture names, 0 the default
+        self.env = core_texture.TexEnv()
+        self.env_mode = E.GL_MODULATE                              # GL's enums, for glGetTexEnv
+        self.env_enums = {}                                        # combine pname -> enum as given
+        self.gen_mode = [E.GL_EYE_LINEAR] * 4
+        self.object_planes = np.eye(4)
+        self.eye_planes = np.eye(4)
 DEFAULT_ON = {E.GL_DITHER, E.GL_MULTISAMPLE}
 
 
@@ -111,6 +135,11 @@ class Context:
         self.multitex = False       # set once a unit other than 0 gets a texture coordinate
         self.active_texture = 0
         self.client_active_texture = 0
+        # Texture objects and units; name 0 of each target is its default texture
+        self.textures = {}
+        self.default_textures = {t: core_texture.Texture(k) for t, k in TEXTURE_TARGETS.items()}
+        self.next_texture_name = 1
+        self.units = [UnitState() for _ in range(MAX_TEXTURE_UNITS)]
         # Lighting
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]
         self.material = np.stack([core_lighting.DEFAULT_MATERIAL.copy(), core_lighting.DEFAULT_MATERIAL.copy()])
@@ -261,9 +290,37 @@ class Context:
             point_size=self.point_size, line_width=self.line_width,
         )
 
+    def bound_texture(self, target, unit=None):
+        """The texture object bound to ``target`` on ``unit`` (the active one by default)."""
+        name = self.units[self.active_texture if unit is None else unit].bound[target]
+        return self.textures[name] if name else self.default_textures[target]
+
+    def texture_units(self):
+        """Per unit, what it contributes to a draw: the texture of its highest enabled target
+        (cube map > 2D > 1D) when that texture is complete, else nothing (GL 2.1 3.8.10)."""
+        units = []
+        for u, st in enumerate(self.units):
+            unit = core_texture.TextureUnit(env=st.env)
+            for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+                if target in st.enabled:
+                    tex = self.bound_texture(target, u)
+                    unit.texture = tex if tex.is_complete() else None
+                    break
+            if unit.texture is not None:
+                unit.gen_modes = tuple(GEN_MODES[st.gen_mode[k]] if GEN_ENABLES[k] in st.enabled else 0
+                                       for k in range(4))
+                unit.object_planes, unit.eye_planes = st.object_planes, st.eye_planes
+                m = self.texture_stacks[u][-1]
+                unit.matrix = None if np.array_equal(m, np.eye(4)) else m
+            units.append(unit)
+        while units and units[-1].texture is None:
+            units.pop()
+        return units
+
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
-        draw(self.fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state())
+        draw(self.fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
+             self.texture_units())
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
 

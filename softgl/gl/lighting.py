@@ -1,5 +1,5 @@
 """Lights, materials, the light model and the shading model (GL 2.1 section 2.14)."""
-import math
+
 
 import numpy as np
 

@@ -45,7 +45,7 @@ def _state_values(c, pname):
         E.GL_MAX_PROJECTION_STACK_DEPTH: (STACK_DEPTHS[E.GL_PROJECTION],),
         E.GL_MAX_TEXTURE_STACK_DEPTH: (STACK_DEPTHS[E.GL_TEXTURE],),
         E.GL_MAX_LIST_NESTING: (64,), E.GL_MAX_VIEWPORT_DIMS: (MAX_VIEWPORT, MAX_VIEWPORT),
-        E.GL_MAX_TEXTURE_UNITS: (MAX_TEXTURE_UNITS,), E.GL_MAX_TEXTURE_SIZE: (8192,),
+        E.GL_MAX_TEXTURE_UNITS: (MAX_TEXTURE_UNITS,),
         E.GL_RED_BITS: (8,), E.GL_GREEN_BITS: (8,), E.GL_BLUE_BITS: (8,), E.GL_ALPHA_BITS: (8,),
         E.GL_DEPTH_BITS: (24,), E.GL_STENCIL_BITS: (8,), E.GL_SUBPIXEL_BITS: (8,),
         E.GL_POINT_SIZE_RANGE: (1.0, 255.0), E.GL_LINE_WIDTH_RANGE: (1.0, 255.0),
@@ -96,9 +96,15 @@ def _state_values(c, pname):
     }
     if pname in table:
         return tuple(table[pname])
-    from .context import CAPABILITIES
+    from .context import CAPABILITIES, UNIT_CAPABILITIES
     if pname in CAPABILITIES:
         return (pname in en,)
+    if pname in UNIT_CAPABILITIES:
+        return (pname in c.units[c.active_texture].enabled,)
+    from .textures import texture_state_values
+    v = texture_state_values(c, pname)
+    if v is not None:
+        return v
     if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT):
         return (c.hints.get(pname, E.GL_DONT_CARE),)
     return None

@@ -2,13 +2,15 @@
 import numpy as np
 
 from . import _enums as E
-from .context import (CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
+from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
                       CULL_MODES, POLYGON_MODES)
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 
 
 @glfunc()
 def glEnable(c, cap):
+    if cap in UNIT_CAPABILITIES:
+        return c.units[c.active_texture].enabled.add(cap)
     if cap not in CAPABILITIES:
         return invalid_enum(c)
     c.enabled.add(cap)
@@ -18,6 +20,8 @@ def glEnable(c, cap):
 
 @glfunc()
 def glDisable(c, cap):
+    if cap in UNIT_CAPABILITIES:
+        return c.units[c.active_texture].enabled.discard(cap)
     if cap not in CAPABILITIES:
         return invalid_enum(c)
     c.enabled.discard(cap)
@@ -25,6 +29,8 @@ def glDisable(c, cap):
 
 @glfunc(listable=False)
 def glIsEnabled(c, cap):
+    if cap in UNIT_CAPABILITIES:
+        return cap in c.units[c.active_texture].enabled
     if cap in CAPABILITIES:
         return cap in c.enabled
     from .vertices import ARRAY_KINDS, _array_key

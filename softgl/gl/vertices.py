@@ -3,7 +3,7 @@
 Immediate mode, vertex arrays and display lists all end in one place,
 :func:`_draw`, which hands a :class:`softgl.core.pipeline.DrawCall` to the context.
 """
-import math
+
 
 import numpy as np
 
@@ -57,7 +57,8 @@ def glEnd(c):
         materials = np.array(c.materials_in_begin)
         mat_idx = np.array(c.v_mat, np.int32)
         c.materials_in_begin = None
-    tex = [np.array(t, np.float64) for t in c.v_tex if len(t) == n]
+    tex = [np.array(t, np.float64) if len(t) == n else np.array([c.texcoord[u]], np.float64)
+           for u, t in enumerate(c.v_tex)]
     _draw(c, mode, pos, _rows(c.v_normal, 3), _rows(c.v_color, 4), tex, mat_idx, materials)
 
 
@@ -380,8 +381,7 @@ def _gather_arrays(c, n):
     tex = []
     for u in range(MAX_TEXTURE_UNITS):
         t = _read_array(c, ("texcoord", u), n)
-        if t is not None:
-            tex.append(_expand(t, 4, (0.0, 0.0, 0.0, 1.0)))
+        tex.append(np.array([c.texcoord[u]], np.float64) if t is None else _expand(t, 4, (0.0, 0.0, 0.0, 1.0)))
     return pos, nrm, col, tex
 
 
@@ -394,8 +394,9 @@ def _arrays_draw(c, mode, n, elements, first=0):
         return  # no vertex array enabled: nothing is drawn
     pos, nrm, col, tex = arrays
     if elements is None and first:
-        pos, tex = pos[first:], [t[first:] for t in tex]
+        pos = pos[first:]
         nrm, col = (a if len(a) == 1 else a[first:] for a in (nrm, col))
+        tex = [t if len(t) == 1 else t[first:] for t in tex]
     if c.compiling is not None:
         # display lists keep the vertex data as it is now, not a reference to the client array
         c.compiling.append((_replay_draw, (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
@@ -461,8 +462,10 @@ def glArrayElement(c, i):
         c.normal = tuple(nrm[i])
     if "color" in c.client_state:
         c.color = tuple(col[i])
-    if tex and ("texcoord", 0) in c.client_state:
-        c.texcoord[0] = tuple(tex[0][i])
+    for u in range(MAX_TEXTURE_UNITS):
+        if ("texcoord", u) in c.client_state:
+            c.texcoord[u] = tuple(tex[u][i])
+            c.multitex = c.multitex or u > 0
     _emit(c, tuple(pos[i]))
 
 

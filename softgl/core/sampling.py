@@ -1,0 +1,201 @@
+"""Texture sampling kernels: wrap modes, NEAREST / LINEAR filtering, level of detail and
+mipmap selection, cube-map faces and anisotropic filtering (GL 2.1 sections 3.8.7-3.8.9,
+EXT_texture_filter_anisotropic).
+
+Numba device functions over the packed arrays of :func:`softgl.core.texture.pack_units`:
+``texels (T, 4) uint8`` and a level table ``(L, 3) int64`` of (first texel, width, height).
+"""
+import math
+
+from numba import njit
+
+from .texture import (
+    TEX_1D, TEX_CUBE, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
+    NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
+    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_FACE_STRIDE,
+    UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY, UF_MAG_SWITCH,
+)
+
+INV255 = 1.0 / 255.0
+
+
+@njit(cache=True, inline="always")
+def _mirror(s):
+    """GL's mirror(): the coordinate folded into [0, 1], every other period reversed."""
+    f = s - 2.0 * math.floor(s * 0.5)
+    return 2.0 - f if f > 1.0 else f
+
+
+@njit(cache=True, inline="always")
+def wrap_nearest(mode, s, n):
+    """Texel index of coordinate ``s`` on an axis of ``n`` texels; -1 means the border."""
+    if mode == WRAP_REPEAT:
+        return int(math.floor(s * n)) % n
+    if mode == WRAP_CLAMP_TO_BORDER:
+        i = math.floor(s * n)
+        return int(i) if 0 <= i < n else -1
+    if mode == WRAP_MIRRORED_REPEAT:
+        s = _mirror(s)
+    elif mode != WRAP_CLAMP_TO_EDGE:      # CLAMP
+        s = min(max(s, 0.0), 1.0)
+    return int(min(max(math.floor(s * n), 0.0), n - 1.0))
+
+
+@njit(cache=True, inline="always")
+def wrap_linear(mode, s, n):
+    """The two texel indices LINEAR blends and the weight of the second; -1 means the border."""
+    if mode == WRAP_MIRRORED_REPEAT:
+        s = _mirror(s)
+    elif mode == WRAP_CLAMP:
+        s = min(max(s, 0.0), 1.0)
+    elif mode == WRAP_CLAMP_TO_BORDER:
+        s = min(max(s, -0.5 / n), 1.0 + 0.5 / n)
+    u = s * n - 0.5
+    fi = math.floor(u)
+    frac = u - fi
+    i0 = int(fi)
+    i1 = i0 + 1
+    if mode == WRAP_REPEAT:
+        return i0 % n, i1 % n, frac
+    if mode == WRAP_MIRRORED_REPEAT or mode == WRAP_CLAMP_TO_EDGE:
+        return min(max(i0, 0), n - 1), min(max(i1, 0), n - 1), frac
+    # CLAMP and CLAMP_TO_BORDER: texels outside the image are the border
+    return (i0 if 0 <= i0 < n else -1), (i1 if 0 <= i1 < n else -1), frac
+
+
+@njit(cache=True, inline="always")
+def _texel(texels, off, w, i, j, uf, u):
+    if i < 0 or j < 0:
+        return uf[u, UF_BORDER], uf[u, UF_BORDER + 1], uf[u, UF_BORDER + 2], uf[u, UF_BORDER + 3]
+    k = off + j * w + i
+    return (texels[k, 0] * INV255, texels[k, 1] * INV255, texels[k, 2] * INV255, texels[k, 3] * INV255)
+
+
+@njit(cache=True)
+def sample_level(texels, levels, row, linear, s, t, u, ui, uf):
+    """NEAREST or LINEAR sample of one level (row ``row`` of the level table) at (s, t)."""
+    off, w, h = levels[row, 0], levels[row, 1], levels[row, 2]
+    one_d = ui[u, U_TARGET] == TEX_1D
+    ws, wt = ui[u, U_WRAP_S], ui[u, U_WRAP_T]
+    if not linear:
+        i = wrap_nearest(ws, s, w)
+        j = 0 if one_d else wrap_nearest(wt, t, h)
+        return _texel(texels, off, w, i, j, uf, u)
+    i0, i1, a = wrap_linear(ws, s, w)
+    if one_d:
+        j0, j1, b = 0, 0, 0.0
+    else:
+        j0, j1, b = wrap_linear(wt, t, h)
+    r00, g00, b00, a00 = _texel(texels, off, w, i0, j0, uf, u)
+    r10, g10, b10, a10 = _texel(texels, off, w, i1, j0, uf, u)
+    r01, g01, b01, a01 = _texel(texels, off, w, i0, j1, uf, u)
+    r11, g11, b11, a11 = _texel(texels, off, w, i1, j1, uf, u)
+    wa, wb = 1.0 - a, 1.0 - b
+    w00, w10, w01, w11 = wa * wb, a * wb, wa * b, a * b
+    return (w00 * r00 + w10 * r10 + w01 * r01 + w11 * r11,
+            w00 * g00 + w10 * g10 + w01 * g01 + w11 * g11,
+            w00 * b00 + w10 * b10 + w01 * b01 + w11 * b11,
+            w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11)
+
+
+@njit(cache=True, inline="always")
+def cube_face(rx, ry, rz):
+    """GL 2.1 table 3.19: the face a direction hits and its (s, t) on that face."""
+    ax, ay, az = abs(rx), abs(ry), abs(rz)
+    if ax >= ay and ax >= az:
+        if rx >= 0.0:
+            face, sc, tc, ma = 0, -rz, -ry, ax
+        else:
+            face, sc, tc, ma = 1, rz, -ry, ax
+    elif ay >= az:
+        if ry >= 0.0:
+            face, sc, tc, ma = 2, rx, rz, ay
+        else:
+            face, sc, tc, ma = 3, rx, -rz, ay
+    else:
+        if rz >= 0.0:
+            face, sc, tc, ma = 4, rx, -ry, az
+        else:
+            face, sc, tc, ma = 5, -rx, -ry, az
+    if ma == 0.0:
+        return face, 0.5, 0.5
+    return face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)
+
+
+@njit(cache=True, inline="always")
+def _lerp4(f, a, b):
+    return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]),
+            a[2] + f * (b[2] - a[2]), a[3] + f * (b[3] - a[3]))
+
+
+@njit(cache=True)
+def sample_filtered(texels, levels, face_row, s, t, lam, u, ui, uf):
+    """Minification / magnification switch and mip level selection (GL 2.1 section 3.8.8-3.8.9)
+    for a lambda that already has the bias and clamps applied."""
+    last = ui[u, U_LAST_LEVEL]
+    if lam <= uf[u, UF_MAG_SWITCH]:
+        return sample_level(texels, levels, face_row, ui[u, U_MAG_FILTER] == LINEAR, s, t, u, ui, uf)
+    mf = ui[u, U_MIN_FILTER]
+    if mf == NEAREST or mf == LINEAR:
+        return sample_level(texels, levels, face_row, mf == LINEAR, s, t, u, ui, uf)
+    linear = mf == LINEAR_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_LINEAR
+    if mf == NEAREST_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_NEAREST:
+        d = 0 if lam <= 0.5 else int(math.ceil(lam + 0.5)) - 1
+        return sample_level(texels, levels, face_row + min(d, last), linear, s, t, u, ui, uf)
+    # *_MIPMAP_LINEAR: the two levels around lambda, blended by its fraction
+    d1 = int(math.floor(lam))
+    if d1 >= last:
+        return sample_level(texels, levels, face_row + last, linear, s, t, u, ui, uf)
+    c1 = sample_level(texels, levels, face_row + d1, linear, s, t, u, ui, uf)
+    c2 = sample_level(texels, levels, face_row + d1 + 1, linear, s, t, u, ui, uf)
+    return _lerp4(lam - d1, c1, c2)
+
+
+@njit(cache=True)
+def sample(texels, levels, s, t, r, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
+    """Sample unit ``u`` at (s, t, r) given the screen-space derivatives of s and t.
+
+    For cube maps (s, t, r) is a direction and the derivatives are those of the face
+    coordinates. lambda = log2(rho), rho = max(|d(u, v)/dx|, |d(u, v)/dy|) in texels of the
+    base level, then bias and [MIN_LOD, MAX_LOD] (GL 2.1 eq. 3.18-3.21). With
+    TEXTURE_MAX_ANISOTROPY_EXT > 1, up to that many samples are taken along the longer
+    axis of the pixel's footprint and lambda comes from its shorter axis.
+    """
+    face_row = 0
+    if ui[u, U_TARGET] == TEX_CUBE:
+        face, s, t = cube_face(s, t, r)
+        face_row = face * ui[u, U_FACE_STRIDE]
+    w, h = levels[face_row, 1], levels[face_row, 2]
+    ux, vx, uy, vy = dsdx * w, dtdx * h, dsdy * w, dtdy * h
+    if ui[u, U_TARGET] == TEX_1D:
+        vx = vy = 0.0
+    px2 = ux * ux + vx * vx
+    py2 = uy * uy + vy * vy
+    rho2 = max(px2, py2)
+    lam = 0.5 * math.log2(rho2) if rho2 > 0.0 else -1000.0
+    n_aniso = 1
+    max_aniso = uf[u, UF_MAX_ANISOTROPY]
+    if max_aniso > 1.0 and ui[u, U_MIN_FILTER] >= NEAREST_MIPMAP_NEAREST and rho2 > 0.0:
+        p_min2 = min(px2, py2)
+        ratio = math.sqrt(rho2 / p_min2) if p_min2 > 0.0 else max_aniso
+        n_aniso = int(min(math.ceil(ratio), max_aniso))
+        if n_aniso > 1:
+            lam -= math.log2(n_aniso)
+    lam = min(max(lam + uf[u, UF_LOD_BIAS], uf[u, UF_MIN_LOD]), uf[u, UF_MAX_LOD])
+    if n_aniso <= 1:
+        return sample_filtered(texels, levels, face_row, s, t, lam, u, ui, uf)
+    # Samples spread along the major axis of the footprint
+    if px2 >= py2:
+        ds, dt = dsdx, dtdx
+    else:
+        ds, dt = dsdy, dtdy
+    ar = ag = ab = aa = 0.0
+    for k in range(n_aniso):
+        off = (k + 0.5) / n_aniso - 0.5
+        c = sample_filtered(texels, levels, face_row, s + off * ds, t + off * dt, lam, u, ui, uf)
+        ar += c[0]
+        ag += c[1]
+        ab += c[2]
+        aa += c[3]
+    inv = 1.0 / n_aniso
+    return ar * inv, ag * inv, ab * inv, aa * inv

@@ -1,0 +1,163 @@
+"""Texturing of one fragment: each enabled unit samples its texture and combines the
+texel with the colour from the unit before (GL 2.1 section 3.8.13, ARB_texture_env_combine,
+ARB_texture_env_crossbar, ARB_texture_env_dot3).
+
+Every legacy mode (REPLACE, MODULATE, DECAL, BLEND, ADD) reaches the kernel as the
+equivalent COMBINE setup (:meth:`softgl.core.texture.TexEnv.combiner`), so this module
+is the one implementation of the texture environment.
+
+Texture coordinates are interpolated from three vertices with perspective-correct
+weights; the rasterizer passes the weights at the fragment and at the reference,
+right and upper pixels of its 2x2 quad, whose differences give the derivatives for
+the level of detail, one per quad as llvmpipe computes them.
+"""
+from numba import njit
+
+from .sampling import sample, cube_face
+from .texture import (
+    TEX_CUBE, U_ENABLED, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
+    U_SRC_RGB, U_OP_RGB, U_SRC_ALPHA, U_OP_ALPHA, UF_ENV, UF_RGB_SCALE, UF_ALPHA_SCALE,
+    C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_SUBTRACT, C_DOT3_RGB, C_DOT3_RGBA,
+    SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0,
+    OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
+)
+
+
+@njit(cache=True, inline="always")
+def _interp(var, ia, ib, ic, w, col):
+    wa, wb, wc = w
+    return (wa * var[ia, col] + wb * var[ib, col] + wc * var[ic, col],
+            wa * var[ia, col + 1] + wb * var[ib, col + 1] + wc * var[ic, col + 1],
+            wa * var[ia, col + 2] + wb * var[ib, col + 2] + wc * var[ic, col + 2],
+            wa * var[ia, col + 3] + wb * var[ib, col + 3] + wc * var[ic, col + 3])
+
+
+@njit(cache=True, inline="always")
+def _face_coords(var, ia, ib, ic, w, col, cube):
+    """(s, t) that the sampler looks up: projected by q, or on the cube face."""
+    s, t, r, q = _interp(var, ia, ib, ic, w, col)
+    if cube:
+        _, fs, ft = cube_face(s, t, r)
+        return fs, ft
+    inv_q = 1.0 / q if q != 0.0 else 0.0
+    return s * inv_q, t * inv_q
+
+
+@njit(cache=True)
+def unit_texel(u, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf):
+    """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
+    col = col0 + 4 * u
+    cube = ui[u, U_TARGET] == TEX_CUBE
+    s, t, r, q = _interp(var, ia, ib, ic, w, col)
+    if not cube and q != 1.0:
+        inv_q = 1.0 / q if q != 0.0 else 0.0
+        s, t, r = s * inv_q, t * inv_q, r * inv_q
+    dsdx = dtdx = dsdy = dtdy = 0.0
+    if ui[u, U_NEEDS_LOD]:
+        s0, t0 = _face_coords(var, ia, ib, ic, wr, col, cube)
+        s1, t1 = _face_coords(var, ia, ib, ic, wx, col, cube)
+        s2, t2 = _face_coords(var, ia, ib, ic, wy, col, cube)
+        dsdx, dtdx, dsdy, dtdy = s1 - s0, t1 - t0, s2 - s0, t2 - t0
+    return sample(texels[u], levels[u], s, t, r, dsdx, dtdx, dsdy, dtdy, u, ui, uf)
+
+
+@njit(cache=True)
+def _source(src, u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf):
+    if src == SRC_TEXTURE:
+        return tex
+    if src == SRC_PREVIOUS:
+        return prev
+    if src == SRC_PRIMARY_COLOR:
+        return prim
+    if src == SRC_CONSTANT:
+        return uf[u, UF_ENV], uf[u, UF_ENV + 1], uf[u, UF_ENV + 2], uf[u, UF_ENV + 3]
+    n = src - SRC_TEXTURE0
+    if n == u:
+        return tex
+    if 0 <= n < ui.shape[0] and ui[n, U_ENABLED]:
+        return unit_texel(n, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
+    return prev   # crossbar to a unit with no texture: undefined in GL; the colour passes
+
+
+@njit(cache=True, inline="always")
+def _operand_rgb(op, c):
+    if op == OP_SRC_COLOR:
+        return c[0], c[1], c[2]
+    if op == OP_ONE_MINUS_SRC_COLOR:
+        return 1.0 - c[0], 1.0 - c[1], 1.0 - c[2]
+    if op == OP_SRC_ALPHA:
+        return c[3], c[3], c[3]
+    return 1.0 - c[3], 1.0 - c[3], 1.0 - c[3]
+
+
+@njit(cache=True, inline="always")
+def _operand_alpha(op, c):
+    return c[3] if op == OP_SRC_ALPHA else 1.0 - c[3]
+
+
+@njit(cache=True, inline="always")
+def _combine(mode, x0, x1, x2):
+    """GL 2.1 table 3.21 for one channel."""
+    if mode == C_REPLACE:
+        return x0
+    if mode == C_MODULATE:
+        return x0 * x1
+    if mode == C_ADD:
+        return x0 + x1
+    if mode == C_ADD_SIGNED:
+        return x0 + x1 - 0.5
+    if mode == C_INTERPOLATE:
+        return x0 * x2 + x1 * (1.0 - x2)
+    return x0 - x1   # SUBTRACT
+
+
+@njit(cache=True, inline="always")
+def _clamp01(v):
+    return min(max(v, 0.0), 1.0)
+
+
+@njit(cache=True)
+def apply_textures(r, g, b, a, var, ia, ib, ic, w, wr, wx, wy, col0, n_units, texels, levels, ui, uf):
+    """Run the fragment's primary colour ``(r, g, b, a)`` through texture units 0..n_units-1.
+
+    Parameters
+    ----------
+    var : (N, K) float64 varyings; unit u's (s, t, r, q) are columns ``col0 + 4u ..``.
+    ia, ib, ic : vertex rows to interpolate from (a line passes ic = ib with weight 0).
+    w, wr, wx, wy : 3-tuples of perspective-correct weights at the fragment, and at the
+        reference, right and upper pixels of its quad (equal for a point).
+    texels, levels, ui, uf : from :func:`softgl.core.texture.pack_units`.
+    """
+    prim = (r, g, b, a)
+    prev = prim
+    for u in range(n_units):
+        if ui[u, U_ENABLED] == 0:
+            continue
+        tex = unit_texel(u, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
+        mode_rgb, mode_a = ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA]
+        c0 = _source(ui[u, U_SRC_RGB], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
+        c1 = _source(ui[u, U_SRC_RGB + 1], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
+        c2 = _source(ui[u, U_SRC_RGB + 2], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
+        r0, g0, b0 = _operand_rgb(ui[u, U_OP_RGB], c0)
+        r1, g1, b1 = _operand_rgb(ui[u, U_OP_RGB + 1], c1)
+        r2, g2, b2 = _operand_rgb(ui[u, U_OP_RGB + 2], c2)
+        scale = uf[u, UF_RGB_SCALE]
+        if mode_rgb == C_DOT3_RGB or mode_rgb == C_DOT3_RGBA:
+            d = 4.0 * ((r0 - 0.5) * (r1 - 0.5) + (g0 - 0.5) * (g1 - 0.5) + (b0 - 0.5) * (b1 - 0.5))
+            nr = ng = nb = _clamp01(d * scale)
+        else:
+            nr = _clamp01(_combine(mode_rgb, r0, r1, r2) * scale)
+            ng = _clamp01(_combine(mode_rgb, g0, g1, g2) * scale)
+            nb = _clamp01(_combine(mode_rgb, b0, b1, b2) * scale)
+        if mode_rgb == C_DOT3_RGBA:
+            na = nr
+        else:
+            a0 = _operand_alpha(ui[u, U_OP_ALPHA], _source(ui[u, U_SRC_ALPHA], u, tex, prev, prim, var, ia, ib, ic,
+                                                            w, wr, wx, wy, col0, texels, levels, ui, uf))
+            a1 = _operand_alpha(ui[u, U_OP_ALPHA + 1], _source(ui[u, U_SRC_ALPHA + 1], u, tex, prev, prim, var, ia, ib,
+                                                                ic, w, wr, wx, wy, col0, texels, levels, ui, uf))
+            a2 = _operand_alpha(ui[u, U_OP_ALPHA + 2], _source(ui[u, U_SRC_ALPHA + 2], u, tex, prev, prim, var, ia, ib,
+                                                                ic, w, wr, wx, wy, col0, texels, levels, ui, uf))
+            na = _clamp01(_combine(mode_a, a0, a1, a2) * uf[u, UF_ALPHA_SCALE])
+        prev = (nr, ng, nb, na)
+    return prev

@@ -1,0 +1,347 @@
+"""Texture objects: mip levels, sampler parameters, GL's completeness rule, and their
+packing into the flat arrays the sampling kernels read (GL 2.1 section 3.8).
+
+A :class:`Texture` stores every level as ``uint8 (h, w, 4)`` RGBA already expanded
+from its base format the way the texture environment sees it (GL 2.1 table 3.20):
+ALPHA -> (0, 0, 0, A), LUMINANCE -> (L, L, L, 1), LUMINANCE_ALPHA -> (L, L, L, A),
+INTENSITY -> (I, I, I, I), RGB -> (R, G, B, 1). So the kernels need no format logic.
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# Targets
+TEX_1D, TEX_2D, TEX_CUBE = 1, 2, 3
+CUBE_FACES = 6          # +x, -x, +y, -y, +z, -z, GL's order
+
+# Base formats
+(BASE_ALPHA, BASE_LUMINANCE, BASE_LUMINANCE_ALPHA, BASE_INTENSITY, BASE_RGB, BASE_RGBA) = range(6)
+
+# Wrap modes
+WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP = range(5)
+
+# Filters; the mipmap ones are >= NEAREST_MIPMAP_NEAREST
+(NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST,
+ NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR) = range(6)
+
+MAX_TEXTURE_SIZE = 8192
+MAX_TEXTURE_LOD_BIAS = 16.0
+
+# Slots of a unit's packed integer row (UNIT_I) and float row (UNIT_F)
+(U_ENABLED, U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER,
+ U_BASE_LEVEL, U_LAST_LEVEL,          # levels that sampling may use, base..last (GL's p..q)
+ U_FACE_STRIDE,                       # rows of the level table per cube face
+ U_NEEDS_LOD,                         # the filter depends on lambda
+ U_COMBINE_RGB, U_COMBINE_ALPHA,
+ U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
+ U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
+ U_I_COUNT) = range(26)
+(UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
+ UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
+ UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
+ UF_MAG_SWITCH,                       # GL's c: magnify when lambda <= c
+ U_F_COUNT) = range(16)
+
+# Texture-environment combiners (GL 2.1 table 3.21), sources and operands
+(C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_SUBTRACT,
+ C_DOT3_RGB, C_DOT3_RGBA) = range(8)
+SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE = range(4)
+SRC_TEXTURE0 = 4        # + n: the texel of unit n
+OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA, OP_ONE_MINUS_SRC_ALPHA = range(4)
+
+# Legacy environment modes
+ENV_REPLACE, ENV_MODULATE, ENV_DECAL, ENV_BLEND, ENV_ADD, ENV_COMBINE = range(6)
+
+
+def expand_to_rgba(rgba, base):
+    """``(..., 4) uint8`` RGBA -> the texel the environment sees for ``base`` (table 3.20)."""
+    out = np.empty(rgba.shape, np.uint8)
+    if base == BASE_ALPHA:
+        out[..., :3] = 0
+        out[..., 3] = rgba[..., 3]
+    elif base in (BASE_LUMINANCE, BASE_LUMINANCE_ALPHA, BASE_INTENSITY):
+        out[..., :3] = rgba[..., :1]
+        if base == BASE_LUMINANCE:
+            out[..., 3] = 255
+        elif base == BASE_LUMINANCE_ALPHA:
+            out[..., 3] = rgba[..., 3]
+        else:
+            out[..., 3] = rgba[..., 0]
+    else:
+        out[..., :3] = rgba[..., :3]
+        out[..., 3] = 255 if base == BASE_RGB else rgba[..., 3]
+    return out
+
+
+def box_downsample(img):
+    """One mip level from the one above: 2x2 box filter, rounded (1-pixel axes halve alone)."""
+    h, w = img.shape[:2]
+    nh, nw = max(h // 2, 1), max(w // 2, 1)
+    a = img[:nh * (2 if h > 1 else 1), :nw * (2 if w > 1 else 1)].astype(np.uint32)
+    if h > 1:
+        a = a[0::2] + a[1::2]
+    else:
+        a = a * 2
+    if w > 1:
+        a = a[:, 0::2] + a[:, 1::2]
+    else:
+        a = a * 2
+    return ((a + 2) // 4).astype(np.uint8)
+
+
+@dataclass
+class Sampler:
+    """Sampler parameters of a texture object (glTexParameter), GL's defaults."""
+    wrap: tuple = (WRAP_REPEAT, WRAP_REPEAT, WRAP_REPEAT)     # s, t, r
+    min_filter: int = NEAREST_MIPMAP_LINEAR
+    mag_filter: int = LINEAR
+    border_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    min_lod: float = -1000.0
+    max_lod: float = 1000.0
+    base_level: int = 0
+    max_level: int = 1000
+    lod_bias: float = 0.0
+    max_anisotropy: float = 1.0
+    generate_mipmap: bool = False
+
+
+class Texture:
+    """A texture object: its target, levels (per face for cube maps), base format and sampler.
+
+    ``levels[face][k]`` is the ``uint8 (h, w, 4)`` image of level k, or None where none was
+    specified. 1D textures are stored as images one texel high.
+    """
+
+    def __init__(self, target):
+        self.target = target
+        self.levels = [[] for _ in range(CUBE_FACES if target == TEX_CUBE else 1)]
+        self.base_formats = [[] for _ in self.levels]
+        self.sampler = Sampler()
+        self.priority = 1.0
+        self.version = 0
+        self._packed = None
+
+    # --- images ---------------------------------------------------------------
+    def set_level(self, level, image, base_format, face=0):
+        """Store ``image (h, w, 4) uint8`` (already expanded) as ``level`` of ``face``."""
+        levels, formats = self.levels[face], self.base_formats[face]
+        while len(levels) <= level:
+            levels.append(None)
+            formats.append(None)
+        levels[level] = image
+        formats[level] = base_format
+        self.touch()
+
+    def level(self, level, face=0):
+        levels = self.levels[face]
+        return levels[level] if 0 <= level < len(levels) else None
+
+    def base_format(self, level=None, face=0):
+        level = self.sampler.base_level if level is None else level
+        formats = self.base_formats[face]
+        return formats[level] if 0 <= level < len(formats) else None
+
+    def touch(self):
+        """Mark the images or parameters changed, so the packed copy is rebuilt."""
+        self.version += 1
+        self._packed = None
+
+    def generate_mipmaps(self):
+        """Fill levels base+1 .. q from the base level by 2x2 box filtering (glGenerateMipmap)."""
+        base = self.sampler.base_level
+        for face in range(len(self.levels)):
+            img = self.level(base, face)
+            if img is None:
+                continue
+            fmt = self.base_formats[face][base]
+            k = base
+            while (img.shape[0] > 1 or img.shape[1] > 1) and k < self.sampler.max_level:
+                img = box_downsample(img)
+                k += 1
+                self.set_level(k, img, fmt, face)
+
+    def memory_bytes(self):
+        """Bytes the stored images take (4 per texel)."""
+        return sum(img.nbytes for face in self.levels for img in face if img is not None)
+
+    # --- completeness (GL 2.1 section 3.8.10) ---------------------------------
+    def last_level(self):
+        """GL's q: the last level a complete mipmap chain needs (base + log2 of the largest side)."""
+        base = self.level(self.sampler.base_level)
+        if base is None:
+            return self.sampler.base_level
+        size = max(base.shape[0], base.shape[1])
+        q = self.sampler.base_level + int(np.floor(np.log2(size)))
+        return min(q, self.sampler.max_level)
+
+    def is_complete(self):
+        """Whether sampling may use this texture with its current min filter."""
+        s = self.sampler
+        p = s.base_level
+        if s.max_level < p:
+            return False
+        base = self.level(p)
+        if base is None:
+            return False
+        fmt0 = self.base_format(p)
+        for face in range(len(self.levels)):
+            img = self.level(p, face)
+            if img is None or img.shape != base.shape or self.base_format(p, face) != fmt0:
+                return False
+            if self.target == TEX_CUBE and img.shape[0] != img.shape[1]:
+                return False
+        if s.min_filter < NEAREST_MIPMAP_NEAREST:
+            return True
+        h, w = base.shape[:2]
+        for k in range(p + 1, self.last_level() + 1):
+            h, w = max(h // 2, 1), max(w // 2, 1)
+            for face in range(len(self.levels)):
+                img = self.level(k, face)
+                if img is None or img.shape[:2] != (h, w) or self.base_format(k, face) != fmt0:
+                    return False
+        return True
+
+    # --- packing for the kernels ----------------------------------------------
+    def packed(self):
+        """``(texels (T, 4) uint8, level_table (F * nlev, 3) int64, nlev)`` for levels
+        base..q of every face; a level table row is (first texel, width, height)."""
+        if self._packed is None:
+            s = self.sampler
+            p = s.base_level
+            q = self.last_level() if s.min_filter >= NEAREST_MIPMAP_NEAREST else p
+            nlev = q - p + 1
+            images = [self.level(k, f) for f in range(len(self.levels)) for k in range(p, q + 1)]
+            table = np.zeros((len(images), 3), np.int64)
+            offset = 0
+            for row, img in enumerate(images):
+                table[row] = offset, img.shape[1], img.shape[0]
+                offset += img.shape[0] * img.shape[1]
+            texels = np.concatenate([img.reshape(-1, 4) for img in images]) if images else np.zeros((1, 4), np.uint8)
+            self._packed = (np.ascontiguousarray(texels), table, nlev)
+        return self._packed
+
+
+@dataclass
+class TexEnv:
+    """One unit's texture environment (glTexEnv), GL's defaults (MODULATE)."""
+    mode: int = ENV_MODULATE
+    color: tuple = (0.0, 0.0, 0.0, 0.0)
+    combine_rgb: int = C_MODULATE
+    combine_alpha: int = C_MODULATE
+    source_rgb: tuple = (SRC_TEXTURE, SRC_PREVIOUS, SRC_CONSTANT)
+    operand_rgb: tuple = (OP_SRC_COLOR, OP_SRC_COLOR, OP_SRC_ALPHA)
+    source_alpha: tuple = (SRC_TEXTURE, SRC_PREVIOUS, SRC_CONSTANT)
+    operand_alpha: tuple = (OP_SRC_ALPHA, OP_SRC_ALPHA, OP_SRC_ALPHA)
+    rgb_scale: float = 1.0
+    alpha_scale: float = 1.0
+    lod_bias: float = 0.0
+
+    def combiner(self, base):
+        """The COMBINE setup equivalent to this environment for a texture of ``base`` format:
+        ``(mode_rgb, mode_alpha, src_rgb, op_rgb, src_alpha, op_alpha)``, GL 2.1 tables 3.22-3.23
+        written as combiners, so the kernel has one texture-environment implementation."""
+        if self.mode == ENV_COMBINE:
+            return (self.combine_rgb, self.combine_alpha, self.source_rgb, self.operand_rgb,
+                    self.source_alpha, self.operand_alpha)
+        T, P, K = SRC_TEXTURE, SRC_PREVIOUS, SRC_CONSTANT
+        col, alpha = OP_SRC_COLOR, OP_SRC_ALPHA
+        keep = (C_REPLACE, (P, P, P))
+        has_color = base != BASE_ALPHA
+        has_alpha = base in (BASE_ALPHA, BASE_LUMINANCE_ALPHA, BASE_INTENSITY, BASE_RGBA)
+        if self.mode == ENV_REPLACE:
+            rgb = (C_REPLACE, (T, P, K)) if has_color else keep
+            a = (C_REPLACE, (T, P, K)) if has_alpha else keep
+        elif self.mode == ENV_MODULATE:
+            rgb = (C_MODULATE, (P, T, K)) if has_color else keep
+            a = (C_MODULATE, (P, T, K)) if has_alpha else keep
+        elif self.mode == ENV_DECAL:
+            # undefined for formats without colour and alpha; Mesa keeps the fragment colour
+            rgb = (C_INTERPOLATE, (T, P, T)) if base in (BASE_RGB, BASE_RGBA) else keep
+            a = keep
+        elif self.mode == ENV_BLEND:
+            rgb = (C_INTERPOLATE, (K, P, T)) if has_color else keep
+            if base == BASE_INTENSITY:
+                a = (C_INTERPOLATE, (K, P, T))
+            else:
+                a = (C_MODULATE, (P, T, K)) if has_alpha else keep
+        else:  # ADD
+            rgb = (C_ADD, (P, T, K)) if has_color else keep
+            if base == BASE_INTENSITY:
+                a = (C_ADD, (P, T, K))
+            else:
+                a = (C_MODULATE, (P, T, K)) if has_alpha else keep
+        op_rgb = (col, col, alpha) if self.mode == ENV_DECAL else (col, col, col)
+        return rgb[0], a[0], rgb[1], op_rgb, a[1], (alpha, alpha, alpha)
+
+
+@dataclass
+class TextureUnit:
+    """What one texture unit contributes to a draw: the bound complete texture of the
+    highest-priority enabled target (or None), its environment and texture matrix."""
+    texture: Texture = None
+    env: TexEnv = field(default_factory=TexEnv)
+    gen_modes: tuple = (0, 0, 0, 0)          # softgl.core.texgen GEN_* for s, t, r, q
+    object_planes: np.ndarray = field(default_factory=lambda: np.eye(4))
+    eye_planes: np.ndarray = field(default_factory=lambda: np.eye(4))
+    matrix: np.ndarray = None               # the texture matrix; None is the identity
+
+
+EMPTY_TEXELS = np.zeros((1, 4), np.uint8)
+EMPTY_LEVELS = np.zeros((1, 3), np.int64)
+
+
+def _mag_switch(min_filter, mag_filter):
+    """GL 2.1 eq. 3.24's c: 0.5 when magnifying LINEAR against a *_MIPMAP_NEAREST min filter."""
+    if mag_filter == LINEAR and min_filter in (NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST):
+        return 0.5
+    return 0.0
+
+
+def pack_units(units):
+    """Pack up to 4 :class:`TextureUnit` for the kernels.
+
+    Returns
+    -------
+    texels : tuple of 4 (T_u, 4) uint8 arrays
+    levels : tuple of 4 (L_u, 3) int64 level tables
+    unit_i : (4, U_I_COUNT) int64
+    unit_f : (4, U_F_COUNT) float64
+    n_units : int, one past the last enabled unit (0: no texturing)
+    """
+    n = 4
+    texels, levels = [EMPTY_TEXELS] * n, [EMPTY_LEVELS] * n
+    ui = np.zeros((n, U_I_COUNT), np.int64)
+    uf = np.zeros((n, U_F_COUNT), np.float64)
+    n_units = 0
+    for u, unit in enumerate(units[:n]):
+        tex = unit.texture
+        if tex is None:
+            continue
+        data, table, nlev = tex.packed()
+        texels[u], levels[u] = data, table
+        s = tex.sampler
+        env = unit.env
+        mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a = env.combiner(tex.base_format())
+        ui[u, U_ENABLED] = 1
+        ui[u, U_TARGET] = tex.target
+        ui[u, U_WRAP_S:U_WRAP_R + 1] = s.wrap
+        ui[u, U_MIN_FILTER], ui[u, U_MAG_FILTER] = s.min_filter, s.mag_filter
+        ui[u, U_BASE_LEVEL], ui[u, U_LAST_LEVEL] = 0, nlev - 1
+        ui[u, U_FACE_STRIDE] = nlev
+        ui[u, U_NEEDS_LOD] = s.min_filter != s.mag_filter or s.min_filter >= NEAREST_MIPMAP_NEAREST
+        ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA] = mode_rgb, mode_a
+        ui[u, U_SRC_RGB:U_SRC_RGB2 + 1] = src_rgb
+        ui[u, U_OP_RGB:U_OP_RGB2 + 1] = op_rgb
+        ui[u, U_SRC_ALPHA:U_SRC_ALPHA2 + 1] = src_a
+        ui[u, U_OP_ALPHA:U_OP_ALPHA2 + 1] = op_a
+        uf[u, UF_BORDER:UF_BORDER_A + 1] = s.border_color
+        uf[u, UF_ENV:UF_ENV_A + 1] = env.color
+        bias = s.lod_bias + env.lod_bias
+        uf[u, UF_LOD_BIAS] = min(max(bias, -MAX_TEXTURE_LOD_BIAS), MAX_TEXTURE_LOD_BIAS)
+        # lambda is measured from the base level; the clamps are too
+        uf[u, UF_MIN_LOD], uf[u, UF_MAX_LOD] = s.min_lod, s.max_lod
+        uf[u, UF_RGB_SCALE], uf[u, UF_ALPHA_SCALE] = env.rgb_scale, env.alpha_scale
+        uf[u, UF_MAX_ANISOTROPY] = s.max_anisotropy
+        uf[u, UF_MAG_SWITCH] = _mag_switch(s.min_filter, s.mag_filter)
+        n_units = u + 1
+    return tuple(texels), tuple(levels), ui, uf, n_units

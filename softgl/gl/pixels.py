@@ -1,0 +1,151 @@
+"""Client pixel data to and from GL images: glPixelStore unpacking, external formats and
+types, and the conversion to a texture's base format (GL 2.1 sections 3.6 and 3.8.1).
+"""
+import numpy as np
+
+from ..core import texture as T
+from . import _enums as E
+
+# External formats -> components per pixel
+FORMAT_COMPONENTS = {
+    E.GL_RGB: 3, E.GL_RGBA: 4, E.GL_BGR: 3, E.GL_BGRA: 4, E.GL_LUMINANCE: 1, E.GL_ALPHA: 1,
+    E.GL_LUMINANCE_ALPHA: 2, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1,
+}
+TYPE_DTYPES = {
+    E.GL_UNSIGNED_BYTE: np.uint8, E.GL_BYTE: np.int8, E.GL_UNSIGNED_SHORT: np.uint16, E.GL_SHORT: np.int16,
+    E.GL_UNSIGNED_INT: np.uint32, E.GL_INT: np.int32, E.GL_FLOAT: np.float32,
+}
+
+# Internal formats (base, sized and the numeric 1-4) -> base format
+_BASE = {
+    E.GL_ALPHA: T.BASE_ALPHA, E.GL_LUMINANCE: T.BASE_LUMINANCE, E.GL_LUMINANCE_ALPHA: T.BASE_LUMINANCE_ALPHA,
+    E.GL_INTENSITY: T.BASE_INTENSITY, E.GL_RGB: T.BASE_RGB, E.GL_RGBA: T.BASE_RGBA,
+    1: T.BASE_LUMINANCE, 2: T.BASE_LUMINANCE_ALPHA, 3: T.BASE_RGB, 4: T.BASE_RGBA,
+}
+for _names, _base in (
+        (("ALPHA4", "ALPHA8", "ALPHA12", "ALPHA16"), T.BASE_ALPHA),
+        (("LUMINANCE4", "LUMINANCE8", "LUMINANCE12", "LUMINANCE16"), T.BASE_LUMINANCE),
+        (("LUMINANCE4_ALPHA4", "LUMINANCE6_ALPHA2", "LUMINANCE8_ALPHA8", "LUMINANCE12_ALPHA4",
+          "LUMINANCE12_ALPHA12", "LUMINANCE16_ALPHA16"), T.BASE_LUMINANCE_ALPHA),
+        (("INTENSITY4", "INTENSITY8", "INTENSITY12", "INTENSITY16"), T.BASE_INTENSITY),
+        (("R3_G3_B2", "RGB4", "RGB5", "RGB8", "RGB10", "RGB12", "RGB16"), T.BASE_RGB),
+        (("RGBA2", "RGBA4", "RGB5_A1", "RGBA8", "RGB10_A2", "RGBA12", "RGBA16"), T.BASE_RGBA)):
+    for _n in _names:
+        _BASE[getattr(E, "GL_" + _n)] = _base
+INTERNAL_FORMATS = _BASE
+BASE_ENUMS = {T.BASE_ALPHA: E.GL_ALPHA, T.BASE_LUMINANCE: E.GL_LUMINANCE,
+              T.BASE_LUMINANCE_ALPHA: E.GL_LUMINANCE_ALPHA, T.BASE_INTENSITY: E.GL_INTENSITY,
+              T.BASE_RGB: E.GL_RGB, T.BASE_RGBA: E.GL_RGBA}
+
+
+class ShortData(ValueError):
+    """The client data holds fewer bytes than the image size and unpack state need."""
+
+
+def _as_bytes(data, dtype):
+    """Client data as a flat uint8 view of values of ``dtype`` (PyOpenGL converts arrays
+    and sequences to the type the call names; bytes are taken as they are)."""
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return np.frombuffer(data, np.uint8)
+    arr = np.asarray(data)
+    if arr.dtype != dtype:
+        arr = arr.astype(dtype)
+    return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
+
+
+def unpack(c, width, height, fmt, gltype, data):
+    """Read a client image under GL_UNPACK_* state.
+
+    Returns ``(height, width, components)`` values of the type's dtype, rows bottom
+    first; raises :class:`ShortData` when ``data`` is too short.
+    """
+    ncomp = FORMAT_COMPONENTS[fmt]
+    dtype = np.dtype(TYPE_DTYPES[gltype])
+    raw = _as_bytes(data, dtype)
+    store = c.pixel_store
+    row_length = store.get(E.GL_UNPACK_ROW_LENGTH, 0) or width
+    skip_rows = store.get(E.GL_UNPACK_SKIP_ROWS, 0)
+    skip_pixels = store.get(E.GL_UNPACK_SKIP_PIXELS, 0)
+    pixel_bytes = ncomp * dtype.itemsize
+    align = c.unpack_alignment
+    stride = row_length * pixel_bytes
+    if dtype.itemsize < align:
+        stride = -(-stride // align) * align
+    if width == 0 or height == 0:
+        return np.zeros((height, width, ncomp), dtype)
+    start = skip_rows * stride + skip_pixels * pixel_bytes
+    need = start + (height - 1) * stride + width * pixel_bytes
+    if raw.size < need:
+        raise ShortData(f"pixel data holds {raw.size} bytes; a {width}x{height} image of this "
+                        f"format and type needs {need}")
+    rows = np.lib.stride_tricks.as_strided(raw[start:], shape=(height, width * pixel_bytes),
+                                           strides=(stride, 1))
+    out = np.ascontiguousarray(rows).view(dtype).reshape(height, width, ncomp)
+    if store.get(E.GL_UNPACK_SWAP_BYTES, 0) and dtype.itemsize > 1:
+        out = out.byteswap()
+    return out
+
+
+def to_unit_float(values, gltype):
+    """GL 2.1 table 2.9: fixed-point components to [0, 1] (signed types to [-1, 1])."""
+    if gltype == E.GL_FLOAT:
+        return values.astype(np.float32)
+    info = np.iinfo(TYPE_DTYPES[gltype])
+    v = values.astype(np.float64)
+    if info.min < 0:
+        return ((2.0 * v + 1.0) / (2.0 ** info.bits - 1.0)).astype(np.float32)
+    return (v / float(info.max)).astype(np.float32)
+
+
+def to_rgba(values, fmt, one):
+    """Components of an external format -> RGBA (GL 2.1 section 3.6.4: L gives R = G = B = L);
+    a missing alpha is ``one``."""
+    h, w = values.shape[:2]
+    out = np.zeros((h, w, 4), values.dtype)
+    out[..., 3] = one
+    v = values
+    if fmt in (E.GL_RGB, E.GL_RGBA):
+        out[..., :v.shape[2]] = v
+    elif fmt in (E.GL_BGR, E.GL_BGRA):
+        out[..., :3] = v[..., 2::-1]
+        if fmt == E.GL_BGRA:
+            out[..., 3] = v[..., 3]
+    elif fmt in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+        out[..., :3] = v[..., :1]
+        if fmt == E.GL_LUMINANCE_ALPHA:
+            out[..., 3] = v[..., 1]
+    elif fmt == E.GL_ALPHA:
+        out[..., 3] = v[..., 0]
+    else:
+        out[..., {E.GL_RED: 0, E.GL_GREEN: 1, E.GL_BLUE: 2}[fmt]] = v[..., 0]
+    return out
+
+
+def client_to_texels(c, width, height, fmt, gltype, data, base):
+    """Client image -> ``(height, width, 4) uint8`` texels of ``base`` format, expanded."""
+    values = unpack(c, width, height, fmt, gltype, data)
+    if gltype == E.GL_UNSIGNED_BYTE:
+        return T.expand_to_rgba(to_rgba(values, fmt, 255), base)
+    f = to_rgba(to_unit_float(values, gltype), fmt, 1.0)
+    rgba = np.rint(np.clip(f, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
+    return T.expand_to_rgba(rgba, base)
+
+
+def texels_to_client(texels, base, fmt, gltype):
+    """Stored texels -> a client image of ``fmt`` / ``gltype`` (glGetTexImage: L and I read
+    back as R, GL 2.1 table 6.1), rows bottom first, tightly packed."""
+    rgba = texels.astype(np.float32) / 255.0
+    if base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA, T.BASE_INTENSITY):
+        rgba[..., 1:3] = 0.0
+        if base != T.BASE_LUMINANCE_ALPHA:
+            rgba[..., 3] = 1.0
+    elif base == T.BASE_ALPHA:
+        rgba[..., :3] = 0.0
+    pick = {E.GL_RGBA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_BGRA: [2, 1, 0, 3], E.GL_BGR: [2, 1, 0],
+            E.GL_LUMINANCE: [0], E.GL_ALPHA: [3], E.GL_LUMINANCE_ALPHA: [0, 3], E.GL_RED: [0],
+            E.GL_GREEN: [1], E.GL_BLUE: [2]}[fmt]
+    out = rgba[..., pick]
+    if gltype == E.GL_FLOAT:
+        return out.astype(np.float32)
+    info = np.iinfo(TYPE_DTYPES[gltype])
+    return np.rint(np.clip(out, 0.0, 1.0) * float(max(info.max, 0))).astype(TYPE_DTYPES[gltype])

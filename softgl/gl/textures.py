@@ -1,0 +1,716 @@
+"""Texture objects, images, parameters, the texture environment and texture-coordinate
+generation (GL 2.1 sections 2.12.4, 3.8; ARB_multitexture, ARB_texture_env_combine,
+EXT_texture_filter_anisotropic). State only: sampling lives in :mod:`softgl.core`.
+"""
+import math
+
+import numpy as np
+
+from ..core import texture as T
+from . import _enums as E
+from . import pixels
+from .context import MAX_TEXTURE_UNITS, TEXTURE_TARGETS
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+
+MAX_TEXTURE_SIZE = T.MAX_TEXTURE_SIZE
+MAX_LEVELS = int(math.log2(MAX_TEXTURE_SIZE)) + 1
+MAX_ANISOTROPY = 16.0
+
+CUBE_FACES = {E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k: k for k in range(6)}
+PROXIES = {E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
+           E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP}
+
+WRAPS = {E.GL_REPEAT: T.WRAP_REPEAT, E.GL_MIRRORED_REPEAT: T.WRAP_MIRRORED_REPEAT,
+         E.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE, E.GL_CLAMP_TO_BORDER: T.WRAP_CLAMP_TO_BORDER,
+         E.GL_CLAMP: T.WRAP_CLAMP}
+MIN_FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR,
+               E.GL_NEAREST_MIPMAP_NEAREST: T.NEAREST_MIPMAP_NEAREST,
+               E.GL_LINEAR_MIPMAP_NEAREST: T.LINEAR_MIPMAP_NEAREST,
+               E.GL_NEAREST_MIPMAP_LINEAR: T.NEAREST_MIPMAP_LINEAR,
+               E.GL_LINEAR_MIPMAP_LINEAR: T.LINEAR_MIPMAP_LINEAR}
+MAG_FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR}
+ENV_MODES = {E.GL_REPLACE: T.ENV_REPLACE, E.GL_MODULATE: T.ENV_MODULATE, E.GL_DECAL: T.ENV_DECAL,
+             E.GL_BLEND: T.ENV_BLEND, E.GL_ADD: T.ENV_ADD, E.GL_COMBINE: T.ENV_COMBINE}
+COMBINE_RGB = {E.GL_REPLACE: T.C_REPLACE, E.GL_MODULATE: T.C_MODULATE, E.GL_ADD: T.C_ADD,
+               E.GL_ADD_SIGNED: T.C_ADD_SIGNED, E.GL_INTERPOLATE: T.C_INTERPOLATE,
+               E.GL_SUBTRACT: T.C_SUBTRACT, E.GL_DOT3_RGB: T.C_DOT3_RGB, E.GL_DOT3_RGBA: T.C_DOT3_RGBA}
+COMBINE_ALPHA = {k: v for k, v in COMBINE_RGB.items() if k not in (E.GL_DOT3_RGB, E.GL_DOT3_RGBA)}
+SOURCES = {E.GL_TEXTURE: T.SRC_TEXTURE, E.GL_CONSTANT: T.SRC_CONSTANT, E.GL_PRIMARY_COLOR: T.SRC_PRIMARY_COLOR,
+           E.GL_PREVIOUS: T.SRC_PREVIOUS, **{E.GL_TEXTURE0 + n: T.SRC_TEXTURE0 + n for n in range(MAX_TEXTURE_UNITS)}}
+OPERANDS_RGB = {E.GL_SRC_COLOR: T.OP_SRC_COLOR, E.GL_ONE_MINUS_SRC_COLOR: T.OP_ONE_MINUS_SRC_COLOR,
+                E.GL_SRC_ALPHA: T.OP_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA: T.OP_ONE_MINUS_SRC_ALPHA}
+OPERANDS_ALPHA = {E.GL_SRC_ALPHA: T.OP_SRC_ALPHA, E.GL_ONE_MINUS_SRC_ALPHA: T.OP_ONE_MINUS_SRC_ALPHA}
+# glTexEnv combine pnames -> (TexEnv field, index or None, value table)
+COMBINE_PNAMES = {
+    E.GL_COMBINE_RGB: ("combine_rgb", None, COMBINE_RGB),
+    E.GL_COMBINE_ALPHA: ("combine_alpha", None, COMBINE_ALPHA),
+    **{E.GL_SOURCE0_RGB + k: ("source_rgb", k, SOURCES) for k in range(3)},
+    **{E.GL_SOURCE0_ALPHA + k: ("source_alpha", k, SOURCES) for k in range(3)},
+    **{E.GL_OPERAND0_RGB + k: ("operand_rgb", k, OPERANDS_RGB) for k in range(3)},
+    **{E.GL_OPERAND0_ALPHA + k: ("operand_alpha", k, OPERANDS_ALPHA) for k in range(3)},
+}
+GEN_COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}
+
+
+def _inverse(m):
+    try:
+        return np.linalg.inv(m)
+    except np.linalg.LinAlgError:
+        return np.linalg.pinv(m)
+
+
+def _scalar_or_vector(param):
+    if isinstance(param, (int, float, np.integer, np.floating)):
+        return float(param), None
+    v = tuple(float(x) for x in np.asarray(param, np.float64).reshape(-1))
+    return (v[0] if v else 0.0), v
+
+
+# --- texture objects ---------------------------------------------------------------
+
+@glfunc(listable=False)
+def glGenTextures(c, n):
+    """``n`` unused texture names: one int for n = 1, else a uint32 array (as PyOpenGL)."""
+    n = int(n)
+    if n < 0:
+        invalid_value(c)
+        return None
+    names = []
+    while len(names) < n:
+        name = c.next_texture_name
+        c.next_texture_name += 1
+        if name not in c.textures:
+            names.append(name)
+            c.textures[name] = None        # reserved; the object is made by glBindTexture
+    if n == 1:
+        return np.uint32(names[0])
+    return np.array(names, np.uint32)
+
+
+@glfunc()
+def glBindTexture(c, target, texture):
+    if target not in TEXTURE_TARGETS:
+        return invalid_enum(c)
+    name = int(texture)
+    if name:
+        tex = c.textures.get(name)
+        if tex is None:
+            c.textures[name] = T.Texture(TEXTURE_TARGETS[target])
+        elif tex.target != TEXTURE_TARGETS[target]:
+            return invalid_operation(c)
+    c.units[c.active_texture].bound[target] = name
+
+
+def _names(args):
+    """glDeleteTextures(textures) or (n, textures): the names as ints."""
+    textures = args[-1]
+    if isinstance(textures, (int, np.integer)):
+        names = [int(textures)]
+    else:
+        names = [int(x) for x in np.asarray(textures).reshape(-1)]
+    if len(args) == 2:
+        names = names[:int(args[0])]
+    return names
+
+
+@glfunc(listable=False)
+def glDeleteTextures(c, *args):
+    for name in _names(args):
+        if name and name in c.textures:
+            del c.textures[name]
+            for st in c.units:            # a deleted bound texture reverts to the default
+                for target, bound in st.bound.items():
+                    if bound == name:
+                        st.bound[target] = 0
+
+
+@glfunc(listable=False)
+def glIsTexture(c, texture):
+    return bool(c.textures.get(int(texture)) is not None)
+
+
+@glfunc()
+def glPrioritizeTextures(c, *args):
+    """glPrioritizeTextures(textures, priorities) or (n, textures, priorities)."""
+    if len(args) == 3:
+        n, names, priorities = int(args[0]), args[1], args[2]
+    else:
+        names, priorities = args
+        n = None
+    names = [int(x) for x in np.asarray(names).reshape(-1)][:n]
+    priorities = np.asarray(priorities, np.float64).reshape(-1)
+    if len(priorities) < len(names):
+        return invalid_value(c)
+    for name, p in zip(names, priorities):
+        tex = c.textures.get(name)
+        if tex is not None:
+            tex.priority = min(max(float(p), 0.0), 1.0)
+
+
+@glfunc(listable=False)
+def glAreTexturesResident(c, *args):
+    """Every texture lives in memory here: one GL_TRUE per name (PyOpenGL returns the array)."""
+    names = _names(args[:2] if len(args) == 3 else args)
+    if any(name == 0 or c.textures.get(name) is None for name in names):
+        invalid_value(c)
+    return np.ones(len(names), np.uint8)
+
+
+def texture_memory(c=None):
+    """Bytes that the texture images of context ``c`` (the current one) take, all levels."""
+    from .context import current
+    c = c or current()
+    objects = [t for t in c.textures.values() if t is not None] + list(c.default_textures.values())
+    return sum(t.memory_bytes() for t in objects)
+
+
+@glfunc(listable=False)
+def glActiveTexture(c, texture):
+    u = int(texture) - E.GL_TEXTURE0
+    if not 0 <= u < MAX_TEXTURE_UNITS:
+        return invalid_enum(c)
+    c.active_texture = u
+
+
+glActiveTextureARB = glActiveTexture
+
+
+# --- images ------------------------------------------------------------------------
+
+def _image_target(target, dims):
+    """(texture target, cube face, is proxy) for a glTexImage target, or None."""
+    if dims == 1:
+        table = {E.GL_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D}
+    else:
+        table = {E.GL_TEXTURE_2D: E.GL_TEXTURE_2D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
+                 E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP,
+                 **{f: E.GL_TEXTURE_CUBE_MAP for f in CUBE_FACES}}
+    if target not in table:
+        return None
+    return table[target], CUBE_FACES.get(target, 0), target in PROXIES
+
+
+def _check_image(c, level, width, height, border, dims, cube):
+    """GL's INVALID_VALUE rules for a level's size; True when they hold."""
+    if level < 0 or level >= MAX_LEVELS or border not in (0, 1):
+        return False
+    limit = MAX_TEXTURE_SIZE + 2 * border
+    if not (0 <= width <= limit and 0 <= height <= limit):
+        return False
+    if border and (width < 2 or (dims == 2 and height < 2)):
+        return False
+    return not (cube and width != height)
+
+
+def _strip_border(img, border, dims):
+    """Mesa drops texture borders (as llvmpipe has none): keep the inner image."""
+    if not border:
+        return img
+    return img[border:-border, border:-border] if dims == 2 else img[:, border:-border]
+
+
+def _after_base_change(tex, level):
+    if tex.sampler.generate_mipmap and level == tex.sampler.base_level:
+        tex.generate_mipmaps()
+
+
+def _tex_image(c, dims, target, level, internalformat, width, height, border, fmt, gltype, data):
+    spec = _image_target(target, dims)
+    if spec is None:
+        return invalid_enum(c)
+    tex_target, face, proxy = spec
+    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
+        return invalid_enum(c)
+    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if base is None or not _check_image(c, level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
+        return invalid_value(c)
+    if proxy:
+        return None
+    if data is None:
+        img = np.zeros((height, width, 4), np.uint8)
+        img = T.expand_to_rgba(img, base)
+    else:
+        try:
+            img = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
+        except pixels.ShortData:
+            return invalid_operation(c)
+    img = _strip_border(img, border, dims)
+    tex = c.bound_texture(tex_target)
+    tex.set_level(level, np.ascontiguousarray(img), base, face)
+    _after_base_change(tex, level)
+
+
+@glfunc()
+def glTexImage1D(c, target, level, internalformat, width, border, format, type, pixels_=None):
+    _tex_image(c, 1, target, level, internalformat, width, 1, border, format, type, pixels_)
+
+
+@glfunc()
+def glTexImage2D(c, target, level, internalformat, width, height, border, format, type, pixels_=None):
+    """Specify a level of a 2D or cube-face texture from client data (bytes, arrays, None).
+
+    Data shorter than the size and GL_UNPACK_* state need sets GL_INVALID_OPERATION
+    (GL's rule for reads past the end of a pixel buffer) and changes nothing.
+    """
+    _tex_image(c, 2, target, level, internalformat, width, height, border, format, type, pixels_)
+
+
+def _level_for_update(c, dims, target, level):
+    spec = _image_target(target, dims)
+    if spec is None or spec[2]:
+        invalid_enum(c)
+        return None
+    tex_target, face, _ = spec
+    tex = c.bound_texture(tex_target)
+    img = tex.level(int(level), face) if int(level) >= 0 else None
+    if img is None:
+        invalid_value(c) if int(level) < 0 else invalid_operation(c)
+        return None
+    return tex, face, img
+
+
+def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
+    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
+        return invalid_enum(c)
+    found = _level_for_update(c, dims, target, level)
+    if found is None:
+        return None
+    tex, face, img = found
+    xoff, yoff, width, height = int(xoff), int(yoff), int(width), int(height)
+    h, w = img.shape[:2]
+    if xoff < 0 or yoff < 0 or width < 0 or height < 0 or xoff + width > w or yoff + height > h:
+        return invalid_value(c)
+    base = tex.base_formats[face][int(level)]
+    try:
+        block = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
+    except pixels.ShortData:
+        return invalid_operation(c)
+    img = img.copy()
+    img[yoff:yoff + height, xoff:xoff + width] = block
+    tex.set_level(int(level), img, base, face)
+    _after_base_change(tex, int(level))
+
+
+@glfunc()
+def glTexSubImage1D(c, target, level, xoffset, width, format, type, pixels_):
+    _sub_image(c, 1, target, level, xoffset, 0, width, 1, format, type, pixels_)
+
+
+@glfunc()
+def glTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, type, pixels_):
+    _sub_image(c, 2, target, level, xoffset, yoffset, width, height, format, type, pixels_)
+
+
+def _framebuffer_block(c, x, y, width, height):
+    """Colour-buffer pixels (x, y, width, height) as (height, width, 4) uint8; outside is 0."""
+    out = np.zeros((height, width, 4), np.uint8)
+    fb = c.fb
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
+    if x1 > x0 and y1 > y0:
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = fb.color[y0:y1, x0:x1]
+    return out
+
+
+def _copy_image(c, dims, target, level, internalformat, x, y, width, height, border):
+    spec = _image_target(target, dims)
+    if spec is None or spec[2]:
+        return invalid_enum(c)
+    tex_target, face, _ = spec
+    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if base is None or not _check_image(c, level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
+        return invalid_value(c)
+    rgba = _framebuffer_block(c, int(x), int(y), width, height)
+    img = _strip_border(T.expand_to_rgba(rgba, base), border, dims)
+    tex = c.bound_texture(tex_target)
+    tex.set_level(level, np.ascontiguousarray(img), base, face)
+    _after_base_change(tex, level)
+
+
+@glfunc()
+def glCopyTexImage1D(c, target, level, internalformat, x, y, width, border):
+    _copy_image(c, 1, target, level, internalformat, x, y, width, 1, border)
+
+
+@glfunc()
+def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, border):
+    """Render to texture: a block of the colour buffer becomes a texture level."""
+    _copy_image(c, 2, target, level, internalformat, x, y, width, height, border)
+
+
+def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
+    found = _level_for_update(c, dims, target, level)
+    if found is None:
+        return None
+    tex, face, img = found
+    xoff, yoff, width, height = int(xoff), int(yoff), int(width), int(height)
+    h, w = img.shape[:2]
+    if xoff < 0 or yoff < 0 or width < 0 or height < 0 or xoff + width > w or yoff + height > h:
+        return invalid_value(c)
+    base = tex.base_formats[face][int(level)]
+    img = img.copy()
+    img[yoff:yoff + height, xoff:xoff + width] = T.expand_to_rgba(_framebuffer_block(c, int(x), int(y), width, height), base)
+    tex.set_level(int(level), img, base, face)
+    _after_base_change(tex, int(level))
+
+
+@glfunc()
+def glCopyTexSubImage1D(c, target, level, xoffset, x, y, width):
+    _copy_sub_image(c, 1, target, level, xoffset, 0, x, y, width, 1)
+
+
+@glfunc()
+def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height):
+    _copy_sub_image(c, 2, target, level, xoffset, yoffset, x, y, width, height)
+
+
+@glfunc(listable=False)
+def glGetTexImage(c, target, level, format, type, outputType=None):
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
+    array of shape (height, width, components)."""
+    dims = 1 if target == E.GL_TEXTURE_1D else 2
+    if format not in pixels.FORMAT_COMPONENTS or type not in pixels.TYPE_DTYPES:
+        invalid_enum(c)
+        return None
+    found = _level_for_update(c, dims, target, level)
+    if found is None:
+        return None
+    tex, face, img = found
+    out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
+    if type == E.GL_UNSIGNED_BYTE:
+        return out.tobytes()
+    return out
+
+
+@glfunc()
+def glGenerateMipmap(c, target):
+    if target not in TEXTURE_TARGETS:
+        return invalid_enum(c)
+    tex = c.bound_texture(target)
+    if tex.level(tex.sampler.base_level) is None:
+        return invalid_operation(c)
+    tex.generate_mipmaps()
+
+
+glGenerateMipmapEXT = glGenerateMipmap
+
+
+# --- parameters ---------------------------------------------------------------------
+
+def _tex_parameter(c, target, pname, param):
+    if target not in TEXTURE_TARGETS:
+        return invalid_enum(c)
+    tex = c.bound_texture(target)
+    s = tex.sampler
+    value, vector = _scalar_or_vector(param)
+    enum = int(value) if value == int(value) else None
+    if pname in (E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T, E.GL_TEXTURE_WRAP_R):
+        if enum not in WRAPS:
+            return invalid_enum(c)
+        k = (E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T, E.GL_TEXTURE_WRAP_R).index(pname)
+        wrap = list(s.wrap)
+        wrap[k] = WRAPS[enum]
+        s.wrap = tuple(wrap)
+    elif pname == E.GL_TEXTURE_MIN_FILTER:
+        if enum not in MIN_FILTERS:
+            return invalid_enum(c)
+        s.min_filter = MIN_FILTERS[enum]
+    elif pname == E.GL_TEXTURE_MAG_FILTER:
+        if enum not in MAG_FILTERS:
+            return invalid_enum(c)
+        s.mag_filter = MAG_FILTERS[enum]
+    elif pname == E.GL_TEXTURE_BORDER_COLOR:
+        if vector is None or len(vector) < 4:
+            return invalid_value(c)
+        s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+    elif pname == E.GL_TEXTURE_MIN_LOD:
+        s.min_lod = value
+    elif pname == E.GL_TEXTURE_MAX_LOD:
+        s.max_lod = value
+    elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
+        if value < 0:
+            return invalid_value(c)
+        if pname == E.GL_TEXTURE_BASE_LEVEL:
+            s.base_level = int(value)
+        else:
+            s.max_level = int(value)
+    elif pname == E.GL_TEXTURE_LOD_BIAS:
+        s.lod_bias = value
+    elif pname == E.GL_TEXTURE_MAX_ANISOTROPY_EXT:
+        if value < 1.0:
+            return invalid_value(c)
+        s.max_anisotropy = min(value, MAX_ANISOTROPY)
+    elif pname == E.GL_GENERATE_MIPMAP:
+        s.generate_mipmap = bool(value)
+    elif pname == E.GL_TEXTURE_PRIORITY:
+        tex.priority = min(max(value, 0.0), 1.0)
+    elif pname in (E.GL_DEPTH_TEXTURE_MODE, E.GL_TEXTURE_COMPARE_MODE, E.GL_TEXTURE_COMPARE_FUNC):
+        pass   # depth textures are not supported; accepted so programs run
+    else:
+        return invalid_enum(c)
+    tex.touch()
+
+
+@glfunc()
+def glTexParameterf(c, target, pname, param):
+    _tex_parameter(c, target, pname, param)
+
+
+glTexParameteri = glTexParameterf
+glTexParameterfv = glTexParameterf
+glTexParameteriv = glTexParameterf
+
+
+_INV_WRAPS = {v: k for k, v in WRAPS.items()}
+_INV_MIN = {v: k for k, v in MIN_FILTERS.items()}
+_INV_MAG = {v: k for k, v in MAG_FILTERS.items()}
+
+
+def _tex_parameter_values(c, target, pname):
+    if target not in TEXTURE_TARGETS:
+        return None
+    tex = c.bound_texture(target)
+    s = tex.sampler
+    table = {
+        E.GL_TEXTURE_WRAP_S: (_INV_WRAPS[s.wrap[0]],), E.GL_TEXTURE_WRAP_T: (_INV_WRAPS[s.wrap[1]],),
+        E.GL_TEXTURE_WRAP_R: (_INV_WRAPS[s.wrap[2]],), E.GL_TEXTURE_MIN_FILTER: (_INV_MIN[s.min_filter],),
+        E.GL_TEXTURE_MAG_FILTER: (_INV_MAG[s.mag_filter],), E.GL_TEXTURE_BORDER_COLOR: s.border_color,
+        E.GL_TEXTURE_MIN_LOD: (s.min_lod,), E.GL_TEXTURE_MAX_LOD: (s.max_lod,),
+        E.GL_TEXTURE_BASE_LEVEL: (s.base_level,), E.GL_TEXTURE_MAX_LEVEL: (s.max_level,),
+        E.GL_TEXTURE_LOD_BIAS: (s.lod_bias,), E.GL_TEXTURE_MAX_ANISOTROPY_EXT: (s.max_anisotropy,),
+        E.GL_GENERATE_MIPMAP: (int(s.generate_mipmap),), E.GL_TEXTURE_PRIORITY: (tex.priority,),
+        E.GL_TEXTURE_RESIDENT: (1,),
+    }
+    return table.get(pname)
+
+
+def _get_answer(values, dtype):
+    a = np.array(values, dtype)
+    return a[0].item() if a.size == 1 else a
+
+
+@glfunc(listable=False)
+def glGetTexParameteriv(c, target, pname):
+    v = _tex_parameter_values(c, target, pname)
+    if v is None:
+        return invalid_enum(c)
+    if pname == E.GL_TEXTURE_BORDER_COLOR:
+        v = tuple(round(x * 2147483647.0) for x in v)
+    return _get_answer(v, np.int32)
+
+
+@glfunc(listable=False)
+def glGetTexParameterfv(c, target, pname):
+    v = _tex_parameter_values(c, target, pname)
+    if v is None:
+        return invalid_enum(c)
+    return _get_answer(v, np.float32)
+
+
+@glfunc(listable=False)
+def glGetTexLevelParameteriv(c, target, level, pname):
+    dims = 1 if target in (E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_1D) else 2
+    spec = _image_target(target, dims)
+    if spec is None:
+        return invalid_enum(c)
+    tex_target, face, _ = spec
+    tex = c.bound_texture(tex_target)
+    img = tex.level(int(level), face)
+    h, w = (0, 0) if img is None else img.shape[:2]
+    base = tex.base_formats[face][int(level)] if img is not None else None
+    fmt = pixels.BASE_ENUMS.get(base, 1)
+    bits = {E.GL_TEXTURE_RED_SIZE: (0, 1, 2), E.GL_TEXTURE_GREEN_SIZE: (1, 2), E.GL_TEXTURE_BLUE_SIZE: (2,),
+            E.GL_TEXTURE_ALPHA_SIZE: (3,)}
+    table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else (1 if img is not None else 0),
+             E.GL_TEXTURE_INTERNAL_FORMAT: fmt, E.GL_TEXTURE_BORDER: 0, E.GL_TEXTURE_DEPTH: 1 if img is not None else 0}
+    if pname in table:
+        return int(table[pname])
+    if pname in bits:
+        has = {T.BASE_RGB: (0, 1, 2), T.BASE_RGBA: (0, 1, 2, 3), T.BASE_ALPHA: (3,)}.get(base, ())
+        return 8 if any(k in has for k in bits[pname]) else 0
+    if pname in (E.GL_TEXTURE_LUMINANCE_SIZE, E.GL_TEXTURE_INTENSITY_SIZE):
+        want = T.BASE_INTENSITY if pname == E.GL_TEXTURE_INTENSITY_SIZE else None
+        ok = base == want if want is not None else base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA)
+        return 8 if ok else 0
+    return invalid_enum(c)
+
+
+glGetTexLevelParameterfv = glGetTexLevelParameteriv
+
+
+# --- texture environment ------------------------------------------------------------
+
+def _tex_env(c, target, pname, param):
+    st = c.units[c.active_texture]
+    env = st.env
+    value, vector = _scalar_or_vector(param)
+    enum = int(value) if value == int(value) else None
+    if target == E.GL_TEXTURE_FILTER_CONTROL:
+        if pname != E.GL_TEXTURE_LOD_BIAS:
+            return invalid_enum(c)
+        env.lod_bias = value
+        return None
+    if target == E.GL_POINT_SPRITE:
+        return None if pname == E.GL_COORD_REPLACE else invalid_enum(c)
+    if target != E.GL_TEXTURE_ENV:
+        return invalid_enum(c)
+    if pname == E.GL_TEXTURE_ENV_MODE:
+        if enum not in ENV_MODES:
+            return invalid_enum(c)
+        env.mode = ENV_MODES[enum]
+        st.env_mode = enum
+    elif pname == E.GL_TEXTURE_ENV_COLOR:
+        if vector is None or len(vector) < 4:
+            return invalid_value(c)
+        env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+    elif pname in COMBINE_PNAMES:
+        field, index, values = COMBINE_PNAMES[pname]
+        if enum not in values:
+            return invalid_enum(c)
+        if index is None:
+            setattr(env, field, values[enum])
+        else:
+            seq = list(getattr(env, field))
+            seq[index] = values[enum]
+            setattr(env, field, tuple(seq))
+        st.env_enums[pname] = enum
+    elif pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
+        if value not in (1.0, 2.0, 4.0):
+            return invalid_value(c)
+        setattr(env, "rgb_scale" if pname == E.GL_RGB_SCALE else "alpha_scale", value)
+    else:
+        return invalid_enum(c)
+
+
+@glfunc()
+def glTexEnvf(c, target, pname, param):
+    _tex_env(c, target, pname, param)
+
+
+glTexEnvi = glTexEnvf
+glTexEnvfv = glTexEnvf
+glTexEnviv = glTexEnvf
+
+_ENV_DEFAULT_ENUMS = {
+    E.GL_COMBINE_RGB: E.GL_MODULATE, E.GL_COMBINE_ALPHA: E.GL_MODULATE,
+    E.GL_SOURCE0_RGB: E.GL_TEXTURE, E.GL_SOURCE1_RGB: E.GL_PREVIOUS, E.GL_SOURCE2_RGB: E.GL_CONSTANT,
+    E.GL_SOURCE0_ALPHA: E.GL_TEXTURE, E.GL_SOURCE1_ALPHA: E.GL_PREVIOUS, E.GL_SOURCE2_ALPHA: E.GL_CONSTANT,
+    E.GL_OPERAND0_RGB: E.GL_SRC_COLOR, E.GL_OPERAND1_RGB: E.GL_SRC_COLOR, E.GL_OPERAND2_RGB: E.GL_SRC_ALPHA,
+    E.GL_OPERAND0_ALPHA: E.GL_SRC_ALPHA, E.GL_OPERAND1_ALPHA: E.GL_SRC_ALPHA, E.GL_OPERAND2_ALPHA: E.GL_SRC_ALPHA,
+}
+
+
+def _tex_env_values(c, target, pname):
+    st = c.units[c.active_texture]
+    env = st.env
+    if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
+        return (env.lod_bias,)
+    if target != E.GL_TEXTURE_ENV:
+        return None
+    if pname == E.GL_TEXTURE_ENV_MODE:
+        return (st.env_mode,)
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        return env.color
+    if pname in _ENV_DEFAULT_ENUMS:
+        return (st.env_enums.get(pname, _ENV_DEFAULT_ENUMS[pname]),)
+    if pname == E.GL_RGB_SCALE:
+        return (env.rgb_scale,)
+    if pname == E.GL_ALPHA_SCALE:
+        return (env.alpha_scale,)
+    return None
+
+
+@glfunc(listable=False)
+def glGetTexEnviv(c, target, pname):
+    v = _tex_env_values(c, target, pname)
+    if v is None:
+        return invalid_enum(c)
+    if pname == E.GL_TEXTURE_ENV_COLOR:
+        v = tuple(round(x * 2147483647.0) for x in v)
+    return _get_answer(v, np.int32)
+
+
+@glfunc(listable=False)
+def glGetTexEnvfv(c, target, pname):
+    v = _tex_env_values(c, target, pname)
+    if v is None:
+        return invalid_enum(c)
+    return _get_answer(v, np.float32)
+
+
+# --- texture-coordinate generation -------------------------------------------------
+
+def _tex_gen(c, coord, pname, param):
+    k = GEN_COORDS.get(coord)
+    if k is None:
+        return invalid_enum(c)
+    st = c.units[c.active_texture]
+    value, vector = _scalar_or_vector(param)
+    if pname == E.GL_TEXTURE_GEN_MODE:
+        mode = int(value)
+        allowed = {E.GL_OBJECT_LINEAR, E.GL_EYE_LINEAR}
+        if k < 2:
+            allowed.add(E.GL_SPHERE_MAP)
+        if k < 3:
+            allowed |= {E.GL_REFLECTION_MAP, E.GL_NORMAL_MAP}
+        if mode not in allowed:
+            return invalid_enum(c)
+        st.gen_mode[k] = mode
+    elif pname in (E.GL_OBJECT_PLANE, E.GL_EYE_PLANE):
+        if vector is None or len(vector) < 4:
+            return invalid_value(c)
+        plane = np.array(vector[:4])
+        if pname == E.GL_OBJECT_PLANE:
+            st.object_planes = st.object_planes.copy()
+            st.object_planes[k] = plane
+        else:
+            # stored in eye space: p_eye . (plane M^-1) = p_object . plane
+            st.eye_planes = st.eye_planes.copy()
+            st.eye_planes[k] = plane @ _inverse(c.modelview)
+    else:
+        return invalid_enum(c)
+
+
+@glfunc()
+def glTexGeni(c, coord, pname, param):
+    _tex_gen(c, coord, pname, param)
+
+
+glTexGenf = glTexGend = glTexGeniv = glTexGenfv = glTexGendv = glTexGeni
+
+
+@glfunc(listable=False)
+def glGetTexGeniv(c, coord, pname):
+    k = GEN_COORDS.get(coord)
+    st = c.units[c.active_texture]
+    if k is None:
+        return invalid_enum(c)
+    if pname == E.GL_TEXTURE_GEN_MODE:
+        return int(st.gen_mode[k])
+    if pname == E.GL_OBJECT_PLANE:
+        return st.object_planes[k].astype(np.float64)
+    if pname == E.GL_EYE_PLANE:
+        return st.eye_planes[k].astype(np.float64)
+    return invalid_enum(c)
+
+
+glGetTexGenfv = glGetTexGendv = glGetTexGeniv
+
+
+def texture_state_values(c, pname):
+    """glGet values of texture state, or None for another pname."""
+    st = c.units[c.active_texture]
+    table = {
+        E.GL_TEXTURE_BINDING_1D: (st.bound[E.GL_TEXTURE_1D],), E.GL_TEXTURE_BINDING_2D: (st.bound[E.GL_TEXTURE_2D],),
+        E.GL_TEXTURE_BINDING_CUBE_MAP: (st.bound[E.GL_TEXTURE_CUBE_MAP],),
+        E.GL_MAX_TEXTURE_SIZE: (MAX_TEXTURE_SIZE,), E.GL_MAX_CUBE_MAP_TEXTURE_SIZE: (MAX_TEXTURE_SIZE,),
+        E.GL_MAX_TEXTURE_LOD_BIAS: (T.MAX_TEXTURE_LOD_BIAS,),
+        E.GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: (MAX_ANISOTROPY,),
+        E.GL_MAX_TEXTURE_COORDS: (MAX_TEXTURE_UNITS,), E.GL_MAX_TEXTURE_IMAGE_UNITS: (MAX_TEXTURE_UNITS,),
+    }
+    return table.get(pname)
+
+
+__all__ = [n for n in dir() if n.startswith("gl")] + ["texture_memory"]
