@@ -19,8 +19,8 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
-from .fragment import compare, process_fragment, to_unorm8
-from .texenv import apply_textures
+from .fragment import compare, fragment_operations, process_fragment, to_unorm8
+from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
@@ -188,7 +188,7 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
     simple = (early_z and ist[I_DEPTH_WRITE] != 0 and ist[I_FOG] == 0 and ist[I_ALPHA_TEST] == 0
               and ist[I_BLEND] == 0 and ist[I_COLOR_MASK] == 15 and not sep)
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
-    w_ref = w_right = w_below = (1.0, 0.0, 0.0)
+    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
 
     for y in range(y0, y1 + 1):
         ea = ea_row + bias_a
@@ -226,8 +226,9 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                             w_ref = _persp_weights(e_a, e_b, e_c, inv_area, wa, wb, wc)
                             w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
                             w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
-                        r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), w_ref, w_right,
-                                                      w_below, tex_col, n_units, texels, levels, ui, uf)
+                            lods = quad_lods(var, a, b, c, w_ref, w_right, w_below, tex_col, n_units, levels, ui, uf)
+                        r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), lods, tex_col,
+                                                      n_units, texels, levels, ui, uf)
                     if simple:
                         depth[y, x] = np.float32(min(max(z, 0.0), 1.0))
                         color[y, x, 0] = to_unorm8(r)
@@ -236,7 +237,7 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                         color[y, x, 3] = to_unorm8(al)
                     else:
                         fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
-                        process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+                        fragment_operations(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
             ea += step_xa
             eb += step_xb
             ec += step_xc
@@ -314,8 +315,10 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
                 q1 = pb1 / (pa1 + pb1)
                 w = (1.0 - q, q, 0.0)
                 w1 = (1.0 - q1, q1, 0.0)
-                r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, b, w, w, w1 if x_major else w,
-                                              w if x_major else w1, tex_col, n_units, texels, levels, ui, uf)
+                lods = quad_lods(var, a, b, b, w, w1 if x_major else w, w if x_major else w1, tex_col, n_units,
+                                 levels, ui, uf)
+                r, g, bl, al = apply_textures_call(r, g, bl, al, var, a, b, b, w, lods, tex_col, n_units,
+                                              texels, levels, ui, uf)
             for j in range(j0, j0 + int(width)):
                 x, y = (i, j) if x_major else (j, i)
                 if cx0 <= x < cx1 and cy0 <= y < cy1:
@@ -339,7 +342,9 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
             sr, sg, sb, _ = _rgba(var, v, V_FRONT_SPEC)
         if n_units:
             w = (1.0, 0.0, 0.0)
-            r, g, b, a = apply_textures(r, g, b, a, var, v, v, v, w, w, w, w, tex_col, n_units, texels, levels, ui, uf)
+            lods = quad_lods(var, v, v, v, w, w, w, tex_col, n_units, levels, ui, uf)
+            r, g, b, a = apply_textures_call(r, g, b, a, var, v, v, v, w, lods, tex_col, n_units, texels, levels, ui,
+                                             uf)
         if size % 2:
             i0 = int(math.floor(px)) - (size - 1) // 2
             j0 = int(math.floor(py)) - (size - 1) // 2

@@ -3,7 +3,8 @@ mipmap selection, cube-map faces and anisotropic filtering (GL 2.1 sections 3.8.
 EXT_texture_filter_anisotropic).
 
 Numba device functions over the packed arrays of :func:`softgl.core.texture.pack_units`:
-``texels (T, 4) uint8`` and a level table ``(L, 3) int64`` of (first texel, width, height).
+``texels (T, 4) uint8`` and a level table ``(L, 3) int64`` of (first texel, width, height)
+shared by all units.
 """
 import math
 
@@ -12,7 +13,7 @@ from numba import njit
 from .texture import (
     TEX_1D, TEX_CUBE, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
     NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
-    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_FACE_STRIDE,
+    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_FACE_STRIDE, U_LEVEL_ROW,
     UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY, UF_MAG_SWITCH,
 )
 
@@ -30,7 +31,8 @@ def _mirror(s):
 def wrap_nearest(mode, s, n):
     """Texel index of coordinate ``s`` on an axis of ``n`` texels; -1 means the border."""
     if mode == WRAP_REPEAT:
-        return int(math.floor(s * n)) % n
+        # the fraction first: no integer division in the per-texel path
+        return min(int((s - math.floor(s)) * n), n - 1)
     if mode == WRAP_CLAMP_TO_BORDER:
         i = math.floor(s * n)
         return int(i) if 0 <= i < n else -1
@@ -44,6 +46,14 @@ def wrap_nearest(mode, s, n):
 @njit(cache=True, inline="always")
 def wrap_linear(mode, s, n):
     """The two texel indices LINEAR blends and the weight of the second; -1 means the border."""
+    if mode == WRAP_REPEAT:
+        # wrapped to one period first: no integer division in the per-texel path
+        u = (s - math.floor(s)) * n - 0.5
+        fi = math.floor(u)
+        i0 = int(fi)
+        i0 = i0 + n if i0 < 0 else i0
+        i1 = i0 + 1
+        return i0, (i1 - n if i1 >= n else i1), u - fi
     if mode == WRAP_MIRRORED_REPEAT:
         s = _mirror(s)
     elif mode == WRAP_CLAMP:
@@ -55,8 +65,6 @@ def wrap_linear(mode, s, n):
     frac = u - fi
     i0 = int(fi)
     i1 = i0 + 1
-    if mode == WRAP_REPEAT:
-        return i0 % n, i1 % n, frac
     if mode == WRAP_MIRRORED_REPEAT or mode == WRAP_CLAMP_TO_EDGE:
         return min(max(i0, 0), n - 1), min(max(i1, 0), n - 1), frac
     # CLAMP and CLAMP_TO_BORDER: texels outside the image are the border
@@ -71,7 +79,7 @@ def _texel(texels, off, w, i, j, uf, u):
     return (texels[k, 0] * INV255, texels[k, 1] * INV255, texels[k, 2] * INV255, texels[k, 3] * INV255)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def sample_level(texels, levels, row, linear, s, t, u, ui, uf):
     """NEAREST or LINEAR sample of one level (row ``row`` of the level table) at (s, t)."""
     off, w, h = levels[row, 0], levels[row, 1], levels[row, 2]
@@ -86,12 +94,20 @@ def sample_level(texels, levels, row, linear, s, t, u, ui, uf):
         j0, j1, b = 0, 0, 0.0
     else:
         j0, j1, b = wrap_linear(wt, t, h)
+    wa, wb = 1.0 - a, 1.0 - b
+    w00, w10, w01, w11 = wa * wb, a * wb, wa * b, a * b
+    if i0 >= 0 and i1 >= 0 and j0 >= 0 and j1 >= 0:
+        # all four texels inside: weight the 8-bit values, scale once
+        k00, k10 = off + j0 * w + i0, off + j0 * w + i1
+        k01, k11 = off + j1 * w + i0, off + j1 * w + i1
+        return ((w00 * texels[k00, 0] + w10 * texels[k10, 0] + w01 * texels[k01, 0] + w11 * texels[k11, 0]) * INV255,
+                (w00 * texels[k00, 1] + w10 * texels[k10, 1] + w01 * texels[k01, 1] + w11 * texels[k11, 1]) * INV255,
+                (w00 * texels[k00, 2] + w10 * texels[k10, 2] + w01 * texels[k01, 2] + w11 * texels[k11, 2]) * INV255,
+                (w00 * texels[k00, 3] + w10 * texels[k10, 3] + w01 * texels[k01, 3] + w11 * texels[k11, 3]) * INV255)
     r00, g00, b00, a00 = _texel(texels, off, w, i0, j0, uf, u)
     r10, g10, b10, a10 = _texel(texels, off, w, i1, j0, uf, u)
     r01, g01, b01, a01 = _texel(texels, off, w, i0, j1, uf, u)
     r11, g11, b11, a11 = _texel(texels, off, w, i1, j1, uf, u)
-    wa, wb = 1.0 - a, 1.0 - b
-    w00, w10, w01, w11 = wa * wb, a * wb, wa * b, a * b
     return (w00 * r00 + w10 * r10 + w01 * r01 + w11 * r11,
             w00 * g00 + w10 * g10 + w01 * g01 + w11 * g11,
             w00 * b00 + w10 * b10 + w01 * b01 + w11 * b11,
@@ -128,44 +144,43 @@ def _lerp4(f, a, b):
             a[2] + f * (b[2] - a[2]), a[3] + f * (b[3] - a[3]))
 
 
-@njit(cache=True)
-def sample_filtered(texels, levels, face_row, s, t, lam, u, ui, uf):
-    """Minification / magnification switch and mip level selection (GL 2.1 section 3.8.8-3.8.9)
-    for a lambda that already has the bias and clamps applied."""
+@njit(cache=True, inline="always")
+def _levels_for(lam, u, ui, uf):
+    """Minification / magnification switch and mip level selection (GL 2.1 sections
+    3.8.8-3.8.9) for a lambda with bias and clamps applied: ``(linear, first level,
+    second level, weight of the second)``."""
     last = ui[u, U_LAST_LEVEL]
     if lam <= uf[u, UF_MAG_SWITCH]:
-        return sample_level(texels, levels, face_row, ui[u, U_MAG_FILTER] == LINEAR, s, t, u, ui, uf)
+        return ui[u, U_MAG_FILTER] == LINEAR, 0, 0, 0.0
     mf = ui[u, U_MIN_FILTER]
     if mf == NEAREST or mf == LINEAR:
-        return sample_level(texels, levels, face_row, mf == LINEAR, s, t, u, ui, uf)
+        return mf == LINEAR, 0, 0, 0.0
     linear = mf == LINEAR_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_LINEAR
     if mf == NEAREST_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_NEAREST:
         d = 0 if lam <= 0.5 else int(math.ceil(lam + 0.5)) - 1
-        return sample_level(texels, levels, face_row + min(d, last), linear, s, t, u, ui, uf)
+        d = min(d, last)
+        return linear, d, d, 0.0
     # *_MIPMAP_LINEAR: the two levels around lambda, blended by its fraction
     d1 = int(math.floor(lam))
     if d1 >= last:
-        return sample_level(texels, levels, face_row + last, linear, s, t, u, ui, uf)
-    c1 = sample_level(texels, levels, face_row + d1, linear, s, t, u, ui, uf)
-    c2 = sample_level(texels, levels, face_row + d1 + 1, linear, s, t, u, ui, uf)
-    return _lerp4(lam - d1, c1, c2)
+        return linear, last, last, 0.0
+    return linear, d1, d1 + 1, lam - d1
 
 
-@njit(cache=True)
-def sample(texels, levels, s, t, r, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
-    """Sample unit ``u`` at (s, t, r) given the screen-space derivatives of s and t.
+@njit(cache=True, inline="always")
+def level_of_detail(levels, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
+    """lambda and the anisotropic footprint from the screen-space derivatives of (s, t).
 
-    For cube maps (s, t, r) is a direction and the derivatives are those of the face
-    coordinates. lambda = log2(rho), rho = max(|d(u, v)/dx|, |d(u, v)/dy|) in texels of the
-    base level, then bias and [MIN_LOD, MAX_LOD] (GL 2.1 eq. 3.18-3.21). With
-    TEXTURE_MAX_ANISOTROPY_EXT > 1, up to that many samples are taken along the longer
-    axis of the pixel's footprint and lambda comes from its shorter axis.
+    lambda = log2(rho), rho = max(|d(u, v)/dx|, |d(u, v)/dy|) in texels of the base level,
+    then the bias and the [MIN_LOD, MAX_LOD] clamp (GL 2.1 eq. 3.18-3.21). With
+    TEXTURE_MAX_ANISOTROPY_EXT > 1 and a mipmap filter, up to that many samples are taken
+    along the longer axis of the footprint and lambda comes from the longer axis divided
+    by their count (EXT_texture_filter_anisotropic).
+
+    Returns ``(lambda, samples, ds, dt)``: the sample count and the (s, t) span they cover.
     """
-    face_row = 0
-    if ui[u, U_TARGET] == TEX_CUBE:
-        face, s, t = cube_face(s, t, r)
-        face_row = face * ui[u, U_FACE_STRIDE]
-    w, h = levels[face_row, 1], levels[face_row, 2]
+    row = ui[u, U_LEVEL_ROW]
+    w, h = levels[row, 1], levels[row, 2]
     ux, vx, uy, vy = dsdx * w, dtdx * h, dsdy * w, dtdy * h
     if ui[u, U_TARGET] == TEX_1D:
         vx = vy = 0.0
@@ -173,29 +188,42 @@ def sample(texels, levels, s, t, r, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
     py2 = uy * uy + vy * vy
     rho2 = max(px2, py2)
     lam = 0.5 * math.log2(rho2) if rho2 > 0.0 else -1000.0
-    n_aniso = 1
+    n_aniso = 1.0
     max_aniso = uf[u, UF_MAX_ANISOTROPY]
     if max_aniso > 1.0 and ui[u, U_MIN_FILTER] >= NEAREST_MIPMAP_NEAREST and rho2 > 0.0:
         p_min2 = min(px2, py2)
         ratio = math.sqrt(rho2 / p_min2) if p_min2 > 0.0 else max_aniso
-        n_aniso = int(min(math.ceil(ratio), max_aniso))
-        if n_aniso > 1:
+        n_aniso = min(math.ceil(ratio), math.floor(max_aniso))
+        if n_aniso > 1.0:
             lam -= math.log2(n_aniso)
     lam = min(max(lam + uf[u, UF_LOD_BIAS], uf[u, UF_MIN_LOD]), uf[u, UF_MAX_LOD])
-    if n_aniso <= 1:
-        return sample_filtered(texels, levels, face_row, s, t, lam, u, ui, uf)
-    # Samples spread along the major axis of the footprint
     if px2 >= py2:
-        ds, dt = dsdx, dtdx
-    else:
-        ds, dt = dsdy, dtdy
+        return lam, n_aniso, dsdx, dtdx
+    return lam, n_aniso, dsdy, dtdy
+
+
+@njit(cache=True, inline="always")
+def sample(texels, levels, s, t, r, lod, u, ui, uf):
+    """Sample unit ``u`` at (s, t, r) with ``lod`` from :func:`level_of_detail`; for cube
+    maps (s, t, r) is a direction."""
+    face_row = ui[u, U_LEVEL_ROW]
+    if ui[u, U_TARGET] == TEX_CUBE:
+        face, s, t = cube_face(s, t, r)
+        face_row += face * ui[u, U_FACE_STRIDE]
+    lam, n_aniso, ds, dt = lod
+    linear, d1, d2, frac = _levels_for(lam, u, ui, uf)
+    n = int(n_aniso)
     ar = ag = ab = aa = 0.0
-    for k in range(n_aniso):
-        off = (k + 0.5) / n_aniso - 0.5
-        c = sample_filtered(texels, levels, face_row, s + off * ds, t + off * dt, lam, u, ui, uf)
+    for k in range(n):
+        off = (k + 0.5) / n - 0.5
+        ss, tt = s + off * ds, t + off * dt
+        c = sample_level(texels, levels, face_row + d1, linear, ss, tt, u, ui, uf)
+        if frac > 0.0:
+            c2 = sample_level(texels, levels, face_row + d2, linear, ss, tt, u, ui, uf)
+            c = _lerp4(frac, c, c2)
         ar += c[0]
         ag += c[1]
         ab += c[2]
         aa += c[3]
-    inv = 1.0 / n_aniso
+    inv = 1.0 / n
     return ar * inv, ag * inv, ab * inv, aa * inv

@@ -7,17 +7,17 @@ equivalent COMBINE setup (:meth:`softgl.core.texture.TexEnv.combiner`), so this 
 is the one implementation of the texture environment.
 
 Texture coordinates are interpolated from three vertices with perspective-correct
-weights; the rasterizer passes the weights at the fragment and at the reference,
-right and upper pixels of its 2x2 quad, whose differences give the derivatives for
-the level of detail, one per quad as llvmpipe computes them.
+weights. The level of detail is computed once per 2x2 quad, as llvmpipe does, from the
+coordinates at the quad's reference pixel and its right and lower neighbours
+(:func:`quad_lods`); every fragment of the quad then samples with it.
 """
 from numba import njit
 
-from .sampling import sample, cube_face
+from .sampling import sample, cube_face, level_of_detail
 from .texture import (
     TEX_CUBE, U_ENABLED, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
     U_SRC_RGB, U_OP_RGB, U_SRC_ALPHA, U_OP_ALPHA, UF_ENV, UF_RGB_SCALE, UF_ALPHA_SCALE,
-    C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_SUBTRACT, C_DOT3_RGB, C_DOT3_RGBA,
+    C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_DOT3_RGB, C_DOT3_RGBA,
     SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0,
     OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
 )
@@ -43,28 +43,55 @@ def _face_coords(var, ia, ib, ic, w, col, cube):
     return s * inv_q, t * inv_q
 
 
-@njit(cache=True)
-def unit_texel(u, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf):
-    """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
+NO_LOD = (-1000.0, 1.0, 0.0, 0.0)
+
+
+@njit(cache=True, inline="always")
+def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
+    if ui[u, U_ENABLED] == 0 or ui[u, U_NEEDS_LOD] == 0:
+        return NO_LOD
     col = col0 + 4 * u
     cube = ui[u, U_TARGET] == TEX_CUBE
-    s, t, r, q = _interp(var, ia, ib, ic, w, col)
-    if not cube and q != 1.0:
-        inv_q = 1.0 / q if q != 0.0 else 0.0
-        s, t, r = s * inv_q, t * inv_q, r * inv_q
-    dsdx = dtdx = dsdy = dtdy = 0.0
-    if ui[u, U_NEEDS_LOD]:
-        s0, t0 = _face_coords(var, ia, ib, ic, wr, col, cube)
-        s1, t1 = _face_coords(var, ia, ib, ic, wx, col, cube)
-        s2, t2 = _face_coords(var, ia, ib, ic, wy, col, cube)
-        dsdx, dtdx, dsdy, dtdy = s1 - s0, t1 - t0, s2 - s0, t2 - t0
-    return sample(texels[u], levels[u], s, t, r, dsdx, dtdx, dsdy, dtdy, u, ui, uf)
+    s0, t0 = _face_coords(var, ia, ib, ic, wr, col, cube)
+    s1, t1 = _face_coords(var, ia, ib, ic, wx, col, cube)
+    s2, t2 = _face_coords(var, ia, ib, ic, wy, col, cube)
+    return level_of_detail(levels, s1 - s0, t1 - t0, s2 - s0, t2 - t0, u, ui, uf)
 
 
 @njit(cache=True)
-def _source(src, u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf):
+def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
+    """Level of detail of every unit for one quad, from the coordinates at its reference
+    pixel (weights ``wr``), the pixel right of it (``wx``) and the one below (``wy``).
+    Returns 4 ``(lambda, samples, ds, dt)`` tuples."""
+    l0 = l1 = l2 = l3 = NO_LOD
+    for u in range(n_units):
+        lod = _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf)
+        if u == 0:
+            l0 = lod
+        elif u == 1:
+            l1 = lod
+        elif u == 2:
+            l2 = lod
+        else:
+            l3 = lod
+    return l0, l1, l2, l3
+
+
+@njit(cache=True, inline="always")
+def _unit_texel(u, var, ia, ib, ic, w, lod, col0, texels, levels, ui, uf):
+    """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
+    col = col0 + 4 * u
+    s, t, r, q = _interp(var, ia, ib, ic, w, col)
+    if ui[u, U_TARGET] != TEX_CUBE and q != 1.0:
+        inv_q = 1.0 / q if q != 0.0 else 0.0
+        s, t, r = s * inv_q, t * inv_q, r * inv_q
+    return sample(texels, levels, s, t, r, lod, u, ui, uf)
+
+
+@njit(cache=True, inline="always")
+def _source(src, u, texs, prev, prim, uf):
     if src == SRC_TEXTURE:
-        return tex
+        return texs[u]
     if src == SRC_PREVIOUS:
         return prev
     if src == SRC_PRIMARY_COLOR:
@@ -72,11 +99,9 @@ def _source(src, u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texel
     if src == SRC_CONSTANT:
         return uf[u, UF_ENV], uf[u, UF_ENV + 1], uf[u, UF_ENV + 2], uf[u, UF_ENV + 3]
     n = src - SRC_TEXTURE0
-    if n == u:
-        return tex
-    if 0 <= n < ui.shape[0] and ui[n, U_ENABLED]:
-        return unit_texel(n, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
-    return prev   # crossbar to a unit with no texture: undefined in GL; the colour passes
+    if 0 <= n < 4:
+        return texs[n]   # crossbar; a unit without a texture gives (0, 0, 0, 0), undefined in GL
+    return prev
 
 
 @njit(cache=True, inline="always")
@@ -116,48 +141,66 @@ def _clamp01(v):
     return min(max(v, 0.0), 1.0)
 
 
-@njit(cache=True)
-def apply_textures(r, g, b, a, var, ia, ib, ic, w, wr, wx, wy, col0, n_units, texels, levels, ui, uf):
+@njit(cache=True, inline="always")
+def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf):
     """Run the fragment's primary colour ``(r, g, b, a)`` through texture units 0..n_units-1.
 
     Parameters
     ----------
     var : (N, K) float64 varyings; unit u's (s, t, r, q) are columns ``col0 + 4u ..``.
     ia, ib, ic : vertex rows to interpolate from (a line passes ic = ib with weight 0).
-    w, wr, wx, wy : 3-tuples of perspective-correct weights at the fragment, and at the
-        reference, right and upper pixels of its quad (equal for a point).
+    w : 3-tuple of perspective-correct weights at the fragment.
+    lods : from :func:`quad_lods` for the fragment's quad.
     texels, levels, ui, uf : from :func:`softgl.core.texture.pack_units`.
     """
+    zero = (0.0, 0.0, 0.0, 0.0)
+    t0 = t1 = t2 = t3 = zero
+    for u in range(n_units):
+        if ui[u, U_ENABLED]:
+            texel = _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, texels, levels, ui, uf)
+            if u == 0:
+                t0 = texel
+            elif u == 1:
+                t1 = texel
+            elif u == 2:
+                t2 = texel
+            else:
+                t3 = texel
+    texs = (t0, t1, t2, t3)
     prim = (r, g, b, a)
     prev = prim
     for u in range(n_units):
         if ui[u, U_ENABLED] == 0:
             continue
-        tex = unit_texel(u, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
         mode_rgb, mode_a = ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA]
-        c0 = _source(ui[u, U_SRC_RGB], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
-        c1 = _source(ui[u, U_SRC_RGB + 1], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
-        c2 = _source(ui[u, U_SRC_RGB + 2], u, tex, prev, prim, var, ia, ib, ic, w, wr, wx, wy, col0, texels, levels, ui, uf)
-        r0, g0, b0 = _operand_rgb(ui[u, U_OP_RGB], c0)
-        r1, g1, b1 = _operand_rgb(ui[u, U_OP_RGB + 1], c1)
-        r2, g2, b2 = _operand_rgb(ui[u, U_OP_RGB + 2], c2)
+        r0, g0, b0 = _operand_rgb(ui[u, U_OP_RGB], _source(ui[u, U_SRC_RGB], u, texs, prev, prim, uf))
+        r1, g1, b1 = _operand_rgb(ui[u, U_OP_RGB + 1], _source(ui[u, U_SRC_RGB + 1], u, texs, prev, prim, uf))
         scale = uf[u, UF_RGB_SCALE]
         if mode_rgb == C_DOT3_RGB or mode_rgb == C_DOT3_RGBA:
             d = 4.0 * ((r0 - 0.5) * (r1 - 0.5) + (g0 - 0.5) * (g1 - 0.5) + (b0 - 0.5) * (b1 - 0.5))
             nr = ng = nb = _clamp01(d * scale)
         else:
+            r2 = g2 = b2 = 0.0
+            if mode_rgb == C_INTERPOLATE:
+                r2, g2, b2 = _operand_rgb(ui[u, U_OP_RGB + 2], _source(ui[u, U_SRC_RGB + 2], u, texs, prev, prim, uf))
             nr = _clamp01(_combine(mode_rgb, r0, r1, r2) * scale)
             ng = _clamp01(_combine(mode_rgb, g0, g1, g2) * scale)
             nb = _clamp01(_combine(mode_rgb, b0, b1, b2) * scale)
         if mode_rgb == C_DOT3_RGBA:
             na = nr
         else:
-            a0 = _operand_alpha(ui[u, U_OP_ALPHA], _source(ui[u, U_SRC_ALPHA], u, tex, prev, prim, var, ia, ib, ic,
-                                                            w, wr, wx, wy, col0, texels, levels, ui, uf))
-            a1 = _operand_alpha(ui[u, U_OP_ALPHA + 1], _source(ui[u, U_SRC_ALPHA + 1], u, tex, prev, prim, var, ia, ib,
-                                                                ic, w, wr, wx, wy, col0, texels, levels, ui, uf))
-            a2 = _operand_alpha(ui[u, U_OP_ALPHA + 2], _source(ui[u, U_SRC_ALPHA + 2], u, tex, prev, prim, var, ia, ib,
-                                                                ic, w, wr, wx, wy, col0, texels, levels, ui, uf))
+            a0 = _operand_alpha(ui[u, U_OP_ALPHA], _source(ui[u, U_SRC_ALPHA], u, texs, prev, prim, uf))
+            a1 = _operand_alpha(ui[u, U_OP_ALPHA + 1], _source(ui[u, U_SRC_ALPHA + 1], u, texs, prev, prim, uf))
+            a2 = 0.0
+            if mode_a == C_INTERPOLATE:
+                a2 = _operand_alpha(ui[u, U_OP_ALPHA + 2], _source(ui[u, U_SRC_ALPHA + 2], u, texs, prev, prim, uf))
             na = _clamp01(_combine(mode_a, a0, a1, a2) * uf[u, UF_ALPHA_SCALE])
         prev = (nr, ng, nb, na)
     return prev
+
+
+@njit(cache=True)
+def apply_textures_call(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf):
+    """:func:`apply_textures` as a called function, for the rasterizers whose fragment loops
+    are not hot enough to inline it (lines and points)."""
+    return apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf)

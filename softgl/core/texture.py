@@ -31,11 +31,12 @@ MAX_TEXTURE_LOD_BIAS = 16.0
 (U_ENABLED, U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER,
  U_BASE_LEVEL, U_LAST_LEVEL,          # levels that sampling may use, base..last (GL's p..q)
  U_FACE_STRIDE,                       # rows of the level table per cube face
+ U_LEVEL_ROW,                         # the unit's first row in the shared level table
  U_NEEDS_LOD,                         # the filter depends on lambda
  U_COMBINE_RGB, U_COMBINE_ALPHA,
  U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
  U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
- U_I_COUNT) = range(26)
+ U_I_COUNT) = range(27)
 (UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
  UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
  UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
@@ -300,25 +301,34 @@ def _mag_switch(min_filter, mag_filter):
 def pack_units(units):
     """Pack up to 4 :class:`TextureUnit` for the kernels.
 
+    All units share one texel array and one level table (the kernels index them by the
+    unit's U_LEVEL_ROW; a level row holds absolute texel offsets), so no per-unit array
+    is selected at run time.
+
     Returns
     -------
-    texels : tuple of 4 (T_u, 4) uint8 arrays
-    levels : tuple of 4 (L_u, 3) int64 level tables
+    texels : (T, 4) uint8
+    levels : (L, 3) int64, rows of (first texel, width, height)
     unit_i : (4, U_I_COUNT) int64
     unit_f : (4, U_F_COUNT) float64
     n_units : int, one past the last enabled unit (0: no texturing)
     """
     n = 4
-    texels, levels = [EMPTY_TEXELS] * n, [EMPTY_LEVELS] * n
     ui = np.zeros((n, U_I_COUNT), np.int64)
     uf = np.zeros((n, U_F_COUNT), np.float64)
     n_units = 0
+    datas, tables = [], []
+    texel_base = row_base = 0
     for u, unit in enumerate(units[:n]):
         tex = unit.texture
         if tex is None:
             continue
         data, table, nlev = tex.packed()
-        texels[u], levels[u] = data, table
+        if texel_base:
+            table = table.copy()
+            table[:, 0] += texel_base
+        datas.append(data)
+        tables.append(table)
         s = tex.sampler
         env = unit.env
         mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a = env.combiner(tex.base_format())
@@ -328,6 +338,7 @@ def pack_units(units):
         ui[u, U_MIN_FILTER], ui[u, U_MAG_FILTER] = s.min_filter, s.mag_filter
         ui[u, U_BASE_LEVEL], ui[u, U_LAST_LEVEL] = 0, nlev - 1
         ui[u, U_FACE_STRIDE] = nlev
+        ui[u, U_LEVEL_ROW] = row_base
         ui[u, U_NEEDS_LOD] = s.min_filter != s.mag_filter or s.min_filter >= NEAREST_MIPMAP_NEAREST
         ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA] = mode_rgb, mode_a
         ui[u, U_SRC_RGB:U_SRC_RGB2 + 1] = src_rgb
@@ -343,5 +354,11 @@ def pack_units(units):
         uf[u, UF_RGB_SCALE], uf[u, UF_ALPHA_SCALE] = env.rgb_scale, env.alpha_scale
         uf[u, UF_MAX_ANISOTROPY] = s.max_anisotropy
         uf[u, UF_MAG_SWITCH] = _mag_switch(s.min_filter, s.mag_filter)
+        texel_base += len(data)
+        row_base += len(table)
         n_units = u + 1
-    return tuple(texels), tuple(levels), ui, uf, n_units
+    if not datas:
+        return EMPTY_TEXELS, EMPTY_LEVELS, ui, uf, 0
+    texels = datas[0] if len(datas) == 1 else np.concatenate(datas)
+    levels = tables[0] if len(tables) == 1 else np.concatenate(tables)
+    return texels, levels, ui, uf, n_units
