@@ -143,4 +143,81 @@ def gluDisk(quad, inner, outer, slices, loops):
     _draw_quadric(quad, shapes.disk(inner, outer, slices, loops))
 
 
+
+
+def _resize(img, width, height):
+    """Box-filtered resample of ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage)."""
+    h, w = img.shape[:2]
+    ys = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
+    xs = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
+    if height <= h and width <= w and h % height == 0 and w % width == 0:
+        fy, fx = h // height, w // width
+        return img.reshape(height, fy, width, fx, -1).mean(axis=(1, 3))
+    return img[ys][:, xs]
+
+
+def _floor_pow2(n):
+    return 1 << (max(int(n), 1).bit_length() - 1)
+
+
+def _build_mipmaps(target, internal_format, width, height, fmt, gltype, data, dims):
+    from .gl.context import current
+    from .gl import pixels
+    c = current()
+    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
+        return GE.GLU_INVALID_ENUM
+    if width < 1 or height < 1:
+        return GE.GLU_INVALID_VALUE
+    try:
+        values = pixels.to_unit_float(pixels.unpack(c, width, height, fmt, gltype, data), gltype)
+    except pixels.ShortData:
+        return GE.GLU_INVALID_VALUE
+    w, h = min(_floor_pow2(width), 8192), min(_floor_pow2(height), 8192) if dims == 2 else 1
+    img = _resize(values.astype(np.float64), w, h) if (w, h) != (width, height) else values.astype(np.float64)
+    level = 0
+    store = dict(c.pixel_store), c.unpack_alignment
+    c.pixel_store, c.unpack_alignment = {}, 1
+    try:
+        while True:
+            block = np.ascontiguousarray(img, np.float32)
+            if dims == 2:
+                gl.glTexImage2D(target, level, internal_format, w, h, 0, fmt, gl.GL_FLOAT, block)
+            else:
+                gl.glTexImage1D(target, level, internal_format, w, 0, fmt, gl.GL_FLOAT, block)
+            if w == 1 and h == 1:
+                break
+            w, h = max(w // 2, 1), max(h // 2, 1)
+            img = _resize(img, w, h)
+            level += 1
+    finally:
+        c.pixel_store, c.unpack_alignment = store
+    return 0
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    """Upload ``data`` and every mip level below it, as GLU does: an image whose sides are
+    not powers of two is first scaled down to the nearest ones, then each level is the
+    2x2 box filter of the one above. Returns 0, or a GLU error code."""
+    return _build_mipmaps(target, internalFormat, int(width), int(height), format, type, data, 2)
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    """The 1D form of :func:`gluBuild2DMipmaps`."""
+    return _build_mipmaps(target, internalFormat, int(width), 1, format, type, data, 1)
+
+
+def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out):
+    """Resample an image to another size (box filter when shrinking by whole factors);
+    returns the data as an array of ``type_out``."""
+    from .gl.context import current
+    from .gl import pixels
+    c = current()
+    values = pixels.to_unit_float(pixels.unpack(c, int(width_in), int(height_in), format, type_in, data_in), type_in)
+    out = _resize(values.astype(np.float64), int(width_out), int(height_out))
+    if type_out == gl.GL_FLOAT:
+        return out.astype(np.float32)
+    info = np.iinfo(pixels.TYPE_DTYPES[type_out])
+    return np.rint(np.clip(out, 0, 1) * info.max).astype(pixels.TYPE_DTYPES[type_out])
+
+
 __all__ = [n for n in dir() if n.startswith(("glu", "GLU"))]

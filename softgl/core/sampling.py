@@ -157,7 +157,8 @@ def _levels_for(lam, u, ui, uf):
         return mf == LINEAR, 0, 0, 0.0
     linear = mf == LINEAR_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_LINEAR
     if mf == NEAREST_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_NEAREST:
-        d = 0 if lam <= 0.5 else int(math.ceil(lam + 0.5)) - 1
+        # nearest level: round(lambda) as llvmpipe (GL's ceil(lambda + 0.5) - 1 differs at .5)
+        d = int(math.floor(lam + 0.5)) if lam > 0.0 else 0
         d = min(d, last)
         return linear, d, d, 0.0
     # *_MIPMAP_LINEAR: the two levels around lambda, blended by its fraction
@@ -165,6 +166,14 @@ def _levels_for(lam, u, ui, uf):
     if d1 >= last:
         return linear, last, last, 0.0
     return linear, d1, d1 + 1, lam - d1
+
+
+@njit(cache=True, inline="always")
+def fast_log2(x):
+    """llvmpipe's log2 for the level of detail: floor(log2 x) plus the mantissa's fraction,
+    piecewise linear and exact at powers of two."""
+    m, e = math.frexp(x)      # x = m * 2^e, m in [0.5, 1)
+    return e - 2.0 + 2.0 * m
 
 
 @njit(cache=True, inline="always")
@@ -187,7 +196,15 @@ def level_of_detail(levels, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
     px2 = ux * ux + vx * vx
     py2 = uy * uy + vy * vy
     rho2 = max(px2, py2)
-    lam = 0.5 * math.log2(rho2) if rho2 > 0.0 else -1000.0
+    # As llvmpipe: an exact log2 where only its rounding matters (no mipmap blending, no bias
+    # or LOD clamps), its piecewise-linear log2 otherwise
+    mf = ui[u, U_MIN_FILTER]
+    exact = ((mf == NEAREST or mf == LINEAR or mf == NEAREST_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_NEAREST)
+             and uf[u, UF_LOD_BIAS] == 0.0 and uf[u, UF_MIN_LOD] <= 0.0 and uf[u, UF_MAX_LOD] >= ui[u, U_LAST_LEVEL])
+    if rho2 > 0.0:
+        lam = 0.5 * (math.log2(rho2) if exact else fast_log2(rho2))
+    else:
+        lam = -1000.0
     n_aniso = 1.0
     max_aniso = uf[u, UF_MAX_ANISOTROPY]
     if max_aniso > 1.0 and ui[u, U_MIN_FILTER] >= NEAREST_MIPMAP_NEAREST and rho2 > 0.0:

@@ -292,9 +292,9 @@ EMPTY_LEVELS = np.zeros((1, 3), np.int64)
 
 
 def _mag_switch(min_filter, mag_filter):
-    """GL 2.1 eq. 3.24's c: 0.5 when magnifying LINEAR against a *_MIPMAP_NEAREST min filter."""
-    if mag_filter == LINEAR and min_filter in (NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST):
-        return 0.5
+    """The lambda at or below which the mag filter applies: 0. GL 2.1 eq. 3.24 makes it 0.5
+    for a LINEAR mag filter with a *_MIPMAP_NEAREST min filter; llvmpipe, the reference,
+    switches at 0 in every case, and so does softgl."""
     return 0.0
 
 
