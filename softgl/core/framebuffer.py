@@ -52,7 +52,7 @@ class Framebuffer:
         if stencil is not None:
             m = stencil_mask & 0xFF
             region = self.stencil[y0:y1, x0:x1]
-            region[...] = (region & ~m) | (int(stencil) & m)
+            region[...] = (region & np.uint8(~m & 0xFF)) | np.uint8(int(stencil) & m)
 
     def image(self):
         """The colour buffer as an (H, W, 4) uint8 array, top row first."""

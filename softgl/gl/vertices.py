@@ -582,3 +582,24 @@ def _replay_shape(mode, pos, nrm, tex, elements):
     if nrm is None:
         nrm = np.array([c.normal], np.float64)
     _draw(c, mode, pos, nrm, np.array([c.color], np.float64), tex, elements=elements)
+
+
+# --- glRect -------------------------------------------------------------------------
+
+def glRectf(x1, y1, x2, y2):
+    """A filled rectangle in the z = 0 plane: glBegin(GL_POLYGON) with its four corners,
+    counter-clockwise when x1 < x2 and y1 < y2 (GL 2.1 section 2.10)."""
+    glBegin(E.GL_POLYGON)
+    glVertex2f(x1, y1)
+    glVertex2f(x2, y1)
+    glVertex2f(x2, y2)
+    glVertex2f(x1, y2)
+    glEnd()
+
+
+def glRectfv(v1, v2):
+    glRectf(v1[0], v1[1], v2[0], v2[1])
+
+
+glRectd = glRecti = glRects = glRectf
+glRectdv = glRectiv = glRectsv = glRectfv
