@@ -24,8 +24,8 @@ class Figure:
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import lighting
-    return list(lighting.FIGURES)
+    from . import lighting, texturing
+    return list(lighting.FIGURES) + list(texturing.FIGURES)
 
 
 def render_figure(fig):

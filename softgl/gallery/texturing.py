@@ -1,0 +1,362 @@
+"""Gallery figures for the course's texturing chapter: wrap modes, filters and mipmaps, the
+texture environment, blending, multitexturing, environment mapping and DOT3 bump mapping."""
+import math
+
+import numpy as np
+
+from .. import glu
+from . import Figure
+
+SECTION_TEXTURES = "Texture mapping"
+SECTION_ADVANCED = "Advanced texturing"
+
+
+def _checker(n=64, cells=8, a=(235, 235, 225), b=(40, 70, 160)):
+    y, x = np.mgrid[0:n, 0:n]
+    on = ((x * cells // n) + (y * cells // n)) % 2 == 0
+    img = np.where(on[..., None], np.array(a), np.array(b))
+    return np.ascontiguousarray(np.concatenate([img, np.full((n, n, 1), 255)], -1).astype(np.uint8))
+
+
+def _smiley(n=16):
+    """A small picture whose orientation and edges show what wrapping does."""
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n * 2 - 1
+    img = np.zeros((n, n, 4), np.uint8)
+    img[...] = (250, 200, 40, 255)
+    img[np.hypot(x + 0.35, y - 0.3) < 0.15] = (30, 30, 30, 255)
+    img[np.hypot(x - 0.35, y - 0.3) < 0.15] = (30, 30, 30, 255)
+    mouth = (np.abs(np.hypot(x, y + 0.1) - 0.5) < 0.1) & (y < -0.2)
+    img[mouth] = (200, 40, 40, 255)
+    img[0, :] = img[:, 0] = (40, 120, 220, 255)       # bottom and left edges in blue
+    return img
+
+
+def _texture(gl, img, min_filter, mag_filter, wrap=None, mipmaps=False):
+    t = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, t)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    if mipmaps:
+        glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGBA, img.shape[1], img.shape[0], gl.GL_RGBA,
+                              gl.GL_UNSIGNED_BYTE, img)
+    else:
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, img.shape[1], img.shape[0], 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, img)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, min_filter)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, mag_filter)
+    if wrap is not None:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, wrap)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, wrap)
+    return t
+
+
+def _flat_panels(gl, n, clear=(0.12, 0.12, 0.14)):
+    """n side-by-side viewports with a unit orthographic camera; yields i."""
+    gl.glClearColor(*clear, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    w = width // n
+    for i in range(n):
+        gl.glViewport(i * w, 0, w, height)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        aspect = w / height
+        gl.glOrtho(-aspect, aspect, -1, 1, -10, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        yield i
+
+
+def _quad(gl, size=0.85, uv=(0.0, 0.0, 1.0, 1.0)):
+    u0, v0, u1, v1 = uv
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0, 0, 1)
+    gl.glTexCoord2f(u0, v0); gl.glVertex2f(-size, -size)
+    gl.glTexCoord2f(u1, v0); gl.glVertex2f(size, -size)
+    gl.glTexCoord2f(u1, v1); gl.glVertex2f(size, size)
+    gl.glTexCoord2f(u0, v1); gl.glVertex2f(-size, size)
+    gl.glEnd()
+
+
+def wrap_modes(gl):
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    modes = [gl.GL_REPEAT, gl.GL_MIRRORED_REPEAT, gl.GL_CLAMP_TO_EDGE, gl.GL_CLAMP_TO_BORDER]
+    for i in _flat_panels(gl, 4):
+        _texture(gl, _smiley(), gl.GL_NEAREST, gl.GL_NEAREST, modes[i])
+        gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.9, 0.2, 0.6, 1.0))
+        _quad(gl, uv=(-1.0, -1.0, 2.0, 2.0))
+
+
+def magnification(gl):
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    for i in _flat_panels(gl, 2):
+        f = (gl.GL_NEAREST, gl.GL_LINEAR)[i]
+        _texture(gl, _smiley(8), f, f, gl.GL_CLAMP_TO_EDGE)
+        _quad(gl, 0.9)
+
+
+def _floor(gl, aspect):
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    glu.gluPerspective(40.0, aspect, 0.5, 200.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0, 1.0, 0, 0, 0.7, -5, 0, 1, 0)
+    gl.glBegin(gl.GL_QUADS)
+    gl.glTexCoord2f(0, 0); gl.glVertex3f(-20, 0, 0)
+    gl.glTexCoord2f(40, 0); gl.glVertex3f(20, 0, 0)
+    gl.glTexCoord2f(40, 100); gl.glVertex3f(20, 0, -100)
+    gl.glTexCoord2f(0, 100); gl.glVertex3f(-20, 0, -100)
+    gl.glEnd()
+
+
+def mipmapping(gl):
+    gl.glClearColor(0.55, 0.7, 0.9, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    w = width // 3
+    filters = [(gl.GL_NEAREST, False), (gl.GL_NEAREST_MIPMAP_NEAREST, True), (gl.GL_LINEAR_MIPMAP_LINEAR, True)]
+    for i, (f, mip) in enumerate(filters):
+        gl.glViewport(i * w, 0, w, height)
+        _texture(gl, _checker(64, 2), f, gl.GL_LINEAR, mipmaps=mip)
+        _floor(gl, w / height)
+
+
+def _lit_sphere_panels(gl, n):
+    gl.glClearColor(0.1, 0.1, 0.12, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    w = width // n
+    quad = glu.gluNewQuadric()
+    glu.gluQuadricTexture(quad, True)
+    for i in range(n):
+        gl.glViewport(i * w, 0, w, height)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        glu.gluPerspective(30.0, w / height, 1.0, 50.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0, 2.0, 3.0, 0.0))
+        yield i, quad
+
+
+def _sphere(gl, quad, radius=1.25):
+    gl.glPushMatrix()
+    gl.glRotatef(-70.0, 1.0, 0.0, 0.0)
+    glu.gluSphere(quad, radius, 48, 32)
+    gl.glPopMatrix()
+
+
+def _window_texture(n=64):
+    """A stained-glass window: coloured panes with alpha, an opaque frame."""
+    y, x = np.mgrid[0:n, 0:n]
+    img = np.zeros((n, n, 4), np.uint8)
+    img[...] = np.where(((x // 16) + (y // 16))[..., None] % 2 == 0, [220, 60, 60, 110], [60, 90, 220, 150])
+    frame = (x % 16 < 2) | (y % 16 < 2) | (x > n - 3) | (y > n - 3)
+    img[frame] = (30, 25, 20, 255)
+    return np.ascontiguousarray(img)
+
+
+def texture_environment(gl):
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    modes = [gl.GL_DECAL, gl.GL_MODULATE, gl.GL_BLEND]
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.5, 0.2, 1.0))
+    for i, quad in _lit_sphere_panels(gl, 3):
+        _texture(gl, _window_texture(), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, modes[i])
+        gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.9, 0.3, 1.0))
+        _sphere(gl, quad)
+
+
+def alpha_blending(gl):
+    gl.glClearColor(0.9, 0.9, 0.85, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 2, 0, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    # text-like stripes behind, to see through the panes
+    gl.glColor3f(0.2, 0.2, 0.2)
+    for k in range(9):
+        gl.glRectf(0.05, 0.08 + 0.1 * k, 1.95, 0.1 + 0.1 * k)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    for (x, y), c in zip(((0.15, 0.15), (0.4, 0.35), (0.65, 0.15)), ((1, 0, 0, 0.5), (0, 0.7, 0, 0.5), (0, 0, 1, 0.5))):
+        gl.glColor4f(*c)
+        gl.glRectf(x, y, x + 0.45, y + 0.5)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    _texture(gl, _window_texture(), gl.GL_LINEAR, gl.GL_LINEAR)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glBegin(gl.GL_QUADS)
+    for s, t, x, y in ((0, 0, 1.2, 0.1), (1, 0, 1.9, 0.1), (1, 1, 1.9, 0.9), (0, 1, 1.2, 0.9)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+
+
+def _light_map(n=32):
+    """Soft spots of light, as a luminance image in RGBA."""
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n
+    v = 0.25 + 0.9 * np.exp(-((x - 0.3) ** 2 + (y - 0.65) ** 2) / 0.03) + 0.7 * np.exp(-((x - 0.75) ** 2 + (y - 0.3) ** 2) / 0.02)
+    v = np.clip(v, 0, 1) * 255
+    return np.ascontiguousarray(np.stack([v, v * 0.95, v * 0.8, np.full_like(v, 255)], -1).astype(np.uint8))
+
+
+def multitexture(gl):
+    images = [_checker(64, 8, a=(200, 170, 130), b=(150, 90, 60)), _light_map()]
+    for i in _flat_panels(gl, 3):
+        units = [[0], [1], [0, 1]][i]
+        for u in range(2):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + u)
+            gl.glDisable(gl.GL_TEXTURE_2D)
+        for k, u in enumerate(units):
+            gl.glActiveTexture(gl.GL_TEXTURE0 + k)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            _texture(gl, images[u], gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glColor3f(1, 1, 1)
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            for k in range(len(units)):
+                gl.glMultiTexCoord2f(gl.GL_TEXTURE0 + k, s, t)
+            gl.glVertex2f(-0.9 + 1.8 * s, -0.9 + 1.8 * t)
+        gl.glEnd()
+    gl.glActiveTexture(gl.GL_TEXTURE0)
+
+
+def _sky(n=64):
+    """An environment: sky gradient above, warm ground below, a sun."""
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n * 2 - 1
+    sky = np.stack([90 + 60 * (1 - y), 140 + 50 * (1 - y), np.full_like(y, 235)], -1)
+    ground = np.stack([120 + 40 * np.abs(x), 90 + 20 * np.abs(x), 60 + 0 * x], -1)
+    img = np.where((y > 0)[..., None], sky, ground)
+    sun = np.hypot(x - 0.4, y - 0.45) < 0.12
+    img[sun] = (255, 250, 210)
+    return np.ascontiguousarray(np.concatenate([img, np.full((n, n, 1), 255)], -1).clip(0, 255).astype(np.uint8))
+
+
+def _cube_face_images(n=32):
+    """Six faces of a room: walls with windows, a floor and a ceiling."""
+    faces = []
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n
+    for k, base in enumerate([(200, 120, 100), (100, 160, 200), (240, 240, 230), (90, 70, 50), (150, 190, 120), (200, 180, 90)]):
+        img = np.empty((n, n, 4))
+        img[..., :3] = base
+        img[..., 3] = 255
+        if k not in (2, 3):
+            window = (np.abs(x - 0.5) < 0.2) & (np.abs(y - 0.55) < 0.25)
+            img[window, :3] = (250, 250, 255)
+        else:
+            img[((x * 8).astype(int) + (y * 8).astype(int)) % 2 == 0, :3] *= 0.8
+        faces.append(np.ascontiguousarray(img.astype(np.uint8)))
+    return faces
+
+
+def environment_mapping(gl):
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.9, 0.9, 1.0))
+    for i, quad in _lit_sphere_panels(gl, 2):
+        if i == 0:
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            _texture(gl, _sky(), gl.GL_LINEAR, gl.GL_LINEAR)
+            for coord in (gl.GL_S, gl.GL_T):
+                gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_SPHERE_MAP)
+            gens = (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T)
+        else:
+            gl.glDisable(gl.GL_TEXTURE_2D)
+            gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+            gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, gl.glGenTextures(1))
+            for k, img in enumerate(_cube_face_images()):
+                gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k, 0, gl.GL_RGBA, img.shape[1], img.shape[0], 0,
+                                gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+            gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+            for wrap in (gl.GL_TEXTURE_WRAP_S, gl.GL_TEXTURE_WRAP_T):
+                gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, wrap, gl.GL_CLAMP_TO_EDGE)
+            for coord in (gl.GL_S, gl.GL_T, gl.GL_R):
+                gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP)
+            gens = (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R)
+        for g in gens:
+            gl.glEnable(g)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        _sphere(gl, quad)
+        for g in gens:
+            gl.glDisable(g)
+
+
+def _normal_map(n=64):
+    """Normals of a field of rounded bumps, encoded as RGB = (n + 1) / 2."""
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n * 4
+    fx, fy = x - np.floor(x) - 0.5, y - np.floor(y) - 0.5
+    r = np.hypot(fx, fy)
+    h = np.where(r < 0.4, np.sqrt(np.maximum(0.16 - r * r, 0)), 0)
+    dhdx = np.where(r < 0.4, -fx / np.maximum(h, 0.05), 0)
+    dhdy = np.where(r < 0.4, -fy / np.maximum(h, 0.05), 0)
+    nrm = np.stack([-dhdx * 0.5, -dhdy * 0.5, np.ones_like(h)], -1)
+    nrm /= np.linalg.norm(nrm, axis=-1, keepdims=True)
+    rgb = (nrm + 1) * 0.5 * 255
+    return np.ascontiguousarray(np.concatenate([rgb, np.full((n, n, 1), 255)], -1).astype(np.uint8))
+
+
+def bump_mapping(gl):
+    """DOT3: unit 0 takes N . L per texel from a normal map and the light direction sent as
+    the primary colour; unit 1 modulates with the base texture."""
+    base = _checker(64, 4, a=(230, 200, 160), b=(200, 150, 110))
+    for i in _flat_panels(gl, 3):
+        lx, ly = math.cos(2.2 + 1.1 * i), math.sin(2.2 + 1.1 * i)
+        light = np.array([lx * 0.8, ly * 0.8, 0.6])
+        light /= np.linalg.norm(light)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        _texture(gl, _normal_map(), gl.GL_LINEAR, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_COMBINE)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_DOT3_RGB)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB, gl.GL_TEXTURE)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE1_RGB, gl.GL_PRIMARY_COLOR)
+        gl.glActiveTexture(gl.GL_TEXTURE1)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        _texture(gl, base, gl.GL_LINEAR, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glColor3f(*((light + 1) * 0.5))           # the light direction, encoded like the normals
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE0, s, t)
+            gl.glMultiTexCoord2f(gl.GL_TEXTURE1, s, t)
+            gl.glVertex2f(-0.9 + 1.8 * s, -0.9 + 1.8 * t)
+        gl.glEnd()
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        gl.glActiveTexture(gl.GL_TEXTURE0)
+
+
+FIGURES = [
+    Figure("texture_wrap_modes", SECTION_TEXTURES,
+           "Wrap modes on texture coordinates from -1 to 2: GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE and "
+           "GL_CLAMP_TO_BORDER (magenta border colour).", wrap_modes, 640, 160),
+    Figure("texture_magnification", SECTION_TEXTURES,
+           "An 8x8 texture magnified: GL_NEAREST shows the texels, GL_LINEAR blends the four nearest.",
+           magnification),
+    Figure("texture_mipmaps", SECTION_TEXTURES,
+           "A receding checkerboard: without mipmaps (GL_NEAREST, aliasing), GL_NEAREST_MIPMAP_NEAREST (level "
+           "bands) and GL_LINEAR_MIPMAP_LINEAR (trilinear).", mipmapping, 720, 240),
+    Figure("texture_environment", SECTION_TEXTURES,
+           "glTexEnv on a lit orange sphere with a translucent window texture: GL_DECAL, GL_MODULATE and "
+           "GL_BLEND with a green environment colour.", texture_environment, 720, 240),
+    Figure("alpha_blending", SECTION_ADVANCED,
+           "Alpha blending, glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA): translucent quads, and a texture "
+           "whose alpha varies per texel.", alpha_blending),
+    Figure("multitexture_light_map", SECTION_ADVANCED,
+           "Multitexturing: a base texture, a light map, and both on two units modulated together.",
+           multitexture, 720, 240),
+    Figure("environment_mapping", SECTION_ADVANCED,
+           "Environment mapping: glTexGen GL_SPHERE_MAP with a sky image, and a cube map through "
+           "GL_REFLECTION_MAP.", environment_mapping),
+    Figure("bump_mapping_dot3", SECTION_ADVANCED,
+           "Fixed-function bump mapping: GL_DOT3_RGB of a normal map with the light direction, modulated by the "
+           "base texture, for three light directions.", bump_mapping, 720, 240),
+]
