@@ -21,6 +21,7 @@ from numba import njit, prange, get_num_threads
 
 from .fragment import compare, fragment_operations, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
+from .texture import U_NEEDS_LOD
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
@@ -189,6 +190,9 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
               and ist[I_BLEND] == 0 and ist[I_COLOR_MASK] == 15 and not sep)
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
+    need_lod = False
+    for u in range(n_units):
+        need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
 
     for y in range(y0, y1 + 1):
         ea = ea_row + bias_a
@@ -215,7 +219,7 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                         if sep:
                             sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
                     if n_units:
-                        if x >> 1 != quad:
+                        if need_lod and x >> 1 != quad:
                             # The quad's reference (upper-left in llvmpipe's y-down rows), right and
                             # lower neighbours, whose differences are the LOD derivatives
                             quad = x >> 1

@@ -15,7 +15,7 @@ from numba import njit
 
 from .sampling import sample, cube_face, level_of_detail
 from .texture import (
-    TEX_CUBE, U_ENABLED, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
+    TEX_CUBE, U_ENABLED, U_SHORTCUT, SHORTCUT_MODULATE, SHORTCUT_REPLACE, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
     U_SRC_RGB, U_OP_RGB, U_SRC_ALPHA, U_OP_ALPHA, UF_ENV, UF_RGB_SCALE, UF_ALPHA_SCALE,
     C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_DOT3_RGB, C_DOT3_RGBA,
     SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0,
@@ -171,6 +171,14 @@ def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, 
     prev = prim
     for u in range(n_units):
         if ui[u, U_ENABLED] == 0:
+            continue
+        shortcut = ui[u, U_SHORTCUT]
+        if shortcut == SHORTCUT_MODULATE:
+            t = texs[u]
+            prev = (prev[0] * t[0], prev[1] * t[1], prev[2] * t[2], prev[3] * t[3])
+            continue
+        if shortcut == SHORTCUT_REPLACE:
+            prev = texs[u]
             continue
         mode_rgb, mode_a = ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA]
         r0, g0, b0 = _operand_rgb(ui[u, U_OP_RGB], _source(ui[u, U_SRC_RGB], u, texs, prev, prim, uf))

@@ -32,11 +32,12 @@ MAX_TEXTURE_LOD_BIAS = 16.0
  U_BASE_LEVEL, U_LAST_LEVEL,          # levels that sampling may use, base..last (GL's p..q)
  U_FACE_STRIDE,                       # rows of the level table per cube face
  U_LEVEL_ROW,                         # the unit's first row in the shared level table
+ U_SHORTCUT,                          # SHORTCUT_*: a combiner setup with a direct formula
  U_NEEDS_LOD,                         # the filter depends on lambda
  U_COMBINE_RGB, U_COMBINE_ALPHA,
  U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
  U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
- U_I_COUNT) = range(27)
+ U_I_COUNT) = range(28)
 (UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
  UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
  UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
@@ -49,6 +50,9 @@ MAX_TEXTURE_LOD_BIAS = 16.0
 SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE = range(4)
 SRC_TEXTURE0 = 4        # + n: the texel of unit n
 OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA, OP_ONE_MINUS_SRC_ALPHA = range(4)
+
+# Combiner setups the kernel computes directly (the common legacy modes)
+SHORTCUT_NONE, SHORTCUT_MODULATE, SHORTCUT_REPLACE = range(3)
 
 # Legacy environment modes
 ENV_REPLACE, ENV_MODULATE, ENV_DECAL, ENV_BLEND, ENV_ADD, ENV_COMBINE = range(6)
@@ -298,6 +302,20 @@ def _mag_switch(min_filter, mag_filter):
     return 0.0
 
 
+def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
+    """SHORTCUT_MODULATE for previous x texel in all four channels, SHORTCUT_REPLACE for
+    the texel in all four, else SHORTCUT_NONE (the general combiner)."""
+    if env.rgb_scale != 1.0 or env.alpha_scale != 1.0:
+        return SHORTCUT_NONE
+    colour_ops = op_rgb[:2] == (OP_SRC_COLOR, OP_SRC_COLOR) and op_a[:2] == (OP_SRC_ALPHA, OP_SRC_ALPHA)
+    if (mode_rgb == mode_a == C_MODULATE and colour_ops and set(src_rgb[:2]) == {SRC_PREVIOUS, SRC_TEXTURE}
+            and set(src_a[:2]) == {SRC_PREVIOUS, SRC_TEXTURE}):
+        return SHORTCUT_MODULATE
+    if mode_rgb == mode_a == C_REPLACE and colour_ops and src_rgb[0] == src_a[0] == SRC_TEXTURE:
+        return SHORTCUT_REPLACE
+    return SHORTCUT_NONE
+
+
 def pack_units(units):
     """Pack up to 4 :class:`TextureUnit` for the kernels.
 
@@ -345,6 +363,7 @@ def pack_units(units):
         ui[u, U_OP_RGB:U_OP_RGB2 + 1] = op_rgb
         ui[u, U_SRC_ALPHA:U_SRC_ALPHA2 + 1] = src_a
         ui[u, U_OP_ALPHA:U_OP_ALPHA2 + 1] = op_a
+        ui[u, U_SHORTCUT] = _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env)
         uf[u, UF_BORDER:UF_BORDER_A + 1] = s.border_color
         uf[u, UF_ENV:UF_ENV_A + 1] = env.color
         bias = s.lod_bias + env.lod_bias

@@ -61,12 +61,12 @@ BASES = ["GL_ALPHA", "GL_LUMINANCE", "GL_LUMINANCE_ALPHA", "GL_INTENSITY", "GL_R
 MODES = ["GL_REPLACE", "GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_ADD"]
 
 
-@pytest.mark.parametrize("base", BASES)
-@pytest.mark.parametrize("mode", MODES)
-def test_texture_environment_table(base, mode):
-    if mode == "GL_DECAL" and base not in ("GL_RGB", "GL_RGBA"):
-        pytest.skip("GL 2.1 table 3.22 leaves DECAL undefined for this base format")
+# GL 2.1 table 3.22 leaves DECAL undefined for the formats without colour and alpha
+DEFINED = [(b, m) for m in MODES for b in BASES if m != "GL_DECAL" or b in ("GL_RGB", "GL_RGBA")]
 
+
+@pytest.mark.parametrize("base,mode", DEFINED)
+def test_texture_environment_table(base, mode):
     def setup():
         gl.glColor4f(*CF)
         gl.glEnable(gl.GL_TEXTURE_2D)
