@@ -96,7 +96,70 @@ class ImmediateScene:
             gl.glEnd()
 
 
-SCENES = {s.name: s for s in (MeshScene, ImmediateScene)}
+class TexturedScene:
+    """A rolling 200k-triangle terrain at 1920x1080: one light, a trilinear-mipmapped texture
+    (MODULATE, levels uploaded every frame as a program would) and EXP fog."""
+    name = "textured_fog_200k"
+    WIDTH, HEIGHT = 1920, 1080
+    N = 316
+
+    def __init__(self):
+        n = self.N
+        x, z = np.meshgrid(np.linspace(-20, 20, n + 1), np.linspace(-1, -60, n + 1), indexing="ij")
+        y = 0.6 * np.sin(0.5 * x) * np.cos(0.4 * z) - 1.5
+        slope_x, slope_z = 0.3 * np.cos(0.5 * x) * np.cos(0.4 * z), -0.24 * np.sin(0.5 * x) * np.sin(0.4 * z)
+        nrm = np.stack([-slope_x, np.ones_like(x), -slope_z], -1)
+        nrm /= np.linalg.norm(nrm, axis=-1, keepdims=True)
+        self.pos = np.ascontiguousarray(np.stack([x, y, z], -1).reshape(-1, 3), np.float32)
+        self.nrm = np.ascontiguousarray(nrm.reshape(-1, 3), np.float32)
+        self.uv = np.ascontiguousarray(np.stack([x / 2, z / 2], -1).reshape(-1, 2), np.float32)
+        i, j = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+        a = i * (n + 1) + j
+        self.idx = np.stack([a, a + n + 1, a + n + 2, a, a + n + 2, a + 1], -1).reshape(-1).astype(np.uint32)
+        self.triangles = len(self.idx) // 3
+        yy, xx = np.mgrid[0:256, 0:256]
+        grey = np.where((xx // 32 + yy // 32) % 2 == 0, 220.0, 60.0)
+        img = np.stack([grey, grey * 0.8 + 40, grey * 0.5, np.full_like(grey, 255)], -1)
+        self.levels = []
+        while True:
+            self.levels.append(np.ascontiguousarray(img.round().astype(np.uint8)))
+            if img.shape[0] == 1:
+                break
+            img = img.reshape(img.shape[0] // 2, 2, img.shape[1] // 2, 2, 4).mean(axis=(1, 3))
+
+    def draw(self, gl):
+        gl.glClearColor(0.5, 0.6, 0.7, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.8, 0.8, -0.45, 0.45, 1, 100)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 1.0, 0.5, 0.0))
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP)
+        gl.glFogf(gl.GL_FOG_DENSITY, 0.04)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0.5, 0.6, 0.7, 1))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+        for level, img in enumerate(self.levels):
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, level, gl.GL_RGBA, img.shape[1], img.shape[0], 0, gl.GL_RGBA,
+                            gl.GL_UNSIGNED_BYTE, img)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        for array in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_TEXTURE_COORD_ARRAY):
+            gl.glEnableClientState(array)
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, self.pos)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, self.nrm)
+        gl.glTexCoordPointer(2, gl.GL_FLOAT, 0, self.uv)
+        gl.glDrawElements(gl.GL_TRIANGLES, len(self.idx), gl.GL_UNSIGNED_INT, self.idx)
+
+
+SCENES = {s.name: s for s in (MeshScene, ImmediateScene, TexturedScene)}
 
 
 def _peak_rss_mb():

@@ -173,8 +173,8 @@ def _clamp01(v):
     return min(max(v, 0.0), 1.0)
 
 
-@njit(cache=True, inline="always")
-def fragment_operations(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
+@njit(cache=True)
+def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
 
     ``(r, g, b, a)`` is the primary colour after texturing, ``(sr, sg, sb)`` the secondary
@@ -227,9 +227,3 @@ def fragment_operations(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color,
     if mask & 8:
         color[y, x, 3] = to_unorm8(a)
 
-
-@njit(cache=True)
-def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
-    """:func:`fragment_operations` as a called function, for the line and point loops; the
-    triangle loop inlines it."""
-    fragment_operations(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)

@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
-from .fragment import compare, fragment_operations, process_fragment, to_unorm8
+from .fragment import compare, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
 from .texture import U_NEEDS_LOD
 from .state import (
@@ -241,7 +241,7 @@ def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, de
                         color[y, x, 3] = to_unorm8(al)
                     else:
                         fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
-                        fragment_operations(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+                        process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
             ea += step_xa
             eb += step_xb
             ec += step_xc

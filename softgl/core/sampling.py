@@ -230,17 +230,18 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
     lam, n_aniso, ds, dt = lod
     linear, d1, d2, frac = _levels_for(lam, u, ui, uf)
     n = int(n_aniso)
+    n_levels = 2 if frac > 0.0 else 1
     ar = ag = ab = aa = 0.0
-    for k in range(n):
-        off = (k + 0.5) / n - 0.5
-        ss, tt = s + off * ds, t + off * dt
-        c = sample_level(texels, levels, face_row + d1, linear, ss, tt, u, ui, uf)
-        if frac > 0.0:
-            c2 = sample_level(texels, levels, face_row + d2, linear, ss, tt, u, ui, uf)
-            c = _lerp4(frac, c, c2)
-        ar += c[0]
-        ag += c[1]
-        ab += c[2]
-        aa += c[3]
+    # one sample_level call site: the kernel inlines it once
+    for k in range(n * n_levels):
+        off = (k // n_levels + 0.5) / n - 0.5
+        second = k % n_levels == 1
+        weight = (frac if second else 1.0 - frac) if n_levels == 2 else 1.0
+        c = sample_level(texels, levels, face_row + (d2 if second else d1), linear, s + off * ds, t + off * dt,
+                         u, ui, uf)
+        ar += weight * c[0]
+        ag += weight * c[1]
+        ab += weight * c[2]
+        aa += weight * c[3]
     inv = 1.0 / n
     return ar * inv, ag * inv, ab * inv, aa * inv
