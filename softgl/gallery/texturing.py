@@ -6,6 +6,7 @@ import numpy as np
 
 from .. import glu
 from . import Figure
+from .lighting import _panels
 
 SECTION_TEXTURES = "Texture mapping"
 SECTION_ADVANCED = "Advanced texturing"
@@ -126,23 +127,15 @@ def mipmapping(gl):
 
 
 def _lit_sphere_panels(gl, n):
+    """n side-by-side lit panels with the lighting chapter's camera; yields (i, quadric)."""
     gl.glClearColor(0.1, 0.1, 0.12, 1.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnable(gl.GL_LIGHT0)
-    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
-    w = width // n
     quad = glu.gluNewQuadric()
     glu.gluQuadricTexture(quad, True)
-    for i in range(n):
-        gl.glViewport(i * w, 0, w, height)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        glu.gluPerspective(30.0, w / height, 1.0, 50.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+    for i in _panels(gl, n):
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (2.0, 2.0, 3.0, 0.0))
         yield i, quad
 

@@ -491,22 +491,26 @@ def _get_answer(values, dtype):
     return a[0].item() if a.size == 1 else a
 
 
+def _query_answer(c, values, as_int, colour):
+    """A glGet*iv / glGet*fv answer, or GL_INVALID_ENUM for None; the integer form maps a
+    colour's [0, 1] to the whole int range, as GL does."""
+    if values is None:
+        return invalid_enum(c)
+    if not as_int:
+        return _get_answer(values, np.float32)
+    if colour:
+        values = tuple(round(x * 2147483647.0) for x in values)
+    return _get_answer(values, np.int32)
+
+
 @glfunc(listable=False)
 def glGetTexParameteriv(c, target, pname):
-    v = _tex_parameter_values(c, target, pname)
-    if v is None:
-        return invalid_enum(c)
-    if pname == E.GL_TEXTURE_BORDER_COLOR:
-        v = tuple(round(x * 2147483647.0) for x in v)
-    return _get_answer(v, np.int32)
+    return _query_answer(c, _tex_parameter_values(c, target, pname), True, pname == E.GL_TEXTURE_BORDER_COLOR)
 
 
 @glfunc(listable=False)
 def glGetTexParameterfv(c, target, pname):
-    v = _tex_parameter_values(c, target, pname)
-    if v is None:
-        return invalid_enum(c)
-    return _get_answer(v, np.float32)
+    return _query_answer(c, _tex_parameter_values(c, target, pname), False, False)
 
 
 @glfunc(listable=False)
@@ -624,20 +628,12 @@ def _tex_env_values(c, target, pname):
 
 @glfunc(listable=False)
 def glGetTexEnviv(c, target, pname):
-    v = _tex_env_values(c, target, pname)
-    if v is None:
-        return invalid_enum(c)
-    if pname == E.GL_TEXTURE_ENV_COLOR:
-        v = tuple(round(x * 2147483647.0) for x in v)
-    return _get_answer(v, np.int32)
+    return _query_answer(c, _tex_env_values(c, target, pname), True, pname == E.GL_TEXTURE_ENV_COLOR)
 
 
 @glfunc(listable=False)
 def glGetTexEnvfv(c, target, pname):
-    v = _tex_env_values(c, target, pname)
-    if v is None:
-        return invalid_enum(c)
-    return _get_answer(v, np.float32)
+    return _query_answer(c, _tex_env_values(c, target, pname), False, False)
 
 
 # --- texture-coordinate generation -------------------------------------------------
