@@ -78,7 +78,7 @@ def test_blend_func_and_equation_separate(compare):
     compare(draw, 64, 48)
 
 
-@pytest.mark.parametrize("func", FUNCS[1:-1])
+@pytest.mark.parametrize("func", FUNCS)
 def test_alpha_test_functions_on_texture_alpha(compare, func):
     def draw(gl):
         ortho(gl, clear=(0.2, 0.1, 0.3))
@@ -89,7 +89,7 @@ def test_alpha_test_functions_on_texture_alpha(compare, func):
         make_texture(gl, pattern(6, 6, 3))
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
         quad(gl, 0.05, 0.05, 0.95, 0.95)
-    compare(draw, 64, 48)
+    compare(draw, 64, 48, allow_blank=func == "GL_NEVER")
 
 
 @pytest.mark.parametrize("func", FUNCS)
