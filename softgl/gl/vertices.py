@@ -581,6 +581,8 @@ def _replay_shape(mode, pos, nrm, tex, elements):
         return invalid_operation(c)
     if nrm is None:
         nrm = np.array([c.normal], np.float64)
+    # units the shape gives no coordinates to use the current ones, as glVertex would
+    tex = list(tex) + [np.array([c.texcoord[u]], np.float64) for u in range(len(tex), MAX_TEXTURE_UNITS)]
     _draw(c, mode, pos, nrm, np.array([c.color], np.float64), tex, elements=elements)
 
 
