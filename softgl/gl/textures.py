@@ -270,9 +270,9 @@ def _level_for_update(c, dims, target, level):
     return tex, face, img
 
 
-def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
-    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
-        return invalid_enum(c)
+def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
+    """Overwrite a width x height block of an existing level with ``block_of(base_format)``
+    (GL's INVALID_VALUE / INVALID_OPERATION rules for sub-image updates)."""
     found = _level_for_update(c, dims, target, level)
     if found is None:
         return None
@@ -283,13 +283,20 @@ def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, d
         return invalid_value(c)
     base = tex.base_formats[face][int(level)]
     try:
-        block = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
+        block = block_of(base, width, height)
     except pixels.ShortData:
         return invalid_operation(c)
     img = img.copy()
     img[yoff:yoff + height, xoff:xoff + width] = block
     tex.set_level(int(level), img, base, face)
     _after_base_change(tex, int(level))
+
+
+def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
+    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
+        return invalid_enum(c)
+    _replace_block(c, dims, target, level, xoff, yoff, width, height,
+                   lambda base, w, h: pixels.client_to_texels(c, w, h, fmt, gltype, data, base))
 
 
 @glfunc()
@@ -341,19 +348,8 @@ def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, bord
 
 
 def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
-    found = _level_for_update(c, dims, target, level)
-    if found is None:
-        return None
-    tex, face, img = found
-    xoff, yoff, width, height = int(xoff), int(yoff), int(width), int(height)
-    h, w = img.shape[:2]
-    if xoff < 0 or yoff < 0 or width < 0 or height < 0 or xoff + width > w or yoff + height > h:
-        return invalid_value(c)
-    base = tex.base_formats[face][int(level)]
-    img = img.copy()
-    img[yoff:yoff + height, xoff:xoff + width] = T.expand_to_rgba(_framebuffer_block(c, int(x), int(y), width, height), base)
-    tex.set_level(int(level), img, base, face)
-    _after_base_change(tex, int(level))
+    _replace_block(c, dims, target, level, xoff, yoff, width, height,
+                   lambda base, w, h: T.expand_to_rgba(_framebuffer_block(c, int(x), int(y), w, h), base))
 
 
 @glfunc()

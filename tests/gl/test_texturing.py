@@ -68,36 +68,36 @@ def test_min_and_mag_filters_on_a_receding_floor(compare, min_filter, mag_filter
     compare(draw, 128, 96)
 
 
+def _mip_floor(min_filter, set_lod):
+    """The hand-made mip chain (one colour per level) on a receding floor, with ``set_lod(gl)``."""
+    def draw(gl):
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        mip_levels(gl, 64)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, getattr(gl, min_filter))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        set_lod(gl)
+        replace_env(gl)
+        floor(gl, uv_scale=(8.0, 80.0), far=-90.0)
+    return draw
+
+
 @pytest.mark.parametrize("param,value", [
     ("GL_TEXTURE_MIN_LOD", 2.0), ("GL_TEXTURE_MAX_LOD", 1.5), ("GL_TEXTURE_BASE_LEVEL", 2),
     ("GL_TEXTURE_MAX_LEVEL", 2), ("GL_TEXTURE_LOD_BIAS", 1.5), ("GL_TEXTURE_LOD_BIAS", -2.0)])
 def test_lod_parameters(compare, param, value):
-    def draw(gl):
-        gl.glEnable(gl.GL_TEXTURE_2D)
-        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
-        mip_levels(gl, 64)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST_MIPMAP_NEAREST)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    def set_lod(gl):
         if isinstance(value, int):
             gl.glTexParameteri(gl.GL_TEXTURE_2D, getattr(gl, param), value)
         else:
             gl.glTexParameterf(gl.GL_TEXTURE_2D, getattr(gl, param), value)
-        replace_env(gl)
-        floor(gl, uv_scale=(8.0, 80.0), far=-90.0)
-    compare(draw, 128, 96)
+    compare(_mip_floor("GL_NEAREST_MIPMAP_NEAREST", set_lod), 128, 96)
 
 
 def test_unit_lod_bias(compare):
-    def draw(gl):
-        gl.glEnable(gl.GL_TEXTURE_2D)
-        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
-        mip_levels(gl, 64)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST_MIPMAP_LINEAR)
-        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    def set_lod(gl):
         gl.glTexEnvf(gl.GL_TEXTURE_FILTER_CONTROL, gl.GL_TEXTURE_LOD_BIAS, 1.0)
-        replace_env(gl)
-        floor(gl, uv_scale=(8.0, 80.0), far=-90.0)
-    compare(draw, 128, 96)
+    compare(_mip_floor("GL_NEAREST_MIPMAP_LINEAR", set_lod), 128, 96)
 
 
 def test_generated_mipmaps(compare):
