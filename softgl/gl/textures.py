@@ -2,6 +2,7 @@
 generation (GL 2.1 sections 2.12.4, 3.8; ARB_multitexture, ARB_texture_env_combine,
 EXT_texture_filter_anisotropic). State only: sampling lives in :mod:`softgl.core`.
 """
+import functools
 import math
 
 import numpy as np
@@ -9,7 +10,7 @@ import numpy as np
 from ..core import texture as T
 from . import _enums as E
 from . import pixels
-from .context import MAX_TEXTURE_UNITS, TEXTURE_TARGETS
+from .context import CURRENT, MAX_TEXTURE_UNITS, TEXTURE_TARGETS, current
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 
 MAX_TEXTURE_SIZE = T.MAX_TEXTURE_SIZE
@@ -214,6 +215,40 @@ def _after_base_change(tex, level):
         tex.generate_mipmaps()
 
 
+def _copied(data):
+    if data is None:
+        return None
+    if isinstance(data, (bytes, bytearray, memoryview)):
+        return bytes(data)
+    return np.array(data, copy=True)
+
+
+def _replay_unpacked(entry, args, unpack):
+    c = CURRENT[0]
+    saved = c.pixel_store, c.unpack_alignment
+    c.pixel_store, c.unpack_alignment = dict(unpack[0]), unpack[1]
+    try:
+        entry(*args)
+    finally:
+        c.pixel_store, c.unpack_alignment = saved
+
+
+def reads_client_image(entry):
+    """For calls whose last argument is client pixel data: in a display list, GL reads the
+    data, under the unpack state of that moment, when the list is compiled (GL 2.1
+    section 5.4); so the data and the state are copied then."""
+    @functools.wraps(entry)
+    def call(*args):
+        c = CURRENT[0] or current()
+        if c.compiling is not None:
+            args = args[:-1] + (_copied(args[-1]),)
+            c.compiling.append((_replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))))
+            if c.compile_mode == E.GL_COMPILE:
+                return None
+        return entry(*args)
+    return call
+
+
 def _tex_image(c, dims, target, level, internalformat, width, height, border, fmt, gltype, data):
     spec = _image_target(target, dims)
     if spec is None:
@@ -241,12 +276,14 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     _after_base_change(tex, level)
 
 
-@glfunc()
+@reads_client_image
+@glfunc(listable=False)
 def glTexImage1D(c, target, level, internalformat, width, border, format, type, pixels_=None):
     _tex_image(c, 1, target, level, internalformat, width, 1, border, format, type, pixels_)
 
 
-@glfunc()
+@reads_client_image
+@glfunc(listable=False)
 def glTexImage2D(c, target, level, internalformat, width, height, border, format, type, pixels_=None):
     """Specify a level of a 2D or cube-face texture from client data (bytes, arrays, None).
 
@@ -299,12 +336,14 @@ def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, d
                    lambda base, w, h: pixels.client_to_texels(c, w, h, fmt, gltype, data, base))
 
 
-@glfunc()
+@reads_client_image
+@glfunc(listable=False)
 def glTexSubImage1D(c, target, level, xoffset, width, format, type, pixels_):
     _sub_image(c, 1, target, level, xoffset, 0, width, 1, format, type, pixels_)
 
 
-@glfunc()
+@reads_client_image
+@glfunc(listable=False)
 def glTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, type, pixels_):
     _sub_image(c, 2, target, level, xoffset, yoffset, width, height, format, type, pixels_)
 

@@ -579,3 +579,23 @@ def test_textured_lit_fogged_scene_with_separate_specular(compare):
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
         textured_sphere(gl)
     compare(draw)
+
+
+def test_display_lists_copy_texture_images_when_compiled(compare):
+    def draw(gl):
+        ortho(gl)
+        img = pattern(4, 4, 21, alpha=False)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        replace_env(gl)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
+        quad(gl, 0.05, 0.05, 0.95, 0.95)
+        gl.glEndList()
+        img[...] = 0                    # changes after compiling do not reach the list
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 8)
+        gl.glCallList(lst)
+    compare(draw)
