@@ -146,13 +146,13 @@ def gluDisk(quad, inner, outer, slices, loops):
 
 
 def _resize(img, width, height):
-    """Box-filtered resample of ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage)."""
+    """Resample ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage): a box filter
+    when shrinking by whole factors, else the nearest sample."""
     h, w = img.shape[:2]
+    if height <= h and width <= w and h % height == 0 and w % width == 0:
+        return img.reshape(height, h // height, width, w // width, -1).mean(axis=(1, 3))
     ys = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
     xs = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
-    if height <= h and width <= w and h % height == 0 and w % width == 0:
-        fy, fx = h // height, w // width
-        return img.reshape(height, fy, width, fx, -1).mean(axis=(1, 3))
     return img[ys][:, xs]
 
 

@@ -226,4 +226,3 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
         color[y, x, 2] = to_unorm8(b)
     if mask & 8:
         color[y, x, 3] = to_unorm8(a)
-

@@ -11,7 +11,7 @@ from numba import njit, prange
 from . import assembly, clipping, rasterizer, texgen
 from .state import I_CULL
 from .texture import pack_units
-from .vertex import Lighting, run_vertex_stage, normal_matrix
+from .vertex import run_vertex_stage, normal_matrix
 
 CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3
 FILL, LINE, POINT = 0, 1, 2
@@ -107,11 +107,11 @@ def texture_coordinates(call, units, p_eye, geometry):
     n_eye = None
     out = []
     for u, unit in enumerate(units):
-        given = call.texcoords[u] if u < len(call.texcoords) and call.texcoords[u] is not None \
-            else np.array([[0.0, 0.0, 0.0, 1.0]])
         if unit.texture is None:
             out.append(None)
             continue
+        given = call.texcoords[u] if u < len(call.texcoords) and call.texcoords[u] is not None \
+            else np.array([[0.0, 0.0, 0.0, 1.0]])
         if n_eye is None and any(m in texgen.NEEDS_NORMAL for m in unit.gen_modes):
             nm = normal_matrix(geometry.eye_from_object, geometry.rescale_normal and not geometry.normalize)
             n_eye = texgen.eye_normals(call.normals, nm, n, geometry.normalize)

@@ -14,7 +14,7 @@ from .texture import (
     TEX_1D, TEX_CUBE, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
     NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
     U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_FACE_STRIDE, U_LEVEL_ROW,
-    UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY, UF_MAG_SWITCH,
+    UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY,
 )
 
 INV255 = 1.0 / 255.0
@@ -145,12 +145,14 @@ def _lerp4(f, a, b):
 
 
 @njit(cache=True, inline="always")
-def _levels_for(lam, u, ui, uf):
+def _levels_for(lam, u, ui):
     """Minification / magnification switch and mip level selection (GL 2.1 sections
     3.8.8-3.8.9) for a lambda with bias and clamps applied: ``(linear, first level,
     second level, weight of the second)``."""
     last = ui[u, U_LAST_LEVEL]
-    if lam <= uf[u, UF_MAG_SWITCH]:
+    # magnify at lambda <= 0: GL 2.1 eq. 3.24 moves the switch to 0.5 for a LINEAR mag filter
+    # with a *_MIPMAP_NEAREST min filter; llvmpipe, the reference, switches at 0 in every case
+    if lam <= 0.0:
         return ui[u, U_MAG_FILTER] == LINEAR, 0, 0, 0.0
     mf = ui[u, U_MIN_FILTER]
     if mf == NEAREST or mf == LINEAR:
@@ -228,7 +230,7 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
         face, s, t = cube_face(s, t, r)
         face_row += face * ui[u, U_FACE_STRIDE]
     lam, n_aniso, ds, dt = lod
-    linear, d1, d2, frac = _levels_for(lam, u, ui, uf)
+    linear, d1, d2, frac = _levels_for(lam, u, ui)
     n = int(n_aniso)
     n_levels = 2 if frac > 0.0 else 1
     ar = ag = ab = aa = 0.0

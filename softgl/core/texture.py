@@ -25,11 +25,13 @@ WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRA
  NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR) = range(6)
 
 MAX_TEXTURE_SIZE = 8192
+# glTexGen's default object and eye planes, rows s, t, r, q
+DEFAULT_TEXGEN_PLANES = np.eye(4)
 MAX_TEXTURE_LOD_BIAS = 16.0
 
 # Slots of a unit's packed integer row (UNIT_I) and float row (UNIT_F)
 (U_ENABLED, U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER,
- U_BASE_LEVEL, U_LAST_LEVEL,          # levels that sampling may use, base..last (GL's p..q)
+ U_LAST_LEVEL,                        # levels base..q are packed from row 0: the last one's index
  U_FACE_STRIDE,                       # rows of the level table per cube face
  U_LEVEL_ROW,                         # the unit's first row in the shared level table
  U_SHORTCUT,                          # SHORTCUT_*: a combiner setup with a direct formula
@@ -37,12 +39,11 @@ MAX_TEXTURE_LOD_BIAS = 16.0
  U_COMBINE_RGB, U_COMBINE_ALPHA,
  U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
  U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
- U_I_COUNT) = range(28)
+ U_I_COUNT) = range(27)
 (UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
  UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
  UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
- UF_MAG_SWITCH,                       # GL's c: magnify when lambda <= c
- U_F_COUNT) = range(16)
+ U_F_COUNT) = range(15)
 
 # Texture-environment combiners (GL 2.1 table 3.21), sources and operands
 (C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_SUBTRACT,
@@ -123,8 +124,8 @@ class Texture:
         self.base_formats = [[] for _ in self.levels]
         self.sampler = Sampler()
         self.priority = 1.0
-        self.version = 0
         self._packed = None
+        self._complete = None
 
     # --- images ---------------------------------------------------------------
     def set_level(self, level, image, base_format, face=0):
@@ -148,8 +149,8 @@ class Texture:
 
     def touch(self):
         """Mark the images or parameters changed, so the packed copy is rebuilt."""
-        self.version += 1
         self._packed = None
+        self._complete = None
 
     def generate_mipmaps(self):
         """Fill levels base+1 .. q from the base level by 2x2 box filtering (glGenerateMipmap)."""
@@ -180,7 +181,13 @@ class Texture:
         return min(q, self.sampler.max_level)
 
     def is_complete(self):
-        """Whether sampling may use this texture with its current min filter."""
+        """Whether sampling may use this texture with its current min filter (cached until
+        the images or parameters change)."""
+        if self._complete is None:
+            self._complete = self._check_complete()
+        return self._complete
+
+    def _check_complete(self):
         s = self.sampler
         p = s.base_level
         if s.max_level < p:
@@ -286,20 +293,13 @@ class TextureUnit:
     texture: Texture = None
     env: TexEnv = field(default_factory=TexEnv)
     gen_modes: tuple = (0, 0, 0, 0)          # softgl.core.texgen GEN_* for s, t, r, q
-    object_planes: np.ndarray = field(default_factory=lambda: np.eye(4))
-    eye_planes: np.ndarray = field(default_factory=lambda: np.eye(4))
+    object_planes: np.ndarray = field(default_factory=lambda: DEFAULT_TEXGEN_PLANES.copy())
+    eye_planes: np.ndarray = field(default_factory=lambda: DEFAULT_TEXGEN_PLANES.copy())
     matrix: np.ndarray = None               # the texture matrix; None is the identity
 
 
 EMPTY_TEXELS = np.zeros((1, 4), np.uint8)
 EMPTY_LEVELS = np.zeros((1, 3), np.int64)
-
-
-def _mag_switch(min_filter, mag_filter):
-    """The lambda at or below which the mag filter applies: 0. GL 2.1 eq. 3.24 makes it 0.5
-    for a LINEAR mag filter with a *_MIPMAP_NEAREST min filter; llvmpipe, the reference,
-    switches at 0 in every case, and so does softgl."""
-    return 0.0
 
 
 def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
@@ -354,7 +354,7 @@ def pack_units(units):
         ui[u, U_TARGET] = tex.target
         ui[u, U_WRAP_S:U_WRAP_R + 1] = s.wrap
         ui[u, U_MIN_FILTER], ui[u, U_MAG_FILTER] = s.min_filter, s.mag_filter
-        ui[u, U_BASE_LEVEL], ui[u, U_LAST_LEVEL] = 0, nlev - 1
+        ui[u, U_LAST_LEVEL] = nlev - 1
         ui[u, U_FACE_STRIDE] = nlev
         ui[u, U_LEVEL_ROW] = row_base
         ui[u, U_NEEDS_LOD] = s.min_filter != s.mag_filter or s.min_filter >= NEAREST_MIPMAP_NEAREST
@@ -372,7 +372,6 @@ def pack_units(units):
         uf[u, UF_MIN_LOD], uf[u, UF_MAX_LOD] = s.min_lod, s.max_lod
         uf[u, UF_RGB_SCALE], uf[u, UF_ALPHA_SCALE] = env.rgb_scale, env.alpha_scale
         uf[u, UF_MAX_ANISOTROPY] = s.max_anisotropy
-        uf[u, UF_MAG_SWITCH] = _mag_switch(s.min_filter, s.mag_filter)
         texel_base += len(data)
         row_base += len(table)
         n_units = u + 1

@@ -109,8 +109,8 @@ class UnitState:
         self.env_mode = E.GL_MODULATE                              # GL's enums, for glGetTexEnv
         self.env_enums = {}                                        # combine pname -> enum as given
         self.gen_mode = [E.GL_EYE_LINEAR] * 4
-        self.object_planes = np.eye(4)
-        self.eye_planes = np.eye(4)
+        self.object_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()
+        self.eye_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()
 DEFAULT_ON = {E.GL_DITHER, E.GL_MULTISAMPLE}
 
 

@@ -548,6 +548,13 @@ def glGetTexParameterfv(c, target, pname):
     return _query_answer(c, _tex_parameter_values(c, target, pname), False, False)
 
 
+_R, _G, _B, _A = E.GL_TEXTURE_RED_SIZE, E.GL_TEXTURE_GREEN_SIZE, E.GL_TEXTURE_BLUE_SIZE, E.GL_TEXTURE_ALPHA_SIZE
+_L, _I = E.GL_TEXTURE_LUMINANCE_SIZE, E.GL_TEXTURE_INTENSITY_SIZE
+# the GL_TEXTURE_*_SIZE queries that are non-zero for each base format
+COMPONENT_SIZES = {None: set(), T.BASE_ALPHA: {_A}, T.BASE_LUMINANCE: {_L}, T.BASE_LUMINANCE_ALPHA: {_L, _A},
+                   T.BASE_INTENSITY: {_I}, T.BASE_RGB: {_R, _G, _B}, T.BASE_RGBA: {_R, _G, _B, _A}}
+
+
 @glfunc(listable=False)
 def glGetTexLevelParameteriv(c, target, level, pname):
     dims = 1 if target in (E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_1D) else 2
@@ -558,21 +565,14 @@ def glGetTexLevelParameteriv(c, target, level, pname):
     tex = c.bound_texture(tex_target)
     img = tex.level(int(level), face)
     h, w = (0, 0) if img is None else img.shape[:2]
-    base = tex.base_formats[face][int(level)] if img is not None else None
-    fmt = pixels.BASE_ENUMS.get(base, 1)
-    bits = {E.GL_TEXTURE_RED_SIZE: (0, 1, 2), E.GL_TEXTURE_GREEN_SIZE: (1, 2), E.GL_TEXTURE_BLUE_SIZE: (2,),
-            E.GL_TEXTURE_ALPHA_SIZE: (3,)}
+    base = tex.base_format(int(level), face) if img is not None else None
     table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else (1 if img is not None else 0),
-             E.GL_TEXTURE_INTERNAL_FORMAT: fmt, E.GL_TEXTURE_BORDER: 0, E.GL_TEXTURE_DEPTH: 1 if img is not None else 0}
+             E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: 0,
+             E.GL_TEXTURE_DEPTH: 1 if img is not None else 0}
     if pname in table:
         return int(table[pname])
-    if pname in bits:
-        has = {T.BASE_RGB: (0, 1, 2), T.BASE_RGBA: (0, 1, 2, 3), T.BASE_ALPHA: (3,)}.get(base, ())
-        return 8 if any(k in has for k in bits[pname]) else 0
-    if pname in (E.GL_TEXTURE_LUMINANCE_SIZE, E.GL_TEXTURE_INTENSITY_SIZE):
-        want = T.BASE_INTENSITY if pname == E.GL_TEXTURE_INTENSITY_SIZE else None
-        ok = base == want if want is not None else base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA)
-        return 8 if ok else 0
+    if pname in (_R, _G, _B, _A, _L, _I):
+        return 8 if pname in COMPONENT_SIZES[base] else 0   # every component is stored in 8 bits
     return invalid_enum(c)
 
 

@@ -17,18 +17,28 @@ def _unorm(v):
     return np.array(v, np.float64) / 255.0
 
 
-def _draw_one_colour(setup):
-    gl.create_context(4, 4)
+def _unit_square_context(width, height):
+    """A context whose window shows the unit square [0, 1] x [0, 1]."""
+    gl.create_context(width, height)
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
     gl.glOrtho(0, 1, 0, 1, -1, 1)
-    setup()
+
+
+def _textured_unit_square():
+    """The unit square with texture coordinates equal to its positions; no GL error."""
     gl.glBegin(gl.GL_QUADS)
     for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
         gl.glTexCoord2f(x, y)
         gl.glVertex2f(x, y)
     gl.glEnd()
     assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def _draw_one_colour(setup):
+    _unit_square_context(4, 4)
+    setup()
+    _textured_unit_square()
     return gl.read_image()[2, 2] / 255.0
 
 
@@ -206,21 +216,14 @@ def test_wrap_modes_pick_the_expected_texels(mode):
 def test_linear_at_one_to_one_returns_the_texels():
     w, h = 13, 7
     img = np.random.default_rng(3).integers(0, 256, (h, w, 4)).astype(np.uint8)
-    gl.create_context(w, h)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0, 1, 0, 1, -1, 1)
+    _unit_square_context(w, h)
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
-    gl.glBegin(gl.GL_QUADS)
-    for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
-        gl.glTexCoord2f(x, y)
-        gl.glVertex2f(x, y)
-    gl.glEnd()
+    _textured_unit_square()
     assert np.array_equal(gl.CURRENT[0].fb.color, img)
 
 
@@ -228,10 +231,7 @@ def _level_shown(setup=lambda: None, size=64, pixels=16):
     """Draw a ``size``-texel mipmapped texture on ``pixels`` x ``pixels`` (lambda = log2(size
     / pixels)) and return the level whose colour shows."""
     colours = [(255, 0, 0), (0, 255, 0), (0, 0, 255), (255, 255, 0), (255, 0, 255), (0, 255, 255), (255, 255, 255)]
-    gl.create_context(pixels, pixels)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0, 1, 0, 1, -1, 1)
+    _unit_square_context(pixels, pixels)
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glBindTexture(gl.GL_TEXTURE_2D, gl.glGenTextures(1))
     gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)    # tightly packed RGB rows
@@ -245,12 +245,7 @@ def _level_shown(setup=lambda: None, size=64, pixels=16):
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     setup()
-    gl.glBegin(gl.GL_QUADS)
-    for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
-        gl.glTexCoord2f(x, y)
-        gl.glVertex2f(x, y)
-    gl.glEnd()
-    assert gl.glGetError() == gl.GL_NO_ERROR
+    _textured_unit_square()
     got = tuple(int(v) for v in gl.read_image()[pixels // 2, pixels // 2, :3])
     return colours.index(got)
 

@@ -308,6 +308,16 @@ def test_texture_environment_modes_for_each_base_format(compare, internal):
     compare(draw, 160, 48)
 
 
+def _coloured_textured_quad(gl):
+    """A quad whose corners differ in colour and alpha, texture coordinates 0..1."""
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor4f(0.9, 0.3, 0.1, 0.2); gl.glTexCoord2f(0, 0); gl.glVertex2f(0.05, 0.05)
+    gl.glColor4f(0.1, 0.6, 0.9, 0.6); gl.glTexCoord2f(1, 0); gl.glVertex2f(0.95, 0.05)
+    gl.glColor4f(0.5, 0.9, 0.3, 1.0); gl.glTexCoord2f(1, 1); gl.glVertex2f(0.95, 0.95)
+    gl.glColor4f(0.7, 0.7, 0.7, 0.4); gl.glTexCoord2f(0, 1); gl.glVertex2f(0.05, 0.95)
+    gl.glEnd()
+
+
 COMBINE_CASES = [
     ("GL_REPLACE", ("GL_TEXTURE", "GL_PREVIOUS", "GL_CONSTANT"), ("GL_SRC_COLOR",) * 3, 1.0),
     ("GL_MODULATE", ("GL_TEXTURE", "GL_PRIMARY_COLOR", "GL_CONSTANT"), ("GL_ONE_MINUS_SRC_COLOR", "GL_SRC_COLOR", "GL_SRC_ALPHA"), 2.0),
@@ -334,12 +344,7 @@ def test_combine_rgb_modes(compare, mode, sources, operands, scale):
             gl.glTexEnvi(gl.GL_TEXTURE_ENV, getattr(gl, f"GL_SOURCE{k}_RGB"), getattr(gl, sources[k]))
             gl.glTexEnvi(gl.GL_TEXTURE_ENV, getattr(gl, f"GL_OPERAND{k}_RGB"), getattr(gl, operands[k]))
         gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_RGB_SCALE, scale)
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor4f(0.9, 0.3, 0.1, 0.2); gl.glTexCoord2f(0, 0); gl.glVertex2f(0.05, 0.05)
-        gl.glColor4f(0.1, 0.6, 0.9, 0.6); gl.glTexCoord2f(1, 0); gl.glVertex2f(0.95, 0.05)
-        gl.glColor4f(0.5, 0.9, 0.3, 1.0); gl.glTexCoord2f(1, 1); gl.glVertex2f(0.95, 0.95)
-        gl.glColor4f(0.7, 0.7, 0.7, 0.4); gl.glTexCoord2f(0, 1); gl.glVertex2f(0.05, 0.95)
-        gl.glEnd()
+        _coloured_textured_quad(gl)
     compare(draw)
 
 
@@ -361,12 +366,7 @@ def test_combine_alpha_modes(compare, mode):
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE2_ALPHA, gl.GL_CONSTANT)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND1_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
         gl.glTexEnvf(gl.GL_TEXTURE_ENV, gl.GL_ALPHA_SCALE, 2.0)
-        gl.glBegin(gl.GL_QUADS)
-        gl.glColor4f(0.9, 0.3, 0.1, 0.2); gl.glTexCoord2f(0, 0); gl.glVertex2f(0.05, 0.05)
-        gl.glColor4f(0.1, 0.6, 0.9, 0.6); gl.glTexCoord2f(1, 0); gl.glVertex2f(0.95, 0.05)
-        gl.glColor4f(0.5, 0.9, 0.3, 1.0); gl.glTexCoord2f(1, 1); gl.glVertex2f(0.95, 0.95)
-        gl.glColor4f(0.7, 0.7, 0.7, 0.4); gl.glTexCoord2f(0, 1); gl.glVertex2f(0.05, 0.95)
-        gl.glEnd()
+        _coloured_textured_quad(gl)
     compare(draw)
 
 
