@@ -25,8 +25,8 @@ WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRA
  NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR) = range(6)
 
 MAX_TEXTURE_SIZE = 8192
-# glTexGen's default object and eye planes, rows s, t, r, q
-DEFAULT_TEXGEN_PLANES = np.eye(4)
+# glTexGen's default object and eye planes, rows s, t, r, q: (1,0,0,0), (0,1,0,0), 0, 0
+DEFAULT_TEXGEN_PLANES = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]])
 MAX_TEXTURE_LOD_BIAS = 16.0
 
 # Slots of a unit's packed integer row (UNIT_I) and float row (UNIT_F)
