@@ -4,3 +4,23 @@
 ``softgl.glut`` add the GLU and GLUT helpers a course's programs use.
 """
 __version__ = "0.1.0"
+
+
+def set_num_threads(n):
+    """Run the pipeline's parallel kernels on ``n`` threads (default: one per core).
+
+    ``n`` may be at most the thread count the process started with, which the
+    environment variable ``NUMBA_NUM_THREADS`` sets (default: the number of cores).
+    """
+    import numba
+    limit = numba.config.NUMBA_NUM_THREADS
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= limit:
+        raise ValueError(f"set_num_threads: n must be an integer from 1 to {limit} "
+                         f"(NUMBA_NUM_THREADS), not {n!r}")
+    numba.set_num_threads(n)
+
+
+def get_num_threads():
+    """The number of threads the pipeline's parallel kernels run on."""
+    import numba
+    return numba.get_num_threads()

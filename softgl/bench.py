@@ -65,6 +65,21 @@ class MeshScene:
         gl.glDrawElements(gl.GL_TRIANGLES, len(self.idx), gl.GL_UNSIGNED_INT, self.idx)
 
 
+class Mesh4MScene(MeshScene):
+    """The mesh scene with 4M triangles (for the triangle-count scaling ratio)."""
+    name = "mesh_4m"
+
+    def __init__(self):
+        self.pos, self.nrm, self.idx = _torus_mesh(2 * NU, 2 * NV)
+        self.triangles = len(self.idx) // 3
+
+
+class Mesh4KScene(MeshScene):
+    """The mesh scene at 3840x2160 (for the resolution scaling ratio)."""
+    name = "mesh_1m_4k"
+    WIDTH, HEIGHT = 3840, 2160
+
+
 class ImmediateScene:
     """A lit sphere from ~200k glNormal3f/glVertex3f calls (course-style immediate mode) at 640x480."""
     name = "immediate_200k"
@@ -160,6 +175,33 @@ class TexturedScene:
 
 
 SCENES = {s.name: s for s in (MeshScene, ImmediateScene, TexturedScene)}
+SCALING = {s.name: s for s in (Mesh4MScene, Mesh4KScene)}
+STAGE_COLUMNS = ("vertex", "clipping", "binning", "raster", "api")
+
+
+class FileScene:
+    """A GL program file (``WIDTH``, ``HEIGHT``, ``draw(gl)``), as in ``../shared/conformance/bench``."""
+
+    def __init__(self, path):
+        import importlib.util
+        spec = importlib.util.spec_from_file_location("_softgl_bench_scene", path)
+        if spec is None:
+            raise ValueError(f"{path}: not a Python file")
+        module = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(module)
+        for attr in ("WIDTH", "HEIGHT", "draw"):
+            if not hasattr(module, attr):
+                raise ValueError(f"{path}: a scene file needs WIDTH, HEIGHT and draw(gl); {attr} is missing")
+        self.WIDTH, self.HEIGHT, self.draw = int(module.WIDTH), int(module.HEIGHT), module.draw
+        self.triangles = None
+
+
+def _scene(name):
+    if name in SCENES:
+        return SCENES[name]()
+    if name in SCALING:
+        return SCALING[name]()
+    return FileScene(name)
 
 
 def _peak_rss_mb():
@@ -168,69 +210,139 @@ def _peak_rss_mb():
 
 
 def run_one(backend, scene_name, frames):
-    """Time one scene in this process; returns a dict (seconds per frame, peak memory)."""
+    """Time one scene in this process; returns a dict (seconds per frame, per-stage seconds of
+    the steady frame, peak memory)."""
     t_import = time.perf_counter()
-    scene = SCENES[scene_name]()
-    w, h = scene.WIDTH, scene.HEIGHT
     if backend == "mesa":
         os.environ["PYOPENGL_PLATFORM"] = "osmesa"
         import ctypes
         from OpenGL import GL as gl, osmesa
+        profile = None
+    else:
+        from . import gl
+        from .core import profile
+    scene = _scene(scene_name)
+    t_scene = time.perf_counter()
+    w, h = scene.WIDTH, scene.HEIGHT
+    if backend == "mesa":
         ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
         buf = (ctypes.c_ubyte * (w * h * 4))()
         if not osmesa.OSMesaMakeCurrent(ctx, buf, gl.GL_UNSIGNED_BYTE, w, h):
             raise RuntimeError("OSMesaMakeCurrent failed")
     else:
-        t_import = time.perf_counter()
-        from . import gl
         gl.create_context(w, h)
     gl.glViewport(0, 0, w, h)
-    times = []
+    times, stages = [], []
     for _ in range(frames):
+        if profile:
+            profile.reset()
         t = time.perf_counter()
         scene.draw(gl)
         gl.glFinish()
         times.append(time.perf_counter() - t)
+        if profile:
+            st = profile.totals()
+            counted = profile.triangles()
+            st["api"] = times[-1] - sum(st.values())
+            stages.append(st)
+        if len(times) == 1:
+            first_done = time.perf_counter()
     gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
-    return {"frames": times, "first_s": times[0], "steady_s": min(times[1:]) if len(times) > 1 else times[0],
-            "import_to_first_frame_s": time.perf_counter() - t_import - sum(times[1:]),
-            "peak_rss_mb": _peak_rss_mb(), "triangles": scene.triangles}
+    steady = min(range(1, len(times)), key=times.__getitem__) if len(times) > 1 else 0
+    import numba
+    return {"frames": times, "first_s": times[0], "steady_s": times[steady],
+            # building the scene's arrays is the benchmark's work, not the renderer's
+            "import_to_first_frame_s": first_done - t_import - (t_scene - t_import if backend == "mesa" else 0.0),
+            "stages_s": stages[steady] if stages else None, "peak_rss_mb": _peak_rss_mb(),
+            "triangles": scene.triangles or (counted if profile else None), "threads": numba.get_num_threads() if backend == "softgl" else None,
+            "width": w, "height": h}
 
 
-def _subprocess(backend, scene, frames):
+def _subprocess(backend, scene, frames, threads):
     cmd = [sys.executable, "-m", "softgl.bench", backend, scene, str(frames)]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=900)
+    env = dict(os.environ)
+    if threads:
+        env["NUMBA_NUM_THREADS"] = str(threads)
+        env["LP_NUM_THREADS"] = str(threads)    # llvmpipe's rasterizer threads
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, env=env)
     if r.returncode != 0:
         return {"error": (r.stderr.strip().splitlines() or ["failed"])[-1]}
     return json.loads(r.stdout.strip().splitlines()[-1])
 
 
-def main(args):
-    scenes = args.scene or list(SCENES)
-    for s in scenes:
-        if s not in SCENES:
-            raise ValueError(f"unknown scene {s!r}; scenes are {', '.join(SCENES)}")
-    rows = []
-    for s in scenes:
-        row = {"scene": s, "softgl": _subprocess("softgl", s, args.frames)}
-        if not args.no_mesa:
-            row["mesa"] = _subprocess("mesa", s, args.frames)
-        rows.append(row)
-    hdr = f"{'scene':16s} {'softgl ms':>10s} {'Mesa ms':>9s} {'ratio':>6s} {'first s':>8s} {'Mtri/s':>7s} {'peak MB':>8s} {'Mesa MB':>8s}"
-    print(hdr)
+def machine():
+    """A line naming this machine: CPU model, cores, and the Mesa version when present."""
+    import platform
+    cpu = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}"
+
+
+def _fmt(v, spec, width):
+    return f"{v:{width}{spec}}" if v is not None else f"{'-':>{width}s}"
+
+
+def table(rows):
+    """The results as a text table (times in ms)."""
+    hdr = (f"{'scene':18s} {'softgl':>8s} {'Mesa':>8s} {'ratio':>6s} {'first s':>8s} {'Mesa 1st':>8s} "
+           f"{'Mtri/s':>7s} {'MB':>6s} {'Mesa MB':>7s} | " + " ".join(f"{c:>8s}" for c in STAGE_COLUMNS))
+    lines = [hdr]
     for r in rows:
         sg, me = r["softgl"], r.get("mesa", {})
         if "error" in sg:
-            print(f"{r['scene']:16s} softgl failed: {sg['error']}")
+            lines.append(f"{r['scene']:18s} softgl failed: {sg['error']}")
             continue
-        mesa_ms = f"{1000 * me['steady_s']:9.1f}" if "steady_s" in me else f"{'-':>9s}"
-        ratio = f"{sg['steady_s'] / me['steady_s']:6.2f}" if "steady_s" in me else f"{'-':>6s}"
-        mesa_mb = f"{me['peak_rss_mb']:8.0f}" if "peak_rss_mb" in me else f"{'-':>8s}"
-        print(f"{r['scene']:16s} {1000 * sg['steady_s']:10.1f} {mesa_ms} {ratio} {sg['first_s']:8.2f} "
-              f"{sg['triangles'] / sg['steady_s'] / 1e6:7.2f} {sg['peak_rss_mb']:8.0f} {mesa_mb}")
+        ms = me.get("steady_s")
+        tri = sg.get("triangles")
+        stages = sg.get("stages_s") or {}
+        lines.append(
+            f"{r['scene']:18s} {1000 * sg['steady_s']:8.1f} {_fmt(ms and 1000 * ms, '.1f', 8)} "
+            f"{_fmt(ms and sg['steady_s'] / ms, '.2f', 6)} {sg['import_to_first_frame_s']:8.2f} "
+            f"{_fmt(me.get('import_to_first_frame_s'), '.2f', 8)} {_fmt(tri and tri / sg['steady_s'] / 1e6, '.2f', 7)} "
+            f"{sg['peak_rss_mb']:6.0f} {_fmt(me.get('peak_rss_mb'), '.0f', 7)} | "
+            + " ".join(_fmt(stages.get(c, 0.0) * 1000, '.1f', 8) for c in STAGE_COLUMNS))
+        if "error" in me:
+            lines.append(f"{'':18s} Mesa failed: {me['error']}")
+    return "\n".join(lines)
+
+
+def main(args):
+    scenes = list(args.scene or ([] if args.scene_file else SCENES)) + list(args.scene_file or [])
+    if args.scaling:
+        scenes += list(SCALING)
+    for s in args.scene or ():
+        if s not in SCENES and s not in SCALING:
+            raise ValueError(f"unknown scene {s!r}; scenes are {', '.join([*SCENES, *SCALING])}")
+    for f in args.scene_file or ():
+        if not os.path.isfile(f):
+            raise ValueError(f"{f}: no such scene file")
+    if args.frames < 2:
+        raise ValueError("--frames must be at least 2 (the steady frame is the fastest after the first)")
+    if args.threads is not None and args.threads < 1:
+        raise ValueError("--threads must be at least 1")
+    rows = []
+    for s in scenes:
+        row = {"scene": os.path.basename(s), "softgl": _subprocess("softgl", s, args.frames, args.threads)}
+        if not args.no_mesa:
+            row["mesa"] = _subprocess("mesa", s, args.frames, args.threads)
+            if row["mesa"].get("triangles") is None:
+                row["mesa"]["triangles"] = row["softgl"].get("triangles")
+        rows.append(row)
+        if not args.quiet:
+            print(f"{row['scene']}: done", file=sys.stderr)
+    print(f"{machine()}; times in ms; steady = fastest of frames 2..{args.frames}; "
+          "first s = import to first finished frame")
+    print(table(rows))
     if args.json:
         with open(args.json, "w") as f:
-            json.dump(rows, f, indent=2)
+            json.dump({"machine": machine(), "frames": args.frames, "rows": rows}, f, indent=2)
     return 0
 
 

@@ -173,6 +173,19 @@ def _clamp01(v):
     return min(max(v, 0.0), 1.0)
 
 
+@njit(cache=True, inline="always")
+def final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst):
+    """The colour sum (GL 2.1 section 3.9), then fog (3.10; alpha is not fogged)."""
+    r, g, b, a = _clamp01(r + sr), _clamp01(g + sg), _clamp01(b + sb), _clamp01(a)
+    mode = ist[I_FOG]
+    if mode != FOG_OFF:
+        f = fog_factor(mode, fog_c, fst[F_FOG_START], fst[F_FOG_END], fst[F_FOG_DENSITY])
+        r = f * r + (1.0 - f) * fst[F_FOG_R]
+        g = f * g + (1.0 - f) * fst[F_FOG_R + 1]
+        b = f * b + (1.0 - f) * fst[F_FOG_R + 2]
+    return r, g, b, a
+
+
 @njit(cache=True)
 def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
@@ -181,15 +194,7 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
     colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the window
     depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
     """
-    # Colour sum
-    r, g, b, a = _clamp01(r + sr), _clamp01(g + sg), _clamp01(b + sb), _clamp01(a)
-    # Fog (alpha is not fogged)
-    mode = ist[I_FOG]
-    if mode != FOG_OFF:
-        f = fog_factor(mode, fog_c, fst[F_FOG_START], fst[F_FOG_END], fst[F_FOG_DENSITY])
-        r = f * r + (1.0 - f) * fst[F_FOG_R]
-        g = f * g + (1.0 - f) * fst[F_FOG_R + 1]
-        b = f * b + (1.0 - f) * fst[F_FOG_R + 2]
+    r, g, b, a = final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst)
     # Alpha test
     if ist[I_ALPHA_TEST]:
         ref = _clamp01(fst[F_ALPHA_REF])

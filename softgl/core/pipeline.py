@@ -9,6 +9,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import assembly, clipping, rasterizer, texgen
+from .profile import stage, count_triangles
 from .state import I_CULL
 from .texture import pack_units
 from .vertex import run_vertex_stage, normal_matrix
@@ -139,6 +140,19 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     """
     packed = pack_units(list(textures)) if textures else NO_TEXTURES
     n_units = packed[4]
+    with stage("vertex"):
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units)
+    raster.tex_units = n_units
+    raster.var_tex = tex_column
+    raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
+    istate, fstate = raster.pack()
+    with stage("clipping"):
+        clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
+    if clipped is not None:
+        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4])
+
+
+def _vertex_stage(call, geometry, lighting, textures, n_units):
     p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
@@ -147,32 +161,42 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         for u, tc in enumerate(texture_coordinates(call, textures[:n_units], p_eye, geometry)):
             cols = slice(tex_column + 4 * u, tex_column + 4 * u + 4)
             var[:, cols] = 0.0 if tc is None else tc
-    tex_args = packed[:4]
-    raster.tex_units = n_units
+    return p_eye, p_clip, var, tex_column
+
+
+def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
+    """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
+    where extra is the edge flags of triangles and the facing of lines; None when nothing is left."""
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
     prims, prov, eflags = assembly.assemble(call.mode, elements)
     if len(prims) == 0:
-        return
+        return None
     kind = assembly.kind_of(call.mode)
     planes, vsize = geometry.user_planes, (geometry.viewport[2], geometry.viewport[3])
-    raster.var_tex = tex_column
-    raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
-    istate, fstate = raster.pack()
     if kind == assembly.KIND_POINTS:
-        pts = clipping.clip_points(p_clip, p_eye, prims, planes)
-        win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
-        rasterizer.rasterize_points(fb, win, var, pts, istate, fstate, tex_args)
+        prims = clipping.clip_points(p_clip, p_eye, prims, planes)
+        extra = None
+    elif kind == assembly.KIND_LINES:
+        facing = np.ones(len(prims), np.uint8)
+        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
+    else:
+        count_triangles(len(prims))
+        p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
+                                                                  vsize)
+    if len(prims) == 0:
+        return None
+    return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra
+
+
+def _rasterize(fb, geometry, clipped, istate, fstate, tex_args):
+    kind, win, var, prims, prov, extra = clipped
+    if kind == assembly.KIND_POINTS:
+        rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
         return
     if kind == assembly.KIND_LINES:
-        facing = np.ones(len(prims), np.uint8)
-        p_clip, var, segs, prov, facing = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
-        win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
-        rasterizer.rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, tex_args)
+        rasterizer.rasterize_lines(fb, win, var, prims, prov, extra, istate, fstate, tex_args)
         return
-    p_clip, var, tris, prov, eflags = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes, vsize)
-    if len(tris) == 0:
-        return
-    win = window_coordinates(p_clip, geometry.viewport, geometry.depth_range)
+    tris, eflags = prims, extra
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
         rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args)

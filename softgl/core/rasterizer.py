@@ -19,7 +19,8 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
-from .fragment import compare, process_fragment, to_unorm8
+from .profile import stage
+from .fragment import compare, final_colour, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
 from .texture import U_NEEDS_LOD
 from .state import (
@@ -124,144 +125,242 @@ def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
     return pa * s, pb * s, pc * s
 
 
-@njit(cache=True)
-def _raster_triangle(t, win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil,
-                     texels, levels, ui, uf):
+@njit(cache=True, inline="always")
+def _setup(t, fix, tris):
+    """Triangle t's vertices, counter-clockwise on the 1/256 grid (so every edge function is
+    >= 0 inside), its doubled area and whether it was counter-clockwise as given."""
     a, b, c = tris[t, 0], tris[t, 1], tris[t, 2]
     xa, ya, xb, yb, xc, yc = fix[a, 0], fix[a, 1], fix[b, 0], fix[b, 1], fix[c, 0], fix[c, 1]
     area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
-    if area == 0:
-        return
-    front = (area > 0) == (ist[I_FRONT_CCW] != 0)
-    if area < 0:  # make it counter-clockwise so every edge function is >= 0 inside
+    ccw = area > 0
+    if area < 0:
         b, c = c, b
         xb, yb, xc, yc = xc, yc, xb, yb
         area = -area
-    x0 = max((min(xa, min(xb, xc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, ist[I_CLIP_X0])
+    return a, b, c, xa, ya, xb, yb, xc, yc, area, ccw
+
+
+@njit(cache=True, inline="always")
+def _edges(px, py, xa, ya, xb, yb, xc, yc):
+    """The edge functions opposite a, b and c at the point (px, py) of the 1/256 grid."""
+    return ((xc - xb) * (py - yb) - (yc - yb) * (px - xb),
+            (xa - xc) * (py - yc) - (ya - yc) * (px - xc),
+            (xb - xa) * (py - ya) - (yb - ya) * (px - xa))
+
+
+@njit(cache=True, inline="always")
+def _bias(dx, dy):
+    """Tie rule: a centre exactly on an edge counts only for left edges (going down) and bottom edges."""
+    return 0 if (dy < 0 or (dy == 0 and dx > 0)) else -1
+
+
+@njit(cache=True, inline="always")
+def _z_offset(win, a, b, c, ist, fst):
+    """Polygon offset (GL 2.1 section 3.5.5): factor * max(|dz/dx|, |dz/dy|) + units * r."""
+    if not ist[I_OFFSET_FILL]:
+        return 0.0
+    za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
+    fx_ab, fy_ab = win[b, 0] - win[a, 0], win[b, 1] - win[a, 1]
+    fx_ac, fy_ac = win[c, 0] - win[a, 0], win[c, 1] - win[a, 1]
+    fa = fx_ab * fy_ac - fx_ac * fy_ab
+    z_offset = 0.0
+    if fa != 0.0:
+        dzdx = ((zb - za) * fy_ac - (zc - za) * fy_ab) / fa
+        dzdy = ((zc - za) * fx_ab - (zb - za) * fx_ac) / fa
+        z_offset = fst[F_OFFSET_FACTOR] * max(abs(dzdx), abs(dzdy))
+    return z_offset + fst[F_OFFSET_UNITS] * DEPTH_MRD
+
+
+@njit(cache=True, inline="always")
+def _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset):
+    return ea * inv_area * za + eb * inv_area * zb + ec * inv_area * zc + z_offset
+
+
+@njit(cache=True, inline="always")
+def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
+    """Find triangle t's pixels in rows [ylo, yhi) and mark each with t in ``ids``.
+
+    In the deferred mode the depth test runs here and the depth is written; otherwise
+    pixels that must fail an early depth test are left out and :func:`_shade` runs the
+    whole fragment stage. Returns the rectangle of marked pixels (x0, x1, y0, y1),
+    empty when x0 > x1.
+    """
+    cx0 = ist[I_CLIP_X0]
+    a, b, c, xa, ya, xb, yb, xc, yc, area, _ = _setup(t, fix, tris)
+    if area == 0:
+        return 1, 0, 0, 0
+    x0 = max((min(xa, min(xb, xc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, cx0)
     x1 = min((max(xa, max(xb, xc)) - HALF) >> SUBPIXEL_BITS, ist[I_CLIP_X1] - 1)
     y0 = max((min(ya, min(yb, yc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, ylo)
     y1 = min((max(ya, max(yb, yc)) - HALF) >> SUBPIXEL_BITS, yhi - 1)
     if x0 > x1 or y0 > y1:
-        return
-
-    # Edge functions E(p) = (q - p0) x (p - p0) for the edges opposite a, b and c, with the
-    # tie bias: a centre on an edge counts only for left edges (going down) and bottom edges.
-    dxa, dya = xc - xb, yc - yb   # edge b -> c, weight of a
-    dxb, dyb = xa - xc, ya - yc   # edge c -> a, weight of b
-    dxc, dyc = xb - xa, yb - ya   # edge a -> b, weight of c
-    bias_a = 0 if (dya < 0 or (dya == 0 and dxa > 0)) else -1
-    bias_b = 0 if (dyb < 0 or (dyb == 0 and dxb > 0)) else -1
-    bias_c = 0 if (dyc < 0 or (dyc == 0 and dxc > 0)) else -1
-    px0 = (np.int64(x0) << SUBPIXEL_BITS) + HALF
-    py0 = (np.int64(y0) << SUBPIXEL_BITS) + HALF
-    ea_row = dxa * (py0 - yb) - dya * (px0 - xb)
-    eb_row = dxb * (py0 - yc) - dyb * (px0 - xc)
-    ec_row = dxc * (py0 - ya) - dyc * (px0 - xa)
-    step_xa, step_xb, step_xc = -dya * SUBPIXEL, -dyb * SUBPIXEL, -dyc * SUBPIXEL
-    step_ya, step_yb, step_yc = dxa * SUBPIXEL, dxb * SUBPIXEL, dxc * SUBPIXEL
-    ea0, eb0, ec0 = ea_row, eb_row, ec_row
-
+        return 1, 0, 0, 0
+    bias_a, bias_b, bias_c = _bias(xc - xb, yc - yb), _bias(xa - xc, ya - yc), _bias(xb - xa, yb - ya)
+    ea_row, eb_row, ec_row = _edges((np.int64(x0) << SUBPIXEL_BITS) + HALF, (np.int64(y0) << SUBPIXEL_BITS) + HALF,
+                                    xa, ya, xb, yb, xc, yc)
+    step_xa, step_xb, step_xc = -(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL
+    step_ya, step_yb, step_yc = (xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL
     inv_area = 1.0 / area
     za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
-    wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
-    z_offset = 0.0
-    if ist[I_OFFSET_FILL]:
-        # Polygon offset: factor * max(|dz/dx|, |dz/dy|) + units * r
-        fx_ab, fy_ab = win[b, 0] - win[a, 0], win[b, 1] - win[a, 1]
-        fx_ac, fy_ac = win[c, 0] - win[a, 0], win[c, 1] - win[a, 1]
-        fa = fx_ab * fy_ac - fx_ac * fy_ab
-        if fa != 0.0:
-            dzdx = ((zb - za) * fy_ac - (zc - za) * fy_ab) / fa
-            dzdy = ((zc - za) * fx_ab - (zb - za) * fx_ac) / fa
-            z_offset = fst[F_OFFSET_FACTOR] * max(abs(dzdx), abs(dzdy))
-        z_offset += fst[F_OFFSET_UNITS] * DEPTH_MRD
-
-    back = ist[I_TWO_SIDED] != 0 and not front
-    col = V_BACK if back else V_FRONT
-    spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
-    sep = ist[I_SEPARATE_SPECULAR] != 0
-    flat = ist[I_FLAT] != 0
+    z_offset = _z_offset(win, a, b, c, ist, fst)
     early_z = ist[I_DEPTH_TEST] != 0 and ist[I_STENCIL_TEST] == 0
     depth_func = ist[I_DEPTH_FUNC]
-    pv = prov[t]
-    sr = sg = sb = 0.0
-    # With no fog, alpha, stencil, blending or masks the fragment stage is a depth and colour store
-    simple = (early_z and ist[I_DEPTH_WRITE] != 0 and ist[I_FOG] == 0 and ist[I_ALPHA_TEST] == 0
-              and ist[I_BLEND] == 0 and ist[I_COLOR_MASK] == 15 and not sep)
-    n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
-    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
-    need_lod = False
-    for u in range(n_units):
-        need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
-
+    rx0, rx1 = x1 + 1, x0 - 1
     for y in range(y0, y1 + 1):
-        ea = ea_row + bias_a
-        eb = eb_row + bias_b
-        ec = ec_row + bias_c
-        quad = -1
+        ea, eb, ec = ea_row + bias_a, eb_row + bias_b, ec_row + bias_c
+        inside = False
         for x in range(x0, x1 + 1):
             if (ea | eb | ec) >= 0:
-                la = (ea - bias_a) * inv_area
-                lb = (eb - bias_b) * inv_area
-                lc = (ec - bias_c) * inv_area
-                z = la * za + lb * zb + lc * zc + z_offset
-                if not (early_z and not compare(depth_func, np.float32(min(max(z, 0.0), 1.0)), depth[y, x])):
-                    # Perspective-correct barycentrics
-                    pa, pb, pc = la * wa, lb * wb, lc * wc
-                    s = 1.0 / (pa + pb + pc)
-                    pa, pb, pc = pa * s, pb * s, pc * s
-                    if flat:
-                        r, g, bl, al = _rgba(var, pv, col)
-                        if sep:
-                            sr, sg, sb, _ = _rgba(var, pv, spec_col)
-                    else:
-                        r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
-                        if sep:
-                            sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
-                    if n_units:
-                        if need_lod and x >> 1 != quad:
-                            # The quad's reference (upper-left in llvmpipe's y-down rows), right and
-                            # lower neighbours, whose differences are the LOD derivatives
-                            quad = x >> 1
-                            qx, qy = x & ~1, (y & ~1) + 1
-                            e_a = ea0 + (qx - x0) * step_xa + (qy - y0) * step_ya
-                            e_b = eb0 + (qx - x0) * step_xb + (qy - y0) * step_yb
-                            e_c = ec0 + (qx - x0) * step_xc + (qy - y0) * step_yc
-                            w_ref = _persp_weights(e_a, e_b, e_c, inv_area, wa, wb, wc)
-                            w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
-                            w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
-                            lods = quad_lods(var, a, b, c, w_ref, w_right, w_below, tex_col, n_units, levels, ui, uf)
-                        r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), lods, tex_col,
-                                                      n_units, texels, levels, ui, uf)
-                    if simple:
-                        depth[y, x] = np.float32(min(max(z, 0.0), 1.0))
-                        color[y, x, 0] = to_unorm8(r)
-                        color[y, x, 1] = to_unorm8(g)
-                        color[y, x, 2] = to_unorm8(bl)
-                        color[y, x, 3] = to_unorm8(al)
-                    else:
-                        fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG]
-                        process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+                inside = True
+                mark = True
+                if early_z:
+                    z = _depth_at(ea - bias_a, eb - bias_b, ec - bias_c, inv_area, za, zb, zc, z_offset)
+                    zf = np.float32(min(max(z, 0.0), 1.0))
+                    mark = compare(depth_func, zf, depth[y, x])
+                    if mark and deferred:
+                        depth[y, x] = zf
+                if mark:
+                    ids[y - ylo, x - cx0] = t
+                    rx0, rx1 = min(rx0, x), max(rx1, x)
+            elif inside:
+                break   # a triangle's row is one run of pixels
             ea += step_xa
             eb += step_xb
             ec += step_xc
         ea_row += step_ya
         eb_row += step_yb
         ec_row += step_yc
+    return rx0, rx1, y0, y1
+
+
+@njit(cache=True, inline="always")
+def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
+           texels, levels, ui, uf, deferred):
+    """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
+
+    A pixel's triangle gives its perspective-correct attributes; textures take their LOD
+    from the pixel's 2x2 quad. Deferred, the depth test is already done and the colour
+    sum, fog and store remain; otherwise the fragment runs through the whole fragment stage.
+    """
+    cx0 = ist[I_CLIP_X0]
+    front_ccw = ist[I_FRONT_CCW] != 0
+    sep = ist[I_SEPARATE_SPECULAR] != 0
+    flat = ist[I_FLAT] != 0
+    fog = ist[I_FOG] != 0
+    n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
+    need_lod = False
+    for u in range(n_units):
+        need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
+    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
+    sr = sg = sb = 0.0
+    last = -1
+    a = b = c = pv = col = spec_col = 0
+    xa = ya = xb = yb = xc = yc = np.int64(0)
+    inv_area = wa = wb = wc = za = zb = zc = z_offset = 0.0
+    step_xa = step_xb = step_xc = step_ya = step_yb = step_yc = np.int64(0)
+    quad = np.int64(-1)
+    for y in range(y0, y1 + 1):
+        for x in range(x0, x1 + 1):
+            t = ids[y - ylo, x - cx0]
+            if t < 0:
+                continue
+            ids[y - ylo, x - cx0] = -1
+            if t != last:
+                last = t
+                a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = _setup(t, fix, tris)
+                inv_area = 1.0 / area
+                wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
+                za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
+                z_offset = _z_offset(win, a, b, c, ist, fst)
+                back = ist[I_TWO_SIDED] != 0 and ccw != front_ccw
+                col = V_BACK if back else V_FRONT
+                spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
+                pv = prov[t]
+                step_xa, step_xb, step_xc = -(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL
+                step_ya, step_yb, step_yc = (xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL
+                quad = -1
+            ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
+                                xa, ya, xb, yb, xc, yc)
+            z = _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset)
+            pa, pb, pc = _persp_weights(ea, eb, ec, inv_area, wa, wb, wc)
+            if flat:
+                r, g, bl, al = _rgba(var, pv, col)
+                if sep:
+                    sr, sg, sb, _ = _rgba(var, pv, spec_col)
+            else:
+                r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
+                if sep:
+                    sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
+            if n_units:
+                key = ((np.int64(y) >> 1) << 32) | (np.int64(x) >> 1)
+                if need_lod and key != quad:
+                    # The quad's reference (upper-left in llvmpipe's y-down rows), right and
+                    # lower neighbours, whose differences are the LOD derivatives
+                    quad = key
+                    qx, qy = x & ~1, (y & ~1) + 1
+                    e_a, e_b, e_c = _edges((np.int64(qx) << SUBPIXEL_BITS) + HALF,
+                                           (np.int64(qy) << SUBPIXEL_BITS) + HALF, xa, ya, xb, yb, xc, yc)
+                    w_ref = _persp_weights(e_a, e_b, e_c, inv_area, wa, wb, wc)
+                    w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
+                    w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
+                    lods = quad_lods(var, a, b, c, w_ref, w_right, w_below, tex_col, n_units, levels, ui, uf)
+                r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), lods, tex_col,
+                                              n_units, texels, levels, ui, uf)
+            fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG] if fog else 0.0
+            if deferred:
+                r, g, bl, al = final_colour(r, g, bl, al, sr, sg, sb, fog_c, ist, fst)
+                color[y, x, 0] = to_unorm8(r)
+                color[y, x, 1] = to_unorm8(g)
+                color[y, x, 2] = to_unorm8(bl)
+                color[y, x, 3] = to_unorm8(al)
+            else:
+                process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+
+
+def _deferrable(ist):
+    """Whether a pixel's final colour depends only on the last fragment to pass the depth test,
+    so that only that one need be shaded: depth test and writes on, nothing that reads or
+    keeps the losers (stencil, alpha test, blending, colour masks)."""
+    return bool(ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
+                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15)
+
+
+@njit(cache=True)
+def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
+                 texels, levels, ui, uf, deferred):
+    """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
+
+    The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
+    indices. Deferred, the band is shaded once at the end, so each pixel is shaded once;
+    otherwise each triangle's pixels are shaded as it is drawn.
+    """
+    j = first
+    bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
+    while j < end:
+        x0, x1, y0, y1 = _cover(items[j], win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred)
+        j += 1
+        if x0 <= x1:
+            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+        if bx0 <= bx1 and (not deferred or j == end):
+            _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
+                   texels, levels, ui, uf, deferred)
+            bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
 
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h,
-                      texels, levels, ui, uf):
+                      texels, levels, ui, uf, deferred):
+    """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
+    width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
+        ids = np.full((band_h, width), -1, np.int32)
         for band in range(chunk, nbands, nchunks):
-            ylo = cy0 + band * band_h
-            yhi = min(ylo + band_h, cy1)
-            for j in range(start[band], start[band + 1]):
-                _raster_triangle(items[j], win, fix, var, tris, prov, ist, fst, ylo, yhi, color, depth, stencil,
-                                 texels, levels, ui, uf)
+            if start[band] < start[band + 1]:
+                ylo = cy0 + band * band_h
+                _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
+                             tris, prov, ist, fst, color, depth, stencil, texels, levels, ui, uf, deferred)
 
 
 @njit(cache=True)
@@ -383,23 +482,27 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
     cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
     if cy1 <= cy0 or istate[I_CLIP_X1] <= istate[I_CLIP_X0]:
         return
-    fix = np.empty((len(win), 2), np.int64)
-    _snap_vertices(win, fix)
-    bands = np.empty((len(tris), 2), np.int32)
-    _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
-    start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
-    _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
-                      fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
-                      *textures)
+    with stage("binning"):
+        fix = np.empty((len(win), 2), np.int64)
+        _snap_vertices(win, fix)
+        bands = np.empty((len(tris), 2), np.int32)
+        _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
+        start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
+    with stage("raster"):
+        _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
+                          fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
+                          *textures, _deferrable(istate))
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
     """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`."""
     if len(segs):
-        _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+        with stage("raster"):
+            _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
 
 
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`."""
     if len(points):
-        _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+        with stage("raster"):
+            _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)

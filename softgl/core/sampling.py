@@ -235,15 +235,17 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
     n_levels = 2 if frac > 0.0 else 1
     ar = ag = ab = aa = 0.0
     # one sample_level call site: the kernel inlines it once
-    for k in range(n * n_levels):
-        off = (k // n_levels + 0.5) / n - 0.5
-        second = k % n_levels == 1
-        weight = (frac if second else 1.0 - frac) if n_levels == 2 else 1.0
-        c = sample_level(texels, levels, face_row + (d2 if second else d1), linear, s + off * ds, t + off * dt,
-                         u, ui, uf)
-        ar += weight * c[0]
-        ag += weight * c[1]
-        ab += weight * c[2]
-        aa += weight * c[3]
+    for i in range(n):
+        off = (i + 0.5) / n - 0.5 if n > 1 else 0.0
+        for second in range(n_levels):
+            weight = (frac if second else 1.0 - frac) if n_levels == 2 else 1.0
+            c = sample_level(texels, levels, face_row + (d2 if second else d1), linear, s + off * ds, t + off * dt,
+                             u, ui, uf)
+            ar += weight * c[0]
+            ag += weight * c[1]
+            ab += weight * c[2]
+            aa += weight * c[3]
+    if n == 1:
+        return ar, ag, ab, aa
     inv = 1.0 / n
     return ar * inv, ag * inv, ab * inv, aa * inv
