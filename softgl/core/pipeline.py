@@ -49,6 +49,9 @@ class DrawCall:
         Vertex indices in primitive order; None means 0..N-1.
     texcoords : list, per texture unit, of (N, 4) or (1, 4) float64 arrays or None
         (None: (0, 0, 0, 1)).
+    assembled : (prims, prov, eflags) or None
+        Primitives already assembled (:func:`softgl.core.assembly.assemble`'s result), for
+        merged draws; ``mode`` then only gives their kind and ``elements`` is unused.
     """
     mode: int
     positions: np.ndarray
@@ -57,6 +60,40 @@ class DrawCall:
     material_index: np.ndarray
     elements: np.ndarray = None
     texcoords: list = field(default_factory=list)
+    assembled: tuple = None
+
+
+NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])
+
+
+def merge_draws(calls):
+    """One :class:`DrawCall` that draws ``calls``, all of one primitive kind and the same
+    position width, in order: their vertices end to end, their primitives pre-assembled."""
+    if len(calls) == 1:
+        return calls[0]
+    sizes = [len(c.positions) for c in calls]
+    offsets = np.cumsum([0] + sizes[:-1])
+    prims, prov, eflags = [], [], []
+    for c, n, off in zip(calls, sizes, offsets):
+        p, v, e = c.assembled or assembly.assemble(
+            c.mode, np.arange(n, dtype=np.int32) if c.elements is None else c.elements)
+        prims.append(p + np.int32(off))
+        prov.append(v + np.int32(off))
+        eflags.append(e)
+
+    def column(values):
+        """Per-vertex rows, or the single row every vertex shares when all calls share it."""
+        if all(len(v) == 1 and np.array_equal(v, values[0]) for v in values):
+            return values[0]
+        return np.concatenate([np.broadcast_to(v, (n, v.shape[1])) for v, n in zip(values, sizes)])
+
+    n_units = max(len(c.texcoords) for c in calls)
+    texcoords = [column([c.texcoords[u] if u < len(c.texcoords) and c.texcoords[u] is not None else NO_TEXCOORD
+                         for c in calls]) for u in range(n_units)]
+    return DrawCall(mode=calls[0].mode, positions=np.concatenate([c.positions for c in calls]),
+                    normals=column([c.normals for c in calls]), colors=column([c.colors for c in calls]),
+                    material_index=np.concatenate([c.material_index for c in calls]), texcoords=texcoords,
+                    assembled=(np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)))
 
 
 @njit(cache=True, parallel=True)
@@ -167,8 +204,11 @@ def _vertex_stage(call, geometry, lighting, textures, n_units):
 def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
     where extra is the edge flags of triangles and the facing of lines; None when nothing is left."""
-    elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
-    prims, prov, eflags = assembly.assemble(call.mode, elements)
+    if call.assembled is not None:
+        prims, prov, eflags = call.assembled
+    else:
+        elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
+        prims, prov, eflags = assembly.assemble(call.mode, elements)
     if len(prims) == 0:
         return None
     kind = assembly.kind_of(call.mode)

@@ -39,6 +39,8 @@ def create_context(width, height):
         if not 1 <= int(v) <= 16384:
             raise ValueError(f"context {name} must be between 1 and 16384, got {v}")
     ctx = Context(int(width), int(height))
+    if CURRENT[0] is not None and CURRENT[0] is not ctx and CURRENT[0].pending:
+        CURRENT[0].flush()
     CURRENT[0] = ctx
     return ctx
 
@@ -47,6 +49,8 @@ def make_current(ctx):
     """Make an existing :class:`Context` the one GL calls draw into."""
     if not isinstance(ctx, Context):
         raise ValueError(f"make_current needs a softgl.gl.Context, got {type(ctx).__name__}")
+    if CURRENT[0] is not None and CURRENT[0] is not ctx and CURRENT[0].pending:
+        CURRENT[0].flush()
     CURRENT[0] = ctx
 
 

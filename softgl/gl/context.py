@@ -9,7 +9,8 @@ import numpy as np
 from ..core import lighting as core_lighting
 from ..core import state as cs
 from ..core.framebuffer import Framebuffer
-from ..core.pipeline import Geometry, draw, CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK, FILL, LINE, POINT
+from ..core.assembly import kind_of
+from ..core.pipeline import Geometry, draw, merge_draws, CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK, FILL, LINE, POINT
 from ..core.vertex import Lighting
 from ..core import texture as core_texture
 from ..core import texgen as core_texgen
@@ -118,7 +119,9 @@ class Context:
     """An OpenGL 1.x context drawing into an offscreen RGBA8 + depth + stencil framebuffer."""
 
     def __init__(self, width, height):
-        self.fb = Framebuffer(width, height)
+        self._fb = Framebuffer(width, height)
+        self.pending = []           # glBegin/glEnd draws not yet drawn; see queue()
+        self.pending_vertices = 0
         self.error = E.GL_NO_ERROR
         self.enabled = set(DEFAULT_ON)
         # Transforms
@@ -192,8 +195,8 @@ class Context:
         self.unpack_alignment = 4
         # Immediate mode
         self.prim_mode = None
-        self.v_pos, self.v_normal, self.v_color, self.v_mat = [], [], [], []
-        self.v_tex = [[] for _ in range(MAX_TEXTURE_UNITS)]
+        self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
+        self.v_tex = [None] * MAX_TEXTURE_UNITS
         self.materials_in_begin = None
 
     # --- errors -------------------------------------------------------------
@@ -317,9 +320,38 @@ class Context:
             units.pop()
         return units
 
+    @property
+    def fb(self):
+        """The framebuffer, with every queued draw in it."""
+        if self.pending:
+            self.flush()
+        return self._fb
+
+    # Immediate mode draws many small primitives. As Mesa's vbo module does, glEnd queues
+    # its draw, and consecutive queued draws go down the pipeline as one when anything
+    # else happens: every GL call but glBegin/glEnd and the current-attribute calls flushes
+    # the queue first, so each draw still sees the state it was issued under.
+    MAX_QUEUED_VERTICES = 1 << 20
+
+    def queue(self, call):
+        """Queue an immediate-mode :class:`DrawCall` to be drawn, with the current state, at the next flush."""
+        self.pending.append(call)
+        self.pending_vertices += len(call.positions)
+        if self.pending_vertices >= self.MAX_QUEUED_VERTICES:
+            self.flush()
+
+    def flush(self):
+        """Draw the queued draws: each run of the same primitive kind as one draw call."""
+        calls, self.pending, self.pending_vertices = self.pending, [], 0
+        start = 0
+        for i in range(1, len(calls) + 1):
+            if i == len(calls) or kind_of(calls[i].mode) != kind_of(calls[start].mode):
+                self.submit(merge_draws(calls[start:i]))
+                start = i
+
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
-        draw(self.fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
+        draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
              self.texture_units())
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])

@@ -5,12 +5,14 @@ from . import _enums as E
 from .context import CURRENT, current
 
 
-def glfunc(listable=True, inside_begin=False):
+def glfunc(listable=True, inside_begin=False, queues=False):
     """Make ``impl(ctx, *args)`` a GL entry point ``name(*args)``.
 
     ``listable`` calls are recorded while a display list is being compiled (and run
     only under GL_COMPILE_AND_EXECUTE); calls not allowed between glBegin and glEnd
     set GL_INVALID_OPERATION there and do nothing, as GL 2.1 section 2.6.3 says.
+    Every call first draws the immediate-mode draws the context has queued, except
+    ``queues`` calls (glBegin, glEnd), which leave the queue to grow.
     """
     def wrap(impl):
         @functools.wraps(impl)
@@ -23,6 +25,8 @@ def glfunc(listable=True, inside_begin=False):
             if not inside_begin and c.prim_mode is not None:
                 c.set_error(E.GL_INVALID_OPERATION)
                 return None
+            if c.pending and not queues:
+                c.flush()
             return impl(c, *args)
         entry.impl = impl
         return entry

@@ -18,8 +18,33 @@ PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRI
 
 
 def _rows(values, width):
-    """Immediate-mode attribute tuples as an ``(n, width) float64`` array."""
+    """An immediate-mode attribute buffer (a flat list, ``width`` floats per vertex) as an
+    ``(n, width) float64`` array."""
     return np.array(values, np.float64).reshape(-1, width)
+
+
+def _per_vertex(buffer, value):
+    """The rows the draw call gets for one attribute: the buffer, or the one value every vertex had."""
+    return np.array([value], np.float64) if buffer is None else _rows(buffer, len(value))
+
+
+# Inside glBegin/glEnd, a vertex attribute gets a per-vertex buffer only once it changes:
+# until then every vertex has the value it had at glBegin. The _start_* functions start
+# a buffer, filled with the value before the change for the vertices so far.
+
+def _start_normal(c):
+    if c.prim_mode is not None and c.v_normal is None:
+        c.v_normal = list(c.normal) * (len(c.v_pos) // 4)
+
+
+def _start_color(c):
+    if c.prim_mode is not None and c.v_color is None:
+        c.v_color = list(c.color) * (len(c.v_pos) // 4)
+
+
+def _start_texcoord(c, unit):
+    if c.prim_mode is not None and c.v_tex[unit] is None:
+        c.v_tex[unit] = list(c.texcoord[unit]) * (len(c.v_pos) // 4)
 
 
 def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None):
@@ -32,23 +57,23 @@ def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, m
 
 # --- glBegin / glEnd ---------------------------------------------------------------
 
-@glfunc()
+@glfunc(queues=True)
 def glBegin(c, mode):
     if mode not in PRIMITIVES:
         return invalid_enum(c)
     c.prim_mode = mode
-    c.v_pos, c.v_normal, c.v_color = [], [], []
-    c.v_tex = [[] for _ in range(MAX_TEXTURE_UNITS)]
+    c.v_pos, c.v_normal, c.v_color = [], None, None
+    c.v_tex = [None] * MAX_TEXTURE_UNITS
     c.v_mat = None
     c.materials_in_begin = None
 
 
-@glfunc(inside_begin=True)
+@glfunc(inside_begin=True, queues=True)
 def glEnd(c):
     if c.prim_mode is None:
         return invalid_operation(c)
     mode, c.prim_mode = c.prim_mode, None
-    n = len(c.v_pos)
+    n = len(c.v_pos) // 4
     if n == 0:
         return
     pos = _rows(c.v_pos, 4)
@@ -57,9 +82,14 @@ def glEnd(c):
         materials = np.array(c.materials_in_begin)
         mat_idx = np.array(c.v_mat, np.int32)
         c.materials_in_begin = None
-    tex = [np.array(t, np.float64) if len(t) == n else np.array([c.texcoord[u]], np.float64)
-           for u, t in enumerate(c.v_tex)]
-    _draw(c, mode, pos, _rows(c.v_normal, 3), _rows(c.v_color, 4), tex, mat_idx, materials)
+    tex = [_per_vertex(t, c.texcoord[u]) for u, t in enumerate(c.v_tex)]
+    normals, colors = _per_vertex(c.v_normal, c.normal), _per_vertex(c.v_color, c.color)
+    if materials is None and E.GL_COLOR_MATERIAL not in c.enabled:
+        # nothing here changes state: the draw can wait to be merged with the next ones
+        c.queue(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
+                         material_index=np.zeros(n, np.int32), texcoords=tex))
+        return
+    _draw(c, mode, pos, normals, colors, tex, mat_idx, materials)
 
 
 def _emit(c, p):
@@ -70,13 +100,18 @@ def _emit(c, p):
             return
     if c.prim_mode is None:
         return  # glVertex outside glBegin/glEnd: undefined in GL, ignored here as in Mesa
-    c.v_pos.append(p)
-    c.v_normal.append(c.normal)
-    c.v_color.append(c.color)
-    c.v_tex[0].append(c.texcoord[0])
+    c.v_pos += p
+    if c.v_normal is not None:
+        c.v_normal += c.normal
+    if c.v_color is not None:
+        c.v_color += c.color
+    tex = c.v_tex
+    if tex[0] is not None:
+        tex[0] += c.texcoord[0]
     if c.multitex:
         for u in range(1, MAX_TEXTURE_UNITS):
-            c.v_tex[u].append(c.texcoord[u])
+            if tex[u] is not None:
+                tex[u] += c.texcoord[u]
     if c.v_mat is not None:
         c.v_mat.append(len(c.materials_in_begin) - 1)
 
@@ -132,6 +167,7 @@ def _replay_attr(setter):
 
 def _set_color(r, g, b, a):
     def s(c):
+        _start_color(c)
         c.color = (r, g, b, a)
     _attr(s)
 
@@ -139,6 +175,8 @@ def _set_color(r, g, b, a):
 def glColor3f(r, g, b):
     c = _CUR[0]
     if c is not None and c.compiling is None:
+        if c.v_color is None:
+            _start_color(c)
         c.color = (r, g, b, 1.0)
     else:
         _set_color(r, g, b, 1.0)
@@ -147,6 +185,8 @@ def glColor3f(r, g, b):
 def glColor4f(r, g, b, a):
     c = _CUR[0]
     if c is not None and c.compiling is None:
+        if c.v_color is None:
+            _start_color(c)
         c.color = (r, g, b, a)
     else:
         _set_color(r, g, b, a)
@@ -155,15 +195,19 @@ def glColor4f(r, g, b, a):
 def glNormal3f(x, y, z):
     c = _CUR[0]
     if c is not None and c.compiling is None:
+        if c.v_normal is None:
+            _start_normal(c)
         c.normal = (x, y, z)
     else:
         def s(c):
+            _start_normal(c)
             c.normal = (x, y, z)
         _attr(s)
 
 
 def _set_texcoord(unit, s_, t, r, q):
     def s(c):
+        _start_texcoord(c, unit)
         c.texcoord = c.texcoord[:unit] + [(s_, t, r, q)] + c.texcoord[unit + 1:]
         if unit:
             c.multitex = True
@@ -177,6 +221,8 @@ def glTexCoord1f(s):
 def glTexCoord2f(s, t):
     c = _CUR[0]
     if c is not None and c.compiling is None:
+        if c.v_tex[0] is None:
+            _start_texcoord(c, 0)
         c.texcoord[0] = (s, t, 0.0, 1.0)
     else:
         _set_texcoord(0, s, t, 0.0, 1.0)
@@ -459,12 +505,15 @@ def glArrayElement(c, i):
         return
     pos, nrm, col, tex = arrays
     if "normal" in c.client_state:
-        c.normal = tuple(nrm[i])
+        _start_normal(c)
+        c.normal = tuple(float(v) for v in nrm[i])
     if "color" in c.client_state:
-        c.color = tuple(col[i])
+        _start_color(c)
+        c.color = tuple(float(v) for v in col[i])
     for u in range(MAX_TEXTURE_UNITS):
         if ("texcoord", u) in c.client_state:
-            c.texcoord[u] = tuple(tex[u][i])
+            _start_texcoord(c, u)
+            c.texcoord[u] = tuple(float(v) for v in tex[u][i])
             c.multitex = c.multitex or u > 0
     _emit(c, tuple(pos[i]))
 
