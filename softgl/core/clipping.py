@@ -193,12 +193,11 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     k (v_k -> v_k+1) as a polygon boundary edge, for glPolygonMode(GL_LINE).
     """
     cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), tris)
-    if not cls.any():
+    n_keep, n_clip = _census(cls)
+    if n_keep == len(tris):
         return p_clip, var, tris, prov, eflags
-    keep = cls == 0
-    n_clip = int((cls == 2).sum())
     if n_clip == 0:
-        return p_clip, var, tris[keep], prov[keep], eflags[keep]
+        return (p_clip, var) + _kept(cls, tris, prov, eflags, n_keep)
     dist = plane_distances(p_clip, p_eye, user_planes, viewport_size)
     n0 = len(p_clip)
     room = n_clip * 2 * dist.shape[1] + 8
@@ -206,8 +205,34 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
     dist2 = np.concatenate([dist, np.empty((room, dist.shape[1]))])
     t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0)
-    return (clip2[:n], var2[:n], np.concatenate([tris[keep], t]),
-            np.concatenate([prov[keep], p]), np.concatenate([eflags[keep], e]))
+    kt, kp, ke = _kept(cls, tris, prov, eflags, n_keep)
+    return clip2[:n], var2[:n], np.concatenate([kt, t]), np.concatenate([kp, p]), np.concatenate([ke, e])
+
+
+@njit(cache=True)
+def _census(cls):
+    """How many primitives are inside (class 0) and how many need clipping (class 2)."""
+    inside = partial = 0
+    for c in cls:
+        inside += c == 0
+        partial += c == 2
+    return inside, partial
+
+
+@njit(cache=True)
+def _kept(cls, tris, prov, eflags, n_keep):
+    """The triangles of class 0, in order."""
+    t = np.empty((n_keep, 3), np.int32)
+    p = np.empty(n_keep, np.int32)
+    e = np.empty(n_keep, np.uint8)
+    j = 0
+    for i in range(cls.shape[0]):
+        if cls[i] == 0:
+            t[j, 0], t[j, 1], t[j, 2] = tris[i, 0], tris[i, 1], tris[i, 2]
+            p[j] = prov[i]
+            e[j] = eflags[i]
+            j += 1
+    return t, p, e
 
 
 @njit(cache=True)
