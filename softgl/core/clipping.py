@@ -122,11 +122,12 @@ def _new_vertex(a, b, p, clip, var, dist, n):
 
 
 @njit(cache=True)
-def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0):
-    """Clip the triangles marked 2 in ``cls``; ``clip/var/dist`` have room past row n0."""
+def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0, n_keep, n_clip):
+    """Keep the triangles marked 0 in ``cls``, clip those marked 2, in submission order;
+    ``clip/var/dist`` have room past row n0."""
     P = dist.shape[1]
     maxv = 3 + P
-    out_t = np.empty((int((cls == 2).sum()) * (maxv - 2), 3), np.int32)
+    out_t = np.empty((n_keep + n_clip * (maxv - 2), 3), np.int32)
     out_p = np.empty(out_t.shape[0], np.int32)
     out_e = np.empty(out_t.shape[0], np.uint8)
     poly = np.empty(maxv + 1, np.int64)
@@ -136,6 +137,12 @@ def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0):
     n = n0
     nt = 0
     for i in range(tris.shape[0]):
+        if cls[i] == 0:
+            out_t[nt, 0], out_t[nt, 1], out_t[nt, 2] = tris[i, 0], tris[i, 1], tris[i, 2]
+            out_p[nt] = prov[i]
+            out_e[nt] = eflags[i]
+            nt += 1
+            continue
         if cls[i] != 2:
             continue
         m = 3
@@ -204,9 +211,8 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     clip2 = np.concatenate([p_clip, np.empty((room, 4))])
     var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
     dist2 = np.concatenate([dist, np.empty((room, dist.shape[1]))])
-    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0)
-    kt, kp, ke = _kept(cls, tris, prov, eflags, n_keep)
-    return clip2[:n], var2[:n], np.concatenate([kt, t]), np.concatenate([kp, p]), np.concatenate([ke, e])
+    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0, n_keep, n_clip)
+    return clip2[:n], var2[:n], t, p, e
 
 
 @njit(cache=True)
@@ -237,10 +243,17 @@ def _kept(cls, tris, prov, eflags, n_keep):
 
 @njit(cache=True)
 def _clip_segments(segs, cls, clip, var, dist, n0):
+    """Keep the segments marked 0 in ``cls``, clip those marked 2, in order; returns them,
+    the index of the segment each came from, and the vertex count."""
     out = np.empty((segs.shape[0], 2), np.int32)
     src = np.empty(segs.shape[0], np.int64)
     n, ns = n0, 0
     for i in range(segs.shape[0]):
+        if cls[i] == 0:
+            out[ns, 0], out[ns, 1] = segs[i, 0], segs[i, 1]
+            src[ns] = i
+            ns += 1
+            continue
         if cls[i] != 2:
             continue
         a, b = segs[i, 0], segs[i, 1]
@@ -290,8 +303,7 @@ def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_siz
     var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
     s, src, n = _clip_segments(segs, cls, clip2, var2, dist, n0)
     # a clipped segment keeps its provoking vertex and facing
-    return (clip2[:n], var2[:n], np.concatenate([segs[keep], s]),
-            np.concatenate([prov[keep], prov[src]]), np.concatenate([facing[keep], facing[src]]))
+    return clip2[:n], var2[:n], s, prov[src], facing[src]
 
 
 def clip_points(p_clip, p_eye, points, user_planes):

@@ -229,14 +229,28 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
     if ui[u, U_TARGET] == TEX_CUBE:
         face, s, t = cube_face(s, t, r)
         face_row += face * ui[u, U_FACE_STRIDE]
-    lam, n_aniso, ds, dt = lod
+    lam, n_aniso, _, _ = lod
     linear, d1, d2, frac = _levels_for(lam, u, ui)
+    if n_aniso == 1.0:
+        # the common case written out: as a loop it runs at half the speed
+        c = sample_level(texels, levels, face_row + d1, linear, s, t, u, ui, uf)
+        if frac == 0.0:
+            return c
+        c2 = sample_level(texels, levels, face_row + d2, linear, s, t, u, ui, uf)
+        return _lerp4(frac, c, c2)
+    return _sample_anisotropic(texels, levels, face_row, linear, d1, d2, frac, s, t, lod, u, ui, uf)
+
+
+@njit(cache=True)
+def _sample_anisotropic(texels, levels, face_row, linear, d1, d2, frac, s, t, lod, u, ui, uf):
+    """EXT_texture_filter_anisotropic: the mean of ``n`` samples spread along the footprint's
+    longer axis (a called function: rare, and costly anyway)."""
+    _, n_aniso, ds, dt = lod
     n = int(n_aniso)
     n_levels = 2 if frac > 0.0 else 1
     ar = ag = ab = aa = 0.0
-    # one sample_level call site: the kernel inlines it once
     for i in range(n):
-        off = (i + 0.5) / n - 0.5 if n > 1 else 0.0
+        off = (i + 0.5) / n - 0.5
         for second in range(n_levels):
             weight = (frac if second else 1.0 - frac) if n_levels == 2 else 1.0
             c = sample_level(texels, levels, face_row + (d2 if second else d1), linear, s + off * ds, t + off * dt,
@@ -245,7 +259,5 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
             ag += weight * c[1]
             ab += weight * c[2]
             aa += weight * c[3]
-    if n == 1:
-        return ar, ag, ab, aa
     inv = 1.0 / n
     return ar * inv, ag * inv, ab * inv, aa * inv
