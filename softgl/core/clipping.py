@@ -14,6 +14,8 @@ so the two triangles sharing a clipped edge get the same point and leave no crac
 import numpy as np
 from numba import njit, prange
 
+from . import scratch
+
 # Half-width of the guard band in pixels beyond which the side planes clip.
 GUARD_BAND_PIXELS = 1 << 16
 # Outcode of a vertex with a NaN or infinite coordinate: every primitive using it is dropped.
@@ -99,6 +101,13 @@ def _classify(codes, prims):
             c_or |= c
             c_and &= c
         out[i] = 0 if c_or == 0 else (1 if (c_and != 0 or c_or & REJECT) else 2)
+    return out
+
+
+def _grown(name, a, room):
+    """``a`` with ``room`` uninitialised rows after it, in scratch buffer ``name``."""
+    out = scratch.array(name, (len(a) + room,) + a.shape[1:])
+    out[:len(a)] = a
     return out
 
 
@@ -205,12 +214,13 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
         return p_clip, var, tris, prov, eflags
     if n_clip == 0:
         return (p_clip, var) + _kept(cls, tris, prov, eflags, n_keep)
-    dist = plane_distances(p_clip, p_eye, user_planes, viewport_size)
     n0 = len(p_clip)
-    room = n_clip * 2 * dist.shape[1] + 8
-    clip2 = np.concatenate([p_clip, np.empty((room, 4))])
-    var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
-    dist2 = np.concatenate([dist, np.empty((room, dist.shape[1]))])
+    planes = _user_planes(user_planes)
+    room = n_clip * 2 * (6 + len(planes)) + 8
+    clip2 = _grown("clip_p", p_clip, room)
+    var2 = _grown("clip_var", var, room)
+    dist2 = scratch.array("clip_dist", (n0 + room, 6 + len(planes)))
+    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), dist2[:n0])
     t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0, n_keep, n_clip)
     return clip2[:n], var2[:n], t, p, e
 

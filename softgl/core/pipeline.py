@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from . import assembly, clipping, rasterizer, texgen
+from . import assembly, clipping, rasterizer, scratch, texgen
 from .profile import stage, count_triangles
 from .state import I_CULL
 from .texture import pack_units
@@ -109,7 +109,7 @@ def _window_kernel(p_clip, vx, vy, vw, vh, n, f, win):
 
 def window_coordinates(p_clip, viewport, depth_range):
     """Perspective division and the viewport transform: ``(N, 4)`` = x_w, y_w, z_w, 1 / w_clip."""
-    win = np.empty((len(p_clip), 4))
+    win = scratch.array("win", (len(p_clip), 4))
     x, y, w, h = viewport
     _window_kernel(p_clip, float(x), float(y), float(w), float(h), float(depth_range[0]), float(depth_range[1]), win)
     return win

@@ -19,6 +19,7 @@ import math
 import numpy as np
 from numba import njit, prange, get_num_threads
 
+from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
@@ -483,9 +484,9 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
     if cy1 <= cy0 or istate[I_CLIP_X1] <= istate[I_CLIP_X0]:
         return
     with stage("binning"):
-        fix = np.empty((len(win), 2), np.int64)
+        fix = scratch.array("fix", (len(win), 2), np.int64)
         _snap_vertices(win, fix)
-        bands = np.empty((len(tris), 2), np.int32)
+        bands = scratch.array("bands", (len(tris), 2), np.int32)
         _setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
         start, items = _bin(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
     with stage("raster"):

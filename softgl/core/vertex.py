@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
+from . import scratch
 from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, LIGHT_SIZE
 from .state import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, V_LONG, varying_width
 
@@ -146,9 +147,9 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     """
     n = len(p_object)
     width, tex_column = varying_width(lighting.long_varyings, n_tex)
-    p_eye = np.empty((n, 4))
-    p_clip = np.empty((n, 4))
-    var = np.empty((n, width))
+    p_eye = scratch.array("p_eye", (n, 4))
+    p_clip = scratch.array("p_clip", (n, 4))
+    var = scratch.array("var", (n, width))
     nm = normal_matrix(eye_from_object, rescale and not normalize)
     _vertex_kernel(p_object, normals, colors, material_index, lighting.materials,
                    np.ascontiguousarray(eye_from_object, np.float64), np.ascontiguousarray(clip_from_eye, np.float64),

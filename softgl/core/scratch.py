@@ -1,0 +1,37 @@
+"""Reusable per-draw work arrays.
+
+Every draw needs large temporary arrays (clip-space positions, varyings, window
+coordinates, bins). Fresh ones each frame cost page faults that show up as several
+milliseconds per stage at 1080p, so the pipeline takes them from here: one buffer per
+name and thread, grown when a draw needs more and kept for the next draw. A buffer
+is valid until the same name is asked for again on the same thread, which the
+pipeline does only in its next draw.
+"""
+import threading
+
+import numpy as np
+
+_local = threading.local()
+
+
+def array(name, shape, dtype=np.float64):
+    """An uninitialised C-contiguous array of ``shape`` and ``dtype`` from buffer ``name``."""
+    pool = getattr(_local, "pool", None)
+    if pool is None:
+        pool = _local.pool = {}
+    dtype = np.dtype(dtype)
+    count = int(np.prod(shape))
+    buf = pool.get(name)
+    if buf is None or buf.dtype != dtype or buf.size < count:
+        buf = pool[name] = np.empty(max(count, 1), dtype)
+    return buf[:count].reshape(shape)
+
+
+def release():
+    """Free this thread's buffers (they are reallocated by the next draw that needs them)."""
+    _local.pool = {}
+
+
+def nbytes():
+    """Bytes held by this thread's buffers."""
+    return sum(b.nbytes for b in getattr(_local, "pool", {}).values())
