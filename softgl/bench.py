@@ -291,35 +291,37 @@ def _fmt(v, spec, width):
 
 def table(rows):
     """The results as a text table (times in ms)."""
-    hdr = (f"{'scene':18s} {'softgl':>8s} {'Mesa':>8s} {'ratio':>6s} {'first s':>8s} {'Mesa 1st':>8s} "
+    nw = max([5] + [len(r["scene"]) for r in rows])
+    hdr = (f"{'scene':{nw}s} {'softgl':>8s} {'Mesa':>8s} {'ratio':>6s} {'first s':>8s} {'Mesa 1st':>8s} "
            f"{'Mtri/s':>7s} {'MB':>6s} {'Mesa MB':>7s} | " + " ".join(f"{c:>8s}" for c in STAGE_COLUMNS))
     lines = [hdr]
     for r in rows:
         sg, me = r["softgl"], r.get("mesa", {})
         if "error" in sg:
-            lines.append(f"{r['scene']:18s} softgl failed: {sg['error']}")
+            lines.append(f"{r['scene']:{nw}s} softgl failed: {sg['error']}")
             continue
         ms = me.get("steady_s")
         tri = sg.get("triangles")
         stages = sg.get("stages_s") or {}
         lines.append(
-            f"{r['scene']:18s} {1000 * sg['steady_s']:8.1f} {_fmt(ms and 1000 * ms, '.1f', 8)} "
+            f"{r['scene']:{nw}s} {1000 * sg['steady_s']:8.1f} {_fmt(ms and 1000 * ms, '.1f', 8)} "
             f"{_fmt(ms and sg['steady_s'] / ms, '.2f', 6)} {sg['import_to_first_frame_s']:8.2f} "
             f"{_fmt(me.get('import_to_first_frame_s'), '.2f', 8)} {_fmt(tri and tri / sg['steady_s'] / 1e6, '.2f', 7)} "
             f"{sg['peak_rss_mb']:6.0f} {_fmt(me.get('peak_rss_mb'), '.0f', 7)} | "
             + " ".join(_fmt(stages.get(c, 0.0) * 1000, '.1f', 8) for c in STAGE_COLUMNS))
         if "error" in me:
-            lines.append(f"{'':18s} Mesa failed: {me['error']}")
+            lines.append(f"{'':{nw}s} Mesa failed: {me['error']}")
     return "\n".join(lines)
 
 
 def main(args):
-    scenes = list(args.scene or ([] if args.scene_file else SCENES)) + list(args.scene_file or [])
+    scenes = list(args.scene or SCENES) + list(args.scene_file or [])
     if args.scaling:
         scenes += list(SCALING)
     for s in args.scene or ():
-        if s not in SCENES and s not in SCALING:
-            raise ValueError(f"unknown scene {s!r}; scenes are {', '.join([*SCENES, *SCALING])}")
+        if s not in SCENES and s not in SCALING and not os.path.isfile(s):
+            raise ValueError(f"unknown scene {s!r}: not a scene file, and the scenes are "
+                             f"{', '.join([*SCENES, *SCALING])}")
     for f in args.scene_file or ():
         if not os.path.isfile(f):
             raise ValueError(f"{f}: no such scene file")

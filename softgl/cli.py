@@ -31,9 +31,9 @@ def main(argv=None):
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")
     b.add_argument("--json", default=None, help="also write the results as JSON to this file")
     b.add_argument("--no-mesa", action="store_true", help="skip the Mesa reference")
-    b.add_argument("--scene", action="append", default=None, help="only this built-in scene (repeatable)")
+    b.add_argument("--scene", action="append", default=None, help="only this scene: a built-in name or a GL program file (repeatable)")
     b.add_argument("--scene-file", action="append", default=None,
-                   help="also a GL program file with WIDTH, HEIGHT and draw(gl), e.g. the shared bench scenes")
+                   help="also this GL program file with WIDTH, HEIGHT and draw(gl), e.g. the shared bench scenes")
     b.add_argument("--scaling", action="store_true",
                    help="also the scaling scenes: 4M triangles, and 1M triangles at 3840x2160")
     b.add_argument("--threads", type=int, default=None, help="threads for softgl and llvmpipe (default: all cores)")

@@ -80,7 +80,7 @@ def test_bench_command_prints_a_table_and_json_against_mesa(tmp_path):
     path = tmp_path / "scene.py"
     path.write_text(SCENE)
     out = tmp_path / "bench.json"
-    r = subprocess.run([sys.executable, "-m", "softgl.cli", "bench", "--scene-file", str(path), "--frames", "2",
+    r = subprocess.run([sys.executable, "-m", "softgl.cli", "bench", "--scene", str(path), "--frames", "2",
                         "--threads", "1", "--json", str(out), "--quiet"], capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     rows = json.loads(out.read_text())["rows"]
@@ -96,6 +96,7 @@ def test_bench_command_prints_a_table_and_json_against_mesa(tmp_path):
     (["--frames", "1"], "--frames"),
     (["--threads", "0"], "--threads"),
     (["--scene", "nope"], "unknown scene"),
+    (["--scene", "mesh_1m", "--frames", "0"], "--frames"),
     (["--scene-file", "/nonexistent/scene.py"], "no such scene file"),
 ])
 def test_bench_command_rejects_bad_arguments(argv, message, capsys):
