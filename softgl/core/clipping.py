@@ -212,8 +212,9 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     n_keep, n_clip = _census(cls)
     if n_keep == len(tris):
         return p_clip, var, tris, prov, eflags
-    if n_clip == 0:
-        return (p_clip, var) + _kept(cls, tris, prov, eflags, n_keep)
+    if n_clip == 0:   # only dropping: nothing is cut, so no distances are read
+        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, p_clip, var, np.empty((0, 6)), len(p_clip), n_keep, 0)
+        return p_clip, var, t, p, e
     n0 = len(p_clip)
     planes = _user_planes(user_planes)
     room = n_clip * 2 * (6 + len(planes)) + 8
@@ -233,22 +234,6 @@ def _census(cls):
         inside += c == 0
         partial += c == 2
     return inside, partial
-
-
-@njit(cache=True)
-def _kept(cls, tris, prov, eflags, n_keep):
-    """The triangles of class 0, in order."""
-    t = np.empty((n_keep, 3), np.int32)
-    p = np.empty(n_keep, np.int32)
-    e = np.empty(n_keep, np.uint8)
-    j = 0
-    for i in range(cls.shape[0]):
-        if cls[i] == 0:
-            t[j, 0], t[j, 1], t[j, 2] = tris[i, 0], tris[i, 1], tris[i, 2]
-            p[j] = prov[i]
-            e[j] = eflags[i]
-            j += 1
-    return t, p, e
 
 
 @njit(cache=True)

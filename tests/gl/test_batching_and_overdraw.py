@@ -14,6 +14,13 @@ import pytest
 from .programs import setup_2d, setup_3d, sphere
 
 
+def _linear_fog(gl, start, end):
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, start)
+    gl.glFogf(gl.GL_FOG_END, end)
+
+
 def _strips_with_state_changes(gl):
     """Strips whose current colour, normal, shade model and lighting change between glEnd and the next glBegin."""
     setup_3d(gl)
@@ -131,10 +138,7 @@ def test_deferred_path_with_texture_fog_two_sided_and_separate_specular(compare)
         gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
         gl.glEnable(gl.GL_TEXTURE_GEN_S)
         gl.glEnable(gl.GL_TEXTURE_GEN_T)
-        gl.glEnable(gl.GL_FOG)
-        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
-        gl.glFogf(gl.GL_FOG_START, 3.0)
-        gl.glFogf(gl.GL_FOG_END, 6.0)
+        _linear_fog(gl, 3.0, 6.0)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
         gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
@@ -173,10 +177,7 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
         setup_3d(gl)
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
-        gl.glEnable(gl.GL_FOG)
-        gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
-        gl.glFogf(gl.GL_FOG_START, 2.0)
-        gl.glFogf(gl.GL_FOG_END, 8.0)
+        _linear_fog(gl, 2.0, 8.0)
         for k in range(3):
             gl.glPushMatrix()
             gl.glTranslatef(0.4 * k - 0.4, 0.1 * k, -0.3 * k)
