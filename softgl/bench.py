@@ -221,6 +221,7 @@ def run_one(backend, scene_name, frames):
     else:
         from . import gl
         from .core import profile
+    t_imported = time.perf_counter()
     scene = _scene(scene_name)
     t_scene = time.perf_counter()
     w, h = scene.WIDTH, scene.HEIGHT
@@ -252,7 +253,7 @@ def run_one(backend, scene_name, frames):
     import numba
     return {"frames": times, "first_s": times[0], "steady_s": times[steady],
             # building the scene's arrays is the benchmark's work, not the renderer's
-            "import_to_first_frame_s": first_done - t_import - (t_scene - t_import if backend == "mesa" else 0.0),
+            "import_to_first_frame_s": first_done - t_import - (t_scene - t_imported),
             "stages_s": stages[steady] if stages else None, "peak_rss_mb": _peak_rss_mb(),
             "triangles": scene.triangles or (counted if profile else None), "threads": numba.get_num_threads() if backend == "softgl" else None,
             "width": w, "height": h}
