@@ -11,6 +11,14 @@ the bands they touch, and each parallel chunk owns an interleaved set of bands a
 walks their triangles in submission order, so GL's primitive order holds within
 every pixel and no two threads write one pixel.
 
+Within a band, triangles first mark the pixels they win in a band-sized buffer of
+triangle indices (:func:`_cover`), then the marked pixels are shaded (:func:`_shade`).
+When the depth test decides alone which fragment a pixel keeps (depth test and writes
+on, no stencil, alpha test, blending or colour mask), the depth test runs while marking
+and the band is shaded once at its end: one shaded fragment per pixel, however deep the
+overdraw. Otherwise each triangle's marks are shaded, through the whole fragment
+stage, before the next triangle is marked.
+
 Inputs are the post-clip vertices: ``win (N, 4) float64`` = window x, y, z and 1/w_clip,
 and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.state`).
 """
