@@ -33,12 +33,21 @@ def wrap_nearest(mode, s, n):
     if mode == WRAP_REPEAT:
         # the fraction first: no integer division in the per-texel path
         return min(int((s - math.floor(s)) * n), n - 1)
+    if mode == WRAP_CLAMP_TO_EDGE:
+        return int(min(max(math.floor(s * n), 0.0), n - 1.0))
+    return _wrap_nearest_other(mode, s, n)
+
+
+@njit(cache=True)
+def _wrap_nearest_other(mode, s, n):
+    """:func:`wrap_nearest` for the rarer modes, called rather than inlined to keep the
+    fragment kernels small (they compile in half the time)."""
     if mode == WRAP_CLAMP_TO_BORDER:
         i = math.floor(s * n)
         return int(i) if 0 <= i < n else -1
     if mode == WRAP_MIRRORED_REPEAT:
         s = _mirror(s)
-    elif mode != WRAP_CLAMP_TO_EDGE:      # CLAMP
+    else:      # CLAMP
         s = min(max(s, 0.0), 1.0)
     return int(min(max(math.floor(s * n), 0.0), n - 1.0))
 
@@ -54,18 +63,29 @@ def wrap_linear(mode, s, n):
         i0 = i0 + n if i0 < 0 else i0
         i1 = i0 + 1
         return i0, (i1 - n if i1 >= n else i1), u - fi
+    if mode == WRAP_CLAMP_TO_EDGE:
+        u = s * n - 0.5
+        fi = math.floor(u)
+        i0 = int(fi)
+        return min(max(i0, 0), n - 1), min(max(i0 + 1, 0), n - 1), u - fi
+    return _wrap_linear_other(mode, s, n)
+
+
+@njit(cache=True)
+def _wrap_linear_other(mode, s, n):
+    """:func:`wrap_linear` for the rarer modes (called, as :func:`_wrap_nearest_other`)."""
     if mode == WRAP_MIRRORED_REPEAT:
         s = _mirror(s)
     elif mode == WRAP_CLAMP:
         s = min(max(s, 0.0), 1.0)
-    elif mode == WRAP_CLAMP_TO_BORDER:
+    else:      # CLAMP_TO_BORDER
         s = min(max(s, -0.5 / n), 1.0 + 0.5 / n)
     u = s * n - 0.5
     fi = math.floor(u)
     frac = u - fi
     i0 = int(fi)
     i1 = i0 + 1
-    if mode == WRAP_MIRRORED_REPEAT or mode == WRAP_CLAMP_TO_EDGE:
+    if mode == WRAP_MIRRORED_REPEAT:
         return min(max(i0, 0), n - 1), min(max(i1, 0), n - 1), frac
     # CLAMP and CLAMP_TO_BORDER: texels outside the image are the border
     return (i0 if 0 <= i0 < n else -1), (i1 if 0 <= i1 < n else -1), frac
@@ -104,6 +124,12 @@ def sample_level(texels, levels, row, linear, s, t, u, ui, uf):
                 (w00 * texels[k00, 1] + w10 * texels[k10, 1] + w01 * texels[k01, 1] + w11 * texels[k11, 1]) * INV255,
                 (w00 * texels[k00, 2] + w10 * texels[k10, 2] + w01 * texels[k01, 2] + w11 * texels[k11, 2]) * INV255,
                 (w00 * texels[k00, 3] + w10 * texels[k10, 3] + w01 * texels[k01, 3] + w11 * texels[k11, 3]) * INV255)
+    return _linear_with_border(texels, off, w, i0, i1, j0, j1, w00, w10, w01, w11, uf, u)
+
+
+@njit(cache=True)
+def _linear_with_border(texels, off, w, i0, i1, j0, j1, w00, w10, w01, w11, uf, u):
+    """LINEAR where some of the four texels are the border colour (called, not inlined)."""
     r00, g00, b00, a00 = _texel(texels, off, w, i0, j0, uf, u)
     r10, g10, b10, a10 = _texel(texels, off, w, i1, j0, uf, u)
     r01, g01, b01, a01 = _texel(texels, off, w, i0, j1, uf, u)
