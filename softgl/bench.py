@@ -212,6 +212,8 @@ def _peak_rss_mb():
 def run_one(backend, scene_name, frames):
     """Time one scene in this process; returns a dict (seconds per frame, per-stage seconds of
     the steady frame, peak memory)."""
+    if frames < 1:
+        raise ValueError(f"run_one needs at least one frame, got {frames}")
     t_import = time.perf_counter()
     if backend == "mesa":
         os.environ["PYOPENGL_PLATFORM"] = "osmesa"

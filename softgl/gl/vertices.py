@@ -89,6 +89,8 @@ def glEnd(c):
         c.queue(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
                          material_index=np.zeros(n, np.int32), texcoords=tex))
         return
+    if c.pending:
+        c.flush()    # the queued draws came first
     _draw(c, mode, pos, normals, colors, tex, mat_idx, materials)
 
 
