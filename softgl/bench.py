@@ -29,14 +29,14 @@ def _torus_mesh(nu=NU, nv=NV, R=1.0, r=0.35):
     return np.ascontiguousarray(pos.reshape(-1, 3)), np.ascontiguousarray(nrm.reshape(-1, 3)), idx
 
 
-def _lit_scene_setup(gl, top, eye_distance):
-    """The setup both scenes share: clear, depth test, a frustum, one light."""
-    gl.glClearColor(0, 0, 0, 1)
+def _lit_scene_setup(gl, top, eye_distance, near=1.5, far=20.0, clear=(0.0, 0.0, 0.0)):
+    """The setup the scenes share: clear, depth test, a frustum, one light."""
+    gl.glClearColor(*clear, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     gl.glEnable(gl.GL_DEPTH_TEST)
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
-    gl.glFrustum(-0.8, 0.8, -top, top, 1.5, 20)
+    gl.glFrustum(-0.8, 0.8, -top, top, near, far)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     gl.glTranslatef(0, 0, -eye_distance)
@@ -143,16 +143,7 @@ class TexturedScene:
             img = img.reshape(img.shape[0] // 2, 2, img.shape[1] // 2, 2, 4).mean(axis=(1, 3))
 
     def draw(self, gl):
-        gl.glClearColor(0.5, 0.6, 0.7, 1)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.8, 0.8, -0.45, 0.45, 1, 100)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glEnable(gl.GL_LIGHTING)
-        gl.glEnable(gl.GL_LIGHT0)
+        _lit_scene_setup(gl, 0.45, 0.0, near=1.0, far=100.0, clear=(0.5, 0.6, 0.7))
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (0.3, 1.0, 0.5, 0.0))
         gl.glEnable(gl.GL_FOG)
         gl.glFogi(gl.GL_FOG_MODE, gl.GL_EXP)
@@ -197,11 +188,9 @@ class FileScene:
 
 
 def _scene(name):
-    if name in SCENES:
-        return SCENES[name]()
-    if name in SCALING:
-        return SCALING[name]()
-    return FileScene(name)
+    """A built-in scene by name, else the GL program file ``name``."""
+    built_in = SCENES.get(name) or SCALING.get(name)
+    return built_in() if built_in else FileScene(name)
 
 
 def _peak_rss_mb():
@@ -221,7 +210,7 @@ def run_one(backend, scene_name, frames):
         from OpenGL import GL as gl, osmesa
         profile = None
     else:
-        from . import gl
+        from . import gl, get_num_threads
         from .core import profile
     t_imported = time.perf_counter()
     scene = _scene(scene_name)
@@ -252,13 +241,13 @@ def run_one(backend, scene_name, frames):
             first_done = time.perf_counter()
     gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     steady = min(range(1, len(times)), key=times.__getitem__) if len(times) > 1 else 0
-    import numba
+    # (softgl's thread count is read only in its own process: importing Numba would add to Mesa's memory)
     return {"frames": times, "first_s": times[0], "steady_s": times[steady],
             # building the scene's arrays is the benchmark's work, not the renderer's
             "import_to_first_frame_s": first_done - t_import - (t_scene - t_imported),
             "stages_s": stages[steady] if stages else None, "peak_rss_mb": _peak_rss_mb(),
-            "triangles": scene.triangles or (counted if profile else None), "threads": numba.get_num_threads() if backend == "softgl" else None,
-            "width": w, "height": h}
+            "triangles": scene.triangles or (counted if profile else None),
+            "threads": get_num_threads() if profile else None, "width": w, "height": h}
 
 
 def _subprocess(backend, scene, frames, threads):

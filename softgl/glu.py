@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from . import gl, shapes
+from .core.texture import MAX_TEXTURE_SIZE
 from ._glu_enums import *  # noqa: F401,F403
 from . import _glu_enums as GE
 from .gl.transforms import frustum, ortho, matrix_from_gl
@@ -172,7 +173,8 @@ def _build_mipmaps(target, internal_format, width, height, fmt, gltype, data, di
         values = pixels.to_unit_float(pixels.unpack(c, width, height, fmt, gltype, data), gltype)
     except pixels.ShortData:
         return GE.GLU_INVALID_VALUE
-    w, h = min(_floor_pow2(width), 8192), min(_floor_pow2(height), 8192) if dims == 2 else 1
+    w = min(_floor_pow2(width), MAX_TEXTURE_SIZE)
+    h = min(_floor_pow2(height), MAX_TEXTURE_SIZE) if dims == 2 else 1
     img = _resize(values.astype(np.float64), w, h) if (w, h) != (width, height) else values.astype(np.float64)
     level = 0
     store = dict(c.pixel_store), c.unpack_alignment
@@ -213,11 +215,7 @@ def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, heig
     from .gl import pixels
     c = current()
     values = pixels.to_unit_float(pixels.unpack(c, int(width_in), int(height_in), format, type_in, data_in), type_in)
-    out = _resize(values.astype(np.float64), int(width_out), int(height_out))
-    if type_out == gl.GL_FLOAT:
-        return out.astype(np.float32)
-    info = np.iinfo(pixels.TYPE_DTYPES[type_out])
-    return np.rint(np.clip(out, 0, 1) * info.max).astype(pixels.TYPE_DTYPES[type_out])
+    return pixels.from_unit_float(_resize(values.astype(np.float64), int(width_out), int(height_out)), type_out)
 
 
 __all__ = [n for n in dir() if n.startswith(("glu", "GLU"))]

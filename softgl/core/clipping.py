@@ -60,18 +60,6 @@ def _user_planes(user_planes):
     return np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4)
 
 
-def plane_distances(p_clip, p_eye, user_planes, viewport_size):
-    """Signed distances ``(N, 6 + U) float64`` of each vertex to each clip plane.
-
-    ``user_planes (U, 4)`` are eye-space planes; ``viewport_size`` (width, height)
-    sizes the guard band.
-    """
-    planes = _user_planes(user_planes)
-    d = np.empty((len(p_clip), 6 + len(planes)))
-    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), d)
-    return d
-
-
 @njit(cache=True, parallel=True)
 def _outcodes(p_clip, p_eye, planes, gx, gy):
     """Bit p set where a vertex is outside plane p (NaN counts as outside)."""
@@ -109,6 +97,20 @@ def _grown(name, a, room):
     out = scratch.array(name, (len(a) + room,) + a.shape[1:])
     out[:len(a)] = a
     return out
+
+
+def _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, room):
+    """The clip-space positions, varyings and plane distances (``(N, 6 + U)``, non-negative
+    inside) of the vertices, each with ``room`` rows after them for the vertices clipping makes."""
+    n0 = len(p_clip)
+    planes = _user_planes(user_planes)
+    dist = scratch.array("clip_dist", (n0 + room, 6 + len(planes)))
+    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), dist[:n0])
+    return _grown("clip_p", p_clip, room), _grown("clip_var", var, room), dist
+
+
+# Distances for a pass that only drops primitives and reads none.
+NO_DISTANCES = np.empty((0, 6))
 
 
 def _codes(p_clip, p_eye, user_planes, viewport_size):
@@ -212,17 +214,12 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     n_keep, n_clip = _census(cls)
     if n_keep == len(tris):
         return p_clip, var, tris, prov, eflags
-    if n_clip == 0:   # only dropping: nothing is cut, so no distances are read
-        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, p_clip, var, np.empty((0, 6)), len(p_clip), n_keep, 0)
+    if n_clip == 0:   # only dropping: nothing is cut
+        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, p_clip, var, NO_DISTANCES, len(p_clip), n_keep, 0)
         return p_clip, var, t, p, e
-    n0 = len(p_clip)
-    planes = _user_planes(user_planes)
-    room = n_clip * 2 * (6 + len(planes)) + 8
-    clip2 = _grown("clip_p", p_clip, room)
-    var2 = _grown("clip_var", var, room)
-    dist2 = scratch.array("clip_dist", (n0 + room, 6 + len(planes)))
-    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), dist2[:n0])
-    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist2, n0, n_keep, n_clip)
+    room = n_clip * 2 * (6 + len(_user_planes(user_planes))) + 8
+    clip2, var2, dist = _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, room)
+    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist, len(p_clip), n_keep, n_clip)
     return clip2[:n], var2[:n], t, p, e
 
 
@@ -285,20 +282,18 @@ def _clip_segments(segs, cls, clip, var, dist, n0):
 def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_size):
     """Clip line segments ``segs (S, 2)``; returns ``(p_clip, var, segs, prov, facing)``."""
     cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), segs)
-    if not cls.any():
+    n_keep, n_clip = _census(cls)
+    if n_keep == len(segs):
         return p_clip, var, segs, prov, facing
-    keep = cls == 0
-    part = cls == 2
-    if not part.any():
-        return p_clip, var, segs[keep], prov[keep], facing[keep]
-    dist = plane_distances(p_clip, p_eye, user_planes, viewport_size)
     n0 = len(p_clip)
-    room = 2 * int(part.sum())
-    clip2 = np.concatenate([p_clip, np.empty((room, 4))])
-    var2 = np.concatenate([var, np.empty((room, var.shape[1]))])
-    s, src, n = _clip_segments(segs, cls, clip2, var2, dist, n0)
+    if n_clip == 0:   # only dropping: nothing is cut
+        s, src, _ = _clip_segments(segs, cls, p_clip, var, NO_DISTANCES, n0)
+    else:
+        clip2, var2, dist = _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, 2 * n_clip)
+        s, src, n = _clip_segments(segs, cls, clip2, var2, dist, n0)
+        p_clip, var = clip2[:n], var2[:n]
     # a clipped segment keeps its provoking vertex and facing
-    return clip2[:n], var2[:n], s, prov[src], facing[src]
+    return p_clip, var, s, prov[src], facing[src]
 
 
 def clip_points(p_clip, p_eye, points, user_planes):

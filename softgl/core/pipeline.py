@@ -63,7 +63,21 @@ class DrawCall:
     assembled: tuple = None
 
 
-NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])
+NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets
+
+
+def _texcoords(call, u):
+    """Unit u's given texture coordinates: ``(N, 4)``, or one row for every vertex."""
+    t = call.texcoords[u] if u < len(call.texcoords) else None
+    return NO_TEXCOORD if t is None else t
+
+
+def _primitives(call):
+    """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`)."""
+    if call.assembled is not None:
+        return call.assembled
+    elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
+    return assembly.assemble(call.mode, elements)
 
 
 def merge_draws(calls):
@@ -74,9 +88,8 @@ def merge_draws(calls):
     sizes = [len(c.positions) for c in calls]
     offsets = np.cumsum([0] + sizes[:-1])
     prims, prov, eflags = [], [], []
-    for c, n, off in zip(calls, sizes, offsets):
-        p, v, e = c.assembled or assembly.assemble(
-            c.mode, np.arange(n, dtype=np.int32) if c.elements is None else c.elements)
+    for c, off in zip(calls, offsets):
+        p, v, e = _primitives(c)
         prims.append(p + np.int32(off))
         prov.append(v + np.int32(off))
         eflags.append(e)
@@ -88,8 +101,7 @@ def merge_draws(calls):
         return np.concatenate([np.broadcast_to(v, (n, v.shape[1])) for v, n in zip(values, sizes)])
 
     n_units = max(len(c.texcoords) for c in calls)
-    texcoords = [column([c.texcoords[u] if u < len(c.texcoords) and c.texcoords[u] is not None else NO_TEXCOORD
-                         for c in calls]) for u in range(n_units)]
+    texcoords = [column([_texcoords(c, u) for c in calls]) for u in range(n_units)]
     return DrawCall(mode=calls[0].mode, positions=np.concatenate([c.positions for c in calls]),
                     normals=column([c.normals for c in calls]), colors=column([c.colors for c in calls]),
                     material_index=np.concatenate([c.material_index for c in calls]), texcoords=texcoords,
@@ -148,8 +160,7 @@ def texture_coordinates(call, units, p_eye, geometry):
         if unit.texture is None:
             out.append(None)
             continue
-        given = call.texcoords[u] if u < len(call.texcoords) and call.texcoords[u] is not None \
-            else np.array([[0.0, 0.0, 0.0, 1.0]])
+        given = _texcoords(call, u)
         if n_eye is None and any(m in texgen.NEEDS_NORMAL for m in unit.gen_modes):
             nm = normal_matrix(geometry.eye_from_object, geometry.rescale_normal and not geometry.normalize)
             n_eye = texgen.eye_normals(call.normals, nm, n, geometry.normalize)
@@ -204,11 +215,7 @@ def _vertex_stage(call, geometry, lighting, textures, n_units):
 def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
     where extra is the edge flags of triangles and the facing of lines; None when nothing is left."""
-    if call.assembled is not None:
-        prims, prov, eflags = call.assembled
-    else:
-        elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
-        prims, prov, eflags = assembly.assemble(call.mode, elements)
+    prims, prov, eflags = _primitives(call)
     if len(prims) == 0:
         return None
     kind = assembly.kind_of(call.mode)

@@ -30,7 +30,7 @@ from numba import njit, prange, get_num_threads
 from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
-from .texenv import apply_textures, apply_textures_call, quad_lods, NO_LOD
+from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LOD
 from .texture import U_NEEDS_LOD
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
@@ -48,6 +48,18 @@ CHUNKS_PER_THREAD = 2   # interleaved band sets per thread; more balances uneven
 @njit(cache=True, inline="always")
 def _snap(v):
     return np.int64(math.floor(v * SUBPIXEL + 0.5))
+
+
+@njit(cache=True, inline="always")
+def _first_pixel(v):
+    """The first pixel whose centre is at or after the 1/256-grid coordinate v."""
+    return (v - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS
+
+
+@njit(cache=True, inline="always")
+def _last_pixel(v):
+    """The last pixel whose centre is at or before the 1/256-grid coordinate v."""
+    return (v - HALF) >> SUBPIXEL_BITS
 
 
 @njit(cache=True, parallel=True)
@@ -69,8 +81,8 @@ def _setup_bands(fix, tris, ist, band_h, out):
         xa, ya, xb, yb, xc, yc = fix[a, 0], fix[a, 1], fix[b, 0], fix[b, 1], fix[c, 0], fix[c, 1]
         area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
         front = (area > 0) == front_ccw
-        lo = max((min(ya, min(yb, yc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, cy0)
-        hi = min((max(ya, max(yb, yc)) - HALF) >> SUBPIXEL_BITS, cy1 - 1)
+        lo = max(_first_pixel(min(ya, min(yb, yc))), cy0)
+        hi = min(_last_pixel(max(ya, max(yb, yc))), cy1 - 1)
         if area == 0 or lo > hi or (cull & 1 and front) or (cull & 2 and not front):
             out[t, 0] = -1
             out[t, 1] = -2
@@ -117,15 +129,6 @@ def _rgba(var, v, col):
 
 
 @njit(cache=True, inline="always")
-def _rgba3(var, a, b, c, pa, pb, pc, col):
-    """Perspective-weighted RGBA from three vertices."""
-    return (pa * var[a, col] + pb * var[b, col] + pc * var[c, col],
-            pa * var[a, col + 1] + pb * var[b, col + 1] + pc * var[c, col + 1],
-            pa * var[a, col + 2] + pb * var[b, col + 2] + pc * var[c, col + 2],
-            pa * var[a, col + 3] + pb * var[b, col + 3] + pc * var[c, col + 3])
-
-
-@njit(cache=True, inline="always")
 def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
     """Perspective-correct barycentrics from the three edge functions at a pixel."""
     pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
@@ -155,6 +158,13 @@ def _edges(px, py, xa, ya, xb, yb, xc, yc):
     return ((xc - xb) * (py - yb) - (yc - yb) * (px - xb),
             (xa - xc) * (py - yc) - (ya - yc) * (px - xc),
             (xb - xa) * (py - ya) - (yb - ya) * (px - xa))
+
+
+@njit(cache=True, inline="always")
+def _steps(xa, ya, xb, yb, xc, yc):
+    """How the three edge functions change one pixel right, and one pixel up."""
+    return ((-(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL),
+            ((xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL))
 
 
 @njit(cache=True, inline="always")
@@ -198,17 +208,16 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
     a, b, c, xa, ya, xb, yb, xc, yc, area, _ = _setup(t, fix, tris)
     if area == 0:
         return 1, 0, 0, 0
-    x0 = max((min(xa, min(xb, xc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, cx0)
-    x1 = min((max(xa, max(xb, xc)) - HALF) >> SUBPIXEL_BITS, ist[I_CLIP_X1] - 1)
-    y0 = max((min(ya, min(yb, yc)) - HALF + SUBPIXEL - 1) >> SUBPIXEL_BITS, ylo)
-    y1 = min((max(ya, max(yb, yc)) - HALF) >> SUBPIXEL_BITS, yhi - 1)
+    x0 = max(_first_pixel(min(xa, min(xb, xc))), cx0)
+    x1 = min(_last_pixel(max(xa, max(xb, xc))), ist[I_CLIP_X1] - 1)
+    y0 = max(_first_pixel(min(ya, min(yb, yc))), ylo)
+    y1 = min(_last_pixel(max(ya, max(yb, yc))), yhi - 1)
     if x0 > x1 or y0 > y1:
         return 1, 0, 0, 0
     bias_a, bias_b, bias_c = _bias(xc - xb, yc - yb), _bias(xa - xc, ya - yc), _bias(xb - xa, yb - ya)
     ea_row, eb_row, ec_row = _edges((np.int64(x0) << SUBPIXEL_BITS) + HALF, (np.int64(y0) << SUBPIXEL_BITS) + HALF,
                                     xa, ya, xb, yb, xc, yc)
-    step_xa, step_xb, step_xc = -(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL
-    step_ya, step_yb, step_yc = (xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL
+    (step_xa, step_xb, step_xc), (step_ya, step_yb, step_yc) = _steps(xa, ya, xb, yb, xc, yc)
     inv_area = 1.0 / area
     za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
     z_offset = _z_offset(win, a, b, c, ist, fst)
@@ -285,8 +294,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 col = V_BACK if back else V_FRONT
                 spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
                 pv = prov[t]
-                step_xa, step_xb, step_xc = -(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL
-                step_ya, step_yb, step_yc = (xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL
+                (step_xa, step_xb, step_xc), (step_ya, step_yb, step_yc) = _steps(xa, ya, xb, yb, xc, yc)
                 quad = -1
             ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
                                 xa, ya, xb, yb, xc, yc)
@@ -297,9 +305,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 if sep:
                     sr, sg, sb, _ = _rgba(var, pv, spec_col)
             else:
-                r, g, bl, al = _rgba3(var, a, b, c, pa, pb, pc, col)
+                r, g, bl, al = interpolate(var, a, b, c, (pa, pb, pc), col)
                 if sep:
-                    sr, sg, sb, _ = _rgba3(var, a, b, c, pa, pb, pc, spec_col)
+                    sr, sg, sb, _ = interpolate(var, a, b, c, (pa, pb, pc), spec_col)
             if n_units:
                 key = ((np.int64(y) >> 1) << 32) | (np.int64(x) >> 1)
                 if need_lod and key != quad:
@@ -416,9 +424,9 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
                 if sep:
                     sr, sg, sb, _ = _rgba(var, prov[s], spec_col)
             else:
-                r, g, bl, al = _rgba3(var, a, b, b, 1.0 - q, q, 0.0, col)
+                r, g, bl, al = interpolate(var, a, b, b, (1.0 - q, q, 0.0), col)
                 if sep:
-                    sr, sg, sb, _ = _rgba3(var, a, b, b, 1.0 - q, q, 0.0, spec_col)
+                    sr, sg, sb, _ = interpolate(var, a, b, b, (1.0 - q, q, 0.0), spec_col)
             fog_c = (1.0 - q) * var[a, V_FOG] + q * var[b, V_FOG]
             if n_units:
                 # derivatives along the major axis only, as across a one-pixel-wide quad

@@ -13,7 +13,7 @@ from numba import njit
 from .texture import (
     TEX_1D, TEX_CUBE, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
     NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
-    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_FACE_STRIDE, U_LEVEL_ROW,
+    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_LEVEL_ROW,
     UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY,
 )
 
@@ -28,13 +28,18 @@ def _mirror(s):
 
 
 @njit(cache=True, inline="always")
+def _clamped_texel(s, n):
+    return int(min(max(math.floor(s * n), 0.0), n - 1.0))
+
+
+@njit(cache=True, inline="always")
 def wrap_nearest(mode, s, n):
     """Texel index of coordinate ``s`` on an axis of ``n`` texels; -1 means the border."""
     if mode == WRAP_REPEAT:
         # the fraction first: no integer division in the per-texel path
         return min(int((s - math.floor(s)) * n), n - 1)
     if mode == WRAP_CLAMP_TO_EDGE:
-        return int(min(max(math.floor(s * n), 0.0), n - 1.0))
+        return _clamped_texel(s, n)
     return _wrap_nearest_other(mode, s, n)
 
 
@@ -49,7 +54,7 @@ def _wrap_nearest_other(mode, s, n):
         s = _mirror(s)
     else:      # CLAMP
         s = min(max(s, 0.0), 1.0)
-    return int(min(max(math.floor(s * n), 0.0), n - 1.0))
+    return _clamped_texel(s, n)
 
 
 @njit(cache=True, inline="always")
@@ -64,19 +69,25 @@ def wrap_linear(mode, s, n):
         i1 = i0 + 1
         return i0, (i1 - n if i1 >= n else i1), u - fi
     if mode == WRAP_CLAMP_TO_EDGE:
-        u = s * n - 0.5
-        fi = math.floor(u)
-        i0 = int(fi)
-        return min(max(i0, 0), n - 1), min(max(i0 + 1, 0), n - 1), u - fi
+        return _clamped_pair(s, n)
     return _wrap_linear_other(mode, s, n)
+
+
+@njit(cache=True, inline="always")
+def _clamped_pair(s, n):
+    """LINEAR's two texels at ``s``, clamped to the image, and the weight of the second."""
+    u = s * n - 0.5
+    fi = math.floor(u)
+    i0 = int(fi)
+    return min(max(i0, 0), n - 1), min(max(i0 + 1, 0), n - 1), u - fi
 
 
 @njit(cache=True)
 def _wrap_linear_other(mode, s, n):
     """:func:`wrap_linear` for the rarer modes (called, as :func:`_wrap_nearest_other`)."""
     if mode == WRAP_MIRRORED_REPEAT:
-        s = _mirror(s)
-    elif mode == WRAP_CLAMP:
+        return _clamped_pair(_mirror(s), n)
+    if mode == WRAP_CLAMP:
         s = min(max(s, 0.0), 1.0)
     else:      # CLAMP_TO_BORDER
         s = min(max(s, -0.5 / n), 1.0 + 0.5 / n)
@@ -85,8 +96,6 @@ def _wrap_linear_other(mode, s, n):
     frac = u - fi
     i0 = int(fi)
     i1 = i0 + 1
-    if mode == WRAP_MIRRORED_REPEAT:
-        return min(max(i0, 0), n - 1), min(max(i1, 0), n - 1), frac
     # CLAMP and CLAMP_TO_BORDER: texels outside the image are the border
     return (i0 if 0 <= i0 < n else -1), (i1 if 0 <= i1 < n else -1), frac
 
@@ -186,8 +195,7 @@ def _levels_for(lam, u, ui):
     linear = mf == LINEAR_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_LINEAR
     if mf == NEAREST_MIPMAP_NEAREST or mf == LINEAR_MIPMAP_NEAREST:
         # nearest level: round(lambda) as llvmpipe (GL's ceil(lambda + 0.5) - 1 differs at .5)
-        d = int(math.floor(lam + 0.5)) if lam > 0.0 else 0
-        d = min(d, last)
+        d = min(int(math.floor(lam + 0.5)), last)
         return linear, d, d, 0.0
     # *_MIPMAP_LINEAR: the two levels around lambda, blended by its fraction
     d1 = int(math.floor(lam))
@@ -254,7 +262,7 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
     face_row = ui[u, U_LEVEL_ROW]
     if ui[u, U_TARGET] == TEX_CUBE:
         face, s, t = cube_face(s, t, r)
-        face_row += face * ui[u, U_FACE_STRIDE]
+        face_row += face * (ui[u, U_LAST_LEVEL] + 1)
     lam, n_aniso, _, _ = lod
     linear, d1, d2, frac = _levels_for(lam, u, ui)
     if n_aniso == 1.0:

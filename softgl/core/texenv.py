@@ -24,7 +24,8 @@ from .texture import (
 
 
 @njit(cache=True, inline="always")
-def _interp(var, ia, ib, ic, w, col):
+def interpolate(var, ia, ib, ic, w, col):
+    """Four varying columns from ``col`` on, weighted by the 3-tuple ``w`` over vertex rows ia, ib, ic."""
     wa, wb, wc = w
     return (wa * var[ia, col] + wb * var[ib, col] + wc * var[ic, col],
             wa * var[ia, col + 1] + wb * var[ib, col + 1] + wc * var[ic, col + 1],
@@ -35,7 +36,7 @@ def _interp(var, ia, ib, ic, w, col):
 @njit(cache=True, inline="always")
 def _face_coords(var, ia, ib, ic, w, col, cube):
     """(s, t) that the sampler looks up: projected by q, or on the cube face."""
-    s, t, r, q = _interp(var, ia, ib, ic, w, col)
+    s, t, r, q = interpolate(var, ia, ib, ic, w, col)
     if cube:
         _, fs, ft = cube_face(s, t, r)
         return fs, ft
@@ -44,6 +45,19 @@ def _face_coords(var, ia, ib, ic, w, col, cube):
 
 
 NO_LOD = (-1000.0, 1.0, 0.0, 0.0)
+
+
+@njit(cache=True, inline="always")
+def _with(four, u, value):
+    """The 4-tuple ``four`` (one entry per unit) with entry u set to ``value``."""
+    a, b, c, d = four
+    if u == 0:
+        return value, b, c, d
+    if u == 1:
+        return a, value, c, d
+    if u == 2:
+        return a, b, value, d
+    return a, b, c, value
 
 
 @njit(cache=True, inline="always")
@@ -63,25 +77,17 @@ def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
     """Level of detail of every unit for one quad, from the coordinates at its reference
     pixel (weights ``wr``), the pixel right of it (``wx``) and the one below (``wy``).
     Returns 4 ``(lambda, samples, ds, dt)`` tuples."""
-    l0 = l1 = l2 = l3 = NO_LOD
+    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
     for u in range(n_units):
-        lod = _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf)
-        if u == 0:
-            l0 = lod
-        elif u == 1:
-            l1 = lod
-        elif u == 2:
-            l2 = lod
-        else:
-            l3 = lod
-    return l0, l1, l2, l3
+        lods = _with(lods, u, _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf))
+    return lods
 
 
 @njit(cache=True, inline="always")
 def _unit_texel(u, var, ia, ib, ic, w, lod, col0, texels, levels, ui, uf):
     """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
     col = col0 + 4 * u
-    s, t, r, q = _interp(var, ia, ib, ic, w, col)
+    s, t, r, q = interpolate(var, ia, ib, ic, w, col)
     if ui[u, U_TARGET] != TEX_CUBE and q != 1.0:
         inv_q = 1.0 / q if q != 0.0 else 0.0
         s, t, r = s * inv_q, t * inv_q, r * inv_q
@@ -154,19 +160,10 @@ def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, 
     texels, levels, ui, uf : from :func:`softgl.core.texture.pack_units`.
     """
     zero = (0.0, 0.0, 0.0, 0.0)
-    t0 = t1 = t2 = t3 = zero
+    texs = (zero, zero, zero, zero)
     for u in range(n_units):
         if ui[u, U_ENABLED]:
-            texel = _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, texels, levels, ui, uf)
-            if u == 0:
-                t0 = texel
-            elif u == 1:
-                t1 = texel
-            elif u == 2:
-                t2 = texel
-            else:
-                t3 = texel
-    texs = (t0, t1, t2, t3)
+            texs = _with(texs, u, _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, texels, levels, ui, uf))
     prim = (r, g, b, a)
     prev = prim
     for u in range(n_units):

@@ -32,14 +32,14 @@ MAX_TEXTURE_LOD_BIAS = 16.0
 # Slots of a unit's packed integer row (UNIT_I) and float row (UNIT_F)
 (U_ENABLED, U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER,
  U_LAST_LEVEL,                        # levels base..q are packed from row 0: the last one's index
- U_FACE_STRIDE,                       # rows of the level table per cube face
+                                      # (a cube map's faces follow each other, U_LAST_LEVEL + 1 rows each)
  U_LEVEL_ROW,                         # the unit's first row in the shared level table
  U_SHORTCUT,                          # SHORTCUT_*: a combiner setup with a direct formula
  U_NEEDS_LOD,                         # the filter depends on lambda
  U_COMBINE_RGB, U_COMBINE_ALPHA,
  U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
  U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
- U_I_COUNT) = range(27)
+ U_I_COUNT) = range(26)
 (UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
  UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
  UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
@@ -228,8 +228,8 @@ class Texture:
             for row, img in enumerate(images):
                 table[row] = offset, img.shape[1], img.shape[0]
                 offset += img.shape[0] * img.shape[1]
-            texels = np.concatenate([img.reshape(-1, 4) for img in images]) if images else np.zeros((1, 4), np.uint8)
-            self._packed = (np.ascontiguousarray(texels), table, nlev)
+            texels = np.concatenate([img.reshape(-1, 4) for img in images])   # complete: never empty
+            self._packed = (texels, table, nlev)
         return self._packed
 
 
@@ -355,7 +355,6 @@ def pack_units(units):
         ui[u, U_WRAP_S:U_WRAP_R + 1] = s.wrap
         ui[u, U_MIN_FILTER], ui[u, U_MAG_FILTER] = s.min_filter, s.mag_filter
         ui[u, U_LAST_LEVEL] = nlev - 1
-        ui[u, U_FACE_STRIDE] = nlev
         ui[u, U_LEVEL_ROW] = row_base
         ui[u, U_NEEDS_LOD] = s.min_filter != s.mag_filter or s.min_filter >= NEAREST_MIPMAP_NEAREST
         ui[u, U_COMBINE_RGB], ui[u, U_COMBINE_ALPHA] = mode_rgb, mode_a

@@ -8,18 +8,23 @@ SECTION_LIGHTS = "OpenGL lights"
 SECTION_FOG = "Fog"
 
 
-def _panels(gl, n):
-    """Split the framebuffer into n side-by-side viewports, each with its own camera; yields i."""
+def _perspective_camera(gl, aspect):
+    glu.gluPerspective(30.0, aspect, 1.0, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+
+
+def _panels(gl, n, camera=_perspective_camera):
+    """Split the framebuffer into n side-by-side viewports; yields i after ``camera(gl, aspect)``
+    has set up panel i's matrices (the projection matrix starts as the identity)."""
     _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
     w = width // n
     for i in range(n):
         gl.glViewport(i * w, 0, w, height)
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glLoadIdentity()
-        glu.gluPerspective(30.0, w / height, 1.0, 50.0)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        glu.gluLookAt(0, 0, 6, 0, 0, 0, 0, 1, 0)
+        camera(gl, w / height)
         yield i
 
 

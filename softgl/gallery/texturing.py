@@ -50,21 +50,17 @@ def _texture(gl, img, min_filter, mag_filter, wrap=None, mipmaps=False):
     return t
 
 
+def _ortho_camera(gl, aspect):
+    gl.glOrtho(-aspect, aspect, -1, 1, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+
+
 def _flat_panels(gl, n, clear=(0.12, 0.12, 0.14)):
-    """n side-by-side viewports with a unit orthographic camera; yields i."""
+    """Clear, then n side-by-side viewports with a unit orthographic camera; yields i."""
     gl.glClearColor(*clear, 1.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
-    w = width // n
-    for i in range(n):
-        gl.glViewport(i * w, 0, w, height)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        aspect = w / height
-        gl.glOrtho(-aspect, aspect, -1, 1, -10, 10)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        yield i
+    yield from _panels(gl, n, _ortho_camera)
 
 
 def _quad(gl, size=0.85, uv=(0.0, 0.0, 1.0, 1.0)):

@@ -107,8 +107,6 @@ class UnitState:
         self.enabled = set()
         self.bound = {target: 0 for target in TEXTURE_TARGETS}     # texture names, 0 the default
         self.env = core_texture.TexEnv()
-        self.env_mode = E.GL_MODULATE                              # GL's enums, for glGetTexEnv
-        self.env_enums = {}                                        # combine pname -> enum as given
         self.gen_mode = [E.GL_EYE_LINEAR] * 4
         self.object_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()
         self.eye_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()

@@ -1,6 +1,4 @@
 """Lights, materials, the light model and the shading model (GL 2.1 section 2.14)."""
-
-
 import numpy as np
 
 from ..core.lighting import M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS

@@ -38,6 +38,23 @@ BASE_ENUMS = {T.BASE_ALPHA: E.GL_ALPHA, T.BASE_LUMINANCE: E.GL_LUMINANCE,
               T.BASE_RGB: E.GL_RGB, T.BASE_RGBA: E.GL_RGBA}
 
 
+# External formats -> the RGBA channels they hold, in order
+CHANNELS = {E.GL_RGBA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_BGRA: [2, 1, 0, 3], E.GL_BGR: [2, 1, 0],
+            E.GL_LUMINANCE: [0], E.GL_ALPHA: [3], E.GL_LUMINANCE_ALPHA: [0, 3], E.GL_RED: [0],
+            E.GL_GREEN: [1], E.GL_BLUE: [2]}
+
+
+def read_block(plane, x, y, width, height):
+    """The ``width`` x ``height`` block at (x, y) of a framebuffer plane (``(H, W)`` or
+    ``(H, W, C)``, rows bottom first), zero where the block lies outside it."""
+    out = np.zeros((height, width) + plane.shape[2:], plane.dtype)
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + width, plane.shape[1]), min(y + height, plane.shape[0])
+    if x1 > x0 and y1 > y0:
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = plane[y0:y1, x0:x1]
+    return out
+
+
 class ShortData(ValueError):
     """The client data holds fewer bytes than the image size and unpack state need."""
 
@@ -141,11 +158,13 @@ def texels_to_client(texels, base, fmt, gltype):
             rgba[..., 3] = 1.0
     elif base == T.BASE_ALPHA:
         rgba[..., :3] = 0.0
-    pick = {E.GL_RGBA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_BGRA: [2, 1, 0, 3], E.GL_BGR: [2, 1, 0],
-            E.GL_LUMINANCE: [0], E.GL_ALPHA: [3], E.GL_LUMINANCE_ALPHA: [0, 3], E.GL_RED: [0],
-            E.GL_GREEN: [1], E.GL_BLUE: [2]}[fmt]
-    out = rgba[..., pick]
+    return from_unit_float(rgba[..., CHANNELS[fmt]], gltype)
+
+
+def from_unit_float(values, gltype):
+    """[0, 1] values -> ``gltype`` (float32 as they are, integer types clamped and scaled by
+    their largest value)."""
     if gltype == E.GL_FLOAT:
-        return out.astype(np.float32)
-    info = np.iinfo(TYPE_DTYPES[gltype])
-    return np.rint(np.clip(out, 0.0, 1.0) * float(max(info.max, 0))).astype(TYPE_DTYPES[gltype])
+        return values.astype(np.float32)
+    dtype = TYPE_DTYPES[gltype]
+    return np.rint(np.clip(values, 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)

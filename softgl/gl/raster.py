@@ -2,6 +2,7 @@
 import numpy as np
 
 from . import _enums as E
+from . import pixels
 from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
                       CULL_MODES, POLYGON_MODES)
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
@@ -305,22 +306,14 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
     ncomp = READ_FORMATS[format]
-    out = np.zeros((height, width, ncomp), np.float64)
-    # the part of the block inside the framebuffer; the rest is left as zeros (undefined in GL)
-    x0, y0, x1, y1 = max(x, 0), max(y, 0), min(x + width, fb.width), min(y + height, fb.height)
-    if x0 < x1 and y0 < y1:
-        if format == E.GL_DEPTH_COMPONENT:
-            src = fb.depth[y0:y1, x0:x1, None].astype(np.float64)
-        elif format == E.GL_STENCIL_INDEX:
-            src = fb.stencil[y0:y1, x0:x1, None].astype(np.float64)
-        else:
-            rgba = fb.color[y0:y1, x0:x1].astype(np.float64) / 255.0
-            if format in (E.GL_BGRA, E.GL_BGR):
-                rgba = rgba[..., [2, 1, 0, 3]]
-            pick = {E.GL_RGBA: [0, 1, 2, 3], E.GL_BGRA: [0, 1, 2, 3], E.GL_RGB: [0, 1, 2], E.GL_BGR: [0, 1, 2],
-                    E.GL_RED: [0], E.GL_GREEN: [1], E.GL_BLUE: [2], E.GL_ALPHA: [3], E.GL_LUMINANCE: [0]}[format]
-            src = rgba[..., pick]
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = src
+    # pixels outside the framebuffer read as zeros (undefined in GL)
+    if format == E.GL_DEPTH_COMPONENT:
+        out = pixels.read_block(fb.depth, x, y, width, height)[..., None].astype(np.float64)
+    elif format == E.GL_STENCIL_INDEX:
+        out = pixels.read_block(fb.stencil, x, y, width, height)[..., None].astype(np.float64)
+    else:
+        rgba = pixels.read_block(fb.color, x, y, width, height).astype(np.float64) / 255.0
+        out = rgba[..., pixels.CHANNELS[format]]
     if type == E.GL_FLOAT:
         arr = out.astype(np.float32).transpose(1, 0, 2)
         return arr[..., 0] if ncomp == 1 else arr

@@ -51,6 +51,10 @@ COMBINE_PNAMES = {
     **{E.GL_OPERAND0_ALPHA + k: ("operand_alpha", k, OPERANDS_ALPHA) for k in range(3)},
 }
 GEN_COORDS = {E.GL_S: 0, E.GL_T: 1, E.GL_R: 2, E.GL_Q: 3}
+# glGetTexEnv: the GL enum of each stored value (every table above is one-to-one)
+_ENV_MODE_ENUMS = {v: k for k, v in ENV_MODES.items()}
+_COMBINE_ENUMS = {pname: (field, index, {v: k for k, v in table.items()})
+                  for pname, (field, index, table) in COMBINE_PNAMES.items()}
 
 
 def _inverse(m):
@@ -191,7 +195,7 @@ def _image_target(target, dims):
     return table[target], CUBE_FACES.get(target, 0), target in PROXIES
 
 
-def _check_image(c, level, width, height, border, dims, cube):
+def _check_image(level, width, height, border, dims, cube):
     """GL's INVALID_VALUE rules for a level's size; True when they hold."""
     if level < 0 or level >= MAX_LEVELS or border not in (0, 1):
         return False
@@ -201,6 +205,24 @@ def _check_image(c, level, width, height, border, dims, cube):
     if border and (width < 2 or (dims == 2 and height < 2)):
         return False
     return not (cube and width != height)
+
+
+def _new_level(c, tex_target, internalformat, level, width, height, border, dims):
+    """``(base format, level, width, height, border)`` as ints for a level about to be
+    specified, or None (and GL_INVALID_VALUE) when the format or size breaks GL's rules."""
+    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if base is None or not _check_image(level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
+        invalid_value(c)
+        return None
+    return base, level, width, height, border
+
+
+def _store_level(c, tex_target, face, level, img, base, border, dims):
+    """Make ``img`` (borders included) the level of the bound texture."""
+    tex = c.bound_texture(tex_target)
+    tex.set_level(level, np.ascontiguousarray(_strip_border(img, border, dims)), base, face)
+    _after_base_change(tex, level)
 
 
 def _strip_border(img, border, dims):
@@ -256,24 +278,18 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     tex_target, face, proxy = spec
     if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
         return invalid_enum(c)
-    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
-    level, width, height, border = int(level), int(width), int(height), int(border)
-    if base is None or not _check_image(c, level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
-        return invalid_value(c)
-    if proxy:
+    checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
+    if checked is None or proxy:
         return None
+    base, level, width, height, border = checked
     if data is None:
-        img = np.zeros((height, width, 4), np.uint8)
-        img = T.expand_to_rgba(img, base)
+        img = T.expand_to_rgba(np.zeros((height, width, 4), np.uint8), base)
     else:
         try:
             img = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
         except pixels.ShortData:
             return invalid_operation(c)
-    img = _strip_border(img, border, dims)
-    tex = c.bound_texture(tex_target)
-    tex.set_level(level, np.ascontiguousarray(img), base, face)
-    _after_base_change(tex, level)
+    _store_level(c, tex_target, face, level, img, base, border, dims)
 
 
 @reads_client_image
@@ -348,31 +364,17 @@ def glTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, t
     _sub_image(c, 2, target, level, xoffset, yoffset, width, height, format, type, pixels_)
 
 
-def _framebuffer_block(c, x, y, width, height):
-    """Colour-buffer pixels (x, y, width, height) as (height, width, 4) uint8; outside is 0."""
-    out = np.zeros((height, width, 4), np.uint8)
-    fb = c.fb
-    x0, y0 = max(x, 0), max(y, 0)
-    x1, y1 = min(x + width, fb.width), min(y + height, fb.height)
-    if x1 > x0 and y1 > y0:
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = fb.color[y0:y1, x0:x1]
-    return out
-
-
 def _copy_image(c, dims, target, level, internalformat, x, y, width, height, border):
     spec = _image_target(target, dims)
     if spec is None or spec[2]:
         return invalid_enum(c)
     tex_target, face, _ = spec
-    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
-    level, width, height, border = int(level), int(width), int(height), int(border)
-    if base is None or not _check_image(c, level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
-        return invalid_value(c)
-    rgba = _framebuffer_block(c, int(x), int(y), width, height)
-    img = _strip_border(T.expand_to_rgba(rgba, base), border, dims)
-    tex = c.bound_texture(tex_target)
-    tex.set_level(level, np.ascontiguousarray(img), base, face)
-    _after_base_change(tex, level)
+    checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
+    if checked is None:
+        return None
+    base, level, width, height, border = checked
+    rgba = pixels.read_block(c.fb.color, int(x), int(y), width, height)
+    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims)
 
 
 @glfunc()
@@ -388,7 +390,7 @@ def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, bord
 
 def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
     _replace_block(c, dims, target, level, xoff, yoff, width, height,
-                   lambda base, w, h: T.expand_to_rgba(_framebuffer_block(c, int(x), int(y), w, h), base))
+                   lambda base, w, h: T.expand_to_rgba(pixels.read_block(c.fb.color, int(x), int(y), w, h), base))
 
 
 @glfunc()
@@ -599,7 +601,6 @@ def _tex_env(c, target, pname, param):
         if enum not in ENV_MODES:
             return invalid_enum(c)
         env.mode = ENV_MODES[enum]
-        st.env_mode = enum
     elif pname == E.GL_TEXTURE_ENV_COLOR:
         if vector is None or len(vector) < 4:
             return invalid_value(c)
@@ -614,7 +615,6 @@ def _tex_env(c, target, pname, param):
             seq = list(getattr(env, field))
             seq[index] = values[enum]
             setattr(env, field, tuple(seq))
-        st.env_enums[pname] = enum
     elif pname in (E.GL_RGB_SCALE, E.GL_ALPHA_SCALE):
         if value not in (1.0, 2.0, 4.0):
             return invalid_value(c)
@@ -632,14 +632,6 @@ glTexEnvi = glTexEnvf
 glTexEnvfv = glTexEnvf
 glTexEnviv = glTexEnvf
 
-_ENV_DEFAULT_ENUMS = {
-    E.GL_COMBINE_RGB: E.GL_MODULATE, E.GL_COMBINE_ALPHA: E.GL_MODULATE,
-    E.GL_SOURCE0_RGB: E.GL_TEXTURE, E.GL_SOURCE1_RGB: E.GL_PREVIOUS, E.GL_SOURCE2_RGB: E.GL_CONSTANT,
-    E.GL_SOURCE0_ALPHA: E.GL_TEXTURE, E.GL_SOURCE1_ALPHA: E.GL_PREVIOUS, E.GL_SOURCE2_ALPHA: E.GL_CONSTANT,
-    E.GL_OPERAND0_RGB: E.GL_SRC_COLOR, E.GL_OPERAND1_RGB: E.GL_SRC_COLOR, E.GL_OPERAND2_RGB: E.GL_SRC_ALPHA,
-    E.GL_OPERAND0_ALPHA: E.GL_SRC_ALPHA, E.GL_OPERAND1_ALPHA: E.GL_SRC_ALPHA, E.GL_OPERAND2_ALPHA: E.GL_SRC_ALPHA,
-}
-
 
 def _tex_env_values(c, target, pname):
     st = c.units[c.active_texture]
@@ -649,11 +641,13 @@ def _tex_env_values(c, target, pname):
     if target != E.GL_TEXTURE_ENV:
         return None
     if pname == E.GL_TEXTURE_ENV_MODE:
-        return (st.env_mode,)
+        return (_ENV_MODE_ENUMS[env.mode],)
     if pname == E.GL_TEXTURE_ENV_COLOR:
         return env.color
-    if pname in _ENV_DEFAULT_ENUMS:
-        return (st.env_enums.get(pname, _ENV_DEFAULT_ENUMS[pname]),)
+    if pname in _COMBINE_ENUMS:
+        field, index, enums = _COMBINE_ENUMS[pname]
+        value = getattr(env, field)
+        return (enums[value if index is None else value[index]],)
     if pname == E.GL_RGB_SCALE:
         return (env.rgb_scale,)
     if pname == E.GL_ALPHA_SCALE:

@@ -1,10 +1,9 @@
 """Vertex specification: glBegin/glEnd, current attributes, client arrays, draw calls, display lists.
 
-Immediate mode, vertex arrays and display lists all end in one place,
-:func:`_draw`, which hands a :class:`softgl.core.pipeline.DrawCall` to the context.
+Immediate mode, vertex arrays and display lists all end in a
+:class:`softgl.core.pipeline.DrawCall` handed to the context: :func:`_draw` draws it now,
+glEnd queues it to be merged with the draws that follow (:meth:`Context.queue`).
 """
-
-
 import numpy as np
 
 from ..core.pipeline import DrawCall
