@@ -175,15 +175,19 @@ def _clamp01(v):
 
 @njit(cache=True, inline="always")
 def final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst):
-    """The colour sum (GL 2.1 section 3.9), then fog (3.10; alpha is not fogged)."""
-    r, g, b, a = _clamp01(r + sr), _clamp01(g + sg), _clamp01(b + sb), _clamp01(a)
+    """The colour sum (GL 2.1 section 3.9), then fog (3.10; alpha is not fogged).
+
+    As llvmpipe does, the sum is clamped after fog, not before: a highlight over a bright
+    texel (sum above 1) stays brighter than the fog would leave a white one.
+    """
+    r, g, b = r + sr, g + sg, b + sb
     mode = ist[I_FOG]
     if mode != FOG_OFF:
         f = fog_factor(mode, fog_c, fst[F_FOG_START], fst[F_FOG_END], fst[F_FOG_DENSITY])
         r = f * r + (1.0 - f) * fst[F_FOG_R]
         g = f * g + (1.0 - f) * fst[F_FOG_R + 1]
         b = f * b + (1.0 - f) * fst[F_FOG_R + 2]
-    return r, g, b, a
+    return _clamp01(r), _clamp01(g), _clamp01(b), _clamp01(a)
 
 
 @njit(cache=True)

@@ -581,6 +581,44 @@ def test_textured_lit_fogged_scene_with_separate_specular(compare):
     compare(draw)
 
 
+@pytest.mark.parametrize("fog_mode", ["GL_LINEAR", "GL_EXP"])
+def test_colour_sum_above_one_is_clamped_after_fog(compare, fog_mode):
+    """Texel 0.8 x lit 1.0 plus a secondary colour of 0.6 sums to 1.4; llvmpipe fogs that
+    sum and clamps afterwards, so half fog to black gives 0.7, not the 0.5 of clamping first."""
+    def draw(gl):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_COLOR_CONTROL, gl.GL_SEPARATE_SPECULAR_COLOR)
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_SPECULAR, (0.6, 0.6, 0.6, 1))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 1, 1, 1))
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_SPECULAR, (1, 1, 1, 1))
+        gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 0)
+        gl.glEnable(gl.GL_FOG)
+        gl.glFogi(gl.GL_FOG_MODE, getattr(gl, fog_mode))
+        gl.glFogf(gl.GL_FOG_START, 0.0)
+        gl.glFogf(gl.GL_FOG_END, 4.0)
+        gl.glFogf(gl.GL_FOG_DENSITY, np.log(2) / 2)
+        gl.glFogfv(gl.GL_FOG_COLOR, (0, 0, 0, 1))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        img = np.full((4, 4, 3), 204, np.uint8)
+        img[0, 0] = 0                                       # the reference must not be one flat colour
+        gl.glBindTexture(gl.GL_TEXTURE_2D, make_texture(gl, img, gl.GL_NEAREST, gl.GL_NEAREST, internal=gl.GL_RGB,
+                                                        fmt=gl.GL_RGB))
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glFrustum(-1, 1, -1, 1, 1, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glNormal3f(0, 0, 1)
+        gl.glBegin(gl.GL_QUADS)                             # at z_eye = -2: f = 0.5 for both modes
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex3f(4 * s - 2, 4 * t - 2, -2)
+        gl.glEnd()
+    ref, got = compare(draw)
+    assert abs(int(got[36, 60, 0]) - 179) <= 1              # (0.8 + 0.6) * 0.5 = 0.7
+
+
 def test_display_lists_copy_texture_images_when_compiled(compare):
     def draw(gl):
         ortho(gl)
