@@ -2,7 +2,24 @@
 
 ``from softgl import gl`` is a PyOpenGL-compatible facade; ``softgl.glu`` and
 ``softgl.glut`` add the GLU and GLUT helpers a course's programs use.
+``softgl.Scene``, ``softgl.Mesh`` ... and ``softgl.render`` are the Python scene API
+(:mod:`softgl.scene`), and ``softgl.load(path)`` reads OBJ, glTF/GLB, PLY, STL and scene
+files (:mod:`softgl.io`).
 """
+_SCENE_NAMES = {"Scene", "Node", "Mesh", "Material", "Texture", "Fog", "Camera", "PerspectiveCamera",
+                "OrthographicCamera", "IntrinsicsCamera", "DirectionalLight", "PointLight", "SpotLight",
+                "AmbientLight", "RenderResult", "render", "transform"}
+
+
+def __getattr__(name):
+    # the scene API and loaders import on first use, so ``from softgl import gl`` stays light
+    if name in _SCENE_NAMES:
+        from . import scene
+        return getattr(scene, name)
+    if name == "load":
+        from .io import load
+        return load
+    raise AttributeError(f"module 'softgl' has no attribute {name!r}")
 __version__ = "0.1.0"
 
 

@@ -1,0 +1,221 @@
+"""The scene: a node hierarchy of meshes with transforms, lights, a camera, fog and a background."""
+import numpy as np
+
+from .camera import Camera, PerspectiveCamera
+from .light import AmbientLight, Light
+from .mesh import Mesh
+from .transform import as_matrix
+
+FOG_MODES = ("linear", "exp", "exp2")
+
+
+class Node:
+    """A transform with an optional mesh and children.
+
+    ``transform`` is ``parent_from_node``; a mesh's world transform is the product of its
+    ancestors' transforms, root first. ``id`` is the object id ``render`` reports per pixel
+    (``RenderResult.ids``); None assigns 1, 2, ... in traversal order.
+    """
+
+    def __init__(self, mesh=None, transform=None, children=(), name=None, id=None):
+        if mesh is not None and not isinstance(mesh, Mesh):
+            raise ValueError(f"node mesh must be a softgl Mesh, got {type(mesh).__name__}")
+        self.mesh = mesh
+        self.transform = np.eye(4) if transform is None else as_matrix(transform, "node transform")
+        self.children = []
+        for c in children:
+            self.add(c)
+        self.name = name if name is not None else (mesh.name if mesh is not None else None)
+        if id is not None and (isinstance(id, bool) or not isinstance(id, (int, np.integer)) or not 0 < id < 2 ** 31):
+            raise ValueError(f"node id must be an integer from 1 to 2**31 - 1, got {id!r}")
+        self.id = None if id is None else int(id)
+
+    def add(self, child, transform=None, **kwargs):
+        """Add a :class:`Node` or a :class:`Mesh` (wrapped in a node) as a child; returns the node."""
+        node = _as_node(child, transform, **kwargs)
+        self.children.append(node)
+        return node
+
+    def walk(self, parent=np.eye(4)):
+        """``(node, world_from_node)`` for this node and every descendant, depth first."""
+        world = parent @ self.transform
+        yield self, world
+        for c in self.children:
+            yield from c.walk(world)
+
+    def __repr__(self):
+        return f"Node({self.name!r}, mesh={self.mesh!r}, {len(self.children)} children)"
+
+
+def _as_node(child, transform=None, **kwargs):
+    if isinstance(child, Node):
+        if transform is not None:
+            child.transform = as_matrix(transform, "node transform")
+        return child
+    if isinstance(child, Mesh):
+        return Node(child, transform, **kwargs)
+    raise ValueError(f"a scene holds Nodes and Meshes, got {type(child).__name__}")
+
+
+class Fog:
+    """GL's fog (GL 2.1 section 3.10) from the eye distance |z_eye|.
+
+    ``linear``: ``f = (end - z) / (end - start)``; ``exp``: ``f = exp(-density z)``;
+    ``exp2``: ``f = exp(-(density z)^2)``; the colour is ``f c + (1 - f) color``.
+    Defaults are GL's: start 0, end 1, density 1, colour (0, 0, 0, 0).
+    """
+
+    def __init__(self, mode="linear", color=(0.0, 0.0, 0.0, 0.0), start=0.0, end=1.0, density=1.0):
+        if mode not in FOG_MODES:
+            raise ValueError(f"fog mode must be one of {FOG_MODES}, got {mode!r}")
+        self.mode = mode
+        c = np.asarray(color, np.float64).ravel()
+        if c.shape == (3,):
+            c = np.append(c, 1.0)
+        if c.shape != (4,) or not np.all(np.isfinite(c)):
+            raise ValueError(f"fog color must be 3 or 4 finite numbers, got {color!r}")
+        self.color = c
+        self.start, self.end, self.density = float(start), float(end), float(density)
+        if not all(np.isfinite([self.start, self.end, self.density])):
+            raise ValueError("fog start, end and density must be finite")
+        if self.density < 0:
+            raise ValueError(f"fog density must be >= 0 (GL_INVALID_VALUE otherwise), got {density!r}")
+
+
+class Scene:
+    """Meshes in a node hierarchy, lights, a camera, fog and a background colour.
+
+    Parameters
+    ----------
+    background : RGBA
+        The clear colour. Default (0, 0, 0, 1).
+    ambient : RGBA
+        GL_LIGHT_MODEL_AMBIENT, default GL's (0.2, 0.2, 0.2, 1); :class:`AmbientLight` adds to it.
+    camera : Camera or None
+        None: :func:`softgl.render` frames the whole scene (:meth:`frame`).
+    fog : Fog or None
+    local_viewer : bool
+        GL_LIGHT_MODEL_LOCAL_VIEWER; default True (what a camera in a scene implies; GL's
+        default is False).
+
+    A scene without lights is drawn under :meth:`default_lights` (a key, fill and rim light
+    that move with the camera), so a loaded model alone shows its shape.
+    """
+
+    def __init__(self, background=(0.0, 0.0, 0.0, 1.0), ambient=(0.2, 0.2, 0.2, 1.0), camera=None, fog=None,
+                 local_viewer=True, name=None):
+        self.root = Node(name="root")
+        self.lights = []
+        self.background = _rgba(background, "background")
+        self.ambient = _rgba(ambient, "ambient")
+        self.camera = None
+        if camera is not None:
+            self.set_camera(camera)
+        if fog is not None and not isinstance(fog, Fog):
+            raise ValueError(f"fog must be a softgl Fog, got {type(fog).__name__}")
+        self.fog = fog
+        self.local_viewer = bool(local_viewer)
+        self.name = name
+
+    def add(self, item, transform=None, **kwargs):
+        """Add a :class:`Mesh` or :class:`Node` (under the root, with ``transform``), a light
+        or a camera. Returns what was added (a mesh comes back as its node)."""
+        if isinstance(item, (Light, AmbientLight)):
+            self.lights.append(item)
+            return item
+        if isinstance(item, Camera):
+            return self.set_camera(item)
+        return self.root.add(item, transform, **kwargs)
+
+    def set_camera(self, camera):
+        if not isinstance(camera, Camera):
+            raise ValueError(f"camera must be a softgl camera, got {type(camera).__name__}")
+        self.camera = camera
+        return camera
+
+    @property
+    def nodes(self):
+        return self.root.children
+
+    def instances(self):
+        """``(node, world_from_object, object_id)`` for every node with a mesh, in traversal order."""
+        out, used = [], set()
+        walked = [(n, w) for n, w in self.root.walk() if n.mesh is not None]
+        used = {n.id for n, _ in walked if n.id is not None}
+        next_id = 1
+        for node, world in walked:
+            oid = node.id
+            if oid is None:
+                while next_id in used:
+                    next_id += 1
+                oid = next_id
+                used.add(oid)
+            out.append((node, world, oid))
+        return out
+
+    def bounds(self):
+        """``(2, 3)`` world-space box around every mesh; None for an empty scene."""
+        boxes = []
+        for node, world, _ in self.instances():
+            if len(node.mesh.positions):
+                p = node.mesh.positions @ world[:3, :3].T + world[:3, 3]
+                boxes.append(np.stack([p.min(0), p.max(0)]))
+        if not boxes:
+            return None
+        boxes = np.array(boxes)
+        return np.stack([boxes[:, 0].min(0), boxes[:, 1].max(0)])
+
+    def frame(self, aspect=4 / 3, direction=(0.4, 0.35, 1.0), fov=40.0, margin=1.08):
+        """A perspective camera looking at the scene's centre from ``direction`` (world space,
+        from the centre towards the camera), as close as it can be with every corner of the
+        scene's bounding box inside the view (``margin`` leaves a border) for an image of
+        width / height ``aspect``."""
+        box = self.bounds()
+        if box is None:
+            box = np.array([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]])
+        centre = box.mean(0)
+        d = np.asarray(direction, np.float64)
+        d = d / np.linalg.norm(d)
+        up = np.array([0.0, 1.0, 0.0]) if abs(d[1]) < 0.99 else np.array([0.0, 0.0, -1.0])
+        right = np.cross(up, d)
+        right /= np.linalg.norm(right)
+        true_up = np.cross(d, right)
+        corners = np.array([[box[i, 0], box[j, 1], box[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)]) - centre
+        tan_y = np.tan(np.radians(fov) / 2) / margin
+        tan_x = tan_y * aspect
+        along = corners @ d                   # towards the camera
+        # a corner at (x, y, along) is in view from distance D when |x| <= (D - along) tan_x, likewise y
+        distance = max(float(np.max(along + np.abs(corners @ right) / tan_x)),
+                       float(np.max(along + np.abs(corners @ true_up) / tan_y)), 1e-6)
+        radius = max(float(np.linalg.norm(box[1] - box[0])) / 2, 1e-6)
+        cam = PerspectiveCamera(fov=fov, near=max(distance - radius * 1.01, distance * 1e-3), far=distance + radius * 1.01)
+        return cam.look_at(centre + distance * d, centre, up)
+
+    @staticmethod
+    def default_lights():
+        """Three lights in the camera's frame: a key light above left, a dimmer fill from the
+        right and a rim light from behind."""
+        from .light import DirectionalLight
+        return [DirectionalLight((0.5, -0.6, -1.0), color=(0.8, 0.8, 0.8), frame="camera"),
+                DirectionalLight((-0.8, -0.2, -0.6), diffuse=(0.35, 0.35, 0.4), specular=(0, 0, 0), frame="camera"),
+                DirectionalLight((0.0, -0.5, 1.0), diffuse=(0.25, 0.25, 0.25), specular=(0, 0, 0), frame="camera")]
+
+    def triangle_count(self):
+        return sum(len(n.mesh.indices) for n, _, _ in self.instances())
+
+    def _repr_png_(self):
+        from .render import render
+        return render(self, 480, 360)._repr_png_()
+
+    def __repr__(self):
+        return (f"Scene({len(self.instances())} meshes, {self.triangle_count()} triangles, {len(self.lights)} lights, "
+                f"camera={type(self.camera).__name__ if self.camera else None})")
+
+
+def _rgba(value, name):
+    a = np.asarray(value, np.float64).ravel()
+    if a.shape == (3,):
+        a = np.append(a, 1.0)
+    if a.shape != (4,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be 3 or 4 finite numbers (RGB or RGBA), got {value!r}")
+    return a

@@ -1,0 +1,172 @@
+"""The course's Phong material with GL's parameters (glMaterial) and texture slots.
+
+The lit colour is GL's per-vertex equation (:mod:`softgl.core.lighting`)::
+
+    colour = emission + ambient * a_scene + sum_i att_i spot_i (ambient a_i + (n.l) diffuse d_i
+             + (n.h)^shininess specular s_i)
+
+``diffuse_texture`` then modulates it (glTexEnv, MODULATE by default), with the specular
+term added after the texture (GL_SEPARATE_SPECULAR_COLOR) so highlights keep the light's
+colour, and ``alpha_texture`` multiplies the alpha.
+
+=========================  ====================  =============================================
+parameter                  default               meaning
+=========================  ====================  =============================================
+``ambient``                (0.2, 0.2, 0.2, 1)    GL_AMBIENT
+``diffuse``                (0.8, 0.8, 0.8, 1)    GL_DIFFUSE (``color`` sets ambient and diffuse)
+``specular``               (0, 0, 0, 1)          GL_SPECULAR
+``emission``               (0, 0, 0, 1)          GL_EMISSION
+``shininess``              0                     GL_SHININESS, in [0, 128]
+``alpha``                  1                     opacity (the diffuse alpha; OBJ's ``d``)
+``alpha_mode``             "opaque"              "opaque", "mask" (alpha test at
+                                                 ``alpha_cutoff``) or "blend" (drawn after
+                                                 opaque objects, back to front, blended)
+``double_sided``           False                 both faces lit (two-sided lighting), none culled
+``shading``                "smooth"              "smooth" (Gouraud) or "flat"
+``lit``                    True                  False: the diffuse colour, unlit
+``diffuse_texture``        None                  :class:`Texture` modulating the colour
+``alpha_texture``          None                  :class:`Texture` whose luminance (or alpha)
+                                                 multiplies the alpha
+``specular_texture``,      None                  kept for per-pixel shading (issue 6); the
+``emission_texture``,                            per-vertex pipeline does not read them
+``normal_texture``,
+``bump_texture``
+``bump_scale``             1                     height scale of ``bump_texture``
+``metallic``,              None                  glTF metallic-roughness factors, kept from
+``roughness``                                    the file (the Phong colours are derived)
+=========================  ====================  =============================================
+"""
+import math
+
+import numpy as np
+
+from .texture import Texture
+
+ALPHA_MODES = ("opaque", "mask", "blend")
+SHADINGS = ("smooth", "flat")
+TEXTURE_SLOTS = ("diffuse_texture", "alpha_texture", "specular_texture", "emission_texture",
+                 "normal_texture", "bump_texture", "metallic_roughness_texture", "occlusion_texture")
+MAX_SHININESS = 128.0
+
+
+def _rgba(value, name):
+    a = np.asarray(value, np.float64).ravel()
+    if a.shape == (3,):
+        a = np.append(a, 1.0)
+    if a.shape != (4,) or not np.all(np.isfinite(a)):
+        raise ValueError(f"material {name} must be 3 or 4 finite numbers (RGB or RGBA), got {value!r}")
+    return a
+
+
+def _number(value, name):
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"material {name} must be a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"material {name} must be finite, got {value!r}")
+    return v
+
+
+def _unit_interval(value, name):
+    v = _number(value, name)
+    if not 0.0 <= v <= 1.0:
+        raise ValueError(f"material {name} must be in [0, 1], got {value!r}")
+    return v
+
+
+class Material:
+    """A Phong material; see the module's table for the parameters and defaults."""
+
+    FIELDS = ("name", "ambient", "diffuse", "specular", "emission", "shininess", "alpha", "alpha_mode",
+              "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
+              *TEXTURE_SLOTS)
+
+    def __init__(self, color=None, **params):
+        self.name = None
+        self.ambient = np.array([0.2, 0.2, 0.2, 1.0])
+        self.diffuse = np.array([0.8, 0.8, 0.8, 1.0])
+        self.specular = np.array([0.0, 0.0, 0.0, 1.0])
+        self.emission = np.array([0.0, 0.0, 0.0, 1.0])
+        self.shininess = 0.0
+        self.alpha = 1.0
+        self.alpha_mode = "opaque"
+        self.alpha_cutoff = 0.5
+        self.double_sided = False
+        self.shading = "smooth"
+        self.lit = True
+        self.bump_scale = 1.0
+        self.metallic = self.roughness = None
+        for slot in TEXTURE_SLOTS:
+            setattr(self, slot, None)
+        if color is not None:
+            params.setdefault("ambient", color)
+            params.setdefault("diffuse", color)
+        self.update(**params)
+
+    def update(self, **params):
+        """Set parameters by name, checking each; an unknown name is an error. Returns self."""
+        for key, value in params.items():
+            if key not in self.FIELDS:
+                raise ValueError(f"unknown material key {key!r}; known keys: {', '.join(self.FIELDS)}")
+            setattr(self, key, self._checked(key, value))
+        return self
+
+    def copy(self, **params):
+        """A copy with ``params`` changed (textures are shared, not copied)."""
+        m = Material.__new__(Material)
+        m.__dict__ = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in self.__dict__.items()}
+        return m.update(**params)
+
+    @staticmethod
+    def _checked(key, value):
+        if key in ("ambient", "diffuse", "specular", "emission"):
+            return _rgba(value, key)
+        if key == "shininess":
+            v = _number(value, key)
+            if not 0.0 <= v <= MAX_SHININESS:
+                raise ValueError(f"material shininess must be in [0, {MAX_SHININESS:g}] (GL's range), got {value!r}")
+            return v
+        if key in ("metallic", "roughness") and value is None:
+            return None
+        if key in ("alpha", "alpha_cutoff", "metallic", "roughness"):
+            return _unit_interval(value, key)
+        if key == "alpha_mode":
+            if value not in ALPHA_MODES:
+                raise ValueError(f"material alpha_mode must be one of {ALPHA_MODES}, got {value!r}")
+            return value
+        if key == "shading":
+            if value not in SHADINGS:
+                raise ValueError(f"material shading must be one of {SHADINGS}, got {value!r}")
+            return value
+        if key in ("double_sided", "lit"):
+            if not isinstance(value, (bool, np.bool_)):
+                raise ValueError(f"material {key} must be true or false, got {value!r}")
+            return bool(value)
+        if key == "bump_scale":
+            return _number(value, key)
+        if key in TEXTURE_SLOTS:
+            if value is None or isinstance(value, Texture):
+                return value
+            return Texture(value)
+        return value if value is None else str(value)
+
+    @property
+    def blended(self):
+        return self.alpha_mode == "blend"
+
+    def gl_rows(self):
+        """``(2, MATERIAL_SIZE)``: the front and back material rows of the core's table."""
+        from ..core.lighting import MATERIAL_SIZE, M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS
+        row = np.zeros(MATERIAL_SIZE)
+        row[M_AMBIENT:M_AMBIENT + 4] = self.ambient
+        row[M_DIFFUSE:M_DIFFUSE + 4] = self.diffuse
+        row[M_DIFFUSE + 3] = self.diffuse[3] * self.alpha
+        row[M_SPECULAR:M_SPECULAR + 4] = self.specular
+        row[M_EMISSION:M_EMISSION + 4] = self.emission
+        row[M_SHININESS] = self.shininess
+        return np.stack([row, row])
+
+    def __repr__(self):
+        return (f"Material({self.name!r}, diffuse={tuple(np.round(self.diffuse, 3))}, "
+                f"specular={tuple(np.round(self.specular, 3))}, shininess={self.shininess:g}, alpha={self.alpha:g})")

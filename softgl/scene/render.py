@@ -1,0 +1,216 @@
+"""``softgl.render``: a :class:`Scene` compiled to draw calls of the core pipeline.
+
+Each mesh becomes one :class:`softgl.core.pipeline.DrawCall` with the GL state its
+material asks for, so the scene API draws exactly what the equivalent ``softgl.gl``
+program draws (a test checks this pixel for pixel). Opaque and alpha-masked meshes are
+drawn in scene order, then blended ones back to front with depth writes off.
+
+Depth, normals and object ids come from a second pass that stores each pixel's triangle
+(its index in the frame's 24-bit colour) and evaluates the visible point exactly from it;
+see :class:`RenderResult`.
+"""
+import numpy as np
+
+from ..core import state as cs
+from ..core import texture as ct
+from ..core.assembly import TRIANGLES
+from ..core.framebuffer import Framebuffer
+from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
+from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
+from ..core.vertex import Lighting
+from .graph import Scene
+from .light import AmbientLight
+from .result import RenderResult
+
+FOG = {"linear": cs.FOG_LINEAR, "exp": cs.FOG_EXP, "exp2": cs.FOG_EXP2}
+MAX_SIZE = 16384
+MAX_TRIANGLES = (1 << 24) - 1          # the id pass stores a triangle's index + 1 in 24 bits
+
+
+def _check_size(width, height):
+    for name, v in (("width", width), ("height", height)):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= MAX_SIZE:
+            raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
+
+
+def render(scene, width=640, height=480, camera=None):
+    """Render ``scene`` into a ``width`` x ``height`` image.
+
+    Parameters
+    ----------
+    scene : Scene
+    width, height : int
+        Image size in pixels, 1 to 16384.
+    camera : Camera or None
+        Overrides ``scene.camera``; with neither, the scene is framed (:meth:`Scene.frame`).
+
+    Returns
+    -------
+    RenderResult
+        ``.color`` now; ``.depth``, ``.normals``, ``.ids`` computed on first access.
+    """
+    if not isinstance(scene, Scene):
+        raise ValueError(f"render needs a softgl Scene, got {type(scene).__name__}")
+    _check_size(width, height)
+    camera = camera or scene.camera or scene.frame(width / height)
+    frame = Frame(scene, camera, width, height)
+    fb = Framebuffer(width, height)
+    fb.clear((0, 0, width, height), color=scene.background, depth=1.0)
+    for item in frame.draw_order():
+        _draw_item(fb, frame, item)
+    return RenderResult(fb.image(), frame)
+
+
+class Frame:
+    """What one render sees: the camera's matrices, the lights in eye space and the meshes."""
+
+    def __init__(self, scene, camera, width, height):
+        self.scene, self.camera, self.width, self.height = scene, camera, width, height
+        self.eye_from_world = camera.eye_from_world
+        self.clip_from_eye = camera.clip_from_eye(width / height)
+        lights = [l for l in scene.lights if not isinstance(l, AmbientLight)]
+        if not scene.lights:
+            lights = Scene.default_lights()
+        rows = [l.packed(self.eye_from_world) for l in lights]
+        self.lights = np.array(rows) if rows else np.zeros((0, LIGHT_SIZE))
+        self.ambient = scene.ambient + sum((l.color for l in scene.lights if isinstance(l, AmbientLight)),
+                                           np.zeros(4))
+        self.ambient[3] = scene.ambient[3]
+        self.instances = [(node.mesh, world, oid) for node, world, oid in scene.instances()]
+        if sum(len(m.indices) for m, _, _ in self.instances) > MAX_TRIANGLES:
+            raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles")
+
+    def draw_order(self):
+        """Opaque and masked meshes in scene order, then blended ones from far to near."""
+        solid = [i for i in self.instances if not i[0].material.blended]
+        blended = [i for i in self.instances if i[0].material.blended]
+
+        def eye_depth(item):
+            mesh, world, _ = item
+            centre = np.append(mesh.bounds.mean(0), 1.0)
+            return (self.eye_from_world @ world @ centre)[2]
+        return solid + sorted(blended, key=eye_depth)
+
+    def geometry(self, world, material):
+        return Geometry(eye_from_object=self.eye_from_world @ world, clip_from_eye=self.clip_from_eye,
+                        viewport=(0, 0, self.width, self.height), normalize=True,
+                        cull=0 if material.double_sided else CULL_BACK)
+
+    def raster(self, material, id_pass=False):
+        fog = self.scene.fog
+        blended = material.blended and not id_pass
+        return cs.RasterState(
+            clip_rect=(0, 0, self.width, self.height), depth_test=True, depth_write=not blended,
+            flat=material.shading == "flat" or id_pass,
+            two_sided=material.double_sided and material.lit and not id_pass,
+            separate_specular=_separate_specular(material) and not id_pass,
+            fog=FOG[fog.mode] if fog is not None and not id_pass else cs.FOG_OFF,
+            fog_color=tuple(fog.color) if fog else (0.0, 0.0, 0.0, 0.0),
+            fog_start=fog.start if fog else 0.0, fog_end=fog.end if fog else 1.0,
+            fog_density=fog.density if fog else 1.0,
+            blend=blended, blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst_rgb=cs.BF_ONE_MINUS_SRC_ALPHA,
+            blend_src_alpha=cs.BF_ONE, blend_dst_alpha=cs.BF_ONE_MINUS_SRC_ALPHA,
+            alpha_test=material.alpha_mode == "mask", alpha_func=cs.GEQUAL, alpha_ref=material.alpha_cutoff)
+
+
+def _separate_specular(material):
+    """Highlights are added after the texture, so a textured surface's keep the light's colour."""
+    return material.lit and material.diffuse_texture is not None
+
+
+def _texcoords4(mesh):
+    tc = np.zeros((len(mesh.positions), 4))
+    tc[:, :2] = mesh.texcoords
+    tc[:, 3] = 1.0
+    return tc
+
+
+def _texture_units(mesh, material):
+    """Unit 0 the diffuse texture, unit 1 the alpha map (a GL_ALPHA texture, MODULATE)."""
+    if mesh.texcoords is None:
+        return [], []
+    units, coords = [], []
+    tc = _texcoords4(mesh)
+    if material.diffuse_texture is not None:
+        units.append(material.diffuse_texture.unit())
+        coords.append(tc)
+    if material.alpha_texture is not None:
+        if not units:
+            units.append(ct.TextureUnit())
+            coords.append(None)
+        units.append(material.alpha_texture.unit(as_alpha=True, env="modulate"))
+        coords.append(tc)
+    return units, coords
+
+
+def _base_colors(mesh, material):
+    """Vertex colours (standing for ambient and diffuse under lighting) or the one colour of an
+    unlit material."""
+    if mesh.colors is not None:
+        c = mesh.colors.copy()
+        c[:, 3] *= material.alpha
+        return c
+    c = material.diffuse.copy()
+    c[3] *= material.alpha
+    return c[None]
+
+
+def _draw_item(fb, frame, item):
+    mesh, world, _ = item
+    if len(mesh.indices) == 0:
+        return
+    m = frame.scene
+    material = mesh.material
+    units, coords = _texture_units(mesh, material)
+    call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals,
+                    colors=_base_colors(mesh, material),
+                    material_index=np.zeros(len(mesh.positions), np.int32),
+                    elements=mesh.indices.ravel(), texcoords=coords)
+    lighting = Lighting(enabled=material.lit, lights=frame.lights, materials=material.gl_rows()[None],
+                        scene_ambient=tuple(frame.ambient), local_viewer=m.local_viewer,
+                        two_sided=material.double_sided, separate_specular=_separate_specular(material),
+                        color_material=CM_AMBIENT_AND_DIFFUSE if mesh.colors is not None else CM_OFF)
+    draw(fb, call, frame.geometry(world, material), lighting, frame.raster(material), units)
+
+
+# --- the id pass: which triangle each pixel shows ---------------------------------------
+def _id_units(mesh, material):
+    """For masked materials, the textures whose alpha decides coverage, changing only alpha."""
+    if material.alpha_mode != "mask" or mesh.texcoords is None:
+        return [], []
+    units, coords = _texture_units(mesh, material)
+    for u in units:
+        if u.texture is not None and u.texture.base_format() != ct.BASE_ALPHA:
+            u.env = ct.TexEnv(mode=ct.ENV_COMBINE, combine_rgb=ct.C_REPLACE, combine_alpha=ct.C_MODULATE,
+                              source_rgb=(ct.SRC_PREVIOUS, ct.SRC_PREVIOUS, ct.SRC_CONSTANT),
+                              source_alpha=(ct.SRC_PREVIOUS, ct.SRC_TEXTURE, ct.SRC_CONSTANT))
+    return units, coords
+
+
+def triangle_buffer(frame):
+    """``(H, W) int64``: per pixel, 1 + the frame-wide index of the triangle it shows, 0 for
+    none (top row first). Triangles are numbered through the meshes in ``frame.instances``."""
+    fb = Framebuffer(frame.width, frame.height)
+    fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
+    first = 1
+    no_lights = Lighting()
+    for mesh, world, _ in frame.instances:
+        f = len(mesh.indices)
+        if f == 0:
+            continue
+        material = mesh.material
+        corners = mesh.indices.ravel()
+        key = np.arange(first, first + f, dtype=np.int64)
+        rgb = np.stack([key & 255, (key >> 8) & 255, (key >> 16) & 255], 1) / 255.0
+        alpha = _base_colors(mesh, material)[:, 3]
+        colors = np.ones((3 * f, 4))
+        colors[:, :3] = np.repeat(rgb, 3, axis=0)
+        colors[:, 3] = alpha[corners] if len(alpha) > 1 else alpha[0]
+        units, coords = _id_units(mesh, material)
+        coords = [None if c is None else c[corners] for c in coords]
+        call = DrawCall(mode=TRIANGLES, positions=mesh.positions[corners], normals=np.zeros((1, 3)),
+                        colors=colors, material_index=np.zeros(3 * f, np.int32), texcoords=coords)
+        draw(fb, call, frame.geometry(world, material), no_lights, frame.raster(material, id_pass=True), units)
+        first += f
+    c = fb.image().astype(np.int64)
+    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16)
