@@ -1,0 +1,71 @@
+"""PLY (ASCII and binary) through plyfile, a maintained reader of the format's header and
+elements that reports truncated or malformed data by element and row.
+
+Read: vertex ``x y z``, ``nx ny nz``, texture coordinates (``u v``, ``s t`` or
+``texture_u texture_v``), colours (``red green blue [alpha]``, 8-bit or float), and faces
+(``vertex_indices`` or ``vertex_index`` lists, polygons as fans).
+"""
+import os
+
+import numpy as np
+
+from .errors import LoadError
+
+UV_NAMES = (("u", "v"), ("s", "t"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
+
+
+def load_ply(path):
+    """Read a PLY file into a :class:`softgl.scene.Scene` with one mesh."""
+    import plyfile
+    from ..scene import Mesh, Scene
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise LoadError(path, "no such file")
+    try:
+        ply = plyfile.PlyData.read(path)
+    except plyfile.PlyElementParseError as e:
+        raise LoadError(path, f"element {e.element.name!r} row {e.row}: {e.message}") from None
+    except plyfile.PlyHeaderParseError as e:
+        raise LoadError(path, f"header line {e.line}: {e.message}") from None
+    except Exception as e:       # plyfile raises ValueError, IndexError ... on other corrupt input
+        raise LoadError(path, f"is not a readable PLY file ({type(e).__name__}: {e})") from None
+    names = [el.name for el in ply.elements]
+    if "vertex" not in names:
+        raise LoadError(path, "has no 'vertex' element")
+    vert = ply["vertex"].data
+    fields = vert.dtype.names
+
+    def columns(*cols):
+        return np.stack([np.asarray(vert[c], np.float64) for c in cols], 1) if all(c in fields for c in cols) else None
+    pos = columns("x", "y", "z")
+    if pos is None:
+        raise LoadError(path, "vertex element has no x, y, z properties", "vertex")
+    normals = columns("nx", "ny", "nz")
+    uv = next((columns(*p) for p in UV_NAMES if columns(*p) is not None), None)
+    colors = columns("red", "green", "blue", "alpha")
+    if colors is None:
+        colors = columns("red", "green", "blue")
+    if colors is not None and vert["red"].dtype.kind in "ui":
+        colors = colors / 255.0
+    tris = np.zeros((0, 3), np.int64)
+    if "face" in names:
+        face = ply["face"].data
+        key = next((k for k in ("vertex_indices", "vertex_index") if k in face.dtype.names), None)
+        if key is None:
+            raise LoadError(path, "face element has no vertex_indices list", "face")
+        rows = []
+        for i, poly in enumerate(face[key]):
+            poly = np.asarray(poly, np.int64)
+            if len(poly) < 3:
+                raise LoadError(path, f"face {i} has {len(poly)} vertices; at least 3 are needed", "face")
+            rows.append(np.stack([np.full(len(poly) - 2, poly[0]), poly[1:-1], poly[2:]], 1))
+        if rows:
+            tris = np.concatenate(rows)
+    try:
+        mesh = Mesh(pos, tris, normals=normals, texcoords=uv, colors=colors,
+                    name=os.path.splitext(os.path.basename(path))[0])
+    except ValueError as e:
+        raise LoadError(path, str(e)) from None
+    scene = Scene(name=os.path.basename(path))
+    scene.add(mesh)
+    return scene
