@@ -1,7 +1,222 @@
-"""The ``softgl`` command line: ``softgl demo`` writes the course gallery, ``softgl bench`` times it."""
+"""The ``softgl`` command line.
+
+``softgl render`` draws a model or scene file, ``softgl turntable`` spins a model into a GIF
+or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery and
+``softgl bench`` times softgl against Mesa. Bad input ends with one line on stderr and exit
+code 2; an existing output file is kept unless ``--force`` is given.
+"""
 import argparse
+import math
+import os
 import sys
+import warnings
 from pathlib import Path
+
+EXIT_BAD_INPUT = 2
+
+
+class UsageError(ValueError):
+    """A bad argument or an output that would overwrite a file."""
+
+
+def _size(text):
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 1920x1080, got {text!r}") from None
+    if not (1 <= w <= 16384 and 1 <= h <= 16384):
+        raise argparse.ArgumentTypeError(f"size must be 1x1 to 16384x16384, got {text!r}")
+    return w, h
+
+
+def _outputs(text):
+    from .scene.result import OUTPUTS
+    names = [t.strip() for t in text.split(",") if t.strip()]
+    bad = [n for n in names if n not in OUTPUTS]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(f"outputs are a comma-separated list of {', '.join(OUTPUTS)}; got {text!r}")
+    return names
+
+
+def _check_writable(paths, force):
+    for p in paths:
+        if p.exists() and not force:
+            raise UsageError(f"{p} exists; add --force to overwrite it")
+        if not p.parent.exists():
+            raise UsageError(f"folder {p.parent} does not exist")
+
+
+def _write_atomically(path, write):
+    """Write through a temporary file in the same folder, so a failure leaves no half file."""
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def output_paths(out, outputs):
+    """``{output: [paths]}``: colour to ``out``; each other output to ``<stem>.<name>.png``
+    (a preview) and ``<stem>.<name>.npy`` (the array)."""
+    out = Path(out)
+    paths = {}
+    for name in outputs:
+        if name == "color":
+            paths[name] = [out]
+        else:
+            stem = out.with_suffix("")
+            paths[name] = [Path(f"{stem}.{name}.png"), Path(f"{stem}.{name}.npy")]
+    return paths
+
+
+def _load(path):
+    from .io import load
+    return load(path)
+
+
+def _render(args):
+    from . import render
+    scene = _load(args.input)
+    settings = getattr(scene, "render_settings", {})
+    width, height = args.size or (settings.get("width", 1280), settings.get("height", 960))
+    outputs = args.outputs or settings.get("outputs", ["color"])
+    paths = output_paths(args.output, outputs)
+    if Path(args.output).suffix.lower() not in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
+        raise UsageError(f"output {args.output} should end in .png (or another image type)")
+    _check_writable([p for ps in paths.values() for p in ps], args.force)
+    result = render(scene, width, height)
+    for name, ps in paths.items():
+        for p in ps:
+            _write_atomically(p, lambda tmp, n=name: result.save(tmp, n))
+    written = [str(p) for ps in paths.values() for p in ps]
+    if not args.quiet:
+        print(f"wrote {', '.join(written)} ({width}x{height}, {scene.triangle_count()} triangles)")
+    return 0
+
+
+class Progress:
+    """A one-line progress bar on stderr."""
+
+    def __init__(self, total, label, quiet=False):
+        self.total, self.label, self.quiet = total, label, quiet or total <= 0
+
+    def update(self, done):
+        if self.quiet:
+            return
+        width = 30
+        fill = int(width * done / self.total)
+        sys.stderr.write(f"\r{self.label} [{'#' * fill}{'.' * (width - fill)}] {done}/{self.total}")
+        if done == self.total:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+
+
+def turntable_frames(scene, frames, width, height, progress=None):
+    """Images of ``scene`` seen from ``frames`` camera positions on a circle about the
+    vertical (y) axis through the scene's centre; the camera keeps its height and distance."""
+    import numpy as np
+    from . import render
+    from .scene.transform import look_at, rotate
+    camera = scene.camera or scene.frame(width / height)
+    box = scene.bounds()
+    centre = np.zeros(3) if box is None else box.mean(0)
+    start = camera.pose.copy()
+    images = []
+    for k in range(frames):
+        spin = rotate(360.0 * k / frames, (0, 1, 0))
+        eye = centre + (spin[:3, :3] @ (start[:3, 3] - centre))
+        up = spin[:3, :3] @ start[:3, 1]
+        camera.pose = look_at(eye, centre, up) if np.linalg.norm(eye - centre) > 0 else start
+        images.append(render(scene, width, height, camera=camera).color)
+        if progress:
+            progress.update(k + 1)
+    camera.pose = start
+    return images
+
+
+def _turntable(args):
+    out = Path(args.output)
+    ext = out.suffix.lower()
+    if ext not in (".gif", ".mp4"):
+        raise UsageError(f"turntable output must end in .gif or .mp4, got {args.output}")
+    if args.frames < 1 or args.frames > 3600:
+        raise UsageError(f"--frames must be 1 to 3600, got {args.frames}")
+    if not 0 < args.fps <= 120:
+        raise UsageError(f"--fps must be in (0, 120], got {args.fps}")
+    _check_writable([out], args.force)
+    writer = _mp4_writer() if ext == ".mp4" else None
+    scene = _load(args.input)
+    width, height = args.size or (480, 360)
+    images = turntable_frames(scene, args.frames, width, height, Progress(args.frames, "rendering", args.quiet))
+    if ext == ".gif":
+        from PIL import Image
+        frames = [Image.fromarray(img[..., :3]) for img in images]
+        _write_atomically(out, lambda tmp: frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
+                                                          duration=int(round(1000 / args.fps)), loop=0))
+    else:
+        _write_atomically(out, lambda tmp: writer(tmp, images, args.fps))
+    if not args.quiet:
+        print(f"wrote {out} ({args.frames} frames, {width}x{height})")
+    return 0
+
+
+def _mp4_writer():
+    try:
+        import imageio.v3 as iio
+        import imageio_ffmpeg  # noqa: F401 - the encoder imageio uses
+    except ImportError:
+        raise UsageError("MP4 output needs imageio and imageio-ffmpeg: pip install 'softgl[video]' "
+                         "(or write a .gif)") from None
+
+    def write(path, images, fps):
+        import numpy as np
+        frames = np.stack([img[..., :3] for img in images])
+        h, w = frames.shape[1:3]
+        frames = frames[:, :h - h % 2, :w - w % 2]        # H.264 wants even sizes
+        iio.imwrite(path, frames, extension=".mp4", fps=fps, codec="libx264", macro_block_size=1)
+    return write
+
+
+def describe(scene):
+    """Lines describing a scene: counts, bounds, materials, lights and camera."""
+    import numpy as np
+    inst = scene.instances()
+    verts = sum(len(n.mesh.positions) for n, _, _ in inst)
+    lines = [f"{scene.name or 'scene'}: {len(inst)} meshes, {verts} vertices, {scene.triangle_count()} triangles"]
+    box = scene.bounds()
+    if box is not None:
+        size = box[1] - box[0]
+        lines.append(f"bounds: min {np.round(box[0], 4).tolist()} max {np.round(box[1], 4).tolist()} "
+                     f"size {np.round(size, 4).tolist()}")
+    mats = {}
+    for n, _, _ in inst:
+        mats.setdefault(id(n.mesh.material), n.mesh.material)
+    lines.append(f"materials: {len(mats)}")
+    for m in mats.values():
+        maps = [slot for slot in ("diffuse_texture", "alpha_texture", "specular_texture", "normal_texture",
+                                  "bump_texture", "emission_texture") if getattr(m, slot) is not None]
+        lines.append(f"  {m.name or '(unnamed)'}: diffuse {np.round(m.diffuse[:3], 3).tolist()} specular "
+                     f"{np.round(m.specular[:3], 3).tolist()} shininess {m.shininess:g} alpha {m.alpha:g} "
+                     f"{m.alpha_mode}" + (f" maps: {', '.join(maps)}" if maps else ""))
+    lines.append(f"meshes:")
+    for n, _, oid in inst:
+        m = n.mesh
+        attrs = [a for a in ("texcoords", "colors", "tangents") if getattr(m, a) is not None]
+        lines.append(f"  [{oid}] {n.name or m.name or '(unnamed)'}: {len(m.positions)} vertices, "
+                     f"{len(m.indices)} triangles" + (f", {', '.join(attrs)}" if attrs else ""))
+    lines.append(f"lights: {len(scene.lights) or 'none (default lights when rendered)'}")
+    for light in scene.lights:
+        lines.append(f"  {type(light).__name__} {light.name or ''}".rstrip())
+    cam = scene.camera
+    lines.append(f"camera: {type(cam).__name__ + ' at ' + str(np.round(cam.position, 4).tolist()) if cam else 'none (framed when rendered)'}")
+    return lines
+
+
+def _info(args):
+    print("\n".join(describe(_load(args.input))))
+    return 0
 
 
 def _demo(args):
@@ -20,14 +235,43 @@ def _bench(args):
     return bench_main(args)
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(prog="softgl", description="softgl: OpenGL 1.x on the CPU, no GPU needed.")
-    sub = p.add_subparsers(dest="command", required=True)
-    d = sub.add_parser("demo", help="render the course gallery (PNG files and index.html)")
+def parser():
+    p = argparse.ArgumentParser(prog="softgl", description="softgl: OpenGL 1.x and a scene renderer on the CPU, "
+                                                           "no GPU needed.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    r = sub.add_parser("render", help="render a model (OBJ, glTF/GLB, PLY, STL) or a scene file (TOML, JSON)",
+                       description="Render a model or scene file to an image. A model alone is framed "
+                                   "automatically and lit by default lights.")
+    r.add_argument("input", metavar="SCENE_OR_MODEL")
+    r.add_argument("-o", "--output", required=True, help="output image (.png); other outputs go beside it as "
+                                                         "<stem>.<output>.png and .npy")
+    r.add_argument("--size", type=_size, default=None, help="WIDTHxHEIGHT (default: the scene file's, else 1280x960)")
+    r.add_argument("--outputs", type=_outputs, default=None,
+                   help="comma-separated: color,depth,normals,ids (default: color)")
+    r.add_argument("--force", action="store_true", help="overwrite existing output files")
+    r.add_argument("--quiet", action="store_true", help="print nothing on success")
+    r.set_defaults(run=_render)
+    t = sub.add_parser("turntable", help="spin a model or scene into an animated GIF or MP4",
+                       description="Render frames from a camera circling the vertical axis through the scene's centre.")
+    t.add_argument("input", metavar="MODEL")
+    t.add_argument("-o", "--output", required=True, help="spin.gif or spin.mp4 (MP4 needs softgl[video])")
+    t.add_argument("--frames", type=int, default=36, help="frames in one turn (default 36)")
+    t.add_argument("--fps", type=float, default=24.0, help="frames per second (default 24)")
+    t.add_argument("--size", type=_size, default=None, help="WIDTHxHEIGHT (default 480x360)")
+    t.add_argument("--force", action="store_true", help="overwrite an existing output file")
+    t.add_argument("--quiet", action="store_true", help="no progress bar")
+    t.set_defaults(run=_turntable)
+    i = sub.add_parser("info", help="describe a model or scene: counts, bounds, materials, lights",
+                       description="Print a model's or scene's meshes, bounds, materials, lights and camera.")
+    i.add_argument("input", metavar="MODEL")
+    i.set_defaults(run=_info)
+    d = sub.add_parser("demo", help="render the course gallery (PNG files and index.html)",
+                       description="Render every figure of the course gallery into a folder with an index.html.")
     d.add_argument("--out", default="softgl-gallery", help="output folder (default: ./softgl-gallery)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
-    b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe")
+    b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",
+                       description="Time each benchmark scene on softgl and Mesa llvmpipe in fresh processes.")
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")
     b.add_argument("--json", default=None, help="also write the results as JSON to this file")
     b.add_argument("--no-mesa", action="store_true", help="skip the Mesa reference")
@@ -39,12 +283,23 @@ def main(argv=None):
     b.add_argument("--threads", type=int, default=None, help="threads for softgl and llvmpipe (default: all cores)")
     b.add_argument("--quiet", action="store_true", help="no progress lines")
     b.set_defaults(run=_bench)
-    args = p.parse_args(argv)
+    return p
+
+
+def main(argv=None):
+    args = parser().parse_args(argv)
+    from .io import LoadWarning
+    warnings.simplefilter("default", LoadWarning)
+    warnings.showwarning = lambda message, category, *rest: print(f"softgl {args.command}: warning: {message}",
+                                                                  file=sys.stderr)
     try:
         return args.run(args)
     except (OSError, ValueError) as e:
         print(f"softgl {args.command}: error: {e}", file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print(f"softgl {args.command}: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

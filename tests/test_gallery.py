@@ -9,7 +9,8 @@ from softgl.gallery import figures, render_figure, write_gallery
 @pytest.mark.parametrize("fig", figures(), ids=lambda f: f.name)
 def test_figure_renders(fig):
     img = render_figure(fig)
-    assert gl.glGetError() == gl.GL_NO_ERROR
+    if fig.draw is not None:                 # a GL program; the others use the scene API
+        assert gl.glGetError() == gl.GL_NO_ERROR
     assert img.shape == (fig.height, fig.width, 4)
     # a figure shows something: several colours, not a cleared screen (the nearest-filtered
     # wrap-mode figure has six)

@@ -2,7 +2,8 @@
 
 ``softgl demo`` writes every figure as a PNG and an ``index.html`` that shows them
 with their captions. A figure is a :class:`Figure` whose ``draw(gl)`` uses only the
-facade, so the same code runs on PyOpenGL.
+facade, so the same code runs on PyOpenGL, or, for the model-file section, whose
+``render(width, height)`` draws through the scene API.
 """
 import html
 from dataclasses import dataclass
@@ -17,19 +18,22 @@ class Figure:
     name: str
     section: str
     caption: str
-    draw: Callable
+    draw: Callable = None
     width: int = 480
     height: int = 240
+    render: Callable = None          # (width, height) -> (H, W, 4) uint8, instead of draw
 
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import lighting, texturing
-    return list(lighting.FIGURES) + list(texturing.FIGURES)
+    from . import lighting, models, texturing
+    return list(lighting.FIGURES) + list(texturing.FIGURES) + list(models.FIGURES)
 
 
 def render_figure(fig):
     """Draw one figure in a fresh context; returns its (H, W, 4) uint8 image, top row first."""
+    if fig.render is not None:
+        return fig.render(fig.width, fig.height)
     from .. import gl
     gl.create_context(fig.width, fig.height)
     gl.glViewport(0, 0, fig.width, fig.height)
