@@ -34,7 +34,7 @@ def _float_array(value, name, width, n=None):
     if not np.all(np.isfinite(a)):
         bad = int(np.flatnonzero(~np.all(np.isfinite(a), axis=1))[0])
         raise ValueError(f"mesh {name} row {bad} is not finite: {a[bad].tolist()}")
-    return a
+    return np.ascontiguousarray(a)          # the kernels are compiled for C-ordered arrays
 
 
 def face_normals(positions, indices):
@@ -83,7 +83,7 @@ class Mesh:
         if idx.size and (idx.min() < 0 or idx.max() >= n):
             bad = int(np.flatnonzero((idx < 0).any(1) | (idx >= n).any(1))[0])
             raise ValueError(f"mesh triangle {bad} has index {idx[bad].tolist()} outside 0..{n - 1}")
-        self.indices = idx.astype(np.int32)
+        self.indices = np.ascontiguousarray(idx, dtype=np.int32)
         self.normals = (vertex_normals(self.positions, self.indices) if normals is None
                         else _unit_rows(_float_array(normals, "normals", 3, n)))
         self.texcoords = None if texcoords is None else _float_array(texcoords, "texcoords", 2, n)

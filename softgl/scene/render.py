@@ -189,28 +189,35 @@ def _id_units(mesh, material):
 
 def triangle_buffer(frame):
     """``(H, W) int64``: per pixel, 1 + the frame-wide index of the triangle it shows, 0 for
-    none (top row first). Triangles are numbered through the meshes in ``frame.instances``."""
+    none (top row first). Triangles are numbered through the meshes in ``frame.instances``.
+
+    Each mesh is drawn flat and unlit with its own vertices; every triangle's provoking
+    vertex is an extra vertex (a copy of its last corner) whose colour is the triangle's
+    number in 24 bits, so the id needs no per-corner copies of the mesh.
+    """
     fb = Framebuffer(frame.width, frame.height)
     fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
     first = 1
     no_lights = Lighting()
     for mesh, world, _ in frame.instances:
-        f = len(mesh.indices)
+        f, n = len(mesh.indices), len(mesh.positions)
         if f == 0:
             continue
         material = mesh.material
-        corners = mesh.indices.ravel()
         key = np.arange(first, first + f, dtype=np.int64)
-        rgb = np.stack([key & 255, (key >> 8) & 255, (key >> 16) & 255], 1) / 255.0
+        colors = np.zeros((n + f, 4))
+        colors[n:, 0], colors[n:, 1], colors[n:, 2] = key & 255, (key >> 8) & 255, (key >> 16) & 255
+        colors[n:, :3] /= 255.0
         alpha = _base_colors(mesh, material)[:, 3]
-        colors = np.ones((3 * f, 4))
-        colors[:, :3] = np.repeat(rgb, 3, axis=0)
-        colors[:, 3] = alpha[corners] if len(alpha) > 1 else alpha[0]
+        colors[n:, 3] = alpha[mesh.indices[:, 2]] if len(alpha) > 1 else alpha[0]
+        carriers = mesh.indices[:, 2]
         units, coords = _id_units(mesh, material)
-        coords = [None if c is None else c[corners] for c in coords]
-        call = DrawCall(mode=TRIANGLES, positions=mesh.positions[corners], normals=np.zeros((1, 3)),
-                        colors=colors, material_index=np.zeros(3 * f, np.int32), texcoords=coords)
+        coords = [None if c is None else np.concatenate([c, c[carriers]]) for c in coords]
+        prims = (mesh.indices, np.arange(n, n + f, dtype=np.int32), np.full(f, 7, np.uint8))
+        call = DrawCall(mode=TRIANGLES, positions=np.concatenate([mesh.positions, mesh.positions[carriers]]),
+                        normals=np.zeros((1, 3)), colors=colors, material_index=np.zeros(n + f, np.int32),
+                        texcoords=coords, assembled=prims)
         draw(fb, call, frame.geometry(world, material), no_lights, frame.raster(material, id_pass=True), units)
         first += f
-    c = fb.image().astype(np.int64)
-    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16)
+    rgba = np.ascontiguousarray(fb.color[::-1]).view("<u4")[..., 0]      # R in the low byte
+    return (rgba & 0xFFFFFF).astype(np.int64)

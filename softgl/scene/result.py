@@ -5,6 +5,8 @@ import os
 
 import numpy as np
 
+from . import _kernels
+
 OUTPUTS = ("color", "depth", "normals", "ids")
 
 
@@ -59,21 +61,8 @@ class RenderResult:
         normals = np.zeros((H, W, 3), np.float32)
         ids = np.zeros((H, W), np.int32)
         prims = np.full((H, W), -1, np.int32)
-        ys, xs = np.nonzero(key)
-        tri = key[ys, xs] - 1
-        # pixel centres in NDC (row 0 is the top row)
-        px = (xs + 0.5) * (2.0 / W) - 1.0
-        py = 1.0 - (ys + 0.5) * (2.0 / H)
-        first = 0
-        for mesh, world, oid in frame.instances:
-            f = len(mesh.indices)
-            sel = np.flatnonzero((tri >= first) & (tri < first + f))
-            if len(sel):
-                local = tri[sel] - first
-                d, n = _visible_points(mesh, world, frame, local, px[sel], py[sel])
-                y, x = ys[sel], xs[sel]
-                depth[y, x], normals[y, x], ids[y, x], prims[y, x] = d, n, oid, local
-            first += f
+        if frame.instances:
+            _kernels.visible_points(key, W, H, *_frame_arrays(frame), depth, normals, ids, prims)
         self._visible = depth, normals, ids, prims
         return self._visible
 
@@ -157,29 +146,21 @@ class RenderResult:
         return f"RenderResult({self.width}x{self.height})"
 
 
-def _visible_points(mesh, world, frame, local, px, py):
-    """Linear depth and world normal where pixel centres ``(px, py)`` (NDC) see triangles
-    ``local`` of ``mesh``.
-
-    The point is ``P = sum_i b_i V_i`` over the triangle's clip-space corners with
-    ``P.x = px P.w`` and ``P.y = py P.w``; with ``sum b_i = 1`` that fixes the barycentrics
-    ``b`` (perspective-correct, and valid for corners behind the eye).
-    """
-    eye_from_object = frame.eye_from_world @ world
-    p = np.concatenate([mesh.positions, np.ones((len(mesh.positions), 1))], 1)
-    p_eye = p @ eye_from_object.T
-    p_clip = p_eye @ frame.clip_from_eye.T
-    corners = mesh.indices[local]                               # (P, 3)
-    c = p_clip[corners]                                         # (P, 3, 4)
-    a = c[..., 0] - px[:, None] * c[..., 3]
-    e = c[..., 1] - py[:, None] * c[..., 3]
-    b = np.cross(a, e)
-    total = b.sum(1, keepdims=True)
-    b = np.divide(b, total, out=np.full_like(b, 1.0 / 3), where=np.abs(total) > 1e-300)
-    depth = -(b * p_eye[corners][..., 2]).sum(1)
-    normal_matrix = np.linalg.inv(world[:3, :3]).T
-    n_world = mesh.normals @ normal_matrix.T
-    n = (b[..., None] * n_world[corners]).sum(1)
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
-    return depth.astype(np.float32), n.astype(np.float32)
+def _frame_arrays(frame):
+    """The frame's meshes end to end, numbered as :func:`triangle_buffer` numbers their triangles:
+    clip-space positions, eye-space z and world normals per vertex; corners, object id and
+    index within the mesh per triangle."""
+    p_clip, z_eye, n_world, tris, tri_object, tri_local = [], [], [], [], [], []
+    first = 0
+    for mesh, world, oid in frame.instances:
+        p = np.concatenate([mesh.positions, np.ones((len(mesh.positions), 1))], 1)
+        p_eye = p @ (frame.eye_from_world @ world).T
+        p_clip.append(p_eye @ frame.clip_from_eye.T)
+        z_eye.append(p_eye[:, 2])
+        n_world.append(mesh.normals @ np.linalg.inv(world[:3, :3]))     # the inverse transpose, applied to rows
+        tris.append(mesh.indices + first)
+        tri_object.append(np.full(len(mesh.indices), oid, np.int32))
+        tri_local.append(np.arange(len(mesh.indices), dtype=np.int32))
+        first += len(mesh.positions)
+    return (np.concatenate(p_clip), np.concatenate(z_eye), np.concatenate(n_world),
+            np.concatenate(tris).astype(np.int64), np.concatenate(tri_object), np.concatenate(tri_local))

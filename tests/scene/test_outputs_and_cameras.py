@@ -135,3 +135,37 @@ def test_a_scene_without_camera_or_lights_is_framed_and_lit():
 def test_bad_input_is_rejected_with_a_message_naming_it(make, message):
     with pytest.raises(ValueError, match=message):
         make()
+
+
+def test_more_lights_than_gl_has():
+    """Twelve lights (GL has 8) each add their term: twelve dim lights equal one bright one."""
+    from softgl.scene import DirectionalLight
+    def scene(lights):
+        s = Scene(ambient=(0, 0, 0, 1))
+        s.add(Mesh.sphere(1.0, 32, 16, material=Material(diffuse=(1, 1, 1))))
+        s.add(PerspectiveCamera(fov=40).look_at((0, 0, 4)))
+        for light in lights:
+            s.add(light)
+        return s
+    many = softgl.render(scene([DirectionalLight((-1, -1, -1), diffuse=(0.06, 0.05, 0.04), specular=(0, 0, 0))
+                                for _ in range(12)]), W, H).color.astype(int)
+    one = softgl.render(scene([DirectionalLight((-1, -1, -1), diffuse=(0.72, 0.6, 0.48), specular=(0, 0, 0))]),
+                        W, H).color.astype(int)
+    assert one[..., :3].max() > 150 and np.abs(many - one).max() <= 1
+
+
+def test_texture_from_an_image_file(tmp_path):
+    from PIL import Image
+    img = np.zeros((4, 8, 3), np.uint8)
+    img[0, 0] = [255, 0, 0]                      # the file's top-left texel
+    Image.fromarray(img).save(tmp_path / "t.png")
+    tex = softgl.Texture(tmp_path / "t.png", min_filter="nearest", mag_filter="nearest")
+    assert tex.size == (8, 4) and tex.source.endswith("t.png")
+    scene = Scene()
+    quad = Mesh([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], [[0, 1, 2], [0, 2, 3]],
+                texcoords=[[0, 0], [1, 0], [1, 1], [0, 1]], material=Material(lit=False, diffuse=(1, 1, 1),
+                                                                           diffuse_texture=tex))
+    scene.add(quad)
+    scene.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 1)))
+    r = softgl.render(scene, 16, 8)
+    assert tuple(r.color[0, 0, :3]) == (255, 0, 0) and not r.color[-1, -1, :3].any()    # (0, 1) is the top left

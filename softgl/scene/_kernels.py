@@ -1,0 +1,46 @@
+"""Compiled kernels of the scene API (private; :mod:`softgl.scene.result` is the front)."""
+import numpy as np
+from numba import njit, prange
+
+
+@njit(cache=True, parallel=True)
+def visible_points(key, width, height, p_clip, z_eye, n_world, tris, tri_object, tri_local,
+                   depth, normals, ids, prims):
+    """Per pixel with ``key > 0``: the point of triangle ``key - 1`` that the pixel centre sees.
+
+    The point is ``P = sum_i b_i V_i`` over the triangle's clip-space corners with
+    ``P.x = x_ndc P.w``, ``P.y = y_ndc P.w`` and ``sum b_i = 1``: ``b`` is the cross product
+    of the rows ``x_i - x_ndc w_i`` and ``y_i - y_ndc w_i``, normalised (perspective-correct,
+    and valid for corners behind the eye). Writes ``-z_eye`` (linear depth), the unit
+    interpolated world normal, the object id and the triangle's index within its mesh.
+    """
+    for y in prange(height):
+        py = 1.0 - (y + 0.5) * (2.0 / height)        # row 0 is the top row
+        for x in range(width):
+            k = key[y, x]
+            if k == 0:
+                continue
+            t = k - 1
+            px = (x + 0.5) * (2.0 / width) - 1.0
+            i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+            a0 = p_clip[i0, 0] - px * p_clip[i0, 3]
+            a1 = p_clip[i1, 0] - px * p_clip[i1, 3]
+            a2 = p_clip[i2, 0] - px * p_clip[i2, 3]
+            e0 = p_clip[i0, 1] - py * p_clip[i0, 3]
+            e1 = p_clip[i1, 1] - py * p_clip[i1, 3]
+            e2 = p_clip[i2, 1] - py * p_clip[i2, 3]
+            b0, b1, b2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
+            total = b0 + b1 + b2
+            if total != 0.0:
+                b0, b1, b2 = b0 / total, b1 / total, b2 / total
+            else:
+                b0 = b1 = b2 = 1.0 / 3.0
+            depth[y, x] = -(b0 * z_eye[i0] + b1 * z_eye[i1] + b2 * z_eye[i2])
+            nx = b0 * n_world[i0, 0] + b1 * n_world[i1, 0] + b2 * n_world[i2, 0]
+            ny = b0 * n_world[i0, 1] + b1 * n_world[i1, 1] + b2 * n_world[i2, 1]
+            nz = b0 * n_world[i0, 2] + b1 * n_world[i1, 2] + b2 * n_world[i2, 2]
+            length = np.sqrt(nx * nx + ny * ny + nz * nz)
+            if length > 0.0:
+                normals[y, x, 0], normals[y, x, 1], normals[y, x, 2] = nx / length, ny / length, nz / length
+            ids[y, x] = tri_object[t]
+            prims[y, x] = tri_local[t]
