@@ -16,7 +16,7 @@ the place; a missing texture is a :class:`LoadWarning` and the material keeps it
 """
 import os
 
-from .errors import LoadError, LoadWarning
+from .common import LoadError, LoadWarning
 
 READERS = {".obj": "obj", ".gltf": "gltf", ".glb": "gltf", ".ply": "ply", ".stl": "stl",
            ".toml": "scenefile", ".json": "scenefile"}

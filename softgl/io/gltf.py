@@ -26,7 +26,7 @@ import os
 
 import numpy as np
 
-from .errors import LoadError, warn
+from .common import LoadError, warn
 
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
@@ -137,7 +137,7 @@ class _Reader:
 
     def texture(self, info, place, **extra):
         """A :class:`softgl.scene.Texture` for a textureInfo, or None (warned) if its image is missing."""
-        from .errors import load_texture
+        from .common import load_texture
         if info is None:
             return None
         index = info.index

@@ -32,7 +32,7 @@ import os
 
 import numpy as np
 
-from .errors import LoadError, load_texture, warn
+from .common import LoadError, load_texture, warn
 
 SKIPPED = {"l", "p", "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
            "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp", "lod", "usemap", "maplib",
@@ -110,9 +110,10 @@ def load_obj(path):
             vals = _floats(path, lineno, args, 3, 7, "v")
             if len(vals) == 5:
                 raise LoadError(path, "'v' needs 3, 4 (with w), 6 or 7 (with a colour) numbers, got 5", lineno)
-            w = vals[3] if len(vals) in (4, 7) and len(vals) != 6 else 1.0
-            xyz = np.array(vals[:3]) / (w if w not in (0.0,) else 1.0)
-            v.append(xyz)
+            w = vals[3] if len(vals) in (4, 7) else 1.0          # v x y z [w] [r g b]
+            if w == 0.0:
+                raise LoadError(path, "'v' has w = 0 (a point at infinity)", lineno)
+            v.append(np.array(vals[:3]) / w)
             vc.append(vals[3:6] if len(vals) == 6 else vals[4:7] if len(vals) == 7 else None)
         elif key == "vt":
             vals = _floats(path, lineno, args, 1, 3, "vt")

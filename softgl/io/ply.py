@@ -9,7 +9,7 @@ import os
 
 import numpy as np
 
-from .errors import LoadError
+from .common import LoadError, one_mesh_scene
 
 UV_NAMES = (("u", "v"), ("s", "t"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
 
@@ -17,7 +17,6 @@ UV_NAMES = (("u", "v"), ("s", "t"), ("texture_u", "texture_v"), ("texture_s", "t
 def load_ply(path):
     """Read a PLY file into a :class:`softgl.scene.Scene` with one mesh."""
     import plyfile
-    from ..scene import Mesh, Scene
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise LoadError(path, "no such file")
@@ -61,11 +60,4 @@ def load_ply(path):
             rows.append(np.stack([np.full(len(poly) - 2, poly[0]), poly[1:-1], poly[2:]], 1))
         if rows:
             tris = np.concatenate(rows)
-    try:
-        mesh = Mesh(pos, tris, normals=normals, texcoords=uv, colors=colors,
-                    name=os.path.splitext(os.path.basename(path))[0])
-    except ValueError as e:
-        raise LoadError(path, str(e)) from None
-    scene = Scene(name=os.path.basename(path))
-    scene.add(mesh)
-    return scene
+    return one_mesh_scene(path, pos, indices=tris, normals=normals, texcoords=uv, colors=colors)

@@ -40,7 +40,7 @@ import os
 
 import numpy as np
 
-from .errors import LoadError
+from .common import LoadError
 
 NUMBER = {"type": "number"}
 VEC3 = {"type": "array", "items": NUMBER, "minItems": 3, "maxItems": 3}
@@ -239,7 +239,7 @@ def load_scene_file(path):
 
 
 def _material_params(path, base, spec, place):
-    from .errors import load_texture
+    from .common import load_texture
     params = {}
     for key, value in spec.items():
         if key.endswith("_texture"):

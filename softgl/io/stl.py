@@ -10,7 +10,7 @@ import struct
 
 import numpy as np
 
-from .errors import LoadError
+from .common import LoadError, one_mesh_scene
 
 
 def _encoding(path):
@@ -32,7 +32,6 @@ def _encoding(path):
 def load_stl(path):
     """Read an STL file into a :class:`softgl.scene.Scene` with one mesh."""
     from stl import mesh as stl_mesh, Mode
-    from ..scene import Mesh, Scene
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise LoadError(path, "no such file")
@@ -50,14 +49,7 @@ def load_stl(path):
     length = np.linalg.norm(n, axis=1, keepdims=True)
     given = np.asarray(data.normals, np.float64)
     n = np.where(length > 0, n / np.maximum(length, 1e-300), given)
-    try:
-        mesh = Mesh(tris.reshape(-1, 3), normals=np.repeat(n, 3, axis=0),
-                    name=os.path.splitext(os.path.basename(path))[0])
-    except ValueError as e:
-        raise LoadError(path, str(e)) from None
-    scene = Scene(name=os.path.basename(path))
-    scene.add(mesh)
-    return scene
+    return one_mesh_scene(path, tris.reshape(-1, 3), normals=np.repeat(n, 3, axis=0))
 
 
 def _ascii_complete(path, facets):

@@ -4,6 +4,7 @@ import numpy as np
 from .camera import Camera, PerspectiveCamera
 from .light import AmbientLight, Light
 from .mesh import Mesh
+from ._checks import rgba as _rgba
 from .transform import as_matrix
 
 FOG_MODES = ("linear", "exp", "exp2")
@@ -211,11 +212,3 @@ class Scene:
         return (f"Scene({len(self.instances())} meshes, {self.triangle_count()} triangles, {len(self.lights)} lights, "
                 f"camera={type(self.camera).__name__ if self.camera else None})")
 
-
-def _rgba(value, name):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape == (3,):
-        a = np.append(a, 1.0)
-    if a.shape != (4,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 or 4 finite numbers (RGB or RGBA), got {value!r}")
-    return a

@@ -20,26 +20,13 @@ import math
 import numpy as np
 
 from ..core.lighting import pack_light
+from ._checks import rgba as _rgba, vec as _vec3
 
 FRAMES = ("world", "camera")
 
 
-def _rgba(value, name):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape == (3,):
-        a = np.append(a, 1.0)
-    if a.shape != (4,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 or 4 finite numbers (RGB or RGBA), got {value!r}")
-    return a
 
 
-def _vec3(value, name, nonzero=False):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {value!r}")
-    if nonzero and not np.any(a):
-        raise ValueError(f"{name} must not be the zero vector")
-    return a
 
 
 class Light:

@@ -40,6 +40,7 @@ import math
 
 import numpy as np
 
+from ._checks import rgba as _rgba
 from .texture import Texture
 
 ALPHA_MODES = ("opaque", "mask", "blend")
@@ -48,14 +49,6 @@ TEXTURE_SLOTS = ("diffuse_texture", "alpha_texture", "specular_texture", "emissi
                  "normal_texture", "bump_texture", "metallic_roughness_texture", "occlusion_texture")
 MAX_SHININESS = 128.0
 
-
-def _rgba(value, name):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape == (3,):
-        a = np.append(a, 1.0)
-    if a.shape != (4,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"material {name} must be 3 or 4 finite numbers (RGB or RGBA), got {value!r}")
-    return a
 
 
 def _number(value, name):
@@ -121,7 +114,7 @@ class Material:
     @staticmethod
     def _checked(key, value):
         if key in ("ambient", "diffuse", "specular", "emission"):
-            return _rgba(value, key)
+            return _rgba(value, f"material {key}")
         if key == "shininess":
             v = _number(value, key)
             if not 0.0 <= v <= MAX_SHININESS:

@@ -8,6 +8,7 @@ import os
 import numpy as np
 
 from ..core import texture as ct
+from ._checks import rgba as _rgba, vec as _vec
 
 WRAP_MODES = {"repeat": ct.WRAP_REPEAT, "mirrored_repeat": ct.WRAP_MIRRORED_REPEAT,
               "clamp_to_edge": ct.WRAP_CLAMP_TO_EDGE, "clamp_to_border": ct.WRAP_CLAMP_TO_BORDER,
@@ -93,12 +94,12 @@ class Texture:
         _choice(mag_filter, {k: FILTERS[k] for k in MAG_FILTERS}, "mag_filter")
         _choice(env, ENV_MODES, "env")
         self.min_filter, self.mag_filter, self.env = min_filter, mag_filter, env
-        self.env_color = _rgba4(env_color, "env_color")
-        self.border_color = _rgba4(border_color, "border_color")
+        self.env_color = _rgba(env_color, "env_color")
+        self.border_color = _rgba(border_color, "border_color")
         self.anisotropy = float(anisotropy)
         if not self.anisotropy >= 1.0:
             raise ValueError(f"anisotropy must be >= 1, got {anisotropy!r}")
-        self.offset, self.scale = _pair(offset, "offset"), _pair(scale, "scale")
+        self.offset, self.scale = _vec(offset, "offset", 2), _vec(scale, "scale", 2)
         self.name = name if name is not None else (os.path.basename(self.source) if self.source else None)
         self._core = {}
 
@@ -163,19 +164,3 @@ def _as_rgba(img):
     else:
         out[..., :c] = img
     return out
-
-
-def _rgba4(value, name):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape == (3,):
-        a = np.append(a, 1.0)
-    if a.shape != (4,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 or 4 finite numbers, got {value!r}")
-    return a
-
-
-def _pair(value, name):
-    a = np.asarray(value, np.float64).ravel()
-    if a.shape != (2,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 2 finite numbers, got {value!r}")
-    return a

@@ -5,12 +5,8 @@ Each returns a new ``(4, 4) float64`` matrix; compose them right to left:
 """
 import numpy as np
 
+from ._checks import vec as _vec3
 
-def _vec3(v, name):
-    a = np.asarray(v, np.float64)
-    if a.shape != (3,) or not np.all(np.isfinite(a)):
-        raise ValueError(f"{name} must be 3 finite numbers, got {v!r}")
-    return a
 
 
 def translate(x, y=None, z=None):

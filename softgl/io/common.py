@@ -1,4 +1,5 @@
-"""The errors and warnings the loaders raise: each names the file and the place in it."""
+"""What the readers share: their errors and warnings (each names the file and the place in
+it), texture loading with a fallback, and the one-mesh scene of PLY and STL."""
 import os
 import warnings
 
@@ -36,3 +37,16 @@ def load_texture(path, source, place, **sampler):
 
 def _reason(e):
     return "no such file" if isinstance(e, FileNotFoundError) else str(e).split(": ", 1)[-1]
+
+
+def one_mesh_scene(path, positions, **arrays):
+    """A :class:`softgl.scene.Scene` holding one mesh named after the file; a mesh the
+    arrays cannot make is a LoadError naming the file."""
+    from ..scene import Mesh, Scene
+    try:
+        mesh = Mesh(positions, name=os.path.splitext(os.path.basename(path))[0], **arrays)
+    except ValueError as e:
+        raise LoadError(path, str(e)) from None
+    scene = Scene(name=os.path.basename(path))
+    scene.add(mesh)
+    return scene
