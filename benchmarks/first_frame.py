@@ -1,8 +1,8 @@
 """Time from a fresh process to its first frame: ``python benchmarks/first_frame.py [--cold]``.
 
 Each case runs in a new Python process: import softgl, make a context, draw a textured
-quad (then textured lines), read the image. ``--cold`` first deletes the Numba cache under
-the installed package, so the kernels compile as on the first run after installing.
+quad (then textured lines), read the image. ``--cold`` first deletes the Numba cache
+(:func:`softgl.kernel_cache_dir`), so the kernels compile as on the first run after installing.
 """
 import argparse
 import pathlib
@@ -35,7 +35,8 @@ def main():
     args = p.parse_args()
     if args.cold:
         import softgl
-        root = pathlib.Path(softgl.__file__).parent
+        import numba
+        root = pathlib.Path(numba.config.CACHE_DIR or pathlib.Path(softgl.__file__).parent)
         for f in list(root.rglob("*.nbi")) + list(root.rglob("*.nbc")):
             f.unlink()
     subprocess.run([sys.executable, "-c", CASE], check=True)

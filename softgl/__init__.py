@@ -20,7 +20,27 @@ def __getattr__(name):
         from .io import load
         return load
     raise AttributeError(f"module 'softgl' has no attribute {name!r}")
+import os as _os
+import sys as _sys
+
 __version__ = "0.1.0"
+
+
+def kernel_cache_dir():
+    """Where softgl's compiled Numba kernels are cached: ``$SOFTGL_CACHE_DIR``, else
+    ``$XDG_CACHE_HOME/softgl`` (default ``~/.cache/softgl``), per Python version.
+
+    Not inside the installed package: a package folder may be read-only, and cache files
+    left there by pip's uninstall would shadow a later (editable) install of softgl.
+    ``NUMBA_CACHE_DIR``, when set, wins, as does any setting made before Numba was imported.
+    """
+    base = _os.environ.get("SOFTGL_CACHE_DIR") or _os.path.join(
+        _os.environ.get("XDG_CACHE_HOME") or _os.path.join(_os.path.expanduser("~"), ".cache"), "softgl")
+    return _os.path.join(base, f"numba-py{_sys.version_info[0]}{_sys.version_info[1]}")
+
+
+if "numba" not in _sys.modules:
+    _os.environ.setdefault("NUMBA_CACHE_DIR", kernel_cache_dir())
 
 
 def set_num_threads(n):

@@ -6,7 +6,6 @@ or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gal
 code 2; an existing output file is kept unless ``--force`` is given.
 """
 import argparse
-import math
 import os
 import sys
 import warnings
@@ -200,7 +199,7 @@ def describe(scene):
         lines.append(f"  {m.name or '(unnamed)'}: diffuse {np.round(m.diffuse[:3], 3).tolist()} specular "
                      f"{np.round(m.specular[:3], 3).tolist()} shininess {m.shininess:g} alpha {m.alpha:g} "
                      f"{m.alpha_mode}" + (f" maps: {', '.join(maps)}" if maps else ""))
-    lines.append(f"meshes:")
+    lines.append("meshes:")
     for n, _, oid in inst:
         m = n.mesh
         attrs = [a for a in ("texcoords", "colors", "tangents") if getattr(m, a) is not None]

@@ -271,7 +271,7 @@ class _Builder:
         out = parent.add(Node(transform=local, name=node.name))
         world = parent_world @ local
         if node.mesh is not None:
-            for k, mesh in enumerate(self._mesh(node.mesh)):
+            for mesh in self._mesh(node.mesh):
                 out.add(Node(mesh, name=mesh.name))
         if node.camera is not None and scene.camera is None:
             scene.camera = self._camera(node.camera, world)

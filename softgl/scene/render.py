@@ -159,7 +159,6 @@ def _draw_item(fb, frame, item):
     mesh, world, _ = item
     if len(mesh.indices) == 0:
         return
-    m = frame.scene
     material = mesh.material
     units, coords = _texture_units(mesh, material)
     call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals,
@@ -167,7 +166,7 @@ def _draw_item(fb, frame, item):
                     material_index=np.zeros(len(mesh.positions), np.int32),
                     elements=mesh.indices.ravel(), texcoords=coords)
     lighting = Lighting(enabled=material.lit, lights=frame.lights, materials=material.gl_rows()[None],
-                        scene_ambient=tuple(frame.ambient), local_viewer=m.local_viewer,
+                        scene_ambient=tuple(frame.ambient), local_viewer=frame.scene.local_viewer,
                         two_sided=material.double_sided, separate_specular=_separate_specular(material),
                         color_material=CM_AMBIENT_AND_DIFFUSE if mesh.colors is not None else CM_OFF)
     draw(fb, call, frame.geometry(world, material), lighting, frame.raster(material), units)

@@ -1,7 +1,6 @@
 """Malformed, truncated and incomplete files: one-line errors naming the file and place,
 warnings with a fallback for missing textures."""
 import json
-import warnings
 
 import numpy as np
 import pytest
@@ -10,8 +9,8 @@ import softgl
 from softgl.io import LoadError, LoadWarning
 from softgl.scene import Mesh
 
-from .test_loaders import checker, gltf_scene_doc
-from .writers import Gltf, write_obj, write_ply_ascii, write_stl_binary
+from .test_loaders import gltf_scene_doc
+from .writers import write_obj, write_ply_ascii, write_stl_binary
 
 
 def error_of(path, named=None):

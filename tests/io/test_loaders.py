@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import softgl
-from softgl.scene import (DirectionalLight, Material, Mesh, Node, PerspectiveCamera, PointLight, Scene, SpotLight,
+from softgl.scene import (DirectionalLight, Material, Mesh, Node, PerspectiveCamera, Scene, SpotLight,
                           Texture, transform as T)
 from softgl.scene.light import spot_exponent_for_cone
 

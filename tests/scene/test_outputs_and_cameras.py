@@ -16,7 +16,7 @@ def test_depth_and_normals_of_a_tilted_plane_are_exact():
     scene = Scene()
     tilt = T.translate(0, 0, -4) @ T.rotate(35, (1, 0, 0)) @ T.rotate(-20, (0, 1, 0))
     scene.add(Mesh.plane(4.0, material=Material(double_sided=True)), tilt @ T.rotate(90, (1, 0, 0)))
-    cam = scene.add(PerspectiveCamera(fov=50, near=0.5, far=20))      # at the origin, looking down -z
+    scene.add(PerspectiveCamera(fov=50, near=0.5, far=20))            # at the origin, looking down -z
     r = softgl.render(scene, W, H)
     n_world = tilt[:3, :3] @ [0, 0, 1.0]
     p0 = tilt[:3, 3]

@@ -1,7 +1,6 @@
 """The scene API compiles to the same core as ``softgl.gl``: a scene and the GL program that
 sets up the same state give the same pixels, and that program agrees with Mesa llvmpipe."""
 import numpy as np
-import pytest
 
 import softgl
 from softgl.scene import (AmbientLight, DirectionalLight, Fog, Material, Mesh, PerspectiveCamera, PointLight,
