@@ -44,3 +44,34 @@ def visible_points(key, width, height, p_clip, z_eye, n_world, tris, tri_object,
                 normals[y, x, 0], normals[y, x, 1], normals[y, x, 2] = nx / length, ny / length, nz / length
             ids[y, x] = tri_object[t]
             prims[y, x] = tri_local[t]
+
+
+@njit(cache=True, parallel=True)
+def _barycentrics(xs, ys, tri, width, height, p_clip, tris, out):
+    for i in prange(len(xs)):
+        px = (xs[i] + 0.5) * (2.0 / width) - 1.0
+        py = 1.0 - (ys[i] + 0.5) * (2.0 / height)
+        t = tri[i]
+        i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
+        a0 = p_clip[i0, 0] - px * p_clip[i0, 3]
+        a1 = p_clip[i1, 0] - px * p_clip[i1, 3]
+        a2 = p_clip[i2, 0] - px * p_clip[i2, 3]
+        e0 = p_clip[i0, 1] - py * p_clip[i0, 3]
+        e1 = p_clip[i1, 1] - py * p_clip[i1, 3]
+        e2 = p_clip[i2, 1] - py * p_clip[i2, 3]
+        b0, b1, b2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
+        total = b0 + b1 + b2
+        if total != 0.0:
+            out[i, 0], out[i, 1], out[i, 2] = b0 / total, b1 / total, b2 / total
+        else:
+            out[i, 0] = out[i, 1] = out[i, 2] = 1.0 / 3.0
+
+
+def pixel_barycentrics(xs, ys, tri, width, height, p_clip, tris):
+    """``(P, 3)`` perspective-correct barycentrics of triangle ``tri[i]`` at the centre of pixel
+    ``(xs[i], ys[i])`` (row 0 the top), solved as in :func:`visible_points`."""
+    out = np.empty((len(xs), 3))
+    if len(xs):
+        _barycentrics(xs.astype(np.int64), ys.astype(np.int64), tri.astype(np.int64), width, height,
+                      p_clip, tris, out)
+    return out

@@ -117,6 +117,8 @@ class Scene:
         self.fog = fog
         self.local_viewer = bool(local_viewer)
         self.name = name
+        from .shadows import ShadowSettings
+        self.shadow_settings = ShadowSettings()
 
     def add(self, item, transform=None, **kwargs):
         """Add a :class:`Mesh` or :class:`Node` (under the root, with ``transform``), a light

@@ -13,6 +13,7 @@ parameter          default                meaning
 ``attenuation``    (1, 0, 0)              GL_CONSTANT/LINEAR/QUADRATIC_ATTENUATION
 ``spot_cutoff``    45 (spot lights)       GL_SPOT_CUTOFF in degrees, in [0, 90]
 ``spot_exponent``  0                      GL_SPOT_EXPONENT, in [0, 128]
+``shadows``        False                  cast shadows (shadow maps; see :mod:`.shadows`)
 =================  =====================  ===========================================
 """
 import math
@@ -33,7 +34,7 @@ class Light:
     """Colours and the frame shared by every light."""
 
     def __init__(self, color=None, diffuse=(1.0, 1.0, 1.0, 1.0), specular=None, ambient=(0.0, 0.0, 0.0, 1.0),
-                 frame="world", name=None):
+                 frame="world", name=None, shadows=False):
         if color is not None:
             diffuse = color
             specular = color if specular is None else specular
@@ -44,6 +45,9 @@ class Light:
             raise ValueError(f"frame must be one of {FRAMES}, got {frame!r}")
         self.frame = frame
         self.name = name
+        if not isinstance(shadows, (bool, np.bool_)):
+            raise ValueError(f"shadows must be true or false, got {shadows!r}")
+        self.shadows = bool(shadows)      # cast shadow maps (lights the scene per pixel)
 
     def packed(self, eye_from_world):
         """The light as a core row (:func:`softgl.core.lighting.pack_light`), in eye space."""
@@ -51,6 +55,10 @@ class Light:
 
     def _eye_from(self, eye_from_world):
         return np.eye(4) if self.frame == "camera" else np.asarray(eye_from_world, np.float64)
+
+    def _world_from(self, eye_from_world):
+        """``world_from_light_frame``: the camera's pose for camera-frame lights, else identity."""
+        return np.linalg.inv(eye_from_world) if self.frame == "camera" else np.eye(4)
 
 
 class DirectionalLight(Light):

@@ -22,7 +22,25 @@ parameter                  default               meaning
                                                  ``alpha_cutoff``) or "blend" (drawn after
                                                  opaque objects, back to front, blended)
 ``double_sided``           False                 both faces lit (two-sided lighting), none culled
-``shading``                "smooth"              "smooth" (Gouraud) or "flat"
+``shading``                "smooth"              "smooth" (Gouraud), "flat", or "phong": GL's
+                                                 equation per pixel (normals interpolated)
+``model``                  None                  None: GL's fixed-function lighting; or a
+                                                 per-pixel model of :mod:`softgl.core.brdf`:
+                                                 "lambert", "phong", "blinn_phong",
+                                                 "oren_nayar", "minnaert", "cook_torrance",
+                                                 "gltf_pbr", "wrap", "toon", "gooch"
+``sigma``                  0.3                   Oren-Nayar roughness (radians, [0, pi/2])
+``minnaert_k``             1                     Minnaert darkening k, [0, 4] (1 is Lambert)
+``distribution``           "ggx"                 Cook-Torrance D: "ggx" or "beckmann"; F0 is
+                                                 ``specular``, alpha is ``roughness``
+``wrap``                   0.5                   wrap lighting's reach past the terminator [0, 1]
+``scatter_color``          (0.8, 0.2, 0.1)       colour of light scattered past it
+``toon_bands``             3                     toon: steps of n . l (integer >= 1)
+``outline``                1                     toon: silhouette outline width in pixels (0 off)
+``outline_color``          (0, 0, 0)
+``gooch_warm``,            (0.4, 0.4, 0), (0, 0, 0.4), Gooch's k_yellow, k_blue, alpha, beta
+``gooch_cool``, ``gooch_alpha``, ``gooch_beta``  0.2, 0.6
+``normal_scale``           1                     tangent-space normal map xy scale (glTF's)
 ``lit``                    True                  False: the diffuse colour, unlit
 ``diffuse_texture``        None                  :class:`Texture` modulating the colour
 ``alpha_texture``          None                  :class:`Texture` whose luminance (or alpha)
@@ -44,7 +62,10 @@ from ._checks import rgba as _rgba
 from .texture import Texture
 
 ALPHA_MODES = ("opaque", "mask", "blend")
-SHADINGS = ("smooth", "flat")
+SHADINGS = ("smooth", "flat", "phong")
+MODELS = ("lambert", "phong", "blinn_phong", "oren_nayar", "minnaert", "cook_torrance", "gltf_pbr", "wrap", "toon",
+          "gooch")
+DISTRIBUTIONS = ("ggx", "beckmann")
 TEXTURE_SLOTS = ("diffuse_texture", "alpha_texture", "specular_texture", "emission_texture",
                  "normal_texture", "bump_texture", "metallic_roughness_texture", "occlusion_texture")
 MAX_SHININESS = 128.0
@@ -73,6 +94,8 @@ class Material:
 
     FIELDS = ("name", "ambient", "diffuse", "specular", "emission", "shininess", "alpha", "alpha_mode",
               "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
+              "model", "sigma", "minnaert_k", "distribution", "wrap", "scatter_color", "toon_bands", "outline",
+              "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale",
               *TEXTURE_SLOTS)
 
     def __init__(self, color=None, **params):
@@ -90,6 +113,13 @@ class Material:
         self.lit = True
         self.bump_scale = 1.0
         self.metallic = self.roughness = None
+        self.model = None
+        self.sigma, self.minnaert_k, self.distribution = 0.3, 1.0, "ggx"
+        self.wrap, self.scatter_color = 0.5, np.array([0.8, 0.2, 0.1, 1.0])
+        self.toon_bands, self.outline, self.outline_color = 3, 1.0, np.array([0.0, 0.0, 0.0, 1.0])
+        self.gooch_warm, self.gooch_cool = np.array([0.4, 0.4, 0.0, 1.0]), np.array([0.0, 0.0, 0.4, 1.0])
+        self.gooch_alpha, self.gooch_beta = 0.2, 0.6
+        self.normal_scale = 1.0
         for slot in TEXTURE_SLOTS:
             setattr(self, slot, None)
         if color is not None:
@@ -113,8 +143,39 @@ class Material:
 
     @staticmethod
     def _checked(key, value):
-        if key in ("ambient", "diffuse", "specular", "emission"):
+        if key in ("ambient", "diffuse", "specular", "emission", "scatter_color", "outline_color", "gooch_warm",
+                   "gooch_cool"):
             return _rgba(value, f"material {key}")
+        if key == "model":
+            if value is not None and value not in MODELS:
+                raise ValueError(f"material model must be None (GL's lighting) or one of {', '.join(MODELS)}; "
+                                 f"got {value!r}")
+            return value
+        if key == "distribution":
+            if value not in DISTRIBUTIONS:
+                raise ValueError(f"material distribution must be one of {DISTRIBUTIONS}, got {value!r}")
+            return value
+        if key == "sigma":
+            v = _number(value, key)
+            if not 0.0 <= v <= math.pi / 2:
+                raise ValueError(f"material sigma (Oren-Nayar roughness, radians) must be in [0, pi/2], got {value!r}")
+            return v
+        if key == "minnaert_k":
+            v = _number(value, key)
+            if not 0.0 <= v <= 4.0:
+                raise ValueError(f"material minnaert_k must be in [0, 4], got {value!r}")
+            return v
+        if key in ("wrap", "gooch_alpha", "gooch_beta"):
+            return _unit_interval(value, key)
+        if key == "toon_bands":
+            if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
+                raise ValueError(f"material toon_bands must be an integer >= 1, got {value!r}")
+            return int(value)
+        if key in ("outline", "normal_scale"):
+            v = _number(value, key)
+            if key == "outline" and not 0.0 <= v <= 16.0:
+                raise ValueError(f"material outline must be 0 to 16 pixels, got {value!r}")
+            return v
         if key == "shininess":
             v = _number(value, key)
             if not 0.0 <= v <= MAX_SHININESS:
@@ -147,6 +208,16 @@ class Material:
     @property
     def blended(self):
         return self.alpha_mode == "blend"
+
+    @property
+    def per_pixel(self):
+        """Whether the material is lit per pixel (a shading model, or Phong shading)."""
+        return self.lit and (self.model is not None or self.shading == "phong")
+
+    @property
+    def pixel_model(self):
+        """The :mod:`softgl.core.brdf` model the per-pixel path uses (GL's is Blinn-Phong)."""
+        return self.model or "blinn_phong"
 
     def gl_rows(self):
         """``(2, MATERIAL_SIZE)``: the front and back material rows of the core's table."""

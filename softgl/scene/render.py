@@ -18,6 +18,7 @@ from ..core.framebuffer import Framebuffer
 from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
 from ..core.vertex import Lighting
+from . import deferred
 from .graph import Scene
 from .light import AmbientLight
 from .result import RenderResult
@@ -56,7 +57,13 @@ def render(scene, width=640, height=480, camera=None):
     frame = Frame(scene, camera, width, height)
     fb = Framebuffer(width, height)
     fb.clear((0, 0, width, height), color=scene.background, depth=1.0)
-    for item in frame.draw_order():
+    order = frame.draw_order()
+    solid = [item for item in order if not item[0].material.blended]
+    for item in solid:
+        _draw_item(fb, frame, item)
+    if any(deferred.relit(mesh.material, scene) for mesh, _, _ in solid):
+        deferred.shade(fb, frame, solid, scene.shadow_settings)
+    for item in order[len(solid):]:
         _draw_item(fb, frame, item)
     return RenderResult(fb.image(), frame)
 
@@ -71,6 +78,7 @@ class Frame:
         lights = [l for l in scene.lights if not isinstance(l, AmbientLight)]
         if not scene.lights:
             lights = Scene.default_lights()
+        self.light_objects = lights
         rows = [l.packed(self.eye_from_world) for l in lights]
         self.lights = np.array(rows) if rows else np.zeros((0, LIGHT_SIZE))
         self.ambient = scene.ambient + sum((l.color for l in scene.lights if isinstance(l, AmbientLight)),
@@ -186,9 +194,10 @@ def _id_units(mesh, material):
     return units, coords
 
 
-def triangle_buffer(frame):
+def triangle_buffer(frame, instances=None):
     """``(H, W) int64``: per pixel, 1 + the frame-wide index of the triangle it shows, 0 for
-    none (top row first). Triangles are numbered through the meshes in ``frame.instances``.
+    none (top row first). Triangles are numbered through ``instances`` (default: the
+    frame's meshes, ``frame.instances``), in order.
 
     Each mesh is drawn flat and unlit with its own vertices; every triangle's provoking
     vertex is an extra vertex (a copy of its last corner) whose colour is the triangle's
@@ -198,7 +207,7 @@ def triangle_buffer(frame):
     fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
     first = 1
     no_lights = Lighting()
-    for mesh, world, _ in frame.instances:
+    for mesh, world, _ in frame.instances if instances is None else instances:
         f, n = len(mesh.indices), len(mesh.positions)
         if f == 0:
             continue

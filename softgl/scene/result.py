@@ -146,13 +146,13 @@ class RenderResult:
         return f"RenderResult({self.width}x{self.height})"
 
 
-def _frame_arrays(frame):
+def _frame_arrays(frame, instances=None):
     """The frame's meshes end to end, numbered as :func:`triangle_buffer` numbers their triangles:
     clip-space positions, eye-space z and world normals per vertex; corners, object id and
     index within the mesh per triangle."""
     p_clip, z_eye, n_world, tris, tri_object, tri_local = [], [], [], [], [], []
     first = 0
-    for mesh, world, oid in frame.instances:
+    for mesh, world, oid in frame.instances if instances is None else instances:
         p = np.concatenate([mesh.positions, np.ones((len(mesh.positions), 1))], 1)
         p_eye = p @ (frame.eye_from_world @ world).T
         p_clip.append(p_eye @ frame.clip_from_eye.T)

@@ -1,0 +1,225 @@
+"""The per-pixel path of :func:`softgl.render`: materials with a shading model (or Phong
+shading) and every material under a shadow-casting light are lit at each pixel.
+
+1. The core draws the opaque meshes as usual (coverage and depth).
+2. The triangle-id pass (:func:`softgl.scene.render.triangle_buffer`) gives each pixel's
+   triangle; its perspective-correct barycentrics give the eye-space point, the
+   interpolated normal, texture coordinates and tangent (a G-buffer of covered pixels).
+3. Textures are sampled there (trilinear, LOD from screen-space differences); normal maps
+   (tangent space) and bump maps (height differences) bend the normal.
+4. :func:`softgl.core.deferred.shade_pixels` lights each point with the material's model;
+   shadow maps (:mod:`.shadows`) scale each light; GL's fog follows; the colour replaces
+   the core's.
+5. Blended meshes are then drawn over, through the core.
+"""
+import numpy as np
+
+from ..core import brdf
+from ..core.deferred import shade_pixels
+from . import _kernels, shadows, texture_lookup
+
+MODEL_IDS = {name: k for k, name in enumerate(brdf.MODEL_NAMES)}
+
+
+def material_params(m):
+    """The ``(brdf.P_COUNT,)`` parameter row of a material."""
+    p = np.zeros(brdf.P_COUNT)
+    p[brdf.P_MODEL] = MODEL_IDS[m.pixel_model]
+    p[brdf.P_SPEC_R:brdf.P_SPEC_B + 1] = m.specular[:3]
+    p[brdf.P_SHININESS] = m.shininess
+    p[brdf.P_ROUGHNESS] = 0.5 if m.roughness is None else m.roughness
+    p[brdf.P_METALLIC] = 0.0 if m.metallic is None else m.metallic
+    p[brdf.P_SIGMA], p[brdf.P_MINNAERT_K], p[brdf.P_WRAP] = m.sigma, m.minnaert_k, m.wrap
+    p[brdf.P_SCATTER_R:brdf.P_SCATTER_B + 1] = m.scatter_color[:3]
+    p[brdf.P_BANDS] = m.toon_bands
+    p[brdf.P_DISTRIBUTION] = brdf.DIST_GGX if m.distribution == "ggx" else brdf.DIST_BECKMANN
+    p[brdf.P_WARM_R:brdf.P_WARM_B + 1] = m.gooch_warm[:3]
+    p[brdf.P_COOL_R:brdf.P_COOL_B + 1] = m.gooch_cool[:3]
+    p[brdf.P_GOOCH_ALPHA], p[brdf.P_GOOCH_BETA] = m.gooch_alpha, m.gooch_beta
+    return p
+
+
+def needs_per_pixel(scene):
+    return any(getattr(l, "shadows", False) for l in scene.lights)
+
+
+def _fog(scene, colour, z_eye):
+    fog = scene.fog
+    if fog is None:
+        return colour
+    z = np.abs(z_eye)
+    if fog.mode == "linear":
+        f = (fog.end - z) / (fog.end - fog.start) if fog.end != fog.start else np.ones_like(z)
+    elif fog.mode == "exp":
+        f = np.exp(-fog.density * z)
+    else:
+        f = np.exp(-(fog.density * z) ** 2)
+    f = np.clip(f, 0.0, 1.0)[:, None]
+    return f * colour + (1 - f) * fog.color[:3]
+
+
+def _tangent_frames(mesh, corners, b, n):
+    """Per pixel, a tangent and bitangent for ``n`` (given tangents, or from texture coordinates)."""
+    if mesh.tangents is not None:
+        t = (b[..., None] * mesh.tangents[corners][..., :3]).sum(1)
+        sign = np.sign(mesh.tangents[corners][:, 0, 3])
+    else:
+        p, uv = mesh.positions[corners], mesh.texcoords[corners]
+        e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+        d1, d2 = uv[:, 1] - uv[:, 0], uv[:, 2] - uv[:, 0]
+        det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
+        det = np.where(np.abs(det) < 1e-20, 1e-20, det)
+        t = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) / det[:, None]
+        bt = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) / det[:, None]
+        sign = np.sign(np.einsum("ij,ij->i", np.cross(n, t), bt))
+    t = t - n * np.einsum("ij,ij->i", n, t)[:, None]
+    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-20)
+    bitangent = np.cross(n, t) * np.where(sign == 0, 1.0, sign)[:, None]
+    return t, bitangent
+
+
+def relit(material, scene):
+    """Whether the per-pixel path lights this material."""
+    return material.lit and (material.per_pixel or needs_per_pixel(scene))
+
+
+def shade(fb, frame, instances, settings):
+    """Relight, per pixel, the pixels of the ``instances`` (the opaque ones, as drawn into
+    ``fb``) whose material :func:`relit` selects."""
+    from .render import triangle_buffer
+    from .result import _frame_arrays
+    H, W = frame.height, frame.width
+    key = triangle_buffer(frame, instances)
+    firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in instances])
+    ys, xs = np.nonzero(key)
+    tri = key[ys, xs] - 1
+    chosen = np.array([relit(m.material, frame.scene) for m, _, _ in instances])
+    keep = chosen[np.searchsorted(firsts, tri, side="right") - 1]
+    ys, xs, tri = ys[keep], xs[keep], tri[keep]
+    if len(ys) == 0:
+        return
+    p_clip, _, _, tris, _, _ = _frame_arrays(frame, instances)
+    b = _kernels.pixel_barycentrics(xs, ys, tri, W, H, p_clip, tris)
+    lights = [l for l in frame.light_objects]
+    box = frame.scene.bounds()
+    views = [shadows.shadow_views(l, frame.eye_from_world, box, instances, settings) if l.shadows else None
+             for l in lights]
+    materials, rows = {}, []
+    P = len(ys)
+    p_eye = np.empty((P, 3))
+    n_eye = np.empty((P, 3))
+    base = np.empty((P, 3))
+    alpha = np.ones(P)
+    ambient = np.empty((P, 3))
+    emission = np.empty((P, 3))
+    mat_idx = np.empty(P, np.int32)
+    for k, (mesh, world, _) in enumerate(instances):
+        sel = np.flatnonzero((tri >= firsts[k]) & (tri < firsts[k + 1]))
+        if len(sel) == 0 or not chosen[k]:
+            continue
+        m = mesh.material
+        if id(m) not in materials:
+            materials[id(m)] = len(rows)
+            rows.append(material_params(m))
+        mat_idx[sel] = materials[id(m)]
+        corners = mesh.indices[tri[sel] - firsts[k]]
+        bw = b[sel]
+        eye_from_object = frame.eye_from_world @ world
+        pe = (bw[..., None] * mesh.positions[corners]).sum(1) @ eye_from_object[:3, :3].T + eye_from_object[:3, 3]
+        normal_matrix = np.linalg.inv(eye_from_object[:3, :3]).T
+        n_obj = (bw[..., None] * mesh.normals[corners]).sum(1)
+        n = n_obj @ normal_matrix.T
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)
+        view = -pe / np.maximum(np.linalg.norm(pe, axis=1, keepdims=True), 1e-20)
+        facing_away = np.einsum("ij,ij->i", n, view) < 0
+        if m.double_sided:
+            n[facing_away] *= -1
+        colour = (bw[..., None] * mesh.colors[corners]).sum(1) if mesh.colors is not None else \
+            np.broadcast_to(m.diffuse, (len(sel), 4))
+        colour = np.array(colour)
+        amb = np.broadcast_to(m.ambient[:3] if mesh.colors is None else colour[:, :3], (len(sel), 3)).copy()
+        emit = np.broadcast_to(m.emission[:3], (len(sel), 3)).copy()
+        if mesh.texcoords is not None:
+            uv = (bw[..., None] * mesh.texcoords[corners]).sum(1)
+            uv_image = np.zeros((H, W, 2))
+            uv_image[ys[sel], xs[sel]] = uv
+            mask = np.zeros((H, W), bool)
+            mask[ys[sel], xs[sel]] = True
+
+            def lookup(tex):
+                return texture_lookup.sample(tex, uv, texture_lookup.level_of_detail(tex, uv_image, mask))
+            if m.diffuse_texture is not None:
+                texel = lookup(m.diffuse_texture)
+                colour = colour * texel
+                amb = amb * texel[:, :3]
+            if m.emission_texture is not None:
+                emit = emit * lookup(m.emission_texture)[:, :3]
+            if m.normal_texture is not None or m.bump_texture is not None:
+                n_world_rows = n
+                t, bt = _tangent_frames(mesh, corners, bw, n_obj / np.maximum(
+                    np.linalg.norm(n_obj, axis=1, keepdims=True), 1e-20))
+                t, bt = t @ eye_from_object[:3, :3].T, bt @ eye_from_object[:3, :3].T
+                t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-20)
+                bt /= np.maximum(np.linalg.norm(bt, axis=1, keepdims=True), 1e-20)
+                if m.normal_texture is not None:
+                    tn = lookup(m.normal_texture)[:, :3] * 2 - 1
+                    tn[:, :2] *= m.normal_scale
+                    n = t * tn[:, 0:1] + bt * tn[:, 1:2] + n_world_rows * tn[:, 2:3]
+                else:
+                    tex = m.bump_texture
+                    w_t, h_t = tex.size
+                    du, dv = np.array([1.0 / w_t, 0.0]), np.array([0.0, 1.0 / h_t])
+                    height = lambda st: texture_lookup.sample(tex, st)[:, :3].mean(1)   # noqa: E731
+                    h0 = height(uv)
+                    dhdu, dhdv = (height(uv + du) - h0) * w_t, (height(uv + dv) - h0) * h_t
+                    scale = m.bump_scale * 0.02
+                    n = n_world_rows - scale * (dhdu[:, None] * t + dhdv[:, None] * bt)
+                n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)
+        if m.model in ("gltf_pbr", "cook_torrance", "lambert", "oren_nayar", "minnaert", "wrap", "toon", "gooch"):
+            amb = colour[:, :3].copy()          # these reflect ambient light with their base colour
+        p_eye[sel], n_eye[sel], base[sel], alpha[sel] = pe, n, colour[:, :3], colour[:, 3] * m.alpha
+        ambient[sel], emission[sel] = amb, emit
+    world_from_eye = np.linalg.inv(frame.eye_from_world)
+    p_world = p_eye @ world_from_eye[:3, :3].T + world_from_eye[:3, 3]
+    n_world = n_eye @ world_from_eye[:3, :3].T
+    vis = np.ones((len(lights), P), np.float32)
+    for k, (light, v) in enumerate(zip(lights, views)):
+        if v is not None:
+            vis[k] = shadows.visibility(v, light, frame.eye_from_world, p_world, n_world, settings)
+    # the view direction: to the eye for a perspective camera (GL's local viewer), the view
+    # axis for a parallel projection or an infinite viewer
+    from .camera import OrthographicCamera
+    local = frame.scene.local_viewer and not isinstance(frame.camera, OrthographicCamera)
+    colour = shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, np.array(rows), frame.lights, vis,
+                          frame.ambient[:3], local)
+    colour = _fog(frame.scene, colour, p_eye[:, 2])
+    _outline(colour, key, ys, xs, tri, firsts, instances, p_eye)
+    rgba = np.concatenate([np.clip(colour, 0, 1), np.clip(alpha, 0, 1)[:, None]], 1)
+    fb.color[H - 1 - ys, xs] = np.rint(rgba.astype(np.float32) * np.float32(255)).astype(np.uint8)
+
+
+def _outline(colour, key, ys, xs, tri, firsts, instances, p_eye):
+    """Silhouette outlines of toon materials: pixels at a change of object or a depth jump."""
+    H, W = key.shape
+    obj = np.zeros((H, W), np.int64)
+    inst = np.searchsorted(firsts, tri, side="right")       # 1-based instance index
+    obj[ys, xs] = inst
+    depth = np.full((H, W), np.inf)
+    depth[ys, xs] = -p_eye[:, 2]
+    for k, (mesh, _, _) in enumerate(instances):
+        m = mesh.material
+        if m.model != "toon" or m.outline <= 0:
+            continue
+        r = int(np.ceil(m.outline))
+        sel = inst == k + 1
+        edge = np.zeros(int(sel.sum()), bool)
+        y, x = ys[sel], xs[sel]
+        d = depth[y, x]
+        for dy in range(-r, r + 1):
+            for dx in range(-r, r + 1):
+                if dx * dx + dy * dy > m.outline * m.outline or (dx == 0 and dy == 0):
+                    continue
+                yy, xx = np.clip(y + dy, 0, H - 1), np.clip(x + dx, 0, W - 1)
+                edge |= (obj[yy, xx] != k + 1) | (depth[yy, xx] > d * 1.05 + 0.05)
+        idx = np.flatnonzero(sel)[edge]
+        colour[idx] = m.outline_color[:3]

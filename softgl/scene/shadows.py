@@ -1,0 +1,163 @@
+"""Shadow maps: each shadow-casting light renders the scene's depth through the core
+pipeline from its own point of view, and shaded points compare their depth in that view.
+
+- Directional lights: an orthographic view along the light, fitted to the scene's
+  bounding sphere.
+- Spot lights: a perspective view down the spot direction, ``2 * spot_cutoff`` wide.
+- Point lights: a cube of six 90-degree views (cube shadow map).
+
+The lookup is percentage-closer filtering (PCF): the share of the ``(2 r + 1)^2`` texels
+around the point that are not nearer the light than the point, minus ``bias`` (in window
+depth). The depth pass also uses glPolygonOffset(``offset_factor``, ``offset_units``), as
+GL programs do, against self-shadowing acne.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core import state as cs
+from ..core.assembly import TRIANGLES
+from ..core.framebuffer import Framebuffer
+from ..core.pipeline import DrawCall, Geometry, draw
+from ..core.vertex import Lighting
+from .light import DirectionalLight, SpotLight
+from .transform import look_at
+
+
+NORMAL_OFFSET_TEXELS = 1.5
+
+
+@dataclass
+class ShadowSettings:
+    """Shadow map size in texels, PCF radius in texels, depth bias and polygon offset."""
+    size: int = 1024
+    pcf: int = 1
+    bias: float = 2e-4
+    offset_factor: float = 2.0
+    offset_units: float = 4.0
+
+    def __post_init__(self):
+        if isinstance(self.size, bool) or not isinstance(self.size, (int, np.integer)) or not 16 <= self.size <= 8192:
+            raise ValueError(f"shadow map size must be an integer from 16 to 8192, got {self.size!r}")
+        if isinstance(self.pcf, bool) or not isinstance(self.pcf, (int, np.integer)) or not 0 <= self.pcf <= 8:
+            raise ValueError(f"shadow pcf radius must be an integer from 0 to 8, got {self.pcf!r}")
+        if not 0.0 <= float(self.bias) < 0.1:
+            raise ValueError(f"shadow bias must be in [0, 0.1) (window depth units), got {self.bias!r}")
+
+
+class _View:
+    """One depth map: ``clip_from_world``, the window depths it holds (rows bottom first) and
+    the world size of one texel at distance 1 (perspective) or anywhere (orthographic)."""
+
+    def __init__(self, clip_from_world, depth, texel, perspective):
+        self.clip_from_world, self.depth = clip_from_world, depth
+        self.texel, self.perspective = texel, perspective
+
+
+def _perspective(fov, near, far):
+    f = 1.0 / np.tan(np.radians(fov) / 2)
+    return np.array([[f, 0, 0, 0], [0, f, 0, 0], [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
+                     [0, 0, -1, 0]])
+
+
+def _ortho(half, near, far):
+    return np.array([[1 / half, 0, 0, 0], [0, 1 / half, 0, 0], [0, 0, -2 / (far - near), -(far + near) / (far - near)],
+                     [0, 0, 0, 1]])
+
+
+def _up_for(direction):
+    return (0.0, 1.0, 0.0) if abs(direction[1]) < 0.99 * np.linalg.norm(direction) else (1.0, 0.0, 0.0)
+
+
+def _depth_pass(instances, clip_from_world, settings, texel, perspective):
+    size = settings.size
+    fb = Framebuffer(size, size)
+    fb.clear((0, 0, size, size), depth=1.0)
+    raster = cs.RasterState(clip_rect=(0, 0, size, size), depth_test=True, color_mask=(False,) * 4,
+                            offset_enables=(True, True, True), offset_factor=settings.offset_factor,
+                            offset_units=settings.offset_units)
+    for mesh, world, _ in instances:
+        if len(mesh.indices) == 0:
+            continue
+        call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=np.zeros((1, 3)), colors=np.ones((1, 4)),
+                        material_index=np.zeros(len(mesh.positions), np.int32), elements=mesh.indices.ravel())
+        # the light's "eye" is folded into clip_from_eye so the core sees one projection
+        draw(fb, call, Geometry(eye_from_object=world, clip_from_eye=clip_from_world, viewport=(0, 0, size, size)),
+             Lighting(), raster)
+    return _View(clip_from_world, fb.depth.copy(), texel, perspective)
+
+
+def shadow_views(light, eye_from_world, box, instances, settings):
+    """The depth maps of ``light`` over the scene in ``box`` (world-space bounds)."""
+    centre = box.mean(0)
+    radius = max(float(np.linalg.norm(box[1] - box[0])) / 2, 1e-6)
+    world_from = light._world_from(eye_from_world)
+    if isinstance(light, DirectionalLight):
+        d = world_from[:3, :3] @ light.direction
+        d = d / np.linalg.norm(d)
+        eye = centre - d * 2 * radius
+        view = np.linalg.inv(look_at(eye, centre, _up_for(d)))
+        half = radius * 1.01
+        return [_depth_pass(instances, _ortho(half, radius * 0.5, radius * 3.5) @ view, settings,
+                            2 * half / settings.size, False)]
+    position = (world_from @ np.append(light.position, 1.0))[:3]
+    far = float(np.linalg.norm(box - position, axis=1).max() + radius) * 1.05
+    near = max(far * 1e-3, 1e-4)
+    if isinstance(light, SpotLight):
+        d = world_from[:3, :3] @ light.direction
+        view = np.linalg.inv(look_at(position, position + d, _up_for(d)))
+        fov = min(2 * light.spot_cutoff + 2.0, 170.0)
+        return [_depth_pass(instances, _perspective(fov, near, far) @ view, settings,
+                            2 * np.tan(np.radians(fov) / 2) / settings.size, True)]
+    views = []
+    for axis in range(3):               # +x, -x, +y, -y, +z, -z
+        for sign in (1.0, -1.0):
+            d = np.zeros(3)
+            d[axis] = sign
+            up = (0.0, -1.0, 0.0) if axis != 1 else (0.0, 0.0, sign)
+            view = np.linalg.inv(look_at(position, position + d, up))
+            views.append(_depth_pass(instances, _perspective(90.0, near, far) @ view, settings, 2.0 / settings.size,
+                                     True))
+    return views
+
+
+def _lookup(view, p_world, n_world, settings):
+    size = settings.size
+    # normal offset: look the point up a texel and a half off the surface, against acne at
+    # grazing light (the texel's world size grows with the distance in a perspective map)
+    w0 = p_world @ view.clip_from_world[3, :3] + view.clip_from_world[3, 3]
+    scale = view.texel * (np.abs(w0) if view.perspective else np.ones_like(w0))
+    p_world = p_world + n_world * (NORMAL_OFFSET_TEXELS * scale)[:, None]
+    clip = p_world @ view.clip_from_world[:3, :3].T + view.clip_from_world[:3, 3]
+    w = p_world @ view.clip_from_world[3, :3] + view.clip_from_world[3, 3]
+    inside = w > 0
+    ndc = clip / np.where(inside, w, 1.0)[:, None]
+    inside &= np.all(np.abs(ndc[:, :2]) <= 1.0, axis=1)
+    z = 0.5 * ndc[:, 2] + 0.5 - settings.bias
+    ix = np.floor((ndc[:, 0] * 0.5 + 0.5) * size).astype(np.int64)
+    iy = np.floor((ndc[:, 1] * 0.5 + 0.5) * size).astype(np.int64)
+    r = settings.pcf
+    lit = np.zeros(len(p_world))
+    for dy in range(-r, r + 1):
+        for dx in range(-r, r + 1):
+            d = view.depth[np.clip(iy + dy, 0, size - 1), np.clip(ix + dx, 0, size - 1)]
+            lit += z <= d
+    lit /= (2 * r + 1) ** 2
+    return np.where(inside, lit, 1.0), inside
+
+
+def visibility(views, light, eye_from_world, p_world, n_world, settings):
+    """``(P,)`` share of ``light`` reaching each point (1: unshadowed); ``n_world`` are the
+    points' unit normals."""
+    if len(views) == 1:
+        return _lookup(views[0], p_world, n_world, settings)[0]
+    world_from = light._world_from(eye_from_world)
+    to_point = p_world - (world_from @ np.append(light.position, 1.0))[:3]
+    axis = np.argmax(np.abs(to_point), axis=1)
+    face = 2 * axis + (np.take_along_axis(to_point, axis[:, None], 1)[:, 0] < 0)
+    out = np.ones(len(p_world))
+    for k, view in enumerate(views):
+        sel = face == k
+        if sel.any():
+            out[sel] = _lookup(view, p_world[sel], n_world[sel], settings)[0]
+    return out
