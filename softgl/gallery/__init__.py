@@ -26,8 +26,8 @@ class Figure:
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import lighting, models, texturing
-    return list(lighting.FIGURES) + list(texturing.FIGURES) + list(models.FIGURES)
+    from . import lighting, models, shading, texturing
+    return list(lighting.FIGURES) + list(texturing.FIGURES) + list(shading.FIGURES) + list(models.FIGURES)
 
 
 def render_figure(fig):

@@ -1,0 +1,143 @@
+"""Gallery figures for per-pixel, physically based and expressive shading and shadows,
+drawn through the scene API."""
+import numpy as np
+
+from . import Figure
+
+SECTION = "Per-pixel and physically based shading"
+
+
+def _row(materials, width, height, light=None, mesh=None):
+    """Spheres side by side, one per material, under one light, orthographic."""
+    from .. import render
+    from ..scene import DirectionalLight, Mesh, OrthographicCamera, Scene, transform as T
+    n = len(materials)
+    scene = Scene(background=(0.08, 0.08, 0.1, 1), ambient=(0.05, 0.05, 0.05, 1))
+    for k, m in enumerate(materials):
+        shape = mesh(m) if mesh else Mesh.sphere(0.9, 64, 32, material=m)
+        scene.add(shape, T.translate(2.0 * k - (n - 1), 0, 0))
+    scene.add(light or DirectionalLight((-0.5, -0.5, -1.0), diffuse=(1, 1, 1), specular=(1, 1, 1)))
+    scene.add(OrthographicCamera(height=2.2, width=2.0 * n).look_at((0, 0, 5)))
+    return render(scene, width, height).color
+
+
+def _sweep(model, param, values, **fixed):
+    from ..scene import Material
+
+    def draw(width, height):
+        return _row([Material(model=model, **{param: v}, **fixed) for v in values], width, height)
+    return draw
+
+
+def _gouraud_phong(width, height):
+    from ..scene import Material, Mesh
+    coarse = dict(diffuse=(0.7, 0.2, 0.2), specular=(1, 1, 1), shininess=60)
+    return _row([Material(shading="smooth", **coarse), Material(shading="phong", **coarse)], width, height,
+                mesh=lambda m: Mesh.sphere(0.9, 12, 6, material=m))
+
+
+def _pbr_grid(width, height):
+    from .. import render
+    from ..scene import DirectionalLight, Material, Mesh, OrthographicCamera, PointLight, Scene, transform as T
+    scene = Scene(background=(0.08, 0.08, 0.1, 1), ambient=(0.1, 0.1, 0.1, 1))
+    for i, metallic in enumerate((0.0, 0.5, 1.0)):
+        for j, rough in enumerate((0.15, 0.35, 0.55, 0.75, 0.95)):
+            m = Material(model="gltf_pbr", diffuse=(0.75, 0.35, 0.12), metallic=metallic, roughness=rough)
+            scene.add(Mesh.sphere(0.9, 48, 24, material=m), T.translate(2.0 * j - 4, 2.0 - 2.0 * i, 0))
+    scene.add(DirectionalLight((-0.4, -0.5, -1.0), diffuse=(1.3, 1.3, 1.3), specular=(1.6, 1.6, 1.6)))
+    scene.add(PointLight((4, 3, 4), diffuse=(0.6, 0.6, 0.8), specular=(0.6, 0.6, 0.8)))
+    scene.add(OrthographicCamera(height=6.2, width=10.2).look_at((0, 0, 8)))
+    return render(scene, width, height).color
+
+
+def _height_field(n=128):
+    v, u = np.mgrid[0:n, 0:n] / n
+    h = 0.5 + 0.5 * np.sin(2 * np.pi * 8 * u) * np.sin(2 * np.pi * 4 * v)
+    return h
+
+
+def _normal_vs_bump(width, height):
+    from ..scene import Material, Mesh, Texture
+    h = _height_field()
+    gy, gx = np.gradient(h * 3.0)
+    n = np.stack([-gx, gy, np.ones_like(h)], -1)        # rows top first: +t is up, image y down
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    normal_map = Texture(np.rint((n * 0.5 + 0.5) * 255).astype(np.uint8))
+    bump = Texture(np.rint(h * 255).astype(np.uint8))
+    base = dict(model="blinn_phong", diffuse=(0.75, 0.7, 0.6), specular=(0.5, 0.5, 0.5), shininess=30)
+    return _row([Material(**base), Material(normal_texture=normal_map, **base),
+                 Material(bump_texture=bump, bump_scale=1.2, **base)], width, height)
+
+
+def _toon_gooch(width, height):
+    from .. import render
+    from ..scene import DirectionalLight, Material, Mesh, OrthographicCamera, Scene, transform as T
+    scene = Scene(background=(1, 1, 1, 1), ambient=(0, 0, 0, 1))
+    scene.add(Mesh.teapot(0.9, 10, material=Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3,
+                                                     specular=(1, 1, 1), shininess=40, outline=2)),
+              T.translate(-1.2, 0, 0) @ T.rotate(-30, (0, 1, 0)))
+    scene.add(Mesh.teapot(0.9, 10, material=Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3,
+                                                     specular=(1, 1, 1), shininess=40, outline=2,
+                                                     ) .copy(model="gooch", diffuse=(0.6, 0.6, 0.6))),
+              T.translate(1.2, 0, 0) @ T.rotate(-30, (0, 1, 0)))
+    scene.add(DirectionalLight((-0.5, -0.6, -1.0)))
+    scene.add(OrthographicCamera(height=2.4, width=4.8).look_at((0, 0.6, 5), (0, 0, 0)))
+    return render(scene, width, height).color
+
+
+def _shadows(width, height):
+    from .. import render
+    from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, PointLight, Scene, SpotLight
+    from ..scene import transform as T
+    w = width // 3
+    img = np.zeros((height, width, 4), np.uint8)
+    lights = [DirectionalLight((-0.5, -1.0, -0.3), shadows=True),
+              SpotLight((1.5, 3.0, 1.5), (-0.5, -1.0, -0.5), spot_cutoff=40, spot_exponent=4, shadows=True),
+              PointLight((0.8, 1.6, 0.6), attenuation=(0.3, 0.0, 0.15), shadows=True)]
+    for k, light in enumerate(lights):
+        scene = Scene(background=(0.05, 0.05, 0.07, 1), ambient=(0.1, 0.1, 0.1, 1))
+        scene.add(Mesh.plane(8.0, 16, material=Material(diffuse=(0.7, 0.7, 0.7), shading="phong")))
+        scene.add(Mesh.torus(0.15, 0.5, 24, 48, material=Material(diffuse=(0.8, 0.4, 0.2), specular=(1, 1, 1),
+                                                                 shininess=40, shading="phong")),
+                  T.translate(0, 0.8, 0) @ T.rotate(60, (1, 0, 0)))
+        scene.add(Mesh.cube(0.5, material=Material(diffuse=(0.2, 0.5, 0.8), shading="phong")),
+                  T.translate(-0.9, 0.25, 0.6))
+        scene.add(light)
+        scene.add(PerspectiveCamera(fov=45, near=0.5, far=30).look_at((0, 3.5, 4.5), (0, 0.3, 0)))
+        img[:, k * w:(k + 1) * w] = render(scene, w, height).color
+    return img
+
+
+FIGURES = [
+    Figure("shading_gouraud_phong", SECTION, "The same coarse sphere (12 x 6) lit per vertex (Gouraud, left) and "
+           "per pixel (Phong shading of GL's equation, right): the highlight falls between vertices.",
+           render=_gouraud_phong, width=480, height=240),
+    Figure("shading_blinn_phong", SECTION, "Blinn-Phong per pixel, shininess 5, 20, 60, 128.",
+           render=_sweep("blinn_phong", "shininess", (5, 20, 60, 128), diffuse=(0.7, 0.2, 0.15),
+                         specular=(1, 1, 1)), width=640, height=160),
+    Figure("shading_oren_nayar", SECTION, "Oren-Nayar, roughness sigma 0 (Lambert), 0.3, 0.6, 1.0: rough "
+           "surfaces look flatter, brighter towards the light's side of the rim.",
+           render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=640, height=160),
+    Figure("shading_minnaert", SECTION, "Minnaert, darkening k 0.5, 1 (Lambert), 1.5, 2: limb darkening as on the Moon.",
+           render=_sweep("minnaert", "minnaert_k", (0.5, 1.0, 1.5, 2.0), diffuse=(0.8, 0.8, 0.7)), width=640, height=160),
+    Figure("shading_cook_torrance", SECTION, "Cook-Torrance with the GGX distribution, roughness 0.1, 0.25, 0.45, "
+           "0.7 (Smith masking, Schlick Fresnel from F0 = specular).",
+           render=_sweep("cook_torrance", "roughness", (0.1, 0.25, 0.45, 0.7), diffuse=(0.5, 0.1, 0.1),
+                         specular=(0.9, 0.8, 0.5)), width=640, height=160),
+    Figure("shading_beckmann", SECTION, "Cook-Torrance with the Beckmann distribution, roughness 0.1, 0.25, 0.45, 0.7.",
+           render=_sweep("cook_torrance", "roughness", (0.1, 0.25, 0.45, 0.7), diffuse=(0.1, 0.2, 0.5),
+                         specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=640, height=160),
+    Figure("shading_wrap", SECTION, "Wrap lighting as a subsurface-scattering approximation, wrap 0, 0.3, 0.6, 1: "
+           "light reaches past the terminator, tinted by the scatter colour.",
+           render=_sweep("wrap", "wrap", (0.0, 0.3, 0.6, 1.0), diffuse=(0.9, 0.75, 0.65), scatter_color=(0.6, 0.1, 0.05)),
+           width=640, height=160),
+    Figure("shading_pbr", SECTION, "The glTF metallic-roughness model (Appendix B): metallic 0, 0.5, 1 from top "
+           "to bottom, roughness 0.15 to 0.95 from left to right.", render=_pbr_grid, width=600, height=360),
+    Figure("shading_normal_bump", SECTION, "A plain sphere, the same with a tangent-space normal map, and with a "
+           "bump map of the same height field.", render=_normal_vs_bump, width=480, height=160),
+    Figure("shading_expressive", SECTION, "Expressive rendering: toon shading with three bands and silhouette "
+           "outlines, and Gooch's warm-to-cool technical illustration shading.", render=_toon_gooch,
+           width=480, height=240),
+    Figure("shading_shadows", SECTION, "Shadow maps with 3x3 PCF from a directional light, a spot light and a "
+           "point light (a cube shadow map).", render=_shadows, width=720, height=240),
+]
