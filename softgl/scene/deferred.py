@@ -40,7 +40,45 @@ def material_params(m):
 
 
 def needs_per_pixel(scene):
-    return any(getattr(l, "shadows", False) for l in scene.lights)
+    """Whether the scene asks for what only the per-pixel path has, for every lit material:
+    shadows, an environment, ambient occlusion, tone mapping or sRGB output."""
+    return (any(getattr(l, "shadows", False) for l in scene.lights) or scene.environment is not None
+            or scene.ambient_occlusion is not None or scene.tone_mapping != "clamp" or scene.srgb)
+
+
+TONE_MAPPINGS = ("clamp", "reinhard", "aces")
+
+
+def tone_map(scene, colour):
+    """Linear radiance to display values: exposure, the tone curve, then sRGB encoding if asked."""
+    from .environment import linear_to_srgb
+    c = colour * scene.exposure
+    if scene.tone_mapping == "reinhard":
+        c = c / (1.0 + c)
+    elif scene.tone_mapping == "aces":          # Narkowicz's fit of the ACES filmic curve
+        c = np.clip((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0)
+    return linear_to_srgb(c) if scene.srgb else np.clip(c, 0.0, 1.0)
+
+
+def _background(fb, frame, key):
+    """Where nothing opaque is drawn, the environment seen along each pixel's view ray."""
+    env = frame.scene.environment
+    if env is None or not env.background:
+        return
+    H, W = key.shape
+    ys, xs = np.nonzero(key == 0)
+    if len(ys) == 0:
+        return
+    ndc = np.stack([(xs + 0.5) / W * 2 - 1, 1 - (ys + 0.5) / H * 2, np.ones(len(xs)), np.ones(len(xs))], 1)
+    eye = ndc @ np.linalg.inv(frame.clip_from_eye).T
+    d = eye[:, :3] / eye[:, 3:4]                # on the far plane: the ray from the eye
+    from .camera import OrthographicCamera
+    if isinstance(frame.camera, OrthographicCamera):
+        d = np.tile([0.0, 0.0, -1.0], (len(xs), 1))
+    world_from_eye = np.linalg.inv(frame.eye_from_world)
+    colour = tone_map(frame.scene, env.sample(d @ world_from_eye[:3, :3].T))
+    fb.color[H - 1 - ys, xs, :3] = np.rint(colour * 255).astype(np.uint8)
+    fb.color[H - 1 - ys, xs, 3] = 255
 
 
 def _fog(scene, colour, z_eye):
@@ -91,6 +129,7 @@ def shade(fb, frame, instances, settings):
     H, W = frame.height, frame.width
     key = triangle_buffer(frame, instances)
     firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in instances])
+    _background(fb, frame, key)
     ys, xs = np.nonzero(key)
     tri = key[ys, xs] - 1
     chosen = np.array([relit(m.material, frame.scene) for m, _, _ in instances])
@@ -186,15 +225,28 @@ def shade(fb, frame, instances, settings):
     for k, (light, v) in enumerate(zip(lights, views)):
         if v is not None:
             vis[k] = shadows.visibility(v, light, frame.eye_from_world, p_world, n_world, settings)
+    scene = frame.scene
+    if scene.ambient_occlusion is not None:
+        from .ambient_occlusion import linear_depth, occlusion
+        depth_image = linear_depth(fb.depth[::-1], frame.clip_from_eye)
+        ao = occlusion(scene.ambient_occlusion, p_eye, n_eye, depth_image, frame.clip_from_eye)
+    else:
+        ao = np.ones(P)
     # the view direction: to the eye for a perspective camera (GL's local viewer), the view
     # axis for a parallel projection or an infinite viewer
     from .camera import OrthographicCamera
-    local = frame.scene.local_viewer and not isinstance(frame.camera, OrthographicCamera)
-    colour = shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, np.array(rows), frame.lights, vis,
-                          frame.ambient[:3], local)
-    colour = _fog(frame.scene, colour, p_eye[:, 2])
+    local = scene.local_viewer and not isinstance(frame.camera, OrthographicCamera)
+    colour = shade_pixels(p_eye, n_eye, base, ambient * ao[:, None], emission, mat_idx, np.array(rows),
+                          frame.lights, vis, frame.ambient[:3], local)
+    if scene.environment is not None:
+        v_eye = -p_eye / np.maximum(np.linalg.norm(p_eye, axis=1, keepdims=True), 1e-20) if local else \
+            np.tile([0.0, 0.0, 1.0], (P, 1))
+        colour = _environment_light(scene.environment, colour, base, n_eye, v_eye, world_from_eye, ao,
+                                    [instances_material(instances, k) for k in range(len(instances))],
+                                    mat_of_pixel(tri, firsts))
+    colour = _fog(scene, colour, p_eye[:, 2])
     _outline(colour, key, ys, xs, tri, firsts, instances, p_eye)
-    rgba = np.concatenate([np.clip(colour, 0, 1), np.clip(alpha, 0, 1)[:, None]], 1)
+    rgba = np.concatenate([tone_map(scene, colour), np.clip(alpha, 0, 1)[:, None]], 1)
     fb.color[H - 1 - ys, xs] = np.rint(rgba.astype(np.float32) * np.float32(255)).astype(np.uint8)
 
 
@@ -223,3 +275,64 @@ def _outline(colour, key, ys, xs, tri, firsts, instances, p_eye):
                 edge |= (obj[yy, xx] != k + 1) | (depth[yy, xx] > d * 1.05 + 0.05)
         idx = np.flatnonzero(sel)[edge]
         colour[idx] = m.outline_color[:3]
+
+
+def instances_material(instances, k):
+    return instances[k][0].material
+
+
+def mat_of_pixel(tri, firsts):
+    """The instance index of each pixel's triangle."""
+    return np.searchsorted(firsts, tri, side="right") - 1
+
+
+PBR_MODELS = ("gltf_pbr", "cook_torrance")
+DIFFUSE_IBL_MODELS = ("lambert", "oren_nayar", "minnaert", "wrap", "blinn_phong", "phong")
+
+
+def _schlick(f0, cos):
+    return f0 + (1.0 - f0) * (1.0 - np.clip(cos, 0.0, 1.0))[:, None] ** 5
+
+
+def _environment_light(env, colour, base, n_eye, v_eye, world_from_eye, ao, materials, inst):
+    """Add image-based light, mirror reflection and refraction from the environment."""
+    from .environment import env_brdf
+    R3 = world_from_eye[:3, :3]
+    n = n_eye @ R3.T
+    v = v_eye @ R3.T
+    n_dot_v = np.clip(np.einsum("ij,ij->i", n, v), 1e-4, 1.0)
+    r = 2 * n_dot_v[:, None] * n - v
+    out = colour.copy()
+    for k, m in enumerate(materials):
+        sel = np.flatnonzero(inst == k)
+        if len(sel) == 0 or not m.lit:
+            continue
+        model = m.pixel_model
+        b, nn, nv, rr = base[sel], n[sel], n_dot_v[sel], r[sel]
+        if model in PBR_MODELS:
+            rough = np.full(len(sel), 0.5 if m.roughness is None else m.roughness)
+            if model == "gltf_pbr":
+                metallic = 0.0 if m.metallic is None else m.metallic
+                f0 = 0.04 * (1 - metallic) + b * metallic
+                c_diff = b * (1 - metallic)
+            else:
+                f0 = np.broadcast_to(m.specular[:3], b.shape)
+                c_diff = (1 - f0) * b
+                rough = np.sqrt(rough)                 # Cook-Torrance's roughness is alpha
+            diffuse = c_diff * env.irradiance(nn) / np.pi * ao[sel, None]
+            specular = env.sample(rr, rough) * env_brdf(f0, rough, nv)
+            out[sel] += diffuse + specular
+        elif model in DIFFUSE_IBL_MODELS:
+            out[sel] += b * env.irradiance(nn) / np.pi * ao[sel, None]
+        if m.ior is not None:
+            f0 = ((m.ior - 1) / (m.ior + 1)) ** 2
+            F = _schlick(np.full((len(sel), 1), f0), nv)
+            eta = 1.0 / m.ior                           # from air into the surface
+            cos_t2 = 1 - eta * eta * (1 - nv * nv)
+            t = -eta * v[sel] + (eta * nv - np.sqrt(np.maximum(cos_t2, 0)))[:, None] * nn
+            refracted = np.where((cos_t2 > 0)[:, None], env.sample(t), env.sample(rr))
+            out[sel] = F * env.sample(rr) + (1 - F) * b * refracted
+        elif m.reflection > 0:
+            w = _schlick(np.full((len(sel), 1), m.reflection), nv)
+            out[sel] = out[sel] * (1 - w) + w * env.sample(rr)
+    return out

@@ -119,6 +119,11 @@ class Scene:
         self.name = name
         from .shadows import ShadowSettings
         self.shadow_settings = ShadowSettings()
+        self.environment = None           # an Environment: reflections, refraction, image-based light
+        self.ambient_occlusion = None     # an AmbientOcclusion: screen-space AO, off by default
+        self.tone_mapping = "clamp"       # "clamp", "reinhard" or "aces" (the per-pixel path)
+        self.exposure = 1.0
+        self.srgb = False                 # encode the per-pixel path's output as sRGB
 
     def add(self, item, transform=None, **kwargs):
         """Add a :class:`Mesh` or :class:`Node` (under the root, with ``transform``), a light

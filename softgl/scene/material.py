@@ -41,6 +41,10 @@ parameter                  default               meaning
 ``gooch_warm``,            (0.4, 0.4, 0), (0, 0, 0.4), Gooch's k_yellow, k_blue, alpha, beta
 ``gooch_cool``, ``gooch_alpha``, ``gooch_beta``  0.2, 0.6
 ``normal_scale``           1                     tangent-space normal map xy scale (glTF's)
+``reflection``             0                     mirror reflection of ``Scene.environment``:
+                                                 Schlick's Fresnel with F0 = reflection
+``ior``                    None                  index of refraction (>= 1): the surface is
+                                                 glass, ``F env(r) + (1 - F) diffuse env(t)``
 ``lit``                    True                  False: the diffuse colour, unlit
 ``diffuse_texture``        None                  :class:`Texture` modulating the colour
 ``alpha_texture``          None                  :class:`Texture` whose luminance (or alpha)
@@ -95,7 +99,7 @@ class Material:
     FIELDS = ("name", "ambient", "diffuse", "specular", "emission", "shininess", "alpha", "alpha_mode",
               "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
               "model", "sigma", "minnaert_k", "distribution", "wrap", "scatter_color", "toon_bands", "outline",
-              "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale",
+              "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale", "reflection", "ior",
               *TEXTURE_SLOTS)
 
     def __init__(self, color=None, **params):
@@ -120,6 +124,7 @@ class Material:
         self.gooch_warm, self.gooch_cool = np.array([0.4, 0.4, 0.0, 1.0]), np.array([0.0, 0.0, 0.4, 1.0])
         self.gooch_alpha, self.gooch_beta = 0.2, 0.6
         self.normal_scale = 1.0
+        self.reflection, self.ior = 0.0, None
         for slot in TEXTURE_SLOTS:
             setattr(self, slot, None)
         if color is not None:
@@ -165,7 +170,14 @@ class Material:
             if not 0.0 <= v <= 4.0:
                 raise ValueError(f"material minnaert_k must be in [0, 4], got {value!r}")
             return v
-        if key in ("wrap", "gooch_alpha", "gooch_beta"):
+        if key == "ior":
+            if value is None:
+                return None
+            v = _number(value, key)
+            if not 1.0 <= v <= 5.0:
+                raise ValueError(f"material ior (index of refraction) must be in [1, 5], got {value!r}")
+            return v
+        if key in ("wrap", "gooch_alpha", "gooch_beta", "reflection"):
             return _unit_interval(value, key)
         if key == "toon_bands":
             if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1:
@@ -212,7 +224,8 @@ class Material:
     @property
     def per_pixel(self):
         """Whether the material is lit per pixel (a shading model, or Phong shading)."""
-        return self.lit and (self.model is not None or self.shading == "phong")
+        return self.lit and (self.model is not None or self.shading == "phong" or self.reflection > 0
+                             or self.ior is not None)
 
     @property
     def pixel_model(self):

@@ -34,7 +34,7 @@ def _check_size(width, height):
             raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
 
 
-def render(scene, width=640, height=480, camera=None):
+def render(scene, width=640, height=480, camera=None, supersample=1):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -44,19 +44,36 @@ def render(scene, width=640, height=480, camera=None):
         Image size in pixels, 1 to 16384.
     camera : Camera or None
         Overrides ``scene.camera``; with neither, the scene is framed (:meth:`Scene.frame`).
+    supersample : int
+        Anti-aliasing by supersampling: the colour is rendered at ``supersample`` times the
+        size on each axis and box-filtered down (1, the default, is off; at most 4).
 
     Returns
     -------
     RenderResult
-        ``.color`` now; ``.depth``, ``.normals``, ``.ids`` computed on first access.
+        ``.color`` now; ``.depth``, ``.normals``, ``.ids`` (at the output size, not
+        supersampled) computed on first access.
     """
     if not isinstance(scene, Scene):
         raise ValueError(f"render needs a softgl Scene, got {type(scene).__name__}")
     _check_size(width, height)
+    if isinstance(supersample, bool) or not isinstance(supersample, (int, np.integer)) or not 1 <= supersample <= 4:
+        raise ValueError(f"supersample must be an integer from 1 to 4, got {supersample!r}")
     camera = camera or scene.camera or scene.frame(width / height)
     frame = Frame(scene, camera, width, height)
-    fb = Framebuffer(width, height)
-    fb.clear((0, 0, width, height), color=scene.background, depth=1.0)
+    if supersample == 1:
+        return RenderResult(_color(frame), frame)
+    big = _color(Frame(scene, camera, width * supersample, height * supersample)).astype(np.float32)
+    k = supersample
+    small = big.reshape(height, k, width, k, 4).mean(axis=(1, 3))
+    return RenderResult(np.rint(small).astype(np.uint8), frame)
+
+
+def _color(frame):
+    """The frame's colour image, top row first: opaque meshes, the per-pixel pass, then blended meshes."""
+    scene = frame.scene
+    fb = Framebuffer(frame.width, frame.height)
+    fb.clear((0, 0, frame.width, frame.height), color=scene.background, depth=1.0)
     order = frame.draw_order()
     solid = [item for item in order if not item[0].material.blended]
     for item in solid:
@@ -65,7 +82,7 @@ def render(scene, width=640, height=480, camera=None):
         deferred.shade(fb, frame, solid, scene.shadow_settings)
     for item in order[len(solid):]:
         _draw_item(fb, frame, item)
-    return RenderResult(fb.image(), frame)
+    return fb.image()
 
 
 class Frame:

@@ -1,0 +1,59 @@
+"""Screen-space ambient occlusion (SSAO, after Crytek 2007 and the normal-oriented hemisphere
+variant): for each shaded point, samples in the hemisphere around its normal, within
+``radius`` world units, are projected into the frame; a sample behind the depth buffer's
+surface there (and not farther than ``radius`` from it) is occluded. The visible share
+scales the ambient and the environment's diffuse light: the first step of global
+illumination the course names."""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class AmbientOcclusion:
+    """SSAO settings: ``radius`` in world units, ``samples`` per pixel, ``strength`` in [0, 1]."""
+    radius: float = 0.5
+    samples: int = 16
+    strength: float = 1.0
+
+    def __post_init__(self):
+        if not float(self.radius) > 0:
+            raise ValueError(f"ambient occlusion radius must be > 0, got {self.radius!r}")
+        if isinstance(self.samples, bool) or not isinstance(self.samples, (int, np.integer)) or not 1 <= self.samples <= 256:
+            raise ValueError(f"ambient occlusion samples must be an integer from 1 to 256, got {self.samples!r}")
+        if not 0.0 <= float(self.strength) <= 1.0:
+            raise ValueError(f"ambient occlusion strength must be in [0, 1], got {self.strength!r}")
+
+
+def linear_depth(window_depth, clip_from_eye):
+    """``-z_eye`` (H, W) from a depth buffer of window depths in [0, 1]; inf where it is 1 (empty)."""
+    P = clip_from_eye
+    ndc = 2.0 * window_depth.astype(np.float64) - 1.0
+    z_eye = (P[2, 3] - ndc * P[3, 3]) / (ndc * P[3, 2] - P[2, 2])
+    return np.where(window_depth >= 1.0, np.inf, -z_eye)
+
+
+def occlusion(settings, p_eye, n_eye, depth_image, clip_from_eye):
+    """Visible share ``(P,)`` in [0, 1] for points ``p_eye``, normals ``n_eye`` (eye space),
+    against ``depth_image (H, W)`` (linear depth, top row first)."""
+    H, W = depth_image.shape
+    rng = np.random.default_rng(1)
+    k = settings.samples
+    dirs = rng.normal(size=(k, 3))
+    dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
+    scales = (0.1 + 0.9 * ((np.arange(k) + 1) / k) ** 2) * settings.radius
+    occluded = np.zeros(len(p_eye))
+    for d, s in zip(dirs, scales):
+        d = np.where((n_eye @ d)[:, None] < 0, -d, d)            # into the normal's hemisphere
+        q = p_eye + d * s
+        clip = q @ clip_from_eye[:3, :3].T + clip_from_eye[:3, 3]
+        w = q @ clip_from_eye[3, :3] + clip_from_eye[3, 3]
+        ok = w > 0
+        x = ((clip[:, 0] / np.where(ok, w, 1) + 1) * 0.5 * W).astype(np.int64)
+        y = ((1 - clip[:, 1] / np.where(ok, w, 1)) * 0.5 * H).astype(np.int64)
+        ok &= (x >= 0) & (x < W) & (y >= 0) & (y < H)
+        scene_depth = depth_image[np.clip(y, 0, H - 1), np.clip(x, 0, W - 1)]
+        sample_depth = -q[:, 2]
+        hit = ok & (scene_depth < sample_depth - 0.02 * settings.radius) & (sample_depth - scene_depth < settings.radius)
+        occluded += hit
+    return 1.0 - settings.strength * occluded / k
