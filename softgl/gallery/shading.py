@@ -108,6 +108,59 @@ def _shadows(width, height):
     return img
 
 
+def sky(h=128):
+    """A procedural HDR environment: a blue sky brightening to the horizon, a small bright sun
+    and a chequered ground (linear radiance)."""
+    from ..scene.environment import Environment, _grid, uv_to_directions
+    v, u = _grid(h, 2 * h)
+    d = uv_to_directions(u, v)
+    up = d[..., 1:2]
+    t = np.maximum(-d[..., 1], 1e-3)
+    cells = (np.floor(d[..., 0] / t * 1.5) + np.floor(d[..., 2] / t * 1.5)) % 2 == 0
+    ground = np.where(cells[..., None], [0.45, 0.42, 0.38], [0.12, 0.12, 0.13])
+    air = np.array([0.25, 0.45, 0.85]) * (1.0 - 0.6 * up) + 0.1
+    img = np.where(up > 0, air, ground)
+    sun = np.array([0.5, 0.6, -0.62]) / np.linalg.norm([0.5, 0.6, -0.62])
+    img = img + 40.0 * np.exp(-np.sum((d - sun) ** 2, -1) / 0.0015)[..., None]
+    return Environment(img)
+
+
+def _environment_row(width, height):
+    from .. import render
+    from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, Scene, transform as T
+    scene = Scene(ambient=(0, 0, 0, 1))
+    scene.environment, scene.tone_mapping, scene.srgb = sky(), "aces", True
+    mats = [Material(model="lambert", diffuse=(0, 0, 0), reflection=1.0),
+            Material(model="lambert", diffuse=(0.95, 0.97, 1.0), ior=1.5),
+            Material(model="gltf_pbr", diffuse=(1.0, 0.78, 0.34), metallic=1.0, roughness=0.3),
+            Material(model="gltf_pbr", diffuse=(0.8, 0.1, 0.1), metallic=0.0, roughness=0.5)]
+    for k, m in enumerate(mats):
+        scene.add(Mesh.sphere(0.9, 64, 32, material=m), T.translate(2.1 * k - 3.15, 0, 0))
+    scene.add(DirectionalLight((-0.5, -0.6, 0.62), diffuse=(2.0, 1.9, 1.8), specular=(2.0, 1.9, 1.8)))
+    scene.add(PerspectiveCamera(fov=30).look_at((0, 0.5, 6.0), (0, 0, 0)))
+    return render(scene, width, height, supersample=2).color
+
+
+def _ambient_occlusion(width, height):
+    from .. import render
+    from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, Scene, transform as T
+    from ..scene.ambient_occlusion import AmbientOcclusion
+    w = width // 2
+    img = np.zeros((height, width, 4), np.uint8)
+    for k, ao in enumerate((None, AmbientOcclusion(radius=0.5, samples=32))):
+        scene = Scene(ambient=(0.7, 0.7, 0.7, 1), background=(0.05, 0.05, 0.07, 1))
+        scene.ambient_occlusion = ao
+        grey = Material(model="lambert", diffuse=(0.8, 0.8, 0.8), ambient=(0.8, 0.8, 0.8))
+        scene.add(Mesh.plane(8.0, material=grey))
+        scene.add(Mesh.cube(1.0, material=grey), T.translate(-0.8, 0.5, 0) @ T.rotate(20, (0, 1, 0)))
+        scene.add(Mesh.teapot(0.7, 10, material=grey), T.translate(0.9, 0.55, 0.2))
+        scene.add(Mesh.torus(0.15, 0.45, 16, 32, material=grey), T.translate(0.0, 0.15, 1.2))
+        scene.add(DirectionalLight((-0.3, -1, -0.4), diffuse=(0.3, 0.3, 0.3), specular=(0, 0, 0)))
+        scene.add(PerspectiveCamera(fov=40).look_at((0, 2.6, 4.2), (0, 0.3, 0)))
+        img[:, k * w:(k + 1) * w] = render(scene, w, height).color
+    return img
+
+
 FIGURES = [
     Figure("shading_gouraud_phong", SECTION, "The same coarse sphere (12 x 6) lit per vertex (Gouraud, left) and "
            "per pixel (Phong shading of GL's equation, right): the highlight falls between vertices.",
@@ -138,6 +191,12 @@ FIGURES = [
     Figure("shading_expressive", SECTION, "Expressive rendering: toon shading with three bands and silhouette "
            "outlines, and Gooch's warm-to-cool technical illustration shading.", render=_toon_gooch,
            width=480, height=240),
+    Figure("shading_environment", SECTION, "Environment mapping from an equirectangular HDR sky: a mirror, glass "
+           "(index of refraction 1.5, Fresnel-weighted reflection and refraction), and image-based light on glTF "
+           "gold and red plastic; ACES tone mapping, sRGB output, 2x2 supersampling.",
+           render=_environment_row, width=720, height=200),
+    Figure("shading_ambient_occlusion", SECTION, "Ambient light alone, without and with screen-space ambient "
+           "occlusion: creases and contact points darken.", render=_ambient_occlusion, width=720, height=240),
     Figure("shading_shadows", SECTION, "Shadow maps with 3x3 PCF from a directional light, a spot light and a "
            "point light (a cube shadow map).", render=_shadows, width=720, height=240),
 ]

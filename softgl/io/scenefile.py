@@ -57,6 +57,12 @@ MATERIAL = {"type": "object", "additionalProperties": False, "properties": {
     "emission": COLOR, "shininess": NUMBER, "alpha": NUMBER, "alpha_mode": {"enum": ["opaque", "mask", "blend"]},
     "alpha_cutoff": NUMBER, "double_sided": {"type": "boolean"}, "shading": {"enum": ["smooth", "flat"]},
     "lit": {"type": "boolean"}, "bump_scale": NUMBER, "metallic": NUMBER, "roughness": NUMBER,
+    "model": {"enum": ["lambert", "phong", "blinn_phong", "oren_nayar", "minnaert", "cook_torrance", "gltf_pbr",
+                       "wrap", "toon", "gooch"]},
+    "sigma": NUMBER, "minnaert_k": NUMBER, "distribution": {"enum": ["ggx", "beckmann"]}, "wrap": NUMBER,
+    "scatter_color": COLOR, "toon_bands": {"type": "integer"}, "outline": NUMBER, "outline_color": COLOR,
+    "gooch_warm": COLOR, "gooch_cool": COLOR, "gooch_alpha": NUMBER, "gooch_beta": NUMBER, "normal_scale": NUMBER,
+    "reflection": NUMBER, "ior": NUMBER,
     **{slot: TEXTURE for slot in ("diffuse_texture", "alpha_texture", "specular_texture", "emission_texture",
                                   "normal_texture", "bump_texture", "metallic_roughness_texture",
                                   "occlusion_texture")}}}
@@ -67,7 +73,15 @@ SCHEMA = {
             "width": {"type": "integer", "minimum": 1, "maximum": 16384},
             "height": {"type": "integer", "minimum": 1, "maximum": 16384},
             "outputs": {"type": "array", "items": {"enum": ["color", "depth", "normals", "ids"]}},
-            "background": COLOR, "ambient": COLOR, "local_viewer": {"type": "boolean"}}},
+            "background": COLOR, "ambient": COLOR, "local_viewer": {"type": "boolean"},
+            "supersample": {"type": "integer", "minimum": 1, "maximum": 4},
+            "tone_mapping": {"enum": ["clamp", "reinhard", "aces"]}, "exposure": NUMBER, "srgb": {"type": "boolean"}}},
+        "environment": {"type": "object", "additionalProperties": False, "required": ["file"], "properties": {
+            "file": {"type": "string"}, "intensity": NUMBER, "background": {"type": "boolean"}}},
+        "ambient_occlusion": {"type": "object", "additionalProperties": False, "properties": {
+            "radius": NUMBER, "samples": {"type": "integer"}, "strength": NUMBER}},
+        "shadows": {"type": "object", "additionalProperties": False, "properties": {
+            "size": {"type": "integer"}, "pcf": {"type": "integer"}, "bias": NUMBER}},
         "camera": {"type": "object", "additionalProperties": False, "properties": {
             "type": {"enum": ["perspective", "orthographic", "intrinsics"]},
             "position": VEC3, "target": VEC3, "up": VEC3, "fov": NUMBER, "near": NUMBER, "far": NUMBER,
@@ -78,7 +92,7 @@ SCHEMA = {
             "type": {"enum": ["directional", "point", "spot", "ambient"]}, "name": {"type": "string"},
             "color": COLOR, "diffuse": COLOR, "specular": COLOR, "ambient": COLOR, "direction": VEC3,
             "position": VEC3, "attenuation": VEC3, "spot_cutoff": NUMBER, "spot_exponent": NUMBER,
-            "frame": {"enum": ["world", "camera"]}}}},
+            "frame": {"enum": ["world", "camera"]}, "shadows": {"type": "boolean"}}}},
         "fog": {"type": "object", "additionalProperties": False, "properties": {
             "mode": {"enum": ["linear", "exp", "exp2"]}, "color": COLOR, "start": NUMBER, "end": NUMBER,
             "density": NUMBER}},
@@ -170,7 +184,21 @@ def load_scene_file(path):
     scene = build("render", Scene, background=settings.get("background", (0.0, 0.0, 0.0, 1.0)),
                   ambient=settings.get("ambient", (0.2, 0.2, 0.2, 1.0)),
                   local_viewer=settings.get("local_viewer", True), name=os.path.basename(path))
-    scene.render_settings = {k: settings[k] for k in ("width", "height", "outputs") if k in settings}
+    scene.render_settings = {k: settings[k] for k in ("width", "height", "outputs", "supersample") if k in settings}
+    for key in ("tone_mapping", "exposure", "srgb"):
+        if key in settings:
+            setattr(scene, key, settings[key])
+    if "environment" in data:
+        from ..scene.environment import Environment
+        env = data["environment"]
+        scene.environment = build("environment", Environment, os.path.join(base, env["file"]),
+                                  intensity=env.get("intensity", 1.0), background=env.get("background", True))
+    if "ambient_occlusion" in data:
+        from ..scene.ambient_occlusion import AmbientOcclusion
+        scene.ambient_occlusion = build("ambient_occlusion", AmbientOcclusion, **data["ambient_occlusion"])
+    if "shadows" in data:
+        from ..scene.shadows import ShadowSettings
+        scene.shadow_settings = build("shadows", ShadowSettings, **data["shadows"])
     cam = data.get("camera")
     if cam is not None:
         kind = cam.get("type", "perspective")

@@ -77,3 +77,37 @@ def _toml(data):
                 lines.append(f"[[{key}]]")
                 lines += [f"{k} = {value(x)}" for k, x in item.items()]
     return "\n".join(lines) + "\n"
+
+
+def test_scene_file_sets_the_per_pixel_features(tmp_path):
+    from PIL import Image
+    Image.fromarray(np.full((16, 32, 3), 128, np.uint8)).save(tmp_path / "sky.png")
+    (tmp_path / "s.toml").write_text('''
+[render]
+supersample = 2
+tone_mapping = "aces"
+srgb = true
+[environment]
+file = "sky.png"
+intensity = 2.0
+[ambient_occlusion]
+radius = 0.3
+[shadows]
+size = 256
+pcf = 2
+[[lights]]
+type = "directional"
+direction = [0, -1, 0]
+shadows = true
+[[objects]]
+primitive = "sphere"
+material = { model = "gltf_pbr", diffuse = [0.9, 0.6, 0.3], metallic = 1.0, roughness = 0.4 }
+[[objects]]
+primitive = "cube"
+material = { ior = 1.5, reflection = 0.2 }
+''')
+    s = softgl.load(tmp_path / "s.toml")
+    assert s.render_settings["supersample"] == 2 and s.tone_mapping == "aces" and s.srgb
+    assert s.environment is not None and s.ambient_occlusion.radius == 0.3 and s.shadow_settings.pcf == 2
+    assert s.lights[0].shadows and s.instances()[0][0].mesh.material.model == "gltf_pbr"
+    assert softgl.render(s, 32, 24).mask.any()
