@@ -10,7 +10,7 @@ from numba import njit, prange
 
 from . import assembly, clipping, rasterizer, scratch, texgen
 from .profile import stage, count_triangles
-from .state import I_CULL
+from .state import I_CULL, PHONG_SIZE
 from .texture import pack_units
 from .vertex import run_vertex_stage, normal_matrix
 
@@ -188,23 +188,36 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     """
     packed = pack_units(list(textures)) if textures else NO_TEXTURES
     n_units = packed[4]
+    # Phong shading (GL_WIN_phong_shading) lights filled triangles per fragment; lines and
+    # points, and polygons drawn as lines or points, stay lit per vertex
+    phong = (raster.phong and lighting.enabled and assembly.kind_of(call.mode) == assembly.KIND_TRIANGLES
+             and tuple(geometry.polygon_mode) == (FILL, FILL))
     with stage("vertex"):
-        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units)
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong)
     raster.tex_units = n_units
     raster.var_tex = tex_column
+    raster.phong_col = tex_column - PHONG_SIZE if phong else 0
+    phong_lighting = None
+    if phong:
+        raster.flat = False
+        raster.local_viewer = lighting.local_viewer
+        raster.cm_mode, raster.cm_faces = lighting.color_material, lighting.color_material_faces
+        phong_lighting = (np.ascontiguousarray(lighting.lights, np.float64),
+                          np.ascontiguousarray(lighting.materials, np.float64),
+                          np.asarray(lighting.scene_ambient, np.float64))
     raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
     istate, fstate = raster.pack()
     with stage("clipping"):
         clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
     if clipped is not None:
-        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4])
+        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting)
 
 
-def _vertex_stage(call, geometry, lighting, textures, n_units):
+def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
     p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
-        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units)
+        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units, phong=phong)
     if n_units:
         for u, tc in enumerate(texture_coordinates(call, textures[:n_units], p_eye, geometry)):
             cols = slice(tex_column + 4 * u, tex_column + 4 * u + 4)
@@ -235,7 +248,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra
 
 
-def _rasterize(fb, geometry, clipped, istate, fstate, tex_args):
+def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None):
     kind, win, var, prims, prov, extra = clipped
     if kind == assembly.KIND_POINTS:
         rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
@@ -246,7 +259,7 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args):
     tris, eflags = prims, extra
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
-        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args)
+        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)

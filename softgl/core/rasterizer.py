@@ -32,8 +32,10 @@ from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LOD
 from .texture import U_NEEDS_LOD
+from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .state import (
-    I_TEX_UNITS, I_VAR_TEX, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
+    I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
+    PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
@@ -253,11 +255,13 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
 
 @njit(cache=True, inline="always")
 def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-           texels, levels, ui, uf, deferred):
+           texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
     """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
 
-    A pixel's triangle gives its perspective-correct attributes; textures take their LOD
-    from the pixel's 2x2 quad. Deferred, the depth test is already done and the colour
+    A pixel's triangle gives its perspective-correct attributes; with Phong shading
+    (``I_PHONG``) those include the eye-space position and normal, and the fragment is lit
+    by GL's equation (:func:`softgl.core.lighting.light_vertex`) itself. Textures take
+    their LOD from the pixel's 2x2 quad. Deferred, the depth test is already done and the colour
     sum, fog and store remain; otherwise the fragment runs through the whole fragment stage.
     """
     cx0 = ist[I_CLIP_X0]
@@ -266,6 +270,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     flat = ist[I_FLAT] != 0
     fog = ist[I_FOG] != 0
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
+    phong = ist[I_PHONG]
+    local_viewer = ist[I_LOCAL_VIEWER] != 0
     need_lod = False
     for u in range(n_units):
         need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
@@ -300,7 +306,10 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                                 xa, ya, xb, yb, xc, yc)
             z = _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset)
             pa, pb, pc = _persp_weights(ea, eb, ec, inv_area, wa, wb, wc)
-            if flat:
+            if phong:
+                r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,
+                                                           lights, materials, scene_ambient, local_viewer, sep, ist)
+            elif flat:
                 r, g, bl, al = _rgba(var, pv, col)
                 if sep:
                     sr, sg, sb, _ = _rgba(var, pv, spec_col)
@@ -334,6 +343,27 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
 
 
+@njit(cache=True)
+def _light_fragment(var, a, b, c, w, pv, back, phong, lights, materials, scene_ambient, local_viewer, separate,
+                    ist):
+    """GL's lighting equation at one fragment from its interpolated eye-space position and
+    (renormalised) normal; the back face's material and the flipped normal for two-sided
+    lighting. Returns ``(r, g, b, a, sr, sg, sb)`` as :func:`light_vertex` does."""
+    px, py, pz, _ = interpolate(var, a, b, c, w, phong + PHONG_POSITION)
+    nx, ny, nz, _ = interpolate(var, a, b, c, w, phong + PHONG_NORMAL)
+    length = math.sqrt(nx * nx + ny * ny + nz * nz)
+    if length > 0.0:
+        nx, ny, nz = nx / length, ny / length, nz / length
+    if back:
+        nx, ny, nz = -nx, -ny, -nz
+    vcolor = interpolate(var, a, b, c, w, V_FRONT)
+    face = 1 if back else 0
+    m = int(var[pv, phong + PHONG_MATERIAL])
+    cm = ist[I_CM_MODE] if ist[I_CM_FACES] & (2 if back else 1) else CM_OFF
+    return light_vertex(px, py, pz, nx, ny, nz, materials[m, face], vcolor, cm, lights, scene_ambient,
+                        local_viewer, separate)
+
+
 def _deferrable(ist):
     """Whether a pixel's final colour depends only on the last fragment to pass the depth test,
     so that only that one need be shaded: depth test and writes on, nothing that reads or
@@ -344,7 +374,7 @@ def _deferrable(ist):
 
 @njit(cache=True)
 def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-                 texels, levels, ui, uf, deferred):
+                 texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
 
     The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
@@ -360,13 +390,13 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
             bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
         if bx0 <= bx1 and (not deferred or j == end):
             _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-                   texels, levels, ui, uf, deferred)
+                   texels, levels, ui, uf, lights, materials, scene_ambient, deferred)
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
 
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h,
-                      texels, levels, ui, uf, deferred):
+                      texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
@@ -377,7 +407,8 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
             if start[band] < start[band + 1]:
                 ylo = cy0 + band * band_h
                 _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
-                             tris, prov, ist, fst, color, depth, stencil, texels, levels, ui, uf, deferred)
+                             tris, prov, ist, fst, color, depth, stencil, texels, levels, ui, uf, lights, materials,
+                             scene_ambient, deferred)
 
 
 @njit(cache=True)
@@ -477,7 +508,12 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
                                  color, depth, stencil)
 
 
-def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
+NO_LIGHTS = np.zeros((0, LIGHT_SIZE))
+NO_MATERIALS = np.zeros((1, 2, MATERIAL_SIZE))
+NO_AMBIENT = np.zeros(4)
+
+
+def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None):
     """Scan-convert filled triangles into ``fb``, culling by ``istate[I_CULL]``.
 
     Parameters
@@ -493,6 +529,9 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
         Provoking vertex of each triangle (flat shading).
     istate, fstate : packed state from :meth:`RasterState.pack`.
     textures : (texels, levels, unit_i, unit_f) from :func:`softgl.core.texture.pack_units`.
+    lighting : (lights, materials, scene_ambient) or None
+        For Phong shading (``istate[I_PHONG]``): the enabled lights, the material table and
+        GL_LIGHT_MODEL_AMBIENT, as :class:`softgl.core.vertex.Lighting` holds them.
     """
     if len(tris) == 0:
         return
@@ -508,7 +547,7 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures):
     with stage("raster"):
         _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                           fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
-                          *textures, _deferrable(istate))
+                          *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)), _deferrable(istate))
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):

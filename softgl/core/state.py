@@ -42,7 +42,10 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_FRONT_CCW,
  I_VAR_TEX,                                           # first varying column of texture unit 0
  I_TEX_UNITS,                                         # texture units to run (one past the last enabled)
- I_COUNT) = range(37)
+ I_PHONG,                                             # Phong shading: first varying column of the eye-space
+                                                      # position, normal and material (0: off)
+ I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES,               # the light model, for lighting per fragment
+ I_COUNT) = range(41)
 
 # Float slots.
 (F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
@@ -51,6 +54,9 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  F_OFFSET_FACTOR, F_OFFSET_UNITS,
  F_POINT_SIZE, F_LINE_WIDTH,
  F_COUNT) = range(17)
+
+# Columns of the Phong block (from ISTATE[I_PHONG]): eye-space position, normal, material row.
+PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_SIZE = 0, 3, 6, 7
 
 # Varying columns that every vertex carries after the vertex stage. The short layout
 # (V_SHORT columns) has the front colour and the fog distance; the long one (V_LONG)
@@ -65,9 +71,10 @@ V_SHORT = 5
 V_LONG = 17
 
 
-def varying_width(long_layout, n_tex):
-    """Columns of the varyings array, and the first texture-coordinate column."""
-    base = V_LONG if long_layout else V_SHORT
+def varying_width(long_layout, n_tex, phong=False):
+    """Columns of the varyings array, and the first texture-coordinate column (after the
+    Phong block when ``phong``; the block starts at ``V_LONG`` or ``V_SHORT``)."""
+    base = (V_LONG if long_layout else V_SHORT) + (PHONG_SIZE if phong else 0)
     return base + 4 * n_tex, base
 
 # Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r).
@@ -116,6 +123,11 @@ class RasterState:
     front_ccw: bool = True
     var_tex: int = V_SHORT
     tex_units: int = 0
+    phong: bool = False             # GL_PHONG_WIN asked for; the pipeline sets phong_col when it applies
+    phong_col: int = 0
+    local_viewer: bool = False
+    cm_mode: int = 0
+    cm_faces: int = 3
 
     def pack(self):
         """Return ``(istate int64[I_COUNT], fstate float64[F_COUNT])`` for the kernels."""
@@ -137,6 +149,8 @@ class RasterState:
         i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
         i[I_CULL], i[I_FRONT_CCW], i[I_VAR_TEX] = self.cull, self.front_ccw, self.var_tex
         i[I_TEX_UNITS] = self.tex_units
+        i[I_PHONG], i[I_LOCAL_VIEWER], i[I_CM_MODE], i[I_CM_FACES] = (self.phong_col, self.local_viewer,
+                                                                     self.cm_mode, self.cm_faces)
         f[F_FOG_R:F_FOG_A + 1] = self.fog_color
         f[F_FOG_START], f[F_FOG_END], f[F_FOG_DENSITY] = self.fog_start, self.fog_end, self.fog_density
         f[F_ALPHA_REF] = self.alpha_ref

@@ -11,7 +11,8 @@ from numba import njit, prange
 
 from . import scratch
 from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, LIGHT_SIZE
-from .state import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, V_LONG, varying_width
+from .state import (V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_MATERIAL, PHONG_NORMAL,
+                    PHONG_POSITION, PHONG_SIZE, varying_width)
 
 
 @dataclass
@@ -46,12 +47,12 @@ class Lighting:
 @njit(cache=True, parallel=True)
 def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, clip_from_eye,
                    normal_matrix, normalize, lit, lights, scene_ambient, cm_mode, cm_faces,
-                   local_viewer, two_sided, separate, p_eye, p_clip, var):
+                   local_viewer, two_sided, separate, phong_col, p_eye, p_clip, var):
     n = p_obj.shape[0]
     has_w = p_obj.shape[1] == 4
     normal_step = 1 if n_obj.shape[0] > 1 else 0   # one row: every vertex has it
     color_step = 1 if colors.shape[0] > 1 else 0
-    long_layout = var.shape[1] >= V_LONG
+    long_layout = lit and (two_sided or separate)     # as Lighting.long_varyings: the back and secondary colours
     for i in prange(n):
         # Object -> eye -> clip
         pw = p_obj[i, 3] if has_w else 1.0
@@ -63,7 +64,17 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
                             + clip_from_eye[r, 2] * p_eye[i, 2] + clip_from_eye[r, 3] * p_eye[i, 3])
         var[i, V_FOG] = abs(p_eye[i, 2])
         ci = i * color_step
-        if not lit:
+        if phong_col > 0:
+            # Phong shading: the fragments light themselves from these
+            w = p_eye[i, 3]
+            for k in range(3):
+                var[i, phong_col + PHONG_POSITION + k] = p_eye[i, k] / w if w != 0.0 else 0.0
+            ni = i * normal_step
+            for r in range(3):
+                var[i, phong_col + PHONG_NORMAL + r] = (normal_matrix[r, 0] * n_obj[ni, 0] + normal_matrix[r, 1] * n_obj[ni, 1]
+                                                        + normal_matrix[r, 2] * n_obj[ni, 2])
+            var[i, phong_col + PHONG_MATERIAL] = mat_idx[i]
+        if not lit or phong_col > 0:
             for k in range(4):
                 c = min(max(colors[ci, k], 0.0), 1.0)
                 var[i, V_FRONT + k] = c
@@ -119,7 +130,7 @@ def normal_matrix(eye_from_object, rescale=False):
 
 
 def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object, clip_from_eye,
-                     lighting, normalize=False, rescale=False, n_tex=0):
+                     lighting, normalize=False, rescale=False, n_tex=0, phong=False):
     """Transform and light ``N`` vertices.
 
     Parameters
@@ -138,6 +149,10 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
         GL_NORMALIZE and GL_RESCALE_NORMAL.
     n_tex : int
         Texture units whose coordinates the caller fills in after this stage.
+    phong : bool
+        Phong shading: the varyings carry the eye-space position, normal and material
+        (columns from the returned ``tex_column - PHONG_SIZE``) and the vertex colour
+        unlit, for lighting per fragment.
 
     Returns
     -------
@@ -146,7 +161,7 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     tex_column : int, the first texture-coordinate column of ``var``
     """
     n = len(p_object)
-    width, tex_column = varying_width(lighting.long_varyings, n_tex)
+    width, tex_column = varying_width(lighting.long_varyings, n_tex, phong)
     p_eye = scratch.array("p_eye", (n, 4))
     p_clip = scratch.array("p_clip", (n, 4))
     var = scratch.array("var", (n, width))
@@ -156,5 +171,5 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
                    nm, normalize, lighting.enabled, np.ascontiguousarray(lighting.lights, np.float64),
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,
                    lighting.color_material_faces, lighting.local_viewer, lighting.two_sided,
-                   lighting.separate_specular, p_eye, p_clip, var)
+                   lighting.separate_specular, tex_column - PHONG_SIZE if phong else 0, p_eye, p_clip, var)
     return p_eye, p_clip, var, tex_column

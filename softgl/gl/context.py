@@ -270,6 +270,7 @@ class Context:
             depth_func=COMPARE_FUNCS[self.depth_func],
             depth_write=self.depth_mask,
             flat=self.shade_model == E.GL_FLAT,
+            phong=self.shade_model == E.GL_PHONG_WIN,
             two_sided=lit and self.two_side,
             separate_specular=lit and self.color_control == E.GL_SEPARATE_SPECULAR_COLOR,
             fog=FOG_MODES[self.fog_mode] if E.GL_FOG in en else cs.FOG_OFF,

@@ -145,7 +145,8 @@ def glColorMaterial(c, face, mode):
         c.track_color_material(c.color)
 
 
-SHADE_MODELS = (E.GL_FLAT, E.GL_SMOOTH)
+# GL_PHONG_WIN (GL_WIN_phong_shading): normals interpolated and GL's equation per fragment
+SHADE_MODELS = (E.GL_FLAT, E.GL_SMOOTH, E.GL_PHONG_WIN)
 
 
 @glfunc()

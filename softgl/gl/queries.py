@@ -24,7 +24,8 @@ STRINGS = {
     E.GL_RENDERER: b"softgl (NumPy + Numba CPU rasterizer)",
     E.GL_VERSION: f"2.1 softgl {__version__}".encode(),
     E.GL_SHADING_LANGUAGE_VERSION: b"",
-    E.GL_EXTENSIONS: b"GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract",
+    E.GL_EXTENSIONS: b"GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract "
+                     b"GL_WIN_phong_shading",
 }
 
 
