@@ -80,9 +80,29 @@ def _color(frame):
         _draw_item(fb, frame, item)
     if any(deferred.relit(mesh.material, scene) for mesh, _, _ in solid):
         deferred.shade(fb, frame, solid, scene.shadow_settings)
-    for item in order[len(solid):]:
-        _draw_item(fb, frame, item)
+    for item, triangles in _sorted_triangles(frame, order[len(solid):]):
+        _draw_item(fb, frame, item, triangles)
     return fb.image()
+
+
+def _sorted_triangles(frame, blended):
+    """Blended meshes' triangles from far to near, all meshes together: ``(item, triangle
+    indices)`` runs of one mesh each, so the result does not depend on the scene's order
+    (intersecting triangles are not split)."""
+    if not blended:
+        return []
+    keys, owner, local = [], [], []
+    for k, (mesh, world, _) in enumerate(blended):
+        eye_from_object = frame.eye_from_world @ world
+        centroids = mesh.positions[mesh.indices].mean(axis=1)
+        keys.append(centroids @ eye_from_object[2, :3] + eye_from_object[2, 3])      # z_eye
+        owner.append(np.full(len(mesh.indices), k))
+        local.append(np.arange(len(mesh.indices)))
+    keys, owner, local = np.concatenate(keys), np.concatenate(owner), np.concatenate(local)
+    order = np.lexsort((local, owner, keys))                  # farthest (most negative z) first; ties stable
+    owner, local = owner[order], local[order]
+    cuts = np.flatnonzero(np.diff(owner)) + 1
+    return [(blended[owner[run[0]]], local[run]) for run in np.split(np.arange(len(owner)), cuts) if len(run)]
 
 
 class Frame:
@@ -106,15 +126,10 @@ class Frame:
             raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles")
 
     def draw_order(self):
-        """Opaque and masked meshes in scene order, then blended ones from far to near."""
+        """Opaque and masked meshes in scene order, then blended ones (whose triangles
+        :func:`_sorted_triangles` orders far to near)."""
         solid = [i for i in self.instances if not i[0].material.blended]
-        blended = [i for i in self.instances if i[0].material.blended]
-
-        def eye_depth(item):
-            mesh, world, _ = item
-            centre = np.append(mesh.bounds.mean(0), 1.0)
-            return (self.eye_from_world @ world @ centre)[2]
-        return solid + sorted(blended, key=eye_depth)
+        return solid + [i for i in self.instances if i[0].material.blended]
 
     def geometry(self, world, material):
         return Geometry(eye_from_object=self.eye_from_world @ world, clip_from_eye=self.clip_from_eye,
@@ -180,16 +195,18 @@ def _base_colors(mesh, material):
     return c[None]
 
 
-def _draw_item(fb, frame, item):
+def _draw_item(fb, frame, item, triangles=None):
+    """Draw a mesh (or only ``triangles``, indices into its triangles, in that order)."""
     mesh, world, _ = item
     if len(mesh.indices) == 0:
         return
+    indices = mesh.indices if triangles is None else mesh.indices[triangles]
     material = mesh.material
     units, coords = _texture_units(mesh, material)
     call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals,
                     colors=_base_colors(mesh, material),
                     material_index=np.zeros(len(mesh.positions), np.int32),
-                    elements=mesh.indices.ravel(), texcoords=coords)
+                    elements=indices.ravel(), texcoords=coords)
     lighting = Lighting(enabled=material.lit, lights=frame.lights, materials=material.gl_rows()[None],
                         scene_ambient=tuple(frame.ambient), local_viewer=frame.scene.local_viewer,
                         two_sided=material.double_sided, separate_specular=_separate_specular(material),

@@ -138,3 +138,27 @@ def test_supersampling_softens_edges_only():
 def test_bad_parameters(make, message):
     with pytest.raises(ValueError, match=message):
         make()
+
+
+def test_blended_meshes_do_not_depend_on_scene_order():
+    """One mesh of two translucent squares (near and far) around another mesh's square in the
+    middle: sorting whole meshes cannot order them (their centres coincide); sorting their
+    triangles gives GL's 'over', near on middle on far, in either scene order."""
+    def square(z):
+        return np.array([[-0.5, -0.5, z], [0.5, -0.5, z], [0.5, 0.5, z], [-0.5, 0.5, z]])
+
+    def scene(order):
+        s = Scene(background=(0.1, 0.1, 0.1, 1))
+        pair = Mesh(np.concatenate([square(-0.5), square(-1.5)]), [[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]],
+                    material=Material(lit=False, diffuse=(1, 0, 0), alpha=0.5, alpha_mode="blend"))
+        middle = Mesh(square(-1.0), [[0, 1, 2], [0, 2, 3]],
+                      material=Material(lit=False, diffuse=(0, 0, 1), alpha=0.5, alpha_mode="blend"))
+        for mesh in ((pair, middle) if order == 0 else (middle, pair)):
+            s.add(mesh)
+        s.add(OrthographicCamera(height=2.0, width=2.0, near=0.1, far=10).look_at((0, 0, 1)))
+        return softgl.render(s, 32, 32).color
+    a, b = scene(0), scene(1)
+    assert np.array_equal(a, b)
+    over = lambda src, dst: 0.5 * np.asarray(src, float) + 0.5 * np.asarray(dst, float)      # noqa: E731
+    want = over((1, 0, 0), over((0, 0, 1), over((1, 0, 0), (0.1, 0.1, 0.1))))
+    assert np.abs(a[16, 16, :3] / 255 - want).max() <= 1.5 / 255
