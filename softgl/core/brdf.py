@@ -1,10 +1,11 @@
 """Shading models for per-pixel lighting, each one compiled function with one signature::
 
-    shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb) -> (dr, dg, db, sr, sg, sb)
+    shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb, roughness, metallic) -> (dr, dg, db, sr, sg, sb)
 
 ``n``, ``l`` and ``v`` are unit vectors (normal, towards the light, towards the viewer),
 ``p`` the material's parameter row (slots ``P_*`` below) and ``b`` the surface's base
-colour. The result is the light reflected towards ``v`` per unit of the light's colour,
+colour, ``roughness`` and ``metallic`` the point's (textures may vary them over a surface).
+The result is the light reflected towards ``v`` per unit of the light's colour,
 ``pi f_r(l, v) (n . l)``, split into a diffuse lobe ``d`` (scaled by the light's GL_DIFFUSE)
 and a specular lobe ``s`` (scaled by its GL_SPECULAR). The factor pi makes a Lambertian
 surface of albedo ``b`` reflect ``b (n . l) E``, exactly GL's diffuse term, so every model
@@ -105,7 +106,7 @@ def schlick(f0, v_dot_h):
 
 
 @njit(cache=True)
-def shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb):
+def shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb, roughness, metallic):
     """``pi f_r (n . l)`` of the material's model: diffuse RGB, specular RGB (see the module's table)."""
     model = int(p[P_MODEL])
     nl = _dot(nx, ny, nz, lx, ly, lz)
@@ -168,7 +169,7 @@ def shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb):
         return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
     vh = max(_dot(vx, vy, vz, hx, hy, hz), 0.0)
     if model == MODEL_COOK_TORRANCE:
-        alpha = max(p[P_ROUGHNESS], 1e-3)
+        alpha = max(roughness, 1e-3)
         dist = int(p[P_DISTRIBUTION])
         D = ggx_d(nh, alpha) if dist == DIST_GGX else beckmann_d(nh, alpha)
         G = smith_g1(nl, alpha, dist) * smith_g1(nv, alpha, dist)
@@ -177,8 +178,7 @@ def shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb):
         return ((1.0 - p[P_SPEC_R]) * br * nl, (1.0 - p[P_SPEC_G]) * bg * nl, (1.0 - p[P_SPEC_B]) * bb * nl,
                 k * fr, k * fg, k * fb)
     # glTF 2.0 metallic-roughness, Appendix B (separable Smith-GGX visibility)
-    metallic = p[P_METALLIC]
-    alpha = max(p[P_ROUGHNESS], 1e-3) ** 2
+    alpha = max(roughness, 1e-3) ** 2
     a2 = alpha * alpha
     V = 1.0 / ((nl + math.sqrt(a2 + (1.0 - a2) * nl * nl)) * (nv + math.sqrt(a2 + (1.0 - a2) * nv * nv)))
     D = ggx_d(nh, alpha)

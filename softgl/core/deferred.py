@@ -20,8 +20,8 @@ from .lighting import (L_AMBIENT, L_CONSTANT_ATTENUATION, L_DIFFUSE, L_LINEAR_AT
 
 
 @njit(cache=True, parallel=True)
-def _shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, params, lights, visibility, scene_ambient,
-                  local_viewer, out):
+def _shade_pixels(p_eye, n_eye, base, ambient, emission, rough_metal, mat_idx, params, lights, visibility,
+                  scene_ambient, local_viewer, out):
     for i in prange(p_eye.shape[0]):
         px, py, pz = p_eye[i, 0], p_eye[i, 1], p_eye[i, 2]
         nx, ny, nz = n_eye[i, 0], n_eye[i, 1], n_eye[i, 2]
@@ -61,15 +61,16 @@ def _shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, params, lights
             v = visibility[k, i] * att
             if v <= 0.0:
                 continue
-            dr, dg, db, sr, sg, sb = shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, base[i, 0], base[i, 1], base[i, 2])
+            dr, dg, db, sr, sg, sb = shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, base[i, 0], base[i, 1], base[i, 2],
+                                           rough_metal[i, 0], rough_metal[i, 1])
             r += v * (dr * L[L_DIFFUSE] + sr * L[L_SPECULAR])
             g += v * (dg * L[L_DIFFUSE + 1] + sg * L[L_SPECULAR + 1])
             b += v * (db * L[L_DIFFUSE + 2] + sb * L[L_SPECULAR + 2])
         out[i, 0], out[i, 1], out[i, 2] = r, g, b
 
 
-def shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, params, lights, visibility, scene_ambient,
-                 local_viewer=True):
+def shade_pixels(p_eye, n_eye, base, ambient, emission, rough_metal, mat_idx, params, lights, visibility,
+                 scene_ambient, local_viewer=True):
     """Light ``P`` visible points.
 
     Parameters
@@ -78,6 +79,8 @@ def shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, params, lights,
         Eye-space positions and unit normals (facing the viewer).
     base, ambient, emission : (P, 3) float64
         Per point: the model's base (diffuse) colour, the ambient reflectance, the emitted colour.
+    rough_metal : (P, 2) float64
+        Per point: roughness and metallic (for the models that read them).
     mat_idx : (P,) int32
         Rows of ``params``.
     params : (M, brdf.P_COUNT) float64
@@ -93,7 +96,8 @@ def shade_pixels(p_eye, n_eye, base, ambient, emission, mat_idx, params, lights,
     if len(p_eye):
         _shade_pixels(np.ascontiguousarray(p_eye, np.float64), np.ascontiguousarray(n_eye, np.float64),
                       np.ascontiguousarray(base, np.float64), np.ascontiguousarray(ambient, np.float64),
-                      np.ascontiguousarray(emission, np.float64), np.ascontiguousarray(mat_idx, np.int32),
+                      np.ascontiguousarray(emission, np.float64), np.ascontiguousarray(rough_metal, np.float64),
+                      np.ascontiguousarray(mat_idx, np.int32),
                       np.ascontiguousarray(params, np.float64), np.ascontiguousarray(lights, np.float64),
                       np.ascontiguousarray(visibility, np.float32), np.asarray(scene_ambient, np.float64)[:3],
                       bool(local_viewer), out)

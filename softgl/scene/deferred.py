@@ -152,6 +152,8 @@ def shade(fb, frame, instances, settings):
     ambient = np.empty((P, 3))
     emission = np.empty((P, 3))
     mat_idx = np.empty(P, np.int32)
+    rough_metal = np.empty((P, 2))
+    occlusion_map = np.ones(P)
     for k, (mesh, world, _) in enumerate(instances):
         sel = np.flatnonzero((tri >= firsts[k]) & (tri < firsts[k + 1]))
         if len(sel) == 0 or not chosen[k]:
@@ -178,6 +180,8 @@ def shade(fb, frame, instances, settings):
         colour = np.array(colour)
         amb = np.broadcast_to(m.ambient[:3] if mesh.colors is None else colour[:, :3], (len(sel), 3)).copy()
         emit = np.broadcast_to(m.emission[:3], (len(sel), 3)).copy()
+        rm = np.tile([0.5 if m.roughness is None else m.roughness, 0.0 if m.metallic is None else m.metallic],
+                     (len(sel), 1))
         if mesh.texcoords is not None:
             uv = (bw[..., None] * mesh.texcoords[corners]).sum(1)
             uv_image = np.zeros((H, W, 2))
@@ -193,6 +197,12 @@ def shade(fb, frame, instances, settings):
                 amb = amb * texel[:, :3]
             if m.emission_texture is not None:
                 emit = emit * lookup(m.emission_texture)[:, :3]
+            if m.metallic_roughness_texture is not None:      # glTF: roughness in G, metallic in B
+                mr = lookup(m.metallic_roughness_texture)
+                rm[:, 0] *= mr[:, 1]
+                rm[:, 1] *= mr[:, 2]
+            if m.occlusion_texture is not None:               # glTF: occlusion in R
+                occlusion_map[sel] = lookup(m.occlusion_texture)[:, 0]
             if m.normal_texture is not None or m.bump_texture is not None:
                 n_world_rows = n
                 t, bt = _tangent_frames(mesh, corners, bw, n_obj / np.maximum(
@@ -217,7 +227,7 @@ def shade(fb, frame, instances, settings):
         if m.model in ("gltf_pbr", "cook_torrance", "lambert", "oren_nayar", "minnaert", "wrap", "toon", "gooch"):
             amb = colour[:, :3].copy()          # these reflect ambient light with their base colour
         p_eye[sel], n_eye[sel], base[sel], alpha[sel] = pe, n, colour[:, :3], colour[:, 3] * m.alpha
-        ambient[sel], emission[sel] = amb, emit
+        ambient[sel], emission[sel], rough_metal[sel] = amb, emit, rm
     world_from_eye = np.linalg.inv(frame.eye_from_world)
     p_world = p_eye @ world_from_eye[:3, :3].T + world_from_eye[:3, 3]
     n_world = n_eye @ world_from_eye[:3, :3].T
@@ -232,16 +242,17 @@ def shade(fb, frame, instances, settings):
         ao = occlusion(scene.ambient_occlusion, p_eye, n_eye, depth_image, frame.clip_from_eye)
     else:
         ao = np.ones(P)
+    ao = ao * occlusion_map
     # the view direction: to the eye for a perspective camera (GL's local viewer), the view
     # axis for a parallel projection or an infinite viewer
     from .camera import OrthographicCamera
     local = scene.local_viewer and not isinstance(frame.camera, OrthographicCamera)
-    colour = shade_pixels(p_eye, n_eye, base, ambient * ao[:, None], emission, mat_idx, np.array(rows),
+    colour = shade_pixels(p_eye, n_eye, base, ambient * ao[:, None], emission, rough_metal, mat_idx, np.array(rows),
                           frame.lights, vis, frame.ambient[:3], local)
     if scene.environment is not None:
         v_eye = -p_eye / np.maximum(np.linalg.norm(p_eye, axis=1, keepdims=True), 1e-20) if local else \
             np.tile([0.0, 0.0, 1.0], (P, 1))
-        colour = _environment_light(scene.environment, colour, base, n_eye, v_eye, world_from_eye, ao,
+        colour = _environment_light(scene.environment, colour, base, n_eye, v_eye, world_from_eye, ao, rough_metal,
                                     [instances_material(instances, k) for k in range(len(instances))],
                                     mat_of_pixel(tri, firsts))
     colour = _fog(scene, colour, p_eye[:, 2])
@@ -294,7 +305,7 @@ def _schlick(f0, cos):
     return f0 + (1.0 - f0) * (1.0 - np.clip(cos, 0.0, 1.0))[:, None] ** 5
 
 
-def _environment_light(env, colour, base, n_eye, v_eye, world_from_eye, ao, materials, inst):
+def _environment_light(env, colour, base, n_eye, v_eye, world_from_eye, ao, rough_metal, materials, inst):
     """Add image-based light, mirror reflection and refraction from the environment."""
     from .environment import env_brdf
     R3 = world_from_eye[:3, :3]
@@ -310,9 +321,9 @@ def _environment_light(env, colour, base, n_eye, v_eye, world_from_eye, ao, mate
         model = m.pixel_model
         b, nn, nv, rr = base[sel], n[sel], n_dot_v[sel], r[sel]
         if model in PBR_MODELS:
-            rough = np.full(len(sel), 0.5 if m.roughness is None else m.roughness)
+            rough = rough_metal[sel, 0].copy()
             if model == "gltf_pbr":
-                metallic = 0.0 if m.metallic is None else m.metallic
+                metallic = rough_metal[sel, 1:2]
                 f0 = 0.04 * (1 - metallic) + b * metallic
                 c_diff = b * (1 - metallic)
             else:

@@ -1,6 +1,7 @@
 """Lights with GL's parameters (glLight, GL 2.1 section 2.14.1); any number of them.
 
-Positions and directions are in world space, or in the camera's space with
+Directions need not be unit length: they are normalised (GL normalises the spot direction
+too); a zero direction is an error. Positions and directions are in world space, or in the camera's space with
 ``frame="camera"`` (a light that moves with the camera, like a GL light set before the
 view transform). :class:`AmbientLight` adds to GL_LIGHT_MODEL_AMBIENT.
 

@@ -107,12 +107,12 @@ def test_spot_and_point_light_shadows(light):
     assert abs(math.sqrt(dark.sum() / math.pi) - 20) < 3
 
 
-def _lit_quad(material, light_dir=(0.0, 0.0, -1.0)):
+def _lit_quad(material, light_dir=(0.0, 0.0, -1.0), specular=(0, 0, 0)):
     scene = Scene(ambient=(0, 0, 0, 1))
     quad = Mesh([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], [[0, 1, 2], [0, 2, 3]],
                 texcoords=[[0, 0], [1, 0], [1, 1], [0, 1]], material=material)
     scene.add(quad)
-    scene.add(DirectionalLight(light_dir, diffuse=(1, 1, 1), specular=(0, 0, 0)))
+    scene.add(DirectionalLight(light_dir, diffuse=(1, 1, 1), specular=specular))
     scene.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 3)))
     return softgl.render(scene, 32, 32).color[..., :3].astype(float)
 
@@ -174,3 +174,27 @@ def test_shadow_settings_are_checked():
     for bad in (dict(size=8), dict(pcf=-1), dict(bias=-1)):
         with pytest.raises(ValueError, match="shadow"):
             ShadowSettings(**bad)
+
+
+def test_gltf_metallic_roughness_and_occlusion_textures():
+    """A metallic-roughness texture of roughness 1 / metallic 0 on one half turns a shiny metal
+    half matte; an occlusion texture of 0.5 halves the ambient light."""
+    from softgl.scene import DirectionalLight
+    mr = np.zeros((4, 8, 3), np.uint8)
+    mr[:, :4] = [0, 255, 0]                 # left: roughness 1, metallic 0
+    mr[:, 4:] = [0, 40, 255]                # right: roughness 0.16, metallic 1
+    m = Material(model="gltf_pbr", diffuse=(0.8, 0.6, 0.3), metallic=1.0, roughness=1.0,
+                 metallic_roughness_texture=Texture(mr, min_filter="nearest", mag_filter="nearest"))
+    img = _lit_quad(m, (0.1, 0.0, -1.0), specular=(1, 1, 1))
+    left, right = img[16, 6], img[16, 26]
+    assert right.mean() > left.mean() + 60         # a head-on highlight on the smooth metal only
+    occlusion = Texture(np.full((4, 4), 128, np.uint8))
+    base = dict(model="lambert", diffuse=(0.8, 0.8, 0.8), ambient=(0.8, 0.8, 0.8))
+    def ambient_only(**extra):
+        scene = Scene(ambient=(1, 1, 1, 1))
+        scene.add(Mesh([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], [[0, 1, 2], [0, 2, 3]],
+                       texcoords=[[0, 0], [1, 0], [1, 1], [0, 1]], material=Material(**base, **extra)))
+        scene.add(DirectionalLight((0, 0, -1), diffuse=(0, 0, 0), specular=(0, 0, 0)))
+        scene.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 3)))
+        return softgl.render(scene, 8, 8).color[4, 4, 0]
+    assert ambient_only() == 204 and abs(int(ambient_only(occlusion_texture=occlusion)) - 102) <= 1
