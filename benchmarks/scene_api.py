@@ -71,6 +71,23 @@ def main():
         return gl.read_image()
     rows["gl_facade_ms"] = fastest(gl_frame, args.frames)
 
+    from softgl.gallery.shading import sky
+    from softgl.scene import DirectionalLight, transform as T
+    from softgl.scene.ambient_occlusion import AmbientOcclusion
+    pbr = Scene(ambient=(0.05, 0.05, 0.05, 1))
+    for k in range(9):
+        pbr.add(Mesh.sphere(0.45, 64, 32, material=Material(model="gltf_pbr", diffuse=(0.8, 0.5, 0.3), metallic=k / 8,
+                                                            roughness=0.2 + 0.08 * k)),
+                T.translate(-2.0 + (k % 3) * 2.0, 1.0 - (k // 3) * 1.0, 0))
+    pbr.add(Mesh.plane(8, material=Material(model="lambert", diffuse=(0.6, 0.6, 0.6))), T.translate(0, -1.6, 0))
+    pbr.add(DirectionalLight((-0.4, -1, -0.5), shadows=True))
+    pbr.add(PerspectiveCamera(fov=40).look_at((0, 1.0, 6.0), (0, 0, 0)))
+    rows["per_pixel_pbr_shadow_1080p_ms"] = fastest(lambda: softgl.render(pbr, 1920, 1080), args.frames)
+    pbr.environment, pbr.tone_mapping, pbr.srgb = sky(), "aces", True
+    pbr.ambient_occlusion = AmbientOcclusion()
+    rows["per_pixel_pbr_ibl_ao_1080p_ms"] = fastest(lambda: softgl.render(pbr, 1920, 1080), args.frames)
+    rows["per_pixel_pbr_ibl_ao_640x480_ms"] = fastest(lambda: softgl.render(pbr, 640, 480), args.frames)
+
     still = softgl.load(data_path("still_life.toml"))
     rows["still_life_640x480_ms"] = fastest(lambda: softgl.render(still, 640, 480), args.frames)
     rows["still_life_640x480_fps"] = 1e3 / rows["still_life_640x480_ms"]

@@ -75,3 +75,33 @@ def pixel_barycentrics(xs, ys, tri, width, height, p_clip, tris):
         _barycentrics(xs.astype(np.int64), ys.astype(np.int64), tri.astype(np.int64), width, height,
                       p_clip, tris, out)
     return out
+
+
+@njit(cache=True, parallel=True)
+def ambient_occlusion(p_eye, n_eye, depth_image, clip_from_eye, dirs, scales, radius, out):
+    """For each point, the share of ``dirs`` samples (flipped into the normal's hemisphere,
+    ``scales`` long) that land behind the depth image's surface within ``radius`` of it."""
+    H, W = depth_image.shape
+    k = dirs.shape[0]
+    for i in prange(p_eye.shape[0]):
+        hits = 0
+        for s in range(k):
+            dx, dy, dz = dirs[s, 0], dirs[s, 1], dirs[s, 2]
+            if dx * n_eye[i, 0] + dy * n_eye[i, 1] + dz * n_eye[i, 2] < 0.0:
+                dx, dy, dz = -dx, -dy, -dz
+            qx = p_eye[i, 0] + dx * scales[s]
+            qy = p_eye[i, 1] + dy * scales[s]
+            qz = p_eye[i, 2] + dz * scales[s]
+            cx = clip_from_eye[0, 0] * qx + clip_from_eye[0, 1] * qy + clip_from_eye[0, 2] * qz + clip_from_eye[0, 3]
+            cy = clip_from_eye[1, 0] * qx + clip_from_eye[1, 1] * qy + clip_from_eye[1, 2] * qz + clip_from_eye[1, 3]
+            cw = clip_from_eye[3, 0] * qx + clip_from_eye[3, 1] * qy + clip_from_eye[3, 2] * qz + clip_from_eye[3, 3]
+            if cw <= 0.0:
+                continue
+            x = int((cx / cw + 1.0) * 0.5 * W)
+            y = int((1.0 - cy / cw) * 0.5 * H)
+            if x < 0 or x >= W or y < 0 or y >= H:
+                continue
+            scene_depth = depth_image[y, x]
+            if scene_depth < -qz - 0.02 * radius and -qz - scene_depth < radius:
+                hits += 1
+        out[i] = hits / k

@@ -8,6 +8,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _kernels
+
 
 @dataclass
 class AmbientOcclusion:
@@ -36,24 +38,15 @@ def linear_depth(window_depth, clip_from_eye):
 def occlusion(settings, p_eye, n_eye, depth_image, clip_from_eye):
     """Visible share ``(P,)`` in [0, 1] for points ``p_eye``, normals ``n_eye`` (eye space),
     against ``depth_image (H, W)`` (linear depth, top row first)."""
-    H, W = depth_image.shape
     rng = np.random.default_rng(1)
     k = settings.samples
     dirs = rng.normal(size=(k, 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
     scales = (0.1 + 0.9 * ((np.arange(k) + 1) / k) ** 2) * settings.radius
     occluded = np.zeros(len(p_eye))
-    for d, s in zip(dirs, scales):
-        d = np.where((n_eye @ d)[:, None] < 0, -d, d)            # into the normal's hemisphere
-        q = p_eye + d * s
-        clip = q @ clip_from_eye[:3, :3].T + clip_from_eye[:3, 3]
-        w = q @ clip_from_eye[3, :3] + clip_from_eye[3, 3]
-        ok = w > 0
-        x = ((clip[:, 0] / np.where(ok, w, 1) + 1) * 0.5 * W).astype(np.int64)
-        y = ((1 - clip[:, 1] / np.where(ok, w, 1)) * 0.5 * H).astype(np.int64)
-        ok &= (x >= 0) & (x < W) & (y >= 0) & (y < H)
-        scene_depth = depth_image[np.clip(y, 0, H - 1), np.clip(x, 0, W - 1)]
-        sample_depth = -q[:, 2]
-        hit = ok & (scene_depth < sample_depth - 0.02 * settings.radius) & (sample_depth - scene_depth < settings.radius)
-        occluded += hit
-    return 1.0 - settings.strength * occluded / k
+    if len(p_eye):
+        _kernels.ambient_occlusion(np.ascontiguousarray(p_eye, np.float64), np.ascontiguousarray(n_eye, np.float64),
+                                   np.ascontiguousarray(depth_image, np.float64),
+                                   np.ascontiguousarray(clip_from_eye, np.float64), dirs, scales,
+                                   float(settings.radius), occluded)
+    return 1.0 - settings.strength * occluded
