@@ -85,7 +85,8 @@ def _render(args):
     if Path(args.output).suffix.lower() not in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
         raise UsageError(f"output {args.output} should end in .png (or another image type)")
     _check_writable([p for ps in paths.values() for p in ps], args.force)
-    result = render(scene, width, height, supersample=args.supersample or settings.get("supersample", 1))
+    result = render(scene, width, height, supersample=args.supersample or settings.get("supersample", 1),
+                    multisample=args.multisample or settings.get("multisample", 1))
     for name, ps in paths.items():
         for p in ps:
             _write_atomically(p, lambda tmp, n=name: result.save(tmp, n))
@@ -249,6 +250,8 @@ def parser():
                    help="comma-separated: color,depth,normals,ids (default: color)")
     r.add_argument("--supersample", type=int, default=None, choices=(1, 2, 3, 4),
                    help="anti-aliasing: render N x N samples per pixel (default: the scene file's, else 1)")
+    r.add_argument("--multisample", type=int, default=None, choices=(1, 2, 3, 4),
+                   help="anti-aliasing: N x N coverage samples per pixel, shaded once (not with --supersample)")
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(run=_render)

@@ -75,6 +75,7 @@ SCHEMA = {
             "outputs": {"type": "array", "items": {"enum": ["color", "depth", "normals", "ids"]}},
             "background": COLOR, "ambient": COLOR, "local_viewer": {"type": "boolean"},
             "supersample": {"type": "integer", "minimum": 1, "maximum": 4},
+            "multisample": {"type": "integer", "minimum": 1, "maximum": 4},
             "tone_mapping": {"enum": ["clamp", "reinhard", "aces"]}, "exposure": NUMBER, "srgb": {"type": "boolean"}}},
         "environment": {"type": "object", "additionalProperties": False, "required": ["file"], "properties": {
             "file": {"type": "string"}, "intensity": NUMBER, "background": {"type": "boolean"}}},
@@ -184,7 +185,8 @@ def load_scene_file(path):
     scene = build("render", Scene, background=settings.get("background", (0.0, 0.0, 0.0, 1.0)),
                   ambient=settings.get("ambient", (0.2, 0.2, 0.2, 1.0)),
                   local_viewer=settings.get("local_viewer", True), name=os.path.basename(path))
-    scene.render_settings = {k: settings[k] for k in ("width", "height", "outputs", "supersample") if k in settings}
+    scene.render_settings = {k: settings[k] for k in ("width", "height", "outputs", "supersample", "multisample")
+                             if k in settings}
     for key in ("tone_mapping", "exposure", "srgb"):
         if key in settings:
             setattr(scene, key, settings[key])

@@ -34,7 +34,7 @@ def _check_size(width, height):
             raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
 
 
-def render(scene, width=640, height=480, camera=None, supersample=1):
+def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -47,6 +47,12 @@ def render(scene, width=640, height=480, camera=None, supersample=1):
     supersample : int
         Anti-aliasing by supersampling: the colour is rendered at ``supersample`` times the
         size on each axis and box-filtered down (1, the default, is off; at most 4).
+    multisample : int
+        Anti-aliasing by multisampling: shading stays once per pixel, coverage is sampled
+        ``multisample`` x ``multisample`` times per pixel (an id pass at that resolution),
+        and each sample takes the colour its triangle's mesh has at that pixel or, where
+        the pixel shows another mesh, at the nearest neighbouring pixel that shows it
+        (1, the default, is off; at most 4; not with ``supersample``).
 
     Returns
     -------
@@ -57,10 +63,16 @@ def render(scene, width=640, height=480, camera=None, supersample=1):
     if not isinstance(scene, Scene):
         raise ValueError(f"render needs a softgl Scene, got {type(scene).__name__}")
     _check_size(width, height)
-    if isinstance(supersample, bool) or not isinstance(supersample, (int, np.integer)) or not 1 <= supersample <= 4:
-        raise ValueError(f"supersample must be an integer from 1 to 4, got {supersample!r}")
+    for name, k in (("supersample", supersample), ("multisample", multisample)):
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or not 1 <= k <= 4:
+            raise ValueError(f"{name} must be an integer from 1 to 4, got {k!r}")
+    if supersample > 1 and multisample > 1:
+        raise ValueError("choose supersample or multisample, not both")
     camera = camera or scene.camera or scene.frame(width / height)
     frame = Frame(scene, camera, width, height)
+    if multisample > 1:
+        return RenderResult(_multisample(frame, Frame(scene, camera, width * multisample, height * multisample),
+                                         multisample), frame)
     if supersample == 1:
         return RenderResult(_color(frame), frame)
     big = _color(Frame(scene, camera, width * supersample, height * supersample)).astype(np.float32)
@@ -83,6 +95,38 @@ def _color(frame):
     for item, triangles in _sorted_triangles(frame, order[len(solid):]):
         _draw_item(fb, frame, item, triangles)
     return fb.image()
+
+
+def _multisample(frame, fine, k):
+    """The colour image resolved from ``k x k`` coverage samples per pixel (see :func:`render`)."""
+    color = _color(frame).astype(np.float32)
+    H, W = frame.height, frame.width
+    firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in frame.instances])
+
+    def objects(key):
+        """Per pixel, 1 + the index of the mesh its triangle belongs to (0: none)."""
+        return np.where(key > 0, np.searchsorted(firsts, key - 1, side="right"), 0)
+    coarse = objects(triangle_buffer(frame))                       # (H, W)
+    samples = objects(triangle_buffer(fine)).reshape(H, k, W, k)   # (H, k, W, k)
+    background = np.append(frame.scene.background * 255, 0)[:4].astype(np.float32)
+    background[3] = frame.scene.background[3] * 255
+    out = np.zeros((H, W, 4), np.float32)
+    for sy in range(k):
+        for sx in range(k):
+            obj = samples[:, sy, :, sx]
+            pick = np.where(obj[..., None] == 0, background, color)
+            found = (obj == coarse) | (obj == 0)
+            # a sample of another mesh than the pixel's: the nearest neighbour showing that mesh
+            for dy, dx in ((0, -1), (0, 1), (-1, 0), (1, 0), (-1, -1), (-1, 1), (1, -1), (1, 1)):
+                if found.all():
+                    break
+                ys = np.clip(np.arange(H) + dy, 0, H - 1)[:, None]
+                xs = np.clip(np.arange(W) + dx, 0, W - 1)[None, :]
+                hit = ~found & (coarse[ys, xs] == obj)
+                pick[hit] = color[ys, xs][hit]
+                found |= hit
+            out += pick
+    return np.rint(out / (k * k)).astype(np.uint8)
 
 
 def _sorted_triangles(frame, blended):

@@ -162,3 +162,17 @@ def test_blended_meshes_do_not_depend_on_scene_order():
     over = lambda src, dst: 0.5 * np.asarray(src, float) + 0.5 * np.asarray(dst, float)      # noqa: E731
     want = over((1, 0, 0), over((0, 0, 1), over((1, 0, 0), (0.1, 0.1, 0.1))))
     assert np.abs(a[16, 16, :3] / 255 - want).max() <= 1.5 / 255
+
+
+def test_multisampling_smooths_edges_like_supersampling():
+    s = Scene(ambient=(0, 0, 0, 1), background=(0, 0, 0, 1))
+    s.add(Mesh([[-0.6, -1.2, 0], [0.55, -1.2, 0], [0.1, 1.3, 0]], [[0, 1, 2]],
+               material=Material(lit=False, diffuse=(1, 1, 1))))
+    s.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 3)))
+    one = softgl.render(s, 32, 32).color[..., 0].astype(float)
+    ms = softgl.render(s, 32, 32, multisample=4).color[..., 0].astype(float)
+    ss = softgl.render(s, 32, 32, supersample=4).color[..., 0].astype(float)
+    assert ((ms > 0) & (ms < 255)).sum() > 20
+    assert np.abs(ms - ss).max() <= 1                    # a flat colour: coverage is all that differs
+    with pytest.raises(ValueError, match="not both"):
+        softgl.render(s, 8, 8, supersample=2, multisample=2)
