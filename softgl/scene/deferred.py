@@ -121,15 +121,21 @@ def relit(material, scene):
     return material.lit and (material.per_pixel or needs_per_pixel(scene))
 
 
-def shade(fb, frame, instances, settings):
+def shade(fb, frame, instances, settings, casters=None, blend=False):
     """Relight, per pixel, the pixels of the ``instances`` (the opaque ones, as drawn into
-    ``fb``) whose material :func:`relit` selects."""
+    ``fb``) whose material :func:`relit` selects.
+
+    With ``blend``, the instances are a run of blended triangles: their nearest fragments in
+    front of the depth buffer are shaded and blended over ``fb`` (GL's SRC_ALPHA,
+    ONE_MINUS_SRC_ALPHA); ``casters`` (default the instances) cast the shadows.
+    """
     from .render import triangle_buffer
     from .result import _frame_arrays
     H, W = frame.height, frame.width
-    key = triangle_buffer(frame, instances)
+    key = triangle_buffer(frame, instances, depth=fb.depth if blend else None)
     firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in instances])
-    _background(fb, frame, key)
+    if not blend:
+        _background(fb, frame, key)
     ys, xs = np.nonzero(key)
     tri = key[ys, xs] - 1
     chosen = np.array([relit(m.material, frame.scene) for m, _, _ in instances])
@@ -140,9 +146,7 @@ def shade(fb, frame, instances, settings):
     p_clip, _, _, tris, _, _ = _frame_arrays(frame, instances)
     b = _kernels.pixel_barycentrics(xs, ys, tri, W, H, p_clip, tris)
     lights = [l for l in frame.light_objects]
-    box = frame.scene.bounds()
-    views = [shadows.shadow_views(l, frame.eye_from_world, box, instances, settings) if l.shadows else None
-             for l in lights]
+    views = frame.shadow_maps(casters if casters is not None else instances, settings)
     materials, rows = {}, []
     P = len(ys)
     p_eye = np.empty((P, 3))
@@ -258,6 +262,10 @@ def shade(fb, frame, instances, settings):
     colour = _fog(scene, colour, p_eye[:, 2])
     _outline(colour, key, ys, xs, tri, firsts, instances, p_eye)
     rgba = np.concatenate([tone_map(scene, colour), np.clip(alpha, 0, 1)[:, None]], 1)
+    if blend:
+        dst = fb.color[H - 1 - ys, xs].astype(np.float64) / 255
+        a = rgba[:, 3:4]
+        rgba = np.concatenate([rgba[:, :3] * a + dst[:, :3] * (1 - a), a + dst[:, 3:4] * (1 - a)], 1)
     fb.color[H - 1 - ys, xs] = np.rint(rgba.astype(np.float32) * np.float32(255)).astype(np.uint8)
 
 

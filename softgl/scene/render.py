@@ -9,6 +9,8 @@ Depth, normals and object ids come from a second pass that stores each pixel's t
 (its index in the frame's 24-bit colour) and evaluates the visible point exactly from it;
 see :class:`RenderResult`.
 """
+import copy
+
 import numpy as np
 
 from ..core import state as cs
@@ -18,7 +20,7 @@ from ..core.framebuffer import Framebuffer
 from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
 from ..core.vertex import Lighting
-from . import deferred
+from . import deferred, shadows
 from .graph import Scene
 from .light import AmbientLight
 from .result import RenderResult
@@ -92,8 +94,13 @@ def _color(frame):
         _draw_item(fb, frame, item)
     if any(deferred.relit(mesh.material, scene) for mesh, _, _ in solid):
         deferred.shade(fb, frame, solid, scene.shadow_settings)
-    for item, triangles in _sorted_triangles(frame, order[len(solid):]):
-        _draw_item(fb, frame, item, triangles)
+    for (mesh, world, oid), triangles in _sorted_triangles(frame, order[len(solid):]):
+        if deferred.relit(mesh.material, scene):
+            run = copy.copy(mesh)
+            run.indices = mesh.indices[triangles]
+            deferred.shade(fb, frame, [(run, world, oid)], scene.shadow_settings, casters=solid, blend=True)
+        else:
+            _draw_item(fb, frame, (mesh, world, oid), triangles)
     return fb.image()
 
 
@@ -168,6 +175,15 @@ class Frame:
         self.instances = [(node.mesh, world, oid) for node, world, oid in scene.instances()]
         if sum(len(m.indices) for m, _, _ in self.instances) > MAX_TRIANGLES:
             raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles")
+
+    def shadow_maps(self, casters, settings):
+        """Per light, its shadow depth maps over ``casters`` (None for lights without shadows);
+        made once per frame."""
+        if getattr(self, "_shadow_maps", None) is None:
+            box = self.scene.bounds()
+            self._shadow_maps = [shadows.shadow_views(l, self.eye_from_world, box, casters, settings)
+                                 if getattr(l, "shadows", False) else None for l in self.light_objects]
+        return self._shadow_maps
 
     def draw_order(self):
         """Opaque and masked meshes in scene order, then blended ones (whose triangles
@@ -272,10 +288,11 @@ def _id_units(mesh, material):
     return units, coords
 
 
-def triangle_buffer(frame, instances=None):
+def triangle_buffer(frame, instances=None, depth=None):
     """``(H, W) int64``: per pixel, 1 + the frame-wide index of the triangle it shows, 0 for
     none (top row first). Triangles are numbered through ``instances`` (default: the
-    frame's meshes, ``frame.instances``), in order.
+    frame's meshes, ``frame.instances``), in order. ``depth`` (a depth buffer, rows bottom
+    first) is what the triangles are tested against; None starts from a cleared one.
 
     Each mesh is drawn flat and unlit with its own vertices; every triangle's provoking
     vertex is an extra vertex (a copy of its last corner) whose colour is the triangle's
@@ -283,6 +300,8 @@ def triangle_buffer(frame, instances=None):
     """
     fb = Framebuffer(frame.width, frame.height)
     fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
+    if depth is not None:
+        fb.depth[...] = depth
     first = 1
     no_lights = Lighting()
     for mesh, world, _ in frame.instances if instances is None else instances:

@@ -198,3 +198,21 @@ def test_gltf_metallic_roughness_and_occlusion_textures():
         scene.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 3)))
         return softgl.render(scene, 8, 8).color[4, 4, 0]
     assert ambient_only() == 204 and abs(int(ambient_only(occlusion_texture=occlusion)) - 102) <= 1
+
+
+def test_blended_per_pixel_material_is_shaded_by_its_model_and_blended():
+    """A BLEND glTF material over a white floor: its pixels are the model's colour (as the same
+    material opaque gives) blended at its alpha over the floor, GL's SRC_ALPHA."""
+    def scene(alpha_mode):
+        s = Scene(ambient=(0, 0, 0, 1), background=(0, 0, 0, 1))
+        s.add(Mesh([[-2, -2, -1], [2, -2, -1], [2, 2, -1], [-2, 2, -1]], [[0, 1, 2], [0, 2, 3]],
+                   material=Material(lit=False, diffuse=(1, 1, 1))))
+        glass = Material(model="gltf_pbr", diffuse=(0.2, 0.5, 0.9, 1.0), metallic=0.0, roughness=0.4, alpha=0.4,
+                         alpha_mode=alpha_mode)
+        s.add(Mesh.sphere(0.8, 48, 24, material=glass))
+        s.add(DirectionalLight((-0.3, -0.4, -1.0), specular=(1, 1, 1)))
+        s.add(OrthographicCamera(height=2.0, width=2.0, near=0.1, far=10).look_at((0, 0, 3)))
+        return softgl.render(s, 40, 40).color[..., :3].astype(float)
+    opaque, blended = scene("opaque"), scene("blend")
+    expected = 0.4 * opaque[20, 20] + 0.6 * 255
+    assert np.abs(blended[20, 20] - expected).max() <= 1.5
