@@ -70,14 +70,14 @@ def output_paths(out, outputs):
     return paths
 
 
-def _load(path):
+def _load(path, pbr=False):
     from .io import load
-    return load(path)
+    return load(path, pbr=pbr)
 
 
 def _render(args):
     from . import render
-    scene = _load(args.input)
+    scene = _load(args.input, pbr=args.pbr)
     settings = getattr(scene, "render_settings", {})
     width, height = args.size or (settings.get("width", 1280), settings.get("height", 960))
     outputs = args.outputs or settings.get("outputs", ["color"])
@@ -252,6 +252,8 @@ def parser():
                    help="anti-aliasing: render N x N samples per pixel (default: the scene file's, else 1)")
     r.add_argument("--multisample", type=int, default=None, choices=(1, 2, 3, 4),
                    help="anti-aliasing: N x N coverage samples per pixel, shaded once (not with --supersample)")
+    r.add_argument("--pbr", action="store_true",
+                   help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(run=_render)

@@ -23,8 +23,10 @@ READERS = {".obj": "obj", ".gltf": "gltf", ".glb": "gltf", ".ply": "ply", ".stl"
 MODEL_SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl")
 
 
-def load(path):
+def load(path, pbr=False):
     """Read a model (OBJ, glTF/GLB, PLY, STL) or scene file (TOML, JSON) into a Scene.
+
+    ``pbr=True`` keeps glTF materials physically based (:func:`softgl.io.gltf.load_gltf`).
 
     A model file gives a scene with its meshes (and, for glTF, its camera and lights); one
     without a camera is framed when rendered, one without lights gets default lights.
@@ -43,7 +45,7 @@ def load(path):
         return load_obj(path)
     if READERS[ext] == "gltf":
         from .gltf import load_gltf
-        return load_gltf(path)
+        return load_gltf(path, pbr=pbr)
     if READERS[ext] == "ply":
         from .ply import load_ply
         return load_ply(path)

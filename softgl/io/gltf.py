@@ -196,8 +196,12 @@ def _unquote(uri):
     return unquote(uri)
 
 
-def load_gltf(path):
+def load_gltf(path, pbr=False):
     """Read a ``.gltf`` or ``.glb`` file into a :class:`softgl.scene.Scene`.
+
+    ``pbr=True`` keeps the materials physically based: the ``gltf_pbr`` model (Appendix B)
+    lit per pixel, the base colour as the diffuse colour, with the metallic-roughness,
+    occlusion, normal and emissive textures. The default maps them onto GL's Phong model.
 
     Raises
     ------
@@ -224,12 +228,13 @@ def load_gltf(path):
     version = getattr(doc.asset, "version", None) if doc.asset else None
     if version is None or not str(version).startswith("2"):
         raise LoadError(path, f"is glTF version {version!r}; only 2.x is read", "asset.version")
-    return _Builder(_Reader(path, doc)).scene()
+    return _Builder(_Reader(path, doc), pbr).scene()
 
 
 class _Builder:
-    def __init__(self, reader):
+    def __init__(self, reader, pbr=False):
         self.r = reader
+        self.pbr = pbr
         self.doc = reader.doc
         self._materials = {}
         self._meshes = {}
@@ -362,6 +367,8 @@ class _Builder:
                          double_sided=bool(gm.doubleSided), metallic=metallic, roughness=roughness)
         except ValueError as e:
             r.fail(str(e), where)
+        if self.pbr:
+            m.update(model="gltf_pbr", diffuse=base, ambient=(*base[:3], 1.0))
         if pbr is not None:
             m.diffuse_texture = r.texture(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture")
             m.metallic_roughness_texture = r.texture(pbr.metallicRoughnessTexture,

@@ -201,6 +201,9 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
                 amb = amb * texel[:, :3]
             if m.emission_texture is not None:
                 emit = emit * lookup(m.emission_texture)[:, :3]
+            if m.alpha_texture is not None:                    # as the core's GL_ALPHA unit: luminance or alpha
+                a_map = lookup(m.alpha_texture)
+                colour[:, 3] *= a_map[:, 3] if m.alpha_texture.image.shape[2] in (2, 4) else a_map[:, :3].mean(1)
             if m.metallic_roughness_texture is not None:      # glTF: roughness in G, metallic in B
                 mr = lookup(m.metallic_roughness_texture)
                 rm[:, 0] *= mr[:, 1]

@@ -199,3 +199,13 @@ def test_mesh_from_trimesh():
     a.add(m)
     b.add(Mesh(tm.vertices, tm.faces, normals=tm.vertex_normals))
     same_pixels(lit(a), lit(b))
+
+
+def test_gltf_materials_stay_physically_based_with_pbr(tmp_path):
+    g, _ = gltf_scene_doc()
+    g.write_glb(tmp_path / "s.glb")
+    (node, _, _), = softgl.load(tmp_path / "s.glb", pbr=True).instances()
+    m = node.mesh.material
+    assert m.model == "gltf_pbr" and m.per_pixel and np.allclose(m.diffuse, [1.0, 0.9, 0.8, 1.0])
+    assert m.metallic == 0.25 and m.roughness == 0.5 and m.diffuse_texture is not None
+    assert softgl.render(softgl.load(tmp_path / "s.glb", pbr=True), 32, 24).mask.any()
