@@ -15,8 +15,7 @@ import numpy as np
 from numba import njit, prange
 
 from .brdf import shade
-from .lighting import (L_AMBIENT, L_CONSTANT_ATTENUATION, L_DIFFUSE, L_LINEAR_ATTENUATION, L_POSITION,
-                       L_QUADRATIC_ATTENUATION, L_SPECULAR, L_SPOT_COS_CUTOFF, L_SPOT_DIRECTION, L_SPOT_EXPONENT)
+from .lighting import L_AMBIENT, L_DIFFUSE, L_SPECULAR, light_direction
 
 
 @njit(cache=True, parallel=True)
@@ -37,24 +36,9 @@ def _shade_pixels(p_eye, n_eye, base, ambient, emission, rough_metal, mat_idx, p
         b = emission[i, 2] + ab * scene_ambient[2]
         for k in range(lights.shape[0]):
             L = lights[k]
-            pw = L[L_POSITION + 3]
-            att = 1.0
-            if pw != 0.0:
-                lx, ly, lz = L[L_POSITION] / pw - px, L[L_POSITION + 1] / pw - py, L[L_POSITION + 2] / pw - pz
-                dist = math.sqrt(lx * lx + ly * ly + lz * lz)
-                att = 1.0 / (L[L_CONSTANT_ATTENUATION] + L[L_LINEAR_ATTENUATION] * dist
-                             + L[L_QUADRATIC_ATTENUATION] * dist * dist)
-            else:
-                lx, ly, lz = L[L_POSITION], L[L_POSITION + 1], L[L_POSITION + 2]
-                dist = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if dist > 0.0:
-                lx, ly, lz = lx / dist, ly / dist, lz / dist
-            cos_cutoff = L[L_SPOT_COS_CUTOFF]
-            if cos_cutoff > -1.5:
-                s_dot = -(lx * L[L_SPOT_DIRECTION] + ly * L[L_SPOT_DIRECTION + 1] + lz * L[L_SPOT_DIRECTION + 2])
-                if s_dot < cos_cutoff:
-                    continue
-                att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
+            lx, ly, lz, att = light_direction(L, px, py, pz)
+            if att < 0.0:
+                continue
             r += att * ar * L[L_AMBIENT]
             g += att * ag * L[L_AMBIENT + 1]
             b += att * ab * L[L_AMBIENT + 2]

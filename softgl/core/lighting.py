@@ -68,6 +68,33 @@ def _param(mat, vcolor, from_color, slot, k):
 
 
 @njit(cache=True, inline="always")
+def light_direction(L, vx, vy, vz):
+    """Towards light ``L`` from the eye-space point ``v``: the unit vector ``l`` and GL's
+    ``att * spot`` factor; -1 outside a spot light's cone (the light adds nothing there,
+    not even its ambient term)."""
+    pw = L[L_POSITION + 3]
+    att = 1.0
+    if pw != 0.0:
+        lx, ly, lz = L[L_POSITION] / pw - vx, L[L_POSITION + 1] / pw - vy, L[L_POSITION + 2] / pw - vz
+        d = math.sqrt(lx * lx + ly * ly + lz * lz)
+        if d > 0.0:
+            lx, ly, lz = lx / d, ly / d, lz / d
+        att = 1.0 / (L[L_CONSTANT_ATTENUATION] + L[L_LINEAR_ATTENUATION] * d + L[L_QUADRATIC_ATTENUATION] * d * d)
+    else:
+        lx, ly, lz = L[L_POSITION], L[L_POSITION + 1], L[L_POSITION + 2]
+        d = math.sqrt(lx * lx + ly * ly + lz * lz)
+        if d > 0.0:
+            lx, ly, lz = lx / d, ly / d, lz / d
+    cos_cutoff = L[L_SPOT_COS_CUTOFF]
+    if cos_cutoff > -1.5:
+        s_dot = -(lx * L[L_SPOT_DIRECTION] + ly * L[L_SPOT_DIRECTION + 1] + lz * L[L_SPOT_DIRECTION + 2])
+        if s_dot < cos_cutoff:
+            return lx, ly, lz, -1.0
+        att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
+    return lx, ly, lz, att
+
+
+@njit(cache=True, inline="always")
 def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_ambient, local_viewer, separate):
     """Evaluate the lighting equation for one vertex and one face.
 
@@ -98,26 +125,9 @@ def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_amb
         ex, ey, ez = 0.0, 0.0, 1.0
     for i in range(lights.shape[0]):
         L = lights[i]
-        pw = L[L_POSITION + 3]
-        att = 1.0
-        if pw != 0.0:
-            lx, ly, lz = L[L_POSITION] / pw - vx, L[L_POSITION + 1] / pw - vy, L[L_POSITION + 2] / pw - vz
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx, ly, lz = lx / d, ly / d, lz / d
-            att = 1.0 / (L[L_CONSTANT_ATTENUATION] + L[L_LINEAR_ATTENUATION] * d
-                         + L[L_QUADRATIC_ATTENUATION] * d * d)
-        else:
-            lx, ly, lz = L[L_POSITION], L[L_POSITION + 1], L[L_POSITION + 2]
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx, ly, lz = lx / d, ly / d, lz / d
-        cos_cutoff = L[L_SPOT_COS_CUTOFF]
-        if cos_cutoff > -1.5:
-            s_dot = -(lx * L[L_SPOT_DIRECTION] + ly * L[L_SPOT_DIRECTION + 1] + lz * L[L_SPOT_DIRECTION + 2])
-            if s_dot < cos_cutoff:
-                continue
-            att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
+        lx, ly, lz, att = light_direction(L, vx, vy, vz)
+        if att < 0.0:
+            continue
         n_dot_l = nx * lx + ny * ly + nz * lz
         dif = max(n_dot_l, 0.0)
         r += att * (ar * L[L_AMBIENT] + dif * dr * L[L_DIFFUSE])

@@ -3,6 +3,23 @@ import numpy as np
 from numba import njit, prange
 
 
+@njit(cache=True, inline="always")
+def _solve(px, py, p_clip, i0, i1, i2):
+    """Barycentrics of the triangle (i0, i1, i2) of clip-space corners at NDC (px, py): the
+    cross product of the rows ``x_i - px w_i`` and ``y_i - py w_i``, normalised to sum 1."""
+    a0 = p_clip[i0, 0] - px * p_clip[i0, 3]
+    a1 = p_clip[i1, 0] - px * p_clip[i1, 3]
+    a2 = p_clip[i2, 0] - px * p_clip[i2, 3]
+    e0 = p_clip[i0, 1] - py * p_clip[i0, 3]
+    e1 = p_clip[i1, 1] - py * p_clip[i1, 3]
+    e2 = p_clip[i2, 1] - py * p_clip[i2, 3]
+    b0, b1, b2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
+    total = b0 + b1 + b2
+    if total == 0.0:
+        return 1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0
+    return b0 / total, b1 / total, b2 / total
+
+
 @njit(cache=True, parallel=True)
 def visible_points(key, width, height, p_clip, z_eye, n_world, tris, tri_object, tri_local,
                    depth, normals, ids, prims):
@@ -23,18 +40,7 @@ def visible_points(key, width, height, p_clip, z_eye, n_world, tris, tri_object,
             t = k - 1
             px = (x + 0.5) * (2.0 / width) - 1.0
             i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-            a0 = p_clip[i0, 0] - px * p_clip[i0, 3]
-            a1 = p_clip[i1, 0] - px * p_clip[i1, 3]
-            a2 = p_clip[i2, 0] - px * p_clip[i2, 3]
-            e0 = p_clip[i0, 1] - py * p_clip[i0, 3]
-            e1 = p_clip[i1, 1] - py * p_clip[i1, 3]
-            e2 = p_clip[i2, 1] - py * p_clip[i2, 3]
-            b0, b1, b2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
-            total = b0 + b1 + b2
-            if total != 0.0:
-                b0, b1, b2 = b0 / total, b1 / total, b2 / total
-            else:
-                b0 = b1 = b2 = 1.0 / 3.0
+            b0, b1, b2 = _solve(px, py, p_clip, i0, i1, i2)
             depth[y, x] = -(b0 * z_eye[i0] + b1 * z_eye[i1] + b2 * z_eye[i2])
             nx = b0 * n_world[i0, 0] + b1 * n_world[i1, 0] + b2 * n_world[i2, 0]
             ny = b0 * n_world[i0, 1] + b1 * n_world[i1, 1] + b2 * n_world[i2, 1]
@@ -52,19 +58,7 @@ def _barycentrics(xs, ys, tri, width, height, p_clip, tris, out):
         px = (xs[i] + 0.5) * (2.0 / width) - 1.0
         py = 1.0 - (ys[i] + 0.5) * (2.0 / height)
         t = tri[i]
-        i0, i1, i2 = tris[t, 0], tris[t, 1], tris[t, 2]
-        a0 = p_clip[i0, 0] - px * p_clip[i0, 3]
-        a1 = p_clip[i1, 0] - px * p_clip[i1, 3]
-        a2 = p_clip[i2, 0] - px * p_clip[i2, 3]
-        e0 = p_clip[i0, 1] - py * p_clip[i0, 3]
-        e1 = p_clip[i1, 1] - py * p_clip[i1, 3]
-        e2 = p_clip[i2, 1] - py * p_clip[i2, 3]
-        b0, b1, b2 = a1 * e2 - a2 * e1, a2 * e0 - a0 * e2, a0 * e1 - a1 * e0
-        total = b0 + b1 + b2
-        if total != 0.0:
-            out[i, 0], out[i, 1], out[i, 2] = b0 / total, b1 / total, b2 / total
-        else:
-            out[i, 0] = out[i, 1] = out[i, 2] = 1.0 / 3.0
+        out[i, 0], out[i, 1], out[i, 2] = _solve(px, py, p_clip, tris[t, 0], tris[t, 1], tris[t, 2])
 
 
 def pixel_barycentrics(xs, ys, tri, width, height, p_clip, tris):
