@@ -1,9 +1,94 @@
-"""GLUT's geometric shapes for softgl: ``glutSolidTeapot`` and friends.
+"""GLUT for softgl: the window and callbacks a course program uses (run offscreen or in the
+``softgl view`` page, :mod:`softgl.glut_window`), and GLUT's geometric shapes
+(``glutSolidTeapot`` and friends), drawn with the current colour, material and state.
 
-The shapes are drawn with the current colour, material and state, like GLUT's.
+A program written for PyOpenGL's GLUT runs with ``from softgl import gl, glu, glut`` in
+place of its imports (or ``from softgl.glut import *``).
 """
-from . import gl, shapes
+from . import gl, glut_window as _w, shapes
 from ._glut_enums import *  # noqa: F401,F403
+
+
+def glutInit(*args):
+    """Start GLUT; returns the arguments (GLUT would remove the ones it reads)."""
+    _w.reset()
+    return list(args[0]) if len(args) == 1 and isinstance(args[0], (list, tuple)) else list(args)
+
+
+def glutInitDisplayMode(mode):
+    _w.window.display_mode = int(mode)
+
+
+def glutInitWindowSize(width, height):
+    if int(width) < 1 or int(height) < 1 or int(width) > 16384 or int(height) > 16384:
+        raise ValueError(f"glutInitWindowSize: size must be 1 to 16384 each, got {width}x{height}")
+    _w.window.width, _w.window.height = int(width), int(height)
+
+
+def glutInitWindowPosition(x, y):
+    """Accepted and ignored: the window has no place on a screen."""
+
+
+def glutCreateWindow(title=b"softgl"):
+    """Create the window: a softgl context of the window's size, made current. Returns 1."""
+    w = _w.window
+    w.title = title.decode() if isinstance(title, bytes) else str(title)
+    gl.create_context(w.width, w.height)
+    w.created = True
+    return 1
+
+
+def _callback(name):
+    def register(func):
+        if func is not None and not callable(func):
+            raise TypeError(f"glut{name.capitalize()}Func needs a function or None, got {type(func).__name__}")
+        _w.window.callbacks[name] = func
+    return register
+
+
+glutDisplayFunc = _callback("display")
+glutReshapeFunc = _callback("reshape")
+glutKeyboardFunc = _callback("keyboard")
+glutSpecialFunc = _callback("special")
+glutMouseFunc = _callback("mouse")
+glutMotionFunc = _callback("motion")
+glutPassiveMotionFunc = _callback("passive")
+glutIdleFunc = _callback("idle")
+
+
+def glutTimerFunc(ms, func, value):
+    """Call ``func(value)`` once, ``ms`` milliseconds (of the loop's virtual time) from now."""
+    if not callable(func):
+        raise TypeError(f"glutTimerFunc needs a function, got {type(func).__name__}")
+    _w.window.add_timer(ms, func, value)
+
+
+def glutPostRedisplay():
+    _w.window.redisplay = True
+
+
+def glutSwapBuffers():
+    _w.window.swap()
+
+
+def glutGet(what):
+    w = _w.window
+    if what == GLUT_ELAPSED_TIME:  # noqa: F405
+        return int(w.time_ms)
+    if what == GLUT_WINDOW_WIDTH:  # noqa: F405
+        return w.width
+    if what == GLUT_WINDOW_HEIGHT:  # noqa: F405
+        return w.height
+    return 0
+
+
+def glutMainLoop():
+    """Run the program's frames; see :mod:`softgl.glut_window` (``SOFTGL_GLUT``)."""
+    _w.main_loop()
+
+
+def glutLeaveMainLoop():
+    """Accepted: the offscreen loop ends after its frames anyway."""
 
 
 def _draw(shape, wire):
