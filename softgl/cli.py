@@ -214,6 +214,18 @@ def describe(scene):
     return lines
 
 
+def _view(args):
+    from .viewer.server import SceneApp, serve
+    from .viewer.session import Session
+    width, height = args.size or (640, 480)
+    if width > 1920 or height > 1920:
+        raise UsageError("the viewer's frames may be at most 1920 a side")
+    scene = _load(args.input, pbr=args.pbr)
+    session = Session(scene, source=Path(args.input).resolve(), width=width, height=height)
+    serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser)
+    return 0
+
+
 def _info(args):
     print("\n".join(describe(_load(args.input))))
     return 0
@@ -267,6 +279,17 @@ def parser():
     t.add_argument("--force", action="store_true", help="overwrite an existing output file")
     t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(run=_turntable)
+    v = sub.add_parser("view", help="view a model or scene in the browser, with the course's parameters",
+                       description="Serve a page (on this machine only by default) that shows the scene rendered by "
+                                   "softgl: drag to orbit, shift-drag to pan, wheel to zoom, panels for lights, "
+                                   "materials, shading, fog and textures.")
+    v.add_argument("input", metavar="SCENE_OR_MODEL")
+    v.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
+    v.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)")
+    v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
+    v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
+    v.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    v.set_defaults(run=_view)
     i = sub.add_parser("info", help="describe a model or scene: counts, bounds, materials, lights",
                        description="Print a model's or scene's meshes, bounds, materials, lights and camera.")
     i.add_argument("input", metavar="MODEL")

@@ -18,7 +18,7 @@ def run(*args):
     return p.returncode, p.stdout, p.stderr
 
 
-@pytest.mark.parametrize("command", [[], ["render"], ["turntable"], ["info"], ["demo"], ["bench"]])
+@pytest.mark.parametrize("command", [[], ["render"], ["turntable"], ["view"], ["info"], ["demo"], ["bench"]])
 def test_help(command, capsys):
     with pytest.raises(SystemExit) as e:
         main(command + ["--help"])

@@ -250,7 +250,8 @@ def load_scene_file(path):
                 node.add(child)
             if sub.camera is not None and scene.camera is None and cam is None:
                 scene.camera = sub.camera
-            scene.lights.extend(sub.lights)
+            if "lights" not in data:          # the file's own lights, unless this file names lights
+                scene.lights.extend(sub.lights)
             meshes = [n.mesh for n, _ in node.walk() if n.mesh is not None]
         else:
             mesh = build(place + ".params", getattr(Mesh, obj["primitive"]), **obj.get("params", {}))

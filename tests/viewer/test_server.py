@@ -1,0 +1,165 @@
+"""The viewer's server over real HTTP on 127.0.0.1: frames, orbiting, parameters, the saved
+scene file, GLUT programs, and the bad input it must survive."""
+import io
+import json
+import urllib.error
+import urllib.request
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import softgl
+from softgl.gallery.models import data_path
+from softgl.viewer.server import GlutApp, SceneApp, start
+from softgl.viewer.session import Session
+
+
+@pytest.fixture
+def server():
+    scene = softgl.load(data_path("brick_cube.obj"))
+    session = Session(scene, source=data_path("brick_cube.obj"), width=160, height=120)
+    srv = start(SceneApp(session))
+    yield f"http://127.0.0.1:{srv.server_address[1]}", session
+    srv.shutdown()
+    srv.server_close()
+
+
+def get(url):
+    with urllib.request.urlopen(url, timeout=60) as r:
+        return r.status, r.headers, r.read()
+
+
+def post(url, body, raw=False):
+    data = body if raw else json.dumps(body).encode()
+    req = urllib.request.Request(url + "/input", data=data, headers={"Content-Type": "application/json"})
+    try:
+        with urllib.request.urlopen(req, timeout=60) as r:
+            return r.status, json.loads(r.read())
+    except urllib.error.HTTPError as e:
+        return e.code, json.loads(e.read())
+
+
+def frame(url):
+    status, headers, body = get(url + "/frame.png")
+    assert status == 200 and headers["Content-Type"] == "image/png" and float(headers["X-Frame-Ms"]) >= 0
+    return np.asarray(Image.open(io.BytesIO(body))).astype(int)
+
+
+def test_page_and_frame(server):
+    url, _ = server
+    status, _, page = get(url + "/")
+    assert status == 200 and b"<img id=\"frame\"" in page and b"/params.json" in page
+    img = frame(url)
+    assert img.shape == (120, 160, 4) and len(np.unique(img.reshape(-1, 4), axis=0)) > 20
+
+
+def test_orbit_pan_zoom_change_the_frame(server):
+    url, session = server
+    before = frame(url)
+    for message in ({"orbit": [40, 10]}, {"pan": [0.1, 0.0]}, {"zoom": 1.5}):
+        assert post(url, message) == (200, {"ok": True})
+        after = frame(url)
+        assert np.abs(after - before).max() > 50, message
+        before = after
+
+
+def test_parameters_change_the_scene(server):
+    url, session = server
+    params = json.loads(get(url + "/params.json")[2])["parameters"]
+    assert {"light.diffuse", "material.shininess", "shading", "fog.mode", "texture.wrap"} <= set(params)
+    before = frame(url)
+    assert post(url, {"set": {"light.diffuse": [1.0, 0.2, 0.2]}})[0] == 200
+    red = frame(url)
+    assert (red[..., 0] - red[..., 1]).mean() > (before[..., 0] - before[..., 1]).mean() + 10
+    for change in ({"shading": "phong"}, {"light.type": "spot"}, {"fog.mode": "linear"},
+                   {"texture.min_filter": "nearest"}, {"material.model": "toon"}):
+        assert post(url, {"set": change})[0] == 200, change
+    assert json.loads(get(url + "/params.json")[2])["parameters"]["light.type"]["value"] == "spot"
+    frame(url)
+
+
+def test_saved_scene_file_reproduces_the_frame(server, tmp_path):
+    url, session = server
+    post(url, {"orbit": [30, -10]})
+    post(url, {"set": {"material.diffuse": [0.9, 0.5, 0.2], "light.specular": [0.5, 0.5, 1.0]}})
+    shown = frame(url)
+    data = json.loads(get(url + "/scene.json")[2])
+    (tmp_path / "saved.json").write_text(json.dumps(data))
+    again = softgl.render(softgl.load(tmp_path / "saved.json"), 160, 120).color.astype(int)
+    assert np.abs(again - shown).max() <= 1
+
+
+@pytest.mark.parametrize("body, code, message", [
+    (b"{not json", 400, "not JSON"),
+    (b"[1, 2]", 400, "JSON object"),
+    (json.dumps({"teleport": 1}).encode(), 400, "unknown input"),
+    (json.dumps({"set": {"light.colour": [1, 1, 1]}}).encode(), 400, "unknown parameter"),
+    (json.dumps({"set": {"material.shininess": 500}}).encode(), 400, "material.shininess must be in"),
+    (json.dumps({"set": {"shading": "wobbly"}}).encode(), 400, "shading must be one of"),
+    (json.dumps({"orbit": ["a", 1]}).encode(), 400, "orbit must be"),
+    (json.dumps({"zoom": 1e9}).encode(), 400, "zoom"),
+    (b"x" * (70 * 1024), 413, "at most"),
+])
+def test_bad_messages_are_refused_and_the_server_lives(server, body, code, message):
+    url, session = server
+    values = session.values()
+    status, reply = post(url, body, raw=True)
+    assert status == code and message in reply["error"]
+    assert session.values() == values                    # nothing changed
+    assert frame(url).shape == (120, 160, 4)             # and it still serves
+
+
+def test_a_bad_set_changes_nothing_even_with_good_parts(server):
+    url, session = server
+    values = session.values()
+    assert post(url, {"set": {"material.shininess": 10, "fog.mode": "purple"}})[0] == 400
+    assert session.values() == values
+
+
+@pytest.mark.parametrize("path", ["/../../etc/passwd", "/%2e%2e/%2e%2e/etc/passwd", "/softgl/data/bricks.png",
+                                  "/page.html", "/frame.png/../../x"])
+def test_no_path_reaches_the_file_system(server, path):
+    url, _ = server
+    with pytest.raises(urllib.error.HTTPError) as e:
+        get(url + path)
+    assert e.value.code == 404
+
+
+def test_frame_size_is_bounded(server):
+    url, _ = server
+    with pytest.raises(urllib.error.HTTPError) as e:
+        get(url + "/frame.png?w=100000&h=10")
+    assert e.value.code == 400
+
+
+def test_glut_program_in_the_viewer():
+    from softgl import gl, glut
+    import softgl.glut_window as gw
+    glut.glutInit()
+    glut.glutInitWindowSize(64, 48)
+    glut.glutCreateWindow(b"keys")
+    colour = [0.0]
+
+    def display():
+        gl.glClearColor(colour[0], 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        glut.glutSwapBuffers()
+
+    def keyboard(key, x, y):
+        if key == b"r":
+            colour[0] = 1.0
+            glut.glutPostRedisplay()
+    glut.glutDisplayFunc(display)
+    glut.glutKeyboardFunc(keyboard)
+    srv = start(GlutApp(gw.window))
+    url = f"http://127.0.0.1:{srv.server_address[1]}"
+    try:
+        assert frame(url)[0, 0, 0] == 0
+        assert post(url, {"key": "r"})[0] == 200
+        assert frame(url)[0, 0, 0] == 255
+        assert post(url, {"key": "too long"})[0] == 400
+        assert json.loads(get(url + "/params.json")[2])["glut"] is True
+    finally:
+        srv.shutdown()
+        srv.server_close()
