@@ -1,0 +1,129 @@
+"""End to end in headless Chromium (Debian's, driven by Playwright): the page loads and
+shows frames, dragging orbits the camera, a slider changes the picture, keys reach a GLUT
+program. ./run-tests installs Chromium and Playwright; a missing one is a failure."""
+import io
+import shutil
+import time
+
+import numpy as np
+import pytest
+from PIL import Image
+
+import softgl
+from softgl.gallery.models import data_path
+from softgl.viewer.server import GlutApp, SceneApp, start
+from softgl.viewer.session import Session
+
+CHROMIUM = ("chromium", "chromium-browser")
+
+
+@pytest.fixture(scope="module")
+def browser():
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError as e:    # pragma: no cover - a failure, never a skip
+        raise RuntimeError("the browser tests need Playwright: ./run-tests installs it") from e
+    exe = next((shutil.which(c) for c in CHROMIUM if shutil.which(c)), None)
+    if exe is None:             # pragma: no cover
+        raise RuntimeError("the browser tests need Debian's chromium: ./run-tests installs it (apt-get install chromium)")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=exe, headless=True, args=["--no-sandbox"])
+        yield b
+        b.close()
+
+
+def shown(page):
+    """The image the page shows now, as an array."""
+    return np.asarray(Image.open(io.BytesIO(page.locator("#frame").screenshot()))).astype(int)[..., :3]
+
+
+def frames(page):
+    return int(page.locator("#status").get_attribute("data-frames") or 0)
+
+
+def wait_for_new_frames(page, since, timeout=60, settle=True):
+    """Until the page has shown a frame after count ``since``, and then (``settle``) until
+    no more come (a scene page asks for frames only after input; a GLUT page always does)."""
+    deadline = time.time() + timeout
+    while frames(page) <= since:
+        if time.time() > deadline:
+            raise AssertionError("the page got no new frame")
+        page.wait_for_timeout(50)
+    last = -1
+    while settle and frames(page) != last and time.time() < deadline:   # trailing frames of the same action
+        last = frames(page)
+        page.wait_for_timeout(300)
+
+
+@pytest.fixture
+def scene_page(browser):
+    session = Session(softgl.load(data_path("torus_knot.ply")), source=data_path("torus_knot.ply"),
+                      width=320, height=240)
+    srv = start(SceneApp(session))
+    page = browser.new_page(viewport={"width": 900, "height": 600})
+    page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")
+    wait_for_new_frames(page, 0)
+    yield page, session
+    page.close()
+    srv.shutdown()
+    srv.server_close()
+
+
+def test_drag_orbits_the_camera(scene_page):
+    page, session = scene_page
+    before, yaw, n = shown(page), session.yaw, frames(page)
+    box = page.locator("#frame").bounding_box()
+    page.mouse.move(box["x"] + 100, box["y"] + 100)
+    page.mouse.down()
+    page.mouse.move(box["x"] + 180, box["y"] + 110, steps=5)
+    page.mouse.up()
+    wait_for_new_frames(page, n)
+    assert session.yaw != yaw
+    assert np.abs(shown(page) - before).max() > 50
+
+
+def test_slider_changes_the_picture(scene_page):
+    page, session = scene_page
+    before, n = shown(page), frames(page)
+    page.select_option("select[data-param='shading']", "flat")
+    page.locator("input[data-param='material.shininess']").fill("100")
+    page.locator("input[data-param='material.shininess']").dispatch_event("input")
+    wait_for_new_frames(page, n)
+    assert session.values()["shading"] == "flat"
+    assert np.abs(shown(page) - before).max() > 20
+
+
+def test_keys_reach_a_glut_program(browser):
+    from softgl import gl, glut
+    import softgl.glut_window as gw
+    glut.glutInit()
+    glut.glutInitWindowSize(64, 48)
+    glut.glutCreateWindow(b"keys")
+    red = [0.0]
+
+    def display():
+        gl.glClearColor(red[0], 0.2, 0.3, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        glut.glutSwapBuffers()
+
+    def keyboard(key, x, y):
+        if key == b"r":
+            red[0] = 1.0
+            glut.glutPostRedisplay()
+    glut.glutDisplayFunc(display)
+    glut.glutKeyboardFunc(keyboard)
+    srv = start(GlutApp(gw.window))
+    page = browser.new_page()
+    try:
+        page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")
+        wait_for_new_frames(page, 1, settle=False)
+        assert shown(page)[5, 5, 0] < 10
+        page.keyboard.press("r")
+        deadline = time.time() + 30
+        while shown(page)[5, 5, 0] < 245 and time.time() < deadline:
+            page.wait_for_timeout(100)
+        assert shown(page)[5, 5, 0] > 245
+    finally:
+        page.close()
+        srv.shutdown()
+        srv.server_close()
