@@ -57,7 +57,7 @@ def _height_field(n=128):
 
 
 def _normal_vs_bump(width, height):
-    from ..scene import Material, Mesh, Texture
+    from ..scene import Material, Texture
     h = _height_field()
     gy, gx = np.gradient(h * 3.0)
     n = np.stack([-gx, gy, np.ones_like(h)], -1)        # rows top first: +t is up, image y down

@@ -9,7 +9,7 @@ import time
 
 import numpy as np
 
-from ..scene import (DirectionalLight, Fog, Material, PerspectiveCamera, PointLight, SpotLight, transform as T)
+from ..scene import DirectionalLight, Fog, PerspectiveCamera, PointLight, SpotLight
 from ..scene.material import MODELS
 from ..scene.texture import ENV_MODES, FILTERS, MAG_FILTERS, WRAP_MODES
 

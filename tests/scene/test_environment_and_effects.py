@@ -1,7 +1,5 @@
 """Environment mapping, image-based light, ambient occlusion, tone mapping, sRGB and
 supersampling, each against a case with a known answer."""
-import math
-
 import numpy as np
 import pytest
 
@@ -170,6 +168,7 @@ def test_multisampling_smooths_edges_like_supersampling():
                material=Material(lit=False, diffuse=(1, 1, 1))))
     s.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 3)))
     one = softgl.render(s, 32, 32).color[..., 0].astype(float)
+    assert set(np.unique(one)) <= {0.0, 255.0}            # aliased without
     ms = softgl.render(s, 32, 32, multisample=4).color[..., 0].astype(float)
     ss = softgl.render(s, 32, 32, supersample=4).color[..., 0].astype(float)
     assert ((ms > 0) & (ms < 255)).sum() > 20

@@ -94,25 +94,8 @@ def test_slider_changes_the_picture(scene_page):
 
 
 def test_keys_reach_a_glut_program(browser):
-    from softgl import gl, glut
-    import softgl.glut_window as gw
-    glut.glutInit()
-    glut.glutInitWindowSize(64, 48)
-    glut.glutCreateWindow(b"keys")
-    red = [0.0]
-
-    def display():
-        gl.glClearColor(red[0], 0.2, 0.3, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-        glut.glutSwapBuffers()
-
-    def keyboard(key, x, y):
-        if key == b"r":
-            red[0] = 1.0
-            glut.glutPostRedisplay()
-    glut.glutDisplayFunc(display)
-    glut.glutKeyboardFunc(keyboard)
-    srv = start(GlutApp(gw.window))
+    from .glut_program import key_window
+    srv = start(GlutApp(key_window()))
     page = browser.new_page()
     try:
         page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")

@@ -134,25 +134,8 @@ def test_frame_size_is_bounded(server):
 
 
 def test_glut_program_in_the_viewer():
-    from softgl import gl, glut
-    import softgl.glut_window as gw
-    glut.glutInit()
-    glut.glutInitWindowSize(64, 48)
-    glut.glutCreateWindow(b"keys")
-    colour = [0.0]
-
-    def display():
-        gl.glClearColor(colour[0], 0.2, 0.3, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
-        glut.glutSwapBuffers()
-
-    def keyboard(key, x, y):
-        if key == b"r":
-            colour[0] = 1.0
-            glut.glutPostRedisplay()
-    glut.glutDisplayFunc(display)
-    glut.glutKeyboardFunc(keyboard)
-    srv = start(GlutApp(gw.window))
+    from .glut_program import key_window
+    srv = start(GlutApp(key_window()))
     url = f"http://127.0.0.1:{srv.server_address[1]}"
     try:
         assert frame(url)[0, 0, 0] == 0
