@@ -99,3 +99,83 @@ def ambient_occlusion(p_eye, n_eye, depth_image, clip_from_eye, dirs, scales, ra
             if scene_depth < -qz - 0.02 * radius and -qz - scene_depth < radius:
                 hits += 1
         out[i] = hits / k
+
+
+@njit(cache=True, parallel=True)
+def shadow_lookup(p_world, n_world, clip_from_world, depth, texel, perspective, offset_texels, bias, radius, out):
+    """Percentage-closer filtering of one shadow map: per point, the share of the
+    ``(2 radius + 1)^2`` texels around its projection that are not nearer the light than it
+    (less ``bias``); 1 outside the map. The point is first moved ``offset_texels`` texels
+    along its normal (normal offset), a texel being ``texel`` world units (times the
+    distance ``w`` for a perspective map)."""
+    size = depth.shape[0]
+    m = clip_from_world
+    taps = (2 * radius + 1) * (2 * radius + 1)
+    for i in prange(p_world.shape[0]):
+        px, py, pz = p_world[i, 0], p_world[i, 1], p_world[i, 2]
+        w0 = m[3, 0] * px + m[3, 1] * py + m[3, 2] * pz + m[3, 3]
+        step = offset_texels * texel * (abs(w0) if perspective else 1.0)
+        px += n_world[i, 0] * step
+        py += n_world[i, 1] * step
+        pz += n_world[i, 2] * step
+        w = m[3, 0] * px + m[3, 1] * py + m[3, 2] * pz + m[3, 3]
+        if w <= 0.0:
+            out[i] = 1.0
+            continue
+        x = (m[0, 0] * px + m[0, 1] * py + m[0, 2] * pz + m[0, 3]) / w
+        y = (m[1, 0] * px + m[1, 1] * py + m[1, 2] * pz + m[1, 3]) / w
+        if abs(x) > 1.0 or abs(y) > 1.0:
+            out[i] = 1.0
+            continue
+        z = 0.5 * (m[2, 0] * px + m[2, 1] * py + m[2, 2] * pz + m[2, 3]) / w + 0.5 - bias
+        ix = int(np.floor((x * 0.5 + 0.5) * size))
+        iy = int(np.floor((y * 0.5 + 0.5) * size))
+        lit = 0
+        for dy in range(-radius, radius + 1):
+            yy = min(max(iy + dy, 0), size - 1)
+            for dx in range(-radius, radius + 1):
+                xx = min(max(ix + dx, 0), size - 1)
+                if z <= depth[yy, xx]:
+                    lit += 1
+        out[i] = lit / taps
+
+
+@njit(cache=True, parallel=True)
+def _interpolate(b, corners, values, out):
+    for i in prange(b.shape[0]):
+        i0, i1, i2 = corners[i, 0], corners[i, 1], corners[i, 2]
+        for k in range(values.shape[1]):
+            out[i, k] = b[i, 0] * values[i0, k] + b[i, 1] * values[i1, k] + b[i, 2] * values[i2, k]
+
+
+def interpolate(b, corners, values):
+    """``(P, K)``: per point, ``sum_j b[:, j] values[corners[:, j]]`` (a vertex attribute at
+    barycentrics ``b (P, 3)`` of the triangles with corners ``(P, 3)``)."""
+    out = np.empty((len(b), values.shape[1]))
+    if len(b):
+        _interpolate(np.ascontiguousarray(b, np.float64), np.ascontiguousarray(corners, np.int64),
+                     np.ascontiguousarray(values, np.float64), out)
+    return out
+
+
+@njit(cache=True, parallel=True)
+def equirect_lookup(img, d, out):
+    """Bilinear radiance of an equirectangular image along world directions ``d (P, 3)``
+    (see :mod:`softgl.scene.environment` for the layout): u wraps, v clamps."""
+    h, w = img.shape[0], img.shape[1]
+    for i in prange(d.shape[0]):
+        x, y, z = d[i, 0], d[i, 1], d[i, 2]
+        n = np.sqrt(x * x + y * y + z * z)
+        if n > 0.0:
+            x, y, z = x / n, y / n, z / n
+        u = 0.5 + np.arctan2(x, -z) / (2 * np.pi)
+        v = np.arccos(min(max(y, -1.0), 1.0)) / np.pi
+        fx, fy = u * w - 0.5, v * h - 0.5
+        x0, y0 = int(np.floor(fx)), int(np.floor(fy))
+        ax, ay = fx - x0, fy - y0
+        x0w, x1w = x0 % w, (x0 + 1) % w
+        y0c, y1c = min(max(y0, 0), h - 1), min(max(y0 + 1, 0), h - 1)
+        for c in range(3):
+            top = img[y0c, x0w, c] * (1 - ax) + img[y0c, x1w, c] * ax
+            bottom = img[y1c, x0w, c] * (1 - ax) + img[y1c, x1w, c] * ax
+            out[i, c] = top * (1 - ay) + bottom * ay

@@ -158,8 +158,12 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
     mat_idx = np.empty(P, np.int32)
     rough_metal = np.empty((P, 2))
     occlusion_map = np.ones(P)
+    # the pixels of each instance, as runs of one sort rather than a mask per instance
+    owner = np.searchsorted(firsts, tri, side="right") - 1
+    by_owner = np.argsort(owner, kind="stable")
+    bounds = np.searchsorted(owner[by_owner], np.arange(len(instances) + 1))
     for k, (mesh, world, _) in enumerate(instances):
-        sel = np.flatnonzero((tri >= firsts[k]) & (tri < firsts[k + 1]))
+        sel = by_owner[bounds[k]:bounds[k + 1]]
         if len(sel) == 0 or not chosen[k]:
             continue
         m = mesh.material
@@ -170,16 +174,16 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
         corners = mesh.indices[tri[sel] - firsts[k]]
         bw = b[sel]
         eye_from_object = frame.eye_from_world @ world
-        pe = (bw[..., None] * mesh.positions[corners]).sum(1) @ eye_from_object[:3, :3].T + eye_from_object[:3, 3]
+        pe = _kernels.interpolate(bw, corners, mesh.positions) @ eye_from_object[:3, :3].T + eye_from_object[:3, 3]
         normal_matrix = np.linalg.inv(eye_from_object[:3, :3]).T
-        n_obj = (bw[..., None] * mesh.normals[corners]).sum(1)
+        n_obj = _kernels.interpolate(bw, corners, mesh.normals)
         n = n_obj @ normal_matrix.T
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)
         view = -pe / np.maximum(np.linalg.norm(pe, axis=1, keepdims=True), 1e-20)
         facing_away = np.einsum("ij,ij->i", n, view) < 0
         if m.double_sided:
             n[facing_away] *= -1
-        colour = (bw[..., None] * mesh.colors[corners]).sum(1) if mesh.colors is not None else \
+        colour = _kernels.interpolate(bw, corners, mesh.colors) if mesh.colors is not None else \
             np.broadcast_to(m.diffuse, (len(sel), 4))
         colour = np.array(colour)
         amb = np.broadcast_to(m.ambient[:3] if mesh.colors is None else colour[:, :3], (len(sel), 3)).copy()
@@ -187,7 +191,7 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
         rm = np.tile([0.5 if m.roughness is None else m.roughness, 0.0 if m.metallic is None else m.metallic],
                      (len(sel), 1))
         if mesh.texcoords is not None:
-            uv = (bw[..., None] * mesh.texcoords[corners]).sum(1)
+            uv = _kernels.interpolate(bw, corners, mesh.texcoords)
             uv_image = np.zeros((H, W, 2))
             uv_image[ys[sel], xs[sel]] = uv
             mask = np.zeros((H, W), bool)

@@ -40,16 +40,13 @@ def uv_to_directions(u, v):
 
 
 def _lookup(img, d):
-    h, w = img.shape[:2]
-    u, v = directions_to_uv(d)
-    x, y = u * w - 0.5, v * h - 0.5
-    x0, y0 = np.floor(x).astype(np.int64), np.floor(y).astype(np.int64)
-    fx, fy = (x - x0)[..., None], (y - y0)[..., None]
-    x0w, x1w = np.mod(x0, w), np.mod(x0 + 1, w)
-    y0c, y1c = np.clip(y0, 0, h - 1), np.clip(y0 + 1, 0, h - 1)
-    top = img[y0c, x0w] * (1 - fx) + img[y0c, x1w] * fx
-    bottom = img[y1c, x0w] * (1 - fx) + img[y1c, x1w] * fx
-    return top * (1 - fy) + bottom * fy
+    """Bilinear radiance ``(..., 3)`` of ``img`` along directions ``d (..., 3)``."""
+    from ._kernels import equirect_lookup
+    flat = np.ascontiguousarray(np.asarray(d, np.float64).reshape(-1, 3))
+    out = np.empty((len(flat), 3))
+    if len(flat):
+        equirect_lookup(np.ascontiguousarray(img, np.float64), flat, out)
+    return out.reshape(np.shape(d)[:-1] + (3,))
 
 
 def _grid(h, w):

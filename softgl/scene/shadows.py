@@ -122,35 +122,20 @@ def shadow_views(light, eye_from_world, box, instances, settings):
 
 
 def _lookup(view, p_world, n_world, settings):
-    size = settings.size
-    # normal offset: look the point up a texel and a half off the surface, against acne at
-    # grazing light (the texel's world size grows with the distance in a perspective map)
-    w0 = p_world @ view.clip_from_world[3, :3] + view.clip_from_world[3, 3]
-    scale = view.texel * (np.abs(w0) if view.perspective else np.ones_like(w0))
-    p_world = p_world + n_world * (NORMAL_OFFSET_TEXELS * scale)[:, None]
-    clip = p_world @ view.clip_from_world[:3, :3].T + view.clip_from_world[:3, 3]
-    w = p_world @ view.clip_from_world[3, :3] + view.clip_from_world[3, 3]
-    inside = w > 0
-    ndc = clip / np.where(inside, w, 1.0)[:, None]
-    inside &= np.all(np.abs(ndc[:, :2]) <= 1.0, axis=1)
-    z = 0.5 * ndc[:, 2] + 0.5 - settings.bias
-    ix = np.floor((ndc[:, 0] * 0.5 + 0.5) * size).astype(np.int64)
-    iy = np.floor((ndc[:, 1] * 0.5 + 0.5) * size).astype(np.int64)
-    r = settings.pcf
-    lit = np.zeros(len(p_world))
-    for dy in range(-r, r + 1):
-        for dx in range(-r, r + 1):
-            d = view.depth[np.clip(iy + dy, 0, size - 1), np.clip(ix + dx, 0, size - 1)]
-            lit += z <= d
-    lit /= (2 * r + 1) ** 2
-    return np.where(inside, lit, 1.0), inside
+    from ._kernels import shadow_lookup
+    out = np.empty(len(p_world))
+    if len(p_world):
+        shadow_lookup(np.ascontiguousarray(p_world, np.float64), np.ascontiguousarray(n_world, np.float64),
+                      np.ascontiguousarray(view.clip_from_world, np.float64), view.depth, float(view.texel),
+                      bool(view.perspective), NORMAL_OFFSET_TEXELS, float(settings.bias), int(settings.pcf), out)
+    return out
 
 
 def visibility(views, light, eye_from_world, p_world, n_world, settings):
     """``(P,)`` share of ``light`` reaching each point (1: unshadowed); ``n_world`` are the
     points' unit normals."""
     if len(views) == 1:
-        return _lookup(views[0], p_world, n_world, settings)[0]
+        return _lookup(views[0], p_world, n_world, settings)
     world_from = light._world_from(eye_from_world)
     to_point = p_world - (world_from @ np.append(light.position, 1.0))[:3]
     axis = np.argmax(np.abs(to_point), axis=1)
@@ -159,5 +144,5 @@ def visibility(views, light, eye_from_world, p_world, n_world, settings):
     for k, view in enumerate(views):
         sel = face == k
         if sel.any():
-            out[sel] = _lookup(view, p_world[sel], n_world[sel], settings)[0]
+            out[sel] = _lookup(view, p_world[sel], n_world[sel], settings)
     return out
