@@ -121,6 +121,33 @@ def relit(material, scene):
     return material.lit and (material.per_pixel or needs_per_pixel(scene))
 
 
+def _bent_normals(m, mesh, corners, b, n, n_obj, eye_from_object, uv, lookup):
+    """The eye-space normals ``n`` bent by the material's normal map (tangent space) or bump
+    map (the height image's differences along s and t, ``bump_scale`` high)."""
+    t, bt = _tangent_frames(mesh, corners, b, n_obj / np.maximum(np.linalg.norm(n_obj, axis=1, keepdims=True), 1e-20))
+    t, bt = t @ eye_from_object[:3, :3].T, bt @ eye_from_object[:3, :3].T
+    t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-20)
+    bt /= np.maximum(np.linalg.norm(bt, axis=1, keepdims=True), 1e-20)
+    if m.normal_texture is not None:
+        tn = lookup(m.normal_texture)[:, :3] * 2 - 1
+        tn[:, :2] *= m.normal_scale
+        bent = t * tn[:, 0:1] + bt * tn[:, 1:2] + n * tn[:, 2:3]
+    else:
+        tex = m.bump_texture
+        w_t, h_t = tex.size
+        du, dv = np.array([1.0 / w_t, 0.0]), np.array([0.0, 1.0 / h_t])
+
+        def height(st):
+            return texture_lookup.sample(tex, st)[:, :3].mean(1)
+        h0 = height(uv)
+        dhdu, dhdv = (height(uv + du) - h0) * w_t, (height(uv + dv) - h0) * h_t
+        bent = n - (m.bump_scale * BUMP_HEIGHT) * (dhdu[:, None] * t + dhdv[:, None] * bt)
+    return bent / np.maximum(np.linalg.norm(bent, axis=1, keepdims=True), 1e-20)
+
+
+BUMP_HEIGHT = 0.02     # a bump map's full range (0 to 1) is this high, in texture-space units, at bump_scale 1
+
+
 def shade(fb, frame, instances, settings, casters=None, blend=False):
     """Relight, per pixel, the pixels of the ``instances`` (the opaque ones, as drawn into
     ``fb``) whose material :func:`relit` selects.
@@ -215,26 +242,7 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
             if m.occlusion_texture is not None:               # glTF: occlusion in R
                 occlusion_map[sel] = lookup(m.occlusion_texture)[:, 0]
             if m.normal_texture is not None or m.bump_texture is not None:
-                n_world_rows = n
-                t, bt = _tangent_frames(mesh, corners, bw, n_obj / np.maximum(
-                    np.linalg.norm(n_obj, axis=1, keepdims=True), 1e-20))
-                t, bt = t @ eye_from_object[:3, :3].T, bt @ eye_from_object[:3, :3].T
-                t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-20)
-                bt /= np.maximum(np.linalg.norm(bt, axis=1, keepdims=True), 1e-20)
-                if m.normal_texture is not None:
-                    tn = lookup(m.normal_texture)[:, :3] * 2 - 1
-                    tn[:, :2] *= m.normal_scale
-                    n = t * tn[:, 0:1] + bt * tn[:, 1:2] + n_world_rows * tn[:, 2:3]
-                else:
-                    tex = m.bump_texture
-                    w_t, h_t = tex.size
-                    du, dv = np.array([1.0 / w_t, 0.0]), np.array([0.0, 1.0 / h_t])
-                    height = lambda st: texture_lookup.sample(tex, st)[:, :3].mean(1)   # noqa: E731
-                    h0 = height(uv)
-                    dhdu, dhdv = (height(uv + du) - h0) * w_t, (height(uv + dv) - h0) * h_t
-                    scale = m.bump_scale * 0.02
-                    n = n_world_rows - scale * (dhdu[:, None] * t + dhdv[:, None] * bt)
-                n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)
+                n = _bent_normals(m, mesh, corners, bw, n, n_obj, eye_from_object, uv, lookup)
         if m.model in ("gltf_pbr", "cook_torrance", "lambert", "oren_nayar", "minnaert", "wrap", "toon", "gooch"):
             amb = colour[:, :3].copy()          # these reflect ambient light with their base colour
         p_eye[sel], n_eye[sel], base[sel], alpha[sel] = pe, n, colour[:, :3], colour[:, 3] * m.alpha
