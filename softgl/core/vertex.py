@@ -64,15 +64,20 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
                             + clip_from_eye[r, 2] * p_eye[i, 2] + clip_from_eye[r, 3] * p_eye[i, 3])
         var[i, V_FOG] = abs(p_eye[i, 2])
         ci = i * color_step
+        nx = ny = nz = 0.0
+        if lit:
+            ni = i * normal_step
+            nx = normal_matrix[0, 0] * n_obj[ni, 0] + normal_matrix[0, 1] * n_obj[ni, 1] + normal_matrix[0, 2] * n_obj[ni, 2]
+            ny = normal_matrix[1, 0] * n_obj[ni, 0] + normal_matrix[1, 1] * n_obj[ni, 1] + normal_matrix[1, 2] * n_obj[ni, 2]
+            nz = normal_matrix[2, 0] * n_obj[ni, 0] + normal_matrix[2, 1] * n_obj[ni, 1] + normal_matrix[2, 2] * n_obj[ni, 2]
         if phong_col > 0:
             # Phong shading: the fragments light themselves from these
             w = p_eye[i, 3]
             for k in range(3):
                 var[i, phong_col + PHONG_POSITION + k] = p_eye[i, k] / w if w != 0.0 else 0.0
-            ni = i * normal_step
-            for r in range(3):
-                var[i, phong_col + PHONG_NORMAL + r] = (normal_matrix[r, 0] * n_obj[ni, 0] + normal_matrix[r, 1] * n_obj[ni, 1]
-                                                        + normal_matrix[r, 2] * n_obj[ni, 2])
+            var[i, phong_col + PHONG_NORMAL] = nx
+            var[i, phong_col + PHONG_NORMAL + 1] = ny
+            var[i, phong_col + PHONG_NORMAL + 2] = nz
             var[i, phong_col + PHONG_MATERIAL] = mat_idx[i]
         if not lit or phong_col > 0:
             for k in range(4):
@@ -83,10 +88,6 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
                     var[i, V_FRONT_SPEC + k] = 0.0
                     var[i, V_BACK_SPEC + k] = 0.0
             continue
-        ni = i * normal_step
-        nx = normal_matrix[0, 0] * n_obj[ni, 0] + normal_matrix[0, 1] * n_obj[ni, 1] + normal_matrix[0, 2] * n_obj[ni, 2]
-        ny = normal_matrix[1, 0] * n_obj[ni, 0] + normal_matrix[1, 1] * n_obj[ni, 1] + normal_matrix[1, 2] * n_obj[ni, 2]
-        nz = normal_matrix[2, 0] * n_obj[ni, 0] + normal_matrix[2, 1] * n_obj[ni, 1] + normal_matrix[2, 2] * n_obj[ni, 2]
         if normalize:
             ln = np.sqrt(nx * nx + ny * ny + nz * nz)
             if ln > 0.0:

@@ -23,6 +23,23 @@ class Figure:
     render: Callable = None          # (width, height) -> (H, W, 4) uint8, instead of draw
 
 
+def side_by_side(panels, width):
+    """Equal-height images left to right in an (H, width, 4) uint8 figure: grey (H, W) and
+    RGB panels made opaque RGBA; what they leave on the right stays transparent."""
+    import numpy as np
+    height = panels[0].shape[0]
+    img = np.zeros((height, width, 4), np.uint8)
+    x = 0
+    for p in panels:
+        if p.ndim == 2:
+            p = np.repeat(p[..., None], 3, 2)
+        if p.shape[2] == 3:
+            p = np.concatenate([p, np.full(p.shape[:2] + (1,), 255, np.uint8)], 2)
+        img[:, x:x + p.shape[1]] = p
+        x += p.shape[1]
+    return img
+
+
 def figures():
     """Every figure of the gallery, in the course's order."""
     from . import lighting, models, shading, texturing

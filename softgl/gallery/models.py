@@ -2,9 +2,7 @@
 scene API (:mod:`softgl.scene`, :mod:`softgl.io`)."""
 from importlib import resources
 
-import numpy as np
-
-from . import Figure
+from . import Figure, side_by_side
 
 SECTION = "Models and scene files"
 
@@ -26,12 +24,7 @@ def _outputs(width, height):
     from .. import load, render as render_scene
     w = width // 4
     r = render_scene(load(data_path("still_life.toml")), w, height)
-    panels = [r.color[..., :3]] + [r.preview(name) for name in ("depth", "normals", "ids")]
-    panels = [np.repeat(p[..., None], 3, 2) if p.ndim == 2 else p[..., :3] for p in panels]
-    img = np.zeros((height, width, 4), np.uint8)
-    img[..., 3] = 255
-    img[:, :4 * w, :3] = np.concatenate(panels, 1)
-    return img
+    return side_by_side([r.color[..., :3]] + [r.preview(name) for name in ("depth", "normals", "ids")], width)
 
 
 def _model_row(width, height):
@@ -39,13 +32,13 @@ def _model_row(width, height):
     from .. import load, render as render_scene
     w = width // 4
     names = ("brick_cube.obj", "pedestal.glb", "torus_knot.ply", "gear.stl")
-    img = np.zeros((height, width, 4), np.uint8)
-    for k, name in enumerate(names):
+    panels = []
+    for name in names:
         scene = load(data_path(name))
         scene.camera = None             # the GLB's own camera is for its own aspect; frame it instead
         scene.lights = []
-        img[:, k * w:(k + 1) * w] = render_scene(scene, w, height).color
-    return img
+        panels.append(render_scene(scene, w, height).color)
+    return side_by_side(panels, width)
 
 
 FIGURES = [

@@ -2,7 +2,7 @@
 drawn through the scene API."""
 import numpy as np
 
-from . import Figure
+from . import Figure, side_by_side
 
 SECTION = "Per-pixel and physically based shading"
 
@@ -90,11 +90,11 @@ def _shadows(width, height):
     from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, PointLight, Scene, SpotLight
     from ..scene import transform as T
     w = width // 3
-    img = np.zeros((height, width, 4), np.uint8)
+    panels = []
     lights = [DirectionalLight((-0.5, -1.0, -0.3), shadows=True),
               SpotLight((1.5, 3.0, 1.5), (-0.5, -1.0, -0.5), spot_cutoff=40, spot_exponent=4, shadows=True),
               PointLight((0.8, 1.6, 0.6), attenuation=(0.3, 0.0, 0.15), shadows=True)]
-    for k, light in enumerate(lights):
+    for light in lights:
         scene = Scene(background=(0.05, 0.05, 0.07, 1), ambient=(0.1, 0.1, 0.1, 1))
         scene.add(Mesh.plane(8.0, 16, material=Material(diffuse=(0.7, 0.7, 0.7), shading="phong")))
         scene.add(Mesh.torus(0.15, 0.5, 24, 48, material=Material(diffuse=(0.8, 0.4, 0.2), specular=(1, 1, 1),
@@ -104,8 +104,8 @@ def _shadows(width, height):
                   T.translate(-0.9, 0.25, 0.6))
         scene.add(light)
         scene.add(PerspectiveCamera(fov=45, near=0.5, far=30).look_at((0, 3.5, 4.5), (0, 0.3, 0)))
-        img[:, k * w:(k + 1) * w] = render(scene, w, height).color
-    return img
+        panels.append(render(scene, w, height).color)
+    return side_by_side(panels, width)
 
 
 def sky(h=128):
@@ -146,8 +146,8 @@ def _ambient_occlusion(width, height):
     from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, Scene, transform as T
     from ..scene.ambient_occlusion import AmbientOcclusion
     w = width // 2
-    img = np.zeros((height, width, 4), np.uint8)
-    for k, ao in enumerate((None, AmbientOcclusion(radius=0.5, samples=32))):
+    panels = []
+    for ao in (None, AmbientOcclusion(radius=0.5, samples=32)):
         scene = Scene(ambient=(0.7, 0.7, 0.7, 1), background=(0.05, 0.05, 0.07, 1))
         scene.ambient_occlusion = ao
         grey = Material(model="lambert", diffuse=(0.8, 0.8, 0.8), ambient=(0.8, 0.8, 0.8))
@@ -157,8 +157,8 @@ def _ambient_occlusion(width, height):
         scene.add(Mesh.torus(0.15, 0.45, 16, 32, material=grey), T.translate(0.0, 0.15, 1.2))
         scene.add(DirectionalLight((-0.3, -1, -0.4), diffuse=(0.3, 0.3, 0.3), specular=(0, 0, 0)))
         scene.add(PerspectiveCamera(fov=40).look_at((0, 2.6, 4.2), (0, 0.3, 0)))
-        img[:, k * w:(k + 1) * w] = render(scene, w, height).color
-    return img
+        panels.append(render(scene, w, height).color)
+    return side_by_side(panels, width)
 
 
 FIGURES = [

@@ -21,6 +21,7 @@ colour is ``color * intensity``; point and spot lights fall off as ``intensity /
 its exponent puts half intensity midway to the inner one.
 """
 import base64
+import io
 import math
 import os
 
@@ -64,10 +65,7 @@ class _Reader:
                     self.fail("buffer has no uri and the file has no GLB binary chunk", f"buffers[{index}]")
                 data = bytes(blob)
             elif uri.startswith("data:"):
-                try:
-                    data = base64.b64decode(uri.split(",", 1)[1], validate=False)
-                except (ValueError, IndexError):
-                    self.fail("buffer's data URI is not base64", f"buffers[{index}]")
+                data = self.data_uri(uri, f"buffers[{index}]")
             else:
                 file = os.path.join(self.base, _unquote(uri))
                 try:
@@ -80,6 +78,13 @@ class _Reader:
                           f"buffers[{index}]")
             self._buffers[index] = data
         return self._buffers[index]
+
+    def data_uri(self, uri, place):
+        """The bytes of a base64 ``data:`` URI."""
+        try:
+            return base64.b64decode(uri.split(",", 1)[1])
+        except (ValueError, IndexError):
+            self.fail("data URI is not base64", place)
 
     def view_bytes(self, index, place):
         view = self.item("bufferViews", index, place)
@@ -135,14 +140,14 @@ class _Reader:
         out[idx] = vals.reshape(-1, width)
         return out
 
-    def texture(self, info, place, **extra):
+    def texture(self, info, place):
         """A :class:`softgl.scene.Texture` for a textureInfo, or None (warned) if its image is missing."""
         from .common import load_texture
         if info is None:
             return None
         index = info.index
-        if (index, tuple(extra.items())) in self._textures:
-            return self._textures[(index, tuple(extra.items()))]
+        if index in self._textures:
+            return self._textures[index]
         if getattr(info, "texCoord", 0):
             warn(self.path, "only TEXCOORD_0 is read; this texture uses another set", place)
         tex = self.item("textures", index, place)
@@ -160,29 +165,22 @@ class _Reader:
         img = self.item("images", tex.source, f"textures[{index}]")
         place = f"images[{tex.source}]"
         if img.bufferView is not None:
-            import io
-            data, _ = self.view_bytes(img.bufferView, place)
-            result = _image_texture(self.path, io.BytesIO(data), place, sampler)
+            result = _image_texture(self.path, self.view_bytes(img.bufferView, place)[0], place, sampler)
         elif img.uri and img.uri.startswith("data:"):
-            import io
-            try:
-                data = base64.b64decode(img.uri.split(",", 1)[1])
-            except (ValueError, IndexError):
-                self.fail("image data URI is not base64", place)
-            result = _image_texture(self.path, io.BytesIO(data), place, sampler)
+            result = _image_texture(self.path, self.data_uri(img.uri, place), place, sampler)
         elif img.uri:
             result = load_texture(self.path, os.path.join(self.base, _unquote(img.uri)), place, **sampler)
         else:
             self.fail("image has neither a uri nor a bufferView", place)
-        self._textures[(index, tuple(extra.items()))] = result
+        self._textures[index] = result
         return result
 
 
-def _image_texture(path, stream, place, sampler):
+def _image_texture(path, data, place, sampler):
     from PIL import Image, UnidentifiedImageError
     from ..scene import Texture
     try:
-        with Image.open(stream) as im:
+        with Image.open(io.BytesIO(data)) as im:
             data = np.asarray(im.convert("RGBA" if im.mode in ("RGBA", "LA", "PA") or "transparency" in im.info
                                          else "RGB"))
     except (UnidentifiedImageError, OSError) as e:

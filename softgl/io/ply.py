@@ -52,12 +52,23 @@ def load_ply(path):
         key = next((k for k in ("vertex_indices", "vertex_index") if k in face.dtype.names), None)
         if key is None:
             raise LoadError(path, "face element has no vertex_indices list", "face")
-        rows = []
-        for i, poly in enumerate(face[key]):
-            poly = np.asarray(poly, np.int64)
-            if len(poly) < 3:
-                raise LoadError(path, f"face {i} has {len(poly)} vertices; at least 3 are needed", "face")
-            rows.append(np.stack([np.full(len(poly) - 2, poly[0]), poly[1:-1], poly[2:]], 1))
-        if rows:
-            tris = np.concatenate(rows)
+        tris = _fans(path, face[key])
     return one_mesh_scene(path, pos, indices=tris, normals=normals, texcoords=uv, colors=colors)
+
+
+def _fans(path, polygons):
+    """``(T, 3)`` triangles of the face lists, each polygon as a fan; faces of one size (the
+    usual all-triangle or all-quad file) in one array operation."""
+    if len(polygons) == 0:
+        return np.zeros((0, 3), np.int64)
+    sizes = np.fromiter((len(p) for p in polygons), np.int64, len(polygons))
+    if sizes.min() < 3:
+        i = int(np.argmax(sizes < 3))
+        raise LoadError(path, f"face {i} has {sizes[i]} vertices; at least 3 are needed", "face")
+    if sizes.min() == sizes.max():
+        polys = np.stack(polygons).astype(np.int64)
+        k = polys.shape[1]
+        fans = np.stack([np.repeat(polys[:, :1], k - 2, 1), polys[:, 1:-1], polys[:, 2:]], 2)
+        return fans.reshape(-1, 3)
+    rows = [np.stack([np.full(len(p) - 2, p[0]), p[1:-1], p[2:]], 1) for p in map(np.asarray, polygons)]
+    return np.concatenate(rows).astype(np.int64)

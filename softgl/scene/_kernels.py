@@ -2,6 +2,9 @@
 import numpy as np
 from numba import njit, prange
 
+from ..core.fragment import fog_factor
+from ..core.sampling import level_of_detail, sample
+
 
 @njit(cache=True, inline="always")
 def _solve(px, py, p_clip, i0, i1, i2):
@@ -179,3 +182,37 @@ def equirect_lookup(img, d, out):
             top = img[y0c, x0w, c] * (1 - ax) + img[y0c, x1w, c] * ax
             bottom = img[y1c, x0w, c] * (1 - ax) + img[y1c, x1w, c] * ax
             out[i, c] = top * (1 - ay) + bottom * ay
+
+
+@njit(cache=True, parallel=True)
+def _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf, out):
+    for i in prange(s.shape[0]):
+        lod = level_of_detail(levels, dsdx[i], dtdx[i], dsdy[i], dtdy[i], 0, ui, uf)
+        r, g, b, a = sample(texels, levels, s[i], t[i], 0.0, lod, 0, ui, uf)
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
+
+
+def sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf):
+    """``(P, 4)`` RGBA of texture unit 0 of packed units (:func:`softgl.core.texture.pack_units`)
+    at ``(s, t)``, the level of detail from the screen-space derivatives."""
+    out = np.empty((len(s), 4))
+    if len(s):
+        _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf, out)
+    return out
+
+
+@njit(cache=True, parallel=True)
+def _apply_fog(colour, z_eye, mode, start, end, density, fog_r, fog_g, fog_b):
+    for i in prange(colour.shape[0]):
+        f = fog_factor(mode, abs(z_eye[i]), start, end, density)
+        colour[i, 0] = f * colour[i, 0] + (1.0 - f) * fog_r
+        colour[i, 1] = f * colour[i, 1] + (1.0 - f) * fog_g
+        colour[i, 2] = f * colour[i, 2] + (1.0 - f) * fog_b
+
+
+def apply_fog(colour, z_eye, mode, start, end, density, rgb):
+    """GL's fog (:func:`softgl.core.fragment.fog_factor`, from ``|z_eye|``) on ``colour (P, 3)``, in place."""
+    if len(colour):
+        _apply_fog(colour, np.ascontiguousarray(z_eye, np.float64), mode, float(start), float(end), float(density),
+                   float(rgb[0]), float(rgb[1]), float(rgb[2]))
+    return colour

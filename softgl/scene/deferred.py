@@ -72,8 +72,7 @@ def _background(fb, frame, key):
     ndc = np.stack([(xs + 0.5) / W * 2 - 1, 1 - (ys + 0.5) / H * 2, np.ones(len(xs)), np.ones(len(xs))], 1)
     eye = ndc @ np.linalg.inv(frame.clip_from_eye).T
     d = eye[:, :3] / eye[:, 3:4]                # on the far plane: the ray from the eye
-    from .camera import OrthographicCamera
-    if isinstance(frame.camera, OrthographicCamera):
+    if frame.parallel:
         d = np.tile([0.0, 0.0, -1.0], (len(xs), 1))
     world_from_eye = np.linalg.inv(frame.eye_from_world)
     colour = tone_map(frame.scene, env.sample(d @ world_from_eye[:3, :3].T))
@@ -85,15 +84,8 @@ def _fog(scene, colour, z_eye):
     fog = scene.fog
     if fog is None:
         return colour
-    z = np.abs(z_eye)
-    if fog.mode == "linear":
-        f = (fog.end - z) / (fog.end - fog.start) if fog.end != fog.start else np.ones_like(z)
-    elif fog.mode == "exp":
-        f = np.exp(-fog.density * z)
-    else:
-        f = np.exp(-(fog.density * z) ** 2)
-    f = np.clip(f, 0.0, 1.0)[:, None]
-    return f * colour + (1 - f) * fog.color[:3]
+    from .render import FOG
+    return _kernels.apply_fog(colour, z_eye, FOG[fog.mode], fog.start, fog.end, fog.density, fog.color)
 
 
 def _tangent_frames(mesh, corners, b, n):
@@ -166,8 +158,9 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
     ys, xs = np.nonzero(key)
     tri = key[ys, xs] - 1
     chosen = np.array([relit(m.material, frame.scene) for m, _, _ in instances])
-    keep = chosen[np.searchsorted(firsts, tri, side="right") - 1]
-    ys, xs, tri = ys[keep], xs[keep], tri[keep]
+    owner = np.searchsorted(firsts, tri, side="right") - 1          # each pixel's instance
+    keep = chosen[owner]
+    ys, xs, tri, owner = ys[keep], xs[keep], tri[keep], owner[keep]
     if len(ys) == 0:
         return
     p_clip, _, _, tris, _, _ = _frame_arrays(frame, instances)
@@ -186,7 +179,6 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
     rough_metal = np.empty((P, 2))
     occlusion_map = np.ones(P)
     # the pixels of each instance, as runs of one sort rather than a mask per instance
-    owner = np.searchsorted(firsts, tri, side="right") - 1
     by_owner = np.argsort(owner, kind="stable")
     bounds = np.searchsorted(owner[by_owner], np.arange(len(instances) + 1))
     for k, (mesh, world, _) in enumerate(instances):
@@ -206,10 +198,9 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
         n_obj = _kernels.interpolate(bw, corners, mesh.normals)
         n = n_obj @ normal_matrix.T
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-20)
-        view = -pe / np.maximum(np.linalg.norm(pe, axis=1, keepdims=True), 1e-20)
-        facing_away = np.einsum("ij,ij->i", n, view) < 0
-        if m.double_sided:
-            n[facing_away] *= -1
+        if m.double_sided:      # the face towards the eye (along the view axis for a parallel projection)
+            facing = n[:, 2] if frame.parallel else -np.einsum("ij,ij->i", n, pe)
+            n[facing < 0] *= -1
         colour = _kernels.interpolate(bw, corners, mesh.colors) if mesh.colors is not None else \
             np.broadcast_to(m.diffuse, (len(sel), 4))
         colour = np.array(colour)
@@ -219,13 +210,10 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
                      (len(sel), 1))
         if mesh.texcoords is not None:
             uv = _kernels.interpolate(bw, corners, mesh.texcoords)
-            uv_image = np.zeros((H, W, 2))
-            uv_image[ys[sel], xs[sel]] = uv
-            mask = np.zeros((H, W), bool)
-            mask[ys[sel], xs[sel]] = True
+            derivatives = texture_lookup.screen_derivatives(uv, ys[sel], xs[sel])
 
             def lookup(tex):
-                return texture_lookup.sample(tex, uv, texture_lookup.level_of_detail(tex, uv_image, mask))
+                return texture_lookup.sample(tex, uv, derivatives)
             if m.diffuse_texture is not None:
                 texel = lookup(m.diffuse_texture)
                 colour = colour * texel
@@ -264,16 +252,14 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
     ao = ao * occlusion_map
     # the view direction: to the eye for a perspective camera (GL's local viewer), the view
     # axis for a parallel projection or an infinite viewer
-    from .camera import OrthographicCamera
-    local = scene.local_viewer and not isinstance(frame.camera, OrthographicCamera)
+    local = scene.local_viewer and not frame.parallel
     colour = shade_pixels(p_eye, n_eye, base, ambient * ao[:, None], emission, rough_metal, mat_idx, np.array(rows),
                           frame.lights, vis, frame.ambient[:3], local)
     if scene.environment is not None:
         v_eye = -p_eye / np.maximum(np.linalg.norm(p_eye, axis=1, keepdims=True), 1e-20) if local else \
             np.tile([0.0, 0.0, 1.0], (P, 1))
         colour = _environment_light(scene.environment, colour, base, n_eye, v_eye, world_from_eye, ao, rough_metal,
-                                    [instances_material(instances, k) for k in range(len(instances))],
-                                    mat_of_pixel(tri, firsts))
+                                    [mesh.material for mesh, _, _ in instances], owner)
     colour = _fog(scene, colour, p_eye[:, 2])
     _outline(colour, key, ys, xs, tri, firsts, instances, p_eye)
     rgba = np.concatenate([tone_map(scene, colour), np.clip(alpha, 0, 1)[:, None]], 1)
@@ -309,15 +295,6 @@ def _outline(colour, key, ys, xs, tri, firsts, instances, p_eye):
                 edge |= (obj[yy, xx] != k + 1) | (depth[yy, xx] > d * 1.05 + 0.05)
         idx = np.flatnonzero(sel)[edge]
         colour[idx] = m.outline_color[:3]
-
-
-def instances_material(instances, k):
-    return instances[k][0].material
-
-
-def mat_of_pixel(tri, firsts):
-    """The instance index of each pixel's triangle."""
-    return np.searchsorted(firsts, tri, side="right") - 1
 
 
 PBR_MODELS = ("gltf_pbr", "cook_torrance")

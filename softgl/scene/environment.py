@@ -27,6 +27,17 @@ def linear_to_srgb(c):
     return np.where(c <= 0.0031308, c * 12.92, 1.055 * c ** (1 / 2.4) - 0.055)
 
 
+def linear_radiance(image, name):
+    """``(h, w, 3) float64`` linear radiance: a float array as it is (HDR, >= 0), an 8-bit
+    image or file decoded from sRGB."""
+    if hasattr(image, "dtype") and np.issubdtype(np.asarray(image).dtype, np.floating):
+        a = np.asarray(image)
+        if a.ndim != 3 or a.shape[2] < 3 or not np.all(np.isfinite(a)) or (a < 0).any():
+            raise ValueError(f"{name}: a float image must be (h, w, 3+) finite, non-negative radiance")
+        return np.array(a[..., :3], np.float64)
+    return srgb_to_linear(image_array(image, name)[..., :3] / 255.0)
+
+
 def directions_to_uv(d):
     d = d / np.maximum(np.linalg.norm(d, axis=-1, keepdims=True), 1e-20)
     u = 0.5 + np.arctan2(d[..., 0], -d[..., 2]) / (2 * math.pi)
@@ -74,13 +85,7 @@ class Environment:
     """
 
     def __init__(self, image, intensity=1.0, background=True):
-        a = np.asarray(image) if not isinstance(image, (str, bytes)) and hasattr(image, "shape") else None
-        if a is not None and np.issubdtype(a.dtype, np.floating):
-            if a.ndim != 3 or a.shape[2] < 3 or not np.all(np.isfinite(a)) or (a < 0).any():
-                raise ValueError("environment float image must be (h, w, 3+) finite, non-negative radiance")
-            radiance = np.array(a[..., :3], np.float64)
-        else:
-            radiance = srgb_to_linear(image_array(image, "environment image")[..., :3] / 255.0)
+        radiance = linear_radiance(image, "environment image")
         h, w = radiance.shape[:2]
         if w < 8 or h < 4 or abs(w - 2 * h) > 1:
             raise ValueError(f"environment image must be equirectangular, 2:1 wide, at least 8x4; got {w}x{h}")
@@ -95,9 +100,7 @@ class Environment:
     def from_cube(cls, faces, size=None, **kwargs):
         """An environment from six cube faces (+x, -x, +y, -y, +z, -z, GL's order and
         orientation), resampled to an equirectangular image ``2 size`` x ``size``."""
-        faces = [srgb_to_linear(image_array(f, "cube face")[..., :3] / 255.0) if not (
-            hasattr(f, "dtype") and np.issubdtype(np.asarray(f).dtype, np.floating)) else np.asarray(f, np.float64)[..., :3]
-                 for f in faces]
+        faces = [linear_radiance(f, "cube face") for f in faces]
         if len(faces) != 6 or any(f.shape != faces[0].shape or f.shape[0] != f.shape[1] for f in faces):
             raise ValueError("from_cube needs six square faces of one size")
         n = faces[0].shape[0]

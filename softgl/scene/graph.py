@@ -70,12 +70,7 @@ class Fog:
         if mode not in FOG_MODES:
             raise ValueError(f"fog mode must be one of {FOG_MODES}, got {mode!r}")
         self.mode = mode
-        c = np.asarray(color, np.float64).ravel()
-        if c.shape == (3,):
-            c = np.append(c, 1.0)
-        if c.shape != (4,) or not np.all(np.isfinite(c)):
-            raise ValueError(f"fog color must be 3 or 4 finite numbers, got {color!r}")
-        self.color = c
+        self.color = _rgba(color, "fog color")
         self.start, self.end, self.density = float(start), float(end), float(density)
         if not all(np.isfinite([self.start, self.end, self.density])):
             raise ValueError("fog start, end and density must be finite")
@@ -147,7 +142,7 @@ class Scene:
 
     def instances(self):
         """``(node, world_from_object, object_id)`` for every node with a mesh, in traversal order."""
-        out, used = [], set()
+        out = []
         walked = [(n, w) for n, w in self.root.walk() if n.mesh is not None]
         used = {n.id for n, _ in walked if n.id is not None}
         next_id = 1

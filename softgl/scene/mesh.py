@@ -49,8 +49,7 @@ def vertex_normals(positions, indices):
     fn = face_normals(positions, indices)
     for k in range(3):
         np.add.at(n, indices[:, k], fn)
-    length = np.linalg.norm(n, axis=1, keepdims=True)
-    return np.divide(n, length, out=np.tile([0.0, 0.0, 1.0], (len(n), 1)), where=length > 0)
+    return _unit_rows(n)
 
 
 class Mesh:
@@ -171,6 +170,7 @@ PRIMITIVES = ("sphere", "cube", "plane", "torus", "cylinder", "teapot")
 
 
 def _unit_rows(n):
+    """Rows scaled to unit length; a zero row becomes +z."""
     length = np.linalg.norm(n, axis=1, keepdims=True)
     return np.divide(n, length, out=np.tile([0.0, 0.0, 1.0], (len(n), 1)), where=length > 0)
 

@@ -115,8 +115,7 @@ def _multisample(frame, fine, k):
         return np.where(key > 0, np.searchsorted(firsts, key - 1, side="right"), 0)
     coarse = objects(triangle_buffer(frame))                       # (H, W)
     samples = objects(triangle_buffer(fine)).reshape(H, k, W, k)   # (H, k, W, k)
-    background = np.append(frame.scene.background * 255, 0)[:4].astype(np.float32)
-    background[3] = frame.scene.background[3] * 255
+    background = (frame.scene.background * 255).astype(np.float32)
     out = np.zeros((H, W, 4), np.float32)
     for sy in range(k):
         for sx in range(k):
@@ -163,6 +162,7 @@ class Frame:
         self.scene, self.camera, self.width, self.height = scene, camera, width, height
         self.eye_from_world = camera.eye_from_world
         self.clip_from_eye = camera.clip_from_eye(width / height)
+        self.parallel = self.clip_from_eye[3, 2] == 0.0      # a parallel projection: w does not follow z
         lights = [l for l in scene.lights if not isinstance(l, AmbientLight)]
         if not scene.lights:
             lights = Scene.default_lights()
@@ -173,13 +173,14 @@ class Frame:
                                            np.zeros(4))
         self.ambient[3] = scene.ambient[3]
         self.instances = [(node.mesh, world, oid) for node, world, oid in scene.instances()]
+        self._shadow_maps = None
         if sum(len(m.indices) for m, _, _ in self.instances) > MAX_TRIANGLES:
             raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles")
 
     def shadow_maps(self, casters, settings):
         """Per light, its shadow depth maps over ``casters`` (None for lights without shadows);
         made once per frame."""
-        if getattr(self, "_shadow_maps", None) is None:
+        if self._shadow_maps is None:
             box = self.scene.bounds()
             self._shadow_maps = [shadows.shadow_views(l, self.eye_from_world, box, casters, settings)
                                  if getattr(l, "shadows", False) else None for l in self.light_objects]
@@ -313,9 +314,9 @@ def triangle_buffer(frame, instances=None, depth=None):
         colors = np.zeros((n + f, 4))
         colors[n:, 0], colors[n:, 1], colors[n:, 2] = key & 255, (key >> 8) & 255, (key >> 16) & 255
         colors[n:, :3] /= 255.0
-        alpha = _base_colors(mesh, material)[:, 3]
-        colors[n:, 3] = alpha[mesh.indices[:, 2]] if len(alpha) > 1 else alpha[0]
         carriers = mesh.indices[:, 2]
+        alpha = _base_colors(mesh, material)[:, 3]
+        colors[n:, 3] = alpha[carriers] if len(alpha) > 1 else alpha[0]
         units, coords = _id_units(mesh, material)
         coords = [None if c is None else np.concatenate([c, c[carriers]]) for c in coords]
         prims = (mesh.indices, np.arange(n, n + f, dtype=np.int32), np.full(f, 7, np.uint8))

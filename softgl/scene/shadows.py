@@ -20,6 +20,7 @@ from ..core.assembly import TRIANGLES
 from ..core.framebuffer import Framebuffer
 from ..core.pipeline import DrawCall, Geometry, draw
 from ..core.vertex import Lighting
+from .camera import OrthographicCamera, PerspectiveCamera
 from .light import DirectionalLight, SpotLight
 from .transform import look_at
 
@@ -55,14 +56,11 @@ class _View:
 
 
 def _perspective(fov, near, far):
-    f = 1.0 / np.tan(np.radians(fov) / 2)
-    return np.array([[f, 0, 0, 0], [0, f, 0, 0], [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)],
-                     [0, 0, -1, 0]])
+    return PerspectiveCamera(fov, near, far).clip_from_eye(1.0)
 
 
 def _ortho(half, near, far):
-    return np.array([[1 / half, 0, 0, 0], [0, 1 / half, 0, 0], [0, 0, -2 / (far - near), -(far + near) / (far - near)],
-                     [0, 0, 0, 1]])
+    return OrthographicCamera(2 * half, 2 * half, near, far).clip_from_eye(1.0)
 
 
 def _up_for(direction):

@@ -1,98 +1,48 @@
-"""Texture lookups at arbitrary points for the per-pixel path: GL's wrap modes and
-trilinear filtering over the texture's mip levels (GL 2.1 section 3.8.8), in NumPy."""
+"""Texture lookups at arbitrary points for the per-pixel path, through the core's sampler
+(:mod:`softgl.core.sampling`: GL's wrap modes, filters, LOD and mip selection), so a
+texture reads the same here as in the rasterizer."""
 import numpy as np
 
-from ..core import texture as ct
+from ..core.texture import pack_units
+from . import _kernels
 
 
-def _wrap(i, size, mode):
-    if mode == ct.WRAP_REPEAT:
-        return np.mod(i, size)
-    if mode == ct.WRAP_MIRRORED_REPEAT:
-        period = np.mod(i, 2 * size)
-        return np.where(period < size, period, 2 * size - 1 - period)
-    return np.clip(i, 0, size - 1)          # the clamps (borders are dropped, as in the core)
+def screen_derivatives(st, ys, xs):
+    """``(dsdx, dtdx, dsdy, dtdy)`` per point from the texture coordinates ``st (P, 2)`` of
+    the points at pixels ``(ys, xs)`` (one mesh's pixels): differences to the right and lower
+    neighbours, to the left and upper ones where those are not the mesh's."""
+    y0, x0 = ys.min(), xs.min()
+    h, w = ys.max() - y0 + 1, xs.max() - x0 + 1
+    img = np.zeros((h + 2, w + 2, 2))
+    mask = np.zeros((h + 2, w + 2), bool)
+    y, x = ys - y0 + 1, xs - x0 + 1
+    img[y, x] = st
+    mask[y, x] = True
+
+    def difference(dy, dx):
+        ahead = mask[y + dy, x + dx]
+        forward = img[y + dy, x + dx] - st
+        backward = st - img[y - dy, x - dx]
+        behind = mask[y - dy, x - dx]
+        return np.where(ahead[:, None], forward, np.where(behind[:, None], backward, 0.0))
+    ddx = difference(0, 1)
+    ddy = difference(1, 0)
+    return ddx[:, 0], ddx[:, 1], ddy[:, 0], ddy[:, 1]
 
 
-def _bilinear(img, s, t, wrap_s, wrap_t, nearest):
-    h, w = img.shape[:2]
-    u, v = s * w - 0.5, t * h - 0.5
-    if nearest:
-        i = _wrap(np.floor(s * w).astype(np.int64), w, wrap_s)
-        j = _wrap(np.floor(t * h).astype(np.int64), h, wrap_t)
-        return img[j, i].astype(np.float64)
-    i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
-    a, b = (u - i0)[:, None], (v - j0)[:, None]
-    i0w, i1w = _wrap(i0, w, wrap_s), _wrap(i0 + 1, w, wrap_s)
-    j0w, j1w = _wrap(j0, h, wrap_t), _wrap(j0 + 1, h, wrap_t)
-    top = img[j0w, i0w] * (1 - a) + img[j0w, i1w] * a
-    bottom = img[j1w, i0w] * (1 - a) + img[j1w, i1w] * a
-    return top * (1 - b) + bottom * b
-
-
-def sample(texture, st, lod=None):
+def sample(texture, st, derivatives=None):
     """RGBA in [0, 1] of ``texture`` (a :class:`softgl.scene.Texture`) at ``st (P, 2)``.
 
-    ``lod (P,)`` is the level of detail (log2 of texels per pixel); None samples level 0.
-    Magnification and the mipmap filters follow the texture's ``mag_filter`` / ``min_filter``.
+    ``derivatives`` (from :func:`screen_derivatives`) give the level of detail; None
+    samples as magnified (level 0, the mag filter).
     """
-    core = texture.core_texture()
-    levels = [img for img in core.levels[0] if img is not None]
-    s_mode, t_mode = core.sampler.wrap[0], core.sampler.wrap[1]
-    st = st * texture.scale + texture.offset
-    s, t = st[:, 0], st[:, 1]
-    if lod is None:
-        lod = np.zeros(len(st))
-    out = np.empty((len(st), 4))
-    mag = lod <= 0
-    if mag.any():
-        out[mag] = _bilinear(levels[0], s[mag], t[mag], s_mode, t_mode, texture.mag_filter == "nearest")
-    mini = ~mag
-    if mini.any():
-        f = texture.min_filter
-        near = f.startswith("nearest")
-        if "mipmap" not in f:
-            out[mini] = _bilinear(levels[0], s[mini], t[mini], s_mode, t_mode, near)
-        else:
-            lam = np.clip(lod[mini], 0, len(levels) - 1)
-            if f.endswith("mipmap_nearest"):
-                k = np.rint(lam).astype(int)
-                res = np.empty((mini.sum(), 4))
-                for level in np.unique(k):
-                    sel = k == level
-                    res[sel] = _bilinear(levels[level], s[mini][sel], t[mini][sel], s_mode, t_mode, near)
-                out[mini] = res
-            else:
-                k0 = np.floor(lam).astype(int)
-                frac = (lam - k0)[:, None]
-                res = np.empty((mini.sum(), 4))
-                for level in np.unique(k0):
-                    sel = k0 == level
-                    a = _bilinear(levels[level], s[mini][sel], t[mini][sel], s_mode, t_mode, near)
-                    upper = levels[min(level + 1, len(levels) - 1)]
-                    b = _bilinear(upper, s[mini][sel], t[mini][sel], s_mode, t_mode, near)
-                    res[sel] = a * (1 - frac[sel]) + b * frac[sel]
-                out[mini] = res
-    return out / 255.0
-
-
-def level_of_detail(texture, st_image, mask):
-    """Per masked pixel, GL's lambda from the screen-space differences of the texture
-    coordinates ``st_image (H, W, 2)`` (one-sided differences at the mask's edges)."""
-    w, h = texture.size
-    st = st_image * texture.scale + texture.offset
-    dx = np.zeros_like(st)
-    dy = np.zeros_like(st)
-    dx[:, :-1] = st[:, 1:] - st[:, :-1]
-    dx[:, -1] = dx[:, -2] if st.shape[1] > 1 else 0
-    dy[:-1] = st[1:] - st[:-1]
-    dy[-1] = dy[-2] if st.shape[0] > 1 else 0
-    # where the right / lower neighbour is off the mask, use the left / upper difference
-    right_ok = np.zeros(mask.shape, bool)
-    right_ok[:, :-1] = mask[:, 1:]
-    dx = np.where(right_ok[..., None], dx, np.roll(dx, 1, axis=1))
-    down_ok = np.zeros(mask.shape, bool)
-    down_ok[:-1] = mask[1:]
-    dy = np.where(down_ok[..., None], dy, np.roll(dy, 1, axis=0))
-    rho = np.maximum(np.hypot(dx[..., 0] * w, dx[..., 1] * h), np.hypot(dy[..., 0] * w, dy[..., 1] * h))
-    return np.log2(np.maximum(rho[mask], 1e-12))
+    texels, levels, ui, uf, _ = pack_units([texture.unit()])
+    st = st * texture.scale + texture.offset          # the unit's texture matrix
+    if derivatives is None:
+        zero = np.zeros(len(st))
+        derivatives = (zero, zero, zero, zero)
+    else:
+        derivatives = tuple(d * k for d, k in zip(derivatives, (texture.scale[0], texture.scale[1]) * 2))
+    return _kernels.sample_texture(np.ascontiguousarray(st[:, 0]), np.ascontiguousarray(st[:, 1]),
+                                   *(np.ascontiguousarray(d, np.float64) for d in derivatives),
+                                   texels, levels, ui, uf)

@@ -52,7 +52,8 @@ class SceneApp:
         h = int(query.get("h", [self.session.height])[0])
         with self.lock:
             img = self.session.frame(w, h)
-            return _png(img), self.session.last_frame_ms
+            ms = self.session.last_frame_ms
+        return _png(img), ms
 
     def params(self):
         from .session import PARAMETERS
