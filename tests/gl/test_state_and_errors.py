@@ -15,11 +15,26 @@ def ctx():
 
 
 def test_enum_values_match_pyopengl():
+    """Every GL 1.0-2.1 enum PyOpenGL names exists in softgl with the same value, and every
+    enum softgl defines that PyOpenGL also has carries PyOpenGL's value.
+
+    The names come from PyOpenGL's per-version modules (GL_1_0 ... GL_2_1), not the whole
+    ``OpenGL.GL`` namespace, which grows with each PyOpenGL release (4.0 added GL_INT64)."""
+    import importlib
     from OpenGL import GL
-    names = [n for n in dir(GL) if n.startswith("GL_") and type(getattr(GL, n)).__name__ == "IntConstant"]
-    assert len(names) > 1500
+    names = set()
+    for version in ("1_0", "1_1", "1_2", "1_3", "1_4", "1_5", "2_0", "2_1"):
+        module = importlib.import_module(f"OpenGL.GL.VERSION.GL_{version}")
+        names |= {n for n in dir(module) if n.startswith("GL_") and type(getattr(module, n)).__name__ == "IntConstant"}
+    assert len(names) > 900
+    missing = sorted(n for n in names if not hasattr(gl, n))
+    assert not missing, missing[:20]
     for n in names:
         assert getattr(gl, n) == int(getattr(GL, n)), n
+    ours = [n for n in dir(gl) if n.startswith("GL_") and isinstance(getattr(gl, n), int)]
+    for n in ours:
+        if type(getattr(GL, n, None)).__name__ == "IntConstant":
+            assert getattr(gl, n) == int(getattr(GL, n)), n
 
 
 def test_defaults_and_queries():
