@@ -1,0 +1,145 @@
+"""How softgl's Numba kernels are cached on disk and what a first run says while they compile.
+
+Every kernel is ``@njit(cache=True)``. Numba compiles a kernel the first time it is called
+with a new set of argument types and keeps the machine code in the kernel cache
+(:func:`softgl.kernel_cache_dir`), so the compile happens once per machine. This module
+adds three things to Numba's own caching:
+
+- **One cache for every copy of the same source.** Numba files a kernel under a hash of
+  its module's absolute folder, so a wheel in site-packages and an editable checkout of
+  the same commit compiled everything twice. softgl's kernels are filed under the module's
+  path inside the package and the hash of the module's source (``softgl.core/<hash>``):
+  any install of the same source reuses them, an edited module gets a folder of its own.
+- **A progress report.** The first compile of a process prints, on standard error, that
+  the kernels are being compiled once for this machine; each kernel compiled then prints
+  ``n/N`` (kernels in the cache so far, of all softgl's kernels).
+  ``SOFTGL_QUIET_COMPILE=1`` silences it.
+- **Counts.** :func:`compiled_in_this_process` lists what this process compiled (the
+  tests use it to prove that a program compiles nothing new after ``softgl demo``).
+"""
+import hashlib
+import importlib
+import os
+import sys
+import time
+
+import numba
+from numba.core import caching, event
+
+from .. import kernel_cache_dir
+
+_PACKAGE_PARENT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+_PACKAGE = os.path.join(_PACKAGE_PARENT, "softgl")
+
+# every module that defines kernels (tests/core/test_kernel_cache.py checks the list is whole)
+KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.deferred", "softgl.core.fragment",
+                  "softgl.core.lighting", "softgl.core.pipeline", "softgl.core.rasterizer",
+                  "softgl.core.sampling", "softgl.core.texenv", "softgl.core.vertex", "softgl.scene._kernels")
+
+
+def _source_hash(path):
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()[:16]
+
+
+class _PackageLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):
+    """Files softgl's kernels by package path and source hash (see the module docstring)."""
+
+    def __init__(self, py_func, py_file):
+        self._py_file = py_file
+        self._lineno = py_func.__code__.co_firstlineno
+        module_dir = os.path.relpath(os.path.dirname(os.path.abspath(py_file)), _PACKAGE_PARENT)
+        root = numba.config.CACHE_DIR or kernel_cache_dir()
+        self._cache_path = os.path.join(root, module_dir.replace(os.sep, "."),
+                                        f"{os.path.basename(py_file)[:-3]}-{_source_hash(py_file)}")
+
+    def get_cache_path(self):
+        return self._cache_path
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if not os.path.abspath(py_file).startswith(_PACKAGE + os.sep):
+            return None
+        return super().from_function(py_func, py_file)
+
+
+if _PackageLocator not in caching.CacheImpl._locator_classes:
+    caching.CacheImpl._locator_classes.insert(0, _PackageLocator)
+
+
+def _kernels():
+    """Every softgl kernel Numba compiles on its own (not those inlined into their callers)."""
+    found = []
+    for name in KERNEL_MODULES:
+        module = importlib.import_module(name)
+        for value in vars(module).values():
+            if (isinstance(value, numba.core.registry.CPUDispatcher) and value.py_func.__module__ == name
+                    and value.targetoptions.get("inline", "never") != "always"):
+                found.append(value)
+    return found
+
+
+def _is_cached(kernel):
+    try:
+        return os.path.exists(kernel._cache._cache_file._index_path)
+    except AttributeError:
+        return False
+
+
+def cached_signatures(kernel):
+    """The argument types of every version of ``kernel`` in the cache (for this machine)."""
+    try:
+        index = kernel._cache._cache_file._load_index()
+    except AttributeError:
+        return []
+    return [str(sig) for sig, _magic in index]
+
+
+def cache_status():
+    """``(cached, total)``: how many of softgl's kernels have machine code in the cache."""
+    kernels = _kernels()
+    return sum(map(_is_cached, kernels)), len(kernels)
+
+
+_compiled = []
+
+
+def compiled_in_this_process():
+    """``[(kernel name, argument types), ...]`` that this process compiled (cache misses)."""
+    return list(_compiled)
+
+
+class _Progress(event.Listener):
+    """Prints the first-run notice and one line per kernel compiled (nested compiles fold in)."""
+
+    def __init__(self):
+        self.depth = 0
+        self.started = None
+        self.announced = False
+
+    def on_start(self, ev):
+        dispatcher = ev.data["dispatcher"]
+        if not dispatcher.py_func.__module__.startswith("softgl."):
+            return
+        self.depth += 1
+        _compiled.append((f"{dispatcher.py_func.__module__}.{dispatcher.py_func.__name__}", tuple(ev.data["args"])))
+        if self.depth != 1 or os.environ.get("SOFTGL_QUIET_COMPILE"):
+            return
+        if not self.announced:
+            self.announced = True
+            print(f"softgl: compiling rendering kernels for this machine, once (later runs load them "
+                  f"from {kernel_cache_dir()})", file=sys.stderr, flush=True)
+        cached, total = cache_status()
+        self.started = time.perf_counter()
+        name = dispatcher.py_func.__name__
+        print(f"softgl: compiling kernel {min(cached + 1, total)}/{total} ({name}) ...", file=sys.stderr, flush=True)
+
+    def on_end(self, ev):
+        dispatcher = ev.data["dispatcher"]
+        if not dispatcher.py_func.__module__.startswith("softgl."):
+            return
+        self.depth -= 1
+
+
+if not any(isinstance(x, _Progress) for x in event._registered.get("numba:compile", ())):
+    event.register("numba:compile", _Progress())
