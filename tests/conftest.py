@@ -9,6 +9,12 @@ from pathlib import Path
 
 os.environ["PYOPENGL_PLATFORM"] = "osmesa"
 
+# the tests, and the programs they start, import this checkout's softgl, whatever is installed
+REPO = Path(__file__).resolve().parent.parent
+if sys.path[0] != str(REPO):
+    sys.path.insert(0, str(REPO))
+os.environ["PYTHONPATH"] = os.pathsep.join([str(REPO)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+
 import numpy as np
 import pytest
 
