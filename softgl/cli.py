@@ -236,9 +236,11 @@ def _demo(args):
     out = Path(args.out)
 
     def progress(i, n, name):
-        print(f"[{i}/{n}] {name}", file=sys.stderr)
+        print(f"[{i}/{n}] {name}", file=sys.stderr, flush=True)
+    if not args.quiet:
+        print(f"softgl demo: rendering the course gallery into {out.resolve()}", file=sys.stderr, flush=True)
     written = write_gallery(out, progress=None if args.quiet else progress)
-    print(f"wrote {len(written) - 1} figures and {out / 'index.html'}")
+    print(f"wrote {len(written) - 1} figures; open {(out / 'index.html').resolve().as_uri()}")
     return 0
 
 
