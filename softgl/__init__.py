@@ -8,7 +8,8 @@ files (:mod:`softgl.io`).
 """
 _SCENE_NAMES = {"Scene", "Node", "Mesh", "Material", "Texture", "Fog", "Camera", "PerspectiveCamera",
                 "OrthographicCamera", "IntrinsicsCamera", "DirectionalLight", "PointLight", "SpotLight",
-                "AmbientLight", "RenderResult", "render", "transform"}
+                "AmbientLight", "RenderResult", "render", "transform", "Environment", "AmbientOcclusion",
+                "ShadowSettings"}
 
 
 def __getattr__(name):
@@ -41,6 +42,21 @@ def kernel_cache_dir():
 
 if "numba" not in _sys.modules:
     _os.environ.setdefault("NUMBA_CACHE_DIR", kernel_cache_dir())
+
+
+def sample_file(name):
+    """The path of a sample file shipped with softgl (its ``data`` folder): models, textures and
+    scene files such as ``"pedestal.glb"``, ``"bricks.png"`` or ``"still_life.toml"``.
+
+    Raises ``FileNotFoundError`` naming the files there when ``name`` is not one of them.
+    """
+    from importlib import resources
+    folder = resources.files("softgl") / "data"
+    path = folder / str(name)
+    if "/" in str(name) or "\\" in str(name) or not path.is_file():
+        names = ", ".join(sorted(p.name for p in folder.iterdir() if p.is_file()))
+        raise FileNotFoundError(f"softgl has no sample file {name!r}; it has: {names}")
+    return str(path)
 
 
 def set_num_threads(n):

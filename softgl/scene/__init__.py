@@ -12,16 +12,19 @@ It compiles to the same core pipeline as ``softgl.gl``::
     result = softgl.render(scene, 640, 480)
     result.save("sphere.png"); result.depth; result.normals; result.ids
 """
+from .ambient_occlusion import AmbientOcclusion
 from .camera import Camera, IntrinsicsCamera, OrthographicCamera, PerspectiveCamera
 from .graph import Fog, Node, Scene
 from .light import AmbientLight, DirectionalLight, PointLight, SpotLight
 from .material import Material
+from .environment import Environment
 from .mesh import Mesh
 from .render import render
 from .result import RenderResult
+from .shadows import ShadowSettings
 from .texture import Texture
 from . import transform
 
 __all__ = ["Camera", "IntrinsicsCamera", "OrthographicCamera", "PerspectiveCamera", "Fog", "Node", "Scene",
            "AmbientLight", "DirectionalLight", "PointLight", "SpotLight", "Material", "Mesh", "render",
-           "RenderResult", "Texture", "transform"]
+           "RenderResult", "Texture", "transform", "Environment", "AmbientOcclusion", "ShadowSettings"]
