@@ -92,7 +92,7 @@ def cached_signatures(kernel):
         index = kernel._cache._cache_file._load_index()
     except AttributeError:
         return []
-    return [str(sig) for sig, _magic in index]
+    return [str(key[0]) for key in index]
 
 
 def cache_status():

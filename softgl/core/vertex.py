@@ -136,8 +136,8 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
 
     Parameters
     ----------
-    p_object : (N, 3) or (N, 4) float32 or float64
-    normals : (N, 3) or (1, 3) float32 or float64
+    p_object : (N, 3) or (N, 4) float64 (other dtypes and layouts are converted)
+    normals : (N, 3) or (1, 3) float64
         One row means every vertex has that normal.
     colors : (N, 4) or (1, 4) float64
         Vertex colours (glColor), used unlit or through glColorMaterial.
@@ -167,7 +167,10 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     p_clip = scratch.array("p_clip", (n, 4))
     var = scratch.array("var", (n, width))
     nm = normal_matrix(eye_from_object, rescale and not normalize)
-    _vertex_kernel(p_object, normals, colors, material_index, lighting.materials,
+    # one version of the kernel: every input C-ordered float64 / int32, whatever the caller had
+    p_object, normals, colors = (np.ascontiguousarray(a, np.float64) for a in (p_object, normals, colors))
+    _vertex_kernel(p_object, normals, colors, np.ascontiguousarray(material_index, np.int32),
+                   np.ascontiguousarray(lighting.materials, np.float64),
                    np.ascontiguousarray(eye_from_object, np.float64), np.ascontiguousarray(clip_from_eye, np.float64),
                    nm, normalize, lighting.enabled, np.ascontiguousarray(lighting.lights, np.float64),
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,

@@ -185,10 +185,10 @@ def equirect_lookup(img, d, out):
 
 
 @njit(cache=True, parallel=True)
-def _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf, out):
+def _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, unit, ui, uf, out):
     for i in prange(s.shape[0]):
-        lod = level_of_detail(levels, dsdx[i], dtdx[i], dsdy[i], dtdy[i], 0, ui, uf)
-        r, g, b, a = sample(texels, levels, s[i], t[i], 0.0, lod, 0, ui, uf)
+        lod = level_of_detail(levels, dsdx[i], dtdx[i], dsdy[i], dtdy[i], unit, ui, uf)
+        r, g, b, a = sample(texels, levels, s[i], t[i], 0.0, lod, unit, ui, uf)
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
 
 
@@ -197,7 +197,8 @@ def sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf):
     at ``(s, t)``, the level of detail from the screen-space derivatives."""
     out = np.empty((len(s), 4))
     if len(s):
-        _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, ui, uf, out)
+        # the unit as an argument, not a literal 0: the sampler's border path is one version for all
+        _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, 0, ui, uf, out)
     return out
 
 
