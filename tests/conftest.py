@@ -108,3 +108,15 @@ def compare(mesa, request):
         assert_images_match(name or request.node.name, ref, got, tol, min_share)
         return ref, got
     return run
+
+
+@pytest.fixture(scope="session")
+def gallery(tmp_path_factory):
+    """``softgl demo`` run once for the session, as a user runs it: its folder and output."""
+    import subprocess
+    from types import SimpleNamespace
+    out = tmp_path_factory.mktemp("gallery") / "softgl-gallery"
+    p = subprocess.run([sys.executable, "-m", "softgl.cli", "demo", "--out", str(out)], capture_output=True,
+                       text=True, timeout=1800)
+    assert p.returncode == 0, f"softgl demo failed (exit {p.returncode}):\n{p.stderr[-3000:]}"
+    return SimpleNamespace(path=out, stdout=p.stdout, stderr=p.stderr)

@@ -117,3 +117,8 @@ def test_info(capsys):
     out = capsys.readouterr().out
     assert "3 meshes" in out and "gold" in out and "SpotLight" in out and "PerspectiveCamera" in out
     assert "bounds" in out
+
+
+def test_demo_says_where_and_ends_with_the_page_url(gallery):
+    assert gallery.stderr.splitlines()[0] == f"softgl demo: rendering the course gallery into {gallery.path}"
+    assert gallery.stdout.strip().endswith((gallery.path / "index.html").as_uri())
