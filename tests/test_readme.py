@@ -1,9 +1,10 @@
 """Every code block of the README runs as written, so the examples cannot rot.
 
 Each ``python`` block runs as a script, and each ``bash`` block under ``bash -e`` (with
-``softgl`` meaning this checkout's command line), in a fresh folder that holds the sample
-files of ``softgl/data`` the examples name (``bricks.png``, ``model.glb`` ...). Blocks run
-one after another in the same folder, as a reader going down the page would run them.
+``softgl`` meaning this checkout's command line), in a fresh folder laid out as the
+checkout is (``softgl/data``, ``examples``), since the README's commands name those
+files. Blocks run one after another in the same folder, as a reader going down the page
+would run them.
 
 A block is not run only when the line before it says why: ``<!-- not run: REASON -->``
 (the set-up commands, which would start this suite again; long benchmarks). A python block
@@ -63,9 +64,10 @@ def test_every_block_is_run_or_says_why():
 
 @pytest.fixture(scope="module")
 def workdir(tmp_path_factory):
+    """A folder laid out as the checkout is for a reader: ``softgl/data`` and ``examples``."""
     work = tmp_path_factory.mktemp("readme")
-    for f in DATA.iterdir():
-        shutil.copy(f, work / f.name)
+    shutil.copytree(DATA, work / "softgl" / "data")
+    shutil.copytree(REPO / "examples", work / "examples", ignore=shutil.ignore_patterns("__pycache__"))
     return work
 
 
