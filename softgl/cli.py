@@ -2,8 +2,27 @@
 
 ``softgl render`` draws a model or scene file, ``softgl turntable`` spins a model into a GIF
 or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery and
-``softgl bench`` times softgl against Mesa. Bad input ends with one line on stderr and exit
-code 2; an existing output file is kept unless ``--force`` is given.
+``softgl bench`` times softgl against Mesa. Bad input (a bad option value included) ends with
+one line on stderr and exit code 2; an existing output file is kept unless ``--force`` is given.
+
+The camera, background and lights of ``render`` and ``turntable``:
+
+- ``--view AZIMUTH,ELEVATION[,DISTANCE]`` puts a perspective camera on a sphere about the
+  centre of the scene's bounding box: azimuth in degrees about the vertical (y) axis, 0 on
+  the +z side and 90 on the +x side; elevation in degrees above the horizontal, -90 to 90;
+  distance from the centre in scene units, or ``auto`` (the default): the framed distance,
+  the nearest at which the whole box is in view. Its field of view is the scene camera's
+  when that is a perspective one, else 40 degrees; near and far enclose the box.
+- ``--camera-pose FILE.npy | 16 numbers``: the camera's 4x4 ``world_from_camera`` matrix
+  (row by row), the camera looking down its -z axis with +y up. The scene's camera keeps
+  its projection; without one, a 40 degree perspective camera with near and far fitted
+  to the box.
+- ``--background R,G,B[,A]`` (0 to 1) or ``#rrggbb[aa]``: the clear colour.
+- ``--lights default``: the file's lights, or the three default ones when it has none;
+  ``camera``: one white headlight at the camera shining along its view, instead of the
+  file's lights; ``file``: only the file's lights, none when it has none (then only the
+  ambient light and emission show). The global ambient (the scene file's
+  ``render.ambient``, else GL's 0.2) stays in every mode.
 """
 import argparse
 import os
@@ -12,10 +31,19 @@ import warnings
 from pathlib import Path
 
 EXIT_BAD_INPUT = 2
+LIGHTS = ("default", "camera", "file")
+VIEW_FOV = 40.0            # degrees, the framed camera's (Scene.frame)
 
 
 class UsageError(ValueError):
     """A bad argument or an output that would overwrite a file."""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse whose errors are one line (``softgl render: error: ...``) and exit code 2."""
+
+    def error(self, message):
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def _size(text):
@@ -35,6 +63,172 @@ def _outputs(text):
     if bad or not names:
         raise argparse.ArgumentTypeError(f"outputs are a comma-separated list of {', '.join(OUTPUTS)}; got {text!r}")
     return names
+
+
+def _color(text):
+    """``R,G,B[,A]`` in [0, 1] or ``#rrggbb[aa]`` -> an RGBA tuple."""
+    t = text.strip()
+    if t.startswith("#"):
+        digits = t[1:]
+        if len(digits) not in (6, 8) or any(c not in "0123456789abcdefABCDEF" for c in digits):
+            raise argparse.ArgumentTypeError(f"a colour is #rrggbb or #rrggbbaa in hexadecimal, got {text!r}")
+        rgba = [int(digits[i:i + 2], 16) / 255 for i in range(0, len(digits), 2)]
+    else:
+        try:
+            rgba = [float(v) for v in t.split(",")]
+        except ValueError:
+            rgba = []
+        if len(rgba) not in (3, 4):
+            raise argparse.ArgumentTypeError(f"a colour is R,G,B (or R,G,B,A) from 0 to 1, or #rrggbb; got {text!r}")
+        if not all(0.0 <= v <= 1.0 for v in rgba):       # also refuses nan
+            raise argparse.ArgumentTypeError(f"colour components are 0 to 1 (for 0-255 write #rrggbb), got {text!r}")
+    return tuple(rgba) + (1.0,) * (4 - len(rgba))
+
+
+def _view_angles(text):
+    """``AZIMUTH,ELEVATION[,DISTANCE|auto]`` -> ``(azimuth, elevation, distance or None)``."""
+    import math
+    parts = [v.strip() for v in text.split(",")]
+    usage = f"expected AZIMUTH,ELEVATION[,DISTANCE] (degrees, degrees, scene units or auto), got {text!r}"
+    if len(parts) not in (2, 3):
+        raise argparse.ArgumentTypeError(usage)
+    try:
+        azimuth, elevation = float(parts[0]), float(parts[1])
+        distance = None if len(parts) == 2 or parts[2].lower() == "auto" else float(parts[2])
+    except ValueError:
+        raise argparse.ArgumentTypeError(usage) from None
+    if not (math.isfinite(azimuth) and -90.0 <= elevation <= 90.0):
+        raise argparse.ArgumentTypeError(f"the azimuth is a finite number of degrees and the elevation "
+                                         f"-90 to 90, got {text!r}")
+    if distance is not None and not (math.isfinite(distance) and distance > 0):
+        raise argparse.ArgumentTypeError(f"the distance is a positive number of scene units or auto, "
+                                         f"got {text!r}")
+    return azimuth, elevation, distance
+
+
+def _pose(text):
+    """A ``.npy`` file or 16 numbers -> a rigid ``(4, 4)`` world_from_camera matrix."""
+    import numpy as np
+    if text.lower().endswith(".npy"):
+        try:
+            m = np.load(text, allow_pickle=False)
+        except FileNotFoundError:
+            raise argparse.ArgumentTypeError(f"camera pose file {text}: no such file") from None
+        except (OSError, ValueError) as e:
+            raise argparse.ArgumentTypeError(f"camera pose file {text}: not a NumPy array ({e})") from None
+    else:
+        try:
+            m = [float(v) for v in text.replace(",", " ").split()]
+        except ValueError:
+            m = []
+        if len(m) != 16:
+            raise argparse.ArgumentTypeError(f"expected a .npy file or 16 numbers (the 4x4 matrix row by "
+                                             f"row), got {text!r}")
+    try:
+        m = np.asarray(m, np.float64).reshape(4, 4)
+    except (TypeError, ValueError):
+        raise argparse.ArgumentTypeError(f"a camera pose is a 4x4 matrix, got shape {np.shape(m)}") from None
+    if not np.isfinite(m).all():
+        raise argparse.ArgumentTypeError("a camera pose must be finite numbers")
+    if not np.allclose(m[3], (0.0, 0.0, 0.0, 1.0), atol=1e-6):
+        raise argparse.ArgumentTypeError(f"a camera pose's last row must be 0,0,0,1, got {m[3].tolist()}")
+    r = m[:3, :3]
+    if not (np.allclose(r.T @ r, np.eye(3), atol=1e-3) and np.linalg.det(r) > 0):
+        raise argparse.ArgumentTypeError("a camera pose's upper 3x3 must be a rotation (orthonormal columns, "
+                                         "determinant +1): it turns and moves the camera, never scales it")
+    return m
+
+
+def view_camera(scene, azimuth, elevation, distance=None, aspect=4 / 3):
+    """A perspective camera on a sphere about the centre of the scene's bounding box.
+
+    Parameters
+    ----------
+    scene : Scene
+    azimuth : float
+        Degrees about the vertical (y) axis: 0 looks from the +z side, 90 from the +x side.
+    elevation : float
+        Degrees above the horizontal, -90 (from below) to 90 (from above).
+    distance : float or None
+        From the centre, in scene units; None: the framed distance (:meth:`Scene.frame`, the
+        nearest at which the whole box is in view).
+    aspect : float
+        The image's width / height.
+
+    Returns
+    -------
+    PerspectiveCamera
+        With the scene camera's field of view if that is perspective, else 40 degrees; near
+        and far enclose the box.
+    """
+    import numpy as np
+    from .scene import PerspectiveCamera
+    a, e = np.radians(azimuth), np.radians(elevation)
+    towards_camera = np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
+    fov = scene.camera.fov if isinstance(scene.camera, PerspectiveCamera) else VIEW_FOV
+    camera = scene.frame(aspect, direction=towards_camera, fov=fov)
+    if distance is not None:
+        box = scene.bounds()
+        centre = np.zeros(3) if box is None else box.mean(0)
+        radius = 1.0 if box is None else max(float(np.linalg.norm(box[1] - box[0])) / 2, 1e-6)
+        camera.pose[:3, 3] = centre + distance * camera.pose[:3, 2]       # along its own +z, away from the centre
+        camera.near = max(distance - 1.01 * radius, distance * 1e-3)
+        camera.far = distance + 1.01 * radius
+    return camera
+
+
+def pose_camera(scene, world_from_camera):
+    """The scene's camera (a copy) moved to ``world_from_camera``; without one, a 40 degree
+    perspective camera whose near and far enclose the scene's bounding box."""
+    import copy
+    import numpy as np
+    from .scene import PerspectiveCamera
+    if scene.camera is not None:
+        camera = copy.copy(scene.camera)
+        camera.pose = np.array(world_from_camera, np.float64)
+        return camera
+    box = scene.bounds()
+    if box is None:
+        box = np.array([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]])
+    corners = np.array([[box[i, 0], box[j, 1], box[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    eye_from_world = np.linalg.inv(world_from_camera)
+    depth = -(corners @ eye_from_world[:3, :3].T + eye_from_world[:3, 3])[:, 2]      # in front is -z
+    if depth.max() <= 0:
+        warnings.warn("the scene is behind the camera: the image shows only the background", UserWarning)
+        near, far = 0.1, 100.0
+    else:
+        far = 1.01 * float(depth.max())
+        near = max(0.99 * float(depth.min()), far * 1e-4)
+    return PerspectiveCamera(fov=VIEW_FOV, near=near, far=far, pose=world_from_camera)
+
+
+def apply_lights(scene, mode):
+    """Set ``scene``'s lights for ``--lights``: ``default`` leaves them (the renderer adds
+    its three default lights to a scene with none), ``camera`` puts one white headlight in
+    their place, ``file`` keeps only the file's (none, when it has none)."""
+    from .scene import AmbientLight, DirectionalLight
+    if mode == "camera":
+        scene.lights = [DirectionalLight((0.0, 0.0, -1.0), color=(1.0, 1.0, 1.0), frame="camera", name="headlight")]
+    elif mode == "file" and not scene.lights:
+        warnings.warn("--lights file: the file has no lights, so only ambient light and emission show", UserWarning)
+        # a scene with no lights at all is lit by the defaults; a black ambient light is nothing
+        scene.lights = [AmbientLight(color=(0.0, 0.0, 0.0, 1.0), name="no lights")]
+    elif mode not in LIGHTS:
+        raise UsageError(f"--lights is one of {', '.join(LIGHTS)}, got {mode!r}")
+
+
+def _look(scene, args, aspect):
+    """Apply --background and --lights to ``scene``; the camera --view or --camera-pose asks
+    for (None: the scene's own, or framed)."""
+    if args.background is not None:
+        import numpy as np
+        scene.background = np.array(args.background, np.float64)
+    apply_lights(scene, args.lights)
+    if getattr(args, "view", None) is not None:
+        return view_camera(scene, *args.view, aspect=aspect)
+    if getattr(args, "camera_pose", None) is not None:
+        return pose_camera(scene, args.camera_pose)
+    return None
 
 
 def _check_writable(paths, force):
@@ -85,14 +279,22 @@ def _render(args):
     if Path(args.output).suffix.lower() not in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
         raise UsageError(f"output {args.output} should end in .png (or another image type)")
     _check_writable([p for ps in paths.values() for p in ps], args.force)
-    result = render(scene, width, height, supersample=args.supersample or settings.get("supersample", 1),
+    camera = _look(scene, args, width / height)
+    result = render(scene, width, height, camera=camera,
+                    supersample=args.supersample or settings.get("supersample", 1),
                     multisample=args.multisample or settings.get("multisample", 1))
     for name, ps in paths.items():
         for p in ps:
             _write_atomically(p, lambda tmp, n=name: result.save(tmp, n))
     written = [str(p) for ps in paths.values() for p in ps]
     if not args.quiet:
-        print(f"wrote {', '.join(written)} ({width}x{height}, {scene.triangle_count()} triangles)")
+        where = ""
+        if args.view is not None:
+            import numpy as np
+            box = scene.bounds()
+            centre = np.zeros(3) if box is None else box.mean(0)
+            where = f", view {args.view[0]:g},{args.view[1]:g},{np.linalg.norm(camera.position - centre):.4g}"
+        print(f"wrote {', '.join(written)} ({width}x{height}, {scene.triangle_count()} triangles{where})")
     return 0
 
 
@@ -113,13 +315,14 @@ class Progress:
         sys.stderr.flush()
 
 
-def turntable_frames(scene, frames, width, height, progress=None):
+def turntable_frames(scene, frames, width, height, progress=None, camera=None):
     """Images of ``scene`` seen from ``frames`` camera positions on a circle about the
-    vertical (y) axis through the scene's centre; the camera keeps its height and distance."""
+    vertical (y) axis through the scene's centre; the camera (``camera``, else the scene's,
+    else framed) keeps its height and distance."""
     import numpy as np
     from . import render
     from .scene.transform import look_at, rotate
-    camera = scene.camera or scene.frame(width / height)
+    camera = camera or scene.camera or scene.frame(width / height)
     box = scene.bounds()
     centre = np.zeros(3) if box is None else box.mean(0)
     start = camera.pose.copy()
@@ -147,9 +350,11 @@ def _turntable(args):
         raise UsageError(f"--fps must be in (0, 120], got {args.fps}")
     _check_writable([out], args.force)
     writer = _mp4_writer() if ext == ".mp4" else None
-    scene = _load(args.input)
+    scene = _load(args.input, pbr=args.pbr)
     width, height = args.size or (480, 360)
-    images = turntable_frames(scene, args.frames, width, height, Progress(args.frames, "rendering", args.quiet))
+    camera = _look(scene, args, width / height)
+    images = turntable_frames(scene, args.frames, width, height, Progress(args.frames, "rendering", args.quiet),
+                              camera=camera)
     if ext == ".gif":
         from PIL import Image
         frames = [Image.fromarray(img[..., :3]) for img in images]
@@ -247,9 +452,32 @@ def _bench(args):
     return bench_main(args)
 
 
+def _look_options(p, views=True):
+    """--view / --camera-pose (``views``), --background and --lights."""
+    if views:
+        g = p.add_mutually_exclusive_group()
+        g.add_argument("--view", type=_view_angles, default=None, metavar="AZ,EL[,DIST]",
+                       help="orbit camera about the scene's centre: azimuth (degrees about the vertical axis, 0 "
+                            "from +z, 90 from +x), elevation (degrees, -90 to 90) and distance from the centre "
+                            "in scene units or 'auto' (default: the framed distance, the whole model in view); "
+                            "e.g. --view 30,20 or --view=-45,10,3.5")
+        g.add_argument("--camera-pose", type=_pose, default=None, metavar="FILE.npy|16 NUMBERS",
+                       help="the camera's 4x4 world-from-camera matrix (row by row, comma-separated, or a .npy "
+                            "file), looking down its -z axis with +y up; keeps the scene camera's projection, "
+                            "else a 40 degree perspective camera")
+    p.add_argument("--background", type=_color, default=None, metavar="R,G,B|#rrggbb",
+                   help="background colour: R,G,B[,A] from 0 to 1 or #rrggbb[aa] (default: the scene file's, "
+                        "else black)")
+    p.add_argument("--lights", choices=LIGHTS, default="default",
+                   help="default: the file's lights, or three default lights when it has none; camera: one "
+                        "white headlight moving with the camera instead; file: only the file's lights (none "
+                        "for a model without lights: ambient and emission only)")
+
+
 def parser():
-    p = argparse.ArgumentParser(prog="softgl", description="softgl: OpenGL 1.x and a scene renderer on the CPU, "
-                                                           "no GPU needed.")
+    p = Parser(prog="softgl", description="softgl: OpenGL 1.x and a scene renderer on the CPU, no GPU needed.")
+    from . import __version__
+    p.add_argument("--version", action="version", version=f"softgl {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     r = sub.add_parser("render", help="render a model (OBJ, glTF/GLB, PLY, STL) or a scene file (TOML, JSON)",
                        description="Render a model or scene file to an image. A model alone is framed "
@@ -266,16 +494,21 @@ def parser():
                    help="anti-aliasing: N x N coverage samples per pixel, shaded once (not with --supersample)")
     r.add_argument("--pbr", action="store_true",
                    help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
+    _look_options(r)
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")
     r.set_defaults(run=_render)
     t = sub.add_parser("turntable", help="spin a model or scene into an animated GIF or MP4",
-                       description="Render frames from a camera circling the vertical axis through the scene's centre.")
+                       description="Render frames from a camera circling the vertical axis through the scene's "
+                                   "centre, starting from the scene's camera, --view or --camera-pose.")
     t.add_argument("input", metavar="MODEL")
     t.add_argument("-o", "--output", required=True, help="spin.gif or spin.mp4 (MP4 needs softgl[video])")
     t.add_argument("--frames", type=int, default=36, help="frames in one turn (default 36)")
     t.add_argument("--fps", type=float, default=24.0, help="frames per second (default 24)")
     t.add_argument("--size", type=_size, default=None, help="WIDTHxHEIGHT (default 480x360)")
+    t.add_argument("--pbr", action="store_true",
+                   help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
+    _look_options(t)
     t.add_argument("--force", action="store_true", help="overwrite an existing output file")
     t.add_argument("--quiet", action="store_true", help="no progress bar")
     t.set_defaults(run=_turntable)
@@ -315,10 +548,21 @@ def parser():
     return p
 
 
+def _join_negative_values(argv):
+    """``--view -30,20`` as ``--view=-30,20``: argparse takes a value that starts with '-'
+    (and is not one plain number) for an option."""
+    out = list(argv)
+    for i in range(len(out) - 2, -1, -1):
+        if out[i] in ("--view", "--camera-pose") and out[i + 1].startswith("-"):
+            out[i:i + 2] = [f"{out[i]}={out[i + 1]}"]
+    return out
+
+
 def main(argv=None):
-    args = parser().parse_args(argv)
+    args = parser().parse_args(_join_negative_values(sys.argv[1:] if argv is None else argv))
     from .io import LoadWarning
     warnings.simplefilter("default", LoadWarning)
+    warnings.simplefilter("default", UserWarning)
     warnings.showwarning = lambda message, category, *rest: print(f"softgl {args.command}: warning: {message}",
                                                                   file=sys.stderr)
     try:

@@ -117,3 +117,133 @@ def test_info(capsys):
     out = capsys.readouterr().out
     assert "3 meshes" in out and "gold" in out and "SpotLight" in out and "PerspectiveCamera" in out
     assert "bounds" in out
+
+
+def test_version(capsys):
+    import softgl
+    with pytest.raises(SystemExit) as e:
+        main(["--version"])
+    assert e.value.code == 0 and capsys.readouterr().out.strip() == f"softgl {softgl.__version__}"
+
+
+@pytest.mark.parametrize("command, options", [
+    ("render", ["--view", "--camera-pose", "--background", "--lights", "azimuth", "world-from-camera"]),
+    ("turntable", ["--pbr", "--view", "--background", "--lights", "headlight"]),
+])
+def test_help_documents_the_camera_and_look_options(command, options, capsys):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    out = capsys.readouterr().out
+    assert all(o in out for o in options), [o for o in options if o not in out]
+
+
+def render_arrays(tmp_path, *options, model="brick_cube.obj", size="32x24"):
+    """``(colour, depth, normals)`` of ``softgl render MODEL OPTIONS``, in this process."""
+    out = tmp_path / "r.png"
+    assert main(["render", data_path(model), "-o", str(out), "--size", size, "--outputs", "color,depth,normals",
+                 "--force", "--quiet", *map(str, options)]) == 0
+    return (np.asarray(Image.open(out)).astype(int), np.load(tmp_path / "r.depth.npy"),
+            np.load(tmp_path / "r.normals.npy"))
+
+
+@pytest.mark.parametrize("view, normal", [
+    ("0,0,5", (0, 0, 1)), ("90,0,5", (1, 0, 0)), ("180,0,5", (0, 0, -1)), ("-90,0,5", (-1, 0, 0)),
+    ("0,90,5", (0, 1, 0)), ("0,-90,5", (0, -1, 0)),
+])
+def test_view_puts_the_camera_on_a_sphere_about_the_centre(tmp_path, view, normal):
+    # the unit cube about the origin, seen straight on: the centre pixel shows the face whose
+    # normal points at the camera, 5 - 0.5 units away along the view axis
+    _, depth, normals = render_arrays(tmp_path, "--view", view)
+    assert np.allclose(normals[12, 16], normal, atol=1e-3)
+    assert depth[12, 16] == pytest.approx(4.5, abs=1e-3)
+
+
+def test_view_distance_auto_is_the_framed_distance(tmp_path, capsys):
+    framed, _, _ = render_arrays(tmp_path, "--view", "30,20")
+    auto, _, _ = render_arrays(tmp_path, "--view", "30,20,auto")
+    assert np.array_equal(framed, auto)
+    far, _, _ = render_arrays(tmp_path, "--view", "30,20,6")
+    assert (far[..., :3].sum(-1) > 0).sum() < 0.5 * (framed[..., :3].sum(-1) > 0).sum()   # smaller when further
+    out = tmp_path / "v.png"
+    assert main(["render", data_path("brick_cube.obj"), "-o", str(out), "--size", "32x24", "--view=-45,10"]) == 0
+    assert "view -45,10," in capsys.readouterr().out                   # the distance it used
+
+
+def test_camera_pose_from_a_file_or_numbers_matches_the_view(tmp_path):
+    import softgl
+    from softgl.cli import view_camera
+    pose = view_camera(softgl.load(data_path("brick_cube.obj")), 30, 20, 4.0, aspect=32 / 24).pose
+    np.save(tmp_path / "pose.npy", pose)
+    seen, depth, _ = render_arrays(tmp_path, "--view", "30,20,4")
+    from_file, depth_file, _ = render_arrays(tmp_path, "--camera-pose", tmp_path / "pose.npy")
+    from_numbers, _, _ = render_arrays(tmp_path, "--camera-pose", ",".join(f"{v:.17g}" for v in pose.ravel()))
+    assert np.array_equal(from_file, from_numbers)
+    assert np.abs(from_file - seen).max() <= 2                             # near and far differ, nothing else
+    assert np.allclose(depth_file[np.isfinite(depth)], depth[np.isfinite(depth)], atol=1e-4)
+
+
+def test_background(tmp_path):
+    red, _, _ = render_arrays(tmp_path, "--background", "#ff0000")
+    assert red[0, 0].tolist() == [255, 0, 0, 255]
+    clear, _, _ = render_arrays(tmp_path, "--background", "0,0.5,1,0")
+    assert clear[0, 0].tolist() == [0, 128, 255, 0]
+
+
+def brightness(img):
+    return img[..., :3].sum(-1)[img[..., :3].sum(-1) > 0].mean()
+
+
+def test_lights(tmp_path, capsys):
+    default, _, _ = render_arrays(tmp_path, "--view", "20,20", size="64x48")
+    headlight, _, _ = render_arrays(tmp_path, "--view", "20,20", "--lights", "camera", size="64x48")
+    none, _, _ = render_arrays(tmp_path, "--view", "20,20", "--lights", "file", size="64x48")
+    assert "the file has no lights" in capsys.readouterr().err
+    assert brightness(none) < 0.4 * brightness(default) and brightness(headlight) > 2 * brightness(none)
+    assert np.abs(headlight - default).max() > 30
+    # a file with lights: 'file' is what 'default' gives; 'camera' replaces them
+    spot, _, _ = render_arrays(tmp_path, model="pedestal.gltf", size="64x48")
+    spot_file, _, _ = render_arrays(tmp_path, "--lights", "file", model="pedestal.gltf", size="64x48")
+    spot_camera, _, _ = render_arrays(tmp_path, "--lights", "camera", model="pedestal.gltf", size="64x48")
+    assert np.array_equal(spot, spot_file) and np.abs(spot_camera - spot).max() > 30
+
+
+def test_turntable_pbr_background_lights(tmp_path):
+    out = tmp_path / "t.gif"
+    assert main(["turntable", data_path("pedestal.glb"), "-o", str(out), "--frames", "2", "--size", "40x30",
+                 "--pbr", "--background", "#00ff00", "--lights", "camera", "--view", "0,30", "--quiet"]) == 0
+    gif = Image.open(out)
+    assert gif.n_frames == 2 and gif.convert("RGB").getpixel((0, 0)) == (0, 255, 0)
+
+
+@pytest.mark.parametrize("options, message", [
+    (["--view", "30"], "expected AZIMUTH,ELEVATION[,DISTANCE]"),
+    (["--view", "1,2,3,4"], "expected AZIMUTH,ELEVATION[,DISTANCE]"),
+    (["--view", "east,up"], "expected AZIMUTH,ELEVATION[,DISTANCE]"),
+    (["--view", "0,95"], "elevation -90 to 90"),
+    (["--view", "nan,0"], "finite"),
+    (["--view", "0,0,0"], "positive number of scene units or auto"),
+    (["--view", "0,0,-3"], "positive number of scene units or auto"),
+    (["--camera-pose", "1,2,3"], "a .npy file or 16 numbers"),
+    (["--camera-pose", "gone.npy"], "gone.npy: no such file"),
+    (["--camera-pose", "not_array.npy"], "not a NumPy array"),
+    (["--camera-pose", "1,0,0,0, 0,1,0,0, 0,0,1,5, 1,0,0,1"], "last row must be 0,0,0,1"),
+    (["--camera-pose", "2,0,0,0, 0,2,0,0, 0,0,2,5, 0,0,0,1"], "must be a rotation"),
+    (["--camera-pose", "-1,0,0,0, 0,1,0,0, 0,0,1,5, 0,0,0,1"], "must be a rotation"),   # a mirror
+    (["--view", "0,0", "--camera-pose", "1,0,0,0,0,1,0,0,0,0,1,5,0,0,0,1"], "not allowed with"),
+    (["--background", "2,0,0"], "0 to 1 (for 0-255 write #rrggbb)"),
+    (["--background", "#12345"], "#rrggbb"),
+    (["--background", "red"], "R,G,B"),
+    (["--lights", "sun"], "invalid choice: 'sun'"),
+])
+@pytest.mark.parametrize("command", ["render", "turntable"])
+def test_bad_camera_and_look_values_are_one_line_and_exit_code_2(tmp_path, monkeypatch, capsys, command,
+                                                                  options, message):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "not_array.npy").write_text("hello")
+    out = "o.png" if command == "render" else "o.gif"
+    with pytest.raises(SystemExit) as e:
+        main([command, data_path("brick_cube.obj"), "-o", out, *options])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and message in err, err
+    assert len(err.strip().splitlines()) == 1 and err.startswith(f"softgl {command}: error:")
+    assert not (tmp_path / out).exists()
