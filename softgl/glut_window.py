@@ -9,16 +9,25 @@ same every time.
 Where the loop runs is chosen by ``SOFTGL_GLUT``:
 
 - ``offscreen``: ``SOFTGL_GLUT_FRAMES`` frames (default 1), with the events of
-  ``SOFTGL_GLUT_EVENTS`` (a JSON list, see :func:`run`), each frame written as a PNG into
-  ``SOFTGL_GLUT_OUT`` when set; then ``glutMainLoop`` returns.
+  ``SOFTGL_GLUT_EVENTS`` (a JSON list, see :func:`run`); each frame shown is written as
+  ``frame0000.png``, ``frame0001.png``, ... into a folder, one line on stderr says where
+  and how many, then ``glutMainLoop`` returns. The folder (:func:`frames_folder`) is
+  ``SOFTGL_GLUT_OUT`` when set (``none``: write nothing); a folder that already holds
+  frames is refused unless ``SOFTGL_GLUT_FORCE=1``, which replaces them. Unset, it is
+  ``./glut-frames``, or when that holds frames the first of ``./glut-frames-2``,
+  ``-3``, ... that does not, so no run overwrites another's. Each PNG is written whole
+  (through a temporary file) or not at all.
 - ``view`` (the default): the frames are shown in the ``softgl view`` page in a browser
   and its keyboard and mouse events reach the callbacks (:mod:`softgl.viewer`).
 """
 import json
 import os
+import sys
 from pathlib import Path
 
 FRAME_MS = 1000.0 / 60.0
+DEFAULT_FOLDER = "glut-frames"
+EXIT_BAD_INPUT = 2
 
 
 class Window:
@@ -127,22 +136,92 @@ def run(frames=1, events=(), out=None, win=None):
         w.step(now)
     shown = w.frames[start:]
     if out:
-        from PIL import Image
-        folder = Path(out)
-        folder.mkdir(parents=True, exist_ok=True)
-        for i, img in enumerate(shown):
-            Image.fromarray(img).save(folder / f"frame{i:04d}.png")
+        write_frames(shown, out)
     return shown
+
+
+def _existing_frames(folder):
+    return sorted(folder.glob("frame*.png")) if folder.is_dir() else []
+
+
+def frames_folder(out=None, force=False):
+    """The folder offscreen frames go to, checked before the program runs.
+
+    ``out`` (``SOFTGL_GLUT_OUT``) is used as given; if it already holds ``frame*.png``
+    files it is refused (a ``FileExistsError`` that says what to do) unless ``force``
+    (the new frames then replace them, see :func:`_offscreen`). Without ``out``: ``./glut-frames``, or the first of
+    ``./glut-frames-2``, ``-3``, ... that holds no frames.
+    """
+    if out:
+        folder = Path(out)
+        if folder.exists() and not folder.is_dir():
+            raise FileExistsError(f"SOFTGL_GLUT_OUT={out} is a file, not a folder")
+        old = _existing_frames(folder)
+        if old and not force:
+            raise FileExistsError(f"{folder} already holds {_count(len(old), 'frame')} ({old[0].name}...); remove them, "
+                                  f"set SOFTGL_GLUT_OUT to another folder, or SOFTGL_GLUT_FORCE=1 to replace them")
+        return folder
+    folder, k = Path(DEFAULT_FOLDER), 1
+    while (folder.exists() and not folder.is_dir()) or _existing_frames(folder):
+        k += 1
+        folder = Path(f"{DEFAULT_FOLDER}-{k}")
+    return folder
+
+
+def write_frames(images, folder):
+    """``images`` as ``folder/frame0000.png``, ...; each through a temporary file, so an
+    interrupted run leaves whole frames only. Returns the paths."""
+    from PIL import Image
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for i, img in enumerate(images):
+        path = folder / f"frame{i:04d}.png"
+        tmp = folder / f".frame{i:04d}.tmp{os.getpid()}.png"
+        try:
+            Image.fromarray(img).save(tmp)
+            os.replace(tmp, path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
+        paths.append(path)
+    return paths
+
+
+def _offscreen():
+    frames = int(os.environ.get("SOFTGL_GLUT_FRAMES", "1"))
+    events = json.loads(os.environ.get("SOFTGL_GLUT_EVENTS", "[]"))
+    if not isinstance(events, list):
+        raise ValueError("SOFTGL_GLUT_EVENTS must be a JSON list of events")
+    out = os.environ.get("SOFTGL_GLUT_OUT") or None
+    folder = None
+    if out is None or out.lower() != "none":
+        try:
+            folder = frames_folder(out, force=os.environ.get("SOFTGL_GLUT_FORCE", "0") == "1")
+        except FileExistsError as e:
+            print(f"softgl glut: error: {e}", file=sys.stderr, flush=True)
+            raise SystemExit(EXIT_BAD_INPUT) from None
+    shown = run(frames, events)
+    if folder is None:
+        return
+    old = set(_existing_frames(folder))          # only with SOFTGL_GLUT_FORCE=1
+    paths = write_frames(shown, folder)
+    for stale in old - set(paths):               # a longer earlier run's last frames
+        stale.unlink()
+    span = ("no display ran" if not paths else paths[0].name if len(paths) == 1
+            else f"{paths[0].name} to {paths[-1].name}")
+    print(f"softgl glut: wrote {_count(len(paths), 'frame')} to {folder}{os.sep} ({span}; "
+          f"{_count(frames, 'loop frame')})", file=sys.stderr, flush=True)
+
+
+def _count(n, noun):
+    return f"{n} {noun}{'' if n == 1 else 's'}"
 
 
 def main_loop():
     mode = os.environ.get("SOFTGL_GLUT", "view")
     if mode == "offscreen":
-        frames = int(os.environ.get("SOFTGL_GLUT_FRAMES", "1"))
-        events = json.loads(os.environ.get("SOFTGL_GLUT_EVENTS", "[]"))
-        if not isinstance(events, list):
-            raise ValueError("SOFTGL_GLUT_EVENTS must be a JSON list of events")
-        run(frames, events, os.environ.get("SOFTGL_GLUT_OUT"))
+        _offscreen()
         return
     if mode != "view":
         raise ValueError(f"SOFTGL_GLUT must be 'offscreen' or 'view', got {mode!r}")

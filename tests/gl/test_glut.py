@@ -102,8 +102,13 @@ EVENTS = [{"frame": 2, "key": "a"}, {"frame": 4, "key": "l"}, {"frame": 5, "spec
 FRAMES = 14
 
 
-def softgl_frames(monkeypatch):
+def softgl_frames(monkeypatch, out="none"):
+    """The program's frames, run offscreen; ``out`` is SOFTGL_GLUT_OUT (None: unset)."""
     monkeypatch.setenv("SOFTGL_GLUT", "offscreen")
+    if out is None:
+        monkeypatch.delenv("SOFTGL_GLUT_OUT", raising=False)
+    else:
+        monkeypatch.setenv("SOFTGL_GLUT_OUT", str(out))
     monkeypatch.setenv("SOFTGL_GLUT_FRAMES", str(FRAMES))
     import json
     monkeypatch.setenv("SOFTGL_GLUT_EVENTS", json.dumps(EVENTS))
@@ -178,10 +183,49 @@ def test_glut_program_frames_match_mesa(mesa, monkeypatch):
     assert np.abs(ours[0].astype(int) - ours[-1].astype(int)).max() > 50          # the cube moved
 
 
-def test_glut_offscreen_writes_frames(tmp_path, monkeypatch):
-    monkeypatch.setenv("SOFTGL_GLUT_OUT", str(tmp_path))
-    softgl_frames(monkeypatch)
-    assert len(list(tmp_path.glob("frame*.png"))) >= 5
+def test_glut_offscreen_writes_frames(tmp_path, monkeypatch, capsys):
+    shown = softgl_frames(monkeypatch, out=tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"frame{i:04d}.png" for i in range(len(shown))]
+    err = capsys.readouterr().err
+    assert err == f"softgl glut: wrote {len(shown)} frames to {tmp_path}/ (frame0000.png to " \
+                  f"frame{len(shown) - 1:04d}.png; {FRAMES} loop frames)\n"
+
+
+def test_glut_offscreen_default_folder_never_overwrites(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    first = softgl_frames(monkeypatch, out=None)
+    n = len(first)
+    assert len(list((tmp_path / "glut-frames").glob("frame*.png"))) == n >= 5
+    assert capsys.readouterr().err.startswith(f"softgl glut: wrote {n} frames to glut-frames/ (")
+    kept = {p.name: p.read_bytes() for p in (tmp_path / "glut-frames").iterdir()}
+    (tmp_path / "glut-frames" / "frame0000.png").write_bytes(b"the first run's")
+    softgl_frames(monkeypatch, out=None)                        # a second run: a new, numbered folder
+    assert capsys.readouterr().err.startswith(f"softgl glut: wrote {n} frames to glut-frames-2/ (")
+    assert (tmp_path / "glut-frames" / "frame0000.png").read_bytes() == b"the first run's"
+    assert {p.name for p in (tmp_path / "glut-frames").iterdir()} == set(kept)
+    assert len(list((tmp_path / "glut-frames-2").glob("frame*.png"))) == n
+    assert not list(tmp_path.rglob(".*tmp*"))                  # no partial files
+
+
+def test_glut_offscreen_out_with_frames_is_refused_without_force(tmp_path, monkeypatch, capsys):
+    (tmp_path / "frame0000.png").write_bytes(b"keep")
+    (tmp_path / "frame0099.png").write_bytes(b"keep")
+    with pytest.raises(SystemExit) as e:
+        softgl_frames(monkeypatch, out=tmp_path)
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and len(err.strip().splitlines()) == 1
+    assert f"softgl glut: error: {tmp_path} already holds 2 frames" in err and "SOFTGL_GLUT_FORCE=1" in err
+    assert (tmp_path / "frame0000.png").read_bytes() == b"keep"
+    monkeypatch.setenv("SOFTGL_GLUT_FORCE", "1")
+    shown = softgl_frames(monkeypatch, out=tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [f"frame{i:04d}.png" for i in range(len(shown))]
+    assert (tmp_path / "frame0000.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_glut_offscreen_out_none_writes_nothing(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    assert len(softgl_frames(monkeypatch, out="none")) >= 5
+    assert list(tmp_path.iterdir()) == [] and capsys.readouterr().err == ""
 
 
 def test_glut_errors(monkeypatch):
