@@ -15,10 +15,12 @@ Routes (nothing else is served, so no path reaches the file system):
 =========================  ==========================================================
 
 A body larger than 64 KiB is refused (413), one that is not a JSON object or names
-something unknown gets 400 with the reason; the server keeps running either way.
+something unknown gets 400 with the reason; the server keeps running either way. A client
+that goes away mid-request (a closed tab, a reload during a frame) is one line on stderr.
 """
 import io
 import json
+import sys
 import threading
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
@@ -26,6 +28,14 @@ from urllib.parse import parse_qs, urlparse
 
 MAX_BODY = 64 * 1024
 PAGE = "page.html"
+CLOSED = (BrokenPipeError, ConnectionResetError, ConnectionAbortedError)    # the client went away
+
+
+def log_closed(client_address, request, error):
+    """One line on stderr for a connection the client closed (no traceback: it is not a bug)."""
+    host, port = client_address[:2]
+    print(f"softgl view: {host}:{port} closed the connection during {request} ({type(error).__name__})",
+          file=sys.stderr, flush=True)
 
 
 def _png(img):
@@ -174,6 +184,20 @@ def make_handler(app):
             self._send(code, {"error": message})
 
         def do_GET(self):
+            try:
+                self._get()
+            except CLOSED as e:
+                log_closed(self.client_address, f"GET {self.path}", e)
+                self.close_connection = True
+
+        def do_POST(self):
+            try:
+                self._post()
+            except CLOSED as e:
+                log_closed(self.client_address, f"POST {self.path}", e)
+                self.close_connection = True
+
+        def _get(self):
             url = urlparse(self.path)
             try:
                 if url.path == "/":
@@ -188,12 +212,14 @@ def make_handler(app):
                     self._send(200, app.scene_json(), headers={"Content-Disposition": "attachment; filename=scene.json"})
                 else:
                     self._fail(404, f"no such page: {url.path}")
+            except CLOSED:
+                raise
             except (ValueError, TypeError) as e:
                 self._fail(400, str(e))
             except Exception as e:                      # a bug must not end the server
                 self._fail(500, f"{type(e).__name__}: {e}")
 
-        def do_POST(self):
+        def _post(self):
             if urlparse(self.path).path != "/input":
                 return self._fail(404, f"no such endpoint: {self.path}")
             try:
@@ -210,6 +236,8 @@ def make_handler(app):
                 return self._fail(400, "a message must be a JSON object")
             try:
                 app.input(message)
+            except CLOSED:
+                raise
             except (ValueError, TypeError) as e:
                 return self._fail(400, str(e))
             except Exception as e:
@@ -219,17 +247,30 @@ def make_handler(app):
     return Handler
 
 
+class Server(ThreadingHTTPServer):
+    """The HTTP server, one thread a request; a client closing its connection while its
+    request is read or answered is logged in one line (:func:`log_closed`)."""
+
+    daemon_threads = True
+
+    def handle_error(self, request, client_address):
+        error = sys.exc_info()[1]
+        if isinstance(error, CLOSED):
+            log_closed(client_address, "a request", error)
+        else:
+            super().handle_error(request, client_address)
+
+
 def start(app, host="127.0.0.1", port=0):
     """Serve ``app`` in a background thread; returns the server (``server.server_address``)."""
-    server = ThreadingHTTPServer((host, port), make_handler(app))
-    server.daemon_threads = True
+    server = Server((host, port), make_handler(app))
     threading.Thread(target=server.serve_forever, daemon=True).start()
     return server
 
 
 def serve(app, host="127.0.0.1", port=8765, open_browser=True):
     """Serve ``app`` until interrupted, printing the page's address."""
-    server = ThreadingHTTPServer((host, port), make_handler(app))
+    server = Server((host, port), make_handler(app))
     url = f"http://{server.server_address[0]}:{server.server_address[1]}/"
     print(f"softgl view: {url} (Ctrl-C to stop)", flush=True)
     if open_browser:

@@ -2,6 +2,10 @@
 scene file, GLUT programs, and the bad input it must survive."""
 import io
 import json
+import socket
+import struct
+import threading
+import time
 import urllib.error
 import urllib.request
 
@@ -143,6 +147,72 @@ def test_glut_program_in_the_viewer():
         assert frame(url)[0, 0, 0] == 255
         assert post(url, {"key": "too long"})[0] == 400
         assert json.loads(get(url + "/params.json")[2])["glut"] is True
+    finally:
+        srv.shutdown()
+        srv.server_close()
+
+
+class SlowApp:
+    """A frame that takes a while to make, so the client can leave before the answer."""
+    title = "slow"
+
+    def __init__(self):
+        self.asked = threading.Event()
+
+    def frame(self, query):
+        self.asked.set()
+        time.sleep(0.4)
+        return b"\x89PNG" + bytes(1 << 20), 1.0
+
+    def params(self):
+        return {"parameters": {}, "glut": False}
+
+
+def reset_and_close(sock):
+    """Close with a TCP reset (linger 0), as a browser tab killed mid-download does."""
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))
+    sock.close()
+
+
+def stderr_until(capsys, text, timeout=10):
+    err = ""
+    deadline = time.time() + timeout
+    while text not in err and time.time() < deadline:
+        time.sleep(0.05)
+        err += capsys.readouterr().err
+    time.sleep(0.3)                                     # anything the server thread writes after it
+    return err + capsys.readouterr().err
+
+
+@pytest.mark.parametrize("close", ["reset", "close"])
+def test_a_client_closing_mid_response_is_one_log_line(capsys, close):
+    app = SlowApp()
+    srv = start(app)
+    port = srv.server_address[1]
+    try:
+        sock = socket.create_connection(("127.0.0.1", port), timeout=10)
+        sock.sendall(b"GET /frame.png HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
+        assert app.asked.wait(10)
+        reset_and_close(sock) if close == "reset" else sock.close()
+        err = stderr_until(capsys, "closed the connection")
+        assert "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+        assert "softgl view: 127.0.0.1:" in err and "closed the connection during GET /frame.png" in err
+        assert json.loads(get(f"http://127.0.0.1:{port}/params.json")[2])["glut"] is False   # still serving
+    finally:
+        srv.shutdown()
+        srv.server_close()
+
+
+def test_a_client_closing_mid_request_is_at_most_one_log_line(capsys):
+    srv = start(SlowApp())
+    try:
+        sock = socket.create_connection(("127.0.0.1", srv.server_address[1]), timeout=10)
+        sock.sendall(b"GET /frame.png HTTP/1.1\r\nHost: 12")
+        time.sleep(0.2)
+        reset_and_close(sock)
+        time.sleep(0.5)
+        err = capsys.readouterr().err
+        assert "Traceback" not in err and len(err.strip().splitlines()) <= 1, err
     finally:
         srv.shutdown()
         srv.server_close()
