@@ -110,3 +110,75 @@ def test_keys_reach_a_glut_program(browser):
         page.close()
         srv.shutdown()
         srv.server_close()
+
+
+def test_each_slider_shows_its_value_live(scene_page):
+    page, session = scene_page
+    shininess = page.locator("input[data-param='material.shininess']")
+    label = page.locator("output[data-value-of='material.shininess']")
+    assert float(label.inner_text()) == pytest.approx(session.values()["material.shininess"], abs=0.1)
+    n = frames(page)
+    shininess.fill("100")
+    shininess.dispatch_event("input")
+    # at once, before the frame comes back: the slider's value (100 on its 0.64 steps)
+    assert float(label.inner_text()) == pytest.approx(float(shininess.input_value()), abs=0.05)
+    assert float(label.inner_text()) == pytest.approx(100, abs=0.7)
+    wait_for_new_frames(page, n)
+    assert session.values()["material.shininess"] == pytest.approx(100, abs=0.7)
+    # a vec3 shows its three values; every range slider on the page has a label
+    position = page.locator("span[data-param='light.direction'] input").nth(1)
+    position.fill("0.5")
+    position.dispatch_event("input")
+    shown = [float(v) for v in page.locator("output[data-value-of='light.direction']").inner_text().split(",")]
+    assert len(shown) == 3 and shown[1] == 0.5
+    for name in page.eval_on_selector_all("[data-param]", "els => els.filter(e => e.type === 'range' || "
+                                          "e.tagName === 'SPAN').map(e => e.dataset.param)"):
+        assert page.locator(f"output[data-value-of='{name}']").count() == 1, name
+
+
+def test_choosing_a_spot_light_adds_its_sliders(scene_page):
+    page, session = scene_page
+    assert page.locator("input[data-param='light.spot_cutoff']").count() == 0
+    page.select_option("select[data-param='light.type']", "spot")
+    page.wait_for_selector("input[data-param='light.spot_cutoff']", timeout=30000)
+    assert session.values()["light.type"] == "spot"
+    assert page.locator("output[data-value-of='light.spot_cutoff']").inner_text() != ""
+
+
+MOUNT_WIDGET = """async ([esm, css, params, frame]) => {
+  // anywidget's contract: render({model, el}) with model.get / model.on / model.send
+  const style = document.createElement("style"); style.textContent = css; document.head.appendChild(style);
+  const mod = await import(URL.createObjectURL(new Blob([esm], {type: "text/javascript"})));
+  const state = {params, frame: Uint8Array.from(atob(frame), c => c.charCodeAt(0))}, handlers = {};
+  window.sent = [];
+  window.model = {get: k => state[k], on: (event, f) => { handlers[event] = f; }, send: m => window.sent.push(m),
+                  change: (k, v) => { state[k] = v; handlers["change:" + k](); }};
+  mod.default.render({model: window.model, el: document.getElementById("cell")});
+}"""
+
+
+def test_the_widget_shows_the_page_panels_in_a_browser(browser, tmp_path):
+    import base64
+    from softgl.viewer.widget import Viewer
+    w = Viewer(softgl.load(data_path("brick_cube.obj")), width=240, height=180)
+    page = browser.new_page(viewport={"width": 700, "height": 560})
+    try:
+        page.set_content('<div id="cell"></div>')
+        page.evaluate(MOUNT_WIDGET, [w._esm, w._css, w.params, base64.b64encode(w.frame).decode()])
+        for legend in ("light", "material", "shading", "fog", "texture"):
+            assert page.locator(f"legend:text-is('{legend}')").count() == 1, legend
+        shininess = page.locator("input[data-param='material.shininess']")
+        shininess.fill("64")
+        shininess.dispatch_event("input")
+        assert float(page.locator("output[data-value-of='material.shininess']").inner_text()) == \
+            pytest.approx(64, abs=0.7)
+        sent = page.evaluate("window.sent")
+        assert sent[-1]["set"]["material.shininess"] == pytest.approx(64, abs=0.7)
+        page.select_option("select[data-param='light.type']", "spot")
+        w._on_message(w, page.evaluate("window.sent")[-1], [])               # the kernel's side
+        page.evaluate("p => window.model.change('params', p)", w.params)
+        assert page.locator("input[data-param='light.spot_cutoff']").count() == 1
+        assert page.locator("img").evaluate("i => i.naturalWidth") == 240    # the frame shows
+        page.screenshot(path=str(tmp_path / "widget.png"))
+    finally:
+        page.close()
