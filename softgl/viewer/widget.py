@@ -6,10 +6,12 @@ from Python ``viewer.set("light.diffuse", [1, 0.5, 0.5])``, checked as the page'
 The panels are the page's own code: the ``panels-js`` and ``panels-css`` blocks of
 ``page.html``, so the page and the widget cannot drift apart.
 
-A saved notebook, or one converted to HTML, has no kernel and often no widget JavaScript;
-the cell's output then shows a PNG of the frame the viewer had when it was displayed
-(``_repr_mimebundle_`` puts ``image/png`` beside the widget view, and a front end shows
-the richest it can: the live widget where it runs, else the picture).
+A saved notebook has no kernel: ``_repr_mimebundle_`` puts ``image/png`` (the frame when
+the viewer was displayed) beside the widget view, so a front end without the widget's
+JavaScript shows the picture. ``jupyter nbconvert --to html`` shows the PNG when the
+notebook holds no widget state (JupyterLab's default, or ``nbconvert --execute
+--ExecutePreprocessor.store_widget_state=False``); with widget state it writes the widget
+view instead, which loads the widget manager from a CDN (nothing shows offline).
 
 It needs the optional ``anywidget`` package (``pip install 'softgl[notebook]'``); scenes and
 render results show inline without it (``_repr_png_``).
