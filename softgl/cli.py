@@ -15,8 +15,8 @@ The camera, background and lights of ``render`` and ``turntable``:
   when that is a perspective one, else 40 degrees; near and far enclose the box.
 - ``--camera-pose FILE.npy | 16 numbers``: the camera's 4x4 ``world_from_camera`` matrix
   (row by row), the camera looking down its -z axis with +y up. The scene's camera keeps
-  its projection; without one, a 40 degree perspective camera with near and far fitted
-  to the box.
+  its projection (field of view, intrinsics); without one, a 40 degree perspective
+  camera. Near and far are fitted to the box as seen from the pose.
 - ``--background R,G,B[,A]`` (0 to 1) or ``#rrggbb[aa]``: the clear colour.
 - ``--lights default``: the file's lights, or the three default ones when it has none;
   ``camera``: one white headlight at the camera shining along its view, instead of the
@@ -178,28 +178,30 @@ def view_camera(scene, azimuth, elevation, distance=None, aspect=4 / 3):
 
 
 def pose_camera(scene, world_from_camera):
-    """The scene's camera (a copy) moved to ``world_from_camera``; without one, a 40 degree
-    perspective camera whose near and far enclose the scene's bounding box."""
+    """A camera at ``world_from_camera``: a copy of the scene's camera (its projection: field
+    of view, intrinsics or orthographic size), else a 40 degree perspective camera; either
+    way near and far are fitted to enclose the scene's bounding box as seen from there (the
+    file's near and far were chosen for its own pose)."""
     import copy
     import numpy as np
     from .scene import PerspectiveCamera
     if scene.camera is not None:
         camera = copy.copy(scene.camera)
         camera.pose = np.array(world_from_camera, np.float64)
-        return camera
+    else:
+        camera = PerspectiveCamera(fov=VIEW_FOV, pose=world_from_camera)
     box = scene.bounds()
     if box is None:
         box = np.array([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]])
     corners = np.array([[box[i, 0], box[j, 1], box[k, 2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
-    eye_from_world = np.linalg.inv(world_from_camera)
+    eye_from_world = np.linalg.inv(camera.pose)
     depth = -(corners @ eye_from_world[:3, :3].T + eye_from_world[:3, 3])[:, 2]      # in front is -z
     if depth.max() <= 0:
         warnings.warn("the scene is behind the camera: the image shows only the background", UserWarning)
-        near, far = 0.1, 100.0
-    else:
-        far = 1.01 * float(depth.max())
-        near = max(0.99 * float(depth.min()), far * 1e-4)
-    return PerspectiveCamera(fov=VIEW_FOV, near=near, far=far, pose=world_from_camera)
+        return camera
+    camera.far = 1.01 * float(depth.max())
+    camera.near = max(0.99 * float(depth.min()), camera.far * 1e-4)
+    return camera
 
 
 def apply_lights(scene, mode):
@@ -464,7 +466,7 @@ def _look_options(p, views=True):
         g.add_argument("--camera-pose", type=_pose, default=None, metavar="FILE.npy|16 NUMBERS",
                        help="the camera's 4x4 world-from-camera matrix (row by row, comma-separated, or a .npy "
                             "file), looking down its -z axis with +y up; keeps the scene camera's projection, "
-                            "else a 40 degree perspective camera")
+                            "else a 40 degree perspective camera; near and far enclose the scene")
     p.add_argument("--background", type=_color, default=None, metavar="R,G,B|#rrggbb",
                    help="background colour: R,G,B[,A] from 0 to 1 or #rrggbb[aa] (default: the scene file's, "
                         "else black)")
