@@ -247,3 +247,17 @@ def test_bad_camera_and_look_values_are_one_line_and_exit_code_2(tmp_path, monke
     assert e.value.code == 2 and message in err, err
     assert len(err.strip().splitlines()) == 1 and err.startswith(f"softgl {command}: error:")
     assert not (tmp_path / out).exists()
+
+
+def test_camera_pose_keeps_a_scene_files_projection(tmp_path):
+    # still_life.toml has a 38 degree camera: --view and the same --camera-pose both use it
+    import softgl
+    from softgl.cli import pose_camera, view_camera
+    scene = softgl.load(data_path("still_life.toml"))
+    pose = view_camera(scene, 150, 30, 8.0, aspect=4 / 3).pose
+    assert pose_camera(scene, pose).fov == scene.camera.fov == 38.0
+    np.save(tmp_path / "pose.npy", pose)
+    seen, _, _ = render_arrays(tmp_path, "--view", "150,30,8", model="still_life.toml", size="64x48")
+    posed, _, _ = render_arrays(tmp_path, "--camera-pose", tmp_path / "pose.npy", model="still_life.toml",
+                                size="64x48")
+    assert np.abs(posed - seen).mean() < 0.5 and seen[..., :3].std() > 10
