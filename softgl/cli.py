@@ -226,9 +226,9 @@ def _look(scene, args, aspect):
         import numpy as np
         scene.background = np.array(args.background, np.float64)
     apply_lights(scene, args.lights)
-    if getattr(args, "view", None) is not None:
+    if args.view is not None:
         return view_camera(scene, *args.view, aspect=aspect)
-    if getattr(args, "camera_pose", None) is not None:
+    if args.camera_pose is not None:
         return pose_camera(scene, args.camera_pose)
     return None
 
@@ -454,19 +454,18 @@ def _bench(args):
     return bench_main(args)
 
 
-def _look_options(p, views=True):
-    """--view / --camera-pose (``views``), --background and --lights."""
-    if views:
-        g = p.add_mutually_exclusive_group()
-        g.add_argument("--view", type=_view_angles, default=None, metavar="AZ,EL[,DIST]",
-                       help="orbit camera about the scene's centre: azimuth (degrees about the vertical axis, 0 "
-                            "from +z, 90 from +x), elevation (degrees, -90 to 90) and distance from the centre "
-                            "in scene units or 'auto' (default: the framed distance, the whole model in view); "
-                            "e.g. --view 30,20 or --view=-45,10,3.5")
-        g.add_argument("--camera-pose", type=_pose, default=None, metavar="FILE.npy|16 NUMBERS",
-                       help="the camera's 4x4 world-from-camera matrix (row by row, comma-separated, or a .npy "
-                            "file), looking down its -z axis with +y up; keeps the scene camera's projection, "
-                            "else a 40 degree perspective camera; near and far enclose the scene")
+def _look_options(p):
+    """--view or --camera-pose, --background and --lights."""
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--view", type=_view_angles, default=None, metavar="AZ,EL[,DIST]",
+                   help="orbit camera about the scene's centre: azimuth (degrees about the vertical axis, 0 "
+                        "from +z, 90 from +x), elevation (degrees, -90 to 90) and distance from the centre "
+                        "in scene units or 'auto' (default: the framed distance, the whole model in view); "
+                        "e.g. --view 30,20 or --view=-45,10,3.5")
+    g.add_argument("--camera-pose", type=_pose, default=None, metavar="FILE.npy|16 NUMBERS",
+                   help="the camera's 4x4 world-from-camera matrix (row by row, comma-separated, or a .npy "
+                        "file), looking down its -z axis with +y up; keeps the scene camera's projection, "
+                        "else a 40 degree perspective camera; near and far enclose the scene")
     p.add_argument("--background", type=_color, default=None, metavar="R,G,B|#rrggbb",
                    help="background colour: R,G,B[,A] from 0 to 1 or #rrggbb[aa] (default: the scene file's, "
                         "else black)")
