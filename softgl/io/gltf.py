@@ -7,11 +7,15 @@ meshes (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN primitives; POSITION, NORMAL, TE
 COLOR_0, TANGENT; indices), the first camera met in the hierarchy, KHR_lights_punctual
 lights, materials with their textures and samplers.
 
-The metallic-roughness material maps onto Phong for the per-vertex pipeline (the glTF
-factors are kept on the material for the physically based shading of issue 6):
+The metallic-roughness material maps onto Phong for the per-vertex pipeline as
+:meth:`softgl.scene.Material.from_metallic_roughness` documents (the glTF factors are kept
+on the material for the physically based shading, ``pbr=True``): a metal's reflection is
+split by ``a = roughness^2`` between the diffuse colour (the broad lobe of a rough metal)
+and the highlight, so a textured material without a metallicFactor (glTF's default 1, as
+trimesh writes them) shows its texture::
 
-    diffuse = base_color (1 - metallic);  specular = 0.04 (1 - metallic) + base_color metallic
-    shininess = 2 / roughness^4 - 2, clamped to [0, 128]      (Blinn-Phong's match to GGX)
+    diffuse = base (1 - metallic) + base metallic a;  specular = 0.04 (1 - metallic) + base metallic (1 - a)
+    shininess = 2 / a^2 - 2, clamped to [0, 128]      (Blinn-Phong's match to GGX)
 
 ``baseColorTexture`` is the diffuse texture; ``alphaMode`` MASK is an alpha test at
 ``alphaCutoff``, BLEND blends; ``doubleSided`` turns culling off and lights both faces.
@@ -341,8 +345,10 @@ class _Builder:
     def _material(self, index, place):
         from ..scene import Material
         if index is None:
+            # glTF 2.0 section 3.9.6: no material is metallic 1, roughness 1, white -- a shape
+            # with no material is meant to show, so it keeps the dielectric mapping it always had
             return Material(diffuse=(1.0, 1.0, 1.0), ambient=(1.0, 1.0, 1.0), specular=(0.04, 0.04, 0.04),
-                            shininess=_shininess(1.0), metallic=1.0, roughness=1.0, name="glTF default")
+                            shininess=0.0, metallic=1.0, roughness=1.0, name="glTF default")
         if index in self._materials:
             return self._materials[index]
         r = self.r
@@ -352,28 +358,25 @@ class _Builder:
         base = np.array(pbr.baseColorFactor if pbr and pbr.baseColorFactor else [1.0, 1.0, 1.0, 1.0], np.float64)
         metallic = float(pbr.metallicFactor if pbr and pbr.metallicFactor is not None else 1.0)
         roughness = float(pbr.roughnessFactor if pbr and pbr.roughnessFactor is not None else 1.0)
-        diffuse = base[:3] * (1.0 - metallic)
-        specular = 0.04 * (1.0 - metallic) + base[:3] * metallic
         mode = (gm.alphaMode or "OPAQUE").lower()
         if mode not in ("opaque", "mask", "blend"):
             r.fail(f"unknown alphaMode {gm.alphaMode!r}", where)
+        textures = {}
+        if pbr is not None:
+            textures = dict(
+                base_color_texture=r.texture(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture"),
+                metallic_roughness_texture=r.texture(pbr.metallicRoughnessTexture,
+                                                     where + ".pbrMetallicRoughness.metallicRoughnessTexture"))
         try:
-            m = Material(name=gm.name, ambient=(*diffuse, 1.0), diffuse=(*diffuse, base[3]),
-                         specular=(*specular, 1.0), emission=(*(gm.emissiveFactor or [0.0, 0.0, 0.0]), 1.0),
-                         shininess=_shininess(roughness), alpha_mode=mode,
-                         alpha_cutoff=gm.alphaCutoff if gm.alphaCutoff is not None else 0.5,
-                         double_sided=bool(gm.doubleSided), metallic=metallic, roughness=roughness)
+            m = Material.from_metallic_roughness(
+                base, metallic, roughness, emissive=gm.emissiveFactor or (0.0, 0.0, 0.0), pbr=self.pbr,
+                name=gm.name, alpha_mode=mode, alpha_cutoff=gm.alphaCutoff if gm.alphaCutoff is not None else 0.5,
+                double_sided=bool(gm.doubleSided), **textures)
         except ValueError as e:
             r.fail(str(e), where)
-        if self.pbr:
-            m.update(model="gltf_pbr", diffuse=base, ambient=(*base[:3], 1.0))
-        if pbr is not None:
-            m.diffuse_texture = r.texture(pbr.baseColorTexture, where + ".pbrMetallicRoughness.baseColorTexture")
-            m.metallic_roughness_texture = r.texture(pbr.metallicRoughnessTexture,
-                                                     where + ".pbrMetallicRoughness.metallicRoughnessTexture")
         m.normal_texture = r.texture(gm.normalTexture, where + ".normalTexture")
         if gm.normalTexture is not None and gm.normalTexture.scale is not None:
-            m.bump_scale = float(gm.normalTexture.scale)
+            m.normal_scale = float(gm.normalTexture.scale)      # the tangent-space xy scale
         m.occlusion_texture = r.texture(gm.occlusionTexture, where + ".occlusionTexture")
         m.emission_texture = r.texture(gm.emissiveTexture, where + ".emissiveTexture")
         self._materials[index] = m
@@ -438,11 +441,6 @@ def _rigid(world):
         if n > 0:
             m[:3, k] /= n
     return m
-
-
-def _shininess(roughness):
-    alpha = max(roughness, 1e-3) ** 2
-    return float(np.clip(2.0 / alpha ** 2 - 2.0, 0.0, 128.0))
 
 
 def _triangles(mode, idx):

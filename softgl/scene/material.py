@@ -244,6 +244,62 @@ class Material:
         row[M_SHININESS] = self.shininess
         return np.stack([row, row])
 
+    @classmethod
+    def from_metallic_roughness(cls, base_color=(1.0, 1.0, 1.0, 1.0), metallic=1.0, roughness=1.0,
+                                emissive=(0.0, 0.0, 0.0), base_color_texture=None, metallic_roughness_texture=None,
+                                pbr=False, **params):
+        """A material from glTF's metallic-roughness factors (glTF 2.0 section 3.9.2).
+
+        The defaults are glTF's (metallic and roughness 1). With ``pbr`` the material uses the
+        ``gltf_pbr`` model per pixel, the base colour as its diffuse colour. Otherwise the factors
+        map onto GL's Phong material for the per-vertex pipeline, with ``a = roughness^2`` (the
+        GGX width) splitting a metal's reflection between a broad lobe that looks diffuse and a
+        highlight::
+
+            diffuse = base (1 - metallic) + base metallic a
+            specular = 0.04 (1 - metallic) + base metallic (1 - a)
+            shininess = 2 / a^2 - 2, clamped to [0, 128]       (Blinn-Phong's match to GGX)
+
+        so a rough metal (trimesh writes textured GLBs without a metallicFactor: metallic 1,
+        roughness 0.9) shows its base colour and texture, and a polished one its highlight.
+        Where a metallic-roughness texture is given, the Phong colours use the factors times
+        the texture's mean metallic (B) and roughness (G); ``metallic`` and ``roughness`` keep
+        the factors for the per-pixel path, which reads the texture per texel.
+
+        Parameters
+        ----------
+        base_color : RGBA
+            baseColorFactor, linear, in [0, 1].
+        metallic, roughness : float
+            metallicFactor, roughnessFactor in [0, 1].
+        emissive : RGB
+            emissiveFactor.
+        base_color_texture, metallic_roughness_texture : Texture or None
+        pbr : bool
+        params
+            Further :class:`Material` parameters (alpha_mode, double_sided, name ...).
+        """
+        base = _rgba(base_color, "base_color")
+        metallic, roughness = _unit_interval(metallic, "metallic"), _unit_interval(roughness, "roughness")
+        m_eff, r_eff = metallic, roughness
+        if metallic_roughness_texture is not None:
+            mr = Texture(metallic_roughness_texture) if not isinstance(metallic_roughness_texture, Texture) \
+                else metallic_roughness_texture
+            texels = mr.image.reshape(-1, mr.image.shape[2]).astype(np.float64) / 255.0
+            if texels.shape[1] >= 3:
+                r_eff, m_eff = roughness * texels[:, 1].mean(), metallic * texels[:, 2].mean()
+        a = r_eff ** 2
+        diffuse = base[:3] * (1.0 - m_eff) + base[:3] * m_eff * a
+        specular = 0.04 * (1.0 - m_eff) + base[:3] * m_eff * (1.0 - a)
+        emission = np.append(_rgba(emissive, "emissive")[:3], 1.0)
+        out = cls(ambient=(*diffuse, 1.0), diffuse=(*diffuse, base[3]), specular=(*specular, 1.0), emission=emission,
+                  shininess=float(np.clip(2.0 / max(a, 1e-6) ** 2 - 2.0, 0.0, MAX_SHININESS)),
+                  metallic=metallic, roughness=roughness, diffuse_texture=base_color_texture,
+                  metallic_roughness_texture=metallic_roughness_texture)
+        if pbr:
+            out.update(model="gltf_pbr", diffuse=base, ambient=(*base[:3], 1.0))
+        return out.update(**params)
+
     def __repr__(self):
         return (f"Material({self.name!r}, diffuse={tuple(np.round(self.diffuse, 3))}, "
                 f"specular={tuple(np.round(self.specular, 3))}, shininess={self.shininess:g}, alpha={self.alpha:g})")

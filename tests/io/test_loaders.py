@@ -107,9 +107,10 @@ def gltf_by_hand():
     """The scene gltf_scene_doc describes, through the mapping softgl.io.gltf documents."""
     sphere = Mesh.sphere(0.8, 16, 8)
     metallic, roughness, base = 0.25, 0.5, np.array([1.0, 0.9, 0.8])
-    diffuse = base * (1 - metallic)
-    shininess = min(2 / (roughness ** 2) ** 2 - 2, 128)
-    mat = Material(ambient=diffuse, diffuse=diffuse, specular=0.04 * (1 - metallic) + base * metallic,
+    a = roughness ** 2                       # a metal's reflection split: the broad lobe diffuse, the rest highlight
+    diffuse = base * (1 - metallic) + base * metallic * a
+    shininess = min(2 / a ** 2 - 2, 128)
+    mat = Material(ambient=diffuse, diffuse=diffuse, specular=0.04 * (1 - metallic) + base * metallic * (1 - a),
                    emission=(0, 0, 0.1), shininess=shininess,
                    diffuse_texture=Texture(checker(), wrap="clamp_to_edge", min_filter="nearest", mag_filter="nearest"))
     sphere.material = mat
