@@ -28,9 +28,17 @@ def _depth_range(near, far):
 class Camera:
     """What every camera has: a pose and the near and far planes."""
 
-    def __init__(self, near, far, pose=None):
+    def __init__(self, near, far, pose=None, name=None):
         self.near, self.far = _depth_range(near, far)
         self.pose = np.eye(4) if pose is None else as_matrix(pose, "camera pose")
+        self.name = name
+
+    def posed(self, pose):
+        """A copy of the camera with ``pose`` (``world_from_camera``; it looks down its -z)."""
+        import copy
+        out = copy.copy(self)
+        out.pose = as_matrix(pose, "camera pose")
+        return out
 
     @property
     def eye_from_world(self):

@@ -1,4 +1,6 @@
 """The scene: a node hierarchy of meshes with transforms, lights, a camera, fog and a background."""
+import copy
+
 import numpy as np
 
 from .camera import Camera, PerspectiveCamera
@@ -120,15 +122,90 @@ class Scene:
         self.exposure = 1.0
         self.srgb = False                 # encode the per-pixel path's output as sRGB
 
-    def add(self, item, transform=None, **kwargs):
-        """Add a :class:`Mesh` or :class:`Node` (under the root, with ``transform``), a light
-        or a camera. Returns what was added (a mesh comes back as its node)."""
-        if isinstance(item, (Light, AmbientLight)):
+    def add(self, item, transform=None, pose=None, name=None, id=None, parent_node=None):
+        """Add a :class:`Mesh` or :class:`Node`, a light or a camera; returns what was added (a
+        mesh comes back as its node).
+
+        Parameters
+        ----------
+        item : Mesh, Node, Light, AmbientLight or Camera
+        transform, pose : (4, 4) array_like or None
+            The same thing under softgl's and pyrender's names (give one): the item's
+            ``parent_from_object`` matrix (world_from_object under the root). For a mesh or
+            node it is the node's transform. A camera or light is added as a copy placed by
+            it -- the camera's pose; the light at its origin shining down its -z axis
+            (:meth:`Light.posed`) -- and the copy is returned. An :class:`AmbientLight` has
+            no place: a pose for it is an error.
+        name : str or None
+            The node's, camera's or light's name.
+        id : int or None
+            Meshes and nodes: the object id ``render`` reports (:class:`Node`).
+        parent_node : Node or None
+            Meshes and nodes: the node to add under (pyrender's keyword); default the root.
+        """
+        if transform is not None and pose is not None:
+            raise ValueError("give transform or pose (the same matrix under two names), not both")
+        pose = transform if pose is None else pose
+        if isinstance(item, (Light, AmbientLight, Camera)):
+            what = type(item).__name__
+            for key, value in (("id", id), ("parent_node", parent_node)):
+                if value is not None:
+                    raise ValueError(f"{key} is for meshes and nodes, not a {what}")
+            if pose is not None:
+                if isinstance(item, AmbientLight):
+                    raise ValueError("an AmbientLight lights from everywhere and has no pose")
+                item = item.posed(pose)
+            if name is not None:
+                if pose is None:
+                    item = copy.copy(item)
+                item.name = name
+            if isinstance(item, Camera):
+                return self.set_camera(item)
             self.lights.append(item)
             return item
+        parent = self.root if parent_node is None else parent_node
+        if parent_node is not None and not any(n is parent_node for n, _ in self.root.walk()):
+            raise ValueError("parent_node is not a node of this scene")
+        kwargs = {k: v for k, v in (("name", name), ("id", id)) if v is not None}
+        if isinstance(item, Node) and kwargs:
+            raise ValueError("name and id are set on the Node itself; pass them to Node(...)")
+        return parent.add(item, pose, **kwargs)
+
+    def set_pose(self, item, pose):
+        """Move what :meth:`add` returned (pyrender's ``Scene.set_pose``): a node's transform,
+        the scene's camera's pose, or one of its lights, re-placed by :meth:`Light.posed` from
+        the position and direction it was made with."""
+        if isinstance(item, Node):
+            item.transform = as_matrix(pose, "node transform")
+        elif isinstance(item, Camera):
+            if item is not self.camera:
+                raise ValueError("set_pose: that camera is not this scene's camera (use what add returned)")
+            item.pose = as_matrix(pose, "camera pose")
+        elif isinstance(item, Light):
+            k = next((k for k, l in enumerate(self.lights) if l is item), None)
+            if k is None:
+                raise ValueError("set_pose: that light is not in this scene (use what add returned)")
+            placed = item.posed(pose)
+            item.__dict__.update(placed.__dict__)
+        elif isinstance(item, AmbientLight):
+            raise ValueError("an AmbientLight lights from everywhere and has no pose")
+        else:
+            raise ValueError(f"set_pose needs a Node, camera or light of this scene, got {type(item).__name__}")
+        return item
+
+    def get_pose(self, item):
+        """The ``(4, 4)`` pose of a node (its world transform), the camera or a posed light
+        (None for a light placed by position and direction)."""
+        if isinstance(item, Node):
+            for n, world in self.root.walk():
+                if n is item:
+                    return world
+            raise ValueError("get_pose: that node is not in this scene")
         if isinstance(item, Camera):
-            return self.set_camera(item)
-        return self.root.add(item, transform, **kwargs)
+            return item.pose.copy()
+        if isinstance(item, Light):
+            return None if item.pose is None else item.pose.copy()
+        raise ValueError(f"get_pose needs a Node, camera or light, got {type(item).__name__}")
 
     def set_camera(self, camera):
         if not isinstance(camera, Camera):

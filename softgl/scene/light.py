@@ -5,6 +5,11 @@ too); a zero direction is an error. Positions and directions are in world space,
 ``frame="camera"`` (a light that moves with the camera, like a GL light set before the
 view transform). :class:`AmbientLight` adds to GL_LIGHT_MODEL_AMBIENT.
 
+A light may instead be placed by a pose (``Scene.add(light, pose=P)``, pyrender's
+convention): ``P`` is ``world_from_light`` (or ``camera_from_light`` with
+``frame="camera"``) and the light sits at its origin shining down its -z axis, unless a
+position or direction was given, which is then read in the light's own frame.
+
 =================  =====================  ===========================================
 parameter          default                meaning
 =================  =====================  ===========================================
@@ -54,6 +59,26 @@ class Light:
         """The light as a core row (:func:`softgl.core.lighting.pack_light`), in eye space."""
         raise NotImplementedError
 
+    def posed(self, pose):
+        """A copy of the light placed by ``pose`` (``world_from_light``, a 4x4 matrix): its
+        position ``pose @ p`` and direction ``pose[:3, :3] @ d``, where ``p`` and ``d`` are the
+        position and direction it was made with, or the origin and -z (pyrender's convention)
+        where none was given. Posing the copy again starts from the same ``p`` and ``d``."""
+        import copy
+        from .transform import as_matrix
+        pose = as_matrix(pose, "light pose")
+        out = copy.copy(self)
+        local_p, local_d = self._local
+        if hasattr(self, "position"):
+            out.position = (pose @ np.append(local_p if local_p is not None else np.zeros(3), 1.0))[:3]
+        if hasattr(self, "direction"):
+            d = pose[:3, :3] @ (local_d if local_d is not None else np.array([0.0, 0.0, -1.0]))
+            if not np.any(d):
+                raise ValueError("light pose maps the light's direction to zero")
+            out.direction = d
+        out.pose = pose
+        return out
+
     def _eye_from(self, eye_from_world):
         return np.eye(4) if self.frame == "camera" else np.asarray(eye_from_world, np.float64)
 
@@ -63,11 +88,13 @@ class Light:
 
 
 class DirectionalLight(Light):
-    """A light at infinity shining along ``direction`` (GL's position ``(-d, 0)``)."""
+    """A light at infinity shining along ``direction`` (GL's position ``(-d, 0)``); default -z."""
 
-    def __init__(self, direction=(0.0, 0.0, -1.0), **colors):
+    def __init__(self, direction=None, **colors):
         super().__init__(**colors)
-        self.direction = _vec3(direction, "direction", nonzero=True)
+        self._local = (None, None if direction is None else _vec3(direction, "direction", nonzero=True))
+        self.direction = _vec3((0.0, 0.0, -1.0) if direction is None else direction, "direction", nonzero=True)
+        self.pose = None
 
     def packed(self, eye_from_world):
         d = self._eye_from(eye_from_world)[:3, :3] @ self.direction
@@ -75,11 +102,14 @@ class DirectionalLight(Light):
 
 
 class PointLight(Light):
-    """A light at ``position`` shining every way, ``1 / (k_c + k_l d + k_q d^2)`` attenuation."""
+    """A light at ``position`` (default (0, 0, 1)) shining every way, ``1 / (k_c + k_l d + k_q d^2)``
+    attenuation."""
 
-    def __init__(self, position=(0.0, 0.0, 1.0), attenuation=(1.0, 0.0, 0.0), **colors):
+    def __init__(self, position=None, attenuation=(1.0, 0.0, 0.0), **colors):
         super().__init__(**colors)
-        self.position = _vec3(position, "position")
+        self._local = (None if position is None else _vec3(position, "position"), None)
+        self.position = _vec3((0.0, 0.0, 1.0) if position is None else position, "position")
+        self.pose = None
         att = np.asarray(attenuation, np.float64).ravel()
         if att.shape != (3,) or not np.all(np.isfinite(att)) or np.any(att < 0) or not np.any(att > 0):
             raise ValueError(f"attenuation must be 3 non-negative numbers (constant, linear, quadratic), "
@@ -99,10 +129,10 @@ class SpotLight(PointLight):
     """A point light limited to a cone about ``direction``: ``max(-l . s, 0)^spot_exponent``
     inside ``spot_cutoff`` degrees of it, nothing outside."""
 
-    def __init__(self, position=(0.0, 0.0, 1.0), direction=(0.0, 0.0, -1.0), spot_cutoff=45.0, spot_exponent=0.0,
-                 **params):
+    def __init__(self, position=None, direction=None, spot_cutoff=45.0, spot_exponent=0.0, **params):
         super().__init__(position, **params)
-        self.direction = _vec3(direction, "direction", nonzero=True)
+        self._local = (self._local[0], None if direction is None else _vec3(direction, "direction", nonzero=True))
+        self.direction = _vec3((0.0, 0.0, -1.0) if direction is None else direction, "direction", nonzero=True)
         self.spot_cutoff = float(spot_cutoff)
         if not 0.0 <= self.spot_cutoff <= 90.0:
             raise ValueError(f"spot_cutoff must be in [0, 90] degrees, got {spot_cutoff!r}")

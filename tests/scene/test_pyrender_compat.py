@@ -1,0 +1,138 @@
+"""What a pyrender script relies on: poses in Scene.add.
+
+Colours are checked against GL's equation where it is simple: a face seen head on under a
+directional light along the view axis, so ``n.l = n.h = 1``, with the scene's ambient 0.2:
+``colour = 0.2 ambient + diffuse + specular`` (the specular added after a texture).
+"""
+import numpy as np
+import pytest
+
+import softgl
+from softgl.scene import (AmbientLight, DirectionalLight, Material, Mesh, Node, OrthographicCamera, PerspectiveCamera,
+                          PointLight, Scene, SpotLight, transform as T)
+
+trimesh = pytest.importorskip("trimesh")
+
+W, H = 64, 48
+
+
+def _lit_scene(*meshes):
+    scene = Scene()
+    for m in meshes:
+        scene.add(m)
+    return scene
+
+
+def _head_on(scene, height=2.0):
+    """An orthographic camera on +z looking down -z, and a white light along -z."""
+    scene.add(DirectionalLight((0, 0, -1.0), color=(1, 1, 1)))
+    scene.add(OrthographicCamera(height=height, near=0.1, far=10).look_at((0, 0, 4)))
+    scene.local_viewer = False                  # v = +z everywhere, so h = l = +z
+    return scene
+
+
+def _same(a, b):
+    ia, ib = softgl.render(a, W, H).color, softgl.render(b, W, H).color
+    assert len(np.unique(ib[..., :3].reshape(-1, 3), axis=0)) > 8, "the reference image is nearly blank"
+    d = np.abs(ia.astype(int) - ib.astype(int)).max()
+    assert d == 0, f"the posed and the look_at scenes differ by up to {d}/255"
+
+
+def _teapot_scene():
+    scene = Scene()
+    scene.add(Mesh.teapot(0.8, 6, material=Material(diffuse=(0.8, 0.5, 0.3), specular=(1, 1, 1), shininess=30)))
+    scene.add(Mesh.plane(4.0, material=Material(diffuse=(0.4, 0.6, 0.8))), T.translate(0, -0.6, 0))
+    return scene
+
+
+# --- poses ------------------------------------------------------------------------------
+EYE, TARGET = (1.8, 1.4, 3.2), (0.0, 0.1, 0.0)
+
+
+def test_camera_pose_is_look_at():
+    a, b, c = _teapot_scene(), _teapot_scene(), _teapot_scene()
+    for s in (a, b, c):
+        s.add(PointLight((2, 3, 2)))
+    a.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+    cam = PerspectiveCamera(fov=40)
+    added = b.add(cam, pose=T.look_at(EYE, TARGET))
+    c.add(PerspectiveCamera(fov=40), T.look_at(EYE, TARGET))              # softgl's name for the same matrix
+    _same(b, a)
+    _same(c, a)
+    assert np.array_equal(cam.pose, np.eye(4)) and added is b.camera      # a posed copy; the caller's camera unchanged
+
+
+def test_set_pose_moves_the_camera_as_pyrender_does():
+    a, b = _teapot_scene(), _teapot_scene()
+    a.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+    node = b.add(PerspectiveCamera(fov=40), pose=np.eye(4))
+    b.set_pose(node, T.look_at(EYE, TARGET))
+    _same(b, a)
+    assert np.allclose(b.get_pose(node), T.look_at(EYE, TARGET))
+
+
+@pytest.mark.parametrize("kind", ["directional", "point", "spot"])
+def test_light_pose_places_the_light_at_its_origin_shining_down_its_minus_z(kind):
+    light_at = np.array([1.5, 2.5, 1.0])
+    pose = T.look_at(light_at, (0.2, 0.0, 0.0))
+    direction = pose[:3, :3] @ [0, 0, -1.0]
+    by_hand = {"directional": DirectionalLight(direction),
+               "point": PointLight(light_at, attenuation=(1, 0.1, 0)),
+               "spot": SpotLight(light_at, direction, spot_cutoff=25, spot_exponent=4)}[kind]
+    posed = {"directional": DirectionalLight(), "point": PointLight(attenuation=(1, 0.1, 0)),
+             "spot": SpotLight(spot_cutoff=25, spot_exponent=4)}[kind]
+    a, b = _teapot_scene(), _teapot_scene()
+    for s in (a, b):
+        s.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+    a.add(by_hand)
+    node = b.add(posed, pose=pose)
+    _same(b, a)
+    # set_pose re-places it from its own frame, not from where it was
+    c = _teapot_scene()
+    c.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+    moved = c.add(posed, pose=T.translate(5, 5, 5))
+    c.set_pose(moved, pose)
+    _same(c, a)
+    assert node is b.lights[0] and np.allclose(b.get_pose(node), pose)
+
+
+def test_camera_frame_light_pose_is_camera_from_light():
+    a, b = _teapot_scene(), _teapot_scene()
+    for s in (a, b):
+        s.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+    a.add(DirectionalLight((0.3, -0.4, -1.0), frame="camera"))
+    b.add(DirectionalLight(frame="camera"), pose=T.look_at((0, 0, 0), (0.3, -0.4, -1.0)))
+    _same(b, a)
+
+
+def test_mesh_pose_is_its_transform():
+    m = Mesh.teapot(0.8, 6)
+    a, b = Scene(), Scene()
+    a.add(m, T.translate(0.3, 0, 0) @ T.rotate(40, (0, 1, 0)))
+    node = b.add(m, pose=T.translate(0.3, 0, 0) @ T.rotate(40, (0, 1, 0)), name="pot")
+    for s in (a, b):
+        s.add(PerspectiveCamera(fov=40).look_at(EYE, TARGET))
+        s.add(PointLight((2, 3, 2)))
+    _same(b, a)
+    assert node.name == "pot"
+
+
+def test_every_keyword_of_add_is_used_or_refused():
+    s = Scene()
+    with pytest.raises(ValueError, match="not both"):
+        s.add(Mesh.cube(), T.translate(1, 0, 0), pose=np.eye(4))
+    with pytest.raises(ValueError, match="no pose"):
+        s.add(AmbientLight(), pose=np.eye(4))
+    with pytest.raises(ValueError, match="meshes and nodes"):
+        s.add(PointLight(), id=3)
+    with pytest.raises(ValueError, match="meshes and nodes"):
+        s.add(PerspectiveCamera(), parent_node=s.root)
+    with pytest.raises(ValueError, match="4x4"):
+        s.add(PerspectiveCamera(), pose=np.eye(3))
+    with pytest.raises(TypeError):
+        s.add(Mesh.cube(), poze=np.eye(4))                    # a misspelt keyword is not swallowed
+    parent = s.add(Node(transform=T.translate(0, 1, 0)))
+    child = s.add(Mesh.cube(), pose=T.translate(1, 0, 0), parent_node=parent, id=9)
+    assert parent.children == [child] and child.id == 9
+    assert np.allclose(s.get_pose(child), T.translate(1, 1, 0))
+    assert s.add(PointLight(), name="key").name == "key" and s.add(PerspectiveCamera(), name="main").name == "main"
