@@ -152,12 +152,12 @@ def shade(fb, frame, instances, settings, casters=None, blend=False):
     from .result import _frame_arrays
     H, W = frame.height, frame.width
     key = triangle_buffer(frame, instances, depth=fb.depth if blend else None)
-    firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in instances])
+    firsts = np.cumsum([0] + [m.primitive_count for m, _, _ in instances])
     if not blend:
         _background(fb, frame, key)
     ys, xs = np.nonzero(key)
     tri = key[ys, xs] - 1
-    chosen = np.array([relit(m.material, frame.scene) for m, _, _ in instances])
+    chosen = np.array([relit(m.material, frame.scene) and m.mode == "triangles" for m, _, _ in instances])
     owner = np.searchsorted(firsts, tri, side="right") - 1          # each pixel's instance
     keep = chosen[owner]
     ys, xs, tri, owner = ys[keep], xs[keep], tri[keep], owner[keep]

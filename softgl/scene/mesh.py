@@ -11,6 +11,10 @@ colors         (N, 4) float64 or None      vertex colours in [0, 1]; with lighti
                                            for the ambient and diffuse colours (glColorMaterial)
 tangents       (N, 4) float64 or None      xyz and handedness w = +-1 (glTF's TANGENT)
 =============  ==========================  ==============================================
+
+A mesh is triangles (``mode="triangles"``) or a point cloud (``mode="points"``, made by
+:meth:`Mesh.from_points`): GL_POINTS through the core, ``point_size`` pixels square, with no
+indices (``indices`` is ``(0, 3)``) and zero normals unless given.
 """
 import numpy as np
 
@@ -64,12 +68,31 @@ class Mesh:
         Per vertex. ``colors`` may have 3 (RGB) or 4 columns, floats in [0, 1] or uint8.
     material : :class:`Material` or None
         None: the default material (GL's).
+    mode : str
+        ``"triangles"`` (default) or ``"points"`` (GL_POINTS; no indices).
+    point_size : float or (N,) array_like or None
+        Points only: the side of each point's square in pixels (GL's aliased points, rounded to
+        a whole number, at least 1), one for all or one per point. Default 1.
     """
 
     def __init__(self, positions, indices=None, normals=None, texcoords=None, colors=None, tangents=None,
-                 material=None, name=None):
+                 material=None, name=None, mode="triangles", point_size=None):
         self.positions = _float_array(positions, "positions", 3)
         n = len(self.positions)
+        if mode not in MODES:
+            raise ValueError(f"mesh mode must be one of {MODES}, got {mode!r}")
+        self.mode = mode
+        if mode == "points":
+            if indices is not None:
+                raise ValueError("a point mesh has no indices: every position is a point")
+            indices = np.zeros((0, 3), np.int32)
+            self.point_size = _point_sizes(1.0 if point_size is None else point_size, n)
+            if normals is None:
+                normals = np.zeros((n, 3))          # no surface: the normals output stays 0 there
+        elif point_size is not None:
+            raise ValueError("point_size is for point meshes (mode='points', Mesh.from_points)")
+        else:
+            self.point_size = None
         if indices is None:
             if n % 3:
                 raise ValueError(f"mesh without indices needs a multiple of 3 positions, got {n}")
@@ -83,8 +106,14 @@ class Mesh:
             bad = int(np.flatnonzero((idx < 0).any(1) | (idx >= n).any(1))[0])
             raise ValueError(f"mesh triangle {bad} has index {idx[bad].tolist()} outside 0..{n - 1}")
         self.indices = np.ascontiguousarray(idx, dtype=np.int32)
-        self.normals = (vertex_normals(self.positions, self.indices) if normals is None
-                        else _unit_rows(_float_array(normals, "normals", 3, n)))
+        if normals is None:
+            self.normals = vertex_normals(self.positions, self.indices)
+        elif mode == "points":                  # a zero normal is no normal, not +z
+            nrm = _float_array(normals, "normals", 3, n)
+            length = np.linalg.norm(nrm, axis=1, keepdims=True)
+            self.normals = np.divide(nrm, length, out=np.zeros_like(nrm), where=length > 0)
+        else:
+            self.normals = _unit_rows(_float_array(normals, "normals", 3, n))
         self.texcoords = None if texcoords is None else _float_array(texcoords, "texcoords", 2, n)
         self.colors = None if colors is None else _colors(colors, n)
         self.tangents = None if tangents is None else _float_array(tangents, "tangents", 4, n)
@@ -94,7 +123,14 @@ class Mesh:
         self.name = name
 
     def __repr__(self):
+        if self.mode == "points":
+            return f"Mesh({self.name!r}, {len(self.positions)} points)"
         return f"Mesh({self.name!r}, {len(self.positions)} vertices, {len(self.indices)} triangles)"
+
+    @property
+    def primitive_count(self):
+        """Triangles, or points for a point mesh: what the id pass numbers."""
+        return len(self.positions) if self.mode == "points" else len(self.indices)
 
     @property
     def bounds(self):
@@ -104,6 +140,33 @@ class Mesh:
         return np.stack([self.positions.min(0), self.positions.max(0)])
 
     # --- from other data ------------------------------------------------------------
+    @classmethod
+    def from_points(cls, points, colors=None, point_size=1.0, normals=None, material=None, name=None):
+        """A point cloud drawn as GL points (GL_POINTS): ``point_size`` pixels square each.
+
+        Parameters
+        ----------
+        points : (N, 3) array_like
+            Object-space positions.
+        colors : (N, 3) or (N, 4) array_like or None
+            Per-point colour, floats in [0, 1] or uint8; None: the material's diffuse colour.
+        point_size : float or (N,) array_like
+            Side of each point's square in pixels (rounded to a whole number, at least 1), one
+            for all points or one per point. Rendering with ``supersample=k`` or
+            ``multisample=k`` scales it by k, so the size holds in output pixels. Default 1.
+        normals : (N, 3) array_like or None
+            Optional; without them the normals output is 0 on the points.
+        material : Material or None
+            None: ``Material(lit=False)`` (the points show their colours, as pyrender's do);
+            a lit material lights them per vertex with their normals.
+
+        Points are drawn by the core as GL draws aliased points (GL 2.1 section 3.4); depth,
+        ids and primitive_ids (the point's index) cover them. They cast no shadows and are not
+        relit by the per-pixel path.
+        """
+        return cls(points, colors=colors, normals=normals, name=name, mode="points", point_size=point_size,
+                   material=material if material is not None else Material(lit=False))
+
     @classmethod
     def from_trimesh(cls, tm, material=None):
         """A mesh from a ``trimesh.Trimesh``: its vertices, faces and vertex normals, UVs and
@@ -167,6 +230,22 @@ class Mesh:
 
 
 PRIMITIVES = ("sphere", "cube", "plane", "torus", "cylinder", "teapot")
+MODES = ("triangles", "points")
+
+
+def _point_sizes(size, n):
+    """A point size in pixels, or ``(n,)`` of them, checked positive and finite."""
+    a = np.asarray(size, np.float64)
+    if a.ndim == 0:
+        a = a.reshape(1)
+        scalar = True
+    else:
+        scalar = False
+        if a.shape != (n,):
+            raise ValueError(f"point_size must be one number or one per point ({n}), got shape {a.shape}")
+    if not np.all(np.isfinite(a)) or np.any(a <= 0):
+        raise ValueError(f"point_size must be positive and finite (pixels), got {size!r}")
+    return float(a[0]) if scalar else a
 
 
 def _unit_rows(n):

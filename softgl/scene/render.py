@@ -5,9 +5,11 @@ material asks for, so the scene API draws exactly what the equivalent ``softgl.g
 program draws (a test checks this pixel for pixel). Opaque and alpha-masked meshes are
 drawn in scene order, then blended ones back to front with depth writes off.
 
-Depth, normals and object ids come from a second pass that stores each pixel's triangle
-(its index in the frame's 24-bit colour) and evaluates the visible point exactly from it;
-see :class:`RenderResult`.
+Point meshes (:meth:`Mesh.from_points`) are GL_POINTS draw calls, one per point size.
+
+Depth, normals and object ids come from a second pass that stores each pixel's triangle or
+point (its index in the frame's 24-bit colour) and evaluates the visible point exactly from
+it; see :class:`RenderResult`.
 """
 import copy
 
@@ -15,7 +17,7 @@ import numpy as np
 
 from ..core import state as cs
 from ..core import texture as ct
-from ..core.assembly import TRIANGLES
+from ..core.assembly import POINTS, TRIANGLES
 from ..core.framebuffer import Framebuffer
 from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
@@ -27,7 +29,7 @@ from .result import RenderResult
 
 FOG = {"linear": cs.FOG_LINEAR, "exp": cs.FOG_EXP, "exp2": cs.FOG_EXP2}
 MAX_SIZE = 16384
-MAX_TRIANGLES = (1 << 24) - 1          # the id pass stores a triangle's index + 1 in 24 bits
+MAX_TRIANGLES = (1 << 24) - 1          # the id pass stores a triangle's (or point's) index + 1 in 24 bits
 
 
 def _check_size(width, height):
@@ -36,7 +38,7 @@ def _check_size(width, height):
             raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
 
 
-def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1):
+def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -55,6 +57,9 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         and each sample takes the colour its triangle's mesh has at that pixel or, where
         the pixel shows another mesh, at the nearest neighbouring pixel that shows it
         (1, the default, is off; at most 4; not with ``supersample``).
+    depth_empty : float
+        The ``depth`` of pixels where nothing is: ``inf`` (default), or ``0.0`` as pyrender's
+        ``OffscreenRenderer.render`` returns it (``result.mask`` tells empty pixels either way).
 
     Returns
     -------
@@ -70,17 +75,23 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
             raise ValueError(f"{name} must be an integer from 1 to 4, got {k!r}")
     if supersample > 1 and multisample > 1:
         raise ValueError("choose supersample or multisample, not both")
+    try:
+        depth_empty = float(depth_empty)
+    except (TypeError, ValueError):
+        raise ValueError(f"depth_empty must be a number (inf or 0.0, say), got {depth_empty!r}") from None
+    if np.isnan(depth_empty):
+        raise ValueError("depth_empty must not be NaN")
     camera = camera or scene.camera or scene.frame(width / height)
     frame = Frame(scene, camera, width, height)
     if multisample > 1:
-        return RenderResult(_multisample(frame, Frame(scene, camera, width * multisample, height * multisample),
-                                         multisample), frame)
+        fine = Frame(scene, camera, width * multisample, height * multisample, pixel_scale=multisample)
+        return RenderResult(_multisample(frame, fine, multisample), frame, depth_empty)
     if supersample == 1:
-        return RenderResult(_color(frame), frame)
-    big = _color(Frame(scene, camera, width * supersample, height * supersample)).astype(np.float32)
+        return RenderResult(_color(frame), frame, depth_empty)
     k = supersample
+    big = _color(Frame(scene, camera, width * k, height * k, pixel_scale=k)).astype(np.float32)
     small = big.reshape(height, k, width, k, 4).mean(axis=(1, 3))
-    return RenderResult(np.rint(small).astype(np.uint8), frame)
+    return RenderResult(np.rint(small).astype(np.uint8), frame, depth_empty)
 
 
 def _color(frame):
@@ -92,9 +103,13 @@ def _color(frame):
     solid = [item for item in order if not item[0].material.blended]
     for item in solid:
         _draw_item(fb, frame, item)
-    if any(deferred.relit(mesh.material, scene) for mesh, _, _ in solid):
+    if any(deferred.relit(mesh.material, scene) and mesh.mode == "triangles" for mesh, _, _ in solid):
         deferred.shade(fb, frame, solid, scene.shadow_settings)
-    for (mesh, world, oid), triangles in _sorted_triangles(frame, order[len(solid):]):
+    blended = order[len(solid):]
+    for item in blended:            # blended points: in scene order, before blended triangles far to near
+        if item[0].mode == "points":
+            _draw_item(fb, frame, item)
+    for (mesh, world, oid), triangles in _sorted_triangles(frame, [i for i in blended if i[0].mode == "triangles"]):
         if deferred.relit(mesh.material, scene):
             run = copy.copy(mesh)
             run.indices = mesh.indices[triangles]
@@ -108,7 +123,7 @@ def _multisample(frame, fine, k):
     """The colour image resolved from ``k x k`` coverage samples per pixel (see :func:`render`)."""
     color = _color(frame).astype(np.float32)
     H, W = frame.height, frame.width
-    firsts = np.cumsum([0] + [len(m.indices) for m, _, _ in frame.instances])
+    firsts = np.cumsum([0] + [m.primitive_count for m, _, _ in frame.instances])
 
     def objects(key):
         """Per pixel, 1 + the index of the mesh its triangle belongs to (0: none)."""
@@ -158,8 +173,9 @@ def _sorted_triangles(frame, blended):
 class Frame:
     """What one render sees: the camera's matrices, the lights in eye space and the meshes."""
 
-    def __init__(self, scene, camera, width, height):
+    def __init__(self, scene, camera, width, height, pixel_scale=1):
         self.scene, self.camera, self.width, self.height = scene, camera, width, height
+        self.pixel_scale = pixel_scale          # output pixels per frame pixel, on each axis (point sizes)
         self.eye_from_world = camera.eye_from_world
         self.clip_from_eye = camera.clip_from_eye(width / height)
         self.parallel = self.clip_from_eye[3, 2] == 0.0      # a parallel projection: w does not follow z
@@ -174,8 +190,8 @@ class Frame:
         self.ambient[3] = scene.ambient[3]
         self.instances = [(node.mesh, world, oid) for node, world, oid in scene.instances()]
         self._shadow_maps = None
-        if sum(len(m.indices) for m, _, _ in self.instances) > MAX_TRIANGLES:
-            raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles")
+        if sum(m.primitive_count for m, _, _ in self.instances) > MAX_TRIANGLES:
+            raise ValueError(f"a frame may hold at most {MAX_TRIANGLES} triangles and points")
 
     def shadow_maps(self, casters, settings):
         """Per light, its shadow depth maps over ``casters`` (None for lights without shadows);
@@ -256,10 +272,29 @@ def _base_colors(mesh, material):
     return c[None]
 
 
+def point_groups(mesh, pixel_scale=1):
+    """A point mesh's points by size: ``[(size in frame pixels, point indices (P,) int32)]``,
+    one draw call each (GL's point size is one per draw)."""
+    n = len(mesh.positions)
+    if np.ndim(mesh.point_size) == 0:
+        return [(mesh.point_size * pixel_scale, np.arange(n, dtype=np.int32))]
+    sizes = np.maximum(1.0, np.floor(mesh.point_size * pixel_scale + 0.5))
+    return [(float(s), np.flatnonzero(sizes == s).astype(np.int32)) for s in np.unique(sizes)]
+
+
+def _draw_points(fb, frame, mesh, world, colors, lighting, raster, units=(), coords=()):
+    for size, points in point_groups(mesh, frame.pixel_scale):
+        call = DrawCall(mode=POINTS, positions=mesh.positions, normals=mesh.normals, colors=colors,
+                        material_index=np.zeros(len(mesh.positions), np.int32), elements=points,
+                        texcoords=list(coords))
+        raster.point_size = size
+        draw(fb, call, frame.geometry(world, mesh.material), lighting, raster, units)
+
+
 def _draw_item(fb, frame, item, triangles=None):
     """Draw a mesh (or only ``triangles``, indices into its triangles, in that order)."""
     mesh, world, _ = item
-    if len(mesh.indices) == 0:
+    if mesh.primitive_count == 0:
         return
     indices = mesh.indices if triangles is None else mesh.indices[triangles]
     material = mesh.material
@@ -272,6 +307,9 @@ def _draw_item(fb, frame, item, triangles=None):
                         scene_ambient=tuple(frame.ambient), local_viewer=frame.scene.local_viewer,
                         two_sided=material.double_sided, separate_specular=_separate_specular(material),
                         color_material=CM_AMBIENT_AND_DIFFUSE if mesh.colors is not None else CM_OFF)
+    if mesh.mode == "points":
+        _draw_points(fb, frame, mesh, world, call.colors, lighting, frame.raster(material), units, coords)
+        return
     draw(fb, call, frame.geometry(world, material), lighting, frame.raster(material), units)
 
 
@@ -292,12 +330,14 @@ def _id_units(mesh, material):
 def triangle_buffer(frame, instances=None, depth=None):
     """``(H, W) int64``: per pixel, 1 + the frame-wide index of the triangle it shows, 0 for
     none (top row first). Triangles are numbered through ``instances`` (default: the
-    frame's meshes, ``frame.instances``), in order. ``depth`` (a depth buffer, rows bottom
+    frame's meshes, ``frame.instances``), in order, a point mesh's points counting as its
+    primitives (:attr:`Mesh.primitive_count`). ``depth`` (a depth buffer, rows bottom
     first) is what the triangles are tested against; None starts from a cleared one.
 
     Each mesh is drawn flat and unlit with its own vertices; every triangle's provoking
     vertex is an extra vertex (a copy of its last corner) whose colour is the triangle's
-    number in 24 bits, so the id needs no per-corner copies of the mesh.
+    number in 24 bits, so the id needs no per-corner copies of the mesh. A point's own
+    vertex carries its number.
     """
     fb = Framebuffer(frame.width, frame.height)
     fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
@@ -306,10 +346,18 @@ def triangle_buffer(frame, instances=None, depth=None):
     first = 1
     no_lights = Lighting()
     for mesh, world, _ in frame.instances if instances is None else instances:
-        f, n = len(mesh.indices), len(mesh.positions)
+        f, n = mesh.primitive_count, len(mesh.positions)
         if f == 0:
             continue
         material = mesh.material
+        if mesh.mode == "points":
+            key = np.arange(first, first + f, dtype=np.int64)
+            colors = np.stack([key & 255, (key >> 8) & 255, (key >> 16) & 255, np.zeros(f, np.int64)], 1) / 255.0
+            colors[:, 3] = _base_colors(mesh, material)[:, 3]
+            units, coords = _id_units(mesh, material)
+            _draw_points(fb, frame, mesh, world, colors, no_lights, frame.raster(material, id_pass=True), units, coords)
+            first += f
+            continue
         key = np.arange(first, first + f, dtype=np.int64)
         colors = np.zeros((n + f, 4))
         colors[n:, 0], colors[n:, 1], colors[n:, 2] = key & 255, (key >> 8) & 255, (key >> 16) & 255

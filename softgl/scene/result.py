@@ -19,7 +19,8 @@ class RenderResult:
         RGBA.
     depth : (H, W) float32
         Linear depth: the distance of the visible point along the camera's view axis
-        (``-z_eye``), in world units; ``inf`` where no mesh is.
+        (``-z_eye``), in world units; ``depth_empty`` where no mesh is (``render``'s
+        argument: ``inf`` by default, ``0.0`` for pyrender's convention).
     normals : (H, W, 3) float32
         World-space unit normal of the visible point, interpolated from the mesh's vertex
         normals as Gouraud shading does (perspective-correct); 0 where no mesh is.
@@ -36,10 +37,11 @@ class RenderResult:
     It runs on the first access, with the meshes as they are then.
     """
 
-    def __init__(self, color, frame):
+    def __init__(self, color, frame, depth_empty=np.inf):
         self.color = color
         self._frame = frame
         self._visible = None
+        self.depth_empty = float(depth_empty)
 
     @property
     def width(self):
@@ -57,12 +59,13 @@ class RenderResult:
         frame = self._frame
         H, W = frame.height, frame.width
         key = triangle_buffer(frame)
-        depth = np.full((H, W), np.inf, np.float32)
+        depth = np.full((H, W), np.inf, np.float32)     # the kernel writes where key > 0
         normals = np.zeros((H, W, 3), np.float32)
         ids = np.zeros((H, W), np.int32)
         prims = np.full((H, W), -1, np.int32)
         if frame.instances:
             _kernels.visible_points(key, W, H, *_frame_arrays(frame), depth, normals, ids, prims)
+        depth[key == 0] = self.depth_empty
         self._visible = depth, normals, ids, prims
         return self._visible
 
@@ -101,7 +104,7 @@ class RenderResult:
         if name == "depth":
             d = self.depth
             img = np.zeros(d.shape, np.uint8)
-            hit = np.isfinite(d)
+            hit = self.mask
             if hit.any():
                 lo, hi = d[hit].min(), d[hit].max()
                 img[hit] = np.rint(255 - 200 * (d[hit] - lo) / max(hi - lo, 1e-12)).astype(np.uint8)
@@ -158,9 +161,11 @@ def _frame_arrays(frame, instances=None):
         p_clip.append(p_eye @ frame.clip_from_eye.T)
         z_eye.append(p_eye[:, 2])
         n_world.append(mesh.normals @ np.linalg.inv(world[:3, :3]))     # the inverse transpose, applied to rows
-        tris.append(mesh.indices + first)
-        tri_object.append(np.full(len(mesh.indices), oid, np.int32))
-        tri_local.append(np.arange(len(mesh.indices), dtype=np.int32))
+        # a point is a triangle with three equal corners: it solves to its own vertex
+        corners = np.repeat(np.arange(len(mesh.positions))[:, None], 3, 1) if mesh.mode == "points" else mesh.indices
+        tris.append(corners + first)
+        tri_object.append(np.full(len(corners), oid, np.int32))
+        tri_local.append(np.arange(len(corners), dtype=np.int32))
         first += len(mesh.positions)
     return (np.concatenate(p_clip), np.concatenate(z_eye), np.concatenate(n_world),
             np.concatenate(tris).astype(np.int64), np.concatenate(tri_object), np.concatenate(tri_local))

@@ -1,4 +1,5 @@
-"""What a pyrender script relies on: poses in Scene.add.
+"""What a pyrender script relies on: poses in Scene.add, point clouds and pyrender's depth
+convention (0 where empty).
 
 Colours are checked against GL's equation where it is simple: a face seen head on under a
 directional light along the view axis, so ``n.l = n.h = 1``, with the scene's ambient 0.2:
@@ -136,3 +137,67 @@ def test_every_keyword_of_add_is_used_or_refused():
     assert parent.children == [child] and child.id == 9
     assert np.allclose(s.get_pose(child), T.translate(1, 1, 0))
     assert s.add(PointLight(), name="key").name == "key" and s.add(PerspectiveCamera(), name="main").name == "main"
+
+
+# --- points -------------------------------------------------------------------------------
+def _point_scene(points, **kw):
+    scene = Scene(background=(0, 0, 0))
+    node = scene.add(Mesh.from_points(points, **kw), id=5)
+    scene.add(OrthographicCamera(height=H / 10, width=W / 10, near=0.1, far=10).look_at((0, 0, 5)))
+    return scene, node
+
+
+def _pixel_of(x, y):
+    """The pixel holding the point (x, y, 0) under _point_scene's camera: 10 pixels a unit."""
+    return int(np.floor(H / 2 - 10 * y)), int(np.floor(W / 2 + 10 * x))
+
+
+@pytest.mark.parametrize("size", [1, 4, 5])
+def test_a_point_covers_size_by_size_pixels_in_its_colour(size):
+    scene, _ = _point_scene([[0.73, -0.41, 0.0]], colors=[[0.9, 0.3, 0.1]], point_size=size)
+    r = softgl.render(scene, W, H)
+    lit = np.any(r.color[..., :3] > 0, axis=2)
+    ys, xs = np.nonzero(lit)
+    assert lit.sum() == size * size and np.ptp(ys) == np.ptp(xs) == size - 1
+    assert np.array_equal(r.color[ys[0], xs[0], :3], np.rint(np.array([0.9, 0.3, 0.1]) * 255))
+    row, col = _pixel_of(0.73, -0.41)
+    if size % 2:                                        # odd sizes centre on the point's pixel (GL 2.1 3.4)
+        assert (ys.min() + ys.max()) // 2 == row and (xs.min() + xs.max()) // 2 == col
+    assert np.array_equal(lit, r.mask) and np.all(r.ids[lit] == 5) and np.all(r.primitive_ids[lit] == 0)
+    assert np.allclose(r.depth[lit], 5.0)
+
+
+def test_points_have_a_size_each_and_are_hidden_behind_surfaces():
+    scene, _ = _point_scene([[-2, 0, 0], [0, 0, 0], [2, 0, 0], [0.03, 1.53, 0.5], [0.23, 1.53, 0.0]],
+                            colors=[[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1], [1, 1, 0]], point_size=[3, 7, 2, 3, 3])
+    scene.add(Mesh.plane(1.0, material=Material(lit=False, diffuse=(0.5, 0.5, 0.5))),
+              T.translate(0, 1.5, 0.2) @ T.rotate(90, (1, 0, 0)), id=8)     # facing +z, between points 3 and 4
+    r = softgl.render(scene, W, H)
+    c = r.color[..., :3].astype(int)
+    assert (c == [255, 0, 0]).all(2).sum() == 9 and (c == [0, 255, 0]).all(2).sum() == 49
+    assert (c == [0, 0, 255]).all(2).sum() == 4
+    assert (c == [255, 255, 255]).all(2).sum() == 9                    # in front of the plane
+    assert (c == [255, 255, 0]).all(2).sum() == 0                      # behind it
+    row, col = _pixel_of(0.03, 1.53)
+    assert r.ids[row, col] == 5 and r.primitive_ids[row, col] == 3 and r.depth[row, col] == pytest.approx(4.5)
+    assert r.ids[row - 3, col] == 8 and r.depth[row - 3, col] == pytest.approx(4.8)
+
+
+def test_point_size_holds_in_output_pixels_when_supersampled():
+    scene, _ = _point_scene([[0.05, 0.05, 0.0]], colors=[[1, 1, 1]], point_size=3)
+    r = softgl.render(scene, W, H, supersample=2)
+    assert (r.color[..., 0] > 0).sum() in (9, 12, 16)                  # 6x6 fine pixels over 3x3 or 4x4 coarse ones
+
+
+# --- depth convention ---------------------------------------------------------------------
+def test_depth_empty_gives_pyrenders_zero_where_nothing_is():
+    scene = Scene()
+    scene.add(Mesh.sphere(0.8))
+    scene.add(PerspectiveCamera(fov=40).look_at((0, 0, 4)))
+    default, pyr = softgl.render(scene, W, H), softgl.render(scene, W, H, depth_empty=0.0)
+    assert np.all(np.isinf(default.depth[~default.mask])) and np.all(pyr.depth[~pyr.mask] == 0)
+    assert np.array_equal(default.depth[default.mask], pyr.depth[pyr.mask])
+    assert pyr.depth[H // 2, W // 2] == pytest.approx(3.2, abs=0.01)      # the tessellated sphere's front
+    assert np.array_equal(default.preview("depth"), pyr.preview("depth"))
+    with pytest.raises(ValueError, match="depth_empty"):
+        softgl.render(scene, W, H, depth_empty="zero")
