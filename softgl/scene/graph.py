@@ -207,6 +207,26 @@ class Scene:
             return None if item.pose is None else item.pose.copy()
         raise ValueError(f"get_pose needs a Node, camera or light, got {type(item).__name__}")
 
+    @classmethod
+    def from_trimesh_scene(cls, tscene, pbr=False, smooth=True, **scene_params):
+        """A scene of a ``trimesh.Scene``'s geometry (pyrender's ``Scene.from_trimesh_scene``).
+
+        Each instance becomes a node with its world transform (:meth:`Mesh.from_trimesh`);
+        the trimesh scene's camera, where it has one (``tscene.has_camera``), becomes a
+        :class:`PerspectiveCamera` with its vertical fov and ``camera_transform`` as the pose
+        (trimesh's cameras look down -z too). trimesh's lights are not read (neither does
+        pyrender); a scene without lights gets :meth:`default_lights`.
+        ``scene_params`` are :class:`Scene`'s (``background``, ``ambient``, ...).
+        """
+        scene = cls(**scene_params)
+        for node in Mesh.from_trimesh(tscene, pbr=pbr, smooth=smooth):
+            scene.add(node)
+        if getattr(tscene, "has_camera", False):
+            cam = tscene.camera
+            scene.set_camera(PerspectiveCamera(fov=float(cam.fov[1]), near=float(cam.z_near), far=float(cam.z_far),
+                                               pose=np.asarray(tscene.camera_transform, np.float64)))
+        return scene
+
     def set_camera(self, camera):
         if not isinstance(camera, Camera):
             raise ValueError(f"camera must be a softgl camera, got {type(camera).__name__}")

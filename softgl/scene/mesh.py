@@ -168,21 +168,46 @@ class Mesh:
                    material=material if material is not None else Material(lit=False))
 
     @classmethod
-    def from_trimesh(cls, tm, material=None):
-        """A mesh from a ``trimesh.Trimesh``: its vertices, faces and vertex normals, UVs and
-        vertex colours where its visual has them, and its material mapped onto Phong."""
-        if not (hasattr(tm, "vertices") and hasattr(tm, "faces")):
-            raise ValueError(f"from_trimesh needs a trimesh.Trimesh, got {type(tm).__name__}")
-        visual = getattr(tm, "visual", None)
-        uv = getattr(visual, "uv", None) if visual is not None and getattr(visual, "kind", None) == "texture" else None
-        colors = None
-        if visual is not None and getattr(visual, "kind", None) == "vertex":
-            colors = np.asarray(visual.vertex_colors)[:, :4]
-        if material is None and visual is not None and getattr(visual, "kind", None) == "texture":
-            material = _material_from_trimesh(getattr(visual, "material", None))
-        return cls(np.asarray(tm.vertices), np.asarray(tm.faces), normals=np.asarray(tm.vertex_normals),
-                   texcoords=None if uv is None else np.asarray(uv), colors=colors, material=material,
-                   name=getattr(tm, "metadata", {}).get("name"))
+    def from_trimesh(cls, tm, material=None, pbr=False, smooth=True):
+        """Meshes from trimesh: a ``Trimesh``, a ``PointCloud``, a list of them, or a ``Scene``.
+
+        Kept from the mesh: vertices, faces, vertex normals and, from its visual,
+
+        - ``ColorVisuals``: vertex colours, or face colours (the faces then get their own
+          vertices); a colour with alpha below 1 makes the material blended;
+        - ``TextureVisuals`` with a ``SimpleMaterial``: its diffuse, ambient and specular
+          colours, glossiness as shininess, and its image as the diffuse texture over the uv;
+        - ``TextureVisuals`` with a ``PBRMaterial``: baseColorFactor, metallicFactor,
+          roughnessFactor (glTF's default 1 where trimesh has None), emissiveFactor, alpha
+          mode and cutoff, doubleSided, and the base-colour, metallic-roughness, normal,
+          occlusion and emissive textures, through :meth:`Material.from_metallic_roughness`
+          (``pbr=True``: the ``gltf_pbr`` model per pixel, as ``softgl.load(..., pbr=True)``).
+
+        Parameters
+        ----------
+        tm : trimesh.Trimesh, trimesh.PointCloud, list of them, or trimesh.Scene
+        material : Material or None
+            Replaces the material read from the visual.
+        pbr : bool
+            Keep PBR materials physically based (see above). Default False: GL's Phong.
+        smooth : bool
+            False: flat faces, each with its face normal (its own vertices), as pyrender's
+            ``smooth=False``. Default True.
+
+        Returns
+        -------
+        Mesh
+            For a Trimesh or PointCloud (a point mesh, :meth:`from_points`).
+        list of Mesh
+            For a list or tuple (softgl meshes have one material each, so a list stays a list).
+        list of Node
+            For a ``trimesh.Scene``: one :class:`~softgl.scene.Node` per instance with its
+            world transform (``scene.graph[node]``), meshes shared between instances of one
+            geometry; ``Scene.add`` takes each. :meth:`Scene.from_trimesh_scene` makes a
+            whole scene.
+        """
+        from . import trimesh_import
+        return trimesh_import.convert(cls, tm, material, pbr, smooth)
 
     @classmethod
     def _from_shape(cls, shape, material, name, y_up=True):
@@ -261,20 +286,3 @@ def _colors(colors, n):
     if c.shape[1] == 3:
         c = np.concatenate([c, np.ones((n, 1))], 1)
     return np.clip(c, 0.0, 1.0)
-
-
-def _material_from_trimesh(mat):
-    """trimesh's SimpleMaterial (OBJ-like) or PBRMaterial (glTF-like) as a Phong material."""
-    from .texture import Texture
-    if mat is None:
-        return None
-    image = getattr(mat, "image", None) or getattr(mat, "baseColorTexture", None)
-    out = Material(name=getattr(mat, "name", None))
-    if hasattr(mat, "diffuse") and getattr(mat, "diffuse", None) is not None:
-        out.update(diffuse=np.asarray(mat.diffuse, np.float64) / 255.0,
-                   ambient=np.asarray(mat.ambient, np.float64) / 255.0,
-                   specular=np.asarray(mat.specular, np.float64) / 255.0,
-                   shininess=min(float(getattr(mat, "glossiness", 0.0) or 0.0), 128.0))
-    if image is not None:
-        out.diffuse_texture = Texture(np.asarray(image.convert("RGBA")))
-    return out

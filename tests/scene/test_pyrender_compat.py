@@ -1,5 +1,5 @@
-"""What a pyrender script relies on: poses in Scene.add, point clouds and pyrender's depth
-convention (0 where empty).
+"""What a pyrender script relies on: poses in Scene.add, trimesh's colours and materials,
+trimesh scenes, point clouds and pyrender's depth convention (0 where empty).
 
 Colours are checked against GL's equation where it is simple: a face seen head on under a
 directional light along the view axis, so ``n.l = n.h = 1``, with the scene's ambient 0.2:
@@ -139,6 +139,162 @@ def test_every_keyword_of_add_is_used_or_refused():
     assert s.add(PointLight(), name="key").name == "key" and s.add(PerspectiveCamera(), name="main").name == "main"
 
 
+# --- trimesh's colours and materials ---------------------------------------------------------
+def _front_pixel(scene):
+    r = softgl.render(scene, W, H)
+    return r.color[H // 2, W // 2, :3].astype(float)
+
+
+def _expect(ambient, diffuse, specular=0.0, texel=1.0):
+    """GL's colour head on (n.l = n.h = 1, shininess anything) under a white light, scene ambient 0.2."""
+    c = np.clip(0.2 * np.asarray(ambient) + np.asarray(diffuse), 0, 1) * texel + specular
+    return np.clip(c, 0, 1) * 255
+
+
+def test_from_trimesh_keeps_vertex_and_face_colours():
+    box = trimesh.creation.box((1, 1, 1))
+    box.visual.vertex_colors = [128, 64, 26, 255]
+    c = np.array([128, 64, 26]) / 255
+    # smooth=False: each face with its face normal (a box's shared corners average three faces)
+    assert np.allclose(_front_pixel(_head_on(_lit_scene(Mesh.from_trimesh(box, smooth=False)))), _expect(c, c), atol=1)
+    box = trimesh.creation.box((1, 1, 1))
+    colours = np.tile([[40, 40, 40, 255]], (len(box.faces), 1))
+    front = np.flatnonzero(box.face_normals[:, 2] > 0.9)
+    colours[front] = [200, 30, 90, 255]
+    box.visual.face_colors = colours
+    mesh = Mesh.from_trimesh(box, smooth=False)
+    c = np.array([200, 30, 90]) / 255
+    assert np.allclose(_front_pixel(_head_on(_lit_scene(mesh))), _expect(c, c), atol=1)
+    assert len(mesh.positions) == 3 * len(box.faces)                   # each face its own corners
+
+
+def test_from_trimesh_keeps_pbr_factors():
+    from trimesh.visual.material import PBRMaterial
+    box = trimesh.creation.box((1, 1, 1))
+    box.visual = trimesh.visual.TextureVisuals(material=PBRMaterial(
+        baseColorFactor=[0.2, 0.6, 0.9, 1.0], metallicFactor=0.0, roughnessFactor=0.6, emissiveFactor=[0.1, 0.0, 0.0]))
+    m = Mesh.from_trimesh(box).material
+    base = np.asarray(box.visual.material.baseColorFactor[:3]) / 255    # trimesh keeps the factor as uint8
+    assert np.allclose(m.diffuse[:3], base) and m.metallic == 0.0 and m.roughness == 0.6
+    assert np.allclose(m.emission[:3], [0.1, 0, 0])
+    expected = _expect(base, base, 0.04) + [0.1 * 255, 0, 0]
+    flat = Mesh.from_trimesh(box, smooth=False)
+    assert np.allclose(_front_pixel(_head_on(_lit_scene(flat))), np.clip(expected, 0, 255), atol=1)
+    pbr = Mesh.from_trimesh(box, pbr=True).material
+    assert pbr.model == "gltf_pbr" and np.allclose(pbr.diffuse[:3], base)
+
+
+def _quadrants(n=16):
+    """An n x n image, top row first: red top left, green top right, blue bottom left, grey
+    bottom right (each a solid block, so filtering inside one returns it exactly)."""
+    img = np.zeros((n, n, 3), np.uint8)
+    h = n // 2
+    img[:h, :h], img[:h, h:], img[h:, :h], img[h:, h:] = [200, 20, 20], [20, 200, 20], [20, 20, 200], [120, 120, 120]
+    return img
+
+
+QUADRANTS = {(0, 0): [200, 20, 20], (0, 1): [20, 200, 20], (1, 0): [20, 20, 200], (1, 1): [120, 120, 120]}
+
+
+def _textured_quad(material):
+    """A unit square in z = 0 facing +z, uv (0, 0) at its lower-left corner (trimesh's convention)."""
+    from PIL import Image
+    quad = trimesh.Trimesh([[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0]], [[0, 1, 2], [0, 2, 3]],
+                           process=False)
+    image = Image.fromarray(_quadrants())
+    if material == "simple":
+        mat = trimesh.visual.material.SimpleMaterial(image=image, diffuse=[255, 255, 255, 255],
+                                                     ambient=[255, 255, 255, 255], specular=[0, 0, 0, 255])
+    else:
+        mat = trimesh.visual.material.PBRMaterial(baseColorTexture=image, baseColorFactor=[128, 128, 128, 255],
+                                                  metallicFactor=0.0)
+    quad.visual = trimesh.visual.TextureVisuals(uv=[[0, 0], [1, 0], [1, 1], [0, 1]], material=mat)
+    return quad
+
+
+def _quadrant_pixels(color, height=1.0):
+    """The image's pixel at the centre of each quadrant of the unit quad seen head on, ``height`` high."""
+    h, w = color.shape[:2]
+    px = h / height                                     # pixels per world unit
+    out = {}
+    for (row, col) in QUADRANTS:
+        x = w / 2 + (-0.25 if col == 0 else 0.25) * px
+        y = h / 2 + (-0.25 if row == 0 else 0.25) * px
+        out[row, col] = color[int(y), int(x), :3].astype(float)
+    return out
+
+
+@pytest.mark.parametrize("material", ["simple", "pbr"])
+def test_from_trimesh_keeps_the_texture(material):
+    scene = _head_on(_lit_scene(Mesh.from_trimesh(_textured_quad(material))), height=2.0)
+    seen = _quadrant_pixels(softgl.render(scene, W, H).color, height=2.0)
+    if material == "simple":                    # white ambient and diffuse, no specular: the texel itself
+        factor, specular = 1.0, 0.0
+    else:                                       # base 128/255, dielectric: diffuse = base, specular 0.04
+        factor, specular = min(1.2 * 128 / 255, 1.0), 0.04
+    for q, texel in QUADRANTS.items():
+        assert np.allclose(seen[q], np.clip(factor * np.array(texel) + specular * 255, 0, 255), atol=1.5), q
+
+
+def test_trimesh_exported_textured_glb_shows_its_texture(tmp_path):
+    """trimesh writes a textured mesh's GLB without a metallicFactor (glTF's default 1) and a
+    roughness of about 0.9: softgl.load must still show the texture in the Phong mapping."""
+    import json
+    import struct
+    from PIL import Image
+    quad = _textured_quad("simple")
+    quad.visual = trimesh.visual.TextureVisuals(uv=quad.visual.uv, image=Image.fromarray(_quadrants()))
+    path = tmp_path / "quad.glb"
+    quad.export(path)
+    blob = path.read_bytes()
+    doc = json.loads(blob[20:20 + struct.unpack("<I", blob[12:16])[0]])
+    pbr = doc["materials"][0]["pbrMetallicRoughness"]
+    assert "metallicFactor" not in pbr and "baseColorTexture" in pbr      # the case the issue is about
+    scene = softgl.load(path)
+    (node, _, _), = scene.instances()
+    m = node.mesh.material
+    base, roughness = np.array(pbr.get("baseColorFactor", [1, 1, 1, 1]))[:3], pbr.get("roughnessFactor", 1.0)
+    a = roughness ** 2                                   # Material.from_metallic_roughness with metallic 1
+    assert np.allclose(m.diffuse[:3], base * a) and np.allclose(m.specular[:3], base * (1 - a))
+    seen = _quadrant_pixels(softgl.render(_head_on(scene, height=2.0), W, H).color, height=2.0)
+    for q, texel in QUADRANTS.items():
+        expected = _expect(base * a, base * a, base * (1 - a), np.array(texel) / 255)
+        assert np.allclose(seen[q], expected, atol=1.5), q
+    # and the quadrants are told apart: red where the texture is red, ...
+    assert seen[0, 0].argmax() == 0 and seen[0, 1].argmax() == 1 and seen[1, 0].argmax() == 2
+
+
+def test_trimesh_scene_gives_nodes_and_a_scene():
+    tscene = trimesh.Scene()
+    red, blue = trimesh.creation.box((0.6, 0.6, 0.6)), trimesh.creation.icosphere(2, 0.4)
+    red.visual.vertex_colors, blue.visual.vertex_colors = [230, 30, 30, 255], [30, 30, 230, 255]
+    tscene.add_geometry(red, node_name="red", geom_name="box", transform=T.translate(-0.7, 0, 0))
+    tscene.add_geometry(blue, node_name="blue", transform=T.translate(0.7, 0, 0))
+    tscene.graph.update(frame_to="red again", geometry="box", matrix=T.translate(0, 0.7, 0))   # an instance
+    nodes = Mesh.from_trimesh(tscene)
+    assert [n.name for n in nodes] == ["red", "blue", "red again"] and nodes[0].mesh is nodes[2].mesh
+    assert np.allclose(nodes[1].transform, T.translate(0.7, 0, 0))
+    scene = Scene.from_trimesh_scene(tscene, background=(0, 0, 0))
+    by_hand = Scene(background=(0, 0, 0))
+    by_hand.add(Mesh.from_trimesh(red), T.translate(-0.7, 0, 0))
+    by_hand.add(Mesh.from_trimesh(blue), T.translate(0.7, 0, 0))
+    by_hand.add(Mesh.from_trimesh(red), T.translate(0, 0.7, 0))
+    for s in (scene, by_hand):
+        _head_on(s, height=3.0)
+    _same(scene, by_hand)
+    image = softgl.render(scene, W, H).color
+    left, right = image[H // 2, W // 2 - 15, :3].astype(int), image[H // 2, W // 2 + 15, :3].astype(int)
+    assert left[0] - left[1:].max() > 120 and right[2] - right[:2].max() > 120       # red box, blue ball
+    assert isinstance(Mesh.from_trimesh([red, blue]), list)
+
+
+def test_trimesh_scene_camera_is_kept():
+    tscene = trimesh.Scene(trimesh.creation.box())
+    tscene.set_camera(angles=(0.3, 0.4, 0), distance=4, fov=(50, 40))
+    scene = Scene.from_trimesh_scene(tscene)
+    assert scene.camera.fov == pytest.approx(40) and np.allclose(scene.camera.pose, tscene.camera_transform)
+
+
 # --- points -------------------------------------------------------------------------------
 def _point_scene(points, **kw):
     scene = Scene(background=(0, 0, 0))
@@ -187,6 +343,12 @@ def test_point_size_holds_in_output_pixels_when_supersampled():
     scene, _ = _point_scene([[0.05, 0.05, 0.0]], colors=[[1, 1, 1]], point_size=3)
     r = softgl.render(scene, W, H, supersample=2)
     assert (r.color[..., 0] > 0).sum() in (9, 12, 16)                  # 6x6 fine pixels over 3x3 or 4x4 coarse ones
+
+
+def test_trimesh_point_cloud_becomes_points():
+    cloud = trimesh.PointCloud([[0, 0, 0], [1, 1, 0]], colors=[[255, 0, 0, 255], [0, 255, 0, 255]])
+    m = Mesh.from_trimesh(cloud)
+    assert m.mode == "points" and np.allclose(m.colors[1], [0, 1, 0, 1]) and m.primitive_count == 2
 
 
 # --- depth convention ---------------------------------------------------------------------
