@@ -76,13 +76,17 @@ def _triangles(mesh_class, tm, material, pbr, smooth):
             None if colors is None else colors[corners]
         faces = np.arange(len(corners)).reshape(-1, 3)
     if material is None:
+        blend = colors is not None and np.any(np.asarray(colors)[:, 3] < 255)
         if kind == "texture":
             material = material_from_trimesh(getattr(visual, "material", None), pbr)
-        elif colors is not None and np.any(np.asarray(colors)[:, 3] < 255):
-            material = Material(alpha_mode="blend")
-        if pbr and material is not None and material.model is None:
-            material.update(model="gltf_pbr", ambient=material.diffuse, roughness=material.roughness or 1.0,
-                            metallic=material.metallic or 0.0)
+        elif pbr:
+            # pyrender's materials for a mesh without one: white under vertex or face colours, else grey
+            material = Material.from_metallic_roughness((1.0, 1.0, 1.0, 1.0) if colors is not None else
+                                                        (0.3, 0.3, 0.3, 1.0), 0.2, 0.8, pbr=True)
+        elif blend:
+            material = Material()
+        if blend:
+            material.alpha_mode = "blend"
     return mesh_class(positions, faces, normals=normals, texcoords=uv, colors=colors, material=material,
                       name=getattr(tm, "metadata", {}).get("name"))
 
@@ -134,4 +138,8 @@ def material_from_trimesh(mat, pbr=False):
                    specular=_unit_color(getattr(mat, "specular", None), (0.0, 0.0, 0.0, 1.0)),
                    shininess=min(float(getattr(mat, "glossiness", 0.0) or 0.0), 128.0))
     out.diffuse_texture = _texture(getattr(mat, "image", None))
+    if pbr:                         # as pyrender reads it: the diffuse colour as base, roughness from Ns
+        glossiness = float(getattr(mat, "glossiness", None) or 1.0)
+        out = Material.from_metallic_roughness(out.diffuse, 1.0, (2.0 / (glossiness + 2.0)) ** 0.25, pbr=True,
+                                               base_color_texture=out.diffuse_texture, name=out.name)
     return out

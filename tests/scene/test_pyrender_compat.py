@@ -166,6 +166,8 @@ def test_from_trimesh_keeps_vertex_and_face_colours():
     c = np.array([200, 30, 90]) / 255
     assert np.allclose(_front_pixel(_head_on(_lit_scene(mesh))), _expect(c, c), atol=1)
     assert len(mesh.positions) == 3 * len(box.faces)                   # each face its own corners
+    pbr = Mesh.from_trimesh(box, pbr=True).material                    # pyrender's material for coloured meshes
+    assert pbr.model == "gltf_pbr" and (pbr.metallic, pbr.roughness) == (0.2, 0.8) and np.all(pbr.diffuse == 1)
 
 
 def test_from_trimesh_keeps_pbr_factors():
@@ -234,6 +236,8 @@ def test_from_trimesh_keeps_the_texture(material):
         factor, specular = min(1.2 * 128 / 255, 1.0), 0.04
     for q, texel in QUADRANTS.items():
         assert np.allclose(seen[q], np.clip(factor * np.array(texel) + specular * 255, 0, 255), atol=1.5), q
+    pbr = Mesh.from_trimesh(_textured_quad(material), pbr=True).material
+    assert pbr.model == "gltf_pbr" and pbr.diffuse_texture is not None
 
 
 def test_trimesh_exported_textured_glb_shows_its_texture(tmp_path):
