@@ -3,7 +3,8 @@
 pygltflib (a maintained, dataclass model of the glTF JSON and the GLB container) reads the
 file; this module turns accessors into arrays and the document into a
 :class:`softgl.scene.Scene`: the default scene's node hierarchy (``matrix`` or TRS),
-meshes (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN primitives; POSITION, NORMAL, TEXCOORD_0,
+meshes (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN primitives, and POINTS as point meshes of
+1 pixel, unlit without normals; POSITION, NORMAL, TEXCOORD_0,
 COLOR_0, TANGENT; indices), the first camera met in the hierarchy, KHR_lights_punctual
 lights, materials with their textures and samplers.
 
@@ -35,7 +36,7 @@ from .common import LoadError, warn
 
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
-MODES_DRAWN = {4: "triangles", 5: "triangle strip", 6: "triangle fan"}
+MODES_DRAWN = {0: "points", 4: "triangles", 5: "triangle strip", 6: "triangle fan"}
 WRAP = {33071: "clamp_to_edge", 33648: "mirrored_repeat", 10497: "repeat"}
 FILTER = {9728: "nearest", 9729: "linear", 9984: "nearest_mipmap_nearest", 9985: "linear_mipmap_nearest",
           9986: "nearest_mipmap_linear", 9987: "linear_mipmap_linear"}
@@ -301,7 +302,7 @@ class _Builder:
             place = f"meshes[{index}].primitives[{k}]"
             mode = 4 if prim.mode is None else prim.mode
             if mode not in MODES_DRAWN:
-                warn(r.path, f"primitive mode {mode} (points or lines) is not drawn", place)
+                warn(r.path, f"primitive mode {mode} (lines) is not drawn", place)
                 continue
             attrs = prim.attributes
             if attrs.POSITION is None:
@@ -323,7 +324,7 @@ class _Builder:
                     r.fail(f"an index is {int(idx.max())} but there are {n} vertices", place + ".indices")
             else:
                 idx = np.arange(n)
-            tris = _triangles(mode, idx)
+            tris = _triangles(mode, idx) if mode != 0 else None
             uv = attr("TEXCOORD_0", 2)
             if uv is not None:
                 uv = np.stack([uv[:, 0], 1.0 - uv[:, 1]], 1)   # glTF's v runs down the image
@@ -332,15 +333,29 @@ class _Builder:
             material = self._material(prim.material, place)
             if color is not None:
                 color = color * material.diffuse[:color.shape[1]]      # COLOR_0 multiplies baseColor
+            name = gm.name if len(gm.primitives) == 1 else f"{gm.name or 'mesh'}.{k}"
             try:
-                mesh = Mesh(pos, tris, normals=attr("NORMAL", 3), texcoords=uv, colors=color,
-                            tangents=attr("TANGENT", 4), material=material,
-                            name=gm.name if len(gm.primitives) == 1 else f"{gm.name or 'mesh'}.{k}")
+                if mode == 0:
+                    mesh = self._points(pos, idx, attr("NORMAL", 3), uv, color, material, name)
+                else:
+                    mesh = Mesh(pos, tris, normals=attr("NORMAL", 3), texcoords=uv, colors=color,
+                                tangents=attr("TANGENT", 4), material=material, name=name)
             except ValueError as e:
                 r.fail(str(e), place)
             meshes.append(mesh)
         self._meshes[index] = meshes
         return meshes
+
+    @staticmethod
+    def _points(pos, idx, normals, uv, color, material, name):
+        """A POINTS primitive as a point mesh (1 pixel each; glTF has no point size): its
+        indexed vertices, unlit where it has no normals (nothing to light them by)."""
+        from ..scene import Mesh
+        pick = (lambda a: None if a is None else a[idx])
+        if normals is None:
+            material = material.copy(lit=False)
+        return Mesh(pos[idx], normals=pick(normals), texcoords=pick(uv), colors=pick(color), material=material,
+                    name=name, mode="points")
 
     def _material(self, index, place):
         from ..scene import Material

@@ -210,3 +210,18 @@ def test_gltf_materials_stay_physically_based_with_pbr(tmp_path):
     assert m.model == "gltf_pbr" and m.per_pixel and np.allclose(m.diffuse, [1.0, 0.9, 0.8, 1.0])
     assert m.metallic == 0.25 and m.roughness == 0.5 and m.diffuse_texture is not None
     assert softgl.render(softgl.load(tmp_path / "s.glb", pbr=True), 32, 24).mask.any()
+
+
+def test_gltf_points_are_point_meshes(tmp_path):
+    """trimesh writes a PointCloud as a POINTS primitive with COLOR_0 and no normals: it loads
+    as a point mesh, unlit, one pixel a point, in its colours."""
+    import trimesh
+    cloud = trimesh.PointCloud([[-0.5, 0.2, 0.0], [0.4, -0.3, 0.0]], colors=[[255, 0, 0, 255], [0, 0, 255, 255]])
+    cloud.export(tmp_path / "cloud.glb")
+    scene = softgl.load(tmp_path / "cloud.glb")
+    (node, _, _), = scene.instances()
+    m = node.mesh
+    assert m.mode == "points" and not m.material.lit and m.primitive_count == 2
+    scene.add(PerspectiveCamera(fov=40, near=0.5, far=20).look_at((0, 0, 3)))
+    image = softgl.render(scene, W, H).color[..., :3].astype(int)
+    assert (image == [255, 0, 0]).all(2).sum() == 1 and (image == [0, 0, 255]).all(2).sum() == 1
