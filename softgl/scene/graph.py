@@ -29,9 +29,7 @@ class Node:
         for c in children:
             self.add(c)
         self.name = name if name is not None else (mesh.name if mesh is not None else None)
-        if id is not None and (isinstance(id, bool) or not isinstance(id, (int, np.integer)) or not 0 < id < 2 ** 31):
-            raise ValueError(f"node id must be an integer from 1 to 2**31 - 1, got {id!r}")
-        self.id = None if id is None else int(id)
+        self.id = _checked_id(id)
 
     def add(self, child, transform=None, **kwargs):
         """Add a :class:`Node` or a :class:`Mesh` (wrapped in a node) as a child; returns the node."""
@@ -48,6 +46,12 @@ class Node:
 
     def __repr__(self):
         return f"Node({self.name!r}, mesh={self.mesh!r}, {len(self.children)} children)"
+
+
+def _checked_id(id):
+    if id is not None and (isinstance(id, bool) or not isinstance(id, (int, np.integer)) or not 0 < id < 2 ** 31):
+        raise ValueError(f"node id must be an integer from 1 to 2**31 - 1, got {id!r}")
+    return None if id is None else int(id)
 
 
 def _as_node(child, transform=None, **kwargs):
@@ -128,7 +132,10 @@ class Scene:
 
         Parameters
         ----------
-        item : Mesh, Node, Light, AmbientLight or Camera
+        item : Mesh, Node, list of them, Light, AmbientLight or Camera
+            A list (``Mesh.from_trimesh`` of a list or a ``trimesh.Scene``) is added as one
+            node holding them, as pyrender adds a mesh of several primitives; ``id`` then
+            labels every mesh in it.
         transform, pose : (4, 4) array_like or None
             The same thing under softgl's and pyrender's names (give one): the item's
             ``parent_from_object`` matrix (world_from_object under the root). For a mesh or
@@ -166,6 +173,16 @@ class Scene:
         parent = self.root if parent_node is None else parent_node
         if parent_node is not None and not any(n is parent_node for n, _ in self.root.walk()):
             raise ValueError("parent_node is not a node of this scene")
+        if isinstance(item, (list, tuple)):
+            group, oid = Node(transform=pose, name=name), _checked_id(id)
+            for child in item:
+                node = group.add(child)
+                if oid is not None:
+                    for n, _ in node.walk():
+                        if n.mesh is not None:
+                            n.id = oid
+            parent.add(group)
+            return group
         kwargs = {k: v for k, v in (("name", name), ("id", id)) if v is not None}
         if isinstance(item, Node) and kwargs:
             raise ValueError("name and id are set on the Node itself; pass them to Node(...)")

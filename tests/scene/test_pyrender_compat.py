@@ -289,7 +289,13 @@ def test_trimesh_scene_gives_nodes_and_a_scene():
     image = softgl.render(scene, W, H).color
     left, right = image[H // 2, W // 2 - 15, :3].astype(int), image[H // 2, W // 2 + 15, :3].astype(int)
     assert left[0] - left[1:].max() > 120 and right[2] - right[:2].max() > 120       # red box, blue ball
-    assert isinstance(Mesh.from_trimesh([red, blue]), list)
+    meshes = Mesh.from_trimesh([red, blue])
+    assert [type(m) for m in meshes] == [Mesh, Mesh]
+    # a list is added as one node, as pyrender adds a mesh of two primitives
+    grouped = Scene()
+    node = grouped.add(Mesh.from_trimesh(tscene), pose=T.translate(0, 0, 0.5), id=4)
+    assert len(node.children) == 3 and {oid for _, _, oid in grouped.instances()} == {4}
+    assert np.allclose(grouped.get_pose(node.children[1]), T.translate(0.7, 0, 0.5))
 
 
 def test_trimesh_scene_camera_is_kept():
@@ -367,3 +373,11 @@ def test_depth_empty_gives_pyrenders_zero_where_nothing_is():
     assert np.array_equal(default.preview("depth"), pyr.preview("depth"))
     with pytest.raises(ValueError, match="depth_empty"):
         softgl.render(scene, W, H, depth_empty="zero")
+
+
+def test_points_multisampled_keep_their_size_and_colour():
+    scene, _ = _point_scene([[0.73, -0.41, 0.0]], colors=[[0.9, 0.3, 0.1]], point_size=3)
+    r = softgl.render(scene, W, H, multisample=2)
+    coverage = r.color[..., 0] / (0.9 * 255)              # 6x6 samples of 2x2 per pixel: 9 pixels' worth
+    row, col = _pixel_of(0.73, -0.41)
+    assert coverage.sum() == pytest.approx(9, abs=0.05) and r.color[row, col, 0] == round(0.9 * 255)
