@@ -2,8 +2,8 @@
 
 trimesh keeps colour in a mesh's ``visual``: ``ColorVisuals`` (vertex or face colours, uint8)
 or ``TextureVisuals`` (uv and a ``SimpleMaterial``, OBJ-like, or a ``PBRMaterial``,
-glTF-like, with PIL images). trimesh is not imported here: the objects are read by their
-attributes, so softgl does not depend on it.
+glTF-like, with PIL images). trimesh is imported only when one of its objects is converted,
+so softgl does not depend on it.
 """
 import warnings
 
@@ -17,11 +17,15 @@ def convert(mesh_class, tm, material=None, pbr=False, smooth=True):
     """:meth:`Mesh.from_trimesh`'s body: see its docstring for what each input gives."""
     if isinstance(tm, (list, tuple)):
         return [convert(mesh_class, t, material, pbr, smooth) for t in tm]
-    if hasattr(tm, "graph") and hasattr(tm, "geometry"):
+    try:
+        import trimesh
+    except ImportError:
+        raise ValueError(f"from_trimesh needs trimesh objects (pip install trimesh), got {type(tm).__name__}") from None
+    if isinstance(tm, trimesh.Scene):
         return scene_nodes(mesh_class, tm, material, pbr, smooth)
-    if hasattr(tm, "vertices") and not hasattr(tm, "faces"):
+    if isinstance(tm, trimesh.PointCloud):
         return _point_cloud(mesh_class, tm, material)
-    if not (hasattr(tm, "vertices") and hasattr(tm, "faces")):
+    if not isinstance(tm, trimesh.Trimesh):
         raise ValueError(f"from_trimesh needs a trimesh Trimesh, PointCloud, Scene or a list of them, "
                          f"got {type(tm).__name__}")
     return _triangles(mesh_class, tm, material, pbr, smooth)
@@ -31,13 +35,14 @@ def scene_nodes(mesh_class, tscene, material=None, pbr=False, smooth=True):
     """One :class:`Node` per geometry instance of a ``trimesh.Scene``, with its world transform;
     instances of one geometry share one mesh. Geometry that is neither triangles nor points
     (paths) is skipped with a warning."""
+    import trimesh
     from .graph import Node
     meshes, nodes = {}, []
     for node_name in tscene.graph.nodes_geometry:
         world, geometry_name = tscene.graph[node_name]
         if geometry_name not in meshes:
             geometry = tscene.geometry[geometry_name]
-            if hasattr(geometry, "vertices") and (hasattr(geometry, "faces") or hasattr(geometry, "colors")):
+            if isinstance(geometry, (trimesh.Trimesh, trimesh.PointCloud)):
                 meshes[geometry_name] = convert(mesh_class, geometry, material, pbr, smooth)
                 if meshes[geometry_name].name is None:
                     meshes[geometry_name].name = geometry_name

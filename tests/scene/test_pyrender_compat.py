@@ -381,3 +381,12 @@ def test_points_multisampled_keep_their_size_and_colour():
     coverage = r.color[..., 0] / (0.9 * 255)              # 6x6 samples of 2x2 per pixel: 9 pixels' worth
     row, col = _pixel_of(0.73, -0.41)
     assert coverage.sum() == pytest.approx(9, abs=0.05) and r.color[row, col, 0] == round(0.9 * 255)
+
+
+def test_trimesh_scene_paths_are_skipped_with_a_warning():
+    tscene = trimesh.Scene([trimesh.creation.box(), trimesh.load_path([[0, 0, 0], [1, 1, 1]])])
+    with pytest.warns(UserWarning, match="neither triangles nor points"):
+        nodes = Mesh.from_trimesh(tscene)
+    assert len(nodes) == 1
+    with pytest.raises(ValueError, match="from_trimesh needs"):
+        Mesh.from_trimesh("box.obj")
