@@ -199,8 +199,7 @@ class Scene:
                 raise ValueError("set_pose: that camera is not this scene's camera (use what add returned)")
             item.pose = as_matrix(pose, "camera pose")
         elif isinstance(item, Light):
-            k = next((k for k, l in enumerate(self.lights) if l is item), None)
-            if k is None:
+            if not any(l is item for l in self.lights):
                 raise ValueError("set_pose: that light is not in this scene (use what add returned)")
             placed = item.posed(pose)
             item.__dict__.update(placed.__dict__)
