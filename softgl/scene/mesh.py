@@ -11,6 +11,10 @@ colors         (N, 4) float64 or None      vertex colours in [0, 1]; with lighti
                                            for the ambient and diffuse colours (glColorMaterial)
 tangents       (N, 4) float64 or None      xyz and handedness w = +-1 (glTF's TANGENT)
 =============  ==========================  ==============================================
+
+A mesh is triangles (``mode="triangles"``) or a point cloud (``mode="points"``, made by
+:meth:`Mesh.from_points`): GL_POINTS through the core, ``point_size`` pixels square, with no
+indices (``indices`` is ``(0, 3)``) and zero normals unless given.
 """
 import numpy as np
 
@@ -64,12 +68,31 @@ class Mesh:
         Per vertex. ``colors`` may have 3 (RGB) or 4 columns, floats in [0, 1] or uint8.
     material : :class:`Material` or None
         None: the default material (GL's).
+    mode : str
+        ``"triangles"`` (default) or ``"points"`` (GL_POINTS; no indices).
+    point_size : float or (N,) array_like or None
+        Points only: the side of each point's square in pixels (GL's aliased points, rounded to
+        a whole number, at least 1), one for all or one per point. Default 1.
     """
 
     def __init__(self, positions, indices=None, normals=None, texcoords=None, colors=None, tangents=None,
-                 material=None, name=None):
+                 material=None, name=None, mode="triangles", point_size=None):
         self.positions = _float_array(positions, "positions", 3)
         n = len(self.positions)
+        if mode not in MODES:
+            raise ValueError(f"mesh mode must be one of {MODES}, got {mode!r}")
+        self.mode = mode
+        if mode == "points":
+            if indices is not None:
+                raise ValueError("a point mesh has no indices: every position is a point")
+            indices = np.zeros((0, 3), np.int32)
+            self.point_size = _point_sizes(1.0 if point_size is None else point_size, n)
+            if normals is None:
+                normals = np.zeros((n, 3))          # no surface: the normals output stays 0 there
+        elif point_size is not None:
+            raise ValueError("point_size is for point meshes (mode='points', Mesh.from_points)")
+        else:
+            self.point_size = None
         if indices is None:
             if n % 3:
                 raise ValueError(f"mesh without indices needs a multiple of 3 positions, got {n}")
@@ -83,8 +106,14 @@ class Mesh:
             bad = int(np.flatnonzero((idx < 0).any(1) | (idx >= n).any(1))[0])
             raise ValueError(f"mesh triangle {bad} has index {idx[bad].tolist()} outside 0..{n - 1}")
         self.indices = np.ascontiguousarray(idx, dtype=np.int32)
-        self.normals = (vertex_normals(self.positions, self.indices) if normals is None
-                        else _unit_rows(_float_array(normals, "normals", 3, n)))
+        if normals is None:
+            self.normals = vertex_normals(self.positions, self.indices)
+        elif mode == "points":                  # a zero normal is no normal, not +z
+            nrm = _float_array(normals, "normals", 3, n)
+            length = np.linalg.norm(nrm, axis=1, keepdims=True)
+            self.normals = np.divide(nrm, length, out=np.zeros_like(nrm), where=length > 0)
+        else:
+            self.normals = _unit_rows(_float_array(normals, "normals", 3, n))
         self.texcoords = None if texcoords is None else _float_array(texcoords, "texcoords", 2, n)
         self.colors = None if colors is None else _colors(colors, n)
         self.tangents = None if tangents is None else _float_array(tangents, "tangents", 4, n)
@@ -94,7 +123,14 @@ class Mesh:
         self.name = name
 
     def __repr__(self):
+        if self.mode == "points":
+            return f"Mesh({self.name!r}, {len(self.positions)} points)"
         return f"Mesh({self.name!r}, {len(self.positions)} vertices, {len(self.indices)} triangles)"
+
+    @property
+    def primitive_count(self):
+        """Triangles, or points for a point mesh: what the id pass numbers."""
+        return len(self.positions) if self.mode == "points" else len(self.indices)
 
     @property
     def bounds(self):
@@ -105,21 +141,73 @@ class Mesh:
 
     # --- from other data ------------------------------------------------------------
     @classmethod
-    def from_trimesh(cls, tm, material=None):
-        """A mesh from a ``trimesh.Trimesh``: its vertices, faces and vertex normals, UVs and
-        vertex colours where its visual has them, and its material mapped onto Phong."""
-        if not (hasattr(tm, "vertices") and hasattr(tm, "faces")):
-            raise ValueError(f"from_trimesh needs a trimesh.Trimesh, got {type(tm).__name__}")
-        visual = getattr(tm, "visual", None)
-        uv = getattr(visual, "uv", None) if visual is not None and getattr(visual, "kind", None) == "texture" else None
-        colors = None
-        if visual is not None and getattr(visual, "kind", None) == "vertex":
-            colors = np.asarray(visual.vertex_colors)[:, :4]
-        if material is None and visual is not None and getattr(visual, "kind", None) == "texture":
-            material = _material_from_trimesh(getattr(visual, "material", None))
-        return cls(np.asarray(tm.vertices), np.asarray(tm.faces), normals=np.asarray(tm.vertex_normals),
-                   texcoords=None if uv is None else np.asarray(uv), colors=colors, material=material,
-                   name=getattr(tm, "metadata", {}).get("name"))
+    def from_points(cls, points, colors=None, point_size=1.0, normals=None, material=None, name=None):
+        """A point cloud drawn as GL points (GL_POINTS): ``point_size`` pixels square each.
+
+        Parameters
+        ----------
+        points : (N, 3) array_like
+            Object-space positions.
+        colors : (N, 3) or (N, 4) array_like or None
+            Per-point colour, floats in [0, 1] or uint8; None: the material's diffuse colour.
+        point_size : float or (N,) array_like
+            Side of each point's square in pixels (rounded to a whole number, at least 1), one
+            for all points or one per point. Rendering with ``supersample=k`` or
+            ``multisample=k`` scales it by k, so the size holds in output pixels. Default 1.
+        normals : (N, 3) array_like or None
+            Optional; without them the normals output is 0 on the points.
+        material : Material or None
+            None: ``Material(lit=False)`` (the points show their colours, as pyrender's do);
+            a lit material lights them per vertex with their normals.
+
+        Points are drawn by the core as GL draws aliased points (GL 2.1 section 3.4); depth,
+        ids and primitive_ids (the point's index) cover them. They cast no shadows and are not
+        relit by the per-pixel path.
+        """
+        return cls(points, colors=colors, normals=normals, name=name, mode="points", point_size=point_size,
+                   material=material if material is not None else Material(lit=False))
+
+    @classmethod
+    def from_trimesh(cls, tm, material=None, pbr=False, smooth=True):
+        """Meshes from trimesh: a ``Trimesh``, a ``PointCloud``, a list of them, or a ``Scene``.
+
+        Kept from the mesh: vertices, faces, vertex normals and, from its visual,
+
+        - ``ColorVisuals``: vertex colours, or face colours (the faces then get their own
+          vertices); a colour with alpha below 1 makes the material blended;
+        - ``TextureVisuals`` with a ``SimpleMaterial``: its diffuse, ambient and specular
+          colours, glossiness as shininess, and its image as the diffuse texture over the uv;
+        - ``TextureVisuals`` with a ``PBRMaterial``: baseColorFactor, metallicFactor,
+          roughnessFactor (glTF's default 1 where trimesh has None), emissiveFactor, alpha
+          mode and cutoff, doubleSided, and the base-colour, metallic-roughness, normal,
+          occlusion and emissive textures, through :meth:`Material.from_metallic_roughness`
+          (``pbr=True``: the ``gltf_pbr`` model per pixel, as ``softgl.load(..., pbr=True)``).
+
+        Parameters
+        ----------
+        tm : trimesh.Trimesh, trimesh.PointCloud, list of them, or trimesh.Scene
+        material : Material or None
+            Replaces the material read from the visual.
+        pbr : bool
+            Keep PBR materials physically based (see above). Default False: GL's Phong.
+        smooth : bool
+            False: flat faces, each with its face normal (its own vertices), as pyrender's
+            ``smooth=False``. Default True.
+
+        Returns
+        -------
+        Mesh
+            For a Trimesh or PointCloud (a point mesh, :meth:`from_points`).
+        list of Mesh
+            For a list or tuple (softgl meshes have one material each, so a list stays a list).
+        list of Node
+            For a ``trimesh.Scene``: one :class:`~softgl.scene.Node` per instance with its
+            world transform (``scene.graph[node]``), meshes shared between instances of one
+            geometry; ``Scene.add`` takes each. :meth:`Scene.from_trimesh_scene` makes a
+            whole scene.
+        """
+        from . import trimesh_import
+        return trimesh_import.convert(cls, tm, material, pbr, smooth)
 
     @classmethod
     def _from_shape(cls, shape, material, name, y_up=True):
@@ -167,6 +255,22 @@ class Mesh:
 
 
 PRIMITIVES = ("sphere", "cube", "plane", "torus", "cylinder", "teapot")
+MODES = ("triangles", "points")
+
+
+def _point_sizes(size, n):
+    """A point size in pixels, or ``(n,)`` of them, checked positive and finite."""
+    a = np.asarray(size, np.float64)
+    if a.ndim == 0:
+        a = a.reshape(1)
+        scalar = True
+    else:
+        scalar = False
+        if a.shape != (n,):
+            raise ValueError(f"point_size must be one number or one per point ({n}), got shape {a.shape}")
+    if not np.all(np.isfinite(a)) or np.any(a <= 0):
+        raise ValueError(f"point_size must be positive and finite (pixels), got {size!r}")
+    return float(a[0]) if scalar else a
 
 
 def _unit_rows(n):
@@ -182,20 +286,3 @@ def _colors(colors, n):
     if c.shape[1] == 3:
         c = np.concatenate([c, np.ones((n, 1))], 1)
     return np.clip(c, 0.0, 1.0)
-
-
-def _material_from_trimesh(mat):
-    """trimesh's SimpleMaterial (OBJ-like) or PBRMaterial (glTF-like) as a Phong material."""
-    from .texture import Texture
-    if mat is None:
-        return None
-    image = getattr(mat, "image", None) or getattr(mat, "baseColorTexture", None)
-    out = Material(name=getattr(mat, "name", None))
-    if hasattr(mat, "diffuse") and getattr(mat, "diffuse", None) is not None:
-        out.update(diffuse=np.asarray(mat.diffuse, np.float64) / 255.0,
-                   ambient=np.asarray(mat.ambient, np.float64) / 255.0,
-                   specular=np.asarray(mat.specular, np.float64) / 255.0,
-                   shininess=min(float(getattr(mat, "glossiness", 0.0) or 0.0), 128.0))
-    if image is not None:
-        out.diffuse_texture = Texture(np.asarray(image.convert("RGBA")))
-    return out

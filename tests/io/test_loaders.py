@@ -107,9 +107,10 @@ def gltf_by_hand():
     """The scene gltf_scene_doc describes, through the mapping softgl.io.gltf documents."""
     sphere = Mesh.sphere(0.8, 16, 8)
     metallic, roughness, base = 0.25, 0.5, np.array([1.0, 0.9, 0.8])
-    diffuse = base * (1 - metallic)
-    shininess = min(2 / (roughness ** 2) ** 2 - 2, 128)
-    mat = Material(ambient=diffuse, diffuse=diffuse, specular=0.04 * (1 - metallic) + base * metallic,
+    a = roughness ** 2                       # a metal's reflection split: the broad lobe diffuse, the rest highlight
+    diffuse = base * (1 - metallic) + base * metallic * a
+    shininess = min(2 / a ** 2 - 2, 128)
+    mat = Material(ambient=diffuse, diffuse=diffuse, specular=0.04 * (1 - metallic) + base * metallic * (1 - a),
                    emission=(0, 0, 0.1), shininess=shininess,
                    diffuse_texture=Texture(checker(), wrap="clamp_to_edge", min_filter="nearest", mag_filter="nearest"))
     sphere.material = mat
@@ -209,3 +210,18 @@ def test_gltf_materials_stay_physically_based_with_pbr(tmp_path):
     assert m.model == "gltf_pbr" and m.per_pixel and np.allclose(m.diffuse, [1.0, 0.9, 0.8, 1.0])
     assert m.metallic == 0.25 and m.roughness == 0.5 and m.diffuse_texture is not None
     assert softgl.render(softgl.load(tmp_path / "s.glb", pbr=True), 32, 24).mask.any()
+
+
+def test_gltf_points_are_point_meshes(tmp_path):
+    """trimesh writes a PointCloud as a POINTS primitive with COLOR_0 and no normals: it loads
+    as a point mesh, unlit, one pixel a point, in its colours."""
+    import trimesh
+    cloud = trimesh.PointCloud([[-0.5, 0.2, 0.0], [0.4, -0.3, 0.0]], colors=[[255, 0, 0, 255], [0, 0, 255, 255]])
+    cloud.export(tmp_path / "cloud.glb")
+    scene = softgl.load(tmp_path / "cloud.glb")
+    (node, _, _), = scene.instances()
+    m = node.mesh
+    assert m.mode == "points" and not m.material.lit and m.primitive_count == 2
+    scene.add(PerspectiveCamera(fov=40, near=0.5, far=20).look_at((0, 0, 3)))
+    image = softgl.render(scene, W, H).color[..., :3].astype(int)
+    assert (image == [255, 0, 0]).all(2).sum() == 1 and (image == [0, 0, 255]).all(2).sum() == 1
