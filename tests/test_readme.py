@@ -59,7 +59,7 @@ def test_every_block_is_run_or_says_why():
             f"README.md:{line}: a ```{language} block (use python, bash, toml, json or text)"
         if language in ("python", "bash") and reason is None:
             assert any(b[0] == line for b in RUNNABLE)
-    assert len(RUNNABLE) >= 5
+    assert len(RUNNABLE) >= 6
 
 
 @pytest.fixture(scope="module")
