@@ -33,6 +33,17 @@ def bricks(w=128, h=128):
     return np.clip(img + noise, 0, 255).astype(np.uint8)
 
 
+def upright_texcoords(positions, normals, size=1.0):
+    """Per-vertex (u, v) of a cube's faces with the texture upright on every side face: v
+    runs up world +y, u to the right as seen from outside (right = up x n); the top face has
+    its up along -z and the bottom along +z, so a brick row runs along x there too."""
+    n = np.rint(normals).astype(int)
+    up = np.where(np.abs(n[:, 1:2]) == 1, [0, 0, -1] * n[:, 1:2], [0, 1, 0]).astype(float)
+    right = np.cross(up, n)
+    p = positions / size
+    return np.stack([np.sum(p * right, 1) + 0.5, np.sum(p * up, 1) + 0.5], 1)
+
+
 def marble(n=128):
     v, u = np.mgrid[0:n, 0:n] / n
     t = np.sin(8 * u + 3 * np.sin(5 * v) + 2 * np.sin(11 * u * v)) * 0.5 + 0.5
@@ -88,7 +99,9 @@ def main():
     # OBJ + MTL + texture: a brick cube
     Image.fromarray(bricks()).save(OUT / "bricks.png")
     cube = Mesh.cube(1.0)
-    write_obj(OUT / "brick_cube.obj", cube.positions, cube.indices, cube.texcoords, cube.normals,
+    # Mesh.cube's own texcoords turn the bricks on end on two faces; lay every face's rows level
+    write_obj(OUT / "brick_cube.obj", cube.positions, cube.indices, upright_texcoords(cube.positions, cube.normals),
+              cube.normals,
               mtl={"Ka": "0.3 0.3 0.3", "Kd": "1 1 1", "Ks": "0.15 0.15 0.15", "Ns": "12", "illum": "2",
                    "map_Kd": "bricks.png"}, mtl_name="brick")
     # PLY with vertex colours: a torus knot
