@@ -232,12 +232,18 @@ def _info(args):
 
 
 def _demo(args):
-    from .gallery import write_gallery
+    from .gallery import figures, write_gallery
     out = Path(args.out)
 
     def progress(i, n, name):
         print(f"[{i}/{n}] {name}", file=sys.stderr)
-    written = write_gallery(out, progress=None if args.quiet else progress)
+    names = {f.name for f in figures()}
+    bad = sorted(set(args.only or ()) - names)
+    if bad:
+        raise UsageError(f"no gallery figure named {', '.join(bad)}; the figures are {', '.join(sorted(names))}")
+    if not 0.05 <= args.scale <= 4:
+        raise UsageError(f"--scale must be 0.05 to 4, got {args.scale}")
+    written = write_gallery(out, only=args.only, progress=None if args.quiet else progress, scale=args.scale)
     print(f"wrote {len(written) - 1} figures and {out / 'index.html'}")
     return 0
 
@@ -297,6 +303,10 @@ def parser():
     d = sub.add_parser("demo", help="render the course gallery (PNG files and index.html)",
                        description="Render every figure of the course gallery into a folder with an index.html.")
     d.add_argument("--out", default="softgl-gallery", help="output folder (default: ./softgl-gallery)")
+    d.add_argument("--only", action="append", default=None, metavar="FIGURE",
+                   help="only this figure, e.g. lighting_terms (repeatable)")
+    d.add_argument("--scale", type=float, default=1.0,
+                   help="render the pictures at this fraction of their size, shown at full size (default: 1)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",

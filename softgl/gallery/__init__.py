@@ -3,7 +3,9 @@
 ``softgl demo`` writes every figure as a PNG and an ``index.html`` that shows them
 with their captions. A figure is a :class:`Figure` whose ``draw(gl)`` uses only the
 facade, so the same code runs on PyOpenGL, or, for the model-file section, whose
-``render(width, height)`` draws through the scene API.
+``render(width, height)`` draws through the scene API. Each figure's panels are named
+in its image (:mod:`.label`), and the page scales every figure down to the window's
+width, so no figure covers another however narrow the window.
 """
 import html
 from dataclasses import dataclass
@@ -14,13 +16,19 @@ from typing import Callable
 
 @dataclass
 class Figure:
+    """One gallery figure: a picture of ``width`` x ``height`` px made by ``draw(gl)`` (a GL
+    program on a fresh context) or ``render(width, height) -> (H, W, 4) uint8`` (the scene
+    API), and named in its image by ``labels`` (one per equal-width panel, left to right)
+    and ``row_labels`` (one per equal-height row, top to bottom)."""
     name: str
     section: str
     caption: str
     draw: Callable = None
     width: int = 480
     height: int = 240
-    render: Callable = None          # (width, height) -> (H, W, 4) uint8, instead of draw
+    render: Callable = None
+    labels: tuple = ()
+    row_labels: tuple = ()
 
 
 def side_by_side(panels, width):
@@ -42,49 +50,90 @@ def side_by_side(panels, width):
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import lighting, models, shading, texturing
-    return list(lighting.FIGURES) + list(texturing.FIGURES) + list(shading.FIGURES) + list(models.FIGURES)
+    from . import buffers, lighting, models, shading, texturing
+    return (list(lighting.FIGURES) + list(texturing.FIGURES) + list(buffers.FIGURES) + list(shading.FIGURES)
+            + list(models.FIGURES))
 
 
-def render_figure(fig):
-    """Draw one figure in a fresh context; returns its (H, W, 4) uint8 image, top row first."""
+def render_picture(fig, scale=1.0):
+    """Draw one figure's picture in a fresh context, ``scale`` times its size; returns an
+    (H, W, 4) uint8 image, top row first, without labels."""
+    width, height = max(1, round(fig.width * scale)), max(1, round(fig.height * scale))
     if fig.render is not None:
-        return fig.render(fig.width, fig.height)
+        return fig.render(width, height)
     from .. import gl
-    gl.create_context(fig.width, fig.height)
-    gl.glViewport(0, 0, fig.width, fig.height)
+    gl.create_context(width, height)
+    gl.glViewport(0, 0, width, height)
     fig.draw(gl)
     return gl.read_image()
 
 
-def write_gallery(out_dir, only=None, progress=None):
-    """Render the gallery into ``out_dir`` (PNG files and index.html); returns the paths written."""
+def render_figure(fig, scale=1.0):
+    """One figure's image as the gallery shows it: its picture (:func:`render_picture`) with
+    its panel labels in strips under and left of it (:func:`.label.label_panels`)."""
+    from .label import LABEL_SIZE, label_panels
+    return label_panels(render_picture(fig, scale), fig.labels, fig.row_labels,
+                        size=max(1, round(LABEL_SIZE * scale)))
+
+
+PAGE_STYLE = """
+body{font-family:sans-serif;max-width:1560px;margin:0 auto;padding:0 16px;color:#111;line-height:1.35}
+.figures{display:flex;flex-wrap:wrap;gap:28px 24px;align-items:flex-start}
+figure{margin:0;min-width:0;max-width:100%}
+figure img{display:block;width:100%;height:auto}
+figcaption{font-size:16px;margin-top:6px;overflow-wrap:anywhere}
+"""
+
+
+def page(entries):
+    """The gallery's index.html: ``entries`` are (section, name, caption, (width, height)) in
+    order, the size being the one to show the image at. A figure is as wide as its image
+    but never wider than the page (``max-width: 100%``), and the image keeps its aspect
+    (``height: auto``), so figures wrap to the next line, then shrink, rather than overlap."""
+    parts = ["<!doctype html>", "<html lang='en'><meta charset='utf-8'>",
+             "<meta name='viewport' content='width=device-width, initial-scale=1'>",
+             "<title>softgl course gallery</title>", f"<style>{PAGE_STYLE}</style>",
+             "<h1>softgl course gallery</h1>",
+             "<p>Every picture is an OpenGL 1.x program (or a scene file) drawn by softgl on the CPU; "
+             "the strip under a picture names its panels.</p>"]
+    section = None
+    for sec, name, caption, (width, height) in entries:
+        if sec != section:
+            if section is not None:
+                parts.append("</div>")
+            parts += [f"<h2>{html.escape(sec)}</h2>", "<div class='figures'>"]
+            section = sec
+        text = html.escape(caption)
+        parts.append(f"<figure id='{name}' style='width:{width}px'><img src='{name}.png' width='{width}' "
+                     f"height='{height}' alt='{text}'><figcaption>{text}</figcaption></figure>")
+    if section is not None:
+        parts.append("</div>")
+    return "\n".join(parts) + "\n"
+
+
+def write_gallery(out_dir, only=None, progress=None, scale=1.0):
+    """Render the gallery into ``out_dir`` (PNG files and index.html); returns the paths written.
+
+    ``only`` names the figures to render (default: all); ``scale`` renders each picture that
+    many times its size (labels included), the page still showing it at its full size
+    (a quick preview, or the page test's small gallery)."""
     from PIL import Image
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    written = []
-    sections = {}
+    written, entries = [], []
     figs = [f for f in figures() if only is None or f.name in only]
     for i, fig in enumerate(figs):
-        img = render_figure(fig)
+        img = render_figure(fig, scale)
         path = out / f"{fig.name}.png"
         Image.fromarray(img).save(path)
         written.append(path)
-        sections.setdefault(fig.section, []).append(fig)
+        shown = (round(img.shape[1] / scale), round(img.shape[0] / scale))
+        entries.append((fig.section, fig.name, fig.caption, shown))
         if progress:
             progress(i + 1, len(figs), fig.name)
-    parts = ["<!doctype html><meta charset='utf-8'><title>softgl course gallery</title>",
-             "<style>body{font-family:sans-serif;max-width:1040px;margin:auto}figure{display:inline-block;"
-             "margin:8px;vertical-align:top;width:480px}img{border:1px solid #ccc}"
-             "figcaption{font-size:14px}</style>",
-             "<h1>softgl course gallery</h1>",
-             "<p>Every picture is an OpenGL 1.x program drawn by softgl on the CPU.</p>"]
-    for section, figs_in in sections.items():
-        parts.append(f"<h2>{html.escape(section)}</h2>")
-        for fig in figs_in:
-            parts.append(f"<figure><img src='{fig.name}.png' width='{fig.width}' height='{fig.height}' "
-                         f"alt='{html.escape(fig.caption)}'><figcaption>{html.escape(fig.caption)}</figcaption></figure>")
+    order = list(dict.fromkeys(e[0] for e in entries))      # sections in the course's order, each once
+    entries.sort(key=lambda e: order.index(e[0]))
     index = out / "index.html"
-    index.write_text("\n".join(parts) + "\n")
+    index.write_text(page(entries))
     written.append(index)
     return written
