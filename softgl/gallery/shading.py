@@ -8,7 +8,9 @@ SECTION = "Per-pixel and physically based shading"
 
 
 def _row(materials, width, height, light=None, mesh=None):
-    """Spheres side by side, one per material, under one light, orthographic."""
+    """Spheres side by side, one per material, under one light, orthographic: each sphere
+    centred in its own 2-unit-wide panel (where its label goes), and the view's height
+    following the image's aspect, so the spheres stay round."""
     from .. import render
     from ..scene import DirectionalLight, Mesh, OrthographicCamera, Scene, transform as T
     n = len(materials)
@@ -17,7 +19,7 @@ def _row(materials, width, height, light=None, mesh=None):
         shape = mesh(m) if mesh else Mesh.sphere(0.9, 64, 32, material=m)
         scene.add(shape, T.translate(2.0 * k - (n - 1), 0, 0))
     scene.add(light or DirectionalLight((-0.5, -0.5, -1.0), diffuse=(1, 1, 1), specular=(1, 1, 1)))
-    scene.add(OrthographicCamera(height=2.2, width=2.0 * n).look_at((0, 0, 5)))
+    scene.add(OrthographicCamera(height=2.0 * n * height / width).look_at((0, 0, 5)))
     return render(scene, width, height).color
 
 
@@ -46,7 +48,7 @@ def _pbr_grid(width, height):
             scene.add(Mesh.sphere(0.9, 48, 24, material=m), T.translate(2.0 * j - 4, 2.0 - 2.0 * i, 0))
     scene.add(DirectionalLight((-0.4, -0.5, -1.0), diffuse=(1.3, 1.3, 1.3), specular=(1.6, 1.6, 1.6)))
     scene.add(PointLight((4, 3, 4), diffuse=(0.6, 0.6, 0.8), specular=(0.6, 0.6, 0.8)))
-    scene.add(OrthographicCamera(height=6.2, width=10.2).look_at((0, 0, 8)))
+    scene.add(OrthographicCamera(height=6.2).look_at((0, 0, 8)))
     return render(scene, width, height).color
 
 
@@ -81,7 +83,7 @@ def _toon_gooch(width, height):
                                                      ) .copy(model="gooch", diffuse=(0.6, 0.6, 0.6))),
               T.translate(1.2, 0, 0) @ T.rotate(-30, (0, 1, 0)))
     scene.add(DirectionalLight((-0.5, -0.6, -1.0)))
-    scene.add(OrthographicCamera(height=2.4, width=4.8).look_at((0, 0.6, 5), (0, 0, 0)))
+    scene.add(OrthographicCamera(height=2.4).look_at((0, 0.6, 5), (0, 0, 0)))
     return render(scene, width, height).color
 
 
@@ -161,42 +163,63 @@ def _ambient_occlusion(width, height):
     return side_by_side(panels, width)
 
 
+ROUGHNESS = (0.1, 0.25, 0.45, 0.7)
+PBR_ROUGHNESS = (0.15, 0.35, 0.55, 0.75, 0.95)
+
 FIGURES = [
     Figure("shading_gouraud_phong", SECTION, "The same coarse sphere (12 x 6) lit per vertex (Gouraud, left) and "
-           "per pixel (Phong shading of GL's equation, right): the highlight falls between vertices.",
-           render=_gouraud_phong, width=480, height=240),
-    Figure("shading_blinn_phong", SECTION, "Blinn-Phong per pixel, shininess 5, 20, 60, 128.",
+           "per pixel (Phong shading of GL's equation, right): per vertex the highlight is lost or smeared between "
+           "the vertices, per pixel it is round.", render=_gouraud_phong, width=480, height=240,
+           labels=("per vertex (Gouraud)", "per pixel (Phong)")),
+    Figure("shading_blinn_phong", SECTION, "Blinn-Phong per pixel, (n·h)^shininess with shininess 5, 20, 60, 128: "
+           "the highlight shrinks and sharpens.",
            render=_sweep("blinn_phong", "shininess", (5, 20, 60, 128), diffuse=(0.7, 0.2, 0.15),
-                         specular=(1, 1, 1)), width=640, height=160),
-    Figure("shading_oren_nayar", SECTION, "Oren-Nayar, roughness sigma 0 (Lambert), 0.3, 0.6, 1.0: rough "
-           "surfaces look flatter, brighter towards the light's side of the rim.",
-           render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=640, height=160),
-    Figure("shading_minnaert", SECTION, "Minnaert, darkening k 0.5, 1 (Lambert), 1.5, 2: limb darkening as on the Moon.",
-           render=_sweep("minnaert", "minnaert_k", (0.5, 1.0, 1.5, 2.0), diffuse=(0.8, 0.8, 0.7)), width=640, height=160),
+                         specular=(1, 1, 1)), width=640, height=160,
+           labels=("shininess 5", "shininess 20", "shininess 60", "shininess 128")),
+    Figure("shading_oren_nayar", SECTION, "Oren-Nayar, roughness sigma 0 (Lambert), 0.3, 0.6, 1.0: rougher "
+           "surfaces look flatter, with a softer terminator and a brighter rim on the light's side.",
+           render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=640, height=160,
+           labels=("sigma 0 (Lambert)", "sigma 0.3", "sigma 0.6", "sigma 1.0")),
+    Figure("shading_minnaert", SECTION, "Minnaert, (n·l)^k (n·v)^(k-1) with k 0.5, 1 (Lambert), 1.5, 2: k < 1 "
+           "brightens the limb and flattens the disc, as the full Moon looks (k about 0.5 to 1); k > 1 darkens "
+           "the limb, like velvet seen head-on.",
+           render=_sweep("minnaert", "minnaert_k", (0.5, 1.0, 1.5, 2.0), diffuse=(0.8, 0.8, 0.7)), width=640,
+           height=160, labels=("k 0.5", "k 1 (Lambert)", "k 1.5", "k 2")),
     Figure("shading_cook_torrance", SECTION, "Cook-Torrance with the GGX distribution, roughness 0.1, 0.25, 0.45, "
-           "0.7 (Smith masking, Schlick Fresnel from F0 = specular).",
-           render=_sweep("cook_torrance", "roughness", (0.1, 0.25, 0.45, 0.7), diffuse=(0.5, 0.1, 0.1),
-                         specular=(0.9, 0.8, 0.5)), width=640, height=160),
-    Figure("shading_beckmann", SECTION, "Cook-Torrance with the Beckmann distribution, roughness 0.1, 0.25, 0.45, 0.7.",
-           render=_sweep("cook_torrance", "roughness", (0.1, 0.25, 0.45, 0.7), diffuse=(0.1, 0.2, 0.5),
-                         specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=640, height=160),
+           "0.7 (Smith masking, Schlick Fresnel from F0 = specular): the highlight spreads and dims, its long "
+           "GGX tail glowing around it.",
+           render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.5, 0.1, 0.1),
+                         specular=(0.9, 0.8, 0.5)), width=640, height=160,
+           labels=tuple(f"GGX roughness {r:g}" for r in ROUGHNESS)),
+    Figure("shading_beckmann", SECTION, "Cook-Torrance with the Beckmann distribution, roughness 0.1, 0.25, 0.45, "
+           "0.7: compare with GGX above, Beckmann's highlight has a shorter tail.",
+           render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.1, 0.2, 0.5),
+                         specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=640, height=160,
+           labels=tuple(f"Beckmann roughness {r:g}" for r in ROUGHNESS)),
     Figure("shading_wrap", SECTION, "Wrap lighting as a subsurface-scattering approximation, wrap 0, 0.3, 0.6, 1: "
            "light reaches past the terminator, tinted by the scatter colour.",
            render=_sweep("wrap", "wrap", (0.0, 0.3, 0.6, 1.0), diffuse=(0.9, 0.75, 0.65), scatter_color=(0.6, 0.1, 0.05)),
-           width=640, height=160),
+           width=640, height=160, labels=("wrap 0", "wrap 0.3", "wrap 0.6", "wrap 1")),
     Figure("shading_pbr", SECTION, "The glTF metallic-roughness model (Appendix B): metallic 0, 0.5, 1 from top "
-           "to bottom, roughness 0.15 to 0.95 from left to right.", render=_pbr_grid, width=600, height=360),
+           "to bottom, roughness 0.15 to 0.95 from left to right. Metals take their colour into the highlight "
+           "and lose the diffuse term.", render=_pbr_grid, width=600, height=360,
+           labels=tuple(f"roughness {r:g}" for r in PBR_ROUGHNESS),
+           row_labels=("metallic 0", "metallic 0.5", "metallic 1")),
     Figure("shading_normal_bump", SECTION, "A plain sphere, the same with a tangent-space normal map, and with a "
-           "bump map of the same height field.", render=_normal_vs_bump, width=480, height=160),
+           "bump map of the same height field: both bend the normals per pixel, the outline stays round.",
+           render=_normal_vs_bump, width=480, height=160, labels=("plain", "normal map", "bump map")),
     Figure("shading_expressive", SECTION, "Expressive rendering: toon shading with three bands and silhouette "
            "outlines, and Gooch's warm-to-cool technical illustration shading.", render=_toon_gooch,
-           width=480, height=240),
+           width=480, height=240, labels=("toon, 3 bands", "Gooch")),
     Figure("shading_environment", SECTION, "Environment mapping from an equirectangular HDR sky: a mirror, glass "
            "(index of refraction 1.5, Fresnel-weighted reflection and refraction), and image-based light on glTF "
            "gold and red plastic; ACES tone mapping, sRGB output, 2x2 supersampling.",
-           render=_environment_row, width=720, height=200),
+           render=_environment_row, width=720, height=200,
+           labels=("mirror", "glass, ior 1.5", "gold (metallic)", "red plastic")),
     Figure("shading_ambient_occlusion", SECTION, "Ambient light alone, without and with screen-space ambient "
-           "occlusion: creases and contact points darken.", render=_ambient_occlusion, width=720, height=240),
+           "occlusion: creases and contact points darken.", render=_ambient_occlusion, width=720, height=240,
+           labels=("ambient only", "with SSAO (32 samples)")),
     Figure("shading_shadows", SECTION, "Shadow maps with 3x3 PCF from a directional light, a spot light and a "
-           "point light (a cube shadow map).", render=_shadows, width=720, height=240),
+           "point light (a cube shadow map).", render=_shadows, width=720, height=240,
+           labels=("directional", "spot", "point (cube map)")),
 ]
