@@ -323,29 +323,214 @@ def bump_mapping(gl):
         gl.glActiveTexture(gl.GL_TEXTURE0)
 
 
+def texture_environment_more(gl):
+    """GL_REPLACE, GL_ADD and GL_COMBINE (GL_INTERPOLATE) on the lit orange sphere."""
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.5, 0.2, 1.0))
+    for i, quad in _lit_sphere_panels(gl, 3):
+        _texture(gl, _window_texture(), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, (gl.GL_REPLACE, gl.GL_ADD, gl.GL_COMBINE)[i])
+        if i == 2:
+            # C = Ct * Cf + C_env * (1 - Cf): the texture where the sphere is lit, the
+            # environment colour where it is in shade
+            gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR, (0.1, 0.9, 0.3, 1.0))
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_COMBINE_RGB, gl.GL_INTERPOLATE)
+            for k, source in enumerate((gl.GL_TEXTURE, gl.GL_CONSTANT, gl.GL_PRIMARY_COLOR)):
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_SOURCE0_RGB + k, source)
+                gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_OPERAND0_RGB + k, gl.GL_SRC_COLOR)
+        _sphere(gl, quad)
+
+
+def _turned_sphere(gl, x, tilt, radius=0.62):
+    gl.glPushMatrix()
+    gl.glTranslatef(x, 0.0, 0.0)
+    gl.glRotatef(tilt, 0.0, 0.0, 1.0)
+    glu.gluSphere(glu.gluNewQuadric(), radius, 48, 32)
+    gl.glPopMatrix()
+
+
+TEXGEN_MODES = ("GL_OBJECT_LINEAR", "GL_EYE_LINEAR", "GL_SPHERE_MAP")
+
+
+def texgen(gl):
+    """glTexGen on two lit spheres, the right one turned 45° about the view axis: object-linear
+    coordinates turn with it, eye-linear ones stay put on the screen, sphere-map ones come
+    from the reflected view direction, so both look the same."""
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1.0, 1.0, 1.0, 1.0))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    planes = ((2.0, 0.0, 0.0, 0.5), (0.0, 2.0, 0.0, 0.5))
+    for i, _ in _lit_sphere_panels(gl, 3):
+        mode = getattr(gl, TEXGEN_MODES[i])
+        if i < 2:
+            _texture(gl, _checker(64, 2, b=(200, 60, 40)), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
+        else:
+            _texture(gl, _sky(), gl.GL_LINEAR, gl.GL_LINEAR)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glPushMatrix()
+        gl.glLoadIdentity()             # eye planes given in eye space: fixed to the screen
+        for coord, gen, plane in zip((gl.GL_S, gl.GL_T), (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T), planes):
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, mode)
+            gl.glTexGenfv(coord, gl.GL_OBJECT_PLANE, plane)
+            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, plane)
+            gl.glEnable(gen)
+        gl.glPopMatrix()
+        _turned_sphere(gl, -0.72, 0.0)
+        _turned_sphere(gl, 0.72, 45.0)
+        gl.glDisable(gl.GL_TEXTURE_GEN_S)
+        gl.glDisable(gl.GL_TEXTURE_GEN_T)
+
+
+def _box(gl, x0, y0, z0, x1, y1, z1):
+    """An axis-aligned box from quads with outward normals, counter-clockwise from outside."""
+    faces = (((1, 0, 0), [(x1, y0, z1), (x1, y0, z0), (x1, y1, z0), (x1, y1, z1)]),
+             ((-1, 0, 0), [(x0, y0, z0), (x0, y0, z1), (x0, y1, z1), (x0, y1, z0)]),
+             ((0, 1, 0), [(x0, y1, z1), (x1, y1, z1), (x1, y1, z0), (x0, y1, z0)]),
+             ((0, -1, 0), [(x0, y0, z0), (x1, y0, z0), (x1, y0, z1), (x0, y0, z1)]),
+             ((0, 0, 1), [(x0, y0, z1), (x1, y0, z1), (x1, y1, z1), (x0, y1, z1)]),
+             ((0, 0, -1), [(x1, y0, z0), (x0, y0, z0), (x0, y1, z0), (x1, y1, z0)]))
+    gl.glBegin(gl.GL_QUADS)
+    for n, corners in faces:
+        gl.glNormal3f(*n)
+        for c in corners:
+            gl.glVertex3f(*c)
+    gl.glEnd()
+
+
+def _ground(gl, y=-1.0, size=4.0, n=32):
+    gl.glBegin(gl.GL_QUADS)
+    gl.glNormal3f(0.0, 1.0, 0.0)
+    step = 2 * size / n
+    for i in range(n):
+        for j in range(n):
+            x, z = -size + i * step, -size + j * step
+            for dx, dz in ((0, 0), (0, step), (step, step), (step, 0)):
+                gl.glVertex3f(x + dx, y, z + dz)
+    gl.glEnd()
+
+
+PROJECTOR = (-1.0, 4.5, 2.5)
+
+
+def projective_texture(gl):
+    """A slide projector: GL_EYE_LINEAR texgen with the identity planes given under the
+    camera's view, so (s, t, r, q) start as world coordinates, then a texture matrix
+    bias . projector projection . projector view; GL divides s and t by q per fragment."""
+    gl.glClearColor(0.1, 0.1, 0.12, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.3, 0.3, 1.0))
+    for _ in _panels(gl, 1):
+        gl.glLoadIdentity()
+        glu.gluLookAt(1.5, 2.5, 6.0, 0, -0.3, 0, 0, 1, 0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 1.5, 0.0))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.6, 0.6, 0.6, 1.0))
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        _texture(gl, _smiley(64), gl.GL_LINEAR, gl.GL_LINEAR, gl.GL_CLAMP_TO_BORDER)
+        gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.45, 0.45, 0.5, 1.0))
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        identity = np.eye(4)
+        for k, (coord, gen) in enumerate(zip((gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q), (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T,
+                                                                                   gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q))):
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, tuple(identity[k]))
+            gl.glEnable(gen)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.5, 0.5, 0.0)
+        gl.glScalef(0.5, 0.5, 1.0)
+        glu.gluPerspective(34.0, 1.0, 1.0, 20.0)
+        glu.gluLookAt(*PROJECTOR, 0.0, -1.0, 0.0, 0, 1, 0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.9, 0.9, 0.9, 1.0))
+        _ground(gl)
+        _box(gl, 0.2, -1.0, -1.2, 1.4, 0.4, 0.0)
+        gl.glPushMatrix()
+        gl.glTranslatef(-0.7, -0.3, 0.4)
+        _sphere(gl, glu.gluNewQuadric(), 0.7)
+        gl.glPopMatrix()
+        for gen in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q):
+            gl.glDisable(gen)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+
+
+ANISOTROPY = (1.0, 4.0, 16.0)
+
+
+def anisotropic_filtering(gl):
+    """The receding checkerboard, trilinear, with GL_TEXTURE_MAX_ANISOTROPY_EXT 1, 4 and 16."""
+    gl.glClearColor(0.55, 0.7, 0.9, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    _, _, width, height = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    w = width // len(ANISOTROPY)
+    for i, anisotropy in enumerate(ANISOTROPY):
+        gl.glViewport(i * w, 0, w, height)
+        _texture(gl, _checker(64, 2), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
+        gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy)
+        _floor(gl, w / height)
+
+
 FIGURES = [
     Figure("texture_wrap_modes", SECTION_TEXTURES,
-           "Wrap modes on texture coordinates from -1 to 2: GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE and "
-           "GL_CLAMP_TO_BORDER (magenta border colour).", wrap_modes, 640, 160),
+           "Wrap modes on texture coordinates from -1 to 2 (the middle ninth of each quad is [0, 1]²): GL_REPEAT "
+           "tiles the picture, GL_MIRRORED_REPEAT flips every other tile, GL_CLAMP_TO_EDGE smears the edge texels "
+           "outwards, GL_CLAMP_TO_BORDER shows the border colour (magenta).", wrap_modes, 800, 200,
+           labels=("GL_REPEAT", "GL_MIRRORED_REPEAT", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER")),
     Figure("texture_magnification", SECTION_TEXTURES,
-           "An 8x8 texture magnified: GL_NEAREST shows the texels, GL_LINEAR blends the four nearest.",
-           magnification),
+           "An 8x8 texture magnified: GL_NEAREST shows the texels as squares, GL_LINEAR blends the four nearest.",
+           magnification, labels=("GL_NEAREST", "GL_LINEAR")),
     Figure("texture_mipmaps", SECTION_TEXTURES,
-           "A receding checkerboard: without mipmaps (GL_NEAREST, aliasing), GL_NEAREST_MIPMAP_NEAREST (level "
-           "bands) and GL_LINEAR_MIPMAP_LINEAR (trilinear).", mipmapping, 720, 240),
+           "Minification on a receding checkerboard: without mipmaps GL_NEAREST aliases into moiré, "
+           "GL_NEAREST_MIPMAP_NEAREST shows bands where the level changes, GL_LINEAR_MIPMAP_LINEAR (trilinear) "
+           "blends levels smoothly but blurs to grey in the distance.", mipmapping, 720, 240,
+           labels=("GL_NEAREST, no mipmaps", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_LINEAR")),
+    Figure("texture_anisotropic", SECTION_TEXTURES,
+           "Anisotropic filtering (GL_TEXTURE_MAX_ANISOTROPY_EXT) on the same trilinear floor: far away a pixel "
+           "covers a long thin strip of texture; trilinear filtering picks the mip level for its long side and "
+           "blurs, anisotropic filtering averages several samples along it, so the checks stay sharp further away.",
+           anisotropic_filtering, 720, 240, labels=tuple(f"max anisotropy {a:g}" for a in ANISOTROPY)),
     Figure("texture_environment", SECTION_TEXTURES,
-           "glTexEnv on a lit orange sphere with a translucent window texture: GL_DECAL, GL_MODULATE and "
-           "GL_BLEND with a green environment colour.", texture_environment, 720, 240),
+           "glTexEnv on a lit orange sphere with a translucent stained-glass texture: GL_DECAL lays the panes "
+           "over the lit colour by their alpha, GL_MODULATE multiplies lit colour and texture, GL_BLEND mixes the "
+           "lit colour with the green environment colour by the texture's colour.", texture_environment, 720, 240,
+           labels=("GL_DECAL", "GL_MODULATE", "GL_BLEND")),
+    Figure("texture_environment_combine", SECTION_TEXTURES,
+           "More of glTexEnv on the same sphere: GL_REPLACE shows the texture alone (no lighting), GL_ADD adds it "
+           "to the lit colour, GL_COMBINE with GL_INTERPOLATE computes texture · lit + green · (1 - lit): the "
+           "texture on the lit side, the environment colour in the shade.", texture_environment_more, 720, 240,
+           labels=("GL_REPLACE", "GL_ADD", "GL_COMBINE, GL_INTERPOLATE")),
+    Figure("texture_coordinate_generation", SECTION_TEXTURES,
+           "glTexGen on two spheres, the right one turned 45° about the view axis: GL_OBJECT_LINEAR coordinates "
+           "(s = 2x + 0.5 in the object) turn with the sphere, GL_EYE_LINEAR ones (the same plane in eye space) "
+           "stay level on the screen, GL_SPHERE_MAP ones come from the reflected view direction, so both spheres "
+           "reflect the sky image alike.", texgen, 720, 240, labels=TEXGEN_MODES),
+    Figure("texture_projective", SECTION_ADVANCED,
+           "Projective texturing, a slide projector above the front left: GL_EYE_LINEAR texgen on s, t, r and q "
+           "and a texture matrix (bias · projector perspective · projector view) cast the smiley on whatever is "
+           "under it, divided by q per fragment; outside the slide GL_CLAMP_TO_BORDER gives grey. The projection "
+           "has no occlusion: the mouth lands on the sphere and on the floor behind it (shadows need a depth test "
+           "against the projector, a shadow map).",
+           projective_texture, 480, 300),
     Figure("alpha_blending", SECTION_ADVANCED,
-           "Alpha blending, glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA): translucent quads, and a texture "
-           "whose alpha varies per texel.", alpha_blending),
+           "Alpha blending, glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA): three quads of alpha 0.5 over dark "
+           "stripes (where they overlap the later one dominates), and a texture whose alpha varies per texel "
+           "(clear panes, an opaque frame).", alpha_blending, labels=("glColor4f, alpha 0.5", "RGBA texture")),
     Figure("multitexture_light_map", SECTION_ADVANCED,
-           "Multitexturing: a base texture, a light map, and both on two units modulated together.",
-           multitexture, 720, 240),
+           "Multitexturing: a base texture on unit 0, a light map on unit 1, and both at once, each unit "
+           "GL_MODULATE, so the light map darkens the base between its two bright spots.",
+           multitexture, 720, 240, labels=("unit 0: base", "unit 1: light map", "units 0 and 1")),
     Figure("environment_mapping", SECTION_ADVANCED,
-           "Environment mapping: glTexGen GL_SPHERE_MAP with a sky image, and a cube map through "
-           "GL_REFLECTION_MAP.", environment_mapping),
+           "Environment mapping: glTexGen GL_SPHERE_MAP with a sky image (a picture of a mirror ball), and a cube "
+           "map of a room through GL_REFLECTION_MAP.", environment_mapping,
+           labels=("GL_SPHERE_MAP", "cube map, GL_REFLECTION_MAP")),
     Figure("bump_mapping_dot3", SECTION_ADVANCED,
-           "Fixed-function bump mapping: GL_DOT3_RGB of a normal map with the light direction, modulated by the "
-           "base texture, for three light directions.", bump_mapping, 720, 240),
+           "Fixed-function bump mapping: GL_COMBINE GL_DOT3_RGB of a normal map with the light direction (sent as "
+           "the primary colour), modulated by the base texture on unit 1, for three light directions; each bump "
+           "is bright on the side facing the light.", bump_mapping, 720, 240,
+           labels=("light from upper left", "light from the left", "light from below left")),
 ]
