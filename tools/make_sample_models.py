@@ -213,7 +213,8 @@ material = { diffuse = [0.6, 0.62, 0.66], specular = [1, 1, 1], shininess = 90 }
         "render": {"width": 720, "height": 180, "background": [0.05, 0.05, 0.07]},
         "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "target": [0, 0, 0]},
         "lights": [{"type": "point", "position": [-2, 3, 4], "color": [1, 1, 1]}],
-        "objects": [{"primitive": "sphere", "translate": [-3.3 + 2.2 * k, 0, 0], "params": {"radius": 0.95},
+        # each sphere centred in a quarter of the 9.6-unit-wide view, where the gallery labels it
+        "objects": [{"primitive": "sphere", "translate": [-3.6 + 2.4 * k, 0, 0], "params": {"radius": 0.95},
                      "material": {"diffuse": [0.75, 0.2, 0.15], "specular": [1, 1, 1], "shininess": s}}
                     for k, s in enumerate([5, 20, 60, 128])]}, indent=1) + "\n")
     print("wrote", ", ".join(sorted(p.name for p in OUT.iterdir())))

@@ -168,7 +168,7 @@ def fog_modes(gl):
         _material(gl, (0.2, 0.1, 0.1), (0.8, 0.3, 0.2), (0.3, 0.3, 0.3), 20.0)
         for k in range(6):
             gl.glPushMatrix()
-            gl.glTranslatef(-0.9 + 0.45 * k, -0.3 + 0.1 * k, 1.0 - 2.5 * k)
+            gl.glTranslatef(-0.7 + 0.45 * k, -0.3 + 0.1 * k, 1.0 - 2.5 * k)
             _sphere(gl, 0.45, 24, 16)
             gl.glPopMatrix()
     gl.glDisable(gl.GL_FOG)
@@ -301,8 +301,8 @@ FIGURES = [
            "the cone's hard edge.", spot_exponents, 800, 200,
            labels=tuple(f"exponent {e:g}" for e in SPOT_EXPONENTS)),
     Figure("coloured_lights", SECTION_LIGHTS, "Three coloured point lights (red upper left, green upper right, blue "
-           "below) on a white sphere: where two overlap their contributions add per RGB channel (red + green = "
-           "yellow).", coloured_lights, 480, 240),
+           "below) on a white sphere: where two reach the same spot their contributions add per RGB channel, "
+           "red + green to yellow-olive at the top, green + blue to cyan, red + blue to purple.", coloured_lights, 480, 240),
     Figure("fog_modes", SECTION_FOG, "Fog on spheres receding from the eye: GL_LINEAR (start 4, end 14) reaches "
            "the fog colour at the end, GL_EXP and GL_EXP2 (density 0.12) approach it exponentially, EXP2 staying "
            "clear longer near the eye.", fog_modes, 720, 240,

@@ -52,7 +52,9 @@ FIGURES = [
            "KHR_lights_punctual sun and spot, metallic-roughness materials mapped onto Phong, and a "
            "blended glass ball.", render=_file("pedestal.gltf"), width=480, height=300),
     Figure("models_shininess", SECTION, "shininess.json: Phong shininess 5, 20, 60 and 128 under one point light, "
-           "through an orthographic camera.", render=_file("shininess.json"), width=720, height=180),
+           "through an orthographic camera; the light is near and to the left, so each sphere's highlight sits "
+           "at a different place.", render=_file("shininess.json"), width=720, height=180,
+           labels=("shininess 5", "shininess 20", "shininess 60", "shininess 128")),
     Figure("models_outputs", SECTION, "The outputs softgl.render gives besides colour: linear depth, world-space "
            "normals and object ids.", render=_outputs, width=960, height=150,
            labels=("color", "depth", "normals", "ids")),

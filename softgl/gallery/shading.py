@@ -177,7 +177,7 @@ FIGURES = [
                          specular=(1, 1, 1)), width=640, height=160,
            labels=("shininess 5", "shininess 20", "shininess 60", "shininess 128")),
     Figure("shading_oren_nayar", SECTION, "Oren-Nayar, roughness sigma 0 (Lambert), 0.3, 0.6, 1.0: rougher "
-           "surfaces look flatter, with a softer terminator and a brighter rim on the light's side.",
+           "surfaces look flatter, more evenly lit across the disc and less bright where they face the light.",
            render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=640, height=160,
            labels=("sigma 0 (Lambert)", "sigma 0.3", "sigma 0.6", "sigma 1.0")),
     Figure("shading_minnaert", SECTION, "Minnaert, (n·l)^k (n·v)^(k-1) with k 0.5, 1 (Lambert), 1.5, 2: k < 1 "
@@ -190,12 +190,12 @@ FIGURES = [
            "GGX tail glowing around it.",
            render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.5, 0.1, 0.1),
                          specular=(0.9, 0.8, 0.5)), width=640, height=160,
-           labels=tuple(f"GGX roughness {r:g}" for r in ROUGHNESS)),
+           labels=tuple(f"roughness {r:g}" for r in ROUGHNESS)),
     Figure("shading_beckmann", SECTION, "Cook-Torrance with the Beckmann distribution, roughness 0.1, 0.25, 0.45, "
            "0.7: compare with GGX above, Beckmann's highlight has a shorter tail.",
            render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.1, 0.2, 0.5),
                          specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=640, height=160,
-           labels=tuple(f"Beckmann roughness {r:g}" for r in ROUGHNESS)),
+           labels=tuple(f"roughness {r:g}" for r in ROUGHNESS)),
     Figure("shading_wrap", SECTION, "Wrap lighting as a subsurface-scattering approximation, wrap 0, 0.3, 0.6, 1: "
            "light reaches past the terminator, tinted by the scatter colour.",
            render=_sweep("wrap", "wrap", (0.0, 0.3, 0.6, 1.0), diffuse=(0.9, 0.75, 0.65), scatter_color=(0.6, 0.1, 0.05)),
