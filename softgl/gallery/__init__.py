@@ -82,30 +82,38 @@ body{font-family:sans-serif;max-width:1560px;margin:0 auto;padding:0 16px;color:
 figure{margin:0;min-width:0;max-width:100%}
 figure img{display:block;width:100%;height:auto}
 figcaption{font-size:16px;margin-top:6px;overflow-wrap:anywhere}
+figcaption a{color:inherit;font-weight:bold;text-decoration:none}
 """
 
 
 def page(entries):
     """The gallery's index.html: ``entries`` are (section, name, caption, (width, height)) in
-    order, the size being the one to show the image at. A figure is as wide as its image
-    but never wider than the page (``max-width: 100%``), and the image keeps its aspect
-    (``height: auto``), so figures wrap to the next line, then shrink, rather than overlap."""
+    order, the size being the one to show the image at; sections must be contiguous. The
+    page lists the sections and numbers the figures (each links to itself, ``#name``). A
+    figure is as wide as its image but never wider than the page (``max-width: 100%``), and
+    the image keeps its aspect (``height: auto``), so figures wrap to the next line, then
+    shrink, rather than overlap."""
     parts = ["<!doctype html>", "<html lang='en'><meta charset='utf-8'>",
              "<meta name='viewport' content='width=device-width, initial-scale=1'>",
              "<title>softgl course gallery</title>", f"<style>{PAGE_STYLE}</style>",
              "<h1>softgl course gallery</h1>",
              "<p>Every picture is an OpenGL 1.x program (or a scene file) drawn by softgl on the CPU; "
              "the strip under a picture names its panels.</p>"]
+    sections = list(dict.fromkeys(e[0] for e in entries))
+    anchor = {sec: f"section-{k + 1}" for k, sec in enumerate(sections)}
+    parts.append("<nav><ol>" + "".join(f"<li><a href='#{anchor[sec]}'>{html.escape(sec)}</a></li>"
+                                       for sec in sections) + "</ol></nav>")
     section = None
-    for sec, name, caption, (width, height) in entries:
+    for number, (sec, name, caption, (width, height)) in enumerate(entries, 1):
         if sec != section:
             if section is not None:
                 parts.append("</div>")
-            parts += [f"<h2>{html.escape(sec)}</h2>", "<div class='figures'>"]
+            parts += [f"<h2 id='{anchor[sec]}'>{html.escape(sec)}</h2>", "<div class='figures'>"]
             section = sec
         text = html.escape(caption)
         parts.append(f"<figure id='{name}' style='width:{width}px'><img src='{name}.png' width='{width}' "
-                     f"height='{height}' alt='{text}'><figcaption>{text}</figcaption></figure>")
+                     f"height='{height}' alt='{text}'><figcaption><a href='#{name}'>Figure {number}.</a> "
+                     f"{text}</figcaption></figure>")
     if section is not None:
         parts.append("</div>")
     return "\n".join(parts) + "\n"

@@ -277,9 +277,9 @@ FIGURES = [
            "shrinks and sharpens.", increasing_shininess, 640, 160,
            labels=("shininess 2", "shininess 8", "shininess 32", "shininess 128")),
     Figure("lighting_emission", SECTION_LIGHT, "GL_EMISSION is added after lighting and lights nothing else: no "
-           "emission, a warm emission on a lit sphere (its dark side glows), and emission alone with the light "
-           "off, a flat disc with no shading.", emission, 480, 160,
-           labels=("emission 0", "emission (0.55, 0.25, 0)", "emission only")),
+           "emission, a warm emission (0.55, 0.25, 0) on the lit sphere (its dark side glows), and emission "
+           "(1, 0.75, 0.3) alone with the light off: a flat disc with no shading.", emission, 480, 160,
+           labels=("no emission", "emission + light", "emission only")),
     Figure("shading_flat_gouraud", SECTION_SHADING, "A coarse sphere with flat shading (GL_FLAT: one colour per "
            "face, the provoking vertex's) and Gouraud shading (GL_SMOOTH: colours interpolated).",
            flat_vs_gouraud, 480, 240, labels=("GL_FLAT", "GL_SMOOTH")),
