@@ -306,7 +306,8 @@ def parser():
     d.add_argument("--only", action="append", default=None, metavar="FIGURE",
                    help="only this figure, e.g. lighting_terms (repeatable)")
     d.add_argument("--scale", type=float, default=1.0,
-                   help="render the pictures at this fraction of their size, shown at full size (default: 1)")
+                   help="render the pictures this many times their size, shown at their usual size: 0.25 for a "
+                        "quick look, 2 for sharp pictures on a projector or a zoomed page (default: 1)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",

@@ -151,9 +151,10 @@ def stencil_reflection(gl):
 
 
 FIGURES = [
-    Figure("clip_planes", SECTION, "User clip planes (glClipPlane, in eye space when given): a torus round a "
-           "sphere with none, GL_CLIP_PLANE0 (keeps x <= 0.2) and GL_CLIP_PLANE1 too (keeps z <= 0.1). The cuts "
-           "open the surfaces, and two-sided lighting shows their insides in the yellow back material.",
+    Figure("clip_planes", SECTION, "User clip planes: a torus round a sphere with none, GL_CLIP_PLANE0 "
+           "(keeps x <= 0.2) and GL_CLIP_PLANE1 too (keeps z <= 0.1); glClipPlane takes a plane through the "
+           "modelview matrix of the moment, here the camera's, so these are fixed in the world. The cuts open "
+           "the surfaces, and two-sided lighting shows their insides in the yellow back material.",
            clip_planes, 720, 240, labels=("no clip plane", "GL_CLIP_PLANE0", "GL_CLIP_PLANE0 and 1")),
     Figure("polygon_offset", SECTION, "A wireframe (glPolygonMode GL_LINE) drawn over the same filled sphere: at "
            "equal depth lines and fill z-fight, so the lines break up; glPolygonOffset(1, 1) on the fill pushes it "

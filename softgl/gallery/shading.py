@@ -72,18 +72,15 @@ def _normal_vs_bump(width, height):
 
 
 def _toon_gooch(width, height):
+    """A toon-shaded and a Gooch-shaded teapot, each centred in its half of the picture."""
     from .. import render
     from ..scene import DirectionalLight, Material, Mesh, OrthographicCamera, Scene, transform as T
     scene = Scene(background=(1, 1, 1, 1), ambient=(0, 0, 0, 1))
-    scene.add(Mesh.teapot(0.9, 10, material=Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3,
-                                                     specular=(1, 1, 1), shininess=40, outline=2)),
-              T.translate(-1.2, 0, 0) @ T.rotate(-30, (0, 1, 0)))
-    scene.add(Mesh.teapot(0.9, 10, material=Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3,
-                                                     specular=(1, 1, 1), shininess=40, outline=2,
-                                                     ) .copy(model="gooch", diffuse=(0.6, 0.6, 0.6))),
-              T.translate(1.2, 0, 0) @ T.rotate(-30, (0, 1, 0)))
+    toon = Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3, specular=(1, 1, 1), shininess=40, outline=2)
+    for x, m in ((-1.3, toon), (1.3, toon.copy(model="gooch", diffuse=(0.6, 0.6, 0.6)))):
+        scene.add(Mesh.teapot(0.75, 10, material=m), T.translate(x, 0, 0) @ T.rotate(-30, (0, 1, 0)))
     scene.add(DirectionalLight((-0.5, -0.6, -1.0)))
-    scene.add(OrthographicCamera(height=2.4).look_at((0, 0.6, 5), (0, 0, 0)))
+    scene.add(OrthographicCamera(height=2.6).look_at((0, 0.6, 5), (0, 0, 0)))
     return render(scene, width, height).color
 
 

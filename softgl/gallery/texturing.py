@@ -525,8 +525,9 @@ FIGURES = [
            "GL_MODULATE, so the light map darkens the base between its two bright spots.",
            multitexture, 720, 240, labels=("unit 0: base", "unit 1: light map", "units 0 and 1")),
     Figure("environment_mapping", SECTION_ADVANCED,
-           "Environment mapping: glTexGen GL_SPHERE_MAP with a sky image (a picture of a mirror ball), and a cube "
-           "map of a room through GL_REFLECTION_MAP.", environment_mapping,
+           "Environment mapping: glTexGen GL_SPHERE_MAP with a sky image standing in for a photo of a "
+           "mirror ball (one image, valid for one view direction), and a cube map of a room (six images, any view) "
+           "through GL_REFLECTION_MAP.", environment_mapping,
            labels=("GL_SPHERE_MAP", "cube map, GL_REFLECTION_MAP")),
     Figure("bump_mapping_dot3", SECTION_ADVANCED,
            "Fixed-function bump mapping: GL_COMBINE GL_DOT3_RGB of a normal map with the light direction (sent as "
