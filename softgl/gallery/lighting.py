@@ -268,13 +268,13 @@ def spot_exponents(gl):
 
 FIGURES = [
     Figure("lighting_terms", SECTION_LIGHT, "Phong's model term by term on one sphere: ambient alone (Ka), diffuse "
-           "alone (Kd max(0, n·l)), specular alone (Ks (n·h)^30), and their sum.", terms, 640, 160,
+           "alone (Kd max(0, n·l)), specular alone (Ks (n·h)^30), and their sum.", terms, 600, 150,
            labels=("ambient", "diffuse", "specular", "sum")),
     Figure("lighting_kd", SECTION_LIGHT, "Increasing diffuse coefficient Kd = 0.2 … 1.0 with Ka = 0: Lambert's "
-           "max(0, n·l) scaled, the unlit side stays black.", increasing_kd, 640, 128,
+           "max(0, n·l) scaled, the unlit side stays black.", increasing_kd, 600, 120,
            labels=tuple(f"Kd {0.2 * (i + 1):.1f}" for i in range(5))),
     Figure("lighting_shininess", SECTION_LIGHT, "Increasing shininess n = 2, 8, 32, 128 in (n·h)^n: the highlight "
-           "shrinks and sharpens.", increasing_shininess, 640, 160,
+           "shrinks and sharpens.", increasing_shininess, 600, 150,
            labels=("shininess 2", "shininess 8", "shininess 32", "shininess 128")),
     Figure("lighting_emission", SECTION_LIGHT, "GL_EMISSION is added after lighting and lights nothing else: no "
            "emission, a warm emission (0.55, 0.25, 0) on the lit sphere (its dark side glows), and emission "

@@ -171,32 +171,32 @@ FIGURES = [
     Figure("shading_blinn_phong", SECTION, "Blinn-Phong per pixel, (n·h)^shininess with shininess 5, 20, 60, 128: "
            "the highlight shrinks and sharpens.",
            render=_sweep("blinn_phong", "shininess", (5, 20, 60, 128), diffuse=(0.7, 0.2, 0.15),
-                         specular=(1, 1, 1)), width=640, height=160,
+                         specular=(1, 1, 1)), width=600, height=150,
            labels=("shininess 5", "shininess 20", "shininess 60", "shininess 128")),
     Figure("shading_oren_nayar", SECTION, "Oren-Nayar, roughness sigma 0 (Lambert), 0.3, 0.6, 1.0: rougher "
            "surfaces look flatter, more evenly lit across the disc and less bright where they face the light.",
-           render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=640, height=160,
+           render=_sweep("oren_nayar", "sigma", (0.0, 0.3, 0.6, 1.0), diffuse=(0.8, 0.7, 0.5)), width=600, height=150,
            labels=("sigma 0 (Lambert)", "sigma 0.3", "sigma 0.6", "sigma 1.0")),
     Figure("shading_minnaert", SECTION, "Minnaert, (n·l)^k (n·v)^(k-1) with k 0.5, 1 (Lambert), 1.5, 2: k < 1 "
            "brightens the limb and flattens the disc, as the full Moon looks (k about 0.5 to 1); k > 1 darkens "
            "the limb, like velvet seen head-on.",
-           render=_sweep("minnaert", "minnaert_k", (0.5, 1.0, 1.5, 2.0), diffuse=(0.8, 0.8, 0.7)), width=640,
-           height=160, labels=("k 0.5", "k 1 (Lambert)", "k 1.5", "k 2")),
+           render=_sweep("minnaert", "minnaert_k", (0.5, 1.0, 1.5, 2.0), diffuse=(0.8, 0.8, 0.7)), width=600,
+           height=150, labels=("k 0.5", "k 1 (Lambert)", "k 1.5", "k 2")),
     Figure("shading_cook_torrance", SECTION, "Cook-Torrance with the GGX distribution, roughness 0.1, 0.25, 0.45, "
            "0.7 (Smith masking, Schlick Fresnel from F0 = specular): the highlight spreads and dims, its long "
            "GGX tail glowing around it.",
            render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.5, 0.1, 0.1),
-                         specular=(0.9, 0.8, 0.5)), width=640, height=160,
+                         specular=(0.9, 0.8, 0.5)), width=600, height=150,
            labels=tuple(f"roughness {r:g}" for r in ROUGHNESS)),
     Figure("shading_beckmann", SECTION, "Cook-Torrance with the Beckmann distribution, roughness 0.1, 0.25, 0.45, "
-           "0.7: compare with GGX above, Beckmann's highlight has a shorter tail.",
+           "0.7: compare with the GGX figure before it, Beckmann's highlight has a shorter tail.",
            render=_sweep("cook_torrance", "roughness", ROUGHNESS, diffuse=(0.1, 0.2, 0.5),
-                         specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=640, height=160,
+                         specular=(0.9, 0.9, 0.9), distribution="beckmann"), width=600, height=150,
            labels=tuple(f"roughness {r:g}" for r in ROUGHNESS)),
     Figure("shading_wrap", SECTION, "Wrap lighting as a subsurface-scattering approximation, wrap 0, 0.3, 0.6, 1: "
            "light reaches past the terminator, tinted by the scatter colour.",
            render=_sweep("wrap", "wrap", (0.0, 0.3, 0.6, 1.0), diffuse=(0.9, 0.75, 0.65), scatter_color=(0.6, 0.1, 0.05)),
-           width=640, height=160, labels=("wrap 0", "wrap 0.3", "wrap 0.6", "wrap 1")),
+           width=600, height=150, labels=("wrap 0", "wrap 0.3", "wrap 0.6", "wrap 1")),
     Figure("shading_pbr", SECTION, "The glTF metallic-roughness model (Appendix B): metallic 0, 0.5, 1 from top "
            "to bottom, roughness 0.15 to 0.95 from left to right. Metals take their colour into the highlight "
            "and lose the diffuse term.", render=_pbr_grid, width=600, height=360,
