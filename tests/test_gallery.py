@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from softgl import gl
-from softgl.gallery import figures, render_figure, render_picture, write_gallery
+from softgl.gallery import figures, render_figure, write_gallery
 from softgl.gallery.label import STRIP_RGBA, label_panels
 
 

@@ -25,7 +25,7 @@ LAYOUT = """() => Array.from(document.querySelectorAll('figure')).map(f => {
   const clips = [];
   for (let e = img.parentElement; e; e = e.parentElement) {
     const s = getComputedStyle(e);
-    if (s.overflowX !== 'visible' || s.overflowY !== 'visible') clips.push([e.tagName, box(e), s.overflowX, s.overflowY]);
+    if (s.overflowX !== 'visible' || s.overflowY !== 'visible') clips.push([e.tagName, box(e)]);
   }
   return {id: f.id, figure: box(f), img: box(img), natural: [img.naturalWidth, img.naturalHeight],
           complete: img.complete, clips: clips};
@@ -84,7 +84,7 @@ def test_figures_never_overlap_and_show_whole(gallery, browser, width):
         assert abs((y1 - y0) - (x1 - x0) * nh / nw) <= 1.0, f"{f['id']} is shown at the wrong aspect ratio"
         fx0, fy0, fx1, fy1 = f["figure"]
         assert fx0 <= x0 and x1 <= fx1 and fy0 <= y0 and y1 <= fy1, f"{f['id']}'s image leaves its figure"
-        for tag, (cx0, cy0, cx1, cy1), *_ in f["clips"]:
+        for tag, (cx0, cy0, cx1, cy1) in f["clips"]:
             assert cx0 <= x0 and x1 <= cx1 and cy0 <= y0 and y1 <= cy1, f"{f['id']} is clipped by a <{tag}>"
 
 

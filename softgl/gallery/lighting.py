@@ -302,7 +302,8 @@ FIGURES = [
            labels=tuple(f"exponent {e:g}" for e in SPOT_EXPONENTS)),
     Figure("coloured_lights", SECTION_LIGHTS, "Three coloured point lights (red upper left, green upper right, blue "
            "below) on a white sphere: where two reach the same spot their contributions add per RGB channel, "
-           "red + green to yellow-olive at the top, green + blue to cyan, red + blue to purple.", coloured_lights, 480, 240),
+           "red + green to yellow-olive at the top, green + blue to cyan, red + blue to purple.",
+           coloured_lights, 480, 240),
     Figure("fog_modes", SECTION_FOG, "Fog on spheres receding from the eye: GL_LINEAR (start 4, end 14) reaches "
            "the fog colour at the end, GL_EXP and GL_EXP2 (density 0.12) approach it exponentially, EXP2 staying "
            "clear longer near the eye.", fog_modes, 720, 240,

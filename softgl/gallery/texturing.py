@@ -430,11 +430,10 @@ def projective_texture(gl):
         _texture(gl, _smiley(64), gl.GL_LINEAR, gl.GL_LINEAR, gl.GL_CLAMP_TO_BORDER)
         gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.45, 0.45, 0.5, 1.0))
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
-        identity = np.eye(4)
-        for k, (coord, gen) in enumerate(zip((gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q), (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T,
-                                                                                   gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q))):
+        gens = (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q)
+        for coord, gen, plane in zip((gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q), gens, np.eye(4)):
             gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
-            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, tuple(identity[k]))
+            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, tuple(plane))
             gl.glEnable(gen)
         gl.glMatrixMode(gl.GL_TEXTURE)
         gl.glLoadIdentity()
@@ -450,7 +449,7 @@ def projective_texture(gl):
         gl.glTranslatef(-0.7, -0.3, 0.4)
         _sphere(gl, glu.gluNewQuadric(), 0.7)
         gl.glPopMatrix()
-        for gen in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q):
+        for gen in gens:
             gl.glDisable(gen)
         gl.glMatrixMode(gl.GL_TEXTURE)
         gl.glLoadIdentity()
