@@ -117,3 +117,18 @@ def test_info(capsys):
     out = capsys.readouterr().out
     assert "3 meshes" in out and "gold" in out and "SpotLight" in out and "PerspectiveCamera" in out
     assert "bounds" in out
+
+
+def test_demo_renders_chosen_figures_at_a_scale(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path), "--only", "lighting_terms", "--scale", "0.5", "--quiet"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["index.html", "lighting_terms.png"]
+    width, height = Image.open(tmp_path / "lighting_terms.png").size
+    assert width == 300 and height > 75                      # half of 600 x 150, and the label strip
+    index = (tmp_path / "index.html").read_text()
+    assert f"width='600' height='{round(height * 2)}'" in index     # shown at full size
+
+
+@pytest.mark.parametrize("args", [["--only", "no_such_figure"], ["--scale", "0"]])
+def test_demo_bad_arguments(tmp_path, args, capsys):
+    assert main(["demo", "--out", str(tmp_path), *args]) == 2
+    assert "softgl demo: error:" in capsys.readouterr().err
