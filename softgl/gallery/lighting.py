@@ -298,7 +298,7 @@ FIGURES = [
            labels=tuple(f"kc {c:g}, kl {l:g}, kq {q:g}" for c, l, q in ATTENUATIONS)),
     Figure("light_spot_exponent", SECTION_LIGHTS, "A spot light pointing down (cutoff 30°) with GL_SPOT_EXPONENT "
            "0, 8, 32, 128: the factor (cos angle)^exponent concentrates the light towards the axis and softens "
-           "the cone's hard edge.", spot_exponents, 800, 200,
+           "the cone's hard edge. The edge is ragged because GL lights per vertex: the floor is a 160 x 160 grid.", spot_exponents, 800, 200,
            labels=tuple(f"exponent {e:g}" for e in SPOT_EXPONENTS)),
     Figure("coloured_lights", SECTION_LIGHTS, "Three coloured point lights (red upper left, green upper right, blue "
            "below) on a white sphere: where two reach the same spot their contributions add per RGB channel, "

@@ -93,13 +93,15 @@ def magnification(gl):
         _quad(gl, 0.9)
 
 
-def _floor(gl, aspect):
+def _floor(gl, aspect, look_y=0.7):
+    """A 40 x 100 floor receding from an eye 1 above it, looking at height ``look_y`` 5 ahead
+    (below 1 to see more floor than sky)."""
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
     glu.gluPerspective(40.0, aspect, 0.5, 200.0)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
-    glu.gluLookAt(0, 1.0, 0, 0, 0.7, -5, 0, 1, 0)
+    glu.gluLookAt(0, 1.0, 0, 0, look_y, -5, 0, 1, 0)
     gl.glBegin(gl.GL_QUADS)
     gl.glTexCoord2f(0, 0); gl.glVertex3f(-20, 0, 0)
     gl.glTexCoord2f(40, 0); gl.glVertex3f(20, 0, 0)
@@ -471,7 +473,7 @@ def anisotropic_filtering(gl):
         gl.glViewport(i * w, 0, w, height)
         _texture(gl, _checker(64, 2), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR, mipmaps=True)
         gl.glTexParameterf(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAX_ANISOTROPY_EXT, anisotropy)
-        _floor(gl, w / height)
+        _floor(gl, w / height, look_y=0.3)
 
 
 FIGURES = [
