@@ -266,3 +266,18 @@ def test_camera_pose_keeps_a_scene_files_projection(tmp_path):
     posed, _, _ = render_arrays(tmp_path, "--camera-pose", tmp_path / "pose.npy", model="still_life.toml",
                                 size="64x48")
     assert np.abs(posed - seen).mean() < 0.5 and seen[..., :3].std() > 10
+
+
+def test_demo_renders_chosen_figures_at_a_scale(tmp_path, capsys):
+    assert main(["demo", "--out", str(tmp_path), "--only", "lighting_terms", "--scale", "0.5", "--quiet"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["index.html", "lighting_terms.png"]
+    width, height = Image.open(tmp_path / "lighting_terms.png").size
+    assert width == 300 and height > 75                      # half of 600 x 150, and the label strip
+    index = (tmp_path / "index.html").read_text()
+    assert f"width='600' height='{round(height * 2)}'" in index     # shown at full size
+
+
+@pytest.mark.parametrize("args", [["--only", "no_such_figure"], ["--scale", "0"]])
+def test_demo_bad_arguments(tmp_path, args, capsys):
+    assert main(["demo", "--out", str(tmp_path), *args]) == 2
+    assert "softgl demo: error:" in capsys.readouterr().err

@@ -33,6 +33,17 @@ def bricks(w=128, h=128):
     return np.clip(img + noise, 0, 255).astype(np.uint8)
 
 
+def upright_texcoords(positions, normals, size=1.0):
+    """Per-vertex (u, v) of a cube's faces with the texture upright on every side face: v
+    runs up world +y, u to the right as seen from outside (right = up x n); the top face has
+    its up along -z and the bottom along +z, so a brick row runs along x there too."""
+    n = np.rint(normals).astype(int)
+    up = np.where(np.abs(n[:, 1:2]) == 1, [0, 0, -1] * n[:, 1:2], [0, 1, 0]).astype(float)
+    right = np.cross(up, n)
+    p = positions / size
+    return np.stack([np.sum(p * right, 1) + 0.5, np.sum(p * up, 1) + 0.5], 1)
+
+
 def marble(n=128):
     v, u = np.mgrid[0:n, 0:n] / n
     t = np.sin(8 * u + 3 * np.sin(5 * v) + 2 * np.sin(11 * u * v)) * 0.5 + 0.5
@@ -88,7 +99,9 @@ def main():
     # OBJ + MTL + texture: a brick cube
     Image.fromarray(bricks()).save(OUT / "bricks.png")
     cube = Mesh.cube(1.0)
-    write_obj(OUT / "brick_cube.obj", cube.positions, cube.indices, cube.texcoords, cube.normals,
+    # Mesh.cube's own texcoords turn the bricks on end on two faces; lay every face's rows level
+    write_obj(OUT / "brick_cube.obj", cube.positions, cube.indices, upright_texcoords(cube.positions, cube.normals),
+              cube.normals,
               mtl={"Ka": "0.3 0.3 0.3", "Kd": "1 1 1", "Ks": "0.15 0.15 0.15", "Ns": "12", "illum": "2",
                    "map_Kd": "bricks.png"}, mtl_name="brick")
     # PLY with vertex colours: a torus knot
@@ -200,7 +213,8 @@ material = { diffuse = [0.6, 0.62, 0.66], specular = [1, 1, 1], shininess = 90 }
         "render": {"width": 720, "height": 180, "background": [0.05, 0.05, 0.07]},
         "camera": {"type": "orthographic", "height": 2.4, "position": [0, 0, 5], "target": [0, 0, 0]},
         "lights": [{"type": "point", "position": [-2, 3, 4], "color": [1, 1, 1]}],
-        "objects": [{"primitive": "sphere", "translate": [-3.3 + 2.2 * k, 0, 0], "params": {"radius": 0.95},
+        # each sphere centred in a quarter of the 9.6-unit-wide view, where the gallery labels it
+        "objects": [{"primitive": "sphere", "translate": [-3.6 + 2.4 * k, 0, 0], "params": {"radius": 0.95},
                      "material": {"diffuse": [0.75, 0.2, 0.15], "specular": [1, 1, 1], "shininess": s}}
                     for k, s in enumerate([5, 20, 60, 128])]}, indent=1) + "\n")
     print("wrote", ", ".join(sorted(p.name for p in OUT.iterdir())))
