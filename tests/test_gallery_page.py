@@ -3,18 +3,17 @@ Playwright) at 800, 1280 and 1920 px, no figure overlaps another and every image
 whole, at its own aspect ratio. ./run-tests installs Chromium and Playwright; a missing one
 is a failure, never a skip.
 
-The gallery is rendered once for the module at a quarter of its size (the page still shows
-each image at its full size), which keeps the layout exactly that of ``softgl demo``.
+The page is the one ``softgl demo`` wrote for the session (the ``gallery`` fixture of
+tests/conftest.py), as a user opens it.
 """
 import shutil
 
 import pytest
 
-from softgl.gallery import figures, write_gallery
+from softgl.gallery import figures
 
 CHROMIUM = ("chromium", "chromium-browser")
 WIDTHS = (800, 1280, 1920)
-SCALE = 0.25
 
 # Per figure: its box, and its image's box, natural size and the boxes of the ancestors
 # that clip what overflows them.
@@ -33,10 +32,8 @@ LAYOUT = """() => Array.from(document.querySelectorAll('figure')).map(f => {
 
 
 @pytest.fixture(scope="module")
-def gallery(tmp_path_factory):
-    out = tmp_path_factory.mktemp("gallery")
-    write_gallery(out, scale=SCALE)
-    return out / "index.html"
+def index(gallery):
+    return gallery.path / "index.html"
 
 
 @pytest.fixture(scope="module")
@@ -60,10 +57,10 @@ def _intersect(a, b):
 
 
 @pytest.mark.parametrize("width", WIDTHS)
-def test_figures_never_overlap_and_show_whole(gallery, browser, width):
+def test_figures_never_overlap_and_show_whole(index, browser, width):
     page = browser.new_page(viewport={"width": width, "height": 900})
     try:
-        page.goto(gallery.as_uri())
+        page.goto(index.as_uri())
         page.wait_for_function("Array.from(document.images).every(i => i.complete)", timeout=30000)
         layout = page.evaluate(LAYOUT)
         client_width = page.evaluate("document.documentElement.clientWidth")
@@ -88,12 +85,12 @@ def test_figures_never_overlap_and_show_whole(gallery, browser, width):
             assert cx0 <= x0 and x1 <= cx1 and cy0 <= y0 and y1 <= cy1, f"{f['id']} is clipped by a <{tag}>"
 
 
-def test_wide_window_shows_figures_at_full_size(gallery, browser):
+def test_wide_window_shows_figures_at_full_size(index, browser):
     """At 1920 px no figure needs shrinking: each image is shown at the size the page gives it
     (its picture's size at scale 1, labels included)."""
     page = browser.new_page(viewport={"width": 1920, "height": 900})
     try:
-        page.goto(gallery.as_uri())
+        page.goto(index.as_uri())
         page.wait_for_function("Array.from(document.images).every(i => i.complete)", timeout=30000)
         shown = page.evaluate("() => Array.from(document.images).map(i => [i.getAttribute('width'), i.width])")
     finally:
