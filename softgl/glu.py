@@ -7,7 +7,8 @@ import math
 
 import numpy as np
 
-from . import gl, shapes
+from . import gl
+from .shapes import quadrics
 from .core.texture import MAX_TEXTURE_SIZE
 from ._glu_enums import *  # noqa: F401,F403
 from . import _glu_enums as GE
@@ -122,28 +123,42 @@ def gluQuadricTexture(quad, texture):
     _quadric(quad).texture = bool(texture)
 
 
-def _draw_quadric(quad, shape):
+_STYLES = {GE.GLU_FILL: "fill", GE.GLU_LINE: "line", GE.GLU_SILHOUETTE: "silhouette", GE.GLU_POINT: "point"}
+_NORMALS = {GE.GLU_SMOOTH: "smooth", GE.GLU_FLAT: "flat", GE.GLU_NONE: "none"}
+
+
+def _draw_quadric(quad, make, *args):
+    """Draw a quadric as libGLU does: the glBegin/glEnd sequence of :mod:`softgl.shapes.quadrics`."""
     quad = _quadric(quad)
-    style = {GE.GLU_FILL: "fill", GE.GLU_LINE: "line", GE.GLU_SILHOUETTE: "line", GE.GLU_POINT: "point"}[quad.draw_style]
-    gl.draw_shape(shape, style, normals=quad.normals != GE.GLU_NONE, texcoords=quad.texture,
-                  flip=quad.orientation == GE.GLU_INSIDE)
+    opts = quadrics.Options(_STYLES[quad.draw_style], _NORMALS[quad.normals],
+                            quad.orientation == GE.GLU_INSIDE, quad.texture)
+    gl.draw_primitives(make(opts, *args), immediate=True)
 
 
 def gluSphere(quad, radius, slices, stacks):
-    """A sphere about the origin, poles on the z axis."""
-    _draw_quadric(quad, shapes.sphere(radius, slices, stacks))
+    """A sphere about the origin, poles on the z axis, libGLU's tessellation: triangle fans
+    round the poles (quad strips throughout when textured), quad strips between, s = 1 at
+    +y falling clockwise seen from +z, t = 1 at the +z pole."""
+    _draw_quadric(quad, quadrics.sphere, float(radius), int(slices), int(stacks))
 
 
 def gluCylinder(quad, base, top, height, slices, stacks):
-    """A tube along +z from 0 to ``height``, radius ``base`` at z = 0 and ``top`` at the end."""
-    _draw_quadric(quad, shapes.cylinder(base, top, height, slices, stacks))
+    """A tube along +z from 0 to ``height``, radius ``base`` at z = 0 and ``top`` at the end:
+    one quad strip per stack, s = 1 at +y falling clockwise seen from +z, t = z / height."""
+    _draw_quadric(quad, quadrics.cylinder, float(base), float(top), float(height), int(slices), int(stacks))
 
 
 def gluDisk(quad, inner, outer, slices, loops):
-    """A disk (or ring) in the z = 0 plane facing +z."""
-    _draw_quadric(quad, shapes.disk(inner, outer, slices, loops))
+    """A disk (or ring) in the z = 0 plane facing +z: a triangle fan in the middle when
+    ``inner`` is 0, quad strips outside it; texture coordinates map the outer circle onto [0, 1]²."""
+    _draw_quadric(quad, quadrics.disk, float(inner), float(outer), int(slices), int(loops))
 
 
+def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
+    """A sector of :func:`gluDisk` from ``start`` degrees (0 at +y, clockwise seen from +z)
+    through ``sweep`` degrees."""
+    _draw_quadric(quad, quadrics.partial_disk, float(inner), float(outer), int(slices), int(loops),
+                  float(start), float(sweep))
 
 
 def _resize(img, width, height):
