@@ -5,7 +5,8 @@
 A program written for PyOpenGL's GLUT runs with ``from softgl import gl, glu, glut`` in
 place of its imports (or ``from softgl.glut import *``).
 """
-from . import gl, glut_window as _w, shapes
+from . import gl, glut_window as _w
+from .shapes import glut_solids
 from ._glut_enums import *  # noqa: F401,F403
 
 
@@ -91,48 +92,86 @@ def glutLeaveMainLoop():
     """Accepted: the offscreen loop ends after its frames anyway."""
 
 
-def _draw(shape, wire):
-    gl.draw_shape(shape, "line" if wire else "fill")
+def _draw(primitives, texcoords=False):
+    """Draw a shape as freeglut does: from its client arrays, which it then disables."""
+    gl.draw_primitives(primitives)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    if texcoords:
+        gl.glDisableClientState(gl.GL_TEXTURE_COORD_ARRAY)
 
 
 def glutSolidSphere(radius, slices, stacks):
-    _draw(shapes.sphere(radius, slices, stacks), False)
+    _draw(glut_solids.sphere(radius, slices, stacks))
 
 
 def glutWireSphere(radius, slices, stacks):
-    _draw(shapes.sphere(radius, slices, stacks), True)
+    _draw(glut_solids.sphere(radius, slices, stacks, wire=True))
 
 
 def glutSolidCube(size):
-    _draw(shapes.cube(size), False)
+    _draw(glut_solids.cube(size))
 
 
 def glutWireCube(size):
-    _draw(shapes.cube(size), True)
+    _draw(glut_solids.cube(size, wire=True))
 
 
 def glutSolidCone(base, height, slices, stacks):
-    _draw(shapes.cone(base, height, slices, stacks), False)
+    _draw(glut_solids.cone(base, height, slices, stacks))
 
 
 def glutWireCone(base, height, slices, stacks):
-    _draw(shapes.cone(base, height, slices, stacks), True)
+    _draw(glut_solids.cone(base, height, slices, stacks, wire=True))
+
+
+def glutSolidCylinder(radius, height, slices, stacks):
+    _draw(glut_solids.cylinder(radius, height, slices, stacks))
+
+
+def glutWireCylinder(radius, height, slices, stacks):
+    _draw(glut_solids.cylinder(radius, height, slices, stacks, wire=True))
 
 
 def glutSolidTorus(inner_radius, outer_radius, sides, rings):
-    _draw(shapes.torus(inner_radius, outer_radius, sides, rings), False)
+    _draw(glut_solids.torus(inner_radius, outer_radius, sides, rings))
 
 
 def glutWireTorus(inner_radius, outer_radius, sides, rings):
-    _draw(shapes.torus(inner_radius, outer_radius, sides, rings), True)
+    _draw(glut_solids.torus(inner_radius, outer_radius, sides, rings, wire=True))
 
 
 def glutSolidTeapot(size):
-    _draw(shapes.teapot(size, 10), False)
+    """The Utah teapot as freeglut 3 tessellates it, with its texture coordinates."""
+    _draw(glut_solids.teapot(size), texcoords=True)
 
 
 def glutWireTeapot(size):
-    _draw(shapes.teapot(size, 7), True)
+    _draw(glut_solids.teapot(size, wire=True))
+
+
+def _polyhedron(make):
+    def solid():
+        _draw(make())
+
+    def wire():
+        _draw(make(wire=True))
+    return solid, wire
+
+
+glutSolidTetrahedron, glutWireTetrahedron = _polyhedron(glut_solids.tetrahedron)
+glutSolidOctahedron, glutWireOctahedron = _polyhedron(glut_solids.octahedron)
+glutSolidDodecahedron, glutWireDodecahedron = _polyhedron(glut_solids.dodecahedron)
+glutSolidIcosahedron, glutWireIcosahedron = _polyhedron(glut_solids.icosahedron)
+glutSolidRhombicDodecahedron, glutWireRhombicDodecahedron = _polyhedron(glut_solids.rhombic_dodecahedron)
+
+
+def glutSolidSierpinskiSponge(num_levels, offset, scale):
+    _draw(glut_solids.sierpinski_sponge(num_levels, offset, scale))
+
+
+def glutWireSierpinskiSponge(num_levels, offset, scale):
+    _draw(glut_solids.sierpinski_sponge(num_levels, offset, scale, wire=True))
 
 
 __all__ = [n for n in dir() if n.startswith(("glut", "GLUT"))]

@@ -598,44 +598,6 @@ def glIsList(c, index):
 
 # --- shapes (GLU quadrics, GLUT solids) ------------------------------------------------
 
-def draw_shape(shape, style="fill", normals=True, texcoords=False, flip=False):
-    """Draw a :class:`softgl.shapes.Shape` with the current colour and state.
-
-    ``style`` is "fill" (triangles), "line" (its wireframe edges) or "point"; ``flip``
-    reverses the faces and normals (GLU_INSIDE). Recorded into a display list being
-    compiled, like any other draw.
-    """
-    c = _CUR[0] or current()
-    nrm = -shape.normals if flip else shape.normals
-    pos, tex = shape.positions, shape.texcoords
-    if style == "fill":
-        mode, elements = E.GL_TRIANGLES, (shape.triangles[:, ::-1] if flip else shape.triangles).reshape(-1)
-    elif style == "line":
-        mode, elements = E.GL_LINES, shape.edges.reshape(-1)
-    else:
-        mode, elements = E.GL_POINTS, None
-    t4 = [np.concatenate([tex, np.zeros((len(tex), 1)), np.ones((len(tex), 1))], 1)] if texcoords else []
-    args = (mode, pos, nrm if normals else None, t4, None if elements is None else elements.astype(np.int32))
-    if c.compiling is not None:
-        c.compiling.append((_replay_shape, args))
-        if c.compile_mode == E.GL_COMPILE:
-            return
-    if c.prim_mode is not None:
-        return invalid_operation(c)
-    _replay_shape(*args)
-
-
-def _replay_shape(mode, pos, nrm, tex, elements):
-    c = _CUR[0]
-    if c.prim_mode is not None:
-        return invalid_operation(c)
-    if nrm is None:
-        nrm = np.array([c.normal], np.float64)
-    # units the shape gives no coordinates to use the current ones, as glVertex would
-    tex = list(tex) + [np.array([c.texcoord[u]], np.float64) for u in range(len(tex), MAX_TEXTURE_UNITS)]
-    _draw(c, mode, pos, nrm, np.array([c.color], np.float64), tex, elements=elements)
-
-
 def draw_primitives(primitives, immediate=False):
     """Draw a list of :class:`softgl.shapes.primitive.Primitive` with the current state, as
     the library that made them would through GL: one draw per primitive, each vertex

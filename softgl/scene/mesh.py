@@ -162,7 +162,8 @@ class Mesh:
 
     @classmethod
     def teapot(cls, size=1.0, grid=8, material=None):
-        """The Utah teapot as GLUT draws it (y up, about ``2 * size`` across)."""
+        """The Utah teapot as freeglut tessellates it (y up, about ``2 * size`` across),
+        each Bezier patch a ``grid`` x ``grid`` vertex grid, wound counter-clockwise."""
         return cls._from_shape(shapes.teapot(size, grid), material, "teapot", y_up=False)
 
 
