@@ -1,0 +1,62 @@
+"""Draw shape programs with freeglut on Mesa llvmpipe and save their pixels.
+
+    xvfb-run -a python tests/gl/freeglut_reference.py OUT.npz NAME [NAME ...]
+
+Run by tests/gl/test_shapes.py in a subprocess: freeglut's shapes need glutInit and a
+current GLUT window, hence an X display (Xvfb), and LIBGL_ALWAYS_SOFTWARE=1 makes its GL
+llvmpipe. Each program (tests/gl/shape_programs.GLUT) gets a fresh window and context
+and draws into a framebuffer object of its size (no pixel-ownership test to fail); the
+pixels are saved as ``(h, w, 4) uint8``, top row first, under the program's name.
+"""
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+os.environ["PYOPENGL_PLATFORM"] = "glx"
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from OpenGL import GL, GLU, GLUT  # noqa: E402
+
+import shape_programs  # noqa: E402
+
+
+def render(draw, width, height):
+    GLUT.glutInitWindowSize(width, height)
+    window = GLUT.glutCreateWindow(b"softgl reference")
+    try:
+        fbo = GL.glGenFramebuffers(1)
+        GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+        colour, depth = GL.glGenRenderbuffers(2)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, colour)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_RGBA8, width, height)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_RENDERBUFFER, colour)
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
+        GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, width, height)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
+        if GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) != GL.GL_FRAMEBUFFER_COMPLETE:
+            raise RuntimeError("the reference framebuffer is incomplete")
+        GL.glViewport(0, 0, width, height)
+        draw(GL, GLU, GLUT)
+        GL.glFinish()
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        px = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)
+        image = np.frombuffer(bytes(px), np.uint8).reshape(height, width, 4)[::-1].copy()
+        return image, GL.glGetString(GL.GL_RENDERER)
+    finally:
+        GLUT.glutDestroyWindow(window)
+
+
+def main(out, names):
+    GLUT.glutInit([b"freeglut_reference"])
+    GLUT.glutInitDisplayMode(GLUT.GLUT_RGBA | GLUT.GLUT_DEPTH | GLUT.GLUT_SINGLE)
+    images, renderer = {}, b""
+    for name in names:
+        draw, width, height = shape_programs.GLUT[name]
+        images[name], renderer = render(draw, width, height)
+    np.savez(out, renderer=np.array(renderer.decode()), **images)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2:])
