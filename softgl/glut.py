@@ -150,6 +150,22 @@ def glutWireTeapot(size):
     _draw(glut_solids.teapot(size, wire=True))
 
 
+def glutSolidTeacup(size):
+    _draw(glut_solids.teacup(size), texcoords=True)
+
+
+def glutWireTeacup(size):
+    _draw(glut_solids.teacup(size, wire=True))
+
+
+def glutSolidTeaspoon(size):
+    _draw(glut_solids.teaspoon(size), texcoords=True)
+
+
+def glutWireTeaspoon(size):
+    _draw(glut_solids.teaspoon(size, wire=True))
+
+
 def _polyhedron(make):
     def solid():
         _draw(make())

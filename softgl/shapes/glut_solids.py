@@ -310,15 +310,20 @@ def _bernstein(n):
     return b, db
 
 
-def _teapot_patches(size, n):
-    """Positions and normals ``(P, n, n, 3)`` of every patch, in freeglut's order."""
-    cp = np.asarray(teapot_data.CONTROL_POINTS, _F)
-    half = _F(size) / _F(2)
+def _teaset_patches(control_points, patches, scale, z_centre, n, repeat=True, fixes=()):
+    """Positions and normals ``(P, n, n, 3)`` of every patch of a tea-set piece, in
+    freeglut's order: each input patch, then (``repeat``) its copies turned a quarter,
+    half and three quarters round y (the first six) or mirrored across z = 0 (the rest).
+    ``fixes`` maps a patch to the y direction (+-1) of its first row's normals, which
+    meet at a point where the derivatives vanish."""
+    cp = np.asarray(control_points, _F)
+    half = _F(scale) / _F(2)
     # freeglut folds its old glRotate(270, x), glScale and glTranslate into the control points
-    cp = np.stack([cp[:, 0] * half, (cp[:, 2] - _F(teapot_data.Z_CENTRE)) * half, -cp[:, 1] * half], -1).astype(_F)
+    cp = np.stack([cp[:, 0] * half, (cp[:, 2] - _F(z_centre)) * half, -cp[:, 1] * half], -1).astype(_F)
     b, db = _bernstein(n)
+    fixes = dict(fixes)
     pos, nrm = [], []
-    for k, patch in enumerate(teapot_data.PATCHES):
+    for k, patch in enumerate(patches):
         q = cp[list(patch)].reshape(4, 4, 3).astype(np.float64)
         p = np.einsum("ui,vj,ijk->uvk", b, b, q)
         d_dv = np.einsum("ui,vj,ijk->uvk", b, db, q)
@@ -326,12 +331,12 @@ def _teapot_patches(size, n):
         nn = np.cross(d_dv, d_du)
         with np.errstate(invalid="ignore", divide="ignore"):
             nn = nn / np.linalg.norm(nn, axis=-1, keepdims=True)
-        if k == teapot_data.LID_TOP_PATCH:
-            nn[0] = (0.0, 1.0, 0.0)
-        elif k == teapot_data.BOTTOM_PATCH:
-            nn[0] = (0.0, -1.0, 0.0)
+        if k in fixes:
+            nn[0] = (0.0, fixes[k], 0.0)
         p, nn = p.astype(_F), nn.astype(_F)
-        if k < teapot_data.ROTATED_PATCHES:
+        if not repeat:
+            copies = [(p, nn)]
+        elif k < teapot_data.ROTATED_PATCHES:
             copies = [(p, nn)] + [(_rotate_y(p, q_), _rotate_y(nn, q_)) for q_ in (1, 2, 3)]
         else:
             flip = np.array([1, 1, -1], _F)
@@ -351,12 +356,10 @@ def _rotate_y(a, quarter_turns):
     return np.stack([-z, y, x], -1)
 
 
-def teapot(size=1.0, wire=False, subdivisions=None):
-    """glutSolidTeapot / glutWireTeapot: the Utah teapot, y up, spout towards +x, about
-    ``2 * size`` across; each Bezier patch sampled on a ``subdivisions`` square grid."""
-    n = subdivisions or (TEAPOT_WIRE_SUBDIVISIONS if wire else TEAPOT_SOLID_SUBDIVISIONS)
-    pos, nrm = _teapot_patches(size, n)
-    count = len(pos)
+def _teaset(pos, nrm, wire):
+    """The primitives freeglut draws for sampled patches: line strips along u then along v
+    (wire), or two triangles per grid square with (u, v) texture coordinates (solid)."""
+    count, n = pos.shape[:2]
     p, nn = pos.reshape(-1, 3), nrm.reshape(-1, 3)
     grid = np.arange(count * n * n, dtype=np.int32).reshape(count, n, n)    # patch, u row, v column
     if wire:
@@ -369,3 +372,32 @@ def teapot(size=1.0, wire=False, subdivisions=None):
     b, c, d = a + n, a + n + 1, a + 1
     elements = np.stack([a, b, c, a, c, d], -1).reshape(-1)
     return [Primitive(TRIANGLES, p, nn, tex.astype(_F), elements.astype(np.int32))]
+
+
+def _subdivisions(wire, subdivisions):
+    return subdivisions or (TEAPOT_WIRE_SUBDIVISIONS if wire else TEAPOT_SOLID_SUBDIVISIONS)
+
+
+def teapot(size=1.0, wire=False, subdivisions=None):
+    """glutSolidTeapot / glutWireTeapot: the Utah teapot, y up, spout towards +x, about
+    ``2 * size`` across; each Bezier patch sampled on a ``subdivisions`` square grid.
+    Its triangles wind clockwise seen from outside, as freeglut's (and GLUT's) do."""
+    fixes = {teapot_data.LID_TOP_PATCH: 1.0, teapot_data.BOTTOM_PATCH: -1.0}
+    pos, nrm = _teaset_patches(teapot_data.CONTROL_POINTS, teapot_data.PATCHES, size, teapot_data.Z_CENTRE,
+                               _subdivisions(wire, subdivisions), fixes=fixes)
+    return _teaset(pos, nrm, wire)
+
+
+def teacup(size=1.0, wire=False, subdivisions=None):
+    """glutSolidTeacup / glutWireTeacup (freeglut): a cup to go with :func:`teapot`."""
+    pos, nrm = _teaset_patches(teapot_data.TEACUP_CONTROL_POINTS, teapot_data.TEACUP_PATCHES,
+                               _F(size) / _F(2.5), teapot_data.TEACUP_Z_CENTRE, _subdivisions(wire, subdivisions))
+    return _teaset(pos, nrm, wire)
+
+
+def teaspoon(size=1.0, wire=False, subdivisions=None):
+    """glutSolidTeaspoon / glutWireTeaspoon (freeglut): its patches drawn as they are."""
+    pos, nrm = _teaset_patches(teapot_data.TEASPOON_CONTROL_POINTS, teapot_data.TEASPOON_PATCHES,
+                               _F(size) / _F(2.5), teapot_data.TEASPOON_Z_CENTRE, _subdivisions(wire, subdivisions),
+                               repeat=False)
+    return _teaset(pos, nrm, wire)

@@ -22,6 +22,20 @@ from OpenGL import GL, GLU, GLUT  # noqa: E402
 import shape_programs  # noqa: E402
 
 
+class FreeGLUT:
+    """PyOpenGL's GLUT, plus freeglut's shapes it does not wrap (glutSolidTeacup and
+    glutSolidTeaspoon, one double each) called through ctypes."""
+
+    def __getattr__(self, name):
+        if hasattr(GLUT, name):
+            return getattr(GLUT, name)
+        import ctypes
+        from OpenGL.platform import PLATFORM
+        func = getattr(PLATFORM.GLUT, name)
+        func.argtypes, func.restype = [ctypes.c_double], None
+        return func
+
+
 def render(draw, width, height):
     GLUT.glutInitWindowSize(width, height)
     window = GLUT.glutCreateWindow(b"softgl reference")
@@ -38,7 +52,7 @@ def render(draw, width, height):
         if GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) != GL.GL_FRAMEBUFFER_COMPLETE:
             raise RuntimeError("the reference framebuffer is incomplete")
         GL.glViewport(0, 0, width, height)
-        draw(GL, GLU, GLUT)
+        draw(GL, GLU, FreeGLUT())
         GL.glFinish()
         GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
         px = GL.glReadPixels(0, 0, width, height, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE)

@@ -78,6 +78,8 @@ def _glut(call, flat=False, wire=False, cull=False, textured=False, turn=(25.0, 
 
 GLUT_SHAPES = {
     "teapot": (lambda g: g.glutSolidTeapot(1.0), lambda g: g.glutWireTeapot(1.0)),
+    "teacup": (lambda g: g.glutSolidTeacup(1.5), lambda g: g.glutWireTeacup(1.5)),
+    "teaspoon": (lambda g: g.glutSolidTeaspoon(3.0), lambda g: g.glutWireTeaspoon(3.0)),
     "sphere": (lambda g: g.glutSolidSphere(1.2, 16, 10), lambda g: g.glutWireSphere(1.2, 16, 10)),
     "cube": (lambda g: g.glutSolidCube(1.6), lambda g: g.glutWireCube(1.6)),
     "cone": (lambda g: g.glutSolidCone(1.0, 1.8, 14, 4), lambda g: g.glutWireCone(1.0, 1.8, 14, 4)),
@@ -98,7 +100,9 @@ for _name, (_solid, _wire) in GLUT_SHAPES.items():
     _d = _FAR.get(_name, 4.5)
     GLUT[f"{_name}_lit"] = (_glut(_solid, distance=_d), WIDTH, HEIGHT)
     GLUT[f"{_name}_flat"] = (_glut(_solid, flat=True, distance=_d), WIDTH, HEIGHT)
-    GLUT[f"{_name}_wire"] = (_glut(_wire, distance=_d), WIDTH, HEIGHT)
+    # wire frames at 1.5 times the size: the lines cover a smaller share of the picture,
+    # so the few pixels where two line rasterizers differ do not swamp the count
+    GLUT[f"{_name}_wire"] = (_glut(_wire, distance=_d), WIDTH * 3 // 2, HEIGHT * 3 // 2)
 GLUT["teapot_culled"] = (_glut(GLUT_SHAPES["teapot"][0], cull=True), WIDTH, HEIGHT)
 GLUT["teapot_textured"] = (_glut(GLUT_SHAPES["teapot"][0], textured=True), WIDTH, HEIGHT)
 GLUT["teapot_from_below"] = (_glut(GLUT_SHAPES["teapot"][0], turn=(-40.0, 120.0)), WIDTH, HEIGHT)
