@@ -64,15 +64,23 @@ def _checker_texture(gl, n=64, cells=8):
 
 # --- GLUT (freeglut is the reference) -----------------------------------------------
 
-def _glut(call, flat=False, wire=False, cull=False, textured=False, turn=(25.0, -35.0), distance=4.5):
+def _glut(call, flat=False, cull=False, textured=False, turn=(25.0, -35.0), distance=4.5, listed=False):
     def draw(gl, glu, glut):
         _view(gl, turn, distance)
         _lights(gl, flat, cull)
         if textured:
             _checker_texture(gl)
-        if wire:
-            gl.glLineWidth(1.0)
-        call(glut)
+        if listed:
+            # compiled once, drawn twice: the second a smaller copy to the side
+            gl.glNewList(1, gl.GL_COMPILE)
+            call(glut)
+            gl.glEndList()
+            gl.glCallList(1)
+            gl.glTranslatef(1.2, 0.8, 0.0)
+            gl.glScalef(0.4, 0.4, 0.4)
+            gl.glCallList(1)
+        else:
+            call(glut)
     return draw
 
 
@@ -106,12 +114,14 @@ for _name, (_solid, _wire) in GLUT_SHAPES.items():
 GLUT["teapot_culled"] = (_glut(GLUT_SHAPES["teapot"][0], cull=True), WIDTH, HEIGHT)
 GLUT["teapot_textured"] = (_glut(GLUT_SHAPES["teapot"][0], textured=True), WIDTH, HEIGHT)
 GLUT["teapot_from_below"] = (_glut(GLUT_SHAPES["teapot"][0], turn=(-40.0, 120.0)), WIDTH, HEIGHT)
+GLUT["teapot_display_list"] = (_glut(GLUT_SHAPES["teapot"][0], listed=True), WIDTH, HEIGHT)
+GLUT["torus_display_list"] = (_glut(GLUT_SHAPES["torus"][0], flat=True, listed=True), WIDTH, HEIGHT)
 
 
 # --- GLU (Mesa's libGLU is the reference) -------------------------------------------
 
 def _glu(shape, style="FILL", normals="SMOOTH", inside=False, textured=False, flat=False,
-         turn=(-60.0, 20.0)):
+         turn=(-60.0, 20.0), then=None):
     def draw(gl, glu, glut):
         _view(gl, turn)
         _lights(gl, flat)
@@ -125,17 +135,37 @@ def _glu(shape, style="FILL", normals="SMOOTH", inside=False, textured=False, fl
         glu.gluQuadricTexture(q, bool(textured))
         if style == "POINT":
             gl.glPointSize(2.0)
-        shape(glu, q)
+        shape(gl, glu, q)
         glu.gluDeleteQuadric(q)
+        if then is not None:
+            then(gl)
     return draw
 
 
+def _quad_with_current_attributes(gl):
+    """A quad sending no normal or texture coordinate: it shows the ones GLU left current."""
+    gl.glBegin(gl.GL_QUADS)
+    for x, z in ((0.6, 0.0), (1.9, 0.0), (1.9, 1.3), (0.6, 1.3)):
+        gl.glVertex3f(x, -1.4, z)
+    gl.glEnd()
+
+
+def _sphere_in_a_list(gl, glu, q):
+    """gluSphere compiled into a display list and called twice."""
+    gl.glNewList(2, gl.GL_COMPILE)
+    glu.gluSphere(q, 0.9, 14, 9)
+    gl.glEndList()
+    gl.glCallList(2)
+    gl.glTranslatef(-1.3, 0.6, 0.0)
+    gl.glCallList(2)
+
+
 GLU_SHAPES = {
-    "sphere": lambda glu, q: glu.gluSphere(q, 1.3, 18, 12),
-    "cylinder": lambda glu, q: glu.gluCylinder(q, 1.0, 0.5, 1.6, 16, 3),
-    "disk": lambda glu, q: glu.gluDisk(q, 0.4, 1.4, 16, 3),
-    "full_disk": lambda glu, q: glu.gluDisk(q, 0.0, 1.4, 16, 3),
-    "partial_disk": lambda glu, q: glu.gluPartialDisk(q, 0.3, 1.4, 12, 2, 30.0, 220.0),
+    "sphere": lambda gl, glu, q: glu.gluSphere(q, 1.3, 18, 12),
+    "cylinder": lambda gl, glu, q: glu.gluCylinder(q, 1.0, 0.5, 1.6, 16, 3),
+    "disk": lambda gl, glu, q: glu.gluDisk(q, 0.4, 1.4, 16, 3),
+    "full_disk": lambda gl, glu, q: glu.gluDisk(q, 0.0, 1.4, 16, 3),
+    "partial_disk": lambda gl, glu, q: glu.gluPartialDisk(q, 0.3, 1.4, 12, 2, 30.0, 220.0),
 }
 
 GLU = {}
@@ -148,3 +178,8 @@ for _name, _shape in GLU_SHAPES.items():
     GLU[f"{_name}_silhouette"] = (_glu(_shape, style="SILHOUETTE"), WIDTH, HEIGHT)
     GLU[f"{_name}_point"] = (_glu(_shape, style="POINT"), WIDTH, HEIGHT)
     GLU[f"{_name}_no_normals"] = (_glu(_shape, normals="NONE"), WIDTH, HEIGHT)
+GLU["sphere_display_list"] = (_glu(_sphere_in_a_list, flat=True), WIDTH, HEIGHT)
+GLU["sphere_leaves_normal_and_texcoord"] = (_glu(GLU_SHAPES["sphere"], textured=True,
+                                                 then=_quad_with_current_attributes), WIDTH, HEIGHT)
+GLU["cylinder_leaves_normal"] = (_glu(GLU_SHAPES["cylinder"], normals="FLAT", then=_quad_with_current_attributes),
+                                 WIDTH, HEIGHT)
