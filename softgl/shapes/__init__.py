@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import glut_solids
-from .primitive import Primitive, triangles as primitive_triangles
+from .primitive import Primitive, triangles as primitive_triangles  # noqa: F401 - Primitive re-exported
 
 
 @dataclass

@@ -76,15 +76,15 @@ def cylinder(opts, base, top, height, slices, stacks):
         r = radius_at(j)
         rec.vertex(_f(r * ring[i][0]), _f(r * ring[i][1]), z_at(j))
 
-    def set_normal(n, z):
-        if side is not None and n is not None:
-            rec.normal = (n[0], n[1], z)
+    def side_normal(i):
+        if side is not None:
+            rec.normal = (side[i][0], side[i][1], z_normal)
 
     if opts.style == "fill":
         for j in range(stacks):
             rec.begin(QUAD_STRIP)
             for i in range(slices + 1):
-                set_normal(side and side[i], z_normal)
+                side_normal(i)
                 pair = (j, j + 1) if not opts.inside else (j + 1, j)
                 for jj in pair:
                     emit(i, jj)
@@ -103,7 +103,7 @@ def cylinder(opts, base, top, height, slices, stacks):
         for j in rings:
             rec.begin(LINE_STRIP)
             for i in range(slices + 1):
-                set_normal(side and side[i], z_normal)
+                side_normal(i)
                 emit(i, j)
             rec.end()
         for i in range(slices):
