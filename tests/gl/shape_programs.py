@@ -183,3 +183,10 @@ GLU["sphere_leaves_normal_and_texcoord"] = (_glu(GLU_SHAPES["sphere"], textured=
                                                  then=_quad_with_current_attributes), WIDTH, HEIGHT)
 GLU["cylinder_leaves_normal"] = (_glu(GLU_SHAPES["cylinder"], normals="FLAT", then=_quad_with_current_attributes),
                                  WIDTH, HEIGHT)
+# GL_FLAT shading of smooth GLU normals shows each primitive's provoking vertex
+GLU["sphere_smooth_normals_flat_shading"] = (_glu(GLU_SHAPES["sphere"], flat=True), WIDTH, HEIGHT)
+GLU["sphere_inside_flat_normals"] = (_glu(GLU_SHAPES["sphere"], normals="FLAT", inside=True, flat=True), WIDTH, HEIGHT)
+GLU["cylinder_inside_flat_normals"] = (_glu(GLU_SHAPES["cylinder"], normals="FLAT", inside=True, flat=True),
+                                       WIDTH, HEIGHT)
+GLU["partial_disk_negative_sweep"] = (_glu(lambda gl, glu, q: glu.gluPartialDisk(q, 0.0, 1.4, 10, 3, 200.0, -135.0),
+                                           textured=True, flat=True), WIDTH, HEIGHT)
