@@ -120,3 +120,20 @@ def gallery(tmp_path_factory):
                        text=True, timeout=1800)
     assert p.returncode == 0, f"softgl demo failed (exit {p.returncode}):\n{p.stderr[-3000:]}"
     return SimpleNamespace(path=out, stdout=p.stdout, stderr=p.stderr)
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """Fail the run when a kernel was used with two sets of argument types: each kernel
+    compiles once, for inputs normalised before they reach it (issue: compile once)."""
+    if "softgl.core.kernel_cache" not in sys.modules:
+        return
+    several = sys.modules["softgl.core.kernel_cache"].versions_in_this_process()
+    if several:
+        reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+        text = "\n".join(f"  {name}:\n" + "\n".join(f"    {s[:200]}" for s in sigs) for name, sigs in several.items())
+        message = f"kernels used with more than one set of argument types (normalise their inputs):\n{text}"
+        if reporter:
+            reporter.write_line(message, red=True)
+        else:
+            print(message, file=sys.stderr)
+        session.exitstatus = 1

@@ -95,6 +95,13 @@ def cached_signatures(kernel):
     return [str(key[0]) for key in index]
 
 
+def versions_in_this_process():
+    """``{kernel name: [argument types, ...]}`` for each kernel this process used (compiled or
+    loaded) with more than one set of argument types; empty when every kernel has one version."""
+    return {f"{k.py_func.__module__}.{k.py_func.__name__}": [str(sig) for sig in k.overloads]
+            for k in _kernels() if len(k.overloads) > 1}
+
+
 def cache_status():
     """``(cached, total)``: how many of softgl's kernels have machine code in the cache."""
     kernels = _kernels()

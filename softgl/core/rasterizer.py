@@ -486,7 +486,7 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     sr = sg = sb = 0.0
     for p in range(points.shape[0]):
-        v = points[p]
+        v = int(points[p])          # an int64 index, as the lines and triangles pass
         px, py = win[v, 0], win[v, 1]
         r, g, b, a = _rgba(var, v, V_FRONT)
         if sep:

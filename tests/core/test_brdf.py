@@ -101,7 +101,7 @@ def test_blinn_phong_is_gls_per_vertex_terms():
     """Blinn-Phong returns GL's diffuse and specular terms: (n.l) d and (n.h)^s s."""
     l, v = direction(0.6, 0.2), direction(0.3, 2.0)
     h = (l + v) / np.linalg.norm(l + v)
-    r = shade(0, 0, 1, *l, *v, params("blinn_phong", spec=(0.5, 0.6, 0.7), shininess=20), 0.8, 0.4, 0.2, 0.5, 0.0)
+    r = shade(0.0, 0.0, 1.0, *l, *v, params("blinn_phong", spec=(0.5, 0.6, 0.7), shininess=20), 0.8, 0.4, 0.2, 0.5, 0.0)
     assert np.allclose(r[:3], np.array([0.8, 0.4, 0.2]) * l[2])
     assert np.allclose(r[3:], np.array([0.5, 0.6, 0.7]) * h[2] ** 20)
 

@@ -5,7 +5,9 @@
   shares them;
 - a first compile announces itself and counts n/N;
 - after ``softgl demo``, a second process running every shared conformance program
-  compiles nothing: each kernel has one version, for inputs normalised before they reach it.
+  compiles nothing: each kernel has one version, for inputs normalised before they reach it
+  (and tests/conftest.py fails the run if any kernel was used with two sets of argument
+  types in the test process).
 """
 import json
 import os
