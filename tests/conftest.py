@@ -137,3 +137,20 @@ def pytest_sessionfinish(session, exitstatus):
         else:
             print(message, file=sys.stderr)
         session.exitstatus = 1
+
+
+@pytest.fixture(scope="session")
+def browser():
+    """Headless Chromium (Debian's) through Playwright, for the viewer and gallery pages."""
+    import shutil
+    try:
+        from playwright.sync_api import sync_playwright
+    except ImportError as e:    # pragma: no cover - a failure, never a skip
+        raise RuntimeError("the browser tests need Playwright: ./run-tests installs it") from e
+    exe = next((shutil.which(c) for c in ("chromium", "chromium-browser") if shutil.which(c)), None)
+    if exe is None:             # pragma: no cover
+        raise RuntimeError("the browser tests need Debian's chromium: ./run-tests installs it (apt-get install chromium)")
+    with sync_playwright() as p:
+        b = p.chromium.launch(executable_path=exe, headless=True, args=["--no-sandbox"])
+        yield b
+        b.close()

@@ -6,13 +6,11 @@ is a failure, never a skip.
 The page is the one ``softgl demo`` wrote for the session (the ``gallery`` fixture of
 tests/conftest.py), as a user opens it.
 """
-import shutil
 
 import pytest
 
 from softgl.gallery import figures
 
-CHROMIUM = ("chromium", "chromium-browser")
 WIDTHS = (800, 1280, 1920)
 
 # Per figure: its box, and its image's box, natural size and the boxes of the ancestors
@@ -34,22 +32,6 @@ LAYOUT = """() => Array.from(document.querySelectorAll('figure')).map(f => {
 @pytest.fixture(scope="module")
 def index(gallery):
     return gallery.path / "index.html"
-
-
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError as e:    # pragma: no cover - a failure, never a skip
-        raise RuntimeError("the gallery page test needs Playwright: ./run-tests installs it") from e
-    exe = next((shutil.which(c) for c in CHROMIUM if shutil.which(c)), None)
-    if exe is None:             # pragma: no cover
-        raise RuntimeError("the gallery page test needs Debian's chromium: ./run-tests installs it "
-                           "(apt-get install chromium)")
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=exe, headless=True, args=["--no-sandbox"])
-        yield b
-        b.close()
 
 
 def _intersect(a, b):

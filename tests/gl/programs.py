@@ -4,7 +4,7 @@ import math
 import numpy as np
 
 
-def setup_3d(gl, clear=(0.1, 0.1, 0.15), depth=True):
+def setup_3d(gl, clear=(0.1, 0.1, 0.15), depth=True, distance=4.0):
     gl.glClearColor(*clear, 1.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
     if depth:
@@ -14,7 +14,7 @@ def setup_3d(gl, clear=(0.1, 0.1, 0.15), depth=True):
     gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
-    gl.glTranslatef(0, 0, -4)
+    gl.glTranslatef(0, 0, -distance)
 
 
 def setup_2d(gl, w=96, h=72, clear=(0.0, 0.0, 0.0)):

@@ -7,19 +7,16 @@ name to ``(draw, width, height)``.
 """
 import numpy as np
 
+try:
+    from .programs import setup_3d
+except ImportError:         # imported as a top-level module by freeglut_reference.py
+    from programs import setup_3d
+
 WIDTH, HEIGHT = 128, 96
 
 
 def _view(gl, turn=(25.0, -35.0), distance=4.5, clear=(0.1, 0.1, 0.15)):
-    gl.glClearColor(*clear, 1.0)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-    gl.glEnable(gl.GL_DEPTH_TEST)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glTranslatef(0, 0, -distance)
+    setup_3d(gl, clear, distance=distance)
     gl.glRotatef(turn[0], 1, 0, 0)
     gl.glRotatef(turn[1], 0, 1, 0)
 

@@ -2,7 +2,6 @@
 shows frames, dragging orbits the camera, a slider changes the picture, keys reach a GLUT
 program. ./run-tests installs Chromium and Playwright; a missing one is a failure."""
 import io
-import shutil
 import time
 
 import numpy as np
@@ -14,22 +13,6 @@ from softgl.gallery.models import data_path
 from softgl.viewer.server import GlutApp, SceneApp, start
 from softgl.viewer.session import Session
 
-CHROMIUM = ("chromium", "chromium-browser")
-
-
-@pytest.fixture(scope="module")
-def browser():
-    try:
-        from playwright.sync_api import sync_playwright
-    except ImportError as e:    # pragma: no cover - a failure, never a skip
-        raise RuntimeError("the browser tests need Playwright: ./run-tests installs it") from e
-    exe = next((shutil.which(c) for c in CHROMIUM if shutil.which(c)), None)
-    if exe is None:             # pragma: no cover
-        raise RuntimeError("the browser tests need Debian's chromium: ./run-tests installs it (apt-get install chromium)")
-    with sync_playwright() as p:
-        b = p.chromium.launch(executable_path=exe, headless=True, args=["--no-sandbox"])
-        yield b
-        b.close()
 
 
 def shown(page):
