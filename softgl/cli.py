@@ -453,7 +453,8 @@ def _demo(args):
     if not args.quiet:
         print(f"softgl demo: rendering the course gallery into {out.resolve()}", file=sys.stderr, flush=True)
     written = write_gallery(out, only=args.only, progress=None if args.quiet else progress, scale=args.scale)
-    print(f"wrote {len(written) - 1} figures; open {(out / 'index.html').resolve().as_uri()}")
+    n = len(written) - 1
+    print(f"wrote {n} figure{'s' if n != 1 else ''}; open {(out / 'index.html').resolve().as_uri()}")
     return 0
 
 

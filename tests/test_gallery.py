@@ -75,3 +75,12 @@ def test_write_gallery(tmp_path):
     assert sorted(p.name for p in written) == sorted([f"{n}.png" for n in names] + ["index.html"])
     index = (tmp_path / "index.html").read_text()
     assert all(f"{n}.png" in index for n in names)
+
+
+def test_rendering_some_figures_keeps_the_others_on_the_page(tmp_path):
+    first, second = [f.name for f in figures()][:2]
+    write_gallery(tmp_path, only=[second])
+    write_gallery(tmp_path, only=[first])
+    index = (tmp_path / "index.html").read_text()
+    assert f"{first}.png" in index and f"{second}.png" in index
+    assert index.index(f"{first}.png") < index.index(f"{second}.png")      # in the course's order

@@ -122,7 +122,8 @@ def page(entries):
 def write_gallery(out_dir, only=None, progress=None, scale=1.0):
     """Render the gallery into ``out_dir`` (PNG files and index.html); returns the paths written.
 
-    ``only`` names the figures to render (default: all); ``scale`` renders each picture that
+    ``only`` names the figures to render (default: all; the page still lists the other figures
+    whose PNGs an earlier run left in ``out_dir``); ``scale`` renders each picture that
     many times its size (labels included), the page still showing it at its full size
     (a quick preview, or the page test's small gallery)."""
     from PIL import Image
@@ -139,6 +140,14 @@ def write_gallery(out_dir, only=None, progress=None, scale=1.0):
         entries.append((fig.section, fig.name, fig.caption, shown))
         if progress:
             progress(i + 1, len(figs), fig.name)
+    # the page keeps the figures an earlier run left in the folder (``only`` re-renders some)
+    rendered, course = {f.name for f in figs}, [f.name for f in figures()]
+    for fig in figures():
+        earlier = out / f"{fig.name}.png"
+        if fig.name not in rendered and earlier.is_file():
+            with Image.open(earlier) as im:
+                entries.append((fig.section, fig.name, fig.caption, (round(im.width / scale), round(im.height / scale))))
+    entries.sort(key=lambda e: course.index(e[1]))
     order = list(dict.fromkeys(e[0] for e in entries))      # sections in the course's order, each once
     entries.sort(key=lambda e: order.index(e[0]))
     index = out / "index.html"
