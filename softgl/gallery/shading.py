@@ -76,7 +76,7 @@ def _toon_gooch(width, height):
     from .. import render
     from ..scene import DirectionalLight, Material, Mesh, OrthographicCamera, Scene, transform as T
     scene = Scene(background=(1, 1, 1, 1), ambient=(0, 0, 0, 1))
-    toon = Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3, specular=(1, 1, 1), shininess=40, outline=2)
+    toon = Material(model="toon", diffuse=(0.9, 0.35, 0.2), toon_bands=3, specular=(1, 1, 1), shininess=120, outline=2)
     for x, m in ((-1.3, toon), (1.3, toon.copy(model="gooch", diffuse=(0.6, 0.6, 0.6)))):
         scene.add(Mesh.teapot(0.75, 10, material=m), T.translate(x, 0, 0) @ T.rotate(-30, (0, 1, 0)))
     scene.add(DirectionalLight((-0.5, -0.6, -1.0)))
@@ -136,7 +136,8 @@ def _environment_row(width, height):
     for k, m in enumerate(mats):
         scene.add(Mesh.sphere(0.9, 64, 32, material=m), T.translate(2.1 * k - 3.15, 0, 0))
     scene.add(DirectionalLight((-0.5, -0.6, 0.62), diffuse=(2.0, 1.9, 1.8), specular=(2.0, 1.9, 1.8)))
-    scene.add(PerspectiveCamera(fov=30).look_at((0, 0.5, 6.0), (0, 0, 0)))
+    # far away with a narrow field of view, so the wide row's outer spheres stay round
+    scene.add(PerspectiveCamera(fov=7, near=10, far=40).look_at((0, 1.5, 20.0), (0, 0, 0)))
     return render(scene, width, height, supersample=2).color
 
 
