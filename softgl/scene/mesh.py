@@ -65,7 +65,8 @@ class Mesh:
     indices : (F, 3) array_like of int, or None
         None: consecutive triples of positions are triangles.
     normals, texcoords, colors, tangents : array_like or None
-        Per vertex. ``colors`` may have 3 (RGB) or 4 columns, floats in [0, 1] or uint8.
+        Per vertex. ``colors`` may have 3 (RGB) or 4 columns, floats in [0, 1] or integers 0-255
+        (integers all 0 or 1 read as the same floats).
     material : :class:`Material` or None
         None: the default material (GL's).
     mode : str
@@ -149,7 +150,7 @@ class Mesh:
         points : (N, 3) array_like
             Object-space positions.
         colors : (N, 3) or (N, 4) array_like or None
-            Per-point colour, floats in [0, 1] or uint8; None: the material's diffuse colour.
+            Per-point colour, floats in [0, 1] or integers 0-255; None: the material's diffuse colour.
         point_size : float or (N,) array_like
             Side of each point's square in pixels (rounded to a whole number, at least 1), one
             for all points or one per point. Rendering with ``supersample=k`` or
@@ -281,8 +282,16 @@ def _unit_rows(n):
 
 
 def _colors(colors, n):
+    """Colours as (n, 4) floats in [0, 1]: floats as they are, integers (uint8 or any other
+    integer type, a list of ints included) as 0-255 values; integers that are all 0 or 1
+    (``[[1, 0, 0]]``) mean what the same floats mean, as no one means 1/255."""
     c = np.asarray(colors)
-    scale = 255.0 if c.dtype == np.uint8 else 1.0
+    scale = 1.0
+    if c.dtype.kind in "iu" and (c.dtype == np.uint8 or (c.size and c.max() > 1) or (c.size and c.min() < 0)):
+        if c.size and (c.min() < 0 or c.max() > 255):
+            raise ValueError(f"integer colors must be 0 to 255, got values from {c.min()} to {c.max()} "
+                             "(or give floats in [0, 1])")
+        scale = 255.0
     c = _float_array(c, "colors", (3, 4), n) / scale
     if c.shape[1] == 3:
         c = np.concatenate([c, np.ones((n, 1))], 1)

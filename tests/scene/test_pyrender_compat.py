@@ -390,3 +390,20 @@ def test_trimesh_scene_paths_are_skipped_with_a_warning():
     assert len(nodes) == 1
     with pytest.raises(ValueError, match="from_trimesh needs"):
         Mesh.from_trimesh("box.obj")
+
+
+def test_integer_colours_are_0_to_255():
+    import numpy as np
+    from softgl import Mesh
+    for colours in ([[200, 100, 0]], np.array([[200, 100, 0]], np.int64), np.array([[200, 100, 0]], np.uint8)):
+        m = Mesh.from_points([[0, 0, 0]], colors=colours)
+        assert np.allclose(m.colors[0], (200 / 255, 100 / 255, 0, 1))
+    import pytest
+    with pytest.raises(ValueError, match="0 to 255"):
+        Mesh.from_points([[0, 0, 0]], colors=[[300, 0, 0]])
+
+
+def test_integer_colours_of_0_and_1_read_as_floats():
+    import numpy as np
+    from softgl import Mesh
+    assert np.allclose(Mesh.from_points([[0, 0, 0]], colors=[[1, 0, 1]]).colors[0], (1, 0, 1, 1))
