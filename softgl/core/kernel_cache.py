@@ -21,7 +21,6 @@ import hashlib
 import importlib
 import os
 import sys
-import time
 
 import numba
 from numba.core import caching, event
@@ -117,35 +116,33 @@ def compiled_in_this_process():
 
 
 class _Progress(event.Listener):
-    """Prints the first-run notice and one line per kernel compiled (nested compiles fold in)."""
+    """Prints the first-run notice, then one line as each kernel starts compiling, counted
+    ``n/N``: the kernels in the cache when the first compile began plus those this process
+    has compiled since, of all softgl's kernels."""
 
     def __init__(self):
-        self.depth = 0
-        self.started = None
-        self.announced = False
+        self.cached_before = None
+        self.started = set()
 
     def on_start(self, ev):
         dispatcher = ev.data["dispatcher"]
         if not dispatcher.py_func.__module__.startswith("softgl."):
             return
-        self.depth += 1
-        _compiled.append((f"{dispatcher.py_func.__module__}.{dispatcher.py_func.__name__}", tuple(ev.data["args"])))
-        if self.depth != 1 or os.environ.get("SOFTGL_QUIET_COMPILE"):
+        name = f"{dispatcher.py_func.__module__}.{dispatcher.py_func.__name__}"
+        _compiled.append((name, tuple(ev.data["args"])))
+        if os.environ.get("SOFTGL_QUIET_COMPILE") or name in self.started:
             return
-        if not self.announced:
-            self.announced = True
-            print(f"softgl: compiling rendering kernels for this machine, once (later runs load them "
-                  f"from {kernel_cache_dir()})", file=sys.stderr, flush=True)
-        cached, total = cache_status()
-        self.started = time.perf_counter()
-        name = dispatcher.py_func.__name__
-        print(f"softgl: compiling kernel {min(cached + 1, total)}/{total} ({name}) ...", file=sys.stderr, flush=True)
+        if self.cached_before is None:
+            self.cached_before, self.total = cache_status()
+            print(f"softgl: compiling rendering kernels for this machine, once (about 2 minutes for all of "
+                  f"them; later runs load them from {kernel_cache_dir()})", file=sys.stderr, flush=True)
+        self.started.add(name)
+        n = min(self.cached_before + len(self.started), self.total)
+        print(f"softgl: compiling kernel {n}/{self.total} ({dispatcher.py_func.__name__}) ...",
+              file=sys.stderr, flush=True)
 
     def on_end(self, ev):
-        dispatcher = ev.data["dispatcher"]
-        if not dispatcher.py_func.__module__.startswith("softgl."):
-            return
-        self.depth -= 1
+        pass
 
 
 if not any(isinstance(x, _Progress) for x in event._registered.get("numba:compile", ())):
