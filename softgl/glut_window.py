@@ -188,11 +188,45 @@ def write_frames(images, folder):
     return paths
 
 
+EVENT_KINDS = ("key", "special", "mouse", "motion", "passive", "reshape")
+
+
+def _bad_setting(message):
+    print(f"softgl glut: error: {message}", file=sys.stderr, flush=True)
+    raise SystemExit(EXIT_BAD_INPUT)
+
+
+def _offscreen_settings():
+    """``(frames, events)`` from SOFTGL_GLUT_FRAMES and SOFTGL_GLUT_EVENTS; a bad value is one
+    line on stderr and exit 2, as for any bad input."""
+    text = os.environ.get("SOFTGL_GLUT_FRAMES", "1")
+    try:
+        frames = int(text)
+    except ValueError:
+        frames = -1
+    if not 1 <= frames <= 100000:
+        _bad_setting(f"SOFTGL_GLUT_FRAMES must be a whole number from 1 to 100000, got {text!r}")
+    text = os.environ.get("SOFTGL_GLUT_EVENTS", "[]")
+    try:
+        events = json.loads(text)
+    except ValueError as e:
+        _bad_setting(f"SOFTGL_GLUT_EVENTS is not JSON ({e}); it is a list such as "
+                     '[{"frame": 2, "key": "w"}, {"frame": 5, "special": 100}]')
+    if not isinstance(events, list) or not all(isinstance(e, dict) for e in events):
+        _bad_setting('SOFTGL_GLUT_EVENTS must be a JSON list of objects, such as [{"frame": 2, "key": "w"}]')
+    for e in events:
+        kinds = [k for k in e if k in EVENT_KINDS]
+        unknown = sorted(set(e) - set(EVENT_KINDS) - {"frame", "x", "y"})
+        if len(kinds) != 1 or unknown:
+            _bad_setting(f"SOFTGL_GLUT_EVENTS: each event needs exactly one of {', '.join(EVENT_KINDS)} "
+                         f"(and optionally frame, x, y); got {json.dumps(e)}")
+        if not isinstance(e.get("frame", 0), int) or e.get("frame", 0) < 0:
+            _bad_setting(f"SOFTGL_GLUT_EVENTS: frame must be a whole number >= 0, got {json.dumps(e)}")
+    return frames, events
+
+
 def _offscreen():
-    frames = int(os.environ.get("SOFTGL_GLUT_FRAMES", "1"))
-    events = json.loads(os.environ.get("SOFTGL_GLUT_EVENTS", "[]"))
-    if not isinstance(events, list):
-        raise ValueError("SOFTGL_GLUT_EVENTS must be a JSON list of events")
+    frames, events = _offscreen_settings()
     out = os.environ.get("SOFTGL_GLUT_OUT") or None
     folder = None
     if out is None or out.lower() != "none":
@@ -224,6 +258,6 @@ def main_loop():
         _offscreen()
         return
     if mode != "view":
-        raise ValueError(f"SOFTGL_GLUT must be 'offscreen' or 'view', got {mode!r}")
+        _bad_setting(f"SOFTGL_GLUT must be 'offscreen' or 'view', got {mode!r}")
     from .viewer.server import serve_glut
     serve_glut(window)

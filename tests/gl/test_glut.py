@@ -240,5 +240,28 @@ def test_glut_errors(monkeypatch):
     monkeypatch.setenv("SOFTGL_GLUT", "window")
     glut.glutCreateWindow(b"x")
     glut.glutDisplayFunc(lambda: None)
-    with pytest.raises(ValueError, match="SOFTGL_GLUT"):
+    with pytest.raises(SystemExit) as e:
         glut.glutMainLoop()
+    assert e.value.code == 2
+
+
+@pytest.mark.parametrize("name,value,says", [
+    ("SOFTGL_GLUT_FRAMES", "abc", "SOFTGL_GLUT_FRAMES must be a whole number"),
+    ("SOFTGL_GLUT_FRAMES", "0", "SOFTGL_GLUT_FRAMES must be a whole number"),
+    ("SOFTGL_GLUT_EVENTS", "garbage", "SOFTGL_GLUT_EVENTS is not JSON"),
+    ("SOFTGL_GLUT_EVENTS", '{"key": "a"}', "must be a JSON list of objects"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 1, "kee": "w"}]', "each event needs exactly one of"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": -1, "key": "w"}]', "frame must be a whole number"),
+])
+def test_bad_offscreen_settings_are_one_line_and_exit_2(name, value, says, monkeypatch, capsys):
+    from softgl import glut
+    glut.glutInit()
+    glut.glutCreateWindow(b"x")
+    glut.glutDisplayFunc(lambda: None)
+    monkeypatch.setenv("SOFTGL_GLUT", "offscreen")
+    monkeypatch.setenv("SOFTGL_GLUT_OUT", "none")
+    monkeypatch.setenv(name, value)
+    with pytest.raises(SystemExit) as e:
+        glut.glutMainLoop()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert e.value.code == 2 and len(err) == 1 and err[0].startswith("softgl glut: error: ") and says in err[0]
