@@ -271,6 +271,9 @@ def _load(path, pbr=False):
     return load(path, pbr=pbr)
 
 
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff")
+
+
 def _render(args):
     from . import render
     scene = _load(args.input, pbr=args.pbr)
@@ -278,8 +281,9 @@ def _render(args):
     width, height = args.size or (settings.get("width", 1280), settings.get("height", 960))
     outputs = args.outputs or settings.get("outputs", ["color"])
     paths = output_paths(args.output, outputs)
-    if Path(args.output).suffix.lower() not in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
-        raise UsageError(f"output {args.output} should end in .png (or another image type)")
+    if Path(args.output).suffix.lower() not in IMAGE_SUFFIXES:
+        raise UsageError(f"output {args.output} should end in {', '.join(IMAGE_SUFFIXES)} "
+                         "(GIF and MP4 are for softgl turntable)")
     _check_writable([p for ps in paths.values() for p in ps], args.force)
     camera = _look(scene, args, width / height)
     result = render(scene, width, height, camera=camera,
