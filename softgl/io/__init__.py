@@ -23,29 +23,46 @@ READERS = {".obj": "obj", ".gltf": "gltf", ".glb": "gltf", ".ply": "ply", ".stl"
 MODEL_SUFFIXES = (".obj", ".gltf", ".glb", ".ply", ".stl")
 
 
-def load(path, pbr=False):
+def load(path, pbr=False, allow=None):
     """Read a model (OBJ, glTF/GLB, PLY, STL) or scene file (TOML, JSON) into a Scene.
 
     ``pbr=True`` keeps glTF materials physically based (:func:`softgl.io.gltf.load_gltf`).
 
+    The files a model names (MTL libraries, textures, glTF buffers and images, a scene
+    file's objects) are read only from the model's own folder and the folders in ``allow``
+    (a list of paths), only when they are regular files, and only within the size limits
+    of :mod:`softgl.io.files`.
+
     A model file gives a scene with its meshes (and, for glTF, its camera and lights); one
     without a camera is framed when rendered, one without lights gets default lights.
     """
+    if isinstance(allow, (str, os.PathLike)):
+        allow = [allow]
+    return _load(path, pbr, tuple(os.fspath(a) for a in allow or ()), ())
+
+
+def _load(path, pbr, allowed, parents):
+    """:func:`load` with the folders ``allowed`` and the scene files ``parents`` that led here."""
+    from .files import FileRefused, MAX_FILE_BYTES, check_regular_file
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in READERS:
         raise LoadError(path, f"unknown file type {ext or '(none)'!r}; softgl reads "
                               f"{', '.join(sorted(READERS))}")
-    if os.path.isdir(path):
-        raise LoadError(path, "is a folder, not a file")
-    if not os.path.exists(path):
-        raise LoadError(path, "no such file")
+    try:
+        check_regular_file(path, MAX_FILE_BYTES)
+    except FileNotFoundError:
+        raise LoadError(path, "no such file") from None
+    except FileRefused as e:
+        raise LoadError(path, str(e)) from None
+    except OSError as e:
+        raise LoadError(path, f"cannot be read ({e.strerror})") from None
     if READERS[ext] == "obj":
         from .obj import load_obj
-        return load_obj(path)
+        return load_obj(path, allow=allowed)
     if READERS[ext] == "gltf":
         from .gltf import load_gltf
-        return load_gltf(path, pbr=pbr)
+        return load_gltf(path, pbr=pbr, allow=allowed)
     if READERS[ext] == "ply":
         from .ply import load_ply
         return load_ply(path)
@@ -53,7 +70,7 @@ def load(path, pbr=False):
         from .stl import load_stl
         return load_stl(path)
     from .scenefile import load_scene_file
-    return load_scene_file(path)
+    return load_scene_file(path, allow=allowed, _parents=parents)
 
 
 __all__ = ["load", "LoadError", "LoadWarning", "MODEL_SUFFIXES"]

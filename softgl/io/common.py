@@ -23,20 +23,32 @@ def warn(path, problem, place=None):
     warnings.warn(f"{where}: {problem}", LoadWarning, stacklevel=3)
 
 
-def load_texture(path, source, place, **sampler):
-    """A :class:`softgl.scene.Texture` for an image a model file names, or None (with a
-    warning) when the image is missing or unreadable: the material keeps its colours."""
+def load_texture(path, ref, place, allowed=(), uri=False, **sampler):
+    """A :class:`softgl.scene.Texture` for an image the file ``path`` names as ``ref``, or
+    None (with a warning) when the image is missing, unreadable or refused by the file
+    policy (:mod:`softgl.io.files`): the material keeps its colours."""
     from ..scene.texture import Texture
+    from .files import FileRefused, read_image, resolve_reference
+    shown = ref.replace("\\", "/").rsplit("/", 1)[-1] if isinstance(ref, str) else ref
     try:
-        return Texture(source, **sampler)
-    except (OSError, ValueError) as e:
-        warn(path, f"texture {os.path.basename(os.fspath(source))!r} not loaded ({_reason(e)}); "
-                   f"drawing without it", place)
+        source = resolve_reference(os.path.dirname(os.fspath(path)), ref, allowed, uri=uri)
+        tex = Texture(read_image(source), **sampler)
+    except FileRefused as e:
+        warn(path, f"texture {shown!r} not loaded ({e}); drawing without it", place)
         return None
+    except (OSError, ValueError) as e:
+        warn(path, f"texture {shown!r} not loaded ({_reason(e)}); drawing without it", place)
+        return None
+    tex.source, tex.name = source, os.path.basename(source)
+    return tex
 
 
 def _reason(e):
-    return "no such file" if isinstance(e, FileNotFoundError) else str(e).split(": ", 1)[-1]
+    if isinstance(e, FileNotFoundError):
+        return "no such file"
+    if isinstance(e, OSError):
+        return f"cannot be read: {e.strerror or type(e).__name__}"
+    return " ".join(str(e).split())[:200]
 
 
 def one_mesh_scene(path, positions, **arrays):

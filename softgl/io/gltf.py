@@ -26,13 +26,14 @@ colour is ``color * intensity``; point and spot lights fall off as ``intensity /
 its exponent puts half intensity midway to the inner one.
 """
 import base64
-import io
 import math
 import os
 
 import numpy as np
 
 from .common import LoadError, warn
+from .files import (FileRefused, MAX_FILE_BYTES, MAX_NODE_DEPTH, check_regular_file, read_image,
+                    read_regular_file, resolve_reference)
 
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
@@ -45,14 +46,33 @@ FILTER = {9728: "nearest", 9729: "linear", 9984: "nearest_mipmap_nearest", 9985:
 class _Reader:
     """Buffers, accessors and images of one glTF document."""
 
-    def __init__(self, path, doc):
-        self.path, self.doc = path, doc
+    def __init__(self, path, doc, allowed=()):
+        self.path, self.doc, self.allowed = path, doc, tuple(allowed)
         self.base = os.path.dirname(path)
         self._buffers = {}
         self._textures = {}
 
     def fail(self, problem, place):
         raise LoadError(self.path, problem, place)
+
+    def integer(self, value, what, place, minimum=0, maximum=None):
+        """``value`` as an int in [minimum, maximum], or a LoadError naming ``what``."""
+        if isinstance(value, bool) or not isinstance(value, int):
+            self.fail(f"{what} must be an integer, got {_shown(value)}", place)
+        if value < minimum or (maximum is not None and value > maximum):
+            bound = f">= {minimum}" if maximum is None else f"in [{minimum}, {maximum}]"
+            self.fail(f"{what} must be {bound}, got {value}", place)
+        return value
+
+    def numbers(self, value, what, place, sizes):
+        """``value`` as a finite float64 array of one of the lengths ``sizes``."""
+        try:
+            a = np.asarray(value, np.float64)
+        except (TypeError, ValueError):
+            a = None
+        if a is None or a.ndim != 1 or len(a) not in sizes or not np.all(np.isfinite(a)):
+            self.fail(f"{what} must be {' or '.join(map(str, sizes))} finite numbers, got {_shown(value)}", place)
+        return a
 
     def item(self, collection, index, place):
         items = getattr(self.doc, collection) or []
@@ -63,6 +83,8 @@ class _Reader:
     def buffer(self, index, place):
         if index not in self._buffers:
             buf = self.item("buffers", index, place)
+            where = f"buffers[{index}]"
+            length = self.integer(buf.byteLength, "byteLength", where, 1, MAX_FILE_BYTES)
             uri = buf.uri
             if uri is None:
                 blob = self.doc.binary_blob()
@@ -72,17 +94,28 @@ class _Reader:
             elif uri.startswith("data:"):
                 data = self.data_uri(uri, f"buffers[{index}]")
             else:
-                file = os.path.join(self.base, _unquote(uri))
-                try:
-                    with open(file, "rb") as f:
-                        data = f.read()
-                except OSError:
-                    self.fail(f"buffer file {uri!r} not found", f"buffers[{index}]")
-            if buf.byteLength is not None and len(data) < buf.byteLength:
+                data = self.external_file(uri, where, length)
+            if len(data) < length:
                 self.fail(f"buffer holds {len(data)} bytes but byteLength says {buf.byteLength} (truncated?)",
                           f"buffers[{index}]")
             self._buffers[index] = data
         return self._buffers[index]
+
+    def external_file(self, uri, place, length):
+        """The bytes of a buffer file the document names, checked to hold ``length`` bytes
+        before it is read."""
+        try:
+            file = resolve_reference(self.base, uri, self.allowed, uri=True)
+            size = check_regular_file(file, MAX_FILE_BYTES)
+            if size < length:
+                self.fail(f"buffer file holds {size} bytes but byteLength says {length} (truncated?)", place)
+            return read_regular_file(file, MAX_FILE_BYTES)
+        except FileRefused as e:
+            self.fail(f"buffer file not read: {e}", place)
+        except FileNotFoundError:
+            self.fail(f"buffer file {_shown(uri)} not found", place)
+        except OSError as e:
+            self.fail(f"buffer file {_shown(uri)} cannot be read ({e.strerror})", place)
 
     def data_uri(self, uri, place):
         """The bytes of a base64 ``data:`` URI."""
@@ -93,34 +126,52 @@ class _Reader:
 
     def view_bytes(self, index, place):
         view = self.item("bufferViews", index, place)
-        data = self.buffer(view.buffer, f"bufferViews[{index}]")
-        start = view.byteOffset or 0
-        end = start + view.byteLength
+        where = f"bufferViews[{index}]"
+        start = self.integer(view.byteOffset or 0, "byteOffset", where)
+        length = self.integer(view.byteLength, "byteLength", where, 1)
+        stride = view.byteStride
+        if stride is not None:
+            # glTF 2.0 section 5.11: byteStride is 4 to 252, a multiple of 4
+            self.integer(stride, "byteStride", where, 4, 252)
+            if stride % 4:
+                self.fail(f"byteStride must be a multiple of 4, got {stride}", where)
+        data = self.buffer(view.buffer, where)
+        end = start + length
         if end > len(data):
-            self.fail(f"bufferView runs past the end of its buffer ({end} > {len(data)} bytes)", f"bufferViews[{index}]")
-        return data[start:end], view.byteStride
+            self.fail(f"bufferView runs past the end of its buffer ({end} > {len(data)} bytes)", where)
+        return memoryview(data)[start:end], stride, start
 
     def accessor(self, index, place):
         """The accessor's elements as ``(count, width)`` float64 (normalised integers scaled
         to [0, 1] or [-1, 1]) or, for indices, int64."""
         acc = self.item("accessors", index, place)
         where = f"accessors[{index}]"
-        dtype = COMPONENTS.get(acc.componentType)
-        width = WIDTHS.get(acc.type)
+        dtype = COMPONENTS.get(acc.componentType) if isinstance(acc.componentType, int) else None
+        width = WIDTHS.get(acc.type) if isinstance(acc.type, str) else None
         if dtype is None or width is None:
-            self.fail(f"unknown componentType {acc.componentType} or type {acc.type!r}", where)
+            self.fail(f"unknown componentType {_shown(acc.componentType)} or type {_shown(acc.type)}", where)
         dtype = np.dtype(dtype).newbyteorder("<")
-        count = acc.count
-        out = np.zeros((count, width), dtype)
-        if acc.bufferView is not None:
-            data, stride = self.view_bytes(acc.bufferView, where)
-            offset = acc.byteOffset or 0
-            elem = dtype.itemsize * width
+        count = self.integer(acc.count, "count", where, 1)
+        elem = dtype.itemsize * width
+        offset = self.integer(acc.byteOffset or 0, "byteOffset", where)
+        if offset % dtype.itemsize:
+            self.fail(f"byteOffset {offset} is not a multiple of the component size {dtype.itemsize}", where)
+        if acc.bufferView is None:
+            if count * width * 8 > MAX_FILE_BYTES:
+                self.fail(f"count {count} is too large for an accessor without a bufferView", where)
+            out = np.zeros((count, width), dtype)
+        else:
+            data, stride, view_offset = self.view_bytes(acc.bufferView, where)
+            if (offset + view_offset) % dtype.itemsize:
+                self.fail("the accessor's data is not aligned to its component size", where)
             stride = stride or elem
-            need = offset + stride * (count - 1) + elem if count else 0
+            if stride < elem:
+                self.fail(f"byteStride {stride} is smaller than an element ({elem} bytes)", where)
+            # bounds before any allocation: count is checked against the bytes that exist
+            need = offset + stride * (count - 1) + elem
             if need > len(data):
                 self.fail(f"needs {need} bytes of its bufferView but it has {len(data)} (truncated?)", where)
-            raw = np.frombuffer(data, np.uint8, count=need - offset, offset=offset) if count else np.zeros(0, np.uint8)
+            raw = np.frombuffer(data, np.uint8, count=need - offset, offset=offset)
             if stride == elem:
                 out = raw.view(dtype).reshape(count, width).copy()
             else:
@@ -134,11 +185,24 @@ class _Reader:
 
     def _sparse(self, acc, out, dtype, width, where):
         sp = acc.sparse
+        place = where + ".sparse"
+        count = self.integer(sp.count, "count", place, 1, len(out))
+        if sp.indices is None or sp.values is None:
+            self.fail("sparse needs indices and values", place)
+        if sp.indices.componentType not in (5121, 5123, 5125):
+            self.fail(f"sparse indices componentType must be 5121, 5123 or 5125, got "
+                      f"{_shown(sp.indices.componentType)}", place + ".indices")
         idx_dtype = np.dtype(COMPONENTS[sp.indices.componentType]).newbyteorder("<")
-        data, _ = self.view_bytes(sp.indices.bufferView, where + ".sparse.indices")
-        idx = np.frombuffer(data, idx_dtype, count=sp.count, offset=sp.indices.byteOffset or 0)
-        data, _ = self.view_bytes(sp.values.bufferView, where + ".sparse.values")
-        vals = np.frombuffer(data, dtype, count=sp.count * width, offset=sp.values.byteOffset or 0)
+
+        def block(part, name, dt, n):
+            data, _, _ = self.view_bytes(part.bufferView, f"{place}.{name}")
+            off = self.integer(part.byteOffset or 0, "byteOffset", f"{place}.{name}")
+            if off + n * dt.itemsize > len(data):
+                self.fail(f"needs {off + n * dt.itemsize} bytes of its bufferView but it has {len(data)}",
+                          f"{place}.{name}")
+            return np.frombuffer(data, dt, count=n, offset=off)
+        idx = block(sp.indices, "indices", idx_dtype, count)
+        vals = block(sp.values, "values", dtype, count * width)
         if idx.size and idx.max() >= len(out):
             self.fail("sparse index past the accessor's count", where)
         out = out.copy()
@@ -170,11 +234,11 @@ class _Reader:
         img = self.item("images", tex.source, f"textures[{index}]")
         place = f"images[{tex.source}]"
         if img.bufferView is not None:
-            result = _image_texture(self.path, self.view_bytes(img.bufferView, place)[0], place, sampler)
+            result = _image_texture(self.path, bytes(self.view_bytes(img.bufferView, place)[0]), place, sampler)
         elif img.uri and img.uri.startswith("data:"):
             result = _image_texture(self.path, self.data_uri(img.uri, place), place, sampler)
         elif img.uri:
-            result = load_texture(self.path, os.path.join(self.base, _unquote(img.uri)), place, **sampler)
+            result = load_texture(self.path, img.uri, place, allowed=self.allowed, uri=True, **sampler)
         else:
             self.fail("image has neither a uri nor a bufferView", place)
         self._textures[index] = result
@@ -182,29 +246,31 @@ class _Reader:
 
 
 def _image_texture(path, data, place, sampler):
-    from PIL import Image, UnidentifiedImageError
     from ..scene import Texture
     try:
-        with Image.open(io.BytesIO(data)) as im:
-            data = np.asarray(im.convert("RGBA" if im.mode in ("RGBA", "LA", "PA") or "transparency" in im.info
-                                         else "RGB"))
-    except (UnidentifiedImageError, OSError) as e:
-        warn(path, f"embedded image not readable ({e}); drawing without it", place)
+        data = read_image(data, formats=None)
+    except ValueError as e:          # FileRefused too: an image too large to decode
+        warn(path, f"embedded image not read ({e}); drawing without it", place)
         return None
     return Texture(data, **sampler)
 
 
-def _unquote(uri):
-    from urllib.parse import unquote
-    return unquote(uri)
+def _shown(value):
+    """A value from the document for an error message: short and on one line."""
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
 
 
-def load_gltf(path, pbr=False):
+def load_gltf(path, pbr=False, allow=()):
     """Read a ``.gltf`` or ``.glb`` file into a :class:`softgl.scene.Scene`.
 
     ``pbr=True`` keeps the materials physically based: the ``gltf_pbr`` model (Appendix B)
     lit per pixel, the base colour as the diffuse colour, with the metallic-roughness,
     occlusion, normal and emissive textures. The default maps them onto GL's Phong model.
+
+    Buffers and images are read from the file's folder and the folders in ``allow``, as
+    :mod:`softgl.io.files` says; byteStride, byteOffset, count and componentType are checked
+    as glTF 2.0 section 5 requires before anything is allocated.
 
     Raises
     ------
@@ -216,14 +282,20 @@ def load_gltf(path, pbr=False):
     import warnings as _w
     import pygltflib
     path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise LoadError(path, "no such file")
+    try:
+        check_regular_file(path, MAX_FILE_BYTES)
+    except FileNotFoundError:
+        raise LoadError(path, "no such file") from None
+    except FileRefused as e:
+        raise LoadError(path, str(e)) from None
     try:
         with _w.catch_warnings():
             _w.simplefilter("ignore")
             doc = pygltflib.GLTF2().load(path)
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise LoadError(path, f"is not valid glTF JSON ({e})") from None
+    except RecursionError:
+        raise LoadError(path, "is not a readable glTF file (its JSON is nested too deeply)") from None
     except Exception as e:      # pygltflib raises struct.error, KeyError, TypeError ... on bad input
         raise LoadError(path, f"is not a readable glTF/GLB file ({type(e).__name__}: {e})") from None
     if doc is None:
@@ -231,7 +303,7 @@ def load_gltf(path, pbr=False):
     version = getattr(doc.asset, "version", None) if doc.asset else None
     if version is None or not str(version).startswith("2"):
         raise LoadError(path, f"is glTF version {version!r}; only 2.x is read", "asset.version")
-    return _Builder(_Reader(path, doc), pbr).scene()
+    return _Builder(_Reader(path, doc, allow), pbr).scene()
 
 
 class _Builder:
@@ -260,22 +332,25 @@ class _Builder:
         r = self.r
         if index in seen:
             r.fail("the node hierarchy has a cycle", f"nodes[{index}]")
+        if len(seen) >= MAX_NODE_DEPTH:
+            r.fail(f"the node hierarchy is deeper than {MAX_NODE_DEPTH} levels", f"nodes[{index}]")
         seen = seen | {index}
         node = r.item("nodes", index, place)
         where = f"nodes[{index}]"
         if node.matrix is not None:
-            m = np.asarray(node.matrix, np.float64)
-            if m.shape != (16,):
-                r.fail("matrix must have 16 numbers", where)
+            m = r.numbers(node.matrix, "matrix", where, (16,))
             local = m.reshape(4, 4).T                      # column-major
         else:
             local = np.eye(4)
             if node.translation is not None:
-                local = local @ T.translate(node.translation)
+                local = local @ T.translate(r.numbers(node.translation, "translation", where, (3,)))
             if node.rotation is not None:
-                local = local @ T.quaternion(node.rotation)
+                q = r.numbers(node.rotation, "rotation", where, (4,))
+                if not np.linalg.norm(q) > 1e-12:
+                    r.fail("rotation is a zero quaternion", where)
+                local = local @ T.quaternion(q / np.linalg.norm(q))
             if node.scale is not None:
-                local = local @ T.scale(node.scale)
+                local = local @ T.scale(r.numbers(node.scale, "scale", where, (3,)))
         out = parent.add(Node(transform=local, name=node.name))
         world = parent_world @ local
         if node.mesh is not None:
@@ -370,9 +445,14 @@ class _Builder:
         gm = r.item("materials", index, place)
         where = f"materials[{index}]"
         pbr = gm.pbrMetallicRoughness
-        base = np.array(pbr.baseColorFactor if pbr and pbr.baseColorFactor else [1.0, 1.0, 1.0, 1.0], np.float64)
-        metallic = float(pbr.metallicFactor if pbr and pbr.metallicFactor is not None else 1.0)
-        roughness = float(pbr.roughnessFactor if pbr and pbr.roughnessFactor is not None else 1.0)
+        base = r.numbers(pbr.baseColorFactor if pbr and pbr.baseColorFactor is not None else [1.0, 1.0, 1.0, 1.0],
+                         "baseColorFactor", where + ".pbrMetallicRoughness", (4,))
+        metallic = float(r.numbers([pbr.metallicFactor if pbr and pbr.metallicFactor is not None else 1.0],
+                                   "metallicFactor", where + ".pbrMetallicRoughness", (1,))[0])
+        roughness = float(r.numbers([pbr.roughnessFactor if pbr and pbr.roughnessFactor is not None else 1.0],
+                                    "roughnessFactor", where + ".pbrMetallicRoughness", (1,))[0])
+        emissive = r.numbers(gm.emissiveFactor if gm.emissiveFactor is not None else (0.0, 0.0, 0.0),
+                             "emissiveFactor", where, (3,))
         mode = (gm.alphaMode or "OPAQUE").lower()
         if mode not in ("opaque", "mask", "blend"):
             r.fail(f"unknown alphaMode {gm.alphaMode!r}", where)
@@ -384,7 +464,7 @@ class _Builder:
                                                      where + ".pbrMetallicRoughness.metallicRoughnessTexture"))
         try:
             m = Material.from_metallic_roughness(
-                base, metallic, roughness, emissive=gm.emissiveFactor or (0.0, 0.0, 0.0), pbr=self.pbr,
+                base, metallic, roughness, emissive=emissive, pbr=self.pbr,
                 name=gm.name, alpha_mode=mode, alpha_cutoff=gm.alphaCutoff if gm.alphaCutoff is not None else 0.5,
                 double_sided=bool(gm.doubleSided), **textures)
         except ValueError as e:
@@ -425,10 +505,12 @@ class _Builder:
             r.fail(f"refers to light {index!r} but KHR_lights_punctual has {len(lights)}", place)
         L = lights[index]
         where = f"extensions.KHR_lights_punctual.lights[{index}]"
-        color = np.asarray(L.get("color", [1.0, 1.0, 1.0]), np.float64)
-        intensity = float(L.get("intensity", 1.0))
-        if color.shape != (3,) or intensity < 0:
-            r.fail("light color must be 3 numbers and intensity >= 0", where)
+        if not isinstance(L, dict):
+            r.fail(f"a light must be an object, got {_shown(L)}", where)
+        color = r.numbers(L.get("color", [1.0, 1.0, 1.0]), "light color", where, (3,))
+        intensity = float(r.numbers([L.get("intensity", 1.0)], "intensity", where, (1,))[0])
+        if intensity < 0:
+            r.fail("light intensity must be >= 0", where)
         position = world[:3, 3]
         direction = world[:3, :3] @ np.array([0.0, 0.0, -1.0])
         kind = L.get("type")
@@ -441,8 +523,12 @@ class _Builder:
             return PointLight(position, **params)
         if kind == "spot":
             spot = L.get("spot") or {}
-            inner = math.degrees(spot.get("innerConeAngle", 0.0))
-            outer = math.degrees(spot.get("outerConeAngle", math.pi / 4))
+            if not isinstance(spot, dict):
+                r.fail(f"spot must be an object, got {_shown(spot)}", where)
+            inner, outer = np.degrees(r.numbers([spot.get("innerConeAngle", 0.0), spot.get("outerConeAngle", math.pi / 4)],
+                                                "innerConeAngle and outerConeAngle", where + ".spot", (2,)))
+            if not 0 <= inner <= outer <= 90:
+                r.fail("spot cone angles must satisfy 0 <= innerConeAngle <= outerConeAngle <= pi/2", where + ".spot")
             return SpotLight(position, direction, spot_cutoff=min(outer, 90.0),
                              spot_exponent=spot_exponent_for_cone(inner, outer), **params)
         r.fail(f"unknown light type {kind!r}", where)

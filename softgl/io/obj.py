@@ -28,11 +28,13 @@ map_bump / bump, norm      bump_texture (``-bm`` is bump_scale), normal_texture
 Other keys of the MTL specification and its PBR extension (Ni, Tf, Pr, Pm, map_Ka, disp,
 refl ...) are accepted and ignored. Any other key is an error naming its line.
 """
+import math
 import os
 
 import numpy as np
 
 from .common import LoadError, load_texture, warn
+from .files import FileRefused, read_regular_file, resolve_reference
 
 SKIPPED = {"l", "p", "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
            "scrv", "sp", "end", "con", "mg", "bevel", "c_interp", "d_interp", "lod", "usemap", "maplib",
@@ -52,9 +54,12 @@ def _floats(path, lineno, parts, least, most, what):
         count = str(least) if least == most else f"{least} to {most}"
         raise LoadError(path, f"'{what}' needs {count} numbers, got {len(parts)}", lineno)
     try:
-        return [float(p) for p in parts]
+        vals = [float(p) for p in parts]
     except ValueError:
-        raise LoadError(path, f"'{what}' has a value that is not a number: {' '.join(parts)!r}", lineno) from None
+        raise LoadError(path, f"'{what}' has a value that is not a number: {' '.join(parts)[:80]!r}", lineno) from None
+    if not all(math.isfinite(x) for x in vals):
+        raise LoadError(path, f"'{what}' has a NaN or infinite value", lineno)
+    return vals
 
 
 def _index(path, lineno, text, count, what):
@@ -71,10 +76,11 @@ def _index(path, lineno, text, count, what):
 
 def _lines(path):
     try:
-        with open(path, "rb") as f:
-            data = f.read()
+        data = read_regular_file(path)
     except FileNotFoundError:
         raise LoadError(path, "no such file") from None
+    except FileRefused as e:
+        raise LoadError(path, str(e)) from None
     except OSError as e:
         raise LoadError(path, f"cannot be read ({e.strerror})") from None
     if b"\0" in data[:4096]:
@@ -88,10 +94,13 @@ def _lines(path):
             yield lineno, parts[0], parts[1:]
 
 
-def load_obj(path):
+def load_obj(path, allow=()):
     """Read an OBJ file (and the MTL files it names) into a :class:`softgl.scene.Scene`.
 
     Each object/group and material becomes one mesh node, in the file's order.
+
+    MTL files and textures are read from the OBJ's folder and the folders in ``allow``
+    (:mod:`softgl.io.files`); one elsewhere, or missing, is a warning.
 
     Raises
     ------
@@ -150,11 +159,15 @@ def load_obj(path):
                            f"using the default material", lineno)
         elif key == "mtllib":
             for name in args:
-                mtl_path = os.path.join(os.path.dirname(path), name)
-                if not os.path.isfile(mtl_path):
-                    warn(path, f"material library {name!r} not found; using default materials", lineno)
+                try:
+                    mtl_path = resolve_reference(os.path.dirname(path), name, allow)
+                except FileRefused as e:
+                    warn(path, f"material library not read ({e}); using default materials", lineno)
                     continue
-                materials.update(load_mtl(mtl_path))
+                if not os.path.isfile(mtl_path):
+                    warn(path, f"material library {name[:80]!r} not found; using default materials", lineno)
+                    continue
+                materials.update(load_mtl(mtl_path, (*allow, os.path.dirname(path) or ".")))
         elif key == "s":
             continue
         elif key in SKIPPED:
@@ -226,8 +239,10 @@ def _map_args(path, lineno, key, args):
     return " ".join(args[i:]), options, bump_scale
 
 
-def load_mtl(path):
-    """The materials of an MTL file: ``{name: Material}``. See the module's table."""
+def load_mtl(path, allow=()):
+    """The materials of an MTL file: ``{name: Material}``. See the module's table.
+
+    Textures are read from the MTL's folder and the folders in ``allow``."""
     from ..scene import Material
     path = os.fspath(path)
     out, mat, illum = {}, None, {}
@@ -265,7 +280,7 @@ def load_mtl(path):
         elif key in MTL_MAPS:
             name, options, bump_scale = _map_args(path, lineno, key, args)
             slot = MTL_MAPS[key]
-            tex = load_texture(path, os.path.join(os.path.dirname(path), name.replace("\\", "/")), lineno, **options)
+            tex = load_texture(path, name, lineno, allowed=allow, **options)
             setattr(mat, slot, tex)
             if slot == "alpha_texture" and tex is not None:
                 mat.alpha_mode = "blend"

@@ -41,6 +41,7 @@ import os
 import numpy as np
 
 from .common import LoadError
+from .files import MAX_NODE_DEPTH, FileRefused, read_image, read_regular_file, resolve_reference
 
 NUMBER = {"type": "number"}
 VEC3 = {"type": "array", "items": NUMBER, "minItems": 3, "maxItems": 3}
@@ -141,39 +142,69 @@ def read(path):
     import jsonschema
     path = os.fspath(path)
     try:
-        with open(path, "rb") as f:
-            raw = f.read()
+        raw = read_regular_file(path)
     except FileNotFoundError:
         raise LoadError(path, "no such file") from None
-    if path.lower().endswith(".toml"):
-        import tomllib
-        try:
-            data = tomllib.loads(raw.decode("utf-8"))
-        except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
-            raise LoadError(path, f"is not valid TOML ({e})") from None
-    else:
-        try:
-            data = json.loads(raw.decode("utf-8"))
-        except json.JSONDecodeError as e:
-            raise LoadError(path, f"is not valid JSON ({e.msg})", f"{e.lineno}:{e.colno}") from None
-        except UnicodeDecodeError:
-            raise LoadError(path, "is not UTF-8 text") from None
+    except FileRefused as e:
+        raise LoadError(path, str(e)) from None
+    except OSError as e:
+        raise LoadError(path, f"cannot be read ({e.strerror})") from None
+    try:
+        data = _parse(path, raw)
+    except RecursionError:
+        raise LoadError(path, "is nested too deeply to read") from None
     validator = jsonschema.Draft202012Validator(SCHEMA)
-    errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
+    try:
+        errors = sorted(validator.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
+    except RecursionError:
+        raise LoadError(path, "is nested too deeply to check") from None
     if errors:
         raise _schema_error(path, errors[0])
     return data
 
 
-def load_scene_file(path):
+def _parse(path, raw):
+    if path.lower().endswith(".toml"):
+        import tomllib
+        try:
+            return tomllib.loads(raw.decode("utf-8"))
+        except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+            raise LoadError(path, f"is not valid TOML ({' '.join(str(e).split())})") from None
+    try:
+        return json.loads(raw.decode("utf-8"))
+    except json.JSONDecodeError as e:
+        raise LoadError(path, f"is not valid JSON ({e.msg})", f"{e.lineno}:{e.colno}") from None
+    except UnicodeDecodeError:
+        raise LoadError(path, "is not UTF-8 text") from None
+
+
+def load_scene_file(path, allow=(), _parents=()):
     """A :class:`softgl.scene.Scene` from a scene file; its ``render`` table is kept as
-    ``scene.render_settings`` (width, height, outputs)."""
+    ``scene.render_settings`` (width, height, outputs).
+
+    Objects, textures and the environment are read from the scene file's folder and the
+    folders in ``allow`` (:mod:`softgl.io.files`); a scene file may name another scene
+    file, but not one that leads back to itself, and not deeper than
+    :data:`softgl.io.files.MAX_NODE_DEPTH` files.
+    """
     from ..scene import (AmbientLight, DirectionalLight, Fog, IntrinsicsCamera, Mesh, Node, OrthographicCamera,
                          PerspectiveCamera, PointLight, Scene, SpotLight, transform as T)
-    from . import load
+    from . import _load
     path = os.fspath(path)
+    real = os.path.realpath(path)
+    if real in _parents:
+        raise LoadError(path, "includes itself (through the objects' files)")
+    if len(_parents) >= MAX_NODE_DEPTH:
+        raise LoadError(path, f"scene files name scene files more than {MAX_NODE_DEPTH} deep")
     data = read(path)
     base = os.path.dirname(path)
+    allow = tuple(allow)
+
+    def reference(ref, place):
+        try:
+            return resolve_reference(base, ref, allow)
+        except FileRefused as e:
+            raise LoadError(path, str(e), place) from None
     settings = data.get("render", {})
 
     def build(place, fn, *args, **kwargs):
@@ -193,7 +224,14 @@ def load_scene_file(path):
     if "environment" in data:
         from ..scene.environment import Environment
         env = data["environment"]
-        scene.environment = build("environment", Environment, os.path.join(base, env["file"]),
+        try:
+            image = read_image(reference(env["file"], "environment.file"))
+        except FileNotFoundError:
+            raise LoadError(path, "no such file", "environment.file") from None
+        except (OSError, ValueError) as e:
+            raise LoadError(path, f"{env['file'][:80]!r} not read ({' '.join(str(e).split())[:200]})",
+                            "environment.file") from None
+        scene.environment = build("environment", Environment, image,
                                   intensity=env.get("intensity", 1.0), background=env.get("background", True))
     if "ambient_occlusion" in data:
         from ..scene.ambient_occlusion import AmbientOcclusion
@@ -241,9 +279,9 @@ def load_scene_file(path):
         node = Node(transform=world, name=obj.get("name"))
         overrides = obj.get("material")
         if "file" in obj:
-            file = os.path.join(base, obj["file"])
+            file = reference(obj["file"], place + ".file")
             try:
-                sub = load(file)
+                sub = _load(file, False, (*allow, base or "."), (*_parents, real))
             except LoadError as e:
                 raise LoadError(path, str(e), place) from None
             for child in sub.root.children:
@@ -259,7 +297,7 @@ def load_scene_file(path):
             node.mesh = mesh
             meshes = [mesh]
         if overrides:
-            material_params = _material_params(path, base, overrides, place + ".material")
+            material_params = _material_params(path, allow, overrides, place + ".material")
             for mesh in meshes:
                 mesh.material = build(place + ".material", mesh.material.copy, **material_params)
         if "id" in obj:          # one object id for every mesh of the object
@@ -269,7 +307,7 @@ def load_scene_file(path):
     return scene
 
 
-def _material_params(path, base, spec, place):
+def _material_params(path, allow, spec, place):
     from .common import load_texture
     params = {}
     for key, value in spec.items():
@@ -277,7 +315,7 @@ def _material_params(path, base, spec, place):
             if isinstance(value, str):
                 value = {"file": value}
             options = {k: v for k, v in value.items() if k != "file"}
-            params[key] = load_texture(path, os.path.join(base, value["file"]), f"{place}.{key}", **options)
+            params[key] = load_texture(path, value["file"], f"{place}.{key}", allowed=allow, **options)
         else:
             params[key] = value
     return params
