@@ -266,9 +266,15 @@ def output_paths(out, outputs):
     return paths
 
 
-def _load(path, pbr=False):
+def _load(path, pbr=False, allow=None):
     from .io import load
-    return load(path, pbr=pbr)
+    return load(path, pbr=pbr, allow=allow)
+
+
+def _allow_option(p):
+    p.add_argument("--allow", action="append", metavar="FOLDER", default=None,
+                   help="a folder the model's files (textures, MTL, buffers) may also be read from "
+                        "(default: only the model's own folder); may be repeated")
 
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff")
@@ -276,7 +282,7 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff")
 
 def _render(args):
     from . import render
-    scene = _load(args.input, pbr=args.pbr)
+    scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     settings = getattr(scene, "render_settings", {})
     width, height = args.size or (settings.get("width", 1280), settings.get("height", 960))
     outputs = args.outputs or settings.get("outputs", ["color"])
@@ -356,7 +362,7 @@ def _turntable(args):
         raise UsageError(f"--fps must be in (0, 120], got {args.fps}")
     _check_writable([out], args.force)
     writer = _mp4_writer() if ext == ".mp4" else None
-    scene = _load(args.input, pbr=args.pbr)
+    scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     width, height = args.size or (480, 360)
     camera = _look(scene, args, width / height)
     images = turntable_frames(scene, args.frames, width, height, Progress(args.frames, "rendering", args.quiet),
@@ -431,14 +437,14 @@ def _view(args):
     width, height = args.size or (640, 480)
     if width > 1920 or height > 1920:
         raise UsageError("the viewer's frames may be at most 1920 a side")
-    scene = _load(args.input, pbr=args.pbr)
+    scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     session = Session(scene, source=Path(args.input).resolve(), width=width, height=height)
     serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser)
     return 0
 
 
 def _info(args):
-    print("\n".join(describe(_load(args.input))))
+    print("\n".join(describe(_load(args.input, allow=args.allow))))
     return 0
 
 
@@ -511,6 +517,7 @@ def parser():
     _look_options(r)
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")
+    _allow_option(r)
     r.set_defaults(run=_render)
     t = sub.add_parser("turntable", help="spin a model or scene into an animated GIF or MP4",
                        description="Render frames from a camera circling the vertical axis through the scene's "
@@ -525,6 +532,7 @@ def parser():
     _look_options(t)
     t.add_argument("--force", action="store_true", help="overwrite an existing output file")
     t.add_argument("--quiet", action="store_true", help="no progress bar")
+    _allow_option(t)
     t.set_defaults(run=_turntable)
     v = sub.add_parser("view", help="view a model or scene in the browser, with the course's parameters",
                        description="Serve a page (on this machine only by default) that shows the scene rendered by "
@@ -536,10 +544,12 @@ def parser():
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    _allow_option(v)
     v.set_defaults(run=_view)
     i = sub.add_parser("info", help="describe a model or scene: counts, bounds, materials, lights",
                        description="Print a model's or scene's meshes, bounds, materials, lights and camera.")
     i.add_argument("input", metavar="MODEL")
+    _allow_option(i)
     i.set_defaults(run=_info)
     d = sub.add_parser("demo", help="render the course gallery (PNG files and index.html)",
                        description="Render every figure of the course gallery into a folder with an index.html.")

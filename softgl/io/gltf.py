@@ -380,7 +380,10 @@ class _Builder:
                 warn(r.path, f"primitive mode {mode} (lines) is not drawn", place)
                 continue
             attrs = prim.attributes
-            if attrs.POSITION is None:
+            if isinstance(attrs, dict) or attrs is None:       # pygltflib keeps an empty or odd table as a dict
+                from types import SimpleNamespace
+                attrs = SimpleNamespace(**{k: v for k, v in (attrs or {}).items() if isinstance(k, str)})
+            if getattr(attrs, "POSITION", None) is None:
                 r.fail("primitive has no POSITION", place)
             pos = r.accessor(attrs.POSITION, place + ".attributes.POSITION")
             n = len(pos)
