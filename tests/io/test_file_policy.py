@@ -362,24 +362,26 @@ def corpus(folder):
     yield folder / "deep.json"
 
 
+RUN_EACH = """
+import sys
+from softgl.cli import main
+for f in sys.argv[1:]:
+    print(main(["render", f, "-o", f + ".png"]), file=sys.stderr)
+"""
+
+
 def test_cli_on_the_corpus_exits_2_with_one_line(tmp_path):
     files = list(corpus(tmp_path / "bad"))
-    script = ("import sys\nfrom softgl.cli import main\nfor f in sys.argv[1:]:\n"
-              "    try:\n        main(['render', f, '-o', f + '.png'])\n"
-              "    except SystemExit:\n        pass\n")
-    # one interpreter for the CLI runs keeps the suite fast; each file is its own main()
-    p = subprocess.run([sys.executable, "-c", "from softgl.cli import main; import sys; "
-                        "sys.exit(main(['render', sys.argv[1], '-o', sys.argv[1] + '.png']))", str(files[0])],
-                       capture_output=True, text=True, timeout=120, preexec_fn=_limited,
-                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
-    assert p.returncode == 2 and p.stderr.count("\n") == 1 and "Traceback" not in p.stderr, p.stderr
-    p = subprocess.run([sys.executable, "-c", "import sys\n" + script.replace("main(['render'", "print(main(['render'")
-                        .replace("'.png'])", "'.png']), file=sys.stderr)"), *map(str, files[1:])],
-                       capture_output=True, text=True, timeout=120, preexec_fn=_limited,
-                       env={**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)})
-    lines = p.stderr.splitlines()
-    assert "Traceback" not in p.stderr and len(lines) == 2 * len(files[1:]), p.stderr
-    for f, (error, code) in zip(files[1:], zip(lines[::2], lines[1::2])):
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(sys.path)}
+    first = subprocess.run([sys.executable, "-m", "softgl.cli", "render", str(files[0]), "-o", str(tmp_path / "o.png")],
+                           capture_output=True, text=True, timeout=120, preexec_fn=_limited, env=env)
+    assert first.returncode == 2 and first.stderr.count("\n") == 1 and "Traceback" not in first.stderr, first.stderr
+    # the rest through main() in one limited interpreter (its exit code printed after its one line): the
+    # suite stays a few seconds instead of one interpreter start per file
+    rest = subprocess.run([sys.executable, "-c", RUN_EACH, *map(str, files[1:])], capture_output=True, text=True,
+                          timeout=120, preexec_fn=_limited, env=env)
+    lines = rest.stderr.splitlines()
+    assert rest.returncode == 0 and "Traceback" not in rest.stderr and len(lines) == 2 * len(files[1:]), rest.stderr
+    for f, error, code in zip(files[1:], lines[::2], lines[1::2]):
         assert code == "2" and error.startswith("softgl render: error: ") and f.name in error
-    for f in files:
-        assert not os.path.exists(str(f) + ".png")
+    assert not list(tmp_path.glob("**/*.png"))

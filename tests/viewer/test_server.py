@@ -2,6 +2,7 @@
 scene file, GLUT programs, and the bad input it must survive."""
 import io
 import json
+import os
 import socket
 import struct
 import threading
@@ -90,7 +91,8 @@ def test_saved_scene_file_reproduces_the_frame(server, tmp_path):
     shown = frame(url)
     data = json.loads(get(url + "/scene.json")[2])
     (tmp_path / "saved.json").write_text(json.dumps(data))
-    again = softgl.render(softgl.load(tmp_path / "saved.json"), 160, 120).color.astype(int)
+    model_folder = os.path.dirname(data["objects"][0]["file"])      # the saved file names the model by absolute path
+    again = softgl.render(softgl.load(tmp_path / "saved.json", allow=[model_folder]), 160, 120).color.astype(int)
     assert np.abs(again - shown).max() <= 1
 
 
