@@ -20,6 +20,7 @@ def load_ply(path):
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise LoadError(path, "no such file")
+    _check_counts(path)
     try:
         ply = plyfile.PlyData.read(path)
     except plyfile.PlyElementParseError as e:
@@ -72,3 +73,36 @@ def _fans(path, polygons):
         return fans.reshape(-1, 3)
     rows = [np.stack([np.full(len(p) - 2, p[0]), p[1:-1], p[2:]], 1) for p in map(np.asarray, polygons)]
     return np.concatenate(rows).astype(np.int64)
+
+
+SIZES = {"char": 1, "uchar": 1, "int8": 1, "uint8": 1, "short": 2, "ushort": 2, "int16": 2, "uint16": 2,
+         "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4, "double": 8, "float64": 8}
+
+
+def _check_counts(path):
+    """Refuse a header whose element counts need more bytes than the file has, before
+    plyfile allocates arrays of those counts: each row takes at least its fixed-size
+    properties (binary) or 2 bytes a property (ASCII: a digit and a separator)."""
+    try:
+        size = os.path.getsize(path)
+        with open(path, "rb") as f:
+            head = f.read(65536)
+    except OSError:
+        return                          # plyfile reports it
+    end = head.find(b"end_header")
+    if end < 0:
+        return
+    ascii_format = b"format ascii" in head[:end]
+    need, counts = 0, []
+    for line in head[:end].decode("latin-1").splitlines():
+        words = line.split()
+        if words[:1] == ["element"] and len(words) == 3 and words[2].isdigit():
+            counts.append([words[1], int(words[2]), 0])
+        elif words[:1] == ["property"] and counts:
+            row = 2 if ascii_format else (SIZES.get(words[2], 1) if words[1] == "list" and len(words) > 2
+                                          else SIZES.get(words[1], 1))
+            counts[-1][2] += row
+    for name, count, row in counts:
+        need += count * max(row, 1)
+        if need > size + 1:         # the last ASCII value may end the file without a separator
+            raise LoadError(path, f"header says {count} {name!r} rows, more than the file's {size} bytes can hold")

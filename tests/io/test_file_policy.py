@@ -385,3 +385,12 @@ def test_cli_on_the_corpus_exits_2_with_one_line(tmp_path):
     for f, error, code in zip(files[1:], lines[::2], lines[1::2]):
         assert code == "2" and error.startswith("softgl render: error: ") and f.name in error
     assert not list(tmp_path.glob("**/*.png"))
+
+
+@pytest.mark.parametrize("fmt, body", [("binary_little_endian", b"\0" * 12), ("ascii", b"0 0 0\n")])
+def test_ply_counts_are_checked_against_the_file_before_reading(tree, fmt, body):
+    model, secret = tree
+    header = (f"ply\nformat {fmt} 1.0\nelement vertex 100000000\nproperty float x\nproperty float y\n"
+              f"property float z\nend_header\n").encode()
+    (model / "big.ply").write_bytes(header + body)
+    assert "more than the file's" in one_line_error(model / "big.ply", secret)
