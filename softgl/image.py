@@ -46,6 +46,9 @@ def load(path, alpha=None, flip=True):
             has_alpha = im.mode in ("RGBA", "LA", "PA") or "transparency" in im.info
             want_alpha = has_alpha if alpha is None else bool(alpha)
             data = np.asarray(im.convert("RGBA" if want_alpha else "RGB"))
+    except Image.DecompressionBombError:
+        raise ValueError(f"softgl.image.load: {path!r} claims more than {Image.MAX_IMAGE_PIXELS * 2} pixels "
+                         f"(a decompression bomb?)") from None
     except (UnidentifiedImageError, OSError, SyntaxError) as e:
         raise ValueError(f"softgl.image.load: {path!r} is not a readable PNG, JPEG, TGA or BMP image ({e})") from None
     if flip:

@@ -394,3 +394,11 @@ def test_ply_counts_are_checked_against_the_file_before_reading(tree, fmt, body)
               f"property float z\nend_header\n").encode()
     (model / "big.ply").write_bytes(header + body)
     assert "more than the file's" in one_line_error(model / "big.ply", secret)
+
+
+def test_image_load_turns_a_decompression_bomb_into_one_line(tmp_path):
+    from softgl.image import load
+    (tmp_path / "bomb.png").write_bytes(png_header(30000, 30000))
+    with pytest.raises(ValueError, match="decompression bomb") as e:
+        load(tmp_path / "bomb.png")
+    assert "\n" not in str(e.value)
