@@ -321,6 +321,12 @@ def main(args):
         raise ValueError("--frames must be at least 2 (the steady frame is the fastest after the first)")
     if args.threads is not None and args.threads < 1:
         raise ValueError("--threads must be at least 1")
+    if args.json:
+        from .files import refuse_existing
+        refuse_existing([args.json], getattr(args, "force", False), "add --force to overwrite it")
+        folder = os.path.dirname(os.path.abspath(args.json))
+        if not os.path.isdir(folder):
+            raise ValueError(f"--json {args.json}: folder {folder} does not exist")
     rows = []
     for s in scenes:
         row = {"scene": os.path.basename(s), "softgl": _subprocess("softgl", s, args.frames, args.threads)}
@@ -335,8 +341,9 @@ def main(args):
           "first s = import to first finished frame")
     print(table(rows))
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"machine": machine(), "frames": args.frames, "rows": rows}, f, indent=2)
+        from .files import write_file
+        text = json.dumps({"machine": machine(), "frames": args.frames, "rows": rows}, indent=2)
+        write_file(args.json, lambda tmp: tmp.write_text(text))
     return 0
 
 

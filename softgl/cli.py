@@ -3,7 +3,13 @@
 ``softgl render`` draws a model or scene file, ``softgl turntable`` spins a model into a GIF
 or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery and
 ``softgl bench`` times softgl against Mesa. Bad input (a bad option value included) ends with
-one line on stderr and exit code 2; an existing output file is kept unless ``--force`` is given.
+one line on stderr and exit code 2, and so does running out of memory.
+
+Writing: no command overwrites a file unless ``--force`` is given (``render``'s and
+``turntable``'s outputs, ``bench --json``, and ``demo``'s pictures and page: see
+:func:`_demo` for ``--only``). Every file is written whole through a temporary file beside
+it (:mod:`softgl.files`); SIGTERM, SIGINT or SIGHUP removes the temporaries and ends the
+command with exit code 128 + the signal's number, the old file untouched.
 
 The camera, background and lights of ``render`` and ``turntable``:
 
@@ -25,7 +31,6 @@ The camera, background and lights of ``render`` and ``turntable``:
   ``render.ambient``, else GL's 0.2) stays in every mode.
 """
 import argparse
-import os
 import sys
 import warnings
 from pathlib import Path
@@ -241,17 +246,6 @@ def _check_writable(paths, force):
             raise UsageError(f"folder {p.parent} does not exist")
 
 
-def _write_atomically(path, write):
-    """Write through a temporary file in the same folder, so a failure leaves no half file."""
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}{path.suffix}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
-
-
 def output_paths(out, outputs):
     """``{output: [paths]}``: colour to ``out``; each other output to ``<stem>.<name>.png``
     (a preview) and ``<stem>.<name>.npy`` (the array)."""
@@ -291,7 +285,7 @@ def _render(args):
                     multisample=args.multisample or settings.get("multisample", 1))
     for name, ps in paths.items():
         for p in ps:
-            _write_atomically(p, lambda tmp, n=name: result.save(tmp, n))
+            result.save(p, name, overwrite=args.force)
     written = [str(p) for ps in paths.values() for p in ps]
     if not args.quiet:
         where = ""
@@ -346,6 +340,7 @@ def turntable_frames(scene, frames, width, height, progress=None, camera=None):
 
 
 def _turntable(args):
+    from .files import write_file
     out = Path(args.output)
     ext = out.suffix.lower()
     if ext not in (".gif", ".mp4"):
@@ -364,10 +359,10 @@ def _turntable(args):
     if ext == ".gif":
         from PIL import Image
         frames = [Image.fromarray(img[..., :3]) for img in images]
-        _write_atomically(out, lambda tmp: frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
-                                                          duration=int(round(1000 / args.fps)), loop=0))
+        write_file(out, lambda tmp: frames[0].save(tmp, format="GIF", save_all=True, append_images=frames[1:],
+                                                   duration=int(round(1000 / args.fps)), loop=0))
     else:
-        _write_atomically(out, lambda tmp: writer(tmp, images, args.fps))
+        write_file(out, lambda tmp: writer(tmp, images, args.fps))
     if not args.quiet:
         print(f"wrote {out} ({args.frames} frames, {width}x{height})")
     return 0
@@ -443,6 +438,11 @@ def _info(args):
 
 
 def _demo(args):
+    """``softgl demo``: the gallery into ``--out``. A folder that already holds any file it
+    would write (index.html, a figure's PNG) is refused unless ``--force``. ``--only``
+    re-renders some figures of an existing gallery and keeps the others on the page, so it
+    too needs ``--force`` there (it replaces index.html and the named figures' PNGs, and
+    leaves every other file as it was)."""
     from .gallery import figures, write_gallery
     out = Path(args.out)
 
@@ -456,7 +456,10 @@ def _demo(args):
         raise UsageError(f"--scale must be 0.05 to 4, got {args.scale}")
     if not args.quiet:
         print(f"softgl demo: rendering the course gallery into {out.resolve()}", file=sys.stderr, flush=True)
-    written = write_gallery(out, only=args.only, progress=None if args.quiet else progress, scale=args.scale)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} is a file, not a folder")
+    written = write_gallery(out, only=args.only, progress=None if args.quiet else progress, scale=args.scale,
+                            overwrite=args.force)
     n = len(written) - 1
     print(f"wrote {n} figure{'s' if n != 1 else ''}; open {(out / 'index.html').resolve().as_uri()}")
     return 0
@@ -549,12 +552,16 @@ def parser():
     d.add_argument("--scale", type=float, default=1.0,
                    help="render the pictures this many times their size, shown at their usual size: 0.25 for a "
                         "quick look, 2 for sharp pictures on a projector or a zoomed page (default: 1)")
+    d.add_argument("--force", action="store_true",
+                   help="replace the gallery already in the folder (with --only: only the named figures' "
+                        "pictures and index.html; the other figures stay on the page)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",
                        description="Time each benchmark scene on softgl and Mesa llvmpipe in fresh processes.")
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")
     b.add_argument("--json", default=None, help="also write the results as JSON to this file")
+    b.add_argument("--force", action="store_true", help="overwrite an existing --json file")
     b.add_argument("--no-mesa", action="store_true", help="skip the Mesa reference")
     b.add_argument("--scene", action="append", default=None, help="only this scene: a built-in name or a GL program file (repeatable)")
     b.add_argument("--scene-file", action="append", default=None,
@@ -584,10 +591,17 @@ def main(argv=None):
     warnings.simplefilter("default", UserWarning)
     warnings.showwarning = lambda message, category, *rest: print(f"softgl {args.command}: warning: {message}",
                                                                   file=sys.stderr)
+    from .files import removing_temporaries_on_signals
     try:
-        return args.run(args)
+        with removing_temporaries_on_signals(f"softgl {args.command}"):
+            return args.run(args)
     except (OSError, ValueError) as e:
         print(f"softgl {args.command}: error: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except MemoryError as e:
+        hint = " (try a smaller --size)" if hasattr(args, "size") else ""
+        print(f"softgl {args.command}: error: out of memory{': ' + str(e) if str(e) else ''}{hint}",
+              file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print(f"softgl {args.command}: interrupted", file=sys.stderr)

@@ -15,8 +15,10 @@ Where the loop runs is chosen by ``SOFTGL_GLUT``:
   ``SOFTGL_GLUT_OUT`` when set (``none``: write nothing); a folder that already holds
   frames is refused unless ``SOFTGL_GLUT_FORCE=1``, which replaces them. Unset, it is
   ``./glut-frames``, or when that holds frames the first of ``./glut-frames-2``,
-  ``-3``, ... that does not, so no run overwrites another's. Each PNG is written whole
-  (through a temporary file) or not at all.
+  ``-3``, ... that does not, so no run overwrites another's. The frames are written to
+  temporary files and renamed into place together once all are written; SIGTERM, SIGINT
+  or SIGHUP while they are written removes the temporaries and exits with 128 + the
+  signal's number, the folder as it was (:mod:`softgl.files`).
 - ``view`` (the default): the frames are shown in the ``softgl view`` page in a browser
   and its keyboard and mouse events reach the callbacks (:mod:`softgl.viewer`).
 """
@@ -169,23 +171,17 @@ def frames_folder(out=None, force=False):
 
 
 def write_frames(images, folder):
-    """``images`` as ``folder/frame0000.png``, ...; each through a temporary file, so an
-    interrupted run leaves whole frames only. Returns the paths."""
+    """``images`` as ``folder/frame0000.png``, ...; each to a temporary file, all renamed into
+    place once every one is written (:class:`softgl.files.Batch`), so an error or interrupt
+    leaves the folder as it was. Returns the paths."""
     from PIL import Image
+    from .files import Batch
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    paths = []
-    for i, img in enumerate(images):
-        path = folder / f"frame{i:04d}.png"
-        tmp = folder / f".frame{i:04d}.tmp{os.getpid()}.png"
-        try:
-            Image.fromarray(img).save(tmp)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
-        paths.append(path)
-    return paths
+    with Batch() as batch:
+        for i, img in enumerate(images):
+            batch.write(folder / f"frame{i:04d}.png", lambda tmp: Image.fromarray(img).save(tmp))
+        return batch.commit()
 
 
 EVENT_KINDS = ("key", "special", "mouse", "motion", "passive", "reshape")
@@ -238,8 +234,10 @@ def _offscreen():
     shown = run(frames, events)
     if folder is None:
         return
+    from .files import removing_temporaries_on_signals
     old = set(_existing_frames(folder))          # only with SOFTGL_GLUT_FORCE=1
-    paths = write_frames(shown, folder)
+    with removing_temporaries_on_signals("softgl glut"):
+        paths = write_frames(shown, folder)
     for stale in old - set(paths):               # a longer earlier run's last frames
         stale.unlink()
     span = ("no display ran" if not paths else paths[0].name if len(paths) == 1

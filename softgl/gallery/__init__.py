@@ -119,38 +119,47 @@ def page(entries):
     return "\n".join(parts) + "\n"
 
 
-def write_gallery(out_dir, only=None, progress=None, scale=1.0):
+def write_gallery(out_dir, only=None, progress=None, scale=1.0, overwrite=True):
     """Render the gallery into ``out_dir`` (PNG files and index.html); returns the paths written.
 
     ``only`` names the figures to render (default: all; the page still lists the other figures
     whose PNGs an earlier run left in ``out_dir``); ``scale`` renders each picture that
     many times its size (labels included), the page still showing it at its full size
-    (a quick preview, or the page test's small gallery)."""
+    (a quick preview, or the page test's small gallery). ``overwrite`` (default True, the
+    library's convention): replace the files already there; False raises
+    :class:`FileExistsError` before rendering anything if index.html or a PNG to be
+    rendered exists (``softgl demo`` without ``--force``). The pictures and the page are
+    one :class:`~softgl.files.Batch`: renamed into place only once all are rendered, so an
+    error or interrupt leaves the folder as it was."""
     from PIL import Image
+    from ..files import Batch, refuse_existing
     out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    written, entries = [], []
     figs = [f for f in figures() if only is None or f.name in only]
-    for i, fig in enumerate(figs):
-        img = render_figure(fig, scale)
-        path = out / f"{fig.name}.png"
-        Image.fromarray(img).save(path)
-        written.append(path)
-        shown = (round(img.shape[1] / scale), round(img.shape[0] / scale))
-        entries.append((fig.section, fig.name, fig.caption, shown))
-        if progress:
-            progress(i + 1, len(figs), fig.name)
-    # the page keeps the figures an earlier run left in the folder (``only`` re-renders some)
-    rendered, course = {f.name for f in figs}, [f.name for f in figures()]
-    for fig in figures():
-        earlier = out / f"{fig.name}.png"
-        if fig.name not in rendered and earlier.is_file():
-            with Image.open(earlier) as im:
-                entries.append((fig.section, fig.name, fig.caption, (round(im.width / scale), round(im.height / scale))))
-    entries.sort(key=lambda e: course.index(e[1]))
-    order = list(dict.fromkeys(e[0] for e in entries))      # sections in the course's order, each once
-    entries.sort(key=lambda e: order.index(e[0]))
     index = out / "index.html"
-    index.write_text(page(entries))
-    written.append(index)
-    return written
+    refuse_existing([index] + [out / f"{f.name}.png" for f in figs], overwrite,
+                    f"{out} holds a gallery: add --force to replace it (with --only, only those figures "
+                    "and index.html), or choose another --out")
+    out.mkdir(parents=True, exist_ok=True)
+    entries = []
+    with Batch() as batch:
+        for i, fig in enumerate(figs):
+            img = render_figure(fig, scale)
+            batch.write(out / f"{fig.name}.png", lambda tmp: Image.fromarray(img).save(tmp))
+            shown = (round(img.shape[1] / scale), round(img.shape[0] / scale))
+            entries.append((fig.section, fig.name, fig.caption, shown))
+            if progress:
+                progress(i + 1, len(figs), fig.name)
+        # the page keeps the figures an earlier run left in the folder (``only`` re-renders some)
+        rendered, course = {f.name for f in figs}, [f.name for f in figures()]
+        for fig in figures():
+            earlier = out / f"{fig.name}.png"
+            if fig.name not in rendered and earlier.is_file():
+                with Image.open(earlier) as im:
+                    entries.append((fig.section, fig.name, fig.caption,
+                                    (round(im.width / scale), round(im.height / scale))))
+        entries.sort(key=lambda e: course.index(e[1]))
+        order = list(dict.fromkeys(e[0] for e in entries))      # sections in the course's order, each once
+        entries.sort(key=lambda e: order.index(e[0]))
+        text = page(entries)
+        batch.write(index, lambda tmp: tmp.write_text(text))
+        return batch.commit()

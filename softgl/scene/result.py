@@ -122,21 +122,35 @@ class RenderResult:
             return img
         raise ValueError(f"unknown output {name!r}; outputs are {', '.join(OUTPUTS)}")
 
-    def save(self, path, output="color"):
+    def save(self, path, output="color", overwrite=True):
         """Write an output to ``path``: ``.png`` (the colour image, or :meth:`preview` of the
-        others) or ``.npy`` (the array itself). Returns the path."""
+        others) or ``.npy`` (the array itself). Returns the path.
+
+        The file is written whole or not at all (through a temporary file beside it, renamed
+        into place: :mod:`softgl.files`). ``overwrite`` (default True, as for ``open(path,
+        "w")``, ``np.save`` and Pillow's ``Image.save``): replace an existing file; False
+        raises :class:`FileExistsError` instead and leaves it untouched. The ``softgl``
+        commands pass False unless ``--force`` is given."""
         from PIL import Image
+        from ..files import refuse_existing, write_file
         path = os.fspath(path)
         ext = os.path.splitext(path)[1].lower()
         if ext == ".npy":
-            np.save(path, self.output(output))
+            data = self.output(output)
+
+            def write(tmp):
+                np.save(tmp, data)
         elif ext in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
             img = self.preview(output)
             if ext in (".jpg", ".jpeg") and img.ndim == 3 and img.shape[2] == 4:
                 img = img[..., :3]
-            Image.fromarray(img).save(path)
+
+            def write(tmp):
+                Image.fromarray(img).save(tmp)
         else:
             raise ValueError(f"save: {path!r} should end in .png (or another image type) or .npy")
+        refuse_existing([path], overwrite, "pass overwrite=True to replace it")
+        write_file(path, write)
         return path
 
     def _repr_png_(self):
