@@ -281,3 +281,135 @@ def test_demo_renders_chosen_figures_at_a_scale(tmp_path, capsys):
 def test_demo_bad_arguments(tmp_path, args, capsys):
     assert main(["demo", "--out", str(tmp_path), *args]) == 2
     assert "softgl demo: error:" in capsys.readouterr().err
+
+
+# --- writing: never over a file without --force; no temporary or partial file on a signal ----
+
+import os  # noqa: E402
+import signal  # noqa: E402
+import time  # noqa: E402
+
+from .signals import default_signals, run_signalled_while_writing, snapshot, temporaries  # noqa: E402
+
+
+def test_turntable_keeps_an_existing_file_without_force(tmp_path):
+    out = tmp_path / "spin.gif"
+    out.write_bytes(b"precious")
+    args = ["turntable", data_path("gear.stl"), "-o", out, "--frames", 2, "--size", "24x18", "--quiet"]
+    code, _, err = run(*args)
+    assert code == 2 and "exists; add --force" in err and out.read_bytes() == b"precious"
+    code, _, _ = run(*args, "--force")
+    assert code == 0 and out.read_bytes()[:3] == b"GIF" and temporaries(tmp_path) == []
+
+
+def _start_turntable(out, frames, size):
+    return subprocess.Popen([sys.executable, "-m", "softgl.cli", "turntable", data_path("torus_knot.ply"), "-o",
+                             str(out), "--frames", str(frames), "--size", size, "--force"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, preexec_fn=default_signals)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
+def test_turntable_signalled_while_rendering_exits_128_plus_signal(tmp_path, signum):
+    out = tmp_path / "spin.gif"
+    out.write_bytes(b"precious")
+    p = _start_turntable(out, 200, "48x36")
+    seen = b""
+    while b"1/200" not in seen:                              # the first progress step
+        chunk = os.read(p.stderr.fileno(), 256)
+        assert chunk, f"the turntable ended before its first frame: {seen!r}"
+        seen += chunk
+    p.send_signal(signum)
+    err = (seen + p.communicate(timeout=120)[1]).decode()
+    assert p.returncode == 128 + signum, err
+    assert f"interrupted by {signal.Signals(signum).name}" in err and "Traceback" not in err
+    assert out.read_bytes() == b"precious" and temporaries(tmp_path) == []
+
+
+def test_turntable_sigterm_once_the_temporary_appears_leaves_no_file(tmp_path):
+    # a real SIGTERM from outside, sent the moment the GIF's temporary shows up
+    out = tmp_path / "spin.gif"
+    out.write_bytes(b"precious")
+    p = _start_turntable(out, 200, "160x120")
+    deadline = time.monotonic() + 300
+    while not temporaries(tmp_path):
+        assert p.poll() is None, "the turntable finished before its temporary was seen"
+        assert time.monotonic() < deadline
+        time.sleep(0.002)
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 128 + signal.SIGTERM, err.decode()
+    assert out.read_bytes() == b"precious" and temporaries(tmp_path) == []
+
+
+@pytest.mark.parametrize("command, name, extra", [
+    ("render", "x.png", ["--size", "32x24", "--outputs", "color,depth"]),
+    ("turntable", "x.gif", ["--frames", "2", "--size", "24x18", "--quiet"]),
+])
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
+def test_a_signal_while_writing_keeps_the_old_files(tmp_path, command, name, extra, signum):
+    out = tmp_path / name
+    out.write_bytes(b"precious")
+    if command == "render":
+        (tmp_path / "x.depth.npy").write_bytes(b"precious too")
+    before = snapshot(tmp_path)
+    code, err = run_signalled_while_writing([command, data_path("gear.stl"), "-o", out, *extra, "--force"], signum)
+    assert code == 128 + signum, err
+    assert err.strip().splitlines()[-1] == (f"softgl {command}: interrupted by {signal.Signals(signum).name}; "
+                                           "no partial file left")
+    assert snapshot(tmp_path) == before and temporaries(tmp_path) == []
+
+
+def test_demo_refuses_a_folder_holding_a_gallery_without_force(tmp_path, capsys):
+    (tmp_path / "index.html").write_text("my page")
+    (tmp_path / "lighting_terms.png").write_bytes(b"keep")
+    (tmp_path / "notes.txt").write_text("mine")
+    argv = ["demo", "--out", str(tmp_path), "--only", "lighting_terms", "--scale", "0.25", "--quiet"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "holds a gallery: add --force" in err
+    assert snapshot(tmp_path) == {"index.html": b"my page", "lighting_terms.png": b"keep", "notes.txt": b"mine"}
+    # --only with --force replaces only that figure and the page
+    Image.new("RGBA", (120, 60)).save(tmp_path / "coloured_lights.png")        # an earlier run's figure
+    earlier = (tmp_path / "coloured_lights.png").read_bytes()
+    assert main(argv + ["--force"]) == 0
+    after = snapshot(tmp_path)
+    assert after["lighting_terms.png"][:4] == b"\x89PNG" and b"lighting_terms.png" in after["index.html"]
+    assert after["notes.txt"] == b"mine" and after["coloured_lights.png"] == earlier
+    assert b"coloured_lights.png" in after["index.html"]
+    assert temporaries(tmp_path) == []
+
+
+def test_demo_into_a_folder_without_a_gallery_needs_no_force(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine")
+    assert main(["demo", "--out", str(tmp_path), "--only", "lighting_terms", "--scale", "0.25", "--quiet"]) == 0
+    assert sorted(os.listdir(tmp_path)) == ["index.html", "lighting_terms.png", "notes.txt"]
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGINT, signal.SIGHUP])
+def test_demo_signalled_while_writing_leaves_the_gallery_as_it_was(tmp_path, signum):
+    (tmp_path / "index.html").write_text("my page")
+    (tmp_path / "lighting_terms.png").write_bytes(b"keep")
+    before = snapshot(tmp_path)
+    code, err = run_signalled_while_writing(["demo", "--out", tmp_path, "--only", "lighting_terms", "--only",
+                                             "coloured_lights", "--scale", "0.25", "--force"], signum)
+    assert code == 128 + signum, err
+    assert snapshot(tmp_path) == before and temporaries(tmp_path) == []
+
+
+def _limited_memory():
+    import resource
+    default_signals()
+    limit = 3 * 2 ** 30                   # enough for Python, NumPy and Numba; not for 16384² buffers
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+@pytest.mark.parametrize("command, name", [("render", "big.png"), ("turntable", "big.gif")])
+def test_running_out_of_memory_is_one_line_and_exit_2(tmp_path, command, name):
+    extra = ["--frames", "2"] if command == "turntable" else []
+    p = subprocess.run([sys.executable, "-m", "softgl.cli", command, data_path("gear.stl"), "-o",
+                        str(tmp_path / name), "--size", "16384x16384", "--quiet", *extra],
+                       capture_output=True, text=True, timeout=600, preexec_fn=_limited_memory)
+    lines = p.stderr.strip().splitlines()
+    assert p.returncode == 2 and len(lines) == 1, p.stderr[-2000:]
+    assert lines[0].startswith(f"softgl {command}: error: out of memory") and "smaller --size" in lines[0]
+    assert os.listdir(tmp_path) == []
