@@ -110,3 +110,40 @@ def test_scene_file_without_draw_is_rejected(tmp_path):
     path.write_text("WIDTH = HEIGHT = 8\n")
     with pytest.raises(ValueError, match="draw"):
         bench.FileScene(str(path))
+
+
+def test_bench_json_keeps_an_existing_file_without_force(tmp_path, capsys):
+    from softgl.cli import main
+    path = tmp_path / "scene.py"
+    path.write_text(SCENE)
+    out = tmp_path / "bench.json"
+    out.write_text("precious")
+    argv = ["bench", "--scene", str(path), "--frames", "2", "--threads", "1", "--no-mesa", "--json", str(out),
+            "--quiet"]
+    assert main(argv) == 2                           # refused before any scene runs
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "exists; add --force" in err and out.read_text() == "precious"
+    assert main(argv + ["--force"]) == 0
+    assert json.loads(out.read_text())["rows"][0]["scene"] == "scene.py"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bench.json", "scene.py"]
+
+
+def test_bench_json_into_a_missing_folder_is_refused_before_running(tmp_path, capsys):
+    from softgl.cli import main
+    assert main(["bench", "--no-mesa", "--json", str(tmp_path / "nowhere" / "b.json")]) == 2
+    assert "does not exist" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("signum", ["SIGTERM", "SIGINT", "SIGHUP"])
+def test_bench_json_signalled_while_writing_keeps_the_old_file(tmp_path, signum):
+    import signal
+    from ..signals import run_signalled_while_writing, snapshot, temporaries
+    path = tmp_path / "scene.py"
+    path.write_text(SCENE)
+    (tmp_path / "bench.json").write_text("precious")
+    before = snapshot(tmp_path)
+    code, err = run_signalled_while_writing(["bench", "--scene", path, "--frames", 2, "--threads", 1,
+                                             "--no-mesa", "--json", tmp_path / "bench.json", "--force", "--quiet"],
+                                            getattr(signal, signum))
+    assert code == 128 + getattr(signal, signum), err
+    assert snapshot(tmp_path) == before and temporaries(tmp_path) == []

@@ -265,3 +265,25 @@ def test_bad_offscreen_settings_are_one_line_and_exit_2(name, value, says, monke
         glut.glutMainLoop()
     err = capsys.readouterr().err.strip().splitlines()
     assert e.value.code == 2 and len(err) == 1 and err[0].startswith("softgl glut: error: ") and says in err[0]
+
+
+@pytest.mark.parametrize("signum", ["SIGTERM", "SIGINT", "SIGHUP"])
+def test_glut_offscreen_signalled_while_writing_leaves_the_folder_as_it_was(tmp_path, signum):
+    # the frames are renamed into place together, only once every one is written
+    import json
+    import os
+    import signal
+    from ..signals import run_signalled_while_writing, snapshot, temporaries
+    program = tmp_path / "cube.py"
+    program.write_text(PROGRAM.format(imports="from softgl.gl import *\nfrom softgl.glut import *") + "\nmain()\n")
+    frames = tmp_path / "frames"
+    frames.mkdir()
+    (frames / "frame0000.png").write_bytes(b"keep")
+    (frames / "frame0099.png").write_bytes(b"keep")
+    before = snapshot(frames)
+    env = dict(os.environ, SOFTGL_GLUT="offscreen", SOFTGL_GLUT_OUT=str(frames), SOFTGL_GLUT_FORCE="1",
+               SOFTGL_GLUT_FRAMES=str(FRAMES), SOFTGL_GLUT_EVENTS=json.dumps(EVENTS))
+    code, err = run_signalled_while_writing([program], getattr(signal, signum), env=env)
+    assert code == 128 + getattr(signal, signum), err
+    assert err.strip().splitlines()[-1] == f"softgl glut: interrupted by {signum}; no partial file left"
+    assert snapshot(frames) == before and temporaries(tmp_path) == []
