@@ -37,6 +37,7 @@ from pathlib import Path
 
 EXIT_BAD_INPUT = 2
 LIGHTS = ("default", "camera", "file")
+WRITING_COMMANDS = ("render", "turntable", "demo", "bench")
 VIEW_FOV = 40.0            # degrees, the framed camera's (Scene.frame)
 
 
@@ -591,9 +592,13 @@ def main(argv=None):
     warnings.simplefilter("default", UserWarning)
     warnings.showwarning = lambda message, category, *rest: print(f"softgl {args.command}: warning: {message}",
                                                                   file=sys.stderr)
+    import contextlib
     from .files import removing_temporaries_on_signals
+    # the commands that write; view's server keeps its own Ctrl-C shutdown
+    guard = (removing_temporaries_on_signals(f"softgl {args.command}") if args.command in WRITING_COMMANDS
+             else contextlib.nullcontext())
     try:
-        with removing_temporaries_on_signals(f"softgl {args.command}"):
+        with guard:
             return args.run(args)
     except (OSError, ValueError) as e:
         print(f"softgl {args.command}: error: {e}", file=sys.stderr)
