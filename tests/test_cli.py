@@ -1,7 +1,11 @@
 """The command line: every command's --help, render/turntable/info on model and scene files,
-exit codes, one-line errors and never overwriting a file without --force."""
+exit codes, one-line errors, never overwriting a file without --force, no temporary or partial
+file left by a signal, and out of memory as one line and exit 2."""
+import os
+import signal
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -9,6 +13,8 @@ from PIL import Image
 
 from softgl.cli import main
 from softgl.gallery.models import data_path
+
+from .signals import default_signals, run_signalled_while_writing, snapshot, temporaries
 
 
 def run(*args):
@@ -284,13 +290,6 @@ def test_demo_bad_arguments(tmp_path, args, capsys):
 
 
 # --- writing: never over a file without --force; no temporary or partial file on a signal ----
-
-import os  # noqa: E402
-import signal  # noqa: E402
-import time  # noqa: E402
-
-from .signals import default_signals, run_signalled_while_writing, snapshot, temporaries  # noqa: E402
-
 
 def test_turntable_keeps_an_existing_file_without_force(tmp_path):
     out = tmp_path / "spin.gif"
