@@ -444,7 +444,7 @@ def _demo(args):
     re-renders some figures of an existing gallery and keeps the others on the page, so it
     too needs ``--force`` there (it replaces index.html and the named figures' PNGs, and
     leaves every other file as it was)."""
-    from .gallery import figures, write_gallery
+    from .gallery import check_writable, figures, write_gallery
     out = Path(args.out)
 
     def progress(i, n, name):
@@ -455,10 +455,11 @@ def _demo(args):
         raise UsageError(f"no gallery figure named {', '.join(bad)}; the figures are {', '.join(sorted(names))}")
     if not 0.05 <= args.scale <= 4:
         raise UsageError(f"--scale must be 0.05 to 4, got {args.scale}")
-    if not args.quiet:
-        print(f"softgl demo: rendering the course gallery into {out.resolve()}", file=sys.stderr, flush=True)
     if out.exists() and not out.is_dir():
         raise UsageError(f"--out {out} is a file, not a folder")
+    check_writable(out, args.only, args.force)          # before the first line, so a refusal is one line
+    if not args.quiet:
+        print(f"softgl demo: rendering the course gallery into {out.resolve()}", file=sys.stderr, flush=True)
     written = write_gallery(out, only=args.only, progress=None if args.quiet else progress, scale=args.scale,
                             overwrite=args.force)
     n = len(written) - 1

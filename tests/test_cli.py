@@ -366,6 +366,8 @@ def test_demo_refuses_a_folder_holding_a_gallery_without_force(tmp_path, capsys)
     assert main(argv) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "holds a gallery: add --force" in err
+    code, _, err = run(*argv[:-1])                           # as a user sees it: one line, no progress
+    assert code == 2 and err.startswith("softgl demo: error: ") and err.count("\n") == 1
     assert snapshot(tmp_path) == {"index.html": b"my page", "lighting_terms.png": b"keep", "notes.txt": b"mine"}
     # --only with --force replaces only that figure and the page
     Image.new("RGBA", (120, 60)).save(tmp_path / "coloured_lights.png")        # an earlier run's figure

@@ -119,6 +119,17 @@ def page(entries):
     return "\n".join(parts) + "\n"
 
 
+def check_writable(out_dir, only=None, overwrite=False):
+    """Raise :class:`FileExistsError` if ``out_dir`` holds a file :func:`write_gallery` would
+    write (index.html, or the PNG of a figure in ``only``), unless ``overwrite``."""
+    from ..files import refuse_existing
+    out = Path(out_dir)
+    names = [f.name for f in figures() if only is None or f.name in only]
+    refuse_existing([out / "index.html"] + [out / f"{n}.png" for n in names], overwrite,
+                    "the folder holds a gallery: add --force to replace it (with --only: only those figures "
+                    "and index.html), or choose another --out")
+
+
 def write_gallery(out_dir, only=None, progress=None, scale=1.0, overwrite=True):
     """Render the gallery into ``out_dir`` (PNG files and index.html); returns the paths written.
 
@@ -132,13 +143,11 @@ def write_gallery(out_dir, only=None, progress=None, scale=1.0, overwrite=True):
     one :class:`~softgl.files.Batch`: renamed into place only once all are rendered, so an
     error or interrupt leaves the folder as it was."""
     from PIL import Image
-    from ..files import Batch, refuse_existing
+    from ..files import Batch
     out = Path(out_dir)
     figs = [f for f in figures() if only is None or f.name in only]
     index = out / "index.html"
-    refuse_existing([index] + [out / f"{f.name}.png" for f in figs], overwrite,
-                    f"{out} holds a gallery: add --force to replace it (with --only, only those figures "
-                    "and index.html), or choose another --out")
+    check_writable(out, only, overwrite)
     out.mkdir(parents=True, exist_ok=True)
     entries = []
     with Batch() as batch:
