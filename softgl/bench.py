@@ -250,13 +250,24 @@ def run_one(backend, scene_name, frames):
             "threads": get_num_threads() if profile else None, "width": w, "height": h}
 
 
+def _die_with_parent():
+    """In a timed scene's process: end it (SIGTERM) when ``softgl bench`` ends, so a bench
+    interrupted by a signal leaves no scene running on (Linux's PR_SET_PDEATHSIG)."""
+    import ctypes
+    import signal
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM))     # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def _subprocess(backend, scene, frames, threads):
     cmd = [sys.executable, "-m", "softgl.bench", backend, scene, str(frames)]
     env = dict(os.environ)
     if threads:
         env["NUMBA_NUM_THREADS"] = str(threads)
         env["LP_NUM_THREADS"] = str(threads)    # llvmpipe's rasterizer threads
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, env=env)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, env=env, preexec_fn=_die_with_parent)
     if r.returncode != 0:
         return {"error": (r.stderr.strip().splitlines() or ["failed"])[-1]}
     return json.loads(r.stdout.strip().splitlines()[-1])

@@ -147,3 +147,33 @@ def test_bench_json_signalled_while_writing_keeps_the_old_file(tmp_path, signum)
                                             getattr(signal, signum))
     assert code == 128 + getattr(signal, signum), err
     assert snapshot(tmp_path) == before and temporaries(tmp_path) == []
+
+
+def test_a_signalled_bench_leaves_no_scene_running(tmp_path):
+    import os
+    import signal
+    import time
+    from ..signals import default_signals
+    path = tmp_path / "slow.py"
+    path.write_text(f"import os, time\nopen({str(tmp_path / 'pid')!r}, 'w').write(str(os.getpid()))\n"
+                    "WIDTH = HEIGHT = 8\ndef draw(gl):\n    time.sleep(60)\n")
+    p = subprocess.Popen([sys.executable, "-m", "softgl.cli", "bench", "--scene", str(path), "--no-mesa",
+                          "--json", str(tmp_path / "b.json"), "--quiet"], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, preexec_fn=default_signals)
+    deadline = time.monotonic() + 120
+    while not (tmp_path / "pid").exists() or not (tmp_path / "pid").read_text():
+        assert p.poll() is None and time.monotonic() < deadline
+        time.sleep(0.05)
+    child = int((tmp_path / "pid").read_text())
+    p.send_signal(signal.SIGTERM)
+    assert p.wait(timeout=60) == 128 + signal.SIGTERM
+    for _ in range(200):                             # the scene's process ends with it
+        try:
+            os.kill(child, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    else:
+        os.kill(child, signal.SIGKILL)
+        pytest.fail("the scene's process outlived softgl bench")
+    assert not (tmp_path / "b.json").exists()
