@@ -250,13 +250,24 @@ def run_one(backend, scene_name, frames):
             "threads": get_num_threads() if profile else None, "width": w, "height": h}
 
 
+def _die_with_parent():
+    """In a timed scene's process: end it (SIGTERM) when ``softgl bench`` ends, so a bench
+    interrupted by a signal leaves no scene running on (Linux's PR_SET_PDEATHSIG)."""
+    import ctypes
+    import signal
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGTERM))     # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 def _subprocess(backend, scene, frames, threads):
     cmd = [sys.executable, "-m", "softgl.bench", backend, scene, str(frames)]
     env = dict(os.environ)
     if threads:
         env["NUMBA_NUM_THREADS"] = str(threads)
         env["LP_NUM_THREADS"] = str(threads)    # llvmpipe's rasterizer threads
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, env=env)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=1800, env=env, preexec_fn=_die_with_parent)
     if r.returncode != 0:
         return {"error": (r.stderr.strip().splitlines() or ["failed"])[-1]}
     return json.loads(r.stdout.strip().splitlines()[-1])
@@ -321,6 +332,12 @@ def main(args):
         raise ValueError("--frames must be at least 2 (the steady frame is the fastest after the first)")
     if args.threads is not None and args.threads < 1:
         raise ValueError("--threads must be at least 1")
+    if args.json:
+        from .files import refuse_existing
+        refuse_existing([args.json], getattr(args, "force", False), "add --force to overwrite it")
+        folder = os.path.dirname(os.path.abspath(args.json))
+        if not os.path.isdir(folder):
+            raise ValueError(f"--json {args.json}: folder {folder} does not exist")
     rows = []
     for s in scenes:
         row = {"scene": os.path.basename(s), "softgl": _subprocess("softgl", s, args.frames, args.threads)}
@@ -335,8 +352,9 @@ def main(args):
           "first s = import to first finished frame")
     print(table(rows))
     if args.json:
-        with open(args.json, "w") as f:
-            json.dump({"machine": machine(), "frames": args.frames, "rows": rows}, f, indent=2)
+        from .files import write_file
+        text = json.dumps({"machine": machine(), "frames": args.frames, "rows": rows}, indent=2)
+        write_file(args.json, lambda tmp: tmp.write_text(text))
     return 0
 
 
