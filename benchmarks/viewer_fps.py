@@ -30,7 +30,8 @@ def main():
         for k in range(args.frames):
             body = json.dumps({"orbit": [10, 0]}).encode()
             t = time.perf_counter()
-            urllib.request.urlopen(urllib.request.Request(url + "/input", data=body)).read()
+            urllib.request.urlopen(urllib.request.Request(url + "/input", data=body, headers={
+                "Content-Type": "application/json", "X-Softgl-Token": srv.token})).read()
             with urllib.request.urlopen(url + "/frame.png") as r:
                 r.read()
                 render_ms.append(float(r.headers["X-Frame-Ms"]))

@@ -17,25 +17,149 @@ Routes (nothing else is served, so no path reaches the file system):
 A body larger than 64 KiB is refused (413), one that is not a JSON object or names
 something unknown gets 400 with the reason; the server keeps running either way. A client
 that goes away mid-request (a closed tab, a reload during a frame) is one line on stderr.
+
+Who may ask (DNS rebinding and cross-site requests):
+
+- every request must name this server in ``Host``: ``127.0.0.1:PORT``, ``localhost:PORT`` or
+  ``[::1]:PORT`` (403 otherwise, for every route), and an ``Origin``, when sent, must be
+  ``http://`` and that Host (403);
+- ``POST /input`` must carry the server's random token (made when it starts and written into
+  the page) in ``X-Softgl-Token`` and be ``Content-Type: application/json``, so a form or a
+  ``text/plain`` POST from another site changes nothing (403, 415); its ``Content-Length`` must
+  be given and be a number (400), and its JSON at most :data:`MAX_DEPTH` deep (400);
+- a connection idle for :attr:`Server.request_timeout` seconds (10) is closed.
+
+Served beyond loopback (``allow_remote=True``, ``softgl view --host ... --allow-remote``) any
+``Host`` on the port is accepted: the token still guards changes, but anyone who can reach the
+port can read the page, its frames and its scene file.
+
+A message is all or nothing: every key is checked, then applied; if applying one fails, the
+scene is put back as it was. Frames render outside the input lock, one small
+(at most :data:`SMALL_FRAME` pixels) and one large frame at a time, so a thumbnail does not
+wait behind a 1920x1920 frame. Log lines go through a queue to a writer thread, so a handler
+never blocks on a stderr that nobody reads (lines beyond :data:`LOG_QUEUE` waiting are dropped
+and counted).
 """
+import hmac
+import html
 import io
+import ipaddress
 import json
+import queue
+import re
+import secrets
 import sys
 import threading
+import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from importlib import resources
 from urllib.parse import parse_qs, urlparse
 
 MAX_BODY = 64 * 1024
+MAX_DEPTH = 16                 # a message is 3 deep ({"set": {"light.diffuse": [1, 1, 1]}})
+SMALL_FRAME = 512 * 512        # frames up to this many pixels have their own render slot
+LOG_QUEUE = 1000
+TOKEN_HEADER = "X-Softgl-Token"
 PAGE = "page.html"
-CLOSED = (BrokenPipeError, ConnectionResetError, ConnectionAbortedError)    # the client went away
+CLOSED = (BrokenPipeError, ConnectionResetError, ConnectionAbortedError, TimeoutError)   # the client went away
+
+
+class _Log:
+    """Lines for stderr, written by one daemon thread, so a full pipe blocks only that thread."""
+
+    def __init__(self):
+        self.lines = queue.Queue(LOG_QUEUE)
+        self.dropped = 0
+        self.writer = None
+        self.start_lock = threading.Lock()
+
+    def __call__(self, line):
+        with self.start_lock:
+            if self.writer is None:
+                self.writer = threading.Thread(target=self._write, name="softgl-view-log", daemon=True)
+                self.writer.start()
+        try:
+            self.lines.put_nowait(line)
+        except queue.Full:
+            self.dropped += 1
+
+    def _write(self):
+        while True:
+            line = self.lines.get()
+            if self.dropped:
+                line, self.dropped = f"{line}\nsoftgl view: {self.dropped} log lines dropped (stderr is not read)", 0
+            try:
+                print(line, file=sys.stderr, flush=True)
+            except (OSError, ValueError):          # stderr closed: nothing to tell
+                pass
+
+
+log = _Log()
 
 
 def log_closed(client_address, request, error):
     """One line on stderr for a connection the client closed (no traceback: it is not a bug)."""
     host, port = client_address[:2]
-    print(f"softgl view: {host}:{port} closed the connection during {request} ({type(error).__name__})",
-          file=sys.stderr, flush=True)
+    log(f"softgl view: {host}:{port} closed the connection during {request} ({type(error).__name__})")
+
+
+def is_loopback(host):
+    """Whether ``host`` (a name or an address) is this machine only."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host.strip("[]")).is_loopback
+    except ValueError:
+        return False
+
+
+def json_depth(body):
+    """How deeply the arrays and objects of JSON text ``body`` (bytes) nest, strings skipped."""
+    depth = deepest = 0
+    for c in re.sub(rb'"(?:[^"\\]|\\.)*"', b"", body):
+        if c in b"[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif c in b"]}":
+            depth -= 1
+    return deepest
+
+
+class ReadWriteLock:
+    """Many readers (frames) or one writer (input)."""
+
+    def __init__(self):
+        self.cond = threading.Condition()
+        self.readers = 0
+        self.writing = False
+
+    def read(self):
+        return _Held(self, False)
+
+    def write(self):
+        return _Held(self, True)
+
+
+class _Held:
+    def __init__(self, rw, write):
+        self.rw, self.write = rw, write
+
+    def __enter__(self):
+        with self.rw.cond:
+            if self.write:
+                self.rw.cond.wait_for(lambda: not self.rw.writing and self.rw.readers == 0)
+                self.rw.writing = True
+            else:
+                self.rw.cond.wait_for(lambda: not self.rw.writing)
+                self.rw.readers += 1
+
+    def __exit__(self, *exc):
+        with self.rw.cond:
+            if self.write:
+                self.rw.writing = False
+            else:
+                self.rw.readers -= 1
+            self.rw.cond.notify_all()
 
 
 def _png(img):
@@ -54,54 +178,65 @@ class SceneApp:
 
     def __init__(self, session):
         self.session = session
-        self.lock = threading.Lock()
+        self.state = ReadWriteLock()          # frames read the scene together; input changes it alone
+        self.slots = {"small": threading.Lock(), "large": threading.Lock()}
         self.title = "softgl view"
 
     def frame(self, query):
         w = int(query.get("w", [self.session.width])[0])
         h = int(query.get("h", [self.session.height])[0])
-        with self.lock:
+        with self.slots["small" if w * h <= SMALL_FRAME else "large"], self.state.read():
+            t = time.perf_counter()
             img = self.session.frame(w, h)
-            ms = self.session.last_frame_ms
+            ms = 1e3 * (time.perf_counter() - t)
         return _png(img), ms
 
     def params(self):
         from .session import PARAMETERS
-        with self.lock:
+        with self.state.read():
             values = self.session.values()
         return {"parameters": {name: {"kind": kind, "spec": list(spec), "value": values.get(name)}
                                for name, (kind, spec) in PARAMETERS.items() if name in values},
                 "glut": False}
 
     def scene_json(self):
-        with self.lock:
+        with self.state.read():
             return self.session.scene_file()
 
     def input(self, message):
+        """Apply ``message`` whole or not at all (a ``BadRequest``/``ValueError`` says why)."""
+        steps = [_input_step(key, value) for key, value in message.items()]   # every key checked first
         s = self.session
-        with self.lock:
-            for key, value in message.items():
-                if key == "orbit":
-                    dx, dy = _numbers(value, 2, key)
-                    s.orbit(dx, dy)
-                elif key == "pan":
-                    dx, dy = _numbers(value, 2, key)
-                    s.pan(dx, dy)
-                elif key == "zoom":
-                    (f,) = _numbers([value], 1, key)
-                    if not 0.1 <= f <= 10:
-                        raise BadRequest("zoom must be a factor in [0.1, 10]")
-                    s.zoom(f)
-                elif key == "set":
-                    if not isinstance(value, dict):
-                        raise BadRequest("set must be an object of parameter: value")
-                    from .session import check
-                    for name, v in value.items():     # check everything before changing anything
-                        check(name, v)
-                    for name, v in value.items():
-                        s.apply(name, v)
-                else:
-                    raise BadRequest(f"unknown input {key!r}")
+        with self.state.write():
+            saved = s.snapshot()
+            try:
+                for step in steps:
+                    step(s)
+            except BaseException:
+                s.restore(saved)
+                raise
+
+
+def _input_step(key, value):
+    """The change ``key: value`` of an input message makes, checked, as a function of a session."""
+    if key == "orbit":
+        dx, dy = _numbers(value, 2, key)
+        return lambda s: s.orbit(dx, dy)
+    if key == "pan":
+        dx, dy = _numbers(value, 2, key)
+        return lambda s: s.pan(dx, dy)
+    if key == "zoom":
+        (f,) = _numbers([value], 1, key)
+        if not 0.1 <= f <= 10:
+            raise BadRequest("zoom must be a factor in [0.1, 10]")
+        return lambda s: s.zoom(f)
+    if key == "set":
+        if not isinstance(value, dict):
+            raise BadRequest("set must be an object of parameter: value")
+        from .session import check
+        changes = [(name, check(name, v)) for name, v in value.items()]
+        return lambda s: [s.apply(name, v) for name, v in changes]
+    raise BadRequest(f"unknown input {key!r}")
 
 
 def _numbers(value, n, name):
@@ -163,6 +298,10 @@ def make_handler(app):
     class Handler(BaseHTTPRequestHandler):
         server_version = "softgl-view"
 
+        def setup(self):
+            self.timeout = self.server.request_timeout      # the socket timeout of this connection
+            super().setup()
+
         def log_message(self, *args):      # quiet: the terminal shows only the URL
             pass
 
@@ -183,16 +322,33 @@ def make_handler(app):
         def _fail(self, code, message):
             self._send(code, {"error": message})
 
+        def _refused(self):
+            """403 unless Host names this server and Origin, if any, is this page's."""
+            host = self.headers.get("Host")
+            if host is None:
+                self._fail(400, "a request must name the server in Host")
+                return True
+            if not self.server.serves(host):
+                self._fail(403, f"this server does not serve {host!r}")
+                return True
+            origin = self.headers.get("Origin")
+            if origin is not None and origin != f"http://{host}":
+                self._fail(403, f"requests from {origin!r} are not accepted")
+                return True
+            return False
+
         def do_GET(self):
             try:
-                self._get()
+                if not self._refused():
+                    self._get()
             except CLOSED as e:
                 log_closed(self.client_address, f"GET {self.path}", e)
                 self.close_connection = True
 
         def do_POST(self):
             try:
-                self._post()
+                if not self._refused():
+                    self._post()
             except CLOSED as e:
                 log_closed(self.client_address, f"POST {self.path}", e)
                 self.close_connection = True
@@ -202,7 +358,8 @@ def make_handler(app):
             try:
                 if url.path == "/":
                     page = resources.files("softgl.viewer").joinpath(PAGE).read_text()
-                    self._send(200, page.replace("{{title}}", app.title), "text/html; charset=utf-8")
+                    page = page.replace("{{token}}", self.server.token).replace("{{title}}", html.escape(app.title))
+                    self._send(200, page, "text/html; charset=utf-8")
                 elif url.path == "/frame.png":
                     png, ms = app.frame(parse_qs(url.query))
                     self._send(200, png, "image/png", {"X-Frame-Ms": f"{ms:.1f}"})
@@ -219,21 +376,45 @@ def make_handler(app):
             except Exception as e:                      # a bug must not end the server
                 self._fail(500, f"{type(e).__name__}: {e}")
 
-        def _post(self):
-            if urlparse(self.path).path != "/input":
-                return self._fail(404, f"no such endpoint: {self.path}")
-            try:
-                length = int(self.headers.get("Content-Length", "0"))
-            except ValueError:
-                return self._fail(400, "bad Content-Length")
+        def _body(self):
+            """The request's JSON object, or None once a refusal has been sent."""
+            self.close_connection = True                # until the body is known to be read whole
+            if self.headers.get("Transfer-Encoding") is not None:
+                return self._fail(400, "a message must have a Content-Length, not a Transfer-Encoding")
+            length = self.headers.get("Content-Length")
+            if length is None or not re.fullmatch(r"[0-9]{1,9}", length.strip()):
+                return self._fail(400, f"a message needs a Content-Length of 0 or more bytes, got {length!r}")
+            length = int(length)
             if length > MAX_BODY:
                 return self._fail(413, f"a message may be at most {MAX_BODY} bytes")
+            body = self.rfile.read(length)
+            if len(body) < length:
+                log_closed(self.client_address, f"POST {self.path}", ConnectionAbortedError())
+                return None                             # the client left: nothing to apply, nobody to tell
+            self.close_connection = False
+            if json_depth(body) > MAX_DEPTH:
+                return self._fail(400, f"a message may nest at most {MAX_DEPTH} deep")
             try:
-                message = json.loads(self.rfile.read(length) or b"null")
-            except (json.JSONDecodeError, UnicodeDecodeError) as e:
+                message = json.loads(body or b"null")
+            except (ValueError, RecursionError) as e:
                 return self._fail(400, f"not JSON: {e}")
             if not isinstance(message, dict):
                 return self._fail(400, "a message must be a JSON object")
+            return message
+
+        def _post(self):
+            if urlparse(self.path).path != "/input":
+                return self._fail(404, f"no such endpoint: {self.path}")
+            token = self.headers.get(TOKEN_HEADER, "")
+            if not hmac.compare_digest(token.encode(), self.server.token.encode()):
+                self.close_connection = True
+                return self._fail(403, f"a message needs the page's {TOKEN_HEADER} header")
+            if self.headers.get_content_type() != "application/json":
+                self.close_connection = True
+                return self._fail(415, "a message must be Content-Type: application/json")
+            message = self._body()
+            if message is None:
+                return
             try:
                 app.input(message)
             except CLOSED:
@@ -249,29 +430,58 @@ def make_handler(app):
 
 class Server(ThreadingHTTPServer):
     """The HTTP server, one thread a request; a client closing its connection while its
-    request is read or answered is logged in one line (:func:`log_closed`)."""
+    request is read or answered is logged in one line (:func:`log_closed`), and so is any
+    other error of a connection (no traceback).
+
+    ``token`` is the secret ``POST /input`` needs; ``request_timeout`` the seconds a
+    connection may sit idle or half-sent (10)."""
 
     daemon_threads = True
+    request_timeout = 10.0
+
+    def __init__(self, address, handler, allow_remote=False):
+        if not (is_loopback(address[0]) or allow_remote):
+            raise ValueError(f"{address[0]} is not this machine only: serving beyond loopback needs allow_remote")
+        super().__init__(address, handler)
+        self.allow_remote = allow_remote
+        self.token = secrets.token_urlsafe(24)
+        port = self.server_address[1]
+        self.hosts = {f"{name}:{port}" for name in ("127.0.0.1", "localhost", "[::1]")}
+        if port == 80:
+            self.hosts |= {"127.0.0.1", "localhost", "[::1]"}
+
+    def serves(self, host):
+        """Whether a request's ``Host`` header names this server."""
+        host = host.strip().lower()
+        if host in self.hosts:
+            return True
+        return self.allow_remote and host.rpartition(":")[2] == str(self.server_address[1])
 
     def handle_error(self, request, client_address):
         error = sys.exc_info()[1]
         if isinstance(error, CLOSED):
             log_closed(client_address, "a request", error)
         else:
-            super().handle_error(request, client_address)
+            host, port = client_address[:2]
+            log(f"softgl view: error serving {host}:{port}: {type(error).__name__}: {error}")
 
 
-def start(app, host="127.0.0.1", port=0):
-    """Serve ``app`` in a background thread; returns the server (``server.server_address``)."""
-    server = Server((host, port), make_handler(app))
+def start(app, host="127.0.0.1", port=0, allow_remote=False):
+    """Serve ``app`` in a background thread; returns the server (``server.server_address``,
+    ``server.token``)."""
+    server = Server((host, port), make_handler(app), allow_remote)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     return server
 
 
-def serve(app, host="127.0.0.1", port=8765, open_browser=True):
+def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False):
     """Serve ``app`` until interrupted, printing the page's address."""
-    server = Server((host, port), make_handler(app))
-    url = f"http://{server.server_address[0]}:{server.server_address[1]}/"
+    server = Server((host, port), make_handler(app), allow_remote)
+    shown = "127.0.0.1" if is_loopback(host) or host in ("", "0.0.0.0") else host
+    url = f"http://{shown}:{server.server_address[1]}/"
+    if not is_loopback(host):
+        print(f"softgl view: warning: listening on {host}, beyond this machine: anyone who can reach port "
+              f"{server.server_address[1]} can see the page, its frames and its scene file", file=sys.stderr, flush=True)
     print(f"softgl view: {url} (Ctrl-C to stop)", flush=True)
     if open_browser:
         import webbrowser

@@ -205,6 +205,26 @@ class Session:
     def _textures(self):
         return [m.diffuse_texture for m in self._materials() if m.diffuse_texture is not None]
 
+    def snapshot(self):
+        """What the changes of an input message can touch, for :meth:`restore`."""
+        objects = [*self.scene.lights, *self._materials(), *self._textures()]
+        if self.scene.fog is not None:
+            objects.append(self.scene.fog)
+        return (list(self.scene.lights), self.scene.fog, [(o, dict(o.__dict__)) for o in objects],
+                (self.yaw, self.pitch, self.distance, self.target.copy()), dict(self.overrides))
+
+    def restore(self, saved):
+        """Put the session back as :meth:`snapshot` found it (a message that failed half-way)."""
+        lights, fog, objects, camera, overrides = saved
+        self.scene.lights[:] = lights
+        self.scene.fog = fog
+        for o, attributes in objects:
+            o.__dict__.clear()
+            o.__dict__.update(attributes)
+        self.yaw, self.pitch, self.distance, self.target = camera
+        self.overrides = overrides
+        self._place_camera()
+
     def values(self):
         """The current value of every parameter that applies (for the page's panels)."""
         light = self.scene.lights[0]

@@ -19,12 +19,22 @@ from softgl.viewer.server import GlutApp, SceneApp, start
 from softgl.viewer.session import Session
 
 
+TOKENS = {}          # url: the server's token, which the page carries and POSTs must send
+
+
+def serve(app):
+    srv = start(app)
+    url = f"http://127.0.0.1:{srv.server_address[1]}"
+    TOKENS[url] = srv.token
+    return url, srv
+
+
 @pytest.fixture
 def server():
     scene = softgl.load(data_path("brick_cube.obj"))
     session = Session(scene, source=data_path("brick_cube.obj"), width=160, height=120)
-    srv = start(SceneApp(session))
-    yield f"http://127.0.0.1:{srv.server_address[1]}", session
+    url, srv = serve(SceneApp(session))
+    yield url, session
     srv.shutdown()
     srv.server_close()
 
@@ -36,7 +46,8 @@ def get(url):
 
 def post(url, body, raw=False):
     data = body if raw else json.dumps(body).encode()
-    req = urllib.request.Request(url + "/input", data=data, headers={"Content-Type": "application/json"})
+    req = urllib.request.Request(url + "/input", data=data, headers={"Content-Type": "application/json",
+                                                                     "X-Softgl-Token": TOKENS[url]})
     try:
         with urllib.request.urlopen(req, timeout=60) as r:
             return r.status, json.loads(r.read())
@@ -139,8 +150,7 @@ def test_frame_size_is_bounded(server):
 
 def test_glut_program_in_the_viewer():
     from .glut_program import key_window
-    srv = start(GlutApp(key_window()))
-    url = f"http://127.0.0.1:{srv.server_address[1]}"
+    url, srv = serve(GlutApp(key_window()))
     try:
         assert frame(url)[0, 0, 0] == 0
         assert post(url, {"key": "r"})[0] == 200
@@ -191,7 +201,7 @@ def test_a_client_closing_mid_response_is_one_log_line(capsys, close):
     port = srv.server_address[1]
     try:
         sock = socket.create_connection(("127.0.0.1", port), timeout=10)
-        sock.sendall(b"GET /frame.png HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
+        sock.sendall(f"GET /frame.png HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n\r\n".encode())
         assert app.asked.wait(10)
         reset_and_close(sock) if close == "reset" else sock.close()
         err = stderr_until(capsys, "closed the connection")
