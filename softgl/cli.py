@@ -426,14 +426,17 @@ def describe(scene):
 
 
 def _view(args):
-    from .viewer.server import SceneApp, serve
+    from .viewer.server import SceneApp, is_loopback, serve
     from .viewer.session import Session
     width, height = args.size or (640, 480)
     if width > 1920 or height > 1920:
         raise UsageError("the viewer's frames may be at most 1920 a side")
+    if not (is_loopback(args.host) or args.allow_remote):
+        raise UsageError(f"--host {args.host} serves beyond this machine: add --allow-remote if you mean it")
     scene = _load(args.input, pbr=args.pbr)
     session = Session(scene, source=Path(args.input).resolve(), width=width, height=height)
-    serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser)
+    serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser,
+          allow_remote=args.allow_remote)
     return 0
 
 
@@ -533,6 +536,8 @@ def parser():
     v.add_argument("input", metavar="SCENE_OR_MODEL")
     v.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
     v.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)")
+    v.add_argument("--allow-remote", action="store_true",
+                   help="let --host be an address beyond loopback (anyone who can reach the port sees the page)")
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")

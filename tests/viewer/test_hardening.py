@@ -9,6 +9,7 @@ import time
 import pytest
 
 import softgl
+from softgl.cli import main
 from softgl.gallery.models import data_path
 from softgl.viewer.server import MAX_DEPTH, SceneApp, json_depth, start
 from softgl.viewer.session import Session
@@ -195,3 +196,26 @@ def test_a_small_frame_does_not_wait_for_a_large_one(srv):
         small += 1
     big.join()
     assert small >= 2           # counted, not timed: several thumbnails while the large frame rendered
+@pytest.mark.parametrize("host", ["0.0.0.0", "192.168.1.5", "::"])
+def test_view_beyond_loopback_needs_allow_remote(capsys, host):
+    assert main(["view", data_path("brick_cube.obj"), "--host", host, "--no-browser"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--allow-remote" in err and "Traceback" not in err
+
+
+def test_the_server_refuses_beyond_loopback_without_allow_remote(app):
+    with pytest.raises(ValueError, match="allow_remote"):
+        start(app, host="0.0.0.0")
+
+
+def test_allow_remote_accepts_any_host_on_its_port_but_still_needs_the_token(app):
+    server = start(app, allow_remote=True)
+    try:
+        port = server.server_address[1]
+        assert request(server, "GET", "/params.json", host=f"192.168.1.5:{port}")[0] == 200
+        assert request(server, "GET", "/params.json", host="192.168.1.5:1")[0] == 403
+        assert request(server, "POST", "/input", host=f"192.168.1.5:{port}", body=b'{"orbit": [1, 0]}',
+                       headers={"X-Softgl-Token": "guess"})[0] == 403
+    finally:
+        server.shutdown()
+        server.server_close()
