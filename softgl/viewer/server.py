@@ -34,9 +34,9 @@ Served beyond loopback (``allow_remote=True``, ``softgl view --host ... --allow-
 port can read the page, its frames and its scene file.
 
 A message is all or nothing: every key is checked, then applied; if applying one fails, the
-scene is put back as it was. Frames render outside the input lock, one small
-(at most :data:`SMALL_FRAME` pixels) and one large frame at a time, so a thumbnail does not
-wait behind a 1920x1920 frame. Log lines go through a queue to a writer thread, so a handler
+scene is put back as it was. Frames render outside the input lock, small ones (at most
+:data:`SMALL_FRAME` pixels) as many at once as there are cores and large ones one at a time,
+so a thumbnail does not wait behind a 1920x1920 frame. Log lines go through a queue to a writer thread, so a handler
 never blocks on a stderr that nobody reads (lines beyond :data:`LOG_QUEUE` waiting are dropped
 and counted).
 """
@@ -45,6 +45,7 @@ import html
 import io
 import ipaddress
 import json
+import os
 import queue
 import re
 import secrets
@@ -126,12 +127,14 @@ def json_depth(body):
 
 
 class ReadWriteLock:
-    """Many readers (frames) or one writer (input)."""
+    """Many readers (frames) or one writer (input); a waiting writer goes before new readers,
+    so input is not starved by a stream of frames."""
 
     def __init__(self):
         self.cond = threading.Condition()
         self.readers = 0
         self.writing = False
+        self.writers_waiting = 0
 
     def read(self):
         return _Held(self, False)
@@ -147,10 +150,12 @@ class _Held:
     def __enter__(self):
         with self.rw.cond:
             if self.write:
+                self.rw.writers_waiting += 1
                 self.rw.cond.wait_for(lambda: not self.rw.writing and self.rw.readers == 0)
+                self.rw.writers_waiting -= 1
                 self.rw.writing = True
             else:
-                self.rw.cond.wait_for(lambda: not self.rw.writing)
+                self.rw.cond.wait_for(lambda: not self.rw.writing and not self.rw.writers_waiting)
                 self.rw.readers += 1
 
     def __exit__(self, *exc):
@@ -179,7 +184,8 @@ class SceneApp:
     def __init__(self, session):
         self.session = session
         self.state = ReadWriteLock()          # frames read the scene together; input changes it alone
-        self.slots = {"small": threading.Lock(), "large": threading.Lock()}
+        # as many small frames at once as there are cores; large ones (memory) one at a time
+        self.slots = {"small": threading.BoundedSemaphore(max(2, os.cpu_count() or 2)), "large": threading.Lock()}
         self.title = "softgl view"
 
     def frame(self, query):
@@ -496,6 +502,5 @@ def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=Fals
 
 def serve_glut(window):
     """GLUT's main loop in view mode: the program's window in the page."""
-    import os
     serve(GlutApp(window), port=int(os.environ.get("SOFTGL_VIEW_PORT", "8765")),
           open_browser=os.environ.get("SOFTGL_VIEW_BROWSER", "1") != "0")
