@@ -219,3 +219,38 @@ def test_allow_remote_accepts_any_host_on_its_port_but_still_needs_the_token(app
     finally:
         server.shutdown()
         server.server_close()
+
+
+class BlockedStderr:
+    """A stderr nobody reads: every write waits until ``release`` is set."""
+
+    def __init__(self):
+        self.release = threading.Event()
+
+    def write(self, text):
+        self.release.wait(30)
+        return len(text)
+
+    def flush(self):
+        pass
+
+
+def test_a_stderr_nobody_reads_does_not_block_the_server(srv, monkeypatch):
+    blocked = BlockedStderr()
+    monkeypatch.setattr("sys.stderr", blocked)
+    port = srv.server_address[1]
+    baseline = threading.active_count()
+    try:
+        for _ in range(30):                                # each one a log line
+            sock = socket.create_connection(("127.0.0.1", port), timeout=10)
+            sock.sendall(f"POST /input HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nX-Softgl-Token: {srv.token}\r\n"
+                         f"Content-Type: application/json\r\nContent-Length: 50\r\n\r\n{{".encode())
+            sock.close()
+            assert request(srv, "GET", "/params.json")[0] == 200
+        assert request(srv, "POST", "/input", body=b'{"orbit": [1, 0]}')[0] == 200
+        deadline = time.time() + 10                        # the handler threads that logged have ended
+        while threading.active_count() > baseline + 1 and time.time() < deadline:
+            time.sleep(0.05)
+        assert threading.active_count() <= baseline + 1    # + the log writer, blocked on stderr
+    finally:
+        blocked.release.set()
