@@ -9,6 +9,8 @@ returns and the failing call changes nothing. Python-level misuse that GL has no
 code for (a sequence of the wrong length, client data shorter than a draw needs)
 raises ``ValueError`` naming the problem, before any state changes.
 """
+import threading
+
 from ._enums import *  # noqa: F401,F403
 from .context import Context, GLError, CURRENT
 from .vertices import *  # noqa: F401,F403
@@ -39,19 +41,48 @@ def create_context(width, height):
         if not 1 <= int(v) <= 16384:
             raise ValueError(f"context {name} must be between 1 and 16384, got {v}")
     ctx = Context(int(width), int(height))
-    if CURRENT[0] is not None and CURRENT[0] is not ctx and CURRENT[0].pending:
-        CURRENT[0].flush()
-    CURRENT[0] = ctx
+    make_current(ctx)
     return ctx
 
 
 def make_current(ctx):
-    """Make an existing :class:`Context` the one GL calls draw into."""
-    if not isinstance(ctx, Context):
-        raise ValueError(f"make_current needs a softgl.gl.Context, got {type(ctx).__name__}")
-    if CURRENT[0] is not None and CURRENT[0] is not ctx and CURRENT[0].pending:
-        CURRENT[0].flush()
-    CURRENT[0] = ctx
+    """Make an existing :class:`Context` the one this thread's GL calls draw into.
+
+    The current context is per thread, as in GL: each thread has its own, and threads
+    drawing into different contexts at once give the images each would give alone. A
+    context is current in at most one thread at a time (GLX and WGL refuse the same);
+    ``make_current(None)`` releases the calling thread's context so another thread may
+    take it, and a context whose thread has ended is free.
+
+    Parameters
+    ----------
+    ctx : Context or None
+        The context to draw into, or None for none.
+
+    Raises
+    ------
+    GLError
+        If ``ctx`` is current in another live thread.
+    """
+    if ctx is not None and not isinstance(ctx, Context):
+        raise ValueError(f"make_current needs a softgl.gl.Context or None, got {type(ctx).__name__}")
+    me = threading.current_thread()
+    with _OWNERS_LOCK:
+        owner = getattr(ctx, "owner_thread", None)
+        if ctx is not None and owner is not None and owner is not me and owner.is_alive():
+            raise GLError(f"this context is current in thread {owner.name!r}: a context is current "
+                          "in one thread at a time; call make_current(None) there first")
+        old = CURRENT.ctx
+        if old is not None and old is not ctx:
+            if old.pending:
+                old.flush()
+            old.owner_thread = None
+        if ctx is not None:
+            ctx.owner_thread = me
+        CURRENT.ctx = ctx
+
+
+_OWNERS_LOCK = threading.Lock()
 
 
 def read_image():

@@ -4,11 +4,14 @@ The facade's functions (the other modules of this package) read and write a
 :class:`Context`; :meth:`Context.submit` packs the state into the core pipeline's
 ``Geometry``, ``Lighting`` and ``RasterState`` and draws. No rendering happens here.
 """
+import threading
+
 import numpy as np
 
 from ..core import lighting as core_lighting
 from ..core import state as cs
 from ..core.framebuffer import Framebuffer
+from ..core.kernel_lock import KERNELS
 from ..core.assembly import kind_of
 from ..core.pipeline import Geometry, draw, merge_draws, CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK, FILL, LINE, POINT
 from ..core.vertex import Lighting
@@ -21,8 +24,15 @@ MAX_CLIP_PLANES = 6
 MAX_TEXTURE_UNITS = 4
 STACK_DEPTHS = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 
-# The context made current by create_context; one holder list so hot functions read it fast.
-CURRENT = [None]
+
+
+class _Current(threading.local):
+    """The calling thread's current context (``CURRENT.ctx``), as GL's current context is per
+    thread: a context made current in one thread is invisible to the others."""
+    ctx = None
+
+
+CURRENT = _Current()
 
 
 class GLError(RuntimeError):
@@ -30,7 +40,7 @@ class GLError(RuntimeError):
 
 
 def current():
-    ctx = CURRENT[0]
+    ctx = CURRENT.ctx
     if ctx is None:
         raise GLError("no current softgl context: call softgl.gl.create_context(width, height) first")
     return ctx
@@ -118,6 +128,7 @@ class Context:
 
     def __init__(self, width, height):
         self._fb = Framebuffer(width, height)
+        self.owner_thread = None    # the thread it is current in; see softgl.gl.make_current
         self.pending = []           # glBegin/glEnd draws not yet drawn; see queue()
         self.pending_vertices = 0
         self.error = E.GL_NO_ERROR
@@ -350,8 +361,9 @@ class Context:
 
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
-        draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
-             self.texture_units())
+        with KERNELS:
+            draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
+                 self.texture_units())
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
 

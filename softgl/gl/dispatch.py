@@ -17,7 +17,7 @@ def glfunc(listable=True, inside_begin=False, queues=False):
     def wrap(impl):
         @functools.wraps(impl)
         def entry(*args):
-            c = CURRENT[0] or current()
+            c = CURRENT.ctx or current()
             if listable and c.compiling is not None:
                 c.compiling.append((entry, args))
                 if c.compile_mode == E.GL_COMPILE:

@@ -11,7 +11,7 @@ from .transforms import MAX_VIEWPORT
 
 def glGetError():
     """Return and clear the first error recorded since the last call (GL_NO_ERROR if none)."""
-    c = CURRENT[0] or current()
+    c = CURRENT.ctx or current()
     if c.prim_mode is not None:
         c.set_error(E.GL_INVALID_OPERATION)
         return E.GL_NO_ERROR

@@ -246,7 +246,7 @@ def _copied(data):
 
 
 def _replay_unpacked(entry, args, unpack):
-    c = CURRENT[0]
+    c = CURRENT.ctx
     saved = c.pixel_store, c.unpack_alignment
     c.pixel_store, c.unpack_alignment = dict(unpack[0]), unpack[1]
     try:
@@ -261,7 +261,7 @@ def reads_client_image(entry):
     section 5.4); so the data and the state are copied then."""
     @functools.wraps(entry)
     def call(*args):
-        c = CURRENT[0] or current()
+        c = CURRENT.ctx or current()
         if c.compiling is not None:
             args = args[:-1] + (_copied(args[-1]),)
             c.compiling.append((_replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))))

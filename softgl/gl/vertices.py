@@ -118,7 +118,7 @@ def _emit(c, p):
 
 
 def _replay_vertex(p):
-    c = _CUR[0]
+    c = _CUR.ctx
     compiling, c.compiling = c.compiling, None
     try:
         _emit(c, p)
@@ -127,15 +127,15 @@ def _replay_vertex(p):
 
 
 def glVertex2f(x, y):
-    _emit(_CUR[0] or current(), (x, y, 0.0, 1.0))
+    _emit(_CUR.ctx or current(), (x, y, 0.0, 1.0))
 
 
 def glVertex3f(x, y, z):
-    _emit(_CUR[0] or current(), (x, y, z, 1.0))
+    _emit(_CUR.ctx or current(), (x, y, z, 1.0))
 
 
 def glVertex4f(x, y, z, w):
-    _emit(_CUR[0] or current(), (x, y, z, w))
+    _emit(_CUR.ctx or current(), (x, y, z, w))
 
 
 def glVertex2fv(v):
@@ -154,7 +154,7 @@ def glVertex4fv(v):
 
 def _attr(setter):
     """Run ``setter(ctx)`` now, and record it in a display list being compiled."""
-    c = _CUR[0] or current()
+    c = _CUR.ctx or current()
     if c.compiling is not None:
         c.compiling.append((_replay_attr, (setter,)))
         if c.compile_mode == E.GL_COMPILE:
@@ -163,7 +163,7 @@ def _attr(setter):
 
 
 def _replay_attr(setter):
-    setter(_CUR[0])
+    setter(_CUR.ctx)
 
 
 def _set_color(r, g, b, a):
@@ -174,7 +174,7 @@ def _set_color(r, g, b, a):
 
 
 def glColor3f(r, g, b):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_color is None:
             _start_color(c)
@@ -184,7 +184,7 @@ def glColor3f(r, g, b):
 
 
 def glColor4f(r, g, b, a):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_color is None:
             _start_color(c)
@@ -194,7 +194,7 @@ def glColor4f(r, g, b, a):
 
 
 def glNormal3f(x, y, z):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_normal is None:
             _start_normal(c)
@@ -220,7 +220,7 @@ def glTexCoord1f(s):
 
 
 def glTexCoord2f(s, t):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_tex[0] is None:
             _start_texcoord(c, 0)
@@ -245,7 +245,7 @@ def _unit_of(target):
 def _multi(target, coords):
     u = _unit_of(target)
     if u is None:
-        return invalid_enum(_CUR[0] or current())
+        return invalid_enum(_CUR.ctx or current())
     full = (tuple(coords) + (0.0, 0.0, 0.0))[:3] + (1.0,) if len(coords) < 4 else tuple(coords[:4])
     _set_texcoord(u, *full)
 
@@ -454,7 +454,7 @@ def _arrays_draw(c, mode, n, elements, first=0):
 
 
 def _replay_draw(mode, pos, nrm, col, tex, elements):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
     _draw(c, mode, pos, nrm, col, tex, elements=elements)
@@ -607,7 +607,7 @@ def draw_primitives(primitives, immediate=False):
     normal and texture coordinate are the last ones sent, as they would be. Recorded into
     a display list being compiled, like any other draw.
     """
-    c = _CUR[0] or current()
+    c = _CUR.ctx or current()
     if c.compiling is not None:
         c.compiling.append((_replay_primitives, (primitives, immediate)))
         if c.compile_mode == E.GL_COMPILE:
@@ -618,7 +618,7 @@ def draw_primitives(primitives, immediate=False):
 
 
 def _replay_primitives(primitives, immediate):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
     color = np.array([c.color], np.float64)

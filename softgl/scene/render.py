@@ -19,6 +19,7 @@ from ..core import state as cs
 from ..core import texture as ct
 from ..core.assembly import POINTS, TRIANGLES
 from ..core.framebuffer import Framebuffer
+from ..core.kernel_lock import serialised
 from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
 from ..core.vertex import Lighting
@@ -38,6 +39,7 @@ def _check_size(width, height):
             raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
 
 
+@serialised
 def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf):
     """Render ``scene`` into a ``width`` x ``height`` image.
 

@@ -5,6 +5,7 @@ import os
 
 import numpy as np
 
+from ..core.kernel_lock import KERNELS
 from . import _kernels
 
 OUTPUTS = ("color", "depth", "normals", "ids")
@@ -56,6 +57,11 @@ class RenderResult:
         from .render import triangle_buffer
         if self._visible is not None:
             return self._visible
+        with KERNELS:
+            self._visible = self._visible_points(triangle_buffer)
+        return self._visible
+
+    def _visible_points(self, triangle_buffer):
         frame = self._frame
         H, W = frame.height, frame.width
         key = triangle_buffer(frame)
@@ -66,8 +72,7 @@ class RenderResult:
         if frame.instances:
             _kernels.visible_points(key, W, H, *_frame_arrays(frame), depth, normals, ids, prims)
         depth[key == 0] = self.depth_empty
-        self._visible = depth, normals, ids, prims
-        return self._visible
+        return depth, normals, ids, prims
 
     @property
     def depth(self):

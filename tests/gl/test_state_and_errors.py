@@ -187,14 +187,14 @@ def test_bad_context_sizes(size):
 
 def test_no_context_is_a_clear_error():
     from softgl.gl.context import CURRENT, GLError
-    saved, CURRENT[0] = CURRENT[0], None
+    saved, CURRENT.ctx = CURRENT.ctx, None
     try:
         with pytest.raises(GLError, match="create_context"):
             gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         with pytest.raises(GLError, match="create_context"):
             gl.glVertex3f(0, 0, 0)
     finally:
-        CURRENT[0] = saved
+        CURRENT.ctx = saved
 
 
 def test_read_pixels_formats():

@@ -152,7 +152,7 @@ def test_every_blend_factor_pair():
             gl.glBlendFunc(getattr(gl, s), getattr(gl, d))
             gl.glRectf(i, j, i + 1, j + 1)
     assert gl.glGetError() == gl.GL_NO_ERROR
-    img = gl.CURRENT[0].fb.color / 255.0          # rows bottom first: row j, column i
+    img = gl.CURRENT.ctx.fb.color / 255.0          # rows bottom first: row j, column i
     worst = 0.0
     for i, s in enumerate(FACTORS):
         for j, d in enumerate(FACTORS[:-1]):
@@ -224,7 +224,7 @@ def test_linear_at_one_to_one_returns_the_texels():
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
     _textured_unit_square()
-    assert np.array_equal(gl.CURRENT[0].fb.color, img)
+    assert np.array_equal(gl.CURRENT.ctx.fb.color, img)
 
 
 def _level_shown(setup=lambda: None, size=64, pixels=16):
