@@ -436,13 +436,18 @@ glGenerateMipmapEXT = glGenerateMipmap
 
 # --- parameters ---------------------------------------------------------------------
 
+def _as_enum(value):
+    """``value`` as the enum it names, or None where it is no whole number (NaN, inf, 0.5)."""
+    return int(value) if math.isfinite(value) and value == int(value) else None
+
+
 def _tex_parameter(c, target, pname, param):
     if target not in TEXTURE_TARGETS:
         return invalid_enum(c)
     tex = c.bound_texture(target)
     s = tex.sampler
     value, vector = _scalar_or_vector(param)
-    enum = int(value) if value == int(value) else None
+    enum = _as_enum(value)
     if pname in (E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T, E.GL_TEXTURE_WRAP_R):
         if enum not in WRAPS:
             return invalid_enum(c)
@@ -587,7 +592,7 @@ def _tex_env(c, target, pname, param):
     st = c.units[c.active_texture]
     env = st.env
     value, vector = _scalar_or_vector(param)
-    enum = int(value) if value == int(value) else None
+    enum = _as_enum(value)
     if target == E.GL_TEXTURE_FILTER_CONTROL:
         if pname != E.GL_TEXTURE_LOD_BIAS:
             return invalid_enum(c)

@@ -89,15 +89,27 @@ def scaling(x, y, z):
     return np.diag([float(x), float(y), float(z), 1.0])
 
 
+def inverse_or_identity(m):
+    """``m``'s inverse; for a singular or non-finite ``m`` the identity, as Mesa's
+    ``_math_matrix_analyse`` gives (GL leaves the result undefined and sets no error)."""
+    try:
+        inv = np.linalg.inv(m)
+    except np.linalg.LinAlgError:
+        return np.eye(4)
+    return inv if np.isfinite(inv).all() else np.eye(4)
+
+
 def rotation(angle_degrees, x, y, z):
     """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
     v = np.array([x, y, z], np.float64)
     n = np.linalg.norm(v)
     if n == 0:
         return np.eye(4)
-    x, y, z = v / n
-    a = math.radians(angle_degrees)
-    s, co = math.sin(a), math.cos(a)
+    with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
+        x, y, z = v / n
+    a = float(angle_degrees) * (math.pi / 180)
+    # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
+    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
     t = 1 - co
     m = np.eye(4)
     m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
@@ -186,4 +198,4 @@ def glClipPlane(c, plane, equation):
         return invalid_enum(c)
     eq = np.asarray(equation, np.float64).reshape(-1)[:4]
     # stored in eye space: p_eye-plane = p_object-plane * (modelview)^-1
-    c.clip_planes[i] = eq @ np.linalg.inv(c.modelview)
+    c.clip_planes[i] = eq @ inverse_or_identity(c.modelview)

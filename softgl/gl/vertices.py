@@ -388,13 +388,17 @@ def _read_array(c, key, count_needed):
         flat = np.frombuffer(data, dtype)
     else:
         flat = np.ascontiguousarray(np.asarray(data, dtype=dtype)).reshape(-1)
-    step = size if stride == 0 else stride // dtype.itemsize
-    if stride % dtype.itemsize or step < size:
-        raise ValueError(f"array stride {stride} does not fit {size} values of {dtype}")
-    rows = (len(flat) - size) // step + 1 if len(flat) >= size else 0
+    stride = stride or size * dtype.itemsize
+    element = size * dtype.itemsize
+    rows = (flat.nbytes - element) // stride + 1 if flat.nbytes >= element else 0
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
-    out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (step * dtype.itemsize, dtype.itemsize))
+    if stride % dtype.itemsize == 0:
+        out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (stride, dtype.itemsize))
+    else:
+        # a stride that is no multiple of the value size: each element's bytes, copied out
+        raw = np.lib.stride_tricks.as_strided(flat.view(np.uint8), (count_needed, element), (stride, 1))
+        out = np.ascontiguousarray(raw).view(dtype)
     if key == "color" and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
         return out / float(np.iinfo(dtype).max)
     if key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):

@@ -1,0 +1,106 @@
+"""No exception leaves a GL call (issue 14, item 5): NaN, inf, singular matrices and odd
+strides set GL's error or do what Mesa does. Each case runs on softgl and on Mesa llvmpipe,
+and the glGetError codes after every call must agree."""
+import math
+
+import numpy as np
+import pytest
+
+INF, NAN = math.inf, math.nan
+
+
+def errors_after_each_call(gl, calls):
+    """Run ``calls(gl)`` (a generator of thunks) and return glGetError after each one."""
+    codes = []
+    for call in calls(gl):
+        call()
+        codes.append(int(gl.glGetError()))
+    return codes
+
+
+def point(gl, p):
+    """One point in one glBegin/glEnd (glGetError is not allowed inside; Mesa crashes on it)."""
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex3f(*p)
+    gl.glEnd()
+
+
+def border_colour(value):
+    def calls(gl):
+        yield lambda: gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+        yield lambda: gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR,
+                                          np.array([value, 0, 0, 1], np.float32))
+    return calls
+
+
+def env_colour(value):
+    def calls(gl):
+        yield lambda: gl.glTexEnvfv(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_COLOR,
+                                    np.array([value, 0, 0, 1], np.float32))
+    return calls
+
+
+def rotate_inf(gl):
+    yield lambda: gl.glRotatef(INF, 0, 0, 1)
+    yield lambda: gl.glRotatef(NAN, 0, 0, 1)
+    yield lambda: gl.glRotatef(30, INF, 0, 1)
+    yield lambda: point(gl, (0, 0, 0))
+
+
+def singular_clip_plane(gl):
+    yield lambda: gl.glScalef(1, 1, 0)
+    yield lambda: gl.glClipPlane(gl.GL_CLIP_PLANE0, np.array([1, 0, 0, 0], np.float64))
+    yield lambda: gl.glEnable(gl.GL_CLIP_PLANE0)
+    yield lambda: (gl.glBegin(gl.GL_TRIANGLES), [gl.glVertex2f(*v) for v in ((0, 0), (1, 0), (0, 1))],
+                   gl.glEnd())
+
+
+def infinite_frustum_lit_point(gl):
+    yield lambda: gl.glMatrixMode(gl.GL_PROJECTION)
+    yield lambda: gl.glFrustum(-INF, 1, -1, 1, 0.5, 10)
+    yield lambda: gl.glMatrixMode(gl.GL_MODELVIEW)
+    yield lambda: gl.glEnable(gl.GL_LIGHTING)
+    yield lambda: gl.glEnable(gl.GL_LIGHT0)
+    yield lambda: (gl.glBegin(gl.GL_POINTS),
+                   gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, np.array([1, 0, 0, 1], np.float32)),
+                   gl.glVertex3f(0, 0, -1), gl.glEnd())
+
+
+def singular_modelview_lit_point(gl):
+    yield lambda: gl.glScalef(0, 0, 0)
+    yield lambda: gl.glEnable(gl.GL_LIGHTING)
+    yield lambda: gl.glEnable(gl.GL_LIGHT0)
+    yield lambda: (gl.glBegin(gl.GL_POINTS), gl.glNormal3f(0, 0, 1), gl.glVertex3f(0, 0, 0), gl.glEnd())
+
+
+_points = np.arange(16, dtype=np.float64) / 16
+
+
+def short_stride(gl):
+    yield lambda: gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    yield lambda: gl.glVertexPointer(4, gl.GL_DOUBLE, 16, _points)
+    yield lambda: gl.glDrawArrays(gl.GL_POINTS, 0, 2)
+    yield lambda: gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+CASES = {
+    "border colour inf": border_colour(INF), "border colour nan": border_colour(NAN),
+    "border colour -inf": border_colour(-INF),
+    "env colour inf": env_colour(INF), "env colour nan": env_colour(NAN),
+    "rotate inf": rotate_inf, "scale 0 then clip plane": singular_clip_plane,
+    "frustum -inf then lit point": infinite_frustum_lit_point,
+    "singular modelview lit point": singular_modelview_lit_point,
+    "vertex stride smaller than the element": short_stride,
+}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_gl_call_sets_the_error_mesa_sets_and_raises_nothing(name, mesa):
+    from softgl import gl
+    expected = []
+    mesa.render(lambda GL: expected.extend(errors_after_each_call(GL, CASES[name])), 8, 8)
+    gl.create_context(8, 8)
+    got = errors_after_each_call(gl, CASES[name])
+    gl.glFinish()
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    assert got == expected
