@@ -1,8 +1,15 @@
 """How a GL call reaches the current context: display-list recording and the glBegin/glEnd rule."""
 import functools
 
+import numpy as np
+
 from . import _enums as E
 from .context import CURRENT, current
+
+
+# Exceptions of arithmetic on the arguments; the facade's own ValueErrors (Python-level
+# misuse GL has no code for, see softgl.gl) are not among them and still raise.
+NUMERIC_FAILURES = (ArithmeticError, np.linalg.LinAlgError)
 
 
 def glfunc(listable=True, inside_begin=False, queues=False):
@@ -27,7 +34,13 @@ def glfunc(listable=True, inside_begin=False, queues=False):
                 return None
             if c.pending and not queues:
                 c.flush()
-            return impl(c, *args)
+            try:
+                return impl(c, *args)
+            except NUMERIC_FAILURES:
+                # a backstop: arguments no case above foresaw (an overflow, a singular matrix)
+                # are a bad value to GL, never a traceback
+                c.set_error(E.GL_INVALID_VALUE)
+                return None
         entry.impl = impl
         return entry
     return wrap

@@ -104,3 +104,18 @@ def test_gl_call_sets_the_error_mesa_sets_and_raises_nothing(name, mesa):
     gl.glFinish()
     assert gl.glGetError() == gl.GL_NO_ERROR
     assert got == expected
+
+
+def test_an_unforeseen_numeric_failure_is_gl_invalid_value():
+    """The dispatch backstop: an entry point whose arithmetic fails sets GL_INVALID_VALUE."""
+    from softgl import gl
+    from softgl.gl.dispatch import glfunc
+
+    @glfunc()
+    def broken(c, x):
+        return 1 / x
+
+    gl.create_context(4, 4)
+    assert broken(0) is None
+    assert gl.glGetError() == gl.GL_INVALID_VALUE
+    assert broken(2) == 0.5 and gl.glGetError() == gl.GL_NO_ERROR
