@@ -37,6 +37,16 @@ def glGetString(c, name):
     return s
 
 
+PIXEL_STORE_NAMES = {E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_SKIP_PIXELS,
+                     E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS, E.GL_PACK_SKIP_PIXELS,
+                     E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST}
+UNSUPPORTED_STATE = {
+    E.GL_EDGE_FLAG: (1,), E.GL_ATTRIB_STACK_DEPTH: (0,), E.GL_CLIENT_ATTRIB_STACK_DEPTH: (0,),
+    E.GL_RENDER_MODE: (E.GL_RENDER,), E.GL_INDEX_MODE: (0,), E.GL_AUX_BUFFERS: (0,),
+    E.GL_SAMPLE_BUFFERS: (0,), E.GL_READ_BUFFER: (E.GL_FRONT,), E.GL_DRAW_BUFFER: (E.GL_FRONT,),
+}
+
+
 def _state_values(c, pname):
     """Every gettable value as a flat tuple of numbers, or None for an unknown pname."""
     en = c.enabled
@@ -55,6 +65,10 @@ def _state_values(c, pname):
     }
     if pname in fixed:
         return fixed[pname]
+    if pname in PIXEL_STORE_NAMES:
+        return (c.pixel_store.get(pname, 0),)
+    if pname in UNSUPPORTED_STATE:          # state softgl has no calls to change: GL's initial value
+        return UNSUPPORTED_STATE[pname]
     matrices = {E.GL_MODELVIEW_MATRIX: c.stacks[E.GL_MODELVIEW], E.GL_PROJECTION_MATRIX: c.stacks[E.GL_PROJECTION],
                 E.GL_TEXTURE_MATRIX: c.texture_stacks[c.active_texture]}
     if pname in matrices:

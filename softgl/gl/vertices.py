@@ -558,6 +558,8 @@ def glEndList(c):
 
 @glfunc(inside_begin=True)
 def glCallList(c, index):
+    if int(index) == 0:                   # Mesa: list 0 is never a list
+        return invalid_value(c)
     _call_list(c, int(index))
 
 
@@ -575,8 +577,16 @@ def _call_list(c, index):
         c.compiling = compiling
 
 
+CALL_LISTS_TYPES = {E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
+                    E.GL_UNSIGNED_INT, E.GL_FLOAT, E.GL_2_BYTES, E.GL_3_BYTES, E.GL_4_BYTES}
+
+
 @glfunc(inside_begin=True)
 def glCallLists(c, n, type, lists):
+    if type not in CALL_LISTS_TYPES:
+        return invalid_enum(c)
+    if n < 0:
+        return invalid_value(c)
     arr = np.asarray(lists).reshape(-1)[:n]
     for i in arr:
         _call_list(c, c.list_base + int(i))
@@ -673,7 +683,11 @@ def _with_current(rows, value):
 
 def glRectf(x1, y1, x2, y2):
     """A filled rectangle in the z = 0 plane: glBegin(GL_POLYGON) with its four corners,
-    counter-clockwise when x1 < x2 and y1 < y2 (GL 2.1 section 2.10)."""
+    counter-clockwise when x1 < x2 and y1 < y2 (GL 2.1 section 2.10). Inside glBegin/glEnd
+    it is GL_INVALID_OPERATION, as glBegin there is."""
+    c = _CUR.ctx or current()
+    if c.prim_mode is not None and c.compiling is None:
+        return invalid_operation(c)
     glBegin(E.GL_POLYGON)
     glVertex2f(x1, y1)
     glVertex2f(x2, y1)

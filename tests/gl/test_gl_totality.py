@@ -13,7 +13,13 @@ def errors_after_each_call(gl, calls):
     """Run ``calls(gl)`` (a generator of thunks) and return glGetError after each one."""
     codes = []
     for call in calls(gl):
-        call()
+        try:
+            call()
+        except Exception as e:            # PyOpenGL raises the code it read, then clears it
+            if not hasattr(e, "err"):
+                raise
+            codes.append(int(e.err))
+            continue
         codes.append(int(gl.glGetError()))
     return codes
 
@@ -119,3 +125,49 @@ def test_an_unforeseen_numeric_failure_is_gl_invalid_value():
     assert broken(0) is None
     assert gl.glGetError() == gl.GL_INVALID_VALUE
     assert broken(2) == 0.5 and gl.glGetError() == gl.GL_NO_ERROR
+
+
+def call_lists(gl):
+    yield lambda: gl.glNewList(1, gl.GL_COMPILE)
+    yield lambda: gl.glEndList()
+    yield lambda: gl.glCallLists(-1, gl.GL_UNSIGNED_INT, np.array([1], np.uint32))
+    yield lambda: gl.glCallLists(1, 0x1234, np.array([1], np.uint32))
+    yield lambda: gl.glCallLists(1, gl.GL_UNSIGNED_INT, np.array([1], np.uint32))
+    yield lambda: gl.glCallList(0)
+    yield lambda: gl.glCallList(1)
+
+
+def rect_inside_begin(gl):
+    yield lambda: (gl.glBegin(gl.GL_TRIANGLES), gl.glRectf(0, 0, 1, 1), gl.glEnd())
+
+
+GET_NAMES = ["GL_UNPACK_ROW_LENGTH", "GL_UNPACK_SKIP_ROWS", "GL_UNPACK_SKIP_PIXELS", "GL_PACK_ROW_LENGTH",
+             "GL_UNPACK_SWAP_BYTES", "GL_EDGE_FLAG", "GL_ATTRIB_STACK_DEPTH", "GL_CLIENT_ATTRIB_STACK_DEPTH",
+             "GL_RENDER_MODE", "GL_INDEX_MODE", "GL_AUX_BUFFERS", "GL_SAMPLE_BUFFERS", "GL_READ_BUFFER",
+             "GL_DRAW_BUFFER"]
+
+
+@pytest.mark.parametrize("calls", [call_lists, rect_inside_begin], ids=["glCallLists", "glRectf in glBegin"])
+def test_list_and_rect_errors_match_mesa(calls, mesa):
+    from softgl import gl
+    expected = []
+    mesa.render(lambda GL: expected.extend(errors_after_each_call(GL, calls)), 8, 8)
+    gl.create_context(8, 8)
+    assert errors_after_each_call(gl, calls) == expected
+
+
+def test_the_fourteen_integer_names_answer_as_mesa_does(mesa):
+    from softgl import gl
+
+    def values(GL):
+        GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 7)
+        out = [(int(np.asarray(GL.glGetIntegerv(getattr(GL, n))).reshape(-1)[0]), int(GL.glGetError()))
+               for n in GET_NAMES]
+        # softgl's GL_NO_ERROR vs PyOpenGL raising: both give (value, 0) when all is well
+        GL.glPixelStorei(GL.GL_UNPACK_ROW_LENGTH, 0)
+        return out
+
+    expected = []
+    mesa.render(lambda GL: expected.extend(values(GL)), 8, 8)
+    gl.create_context(8, 8)
+    assert dict(zip(GET_NAMES, values(gl))) == dict(zip(GET_NAMES, expected))
