@@ -191,6 +191,8 @@ def glGetLightfv(c, light, pname):
 def glGetMaterialfv(c, face, pname):
     if face not in (E.GL_FRONT, E.GL_BACK):
         return invalid_enum(c)
+    if E.GL_COLOR_MATERIAL in c.enabled:      # the tracked parameters are the current colour now,
+        c.track_color_material(c.color)       # not at the next draw
     m = c.material[0 if face == E.GL_FRONT else 1]
     slots = {E.GL_AMBIENT: M_AMBIENT, E.GL_DIFFUSE: M_DIFFUSE, E.GL_SPECULAR: M_SPECULAR, E.GL_EMISSION: M_EMISSION}
     if pname == E.GL_SHININESS:

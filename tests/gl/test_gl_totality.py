@@ -171,3 +171,20 @@ def test_the_fourteen_integer_names_answer_as_mesa_does(mesa):
     mesa.render(lambda GL: expected.extend(values(GL)), 8, 8)
     gl.create_context(8, 8)
     assert dict(zip(GET_NAMES, values(gl))) == dict(zip(GET_NAMES, expected))
+
+
+def test_get_material_follows_the_colour_under_color_material(mesa):
+    from softgl import gl
+
+    def values(GL):
+        GL.glColorMaterial(GL.GL_FRONT, GL.GL_DIFFUSE)
+        GL.glEnable(GL.GL_COLOR_MATERIAL)
+        GL.glColor4f(0.25, 0.5, 0.75, 1.0)
+        diffuse = np.asarray(GL.glGetMaterialfv(GL.GL_FRONT, GL.GL_DIFFUSE), float).tolist()
+        ambient = np.asarray(GL.glGetMaterialfv(GL.GL_FRONT, GL.GL_AMBIENT), float).tolist()
+        return [diffuse, ambient]
+
+    expected = []
+    mesa.render(lambda GL: expected.extend(values(GL)), 8, 8)
+    gl.create_context(8, 8)
+    assert np.allclose(values(gl), expected) and np.allclose(expected[0], (0.25, 0.5, 0.75, 1.0))
