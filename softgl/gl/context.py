@@ -20,7 +20,7 @@ from ..core import texgen as core_texgen
 from . import _enums as E
 
 MAX_LIGHTS = 8
-MAX_CLIP_PLANES = 6
+MAX_CLIP_PLANES = 8   # as Mesa
 MAX_TEXTURE_UNITS = 4
 STACK_DEPTHS = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 

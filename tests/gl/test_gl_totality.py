@@ -188,3 +188,19 @@ def test_get_material_follows_the_colour_under_color_material(mesa):
     mesa.render(lambda GL: expected.extend(values(GL)), 8, 8)
     gl.create_context(8, 8)
     assert np.allclose(values(gl), expected) and np.allclose(expected[0], (0.25, 0.5, 0.75, 1.0))
+
+
+def test_eight_clip_planes_as_mesa(mesa, compare):
+    """Mesa has 8 user clip planes; the eighth clips like the first."""
+    def draw(gl):
+        assert int(np.asarray(gl.glGetIntegerv(gl.GL_MAX_CLIP_PLANES)).reshape(-1)[0]) == 8
+        gl.glClearColor(0, 0, 0, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glClipPlane(gl.GL_CLIP_PLANE0 + 7, np.array([1.0, 0.0, 0.0, 0.1]))
+        gl.glClipPlane(gl.GL_CLIP_PLANE0 + 6, np.array([0.0, -1.0, 0.0, 0.3]))
+        gl.glEnable(gl.GL_CLIP_PLANE0 + 7)
+        gl.glEnable(gl.GL_CLIP_PLANE0 + 6)
+        gl.glColor3f(1.0, 0.5, 0.25)
+        gl.glRectf(-0.8, -0.8, 0.8, 0.8)
+
+    compare(draw, 32, 32)
