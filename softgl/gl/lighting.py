@@ -1,4 +1,5 @@
 """Lights, materials, the light model and the shading model (GL 2.1 section 2.14)."""
+import math
 import numpy as np
 
 from ..core.lighting import M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS
@@ -53,6 +54,8 @@ def glLightf(c, light, pname, param):
             return invalid_value(c)
         L.spot_exponent = param
     elif pname == E.GL_SPOT_CUTOFF:
+        if math.isnan(param):           # no error, as in Mesa; the cutoff stays as it was
+            return None
         if not (0 <= param <= 90 or param == 180):
             return invalid_value(c)
         L.spot_cutoff = param

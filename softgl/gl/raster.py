@@ -1,4 +1,5 @@
 """Capabilities, rasterization and per-fragment state, clearing and reading pixels (GL 2.1 chapters 3-4)."""
+import math
 import numpy as np
 
 from . import _enums as E
@@ -133,6 +134,8 @@ def glScissor(c, x, y, width, height):
 
 @glfunc()
 def glPointSize(c, size):
+    if math.isnan(size):                # no error, as in Mesa; a NaN size would mean nothing to draw
+        return None
     if not size > 0:
         return invalid_value(c)
     c.point_size = float(size)
@@ -140,6 +143,8 @@ def glPointSize(c, size):
 
 @glfunc()
 def glLineWidth(c, width):
+    if math.isnan(width):                # no error, as in Mesa; a NaN width would mean nothing to draw
+        return None
     if not width > 0:
         return invalid_value(c)
     c.line_width = float(width)
