@@ -43,19 +43,23 @@ def glLightfv(c, light, pname, params):
         return glLightf.impl(c, light, pname, float(v[0]))
 
 
+LIGHT_SCALARS = (E.GL_SPOT_EXPONENT, E.GL_SPOT_CUTOFF, E.GL_CONSTANT_ATTENUATION, E.GL_LINEAR_ATTENUATION,
+                 E.GL_QUADRATIC_ATTENUATION)
+
+
 @glfunc()
 def glLightf(c, light, pname, param):
     L = _light(c, light)
     if L is None:
         return invalid_enum(c)
     param = float(param)
+    if math.isnan(param) and pname in LIGHT_SCALARS:   # no error, as in Mesa; the value stays
+        return None
     if pname == E.GL_SPOT_EXPONENT:
         if not 0 <= param <= 128:
             return invalid_value(c)
         L.spot_exponent = param
     elif pname == E.GL_SPOT_CUTOFF:
-        if math.isnan(param):           # no error, as in Mesa; the cutoff stays as it was
-            return None
         if not (0 <= param <= 90 or param == 180):
             return invalid_value(c)
         L.spot_cutoff = param
@@ -104,6 +108,8 @@ def glMaterialf(c, face, pname, param):
     faces = FACES.get(face)
     if faces is None or pname != E.GL_SHININESS:
         return invalid_enum(c)
+    if math.isnan(float(param)):        # no error, as in Mesa; the shininess stays
+        return None
     if not 0 <= float(param) <= 128:
         return invalid_value(c)
     _set_material(c, faces, pname, float(param))

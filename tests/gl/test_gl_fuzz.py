@@ -17,7 +17,7 @@ def random_calls(seed):
     rng = np.random.default_rng(seed)
     plan = []
     for _ in range(CALLS_PER_SEQUENCE):
-        kind = int(rng.integers(0, 12))
+        kind = int(rng.integers(0, 18))
         v = [float(rng.choice(ODD)) if rng.random() < 0.4 else float(rng.uniform(-2, 2)) for _ in range(6)]
         plan.append((kind, v, int(rng.integers(0, 3))))
 
@@ -38,6 +38,12 @@ def random_calls(seed):
                 9: lambda: gl.glPointSize(v[0]),
                 10: lambda: gl.glLineWidth(v[0]),
                 11: lambda: gl.glFogf(gl.GL_FOG_DENSITY, v[0]),
+                12: lambda: gl.glLightf(light, gl.GL_SPOT_EXPONENT, v[0] * 100),
+                13: lambda: gl.glFrustum(*v),
+                14: lambda: gl.glOrtho(*v),
+                15: lambda: gl.glDepthRange(v[0], v[1]),
+                16: lambda: gl.glPolygonOffset(v[0], v[1]),
+                17: lambda: gl.glLightf(light, gl.GL_QUADRATIC_ATTENUATION, v[0]),
             }[kind]
             if pick == 0:
                 yield lambda: (gl.glBegin(gl.GL_TRIANGLES),
