@@ -362,8 +362,13 @@ class Context:
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
         with KERNELS:
-            draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
-                 self.texture_units())
+            try:
+                draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
+                     self.texture_units())
+            except np.linalg.LinAlgError:
+                # a NaN or inf transform (its normal matrix has no inverse): every vertex is
+                # non-finite, which GL's clipping discards, so Mesa draws nothing either
+                return
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
 

@@ -58,6 +58,8 @@ _COMBINE_ENUMS = {pname: (field, index, {v: k for k, v in table.items()})
 
 
 def _inverse(m):
+    if not np.isfinite(m).all():          # pinv of NaN or inf does not converge
+        return np.eye(4)
     try:
         return np.linalg.inv(m)
     except np.linalg.LinAlgError:

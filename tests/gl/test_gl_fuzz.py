@@ -7,7 +7,7 @@ import pytest
 
 from .test_gl_totality import errors_after_each_call
 
-SEEDS = range(12)
+SEEDS = range(40)
 CALLS_PER_SEQUENCE = 40
 ODD = (math.nan, math.inf, -math.inf, -1.0, 0.0, 0.5, 1.0, 1e30)
 

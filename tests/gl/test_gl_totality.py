@@ -204,3 +204,17 @@ def test_eight_clip_planes_as_mesa(mesa, compare):
         gl.glRectf(-0.8, -0.8, 0.8, 0.8)
 
     compare(draw, 32, 32)
+
+
+def test_a_queued_draw_under_a_nan_modelview_draws_nothing_and_raises_nothing():
+    from softgl import gl
+    gl.create_context(8, 8)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glRotatef(math.nan, 0, 0, 1)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for p in ((-1, -1, 0), (1, -1, 0), (0, 1, 0)):
+        gl.glVertex3f(*p)
+    gl.glEnd()
+    gl.glFinish()
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    assert not gl.read_image()[..., :3].any()
