@@ -361,6 +361,10 @@ class Context:
 
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
+        if not (np.isfinite(self.modelview).all() and np.isfinite(self.projection).all()):
+            # a NaN or inf in a transform makes every vertex's clip position non-finite, which
+            # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
+            return
         with KERNELS:
             try:
                 draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
