@@ -4,6 +4,11 @@ A PyOpenGL program runs on softgl by changing only its import. Make a context wi
 :func:`create_context`, draw with the usual calls, read the image back with
 :func:`read_image` (or glReadPixels).
 
+The current context is per thread, as in GL: each thread makes its own current with
+:func:`create_context` or :func:`make_current`, and threads drawing into their own
+contexts at once give the images each gives alone. A context is current in one thread
+at a time; ``make_current(None)`` hands it on.
+
 Errors follow GL: a bad enum, value or call order sets the code that glGetError
 returns and the failing call changes nothing. Python-level misuse that GL has no
 code for (a sequence of the wrong length, client data shorter than a draw needs)
