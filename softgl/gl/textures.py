@@ -58,6 +58,8 @@ _COMBINE_ENUMS = {pname: (field, index, {v: k for k, v in table.items()})
 
 
 def _inverse(m):
+    if not np.isfinite(m).all():          # pinv of NaN or inf does not converge
+        return np.eye(4)
     try:
         return np.linalg.inv(m)
     except np.linalg.LinAlgError:
@@ -246,7 +248,7 @@ def _copied(data):
 
 
 def _replay_unpacked(entry, args, unpack):
-    c = CURRENT[0]
+    c = CURRENT.ctx
     saved = c.pixel_store, c.unpack_alignment
     c.pixel_store, c.unpack_alignment = dict(unpack[0]), unpack[1]
     try:
@@ -261,7 +263,7 @@ def reads_client_image(entry):
     section 5.4); so the data and the state are copied then."""
     @functools.wraps(entry)
     def call(*args):
-        c = CURRENT[0] or current()
+        c = CURRENT.ctx or current()
         if c.compiling is not None:
             args = args[:-1] + (_copied(args[-1]),)
             c.compiling.append((_replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))))
@@ -436,13 +438,18 @@ glGenerateMipmapEXT = glGenerateMipmap
 
 # --- parameters ---------------------------------------------------------------------
 
+def _as_enum(value):
+    """``value`` as the enum it names, or None where it is no whole number (NaN, inf, 0.5)."""
+    return int(value) if math.isfinite(value) and value == int(value) else None
+
+
 def _tex_parameter(c, target, pname, param):
     if target not in TEXTURE_TARGETS:
         return invalid_enum(c)
     tex = c.bound_texture(target)
     s = tex.sampler
     value, vector = _scalar_or_vector(param)
-    enum = int(value) if value == int(value) else None
+    enum = _as_enum(value)
     if pname in (E.GL_TEXTURE_WRAP_S, E.GL_TEXTURE_WRAP_T, E.GL_TEXTURE_WRAP_R):
         if enum not in WRAPS:
             return invalid_enum(c)
@@ -587,7 +594,7 @@ def _tex_env(c, target, pname, param):
     st = c.units[c.active_texture]
     env = st.env
     value, vector = _scalar_or_vector(param)
-    enum = int(value) if value == int(value) else None
+    enum = _as_enum(value)
     if target == E.GL_TEXTURE_FILTER_CONTROL:
         if pname != E.GL_TEXTURE_LOD_BIAS:
             return invalid_enum(c)

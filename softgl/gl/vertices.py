@@ -118,7 +118,7 @@ def _emit(c, p):
 
 
 def _replay_vertex(p):
-    c = _CUR[0]
+    c = _CUR.ctx
     compiling, c.compiling = c.compiling, None
     try:
         _emit(c, p)
@@ -127,15 +127,15 @@ def _replay_vertex(p):
 
 
 def glVertex2f(x, y):
-    _emit(_CUR[0] or current(), (x, y, 0.0, 1.0))
+    _emit(_CUR.ctx or current(), (x, y, 0.0, 1.0))
 
 
 def glVertex3f(x, y, z):
-    _emit(_CUR[0] or current(), (x, y, z, 1.0))
+    _emit(_CUR.ctx or current(), (x, y, z, 1.0))
 
 
 def glVertex4f(x, y, z, w):
-    _emit(_CUR[0] or current(), (x, y, z, w))
+    _emit(_CUR.ctx or current(), (x, y, z, w))
 
 
 def glVertex2fv(v):
@@ -154,7 +154,7 @@ def glVertex4fv(v):
 
 def _attr(setter):
     """Run ``setter(ctx)`` now, and record it in a display list being compiled."""
-    c = _CUR[0] or current()
+    c = _CUR.ctx or current()
     if c.compiling is not None:
         c.compiling.append((_replay_attr, (setter,)))
         if c.compile_mode == E.GL_COMPILE:
@@ -163,7 +163,7 @@ def _attr(setter):
 
 
 def _replay_attr(setter):
-    setter(_CUR[0])
+    setter(_CUR.ctx)
 
 
 def _set_color(r, g, b, a):
@@ -174,7 +174,7 @@ def _set_color(r, g, b, a):
 
 
 def glColor3f(r, g, b):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_color is None:
             _start_color(c)
@@ -184,7 +184,7 @@ def glColor3f(r, g, b):
 
 
 def glColor4f(r, g, b, a):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_color is None:
             _start_color(c)
@@ -194,7 +194,7 @@ def glColor4f(r, g, b, a):
 
 
 def glNormal3f(x, y, z):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_normal is None:
             _start_normal(c)
@@ -220,7 +220,7 @@ def glTexCoord1f(s):
 
 
 def glTexCoord2f(s, t):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c is not None and c.compiling is None:
         if c.v_tex[0] is None:
             _start_texcoord(c, 0)
@@ -245,7 +245,7 @@ def _unit_of(target):
 def _multi(target, coords):
     u = _unit_of(target)
     if u is None:
-        return invalid_enum(_CUR[0] or current())
+        return invalid_enum(_CUR.ctx or current())
     full = (tuple(coords) + (0.0, 0.0, 0.0))[:3] + (1.0,) if len(coords) < 4 else tuple(coords[:4])
     _set_texcoord(u, *full)
 
@@ -388,13 +388,17 @@ def _read_array(c, key, count_needed):
         flat = np.frombuffer(data, dtype)
     else:
         flat = np.ascontiguousarray(np.asarray(data, dtype=dtype)).reshape(-1)
-    step = size if stride == 0 else stride // dtype.itemsize
-    if stride % dtype.itemsize or step < size:
-        raise ValueError(f"array stride {stride} does not fit {size} values of {dtype}")
-    rows = (len(flat) - size) // step + 1 if len(flat) >= size else 0
+    stride = stride or size * dtype.itemsize
+    element = size * dtype.itemsize
+    rows = (flat.nbytes - element) // stride + 1 if flat.nbytes >= element else 0
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
-    out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (step * dtype.itemsize, dtype.itemsize))
+    if stride % dtype.itemsize == 0:
+        out = np.lib.stride_tricks.as_strided(flat, (count_needed, size), (stride, dtype.itemsize))
+    else:
+        # a stride that is no multiple of the value size: each element's bytes, copied out
+        raw = np.lib.stride_tricks.as_strided(flat.view(np.uint8), (count_needed, element), (stride, 1))
+        out = np.ascontiguousarray(raw).view(dtype)
     if key == "color" and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
         return out / float(np.iinfo(dtype).max)
     if key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):
@@ -454,7 +458,7 @@ def _arrays_draw(c, mode, n, elements, first=0):
 
 
 def _replay_draw(mode, pos, nrm, col, tex, elements):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
     _draw(c, mode, pos, nrm, col, tex, elements=elements)
@@ -554,6 +558,8 @@ def glEndList(c):
 
 @glfunc(inside_begin=True)
 def glCallList(c, index):
+    if int(index) == 0:                   # Mesa: list 0 is never a list
+        return invalid_value(c)
     _call_list(c, int(index))
 
 
@@ -571,8 +577,16 @@ def _call_list(c, index):
         c.compiling = compiling
 
 
+CALL_LISTS_TYPES = {E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
+                    E.GL_UNSIGNED_INT, E.GL_FLOAT, E.GL_2_BYTES, E.GL_3_BYTES, E.GL_4_BYTES}
+
+
 @glfunc(inside_begin=True)
 def glCallLists(c, n, type, lists):
+    if type not in CALL_LISTS_TYPES:
+        return invalid_enum(c)
+    if n < 0:
+        return invalid_value(c)
     arr = np.asarray(lists).reshape(-1)[:n]
     for i in arr:
         _call_list(c, c.list_base + int(i))
@@ -607,7 +621,7 @@ def draw_primitives(primitives, immediate=False):
     normal and texture coordinate are the last ones sent, as they would be. Recorded into
     a display list being compiled, like any other draw.
     """
-    c = _CUR[0] or current()
+    c = _CUR.ctx or current()
     if c.compiling is not None:
         c.compiling.append((_replay_primitives, (primitives, immediate)))
         if c.compile_mode == E.GL_COMPILE:
@@ -618,7 +632,7 @@ def draw_primitives(primitives, immediate=False):
 
 
 def _replay_primitives(primitives, immediate):
-    c = _CUR[0]
+    c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
     color = np.array([c.color], np.float64)
@@ -669,7 +683,11 @@ def _with_current(rows, value):
 
 def glRectf(x1, y1, x2, y2):
     """A filled rectangle in the z = 0 plane: glBegin(GL_POLYGON) with its four corners,
-    counter-clockwise when x1 < x2 and y1 < y2 (GL 2.1 section 2.10)."""
+    counter-clockwise when x1 < x2 and y1 < y2 (GL 2.1 section 2.10). Inside glBegin/glEnd
+    it is GL_INVALID_OPERATION, as glBegin there is."""
+    c = _CUR.ctx or current()
+    if c.prim_mode is not None and c.compiling is None:
+        return invalid_operation(c)
     glBegin(E.GL_POLYGON)
     glVertex2f(x1, y1)
     glVertex2f(x2, y1)
