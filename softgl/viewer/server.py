@@ -257,21 +257,31 @@ class GlutApp:
     frame request runs one step of its loop."""
 
     def __init__(self, window):
+        from .. import gl
         self.window = window
         self.lock = threading.Lock()
         self.pending = []
         self.title = window.title or "softgl glut"
+        # the window's context, current in this (the program's) thread; each frame request makes
+        # it current in its handler thread, one at a time, and releases it after
+        self.context = gl.context.current()
         with self.lock:
             window.reshape()
             window.step()
+            gl.make_current(None)
 
     def frame(self, query):
         import time
+        from .. import gl
         with self.lock:
-            t = time.perf_counter()
-            events, self.pending = self.pending, []
-            self.window.step(events)
-            ms = 1e3 * (time.perf_counter() - t)
+            gl.make_current(self.context)
+            try:
+                t = time.perf_counter()
+                events, self.pending = self.pending, []
+                self.window.step(events)
+                ms = 1e3 * (time.perf_counter() - t)
+            finally:
+                gl.make_current(None)
             img = self.window.frames[-1] if self.window.frames else None
             if len(self.window.frames) > 2:
                 del self.window.frames[:-2]
