@@ -16,7 +16,7 @@ the place; a missing texture is a :class:`LoadWarning` and the material keeps it
 """
 import os
 
-from .common import LoadError, LoadWarning
+from .common import LoadError, LoadWarning, reading
 
 READERS = {".obj": "obj", ".gltf": "gltf", ".glb": "gltf", ".ply": "ply", ".stl": "stl",
            ".toml": "scenefile", ".json": "scenefile"}
@@ -43,20 +43,14 @@ def load(path, pbr=False, allow=None):
 
 def _load(path, pbr, allowed, parents):
     """:func:`load` with the folders ``allowed`` and the scene files ``parents`` that led here."""
-    from .files import FileRefused, MAX_FILE_BYTES, check_regular_file
+    from .files import MAX_FILE_BYTES, check_regular_file
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower()
     if ext not in READERS:
         raise LoadError(path, f"unknown file type {ext or '(none)'!r}; softgl reads "
                               f"{', '.join(sorted(READERS))}")
-    try:
+    with reading(path):
         check_regular_file(path, MAX_FILE_BYTES)
-    except FileNotFoundError:
-        raise LoadError(path, "no such file") from None
-    except FileRefused as e:
-        raise LoadError(path, str(e)) from None
-    except OSError as e:
-        raise LoadError(path, f"cannot be read ({e.strerror})") from None
     if READERS[ext] == "obj":
         from .obj import load_obj
         return load_obj(path, allow=allowed)

@@ -2,6 +2,7 @@
 it), texture loading with a fallback, and the one-mesh scene of PLY and STL."""
 import os
 import warnings
+from contextlib import contextmanager
 
 
 class LoadError(ValueError):
@@ -62,3 +63,18 @@ def one_mesh_scene(path, positions, **arrays):
     scene = Scene(name=os.path.basename(path))
     scene.add(mesh)
     return scene
+
+
+@contextmanager
+def reading(path):
+    """Turn what opening a model or scene file can raise into a one-line :class:`LoadError`
+    naming ``path``: missing, refused by the file policy, or unreadable."""
+    from .files import FileRefused
+    try:
+        yield
+    except FileNotFoundError:
+        raise LoadError(path, "no such file") from None
+    except FileRefused as e:
+        raise LoadError(path, str(e)) from None
+    except OSError as e:
+        raise LoadError(path, f"cannot be read ({e.strerror})") from None

@@ -31,7 +31,7 @@ import os
 
 import numpy as np
 
-from .common import LoadError, warn
+from .common import LoadError, reading, warn
 from .files import (FileRefused, MAX_FILE_BYTES, MAX_NODE_DEPTH, check_regular_file, read_image,
                     read_regular_file, resolve_reference)
 
@@ -282,12 +282,8 @@ def load_gltf(path, pbr=False, allow=()):
     import warnings as _w
     import pygltflib
     path = os.fspath(path)
-    try:
+    with reading(path):
         check_regular_file(path, MAX_FILE_BYTES)
-    except FileNotFoundError:
-        raise LoadError(path, "no such file") from None
-    except FileRefused as e:
-        raise LoadError(path, str(e)) from None
     try:
         with _w.catch_warnings():
             _w.simplefilter("ignore")

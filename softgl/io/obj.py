@@ -33,7 +33,7 @@ import os
 
 import numpy as np
 
-from .common import LoadError, load_texture, warn
+from .common import LoadError, load_texture, reading, warn
 from .files import FileRefused, read_regular_file, resolve_reference
 
 SKIPPED = {"l", "p", "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole",
@@ -75,14 +75,8 @@ def _index(path, lineno, text, count, what):
 
 
 def _lines(path):
-    try:
+    with reading(path):
         data = read_regular_file(path)
-    except FileNotFoundError:
-        raise LoadError(path, "no such file") from None
-    except FileRefused as e:
-        raise LoadError(path, str(e)) from None
-    except OSError as e:
-        raise LoadError(path, f"cannot be read ({e.strerror})") from None
     if b"\0" in data[:4096]:
         raise LoadError(path, "is a binary file, not a text OBJ/MTL file")
     text = data.decode("utf-8", errors="replace")

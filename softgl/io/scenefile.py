@@ -40,7 +40,7 @@ import os
 
 import numpy as np
 
-from .common import LoadError
+from .common import LoadError, reading
 from .files import MAX_NODE_DEPTH, FileRefused, read_image, read_regular_file, resolve_reference
 
 NUMBER = {"type": "number"}
@@ -141,14 +141,8 @@ def read(path):
     """The scene file's data (a dict), parsed and checked against :data:`SCHEMA`."""
     import jsonschema
     path = os.fspath(path)
-    try:
+    with reading(path):
         raw = read_regular_file(path)
-    except FileNotFoundError:
-        raise LoadError(path, "no such file") from None
-    except FileRefused as e:
-        raise LoadError(path, str(e)) from None
-    except OSError as e:
-        raise LoadError(path, f"cannot be read ({e.strerror})") from None
     try:
         data = _parse(path, raw)
     except RecursionError:
