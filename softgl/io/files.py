@@ -112,21 +112,38 @@ def _check_stat(st, max_bytes):
         raise FileRefused(f"is {st.st_size} bytes; files of at most {max_bytes} bytes are read")
 
 
-def read_regular_file(path, max_bytes=MAX_FILE_BYTES):
-    """The bytes of the regular file ``path``, at most ``max_bytes`` of them.
+def open_regular_file(path, max_bytes=MAX_FILE_BYTES):
+    """``(file, size)``: the regular file ``path`` open for reading in binary, and its size.
 
-    The file is checked before it is opened and again once open (it cannot be swapped for a
-    device in between), and read no further than the size it had.
+    The path is checked before it is opened and the open descriptor again (``fstat``), so
+    what is read is the regular file of at most ``max_bytes`` that was checked, even if the
+    path is swapped for a device or a larger file in between. Readers hand this file (or
+    its bytes) to their parsing library, never the path. Close it (``with``) when done.
     """
     check_regular_file(path, max_bytes)
     fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_BINARY", 0))
     try:
         st = os.fstat(fd)
         _check_stat(st, max_bytes)
-        with os.fdopen(fd, "rb", closefd=False) as f:
-            return f.read(st.st_size)
-    finally:
+        if hasattr(os, "set_blocking"):
+            os.set_blocking(fd, True)
+        return os.fdopen(fd, "rb"), st.st_size
+    except BaseException:
         os.close(fd)
+        raise
+
+
+def read_regular_file(path, max_bytes=MAX_FILE_BYTES):
+    """The bytes of the regular file ``path`` (:func:`open_regular_file`), read no further
+    than the size it had when its descriptor was checked."""
+    f, size = open_regular_file(path, max_bytes)
+    with f:
+        return f.read(size)
+
+
+def decoded_base64_size(encoded_length):
+    """The most bytes ``encoded_length`` characters of base64 decode to (3 for every 4)."""
+    return (encoded_length + 3) // 4 * 3
 
 
 def check_image_size(source, max_pixels=MAX_IMAGE_PIXELS, max_side=None):

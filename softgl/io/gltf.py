@@ -32,8 +32,8 @@ import os
 import numpy as np
 
 from .common import LoadError, reading, warn
-from .files import (FileRefused, MAX_FILE_BYTES, MAX_NODE_DEPTH, check_regular_file, read_image,
-                    read_regular_file, resolve_reference)
+from .files import (FileRefused, MAX_FILE_BYTES, MAX_NODE_DEPTH, decoded_base64_size, open_regular_file,
+                    read_image, read_regular_file, resolve_reference)
 
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
 WIDTHS = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
@@ -106,10 +106,11 @@ class _Reader:
         before it is read."""
         try:
             file = resolve_reference(self.base, uri, self.allowed, uri=True)
-            size = check_regular_file(file, MAX_FILE_BYTES)
-            if size < length:
-                self.fail(f"buffer file holds {size} bytes but byteLength says {length} (truncated?)", place)
-            return read_regular_file(file, MAX_FILE_BYTES)
+            f, size = open_regular_file(file, MAX_FILE_BYTES)
+            with f:
+                if size < length:
+                    self.fail(f"buffer file holds {size} bytes but byteLength says {length} (truncated?)", place)
+                return f.read(size)
         except FileRefused as e:
             self.fail(f"buffer file not read: {e}", place)
         except FileNotFoundError:
@@ -118,11 +119,11 @@ class _Reader:
             self.fail(f"buffer file {_shown(uri)} cannot be read ({e.strerror})", place)
 
     def data_uri(self, uri, place):
-        """The bytes of a base64 ``data:`` URI."""
+        """The bytes of a buffer's base64 ``data:`` URI (:func:`_data_uri_bytes`)."""
         try:
-            return base64.b64decode(uri.split(",", 1)[1])
-        except (ValueError, IndexError):
-            self.fail("data URI is not base64", place)
+            return _data_uri_bytes(uri)
+        except ValueError as e:
+            self.fail(str(e), place)
 
     def view_bytes(self, index, place):
         view = self.item("bufferViews", index, place)
@@ -236,13 +237,34 @@ class _Reader:
         if img.bufferView is not None:
             result = _image_texture(self.path, bytes(self.view_bytes(img.bufferView, place)[0]), place, sampler)
         elif img.uri and img.uri.startswith("data:"):
-            result = _image_texture(self.path, self.data_uri(img.uri, place), place, sampler)
+            try:
+                data = _data_uri_bytes(img.uri)
+            except ValueError as e:     # as for an image file: a warning, and the colours stay
+                warn(self.path, f"embedded image not read ({e}); drawing without it", place)
+                data = None
+            result = None if data is None else _image_texture(self.path, data, place, sampler)
         elif img.uri:
             result = load_texture(self.path, img.uri, place, allowed=self.allowed, uri=True, **sampler)
         else:
             self.fail("image has neither a uri nor a bufferView", place)
         self._textures[index] = result
         return result
+
+
+def _data_uri_bytes(uri):
+    """The bytes of a base64 ``data:`` URI, its decoded size bounded from its length
+    (:data:`MAX_FILE_BYTES`, the limit of a buffer or image file) before it is decoded;
+    a ValueError (FileRefused when too large) says what is wrong."""
+    header, comma, payload = uri.partition(",")
+    if not comma or not header.endswith(";base64"):
+        raise ValueError("data URI is not base64 (data:[type];base64,...)")
+    if decoded_base64_size(len(payload)) > MAX_FILE_BYTES:
+        raise FileRefused(f"data URI of {len(payload)} characters decodes to more than {MAX_FILE_BYTES} bytes; "
+                          f"at most {MAX_FILE_BYTES} are read")
+    try:
+        return base64.b64decode(payload)
+    except ValueError:
+        raise ValueError("data URI is not base64") from None
 
 
 def _image_texture(path, data, place, sampler):
@@ -283,11 +305,14 @@ def load_gltf(path, pbr=False, allow=()):
     import pygltflib
     path = os.fspath(path)
     with reading(path):
-        check_regular_file(path, MAX_FILE_BYTES)
+        raw = read_regular_file(path)       # the checked file's bytes, not its path, to pygltflib
     try:
         with _w.catch_warnings():
             _w.simplefilter("ignore")
-            doc = pygltflib.GLTF2().load(path)
+            if raw[:4] == b"glTF" or path.lower().endswith(".glb"):
+                doc = pygltflib.GLTF2.load_from_bytes(raw)
+            else:
+                doc = pygltflib.GLTF2.gltf_from_json(raw.decode("utf-8"))
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise LoadError(path, f"is not valid glTF JSON ({e})") from None
     except RecursionError:

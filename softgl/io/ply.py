@@ -9,26 +9,31 @@ import os
 
 import numpy as np
 
-from .common import LoadError, one_mesh_scene
+from .common import LoadError, one_mesh_scene, reading
+from .files import open_regular_file
 
 UV_NAMES = (("u", "v"), ("s", "t"), ("texture_u", "texture_v"), ("texture_s", "texture_t"))
 
 
 def load_ply(path):
-    """Read a PLY file into a :class:`softgl.scene.Scene` with one mesh."""
+    """Read a PLY file into a :class:`softgl.scene.Scene` with one mesh.
+
+    The file is opened through the file policy (:func:`softgl.io.files.open_regular_file`)
+    and plyfile reads that open file, not the path."""
     import plyfile
     path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise LoadError(path, "no such file")
-    _check_counts(path)
-    try:
-        ply = plyfile.PlyData.read(path)
-    except plyfile.PlyElementParseError as e:
-        raise LoadError(path, f"element {e.element.name!r} row {e.row}: {e.message}") from None
-    except plyfile.PlyHeaderParseError as e:
-        raise LoadError(path, f"header line {e.line}: {e.message}") from None
-    except Exception as e:       # plyfile raises ValueError, IndexError ... on other corrupt input
-        raise LoadError(path, f"is not a readable PLY file ({type(e).__name__}: {e})") from None
+    with reading(path):
+        f, size = open_regular_file(path)
+    with f:
+        _check_counts(path, f, size)
+        try:
+            ply = plyfile.PlyData.read(f, mmap=False)
+        except plyfile.PlyElementParseError as e:
+            raise LoadError(path, f"element {e.element.name!r} row {e.row}: {e.message}") from None
+        except plyfile.PlyHeaderParseError as e:
+            raise LoadError(path, f"header line {e.line}: {e.message}") from None
+        except Exception as e:       # plyfile raises ValueError, IndexError ... on other corrupt input
+            raise LoadError(path, f"is not a readable PLY file ({type(e).__name__}: {e})") from None
     names = [el.name for el in ply.elements]
     if "vertex" not in names:
         raise LoadError(path, "has no 'vertex' element")
@@ -79,16 +84,13 @@ SIZES = {"char": 1, "uchar": 1, "int8": 1, "uint8": 1, "short": 2, "ushort": 2, 
          "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4, "double": 8, "float64": 8}
 
 
-def _check_counts(path):
+def _check_counts(path, f, size):
     """Refuse a header whose element counts need more bytes than the file has, before
     plyfile allocates arrays of those counts: each row takes at least its fixed-size
-    properties (binary) or 2 bytes a property (ASCII: a digit and a separator)."""
-    try:
-        size = os.path.getsize(path)
-        with open(path, "rb") as f:
-            head = f.read(65536)
-    except OSError:
-        return                          # plyfile reports it
+    properties (binary) or 2 bytes a property (ASCII: a digit and a separator). ``f`` is
+    the open file of ``size`` bytes, left at its start."""
+    head = f.read(65536)
+    f.seek(0)
     end = head.find(b"end_header")
     if end < 0:
         return
