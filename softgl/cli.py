@@ -436,7 +436,7 @@ def _view(args):
     if not (is_loopback(args.host) or args.allow_remote):
         raise UsageError(f"--host {args.host} serves beyond this machine: add --allow-remote if you mean it")
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
-    session = Session(scene, source=Path(args.input).resolve(), width=width, height=height)
+    session = Session(scene, source=args.input, width=width, height=height)     # named relative to the cwd
     serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser,
           allow_remote=args.allow_remote)
     return 0

@@ -7,7 +7,9 @@ Routes (nothing else is served, so no path reaches the file system):
 ``GET /frame.png``         the current frame (``?w=&h=`` up to 1920 a side); its render
                            time in the ``X-Frame-Ms`` header
 ``GET /params.json``       every parameter's kind, range and current value
-``GET /scene.json``        a scene file reproducing the current picture
+``GET /scene.json``        a scene file reproducing the current picture; it names the
+                           model relative to the folder the viewer was started in (never
+                           by absolute path), so saved there it loads again without --allow
 ``POST /input``            a JSON object: ``{"orbit": [dx, dy]}``, ``{"pan": [dx, dy]}``,
                            ``{"zoom": f}``, ``{"set": {name: value, ...}}``, or for GLUT
                            programs ``{"key": "a"}``, ``{"special": 100}``,

@@ -5,6 +5,7 @@ against them (an unknown name, a wrong type or a value out of range is a ``Value
 naming it) before it touches the scene, so a bad message changes nothing.
 """
 import math
+import os
 import time
 
 import numpy as np
@@ -72,8 +73,9 @@ def check(name, value):
 class Session:
     """A scene under an orbiting camera, and the changes made to it."""
 
-    def __init__(self, scene, source=None, width=640, height=480):
+    def __init__(self, scene, source=None, width=640, height=480, folder=None):
         self.scene, self.source = scene, source
+        self.folder = os.getcwd() if folder is None else os.fspath(folder)    # where the viewer started
         self.width, self.height = width, height
         if not scene.lights:
             scene.lights = scene.default_lights()
@@ -272,7 +274,8 @@ class Session:
         return img
 
     def scene_file(self):
-        """A scene file (as a dict) that reproduces the current picture from the source file."""
+        """A scene file (as a dict) that reproduces the current picture from the source file,
+        named by :meth:`source_reference`."""
         cam = self.camera
         data = {"render": {"width": self.width, "height": self.height,
                            "background": [float(v) for v in self.scene.background],
@@ -286,13 +289,25 @@ class Session:
             data["fog"] = {"mode": f.mode, "color": [float(v) for v in f.color], "start": f.start, "end": f.end,
                            "density": f.density}
         if self.source:
-            obj = {"file": str(self.source)}
+            obj = {"file": self.source_reference()}
             overrides = {k: (list(map(float, v)) if isinstance(v, (list, np.ndarray)) else v)
                          for k, v in self.overrides.items() if v is not None}
             if overrides:
                 obj["material"] = overrides
             data["objects"] = [obj]
         return data
+
+
+    def source_reference(self):
+        """The source file as the saved scene file names it: relative to :attr:`folder` (the
+        folder the viewer was started in), with ``/``, when the source lies inside it, else
+        its bare name. Never an absolute path, which would tell a page's reader where the
+        model lives; and a scene file saved in that folder (or, for the bare name, beside
+        the model) loads again under the file policy without ``--allow``."""
+        source, folder = os.path.realpath(self.source), os.path.realpath(self.folder)
+        if source.startswith(folder.rstrip(os.sep) + os.sep):
+            return os.path.relpath(source, folder).replace(os.sep, "/")
+        return os.path.basename(source)
 
 
 def _light_entry(light):

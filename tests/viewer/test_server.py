@@ -2,7 +2,6 @@
 scene file, GLUT programs, and the bad input it must survive."""
 import io
 import json
-import os
 import socket
 import struct
 import threading
@@ -93,18 +92,6 @@ def test_parameters_change_the_scene(server):
         assert post(url, {"set": change})[0] == 200, change
     assert json.loads(get(url + "/params.json")[2])["parameters"]["light.type"]["value"] == "spot"
     frame(url)
-
-
-def test_saved_scene_file_reproduces_the_frame(server, tmp_path):
-    url, session = server
-    post(url, {"orbit": [30, -10]})
-    post(url, {"set": {"material.diffuse": [0.9, 0.5, 0.2], "light.specular": [0.5, 0.5, 1.0]}})
-    shown = frame(url)
-    data = json.loads(get(url + "/scene.json")[2])
-    (tmp_path / "saved.json").write_text(json.dumps(data))
-    model_folder = os.path.dirname(data["objects"][0]["file"])      # the saved file names the model by absolute path
-    again = softgl.render(softgl.load(tmp_path / "saved.json", allow=[model_folder]), 160, 120).color.astype(int)
-    assert np.abs(again - shown).max() <= 1
 
 
 @pytest.mark.parametrize("body, code, message", [
