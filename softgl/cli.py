@@ -428,17 +428,22 @@ def describe(scene):
 
 
 def _view(args):
-    from .viewer.server import SceneApp, is_loopback, serve
+    from .viewer.server import SceneApp, Server, is_loopback, serve
     from .viewer.session import Session
     width, height = args.size or (640, 480)
     if width > 1920 or height > 1920:
         raise UsageError("the viewer's frames may be at most 1920 a side")
     if not (is_loopback(args.host) or args.allow_remote):
         raise UsageError(f"--host {args.host} serves beyond this machine: add --allow-remote if you mean it")
+    for name in args.allow_host or ():
+        try:
+            Server._name(name)
+        except ValueError as e:
+            raise UsageError(f"--allow-host: {e}") from None
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     session = Session(scene, source=args.input, width=width, height=height)     # named relative to the cwd
     serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser,
-          allow_remote=args.allow_remote)
+          allow_remote=args.allow_remote, allow_hosts=args.allow_host or ())
     return 0
 
 
@@ -550,7 +555,13 @@ def parser():
     v.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
     v.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)")
     v.add_argument("--allow-remote", action="store_true",
-                   help="let --host be an address beyond loopback (anyone who can reach the port sees the page)")
+                   help="let --host be an address beyond loopback (anyone who can reach the port sees the page); "
+                        "requests must still name that address (on 0.0.0.0 or ::, an address of this machine) "
+                        "or an --allow-host name in their Host header")
+    v.add_argument("--allow-host", action="append", metavar="NAME", default=None,
+                   help="also accept requests whose Host is NAME (a DNS name or address by which this machine "
+                        "is reached, e.g. --allow-host viewer.lan); repeatable. Other names are refused "
+                        "(DNS rebinding), and so are foreign Origins")
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")

@@ -31,9 +31,13 @@ Who may ask (DNS rebinding and cross-site requests):
   be given and be a number (400), and its JSON at most :data:`MAX_DEPTH` deep (400);
 - a connection idle for :attr:`Server.request_timeout` seconds (10) is closed.
 
-Served beyond loopback (``allow_remote=True``, ``softgl view --host ... --allow-remote``) any
-``Host`` on the port is accepted: the token still guards changes, but anyone who can reach the
-port can read the page, its frames and its scene file.
+Served beyond loopback (``allow_remote=True``, ``softgl view --host ADDRESS --allow-remote``),
+``Host`` must still name this server on its port: the address it listens on (on a wildcard
+address, ``0.0.0.0`` or ``::``, any IP address of this machine) or a name given in
+``allow_hosts`` (``--allow-host NAME``, repeatable). Any other name is refused, as on loopback,
+since a page of another site reaches this server through DNS rebinding only under a name of
+that site. The token still guards changes, but anyone who can reach the port can read the
+page, its frames and its scene file.
 
 A message is all or nothing: every key is checked, then applied; if applying one fails, the
 scene is put back as it was. Frames render outside the input lock, small ones (at most
@@ -42,6 +46,7 @@ so a thumbnail does not wait behind a 1920x1920 frame. Log lines go through a qu
 never blocks on a stderr that nobody reads (lines beyond :data:`LOG_QUEUE` waiting are dropped
 and counted).
 """
+import functools
 import hmac
 import html
 import io
@@ -51,6 +56,7 @@ import os
 import queue
 import re
 import secrets
+import socket
 import sys
 import threading
 import time
@@ -114,6 +120,47 @@ def is_loopback(host):
         return ipaddress.ip_address(host.strip("[]")).is_loopback
     except ValueError:
         return False
+
+
+WILDCARDS = ("", "0.0.0.0", "::")
+
+
+def split_host(host):
+    """``(name, port)`` of a ``Host`` header, the name lower case (``[::1]`` keeps its
+    brackets) and the port an int (80 when absent); None when it is not of that form."""
+    host = host.strip().lower()
+    name, port = host, "80"
+    if host.startswith("["):
+        name, _, rest = host.partition("]")
+        name += "]"
+        if rest:
+            if not rest.startswith(":"):
+                return None
+            port = rest[1:]
+    elif ":" in host:
+        name, _, port = host.rpartition(":")
+        if ":" in name:                 # an IPv6 address without brackets is not a Host
+            return None
+    if not name or not port.isdigit() or len(port) > 5:
+        return None
+    return name, int(port)
+
+
+@functools.lru_cache(maxsize=256)
+def is_local_address(name):
+    """Whether ``name`` is an IP address literal of this machine (one a socket can bind)."""
+    try:
+        ip = ipaddress.ip_address(name.strip("[]"))
+    except ValueError:
+        return False
+    if ip.is_unspecified or ip.is_multicast:
+        return False
+    with socket.socket(socket.AF_INET6 if ip.version == 6 else socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        try:
+            probe.bind((str(ip), 0))
+        except OSError:
+            return False
+    return True
 
 
 def json_depth(body):
@@ -457,23 +504,39 @@ class Server(ThreadingHTTPServer):
     daemon_threads = True
     request_timeout = 10.0
 
-    def __init__(self, address, handler, allow_remote=False):
+    def __init__(self, address, handler, allow_remote=False, allow_hosts=()):
         if not (is_loopback(address[0]) or allow_remote):
             raise ValueError(f"{address[0]} is not this machine only: serving beyond loopback needs allow_remote")
+        names = {self._name(str(h)) for h in allow_hosts or ()}
         super().__init__(address, handler)
         self.allow_remote = allow_remote
         self.token = secrets.token_urlsafe(24)
-        port = self.server_address[1]
-        self.hosts = {f"{name}:{port}" for name in ("127.0.0.1", "localhost", "[::1]")}
-        if port == 80:
-            self.hosts |= {"127.0.0.1", "localhost", "[::1]"}
+        self.any_address = address[0] in WILDCARDS
+        self.names = {"127.0.0.1", "localhost", "[::1]"} | names
+        if not self.any_address:
+            self.names.add(self._name(address[0]))
+
+    @staticmethod
+    def _name(host):
+        """A served name as ``Host`` spells it: lower case, an IPv6 address in brackets; a
+        ValueError for what cannot be a host."""
+        host = host.strip().lower()
+        if not host or any(c in host for c in "/ @?#"):
+            raise ValueError(f"{host!r} is not a host name or address")
+        try:
+            ip = ipaddress.ip_address(host.strip("[]"))
+        except ValueError:
+            return host
+        return f"[{ip}]" if ip.version == 6 else str(ip)
 
     def serves(self, host):
-        """Whether a request's ``Host`` header names this server."""
-        host = host.strip().lower()
-        if host in self.hosts:
-            return True
-        return self.allow_remote and host.rpartition(":")[2] == str(self.server_address[1])
+        """Whether a request's ``Host`` header names this server: one of :attr:`names` (or,
+        listening on a wildcard address, an IP address of this machine) with its port."""
+        parts = split_host(host)
+        if parts is None or parts[1] != self.server_address[1]:
+            return False
+        name = parts[0]
+        return name in self.names or (self.any_address and is_local_address(name))
 
     def handle_error(self, request, client_address):
         error = sys.exc_info()[1]
@@ -484,22 +547,25 @@ class Server(ThreadingHTTPServer):
             log(f"softgl view: error serving {host}:{port}: {type(error).__name__}: {error}")
 
 
-def start(app, host="127.0.0.1", port=0, allow_remote=False):
+def start(app, host="127.0.0.1", port=0, allow_remote=False, allow_hosts=()):
     """Serve ``app`` in a background thread; returns the server (``server.server_address``,
     ``server.token``)."""
-    server = Server((host, port), make_handler(app), allow_remote)
+    server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     return server
 
 
-def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False):
+def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False, allow_hosts=()):
     """Serve ``app`` until interrupted, printing the page's address."""
-    server = Server((host, port), make_handler(app), allow_remote)
-    shown = "127.0.0.1" if is_loopback(host) or host in ("", "0.0.0.0") else host
+    server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
+    shown = "127.0.0.1" if is_loopback(host) or host in WILDCARDS else server._name(host)
     url = f"http://{shown}:{server.server_address[1]}/"
     if not is_loopback(host):
-        print(f"softgl view: warning: listening on {host}, beyond this machine: anyone who can reach port "
-              f"{server.server_address[1]} can see the page, its frames and its scene file", file=sys.stderr, flush=True)
+        names = "this machine's IP addresses" if server.any_address else host
+        extra = f" and {', '.join(sorted(set(allow_hosts)))}" if allow_hosts else ""
+        print(f"softgl view: warning: listening on {host or 'every address'}, beyond this machine: anyone who can "
+              f"reach port {server.server_address[1]} can see the page, its frames and its scene file "
+              f"(Host must name {names}{extra}; --allow-host NAME adds a name)", file=sys.stderr, flush=True)
     print(f"softgl view: {url} (Ctrl-C to stop)", flush=True)
     if open_browser:
         import webbrowser

@@ -42,7 +42,8 @@ def request(srv, method, path, headers=None, body=b"", host=None, raw=None):
         h.update({"Content-Type": "application/json", "X-Softgl-Token": srv.token, "Content-Length": str(len(body))})
     h.update(headers or {})
     head = f"{method} {path} HTTP/1.1\r\n" + "".join(f"{k}: {v}\r\n" for k, v in h.items() if v is not None)
-    with socket.create_connection(("127.0.0.1", port), timeout=30) as sock:
+    address = srv.server_address[0] if srv.server_address[0] not in ("0.0.0.0", "::", "") else "127.0.0.1"
+    with socket.create_connection((address, port), timeout=30) as sock:
         sock.sendall(raw if raw is not None else head.encode() + b"\r\n" + body)
         reply = b""
         while chunk := sock.recv(65536):
@@ -208,11 +209,12 @@ def test_the_server_refuses_beyond_loopback_without_allow_remote(app):
         start(app, host="0.0.0.0")
 
 
-def test_allow_remote_accepts_any_host_on_its_port_but_still_needs_the_token(app):
-    server = start(app, allow_remote=True)
+def test_allow_remote_still_refuses_foreign_hosts_and_needs_the_token(app):
+    server = start(app, allow_remote=True, allow_hosts=["192.168.1.5"])
     try:
         port = server.server_address[1]
         assert request(server, "GET", "/params.json", host=f"192.168.1.5:{port}")[0] == 200
+        assert request(server, "GET", "/params.json", host=f"attacker.example:{port}")[0] == 403
         assert request(server, "GET", "/params.json", host="192.168.1.5:1")[0] == 403
         assert request(server, "POST", "/input", host=f"192.168.1.5:{port}", body=b'{"orbit": [1, 0]}',
                        headers={"X-Softgl-Token": "guess"})[0] == 403
