@@ -29,7 +29,9 @@ Who may ask (DNS rebinding and cross-site requests):
   the page) in ``X-Softgl-Token`` and be ``Content-Type: application/json``, so a form or a
   ``text/plain`` POST from another site changes nothing (403, 415); its ``Content-Length`` must
   be given and be a number (400), and its JSON at most :data:`MAX_DEPTH` deep (400);
-- a connection idle for :attr:`Server.request_timeout` seconds (10) is closed.
+- a connection idle for :attr:`Server.request_timeout` seconds (10) is closed, and at most
+  :attr:`Server.max_threads` (64) connections are served at once: one more is answered ``503``
+  with ``Retry-After: 1``, so a flood of connections costs a bounded number of threads.
 
 Served beyond loopback (``allow_remote=True``, ``softgl view --host ADDRESS --allow-remote``),
 ``Host`` must still name this server on its port: the address it listens on (on a wildcard
@@ -494,20 +496,31 @@ def make_handler(app):
 
 
 class Server(ThreadingHTTPServer):
-    """The HTTP server, one thread a request; a client closing its connection while its
-    request is read or answered is logged in one line (:func:`log_closed`), and so is any
-    other error of a connection (no traceback).
+    """The HTTP server, one thread a connection and at most ``max_threads`` (64) of them; a
+    connection beyond that is answered ``503`` with a ``Retry-After`` by one refusing thread
+    (:meth:`refuse_busy`), so a flood of connections costs a bounded number of threads. A
+    client closing its connection while its request is read or answered is logged in one line
+    (:func:`log_closed`), and so is any other error of a connection (no traceback).
 
     ``token`` is the secret ``POST /input`` needs; ``request_timeout`` the seconds a
     connection may sit idle or half-sent (10)."""
 
     daemon_threads = True
     request_timeout = 10.0
+    max_threads = 64
+    refusals_waiting = 256        # busy connections queued for their 503; beyond, closed unanswered
 
-    def __init__(self, address, handler, allow_remote=False, allow_hosts=()):
+    def __init__(self, address, handler, allow_remote=False, allow_hosts=(), max_threads=None):
         if not (is_loopback(address[0]) or allow_remote):
             raise ValueError(f"{address[0]} is not this machine only: serving beyond loopback needs allow_remote")
         names = {self._name(str(h)) for h in allow_hosts or ()}
+        if max_threads is not None:
+            if isinstance(max_threads, bool) or not isinstance(max_threads, int) or max_threads < 1:
+                raise ValueError(f"max_threads must be a positive integer, got {max_threads!r}")
+            self.max_threads = max_threads
+        self.slots = threading.BoundedSemaphore(self.max_threads)
+        self.busy = queue.Queue(self.refusals_waiting)
+        self.refuser = None
         super().__init__(address, handler)
         self.allow_remote = allow_remote
         self.token = secrets.token_urlsafe(24)
@@ -538,6 +551,56 @@ class Server(ThreadingHTTPServer):
         name = parts[0]
         return name in self.names or (self.any_address and is_local_address(name))
 
+    def process_request(self, request, client_address):
+        """A thread for the connection if one of :attr:`max_threads` is free, else a 503."""
+        if not self.slots.acquire(blocking=False):
+            self.refuse_busy(request, client_address)
+            return
+        try:
+            super().process_request(request, client_address)
+        except BaseException:
+            self.slots.release()
+            raise
+
+    def process_request_thread(self, request, client_address):
+        try:
+            super().process_request_thread(request, client_address)
+        finally:
+            self.slots.release()
+
+    def refuse_busy(self, request, client_address):
+        """Queue a connection for its 503 on the one refusing thread (closed at once when
+        even that queue is full)."""
+        if self.refuser is None:
+            self.refuser = threading.Thread(target=self._refuse, name="softgl-view-busy", daemon=True)
+            self.refuser.start()
+        try:
+            self.busy.put_nowait((request, client_address))
+        except queue.Full:
+            self.shutdown_request(request)
+
+    def _refuse(self):
+        body = json.dumps({"error": f"the server is busy ({self.max_threads} connections are being served); "
+                                    f"try again"}).encode()
+        reply = (b"HTTP/1.0 503 Service Unavailable\r\nContent-Type: application/json\r\nRetry-After: 1\r\n"
+                 b"Cache-Control: no-store\r\nConnection: close\r\nContent-Length: %d\r\n\r\n" % len(body)) + body
+        while True:
+            request, client_address = self.busy.get()
+            try:
+                request.settimeout(1.0)
+                head = b""                      # read the request's head, so closing does not reset the reply
+                while b"\r\n\r\n" not in head and len(head) < MAX_BODY:
+                    chunk = request.recv(65536)
+                    if not chunk:
+                        break
+                    head += chunk
+                request.sendall(reply)
+                log(f"softgl view: busy: {client_address[0]}:{client_address[1]} answered 503")
+            except OSError:
+                pass
+            finally:
+                self.shutdown_request(request)
+
     def handle_error(self, request, client_address):
         error = sys.exc_info()[1]
         if isinstance(error, CLOSED):
@@ -547,10 +610,10 @@ class Server(ThreadingHTTPServer):
             log(f"softgl view: error serving {host}:{port}: {type(error).__name__}: {error}")
 
 
-def start(app, host="127.0.0.1", port=0, allow_remote=False, allow_hosts=()):
+def start(app, host="127.0.0.1", port=0, allow_remote=False, allow_hosts=(), max_threads=None):
     """Serve ``app`` in a background thread; returns the server (``server.server_address``,
     ``server.token``)."""
-    server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
+    server = Server((host, port), make_handler(app), allow_remote, allow_hosts, max_threads)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     return server
 
