@@ -376,20 +376,14 @@ def _turntable(args):
 
 
 def _mp4_writer():
+    """``write(path, images, fps)``, once ffmpeg is known to be there (:mod:`softgl.video`:
+    ffmpeg's stderr is captured, a failure is one line of ours)."""
+    from .video import VideoError, ffmpeg_exe, write_mp4
     try:
-        import imageio.v3 as iio
-        import imageio_ffmpeg  # noqa: F401 - the encoder imageio uses
-    except ImportError:
-        raise UsageError("MP4 output needs imageio and imageio-ffmpeg: pip install 'softgl[video]' "
-                         "(or write a .gif)") from None
-
-    def write(path, images, fps):
-        import numpy as np
-        frames = np.stack([img[..., :3] for img in images])
-        h, w = frames.shape[1:3]
-        frames = frames[:, :h - h % 2, :w - w % 2]        # H.264 wants even sizes
-        iio.imwrite(path, frames, extension=".mp4", fps=fps, codec="libx264", macro_block_size=1)
-    return write
+        exe = ffmpeg_exe()
+    except VideoError as e:
+        raise UsageError(str(e)) from None
+    return lambda path, images, fps: write_mp4(path, images, fps, exe=exe)
 
 
 def describe(scene):
