@@ -9,10 +9,12 @@ import numpy as np
 
 from . import gl
 from .shapes import quadrics
-from .core.texture import MAX_TEXTURE_SIZE
 from ._glu_enums import *  # noqa: F401,F403
 from . import _glu_enums as GE
 from .gl.transforms import frustum, ortho, matrix_from_gl
+from .glu_strings import gluErrorString, gluGetString, gluCheckExtension  # noqa: F401
+from .glu_mipmaps import (gluBuild1DMipmaps, gluBuild2DMipmaps, gluBuild1DMipmapLevels,  # noqa: F401
+                          gluBuild2DMipmapLevels, gluBuild3DMipmaps, gluBuild3DMipmapLevels, gluScaleImage)
 
 
 def gluPerspective(fovy, aspect, z_near, z_far):
@@ -77,14 +79,51 @@ def gluUnProject(win_x, win_y, win_z, model=None, proj=None, view=None):
     return tuple(obj[:3] / obj[3])
 
 
+def gluUnProject4(win_x, win_y, win_z, clip_w, model=None, proj=None, view=None, near=0.0, far=1.0):
+    """Object coordinates ``(x, y, z, w)`` of a window point with clip-space ``w`` and depth
+    range ``near``..``far`` (libGLU's gluUnProject4: the result is not divided by w)."""
+    m, p, v = _matrices(model, proj, view)
+    if far == near:
+        raise ValueError("gluUnProject4: the depth range is empty (near == far)")
+    p_ndc = np.array([2 * (win_x - v[0]) / v[2] - 1, 2 * (win_y - v[1]) / v[3] - 1,
+                      2 * (win_z - near) / (far - near) - 1, clip_w])
+    try:
+        obj = np.linalg.inv(p @ m) @ p_ndc
+    except np.linalg.LinAlgError:
+        raise ValueError("gluUnProject4: the modelview-projection matrix is singular") from None
+    return tuple(float(x) for x in obj)
+
+
+def gluPickMatrix(x, y, delX, delY, viewport=None):
+    """Multiply the current matrix so that the ``delX`` x ``delY`` box centred on window
+    point ``(x, y)`` fills the viewport (for picking with glRenderMode(GL_SELECT)).
+    A non-positive box size changes nothing, as in libGLU. ``viewport`` defaults to the
+    current one."""
+    v = gl.context.current().viewport if viewport is None else tuple(np.asarray(viewport).reshape(-1)[:4])
+    if delX <= 0 or delY <= 0:
+        return
+    gl.glTranslatef((v[2] - 2 * (x - v[0])) / delX, (v[3] - 2 * (y - v[1])) / delY, 0)
+    gl.glScalef(v[2] / delX, v[3] / delY, 1.0)
+
+
 class GLUquadric:
-    """Drawing options of a quadric (gluQuadricDrawStyle, Normals, Orientation, Texture)."""
+    """Drawing options of a quadric (gluQuadricDrawStyle, Normals, Orientation, Texture)
+    and its GLU_ERROR callback."""
 
     def __init__(self):
         self.draw_style = GE.GLU_FILL
         self.normals = GE.GLU_SMOOTH
         self.orientation = GE.GLU_OUTSIDE
         self.texture = False
+        self.error_callback = None
+
+    def error(self, code):
+        """libGLU's gluQuadricError: the GLU_ERROR callback, if one is set, gets ``code``."""
+        if self.error_callback is not None:
+            self.error_callback(code)
+
+
+GLUQuadric = GLUquadric
 
 
 def gluNewQuadric():
@@ -97,26 +136,43 @@ def gluDeleteQuadric(quad):
 
 def _quadric(quad):
     if not isinstance(quad, GLUquadric):
-        raise ValueError(f"expected a quadric from gluNewQuadric, got {type(quad).__name__}")
+        raise TypeError(f"expected a quadric from gluNewQuadric, got {type(quad).__name__}")
     return quad
 
 
+def gluQuadricCallback(quad, which=GE.GLU_ERROR, function=None):
+    """Set the quadric's GLU_ERROR callback, ``function(error_code)`` (None removes it); it
+    hears GLU_INVALID_ENUM for a bad draw style, normal mode or orientation and
+    GLU_INVALID_VALUE for a negative size or too few slices, stacks or loops. Returns
+    ``function``. Another ``which`` is refused with ValueError, as PyOpenGL does."""
+    quad = _quadric(quad)
+    if which != GE.GLU_ERROR:
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
+    if function is not None and not callable(function):
+        raise TypeError(f"gluQuadricCallback: the callback must be callable, got {function!r}")
+    quad.error_callback = function
+    return function
+
+
 def gluQuadricDrawStyle(quad, draw):
+    quad = _quadric(quad)
     if draw not in (GE.GLU_FILL, GE.GLU_LINE, GE.GLU_POINT, GE.GLU_SILHOUETTE):
-        raise ValueError(f"unknown GLU draw style {draw}")
-    _quadric(quad).draw_style = draw
+        return quad.error(GE.GLU_INVALID_ENUM)
+    quad.draw_style = draw
 
 
 def gluQuadricNormals(quad, normal):
+    quad = _quadric(quad)
     if normal not in (GE.GLU_NONE, GE.GLU_FLAT, GE.GLU_SMOOTH):
-        raise ValueError(f"unknown GLU normal mode {normal}")
-    _quadric(quad).normals = normal
+        return quad.error(GE.GLU_INVALID_ENUM)
+    quad.normals = normal
 
 
 def gluQuadricOrientation(quad, orientation):
+    quad = _quadric(quad)
     if orientation not in (GE.GLU_OUTSIDE, GE.GLU_INSIDE):
-        raise ValueError(f"unknown GLU orientation {orientation}")
-    _quadric(quad).orientation = orientation
+        return quad.error(GE.GLU_INVALID_ENUM)
+    quad.orientation = orientation
 
 
 def gluQuadricTexture(quad, texture):
@@ -127,9 +183,12 @@ _STYLES = {GE.GLU_FILL: "fill", GE.GLU_LINE: "line", GE.GLU_SILHOUETTE: "silhoue
 _NORMALS = {GE.GLU_SMOOTH: "smooth", GE.GLU_FLAT: "flat", GE.GLU_NONE: "none"}
 
 
-def _draw_quadric(quad, make, *args):
-    """Draw a quadric as libGLU does: the glBegin/glEnd sequence of :mod:`softgl.shapes.quadrics`."""
+def _draw_quadric(quad, make, *args, valid=True):
+    """Draw a quadric as libGLU does: the glBegin/glEnd sequence of :mod:`softgl.shapes.quadrics`;
+    arguments libGLU refuses (``valid`` False) go to the error callback and draw nothing."""
     quad = _quadric(quad)
+    if not valid:
+        return quad.error(GE.GLU_INVALID_VALUE)
     opts = quadrics.Options(_STYLES[quad.draw_style], _NORMALS[quad.normals],
                             quad.orientation == GE.GLU_INSIDE, quad.texture)
     gl.draw_primitives(make(opts, *args), immediate=True)
@@ -139,98 +198,30 @@ def gluSphere(quad, radius, slices, stacks):
     """A sphere about the origin, poles on the z axis, libGLU's tessellation: triangle fans
     round the poles (quad strips throughout when textured), quad strips between, s = 1 at
     +y falling clockwise seen from +z, t = 1 at the +z pole."""
-    _draw_quadric(quad, quadrics.sphere, float(radius), int(slices), int(stacks))
+    radius, slices, stacks = float(radius), int(slices), int(stacks)
+    _draw_quadric(quad, quadrics.sphere, radius, slices, stacks, valid=slices >= 2 and stacks >= 1 and radius >= 0)
 
 
 def gluCylinder(quad, base, top, height, slices, stacks):
     """A tube along +z from 0 to ``height``, radius ``base`` at z = 0 and ``top`` at the end:
     one quad strip per stack, s = 1 at +y falling clockwise seen from +z, t = z / height."""
-    _draw_quadric(quad, quadrics.cylinder, float(base), float(top), float(height), int(slices), int(stacks))
+    base, top, height, slices, stacks = float(base), float(top), float(height), int(slices), int(stacks)
+    _draw_quadric(quad, quadrics.cylinder, base, top, height, slices, stacks,
+                  valid=slices >= 2 and stacks >= 1 and min(base, top, height) >= 0)
 
 
 def gluDisk(quad, inner, outer, slices, loops):
     """A disk (or ring) in the z = 0 plane facing +z: a triangle fan in the middle when
     ``inner`` is 0, quad strips outside it; texture coordinates map the outer circle onto [0, 1]²."""
-    _draw_quadric(quad, quadrics.disk, float(inner), float(outer), int(slices), int(loops))
+    gluPartialDisk(quad, inner, outer, slices, loops, 0.0, 360.0)
 
 
 def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
     """A sector of :func:`gluDisk` from ``start`` degrees (0 at +y, clockwise seen from +z)
     through ``sweep`` degrees."""
-    _draw_quadric(quad, quadrics.partial_disk, float(inner), float(outer), int(slices), int(loops),
-                  float(start), float(sweep))
-
-
-def _resize(img, width, height):
-    """Resample ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage): a box filter
-    when shrinking by whole factors, else the nearest sample."""
-    h, w = img.shape[:2]
-    if height <= h and width <= w and h % height == 0 and w % width == 0:
-        return img.reshape(height, h // height, width, w // width, -1).mean(axis=(1, 3))
-    ys = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
-    xs = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
-    return img[ys][:, xs]
-
-
-def _floor_pow2(n):
-    return 1 << (max(int(n), 1).bit_length() - 1)
-
-
-def _build_mipmaps(target, internal_format, width, height, fmt, gltype, data, dims):
-    from .gl.context import current
-    from .gl import pixels
-    c = current()
-    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
-        return GE.GLU_INVALID_ENUM
-    if width < 1 or height < 1:
-        return GE.GLU_INVALID_VALUE
-    try:
-        values = pixels.to_unit_float(pixels.unpack(c, width, height, fmt, gltype, data), gltype)
-    except pixels.ShortData:
-        return GE.GLU_INVALID_VALUE
-    w = min(_floor_pow2(width), MAX_TEXTURE_SIZE)
-    h = min(_floor_pow2(height), MAX_TEXTURE_SIZE) if dims == 2 else 1
-    img = _resize(values.astype(np.float64), w, h) if (w, h) != (width, height) else values.astype(np.float64)
-    level = 0
-    store = dict(c.pixel_store), c.unpack_alignment
-    c.pixel_store, c.unpack_alignment = {}, 1
-    try:
-        while True:
-            block = np.ascontiguousarray(img, np.float32)
-            if dims == 2:
-                gl.glTexImage2D(target, level, internal_format, w, h, 0, fmt, gl.GL_FLOAT, block)
-            else:
-                gl.glTexImage1D(target, level, internal_format, w, 0, fmt, gl.GL_FLOAT, block)
-            if w == 1 and h == 1:
-                break
-            w, h = max(w // 2, 1), max(h // 2, 1)
-            img = _resize(img, w, h)
-            level += 1
-    finally:
-        c.pixel_store, c.unpack_alignment = store
-    return 0
-
-
-def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
-    """Upload ``data`` and every mip level below it, as GLU does: an image whose sides are
-    not powers of two is first scaled down to the nearest ones, then each level is the
-    2x2 box filter of the one above. Returns 0, or a GLU error code."""
-    return _build_mipmaps(target, internalFormat, int(width), int(height), format, type, data, 2)
-
-
-def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
-    """The 1D form of :func:`gluBuild2DMipmaps`."""
-    return _build_mipmaps(target, internalFormat, int(width), 1, format, type, data, 1)
-
-
-def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out):
-    """Resample an image to another size (box filter when shrinking by whole factors);
-    returns the data as an array of ``type_out``."""
-    from .gl.context import current
-    from .gl import pixels
-    c = current()
-    values = pixels.to_unit_float(pixels.unpack(c, int(width_in), int(height_in), format, type_in, data_in), type_in)
-    return pixels.from_unit_float(_resize(values.astype(np.float64), int(width_out), int(height_out)), type_out)
+    inner, outer, slices, loops = float(inner), float(outer), int(slices), int(loops)
+    _draw_quadric(quad, quadrics.partial_disk, inner, outer, slices, loops, float(start), float(sweep),
+                  valid=slices >= 2 and loops >= 1 and outer > 0 and 0 <= inner <= outer)
 
 
 __all__ = [n for n in dir() if n.startswith(("glu", "GLU"))]

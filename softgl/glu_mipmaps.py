@@ -1,0 +1,201 @@
+"""GLU's mipmap builders and image scaling (GLU 1.3 sections 3.1-3.2).
+
+``gluBuild{1,2,3}DMipmaps`` scale an image whose sides are not powers of two down to the
+nearest ones, then upload it and every level below it, each the 2x2 (2x2x2) box filter of
+the one above. The ``...MipmapLevels`` forms take an image whose sides are powers of two
+already, say which level it is (``level``), and upload only the levels ``base`` to ``max``.
+Each returns 0 or a GLU error code, as libGLU does, after the same checks in the same order.
+"""
+import numpy as np
+
+from . import gl
+from . import _glu_enums as GE
+from .core.texture import MAX_TEXTURE_SIZE
+
+
+def resize(img, width, height):
+    """Resample ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage): a box filter
+    when shrinking by whole factors, else the nearest sample."""
+    h, w = img.shape[:2]
+    if height <= h and width <= w and h % height == 0 and w % width == 0:
+        return img.reshape(height, h // height, width, w // width, -1).mean(axis=(1, 3))
+    ys = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
+    xs = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
+    return img[ys][:, xs]
+
+
+def _floor_pow2(n):
+    return 1 << (max(int(n), 1).bit_length() - 1)
+
+
+def _log2(n):
+    """log2 of a power of two, -1 for anything else (libGLU's computeLog)."""
+    n = int(n)
+    return n.bit_length() - 1 if n > 0 and n & (n - 1) == 0 else -1
+
+
+def _check_args(fmt, gltype):
+    from .gl import pixels
+    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
+        return GE.GLU_INVALID_ENUM
+    return 0
+
+
+def _legal_levels(level, base, max_level, total):
+    return 0 <= base and level <= base <= max_level <= total
+
+
+def _int(v):
+    try:
+        return int(v)
+    except (TypeError, ValueError, OverflowError):
+        return None
+
+
+def _unpacked(width, height, fmt, gltype, data, depth=1):
+    """The client image as float ``(depth * height, width, c)`` values in [0, 1], or None
+    when ``data`` is shorter than the unpack state needs."""
+    from .gl.context import current
+    from .gl import pixels
+    try:
+        values = pixels.unpack(current(), width, height * depth, fmt, gltype, data)
+    except (pixels.ShortData, ValueError, TypeError):
+        return None
+    return pixels.to_unit_float(values, gltype).astype(np.float64)
+
+
+def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, max_level):
+    """glTexImage1D/2D every level from ``level`` down to 1x1, keeping those in [base, max]."""
+    from .gl.context import current
+    c = current()
+    store = dict(c.pixel_store), c.unpack_alignment
+    c.pixel_store, c.unpack_alignment = {}, 1
+    try:
+        while True:
+            if base <= level <= max_level:
+                block = np.ascontiguousarray(img, np.float32)
+                if dims == 2:
+                    gl.glTexImage2D(target, level, internal_format, w, h, 0, fmt, gl.GL_FLOAT, block)
+                else:
+                    gl.glTexImage1D(target, level, internal_format, w, 0, fmt, gl.GL_FLOAT, block)
+            if (w == 1 and h == 1) or level >= max_level:
+                break
+            w, h = max(w // 2, 1), max(h // 2, 1)
+            img = resize(img, w, h)
+            level += 1
+    finally:
+        c.pixel_store, c.unpack_alignment = store
+    return 0
+
+
+def _build(target, internal_format, width, height, fmt, gltype, data, dims):
+    err = _check_args(fmt, gltype)
+    if err:
+        return err
+    width, height = _int(width), _int(height)
+    if width is None or height is None or width < 1 or height < 1:
+        return GE.GLU_INVALID_VALUE
+    values = _unpacked(width, height, fmt, gltype, data)
+    if values is None:
+        return GE.GLU_INVALID_VALUE
+    w = min(_floor_pow2(width), MAX_TEXTURE_SIZE)
+    h = min(_floor_pow2(height), MAX_TEXTURE_SIZE) if dims == 2 else 1
+    img = resize(values, w, h) if (w, h) != (width, height) else values
+    return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30)
+
+
+def _build_levels(target, internal_format, width, height, fmt, gltype, level, base, max_level, data, dims):
+    err = _check_args(fmt, gltype)
+    if err:
+        return err
+    width, height, level, base, max_level = map(_int, (width, height, level, base, max_level))
+    if None in (width, height, level, base, max_level) or width < 1 or height < 1:
+        return GE.GLU_INVALID_VALUE
+    total = max(_log2(width), _log2(height) if dims == 2 else -1) + level
+    if not _legal_levels(level, base, max_level, total) or _log2(width) < 0 or (dims == 2 and _log2(height) < 0):
+        return GE.GLU_INVALID_VALUE
+    values = _unpacked(width, height, fmt, gltype, data)
+    if values is None:
+        return GE.GLU_INVALID_VALUE
+    return _upload_chain(target, internal_format, values, width, height, fmt, dims, level, base, max_level)
+
+
+def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
+    """Upload ``data`` and every mip level below it, as GLU does: an image whose sides are
+    not powers of two is first scaled down to the nearest ones, then each level is the
+    2x2 box filter of the one above. Returns 0, or a GLU error code."""
+    return _build(target, internalFormat, width, height, format, type, data, 2)
+
+
+def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
+    """The 1D form of :func:`gluBuild2DMipmaps`."""
+    return _build(target, internalFormat, width, 1, format, type, data, 1)
+
+
+def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, level, base, max, data):
+    """Upload levels ``base`` .. ``max`` of the chain whose level ``level`` is ``data``.
+
+    ``width`` and ``height`` must be powers of two and ``0 <= level <= base <= max <=
+    level + log2(max(width, height))``, else GLU_INVALID_VALUE (libGLU's checks).
+    """
+    return _build_levels(target, internalFormat, width, height, format, type, level, base, max, data, 2)
+
+
+def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, level, base, max, data):
+    """The 1D form of :func:`gluBuild2DMipmapLevels`."""
+    return _build_levels(target, internalFormat, width, 1, format, type, level, base, max, data, 1)
+
+
+def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, levels=None):
+    """libGLU's checks for the 3D builders; softgl has no 3D textures yet, so an image that
+    passes them reaches a GL without glTexImage3D: GL_INVALID_ENUM, as GL 1.1 answers the
+    GL_TEXTURE_3D target, and GLU returns 0 (it never reads GL errors back)."""
+    err = _check_args(fmt, gltype)
+    if err:
+        return err
+    dims = tuple(map(_int, (width, height, depth)))
+    if None in dims or min(dims) < 1:
+        return GE.GLU_INVALID_VALUE
+    if levels is not None:
+        level, base, max_level = map(_int, levels)
+        if None in (level, base, max_level):
+            return GE.GLU_INVALID_VALUE
+        total = max(_log2(d) for d in dims) + level
+        if not _legal_levels(level, base, max_level, total) or min(_log2(d) for d in dims) < 0:
+            return GE.GLU_INVALID_VALUE
+    if _unpacked(dims[0], dims[1], fmt, gltype, data, dims[2]) is None:
+        return GE.GLU_INVALID_VALUE
+    tex_image_3d = getattr(gl, "glTexImage3D", None)
+    if tex_image_3d is None:
+        from .gl.context import current
+        current().set_error(gl.GL_INVALID_ENUM)
+        return 0
+    raise NotImplementedError("gluBuild3DMipmaps: upload through glTexImage3D")  # pragma: no cover
+
+
+def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data):
+    """The 3D form of :func:`gluBuild2DMipmaps` (validation only until softgl has 3D textures)."""
+    return _build_3d(target, internalFormat, width, height, depth, format, type, data)
+
+
+def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format, type, level, base, max, data):
+    """The 3D form of :func:`gluBuild2DMipmapLevels` (validation only until softgl has 3D textures)."""
+    return _build_3d(target, internalFormat, width, height, depth, format, type, data, (level, base, max))
+
+
+def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out):
+    """Resample an image to another size (box filter when shrinking by whole factors);
+    returns the data as an array of ``type_out``, or a GLU error code for bad arguments."""
+    from .gl import pixels
+    if _check_args(format, type_in) or _check_args(format, type_out):
+        return GE.GLU_INVALID_ENUM
+    sizes = tuple(map(_int, (width_in, height_in, width_out, height_out)))
+    if None in sizes or min(sizes) < 0:
+        return GE.GLU_INVALID_VALUE
+    w_in, h_in, w_out, h_out = sizes
+    if min(sizes) == 0:
+        return pixels.from_unit_float(np.zeros((h_out, w_out, pixels.FORMAT_COMPONENTS[format])), type_out)
+    values = _unpacked(w_in, h_in, format, type_in, data_in)
+    if values is None:
+        return GE.GLU_INVALID_VALUE
+    return pixels.from_unit_float(resize(values, w_out, h_out), type_out)
