@@ -12,6 +12,10 @@ from .shapes import quadrics
 from ._glu_enums import *  # noqa: F401,F403
 from . import _glu_enums as GE
 from .gl.transforms import frustum, ortho, matrix_from_gl
+from .glu_tess import (GLUtesselator, gluNewTess, gluDeleteTess, gluTessBeginPolygon,  # noqa: F401
+                       gluTessBeginContour, gluTessVertex, gluTessEndContour, gluTessEndPolygon,
+                       gluTessCallback, gluTessProperty, gluGetTessProperty, gluTessNormal,
+                       gluBeginPolygon, gluNextContour, gluEndPolygon)
 from .glu_strings import gluErrorString, gluGetString, gluCheckExtension  # noqa: F401
 from .glu_mipmaps import (gluBuild1DMipmaps, gluBuild2DMipmaps, gluBuild1DMipmapLevels,  # noqa: F401
                           gluBuild2DMipmapLevels, gluBuild3DMipmaps, gluBuild3DMipmapLevels, gluScaleImage)
