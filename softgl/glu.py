@@ -16,6 +16,10 @@ from .glu_tess import (GLUtesselator, gluNewTess, gluDeleteTess, gluTessBeginPol
                        gluTessBeginContour, gluTessVertex, gluTessEndContour, gluTessEndPolygon,
                        gluTessCallback, gluTessProperty, gluGetTessProperty, gluTessNormal,
                        gluBeginPolygon, gluNextContour, gluEndPolygon)
+from .glu_nurbs import (GLUnurbs, gluNewNurbsRenderer, gluDeleteNurbsRenderer, gluNurbsProperty,  # noqa: F401
+                        gluGetNurbsProperty, gluLoadSamplingMatrices, gluNurbsCallback, gluNurbsCallbackData,
+                        gluNurbsCallbackDataEXT, gluBeginCurve, gluEndCurve, gluNurbsCurve, gluBeginSurface,
+                        gluEndSurface, gluNurbsSurface, gluBeginTrim, gluEndTrim, gluPwlCurve)
 from .glu_strings import gluErrorString, gluGetString, gluCheckExtension  # noqa: F401
 from .glu_mipmaps import (gluBuild1DMipmaps, gluBuild2DMipmaps, gluBuild1DMipmapLevels,  # noqa: F401
                           gluBuild2DMipmapLevels, gluBuild3DMipmaps, gluBuild3DMipmapLevels, gluScaleImage)

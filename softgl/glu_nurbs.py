@@ -1,0 +1,726 @@
+"""GLU's NURBS curves and surfaces (GLU 1.3 chapter 7) with PyOpenGL's call conventions.
+
+softgl has no GL evaluators yet, so the B-splines are evaluated here in NumPy
+(:mod:`softgl.glu_bspline`) and drawn through the GL facade as libGLU draws its
+evaluator grids: per Bezier patch (knot span), a grid of ``n_s x n_t`` steps swept as
+triangle strips from the high-t edge down (what ``glMapGrid2f`` + ``glEvalMesh2`` give
+for libGLU's grid), curves as one line strip per span.
+
+Sampling (GLU_SAMPLING_METHOD) follows libGLU's step-size rules per patch:
+
+- GLU_DOMAIN_DISTANCE: ``floor(GLU_U_STEP * span)`` steps (at least 1) per span;
+- GLU_PATH_LENGTH (the default) / GLU_PARAMETRIC_ERROR: the patch's Bezier net in
+  window coordinates (through the sampling matrices: the GL matrices when
+  GLU_AUTO_LOAD_MATRIX is on, else gluLoadSamplingMatrices') bounds the first / second
+  derivative, giving a step of ``tol / |P'|`` / ``sqrt(8 tol / |P''|)``, at most
+  GLU_U_STEP steps per span;
+- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space.
+
+Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
+gluEndTrim) keep the parameter region on their left; grid cells the loops cross are cut
+to it with the polygon tessellator. GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws the grid
+(or the cut triangles) as lines, GLU_OUTLINE_PATCH the domain's edge and the trim loops.
+GLU_CULLING skips patches whose control points all lie outside one clip plane. With
+GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN / VERTEX
+/ NORMAL / COLOR / TEXTURE_COORD / END callbacks (with normals always) instead of GL.
+
+Normals in GLU_NURBS_RENDERER mode come from a GL_MAP2_NORMAL map, else, as with GL
+evaluators, only when GL_AUTO_NORMAL is enabled: ``normalize(dP/ds x dP/dt)``.
+
+Misuse calls the GLU_NURBS_ERROR callback with libGLU's GLU_NURBS_ERRORn codes and
+draws nothing for the bad call (see :func:`softgl.glu_strings.gluErrorString`).
+"""
+import math
+
+import numpy as np
+
+from . import gl
+from . import _glu_enums as GE
+from . import glu_bspline as bs
+from . import glu_tess_core as tess_core
+from .glu_strings import NURBS_ERROR_BASE
+
+MAX_ORDER = 8
+
+_CURVE_MAPS = {gl.GL_MAP1_VERTEX_3: 3, gl.GL_MAP1_VERTEX_4: 4, gl.GL_MAP1_NORMAL: 3, gl.GL_MAP1_COLOR_4: 4,
+               gl.GL_MAP1_INDEX: 1, gl.GL_MAP1_TEXTURE_COORD_1: 1, gl.GL_MAP1_TEXTURE_COORD_2: 2,
+               gl.GL_MAP1_TEXTURE_COORD_3: 3, gl.GL_MAP1_TEXTURE_COORD_4: 4}
+_SURFACE_MAPS = {gl.GL_MAP2_VERTEX_3: 3, gl.GL_MAP2_VERTEX_4: 4, gl.GL_MAP2_NORMAL: 3, gl.GL_MAP2_COLOR_4: 4,
+                 gl.GL_MAP2_INDEX: 1, gl.GL_MAP2_TEXTURE_COORD_1: 1, gl.GL_MAP2_TEXTURE_COORD_2: 2,
+                 gl.GL_MAP2_TEXTURE_COORD_3: 3, gl.GL_MAP2_TEXTURE_COORD_4: 4}
+_TRIM_MAPS = {GE.GLU_MAP1_TRIM_2: 2, GE.GLU_MAP1_TRIM_3: 3}
+_GEOMETRY = {gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4, gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_VERTEX_4}
+_TEXCOORD = {gl.GL_MAP1_TEXTURE_COORD_1, gl.GL_MAP1_TEXTURE_COORD_2, gl.GL_MAP1_TEXTURE_COORD_3,
+             gl.GL_MAP1_TEXTURE_COORD_4, gl.GL_MAP2_TEXTURE_COORD_1, gl.GL_MAP2_TEXTURE_COORD_2,
+             gl.GL_MAP2_TEXTURE_COORD_3, gl.GL_MAP2_TEXTURE_COORD_4}
+
+# property -> (default, check of a new value)
+_METHODS = (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR, GE.GLU_DOMAIN_DISTANCE,
+            GE.GLU_OBJECT_PATH_LENGTH, GE.GLU_OBJECT_PARAMETRIC_ERROR)
+_PROPERTIES = {
+    GE.GLU_SAMPLING_TOLERANCE: (50.0, lambda v: v > 0),
+    GE.GLU_PARAMETRIC_TOLERANCE: (0.5, lambda v: v > 0),
+    GE.GLU_DISPLAY_MODE: (GE.GLU_FILL, lambda v: v in (GE.GLU_FILL, GE.GLU_OUTLINE_POLYGON, GE.GLU_OUTLINE_PATCH)),
+    GE.GLU_CULLING: (0.0, lambda v: True),
+    GE.GLU_AUTO_LOAD_MATRIX: (1.0, lambda v: True),
+    GE.GLU_SAMPLING_METHOD: (GE.GLU_PATH_LENGTH, lambda v: v in _METHODS),
+    GE.GLU_U_STEP: (100.0, lambda v: v > 0),
+    GE.GLU_V_STEP: (100.0, lambda v: v > 0),
+    GE.GLU_NURBS_MODE: (GE.GLU_NURBS_RENDERER, lambda v: v in (GE.GLU_NURBS_RENDERER, GE.GLU_NURBS_TESSELLATOR)),
+}
+_CALLBACKS = {GE.GLU_NURBS_BEGIN, GE.GLU_NURBS_BEGIN_DATA, GE.GLU_NURBS_VERTEX, GE.GLU_NURBS_VERTEX_DATA,
+              GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, GE.GLU_NURBS_COLOR, GE.GLU_NURBS_COLOR_DATA,
+              GE.GLU_NURBS_TEXTURE_COORD, GE.GLU_NURBS_TEXTURE_COORD_DATA, GE.GLU_NURBS_END,
+              GE.GLU_NURBS_END_DATA, GE.GLU_NURBS_ERROR}
+
+# libGLU's error numbers (GLU_NURBS_ERRORn)
+E_ORDER, E_FEW_KNOTS, E_EMPTY_RANGE, E_DECREASING, E_MULTIPLICITY = 1, 2, 3, 4, 5
+E_BGNCURVE_TWICE, E_ENDCURVE, E_GEOMETRY, E_DOMAIN = 6, 7, 8, 10
+E_ENDSURFACE_IN_TRIM, E_ENDSURFACE, E_TRIM_TYPE, E_BGNTRIM_OUTSIDE = 12, 13, 14, 15
+E_BGNTRIM_TWICE, E_ENDTRIM, E_PWL_OUTSIDE, E_BGNSURFACE_TWICE = 16, 17, 19, 27
+E_PROPERTY = 26
+
+
+class GLUnurbs:
+    """One NURBS renderer: its properties, callbacks and the object being described."""
+
+    def __init__(self):
+        self.props = {p: d for p, (d, _) in _PROPERTIES.items()}
+        self.callbacks = {}
+        self.user_data = None
+        self.sampling = None            # (model, proj, viewport) from gluLoadSamplingMatrices
+        self.state = None               # None, "curve", "surface", "trim"
+        self.maps = []                  # (type, knots, order, points) of the curve or surface
+        self.trims = []                 # loops, each a list of (m, 2) polylines
+        self.trim = None
+
+    def error(self, n):
+        f = self.callbacks.get(GE.GLU_NURBS_ERROR)
+        if f is not None:
+            f(NURBS_ERROR_BASE + n)
+
+    def _call(self, plain, with_data, *args):
+        f = self.callbacks.get(with_data)
+        if f is not None:
+            return f(*args, self.user_data)
+        f = self.callbacks.get(plain)
+        if f is not None:
+            return f(*args)
+        return None
+
+    # --- the current matrices for sampling and culling ---------------------------------
+    def clip_from_object(self):
+        if self.props[GE.GLU_AUTO_LOAD_MATRIX] or self.sampling is None:
+            c = gl.context.current()
+            return c.projection @ c.modelview, tuple(c.viewport)
+        model, proj, view = self.sampling
+        return proj @ model, view
+
+
+def _nurbs(nurb):
+    if not isinstance(nurb, GLUnurbs):
+        raise TypeError(f"expected a NURBS renderer from gluNewNurbsRenderer, got {type(nurb).__name__}")
+    return nurb
+
+
+def _check_knots(nurb, knots, order, count):
+    """libGLU's knot-vector checks; the error number or 0."""
+    if not 1 <= order <= MAX_ORDER:
+        return E_ORDER
+    if len(knots) < 2 * order:
+        return E_FEW_KNOTS
+    if np.any(np.diff(knots) < 0):
+        return E_DECREASING
+    if knots[count] <= knots[order - 1]:
+        return E_EMPTY_RANGE
+    _, runs = np.unique(knots, return_counts=True)
+    if runs.max() > order:
+        return E_MULTIPLICITY
+    return 0
+
+
+def _floats(values, name):
+    try:
+        a = np.asarray(values, np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite")
+    return a
+
+
+# --- sampling ---------------------------------------------------------------------------
+
+def _window_net(net, clip_from_object, viewport):
+    """A Bezier net's control points in window pixels (x, y) and NDC depth, as libGLU's
+    sampling matrix (``vmat`` scaled by half the viewport) maps them."""
+    h = net if net.shape[-1] == 4 else np.concatenate([net, np.ones(net.shape[:-1] + (1,))], -1)
+    clip = h @ clip_from_object.T
+    w = np.where(np.abs(clip[..., 3:]) < 1e-300, 1e-300, clip[..., 3:])
+    p = clip[..., :3] / w
+    return p * (0.5 * viewport[2], 0.5 * viewport[3], 1.0)
+
+
+def _object_net(net):
+    return net[..., :3] / net[..., 3:] if net.shape[-1] == 4 else net
+
+
+def _velocity(net, axis, partial, span):
+    """libGLU's Mapdesc::calcPartialVelocity: the bound on the ``partial``-th derivative
+    along ``axis`` from the net's forward differences."""
+    d = net
+    for _ in range(partial):
+        d = np.diff(d, axis=axis)
+    if d.shape[axis] == 0:
+        return 0.0
+    order = net.shape[axis]
+    fac = 1.0
+    for t in range(order - 1, order - 1 - partial, -1):
+        fac *= t / span
+    return fac * float(np.sqrt((d * d).sum(-1)).max())
+
+
+def _steps(nurb, net, axis, span, rate):
+    """Steps across ``span`` for the piece whose Bezier net is ``net``."""
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        return max(1, int(math.floor(rate * span + 1e-9)))
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
+        m, view = nurb.clip_from_object()
+        pts = _window_net(net, m, view)
+    else:
+        pts = _object_net(net)
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        d = _velocity(pts, axis, 1, span)
+        step = nurb.props[GE.GLU_SAMPLING_TOLERANCE] / d if d > 0 else span
+    else:
+        d = _velocity(pts, axis, 2, span)
+        step = math.sqrt(8.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE] / d) if d > 0 else span
+    step = max(step, span / rate) if rate > 0 else step
+    return max(1, min(int(math.ceil(span / step - 1e-9)), 1 << 16))
+
+
+def _culled(nurb, net):
+    """GLU_CULLING: every control point outside one and the same clip plane."""
+    if not nurb.props[GE.GLU_CULLING]:
+        return False
+    m, _ = nurb.clip_from_object()
+    h = net if net.shape[-1] == 4 else np.concatenate([net, np.ones(net.shape[:-1] + (1,))], -1)
+    clip = (h @ m.T).reshape(-1, 4)
+    w = clip[:, 3]
+    return any(np.all(clip[:, k] > w) or np.all(clip[:, k] < -w) for k in range(3))
+
+
+# --- output -----------------------------------------------------------------------------
+
+class _Output:
+    """Primitives to GL (GLU_NURBS_RENDERER) or to the callbacks (GLU_NURBS_TESSELLATOR)."""
+
+    def __init__(self, nurb, attrs):
+        self.nurb = nurb
+        self.callbacks = nurb.props[GE.GLU_NURBS_MODE] == GE.GLU_NURBS_TESSELLATOR
+        self.attrs = attrs              # list of (type, values) per vertex rows
+
+    def primitive(self, mode, rows, positions, normals, attrs):
+        """One glBegin(mode) .. glEnd of the vertices ``rows`` index."""
+        n = self.nurb
+        if self.callbacks:
+            n._call(GE.GLU_NURBS_BEGIN, GE.GLU_NURBS_BEGIN_DATA, mode)
+            for r in rows:
+                for kind, values in attrs:
+                    v = [float(x) for x in values[r]]
+                    if kind == gl.GL_MAP2_COLOR_4 or kind == gl.GL_MAP1_COLOR_4:
+                        n._call(GE.GLU_NURBS_COLOR, GE.GLU_NURBS_COLOR_DATA, v)
+                    elif kind in _TEXCOORD:
+                        n._call(GE.GLU_NURBS_TEXTURE_COORD, GE.GLU_NURBS_TEXTURE_COORD_DATA, v)
+                    elif kind in (gl.GL_MAP2_NORMAL, gl.GL_MAP1_NORMAL):
+                        n._call(GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, v)
+                if normals is not None:
+                    n._call(GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, [float(x) for x in normals[r]])
+                n._call(GE.GLU_NURBS_VERTEX, GE.GLU_NURBS_VERTEX_DATA, [float(x) for x in positions[r]])
+            n._call(GE.GLU_NURBS_END, GE.GLU_NURBS_END_DATA)
+            return
+        gl.glBegin(mode)
+        for r in rows:
+            for kind, values in attrs:
+                v = values[r]
+                if kind in (gl.GL_MAP2_COLOR_4, gl.GL_MAP1_COLOR_4):
+                    gl.glColor4f(*v)
+                elif kind in _TEXCOORD:
+                    gl.glTexCoord4f(*(list(v) + [0.0, 0.0, 1.0][len(v) - 1:]))
+                elif kind in (gl.GL_MAP2_NORMAL, gl.GL_MAP1_NORMAL):
+                    gl.glNormal3f(*v)
+            if normals is not None:
+                gl.glNormal3f(*normals[r])
+            gl.glVertex3f(*positions[r])
+        gl.glEnd()
+
+
+def _dehomogenize(v):
+    return v[..., :3] / v[..., 3:4] if v.shape[-1] == 4 else v
+
+
+# --- curves -----------------------------------------------------------------------------
+
+def _render_curve(nurb, maps):
+    geo = [m for m in maps if m[0] in _GEOMETRY]
+    if len(geo) != 1:
+        return nurb.error(E_GEOMETRY)
+    kind, knots, order, points = geo[0]
+    attrs = [m for m in maps if m[0] not in _GEOMETRY and m[0] != gl.GL_MAP1_INDEX]
+    rate = nurb.props[GE.GLU_U_STEP]
+    out = _Output(nurb, attrs)
+    for span, t0, t1 in bs.spans(knots, order, len(points)):
+        net = bs.bezier_net(knots, order, points, span)
+        if _culled(nurb, net):
+            continue
+        n = _steps(nurb, net, 0, t1 - t0, rate)
+        t = t0 + (t1 - t0) * np.arange(n + 1) / n
+        pos = _dehomogenize(bs.curve(knots, order, points, span, t))
+        values = [(a[0], _eval_curve_attr(a[1:], t)) for a in attrs]
+        out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+
+
+def _eval_curve_attr(m, t):
+    knots, order, points = m
+    out = np.empty((len(t), points.shape[1]))
+    sp = bs.spans(knots, order, len(points))
+    for k, x in enumerate(t):
+        span = _find_span(sp, x)
+        out[k] = bs.curve(knots, order, points, span, [x])[0]
+    return out
+
+
+def _find_span(sp, x):
+    for span, t0, t1 in sp:
+        if x < t1:
+            return span
+    return sp[-1][0]
+
+
+# --- surfaces ---------------------------------------------------------------------------
+
+def _trim_loops(nurb):
+    """The trim loops as closed (m, 2) float64 polylines in (s, t)."""
+    loops = []
+    for pieces in nurb.trims:
+        pts = np.concatenate(pieces, 0) if pieces else np.zeros((0, 2))
+        if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+        keep = np.ones(len(pts), bool)
+        keep[1:] = np.any(pts[1:] != pts[:-1], axis=1)
+        pts = pts[keep]
+        if len(pts) >= 3:
+            loops.append(pts)
+    return loops
+
+
+def _winding(loops, p):
+    w = 0
+    for loop in loops:
+        x0, y0 = loop[:, 0], loop[:, 1]
+        x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+        cross = (x1 - x0) * (p[1] - y0) - (p[0] - x0) * (y1 - y0)
+        w += int(np.sum((y0 <= p[1]) & (y1 > p[1]) & (cross > 0)) - np.sum((y1 <= p[1]) & (y0 > p[1]) & (cross < 0)))
+    return w
+
+
+def _clip_to_cell(loop, s0, s1, t0, t1):
+    """Sutherland-Hodgman: the part of ``loop`` in the cell (winding numbers inside it kept)."""
+    pts = [tuple(p) for p in loop]
+    for axis, bound, keep_above in ((0, s0, True), (0, s1, False), (1, t0, True), (1, t1, False)):
+        if not pts:
+            break
+        out = []
+        for k in range(len(pts)):
+            a, b = pts[k - 1], pts[k]
+            ina = (a[axis] >= bound) if keep_above else (a[axis] <= bound)
+            inb = (b[axis] >= bound) if keep_above else (b[axis] <= bound)
+            if ina != inb:
+                f = (bound - a[axis]) / (b[axis] - a[axis])
+                x = (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]))
+                x = tuple(bound if i == axis else x[i] for i in range(2))
+                out.append(x)
+            if inb:
+                out.append(b)
+        pts = out
+    return pts
+
+
+def _touches(edges, s0, s1, t0, t1):
+    """Whether any segment of ``edges`` ``(E, 2, 2)`` meets the closed cell."""
+    lo, hi = edges.min(1), edges.max(1)
+    near = (lo[:, 0] <= s1) & (hi[:, 0] >= s0) & (lo[:, 1] <= t1) & (hi[:, 1] >= t0)
+    if not near.any():
+        return False
+    e = edges[near]
+    a, d = e[:, 0], e[:, 1] - e[:, 0]
+    corners = np.array([(s0, t0), (s1, t0), (s1, t1), (s0, t1)])
+    side = d[:, None, 0] * (corners[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (corners[None, :, 0] - a[:, None, 0])
+    return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
+
+
+def _trimmed_triangles(loops, s, t):
+    """The trimmed part of one patch (grid ``s x t`` gives its steps) as (s, t) triangles,
+    counter-clockwise, the way libGLU's slicer lays it out: a grid over the trimmed
+    region's bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its
+    cells clear of the loops drawn whole, the band between them and the loops
+    tessellated from the loops' own vertices and the grid's."""
+    s_lo, s_hi, t_lo, t_hi = s[0], s[-1], min(t[0], t[-1]), max(t[0], t[-1])
+    parts = [np.array(c) for c in (_clip_to_cell(lp, s_lo, s_hi, t_lo, t_hi) for lp in loops) if len(c) >= 3]
+    if not parts:
+        return []
+    pts = np.concatenate(parts)
+    (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
+    du = (s_hi - s_lo) / (len(s) - 1)
+    dv = (t_hi - t_lo) / (len(t) - 1)
+    nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
+    nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
+    us = u0 + (u1 - u0) * np.arange(nu + 1) / nu
+    vs = v0 + (v1 - v0) * np.arange(nv + 1) / nv
+    edges = np.concatenate([np.stack([p, np.roll(p, -1, 0)], 1) for p in parts])
+    tris, holes = [], []
+    for j in range(nv):
+        for i in range(nu):
+            if _touches(edges, us[i], us[i + 1], vs[j], vs[j + 1]):
+                continue
+            if _winding(parts, ((us[i] + us[i + 1]) / 2, (vs[j] + vs[j + 1]) / 2)) <= 0:
+                continue
+            # the diagonal libGLU's grid strips use: (s_i, t_j+1) to (s_i+1, t_j)
+            a0, a1, a2, a3 = (us[i], vs[j + 1]), (us[i], vs[j]), (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
+            tris += [[a0, a1, a2], [a2, a1, a3]]
+            holes.append([a0, a2, a3, a1])              # clockwise: a hole in the band
+    arr, band, _, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
+    return tris + [[arr.points[k] for k in tri] for tri in band]
+
+
+def _surface_normals(d_s, d_t):
+    n = np.cross(d_s, d_t)
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+
+def _render_surface(nurb, maps):
+    geo = [m for m in maps if m[0] in _GEOMETRY]
+    if len(geo) != 1:
+        return nurb.error(E_GEOMETRY)
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo[0]
+    attrs = [m for m in maps if m[0] not in _GEOMETRY and m[0] != gl.GL_MAP2_INDEX]
+    out = _Output(nurb, attrs)
+    has_normal_map = any(m[0] == gl.GL_MAP2_NORMAL for m in attrs)
+    want_normals = not has_normal_map and (out.callbacks or gl.glIsEnabled(gl.GL_AUTO_NORMAL))
+    mode = nurb.props[GE.GLU_DISPLAY_MODE]
+    loops = _trim_loops(nurb)
+    s_spans = bs.spans(s_knots, s_order, points.shape[0])
+    t_spans = bs.spans(t_knots, t_order, points.shape[1])
+    if mode == GE.GLU_OUTLINE_PATCH:
+        return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
+    for ss, s0, s1 in s_spans:
+        for ts, t0, t1 in t_spans:
+            net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
+            if _culled(nurb, net):
+                continue
+            ns = _steps(nurb, net, 0, s1 - s0, nurb.props[GE.GLU_U_STEP])
+            nt = _steps(nurb, net, 1, t1 - t0, nurb.props[GE.GLU_V_STEP])
+            s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
+            t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
+            _patch(nurb, out, geo[0], attrs, (ss, ts), s, t, loops, mode, want_normals)
+
+
+def _evaluate(geo, attrs, spans_st, s, t, want_normals):
+    """Positions, normals and attributes on the grid ``s x t`` of one patch, flattened
+    with row index ``i * len(t) + j``."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    ss, ts = spans_st
+    value, d_s, d_t = bs.surface(s_knots, s_order, t_knots, t_order, points, ss, ts, s, t, True)
+    if value.shape[-1] == 4:
+        w = value[..., 3:4]
+        pos = value[..., :3] / w
+        d_s = (d_s[..., :3] - pos * d_s[..., 3:4]) / w
+        d_t = (d_t[..., :3] - pos * d_t[..., 3:4]) / w
+    else:
+        pos = value
+    normals = _surface_normals(d_s, d_t).reshape(-1, 3) if want_normals else None
+    values = []
+    for a_kind, (a_sk, a_tk), (a_so, a_to), a_pts in attrs:
+        grid = np.empty((len(s), len(t), a_pts.shape[-1]))
+        sp_s, sp_t = bs.spans(a_sk, a_so, a_pts.shape[0]), bs.spans(a_tk, a_to, a_pts.shape[1])
+        for i, x in enumerate(s):
+            for j, y in enumerate(t):
+                grid[i, j] = bs.surface(a_sk, a_so, a_tk, a_to, a_pts, _find_span(sp_s, x), _find_span(sp_t, y),
+                                        [x], [y])[0, 0]
+        values.append((a_kind, grid.reshape(-1, a_pts.shape[-1])))
+    return pos.reshape(-1, 3), normals, values
+
+
+def _patch(nurb, out, geo, attrs, spans_st, s, t, loops, mode, want_normals):
+    ns, nt = len(s) - 1, len(t) - 1
+    if not loops:
+        pos, normals, values = _evaluate(geo, attrs, spans_st, s, t, want_normals)
+        at = lambda i, j: i * (nt + 1) + j          # noqa: E731
+        if mode == GE.GLU_OUTLINE_POLYGON:
+            # glEvalMesh2(GL_LINE): a line strip along s per t, then along t per s
+            for j in range(nt + 1):
+                out.primitive(gl.GL_LINE_STRIP, [at(i, j) for i in range(ns + 1)], pos, normals, values)
+            for i in range(ns + 1):
+                out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
+            return
+        # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
+        for j in range(nt):
+            rows = []
+            for i in range(ns + 1):
+                rows += [at(i, j), at(i, j + 1)]
+            out.primitive(gl.GL_TRIANGLE_STRIP, rows, pos, normals, values)
+        return
+    tri_st = _trimmed_triangles(loops, s, t)
+    if not tri_st:
+        return
+    st = np.array(tri_st, np.float64).reshape(-1, 2)
+    pos, normals, values = _evaluate_points(geo, attrs, spans_st, st, want_normals)
+    if mode == GE.GLU_OUTLINE_POLYGON:
+        for k in range(0, len(st), 3):
+            out.primitive(gl.GL_LINE_LOOP, range(k, k + 3), pos, normals, values)
+        return
+    out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
+
+
+def _evaluate_points(geo, attrs, spans_st, st, want_normals):
+    """Like :func:`_evaluate` at scattered (s, t) points of one patch."""
+    pos = np.empty((len(st), 3))
+    nrm = np.empty((len(st), 3)) if want_normals else None
+    vals = [(a[0], np.empty((len(st), a[3].shape[-1]))) for a in attrs]
+    for k, (x, y) in enumerate(st):
+        p, n, v = _evaluate(geo, attrs, spans_st, np.array([x]), np.array([y]), want_normals)
+        pos[k] = p[0]
+        if nrm is not None:
+            nrm[k] = n[0]
+        for (kind, dst), (_, src) in zip(vals, v):
+            dst[k] = src[0]
+    return pos, nrm, vals
+
+
+def _outline_patch(nurb, out, geo, attrs, loops, s_spans, t_spans, want_normals):
+    """GLU_OUTLINE_PATCH: the domain's edge (or the trim loops) as line strips on the surface."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    s0, s1 = s_spans[0][1], s_spans[-1][2]
+    t0, t1 = t_spans[0][1], t_spans[-1][2]
+    if not loops:
+        n = 16 * max(len(s_spans), len(t_spans))
+        a = np.linspace(0, 1, n + 1)
+        edge = np.concatenate([np.stack([s0 + a * (s1 - s0), np.full_like(a, t0)], 1),
+                               np.stack([np.full_like(a, s1), t0 + a * (t1 - t0)], 1)[1:],
+                               np.stack([s1 - a * (s1 - s0), np.full_like(a, t1)], 1)[1:],
+                               np.stack([np.full_like(a, s0), t1 - a * (t1 - t0)], 1)[1:]])
+        loops = [edge]
+    for loop in loops:
+        closed = np.concatenate([loop, loop[:1]])
+        pos = np.empty((len(closed), 3))
+        for k, (x, y) in enumerate(closed):
+            spans_st = (_find_span(s_spans, x), _find_span(t_spans, y))
+            pos[k] = _evaluate(geo, [], spans_st, np.array([x]), np.array([y]), False)[0][0]
+        out.primitive(gl.GL_LINE_STRIP, range(len(closed)), pos, None, [])
+
+
+# --- the GLU calls ----------------------------------------------------------------------
+
+def gluNewNurbsRenderer():
+    """A new NURBS renderer with GLU's default properties."""
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb):
+    _nurbs(nurb).state = None
+
+
+def gluNurbsProperty(nurb, property, value):
+    """Set a property (GLU_SAMPLING_TOLERANCE, GLU_PARAMETRIC_TOLERANCE, GLU_U_STEP,
+    GLU_V_STEP, GLU_SAMPLING_METHOD, GLU_DISPLAY_MODE, GLU_CULLING, GLU_AUTO_LOAD_MATRIX,
+    GLU_NURBS_MODE); an unknown property or a bad value calls the error callback with
+    GLU_NURBS_ERROR26 ("invalid property") and changes nothing."""
+    nurb = _nurbs(nurb)
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        return nurb.error(E_PROPERTY)
+    spec = _PROPERTIES.get(property)
+    if spec is None or not math.isfinite(value) or not spec[1](value):
+        return nurb.error(E_PROPERTY)
+    nurb.props[property] = value
+
+
+def gluGetNurbsProperty(nurb, property, data=None):
+    """A property's value as a float (``data``, an array of one float, is filled too when given)."""
+    nurb = _nurbs(nurb)
+    if property not in nurb.props:
+        nurb.error(E_PROPERTY)
+        return 0.0
+    value = float(nurb.props[property])
+    if data is not None:
+        try:
+            data[0] = value
+        except (TypeError, IndexError):
+            pass
+    return value
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    """The modelview and projection matrices (column-major 16 numbers, as glGet returns)
+    and viewport used for sampling and culling while GLU_AUTO_LOAD_MATRIX is off."""
+    from .gl.transforms import matrix_from_gl
+    nurb = _nurbs(nurb)
+    v = tuple(float(x) for x in np.asarray(view, np.float64).reshape(-1)[:4])
+    if len(v) != 4:
+        raise ValueError("gluLoadSamplingMatrices: the viewport needs 4 numbers")
+    nurb.sampling = (matrix_from_gl(model), matrix_from_gl(perspective), v)
+
+
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    """Set a callback: GLU_NURBS_ERROR always; the primitive callbacks (GLU_NURBS_BEGIN,
+    VERTEX, NORMAL, COLOR, TEXTURE_COORD, END and their _DATA forms, which also get the
+    gluNurbsCallbackData object) in GLU_NURBS_TESSELLATOR mode."""
+    nurb = _nurbs(nurb)
+    if which not in _CALLBACKS:
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
+    if CallBackFunc is None:
+        nurb.callbacks.pop(which, None)
+    elif not callable(CallBackFunc):
+        raise TypeError(f"Require a callable callback, got: {CallBackFunc!r}")
+    else:
+        nurb.callbacks[which] = CallBackFunc
+    return CallBackFunc
+
+
+def gluNurbsCallbackData(nurb, userData):
+    """The object the _DATA callbacks get as their last argument."""
+    _nurbs(nurb).user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluBeginCurve(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "curve":
+        return nurb.error(E_BGNCURVE_TWICE)
+    nurb.state, nurb.maps = "curve", []
+
+
+def gluEndCurve(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state != "curve":
+        return nurb.error(E_ENDCURVE)
+    nurb.state = None
+    maps, nurb.maps = nurb.maps, []
+    if maps:
+        _render_curve(nurb, maps)
+
+
+def gluNurbsCurve(nurb, knots, control, type):
+    """A curve map (PyOpenGL's form: the order is ``len(knots) - len(control)``).
+
+    ``control`` is ``(n, c)``: c = 3 for GL_MAP1_VERTEX_3, 4 for GL_MAP1_VERTEX_4
+    (homogeneous), or an attribute map (GL_MAP1_NORMAL, GL_MAP1_COLOR_4,
+    GL_MAP1_TEXTURE_COORD_1..4); inside gluBeginTrim, GLU_MAP1_TRIM_2 (s, t) or
+    GLU_MAP1_TRIM_3 (s, t, w) make a trimming curve.
+    """
+    nurb = _nurbs(nurb)
+    knots = _floats(knots, "knots").reshape(-1)
+    control = _floats(control, "control points")
+    if control.ndim != 2:
+        raise ValueError(f"Need a 2-dimensional control array, got shape {control.shape}")
+    order = len(knots) - len(control)
+    if nurb.state == "trim":
+        if type not in _TRIM_MAPS:
+            return nurb.error(E_TRIM_TYPE)
+    elif type in _TRIM_MAPS:
+        return nurb.error(E_TRIM_TYPE)
+    elif nurb.state != "curve" or type not in _CURVE_MAPS:
+        return nurb.error(E_GEOMETRY)
+    size = {**_CURVE_MAPS, **_TRIM_MAPS}[type]
+    if control.shape[1] < size:
+        return nurb.error(E_GEOMETRY)
+    err = _check_knots(nurb, knots, order, len(control))
+    if err:
+        return nurb.error(err)
+    points = control[:, :size]
+    if nurb.state == "trim":
+        poly = []
+        for span, t0, t1 in bs.spans(knots, order, len(points)):
+            t = t0 + (t1 - t0) * np.arange(33) / 32
+            p = bs.curve(knots, order, points, span, t)
+            poly.append(p[:, :2] / p[:, 2:3] if size == 3 else p)
+        nurb.trim.append(np.concatenate(poly))
+        return None
+    nurb.maps.append((type, knots, order, points))
+
+
+def gluBeginSurface(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state in ("surface", "trim"):
+        return nurb.error(E_BGNSURFACE_TWICE)
+    nurb.state, nurb.maps, nurb.trims = "surface", [], []
+
+
+def gluEndSurface(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "trim":
+        nurb.error(E_ENDSURFACE_IN_TRIM)
+        nurb.state = "surface"
+    if nurb.state != "surface":
+        return nurb.error(E_ENDSURFACE)
+    nurb.state = None
+    maps, nurb.maps = nurb.maps, []
+    if maps:
+        _render_surface(nurb, maps)
+    nurb.trims = []
+
+
+def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
+    """A surface map (PyOpenGL's form: the orders are ``len(sKnots) - control.shape[0]``
+    and ``len(tKnots) - control.shape[1]``); ``control`` is ``(n_s, n_t, c)``."""
+    nurb = _nurbs(nurb)
+    s_knots = _floats(sKnots, "sKnots").reshape(-1)
+    t_knots = _floats(tKnots, "tKnots").reshape(-1)
+    control = _floats(control, "control points")
+    if control.ndim != 3:
+        raise ValueError(f"Need a 3-dimensional control array, got shape {control.shape}")
+    if nurb.state != "surface" or type not in _SURFACE_MAPS or control.shape[2] < _SURFACE_MAPS[type]:
+        return nurb.error(E_GEOMETRY)
+    s_order, t_order = len(s_knots) - control.shape[0], len(t_knots) - control.shape[1]
+    for knots, order, count in ((s_knots, s_order, control.shape[0]), (t_knots, t_order, control.shape[1])):
+        err = _check_knots(nurb, knots, order, count)
+        if err:
+            return nurb.error(err)
+    nurb.maps.append((type, (s_knots, t_knots), (s_order, t_order), control[..., :_SURFACE_MAPS[type]]))
+
+
+def gluBeginTrim(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "trim":
+        return nurb.error(E_BGNTRIM_TWICE)
+    if nurb.state != "surface":
+        return nurb.error(E_BGNTRIM_OUTSIDE)
+    nurb.state, nurb.trim = "trim", []
+
+
+def gluEndTrim(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state != "trim":
+        return nurb.error(E_ENDTRIM)
+    nurb.state = "surface"
+    nurb.trims.append(nurb.trim)
+    nurb.trim = None
+
+
+def gluPwlCurve(nurb, data, type):
+    """A piecewise-linear trimming curve: ``data`` is ``(n, 2)`` (s, t) points for
+    GLU_MAP1_TRIM_2 or ``(n, 3)`` (s, t, w) for GLU_MAP1_TRIM_3; only inside gluBeginTrim."""
+    nurb = _nurbs(nurb)
+    if type not in _TRIM_MAPS:
+        raise ValueError(f"Unrecognised type constant: {type}")
+    size = _TRIM_MAPS[type]
+    pts = _floats(data, "data").reshape(-1)
+    pts = pts[:len(pts) // size * size].reshape(-1, size)
+    if nurb.state != "trim":
+        return nurb.error(E_PWL_OUTSIDE)
+    nurb.trim.append(pts[:, :2] / pts[:, 2:3] if size == 3 else pts)

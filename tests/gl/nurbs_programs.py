@@ -1,0 +1,133 @@
+"""GL programs drawing GLU NURBS, for tests/gl/test_glu_nurbs.py.
+
+Each is ``draw(gl, glu)`` with glXxx / gluXxx calls only, so it runs on softgl and on
+Mesa with libGLU (PyOpenGL + OSMesa). The surface is the Red Book's ``surface.c`` hill
+(a 4 x 4 bicubic B-spline) and its trimmed form (``trim.c``).
+"""
+import numpy as np
+
+WIDTH, HEIGHT = 128, 128
+
+
+def hill_points():
+    """The Red Book's 4 x 4 control grid: a hill of height 3 in the middle, -3 at the corners."""
+    ctl = np.zeros((4, 4, 3), np.float32)
+    for u in range(4):
+        for v in range(4):
+            ctl[u, v] = (2.0 * (u - 1.5), 2.0 * (v - 1.5),
+                         3.0 if (u in (1, 2) and v in (1, 2)) else -3.0)
+    return ctl
+
+
+KNOTS = [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]
+
+
+def wavy_points(n=7):
+    """A 7 x 7 cubic surface (4 x 4 Bezier patches) with a ripple, for multi-span sampling."""
+    ctl = np.zeros((n, n, 3), np.float32)
+    for u in range(n):
+        for v in range(n):
+            x, y = 4.0 * u / (n - 1) - 2.0, 4.0 * v / (n - 1) - 2.0
+            ctl[u, v] = (x, y, 1.2 * np.sin(1.3 * x) * np.cos(1.1 * y))
+    return ctl
+
+
+WAVY_KNOTS = [0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 4.0, 4.0]
+
+
+def _scene(gl, lit=True, turn=(-58.0, 0.0, 0.0)):
+    gl.glClearColor(0.05, 0.05, 0.1, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1.0, 1.0, -1.0, 1.0, 2.0, 30.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -9.5)
+    gl.glRotatef(turn[0], 1.0, 0.0, 0.0)
+    gl.glRotatef(20.0, 0.0, 0.0, 1.0)
+    if lit:
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0, 0.0))
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_DIFFUSE, (0.7, 0.7, 0.7, 1.0))
+        gl.glMaterialfv(gl.GL_FRONT_AND_BACK, gl.GL_SPECULAR, (1.0, 1.0, 1.0, 1.0))
+        gl.glMaterialf(gl.GL_FRONT_AND_BACK, gl.GL_SHININESS, 60.0)
+        gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+        gl.glEnable(gl.GL_AUTO_NORMAL)
+        gl.glEnable(gl.GL_NORMALIZE)
+    else:
+        gl.glColor3f(0.9, 0.8, 0.3)
+
+
+def surface(method="DOMAIN_DISTANCE", steps=(12, 12), tolerance=None, display="FILL", trim=None,
+            wavy=False, lit=True, culling=False):
+    def draw(gl, glu):
+        _scene(gl, lit)
+        n = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+        glu.gluNurbsProperty(n, glu.GLU_U_STEP, steps[0])
+        glu.gluNurbsProperty(n, glu.GLU_V_STEP, steps[1])
+        if tolerance is not None:
+            name = "GLU_PARAMETRIC_TOLERANCE" if "PARAMETRIC" in method else "GLU_SAMPLING_TOLERANCE"
+            glu.gluNurbsProperty(n, getattr(glu, name), tolerance)
+        glu.gluNurbsProperty(n, glu.GLU_DISPLAY_MODE, getattr(glu, f"GLU_{display}"))
+        if culling:
+            glu.gluNurbsProperty(n, glu.GLU_CULLING, gl.GL_TRUE)
+        glu.gluBeginSurface(n)
+        if wavy:
+            glu.gluNurbsSurface(n, WAVY_KNOTS, WAVY_KNOTS, wavy_points(), gl.GL_MAP2_VERTEX_3)
+        else:
+            glu.gluNurbsSurface(n, KNOTS, KNOTS, hill_points(), gl.GL_MAP2_VERTEX_3)
+        if trim is not None:
+            trim(glu, n)
+        glu.gluEndSurface(n)
+        glu.gluDeleteNurbsRenderer(n)
+    return draw
+
+
+def outer_edge(glu, n):
+    """The Red Book's counter-clockwise outer trim loop round the whole domain."""
+    glu.gluBeginTrim(n)
+    glu.gluPwlCurve(n, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0], [0.0, 0.0]], glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+
+
+def red_book_trim(glu, n):
+    """trim.c: the outer loop, then a clockwise hole of a piecewise-linear and a NURBS curve."""
+    outer_edge(glu, n)
+    glu.gluBeginTrim(n)
+    glu.gluPwlCurve(n, [[0.75, 0.5], [0.5, 0.25], [0.25, 0.5]], glu.GLU_MAP1_TRIM_2)
+    glu.gluNurbsCurve(n, [0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0],
+                      [[0.25, 0.5], [0.25, 0.75], [0.75, 0.75], [0.75, 0.5]], glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+
+
+def disc_only(glu, n):
+    """Keep only a round piece of the domain: one counter-clockwise circle."""
+    a = np.linspace(0.0, 2 * np.pi, 41)
+    glu.gluBeginTrim(n)
+    glu.gluPwlCurve(n, np.stack([0.5 + 0.38 * np.cos(a), 0.5 + 0.38 * np.sin(a)], 1), glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+
+
+def curve(method="DOMAIN_DISTANCE", steps=40, rational=False):
+    def draw(gl, glu):
+        _scene(gl, lit=False, turn=(0.0, 0.0, 0.0))
+        n = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+        glu.gluNurbsProperty(n, glu.GLU_U_STEP, steps)
+        glu.gluBeginCurve(n)
+        if rational:
+            # a quarter circle as a rational quadratic, four times round
+            w = np.sqrt(0.5)
+            pts = [[2, 0, 0, 1], [2 * w, 2 * w, 0, w], [0, 2, 0, 1], [-2 * w, 2 * w, 0, w], [-2, 0, 0, 1],
+                   [-2 * w, -2 * w, 0, w], [0, -2, 0, 1], [2 * w, -2 * w, 0, w], [2, 0, 0, 1]]
+            knots = [0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 4]
+            glu.gluNurbsCurve(n, knots, np.array(pts, np.float32), gl.GL_MAP1_VERTEX_4)
+        else:
+            pts = [[-2.5, -1.5, 0], [-1.5, 2.0, 0], [0.0, -2.0, 0], [1.5, 2.0, 0], [2.5, -1.5, 0]]
+            glu.gluNurbsCurve(n, [0, 0, 0, 0, 0.5, 1, 1, 1, 1], np.array(pts, np.float32), gl.GL_MAP1_VERTEX_3)
+        glu.gluEndCurve(n)
+    return draw
