@@ -103,10 +103,13 @@ def _bernstein(order, x):
     return np.stack([comb(p, i) * x ** i * (1 - x) ** (p - i) for i in range(order)], 1)
 
 
-def bezier_patch_net(s_knots, s_order, t_knots, t_order, points, s_span, t_span):
-    """The ``(s_order, t_order, c)`` Bezier net of the surface piece on the two spans."""
+def bezier_patch_net(s_knots, s_order, t_knots, t_order, points, s_span, t_span, box=None):
+    """The ``(s_order, t_order, c)`` Bezier net of the surface piece on the two spans, or
+    of its part over ``box = (s0, s1, t0, t1)``."""
     s0, s1 = float(s_knots[s_span]), float(s_knots[s_span + 1])
     t0, t1 = float(t_knots[t_span]), float(t_knots[t_span + 1])
+    if box is not None:
+        s0, s1, t0, t1 = box
     xs = (np.arange(s_order) + 0.5) / s_order
     xt = (np.arange(t_order) + 0.5) / t_order
     values = surface(s_knots, s_order, t_knots, t_order, points, s_span, t_span,

@@ -180,24 +180,78 @@ def _velocity(net, axis, partial, span):
     return fac * float(np.sqrt((d * d).sum(-1)).max())
 
 
-def _steps(nurb, net, axis, span, rate):
-    """Steps across ``span`` for the piece whose Bezier net is ``net``."""
+def _partial(net, ps, pt):
+    """libGLU's two-variable calcPartialVelocity: the bound on the (ps, pt) partial
+    derivative of a Bezier patch (ranges 1) from its net's forward differences."""
+    d = net
+    for _ in range(ps):
+        d = np.diff(d, axis=0)
+    for _ in range(pt):
+        d = np.diff(d, axis=1)
+    if d.shape[0] == 0 or d.shape[1] == 0:
+        return 0.0
+    fac = 1.0
+    for order, p in ((net.shape[0], ps), (net.shape[1], pt)):
+        for t in range(order - 1, order - 1 - p, -1):
+            fac *= t
+    return fac * float(np.sqrt((d * d).sum(-1)).max())
+
+
+def _sampling_net(nurb, net):
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
+        m, view = nurb.clip_from_object()
+        return _window_net(net, m, view)
+    return _object_net(net)
+
+
+def _curve_steps(nurb, net, span, rate, least=1):
+    """Steps across a curve span (or a patch's side, at least 2 there): libGLU's arc
+    sampling, ``ceil(|P'| / tol)`` for the path-length methods and
+    ``ceil(sqrt(|P''| / (2 tol)))`` for the parametric-error ones (as measured against
+    libGLU 9)."""
     method = nurb.props[GE.GLU_SAMPLING_METHOD]
     if method == GE.GLU_DOMAIN_DISTANCE:
         return max(1, int(math.floor(rate * span + 1e-9)))
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
-        m, view = nurb.clip_from_object()
-        pts = _window_net(net, m, view)
-    else:
-        pts = _object_net(net)
+    pts = _sampling_net(nurb, net)
     if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
-        d = _velocity(pts, axis, 1, span)
-        step = nurb.props[GE.GLU_SAMPLING_TOLERANCE] / d if d > 0 else span
+        d = _velocity(pts, 0, 1, 1.0)
+        n = d / nurb.props[GE.GLU_SAMPLING_TOLERANCE]
     else:
-        d = _velocity(pts, axis, 2, span)
-        step = math.sqrt(8.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE] / d) if d > 0 else span
-    step = max(step, span / rate) if rate > 0 else step
-    return max(1, min(int(math.ceil(span / step - 1e-9)), 1 << 16))
+        d = _velocity(pts, 0, 2, 1.0)
+        n = math.sqrt(d / (2.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]))
+    return max(least, min(int(math.ceil(n - 1e-9)), int(rate * span) if rate * span >= 1 else 1 << 16, 1 << 16))
+
+
+def _patch_steps(nurb, net, s_span, t_span):
+    """Step sizes ``(ds, dt)`` in parameter units for one Bezier patch (libGLU's
+    Patch::getstepsize, as measured against libGLU 9): ``1 / GLU_U_STEP`` for
+    GLU_DOMAIN_DISTANCE; ``tol / (2 |P_s|)`` for the path-length methods; the
+    cross-term form ``sqrt(4 tol sqrt(P_ss) / (P_ss sqrt(P_ss) + P_st sqrt(P_tt)))`` for
+    the parametric-error ones. A step is never below ``span / GLU_U_STEP``."""
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    u_rate, v_rate = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        return 1.0 / u_rate, 1.0 / v_rate
+    pts = _sampling_net(nurb, net)
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        tol = nurb.props[GE.GLU_SAMPLING_TOLERANCE]
+        vs, vt = _partial(pts, 1, 0) / s_span, _partial(pts, 0, 1) / t_span
+        ds = tol / (2 * vs) if vs > 0 else s_span
+        dt = tol / (2 * vt) if vt > 0 else t_span
+    else:
+        tol = nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]
+        ss = _partial(pts, 2, 0) / s_span ** 2
+        tt = _partial(pts, 0, 2) / t_span ** 2
+        st = _partial(pts, 1, 1) / (s_span * t_span)
+        if ss > 0 and tt > 0:
+            sq_s, sq_t = math.sqrt(ss), math.sqrt(tt)
+            ds = math.sqrt(4 * tol * sq_s / (ss * sq_s + st * sq_t))
+            dt = math.sqrt(4 * tol * sq_t / (tt * sq_t + st * sq_s))
+        else:
+            ds = math.sqrt(8 * tol / ss) if ss > 0 else s_span
+            dt = math.sqrt(8 * tol / tt) if tt > 0 else t_span
+    return min(ds, s_span), min(dt, t_span)
 
 
 def _culled(nurb, net):
@@ -274,7 +328,7 @@ def _render_curve(nurb, maps):
         net = bs.bezier_net(knots, order, points, span)
         if _culled(nurb, net):
             continue
-        n = _steps(nurb, net, 0, t1 - t0, rate)
+        n = _curve_steps(nurb, net, t1 - t0, rate)
         t = t0 + (t1 - t0) * np.arange(n + 1) / n
         pos = _dehomogenize(bs.curve(knots, order, points, span, t))
         values = [(a[0], _eval_curve_attr(a[1:], t)) for a in attrs]
@@ -360,20 +414,18 @@ def _touches(edges, s0, s1, t0, t1):
     return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
 
 
-def _trimmed_triangles(loops, s, t):
-    """The trimmed part of one patch (grid ``s x t`` gives its steps) as (s, t) triangles,
-    counter-clockwise, the way libGLU's slicer lays it out: a grid over the trimmed
-    region's bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its
-    cells clear of the loops drawn whole, the band between them and the loops
-    tessellated from the loops' own vertices and the grid's."""
-    s_lo, s_hi, t_lo, t_hi = s[0], s[-1], min(t[0], t[-1]), max(t[0], t[-1])
+def _sliced_triangles(loops, box, du, dv):
+    """The loops' region inside one patch ``box = (s0, s1, t0, t1)`` as (s, t) triangles,
+    counter-clockwise, the way libGLU's slicer lays it out: a grid over the region's
+    bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its cells
+    clear of the loops drawn whole, the band between them and the loops tessellated from
+    the loops' own vertices and the grid's."""
+    s_lo, s_hi, t_lo, t_hi = box
     parts = [np.array(c) for c in (_clip_to_cell(lp, s_lo, s_hi, t_lo, t_hi) for lp in loops) if len(c) >= 3]
     if not parts:
         return []
     pts = np.concatenate(parts)
     (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
-    du = (s_hi - s_lo) / (len(s) - 1)
-    dv = (t_hi - t_lo) / (len(t) - 1)
     nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
     nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
     us = u0 + (u1 - u0) * np.arange(nu + 1) / nu
@@ -420,11 +472,38 @@ def _render_surface(nurb, maps):
             net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
             if _culled(nurb, net):
                 continue
-            ns = _steps(nurb, net, 0, s1 - s0, nurb.props[GE.GLU_U_STEP])
-            nt = _steps(nurb, net, 1, t1 - t0, nurb.props[GE.GLU_V_STEP])
+            ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
+            if loops:
+                # libGLU's slicer: a grid inside the trimmed patch, joined to the loops
+                ds, dt = max(ds, (s1 - s0) / nurb.props[GE.GLU_U_STEP]), max(dt, (t1 - t0) / nurb.props[GE.GLU_V_STEP])
+                tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
+                _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
+                continue
+            if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
+                tri_st = []
+                # the patch's own sides are sampled once, whole; the sides a split makes,
+                # piece by piece
+                whole = _patch_edge_steps(nurb, net, s1 - s0, t1 - t0)
+                outer = [_ticks(a, b, n) for (a, b), n in zip(((s0, s1), (t0, t1), (s0, s1), (t0, t1)), whole)]
+                for box, sub in _split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net):
+                    ds, dt = _patch_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
+                    own = _patch_edge_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
+                    a0, a1, b0, b1 = box
+                    sides = []
+                    for k, (lo, hi, on_edge) in enumerate(((a0, a1, b0 == t0), (b0, b1, a1 == s1),
+                                                           (a0, a1, b1 == t1), (b0, b1, a0 == s0))):
+                        if on_edge:
+                            sides.append([lo] + [x for x in outer[k] if lo < x < hi] + [hi])
+                        else:
+                            sides.append(_ticks(lo, hi, own[k]))
+                    tri_st += _sliced_patch(sides, box, ds, dt)
+                _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
+                continue
+            ns = max(1, int(math.floor((s1 - s0) / ds + 1e-9)))
+            nt = max(1, int(math.floor((t1 - t0) / dt + 1e-9)))
             s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
             t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
-            _patch(nurb, out, geo[0], attrs, (ss, ts), s, t, loops, mode, want_normals)
+            _grid(out, geo[0], attrs, (ss, ts), s, t, mode, want_normals)
 
 
 def _evaluate(geo, attrs, spans_st, s, t, want_normals):
@@ -453,26 +532,28 @@ def _evaluate(geo, attrs, spans_st, s, t, want_normals):
     return pos.reshape(-1, 3), normals, values
 
 
-def _patch(nurb, out, geo, attrs, spans_st, s, t, loops, mode, want_normals):
+def _grid(out, geo, attrs, spans_st, s, t, mode, want_normals):
+    """An untrimmed patch's grid as glEvalMesh2 draws it."""
     ns, nt = len(s) - 1, len(t) - 1
-    if not loops:
-        pos, normals, values = _evaluate(geo, attrs, spans_st, s, t, want_normals)
-        at = lambda i, j: i * (nt + 1) + j          # noqa: E731
-        if mode == GE.GLU_OUTLINE_POLYGON:
-            # glEvalMesh2(GL_LINE): a line strip along s per t, then along t per s
-            for j in range(nt + 1):
-                out.primitive(gl.GL_LINE_STRIP, [at(i, j) for i in range(ns + 1)], pos, normals, values)
-            for i in range(ns + 1):
-                out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
-            return
-        # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
-        for j in range(nt):
-            rows = []
-            for i in range(ns + 1):
-                rows += [at(i, j), at(i, j + 1)]
-            out.primitive(gl.GL_TRIANGLE_STRIP, rows, pos, normals, values)
+    pos, normals, values = _evaluate(geo, attrs, spans_st, s, t, want_normals)
+    at = lambda i, j: i * (nt + 1) + j          # noqa: E731
+    if mode == GE.GLU_OUTLINE_POLYGON:
+        # glEvalMesh2(GL_LINE): a line strip along s per t, then along t per s
+        for j in range(nt + 1):
+            out.primitive(gl.GL_LINE_STRIP, [at(i, j) for i in range(ns + 1)], pos, normals, values)
+        for i in range(ns + 1):
+            out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
         return
-    tri_st = _trimmed_triangles(loops, s, t)
+    # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
+    for j in range(nt):
+        rows = []
+        for i in range(ns + 1):
+            rows += [at(i, j), at(i, j + 1)]
+        out.primitive(gl.GL_TRIANGLE_STRIP, rows, pos, normals, values)
+
+
+def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
+    """(s, t) triangles evaluated on the patch and drawn (outlined in GLU_OUTLINE_POLYGON)."""
     if not tri_st:
         return
     st = np.array(tri_st, np.float64).reshape(-1, 2)
@@ -482,6 +563,96 @@ def _patch(nurb, out, geo, attrs, spans_st, s, t, loops, mode, want_normals):
             out.primitive(gl.GL_LINE_LOOP, range(k, k + 3), pos, normals, values)
         return
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
+
+
+def _split(nurb, geo, spans_st, box, net, depth=0):
+    """libGLU's sampling split: a patch needing more than GLU_U_STEP (GLU_V_STEP) steps
+    across is cut in half that way, again until each piece needs no more. Yields
+    ``(box, Bezier net of the piece)``."""
+    s0, s1, t0, t1 = box
+    ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    if depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
+        halves = ((s0, (s0 + s1) / 2, t0, t1), ((s0 + s1) / 2, s1, t0, t1))
+    elif depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
+        halves = ((s0, s1, t0, (t0 + t1) / 2), (s0, s1, (t0 + t1) / 2, t1))
+    else:
+        yield box, net
+        return
+    for half in halves:
+        sub = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)
+        yield from _split(nurb, geo, spans_st, half, sub, depth + 1)
+
+
+def _patch_edge_steps(nurb, net, s_span, t_span):
+    """Samples along the untrimmed patch's four sides (bottom, right, top, left), each
+    side sampled as libGLU samples that boundary curve."""
+    rate_s, rate_t = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
+    return (_curve_steps(nurb, net[:, 0], s_span, rate_s, 2), _curve_steps(nurb, net[-1, :], t_span, rate_t, 2),
+            _curve_steps(nurb, net[:, -1], s_span, rate_s, 2), _curve_steps(nurb, net[0, :], t_span, rate_t, 2))
+
+
+def _monotone(chain_a, chain_b, key):
+    """Triangulate the band between two straight chains (a patch side and a grid line;
+    both run in increasing ``key`` and share their first and last vertices) as libGLU's
+    slicer does: the vertices in ``key`` order, and each that changes chain fans to all
+    the vertices since the last change. Returns counter-clockwise (s, t) triangles."""
+    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key(p), 1, p) for p in chain_b[1:-1]],
+                   key=lambda e: e[0])
+    tris = []
+    if not order:
+        return tris
+    stack = [(chain_a[0], None), (order[0][2], order[0][1])]
+    for _, side, p in order[1:] + [(None, None, chain_a[-1])]:
+        if side is None or side != stack[-1][1]:
+            for k in range(len(stack) - 1):
+                tris.append((p, stack[k][0], stack[k + 1][0]))
+            stack = [stack[-1], (p, side)]
+        else:
+            stack.append((p, side))
+    out = []
+    for a, b, c in tris:
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
+
+
+def _ticks(a, b, n):
+    return [a + (b - a) * k / n for k in range(n + 1)]
+
+
+def _sliced_patch(sides, box, du, dv):
+    """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
+    ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
+    four bands between the grid's outer ring and the sampled sides, each triangulated as a
+    monotone polygon (along s for the bottom and top, along t for the sides)."""
+    s0, s1, t0, t1 = box
+    nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
+    nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
+    us = [s0 + (s1 - s0) * k / nu for k in range(1, nu)]
+    vs = [t0 + (t1 - t0) * k / nv for k in range(1, nv)]
+    b_s, r_t, t_s, l_t = sides          # parameter values along each side, increasing
+    bottom = [(x, t0) for x in b_s]
+    top = [(x, t1) for x in t_s]
+    left = [(s0, y) for y in l_t]
+    right = [(s1, y) for y in r_t]
+    by_s = lambda p: (p[0], -p[1])          # noqa: E731  (libGLU's order: s, then t downwards)
+    by_t = lambda p: (p[1], p[0])           # noqa: E731
+    tris = []
+    tris += _monotone(top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], by_s)
+    tris += _monotone(bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], by_s)
+    tris += _monotone(left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], by_t)
+    tris += _monotone(right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], by_t)
+    for j in range(len(vs) - 1):
+        for i in range(len(us) - 1):
+            # the diagonal of glEvalMesh2's strips: (s_i, t_j) to (s_i+1, t_j+1)
+            a0, a1 = (us[i], vs[j + 1]), (us[i], vs[j])
+            a2, a3 = (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
+            tris += [[a0, a1, a2], [a2, a1, a3]]
+    return tris
 
 
 def _evaluate_points(geo, attrs, spans_st, st, want_normals):
