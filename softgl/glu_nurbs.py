@@ -79,6 +79,7 @@ E_BGNCURVE_TWICE, E_ENDCURVE, E_GEOMETRY, E_DOMAIN = 6, 7, 8, 10
 E_ENDSURFACE_IN_TRIM, E_ENDSURFACE, E_TRIM_TYPE, E_BGNTRIM_OUTSIDE = 12, 13, 14, 15
 E_BGNTRIM_TWICE, E_ENDTRIM, E_PWL_OUTSIDE, E_BGNSURFACE_TWICE = 16, 17, 19, 27
 E_PROPERTY = 26
+E_NOTHING_DRAWN, E_TRIM_MISSING, E_TYPE = 9, 18, 35
 
 
 class GLUnurbs:
@@ -93,6 +94,8 @@ class GLUnurbs:
         self.maps = []                  # (type, knots, order, points) of the curve or surface
         self.trims = []                 # loops, each a list of (m, 2) polylines
         self.trim = None
+        self.rejected = False           # a map of the current object was refused
+        self.trim_parent = None         # the state gluEndTrim returns to
 
     def error(self, n):
         f = self.callbacks.get(GE.GLU_NURBS_ERROR)
@@ -476,7 +479,11 @@ def _render_surface(nurb, maps):
             if loops:
                 # libGLU's slicer: a grid inside the trimmed patch, joined to the loops
                 ds, dt = max(ds, (s1 - s0) / nurb.props[GE.GLU_U_STEP]), max(dt, (t1 - t0) / nurb.props[GE.GLU_V_STEP])
-                tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
+                rect = _rectangle(loops, (s0, s1, t0, t1))
+                if rect is not None:
+                    tri_st = _sliced_patch(rect[1], rect[0], ds, dt)
+                else:
+                    tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
@@ -620,6 +627,34 @@ def _monotone(chain_a, chain_b, key):
     return out
 
 
+def _rectangle(loops, box):
+    """A single counter-clockwise axis-aligned rectangular loop inside ``box`` (the usual
+    outer trim): ``(its box, the loop's points on each side)`` for :func:`_sliced_patch`,
+    else None."""
+    if len(loops) != 1:
+        return None
+    p = loops[0]
+    (a0, b0), (a1, b1) = p.min(0), p.max(0)
+    on_s = np.isclose(p[:, 0], a0) | np.isclose(p[:, 0], a1)
+    on_t = np.isclose(p[:, 1], b0) | np.isclose(p[:, 1], b1)
+    if not np.all(on_s | on_t) or _signed_area_2d(p) <= 0 or a1 <= a0 or b1 <= b0:
+        return None
+    if a0 < box[0] or a1 > box[1] or b0 < box[2] or b1 > box[3]:
+        return None
+    side = lambda mask, k: sorted(set(float(x) for x in p[mask, k]))  # noqa: E731
+    bottom = side(np.isclose(p[:, 1], b0), 0)
+    top = side(np.isclose(p[:, 1], b1), 0)
+    left = side(np.isclose(p[:, 0], a0), 1)
+    right = side(np.isclose(p[:, 0], a1), 1)
+    if min(len(bottom), len(top), len(left), len(right)) < 2:
+        return None
+    return (float(a0), float(a1), float(b0), float(b1)), (bottom, right, top, left)
+
+
+def _signed_area_2d(p):
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
 def _ticks(a, b, n):
     return [a + (b - a) * k / n for k in range(n + 1)]
 
@@ -706,16 +741,18 @@ def gluDeleteNurbsRenderer(nurb):
 def gluNurbsProperty(nurb, property, value):
     """Set a property (GLU_SAMPLING_TOLERANCE, GLU_PARAMETRIC_TOLERANCE, GLU_U_STEP,
     GLU_V_STEP, GLU_SAMPLING_METHOD, GLU_DISPLAY_MODE, GLU_CULLING, GLU_AUTO_LOAD_MATRIX,
-    GLU_NURBS_MODE); an unknown property or a bad value calls the error callback with
-    GLU_NURBS_ERROR26 ("invalid property") and changes nothing."""
+    GLU_NURBS_MODE); an unknown property calls the error callback with GLU_INVALID_ENUM
+    and a bad value with GLU_INVALID_VALUE, as libGLU does, changing nothing."""
     nurb = _nurbs(nurb)
+    spec = _PROPERTIES.get(property)
+    if spec is None:
+        return nurb.error(GE.GLU_INVALID_ENUM - NURBS_ERROR_BASE)
     try:
         value = float(value)
     except (TypeError, ValueError):
-        return nurb.error(E_PROPERTY)
-    spec = _PROPERTIES.get(property)
-    if spec is None or not math.isfinite(value) or not spec[1](value):
-        return nurb.error(E_PROPERTY)
+        value = math.nan
+    if not math.isfinite(value) or not spec[1](value):
+        return nurb.error(GE.GLU_INVALID_VALUE - NURBS_ERROR_BASE)
     nurb.props[property] = value
 
 
@@ -723,7 +760,7 @@ def gluGetNurbsProperty(nurb, property, data=None):
     """A property's value as a float (``data``, an array of one float, is filled too when given)."""
     nurb = _nurbs(nurb)
     if property not in nurb.props:
-        nurb.error(E_PROPERTY)
+        nurb.error(GE.GLU_INVALID_ENUM - NURBS_ERROR_BASE)
         return 0.0
     value = float(nurb.props[property])
     if data is not None:
@@ -773,7 +810,7 @@ def gluBeginCurve(nurb):
     nurb = _nurbs(nurb)
     if nurb.state == "curve":
         return nurb.error(E_BGNCURVE_TWICE)
-    nurb.state, nurb.maps = "curve", []
+    nurb.state, nurb.maps, nurb.rejected = "curve", [], False
 
 
 def gluEndCurve(nurb):
@@ -784,6 +821,8 @@ def gluEndCurve(nurb):
     maps, nurb.maps = nurb.maps, []
     if maps:
         _render_curve(nurb, maps)
+    elif nurb.rejected:
+        nurb.error(E_NOTHING_DRAWN)
 
 
 def gluNurbsCurve(nurb, knots, control, type):
@@ -805,13 +844,16 @@ def gluNurbsCurve(nurb, knots, control, type):
             return nurb.error(E_TRIM_TYPE)
     elif type in _TRIM_MAPS:
         return nurb.error(E_TRIM_TYPE)
-    elif nurb.state != "curve" or type not in _CURVE_MAPS:
+    elif type not in _CURVE_MAPS:
+        return nurb.error(E_TYPE)
+    elif nurb.state != "curve":
         return nurb.error(E_GEOMETRY)
     size = {**_CURVE_MAPS, **_TRIM_MAPS}[type]
     if control.shape[1] < size:
         return nurb.error(E_GEOMETRY)
     err = _check_knots(nurb, knots, order, len(control))
     if err:
+        nurb.rejected = True
         return nurb.error(err)
     points = control[:, :size]
     if nurb.state == "trim":
@@ -829,14 +871,16 @@ def gluBeginSurface(nurb):
     nurb = _nurbs(nurb)
     if nurb.state in ("surface", "trim"):
         return nurb.error(E_BGNSURFACE_TWICE)
-    nurb.state, nurb.maps, nurb.trims = "surface", [], []
+    nurb.state, nurb.maps, nurb.trims, nurb.rejected = "surface", [], [], False
 
 
 def gluEndSurface(nurb):
     nurb = _nurbs(nurb)
     if nurb.state == "trim":
         nurb.error(E_ENDSURFACE_IN_TRIM)
-        nurb.state = "surface"
+        if not nurb.trim:
+            nurb.error(E_TRIM_MISSING)
+        nurb.state = nurb.trim_parent
     if nurb.state != "surface":
         return nurb.error(E_ENDSURFACE)
     nurb.state = None
@@ -855,12 +899,16 @@ def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
     control = _floats(control, "control points")
     if control.ndim != 3:
         raise ValueError(f"Need a 3-dimensional control array, got shape {control.shape}")
-    if nurb.state != "surface" or type not in _SURFACE_MAPS or control.shape[2] < _SURFACE_MAPS[type]:
+    if type not in _SURFACE_MAPS:
+        nurb.rejected = True
+        return nurb.error(E_TYPE)
+    if nurb.state != "surface" or control.shape[2] < _SURFACE_MAPS[type]:
         return nurb.error(E_GEOMETRY)
     s_order, t_order = len(s_knots) - control.shape[0], len(t_knots) - control.shape[1]
     for knots, order, count in ((s_knots, s_order, control.shape[0]), (t_knots, t_order, control.shape[1])):
         err = _check_knots(nurb, knots, order, count)
         if err:
+            nurb.rejected = True
             return nurb.error(err)
     nurb.maps.append((type, (s_knots, t_knots), (s_order, t_order), control[..., :_SURFACE_MAPS[type]]))
 
@@ -870,16 +918,20 @@ def gluBeginTrim(nurb):
     if nurb.state == "trim":
         return nurb.error(E_BGNTRIM_TWICE)
     if nurb.state != "surface":
-        return nurb.error(E_BGNTRIM_OUTSIDE)
-    nurb.state, nurb.trim = "trim", []
+        # libGLU reports it and still takes the loop, to no surface
+        nurb.error(E_BGNTRIM_OUTSIDE)
+    nurb.trim_parent, nurb.state, nurb.trim = nurb.state, "trim", []
 
 
 def gluEndTrim(nurb):
     nurb = _nurbs(nurb)
     if nurb.state != "trim":
         return nurb.error(E_ENDTRIM)
-    nurb.state = "surface"
-    nurb.trims.append(nurb.trim)
+    nurb.state = nurb.trim_parent
+    if not nurb.trim:
+        nurb.error(E_TRIM_MISSING)
+    elif nurb.state == "surface":
+        nurb.trims.append(nurb.trim)
     nurb.trim = None
 
 

@@ -1,0 +1,232 @@
+"""GLU NURBS against Mesa's libGLU (PyOpenGL on OSMesa) drawing the same programs
+(tests/gl/nurbs_programs.py): lit surfaces under each sampling method, trimmed
+surfaces, outlines and curves; libGLU's own tessellation (GLU_NURBS_TESSELLATOR mode)
+vertex for vertex; and the error callback for misuse.
+"""
+import numpy as np
+import pytest
+
+from softgl import glu as sglu
+
+from ..conftest import assert_images_match, render_softgl, save_failure
+from . import nurbs_programs as P
+
+SURFACES = {
+    # libGLU's evaluator grid: pixel for pixel
+    "domain_distance_12": (P.surface(), 0.995),
+    "domain_distance_5": (P.surface(steps=(5, 5)), 0.995),
+    "domain_distance_30_by_8": (P.surface(steps=(30, 8)), 0.995),
+    "wavy_16_patches_domain_distance": (P.surface(wavy=True, steps=(3, 3)), 0.995),
+    "unlit_silhouette": (P.surface(lit=False), 0.995),
+    # libGLU's slicer (path length, parametric error; halved past GLU_U_STEP)
+    "path_length_default_tolerance": (P.surface(method="PATH_LENGTH"), 0.995),
+    "path_length_25_split": (P.surface(method="PATH_LENGTH", tolerance=25.0), 0.995),
+    "parametric_tolerance_5": (P.surface(method="PARAMETRIC_ERROR", tolerance=5.0), 0.995),
+    "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.99),
+    "wavy_parametric_tolerance": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5, wavy=True), 0.995),
+    "outer_trim_loop": (P.surface(trim=P.outer_edge), 0.995),
+}
+
+
+@pytest.mark.parametrize("name", list(SURFACES))
+def test_nurbs_surface_matches_libglu(mesa, name):
+    from OpenGL import GLU
+    draw, share = SURFACES[name]
+    ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
+    assert len(np.unique(ref[..., :3].reshape(-1, 3), axis=0)) > (1 if "unlit" in name else 10), \
+        "the reference image is blank"
+    assert_images_match(f"nurbs_{name}", ref, render_softgl(lambda gl: draw(gl, sglu), P.WIDTH, P.HEIGHT),
+                        min_share=share)
+
+
+def _drawn(img):
+    return np.abs(img[..., :3].astype(int) - img[0, 0, :3].astype(int)).max(-1) > 0
+
+
+TRIMMED = {
+    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.92),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.90),
+    "round_piece": (P.surface(trim=P.disc_only), 0.97),
+}
+
+
+@pytest.mark.parametrize("name", list(TRIMMED))
+def test_trim_curves_cut_the_surface_where_libglu_does(mesa, name):
+    """The trimmed region covers the same pixels (>= 99.5% agree on covered or not); the
+    band between the grid and a curved trim loop is triangulated otherwise than by
+    libGLU's monotone partition, so the shading agrees on less (the second share)."""
+    from OpenGL import GLU
+    draw, share = TRIMMED[name]
+    ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
+    got = render_softgl(lambda gl: draw(gl, sglu), P.WIDTH, P.HEIGHT)
+    full = render_softgl(lambda gl: P.surface()(gl, sglu), P.WIDTH, P.HEIGHT)
+    assert _drawn(full).sum() - _drawn(ref).sum() > 80, "the trim removes nothing"
+    coverage = float((_drawn(ref) == _drawn(got)).mean())
+    if coverage < 0.995:
+        save_failure(f"nurbs_trim_{name}", ref, got)
+    assert coverage >= 0.995, f"{coverage:.3%} of pixels agree on being covered"
+    assert_images_match(f"nurbs_trim_{name}", ref, got, min_share=share)
+
+
+LINES = {
+    "outline_polygon": P.surface(display="OUTLINE_POLYGON", lit=False, steps=(6, 6)),
+    "outline_patch": P.surface(display="OUTLINE_PATCH", lit=False),
+    "curve_domain_distance": P.curve(),
+    "curve_path_length": P.curve(method="PATH_LENGTH"),
+    "rational_circle": P.curve(rational=True),
+}
+
+
+@pytest.mark.parametrize("name", list(LINES))
+def test_nurbs_lines_match_libglu(mesa, name):
+    """Sparse drawings: compared over the pixels either side draws (>= 97% agree)."""
+    from OpenGL import GLU
+    draw = LINES[name]
+    ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
+    got = render_softgl(lambda gl: draw(gl, sglu), P.WIDTH, P.HEIGHT)
+    drawn = _drawn(ref) | _drawn(got)
+    assert drawn.sum() > 60
+    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(-1)[drawn]
+    if (d <= 2).mean() < 0.97:
+        save_failure(f"nurbs_{name}", ref, got)
+    assert (d <= 2).mean() >= 0.97, f"{(d <= 2).mean():.3%} of the drawn pixels agree"
+
+
+def _tessellated(gl, glu, method, **props):
+    """The (position, normal) pairs a GLU_NURBS_TESSELLATOR renderer sends back."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    out, normal, modes = set(), [None], set()
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda m: modes.add(int(m)))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_NORMAL, lambda v: normal.__setitem__(0, tuple(np.round(np.asarray(v[:3], float), 4))))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, lambda v: out.add((tuple(np.round(np.asarray(v[:3], float), 4)), normal[0])))
+    glu.gluBeginSurface(n)
+    glu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+    glu.gluEndSurface(n)
+    return out, modes
+
+
+@pytest.mark.parametrize("method, props", [
+    ("DOMAIN_DISTANCE", {"U_STEP": 7, "V_STEP": 4}),
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0}),
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 10.0}),
+    ("PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 2.0}),
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0, "U_STEP": 12, "V_STEP": 12}),
+])
+def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props):
+    from OpenGL import GLU
+    ref = []
+    mesa.render(lambda gl: ref.append(_tessellated(gl, GLU, method, **props)), P.WIDTH, P.HEIGHT)
+    got = []
+    render_softgl(lambda gl: got.append(_tessellated(gl, sglu, method, **props)), P.WIDTH, P.HEIGHT)
+    from scipy.spatial import cKDTree
+    a = np.array([p + n for p, n in ref[0][0]])
+    b = np.array([p + n for p, n in got[0][0]])
+    assert len(a) > 20
+    # libGLU evaluates in float32 (a few of its points differ in the 4th decimal, so the
+    # rounded sets differ in size): every point of each within 1e-3 of one of the other
+    assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
+
+
+ERRORS = {
+    "end_curve_without_begin": lambda g, n: g.gluEndCurve(n),
+    "end_surface_without_begin": lambda g, n: g.gluEndSurface(n),
+    "trim_outside_surface": lambda g, n: (g.gluBeginTrim(n), g.gluEndTrim(n)),
+    "end_trim_without_begin": lambda g, n: (g.gluBeginSurface(n), g.gluEndTrim(n), g.gluEndSurface(n)),
+    "pwl_outside_trim": lambda g, n: g.gluPwlCurve(n, [[0, 0], [1, 0]], g.GLU_MAP1_TRIM_2),
+    "unknown_property": lambda g, n: g.gluNurbsProperty(n, 12345, 1.0),
+    "bad_display_mode": lambda g, n: g.gluNurbsProperty(n, g.GLU_DISPLAY_MODE, 7.0),
+    "surface_inside_surface": lambda g, n: (g.gluBeginSurface(n), g.gluBeginSurface(n), g.gluEndSurface(n)),
+    "end_surface_inside_trim": lambda g, n: (g.gluBeginSurface(n),
+                                             g.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), 0xdb7),
+                                             g.gluBeginTrim(n), g.gluEndSurface(n)),
+    "knot_multiplicity_above_order": lambda g, n: (g.gluBeginCurve(n), g.gluNurbsCurve(
+        n, [0, 0, 0, 0, 0, 1, 1, 1, 1], np.zeros((5, 3), np.float32), 0xd97), g.gluEndCurve(n)),
+    "empty_knot_range": lambda g, n: (g.gluBeginCurve(n), g.gluNurbsCurve(
+        n, [0.0] * 8, np.zeros((4, 3), np.float32), 0xd97), g.gluEndCurve(n)),
+    "unknown_map_type": lambda g, n: (g.gluBeginCurve(n), g.gluNurbsCurve(
+        n, [0, 0, 1, 1], np.zeros((2, 3), np.float32), 0x1234), g.gluEndCurve(n)),
+}
+
+
+def _nurbs_errors(glu, script):
+    errs = []
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_ERROR, lambda e: errs.append(int(e)))
+    script(glu, n)
+    return errs
+
+
+@pytest.mark.parametrize("name", list(ERRORS))
+def test_nurbs_misuse_reaches_the_error_callback_as_in_libglu(mesa, name):
+    from OpenGL import GLU
+    ref = []
+    mesa.render(lambda gl: ref.append(_nurbs_errors(GLU, ERRORS[name])), 8, 8)
+    got = []
+    render_softgl(lambda gl: got.append(_nurbs_errors(sglu, ERRORS[name])), 8, 8)
+    assert ref[0], "libGLU reports nothing for this script"
+    assert got[0] == ref[0]
+    assert all(sglu.gluErrorString(e) == GLU.gluErrorString(e) for e in got[0])
+
+
+def test_nurbs_properties_default_and_round_trip():
+    n = sglu.gluNewNurbsRenderer()
+    defaults = {"SAMPLING_TOLERANCE": 50.0, "PARAMETRIC_TOLERANCE": 0.5, "DISPLAY_MODE": sglu.GLU_FILL,
+                "CULLING": 0.0, "AUTO_LOAD_MATRIX": 1.0, "SAMPLING_METHOD": sglu.GLU_PATH_LENGTH,
+                "U_STEP": 100.0, "V_STEP": 100.0, "NURBS_MODE": sglu.GLU_NURBS_RENDERER}
+    for name, value in defaults.items():
+        assert sglu.gluGetNurbsProperty(n, getattr(sglu, f"GLU_{name}")) == value, name
+    sglu.gluNurbsProperty(n, sglu.GLU_U_STEP, 7)
+    assert sglu.gluGetNurbsProperty(n, sglu.GLU_U_STEP) == 7.0
+
+
+def test_culling_drops_a_surface_outside_the_view(mesa):
+    """GLU_CULLING with the surface moved off screen draws nothing; without it, nothing
+    visible either, but the patches are still sent (the callbacks see them)."""
+    from OpenGL import GLU
+    seen = {}
+    for glu in (GLU, sglu):
+        for culling in (False, True):
+            log = []
+
+            def draw(gl):
+                P._scene(gl, lit=False)
+                gl.glTranslatef(40.0, 0.0, 0.0)
+                n = glu.gluNewNurbsRenderer()
+                glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+                glu.gluNurbsProperty(n, glu.GLU_CULLING, float(culling))
+                glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, log.append)
+                glu.gluBeginSurface(n)
+                glu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+                glu.gluEndSurface(n)
+            (mesa.render if glu is GLU else render_softgl)(draw, 16, 16)
+            seen[glu is GLU, culling] = len(log)
+    assert seen[True, True] == 0 and seen[False, True] == 0
+    assert seen[True, False] > 0 and seen[False, False] > 0
+
+
+def test_sampling_matrices_replace_the_gl_ones_when_auto_load_is_off():
+    """gluLoadSamplingMatrices with a viewport ten times smaller samples a path-length
+    surface more coarsely than the GL matrices would."""
+    from softgl import gl
+
+    def count(load):
+        gl.create_context(P.WIDTH, P.HEIGHT)
+        P._scene(gl)
+        n = sglu.gluNewNurbsRenderer()
+        sglu.gluNurbsProperty(n, sglu.GLU_NURBS_MODE, sglu.GLU_NURBS_TESSELLATOR)
+        seen = []
+        sglu.gluNurbsCallback(n, sglu.GLU_NURBS_VERTEX, seen.append)
+        if load:
+            sglu.gluNurbsProperty(n, sglu.GLU_AUTO_LOAD_MATRIX, 0.0)
+            sglu.gluLoadSamplingMatrices(n, gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX),
+                                         gl.glGetDoublev(gl.GL_PROJECTION_MATRIX), (0, 0, 12, 12))
+        sglu.gluBeginSurface(n)
+        sglu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+        sglu.gluEndSurface(n)
+        return len(seen)
+    assert count(True) < count(False) / 4
