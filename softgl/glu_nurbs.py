@@ -492,17 +492,18 @@ def _render_surface(nurb, maps):
                 # piece by piece
                 whole = _patch_edge_steps(nurb, net, s1 - s0, t1 - t0)
                 outer = [_ticks(a, b, n) for (a, b), n in zip(((s0, s1), (t0, t1), (s0, s1), (t0, t1)), whole)]
-                for box, sub in _split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net):
+                lines = []
+                pieces = list(_split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net, lines))
+                for box, sub in pieces:
                     ds, dt = _patch_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
-                    own = _patch_edge_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
                     a0, a1, b0, b1 = box
                     sides = []
-                    for k, (lo, hi, on_edge) in enumerate(((a0, a1, b0 == t0), (b0, b1, a1 == s1),
-                                                           (a0, a1, b1 == t1), (b0, b1, a0 == s0))):
+                    for k, (lo, hi, on_edge, key) in enumerate(((a0, a1, b0 == t0, ("t", b0)), (b0, b1, a1 == s1, ("s", a1)),
+                                                                (a0, a1, b1 == t1, ("t", b1)), (b0, b1, a0 == s0, ("s", a0)))):
                         if on_edge:
                             sides.append([lo] + [x for x in outer[k] if lo < x < hi] + [hi])
                         else:
-                            sides.append(_ticks(lo, hi, own[k]))
+                            sides.append(_line_ticks(lines, key, lo, hi))
                     tri_st += _sliced_patch(sides, box, ds, dt)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
@@ -572,23 +573,40 @@ def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
 
 
-def _split(nurb, geo, spans_st, box, net, depth=0):
-    """libGLU's sampling split: a patch needing more than GLU_U_STEP (GLU_V_STEP) steps
-    across is cut in half that way, again until each piece needs no more. Yields
-    ``(box, Bezier net of the piece)``."""
+def _split(nurb, geo, spans_st, box, net, lines, depth=0):
+    """libGLU's sampling split: a patch needing more than GLU_V_STEP (GLU_U_STEP) steps
+    across is cut in half that way, t first, again until each piece needs no more.
+    Yields ``(box, Bezier net of the piece)``; each cut's line is sampled when it is made,
+    as an isoparametric curve of the piece it cuts, into ``lines``."""
     s0, s1, t0, t1 = box
     ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
     kind, (s_knots, t_knots), (s_order, t_order), points = geo
-    if depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
-        halves = ((s0, (s0 + s1) / 2, t0, t1), ((s0 + s1) / 2, s1, t0, t1))
-    elif depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
-        halves = ((s0, s1, t0, (t0 + t1) / 2), (s0, s1, (t0 + t1) / 2, t1))
+    cut = lambda half: bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)  # noqa: E731
+    if depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
+        m = (t0 + t1) / 2
+        halves = ((s0, s1, t0, m), (s0, s1, m, t1))
+        low = cut(halves[0])
+        n = _curve_steps(nurb, low[:, -1], s1 - s0, nurb.props[GE.GLU_U_STEP], 2)
+        lines.append((("t", m), s0, s1, _ticks(s0, s1, n)))
+    elif depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
+        m = (s0 + s1) / 2
+        halves = ((s0, m, t0, t1), (m, s1, t0, t1))
+        low = cut(halves[0])
+        n = _curve_steps(nurb, low[-1, :], t1 - t0, nurb.props[GE.GLU_V_STEP], 2)
+        lines.append((("s", m), t0, t1, _ticks(t0, t1, n)))
     else:
         yield box, net
         return
     for half in halves:
-        sub = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)
-        yield from _split(nurb, geo, spans_st, half, sub, depth + 1)
+        yield from _split(nurb, geo, spans_st, half, cut(half), lines, depth + 1)
+
+
+def _line_ticks(lines, axis_value, lo, hi):
+    """The samples a cut line has between ``lo`` and ``hi`` (both kept)."""
+    for key, a, b, ticks in lines:
+        if key == axis_value and a <= lo + 1e-12 and hi <= b + 1e-12:
+            return [lo] + [x for x in ticks if lo < x < hi] + [hi]
+    return [lo, hi]
 
 
 def _patch_edge_steps(nurb, net, s_span, t_span):
