@@ -14,14 +14,46 @@ from .core.texture import MAX_TEXTURE_SIZE
 
 
 def resize(img, width, height):
-    """Resample ``(h, w, c)`` values to ``(height, width, c)`` (gluScaleImage): a box filter
-    when shrinking by whole factors, else the nearest sample."""
+    """Resample ``(h, w, c)`` values to ``(height, width, c)`` as libGLU's scale_internal
+    does: each output pixel the area-weighted mean of the input it covers (its footprint
+    ``h / height`` by ``w / width`` input pixels, or one input pixel wide when enlarging,
+    wrapping round at the edges)."""
     h, w = img.shape[:2]
-    if height <= h and width <= w and h % height == 0 and w % width == 0:
-        return img.reshape(height, h // height, width, w // width, -1).mean(axis=(1, 3))
-    ys = np.minimum(((np.arange(height) + 0.5) * h / height).astype(int), h - 1)
-    xs = np.minimum(((np.arange(width) + 0.5) * w / width).astype(int), w - 1)
-    return img[ys][:, xs]
+    rows = _weights(h, height)
+    cols = _weights(w, width)
+    out = np.einsum("ai,ijc,bj->abc", rows, img, cols)
+    return out / (rows.sum(1)[:, None, None] * cols.sum(1)[None, :, None])
+
+
+def _weights(n_in, n_out):
+    """``(n_out, n_in)`` overlap of each output pixel's footprint with each input pixel."""
+    conv = n_in / n_out
+    half = conv / 2 if n_in > n_out else 0.5
+    wts = np.zeros((n_out, n_in))
+    for i in range(n_out):
+        centre = conv * (i + 0.5)
+        lo, hi = centre - half, centre + half
+        x = lo
+        k = int(np.floor(x))
+        while x < hi - 1e-12:
+            part = min(hi, k + 1) - x
+            wts[i, k % n_in] += part
+            k += 1
+            x = k
+    return wts
+
+
+def _halve(img):
+    """libGLU's halveImage: the mean of each 2 x 2 block (of each pair, for an image one
+    pixel high or wide); an odd last row or column is left out."""
+    h, w = img.shape[:2]
+    if h > 1 and w > 1:
+        return img[:h // 2 * 2, :w // 2 * 2].reshape(h // 2, 2, w // 2, 2, -1).mean(axis=(1, 3))
+    if w > 1:
+        return img[:, :w // 2 * 2].reshape(h, w // 2, 2, -1).mean(axis=2)
+    if h > 1:
+        return img[:h // 2 * 2].reshape(h // 2, 2, w, -1).mean(axis=1)
+    return img
 
 
 def _floor_pow2(n):
@@ -81,7 +113,7 @@ def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, ma
             if (w == 1 and h == 1) or level >= max_level:
                 break
             w, h = max(w // 2, 1), max(h // 2, 1)
-            img = resize(img, w, h)
+            img = _halve(img)
             level += 1
     finally:
         c.pixel_store, c.unpack_alignment = store
@@ -111,8 +143,10 @@ def _build_levels(target, internal_format, width, height, fmt, gltype, level, ba
     width, height, level, base, max_level = map(_int, (width, height, level, base, max_level))
     if None in (width, height, level, base, max_level) or width < 1 or height < 1:
         return GE.GLU_INVALID_VALUE
+    # libGLU's computeLog gives -1 for a side that is not a power of two; the larger log
+    # decides, so such a side only matters when it is the larger one
     total = max(_log2(width), _log2(height) if dims == 2 else -1) + level
-    if not _legal_levels(level, base, max_level, total) or _log2(width) < 0 or (dims == 2 and _log2(height) < 0):
+    if not _legal_levels(level, base, max_level, total):
         return GE.GLU_INVALID_VALUE
     values = _unpacked(width, height, fmt, gltype, data)
     if values is None:
@@ -135,8 +169,9 @@ def gluBuild1DMipmaps(target, internalFormat, width, format, type, data):
 def gluBuild2DMipmapLevels(target, internalFormat, width, height, format, type, level, base, max, data):
     """Upload levels ``base`` .. ``max`` of the chain whose level ``level`` is ``data``.
 
-    ``width`` and ``height`` must be powers of two and ``0 <= level <= base <= max <=
-    level + log2(max(width, height))``, else GLU_INVALID_VALUE (libGLU's checks).
+    ``0 <= level <= base <= max <= level + log2(max(width, height))``, else
+    GLU_INVALID_VALUE (libGLU's checks; a side that is not a power of two counts as -1
+    there and is halved, rounding down, like the others).
     """
     return _build_levels(target, internalFormat, width, height, format, type, level, base, max, data, 2)
 
@@ -183,9 +218,26 @@ def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format,
     return _build_3d(target, internalFormat, width, height, depth, format, type, data, (level, base, max))
 
 
-def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out):
-    """Resample an image to another size (box filter when shrinking by whole factors);
-    returns the data as an array of ``type_out``, or a GLU error code for bad arguments."""
+def gluScaleImage(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out, data_out=None):
+    """Resample an image to another size (box filter when shrinking by whole factors).
+
+    With ``data_out`` (a writable buffer, as PyOpenGL's gluScaleImage takes) the result
+    is written there and 0 returned; without it the result is returned as an array of
+    ``type_out``. Bad arguments return a GLU error code.
+    """
+    out = _scale(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out)
+    if data_out is None or isinstance(out, int):
+        return out
+    raw = np.ascontiguousarray(out).view(np.uint8).reshape(-1)
+    view = np.frombuffer(memoryview(data_out).cast("B"), np.uint8) if not isinstance(data_out, np.ndarray) \
+        else data_out.reshape(-1).view(np.uint8)
+    if view.size < raw.size:
+        return GE.GLU_INVALID_VALUE
+    view[:raw.size] = raw
+    return 0
+
+
+def _scale(format, width_in, height_in, type_in, data_in, width_out, height_out, type_out):
     from .gl import pixels
     if _check_args(format, type_in) or _check_args(format, type_out):
         return GE.GLU_INVALID_ENUM
