@@ -61,8 +61,16 @@ def _scene(gl, lit=True, turn=(-58.0, 0.0, 0.0)):
         gl.glColor3f(0.9, 0.8, 0.3)
 
 
+def rational_hill():
+    """The hill as GL_MAP2_VERTEX_4, the middle control points weighted 2."""
+    ctl = hill_points().astype(np.float64)
+    w = np.ones((4, 4, 1))
+    w[1:3, 1:3] = 2.0
+    return np.ascontiguousarray(np.concatenate([ctl * w, w], -1), np.float32)
+
+
 def surface(method="DOMAIN_DISTANCE", steps=(12, 12), tolerance=None, display="FILL", trim=None,
-            wavy=False, lit=True, culling=False):
+            wavy=False, lit=True, culling=False, rational=False):
     def draw(gl, glu):
         _scene(gl, lit)
         n = glu.gluNewNurbsRenderer()
@@ -78,6 +86,8 @@ def surface(method="DOMAIN_DISTANCE", steps=(12, 12), tolerance=None, display="F
         glu.gluBeginSurface(n)
         if wavy:
             glu.gluNurbsSurface(n, WAVY_KNOTS, WAVY_KNOTS, wavy_points(), gl.GL_MAP2_VERTEX_3)
+        elif rational:
+            glu.gluNurbsSurface(n, KNOTS, KNOTS, rational_hill(), gl.GL_MAP2_VERTEX_4)
         else:
             glu.gluNurbsSurface(n, KNOTS, KNOTS, hill_points(), gl.GL_MAP2_VERTEX_3)
         if trim is not None:
@@ -130,4 +140,42 @@ def curve(method="DOMAIN_DISTANCE", steps=40, rational=False):
             pts = [[-2.5, -1.5, 0], [-1.5, 2.0, 0], [0.0, -2.0, 0], [1.5, 2.0, 0], [2.5, -1.5, 0]]
             glu.gluNurbsCurve(n, [0, 0, 0, 0, 0.5, 1, 1, 1, 1], np.array(pts, np.float32), gl.GL_MAP1_VERTEX_3)
         glu.gluEndCurve(n)
+    return draw
+
+
+def coloured_surface(textured=False, method="DOMAIN_DISTANCE"):
+    """The hill with a bilinear colour map (GL_MAP2_COLOR_4), or a texture-coordinate
+    map (GL_MAP2_TEXTURE_COORD_2) over a checker texture, unlit."""
+    def draw(gl, glu):
+        _scene(gl, lit=False)
+        if textured:
+            n_tex = 16
+            y, x = np.mgrid[0:n_tex, 0:n_tex]
+            img = np.zeros((n_tex, n_tex, 4), np.uint8)
+            img[..., 0] = np.where((x // 4 + y // 4) % 2 == 0, 230, 40)
+            img[..., 1] = 12 * y + 20
+            img[..., 2] = 12 * x + 20
+            img[..., 3] = 255
+            tex = gl.glGenTextures(1)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+            gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+            gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, n_tex, n_tex, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                            np.ascontiguousarray(img))
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+            gl.glEnable(gl.GL_TEXTURE_2D)
+        n = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+        glu.gluNurbsProperty(n, glu.GLU_U_STEP, 10)
+        glu.gluNurbsProperty(n, glu.GLU_V_STEP, 10)
+        glu.gluBeginSurface(n)
+        glu.gluNurbsSurface(n, KNOTS, KNOTS, hill_points(), gl.GL_MAP2_VERTEX_3)
+        if textured:
+            st = np.array([[[0, 0], [0, 1]], [[1, 0], [1, 1]]], np.float32)
+            glu.gluNurbsSurface(n, [0, 0, 1, 1], [0, 0, 1, 1], st, gl.GL_MAP2_TEXTURE_COORD_2)
+        else:
+            rgba = np.array([[[1, 0.2, 0.1, 1], [0.1, 1, 0.2, 1]], [[0.2, 0.1, 1, 1], [1, 1, 0.2, 1]]], np.float32)
+            glu.gluNurbsSurface(n, [0, 0, 1, 1], [0, 0, 1, 1], rgba, gl.GL_MAP2_COLOR_4)
+        glu.gluEndSurface(n)
     return draw

@@ -25,6 +25,14 @@ SURFACES = {
     "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.99),
     "wavy_parametric_tolerance": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5, wavy=True), 0.995),
     "outer_trim_loop": (P.surface(trim=P.outer_edge), 0.995),
+    "rational_vertex_4": (P.surface(rational=True), 0.995),
+    "rational_vertex_4_path_length": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0,
+                                                steps=(100, 100)), 0.995),
+    # halved four ways and more: libGLU's choice of cuts is matched only in part
+    "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.985),
+    "colour_map": (P.coloured_surface(), 0.995),
+    "texture_coordinate_map": (P.coloured_surface(True), 0.995),
+    "texture_coordinate_map_path_length": (P.coloured_surface(True, "PATH_LENGTH"), 0.995),
 }
 
 
