@@ -1,34 +1,41 @@
 """GLU's NURBS curves and surfaces (GLU 1.3 chapter 7) with PyOpenGL's call conventions.
 
 softgl has no GL evaluators yet, so the B-splines are evaluated here in NumPy
-(:mod:`softgl.glu_bspline`) and drawn through the GL facade as libGLU draws its
-evaluator grids: per Bezier patch (knot span), a grid of ``n_s x n_t`` steps swept as
-triangle strips from the high-t edge down (what ``glMapGrid2f`` + ``glEvalMesh2`` give
-for libGLU's grid), curves as one line strip per span.
+(:mod:`softgl.glu_bspline`) and drawn through the GL facade the way Mesa's libGLU
+(SGI's libnurbs) lays them out, per Bezier patch (knot span). The step rules were
+measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its vertices:
 
-Sampling (GLU_SAMPLING_METHOD) follows libGLU's step-size rules per patch:
-
-- GLU_DOMAIN_DISTANCE: ``floor(GLU_U_STEP * span)`` steps (at least 1) per span;
-- GLU_PATH_LENGTH (the default) / GLU_PARAMETRIC_ERROR: the patch's Bezier net in
-  window coordinates (through the sampling matrices: the GL matrices when
-  GLU_AUTO_LOAD_MATRIX is on, else gluLoadSamplingMatrices') bounds the first / second
-  derivative, giving a step of ``tol / |P'|`` / ``sqrt(8 tol / |P''|)``, at most
-  GLU_U_STEP steps per span;
-- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space.
+- GLU_DOMAIN_DISTANCE, untrimmed: ``floor(GLU_U_STEP * span)`` by
+  ``floor(GLU_V_STEP * span)`` steps (at least 1), drawn as glEvalMesh2 draws libGLU's
+  grid: one triangle strip per row, from the high-t edge down;
+- GLU_PATH_LENGTH (the default, tolerance 50 pixels) and GLU_PARAMETRIC_ERROR (0.5
+  pixels), and trimmed patches: libGLU's slicer. The patch's Bezier net in window
+  pixels (the sampling matrices: the GL ones while GLU_AUTO_LOAD_MATRIX is on, else
+  gluLoadSamplingMatrices') bounds its derivatives and gives step sizes
+  (:func:`_patch_steps`); a patch needing more than GLU_U_STEP / GLU_V_STEP steps is
+  halved (:func:`_split`); each piece gets a grid of ``floor(range / step) + 2`` by
+  ``+ 1`` cells whose inner lines are kept, and the bands between that grid and the
+  piece's sampled sides are fanned as libGLU fans them (:func:`_monotone`);
+- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
+- curves: one line strip per span, ``ceil(|P'| / tol)`` (or the domain-distance) steps.
 
 Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
-gluEndTrim) keep the parameter region on their left; grid cells the loops cross are cut
-to it with the polygon tessellator. GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws the grid
-(or the cut triangles) as lines, GLU_OUTLINE_PATCH the domain's edge and the trim loops.
-GLU_CULLING skips patches whose control points all lie outside one clip plane. With
-GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN / VERTEX
-/ NORMAL / COLOR / TEXTURE_COORD / END callbacks (with normals always) instead of GL.
+gluEndTrim) keep the parameter region on their left. A single rectangular outer loop
+is sliced like an untrimmed patch; other loops get the slicer's grid over their box
+with the band to the loops tessellated by :mod:`softgl.glu_tess_core` (the region is
+libGLU's, the band's triangles are not). GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
+the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
+loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
+With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
+VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL,
+as triangle strips and triangles where libGLU sends quad strips and fans.
 
 Normals in GLU_NURBS_RENDERER mode come from a GL_MAP2_NORMAL map, else, as with GL
 evaluators, only when GL_AUTO_NORMAL is enabled: ``normalize(dP/ds x dP/dt)``.
 
-Misuse calls the GLU_NURBS_ERROR callback with libGLU's GLU_NURBS_ERRORn codes and
-draws nothing for the bad call (see :func:`softgl.glu_strings.gluErrorString`).
+Misuse calls the GLU_NURBS_ERROR callback with libGLU's codes (GLU_NURBS_ERRORn,
+GLU_INVALID_ENUM / GLU_INVALID_VALUE for properties) and draws nothing for the bad call
+(see :func:`softgl.glu_strings.gluErrorString`).
 """
 import math
 

@@ -229,15 +229,18 @@ def _fan_normal(xyz, norm):
     normals turned to agree; else the fan's orientation against ``norm``: 1, -1, 0 (all
     degenerate) or None (the fan turns both ways)."""
     d = xyz[1:] - xyz[0]
-    n = np.cross(d[:-1], d[1:])
+    with np.errstate(over="ignore", invalid="ignore"):     # coordinates up to 1e150
+        n = np.cross(d[:-1], d[1:])
     if norm is None:
         total = np.zeros(3)
-        for row in n:
-            total = total + row if row @ total >= 0 else total - row
+        with np.errstate(over="ignore", invalid="ignore"):
+            for row in n:
+                total = total + row if row @ total >= 0 else total - row
         return total
     sign = 0
     for row in n:
-        dot = row @ norm
+        with np.errstate(over="ignore", invalid="ignore"):
+            dot = row @ norm
         if dot > 0:
             if sign < 0:
                 return None

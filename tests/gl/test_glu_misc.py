@@ -209,7 +209,6 @@ def test_3d_mipmap_builders_check_as_libglu_and_report_the_missing_3d_texture():
 
 def test_gluScaleImage_halving_matches_libglu(mesa):
     from OpenGL import GLU
-    ref = []
     out = {}
     for name, glu, run in (("ref", GLU, mesa.render), ("got", sglu, render_softgl)):
         buf = np.zeros(8 * 4 * 4, np.uint8)
