@@ -30,7 +30,7 @@ from numba import njit, prange, get_num_threads
 from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
-from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LOD
+from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LODS
 from .texture import U_NEEDS_LOD
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .state import (
@@ -275,7 +275,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     need_lod = False
     for u in range(n_units):
         need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
-    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
+    lods = NO_LODS
     sr = sg = sb = 0.0
     last = -1
     a = b = c = pv = col = spec_col = 0

@@ -18,7 +18,7 @@ from .texture import (
     TEX_CUBE, U_ENABLED, U_SHORTCUT, SHORTCUT_MODULATE, SHORTCUT_REPLACE, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
     U_SRC_RGB, U_OP_RGB, U_SRC_ALPHA, U_OP_ALPHA, UF_ENV, UF_RGB_SCALE, UF_ALPHA_SCALE,
     C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_DOT3_RGB, C_DOT3_RGBA,
-    SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0,
+    SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0, MAX_TEXTURE_UNITS,
     OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
 )
 
@@ -45,19 +45,29 @@ def _face_coords(var, ia, ib, ic, w, col, cube):
 
 
 NO_LOD = (-1000.0, 1.0, 0.0, 0.0)
+# one NO_LOD per unit (tuples, not arrays, keep the per-fragment state in registers)
+NO_LODS = (NO_LOD,) * MAX_TEXTURE_UNITS
 
 
 @njit(cache=True, inline="always")
-def _with(four, u, value):
-    """The 4-tuple ``four`` (one entry per unit) with entry u set to ``value``."""
-    a, b, c, d = four
+def _with(units, u, value):
+    """The MAX_TEXTURE_UNITS-tuple ``units`` (one entry per unit) with entry u set to ``value``."""
+    a, b, c, d, e, f, g, h = units
     if u == 0:
-        return value, b, c, d
+        return value, b, c, d, e, f, g, h
     if u == 1:
-        return a, value, c, d
+        return a, value, c, d, e, f, g, h
     if u == 2:
-        return a, b, value, d
-    return a, b, c, value
+        return a, b, value, d, e, f, g, h
+    if u == 3:
+        return a, b, c, value, e, f, g, h
+    if u == 4:
+        return a, b, c, d, value, f, g, h
+    if u == 5:
+        return a, b, c, d, e, value, g, h
+    if u == 6:
+        return a, b, c, d, e, f, value, h
+    return a, b, c, d, e, f, g, value
 
 
 @njit(cache=True, inline="always")
@@ -76,8 +86,8 @@ def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
 def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
     """Level of detail of every unit for one quad, from the coordinates at its reference
     pixel (weights ``wr``), the pixel right of it (``wx``) and the one below (``wy``).
-    Returns 4 ``(lambda, samples, ds, dt)`` tuples."""
-    lods = (NO_LOD, NO_LOD, NO_LOD, NO_LOD)
+    Returns MAX_TEXTURE_UNITS ``(lambda, samples, ds, dt)`` tuples."""
+    lods = NO_LODS
     for u in range(n_units):
         lods = _with(lods, u, _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf))
     return lods
@@ -105,7 +115,7 @@ def _source(src, u, texs, prev, prim, uf):
     if src == SRC_CONSTANT:
         return uf[u, UF_ENV], uf[u, UF_ENV + 1], uf[u, UF_ENV + 2], uf[u, UF_ENV + 3]
     n = src - SRC_TEXTURE0
-    if 0 <= n < 4:
+    if 0 <= n < MAX_TEXTURE_UNITS:
         return texs[n]   # crossbar; a unit without a texture gives (0, 0, 0, 0), undefined in GL
     return prev
 
@@ -160,7 +170,7 @@ def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, 
     texels, levels, ui, uf : from :func:`softgl.core.texture.pack_units`.
     """
     zero = (0.0, 0.0, 0.0, 0.0)
-    texs = (zero, zero, zero, zero)
+    texs = (zero, zero, zero, zero, zero, zero, zero, zero)
     for u in range(n_units):
         if ui[u, U_ENABLED]:
             texs = _with(texs, u, _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, texels, levels, ui, uf))

@@ -24,7 +24,11 @@ WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRA
 (NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST,
  NEAREST_MIPMAP_LINEAR, LINEAR_MIPMAP_LINEAR) = range(6)
 
-MAX_TEXTURE_SIZE = 8192
+# Mesa llvmpipe's limits (GL_MAX_TEXTURE_SIZE, GL_MAX_TEXTURE_UNITS); the kernels carry one
+# entry per unit in fixed-size tuples (softgl.core.texenv), so a change of the unit count
+# is a change there too
+MAX_TEXTURE_SIZE = 16384
+MAX_TEXTURE_UNITS = 8
 # glTexGen's default object and eye planes, rows s, t, r, q: (1,0,0,0), (0,1,0,0), 0, 0
 DEFAULT_TEXGEN_PLANES = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]])
 MAX_TEXTURE_LOD_BIAS = 16.0
@@ -317,7 +321,7 @@ def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
 
 
 def pack_units(units):
-    """Pack up to 4 :class:`TextureUnit` for the kernels.
+    """Pack up to MAX_TEXTURE_UNITS :class:`TextureUnit` for the kernels.
 
     All units share one texel array and one level table (the kernels index them by the
     unit's U_LEVEL_ROW; a level row holds absolute texel offsets), so no per-unit array
@@ -327,11 +331,11 @@ def pack_units(units):
     -------
     texels : (T, 4) uint8
     levels : (L, 3) int64, rows of (first texel, width, height)
-    unit_i : (4, U_I_COUNT) int64
-    unit_f : (4, U_F_COUNT) float64
+    unit_i : (MAX_TEXTURE_UNITS, U_I_COUNT) int64
+    unit_f : (MAX_TEXTURE_UNITS, U_F_COUNT) float64
     n_units : int, one past the last enabled unit (0: no texturing)
     """
-    n = 4
+    n = MAX_TEXTURE_UNITS
     ui = np.zeros((n, U_I_COUNT), np.int64)
     uf = np.zeros((n, U_F_COUNT), np.float64)
     n_units = 0

@@ -21,7 +21,7 @@ from . import _enums as E
 
 MAX_LIGHTS = 8
 MAX_CLIP_PLANES = 8   # as Mesa
-MAX_TEXTURE_UNITS = 4
+MAX_TEXTURE_UNITS = core_texture.MAX_TEXTURE_UNITS   # 8, as Mesa llvmpipe
 STACK_DEPTHS = {E.GL_MODELVIEW: 32, E.GL_PROJECTION: 32, E.GL_TEXTURE: 10}
 
 
