@@ -171,7 +171,7 @@ def texture_memory(c=None):
     return sum(t.memory_bytes() for t in objects)
 
 
-@glfunc(listable=False)
+@glfunc()           # compiled into display lists (GL 2.1 section 5.4 does not except it), as in Mesa
 def glActiveTexture(c, texture):
     u = int(texture) - E.GL_TEXTURE0
     if not 0 <= u < MAX_TEXTURE_UNITS:
