@@ -150,6 +150,7 @@ class Context:
         # Texture objects and units; name 0 of each target is its default texture
         self.textures = {}
         self.default_textures = {t: core_texture.Texture(k) for t, k in TEXTURE_TARGETS.items()}
+        self.proxy_levels = {}      # (proxy target, level) -> (width, height, base format, border) glTexImage accepted
         self.next_texture_name = 1
         self.units = [UnitState() for _ in range(MAX_TEXTURE_UNITS)]
         # Lighting

@@ -197,11 +197,17 @@ def _image_target(target, dims):
     return table[target], CUBE_FACES.get(target, 0), target in PROXIES
 
 
+def _level_limit(level, border):
+    """The largest side of ``level`` (level k of a texture of the largest size is
+    MAX_TEXTURE_SIZE >> k texels wide, as Mesa checks), borders included."""
+    return (MAX_TEXTURE_SIZE >> level) + 2 * border
+
+
 def _check_image(level, width, height, border, dims, cube):
     """GL's INVALID_VALUE rules for a level's size; True when they hold."""
     if level < 0 or level >= MAX_LEVELS or border not in (0, 1):
         return False
-    limit = MAX_TEXTURE_SIZE + 2 * border
+    limit = _level_limit(level, border)
     if not (0 <= width <= limit and 0 <= height <= limit):
         return False
     if border and (width < 2 or (dims == 2 and height < 2)):
@@ -264,7 +270,8 @@ def reads_client_image(entry):
     @functools.wraps(entry)
     def call(*args):
         c = CURRENT.ctx or current()
-        if c.compiling is not None:
+        # a proxy target's glTexImage is executed, never compiled (GL 2.1 section 5.4)
+        if c.compiling is not None and not (args and args[0] in PROXIES):
             args = args[:-1] + (_copied(args[-1]),)
             c.compiling.append((_replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))))
             if c.compile_mode == E.GL_COMPILE:
@@ -280,8 +287,10 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     tex_target, face, proxy = spec
     if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
         return invalid_enum(c)
+    if proxy:
+        return _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
-    if checked is None or proxy:
+    if checked is None:
         return None
     base, level, width, height, border = checked
     if data is None:
@@ -292,6 +301,24 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
         except pixels.ShortData:
             return invalid_operation(c)
     _store_level(c, tex_target, face, level, img, base, border, dims)
+
+
+def _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims):
+    """glTexImage on a proxy target: the level's state (glGetTexLevelParameter) becomes
+    the image's, or all zero when the image is too large, with no error; the errors of
+    other bad arguments are those of the real target (GL 2.1 section 3.8.1, as Mesa)."""
+    level, width, height, border = int(level), int(width), int(height), int(border)
+    if (0 <= level < MAX_LEVELS and border in (0, 1) and int(internalformat) in pixels.INTERNAL_FORMATS
+            and min(width, height) >= 0 and max(width, height) > _level_limit(level, border)):
+        c.proxy_levels.pop((target, level), None)
+        return None
+    checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
+    if checked is None:
+        return None
+    base, level, width, height, border = checked
+    # a proxy keeps the border Mesa strips from a real level (so its size includes it)
+    c.proxy_levels[(target, level)] = (width, height if dims == 2 else 1, base, border)
+    return None
 
 
 @reads_client_image
@@ -570,14 +597,20 @@ def glGetTexLevelParameteriv(c, target, level, pname):
     spec = _image_target(target, dims)
     if spec is None:
         return invalid_enum(c)
-    tex_target, face, _ = spec
-    tex = c.bound_texture(tex_target)
-    img = tex.level(int(level), face)
-    h, w = (0, 0) if img is None else img.shape[:2]
-    base = tex.base_format(int(level), face) if img is not None else None
-    table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else (1 if img is not None else 0),
-             E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: 0,
-             E.GL_TEXTURE_DEPTH: 1 if img is not None else 0}
+    tex_target, face, proxy = spec
+    if proxy:
+        w, h, base, border = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
+        specified = base is not None
+    else:
+        tex = c.bound_texture(tex_target)
+        img = tex.level(int(level), face)
+        specified = img is not None
+        h, w = img.shape[:2] if specified else (0, 0)
+        base = tex.base_format(int(level), face) if specified else None
+        border = 0
+    table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else int(specified),
+             E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
+             E.GL_TEXTURE_DEPTH: int(specified)}
     if pname in table:
         return int(table[pname])
     if pname in (_R, _G, _B, _A, _L, _I):
