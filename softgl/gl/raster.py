@@ -127,9 +127,9 @@ def glPolygonOffset(c, factor, units):
 
 @glfunc()
 def glScissor(c, x, y, width, height):
-    if width < 0 or height < 0:
+    if not all(math.isfinite(v) for v in (x, y, width, height)) or width < 0 or height < 0:
         return invalid_value(c)
-    c.scissor_box = (int(x), int(y), int(width), int(height))
+    c.scissor_box = tuple(min(max(int(v), -1 << 31), (1 << 31) - 1) for v in (x, y, width, height))  # GLint
 
 
 @glfunc()

@@ -174,13 +174,20 @@ def glOrtho(c, left, right, bottom, top, near, far):
 
 
 MAX_VIEWPORT = 16384
+VIEWPORT_BOUNDS = (-2 * MAX_VIEWPORT, 2 * MAX_VIEWPORT - 1)   # Mesa's GL_VIEWPORT_BOUNDS_RANGE
+
+
+def _clamp(v, lo, hi):
+    return min(max(int(v), lo), hi)
 
 
 @glfunc()
 def glViewport(c, x, y, width, height):
-    if width < 0 or height < 0:
+    # GLint arguments: PyOpenGL refuses a NaN or infinity; a bad value here
+    if not all(math.isfinite(v) for v in (x, y, width, height)) or width < 0 or height < 0:
         return invalid_value(c)
-    c.viewport = (int(x), int(y), min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
+    lo, hi = VIEWPORT_BOUNDS    # Mesa clamps the origin too, so window coordinates stay bounded
+    c.viewport = (_clamp(x, lo, hi), _clamp(y, lo, hi), min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
 
 
 @glfunc()
