@@ -37,7 +37,7 @@ from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
-    F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
+    F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, raster_size,
 )
 
 SUBPIXEL_BITS = 8
@@ -508,6 +508,33 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
                                  color, depth, stencil)
 
 
+# The kernels scan pixel ranges from window x and y snapped to int64 on the 1/256 grid;
+# clipping keeps every vertex of a draw within its guard band (2**16 pixels), but a NaN,
+# an infinity or a huge value passed straight here (or left by clipping arithmetic that
+# overflowed) would make those ranges undefined. Primitives with such a vertex are dropped.
+MAX_WINDOW_COORD = float(1 << 40)
+
+
+def _drawable(win, prims):
+    """``prims`` (P, k) or (P,) vertex indices, True where every vertex has finite window
+    coordinates and 1 / w, and x, y within MAX_WINDOW_COORD; None when all are."""
+    ok = np.isfinite(win).all(axis=1) & (np.abs(win[:, :2]) <= MAX_WINDOW_COORD).all(axis=1)
+    if ok.all():
+        return None
+    return ok[prims].all(axis=1) if prims.ndim == 2 else ok[prims]
+
+
+def _sizes_clamped(fstate):
+    """``fstate`` with the point size and line width as drawn (:func:`softgl.core.state.raster_size`),
+    whoever packed it: the kernels loop over that many pixels."""
+    size, width = raster_size(fstate[F_POINT_SIZE]), raster_size(fstate[F_LINE_WIDTH])
+    if size == fstate[F_POINT_SIZE] and width == fstate[F_LINE_WIDTH]:
+        return fstate
+    fstate = fstate.copy()
+    fstate[F_POINT_SIZE], fstate[F_LINE_WIDTH] = size, width
+    return fstate
+
+
 NO_LIGHTS = np.zeros((0, LIGHT_SIZE))
 NO_MATERIALS = np.zeros((1, 2, MATERIAL_SIZE))
 NO_AMBIENT = np.zeros(4)
@@ -533,6 +560,9 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
         For Phong shading (``istate[I_PHONG]``): the enabled lights, the material table and
         GL_LIGHT_MODEL_AMBIENT, as :class:`softgl.core.vertex.Lighting` holds them.
     """
+    keep = _drawable(win, tris)
+    if keep is not None:
+        tris, prov = tris[keep], prov[keep]
     if len(tris) == 0:
         return
     cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
@@ -552,6 +582,10 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
     """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`."""
+    keep = _drawable(win, segs)
+    if keep is not None:
+        segs, prov, facing = segs[keep], prov[keep], facing[keep]
+    fstate = _sizes_clamped(fstate)
     if len(segs):
         with stage("raster"):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
@@ -559,6 +593,10 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
 
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`."""
+    keep = _drawable(win, points)
+    if keep is not None:
+        points = points[keep]
+    fstate = _sizes_clamped(fstate)
     if len(points):
         with stage("raster"):
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)

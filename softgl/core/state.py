@@ -156,5 +156,16 @@ class RasterState:
         f[F_ALPHA_REF] = self.alpha_ref
         f[F_BLEND_R:F_BLEND_A + 1] = self.blend_color
         f[F_OFFSET_FACTOR], f[F_OFFSET_UNITS] = self.offset_factor, self.offset_units
-        f[F_POINT_SIZE], f[F_LINE_WIDTH] = self.point_size, self.line_width
+        f[F_POINT_SIZE], f[F_LINE_WIDTH] = raster_size(self.point_size), raster_size(self.line_width)
         return i, f
+
+
+# GL_ALIASED_POINT_SIZE_RANGE and GL_ALIASED_LINE_WIDTH_RANGE (Mesa llvmpipe's): a size is
+# clamped to them when drawn (GL 2.1 sections 3.4, 3.5), which also bounds the kernels' loops
+MIN_RASTER_SIZE, MAX_RASTER_SIZE = 1.0, 255.0
+
+
+def raster_size(size):
+    """A point size or line width as drawn: clamped to [1, 255], 1 for NaN."""
+    size = float(size)
+    return MIN_RASTER_SIZE if not size >= MIN_RASTER_SIZE else min(size, MAX_RASTER_SIZE)
