@@ -16,6 +16,73 @@ TYPE_DTYPES = {
     E.GL_UNSIGNED_INT: np.uint32, E.GL_INT: np.int32, E.GL_FLOAT: np.float32,
 }
 
+# Packed types (GL 1.2; GL 2.1 tables 3.5 - 3.8): one element of ``dtype`` per pixel holds every
+# component. ``widths`` are the components' bits in the format's order; the first component
+# is in the most significant bits, or in the least significant ones for a _REV type.
+PACKED_TYPES = {
+    E.GL_UNSIGNED_BYTE_3_3_2: (np.uint8, (3, 3, 2), False),
+    E.GL_UNSIGNED_BYTE_2_3_3_REV: (np.uint8, (3, 3, 2), True),
+    E.GL_UNSIGNED_SHORT_5_6_5: (np.uint16, (5, 6, 5), False),
+    E.GL_UNSIGNED_SHORT_5_6_5_REV: (np.uint16, (5, 6, 5), True),
+    E.GL_UNSIGNED_SHORT_4_4_4_4: (np.uint16, (4, 4, 4, 4), False),
+    E.GL_UNSIGNED_SHORT_4_4_4_4_REV: (np.uint16, (4, 4, 4, 4), True),
+    E.GL_UNSIGNED_SHORT_5_5_5_1: (np.uint16, (5, 5, 5, 1), False),
+    E.GL_UNSIGNED_SHORT_1_5_5_5_REV: (np.uint16, (5, 5, 5, 1), True),
+    E.GL_UNSIGNED_INT_8_8_8_8: (np.uint32, (8, 8, 8, 8), False),
+    E.GL_UNSIGNED_INT_8_8_8_8_REV: (np.uint32, (8, 8, 8, 8), True),
+    E.GL_UNSIGNED_INT_10_10_10_2: (np.uint32, (10, 10, 10, 2), False),
+    E.GL_UNSIGNED_INT_2_10_10_10_REV: (np.uint32, (10, 10, 10, 2), True),
+}
+for _t, (_dtype, _, _) in PACKED_TYPES.items():
+    TYPE_DTYPES[_t] = _dtype
+# the formats each packed type's component count allows (others: GL_INVALID_OPERATION, as Mesa)
+PACKED_FORMATS = {3: (E.GL_RGB,), 4: (E.GL_RGBA, E.GL_BGRA)}
+
+
+def format_type_error(fmt, gltype, formats=None):
+    """The GL error of an external format and type, or None when they go together:
+    GL_INVALID_ENUM for an unknown one, GL_INVALID_OPERATION for a packed type whose
+    component count is not the format's (GL 2.1 section 3.6.4)."""
+    if fmt not in (FORMAT_COMPONENTS if formats is None else formats) or gltype not in TYPE_DTYPES:
+        return E.GL_INVALID_ENUM
+    if gltype in PACKED_TYPES and fmt not in PACKED_FORMATS[len(PACKED_TYPES[gltype][1])]:
+        return E.GL_INVALID_OPERATION
+    return None
+
+
+def _field_shifts(gltype):
+    dtype, widths, rev = PACKED_TYPES[gltype]
+    bits = 8 * np.dtype(dtype).itemsize
+    if rev:
+        return widths, [sum(widths[:k]) for k in range(len(widths))]
+    return widths, [bits - sum(widths[:k + 1]) for k in range(len(widths))]
+
+
+def unpack_fields(elements, gltype):
+    """``(h, w)`` packed elements -> ``(h, w, components)`` float32 in [0, 1]."""
+    widths, shifts = _field_shifts(gltype)
+    e = elements.astype(np.uint32)
+    return np.stack([((e >> s) & ((1 << n) - 1)).astype(np.float32) / np.float32((1 << n) - 1)
+                     for n, s in zip(widths, shifts)], axis=-1)
+
+
+def pack_fields(values, gltype):
+    """``(h, w, components)`` values in [0, 1] (of 8-bit images) -> ``(h, w)`` packed
+    elements: each component rounded to its bits, or, wider than 8, its 8 bits repeated
+    (Mesa's widening, exact for 0 and 1)."""
+    widths, shifts = _field_shifts(gltype)
+    out = np.zeros(values.shape[:2], np.uint64)
+    for k, (n, s) in enumerate(zip(widths, shifts)):
+        v = np.clip(values[..., k], 0.0, 1.0)
+        if n > 8:
+            v8 = np.rint(v * 255.0).astype(np.uint64)
+            field = (v8 << np.uint64(n - 8)) | (v8 >> np.uint64(16 - n))
+        else:
+            field = np.rint(v * float((1 << n) - 1)).astype(np.uint64)
+        out |= field << np.uint64(s)
+    return out.astype(PACKED_TYPES[gltype][0])
+
+
 # Internal formats (base, sized and the numeric 1-4) -> base format
 _BASE = {
     E.GL_ALPHA: T.BASE_ALPHA, E.GL_LUMINANCE: T.BASE_LUMINANCE, E.GL_LUMINANCE_ALPHA: T.BASE_LUMINANCE_ALPHA,
@@ -73,10 +140,12 @@ def _as_bytes(data, dtype):
 def unpack(c, width, height, fmt, gltype, data):
     """Read a client image under GL_UNPACK_* state.
 
-    Returns ``(height, width, components)`` values of the type's dtype, rows bottom
-    first; raises :class:`ShortData` when ``data`` is too short.
+    Returns ``(height, width, components)`` values of the type's dtype (float32 in
+    [0, 1] for a packed type), rows bottom first; raises :class:`ShortData` when ``data``
+    is too short.
     """
-    ncomp = FORMAT_COMPONENTS[fmt]
+    packed = gltype in PACKED_TYPES
+    ncomp = 1 if packed else FORMAT_COMPONENTS[fmt]
     dtype = np.dtype(TYPE_DTYPES[gltype])
     raw = _as_bytes(data, dtype)
     store = c.pixel_store
@@ -89,7 +158,7 @@ def unpack(c, width, height, fmt, gltype, data):
     if dtype.itemsize < align:
         stride = -(-stride // align) * align
     if width == 0 or height == 0:
-        return np.zeros((height, width, ncomp), dtype)
+        return np.zeros((height, width, FORMAT_COMPONENTS[fmt]), np.float32 if packed else dtype)
     start = skip_rows * stride + skip_pixels * pixel_bytes
     need = start + (height - 1) * stride + width * pixel_bytes
     if raw.size < need:
@@ -100,12 +169,14 @@ def unpack(c, width, height, fmt, gltype, data):
     out = np.ascontiguousarray(rows).view(dtype).reshape(height, width, ncomp)
     if store.get(E.GL_UNPACK_SWAP_BYTES, 0) and dtype.itemsize > 1:
         out = out.byteswap()
+    if packed:
+        return unpack_fields(out[..., 0], gltype)
     return out
 
 
 def to_unit_float(values, gltype):
     """GL 2.1 table 2.9: fixed-point components to [0, 1] (signed types to [-1, 1])."""
-    if gltype == E.GL_FLOAT:
+    if gltype == E.GL_FLOAT or gltype in PACKED_TYPES:     # packed: already unpacked to [0, 1]
         return values.astype(np.float32)
     info = np.iinfo(TYPE_DTYPES[gltype])
     v = values.astype(np.float64)
@@ -163,8 +234,10 @@ def texels_to_client(texels, base, fmt, gltype):
 
 def from_unit_float(values, gltype):
     """[0, 1] values -> ``gltype`` (float32 as they are, integer types clamped and scaled by
-    their largest value)."""
+    their largest value, packed types to ``(h, w)`` elements)."""
     if gltype == E.GL_FLOAT:
         return values.astype(np.float32)
+    if gltype in PACKED_TYPES:
+        return pack_fields(values, gltype)
     dtype = TYPE_DTYPES[gltype]
     return np.rint(np.clip(values, 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)

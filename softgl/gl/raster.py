@@ -302,10 +302,15 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
     GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array of shape
-    (width, height, components) — or (width, height) for one component — like PyOpenGL.
+    (width, height, components) — or (width, height) for one component — like PyOpenGL;
+    a packed type (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements, (width, height).
     """
-    if format not in READ_FORMATS or type not in READ_TYPES:
+    packed = type in pixels.PACKED_TYPES
+    if format not in READ_FORMATS or not (type in READ_TYPES or packed):
         return invalid_enum(c)
+    error = pixels.format_type_error(format, type, READ_FORMATS)
+    if error:
+        return c.set_error(error)
     if width < 0 or height < 0:
         return invalid_value(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
@@ -322,6 +327,8 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     if type == E.GL_FLOAT:
         arr = out.astype(np.float32).transpose(1, 0, 2)
         return arr[..., 0] if ncomp == 1 else arr
+    if packed:                  # one element per pixel: GL's order, in an array PyOpenGL shapes (width, height)
+        return pixels.pack_fields(out, type).reshape(width, height)
     if format == E.GL_STENCIL_INDEX:
         data = out.astype(np.uint8)
     else:

@@ -285,8 +285,9 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
-    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
-        return invalid_enum(c)
+    error = pixels.format_type_error(fmt, gltype)
+    if error:
+        return c.set_error(error)
     if proxy:
         return _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
@@ -375,8 +376,9 @@ def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
 
 
 def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
-    if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
-        return invalid_enum(c)
+    error = pixels.format_type_error(fmt, gltype)
+    if error:
+        return c.set_error(error)
     _replace_block(c, dims, target, level, xoff, yoff, width, height,
                    lambda base, w, h: pixels.client_to_texels(c, w, h, fmt, gltype, data, base))
 
@@ -434,11 +436,12 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
 
 @glfunc(listable=False)
 def glGetTexImage(c, target, level, format, type, outputType=None):
-    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
-    array of shape (height, width, components)."""
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, an array of
+    shape (width, height) for a packed type, else one of shape (height, width, components)."""
     dims = 1 if target == E.GL_TEXTURE_1D else 2
-    if format not in pixels.FORMAT_COMPONENTS or type not in pixels.TYPE_DTYPES:
-        invalid_enum(c)
+    error = pixels.format_type_error(format, type)
+    if error:
+        c.set_error(error)
         return None
     found = _level_for_update(c, dims, target, level)
     if found is None:
@@ -447,6 +450,8 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
+    if type in pixels.PACKED_TYPES:
+        return out.reshape(out.shape[1], out.shape[0])   # GL's order, in PyOpenGL's (width, height) shape
     return out
 
 
