@@ -142,3 +142,16 @@ def test_texture_of_the_largest_size_is_accepted():
     assert gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_1D, 0, gl.GL_TEXTURE_WIDTH) == n
     gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, n + 1, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
     assert gl.glGetError() == gl.GL_INVALID_VALUE
+
+
+def test_the_file_policy_follows_the_texture_size_and_keeps_its_pixel_cap():
+    """An image file as wide as the largest texture is read; one texel wider is refused, and
+    so is a 16384 x 16384 image (past the 64 Mpx cap), all from the header alone."""
+    from softgl.core.texture import MAX_TEXTURE_SIZE
+    from softgl.io.files import MAX_IMAGE_PIXELS, FileRefused, check_image_size
+    from tests.io.test_file_policy import png_header
+    assert MAX_TEXTURE_SIZE == 16384 and MAX_IMAGE_PIXELS == 8192 * 8192
+    assert check_image_size(png_header(MAX_TEXTURE_SIZE, 4)) == (MAX_TEXTURE_SIZE, 4)
+    for w, h in ((MAX_TEXTURE_SIZE + 1, 4), (4, MAX_TEXTURE_SIZE + 1), (MAX_TEXTURE_SIZE, MAX_TEXTURE_SIZE)):
+        with pytest.raises(FileRefused):
+            check_image_size(png_header(w, h))
