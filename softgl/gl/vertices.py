@@ -503,11 +503,13 @@ def glDrawElements(c, mode, count, type, indices):
     _arrays_draw(c, mode, int(idx.max()) + 1, idx)
 
 
-@glfunc(inside_begin=True)
+@glfunc(listable=False, inside_begin=True)
 def glArrayElement(c, i):
     arrays = _gather_arrays(c, int(i) + 1)
     if arrays is None:
         return
+    if c.compiling is not None:
+        return _array_element_compiled(c, arrays, int(i))
     pos, nrm, col, tex = arrays
     if "normal" in c.client_state:
         _start_normal(c)
@@ -520,7 +522,27 @@ def glArrayElement(c, i):
             _start_texcoord(c, u)
             c.texcoord[u] = tuple(float(v) for v in tex[u][i])
             c.multitex = c.multitex or u > 0
-    _emit(c, tuple(pos[i]))
+    _emit(c, _position(pos[i]))
+
+
+def _array_element_compiled(c, arrays, i):
+    """glArrayElement in a display list: the arrays are read now, when the list is compiled
+    (GL 2.1 section 5.4), and the list holds the attributes and the vertex they give."""
+    pos, nrm, col, tex = arrays
+    if "normal" in c.client_state:
+        glNormal3f(*(float(v) for v in nrm[i][:3]))
+    if "color" in c.client_state:
+        glColor4f(*(float(v) for v in col[i][:4]))
+    for u in range(MAX_TEXTURE_UNITS):
+        if ("texcoord", u) in c.client_state:
+            glMultiTexCoord4f(E.GL_TEXTURE0 + u, *(float(v) for v in tex[u][i][:4]))
+    _emit(c, _position(pos[i]))
+
+
+def _position(row):
+    """An array's position (x, y, z) or (x, y, z, w) as the (x, y, z, w) glVertex gives."""
+    p = tuple(float(v) for v in row)
+    return p + (1.0,) * (4 - len(p))
 
 
 # --- display lists -----------------------------------------------------------------

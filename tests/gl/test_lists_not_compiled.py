@@ -137,3 +137,38 @@ def test_a_proxy_call_in_a_list_is_not_recorded():
     gl.glEndList()
     from softgl.gl.context import CURRENT
     assert len(CURRENT.ctx.lists[1]) == 1     # the real upload only
+
+
+@pytest.mark.parametrize("mode", ["GL_COMPILE", "GL_COMPILE_AND_EXECUTE"])
+def test_array_element_reads_the_arrays_when_the_list_is_compiled(compare, mode):
+    """GL 2.1 section 5.4: glArrayElement in a list is compiled with the array values of that
+    moment; changing the arrays before glCallList changes nothing."""
+    xy = np.array([[0.1, 0.1], [0.9, 0.2], [0.5, 0.9], [0.1, 0.8]], np.float32)
+    xyz = np.array([[0.2, 0.1, 0.0], [0.95, 0.5, 0.0], [0.3, 0.95, 0.0]], np.float32)
+    colours = np.array([[1, 0, 0, 1], [0, 1, 0, 1], [0, 0, 1, 1], [1, 1, 0, 1]], np.float32)
+
+    def draw(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, 1, 0, 1, -1, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        a, c = xy.copy(), colours.copy()
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 0, a)
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, c)
+        gl.glNewList(1, getattr(gl, mode))
+        gl.glBegin(gl.GL_TRIANGLES)
+        for i in range(3):
+            gl.glArrayElement(i)
+        gl.glEnd()
+        gl.glEndList()
+        gl.glVertexPointer(3, gl.GL_FLOAT, 0, xyz)        # other arrays: the list must not see them
+        gl.glColorPointer(4, gl.GL_FLOAT, 0, colours[::-1].copy())
+        gl.glTranslatef(0.05, 0.0, 0.0)
+        gl.glCallList(1)
+        gl.glBegin(gl.GL_LINES)                          # and outside a list they are read at once
+        gl.glArrayElement(0)
+        gl.glArrayElement(2)
+        gl.glEnd()
+    compare(draw, 64, 48)
