@@ -120,6 +120,10 @@ def _state_values(c, pname):
     v = texture_state_values(c, pname)
     if v is not None:
         return v
+    from .bitmap import raster_state_values
+    v = raster_state_values(c, pname)
+    if v is not None:
+        return v
     if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT):
         return (c.hints.get(pname, E.GL_DONT_CARE),)
     return None
@@ -138,7 +142,8 @@ def _get(c, pname, dtype):
         return a.reshape(4, 4).astype(dtype)
     if dtype is np.int32:
         colorish = pname in (E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
-                             E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF)
+                             E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF,
+                             E.GL_CURRENT_RASTER_COLOR)
         # GL maps colours and depths linearly to the integer range; everything else rounds
         a = np.round(a * 2147483647.0) if colorish else np.round(a)
         a = a.astype(np.int64).astype(np.int32)

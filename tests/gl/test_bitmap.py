@@ -1,0 +1,110 @@
+"""glRasterPos, glWindowPos and glBitmap against Mesa llvmpipe: the same programs drawn on
+both, compared over the pixels either side draws (bitmaps are sparse), the raster state
+compared value by value, and the error codes."""
+import numpy as np
+import pytest
+
+from ..conftest import render_softgl, save_failure
+from . import bitmap_programs as bp
+
+
+def assert_sparse_match(name, expected, actual, tol=2, min_share=0.995):
+    """At least ``min_share`` of the pixels that either image draws (differs from the
+    background, the corner pixel of the reference) within ``tol`` in every RGB channel."""
+    bg = expected[0, 0, :3].astype(int)
+    drawn = ((np.abs(expected[..., :3].astype(int) - bg).max(axis=2) > 0)
+             | (np.abs(actual[..., :3].astype(int) - bg).max(axis=2) > 0))
+    assert drawn.sum() > 50, f"{name}: almost nothing drawn ({drawn.sum()} pixels)"
+    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
+    share = float((d[drawn] <= tol).mean())
+    if share < min_share:
+        where = save_failure(name, expected, actual)
+        pytest.fail(f"{name}: {share:.4%} of {drawn.sum()} drawn pixels within {tol}/255 "
+                    f"(need {min_share:.1%}), max difference {d.max()}; images in {where.parent}")
+    return share
+
+
+@pytest.mark.parametrize("name", list(bp.PROGRAMS))
+def test_bitmap_matches_mesa(mesa, name):
+    draw = bp.PROGRAMS[name]
+    ref = mesa.render(draw, bp.WIDTH, bp.HEIGHT)
+    assert_sparse_match(f"bitmap_{name}", ref, render_softgl(draw, bp.WIDTH, bp.HEIGHT))
+
+
+def _raster_state(gl):
+    return {
+        "position": np.asarray(gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION), np.float64),
+        "valid": bool(gl.glGetBooleanv(gl.GL_CURRENT_RASTER_POSITION_VALID)),
+        "color": np.asarray(gl.glGetFloatv(gl.GL_CURRENT_RASTER_COLOR), np.float64),
+        "texcoords": np.asarray(gl.glGetFloatv(gl.GL_CURRENT_RASTER_TEXTURE_COORDS), np.float64),
+    }
+
+
+STATE_STEPS = {
+    "initial": lambda gl: None,
+    "ortho": lambda gl: (gl.glMatrixMode(gl.GL_PROJECTION), gl.glOrtho(0, 96, 0, 72, -1, 1),
+                         gl.glMatrixMode(gl.GL_MODELVIEW), gl.glColor3f(0.25, 0.5, 0.75),
+                         gl.glTexCoord4f(0.5, 0.25, 1.0, 2.0), gl.glRasterPos3f(10.5, 20.25, 0.5)),
+    "bitmap_moves": lambda gl: (gl.glMatrixMode(gl.GL_PROJECTION), gl.glOrtho(0, 96, 0, 72, -1, 1),
+                                gl.glRasterPos2i(10, 20), gl.glBitmap(0, 0, 0, 0, 7.5, -3.25, None)),
+    "clipped": lambda gl: (gl.glRasterPos3f(0.0, 0.0, 2.0), gl.glBitmap(0, 0, 0, 0, 7.5, -3.25, None)),
+    "texture_matrix": lambda gl: (gl.glMatrixMode(gl.GL_TEXTURE), gl.glScalef(2.0, 3.0, 1.0),
+                                  gl.glMatrixMode(gl.GL_MODELVIEW), gl.glTexCoord2f(0.25, 0.5),
+                                  gl.glRasterPos2f(0.5, -0.5)),
+    "window_pos": lambda gl: (gl.glDepthRange(0.2, 0.6), gl.glColor4f(1.0, 0.0, 0.5, 0.5),
+                              gl.glWindowPos3f(12.0, 13.5, 0.5)),
+    "lit": lambda gl: (gl.glEnable(gl.GL_LIGHTING), gl.glEnable(gl.GL_LIGHT0),
+                       gl.glNormal3f(0.0, 0.6, 0.8), gl.glRasterPos3f(0.1, 0.2, 0.3)),
+}
+
+
+@pytest.mark.parametrize("name", list(STATE_STEPS))
+def test_raster_state_matches_mesa(mesa, name):
+    from softgl import gl as sgl
+    got = {}
+    mesa.render(lambda gl: (STATE_STEPS[name](gl), got.setdefault("mesa", _raster_state(gl))), 8, 8)
+    render_softgl(lambda gl: (STATE_STEPS[name](gl), got.setdefault("softgl", _raster_state(gl))), 8, 8)
+    ref, mine = got["mesa"], got["softgl"]
+    assert mine["valid"] == ref["valid"]
+    if ref["valid"]:
+        for key in ("position", "color", "texcoords"):
+            np.testing.assert_allclose(mine[key], ref[key], atol=1e-5, err_msg=f"{name}: {key}")
+    assert sgl.glGetError() == sgl.GL_NO_ERROR
+
+
+ERROR_CASES = {
+    "negative_width": lambda gl: gl.glBitmap(-1, 4, 0, 0, 0, 0, b"\0" * 4),
+    "negative_height": lambda gl: gl.glBitmap(4, -1, 0, 0, 0, 0, b"\0" * 4),
+    "bitmap_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glBitmap(0, 0, 0, 0, 1, 1, None), gl.glEnd()),
+    "raster_pos_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glRasterPos2f(0, 0), gl.glEnd()),
+    "window_pos_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glWindowPos2f(0, 0), gl.glEnd()),
+}
+
+
+@pytest.mark.parametrize("name", list(ERROR_CASES))
+def test_bitmap_errors_match_mesa(mesa, name):
+    from softgl import gl as sgl
+    from OpenGL.error import GLError
+    errors = {}
+
+    def on_mesa(gl):
+        try:                            # PyOpenGL raises the error glGetError would give
+            ERROR_CASES[name](gl)
+            errors["mesa"] = gl.glGetError()
+        except GLError as e:
+            errors["mesa"] = e.err
+            while gl.glGetError():      # glEnd's own error after the failed call
+                pass
+    mesa.render(on_mesa, 8, 8)
+    sgl.create_context(8, 8)
+    ERROR_CASES[name](sgl)
+    assert sgl.glGetError() == errors["mesa"] != 0
+
+
+def test_short_bitmap_data_is_a_value_error():
+    from softgl import gl
+    gl.create_context(8, 8)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    with pytest.raises(ValueError, match="needs 20"):
+        gl.glBitmap(13, 10, 0, 0, 0, 0, b"\0" * 19)     # 10 rows of 2 bytes
+    assert gl.glGetError() == gl.GL_NO_ERROR
