@@ -1,12 +1,14 @@
 """Draw shape programs with freeglut on Mesa llvmpipe and save their pixels.
 
-    xvfb-run -a python tests/gl/freeglut_reference.py OUT.npz NAME [NAME ...]
+    xvfb-run -a python tests/gl/freeglut_reference.py [--programs MODULE] OUT.npz NAME [NAME ...]
 
 Run by tests/gl/test_shapes.py in a subprocess: freeglut's shapes need glutInit and a
 current GLUT window, hence an X display (Xvfb), and LIBGL_ALWAYS_SOFTWARE=1 makes its GL
 llvmpipe. Each program (tests/gl/shape_programs.GLUT) gets a fresh window and context
 and draws into a framebuffer object of its size (no pixel-ownership test to fail); the
 pixels are saved as ``(h, w, 4) uint8``, top row first, under the program's name.
+``--programs text_programs`` draws tests/gl/text_programs.GLUT instead and also saves
+its font metrics (``metrics`` there) under ``metric:NAME``.
 """
 import os
 import sys
@@ -19,14 +21,24 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from OpenGL import GL, GLU, GLUT  # noqa: E402
 
-import shape_programs  # noqa: E402
+import importlib  # noqa: E402
+
+
+def _ubytes(s):
+    """A NUL-terminated ``unsigned char *`` for bytes ``s`` (PyOpenGL's glutBitmapLength and
+    glutStrokeLength take only that)."""
+    import ctypes
+    return ctypes.cast(ctypes.create_string_buffer(bytes(s)), ctypes.POINTER(ctypes.c_ubyte))
 
 
 class FreeGLUT:
     """PyOpenGL's GLUT, plus freeglut's shapes it does not wrap (glutSolidTeacup and
-    glutSolidTeaspoon, one double each) called through ctypes."""
+    glutSolidTeaspoon, one double each) called through ctypes; glutBitmapLength and
+    glutStrokeLength take bytes."""
 
     def __getattr__(self, name):
+        if name in ("glutBitmapLength", "glutStrokeLength"):
+            return lambda font, s: getattr(GLUT, name)(font, _ubytes(s))
         if hasattr(GLUT, name):
             return getattr(GLUT, name)
         import ctypes
@@ -62,15 +74,22 @@ def render(draw, width, height):
         GLUT.glutDestroyWindow(window)
 
 
-def main(out, names):
+def main(out, names, module="shape_programs"):
+    programs = importlib.import_module(module)
     GLUT.glutInit([b"freeglut_reference"])
     GLUT.glutInitDisplayMode(GLUT.GLUT_RGBA | GLUT.GLUT_DEPTH | GLUT.GLUT_SINGLE)
     images, renderer = {}, b""
     for name in names:
-        draw, width, height = shape_programs.GLUT[name]
+        draw, width, height = programs.GLUT[name]
         images[name], renderer = render(draw, width, height)
+    if hasattr(programs, "metrics"):
+        images.update({f"metric:{k}": v for k, v in programs.metrics(FreeGLUT()).items()})
     np.savez(out, renderer=np.array(renderer.decode()), **images)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2:])
+    args = sys.argv[1:]
+    module = "shape_programs"
+    if args[:1] == ["--programs"]:
+        module, args = args[1], args[2:]
+    main(args[0], args[1:], module)
