@@ -495,10 +495,19 @@ def glutGetMenuData():
 
 # --- state --------------------------------------------------------------------------------
 
+# PyOpenGL numbers GLUT_FULL_SCREEN and GLUT_DIRECT_RENDERING 1, which freeglut does not know
+# (it answers glutGet(1) with -1); freeglut's own numbers for them
+PYOPENGL_MISNUMBERED = 1
+FREEGLUT_FULL_SCREEN = 0x01FF
+FREEGLUT_DIRECT_RENDERING = 0x01FE
+
+
 def glutGet(what):
     """GLUT's state, as freeglut 3 answers it (GL sizes are softgl's: RGBA8, 24-bit depth,
     8-bit stencil, no accumulation buffer, one sample)."""
     what = _int(what, "glutGet", "what")
+    if what == PYOPENGL_MISNUMBERED:
+        return -1
     st = _state()
     w = st.current if st.current is not None and not st.current.destroyed else None
     size_set = getattr(st, "init_size_set", False)
@@ -513,7 +522,7 @@ def glutGet(what):
         GLUT_INIT_MAJOR_VERSION: st.context_version[0], GLUT_INIT_MINOR_VERSION: st.context_version[1],  # noqa: F405
         GLUT_INIT_FLAGS: st.context_flags, GLUT_INIT_PROFILE: st.context_profile,  # noqa: F405
         GLUT_DISPLAY_MODE_POSSIBLE: 1, GLUT_MENU_NUM_ITEMS: 0 if st.current_menu is None else len(st.current_menu.entries),  # noqa: F405,E501
-        GLUT_WINDOW_FORMAT_ID: 0 if w is None else 1, GLUT_FULL_SCREEN: int(bool(w and w.full_screen)),  # noqa: F405
+        GLUT_WINDOW_FORMAT_ID: 0 if w is None else 1, FREEGLUT_FULL_SCREEN: int(bool(w and w.full_screen)),
     }
     if what in general:
         return general[what]
@@ -545,15 +554,17 @@ def glutGet(what):
 
 def glutDeviceGet(what):
     """The input devices: a keyboard and a three-button mouse, no joystick, spaceball,
-    dials, button box or tablet (freeglut's answers when they are absent)."""
+    dials, button box or tablet, answered as freeglut 3.4 answers when they are absent
+    (its odd joystick and spaceball counts included)."""
     what = _int(what, "glutDeviceGet", "what")
     st = _state()
     answers = {
         GLUT_HAS_KEYBOARD: 1, GLUT_HAS_MOUSE: 1, GLUT_NUM_MOUSE_BUTTONS: 3,  # noqa: F405
         GLUT_HAS_SPACEBALL: 0, GLUT_HAS_DIAL_AND_BUTTON_BOX: 0, GLUT_HAS_TABLET: 0,  # noqa: F405
-        GLUT_NUM_SPACEBALL_BUTTONS: 0, GLUT_NUM_BUTTON_BOX_BUTTONS: 0, GLUT_NUM_DIALS: 0,  # noqa: F405
-        GLUT_NUM_TABLET_BUTTONS: 0, GLUT_HAS_JOYSTICK: 0, GLUT_OWNS_JOYSTICK: 0,  # noqa: F405
-        GLUT_JOYSTICK_BUTTONS: 0, GLUT_JOYSTICK_AXES: 0, GLUT_JOYSTICK_POLL_RATE: 0,  # noqa: F405
+        # freeglut 3.4 (X11) answers these with no spaceball or joystick present
+        GLUT_NUM_SPACEBALL_BUTTONS: 2, GLUT_NUM_BUTTON_BOX_BUTTONS: 0, GLUT_NUM_DIALS: 0,  # noqa: F405
+        GLUT_NUM_TABLET_BUTTONS: 0, GLUT_HAS_JOYSTICK: 0, GLUT_OWNS_JOYSTICK: 1,  # noqa: F405
+        GLUT_JOYSTICK_BUTTONS: 32, GLUT_JOYSTICK_AXES: 2, GLUT_JOYSTICK_POLL_RATE: 0,  # noqa: F405
         GLUT_DEVICE_IGNORE_KEY_REPEAT: int(st.ignore_key_repeat), GLUT_DEVICE_KEY_REPEAT: st.key_repeat,  # noqa: F405
     }
     if what not in answers:
@@ -572,7 +583,7 @@ def glutLayerGet(what):
     """The layers: no overlay, the normal plane in use (freeglut has no overlays)."""
     what = _int(what, "glutLayerGet", "what")
     answers = {GLUT_OVERLAY_POSSIBLE: 0, GLUT_LAYER_IN_USE: GLUT_NORMAL, GLUT_HAS_OVERLAY: 0,  # noqa: F405
-               GLUT_TRANSPARENT_INDEX: -1, GLUT_NORMAL_DAMAGED: 0, GLUT_OVERLAY_DAMAGED: -1}  # noqa: F405
+               GLUT_TRANSPARENT_INDEX: 0, GLUT_NORMAL_DAMAGED: 0, GLUT_OVERLAY_DAMAGED: -1}  # noqa: F405
     if what not in answers:
         raise ValueError(f"glutLayerGet: unknown layer query {what:#x}")
     return answers[what]

@@ -75,11 +75,11 @@ class GlutState:
         self.context_version, self.context_profile, self.context_flags = (1, 0), 0, 0
         self.options = {G.GLUT_ACTION_ON_WINDOW_CLOSE: G.GLUT_ACTION_EXIT,
                         G.GLUT_RENDERING_CONTEXT: G.GLUT_CREATE_NEW_CONTEXT,
-                        G.GLUT_DIRECT_RENDERING: G.GLUT_TRY_DIRECT_CONTEXT,
+                        0x01FE: G.GLUT_TRY_DIRECT_CONTEXT,           # freeglut's GLUT_DIRECT_RENDERING
                         G.GLUT_MULTISAMPLE: 4, G.GLUT_AUX: 0, GLUT_GEOMETRY_VISUALIZE_NORMALS: 0,
                         GLUT_STROKE_FONT_DRAW_JOIN_DOTS: 0, GLUT_ALLOW_NEGATIVE_WINDOW_POSITION: 0,
                         GLUT_SKIP_STALE_MOTION_EVENTS: 0}
-        self.key_repeat = G.GLUT_KEY_REPEAT_DEFAULT
+        self.key_repeat = G.GLUT_KEY_REPEAT_ON            # freeglut's default
         self.ignore_key_repeat = False
         self.windows = {}                         # id -> Window, in creation order
         self.current = None                       # the current Window

@@ -8,7 +8,8 @@ llvmpipe. Each program (tests/gl/shape_programs.GLUT) gets a fresh window and co
 and draws into a framebuffer object of its size (no pixel-ownership test to fail); the
 pixels are saved as ``(h, w, 4) uint8``, top row first, under the program's name.
 ``--programs text_programs`` draws tests/gl/text_programs.GLUT instead and also saves
-its font metrics (``metrics`` there) under ``metric:NAME``.
+its font metrics (``metrics`` there) under ``metric:NAME``; ``--state MODULE`` runs
+``MODULE.probe(glut)`` instead and prints its answers as JSON.
 """
 import os
 import sys
@@ -89,6 +90,10 @@ def main(out, names, module="shape_programs"):
 
 if __name__ == "__main__":
     args = sys.argv[1:]
+    if args[:1] == ["--state"]:                # a state probe: {step: answer} as JSON on stdout
+        import json
+        print(json.dumps(importlib.import_module(args[1]).probe(FreeGLUT())))
+        raise SystemExit(0)
     module = "shape_programs"
     if args[:1] == ["--programs"]:
         module, args = args[1], args[2:]

@@ -181,7 +181,8 @@ def test_reshape_position_full_screen_and_titles():
     assert (glut.glutGet(glut.GLUT_WINDOW_X), glut.glutGet(glut.GLUT_WINDOW_Y)) == (7, 9)
     glut.glutFullScreen()
     assert glut.glutGet(glut.GLUT_WINDOW_WIDTH) == glut.glutGet(glut.GLUT_SCREEN_WIDTH)
-    assert glut.glutGet(glut.GLUT_FULL_SCREEN) == 1
+    assert glut.glutGet(0x01FF) == 1                          # freeglut's GLUT_FULL_SCREEN
+    assert glut.glutGet(glut.GLUT_FULL_SCREEN) == -1          # PyOpenGL numbers it 1, as freeglut answers
     glut.glutFullScreenToggle()
     assert (glut.glutGet(glut.GLUT_WINDOW_WIDTH), glut.glutGet(glut.GLUT_WINDOW_HEIGHT)) == (30, 12)
     glut.glutSetWindowTitle("new")
