@@ -19,12 +19,13 @@ from ..core.rasterizer import rasterize_points
 from ..core.state import V_SHORT, V_FRONT, V_FOG
 from ..core.vertex import run_vertex_stage
 from . import _enums as E
-from .context import MAX_TEXTURE_UNITS, CURRENT, current
+from .context import MAX_TEXTURE_UNITS
 from .dispatch import glfunc, invalid_value
 
 # Mesa (main/drawpix.c) adds this before flooring the bitmap's origin, so that a raster
 # position a rounding error below a pixel edge lands on the pixel above it
 ORIGIN_EPSILON = 0.0001
+FAR = 2.0 ** 30
 
 
 class RasterPosition:
@@ -184,6 +185,13 @@ def _bitmap_bits(c, width, height, xorig, yorig, xmove, ymove, bits):
     draw_bitmaps(c, [(xorig, yorig, xmove, ymove, bits)])
 
 
+@glfunc()
+def bitmap_run(c, bitmaps):
+    """Unpacked bitmaps drawn as consecutive glBitmap calls would (GLUT's bitmap text):
+    ``bitmaps`` as :func:`draw_bitmaps` takes them; recorded into a display list whole."""
+    draw_bitmaps(c, bitmaps)
+
+
 def draw_bitmaps(c, bitmaps):
     """Draw ``bitmaps`` one after another from the raster position, each a tuple
     ``(xorig, yorig, xmove, ymove, bits)`` with ``bits`` a ``(h, w) bool`` array (rows
@@ -194,10 +202,12 @@ def draw_bitmaps(c, bitmaps):
     xs, ys = [], []
     x, y = r.window[0], r.window[1]
     for xorig, yorig, xmove, ymove, bits in bitmaps:
-        if bits is not None and bits.size:
+        x0, y0 = x - xorig + ORIGIN_EPSILON, y - yorig + ORIGIN_EPSILON
+        # a non-finite or far-off origin puts every fragment outside any framebuffer
+        if bits is not None and bits.size and abs(x0) < FAR and abs(y0) < FAR:
             j, i = np.nonzero(bits)
-            xs.append(int(np.floor(x - xorig + ORIGIN_EPSILON)) + i)
-            ys.append(int(np.floor(y - yorig + ORIGIN_EPSILON)) + j)
+            xs.append(int(np.floor(x0)) + i)
+            ys.append(int(np.floor(y0)) + j)
         x, y = x + xmove, y + ymove
     r.window = (x, y) + tuple(r.window[2:])
     if xs:
@@ -245,11 +255,6 @@ def raster_state_values(c, pname):
         E.GL_CURRENT_RASTER_TEXTURE_COORDS: r.texcoords[c.active_texture], E.GL_CURRENT_RASTER_INDEX: (1.0,),
     }
     return values.get(pname)
-
-
-def current_raster():
-    """The calling thread's current context's :class:`RasterPosition` (for GLUT's fonts)."""
-    return raster(CURRENT.ctx or current())
 
 
 __all__ = [n for n in dir() if n.startswith(("glRasterPos", "glWindowPos"))] + ["glBitmap"]

@@ -108,3 +108,26 @@ def test_short_bitmap_data_is_a_value_error():
     with pytest.raises(ValueError, match="needs 20"):
         gl.glBitmap(13, 10, 0, 0, 0, 0, b"\0" * 19)     # 10 rows of 2 bytes
     assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_non_finite_bitmap_arguments_are_no_error_as_on_mesa(mesa):
+    import math
+    from softgl import gl as sgl
+
+    def calls(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(0, 8, 0, 8, -1, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glRasterPos2f(1, 1)
+        gl.glBitmap(8, 1, math.inf, 0, 0, 0, b"\xff")
+        gl.glBitmap(8, 1, 0, math.nan, 1e30, 0, b"\xff")
+        gl.glBitmap(8, 1, 0, 0, math.nan, 0, b"\xff")
+        gl.glRasterPos4f(math.nan, 0, 0, 1)
+        gl.glWindowPos2f(math.inf, 0)
+        gl.glBitmap(8, 1, 0, 0, 0, 0, b"\xff")
+        return gl.glGetError()
+
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", calls(gl)), 8, 8)
+    sgl.create_context(8, 8)
+    assert calls(sgl) == got["mesa"] == 0
