@@ -290,16 +290,36 @@ class GlutApp:
         return _png(img), ms
 
     def params(self):
-        return {"parameters": {}, "glut": True}
+        """Also the menus attached to the window's mouse buttons, for the page's context menu:
+        ``{"menus": {button: [[label, value or a submenu's entries], ...]}}``."""
+        with self.lock:
+            menus = {str(b): _menu_tree(m) for b, m in self.window.buttons.items() if not m.destroyed}
+        return {"parameters": {}, "glut": True, "menus": menus}
 
     def scene_json(self):
         raise BadRequest("a GLUT program has no scene file")
 
     def input(self, message):
-        allowed = {"key", "special", "mouse", "motion", "passive"}
+        allowed = {"key", "special", "mouse", "motion", "passive", "menu"}
         if len(message) != 1 or next(iter(message)) not in allowed:
             raise BadRequest(f"a GLUT event is one of {sorted(allowed)}")
         kind, value = next(iter(message.items()))
+        if kind == "menu":
+            # [button, x, y, label, ...]: the entry picked from the context menu, by its path
+            if not (isinstance(value, list) and 4 <= len(value) <= 12
+                    and all(isinstance(v, int) and not isinstance(v, bool) and abs(v) < 1e6 for v in value[:3])
+                    and all(isinstance(v, str) and len(v) < 256 for v in value[3:])):
+                raise BadRequest("menu must be [button, x, y, label, ...]")
+            with self.lock:
+                menu = self.window.buttons.get(value[0])
+                try:
+                    if menu is None:
+                        raise ValueError(f"no menu on button {value[0]}")
+                    menu.find(value[3:])
+                except ValueError as e:
+                    raise BadRequest(str(e)) from None
+                self.pending.append({"menu": value[3:], "button": value[0], "x": value[1], "y": value[2]})
+            return
         if kind == "key" and not (isinstance(value, str) and len(value) == 1 and ord(value) < 256):
             raise BadRequest("key must be one character")
         if kind == "special" and not (isinstance(value, int) and 0 <= value < 1024):
@@ -308,6 +328,13 @@ class GlutApp:
             _numbers(value, 4 if kind == "mouse" else 2, kind)
         with self.lock:
             self.pending.append(message)
+
+
+def _menu_tree(menu, depth=0):
+    """A GLUT menu's entries as JSON: ``[label, value]`` or ``[label, [entries of the submenu]]``."""
+    if depth > 8:                               # a menu that holds itself
+        return []
+    return [[label, _menu_tree(v, depth + 1) if hasattr(v, "entries") else v] for label, v in menu.entries]
 
 
 def make_handler(app):

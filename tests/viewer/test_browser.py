@@ -165,3 +165,24 @@ def test_the_widget_shows_the_page_panels_in_a_browser(browser, tmp_path):
         page.screenshot(path=str(tmp_path / "widget.png"))
     finally:
         page.close()
+
+
+def test_a_glut_menu_opens_on_its_button_and_picks(browser):
+    from .test_glut_menu import menu_window
+    srv = start(GlutApp(menu_window()))
+    page = browser.new_page()
+    try:
+        page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")
+        wait_for_new_frames(page, 1, settle=False)
+        assert shown(page)[5, 5, 1] < 10
+        page.locator("#frame").click(button="right", position={"x": 10, "y": 10})
+        page.locator("#glut-menu").get_by_text("Colour").click()
+        page.locator("#glut-menu").get_by_text("Green").click()
+        deadline = time.time() + 30
+        while shown(page)[5, 5, 1] < 245 and time.time() < deadline:
+            page.wait_for_timeout(100)
+        assert shown(page)[5, 5, 1] > 245 and not page.locator("#glut-menu").is_visible()
+    finally:
+        page.close()
+        srv.shutdown()
+        srv.server_close()
