@@ -304,8 +304,22 @@ glutMouseWheelFunc = _callback("wheel", "glutMouseWheelFunc")
 glutMotionFunc = _callback("motion", "glutMotionFunc")
 glutPassiveMotionFunc = _callback("passive", "glutPassiveMotionFunc")
 glutEntryFunc = _callback("entry", "glutEntryFunc")
-glutVisibilityFunc = _callback("visibility", "glutVisibilityFunc")
 glutWindowStatusFunc = _callback("window_status", "glutWindowStatusFunc")
+
+
+def glutVisibilityFunc(func):
+    """``func(GLUT_VISIBLE or GLUT_NOT_VISIBLE)``: as in freeglut 3, the window-status
+    callback (the last of the two set wins) told visible for GLUT_FULLY_RETAINED and
+    GLUT_PARTIALLY_RETAINED, not visible for GLUT_HIDDEN and GLUT_FULLY_COVERED. The loop
+    calls it with GLUT_VISIBLE when it first shows the window (the classic GLUT demos start
+    their idle function there)."""
+    if func is not None and not callable(func):
+        raise TypeError(f"glutVisibilityFunc needs a function or None, got {type(func).__name__}")
+
+    def status(state):
+        func(GLUT_VISIBLE if state in (GLUT_FULLY_RETAINED, GLUT_PARTIALLY_RETAINED)  # noqa: F405
+             else GLUT_NOT_VISIBLE)  # noqa: F405
+    glutWindowStatusFunc(None if func is None else status)
 glutCloseFunc = _callback("close", "glutCloseFunc")
 glutWMCloseFunc = _callback("wm_close", "glutWMCloseFunc")
 glutOverlayDisplayFunc = _callback("overlay_display", "glutOverlayDisplayFunc")

@@ -244,7 +244,8 @@ class Window:
         """Run one input or window event's callback: ``{"key": "a"}``, ``{"keyup": "a"}``,
         ``{"special": 100}``, ``{"specialup": 100}``, ``{"mouse": [button, state, x, y]}``,
         ``{"wheel": [wheel, direction, x, y]}``, ``{"motion": [x, y]}``, ``{"passive": [x, y]}``,
-        ``{"entry": state}``, ``{"visibility": state}``, ``{"status": state}``,
+        ``{"entry": state}``, ``{"visibility": GLUT_VISIBLE or GLUT_NOT_VISIBLE}`` (the window
+        shown or hidden), ``{"status": state}`` (a window-status state, the window left as is),
         ``{"reshape": [w, h]}``, ``{"close": true}``, ``{"menu": label or [submenu, ..., label]}``
         (the entry picked in the menu attached to ``button``, default the right one).
         ``modifiers`` (GLUT_ACTIVE_* bits) is what glutGetModifiers answers in the callback."""
@@ -286,11 +287,11 @@ class Window:
             st.modifiers = NO_MODIFIERS
 
     def set_visibility(self, state):
-        """The window shown (GLUT_VISIBLE) or hidden (GLUT_NOT_VISIBLE): the visibility and
-        window-status callbacks say so."""
+        """The window shown (GLUT_VISIBLE) or hidden (GLUT_NOT_VISIBLE): the window-status
+        callback gets GLUT_FULLY_RETAINED or GLUT_HIDDEN (glutVisibilityFunc's, the
+        visibility)."""
         self.visible = state == G.GLUT_VISIBLE
-        if not self.callback("window_status", G.GLUT_FULLY_RETAINED if self.visible else G.GLUT_HIDDEN):
-            self.callback("visibility", state)
+        self.callback("window_status", G.GLUT_FULLY_RETAINED if self.visible else G.GLUT_HIDDEN)
         if self.visible:
             self.redisplay = True
 
@@ -509,11 +510,14 @@ def run(frames=1, events=(), out=None, win=None):
 
 
 def first_reshape(st, main):
-    """The reshape every window gets when the loop first shows it."""
+    """What every window gets when the loop first shows it, as freeglut on X11 does: a
+    reshape, then the window-status (visibility) callback saying it is visible."""
     windows = [main] + [x for x in st.windows.values() if x is not main]
     for x in windows:
         if not x.reshaped and not x.destroyed:
             x.reshape()
+            if x.visible:
+                x.callback("window_status", G.GLUT_FULLY_RETAINED)
 
 
 def _existing_frames(folder):

@@ -128,8 +128,8 @@ def test_visibility_status_close_and_leave(offscreen):
                             {"frame": 2, "visibility": glut.GLUT_VISIBLE}, {"frame": 3, "close": True}])
     # frame 0 shows; frame 1 hides the window (no display), frame 2 shows it again, frame 3 closes:
     # GLUT_ACTION_EXIT (the default) ends the loop after that frame
-    assert log == ["idle", ("visibility", glut.GLUT_NOT_VISIBLE), "idle", ("visibility", glut.GLUT_VISIBLE),
-                   "idle", ("close", win), "idle"]
+    assert log == [("visibility", glut.GLUT_VISIBLE), "idle", ("visibility", glut.GLUT_NOT_VISIBLE), "idle",
+                   ("visibility", glut.GLUT_VISIBLE), "idle", ("close", win), "idle"]
     assert len(frames) == 2
     assert glut.glutGetWindow() == 0
 
@@ -142,7 +142,8 @@ def test_window_status_replaces_visibility_and_leave_main_loop(offscreen):
     glut.glutWindowStatusFunc(lambda s: log.append(("status", s)))
     glut.glutTimerFunc(50, lambda v: (log.append(("timer", v)), glut.glutLeaveMainLoop()), 7)
     offscreen(100, [{"frame": 1, "visibility": glut.GLUT_NOT_VISIBLE}])
-    assert log == [("status", glut.GLUT_HIDDEN), ("timer", 7)]
+    # freeglut 3: glutVisibilityFunc sets the window-status callback, so the later one wins
+    assert log == [("status", glut.GLUT_FULLY_RETAINED), ("status", glut.GLUT_HIDDEN), ("timer", 7)]
     assert glut.glutGet(glut.GLUT_ELAPSED_TIME) == 66            # 4 frames of 1000/60 ms: timer due at 50
 
 
@@ -302,3 +303,17 @@ def test_menu_events_are_checked_before_the_program_runs(monkeypatch, capsys):
     with pytest.raises(SystemExit) as e:
         glut.glutMainLoop()
     assert e.value.code == 2 and "menu is an entry's label or a list of labels" in capsys.readouterr().err
+
+
+def test_visibility_starts_the_classic_demos_idle_function(offscreen):
+    """The GLUT demos' idiom: the visibility callback turns the idle function on when the
+    window is visible; the loop's first showing of the window says it is."""
+    ticks = []
+    _window()
+    glut.glutDisplayFunc(_clear((0, 0, 0)))
+
+    def visible(vis):
+        glut.glutIdleFunc((lambda: ticks.append(1)) if vis == glut.GLUT_VISIBLE else None)
+    glut.glutVisibilityFunc(visible)
+    offscreen(5, [{"frame": 3, "visibility": glut.GLUT_NOT_VISIBLE}])
+    assert len(ticks) == 3
