@@ -1,15 +1,28 @@
-"""GLUT for softgl: the window and callbacks a course program uses (run offscreen or in the
-``softgl view`` page, :mod:`softgl.glut_window`), and GLUT's geometric shapes
-(``glutSolidTeapot`` and friends), drawn with the current colour, material and state.
+"""GLUT for softgl, as freeglut 3 offers it, with PyOpenGL's OpenGL.GLUT names.
 
 A program written for PyOpenGL's GLUT runs with ``from softgl import gl, glu, glut`` in
-place of its imports (or ``from softgl.glut import *``).
+place of its imports (or ``from softgl.glut import *``):
+
+- windows and subwindows, each with its own softgl context, their callbacks and the
+  event loop, run offscreen or in the ``softgl view`` page (:mod:`softgl.glut_window`);
+  GLUT's state is per thread, as GL's current context is;
+- menus, attached to mouse buttons (offscreen, picked by ``menu`` events);
+- glutGet, glutDeviceGet, glutLayerGet, glutGetModifiers and glutSetOption, answered as
+  freeglut answers them;
+- the bitmap and stroke fonts (:mod:`softgl.glut_fonts`, freeglut's own tables);
+- GLUT's shapes (``glutSolidTeapot`` and friends, :mod:`softgl.shapes.glut_solids`),
+  drawn with the current colour, material and state.
+
+What softgl has no device for (game mode, overlays, colour maps, video resizing, joystick,
+spaceball, dials, tablet) is accepted and answered as freeglut answers when the device is
+absent. Bad arguments (a wrong font handle, an unknown window, menu or query, a
+callback that is not callable) raise ValueError, TypeError or RuntimeError naming the call.
 """
 import sys
 
 import numpy as np
 
-from . import gl, glut_fonts, glut_window as _w
+from . import _glut_enums as G, gl, glut_fonts, glut_window as _w
 from .gl.bitmap import bitmap_run
 from .shapes import glut_solids
 from ._glut_enums import *  # noqa: F401,F403
@@ -61,14 +74,14 @@ def glutInitDisplayMode(mode):
 
 def glutInitDisplayString(string):
     """Accepted as freeglut does; the words that name a mode (rgba, double, depth,
-    stencil, ...) set the display mode glutGet(GLUT_INIT_DISPLAY_MODE) answers."""
+    stencil, ...) set the display mode glutGet(G.GLUT_INIT_DISPLAY_MODE) answers."""
     text = _text(string, "glutInitDisplayString")
     st = _state()
     st.display_string = text
-    words = {"rgba": GLUT_RGBA, "rgb": GLUT_RGB, "index": GLUT_INDEX, "luminance": GLUT_LUMINANCE,  # noqa: F405
-             "single": GLUT_SINGLE, "double": GLUT_DOUBLE, "depth": GLUT_DEPTH,  # noqa: F405
-             "stencil": GLUT_STENCIL, "alpha": GLUT_ALPHA, "acc": GLUT_ACCUM, "samples": GLUT_MULTISAMPLE,  # noqa: F405
-             "stereo": GLUT_STEREO}  # noqa: F405
+    words = {"rgba": G.GLUT_RGBA, "rgb": G.GLUT_RGB, "index": G.GLUT_INDEX, "luminance": G.GLUT_LUMINANCE,
+             "single": G.GLUT_SINGLE, "double": G.GLUT_DOUBLE, "depth": G.GLUT_DEPTH,
+             "stencil": G.GLUT_STENCIL, "alpha": G.GLUT_ALPHA, "acc": G.GLUT_ACCUM, "samples": G.GLUT_MULTISAMPLE,
+             "stereo": G.GLUT_STEREO}
     mode = 0
     for word in text.split():
         name = word.split("=")[0].split("<")[0].split(">")[0].split("~")[0].lower()
@@ -79,9 +92,7 @@ def glutInitDisplayString(string):
 def glutInitWindowSize(width, height):
     if int(width) < 1 or int(height) < 1 or int(width) > 16384 or int(height) > 16384:
         raise ValueError(f"glutInitWindowSize: size must be 1 to 16384 each, got {width}x{height}")
-    st = _state()
-    st.init_size = (int(width), int(height))
-    st.init_size_set = True
+    _state().init_size = (int(width), int(height))
 
 
 def glutInitWindowPosition(x, y):
@@ -231,20 +242,20 @@ def glutShowWindow():
     w = _window("glutShowWindow")
     w.iconic = False
     if not w.visible:
-        w.set_visibility(GLUT_VISIBLE)  # noqa: F405
+        w.set_visibility(G.GLUT_VISIBLE)
 
 
 def glutHideWindow():
     w = _window("glutHideWindow")
     if w.visible:
-        w.set_visibility(GLUT_NOT_VISIBLE)  # noqa: F405
+        w.set_visibility(G.GLUT_NOT_VISIBLE)
 
 
 def glutIconifyWindow():
     w = _window("glutIconifyWindow")
     w.iconic = True
     if w.visible:
-        w.set_visibility(GLUT_NOT_VISIBLE)  # noqa: F405
+        w.set_visibility(G.GLUT_NOT_VISIBLE)
 
 
 def glutSetCursor(cursor):
@@ -308,17 +319,17 @@ glutWindowStatusFunc = _callback("window_status", "glutWindowStatusFunc")
 
 
 def glutVisibilityFunc(func):
-    """``func(GLUT_VISIBLE or GLUT_NOT_VISIBLE)``: as in freeglut 3, the window-status
-    callback (the last of the two set wins) told visible for GLUT_FULLY_RETAINED and
-    GLUT_PARTIALLY_RETAINED, not visible for GLUT_HIDDEN and GLUT_FULLY_COVERED. The loop
-    calls it with GLUT_VISIBLE when it first shows the window (the classic GLUT demos start
+    """``func(G.GLUT_VISIBLE or G.GLUT_NOT_VISIBLE)``: as in freeglut 3, the window-status
+    callback (the last of the two set wins) told visible for G.GLUT_FULLY_RETAINED and
+    G.GLUT_PARTIALLY_RETAINED, not visible for G.GLUT_HIDDEN and G.GLUT_FULLY_COVERED. The loop
+    calls it with G.GLUT_VISIBLE when it first shows the window (the classic GLUT demos start
     their idle function there)."""
     if func is not None and not callable(func):
         raise TypeError(f"glutVisibilityFunc needs a function or None, got {type(func).__name__}")
 
     def status(state):
-        func(GLUT_VISIBLE if state in (GLUT_FULLY_RETAINED, GLUT_PARTIALLY_RETAINED)  # noqa: F405
-             else GLUT_NOT_VISIBLE)  # noqa: F405
+        func(G.GLUT_VISIBLE if state in (G.GLUT_FULLY_RETAINED, G.GLUT_PARTIALLY_RETAINED)
+             else G.GLUT_NOT_VISIBLE)
     glutWindowStatusFunc(None if func is None else status)
 glutCloseFunc = _callback("close", "glutCloseFunc")
 glutWMCloseFunc = _callback("wm_close", "glutWMCloseFunc")
@@ -336,7 +347,7 @@ glutTabletButtonFunc = _callback("tablet_button", "glutTabletButtonFunc")
 
 
 def glutJoystickFunc(func, poll_interval):
-    """Kept and never called: there is no joystick (glutDeviceGet(GLUT_HAS_JOYSTICK) is 0)."""
+    """Kept and never called: there is no joystick (glutDeviceGet(G.GLUT_HAS_JOYSTICK) is 0)."""
     _int(poll_interval, "glutJoystickFunc", "poll_interval")
     _joystick_callback(func)
 
@@ -360,7 +371,7 @@ def glutTimerFunc(ms, func, value):
 
 
 def glutMenuStatusFunc(func):
-    """``func(status, x, y)`` when a menu opens (GLUT_MENU_IN_USE) and closes (GLUT_MENU_NOT_IN_USE)."""
+    """``func(status, x, y)`` when a menu opens (G.GLUT_MENU_IN_USE) and closes (G.GLUT_MENU_NOT_IN_USE)."""
     if func is not None and not callable(func):
         raise TypeError(f"glutMenuStatusFunc needs a function or None, got {type(func).__name__}")
     _state().menu_status = func
@@ -375,8 +386,8 @@ def glutMenuStateFunc(func):
 
 def glutSetKeyRepeat(mode):
     mode = _int(mode, "glutSetKeyRepeat", "mode")
-    if mode not in (GLUT_KEY_REPEAT_OFF, GLUT_KEY_REPEAT_ON, GLUT_KEY_REPEAT_DEFAULT):  # noqa: F405
-        raise ValueError(f"glutSetKeyRepeat: mode must be GLUT_KEY_REPEAT_OFF, _ON or _DEFAULT, got {mode}")
+    if mode not in (G.GLUT_KEY_REPEAT_OFF, G.GLUT_KEY_REPEAT_ON, G.GLUT_KEY_REPEAT_DEFAULT):
+        raise ValueError(f"glutSetKeyRepeat: mode must be G.GLUT_KEY_REPEAT_OFF, _ON or _DEFAULT, got {mode}")
     _state().key_repeat = mode
 
 
@@ -481,8 +492,8 @@ def glutRemoveMenuItem(item):
 
 def _button(button, call):
     button = _int(button, call, "button")
-    if button not in (GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON, GLUT_RIGHT_BUTTON):  # noqa: F405
-        raise ValueError(f"{call}: button must be GLUT_LEFT_BUTTON, GLUT_MIDDLE_BUTTON or GLUT_RIGHT_BUTTON, "
+    if button not in (G.GLUT_LEFT_BUTTON, G.GLUT_MIDDLE_BUTTON, G.GLUT_RIGHT_BUTTON):
+        raise ValueError(f"{call}: button must be G.GLUT_LEFT_BUTTON, G.GLUT_MIDDLE_BUTTON or G.GLUT_RIGHT_BUTTON, "
                          f"got {button}")
     return button
 
@@ -509,7 +520,7 @@ def glutGetMenuData():
 
 # --- state --------------------------------------------------------------------------------
 
-# PyOpenGL numbers GLUT_FULL_SCREEN and GLUT_DIRECT_RENDERING 1, which freeglut does not know
+# PyOpenGL numbers G.GLUT_FULL_SCREEN and G.GLUT_DIRECT_RENDERING 1, which freeglut does not know
 # (it answers glutGet(1) with -1); freeglut's own numbers for them
 PYOPENGL_MISNUMBERED = 1
 FREEGLUT_FULL_SCREEN = 0x01FF
@@ -524,42 +535,41 @@ def glutGet(what):
         return -1
     st = _state()
     w = st.current if st.current is not None and not st.current.destroyed else None
-    size_set = getattr(st, "init_size_set", False)
     general = {
-        GLUT_INIT_STATE: int(st.initialised), GLUT_ELAPSED_TIME: int(st.time_ms),  # noqa: F405
-        GLUT_SCREEN_WIDTH: _w.SCREEN_SIZE[0], GLUT_SCREEN_HEIGHT: _w.SCREEN_SIZE[1],  # noqa: F405
-        GLUT_SCREEN_WIDTH_MM: _w.SCREEN_MM[0], GLUT_SCREEN_HEIGHT_MM: _w.SCREEN_MM[1],  # noqa: F405
-        GLUT_INIT_WINDOW_X: st.init_position[0], GLUT_INIT_WINDOW_Y: st.init_position[1],  # noqa: F405
-        GLUT_INIT_WINDOW_WIDTH: st.init_size[0] if size_set else 300,  # noqa: F405
-        GLUT_INIT_WINDOW_HEIGHT: st.init_size[1] if size_set else 300,  # noqa: F405
-        GLUT_INIT_DISPLAY_MODE: st.display_mode,  # noqa: F405
-        GLUT_INIT_MAJOR_VERSION: st.context_version[0], GLUT_INIT_MINOR_VERSION: st.context_version[1],  # noqa: F405
-        GLUT_INIT_FLAGS: st.context_flags, GLUT_INIT_PROFILE: st.context_profile,  # noqa: F405
-        GLUT_DISPLAY_MODE_POSSIBLE: 1, GLUT_MENU_NUM_ITEMS: 0 if st.current_menu is None else len(st.current_menu.entries),  # noqa: F405,E501
-        GLUT_WINDOW_FORMAT_ID: 0 if w is None else 1, FREEGLUT_FULL_SCREEN: int(bool(w and w.full_screen)),
+        G.GLUT_INIT_STATE: int(st.initialised), G.GLUT_ELAPSED_TIME: int(st.time_ms),
+        G.GLUT_SCREEN_WIDTH: _w.SCREEN_SIZE[0], G.GLUT_SCREEN_HEIGHT: _w.SCREEN_SIZE[1],
+        G.GLUT_SCREEN_WIDTH_MM: _w.SCREEN_MM[0], G.GLUT_SCREEN_HEIGHT_MM: _w.SCREEN_MM[1],
+        G.GLUT_INIT_WINDOW_X: st.init_position[0], G.GLUT_INIT_WINDOW_Y: st.init_position[1],
+        G.GLUT_INIT_WINDOW_WIDTH: st.init_size[0], G.GLUT_INIT_WINDOW_HEIGHT: st.init_size[1],
+        G.GLUT_INIT_DISPLAY_MODE: st.display_mode,
+        G.GLUT_INIT_MAJOR_VERSION: st.context_version[0], G.GLUT_INIT_MINOR_VERSION: st.context_version[1],
+        G.GLUT_INIT_FLAGS: st.context_flags, G.GLUT_INIT_PROFILE: st.context_profile,
+        G.GLUT_DISPLAY_MODE_POSSIBLE: 1,
+        G.GLUT_MENU_NUM_ITEMS: 0 if st.current_menu is None else len(st.current_menu.entries),
+        G.GLUT_WINDOW_FORMAT_ID: 0 if w is None else 1, FREEGLUT_FULL_SCREEN: int(bool(w and w.full_screen)),
     }
     if what in general:
         return general[what]
     if what in st.options:
         return st.options[what]
-    window = {
-        GLUT_WINDOW_X: "x", GLUT_WINDOW_Y: "y", GLUT_WINDOW_WIDTH: "width", GLUT_WINDOW_HEIGHT: "height",  # noqa: F405
-    }
-    if what in window:
-        return 0 if w is None else max(int(getattr(w, window[what])), 0) if what in (GLUT_WINDOW_X, GLUT_WINDOW_Y) \
-            else int(getattr(w, window[what]))  # noqa: F405
+    if what in (G.GLUT_WINDOW_X, G.GLUT_WINDOW_Y, G.GLUT_WINDOW_WIDTH, G.GLUT_WINDOW_HEIGHT):
+        if w is None:
+            return 0
+        # a window placed by the window manager (glutInitWindowPosition(-1, -1)) is at 0, 0
+        return {G.GLUT_WINDOW_X: max(w.x, 0), G.GLUT_WINDOW_Y: max(w.y, 0),
+                G.GLUT_WINDOW_WIDTH: w.width, G.GLUT_WINDOW_HEIGHT: w.height}[what]
     mode = 0 if w is None else w.display_mode
     gl_sizes = {
-        GLUT_WINDOW_RED_SIZE: 8, GLUT_WINDOW_GREEN_SIZE: 8, GLUT_WINDOW_BLUE_SIZE: 8,  # noqa: F405
-        GLUT_WINDOW_ALPHA_SIZE: 8, GLUT_WINDOW_BUFFER_SIZE: 32, GLUT_WINDOW_DEPTH_SIZE: 24,  # noqa: F405
-        GLUT_WINDOW_STENCIL_SIZE: 8, GLUT_WINDOW_ACCUM_RED_SIZE: 0, GLUT_WINDOW_ACCUM_GREEN_SIZE: 0,  # noqa: F405
-        GLUT_WINDOW_ACCUM_BLUE_SIZE: 0, GLUT_WINDOW_ACCUM_ALPHA_SIZE: 0, GLUT_WINDOW_NUM_SAMPLES: 0,  # noqa: F405
-        GLUT_WINDOW_DOUBLEBUFFER: int(bool(mode & GLUT_DOUBLE)), GLUT_WINDOW_RGBA: 1,  # noqa: F405
-        GLUT_WINDOW_STEREO: 0, GLUT_WINDOW_COLORMAP_SIZE: 0, GLUT_WINDOW_BORDER_WIDTH: 0,  # noqa: F405
-        GLUT_WINDOW_HEADER_HEIGHT: 0,  # noqa: F405
-        GLUT_WINDOW_PARENT: 0 if w is None or w.parent is None else w.parent.id,  # noqa: F405
-        GLUT_WINDOW_NUM_CHILDREN: 0 if w is None else len(w.children),  # noqa: F405
-        GLUT_WINDOW_CURSOR: GLUT_CURSOR_INHERIT if w is None else w.cursor,  # noqa: F405
+        G.GLUT_WINDOW_RED_SIZE: 8, G.GLUT_WINDOW_GREEN_SIZE: 8, G.GLUT_WINDOW_BLUE_SIZE: 8,
+        G.GLUT_WINDOW_ALPHA_SIZE: 8, G.GLUT_WINDOW_BUFFER_SIZE: 32, G.GLUT_WINDOW_DEPTH_SIZE: 24,
+        G.GLUT_WINDOW_STENCIL_SIZE: 8, G.GLUT_WINDOW_ACCUM_RED_SIZE: 0, G.GLUT_WINDOW_ACCUM_GREEN_SIZE: 0,
+        G.GLUT_WINDOW_ACCUM_BLUE_SIZE: 0, G.GLUT_WINDOW_ACCUM_ALPHA_SIZE: 0, G.GLUT_WINDOW_NUM_SAMPLES: 0,
+        G.GLUT_WINDOW_DOUBLEBUFFER: int(bool(mode & G.GLUT_DOUBLE)), G.GLUT_WINDOW_RGBA: 1,
+        G.GLUT_WINDOW_STEREO: 0, G.GLUT_WINDOW_COLORMAP_SIZE: 0, G.GLUT_WINDOW_BORDER_WIDTH: 0,
+        G.GLUT_WINDOW_HEADER_HEIGHT: 0,
+        G.GLUT_WINDOW_PARENT: 0 if w is None or w.parent is None else w.parent.id,
+        G.GLUT_WINDOW_NUM_CHILDREN: 0 if w is None else len(w.children),
+        G.GLUT_WINDOW_CURSOR: G.GLUT_CURSOR_INHERIT if w is None else w.cursor,
     }
     if what in gl_sizes:
         return 0 if w is None else gl_sizes[what]
@@ -573,13 +583,13 @@ def glutDeviceGet(what):
     what = _int(what, "glutDeviceGet", "what")
     st = _state()
     answers = {
-        GLUT_HAS_KEYBOARD: 1, GLUT_HAS_MOUSE: 1, GLUT_NUM_MOUSE_BUTTONS: 3,  # noqa: F405
-        GLUT_HAS_SPACEBALL: 0, GLUT_HAS_DIAL_AND_BUTTON_BOX: 0, GLUT_HAS_TABLET: 0,  # noqa: F405
+        G.GLUT_HAS_KEYBOARD: 1, G.GLUT_HAS_MOUSE: 1, G.GLUT_NUM_MOUSE_BUTTONS: 3,
+        G.GLUT_HAS_SPACEBALL: 0, G.GLUT_HAS_DIAL_AND_BUTTON_BOX: 0, G.GLUT_HAS_TABLET: 0,
         # freeglut 3.4 (X11) answers these with no spaceball or joystick present
-        GLUT_NUM_SPACEBALL_BUTTONS: 2, GLUT_NUM_BUTTON_BOX_BUTTONS: 0, GLUT_NUM_DIALS: 0,  # noqa: F405
-        GLUT_NUM_TABLET_BUTTONS: 0, GLUT_HAS_JOYSTICK: 0, GLUT_OWNS_JOYSTICK: 1,  # noqa: F405
-        GLUT_JOYSTICK_BUTTONS: 32, GLUT_JOYSTICK_AXES: 2, GLUT_JOYSTICK_POLL_RATE: 0,  # noqa: F405
-        GLUT_DEVICE_IGNORE_KEY_REPEAT: int(st.ignore_key_repeat), GLUT_DEVICE_KEY_REPEAT: st.key_repeat,  # noqa: F405
+        G.GLUT_NUM_SPACEBALL_BUTTONS: 2, G.GLUT_NUM_BUTTON_BOX_BUTTONS: 0, G.GLUT_NUM_DIALS: 0,
+        G.GLUT_NUM_TABLET_BUTTONS: 0, G.GLUT_HAS_JOYSTICK: 0, G.GLUT_OWNS_JOYSTICK: 1,
+        G.GLUT_JOYSTICK_BUTTONS: 32, G.GLUT_JOYSTICK_AXES: 2, G.GLUT_JOYSTICK_POLL_RATE: 0,
+        G.GLUT_DEVICE_IGNORE_KEY_REPEAT: int(st.ignore_key_repeat), G.GLUT_DEVICE_KEY_REPEAT: st.key_repeat,
     }
     if what not in answers:
         raise ValueError(f"glutDeviceGet: unknown device query {what:#x}")
@@ -587,7 +597,7 @@ def glutDeviceGet(what):
 
 
 def glutGetModifiers():
-    """GLUT_ACTIVE_SHIFT, _CTRL and _ALT bits of the input event being handled (an event's
+    """G.GLUT_ACTIVE_SHIFT, _CTRL and _ALT bits of the input event being handled (an event's
     ``modifiers``); 0 outside an input callback (freeglut warns there)."""
     m = _state().modifiers
     return 0 if m is None else m
@@ -596,34 +606,34 @@ def glutGetModifiers():
 def glutLayerGet(what):
     """The layers: no overlay, the normal plane in use (freeglut has no overlays)."""
     what = _int(what, "glutLayerGet", "what")
-    answers = {GLUT_OVERLAY_POSSIBLE: 0, GLUT_LAYER_IN_USE: GLUT_NORMAL, GLUT_HAS_OVERLAY: 0,  # noqa: F405
-               GLUT_TRANSPARENT_INDEX: 0, GLUT_NORMAL_DAMAGED: 0, GLUT_OVERLAY_DAMAGED: -1}  # noqa: F405
+    answers = {G.GLUT_OVERLAY_POSSIBLE: 0, G.GLUT_LAYER_IN_USE: G.GLUT_NORMAL, G.GLUT_HAS_OVERLAY: 0,
+               G.GLUT_TRANSPARENT_INDEX: 0, G.GLUT_NORMAL_DAMAGED: 0, G.GLUT_OVERLAY_DAMAGED: -1}
     if what not in answers:
         raise ValueError(f"glutLayerGet: unknown layer query {what:#x}")
     return answers[what]
 
 
 def glutSetOption(what, value):
-    """freeglut's options: GLUT_ACTION_ON_WINDOW_CLOSE (what a window close does to the
+    """freeglut's options: G.GLUT_ACTION_ON_WINDOW_CLOSE (what a window close does to the
     loop), the init window place, size and display mode, and the rest it keeps."""
     what, value = _int(what, "glutSetOption", "what"), _int(value, "glutSetOption", "value")
     st = _state()
-    if what == GLUT_INIT_WINDOW_X:  # noqa: F405
+    if what == G.GLUT_INIT_WINDOW_X:
         st.init_position = (value, st.init_position[1])
-    elif what == GLUT_INIT_WINDOW_Y:  # noqa: F405
+    elif what == G.GLUT_INIT_WINDOW_Y:
         st.init_position = (st.init_position[0], value)
-    elif what == GLUT_INIT_WINDOW_WIDTH:  # noqa: F405
+    elif what == G.GLUT_INIT_WINDOW_WIDTH:
         glutInitWindowSize(value, st.init_size[1])
-    elif what == GLUT_INIT_WINDOW_HEIGHT:  # noqa: F405
+    elif what == G.GLUT_INIT_WINDOW_HEIGHT:
         glutInitWindowSize(st.init_size[0], value)
-    elif what == GLUT_INIT_DISPLAY_MODE:  # noqa: F405
+    elif what == G.GLUT_INIT_DISPLAY_MODE:
         st.display_mode = value
-    elif what == GLUT_WINDOW_CURSOR:  # noqa: F405
+    elif what == G.GLUT_WINDOW_CURSOR:
         glutSetCursor(value)
     elif what in st.options:
-        if what == GLUT_ACTION_ON_WINDOW_CLOSE and value not in (  # noqa: F405
-                GLUT_ACTION_EXIT, GLUT_ACTION_GLUTMAINLOOP_RETURNS, GLUT_ACTION_CONTINUE_EXECUTION):  # noqa: F405
-            raise ValueError(f"glutSetOption: GLUT_ACTION_ON_WINDOW_CLOSE is GLUT_ACTION_EXIT, "
+        if what == G.GLUT_ACTION_ON_WINDOW_CLOSE and value not in (
+                G.GLUT_ACTION_EXIT, G.GLUT_ACTION_GLUTMAINLOOP_RETURNS, G.GLUT_ACTION_CONTINUE_EXECUTION):
+            raise ValueError(f"glutSetOption: G.GLUT_ACTION_ON_WINDOW_CLOSE is G.GLUT_ACTION_EXIT, "
                              f"_GLUTMAINLOOP_RETURNS or _CONTINUE_EXECUTION, got {value}")
         st.options[what] = value
     else:
@@ -631,7 +641,7 @@ def glutSetOption(what, value):
 
 
 def glutGetModeValues(mode):
-    """The sample counts GLUT_MULTISAMPLE may ask for: none (softgl does not multisample)."""
+    """The sample counts G.GLUT_MULTISAMPLE may ask for: none (softgl does not multisample)."""
     _int(mode, "glutGetModeValues", "mode")
     return []
 
@@ -693,7 +703,7 @@ def glutLeaveMainLoop():
 # --- what softgl has no hardware for: freeglut's answers where it is absent -------------------
 
 def glutEstablishOverlay():
-    """Accepted: no overlays (glutLayerGet(GLUT_OVERLAY_POSSIBLE) is 0), as freeglut."""
+    """Accepted: no overlays (glutLayerGet(G.GLUT_OVERLAY_POSSIBLE) is 0), as freeglut."""
 
 
 def glutRemoveOverlay():
@@ -736,7 +746,7 @@ def glutCopyColormap(window):
 
 
 def glutGameModeString(string):
-    """Accepted: no game mode (glutGameModeGet(GLUT_GAME_MODE_POSSIBLE) is 0)."""
+    """Accepted: no game mode (glutGameModeGet(G.GLUT_GAME_MODE_POSSIBLE) is 0)."""
     _text(string, "glutGameModeString")
 
 
@@ -751,9 +761,9 @@ def glutLeaveGameMode():
 
 def glutGameModeGet(what):
     what = _int(what, "glutGameModeGet", "what")
-    answers = {GLUT_GAME_MODE_ACTIVE: 0, GLUT_GAME_MODE_POSSIBLE: 0, GLUT_GAME_MODE_DISPLAY_CHANGED: 0,  # noqa: F405
-               GLUT_GAME_MODE_WIDTH: -1, GLUT_GAME_MODE_HEIGHT: -1, GLUT_GAME_MODE_PIXEL_DEPTH: -1,  # noqa: F405
-               GLUT_GAME_MODE_REFRESH_RATE: -1}  # noqa: F405
+    answers = {G.GLUT_GAME_MODE_ACTIVE: 0, G.GLUT_GAME_MODE_POSSIBLE: 0, G.GLUT_GAME_MODE_DISPLAY_CHANGED: 0,
+               G.GLUT_GAME_MODE_WIDTH: -1, G.GLUT_GAME_MODE_HEIGHT: -1, G.GLUT_GAME_MODE_PIXEL_DEPTH: -1,
+               G.GLUT_GAME_MODE_REFRESH_RATE: -1}
     if what not in answers:
         raise ValueError(f"glutGameModeGet: unknown query {what:#x}")
     return answers[what]

@@ -645,18 +645,24 @@ def loop_event():
     """glutMainLoopEvent: one frame of the loop for a program that runs its own. Offscreen,
     the first call reads SOFTGL_GLUT_FRAMES and SOFTGL_GLUT_EVENTS as glutMainLoop does,
     each call runs the next frame (with its events), and the call that runs the last frame
-    writes the frames and ends the program (exit 0): its own loop has no other end."""
+    (or the first after glutLeaveMainLoop or a close) writes the frames and ends the program
+    (exit 0): its own loop has no other end. In view mode the first call runs the loop in
+    the page as glutMainLoop does (the program's own loop body no longer runs)."""
     st = state()
     w = st.main_window()
     if w is None:
         raise RuntimeError("glutMainLoopEvent: no window; call glutCreateWindow first")
+    if os.environ.get("SOFTGL_GLUT", "view") != "offscreen":
+        # the page runs the loop itself, frame by frame as the browser asks: the program's own
+        # loop is handed over to it until the viewer is stopped
+        main_loop()
+        raise SystemExit(0)
     loop = getattr(st, "event_loop", None)
     if loop is None:
-        offscreen = os.environ.get("SOFTGL_GLUT", "view") == "offscreen"
-        frames, events = _offscreen_settings() if offscreen else (None, [])
+        frames, events = _offscreen_settings()
         loop = st.event_loop = {"frame": 0, "frames": frames, "start": len(w.frames),
                                 "pending": sorted(events, key=lambda e: e.get("frame", 0)),
-                                "folder": _offscreen_folder() if offscreen else None}
+                                "folder": _offscreen_folder()}
         st.last_main = w
         with st.active():
             first_reshape(st, w)
@@ -665,7 +671,7 @@ def loop_event():
     loop["pending"] = [e for e in loop["pending"] if e.get("frame", 0) > k]
     st.step(now)
     loop["frame"] += 1
-    if loop["frames"] is not None and (loop["frame"] >= loop["frames"] or st.leave):
+    if loop["frame"] >= loop["frames"] or st.leave:
         _write_offscreen(w.frames[loop["start"]:], loop["folder"], loop["frame"])
         raise SystemExit(0)
 

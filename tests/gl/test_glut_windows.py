@@ -4,7 +4,6 @@ their parent's frames; glutGet's answers; and GLUT's state being per thread."""
 import json
 import threading
 
-import numpy as np
 import pytest
 
 import softgl.glut_window as glut_window
