@@ -553,11 +553,13 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
     """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`.
 
-    The end points are first put on the 1/256-pixel grid that triangles use, as llvmpipe's
-    line set-up does, so that an end point a rounding error past a pixel edge falls on the
-    edge and GL's tie rule picks the same pixel."""
+    Each segment's ends are first moved to where llvmpipe puts them (its approximation of
+    the diamond-exit rule, :mod:`softgl.core.line_ends`), then put on the 1/256-pixel grid
+    that triangles use, as llvmpipe's line set-up does, so that an end point a rounding
+    error past a pixel edge falls on the edge and the tie rule picks the same pixel."""
     if len(segs):
-        win = win.copy()
+        from .line_ends import llvmpipe_line_ends
+        win, var, segs = llvmpipe_line_ends(win, var, segs)
         win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)

@@ -63,12 +63,14 @@ def _near(a, b):
 
 @pytest.mark.parametrize("name", STROKE_PROGRAMS)
 def test_stroke_text_matches_freeglut(freeglut_text, name):
-    """Stroke glyphs are GL lines. Their shapes match freeglut's exactly (every pixel either
-    side draws is at most one pixel from one the other draws); pixel for pixel, llvmpipe's
-    rule for which pixels end a line differs from the diamond-exit rule softgl follows, so
-    the share drawn alike is lower than for fills (measured 96.9%, 97.0%, 98.3%)."""
+    """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule
+    (softgl.core.line_ends). Every pixel either side draws is at most one pixel from one
+    the other draws; pixel for pixel a few line ends still differ where Mesa's float32
+    transforms put an end point on the other side of a pixel's diamond than softgl's
+    float64 ones (measured 99.82%, 99.68% and, for the rotated and 2-pixel-wide lines,
+    99.13% of the drawn pixels alike: 4, 7 and 7 pixels)."""
     ref, got = freeglut_text[name], _softgl(name)
-    assert_sparse_match(f"glut_text_{name}", ref, got, min_share=0.965)
+    assert_sparse_match(f"glut_text_{name}", ref, got, min_share=0.99)
     bg = ref[0, 0, :3].astype(int)
     a = np.abs(ref[..., :3].astype(int) - bg).max(axis=2) > 0
     b = np.abs(got[..., :3].astype(int) - bg).max(axis=2) > 0

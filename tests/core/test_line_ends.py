@@ -1,0 +1,64 @@
+"""Aliased lines' first and last pixels as llvmpipe draws them (softgl.core.line_ends):
+random line strips and loops, in orthographic and perspective views, flat- and
+smooth-shaded, with the depth test on (so which of two segments sharing an end point
+draws it shows), drawn on softgl and on Mesa llvmpipe, pixel for pixel."""
+import numpy as np
+import pytest
+
+from ..conftest import render_softgl
+
+SIZE = 64
+
+
+def _strip(points, colours, mode, perspective, flat):
+    def draw(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        if perspective:
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glFrustum(-1, 1, -1, 1, 1, 10)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glTranslatef(-0.4, -0.3, -3.1)
+            gl.glRotatef(33, 0.3, 1, 0.2)
+            gl.glScalef(1 / 40, 1 / 40, 1 / 40)
+        else:
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glOrtho(0, SIZE, 0, SIZE, -1, 1)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glShadeModel(gl.GL_FLAT if flat else gl.GL_SMOOTH)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glBegin(mode(gl))
+        for p, c in zip(points, colours):
+            gl.glColor3f(*(float(v) for v in c))
+            gl.glVertex2f(*(float(v) for v in p))
+        gl.glEnd()
+    return draw
+
+
+CASES = {
+    "ortho_strips_flat": (lambda gl: gl.GL_LINE_STRIP, False, True),
+    "perspective_strips_flat": (lambda gl: gl.GL_LINE_STRIP, True, True),
+    "perspective_loops_smooth": (lambda gl: gl.GL_LINE_LOOP, True, False),
+    "ortho_lines_smooth": (lambda gl: gl.GL_LINES, False, False),
+}
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_line_ends_match_llvmpipe(mesa, name):
+    mode, perspective, flat = CASES[name]
+    rng = np.random.default_rng(sorted(CASES).index(name))
+    drawn = differ = 0
+    for _ in range(25):
+        points = rng.uniform(1, SIZE - 1, (4, 2))
+        colours = rng.uniform(0.2, 1.0, (4, 3))
+        draw = _strip(points, colours, mode, perspective, flat)
+        ref, got = mesa.render(draw, SIZE, SIZE), render_softgl(draw, SIZE, SIZE)
+        either = (ref[..., :3].max(axis=2) > 0) | (got[..., :3].max(axis=2) > 0)
+        d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(axis=2)
+        drawn += int(either.sum())
+        differ += int((either & (d > 2)).sum())
+    assert drawn > 300
+    assert differ == 0, f"{name}: {differ} of {drawn} drawn pixels differ from llvmpipe"
