@@ -33,6 +33,7 @@ from .fragment import compare, final_colour, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LODS
 from .texture import U_NEEDS_LOD
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
+from .line_ends import llvmpipe_line_ends
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
@@ -581,12 +582,19 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
-    """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`."""
+    """Draw aliased line segments ``segs (S, 2) int32`` into ``fb``; see :func:`rasterize_triangles`.
+
+    Each segment's ends are first moved to where llvmpipe puts them (its approximation of
+    the diamond-exit rule, :mod:`softgl.core.line_ends`), then put on the 1/256-pixel grid
+    that triangles use, as llvmpipe's line set-up does, so that an end point a rounding
+    error past a pixel edge falls on the edge and the tie rule picks the same pixel."""
     keep = _drawable(win, segs)
     if keep is not None:
         segs, prov, facing = segs[keep], prov[keep], facing[keep]
     fstate = _sizes_clamped(fstate)
     if len(segs):
+        win, var, segs = llvmpipe_line_ends(win, var, segs)
+        win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
 
