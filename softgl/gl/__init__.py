@@ -14,6 +14,7 @@ returns and the failing call changes nothing. Python-level misuse that GL has no
 code for (a sequence of the wrong length, client data shorter than a draw needs)
 raises ``ValueError`` naming the problem, before any state changes.
 """
+import sys as _sys
 import threading
 
 from ._enums import *  # noqa: F401,F403
@@ -25,6 +26,15 @@ from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
+from .ctypes_types import *  # noqa: F401,F403
+from . import aliases as _aliases
+
+# PyOpenGL's own names (glRotate, glVertexPointerd, glReadPixelsf, GL_TEXTURE0_ARB ...) for
+# the calls above; see softgl.gl.aliases
+for _name, _value in {**_aliases.short_aliases(_sys.modules[__name__]), **_aliases.typed_calls(_sys.modules[__name__]),
+                      **_aliases.extension_aliases(_sys.modules[__name__])}.items():
+    globals().setdefault(_name, _value)
+del _name, _value
 
 
 def create_context(width, height):
