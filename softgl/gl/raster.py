@@ -293,7 +293,8 @@ glPixelStoref = glPixelStorei
 
 READ_FORMATS = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
                 E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
-READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT}
+READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
+              E.GL_UNSIGNED_INT}
 
 
 @glfunc(listable=False)
@@ -302,7 +303,9 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
     GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array of shape
-    (width, height, components) — or (width, height) for one component — like PyOpenGL.
+    (width, height, components) — or (width, height) for one component — like PyOpenGL,
+    and the other integer types (GL_BYTE ... GL_UNSIGNED_INT) an array of that type of the
+    same shape, each component ``round(c * max)`` for the type's largest value.
     """
     if format not in READ_FORMATS or type not in READ_TYPES:
         return invalid_enum(c)
@@ -319,8 +322,14 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     else:
         rgba = pixels.read_block(fb.color, x, y, width, height).astype(np.float64) / 255.0
         out = rgba[..., pixels.CHANNELS[format]]
-    if type == E.GL_FLOAT:
-        arr = out.astype(np.float32).transpose(1, 0, 2)
+    if type != E.GL_UNSIGNED_BYTE:
+        if type == E.GL_FLOAT:
+            arr = out.astype(np.float32)
+        elif format == E.GL_STENCIL_INDEX:
+            arr = out.astype(pixels.TYPE_DTYPES[type])
+        else:
+            arr = pixels.from_unit_float(out, type)
+        arr = arr.transpose(1, 0, 2)
         return arr[..., 0] if ncomp == 1 else arr
     if format == E.GL_STENCIL_INDEX:
         data = out.astype(np.uint8)
