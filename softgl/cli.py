@@ -1,8 +1,9 @@
 """The ``softgl`` command line.
 
 ``softgl render`` draws a model or scene file, ``softgl turntable`` spins a model into a GIF
-or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery and
-``softgl bench`` times softgl against Mesa. Bad input (a bad option value included) ends with
+or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery,
+``softgl bench`` times softgl against Mesa and ``softgl run`` runs an unmodified PyOpenGL
+program (:mod:`softgl.pyopengl.run`). Bad input (a bad option value included) ends with
 one line on stderr and exit code 2, and so does running out of memory.
 
 Writing: no command overwrites a file unless ``--force`` is given (``render``'s and
@@ -481,6 +482,30 @@ def _bench(args):
     return bench_main(args)
 
 
+def _run(args):
+    """``softgl run``: a PyOpenGL program on softgl (:mod:`softgl.pyopengl.run`). Its own
+    errors and exit code are the program's; only softgl run's arguments end in exit 2."""
+    from .pyopengl.run import check_program, events_setting, glut_environment, run_program
+    check_program(args.program)
+    offscreen = args.offscreen
+    given = [o for o, v in (("--frames", args.frames), ("--out", args.out), ("--events", args.events)) if v is not None]
+    if given and not offscreen:
+        raise UsageError(f"{given[0]} is for --offscreen runs; the viewer page shows the window live")
+    if args.frames is not None and not 1 <= args.frames <= 100000:
+        raise UsageError(f"--frames must be 1 to 100000, got {args.frames}")
+    events = events_setting(args.events) if args.events is not None else None
+    if offscreen and args.out is not None:
+        from .glut_window import frames_folder
+        try:
+            frames_folder(args.out, force=args.force)
+        except FileExistsError as e:
+            raise UsageError(str(e).replace("set SOFTGL_GLUT_OUT to another folder, or SOFTGL_GLUT_FORCE=1",
+                                            "give another --out, or --force")) from None
+    env = glut_environment(offscreen, frames=args.frames, out=args.out, events=events, force=args.force,
+                           port=args.port, browser=not args.no_browser)
+    return run_program(args.program, args.args, env)
+
+
 def _look_options(p):
     """--view or --camera-pose, --background and --lights."""
     g = p.add_mutually_exclusive_group()
@@ -574,6 +599,27 @@ def parser():
                         "pictures and index.html; the other figures stay on the page)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
+    g = sub.add_parser("run", help="run an unmodified PyOpenGL program (GLUT window in the viewer page, or offscreen)",
+                       description="Run a PyOpenGL program on softgl: its OpenGL.GL, GLU and GLUT imports are "
+                                   "answered by softgl (no libGL needed). Its GLUT window opens in the viewer page, "
+                                   "or with --offscreen runs --frames frames and writes each frame shown as "
+                                   "DIR/frame0000.png ... The program gets ARGS as sys.argv[1:] and its exit code "
+                                   "is the command's. Options go before PROGRAM.")
+    g.add_argument("--offscreen", action="store_true", help="no window: run frames and write them as PNG files")
+    g.add_argument("--frames", type=int, default=None, help="with --offscreen: frames of the GLUT loop to run (default 1)")
+    g.add_argument("--out", default=None, metavar="DIR",
+                   help="with --offscreen: folder for frame0000.png ... (default ./glut-frames, or the first "
+                        "./glut-frames-N holding no frames)")
+    g.add_argument("--events", default=None, metavar="JSON|@FILE",
+                   help='with --offscreen: input events as a JSON list, e.g. \'[{"frame": 2, "key": "a"}, '
+                        '{"frame": 4, "special": 100}, {"frame": 5, "mouse": [0, 0, 10, 20]}]\' (also motion, '
+                        'passive, reshape), or @FILE holding one')
+    g.add_argument("--force", action="store_true", help="replace the frames already in --out")
+    g.add_argument("--port", type=int, default=None, help="the viewer page's port (default 8765)")
+    g.add_argument("--no-browser", action="store_true", help="do not open a browser for the viewer page")
+    g.add_argument("program", metavar="PROGRAM.py")
+    g.add_argument("args", nargs=argparse.REMAINDER, metavar="ARGS", help="the program's own arguments")
+    g.set_defaults(run=_run)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",
                        description="Time each benchmark scene on softgl and Mesa llvmpipe in fresh processes.")
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")
