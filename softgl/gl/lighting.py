@@ -13,7 +13,12 @@ MATERIAL_SLOTS = {E.GL_AMBIENT: (M_AMBIENT,), E.GL_DIFFUSE: (M_DIFFUSE,), E.GL_S
 
 
 def _vec(params, n):
+    """``n`` floats from ``params``. Three where four are read (a colour without alpha, a
+    position without w) get a 0 fourth: PyOpenGL passes the three on and Mesa reads the 0
+    that follows them, so PyOpenGL programs rely on it."""
     a = np.asarray(params, np.float64).reshape(-1)
+    if n == 4 and a.size == 3:
+        return np.append(a, 0.0)
     if a.size < n:
         raise ValueError(f"expected {n} values, got {a.size}")
     return a[:n].copy()
