@@ -231,8 +231,14 @@ def _offscreen():
         except FileExistsError as e:
             print(f"softgl glut: error: {e}", file=sys.stderr, flush=True)
             raise SystemExit(EXIT_BAD_INPUT) from None
-    shown = run(frames, events)
+    ended = None
+    try:
+        shown = run(frames, events)
+    except SystemExit as e:          # sys.exit in a callback: the frames shown so far are still written
+        ended, shown = e, window.frames
     if folder is None:
+        if ended is not None:
+            raise ended
         return
     from .files import removing_temporaries_on_signals
     old = set(_existing_frames(folder))          # only with SOFTGL_GLUT_FORCE=1
@@ -243,7 +249,10 @@ def _offscreen():
     span = ("no display ran" if not paths else paths[0].name if len(paths) == 1
             else f"{paths[0].name} to {paths[-1].name}")
     print(f"softgl glut: wrote {_count(len(paths), 'frame')} to {folder}{os.sep} ({span}; "
-          f"{_count(frames, 'loop frame')})", file=sys.stderr, flush=True)
+          f"{_count(frames, 'loop frame')}{'; the program exited' if ended is not None else ''})",
+          file=sys.stderr, flush=True)
+    if ended is not None:
+        raise ended
 
 
 def _count(n, noun):
