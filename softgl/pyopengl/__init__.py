@@ -86,13 +86,39 @@ def _error_names():
                                             "GLUTerror", "ArgumentError", "NullFunctionError")}
 
 
+# the image calls before which PyOpenGL's images.setupDefaultTransferMode and rankPacking set
+# the pack state: no byte swapping, rows packed tight (so glReadPixels' bytes are w * h * n)
+IMAGE_CALLS = ("glReadPixels", "glGetTexImage", "glTexImage1D", "glTexImage2D", "glTexSubImage1D",
+               "glTexSubImage2D", "glDrawPixels")
+
+
+def with_pyopengl_packing(func):
+    """``func`` setting GL_PACK_SWAP_BYTES 0, GL_PACK_LSB_FIRST 0 and GL_PACK_ALIGNMENT 1 first,
+    as PyOpenGL's image calls do (the state stays so afterwards, as there)."""
+    from .. import gl
+
+    def call(*args, **kwargs):
+        gl.glPixelStorei(gl.GL_PACK_SWAP_BYTES, 0)
+        gl.glPixelStorei(gl.GL_PACK_LSB_FIRST, 0)
+        gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+        return func(*args, **kwargs)
+    call.__name__ = call.__qualname__ = func.__name__
+    call.__doc__ = func.__doc__
+    return call
+
+
 def gl_namespace(checked):
-    """OpenGL.GL's names: softgl.gl's, its calls wrapped by :func:`errors.checked` when ``checked``."""
+    """OpenGL.GL's names: softgl.gl's, its image calls packing as PyOpenGL's
+    (:func:`with_pyopengl_packing`), its calls wrapped by :func:`errors.checked` when
+    ``checked``."""
     from .. import gl
     from ..gl import ctypes_types
     ns = _public(gl)
     ns.update(_public(ctypes_types))
     ns["ctypes"] = ctypes
+    for name, value in list(ns.items()):
+        if name.startswith(IMAGE_CALLS) and callable(value):
+            ns[name] = with_pyopengl_packing(value)
     if checked:
         for name, value in list(ns.items()):
             if name.startswith("gl") and callable(value) and name != "glGetError":
