@@ -85,7 +85,7 @@ def run_program(program, args=(), env=None):
         return 130
     except BaseException:                            # the program's own error: Python's report
         exc_type, exc, tb = sys.exc_info()
-        traceback.print_exception(exc_type, exc, _program_frames(tb))
+        traceback.print_exception(exc_type, exc, _program_frames(tb, path))
         return 1
     finally:
         sys.stdout.flush()
@@ -108,8 +108,9 @@ def exit_code(code):
     return 1
 
 
-def _program_frames(tb):
+def _program_frames(tb, path):
     """The traceback from the program's first frame on (not runpy's and this module's)."""
-    while tb is not None and tb.tb_frame.f_code.co_filename in (runpy.__file__, __file__):
-        tb = tb.tb_next
-    return tb
+    start = tb
+    while start is not None and start.tb_frame.f_code.co_filename != str(path):
+        start = start.tb_next
+    return start or tb

@@ -1,0 +1,171 @@
+"""``softgl run PROGRAM.py [ARGS]`` (and ``python -m softgl run``): the program runs as Python
+would run it, on softgl's OpenGL modules, offscreen with frames, events and --force, and
+bad arguments are one line and exit 2."""
+import json
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+REPO = Path(__file__).resolve().parent.parent.parent
+
+
+def softgl_run(*args, cwd=None, module="softgl"):
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(REPO)
+    env.pop("PYOPENGL_PLATFORM", None)
+    p = subprocess.run([sys.executable, "-m", module, "run", *map(str, args)], capture_output=True, text=True,
+                       timeout=600, cwd=cwd, env=env)
+    return p.returncode, p.stdout, p.stderr
+
+
+def write(tmp_path, source, name="prog.py"):
+    path = tmp_path / name
+    path.write_text(textwrap.dedent(source))
+    return path
+
+
+GLUT_PROGRAM = """
+import sys
+from OpenGL.GL import *
+from OpenGL.GLUT import *
+
+shade = [0.0]
+
+def display():
+    glClearColor(shade[0], 0.5, 1.0 - shade[0], 1.0)
+    glClear(GL_COLOR_BUFFER_BIT)
+    glutSwapBuffers()
+
+def keyboard(key, x, y):
+    if key == b"q":
+        sys.exit(int(sys.argv[1]))
+    shade[0] = 1.0
+    glutPostRedisplay()
+
+glutInit(sys.argv)
+glutInitDisplayMode(GLUT_DOUBLE | GLUT_RGB)
+glutInitWindowSize(8, 6)
+glutCreateWindow(b"t")
+glutDisplayFunc(display)
+glutKeyboardFunc(keyboard)
+glutMainLoop()
+"""
+
+
+def test_argv_main_path_and_helper_module(tmp_path):
+    """sys.argv is [PROGRAM, ARGS...], __name__ is __main__, the program's folder is on
+    sys.path (its own modules import), and its OpenGL is softgl's (no libGL loaded)."""
+    (tmp_path / "helper.py").write_text("VALUE = 42\n")
+    prog = write(tmp_path, """
+        import sys, json
+        import helper
+        import OpenGL, OpenGL.GL
+        print(json.dumps({"argv": sys.argv, "name": __name__, "helper": helper.VALUE,
+                          "gl": OpenGL.GL.__spec__.loader.__class__.__module__,
+                          "libGL": any("libGL" in l for l in open("/proc/self/maps"))}))
+        """)
+    code, out, err = softgl_run(prog, "--frames", "3", "x y", cwd="/")
+    assert code == 0, err
+    got = json.loads(out)
+    assert got == {"argv": [str(prog), "--frames", "3", "x y"], "name": "__main__", "helper": 42,
+                   "gl": "softgl.pyopengl", "libGL": False}
+
+
+@pytest.mark.parametrize("body, code, says", [
+    ("import sys; sys.exit(7)", 7, None),
+    ("import sys; sys.exit('bye')", 1, "bye"),
+    ("raise KeyError('missing thing')", 1, "KeyError: 'missing thing'"),
+    ("x = 1", 0, None),
+])
+def test_exit_codes_pass_through(tmp_path, body, code, says):
+    got, out, err = softgl_run(write(tmp_path, body))
+    assert got == code, err
+    if says:
+        assert says in err
+    if "raise" in body:                  # Python's report: the program's frame, not softgl's
+        assert "prog.py" in err and "runpy" not in err
+
+
+def test_offscreen_frames_events_and_exit_code_from_a_callback(tmp_path):
+    prog = write(tmp_path, GLUT_PROGRAM)
+    events = [{"frame": 1, "key": "a"}, {"frame": 3, "key": "q"}]
+    code, out, err = softgl_run("--offscreen", "--frames", 5, "--events", json.dumps(events), "--out",
+                                tmp_path / "f", prog, 5)
+    assert code == 5, err
+    frames = sorted((tmp_path / "f").glob("frame*.png"))
+    assert [f.name for f in frames] == ["frame0000.png", "frame0001.png"]
+    first, second = (np.asarray(Image.open(f)) for f in frames)
+    assert first.shape == (6, 8, 4)
+    assert tuple(first[0, 0, :3]) == (0, 128, 255) and tuple(second[0, 0, :3]) == (255, 128, 0)
+
+
+def test_events_from_a_file_and_python_dash_m(tmp_path):
+    prog = write(tmp_path, GLUT_PROGRAM)
+    (tmp_path / "ev.json").write_text(json.dumps([{"frame": 0, "key": "a"}]))
+    code, out, err = softgl_run("--offscreen", "--events", f"@{tmp_path / 'ev.json'}", "--out", tmp_path / "f",
+                                prog, 0, module="softgl.cli")
+    assert code == 0, err
+    img = np.asarray(Image.open(tmp_path / "f" / "frame0000.png"))
+    assert tuple(img[0, 0, :3]) == (255, 128, 0)
+
+
+def test_frames_are_not_overwritten_without_force(tmp_path):
+    prog = write(tmp_path, GLUT_PROGRAM)
+    out = tmp_path / "f"
+    assert softgl_run("--offscreen", "--out", out, prog, 0)[0] == 0
+    before = (out / "frame0000.png").read_bytes()
+    code, _, err = softgl_run("--offscreen", "--out", out, "--events", '[{"key": "a"}]', prog, 0)
+    assert code == 2 and err.count("\n") == 1 and "--force" in err and "already holds" in err
+    assert (out / "frame0000.png").read_bytes() == before
+    code, _, err = softgl_run("--offscreen", "--force", "--out", out, "--events", '[{"key": "a"}]', prog, 0)
+    assert code == 0, err
+    assert (out / "frame0000.png").read_bytes() != before
+
+
+def test_default_folder_is_a_fresh_one(tmp_path):
+    prog = write(tmp_path, GLUT_PROGRAM)
+    for _ in range(2):
+        assert softgl_run("--offscreen", prog, 0, cwd=tmp_path)[0] == 0
+    assert (tmp_path / "glut-frames" / "frame0000.png").exists()
+    assert (tmp_path / "glut-frames-2" / "frame0000.png").exists()
+
+
+@pytest.mark.parametrize("args, says", [
+    (["missing.py"], "no program"),
+    (["."], "is a folder"),
+    (["--frames", "3", "PROG"], "--frames is for --offscreen"),
+    (["--offscreen", "--frames", "0", "PROG"], "--frames must be 1 to 100000"),
+    (["--offscreen", "--events", "{nope", "PROG"], "--events is not JSON"),
+    (["--offscreen", "--events", "[1]", "PROG"], "list of objects"),
+    (["--offscreen", "--events", "@nothere.json", "PROG"], "cannot read"),
+    (["--offscreen", "--frames", "x", "PROG"], "invalid int value"),
+])
+def test_bad_arguments_are_one_line_and_exit_2(tmp_path, args, says):
+    prog = write(tmp_path, GLUT_PROGRAM)
+    code, out, err = softgl_run(*[str(prog) if a == "PROG" else a for a in args], cwd=tmp_path)
+    assert code == 2 and says in err and err.count("\n") == 1, err
+
+
+def test_unknown_opengl_modules_are_import_errors(tmp_path):
+    prog = write(tmp_path, """
+        try:
+            from OpenGL.GL import shaders
+        except ImportError as e:
+            print("no shaders:", e.name)
+        try:
+            import OpenGL.arrays.vbo
+        except ModuleNotFoundError as e:
+            print("no vbo:", e.name)
+        from OpenGL.GL.ARB.multitexture import glInitMultitextureARB
+        from OpenGL.GL.ARB.vertex_program import glInitVertexProgramARB
+        print(glInitMultitextureARB(), glInitVertexProgramARB())
+        """)
+    code, out, err = softgl_run(prog)
+    assert code == 0, err
+    assert out.splitlines() == ["no shaders: OpenGL.GL", "no vbo: OpenGL.arrays.vbo", "True False"]
