@@ -61,7 +61,10 @@ class ShortData(ValueError):
 
 def _as_bytes(data, dtype):
     """Client data as a flat uint8 view of values of ``dtype`` (PyOpenGL converts arrays
-    and sequences to the type the call names; bytes are taken as they are)."""
+    and sequences to the type the call names; bytes are taken as they are, and a str as its
+    UTF-8 bytes, as PyOpenGL's ``as_8_bit`` makes it)."""
+    if isinstance(data, str):
+        data = data.encode("utf-8")
     if isinstance(data, (bytes, bytearray, memoryview)):
         return np.frombuffer(data, np.uint8)
     arr = np.asarray(data)
@@ -167,4 +170,5 @@ def from_unit_float(values, gltype):
     if gltype == E.GL_FLOAT:
         return values.astype(np.float32)
     dtype = TYPE_DTYPES[gltype]
-    return np.rint(np.clip(values, 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)
+    # in float64: float32 rounds 2**31 - 1 and 2**32 - 1 up, past the type's range
+    return np.rint(np.clip(np.asarray(values, np.float64), 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)
