@@ -302,10 +302,11 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     """Read a block of pixels, as PyOpenGL returns it.
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
-    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array of shape
-    (width, height, components) — or (width, height) for one component — like PyOpenGL,
-    and the other integer types (GL_BYTE ... GL_UNSIGNED_INT) an array of that type of the
-    same shape, each component ``round(c * max)`` for the type's largest value.
+    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array and the other integer
+    types (GL_BYTE ... GL_UNSIGNED_INT) an array of that type, each component
+    ``round(c * max)`` for the type's largest value. As in PyOpenGL, an array holds the
+    pixels in GL's order (rows bottom first) but has the shape (width, height, components),
+    or (width, height) for one component: ``a.reshape(height, width, -1)`` is the image.
     """
     if format not in READ_FORMATS or type not in READ_TYPES:
         return invalid_enum(c)
@@ -329,8 +330,7 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
             arr = out.astype(pixels.TYPE_DTYPES[type])
         else:
             arr = pixels.from_unit_float(out, type)
-        arr = arr.transpose(1, 0, 2)
-        return arr[..., 0] if ncomp == 1 else arr
+        return arr.reshape((width, height) if ncomp == 1 else (width, height, ncomp))
     if format == E.GL_STENCIL_INDEX:
         data = out.astype(np.uint8)
     else:

@@ -408,7 +408,9 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
 @glfunc(listable=False)
 def glGetTexImage(c, target, level, format, type, outputType=None):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
-    array of shape (height, width, components)."""
+    array of the type holding the texels in GL's order (rows first to last) with
+    PyOpenGL's shape (width, height, components), or (width, components) for a 1D
+    texture, less the last for one component."""
     dims = 1 if target == E.GL_TEXTURE_1D else 2
     if format not in pixels.FORMAT_COMPONENTS or type not in pixels.TYPE_DTYPES:
         invalid_enum(c)
@@ -420,7 +422,9 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
-    return out
+    ncomp = pixels.FORMAT_COMPONENTS[format]
+    shape = (img.shape[1],) if dims == 1 else (img.shape[1], img.shape[0])
+    return np.ascontiguousarray(out).reshape(shape + ((ncomp,) if ncomp > 1 else ()))
 
 
 @glfunc()

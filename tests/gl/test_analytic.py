@@ -36,7 +36,8 @@ def _pixel_x(i, w=W):
 
 
 def _read(w=W, h=H):
-    return np.frombuffer(gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_FLOAT).tobytes(), np.float32).reshape(w, h, 4)
+    """The pixels as ``[column, row]`` (rows bottom first)."""
+    return gl.glReadPixels(0, 0, w, h, gl.GL_RGBA, gl.GL_FLOAT).reshape(h, w, 4).transpose(1, 0, 2)
 
 
 def _points_lit(vertices, normals, row=0):
