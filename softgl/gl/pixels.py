@@ -154,7 +154,7 @@ def client_to_texels(c, width, height, fmt, gltype, data, base):
 def texels_to_client(texels, base, fmt, gltype):
     """Stored texels -> a client image of ``fmt`` / ``gltype`` (glGetTexImage: L and I read
     back as R, GL 2.1 table 6.1), rows bottom first, tightly packed."""
-    rgba = texels.astype(np.float32) / 255.0
+    rgba = texels.astype(np.float64) / 255.0          # float64: exact for the 32-bit integer types
     if base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA, T.BASE_INTENSITY):
         rgba[..., 1:3] = 0.0
         if base != T.BASE_LUMINANCE_ALPHA:
