@@ -113,9 +113,11 @@ def gl_namespace(checked):
     ``checked``."""
     from .. import gl
     from ..gl import ctypes_types
+    from . import arrays
     ns = _public(gl)
     ns.update(_public(ctypes_types))
-    ns["ctypes"] = ctypes
+    ns.update(ctypes=ctypes, arrays=arrays, error=errors, GLintArray=arrays.GLintArray,
+              GLenumArray=arrays.GLenumArray)
     for name, value in list(ns.items()):
         if name.startswith(IMAGE_CALLS) and callable(value):
             ns[name] = with_pyopengl_packing(value)
