@@ -24,7 +24,7 @@ def run(*args):
     return p.returncode, p.stdout, p.stderr
 
 
-@pytest.mark.parametrize("command", [[], ["render"], ["turntable"], ["view"], ["info"], ["demo"], ["bench"]])
+@pytest.mark.parametrize("command", [[], ["render"], ["turntable"], ["view"], ["info"], ["demo"], ["bench"], ["run"]])
 def test_help(command, capsys):
     with pytest.raises(SystemExit) as e:
         main(command + ["--help"])
