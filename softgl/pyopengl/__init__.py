@@ -107,9 +107,35 @@ def with_pyopengl_packing(func):
     return call
 
 
+GET_CALLS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBoolean", "glGetInteger",
+             "glGetFloat", "glGetDouble")
+
+
+def with_output_array(func):
+    """``func(pname)`` also taking PyOpenGL's ``func(pname, params)``: the values are written
+    into ``params`` (a ctypes or NumPy array, or a list) and ``params`` is returned."""
+    import numpy as np
+
+    def call(pname, params=None):
+        values = func(pname)
+        if params is None or values is None:
+            return values
+        flat = np.asarray(values).reshape(-1)
+        if isinstance(params, list):
+            params[:flat.size] = flat.tolist()
+            return params
+        target = np.ctypeslib.as_array(params) if isinstance(params, ctypes.Array) else np.asarray(params)
+        target.reshape(-1)[:flat.size] = flat
+        return params
+    call.__name__ = call.__qualname__ = func.__name__
+    call.__doc__ = func.__doc__
+    return call
+
+
 def gl_namespace(checked):
     """OpenGL.GL's names: softgl.gl's, its image calls packing as PyOpenGL's
-    (:func:`with_pyopengl_packing`), its calls wrapped by :func:`errors.checked` when
+    (:func:`with_pyopengl_packing`), glGet*v taking an output array
+    (:func:`with_output_array`), its calls wrapped by :func:`errors.checked` when
     ``checked``."""
     from .. import gl
     from ..gl import ctypes_types
@@ -121,6 +147,8 @@ def gl_namespace(checked):
     for name, value in list(ns.items()):
         if name.startswith(IMAGE_CALLS) and callable(value):
             ns[name] = with_pyopengl_packing(value)
+        elif name in GET_CALLS:
+            ns[name] = with_output_array(value)
     if checked:
         for name, value in list(ns.items()):
             if name.startswith("gl") and callable(value) and name != "glGetError":

@@ -111,3 +111,24 @@ def test_good_calls_pass_through_with_their_results():
     CHECKED.glClear(gl.GL_COLOR_BUFFER_BIT)
     assert list(CHECKED.glGetFloatv(gl.GL_COLOR_CLEAR_VALUE)) == [1.0, 0.0, 0.0, 1.0]
     assert CHECKED.glReadPixels(0, 0, 1, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE) == b"\xff\x00\x00"
+
+
+def test_glget_fills_an_output_array_as_pyopengl(mesa):
+    import ctypes
+
+    import numpy as np
+
+    def state(GL):
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GL.glTranslatef(1.0, 2.0, 3.0)
+        m = (ctypes.c_float * 16)()
+        got = GL.glGetFloatv(GL.GL_MODELVIEW_MATRIX, m)
+        a = np.zeros(4, np.int32)
+        GL.glGetIntegerv(GL.GL_VIEWPORT, a)
+        return got is m, list(m), a.tolist()
+    ref = {}
+    mesa.render(lambda GL: ref.setdefault("mesa", state(GL)), 4, 4)
+    gl.create_context(4, 4)
+    gl.glViewport(0, 0, 4, 4)
+    assert state(CHECKED) == ref["mesa"]
