@@ -190,6 +190,8 @@ def glFogf(c, pname, param):
 def glFogfv(c, pname, params):
     if pname == E.GL_FOG_COLOR:
         v = np.asarray(params, np.float64).reshape(-1)
+        if v.size == 3:                 # PyOpenGL passes 3 on; Mesa reads the 0 after them
+            v = np.append(v, 0.0)
         if v.size < 4:
             raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
         c.fog_color = np.clip(v[:4], 0.0, 1.0)

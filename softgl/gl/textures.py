@@ -470,6 +470,8 @@ def _tex_parameter(c, target, pname, param):
             return invalid_enum(c)
         s.mag_filter = MAG_FILTERS[enum]
     elif pname == E.GL_TEXTURE_BORDER_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
@@ -613,6 +615,8 @@ def _tex_env(c, target, pname, param):
             return invalid_enum(c)
         env.mode = ENV_MODES[enum]
     elif pname == E.GL_TEXTURE_ENV_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
