@@ -35,6 +35,7 @@ for _name, _value in {**_aliases.short_aliases(_sys.modules[__name__]), **_alias
                       **_aliases.extension_aliases(_sys.modules[__name__])}.items():
     globals().setdefault(_name, _value)
 del _name, _value
+glCallLists = _aliases.pyopengl_call_lists(glCallLists)  # noqa: F405
 
 
 def create_context(width, height):

@@ -131,6 +131,29 @@ def _tex_image_call(name, base, gltype, dtype):
     return typed
 
 
+def pyopengl_call_lists(base):
+    """glCallLists taking PyOpenGL's one-argument form as well as GL's three: ``glCallLists(b"...")``
+    calls the lists named by the bytes, ``glCallLists([1, 2])`` those of the sequence
+    (``OpenGL/GL/exceptional.py``); bytes given with a type are read as that type's values."""
+    def glCallLists(lists, *args):
+        if not args:
+            if isinstance(lists, str):
+                lists = lists.encode("utf-8")
+            if isinstance(lists, (bytes, bytearray)):
+                names = np.frombuffer(bytes(lists), np.uint8)
+                return base(names.size, E.GL_UNSIGNED_BYTE, names)
+            names = np.asarray(lists, np.uint32).reshape(-1)
+            return base(names.size, E.GL_UNSIGNED_INT, names)
+        if len(args) != 2:
+            raise TypeError(f"glCallLists takes (lists) or (n, type, lists), got {1 + len(args)} arguments")
+        n, gltype, data = lists, args[0], args[1]
+        if isinstance(data, (bytes, bytearray)) and gltype in DTYPES:
+            data = np.frombuffer(bytes(data), DTYPES[gltype])
+        return base(n, gltype, data)
+    glCallLists.__doc__ = pyopengl_call_lists.__doc__
+    return glCallLists
+
+
 def _by_count(name, forms):
     """A dispatcher on the number of arguments (one sequence counts as its items)."""
     def dispatch(*args):

@@ -286,3 +286,42 @@ def test_pixel_data_forms(compare, form):
             GL.glVertex2f(2 * s - 1, 2 * t - 1)
         GL.glEnd()
     compare(draw, 32, 32)
+
+
+@pytest.mark.parametrize("form", ["list", "bytes", "C form with bytes"])
+def test_call_lists_forms(compare, form):
+    def draw(GL):
+        base = GL.glGenLists(3)
+        for i, colour in enumerate(((1, 0, 0), (0, 1, 0), (0, 0, 1))):
+            GL.glNewList(base + i, GL.GL_COMPILE)
+            GL.glColor3f(*colour)
+            GL.glRectf(-0.9 + 0.6 * i, -0.5, -0.4 + 0.6 * i, 0.5)
+            GL.glEndList()
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        names = [base + 2, base]
+        if form == "list":
+            GL.glCallLists(names)
+        elif form == "bytes":
+            GL.glCallLists(bytes(names))
+        else:
+            GL.glCallLists(2, GL.GL_UNSIGNED_BYTE, bytes(names))
+    compare(draw, 48, 32)
+
+
+def test_three_component_colours_read_back_as_mesa(mesa):
+    def state(GL):
+        GL.glFogfv(GL.GL_FOG_COLOR, (0.5, 0.25, 0.75))
+        GL.glTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR, [0.1, 0.2, 0.3])
+        GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+        GL.glTexParameterfv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_BORDER_COLOR, [0.4, 0.5, 0.6])
+        GL.glLightModelfv(GL.GL_LIGHT_MODEL_AMBIENT, (0.3, 0.3, 0.3))
+        GL.glMaterialfv(GL.GL_FRONT, GL.GL_EMISSION, (0.2, 0.1, 0.0))
+        return [np.asarray(v).round(6).tolist() for v in (
+            GL.glGetFloatv(GL.GL_FOG_COLOR), GL.glGetTexEnvfv(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_COLOR),
+            GL.glGetTexParameterfv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_BORDER_COLOR),
+            GL.glGetFloatv(GL.GL_LIGHT_MODEL_AMBIENT), GL.glGetMaterialfv(GL.GL_FRONT, GL.GL_EMISSION))] + [
+            int(GL.glGetError())]
+    got = {}
+    mesa.render(lambda GL: got.setdefault("mesa", state(GL)), 4, 4)
+    gl.create_context(4, 4)
+    assert state(gl) == got["mesa"]
