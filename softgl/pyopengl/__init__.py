@@ -31,6 +31,7 @@ Errors: as in PyOpenGL, each ``OpenGL.GL`` and ``OpenGL.GLU`` call raises
 rule and only records the code for glGetError.
 """
 import ctypes
+import functools
 import importlib.abc
 import importlib.machinery
 import os
@@ -133,6 +134,13 @@ def with_output_array(func):
 
 
 def gl_namespace(checked):
+    """A copy of :func:`_gl_namespace` (built once: OpenGL.GL and its VERSION modules share
+    their function objects, as in PyOpenGL)."""
+    return dict(_gl_namespace(bool(checked)))
+
+
+@functools.lru_cache(maxsize=None)
+def _gl_namespace(checked):
     """OpenGL.GL's names: softgl.gl's, its image calls packing as PyOpenGL's
     (:func:`with_pyopengl_packing`), glGet*v taking an output array
     (:func:`with_output_array`), its calls wrapped by :func:`errors.checked` when
@@ -296,8 +304,10 @@ def namespace(fullname):
         return glut_namespace(), True
     if head == "GLUT" and len(rest) == 2 and rest[1] in GLUT_SUBMODULES:
         return glut_namespace(), False
-    if rest == ["raw"] or rest in (["raw", "GL"], ["raw", "GL", "VERSION"]):
-        return (gl_namespace(False) if len(rest) > 1 and rest[1] == "GL" and len(rest) == 2 else {}), True
+    if rest == ["raw", "GL"]:
+        return gl_namespace(False), True
+    if rest in (["raw"], ["raw", "GL", "VERSION"]):
+        return {}, True
     if rest[:3] == ["raw", "GL", "VERSION"] and len(rest) == 4 and rest[3] in GL_SUBMODULES:
         return gl_namespace(False), False
     if rest == ["raw", "GL", "_types"]:

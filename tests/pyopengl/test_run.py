@@ -169,3 +169,30 @@ def test_unknown_opengl_modules_are_import_errors(tmp_path):
     code, out, err = softgl_run(prog)
     assert code == 0, err
     assert out.splitlines() == ["no shaders: OpenGL.GL", "no vbo: OpenGL.arrays.vbo", "True False"]
+
+
+def test_error_checking_switches(tmp_path):
+    """GLError by default; none with OpenGL.ERROR_CHECKING = False before OpenGL.GL, or with
+    PYOPENGL_ERROR_CHECKING=0 in the environment (PyOpenGL's two switches)."""
+    body = """
+        {switch}
+        from OpenGL.GL import *
+        from OpenGL.GLUT import *
+        glutInit()
+        glutCreateWindow(b"t")
+        try:
+            glEnable(0x1234)
+            print("recorded", glGetError())
+        except GLError as e:
+            print("raised", e.err, e.baseOperation.__name__)
+        """
+    prog = write(tmp_path, body.format(switch=""))
+    assert softgl_run(prog)[1].split() == ["raised", "1280", "glEnable"]
+    prog = write(tmp_path, body.format(switch="import OpenGL; OpenGL.ERROR_CHECKING = False"))
+    assert softgl_run(prog)[1].split() == ["recorded", "1280"]
+    prog = write(tmp_path, body.format(switch=""))
+    os.environ["PYOPENGL_ERROR_CHECKING"] = "0"
+    try:
+        assert softgl_run(prog)[1].split() == ["recorded", "1280"]
+    finally:
+        del os.environ["PYOPENGL_ERROR_CHECKING"]
