@@ -325,3 +325,30 @@ def test_three_component_colours_read_back_as_mesa(mesa):
     mesa.render(lambda GL: got.setdefault("mesa", state(GL)), 4, 4)
     gl.create_context(4, 4)
     assert state(gl) == got["mesa"]
+
+
+def test_extension_aliases_are_pyopengls(mesa):
+    """Every ARB/EXT alias softgl.gl defines has the value PyOpenGL's extension module gives
+    it (enums), or is the core call itself (functions); the table lists the multitexture,
+    blend and vertex-array names the issue's programs used."""
+    import importlib
+
+    from softgl.gl._extension_names import EXTENSIONS
+    checked = 0
+    for ext, (_, _, aliases) in EXTENSIONS.items():
+        vendor, name = ext.split("_", 2)[1:]
+        raw = importlib.import_module(f"OpenGL.raw.GL.{vendor}.{name}")
+        for alias in aliases:
+            if not hasattr(gl, alias):
+                continue
+            core = alias[:-len(vendor) - 1] if alias.startswith("GL_") else alias[:-len(vendor)]
+            if alias.startswith("GL_"):
+                assert getattr(gl, alias) == int(getattr(raw, alias)), alias
+            else:
+                assert getattr(gl, alias) is getattr(gl, core), alias
+            checked += 1
+    assert checked > 300
+    for name in ("GL_TEXTURE0_ARB", "GL_TEXTURE31_ARB", "glActiveTextureARB", "glClientActiveTextureARB",
+                 "glMultiTexCoord2fARB", "glMultiTexCoord3dvARB", "GL_FUNC_ADD_EXT", "glBlendEquationEXT",
+                 "glBlendColorEXT", "GL_COMBINE_ARB", "GL_TEXTURE_CUBE_MAP_ARB"):
+        assert hasattr(gl, name), name
