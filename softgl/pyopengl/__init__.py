@@ -149,6 +149,7 @@ def _gl_namespace(checked):
     from ..gl import ctypes_types
     from . import arrays
     ns = _public(gl)
+    ns.pop("glfunc", None)                    # softgl's decorator, not a GL call
     ns.update(_public(ctypes_types))
     ns.update(ctypes=ctypes, arrays=arrays, error=errors, GLintArray=arrays.GLintArray,
               GLenumArray=arrays.GLenumArray)
