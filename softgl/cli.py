@@ -494,7 +494,7 @@ def _run(args):
     if args.frames is not None and not 1 <= args.frames <= 100000:
         raise UsageError(f"--frames must be 1 to 100000, got {args.frames}")
     events = events_setting(args.events) if args.events is not None else None
-    if offscreen and args.out is not None:
+    if offscreen and args.out is not None and args.out.lower() != "none":     # none: write no frames
         from .glut_window import frames_folder
         try:
             frames_folder(args.out, force=args.force)
@@ -609,7 +609,7 @@ def parser():
     g.add_argument("--frames", type=int, default=None, help="with --offscreen: frames of the GLUT loop to run (default 1)")
     g.add_argument("--out", default=None, metavar="DIR",
                    help="with --offscreen: folder for frame0000.png ... (default ./glut-frames, or the first "
-                        "./glut-frames-N holding no frames)")
+                        "./glut-frames-N holding no frames; none: write no frames)")
     g.add_argument("--events", default=None, metavar="JSON|@FILE",
                    help='with --offscreen: input events as a JSON list, e.g. \'[{"frame": 2, "key": "a"}, '
                         '{"frame": 4, "special": 100}, {"frame": 5, "mouse": [0, 0, 10, 20]}]\' (also motion, '
