@@ -352,3 +352,16 @@ def test_extension_aliases_are_pyopengls(mesa):
                  "glMultiTexCoord2fARB", "glMultiTexCoord3dvARB", "GL_FUNC_ADD_EXT", "glBlendEquationEXT",
                  "glBlendColorEXT", "GL_COMBINE_ARB", "GL_TEXTURE_CUBE_MAP_ARB"):
         assert hasattr(gl, name), name
+
+
+def test_bad_alias_arguments_say_what_is_wrong():
+    gl.create_context(4, 4)
+    with pytest.raises(ValueError, match="glVertex takes 2 or 3 or 4 coordinates, got 1"):
+        gl.glVertex(1.0)
+    with pytest.raises(ValueError, match="glColor takes 3 or 4 components"):
+        gl.glColor(1.0, 0.5)
+    with pytest.raises(ValueError, match="glColor takes a sequence of 3 or 4"):
+        gl.glColor([1.0])
+    with pytest.raises(ValueError, match="size from the pixel array's shape"):
+        gl.glTexImage2Dub(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 0, gl.GL_RGB, b"\x00" * 12)
+    assert gl.glGetError() == gl.GL_NO_ERROR              # refused before any GL state changed
