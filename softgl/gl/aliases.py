@@ -157,7 +157,7 @@ def pyopengl_call_lists(base):
 def _by_count(name, forms):
     """A dispatcher on the number of arguments (one sequence counts as its items)."""
     def dispatch(*args):
-        if len(args) == 1:
+        if len(args) == 1 and np.ndim(args[0]) > 0:
             args = tuple(args[0])
         if len(args) not in forms:
             raise ValueError(f"{name} takes {' or '.join(str(n) for n in sorted(forms))} coordinates, "
