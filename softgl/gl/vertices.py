@@ -378,6 +378,12 @@ def glTexCoordPointer(c, size, type, stride, pointer):
     _set_pointer(c, ("texcoord", c.client_active_texture), size, type, stride, pointer, (1, 2, 3, 4), _FLOATS_INTS)
 
 
+@glfunc(listable=False)
+def glIndexPointer(c, type, stride, pointer):
+    """The colour-index array: kept as client state; an RGBA context draws without it, as Mesa's does."""
+    _set_pointer(c, "index", 1, type, stride, pointer, (1,), (E.GL_UNSIGNED_BYTE,) + _FLOATS_INTS)
+
+
 def _read_array(c, key, count_needed):
     """The rows of an enabled client array as float64 ``(rows, size)``, or None if disabled."""
     if key not in c.client_state or key not in c.pointers:

@@ -365,3 +365,35 @@ def test_bad_alias_arguments_say_what_is_wrong():
     with pytest.raises(ValueError, match="size from the pixel array's shape"):
         gl.glTexImage2Dub(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 0, gl.GL_RGB, b"\x00" * 12)
     assert gl.glGetError() == gl.GL_NO_ERROR              # refused before any GL state changed
+
+
+def test_index_pointer_calls_set_their_state_and_errors_as_mesa(mesa, compare):
+    """glIndexPointer and PyOpenGL's typed forms: GL_BYTE is no index type (glIndexPointerb
+    is GL_INVALID_ENUM), a negative stride GL_INVALID_VALUE; drawing in RGBA ignores the array."""
+    def code(GL, call):
+        try:
+            call()
+        except Exception as e:                   # PyOpenGL raises what it checks
+            return int(e.err)
+        return int(GL.glGetError())
+
+    def calls(GL):
+        out = [code(GL, lambda: getattr(GL, "glIndexPointer" + suffix)([1, 2, 3]))
+               for suffix in ("b", "d", "f", "i", "s", "ub")]
+        return out + [code(GL, lambda: GL.glIndexPointer(GL.GL_FLOAT, -4, [1.0]))]
+    got = {}
+    mesa.render(lambda GL: got.setdefault("mesa", calls(GL)), 4, 4)
+    gl.create_context(4, 4)
+    assert calls(gl) == got["mesa"] == [gl.GL_INVALID_ENUM, 0, 0, 0, 0, 0, gl.GL_INVALID_VALUE]
+
+    def draw(GL):
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+        GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+        GL.glEnableClientState(GL.GL_INDEX_ARRAY)
+        GL.glVertexPointerf(VERTICES[:3])
+        GL.glIndexPointerub([5, 6, 7])
+        GL.glColor3f(0.2, 0.9, 0.4)
+        GL.glDrawArrays(GL.GL_TRIANGLES, 0, 3)
+        GL.glDisableClientState(GL.GL_INDEX_ARRAY)
+        GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
+    compare(draw, 32, 32)
