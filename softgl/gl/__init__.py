@@ -30,7 +30,8 @@ from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases
 
 # PyOpenGL's own names (glRotate, glVertexPointerd, glReadPixelsf, GL_TEXTURE0_ARB ...) for
-# the calls above; see softgl.gl.aliases
+# the calls above; see softgl.gl.aliases. Keep this after every module's import: a name is
+# made only for a call already here (glRasterPos once glRasterPos2d ... exist)
 for _name, _value in {**_aliases.short_aliases(_sys.modules[__name__]), **_aliases.typed_calls(_sys.modules[__name__]),
                       **_aliases.extension_aliases(_sys.modules[__name__])}.items():
     globals().setdefault(_name, _value)
