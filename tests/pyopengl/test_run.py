@@ -196,3 +196,28 @@ def test_error_checking_switches(tmp_path):
         assert softgl_run(prog)[1].split() == ["recorded", "1280"]
     finally:
         del os.environ["PYOPENGL_ERROR_CHECKING"]
+
+
+def test_without_offscreen_the_window_is_in_the_viewer_page(tmp_path):
+    """The default: the program's GLUT window served as the viewer page, its frames the
+    program's drawing; Ctrl-C stops it."""
+    import re
+    import signal
+    import urllib.request
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    p = subprocess.Popen([sys.executable, "-m", "softgl", "run", "--port", "0", "--no-browser",
+                          str(REPO / "examples" / "pyopengl_nehe05.py")], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        line = p.stdout.readline()
+        url = re.search(r"http://\S+", line).group(0)
+        page = urllib.request.urlopen(url, timeout=60).read().decode()
+        assert "NeHe lesson 5" in page
+        png = urllib.request.urlopen(url + "frame.png?w=160&h=120&t=1", timeout=60).read()
+        from io import BytesIO
+        img = np.asarray(Image.open(BytesIO(png)))
+        assert img.shape[:2] == (120, 160) and len(np.unique(img.reshape(-1, img.shape[2]), axis=0)) > 10
+    finally:
+        p.send_signal(signal.SIGINT)
+        p.communicate(timeout=60)
+    assert p.returncode == 0
