@@ -158,10 +158,11 @@ def _gl_namespace(checked):
             ns[name] = with_pyopengl_packing(value)
         elif name in GET_CALLS:
             ns[name] = with_output_array(value)
+    wrap = errors.checked if checked else errors.taking_ctypes_scalars
+    for name, value in list(ns.items()):
+        if name.startswith("gl") and callable(value) and name != "glGetError":
+            ns[name] = wrap(value, name)
     if checked:
-        for name, value in list(ns.items()):
-            if name.startswith("gl") and callable(value) and name != "glGetError":
-                ns[name] = errors.checked(value, name)
         ns["glBegin"] = errors.checked_begin(gl.glBegin)
         ns["glEnd"] = errors.checked_end(gl.glEnd)
     ns.update(_error_names())

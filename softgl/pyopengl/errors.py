@@ -9,6 +9,7 @@ same with :func:`checked`: the error is taken (glGetError then answers GL_NO_ERR
 after PyOpenGL's check) and raised. Between glBegin and glEnd nothing is checked, and
 glEnd checks what the block recorded, as PyOpenGL's ``onBegin``/``onEnd`` do.
 """
+import ctypes
 import functools
 import threading
 from ctypes import ArgumentError  # noqa: F401  (OpenGL.error exports it)
@@ -95,13 +96,64 @@ class _BeginState(threading.local):
 BEGIN = _BeginState()
 
 
-def checked(func, name=None):
-    """``func`` (a softgl.gl or softgl.glu call) raising :class:`GLError` for the error it records."""
-    name = name or func.__name__
+CTYPES_SCALARS = ctypes._SimpleCData
+
+
+def ctypes_values(args):
+    """``args`` with ctypes scalars (``GLfloat(1.0)``) as their values, which PyOpenGL's
+    calls take as ctypes does; None when there are none."""
+    if not any(isinstance(a, CTYPES_SCALARS) for a in args):
+        return None
+    return tuple(a.value if isinstance(a, CTYPES_SCALARS) else a for a in args)
+
+
+# the calls between glBegin and glEnd whose arguments softgl reads only when the block
+# is drawn: their ctypes scalars are turned into values at once
+QUEUED = ("glVertex", "glColor", "glNormal", "glTexCoord", "glMultiTexCoord", "glEvalCoord", "glIndex",
+          "glEdgeFlag", "glSecondaryColor", "glFogCoord")
+
+
+def taking_ctypes_scalars(func, name=None):
+    """``func`` also taking ctypes scalars for numbers: a call that fails on one is made again
+    with the values (softgl.gl refuses bad arguments before changing any state); the
+    :data:`QUEUED` calls convert them first."""
+    if (name or func.__name__).startswith(QUEUED):
+        @functools.wraps(func)
+        def queued(*args, **kwargs):
+            return func(*(ctypes_values(args) or args), **kwargs)
+        queued.__name__ = queued.__qualname__ = name or func.__name__
+        return queued
 
     @functools.wraps(func)
     def call(*args, **kwargs):
-        result = func(*args, **kwargs)
+        try:
+            return func(*args, **kwargs)
+        except (TypeError, ValueError):
+            values = ctypes_values(args)
+            if values is None:
+                raise
+            return func(*values, **kwargs)
+    call.__name__ = call.__qualname__ = name or func.__name__
+    return call
+
+
+def checked(func, name=None):
+    """``func`` (a softgl.gl or softgl.glu call) raising :class:`GLError` for the error it
+    records, and taking ctypes scalars as :func:`taking_ctypes_scalars` does."""
+    name = name or func.__name__
+    if name.startswith(QUEUED):
+        func = taking_ctypes_scalars(func, name)
+
+    @functools.wraps(func)
+    def call(*args, **kwargs):
+        try:
+            result = func(*args, **kwargs)
+        except (TypeError, ValueError):
+            values = ctypes_values(args)
+            if values is None:
+                raise
+            args = values
+            result = func(*args, **kwargs)
         c = CURRENT.ctx
         if c is not None and c.error != E.GL_NO_ERROR and not BEGIN.inside:
             _raise(c, call, args, result)

@@ -132,3 +132,23 @@ def test_glget_fills_an_output_array_as_pyopengl(mesa):
     gl.create_context(4, 4)
     gl.glViewport(0, 0, 4, 4)
     assert state(CHECKED) == ref["mesa"]
+
+
+@pytest.mark.parametrize("names", [CHECKED, UNCHECKED], ids=["checked", "unchecked"])
+def test_ctypes_scalars_are_numbers(compare, names):
+    """PyOpenGL passes ctypes scalars (GLfloat(0.5), GLint(2)) to C as their values."""
+    import ctypes
+
+    def draw(GL):
+        G = names if GL is gl else GL
+        G.glClearColor(ctypes.c_float(0.25), 0.5, ctypes.c_float(0.75), 1.0)
+        G.glClear(GL.GL_COLOR_BUFFER_BIT)
+        G.glMatrixMode(GL.GL_MODELVIEW)
+        G.glTranslatef(ctypes.c_float(0.25), 0.0, 0.0)
+        G.glRotated(ctypes.c_double(30.0), 0.0, 0.0, 1.0)
+        G.glBegin(GL.GL_TRIANGLES)
+        G.glColor3f(1.0, ctypes.c_float(0.5), 0.0)
+        for x, y in ((-0.5, -0.5), (0.5, -0.5), (0.0, 0.5)):
+            G.glVertex2f(ctypes.c_float(x), y)
+        G.glEnd()
+    compare(draw, 32, 32)
