@@ -609,8 +609,14 @@ def _offscreen_settings():
 def _offscreen():
     frames, events = _offscreen_settings()
     folder = _offscreen_folder()
-    shown = run(frames, events)
-    _write_offscreen(shown, folder, frames)
+    main = state().main_window()
+    start = len(main.frames) if main is not None else 0
+    ended = None
+    try:
+        shown = run(frames, events)
+    except SystemExit as e:          # sys.exit in a callback: the frames shown so far are still written
+        ended, shown = e, (main.frames[start:] if main is not None else [])
+    _write_offscreen(shown, folder, frames, ended)
 
 
 def _offscreen_folder():
@@ -626,8 +632,12 @@ def _offscreen_folder():
         raise SystemExit(EXIT_BAD_INPUT) from None
 
 
-def _write_offscreen(shown, folder, frames):
+def _write_offscreen(shown, folder, frames, ended=None):
+    """Write the frames shown; ``ended`` is the SystemExit the program raised, raised again
+    once they are written."""
     if folder is None:
+        if ended is not None:
+            raise ended
         return
     from .files import removing_temporaries_on_signals
     old = set(_existing_frames(folder))          # only with SOFTGL_GLUT_FORCE=1
@@ -638,7 +648,10 @@ def _write_offscreen(shown, folder, frames):
     span = ("no display ran" if not paths else paths[0].name if len(paths) == 1
             else f"{paths[0].name} to {paths[-1].name}")
     print(f"softgl glut: wrote {_count(len(paths), 'frame')} to {folder}{os.sep} ({span}; "
-          f"{_count(frames, 'loop frame')})", file=sys.stderr, flush=True)
+          f"{_count(frames, 'loop frame')}{'; the program exited' if ended is not None else ''})",
+          file=sys.stderr, flush=True)
+    if ended is not None:
+        raise ended
 
 
 def loop_event():

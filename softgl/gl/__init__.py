@@ -14,6 +14,7 @@ returns and the failing call changes nothing. Python-level misuse that GL has no
 code for (a sequence of the wrong length, client data shorter than a draw needs)
 raises ``ValueError`` naming the problem, before any state changes.
 """
+import sys as _sys
 import threading
 
 from ._enums import *  # noqa: F401,F403
@@ -26,6 +27,17 @@ from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
 from .bitmap import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
+from .ctypes_types import *  # noqa: F401,F403
+from . import aliases as _aliases
+
+# PyOpenGL's own names (glRotate, glVertexPointerd, glReadPixelsf, GL_TEXTURE0_ARB ...) for
+# the calls above; see softgl.gl.aliases. Keep this after every module's import: a name is
+# made only for a call already here (glRasterPos once glRasterPos2d ... exist)
+for _name, _value in {**_aliases.short_aliases(_sys.modules[__name__]), **_aliases.typed_calls(_sys.modules[__name__]),
+                      **_aliases.extension_aliases(_sys.modules[__name__])}.items():
+    globals().setdefault(_name, _value)
+del _name, _value
+glCallLists = _aliases.pyopengl_call_lists(glCallLists)  # noqa: F405
 
 
 def create_context(width, height):

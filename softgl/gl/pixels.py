@@ -128,7 +128,10 @@ class ShortData(ValueError):
 
 def _as_bytes(data, dtype):
     """Client data as a flat uint8 view of values of ``dtype`` (PyOpenGL converts arrays
-    and sequences to the type the call names; bytes are taken as they are)."""
+    and sequences to the type the call names; bytes are taken as they are, and a str as its
+    UTF-8 bytes, as PyOpenGL's ``as_8_bit`` makes it)."""
+    if isinstance(data, str):
+        data = data.encode("utf-8")
     if isinstance(data, (bytes, bytearray, memoryview)):
         return np.frombuffer(data, np.uint8)
     arr = np.asarray(data)
@@ -222,7 +225,7 @@ def client_to_texels(c, width, height, fmt, gltype, data, base):
 def texels_to_client(texels, base, fmt, gltype):
     """Stored texels -> a client image of ``fmt`` / ``gltype`` (glGetTexImage: L and I read
     back as R, GL 2.1 table 6.1), rows bottom first, tightly packed."""
-    rgba = texels.astype(np.float32) / 255.0
+    rgba = texels.astype(np.float64) / 255.0          # float64: exact for the 32-bit integer types
     if base in (T.BASE_LUMINANCE, T.BASE_LUMINANCE_ALPHA, T.BASE_INTENSITY):
         rgba[..., 1:3] = 0.0
         if base != T.BASE_LUMINANCE_ALPHA:
@@ -240,4 +243,5 @@ def from_unit_float(values, gltype):
     if gltype in PACKED_TYPES:
         return pack_fields(values, gltype)
     dtype = TYPE_DTYPES[gltype]
-    return np.rint(np.clip(values, 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)
+    # in float64: float32 rounds 2**31 - 1 and 2**32 - 1 up, past the type's range
+    return np.rint(np.clip(np.asarray(values, np.float64), 0.0, 1.0) * float(np.iinfo(dtype).max)).astype(dtype)

@@ -190,6 +190,8 @@ def glFogf(c, pname, param):
 def glFogfv(c, pname, params):
     if pname == E.GL_FOG_COLOR:
         v = np.asarray(params, np.float64).reshape(-1)
+        if v.size == 3:                 # PyOpenGL passes 3 on; Mesa reads the 0 after them
+            v = np.append(v, 0.0)
         if v.size < 4:
             raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
         c.fog_color = np.clip(v[:4], 0.0, 1.0)
@@ -293,7 +295,8 @@ glPixelStoref = glPixelStorei
 
 READ_FORMATS = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
                 E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
-READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT}
+READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
+              E.GL_UNSIGNED_INT}
 
 
 @glfunc(listable=False)
@@ -301,9 +304,13 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     """Read a block of pixels, as PyOpenGL returns it.
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
-    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array of shape
-    (width, height, components) — or (width, height) for one component — like PyOpenGL;
-    a packed type (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements, (width, height).
+    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array, the other integer
+    types (GL_BYTE ... GL_UNSIGNED_INT) an array of that type, each component
+    ``round(c * max)`` for the type's largest value, and a packed type
+    (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements. As in PyOpenGL, an array holds
+    the pixels in GL's order (rows bottom first) but has the shape (width, height,
+    components), or (width, height) for one component or a packed type:
+    ``a.reshape(height, width, -1)`` is the image.
     """
     packed = type in pixels.PACKED_TYPES
     if format not in READ_FORMATS or not (type in READ_TYPES or packed):
@@ -324,11 +331,16 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     else:
         rgba = pixels.read_block(fb.color, x, y, width, height).astype(np.float64) / 255.0
         out = rgba[..., pixels.CHANNELS[format]]
-    if type == E.GL_FLOAT:
-        arr = out.astype(np.float32).transpose(1, 0, 2)
-        return arr[..., 0] if ncomp == 1 else arr
     if packed:                  # one element per pixel: GL's order, in an array PyOpenGL shapes (width, height)
         return pixels.pack_fields(out, type).reshape(width, height)
+    if type != E.GL_UNSIGNED_BYTE:
+        if type == E.GL_FLOAT:
+            arr = out.astype(np.float32)
+        elif format == E.GL_STENCIL_INDEX:
+            arr = out.astype(pixels.TYPE_DTYPES[type])
+        else:
+            arr = pixels.from_unit_float(out, type)
+        return arr.reshape((width, height) if ncomp == 1 else (width, height, ncomp))
     if format == E.GL_STENCIL_INDEX:
         data = out.astype(np.uint8)
     else:

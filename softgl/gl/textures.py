@@ -436,8 +436,10 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
 
 @glfunc(listable=False)
 def glGetTexImage(c, target, level, format, type, outputType=None):
-    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, an array of
-    shape (width, height) for a packed type, else one of shape (height, width, components)."""
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
+    array of the type holding the texels in GL's order (rows first to last) with
+    PyOpenGL's shape (width, height, components), or (width, components) for a 1D
+    texture, less the last for one component or a packed type."""
     dims = 1 if target == E.GL_TEXTURE_1D else 2
     error = pixels.format_type_error(format, type)
     if error:
@@ -450,9 +452,9 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
-    if type in pixels.PACKED_TYPES:
-        return out.reshape(out.shape[1], out.shape[0])   # GL's order, in PyOpenGL's (width, height) shape
-    return out
+    ncomp = 1 if type in pixels.PACKED_TYPES else pixels.FORMAT_COMPONENTS[format]
+    shape = (img.shape[1],) if dims == 1 else (img.shape[1], img.shape[0])
+    return np.ascontiguousarray(out).reshape(shape + ((ncomp,) if ncomp > 1 else ()))
 
 
 @glfunc()
@@ -498,6 +500,8 @@ def _tex_parameter(c, target, pname, param):
             return invalid_enum(c)
         s.mag_filter = MAG_FILTERS[enum]
     elif pname == E.GL_TEXTURE_BORDER_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
@@ -647,6 +651,8 @@ def _tex_env(c, target, pname, param):
             return invalid_enum(c)
         env.mode = ENV_MODES[enum]
     elif pname == E.GL_TEXTURE_ENV_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
