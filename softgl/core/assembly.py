@@ -5,7 +5,8 @@ Follows GL 2.1 section 2.6.1 and Mesa's choices where GL leaves one: a quad
 of a strip are wound (v1, v0, v2). The provoking vertex (flat shading) is the last
 vertex of each point, line, triangle or quad, and the first of a polygon.
 Edge flags (bit k: edge v_k -> v_k+1 is a polygon boundary) tell glPolygonMode(GL_LINE)
-which edges to draw.
+which edges to draw; a line segment's flag is 1 where it starts a primitive, where the
+line stipple pattern restarts.
 """
 import numpy as np
 
@@ -18,7 +19,7 @@ def kind_of(mode):
     return KIND_POINTS if mode == POINTS else KIND_LINES if mode <= LINE_STRIP else KIND_TRIANGLES
 
 
-def assemble(mode, vertices):
+def assemble(mode, vertices, quads_v1_v3=False):
     """Assemble primitives from a sequence of vertex indices.
 
     Parameters
@@ -27,6 +28,10 @@ def assemble(mode, vertices):
         GL primitive mode (GL_POINTS = 0 ... GL_POLYGON = 9).
     vertices : (n,) int array
         Vertex index of each element in order (``arange(n)`` for immediate mode).
+    quads_v1_v3 : bool
+        Split GL_QUADS along v1-v3, into (v0, v1, v3) and (v1, v2, v3), as Mesa's draw
+        module decomposes them when its unfilled or polygon-stipple stage runs; otherwise
+        along v0-v2, as Mesa draws filled quads.
 
     Returns
     -------
@@ -34,7 +39,8 @@ def assemble(mode, vertices):
     prov : (P,) int32
         Provoking vertex index of each primitive.
     eflags : (P,) uint8
-        Boundary-edge bits for triangles (zeros otherwise).
+        Boundary-edge bits for triangles; for segments 1 where a primitive starts (each
+        segment of GL_LINES, the first of a strip or loop); zeros for points.
     """
     v = np.asarray(vertices, np.int32)
     n = len(v)
@@ -45,13 +51,15 @@ def assemble(mode, vertices):
     if mode == LINES:
         m = n // 2
         s = v[:2 * m].reshape(m, 2)
-        return s, s[:, 1].copy(), np.zeros(m, np.uint8)
+        return s, s[:, 1].copy(), np.ones(m, np.uint8)
     if mode in (LINE_STRIP, LINE_LOOP):
         if n < 2:
             return (empty2, *none)
         w = np.append(v, v[0]) if mode == LINE_LOOP else v
         s = np.stack([w[:-1], w[1:]], 1)
-        return s, s[:, 1].copy(), np.zeros(len(s), np.uint8)
+        restart = np.zeros(len(s), np.uint8)
+        restart[0] = 1
+        return s, s[:, 1].copy(), restart
     if mode == TRIANGLES:
         m = n // 3
         t = v[:3 * m].reshape(m, 3)
@@ -78,10 +86,15 @@ def assemble(mode, vertices):
             k = 2 * np.arange(m)
             q = np.stack([v[k], v[k + 1], v[k + 3], v[k + 2]], 1)
         t = np.empty((2 * m, 3), np.int32)
-        t[0::2] = q[:, [0, 1, 2]]
-        t[1::2] = q[:, [0, 2, 3]]
+        if mode == QUADS and quads_v1_v3:
+            t[0::2] = q[:, [0, 1, 3]]
+            t[1::2] = q[:, [1, 2, 3]]
+            flags = np.tile(np.array([0b101, 0b011], np.uint8), m)
+        else:
+            t[0::2] = q[:, [0, 1, 2]]
+            t[1::2] = q[:, [0, 2, 3]]
+            flags = np.tile(np.array([0b011, 0b110], np.uint8), m)
         prov = np.repeat(q[:, 3] if mode == QUADS else q[:, 2], 2)
-        flags = np.tile(np.array([0b011, 0b110], np.uint8), m)
         return t, prov.astype(np.int32), flags
     if mode == POLYGON:
         i = np.arange(n - 2)

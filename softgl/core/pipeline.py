@@ -10,7 +10,7 @@ from numba import njit, prange
 
 from . import assembly, clipping, rasterizer, scratch, texgen
 from .profile import stage, count_triangles
-from .state import I_CULL, PHONG_SIZE
+from .state import I_CULL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, PHONG_SIZE
 from .texture import pack_units
 from .vertex import run_vertex_stage, normal_matrix
 
@@ -31,6 +31,14 @@ class Geometry:
     cull: int = 0                             # 0 off, else CULL_*
     front_ccw: bool = True
     polygon_mode: tuple = (FILL, FILL)        # front, back
+    line_stipple: tuple = None                # (repeat factor, 16-bit pattern) with GL_LINE_STIPPLE, else None
+    polygon_stipple: np.ndarray = None        # (32, 32) bool, [y % 32, x % 32], with GL_POLYGON_STIPPLE, else None
+
+    @property
+    def quads_v1_v3(self):
+        """Whether quads split along v1-v3, as Mesa's draw module splits them when its unfilled
+        stage (a face drawn as lines or points) or polygon-stipple stage runs."""
+        return tuple(self.polygon_mode) != (FILL, FILL) or self.polygon_stipple is not None
 
 
 @dataclass
@@ -52,6 +60,9 @@ class DrawCall:
     assembled : (prims, prov, eflags) or None
         Primitives already assembled (:func:`softgl.core.assembly.assemble`'s result), for
         merged draws; ``mode`` then only gives their kind and ``elements`` is unused.
+    edge_flags : (N,) uint8 or None
+        glEdgeFlag of each vertex (None: all 1). An edge of a GL_TRIANGLES, GL_QUADS or
+        GL_POLYGON polygon is a boundary edge only when its first vertex's flag is 1.
     """
     mode: int
     positions: np.ndarray
@@ -61,6 +72,7 @@ class DrawCall:
     elements: np.ndarray = None
     texcoords: list = field(default_factory=list)
     assembled: tuple = None
+    edge_flags: np.ndarray = None
 
 
 NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets
@@ -72,24 +84,34 @@ def _texcoords(call, u):
     return NO_TEXCOORD if t is None else t
 
 
-def _primitives(call):
-    """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`)."""
+EDGE_FLAG_MODES = (assembly.TRIANGLES, assembly.QUADS, assembly.POLYGON)
+
+
+def _primitives(call, quads_v1_v3=False):
+    """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`), its
+    edge flags applied; ``quads_v1_v3`` as :attr:`Geometry.quads_v1_v3`."""
     if call.assembled is not None:
         return call.assembled
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
-    return assembly.assemble(call.mode, elements)
+    prims, prov, eflags = assembly.assemble(call.mode, elements, quads_v1_v3)
+    if call.edge_flags is not None and call.mode in EDGE_FLAG_MODES and len(prims):
+        # edge k of a triangle runs from its vertex k, whose flag says whether it is a boundary
+        on = (np.asarray(call.edge_flags, np.uint8)[prims] != 0).astype(np.uint8)
+        eflags = eflags & (on[:, 0] | (on[:, 1] << 1) | (on[:, 2] << 2))
+    return prims, prov, eflags
 
 
-def merge_draws(calls):
+def merge_draws(calls, quads_v1_v3=False):
     """One :class:`DrawCall` that draws ``calls``, all of one primitive kind and the same
-    position width, in order: their vertices end to end, their primitives pre-assembled."""
+    position width, in order: their vertices end to end, their primitives pre-assembled
+    (``quads_v1_v3`` as :attr:`Geometry.quads_v1_v3`)."""
     if len(calls) == 1:
         return calls[0]
     sizes = [len(c.positions) for c in calls]
     offsets = np.cumsum([0] + sizes[:-1])
     prims, prov, eflags = [], [], []
     for c, off in zip(calls, offsets):
-        p, v, e = _primitives(c)
+        p, v, e = _primitives(c, quads_v1_v3)
         prims.append(p + np.int32(off))
         prov.append(v + np.int32(off))
         eflags.append(e)
@@ -227,8 +249,9 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
 
 def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
-    where extra is the edge flags of triangles and the facing of lines; None when nothing is left."""
-    prims, prov, eflags = _primitives(call)
+    where extra is the edge flags of triangles and the restart flags of segments (1 where the
+    line stipple starts over); None when nothing is left."""
+    prims, prov, eflags = _primitives(call, geometry.quads_v1_v3)
     if len(prims) == 0:
         return None
     kind = assembly.kind_of(call.mode)
@@ -237,8 +260,8 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
         prims = clipping.clip_points(p_clip, p_eye, prims, planes)
         extra = None
     elif kind == assembly.KIND_LINES:
-        facing = np.ones(len(prims), np.uint8)
-        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
+        # the segments' restart flags (line stipple) go through clipping in the facing slot
+        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, eflags, planes, vsize)
     else:
         count_triangles(len(prims))
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
@@ -254,12 +277,17 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
         rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
         return
     if kind == assembly.KIND_LINES:
-        rasterizer.rasterize_lines(fb, win, var, prims, prov, extra, istate, fstate, tex_args)
+        facing = np.ones(len(prims), np.uint8)      # lines are front-facing
+        if geometry.line_stipple is not None:
+            win, var, prims, prov, facing = stipple_segments(win, var, prims, prov, facing, extra,
+                                                             *geometry.line_stipple)
+        rasterizer.rasterize_lines(fb, win, var, prims, prov, facing, istate, fstate, tex_args)
         return
     tris, eflags = prims, extra
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
-        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
+        with _polygon_stipple(fb, geometry.polygon_stipple, istate):
+            rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)
@@ -277,7 +305,8 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
         if mode == FILL:
             istate_fill = istate.copy()
             istate_fill[I_CULL] = 0
-            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
+            with _polygon_stipple(fb, geometry.polygon_stipple, istate):
+                rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
         elif mode == LINE:
             segs, src = _edges_of(tris[sel], eflags[sel])
             rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
@@ -287,3 +316,90 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
             # a vertex shared by several polygons is drawn once; points take the front colour
             rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate, tex_args)
+
+
+
+
+TIE_NUDGE = 1.0 / 1024     # pixels; well under the rasterizer's 1/256 subpixel grid
+
+
+def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern):
+    """Cut window-space segments into the pieces GL_LINE_STIPPLE draws, as Mesa's draw module
+    does (draw_pipe_stipple.c): a counter that restarts where ``restart`` is 1 steps once per
+    pixel of the segment's major-axis length (rounded up), and bit ``(counter // factor) % 16``
+    of ``pattern`` says whether that pixel is drawn; each run of drawn pixels becomes a piece.
+
+    Mesa draws a piece's pixels by the diamond-exit rule, those whose centre lies in
+    (start - 1/2, end - 1/2] along the major axis; the rasterizer here draws the centres in
+    [start, end), so each piece moves back half a pixel along the segment, its end points'
+    positions and varyings interpolated linearly in window space at the moved parameters.
+
+    Returns ``(win, var, segs, prov, facing)`` with the pieces' end points appended.
+    """
+    new_win, new_var, out, out_prov, out_facing = [], [], [], [], []
+    n = len(win)
+    counter = 0
+    for k in range(len(segs)):
+        a, b = int(segs[k, 0]), int(segs[k, 1])
+        if restart[k]:
+            counter = 0
+        length = max(abs(win[b, 0] - win[a, 0]), abs(win[b, 1] - win[a, 1]))
+        counted = float(np.float32(length))      # Mesa measures in float32
+        steps = int(np.ceil(counted)) if np.isfinite(counted) else 0
+        if steps == 0 or length == 0.0:
+            continue
+        bits = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
+        counter += int(counted)          # Mesa's unsigned counter takes the length's whole part
+        # runs of 1 bits: pixel ranges [start, end) along the segment
+        edges = np.diff(np.concatenate([[0], bits, [0]]))
+        major = 0 if abs(win[b, 0] - win[a, 0]) >= abs(win[b, 1] - win[a, 1]) else 1
+        # back by half a pixel; a rightward (upward) piece a hair less, so that a centre exactly
+        # half a pixel before its start stays out, as the open end of Mesa's range says
+        back = 0.5 - TIE_NUDGE if win[b, major] > win[a, major] else 0.5
+        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            t0 = (start - back) / length
+            t1 = (end - back) / length if end < steps else 1.0 - back / length
+            for t in (t0, t1):
+                new_win.append(win[a] + t * (win[b] - win[a]))
+                new_var.append(var[a] + t * (var[b] - var[a]))
+            out.append((n, n + 1))
+            n += 2
+            out_prov.append(prov[k])
+            out_facing.append(facing[k])
+    if new_win:
+        win = np.concatenate([win, np.array(new_win)])
+        var = np.ascontiguousarray(np.concatenate([var, np.array(new_var)]))
+    segs = np.array(out, np.int32).reshape(-1, 2)
+    return win, var, segs, np.array(out_prov, np.int32), np.array(out_facing, np.uint8)
+
+class _keeping:
+    """Around a rasterization: the pixels of ``rect = (x0, y0, x1, y1)`` where ``off (h, w)``
+    is True are put back as they were (colour, depth and stencil), as if the fragments there
+    had been discarded before any fragment operation."""
+
+    def __init__(self, fb, rect, off):
+        self.fb, self.rect, self.off = fb, rect, off
+
+    def __enter__(self):
+        x0, y0, x1, y1 = self.rect
+        self.saved = None
+        if x0 < x1 and y0 < y1 and self.off.any():
+            self.saved = [b[y0:y1, x0:x1].copy() for b in (self.fb.color, self.fb.depth, self.fb.stencil)]
+
+    def __exit__(self, *exc):
+        if self.saved is None or exc[0] is not None:
+            return
+        x0, y0, x1, y1 = self.rect
+        for buf, old in zip((self.fb.color, self.fb.depth, self.fb.stencil), self.saved):
+            region = buf[y0:y1, x0:x1]
+            region[self.off] = old[self.off]
+
+
+def _polygon_stipple(fb, mask, istate):
+    """GL_POLYGON_STIPPLE around a fill: the fragments at window pixels whose pattern bit is 0
+    are discarded, ``mask (32, 32)`` bool, [y % 32, x % 32]; None: no stipple."""
+    x0, y0, x1, y1 = (int(istate[i]) for i in (I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1))
+    if mask is None or mask.all() or x0 >= x1 or y0 >= y1:
+        return _keeping(fb, (0, 0, 0, 0), np.zeros((0, 0), bool))
+    ys, xs = np.arange(y0, y1) % 32, np.arange(x0, x1) % 32
+    return _keeping(fb, (x0, y0, x1, y1), ~mask[ys[:, None], xs[None, :]])
