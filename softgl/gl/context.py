@@ -98,7 +98,7 @@ CAPABILITIES = {
     E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
     E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_MULTISAMPLE, E.GL_COLOR_LOGIC_OP, E.GL_AUTO_NORMAL,
     E.GL_COLOR_SUM, E.GL_POINT_SPRITE,
-} | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)} | {E.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)}
+} | set(range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1)) | set(range(E.GL_MAP2_COLOR_4, E.GL_MAP2_VERTEX_4 + 1)) | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)} | {E.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)}
 # Enables that belong to the active texture unit
 UNIT_CAPABILITIES = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
                      E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q}
@@ -207,6 +207,22 @@ class Context:
         self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
         self.v_tex = [None] * MAX_TEXTURE_UNITS
         self.materials_in_begin = None
+        # Attribute stacks (softgl.gl.attrib)
+        self.attrib_stack = []
+        self.client_attrib_stack = []
+        # Stipples and edge flags (softgl.gl.stipple)
+        self.edge_flag = True
+        self.v_edge = None           # per-vertex edge flags inside glBegin/glEnd, once one is False
+        self.line_stipple = (1, 0xFFFF)                 # repeat factor, pattern
+        self.polygon_stipple = b"\xff" * 128           # 32 rows of 32 bits, as glPolygonStipple takes them
+        # Evaluators (softgl.gl.evaluators): target -> map; grids as (n, u1, u2), (nu, u1, u2, nv, v1, v2)
+        self.maps = {}
+        self.map_grid1 = (1, 0.0, 1.0)
+        self.map_grid2 = (1, 0.0, 1.0, 1, 0.0, 1.0)
+        # Selection and feedback (softgl.gl.feedback)
+        self.render_mode = E.GL_RENDER
+        self.select = None           # softgl.gl.feedback.Selection while one is set up
+        self.feedback = None         # softgl.gl.feedback.Feedback likewise
 
     # --- errors -------------------------------------------------------------
     def set_error(self, code):
@@ -260,7 +276,14 @@ class Context:
             cull=CULL_MODES[self.cull_face_mode] if E.GL_CULL_FACE in self.enabled else 0,
             front_ccw=self.front_face == E.GL_CCW,
             polygon_mode=(POLYGON_MODES[self.polygon_mode[0]], POLYGON_MODES[self.polygon_mode[1]]),
+            line_stipple=self.line_stipple if E.GL_LINE_STIPPLE in self.enabled else None,
+            polygon_stipple=self.stipple_mask() if E.GL_POLYGON_STIPPLE in self.enabled else None,
         )
+
+    def stipple_mask(self):
+        """glPolygonStipple's pattern as a (32, 32) bool array, [y % 32, x % 32]: row y is bytes
+        4y..4y+3, most significant bit first (GL 2.1 section 3.6.2, default unpacking)."""
+        return np.unpackbits(np.frombuffer(self.polygon_stipple, np.uint8)).reshape(32, 32).astype(bool)
 
     def draw_rect(self):
         """Pixels a draw may touch: viewport ∩ scissor box ∩ framebuffer, (x0, y0, x1, y1)."""
@@ -356,7 +379,7 @@ class Context:
         start = 0
         for i in range(1, len(calls) + 1):
             if i == len(calls) or kind_of(calls[i].mode) != kind_of(calls[start].mode):
-                self.submit(merge_draws(calls[start:i]))
+                self.submit(merge_draws(calls[start:i], self.geometry_state().quads_v1_v3))
                 start = i
 
     def submit(self, call, materials=None):

@@ -47,6 +47,11 @@ UNSUPPORTED_STATE = {
 }
 
 
+# Functions ``f(ctx, pname)`` giving the values of the state a module keeps, or None;
+# each such module adds its own (softgl.gl.attrib, feedback, stipple, evaluators).
+EXTRA_STATE = []
+
+
 def _state_values(c, pname):
     """Every gettable value as a flat tuple of numbers, or None for an unknown pname."""
     en = c.enabled
@@ -67,6 +72,10 @@ def _state_values(c, pname):
         return fixed[pname]
     if pname in PIXEL_STORE_NAMES:
         return (c.pixel_store.get(pname, 0),)
+    for extra in EXTRA_STATE:              # the modules that keep their own state: attrib, feedback, ...
+        v = extra(c, pname)
+        if v is not None:
+            return v
     if pname in UNSUPPORTED_STATE:          # state softgl has no calls to change: GL's initial value
         return UNSUPPORTED_STATE[pname]
     matrices = {E.GL_MODELVIEW_MATRIX: c.stacks[E.GL_MODELVIEW], E.GL_PROJECTION_MATRIX: c.stacks[E.GL_PROJECTION],

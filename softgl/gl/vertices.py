@@ -46,12 +46,14 @@ def _start_texcoord(c, unit):
         c.v_tex[unit] = list(c.texcoord[unit]) * (len(c.v_pos) // 4)
 
 
-def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None):
+def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None,
+          edge_flags=None):
     n = len(positions)
     if material_index is None:
         material_index = np.zeros(n, np.int32)
     c.submit(DrawCall(mode=mode, positions=positions, normals=normals, colors=colors,
-                      material_index=material_index, elements=elements, texcoords=texcoords), materials)
+                      material_index=material_index, elements=elements, texcoords=texcoords,
+                      edge_flags=edge_flags), materials)
 
 
 # --- glBegin / glEnd ---------------------------------------------------------------
@@ -64,6 +66,7 @@ def glBegin(c, mode):
     c.v_pos, c.v_normal, c.v_color = [], None, None
     c.v_tex = [None] * MAX_TEXTURE_UNITS
     c.v_mat = None
+    c.v_edge = None
     c.materials_in_begin = None
 
 
@@ -83,14 +86,19 @@ def glEnd(c):
         c.materials_in_begin = None
     tex = [_per_vertex(t, c.texcoord[u]) for u, t in enumerate(c.v_tex)]
     normals, colors = _per_vertex(c.v_normal, c.normal), _per_vertex(c.v_color, c.color)
+    if c.v_edge is not None:
+        edges = np.array(c.v_edge, np.uint8)
+    else:
+        edges = None if c.edge_flag else np.zeros(n, np.uint8)
+    c.v_edge = None
     if materials is None and E.GL_COLOR_MATERIAL not in c.enabled:
         # nothing here changes state: the draw can wait to be merged with the next ones
         c.queue(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
-                         material_index=np.zeros(n, np.int32), texcoords=tex))
+                         material_index=np.zeros(n, np.int32), texcoords=tex, edge_flags=edges))
         return
     if c.pending:
         c.flush()    # the queued draws came first
-    _draw(c, mode, pos, normals, colors, tex, mat_idx, materials)
+    _draw(c, mode, pos, normals, colors, tex, mat_idx, materials, edge_flags=edges)
 
 
 def _emit(c, p):
@@ -115,6 +123,8 @@ def _emit(c, p):
                 tex[u] += c.texcoord[u]
     if c.v_mat is not None:
         c.v_mat.append(len(c.materials_in_begin) - 1)
+    if c.v_edge is not None:
+        c.v_edge.append(c.edge_flag)
 
 
 def _replay_vertex(p):
@@ -444,24 +454,29 @@ def _arrays_draw(c, mode, n, elements, first=0):
     if arrays is None:
         return  # no vertex array enabled: nothing is drawn
     pos, nrm, col, tex = arrays
+    edges = _read_array(c, "edgeflag", len(pos))
+    edges = None if edges is None else (edges[:, 0] != 0).astype(np.uint8)
     if elements is None and first:
         pos = pos[first:]
         nrm, col = (a if len(a) == 1 else a[first:] for a in (nrm, col))
         tex = [t if len(t) == 1 else t[first:] for t in tex]
+        edges = None if edges is None else edges[first:]
+    if edges is None and not c.edge_flag:
+        edges = np.zeros(len(pos), np.uint8)
     if c.compiling is not None:
         # display lists keep the vertex data as it is now, not a reference to the client array
         c.compiling.append((_replay_draw, (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
-                                           None if elements is None else elements.copy())))
+                                           None if elements is None else elements.copy(), edges)))
         if c.compile_mode == E.GL_COMPILE:
             return
-    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements, edge_flags=edges)
 
 
-def _replay_draw(mode, pos, nrm, col, tex, elements):
+def _replay_draw(mode, pos, nrm, col, tex, elements, edges=None):
     c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
-    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements, edge_flags=edges)
 
 
 @glfunc(listable=False)
