@@ -27,6 +27,7 @@ from .textures import *  # noqa: F401,F403
 from .attrib import *  # noqa: F401,F403
 from .stipple import *  # noqa: F401,F403
 from .evaluators import *  # noqa: F401,F403
+from .feedback import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 

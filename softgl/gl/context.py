@@ -376,6 +376,10 @@ class Context:
     def flush(self):
         """Draw the queued draws: each run of the same primitive kind as one draw call."""
         calls, self.pending, self.pending_vertices = self.pending, [], 0
+        if self.render_mode != E.GL_RENDER:
+            for call in calls:          # feedback reports each glBegin/glEnd's primitives as its own
+                self.submit(call)
+            return
         start = 0
         for i in range(1, len(calls) + 1):
             if i == len(calls) or kind_of(calls[i].mode) != kind_of(calls[start].mode):
@@ -384,18 +388,23 @@ class Context:
 
     def submit(self, call, materials=None):
         """Draw a :class:`softgl.core.pipeline.DrawCall` with the current state."""
-        if not (np.isfinite(self.modelview).all() and np.isfinite(self.projection).all()):
+        if self.render_mode != E.GL_RENDER:
+            # selection and feedback: the primitives are reported, not drawn
+            from .feedback import record
+            record(self, call, materials)
+        elif not (np.isfinite(self.modelview).all() and np.isfinite(self.projection).all()):
             # a NaN or inf in a transform makes every vertex's clip position non-finite, which
             # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
             return
-        with KERNELS:
-            try:
-                draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
-                     self.texture_units())
-            except np.linalg.LinAlgError:
-                # a NaN or inf transform (its normal matrix has no inverse): every vertex is
-                # non-finite, which GL's clipping discards, so Mesa draws nothing either
-                return
+        else:
+            with KERNELS:
+                try:
+                    draw(self._fb, call, self.geometry_state(), self.lighting_state(materials),
+                         self.raster_state(), self.texture_units())
+                except np.linalg.LinAlgError:
+                    # a NaN or inf transform (its normal matrix has no inverse): every vertex is
+                    # non-finite, which GL's clipping discards, so Mesa draws nothing either
+                    return
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
 

@@ -68,6 +68,8 @@ def glClear(c, mask):
     mask = int(mask)
     if mask & ~CLEAR_BITS:
         return invalid_value(c)
+    if c.render_mode != E.GL_RENDER:
+        return          # selection and feedback touch no pixels (Mesa clears only when rendering)
     rect = (0, 0, c.fb.width, c.fb.height)
     if E.GL_SCISSOR_TEST in c.enabled:
         sx, sy, sw, sh = c.scissor_box
