@@ -232,7 +232,10 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     with stage("clipping"):
         clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
     if clipped is not None:
-        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting)
+        lengths_from = None
+        if geometry.line_stipple is not None and clipped[0] == assembly.KIND_LINES:
+            lengths_from = float32_window(call.positions, geometry, fb.height)
+        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
 def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
@@ -271,7 +274,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra
 
 
-def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None):
+def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None):
     kind, win, var, prims, prov, extra = clipped
     if kind == assembly.KIND_POINTS:
         rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
@@ -280,7 +283,7 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
         facing = np.ones(len(prims), np.uint8)      # lines are front-facing
         if geometry.line_stipple is not None:
             win, var, prims, prov, facing = stipple_segments(win, var, prims, prov, facing, extra,
-                                                             *geometry.line_stipple)
+                                                             *geometry.line_stipple, lengths_from)
         rasterizer.rasterize_lines(fb, win, var, prims, prov, facing, istate, fstate, tex_args)
         return
     tris, eflags = prims, extra
@@ -323,7 +326,31 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
 TIE_NUDGE = 1.0 / 1024     # pixels; well under the rasterizer's 1/256 subpixel grid
 
 
-def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern):
+def float32_window(p_object, geometry, fb_height):
+    """Window x, y of a draw's vertices as Mesa computes them, in float32 throughout (the
+    modelview-projection product, the vertex transform, the viewport, with y counted from the
+    top of the ``fb_height`` buffer as Mesa's window-system buffers count it): ``(N, 2)
+    float32``. Line stipple counts whole pixels of a segment's length rounded up, so where
+    float32 puts a vertex a hair off a whole pixel, the pattern along the rest of a strip
+    moves by one."""
+    f = np.float32
+    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
+    mvp = np.zeros((4, 4), f)
+    for k in range(4):
+        mvp += proj[:, k:k + 1] * mv[k:k + 1, :]
+    p = np.asarray(p_object, f)
+    w_obj = p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)
+    clip = [((mvp[r, 0] * p[:, 0] + mvp[r, 1] * p[:, 1]) + mvp[r, 2] * p[:, 2]) + mvp[r, 3] * w_obj
+            for r in (0, 1, 3)]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_w = f(1.0) / clip[2]
+    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    top = f(fb_height) - (vy + half_h)
+    return np.stack([(clip[0] * inv_w) * half_w + (vx + half_w), (clip[1] * inv_w) * -half_h + top], 1)
+
+
+def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern, lengths_from=None):
     """Cut window-space segments into the pieces GL_LINE_STIPPLE draws, as Mesa's draw module
     does (draw_pipe_stipple.c): a counter that restarts where ``restart`` is 1 steps once per
     pixel of the segment's major-axis length (rounded up), and bit ``(counter // factor) % 16``
@@ -333,6 +360,10 @@ def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern):
     (start - 1/2, end - 1/2] along the major axis; the rasterizer here draws the centres in
     [start, end), so each piece moves back half a pixel along the segment, its end points'
     positions and varyings interpolated linearly in window space at the moved parameters.
+
+    ``lengths_from (N0, 2) float32``, where given, are the window positions of the draw's own
+    vertices (rows below N0) to measure the lengths the counter steps by
+    (:func:`float32_window`).
 
     Returns ``(win, var, segs, prov, facing)`` with the pieces' end points appended.
     """
@@ -345,11 +376,13 @@ def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern):
             counter = 0
         length = max(abs(win[b, 0] - win[a, 0]), abs(win[b, 1] - win[a, 1]))
         counted = float(np.float32(length))      # Mesa measures in float32
+        if lengths_from is not None and a < len(lengths_from) and b < len(lengths_from):
+            counted = float(np.max(np.abs(lengths_from[b] - lengths_from[a])))
         steps = int(np.ceil(counted)) if np.isfinite(counted) else 0
         if steps == 0 or length == 0.0:
             continue
         bits = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
-        counter += int(counted)          # Mesa's unsigned counter takes the length's whole part
+        counter += steps
         # runs of 1 bits: pixel ranges [start, end) along the segment
         edges = np.diff(np.concatenate([[0], bits, [0]]))
         major = 0 if abs(win[b, 0] - win[a, 0]) >= abs(win[b, 1] - win[a, 1]) else 1

@@ -26,14 +26,17 @@ def compare_sparse(mesa, draw, w=96, h=72, tol=2, min_share=0.995, min_drawn=20)
     return share
 
 
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])
 @pytest.mark.parametrize("factor, pattern", [(1, 0x0F0F), (3, 0xAAAA), (2, 0x3F07)])
-def test_line_stipple(mesa, factor, pattern):
-    """Separate segments with whole-pixel vertices, as programs place them: the drawn pixels agree."""
+def test_line_stipple(mesa, mode, factor, pattern):
+    """Whole-pixel vertices, as programs place them: the drawn pixels agree. (The viewport's
+    scale is no power of two, so Mesa's float32 window coordinates land a hair off some
+    vertices, and the pattern along a strip follows the lengths it measures.)"""
     def draw(gl):
         setup_2d(gl)
         gl.glEnable(gl.GL_LINE_STIPPLE)
         gl.glLineStipple(factor, pattern)
-        coloured_shape(gl, gl.GL_LINES, OCTAGON + ZIGZAG)
+        coloured_shape(gl, getattr(gl, mode), OCTAGON + ZIGZAG)
     compare_sparse(mesa, draw)
 
 
@@ -53,7 +56,7 @@ def test_line_stipple_strips(mesa, mode, factor, pattern):
     compare_sparse(mesa, draw, 64, 64)
 
 
-@pytest.mark.parametrize("mode", ["GL_LINES"])
+@pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP"])
 def test_line_stipple_fractional_ends(compare, mode):
     """Vertices anywhere: llvmpipe's diamond-exit tests at each piece's ends differ from the
     rasterizer's here at some pieces, so the whole image is held to 99.5%."""
