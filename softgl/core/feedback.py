@@ -231,3 +231,52 @@ def feedback_primitives(call, geometry, lighting, textures=()):
                     if tri_edge[k]:
                         events.append(Event(POINT_EVENT, win[[k]], col[[k]], tex[[k]]))
     return events
+
+
+def selection_depths(call, geometry, lighting, textures=()):
+    """Window depths of every vertex of the primitives a draw would rasterize (its selection
+    hits), ``(k,) float64``. Order does not matter to a hit record, so where no primitive
+    needs cutting this is computed for all primitives at once; otherwise from
+    :func:`feedback_primitives`."""
+    from .pipeline import _primitives
+    from .vertex import Lighting
+    # selection reads positions only: no lighting, no texture coordinates
+    p_eye, p_clip, _, _ = _vertex_stage(call, geometry, Lighting(), (), 0)
+    prims, _, eflags = _primitives(call, True)
+    planes = np.asarray(geometry.user_planes, np.float64).reshape(-1, 4)
+    user_dist = p_eye @ planes.T if len(planes) else np.zeros((len(p_clip), 0))
+    with np.errstate(invalid="ignore"):
+        outside = ~(_plane_distances(p_clip, user_dist) >= 0.0)        # NaN counts as outside
+    prims = prims.reshape(len(prims), -1)
+    out = outside[prims]                                                # (P, k, planes)
+    partial = out.any((1, 2)) & ~out.all(1).any(1)
+    if partial.any():
+        events = feedback_primitives(call, geometry, lighting, textures)
+        return np.concatenate([e.win[:, 2] for e in events if e.win is not None] or [np.zeros(0)])
+    keep = ~out.any((1, 2))
+    prims, eflags = prims[keep], eflags[keep]
+    w = p_clip[:, 3]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z = p_clip[:, 2] / w * 0.5 * (geometry.depth_range[1] - geometry.depth_range[0]) \
+            + 0.5 * (geometry.depth_range[0] + geometry.depth_range[1])
+    if prims.shape[1] < 3:
+        return z[prims].reshape(-1)
+    vx, vy, vw, vh = geometry.viewport
+    x = p_clip[:, 0] / w * 0.5 * vw
+    y = p_clip[:, 1] / w * 0.5 * vh
+    a, b, c = prims[:, 0], prims[:, 1], prims[:, 2]
+    area = (x[b] - x[a]) * (y[c] - y[a]) - (x[c] - x[a]) * (y[b] - y[a])
+    front = (area > 0) == geometry.front_ccw
+    visible = np.ones(len(prims), bool)
+    if geometry.cull & CULL_FRONT:
+        visible &= ~front
+    if geometry.cull & CULL_BACK:
+        visible &= front
+    mode = np.where(front, geometry.polygon_mode[0], geometry.polygon_mode[1])
+    depths = [z[prims[visible & (mode == FILL)]].reshape(-1)]
+    for k in range(3):
+        # an edge drawn as a line (or its first vertex as a point) brings its vertices' depths
+        drawn = visible & (mode != FILL) & ((eflags & (1 << k)) != 0)
+        depths.append(z[prims[drawn, k]])
+        depths.append(z[prims[drawn & (mode == LINE), (k + 1) % 3]])
+    return np.concatenate(depths)

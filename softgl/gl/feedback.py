@@ -8,7 +8,7 @@ computed in float32, as Mesa's select.c does).
 """
 import numpy as np
 
-from ..core.feedback import feedback_primitives, POINT_EVENT, LINE_EVENT, RESET_EVENT
+from ..core.feedback import feedback_primitives, selection_depths, POINT_EVENT, LINE_EVENT, RESET_EVENT
 from . import _enums as E
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .queries import EXTRA_STATE
@@ -81,13 +81,14 @@ class Feedback:
 
 def record(c, call, materials=None):
     """Select or feed back a draw call instead of drawing it."""
-    events = feedback_primitives(call, c.geometry_state(), c.lighting_state(materials), c.texture_units())
     if c.render_mode == E.GL_SELECT:
-        for ev in events:
-            if ev.win is not None:
-                for z in ev.win[:, 2]:
-                    c.select.update(float(np.float32(z)))
+        z = selection_depths(call, c.geometry_state(), c.lighting_state(materials), c.texture_units())
+        if len(z):
+            z = z.astype(np.float32)
+            c.select.update(float(z.min()))
+            c.select.update(float(z.max()))
         return
+    events = feedback_primitives(call, c.geometry_state(), c.lighting_state(materials), c.texture_units())
     fb = c.feedback
     for ev in events:
         if ev.kind == RESET_EVENT:
