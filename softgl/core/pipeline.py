@@ -97,7 +97,7 @@ def _primitives(call, quads_v1_v3=False):
     if call.edge_flags is not None and call.mode in EDGE_FLAG_MODES and len(prims):
         # edge k of a triangle runs from its vertex k, whose flag says whether it is a boundary
         on = (np.asarray(call.edge_flags, np.uint8)[prims] != 0).astype(np.uint8)
-        eflags = eflags & (on[:, 0] | (on[:, 1] << 1) | (on[:, 2] << 2))
+        eflags = eflags & (on[:, 0] | (on[:, 1] << 1) | (on[:, 2] << 2) | assembly.RESTART)
     return prims, prov, eflags
 
 
@@ -155,6 +155,26 @@ def _facing(win, tris, front_ccw):
     area = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
     ccw = area > 0
     return (ccw if front_ccw else ~ccw).astype(np.uint8)
+
+
+def _edges_in_draw_order(tris, eflags):
+    """Boundary edges as Mesa's unfilled stage sends them to a stippled line: per triangle the
+    edges v2-v0, v0-v1, v1-v2 that are boundary edges, the stipple restarting at the first
+    edge after a triangle flagged :data:`softgl.core.assembly.RESTART`. Returns ``(segs (S, 2)
+    int32, src (S,) triangle of each, restart (S,) uint8)``."""
+    segs, src, restart = [], [], []
+    pending = False
+    for i in range(len(tris)):
+        f = int(eflags[i])
+        pending = pending or bool(f & assembly.RESTART)
+        for k0, k1 in ((2, 0), (0, 1), (1, 2)):
+            if f & (1 << k0):
+                segs.append((tris[i, k0], tris[i, k1]))
+                src.append(i)
+                restart.append(pending)
+                pending = False
+    return (np.array(segs, np.int32).reshape(-1, 2), np.array(src, np.int64),
+            np.array(restart, np.uint8))
 
 
 def _edges_of(tris, eflags):
@@ -233,7 +253,7 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
     if clipped is not None:
         lengths_from = None
-        if geometry.line_stipple is not None and clipped[0] == assembly.KIND_LINES:
+        if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
@@ -311,6 +331,12 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
             with _polygon_stipple(fb, geometry.polygon_stipple, istate):
                 rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
         elif mode == LINE:
+            if geometry.line_stipple is not None:
+                segs, src, restart = _edges_in_draw_order(tris[sel], eflags[sel])
+                w2, v2, s2, p2, f2 = stipple_segments(win, var, segs, prov[sel][src], facing[sel][src], restart,
+                                                      *geometry.line_stipple, lengths_from)
+                rasterizer.rasterize_lines(fb, w2, v2, s2, p2, f2, istate, fstate, tex_args)
+                continue
             segs, src = _edges_of(tris[sel], eflags[sel])
             rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
         else:
