@@ -15,7 +15,7 @@ import numpy as np
 
 from . import assembly
 from .pipeline import _vertex_stage, _texcoords, NO_TEXTURES, FILL, LINE, CULL_FRONT, CULL_BACK
-from .state import V_FRONT
+from .state import V_BACK, V_FRONT
 from .texture import pack_units
 
 POINT_EVENT, LINE_EVENT, POLYGON_EVENT, RESET_EVENT = "point", "line", "polygon", "reset"
@@ -125,7 +125,10 @@ def feedback_primitives(call, geometry, lighting, textures=()):
     planes = np.asarray(geometry.user_planes, np.float64).reshape(-1, 4)
     user_dist = p_eye @ planes.T if len(planes) else np.zeros((n, 0))
     dist = _plane_distances(p_clip, user_dist)
-    colors = var[:, V_FRONT:V_FRONT + 4]
+    # front and back colours side by side; a back-facing polygon with two-sided lighting takes
+    # the back ones, as draw's twoside stage gives them
+    back = V_BACK if lighting.enabled and lighting.two_sided and lighting.long_varyings else V_FRONT
+    colors = np.concatenate([var[:, V_FRONT:V_FRONT + 4], var[:, back:back + 4]], 1)
     if n_units and textures[0].texture is not None:
         texc = var[:, tex_column:tex_column + 4]
     else:
@@ -174,7 +177,7 @@ def feedback_primitives(call, geometry, lighting, textures=()):
         if kind == assembly.KIND_POINTS:
             if (dist[hs[0][1]] >= 0.0).all():
                 win, col, tex, _ = window(hs)
-                events.append(Event(POINT_EVENT, win, col, tex))
+                events.append(Event(POINT_EVENT, win, col[:, :4], tex))
             continue
         if kind == assembly.KIND_LINES:
             d0, d1 = dist[hs[0][1]], dist[hs[1][1]]
@@ -192,7 +195,7 @@ def feedback_primitives(call, geometry, lighting, textures=()):
             ends = [lerp(a, b, t0) if t0 > 0.0 else a, lerp(b, a, t1) if t1 > 0.0 else b]
             win, col, tex, _ = window(ends)
             # draw's feedback stage writes a reset token only after the unfilled stage asks
-            events.append(Event(LINE_EVENT, win, col, tex))
+            events.append(Event(LINE_EVENT, win, col[:, :4], tex))
             continue
         # the edge from each vertex is drawn (polygon mode GL_LINE) where the primitive's edge
         # bit and the vertex's edge flag both say so
@@ -218,6 +221,7 @@ def feedback_primitives(call, geometry, lighting, textures=()):
             if (geometry.cull & CULL_FRONT and front) or (geometry.cull & CULL_BACK and not front):
                 continue
             face_mode = mode_front if front else mode_back
+            col = col[:, :4] if front else col[:, 4:]
             if face_mode == FILL:
                 events.append(Event(POLYGON_EVENT, win, col, tex))
             elif face_mode == LINE:

@@ -154,7 +154,8 @@ def test_selection_depth_extremes_and_name_stack(mesa):
     assert mine == ref
 
 
-def feedback_program(buffer_type, polygon_mode=None, lit=False, textured=False, perspective=True, size=4000):
+def feedback_program(buffer_type, polygon_mode=None, lit=False, textured=False, perspective=True, size=4000,
+                     two_sided=False):
     def program(gl, render_mode):
         buf = gl.glFeedbackBuffer(size, getattr(gl, buffer_type))
         if perspective:
@@ -169,6 +170,10 @@ def feedback_program(buffer_type, polygon_mode=None, lit=False, textured=False, 
             gl.glEnable(gl.GL_LIGHTING)
             gl.glEnable(gl.GL_LIGHT0)
             gl.glEnable(gl.GL_COLOR_MATERIAL)
+            if two_sided:
+                gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, 1)
+                gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.2, 0.3, 0.9, 1.0))
+                gl.glColorMaterial(gl.GL_FRONT, gl.GL_DIFFUSE)
         if textured:
             tex = gl.glGenTextures(1)
             gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
@@ -254,8 +259,9 @@ def test_feedback_polygon_modes_and_reset_tokens(mesa, modes):
         assert gl.GL_LINE_RESET_TOKEN in [r[0] for r in records]
 
 
-def test_feedback_lit_and_textured(mesa):
-    compare_feedback(mesa, feedback_program("GL_4D_COLOR_TEXTURE", lit=True, textured=True),
+@pytest.mark.parametrize("two_sided", [False, True])
+def test_feedback_lit_and_textured(mesa, two_sided):
+    compare_feedback(mesa, feedback_program("GL_4D_COLOR_TEXTURE", lit=True, textured=True, two_sided=two_sided),
                      "GL_4D_COLOR_TEXTURE")
 
 
