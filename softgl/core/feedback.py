@@ -115,7 +115,6 @@ def _clip_polygon(verts, edges, dist_of, lerp):
 def feedback_primitives(call, geometry, lighting, textures=()):
     """The primitives of a :class:`softgl.core.pipeline.DrawCall` as selection and feedback see
     them: a list of :class:`Event` in the order Mesa's draw module produces them."""
-    from .pipeline import _primitives  # noqa: F401 - the same draw call conventions
     packed = pack_units(list(textures)) if textures else NO_TEXTURES
     n_units = packed[4]
     p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units)

@@ -391,7 +391,10 @@ class Context:
         if self.render_mode != E.GL_RENDER:
             # selection and feedback: the primitives are reported, not drawn
             from .feedback import record
-            record(self, call, materials)
+            try:
+                record(self, call, materials)
+            except np.linalg.LinAlgError:
+                pass        # a non-finite transform: every vertex is clipped away, nothing is reported
         elif not (np.isfinite(self.modelview).all() and np.isfinite(self.projection).all()):
             # a NaN or inf in a transform makes every vertex's clip position non-finite, which
             # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
