@@ -307,3 +307,86 @@ def test_nothing_is_drawn_while_selecting(compare):
         sphere(gl, 0.8, 8, 10)
         render_mode(gl.GL_RENDER)
     compare(draw)
+
+
+def test_red_book_feedback_program(mesa):
+    """The OpenGL Programming Guide's feedback.c, as a PyOpenGL program writes it: a lit line
+    strip and points with pass-through markers, one point clipped away, in GL_3D_COLOR."""
+    def draw_geometry(gl, mode):
+        gl.glBegin(gl.GL_LINE_STRIP)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glVertex3f(30.0, 30.0, 0.0)
+        gl.glVertex3f(50.0, 60.0, 0.0)
+        gl.glVertex3f(70.0, 40.0, 0.0)
+        gl.glEnd()
+        if mode == gl.GL_FEEDBACK:
+            gl.glPassThrough(1.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3f(-100.0, -100.0, -100.0)
+        gl.glEnd()
+        if mode == gl.GL_FEEDBACK:
+            gl.glPassThrough(2.0)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glNormal3f(0.0, 0.0, 1.0)
+        gl.glVertex3f(50.0, 50.0, 0.0)
+        gl.glEnd()
+
+    def program(gl, render_mode):
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0.0, 100.0, 0.0, 100.0, 0.0, 1.0)
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        draw_geometry(gl, gl.GL_RENDER)
+        buf = gl.glFeedbackBuffer(1024, gl.GL_3D_COLOR)
+        render_mode(gl.GL_FEEDBACK)
+        draw_geometry(gl, gl.GL_FEEDBACK)
+        result = render_mode(gl.GL_RENDER)
+        return result, np.array(buf, np.float32)
+    records = compare_feedback(mesa, program, "GL_3D_COLOR")
+    from softgl import gl
+    assert [r[0] for r in records] == [gl.GL_LINE_TOKEN, gl.GL_LINE_TOKEN, gl.GL_PASS_THROUGH_TOKEN,
+                                       gl.GL_PASS_THROUGH_TOKEN, gl.GL_POINT_TOKEN]
+
+
+def test_red_book_picksquare_program(mesa):
+    """picksquare.c: a 3 x 3 board of squares named (row, column), picked through a 5 x 5 pick
+    matrix at several clicks, the hit records compared with Mesa's."""
+    def draw_squares(gl):
+        for i in range(3):
+            gl.glLoadName(i)
+            for j in range(3):
+                gl.glPushName(j)
+                gl.glColor3f(i / 3.0, j / 3.0, 0.5)
+                gl.glRectf(i, j, i + 1, j + 1)
+                gl.glPopName()
+
+    def program(gl, render_mode):
+        out = []
+        viewport = (0, 0, 96, 72)
+        for x, y in ((10, 10), (48, 36), (32, 24), (95, 0), (64, 48)):
+            buf = gl.glSelectBuffer(512)
+            render_mode(gl.GL_SELECT)
+            gl.glInitNames()
+            gl.glPushName(0)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glPushMatrix()
+            gl.glLoadIdentity()
+            # a click in window coordinates counts y from the top, as GLUT's mouse callback does
+            pick_matrix(gl, x, viewport[3] - y, 5.0, 5.0, viewport)
+            gl.glOrtho(0.0, 3.0, 0.0, 3.0, -1.0, 1.0)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            draw_squares(gl)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glPopMatrix()
+            hits = render_mode(gl.GL_RENDER)
+            out.append((hits if isinstance(hits, int) else len(hits), np.array(buf[:40], np.uint32)))
+        return out
+    ref, mine = run_both(mesa, program)
+    for (m_hits, m_buf), (s_hits, s_buf) in zip(ref, mine):
+        assert s_hits == m_hits
+        assert_same_hits(m_buf, s_buf, m_hits)
+    assert sum(h for h, _ in ref) >= 5
