@@ -243,3 +243,84 @@ def test_edge_flag_state(mesa):
     prog(gl)
     ref, mine = got.values()
     assert mine == ref
+
+
+def _draw_one_line(gl, x1, y1, x2, y2):
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(x1, y1)
+    gl.glVertex2f(x2, y2)
+    gl.glEnd()
+
+
+def test_red_book_lines_program(mesa):
+    """The Programming Guide's lines.c: stippled lines of widths 1 and 5, a stippled strip, and
+    lines whose stipple restarts each segment. In a 400 x 128 window: the book's is 150 high,
+    where llvmpipe's float32 window y puts its lines (on whole y) a hair past the pixel edge
+    and even unstippled they land a row lower than softgl draws them, a line tie outside this
+    test's subject."""
+    def draw(gl):
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0.0, 400.0, 0.0, 128.0, -1.0, 1.0)     # gluOrtho2D
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glEnable(gl.GL_LINE_STIPPLE)
+        gl.glLineStipple(1, 0x0101)                       # dotted
+        _draw_one_line(gl, 50.0, 125.0, 150.0, 125.0)
+        gl.glLineStipple(1, 0x00FF)                       # dashed
+        _draw_one_line(gl, 150.0, 125.0, 250.0, 125.0)
+        gl.glLineStipple(1, 0x1C47)                       # dash / dot / dash
+        _draw_one_line(gl, 250.0, 125.0, 350.0, 125.0)
+        gl.glLineWidth(5.0)
+        gl.glLineStipple(1, 0x0101)
+        _draw_one_line(gl, 50.0, 100.0, 150.0, 100.0)
+        gl.glLineStipple(1, 0x00FF)
+        _draw_one_line(gl, 150.0, 100.0, 250.0, 100.0)
+        gl.glLineStipple(1, 0x1C47)
+        _draw_one_line(gl, 250.0, 100.0, 350.0, 100.0)
+        gl.glLineWidth(1.0)
+        gl.glLineStipple(1, 0x1C47)                       # one strip
+        gl.glBegin(gl.GL_LINE_STRIP)
+        for i in range(7):
+            gl.glVertex2f(50.0 + i * 50.0, 75.0)
+        gl.glEnd()
+        for i in range(6):                                # six lines, the stipple restarting
+            _draw_one_line(gl, 50.0 + i * 50.0, 50.0, 50.0 + (i + 1) * 50.0, 50.0)
+        gl.glLineStipple(5, 0x1C47)                       # factor 5
+        _draw_one_line(gl, 50.0, 25.0, 350.0, 25.0)
+    compare_sparse(mesa, draw, 400, 128)
+
+
+def test_red_book_polys_program(compare):
+    """polys.c: glRectf squares, one plain and two with the fly and halftone stipples."""
+    fly = bytes([0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x03, 0x80, 0x01, 0xC0, 0x06, 0xC0, 0x03, 0x60,
+                 0x04, 0x60, 0x06, 0x20, 0x04, 0x30, 0x0C, 0x20, 0x04, 0x18, 0x18, 0x20, 0x04, 0x0C, 0x30, 0x20,
+                 0x04, 0x06, 0x60, 0x20, 0x44, 0x03, 0xC0, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+                 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22, 0x44, 0x01, 0x80, 0x22,
+                 0x66, 0x01, 0x80, 0x66, 0x33, 0x01, 0x80, 0xCC, 0x19, 0x81, 0x81, 0x98, 0x0C, 0xC1, 0x83, 0x30,
+                 0x07, 0xE1, 0x87, 0xE0, 0x03, 0x3F, 0xFC, 0xC0, 0x03, 0x31, 0x8C, 0xC0, 0x03, 0x33, 0xCC, 0xC0,
+                 0x06, 0x64, 0x26, 0x60, 0x0C, 0xCC, 0x33, 0x30, 0x18, 0xCC, 0x33, 0x18, 0x10, 0xC4, 0x23, 0x08,
+                 0x10, 0x63, 0xC6, 0x08, 0x10, 0x30, 0x0C, 0x08, 0x10, 0x18, 0x18, 0x08, 0x10, 0x00, 0x00, 0x08])
+    halftone = bytes([0xAA, 0xAA, 0xAA, 0xAA, 0x55, 0x55, 0x55, 0x55] * 16)
+
+    def draw(gl):
+        gl.glClearColor(0.0, 0.0, 0.0, 0.0)
+        gl.glShadeModel(gl.GL_FLAT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0.0, 350.0, 0.0, 150.0, -1.0, 1.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor3f(1.0, 1.0, 1.0)
+        gl.glRectf(25.0, 25.0, 125.0, 125.0)
+        gl.glEnable(gl.GL_POLYGON_STIPPLE)
+        gl.glPolygonStipple(fly)
+        gl.glRectf(125.0, 25.0, 225.0, 125.0)
+        gl.glPolygonStipple(halftone)
+        gl.glRectf(225.0, 25.0, 325.0, 125.0)
+        gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    compare(draw, 350, 150)
