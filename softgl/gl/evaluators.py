@@ -207,7 +207,13 @@ def evaluate2(m, u, v, derivatives=False):
 
 def _evaluated_vertices(c, two_d, u, v=None):
     """Per point, the (color, texcoord, normal, vertex) rows the enabled maps give (None for
-    an attribute no map gives); no vertex map enabled: None."""
+    an attribute no map gives); no vertex map enabled: None. Non-finite parameters or control
+    points give non-finite vertices, which clipping drops, as in Mesa."""
+    with np.errstate(all="ignore"):
+        return _evaluate_enabled(c, two_d, u, v)
+
+
+def _evaluate_enabled(c, two_d, u, v):
     base = TWO_D if two_d else 0
     en = c.enabled
 

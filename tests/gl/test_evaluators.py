@@ -183,3 +183,37 @@ def test_map_state_and_errors(mesa):
     sgl.create_context(8, 8)
     mine = program(sgl, lambda gl, name, t, q, n: [float(v) for v in np.asarray(getattr(gl, name)(t, q)).reshape(-1)])
     assert np.allclose(mine, got["mesa"], atol=1e-6), (mine, got["mesa"])
+
+
+def test_odd_arguments_set_the_errors_mesa_sets(mesa):
+    """NaN, infinities and out-of-range values in the new entry points: the glGetError codes
+    after each call agree with Mesa's and nothing raises."""
+    import math
+    from softgl import gl as sgl
+    from .test_gl_totality import errors_after_each_call
+    nan, inf = math.nan, math.inf
+
+    def calls(gl):
+        yield lambda: gl.glMapGrid1f(4, nan, 1.0)
+        yield lambda: gl.glMapGrid2f(-1, 0.0, 1.0, 2, 0.0, 1.0)
+        yield lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, nan, 1.0, CURVE)
+        yield lambda: gl.glMap1f(gl.GL_MAP1_VERTEX_3, 0.0, inf, CURVE)
+        yield lambda: gl.glMap2f(gl.GL_MAP2_VERTEX_3, 0.0, 1.0, 1.0, 1.0, PATCH)
+        yield lambda: gl.glMap1f(gl.GL_MAP1_COLOR_4, 0.0, 1.0, np.full((3, 4), nan))
+        yield lambda: gl.glEnable(gl.GL_MAP1_VERTEX_3)
+        yield lambda: gl.glEnable(gl.GL_MAP1_COLOR_4)
+        yield lambda: (gl.glBegin(gl.GL_POINTS), gl.glEvalCoord1f(nan), gl.glEvalCoord1f(inf), gl.glEnd())
+        yield lambda: gl.glEvalMesh1(gl.GL_LINE, 3, 1)            # an empty range
+        yield lambda: gl.glEvalMesh2(gl.GL_FILL, 0, 2, 5, 1)
+        yield lambda: gl.glLineStipple(-5, 0xFFFFFF)
+        yield lambda: gl.glPushAttrib(0)
+        yield lambda: gl.glPopAttrib()
+        yield lambda: gl.glPushClientAttrib(0)
+        yield lambda: gl.glPopClientAttrib()
+        yield lambda: gl.glPassThrough(nan)
+        yield lambda: gl.glLoadName(3)                            # ignored outside GL_SELECT
+        yield lambda: gl.glEdgeFlagPointer(-1, bytes(4))
+    got = {}
+    mesa.render(lambda GL: got.__setitem__("mesa", errors_after_each_call(GL, calls)), 8, 8)
+    sgl.create_context(8, 8)
+    assert errors_after_each_call(sgl, calls) == got["mesa"]
