@@ -1,0 +1,147 @@
+"""Line and polygon stipple, the way Mesa's draw module and llvmpipe give them (GL 2.1
+sections 3.4.2 and 3.6.2), around the rasterizer rather than in it.
+
+Line stipple cuts each window-space segment into the pieces its pattern draws
+(:func:`stipple_segments`, as draw_pipe_stipple.c does); polygon stipple puts back the pixels
+whose pattern bit is 0 after a fill (:func:`polygon_stipple`), which is exact because the
+stipple test discards a fragment before every other fragment operation.
+"""
+import numpy as np
+
+from . import assembly
+from .state import I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1
+
+
+def edges_in_draw_order(tris, eflags):
+    """Boundary edges as Mesa's unfilled stage sends them to a stippled line: per triangle the
+    edges v2-v0, v0-v1, v1-v2 that are boundary edges, the stipple restarting at the first
+    edge after a triangle flagged :data:`softgl.core.assembly.RESTART`. Returns ``(segs (S, 2)
+    int32, src (S,) triangle of each, restart (S,) uint8)``."""
+    segs, src, restart = [], [], []
+    pending = False
+    for i in range(len(tris)):
+        f = int(eflags[i])
+        pending = pending or bool(f & assembly.RESTART)
+        for k0, k1 in ((2, 0), (0, 1), (1, 2)):
+            if f & (1 << k0):
+                segs.append((tris[i, k0], tris[i, k1]))
+                src.append(i)
+                restart.append(pending)
+                pending = False
+    return (np.array(segs, np.int32).reshape(-1, 2), np.array(src, np.int64),
+            np.array(restart, np.uint8))
+
+
+TIE_NUDGE = 1.0 / 1024     # pixels; well under the rasterizer's 1/256 subpixel grid
+
+
+def float32_window(p_object, geometry, fb_height):
+    """Window x, y of a draw's vertices as Mesa computes them, in float32 throughout (the
+    modelview-projection product, the vertex transform, the viewport, with y counted from the
+    top of the ``fb_height`` buffer as Mesa's window-system buffers count it): ``(N, 2)
+    float32``. Line stipple counts whole pixels of a segment's length rounded up, so where
+    float32 puts a vertex a hair off a whole pixel, the pattern along the rest of a strip
+    moves by one."""
+    f = np.float32
+    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
+    mvp = np.zeros((4, 4), f)
+    for k in range(4):
+        mvp += proj[:, k:k + 1] * mv[k:k + 1, :]
+    p = np.asarray(p_object, f)
+    w_obj = p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)
+    clip = [((mvp[r, 0] * p[:, 0] + mvp[r, 1] * p[:, 1]) + mvp[r, 2] * p[:, 2]) + mvp[r, 3] * w_obj
+            for r in (0, 1, 3)]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_w = f(1.0) / clip[2]
+    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    top = f(fb_height) - (vy + half_h)
+    return np.stack([(clip[0] * inv_w) * half_w + (vx + half_w), (clip[1] * inv_w) * -half_h + top], 1)
+
+
+def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern, lengths_from=None):
+    """Cut window-space segments into the pieces GL_LINE_STIPPLE draws, as Mesa's draw module
+    does (draw_pipe_stipple.c): a counter that restarts where ``restart`` is 1 steps once per
+    pixel of the segment's major-axis length (rounded up), and bit ``(counter // factor) % 16``
+    of ``pattern`` says whether that pixel is drawn; each run of drawn pixels becomes a piece.
+
+    Mesa draws a piece's pixels by the diamond-exit rule, those whose centre lies in
+    (start - 1/2, end - 1/2] along the major axis; the rasterizer here draws the centres in
+    [start, end), so each piece moves back half a pixel along the segment, its end points'
+    positions and varyings interpolated linearly in window space at the moved parameters.
+
+    ``lengths_from (N0, 2) float32``, where given, are the window positions of the draw's own
+    vertices (rows below N0) to measure the lengths the counter steps by
+    (:func:`float32_window`).
+
+    Returns ``(win, var, segs, prov, facing)`` with the pieces' end points appended.
+    """
+    new_win, new_var, out, out_prov, out_facing = [], [], [], [], []
+    n = len(win)
+    counter = 0
+    for k in range(len(segs)):
+        a, b = int(segs[k, 0]), int(segs[k, 1])
+        if restart[k]:
+            counter = 0
+        length = max(abs(win[b, 0] - win[a, 0]), abs(win[b, 1] - win[a, 1]))
+        counted = float(np.float32(length))      # Mesa measures in float32
+        if lengths_from is not None and a < len(lengths_from) and b < len(lengths_from):
+            counted = float(np.max(np.abs(lengths_from[b] - lengths_from[a])))
+        steps = int(np.ceil(counted)) if np.isfinite(counted) else 0
+        if steps == 0 or length == 0.0:
+            continue
+        bits = (pattern >> (((counter + np.arange(steps)) // factor) & 15)) & 1
+        counter += steps
+        # runs of 1 bits: pixel ranges [start, end) along the segment
+        edges = np.diff(np.concatenate([[0], bits, [0]]))
+        major = 0 if abs(win[b, 0] - win[a, 0]) >= abs(win[b, 1] - win[a, 1]) else 1
+        # back by half a pixel; a rightward (upward) piece a hair less, so that a centre exactly
+        # half a pixel before its start stays out, as the open end of Mesa's range says
+        back = 0.5 - TIE_NUDGE if win[b, major] > win[a, major] else 0.5
+        for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            t0 = (start - back) / length
+            t1 = (end - back) / length if end < steps else 1.0 - back / length
+            for t in (t0, t1):
+                new_win.append(win[a] + t * (win[b] - win[a]))
+                new_var.append(var[a] + t * (var[b] - var[a]))
+            out.append((n, n + 1))
+            n += 2
+            out_prov.append(prov[k])
+            out_facing.append(facing[k])
+    if new_win:
+        win = np.concatenate([win, np.array(new_win)])
+        var = np.ascontiguousarray(np.concatenate([var, np.array(new_var)]))
+    segs = np.array(out, np.int32).reshape(-1, 2)
+    return win, var, segs, np.array(out_prov, np.int32), np.array(out_facing, np.uint8)
+
+class _keeping:
+    """Around a rasterization: the pixels of ``rect = (x0, y0, x1, y1)`` where ``off (h, w)``
+    is True are put back as they were (colour, depth and stencil), as if the fragments there
+    had been discarded before any fragment operation."""
+
+    def __init__(self, fb, rect, off):
+        self.fb, self.rect, self.off = fb, rect, off
+
+    def __enter__(self):
+        x0, y0, x1, y1 = self.rect
+        self.saved = None
+        if x0 < x1 and y0 < y1 and self.off.any():
+            self.saved = [b[y0:y1, x0:x1].copy() for b in (self.fb.color, self.fb.depth, self.fb.stencil)]
+
+    def __exit__(self, *exc):
+        if self.saved is None or exc[0] is not None:
+            return
+        x0, y0, x1, y1 = self.rect
+        for buf, old in zip((self.fb.color, self.fb.depth, self.fb.stencil), self.saved):
+            region = buf[y0:y1, x0:x1]
+            region[self.off] = old[self.off]
+
+
+def polygon_stipple(fb, mask, istate):
+    """GL_POLYGON_STIPPLE around a fill: the fragments at window pixels whose pattern bit is 0
+    are discarded, ``mask (32, 32)`` bool, [y % 32, x % 32]; None: no stipple."""
+    x0, y0, x1, y1 = (int(istate[i]) for i in (I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1))
+    if mask is None or mask.all() or x0 >= x1 or y0 >= y1:
+        return _keeping(fb, (0, 0, 0, 0), np.zeros((0, 0), bool))
+    ys, xs = np.arange(y0, y1) % 32, np.arange(x0, x1) % 32
+    return _keeping(fb, (x0, y0, x1, y1), ~mask[ys[:, None], xs[None, :]])
