@@ -9,6 +9,7 @@ import numpy as np
 from numba import njit, prange
 
 from . import assembly, clipping, rasterizer, scratch, texgen
+from .stipple import edges_in_draw_order, float32_window, polygon_stipple, stipple_segments
 from .profile import stage, count_triangles
 from .state import I_CULL, PHONG_SIZE
 from .texture import pack_units
@@ -31,6 +32,14 @@ class Geometry:
     cull: int = 0                             # 0 off, else CULL_*
     front_ccw: bool = True
     polygon_mode: tuple = (FILL, FILL)        # front, back
+    line_stipple: tuple = None                # (repeat factor, 16-bit pattern) with GL_LINE_STIPPLE, else None
+    polygon_stipple: np.ndarray = None        # (32, 32) bool, [y % 32, x % 32], with GL_POLYGON_STIPPLE, else None
+
+    @property
+    def quads_v1_v3(self):
+        """Whether quads split along v1-v3, as Mesa's draw module splits them when its unfilled
+        stage (a face drawn as lines or points) or polygon-stipple stage runs."""
+        return tuple(self.polygon_mode) != (FILL, FILL) or self.polygon_stipple is not None
 
 
 @dataclass
@@ -52,6 +61,9 @@ class DrawCall:
     assembled : (prims, prov, eflags) or None
         Primitives already assembled (:func:`softgl.core.assembly.assemble`'s result), for
         merged draws; ``mode`` then only gives their kind and ``elements`` is unused.
+    edge_flags : (N,) uint8 or None
+        glEdgeFlag of each vertex (None: all 1). An edge of a GL_TRIANGLES, GL_QUADS or
+        GL_POLYGON polygon is a boundary edge only when its first vertex's flag is 1.
     """
     mode: int
     positions: np.ndarray
@@ -61,6 +73,7 @@ class DrawCall:
     elements: np.ndarray = None
     texcoords: list = field(default_factory=list)
     assembled: tuple = None
+    edge_flags: np.ndarray = None
 
 
 NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets
@@ -72,24 +85,34 @@ def _texcoords(call, u):
     return NO_TEXCOORD if t is None else t
 
 
-def _primitives(call):
-    """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`)."""
+EDGE_FLAG_MODES = (assembly.TRIANGLES, assembly.QUADS, assembly.POLYGON)
+
+
+def _primitives(call, quads_v1_v3=False):
+    """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`), its
+    edge flags applied; ``quads_v1_v3`` as :attr:`Geometry.quads_v1_v3`."""
     if call.assembled is not None:
         return call.assembled
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
-    return assembly.assemble(call.mode, elements)
+    prims, prov, eflags = assembly.assemble(call.mode, elements, quads_v1_v3)
+    if call.edge_flags is not None and call.mode in EDGE_FLAG_MODES and len(prims):
+        # edge k of a triangle runs from its vertex k, whose flag says whether it is a boundary
+        on = (np.asarray(call.edge_flags, np.uint8)[prims] != 0).astype(np.uint8)
+        eflags = eflags & (on[:, 0] | (on[:, 1] << 1) | (on[:, 2] << 2) | assembly.RESTART)
+    return prims, prov, eflags
 
 
-def merge_draws(calls):
+def merge_draws(calls, quads_v1_v3=False):
     """One :class:`DrawCall` that draws ``calls``, all of one primitive kind and the same
-    position width, in order: their vertices end to end, their primitives pre-assembled."""
+    position width, in order: their vertices end to end, their primitives pre-assembled
+    (``quads_v1_v3`` as :attr:`Geometry.quads_v1_v3`)."""
     if len(calls) == 1:
         return calls[0]
     sizes = [len(c.positions) for c in calls]
     offsets = np.cumsum([0] + sizes[:-1])
     prims, prov, eflags = [], [], []
     for c, off in zip(calls, offsets):
-        p, v, e = _primitives(c)
+        p, v, e = _primitives(c, quads_v1_v3)
         prims.append(p + np.int32(off))
         prov.append(v + np.int32(off))
         eflags.append(e)
@@ -210,7 +233,10 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     with stage("clipping"):
         clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
     if clipped is not None:
-        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting)
+        lengths_from = None
+        if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
+            lengths_from = float32_window(call.positions, geometry, fb.height)
+        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
 def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
@@ -227,8 +253,9 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
 
 def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
-    where extra is the edge flags of triangles and the facing of lines; None when nothing is left."""
-    prims, prov, eflags = _primitives(call)
+    where extra is the edge flags of triangles and the restart flags of segments (1 where the
+    line stipple starts over); None when nothing is left."""
+    prims, prov, eflags = _primitives(call, geometry.quads_v1_v3)
     if len(prims) == 0:
         return None
     kind = assembly.kind_of(call.mode)
@@ -237,8 +264,8 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
         prims = clipping.clip_points(p_clip, p_eye, prims, planes)
         extra = None
     elif kind == assembly.KIND_LINES:
-        facing = np.ones(len(prims), np.uint8)
-        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, facing, planes, vsize)
+        # the segments' restart flags (line stipple) go through clipping in the facing slot
+        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, eflags, planes, vsize)
     else:
         count_triangles(len(prims))
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
@@ -248,18 +275,23 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra
 
 
-def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None):
+def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None):
     kind, win, var, prims, prov, extra = clipped
     if kind == assembly.KIND_POINTS:
         rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
         return
     if kind == assembly.KIND_LINES:
-        rasterizer.rasterize_lines(fb, win, var, prims, prov, extra, istate, fstate, tex_args)
+        facing = np.ones(len(prims), np.uint8)      # lines are front-facing
+        if geometry.line_stipple is not None:
+            win, var, prims, prov, facing = stipple_segments(win, var, prims, prov, facing, extra,
+                                                             *geometry.line_stipple, lengths_from)
+        rasterizer.rasterize_lines(fb, win, var, prims, prov, facing, istate, fstate, tex_args)
         return
     tris, eflags = prims, extra
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
-        rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
+        with polygon_stipple(fb, geometry.polygon_stipple, istate):
+            rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)
@@ -277,8 +309,15 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
         if mode == FILL:
             istate_fill = istate.copy()
             istate_fill[I_CULL] = 0
-            rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
+            with polygon_stipple(fb, geometry.polygon_stipple, istate):
+                rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
         elif mode == LINE:
+            if geometry.line_stipple is not None:
+                segs, src, restart = edges_in_draw_order(tris[sel], eflags[sel])
+                w2, v2, s2, p2, f2 = stipple_segments(win, var, segs, prov[sel][src], facing[sel][src], restart,
+                                                      *geometry.line_stipple, lengths_from)
+                rasterizer.rasterize_lines(fb, w2, v2, s2, p2, f2, istate, fstate, tex_args)
+                continue
             segs, src = _edges_of(tris[sel], eflags[sel])
             rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
         else:
@@ -287,3 +326,6 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
             # a vertex shared by several polygons is drawn once; points take the front colour
             rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate, tex_args)
+
+
+

@@ -26,6 +26,10 @@ from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
 from .bitmap import *  # noqa: F401,F403
+from .attrib import *  # noqa: F401,F403
+from .stipple import *  # noqa: F401,F403
+from .evaluators import *  # noqa: F401,F403
+from .feedback import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases
