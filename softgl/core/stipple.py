@@ -32,7 +32,6 @@ def edges_in_draw_order(tris, eflags):
             np.array(restart, np.uint8))
 
 
-TIE_NUDGE = 1.0 / 1024     # pixels; well under the rasterizer's 1/256 subpixel grid
 
 
 def float32_window(p_object, geometry, fb_height):
@@ -65,10 +64,10 @@ def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern, len
     pixel of the segment's major-axis length (rounded up), and bit ``(counter // factor) % 16``
     of ``pattern`` says whether that pixel is drawn; each run of drawn pixels becomes a piece.
 
-    Mesa draws a piece's pixels by the diamond-exit rule, those whose centre lies in
-    (start - 1/2, end - 1/2] along the major axis; the rasterizer here draws the centres in
-    [start, end), so each piece moves back half a pixel along the segment, its end points'
-    positions and varyings interpolated linearly in window space at the moved parameters.
+    A piece runs from ``start / length`` to ``end / length`` of its segment, its end points'
+    positions and varyings interpolated linearly in window space; the rasterizer then places
+    its first and last pixels as llvmpipe's line set-up does for every line
+    (:mod:`softgl.core.line_ends`), as Mesa's draw module hands each piece to it.
 
     ``lengths_from (N0, 2) float32``, where given, are the window positions of the draw's own
     vertices (rows below N0) to measure the lengths the counter steps by
@@ -95,12 +94,9 @@ def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern, len
         # runs of 1 bits: pixel ranges [start, end) along the segment
         edges = np.diff(np.concatenate([[0], bits, [0]]))
         major = 0 if abs(win[b, 0] - win[a, 0]) >= abs(win[b, 1] - win[a, 1]) else 1
-        # back by half a pixel; a rightward (upward) piece a hair less, so that a centre exactly
-        # half a pixel before its start stays out, as the open end of Mesa's range says
-        back = 0.5 - TIE_NUDGE if win[b, major] > win[a, major] else 0.5
         for start, end in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
-            t0 = (start - back) / length
-            t1 = (end - back) / length if end < steps else 1.0 - back / length
+            t0 = start / length
+            t1 = end / length if end < steps else 1.0
             for t in (t0, t1):
                 new_win.append(win[a] + t * (win[b] - win[a]))
                 new_var.append(var[a] + t * (var[b] - var[a]))
