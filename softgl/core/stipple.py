@@ -32,8 +32,6 @@ def edges_in_draw_order(tris, eflags):
             np.array(restart, np.uint8))
 
 
-
-
 def float32_window(p_object, geometry, fb_height):
     """Window x, y of a draw's vertices as Mesa computes them, in float32 throughout (the
     modelview-projection product, the vertex transform, the viewport, with y counted from the
