@@ -1,9 +1,14 @@
-"""The longer run of the GL fuzzer in tests/gl/test_gl_fuzz.py: random call sequences on softgl
-and Mesa llvmpipe, glGetError compared after every call.
+"""The longer runs of the GL fuzzers: random call sequences on softgl and Mesa llvmpipe.
 
     python tools/fuzz_gl.py [--sequences 2000] [--first-seed 0]
+        the numpy-seeded sequences of tests/gl/test_gl_fuzz.py, glGetError after every call
+    python tools/fuzz_gl.py --hypothesis [--examples 3000] [--seed 0] [--shrink]
+        hypothesis sequences over the whole facade (tests/gl/fuzzing.py): glGetError after
+        every call, the glGet state after each sequence and the framebuffer; --shrink stops at
+        the first mismatch and prints hypothesis's minimal failing sequence
 
 Prints sequences, calls, mismatches and exceptions; exits 1 if any mismatch or exception.
+The differences kept on purpose are fuzzing.ALLOWED and fuzzing.ALLOWED_DIFFERENCES.
 """
 import argparse
 import sys
@@ -19,7 +24,15 @@ def main(argv=None):
     ap.add_argument("--sequences", type=int, default=2000)
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument("--verbose", action="store_true", help="print each seed as it starts")
+    ap.add_argument("--hypothesis", action="store_true", help="property-based sequences over the whole facade")
+    ap.add_argument("--examples", type=int, default=3000, help="--hypothesis: how many sequences")
+    ap.add_argument("--seed", type=int, default=0, help="--hypothesis: the random seed")
+    ap.add_argument("--shrink", action="store_true", help="--hypothesis: stop at the first mismatch, shrink it")
     args = ap.parse_args(argv)
+    if args.examples < 1 or args.sequences < 1:
+        ap.error("--examples and --sequences must be at least 1")
+    if args.hypothesis:
+        return run_hypothesis(args)
     warnings.simplefilter("ignore", RuntimeWarning)      # NaN arithmetic is the point
     from softgl import gl
     from tests.conftest import Mesa
@@ -49,6 +62,42 @@ def main(argv=None):
             print(f"seed {seed}: (call, softgl, mesa) {bad[:3]}")
     print(f"sequences {args.sequences}, calls {calls_total}, mismatches {mismatches}, exceptions {exceptions}")
     return 1 if mismatches or exceptions else 0
+
+
+def run_hypothesis(args):
+    from hypothesis import HealthCheck, given, seed, settings
+    from tests.conftest import Mesa
+    from tests.gl import fuzzing
+    fuzzing.quiet()
+    mesa, names = Mesa(), fuzzing._state_names()
+    n = {"sequences": 0, "calls": 0, "mismatches": 0, "exceptions": 0}
+
+    @seed(args.seed)
+    @settings(max_examples=args.examples, database=None, deadline=None, suppress_health_check=list(HealthCheck))
+    @given(calls=fuzzing.sequences())
+    def run(calls):
+        n["sequences"] += 1
+        n["calls"] += len(calls) + 1          # and the closing glEndList
+        try:
+            diffs = fuzzing.compare(calls, mesa, names)
+        except Exception as e:                # noqa: BLE001 - counted and reported
+            n["exceptions"] += 1
+            print(f"exception {type(e).__name__}: {e}\n  sequence {calls}", flush=True)
+            if args.shrink:
+                raise
+            return
+        if diffs:
+            n["mismatches"] += len(diffs)
+            print(f"{len(diffs)} mismatches: " + "; ".join(diffs[:4]) + f"\n  sequence {calls}", flush=True)
+            assert not args.shrink, diffs
+
+    try:
+        run()
+    except Exception as e:                    # noqa: BLE001 - the shrunk example, printed by hypothesis
+        print(f"shrunk: {type(e).__name__}: {str(e)[:2000]}")
+    print(f"sequences {n['sequences']}, calls {n['calls']}, mismatches {n['mismatches']}, "
+          f"exceptions {n['exceptions']} (allowed differences: {len(fuzzing.ALLOWED) + len(fuzzing.ALLOWED_DIFFERENCES)})")
+    return 1 if n["mismatches"] or n["exceptions"] else 0
 
 
 if __name__ == "__main__":
