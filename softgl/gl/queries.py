@@ -125,6 +125,12 @@ def _state_values(c, pname):
     return None
 
 
+LINEAR_TO_INT = {E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
+                 E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF,
+                 E.GL_CURRENT_NORMAL}
+UNSIGNED_STATE = {E.GL_STENCIL_WRITEMASK, E.GL_STENCIL_VALUE_MASK}
+
+
 def _get(c, pname, dtype):
     v = _state_values(c, pname)
     if v is None:
@@ -137,11 +143,20 @@ def _get(c, pname, dtype):
     if pname in (E.GL_MODELVIEW_MATRIX, E.GL_PROJECTION_MATRIX, E.GL_TEXTURE_MATRIX):
         return a.reshape(4, 4).astype(dtype)
     if dtype is np.int32:
-        colorish = pname in (E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
-                             E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF)
-        # GL maps colours and depths linearly to the integer range; everything else rounds
-        a = np.round(a * 2147483647.0) if colorish else np.round(a)
-        a = a.astype(np.int64).astype(np.int32)
+        # GL 2.1 section 6.1.2: colours, depths and normals map linearly to the integer range
+        # (Mesa truncates), everything else rounds half away from zero; a value out of
+        # int32's range gives what Mesa's C conversion gives on x86, INT_MIN
+        if pname in LINEAR_TO_INT:      # (GLint)(x * (2**31 - 1)): x86 gives INT_MIN out of range
+            a = np.trunc(a * 2147483647.0)
+            a = np.where(np.isfinite(a) & (a >= -2147483648.0) & (a <= 2147483647.0), a, -2147483648.0)
+        elif pname in UNSIGNED_STATE:   # Mesa clamps unsigned state to INT_MAX
+            a = np.minimum(a, 2147483647.0)
+        else:                           # (int) lroundf(x): 0 outside a long's range, else the low 32 bits
+            a = np.where(a >= 0, np.floor(a + 0.5), np.ceil(a - 0.5))
+            a = np.where(np.isfinite(a) & (np.abs(a) < 2.0 ** 63), a, 0.0)
+            a = a.astype(np.int64).astype(np.uint64).astype(np.uint32).astype(np.float64)
+            a = np.where(a >= 2.0 ** 31, a - 2.0 ** 32, a)
+        a = a.astype(np.int32)
         return int(a[0]) if a.size == 1 else a
     a = a.astype(dtype)
     return dtype(a[0]) if a.size == 1 else a
