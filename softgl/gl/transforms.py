@@ -153,6 +153,8 @@ def glScalef(c, x, y, z):
 
 @glfunc()
 def glRotatef(c, angle, x, y, z):
+    if float(angle) == 0.0:     # as Mesa: no rotation, whatever the axis (a NaN one included)
+        return None
     _mult(c, rotation(angle, x, y, z))
 
 
@@ -180,12 +182,20 @@ MAX_VIEWPORT = 16384
 def glViewport(c, x, y, width, height):
     if width < 0 or height < 0:
         return invalid_value(c)
-    c.viewport = (int(x), int(y), min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
+    # Mesa also keeps the origin inside GL_VIEWPORT_BOUNDS_RANGE, [-32768, 32767]
+    x, y = (min(max(int(v), -32768), 32767) for v in (x, y))
+    c.viewport = (x, y, min(int(width), MAX_VIEWPORT), min(int(height), MAX_VIEWPORT))
 
 
 @glfunc()
 def glDepthRange(c, near, far):
-    c.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    c.depth_range = (_clamp01(near), _clamp01(far))
+
+
+def _clamp01(v):
+    """GL's clamp to [0, 1]; NaN becomes 0, as Mesa's clamp gives it."""
+    v = float(v)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
 
 
 glDepthRangef = glDepthRange
