@@ -295,7 +295,7 @@ class Context:
             blend_color=self.blend_color,
             alpha_test=E.GL_ALPHA_TEST in en, alpha_func=COMPARE_FUNCS[self.alpha_func[0]], alpha_ref=self.alpha_func[1],
             stencil_test=E.GL_STENCIL_TEST in en, stencil_func=COMPARE_FUNCS[sf], stencil_ref=sref,
-            stencil_value_mask=smask, stencil_write_mask=self.stencil_writemask,
+            stencil_value_mask=smask & 0xFF, stencil_write_mask=self.stencil_writemask & 0xFF,
             stencil_ops=tuple(STENCIL_OPS[o] for o in self.stencil_op),
             offset_enables=(E.GL_POLYGON_OFFSET_FILL in en, E.GL_POLYGON_OFFSET_LINE in en,
                             E.GL_POLYGON_OFFSET_POINT in en),

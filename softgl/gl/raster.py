@@ -76,7 +76,7 @@ def glClear(c, mask):
                color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
                depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
                stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-               stencil_mask=c.stencil_writemask)
+               stencil_mask=c.stencil_writemask & 0xFF)
 
 
 @glfunc()
@@ -246,7 +246,7 @@ def glBlendColor(c, r, g, b, a):
 def glStencilFunc(c, func, ref, mask):
     if func not in COMPARE_FUNCS:
         return invalid_enum(c)
-    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFF)
+    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFFFFFFFF)
 
 
 @glfunc()
@@ -258,7 +258,7 @@ def glStencilOp(c, sfail, dpfail, dppass):
 
 @glfunc()
 def glStencilMask(c, mask):
-    c.stencil_writemask = int(mask) & 0xFF
+    c.stencil_writemask = int(mask) & 0xFFFFFFFF     # kept whole for glGet, as Mesa; 8 bits are used
 
 
 # --- whole-frame calls ----------------------------------------------------------------
