@@ -278,6 +278,8 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
+    if int(level) < 0 or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
+        return invalid_value(c)         # Mesa checks sizes before the format and type
     if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
         return invalid_enum(c)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
@@ -348,6 +350,8 @@ def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
 
 
 def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
+    if _level_for_update(c, dims, target, level) is None:    # Mesa checks the level before the type
+        return None
     if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
         return invalid_enum(c)
     _replace_block(c, dims, target, level, xoff, yoff, width, height,
@@ -371,6 +375,8 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
     if spec is None or spec[2]:
         return invalid_enum(c)
     tex_target, face, _ = spec
+    if int(level) >= 0 and int(internalformat) not in pixels.INTERNAL_FORMATS:
+        return invalid_enum(c)      # Mesa: a copy's unknown internal format is a bad enum
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
     if checked is None:
         return None

@@ -243,9 +243,11 @@ def _unit_of(target):
 
 
 def _multi(target, coords):
-    u = _unit_of(target)
-    if u is None:
-        return invalid_enum(_CUR.ctx or current())
+    # Mesa takes the unit from the target's low three bits and sets no error (GL 2.1 gives none
+    # for a bad target either); a unit beyond softgl's is dropped
+    u = int(target) & 7
+    if u >= MAX_TEXTURE_UNITS:
+        return None
     full = (tuple(coords) + (0.0, 0.0, 0.0))[:3] + (1.0,) if len(coords) < 4 else tuple(coords[:4])
     _set_texcoord(u, *full)
 
@@ -348,10 +350,10 @@ def glClientActiveTexture(c, texture):
 
 
 def _set_pointer(c, key, size, gltype, stride, data, sizes, types):
+    if gltype not in types:         # Mesa checks the type before the size and stride
+        return invalid_enum(c)
     if size not in sizes or stride < 0:
         return invalid_value(c)
-    if gltype not in types:
-        return invalid_enum(c)
     c.pointers[key] = (size, gltype, int(stride), data)
 
 
@@ -577,6 +579,9 @@ def _call_list(c, index):
         c.compiling = compiling
 
 
+CALL_LISTS_DTYPES = {E.GL_BYTE: np.int8, E.GL_UNSIGNED_BYTE: np.uint8, E.GL_SHORT: np.int16,
+                     E.GL_UNSIGNED_SHORT: np.uint16, E.GL_INT: np.int32, E.GL_UNSIGNED_INT: np.uint32,
+                     E.GL_FLOAT: np.float32}
 CALL_LISTS_TYPES = {E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
                     E.GL_UNSIGNED_INT, E.GL_FLOAT, E.GL_2_BYTES, E.GL_3_BYTES, E.GL_4_BYTES}
 
@@ -587,7 +592,17 @@ def glCallLists(c, n, type, lists):
         return invalid_enum(c)
     if n < 0:
         return invalid_value(c)
-    arr = np.asarray(lists).reshape(-1)[:n]
+    if isinstance(lists, (bytes, bytearray, memoryview)):     # client memory, read as ``type`` says
+        dtype = CALL_LISTS_DTYPES.get(type)
+        if dtype is None:       # GL_2_BYTES, GL_3_BYTES, GL_4_BYTES: big-endian byte groups
+            k = type - E.GL_2_BYTES + 2
+            raw = np.frombuffer(bytes(lists)[:len(lists) // k * k], np.uint8).reshape(-1, k).astype(np.int64)
+            arr = (raw * (256 ** np.arange(k - 1, -1, -1))).sum(axis=1)
+        else:
+            arr = np.frombuffer(bytes(lists)[:len(lists) // np.dtype(dtype).itemsize * np.dtype(dtype).itemsize], dtype)
+        arr = arr[:n]
+    else:
+        arr = np.asarray(lists).reshape(-1)[:n]
     for i in arr:
         _call_list(c, c.list_base + int(i))
 
