@@ -42,14 +42,20 @@ def glIsEnabled(c, cap):
     return False
 
 
+def _clamp01(v):
+    """GL's clamp to [0, 1]; NaN becomes 0, as Mesa's clamp gives it."""
+    v = float(v)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
+
+
 @glfunc()
 def glClearColor(c, r, g, b, a):
-    c.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+    c.clear_color = tuple(_clamp01(v) for v in (r, g, b, a))
 
 
 @glfunc()
 def glClearDepth(c, depth):
-    c.clear_depth = min(max(float(depth), 0.0), 1.0)
+    c.clear_depth = _clamp01(depth)
 
 
 glClearDepthf = glClearDepth
@@ -239,7 +245,7 @@ def glBlendEquationSeparate(c, mode_rgb, mode_alpha):
 
 @glfunc()
 def glBlendColor(c, r, g, b, a):
-    c.blend_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+    c.blend_color = tuple(_clamp01(v) for v in (r, g, b, a))
 
 
 @glfunc()
