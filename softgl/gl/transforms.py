@@ -107,7 +107,8 @@ def rotation(angle_degrees, x, y, z):
         return np.eye(4)
     with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
         x, y, z = v / n
-    a = float(angle_degrees) * (math.pi / 180)
+    # Mesa takes the angle as a float and its radians as a float (so a huge angle gives Mesa's sin)
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
     s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
     t = 1 - co
