@@ -350,7 +350,10 @@ def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
 
 
 def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
-    if _level_for_update(c, dims, target, level) is None:    # Mesa checks the level before the type
+    # Mesa's order: sizes, then the level, then format and type
+    if int(level) >= 0 and _image_target(target, dims) is not None and (int(width) < 0 or int(height) < 0):
+        return invalid_value(c)
+    if _level_for_update(c, dims, target, level) is None:
         return None
     if fmt not in pixels.FORMAT_COMPONENTS or gltype not in pixels.TYPE_DTYPES:
         return invalid_enum(c)
@@ -474,7 +477,7 @@ def _tex_parameter(c, target, pname, param):
     elif pname == E.GL_TEXTURE_BORDER_COLOR:
         if vector is None or len(vector) < 4:
             return invalid_value(c)
-        s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+        s.border_color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])  # NaN: 0, as Mesa
     elif pname == E.GL_TEXTURE_MIN_LOD:
         s.min_lod = value
     elif pname == E.GL_TEXTURE_MAX_LOD:

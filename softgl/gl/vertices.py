@@ -468,12 +468,14 @@ def _replay_draw(mode, pos, nrm, col, tex, elements):
 
 @glfunc(listable=False)
 def glDrawArrays(c, mode, first, count):
+    if count < 0:           # Mesa checks the count before the mode
+        return invalid_value(c)
     if mode not in PRIMITIVES:
         return invalid_enum(c)
-    if count < 0 or first < 0:
-        return invalid_value(c)
-    if count == 0:
+    if count == 0:          # Mesa draws nothing and checks nothing more
         return
+    if first < 0:
+        return invalid_value(c)
     _arrays_draw(c, mode, int(count), None, int(first))
 
 
@@ -482,10 +484,10 @@ INDEX_TYPES = {E.GL_UNSIGNED_BYTE: np.uint8, E.GL_UNSIGNED_SHORT: np.uint16, E.G
 
 @glfunc(listable=False)
 def glDrawElements(c, mode, count, type, indices):
+    if count < 0:           # Mesa checks the count first
+        return invalid_value(c)
     if mode not in PRIMITIVES or type not in INDEX_TYPES:
         return invalid_enum(c)
-    if count < 0:
-        return invalid_value(c)
     if count == 0:
         return
     dtype = INDEX_TYPES[type]
@@ -541,10 +543,10 @@ def glGenLists(c, n):
 
 @glfunc(listable=False)
 def glNewList(c, index, mode):
+    if index == 0:          # Mesa checks the name before the mode
+        return invalid_value(c)
     if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
         return invalid_enum(c)
-    if index == 0:
-        return invalid_value(c)
     if c.compiling is not None:
         return invalid_operation(c)
     c.compiling, c.compile_index, c.compile_mode = [], int(index), mode
