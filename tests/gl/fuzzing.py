@@ -220,7 +220,7 @@ CALLS = st.one_of(
     # vertex arrays
     _call("pointer", enum("GL_VERTEX_ARRAY", "GL_COLOR_ARRAY", "GL_NORMAL_ARRAY", "GL_TEXTURE_COORD_ARRAY"),
           st.sampled_from((2, 3, 4, 1, 5)), enum(*ARRAY_TYPES), st.sampled_from((0, 0, 4, 8, 16, 32, -4))),
-    _call("glDrawArrays", enum(*PRIMITIVES), st.sampled_from((0, 1, 2, 5, -1)), st.sampled_from((0, 3, 4, 6, 12, -1))),
+    _call("glDrawArrays", enum(*PRIMITIVES), st.sampled_from((0, 1, 2, 5)), st.sampled_from((0, 3, 4, 6, 12, -1))),
     _call("glDrawElements", enum(*PRIMITIVES), st.sampled_from((0, 3, 6, -1)),
           enum("GL_UNSIGNED_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_INT"),
           st.lists(st.integers(0, VERTICES - 1), min_size=6, max_size=6)),
@@ -493,14 +493,20 @@ MATRICES = ("GL_MODELVIEW0_MATRIX_EXT", "GL_MODELVIEW_MATRIX", "GL_PROJECTION_MA
             "GL_TRANSPOSE_MODELVIEW_MATRIX", "GL_TRANSPOSE_PROJECTION_MATRIX", "GL_TRANSPOSE_TEXTURE_MATRIX")
 
 
-def allowed(key, got, want):
-    """The reason a state difference is kept, or None (see ALLOWED_DIFFERENCES)."""
+def allowed(key, got, want, states=()):
+    """The reason a state difference is kept, or None (see ALLOWED_DIFFERENCES); ``states`` are
+    both sides' whole snapshots."""
     if key[0] == "glGetIntegerv" and key[1] in MATRICES:
         return ALLOWED_DIFFERENCES["integer matrices"]
     (_, vg), (_, vw) = got, want
-    if key[0] in ("glGetFloatv", "glGetBooleanv") and key[1] in MATRICES and any(
-            isinstance(x, float) and not math.isfinite(x) for x in vg + vw):
+    if key[1] in MATRICES and any(not math.isfinite(x) for s in states
+                                  for x in s.get(("glGetFloatv", key[1]), (0, ()))[1]):
         return ALLOWED_DIFFERENCES["non-finite matrices"]
+    if key[0] == "glGetBooleanv" and key[1] in MATRICES and len(states) == 2 and _same(
+            *(s.get(("glGetFloatv", key[1]), (0, ())) for s in states)):
+        return ALLOWED_DIFFERENCES["matrix booleans"]
+    if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vg) and not all(math.isfinite(x) for x in vw):
+        return ALLOWED_DIFFERENCES["non-finite planes"]
     if key[0] == "glGetTexLevelParameteriv" and key[3] == "GL_TEXTURE_INTERNAL_FORMAT" and vg == (1.0,):
         return ALLOWED_DIFFERENCES["empty level format"]
     return None
@@ -512,6 +518,12 @@ ALLOWED_DIFFERENCES = {
     "non-finite matrices": "a matrix holding NaN or inf: Mesa's affine fast paths skip the products that give "
                            "NaN (its bottom row stays 0 0 0 1), softgl multiplies every entry as GL 2.1 "
                            "section 2.11.2 writes it; GL defines no result for non-finite matrices.",
+    "matrix booleans": "glGetBooleanv of a matrix whose glGetFloatv agrees within rounding: an entry ~1e-9 "
+                       "in one and exactly 0 in the other reads TRUE against FALSE.",
+    "non-finite planes": "a clip plane through a non-finite modelview inverse: inf against NaN entries; GL defines "
+                         "no result.",
+    "negative first": "glDrawArrays with first < 0 is not fuzzed: Mesa sets no error and reads before the "
+                      "array; softgl sets GL_INVALID_VALUE (GL 3.1's rule) rather than read outside client data.",
     "legacy state": "glGet names Mesa answers that softgl does not keep (colour index, raster position, "
                     "accumulation buffer, selection and feedback, maps, pixel maps) are not fuzzed: softgl has "
                     "no calls that set them.",
@@ -568,7 +580,7 @@ def compare(calls, mesa, names):
             diffs.append(f"call {i} {steps[i]}: softgl {hex(g)}, mesa {hex(w)}")
     for k, w in want["state"].items():
         g = got["state"][k]
-        if not _same(g, w) and not allowed(k, g, w):
+        if not _same(g, w) and not allowed(k, g, w, (got["state"], want["state"])):
             diffs.append(f"state {k}: softgl {g}, mesa {w}")
     if want["drew"]:
         d = np.abs(want["image"][..., :3].astype(int) - got["image"][..., :3].astype(int)).max(axis=2)
