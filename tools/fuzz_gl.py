@@ -77,7 +77,9 @@ def run_hypothesis(args):
     @given(calls=fuzzing.sequences())
     def run(calls):
         n["sequences"] += 1
-        n["calls"] += len(calls) + 1          # and the closing glEndList
+        # every GL call: a glBegin group counts its glBegin, its calls and its glEnd; and the
+        # closing glEndList
+        n["calls"] += 1 + sum(len(a[1]) + 2 if name == "begin" else 1 for name, a in calls)
         try:
             diffs = fuzzing.compare(calls, mesa, names)
         except Exception as e:                # noqa: BLE001 - counted and reported

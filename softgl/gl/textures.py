@@ -485,10 +485,12 @@ def _tex_parameter(c, target, pname, param):
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
         if value < 0:
             return invalid_value(c)
+        # Mesa rounds a float level (and a NaN or infinite one becomes 0)
+        level = int(math.floor(float(value) + 0.5)) if math.isfinite(float(value)) else 0
         if pname == E.GL_TEXTURE_BASE_LEVEL:
-            s.base_level = int(value)
+            s.base_level = level
         else:
-            s.max_level = int(value)
+            s.max_level = level
     elif pname == E.GL_TEXTURE_LOD_BIAS:
         s.lod_bias = value
     elif pname == E.GL_TEXTURE_MAX_ANISOTROPY_EXT:

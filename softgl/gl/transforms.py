@@ -101,12 +101,14 @@ def inverse_or_identity(m):
 
 def rotation(angle_degrees, x, y, z):
     """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
-    v = np.array([x, y, z], np.float64)
-    n = np.linalg.norm(v)
-    if n == 0:
-        return np.eye(4)
-    with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
-        x, y, z = v / n
+    # the axis normalised in float, as Mesa does it: an axis of length <= 1e-4 is no rotation,
+    # and one whose squared length overflows normalises to (0, 0, 0)
+    with np.errstate(all="ignore"):             # an infinite axis gives NaN, as in Mesa
+        v = np.array([x, y, z], np.float32)
+        n = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        if n <= np.float32(1e-4):
+            return np.eye(4)
+        x, y, z = (float(a) for a in v / n)
     # Mesa takes the angle as a float and its radians as a float (so a huge angle gives Mesa's sin)
     a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
