@@ -198,7 +198,7 @@ def glFogfv(c, pname, params):
         v = np.asarray(params, np.float64).reshape(-1)
         if v.size < 4:
             raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
-        c.fog_color = np.clip(v[:4], 0.0, 1.0)
+        c.fog_color = np.nan_to_num(np.clip(v[:4], 0.0, 1.0), nan=0.0)   # NaN: 0, as Mesa
     else:
         return glFogf.impl(c, pname, np.asarray(params, np.float64).reshape(-1)[0])
 

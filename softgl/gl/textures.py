@@ -622,7 +622,7 @@ def _tex_env(c, target, pname, param):
     elif pname == E.GL_TEXTURE_ENV_COLOR:
         if vector is None or len(vector) < 4:
             return invalid_value(c)
-        env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+        env.color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])   # NaN: 0, as Mesa
     elif pname in COMBINE_PNAMES:
         field, index, values = COMBINE_PNAMES[pname]
         if enum not in values:
