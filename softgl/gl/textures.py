@@ -483,7 +483,7 @@ def _tex_parameter(c, target, pname, param):
     elif pname == E.GL_TEXTURE_MAX_LOD:
         s.max_lod = value
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
-        if value < 0:
+        if value < 0 or value != value:     # NaN converts to INT_MIN in Mesa: negative
             return invalid_value(c)
         # Mesa rounds a float level (and a NaN or infinite one becomes 0)
         level = int(math.floor(float(value) + 0.5)) if math.isfinite(float(value)) else 0

@@ -101,6 +101,18 @@ def inverse_or_identity(m):
 
 def rotation(angle_degrees, x, y, z):
     """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
+    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
+    axis = [float(x), float(y), float(z)]
+    if sum(v == 0.0 for v in axis) == 2 and all(v == v for v in axis):
+        # Mesa's exact paths for a coordinate axis: no normalisation, the sign of the axis
+        i = next(k for k, v in enumerate(axis) if v != 0.0)
+        s = s if axis[i] > 0 else -s
+        j, k = (i + 1) % 3, (i + 2) % 3
+        m = np.eye(4)
+        m[j, j] = m[k, k] = co
+        m[j, k], m[k, j] = -s, s
+        return m
     # the axis normalised in float, as Mesa does it: an axis of length <= 1e-4 is no rotation,
     # and one whose squared length overflows normalises to (0, 0, 0)
     with np.errstate(all="ignore"):             # an infinite axis gives NaN, as in Mesa

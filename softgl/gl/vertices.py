@@ -350,9 +350,11 @@ def glClientActiveTexture(c, texture):
 
 
 def _set_pointer(c, key, size, gltype, stride, data, sizes, types):
-    if gltype not in types:         # Mesa checks the type before the size and stride
+    if stride < 0:                  # Mesa's order: the stride, the type, then the size
+        return invalid_value(c)
+    if gltype not in types:
         return invalid_enum(c)
-    if size not in sizes or stride < 0:
+    if size not in sizes:
         return invalid_value(c)
     c.pointers[key] = (size, gltype, int(stride), data)
 
