@@ -483,10 +483,12 @@ def _tex_parameter(c, target, pname, param):
     elif pname == E.GL_TEXTURE_MAX_LOD:
         s.max_lod = value
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
-        if value < 0 or value != value:     # NaN converts to INT_MIN in Mesa: negative
+        # Mesa rounds a float level first (-1e-28 is level 0); NaN converts to INT_MIN: negative
+        if not math.isfinite(float(value)):
             return invalid_value(c)
-        # Mesa rounds a float level (and a NaN or infinite one becomes 0)
-        level = int(math.floor(float(value) + 0.5)) if math.isfinite(float(value)) else 0
+        level = int(math.floor(float(value) + 0.5))
+        if level < 0:
+            return invalid_value(c)
         if pname == E.GL_TEXTURE_BASE_LEVEL:
             s.base_level = level
         else:
