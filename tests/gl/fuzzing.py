@@ -508,6 +508,8 @@ def allowed(key, got, want, states=()):
     if key[1] in ("GL_POINT_SIZE", "GL_LINE_WIDTH") and len(states) == 2 and any(
             math.isnan(x) for x in states[1].get(("glGetFloatv", key[1]), (0, ()))[1]):
         return ALLOWED_DIFFERENCES["NaN sizes"]
+    if key[0] == "glGetMaterialfv" and key[2] == "GL_SHININESS" and all(math.isnan(x) for x in vw):
+        return ALLOWED_DIFFERENCES["NaN shininess"]
     if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vg) and not all(math.isfinite(x) for x in vw):
         return ALLOWED_DIFFERENCES["non-finite planes"]
     if key[0] == "glGetTexLevelParameteriv" and key[3] == "GL_TEXTURE_INTERNAL_FORMAT" and vg == (1.0,):
@@ -529,6 +531,8 @@ ALLOWED_DIFFERENCES = {
                       "array; softgl sets GL_INVALID_VALUE (GL 3.1's rule) rather than read outside client data.",
     "NaN sizes": "glPointSize(NaN) and glLineWidth(NaN): Mesa sets no error and stores NaN; softgl sets no "
                  "error and keeps the old size, so that no NaN reaches the rasterizer.",
+    "NaN shininess": "glMaterialf(GL_SHININESS, NaN): Mesa stores NaN (its range check lets NaN through); "
+                     "softgl keeps the old exponent so that no NaN reaches the lighting kernel.",
     "legacy state": "glGet names Mesa answers that softgl does not keep (colour index, raster position, "
                     "accumulation buffer, selection and feedback, maps, pixel maps) are not fuzzed: softgl has "
                     "no calls that set them.",
