@@ -285,6 +285,8 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
+    if int(level) < 0 or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
+        return invalid_value(c)         # Mesa checks sizes before the format and type
     error = pixels.format_type_error(fmt, gltype)
     if error:
         return c.set_error(error)
@@ -376,6 +378,11 @@ def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
 
 
 def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
+    # Mesa's order: sizes, then the level, then format and type
+    if int(level) >= 0 and _image_target(target, dims) is not None and (int(width) < 0 or int(height) < 0):
+        return invalid_value(c)
+    if _level_for_update(c, dims, target, level) is None:
+        return None
     error = pixels.format_type_error(fmt, gltype)
     if error:
         return c.set_error(error)
@@ -400,6 +407,8 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
     if spec is None or spec[2]:
         return invalid_enum(c)
     tex_target, face, _ = spec
+    if int(level) >= 0 and int(internalformat) not in pixels.INTERNAL_FORMATS:
+        return invalid_enum(c)      # Mesa: a copy's unknown internal format is a bad enum
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
     if checked is None:
         return None
@@ -504,18 +513,22 @@ def _tex_parameter(c, target, pname, param):
             vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
-        s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+        s.border_color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])  # NaN: 0, as Mesa
     elif pname == E.GL_TEXTURE_MIN_LOD:
         s.min_lod = value
     elif pname == E.GL_TEXTURE_MAX_LOD:
         s.max_lod = value
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
-        if value < 0:
+        # Mesa rounds a float level first (-1e-28 is level 0); NaN converts to INT_MIN: negative
+        if not math.isfinite(float(value)):
+            return invalid_value(c)
+        level = int(math.floor(float(value) + 0.5))
+        if level < 0:
             return invalid_value(c)
         if pname == E.GL_TEXTURE_BASE_LEVEL:
-            s.base_level = int(value)
+            s.base_level = level
         else:
-            s.max_level = int(value)
+            s.max_level = level
     elif pname == E.GL_TEXTURE_LOD_BIAS:
         s.lod_bias = value
     elif pname == E.GL_TEXTURE_MAX_ANISOTROPY_EXT:
@@ -655,7 +668,7 @@ def _tex_env(c, target, pname, param):
             vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
-        env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
+        env.color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])   # NaN: 0, as Mesa
     elif pname in COMBINE_PNAMES:
         field, index, values = COMBINE_PNAMES[pname]
         if enum not in values:

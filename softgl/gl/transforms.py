@@ -101,13 +101,28 @@ def inverse_or_identity(m):
 
 def rotation(angle_degrees, x, y, z):
     """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
-    v = np.array([x, y, z], np.float64)
-    n = np.linalg.norm(v)
-    if n == 0:
-        return np.eye(4)
-    with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
-        x, y, z = v / n
-    a = float(angle_degrees) * (math.pi / 180)
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
+    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
+    axis = [float(x), float(y), float(z)]
+    if sum(v == 0.0 for v in axis) == 2 and all(v == v for v in axis):
+        # Mesa's exact paths for a coordinate axis: no normalisation, the sign of the axis
+        i = next(k for k, v in enumerate(axis) if v != 0.0)
+        s = s if axis[i] > 0 else -s
+        j, k = (i + 1) % 3, (i + 2) % 3
+        m = np.eye(4)
+        m[j, j] = m[k, k] = co
+        m[j, k], m[k, j] = -s, s
+        return m
+    # the axis normalised in float, as Mesa does it: an axis of length <= 1e-4 is no rotation,
+    # and one whose squared length overflows normalises to (0, 0, 0)
+    with np.errstate(all="ignore"):             # an infinite axis gives NaN, as in Mesa
+        v = np.array([x, y, z], np.float32)
+        n = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        if n <= np.float32(1e-4):
+            return np.eye(4)
+        x, y, z = (float(a) for a in v / n)
+    # Mesa takes the angle as a float and its radians as a float (so a huge angle gives Mesa's sin)
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
     s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
     t = 1 - co
@@ -153,6 +168,8 @@ def glScalef(c, x, y, z):
 
 @glfunc()
 def glRotatef(c, angle, x, y, z):
+    if float(angle) == 0.0:     # as Mesa: no rotation, whatever the axis (a NaN one included)
+        return None
     _mult(c, rotation(angle, x, y, z))
 
 
@@ -192,7 +209,13 @@ def glViewport(c, x, y, width, height):
 
 @glfunc()
 def glDepthRange(c, near, far):
-    c.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    c.depth_range = (_clamp01(near), _clamp01(far))
+
+
+def _clamp01(v):
+    """GL's clamp to [0, 1]; NaN becomes 0, as Mesa's clamp gives it."""
+    v = float(v)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
 
 
 glDepthRangef = glDepthRange
