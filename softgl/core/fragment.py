@@ -24,8 +24,8 @@ from .state import (
     I_FOG, I_ALPHA_TEST, I_ALPHA_FUNC, I_STENCIL_TEST, I_STENCIL_FUNC, I_STENCIL_REF,
     I_STENCIL_VALUE_MASK, I_STENCIL_WRITE_MASK, I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB,
-    I_BLEND_SRC_A, I_BLEND_DST_A, I_BLEND_EQ_RGB, I_BLEND_EQ_A, I_COLOR_MASK,
-    F_FOG_R, F_FOG_START, F_FOG_END, F_FOG_DENSITY, F_ALPHA_REF, F_BLEND_R,
+    I_BLEND_SRC_A, I_BLEND_DST_A, I_BLEND_EQ_RGB, I_BLEND_EQ_A, I_COLOR_MASK, I_LOGIC_OP,
+    F_FOG_R, F_FOG_START, F_FOG_END, F_FOG_DENSITY, F_ALPHA_REF, F_BLEND_R, F_COUNT,
 )
 
 
@@ -160,6 +160,22 @@ def blend(sr, sg, sb, sa, dr, dg, db, da, ist, fst):
 
 
 @njit(cache=True, inline="always")
+def logic_op(op, s, d):
+    """GL's logic op ``op`` (GL_CLEAR + op) on 8-bit values: bit k of ``op`` says whether the
+    result bit is set where (s, d) is (1, 1), (1, 0), (0, 1), (0, 0) for k = 0 .. 3."""
+    v = 0
+    if op & 1:
+        v |= s & d
+    if op & 2:
+        v |= s & ~d
+    if op & 4:
+        v |= ~s & d
+    if op & 8:
+        v |= ~s & ~d
+    return v & 255
+
+
+@njit(cache=True, inline="always")
 def to_unorm8(c):
     """Float -> 8-bit as llvmpipe converts: clamp, multiply by 255 in float32, round half to
     even (0.3 -> 76, 0.5 -> 128, 0.7 -> 178); NaN gives 0."""
@@ -221,12 +237,24 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
             depth[y, x] = zf
     if ist[I_STENCIL_TEST]:
         _stencil_update(ist[I_STENCIL_ZPASS], stencil, x, y, ist)
+    if fst.shape[0] > F_COUNT:
+        # an occlusion query counts the fragments that got here (GL 1.5 section 4.1.7), per
+        # row: a row is drawn by one thread
+        fst[F_COUNT + y] += 1.0
+    mask = ist[I_COLOR_MASK]
+    if ist[I_LOGIC_OP]:
+        # the logic op replaces blending, on the 8-bit values (GL 2.1 section 4.1.10)
+        op = ist[I_LOGIC_OP] - 1
+        src = (to_unorm8(r), to_unorm8(g), to_unorm8(b), to_unorm8(a))
+        for k in range(4):
+            if mask & (1 << k):
+                color[y, x, k] = np.uint8(logic_op(op, np.int64(src[k]), np.int64(color[y, x, k])))
+        return
     # Blending
     if ist[I_BLEND]:
         r, g, b, a = blend(r, g, b, a, color[y, x, 0] / 255.0, color[y, x, 1] / 255.0,
                            color[y, x, 2] / 255.0, color[y, x, 3] / 255.0, ist, fst)
     # Colour mask
-    mask = ist[I_COLOR_MASK]
     if mask & 1:
         color[y, x, 0] = to_unorm8(r)
     if mask & 2:

@@ -36,8 +36,8 @@ from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
-    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
-    F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
 
 SUBPIXEL_BITS = 8
@@ -367,9 +367,9 @@ def _light_fragment(var, a, b, c, w, pv, back, phong, lights, materials, scene_a
 def _deferrable(ist):
     """Whether a pixel's final colour depends only on the last fragment to pass the depth test,
     so that only that one need be shaded: depth test and writes on, nothing that reads or
-    keeps the losers (stencil, alpha test, blending, colour masks)."""
+    keeps the losers (stencil, alpha test, blending, logic op, colour masks)."""
     return bool(ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
-                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15)
+                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15 and not ist[I_LOGIC_OP])
 
 
 @njit(cache=True)
@@ -547,7 +547,8 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
     with stage("raster"):
         _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                           fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
-                          *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)), _deferrable(istate))
+                          *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)),
+                          _deferrable(istate) and len(fstate) == F_COUNT)   # an occlusion query counts every pass
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
@@ -557,8 +558,39 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
 
 
+def point_sizes(var, points, fstate):
+    """Each point's derived size with GL_POINT_DISTANCE_ATTENUATION (a, b, c) (GL 1.4 section
+    3.4): ``clamp(size / sqrt(a + b d + c d^2), min, max)``, d = |z_eye| as Mesa takes it; None
+    when the attenuation is GL's (1, 0, 0) and every point has the one size."""
+    a, b, c = fstate[F_POINT_ATTENUATION:F_POINT_ATTENUATION + 3]
+    if a == 1.0 and b == 0.0 and c == 0.0:
+        return None
+    d = var[points, V_FOG]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sizes = fstate[F_POINT_SIZE] / np.sqrt(a + b * d + c * d * d)
+    sizes = np.nan_to_num(sizes, nan=fstate[F_POINT_SIZE_MAX], posinf=fstate[F_POINT_SIZE_MAX])
+    return np.clip(sizes, fstate[F_POINT_SIZE_MIN], fstate[F_POINT_SIZE_MAX])
+
+
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
-    """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`."""
-    if len(points):
-        with stage("raster"):
+    """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
+
+    Attenuated points (:func:`point_sizes`) are drawn in order, each run of points of one
+    drawn size as one kernel call."""
+    if not len(points):
+        return
+    sizes = point_sizes(var, points, fstate)
+    with stage("raster"):
+        if sizes is None:
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+            return
+        drawn = np.maximum(1.0, np.floor(sizes + 0.5))
+        cuts = np.flatnonzero(np.diff(drawn)) + 1
+        size = fstate[F_POINT_SIZE]
+        try:
+            for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(points)]):
+                fstate[F_POINT_SIZE] = drawn[lo]      # in place: an occlusion query's counts follow F_COUNT
+                _raster_points(win, var, np.ascontiguousarray(points[lo:hi]), istate, fstate, fb.color, fb.depth,
+                               fb.stencil, *textures)
+        finally:
+            fstate[F_POINT_SIZE] = size

@@ -45,7 +45,8 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_PHONG,                                             # Phong shading: first varying column of the eye-space
                                                       # position, normal and material (0: off)
  I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES,               # the light model, for lighting per fragment
- I_COUNT) = range(41)
+ I_LOGIC_OP,                                          # GL_COLOR_LOGIC_OP: 1 + (op - GL_CLEAR), 0 off
+ I_COUNT) = range(42)
 
 # Float slots.
 (F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
@@ -53,7 +54,9 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  F_BLEND_R, F_BLEND_G, F_BLEND_B, F_BLEND_A,
  F_OFFSET_FACTOR, F_OFFSET_UNITS,
  F_POINT_SIZE, F_LINE_WIDTH,
- F_COUNT) = range(17)
+ F_POINT_SIZE_MIN, F_POINT_SIZE_MAX,                          # glPointParameter
+ F_POINT_ATTENUATION, F_POINT_ATTENUATION_B, F_POINT_ATTENUATION_C,  # its distance attenuation a, b, c
+ F_COUNT) = range(22)
 
 # Columns of the Phong block (from ISTATE[I_PHONG]): eye-space position, normal, material row.
 PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_SIZE = 0, 3, 6, 7
@@ -119,6 +122,9 @@ class RasterState:
     offset_units: float = 0.0
     point_size: float = 1.0
     line_width: float = 1.0
+    point_size_min: float = 0.0
+    point_size_max: float = 255.0
+    point_attenuation: tuple = (1.0, 0.0, 0.0)   # GL_POINT_DISTANCE_ATTENUATION
     cull: int = 0
     front_ccw: bool = True
     var_tex: int = V_SHORT
@@ -128,11 +134,15 @@ class RasterState:
     local_viewer: bool = False
     cm_mode: int = 0
     cm_faces: int = 3
+    logic_op: int = -1              # GL_COLOR_LOGIC_OP's op as 0 (CLEAR) .. 15 (SET), -1 off
+    count_rows: int = 0             # an occlusion query is active: the framebuffer's height, else 0
+    samples = None                  # after pack() with count_rows: the per-row sample counts
 
     def pack(self):
         """Return ``(istate int64[I_COUNT], fstate float64[F_COUNT])`` for the kernels."""
         i = np.zeros(I_COUNT, np.int64)
-        f = np.zeros(F_COUNT, np.float64)
+        # with count_rows the fragment stage counts the samples that pass, per row, after the state
+        f = np.zeros(F_COUNT + self.count_rows, np.float64)
         i[I_CLIP_X0:I_CLIP_Y1 + 1] = self.clip_rect
         i[I_DEPTH_TEST], i[I_DEPTH_FUNC], i[I_DEPTH_WRITE] = self.depth_test, self.depth_func, self.depth_write
         i[I_FLAT], i[I_TWO_SIDED], i[I_FOG] = self.flat, self.two_sided, self.fog
@@ -157,4 +167,13 @@ class RasterState:
         f[F_BLEND_R:F_BLEND_A + 1] = self.blend_color
         f[F_OFFSET_FACTOR], f[F_OFFSET_UNITS] = self.offset_factor, self.offset_units
         f[F_POINT_SIZE], f[F_LINE_WIDTH] = self.point_size, self.line_width
+        f[F_POINT_SIZE_MIN], f[F_POINT_SIZE_MAX] = self.point_size_min, self.point_size_max
+        f[F_POINT_ATTENUATION:F_POINT_ATTENUATION + 3] = self.point_attenuation
+        i[I_LOGIC_OP] = self.logic_op + 1
+        self.samples = f[F_COUNT:] if self.count_rows else None
         return i, f
+
+    def samples_passed(self):
+        """Fragments that passed the depth and stencil tests in the draws packed so far (with
+        ``count_rows``; GL 1.5 section 4.1.7's GL_SAMPLES_PASSED)."""
+        return 0 if self.samples is None else int(self.samples.sum())

@@ -98,6 +98,7 @@ CAPABILITIES = {
     E.GL_LINE_SMOOTH, E.GL_POINT_SMOOTH, E.GL_POLYGON_SMOOTH,
     E.GL_LINE_STIPPLE, E.GL_POLYGON_STIPPLE, E.GL_MULTISAMPLE, E.GL_COLOR_LOGIC_OP, E.GL_AUTO_NORMAL,
     E.GL_COLOR_SUM, E.GL_POINT_SPRITE,
+    E.GL_INDEX_LOGIC_OP, E.GL_SAMPLE_COVERAGE, E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_ALPHA_TO_ONE,
 } | {E.GL_LIGHT0 + i for i in range(MAX_LIGHTS)} | {E.GL_CLIP_PLANE0 + i for i in range(MAX_CLIP_PLANES)}
 # Enables that belong to the active texture unit
 UNIT_CAPABILITIES = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
@@ -151,6 +152,7 @@ class Context:
         self.textures = {}
         self.default_textures = {t: core_texture.Texture(k) for t, k in TEXTURE_TARGETS.items()}
         self.next_texture_name = 1
+        self.compressed_levels = {}   # see softgl.gl.compressed
         self.units = [UnitState() for _ in range(MAX_TEXTURE_UNITS)]
         # Lighting
         self.lights = [Light(i) for i in range(MAX_LIGHTS)]
@@ -189,6 +191,21 @@ class Context:
         self.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
         self.stencil_op = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
         self.stencil_writemask = 0xFF
+        self.logic_op = E.GL_COPY
+        self.point_size_min, self.point_size_max = 0.0, 255.0
+        self.point_fade_threshold = 1.0
+        self.point_attenuation = (1.0, 0.0, 0.0)
+        self.point_sprite_origin = E.GL_UPPER_LEFT
+        self.sample_coverage = (1.0, False)       # value, invert (softgl.gl.multisample)
+        # Colour-index state, kept and queried only (softgl.gl.color_index)
+        self.current_index, self.clear_index, self.index_writemask = 1.0, 0.0, 0xFFFFFFFF
+        # Buffer objects (softgl.gl.buffers) and occlusion queries (softgl.gl.occlusion)
+        self.buffers = {}           # name -> BufferObject
+        self.buffer_names = set()   # names glGenBuffers handed out, bound or not
+        self.bound_buffers = {}     # target -> name
+        self.queries = {}           # name -> Query, once begun
+        self.query_names = set()
+        self.active_query = None    # the Query that GL_SAMPLES_PASSED counts into
         # Display lists
         self.lists = {}
         self.list_base = 0
@@ -301,6 +318,10 @@ class Context:
                             E.GL_POLYGON_OFFSET_POINT in en),
             offset_factor=self.polygon_offset[0], offset_units=self.polygon_offset[1],
             point_size=self.point_size, line_width=self.line_width,
+            point_size_min=self.point_size_min, point_size_max=self.point_size_max,
+            point_attenuation=self.point_attenuation,
+            logic_op=self.logic_op - E.GL_CLEAR if E.GL_COLOR_LOGIC_OP in en else -1,
+            count_rows=self._fb.height if self.active_query is not None else 0,
         )
 
     def bound_texture(self, target, unit=None):
@@ -365,10 +386,13 @@ class Context:
             # a NaN or inf in a transform makes every vertex's clip position non-finite, which
             # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
             return
+        raster = self.raster_state()
         with KERNELS:
             try:
-                draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), self.raster_state(),
+                draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), raster,
                      self.texture_units())
+                if self.active_query is not None:
+                    self.active_query.samples += raster.samples_passed()
             except np.linalg.LinAlgError:
                 # a NaN or inf transform (its normal matrix has no inverse): every vertex is
                 # non-finite, which GL's clipping discards, so Mesa draws nothing either

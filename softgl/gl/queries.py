@@ -47,6 +47,11 @@ UNSUPPORTED_STATE = {
 }
 
 
+# ``values_of(c, pname) -> tuple or None`` of the modules that own more state (buffer
+# objects, point parameters, ...), registered as they are imported
+EXTRA_STATE = []
+
+
 def _state_values(c, pname):
     """Every gettable value as a flat tuple of numbers, or None for an unknown pname."""
     en = c.enabled
@@ -120,6 +125,10 @@ def _state_values(c, pname):
     v = texture_state_values(c, pname)
     if v is not None:
         return v
+    for values_of in EXTRA_STATE:
+        v = values_of(c, pname)
+        if v is not None:
+            return v
     if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT):
         return (c.hints.get(pname, E.GL_DONT_CARE),)
     return None
