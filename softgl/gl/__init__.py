@@ -24,6 +24,7 @@ from .lighting import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
+from .buffers import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 

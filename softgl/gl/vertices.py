@@ -10,6 +10,7 @@ from ..core.pipeline import DrawCall
 from . import _enums as E
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from .buffers import BufferOffset, bound, offset_of, source
 
 _CUR = CURRENT
 PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
@@ -352,7 +353,8 @@ def _set_pointer(c, key, size, gltype, stride, data, sizes, types):
         return invalid_value(c)
     if gltype not in types:
         return invalid_enum(c)
-    c.pointers[key] = (size, gltype, int(stride), data)
+    # with a buffer bound to GL_ARRAY_BUFFER the pointer is an offset into it
+    c.pointers[key] = (size, gltype, int(stride), source(c, E.GL_ARRAY_BUFFER, data))
 
 
 _FLOATS_INTS = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
@@ -378,19 +380,27 @@ def glTexCoordPointer(c, size, type, stride, pointer):
     _set_pointer(c, ("texcoord", c.client_active_texture), size, type, stride, pointer, (1, 2, 3, 4), _FLOATS_INTS)
 
 
+class PastBufferEnd(Exception):
+    """A draw reads a buffer-sourced array past the buffer's end: Mesa draws nothing and sets
+    no error, so neither does softgl."""
+
+
 def _read_array(c, key, count_needed):
     """The rows of an enabled client array as float64 ``(rows, size)``, or None if disabled."""
     if key not in c.client_state or key not in c.pointers:
         return None
     size, gltype, stride, data = c.pointers[key]
     dtype = np.dtype(GL_TYPES[gltype])
-    if isinstance(data, (bytes, bytearray, memoryview)):
-        flat = np.frombuffer(data, dtype)
+    if isinstance(data, (BufferOffset, bytes, bytearray, memoryview)):
+        raw = data.bytes() if isinstance(data, BufferOffset) else np.frombuffer(data, np.uint8)
+        flat = raw[:len(raw) - len(raw) % dtype.itemsize].view(dtype)
     else:
         flat = np.ascontiguousarray(np.asarray(data, dtype=dtype)).reshape(-1)
     stride = stride or size * dtype.itemsize
     element = size * dtype.itemsize
     rows = (flat.nbytes - element) // stride + 1 if flat.nbytes >= element else 0
+    if rows < count_needed and isinstance(data, BufferOffset):
+        raise PastBufferEnd(key)
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
     if stride % dtype.itemsize == 0:
@@ -439,6 +449,8 @@ def _gather_arrays(c, n):
 def _arrays_draw(c, mode, n, elements, first=0):
     try:
         arrays = _gather_arrays(c, first + n if elements is None else n)
+    except PastBufferEnd:
+        return
     except ValueError as e:
         raise ValueError(f"glDraw*: {e}") from None
     if arrays is None:
@@ -487,7 +499,14 @@ def glDrawElements(c, mode, count, type, indices):
     if count == 0:
         return
     dtype = INDEX_TYPES[type]
-    if isinstance(indices, (bytes, bytearray, memoryview)):
+    elements = bound(c, E.GL_ELEMENT_ARRAY_BUFFER)
+    if elements is not None and offset_of(indices) is not None:
+        # the indices are an offset into the element buffer
+        raw = elements.data[offset_of(indices):]
+        idx = raw[:len(raw) - len(raw) % np.dtype(dtype).itemsize].view(dtype)
+        if len(idx) < count:
+            return      # past the buffer's end: Mesa draws nothing and sets no error
+    elif isinstance(indices, (bytes, bytearray, memoryview)):
         idx = np.frombuffer(indices, dtype)
     else:
         idx = np.asarray(indices).reshape(-1)
@@ -505,7 +524,10 @@ def glDrawElements(c, mode, count, type, indices):
 
 @glfunc(inside_begin=True)
 def glArrayElement(c, i):
-    arrays = _gather_arrays(c, int(i) + 1)
+    try:
+        arrays = _gather_arrays(c, int(i) + 1)
+    except PastBufferEnd:
+        return
     if arrays is None:
         return
     pos, nrm, col, tex = arrays
