@@ -1,0 +1,94 @@
+"""glPointParameter (softgl.gl.points): attenuated point sizes drawn as Mesa llvmpipe draws
+them, and the parameters' errors and queries."""
+import numpy as np
+import pytest
+
+from softgl import gl
+
+from .programs import setup_3d
+
+
+def _points(gl, attenuation, size=12.0, size_min=0.0, size_max=255.0):
+    setup_3d(gl, distance=2.0)
+    gl.glPointSize(size)
+    gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, attenuation)
+    gl.glPointParameterf(gl.GL_POINT_SIZE_MIN, size_min)
+    gl.glPointParameterf(gl.GL_POINT_SIZE_MAX, size_max)
+    gl.glBegin(gl.GL_POINTS)
+    for k in range(10):
+        z = -0.5 - 1.6 * k                     # eye distances 2.5 .. 16.9
+        gl.glColor3f(0.3 + 0.07 * k, 1.0 - 0.08 * k, 0.5)
+        gl.glVertex3f(-1.2 + 0.27 * k * (1 + 0.1 * k), 0.45 * np.sin(k), z)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("attenuation, size_min, size_max", [
+    ((0.0, 0.0, 0.02), 0.0, 255.0),            # quadratic: size / (d * sqrt(0.02))
+    ((0.0, 0.15, 0.0), 0.0, 255.0),            # linear
+    ((1.0, 0.0, 0.01), 3.0, 9.0),              # clamped to [3, 9]
+    ((0.5, 0.0, 0.0), 0.0, 255.0),             # constant: every point sqrt(2) times larger
+])
+def test_attenuated_points(compare, attenuation, size_min, size_max):
+    compare(lambda g: _points(g, attenuation, size_min=size_min, size_max=size_max))
+
+
+def test_attenuated_sizes_follow_the_formula():
+    """Each point covers the square of its derived size, rounded as aliased points are."""
+    gl.create_context(64, 64)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-32, 32, -32, 32, 0, 100)
+    gl.glPointSize(20.0)
+    gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.0, 1.0 / 16))   # size / (d / 4)
+    for d, side in ((8.0, 10), (20.0, 4), (40.0, 2)):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex3f(0.5, 0.5, -d)
+        gl.glEnd()
+        assert (gl.read_image()[..., 0] > 0).sum() == side * side
+
+
+def _code(GL, call, *args):
+    try:
+        call(*args)
+    except Exception as e:          # PyOpenGL's GLError
+        if not hasattr(e, "err"):
+            raise
+        return int(e.err)
+    return int(GL.glGetError())
+
+
+def point_script(GL):
+    rows = []
+
+    def get(name):
+        rows.append((name, np.round(np.asarray(GL.glGetFloatv(getattr(GL, name)), np.float64), 4).tolist()))
+
+    for name in ("GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
+                 "GL_POINT_DISTANCE_ATTENUATION", "GL_POINT_SPRITE_COORD_ORIGIN"):
+        get(name)
+    for label, call, *args in [
+        ("min -1", GL.glPointParameterf, GL.GL_POINT_SIZE_MIN, -1.0),
+        ("max -1", GL.glPointParameterf, GL.GL_POINT_SIZE_MAX, -1.0),
+        ("fade -1", GL.glPointParameterf, GL.GL_POINT_FADE_THRESHOLD_SIZE, -1.0),
+        ("a bad pname", GL.glPointParameterf, GL.GL_TEXTURE_2D, 1.0),
+        ("origin lower left", GL.glPointParameteri, GL.GL_POINT_SPRITE_COORD_ORIGIN, GL.GL_LOWER_LEFT),
+        ("origin, a bad value", GL.glPointParameteri, GL.GL_POINT_SPRITE_COORD_ORIGIN, GL.GL_TEXTURE_2D),
+        ("attenuation", GL.glPointParameterfv, GL.GL_POINT_DISTANCE_ATTENUATION, [1.0, 0.5, 0.25]),
+        ("attenuation iv", GL.glPointParameteriv, GL.GL_POINT_DISTANCE_ATTENUATION, [2, 1, 0]),
+        ("min above max", GL.glPointParameterf, GL.GL_POINT_SIZE_MIN, 300.0),
+        ("max", GL.glPointParameteri, GL.GL_POINT_SIZE_MAX, 7),
+        ("fade", GL.glPointParameterf, GL.GL_POINT_FADE_THRESHOLD_SIZE, 2.5),
+    ]:
+        rows.append((label, _code(GL, call, *args)))
+    for name in ("GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
+                 "GL_POINT_DISTANCE_ATTENUATION", "GL_POINT_SPRITE_COORD_ORIGIN", "GL_POINT_SIZE_GRANULARITY"):
+        get(name)
+    return rows
+
+
+def test_point_parameter_errors_and_state_match_mesa(mesa):
+    expected = []
+    mesa.render(lambda GL: expected.extend(point_script(GL)), 8, 8)
+    gl.create_context(8, 8)
+    assert point_script(gl) == expected
