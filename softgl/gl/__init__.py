@@ -29,6 +29,8 @@ from .arrays import *  # noqa: F401,F403
 from .occlusion import *  # noqa: F401,F403
 from .points import *  # noqa: F401,F403
 from .logic_op import *  # noqa: F401,F403
+from .multisample import *  # noqa: F401,F403
+from .color_index import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
