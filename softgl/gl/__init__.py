@@ -31,6 +31,7 @@ from .points import *  # noqa: F401,F403
 from .logic_op import *  # noqa: F401,F403
 from .multisample import *  # noqa: F401,F403
 from .color_index import *  # noqa: F401,F403
+from .compressed import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
