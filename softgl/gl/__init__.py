@@ -32,6 +32,7 @@ from .logic_op import *  # noqa: F401,F403
 from .multisample import *  # noqa: F401,F403
 from .color_index import *  # noqa: F401,F403
 from .compressed import *  # noqa: F401,F403
+from .imaging import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
