@@ -380,11 +380,6 @@ def glTexCoordPointer(c, size, type, stride, pointer):
     _set_pointer(c, ("texcoord", c.client_active_texture), size, type, stride, pointer, (1, 2, 3, 4), _FLOATS_INTS)
 
 
-class PastBufferEnd(Exception):
-    """A draw reads a buffer-sourced array past the buffer's end: Mesa draws nothing and sets
-    no error, so neither does softgl."""
-
-
 def _read_array(c, key, count_needed):
     """The rows of an enabled client array as float64 ``(rows, size)``, or None if disabled."""
     if key not in c.client_state or key not in c.pointers:
@@ -400,7 +395,12 @@ def _read_array(c, key, count_needed):
     element = size * dtype.itemsize
     rows = (flat.nbytes - element) // stride + 1 if flat.nbytes >= element else 0
     if rows < count_needed and isinstance(data, BufferOffset):
-        raise PastBufferEnd(key)
+        # past a buffer's end llvmpipe reads zeros (robust buffer access), and so does softgl
+        nbytes = (count_needed - 1) * stride + element
+        padded = np.zeros(nbytes + (-nbytes) % dtype.itemsize, np.uint8)
+        raw = data.bytes()[:len(padded)]
+        padded[:len(raw)] = raw
+        flat, rows = padded.view(dtype), count_needed
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
     if stride % dtype.itemsize == 0:
@@ -449,8 +449,6 @@ def _gather_arrays(c, n):
 def _arrays_draw(c, mode, n, elements, first=0):
     try:
         arrays = _gather_arrays(c, first + n if elements is None else n)
-    except PastBufferEnd:
-        return
     except ValueError as e:
         raise ValueError(f"glDraw*: {e}") from None
     if arrays is None:
@@ -505,7 +503,7 @@ def glDrawElements(c, mode, count, type, indices):
         raw = elements.data[offset_of(indices):]
         idx = raw[:len(raw) - len(raw) % np.dtype(dtype).itemsize].view(dtype)
         if len(idx) < count:
-            return      # past the buffer's end: Mesa draws nothing and sets no error
+            idx = np.r_[idx, np.zeros(count - len(idx), dtype)]   # llvmpipe reads zeros past the end
     elif isinstance(indices, (bytes, bytearray, memoryview)):
         idx = np.frombuffer(indices, dtype)
     else:
@@ -524,10 +522,7 @@ def glDrawElements(c, mode, count, type, indices):
 
 @glfunc(inside_begin=True)
 def glArrayElement(c, i):
-    try:
-        arrays = _gather_arrays(c, int(i) + 1)
-    except PastBufferEnd:
-        return
+    arrays = _gather_arrays(c, int(i) + 1)
     if arrays is None:
         return
     pos, nrm, col, tex = arrays

@@ -199,3 +199,38 @@ def test_map_pointer_and_get_buffer_pointer():
     gl.glUnmapBuffer(gl.GL_ARRAY_BUFFER)
     assert gl.glGetBufferSubData(gl.GL_ARRAY_BUFFER, 0, 8).tolist() == [0, 1, 2, 200, 4, 5, 6, 7]
     assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def draw_past_the_vertex_buffer(gl):
+    """Six vertices drawn from a buffer holding four: the two past its end read as zeros."""
+    setup_2d(gl)
+    v = np.array([[10, 10], [80, 10], [40, 60], [10, 60]], np.float32)
+    b = int(np.asarray(gl.glGenBuffers(1)).reshape(-1)[0])
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, b)
+    gl.glBufferData(gl.GL_ARRAY_BUFFER, v.nbytes, v, gl.GL_STATIC_DRAW)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, None)
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 6)
+    gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+def draw_past_the_element_buffer(gl):
+    """Six indices drawn from an element buffer holding five: the sixth reads as index 0."""
+    setup_2d(gl)
+    v = np.array([[10, 10], [80, 10], [40, 60], [10, 60], [90, 70], [50, 70]], np.float32)
+    gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+    gl.glVertexPointer(2, gl.GL_FLOAT, 0, v)
+    b = int(np.asarray(gl.glGenBuffers(1)).reshape(-1)[0])
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, b)
+    idx = np.array([3, 4, 5, 1, 2], np.uint16)
+    gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, idx.nbytes, idx, gl.GL_STATIC_DRAW)
+    gl.glDrawElements(gl.GL_TRIANGLES, 6, gl.GL_UNSIGNED_SHORT, None)
+    gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+    gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+
+
+@pytest.mark.parametrize("draw", [draw_past_the_vertex_buffer, draw_past_the_element_buffer])
+def test_reading_past_a_buffer_end_reads_zeros(compare, draw):
+    ref, got = compare(draw)
+    assert (got[..., 0] > 0).sum() > 1500     # the in-range triangles are drawn
