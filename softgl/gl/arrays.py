@@ -12,6 +12,7 @@ import numpy as np
 from . import _enums as E
 from .buffers import BufferOffset, offset_of, source
 from .dispatch import glfunc, invalid_enum, invalid_value
+from .queries import STRINGS
 from .vertices import INDEX_TYPES, PRIMITIVES, glDrawArrays, glDrawElements
 
 F = 4   # sizeof(GLfloat); C (four unsigned bytes) rounds up to it too
@@ -163,6 +164,8 @@ def glGetPointerv(c, pname):
 
 
 glDrawRangeElementsEXT = glDrawRangeElements
+# advertised, so that extension checks (glInitXxxEXT, GL_EXTENSIONS) find them
+STRINGS[E.GL_EXTENSIONS] += b" GL_EXT_draw_range_elements GL_EXT_multi_draw_arrays"
 glMultiDrawArraysEXT, glMultiDrawElementsEXT = glMultiDrawArrays, glMultiDrawElements
 glGetPointervEXT = glGetPointerv
 

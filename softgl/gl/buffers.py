@@ -15,7 +15,7 @@ import numpy as np
 
 from . import _enums as E
 from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
-from .queries import EXTRA_STATE
+from .queries import EXTRA_STATE, STRINGS
 
 TARGETS = (E.GL_ARRAY_BUFFER, E.GL_ELEMENT_ARRAY_BUFFER, E.GL_PIXEL_PACK_BUFFER, E.GL_PIXEL_UNPACK_BUFFER)
 USAGES = {E.GL_STREAM_DRAW, E.GL_STREAM_READ, E.GL_STREAM_COPY, E.GL_STATIC_DRAW, E.GL_STATIC_READ,
@@ -324,6 +324,8 @@ def buffer_state_values(c, pname):
 
 
 EXTRA_STATE.append(buffer_state_values)
+# advertised, so that extension checks (glInitXxxARB, GL_EXTENSIONS) find it
+STRINGS[E.GL_EXTENSIONS] += b" GL_ARB_vertex_buffer_object"
 
 # the ARB_vertex_buffer_object names
 glGenBuffersARB, glDeleteBuffersARB, glIsBufferARB, glBindBufferARB = glGenBuffers, glDeleteBuffers, glIsBuffer, glBindBuffer

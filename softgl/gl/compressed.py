@@ -18,7 +18,7 @@ import numpy as np
 from . import _enums as E
 from . import textures
 from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
-from .queries import EXTRA_STATE
+from .queries import EXTRA_STATE, STRINGS
 
 GL_COMPRESSED_RGB_S3TC_DXT1_EXT = 0x83F0
 GL_COMPRESSED_RGBA_S3TC_DXT1_EXT = 0x83F1
@@ -260,6 +260,8 @@ def compressed_state_values(c, pname):
 
 
 EXTRA_STATE.append(compressed_state_values)
+# advertised, so that extension checks (glInitXxxARB, GL_EXTENSIONS) find it
+STRINGS[E.GL_EXTENSIONS] += b" GL_ARB_texture_compression GL_EXT_texture_compression_s3tc GL_ARB_texture_compression_rgtc"
 
 glCompressedTexImage1DARB, glCompressedTexImage2DARB = glCompressedTexImage1D, glCompressedTexImage2D
 glCompressedTexImage3DARB, glCompressedTexSubImage1DARB = glCompressedTexImage3D, glCompressedTexSubImage1D

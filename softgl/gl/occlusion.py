@@ -12,9 +12,12 @@ import numpy as np
 
 from . import _enums as E
 from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
+from .queries import STRINGS
 
 TARGETS = (E.GL_SAMPLES_PASSED, E.GL_ANY_SAMPLES_PASSED)
 COUNTER_BITS = 64    # as Mesa llvmpipe reports for GL_QUERY_COUNTER_BITS
+# advertised, so that extension checks (glInitXxxARB, GL_EXTENSIONS) find it
+STRINGS[E.GL_EXTENSIONS] += b" GL_ARB_occlusion_query"
 
 
 class Query:

@@ -11,7 +11,7 @@ import numpy as np
 
 from . import _enums as E
 from .dispatch import glfunc, invalid_enum, invalid_value
-from .queries import EXTRA_STATE
+from .queries import EXTRA_STATE, STRINGS
 
 SCALARS = (E.GL_POINT_SIZE_MIN, E.GL_POINT_SIZE_MAX, E.GL_POINT_FADE_THRESHOLD_SIZE)
 
@@ -72,5 +72,7 @@ def point_state_values(c, pname):
 
 
 EXTRA_STATE.append(point_state_values)
+# advertised, so that extension checks (glInitXxxARB, GL_EXTENSIONS) find it
+STRINGS[E.GL_EXTENSIONS] += b" GL_ARB_point_parameters GL_EXT_point_parameters"
 
 __all__ = [n for n in dir() if n.startswith("gl")]

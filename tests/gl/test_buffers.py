@@ -234,3 +234,12 @@ def draw_past_the_element_buffer(gl):
 def test_reading_past_a_buffer_end_reads_zeros(compare, draw):
     ref, got = compare(draw)
     assert (got[..., 0] > 0).sum() > 1500     # the in-range triangles are drawn
+
+
+def test_the_new_extensions_are_advertised():
+    from softgl import gl
+    gl.create_context(4, 4)
+    names = gl.glGetString(gl.GL_EXTENSIONS).split()
+    for name in (b"GL_ARB_vertex_buffer_object", b"GL_ARB_occlusion_query", b"GL_ARB_point_parameters",
+                 b"GL_EXT_texture_compression_s3tc", b"GL_ARB_texture_compression_rgtc", b"GL_EXT_multi_draw_arrays"):
+        assert names.count(name) == 1, name
