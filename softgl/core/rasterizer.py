@@ -584,7 +584,8 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
         if sizes is None:
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
             return
-        drawn = np.maximum(1.0, np.floor(sizes + 0.5))
+        # whole pixels, within llvmpipe's point size range (1..255); a NaN size draws 1 pixel
+        drawn = np.clip(np.nan_to_num(np.floor(sizes + 0.5), nan=1.0), 1.0, 255.0)
         cuts = np.flatnonzero(np.diff(drawn)) + 1
         size = fstate[F_POINT_SIZE]
         try:

@@ -1,6 +1,8 @@
 """The colour-index calls (GL 1.0-1.1) in softgl's RGBA context, as Mesa's RGBA context takes
 them: the current index, index mask, clear index and index array are kept and queried, and
 change nothing drawn (an RGBA framebuffer has no index bits; GL_INDEX_BITS is 0)."""
+import math
+
 import numpy as np
 
 from . import _enums as E
@@ -32,7 +34,9 @@ def glIndexMask(c, mask):
 
 @glfunc()
 def glClearIndex(c, index):
-    c.clear_index = float(int(index))    # Mesa keeps it as an unsigned integer
+    index = float(index)
+    # Mesa keeps it as an integer; NaN and infinities become 0 there
+    c.clear_index = float(int(index)) if math.isfinite(index) else 0.0
 
 
 @glfunc(listable=False)

@@ -9,7 +9,8 @@ from .queries import EXTRA_STATE
 @glfunc()
 def glSampleCoverage(c, value, invert):
     """Keep the coverage value, clamped to [0, 1] (as Mesa), and whether it is inverted."""
-    c.sample_coverage = (min(max(float(value), 0.0), 1.0), bool(invert))
+    value = float(value)
+    c.sample_coverage = (0.0 if value != value else min(max(value, 0.0), 1.0), bool(invert))   # NaN: 0, as Mesa
 
 
 glSampleCoverageARB = glSampleCoverage

@@ -19,7 +19,7 @@ SCALARS = (E.GL_POINT_SIZE_MIN, E.GL_POINT_SIZE_MAX, E.GL_POINT_FADE_THRESHOLD_S
 def _set(c, pname, values):
     if pname in SCALARS:
         v = float(values[0])
-        if not v >= 0.0:
+        if v < 0.0:                 # NaN is not below zero: Mesa keeps it
             return invalid_value(c)
         if pname == E.GL_POINT_SIZE_MIN:
             c.point_size_min = v

@@ -92,3 +92,33 @@ def test_point_parameter_errors_and_state_match_mesa(mesa):
     mesa.render(lambda GL: expected.extend(point_script(GL)), 8, 8)
     gl.create_context(8, 8)
     assert point_script(gl) == expected
+
+
+def nonfinite_script(GL):
+    nan, inf = float("nan"), float("inf")
+    rows = []
+    for label, call, *args in [
+        ("min NaN", GL.glPointParameterf, GL.GL_POINT_SIZE_MIN, nan),
+        ("max inf", GL.glPointParameterf, GL.GL_POINT_SIZE_MAX, inf),
+        ("attenuation NaN, inf", GL.glPointParameterfv, GL.GL_POINT_DISTANCE_ATTENUATION, [nan, inf, 0.0]),
+        ("coverage NaN", GL.glSampleCoverage, nan, GL.GL_FALSE),
+        ("clear index NaN", GL.glClearIndex, nan),
+        ("clear index -3", GL.glClearIndex, -3.0),
+        ("index inf", GL.glIndexf, inf),
+    ]:
+        rows.append((label, _code(GL, call, *args)))
+    for name in ("GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_DISTANCE_ATTENUATION",
+                 "GL_SAMPLE_COVERAGE_VALUE", "GL_INDEX_CLEAR_VALUE", "GL_CURRENT_INDEX"):
+        rows.append((name, [str(v) for v in np.asarray(GL.glGetFloatv(getattr(GL, name))).reshape(-1)]))
+    GL.glBegin(GL.GL_POINTS)                  # and a draw with them neither raises nor sets an error
+    GL.glVertex3f(0.0, 0.0, 0.0)
+    GL.glEnd()
+    rows.append(("draw", int(GL.glGetError())))
+    return rows
+
+
+def test_nonfinite_parameters_match_mesa(mesa):
+    expected = []
+    mesa.render(lambda GL: expected.extend(nonfinite_script(GL)), 8, 8)
+    gl.create_context(8, 8)
+    assert nonfinite_script(gl) == expected
