@@ -2,7 +2,8 @@
 ARB_texture_compression_rgtc): glCompressedTexImage*, glCompressedTexSubImage*,
 glGetCompressedTexImage.
 
-The formats Mesa llvmpipe takes from a GL 1.x program are decoded here to RGBA8 texels and
+In a display list the two image calls are compiled with a copy of their data, as
+glTexImage2D is. The formats Mesa llvmpipe takes from a GL 1.x program are decoded here to RGBA8 texels and
 stored as glTexImage2D would store them; the compressed bytes are kept too, for
 glGetCompressedTexImage. Decoded: S3TC DXT1 (RGB, RGBA), DXT3, DXT5 and RGTC1/RGTC2 (unsigned
 and signed; signed values below zero are stored as 0, as an 8-bit texture holds them). As in
@@ -148,6 +149,7 @@ def _records(c):
     return c.compressed_levels
 
 
+@textures.reads_client_image
 @glfunc(listable=False)
 def glCompressedTexImage2D(c, target, level, internalformat, width, height, border, *size_and_data):
     """Specify a level from compressed data; see the module docstring for formats and errors."""
@@ -187,6 +189,7 @@ def _record(c, target, level):
     return key, rec
 
 
+@textures.reads_client_image
 @glfunc(listable=False)
 def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, *size_and_data):
     """Replace 4x4-block-aligned texels of a compressed level (GL_INVALID_OPERATION when the

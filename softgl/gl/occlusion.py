@@ -7,6 +7,7 @@ per pixel: softgl has no multisampling). Draws are finished when a GL call retur
 result is always available. Errors are Mesa's: a name becomes a query when first begun
 (any unused name may be, in the compatibility profile), one occlusion query is active at
 a time, and a query never begun or still active has no result (GL_INVALID_OPERATION).
+glBeginQuery and glEndQuery are compiled into display lists, as Mesa compiles them.
 """
 import numpy as np
 
@@ -66,7 +67,7 @@ def glIsQuery(c, id):
     return int(id) in c.queries
 
 
-@glfunc(listable=False)
+@glfunc()
 def glBeginQuery(c, target, id):
     if target not in TARGETS:
         return invalid_enum(c)
@@ -81,7 +82,7 @@ def glBeginQuery(c, target, id):
     c.active_query = q
 
 
-@glfunc(listable=False)
+@glfunc()
 def glEndQuery(c, target):
     if target not in TARGETS:
         return invalid_enum(c)
