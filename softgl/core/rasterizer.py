@@ -36,7 +36,8 @@ from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
-    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_POINT_SPRITE,
+    I_OFFSET_POINT, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD,
 )
 
@@ -580,6 +581,8 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
     if not len(points):
         return
     sizes = point_sizes(var, points, fstate)
+    if istate[I_POINT_SPRITE] & 1:
+        return _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes)
     with stage("raster"):
         if sizes is None:
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
@@ -595,3 +598,37 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
                                fb.stencil, *textures)
         finally:
             fstate[F_POINT_SIZE] = size
+
+
+# a sprite's corners in window space, counter-clockwise from the lower left, in units of its size
+_SPRITE_CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
+
+
+def _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes):
+    """GL_POINT_SPRITE (GL 2.0 section 3.4.1): each point is a window-aligned square of its
+    (unrounded) size, drawn as two triangles with the point's attributes; texture units with
+    GL_COORD_REPLACE get (s, t) running from 0 to 1 across it, t from the top down with
+    GL_POINT_SPRITE_COORD_ORIGIN GL_UPPER_LEFT (GL's default) and from the bottom up with
+    GL_LOWER_LEFT. The texture LOD follows from the coordinates, as for any triangle."""
+    n = len(points)
+    size = np.full(n, fstate[F_POINT_SIZE]) if sizes is None else sizes
+    size = np.repeat(np.clip(np.nan_to_num(size, nan=1.0), 1.0, 255.0), 4)
+    corners = np.tile(_SPRITE_CORNERS, (n, 1))
+    quad_win = np.repeat(win[points], 4, axis=0)
+    quad_win[:, :2] += corners * size[:, None]
+    quad_var = np.repeat(var[points], 4, axis=0)
+    sprite = int(istate[I_POINT_SPRITE])
+    s = corners[:, 0] + 0.5
+    t = 0.5 - corners[:, 1] if sprite & 32 else corners[:, 1] + 0.5
+    for u in range(int(istate[I_TEX_UNITS])):
+        if sprite & (2 << u):
+            col = int(istate[I_VAR_TEX]) + 4 * u
+            quad_var[:, col], quad_var[:, col + 1], quad_var[:, col + 2], quad_var[:, col + 3] = s, t, 0.0, 1.0
+    first = 4 * np.arange(n, dtype=np.int32)[:, None]
+    tris = (first + np.array([[0, 1, 2], [0, 2, 3]], np.int32).reshape(1, 6)).reshape(-1, 3).astype(np.int32)
+    prov = np.repeat(first[:, 0], 2).astype(np.int32)
+    # front-facing, never culled, offset as points are, lit by the front colour
+    ist = istate.copy()
+    ist[I_CULL], ist[I_FRONT_CCW], ist[I_TWO_SIDED] = 0, 1, 0
+    ist[I_OFFSET_FILL] = istate[I_OFFSET_POINT]
+    rasterize_triangles(fb, quad_win, np.ascontiguousarray(quad_var), tris, prov, ist, fstate, textures)

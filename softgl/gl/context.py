@@ -121,6 +121,7 @@ class UnitState:
         self.gen_mode = [E.GL_EYE_LINEAR] * 4
         self.object_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()
         self.eye_planes = core_texture.DEFAULT_TEXGEN_PLANES.copy()
+        self.coord_replace = False      # GL_COORD_REPLACE of GL_POINT_SPRITE
 DEFAULT_ON = {E.GL_DITHER, E.GL_MULTISAMPLE}
 
 
@@ -321,6 +322,8 @@ class Context:
             point_size_min=self.point_size_min, point_size_max=self.point_size_max,
             point_attenuation=self.point_attenuation,
             logic_op=self.logic_op - E.GL_CLEAR if E.GL_COLOR_LOGIC_OP in en else -1,
+            point_sprite=(E.GL_POINT_SPRITE in en, tuple(u.coord_replace for u in self.units),
+                          self.point_sprite_origin == E.GL_UPPER_LEFT),
             count_rows=self._fb.height if self.active_query is not None else 0,
         )
 

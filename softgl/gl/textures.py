@@ -601,7 +601,12 @@ def _tex_env(c, target, pname, param):
         env.lod_bias = value
         return None
     if target == E.GL_POINT_SPRITE:
-        return None if pname == E.GL_COORD_REPLACE else invalid_enum(c)
+        if pname != E.GL_COORD_REPLACE:
+            return invalid_enum(c)
+        if enum not in (E.GL_TRUE, E.GL_FALSE):
+            return invalid_value(c)
+        st.coord_replace = enum == E.GL_TRUE    # point sprites' (s, t) across the point
+        return None
     if target != E.GL_TEXTURE_ENV:
         return invalid_enum(c)
     if pname == E.GL_TEXTURE_ENV_MODE:
@@ -645,6 +650,8 @@ def _tex_env_values(c, target, pname):
     env = st.env
     if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         return (env.lod_bias,)
+    if target == E.GL_POINT_SPRITE and pname == E.GL_COORD_REPLACE:
+        return (int(st.coord_replace),)
     if target != E.GL_TEXTURE_ENV:
         return None
     if pname == E.GL_TEXTURE_ENV_MODE:

@@ -122,3 +122,61 @@ def test_nonfinite_parameters_match_mesa(mesa):
     mesa.render(lambda GL: expected.extend(nonfinite_script(GL)), 8, 8)
     gl.create_context(8, 8)
     assert nonfinite_script(gl) == expected
+
+
+def _sprite_texture(gl):
+    """An 8 x 8 texture whose texels all differ, with mipmaps, so that the coordinates and the
+    level chosen across a sprite both show."""
+    img = np.zeros((8, 8, 3), np.uint8)
+    img[..., 0] = np.arange(8)[None, :] * 32 + 16
+    img[..., 1] = np.arange(8)[:, None] * 32 + 16
+    img[..., 2] = 200
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 8, 8, 0, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, img)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+
+
+@pytest.mark.parametrize("origin, replace, attenuated", [
+    ("GL_UPPER_LEFT", True, False), ("GL_LOWER_LEFT", True, False), ("GL_UPPER_LEFT", True, True),
+    ("GL_UPPER_LEFT", False, False)])
+def test_point_sprites(compare, origin, replace, attenuated):
+    def draw(gl):
+        setup_3d(gl, distance=2.0)
+        _sprite_texture(gl)
+        gl.glEnable(gl.GL_POINT_SPRITE)
+        gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE if replace else gl.GL_FALSE)
+        gl.glPointParameteri(gl.GL_POINT_SPRITE_COORD_ORIGIN, getattr(gl, origin))
+        if attenuated:
+            gl.glPointParameterfv(gl.GL_POINT_DISTANCE_ATTENUATION, (0.0, 0.0, 0.01))
+        gl.glPointSize(16.0)
+        gl.glBegin(gl.GL_POINTS)
+        for k in range(5):
+            gl.glColor3f(1.0, 1.0 - 0.1 * k, 0.8)
+            gl.glTexCoord2f(0.1 * k, 0.7)
+            gl.glVertex3f(-1.3 + 0.6 * k, 0.4 * np.cos(k), -0.5 - 2.0 * k)
+        gl.glEnd()
+        gl.glDisable(gl.GL_POINT_SPRITE)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+    compare(draw)
+
+
+def test_coord_replace_state_and_errors(mesa):
+    def script(GL):
+        rows = [int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0])]
+        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, 7))
+        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE))
+        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, GL.GL_TRUE))
+        rows.append(int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0]))
+        GL.glActiveTexture(GL.GL_TEXTURE1)                  # per texture unit
+        rows.append(int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0]))
+        GL.glActiveTexture(GL.GL_TEXTURE0)
+        return rows
+
+    expected = []
+    mesa.render(lambda GL: expected.extend(script(GL)), 8, 8)
+    gl.create_context(8, 8)
+    assert script(gl) == expected
