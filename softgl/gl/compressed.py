@@ -219,6 +219,18 @@ def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height,
     _records(c)[key] = rec[:5] + (tex.level(int(level), key[1]),)
 
 
+def level_parameters(c, target, level):
+    """glGetTexLevelParameter's answers for what this module keeps: GL_TEXTURE_COMPRESSED of
+    any 2D level, and for a compressed one its image size and internal format."""
+    if textures._image_target(target, 2) is None:
+        return {}
+    _, rec = _record(c, target, level)
+    if rec is None:
+        return {E.GL_TEXTURE_COMPRESSED: 0}
+    return {E.GL_TEXTURE_COMPRESSED: 1, E.GL_TEXTURE_COMPRESSED_IMAGE_SIZE: len(rec[2]),
+            E.GL_TEXTURE_INTERNAL_FORMAT: rec[1]}
+
+
 @glfunc(listable=False)
 def glGetCompressedTexImage(c, target, level, img=None):
     """A compressed level's bytes as a uint8 array (GL_INVALID_OPERATION for a level that is

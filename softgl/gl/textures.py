@@ -570,6 +570,10 @@ def glGetTexLevelParameteriv(c, target, level, pname):
     spec = _image_target(target, dims)
     if spec is None:
         return invalid_enum(c)
+    from .compressed import level_parameters        # GL_TEXTURE_COMPRESSED and its size, format
+    compressed = level_parameters(c, target, level)
+    if pname in compressed:
+        return compressed[pname]
     tex_target, face, _ = spec
     tex = c.bound_texture(tex_target)
     img = tex.level(int(level), face)

@@ -104,6 +104,11 @@ def compressed_error_script(GL):
         ("sub image outside", GL.glCompressedTexSubImage2D, GL.GL_TEXTURE_2D, 0, 8, 0, 4, 4, rgtc1, block),
     ]
     rows = [(label, _code(GL, call, *args)) for label, call, *args in steps]
+    for pname in ("GL_TEXTURE_COMPRESSED", "GL_TEXTURE_COMPRESSED_IMAGE_SIZE", "GL_TEXTURE_INTERNAL_FORMAT",
+                  "GL_TEXTURE_WIDTH"):
+        rows.append((pname, int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, getattr(GL, pname)))))
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 4, 4, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, bytes(64))
+    rows.append(("uncompressed", int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, GL.GL_TEXTURE_COMPRESSED))))
     for name in ("GL_TEXTURE_MIN_FILTER",):        # the texture is usable state afterwards
         rows.append((name, int(GL.glGetTexParameteriv(GL.GL_TEXTURE_2D, getattr(GL, name)))))
     return rows
