@@ -142,6 +142,10 @@ def buffer_error_script(GL):
     run("map twice", GL.glMapBuffer, GL.GL_ARRAY_BUFFER, GL.GL_READ_ONLY)
     run("subdata while mapped", GL.glBufferSubData, GL.GL_ARRAY_BUFFER, 0, 4, b"abcd")
     run("get subdata while mapped", GL.glGetBufferSubData, GL.GL_ARRAY_BUFFER, 0, 4)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glVertexPointer(2, GL.GL_FLOAT, 0, None)
+    run("draw from a mapped buffer", GL.glDrawArrays, GL.GL_TRIANGLES, 0, 2)   # Mesa 22: no error
+    GL.glDisableClientState(GL.GL_VERTEX_ARRAY)
     run("unmap", GL.glUnmapBuffer, GL.GL_ARRAY_BUFFER)
     run("unmap twice", GL.glUnmapBuffer, GL.GL_ARRAY_BUFFER)
     run("map again", GL.glMapBuffer, GL.GL_ARRAY_BUFFER, GL.GL_READ_WRITE)
