@@ -64,9 +64,13 @@ class BufferOffset:
 
 def offset_of(pointer):
     """The byte offset a pointer argument stands for with a buffer bound: None or 0 -> 0, an int,
-    or a ``ctypes.c_void_p``; None when it is client data (an array, bytes, a list)."""
+    a ``ctypes.c_void_p``, or any object with ctypes' ``_as_parameter_`` (so a class like
+    PyOpenGL's ``arrays.vbo.VBOOffset`` can say which offset it means); None when it is
+    client data (an array, bytes, a list)."""
     if pointer is None:
         return 0
+    if not isinstance(pointer, ctypes.c_void_p) and hasattr(pointer, "_as_parameter_"):
+        pointer = pointer._as_parameter_
     if isinstance(pointer, ctypes.c_void_p):
         return pointer.value or 0
     if isinstance(pointer, (int, np.integer)) and not isinstance(pointer, bool):

@@ -247,3 +247,34 @@ def test_the_new_extensions_are_advertised():
     for name in (b"GL_ARB_vertex_buffer_object", b"GL_ARB_occlusion_query", b"GL_ARB_point_parameters",
                  b"GL_EXT_texture_compression_s3tc", b"GL_ARB_texture_compression_rgtc", b"GL_EXT_multi_draw_arrays"):
         assert names.count(name) == 1, name
+
+
+def test_pointer_objects_with_as_parameter_are_offsets():
+    """An object with ctypes' ``_as_parameter_`` (the protocol ctypes itself honours) stands
+    for its pointer: a VBO-offset class can pass its offset that way."""
+    from softgl import gl
+
+    class Offset:
+        def __init__(self, n):
+            self._as_parameter_ = ctypes.c_void_p(n)
+
+    a = render_softgl(draw_from_buffers, 96, 72)
+
+    def with_objects(gl):
+        draw_from_buffers(gl)    # then the same, with the offsets as objects
+        vbo, ibo = gl.glGenBuffers(2)
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, int(vbo))
+        gl.glBufferData(gl.GL_ARRAY_BUFFER, interleaved().nbytes, interleaved(), gl.GL_STATIC_DRAW)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, int(ibo))
+        gl.glBufferData(gl.GL_ELEMENT_ARRAY_BUFFER, INDICES.nbytes, INDICES, gl.GL_STATIC_DRAW)
+        gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+        gl.glEnableClientState(gl.GL_COLOR_ARRAY)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glVertexPointer(2, gl.GL_FLOAT, 12, Offset(0))
+        gl.glColorPointer(4, gl.GL_UNSIGNED_BYTE, 12, Offset(8))
+        gl.glDrawElements(gl.GL_TRIANGLES, 18, gl.GL_UNSIGNED_SHORT, Offset(0))
+        assert gl.glGetPointerv(gl.GL_COLOR_ARRAY_POINTER) == 8
+        gl.glBindBuffer(gl.GL_ARRAY_BUFFER, 0)
+        gl.glBindBuffer(gl.GL_ELEMENT_ARRAY_BUFFER, 0)
+
+    assert np.array_equal(render_softgl(with_objects, 96, 72), a)
