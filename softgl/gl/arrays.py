@@ -107,11 +107,11 @@ def glMultiDrawArrays(c, mode, first, count, drawcount=None):
     drawcount = len(count) if drawcount is None else int(drawcount)
     if mode not in PRIMITIVES:
         return invalid_enum(c)
-    if drawcount < 0 or len(first) < drawcount or len(count) < drawcount:
-        if drawcount >= 0:
-            raise ValueError(f"glMultiDrawArrays: {len(first)} firsts and {len(count)} counts, drawcount is "
-                             f"{drawcount}")
+    if drawcount < 0:
         return invalid_value(c)
+    if len(first) < drawcount or len(count) < drawcount:
+        raise ValueError(f"glMultiDrawArrays: {len(first)} firsts and {len(count)} counts, drawcount is "
+                         f"{drawcount}")
     if (count[:drawcount] < 0).any() or (first[:drawcount] < 0).any():
         return invalid_value(c)
     for i in range(drawcount):
