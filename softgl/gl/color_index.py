@@ -1,15 +1,14 @@
 """The colour-index calls (GL 1.0-1.1) in softgl's RGBA context, as Mesa's RGBA context takes
-them: the current index, index mask, clear index and index array are kept and queried, and
-change nothing drawn (an RGBA framebuffer has no index bits; GL_INDEX_BITS is 0)."""
+them: the current index, index mask, clear index and index array (glIndexPointer, in
+softgl.gl.vertices) are kept and queried, and change nothing drawn (an RGBA framebuffer has
+no index bits; GL_INDEX_BITS is 0)."""
 import math
 
 import numpy as np
 
 from . import _enums as E
-from .dispatch import glfunc, invalid_enum, invalid_value
+from .dispatch import glfunc
 from .queries import EXTRA_STATE
-
-INDEX_ARRAY_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
 
 
 @glfunc(inside_begin=True)
@@ -37,16 +36,6 @@ def glClearIndex(c, index):
     index = float(index)
     # Mesa keeps it as an integer; NaN and infinities become 0 there
     c.clear_index = float(int(index)) if math.isfinite(index) else 0.0
-
-
-@glfunc(listable=False)
-def glIndexPointer(c, type, stride, pointer):
-    from .buffers import source
-    if type not in INDEX_ARRAY_TYPES:
-        return invalid_enum(c)
-    if int(stride) < 0:
-        return invalid_value(c)
-    c.pointers["index"] = (1, type, int(stride), source(c, E.GL_ARRAY_BUFFER, pointer))
 
 
 def index_state_values(c, pname):

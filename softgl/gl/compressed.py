@@ -222,7 +222,8 @@ def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height,
 def level_parameters(c, target, level):
     """glGetTexLevelParameter's answers for what this module keeps: GL_TEXTURE_COMPRESSED of
     any 2D level, and for a compressed one its image size and internal format."""
-    if textures._image_target(target, 2) is None:
+    spec = textures._image_target(target, 2)
+    if spec is None or spec[2]:         # proxies: textures.py answers for them
         return {}
     _, rec = _record(c, target, level)
     if rec is None:
