@@ -37,8 +37,10 @@ from .line_ends import llvmpipe_line_ends
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
-    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
-    F_POINT_SIZE, F_LINE_WIDTH, V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, raster_size,
+    I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_POINT_SPRITE,
+    I_OFFSET_POINT, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
+    F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, V_FRONT, V_BACK,
+    V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, raster_size,
 )
 
 SUBPIXEL_BITS = 8
@@ -368,9 +370,9 @@ def _light_fragment(var, a, b, c, w, pv, back, phong, lights, materials, scene_a
 def _deferrable(ist):
     """Whether a pixel's final colour depends only on the last fragment to pass the depth test,
     so that only that one need be shaded: depth test and writes on, nothing that reads or
-    keeps the losers (stencil, alpha test, blending, colour masks)."""
+    keeps the losers (stencil, alpha test, blending, logic op, colour masks)."""
     return bool(ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
-                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15)
+                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15 and not ist[I_LOGIC_OP])
 
 
 @njit(cache=True)
@@ -529,9 +531,7 @@ def _sizes_clamped(fstate):
     """``fstate`` with the point size and line width as drawn (:func:`softgl.core.state.raster_size`),
     whoever packed it: the kernels loop over that many pixels."""
     size, width = raster_size(fstate[F_POINT_SIZE]), raster_size(fstate[F_LINE_WIDTH])
-    if size == fstate[F_POINT_SIZE] and width == fstate[F_LINE_WIDTH]:
-        return fstate
-    fstate = fstate.copy()
+    # in place, not a copy: an occlusion query's counts (after F_COUNT) must reach the packer's array
     fstate[F_POINT_SIZE], fstate[F_LINE_WIDTH] = size, width
     return fstate
 
@@ -578,7 +578,8 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
     with stage("raster"):
         _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                           fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
-                          *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)), _deferrable(istate))
+                          *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)),
+                          _deferrable(istate) and len(fstate) == F_COUNT)   # an occlusion query counts every pass
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
@@ -599,12 +600,80 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
 
 
+def point_sizes(var, points, fstate):
+    """Each point's derived size with GL_POINT_DISTANCE_ATTENUATION (a, b, c) (GL 1.4 section
+    3.4): ``clamp(size / sqrt(a + b d + c d^2), min, max)``, d = |z_eye| as Mesa takes it; None
+    when the attenuation is GL's (1, 0, 0) and every point has the one size."""
+    a, b, c = fstate[F_POINT_ATTENUATION:F_POINT_ATTENUATION + 3]
+    if a == 1.0 and b == 0.0 and c == 0.0:
+        return None
+    d = var[points, V_FOG]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sizes = fstate[F_POINT_SIZE] / np.sqrt(a + b * d + c * d * d)
+    sizes = np.nan_to_num(sizes, nan=fstate[F_POINT_SIZE_MAX], posinf=fstate[F_POINT_SIZE_MAX])
+    return np.clip(sizes, fstate[F_POINT_SIZE_MIN], fstate[F_POINT_SIZE_MAX])
+
+
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
-    """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`."""
+    """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
+
+    Attenuated points (:func:`point_sizes`) are drawn in order, each run of points of one
+    drawn size as one kernel call."""
     keep = _drawable(win, points)
     if keep is not None:
         points = points[keep]
     fstate = _sizes_clamped(fstate)
-    if len(points):
-        with stage("raster"):
+    if not len(points):
+        return
+    sizes = point_sizes(var, points, fstate)
+    if istate[I_POINT_SPRITE] & 1:
+        return _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes)
+    with stage("raster"):
+        if sizes is None:
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+            return
+        # whole pixels, within llvmpipe's point size range (1..255); a NaN size draws 1 pixel
+        drawn = np.clip(np.nan_to_num(np.floor(sizes + 0.5), nan=1.0), 1.0, 255.0)
+        cuts = np.flatnonzero(np.diff(drawn)) + 1
+        size = fstate[F_POINT_SIZE]
+        try:
+            for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(points)]):
+                fstate[F_POINT_SIZE] = drawn[lo]      # in place: an occlusion query's counts follow F_COUNT
+                _raster_points(win, var, np.ascontiguousarray(points[lo:hi]), istate, fstate, fb.color, fb.depth,
+                               fb.stencil, *textures)
+        finally:
+            fstate[F_POINT_SIZE] = size
+
+
+# a sprite's corners in window space, counter-clockwise from the lower left, in units of its size
+_SPRITE_CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
+
+
+def _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes):
+    """GL_POINT_SPRITE (GL 2.0 section 3.4.1): each point is a window-aligned square of its
+    (unrounded) size, drawn as two triangles with the point's attributes; texture units with
+    GL_COORD_REPLACE get (s, t) running from 0 to 1 across it, t from the top down with
+    GL_POINT_SPRITE_COORD_ORIGIN GL_UPPER_LEFT (GL's default) and from the bottom up with
+    GL_LOWER_LEFT. The texture LOD follows from the coordinates, as for any triangle."""
+    n = len(points)
+    size = np.full(n, fstate[F_POINT_SIZE]) if sizes is None else sizes
+    size = np.repeat(np.clip(np.nan_to_num(size, nan=1.0), 1.0, 255.0), 4)
+    corners = np.tile(_SPRITE_CORNERS, (n, 1))
+    quad_win = np.repeat(win[points], 4, axis=0)
+    quad_win[:, :2] += corners * size[:, None]
+    quad_var = np.repeat(var[points], 4, axis=0)
+    sprite = int(istate[I_POINT_SPRITE])
+    s = corners[:, 0] + 0.5
+    t = 0.5 - corners[:, 1] if sprite & 32 else corners[:, 1] + 0.5
+    for u in range(int(istate[I_TEX_UNITS])):
+        if sprite & (2 << u):
+            col = int(istate[I_VAR_TEX]) + 4 * u
+            quad_var[:, col], quad_var[:, col + 1], quad_var[:, col + 2], quad_var[:, col + 3] = s, t, 0.0, 1.0
+    first = 4 * np.arange(n, dtype=np.int32)[:, None]
+    tris = (first + np.array([[0, 1, 2], [0, 2, 3]], np.int32).reshape(1, 6)).reshape(-1, 3).astype(np.int32)
+    prov = np.repeat(first[:, 0], 2).astype(np.int32)
+    # front-facing, never culled, offset as points are, lit by the front colour
+    ist = istate.copy()
+    ist[I_CULL], ist[I_FRONT_CCW], ist[I_TWO_SIDED] = 0, 1, 0
+    ist[I_OFFSET_FILL] = istate[I_OFFSET_POINT]
+    rasterize_triangles(fb, quad_win, np.ascontiguousarray(quad_var), tris, prov, ist, fstate, textures)

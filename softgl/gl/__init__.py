@@ -30,6 +30,15 @@ from .attrib import *  # noqa: F401,F403
 from .stipple import *  # noqa: F401,F403
 from .evaluators import *  # noqa: F401,F403
 from .feedback import *  # noqa: F401,F403
+from .buffers import *  # noqa: F401,F403
+from .arrays import *  # noqa: F401,F403
+from .occlusion import *  # noqa: F401,F403
+from .points import *  # noqa: F401,F403
+from .logic_op import *  # noqa: F401,F403
+from .multisample import *  # noqa: F401,F403
+from .color_index import *  # noqa: F401,F403
+from .compressed import *  # noqa: F401,F403
+from .imaging import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases

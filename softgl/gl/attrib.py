@@ -21,8 +21,9 @@ MAPS = tuple(range(E.GL_MAP1_COLOR_4, E.GL_MAP1_VERTEX_4 + 1)) + tuple(range(E.G
 
 # bit -> (Context fields, enables kept with them)
 GROUPS = {
-    E.GL_CURRENT_BIT: (("color", "normal", "texcoord", "edge_flag", "raster_pos"), ()),
-    E.GL_POINT_BIT: (("point_size", "point_params"), (E.GL_POINT_SMOOTH, E.GL_POINT_SPRITE)),
+    E.GL_CURRENT_BIT: (("color", "normal", "texcoord", "edge_flag", "raster_pos", "current_index"), ()),
+    E.GL_POINT_BIT: (("point_size", "point_size_min", "point_size_max", "point_fade_threshold", "point_attenuation",
+                      "point_sprite_origin"), (E.GL_POINT_SMOOTH, E.GL_POINT_SPRITE)),
     E.GL_LINE_BIT: (("line_width", "line_stipple"), (E.GL_LINE_SMOOTH, E.GL_LINE_STIPPLE)),
     E.GL_POLYGON_BIT: (("cull_face_mode", "front_face", "polygon_mode", "polygon_offset"),
                        (E.GL_CULL_FACE, E.GL_POLYGON_SMOOTH, E.GL_POLYGON_STIPPLE, E.GL_POLYGON_OFFSET_FILL,
@@ -41,14 +42,15 @@ GROUPS = {
     E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) + CLIP_PLANES),
     E.GL_ENABLE_BIT: ((), None),     # every enable: see _enables
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "blend_equation", "blend_color", "clear_color",
-                             "color_mask", "draw_buffer", "logic_op"),
-                            (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP)),
+                             "color_mask", "draw_buffer", "logic_op", "index_writemask", "clear_index"),
+                            (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP, E.GL_INDEX_LOGIC_OP)),
     E.GL_HINT_BIT: (("hints",), ()),
     E.GL_EVAL_BIT: (("map_grid1", "map_grid2"), MAPS + (E.GL_AUTO_NORMAL,)),
     E.GL_LIST_BIT: (("list_base",), ()),
     E.GL_TEXTURE_BIT: (("active_texture",), ()),  # and the units: see _push_textures
     E.GL_SCISSOR_BIT: (("scissor_box",), (E.GL_SCISSOR_TEST,)),
-    E.GL_MULTISAMPLE_BIT: ((), (E.GL_MULTISAMPLE,)),
+    E.GL_MULTISAMPLE_BIT: (("sample_coverage",), (E.GL_MULTISAMPLE, E.GL_SAMPLE_COVERAGE,
+                                                  E.GL_SAMPLE_ALPHA_TO_COVERAGE, E.GL_SAMPLE_ALPHA_TO_ONE)),
 }
 CLIENT_GROUPS = {
     E.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment", "pixel_store"),

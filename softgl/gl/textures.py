@@ -619,6 +619,10 @@ def glGetTexLevelParameteriv(c, target, level, pname):
     spec = _image_target(target, dims)
     if spec is None:
         return invalid_enum(c)
+    from .compressed import level_parameters        # GL_TEXTURE_COMPRESSED and its size, format
+    compressed = level_parameters(c, target, level)
+    if pname in compressed:
+        return compressed[pname]
     tex_target, face, proxy = spec
     if proxy:
         w, h, base, border = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
@@ -656,7 +660,12 @@ def _tex_env(c, target, pname, param):
         env.lod_bias = value
         return None
     if target == E.GL_POINT_SPRITE:
-        return None if pname == E.GL_COORD_REPLACE else invalid_enum(c)
+        if pname != E.GL_COORD_REPLACE:
+            return invalid_enum(c)
+        if enum not in (E.GL_TRUE, E.GL_FALSE):
+            return invalid_value(c)
+        st.coord_replace = enum == E.GL_TRUE    # point sprites' (s, t) across the point
+        return None
     if target != E.GL_TEXTURE_ENV:
         return invalid_enum(c)
     if pname == E.GL_TEXTURE_ENV_MODE:
@@ -702,6 +711,8 @@ def _tex_env_values(c, target, pname):
     env = st.env
     if target == E.GL_TEXTURE_FILTER_CONTROL and pname == E.GL_TEXTURE_LOD_BIAS:
         return (env.lod_bias,)
+    if target == E.GL_POINT_SPRITE and pname == E.GL_COORD_REPLACE:
+        return (int(st.coord_replace),)
     if target != E.GL_TEXTURE_ENV:
         return None
     if pname == E.GL_TEXTURE_ENV_MODE:

@@ -10,6 +10,7 @@ from ..core.pipeline import DrawCall
 from . import _enums as E
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from .buffers import BufferOffset, bound, offset_of, source
 
 _CUR = CURRENT
 PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
@@ -366,7 +367,8 @@ def _set_pointer(c, key, size, gltype, stride, data, sizes, types):
         return invalid_enum(c)
     if size not in sizes:
         return invalid_value(c)
-    c.pointers[key] = (size, gltype, int(stride), data)
+    # with a buffer bound to GL_ARRAY_BUFFER the pointer is an offset into it
+    c.pointers[key] = (size, gltype, int(stride), source(c, E.GL_ARRAY_BUFFER, data))
 
 
 _FLOATS_INTS = (E.GL_SHORT, E.GL_INT, E.GL_FLOAT, E.GL_DOUBLE)
@@ -404,13 +406,21 @@ def _read_array(c, key, count_needed):
         return None
     size, gltype, stride, data = c.pointers[key]
     dtype = np.dtype(GL_TYPES[gltype])
-    if isinstance(data, (bytes, bytearray, memoryview)):
-        flat = np.frombuffer(data, dtype)
+    if isinstance(data, (BufferOffset, bytes, bytearray, memoryview)):
+        raw = data.bytes() if isinstance(data, BufferOffset) else np.frombuffer(data, np.uint8)
+        flat = raw[:len(raw) - len(raw) % dtype.itemsize].view(dtype)
     else:
         flat = np.ascontiguousarray(np.asarray(data, dtype=dtype)).reshape(-1)
     stride = stride or size * dtype.itemsize
     element = size * dtype.itemsize
     rows = (flat.nbytes - element) // stride + 1 if flat.nbytes >= element else 0
+    if rows < count_needed and isinstance(data, BufferOffset):
+        # past a buffer's end llvmpipe reads zeros (robust buffer access), and so does softgl
+        nbytes = (count_needed - 1) * stride + element
+        padded = np.zeros(nbytes + (-nbytes) % dtype.itemsize, np.uint8)
+        raw = data.bytes()[:len(padded)]
+        padded[:len(raw)] = raw
+        flat, rows = padded.view(dtype), count_needed
     if rows < count_needed:
         raise ValueError(f"client array '{key}' has {rows} elements, the draw needs {count_needed}")
     if stride % dtype.itemsize == 0:
@@ -514,7 +524,14 @@ def glDrawElements(c, mode, count, type, indices):
     if count == 0:
         return
     dtype = INDEX_TYPES[type]
-    if isinstance(indices, (bytes, bytearray, memoryview)):
+    elements = bound(c, E.GL_ELEMENT_ARRAY_BUFFER)
+    if elements is not None and offset_of(indices) is not None:
+        # the indices are an offset into the element buffer
+        raw = elements.data[offset_of(indices):]
+        idx = raw[:len(raw) - len(raw) % np.dtype(dtype).itemsize].view(dtype)
+        if len(idx) < count:
+            idx = np.r_[idx, np.zeros(count - len(idx), dtype)]   # llvmpipe reads zeros past the end
+    elif isinstance(indices, (bytes, bytearray, memoryview)):
         idx = np.frombuffer(indices, dtype)
     else:
         idx = np.asarray(indices).reshape(-1)
