@@ -8,8 +8,10 @@ adds three things to Numba's own caching:
 - **One cache for every copy of the same source.** Numba files a kernel under a hash of
   its module's absolute folder, so a wheel in site-packages and an editable checkout of
   the same commit compiled everything twice. softgl's kernels are filed under the module's
-  path inside the package and the hash of the module's source (``softgl.core/<hash>``):
-  any install of the same source reuses them, an edited module gets a folder of its own.
+  path inside the package and a hash of the module's source and of every softgl module it
+  imports, transitively (``softgl.core/<module>-<hash>``): any install of the same source
+  reuses them, and an edit to a kernel's module or to one it takes constants from (the
+  state slots of ``core.state``, say) gets a folder of its own, never a stale kernel.
 - **A progress report.** The first compile of a process prints, on standard error, that
   the kernels are being compiled once for this machine; each kernel compiled then prints
   ``n/N`` (kernels in the cache so far, of all softgl's kernels).
@@ -17,6 +19,7 @@ adds three things to Numba's own caching:
 - **Counts.** :func:`compiled_in_this_process` lists what this process compiled (the
   tests use it to prove that a program compiles nothing new after ``softgl demo``).
 """
+import ast
 import hashlib
 import importlib
 import os
@@ -36,9 +39,54 @@ KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.defer
                   "softgl.core.sampling", "softgl.core.texenv", "softgl.core.vertex", "softgl.scene._kernels")
 
 
-def _source_hash(path):
+def _module_file(package_dir, dotted):
+    """The file of module ``dotted`` (relative to ``package_dir``), or None if it is no module."""
+    base = os.path.join(package_dir, *dotted.split(".")) if dotted else package_dir
+    for candidate in (base + ".py", os.path.join(base, "__init__.py")):
+        if os.path.isfile(candidate):
+            return candidate
+    return None
+
+
+def _softgl_imports(path):
+    """The files of the softgl modules that the module at ``path`` imports."""
     with open(path, "rb") as f:
-        return hashlib.sha256(f.read()).hexdigest()[:16]
+        tree = ast.parse(f.read(), path)
+    found = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            package = os.path.dirname(path)
+            for _ in range(node.level - 1):
+                package = os.path.dirname(package)
+        elif isinstance(node, ast.ImportFrom) and (node.module or "").split(".")[0] == "softgl":
+            package = _PACKAGE_PARENT
+        else:
+            continue
+        target = _module_file(package, node.module) if node.module else None   # not the package's __init__
+        if target is not None:
+            found.append(target)
+        for alias in node.names:      # ``from . import scratch``: the names may be modules too
+            sub = _module_file(package, ".".join(filter(None, (node.module, alias.name))))
+            if sub is not None:
+                found.append(sub)
+    return found
+
+
+def _source_hash(path):
+    """A hash of the module's source and of every softgl module it imports, transitively: a
+    kernel bakes in the constants it imports (``core.state``'s slots, the texture layout), so
+    an edit to any of them must file it anew."""
+    seen, todo, digest = set(), [os.path.abspath(path)], hashlib.sha256()
+    while todo:
+        current = todo.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        todo.extend(os.path.abspath(f) for f in _softgl_imports(current))
+    for name in sorted(seen):
+        with open(name, "rb") as f:
+            digest.update(os.path.relpath(name, _PACKAGE_PARENT).encode() + b"\0" + f.read())
+    return digest.hexdigest()[:16]
 
 
 class _PackageLocator(caching._SourceFileBackedLocatorMixin, caching._CacheLocator):

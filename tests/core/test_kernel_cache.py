@@ -40,6 +40,29 @@ def test_kernels_are_filed_by_package_path_and_source_hash():
     assert 0 <= cached <= total and total >= 30
 
 
+def test_an_edit_to_an_imported_module_files_kernels_anew(tmp_path):
+    # kernels bake in the constants they import (core.state's slots): a stale kernel must never load
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "kernels.py").write_text("from .slots import A\nfrom . import helper\n")
+    (pkg / "slots.py").write_text("from .sub.deep import B\nA = 1\n")
+    (pkg / "helper.py").write_text("H = 1\n")
+    (pkg / "sub" / "deep.py").write_text("B = 1\n")
+    (pkg / "unrelated.py").write_text("U = 1\n")
+    kernels = str(pkg / "kernels.py")
+    before = kernel_cache._source_hash(kernels)
+    (pkg / "unrelated.py").write_text("U = 2\n")
+    assert kernel_cache._source_hash(kernels) == before
+    for name in ("slots.py", "helper.py", "sub/deep.py"):
+        (pkg / name).write_text((pkg / name).read_text() + "# edited\n")
+        after = kernel_cache._source_hash(kernels)
+        assert after != before, name
+        before = after
+    from softgl.core import rasterizer
+    assert Path(rasterizer._raster_triangles._cache._cache_path).name == \
+        f"rasterizer-{kernel_cache._source_hash(rasterizer.__file__)}"
+
+
 def test_first_compile_announces_and_counts(tmp_path):
     program = ("from softgl.core import lighting, kernel_cache\n"
                "lighting._spec_power(0.5, 2.0)\n"
