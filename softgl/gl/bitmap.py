@@ -201,12 +201,17 @@ def draw_bitmaps(c, bitmaps):
         x, y = x + xmove, y + ymove
     r.window = (x, y) + tuple(r.window[2:])
     if xs:
-        _fragments(c, r, np.concatenate(xs), np.concatenate(ys))
+        raster_fragments(c, np.concatenate(xs), np.concatenate(ys))
 
 
-def _fragments(c, r, xs, ys):
+def raster_fragments(c, xs, ys, colors=None, depths=None):
     """One fragment per (x, y) pixel with the raster position's depth, colour and texture
-    coordinates, through the fragment stage that points use."""
+    coordinates, through the fragment stage that points use.
+
+    ``colors (n, 4)`` and ``depths (n,)``, when given, replace the raster colour and depth
+    per fragment (glDrawPixels and glCopyPixels).
+    """
+    r = raster(c)
     units = c.texture_units()
     packed = core_texture.pack_units(units) if units else NO_TEXTURES
     n_units = packed[4]
@@ -224,9 +229,9 @@ def _fragments(c, r, xs, ys):
     n = len(xs)
     win = np.empty((n, 4))
     win[:, 0], win[:, 1] = xs + 0.5, ys + 0.5
-    win[:, 2], win[:, 3] = r.window[2], 1.0
+    win[:, 2], win[:, 3] = r.window[2] if depths is None else depths, 1.0
     var = np.zeros((n, V_SHORT + 4 * n_units))
-    var[:, V_FRONT:V_FRONT + 4] = r.color
+    var[:, V_FRONT:V_FRONT + 4] = r.color if colors is None else colors
     var[:, V_FOG] = r.distance
     for u in range(n_units):
         var[:, V_SHORT + 4 * u:V_SHORT + 4 * u + 4] = r.texcoords[u]

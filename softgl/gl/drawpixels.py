@@ -1,0 +1,217 @@
+"""Rectangles of pixels at the raster position: glDrawPixels, glCopyPixels and glPixelZoom
+(GL 2.1 sections 3.6.4, 3.6.5 and 4.3.3).
+
+A colour image becomes fragments carrying its colours and the raster position's depth,
+texture coordinates and fog distance; a depth image, fragments with its depths and the
+raster colour; both go through the same fragment stage as points (texturing, fog, the
+alpha, stencil and depth tests, blending, masks). A stencil image is written straight
+to the stencil buffer through the stencil write mask. Source pixel ``(i, j)`` covers the
+window pixels whose centres lie in the rectangle from ``(x + zoom_x * i, y + zoom_y * j)``
+to ``(x + zoom_x * (i + 1), y + zoom_y * (j + 1))``, where ``(x, y)`` is the raster
+position rounded to the nearest integers as Mesa rounds it (main/drawpix.c), so a
+negative zoom mirrors the image about the raster position. Only the window and the
+scissor box clip the rectangle. An invalid raster position draws nothing.
+"""
+import numpy as np
+
+from . import _enums as E
+from . import pixels
+from .bitmap import raster, raster_fragments
+from .dispatch import glfunc, invalid_enum, invalid_value
+from .pixel_transfer import transfer
+
+# formats glDrawPixels takes beyond the colour formats of softgl.gl.pixels
+INDEX_FORMATS = (E.GL_COLOR_INDEX, E.GL_STENCIL_INDEX)
+DRAW_FORMATS = set(pixels.FORMAT_COMPONENTS) | {E.GL_DEPTH_COMPONENT, *INDEX_FORMATS}
+# the types of one value per component (the packed types hold colours only)
+PLAIN_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_BYTE, E.GL_UNSIGNED_SHORT, E.GL_SHORT, E.GL_UNSIGNED_INT,
+               E.GL_INT, E.GL_FLOAT)
+COPY_TYPES = (E.GL_COLOR, E.GL_DEPTH, E.GL_STENCIL)
+
+
+class PixelZoom:
+    """glPixelZoom's factors, initially (1, 1)."""
+
+    def __init__(self):
+        self.x, self.y = 1.0, 1.0
+
+
+def zoom(c):
+    z = getattr(c, "pixel_zoom", None)
+    if z is None:
+        z = c.pixel_zoom = PixelZoom()
+    return z
+
+
+@glfunc()
+def glPixelZoom(c, xfactor, yfactor):
+    """Set the zoom factors of glDrawPixels and glCopyPixels (any float, negative mirrors)."""
+    z = zoom(c)
+    z.x, z.y = float(np.float32(xfactor)), float(np.float32(yfactor))
+
+
+def round_half_away(v):
+    """C's lroundf of ``v`` as a float32 (Mesa keeps the raster position in float32 and
+    rounds it to a pixel this way)."""
+    v = float(np.float32(v))
+    return int(np.sign(v) * np.floor(abs(v) + 0.5))
+
+
+def zoom_span(origin, factor, n, limit, flipped=False):
+    """The window pixels ``[0, limit)`` along one axis covered by ``n`` source pixels from
+    ``origin`` at zoom ``factor``: ``(window coordinates, source indices)``, both ``int64``.
+
+    A pixel is covered when its centre lies in ``[min(a, b), max(a, b))``, with ``a = origin``
+    and ``b = origin + n * factor``; it shows the source pixel whose interval, closed below
+    and open above in window coordinates, holds its centre: ``floor(t)`` for a positive
+    zoom and ``ceil(t) - 1`` for a negative one, with ``t = (p + 0.5 - origin) / factor``.
+    Mesa's rows (``flipped=True``) break the tie the other way, ``ceil(t) - 1`` for a
+    positive zoom and ``floor(t)`` for a negative one: llvmpipe draws them top down.
+    """
+    if n == 0 or factor == 0.0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    a, b = float(origin), float(origin) + n * factor
+    first = max(int(np.ceil(min(a, b) - 0.5)), 0)
+    end = min(int(np.ceil(max(a, b) - 0.5)), limit)
+    p = np.arange(first, max(first, end), dtype=np.int64)
+    t = (p + 0.5 - origin) / factor
+    src = (np.floor(t) if (factor > 0) != flipped else np.ceil(t) - 1).astype(np.int64)
+    return p, np.clip(src, 0, n - 1)
+
+
+def _scissor(c, xs, ys):
+    if E.GL_SCISSOR_TEST not in c.enabled:
+        return np.ones(len(xs), bool)
+    sx, sy, sw, sh = c.scissor_box
+    return (xs >= sx) & (xs < sx + sw) & (ys >= sy) & (ys < sy + sh)
+
+
+@glfunc()
+def draw_image(c, kind, image):
+    """Draw ``image`` (rows bottom first) at the raster position under the zoom: ``kind``
+    is GL_COLOR (``(h, w, 4)`` RGBA in [0, 1]), GL_DEPTH (``(h, w)`` in [0, 1]) or
+    GL_STENCIL (``(h, w)`` integer indices). Pixel transfer has been applied already."""
+    r = raster(c)
+    if not r.valid:
+        return
+    fb = c.fb
+    h, w = image.shape[:2]
+    z = zoom(c)
+    x, y = round_half_away(r.window[0]), round_half_away(r.window[1])
+    px, si = zoom_span(x, z.x, w, fb.width)
+    py, sj = zoom_span(y, z.y, h, fb.height, flipped=True)
+    if not len(px) or not len(py):
+        return
+    xs = np.tile(px, len(py))
+    ys = np.repeat(py, len(px))
+    values = image[sj][:, si].reshape((len(xs),) + image.shape[2:])
+    if kind == E.GL_COLOR:
+        raster_fragments(c, xs, ys, colors=np.clip(values, 0.0, 1.0))
+    elif kind == E.GL_DEPTH:
+        raster_fragments(c, xs, ys, depths=values)
+    else:
+        keep = _scissor(c, xs, ys)
+        xs, ys, values = xs[keep], ys[keep], values[keep]
+        m = np.uint8(c.stencil_writemask & 0xFF)
+        old = fb.stencil[ys, xs]
+        fb.stencil[ys, xs] = (old & ~m) | ((values & 0xFF).astype(np.uint8) & m)
+
+
+def _format_type_error(fmt, gltype):
+    if fmt not in DRAW_FORMATS or gltype not in pixels.TYPE_DTYPES:
+        return E.GL_INVALID_ENUM
+    if gltype not in PLAIN_TYPES:
+        if fmt not in pixels.FORMAT_COMPONENTS:
+            return E.GL_INVALID_OPERATION       # a packed type for an index or depth format
+        check = getattr(pixels, "format_type_error", None)      # the packed types' own rule
+        return check(fmt, gltype) if check is not None else None
+    return None
+
+
+def image_from_client(c, width, height, fmt, gltype, data):
+    """A client image under the unpack state and pixel transfer -> ``(kind, image)`` as
+    :func:`draw_image` takes it."""
+    t = transfer(c)
+    if fmt in pixels.FORMAT_COMPONENTS:
+        values = pixels.unpack(c, width, height, fmt, gltype, data)
+        rgba = pixels.to_rgba(pixels.to_unit_float(values, gltype), fmt, 1.0)
+        return E.GL_COLOR, t.apply_color(rgba) if t.color_ops() else rgba
+    values = pixels.unpack(c, width, height, E.GL_RED, gltype, data)[..., 0]     # one value a pixel
+    if fmt == E.GL_DEPTH_COMPONENT:
+        return E.GL_DEPTH, t.apply_depth(pixels.to_unit_float(values, gltype))
+    indices = np.rint(values).astype(np.int64) if gltype == E.GL_FLOAT else values.astype(np.int64)
+    if fmt == E.GL_STENCIL_INDEX:
+        return E.GL_STENCIL, t.apply_stencil(indices)
+    rgba = t.index_to_rgba(indices, shift=False)      # Mesa's glDrawPixels neither shifts nor offsets them
+    return E.GL_COLOR, t.apply_color(rgba) if t.color_ops() else rgba
+
+
+@glfunc(listable=False)
+def glDrawPixels(c, width, height, format, type, data):
+    """Draw a client image at the current raster position.
+
+    Parameters
+    ----------
+    width, height : int
+        The image's size (negative: GL_INVALID_VALUE).
+    format : GLenum
+        GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_RED,
+        GL_GREEN, GL_BLUE (missing colour components are 0, a missing alpha 1),
+        GL_DEPTH_COMPONENT, GL_STENCIL_INDEX or GL_COLOR_INDEX (through the I_TO_* maps).
+    type : GLenum
+        A type softgl.gl.pixels decodes (GL_UNSIGNED_BYTE, GL_FLOAT, ...).
+    data : bytes, sequence or array
+        Rows bottom first under the GL_UNPACK_* state; too short raises ValueError.
+    """
+    err = _format_type_error(format, type)
+    if int(width) < 0 or int(height) < 0:
+        return invalid_value(c)
+    if err is not None:
+        return c.set_error(err)
+    width, height = int(width), int(height)
+    if width == 0 or height == 0:
+        return None
+    try:
+        kind, image = image_from_client(c, width, height, format, type, data)
+    except pixels.ShortData as e:
+        raise ValueError(f"glDrawPixels: {e}") from None
+    draw_image(kind, image)     # the decoded image is what a display list keeps
+
+
+@glfunc()
+def glCopyPixels(c, x, y, width, height, type):
+    """Copy a block of the read buffer (colour, depth or stencil) to the raster position,
+    through pixel transfer, the zoom and (colour and depth) the fragment stage; the source
+    is read whole first, so overlapping blocks copy as GL says."""
+    if type not in COPY_TYPES:
+        return invalid_enum(c)
+    if int(width) < 0 or int(height) < 0:
+        return invalid_value(c)
+    x, y, width, height = int(x), int(y), int(width), int(height)
+    if width == 0 or height == 0 or not raster(c).valid:
+        return None
+    fb = c.fb
+    t = transfer(c)
+    if type == E.GL_COLOR:
+        rgba = pixels.read_block(read_color(c), x, y, width, height).astype(np.float32) / np.float32(255.0)
+        image = t.apply_color(rgba) if t.color_ops() else rgba
+        kind = E.GL_COLOR
+    elif type == E.GL_DEPTH:
+        image, kind = t.apply_depth(pixels.read_block(fb.depth, x, y, width, height)), E.GL_DEPTH
+    else:
+        image, kind = t.apply_stencil(pixels.read_block(fb.stencil, x, y, width, height)), E.GL_STENCIL
+    draw_image.impl(c, kind, image)
+
+
+def read_color(c):
+    """The colour plane glReadPixels, glCopyPixels and glAccum read."""
+    from .buffers import read_color_plane
+    return read_color_plane(c)
+
+
+def zoom_state_values(c, pname):
+    z = zoom(c)
+    return {E.GL_ZOOM_X: (z.x,), E.GL_ZOOM_Y: (z.y,)}.get(pname)
+
+
+__all__ = ["glDrawPixels", "glCopyPixels", "glPixelZoom"]

@@ -1,0 +1,196 @@
+"""GL programs drawing with glDrawPixels, glCopyPixels, pixel transfer and zoom, for
+tests/gl/test_pixels.py. Each is ``draw(gl)`` with only glXxx calls and GL_XXX names, so it
+runs unchanged on softgl and on Mesa (PyOpenGL + OSMesa). ``PROGRAMS`` maps names to them.
+"""
+import numpy as np
+
+WIDTH, HEIGHT = 96, 72
+
+
+def image(w=20, h=14, channels=4, dtype=np.uint8):
+    """A w x h test image whose rows and columns differ (a flip or shift shows)."""
+    y, x = np.mgrid[0:h, 0:w]
+    planes = [(x * 255) // max(w - 1, 1), (y * 255) // max(h - 1, 1), ((x + 2 * y) * 37) % 256, 128 + (x % 3) * 60]
+    img = np.stack(planes[:channels], -1).astype(np.uint8)
+    if dtype == np.float32:
+        return (img / np.float32(255.0)).astype(np.float32)
+    if dtype == np.uint16:
+        return (img.astype(np.uint16) * 257)
+    return img
+
+
+def _setup(gl, clear=(0.1, 0.1, 0.15, 1.0)):
+    gl.glClearColor(*clear)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, WIDTH, 0, HEIGHT, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+
+
+def formats(gl):
+    _setup(gl)
+    img = image()
+    gl.glRasterPos2i(2, 2)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glRasterPos2i(24, 2)
+    gl.glDrawPixels(20, 14, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., :3]).tobytes())
+    gl.glRasterPos2i(46, 2)
+    gl.glDrawPixels(20, 14, gl.GL_BGRA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glRasterPos2i(68, 2)
+    gl.glDrawPixels(20, 14, gl.GL_BGR, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., :3]).tobytes())
+    gl.glRasterPos2i(2, 20)
+    gl.glDrawPixels(20, 14, gl.GL_LUMINANCE, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 0]).tobytes())
+    gl.glRasterPos2i(24, 20)
+    gl.glDrawPixels(20, 14, gl.GL_LUMINANCE_ALPHA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 1:3]).tobytes())
+    gl.glRasterPos2i(46, 20)
+    gl.glDrawPixels(20, 14, gl.GL_RED, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 2]).tobytes())
+    gl.glRasterPos2i(68, 20)
+    gl.glDrawPixels(20, 14, gl.GL_GREEN, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 0]).tobytes())
+    gl.glRasterPos2i(2, 38)
+    gl.glDrawPixels(20, 14, gl.GL_BLUE, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 1]).tobytes())
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glRasterPos2i(24, 38)
+    gl.glDrawPixels(20, 14, gl.GL_ALPHA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(img[..., 0]).tobytes())
+    gl.glRasterPos2i(46, 38)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glDisable(gl.GL_BLEND)
+    gl.glRasterPos2i(68, 38)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_FLOAT, image(dtype=np.float32).tobytes())
+    gl.glRasterPos2i(2, 56)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT, image(dtype=np.uint16).tobytes())
+
+
+def unpack_modes(gl):
+    _setup(gl)
+    img = image(31, 23)
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 31)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 3)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 5)
+    gl.glRasterPos2i(3, 4)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glPixelStorei(gl.GL_UNPACK_ROW_LENGTH, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_ROWS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_SKIP_PIXELS, 0)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 4)
+    rgb = image(13, 9, 3)
+    padded = np.zeros((9, 40), np.uint8)
+    padded[:, :39] = rgb.reshape(9, 39)
+    gl.glRasterPos2i(40, 30)
+    gl.glDrawPixels(13, 9, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, padded.tobytes())
+
+
+def zoom(gl):
+    _setup(gl)
+    img = image(12, 8)
+    for (x, y), (zx, zy) in (((3, 3), (2.0, 2.0)), ((40, 3), (1.5, 2.5)), ((90, 20), (-2.0, 1.0)),
+                             ((30, 60), (1.0, -3.0)), ((50, 30), (0.5, 0.75)), ((70, 66), (-1.25, -1.5)),
+                             ((10.4, 40.6), (1.0, 1.0)), ((20.5, 52.5), (1.0, 1.0))):
+        gl.glPixelZoom(zx, zy)
+        gl.glRasterPos2f(x, y)
+        gl.glDrawPixels(12, 8, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+
+
+def fragment_ops(gl):
+    _setup(gl)
+    img = image()
+    # a quad at depth 0 hides the right half of the image drawn behind it
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.3, 0.6, 0.3)
+    gl.glRectf(30, 0, 96, 72)
+    gl.glRasterPos3f(20, 10, 0.5)
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glRasterPos3f(20, 45, -0.5)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glEnable(gl.GL_ALPHA_TEST)
+    gl.glAlphaFunc(gl.GL_GREATER, 0.6)
+    gl.glRasterPos2i(70, 40)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glDisable(gl.GL_ALPHA_TEST)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(75, 5, 8, 30)
+    gl.glRasterPos2i(70, 2)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+
+
+def pixel_transfer(gl):
+    _setup(gl)
+    img = image()
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.25)
+    gl.glPixelTransferf(gl.GL_BLUE_SCALE, -1.0)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 1.0)
+    gl.glRasterPos2i(2, 2)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    for k in (gl.GL_RED_SCALE, gl.GL_BLUE_SCALE):
+        gl.glPixelTransferf(k, 1.0)
+    for k in (gl.GL_GREEN_BIAS, gl.GL_BLUE_BIAS):
+        gl.glPixelTransferf(k, 0.0)
+    # colour indices through the I_TO_* maps, shifted and offset
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_R, 8, np.linspace(0, 1, 8).astype(np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_G, 8, np.linspace(1, 0, 8).astype(np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_B, 4, np.array([0.0, 0.5, 1.0, 0.25], np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_A, 1, np.array([1.0], np.float32))
+    idx = (np.arange(20 * 14) % 13).astype(np.uint8).reshape(14, 20)
+    gl.glRasterPos2i(60, 2)
+    gl.glDrawPixels(20, 14, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, idx.tobytes())
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
+    gl.glRasterPos2i(60, 30)
+    gl.glDrawPixels(20, 14, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, idx.tobytes())
+
+
+def copy_pixels(gl):
+    _setup(gl)
+    img = image()
+    gl.glRasterPos2i(2, 2)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glRasterPos2i(30, 2)
+    gl.glCopyPixels(2, 2, 20, 14, gl.GL_COLOR)
+    gl.glRasterPos2i(8, 6)                           # overlapping the source
+    gl.glCopyPixels(2, 2, 20, 14, gl.GL_COLOR)
+    gl.glPixelZoom(2.0, -2.0)
+    gl.glRasterPos2i(55, 60)
+    gl.glCopyPixels(2, 2, 20, 14, gl.GL_COLOR)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.25)
+    gl.glRasterPos2i(2, 40)
+    gl.glCopyPixels(30, 2, 20, 14, gl.GL_COLOR)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)      # glReadPixels would scale too
+
+
+def depth_and_stencil(gl):
+    _setup(gl)
+    w, h = 40, 30
+    y, x = np.mgrid[0:h, 0:w]
+    depth = (x / (w - 1)).astype(np.float32)
+    stencil = ((x // 5 + y // 5) % 2).astype(np.uint8)
+    gl.glRasterPos3f(5, 5, 0.0)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDrawPixels(w, h, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, depth.tobytes())
+    gl.glDrawPixels(w, h, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, stencil.tobytes())
+    # a quad at depth 0.5 (z = 0) shows only where the drawn depth is behind it,
+    # and the stencil keeps it to the checkerboard
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_EQUAL, 1, 0xFF)
+    gl.glColor3f(0.2, 0.4, 1.0)
+    gl.glRectf(0, 0, 96, 72)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glRasterPos2i(50, 5)
+    gl.glCopyPixels(5, 5, w, h, gl.GL_STENCIL)
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    gl.glStencilFunc(gl.GL_EQUAL, 0, 0xFF)
+    gl.glColor3f(0.9, 0.9, 0.2)
+    gl.glRectf(48, 0, 96, 72)
+
+
+PROGRAMS = {f.__name__: f for f in (formats, unpack_modes, zoom, fragment_ops, pixel_transfer, copy_pixels,
+                                    depth_and_stencil)}

@@ -1,0 +1,119 @@
+"""glDrawPixels, glCopyPixels, glPixelZoom, glPixelTransfer and glPixelMap against Mesa
+llvmpipe: the same programs drawn on both, the pixel-transfer state compared value by
+value, and the error codes."""
+import numpy as np
+import pytest
+
+from ..conftest import render_softgl, assert_images_match
+from . import pixel_programs as pp
+
+
+@pytest.mark.parametrize("name", list(pp.PROGRAMS))
+def test_pixels_match_mesa(mesa, name):
+    draw = pp.PROGRAMS[name]
+    ref = mesa.render(draw, pp.WIDTH, pp.HEIGHT)
+    assert_images_match(f"pixels_{name}", ref, render_softgl(draw, pp.WIDTH, pp.HEIGHT))
+
+
+def _map_state(gl):
+    """Every map's size and values in the three types, and the transfer parameters."""
+    out = {}
+    for m in range(gl.GL_PIXEL_MAP_I_TO_I, gl.GL_PIXEL_MAP_A_TO_A + 1):
+        out[m] = (int(gl.glGetIntegerv(m + 0x40)), np.asarray(gl.glGetPixelMapfv(m), np.float64).tolist(),
+                  np.asarray(gl.glGetPixelMapuiv(m), np.int64).tolist(),
+                  np.asarray(gl.glGetPixelMapusv(m), np.int64).tolist())
+    for p in (gl.GL_MAP_COLOR, gl.GL_MAP_STENCIL, gl.GL_INDEX_SHIFT, gl.GL_INDEX_OFFSET, gl.GL_RED_SCALE,
+              gl.GL_GREEN_BIAS, gl.GL_DEPTH_SCALE, gl.GL_DEPTH_BIAS, gl.GL_ZOOM_X, gl.GL_ZOOM_Y):
+        out[p] = float(gl.glGetFloatv(p))
+    out["max"] = int(gl.glGetIntegerv(gl.GL_MAX_PIXEL_MAP_TABLE))
+    return out
+
+
+def _set_maps(gl):
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_I, 4, np.array([3.0, 7.5, 1.0, 300.0], np.float32))
+    gl.glPixelMapuiv(gl.GL_PIXEL_MAP_S_TO_S, 2, np.array([5, 9], np.uint32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_R, 2, np.array([-0.5, 0.25], np.float32))
+    gl.glPixelMapusv(gl.GL_PIXEL_MAP_I_TO_G, 4, np.array([0, 1000, 65535, 32768], np.uint16))
+    gl.glPixelMapuiv(gl.GL_PIXEL_MAP_R_TO_R, 3, np.array([0, 2147483648, 4294967295], np.uint32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_A_TO_A, 5, np.array([0.0, 0.3, 0.6, 1.5, 1.0], np.float32))
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+    gl.glPixelTransferf(gl.GL_INDEX_SHIFT, 2.6)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, -4)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 2.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, -0.25)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glPixelZoom(-1.5, 0.25)
+
+
+@pytest.mark.parametrize("step", ["initial", "set"])
+def test_pixel_transfer_state_matches_mesa(mesa, step):
+    got = {}
+    prog = (lambda gl: got.setdefault("x", _map_state(gl))) if step == "initial" else \
+        (lambda gl: (_set_maps(gl), got.setdefault("x", _map_state(gl))))
+    mesa.render(prog, 8, 8)
+    ref = got.pop("x")
+    from softgl import gl as sgl
+    render_softgl(prog, 8, 8)
+    mine = got["x"]
+    for k in ref:
+        if isinstance(ref[k], tuple):
+            assert mine[k][0] == ref[k][0], f"map {k:#x} size"
+            np.testing.assert_allclose(mine[k][1], ref[k][1], atol=1e-6, err_msg=f"map {k:#x} floats")
+            if k >= 0xc72:      # Mesa's uint and ushort forms of index maps overflow (C UB)
+                np.testing.assert_allclose(mine[k][2], ref[k][2], atol=256, err_msg=f"map {k:#x} uints")
+                np.testing.assert_array_equal(mine[k][3], ref[k][3], err_msg=f"map {k:#x} ushorts")
+        else:
+            assert mine[k] == pytest.approx(ref[k]), f"{k}"
+    sgl.glPixelTransferf(sgl.GL_RED_SCALE, 1.0)
+
+
+ERROR_CASES = {
+    "draw_negative": lambda gl: gl.glDrawPixels(-1, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\0" * 64),
+    "draw_bad_format": lambda gl: gl.glDrawPixels(2, 2, gl.GL_TEXTURE_2D, gl.GL_UNSIGNED_BYTE, b"\0" * 64),
+    "draw_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                                                              b"\0" * 4), gl.glEnd()),
+    "copy_bad_type": lambda gl: gl.glCopyPixels(0, 0, 2, 2, gl.GL_RGBA),
+    "copy_negative": lambda gl: gl.glCopyPixels(0, 0, 2, -2, gl.GL_COLOR),
+    "transfer_bad_pname": lambda gl: gl.glPixelTransferf(gl.GL_ZOOM_X, 1.0),
+    "map_bad_map": lambda gl: gl.glPixelMapfv(gl.GL_TEXTURE_2D, 1, np.zeros(1, np.float32)),
+    "map_size_zero": lambda gl: gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 0, np.zeros(1, np.float32)),
+    "map_too_big": lambda gl: gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 257, np.zeros(257, np.float32)),
+    "map_index_not_power_of_two": lambda gl: gl.glPixelMapfv(gl.GL_PIXEL_MAP_I_TO_R, 3, np.zeros(3, np.float32)),
+    "map_stencil_not_power_of_two": lambda gl: gl.glPixelMapuiv(gl.GL_PIXEL_MAP_S_TO_S, 6, np.zeros(6, np.uint32)),
+    "color_map_any_size": lambda gl: gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 3, np.zeros(3, np.float32)),
+    "get_map_bad": lambda gl: gl.glGetPixelMapfv(gl.GL_TEXTURE_2D),
+    "accum_bad_op": lambda gl: gl.glAccum(gl.GL_TEXTURE_2D, 1.0),
+}
+
+
+def _first_error(gl, case):
+    import OpenGL
+    while gl.glGetError():
+        pass
+    old = OpenGL.ERROR_CHECKING
+    try:
+        ERROR_CASES[case](gl)
+    except Exception:
+        pass
+    return int(gl.glGetError())
+
+
+@pytest.mark.parametrize("case", list(ERROR_CASES))
+def test_pixel_errors_match_mesa(mesa, case):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _mesa_error(gl, case)), 8, 8)
+    from softgl import gl as sgl
+    sgl.create_context(8, 8)
+    ERROR_CASES[case](sgl)
+    assert sgl.glGetError() == got["mesa"], case
+
+
+def _mesa_error(gl, case):
+    from OpenGL import error
+    while gl.glGetError():
+        pass
+    try:
+        ERROR_CASES[case](gl)
+    except error.GLError as e:
+        return int(e.err)
+    return int(gl.glGetError())
