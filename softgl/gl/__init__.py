@@ -25,6 +25,10 @@ from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
 from .bitmap import *  # noqa: F401,F403
+from .pixel_transfer import *  # noqa: F401,F403
+from .drawpixels import *  # noqa: F401,F403
+from .accum import *  # noqa: F401,F403
+from .buffers import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
@@ -92,6 +96,16 @@ _OWNERS_LOCK = threading.Lock()
 
 
 def read_image():
-    """The current framebuffer's colour as an (H, W, 4) uint8 array, top row first."""
+    """The current context's front colour buffer (what a window shows) as an (H, W, 4)
+    uint8 array, top row first."""
     from .context import current
-    return current().fb.image()
+    from .buffers import front_plane
+    return front_plane(current())[::-1].copy()
+
+
+def swap_buffers():
+    """Copy the current context's back buffer to its front (glutSwapBuffers; nothing for a
+    single-buffered context)."""
+    from .context import current
+    from .buffers import swap_buffers as swap
+    swap(current())

@@ -42,8 +42,7 @@ PIXEL_STORE_NAMES = {E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_
                      E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST}
 UNSUPPORTED_STATE = {
     E.GL_EDGE_FLAG: (1,), E.GL_ATTRIB_STACK_DEPTH: (0,), E.GL_CLIENT_ATTRIB_STACK_DEPTH: (0,),
-    E.GL_RENDER_MODE: (E.GL_RENDER,), E.GL_INDEX_MODE: (0,), E.GL_AUX_BUFFERS: (0,),
-    E.GL_SAMPLE_BUFFERS: (0,), E.GL_READ_BUFFER: (E.GL_FRONT,), E.GL_DRAW_BUFFER: (E.GL_FRONT,),
+    E.GL_RENDER_MODE: (E.GL_RENDER,), E.GL_INDEX_MODE: (0,), E.GL_SAMPLE_BUFFERS: (0,),
 }
 
 
@@ -61,7 +60,7 @@ def _state_values(c, pname):
         E.GL_DEPTH_BITS: (24,), E.GL_STENCIL_BITS: (8,), E.GL_SUBPIXEL_BITS: (8,),
         E.GL_POINT_SIZE_RANGE: (1.0, 255.0), E.GL_LINE_WIDTH_RANGE: (1.0, 255.0),
         E.GL_ALIASED_POINT_SIZE_RANGE: (1.0, 255.0), E.GL_ALIASED_LINE_WIDTH_RANGE: (1.0, 255.0),
-        E.GL_DOUBLEBUFFER: (0,), E.GL_RGBA_MODE: (1,),
+        E.GL_RGBA_MODE: (1,),
     }
     if pname in fixed:
         return fixed[pname]
@@ -121,9 +120,15 @@ def _state_values(c, pname):
     if v is not None:
         return v
     from .bitmap import raster_state_values
-    v = raster_state_values(c, pname)
-    if v is not None:
-        return v
+    from .pixel_transfer import transfer_state_values
+    from .drawpixels import zoom_state_values
+    from .accum import accum_state_values
+    from .buffers import buffer_state_values
+    for values in (raster_state_values, transfer_state_values, zoom_state_values, accum_state_values,
+                   buffer_state_values):
+        v = values(c, pname)
+        if v is not None:
+            return v
     if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT):
         return (c.hints.get(pname, E.GL_DONT_CARE),)
     return None
@@ -143,7 +148,7 @@ def _get(c, pname, dtype):
     if dtype is np.int32:
         colorish = pname in (E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
                              E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF,
-                             E.GL_CURRENT_RASTER_COLOR)
+                             E.GL_CURRENT_RASTER_COLOR, E.GL_ACCUM_CLEAR_VALUE)
         # GL maps colours and depths linearly to the integer range; everything else rounds
         a = np.round(a * 2147483647.0) if colorish else np.round(a)
         a = a.astype(np.int64).astype(np.int32)

@@ -7,6 +7,8 @@ from . import pixels
 from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
                       CULL_MODES, POLYGON_MODES)
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from .buffers import read_color_plane
+from .pixel_transfer import transfer
 
 
 @glfunc()
@@ -77,6 +79,9 @@ def glClear(c, mask):
                depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
                stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
                stencil_mask=c.stencil_writemask)
+    if mask & E.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear_accum
+        clear_accum(c)
 
 
 @glfunc()
@@ -313,11 +318,16 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     ncomp = READ_FORMATS[format]
     # pixels outside the framebuffer read as zeros (undefined in GL)
     if format == E.GL_DEPTH_COMPONENT:
-        out = pixels.read_block(fb.depth, x, y, width, height)[..., None].astype(np.float64)
+        depth = pixels.read_block(fb.depth, x, y, width, height)
+        out = transfer(c).apply_depth(depth)[..., None].astype(np.float64)
     elif format == E.GL_STENCIL_INDEX:
-        out = pixels.read_block(fb.stencil, x, y, width, height)[..., None].astype(np.float64)
+        stencil = transfer(c).apply_stencil(pixels.read_block(fb.stencil, x, y, width, height)) & 0xFF
+        out = stencil[..., None].astype(np.float64)
     else:
-        rgba = pixels.read_block(fb.color, x, y, width, height).astype(np.float64) / 255.0
+        rgba = pixels.read_block(read_color_plane(c), x, y, width, height).astype(np.float64) / 255.0
+        t = transfer(c)
+        if t.color_ops():
+            rgba = np.clip(t.apply_color(rgba), 0.0, 1.0).astype(np.float64)
         out = rgba[..., pixels.CHANNELS[format]]
     if type == E.GL_FLOAT:
         arr = out.astype(np.float32).transpose(1, 0, 2)

@@ -1,0 +1,144 @@
+"""The colour buffers of the default framebuffer: front and back, glDrawBuffer and
+glReadBuffer (GL 2.1 sections 4.2.1 and 4.3.3), and swapping.
+
+A single-buffered context (an offscreen context, as OSMesa's; a GLUT window without
+GLUT_DOUBLE) has one colour buffer, the front one: every name of a left buffer
+(GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT) draws into
+and reads from it, as Mesa's OSMesa does. A double-buffered context draws into and
+reads from the back buffer initially, and :func:`swap_buffers` copies the back buffer
+to the front. There are no right (stereo) or auxiliary buffers: naming one is
+GL_INVALID_OPERATION, as in Mesa with 0 aux buffers; GL_NONE discards colour writes.
+
+``Framebuffer.color`` is always the plane being drawn into, so the rest of the pipeline
+draws without knowing about buffers. Drawing into GL_FRONT_AND_BACK of a double-buffered
+context draws into the back buffer and copies the pixels it changed to the front when
+the front is next needed (read, swapped to, or drawn into), so the front gets the back
+buffer's result of each fragment, which is GL's result where the two held the same.
+"""
+import numpy as np
+
+from . import _enums as E
+from .dispatch import glfunc, invalid_enum, invalid_operation
+
+FRONT_NAMES = (E.GL_FRONT, E.GL_FRONT_LEFT)
+BACK_NAMES = (E.GL_BACK, E.GL_BACK_LEFT)
+BOTH_NAMES = (E.GL_FRONT_AND_BACK, E.GL_LEFT)
+MISSING_NAMES = (E.GL_RIGHT, E.GL_FRONT_RIGHT, E.GL_BACK_RIGHT) + tuple(E.GL_AUX0 + i for i in range(4))
+BUFFER_NAMES = (E.GL_NONE,) + FRONT_NAMES + BACK_NAMES + BOTH_NAMES + MISSING_NAMES
+
+
+class ColorBuffers:
+    """The front plane, the back plane (double-buffered only) and the draw and read choices."""
+
+    def __init__(self, fb, double=False):
+        self.double = double
+        self.front = fb.color
+        self.back = fb.color.copy() if double else None
+        self.draw = self.read = E.GL_BACK if double else E.GL_FRONT
+        self.discard = None          # the plane GL_NONE draws into
+        self.mirror_from = None      # GL_FRONT_AND_BACK: the back plane as it was before drawing
+        if double:
+            fb.color = self.back
+
+    def plane(self, name):
+        """The plane a buffer name draws into or reads from (None for GL_NONE)."""
+        if name == E.GL_NONE:
+            return None
+        if not self.double or name in FRONT_NAMES:
+            return self.front
+        return self.back
+
+    def sync_front(self):
+        """Copy the pixels drawn into the back plane under GL_FRONT_AND_BACK to the front."""
+        if self.mirror_from is not None:
+            changed = (self.back != self.mirror_from).any(axis=2)
+            self.front[changed] = self.back[changed]
+            self.mirror_from = self.back.copy()
+
+    def select_draw(self, fb, name):
+        self.sync_front()
+        self.mirror_from = None
+        self.draw = name
+        target = self.plane(name)
+        if target is None:
+            if self.discard is None or self.discard.shape != self.front.shape:
+                self.discard = np.zeros_like(self.front)
+            target = self.discard
+        elif self.double and name in BOTH_NAMES:
+            self.mirror_from = self.back.copy()
+        fb.color = target
+
+
+def color_buffers(c):
+    """The context's colour buffers, made (single-buffered) on first use."""
+    b = getattr(c, "color_buffers", None)
+    if b is None or b.front.shape != c._fb.color.shape:
+        b = c.color_buffers = ColorBuffers(c._fb)
+    return b
+
+
+def make_double_buffered(c):
+    """Give context ``c`` a back buffer and make it the draw and read buffer (a GLUT_DOUBLE window)."""
+    c.color_buffers = ColorBuffers(c.fb, double=True)
+
+
+def _check(c, name):
+    if name not in BUFFER_NAMES:
+        invalid_enum(c)
+        return False
+    if name in MISSING_NAMES:
+        invalid_operation(c)
+        return False
+    return True
+
+
+@glfunc()
+def glDrawBuffer(c, mode):
+    """Choose the colour buffer(s) drawn into: GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT,
+    GL_FRONT_LEFT, GL_BACK_LEFT or GL_NONE (a right or aux buffer: GL_INVALID_OPERATION)."""
+    if _check(c, mode):
+        color_buffers(c).select_draw(c.fb, mode)
+
+
+@glfunc()
+def glReadBuffer(c, mode):
+    """Choose the colour buffer glReadPixels, glCopyPixels, glCopyTexImage and glAccum read."""
+    if _check(c, mode):
+        color_buffers(c).read = mode
+
+
+def read_color_plane(c):
+    """The ``(H, W, 4) uint8`` plane of the read buffer (zeros under GL_NONE)."""
+    fb = c.fb
+    b = color_buffers(c)
+    b.sync_front()
+    plane = b.plane(b.read)
+    return np.zeros_like(fb.color) if plane is None else plane
+
+
+def front_plane(c):
+    """The front buffer's plane: what a window shows."""
+    c.fb
+    b = color_buffers(c)
+    b.sync_front()
+    return b.front
+
+
+def swap_buffers(c):
+    """Copy the back buffer to the front (the back keeps its contents, as Mesa's swap leaves
+    them); a single-buffered context has nothing to swap."""
+    fb = c.fb
+    b = color_buffers(c)
+    if b.double:
+        b.sync_front()
+        b.front[...] = b.back
+    return fb
+
+
+def buffer_state_values(c, pname):
+    b = color_buffers(c)
+    return {E.GL_DRAW_BUFFER: (b.draw,), E.GL_READ_BUFFER: (b.read,), E.GL_DOUBLEBUFFER: (int(b.double),),
+            E.GL_AUX_BUFFERS: (0,), E.GL_STEREO: (0,)}.get(pname)
+
+
+__all__ = ["glDrawBuffer", "glReadBuffer"]
