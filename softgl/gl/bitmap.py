@@ -204,12 +204,12 @@ def draw_bitmaps(c, bitmaps):
         raster_fragments(c, np.concatenate(xs), np.concatenate(ys))
 
 
-def raster_fragments(c, xs, ys, colors=None, depths=None):
+def raster_fragments(c, xs, ys, colors=None, depths=None, fog_distance=None):
     """One fragment per (x, y) pixel with the raster position's depth, colour and texture
     coordinates, through the fragment stage that points use.
 
     ``colors (n, 4)`` and ``depths (n,)``, when given, replace the raster colour and depth
-    per fragment (glDrawPixels and glCopyPixels).
+    per fragment (glDrawPixels and glCopyPixels); ``fog_distance`` the raster distance.
     """
     r = raster(c)
     units = c.texture_units()
@@ -232,7 +232,7 @@ def raster_fragments(c, xs, ys, colors=None, depths=None):
     win[:, 2], win[:, 3] = r.window[2] if depths is None else depths, 1.0
     var = np.zeros((n, V_SHORT + 4 * n_units))
     var[:, V_FRONT:V_FRONT + 4] = r.color if colors is None else colors
-    var[:, V_FOG] = r.distance
+    var[:, V_FOG] = r.distance if fog_distance is None else fog_distance
     for u in range(n_units):
         var[:, V_SHORT + 4 * u:V_SHORT + 4 * u + 4] = r.texcoords[u]
     with KERNELS:

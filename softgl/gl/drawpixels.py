@@ -106,9 +106,9 @@ def draw_image(c, kind, image):
     ys = np.repeat(py, len(px))
     values = image[sj][:, si].reshape((len(xs),) + image.shape[2:])
     if kind == E.GL_COLOR:
-        raster_fragments(c, xs, ys, colors=np.clip(values, 0.0, 1.0))
+        raster_fragments(c, xs, ys, colors=np.clip(values, 0.0, 1.0), fog_distance=0.0)
     elif kind == E.GL_DEPTH:
-        raster_fragments(c, xs, ys, depths=values)
+        raster_fragments(c, xs, ys, depths=values, fog_distance=0.0)
     else:
         keep = _scissor(c, xs, ys)
         xs, ys, values = xs[keep], ys[keep], values[keep]

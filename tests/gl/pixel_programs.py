@@ -194,3 +194,65 @@ def depth_and_stencil(gl):
 
 PROGRAMS = {f.__name__: f for f in (formats, unpack_modes, zoom, fragment_ops, pixel_transfer, copy_pixels,
                                     depth_and_stencil)}
+
+
+def depth_untested(gl):
+    """Depth images drawn with the depth test off (GL writes no depth then), then a quad
+    tested against whatever depth is there."""
+    _setup(gl)
+    w, h = 40, 30
+    depth = np.tile((np.arange(w) / (w - 1)).astype(np.float32), (h, 1))
+    gl.glColor3f(1.0, 0.5, 0.0)
+    # each draw its own buffer: Mesa caches a drawn image by its address (st_cb_drawpixels.c)
+    # and would draw a freed and reused buffer as the image it cached, whatever the transfer
+    first, half = depth.tobytes(), np.ascontiguousarray(depth[:h // 2]).tobytes()
+    gl.glRasterPos3f(5, 5, 0.0)
+    gl.glDrawPixels(w, h, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, first)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.4)
+    gl.glRasterPos3f(50, 35, 0.0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDrawPixels(w, h, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_INT, (depth.astype(np.float64) * 4294967295.0).astype(np.uint32).tobytes())
+    gl.glRasterPos3f(5, 40, 0.0)
+    gl.glDrawPixels(w, h // 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, half)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+    gl.glColor3f(0.2, 0.4, 1.0)
+    gl.glRectf(0, 0, 96, 72)
+
+
+def textured_and_fogged(gl):
+    """The fragments of an image take the raster position's texture coordinates and fog."""
+    _setup(gl)
+    tex = np.array([[255, 255, 255, 255], [255, 0, 0, 255], [0, 255, 0, 255], [0, 0, 255, 255]], np.uint8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, tex.tobytes())
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    img = image()
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    for k, (s, t) in enumerate(((0.25, 0.25), (0.75, 0.25), (0.25, 0.75))):
+        gl.glTexCoord2f(s, t)
+        gl.glRasterPos2i(4 + 30 * k, 4)
+        gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glEnable(gl.GL_FOG)
+    gl.glFogi(gl.GL_FOG_MODE, gl.GL_LINEAR)
+    gl.glFogf(gl.GL_FOG_START, 0.0)
+    gl.glFogf(gl.GL_FOG_END, 1.0)
+    gl.glFogfv(gl.GL_FOG_COLOR, [1.0, 1.0, 1.0, 1.0])
+    gl.glRasterPos3f(4, 40, -0.5)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+
+
+def invalid_raster_position(gl):
+    _setup(gl)
+    gl.glRasterPos3f(10, 10, 5.0)                   # outside the view volume: invalid
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image().tobytes())
+    gl.glCopyPixels(0, 0, 20, 14, gl.GL_COLOR)
+    gl.glRasterPos2i(50, 30)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image().tobytes())
+
+
+PROGRAMS.update({f.__name__: f for f in (depth_untested, textured_and_fogged, invalid_raster_position)})
