@@ -34,7 +34,7 @@ def glutCreateWindow(title=b"softgl"):
     """Create the window: a softgl context of the window's size, made current. Returns 1."""
     w = _w.window
     w.title = title.decode() if isinstance(title, bytes) else str(title)
-    gl.create_context(w.width, w.height)
+    gl.create_context(w.width, w.height, double_buffered=bool(w.display_mode & GLUT_DOUBLE))  # noqa: F405
     w.created = True
     return 1
 

@@ -72,7 +72,7 @@ class Window:
         elif "reshape" in event:
             w, h = (int(v) for v in event["reshape"])
             self.width, self.height = w, h
-            gl.create_context(w, h)
+            gl.create_context(w, h, double_buffered=bool(self.display_mode & 0x2))    # GLUT_DOUBLE
             self.reshape()
 
     def reshape(self):
@@ -107,6 +107,7 @@ class Window:
     def swap(self):
         from . import gl
         gl.glFlush()
+        gl.swap_buffers()           # a GLUT_DOUBLE window shows its back buffer from now on
         self.frames.append(gl.read_image())
 
 

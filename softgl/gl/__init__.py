@@ -32,13 +32,18 @@ from .buffers import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
-def create_context(width, height):
-    """Make an offscreen RGBA8 + 24-bit depth + 8-bit stencil context and make it current.
+def create_context(width, height, double_buffered=False):
+    """Make an offscreen RGBA8 + 24-bit depth + 8-bit stencil + 16-bit accumulation context
+    and make it current.
 
     Parameters
     ----------
     width, height : int
         Framebuffer size in pixels, 1 to 16384 each.
+    double_buffered : bool, default False
+        Give it a back buffer, drawn into and read from by default and copied to the front
+        by :func:`swap_buffers` (a GLUT_DOUBLE window); single-buffered, as OSMesa's
+        contexts are, every colour buffer name means the one front buffer.
 
     Returns
     -------
@@ -51,6 +56,9 @@ def create_context(width, height):
         if not 1 <= int(v) <= 16384:
             raise ValueError(f"context {name} must be between 1 and 16384, got {v}")
     ctx = Context(int(width), int(height))
+    if double_buffered:
+        from .buffers import make_double_buffered
+        make_double_buffered(ctx)
     make_current(ctx)
     return ctx
 

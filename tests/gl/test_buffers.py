@@ -1,0 +1,111 @@
+"""Front and back colour buffers: glDrawBuffer / glReadBuffer names, errors and state
+against Mesa's single-buffered OSMesa context, drawing into and reading from each name
+there, and a double-buffered context's swap checked analytically."""
+import numpy as np
+import pytest
+
+from ..conftest import render_softgl, assert_images_match
+
+NAMES = ["GL_NONE", "GL_FRONT", "GL_BACK", "GL_FRONT_AND_BACK", "GL_LEFT", "GL_RIGHT", "GL_FRONT_LEFT",
+         "GL_FRONT_RIGHT", "GL_BACK_LEFT", "GL_BACK_RIGHT", "GL_AUX0", "GL_AUX3", "GL_TEXTURE_2D"]
+
+
+def _buffer_answers(gl):
+    """Per call and name: the error it sets and the buffer glGet then names."""
+    from OpenGL import error
+    out = []
+    for call, query in (("glDrawBuffer", gl.GL_DRAW_BUFFER), ("glReadBuffer", gl.GL_READ_BUFFER)):
+        for name in NAMES:
+            try:
+                getattr(gl, call)(getattr(gl, name))
+                err = int(gl.glGetError())
+            except error.GLError as e:
+                err = int(e.err)
+            out.append((call, name, err, int(gl.glGetIntegerv(query))))
+        getattr(gl, call)(gl.GL_FRONT)
+    out.append(("doublebuffer", int(gl.glGetIntegerv(gl.GL_DOUBLEBUFFER)), int(gl.glGetIntegerv(gl.GL_AUX_BUFFERS))))
+    return out
+
+
+def test_buffer_names_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _buffer_answers(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    assert _buffer_answers(gl) == got["mesa"]
+
+
+def draw_into_each_name(gl):
+    """A single-buffered context: every left buffer name draws into the one buffer; GL_NONE
+    draws nowhere; glCopyPixels and glReadPixels read it through any name."""
+    gl.glClearColor(0.1, 0.2, 0.3, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, 64, 0, 48, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    for k, name in enumerate((gl.GL_FRONT, gl.GL_BACK, gl.GL_FRONT_AND_BACK, gl.GL_LEFT, gl.GL_NONE, gl.GL_BACK_LEFT)):
+        gl.glDrawBuffer(name)
+        gl.glColor3f(0.15 * k, 1.0 - 0.15 * k, 0.5)
+        gl.glRectf(2 + 10 * k, 2, 10 + 10 * k, 20)
+    gl.glDrawBuffer(gl.GL_FRONT)
+    gl.glReadBuffer(gl.GL_BACK)
+    gl.glRasterPos2i(2, 25)
+    gl.glCopyPixels(2, 2, 60, 18, gl.GL_COLOR)
+    gl.glReadBuffer(gl.GL_FRONT)
+
+
+def test_single_buffered_drawing_matches_mesa(mesa):
+    ref = mesa.render(draw_into_each_name, 64, 48)
+    assert_images_match("buffers_single", ref, render_softgl(draw_into_each_name, 64, 48))
+
+
+def _pixel(gl, x, y):
+    return np.frombuffer(gl.glReadPixels(x, y, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8).tolist()
+
+
+def test_double_buffered_swap():
+    from softgl import gl
+    gl.create_context(16, 12, double_buffered=True)
+    assert gl.glGetIntegerv(gl.GL_DOUBLEBUFFER) == 1
+    assert gl.glGetIntegerv(gl.GL_DRAW_BUFFER) == gl.GL_BACK
+    assert gl.glGetIntegerv(gl.GL_READ_BUFFER) == gl.GL_BACK
+    gl.glClearColor(1.0, 0.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert _pixel(gl, 3, 3) == [255, 0, 0, 255]             # the back buffer is read
+    assert gl.read_image()[5, 5].tolist() == [0, 0, 0, 0]   # the window (front) is not drawn yet
+    gl.swap_buffers()
+    assert gl.read_image()[5, 5].tolist() == [255, 0, 0, 255]
+    gl.glDrawBuffer(gl.GL_FRONT)
+    gl.glClearColor(0.0, 0.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert gl.read_image()[5, 5].tolist() == [0, 0, 255, 255]
+    assert _pixel(gl, 3, 3) == [255, 0, 0, 255]             # the back still red
+    gl.glReadBuffer(gl.GL_FRONT)
+    assert _pixel(gl, 3, 3) == [0, 0, 255, 255]
+    gl.glDrawBuffer(gl.GL_FRONT_AND_BACK)
+    gl.glClearColor(0.0, 1.0, 0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert _pixel(gl, 3, 3) == [0, 255, 0, 255]
+    gl.glReadBuffer(gl.GL_BACK)
+    assert _pixel(gl, 3, 3) == [0, 255, 0, 255]
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glClearColor(1.0, 1.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert _pixel(gl, 3, 3) == [0, 255, 0, 255]
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_glut_double_window_swaps():
+    """A GLUT_DOUBLE program shows a frame only once it swaps; each swap shows the back buffer."""
+    from softgl import gl, glut, glut_window
+    glut_window.window = glut_window.Window()
+    glut.glutInitDisplayMode(glut.GLUT_DOUBLE | glut.GLUT_RGBA)
+    glut.glutInitWindowSize(8, 8)
+    glut.glutCreateWindow(b"double")
+    assert gl.glGetIntegerv(gl.GL_DOUBLEBUFFER) == 1
+    gl.glClearColor(0.0, 0.0, 1.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert gl.read_image()[0, 0].tolist() == [0, 0, 0, 0]
+    glut.glutSwapBuffers()
+    assert glut_window.window.frames[-1][0, 0].tolist() == [0, 0, 255, 255]
