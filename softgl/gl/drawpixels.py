@@ -135,7 +135,7 @@ def image_from_client(c, width, height, fmt, gltype, data):
     if fmt in pixels.FORMAT_COMPONENTS:
         values = pixels.unpack(c, width, height, fmt, gltype, data)
         rgba = pixels.to_rgba(pixels.to_unit_float(values, gltype), fmt, 1.0)
-        return E.GL_COLOR, t.apply_color(rgba) if t.color_ops() else rgba
+        return E.GL_COLOR, t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
     values = pixels.unpack(c, width, height, E.GL_RED, gltype, data)[..., 0]     # one value a pixel
     if fmt == E.GL_DEPTH_COMPONENT:
         return E.GL_DEPTH, t.apply_depth(pixels.to_unit_float(values, gltype))
@@ -143,7 +143,7 @@ def image_from_client(c, width, height, fmt, gltype, data):
     if fmt == E.GL_STENCIL_INDEX:
         return E.GL_STENCIL, t.apply_stencil(indices)
     rgba = t.index_to_rgba(indices, shift=False)      # Mesa's glDrawPixels neither shifts nor offsets them
-    return E.GL_COLOR, t.apply_color(rgba) if t.color_ops() else rgba
+    return E.GL_COLOR, t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
 
 
 @glfunc(listable=False)
@@ -194,7 +194,7 @@ def glCopyPixels(c, x, y, width, height, type):
     t = transfer(c)
     if type == E.GL_COLOR:
         rgba = pixels.read_block(read_color(c), x, y, width, height).astype(np.float32) / np.float32(255.0)
-        image = t.apply_color(rgba) if t.color_ops() else rgba
+        image = t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
         kind = E.GL_COLOR
     elif type == E.GL_DEPTH:
         image, kind = t.apply_depth(pixels.read_block(fb.depth, x, y, width, height)), E.GL_DEPTH

@@ -4,7 +4,8 @@ glDrawPixels, glCopyPixels and glReadPixels.
 
 Colour components are scaled and biased (``c * c_SCALE + c_BIAS``) and, under
 GL_MAP_COLOR, clamped to [0, 1] and looked up in the R_TO_R ... A_TO_A tables at
-``round(c * (size - 1))``. Depth is scaled, biased and clamped. Colour and stencil
+``round(c * (size - 1))`` (glReadPixels; Mesa's glDrawPixels and glCopyPixels look them up
+through a 256-texel texture instead, at ``floor(min(floor(256 c), 255) * size / 256)``). Depth is scaled, biased and clamped. Colour and stencil
 indices are shifted (left for a positive GL_INDEX_SHIFT, right for a negative one),
 offset, and looked up in I_TO_R ... I_TO_A (a colour index always becomes RGBA through
 them) or, under GL_MAP_STENCIL, in S_TO_S, at ``index & (size - 1)``.
@@ -52,14 +53,19 @@ class PixelTransfer:
         return (bool(self.params[E.GL_MAP_COLOR]) or any(self.params[p] != 1.0 for p in SCALES)
                 or any(self.params[p] != 0.0 for p in BIASES))
 
-    def apply_color(self, rgba):
-        """``(..., 4) float32`` colours through scale, bias and, under GL_MAP_COLOR, the maps."""
+    def apply_color(self, rgba, texel_lookup=False):
+        """``(..., 4) float32`` colours through scale, bias and, under GL_MAP_COLOR, the maps
+        (at Mesa's texel index for glDrawPixels and glCopyPixels when ``texel_lookup``)."""
         out = rgba.astype(np.float32) * self.scale + self.bias
         if self.params[E.GL_MAP_COLOR]:
             out = np.clip(out, 0.0, 1.0)
             for k, m in enumerate(COLOR_MAPS):
                 table = self.maps[m]
-                at = np.rint(out[..., k] * np.float32(table.size - 1)).astype(np.int64)
+                if texel_lookup:
+                    texel = np.minimum(np.floor(out[..., k] * np.float32(256.0)), 255).astype(np.int64)
+                    at = texel * table.size // 256
+                else:
+                    at = np.rint(out[..., k] * np.float32(table.size - 1)).astype(np.int64)
                 out[..., k] = table[at]
         return out
 

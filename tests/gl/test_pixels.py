@@ -117,3 +117,64 @@ def _mesa_error(gl, case):
     except error.GLError as e:
         return int(e.err)
     return int(gl.glGetError())
+
+
+def map_color_draw(gl):
+    pp._setup(gl)
+    img = pp.image()
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 16, np.linspace(1.0, 0.0, 16).astype(np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 3, np.array([0.0, 0.5, 1.0], np.float32))
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.8)
+    gl.glRasterPos2i(4, 4)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glRasterPos2i(30, 10)
+    gl.glCopyPixels(4, 4, 20, 14, gl.GL_COLOR)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+
+
+def test_map_color_red_green_match_mesa(mesa):
+    """GL_MAP_COLOR in glDrawPixels and glCopyPixels, red and green: Mesa 22's drawpixels
+    shader looks blue and alpha up in the image instead of the B_TO_B and A_TO_A maps
+    (nir_lower_drawpixels samples the wrong texture), so those two channels are GL's here
+    and not compared."""
+    ref = mesa.render(map_color_draw, pp.WIDTH, pp.HEIGHT)
+    got = render_softgl(map_color_draw, pp.WIDTH, pp.HEIGHT)
+    d = np.abs(ref[..., :2].astype(int) - got[..., :2].astype(int)).max(axis=2)
+    assert (ref[..., :2] != ref[0, 0, :2]).any(axis=2).sum() > 500
+    assert float((d <= 2).mean()) >= 0.995, f"max difference {d.max()}"
+
+
+def _read_with_transfer(gl):
+    """glReadPixels of a drawn image under scale, bias and the colour maps, and of depth
+    and stencil under their transfer state."""
+    pp._setup(gl)
+    gl.glRasterPos2i(0, 0)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pp.image().tobytes())
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.2)
+    plain = np.frombuffer(gl.glReadPixels(0, 0, 20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 5, np.array([0.0, 0.9, 0.2, 0.7, 1.0], np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_B_TO_B, 2, np.array([0.3, 0.6], np.float32))
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+    mapped = np.frombuffer(gl.glReadPixels(0, 0, 20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_GREEN_BIAS, 0.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.25)
+    depth = np.asarray(gl.glReadPixels(0, 0, 4, 4, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT), np.float64)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+    return plain.copy(), mapped.copy(), depth.reshape(-1)
+
+
+def test_read_pixels_transfer_matches_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _read_with_transfer(gl)), pp.WIDTH, pp.HEIGHT)
+    render_softgl(lambda gl: got.setdefault("softgl", _read_with_transfer(gl)), pp.WIDTH, pp.HEIGHT)
+    for ref, mine, what in zip(got["mesa"], got["softgl"], ("scale and bias", "maps", "depth")):
+        np.testing.assert_allclose(mine.astype(np.float64), ref.astype(np.float64), atol=1 if what != "depth" else 1e-6,
+                                   err_msg=what)
