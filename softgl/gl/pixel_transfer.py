@@ -96,6 +96,19 @@ class PixelTransfer:
         return i
 
 
+def copied_block(c, x, y, width, height):
+    """The read buffer's ``(height, width, 4) uint8`` block at (x, y) through pixel transfer
+    (glCopyTexImage and glCopyTexSubImage)."""
+    from .buffers import read_color_plane
+    from .pixels import read_block
+    rgba = read_block(read_color_plane(c), x, y, width, height)
+    t = transfer(c)
+    if not t.color_ops():
+        return rgba
+    f = t.apply_color(rgba.astype(np.float32) * np.float32(1.0 / 255.0))
+    return np.rint(np.clip(f, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
+
+
 def transfer(c):
     """The context's pixel transfer state, made on first use."""
     t = getattr(c, "pixel_transfer_state", None)

@@ -140,10 +140,14 @@ def to_rgba(values, fmt, one):
 
 def client_to_texels(c, width, height, fmt, gltype, data, base):
     """Client image -> ``(height, width, 4) uint8`` texels of ``base`` format, expanded."""
+    from .pixel_transfer import transfer
     values = unpack(c, width, height, fmt, gltype, data)
-    if gltype == E.GL_UNSIGNED_BYTE:
+    xfer = transfer(c)
+    if gltype == E.GL_UNSIGNED_BYTE and not xfer.color_ops():
         return T.expand_to_rgba(to_rgba(values, fmt, 255), base)
     f = to_rgba(to_unit_float(values, gltype), fmt, 1.0)
+    if xfer.color_ops():
+        f = xfer.apply_color(f)             # pixel transfer (GL 2.1 section 3.8.1)
     rgba = np.rint(np.clip(f, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
     return T.expand_to_rgba(rgba, base)
 

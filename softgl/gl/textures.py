@@ -10,6 +10,7 @@ import numpy as np
 from ..core import texture as T
 from . import _enums as E
 from . import pixels
+from .pixel_transfer import copied_block
 from .context import CURRENT, MAX_TEXTURE_UNITS, TEXTURE_TARGETS, current
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 
@@ -375,7 +376,7 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
     if checked is None:
         return None
     base, level, width, height, border = checked
-    rgba = pixels.read_block(c.fb.color, int(x), int(y), width, height)
+    rgba = copied_block(c, int(x), int(y), width, height)
     _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims)
 
 
@@ -392,7 +393,7 @@ def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, bord
 
 def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
     _replace_block(c, dims, target, level, xoff, yoff, width, height,
-                   lambda base, w, h: T.expand_to_rgba(pixels.read_block(c.fb.color, int(x), int(y), w, h), base))
+                   lambda base, w, h: T.expand_to_rgba(copied_block(c, int(x), int(y), w, h), base))
 
 
 @glfunc()

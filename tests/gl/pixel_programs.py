@@ -256,3 +256,49 @@ def invalid_raster_position(gl):
 
 
 PROGRAMS.update({f.__name__: f for f in (depth_untested, textured_and_fogged, invalid_raster_position)})
+
+
+def _textured_quad(gl, x0, y0, x1, y1):
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glBegin(gl.GL_QUADS)
+    for s, t, x, y in ((0, 0, x0, y0), (1, 0, x1, y0), (1, 1, x1, y1), (0, 1, x0, y1)):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+
+
+def texture_transfer(gl):
+    """glTexImage2D and glTexSubImage2D under scale, bias and the colour maps, each texture
+    shown texel for texel on a quad. (Mesa 22's glCopyTexImage under pixel transfer takes a
+    software path that reads OSMesa's rows from the wrong place, so it is checked
+    analytically in test_pixels.py.)"""
+    _setup(gl)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    img = image(16, 16)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.3)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 16, 16, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img.tobytes())
+    _textured_quad(gl, 2, 2, 34, 34)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_G_TO_G, 4, np.array([1.0, 0.0, 0.6, 0.3], np.float32))
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+    gl.glTexSubImage2D(gl.GL_TEXTURE_2D, 0, 4, 4, 8, 8, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                       np.ascontiguousarray(img[:8, :8]).tobytes())
+    _textured_quad(gl, 36, 2, 68, 34)
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 2, np.array([0.25, 1.0], np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_B_TO_B, 3, np.array([0.0, 0.5, 1.0], np.float32))
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_A_TO_A, 1, np.array([1.0], np.float32))
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_LUMINANCE_ALPHA, 16, 16, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    img.tobytes())
+    _textured_quad(gl, 2, 38, 34, 70)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 16, 16, 0, gl.GL_RGBA, gl.GL_FLOAT,
+                    image(16, 16, dtype=np.float32).tobytes())
+    _textured_quad(gl, 36, 38, 68, 70)
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 0)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.0)
+    gl.glPixelTransferf(gl.GL_RED_SCALE, 1.0)
+
+
+PROGRAMS.update({f.__name__: f for f in (texture_transfer,)})

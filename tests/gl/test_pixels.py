@@ -178,3 +178,26 @@ def test_read_pixels_transfer_matches_mesa(mesa):
     for ref, mine, what in zip(got["mesa"], got["softgl"], ("scale and bias", "maps", "depth")):
         np.testing.assert_allclose(mine.astype(np.float64), ref.astype(np.float64), atol=1 if what != "depth" else 1e-6,
                                    err_msg=what)
+
+
+def test_copy_tex_image_through_transfer():
+    """glCopyTexImage2D reads the read buffer through scale, bias and the colour maps:
+    a cleared colour c becomes c * scale + bias, then R_TO_R at round(r * (size - 1))."""
+    from softgl import gl
+    gl.create_context(8, 8)
+    gl.glClearColor(0.4, 0.6, 0.2, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glPixelTransferf(gl.GL_GREEN_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_BLUE_BIAS, 0.25)
+    gl.glCopyTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 0, 0, 4, 4, 0)
+    texel = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)[:4]
+    r, g, b = (round(v * 255) for v in (0.4, 0.6, 0.2))
+    assert texel.tolist() == [r, round(g / 255 * 0.5 * 255), round((b / 255 + 0.25) * 255), 255]
+    gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 3, np.array([0.1, 0.9, 0.5], np.float32))
+    for m in (gl.GL_PIXEL_MAP_G_TO_G, gl.GL_PIXEL_MAP_B_TO_B, gl.GL_PIXEL_MAP_A_TO_A):
+        gl.glPixelMapfv(m, 1, np.array([1.0], np.float32))
+    gl.glPixelTransferi(gl.GL_MAP_COLOR, 1)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, 2, 2)
+    texel = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)[:4]
+    assert texel.tolist() == [round(0.9 * 255), 255, 255, 255]      # r = 0.4 -> round(0.8) = entry 1
+    assert gl.glGetError() == gl.GL_NO_ERROR
