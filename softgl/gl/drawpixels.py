@@ -11,6 +11,14 @@ to ``(x + zoom_x * (i + 1), y + zoom_y * (j + 1))``, where ``(x, y)`` is the ras
 position rounded to the nearest integers as Mesa rounds it (main/drawpix.c), so a
 negative zoom mirrors the image about the raster position. Only the window and the
 scissor box clip the rectangle. An invalid raster position draws nothing.
+
+Pixel transfer (softgl.gl.pixel_transfer) applies as Mesa 22 applies it, which departs
+from GL 2.1 in three places: glDrawPixels neither shifts nor offsets colour and stencil
+indices, glCopyPixels of depth skips GL_DEPTH_SCALE and _BIAS, and the colour maps are
+looked up at a 256-texel texture's index. A centre exactly on the edge between two
+zoomed source pixels goes where llvmpipe's float interpolation sends it; the rules in
+:func:`zoom_span` are the ones measured, and zooms that put centres on edges (halves,
+quarters) can still differ from Mesa in a few pixels.
 """
 import numpy as np
 
@@ -140,9 +148,10 @@ def image_from_client(c, width, height, fmt, gltype, data):
     if fmt == E.GL_DEPTH_COMPONENT:
         return E.GL_DEPTH, t.apply_depth(pixels.to_unit_float(values, gltype))
     indices = np.rint(values).astype(np.int64) if gltype == E.GL_FLOAT else values.astype(np.int64)
+    # Mesa's glDrawPixels neither shifts nor offsets colour or stencil indices
     if fmt == E.GL_STENCIL_INDEX:
-        return E.GL_STENCIL, t.apply_stencil(indices)
-    rgba = t.index_to_rgba(indices, shift=False)      # Mesa's glDrawPixels neither shifts nor offsets them
+        return E.GL_STENCIL, t.apply_stencil(indices, shift=False)
+    rgba = t.index_to_rgba(indices, shift=False)
     return E.GL_COLOR, t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
 
 
@@ -197,7 +206,8 @@ def glCopyPixels(c, x, y, width, height, type):
         image = t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
         kind = E.GL_COLOR
     elif type == E.GL_DEPTH:
-        image, kind = t.apply_depth(pixels.read_block(fb.depth, x, y, width, height)), E.GL_DEPTH
+        # as Mesa's, whose copy shader writes the depth it reads: no GL_DEPTH_SCALE or _BIAS
+        image, kind = pixels.read_block(fb.depth, x, y, width, height), E.GL_DEPTH
     else:
         image, kind = t.apply_stencil(pixels.read_block(fb.stencil, x, y, width, height)), E.GL_STENCIL
     draw_image.impl(c, kind, image)

@@ -87,9 +87,10 @@ class PixelTransfer:
         i = self.shift_offset(indices) if shift else indices.astype(np.int64)
         return np.stack([self.maps[m][i & (self.maps[m].size - 1)] for m in INDEX_TO_COLOR_MAPS], -1)
 
-    def apply_stencil(self, indices):
-        """Stencil indices shifted, offset and, under GL_MAP_STENCIL, looked up in S_TO_S."""
-        i = self.shift_offset(indices)
+    def apply_stencil(self, indices, shift=True):
+        """Stencil indices shifted and offset (unless not ``shift``) and, under
+        GL_MAP_STENCIL, looked up in S_TO_S."""
+        i = self.shift_offset(indices) if shift else indices.astype(np.int64)
         if self.params[E.GL_MAP_STENCIL]:
             table = self.maps[E.GL_PIXEL_MAP_S_TO_S]
             i = table[i & (table.size - 1)].astype(np.int64)

@@ -302,3 +302,96 @@ def texture_transfer(gl):
 
 
 PROGRAMS.update({f.__name__: f for f in (texture_transfer,)})
+
+
+def _show_stencil(gl, values, colors):
+    """Paint each stencil value its colour, so the stencil buffer shows."""
+    gl.glEnable(gl.GL_STENCIL_TEST)
+    for v, rgb in zip(values, colors):
+        gl.glStencilFunc(gl.GL_EQUAL, v, 0xFF)
+        gl.glColor3f(*rgb)
+        gl.glRectf(0, 0, WIDTH, HEIGHT)
+    gl.glDisable(gl.GL_STENCIL_TEST)
+
+
+def stencil_transfer(gl):
+    """Stencil images through index shift and offset, GL_MAP_STENCIL and the write mask,
+    drawn and copied with zoom."""
+    _setup(gl)
+    w, h = 24, 16
+    y, x = np.mgrid[0:h, 0:w]
+    idx = ((x // 4) + 2 * (y // 4)).astype(np.uint8)          # 0 .. 11
+    first, second, third = idx.tobytes(), (idx + 0).tobytes(), idx.astype(np.uint16).tobytes()
+    gl.glRasterPos2i(2, 2)
+    gl.glDrawPixels(w, h, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, first)
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 1)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 1)
+    gl.glRasterPos2i(30, 2)
+    gl.glDrawPixels(w, h, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_BYTE, second)
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 0)
+    gl.glPixelMapuiv(gl.GL_PIXEL_MAP_S_TO_S, 8, np.array([7, 6, 5, 4, 3, 2, 1, 0], np.uint32))
+    gl.glPixelTransferi(gl.GL_MAP_STENCIL, 1)
+    gl.glStencilMask(0x0F)
+    gl.glRasterPos2i(60, 2)
+    gl.glDrawPixels(w, h, gl.GL_STENCIL_INDEX, gl.GL_UNSIGNED_SHORT, third)
+    gl.glPixelTransferi(gl.GL_MAP_STENCIL, 0)
+    gl.glStencilMask(0xFF)
+    gl.glPixelZoom(1.5, -1.0)
+    gl.glRasterPos2i(10, 60)
+    gl.glCopyPixels(2, 2, w, h, gl.GL_STENCIL)
+    gl.glPixelZoom(1.0, 1.0)
+    values = list(range(24))
+    colors = [((v * 53 % 256) / 255, (v * 97 % 256) / 255, (v * 31 % 256) / 255) for v in values]
+    _show_stencil(gl, values, colors)
+
+
+def depth_copy(gl):
+    """glCopyPixels of depth, through depth scale and bias, tested against a quad."""
+    _setup(gl)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_ALWAYS)
+    gl.glBegin(gl.GL_QUADS)                      # a depth ramp from -1 to 1 across x
+    for x, z in ((0, 1.0), (40, -1.0), (40, -1.0), (0, 1.0)):
+        pass
+    gl.glVertex3f(0, 0, 1.0)
+    gl.glVertex3f(40, 0, -1.0)
+    gl.glVertex3f(40, 30, -1.0)
+    gl.glVertex3f(0, 30, 1.0)
+    gl.glEnd()
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glColor3f(1.0, 0.5, 0.0)
+    gl.glRasterPos2i(50, 0)
+    gl.glCopyPixels(0, 0, 40, 30, gl.GL_DEPTH)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 0.5)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.3)
+    gl.glPixelZoom(1.0, 1.0)
+    gl.glRasterPos2i(50, 35)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glCopyPixels(0, 0, 40, 30, gl.GL_DEPTH)  # no depth test: colour only, no depth written
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glRasterPos2i(0, 35)
+    gl.glCopyPixels(0, 0, 40, 30, gl.GL_DEPTH)
+    gl.glPixelTransferf(gl.GL_DEPTH_SCALE, 1.0)
+    gl.glPixelTransferf(gl.GL_DEPTH_BIAS, 0.0)
+    gl.glColor3f(0.2, 0.4, 1.0)
+    gl.glRectf(0, 0, 96, 72)
+
+
+def display_list(gl):
+    """glDrawPixels in a display list keeps the image it was compiled with, under the
+    raster position, zoom and transfer state of when the list runs."""
+    _setup(gl)
+    data = bytearray(image().tobytes())
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glDrawPixels(20, 14, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(data))
+    gl.glEndList()
+    data[:] = bytes(len(data))
+    for k in range(3):
+        gl.glRasterPos2i(4 + 30 * k, 10)
+        gl.glPixelZoom((1.0, 1.6, 2.0)[k], 1.0 + k)      # no centre on a texel edge
+        gl.glCallList(1)
+    gl.glPixelZoom(1.0, 1.0)
+
+
+PROGRAMS.update({f.__name__: f for f in (stencil_transfer, depth_copy, display_list)})
