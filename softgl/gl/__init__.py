@@ -21,14 +21,14 @@ from .context import Context, GLError, CURRENT
 from .vertices import *  # noqa: F401,F403
 from .transforms import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
-from .raster import *  # noqa: F401,F403
-from .queries import *  # noqa: F401,F403
-from .textures import *  # noqa: F401,F403
-from .bitmap import *  # noqa: F401,F403
 from .pixel_transfer import *  # noqa: F401,F403
 from .drawpixels import *  # noqa: F401,F403
 from .accum import *  # noqa: F401,F403
 from .buffers import *  # noqa: F401,F403
+from .raster import *  # noqa: F401,F403
+from .queries import *  # noqa: F401,F403
+from .textures import *  # noqa: F401,F403
+from .bitmap import *  # noqa: F401,F403
 from .vertices import draw_primitives  # noqa: F401
 
 
