@@ -125,14 +125,21 @@ def draw_image(c, kind, image):
         fb.stencil[ys, xs] = (old & ~m) | ((values & 0xFF).astype(np.uint8) & m)
 
 
+# GL 1.2's packed types: one element a pixel, for the colour formats only
+PACKED_TYPE_NAMES = tuple(getattr(E, "GL_UNSIGNED_" + n) for n in (
+    "BYTE_3_3_2", "BYTE_2_3_3_REV", "SHORT_5_6_5", "SHORT_5_6_5_REV", "SHORT_4_4_4_4", "SHORT_4_4_4_4_REV",
+    "SHORT_5_5_5_1", "SHORT_1_5_5_5_REV", "INT_8_8_8_8", "INT_8_8_8_8_REV", "INT_10_10_10_2", "INT_2_10_10_10_REV"))
+
+
 def _format_type_error(fmt, gltype):
-    if fmt not in DRAW_FORMATS or gltype not in pixels.TYPE_DTYPES:
+    if fmt not in DRAW_FORMATS or gltype not in PLAIN_TYPES + PACKED_TYPE_NAMES:
         return E.GL_INVALID_ENUM
-    if gltype not in PLAIN_TYPES:
+    if gltype in PACKED_TYPE_NAMES:
         if fmt not in pixels.FORMAT_COMPONENTS:
             return E.GL_INVALID_OPERATION       # a packed type for an index or depth format
-        check = getattr(pixels, "format_type_error", None)      # the packed types' own rule
-        return check(fmt, gltype) if check is not None else None
+        # softgl.gl.pixels decodes the packed types and knows which formats each takes
+        check = getattr(pixels, "format_type_error", None)
+        return E.GL_INVALID_ENUM if check is None else check(fmt, gltype)
     return None
 
 

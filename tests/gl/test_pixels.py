@@ -201,3 +201,44 @@ def test_copy_tex_image_through_transfer():
     texel = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)[:4]
     assert texel.tolist() == [round(0.9 * 255), 255, 255, 255]      # r = 0.4 -> round(0.8) = entry 1
     assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+MORE_ERROR_CASES = {
+    "accum_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glAccum(gl.GL_ACCUM, 1.0), gl.glEnd()),
+    "copy_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glCopyPixels(0, 0, 1, 1, gl.GL_COLOR), gl.glEnd()),
+    "zoom_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glPixelZoom(2.0, 2.0), gl.glEnd()),
+    "map_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS),
+                                gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 1, np.zeros(1, np.float32)), gl.glEnd()),
+    "draw_buffer_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glDrawBuffer(gl.GL_FRONT), gl.glEnd()),
+    "draw_depth_packed": lambda gl: gl.glDrawPixels(1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT_5_6_5,
+                                                    b"\0" * 8),
+    "draw_zero_size": lambda gl: gl.glDrawPixels(0, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b""),
+}
+
+
+@pytest.mark.parametrize("case", list(MORE_ERROR_CASES))
+def test_more_pixel_errors_match_mesa(mesa, case):
+    ERROR_CASES[case] = MORE_ERROR_CASES[case]
+    try:
+        got = {}
+        mesa.render(lambda gl: got.setdefault("mesa", _mesa_error(gl, case)), 8, 8)
+        from softgl import gl as sgl
+        sgl.create_context(8, 8)
+        MORE_ERROR_CASES[case](sgl)
+        assert sgl.glGetError() == got["mesa"], case
+    finally:
+        del ERROR_CASES[case]
+
+
+def test_short_client_data_raises():
+    """Data shorter than the image and unpack state need is Python misuse GL has no code
+    for: ValueError naming it, and nothing drawn."""
+    from softgl import gl
+    gl.create_context(8, 8)
+    gl.glRasterPos2f(0.0, 0.0)
+    with pytest.raises(ValueError, match="glDrawPixels"):
+        gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b"\xff" * 63)
+    with pytest.raises(ValueError, match="glPixelMap"):
+        gl.glPixelMapfv(gl.GL_PIXEL_MAP_R_TO_R, 4, [0.5, 0.5])
+    assert not gl.read_image().any()
+    assert gl.glGetError() == gl.GL_NO_ERROR
