@@ -116,6 +116,12 @@ def read_color_plane(c):
     return np.zeros_like(fb.color) if plane is None else plane
 
 
+def reads_nothing(c):
+    """Whether the read buffer is GL_NONE (glReadPixels and glCopyPixels of colour then set
+    GL_INVALID_OPERATION, as in Mesa)."""
+    return color_buffers(c).read == E.GL_NONE
+
+
 def front_plane(c):
     """The front buffer's plane: what a window shows."""
     c.fb

@@ -25,7 +25,7 @@ import numpy as np
 from . import _enums as E
 from . import pixels
 from .bitmap import raster, raster_fragments
-from .dispatch import glfunc, invalid_enum, invalid_value
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .pixel_transfer import transfer
 
 # formats glDrawPixels takes beyond the colour formats of softgl.gl.pixels
@@ -203,6 +203,9 @@ def glCopyPixels(c, x, y, width, height, type):
         return invalid_enum(c)
     if int(width) < 0 or int(height) < 0:
         return invalid_value(c)
+    from .buffers import reads_nothing
+    if type == E.GL_COLOR and reads_nothing(c):
+        return invalid_operation(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     if width == 0 or height == 0 or not raster(c).valid:
         return None

@@ -7,7 +7,7 @@ from . import pixels
 from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
                       CULL_MODES, POLYGON_MODES)
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
-from .buffers import read_color_plane
+from .buffers import read_color_plane, reads_nothing
 from .pixel_transfer import transfer
 
 
@@ -313,6 +313,8 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
         return invalid_enum(c)
     if width < 0 or height < 0:
         return invalid_value(c)
+    if format not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX) and reads_nothing(c):
+        return invalid_operation(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
     ncomp = READ_FORMATS[format]

@@ -109,3 +109,33 @@ def test_glut_double_window_swaps():
     assert gl.read_image()[0, 0].tolist() == [0, 0, 0, 0]
     glut.glutSwapBuffers()
     assert glut_window.window.frames[-1][0, 0].tolist() == [0, 0, 255, 255]
+
+
+NONE_CASES = {
+    "read_color": lambda gl: gl.glReadPixels(0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE),
+    "read_depth": lambda gl: gl.glReadPixels(0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT),
+    "copy_color": lambda gl: gl.glCopyPixels(0, 0, 1, 1, gl.GL_COLOR),
+    "copy_depth": lambda gl: gl.glCopyPixels(0, 0, 1, 1, gl.GL_DEPTH),
+}
+
+
+@pytest.mark.parametrize("case", list(NONE_CASES))
+def test_read_buffer_none_errors_match_mesa(mesa, case):
+    from OpenGL import error
+
+    def mesa_error(gl):
+        gl.glReadBuffer(gl.GL_NONE)
+        try:
+            NONE_CASES[case](gl)
+            err = int(gl.glGetError())
+        except error.GLError as e:
+            err = int(e.err)
+        gl.glReadBuffer(gl.GL_FRONT)
+        return err
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", mesa_error(gl)), 4, 4)
+    from softgl import gl
+    gl.create_context(4, 4)
+    gl.glReadBuffer(gl.GL_NONE)
+    NONE_CASES[case](gl)
+    assert gl.glGetError() == got["mesa"]
