@@ -1,8 +1,9 @@
 """The ``softgl`` command line.
 
 ``softgl render`` draws a model or scene file, ``softgl turntable`` spins a model into a GIF
-or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery and
-``softgl bench`` times softgl against Mesa. Bad input (a bad option value included) ends with
+or MP4, ``softgl info`` describes a model, ``softgl demo`` writes the course gallery,
+``softgl bench`` times softgl against Mesa and ``softgl run`` runs an unmodified PyOpenGL
+program (:mod:`softgl.pyopengl.run`). Bad input (a bad option value included) ends with
 one line on stderr and exit code 2, and so does running out of memory.
 
 Writing: no command overwrites a file unless ``--force`` is given (``render``'s and
@@ -376,20 +377,14 @@ def _turntable(args):
 
 
 def _mp4_writer():
+    """``write(path, images, fps)``, once ffmpeg is known to be there (:mod:`softgl.video`:
+    ffmpeg's stderr is captured, a failure is one line of ours)."""
+    from .video import VideoError, ffmpeg_exe, write_mp4
     try:
-        import imageio.v3 as iio
-        import imageio_ffmpeg  # noqa: F401 - the encoder imageio uses
-    except ImportError:
-        raise UsageError("MP4 output needs imageio and imageio-ffmpeg: pip install 'softgl[video]' "
-                         "(or write a .gif)") from None
-
-    def write(path, images, fps):
-        import numpy as np
-        frames = np.stack([img[..., :3] for img in images])
-        h, w = frames.shape[1:3]
-        frames = frames[:, :h - h % 2, :w - w % 2]        # H.264 wants even sizes
-        iio.imwrite(path, frames, extension=".mp4", fps=fps, codec="libx264", macro_block_size=1)
-    return write
+        exe = ffmpeg_exe()
+    except VideoError as e:
+        raise UsageError(str(e)) from None
+    return lambda path, images, fps: write_mp4(path, images, fps, exe=exe)
 
 
 def describe(scene):
@@ -428,17 +423,22 @@ def describe(scene):
 
 
 def _view(args):
-    from .viewer.server import SceneApp, is_loopback, serve
+    from .viewer.server import SceneApp, Server, is_loopback, serve
     from .viewer.session import Session
     width, height = args.size or (640, 480)
     if width > 1920 or height > 1920:
         raise UsageError("the viewer's frames may be at most 1920 a side")
     if not (is_loopback(args.host) or args.allow_remote):
         raise UsageError(f"--host {args.host} serves beyond this machine: add --allow-remote if you mean it")
+    for name in args.allow_host or ():
+        try:
+            Server._name(name)
+        except ValueError as e:
+            raise UsageError(f"--allow-host: {e}") from None
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
-    session = Session(scene, source=Path(args.input).resolve(), width=width, height=height)
+    session = Session(scene, source=args.input, width=width, height=height)     # named relative to the cwd
     serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser,
-          allow_remote=args.allow_remote)
+          allow_remote=args.allow_remote, allow_hosts=args.allow_host or ())
     return 0
 
 
@@ -479,6 +479,30 @@ def _demo(args):
 def _bench(args):
     from .bench import main as bench_main
     return bench_main(args)
+
+
+def _run(args):
+    """``softgl run``: a PyOpenGL program on softgl (:mod:`softgl.pyopengl.run`). Its own
+    errors and exit code are the program's; only softgl run's arguments end in exit 2."""
+    from .pyopengl.run import check_program, events_setting, glut_environment, run_program
+    check_program(args.program)
+    offscreen = args.offscreen
+    given = [o for o, v in (("--frames", args.frames), ("--out", args.out), ("--events", args.events)) if v is not None]
+    if given and not offscreen:
+        raise UsageError(f"{given[0]} is for --offscreen runs; the viewer page shows the window live")
+    if args.frames is not None and not 1 <= args.frames <= 100000:
+        raise UsageError(f"--frames must be 1 to 100000, got {args.frames}")
+    events = events_setting(args.events) if args.events is not None else None
+    if offscreen and args.out is not None and args.out.lower() != "none":     # none: write no frames
+        from .glut_window import frames_folder
+        try:
+            frames_folder(args.out, force=args.force)
+        except FileExistsError as e:
+            raise UsageError(str(e).replace("set SOFTGL_GLUT_OUT to another folder, or SOFTGL_GLUT_FORCE=1",
+                                            "give another --out, or --force")) from None
+    env = glut_environment(offscreen, frames=args.frames, out=args.out, events=events, force=args.force,
+                           port=args.port, browser=not args.no_browser)
+    return run_program(args.program, args.args, env)
 
 
 def _look_options(p):
@@ -550,7 +574,13 @@ def parser():
     v.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
     v.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1: this machine only)")
     v.add_argument("--allow-remote", action="store_true",
-                   help="let --host be an address beyond loopback (anyone who can reach the port sees the page)")
+                   help="let --host be an address beyond loopback (anyone who can reach the port sees the page); "
+                        "requests must still name that address (on 0.0.0.0 or ::, an address of this machine) "
+                        "or an --allow-host name in their Host header")
+    v.add_argument("--allow-host", action="append", metavar="NAME", default=None,
+                   help="also accept requests whose Host is NAME (a DNS name or address by which this machine "
+                        "is reached, e.g. --allow-host viewer.lan); repeatable. Other names are refused "
+                        "(DNS rebinding), and so are foreign Origins")
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")
@@ -574,6 +604,27 @@ def parser():
                         "pictures and index.html; the other figures stay on the page)")
     d.add_argument("--quiet", action="store_true", help="no progress lines")
     d.set_defaults(run=_demo)
+    g = sub.add_parser("run", help="run an unmodified PyOpenGL program (GLUT window in the viewer page, or offscreen)",
+                       description="Run a PyOpenGL program on softgl: its OpenGL.GL, GLU and GLUT imports are "
+                                   "answered by softgl (no libGL needed). Its GLUT window opens in the viewer page, "
+                                   "or with --offscreen runs --frames frames and writes each frame shown as "
+                                   "DIR/frame0000.png ... The program gets ARGS as sys.argv[1:] and its exit code "
+                                   "is the command's. Options go before PROGRAM.")
+    g.add_argument("--offscreen", action="store_true", help="no window: run frames and write them as PNG files")
+    g.add_argument("--frames", type=int, default=None, help="with --offscreen: frames of the GLUT loop to run (default 1)")
+    g.add_argument("--out", default=None, metavar="DIR",
+                   help="with --offscreen: folder for frame0000.png ... (default ./glut-frames, or the first "
+                        "./glut-frames-N holding no frames; none: write no frames)")
+    g.add_argument("--events", default=None, metavar="JSON|@FILE",
+                   help='with --offscreen: input events as a JSON list, e.g. \'[{"frame": 2, "key": "a"}, '
+                        '{"frame": 4, "special": 100}, {"frame": 5, "mouse": [0, 0, 10, 20]}]\' (also motion, '
+                        'passive, reshape), or @FILE holding one')
+    g.add_argument("--force", action="store_true", help="replace the frames already in --out")
+    g.add_argument("--port", type=int, default=None, help="the viewer page's port (default 8765)")
+    g.add_argument("--no-browser", action="store_true", help="do not open a browser for the viewer page")
+    g.add_argument("program", metavar="PROGRAM.py")
+    g.add_argument("args", nargs=argparse.REMAINDER, metavar="ARGS", help="the program's own arguments")
+    g.set_defaults(run=_run)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",
                        description="Time each benchmark scene on softgl and Mesa llvmpipe in fresh processes.")
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")

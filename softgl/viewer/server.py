@@ -7,7 +7,9 @@ Routes (nothing else is served, so no path reaches the file system):
 ``GET /frame.png``         the current frame (``?w=&h=`` up to 1920 a side); its render
                            time in the ``X-Frame-Ms`` header
 ``GET /params.json``       every parameter's kind, range and current value
-``GET /scene.json``        a scene file reproducing the current picture
+``GET /scene.json``        a scene file reproducing the current picture; it names the
+                           model relative to the folder the viewer was started in (never
+                           by absolute path), so saved there it loads again without --allow
 ``POST /input``            a JSON object: ``{"orbit": [dx, dy]}``, ``{"pan": [dx, dy]}``,
                            ``{"zoom": f}``, ``{"set": {name: value, ...}}``, or for GLUT
                            programs ``{"key": "a"}``, ``{"special": 100}``,
@@ -27,11 +29,17 @@ Who may ask (DNS rebinding and cross-site requests):
   the page) in ``X-Softgl-Token`` and be ``Content-Type: application/json``, so a form or a
   ``text/plain`` POST from another site changes nothing (403, 415); its ``Content-Length`` must
   be given and be a number (400), and its JSON at most :data:`MAX_DEPTH` deep (400);
-- a connection idle for :attr:`Server.request_timeout` seconds (10) is closed.
+- a connection idle for :attr:`Server.request_timeout` seconds (10) is closed, and at most
+  :attr:`Server.max_threads` (64) connections are served at once: one more is answered ``503``
+  with ``Retry-After: 1``, so a flood of connections costs a bounded number of threads.
 
-Served beyond loopback (``allow_remote=True``, ``softgl view --host ... --allow-remote``) any
-``Host`` on the port is accepted: the token still guards changes, but anyone who can reach the
-port can read the page, its frames and its scene file.
+Served beyond loopback (``allow_remote=True``, ``softgl view --host ADDRESS --allow-remote``),
+``Host`` must still name this server on its port: the address it listens on (on a wildcard
+address, ``0.0.0.0`` or ``::``, any IP address of this machine) or a name given in
+``allow_hosts`` (``--allow-host NAME``, repeatable). Any other name is refused, as on loopback,
+since a page of another site reaches this server through DNS rebinding only under a name of
+that site. The token still guards changes, but anyone who can reach the port can read the
+page, its frames and its scene file.
 
 A message is all or nothing: every key is checked, then applied; if applying one fails, the
 scene is put back as it was. Frames render outside the input lock, small ones (at most
@@ -40,6 +48,7 @@ so a thumbnail does not wait behind a 1920x1920 frame. Log lines go through a qu
 never blocks on a stderr that nobody reads (lines beyond :data:`LOG_QUEUE` waiting are dropped
 and counted).
 """
+import functools
 import hmac
 import html
 import io
@@ -49,6 +58,7 @@ import os
 import queue
 import re
 import secrets
+import socket
 import sys
 import threading
 import time
@@ -112,6 +122,47 @@ def is_loopback(host):
         return ipaddress.ip_address(host.strip("[]")).is_loopback
     except ValueError:
         return False
+
+
+WILDCARDS = ("", "0.0.0.0", "::")
+
+
+def split_host(host):
+    """``(name, port)`` of a ``Host`` header, the name lower case (``[::1]`` keeps its
+    brackets) and the port an int (80 when absent); None when it is not of that form."""
+    host = host.strip().lower()
+    name, port = host, "80"
+    if host.startswith("["):
+        name, _, rest = host.partition("]")
+        name += "]"
+        if rest:
+            if not rest.startswith(":"):
+                return None
+            port = rest[1:]
+    elif ":" in host:
+        name, _, port = host.rpartition(":")
+        if ":" in name:                 # an IPv6 address without brackets is not a Host
+            return None
+    if not name or not port.isdigit() or len(port) > 5:
+        return None
+    return name, int(port)
+
+
+@functools.lru_cache(maxsize=256)
+def is_local_address(name):
+    """Whether ``name`` is an IP address literal of this machine (one a socket can bind)."""
+    try:
+        ip = ipaddress.ip_address(name.strip("[]"))
+    except ValueError:
+        return False
+    if ip.is_unspecified or ip.is_multicast:
+        return False
+    with socket.socket(socket.AF_INET6 if ip.version == 6 else socket.AF_INET, socket.SOCK_DGRAM) as probe:
+        try:
+            probe.bind((str(ip), 0))
+        except OSError:
+            return False
+    return True
 
 
 def json_depth(body):
@@ -290,16 +341,36 @@ class GlutApp:
         return _png(img), ms
 
     def params(self):
-        return {"parameters": {}, "glut": True}
+        """Also the menus attached to the window's mouse buttons, for the page's context menu:
+        ``{"menus": {button: [[label, value or a submenu's entries], ...]}}``."""
+        with self.lock:
+            menus = {str(b): _menu_tree(m) for b, m in self.window.buttons.items() if not m.destroyed}
+        return {"parameters": {}, "glut": True, "menus": menus}
 
     def scene_json(self):
         raise BadRequest("a GLUT program has no scene file")
 
     def input(self, message):
-        allowed = {"key", "special", "mouse", "motion", "passive"}
+        allowed = {"key", "special", "mouse", "motion", "passive", "menu"}
         if len(message) != 1 or next(iter(message)) not in allowed:
             raise BadRequest(f"a GLUT event is one of {sorted(allowed)}")
         kind, value = next(iter(message.items()))
+        if kind == "menu":
+            # [button, x, y, label, ...]: the entry picked from the context menu, by its path
+            if not (isinstance(value, list) and 4 <= len(value) <= 12
+                    and all(isinstance(v, int) and not isinstance(v, bool) and abs(v) < 1e6 for v in value[:3])
+                    and all(isinstance(v, str) and len(v) < 256 for v in value[3:])):
+                raise BadRequest("menu must be [button, x, y, label, ...]")
+            with self.lock:
+                menu = self.window.buttons.get(value[0])
+                try:
+                    if menu is None:
+                        raise ValueError(f"no menu on button {value[0]}")
+                    menu.find(value[3:])
+                except ValueError as e:
+                    raise BadRequest(str(e)) from None
+                self.pending.append({"menu": value[3:], "button": value[0], "x": value[1], "y": value[2]})
+            return
         if kind == "key" and not (isinstance(value, str) and len(value) == 1 and ord(value) < 256):
             raise BadRequest("key must be one character")
         if kind == "special" and not (isinstance(value, int) and 0 <= value < 1024):
@@ -308,6 +379,13 @@ class GlutApp:
             _numbers(value, 4 if kind == "mouse" else 2, kind)
         with self.lock:
             self.pending.append(message)
+
+
+def _menu_tree(menu, depth=0):
+    """A GLUT menu's entries as JSON: ``[label, value]`` or ``[label, [entries of the submenu]]``."""
+    if depth > 8:                               # a menu that holds itself
+        return []
+    return [[label, _menu_tree(v, depth + 1) if hasattr(v, "entries") else v] for label, v in menu.entries]
 
 
 def make_handler(app):
@@ -445,33 +523,110 @@ def make_handler(app):
 
 
 class Server(ThreadingHTTPServer):
-    """The HTTP server, one thread a request; a client closing its connection while its
-    request is read or answered is logged in one line (:func:`log_closed`), and so is any
-    other error of a connection (no traceback).
+    """The HTTP server, one thread a connection and at most ``max_threads`` (64) of them; a
+    connection beyond that is answered ``503`` with a ``Retry-After`` by one refusing thread
+    (:meth:`refuse_busy`), so a flood of connections costs a bounded number of threads. A
+    client closing its connection while its request is read or answered is logged in one line
+    (:func:`log_closed`), and so is any other error of a connection (no traceback).
 
     ``token`` is the secret ``POST /input`` needs; ``request_timeout`` the seconds a
     connection may sit idle or half-sent (10)."""
 
     daemon_threads = True
     request_timeout = 10.0
+    max_threads = 64
+    refusals_waiting = 256        # busy connections queued for their 503; beyond, closed unanswered
 
-    def __init__(self, address, handler, allow_remote=False):
+    def __init__(self, address, handler, allow_remote=False, allow_hosts=(), max_threads=None):
         if not (is_loopback(address[0]) or allow_remote):
             raise ValueError(f"{address[0]} is not this machine only: serving beyond loopback needs allow_remote")
+        names = {self._name(str(h)) for h in allow_hosts or ()}
+        if max_threads is not None:
+            if isinstance(max_threads, bool) or not isinstance(max_threads, int) or max_threads < 1:
+                raise ValueError(f"max_threads must be a positive integer, got {max_threads!r}")
+            self.max_threads = max_threads
+        self.slots = threading.BoundedSemaphore(self.max_threads)
+        self.busy = queue.Queue(self.refusals_waiting)
+        self.refuser = None
         super().__init__(address, handler)
         self.allow_remote = allow_remote
         self.token = secrets.token_urlsafe(24)
-        port = self.server_address[1]
-        self.hosts = {f"{name}:{port}" for name in ("127.0.0.1", "localhost", "[::1]")}
-        if port == 80:
-            self.hosts |= {"127.0.0.1", "localhost", "[::1]"}
+        self.any_address = address[0] in WILDCARDS
+        self.names = {"127.0.0.1", "localhost", "[::1]"} | names
+        if not self.any_address:
+            self.names.add(self._name(address[0]))
+
+    @staticmethod
+    def _name(host):
+        """A served name as ``Host`` spells it: lower case, an IPv6 address in brackets; a
+        ValueError for what cannot be a host."""
+        host = host.strip().lower()
+        if not host or any(c in host for c in "/ @?#"):
+            raise ValueError(f"{host!r} is not a host name or address")
+        try:
+            ip = ipaddress.ip_address(host.strip("[]"))
+        except ValueError:
+            return host
+        return f"[{ip}]" if ip.version == 6 else str(ip)
 
     def serves(self, host):
-        """Whether a request's ``Host`` header names this server."""
-        host = host.strip().lower()
-        if host in self.hosts:
-            return True
-        return self.allow_remote and host.rpartition(":")[2] == str(self.server_address[1])
+        """Whether a request's ``Host`` header names this server: one of :attr:`names` (or,
+        listening on a wildcard address, an IP address of this machine) with its port."""
+        parts = split_host(host)
+        if parts is None or parts[1] != self.server_address[1]:
+            return False
+        name = parts[0]
+        return name in self.names or (self.any_address and is_local_address(name))
+
+    def process_request(self, request, client_address):
+        """A thread for the connection if one of :attr:`max_threads` is free, else a 503."""
+        if not self.slots.acquire(blocking=False):
+            self.refuse_busy(request, client_address)
+            return
+        try:
+            super().process_request(request, client_address)
+        except BaseException:
+            self.slots.release()
+            raise
+
+    def process_request_thread(self, request, client_address):
+        try:
+            super().process_request_thread(request, client_address)
+        finally:
+            self.slots.release()
+
+    def refuse_busy(self, request, client_address):
+        """Queue a connection for its 503 on the one refusing thread (closed at once when
+        even that queue is full)."""
+        if self.refuser is None:
+            self.refuser = threading.Thread(target=self._refuse, name="softgl-view-busy", daemon=True)
+            self.refuser.start()
+        try:
+            self.busy.put_nowait((request, client_address))
+        except queue.Full:
+            self.shutdown_request(request)
+
+    def _refuse(self):
+        body = json.dumps({"error": f"the server is busy ({self.max_threads} connections are being served); "
+                                    f"try again"}).encode()
+        reply = (b"HTTP/1.0 503 Service Unavailable\r\nContent-Type: application/json\r\nRetry-After: 1\r\n"
+                 b"Cache-Control: no-store\r\nConnection: close\r\nContent-Length: %d\r\n\r\n" % len(body)) + body
+        while True:
+            request, client_address = self.busy.get()
+            try:
+                request.settimeout(1.0)
+                head = b""                      # read the request's head, so closing does not reset the reply
+                while b"\r\n\r\n" not in head and len(head) < MAX_BODY:
+                    chunk = request.recv(65536)
+                    if not chunk:
+                        break
+                    head += chunk
+                request.sendall(reply)
+                log(f"softgl view: busy: {client_address[0]}:{client_address[1]} answered 503")
+            except OSError:
+                pass
+            finally:
+                self.shutdown_request(request)
 
     def handle_error(self, request, client_address):
         error = sys.exc_info()[1]
@@ -482,22 +637,25 @@ class Server(ThreadingHTTPServer):
             log(f"softgl view: error serving {host}:{port}: {type(error).__name__}: {error}")
 
 
-def start(app, host="127.0.0.1", port=0, allow_remote=False):
+def start(app, host="127.0.0.1", port=0, allow_remote=False, allow_hosts=(), max_threads=None):
     """Serve ``app`` in a background thread; returns the server (``server.server_address``,
     ``server.token``)."""
-    server = Server((host, port), make_handler(app), allow_remote)
+    server = Server((host, port), make_handler(app), allow_remote, allow_hosts, max_threads)
     threading.Thread(target=server.serve_forever, daemon=True).start()
     return server
 
 
-def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False):
+def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False, allow_hosts=()):
     """Serve ``app`` until interrupted, printing the page's address."""
-    server = Server((host, port), make_handler(app), allow_remote)
-    shown = "127.0.0.1" if is_loopback(host) or host in ("", "0.0.0.0") else host
+    server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
+    shown = "127.0.0.1" if is_loopback(host) or host in WILDCARDS else server._name(host)
     url = f"http://{shown}:{server.server_address[1]}/"
     if not is_loopback(host):
-        print(f"softgl view: warning: listening on {host}, beyond this machine: anyone who can reach port "
-              f"{server.server_address[1]} can see the page, its frames and its scene file", file=sys.stderr, flush=True)
+        names = "this machine's IP addresses" if server.any_address else host
+        extra = f" and {', '.join(sorted(set(allow_hosts)))}" if allow_hosts else ""
+        print(f"softgl view: warning: listening on {host or 'every address'}, beyond this machine: anyone who can "
+              f"reach port {server.server_address[1]} can see the page, its frames and its scene file "
+              f"(Host must name {names}{extra}; --allow-host NAME adds a name)", file=sys.stderr, flush=True)
     print(f"softgl view: {url} (Ctrl-C to stop)", flush=True)
     if open_browser:
         import webbrowser

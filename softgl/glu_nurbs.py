@@ -1,0 +1,974 @@
+"""GLU's NURBS curves and surfaces (GLU 1.3 chapter 7) with PyOpenGL's call conventions.
+
+softgl has no GL evaluators yet, so the B-splines are evaluated here in NumPy
+(:mod:`softgl.glu_bspline`) and drawn through the GL facade the way Mesa's libGLU
+(SGI's libnurbs) lays them out, per Bezier patch (knot span). The step rules were
+measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its vertices:
+
+- GLU_DOMAIN_DISTANCE, untrimmed: ``floor(GLU_U_STEP * span)`` by
+  ``floor(GLU_V_STEP * span)`` steps (at least 1), drawn as glEvalMesh2 draws libGLU's
+  grid: one triangle strip per row, from the high-t edge down;
+- GLU_PATH_LENGTH (the default, tolerance 50 pixels) and GLU_PARAMETRIC_ERROR (0.5
+  pixels), and trimmed patches: libGLU's slicer. The patch's Bezier net in window
+  pixels (the sampling matrices: the GL ones while GLU_AUTO_LOAD_MATRIX is on, else
+  gluLoadSamplingMatrices') bounds its derivatives and gives step sizes
+  (:func:`_patch_steps`); a patch needing more than GLU_U_STEP / GLU_V_STEP steps is
+  halved (:func:`_split`); each piece gets a grid of ``floor(range / step) + 2`` by
+  ``+ 1`` cells whose inner lines are kept, and the bands between that grid and the
+  piece's sampled sides are fanned as libGLU fans them (:func:`_monotone`);
+- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
+- curves: one line strip per span, ``ceil(|P'| / tol)`` (or the domain-distance) steps.
+
+Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
+gluEndTrim) keep the parameter region on their left. A single rectangular outer loop
+is sliced like an untrimmed patch; other loops get the slicer's grid over their box
+with the band to the loops tessellated by :mod:`softgl.glu_tess_core` (the region is
+libGLU's, the band's triangles are not). GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
+the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
+loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
+With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
+VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL,
+as triangle strips and triangles where libGLU sends quad strips and fans.
+
+Normals in GLU_NURBS_RENDERER mode come from a GL_MAP2_NORMAL map, else, as with GL
+evaluators, only when GL_AUTO_NORMAL is enabled: ``normalize(dP/ds x dP/dt)``.
+
+Misuse calls the GLU_NURBS_ERROR callback with libGLU's codes (GLU_NURBS_ERRORn,
+GLU_INVALID_ENUM / GLU_INVALID_VALUE for properties) and draws nothing for the bad call
+(see :func:`softgl.glu_strings.gluErrorString`).
+"""
+import math
+
+import numpy as np
+
+from . import gl
+from . import _glu_enums as GE
+from . import glu_bspline as bs
+from . import glu_tess_core as tess_core
+from .glu_strings import NURBS_ERROR_BASE
+
+MAX_ORDER = 8
+
+_CURVE_MAPS = {gl.GL_MAP1_VERTEX_3: 3, gl.GL_MAP1_VERTEX_4: 4, gl.GL_MAP1_NORMAL: 3, gl.GL_MAP1_COLOR_4: 4,
+               gl.GL_MAP1_INDEX: 1, gl.GL_MAP1_TEXTURE_COORD_1: 1, gl.GL_MAP1_TEXTURE_COORD_2: 2,
+               gl.GL_MAP1_TEXTURE_COORD_3: 3, gl.GL_MAP1_TEXTURE_COORD_4: 4}
+_SURFACE_MAPS = {gl.GL_MAP2_VERTEX_3: 3, gl.GL_MAP2_VERTEX_4: 4, gl.GL_MAP2_NORMAL: 3, gl.GL_MAP2_COLOR_4: 4,
+                 gl.GL_MAP2_INDEX: 1, gl.GL_MAP2_TEXTURE_COORD_1: 1, gl.GL_MAP2_TEXTURE_COORD_2: 2,
+                 gl.GL_MAP2_TEXTURE_COORD_3: 3, gl.GL_MAP2_TEXTURE_COORD_4: 4}
+_TRIM_MAPS = {GE.GLU_MAP1_TRIM_2: 2, GE.GLU_MAP1_TRIM_3: 3}
+_GEOMETRY = {gl.GL_MAP1_VERTEX_3, gl.GL_MAP1_VERTEX_4, gl.GL_MAP2_VERTEX_3, gl.GL_MAP2_VERTEX_4}
+_TEXCOORD = {gl.GL_MAP1_TEXTURE_COORD_1, gl.GL_MAP1_TEXTURE_COORD_2, gl.GL_MAP1_TEXTURE_COORD_3,
+             gl.GL_MAP1_TEXTURE_COORD_4, gl.GL_MAP2_TEXTURE_COORD_1, gl.GL_MAP2_TEXTURE_COORD_2,
+             gl.GL_MAP2_TEXTURE_COORD_3, gl.GL_MAP2_TEXTURE_COORD_4}
+
+# property -> (default, check of a new value)
+_METHODS = (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR, GE.GLU_DOMAIN_DISTANCE,
+            GE.GLU_OBJECT_PATH_LENGTH, GE.GLU_OBJECT_PARAMETRIC_ERROR)
+_PROPERTIES = {
+    GE.GLU_SAMPLING_TOLERANCE: (50.0, lambda v: v > 0),
+    GE.GLU_PARAMETRIC_TOLERANCE: (0.5, lambda v: v > 0),
+    GE.GLU_DISPLAY_MODE: (GE.GLU_FILL, lambda v: v in (GE.GLU_FILL, GE.GLU_OUTLINE_POLYGON, GE.GLU_OUTLINE_PATCH)),
+    GE.GLU_CULLING: (0.0, lambda v: True),
+    GE.GLU_AUTO_LOAD_MATRIX: (1.0, lambda v: True),
+    GE.GLU_SAMPLING_METHOD: (GE.GLU_PATH_LENGTH, lambda v: v in _METHODS),
+    GE.GLU_U_STEP: (100.0, lambda v: v > 0),
+    GE.GLU_V_STEP: (100.0, lambda v: v > 0),
+    GE.GLU_NURBS_MODE: (GE.GLU_NURBS_RENDERER, lambda v: v in (GE.GLU_NURBS_RENDERER, GE.GLU_NURBS_TESSELLATOR)),
+}
+_CALLBACKS = {GE.GLU_NURBS_BEGIN, GE.GLU_NURBS_BEGIN_DATA, GE.GLU_NURBS_VERTEX, GE.GLU_NURBS_VERTEX_DATA,
+              GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, GE.GLU_NURBS_COLOR, GE.GLU_NURBS_COLOR_DATA,
+              GE.GLU_NURBS_TEXTURE_COORD, GE.GLU_NURBS_TEXTURE_COORD_DATA, GE.GLU_NURBS_END,
+              GE.GLU_NURBS_END_DATA, GE.GLU_NURBS_ERROR}
+
+# libGLU's error numbers (GLU_NURBS_ERRORn)
+E_ORDER, E_FEW_KNOTS, E_EMPTY_RANGE, E_DECREASING, E_MULTIPLICITY = 1, 2, 3, 4, 5
+E_BGNCURVE_TWICE, E_ENDCURVE, E_GEOMETRY, E_DOMAIN = 6, 7, 8, 10
+E_ENDSURFACE_IN_TRIM, E_ENDSURFACE, E_TRIM_TYPE, E_BGNTRIM_OUTSIDE = 12, 13, 14, 15
+E_BGNTRIM_TWICE, E_ENDTRIM, E_PWL_OUTSIDE, E_BGNSURFACE_TWICE = 16, 17, 19, 27
+E_PROPERTY = 26
+E_NOTHING_DRAWN, E_TRIM_MISSING, E_TYPE = 9, 18, 35
+
+
+class GLUnurbs:
+    """One NURBS renderer: its properties, callbacks and the object being described."""
+
+    def __init__(self):
+        self.props = {p: d for p, (d, _) in _PROPERTIES.items()}
+        self.callbacks = {}
+        self.user_data = None
+        self.sampling = None            # (model, proj, viewport) from gluLoadSamplingMatrices
+        self.state = None               # None, "curve", "surface", "trim"
+        self.maps = []                  # (type, knots, order, points) of the curve or surface
+        self.trims = []                 # loops, each a list of (m, 2) polylines
+        self.trim = None
+        self.rejected = False           # a map of the current object was refused
+        self.trim_parent = None         # the state gluEndTrim returns to
+
+    def error(self, n):
+        f = self.callbacks.get(GE.GLU_NURBS_ERROR)
+        if f is not None:
+            f(NURBS_ERROR_BASE + n)
+
+    def _call(self, plain, with_data, *args):
+        f = self.callbacks.get(with_data)
+        if f is not None:
+            return f(*args, self.user_data)
+        f = self.callbacks.get(plain)
+        if f is not None:
+            return f(*args)
+        return None
+
+    # --- the current matrices for sampling and culling ---------------------------------
+    def clip_from_object(self):
+        if self.props[GE.GLU_AUTO_LOAD_MATRIX] or self.sampling is None:
+            c = gl.context.current()
+            return c.projection @ c.modelview, tuple(c.viewport)
+        model, proj, view = self.sampling
+        return proj @ model, view
+
+
+def _nurbs(nurb):
+    if not isinstance(nurb, GLUnurbs):
+        raise TypeError(f"expected a NURBS renderer from gluNewNurbsRenderer, got {type(nurb).__name__}")
+    return nurb
+
+
+def _check_knots(nurb, knots, order, count):
+    """libGLU's knot-vector checks; the error number or 0."""
+    if not 1 <= order <= MAX_ORDER:
+        return E_ORDER
+    if len(knots) < 2 * order:
+        return E_FEW_KNOTS
+    if np.any(np.diff(knots) < 0):
+        return E_DECREASING
+    if knots[count] <= knots[order - 1]:
+        return E_EMPTY_RANGE
+    _, runs = np.unique(knots, return_counts=True)
+    if runs.max() > order:
+        return E_MULTIPLICITY
+    return 0
+
+
+def _floats(values, name):
+    try:
+        a = np.asarray(values, np.float64)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be numbers, got {values!r}") from None
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{name} must be finite")
+    return a
+
+
+# --- sampling ---------------------------------------------------------------------------
+
+def _window_net(net, clip_from_object, viewport):
+    """A Bezier net's control points in window pixels (x, y) and NDC depth, as libGLU's
+    sampling matrix (``vmat`` scaled by half the viewport) maps them."""
+    h = net if net.shape[-1] == 4 else np.concatenate([net, np.ones(net.shape[:-1] + (1,))], -1)
+    clip = h @ clip_from_object.T
+    w = np.where(np.abs(clip[..., 3:]) < 1e-300, 1e-300, clip[..., 3:])
+    p = clip[..., :3] / w
+    return p * (0.5 * viewport[2], 0.5 * viewport[3], 1.0)
+
+
+def _object_net(net):
+    return net[..., :3] / net[..., 3:] if net.shape[-1] == 4 else net
+
+
+def _velocity(net, axis, partial, span):
+    """libGLU's Mapdesc::calcPartialVelocity: the bound on the ``partial``-th derivative
+    along ``axis`` from the net's forward differences."""
+    d = net
+    for _ in range(partial):
+        d = np.diff(d, axis=axis)
+    if d.shape[axis] == 0:
+        return 0.0
+    order = net.shape[axis]
+    fac = 1.0
+    for t in range(order - 1, order - 1 - partial, -1):
+        fac *= t / span
+    return fac * float(np.sqrt((d * d).sum(-1)).max())
+
+
+def _partial(net, ps, pt):
+    """libGLU's two-variable calcPartialVelocity: the bound on the (ps, pt) partial
+    derivative of a Bezier patch (ranges 1) from its net's forward differences."""
+    d = net
+    for _ in range(ps):
+        d = np.diff(d, axis=0)
+    for _ in range(pt):
+        d = np.diff(d, axis=1)
+    if d.shape[0] == 0 or d.shape[1] == 0:
+        return 0.0
+    fac = 1.0
+    for order, p in ((net.shape[0], ps), (net.shape[1], pt)):
+        for t in range(order - 1, order - 1 - p, -1):
+            fac *= t
+    return fac * float(np.sqrt((d * d).sum(-1)).max())
+
+
+def _sampling_net(nurb, net):
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
+        m, view = nurb.clip_from_object()
+        return _window_net(net, m, view)
+    return _object_net(net)
+
+
+def _curve_steps(nurb, net, span, rate, least=1):
+    """Steps across a curve span (or a patch's side, at least 2 there): libGLU's arc
+    sampling, ``ceil(|P'| / tol)`` for the path-length methods and
+    ``ceil(sqrt(|P''| / (2 tol)))`` for the parametric-error ones (as measured against
+    libGLU 9)."""
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        return max(1, int(math.floor(rate * span + 1e-9)))
+    pts = _sampling_net(nurb, net)
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        d = _velocity(pts, 0, 1, 1.0)
+        n = d / nurb.props[GE.GLU_SAMPLING_TOLERANCE]
+    else:
+        d = _velocity(pts, 0, 2, 1.0)
+        n = math.sqrt(d / (2.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]))
+    return max(least, min(int(math.ceil(n - 1e-9)), int(rate * span) if rate * span >= 1 else 1 << 16, 1 << 16))
+
+
+def _patch_steps(nurb, net, s_span, t_span):
+    """Step sizes ``(ds, dt)`` in parameter units for one Bezier patch (libGLU's
+    Patch::getstepsize, as measured against libGLU 9): ``1 / GLU_U_STEP`` for
+    GLU_DOMAIN_DISTANCE; ``tol / (2 |P_s|)`` for the path-length methods; the
+    cross-term form ``sqrt(4 tol sqrt(P_ss) / (P_ss sqrt(P_ss) + P_st sqrt(P_tt)))`` for
+    the parametric-error ones. A step is never below ``span / GLU_U_STEP``."""
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    u_rate, v_rate = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        return 1.0 / u_rate, 1.0 / v_rate
+    pts = _sampling_net(nurb, net)
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        tol = nurb.props[GE.GLU_SAMPLING_TOLERANCE]
+        vs, vt = _partial(pts, 1, 0) / s_span, _partial(pts, 0, 1) / t_span
+        ds = tol / (2 * vs) if vs > 0 else s_span
+        dt = tol / (2 * vt) if vt > 0 else t_span
+    else:
+        tol = nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]
+        ss = _partial(pts, 2, 0) / s_span ** 2
+        tt = _partial(pts, 0, 2) / t_span ** 2
+        st = _partial(pts, 1, 1) / (s_span * t_span)
+        if ss > 0 and tt > 0:
+            sq_s, sq_t = math.sqrt(ss), math.sqrt(tt)
+            ds = math.sqrt(4 * tol * sq_s / (ss * sq_s + st * sq_t))
+            dt = math.sqrt(4 * tol * sq_t / (tt * sq_t + st * sq_s))
+        else:
+            ds = math.sqrt(8 * tol / ss) if ss > 0 else s_span
+            dt = math.sqrt(8 * tol / tt) if tt > 0 else t_span
+    return min(ds, s_span), min(dt, t_span)
+
+
+def _culled(nurb, net):
+    """GLU_CULLING: every control point outside one and the same clip plane."""
+    if not nurb.props[GE.GLU_CULLING]:
+        return False
+    m, _ = nurb.clip_from_object()
+    h = net if net.shape[-1] == 4 else np.concatenate([net, np.ones(net.shape[:-1] + (1,))], -1)
+    clip = (h @ m.T).reshape(-1, 4)
+    w = clip[:, 3]
+    return any(np.all(clip[:, k] > w) or np.all(clip[:, k] < -w) for k in range(3))
+
+
+# --- output -----------------------------------------------------------------------------
+
+class _Output:
+    """Primitives to GL (GLU_NURBS_RENDERER) or to the callbacks (GLU_NURBS_TESSELLATOR)."""
+
+    def __init__(self, nurb, attrs):
+        self.nurb = nurb
+        self.callbacks = nurb.props[GE.GLU_NURBS_MODE] == GE.GLU_NURBS_TESSELLATOR
+        self.attrs = attrs              # list of (type, values) per vertex rows
+
+    def primitive(self, mode, rows, positions, normals, attrs):
+        """One glBegin(mode) .. glEnd of the vertices ``rows`` index."""
+        n = self.nurb
+        if self.callbacks:
+            n._call(GE.GLU_NURBS_BEGIN, GE.GLU_NURBS_BEGIN_DATA, mode)
+            for r in rows:
+                for kind, values in attrs:
+                    v = [float(x) for x in values[r]]
+                    if kind == gl.GL_MAP2_COLOR_4 or kind == gl.GL_MAP1_COLOR_4:
+                        n._call(GE.GLU_NURBS_COLOR, GE.GLU_NURBS_COLOR_DATA, v)
+                    elif kind in _TEXCOORD:
+                        n._call(GE.GLU_NURBS_TEXTURE_COORD, GE.GLU_NURBS_TEXTURE_COORD_DATA, v)
+                    elif kind in (gl.GL_MAP2_NORMAL, gl.GL_MAP1_NORMAL):
+                        n._call(GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, v)
+                if normals is not None:
+                    n._call(GE.GLU_NURBS_NORMAL, GE.GLU_NURBS_NORMAL_DATA, [float(x) for x in normals[r]])
+                n._call(GE.GLU_NURBS_VERTEX, GE.GLU_NURBS_VERTEX_DATA, [float(x) for x in positions[r]])
+            n._call(GE.GLU_NURBS_END, GE.GLU_NURBS_END_DATA)
+            return
+        gl.glBegin(mode)
+        for r in rows:
+            for kind, values in attrs:
+                v = values[r]
+                if kind in (gl.GL_MAP2_COLOR_4, gl.GL_MAP1_COLOR_4):
+                    gl.glColor4f(*v)
+                elif kind in _TEXCOORD:
+                    gl.glTexCoord4f(*(list(v) + [0.0, 0.0, 1.0][len(v) - 1:]))
+                elif kind in (gl.GL_MAP2_NORMAL, gl.GL_MAP1_NORMAL):
+                    gl.glNormal3f(*v)
+            if normals is not None:
+                gl.glNormal3f(*normals[r])
+            gl.glVertex3f(*positions[r])
+        gl.glEnd()
+
+
+def _dehomogenize(v):
+    return v[..., :3] / v[..., 3:4] if v.shape[-1] == 4 else v
+
+
+# --- curves -----------------------------------------------------------------------------
+
+def _render_curve(nurb, maps):
+    geo = [m for m in maps if m[0] in _GEOMETRY]
+    if len(geo) != 1:
+        return nurb.error(E_GEOMETRY)
+    kind, knots, order, points = geo[0]
+    attrs = [m for m in maps if m[0] not in _GEOMETRY and m[0] != gl.GL_MAP1_INDEX]
+    rate = nurb.props[GE.GLU_U_STEP]
+    out = _Output(nurb, attrs)
+    for span, t0, t1 in bs.spans(knots, order, len(points)):
+        net = bs.bezier_net(knots, order, points, span)
+        if _culled(nurb, net):
+            continue
+        n = _curve_steps(nurb, net, t1 - t0, rate)
+        t = t0 + (t1 - t0) * np.arange(n + 1) / n
+        pos = _dehomogenize(bs.curve(knots, order, points, span, t))
+        values = [(a[0], _eval_curve_attr(a[1:], t)) for a in attrs]
+        out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+
+
+def _eval_curve_attr(m, t):
+    knots, order, points = m
+    out = np.empty((len(t), points.shape[1]))
+    sp = bs.spans(knots, order, len(points))
+    for k, x in enumerate(t):
+        span = _find_span(sp, x)
+        out[k] = bs.curve(knots, order, points, span, [x])[0]
+    return out
+
+
+def _find_span(sp, x):
+    for span, t0, t1 in sp:
+        if x < t1:
+            return span
+    return sp[-1][0]
+
+
+# --- surfaces ---------------------------------------------------------------------------
+
+def _trim_loops(nurb):
+    """The trim loops as closed (m, 2) float64 polylines in (s, t)."""
+    loops = []
+    for pieces in nurb.trims:
+        pts = np.concatenate(pieces, 0) if pieces else np.zeros((0, 2))
+        if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
+            pts = pts[:-1]
+        keep = np.ones(len(pts), bool)
+        keep[1:] = np.any(pts[1:] != pts[:-1], axis=1)
+        pts = pts[keep]
+        if len(pts) >= 3:
+            loops.append(pts)
+    return loops
+
+
+def _winding(loops, p):
+    w = 0
+    for loop in loops:
+        x0, y0 = loop[:, 0], loop[:, 1]
+        x1, y1 = np.roll(x0, -1), np.roll(y0, -1)
+        cross = (x1 - x0) * (p[1] - y0) - (p[0] - x0) * (y1 - y0)
+        w += int(np.sum((y0 <= p[1]) & (y1 > p[1]) & (cross > 0)) - np.sum((y1 <= p[1]) & (y0 > p[1]) & (cross < 0)))
+    return w
+
+
+def _clip_to_cell(loop, s0, s1, t0, t1):
+    """Sutherland-Hodgman: the part of ``loop`` in the cell (winding numbers inside it kept)."""
+    pts = [tuple(p) for p in loop]
+    for axis, bound, keep_above in ((0, s0, True), (0, s1, False), (1, t0, True), (1, t1, False)):
+        if not pts:
+            break
+        out = []
+        for k in range(len(pts)):
+            a, b = pts[k - 1], pts[k]
+            ina = (a[axis] >= bound) if keep_above else (a[axis] <= bound)
+            inb = (b[axis] >= bound) if keep_above else (b[axis] <= bound)
+            if ina != inb:
+                f = (bound - a[axis]) / (b[axis] - a[axis])
+                x = (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]))
+                x = tuple(bound if i == axis else x[i] for i in range(2))
+                out.append(x)
+            if inb:
+                out.append(b)
+        pts = out
+    return pts
+
+
+def _touches(edges, s0, s1, t0, t1):
+    """Whether any segment of ``edges`` ``(E, 2, 2)`` meets the closed cell."""
+    lo, hi = edges.min(1), edges.max(1)
+    near = (lo[:, 0] <= s1) & (hi[:, 0] >= s0) & (lo[:, 1] <= t1) & (hi[:, 1] >= t0)
+    if not near.any():
+        return False
+    e = edges[near]
+    a, d = e[:, 0], e[:, 1] - e[:, 0]
+    corners = np.array([(s0, t0), (s1, t0), (s1, t1), (s0, t1)])
+    side = d[:, None, 0] * (corners[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (corners[None, :, 0] - a[:, None, 0])
+    return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
+
+
+def _sliced_triangles(loops, box, du, dv):
+    """The loops' region inside one patch ``box = (s0, s1, t0, t1)`` as (s, t) triangles,
+    counter-clockwise, the way libGLU's slicer lays it out: a grid over the region's
+    bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its cells
+    clear of the loops drawn whole, the band between them and the loops tessellated from
+    the loops' own vertices and the grid's."""
+    s_lo, s_hi, t_lo, t_hi = box
+    parts = [np.array(c) for c in (_clip_to_cell(lp, s_lo, s_hi, t_lo, t_hi) for lp in loops) if len(c) >= 3]
+    if not parts:
+        return []
+    pts = np.concatenate(parts)
+    (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
+    nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
+    nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
+    us = u0 + (u1 - u0) * np.arange(nu + 1) / nu
+    vs = v0 + (v1 - v0) * np.arange(nv + 1) / nv
+    edges = np.concatenate([np.stack([p, np.roll(p, -1, 0)], 1) for p in parts])
+    tris, holes = [], []
+    for j in range(nv):
+        for i in range(nu):
+            if _touches(edges, us[i], us[i + 1], vs[j], vs[j + 1]):
+                continue
+            if _winding(parts, ((us[i] + us[i + 1]) / 2, (vs[j] + vs[j + 1]) / 2)) <= 0:
+                continue
+            # the diagonal libGLU's grid strips use: (s_i, t_j+1) to (s_i+1, t_j)
+            a0, a1, a2, a3 = (us[i], vs[j + 1]), (us[i], vs[j]), (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
+            tris += [[a0, a1, a2], [a2, a1, a3]]
+            holes.append([a0, a2, a3, a1])              # clockwise: a hole in the band
+    arr, band, _, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
+    return tris + [[arr.points[k] for k in tri] for tri in band]
+
+
+def _surface_normals(d_s, d_t):
+    n = np.cross(d_s, d_t)
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+
+def _render_surface(nurb, maps):
+    geo = [m for m in maps if m[0] in _GEOMETRY]
+    if len(geo) != 1:
+        return nurb.error(E_GEOMETRY)
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo[0]
+    attrs = [m for m in maps if m[0] not in _GEOMETRY and m[0] != gl.GL_MAP2_INDEX]
+    out = _Output(nurb, attrs)
+    has_normal_map = any(m[0] == gl.GL_MAP2_NORMAL for m in attrs)
+    want_normals = not has_normal_map and (out.callbacks or gl.glIsEnabled(gl.GL_AUTO_NORMAL))
+    mode = nurb.props[GE.GLU_DISPLAY_MODE]
+    loops = _trim_loops(nurb)
+    s_spans = bs.spans(s_knots, s_order, points.shape[0])
+    t_spans = bs.spans(t_knots, t_order, points.shape[1])
+    if mode == GE.GLU_OUTLINE_PATCH:
+        return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
+    for ss, s0, s1 in s_spans:
+        for ts, t0, t1 in t_spans:
+            net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
+            if _culled(nurb, net):
+                continue
+            ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
+            if loops:
+                # libGLU's slicer: a grid inside the trimmed patch, joined to the loops
+                ds, dt = max(ds, (s1 - s0) / nurb.props[GE.GLU_U_STEP]), max(dt, (t1 - t0) / nurb.props[GE.GLU_V_STEP])
+                rect = _rectangle(loops, (s0, s1, t0, t1))
+                if rect is not None:
+                    tri_st = _sliced_patch(rect[1], rect[0], ds, dt)
+                else:
+                    tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
+                _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
+                continue
+            if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
+                tri_st = []
+                # the patch's own sides are sampled once, whole; the sides a split makes,
+                # piece by piece
+                whole = _patch_edge_steps(nurb, net, s1 - s0, t1 - t0)
+                outer = [_ticks(a, b, n) for (a, b), n in zip(((s0, s1), (t0, t1), (s0, s1), (t0, t1)), whole)]
+                lines = []
+                pieces = list(_split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net, lines))
+                for box, sub in pieces:
+                    ds, dt = _patch_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
+                    a0, a1, b0, b1 = box
+                    sides = []
+                    for k, (lo, hi, on_edge, key) in enumerate(((a0, a1, b0 == t0, ("t", b0)), (b0, b1, a1 == s1, ("s", a1)),
+                                                                (a0, a1, b1 == t1, ("t", b1)), (b0, b1, a0 == s0, ("s", a0)))):
+                        if on_edge:
+                            sides.append([lo] + [x for x in outer[k] if lo < x < hi] + [hi])
+                        else:
+                            sides.append(_line_ticks(lines, key, lo, hi))
+                    tri_st += _sliced_patch(sides, box, ds, dt)
+                _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
+                continue
+            ns = max(1, int(math.floor((s1 - s0) / ds + 1e-9)))
+            nt = max(1, int(math.floor((t1 - t0) / dt + 1e-9)))
+            s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
+            t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
+            _grid(out, geo[0], attrs, (ss, ts), s, t, mode, want_normals)
+
+
+def _evaluate(geo, attrs, spans_st, s, t, want_normals):
+    """Positions, normals and attributes on the grid ``s x t`` of one patch, flattened
+    with row index ``i * len(t) + j``."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    ss, ts = spans_st
+    value, d_s, d_t = bs.surface(s_knots, s_order, t_knots, t_order, points, ss, ts, s, t, True)
+    if value.shape[-1] == 4:
+        w = value[..., 3:4]
+        pos = value[..., :3] / w
+        d_s = (d_s[..., :3] - pos * d_s[..., 3:4]) / w
+        d_t = (d_t[..., :3] - pos * d_t[..., 3:4]) / w
+    else:
+        pos = value
+    normals = _surface_normals(d_s, d_t).reshape(-1, 3) if want_normals else None
+    values = []
+    for a_kind, (a_sk, a_tk), (a_so, a_to), a_pts in attrs:
+        grid = np.empty((len(s), len(t), a_pts.shape[-1]))
+        sp_s, sp_t = bs.spans(a_sk, a_so, a_pts.shape[0]), bs.spans(a_tk, a_to, a_pts.shape[1])
+        for i, x in enumerate(s):
+            for j, y in enumerate(t):
+                grid[i, j] = bs.surface(a_sk, a_so, a_tk, a_to, a_pts, _find_span(sp_s, x), _find_span(sp_t, y),
+                                        [x], [y])[0, 0]
+        values.append((a_kind, grid.reshape(-1, a_pts.shape[-1])))
+    return pos.reshape(-1, 3), normals, values
+
+
+def _grid(out, geo, attrs, spans_st, s, t, mode, want_normals):
+    """An untrimmed patch's grid as glEvalMesh2 draws it."""
+    ns, nt = len(s) - 1, len(t) - 1
+    pos, normals, values = _evaluate(geo, attrs, spans_st, s, t, want_normals)
+    at = lambda i, j: i * (nt + 1) + j          # noqa: E731
+    if mode == GE.GLU_OUTLINE_POLYGON:
+        # glEvalMesh2(GL_LINE): a line strip along s per t, then along t per s
+        for j in range(nt + 1):
+            out.primitive(gl.GL_LINE_STRIP, [at(i, j) for i in range(ns + 1)], pos, normals, values)
+        for i in range(ns + 1):
+            out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
+        return
+    # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
+    for j in range(nt):
+        rows = []
+        for i in range(ns + 1):
+            rows += [at(i, j), at(i, j + 1)]
+        out.primitive(gl.GL_TRIANGLE_STRIP, rows, pos, normals, values)
+
+
+def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
+    """(s, t) triangles evaluated on the patch and drawn (outlined in GLU_OUTLINE_POLYGON)."""
+    if not tri_st:
+        return
+    st = np.array(tri_st, np.float64).reshape(-1, 2)
+    pos, normals, values = _evaluate_points(geo, attrs, spans_st, st, want_normals)
+    if mode == GE.GLU_OUTLINE_POLYGON:
+        for k in range(0, len(st), 3):
+            out.primitive(gl.GL_LINE_LOOP, range(k, k + 3), pos, normals, values)
+        return
+    out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
+
+
+def _split(nurb, geo, spans_st, box, net, lines, depth=0):
+    """libGLU's sampling split: a patch needing more than GLU_V_STEP (GLU_U_STEP) steps
+    across is cut in half that way, t first, again until each piece needs no more.
+    Yields ``(box, Bezier net of the piece)``; each cut's line is sampled when it is made,
+    as an isoparametric curve of the piece it cuts, into ``lines``."""
+    s0, s1, t0, t1 = box
+    ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    cut = lambda half: bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)  # noqa: E731
+    if depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
+        m = (t0 + t1) / 2
+        halves = ((s0, s1, t0, m), (s0, s1, m, t1))
+        low = cut(halves[0])
+        n = _curve_steps(nurb, low[:, -1], s1 - s0, nurb.props[GE.GLU_U_STEP], 2)
+        lines.append((("t", m), s0, s1, _ticks(s0, s1, n)))
+    elif depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
+        m = (s0 + s1) / 2
+        halves = ((s0, m, t0, t1), (m, s1, t0, t1))
+        low = cut(halves[0])
+        n = _curve_steps(nurb, low[-1, :], t1 - t0, nurb.props[GE.GLU_V_STEP], 2)
+        lines.append((("s", m), t0, t1, _ticks(t0, t1, n)))
+    else:
+        yield box, net
+        return
+    for half in halves:
+        yield from _split(nurb, geo, spans_st, half, cut(half), lines, depth + 1)
+
+
+def _line_ticks(lines, axis_value, lo, hi):
+    """The samples a cut line has between ``lo`` and ``hi`` (both kept)."""
+    for key, a, b, ticks in lines:
+        if key == axis_value and a <= lo + 1e-12 and hi <= b + 1e-12:
+            return [lo] + [x for x in ticks if lo < x < hi] + [hi]
+    return [lo, hi]
+
+
+def _patch_edge_steps(nurb, net, s_span, t_span):
+    """Samples along the untrimmed patch's four sides (bottom, right, top, left), each
+    side sampled as libGLU samples that boundary curve."""
+    rate_s, rate_t = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
+    return (_curve_steps(nurb, net[:, 0], s_span, rate_s, 2), _curve_steps(nurb, net[-1, :], t_span, rate_t, 2),
+            _curve_steps(nurb, net[:, -1], s_span, rate_s, 2), _curve_steps(nurb, net[0, :], t_span, rate_t, 2))
+
+
+def _monotone(chain_a, chain_b, key):
+    """Triangulate the band between two straight chains (a patch side and a grid line;
+    both run in increasing ``key`` and share their first and last vertices) as libGLU's
+    slicer does: the vertices in ``key`` order, and each that changes chain fans to all
+    the vertices since the last change. Returns counter-clockwise (s, t) triangles."""
+    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key(p), 1, p) for p in chain_b[1:-1]],
+                   key=lambda e: e[0])
+    tris = []
+    if not order:
+        return tris
+    stack = [(chain_a[0], None), (order[0][2], order[0][1])]
+    for _, side, p in order[1:] + [(None, None, chain_a[-1])]:
+        if side is None or side != stack[-1][1]:
+            for k in range(len(stack) - 1):
+                tris.append((p, stack[k][0], stack[k + 1][0]))
+            stack = [stack[-1], (p, side)]
+        else:
+            stack.append((p, side))
+    out = []
+    for a, b, c in tris:
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
+
+
+def _rectangle(loops, box):
+    """A single counter-clockwise axis-aligned rectangular loop inside ``box`` (the usual
+    outer trim): ``(its box, the loop's points on each side)`` for :func:`_sliced_patch`,
+    else None."""
+    if len(loops) != 1:
+        return None
+    p = loops[0]
+    (a0, b0), (a1, b1) = p.min(0), p.max(0)
+    on_s = np.isclose(p[:, 0], a0) | np.isclose(p[:, 0], a1)
+    on_t = np.isclose(p[:, 1], b0) | np.isclose(p[:, 1], b1)
+    if not np.all(on_s | on_t) or _signed_area_2d(p) <= 0 or a1 <= a0 or b1 <= b0:
+        return None
+    if a0 < box[0] or a1 > box[1] or b0 < box[2] or b1 > box[3]:
+        return None
+    side = lambda mask, k: sorted(set(float(x) for x in p[mask, k]))  # noqa: E731
+    bottom = side(np.isclose(p[:, 1], b0), 0)
+    top = side(np.isclose(p[:, 1], b1), 0)
+    left = side(np.isclose(p[:, 0], a0), 1)
+    right = side(np.isclose(p[:, 0], a1), 1)
+    if min(len(bottom), len(top), len(left), len(right)) < 2:
+        return None
+    return (float(a0), float(a1), float(b0), float(b1)), (bottom, right, top, left)
+
+
+def _signed_area_2d(p):
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
+def _ticks(a, b, n):
+    return [a + (b - a) * k / n for k in range(n + 1)]
+
+
+def _sliced_patch(sides, box, du, dv):
+    """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
+    ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
+    four bands between the grid's outer ring and the sampled sides, each triangulated as a
+    monotone polygon (along s for the bottom and top, along t for the sides)."""
+    s0, s1, t0, t1 = box
+    nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
+    nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
+    us = [s0 + (s1 - s0) * k / nu for k in range(1, nu)]
+    vs = [t0 + (t1 - t0) * k / nv for k in range(1, nv)]
+    b_s, r_t, t_s, l_t = sides          # parameter values along each side, increasing
+    bottom = [(x, t0) for x in b_s]
+    top = [(x, t1) for x in t_s]
+    left = [(s0, y) for y in l_t]
+    right = [(s1, y) for y in r_t]
+    by_s = lambda p: (p[0], -p[1])          # noqa: E731  (libGLU's order: s, then t downwards)
+    by_t = lambda p: (p[1], p[0])           # noqa: E731
+    tris = []
+    tris += _monotone(top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], by_s)
+    tris += _monotone(bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], by_s)
+    tris += _monotone(left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], by_t)
+    tris += _monotone(right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], by_t)
+    for j in range(len(vs) - 1):
+        for i in range(len(us) - 1):
+            # the diagonal of glEvalMesh2's strips: (s_i, t_j) to (s_i+1, t_j+1)
+            a0, a1 = (us[i], vs[j + 1]), (us[i], vs[j])
+            a2, a3 = (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
+            tris += [[a0, a1, a2], [a2, a1, a3]]
+    return tris
+
+
+def _evaluate_points(geo, attrs, spans_st, st, want_normals):
+    """Like :func:`_evaluate` at scattered (s, t) points of one patch."""
+    pos = np.empty((len(st), 3))
+    nrm = np.empty((len(st), 3)) if want_normals else None
+    vals = [(a[0], np.empty((len(st), a[3].shape[-1]))) for a in attrs]
+    for k, (x, y) in enumerate(st):
+        p, n, v = _evaluate(geo, attrs, spans_st, np.array([x]), np.array([y]), want_normals)
+        pos[k] = p[0]
+        if nrm is not None:
+            nrm[k] = n[0]
+        for (kind, dst), (_, src) in zip(vals, v):
+            dst[k] = src[0]
+    return pos, nrm, vals
+
+
+def _outline_patch(nurb, out, geo, attrs, loops, s_spans, t_spans, want_normals):
+    """GLU_OUTLINE_PATCH: the domain's edge (or the trim loops) as line strips on the surface."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    s0, s1 = s_spans[0][1], s_spans[-1][2]
+    t0, t1 = t_spans[0][1], t_spans[-1][2]
+    if not loops:
+        n = 16 * max(len(s_spans), len(t_spans))
+        a = np.linspace(0, 1, n + 1)
+        edge = np.concatenate([np.stack([s0 + a * (s1 - s0), np.full_like(a, t0)], 1),
+                               np.stack([np.full_like(a, s1), t0 + a * (t1 - t0)], 1)[1:],
+                               np.stack([s1 - a * (s1 - s0), np.full_like(a, t1)], 1)[1:],
+                               np.stack([np.full_like(a, s0), t1 - a * (t1 - t0)], 1)[1:]])
+        loops = [edge]
+    for loop in loops:
+        closed = np.concatenate([loop, loop[:1]])
+        pos = np.empty((len(closed), 3))
+        for k, (x, y) in enumerate(closed):
+            spans_st = (_find_span(s_spans, x), _find_span(t_spans, y))
+            pos[k] = _evaluate(geo, [], spans_st, np.array([x]), np.array([y]), False)[0][0]
+        out.primitive(gl.GL_LINE_STRIP, range(len(closed)), pos, None, [])
+
+
+# --- the GLU calls ----------------------------------------------------------------------
+
+def gluNewNurbsRenderer():
+    """A new NURBS renderer with GLU's default properties."""
+    return GLUnurbs()
+
+
+def gluDeleteNurbsRenderer(nurb):
+    _nurbs(nurb).state = None
+
+
+def gluNurbsProperty(nurb, property, value):
+    """Set a property (GLU_SAMPLING_TOLERANCE, GLU_PARAMETRIC_TOLERANCE, GLU_U_STEP,
+    GLU_V_STEP, GLU_SAMPLING_METHOD, GLU_DISPLAY_MODE, GLU_CULLING, GLU_AUTO_LOAD_MATRIX,
+    GLU_NURBS_MODE); an unknown property calls the error callback with GLU_INVALID_ENUM
+    and a bad value with GLU_INVALID_VALUE, as libGLU does, changing nothing."""
+    nurb = _nurbs(nurb)
+    spec = _PROPERTIES.get(property)
+    if spec is None:
+        return nurb.error(GE.GLU_INVALID_ENUM - NURBS_ERROR_BASE)
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        value = math.nan
+    if not math.isfinite(value) or not spec[1](value):
+        return nurb.error(GE.GLU_INVALID_VALUE - NURBS_ERROR_BASE)
+    nurb.props[property] = value
+
+
+def gluGetNurbsProperty(nurb, property, data=None):
+    """A property's value as a float (``data``, an array of one float, is filled too when given)."""
+    nurb = _nurbs(nurb)
+    if property not in nurb.props:
+        nurb.error(GE.GLU_INVALID_ENUM - NURBS_ERROR_BASE)
+        return 0.0
+    value = float(nurb.props[property])
+    if data is not None:
+        try:
+            data[0] = value
+        except (TypeError, IndexError):
+            pass
+    return value
+
+
+def gluLoadSamplingMatrices(nurb, model, perspective, view):
+    """The modelview and projection matrices (column-major 16 numbers, as glGet returns)
+    and viewport used for sampling and culling while GLU_AUTO_LOAD_MATRIX is off."""
+    from .gl.transforms import matrix_from_gl
+    nurb = _nurbs(nurb)
+    v = tuple(float(x) for x in np.asarray(view, np.float64).reshape(-1)[:4])
+    if len(v) != 4:
+        raise ValueError("gluLoadSamplingMatrices: the viewport needs 4 numbers")
+    nurb.sampling = (matrix_from_gl(model), matrix_from_gl(perspective), v)
+
+
+def gluNurbsCallback(nurb, which, CallBackFunc):
+    """Set a callback: GLU_NURBS_ERROR always; the primitive callbacks (GLU_NURBS_BEGIN,
+    VERTEX, NORMAL, COLOR, TEXTURE_COORD, END and their _DATA forms, which also get the
+    gluNurbsCallbackData object) in GLU_NURBS_TESSELLATOR mode."""
+    nurb = _nurbs(nurb)
+    if which not in _CALLBACKS:
+        raise ValueError(f"Don't have a registered callback type for {which!r}")
+    if CallBackFunc is None:
+        nurb.callbacks.pop(which, None)
+    elif not callable(CallBackFunc):
+        raise TypeError(f"Require a callable callback, got: {CallBackFunc!r}")
+    else:
+        nurb.callbacks[which] = CallBackFunc
+    return CallBackFunc
+
+
+def gluNurbsCallbackData(nurb, userData):
+    """The object the _DATA callbacks get as their last argument."""
+    _nurbs(nurb).user_data = userData
+
+
+gluNurbsCallbackDataEXT = gluNurbsCallbackData
+
+
+def gluBeginCurve(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "curve":
+        return nurb.error(E_BGNCURVE_TWICE)
+    nurb.state, nurb.maps, nurb.rejected = "curve", [], False
+
+
+def gluEndCurve(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state != "curve":
+        return nurb.error(E_ENDCURVE)
+    nurb.state = None
+    maps, nurb.maps = nurb.maps, []
+    if maps:
+        _render_curve(nurb, maps)
+    elif nurb.rejected:
+        nurb.error(E_NOTHING_DRAWN)
+
+
+def gluNurbsCurve(nurb, knots, control, type):
+    """A curve map (PyOpenGL's form: the order is ``len(knots) - len(control)``).
+
+    ``control`` is ``(n, c)``: c = 3 for GL_MAP1_VERTEX_3, 4 for GL_MAP1_VERTEX_4
+    (homogeneous), or an attribute map (GL_MAP1_NORMAL, GL_MAP1_COLOR_4,
+    GL_MAP1_TEXTURE_COORD_1..4); inside gluBeginTrim, GLU_MAP1_TRIM_2 (s, t) or
+    GLU_MAP1_TRIM_3 (s, t, w) make a trimming curve.
+    """
+    nurb = _nurbs(nurb)
+    knots = _floats(knots, "knots").reshape(-1)
+    control = _floats(control, "control points")
+    if control.ndim != 2:
+        raise ValueError(f"Need a 2-dimensional control array, got shape {control.shape}")
+    order = len(knots) - len(control)
+    if nurb.state == "trim":
+        if type not in _TRIM_MAPS:
+            return nurb.error(E_TRIM_TYPE)
+    elif type in _TRIM_MAPS:
+        return nurb.error(E_TRIM_TYPE)
+    elif type not in _CURVE_MAPS:
+        return nurb.error(E_TYPE)
+    elif nurb.state != "curve":
+        return nurb.error(E_GEOMETRY)
+    size = {**_CURVE_MAPS, **_TRIM_MAPS}[type]
+    if control.shape[1] < size:
+        return nurb.error(E_GEOMETRY)
+    err = _check_knots(nurb, knots, order, len(control))
+    if err:
+        nurb.rejected = True
+        return nurb.error(err)
+    points = control[:, :size]
+    if nurb.state == "trim":
+        poly = []
+        for span, t0, t1 in bs.spans(knots, order, len(points)):
+            t = t0 + (t1 - t0) * np.arange(33) / 32
+            p = bs.curve(knots, order, points, span, t)
+            poly.append(p[:, :2] / p[:, 2:3] if size == 3 else p)
+        nurb.trim.append(np.concatenate(poly))
+        return None
+    nurb.maps.append((type, knots, order, points))
+
+
+def gluBeginSurface(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state in ("surface", "trim"):
+        return nurb.error(E_BGNSURFACE_TWICE)
+    nurb.state, nurb.maps, nurb.trims, nurb.rejected = "surface", [], [], False
+
+
+def gluEndSurface(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "trim":
+        nurb.error(E_ENDSURFACE_IN_TRIM)
+        if not nurb.trim:
+            nurb.error(E_TRIM_MISSING)
+        nurb.state = nurb.trim_parent
+    if nurb.state != "surface":
+        return nurb.error(E_ENDSURFACE)
+    nurb.state = None
+    maps, nurb.maps = nurb.maps, []
+    if maps:
+        _render_surface(nurb, maps)
+    nurb.trims = []
+
+
+def gluNurbsSurface(nurb, sKnots, tKnots, control, type):
+    """A surface map (PyOpenGL's form: the orders are ``len(sKnots) - control.shape[0]``
+    and ``len(tKnots) - control.shape[1]``); ``control`` is ``(n_s, n_t, c)``."""
+    nurb = _nurbs(nurb)
+    s_knots = _floats(sKnots, "sKnots").reshape(-1)
+    t_knots = _floats(tKnots, "tKnots").reshape(-1)
+    control = _floats(control, "control points")
+    if control.ndim != 3:
+        raise ValueError(f"Need a 3-dimensional control array, got shape {control.shape}")
+    if type not in _SURFACE_MAPS:
+        nurb.rejected = True
+        return nurb.error(E_TYPE)
+    if nurb.state != "surface" or control.shape[2] < _SURFACE_MAPS[type]:
+        return nurb.error(E_GEOMETRY)
+    s_order, t_order = len(s_knots) - control.shape[0], len(t_knots) - control.shape[1]
+    for knots, order, count in ((s_knots, s_order, control.shape[0]), (t_knots, t_order, control.shape[1])):
+        err = _check_knots(nurb, knots, order, count)
+        if err:
+            nurb.rejected = True
+            return nurb.error(err)
+    nurb.maps.append((type, (s_knots, t_knots), (s_order, t_order), control[..., :_SURFACE_MAPS[type]]))
+
+
+def gluBeginTrim(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state == "trim":
+        return nurb.error(E_BGNTRIM_TWICE)
+    if nurb.state != "surface":
+        # libGLU reports it and still takes the loop, to no surface
+        nurb.error(E_BGNTRIM_OUTSIDE)
+    nurb.trim_parent, nurb.state, nurb.trim = nurb.state, "trim", []
+
+
+def gluEndTrim(nurb):
+    nurb = _nurbs(nurb)
+    if nurb.state != "trim":
+        return nurb.error(E_ENDTRIM)
+    nurb.state = nurb.trim_parent
+    if not nurb.trim:
+        nurb.error(E_TRIM_MISSING)
+    elif nurb.state == "surface":
+        nurb.trims.append(nurb.trim)
+    nurb.trim = None
+
+
+def gluPwlCurve(nurb, data, type):
+    """A piecewise-linear trimming curve: ``data`` is ``(n, 2)`` (s, t) points for
+    GLU_MAP1_TRIM_2 or ``(n, 3)`` (s, t, w) for GLU_MAP1_TRIM_3; only inside gluBeginTrim."""
+    nurb = _nurbs(nurb)
+    if type not in _TRIM_MAPS:
+        raise ValueError(f"Unrecognised type constant: {type}")
+    size = _TRIM_MAPS[type]
+    pts = _floats(data, "data").reshape(-1)
+    pts = pts[:len(pts) // size * size].reshape(-1, size)
+    if nurb.state != "trim":
+        return nurb.error(E_PWL_OUTSIDE)
+    nurb.trim.append(pts[:, :2] / pts[:, 2:3] if size == 3 else pts)
