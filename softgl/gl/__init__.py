@@ -56,9 +56,13 @@ def create_context(width, height, double_buffered=False):
         if not 1 <= int(v) <= 16384:
             raise ValueError(f"context {name} must be between 1 and 16384, got {v}")
     ctx = Context(int(width), int(height))
-    if double_buffered:
-        from .buffers import make_double_buffered
-        make_double_buffered(ctx)
+    # the pixel-path state exists from the start, so glPushAttrib saves it
+    from .buffers import make_double_buffered, color_buffers
+    from .pixel_transfer import transfer
+    from .drawpixels import zoom
+    from .accum import accum_plane
+    transfer(ctx), zoom(ctx), accum_plane(ctx)
+    make_double_buffered(ctx) if double_buffered else color_buffers(ctx)
     make_current(ctx)
     return ctx
 

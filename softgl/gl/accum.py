@@ -24,20 +24,16 @@ OPS = (E.GL_ACCUM, E.GL_LOAD, E.GL_RETURN, E.GL_MULT, E.GL_ADD)
 SNORM_MAX = np.float32(32767.0)
 
 
-class AccumState:
-    def __init__(self):
-        self.clear_value = (0.0, 0.0, 0.0, 0.0)
-        self.plane = None            # (H, W, 4) int16, made on first use
-
-
-def accum_state(c):
-    a = getattr(c, "accum_state", None)
-    if a is None:
-        a = c.accum_state = AccumState()
+def accum_plane(c):
+    """The context's ``(H, W, 4) int16`` accumulation buffer, made (zero) on first use; its
+    clear value is ``c.clear_accum`` (GL_ACCUM_BUFFER_BIT state)."""
     fb = c._fb
-    if a.plane is None or a.plane.shape[:2] != (fb.height, fb.width):
-        a.plane = np.zeros((fb.height, fb.width, 4), np.int16)
-    return a
+    plane = getattr(c, "accum_buffer", None)
+    if plane is None or plane.shape[:2] != (fb.height, fb.width):
+        plane = c.accum_buffer = np.zeros((fb.height, fb.width, 4), np.int16)
+    if not hasattr(c, "clear_accum"):
+        c.clear_accum = (0.0, 0.0, 0.0, 0.0)
+    return plane
 
 
 def _to_short(values):
@@ -65,13 +61,13 @@ def _region(c):
 @glfunc()
 def glClearAccum(c, red, green, blue, alpha):
     """Set the accumulation buffer's clear value, each component clamped to [-1, 1]."""
-    accum_state(c).clear_value = tuple(float(min(max(np.float32(v), -1.0), 1.0)) for v in (red, green, blue, alpha))
+    accum_plane(c)
+    c.clear_accum = tuple(float(min(max(np.float32(v), -1.0), 1.0)) for v in (red, green, blue, alpha))
 
 
 def clear_accum(c):
     """glClear's GL_ACCUM_BUFFER_BIT: the clear value into the window or scissor box."""
-    a = accum_state(c)
-    a.plane[_region(c)] = np.array([_float_to_short(v) for v in a.clear_value], np.int16)
+    accum_plane(c)[_region(c)] = np.array([_float_to_short(v) for v in c.clear_accum], np.int16)
 
 
 @glfunc()
@@ -88,21 +84,21 @@ def glAccum(c, op, value):
         return invalid_enum(c)
     from .buffers import read_color_plane
     value = np.float32(value)
-    a = accum_state(c)
+    plane = accum_plane(c)
     region = _region(c)
-    acc = a.plane[region]
+    acc = plane[region]
     if op in (E.GL_ACCUM, E.GL_LOAD):
         if op == E.GL_ACCUM and value == 0.0:
             return None
         color = read_color_plane(c)[region].astype(np.float32) * np.float32(1.0 / 255.0)
         loaded = _to_short(color * (value * SNORM_MAX))
-        a.plane[region] = loaded if op == E.GL_LOAD else (acc.astype(np.int32) + loaded).astype(np.int16)
+        plane[region] = loaded if op == E.GL_LOAD else (acc.astype(np.int32) + loaded).astype(np.int16)
     elif op == E.GL_ADD:
         if value != 0.0:
-            a.plane[region] = (acc.astype(np.int32) + int(_to_short(value * SNORM_MAX))).astype(np.int16)
+            plane[region] = (acc.astype(np.int32) + int(_to_short(value * SNORM_MAX))).astype(np.int16)
     elif op == E.GL_MULT:
         if value != 1.0:
-            a.plane[region] = _to_short(acc.astype(np.float32) * value)
+            plane[region] = _to_short(acc.astype(np.float32) * value)
     else:
         rgba = np.clip(acc.astype(np.float32) * (value / SNORM_MAX), 0.0, 1.0)
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
@@ -117,7 +113,8 @@ def accum_state_values(c, pname):
     if pname in bits:
         return (ACCUM_BITS,)
     if pname == E.GL_ACCUM_CLEAR_VALUE:
-        return getattr(getattr(c, "accum_state", None), "clear_value", (0.0, 0.0, 0.0, 0.0))
+        accum_plane(c)
+        return c.clear_accum
     return None
 
 

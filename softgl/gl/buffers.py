@@ -28,17 +28,18 @@ BUFFER_NAMES = (E.GL_NONE,) + FRONT_NAMES + BACK_NAMES + BOTH_NAMES + MISSING_NA
 
 
 class ColorBuffers:
-    """The front plane, the back plane (double-buffered only) and the draw and read choices."""
+    """The front plane, the back plane (double-buffered only) and the plane GL_NONE draws
+    into. Which buffers are drawn and read is context state, ``c.draw_buffer`` and
+    ``c.read_buffer`` (GL_COLOR_BUFFER_BIT and GL_PIXEL_MODE_BIT state);
+    :func:`select_buffers` points the framebuffer at the draw plane."""
 
     def __init__(self, fb, double=False):
         self.double = double
         self.front = fb.color
         self.back = fb.color.copy() if double else None
-        self.draw = self.read = E.GL_BACK if double else E.GL_FRONT
         self.discard = None          # the plane GL_NONE draws into
+        self.selected = None         # the draw buffer fb.color was last pointed for
         self.mirror_from = None      # GL_FRONT_AND_BACK: the back plane as it was before drawing
-        if double:
-            fb.color = self.back
 
     def plane(self, name):
         """The plane a buffer name draws into or reads from (None for GL_NONE)."""
@@ -55,31 +56,44 @@ class ColorBuffers:
             self.front[changed] = self.back[changed]
             self.mirror_from = self.back.copy()
 
-    def select_draw(self, fb, name):
-        self.sync_front()
-        self.mirror_from = None
-        self.draw = name
-        target = self.plane(name)
-        if target is None:
-            if self.discard is None or self.discard.shape != self.front.shape:
-                self.discard = np.zeros_like(self.front)
-            target = self.discard
-        elif self.double and name in BOTH_NAMES:
-            self.mirror_from = self.back.copy()
-        fb.color = target
-
 
 def color_buffers(c):
     """The context's colour buffers, made (single-buffered) on first use."""
     b = getattr(c, "color_buffers", None)
     if b is None or b.front.shape != c._fb.color.shape:
         b = c.color_buffers = ColorBuffers(c._fb)
+        c.draw_buffer = c.read_buffer = E.GL_FRONT
+        b.selected = E.GL_FRONT
     return b
 
 
 def make_double_buffered(c):
     """Give context ``c`` a back buffer and make it the draw and read buffer (a GLUT_DOUBLE window)."""
-    c.color_buffers = ColorBuffers(c.fb, double=True)
+    b = c.color_buffers = ColorBuffers(c.fb, double=True)
+    c.draw_buffer = c.read_buffer = E.GL_BACK
+    select_buffers(c)
+    return b
+
+
+def select_buffers(c):
+    """Point the framebuffer's colour plane at ``c.draw_buffer`` (after glDrawBuffer, or
+    after glPopAttrib puts an older choice back)."""
+    fb = c.fb
+    b = color_buffers(c)
+    name = c.draw_buffer
+    if name == b.selected:
+        return
+    b.sync_front()
+    b.mirror_from = None
+    target = b.plane(name)
+    if target is None:
+        if b.discard is None or b.discard.shape != b.front.shape:
+            b.discard = np.zeros_like(b.front)
+        target = b.discard
+    elif b.double and name in BOTH_NAMES:
+        b.mirror_from = b.back.copy()
+    fb.color = target
+    b.selected = name
 
 
 def _check(c, name):
@@ -97,14 +111,17 @@ def glDrawBuffer(c, mode):
     """Choose the colour buffer(s) drawn into: GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT,
     GL_FRONT_LEFT, GL_BACK_LEFT or GL_NONE (a right or aux buffer: GL_INVALID_OPERATION)."""
     if _check(c, mode):
-        color_buffers(c).select_draw(c.fb, mode)
+        color_buffers(c)
+        c.draw_buffer = mode
+        select_buffers(c)
 
 
 @glfunc()
 def glReadBuffer(c, mode):
     """Choose the colour buffer glReadPixels, glCopyPixels, glCopyTexImage and glAccum read."""
     if _check(c, mode):
-        color_buffers(c).read = mode
+        color_buffers(c)
+        c.read_buffer = mode
 
 
 def read_color_plane(c):
@@ -112,14 +129,15 @@ def read_color_plane(c):
     fb = c.fb
     b = color_buffers(c)
     b.sync_front()
-    plane = b.plane(b.read)
+    plane = b.plane(c.read_buffer)
     return np.zeros_like(fb.color) if plane is None else plane
 
 
 def reads_nothing(c):
     """Whether the read buffer is GL_NONE (glReadPixels and glCopyPixels of colour then set
     GL_INVALID_OPERATION, as in Mesa)."""
-    return color_buffers(c).read == E.GL_NONE
+    color_buffers(c)
+    return c.read_buffer == E.GL_NONE
 
 
 def front_plane(c):
@@ -143,7 +161,7 @@ def swap_buffers(c):
 
 def buffer_state_values(c, pname):
     b = color_buffers(c)
-    return {E.GL_DRAW_BUFFER: (b.draw,), E.GL_READ_BUFFER: (b.read,), E.GL_DOUBLEBUFFER: (int(b.double),),
+    return {E.GL_DRAW_BUFFER: (c.draw_buffer,), E.GL_READ_BUFFER: (c.read_buffer,), E.GL_DOUBLEBUFFER: (int(b.double),),
             E.GL_AUX_BUFFERS: (0,), E.GL_STEREO: (0,)}.get(pname)
 
 

@@ -112,9 +112,9 @@ def copied_block(c, x, y, width, height):
 
 def transfer(c):
     """The context's pixel transfer state, made on first use."""
-    t = getattr(c, "pixel_transfer_state", None)
+    t = getattr(c, "pixel_transfer", None)
     if t is None:
-        t = c.pixel_transfer_state = PixelTransfer()
+        t = c.pixel_transfer = PixelTransfer()
     return t
 
 

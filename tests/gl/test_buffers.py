@@ -97,9 +97,8 @@ def test_double_buffered_swap():
 
 
 def test_glut_double_window_swaps():
-    """A GLUT_DOUBLE program shows a frame only once it swaps; each swap shows the back buffer."""
-    from softgl import gl, glut, glut_window
-    glut_window.window = glut_window.Window()
+    """A GLUT_DOUBLE window shows a frame only once it swaps; each swap shows the back buffer."""
+    from softgl import gl, glut
     glut.glutInitDisplayMode(glut.GLUT_DOUBLE | glut.GLUT_RGBA)
     glut.glutInitWindowSize(8, 8)
     glut.glutCreateWindow(b"double")
@@ -108,7 +107,8 @@ def test_glut_double_window_swaps():
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     assert gl.read_image()[0, 0].tolist() == [0, 0, 0, 0]
     glut.glutSwapBuffers()
-    assert glut_window.window.frames[-1][0, 0].tolist() == [0, 0, 255, 255]
+    assert gl.read_image()[0, 0].tolist() == [0, 0, 255, 255]
+    glut.glutInitDisplayMode(glut.GLUT_SINGLE | glut.GLUT_RGBA)
 
 
 NONE_CASES = {
