@@ -131,6 +131,9 @@ def glPopAttrib(c):
             (c.enabled.add if on else c.enabled.discard)(cap)
         if bit == E.GL_TEXTURE_BIT:
             _pop_textures(c, saved[2])
+        if bit == E.GL_COLOR_BUFFER_BIT:
+            from .buffers import select_buffers
+            select_buffers(c)           # draw into the restored draw buffer
 
 
 @glfunc(listable=False)
