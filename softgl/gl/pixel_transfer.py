@@ -29,15 +29,21 @@ INT_PARAMS = (E.GL_INDEX_SHIFT, E.GL_INDEX_OFFSET)
 BOOL_PARAMS = (E.GL_MAP_COLOR, E.GL_MAP_STENCIL)
 
 
+def default_maps():
+    """Every table one entry of 0 (GL's initial pixel maps)."""
+    return {m: np.zeros(1, np.float32) for m in MAPS}
+
+
 class PixelTransfer:
     """The pixel transfer state (GL 2.1 tables 6.17 and 6.18), GL's initial values:
-    scales 1, biases 0, no shift or offset, no mapping, every table one entry of 0."""
+    scales 1, biases 0, no shift or offset, no mapping, every table one entry of 0.
+    ``params`` is GL_PIXEL_MODE_BIT state; ``maps`` is the context's tables."""
 
     def __init__(self):
         self.params = {p: 1.0 for p in SCALES + (E.GL_DEPTH_SCALE,)}
         self.params.update({p: 0.0 for p in BIASES + (E.GL_DEPTH_BIAS,)})
         self.params.update({p: 0 for p in INT_PARAMS + BOOL_PARAMS})
-        self.maps = {m: np.zeros(1, np.float32) for m in MAPS}
+        self.maps = default_maps()
 
     @property
     def scale(self):
@@ -115,6 +121,10 @@ def transfer(c):
     t = getattr(c, "pixel_transfer", None)
     if t is None:
         t = c.pixel_transfer = PixelTransfer()
+        c.pixel_maps = t.maps
+    # the maps are not attribute state (glPopAttrib leaves them, as in Mesa): they live in
+    # c.pixel_maps, which a restored c.pixel_transfer is pointed back at
+    t.maps = c.pixel_maps
     return t
 
 
