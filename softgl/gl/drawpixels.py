@@ -24,7 +24,7 @@ import numpy as np
 
 from . import _enums as E
 from . import pixels
-from .bitmap import raster, raster_fragments
+from .bitmap import raster, raster_fragments, unpack_bitmap
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .pixel_transfer import transfer
 
@@ -132,6 +132,8 @@ PACKED_TYPE_NAMES = tuple(getattr(E, "GL_UNSIGNED_" + n) for n in (
 
 
 def _format_type_error(fmt, gltype):
+    if gltype == E.GL_BITMAP:               # one bit a pixel, for the index formats only
+        return None if fmt in INDEX_FORMATS else E.GL_INVALID_ENUM
     if fmt not in DRAW_FORMATS or gltype not in PLAIN_TYPES + PACKED_TYPE_NAMES:
         return E.GL_INVALID_ENUM
     if gltype in PACKED_TYPE_NAMES:
@@ -151,7 +153,10 @@ def image_from_client(c, width, height, fmt, gltype, data):
         values = pixels.unpack(c, width, height, fmt, gltype, data)
         rgba = pixels.to_rgba(pixels.to_unit_float(values, gltype), fmt, 1.0)
         return E.GL_COLOR, t.apply_color(rgba, texel_lookup=True) if t.color_ops() else rgba
-    values = pixels.unpack(c, width, height, E.GL_RED, gltype, data)[..., 0]     # one value a pixel
+    if gltype == E.GL_BITMAP:
+        values = unpack_bitmap(c, width, height, data).astype(np.uint8)
+    else:
+        values = pixels.unpack(c, width, height, E.GL_RED, gltype, data)[..., 0]     # one value a pixel
     if fmt == E.GL_DEPTH_COMPONENT:
         return E.GL_DEPTH, t.apply_depth(pixels.to_unit_float(values, gltype))
     indices = np.rint(values).astype(np.int64) if gltype == E.GL_FLOAT else values.astype(np.int64)
@@ -175,7 +180,8 @@ def glDrawPixels(c, width, height, format, type, data):
         GL_GREEN, GL_BLUE (missing colour components are 0, a missing alpha 1),
         GL_DEPTH_COMPONENT, GL_STENCIL_INDEX or GL_COLOR_INDEX (through the I_TO_* maps).
     type : GLenum
-        A type softgl.gl.pixels decodes (GL_UNSIGNED_BYTE, GL_FLOAT, ...).
+        A type softgl.gl.pixels decodes (GL_UNSIGNED_BYTE, GL_FLOAT, ...), or GL_BITMAP (one
+        bit a pixel, as glBitmap reads them) for the index formats.
     data : bytes, sequence or array
         Rows bottom first under the GL_UNPACK_* state; too short raises ValueError.
     """

@@ -144,6 +144,13 @@ def pixel_transfer(gl):
     gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 3)
     gl.glRasterPos2i(60, 30)
     gl.glDrawPixels(20, 14, gl.GL_COLOR_INDEX, gl.GL_UNSIGNED_BYTE, idx.tobytes())
+    gl.glPixelTransferi(gl.GL_INDEX_SHIFT, 0)
+    gl.glPixelTransferi(gl.GL_INDEX_OFFSET, 0)
+    bits = np.packbits(((np.arange(24 * 10) * 7) % 5 < 2).reshape(10, 24), axis=1)     # 3 bytes a row
+    gl.glRasterPos2i(4, 40)
+    gl.glPixelZoom(2.0, 2.0)
+    gl.glDrawPixels(24, 10, gl.GL_COLOR_INDEX, gl.GL_BITMAP, bits.tobytes())       # indices 0 and 1
+    gl.glPixelZoom(1.0, 1.0)
 
 
 def copy_pixels(gl):

@@ -212,6 +212,7 @@ MORE_ERROR_CASES = {
     "draw_buffer_in_begin": lambda gl: (gl.glBegin(gl.GL_POINTS), gl.glDrawBuffer(gl.GL_FRONT), gl.glEnd()),
     "draw_depth_packed": lambda gl: gl.glDrawPixels(1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT_5_6_5,
                                                     b"\0" * 8),
+    "draw_rgba_bitmap": lambda gl: gl.glDrawPixels(8, 1, gl.GL_RGBA, gl.GL_BITMAP, b"\0" * 8),
     "draw_zero_size": lambda gl: gl.glDrawPixels(0, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, b""),
 }
 
