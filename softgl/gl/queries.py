@@ -148,7 +148,7 @@ def _get(c, pname, dtype):
     if dtype is np.int32:
         colorish = pname in (E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.GL_LIGHT_MODEL_AMBIENT,
                              E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF,
-                             E.GL_CURRENT_RASTER_COLOR, E.GL_ACCUM_CLEAR_VALUE)
+                             E.GL_CURRENT_RASTER_COLOR)
         # GL maps colours and depths linearly to the integer range; everything else rounds
         a = np.round(a * 2147483647.0) if colorish else np.round(a)
         a = a.astype(np.int64).astype(np.int32)

@@ -74,14 +74,14 @@ def glClear(c, mask):
     if E.GL_SCISSOR_TEST in c.enabled:
         sx, sy, sw, sh = c.scissor_box
         rect = (max(sx, 0), max(sy, 0), min(sx + sw, c.fb.width), min(sy + sh, c.fb.height))
+    if mask & E.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear_accum
+        clear_accum(c)
     c.fb.clear(rect,
                color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
                depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
                stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
                stencil_mask=c.stencil_writemask)
-    if mask & E.GL_ACCUM_BUFFER_BIT:
-        from .accum import clear_accum
-        clear_accum(c)
 
 
 @glfunc()
