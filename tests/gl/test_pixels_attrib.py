@@ -66,3 +66,15 @@ def test_packed_types_draw_like_mesa(mesa):
     from ..conftest import assert_images_match
     ref = mesa.render(packed_types, 96, 72)
     assert_images_match("pixels_packed_types", ref, render_softgl(packed_types, 96, 72))
+
+
+def test_accum_clear_value_as_integers_matches_mesa(mesa):
+    """glGetIntegerv maps the clear value linearly onto the int range, as colours."""
+    got = {}
+
+    def prog(gl):
+        gl.glClearAccum(0.5, -0.25, 1.0, -1.0)
+        got.setdefault("v", [], ).append(np.asarray(gl.glGetIntegerv(gl.GL_ACCUM_CLEAR_VALUE), np.int64).tolist())
+    mesa.render(prog, 4, 4)
+    render_softgl(prog, 4, 4)
+    assert got["v"][1] == got["v"][0]
