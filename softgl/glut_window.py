@@ -334,7 +334,8 @@ class Window:
         from . import gl
         self.width, self.height = int(width), int(height)
         if self.context is not None:
-            self.context = gl.create_context(self.width, self.height)
+            self.context = gl.create_context(self.width, self.height,
+                                             double_buffered=bool(self.display_mode & G.GLUT_DOUBLE))
         self.reshape()
 
     def reshape(self):
@@ -363,6 +364,7 @@ class Window:
         from . import gl
         self._swapped = True
         gl.glFlush()
+        gl.swap_buffers()           # a GLUT_DOUBLE window shows its back buffer from now on
         self.image = gl.read_image()
         if self.parent is None and not self.children:
             self.frames.append(self.image)
@@ -441,7 +443,7 @@ def create(title, parent=None):
     st = state()
     w = Window(st, parent)
     w.title = w.icon_title = title
-    w.context = gl.create_context(w.width, w.height)
+    w.context = gl.create_context(w.width, w.height, double_buffered=bool(w.display_mode & G.GLUT_DOUBLE))
     w.created = True
     w.make_current()
     return w

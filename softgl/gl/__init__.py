@@ -22,6 +22,10 @@ from .context import Context, GLError, CURRENT
 from .vertices import *  # noqa: F401,F403
 from .transforms import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
+from .pixel_transfer import *  # noqa: F401,F403
+from .drawpixels import *  # noqa: F401,F403
+from .accum import *  # noqa: F401,F403
+from .draw_buffers import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures import *  # noqa: F401,F403
@@ -53,13 +57,18 @@ del _name, _value
 glCallLists = _aliases.pyopengl_call_lists(glCallLists)  # noqa: F405
 
 
-def create_context(width, height):
-    """Make an offscreen RGBA8 + 24-bit depth + 8-bit stencil context and make it current.
+def create_context(width, height, double_buffered=False):
+    """Make an offscreen RGBA8 + 24-bit depth + 8-bit stencil + 16-bit accumulation context
+    and make it current.
 
     Parameters
     ----------
     width, height : int
         Framebuffer size in pixels, 1 to 16384 each.
+    double_buffered : bool, default False
+        Give it a back buffer, drawn into and read from by default and copied to the front
+        by :func:`swap_buffers` (a GLUT_DOUBLE window); single-buffered, as OSMesa's
+        contexts are, every colour buffer name means the one front buffer.
 
     Returns
     -------
@@ -72,6 +81,13 @@ def create_context(width, height):
         if not 1 <= int(v) <= 16384:
             raise ValueError(f"context {name} must be between 1 and 16384, got {v}")
     ctx = Context(int(width), int(height))
+    # the pixel-path state exists from the start, so glPushAttrib saves it
+    from .draw_buffers import make_double_buffered, color_buffers
+    from .pixel_transfer import transfer
+    from .drawpixels import zoom
+    from .accum import accum_plane
+    transfer(ctx), zoom(ctx), accum_plane(ctx)
+    make_double_buffered(ctx) if double_buffered else color_buffers(ctx)
     make_current(ctx)
     return ctx
 
@@ -117,6 +133,16 @@ _OWNERS_LOCK = threading.Lock()
 
 
 def read_image():
-    """The current framebuffer's colour as an (H, W, 4) uint8 array, top row first."""
+    """The current context's front colour buffer (what a window shows) as an (H, W, 4)
+    uint8 array, top row first."""
     from .context import current
-    return current().fb.image()
+    from .draw_buffers import front_plane
+    return front_plane(current())[::-1].copy()
+
+
+def swap_buffers():
+    """Copy the current context's back buffer to its front (glutSwapBuffers; nothing for a
+    single-buffered context)."""
+    from .context import current
+    from .draw_buffers import swap_buffers as swap
+    swap(current())

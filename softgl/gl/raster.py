@@ -7,6 +7,8 @@ from . import pixels
 from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES, BLEND_FACTORS, BLEND_EQUATIONS, STENCIL_OPS,
                       CULL_MODES, POLYGON_MODES)
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from .draw_buffers import read_color_plane, reads_nothing
+from .pixel_transfer import transfer
 
 
 @glfunc()
@@ -80,6 +82,9 @@ def glClear(c, mask):
     if E.GL_SCISSOR_TEST in c.enabled:
         sx, sy, sw, sh = c.scissor_box
         rect = (max(sx, 0), max(sy, 0), min(sx + sw, c.fb.width), min(sy + sh, c.fb.height))
+    if mask & E.GL_ACCUM_BUFFER_BIT:
+        from .accum import clear_accum
+        clear_accum(c)
     c.fb.clear(rect,
                color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
                depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
@@ -328,16 +333,23 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
         return c.set_error(error)
     if width < 0 or height < 0:
         return invalid_value(c)
+    if format not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX) and reads_nothing(c):
+        return invalid_operation(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
     ncomp = READ_FORMATS[format]
     # pixels outside the framebuffer read as zeros (undefined in GL)
     if format == E.GL_DEPTH_COMPONENT:
-        out = pixels.read_block(fb.depth, x, y, width, height)[..., None].astype(np.float64)
+        depth = pixels.read_block(fb.depth, x, y, width, height)
+        out = transfer(c).apply_depth(depth)[..., None].astype(np.float64)
     elif format == E.GL_STENCIL_INDEX:
-        out = pixels.read_block(fb.stencil, x, y, width, height)[..., None].astype(np.float64)
+        stencil = transfer(c).apply_stencil(pixels.read_block(fb.stencil, x, y, width, height)) & 0xFF
+        out = stencil[..., None].astype(np.float64)
     else:
-        rgba = pixels.read_block(fb.color, x, y, width, height).astype(np.float64) / 255.0
+        rgba = pixels.read_block(read_color_plane(c), x, y, width, height).astype(np.float64) / 255.0
+        t = transfer(c)
+        if t.color_ops():
+            rgba = np.clip(t.apply_color(rgba), 0.0, 1.0).astype(np.float64)
         out = rgba[..., pixels.CHANNELS[format]]
     if packed:                  # one element per pixel: GL's order, in an array PyOpenGL shapes (width, height)
         return pixels.pack_fields(out, type).reshape(width, height)
