@@ -41,7 +41,7 @@ def llvmpipe_line_ends(win, var, segs):
     Returns
     -------
     win, var : the inputs with 2 S rows appended (each segment's moved end points)
-    segs : (S, 2) int32, indices of those rows
+    segs : (S, 2) int64, indices of those rows (int64, as the kernels index vertices)
     """
     a, b = segs[:, 0].astype(np.int64), segs[:, 1].astype(np.int64)
     x1, y1 = win[a, 0].astype(np.float32), win[a, 1].astype(np.float32)
@@ -114,5 +114,5 @@ def llvmpipe_line_ends(win, var, segs):
     n, count = len(win), len(segs)
     win2 = np.concatenate([win, ends[0][0], ends[1][0]])
     var2 = np.concatenate([var, ends[0][1], ends[1][1]])
-    segs2 = np.stack([np.arange(n, n + count), np.arange(n + count, n + 2 * count)], axis=1).astype(np.int32)
+    segs2 = np.stack([np.arange(n, n + count), np.arange(n + count, n + 2 * count)], axis=1).astype(np.int64)
     return win2, var2, segs2
