@@ -195,6 +195,26 @@ def texture_coordinates(call, units, p_eye, geometry):
     return out
 
 
+def mesa_window_xy(win, p_object, geometry, fb_height):
+    """``win`` with its x, y replaced by the float32 window positions Mesa computes, in place.
+
+    llvmpipe interpolates from float32 vertex positions: a vertex that float64 puts exactly on
+    a pixel centre can sit a hair beside it in float32, and a texture coordinate that is 0 at
+    the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
+    other edge. The draw's own vertices (the first ``len(p_object)`` rows) take Mesa's float32
+    transform (:func:`softgl.core.stipple.float32_window`); vertices that clipping made are
+    rounded to float32.
+    """
+    n0 = len(p_object)
+    xy = float32_window(p_object, geometry, fb_height).astype(np.float64)
+    mesa_y_up = fb_height - xy[:, 1]          # float32_window counts y from the top, exact in float64
+    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
+    rows = np.nonzero(ok)[0]
+    win[rows, 0], win[rows, 1] = xy[rows, 0], mesa_y_up[rows]
+    win[n0:, :2] = win[n0:, :2].astype(np.float32)
+    return win
+
+
 def draw(fb, call, geometry, lighting, raster, textures=()):
     """Render one draw call into ``fb``.
 
@@ -236,6 +256,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
+        if clipped[0] == assembly.KIND_TRIANGLES:
+            mesa_window_xy(clipped[1], call.positions, geometry, fb.height)
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
