@@ -31,7 +31,7 @@ from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
 from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LODS
-from .texture import U_NEEDS_LOD
+from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
 from .state import (
@@ -254,6 +254,66 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
     return rx0, rx1, y0, y1
 
 
+# llvmpipe's texture coordinates (lp_state_setup.c, lp_bld_interp.c). Where a pixel centre
+# falls exactly on a texel edge, the side NEAREST picks is decided by float32 rounding, so
+# softgl evaluates texture coordinates with llvmpipe's own arithmetic: per triangle, planes
+# a0 + dadx * x + dady * y in float32 from the unsnapped float32 vertex positions (y counted
+# down from the top of the buffer, origin at pixel (0, 0)'s centre), each attribute first
+# multiplied by its vertex's 1/w; per pixel, the plane (fused multiply-adds at the integer
+# pixel index) times 1/(the 1/w plane), then s, t, r times 1/q.
+@njit(cache=True, inline="always")
+def _fma32(a, b, c):
+    """float32 fused multiply-add (the float64 product of two float32 values is exact)."""
+    return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
+
+
+@njit(cache=True, inline="always")
+def _llvmpipe_planes(win, var, v0, v1, v2, height, col0, planes):
+    """Fill ``planes (1 + K, 3) float32`` with (a0, dadx, dady) of 1/w (row 0) and of the K
+    varying columns from ``col0`` on, for the triangle (v0, v1, v2) in llvmpipe's order."""
+    f32 = np.float32
+    half = f32(0.5)
+    x0, y0 = f32(win[v0, 0]), f32(height - win[v0, 1])
+    x1, y1 = f32(win[v1, 0]), f32(height - win[v1, 1])
+    x2, y2 = f32(win[v2, 0]), f32(height - win[v2, 1])
+    x0c, y0c = x0 - half, y0 - half
+    dx01, dy01, dx20, dy20 = x0 - x1, y0 - y1, x2 - x0, y2 - y0
+    ooa = f32(1.0) / (dx01 * dy20 - dy01 * dx20)
+    dx01, dy01, dx20, dy20 = dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa
+    oow0, oow1, oow2 = f32(win[v0, 3]), f32(win[v1, 3]), f32(win[v2, 3])
+    for k in range(planes.shape[0]):
+        if k == 0:
+            a0, a1, a2 = oow0, oow1, oow2
+        else:
+            col = col0 + k - 1
+            a0, a1, a2 = f32(var[v0, col]) * oow0, f32(var[v1, col]) * oow1, f32(var[v2, col]) * oow2
+        da01, da20 = a0 - a1, a2 - a0
+        dadx = da01 * dy20 - da20 * dy01
+        dady = da20 * dx01 - da01 * dx20
+        planes[k, 0] = a0 - (dadx * x0c + dady * y0c)
+        planes[k, 1] = dadx
+        planes[k, 2] = dady
+
+
+@njit(cache=True, inline="always")
+def _llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
+    """Write each unit's (s, t, r, q) at pixel index (px, py) (y down) into row 0 of ``tc``
+    from column ``col0`` on, projected by q (except cube maps) so that q is 1."""
+    fx, fy = np.float32(px), np.float32(py)
+    w = _fma32(planes[0, 2], fy, _fma32(planes[0, 1], fx, planes[0, 0]))
+    oow = np.float32(1.0) / w
+    for u in range(n_units):
+        k, col = 1 + 4 * u, col0 + 4 * u
+        s = _fma32(planes[k, 2], fy, _fma32(planes[k, 1], fx, planes[k, 0])) * oow
+        t = _fma32(planes[k + 1, 2], fy, _fma32(planes[k + 1, 1], fx, planes[k + 1, 0])) * oow
+        r = _fma32(planes[k + 2, 2], fy, _fma32(planes[k + 2, 1], fx, planes[k + 2, 0])) * oow
+        q = _fma32(planes[k + 3, 2], fy, _fma32(planes[k + 3, 1], fx, planes[k + 3, 0])) * oow
+        if ui[u, U_TARGET] != TEX_CUBE and q != np.float32(1.0):
+            inv_q = np.float32(1.0) / q if q != np.float32(0.0) else np.float32(0.0)
+            s, t, r, q = s * inv_q, t * inv_q, r * inv_q, np.float32(1.0)
+        tc[0, col], tc[0, col + 1], tc[0, col + 2], tc[0, col + 3] = s, t, r, q
+
+
 @njit(cache=True, inline="always")
 def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
            texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
@@ -284,6 +344,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     inv_area = wa = wb = wc = za = zb = zc = z_offset = 0.0
     step_xa = step_xb = step_xc = step_ya = step_yb = step_yc = np.int64(0)
     quad = np.int64(-1)
+    height = color.shape[0]
+    planes = np.empty((1 + 4 * n_units, 3), np.float32)     # llvmpipe's texture coordinate planes
+    tc = np.zeros((1, tex_col + 4 * n_units), np.float64)    # one fragment's texture coordinates
     for y in range(y0, y1 + 1):
         for x in range(x0, x1 + 1):
             t = ids[y - ylo, x - cx0]
@@ -303,6 +366,12 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 pv = prov[t]
                 (step_xa, step_xb, step_xc), (step_ya, step_yb, step_yc) = _steps(xa, ya, xb, yb, xc, yc)
                 quad = -1
+                if n_units:
+                    # llvmpipe's order: counter-clockwise as given, clockwise with v0 and v1 swapped
+                    t0, t1, t2 = tris[t, 0], tris[t, 1], tris[t, 2]
+                    if not ccw:
+                        t0, t1 = t1, t0
+                    _llvmpipe_planes(win, var, t0, t1, t2, height, tex_col, planes)
             ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
                                 xa, ya, xb, yb, xc, yc)
             z = _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset)
@@ -331,7 +400,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                     w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
                     w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
                     lods = quad_lods(var, a, b, c, w_ref, w_right, w_below, tex_col, n_units, levels, ui, uf)
-                r, g, bl, al = apply_textures(r, g, bl, al, var, a, b, c, (pa, pb, pc), lods, tex_col,
+                _llvmpipe_texcoords(planes, x, height - 1 - y, n_units, tex_col, ui, tc)
+                r, g, bl, al = apply_textures(r, g, bl, al, tc, 0, 0, 0, (1.0, 0.0, 0.0), lods, tex_col,
                                               n_units, texels, levels, ui, uf)
             fog_c = pa * var[a, V_FOG] + pb * var[b, V_FOG] + pc * var[c, V_FOG] if fog else 0.0
             if deferred:
