@@ -18,13 +18,26 @@ def matrix_from_gl(m):
     return a.reshape(4, 4).T.copy()
 
 
+def float32_product(a, b):
+    """``a @ b`` as Mesa's ``matmul4`` computes it: in float32, each element summed left to right
+    (``a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + ...``), returned as float64 holding float32 values."""
+    a, b = np.asarray(a, np.float32), np.asarray(b, np.float32)
+    p = a[:, 0:1] * b[0:1, :]
+    for k in range(1, 4):
+        p = p + a[:, k:k + 1] * b[k:k + 1, :]
+    return p.astype(np.float64)
+
+
+# Mesa keeps its matrix stacks in float32 and multiplies them in float32, and where a pixel
+# centre falls on a texel edge the last bit decides the texel (cos 90 degrees is -4.4e-8 in
+# float32, not 0), so the stacks here hold the float32 values Mesa holds
 def _load(c, m):
-    c.stack()[-1] = m
+    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64)
 
 
 def _mult(c, m):
     s = c.stack()
-    s[-1] = s[-1] @ m
+    s[-1] = float32_product(s[-1], m)
 
 
 @glfunc()
@@ -107,14 +120,27 @@ def rotation(angle_degrees, x, y, z):
         return np.eye(4)
     with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
         x, y, z = v / n
-    a = float(angle_degrees) * (math.pi / 180)
+    f = np.float32
+    # Mesa's _math_matrix_rotate: sinf and cosf of the float32 angle in radians, so that
+    # 90 degrees gives cos = -4.4e-8, not 0; the matrix is then rounded to float32
+    a = f(float(f(angle_degrees)) * math.pi / 180.0)
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
-    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
-    t = 1 - co
+    s, co = (f(math.sin(a)), f(math.cos(a))) if math.isfinite(a) else (f(math.nan), f(math.nan))
     m = np.eye(4)
-    m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
-                 [y * x * t + z * s, y * y * t + co, y * z * t - x * s],
-                 [z * x * t - y * s, z * y * t + x * s, z * z * t + co]]
+    if (x, y) == (0, 0) or (y, z) == (0, 0) or (x, z) == (0, 0):
+        # one of Mesa's three single-axis cases: c on the diagonal, +-s off it, exactly
+        i, j = ((0, 1), (1, 2), (2, 0))[[z != 0, x != 0, y != 0].index(True)]
+        sign = 1.0 if (x + y + z) > 0 else -1.0
+        m[i, i] = m[j, j] = co
+        m[i, j], m[j, i] = -sign * s, sign * s
+        return m
+    x, y, z = f(x), f(y), f(z)
+    xx, yy, zz, xy, yz, zx = x * x, y * y, z * z, x * y, y * z, z * x
+    xs, ys, zs = x * s, y * s, z * s
+    t = f(1) - co
+    m[:3, :3] = [[t * xx + co, t * xy - zs, t * zx + ys],
+                 [t * xy + zs, t * yy + co, t * yz - xs],
+                 [t * zx - ys, t * yz + xs, t * zz + co]]
     return m
 
 
