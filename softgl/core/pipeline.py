@@ -173,6 +173,19 @@ def _edges_of(tris, eflags):
 NO_TEXTURES = pack_units([])
 
 
+def texture_matrix_product(matrix, tc):
+    """``tc (N, 4)`` through the texture matrix as Mesa's vertex program computes it: float32,
+    a multiply then fused multiply-adds over the columns (s first). Where a pixel centre falls
+    on a texel edge, that rounding decides the texel."""
+    m = np.asarray(matrix, np.float32)
+    v = np.asarray(tc, np.float32)
+    out = (v[:, 0:1] * m[:, 0]).astype(np.float64)
+    for k in range(1, 4):
+        out = (v[:, k:k + 1].astype(np.float64) * m[:, k].astype(np.float64) + out).astype(np.float32)
+        out = out.astype(np.float64)
+    return out
+
+
 def texture_coordinates(call, units, p_eye, geometry):
     """Per unit, the (N, 4) coordinates the rasterizer interpolates: given or generated,
     then through the texture matrix."""
@@ -190,7 +203,7 @@ def texture_coordinates(call, units, p_eye, geometry):
         tc = texgen.generate(given, unit.gen_modes, unit.object_planes, unit.eye_planes,
                              call.positions, p_eye, n_eye)
         if unit.matrix is not None:
-            tc = tc @ np.asarray(unit.matrix, np.float64).T
+            tc = texture_matrix_product(unit.matrix, tc)
         out.append(tc)
     return out
 
