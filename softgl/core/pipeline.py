@@ -269,7 +269,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        if clipped[0] == assembly.KIND_TRIANGLES:
+        if clipped[0] != assembly.KIND_LINES:
+            # (lines keep float64 positions: their end rules and line stipple are matched to them)
             mesa_window_xy(clipped[1], call.positions, geometry, fb.height)
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 

@@ -126,3 +126,24 @@ def test_matrix_stack_holds_mesas_float32_values(mesa, calls):
     record("softgl")(gl)
     assert gl.glGetError() == gl.GL_NO_ERROR
     np.testing.assert_array_equal(got["softgl"], got["mesa"])   # exact float32 equality
+
+
+POINT_OFFSETS = [(0.0, 0.0), (0.5, 0.5), (0.25, 0.75), (0.75, 0.25), (0.5, 0.0), (0.0, 0.5)]
+
+
+@pytest.mark.parametrize("width,height", [(200, 120), (333, 217)])
+def test_wide_points_on_whole_and_half_pixel_coordinates(compare, width, height):
+    """Points of sizes 1-6 at whole, half and quarter window coordinates under
+    glOrtho(0, w, 0, h): float64 puts x = 15 at 14.999999999999998, a pixel left of where
+    Mesa's float32 puts an odd-size point; every pixel must agree."""
+    def draw(gl):
+        gl.glClearColor(0, 0, 0, 1); gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        _pixel_ortho(gl, width, height)
+        for i, size in enumerate([1, 2, 3, 4, 5, 6]):
+            gl.glPointSize(size)
+            gl.glBegin(gl.GL_POINTS)
+            for j, (ox, oy) in enumerate(POINT_OFFSETS):
+                gl.glColor3f(1, 0.2 + 0.1 * j, 0.15 * i)
+                gl.glVertex2f(15 + 30 * j + ox, 10 + 18 * i + oy)
+            gl.glEnd()
+    compare(draw, width, height, min_share=1.0)
