@@ -28,16 +28,23 @@ def float32_product(a, b):
     return p.astype(np.float64)
 
 
-# Mesa keeps its matrix stacks in float32 and multiplies them in float32, and where a pixel
-# centre falls on a texel edge the last bit decides the texel (cos 90 degrees is -4.4e-8 in
-# float32, not 0), so the stacks here hold the float32 values Mesa holds
+# Mesa keeps its matrix stacks in float32 and multiplies them in float32. Where a pixel
+# centre falls on a texel edge the last bit of the texture matrix decides the texel (cos 90
+# degrees is -4.4e-8 in float32, not 0), so the texture stack holds the float32 values Mesa
+# holds. The modelview and projection stacks stay float64: the window positions that decide
+# ties are recomputed in Mesa's float32 where they matter (softgl.core.stipple.float32_window),
+# and the line-end rules are matched to float64 positions of whole-pixel vertices.
+def _float32_stack(c):
+    return c.matrix_mode == E.GL_TEXTURE
+
+
 def _load(c, m):
-    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64)
+    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64) if _float32_stack(c) else m
 
 
 def _mult(c, m):
     s = c.stack()
-    s[-1] = float32_product(s[-1], m)
+    s[-1] = float32_product(s[-1], m) if _float32_stack(c) else s[-1] @ m
 
 
 @glfunc()
@@ -112,14 +119,17 @@ def inverse_or_identity(m):
     return inv if np.isfinite(inv).all() else np.eye(4)
 
 
-def rotation(angle_degrees, x, y, z):
-    """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
+def rotation(angle_degrees, x, y, z, float32=False):
+    """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z);
+    with ``float32``, in float32 as Mesa's ``_math_matrix_rotate`` computes it."""
     v = np.array([x, y, z], np.float64)
     n = np.linalg.norm(v)
     if n == 0:
         return np.eye(4)
     with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
         x, y, z = v / n
+    if not float32:
+        return _rotation64(angle_degrees, x, y, z)
     f = np.float32
     # Mesa's _math_matrix_rotate: sinf and cosf of the float32 angle in radians, so that
     # 90 degrees gives cos = -4.4e-8, not 0; the matrix is then rounded to float32
@@ -141,6 +151,18 @@ def rotation(angle_degrees, x, y, z):
     m[:3, :3] = [[t * xx + co, t * xy - zs, t * zx + ys],
                  [t * xy + zs, t * yy + co, t * yz - xs],
                  [t * zx - ys, t * yz + xs, t * zz + co]]
+    return m
+
+
+def _rotation64(angle_degrees, x, y, z):
+    a = float(angle_degrees) * (math.pi / 180)
+    # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
+    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
+    t = 1 - co
+    m = np.eye(4)
+    m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
+                 [y * x * t + z * s, y * y * t + co, y * z * t - x * s],
+                 [z * x * t - y * s, z * y * t + x * s, z * z * t + co]]
     return m
 
 
@@ -179,7 +201,7 @@ def glScalef(c, x, y, z):
 
 @glfunc()
 def glRotatef(c, angle, x, y, z):
-    _mult(c, rotation(angle, x, y, z))
+    _mult(c, rotation(angle, x, y, z, float32=_float32_stack(c)))
 
 
 glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
