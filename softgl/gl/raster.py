@@ -42,14 +42,20 @@ def glIsEnabled(c, cap):
     return False
 
 
+def _clamp01(v):
+    """GL's clamp to [0, 1]; NaN becomes 0, as Mesa's clamp gives it."""
+    v = float(v)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
+
+
 @glfunc()
 def glClearColor(c, r, g, b, a):
-    c.clear_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+    c.clear_color = tuple(_clamp01(v) for v in (r, g, b, a))
 
 
 @glfunc()
 def glClearDepth(c, depth):
-    c.clear_depth = min(max(float(depth), 0.0), 1.0)
+    c.clear_depth = _clamp01(depth)
 
 
 glClearDepthf = glClearDepth
@@ -78,7 +84,7 @@ def glClear(c, mask):
                color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
                depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
                stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-               stencil_mask=c.stencil_writemask)
+               stencil_mask=c.stencil_writemask & 0xFF)
 
 
 @glfunc()
@@ -196,7 +202,7 @@ def glFogfv(c, pname, params):
             v = np.append(v, 0.0)
         if v.size < 4:
             raise ValueError(f"GL_FOG_COLOR needs 4 values, got {v.size}")
-        c.fog_color = np.clip(v[:4], 0.0, 1.0)
+        c.fog_color = np.nan_to_num(np.clip(v[:4], 0.0, 1.0), nan=0.0)   # NaN: 0, as Mesa
     else:
         return glFogf.impl(c, pname, np.asarray(params, np.float64).reshape(-1)[0])
 
@@ -243,14 +249,14 @@ def glBlendEquationSeparate(c, mode_rgb, mode_alpha):
 
 @glfunc()
 def glBlendColor(c, r, g, b, a):
-    c.blend_color = tuple(min(max(float(v), 0.0), 1.0) for v in (r, g, b, a))
+    c.blend_color = tuple(_clamp01(v) for v in (r, g, b, a))
 
 
 @glfunc()
 def glStencilFunc(c, func, ref, mask):
     if func not in COMPARE_FUNCS:
         return invalid_enum(c)
-    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFF)
+    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFFFFFFFF)
 
 
 @glfunc()
@@ -262,7 +268,7 @@ def glStencilOp(c, sfail, dpfail, dppass):
 
 @glfunc()
 def glStencilMask(c, mask):
-    c.stencil_writemask = int(mask) & 0xFF
+    c.stencil_writemask = int(mask) & 0xFFFFFFFF     # kept whole for glGet, as Mesa; 8 bits are used
 
 
 # --- whole-frame calls ----------------------------------------------------------------

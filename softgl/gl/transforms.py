@@ -119,50 +119,43 @@ def inverse_or_identity(m):
     return inv if np.isfinite(inv).all() else np.eye(4)
 
 
-def rotation(angle_degrees, x, y, z, float32=False):
-    """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z);
-    with ``float32``, in float32 as Mesa's ``_math_matrix_rotate`` computes it."""
-    v = np.array([x, y, z], np.float64)
-    n = np.linalg.norm(v)
-    if n == 0:
-        return np.eye(4)
-    with np.errstate(invalid="ignore"):         # an infinite axis gives NaN, as in Mesa
-        x, y, z = v / n
-    if not float32:
-        return _rotation64(angle_degrees, x, y, z)
-    f = np.float32
-    # Mesa's _math_matrix_rotate: sinf and cosf of the float32 angle in radians, so that
-    # 90 degrees gives cos = -4.4e-8, not 0; the matrix is then rounded to float32
-    a = f(float(f(angle_degrees)) * math.pi / 180.0)
-    # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
-    s, co = (f(math.sin(a)), f(math.cos(a))) if math.isfinite(a) else (f(math.nan), f(math.nan))
-    m = np.eye(4)
-    if (x, y) == (0, 0) or (y, z) == (0, 0) or (x, z) == (0, 0):
-        # one of Mesa's three single-axis cases: c on the diagonal, +-s off it, exactly
-        i, j = ((0, 1), (1, 2), (2, 0))[[z != 0, x != 0, y != 0].index(True)]
-        sign = 1.0 if (x + y + z) > 0 else -1.0
-        m[i, i] = m[j, j] = co
-        m[i, j], m[j, i] = -sign * s, sign * s
+def rotation(angle_degrees, x, y, z):
+    """GL's glRotate matrix: ``angle`` degrees counter-clockwise about the axis (x, y, z)."""
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
+    s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
+    axis = [float(x), float(y), float(z)]
+    if sum(v == 0.0 for v in axis) == 2 and all(v == v for v in axis):
+        # Mesa's exact paths for a coordinate axis: no normalisation, the sign of the axis
+        i = next(k for k, v in enumerate(axis) if v != 0.0)
+        s = s if axis[i] > 0 else -s
+        j, k = (i + 1) % 3, (i + 2) % 3
+        m = np.eye(4)
+        m[j, j] = m[k, k] = co
+        m[j, k], m[k, j] = -s, s
         return m
-    x, y, z = f(x), f(y), f(z)
-    xx, yy, zz, xy, yz, zx = x * x, y * y, z * z, x * y, y * z, z * x
-    xs, ys, zs = x * s, y * s, z * s
-    t = f(1) - co
-    m[:3, :3] = [[t * xx + co, t * xy - zs, t * zx + ys],
-                 [t * xy + zs, t * yy + co, t * yz - xs],
-                 [t * zx - ys, t * yz + xs, t * zz + co]]
-    return m
-
-
-def _rotation64(angle_degrees, x, y, z):
-    a = float(angle_degrees) * (math.pi / 180)
+    # the axis normalised in float, as Mesa does it: an axis of length <= 1e-4 is no rotation,
+    # and one whose squared length overflows normalises to (0, 0, 0)
+    with np.errstate(all="ignore"):             # an infinite axis gives NaN, as in Mesa
+        v = np.array([x, y, z], np.float32)
+        n = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+        if n <= np.float32(1e-4):
+            return np.eye(4)
+        x, y, z = (float(a) for a in v / n)
+    # Mesa takes the angle as a float and its radians as a float (so a huge angle gives Mesa's sin)
+    a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
     s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
-    t = 1 - co
-    m = np.eye(4)
-    m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
-                 [y * x * t + z * s, y * y * t + co, y * z * t - x * s],
-                 [z * x * t - y * s, z * y * t + x * s, z * z * t + co]]
+    # the elements in float, as Mesa's _math_matrix_rotate computes them (sinf, cosf, then
+    # (1 - c) * xy - zs and so on), so that the stacks hold Mesa's bits
+    f = np.float32
+    with np.errstate(all="ignore"):
+        x, y, z, s, co = f(x), f(y), f(z), f(s), f(co)
+        t = f(1) - co
+        xs, ys, zs = x * s, y * s, z * s
+        m = np.eye(4)
+        m[:3, :3] = [[t * (x * x) + co, t * (x * y) - zs, t * (z * x) + ys],
+                     [t * (x * y) + zs, t * (y * y) + co, t * (y * z) - xs],
+                     [t * (z * x) - ys, t * (y * z) + xs, t * (z * z) + co]]
     return m
 
 
@@ -201,7 +194,9 @@ def glScalef(c, x, y, z):
 
 @glfunc()
 def glRotatef(c, angle, x, y, z):
-    _mult(c, rotation(angle, x, y, z, float32=_float32_stack(c)))
+    if float(angle) == 0.0:     # as Mesa: no rotation, whatever the axis (a NaN one included)
+        return None
+    _mult(c, rotation(angle, x, y, z))
 
 
 glTranslated, glScaled, glRotated = glTranslatef, glScalef, glRotatef
@@ -240,7 +235,13 @@ def glViewport(c, x, y, width, height):
 
 @glfunc()
 def glDepthRange(c, near, far):
-    c.depth_range = (min(max(float(near), 0.0), 1.0), min(max(float(far), 0.0), 1.0))
+    c.depth_range = (_clamp01(near), _clamp01(far))
+
+
+def _clamp01(v):
+    """GL's clamp to [0, 1]; NaN becomes 0, as Mesa's clamp gives it."""
+    v = float(v)
+    return 0.0 if v != v else min(max(v, 0.0), 1.0)
 
 
 glDepthRangef = glDepthRange
