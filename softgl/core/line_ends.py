@@ -29,7 +29,7 @@ def _frac(v):
     return v - np.floor(v)
 
 
-def llvmpipe_line_ends(win, var, segs):
+def llvmpipe_line_ends(win, var, segs, height=None):
     """Segments with llvmpipe's end points.
 
     Parameters
@@ -37,6 +37,11 @@ def llvmpipe_line_ends(win, var, segs):
     win : (N, 4) float64, window x, y, z and 1 / w_clip per vertex
     var : (N, K) float64, varyings per vertex
     segs : (S, 2) int32, vertex indices of each segment
+    height : int, optional
+        The framebuffer's height. llvmpipe counts y down from the top of a window-system
+        buffer (Mesa's y-flipped viewport), and its tests are not symmetric in y (the
+        fraction of y, the half-pixel ties), so where it is given the tests run on
+        ``height - y``, as llvmpipe sees the line.
 
     Returns
     -------
@@ -44,8 +49,9 @@ def llvmpipe_line_ends(win, var, segs):
     segs : (S, 2) int32, indices of those rows
     """
     a, b = segs[:, 0].astype(np.int64), segs[:, 1].astype(np.int64)
-    x1, y1 = win[a, 0].astype(np.float32), win[a, 1].astype(np.float32)
-    x2, y2 = win[b, 0].astype(np.float32), win[b, 1].astype(np.float32)
+    y_win = win[:, 1] if height is None else height - win[:, 1]
+    x1, y1 = win[a, 0].astype(np.float32), y_win[a].astype(np.float32)
+    x2, y2 = win[b, 0].astype(np.float32), y_win[b].astype(np.float32)
     dx, dy = x1 - x2, y1 - y2                      # llvmpipe's direction: from v2 to v1
     x1d, y1d = x1 - np.floor(x1) - np.float32(0.5), y1 - np.floor(y1) - np.float32(0.5)
     x2d, y2d = x2 - np.floor(x2) - np.float32(0.5), y2 - np.floor(y2) - np.float32(0.5)
@@ -103,6 +109,8 @@ def llvmpipe_line_ends(win, var, segs):
         moved = p.astype(np.float64) + np.where(x_major[:, None], np.stack([off, off * slope], 1),
                                                 np.stack([off * slope, off], 1))
         moved = np.where(np.isfinite(moved), moved, p)
+        if height is not None:
+            moved[:, 1] = height - moved[:, 1]
         xy = snap(moved)
         t = np.where(du != 0, (xy[rows, major] - sa[rows, major]) / np.where(du != 0, du, 1), 0.0)
         q = win[a] + t[:, None] * (win[b] - win[a])       # z and 1/w are linear in window space

@@ -208,19 +208,59 @@ def texture_coordinates(call, units, p_eye, geometry):
     return out
 
 
-def mesa_window_xy(win, p_object, geometry, fb_height):
+def _fma32(a, b, c):
+    """float32 fused multiply-add of float32 arrays (their float64 product is exact)."""
+    return (a.astype(np.float64) * b.astype(np.float64) + c.astype(np.float64)).astype(np.float32)
+
+
+def float32_window_fused(p_object, geometry, fb_height):
+    """Window x, y of the draw's vertices as Mesa's draw module computes them: ``(N, 2)
+    float32``, y counted down from the top of the ``fb_height`` buffer (Mesa's window-system
+    buffers are y-down). The modelview-projection product is float32 summed left to right
+    (Mesa's matmul4); the vertex program multiplies and then fuses multiply-adds over the
+    matrix columns; the viewport is a fused multiply-add (x_ndc * scale + translate). The
+    fused viewport puts y = 215 of a 217-pixel glOrtho at 2.0000036 from the top, not 2,
+    which decides where llvmpipe's line ends and point squares fall."""
+    f = np.float32
+    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
+    mvp = proj[:, 0:1] * mv[0:1, :]
+    for k in range(1, 4):
+        mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
+    p = np.asarray(p_object, f)
+    cols = [p[:, 0], p[:, 1], p[:, 2], p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)]
+    clip = []
+    for r in (0, 1, 3):
+        acc = cols[0] * mvp[r, 0]
+        for k in range(1, 4):
+            acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
+        clip.append(acc)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inv_w = f(1.0) / clip[2]
+        vx, vy, vw, vh = (f(v) for v in geometry.viewport)
+        half_w, half_h = vw * f(0.5), vh * f(0.5)
+        n = len(p)
+        x = _fma32(clip[0] * inv_w, np.full(n, half_w, f), np.full(n, vx + half_w, f))
+        y = _fma32(clip[1] * inv_w, np.full(n, -half_h, f), np.full(n, f(fb_height) - (vy + half_h), f))
+    return np.stack([x, y], 1)
+
+
+FUSED_WINDOW = {assembly.KIND_POINTS: False, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
+
+
+def mesa_window_xy(win, p_object, geometry, fb_height, fused):
     """``win`` with its x, y replaced by the float32 window positions Mesa computes, in place.
 
-    llvmpipe interpolates from float32 vertex positions: a vertex that float64 puts exactly on
-    a pixel centre can sit a hair beside it in float32, and a texture coordinate that is 0 at
-    the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
-    other edge. The draw's own vertices (the first ``len(p_object)`` rows) take Mesa's float32
-    transform (:func:`softgl.core.stipple.float32_window`); vertices that clipping made are
-    rounded to float32.
+    llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
+    pixel centre or edge can sit a hair beside it in float32. A texture coordinate that is 0
+    at the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
+    other edge; a point or a line end moves to the next pixel. The draw's own vertices (the
+    first ``len(p_object)`` rows) take Mesa's float32 transform
+    (:func:`float32_window_fused` with ``fused``, else :func:`softgl.core.stipple.float32_window`);
+    vertices that clipping made are rounded to float32.
     """
     n0 = len(p_object)
-    xy = float32_window(p_object, geometry, fb_height).astype(np.float64)
-    mesa_y_up = fb_height - xy[:, 1]          # float32_window counts y from the top, exact in float64
+    xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
+    mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
     ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
     rows = np.nonzero(ok)[0]
     win[rows, 0], win[rows, 1] = xy[rows, 0], mesa_y_up[rows]
@@ -269,9 +309,9 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        if clipped[0] != assembly.KIND_LINES:
-            # (lines keep float64 positions: their end rules and line stipple are matched to them)
-            mesa_window_xy(clipped[1], call.positions, geometry, fb.height)
+        # Lines agree with Mesa with a fused viewport transform, points and triangles without:
+        # measured against llvmpipe (whole, half and quarter-pixel vertices), not derived
+        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]])
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 

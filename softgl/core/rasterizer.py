@@ -663,7 +663,7 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
         segs, prov, facing = segs[keep], prov[keep], facing[keep]
     fstate = _sizes_clamped(fstate)
     if len(segs):
-        win, var, segs = llvmpipe_line_ends(win, var, segs)
+        win, var, segs = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
         win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
             _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
