@@ -147,3 +147,42 @@ def test_wide_points_on_whole_and_half_pixel_coordinates(compare, width, height)
                 gl.glVertex2f(15 + 30 * j + ox, 10 + 18 * i + oy)
             gl.glEnd()
     compare(draw, width, height, min_share=1.0)
+
+
+@pytest.mark.parametrize("width,height,spec", [(400, 150, "1"), (333, 217, "1"), (256, 256, "2"),
+                                               (401, 151, "3"), (320, 240, "1s"), (200, 100, "2s")])
+def test_axis_aligned_lines_on_whole_half_and_quarter_pixels(mesa, width, height, spec):
+    """Horizontal and vertical lines of width 1-3 at whole, half and quarter coordinates, under
+    glOrtho(0, w, 0, h) or glOrtho(0, 1, 0, 1) with glScalef(1/w, 1/h): the ends fall on
+    llvmpipe's diamond-exit ties, decided by Mesa's float32 window positions (y = 215 of 217
+    is 2.0000036 from the top). Every pixel either side draws must agree."""
+    from ..conftest import render_softgl, save_failure
+    scaled = spec.endswith("s")
+
+    def draw(gl):
+        gl.glClearColor(0, 0, 0, 1); gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION); gl.glLoadIdentity()
+        gl.glOrtho(0, 1, 0, 1, -1, 1) if scaled else gl.glOrtho(0, width, 0, height, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW); gl.glLoadIdentity()
+        if scaled:
+            gl.glScalef(1.0 / width, 1.0 / height, 1)
+        gl.glLineWidth(float(spec.rstrip("s")))
+        gl.glBegin(gl.GL_LINES)
+        k = 0
+        for y in range(5, height - 5, 7):
+            gl.glColor3f(1, (k % 5) / 4, 0.5); k += 1
+            off = [0, 0.5, 0.25, 0.75][y % 4]
+            gl.glVertex2f(3 + (y * 7) % 40 + off, y + off); gl.glVertex2f(width - 3 - (y % 13), y + off)
+        for x in range(4, width - 4, 9):
+            gl.glColor3f(0.3, 1, (k % 3) / 2); k += 1
+            off = [0, 0.5, 0.25, 0.75][x % 4]
+            gl.glVertex2f(x + off, 2 + x % 11); gl.glVertex2f(x + off, height - 2 - (x % 7))
+        gl.glEnd()
+
+    ref, got = mesa.render(draw, width, height), render_softgl(draw, width, height)
+    drawn = (ref[..., :3].max(2) > 0) | (got[..., :3].max(2) > 0)
+    assert drawn.sum() > 1000
+    bad = (np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(2) > 2) & drawn
+    if bad.any():
+        save_failure(f"lines_{width}x{height}_{spec}", ref, got)
+        pytest.fail(f"{bad.sum()} of the {drawn.sum()} drawn pixels differ")
