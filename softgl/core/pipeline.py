@@ -259,7 +259,8 @@ def mesa_window_xy(win, p_object, geometry, fb_height, fused):
     vertices that clipping made are rounded to float32.
     """
     n0 = len(p_object)
-    xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
+    with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
+        xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
     mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
     ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
     rows = np.nonzero(ok)[0]
