@@ -18,13 +18,33 @@ def matrix_from_gl(m):
     return a.reshape(4, 4).T.copy()
 
 
+def float32_product(a, b):
+    """``a @ b`` as Mesa's ``matmul4`` computes it: in float32, each element summed left to right
+    (``a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + ...``), returned as float64 holding float32 values."""
+    a, b = np.asarray(a, np.float32), np.asarray(b, np.float32)
+    p = a[:, 0:1] * b[0:1, :]
+    for k in range(1, 4):
+        p = p + a[:, k:k + 1] * b[k:k + 1, :]
+    return p.astype(np.float64)
+
+
+# Mesa keeps its matrix stacks in float32 and multiplies them in float32. Where a pixel
+# centre falls on a texel edge the last bit of the texture matrix decides the texel (cos 90
+# degrees is -4.4e-8 in float32, not 0), so the texture stack holds the float32 values Mesa
+# holds. The modelview and projection stacks stay float64: the window positions that decide
+# ties are recomputed in Mesa's float32 where they matter (softgl.core.stipple.float32_window),
+# and the line-end rules are matched to float64 positions of whole-pixel vertices.
+def _float32_stack(c):
+    return c.matrix_mode == E.GL_TEXTURE
+
+
 def _load(c, m):
-    c.stack()[-1] = m
+    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64) if _float32_stack(c) else m
 
 
 def _mult(c, m):
     s = c.stack()
-    s[-1] = s[-1] @ m
+    s[-1] = float32_product(s[-1], m) if _float32_stack(c) else s[-1] @ m
 
 
 @glfunc()
@@ -125,11 +145,17 @@ def rotation(angle_degrees, x, y, z):
     a = float(np.float32(float(np.float32(angle_degrees)) * math.pi / 180.0))
     # sin and cos of inf or NaN are NaN, as in Mesa (which sets no error), not ValueError
     s, co = (math.sin(a), math.cos(a)) if math.isfinite(a) else (math.nan, math.nan)
-    t = 1 - co
-    m = np.eye(4)
-    m[:3, :3] = [[x * x * t + co, x * y * t - z * s, x * z * t + y * s],
-                 [y * x * t + z * s, y * y * t + co, y * z * t - x * s],
-                 [z * x * t - y * s, z * y * t + x * s, z * z * t + co]]
+    # the elements in float, as Mesa's _math_matrix_rotate computes them (sinf, cosf, then
+    # (1 - c) * xy - zs and so on), so that the stacks hold Mesa's bits
+    f = np.float32
+    with np.errstate(all="ignore"):
+        x, y, z, s, co = f(x), f(y), f(z), f(s), f(co)
+        t = f(1) - co
+        xs, ys, zs = x * s, y * s, z * s
+        m = np.eye(4)
+        m[:3, :3] = [[t * (x * x) + co, t * (x * y) - zs, t * (z * x) + ys],
+                     [t * (x * y) + zs, t * (y * y) + co, t * (y * z) - xs],
+                     [t * (z * x) - ys, t * (y * z) + xs, t * (z * z) + co]]
     return m
 
 
