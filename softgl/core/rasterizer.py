@@ -261,8 +261,11 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     A pixel's triangle gives its perspective-correct attributes; with Phong shading
     (``I_PHONG``) those include the eye-space position and normal, and the fragment is lit
     by GL's equation (:func:`softgl.core.lighting.light_vertex`) itself. Textures take
-    their LOD from the pixel's 2x2 quad. Deferred, the depth test is already done and the colour
-    sum, fog and store remain; otherwise the fragment runs through the whole fragment stage.
+    their LOD from the pixel's 2x2 quad (in 3D, from the derivatives of s, t and r). The
+    secondary colour is read when ``I_SEPARATE_SPECULAR`` says the varyings carry one
+    (separate specular, or glSecondaryColor under GL_COLOR_SUM). Deferred, the depth test
+    is already done and the colour sum, fog and store remain; otherwise the fragment runs
+    through the whole fragment stage.
     """
     cx0 = ist[I_CLIP_X0]
     front_ccw = ist[I_FRONT_CCW] != 0

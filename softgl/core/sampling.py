@@ -1,19 +1,19 @@
 """Texture sampling kernels: wrap modes, NEAREST / LINEAR filtering, level of detail and
-mipmap selection, cube-map faces and anisotropic filtering (GL 2.1 sections 3.8.7-3.8.9,
-EXT_texture_filter_anisotropic).
+mipmap selection, cube-map faces, 3D textures and anisotropic filtering (GL 2.1 sections
+3.8.7-3.8.9, EXT_texture_filter_anisotropic).
 
 Numba device functions over the packed arrays of :func:`softgl.core.texture.pack_units`:
-``texels (T, 4) uint8`` and a level table ``(L, 3) int64`` of (first texel, width, height)
-shared by all units.
+``texels (T, 4) uint8`` and a level table ``(L, 4) int64`` of (first texel, width, height,
+depth) shared by all units.
 """
 import math
 
 from numba import njit
 
 from .texture import (
-    TEX_1D, TEX_CUBE, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
+    TEX_1D, TEX_CUBE, TEX_3D, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
     NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
-    U_TARGET, U_WRAP_S, U_WRAP_T, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_LEVEL_ROW,
+    U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_LEVEL_ROW,
     UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY,
 )
 
@@ -149,6 +149,31 @@ def _linear_with_border(texels, off, w, i0, i1, j0, j1, w00, w10, w01, w11, uf, 
             w00 * a00 + w10 * a10 + w01 * a01 + w11 * a11)
 
 
+@njit(cache=True)
+def _sample_level_3d(texels, levels, row, linear, s, t, r, u, ui, uf):
+    """NEAREST or LINEAR sample of one level of a 3D texture at (s, t, r): LINEAR blends the
+    bilinear samples of the two slices around r (GL 2.1 eq. 3.26; a called function, so the
+    2D path stays small). A slice outside the volume under CLAMP / CLAMP_TO_BORDER is the border."""
+    off, w, h, d = levels[row, 0], levels[row, 1], levels[row, 2], levels[row, 3]
+    ws, wt, wr = ui[u, U_WRAP_S], ui[u, U_WRAP_T], ui[u, U_WRAP_R]
+    border = uf[u, UF_BORDER], uf[u, UF_BORDER + 1], uf[u, UF_BORDER + 2], uf[u, UF_BORDER + 3]
+    if not linear:
+        k = wrap_nearest(wr, r, d)
+        if k < 0:
+            return border
+        return _texel(texels, off + k * w * h, w, wrap_nearest(ws, s, w), wrap_nearest(wt, t, h), uf, u)
+    i0, i1, a = wrap_linear(ws, s, w)
+    j0, j1, b = wrap_linear(wt, t, h)
+    k0, k1, c = wrap_linear(wr, r, d)
+    wa, wb = 1.0 - a, 1.0 - b
+    w00, w10, w01, w11 = wa * wb, a * wb, wa * b, a * b
+    c0 = border if k0 < 0 else _linear_with_border(texels, off + k0 * w * h, w, i0, i1, j0, j1, w00, w10, w01, w11,
+                                                   uf, u)
+    c1 = border if k1 < 0 else _linear_with_border(texels, off + k1 * w * h, w, i0, i1, j0, j1, w00, w10, w01, w11,
+                                                   uf, u)
+    return _lerp4(c, c0, c1)
+
+
 @njit(cache=True, inline="always")
 def cube_face(rx, ry, rz):
     """GL 2.1 table 3.19: the face a direction hits and its (s, t) on that face."""
@@ -213,11 +238,12 @@ def fast_log2(x):
 
 
 @njit(cache=True, inline="always")
-def level_of_detail(levels, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
-    """lambda and the anisotropic footprint from the screen-space derivatives of (s, t).
+def level_of_detail(levels, dsdx, dtdx, drdx, dsdy, dtdy, drdy, u, ui, uf):
+    """lambda and the anisotropic footprint from the screen-space derivatives of (s, t, r).
 
-    lambda = log2(rho), rho = max(|d(u, v)/dx|, |d(u, v)/dy|) in texels of the base level,
-    then the bias and the [MIN_LOD, MAX_LOD] clamp (GL 2.1 eq. 3.18-3.21). With
+    lambda = log2(rho), rho = max(|d(u, v, w)/dx|, |d(u, v, w)/dy|) in texels of the base
+    level (w only for 3D textures; v not for 1D), then the bias and the [MIN_LOD, MAX_LOD]
+    clamp (GL 2.1 eq. 3.18-3.21). With
     TEXTURE_MAX_ANISOTROPY_EXT > 1 and a mipmap filter, up to that many samples are taken
     along the longer axis of the footprint and lambda comes from the longer axis divided
     by their count (EXT_texture_filter_anisotropic).
@@ -227,10 +253,15 @@ def level_of_detail(levels, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
     row = ui[u, U_LEVEL_ROW]
     w, h = levels[row, 1], levels[row, 2]
     ux, vx, uy, vy = dsdx * w, dtdx * h, dsdy * w, dtdy * h
-    if ui[u, U_TARGET] == TEX_1D:
+    target = ui[u, U_TARGET]
+    if target == TEX_1D:
         vx = vy = 0.0
     px2 = ux * ux + vx * vx
     py2 = uy * uy + vy * vy
+    if target == TEX_3D:
+        d = levels[row, 3]
+        px2 += drdx * d * drdx * d
+        py2 += drdy * d * drdy * d
     rho2 = max(px2, py2)
     # As llvmpipe: an exact log2 where only its rounding matters (no mipmap blending, no bias
     # or LOD clamps), its piecewise-linear log2 otherwise
@@ -243,7 +274,7 @@ def level_of_detail(levels, dsdx, dtdx, dsdy, dtdy, u, ui, uf):
         lam = -1000.0
     n_aniso = 1.0
     max_aniso = uf[u, UF_MAX_ANISOTROPY]
-    if max_aniso > 1.0 and ui[u, U_MIN_FILTER] >= NEAREST_MIPMAP_NEAREST and rho2 > 0.0:
+    if max_aniso > 1.0 and ui[u, U_MIN_FILTER] >= NEAREST_MIPMAP_NEAREST and rho2 > 0.0 and target != TEX_3D:
         p_min2 = min(px2, py2)
         ratio = math.sqrt(rho2 / p_min2) if p_min2 > 0.0 else max_aniso
         n_aniso = min(math.ceil(ratio), math.floor(max_aniso))
@@ -265,6 +296,11 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
         face_row += face * (ui[u, U_LAST_LEVEL] + 1)
     lam, n_aniso, _, _ = lod
     linear, d1, d2, frac = _levels_for(lam, u, ui)
+    if ui[u, U_TARGET] == TEX_3D:
+        c = _sample_level_3d(texels, levels, face_row + d1, linear, s, t, r, u, ui, uf)
+        if frac == 0.0:
+            return c
+        return _lerp4(frac, c, _sample_level_3d(texels, levels, face_row + d2, linear, s, t, r, u, ui, uf))
     if n_aniso == 1.0:
         # the common case written out: as a loop it runs at half the speed
         c = sample_level(texels, levels, face_row + d1, linear, s, t, u, ui, uf)

@@ -35,13 +35,13 @@ def interpolate(var, ia, ib, ic, w, col):
 
 @njit(cache=True, inline="always")
 def _face_coords(var, ia, ib, ic, w, col, cube):
-    """(s, t) that the sampler looks up: projected by q, or on the cube face."""
+    """(s, t, r) that the sampler looks up: projected by q, or (s, t) on the cube face and 0."""
     s, t, r, q = interpolate(var, ia, ib, ic, w, col)
     if cube:
         _, fs, ft = cube_face(s, t, r)
-        return fs, ft
+        return fs, ft, 0.0
     inv_q = 1.0 / q if q != 0.0 else 0.0
-    return s * inv_q, t * inv_q
+    return s * inv_q, t * inv_q, r * inv_q
 
 
 NO_LOD = (-1000.0, 1.0, 0.0, 0.0)
@@ -76,10 +76,10 @@ def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
         return NO_LOD
     col = col0 + 4 * u
     cube = ui[u, U_TARGET] == TEX_CUBE
-    s0, t0 = _face_coords(var, ia, ib, ic, wr, col, cube)
-    s1, t1 = _face_coords(var, ia, ib, ic, wx, col, cube)
-    s2, t2 = _face_coords(var, ia, ib, ic, wy, col, cube)
-    return level_of_detail(levels, s1 - s0, t1 - t0, s2 - s0, t2 - t0, u, ui, uf)
+    s0, t0, r0 = _face_coords(var, ia, ib, ic, wr, col, cube)
+    s1, t1, r1 = _face_coords(var, ia, ib, ic, wx, col, cube)
+    s2, t2, r2 = _face_coords(var, ia, ib, ic, wy, col, cube)
+    return level_of_detail(levels, s1 - s0, t1 - t0, r1 - r0, s2 - s0, t2 - t0, r2 - r0, u, ui, uf)
 
 
 @njit(cache=True)

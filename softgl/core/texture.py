@@ -1,7 +1,8 @@
 """Texture objects: mip levels, sampler parameters, GL's completeness rule, and their
 packing into the flat arrays the sampling kernels read (GL 2.1 section 3.8).
 
-A :class:`Texture` stores every level as ``uint8 (h, w, 4)`` RGBA already expanded
+A :class:`Texture` stores every level as ``uint8 (h, w, 4)`` RGBA (``(d, h, w, 4)`` for a
+3D texture) already expanded
 from its base format the way the texture environment sees it (GL 2.1 table 3.20):
 ALPHA -> (0, 0, 0, A), LUMINANCE -> (L, L, L, 1), LUMINANCE_ALPHA -> (L, L, L, A),
 INTENSITY -> (I, I, I, I), RGB -> (R, G, B, 1). So the kernels need no format logic.
@@ -11,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 # Targets
-TEX_1D, TEX_2D, TEX_CUBE = 1, 2, 3
+TEX_1D, TEX_2D, TEX_CUBE, TEX_3D = 1, 2, 3, 4
 CUBE_FACES = 6          # +x, -x, +y, -y, +z, -z, GL's order
 
 # Base formats
@@ -29,6 +30,7 @@ WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRA
 # is a change there too
 MAX_TEXTURE_SIZE = 16384
 MAX_TEXTURE_UNITS = 8
+MAX_3D_TEXTURE_SIZE = 2048      # llvmpipe's GL_MAX_3D_TEXTURE_SIZE
 # glTexGen's default object and eye planes, rows s, t, r, q: (1,0,0,0), (0,1,0,0), 0, 0
 DEFAULT_TEXGEN_PLANES = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]])
 MAX_TEXTURE_LOD_BIAS = 16.0
@@ -99,6 +101,19 @@ def box_downsample(img):
     return ((a + 2) // 4).astype(np.uint8)
 
 
+def box_downsample_3d(img):
+    """One mip level of a volume ``(d, h, w, 4)`` from the one above: 2x2x2 box filter,
+    rounded (an axis of one texel is not halved, as GL's level sizes say)."""
+    a = img.astype(np.uint32)
+    for axis in range(3):
+        n = a.shape[axis]
+        if n > 1:
+            a = a.take(range(0, n - n % 2, 2), axis) + a.take(range(1, n, 2), axis)
+        else:
+            a = a * 2
+    return ((a + 4) // 8).astype(np.uint8)
+
+
 @dataclass
 class Sampler:
     """Sampler parameters of a texture object (glTexParameter), GL's defaults."""
@@ -119,12 +134,14 @@ class Texture:
     """A texture object: its target, levels (per face for cube maps), base format and sampler.
 
     ``levels[face][k]`` is the ``uint8 (h, w, 4)`` image of level k, or None where none was
-    specified. 1D textures are stored as images one texel high.
+    specified. 1D textures are stored as images one texel high, 3D textures as ``(d, h, w, 4)``
+    volumes.
     """
 
     def __init__(self, target):
         self.target = target
         self.levels = [[] for _ in range(CUBE_FACES if target == TEX_CUBE else 1)]
+        self.dims = 3 if target == TEX_3D else 2     # axes of a stored level image
         self.base_formats = [[] for _ in self.levels]
         self.sampler = Sampler()
         self.priority = 1.0
@@ -133,7 +150,7 @@ class Texture:
 
     # --- images ---------------------------------------------------------------
     def set_level(self, level, image, base_format, face=0):
-        """Store ``image (h, w, 4) uint8`` (already expanded) as ``level`` of ``face``."""
+        """Store ``image (h, w, 4) uint8`` (``(d, h, w, 4)`` in 3D, already expanded) as ``level`` of ``face``."""
         levels, formats = self.levels[face], self.base_formats[face]
         while len(levels) <= level:
             levels.append(None)
@@ -165,8 +182,9 @@ class Texture:
                 continue
             fmt = self.base_formats[face][base]
             k = base
-            while (img.shape[0] > 1 or img.shape[1] > 1) and k < self.sampler.max_level:
-                img = box_downsample(img)
+            downsample = box_downsample_3d if self.dims == 3 else box_downsample
+            while max(img.shape[:-1]) > 1 and k < self.sampler.max_level:
+                img = downsample(img)
                 k += 1
                 self.set_level(k, img, fmt, face)
 
@@ -180,7 +198,7 @@ class Texture:
         base = self.level(self.sampler.base_level)
         if base is None:
             return self.sampler.base_level
-        size = max(base.shape[0], base.shape[1])
+        size = max(base.shape[:-1])
         q = self.sampler.base_level + int(np.floor(np.log2(size)))
         return min(q, self.sampler.max_level)
 
@@ -208,30 +226,32 @@ class Texture:
                 return False
         if s.min_filter < NEAREST_MIPMAP_NEAREST:
             return True
-        h, w = base.shape[:2]
+        size = base.shape[:-1]
         for k in range(p + 1, self.last_level() + 1):
-            h, w = max(h // 2, 1), max(w // 2, 1)
+            size = tuple(max(n // 2, 1) for n in size)
             for face in range(len(self.levels)):
                 img = self.level(k, face)
-                if img is None or img.shape[:2] != (h, w) or self.base_format(k, face) != fmt0:
+                if img is None or img.shape[:-1] != size or self.base_format(k, face) != fmt0:
                     return False
         return True
 
     # --- packing for the kernels ----------------------------------------------
     def packed(self):
-        """``(texels (T, 4) uint8, level_table (F * nlev, 3) int64, nlev)`` for levels
-        base..q of every face; a level table row is (first texel, width, height)."""
+        """``(texels (T, 4) uint8, level_table (F * nlev, 4) int64, nlev)`` for levels
+        base..q of every face; a level table row is (first texel, width, height, depth),
+        depth 1 but in 3D (whose texels run x, then y, then z)."""
         if self._packed is None:
             s = self.sampler
             p = s.base_level
             q = self.last_level() if s.min_filter >= NEAREST_MIPMAP_NEAREST else p
             nlev = q - p + 1
             images = [self.level(k, f) for f in range(len(self.levels)) for k in range(p, q + 1)]
-            table = np.zeros((len(images), 3), np.int64)
+            table = np.zeros((len(images), 4), np.int64)
             offset = 0
             for row, img in enumerate(images):
-                table[row] = offset, img.shape[1], img.shape[0]
-                offset += img.shape[0] * img.shape[1]
+                depth = img.shape[0] if self.dims == 3 else 1
+                table[row] = offset, img.shape[-2], img.shape[-3], depth
+                offset += img.size // 4
             texels = np.concatenate([img.reshape(-1, 4) for img in images])   # complete: never empty
             self._packed = (texels, table, nlev)
         return self._packed
@@ -303,7 +323,7 @@ class TextureUnit:
 
 
 EMPTY_TEXELS = np.zeros((1, 4), np.uint8)
-EMPTY_LEVELS = np.zeros((1, 3), np.int64)
+EMPTY_LEVELS = np.zeros((1, 4), np.int64)
 
 
 def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
@@ -330,7 +350,7 @@ def pack_units(units):
     Returns
     -------
     texels : (T, 4) uint8
-    levels : (L, 3) int64, rows of (first texel, width, height)
+    levels : (L, 4) int64, rows of (first texel, width, height, depth)
     unit_i : (MAX_TEXTURE_UNITS, U_I_COUNT) int64
     unit_f : (MAX_TEXTURE_UNITS, U_F_COUNT) float64
     n_units : int, one past the last enabled unit (0: no texturing)

@@ -187,7 +187,7 @@ def equirect_lookup(img, d, out):
 @njit(cache=True, parallel=True)
 def _sample_texture(s, t, dsdx, dtdx, dsdy, dtdy, texels, levels, unit, ui, uf, out):
     for i in prange(s.shape[0]):
-        lod = level_of_detail(levels, dsdx[i], dtdx[i], dsdy[i], dtdy[i], unit, ui, uf)
+        lod = level_of_detail(levels, dsdx[i], dtdx[i], 0.0, dsdy[i], dtdy[i], 0.0, unit, ui, uf)
         r, g, b, a = sample(texels, levels, s[i], t[i], 0.0, lod, unit, ui, uf)
         out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
 
