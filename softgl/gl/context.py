@@ -103,7 +103,7 @@ CAPABILITIES = {
 UNIT_CAPABILITIES = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
                      E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q}
 TEXTURE_TARGETS = {E.GL_TEXTURE_1D: core_texture.TEX_1D, E.GL_TEXTURE_2D: core_texture.TEX_2D,
-                   E.GL_TEXTURE_CUBE_MAP: core_texture.TEX_CUBE}
+                   E.GL_TEXTURE_CUBE_MAP: core_texture.TEX_CUBE, E.GL_TEXTURE_3D: core_texture.TEX_3D}
 GEN_ENABLES = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 GEN_MODES = {E.GL_OBJECT_LINEAR: core_texgen.GEN_OBJECT_LINEAR, E.GL_EYE_LINEAR: core_texgen.GEN_EYE_LINEAR,
              E.GL_SPHERE_MAP: core_texgen.GEN_SPHERE_MAP, E.GL_REFLECTION_MAP: core_texgen.GEN_REFLECTION_MAP,
@@ -311,14 +311,14 @@ class Context:
 
     def texture_units(self):
         """Per unit, what it contributes to a draw: the texture of its highest enabled target
-        (cube map > 2D > 1D) when that texture is complete, else nothing (GL 2.1 3.8.10)."""
+        (cube map > 3D > 2D > 1D) whose texture is complete, else nothing (GL 2.1 3.8.10). As
+        Mesa does, an enabled target with an incomplete texture gives way to the next one."""
         units = []
         for u, st in enumerate(self.units):
             unit = core_texture.TextureUnit(env=st.env)
-            for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
-                if target in st.enabled:
-                    tex = self.bound_texture(target, u)
-                    unit.texture = tex if tex.is_complete() else None
+            for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+                if target in st.enabled and self.bound_texture(target, u).is_complete():
+                    unit.texture = self.bound_texture(target, u)
                     break
             if unit.texture is not None:
                 unit.gen_modes = tuple(GEN_MODES[st.gen_mode[k]] if GEN_ENABLES[k] in st.enabled else 0

@@ -137,8 +137,9 @@ def _as_bytes(data, dtype):
     return np.ascontiguousarray(arr).reshape(-1).view(np.uint8)
 
 
-def unpack(c, width, height, fmt, gltype, data):
-    """Read a client image under GL_UNPACK_* state.
+def unpack(c, width, height, fmt, gltype, data, skip_more_rows=0):
+    """Read a client image under GL_UNPACK_* state (``skip_more_rows`` rows past
+    GL_UNPACK_SKIP_ROWS: a 3D image's skipped images).
 
     Returns ``(height, width, components)`` values of the type's dtype (float32 in
     [0, 1] for a packed type), rows bottom first; raises :class:`ShortData` when ``data``
@@ -150,7 +151,7 @@ def unpack(c, width, height, fmt, gltype, data):
     raw = _as_bytes(data, dtype)
     store = c.pixel_store
     row_length = store.get(E.GL_UNPACK_ROW_LENGTH, 0) or width
-    skip_rows = store.get(E.GL_UNPACK_SKIP_ROWS, 0)
+    skip_rows = store.get(E.GL_UNPACK_SKIP_ROWS, 0) + skip_more_rows
     skip_pixels = store.get(E.GL_UNPACK_SKIP_PIXELS, 0)
     pixel_bytes = ncomp * dtype.itemsize
     align = c.unpack_alignment
@@ -217,6 +218,28 @@ def client_to_texels(c, width, height, fmt, gltype, data, base):
     f = to_rgba(to_unit_float(values, gltype), fmt, 1.0)
     rgba = np.rint(np.clip(f, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
     return T.expand_to_rgba(rgba, base)
+
+
+def client_to_volume(c, width, height, depth, fmt, gltype, data, base):
+    """Client 3D image -> ``(depth, height, width, 4) uint8`` texels of ``base`` format: ``depth``
+    images of ``height`` rows, each GL_UNPACK_IMAGE_HEIGHT rows (0: ``height``) after the one
+    before, from image GL_UNPACK_SKIP_IMAGES on (GL 2.1 section 3.8.1)."""
+    store = c.pixel_store
+    image_height = store.get(E.GL_UNPACK_IMAGE_HEIGHT, 0) or height
+    skip_images = store.get(E.GL_UNPACK_SKIP_IMAGES, 0)
+    if min(width, height, depth) == 0:
+        return T.expand_to_rgba(np.zeros((depth, height, width, 4), np.uint8), base)
+    # the images as one tall image: image k's rows start k * image_height rows down
+    rows = (depth - 1) * image_height + height
+    values = unpack(c, width, rows, fmt, gltype, data, skip_images * image_height)
+    picked = np.stack([values[k * image_height:k * image_height + height] for k in range(depth)])
+    flat = picked.reshape(depth * height, width, -1)
+    if gltype == E.GL_UNSIGNED_BYTE:
+        rgba = to_rgba(flat, fmt, 255)
+    else:
+        f = to_rgba(to_unit_float(flat, gltype), fmt, 1.0)
+        rgba = np.rint(np.clip(f, 0.0, 1.0) * np.float32(255.0)).astype(np.uint8)
+    return T.expand_to_rgba(rgba, base).reshape(depth, height, width, 4)
 
 
 def texels_to_client(texels, base, fmt, gltype):

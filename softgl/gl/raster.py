@@ -281,7 +281,8 @@ def glPixelStorei(c, pname, param):
         setattr(c, "pack_alignment" if pname == E.GL_PACK_ALIGNMENT else "unpack_alignment", int(param))
     elif pname in (E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_SKIP_PIXELS,
                    E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS, E.GL_PACK_SKIP_PIXELS,
-                   E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST):
+                   E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST,
+                   E.GL_UNPACK_IMAGE_HEIGHT, E.GL_UNPACK_SKIP_IMAGES, E.GL_PACK_IMAGE_HEIGHT, E.GL_PACK_SKIP_IMAGES):
         if int(param) < 0:
             return invalid_value(c)
         c.pixel_store[pname] = int(param)

@@ -15,11 +15,13 @@ from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 
 MAX_TEXTURE_SIZE = T.MAX_TEXTURE_SIZE
 MAX_LEVELS = int(math.log2(MAX_TEXTURE_SIZE)) + 1
+MAX_3D_TEXTURE_SIZE = T.MAX_3D_TEXTURE_SIZE
+MAX_3D_LEVELS = int(math.log2(MAX_3D_TEXTURE_SIZE)) + 1
 MAX_ANISOTROPY = 16.0
 
 CUBE_FACES = {E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k: k for k in range(6)}
 PROXIES = {E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
-           E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP}
+           E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP, E.GL_PROXY_TEXTURE_3D: E.GL_TEXTURE_3D}
 
 WRAPS = {E.GL_REPEAT: T.WRAP_REPEAT, E.GL_MIRRORED_REPEAT: T.WRAP_MIRRORED_REPEAT,
          E.GL_CLAMP_TO_EDGE: T.WRAP_CLAMP_TO_EDGE, E.GL_CLAMP_TO_BORDER: T.WRAP_CLAMP_TO_BORDER,
@@ -188,6 +190,8 @@ def _image_target(target, dims):
     """(texture target, cube face, is proxy) for a glTexImage target, or None."""
     if dims == 1:
         table = {E.GL_TEXTURE_1D: E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_1D: E.GL_TEXTURE_1D}
+    elif dims == 3:
+        table = {E.GL_TEXTURE_3D: E.GL_TEXTURE_3D, E.GL_PROXY_TEXTURE_3D: E.GL_TEXTURE_3D}
     else:
         table = {E.GL_TEXTURE_2D: E.GL_TEXTURE_2D, E.GL_PROXY_TEXTURE_2D: E.GL_TEXTURE_2D,
                  E.GL_PROXY_TEXTURE_CUBE_MAP: E.GL_TEXTURE_CUBE_MAP,
@@ -438,7 +442,7 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
 def glGetTexImage(c, target, level, format, type, outputType=None):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, an array of
     shape (width, height) for a packed type, else one of shape (height, width, components)."""
-    dims = 1 if target == E.GL_TEXTURE_1D else 2
+    dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
     error = pixels.format_type_error(format, type)
     if error:
         c.set_error(error)
@@ -451,8 +455,126 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
     if type in pixels.PACKED_TYPES:
+        if dims == 3:
+            return out.reshape(out.shape[2], out.shape[1], out.shape[0])
         return out.reshape(out.shape[1], out.shape[0])   # GL's order, in PyOpenGL's (width, height) shape
     return out
+
+
+# --- 3D textures (GL 1.2) -----------------------------------------------------------
+
+def _new_volume(c, internalformat, level, width, height, depth, border):
+    """``(base format, level, width, height, depth, border)`` as ints for a 3D level about to
+    be specified, or None (and GL_INVALID_VALUE) when the format or size breaks GL's rules
+    (each side at most MAX_3D_TEXTURE_SIZE >> level plus the borders, as Mesa checks)."""
+    base = pixels.INTERNAL_FORMATS.get(int(internalformat))
+    level, width, height, depth, border = int(level), int(width), int(height), int(depth), int(border)
+    if base is None or not (0 <= level < MAX_3D_LEVELS and border in (0, 1)):
+        invalid_value(c)
+        return None
+    limit = (MAX_3D_TEXTURE_SIZE >> level) + 2 * border
+    if not all(0 <= n <= limit for n in (width, height, depth)) or (border and min(width, height, depth) < 2):
+        invalid_value(c)
+        return None
+    return base, level, width, height, depth, border
+
+
+def _volume_from_client(c, width, height, depth, fmt, gltype, data, base):
+    """Client data -> ``(depth, height, width, 4) uint8`` texels (raises pixels.ShortData)."""
+    if data is None:
+        return T.expand_to_rgba(np.zeros((depth, height, width, 4), np.uint8), base)
+    return pixels.client_to_volume(c, width, height, depth, fmt, gltype, data, base)
+
+
+@reads_client_image
+@glfunc(listable=False)
+def glTexImage3D(c, target, level, internalformat, width, height, depth, border, format, type, pixels_=None):
+    """Specify a level of a 3D texture from client data: ``depth`` images of ``height`` rows,
+    GL_UNPACK_IMAGE_HEIGHT rows apart, after GL_UNPACK_SKIP_IMAGES (GL 2.1 section 3.8.1).
+
+    The errors are glTexImage2D's; GL_PROXY_TEXTURE_3D only sets the proxy level's state.
+    """
+    spec = _image_target(target, 3)
+    if spec is None:
+        return invalid_enum(c)
+    error = pixels.format_type_error(format, type)
+    if error:
+        return c.set_error(error)
+    if spec[2]:
+        if (0 <= int(level) < MAX_3D_LEVELS and int(border) in (0, 1) and int(internalformat) in pixels.INTERNAL_FORMATS
+                and min(int(width), int(height), int(depth)) >= 0
+                and max(int(width), int(height), int(depth)) > (MAX_3D_TEXTURE_SIZE >> int(level)) + 2 * int(border)):
+            c.proxy_levels.pop((target, int(level)), None)     # too large: the proxy's state is all zero
+            return None
+        checked = _new_volume(c, internalformat, level, width, height, depth, border)
+        if checked is not None:
+            base, level, width, height, depth, border = checked
+            c.proxy_levels[(target, level)] = (width, height, base, border, depth)
+        return None
+    checked = _new_volume(c, internalformat, level, width, height, depth, border)
+    if checked is None:
+        return None
+    base, level, width, height, depth, border = checked
+    try:
+        img = _volume_from_client(c, width, height, depth, format, type, pixels_, base)
+    except pixels.ShortData:
+        return invalid_operation(c)
+    if border:     # Mesa drops the border, as for 1D and 2D
+        img = img[1:-1, 1:-1, 1:-1]
+    tex = c.bound_texture(E.GL_TEXTURE_3D)
+    tex.set_level(level, np.ascontiguousarray(img), base)
+    _after_base_change(tex, level)
+
+
+def _replace_box(c, target, level, offset, size, box_of):
+    """Overwrite a box of an existing 3D level with ``box_of(base_format, w, h, d)``: GL's
+    INVALID_VALUE / INVALID_OPERATION rules for sub-image updates."""
+    if target != E.GL_TEXTURE_3D:
+        return invalid_enum(c)
+    tex = c.bound_texture(E.GL_TEXTURE_3D)
+    level = int(level)
+    img = tex.level(level) if level >= 0 else None
+    if img is None:
+        return invalid_value(c) if level < 0 else invalid_operation(c)
+    (x, y, z), (w, h, d) = (int(v) for v in offset), (int(v) for v in size)
+    depth, height, width = img.shape[:3]
+    if min(x, y, z, w, h, d) < 0 or x + w > width or y + h > height or z + d > depth:
+        return invalid_value(c)
+    base = tex.base_formats[0][level]
+    try:
+        box = box_of(base, w, h, d)
+    except pixels.ShortData:
+        return invalid_operation(c)
+    img = img.copy()
+    img[z:z + d, y:y + h, x:x + w] = box
+    tex.set_level(level, img, base)
+    _after_base_change(tex, level)
+
+
+@reads_client_image
+@glfunc(listable=False)
+def glTexSubImage3D(c, target, level, xoffset, yoffset, zoffset, width, height, depth, format, type, pixels_):
+    error = pixels.format_type_error(format, type)
+    if error:
+        return c.set_error(error)
+    _replace_box(c, target, level, (xoffset, yoffset, zoffset), (width, height, depth),
+                 lambda base, w, h, d: pixels.client_to_volume(c, w, h, d, format, type, pixels_, base))
+
+
+@glfunc()
+def glCopyTexSubImage3D(c, target, level, xoffset, yoffset, zoffset, x, y, width, height):
+    """A block of the colour buffer replaces part of slice ``zoffset`` of a 3D level."""
+    _replace_box(c, target, level, (xoffset, yoffset, zoffset), (width, height, 1),
+                 lambda base, w, h, d: T.expand_to_rgba(pixels.read_block(c.fb.color, int(x), int(y), w, h),
+                                                        base)[None])
+
+
+# PyOpenGL's typed names for the 3D calls are the calls themselves, with every argument,
+# type included (its OpenGL.GL.images leaves them untyped)
+glTexImage3Db = glTexImage3Df = glTexImage3Di = glTexImage3Ds = glTexImage3D
+glTexImage3Dub = glTexImage3Dui = glTexImage3Dus = glTexImage3D
+glTexSubImage3Db = glTexSubImage3Df = glTexSubImage3Di = glTexSubImage3Ds = glTexSubImage3D
+glTexSubImage3Dub = glTexSubImage3Dui = glTexSubImage3Dus = glTexSubImage3D
 
 
 @glfunc()
@@ -598,24 +720,27 @@ COMPONENT_SIZES = {None: set(), T.BASE_ALPHA: {_A}, T.BASE_LUMINANCE: {_L}, T.BA
 
 @glfunc(listable=False)
 def glGetTexLevelParameteriv(c, target, level, pname):
-    dims = 1 if target in (E.GL_TEXTURE_1D, E.GL_PROXY_TEXTURE_1D) else 2
+    dims = {E.GL_TEXTURE_1D: 1, E.GL_PROXY_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3, E.GL_PROXY_TEXTURE_3D: 3}.get(target, 2)
     spec = _image_target(target, dims)
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
+    d = 1
     if proxy:
-        w, h, base, border = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
+        w, h, base, border, *depth = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
         specified = base is not None
+        d = depth[0] if depth else int(specified)
     else:
         tex = c.bound_texture(tex_target)
         img = tex.level(int(level), face)
         specified = img is not None
-        h, w = img.shape[:2] if specified else (0, 0)
+        h, w = img.shape[-3:-1] if specified else (0, 0)
+        d = (img.shape[0] if dims == 3 else 1) if specified else 0
         base = tex.base_format(int(level), face) if specified else None
         border = 0
-    table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else int(specified),
+    table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims >= 2 else int(specified),
              E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
-             E.GL_TEXTURE_DEPTH: int(specified)}
+             E.GL_TEXTURE_DEPTH: d}
     if pname in table:
         return int(table[pname])
     if pname in (_R, _G, _B, _A, _L, _I):
@@ -775,6 +900,7 @@ def texture_state_values(c, pname):
     table = {
         E.GL_TEXTURE_BINDING_1D: (st.bound[E.GL_TEXTURE_1D],), E.GL_TEXTURE_BINDING_2D: (st.bound[E.GL_TEXTURE_2D],),
         E.GL_TEXTURE_BINDING_CUBE_MAP: (st.bound[E.GL_TEXTURE_CUBE_MAP],),
+        E.GL_TEXTURE_BINDING_3D: (st.bound[E.GL_TEXTURE_3D],), E.GL_MAX_3D_TEXTURE_SIZE: (MAX_3D_TEXTURE_SIZE,),
         E.GL_MAX_TEXTURE_SIZE: (MAX_TEXTURE_SIZE,), E.GL_MAX_CUBE_MAP_TEXTURE_SIZE: (MAX_TEXTURE_SIZE,),
         E.GL_MAX_TEXTURE_LOD_BIAS: (T.MAX_TEXTURE_LOD_BIAS,),
         E.GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT: (MAX_ANISOTROPY,),
