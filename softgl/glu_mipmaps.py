@@ -60,6 +60,16 @@ def _floor_pow2(n):
     return 1 << (max(int(n), 1).bit_length() - 1)
 
 
+def _nearest_power(n):
+    """libGLU's nearestPower: ``n`` rounded to a power of two, up when its two leading bits
+    are both set (3 -> 4, 6 -> 8, 5 -> 4); the 3D builder sizes its base level with it."""
+    n, power = max(int(n), 1), 1
+    while n not in (1, 3):
+        n >>= 1
+        power *= 2
+    return power * (4 if n == 3 else 1)
+
+
 def _log2(n):
     """log2 of a power of two, -1 for anything else (libGLU's computeLog)."""
     n = int(n)
@@ -181,16 +191,40 @@ def gluBuild1DMipmapLevels(target, internalFormat, width, format, type, level, b
     return _build_levels(target, internalFormat, width, 1, format, type, level, base, max, data, 1)
 
 
+def _resize_3d(vol, width, height, depth):
+    """:func:`resize` in three dimensions: ``(d, h, w, c)`` -> ``(depth, height, width, c)``,
+    each output texel the volume-weighted mean of the input it covers (libGLU's box scale)."""
+    d, h, w = vol.shape[:3]
+    planes = _weights(d, depth)
+    rows = _weights(h, height)
+    cols = _weights(w, width)
+    out = np.einsum("ak,kijc,bi,gj->abgc", planes, vol, rows, cols)
+    return out / (planes.sum(1)[:, None, None, None] * rows.sum(1)[None, :, None, None]
+                  * cols.sum(1)[None, None, :, None])
+
+
+def _halve_3d(vol):
+    """libGLU's halveImage3D: the mean of each 2 x 2 x 2 block; an axis one texel long is not
+    halved (the mean is over the others), an odd last plane, row or column is left out."""
+    for axis in range(3):
+        n = vol.shape[axis]
+        if n > 1:
+            even = np.take(vol, range(0, n - n % 2), axis)
+            shape = vol.shape[:axis] + (n // 2, 2) + vol.shape[axis + 1:]
+            vol = even.reshape(shape).mean(axis=axis + 1)
+    return vol
+
+
 def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, levels=None):
-    """libGLU's checks for the 3D builders; softgl has no 3D textures yet, so an image that
-    passes them reaches a GL without glTexImage3D: GL_INVALID_ENUM, as GL 1.1 answers the
-    GL_TEXTURE_3D target, and GLU returns 0 (it never reads GL errors back)."""
+    """libGLU's checks for the 3D builders, then the upload of levels ``base`` .. ``max``
+    (every level when ``levels`` is None, after scaling each side down to a power of two)."""
     err = _check_args(fmt, gltype)
     if err:
         return err
     dims = tuple(map(_int, (width, height, depth)))
     if None in dims or min(dims) < 1:
         return GE.GLU_INVALID_VALUE
+    level, base, max_level = 0, 0, 1 << 30
     if levels is not None:
         level, base, max_level = map(_int, levels)
         if None in (level, base, max_level):
@@ -198,23 +232,42 @@ def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, 
         total = max(_log2(d) for d in dims) + level
         if not _legal_levels(level, base, max_level, total) or min(_log2(d) for d in dims) < 0:
             return GE.GLU_INVALID_VALUE
-    if _unpacked(dims[0], dims[1], fmt, gltype, data, dims[2]) is None:
+    values = _unpacked(dims[0], dims[1], fmt, gltype, data, dims[2])
+    if values is None:
         return GE.GLU_INVALID_VALUE
-    tex_image_3d = getattr(gl, "glTexImage3D", None)
-    if tex_image_3d is None:
-        from .gl.context import current
-        current().set_error(gl.GL_INVALID_ENUM)
-        return 0
-    raise NotImplementedError("gluBuild3DMipmaps: upload through glTexImage3D")  # pragma: no cover
+    w, h, d = dims
+    vol = values.reshape(d, h, w, -1)
+    if levels is None:
+        from .core.texture import MAX_3D_TEXTURE_SIZE
+        w, h, d = (min(_nearest_power(n), MAX_3D_TEXTURE_SIZE) for n in dims)
+        if (w, h, d) != dims:
+            vol = _resize_3d(vol, w, h, d)
+    from .gl.context import current
+    c = current()
+    store = dict(c.pixel_store), c.unpack_alignment
+    c.pixel_store, c.unpack_alignment = {}, 1
+    try:
+        while True:
+            if base <= level <= max_level:
+                gl.glTexImage3D(target, level, internal_format, w, h, d, 0, fmt, gl.GL_FLOAT,
+                                np.ascontiguousarray(vol, np.float32))
+            if (w, h, d) == (1, 1, 1) or level >= max_level:
+                break
+            w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
+            vol = _halve_3d(vol)
+            level += 1
+    finally:
+        c.pixel_store, c.unpack_alignment = store
+    return 0
 
 
 def gluBuild3DMipmaps(target, internalFormat, width, height, depth, format, type, data):
-    """The 3D form of :func:`gluBuild2DMipmaps` (validation only until softgl has 3D textures)."""
+    """The 3D form of :func:`gluBuild2DMipmaps`: each level the 2x2x2 box filter of the one above."""
     return _build_3d(target, internalFormat, width, height, depth, format, type, data)
 
 
 def gluBuild3DMipmapLevels(target, internalFormat, width, height, depth, format, type, level, base, max, data):
-    """The 3D form of :func:`gluBuild2DMipmapLevels` (validation only until softgl has 3D textures)."""
+    """The 3D form of :func:`gluBuild2DMipmapLevels`."""
     return _build_3d(target, internalFormat, width, height, depth, format, type, data, (level, base, max))
 
 

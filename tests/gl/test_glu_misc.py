@@ -190,9 +190,9 @@ def test_mipmap_builders_make_libglus_levels(mesa, name):
             assert np.abs(rpx.astype(int) - gpx.astype(int)).max() <= 1, f"level {k} texels"
 
 
-def test_3d_mipmap_builders_check_as_libglu_and_report_the_missing_3d_texture():
-    """softgl has no 3D textures yet: bad arguments get libGLU's codes; good ones return 0
-    and leave GL_INVALID_ENUM, as a GL without GL_TEXTURE_3D answers the upload."""
+def test_3d_mipmap_builders_check_as_libglu():
+    """Bad arguments get libGLU's codes and upload nothing; good ones return 0 and upload
+    the chain (its texels are checked against libGLU in tests/gl/test_texture_3d.py)."""
     from softgl import gl
     gl.create_context(8, 8)
     data = bytes(4 * 4 * 4 * 4)
@@ -202,9 +202,13 @@ def test_3d_mipmap_builders_check_as_libglu_and_report_the_missing_3d_texture():
         == sglu.GLU_INVALID_VALUE
     assert sglu.gluBuild3DMipmapLevels(gl.GL_TEXTURE_3D, gl.GL_RGBA, 4, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
                                        2, 1, 3, data) == sglu.GLU_INVALID_VALUE
-    assert gl.glGetError() == gl.GL_NO_ERROR
+    assert gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, 0, gl.GL_TEXTURE_WIDTH) == 0
     assert sglu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA, 4, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, data) == 0
-    assert gl.glGetError() == gl.GL_INVALID_ENUM
+    assert [gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, k, gl.GL_TEXTURE_DEPTH) for k in range(4)] == [4, 2, 1, 0]
+    assert sglu.gluBuild3DMipmapLevels(gl.GL_TEXTURE_3D, gl.GL_RGBA, 4, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                       1, 2, 3, data) == 0     # the image is level 1: levels 2 and 3 are 2^3 and 1
+    assert [gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, k, gl.GL_TEXTURE_WIDTH) for k in (2, 3)] == [2, 1]
+    assert gl.glGetError() == gl.GL_NO_ERROR
 
 
 def test_gluScaleImage_halving_matches_libglu(mesa):

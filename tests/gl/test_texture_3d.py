@@ -1,6 +1,6 @@
 """3D textures against Mesa llvmpipe (GL 1.2): images and sub-images, unpack image height and
 skipped images, NEAREST / LINEAR with every wrap mode along r, mipmapped volumes sampled
-with GL 2.1's 3D level of detail, texgen R and the target's priority;
+with GL 2.1's 3D level of detail, texgen R, the target's priority and gluBuild3DMipmaps;
 and their state and errors, exact.
 """
 import numpy as np
@@ -116,6 +116,26 @@ def test_trilinear_mipmapped_volume_with_detail(compare):
         upload(gl, volume(16, 16, 16, 4), gl.GL_LINEAR_MIPMAP_LINEAR, gl.GL_LINEAR)
         gl.glGenerateMipmap(gl.GL_TEXTURE_3D)
         gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        _receding_slice(gl)
+    compare(draw, 128, 96)
+
+
+def test_glu_build_3d_mipmaps(compare):
+    """gluBuild3DMipmaps scales a 6x5x3 volume to 8x4x4 (libGLU rounds to the nearest power) and builds its chain (the reference
+    runs libGLU), drawn minified with trilinear filtering and modulated by the colour."""
+    def draw(gl):
+        from softgl import glu as softglu
+        if gl.__name__.startswith("softgl"):
+            glu = softglu
+        else:
+            from OpenGL import GLU as glu
+        gl.glEnable(gl.GL_TEXTURE_3D)
+        gl.glBindTexture(gl.GL_TEXTURE_3D, gl.glGenTextures(1))
+        vol = volume(6, 5, 3, 5)
+        assert glu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA, 6, 5, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                     vol) == 0
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR_MIPMAP_LINEAR)
+        gl.glColor3f(0.9, 0.8, 1.0)
         _receding_slice(gl)
     compare(draw, 128, 96)
 
