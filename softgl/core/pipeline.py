@@ -52,6 +52,10 @@ class DrawCall:
     assembled : (prims, prov, eflags) or None
         Primitives already assembled (:func:`softgl.core.assembly.assemble`'s result), for
         merged draws; ``mode`` then only gives their kind and ``elements`` is unused.
+    secondary_colors : (N, 4) or (1, 4) float64 or None
+        glSecondaryColor per vertex, which the colour sum adds when unlit (None: black).
+    fog_coords : (N, 1) or (1, 1) float64 or None
+        glFogCoord per vertex, the fog distance under GL_FOG_COORDINATE (None: 0).
     """
     mode: int
     positions: np.ndarray
@@ -61,9 +65,13 @@ class DrawCall:
     elements: np.ndarray = None
     texcoords: list = field(default_factory=list)
     assembled: tuple = None
+    secondary_colors: np.ndarray = None
+    fog_coords: np.ndarray = None
 
 
 NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets
+NO_SECONDARY = np.array([[0.0, 0.0, 0.0, 1.0]])
+NO_FOG_COORD = np.zeros((1, 1))
 
 
 def _texcoords(call, u):
@@ -100,12 +108,20 @@ def merge_draws(calls):
             return values[0]
         return np.concatenate([np.broadcast_to(v, (n, v.shape[1])) for v, n in zip(values, sizes)])
 
+    def optional(values, default):
+        """A column only some calls give: None when none does, else each call's rows or ``default``."""
+        if all(v is None for v in values):
+            return None
+        return column([default if v is None else v for v in values])
+
     n_units = max(len(c.texcoords) for c in calls)
     texcoords = [column([_texcoords(c, u) for c in calls]) for u in range(n_units)]
     return DrawCall(mode=calls[0].mode, positions=np.concatenate([c.positions for c in calls]),
                     normals=column([c.normals for c in calls]), colors=column([c.colors for c in calls]),
                     material_index=np.concatenate([c.material_index for c in calls]), texcoords=texcoords,
-                    assembled=(np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)))
+                    assembled=(np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)),
+                    secondary_colors=optional([c.secondary_colors for c in calls], NO_SECONDARY),
+                    fog_coords=optional([c.fog_coords for c in calls], NO_FOG_COORD))
 
 
 @njit(cache=True, parallel=True)
@@ -193,7 +209,7 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     phong = (raster.phong and lighting.enabled and assembly.kind_of(call.mode) == assembly.KIND_TRIANGLES
              and tuple(geometry.polygon_mode) == (FILL, FILL))
     with stage("vertex"):
-        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong)
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, raster, textures, n_units, phong)
     raster.tex_units = n_units
     raster.var_tex = tex_column
     raster.phong_col = tex_column - PHONG_SIZE if phong else 0
@@ -213,11 +229,20 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting)
 
 
-def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False):
+def _vertex_stage(call, geometry, lighting, raster, textures, n_units, phong=False):
+    # the colour sum of a secondary colour (unlit; lit, it is the specular term) and fog coordinates
+    secondary = None
+    if raster.color_sum and not lighting.enabled:
+        secondary = NO_SECONDARY if call.secondary_colors is None else call.secondary_colors
+        raster.separate_specular = True     # the varyings carry a secondary colour
+    fog_coords = None
+    if raster.fog_coordinate:
+        fog_coords = (NO_FOG_COORD if call.fog_coords is None else call.fog_coords)[:, 0]
     p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
-        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units, phong=phong)
+        normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units, phong=phong,
+        secondary_colors=secondary, fog_coords=fog_coords)
     if n_units:
         for u, tc in enumerate(texture_coordinates(call, textures[:n_units], p_eye, geometry)):
             cols = slice(tex_column + 4 * u, tex_column + 4 * u + 4)

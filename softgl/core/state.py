@@ -91,7 +91,9 @@ class RasterState:
     flat: bool = False
     two_sided: bool = False
     separate_specular: bool = False
+    color_sum: bool = False          # GL_COLOR_SUM: unlit, the secondary colour is added
     fog: int = FOG_OFF
+    fog_coordinate: bool = False     # GL_FOG_COORDINATE_SOURCE is GL_FOG_COORDINATE
     fog_color: tuple = (0.0, 0.0, 0.0, 0.0)
     fog_start: float = 0.0
     fog_end: float = 1.0

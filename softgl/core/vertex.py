@@ -131,7 +131,8 @@ def normal_matrix(eye_from_object, rescale=False):
 
 
 def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object, clip_from_eye,
-                     lighting, normalize=False, rescale=False, n_tex=0, phong=False):
+                     lighting, normalize=False, rescale=False, n_tex=0, phong=False, secondary_colors=None,
+                     fog_coords=None):
     """Transform and light ``N`` vertices.
 
     Parameters
@@ -154,6 +155,14 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
         Phong shading: the varyings carry the eye-space position, normal and material
         (columns from the returned ``tex_column - PHONG_SIZE``) and the vertex colour
         unlit, for lighting per fragment.
+    secondary_colors : (N, 3+) or (1, 3+) float64, or None
+        The secondary colour (glSecondaryColor) the colour sum adds unlit (GL_COLOR_SUM,
+        GL 2.1 section 3.9); ignored when lit, where it is the specular term or zero.
+        None: no colour sum.
+    fog_coords : (N,) or (1,) float64, or None
+        Fog coordinates (glFogCoord, GL_FOG_COORDINATE_SOURCE = GL_FOG_COORDINATE) that
+        replace the fog distance |z_eye| (section 3.10), by their magnitude per vertex as
+        Mesa takes them; None keeps the distance.
 
     Returns
     -------
@@ -162,7 +171,8 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     tex_column : int, the first texture-coordinate column of ``var``
     """
     n = len(p_object)
-    width, tex_column = varying_width(lighting.long_varyings, n_tex, phong)
+    colour_sum = secondary_colors is not None and not lighting.enabled
+    width, tex_column = varying_width(lighting.long_varyings or colour_sum, n_tex, phong)
     p_eye = scratch.array("p_eye", (n, 4))
     p_clip = scratch.array("p_clip", (n, 4))
     var = scratch.array("var", (n, width))
@@ -176,4 +186,13 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,
                    lighting.color_material_faces, lighting.local_viewer, lighting.two_sided,
                    lighting.separate_specular, tex_column - PHONG_SIZE if phong else 0, p_eye, p_clip, var)
+    if colour_sum:
+        # unlit, the kernel leaves the long layout's columns alone: one face, its colour and the secondary
+        secondary = np.clip(np.asarray(secondary_colors, np.float64)[:, :3], 0.0, 1.0)
+        var[:, V_BACK:V_BACK + 4] = var[:, V_FRONT:V_FRONT + 4]
+        for col in (V_FRONT_SPEC, V_BACK_SPEC):
+            var[:, col:col + 3] = secondary
+            var[:, col + 3] = 0.0
+    if fog_coords is not None:
+        var[:, V_FOG] = np.abs(np.asarray(fog_coords, np.float64).reshape(-1))
     return p_eye, p_clip, var, tex_column

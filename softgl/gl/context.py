@@ -144,6 +144,9 @@ class Context:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
         self.texcoord = [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS
+        self.secondary_color = (0.0, 0.0, 0.0, 1.0)
+        self.fog_coord = 0.0
+        self.fog_coord_src = E.GL_FRAGMENT_DEPTH
         self.multitex = False       # set once a unit other than 0 gets a texture coordinate
         self.active_texture = 0
         self.client_active_texture = 0
@@ -207,6 +210,7 @@ class Context:
         self.prim_mode = None
         self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
         self.v_tex = [None] * MAX_TEXTURE_UNITS
+        self.v_secondary = self.v_fog = None
         self.materials_in_begin = None
 
     # --- errors -------------------------------------------------------------
@@ -285,6 +289,8 @@ class Context:
             phong=self.shade_model == E.GL_PHONG_WIN,
             two_sided=lit and self.two_side,
             separate_specular=lit and self.color_control == E.GL_SEPARATE_SPECULAR_COLOR,
+            color_sum=E.GL_COLOR_SUM in en,
+            fog_coordinate=self.fog_coord_src == E.GL_FOG_COORD,
             fog=FOG_MODES[self.fog_mode] if E.GL_FOG in en else cs.FOG_OFF,
             fog_color=tuple(self.fog_color), fog_start=self.fog_start, fog_end=self.fog_end,
             fog_density=self.fog_density,

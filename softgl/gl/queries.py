@@ -95,6 +95,8 @@ def _state_values(c, pname):
         E.GL_COLOR_MATERIAL_FACE: (c.color_material_face,), E.GL_COLOR_MATERIAL_PARAMETER: (c.color_material_mode,),
         E.GL_FOG_MODE: (c.fog_mode,), E.GL_FOG_DENSITY: (c.fog_density,), E.GL_FOG_START: (c.fog_start,),
         E.GL_FOG_END: (c.fog_end,), E.GL_FOG_COLOR: tuple(c.fog_color), E.GL_FOG_INDEX: (c.fog_index,),
+        E.GL_FOG_COORD_SRC: (c.fog_coord_src,), E.GL_CURRENT_FOG_COORD: (c.fog_coord,),
+        E.GL_CURRENT_SECONDARY_COLOR: c.secondary_color,
         E.GL_BLEND_SRC: (c.blend_func[0],), E.GL_BLEND_DST: (c.blend_func[1],),
         E.GL_BLEND_SRC_RGB: (c.blend_func[0],), E.GL_BLEND_DST_RGB: (c.blend_func[1],),
         E.GL_BLEND_SRC_ALPHA: (c.blend_func[2],), E.GL_BLEND_DST_ALPHA: (c.blend_func[3],),

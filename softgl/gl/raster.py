@@ -180,8 +180,9 @@ def glFogf(c, pname, param):
     elif pname == E.GL_FOG_INDEX:
         c.fog_index = float(param)
     elif pname == E.GL_FOG_COORD_SRC:
-        if int(param) != E.GL_FRAGMENT_DEPTH:
-            return invalid_enum(c)   # fog coordinates from glFogCoord are not supported
+        if int(param) not in (E.GL_FRAGMENT_DEPTH, E.GL_FOG_COORD):
+            return invalid_enum(c)
+        c.fog_coord_src = int(param)
     else:
         return invalid_enum(c)
 

@@ -27,6 +27,17 @@ def _per_vertex(buffer, value):
     return np.array([value], np.float64) if buffer is None else _rows(buffer, len(value))
 
 
+DEFAULT_SECONDARY = (0.0, 0.0, 0.0, 1.0)
+
+
+def _optional_rows(buffer, value, default):
+    """:func:`_per_vertex` for an attribute most draws leave at its default: None then
+    (the core's default), so those draws carry and merge nothing more."""
+    if buffer is None and tuple(value) == default:
+        return None
+    return _per_vertex(buffer, value)
+
+
 # Inside glBegin/glEnd, a vertex attribute gets a per-vertex buffer only once it changes:
 # until then every vertex has the value it had at glBegin. The _start_* functions start
 # a buffer, filled with the value before the change for the vertices so far.
@@ -46,12 +57,15 @@ def _start_texcoord(c, unit):
         c.v_tex[unit] = list(c.texcoord[unit]) * (len(c.v_pos) // 4)
 
 
-def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None):
+def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None,
+          extra=(None, None)):
+    """``extra``: the secondary colours and fog coordinates (:func:`_extra_attributes`)."""
     n = len(positions)
     if material_index is None:
         material_index = np.zeros(n, np.int32)
     c.submit(DrawCall(mode=mode, positions=positions, normals=normals, colors=colors,
-                      material_index=material_index, elements=elements, texcoords=texcoords), materials)
+                      material_index=material_index, elements=elements, texcoords=texcoords,
+                      secondary_colors=extra[0], fog_coords=extra[1]), materials)
 
 
 # --- glBegin / glEnd ---------------------------------------------------------------
@@ -64,6 +78,7 @@ def glBegin(c, mode):
     c.v_pos, c.v_normal, c.v_color = [], None, None
     c.v_tex = [None] * MAX_TEXTURE_UNITS
     c.v_mat = None
+    c.v_secondary = c.v_fog = None
     c.materials_in_begin = None
 
 
@@ -83,14 +98,17 @@ def glEnd(c):
         c.materials_in_begin = None
     tex = [_per_vertex(t, c.texcoord[u]) for u, t in enumerate(c.v_tex)]
     normals, colors = _per_vertex(c.v_normal, c.normal), _per_vertex(c.v_color, c.color)
+    extra = (_optional_rows(c.v_secondary, c.secondary_color, DEFAULT_SECONDARY),
+             _optional_rows(c.v_fog, (c.fog_coord,), (0.0,)))
     if materials is None and E.GL_COLOR_MATERIAL not in c.enabled:
         # nothing here changes state: the draw can wait to be merged with the next ones
         c.queue(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
-                         material_index=np.zeros(n, np.int32), texcoords=tex))
+                         material_index=np.zeros(n, np.int32), texcoords=tex,
+                         secondary_colors=extra[0], fog_coords=extra[1]))
         return
     if c.pending:
         c.flush()    # the queued draws came first
-    _draw(c, mode, pos, normals, colors, tex, mat_idx, materials)
+    _draw(c, mode, pos, normals, colors, tex, mat_idx, materials, extra=extra)
 
 
 def _emit(c, p):
@@ -106,6 +124,10 @@ def _emit(c, p):
         c.v_normal += c.normal
     if c.v_color is not None:
         c.v_color += c.color
+    if c.v_secondary is not None:
+        c.v_secondary += c.secondary_color
+    if c.v_fog is not None:
+        c.v_fog.append(c.fog_coord)
     tex = c.v_tex
     if tex[0] is not None:
         tex[0] += c.texcoord[0]
@@ -267,6 +289,35 @@ def glMultiTexCoord4f(target, s, t, r, q):
 
 
 # Integer and normalised forms: GL 2.1 table 2.9 conversions
+# --- secondary colour and fog coordinate (GL 1.4) ----------------------------------
+
+def _set_secondary(r, g, b):
+    def s(c):
+        if c.prim_mode is not None and c.v_secondary is None:
+            c.v_secondary = list(c.secondary_color) * (len(c.v_pos) // 4)
+        c.secondary_color = (float(r), float(g), float(b), 1.0)
+    _attr(s)
+
+
+def glSecondaryColor3f(r, g, b):
+    """The current secondary colour, which the colour sum adds after texturing when lighting
+    is off and GL_COLOR_SUM is on (GL 2.1 section 3.9); kept unclamped, as Mesa does."""
+    _set_secondary(r, g, b)
+
+
+def glFogCoordf(coord):
+    """The current fog coordinate, the fog distance under GL_FOG_COORD_SRC = GL_FOG_COORD."""
+    def s(c):
+        if c.prim_mode is not None and c.v_fog is None:
+            c.v_fog = [c.fog_coord] * (len(c.v_pos) // 4)
+        c.fog_coord = float(coord)
+    _attr(s)
+
+
+glFogCoordd = glFogCoordfEXT = glFogCoorddEXT = glFogCoordf
+glFogCoordfv = glFogCoorddv = glFogCoordfvEXT = glFogCoorddvEXT = lambda v: glFogCoordf(tuple(v)[0])
+
+
 _NORM = {
     "ub": lambda v: v / 255.0, "b": lambda v: (2 * v + 1) / 255.0, "us": lambda v: v / 65535.0,
     "s": lambda v: (2 * v + 1) / 65535.0, "ui": lambda v: v / 4294967295.0, "i": lambda v: (2 * v + 1) / 4294967295.0,
@@ -296,6 +347,15 @@ def _define_variants(ns):
         ns["glColor3" + suf + "v"] = lambda v: glColor3f(v[0], v[1], v[2])
         ns["glColor4" + suf + "v"] = lambda v: glColor4f(v[0], v[1], v[2], v[3])
         ns["glNormal3" + suf + "v"] = lambda v: glNormal3f(v[0], v[1], v[2])
+    ns["glSecondaryColor3d"] = glSecondaryColor3f
+    for suf in ("f", "d"):
+        ns["glSecondaryColor3" + suf + "v"] = lambda v: glSecondaryColor3f(v[0], v[1], v[2])
+    for suf, conv in _NORM.items():
+        ns["glSecondaryColor3" + suf] = (lambda cv: lambda r, g, b: glSecondaryColor3f(cv(r), cv(g), cv(b)))(conv)
+        ns["glSecondaryColor3" + suf + "v"] = (lambda cv: lambda v: glSecondaryColor3f(cv(v[0]), cv(v[1]),
+                                                                                     cv(v[2])))(conv)
+    for name in [n for n in ns if n.startswith(("glSecondaryColor3", "glFogCoord")) and not n.endswith("EXT")]:
+        ns[name + "EXT"] = ns[name]
     for suf, conv in _NORM.items():
         ns["glColor3" + suf] = (lambda cv: lambda r, g, b: glColor3f(cv(r), cv(g), cv(b)))(conv)
         ns["glColor4" + suf] = (lambda cv: lambda r, g, b, a: glColor4f(cv(r), cv(g), cv(b), cv(a)))(conv)
@@ -378,6 +438,20 @@ def glTexCoordPointer(c, size, type, stride, pointer):
     _set_pointer(c, ("texcoord", c.client_active_texture), size, type, stride, pointer, (1, 2, 3, 4), _FLOATS_INTS)
 
 
+@glfunc(listable=False)
+def glSecondaryColorPointer(c, size, type, stride, pointer):
+    """Per-vertex secondary colours; 3 components (or 4, as Mesa also takes), any colour type."""
+    _set_pointer(c, "secondary", size, type, stride, pointer, (3, 4), tuple(GL_TYPES))
+
+
+@glfunc(listable=False)
+def glFogCoordPointer(c, type, stride, pointer):
+    _set_pointer(c, "fog", 1, type, stride, pointer, (1,), (E.GL_FLOAT, E.GL_DOUBLE))
+
+
+glSecondaryColorPointerEXT, glFogCoordPointerEXT = glSecondaryColorPointer, glFogCoordPointer
+
+
 def _read_array(c, key, count_needed):
     """The rows of an enabled client array as float64 ``(rows, size)``, or None if disabled."""
     if key not in c.client_state or key not in c.pointers:
@@ -399,7 +473,7 @@ def _read_array(c, key, count_needed):
         # a stride that is no multiple of the value size: each element's bytes, copied out
         raw = np.lib.stride_tricks.as_strided(flat.view(np.uint8), (count_needed, element), (stride, 1))
         out = np.ascontiguousarray(raw).view(dtype)
-    if key == "color" and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
+    if key in ("color", "secondary") and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
         return out / float(np.iinfo(dtype).max)
     if key == "normal" and gltype in (E.GL_BYTE, E.GL_SHORT, E.GL_INT):
         return (2 * out.astype(np.float64) + 1) / float(2 ** (8 * dtype.itemsize) - 1)
@@ -436,9 +510,19 @@ def _gather_arrays(c, n):
     return pos, nrm, col, tex
 
 
+def _extra_attributes(c, n):
+    """Secondary colours ``(n or 1, 4)`` and fog coordinates ``(n or 1, 1)`` for vertices
+    0..n-1: the enabled client arrays, else the current values."""
+    sec = _read_array(c, "secondary", n)
+    sec = np.array([c.secondary_color], np.float64) if sec is None else _expand(sec[:, :3], 4, (0, 0, 0, 1.0))
+    fog = _read_array(c, "fog", n)
+    return sec, np.array([[c.fog_coord]], np.float64) if fog is None else fog
+
+
 def _arrays_draw(c, mode, n, elements, first=0):
     try:
         arrays = _gather_arrays(c, first + n if elements is None else n)
+        extra = _extra_attributes(c, first + n if elements is None else n) if arrays is not None else None
     except ValueError as e:
         raise ValueError(f"glDraw*: {e}") from None
     if arrays is None:
@@ -448,20 +532,22 @@ def _arrays_draw(c, mode, n, elements, first=0):
         pos = pos[first:]
         nrm, col = (a if len(a) == 1 else a[first:] for a in (nrm, col))
         tex = [t if len(t) == 1 else t[first:] for t in tex]
+        extra = tuple(a if len(a) == 1 else a[first:] for a in extra)
     if c.compiling is not None:
         # display lists keep the vertex data as it is now, not a reference to the client array
         c.compiling.append((_replay_draw, (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
-                                           None if elements is None else elements.copy())))
+                                           None if elements is None else elements.copy(),
+                                           tuple(a.copy() for a in extra))))
         if c.compile_mode == E.GL_COMPILE:
             return
-    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements, extra=extra)
 
 
-def _replay_draw(mode, pos, nrm, col, tex, elements):
+def _replay_draw(mode, pos, nrm, col, tex, elements, extra=(None, None)):
     c = _CUR.ctx
     if c.prim_mode is not None:
         return invalid_operation(c)
-    _draw(c, mode, pos, nrm, col, tex, elements=elements)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements, extra=extra)
 
 
 @glfunc(listable=False)
@@ -522,7 +608,18 @@ def glArrayElement(c, i):
             _start_texcoord(c, u)
             c.texcoord[u] = tuple(float(v) for v in tex[u][i])
             c.multitex = c.multitex or u > 0
+    _array_element_extra(c, int(i))
     _emit(c, _position(pos[i]))
+
+
+def _array_element_extra(c, i):
+    """glArrayElement's secondary colour and fog coordinate, from their enabled arrays."""
+    if "secondary" in c.client_state or "fog" in c.client_state:
+        sec, fog = _extra_attributes(c, i + 1)
+        if "secondary" in c.client_state:
+            glSecondaryColor3f(*(float(v) for v in sec[i][:3]))
+        if "fog" in c.client_state:
+            glFogCoordf(float(fog[i][0]))
 
 
 def _array_element_compiled(c, arrays, i):
@@ -536,6 +633,7 @@ def _array_element_compiled(c, arrays, i):
     for u in range(MAX_TEXTURE_UNITS):
         if ("texcoord", u) in c.client_state:
             glMultiTexCoord4f(E.GL_TEXTURE0 + u, *(float(v) for v in tex[u][i][:4]))
+    _array_element_extra(c, i)
     _emit(c, _position(pos[i]))
 
 
@@ -659,6 +757,7 @@ def _replay_primitives(primitives, immediate):
         return invalid_operation(c)
     color = np.array([c.color], np.float64)
     others = [np.array([c.texcoord[u]], np.float64) for u in range(1, MAX_TEXTURE_UNITS)]
+    extra = (_optional_rows(None, c.secondary_color, DEFAULT_SECONDARY), _optional_rows(None, (c.fog_coord,), (0.0,)))
     queue = E.GL_COLOR_MATERIAL not in c.enabled
     if not queue and c.pending:
         c.flush()
@@ -674,7 +773,7 @@ def _replay_primitives(primitives, immediate):
         pos[:, :3] = prim.positions
         call = DrawCall(mode=prim.mode, positions=pos, normals=nrm, colors=color,
                         material_index=np.zeros(len(prim.positions), np.int32), elements=prim.elements,
-                        texcoords=[tex] + others)
+                        texcoords=[tex] + others, secondary_colors=extra[0], fog_coords=extra[1])
         if queue and prim.elements is None:
             c.queue(call)
         else:
