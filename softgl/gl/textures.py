@@ -479,6 +479,24 @@ def _new_volume(c, internalformat, level, width, height, depth, border):
     return base, level, width, height, depth, border
 
 
+# llvmpipe refuses a texture whose levels, as it stores them, reach 2 GiB (its texel sizes
+# below; the slack stands for its per-level alignment): a proxy then reads all zero and
+# glTexImage3D sets GL_OUT_OF_MEMORY, as Mesa checks
+MAX_3D_TEXTURE_BYTES = (1 << 31) - (1 << 20)
+_MESA_TEXEL_BYTES = {T.BASE_ALPHA: 1, T.BASE_LUMINANCE: 1, T.BASE_INTENSITY: 1, T.BASE_LUMINANCE_ALPHA: 2,
+                     T.BASE_RGB: 4, T.BASE_RGBA: 4}
+
+
+def _volume_too_large(base, width, height, depth):
+    """Whether llvmpipe would refuse a full mip chain from a ``width x height x depth`` level."""
+    total, texel = 0, _MESA_TEXEL_BYTES[base]
+    while True:
+        total += width * height * depth * texel
+        if (width, height, depth) == (1, 1, 1) or total >= MAX_3D_TEXTURE_BYTES:
+            return total >= MAX_3D_TEXTURE_BYTES
+        width, height, depth = max(width // 2, 1), max(height // 2, 1), max(depth // 2, 1)
+
+
 def _volume_from_client(c, width, height, depth, fmt, gltype, data, base):
     """Client data -> ``(depth, height, width, 4) uint8`` texels (raises pixels.ShortData)."""
     if data is None:
@@ -509,12 +527,17 @@ def glTexImage3D(c, target, level, internalformat, width, height, depth, border,
         checked = _new_volume(c, internalformat, level, width, height, depth, border)
         if checked is not None:
             base, level, width, height, depth, border = checked
-            c.proxy_levels[(target, level)] = (width, height, base, border, depth)
+            if _volume_too_large(base, width, height, depth):
+                c.proxy_levels.pop((target, level), None)
+            else:
+                c.proxy_levels[(target, level)] = (width, height, base, border, depth)
         return None
     checked = _new_volume(c, internalformat, level, width, height, depth, border)
     if checked is None:
         return None
     base, level, width, height, depth, border = checked
+    if _volume_too_large(base, width, height, depth):
+        return c.set_error(E.GL_OUT_OF_MEMORY)
     try:
         img = _volume_from_client(c, width, height, depth, format, type, pixels_, base)
     except pixels.ShortData:
@@ -569,12 +592,42 @@ def glCopyTexSubImage3D(c, target, level, xoffset, yoffset, zoffset, x, y, width
                                                         base)[None])
 
 
-# PyOpenGL's typed names for the 3D calls are the calls themselves, with every argument,
-# type included (its OpenGL.GL.images leaves them untyped)
-glTexImage3Db = glTexImage3Df = glTexImage3Di = glTexImage3Ds = glTexImage3D
-glTexImage3Dub = glTexImage3Dui = glTexImage3Dus = glTexImage3D
-glTexSubImage3Db = glTexSubImage3Df = glTexSubImage3Di = glTexSubImage3Ds = glTexSubImage3D
-glTexSubImage3Dub = glTexSubImage3Dui = glTexSubImage3Dus = glTexSubImage3D
+def _typed_volume(pixels, dtype, name):
+    """PyOpenGL's typed image calls take the size from the pixel array's shape: width its
+    first dimension, height its second, depth its third (OpenGL.GL.images)."""
+    if isinstance(pixels, (bytes, bytearray, memoryview)):
+        raise ValueError(f"{name}: the typed calls take the size from a pixel array's shape, not from bytes")
+    arr = np.ascontiguousarray(np.asarray(pixels), dtype=dtype)
+    if arr.ndim < 3:
+        raise ValueError(f"{name}: the pixel array needs 3 dimensions (width, height, depth, ...), "
+                         f"got shape {arr.shape}")
+    return arr, arr.shape[:3]
+
+
+def _typed_3d_calls():
+    """glTexImage3Db/f/i/s/ub/ui/us(target, level, internalformat, border, format, pixels) and
+    glTexSubImage3D...(target, level, xoffset, yoffset, zoffset, format, pixels), as PyOpenGL's
+    OpenGL.GL.images makes them: the type from the suffix, the size from the array."""
+    calls = {}
+    for suffix, gltype, dtype in (("b", E.GL_BYTE, np.int8), ("f", E.GL_FLOAT, np.float32), ("i", E.GL_INT, np.int32),
+                                  ("s", E.GL_SHORT, np.int16), ("ub", E.GL_UNSIGNED_BYTE, np.uint8),
+                                  ("ui", E.GL_UNSIGNED_INT, np.uint32), ("us", E.GL_UNSIGNED_SHORT, np.uint16)):
+        def image(target, level, internalformat, border, format, pixels, gltype=gltype, dtype=dtype,
+                  name="glTexImage3D" + suffix):
+            arr, (w, h, d) = _typed_volume(pixels, dtype, name)
+            return glTexImage3D(target, level, internalformat, w, h, d, border, format, gltype, arr)
+
+        def sub_image(target, level, xoffset, yoffset, zoffset, format, pixels, gltype=gltype, dtype=dtype,
+                      name="glTexSubImage3D" + suffix):
+            arr, (w, h, d) = _typed_volume(pixels, dtype, name)
+            return glTexSubImage3D(target, level, xoffset, yoffset, zoffset, w, h, d, format, gltype, arr)
+        for f, name in ((image, "glTexImage3D" + suffix), (sub_image, "glTexSubImage3D" + suffix)):
+            f.__name__ = f.__qualname__ = name
+            calls[name] = f
+    return calls
+
+
+globals().update(_typed_3d_calls())
 
 
 @glfunc()

@@ -253,6 +253,16 @@ def _state_program(out):
                                                          None)),
                              [int(gl.glGetTexLevelParameteriv(gl.GL_PROXY_TEXTURE_3D, 0, p))
                               for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH)])
+        for dims in ((1024, 1024, 440), (1024, 1024, 448), (2048, 1024, 256)):   # llvmpipe's 2 GiB limit
+            out[f"proxy {dims}"] = (err(lambda: gl.glTexImage3D(gl.GL_PROXY_TEXTURE_3D, 0, rgba, *dims, 0, rgba, ub,
+                                                                None)),
+                                    int(gl.glGetTexLevelParameteriv(gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_TEXTURE_WIDTH)))
+        out["luminance 1024^3 proxy"] = (
+            err(lambda: gl.glTexImage3D(gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_LUMINANCE, 1024, 1024, 1024, 0, rgba, ub,
+                                        None)),
+            int(gl.glGetTexLevelParameteriv(gl.GL_PROXY_TEXTURE_3D, 0, gl.GL_TEXTURE_WIDTH)))
+        out["2 GiB"] = err(lambda: gl.glTexImage3D(t3, 0, rgba, 2048, 2048, 2048, 0, rgba, ub, None))
+        out["2 GiB level"] = int(gl.glGetTexLevelParameteriv(t3, 0, gl.GL_TEXTURE_WIDTH))
         gl.glPixelStorei(gl.GL_UNPACK_IMAGE_HEIGHT, 7)
         gl.glPixelStorei(gl.GL_UNPACK_SKIP_IMAGES, 2)
         out["unpack"] = (int(gl.glGetIntegerv(gl.GL_UNPACK_IMAGE_HEIGHT)),
@@ -288,3 +298,46 @@ def test_get_tex_image_reads_a_volume_back():
     assert as_float.shape == (5, 2, 3, 3)
     assert np.allclose(as_float, vol[..., :3] / 255.0)
     assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_display_lists_copy_the_volume_when_compiled(compare):
+    """glTexImage3D in a display list reads the client volume when the list is compiled."""
+    def draw(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_TEXTURE_3D)
+        gl.glBindTexture(gl.GL_TEXTURE_3D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        vol = volume(4, 4, 2, 11)
+        lst = gl.glGenLists(1)
+        gl.glNewList(lst, gl.GL_COMPILE)
+        gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 4, 4, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, vol)
+        gl.glEndList()
+        vol[:] = 0
+        gl.glCallList(lst)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        slice_quad(gl, 0.0, 0.0, 0.5, 1.0, ((0, 0, 0.25), (1, 0, 0.25), (1, 1, 0.25), (0, 1, 0.25)))
+        slice_quad(gl, 0.5, 0.0, 1.0, 1.0, ((0, 0, 0.75), (1, 0, 0.75), (1, 1, 0.75), (0, 1, 0.75)))
+    compare(draw)
+
+
+@pytest.mark.parametrize("suffix,dtype", [("ub", np.uint8), ("f", np.float32), ("us", np.uint16), ("b", np.int8)])
+def test_typed_names_take_type_and_size_from_the_array(compare, suffix, dtype):
+    """PyOpenGL's glTexImage3Dub(target, level, internalformat, border, format, pixels):
+    width, height and depth are the array's first three dimensions, the type the suffix's."""
+    def draw(gl):
+        ortho(gl)
+        gl.glEnable(gl.GL_TEXTURE_3D)
+        gl.glBindTexture(gl.GL_TEXTURE_3D, gl.glGenTextures(1))
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+        scale = {np.uint8: 1, np.float32: 1 / 255, np.uint16: 257, np.int8: 0.49}[dtype]
+        vol = (volume(2, 3, 4, 12).astype(np.float64) * scale).astype(dtype)   # shape (4, 3, 2, 4)
+        getattr(gl, "glTexImage3D" + suffix)(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 0, gl.GL_RGBA, vol)
+        patch = (np.full((1, 2, 1, 4), 180, np.float64) * scale).astype(dtype)
+        getattr(gl, "glTexSubImage3D" + suffix)(gl.GL_TEXTURE_3D, 0, 1, 0, 0, gl.GL_RGBA, patch)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+        for k in range(2):
+            r = (k + 0.5) / 2
+            slice_quad(gl, 0.5 * k, 0.0, 0.5 * k + 0.5, 1.0, ((0, 0, r), (1, 0, r), (1, 1, r), (0, 1, r)))
+    compare(draw)
