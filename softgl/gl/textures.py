@@ -451,14 +451,17 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     if found is None:
         return None
     tex, face, img = found
+    depth = img.shape[0] if dims == 3 else 0
+    if depth:      # a volume converts as one tall image: its slices' rows follow each other
+        img = img.reshape(-1, *img.shape[2:])
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
     if type in pixels.PACKED_TYPES:
-        if dims == 3:
-            return out.reshape(out.shape[2], out.shape[1], out.shape[0])
-        return out.reshape(out.shape[1], out.shape[0])   # GL's order, in PyOpenGL's (width, height) shape
-    return out
+        # GL's order, in PyOpenGL's (width, height[, depth]) shape
+        return out.reshape(out.shape[1], out.shape[0] // depth, depth) if depth else out.reshape(out.shape[1],
+                                                                                                 out.shape[0])
+    return out.reshape(depth, -1, *out.shape[1:]) if depth else out
 
 
 # --- 3D textures (GL 1.2) -----------------------------------------------------------

@@ -297,6 +297,12 @@ def test_get_tex_image_reads_a_volume_back():
     as_float = gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGB, gl.GL_FLOAT)
     assert as_float.shape == (5, 2, 3, 3)
     assert np.allclose(as_float, vol[..., :3] / 255.0)
+    packed = gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4)
+    assert packed.shape == (3, 2, 5)           # PyOpenGL's (width, height, depth) for packed types
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 1, gl.GL_RGBA, 3, 2, 5, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4,
+                    packed.tobytes())
+    again = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_3D, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+    assert np.abs(again.reshape(5, 2, 3, 4).astype(int) - vol).max() <= 8     # 4 bits a channel
     assert gl.glGetError() == gl.GL_NO_ERROR
 
 
