@@ -440,8 +440,11 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
 
 @glfunc(listable=False)
 def glGetTexImage(c, target, level, format, type, outputType=None):
-    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, an array of
-    shape (width, height) for a packed type, else one of shape (height, width, components)."""
+    """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
+    array of the type holding the texels in GL's order (rows first to last, then slices)
+    with PyOpenGL's shape (width, height, components), (width, components) for a 1D and
+    (width, height, depth, components) for a 3D texture, less the last for one component
+    or a packed type."""
     dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
     error = pixels.format_type_error(format, type)
     if error:
@@ -451,17 +454,15 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     if found is None:
         return None
     tex, face, img = found
-    depth = img.shape[0] if dims == 3 else 0
-    if depth:      # a volume converts as one tall image: its slices' rows follow each other
+    volume = img.shape[:3]
+    if dims == 3:      # a volume converts as one tall image: its slices' rows follow each other
         img = img.reshape(-1, *img.shape[2:])
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
-    if type in pixels.PACKED_TYPES:
-        # GL's order, in PyOpenGL's (width, height[, depth]) shape
-        return out.reshape(out.shape[1], out.shape[0] // depth, depth) if depth else out.reshape(out.shape[1],
-                                                                                                 out.shape[0])
-    return out.reshape(depth, -1, *out.shape[1:]) if depth else out
+    ncomp = 1 if type in pixels.PACKED_TYPES else pixels.FORMAT_COMPONENTS[format]
+    shape = {1: (img.shape[1],), 2: (img.shape[1], img.shape[0])}.get(dims, volume[::-1])
+    return np.ascontiguousarray(out).reshape(shape + ((ncomp,) if ncomp > 1 else ()))
 
 
 # --- 3D textures (GL 1.2) -----------------------------------------------------------
@@ -676,6 +677,8 @@ def _tex_parameter(c, target, pname, param):
             return invalid_enum(c)
         s.mag_filter = MAG_FILTERS[enum]
     elif pname == E.GL_TEXTURE_BORDER_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         s.border_color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])
@@ -828,6 +831,8 @@ def _tex_env(c, target, pname, param):
             return invalid_enum(c)
         env.mode = ENV_MODES[enum]
     elif pname == E.GL_TEXTURE_ENV_COLOR:
+        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
+            vector = tuple(vector) + (0.0,)
         if vector is None or len(vector) < 4:
             return invalid_value(c)
         env.color = tuple(min(max(v, 0.0), 1.0) for v in vector[:4])

@@ -285,7 +285,8 @@ def test_state_and_errors_as_mesa(mesa):
 
 
 def test_get_tex_image_reads_a_volume_back():
-    """glGetTexImage of a 3D level: (depth, height, width, components), the data as given."""
+    """glGetTexImage of a 3D level: the data as given, in GL's order, in PyOpenGL's shape
+    (width, height, depth, components)."""
     from softgl import gl
     gl.create_context(4, 4)
     vol = volume(3, 2, 5, 10)
@@ -295,8 +296,8 @@ def test_get_tex_image_reads_a_volume_back():
     raw = gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     assert np.array_equal(np.frombuffer(raw, np.uint8).reshape(5, 2, 3, 4), vol)
     as_float = gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGB, gl.GL_FLOAT)
-    assert as_float.shape == (5, 2, 3, 3)
-    assert np.allclose(as_float, vol[..., :3] / 255.0)
+    assert as_float.shape == (3, 2, 5, 3)
+    assert np.allclose(as_float.reshape(5, 2, 3, 3), vol[..., :3] / 255.0)
     packed = gl.glGetTexImage(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4)
     assert packed.shape == (3, 2, 5)           # PyOpenGL's (width, height, depth) for packed types
     gl.glTexImage3D(gl.GL_TEXTURE_3D, 1, gl.GL_RGBA, 3, 2, 5, 0, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT_4_4_4_4,
