@@ -429,7 +429,7 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
     flat = ist[I_FLAT] != 0
     sr = sg = sb = 0.0
     for s in range(segs.shape[0]):
-        a, b = segs[s, 0], segs[s, 1]
+        a, b = np.int64(segs[s, 0]), np.int64(segs[s, 1])   # int64 indices, as triangles and points pass
         ax, ay, bx, by = win[a, 0], win[a, 1], win[b, 0], win[b, 1]
         dx, dy = bx - ax, by - ay
         if dx == 0.0 and dy == 0.0:
@@ -490,7 +490,7 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     sr = sg = sb = 0.0
     for p in range(points.shape[0]):
-        v = int(points[p])          # an int64 index, as the lines and triangles pass
+        v = np.int64(points[p])     # an int64 index, as the lines and triangles pass (int() keeps int32)
         px, py = win[v, 0], win[v, 1]
         r, g, b, a = _rgba(var, v, V_FRONT)
         if sep:
