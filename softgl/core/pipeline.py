@@ -232,7 +232,7 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     phong = (raster.phong and lighting.enabled and assembly.kind_of(call.mode) == assembly.KIND_TRIANGLES
              and tuple(geometry.polygon_mode) == (FILL, FILL))
     with stage("vertex"):
-        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, raster, textures, n_units, phong)
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong, raster)
     raster.tex_units = n_units
     raster.var_tex = tex_column
     raster.phong_col = tex_column - PHONG_SIZE if phong else 0
@@ -255,14 +255,16 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
-def _vertex_stage(call, geometry, lighting, raster, textures, n_units, phong=False):
-    # the colour sum of a secondary colour (unlit; lit, it is the specular term) and fog coordinates
+def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, raster=None):
+    """The vertex stage and texture coordinates of a draw; with ``raster``, also the colour
+    sum's secondary colour (unlit; lit, it is the specular term) and the fog coordinates its
+    state asks for (``raster.separate_specular`` then says the varyings carry the colour)."""
     secondary = None
-    if raster.color_sum and not lighting.enabled:
+    if raster is not None and raster.color_sum and not lighting.enabled:
         secondary = NO_SECONDARY if call.secondary_colors is None else call.secondary_colors
-        raster.separate_specular = True     # the varyings carry a secondary colour
+        raster.separate_specular = True
     fog_coords = None
-    if raster.fog_coordinate:
+    if raster is not None and raster.fog_coordinate:
         fog_coords = (NO_FOG_COORD if call.fog_coords is None else call.fog_coords)[:, 0]
     p_eye, p_clip, var, tex_column = run_vertex_stage(
         call.positions, call.normals, call.colors, call.material_index,
