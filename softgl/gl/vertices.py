@@ -322,8 +322,8 @@ def glFogCoordf(coord):
     _attr(s)
 
 
-glFogCoordd = glFogCoordfEXT = glFogCoorddEXT = glFogCoordf
-glFogCoordfv = glFogCoorddv = glFogCoordfvEXT = glFogCoorddvEXT = lambda v: glFogCoordf(tuple(v)[0])
+glFogCoordd = glFogCoordf
+glFogCoordfv = glFogCoorddv = lambda v: glFogCoordf(tuple(v)[0])
 
 
 _NORM = {
@@ -362,8 +362,6 @@ def _define_variants(ns):
         ns["glSecondaryColor3" + suf] = (lambda cv: lambda r, g, b: glSecondaryColor3f(cv(r), cv(g), cv(b)))(conv)
         ns["glSecondaryColor3" + suf + "v"] = (lambda cv: lambda v: glSecondaryColor3f(cv(v[0]), cv(v[1]),
                                                                                      cv(v[2])))(conv)
-    for name in [n for n in ns if n.startswith(("glSecondaryColor3", "glFogCoord")) and not n.endswith("EXT")]:
-        ns[name + "EXT"] = ns[name]
     for suf, conv in _NORM.items():
         ns["glColor3" + suf] = (lambda cv: lambda r, g, b: glColor3f(cv(r), cv(g), cv(b)))(conv)
         ns["glColor4" + suf] = (lambda cv: lambda r, g, b, a: glColor4f(cv(r), cv(g), cv(b), cv(a)))(conv)
@@ -462,8 +460,6 @@ def glSecondaryColorPointer(c, size, type, stride, pointer):
 def glFogCoordPointer(c, type, stride, pointer):
     _set_pointer(c, "fog", 1, type, stride, pointer, (1,), (E.GL_FLOAT, E.GL_DOUBLE))
 
-
-glSecondaryColorPointerEXT, glFogCoordPointerEXT = glSecondaryColorPointer, glFogCoordPointer
 
 
 def _read_array(c, key, count_needed):
