@@ -324,8 +324,11 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     A pixel's triangle gives its perspective-correct attributes; with Phong shading
     (``I_PHONG``) those include the eye-space position and normal, and the fragment is lit
     by GL's equation (:func:`softgl.core.lighting.light_vertex`) itself. Textures take
-    their LOD from the pixel's 2x2 quad. Deferred, the depth test is already done and the colour
-    sum, fog and store remain; otherwise the fragment runs through the whole fragment stage.
+    their LOD from the pixel's 2x2 quad (in 3D, from the derivatives of s, t and r). The
+    secondary colour is read when ``I_SEPARATE_SPECULAR`` says the varyings carry one
+    (separate specular, or glSecondaryColor under GL_COLOR_SUM). Deferred, the depth test
+    is already done and the colour sum, fog and store remain; otherwise the fragment runs
+    through the whole fragment stage.
     """
     cx0 = ist[I_CLIP_X0]
     front_ccw = ist[I_FRONT_CCW] != 0
@@ -498,7 +501,7 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
     flat = ist[I_FLAT] != 0
     sr = sg = sb = 0.0
     for s in range(segs.shape[0]):
-        a, b = segs[s, 0], segs[s, 1]
+        a, b = np.int64(segs[s, 0]), np.int64(segs[s, 1])   # int64 indices, as triangles and points pass
         ax, ay, bx, by = win[a, 0], win[a, 1], win[b, 0], win[b, 1]
         dx, dy = bx - ax, by - ay
         if dx == 0.0 and dy == 0.0:
@@ -559,7 +562,7 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
     sr = sg = sb = 0.0
     for p in range(points.shape[0]):
-        v = int(points[p])          # an int64 index, as the lines and triangles pass
+        v = np.int64(points[p])     # an int64 index, as the lines and triangles pass (int() keeps int32)
         px, py = win[v, 0], win[v, 1]
         r, g, b, a = _rgba(var, v, V_FRONT)
         if sep:

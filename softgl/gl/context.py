@@ -104,7 +104,7 @@ CAPABILITIES = {
 UNIT_CAPABILITIES = {E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP,
                      E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q}
 TEXTURE_TARGETS = {E.GL_TEXTURE_1D: core_texture.TEX_1D, E.GL_TEXTURE_2D: core_texture.TEX_2D,
-                   E.GL_TEXTURE_CUBE_MAP: core_texture.TEX_CUBE}
+                   E.GL_TEXTURE_CUBE_MAP: core_texture.TEX_CUBE, E.GL_TEXTURE_3D: core_texture.TEX_3D}
 GEN_ENABLES = (E.GL_TEXTURE_GEN_S, E.GL_TEXTURE_GEN_T, E.GL_TEXTURE_GEN_R, E.GL_TEXTURE_GEN_Q)
 GEN_MODES = {E.GL_OBJECT_LINEAR: core_texgen.GEN_OBJECT_LINEAR, E.GL_EYE_LINEAR: core_texgen.GEN_EYE_LINEAR,
              E.GL_SPHERE_MAP: core_texgen.GEN_SPHERE_MAP, E.GL_REFLECTION_MAP: core_texgen.GEN_REFLECTION_MAP,
@@ -146,6 +146,9 @@ class Context:
         self.color = (1.0, 1.0, 1.0, 1.0)
         self.normal = (0.0, 0.0, 1.0)
         self.texcoord = [(0.0, 0.0, 0.0, 1.0)] * MAX_TEXTURE_UNITS
+        self.secondary_color = (0.0, 0.0, 0.0, 1.0)
+        self.fog_coord = 0.0
+        self.fog_coord_src = E.GL_FRAGMENT_DEPTH
         self.multitex = False       # set once a unit other than 0 gets a texture coordinate
         self.active_texture = 0
         self.client_active_texture = 0
@@ -225,6 +228,7 @@ class Context:
         self.prim_mode = None
         self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
         self.v_tex = [None] * MAX_TEXTURE_UNITS
+        self.v_secondary = self.v_fog = None
         self.materials_in_begin = None
         # Attribute stacks (softgl.gl.attrib)
         self.attrib_stack = []
@@ -326,6 +330,8 @@ class Context:
             phong=self.shade_model == E.GL_PHONG_WIN,
             two_sided=lit and self.two_side,
             separate_specular=lit and self.color_control == E.GL_SEPARATE_SPECULAR_COLOR,
+            color_sum=E.GL_COLOR_SUM in en,
+            fog_coordinate=self.fog_coord_src == E.GL_FOG_COORD,
             fog=FOG_MODES[self.fog_mode] if E.GL_FOG in en else cs.FOG_OFF,
             fog_color=tuple(self.fog_color), fog_start=self.fog_start, fog_end=self.fog_end,
             fog_density=self.fog_density,
@@ -358,14 +364,14 @@ class Context:
 
     def texture_units(self):
         """Per unit, what it contributes to a draw: the texture of its highest enabled target
-        (cube map > 2D > 1D) when that texture is complete, else nothing (GL 2.1 3.8.10)."""
+        (cube map > 3D > 2D > 1D) whose texture is complete, else nothing (GL 2.1 3.8.10). As
+        Mesa does, an enabled target with an incomplete texture gives way to the next one."""
         units = []
         for u, st in enumerate(self.units):
             unit = core_texture.TextureUnit(env=st.env)
-            for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
-                if target in st.enabled:
-                    tex = self.bound_texture(target, u)
-                    unit.texture = tex if tex.is_complete() else None
+            for target in (E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_3D, E.GL_TEXTURE_2D, E.GL_TEXTURE_1D):
+                if target in st.enabled and self.bound_texture(target, u).is_complete():
+                    unit.texture = self.bound_texture(target, u)
                     break
             if unit.texture is not None:
                 unit.gen_modes = tuple(GEN_MODES[st.gen_mode[k]] if GEN_ENABLES[k] in st.enabled else 0
