@@ -273,6 +273,7 @@ class Player:
         self.G, self.mesa = G, mesa
         self.keep = []            # client data GL may still read (pointers)
         self.drew = False
+        self.compiling = False    # between a glNewList and a glEndList that succeeded
 
     def prelude(self):
         """Pointers at client data big enough for every draw, in GL's initial sizes and types,
@@ -349,12 +350,17 @@ class Player:
         if name != "begin":
             try:
                 self.call(name, args)
+                code = int(G.glGetError())
             except Exception as e:            # PyOpenGL raises the code it read, then clears it
                 if not hasattr(e, "err"):
                     raise
-                return int(e.err)
-            return int(G.glGetError())
+                code = int(e.err)
+            if name in ("glNewList", "glEndList") and not code:
+                self.compiling = name == "glNewList"
+            return code
         mode, inner = args
+        if self.compiling:
+            inner = [(n, a) for n, a in inner if n != "glCallList"]     # MESA_CRASH
         self.drew = True
         first = 0
         for n, a in [("glBegin", (mode,))] + list(inner) + [("glEnd", ())]:
@@ -367,6 +373,13 @@ class Player:
         code = int(G.glGetError())
         return first or code
 
+
+# MESA_CRASH: calls Mesa crashes on, never played (on either side). Mesa 22's display-list
+# compiler segfaults at glEnd after glBegin, glCallList(n) of a list not yet defined and no
+# vertex, while compiling (GL_COMPILE or GL_COMPILE_AND_EXECUTE): tools/fuzz_gl.py --seed 2026
+# died on it after 1,958 sequences. So no glCallList is played inside a glBegin group while a
+# list is being compiled; outside compilation, and outside glBegin, glCallList stays fuzzed.
+MESA_CRASH = "glCallList inside glBegin/glEnd while a display list is compiled (Mesa segfaults)"
 
 _NAMES = []
 
