@@ -285,8 +285,8 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
-    if int(level) < 0 or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
-        return invalid_value(c)         # Mesa checks sizes before the format and type
+    if not 0 <= int(level) < MAX_LEVELS or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
+        return invalid_value(c)         # Mesa checks the level and sizes before the format and type
     error = pixels.format_type_error(fmt, gltype)
     if error:
         return c.set_error(error)
@@ -486,6 +486,24 @@ def _as_enum(value):
     return int(value) if math.isfinite(value) and value == int(value) else None
 
 
+INT_MAX = 2 ** 31 - 1
+
+
+def _float_level(value):
+    """A texture level given as a float, converted as Mesa does: rounded half away from zero
+    (-0.4 is 0, -0.5 is -1), anything above the float INT_MAX clamps to INT_MAX; NaN and
+    what overflows an int (2**31 itself, -1e30) give INT_MIN, so None."""
+    if isinstance(value, (int, np.integer)):           # glTexParameteri: taken as it is
+        return int(value)
+    v = float(np.float32(value))            # the GLfloat Mesa receives
+    if math.isnan(v):
+        return None
+    if v > float(np.float32(INT_MAX)):
+        return INT_MAX
+    level = int(math.copysign(math.floor(abs(v) + 0.5), v)) if v > -2.0 ** 31 - 1 else None
+    return None if level is None or level > INT_MAX else level
+
+
 def _tex_parameter(c, target, pname, param):
     if target not in TEXTURE_TARGETS:
         return invalid_enum(c)
@@ -519,11 +537,8 @@ def _tex_parameter(c, target, pname, param):
     elif pname == E.GL_TEXTURE_MAX_LOD:
         s.max_lod = value
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
-        # Mesa rounds a float level first (-1e-28 is level 0); NaN converts to INT_MIN: negative
-        if not math.isfinite(float(value)):
-            return invalid_value(c)
-        level = int(math.floor(float(value) + 0.5))
-        if level < 0:
+        level = _float_level(param if isinstance(param, (int, np.integer)) else value)
+        if level is None or level < 0:
             return invalid_value(c)
         if pname == E.GL_TEXTURE_BASE_LEVEL:
             s.base_level = level
