@@ -588,12 +588,12 @@ def glGenLists(c, n):
 
 @glfunc(listable=False)
 def glNewList(c, index, mode):
+    if c.compiling is not None:     # Mesa: whatever the arguments, while a list is compiled
+        return invalid_operation(c)
     if index == 0:          # Mesa checks the name before the mode
         return invalid_value(c)
     if mode not in (E.GL_COMPILE, E.GL_COMPILE_AND_EXECUTE):
         return invalid_enum(c)
-    if c.compiling is not None:
-        return invalid_operation(c)
     c.compiling, c.compile_index, c.compile_mode = [], int(index), mode
 
 
