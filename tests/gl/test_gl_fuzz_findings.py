@@ -1,0 +1,67 @@
+"""Minimal sequences the long hypothesis runs (tools/fuzz_gl.py --hypothesis) found, each
+compared with Mesa as the fuzzer compares them: glGetError after every call and the glGet
+state after the sequence (tests/gl/fuzzing.py)."""
+import math
+import subprocess
+import sys
+
+import pytest
+
+from . import fuzzing
+from .fuzzing import E
+
+CUBE, TEX2D = E.GL_TEXTURE_CUBE_MAP, E.GL_TEXTURE_2D
+LEVEL_VALUES = (math.nan, math.inf, -math.inf, 1e30, -1e30, 3e9, 2147483647.0, -0.5, -0.4, 0.5, 2.5,
+                2147483520.0, 1000.0)
+
+
+@pytest.fixture(scope="module")
+def state_names():
+    fuzzing.quiet()
+    return fuzzing._state_names()
+
+
+@pytest.mark.parametrize("pname", ("GL_TEXTURE_BASE_LEVEL", "GL_TEXTURE_MAX_LEVEL"))
+@pytest.mark.parametrize("target", (CUBE, TEX2D))
+def test_a_float_texture_level_converts_as_mesa(target, pname, mesa, state_names):
+    # Mesa clamps a level above INT_MAX to INT_MAX (inf reads back 2147483647) and rounds half
+    # away from zero; NaN, -inf and 2**31 itself are GL_INVALID_VALUE
+    calls = [("glBindTexture", (target, 1))]
+    calls += [("glTexParameterf", (target, getattr(E, pname), v)) for v in LEVEL_VALUES]
+    calls += [("glTexParameteri", (target, getattr(E, pname), 2147483647))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+@pytest.mark.parametrize("last", (("glTexParameterf", (CUBE, E.GL_TEXTURE_BASE_LEVEL, math.inf)),
+                                  ("glTexParameteri", (CUBE, E.GL_TEXTURE_MAX_LEVEL, 2147483647))))
+def test_a_huge_level_reads_back_as_mesa(last, mesa, state_names):
+    assert fuzzing.compare([("glBindTexture", (CUBE, 2)), last], mesa, state_names) == []
+
+
+@pytest.mark.parametrize("level", (15, 40, -1))
+def test_a_level_out_of_range_is_checked_before_the_type(level, mesa, state_names):
+    # the cube face with level 40 and a bad type: Mesa's GL_INVALID_VALUE, not GL_INVALID_ENUM
+    calls = [("texImage", (2, E.GL_TEXTURE_CUBE_MAP_POSITIVE_X, level, E.GL_RGBA, 16, 16, 0, E.GL_RED, 0xFFFF)),
+             ("texImage", (2, TEX2D, level, E.GL_RGBA, 4, 4, 0, 0x1234, E.GL_UNSIGNED_BYTE)),
+             ("texImage", (1, E.GL_TEXTURE_1D, level, E.GL_RGBA, 4, 4, 0, E.GL_RGBA, E.GL_FLOAT))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_new_list_while_compiling_is_invalid_operation_whatever_its_arguments(mesa, state_names):
+    calls = [("glNewList", (1, E.GL_COMPILE)), ("glNewList", (0, E.GL_COMPILE)), ("glNewList", (2, 0)),
+             ("glNewList", (0, 0)), ("glEndList", ()), ("glNewList", (2, 0))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_the_call_mesa_crashes_on_is_never_played():
+    # Mesa segfaults at glEnd after glCallList of an undefined list inside glBegin while
+    # compiling (fuzzing.MESA_CRASH): a subprocess, so that a crash fails this test alone
+    code = ("import sys; sys.path.insert(0, '.'); from tests.conftest import Mesa; from tests.gl import fuzzing; "
+            "fuzzing.quiet(); "
+            "print(fuzzing.compare([('glNewList', (3, 0x1300)), ('begin', (5, [('glCallList', (3,))])), "
+            "('glNewList', (4, 0x1301)), ('begin', (0, [('glCallList', (9,))]))], Mesa(), fuzzing._state_names()))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300,
+                       cwd=fuzzing.os.path.dirname(fuzzing.os.path.dirname(fuzzing.os.path.dirname(
+                           fuzzing.os.path.abspath(fuzzing.__file__)))))
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert r.stdout.strip().splitlines()[-1] == "[]"
