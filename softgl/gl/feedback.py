@@ -194,13 +194,14 @@ def glRenderMode(c, mode):
     if mode not in (E.GL_RENDER, E.GL_SELECT, E.GL_FEEDBACK):
         invalid_enum(c)
         return 0
-    # no buffer: an error, and the mode changes all the same, as in Mesa (nothing is recorded)
-    if mode == E.GL_SELECT and c.select is None:
+    # no buffer, or one of size 0: an error, and the mode changes all the same, as in Mesa
+    # (nothing is recorded)
+    if mode == E.GL_SELECT and (c.select is None or not len(c.select.buffer)):
         invalid_operation(c)
-        c.select = Selection(np.zeros(0, np.uint32))
-    if mode == E.GL_FEEDBACK and c.feedback is None:
+        c.select = c.select or Selection(np.zeros(0, np.uint32))
+    if mode == E.GL_FEEDBACK and (c.feedback is None or not len(c.feedback.buffer)):
         invalid_operation(c)
-        c.feedback = Feedback(np.zeros(0, np.float32), E.GL_2D)
+        c.feedback = c.feedback or Feedback(np.zeros(0, np.float32), E.GL_2D)
     result = 0
     if c.render_mode == E.GL_SELECT:
         s = c.select
