@@ -450,6 +450,11 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     PyOpenGL's shape (width, height, components), or (width, components) for a 1D
     texture, less the last for one component or a packed type."""
     dims = 1 if target == E.GL_TEXTURE_1D else 2
+    spec = _image_target(target, dims)
+    if spec is None or spec[2]:             # Mesa: the target, the level, then format and type
+        return invalid_enum(c)
+    if not 0 <= int(level) < MAX_LEVELS:
+        return invalid_value(c)
     error = pixels.format_type_error(format, type)
     if error:
         c.set_error(error)
