@@ -27,7 +27,8 @@ from softgl.gl import _enums as E
 
 SIZE = 16                       # framebuffer width and height of every sequence
 VERTICES = 64                   # client-array elements: every draw reads fewer
-UNITS = 4                       # texture units fuzzed (wt-limits raises softgl's 4 to Mesa's 8)
+UNITS = 8                       # texture units fuzzed: Mesa llvmpipe's and softgl's
+CLIP_PLANES = 8
 
 # --- values -------------------------------------------------------------------------------
 
@@ -56,6 +57,7 @@ CAPS = ("GL_LIGHTING", "GL_DEPTH_TEST", "GL_CULL_FACE", "GL_FOG", "GL_NORMALIZE"
         "GL_TEXTURE_1D", "GL_TEXTURE_2D", "GL_TEXTURE_CUBE_MAP", "GL_TEXTURE_GEN_S", "GL_TEXTURE_GEN_T",
         "GL_TEXTURE_GEN_R", "GL_TEXTURE_GEN_Q") + tuple(f"GL_LIGHT{i}" for i in range(8)) \
     + tuple(f"GL_CLIP_PLANE{i}" for i in range(6))
+MORE_PLANES = tuple(E.GL_CLIP_PLANE0 + i for i in range(6, CLIP_PLANES))     # no GL_CLIP_PLANE6 name
 CLIENT = ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_TEXTURE_COORD_ARRAY")
 PRIMITIVES = ("GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP", "GL_TRIANGLES", "GL_TRIANGLE_STRIP",
               "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")
@@ -84,7 +86,9 @@ TEX_FLOAT_PARAMS = ("GL_TEXTURE_MIN_LOD", "GL_TEXTURE_MAX_LOD", "GL_TEXTURE_BASE
                     "GL_TEXTURE_PRIORITY", "GL_TEXTURE_LOD_BIAS")
 TEX_ENV_MODES = ("GL_MODULATE", "GL_DECAL", "GL_BLEND", "GL_REPLACE", "GL_ADD", "GL_COMBINE")
 FORMATS = ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_ALPHA", "GL_LUMINANCE_ALPHA", "GL_BGRA", "GL_RED")
-TYPES = ("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_BYTE", "GL_UNSIGNED_SHORT")      # packed types: wt-limits
+TYPES = ("GL_UNSIGNED_BYTE", "GL_FLOAT", "GL_BYTE", "GL_UNSIGNED_SHORT", "GL_UNSIGNED_SHORT_5_6_5",
+         "GL_UNSIGNED_SHORT_4_4_4_4", "GL_UNSIGNED_INT_8_8_8_8", "GL_UNSIGNED_INT_2_10_10_10_REV",
+         "GL_UNSIGNED_BYTE_3_3_2")
 INTERNAL = ("GL_RGBA", "GL_RGB", "GL_LUMINANCE", "GL_ALPHA", "GL_LUMINANCE_ALPHA", "GL_INTENSITY",
             "GL_RGBA8", "GL_RGB8")
 TEX_SIZES = st.sampled_from((0, 1, 2, 4, 8, 16, 3, -1, 1 << 20))     # never 17..16384: data is 64 KiB
@@ -93,6 +97,13 @@ ARRAY_TYPES = ("GL_FLOAT", "GL_DOUBLE", "GL_SHORT", "GL_INT", "GL_UNSIGNED_BYTE"
 
 def _call(name, *arg_strategies):
     return st.tuples(st.just(name), st.tuples(*arg_strategies))
+
+
+small_pos = st.sampled_from((0, 1, 4, -1))
+ATTRIB_MASKS = (E.GL_ALL_ATTRIB_BITS, E.GL_CURRENT_BIT, E.GL_ENABLE_BIT, E.GL_LIGHTING_BIT, E.GL_TEXTURE_BIT,
+                E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT, E.GL_TRANSFORM_BIT | E.GL_VIEWPORT_BIT,
+                E.GL_POLYGON_BIT | E.GL_POLYGON_STIPPLE_BIT | E.GL_LINE_BIT | E.GL_POINT_BIT, E.GL_FOG_BIT,
+                E.GL_PIXEL_MODE_BIT | E.GL_LIST_BIT | E.GL_HINT_BIT | E.GL_EVAL_BIT | E.GL_SCISSOR_BIT, 0)
 
 
 light = st.one_of(st.integers(E.GL_LIGHT0, E.GL_LIGHT0 + 7), wrong_enum)
@@ -113,6 +124,26 @@ def _tex_param():
     )
 
 
+byte = st.integers(-128, 127)
+ubyte = st.integers(0, 255)
+short = st.sampled_from((-32768, -1, 0, 1, 100, 32767))
+ushort = st.sampled_from((0, 1, 1000, 65535))
+uint = st.sampled_from((0, 1, 1 << 31, (1 << 32) - 1))
+coord_int = st.sampled_from((-2, -1, 0, 1, 2))
+coord = st.floats(-1.5, 1.5, width=32)
+# the typed variants of the per-vertex calls (PyOpenGL's names; ints in the type's range)
+TYPED = (
+    _call("glColor3b", byte, byte, byte), _call("glColor4ub", ubyte, ubyte, ubyte, ubyte),
+    _call("glColor3s", short, short, short), _call("glColor3us", ushort, ushort, ushort),
+    _call("glColor4ui", uint, uint, uint, uint), _call("glColor3d", plain_float, plain_float, plain_float),
+    _call("glVertex2i", coord_int, coord_int), _call("glVertex3d", coord, coord, coord),
+    _call("glVertex4s", coord_int, coord_int, coord_int, st.sampled_from((1, 2))),
+    _call("glNormal3b", byte, byte, byte), _call("glNormal3i", coord_int, coord_int, coord_int),
+    _call("glTexCoord1f", plain_float), _call("glTexCoord3f", plain_float, plain_float, plain_float),
+    _call("glTexCoord4d", plain_float, plain_float, plain_float, plain_float),
+    _call("glMultiTexCoord1f", unit, plain_float),
+)
+
 # calls allowed between glBegin and glEnd, and a few that are not
 INSIDE = st.one_of(
     _call("glVertex3f", *[st.floats(-1.5, 1.5, width=32)] * 3),
@@ -128,6 +159,8 @@ INSIDE = st.one_of(
     _call("glMaterialf", enum(*FACES), st.just(E.GL_SHININESS), any_float),
     _call("glArrayElement", st.integers(0, VERTICES - 1)),
     _call("glCallList", list_name),
+    _call("glEdgeFlag", st.integers(0, 1)),
+    *TYPED,
     # not allowed inside: GL_INVALID_OPERATION
     _call("glEnable", enum(*CAPS)),
     _call("glMatrixMode", enum("GL_MODELVIEW")),
@@ -139,6 +172,7 @@ INSIDE = st.one_of(
 CALLS = st.one_of(
     # enables
     _call("glEnable", enum(*CAPS)), _call("glEnable", enum(*CAPS)), _call("glDisable", enum(*CAPS)),
+    _call("glEnable", st.sampled_from(MORE_PLANES)), _call("glDisable", st.sampled_from(MORE_PLANES)),
     _call("glIsEnabled", enum(*CAPS, *CLIENT)),
     _call("glEnableClientState", enum(*CLIENT)), _call("glDisableClientState", enum(*CLIENT)),
     # matrices
@@ -205,7 +239,7 @@ CALLS = st.one_of(
     _call("glPointSize", any_float), _call("glLineWidth", any_float),
     _call("glHint", enum("GL_FOG_HINT", "GL_PERSPECTIVE_CORRECTION_HINT", "GL_LINE_SMOOTH_HINT"),
           enum("GL_FASTEST", "GL_NICEST", "GL_DONT_CARE")),
-    _call("glClipPlane", st.one_of(st.integers(E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE0 + 5), wrong_enum), floats(4)),
+    _call("glClipPlane", st.one_of(st.integers(E.GL_CLIP_PLANE0, E.GL_CLIP_PLANE0 + CLIP_PLANES - 1), wrong_enum), floats(4)),
     # clearing
     _call("glClearColor", *[any_float] * 4), _call("glClearDepth", any_float), _call("glClearStencil", small_int),
     _call("glClear", st.sampled_from((E.GL_COLOR_BUFFER_BIT, E.GL_DEPTH_BUFFER_BIT | E.GL_COLOR_BUFFER_BIT,
@@ -238,6 +272,40 @@ CALLS = st.one_of(
     _call("glGetMaterialfv", enum(*FACES), enum(*MATERIAL_VECTORS, "GL_SHININESS")),
     _call("glGetTexParameterfv", enum(*TEX_TARGETS), enum(*TEX_PARAMS, *TEX_FLOAT_PARAMS, "GL_TEXTURE_BORDER_COLOR")),
     _call("glGetError"), _call("glFlush"), _call("glFinish"),
+    _call("glGetString", enum("GL_VENDOR", "GL_RENDERER", "GL_VERSION", "GL_EXTENSIONS")),
+    _call("glReadPixels", small_pos, small_pos, TEX_SIZES.filter(lambda n: n <= 16), TEX_SIZES.filter(lambda n: n <= 16),
+          enum("GL_RGBA", "GL_RGB", "GL_RED", "GL_ALPHA", "GL_LUMINANCE", "GL_DEPTH_COMPONENT", "GL_STENCIL_INDEX",
+               "GL_BGRA"), enum(*TYPES, "GL_INT", "GL_UNSIGNED_INT", "GL_SHORT")),
+    _call("glGetTexImage", enum(*TEX_TARGETS[:2], "GL_TEXTURE_CUBE_MAP_POSITIVE_X"), st.sampled_from((0, 1, -1, 40)),
+          enum(*FORMATS), enum(*TYPES)),
+    # later entry points: lighting model scalars, pack state, raster position and bitmaps,
+    # attribute stacks, stipple and edge flags, selection and feedback
+    _call("glLightModelf", enum("GL_LIGHT_MODEL_LOCAL_VIEWER", "GL_LIGHT_MODEL_TWO_SIDE",
+                                "GL_LIGHT_MODEL_COLOR_CONTROL"), any_float),
+    _call("glLightModeli", enum("GL_LIGHT_MODEL_LOCAL_VIEWER", "GL_LIGHT_MODEL_TWO_SIDE",
+                                "GL_LIGHT_MODEL_COLOR_CONTROL"), small_int),
+    _call("glPixelStorei", enum("GL_PACK_ALIGNMENT"), st.sampled_from((1, 2, 4, 8, 3, 0, -1))),
+    _call("glPixelStorei", enum("GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS", "GL_PACK_SKIP_PIXELS", "GL_PACK_SWAP_BYTES",
+                                "GL_PACK_LSB_FIRST", "GL_UNPACK_SWAP_BYTES", "GL_UNPACK_LSB_FIRST"),
+          st.sampled_from((0, 1, 4, -1))),
+    _call("glRasterPos3f", *[any_float] * 3), _call("glRasterPos2i", coord_int, coord_int),
+    _call("glRasterPos4f", coord, coord, coord, st.sampled_from((1.0, 0.0, -1.0, 2.0))),
+    _call("glWindowPos2i", small_int, small_int), _call("glWindowPos3f", any_float, any_float, any_float),
+    _call("glBitmap", st.sampled_from((0, 1, 8, 16, -1)), st.sampled_from((0, 1, 8, -1)), any_float, any_float,
+          any_float, any_float),
+    _call("glPushAttrib", st.sampled_from(ATTRIB_MASKS)), _call("glPopAttrib"),
+    _call("glPushClientAttrib", st.sampled_from((E.GL_CLIENT_PIXEL_STORE_BIT, E.GL_CLIENT_VERTEX_ARRAY_BIT,
+                                                 E.GL_CLIENT_ALL_ATTRIB_BITS, 0))), _call("glPopClientAttrib"),
+    _call("glLineStipple", st.sampled_from((0, 1, 3, 256, 300, -1)), st.sampled_from((0, 0xFFFF, 0x0F0F, 0xAAAA))),
+    _call("glPolygonStipple", st.sampled_from((0x00, 0xFF, 0x55, 0x0F))),
+    _call("glEdgeFlag", st.integers(0, 1)),
+    _call("glRenderMode", enum("GL_RENDER", "GL_SELECT", "GL_FEEDBACK")),
+    _call("glSelectBuffer", st.sampled_from((0, 4, 64, -1))),
+    _call("glFeedbackBuffer", st.sampled_from((0, 8, 256, -1)),
+          enum("GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE", "GL_4D_COLOR_TEXTURE")),
+    _call("glInitNames"), _call("glPushName", small_int), _call("glPopName"), _call("glLoadName", small_int),
+    _call("glPassThrough", any_float),
+    *TYPED,
 )
 
 
@@ -322,6 +390,37 @@ class Player:
             target, level, x, y, w, h, fmt, gltype = args
             return self.gl("glTexSubImage2D")(target, level, x, y, w, h, fmt, gltype,
                                               client_bytes(E.GL_UNSIGNED_BYTE, TEX_BYTES))
+        if name == "glReadPixels":
+            if self.mesa:
+                return self.gl(name)(*args, np.zeros(TEX_BYTES, np.uint8))
+            return G.glReadPixels(*args)
+        if name == "glGetTexImage":
+            if self.mesa:
+                return self.gl(name)(*args, np.zeros(TEX_BYTES * 4, np.uint8))
+            return G.glGetTexImage(*args)
+        if name == "glGetString":
+            return self.gl(name)(*args)
+        if name == "glBitmap":
+            w, h, *rest = args
+            if w > 0 or h > 0:
+                self.drew = True
+            return self.gl(name)(w, h, *rest, client_bytes(E.GL_UNSIGNED_BYTE, 256))
+        if name == "glPolygonStipple":
+            return self.gl(name)(bytes([args[0]]) * 128)
+        if name == "glSelectBuffer":
+            if not self.mesa:
+                return G.glSelectBuffer(*args)
+            buffer = np.zeros(256, np.uint32)
+            self.keep.append(buffer)
+            return self.gl(name)(args[0], buffer)
+        if name == "glFeedbackBuffer":
+            if not self.mesa:
+                return G.glFeedbackBuffer(*args)
+            buffer = np.zeros(256, np.float32)
+            self.keep.append(buffer)
+            return self.gl(name)(*args, buffer)
+        if name == "glRenderMode" and self.mesa:
+            return self.gl(name)(*args)
         if name == "glDrawElements":
             mode, count, gltype, indices = args
             self.drew = True
@@ -399,16 +498,14 @@ def _state_names():
 
 # Differences kept on purpose: the name and why.
 ALLOWED = {
-    "GL_MAX_TEXTURE_UNITS": "softgl has 4 units, Mesa 8 (wt-limits raises it)",
-    "GL_MAX_TEXTURE_SIZE": "8192 against 16384 (wt-limits raises it)",
     "GL_MAX_VIEWPORT_DIMS": "an implementation limit, not behaviour",
     "GL_POINT_SIZE_RANGE": "an implementation limit", "GL_LINE_WIDTH_RANGE": "an implementation limit",
     "GL_ALIASED_POINT_SIZE_RANGE": "an implementation limit",
     "GL_ALIASED_LINE_WIDTH_RANGE": "an implementation limit",
     "GL_SUBPIXEL_BITS": "an implementation limit (Mesa 4 bits, softgl 8)",
+    "GL_MAX_TEXTURE_IMAGE_UNITS": "Mesa's 32 are fragment-shader samplers; softgl has no shaders, its 8 "
+                                  "fixed-function units are GL_MAX_TEXTURE_UNITS (the same as Mesa's)",
     "GL_DOUBLEBUFFER": "OSMesa's buffer is single; an implementation property",
-    "GL_MAX_CUBE_MAP_TEXTURE_SIZE": "8192 against 16384 (wt-limits raises it)",
-    "GL_MAX_TEXTURE_COORDS": "4 units against 8 (wt-limits)", "GL_MAX_TEXTURE_IMAGE_UNITS": "4 units (wt-limits)",
 }
 ALLOWED_STATE = {getattr(E, n) for n in ALLOWED if hasattr(E, n)}
 
@@ -472,13 +569,15 @@ def snapshot(player, names):
             s[(getter, ENUM_NAMES.get(p, hex(p)))] = _read_get(player, getter, p)
     for cap in CAPS + CLIENT:
         s[("glIsEnabled", cap)] = _read(player, "glIsEnabled", getattr(E, cap))
+    for cap in MORE_PLANES:
+        s[("glIsEnabled", cap)] = _read(player, "glIsEnabled", cap)
     for i in range(8):
         for p in LIGHT_VECTORS + LIGHT_SCALARS:
             s[("glGetLightfv", i, p)] = _read(player, "glGetLightfv", E.GL_LIGHT0 + i, getattr(E, p))
     for face in ("GL_FRONT", "GL_BACK"):
         for p in MATERIAL_VECTORS[:4] + ("GL_SHININESS",):
             s[("glGetMaterialfv", face, p)] = _read(player, "glGetMaterialfv", getattr(E, face), getattr(E, p))
-    for i in range(6):
+    for i in range(CLIP_PLANES):
         s[("glGetClipPlane", i)] = _read(player, "glGetClipPlane", E.GL_CLIP_PLANE0 + i)
     for u in range(UNITS):
         G.glActiveTexture(E.GL_TEXTURE0 + u)
@@ -525,6 +624,9 @@ def allowed(key, got, want, states=()):
         return ALLOWED_DIFFERENCES["NaN shininess"]
     if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vg) and not all(math.isfinite(x) for x in vw):
         return ALLOWED_DIFFERENCES["non-finite planes"]
+    if str(key[1]).startswith("GL_CURRENT_RASTER") and len(states) == 2 and not all(
+            math.isfinite(x) for x in states[1].get(("glGetFloatv", "GL_CURRENT_RASTER_POSITION"), (0, ()))[1]):
+        return ALLOWED_DIFFERENCES["non-finite raster position"]
     if key[0] == "glGetTexLevelParameteriv" and key[3] == "GL_TEXTURE_INTERNAL_FORMAT" and vg == (1.0,):
         return ALLOWED_DIFFERENCES["empty level format"]
     return None
@@ -549,6 +651,10 @@ ALLOWED_DIFFERENCES = {
     "legacy state": "glGet names Mesa answers that softgl does not keep (colour index, raster position, "
                     "accumulation buffer, selection and feedback, maps, pixel maps) are not fuzzed: softgl has "
                     "no calls that set them.",
+    "non-finite raster position": "a raster position through a NaN or inf transform: Mesa's clip tests let "
+                                  "NaN through and keep a valid NaN position; softgl marks it invalid (GL 2.1 "
+                                  "section 2.13 defines no result) so that no NaN reaches glBitmap or "
+                                  "glDrawPixels.",
     "empty level format": "GL_TEXTURE_INTERNAL_FORMAT of a level never specified: GL 2.1 table 6.19 gives 1, "
                           "Mesa answers GL_RGBA; softgl follows the spec.",
 }
