@@ -65,3 +65,19 @@ def test_the_call_mesa_crashes_on_is_never_played():
                            fuzzing.os.path.abspath(fuzzing.__file__)))))
     assert r.returncode == 0, r.stderr[-2000:]
     assert r.stdout.strip().splitlines()[-1] == "[]"
+
+
+@pytest.mark.parametrize("mode, buffer", ((E.GL_SELECT, ("glSelectBuffer", (0,))),
+                                          (E.GL_FEEDBACK, ("glFeedbackBuffer", (0, E.GL_2D)))))
+def test_render_mode_without_a_buffer_errs_every_time(mode, buffer, mesa, state_names):
+    # no buffer, or one of size 0: GL_INVALID_OPERATION at every switch to the mode, as Mesa
+    calls = [("glRenderMode", (mode,)), ("glRenderMode", (mode,)), ("glRenderMode", (E.GL_RENDER,)), buffer,
+             ("glRenderMode", (mode,)), ("glRenderMode", (E.GL_RENDER,))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_get_tex_image_checks_target_then_level_then_format(mesa, state_names):
+    calls = [("glGetTexImage", (0xFFFF, 1, E.GL_LUMINANCE_ALPHA, E.GL_UNSIGNED_SHORT_5_6_5)),
+             ("glGetTexImage", (TEX2D, 40, 0, 0)), ("glGetTexImage", (TEX2D, -1, E.GL_RGBA, 0)),
+             ("glGetTexImage", (TEX2D, 0, 0, 0))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
