@@ -42,11 +42,12 @@ PACKED_FORMATS = {3: (E.GL_RGB,), 4: (E.GL_RGBA, E.GL_BGRA)}
 def format_type_error(fmt, gltype, formats=None):
     """The GL error of an external format and type, or None when they go together:
     GL_INVALID_ENUM for an unknown one, GL_INVALID_OPERATION for a packed type whose
-    component count is not the format's (GL 2.1 section 3.6.4)."""
-    if fmt not in (FORMAT_COMPONENTS if formats is None else formats) or gltype not in TYPE_DTYPES:
-        return E.GL_INVALID_ENUM
+    component count is not the format's (GL 2.1 section 3.6.4), whatever the format: Mesa
+    checks a packed type's format before it checks that the format is one at all."""
     if gltype in PACKED_TYPES and fmt not in PACKED_FORMATS[len(PACKED_TYPES[gltype][1])]:
         return E.GL_INVALID_OPERATION
+    if fmt not in (FORMAT_COMPONENTS if formats is None else formats) or gltype not in TYPE_DTYPES:
+        return E.GL_INVALID_ENUM
     return None
 
 

@@ -216,7 +216,8 @@ glFogi, glFogiv = glFogf, glFogfv
 def glAlphaFunc(c, func, ref):
     if func not in COMPARE_FUNCS:
         return invalid_enum(c)
-    c.alpha_func = (func, min(max(float(ref), 0.0), 1.0))
+    ref = float(ref)
+    c.alpha_func = (func, 0.0 if ref != ref else min(max(ref, 0.0), 1.0))     # NaN: 0, as Mesa
 
 
 @glfunc()
@@ -289,9 +290,10 @@ def glPixelStorei(c, pname, param):
         if int(param) not in (1, 2, 4, 8):
             return invalid_value(c)
         setattr(c, "pack_alignment" if pname == E.GL_PACK_ALIGNMENT else "unpack_alignment", int(param))
+    elif pname in (E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST):
+        c.pixel_store[pname] = int(param != 0)      # booleans: any value, as Mesa
     elif pname in (E.GL_UNPACK_ROW_LENGTH, E.GL_UNPACK_SKIP_ROWS, E.GL_UNPACK_SKIP_PIXELS,
-                   E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS, E.GL_PACK_SKIP_PIXELS,
-                   E.GL_UNPACK_SWAP_BYTES, E.GL_UNPACK_LSB_FIRST, E.GL_PACK_SWAP_BYTES, E.GL_PACK_LSB_FIRST):
+                   E.GL_PACK_ROW_LENGTH, E.GL_PACK_SKIP_ROWS, E.GL_PACK_SKIP_PIXELS):
         if int(param) < 0:
             return invalid_value(c)
         c.pixel_store[pname] = int(param)
@@ -321,13 +323,13 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     ``a.reshape(height, width, -1)`` is the image.
     """
     packed = type in pixels.PACKED_TYPES
-    if format not in READ_FORMATS or not (type in READ_TYPES or packed):
-        return invalid_enum(c)
+    if width < 0 or height < 0:         # Mesa checks the size before the format and type
+        return invalid_value(c)
     error = pixels.format_type_error(format, type, READ_FORMATS)
+    if not error and not (type in READ_TYPES or packed):
+        error = E.GL_INVALID_ENUM
     if error:
         return c.set_error(error)
-    if width < 0 or height < 0:
-        return invalid_value(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
     fb = c.fb
     ncomp = READ_FORMATS[format]
