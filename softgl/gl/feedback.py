@@ -222,10 +222,10 @@ def glRenderMode(c, mode):
 def glSelectBuffer(c, size, buffer=None):
     """The selection buffer: ``size`` GLuint values, a new ``(size,) uint32`` array unless one
     is given; returns it (PyOpenGL's convention). GL_INVALID_OPERATION in GL_SELECT mode."""
+    if size < 0:                        # Mesa checks the size before the mode
+        return invalid_value(c)
     if c.render_mode == E.GL_SELECT:
         return invalid_operation(c)
-    if size < 0:
-        return invalid_value(c)
     if buffer is None:
         buffer = np.zeros(int(size), np.uint32)
     elif not isinstance(buffer, np.ndarray) or buffer.dtype != np.uint32 or buffer.size < size:
@@ -241,10 +241,10 @@ def glFeedbackBuffer(c, size, type, buffer=None):
     given; returns it."""
     if c.render_mode == E.GL_FEEDBACK:
         return invalid_operation(c)
+    if size < 0:                        # Mesa checks the size before the type
+        return invalid_value(c)
     if type not in FEEDBACK_TYPES:
         return invalid_enum(c)
-    if size < 0:
-        return invalid_value(c)
     if buffer is None:
         buffer = np.zeros(int(size), np.float32)
     elif not isinstance(buffer, np.ndarray) or buffer.dtype != np.float32 or buffer.size < size:
