@@ -459,10 +459,11 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     if error:
         c.set_error(error)
         return None
-    found = _level_for_update(c, dims, target, level)
-    if found is None:
+    tex_target, face, _ = spec
+    tex = c.bound_texture(tex_target)
+    img = tex.level(int(level), face)
+    if img is None:                     # a level never specified: nothing, and no error (Mesa)
         return None
-    tex, face, img = found
     out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
