@@ -94,11 +94,11 @@ def glWindowPos3f(c, x, y, z):
     (GL 2.1 section 2.13): z in [0, 1] goes through the depth range; the position is
     valid, with the current colour, texture coordinates as they are, distance 0."""
     n, f = c.depth_range
-    zc = min(max(float(z), 0.0), 1.0)
+    zc = 0.0 if z != z else min(max(float(z), 0.0), 1.0)       # NaN: 0, as Mesa's clamp
     r = raster(c)
     r.valid = True
     r.window = (float(x), float(y), n + zc * (f - n), 1.0)
-    r.color = tuple(float(v) for v in c.color)
+    r.color = tuple(float(v) for v in np.clip(c.color, 0.0, 1.0))       # clamped, as Mesa
     r.texcoords = [tuple(float(v) for v in c.texcoord[u]) for u in range(MAX_TEXTURE_UNITS)]
     r.distance = 0.0
 
@@ -182,6 +182,8 @@ def glBitmap(c, width, height, xorig, yorig, xmove, ymove, bitmap):
 
 @glfunc()
 def _bitmap_bits(c, width, height, xorig, yorig, xmove, ymove, bits):
+    if c.render_mode != E.GL_RENDER:
+        bits = None         # selection and feedback touch no pixels; the position still moves (Mesa)
     draw_bitmaps(c, [(xorig, yorig, xmove, ymove, bits)])
 
 
