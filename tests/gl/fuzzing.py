@@ -341,6 +341,7 @@ class Player:
         self.G, self.mesa = G, mesa
         self.keep = []            # client data GL may still read (pointers)
         self.drew = False
+        self.answers = []         # what each query in the sequence answered: (key, (error, values), context)
         self.compiling = False    # between a glNewList and a glEndList that succeeded
 
     def prelude(self):
@@ -356,6 +357,17 @@ class Player:
             G.glClientActiveTexture(G.GL_TEXTURE0 + u)
             G.glTexCoordPointer(4, G.GL_FLOAT, 0, data)
         G.glClientActiveTexture(G.GL_TEXTURE0)
+
+    def reset_pack(self):
+        """GL's initial pack state and render mode: the image read after the sequence (PyOpenGL sizes
+        its buffer by width and height alone, so skipped rows would write past it)."""
+        G = self.G
+        self.gl("glRenderMode")(E.GL_RENDER)      # PyOpenGL's wrapper fails leaving GL_SELECT
+        for pname in ("GL_PACK_ROW_LENGTH", "GL_PACK_SKIP_ROWS", "GL_PACK_SKIP_PIXELS", "GL_PACK_SWAP_BYTES",
+                      "GL_PACK_LSB_FIRST"):
+            G.glPixelStorei(getattr(E, pname), 0)
+        G.glPixelStorei(E.GL_PACK_ALIGNMENT, 4)
+        G.glGetError()
 
     def gl(self, name):
         """The entry point ``name``; on Mesa its C function, without PyOpenGL's conveniences
@@ -406,7 +418,7 @@ class Player:
                 self.drew = True
             return self.gl(name)(w, h, *rest, client_bytes(E.GL_UNSIGNED_BYTE, 256))
         if name == "glPolygonStipple":
-            return self.gl(name)(bytes([args[0]]) * 128)
+            return self.gl(name)(bytes([args[0]]) * 4096)       # 128 bytes and what unpack skips
         if name == "glSelectBuffer":
             if not self.mesa:
                 return G.glSelectBuffer(*args)
@@ -446,6 +458,12 @@ class Player:
     def step(self, name, args):
         """One step; the GL error code after it (the first of a glBegin group)."""
         G = self.G
+        if name in ANSWERED:
+            code, values = (_read_get if name in GETTERS else _read)(self, name, *args)
+            key = (name,) + tuple(ENUM_NAMES.get(a, a) for a in args)
+            self.answers.append((key, (code, values), {k: _read_get(self, "glGetFloatv", getattr(E, k[1]))
+                                                       for k in CONTEXT_KEYS}))
+            return code
         if name != "begin":
             try:
                 self.call(name, args)
@@ -479,6 +497,13 @@ class Player:
 # died on it after 1,958 sequences. So no glCallList is played inside a glBegin group while a
 # list is being compiled; outside compilation, and outside glBegin, glCallList stays fuzzed.
 MESA_CRASH = "glCallList inside glBegin/glEnd while a display list is compiled (Mesa segfaults)"
+
+# queries whose answers inside a sequence are compared, not only their errors; with each, the
+# state allowed() consults, read at the same moment
+GETTERS = ("glGetFloatv", "glGetIntegerv", "glGetBooleanv")
+ANSWERED = GETTERS + ("glGetLightfv", "glGetMaterialfv", "glGetTexParameterfv", "glIsEnabled")
+CONTEXT_KEYS = [("glGetFloatv", m) for m in ("GL_MODELVIEW_MATRIX", "GL_PROJECTION_MATRIX", "GL_TEXTURE_MATRIX",
+                                             "GL_POINT_SIZE", "GL_LINE_WIDTH", "GL_CURRENT_RASTER_POSITION")]
 
 _NAMES = []
 
@@ -622,7 +647,9 @@ def allowed(key, got, want, states=()):
         return ALLOWED_DIFFERENCES["NaN sizes"]
     if key[0] == "glGetMaterialfv" and key[2] == "GL_SHININESS" and all(math.isnan(x) for x in vw):
         return ALLOWED_DIFFERENCES["NaN shininess"]
-    if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vg) and not all(math.isfinite(x) for x in vw):
+    if key[0] == "glGetLightfv" and key[2] in LIGHT_SCALARS and vw and all(math.isnan(x) for x in vw):
+        return ALLOWED_DIFFERENCES["NaN light scalars"]
+    if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vw):
         return ALLOWED_DIFFERENCES["non-finite planes"]
     if str(key[1]).startswith("GL_CURRENT_RASTER") and len(states) == 2 and not all(
             math.isfinite(x) for x in states[1].get(("glGetFloatv", "GL_CURRENT_RASTER_POSITION"), (0, ()))[1]):
@@ -640,14 +667,18 @@ ALLOWED_DIFFERENCES = {
                            "section 2.11.2 writes it; GL defines no result for non-finite matrices.",
     "matrix booleans": "glGetBooleanv of a matrix whose glGetFloatv agrees within rounding: an entry ~1e-9 "
                        "in one and exactly 0 in the other reads TRUE against FALSE.",
-    "non-finite planes": "a clip plane through a non-finite modelview inverse: inf against NaN entries; GL defines "
-                         "no result.",
+    "non-finite planes": "a clip plane through a non-finite modelview inverse: Mesa's NaN or inf entries "
+                         "against softgl's inf, NaN, or (where no inverse exists) the plane as given; GL "
+                         "defines no result.",
     "negative first": "glDrawArrays with first < 0 is not fuzzed: Mesa sets no error and reads before the "
                       "array; softgl sets GL_INVALID_VALUE (GL 3.1's rule) rather than read outside client data.",
     "NaN sizes": "glPointSize(NaN) and glLineWidth(NaN): Mesa sets no error and stores NaN; softgl sets no "
                  "error and keeps the old size, so that no NaN reaches the rasterizer.",
     "NaN shininess": "glMaterialf(GL_SHININESS, NaN): Mesa stores NaN (its range check lets NaN through); "
                      "softgl keeps the old exponent so that no NaN reaches the lighting kernel.",
+    "NaN light scalars": "glLightf(GL_CONSTANT_ATTENUATION (or another scalar), NaN): Mesa stores NaN (its "
+                         "range checks let NaN through); softgl sets no error either and keeps the old value, "
+                         "so that no NaN reaches the lighting kernel.",
     "legacy state": "glGet names Mesa answers that softgl does not keep (colour index, raster position, "
                     "accumulation buffer, selection and feedback, maps, pixel maps) are not fuzzed: softgl has "
                     "no calls that set them.",
@@ -658,6 +689,15 @@ ALLOWED_DIFFERENCES = {
     "empty level format": "GL_TEXTURE_INTERNAL_FORMAT of a level never specified: GL 2.1 table 6.19 gives 1, "
                           "Mesa answers GL_RGBA; softgl follows the spec.",
 }
+
+
+def _with_context(context):
+    """The context of an answer as allowed() reads a snapshot: transposed matrices as well."""
+    out = dict(context)
+    for m in ("MODELVIEW", "PROJECTION", "TEXTURE"):
+        out[("glGetFloatv", f"GL_TRANSPOSE_{m}_MATRIX")] = context[("glGetFloatv", f"GL_{m}_MATRIX")]
+    out[("glGetFloatv", "GL_MODELVIEW0_MATRIX_EXT")] = context[("glGetFloatv", "GL_MODELVIEW_MATRIX")]
+    return out
 
 
 def _same(a, b):
@@ -682,7 +722,8 @@ def play(impl, calls, names):
         p = Player(G, mesa)
         p.prelude()
         codes = [p.step(n, a) for n, a in list(calls) + [("glEndList", ())]]
-        out.update(codes=codes, state=snapshot(p, names), drew=p.drew)
+        out.update(codes=codes, state=snapshot(p, names), drew=p.drew, answers=p.answers, player=p)
+        p.reset_pack()
 
     if impl == "softgl":
         from softgl import gl
@@ -706,6 +747,9 @@ def compare(calls, mesa, names):
     for i, (g, w) in enumerate(zip(got["codes"], want["codes"])):
         if g != w:
             diffs.append(f"call {i} {steps[i]}: softgl {hex(g)}, mesa {hex(w)}")
+    for (k, g, cg), (_, w, cw) in zip(got["answers"], want["answers"]):
+        if not _same(g, w) and not allowed(k, g, w, (_with_context(cg), _with_context(cw))):
+            diffs.append(f"answer {k}: softgl {g}, mesa {w}")
     for k, w in want["state"].items():
         g = got["state"][k]
         if not _same(g, w) and not allowed(k, g, w, (got["state"], want["state"])):
