@@ -81,3 +81,32 @@ def test_get_tex_image_checks_target_then_level_then_format(mesa, state_names):
              ("glGetTexImage", (TEX2D, 40, 0, 0)), ("glGetTexImage", (TEX2D, -1, E.GL_RGBA, 0)),
              ("glGetTexImage", (TEX2D, 0, 0, 0))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_pixel_calls_set_mesa_errors_and_values(mesa, state_names):
+    calls = [("glReadPixels", (0, 0, -1, 0, E.GL_LUMINANCE_ALPHA, E.GL_UNSIGNED_INT_2_10_10_10_REV)),
+             ("glReadPixels", (0, 0, 4, 4, 0, E.GL_UNSIGNED_BYTE_3_3_2)),
+             ("glReadPixels", (0, 0, 4, 4, 0x1234, E.GL_UNSIGNED_BYTE)),
+             ("texImage", (2, TEX2D, 0, E.GL_RGBA, 4, 4, 0, 0x1234, E.GL_UNSIGNED_SHORT_4_4_4_4)),
+             ("glPixelStorei", (E.GL_UNPACK_SWAP_BYTES, 4)), ("glPixelStorei", (E.GL_PACK_LSB_FIRST, -1)),
+             ("glAlphaFunc", (E.GL_LESS, math.nan))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_select_and_feedback_buffers_check_the_size_first(mesa, state_names):
+    calls = [("glSelectBuffer", (4,)), ("glRenderMode", (E.GL_SELECT,)), ("glSelectBuffer", (-1,)),
+             ("glRenderMode", (E.GL_RENDER,)), ("glFeedbackBuffer", (-1, 0x1234))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_get_tex_image_of_an_empty_level_sets_no_error(mesa, state_names):
+    calls = [("glBindTexture", (E.GL_TEXTURE_1D, 1)), ("glGetTexImage", (E.GL_TEXTURE_1D, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_raster_position_and_bitmaps_as_mesa(mesa, state_names):
+    # the window position clamps colour and NaN depth; a bitmap in feedback mode draws nothing
+    calls = [("glColor4f", (90.0, -1.0, 0.5, 2.0)), ("glWindowPos3f", (1.0, 2.0, math.nan)),
+             ("glGetFloatv", (E.GL_CURRENT_RASTER_COLOR,)), ("glRenderMode", (E.GL_FEEDBACK,)),
+             ("glWindowPos2i", (0, 0)), ("glBitmap", (8, 8, 0.0, 0.0, 1.0, 1.0))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
