@@ -8,7 +8,8 @@
         the first mismatch and prints hypothesis's minimal failing sequence
 
 Prints sequences, calls, mismatches and exceptions; exits 1 if any mismatch or exception.
-The differences kept on purpose are fuzzing.ALLOWED and fuzzing.ALLOWED_DIFFERENCES.
+The differences kept on purpose are fuzzing.ALLOWED and fuzzing.ALLOWED_DIFFERENCES; the one
+call pattern Mesa itself crashes on is never played (fuzzing.MESA_CRASH).
 """
 import argparse
 import sys
