@@ -68,7 +68,9 @@ def _set_raster_pos(c, x, y, z, w):
     win = window_coordinates(clip[None], c.viewport, c.depth_range)[0]
     r.valid = True
     r.window = (float(win[0]), float(win[1]), float(win[2]), float(clip[3]))
-    r.color = tuple(float(v) for v in np.clip(var[0, V_FRONT:V_FRONT + 4], 0.0, 1.0))
+    # Mesa clamps a lit colour; without lighting it copies the current colour as it is
+    lit = E.GL_LIGHTING in c.enabled
+    r.color = tuple(float(v) for v in (np.clip(var[0, V_FRONT:V_FRONT + 4], 0.0, 1.0) if lit else c.color))
     r.distance = float(np.sqrt(np.dot(eye[:3], eye[:3])))
     r.texcoords = [tuple(float(v) for v in np.asarray(c.texcoord[u], np.float64) @ c.texture_stacks[u][-1].T)
                    for u in range(MAX_TEXTURE_UNITS)]
@@ -98,7 +100,7 @@ def glWindowPos3f(c, x, y, z):
     r = raster(c)
     r.valid = True
     r.window = (float(x), float(y), n + zc * (f - n), 1.0)
-    r.color = tuple(float(v) for v in np.clip(c.color, 0.0, 1.0))       # clamped, as Mesa
+    r.color = tuple(0.0 if v != v else min(max(float(v), 0.0), 1.0) for v in c.color)    # Mesa: clamped, NaN 0
     r.texcoords = [tuple(float(v) for v in c.texcoord[u]) for u in range(MAX_TEXTURE_UNITS)]
     r.distance = 0.0
 
@@ -238,7 +240,7 @@ def _fragments(c, r, xs, ys):
     win[:, 0], win[:, 1] = xs + 0.5, ys + 0.5
     win[:, 2], win[:, 3] = r.window[2], 1.0
     var = np.zeros((n, V_SHORT + 4 * n_units))
-    var[:, V_FRONT:V_FRONT + 4] = r.color
+    var[:, V_FRONT:V_FRONT + 4] = np.clip(np.nan_to_num(r.color, nan=0.0), 0.0, 1.0)   # an unlit colour is stored unclamped
     var[:, V_FOG] = r.distance
     for u in range(n_units):
         var[:, V_SHORT + 4 * u:V_SHORT + 4 * u + 4] = r.texcoords[u]
