@@ -110,3 +110,10 @@ def test_raster_position_and_bitmaps_as_mesa(mesa, state_names):
              ("glGetFloatv", (E.GL_CURRENT_RASTER_COLOR,)), ("glRenderMode", (E.GL_FEEDBACK,)),
              ("glWindowPos2i", (0, 0)), ("glBitmap", (8, 8, 0.0, 0.0, 1.0, 1.0))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_an_unlit_raster_colour_is_not_clamped_and_its_bitmap_draws(mesa, state_names):
+    calls = [("glColor3d", (-1.6, 1.3, 0.25)), ("glRasterPos3f", (0.0, 0.5, 0.5)),
+             ("glGetFloatv", (E.GL_CURRENT_RASTER_COLOR,)), ("glBitmap", (8, 8, 0.0, 0.0, 1.0, 1.0)),
+             ("glEnable", (E.GL_LIGHTING,)), ("glRasterPos3f", (0.0, -0.5, 0.5))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
