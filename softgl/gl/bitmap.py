@@ -71,7 +71,9 @@ def _set_raster_pos(c, x, y, z, w):
     # Mesa clamps a lit colour; without lighting it copies the current colour as it is
     lit = E.GL_LIGHTING in c.enabled
     r.color = tuple(float(v) for v in (np.clip(var[0, V_FRONT:V_FRONT + 4], 0.0, 1.0) if lit else c.color))
-    r.distance = float(np.sqrt(np.dot(eye[:3], eye[:3])))
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = eye[:3].astype(np.float32)      # in float, as Mesa: a 1e-38 coordinate squares to 0
+        r.distance = float(np.sqrt(np.dot(e, e)))
     r.texcoords = [tuple(float(v) for v in np.asarray(c.texcoord[u], np.float64) @ c.texture_stacks[u][-1].T)
                    for u in range(MAX_TEXTURE_UNITS)]
 
