@@ -117,3 +117,10 @@ def test_an_unlit_raster_colour_is_not_clamped_and_its_bitmap_draws(mesa, state_
              ("glGetFloatv", (E.GL_CURRENT_RASTER_COLOR,)), ("glBitmap", (8, 8, 0.0, 0.0, 1.0, 1.0)),
              ("glEnable", (E.GL_LIGHTING,)), ("glRasterPos3f", (0.0, -0.5, 0.5))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_raster_distance_is_computed_in_float(mesa, state_names):
+    # a 1e-38 eye coordinate squares to 0 in float: distance 0, glGetBooleanv FALSE, as Mesa
+    calls = [("glRasterPos3f", (-1.1754943508222875e-38, 0.0, 1e-30)),
+             ("glGetBooleanv", (E.GL_CURRENT_RASTER_DISTANCE,))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
