@@ -647,6 +647,9 @@ def allowed(key, got, want, states=()):
         return ALLOWED_DIFFERENCES["NaN sizes"]
     if key[0] == "glGetMaterialfv" and key[2] == "GL_SHININESS" and all(math.isnan(x) for x in vw):
         return ALLOWED_DIFFERENCES["NaN shininess"]
+    if key[1] == "GL_CURRENT_TEXTURE_COORDS" and len(vg) == len(vw) == 4 and _same((0, vg[:1]), (0, vw[:1])) \
+            and (tuple(vg[1:]) == (0.0, 0.0, 1.0) or tuple(vg[2:]) == (0.0, 1.0)):
+        return ALLOWED_DIFFERENCES["shorter texture coordinates"]
     if key[0] == "glGetLightfv" and key[2] in LIGHT_SCALARS and vw and all(math.isnan(x) for x in vw):
         return ALLOWED_DIFFERENCES["NaN light scalars"]
     if key[0] == "glGetClipPlane" and not all(math.isfinite(x) for x in vw):
@@ -679,6 +682,10 @@ ALLOWED_DIFFERENCES = {
     "NaN light scalars": "glLightf(GL_CONSTANT_ATTENUATION (or another scalar), NaN): Mesa stores NaN (its "
                          "range checks let NaN through); softgl sets no error either and keeps the old value, "
                          "so that no NaN reaches the lighting kernel.",
+    "shorter texture coordinates": "glTexCoord2f, glTexCoord1f, glTexCoord2f, glTexCoord1f: Mesa 22.3's "
+                                   "immediate mode keeps the second call's t after the last (its attribute "
+                                   "size, once grown back, is not shrunk); GL 2.1 section 2.7 sets t = 0, r = 0, "
+                                   "q = 1 for glTexCoord1, as softgl does.",
     "legacy state": "glGet names Mesa answers that softgl does not keep (colour index, raster position, "
                     "accumulation buffer, selection and feedback, maps, pixel maps) are not fuzzed: softgl has "
                     "no calls that set them.",
