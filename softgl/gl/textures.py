@@ -226,10 +226,16 @@ def _new_level(c, tex_target, internalformat, level, width, height, border, dims
     return base, level, width, height, border
 
 
-def _store_level(c, tex_target, face, level, img, base, border, dims):
-    """Make ``img`` (borders included) the level of the bound texture."""
+def _store_level(c, tex_target, face, level, img, base, border, dims, internal=None):
+    """Make ``img`` (borders included) the level of the bound texture; ``internal`` is the
+    internal format as the caller gave it (GL_TEXTURE_INTERNAL_FORMAT reads it back)."""
     tex = c.bound_texture(tex_target)
     tex.set_level(level, np.ascontiguousarray(_strip_border(img, border, dims)), base, face)
+    requested = tex.__dict__.setdefault("requested_formats", {})
+    if internal is None:
+        requested.pop((face, level), None)
+    else:
+        requested[(face, level)] = int(internal)
     _after_base_change(tex, level)
 
 
@@ -303,7 +309,7 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
             img = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
         except pixels.ShortData:
             return invalid_operation(c)
-    _store_level(c, tex_target, face, level, img, base, border, dims)
+    _store_level(c, tex_target, face, level, img, base, border, dims, internalformat)
 
 
 def _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims):
@@ -414,7 +420,7 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
         return None
     base, level, width, height, border = checked
     rgba = pixels.read_block(c.fb.color, int(x), int(y), width, height)
-    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims)
+    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims, internalformat)
 
 
 @glfunc()
@@ -644,6 +650,7 @@ def glGetTexLevelParameteriv(c, target, level, pname):
     if proxy:
         w, h, base, border = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
         specified = base is not None
+        requested = None
     else:
         tex = c.bound_texture(tex_target)
         img = tex.level(int(level), face)
@@ -651,8 +658,9 @@ def glGetTexLevelParameteriv(c, target, level, pname):
         h, w = img.shape[:2] if specified else (0, 0)
         base = tex.base_format(int(level), face) if specified else None
         border = 0
+        requested = getattr(tex, "requested_formats", {}).get((face, int(level))) if specified else None
     table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims == 2 else int(specified),
-             E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
+             E.GL_TEXTURE_INTERNAL_FORMAT: requested or pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
              E.GL_TEXTURE_DEPTH: int(specified)}
     if pname in table:
         return int(table[pname])
