@@ -124,3 +124,11 @@ def test_raster_distance_is_computed_in_float(mesa, state_names):
     calls = [("glRasterPos3f", (-1.1754943508222875e-38, 0.0, 1e-30)),
              ("glGetBooleanv", (E.GL_CURRENT_RASTER_DISTANCE,))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_texture_internal_format_reads_back_as_requested(mesa, state_names):
+    # GL 2.1 table 6.17 and Mesa: the internal format as given (1, GL_RGBA8), not its base format
+    calls = [("texImage", (1, E.GL_TEXTURE_1D, 0, 1, 8, 8, 0, E.GL_LUMINANCE_ALPHA, E.GL_BYTE)),
+             ("texImage", (2, TEX2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE)),
+             ("glCopyTexImage2D", (TEX2D, 1, E.GL_RGB8, 0, 0, 2, 2, 0))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
