@@ -68,8 +68,12 @@ def _set_raster_pos(c, x, y, z, w):
     win = window_coordinates(clip[None], c.viewport, c.depth_range)[0]
     r.valid = True
     r.window = (float(win[0]), float(win[1]), float(win[2]), float(clip[3]))
-    r.color = tuple(float(v) for v in np.clip(var[0, V_FRONT:V_FRONT + 4], 0.0, 1.0))
-    r.distance = float(np.sqrt(np.dot(eye[:3], eye[:3])))
+    # Mesa clamps a lit colour; without lighting it copies the current colour as it is
+    lit = E.GL_LIGHTING in c.enabled
+    r.color = tuple(float(v) for v in (np.clip(var[0, V_FRONT:V_FRONT + 4], 0.0, 1.0) if lit else c.color))
+    with np.errstate(over="ignore", invalid="ignore"):
+        e = eye[:3].astype(np.float32)      # in float, as Mesa: a 1e-38 coordinate squares to 0
+        r.distance = float(np.sqrt(np.dot(e, e)))
     r.texcoords = [tuple(float(v) for v in np.asarray(c.texcoord[u], np.float64) @ c.texture_stacks[u][-1].T)
                    for u in range(MAX_TEXTURE_UNITS)]
 
@@ -94,11 +98,11 @@ def glWindowPos3f(c, x, y, z):
     (GL 2.1 section 2.13): z in [0, 1] goes through the depth range; the position is
     valid, with the current colour, texture coordinates as they are, distance 0."""
     n, f = c.depth_range
-    zc = min(max(float(z), 0.0), 1.0)
+    zc = 0.0 if z != z else min(max(float(z), 0.0), 1.0)       # NaN: 0, as Mesa's clamp
     r = raster(c)
     r.valid = True
     r.window = (float(x), float(y), n + zc * (f - n), 1.0)
-    r.color = tuple(float(v) for v in c.color)
+    r.color = tuple(0.0 if v != v else min(max(float(v), 0.0), 1.0) for v in c.color)    # Mesa: clamped, NaN 0
     r.texcoords = [tuple(float(v) for v in c.texcoord[u]) for u in range(MAX_TEXTURE_UNITS)]
     r.distance = 0.0
 
@@ -182,6 +186,8 @@ def glBitmap(c, width, height, xorig, yorig, xmove, ymove, bitmap):
 
 @glfunc()
 def _bitmap_bits(c, width, height, xorig, yorig, xmove, ymove, bits):
+    if c.render_mode != E.GL_RENDER:
+        bits = None         # selection and feedback touch no pixels; the position still moves (Mesa)
     draw_bitmaps(c, [(xorig, yorig, xmove, ymove, bits)])
 
 
@@ -241,7 +247,8 @@ def raster_fragments(c, xs, ys, colors=None, depths=None, fog_distance=None):
     win[:, 0], win[:, 1] = xs + 0.5, ys + 0.5
     win[:, 2], win[:, 3] = r.window[2] if depths is None else depths, 1.0
     var = np.zeros((n, V_SHORT + 4 * n_units))
-    var[:, V_FRONT:V_FRONT + 4] = r.color if colors is None else colors
+    # the raster colour is stored unclamped when unlit (as Mesa keeps it); its pixels are clamped
+    var[:, V_FRONT:V_FRONT + 4] = np.clip(np.nan_to_num(r.color if colors is None else colors, nan=0.0), 0.0, 1.0)
     var[:, V_FOG] = r.distance if fog_distance is None else fog_distance
     for u in range(n_units):
         var[:, V_SHORT + 4 * u:V_SHORT + 4 * u + 4] = r.texcoords[u]

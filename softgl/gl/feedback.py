@@ -194,13 +194,14 @@ def glRenderMode(c, mode):
     if mode not in (E.GL_RENDER, E.GL_SELECT, E.GL_FEEDBACK):
         invalid_enum(c)
         return 0
-    # no buffer: an error, and the mode changes all the same, as in Mesa (nothing is recorded)
-    if mode == E.GL_SELECT and c.select is None:
+    # no buffer, or one of size 0: an error, and the mode changes all the same, as in Mesa
+    # (nothing is recorded)
+    if mode == E.GL_SELECT and (c.select is None or not len(c.select.buffer)):
         invalid_operation(c)
-        c.select = Selection(np.zeros(0, np.uint32))
-    if mode == E.GL_FEEDBACK and c.feedback is None:
+        c.select = c.select or Selection(np.zeros(0, np.uint32))
+    if mode == E.GL_FEEDBACK and (c.feedback is None or not len(c.feedback.buffer)):
         invalid_operation(c)
-        c.feedback = Feedback(np.zeros(0, np.float32), E.GL_2D)
+        c.feedback = c.feedback or Feedback(np.zeros(0, np.float32), E.GL_2D)
     result = 0
     if c.render_mode == E.GL_SELECT:
         s = c.select
@@ -221,10 +222,10 @@ def glRenderMode(c, mode):
 def glSelectBuffer(c, size, buffer=None):
     """The selection buffer: ``size`` GLuint values, a new ``(size,) uint32`` array unless one
     is given; returns it (PyOpenGL's convention). GL_INVALID_OPERATION in GL_SELECT mode."""
+    if size < 0:                        # Mesa checks the size before the mode
+        return invalid_value(c)
     if c.render_mode == E.GL_SELECT:
         return invalid_operation(c)
-    if size < 0:
-        return invalid_value(c)
     if buffer is None:
         buffer = np.zeros(int(size), np.uint32)
     elif not isinstance(buffer, np.ndarray) or buffer.dtype != np.uint32 or buffer.size < size:
@@ -240,10 +241,10 @@ def glFeedbackBuffer(c, size, type, buffer=None):
     given; returns it."""
     if c.render_mode == E.GL_FEEDBACK:
         return invalid_operation(c)
+    if size < 0:                        # Mesa checks the size before the type
+        return invalid_value(c)
     if type not in FEEDBACK_TYPES:
         return invalid_enum(c)
-    if size < 0:
-        return invalid_value(c)
     if buffer is None:
         buffer = np.zeros(int(size), np.float32)
     elif not isinstance(buffer, np.ndarray) or buffer.dtype != np.float32 or buffer.size < size:

@@ -231,10 +231,16 @@ def _new_level(c, tex_target, internalformat, level, width, height, border, dims
     return base, level, width, height, border
 
 
-def _store_level(c, tex_target, face, level, img, base, border, dims):
-    """Make ``img`` (borders included) the level of the bound texture."""
+def _store_level(c, tex_target, face, level, img, base, border, dims, internal=None):
+    """Make ``img`` (borders included) the level of the bound texture; ``internal`` is the
+    internal format as the caller gave it (GL_TEXTURE_INTERNAL_FORMAT reads it back)."""
     tex = c.bound_texture(tex_target)
     tex.set_level(level, np.ascontiguousarray(_strip_border(img, border, dims)), base, face)
+    requested = tex.__dict__.setdefault("requested_formats", {})
+    if internal is None:
+        requested.pop((face, level), None)
+    else:
+        requested[(face, level)] = int(internal)
     _after_base_change(tex, level)
 
 
@@ -290,8 +296,8 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     if spec is None:
         return invalid_enum(c)
     tex_target, face, proxy = spec
-    if int(level) < 0 or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
-        return invalid_value(c)         # Mesa checks sizes before the format and type
+    if not 0 <= int(level) < MAX_LEVELS or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
+        return invalid_value(c)         # Mesa checks the level and sizes before the format and type
     error = pixels.format_type_error(fmt, gltype)
     if error:
         return c.set_error(error)
@@ -308,7 +314,7 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
             img = pixels.client_to_texels(c, width, height, fmt, gltype, data, base)
         except pixels.ShortData:
             return invalid_operation(c)
-    _store_level(c, tex_target, face, level, img, base, border, dims)
+    _store_level(c, tex_target, face, level, img, base, border, dims, internalformat)
 
 
 def _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims):
@@ -419,7 +425,7 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
         return None
     base, level, width, height, border = checked
     rgba = copied_block(c, int(x), int(y), width, height)
-    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims)
+    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims, internalformat)
 
 
 @glfunc()
@@ -456,14 +462,20 @@ def glGetTexImage(c, target, level, format, type, outputType=None):
     (width, height, depth, components) for a 3D texture, less the last for one component
     or a packed type."""
     dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
+    spec = _image_target(target, dims)
+    if spec is None or spec[2]:             # Mesa: the target, the level, then format and type
+        return invalid_enum(c)
+    if not 0 <= int(level) < (MAX_3D_LEVELS if dims == 3 else MAX_LEVELS):
+        return invalid_value(c)
     error = pixels.format_type_error(format, type)
     if error:
         c.set_error(error)
         return None
-    found = _level_for_update(c, dims, target, level)
-    if found is None:
+    tex_target, face, _ = spec
+    tex = c.bound_texture(tex_target)
+    img = tex.level(int(level), face)
+    if img is None:                     # a level never specified: nothing, and no error (Mesa)
         return None
-    tex, face, img = found
     volume = img.shape[:3]
     if dims == 3:      # a volume converts as one tall image: its slices' rows follow each other
         img = img.reshape(-1, *img.shape[2:])
@@ -664,6 +676,24 @@ def _as_enum(value):
     return int(value) if math.isfinite(value) and value == int(value) else None
 
 
+INT_MAX = 2 ** 31 - 1
+
+
+def _float_level(value):
+    """A texture level given as a float, converted as Mesa does: rounded half away from zero
+    (-0.4 is 0, -0.5 is -1), anything above the float INT_MAX clamps to INT_MAX; NaN and
+    what overflows an int (2**31 itself, -1e30) give INT_MIN, so None."""
+    if isinstance(value, (int, np.integer)):           # glTexParameteri: taken as it is
+        return int(value)
+    v = float(np.float32(value))            # the GLfloat Mesa receives
+    if math.isnan(v):
+        return None
+    if v > float(np.float32(INT_MAX)):
+        return INT_MAX
+    level = int(math.copysign(math.floor(abs(v) + 0.5), v)) if v > -2.0 ** 31 - 1 else None
+    return None if level is None or level > INT_MAX else level
+
+
 def _tex_parameter(c, target, pname, param):
     if target not in TEXTURE_TARGETS:
         return invalid_enum(c)
@@ -697,11 +727,8 @@ def _tex_parameter(c, target, pname, param):
     elif pname == E.GL_TEXTURE_MAX_LOD:
         s.max_lod = value
     elif pname in (E.GL_TEXTURE_BASE_LEVEL, E.GL_TEXTURE_MAX_LEVEL):
-        # Mesa rounds a float level first (-1e-28 is level 0); NaN converts to INT_MIN: negative
-        if not math.isfinite(float(value)):
-            return invalid_value(c)
-        level = int(math.floor(float(value) + 0.5))
-        if level < 0:
+        level = _float_level(param if isinstance(param, (int, np.integer)) else value)
+        if level is None or level < 0:
             return invalid_value(c)
         if pname == E.GL_TEXTURE_BASE_LEVEL:
             s.base_level = level
@@ -807,6 +834,7 @@ def glGetTexLevelParameteriv(c, target, level, pname):
         w, h, base, border, *depth = c.proxy_levels.get((target, int(level)), (0, 0, None, 0))
         specified = base is not None
         d = depth[0] if depth else int(specified)
+        requested = None
     else:
         tex = c.bound_texture(tex_target)
         img = tex.level(int(level), face)
@@ -815,8 +843,9 @@ def glGetTexLevelParameteriv(c, target, level, pname):
         d = (img.shape[0] if dims == 3 else 1) if specified else 0
         base = tex.base_format(int(level), face) if specified else None
         border = 0
+        requested = getattr(tex, "requested_formats", {}).get((face, int(level))) if specified else None
     table = {E.GL_TEXTURE_WIDTH: w, E.GL_TEXTURE_HEIGHT: h if dims >= 2 else int(specified),
-             E.GL_TEXTURE_INTERNAL_FORMAT: pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
+             E.GL_TEXTURE_INTERNAL_FORMAT: requested or pixels.BASE_ENUMS.get(base, 1), E.GL_TEXTURE_BORDER: border,
              E.GL_TEXTURE_DEPTH: d}
     if pname in table:
         return int(table[pname])
