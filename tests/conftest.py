@@ -41,7 +41,8 @@ class Mesa:
 
     def render(self, draw, width, height):
         GL, osmesa, ctypes = self.GL, self.osmesa, self.ctypes
-        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        # the buffers a softgl context has: 24-bit depth, 8-bit stencil, a 16-bit accumulation buffer
+        ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 16, None)
         if not ctx:
             raise RuntimeError("OSMesaCreateContextExt failed")
         buf = (ctypes.c_ubyte * (width * height * 4))()
