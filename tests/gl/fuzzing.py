@@ -531,6 +531,9 @@ ALLOWED = {
     "GL_MAX_TEXTURE_IMAGE_UNITS": "Mesa's 32 are fragment-shader samplers; softgl has no shaders, its 8 "
                                   "fixed-function units are GL_MAX_TEXTURE_UNITS (the same as Mesa's)",
     "GL_DOUBLEBUFFER": "OSMesa's buffer is single; an implementation property",
+    "GL_NUM_COMPRESSED_TEXTURE_FORMATS": "the formats each decodes: softgl DXT1/3/5 (RGTC is not listed, as on "
+                                         "Mesa), Mesa also FXT1, ETC2 and ASTC, which softgl refuses",
+    "GL_COMPRESSED_TEXTURE_FORMATS": "see GL_NUM_COMPRESSED_TEXTURE_FORMATS",
 }
 ALLOWED_STATE = {getattr(E, n) for n in ALLOWED if hasattr(E, n)}
 
