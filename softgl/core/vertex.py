@@ -118,10 +118,13 @@ def normal_matrix(eye_from_object, rescale=False):
     ``1 / sqrt(m31^2 + m32^2 + m33^2)`` taken from the inverse's third row.
     """
     m = np.asarray(eye_from_object, np.float64)[:3, :3]
-    try:
-        inv = np.linalg.inv(m)
-    except np.linalg.LinAlgError:
-        inv = np.linalg.pinv(m)
+    if not np.isfinite(m).all():      # GL defines no result; pinv of NaN or inf does not converge
+        inv = np.eye(3)
+    else:
+        try:
+            inv = np.linalg.inv(m)
+        except np.linalg.LinAlgError:
+            inv = np.linalg.pinv(m)
     nm = inv.T
     if rescale:
         norm = np.sqrt((inv[2] ** 2).sum())

@@ -132,3 +132,11 @@ def test_texture_internal_format_reads_back_as_requested(mesa, state_names):
              ("texImage", (2, TEX2D, 0, E.GL_RGBA8, 4, 4, 0, E.GL_RGBA, E.GL_UNSIGNED_BYTE)),
              ("glCopyTexImage2D", (TEX2D, 1, E.GL_RGB8, 0, 0, 2, 2, 0))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+def test_a_raster_position_under_an_infinite_modelview_sets_no_error(mesa, state_names):
+    # the normal matrix of a non-finite modelview: numpy's pseudo-inverse does not converge,
+    # which the dispatch backstop turned into GL_INVALID_VALUE; Mesa sets no error
+    m = (math.inf, -1.8, 1e-30, 0.89, 0.5, 0.0, 90.0, 0.0, 1.46, -0.0, -1.14, 0.0, 1e30, 180.0, -1.05, -0.54)
+    calls = [("glMultMatrixf", (m,)), ("glVertex3d", (1.32, -1.5, 1.46)), ("glRasterPos3f", (0.8, 0.0, -1.0))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
