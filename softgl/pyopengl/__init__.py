@@ -16,6 +16,7 @@ the real PyOpenGL (and any libGL) is never loaded:
 ``.special``, ``.fonts``)                       what PyOpenGL's ``import *`` brings
                                                 (``sys``, ``as_8_bit``, the ctypes types)
 ``OpenGL.raw.GL`` (``.VERSION.*``, ``._types``) softgl.gl unchecked, and the ctypes types
+``OpenGL.constants``                            the ctypes types (PyOpenGL's older ``_types``)
 ``OpenGL.error``, ``OpenGL.arrays``,            PyOpenGL's exceptions, array helpers,
 ``OpenGL.constant``, ``OpenGL._bytes``          ``Constant`` and bytes helpers
 =============================================  ============================================
@@ -274,6 +275,15 @@ def _bytes_namespace():
                                        "STR_IS_UNICODE")} | {"bytes": bytes}
 
 
+def _types_namespace():
+    """``OpenGL.raw.GL._types`` (and ``OpenGL.constants``): the ctypes types and GL's type enums."""
+    from .. import gl
+    from ..gl import ctypes_types
+    enums = ("GL_BYTE", "GL_UNSIGNED_BYTE", "GL_SHORT", "GL_UNSIGNED_SHORT", "GL_INT", "GL_UNSIGNED_INT",
+             "GL_FLOAT", "GL_DOUBLE", "GL_TRUE", "GL_FALSE")
+    return _public(ctypes_types) | {"ctypes": ctypes} | {n: getattr(gl, n) for n in enums}
+
+
 def _top_namespace():
     ns = {name: _env_flag(name, default) for name, default in FLAGS.items()}
     ns.update(__version__=VERSION, softgl=True)
@@ -312,9 +322,8 @@ def namespace(fullname):
         return {}, True
     if rest[:3] == ["raw", "GL", "VERSION"] and len(rest) == 4 and rest[3] in GL_SUBMODULES:
         return gl_namespace(False), False
-    if rest == ["raw", "GL", "_types"]:
-        from ..gl import ctypes_types
-        return _public(ctypes_types) | {"ctypes": ctypes}, False
+    if rest in (["raw", "GL", "_types"], ["constants"]):    # constants: PyOpenGL's older name for _types
+        return _types_namespace(), False
     if rest[:2] == ["raw", "GL"] and len(rest) == 4 and rest[2] in ("ARB", "EXT"):
         ns = extension_namespace(rest[2], rest[3], False)
         if ns is not None:
@@ -339,7 +348,7 @@ def namespace(fullname):
     raise ModuleNotFoundError(
         f"No module named {fullname!r} under softgl: softgl runs fixed-function OpenGL 1.x programs and "
         f"answers OpenGL.GL, OpenGL.GLU, OpenGL.GLUT, OpenGL.GL.ARB/EXT extensions of GL 1.x, OpenGL.raw.GL, "
-        f"OpenGL.error, OpenGL.arrays and OpenGL.constant; it has no {fullname}", name=fullname)
+        f"OpenGL.error, OpenGL.arrays and OpenGL.constant(s); it has no {fullname}", name=fullname)
 
 
 class Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
