@@ -119,19 +119,29 @@ def _env():
     return env
 
 
-def run_softgl(program, out, frames, events):
+def _run(command, timeout, **kwargs):
+    """subprocess.run's result, or None when the command ran past ``timeout`` seconds."""
+    try:
+        return subprocess.run(command, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL,
+                              **kwargs)
+    except subprocess.TimeoutExpired:
+        return None
+
+
+def run_softgl(program, out, frames, events, timeout=600):
     """``softgl run --offscreen`` of ``program`` (a path), from its folder: (frames, exit code, stderr)."""
     from PIL import Image
     program = Path(program)
-    p = subprocess.run([sys.executable, "-c", SOFTGL_CLI, "run", "--offscreen", "--frames", str(frames),
-                        "--events", json.dumps(events), "--out", str(Path(out).resolve()), str(program)],
-                       capture_output=True, text=True, env=_env(), cwd=program.parent, timeout=600,
-                       stdin=subprocess.DEVNULL)
+    p = _run([sys.executable, "-c", SOFTGL_CLI, "run", "--offscreen", "--frames", str(frames),
+              "--events", json.dumps(events), "--out", str(Path(out).resolve()), str(program)],
+             timeout, env=_env(), cwd=program.parent)
+    if p is None:
+        return [], "timeout", f"ran past {timeout} s"
     images = [np.array(Image.open(f)) for f in sorted(Path(out).glob("frame*.png"))]
     return images, p.returncode, p.stderr
 
 
-def run_mesa(program, out, frames, events):
+def run_mesa(program, out, frames, events, timeout=600):
     """``program`` on PyOpenGL + freeglut + Mesa llvmpipe under Xvfb, from its folder:
     (frames, exit code, stderr, renderer)."""
     program = Path(program)
@@ -139,10 +149,10 @@ def run_mesa(program, out, frames, events):
     env["LIBGL_ALWAYS_SOFTWARE"] = "1"
     env.pop("PYOPENGL_PLATFORM", None)
     npz = Path(out).resolve().with_suffix(".npz")
-    p = subprocess.run(["xvfb-run", "-a", sys.executable, "-c", REFERENCE, str(HERE / "pyopengl_reference.py"), str(npz), str(frames),
-                        json.dumps(events), str(program)],
-                       capture_output=True, text=True, env=env, cwd=program.parent, timeout=600,
-                       stdin=subprocess.DEVNULL)
+    p = _run(["xvfb-run", "-a", sys.executable, "-c", REFERENCE, str(HERE / "pyopengl_reference.py"), str(npz),
+              str(frames), json.dumps(events), str(program)], timeout, env=env, cwd=program.parent)
+    if p is None:
+        return [], "timeout", f"ran past {timeout} s", None
     if not npz.exists():
         return [], p.returncode, p.stderr, None
     data = np.load(npz)
@@ -162,13 +172,13 @@ def agreement(expected, actual, tol=2, background=None):
     return float((d <= tol).mean()), int(d.max())
 
 
-def compare(program):
+def compare(program, timeout=600):
     """Run ``program`` (a key of DEMOS) on both sides: a dict of the outcome."""
     frames, events = DEMOS[program]
     path = demo_root() / program
     with tempfile.TemporaryDirectory() as tmp:
-        ours, code, err = run_softgl(path, Path(tmp) / "softgl", frames, events)
-        ref, ref_code, ref_err, renderer = run_mesa(path, Path(tmp) / "mesa", frames, events)
+        ours, code, err = run_softgl(path, Path(tmp) / "softgl", frames, events, timeout)
+        ref, ref_code, ref_err, renderer = run_mesa(path, Path(tmp) / "mesa", frames, events, timeout)
     shares = []
     if len(ref) == len(ours):
         for a, b in zip(ref, ours):
@@ -185,7 +195,7 @@ def compare(program):
 
 def main(names):
     for name in names or DEMOS:
-        r = compare(name)
+        r = compare(name, timeout=float(os.environ.get("DEMO_TIMEOUT", 600)))
         worst = r["worst"]
         text = f"{worst[0]:.4%} (max {worst[1]})" if worst else "-"
         print(f"{name:46s} frames {r['frames'][0]}/{r['frames'][1]}  exit {r['codes'][0]}/{r['codes'][1]}  "
