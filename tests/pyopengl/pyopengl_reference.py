@@ -6,7 +6,7 @@ save the frames it shows, as ``softgl run --offscreen`` runs it.
 
 The program's GLUT calls are freeglut's (its window, shapes and fonts), except the event
 loop: ``glutMainLoop`` runs softgl.glut_window's offscreen loop over the same virtual
-clock (reshape once; then each frame: due timers, that frame's events, idle, and the
+clock (reshape once and the visibility callbacks; then each frame: due timers, that frame's events, idle, and the
 display function when a redisplay is posted), so both sides draw the same frames.
 The window draws into a framebuffer object of its size (no pixel-ownership test under
 Xvfb); each ``glutSwapBuffers`` (or the end of a display function that never swaps)
@@ -90,6 +90,11 @@ class Loop:
             self.callbacks["reshape"](self.width, self.height)
         else:
             GL.glViewport(0, 0, self.width, self.height)
+        # freeglut on X11 then tells a mapped window it is visible
+        if self.callbacks.get("window_status"):
+            self.callbacks["window_status"](GLUT.GLUT_FULLY_RETAINED)
+        if self.callbacks.get("visibility"):
+            self.callbacks["visibility"](GLUT.GLUT_VISIBLE)
         self.redisplay = True
         pending = sorted(events, key=lambda e: e.get("frame", 0))
         for k in range(frames):
@@ -142,8 +147,10 @@ def patch(loop, frames, events):
     GLUT.glutSwapBuffers = loop.swap
     GLUT.glutTimerFunc = loop.add_timer
     GLUT.glutMainLoop = lambda: loop.main_loop(frames, events)
-    for name in ("Display", "Reshape", "Keyboard", "Special", "Mouse", "Motion", "PassiveMotion", "Idle"):
-        key = "passive" if name == "PassiveMotion" else name.lower()
+    keys = {"PassiveMotion": "passive", "WindowStatus": "window_status"}
+    for name in ("Display", "Reshape", "Keyboard", "Special", "Mouse", "Motion", "PassiveMotion", "Idle",
+                 "Visibility", "WindowStatus"):
+        key = keys.get(name, name.lower())
         setattr(GLUT, f"glut{name}Func", callback(key))
 
 
