@@ -3,10 +3,12 @@
 Programs of the demo corpus pick random colours and positions (``random``,
 ``numpy.random``) and animate by ``time.time()``: each run would draw something else.
 :func:`install` seeds both generators (``random.seed()`` with no argument too), and gives
-the program's own module (``__main__``) a clock that starts at ``START`` and advances
-``STEP`` seconds per reading, so the k-th reading is the same number on softgl and on
-Mesa; every other caller (softgl, PyOpenGL, the harness) keeps the real clock.
+the program's code (its module and the modules beside it, in the folder ``root``) a clock
+that starts at ``START`` and advances ``STEP`` seconds per reading, so the k-th reading is
+the same number on softgl and on Mesa; every other caller (softgl, PyOpenGL, the harness)
+keeps the real clock.
 """
+import os
 import random
 import sys
 import time
@@ -16,12 +18,13 @@ START = 1_000_000.0
 STEP = 1.0 / 60.0
 
 
-def install():
+def install(root="."):
     real_time, real_seed = time.time, random.seed
     readings = [0]
+    root = os.path.join(os.path.realpath(root), "")
 
     def program_time():
-        if sys._getframe(1).f_globals.get("__name__") != "__main__":
+        if not os.path.realpath(sys._getframe(1).f_code.co_filename).startswith(root):
             return real_time()
         readings[0] += 1
         return START + STEP * readings[0]
