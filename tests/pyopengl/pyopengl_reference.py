@@ -147,6 +147,11 @@ def patch(loop, frames, events):
     GLUT.glutSwapBuffers = loop.swap
     GLUT.glutTimerFunc = loop.add_timer
     GLUT.glutMainLoop = lambda: loop.main_loop(frames, events)
+    # the window's back buffer is the framebuffer object's colour attachment
+    back = (GL.GL_BACK, GL.GL_BACK_LEFT)
+    for name in ("glDrawBuffer", "glReadBuffer"):
+        real = getattr(GL, name)
+        setattr(GL, name, lambda mode, real=real: real(GL.GL_COLOR_ATTACHMENT0 if mode in back else mode))
     keys = {"PassiveMotion": "passive", "WindowStatus": "window_status"}
     for name in ("Display", "Reshape", "Keyboard", "Special", "Mouse", "Motion", "PassiveMotion", "Idle",
                  "Visibility", "WindowStatus"):
