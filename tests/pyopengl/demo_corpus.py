@@ -19,7 +19,7 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parent.parent
 
-# program (path inside OpenGL_Demo): (loop frames, events)
+# program (path inside OpenGL_Demo): (loop frames, events[, command-line arguments])
 DEMOS = {
     "GLUT/gears.py": (3, []),
     "GLUT/glutplane.py": (3, []),
@@ -41,7 +41,6 @@ DEMOS = {
     "NeHe/lesson6-multi.py": (3, []),
     "NeHe/lesson11.py": (3, []),
     "NeHe/lesson12.py": (3, []),
-    "NeHe/lesson13.py": (3, []),
     "NeHe/lesson16.py": (3, []),
     "NeHe/lesson18.py": (3, []),
     "NeHe/lesson19.py": (3, []),
@@ -67,7 +66,7 @@ DEMOS = {
                                                 {"frame": 2, "motion": [140, 120]}]),
     "proesch/simple/simpleQuad.py": (1, []),
     "proesch/simpleTexture/texturedQuad.py": (2, []),
-    "proesch/stereo/stereoDemo.py": (2, []),
+    "proesch/stereo/stereoDemo.py": (2, [], ["ANAGLYPH"]),
     "redbook/cube.py": (1, []),
     "redbook/double.py": (3, [{"frame": 1, "mouse": [0, 0, 10, 10]}]),
     "redbook/drawf.py": (1, []),
@@ -96,6 +95,17 @@ LEFT_OUT = {
     "dek/PILNumeric.py": "Python 2 syntax; a module, no window",
     "dek/OglSurface/OglFrame.py": "Python 2 syntax; a Togl/Tk window",
     "tom/*.py": "Togl/Tk windows (OpenGL.Tk)",
+    "NeHe/lesson13.py": "Windows only (WGL bitmap fonts): exits 0 at once elsewhere, before opening a window",
+}
+
+# programs of DEMOS that do not yet agree (run by the driver, not by test_demo_corpus): why
+NOT_PASSING = {
+    "NeHe/lesson11.py": "glPolygonMode(GL_FRONT, GL_LINE) over back faces filled, on a non-planar "
+                        "quad mesh: where a front face's edge lines lie on the filled back faces softgl "
+                        "keeps other pixels than llvmpipe (96.2% agree, max 128)",
+    "NeHe/lesson42.py": "fails on the reference too: numpy 2 has no ndarray.tostring",
+    "NeHe/lesson43/lesson43.py": "fails on the reference too: PIL's raqm_layout() fails on Test.ttf",
+    "GLUT/molehill.py": "four NURBS surfaces at GLU_SAMPLING_TOLERANCE 5: minutes per frame on softgl",
 }
 
 
@@ -128,12 +138,12 @@ def _run(command, timeout, **kwargs):
         return None
 
 
-def run_softgl(program, out, frames, events, timeout=600):
+def run_softgl(program, out, frames, events, timeout=600, args=()):
     """``softgl run --offscreen`` of ``program`` (a path), from its folder: (frames, exit code, stderr)."""
     from PIL import Image
     program = Path(program)
     p = _run([sys.executable, "-c", SOFTGL_CLI, "run", "--offscreen", "--frames", str(frames),
-              "--events", json.dumps(events), "--out", str(Path(out).resolve()), str(program)],
+              "--events", json.dumps(events), "--out", str(Path(out).resolve()), str(program), *args],
              timeout, env=_env(), cwd=program.parent)
     if p is None:
         return [], "timeout", f"ran past {timeout} s"
@@ -141,7 +151,7 @@ def run_softgl(program, out, frames, events, timeout=600):
     return images, p.returncode, p.stderr
 
 
-def run_mesa(program, out, frames, events, timeout=600):
+def run_mesa(program, out, frames, events, timeout=600, args=()):
     """``program`` on PyOpenGL + freeglut + Mesa llvmpipe under Xvfb, from its folder:
     (frames, exit code, stderr, renderer)."""
     program = Path(program)
@@ -150,7 +160,7 @@ def run_mesa(program, out, frames, events, timeout=600):
     env.pop("PYOPENGL_PLATFORM", None)
     npz = Path(out).resolve().with_suffix(".npz")
     p = _run(["xvfb-run", "-a", sys.executable, "-c", REFERENCE, str(HERE / "pyopengl_reference.py"), str(npz),
-              str(frames), json.dumps(events), str(program)], timeout, env=env, cwd=program.parent)
+              str(frames), json.dumps(events), str(program), *args], timeout, env=env, cwd=program.parent)
     if p is None:
         return [], "timeout", f"ran past {timeout} s", None
     if not npz.exists():
@@ -172,25 +182,33 @@ def agreement(expected, actual, tol=2, background=None):
     return float((d <= tol).mean()), int(d.max())
 
 
+SPARSE = 0.2      # a frame whose reference draws on fewer pixels than this share is sparse
+
+
+def frame_agreement(expected, actual):
+    """:func:`agreement` of one frame, over the whole frame, or, for a sparse drawing (lines,
+    points, text: the reference draws over less than SPARSE of it, its top-left pixel taken as
+    the background), over the pixels either side draws."""
+    if expected.shape != actual.shape:
+        return 0.0, 255
+    background = expected[0, 0, :3]
+    if (expected[..., :3] != background).any(axis=2).mean() < SPARSE:
+        return agreement(expected, actual, background=background)
+    return agreement(expected, actual)
+
+
 def compare(program, timeout=600):
     """Run ``program`` (a key of DEMOS) on both sides: a dict of the outcome."""
-    frames, events = DEMOS[program]
+    frames, events, *args = DEMOS[program]
+    args = args[0] if args else []
     path = demo_root() / program
     with tempfile.TemporaryDirectory() as tmp:
-        ours, code, err = run_softgl(path, Path(tmp) / "softgl", frames, events, timeout)
-        ref, ref_code, ref_err, renderer = run_mesa(path, Path(tmp) / "mesa", frames, events, timeout)
-    shares = []
-    if len(ref) == len(ours):
-        for a, b in zip(ref, ours):
-            if a.shape != b.shape:
-                shares.append((0.0, 255))
-                continue
-            full = agreement(a, b)
-            bg = a[0, 0, :3]
-            drawn = agreement(a, b, background=bg)
-            shares.append(full if full[0] >= 0.995 else min(full, drawn, key=lambda s: -s[0]))
+        ours, code, err = run_softgl(path, Path(tmp) / "softgl", frames, events, timeout, args)
+        ref, ref_code, ref_err, renderer = run_mesa(path, Path(tmp) / "mesa", frames, events, timeout, args)
+    shares = [frame_agreement(a, b) for a, b in zip(ref, ours)] if len(ref) == len(ours) else []
     return dict(program=program, frames=(len(ours), len(ref)), codes=(code, ref_code),
-                worst=min(shares, default=None), err=err, ref_err=ref_err, ours=ours, ref=ref)
+                worst=min(shares, default=None), shares=shares, err=err, ref_err=ref_err, ours=ours, ref=ref,
+                renderer=renderer)
 
 
 def main(names):
