@@ -87,6 +87,19 @@ def surface(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, de
     return value, np.einsum("ai,bj,ijc->abc", dbs, bt, block), np.einsum("ai,bj,ijc->abc", bs, dbt, block)
 
 
+def surface_points(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, derivative=False):
+    """Like :func:`surface` at scattered parameters: the points ``(s[k], t[k])`` (``s`` and
+    ``t`` of one length N) of the piece on ``(s_span, t_span)``; returns ``(N, c)`` values,
+    and with ``derivative`` the partial derivatives along s and along t too."""
+    block = points[s_span - s_order + 1:s_span + 1, t_span - t_order + 1:t_span + 1]
+    bs, dbs = basis(s_knots, s_order, s_span, s, True)
+    bt, dbt = basis(t_knots, t_order, t_span, t, True)
+    value = np.einsum("ai,aj,ijc->ac", bs, bt, block)
+    if not derivative:
+        return value
+    return value, np.einsum("ai,aj,ijc->ac", dbs, bt, block), np.einsum("ai,aj,ijc->ac", bs, dbt, block)
+
+
 def bezier_net(knots, order, points, span):
     """The Bezier control points of the curve piece on ``span`` (``(order, c)``): the
     piece sampled at ``order`` points and the Bernstein system solved (exact for the

@@ -535,16 +535,23 @@ def _evaluate(geo, attrs, spans_st, s, t, want_normals):
     else:
         pos = value
     normals = _surface_normals(d_s, d_t).reshape(-1, 3) if want_normals else None
-    values = []
-    for a_kind, (a_sk, a_tk), (a_so, a_to), a_pts in attrs:
-        grid = np.empty((len(s), len(t), a_pts.shape[-1]))
-        sp_s, sp_t = bs.spans(a_sk, a_so, a_pts.shape[0]), bs.spans(a_tk, a_to, a_pts.shape[1])
-        for i, x in enumerate(s):
-            for j, y in enumerate(t):
-                grid[i, j] = bs.surface(a_sk, a_so, a_tk, a_to, a_pts, _find_span(sp_s, x), _find_span(sp_t, y),
-                                        [x], [y])[0, 0]
-        values.append((a_kind, grid.reshape(-1, a_pts.shape[-1])))
+    grid_s, grid_t = (a.reshape(-1) for a in np.meshgrid(s, t, indexing="ij"))
+    values = [(a[0], _attribute_points(a, grid_s, grid_t)) for a in attrs]
     return pos.reshape(-1, 3), normals, values
+
+
+def _attribute_points(attr, s, t):
+    """An attribute map (colour, normal, texture coordinates) at the points ``(s[k], t[k])``,
+    each evaluated on the map's own knot spans: ``(N, c)``."""
+    a_kind, (a_sk, a_tk), (a_so, a_to), a_pts = attr
+    sp_s, sp_t = bs.spans(a_sk, a_so, a_pts.shape[0]), bs.spans(a_tk, a_to, a_pts.shape[1])
+    span_s = np.array([_find_span(sp_s, x) for x in s], np.int64)
+    span_t = np.array([_find_span(sp_t, y) for y in t], np.int64)
+    out = np.empty((len(s), a_pts.shape[-1]))
+    for i, j in sorted(set(zip(span_s.tolist(), span_t.tolist()))):
+        k = (span_s == i) & (span_t == j)
+        out[k] = bs.surface_points(a_sk, a_so, a_tk, a_to, a_pts, i, j, s[k], t[k])
+    return out
 
 
 def _grid(out, geo, attrs, spans_st, s, t, mode, want_normals):
@@ -716,18 +723,20 @@ def _sliced_patch(sides, box, du, dv):
 
 
 def _evaluate_points(geo, attrs, spans_st, st, want_normals):
-    """Like :func:`_evaluate` at scattered (s, t) points of one patch."""
-    pos = np.empty((len(st), 3))
-    nrm = np.empty((len(st), 3)) if want_normals else None
-    vals = [(a[0], np.empty((len(st), a[3].shape[-1]))) for a in attrs]
-    for k, (x, y) in enumerate(st):
-        p, n, v = _evaluate(geo, attrs, spans_st, np.array([x]), np.array([y]), want_normals)
-        pos[k] = p[0]
-        if nrm is not None:
-            nrm[k] = n[0]
-        for (kind, dst), (_, src) in zip(vals, v):
-            dst[k] = src[0]
-    return pos, nrm, vals
+    """Like :func:`_evaluate` at scattered (s, t) points of one patch: ``st`` is (N, 2)."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    st = np.asarray(st, np.float64).reshape(-1, 2)
+    s, t = st[:, 0].copy(), st[:, 1].copy()
+    value, d_s, d_t = bs.surface_points(s_knots, s_order, t_knots, t_order, points, *spans_st, s, t, True)
+    if value.shape[-1] == 4:
+        w = value[:, 3:4]
+        pos = value[:, :3] / w
+        d_s = (d_s[:, :3] - pos * d_s[:, 3:4]) / w
+        d_t = (d_t[:, :3] - pos * d_t[:, 3:4]) / w
+    else:
+        pos = value
+    nrm = _surface_normals(d_s, d_t) if want_normals else None
+    return pos, nrm, [(a[0], _attribute_points(a, s, t)) for a in attrs]
 
 
 def _outline_patch(nurb, out, geo, attrs, loops, s_spans, t_spans, want_normals):
