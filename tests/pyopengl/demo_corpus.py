@@ -103,9 +103,11 @@ NOT_PASSING = {
     "NeHe/lesson11.py": "glPolygonMode(GL_FRONT, GL_LINE) over back faces filled, on a non-planar "
                         "quad mesh: where a front face's edge lines lie on the filled back faces softgl "
                         "keeps other pixels than llvmpipe (96.2% agree, max 128)",
+    "proesch/nurbs/nurbs.py": "a lit NURBS surface trimmed by PWL and NURBS loops (a square and a circular "
+                              "hole): softgl's slicer triangulates the trimmed patches otherwise than "
+                              "libGLU and the shading streaks (91% agree, max 255)",
     "NeHe/lesson42.py": "fails on the reference too: numpy 2 has no ndarray.tostring",
     "NeHe/lesson43/lesson43.py": "fails on the reference too: PIL's raqm_layout() fails on Test.ttf",
-    "GLUT/molehill.py": "four NURBS surfaces at GLU_SAMPLING_TOLERANCE 5: minutes per frame on softgl",
 }
 
 
