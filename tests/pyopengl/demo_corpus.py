@@ -95,8 +95,14 @@ LEFT_OUT = {
     "dek/PILNumeric.py": "Python 2 syntax; a module, no window",
     "dek/OglSurface/OglFrame.py": "Python 2 syntax; a Togl/Tk window",
     "tom/*.py": "Togl/Tk windows (OpenGL.Tk)",
+    "dek/OglSurface/triangle.py": "Python 2 syntax; a Togl/Tk window",
     "NeHe/lesson13.py": "Windows only (WGL bitmap fonts): exits 0 at once elsewhere, before opening a window",
 }
+
+# programs whose frames are (nearly) one flat colour on Mesa (NeHe lesson 1 only clears its
+# window; GLUT/tom/text.py's text hardly shows on llvmpipe): every pixel of softgl's must be
+# within 2/255 of Mesa's
+BLANK = {"NeHe/lesson1.py", "GLUT/tom/text.py"}
 
 # programs of DEMOS that do not yet agree (run by the driver, not by test_demo_corpus): why
 NOT_PASSING = {

@@ -4,12 +4,13 @@ by real PyOpenGL + freeglut on Mesa llvmpipe: both exit 0 with the same frames, 
 >= 99.5% of pixels within 2/255 (over the pixels either side draws, for sparse drawings).
 
 The programs of the package not run here, and why, are demo_corpus.LEFT_OUT and
-NOT_PASSING; test_every_program_is_run_or_listed keeps the lists whole.
+NOT_PASSING; test_every_program_is_run_or_listed keeps the lists whole. The 47 programs take
+about 4.5 minutes on two busy cores (a few frames each, at the window sizes they ask for).
 """
 import numpy as np
 import pytest
 
-from .demo_corpus import DEMOS, LEFT_OUT, NOT_PASSING, compare, demo_root
+from .demo_corpus import BLANK, DEMOS, LEFT_OUT, NOT_PASSING, compare, demo_root
 
 
 @pytest.mark.parametrize("program", [p for p in DEMOS if p not in NOT_PASSING])
@@ -18,7 +19,10 @@ def test_demo_frames_match_mesa(program):
     assert r["codes"] == (0, 0), f"exit codes softgl/mesa {r['codes']}:\n{r['err'][-2000:]}\n{r['ref_err'][-2000:]}"
     assert "llvmpipe" in r["renderer"]
     assert r["frames"][0] == r["frames"][1] >= 1, f"frames softgl/mesa {r['frames']}"
-    for k, (a, (share, worst)) in enumerate(zip(r["ref"], r["shares"])):
+    for k, (a, b, (share, worst)) in enumerate(zip(r["ref"], r["ours"], r["shares"])):
+        if program in BLANK:
+            assert worst <= 2, f"frame {k}: softgl draws where Mesa's frame is flat (max difference {worst})"
+            continue
         assert len(np.unique(a[..., :3].reshape(-1, 3), axis=0)) > 1, f"frame {k} of the reference is blank"
         assert share >= 0.995, f"frame {k}: {share:.4%} of pixels within 2/255 (max difference {worst})"
 
