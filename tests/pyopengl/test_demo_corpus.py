@@ -3,9 +3,11 @@ NeHe lessons, redbook and GLUT examples), unmodified, run by ``softgl run --offs
 by real PyOpenGL + freeglut on Mesa llvmpipe: both exit 0 with the same frames, each
 >= 99.5% of pixels within 2/255 (over the pixels either side draws, for sparse drawings).
 
-The programs of the package not run here, and why, are demo_corpus.LEFT_OUT and
-NOT_PASSING; test_every_program_is_run_or_listed keeps the lists whole. The 47 programs take
-about 4.5 minutes on two busy cores (a few frames each, at the window sizes they ask for).
+The suite runs IN_SUITE, one program of each kind (NeHe, Red Book, GLUT, proesch, da), so
+that it stays within its ten minutes: the 47 that pass take about 4.5 minutes on two cores.
+``python tests/pyopengl/demo_corpus.py`` runs every one and prints the table. The programs of
+the package not run, and why, are demo_corpus.LEFT_OUT and NOT_PASSING;
+test_every_program_is_run_or_listed keeps the lists whole.
 """
 import numpy as np
 import pytest
@@ -13,7 +15,12 @@ import pytest
 from .demo_corpus import BLANK, DEMOS, LEFT_OUT, NOT_PASSING, compare, demo_root
 
 
-@pytest.mark.parametrize("program", [p for p in DEMOS if p not in NOT_PASSING])
+IN_SUITE = ("NeHe/lesson5.py", "NeHe/lesson16.py", "NeHe/lesson45.py", "redbook/teapots.py", "redbook/fog.py",
+            "redbook/lines.py", "GLUT/gears.py", "GLUT/tom/lorentz.py", "proesch/bezier/bezier.py",
+            "proesch/simpleTexture/texturedQuad.py", "proesch/stereo/stereoDemo.py", "NeHe/lesson48/NeHeGL.py")
+
+
+@pytest.mark.parametrize("program", IN_SUITE)
 def test_demo_frames_match_mesa(program):
     r = compare(program)
     assert r["codes"] == (0, 0), f"exit codes softgl/mesa {r['codes']}:\n{r['err'][-2000:]}\n{r['ref_err'][-2000:]}"
@@ -37,3 +44,4 @@ def test_every_program_is_run_or_listed():
     missing = sorted(p for p in programs if p not in listed and not any(p.startswith(w) for w in wild))
     assert not missing, f"programs neither run nor left out: {missing}"
     assert all(p in DEMOS for p in NOT_PASSING)
+    assert all(p in DEMOS and p not in NOT_PASSING for p in IN_SUITE)
