@@ -69,3 +69,15 @@ def torus_arrays(R=1.0, r=0.4, nu=32, nv=16):
     b, d = a + (nv + 1), a + 1
     idx = np.stack([a, b + 1, b, a, d, b + 1], -1).reshape(-1)
     return pos.reshape(-1, 3).astype(np.float32), nrm.reshape(-1, 3).astype(np.float32), col.reshape(-1, 3).astype(np.float32), idx
+
+
+def error_code(GL, call, *args):
+    """The GL error ``call(*args)`` leaves: glGetError's, or the code of the GLError PyOpenGL
+    raises for it on Mesa."""
+    try:
+        call(*args)
+    except Exception as e:          # PyOpenGL's GLError
+        if not hasattr(e, "err"):
+            raise
+        return int(e.err)
+    return int(GL.glGetError())

@@ -7,7 +7,7 @@ import pytest
 
 from softgl.gl.arrays import INTERLEAVED
 
-from .programs import setup_3d
+from .programs import error_code, setup_3d
 
 FORMATS = ["GL_V2F", "GL_V3F", "GL_C4UB_V2F", "GL_C4UB_V3F", "GL_C3F_V3F", "GL_N3F_V3F", "GL_C4F_N3F_V3F",
            "GL_T2F_V3F", "GL_T4F_V4F", "GL_T2F_C4UB_V3F", "GL_T2F_C3F_V3F", "GL_T2F_N3F_V3F", "GL_T2F_C4F_N3F_V3F",
@@ -162,39 +162,29 @@ def test_multi_draw_elements_from_an_element_buffer(compare):
     compare(draw)
 
 
-def _code(GL, call, *args):
-    try:
-        call(*args)
-    except Exception as e:          # PyOpenGL's GLError
-        if not hasattr(e, "err"):
-            raise
-        return int(e.err)
-    return int(GL.glGetError())
-
-
 def array_error_script(GL):
     v = np.zeros((6, 2), np.float32)
     GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
     GL.glVertexPointer(2, GL.GL_FLOAT, 0, v)
     rows = [
-        ("multi draw arrays, a negative count", _code(GL, GL.glMultiDrawArrays, GL.GL_TRIANGLES,
+        ("multi draw arrays, a negative count", error_code(GL, GL.glMultiDrawArrays, GL.GL_TRIANGLES,
                                                       np.array([0, 3], np.int32), np.array([3, -3], np.int32), 2)),
-        ("multi draw arrays, a negative drawcount", _code(GL, GL.glMultiDrawArrays, GL.GL_TRIANGLES,
+        ("multi draw arrays, a negative drawcount", error_code(GL, GL.glMultiDrawArrays, GL.GL_TRIANGLES,
                                                           np.array([0], np.int32), np.array([3], np.int32), -1)),
-        ("multi draw arrays, a bad mode", _code(GL, GL.glMultiDrawArrays, GL.GL_TEXTURE_2D,
+        ("multi draw arrays, a bad mode", error_code(GL, GL.glMultiDrawArrays, GL.GL_TEXTURE_2D,
                                                 np.array([0], np.int32), np.array([3], np.int32), 1)),
-        ("draw range, end < start", _code(GL, GL.glDrawRangeElements, GL.GL_TRIANGLES, 5, 2, 3,
+        ("draw range, end < start", error_code(GL, GL.glDrawRangeElements, GL.GL_TRIANGLES, 5, 2, 3,
                                           GL.GL_UNSIGNED_SHORT, np.arange(3, dtype=np.uint16))),
-        ("draw range, a bad type", _code(GL, GL.glDrawRangeElements, GL.GL_TRIANGLES, 0, 2, 3, GL.GL_FLOAT,
+        ("draw range, a bad type", error_code(GL, GL.glDrawRangeElements, GL.GL_TRIANGLES, 0, 2, 3, GL.GL_FLOAT,
                                          np.arange(3, dtype=np.float32))),
-        ("interleaved, a bad format", _code(GL, GL.glInterleavedArrays, GL.GL_TEXTURE_2D, 0, v)),
-        ("interleaved, a negative stride", _code(GL, GL.glInterleavedArrays, GL.GL_V2F, -4, v)),
-        ("interleaved", _code(GL, GL.glInterleavedArrays, GL.GL_C4F_N3F_V3F, 0, np.zeros(40, np.float32))),
+        ("interleaved, a bad format", error_code(GL, GL.glInterleavedArrays, GL.GL_TEXTURE_2D, 0, v)),
+        ("interleaved, a negative stride", error_code(GL, GL.glInterleavedArrays, GL.GL_V2F, -4, v)),
+        ("interleaved", error_code(GL, GL.glInterleavedArrays, GL.GL_C4F_N3F_V3F, 0, np.zeros(40, np.float32))),
     ]
     for cap in ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY", "GL_TEXTURE_COORD_ARRAY", "GL_INDEX_ARRAY",
                 "GL_EDGE_FLAG_ARRAY"):
         rows.append((cap + " after interleaved", bool(GL.glIsEnabled(getattr(GL, cap)))))
-    rows.append(("get pointer, a bad name", _code(GL, GL.glGetPointerv, GL.GL_TEXTURE_2D)))
+    rows.append(("get pointer, a bad name", error_code(GL, GL.glGetPointerv, GL.GL_TEXTURE_2D)))
     for cap in ("GL_VERTEX_ARRAY", "GL_NORMAL_ARRAY", "GL_COLOR_ARRAY"):
         GL.glDisableClientState(getattr(GL, cap))
     return rows

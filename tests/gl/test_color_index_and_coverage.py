@@ -4,17 +4,7 @@ import numpy as np
 
 from softgl import gl
 
-from .programs import setup_2d
-
-
-def _code(GL, call, *args):
-    try:
-        call(*args)
-    except Exception as e:          # PyOpenGL's GLError
-        if not hasattr(e, "err"):
-            raise
-        return int(e.err)
-    return int(GL.glGetError())
+from .programs import error_code, setup_2d
 
 
 def state_script(GL):
@@ -38,15 +28,15 @@ def state_script(GL):
         ("index pointer ubyte", GL.glIndexPointer, GL.GL_UNSIGNED_BYTE, 0, np.zeros(4, np.uint8)),
         ("sample coverage", GL.glSampleCoverage, 0.5, GL.GL_TRUE),
     ]
-    rows += [(label, _code(GL, call, *args)) for label, call, *args in steps]
+    rows += [(label, error_code(GL, call, *args)) for label, call, *args in steps]
     for name in ("GL_CURRENT_INDEX", "GL_INDEX_CLEAR_VALUE", "GL_SAMPLE_COVERAGE_VALUE",
                  "GL_SAMPLE_COVERAGE_INVERT", "GL_INDEX_ARRAY_TYPE", "GL_INDEX_ARRAY_STRIDE"):
         get(name)
     get("GL_INDEX_WRITEMASK", integer=True)
-    rows.append(("sample coverage above 1", _code(GL, GL.glSampleCoverage, 1.5, GL.GL_FALSE)))
+    rows.append(("sample coverage above 1", error_code(GL, GL.glSampleCoverage, 1.5, GL.GL_FALSE)))
     get("GL_SAMPLE_COVERAGE_VALUE")
     for cap in ("GL_SAMPLE_COVERAGE", "GL_SAMPLE_ALPHA_TO_COVERAGE", "GL_SAMPLE_ALPHA_TO_ONE", "GL_INDEX_LOGIC_OP"):
-        rows.append(("enable " + cap, _code(GL, GL.glEnable, getattr(GL, cap)), bool(GL.glIsEnabled(getattr(GL, cap)))))
+        rows.append(("enable " + cap, error_code(GL, GL.glEnable, getattr(GL, cap)), bool(GL.glIsEnabled(getattr(GL, cap)))))
     return rows
 
 

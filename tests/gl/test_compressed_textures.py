@@ -6,7 +6,7 @@ import pytest
 from softgl import gl
 from softgl.gl import compressed as C
 
-from .programs import setup_2d
+from .programs import error_code, setup_2d
 
 FORMATS = {
     "DXT1 RGB": C.GL_COMPRESSED_RGB_S3TC_DXT1_EXT, "DXT1 RGBA": C.GL_COMPRESSED_RGBA_S3TC_DXT1_EXT,
@@ -75,16 +75,6 @@ def test_a_compressed_texture_draws_as_mesa_draws_it(compare):
     compare(draw)
 
 
-def _code(GL, call, *args):
-    try:
-        call(*args)
-    except Exception as e:          # PyOpenGL's GLError
-        if not hasattr(e, "err"):
-            raise
-        return int(e.err)
-    return int(GL.glGetError())
-
-
 def compressed_error_script(GL):
     dxt1, rgtc1 = C.GL_COMPRESSED_RGB_S3TC_DXT1_EXT, C.GL_COMPRESSED_RED_RGTC1
     block = bytes(8)
@@ -103,7 +93,7 @@ def compressed_error_script(GL):
         ("sub image of another format", GL.glCompressedTexSubImage2D, GL.GL_TEXTURE_2D, 0, 0, 0, 4, 4, dxt1, block),
         ("sub image outside", GL.glCompressedTexSubImage2D, GL.GL_TEXTURE_2D, 0, 8, 0, 4, 4, rgtc1, block),
     ]
-    rows = [(label, _code(GL, call, *args)) for label, call, *args in steps]
+    rows = [(label, error_code(GL, call, *args)) for label, call, *args in steps]
     for pname in ("GL_TEXTURE_COMPRESSED", "GL_TEXTURE_COMPRESSED_IMAGE_SIZE", "GL_TEXTURE_INTERNAL_FORMAT",
                   "GL_TEXTURE_WIDTH"):
         rows.append((pname, int(GL.glGetTexLevelParameteriv(GL.GL_TEXTURE_2D, 0, getattr(GL, pname)))))

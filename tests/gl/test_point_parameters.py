@@ -5,7 +5,7 @@ import pytest
 
 from softgl import gl
 
-from .programs import setup_3d
+from .programs import error_code, setup_3d
 
 
 def _points(gl, attenuation, size=12.0, size_min=0.0, size_max=255.0):
@@ -48,16 +48,6 @@ def test_attenuated_sizes_follow_the_formula():
         assert (gl.read_image()[..., 0] > 0).sum() == side * side
 
 
-def _code(GL, call, *args):
-    try:
-        call(*args)
-    except Exception as e:          # PyOpenGL's GLError
-        if not hasattr(e, "err"):
-            raise
-        return int(e.err)
-    return int(GL.glGetError())
-
-
 def point_script(GL):
     rows = []
 
@@ -80,7 +70,7 @@ def point_script(GL):
         ("max", GL.glPointParameteri, GL.GL_POINT_SIZE_MAX, 7),
         ("fade", GL.glPointParameterf, GL.GL_POINT_FADE_THRESHOLD_SIZE, 2.5),
     ]:
-        rows.append((label, _code(GL, call, *args)))
+        rows.append((label, error_code(GL, call, *args)))
     for name in ("GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_FADE_THRESHOLD_SIZE",
                  "GL_POINT_DISTANCE_ATTENUATION", "GL_POINT_SPRITE_COORD_ORIGIN", "GL_POINT_SIZE_GRANULARITY"):
         get(name)
@@ -106,7 +96,7 @@ def nonfinite_script(GL):
         ("clear index -3", GL.glClearIndex, -3.0),
         ("index inf", GL.glIndexf, inf),
     ]:
-        rows.append((label, _code(GL, call, *args)))
+        rows.append((label, error_code(GL, call, *args)))
     for name in ("GL_POINT_SIZE_MIN", "GL_POINT_SIZE_MAX", "GL_POINT_DISTANCE_ATTENUATION",
                  "GL_SAMPLE_COVERAGE_VALUE", "GL_INDEX_CLEAR_VALUE", "GL_CURRENT_INDEX"):
         rows.append((name, [str(v) for v in np.asarray(GL.glGetFloatv(getattr(GL, name))).reshape(-1)]))
@@ -167,9 +157,9 @@ def test_point_sprites(compare, origin, replace, attenuated):
 def test_coord_replace_state_and_errors(mesa):
     def script(GL):
         rows = [int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0])]
-        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, 7))
-        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE))
-        rows.append(_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, GL.GL_TRUE))
+        rows.append(error_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, 7))
+        rows.append(error_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE))
+        rows.append(error_code(GL, GL.glTexEnvi, GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE, GL.GL_TRUE))
         rows.append(int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0]))
         GL.glActiveTexture(GL.GL_TEXTURE1)                  # per texture unit
         rows.append(int(np.asarray(GL.glGetTexEnviv(GL.GL_POINT_SPRITE, GL.GL_COORD_REPLACE)).reshape(-1)[0]))
