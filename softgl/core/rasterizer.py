@@ -665,6 +665,12 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
     keep = _drawable(win, segs)
     if keep is not None:
         segs, prov, facing = segs[keep], prov[keep], facing[keep]
+    # a line of zero length in window x, y (float32, as llvmpipe sees it) draws nothing, whatever
+    # its width: llvmpipe's line set-up drops it, as after clipping leaves one point of a line
+    xy = win[:, :2].astype(np.float32)
+    moving = (xy[segs[:, 0]] != xy[segs[:, 1]]).any(axis=1)
+    if not moving.all():
+        segs, prov, facing = segs[moving], prov[moving], facing[moving]
     fstate = _sizes_clamped(fstate)
     if len(segs):
         win, var, segs = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])

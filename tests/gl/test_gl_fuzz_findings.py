@@ -140,3 +140,13 @@ def test_a_raster_position_under_an_infinite_modelview_sets_no_error(mesa, state
     m = (math.inf, -1.8, 1e-30, 0.89, 0.5, 0.0, 90.0, 0.0, 1.46, -0.0, -1.14, 0.0, 1e30, 180.0, -1.05, -0.54)
     calls = [("glMultMatrixf", (m,)), ("glVertex3d", (1.32, -1.5, 1.46)), ("glRasterPos3f", (0.8, 0.0, -1.0))]
     assert fuzzing.compare(calls, mesa, state_names) == []
+
+
+@pytest.mark.parametrize("width", (1.0, 5.0, math.inf))
+@pytest.mark.parametrize("ends", (((1.0, 0.0, 0.0), (1.5, 1.0, 0.0)), ((0.03, 0.03, 0.0), (0.03, 0.03, 0.0))))
+def test_a_line_clipped_to_a_point_or_of_zero_length_draws_nothing(width, ends, mesa, state_names):
+    # Mesa clips lines to the view volume itself (no guard band) and drops a line of zero
+    # length in window x, y: a 255-pixel-wide line whose visible part is one point drew half
+    # the frame on softgl
+    calls = [("glLineWidth", (width,)), ("begin", (1, [("glVertex3f", ends[0]), ("glVertex3f", ends[1])]))]
+    assert fuzzing.compare(calls, mesa, state_names) == []
