@@ -18,6 +18,9 @@ from . import scratch
 
 # Half-width of the guard band in pixels beyond which the side planes clip.
 GUARD_BAND_PIXELS = 1 << 16
+# A viewport size for which the guard band is the view volume itself (lines clip to it, as
+# Mesa's draw module clips them)
+NO_GUARD_BAND = (2 * GUARD_BAND_PIXELS, 2 * GUARD_BAND_PIXELS)
 # Outcode of a vertex with a NaN or infinite coordinate: every primitive using it is dropped.
 REJECT = 1 << 30
 

@@ -371,8 +371,8 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
         # the segments' restart flags (line stipple) go through clipping in the facing slot; lines
         # clip to the view volume itself, no guard band, as Mesa's draw module clips them (a wide
         # line past the window's edge draws only its part inside the volume)
-        exact = (2 * clipping.GUARD_BAND_PIXELS, 2 * clipping.GUARD_BAND_PIXELS)
-        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, eflags, planes, exact)
+        p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, eflags, planes,
+                                                              clipping.NO_GUARD_BAND)
     else:
         count_triangles(len(prims))
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
