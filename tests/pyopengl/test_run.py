@@ -12,6 +12,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from ..signals import default_signals
+
 REPO = Path(__file__).resolve().parent.parent.parent
 
 
@@ -207,7 +209,7 @@ def test_without_offscreen_the_window_is_in_the_viewer_page(tmp_path):
     env = dict(os.environ, PYTHONPATH=str(REPO))
     p = subprocess.Popen([sys.executable, "-m", "softgl", "run", "--port", "0", "--no-browser",
                           str(REPO / "examples" / "pyopengl_nehe05.py")], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, text=True, env=env)
+                         stderr=subprocess.PIPE, text=True, env=env, preexec_fn=default_signals)
     try:
         line = p.stdout.readline()
         url = re.search(r"http://\S+", line).group(0)
@@ -219,5 +221,10 @@ def test_without_offscreen_the_window_is_in_the_viewer_page(tmp_path):
         assert img.shape[:2] == (120, 160) and len(np.unique(img.reshape(-1, img.shape[2]), axis=0)) > 10
     finally:
         p.send_signal(signal.SIGINT)
-        p.communicate(timeout=60)
+        try:
+            p.communicate(timeout=60)
+        except subprocess.TimeoutExpired:
+            p.kill()                                 # never leave the server behind
+            p.communicate()
+            raise
     assert p.returncode == 0
