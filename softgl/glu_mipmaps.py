@@ -1,7 +1,7 @@
 """GLU's mipmap builders and image scaling (GLU 1.3 sections 3.1-3.2).
 
-``gluBuild{1,2,3}DMipmaps`` scale an image whose sides are not powers of two down to the
-nearest ones, then upload it and every level below it, each the 2x2 (2x2x2) box filter of
+``gluBuild{1,2,3}DMipmaps`` scale an image whose sides are not powers of two to the
+nearest ones (libGLU's nearestPower: 3 -> 4, 5 -> 4, 6 -> 8), then upload it and every level below it, each the 2x2 (2x2x2) box filter of
 the one above. The ``...MipmapLevels`` forms take an image whose sides are powers of two
 already, say which level it is (``level``), and upload only the levels ``base`` to ``max``.
 Each returns 0 or a GLU error code, as libGLU does, after the same checks in the same order.
@@ -43,6 +43,67 @@ def _weights(n_in, n_out):
     return wts
 
 
+def _origin_box_weights(n_in, n_out, clamp):
+    """``(n_out, n_in)`` float32 weights of libGLU's scale_internal_<type> (the 2D builders'
+    scaling): output pixel ``i`` covers input ``[i * conv, (i + 1) * conv)`` from the
+    origin, ``conv = n_in / n_out``, its ends stepped in float32 as there. With ``clamp``
+    (rows) an end past the last pixel is moved back to it, as libGLU does; without
+    (columns) a weight past it, which libGLU reads from beyond the row, is left out."""
+    conv = np.float32(n_in) / np.float32(n_out)
+    conv_int = int(np.floor(conv))
+    conv_frac = np.float32(conv - np.float32(conv_int))
+    one = np.float32(1)
+    wts = np.zeros((n_out, n_in + conv_int + 2), np.float32)
+    lo_i, lo_f, hi_i, hi_f = 0, np.float32(0), conv_int, conv_frac
+    for i in range(n_out):
+        if clamp:
+            hi_i = min(hi_i, n_in - 1)
+        if hi_i > lo_i:
+            wts[i, lo_i] += one - lo_f
+            wts[i, lo_i + 1:hi_i] = one
+            wts[i, hi_i] += hi_f
+        else:
+            wts[i, lo_i] += hi_f - lo_f
+        lo_i, lo_f = hi_i, hi_f
+        hi_i, hi_f = hi_i + conv_int, np.float32(hi_f + conv_frac)
+        if hi_f > one:
+            hi_f, hi_i = np.float32(hi_f - one), hi_i + 1
+    return wts[:, :n_in], conv
+
+
+def resize_from_origin(values, width, height, gltype):
+    """``(h, w, c)`` client values (of ``gltype``'s dtype) scaled to ``(height, width, c)``
+    as libGLU's gluBuild2DMipmaps scales them (scale_internal_ubyte ...): a box filter
+    from the origin in float32, the sum over the box's area truncated to the type."""
+    h, w = values.shape[:2]
+    if (w, h) == (2 * width, 2 * height):              # halveImage_<type>: (sum + 2) / 4 in integers
+        sums = values.astype(np.float64).reshape(height, 2, width, 2, -1).sum(axis=(1, 3))
+        return sums / 4 if gltype == gl.GL_FLOAT else np.trunc((sums + 2) / 4)
+    rows, conv_y = _origin_box_weights(h, height, True)
+    cols, conv_x = _origin_box_weights(w, width, False)
+    totals = np.einsum("ai,ijc,bj->abc", rows, values.astype(np.float32), cols)
+    out = totals / np.float32(conv_x * conv_y)
+    return out if gltype == gl.GL_FLOAT else np.trunc(out)
+
+
+def _halve_typed(img, gltype):
+    """libGLU's halveImage_<type> on the client's values: ``(sum + 2) / 4`` of each 2 x 2
+    block in integers (halve1Dimage_<type>: ``(a + b) / 2`` of each pair, for an image one
+    pixel high or wide), the plain mean for GL_FLOAT; an odd last row or column is left out."""
+    h, w = img.shape[:2]
+    v = img.astype(np.float64)
+    if h > 1 and w > 1:
+        sums = v[:h // 2 * 2, :w // 2 * 2].reshape(h // 2, 2, w // 2, 2, -1).sum(axis=(1, 3))
+        return sums / 4 if gltype == gl.GL_FLOAT else np.trunc((sums + 2) / 4)
+    if w > 1:
+        sums = v[:, :w // 2 * 2].reshape(h, w // 2, 2, -1).sum(axis=2)
+    elif h > 1:
+        sums = v[:h // 2 * 2].reshape(h // 2, 2, w, -1).sum(axis=1)
+    else:
+        return v
+    return sums / 2 if gltype == gl.GL_FLOAT else np.trunc(sums / 2)
+
+
 def _halve(img):
     """libGLU's halveImage: the mean of each 2 x 2 block (of each pair, for an image one
     pixel high or wide); an odd last row or column is left out."""
@@ -56,13 +117,9 @@ def _halve(img):
     return img
 
 
-def _floor_pow2(n):
-    return 1 << (max(int(n), 1).bit_length() - 1)
-
-
 def _nearest_power(n):
     """libGLU's nearestPower: ``n`` rounded to a power of two, up when its two leading bits
-    are both set (3 -> 4, 6 -> 8, 5 -> 4); the 3D builder sizes its base level with it."""
+    are both set (3 -> 4, 6 -> 8, 5 -> 4); every builder sizes its base level with it."""
     n, power = max(int(n), 1), 1
     while n not in (1, 3):
         n >>= 1
@@ -94,20 +151,24 @@ def _int(v):
         return None
 
 
-def _unpacked(width, height, fmt, gltype, data, depth=1):
-    """The client image as float ``(depth * height, width, c)`` values in [0, 1], or None
-    when ``data`` is shorter than the unpack state needs."""
+def _unpacked(width, height, fmt, gltype, data, depth=1, unit=True):
+    """The client image as float ``(depth * height, width, c)`` values in [0, 1] (``unit``
+    False: of the type's dtype, as unpacked), or None when ``data`` is shorter than the
+    unpack state needs."""
     from .gl.context import current
     from .gl import pixels
     try:
         values = pixels.unpack(current(), width, height * depth, fmt, gltype, data)
     except (pixels.ShortData, ValueError, TypeError):
         return None
-    return pixels.to_unit_float(values, gltype).astype(np.float64)
+    return pixels.to_unit_float(values, gltype).astype(np.float64) if unit else values
 
 
-def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, max_level):
-    """glTexImage1D/2D every level from ``level`` down to 1x1, keeping those in [base, max]."""
+def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, max_level, gltype=None):
+    """glTexImage1D/2D every level from ``level`` down to 1x1, keeping those in [base, max].
+    ``img`` is [0, 1] values halved by box filter, or with ``gltype`` the client's values of
+    that type, halved as libGLU halves them (:func:`_halve_typed`)."""
+    from .gl import pixels
     from .gl.context import current
     c = current()
     store = dict(c.pixel_store), c.unpack_alignment
@@ -115,7 +176,8 @@ def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, ma
     try:
         while True:
             if base <= level <= max_level:
-                block = np.ascontiguousarray(img, np.float32)
+                unit = img if gltype is None else pixels.to_unit_float(img, gltype)
+                block = np.ascontiguousarray(unit, np.float32)
                 if dims == 2:
                     gl.glTexImage2D(target, level, internal_format, w, h, 0, fmt, gl.GL_FLOAT, block)
                 else:
@@ -123,7 +185,7 @@ def _upload_chain(target, internal_format, img, w, h, fmt, dims, level, base, ma
             if (w == 1 and h == 1) or level >= max_level:
                 break
             w, h = max(w // 2, 1), max(h // 2, 1)
-            img = _halve(img)
+            img = _halve(img) if gltype is None else _halve_typed(img, gltype)
             level += 1
     finally:
         c.pixel_store, c.unpack_alignment = store
@@ -137,12 +199,20 @@ def _build(target, internal_format, width, height, fmt, gltype, data, dims):
     width, height = _int(width), _int(height)
     if width is None or height is None or width < 1 or height < 1:
         return GE.GLU_INVALID_VALUE
-    values = _unpacked(width, height, fmt, gltype, data)
+    from .gl import pixels
+    values = _unpacked(width, height, fmt, gltype, data, unit=False)
     if values is None:
         return GE.GLU_INVALID_VALUE
-    w = min(_floor_pow2(width), MAX_TEXTURE_SIZE)
-    h = min(_floor_pow2(height), MAX_TEXTURE_SIZE) if dims == 2 else 1
-    img = resize(values, w, h) if (w, h) != (width, height) else values
+    # libGLU's closestFit: each side to its nearestPower (up or down), halved while too big
+    w = min(_nearest_power(width), MAX_TEXTURE_SIZE)
+    h = min(_nearest_power(height), MAX_TEXTURE_SIZE) if dims == 2 else 1
+    if dims == 2 and gltype not in pixels.PACKED_TYPES:
+        # 2D: scale_internal_<type> and halveImage_<type> in the client's type
+        img = resize_from_origin(values, w, h, gltype) if (w, h) != (width, height) else values
+        return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30, gltype)
+    # 1D and packed types: the centred box filter (scale_internal, scaleInternalPackedPixel)
+    img = pixels.to_unit_float(values, gltype).astype(np.float64)
+    img = resize(img, w, h) if (w, h) != (width, height) else img
     return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30)
 
 
@@ -158,16 +228,20 @@ def _build_levels(target, internal_format, width, height, fmt, gltype, level, ba
     total = max(_log2(width), _log2(height) if dims == 2 else -1) + level
     if not _legal_levels(level, base, max_level, total):
         return GE.GLU_INVALID_VALUE
-    values = _unpacked(width, height, fmt, gltype, data)
+    from .gl import pixels
+    typed = dims == 2 and gltype not in pixels.PACKED_TYPES
+    values = _unpacked(width, height, fmt, gltype, data, unit=not typed)
     if values is None:
         return GE.GLU_INVALID_VALUE
-    return _upload_chain(target, internal_format, values, width, height, fmt, dims, level, base, max_level)
+    return _upload_chain(target, internal_format, values, width, height, fmt, dims, level, base, max_level,
+                         gltype if typed else None)
 
 
 def gluBuild2DMipmaps(target, internalFormat, width, height, format, type, data):
     """Upload ``data`` and every mip level below it, as GLU does: an image whose sides are
-    not powers of two is first scaled down to the nearest ones, then each level is the
-    2x2 box filter of the one above. Returns 0, or a GLU error code."""
+    not powers of two is first scaled to the nearest ones (libGLU's nearestPower), then
+    each level is the 2x2 box filter of the one above, in the client's type with libGLU's
+    integer rounding. Returns 0, or a GLU error code."""
     return _build(target, internalFormat, width, height, format, type, data, 2)
 
 

@@ -150,6 +150,7 @@ def _levels(gl, glu, build, dims=2):
 
 _IMG = np.random.RandomState(7).randint(0, 256, (8, 16, 4)).astype(np.uint8)
 _ROW = np.random.RandomState(8).randint(0, 256, (1, 16, 4)).astype(np.uint8)
+_NPOT = np.ascontiguousarray(np.random.RandomState(9).randint(0, 256, (65, 100, 4)).astype(np.uint8))
 BUILDS = {
     "2d_levels_1_to_3_of_chain_from_1": (2, lambda gl, glu: glu.gluBuild2DMipmapLevels(
         gl.GL_TEXTURE_2D, gl.GL_RGBA, 16, 8, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 1, 1, 3, _IMG)),
@@ -171,6 +172,26 @@ BUILDS = {
         gl.GL_TEXTURE_1D, gl.GL_RGBA, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 0, 0, 3, _ROW)),
     "1d_whole_chain": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
         gl.GL_TEXTURE_1D, gl.GL_RGBA, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _ROW)),
+    # sides that are not powers of two go to libGLU's nearestPower (3 -> 4, 5 -> 4, 6 -> 8,
+    # 100 -> 128), scaled by scale_internal_<type> in 2D and scale_internal in 1D
+    "2d_3x5_to_4x4": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 3, 5, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:5, :3]))),
+    "2d_6x7_rgb_to_8x8": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGB, 6, 7, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _NPOT[:7, :6, :3].copy())),
+    "2d_100x3_to_128x4": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 100, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:3, :100]))),
+    "2d_33x65_to_32x64": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 33, 65, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:65, :33]))),
+    "2d_16x6_halved_one_way": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 16, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:6, :16]))),
+    "2d_5x12_float": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 5, 12, gl.GL_RGBA, gl.GL_FLOAT, (_NPOT[:12, :5] / 255.0).astype(np.float32))),
+    "2d_7x3_ushort": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 7, 3, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT, _NPOT[:3, :7].astype(np.uint16) * 257)),
+    "1d_7_to_8": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
+        gl.GL_TEXTURE_1D, gl.GL_RGBA, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:1, :7]))),
+    "1d_12_to_16": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
+        gl.GL_TEXTURE_1D, gl.GL_RGBA, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:1, :12]))),
 }
 
 
