@@ -47,6 +47,9 @@ from .vertices import draw_primitives  # noqa: F401
 from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases
 
+# ctypes' conversion of the integer-typed calls' arguments (glColor3ub(300) is glColor3ub(44))
+globals().update(_aliases.integer_calls(_sys.modules[__name__]))
+
 # PyOpenGL's own names (glRotate, glVertexPointerd, glReadPixelsf, GL_TEXTURE0_ARB ...) for
 # the calls above; see softgl.gl.aliases. Keep this after every module's import: a name is
 # made only for a call already here (glRasterPos once glRasterPos2d ... exist)

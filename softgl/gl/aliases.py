@@ -18,12 +18,21 @@ PyOpenGL adds names the C API does not have, and tutorials use them:
   format)`` likewise, and ``glTexImage2Dub(target, level, internalformat, border, format,
   pixels)`` with the size taken from the array as PyOpenGL takes it (width = its first
   dimension, height its second) and the type from the suffix (also 1D and SubImage forms);
+- ctypes' integer conversion (``OpenGL/raw/GL/VERSION/GL_1_0.py`` declares ``glColor3ub``'s
+  arguments ``GLubyte``): the integer-typed attribute calls (``glColor3ub``, ``glNormal3b``,
+  ``glIndexs``, ``glVertex2s``, ``glRecti`` ...) wrap an out-of-range integer to the type as C
+  does (``glColor3ub(300, 0, 0)`` is ``glColor3ub(44, 0, 0)``, ``-1`` as ``ub`` is 255) and
+  refuse a float or None with ``ctypes.ArgumentError``; their ``v`` forms wrap a list's
+  integers the same way and take a NumPy array through ``astype`` (floats truncate);
 - the ARB and EXT names of what GL 1.0-1.5 promoted (``GL_TEXTURE0_ARB``,
   ``glActiveTextureARB``, ``glMultiTexCoord2fARB``, ``GL_FUNC_ADD_EXT``, ...), each the
   core entry point or value; see :mod:`softgl.gl._extension_names`.
 
 A name is only defined where softgl has the call it stands for.
 """
+import ctypes
+import re
+
 import numpy as np
 
 from . import _enums as E
@@ -240,6 +249,66 @@ def typed_calls(gl):
                 out[name + suffix] = _tex_image_call(name, have[name], gltype, dtype)
     for name, f in out.items():
         f.__name__ = f.__qualname__ = name
+    return out
+
+
+# the integer-typed calls whose arguments ctypes converts: (name pattern, leading arguments
+# left as they are (glMultiTexCoord's target))
+INTEGER_CALLS = re.compile(r"^gl(Color[34]|Normal3|Index|SecondaryColor3|Vertex[234]|TexCoord[1-4]|MultiTexCoord[1-4]"
+                           r"|RasterPos[234]|WindowPos[23]|Rect)(b|ub|s|us|i|ui)(v?)$")
+CTYPES = {"b": ctypes.c_byte, "ub": ctypes.c_ubyte, "s": ctypes.c_short, "us": ctypes.c_ushort, "i": ctypes.c_int,
+          "ui": ctypes.c_uint}
+INTEGERS = (int, np.integer)
+
+
+def _c_integer(value, ctype, position):
+    """``value`` converted to ``ctype`` as ctypes converts a call's argument: an integer
+    wraps (C's conversion), anything else is refused as ctypes refuses it."""
+    if isinstance(value, ctypes._SimpleCData):
+        value = value.value
+    if not isinstance(value, INTEGERS):
+        raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
+    return ctype(int(value)).value
+
+
+def _c_integers(values, ctype):
+    """A ``v`` call's sequence as PyOpenGL's array conversion gives it: a NumPy array
+    through ``astype`` (floats truncate, integers wrap), a list's integers through ctypes."""
+    if isinstance(values, np.ndarray):
+        return values.astype(np.dtype(ctype)).tolist()
+    if isinstance(values, (ctypes.Array, bytes, bytearray)):
+        return [ctype(int(v)).value for v in values]
+    out = []
+    for v in values:
+        if not isinstance(v, INTEGERS):
+            raise TypeError(f"{type(v).__name__!r} object cannot be interpreted as an integer")
+        out.append(ctype(int(v)).value)
+    return out
+
+
+def _integer_call(base, ctype, vector, skip):
+    if vector:
+        def call(*args):
+            return base(*args[:skip], *(_c_integers(a, ctype) for a in args[skip:]))
+    else:
+        def call(*args):
+            return base(*args[:skip], *(_c_integer(a, ctype, i + 1) for i, a in enumerate(args[skip:], skip)))
+    call.__doc__ = base.__doc__
+    return call
+
+
+def integer_calls(gl):
+    """The integer-typed attribute calls ``gl`` has, converting their arguments as ctypes
+    does for PyOpenGL (see the module docstring), as a dict."""
+    out = {}
+    for name in dir(gl):
+        m = INTEGER_CALLS.match(name)
+        if m is None:
+            continue
+        skip = 1 if m.group(1).startswith("MultiTexCoord") else 0
+        f = _integer_call(getattr(gl, name), CTYPES[m.group(2)], bool(m.group(3)), skip)
+        f.__name__ = f.__qualname__ = name
+        out[name] = f
     return out
 
 
