@@ -418,8 +418,10 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
     if spec is None or spec[2]:
         return invalid_enum(c)
     tex_target, face, _ = spec
-    if int(level) >= 0 and int(internalformat) not in pixels.INTERNAL_FORMATS:
-        return invalid_enum(c)      # Mesa: a copy's unknown internal format is a bad enum
+    # Mesa: a copy's unknown internal format is a bad enum, and so are the component
+    # counts 1-4 glTexImage takes (GL 2.1 section 3.8.2 names only the format enums)
+    if int(level) >= 0 and (int(internalformat) not in pixels.INTERNAL_FORMATS or int(internalformat) in (1, 2, 3, 4)):
+        return invalid_enum(c)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
     if checked is None:
         return None
