@@ -56,6 +56,13 @@ CLIENT_GROUPS = {
     E.GL_CLIENT_PIXEL_STORE_BIT: ("pack_alignment", "unpack_alignment", "pixel_store"),
     E.GL_CLIENT_VERTEX_ARRAY_BIT: ("client_state", "pointers", "client_active_texture"),
 }
+# the buffer bindings each client group keeps, as Mesa keeps them (the vertex-array
+# group: GL_ARRAY_BUFFER and GL_ELEMENT_ARRAY_BUFFER; the pixel-store group: the pixel
+# pack and unpack buffers)
+CLIENT_BUFFERS = {
+    E.GL_CLIENT_PIXEL_STORE_BIT: (E.GL_PIXEL_PACK_BUFFER, E.GL_PIXEL_UNPACK_BUFFER),
+    E.GL_CLIENT_VERTEX_ARRAY_BIT: (E.GL_ARRAY_BUFFER, E.GL_ELEMENT_ARRAY_BUFFER),
+}
 
 
 def _save_fields(c, names):
@@ -146,8 +153,9 @@ def glPushClientAttrib(c, mask):
         return c.set_error(E.GL_STACK_OVERFLOW)
     mask = int(mask)
     # the arrays' data are the client's: kept by reference, as GL keeps the pointer
-    entry = [(bit, {n: copy.copy(getattr(c, n)) for n in names}) for bit, names in CLIENT_GROUPS.items()
-             if mask & bit]
+    entry = [(bit, {n: copy.copy(getattr(c, n)) for n in names},
+              {t: c.bound_buffers.get(t, 0) for t in CLIENT_BUFFERS[bit]})
+             for bit, names in CLIENT_GROUPS.items() if mask & bit]
     c.client_attrib_stack.append(entry)
 
 
@@ -155,8 +163,10 @@ def glPushClientAttrib(c, mask):
 def glPopClientAttrib(c):
     if not c.client_attrib_stack:
         return c.set_error(E.GL_STACK_UNDERFLOW)
-    for _bit, saved in c.client_attrib_stack.pop():
+    for _bit, saved, bindings in c.client_attrib_stack.pop():
         _restore_fields(c, saved)
+        for target, name in bindings.items():   # a buffer deleted meanwhile is unbound
+            c.bound_buffers[target] = name if name in c.buffers else 0
 
 
 def attrib_state_values(c, pname):

@@ -11,6 +11,7 @@ from . import _enums as E
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .buffers import BufferOffset, bound, offset_of, source
+from .queries import EXTRA_STATE
 
 _CUR = CURRENT
 PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
@@ -466,6 +467,39 @@ def glSecondaryColorPointer(c, size, type, stride, pointer):
 def glFogCoordPointer(c, type, stride, pointer):
     _set_pointer(c, "fog", 1, type, stride, pointer, (1,), (E.GL_FLOAT, E.GL_DOUBLE))
 
+
+
+# GL 2.1 tables 6.6-6.8: each array's query names, whether it has a size query, and its
+# initial size and type (the edge-flag array has no type query)
+ARRAY_QUERIES = {
+    "vertex": ("VERTEX", True, 4, E.GL_FLOAT), "normal": ("NORMAL", False, 3, E.GL_FLOAT),
+    "color": ("COLOR", True, 4, E.GL_FLOAT), "texcoord": ("TEXTURE_COORD", True, 4, E.GL_FLOAT),
+    "index": ("INDEX", False, 1, E.GL_FLOAT), "secondary": ("SECONDARY_COLOR", True, 3, E.GL_FLOAT),
+    "fog": ("FOG_COORD", False, 1, E.GL_FLOAT), "edgeflag": ("EDGE_FLAG", False, 1, None),
+}
+ARRAY_STATE = {}
+for _kind, (_name, _sized, _size, _type) in ARRAY_QUERIES.items():
+    ARRAY_STATE[getattr(E, f"GL_{_name}_ARRAY_STRIDE")] = (_kind, 2)
+    if _sized:
+        ARRAY_STATE[getattr(E, f"GL_{_name}_ARRAY_SIZE")] = (_kind, 0)
+    if _type is not None:
+        ARRAY_STATE[getattr(E, f"GL_{_name}_ARRAY_TYPE")] = (_kind, 1)
+
+
+def array_state_values(c, pname):
+    """glGet of a client array's enable, size, type or stride (the client active texture
+    unit's for the texture-coordinate array), or None for other names."""
+    if pname in ARRAY_KINDS:
+        return (_array_key(c, ARRAY_KINDS[pname]) in c.client_state,)
+    if pname not in ARRAY_STATE:
+        return None
+    kind, field = ARRAY_STATE[pname]
+    _, _, size, gltype = ARRAY_QUERIES[kind]
+    spec = c.pointers.get(_array_key(c, kind)) or (size, gltype, 0)
+    return (spec[field],)
+
+
+EXTRA_STATE.append(array_state_values)
 
 
 def _read_array(c, key, count_needed):
