@@ -177,7 +177,7 @@ def test_glu_build_mipmaps_scales_and_completes():
         assert glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGBA, 5, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, img) == 0
         sizes = [(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, k, gl.GL_TEXTURE_WIDTH),
                   gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, k, gl.GL_TEXTURE_HEIGHT)) for k in range(4)]
-        assert sizes == [(4, 2), (2, 1), (1, 1), (0, 0)]
+        assert sizes == [(4, 4), (2, 2), (1, 1), (0, 0)]     # libGLU's nearestPower: 5 -> 4, 3 -> 4
     assert _centre_after_drawing(build) != (51, 102, 153, 255)     # complete: it textures
     assert glu.gluBuild2DMipmaps(gl.GL_TEXTURE_2D, gl.GL_RGBA, 4, 4, 0x1234, gl.GL_UNSIGNED_BYTE, bytes(64)) \
         == glu.GLU_INVALID_ENUM
