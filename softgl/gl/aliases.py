@@ -94,15 +94,53 @@ def _draw_elements_call(base, gltype, dtype):
     return typed
 
 
+def read_back(result, gltype, shape, array=None, outputType=bytes, bytes_into_array=False):
+    """A read-back's result (``bytes`` for GL_UNSIGNED_BYTE, else an array of ``shape``) as
+    PyOpenGL's images.py returns it for its ``array`` and ``outputType`` arguments.
+
+    With ``array`` (a NumPy array, converted to the type's dtype as PyOpenGL's ``asArray``
+    converts it; a ctypes array; a list, for which a ctypes array of the type is made, as
+    PyOpenGL makes one; or an int address) the values are written into it and it is
+    returned (``bytes_into_array``: untyped glGetTexImage, which returns its bytes again
+    when ``outputType`` is bytes); without, ``outputType=bytes`` keeps ``result`` and any
+    other value gives GL_UNSIGNED_BYTE's values as a uint8 array of ``shape`` too.
+    """
+    if result is None:
+        return None
+    values = np.frombuffer(result, np.uint8) if isinstance(result, bytes) else np.asarray(result)
+    if array is None:
+        if outputType is bytes or not isinstance(result, bytes):
+            return result
+        return values.copy().reshape(shape) if values.size == int(np.prod(shape)) else values.copy()
+    flat = np.ascontiguousarray(values).reshape(-1)
+    if isinstance(array, int):
+        ctypes.memmove(array, flat.ctypes.data, flat.nbytes)
+        return array
+    from .pixels import TYPE_DTYPES
+    dtype = np.dtype(TYPE_DTYPES.get(gltype, values.dtype))
+    if isinstance(array, (list, tuple)):      # PyOpenGL's list handler: a ctypes array of the type
+        array = (np.ctypeslib.as_ctypes_type(dtype) * int(np.asarray(array).size))()
+    target = np.ctypeslib.as_array(array) if isinstance(array, ctypes.Array) else \
+        np.ascontiguousarray(np.asarray(array, dtype=dtype))
+    n = min(target.size, flat.size)
+    target.reshape(-1)[:n] = flat[:n].astype(target.dtype, copy=False)
+    if isinstance(array, ctypes.Array):
+        return array
+    if bytes_into_array and outputType is bytes and gltype == E.GL_UNSIGNED_BYTE:
+        return target.tobytes()
+    return target
+
+
 def _read_pixels_call(base, gltype):
     def typed(x, y, width, height, format, type=gltype, array=None, outputType=bytes):
-        return base(x, y, width, height, format, type)
+        return base(x, y, width, height, format, type, array=array, outputType=outputType)
     return typed
 
 
 def _get_tex_image_call(base, gltype):
     def typed(target, level, format, type=gltype, array=None, outputType=bytes):
-        return base(target, level, format, type)
+        # the typed forms return a given array itself, never its bytes
+        return base(target, level, format, type, array=array, outputType=outputType if array is None else None)
     return typed
 
 

@@ -316,8 +316,7 @@ READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGN
               E.GL_UNSIGNED_INT}
 
 
-@glfunc(listable=False)
-def glReadPixels(c, x, y, width, height, format, type, array=None):
+def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
     """Read a block of pixels, as PyOpenGL returns it.
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
@@ -327,8 +326,21 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements. As in PyOpenGL, an array holds
     the pixels in GL's order (rows bottom first) but has the shape (width, height,
     components), or (width, height) for one component or a packed type:
-    ``a.reshape(height, width, -1)`` is the image.
+    ``a.reshape(height, width, -1)`` is the image. PyOpenGL's ``array`` (written into and
+    returned) and ``outputType`` (not ``bytes``: GL_UNSIGNED_BYTE as a uint8 array too)
+    are taken as there (:func:`softgl.gl.aliases.read_back`).
     """
+    from .aliases import read_back
+    result = _read_pixels(x, y, width, height, format, type)
+    if result is None:
+        return None
+    ncomp = READ_FORMATS[format] if type not in pixels.PACKED_TYPES else 1
+    shape = (int(width), int(height)) + ((ncomp,) if ncomp > 1 else ())
+    return read_back(result, type, shape, array, outputType)
+
+
+@glfunc(listable=False)
+def _read_pixels(c, x, y, width, height, format, type):
     packed = type in pixels.PACKED_TYPES
     if width < 0 or height < 0:         # Mesa checks the size before the format and type
         return invalid_value(c)

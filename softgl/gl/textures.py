@@ -456,13 +456,35 @@ def glCopyTexSubImage2D(c, target, level, xoffset, yoffset, x, y, width, height)
     _copy_sub_image(c, 2, target, level, xoffset, yoffset, x, y, width, height)
 
 
-@glfunc(listable=False)
-def glGetTexImage(c, target, level, format, type, outputType=None):
+def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     """A level's texels as PyOpenGL returns them: bytes for GL_UNSIGNED_BYTE, else an
     array of the type holding the texels in GL's order (rows first to last, then slices)
     with PyOpenGL's shape (width, height, components), (width, components) for a 1D and
     (width, height, depth, components) for a 3D texture, less the last for one component
-    or a packed type."""
+    or a packed type. ``array`` and ``outputType`` as PyOpenGL takes them
+    (:func:`softgl.gl.aliases.read_back`; a given array's bytes come back for
+    GL_UNSIGNED_BYTE, as PyOpenGL's untyped glGetTexImage returns them)."""
+    from .aliases import read_back
+    result = _get_tex_image(target, level, format, type)
+    if result is None:
+        return None
+    shape = result.shape if not isinstance(result, bytes) else _level_shape(target, level, len(result))
+    return read_back(result, type, shape, array, outputType, bytes_into_array=True)
+
+
+def _level_shape(target, level, nbytes):
+    """PyOpenGL's shape for a level's GL_UNSIGNED_BYTE texels (``nbytes`` of them)."""
+    c = current()
+    dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
+    tex_target, face, _ = _image_target(target, dims)
+    img = c.bound_texture(tex_target).level(int(level), face)
+    sides = (img.shape[1],) if dims == 1 else (img.shape[1], img.shape[0]) if dims == 2 else img.shape[:3][::-1]
+    ncomp = nbytes // int(np.prod(sides))
+    return tuple(sides) + ((ncomp,) if ncomp > 1 else ())
+
+
+@glfunc(listable=False)
+def _get_tex_image(c, target, level, format, type):
     dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
     spec = _image_target(target, dims)
     if spec is None or spec[2]:             # Mesa: the target, the level, then format and type
