@@ -311,7 +311,7 @@ def glPixelStorei(c, pname, param):
 glPixelStoref = glPixelStorei
 
 READ_FORMATS = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
-                E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
+                E.GL_LUMINANCE: 1, E.GL_LUMINANCE_ALPHA: 2, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
 READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
               E.GL_UNSIGNED_INT}
 
@@ -366,6 +366,10 @@ def _read_pixels(c, x, y, width, height, format, type):
         t = transfer(c)
         if t.color_ops():
             rgba = np.clip(t.apply_color(rgba), 0.0, 1.0).astype(np.float64)
+        if format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+            # GL 2.1 section 4.3.2: a read's luminance is R + G + B, clamped to [0, 1]
+            rgba = rgba.copy()
+            rgba[..., 0] = np.clip(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], 0.0, 1.0)
         out = rgba[..., pixels.CHANNELS[format]]
     if packed:                  # one element per pixel: GL's order, in an array PyOpenGL shapes (width, height)
         return pixels.pack_fields(out, type).reshape(width, height)
