@@ -25,8 +25,9 @@ Any other ``OpenGL.*`` name (``OpenGL.GL.shaders``, ``OpenGL.arrays.vbo``, other
 vendors' extensions) raises ``ModuleNotFoundError`` saying softgl has no such module,
 so ``try: import ... except ImportError`` fallbacks work.
 
-Errors: as in PyOpenGL, each ``OpenGL.GL`` and ``OpenGL.GLU`` call raises
-``OpenGL.error.GLError`` for the GL error it records (:mod:`softgl.pyopengl.errors`), unless
+Errors: as in PyOpenGL, each ``OpenGL.GL`` call raises ``OpenGL.error.GLError`` for the
+GL error it records (:mod:`softgl.pyopengl.errors`; GLU calls check none, and raise
+``OpenGL.error.GLUError`` only from PyOpenGL's NURBS checks, :mod:`.glunurbs`), unless
 ``OpenGL.ERROR_CHECKING = False`` is set before ``OpenGL.GL`` is first imported (or
 ``PYOPENGL_ERROR_CHECKING=0`` is in the environment); ``softgl.gl`` itself keeps GL's
 rule and only records the code for glGetError.
@@ -170,14 +171,21 @@ def _gl_namespace(checked):
     return ns
 
 
-def glu_namespace(checked):
+def glu_namespace(raw=False):
+    """OpenGL.GLU's names (``raw``: OpenGL.raw.GLU's): softgl.glu's calls taking ctypes
+    scalars. As in PyOpenGL, no GLU call checks glGetError (a GL error a GLU call records
+    is raised by the next checked GL call) and only gluNurbsCurve/gluNurbsSurface raise
+    GLUError, from PyOpenGL's own checks (:mod:`softgl.pyopengl.glunurbs`; not in raw)."""
     from .. import glu
+    from . import glunurbs
     names = getattr(glu, "__all__", None) or [n for n in vars(glu) if n.startswith(("glu", "GLU"))]
     ns = {n: getattr(glu, n) for n in names}
-    if checked:
-        for name, value in list(ns.items()):
-            if name.startswith("glu") and callable(value) and name not in ("gluErrorString", "gluGetString"):
-                ns[name] = errors.checked(value, name)
+    for name, value in list(ns.items()):
+        if name.startswith("glu") and callable(value) and name not in ("gluErrorString", "gluGetString"):
+            ns[name] = errors.taking_ctypes_scalars(value, name)
+    if not raw:
+        ns["gluNurbsCurve"] = glunurbs.checked_curve(ns["gluNurbsCurve"], _checking)
+        ns["gluNurbsSurface"] = glunurbs.checked_surface(ns["gluNurbsSurface"], _checking)
     ns.update(_error_names())
     return ns
 
@@ -311,7 +319,7 @@ def namespace(fullname):
         if ns is not None:
             return ns, False
     if rest == ["GLU"]:
-        return glu_namespace(_checking()), True
+        return glu_namespace(), True
     if rest == ["GLUT"]:
         return glut_namespace(), True
     if head == "GLUT" and len(rest) == 2 and rest[1] in GLUT_SUBMODULES:
@@ -331,7 +339,7 @@ def namespace(fullname):
     if rest[:2] == ["raw", "GL"] and len(rest) == 3 and rest[2] in ("ARB", "EXT"):
         return {}, True
     if rest == ["raw", "GLU"]:
-        return glu_namespace(False), False
+        return glu_namespace(raw=True), False
     if rest == ["raw", "GLUT"]:
         return glut_namespace(), False
     if rest == ["error"]:
