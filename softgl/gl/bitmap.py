@@ -208,6 +208,9 @@ def draw_bitmaps(c, bitmaps):
     xs, ys = [], []
     x, y = r.window[0], r.window[1]
     for xorig, yorig, xmove, ymove, bits in bitmaps:
+        if c.render_mode == E.GL_FEEDBACK:     # one GL_BITMAP_TOKEN a bitmap, at the position before its move
+            from .feedback import feed_raster_position
+            feed_raster_position(c, E.GL_BITMAP_TOKEN, (x, y) + tuple(r.window[2:]))
         x0, y0 = x - xorig + ORIGIN_EPSILON, y - yorig + ORIGIN_EPSILON
         # a non-finite or far-off origin puts every fragment outside any framebuffer
         if bits is not None and bits.size and abs(x0) < FAR and abs(y0) < FAR:

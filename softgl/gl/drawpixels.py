@@ -26,6 +26,7 @@ from . import _enums as E
 from . import pixels
 from .bitmap import raster, raster_fragments, unpack_bitmap
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from .feedback import feed_raster_position
 from .pixel_transfer import transfer
 
 # formats glDrawPixels takes beyond the colour formats of softgl.gl.pixels
@@ -190,6 +191,8 @@ def glDrawPixels(c, width, height, format, type, data):
         return invalid_value(c)
     if err is not None:
         return c.set_error(err)
+    if c.render_mode != E.GL_RENDER:   # feedback: a token (even for an empty image, as Mesa); select: nothing
+        return feed_raster_position(c, E.GL_DRAW_PIXEL_TOKEN)
     width, height = int(width), int(height)
     if width == 0 or height == 0:
         return None
@@ -215,6 +218,8 @@ def glCopyPixels(c, x, y, width, height, type):
     x, y, width, height = int(x), int(y), int(width), int(height)
     if width == 0 or height == 0 or not raster(c).valid:
         return None
+    if c.render_mode != E.GL_RENDER:
+        return feed_raster_position(c, E.GL_COPY_PIXEL_TOKEN)
     fb = c.fb
     t = transfer(c)
     if type == E.GL_COLOR:

@@ -106,6 +106,20 @@ def record(c, call, materials=None):
             fb.vertex(ev.win[k], ev.color[k], ev.texcoord[k])
 
 
+def feed_raster_position(c, token, window=None):
+    """In GL_FEEDBACK mode: ``token`` (GL_BITMAP_TOKEN, GL_DRAW_PIXEL_TOKEN or
+    GL_COPY_PIXEL_TOKEN) and the raster position as a vertex, its colour and texture unit
+    0's coordinates (GL 2.1 section 5.3), as Mesa writes them; ``window`` replaces the
+    position's (a glBitmap run's position before each move). Nothing for an invalid
+    position, or in another render mode."""
+    from .bitmap import raster
+    r = raster(c)
+    if c.render_mode != E.GL_FEEDBACK or not r.valid:
+        return
+    c.feedback.write(token)
+    c.feedback.vertex(r.window if window is None else window, r.color, r.texcoords[0])
+
+
 # --- PyOpenGL's records ------------------------------------------------------------
 
 class GLSelectRecord(tuple):

@@ -390,3 +390,75 @@ def test_red_book_picksquare_program(mesa):
         assert s_hits == m_hits
         assert_same_hits(m_buf, s_buf, m_hits)
     assert sum(h for h, _ in ref) >= 5
+
+
+def raster_feedback_program(buffer_type):
+    """glBitmap, glDrawPixels and glCopyPixels in feedback mode: a token each with the raster
+    position as its vertex (before a bitmap's move; unclamped colour after glRasterPos,
+    clamped after glWindowPos); none while the position is invalid; glDrawPixels gives one
+    for an empty image, glCopyPixels none."""
+    bits = bytes([0xFF] * 8)
+    image = np.full((2, 2, 4), 200, np.uint8)
+
+    def program(gl, render_mode):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, 8, 0, 8, -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        buf = gl.glFeedbackBuffer(400, getattr(gl, buffer_type))
+        render_mode(gl.GL_FEEDBACK)
+        gl.glColor4f(0.25, 0.5, 0.75, 1.0)
+        gl.glTexCoord4f(0.1, 0.2, 0.3, 0.9)
+        gl.glRasterPos3f(1.5, 2.25, 0.5)
+        gl.glBitmap(8, 1, 0, 0, 2.5, 1.0, bits)
+        gl.glBitmap(8, 1, 0, 0, 1.0, 0.0, bits)
+        gl.glPassThrough(7)
+        gl.glDrawPixels(2, 2, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glDrawPixels(0, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glCopyPixels(0, 0, 2, 2, gl.GL_COLOR)
+        gl.glCopyPixels(0, 0, 0, 2, gl.GL_COLOR)
+        gl.glPassThrough(8)
+        gl.glColor4f(2.0, -1.0, 0.5, 0.5)
+        gl.glRasterPos4f(3, 4, 0.25, 2.0)
+        gl.glBitmap(0, 0, 0, 0, 1, 1, None)
+        gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glWindowPos2f(5, 6)
+        gl.glCopyPixels(0, 0, 1, 1, gl.GL_DEPTH)
+        gl.glPassThrough(9)
+        gl.glRasterPos3f(100, 100, 0)                 # outside: the position is invalid
+        gl.glBitmap(8, 1, 0, 0, 1, 1, bits)
+        gl.glDrawPixels(1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, image)
+        gl.glCopyPixels(0, 0, 1, 1, gl.GL_COLOR)
+        gl.glPassThrough(10)
+        gl.glBegin(gl.GL_POINTS)
+        gl.glVertex2f(1, 1)
+        gl.glEnd()
+        return render_mode(gl.GL_RENDER), np.array(buf, np.float32)
+    return program
+
+
+@pytest.mark.parametrize("buffer_type", ["GL_2D", "GL_3D", "GL_3D_COLOR", "GL_3D_COLOR_TEXTURE",
+                                         "GL_4D_COLOR_TEXTURE"])
+def test_feedback_of_bitmaps_and_pixel_rectangles(mesa, buffer_type):
+    from softgl import gl
+    records = compare_feedback(mesa, raster_feedback_program(buffer_type), buffer_type)
+    tokens = [r[0] for r in records]
+    assert tokens.count(gl.GL_BITMAP_TOKEN) == 3 and tokens.count(gl.GL_DRAW_PIXEL_TOKEN) == 3
+    assert tokens.count(gl.GL_COPY_PIXEL_TOKEN) == 2
+
+
+def test_pixel_rectangles_draw_nothing_while_selecting_or_feeding_back():
+    """GL 2.1 section 5.2-5.3: in GL_SELECT and GL_FEEDBACK mode no fragment is produced."""
+    from softgl import gl
+    gl.create_context(8, 8)
+    gl.glWindowPos2i(0, 0)
+    for mode in (gl.GL_SELECT, gl.GL_FEEDBACK):
+        gl.glSelectBuffer(16) if mode == gl.GL_SELECT else gl.glFeedbackBuffer(64, gl.GL_2D)
+        gl.glRenderMode(mode)
+        gl.glDrawPixels(4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes([255] * 64))
+        gl.glCopyPixels(0, 0, 4, 4, gl.GL_COLOR)
+        gl.glRenderMode(gl.GL_RENDER)
+        assert not gl.read_image().any()
+    assert gl.glGetError() == gl.GL_NO_ERROR
