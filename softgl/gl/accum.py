@@ -102,10 +102,13 @@ def glAccum(c, op, value):
     else:
         rgba = np.clip(acc.astype(np.float32) * (value / SNORM_MAX), 0.0, 1.0)
         out = np.rint(rgba * np.float32(255.0)).astype(np.uint8)
-        dest = c.fb.color[region]
-        for k in range(4):
-            if c.color_mask[k]:
-                dest[..., k] = out[..., k]
+        def write():
+            dest = c.fb.color[region]
+            for k in range(4):
+                if c.color_mask[k]:
+                    dest[..., k] = out[..., k]
+        from .draw_buffers import each_draw_plane
+        each_draw_plane(c, write)
 
 
 def accum_state_values(c, pname):

@@ -255,8 +255,10 @@ def raster_fragments(c, xs, ys, colors=None, depths=None, fog_distance=None):
     var[:, V_FOG] = r.distance if fog_distance is None else fog_distance
     for u in range(n_units):
         var[:, V_SHORT + 4 * u:V_SHORT + 4 * u + 4] = r.texcoords[u]
+    from .draw_buffers import each_draw_plane
     with KERNELS:
-        rasterize_points(fb, win, var, np.arange(n, dtype=np.int32), istate, fstate, packed[:4])
+        each_draw_plane(c, lambda: rasterize_points(fb, win, var, np.arange(n, dtype=np.int32), istate, fstate,
+                                                    packed[:4]))
 
 
 # --- queries ---------------------------------------------------------------------------

@@ -431,13 +431,17 @@ class Context:
             # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
             return
         else:
+            from .draw_buffers import each_draw_plane
             raster = self.raster_state()
             with KERNELS:
                 try:
-                    draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), raster,
-                         self.texture_units())
+                    def draw_once():
+                        draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), raster,
+                             self.texture_units())
+                        return raster.samples_passed()
+                    samples = each_draw_plane(self, draw_once)     # GL_FRONT_AND_BACK: both buffers
                     if self.active_query is not None:
-                        self.active_query.samples += raster.samples_passed()
+                        self.active_query.samples += samples
                 except np.linalg.LinAlgError:
                     # a NaN or inf transform (its normal matrix has no inverse): every vertex is
                     # non-finite, which GL's clipping discards, so Mesa draws nothing either

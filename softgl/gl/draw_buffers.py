@@ -10,10 +10,13 @@ to the front. There are no right (stereo) or auxiliary buffers: naming one is
 GL_INVALID_OPERATION, as in Mesa with 0 aux buffers; GL_NONE discards colour writes.
 
 ``Framebuffer.color`` is always the plane being drawn into, so the rest of the pipeline
-draws without knowing about buffers. Drawing into GL_FRONT_AND_BACK of a double-buffered
-context draws into the back buffer and copies the pixels it changed to the front when
-the front is next needed (read, swapped to, or drawn into), so the front gets the back
-buffer's result of each fragment, which is GL's result where the two held the same.
+draws without knowing about buffers. GL_FRONT_AND_BACK of a double-buffered context draws
+each fragment into both (GL 2.1 section 4.2.1: blending, logic ops and masks against each
+buffer's own colour, the depth and stencil tests and writes once): every write of colour
+goes through :func:`each_draw_plane`, which draws into the back, puts depth and stencil
+back as they were and draws the same into the front. Depth and stencil results never
+depend on the colour buffer, so the second pass gives the same fragments and the same
+depth and stencil, as Mesa's one pass into two colour buffers does.
 """
 import numpy as np
 
@@ -39,7 +42,6 @@ class ColorBuffers:
         self.back = fb.color.copy() if double else None
         self.discard = None          # the plane GL_NONE draws into
         self.selected = None         # the draw buffer fb.color was last pointed for
-        self.mirror_from = None      # GL_FRONT_AND_BACK: the back plane as it was before drawing
 
     def plane(self, name):
         """The plane a buffer name draws into or reads from (None for GL_NONE)."""
@@ -48,13 +50,6 @@ class ColorBuffers:
         if not self.double or name in FRONT_NAMES:
             return self.front
         return self.back
-
-    def sync_front(self):
-        """Copy the pixels drawn into the back plane under GL_FRONT_AND_BACK to the front."""
-        if self.mirror_from is not None:
-            changed = (self.back != self.mirror_from).any(axis=2)
-            self.front[changed] = self.back[changed]
-            self.mirror_from = self.back.copy()
 
 
 def color_buffers(c):
@@ -83,17 +78,33 @@ def select_buffers(c):
     name = c.draw_buffer
     if name == b.selected:
         return
-    b.sync_front()
-    b.mirror_from = None
     target = b.plane(name)
     if target is None:
         if b.discard is None or b.discard.shape != b.front.shape:
             b.discard = np.zeros_like(b.front)
         target = b.discard
-    elif b.double and name in BOTH_NAMES:
-        b.mirror_from = b.back.copy()
     fb.color = target
     b.selected = name
+
+
+def each_draw_plane(c, draw):
+    """Run ``draw()``, which writes colour into ``c.fb.color``, into every plane the draw
+    buffer names, and return its result (the first pass's). Under GL_FRONT_AND_BACK of a
+    double-buffered context: into the back, then, with depth and stencil as they were
+    before, into the front; otherwise once."""
+    b = color_buffers(c)
+    fb = c._fb
+    if not (b.double and c.draw_buffer in BOTH_NAMES):
+        return draw()
+    depth, stencil = fb.depth.copy(), fb.stencil.copy()
+    result = draw()
+    fb.depth[...], fb.stencil[...] = depth, stencil
+    fb.color = b.front
+    try:
+        draw()
+    finally:
+        fb.color = b.back
+    return result
 
 
 def _check(c, name):
@@ -128,7 +139,6 @@ def read_color_plane(c):
     """The ``(H, W, 4) uint8`` plane of the read buffer (zeros under GL_NONE)."""
     fb = c.fb
     b = color_buffers(c)
-    b.sync_front()
     plane = b.plane(c.read_buffer)
     return np.zeros_like(fb.color) if plane is None else plane
 
@@ -143,9 +153,7 @@ def reads_nothing(c):
 def front_plane(c):
     """The front buffer's plane: what a window shows."""
     c.fb
-    b = color_buffers(c)
-    b.sync_front()
-    return b.front
+    return color_buffers(c).front
 
 
 def swap_buffers(c):
@@ -154,7 +162,6 @@ def swap_buffers(c):
     fb = c.fb
     b = color_buffers(c)
     if b.double:
-        b.sync_front()
         b.front[...] = b.back
     return fb
 

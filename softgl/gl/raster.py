@@ -85,11 +85,12 @@ def glClear(c, mask):
     if mask & E.GL_ACCUM_BUFFER_BIT:
         from .accum import clear_accum
         clear_accum(c)
-    c.fb.clear(rect,
-               color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
-               depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
-               stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-               stencil_mask=c.stencil_writemask & 0xFF)
+    from .draw_buffers import each_draw_plane
+    each_draw_plane(c, lambda: c.fb.clear(
+        rect, color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
+        depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
+        stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
+        stencil_mask=c.stencil_writemask & 0xFF))
 
 
 @glfunc()
