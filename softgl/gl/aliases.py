@@ -73,14 +73,18 @@ def _unit_size(arr):
 def _pointer_call(base, gltype, dtype, sized):
     """``glXxxPointer<suffix>(array)``: the array converted to the suffix's type, set with
     stride 0; returns the converted array as PyOpenGL does."""
+    def vbo(array):
+        # PyOpenGL's VBO or VBOOffset (OpenGL.arrays.vbo): the bound buffer at its offset, the
+        # size its array's last dimension, the data never converted
+        return hasattr(array, "_as_parameter_") and hasattr(array, "data")
     if sized:
         def typed(array):
-            arr = _array(array, dtype)
-            base(_unit_size(arr), gltype, 0, arr)
+            arr = array if vbo(array) else _array(array, dtype)
+            base(_unit_size(np.asarray(arr.data) if vbo(arr) else arr), gltype, 0, arr)
             return arr
     else:
         def typed(array):
-            arr = _array(array, dtype)
+            arr = array if vbo(array) else _array(array, dtype)
             base(gltype, 0, arr)
             return arr
     return typed

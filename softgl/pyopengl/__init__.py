@@ -19,9 +19,11 @@ the real PyOpenGL (and any libGL) is never loaded:
 ``OpenGL.constants``                            the ctypes types (PyOpenGL's older ``_types``)
 ``OpenGL.error``, ``OpenGL.arrays``,            PyOpenGL's exceptions, array helpers,
 ``OpenGL.constant``, ``OpenGL._bytes``          ``Constant`` and bytes helpers
+``OpenGL.arrays.vbo``                           the VBO class over softgl's buffer objects
+                                                (:mod:`softgl.pyopengl.vbo`)
 =============================================  ============================================
 
-Any other ``OpenGL.*`` name (``OpenGL.GL.shaders``, ``OpenGL.arrays.vbo``, other
+Any other ``OpenGL.*`` name (``OpenGL.GL.shaders``, other
 vendors' extensions) raises ``ModuleNotFoundError`` saying softgl has no such module,
 so ``try: import ... except ImportError`` fallbacks work.
 
@@ -344,6 +346,9 @@ def namespace(fullname):
         return glut_namespace(), False
     if rest == ["error"]:
         return _public(errors) | {"GLError": errors.GLError}, False
+    if rest == ["arrays", "vbo"]:
+        from . import vbo
+        return {n: getattr(vbo, n) for n in vbo.__all__}, False
     if rest in (["arrays"], ["arrays", "arraydatatype"]):
         from . import arrays
         return _public(arrays), rest == ["arrays"]
@@ -356,7 +361,7 @@ def namespace(fullname):
     raise ModuleNotFoundError(
         f"No module named {fullname!r} under softgl: softgl runs fixed-function OpenGL 1.x programs and "
         f"answers OpenGL.GL, OpenGL.GLU, OpenGL.GLUT, OpenGL.GL.ARB/EXT extensions of GL 1.x, OpenGL.raw.GL, "
-        f"OpenGL.error, OpenGL.arrays and OpenGL.constant(s); it has no {fullname}", name=fullname)
+        f"OpenGL.error, OpenGL.arrays (and .vbo) and OpenGL.constant(s); it has no {fullname}", name=fullname)
 
 
 class Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):

@@ -159,16 +159,19 @@ def test_unknown_opengl_modules_are_import_errors(tmp_path):
         except ImportError as e:
             print("no shaders:", e.name)
         try:
-            import OpenGL.arrays.vbo
+            import OpenGL.GL.framebufferobjects
         except ModuleNotFoundError as e:
-            print("no vbo:", e.name)
+            print("no fbo:", e.name)
+        from OpenGL.arrays.vbo import VBO   # answered: softgl.pyopengl.vbo
+        print(VBO.__module__)
         from OpenGL.GL.ARB.multitexture import glInitMultitextureARB
         from OpenGL.GL.ARB.vertex_program import glInitVertexProgramARB
         print(glInitMultitextureARB(), glInitVertexProgramARB())
         """)
     code, out, err = softgl_run(prog)
     assert code == 0, err
-    assert out.splitlines() == ["no shaders: OpenGL.GL", "no vbo: OpenGL.arrays.vbo", "True False"]
+    assert out.splitlines() == ["no shaders: OpenGL.GL", "no fbo: OpenGL.GL.framebufferobjects",
+                                "softgl.pyopengl.vbo", "True False"]
 
 
 def test_error_checking_switches(tmp_path):
