@@ -112,6 +112,23 @@ def with_pyopengl_packing(func):
     return call
 
 
+READ_CALLS = ("glReadPixels", "glGetTexImage")
+
+
+def with_image_flag(func):
+    """A read-back (``func``) returning arrays for GL_UNSIGNED_BYTE too while
+    ``OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING`` is False, read at the call as PyOpenGL's
+    ``images.returnFormat`` reads it."""
+    def call(*args, **kwargs):
+        top = sys.modules.get(PREFIX)
+        if not getattr(top, "UNSIGNED_BYTE_IMAGES_AS_STRING", True) and kwargs.get("outputType", bytes) is bytes:
+            kwargs["outputType"] = None
+        return func(*args, **kwargs)
+    call.__name__ = call.__qualname__ = func.__name__
+    call.__doc__ = func.__doc__
+    return call
+
+
 GET_CALLS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBoolean", "glGetInteger",
              "glGetFloat", "glGetDouble")
 
@@ -159,7 +176,7 @@ def _gl_namespace(checked):
               GLenumArray=arrays.GLenumArray)
     for name, value in list(ns.items()):
         if name.startswith(IMAGE_CALLS) and callable(value):
-            ns[name] = with_pyopengl_packing(value)
+            ns[name] = with_pyopengl_packing(with_image_flag(value) if name.startswith(READ_CALLS) else value)
         elif name in GET_CALLS:
             ns[name] = with_output_array(value)
     wrap = errors.checked if checked else errors.taking_ctypes_scalars

@@ -138,3 +138,30 @@ def test_an_array_given_is_filled_and_returned():
     target = np.zeros((4, 4, 4), np.uint8)
     assert gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, array=target) is target
     assert (target[..., 0] == 255).all() and (target[..., 1] == 0).all()
+
+
+def test_unsigned_byte_images_as_arrays_when_the_flag_is_off(mesa):
+    """``OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING = False``: GL_UNSIGNED_BYTE reads are arrays
+    too (PyOpenGL reads the flag at each call)."""
+    import OpenGL
+    from OpenGL import _configflags
+    calls = [c for c in CALLS if ("GL_UNSIGNED_BYTE" in c[0] or c[0].split()[0].endswith("ub")
+                                  or c[0] in ("glGetTexImage 1D", "glGetTexImage into an array: its bytes"))
+             and "DEPTH" not in c[0]]    # depth to bytes: Mesa truncates (see above)
+    assert len(calls) > 10
+    saved = OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING, _configflags.UNSIGNED_BYTE_IMAGES_AS_STRING
+    OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING = _configflags.UNSIGNED_BYTE_IMAGES_AS_STRING = False
+    got = {}
+    try:
+        def run(GL):
+            set_up(GL)
+            return [call(GL) for _, call in calls]
+        mesa.render(lambda GL: got.setdefault("mesa", run(GL)), 4, 4)
+        gl.create_context(4, 4)
+        ours = run(CHECKED)
+    finally:
+        OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING, _configflags.UNSIGNED_BYTE_IMAGES_AS_STRING = saved
+    for (name, _), want, have in zip(calls, got["mesa"], ours):
+        assert isinstance(want, np.ndarray) and isinstance(have, np.ndarray), name
+        assert (have.dtype, have.shape) == (want.dtype, want.shape), name
+        assert (have == want).all(), name
