@@ -20,7 +20,7 @@ PyOpenGL adds names the C API does not have, and tutorials use them:
   dimension, height its second) and the type from the suffix (also 1D and SubImage forms);
 - ctypes' integer conversion (``OpenGL/raw/GL/VERSION/GL_1_0.py`` declares ``glColor3ub``'s
   arguments ``GLubyte``): the integer-typed attribute calls (``glColor3ub``, ``glNormal3b``,
-  ``glIndexs``, ``glVertex2s``, ``glRecti`` ...) wrap an out-of-range integer to the type as C
+  ``glIndexs``, ``glVertex2s``, ``glRecti``, ``glEdgeFlag`` ...) wrap an out-of-range integer to the type as C
   does (``glColor3ub(300, 0, 0)`` is ``glColor3ub(44, 0, 0)``, ``-1`` as ``ub`` is 255) and
   refuse a float or None with ``ctypes.ArgumentError``; their ``v`` forms wrap a list's
   integers the same way and take a NumPy array through ``astype`` (floats truncate);
@@ -345,10 +345,14 @@ def integer_calls(gl):
     out = {}
     for name in dir(gl):
         m = INTEGER_CALLS.match(name)
-        if m is None:
+        if m is not None:
+            skip = 1 if m.group(1).startswith("MultiTexCoord") else 0
+            suffix, vector = m.group(2), bool(m.group(3))
+        elif name in ("glEdgeFlag", "glEdgeFlagv"):      # a GLboolean: an unsigned byte to ctypes
+            skip, suffix, vector = 0, "ub", name.endswith("v")
+        else:
             continue
-        skip = 1 if m.group(1).startswith("MultiTexCoord") else 0
-        f = _integer_call(getattr(gl, name), CTYPES[m.group(2)], bool(m.group(3)), skip)
+        f = _integer_call(getattr(gl, name), CTYPES[suffix], vector, skip)
         f.__name__ = f.__qualname__ = name
         out[name] = f
     return out

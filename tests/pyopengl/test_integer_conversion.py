@@ -34,6 +34,9 @@ CALLS = [
     # refused: a float or None where ctypes wants an integer (the state stays)
     ("glColor3ub", (2.7, 1, 1)), ("glNormal3i", (1.5, 1, 1)), ("glIndexi", (1.5,)), ("glColor3ub", (None, 1, 2)),
     ("glColor3ub", ("a", 1, 2)), ("glColor3ubv", ((2.5, 1, 2),)), ("glColor3bv", ((-1, 1, 2.7),)),
+    # GLboolean is an unsigned byte: 256 is 0 (GL_FALSE); a float is refused
+    ("glEdgeFlag", (256,)), ("glEdgeFlag", (0,)), ("glEdgeFlag", (True,)), ("glEdgeFlag", (1.0,)),
+    ("glEdgeFlagv", ((256,),)), ("glEdgeFlagv", ((1,),)),
 ]
 
 
@@ -44,6 +47,7 @@ def state_after(GL, name, args):
     GL.glSecondaryColor3f(0.5, 0.5, 0.5)
     GL.glTexCoord4f(0.5, 0.5, 0.5, 0.5)
     GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glEdgeFlag(True)
     try:
         getattr(GL, name)(*args)
         raised = None
@@ -53,6 +57,7 @@ def state_after(GL, name, args):
                GL.GL_CURRENT_SECONDARY_COLOR)
     state = [np.asarray(GL.glGetFloatv(q), np.float64).reshape(-1) for q in queries]
     state[-1] = state[-1][:1]            # PyOpenGL's glGetFloatv gives one value for the secondary colour
+    state.append(np.array([float(bool(GL.glGetBooleanv(GL.GL_EDGE_FLAG)))]))
     return raised, np.concatenate(state), int(GL.glGetError())
 
 
