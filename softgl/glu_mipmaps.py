@@ -86,6 +86,22 @@ def resize_from_origin(values, width, height, gltype):
     return out if gltype == gl.GL_FLOAT else np.trunc(out)
 
 
+# fill_image's widening to GLushort, which libGLU's 1D builders work in
+USHORT_SCALE = {gl.GL_UNSIGNED_BYTE: 257, gl.GL_UNSIGNED_SHORT: 1}
+
+
+def _as_ushort(values, gltype):
+    return values.astype(np.float64) * USHORT_SCALE[gltype]
+
+
+def resize_ushort(img, width):
+    """``(1, w, c)`` GLushort values scaled to ``width`` as libGLU's scale_internal does:
+    the centred box filter's sum over its area, ``(total + 0.5) / area`` truncated."""
+    cols = _weights(img.shape[1], width)
+    totals = np.einsum("ijc,bj->ibc", img, cols)
+    return np.trunc((totals + 0.5) / cols.sum(1)[None, :, None])
+
+
 def _halve_typed(img, gltype):
     """libGLU's halveImage_<type> on the client's values: ``(sum + 2) / 4`` of each 2 x 2
     block in integers (halve1Dimage_<type>: ``(a + b) / 2`` of each pair, for an image one
@@ -210,7 +226,13 @@ def _build(target, internal_format, width, height, fmt, gltype, data, dims):
         # 2D: scale_internal_<type> and halveImage_<type> in the client's type
         img = resize_from_origin(values, w, h, gltype) if (w, h) != (width, height) else values
         return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30, gltype)
-    # 1D and packed types: the centred box filter (scale_internal, scaleInternalPackedPixel)
+    if dims == 1 and gltype in USHORT_SCALE:
+        # 1D: libGLU works in GLushort (fill_image), scaling with scale_internal and halving
+        # each level from the one above, (a + b) / 2 in integers
+        img = _as_ushort(values, gltype)
+        img = resize_ushort(img, w) if w != width else img
+        return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30, gl.GL_UNSIGNED_SHORT)
+    # packed types (and 1D of other types): the centred box filter on [0, 1] values
     img = pixels.to_unit_float(values, gltype).astype(np.float64)
     img = resize(img, w, h) if (w, h) != (width, height) else img
     return _upload_chain(target, internal_format, img, w, h, fmt, dims, 0, 0, 1 << 30)
@@ -229,10 +251,12 @@ def _build_levels(target, internal_format, width, height, fmt, gltype, level, ba
     if not _legal_levels(level, base, max_level, total):
         return GE.GLU_INVALID_VALUE
     from .gl import pixels
-    typed = dims == 2 and gltype not in pixels.PACKED_TYPES
+    typed = (dims == 2 and gltype not in pixels.PACKED_TYPES) or (dims == 1 and gltype in USHORT_SCALE)
     values = _unpacked(width, height, fmt, gltype, data, unit=not typed)
     if values is None:
         return GE.GLU_INVALID_VALUE
+    if dims == 1 and typed:
+        values, gltype = _as_ushort(values, gltype), gl.GL_UNSIGNED_SHORT
     return _upload_chain(target, internal_format, values, width, height, fmt, dims, level, base, max_level,
                          gltype if typed else None)
 

@@ -207,8 +207,9 @@ def test_mipmap_builders_make_libglus_levels(mesa, name):
     assert g_res == r_res and g_err == r_err
     for k, ((rw, rh, rpx), (gw, gh, gpx)) in enumerate(zip(r_levels, g_levels)):
         assert (gw, gh) == (rw, rh), f"level {k}"
-        if rpx is not None:
-            assert np.abs(rpx.astype(int) - gpx.astype(int)).max() <= 1, f"level {k} texels"
+        if rpx is not None:      # libGLU's arithmetic (its types, rounding and box filters): exact
+            assert np.array_equal(rpx, gpx), f"level {k} texels differ by up to " \
+                f"{np.abs(rpx.astype(int) - gpx.astype(int)).max()}"
 
 
 def test_3d_mipmap_builders_check_as_libglu():
