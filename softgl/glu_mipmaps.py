@@ -301,6 +301,16 @@ def _resize_3d(vol, width, height, depth):
                   * cols.sum(1)[None, None, :, None])
 
 
+def _scale_ushort_3d(vol, width, height, depth):
+    """libGLU's scaleInternal3D on GLushort values: the centred box's total over its volume,
+    ``(total + 0.5) / volume``, truncated."""
+    d, h, w = vol.shape[:3]
+    planes, rows, cols = _weights(d, depth), _weights(h, height), _weights(w, width)
+    totals = np.einsum("ak,kijc,bi,gj->abgc", planes, vol, rows, cols)
+    volume = planes.sum(1)[:, None, None, None] * rows.sum(1)[None, :, None, None] * cols.sum(1)[None, None, :, None]
+    return np.trunc((totals + 0.5) / volume)
+
+
 def _halve_3d(vol):
     """libGLU's halveImage3D: the mean of each 2 x 2 x 2 block; an axis one texel long is not
     halved (the mean is over the others), an odd last plane, row or column is left out."""
@@ -313,9 +323,19 @@ def _halve_3d(vol):
     return vol
 
 
+def _halve_typed_3d(vol, gltype):
+    """libGLU's halving of a volume in the client's type: one plane deep, halveImage_<type>
+    (:func:`_halve_typed`); deeper, halveImage3D's mean of each 2 x 2 x 2 block (of 2 x 2 or 2
+    for a slice one texel wide or high) truncated to the type (shoveUbyte ...)."""
+    if vol.shape[0] == 1:
+        return _halve_typed(vol[0], gltype)[None]
+    mean = _halve_3d(vol.astype(np.float64))
+    return mean if gltype == gl.GL_FLOAT else np.trunc(mean)
+
+
 def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, levels=None):
     """libGLU's checks for the 3D builders, then the upload of levels ``base`` .. ``max``
-    (every level when ``levels`` is None, after scaling each side down to a power of two)."""
+    (every level when ``levels`` is None, after scaling each side to its nearestPower)."""
     err = _check_args(fmt, gltype)
     if err:
         return err
@@ -330,7 +350,9 @@ def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, 
         total = max(_log2(d) for d in dims) + level
         if not _legal_levels(level, base, max_level, total) or min(_log2(d) for d in dims) < 0:
             return GE.GLU_INVALID_VALUE
-    values = _unpacked(dims[0], dims[1], fmt, gltype, data, dims[2])
+    from .gl import pixels
+    typed = gltype not in pixels.PACKED_TYPES        # halved in the client's type, as libGLU halves
+    values = _unpacked(dims[0], dims[1], fmt, gltype, data, dims[2], unit=not typed)
     if values is None:
         return GE.GLU_INVALID_VALUE
     w, h, d = dims
@@ -339,7 +361,15 @@ def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, 
         from .core.texture import MAX_3D_TEXTURE_SIZE
         w, h, d = (min(_nearest_power(n), MAX_3D_TEXTURE_SIZE) for n in dims)
         if (w, h, d) != dims:
-            vol = _resize_3d(vol, w, h, d)
+            if gltype == gl.GL_UNSIGNED_BYTE:
+                # gluScaleImage3D: in GLushort (a byte times 257), (total + 0.5) / volume
+                # truncated, back to bytes as the high byte
+                vol = np.floor(_scale_ushort_3d(vol * 257.0, w, h, d) / 256)
+            else:
+                unit = pixels.to_unit_float(vol, gltype).astype(np.float64) if typed else vol
+                vol = _resize_3d(unit, w, h, d)
+                if typed:       # back to the client's type
+                    vol = pixels.from_unit_float(vol, gltype).astype(np.float64)
     from .gl.context import current
     c = current()
     store = dict(c.pixel_store), c.unpack_alignment
@@ -347,12 +377,13 @@ def _build_3d(target, internal_format, width, height, depth, fmt, gltype, data, 
     try:
         while True:
             if base <= level <= max_level:
+                unit = pixels.to_unit_float(vol, gltype) if typed else vol
                 gl.glTexImage3D(target, level, internal_format, w, h, d, 0, fmt, gl.GL_FLOAT,
-                                np.ascontiguousarray(vol, np.float32))
+                                np.ascontiguousarray(unit, np.float32))
             if (w, h, d) == (1, 1, 1) or level >= max_level:
                 break
             w, h, d = max(w // 2, 1), max(h // 2, 1), max(d // 2, 1)
-            vol = _halve_3d(vol)
+            vol = _halve_typed_3d(vol, gltype) if typed else _halve_3d(vol)
             level += 1
     finally:
         c.pixel_store, c.unpack_alignment = store

@@ -243,3 +243,41 @@ def test_gluScaleImage_halving_matches_libglu(mesa):
         out[name] = buf
     assert out["got_rc"] == out["ref_rc"] == 0
     assert np.abs(out["ref"].astype(int) - out["got"].astype(int)).max() <= 1
+
+
+_VOLUME = np.random.RandomState(3).randint(0, 256, (8, 8, 8, 4)).astype(np.uint8)
+
+
+def _volume_levels(gl, glu, dims):
+    w, h, d = dims
+    gl.glBindTexture(gl.GL_TEXTURE_3D, gl.glGenTextures(1))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    result = glu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA, w, h, d, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                   np.ascontiguousarray(_VOLUME[:d, :h, :w]))
+    levels = []
+    for level in range(5):
+        size = tuple(int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, level, p))
+                     for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH))
+        texels = np.frombuffer(bytes(gl.glGetTexImage(gl.GL_TEXTURE_3D, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)),
+                               np.uint8).copy() if size[0] else None
+        levels.append((size, texels))
+    return result, levels
+
+
+@pytest.mark.parametrize("dims", [(4, 4, 4), (8, 2, 4), (1, 1, 8), (4, 1, 2), (2, 8, 1),
+                                  (3, 5, 6), (5, 2, 3), (7, 6, 5), (6, 3, 7)], ids=str)
+def test_3d_mipmaps_are_libglus_texel_for_texel(mesa, dims):
+    """gluBuild3DMipmaps as libGLU: a side that is no power of two scaled to its nearestPower
+    in GLushort (scaleInternal3D), each level halveImage3D's truncated mean of 8 (of 4 or 2
+    for a slice, halveImage_ubyte's (sum + 2) / 4 once one plane deep)."""
+    from OpenGL import GLU
+    ref = []
+    mesa.render(lambda gl: ref.append(_volume_levels(gl, GLU, dims)), 8, 8)
+    got = []
+    render_softgl(lambda gl: got.append(_volume_levels(gl, sglu, dims)), 8, 8)
+    assert got[0][0] == ref[0][0] == 0
+    for k, ((r_size, r_px), (g_size, g_px)) in enumerate(zip(ref[0][1], got[0][1])):
+        assert g_size == r_size, f"level {k}"
+        if r_px is not None:
+            assert np.array_equal(g_px, r_px), f"level {k}: up to {np.abs(g_px.astype(int) - r_px.astype(int)).max()}"
