@@ -1,10 +1,18 @@
 """GLU's mipmap builders and image scaling (GLU 1.3 sections 3.1-3.2).
 
 ``gluBuild{1,2,3}DMipmaps`` scale an image whose sides are not powers of two to the
-nearest ones (libGLU's nearestPower: 3 -> 4, 5 -> 4, 6 -> 8), then upload it and every level below it, each the 2x2 (2x2x2) box filter of
-the one above. The ``...MipmapLevels`` forms take an image whose sides are powers of two
-already, say which level it is (``level``), and upload only the levels ``base`` to ``max``.
-Each returns 0 or a GLU error code, as libGLU does, after the same checks in the same order.
+nearest ones (libGLU's nearestPower: 3 -> 4, 5 -> 4, 6 -> 8), then upload it and every
+level below it, each the 2x2 (2x2x2) box filter of the one above. The ``...MipmapLevels``
+forms take an image whose sides are powers of two already, say which level it is
+(``level``), and upload only the levels ``base`` to ``max``. Each returns 0 or a GLU error
+code, as libGLU does, after the same checks in the same order.
+
+The arithmetic is libGLU's, so the texels are its texels: 2D images are scaled from the
+origin and halved in the client's type (scale_internal_<type>, halveImage_<type>: integer
+``(sum + 2) / 4``); 1D images of bytes and shorts in GLushort (fill_image, scale_internal,
+each level scaled from the one above); volumes halved in the client's type (halveImage3D,
+truncated means) and scaled in GLushort (scaleInternal3D). Packed types, and 1D images of
+other types, use the centred box filter on [0, 1] values.
 """
 import numpy as np
 

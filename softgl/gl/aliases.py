@@ -20,10 +20,11 @@ PyOpenGL adds names the C API does not have, and tutorials use them:
   dimension, height its second) and the type from the suffix (also 1D and SubImage forms);
 - ctypes' integer conversion (``OpenGL/raw/GL/VERSION/GL_1_0.py`` declares ``glColor3ub``'s
   arguments ``GLubyte``): the integer-typed attribute calls (``glColor3ub``, ``glNormal3b``,
-  ``glIndexs``, ``glVertex2s``, ``glRecti``, ``glEdgeFlag`` ...) wrap an out-of-range integer to the type as C
-  does (``glColor3ub(300, 0, 0)`` is ``glColor3ub(44, 0, 0)``, ``-1`` as ``ub`` is 255) and
-  refuse a float or None with ``ctypes.ArgumentError``; their ``v`` forms wrap a list's
-  integers the same way and take a NumPy array through ``astype`` (floats truncate);
+  ``glIndexs``, ``glVertex2s``, ``glRecti``, ``glEdgeFlag`` ...) wrap an out-of-range
+  integer to the type as C does (``glColor3ub(300, 0, 0)`` is ``glColor3ub(44, 0, 0)``,
+  ``-1`` as ``ub`` is 255) and refuse a float or None with ``ctypes.ArgumentError``; their
+  ``v`` forms wrap a list's integers the same way and take a NumPy array through
+  ``astype`` (floats truncate);
 - the ARB and EXT names of what GL 1.0-1.5 promoted (``GL_TEXTURE0_ARB``,
   ``glActiveTextureARB``, ``glMultiTexCoord2fARB``, ``GL_FUNC_ADD_EXT``, ...), each the
   core entry point or value; see :mod:`softgl.gl._extension_names`.
@@ -294,8 +295,8 @@ def typed_calls(gl):
     return out
 
 
-# the integer-typed calls whose arguments ctypes converts: (name pattern, leading arguments
-# left as they are (glMultiTexCoord's target))
+# the integer-typed attribute calls whose arguments ctypes converts (glMultiTexCoord's
+# target is left as it is)
 INTEGER_CALLS = re.compile(r"^gl(Color[34]|Normal3|Index|SecondaryColor3|Vertex[234]|TexCoord[1-4]|MultiTexCoord[1-4]"
                            r"|RasterPos[234]|WindowPos[23]|Rect)(b|ub|s|us|i|ui)(v?)$")
 CTYPES = {"b": ctypes.c_byte, "ub": ctypes.c_ubyte, "s": ctypes.c_short, "us": ctypes.c_ushort, "i": ctypes.c_int,
@@ -317,7 +318,7 @@ def _c_integers(values, ctype):
     """A ``v`` call's sequence as PyOpenGL's array conversion gives it: a NumPy array
     through ``astype`` (floats truncate, integers wrap), a list's integers through ctypes."""
     if isinstance(values, np.ndarray):
-        return values.astype(np.dtype(ctype)).tolist()
+        return values.astype(np.dtype(ctype))
     if isinstance(values, (ctypes.Array, bytes, bytearray)):
         return [ctype(int(v)).value for v in values]
     out = []

@@ -70,8 +70,8 @@ def program(GL, vbo, frames):
         GL.glVertexPointerf(positions)
         GL.glDrawArrays(GL.GL_TRIANGLES, 0, 6)
     frames(GL)
-    state = [int(GL.glGetIntegerv(GL.GL_ARRAY_BUFFER_BINDING)), int(GL.glGetIntegerv(GL.GL_ELEMENT_ARRAY_BUFFER_BINDING)),
-             v.target, v.usage, indices.target, indices.usage, v.size, len(v), v.shape, int(v) > 0,
+    state = [int(GL.glGetIntegerv(GL.GL_ARRAY_BUFFER_BINDING)),
+             int(GL.glGetIntegerv(GL.GL_ELEMENT_ARRAY_BUFFER_BINDING)), v.target, v.usage, indices.target, indices.usage, v.size, len(v), v.shape, int(v) > 0,
              int(indices) != int(v), v.copied]
     with v:
         state.append(int(GL.glGetBufferParameteriv(GL.GL_ARRAY_BUFFER, GL.GL_BUFFER_SIZE)))
