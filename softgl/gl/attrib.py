@@ -165,8 +165,14 @@ def glPopClientAttrib(c):
         return c.set_error(E.GL_STACK_UNDERFLOW)
     for _bit, saved, bindings in c.client_attrib_stack.pop():
         _restore_fields(c, saved)
-        for target, name in bindings.items():   # a buffer deleted meanwhile is unbound
-            c.bound_buffers[target] = name if name in c.buffers else 0
+        for target, name in bindings.items():
+            # rebound by name, as Mesa rebinds: a buffer deleted meanwhile is made again
+            # (empty), as glBindBuffer makes any name in the compatibility profile
+            if name and name not in c.buffers:
+                from .buffers import BufferObject
+                c.buffers[name] = BufferObject(name)
+                c.buffer_names.add(name)
+            c.bound_buffers[target] = name
 
 
 def attrib_state_values(c, pname):

@@ -79,6 +79,13 @@ def stages(GL):
         set_up(GL, a, b)
     GL.glDeleteBuffers(1, [b])
     out.append(("b deleted", snapshot(GL)))
+    # a buffer deleted while its binding is on the stack: the pop binds its name again
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, a)
+    GL.glPushClientAttrib(GL.GL_CLIENT_VERTEX_ARRAY_BIT)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    GL.glDeleteBuffers(1, [a])
+    GL.glPopClientAttrib()
+    out.append(("a deleted while pushed", snapshot(GL) | {"is buffer": bool(GL.glIsBuffer(a))}))
     return out
 
 
