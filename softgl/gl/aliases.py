@@ -18,12 +18,22 @@ PyOpenGL adds names the C API does not have, and tutorials use them:
   format)`` likewise, and ``glTexImage2Dub(target, level, internalformat, border, format,
   pixels)`` with the size taken from the array as PyOpenGL takes it (width = its first
   dimension, height its second) and the type from the suffix (also 1D and SubImage forms);
+- ctypes' integer conversion (``OpenGL/raw/GL/VERSION/GL_1_0.py`` declares ``glColor3ub``'s
+  arguments ``GLubyte``): the integer-typed attribute calls (``glColor3ub``, ``glNormal3b``,
+  ``glIndexs``, ``glVertex2s``, ``glRecti``, ``glEdgeFlag`` ...) wrap an out-of-range
+  integer to the type as C does (``glColor3ub(300, 0, 0)`` is ``glColor3ub(44, 0, 0)``,
+  ``-1`` as ``ub`` is 255) and refuse a float or None with ``ctypes.ArgumentError``; their
+  ``v`` forms wrap a list's integers the same way and take a NumPy array through
+  ``astype`` (floats truncate);
 - the ARB and EXT names of what GL 1.0-1.5 promoted (``GL_TEXTURE0_ARB``,
   ``glActiveTextureARB``, ``glMultiTexCoord2fARB``, ``GL_FUNC_ADD_EXT``, ...), each the
   core entry point or value; see :mod:`softgl.gl._extension_names`.
 
 A name is only defined where softgl has the call it stands for.
 """
+import ctypes
+import re
+
 import numpy as np
 
 from . import _enums as E
@@ -64,14 +74,18 @@ def _unit_size(arr):
 def _pointer_call(base, gltype, dtype, sized):
     """``glXxxPointer<suffix>(array)``: the array converted to the suffix's type, set with
     stride 0; returns the converted array as PyOpenGL does."""
+    def vbo(array):
+        # PyOpenGL's VBO or VBOOffset (OpenGL.arrays.vbo): the bound buffer at its offset, the
+        # size its array's last dimension, the data never converted
+        return hasattr(array, "_as_parameter_") and hasattr(array, "data")
     if sized:
         def typed(array):
-            arr = _array(array, dtype)
-            base(_unit_size(arr), gltype, 0, arr)
+            arr = array if vbo(array) else _array(array, dtype)
+            base(_unit_size(np.asarray(arr.data) if vbo(arr) else arr), gltype, 0, arr)
             return arr
     else:
         def typed(array):
-            arr = _array(array, dtype)
+            arr = array if vbo(array) else _array(array, dtype)
             base(gltype, 0, arr)
             return arr
     return typed
@@ -85,15 +99,53 @@ def _draw_elements_call(base, gltype, dtype):
     return typed
 
 
+def read_back(result, gltype, shape, array=None, outputType=bytes, bytes_into_array=False):
+    """A read-back's result (``bytes`` for GL_UNSIGNED_BYTE, else an array of ``shape``) as
+    PyOpenGL's images.py returns it for its ``array`` and ``outputType`` arguments.
+
+    With ``array`` (a NumPy array, converted to the type's dtype as PyOpenGL's ``asArray``
+    converts it; a ctypes array; a list, for which a ctypes array of the type is made, as
+    PyOpenGL makes one; or an int address) the values are written into it and it is
+    returned (``bytes_into_array``: untyped glGetTexImage, which returns its bytes again
+    when ``outputType`` is bytes); without, ``outputType=bytes`` keeps ``result`` and any
+    other value gives GL_UNSIGNED_BYTE's values as a uint8 array of ``shape`` too.
+    """
+    if result is None:
+        return None
+    values = np.frombuffer(result, np.uint8) if isinstance(result, bytes) else np.asarray(result)
+    if array is None:
+        if outputType is bytes or not isinstance(result, bytes):
+            return result
+        return values.copy().reshape(shape) if values.size == int(np.prod(shape)) else values.copy()
+    flat = np.ascontiguousarray(values).reshape(-1)
+    if isinstance(array, int):
+        ctypes.memmove(array, flat.ctypes.data, flat.nbytes)
+        return array
+    from .pixels import TYPE_DTYPES
+    dtype = np.dtype(TYPE_DTYPES.get(gltype, values.dtype))
+    if isinstance(array, (list, tuple)):      # PyOpenGL's list handler: a ctypes array of the type
+        array = (np.ctypeslib.as_ctypes_type(dtype) * int(np.asarray(array).size))()
+    target = np.ctypeslib.as_array(array) if isinstance(array, ctypes.Array) else \
+        np.ascontiguousarray(np.asarray(array, dtype=dtype))
+    n = min(target.size, flat.size)
+    target.reshape(-1)[:n] = flat[:n].astype(target.dtype, copy=False)
+    if isinstance(array, ctypes.Array):
+        return array
+    if bytes_into_array and outputType is bytes and gltype == E.GL_UNSIGNED_BYTE:
+        return target.tobytes()
+    return target
+
+
 def _read_pixels_call(base, gltype):
     def typed(x, y, width, height, format, type=gltype, array=None, outputType=bytes):
-        return base(x, y, width, height, format, type)
+        return base(x, y, width, height, format, type, array=array, outputType=outputType)
     return typed
 
 
 def _get_tex_image_call(base, gltype):
     def typed(target, level, format, type=gltype, array=None, outputType=bytes):
-        return base(target, level, format, type)
+        # the typed forms return a given array itself, never its bytes
+        return base(target, level, format, type, array=array, outputType=outputType if array is None else None)
     return typed
 
 
@@ -240,6 +292,70 @@ def typed_calls(gl):
                 out[name + suffix] = _tex_image_call(name, have[name], gltype, dtype)
     for name, f in out.items():
         f.__name__ = f.__qualname__ = name
+    return out
+
+
+# the integer-typed attribute calls whose arguments ctypes converts (glMultiTexCoord's
+# target is left as it is)
+INTEGER_CALLS = re.compile(r"^gl(Color[34]|Normal3|Index|SecondaryColor3|Vertex[234]|TexCoord[1-4]|MultiTexCoord[1-4]"
+                           r"|RasterPos[234]|WindowPos[23]|Rect)(b|ub|s|us|i|ui)(v?)$")
+CTYPES = {"b": ctypes.c_byte, "ub": ctypes.c_ubyte, "s": ctypes.c_short, "us": ctypes.c_ushort, "i": ctypes.c_int,
+          "ui": ctypes.c_uint}
+INTEGERS = (int, np.integer)
+
+
+def _c_integer(value, ctype, position):
+    """``value`` converted to ``ctype`` as ctypes converts a call's argument: an integer
+    wraps (C's conversion), anything else is refused as ctypes refuses it."""
+    if isinstance(value, ctypes._SimpleCData):
+        value = value.value
+    if not isinstance(value, INTEGERS):
+        raise ctypes.ArgumentError(f"argument {position}: TypeError: wrong type")
+    return ctype(int(value)).value
+
+
+def _c_integers(values, ctype):
+    """A ``v`` call's sequence as PyOpenGL's array conversion gives it: a NumPy array
+    through ``astype`` (floats truncate, integers wrap), a list's integers through ctypes."""
+    if isinstance(values, np.ndarray):
+        return values.astype(np.dtype(ctype))
+    if isinstance(values, (ctypes.Array, bytes, bytearray)):
+        return [ctype(int(v)).value for v in values]
+    out = []
+    for v in values:
+        if not isinstance(v, INTEGERS):
+            raise TypeError(f"{type(v).__name__!r} object cannot be interpreted as an integer")
+        out.append(ctype(int(v)).value)
+    return out
+
+
+def _integer_call(base, ctype, vector, skip):
+    if vector:
+        def call(*args):
+            return base(*args[:skip], *(_c_integers(a, ctype) for a in args[skip:]))
+    else:
+        def call(*args):
+            return base(*args[:skip], *(_c_integer(a, ctype, i + 1) for i, a in enumerate(args[skip:], skip)))
+    call.__doc__ = base.__doc__
+    return call
+
+
+def integer_calls(gl):
+    """The integer-typed attribute calls ``gl`` has, converting their arguments as ctypes
+    does for PyOpenGL (see the module docstring), as a dict."""
+    out = {}
+    for name in dir(gl):
+        m = INTEGER_CALLS.match(name)
+        if m is not None:
+            skip = 1 if m.group(1).startswith("MultiTexCoord") else 0
+            suffix, vector = m.group(2), bool(m.group(3))
+        elif name in ("glEdgeFlag", "glEdgeFlagv"):      # a GLboolean: an unsigned byte to ctypes
+            skip, suffix, vector = 0, "ub", name.endswith("v")
+        else:
+            continue
+        f = _integer_call(getattr(gl, name), CTYPES[suffix], vector, skip)
+        f.__name__ = f.__qualname__ = name
+        out[name] = f
     return out
 
 

@@ -85,11 +85,12 @@ def glClear(c, mask):
     if mask & E.GL_ACCUM_BUFFER_BIT:
         from .accum import clear_accum
         clear_accum(c)
-    c.fb.clear(rect,
-               color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
-               depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
-               stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
-               stencil_mask=c.stencil_writemask & 0xFF)
+    from .draw_buffers import each_draw_plane
+    each_draw_plane(c, lambda: c.fb.clear(
+        rect, color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
+        depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
+        stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
+        stencil_mask=c.stencil_writemask & 0xFF))
 
 
 @glfunc()
@@ -311,13 +312,13 @@ def glPixelStorei(c, pname, param):
 glPixelStoref = glPixelStorei
 
 READ_FORMATS = {E.GL_RGBA: 4, E.GL_RGB: 3, E.GL_RED: 1, E.GL_GREEN: 1, E.GL_BLUE: 1, E.GL_ALPHA: 1,
-                E.GL_LUMINANCE: 1, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1, E.GL_BGRA: 4, E.GL_BGR: 3}
+                E.GL_LUMINANCE: 1, E.GL_LUMINANCE_ALPHA: 2, E.GL_DEPTH_COMPONENT: 1, E.GL_STENCIL_INDEX: 1,
+                E.GL_BGRA: 4, E.GL_BGR: 3}
 READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT,
               E.GL_UNSIGNED_INT}
 
 
-@glfunc(listable=False)
-def glReadPixels(c, x, y, width, height, format, type, array=None):
+def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
     """Read a block of pixels, as PyOpenGL returns it.
 
     GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
@@ -327,8 +328,21 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
     (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements. As in PyOpenGL, an array holds
     the pixels in GL's order (rows bottom first) but has the shape (width, height,
     components), or (width, height) for one component or a packed type:
-    ``a.reshape(height, width, -1)`` is the image.
+    ``a.reshape(height, width, -1)`` is the image. PyOpenGL's ``array`` (written into and
+    returned) and ``outputType`` (not ``bytes``: GL_UNSIGNED_BYTE as a uint8 array too)
+    are taken as there (:func:`softgl.gl.aliases.read_back`).
     """
+    from .aliases import read_back
+    result = _read_pixels(x, y, width, height, format, type)
+    if result is None:
+        return None
+    ncomp = READ_FORMATS[format] if type not in pixels.PACKED_TYPES else 1
+    shape = (int(width), int(height)) + ((ncomp,) if ncomp > 1 else ())
+    return read_back(result, type, shape, array, outputType)
+
+
+@glfunc(listable=False)
+def _read_pixels(c, x, y, width, height, format, type):
     packed = type in pixels.PACKED_TYPES
     if width < 0 or height < 0:         # Mesa checks the size before the format and type
         return invalid_value(c)
@@ -354,6 +368,10 @@ def glReadPixels(c, x, y, width, height, format, type, array=None):
         t = transfer(c)
         if t.color_ops():
             rgba = np.clip(t.apply_color(rgba), 0.0, 1.0).astype(np.float64)
+        if format in (E.GL_LUMINANCE, E.GL_LUMINANCE_ALPHA):
+            # GL 2.1 section 4.3.2: a read's luminance is R + G + B, clamped to [0, 1]
+            rgba = rgba.copy()
+            rgba[..., 0] = np.clip(rgba[..., 0] + rgba[..., 1] + rgba[..., 2], 0.0, 1.0)
         out = rgba[..., pixels.CHANNELS[format]]
     if packed:                  # one element per pixel: GL's order, in an array PyOpenGL shapes (width, height)
         return pixels.pack_fields(out, type).reshape(width, height)

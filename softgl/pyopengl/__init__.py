@@ -19,14 +19,17 @@ the real PyOpenGL (and any libGL) is never loaded:
 ``OpenGL.constants``                            the ctypes types (PyOpenGL's older ``_types``)
 ``OpenGL.error``, ``OpenGL.arrays``,            PyOpenGL's exceptions, array helpers,
 ``OpenGL.constant``, ``OpenGL._bytes``          ``Constant`` and bytes helpers
+``OpenGL.arrays.vbo``                           the VBO class over softgl's buffer objects
+                                                (:mod:`softgl.pyopengl.vbo`)
 =============================================  ============================================
 
-Any other ``OpenGL.*`` name (``OpenGL.GL.shaders``, ``OpenGL.arrays.vbo``, other
+Any other ``OpenGL.*`` name (``OpenGL.GL.shaders``, other
 vendors' extensions) raises ``ModuleNotFoundError`` saying softgl has no such module,
 so ``try: import ... except ImportError`` fallbacks work.
 
-Errors: as in PyOpenGL, each ``OpenGL.GL`` and ``OpenGL.GLU`` call raises
-``OpenGL.error.GLError`` for the GL error it records (:mod:`softgl.pyopengl.errors`), unless
+Errors: as in PyOpenGL, each ``OpenGL.GL`` call raises ``OpenGL.error.GLError`` for the
+GL error it records (:mod:`softgl.pyopengl.errors`; GLU calls check none, and raise
+``OpenGL.error.GLUError`` only from PyOpenGL's NURBS checks, :mod:`.glunurbs`), unless
 ``OpenGL.ERROR_CHECKING = False`` is set before ``OpenGL.GL`` is first imported (or
 ``PYOPENGL_ERROR_CHECKING=0`` is in the environment); ``softgl.gl`` itself keeps GL's
 rule and only records the code for glGetError.
@@ -109,6 +112,23 @@ def with_pyopengl_packing(func):
     return call
 
 
+READ_CALLS = ("glReadPixels", "glGetTexImage")
+
+
+def with_image_flag(func):
+    """A read-back (``func``) returning arrays for GL_UNSIGNED_BYTE too while
+    ``OpenGL.UNSIGNED_BYTE_IMAGES_AS_STRING`` is False, read at the call as PyOpenGL's
+    ``images.returnFormat`` reads it."""
+    def call(*args, **kwargs):
+        top = sys.modules.get(PREFIX)
+        if not getattr(top, "UNSIGNED_BYTE_IMAGES_AS_STRING", True) and kwargs.get("outputType", bytes) is bytes:
+            kwargs["outputType"] = None
+        return func(*args, **kwargs)
+    call.__name__ = call.__qualname__ = func.__name__
+    call.__doc__ = func.__doc__
+    return call
+
+
 GET_CALLS = ("glGetBooleanv", "glGetIntegerv", "glGetFloatv", "glGetDoublev", "glGetBoolean", "glGetInteger",
              "glGetFloat", "glGetDouble")
 
@@ -156,7 +176,7 @@ def _gl_namespace(checked):
               GLenumArray=arrays.GLenumArray)
     for name, value in list(ns.items()):
         if name.startswith(IMAGE_CALLS) and callable(value):
-            ns[name] = with_pyopengl_packing(value)
+            ns[name] = with_pyopengl_packing(with_image_flag(value) if name.startswith(READ_CALLS) else value)
         elif name in GET_CALLS:
             ns[name] = with_output_array(value)
     wrap = errors.checked if checked else errors.taking_ctypes_scalars
@@ -170,14 +190,21 @@ def _gl_namespace(checked):
     return ns
 
 
-def glu_namespace(checked):
+def glu_namespace(raw=False):
+    """OpenGL.GLU's names (``raw``: OpenGL.raw.GLU's): softgl.glu's calls taking ctypes
+    scalars. As in PyOpenGL, no GLU call checks glGetError (a GL error a GLU call records
+    is raised by the next checked GL call) and only gluNurbsCurve/gluNurbsSurface raise
+    GLUError, from PyOpenGL's own checks (:mod:`softgl.pyopengl.glunurbs`; not in raw)."""
     from .. import glu
+    from . import glunurbs
     names = getattr(glu, "__all__", None) or [n for n in vars(glu) if n.startswith(("glu", "GLU"))]
     ns = {n: getattr(glu, n) for n in names}
-    if checked:
-        for name, value in list(ns.items()):
-            if name.startswith("glu") and callable(value) and name not in ("gluErrorString", "gluGetString"):
-                ns[name] = errors.checked(value, name)
+    for name, value in list(ns.items()):
+        if name.startswith("glu") and callable(value) and name not in ("gluErrorString", "gluGetString"):
+            ns[name] = errors.taking_ctypes_scalars(value, name)
+    if not raw:
+        ns["gluNurbsCurve"] = glunurbs.checked_curve(ns["gluNurbsCurve"], _checking)
+        ns["gluNurbsSurface"] = glunurbs.checked_surface(ns["gluNurbsSurface"], _checking)
     ns.update(_error_names())
     return ns
 
@@ -311,7 +338,7 @@ def namespace(fullname):
         if ns is not None:
             return ns, False
     if rest == ["GLU"]:
-        return glu_namespace(_checking()), True
+        return glu_namespace(), True
     if rest == ["GLUT"]:
         return glut_namespace(), True
     if head == "GLUT" and len(rest) == 2 and rest[1] in GLUT_SUBMODULES:
@@ -331,11 +358,14 @@ def namespace(fullname):
     if rest[:2] == ["raw", "GL"] and len(rest) == 3 and rest[2] in ("ARB", "EXT"):
         return {}, True
     if rest == ["raw", "GLU"]:
-        return glu_namespace(False), False
+        return glu_namespace(raw=True), False
     if rest == ["raw", "GLUT"]:
         return glut_namespace(), False
     if rest == ["error"]:
         return _public(errors) | {"GLError": errors.GLError}, False
+    if rest == ["arrays", "vbo"]:
+        from . import vbo
+        return {n: getattr(vbo, n) for n in vbo.__all__}, False
     if rest in (["arrays"], ["arrays", "arraydatatype"]):
         from . import arrays
         return _public(arrays), rest == ["arrays"]
@@ -348,7 +378,7 @@ def namespace(fullname):
     raise ModuleNotFoundError(
         f"No module named {fullname!r} under softgl: softgl runs fixed-function OpenGL 1.x programs and "
         f"answers OpenGL.GL, OpenGL.GLU, OpenGL.GLUT, OpenGL.GL.ARB/EXT extensions of GL 1.x, OpenGL.raw.GL, "
-        f"OpenGL.error, OpenGL.arrays and OpenGL.constant(s); it has no {fullname}", name=fullname)
+        f"OpenGL.error, OpenGL.arrays (and .vbo) and OpenGL.constant(s); it has no {fullname}", name=fullname)
 
 
 class Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):

@@ -150,6 +150,7 @@ def _levels(gl, glu, build, dims=2):
 
 _IMG = np.random.RandomState(7).randint(0, 256, (8, 16, 4)).astype(np.uint8)
 _ROW = np.random.RandomState(8).randint(0, 256, (1, 16, 4)).astype(np.uint8)
+_NPOT = np.ascontiguousarray(np.random.RandomState(9).randint(0, 256, (65, 100, 4)).astype(np.uint8))
 BUILDS = {
     "2d_levels_1_to_3_of_chain_from_1": (2, lambda gl, glu: glu.gluBuild2DMipmapLevels(
         gl.GL_TEXTURE_2D, gl.GL_RGBA, 16, 8, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 1, 1, 3, _IMG)),
@@ -171,6 +172,26 @@ BUILDS = {
         gl.GL_TEXTURE_1D, gl.GL_RGBA, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, 0, 0, 3, _ROW)),
     "1d_whole_chain": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
         gl.GL_TEXTURE_1D, gl.GL_RGBA, 16, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, _ROW)),
+    # sides that are not powers of two go to libGLU's nearestPower (3 -> 4, 5 -> 4, 6 -> 8,
+    # 100 -> 128), scaled by scale_internal_<type> in 2D and scale_internal in 1D
+    "2d_3x5_to_4x4": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 3, 5, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:5, :3]))),
+    "2d_6x7_rgb_to_8x8": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGB, 6, 7, gl.GL_RGB, gl.GL_UNSIGNED_BYTE, _NPOT[:7, :6, :3].copy())),
+    "2d_100x3_to_128x4": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 100, 3, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:3, :100]))),
+    "2d_33x65_to_32x64": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 33, 65, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:65, :33]))),
+    "2d_16x6_halved_one_way": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 16, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:6, :16]))),
+    "2d_5x12_float": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 5, 12, gl.GL_RGBA, gl.GL_FLOAT, (_NPOT[:12, :5] / 255.0).astype(np.float32))),
+    "2d_7x3_ushort": (2, lambda gl, glu: glu.gluBuild2DMipmaps(
+        gl.GL_TEXTURE_2D, gl.GL_RGBA, 7, 3, gl.GL_RGBA, gl.GL_UNSIGNED_SHORT, _NPOT[:3, :7].astype(np.uint16) * 257)),
+    "1d_7_to_8": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
+        gl.GL_TEXTURE_1D, gl.GL_RGBA, 7, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:1, :7]))),
+    "1d_12_to_16": (1, lambda gl, glu: glu.gluBuild1DMipmaps(
+        gl.GL_TEXTURE_1D, gl.GL_RGBA, 12, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, np.ascontiguousarray(_NPOT[:1, :12]))),
 }
 
 
@@ -186,8 +207,9 @@ def test_mipmap_builders_make_libglus_levels(mesa, name):
     assert g_res == r_res and g_err == r_err
     for k, ((rw, rh, rpx), (gw, gh, gpx)) in enumerate(zip(r_levels, g_levels)):
         assert (gw, gh) == (rw, rh), f"level {k}"
-        if rpx is not None:
-            assert np.abs(rpx.astype(int) - gpx.astype(int)).max() <= 1, f"level {k} texels"
+        if rpx is not None:      # libGLU's arithmetic (its types, rounding and box filters): exact
+            assert np.array_equal(rpx, gpx), f"level {k} texels differ by up to " \
+                f"{np.abs(rpx.astype(int) - gpx.astype(int)).max()}"
 
 
 def test_3d_mipmap_builders_check_as_libglu():
@@ -221,3 +243,41 @@ def test_gluScaleImage_halving_matches_libglu(mesa):
         out[name] = buf
     assert out["got_rc"] == out["ref_rc"] == 0
     assert np.abs(out["ref"].astype(int) - out["got"].astype(int)).max() <= 1
+
+
+_VOLUME = np.random.RandomState(3).randint(0, 256, (8, 8, 8, 4)).astype(np.uint8)
+
+
+def _volume_levels(gl, glu, dims):
+    w, h, d = dims
+    gl.glBindTexture(gl.GL_TEXTURE_3D, gl.glGenTextures(1))
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+    gl.glPixelStorei(gl.GL_PACK_ALIGNMENT, 1)
+    result = glu.gluBuild3DMipmaps(gl.GL_TEXTURE_3D, gl.GL_RGBA, w, h, d, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                                   np.ascontiguousarray(_VOLUME[:d, :h, :w]))
+    levels = []
+    for level in range(5):
+        size = tuple(int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_3D, level, p))
+                     for p in (gl.GL_TEXTURE_WIDTH, gl.GL_TEXTURE_HEIGHT, gl.GL_TEXTURE_DEPTH))
+        texels = np.frombuffer(bytes(gl.glGetTexImage(gl.GL_TEXTURE_3D, level, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)),
+                               np.uint8).copy() if size[0] else None
+        levels.append((size, texels))
+    return result, levels
+
+
+@pytest.mark.parametrize("dims", [(4, 4, 4), (8, 2, 4), (1, 1, 8), (4, 1, 2), (2, 8, 1),
+                                  (3, 5, 6), (5, 2, 3), (7, 6, 5), (6, 3, 7)], ids=str)
+def test_3d_mipmaps_are_libglus_texel_for_texel(mesa, dims):
+    """gluBuild3DMipmaps as libGLU: a side that is no power of two scaled to its nearestPower
+    in GLushort (scaleInternal3D), each level halveImage3D's truncated mean of 8 (of 4 or 2
+    for a slice, halveImage_ubyte's (sum + 2) / 4 once one plane deep)."""
+    from OpenGL import GLU
+    ref = []
+    mesa.render(lambda gl: ref.append(_volume_levels(gl, GLU, dims)), 8, 8)
+    got = []
+    render_softgl(lambda gl: got.append(_volume_levels(gl, sglu, dims)), 8, 8)
+    assert got[0][0] == ref[0][0] == 0
+    for k, ((r_size, r_px), (g_size, g_px)) in enumerate(zip(ref[0][1], got[0][1])):
+        assert g_size == r_size, f"level {k}"
+        if r_px is not None:
+            assert np.array_equal(g_px, r_px), f"level {k}: up to {np.abs(g_px.astype(int) - r_px.astype(int)).max()}"
