@@ -48,6 +48,7 @@ from . import glu_tess_core as tess_core
 from .glu_strings import NURBS_ERROR_BASE
 
 MAX_ORDER = 8
+MAX_SUBDIVISIONS = 6        # libGLU's Renderhints: how often a sampling split may halve
 
 _CURVE_MAPS = {gl.GL_MAP1_VERTEX_3: 3, gl.GL_MAP1_VERTEX_4: 4, gl.GL_MAP1_NORMAL: 3, gl.GL_MAP1_COLOR_4: 4,
                gl.GL_MAP1_INDEX: 1, gl.GL_MAP1_TEXTURE_COORD_1: 1, gl.GL_MAP1_TEXTURE_COORD_2: 2,
@@ -336,13 +337,57 @@ def _render_curve(nurb, maps):
     out = _Output(nurb, attrs)
     for span, t0, t1 in bs.spans(knots, order, len(points)):
         net = bs.bezier_net(knots, order, points, span)
-        if _culled(nurb, net):
-            continue
-        n = _curve_steps(nurb, net, t1 - t0, rate)
-        t = t0 + (t1 - t0) * np.arange(n + 1) / n
-        pos = _dehomogenize(bs.curve(knots, order, points, span, t))
-        values = [(a[0], _eval_curve_attr(a[1:], t)) for a in attrs]
-        out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+        for a, b, n in _curve_pieces(nurb, net, t0, t1, rate, MAX_SUBDIVISIONS):
+            t = a + (b - a) * np.arange(n + 1) / n
+            pos = _dehomogenize(bs.curve(knots, order, points, span, t))
+            values = [(m[0], _eval_curve_attr(m[1:], t)) for m in attrs]
+            out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+
+
+def _halve_curve(net):
+    """de Casteljau at the middle: the Bezier nets of the lower and upper halves."""
+    rows = [net]
+    while len(rows[-1]) > 1:
+        rows.append(0.5 * (rows[-1][:-1] + rows[-1][1:]))
+    return np.array([r[0] for r in rows]), np.array([r[-1] for r in rows[::-1]])
+
+
+def _curve_pieces(nurb, net, t0, t1, rate, subdivisions):
+    """libGLU's Subdivider::samplingSplit for curves: ``(t0, t1, steps)`` per piece.
+
+    The piece's step is ``tol / |P'|`` (path length) or ``sqrt(8 tol / |P''|)``
+    (parametric error, GLU_SAMPLING_TOLERANCE again: libGLU's curves read its pixel
+    tolerance there too), the derivative bounds from the window-space Bezier net
+    (Mapdesc::calcPartialVelocity); while the step is below ``range / GLU_U_STEP``
+    the piece is halved (at most six times), lower half first; a piece is drawn with
+    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``.
+    Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
+    if _culled(nurb, net):
+        return
+    f32 = np.float32
+    span = f32(t1) - f32(t0)
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        n_rate = f32(rate) * span
+        step = span / n_rate if n_rate >= 1 else span
+        yield t0, t1, 1 + int(span / step)
+        return
+    pts = _sampling_net(nurb, net).astype(np.float32)
+    tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        d = f32(_velocity(pts, 0, 1, float(span)))
+        step = tol / d if d > 0 else span
+    else:
+        d = f32(_velocity(pts, 0, 2, float(span)))
+        step = f32(math.sqrt(8.0 * tol / d)) if d > 0 else span
+    least = span / f32(rate) if rate > 0 else f32(0)
+    if step < least and subdivisions > 0:
+        low, high = _halve_curve(net)
+        mid = (t0 + t1) * 0.5
+        yield from _curve_pieces(nurb, low, t0, mid, rate, subdivisions - 1)
+        yield from _curve_pieces(nurb, high, mid, t1, rate, subdivisions - 1)
+        return
+    yield t0, t1, 1 + int(span / min(step, span))          # Curvelist: never above the range
 
 
 def _eval_curve_attr(m, t):

@@ -140,6 +140,56 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
 
 
+def _curve_strips(gl, glu, method, props):
+    """The line strips a GLU_NURBS_TESSELLATOR renderer sends back for proesch's
+    nurbsCurve.py curve (a closed cubic through five points on the unit circle), as
+    (n, 3) arrays, one per strip."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.0577, 0.0577, -0.0577, 0.0577, 0.1, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -2.0)
+    gl.glRotatef(0.3, 0.0, 0.0, 1.0)
+    angles = [2 * np.pi * i / 5 for i in range(5)]
+    ctl = [[np.cos(a), np.sin(a), 0.0] for a in angles + angles[:2]]
+    knots = [i / 9.0 for i in range(10)]
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    strips = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda mode: strips.append([]))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, lambda v: strips[-1].append([float(x) for x in v[:3]]))
+    glu.gluBeginCurve(n)
+    glu.gluNurbsCurve(n, knots, np.array(ctl, np.float32), gl.GL_MAP1_VERTEX_3)
+    glu.gluEndCurve(n)
+    return [np.array(s) for s in strips]
+
+
+@pytest.mark.parametrize("method, props", [
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 1.0}),          # nurbsCurve.py: each span halved once
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 5.0}),
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 3.0, "U_STEP": 30}),
+    ("PATH_LENGTH", {}),
+    ("PARAMETRIC_ERROR", {"SAMPLING_TOLERANCE": 1.0}),
+    ("PARAMETRIC_ERROR", {}),
+    ("DOMAIN_DISTANCE", {"U_STEP": 18}),
+    ("DOMAIN_DISTANCE", {"U_STEP": 45}),
+])
+def test_curve_samples_are_libglus_value_by_value(mesa, method, props):
+    """libGLU's curve sampling (Subdivider::samplingSplit): the same line strips, of the
+    same lengths, through the same points (float32 evaluation aside)."""
+    from OpenGL import GLU
+    ref, got = [], []
+    mesa.render(lambda gl: ref.extend(_curve_strips(gl, GLU, method, props)), 250, 250)
+    render_softgl(lambda gl: got.extend(_curve_strips(gl, sglu, method, props)), 250, 250)
+    assert len(ref) >= 5
+    assert [len(s) for s in got] == [len(s) for s in ref]
+    assert max(float(np.abs(a - b).max()) for a, b in zip(ref, got)) < 1e-5
+
+
 ERRORS = {
     "end_curve_without_begin": lambda g, n: g.gluEndCurve(n),
     "end_surface_without_begin": lambda g, n: g.gluEndSurface(n),
