@@ -9,15 +9,20 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   ``floor(GLU_V_STEP * span)`` steps (at least 1), drawn as glEvalMesh2 draws libGLU's
   grid: one triangle strip per row, from the high-t edge down;
 - GLU_PATH_LENGTH (the default, tolerance 50 pixels) and GLU_PARAMETRIC_ERROR (0.5
-  pixels), and trimmed patches: libGLU's slicer. The patch's Bezier net in window
-  pixels (the sampling matrices: the GL ones while GLU_AUTO_LOAD_MATRIX is on, else
-  gluLoadSamplingMatrices') bounds its derivatives and gives step sizes
-  (:func:`_patch_steps`); a patch needing more than GLU_U_STEP / GLU_V_STEP steps is
-  halved (:func:`_split`); each piece gets a grid of ``floor(range / step) + 2`` by
-  ``+ 1`` cells whose inner lines are kept, and the bands between that grid and the
-  piece's sampled sides are fanned as libGLU fans them (:func:`_monotone`);
+  pixels), untrimmed: libGLU's Subdivider::samplingSplit (:func:`_sampling_split`). The
+  patch's Bezier net in window pixels (the sampling matrices: the GL ones while
+  GLU_AUTO_LOAD_MATRIX is on, else gluLoadSamplingMatrices') bounds its derivatives
+  and gives its step sizes and its sides' steps (:func:`_patch_stepsizes`, libGLU's
+  Patch::getstepsize); the sides are sampled, and the patch is halved while its s step
+  is below ``range / GLU_U_STEP``; each piece is sliced as libGLU's Slicer::slice_new
+  slices a rectangle (:func:`_slice_rectangle`): a grid of ``floor(range / step) + 2``
+  by ``+ 1`` cells and the bands between it and the sampled sides fanned as libGLU
+  fans them (:func:`_monotone`), or fans from the corners where the grid has no inner
+  lines;
+- trimmed patches: the same step sizes (:func:`_patch_steps`) and the slicer's grid;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
-- curves: one line strip per span, ``ceil(|P'| / tol)`` (or the domain-distance) steps.
+- curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
+  step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
 
 Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
 gluEndTrim) keep the parameter region on their left. A single rectangular outer loop
@@ -214,24 +219,6 @@ def _sampling_net(nurb, net):
         m, view = nurb.clip_from_object()
         return _window_net(net, m, view)
     return _object_net(net)
-
-
-def _curve_steps(nurb, net, span, rate, least=1):
-    """Steps across a curve span (or a patch's side, at least 2 there): libGLU's arc
-    sampling, ``ceil(|P'| / tol)`` for the path-length methods and
-    ``ceil(sqrt(|P''| / (2 tol)))`` for the parametric-error ones (as measured against
-    libGLU 9)."""
-    method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method == GE.GLU_DOMAIN_DISTANCE:
-        return max(1, int(math.floor(rate * span + 1e-9)))
-    pts = _sampling_net(nurb, net)
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
-        d = _velocity(pts, 0, 1, 1.0)
-        n = d / nurb.props[GE.GLU_SAMPLING_TOLERANCE]
-    else:
-        d = _velocity(pts, 0, 2, 1.0)
-        n = math.sqrt(d / (2.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]))
-    return max(least, min(int(math.ceil(n - 1e-9)), int(rate * span) if rate * span >= 1 else 1 << 16, 1 << 16))
 
 
 def _patch_steps(nurb, net, s_span, t_span):
@@ -540,23 +527,9 @@ def _render_surface(nurb, maps):
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
                 tri_st = []
-                # the patch's own sides are sampled once, whole; the sides a split makes,
-                # piece by piece
-                whole = _patch_edge_steps(nurb, net, s1 - s0, t1 - t0)
-                outer = [_ticks(a, b, n) for (a, b), n in zip(((s0, s1), (t0, t1), (s0, s1), (t0, t1)), whole)]
-                lines = []
-                pieces = list(_split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net, lines))
-                for box, sub in pieces:
-                    ds, dt = _patch_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
-                    a0, a1, b0, b1 = box
-                    sides = []
-                    for k, (lo, hi, on_edge, key) in enumerate(((a0, a1, b0 == t0, ("t", b0)), (b0, b1, a1 == s1, ("s", a1)),
-                                                                (a0, a1, b1 == t1, ("t", b1)), (b0, b1, a0 == s0, ("s", a0)))):
-                        if on_edge:
-                            sides.append([lo] + [x for x in outer[k] if lo < x < hi] + [hi])
-                        else:
-                            sides.append(_line_ticks(lines, key, lo, hi))
-                    tri_st += _sliced_patch(sides, box, ds, dt)
+                for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
+                                                            MAX_SUBDIVISIONS, 0):
+                    tri_st += _slice_rectangle(box, sides, du, dv, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
             ns = max(1, int(math.floor((s1 - s0) / ds + 1e-9)))
@@ -564,6 +537,245 @@ def _render_surface(nurb, maps):
             s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
             t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
             _grid(out, geo[0], attrs, (ss, ts), s, t, mode, want_normals)
+
+
+def _side_velocities(net, ps, pt, s_range, t_range, side):
+    """libGLU's two-variable Mapdesc::calcPartialVelocity with its side bounds: the
+    bound on the (ps, pt) partial over the whole net and, for ``side`` 0, over its first
+    and last columns (the t = t0 and t = t1 sides), for ``side`` 1 over its first and
+    last rows (the s = s0 and s = s1 sides). float32, as libGLU computes."""
+    d = net.astype(np.float32)
+    for _ in range(ps):
+        d = np.diff(d, axis=0)
+    for _ in range(pt):
+        d = np.diff(d, axis=1)
+    mag = (d * d).sum(-1)
+    fac = np.float32(1.0)
+    for order, p, r in ((net.shape[0], ps, s_range), (net.shape[1], pt, t_range)):
+        for k in range(order - 1, order - 1 - p, -1):
+            fac *= np.float32(k) * (np.float32(1.0) / np.float32(r))
+    whole = fac * np.sqrt(np.float32(mag.max()))
+    if side == 0:
+        ends = (mag[:, 0].max(), mag[:, -1].max())
+    else:
+        ends = (mag[0, :].max(), mag[-1, :].max())
+    return whole, tuple(fac * np.sqrt(np.float32(e)) for e in ends)
+
+
+def _patch_stepsizes(nurb, net, s_range, t_range):
+    """libGLU's Patch::getstepsize for the path-length and parametric-error methods:
+    ``(ds, dt)``, the side steps ``(bottom, top, left, right)`` the unsampled sides are
+    cut at, and whether s and t need a sampling split (a step below ``range / GLU_U_STEP``
+    or ``range / GLU_V_STEP``)."""
+    f32 = np.float32
+    pts = _sampling_net(nurb, net)
+    sr, tr = f32(s_range), f32(t_range)
+    u_rate, v_rate = f32(nurb.props[GE.GLU_U_STEP]), f32(nurb.props[GE.GLU_V_STEP])
+    min_s = sr / u_rate if u_rate > 0 else f32(0)
+    min_t = tr / v_rate if v_rate > 0 else f32(0)
+    ds = dt = None
+    side_s, side_t = [sr, sr], [tr, tr]
+    if nurb.props[GE.GLU_SAMPLING_METHOD] in (GE.GLU_PARAMETRIC_ERROR, GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        tol = f32(nurb.props[GE.GLU_PARAMETRIC_TOLERANCE])
+        ss, ssv = _side_velocities(pts, 2, 0, sr, tr, 0)
+        st, _ = _side_velocities(pts, 1, 1, sr, tr, 0)
+        tt, ttv = _side_velocities(pts, 0, 2, sr, tr, 1)
+        s_cut, t_cut = f32(2.0) * tol / (sr * sr), f32(2.0) * tol / (tr * tr)
+        side = lambda v, cut, r: np.sqrt(f32(2.0) * tol / v) if v > cut else r  # noqa: E731
+        if ss != 0 and tt != 0:
+            ttq, ssq = np.sqrt(ss), np.sqrt(tt)
+            ds = np.sqrt(f32(4) * tol * ttq / (ss * ttq + st * ssq))
+            dt = np.sqrt(f32(4) * tol * ssq / (tt * ssq + st * ttq))
+            side_s = [side(v, s_cut, sr) for v in ssv]
+            side_t = [side(v, t_cut, tr) for v in ttv]
+        elif ss != 0:
+            x = tr * st
+            ds = (np.sqrt(x * x + f32(8) * tol * ss) - x) / ss
+            side_s = [side(v, s_cut, sr) for v in ssv]
+            dt = tr
+        elif tt != 0:
+            x = sr * st
+            dt = (np.sqrt(x * x + f32(8) * tol * tt) - x) / tt
+            side_t = [side(v, t_cut, tr) for v in ttv]
+            ds = sr
+        elif f32(4) * tol > st * sr * tr:
+            ds, dt = sr, tr
+        else:
+            area = f32(4) * tol / st
+            ds, dt = np.sqrt(area * sr / tr), np.sqrt(area * tr / sr)
+    else:
+        tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
+        ms, msv = _side_velocities(pts, 1, 0, sr, tr, 0)
+        mt, mtv = _side_velocities(pts, 0, 1, sr, tr, 1)
+        side = lambda v, r: tol / v if v * r > tol else r  # noqa: E731
+        if ms != 0 and mt != 0:
+            ds, dt = tol / (f32(2) * ms), tol / (f32(2) * mt)
+            side_s = [side(v, sr) for v in msv]
+            side_t = [side(v, tr) for v in mtv]
+        elif ms != 0:
+            ds = tol / ms if tol < ms * sr else sr
+            side_s = [side(v, sr) for v in msv]
+            dt = tr
+        elif mt != 0:
+            dt = tol / mt if tol < mt * tr else tr
+            side_t = [side(v, tr) for v in mtv]
+            ds = sr
+        else:
+            ds, dt = sr, tr
+    ds, dt = min(ds, sr), min(dt, tr)
+    return (ds, dt), (side_s[0], side_s[1], side_t[0], side_t[1]), (ds < min_s, dt < min_t)
+
+
+def _side_ticks(a, b, rate):
+    """ArcTessellator::pwl_bottom and the others: ``max(1, 1 + floor(len / rate))``
+    equal steps from ``a`` to ``b``."""
+    f32 = np.float32
+    n = max(1, 1 + int((f32(b) - f32(a)) / f32(rate)))
+    return [a + (b - a) * k / n for k in range(n)] + [b]
+
+
+def _cut_side(ticks, mid):
+    """A sampled side cut at ``mid``: its part below and its part above (both ending
+    at ``mid``)."""
+    low = [x for x in ticks if x < mid] + [mid]
+    high = [mid] + [x for x in ticks if x > mid]
+    return low, high
+
+
+def _halve_patch(net, axis):
+    """de Casteljau at the middle along ``axis``: the lower and upper Bezier nets."""
+    net = np.moveaxis(net, axis, 0)
+    low, high = _halve_curve(net)
+    return np.moveaxis(low, 0, axis), np.moveaxis(high, 0, axis)
+
+
+def _sampling_split(nurb, net, box, sides, subdivisions, param):
+    """libGLU's Subdivider::samplingSplit for an untrimmed Bezier patch: yields
+    ``(box, sides, (du, dv))`` for each piece it draws.
+
+    ``sides`` holds the sampled parameter values of the piece's bottom, top, left and
+    right sides (s, s, t, t, increasing), None where a side is not sampled yet. Each
+    piece first samples its unsampled sides at its own side steps; then, while a step
+    is below ``range / GLU_U_STEP`` (``GLU_V_STEP``) and subdivisions are left, it is
+    halved, in t and s by turns (t first), while its s step is below ``range /
+    GLU_U_STEP`` and subdivisions are left (libGLU's Patchlist::needsSamplingSubdivision
+    reads the s flag for both directions); the sampled sides are cut at the middle
+    and the cut line left for each half to sample."""
+    if _culled(nurb, net):
+        return
+    s0, s1, t0, t1 = box
+    steps, side_steps, needs = _patch_stepsizes(nurb, net, s1 - s0, t1 - t0)
+    ends = ((s0, s1), (s0, s1), (t0, t1), (t0, t1))
+    sides = [x if x is not None else _side_ticks(a, b, r) for x, (a, b), r in zip(sides, ends, side_steps)]
+    # libGLU's Patchlist::needsSamplingSubdivision reads the s flag for both directions,
+    # so only a step too small in s splits, and the cuts alternate, t first
+    if not needs[0] or subdivisions <= 0:
+        yield box, sides, steps
+        return
+    param = 1 - param
+    bottom, top, left, right = sides
+    if param == 0:
+        mid = (s0 + s1) * 0.5
+        low_net, high_net = _halve_patch(net, 0)
+        (b_low, b_high), (t_low, t_high) = _cut_side(bottom, mid), _cut_side(top, mid)
+        halves = (((s0, mid, t0, t1), [b_low, t_low, left, None], low_net),
+                  ((mid, s1, t0, t1), [b_high, t_high, None, right], high_net))
+    else:
+        mid = (t0 + t1) * 0.5
+        low_net, high_net = _halve_patch(net, 1)
+        (l_low, l_high), (r_low, r_high) = _cut_side(left, mid), _cut_side(right, mid)
+        halves = (((s0, s1, t0, mid), [bottom, None, l_low, r_low], low_net),
+                  ((s0, s1, mid, t1), [None, top, l_high, r_high], high_net))
+    for half_box, half_sides, half_net in halves:
+        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param)
+
+
+def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
+    """libGLU's Slicer::slice_new for a rectangular piece: ``3 + floor(range / du)``
+    u lines and ``2 + floor(range / dv)`` v lines (2 where the step spans the piece);
+    with only the boundary lines in either direction the rectangle is fanned from its
+    sides (triangulateRect), else the grid and its bands (triangulateRectGen)."""
+    s0, s1, t0, t1 = box
+    f32 = np.float32
+    su, sv = f32(s1) - f32(s0), f32(t1) - f32(t0)
+    n_u = 2 if du > su else 3 + int(su / f32(du))
+    n_v = 2 if dv >= sv else 2 + int(sv / f32(dv))
+    bottom, top, left, right = sides
+    if n_u > 2 and n_v > 2:
+        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1))
+    # the loop's arcs counter-clockwise from the top: top (s falling), left (t
+    # falling), bottom (s rising), right (t rising)
+    a = [(x, t1) for x in top[::-1]]
+    b = [(s0, y) for y in left[::-1]]
+    c = [(x, t0) for x in bottom]
+    d = [(s1, y) for y in right]
+    if v_linear:
+        order = (a, b, c, d)
+    elif u_linear:
+        order = (b, c, d, a)
+    elif len(a) + len(c) < len(b) + len(d):
+        order = (b, c, d, a)
+    else:
+        order = (a, b, c, d)
+    return _rect_fans(*order)
+
+
+def _rect_fans(top, left, bot, right):
+    """libGLU's triangulateRectAux: a rectangle whose four sides (counter-clockwise,
+    ``top`` first) are sampled, as fans at the corners and a quad strip between ``top``
+    and ``bot``. Returns counter-clockwise (s, t) triangles."""
+    fans = []
+    if len(top) == 2:
+        fans.append([top[0]] + left + bot[1:-1])
+        fans.append([bot[-2]] + right)
+    elif len(bot) == 2:
+        fans.append([bot[0]] + right + top[1:-1])
+        fans.append([top[-2]] + left)
+    else:
+        d = len(left) // 2
+        fans.append([top[-2]] + left[:d + 1])
+        fans.append([bot[1], top[-2]] + left[d:])
+        d = len(right) // 2
+        if d < len(right) - 1:
+            fans.append([top[1]] + right[d:])
+        fans.append([bot[-2]] + right[:d + 1] + [top[1]])
+        top_left, top_right = len(top) - 2, 1
+        bot_left, bot_right = 1, len(bot) - 2
+        if len(top) < len(bot):
+            delta = len(bot) - len(top)
+            u = delta // 2
+            bot_left, bot_right = 1 + u, len(bot) - 2 - (delta - u)
+            if bot_left > 1:
+                fans.append([top[-2]] + bot[1:bot_left + 1])
+            if bot_right < len(bot) - 2:
+                fans.append([top[1]] + bot[bot_right:len(bot) - 1])
+        elif len(top) > len(bot):
+            delta = len(top) - len(bot)
+            u = delta // 2
+            top_left, top_right = len(top) - 2 - u, 1 + delta - u
+            if top_left < len(top) - 2:
+                fans.append([bot[1]] + top[top_left:len(top) - 1])
+            if top_right > 1:
+                fans.append([bot[-2]] + top[1:top_right + 1])
+        if top_left > top_right:
+            strip = []
+            for k, i in enumerate(range(top_left, top_right - 1, -1)):
+                strip += [top[i], bot[bot_left + k]]
+            tris = [strip[k:k + 3] for k in range(len(strip) - 2)]
+            return _ccw(sum(([[f[0], f[k], f[k + 1]] for k in range(1, len(f) - 1)] for f in fans), []) + tris)
+    return _ccw(sum(([[f[0], f[k], f[k + 1]] for k in range(1, len(f) - 1)] for f in fans), []))
+
+
+def _ccw(tris):
+    """The triangles turned counter-clockwise in (s, t), degenerate ones dropped."""
+    out = []
+    for a, b, c in tris:
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
 
 
 def _evaluate(geo, attrs, spans_st, s, t, want_normals):
@@ -632,50 +844,6 @@ def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
 
 
-def _split(nurb, geo, spans_st, box, net, lines, depth=0):
-    """libGLU's sampling split: a patch needing more than GLU_V_STEP (GLU_U_STEP) steps
-    across is cut in half that way, t first, again until each piece needs no more.
-    Yields ``(box, Bezier net of the piece)``; each cut's line is sampled when it is made,
-    as an isoparametric curve of the piece it cuts, into ``lines``."""
-    s0, s1, t0, t1 = box
-    ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
-    kind, (s_knots, t_knots), (s_order, t_order), points = geo
-    cut = lambda half: bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)  # noqa: E731
-    if depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
-        m = (t0 + t1) / 2
-        halves = ((s0, s1, t0, m), (s0, s1, m, t1))
-        low = cut(halves[0])
-        n = _curve_steps(nurb, low[:, -1], s1 - s0, nurb.props[GE.GLU_U_STEP], 2)
-        lines.append((("t", m), s0, s1, _ticks(s0, s1, n)))
-    elif depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
-        m = (s0 + s1) / 2
-        halves = ((s0, m, t0, t1), (m, s1, t0, t1))
-        low = cut(halves[0])
-        n = _curve_steps(nurb, low[-1, :], t1 - t0, nurb.props[GE.GLU_V_STEP], 2)
-        lines.append((("s", m), t0, t1, _ticks(t0, t1, n)))
-    else:
-        yield box, net
-        return
-    for half in halves:
-        yield from _split(nurb, geo, spans_st, half, cut(half), lines, depth + 1)
-
-
-def _line_ticks(lines, axis_value, lo, hi):
-    """The samples a cut line has between ``lo`` and ``hi`` (both kept)."""
-    for key, a, b, ticks in lines:
-        if key == axis_value and a <= lo + 1e-12 and hi <= b + 1e-12:
-            return [lo] + [x for x in ticks if lo < x < hi] + [hi]
-    return [lo, hi]
-
-
-def _patch_edge_steps(nurb, net, s_span, t_span):
-    """Samples along the untrimmed patch's four sides (bottom, right, top, left), each
-    side sampled as libGLU samples that boundary curve."""
-    rate_s, rate_t = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
-    return (_curve_steps(nurb, net[:, 0], s_span, rate_s, 2), _curve_steps(nurb, net[-1, :], t_span, rate_t, 2),
-            _curve_steps(nurb, net[:, -1], s_span, rate_s, 2), _curve_steps(nurb, net[0, :], t_span, rate_t, 2))
-
-
 def _monotone(chain_a, chain_b, key):
     """Triangulate the band between two straight chains (a patch side and a grid line;
     both run in increasing ``key`` and share their first and last vertices) as libGLU's
@@ -732,18 +900,17 @@ def _signed_area_2d(p):
     return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
-def _ticks(a, b, n):
-    return [a + (b - a) * k / n for k in range(n + 1)]
-
-
-def _sliced_patch(sides, box, du, dv):
+def _sliced_patch(sides, box, du=None, dv=None, cells=None):
     """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
     ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
     four bands between the grid's outer ring and the sampled sides, each triangulated as a
     monotone polygon (along s for the bottom and top, along t for the sides)."""
     s0, s1, t0, t1 = box
-    nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
-    nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
+    if cells is not None:
+        nu, nv = cells
+    else:
+        nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
+        nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
     us = [s0 + (s1 - s0) * k / nu for k in range(1, nu)]
     vs = [t0 + (t1 - t0) * k / nv for k in range(1, nv)]
     b_s, r_t, t_s, l_t = sides          # parameter values along each side, increasing

@@ -22,14 +22,16 @@ SURFACES = {
     "path_length_default_tolerance": (P.surface(method="PATH_LENGTH"), 0.995),
     "path_length_25_split": (P.surface(method="PATH_LENGTH", tolerance=25.0), 0.995),
     "parametric_tolerance_5": (P.surface(method="PARAMETRIC_ERROR", tolerance=5.0), 0.995),
-    "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.99),
+    "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.995),
     "wavy_parametric_tolerance": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5, wavy=True), 0.995),
     "outer_trim_loop": (P.surface(trim=P.outer_edge), 0.995),
     "rational_vertex_4": (P.surface(rational=True), 0.995),
     "rational_vertex_4_path_length": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0,
                                                 steps=(100, 100)), 0.995),
-    # halved four ways and more: libGLU's choice of cuts is matched only in part
-    "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.985),
+    # halved four ways and more (libGLU's cuts: t and s by turns while the s step is short)
+    "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.995),
+    "wavy_path_length_split": (P.surface(wavy=True, method="PATH_LENGTH", tolerance=8.0, steps=(5, 30)), 0.995),
+    "path_length_split_deep": (P.surface(method="PATH_LENGTH", tolerance=3.0, steps=(20, 3)), 0.995),
     "colour_map": (P.coloured_surface(), 0.995),
     "texture_coordinate_map": (P.coloured_surface(True), 0.995),
     "texture_coordinate_map_path_length": (P.coloured_surface(True, "PATH_LENGTH"), 0.995),
@@ -138,6 +140,53 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     # libGLU evaluates in float32 (a few of its points differ in the 4th decimal, so the
     # rounded sets differ in size): every point of each within 1e-3 of one of the other
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
+
+
+def _sampled_parameters(gl, glu, surface, method, props):
+    """The (s, t) of every vertex a GLU_NURBS_TESSELLATOR renderer sends back, read
+    through an identity GL_MAP2_TEXTURE_COORD_2 map over the surface's domain."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    st = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD, lambda v: st.append([float(v[0]), float(v[1])]))
+    glu.gluBeginSurface(n)
+    if surface == "wavy":
+        knots, points, kind, top = P.WAVY_KNOTS, P.wavy_points(), gl.GL_MAP2_VERTEX_3, 4.0
+    elif surface == "rational":
+        knots, points, kind, top = P.KNOTS, P.rational_hill(), gl.GL_MAP2_VERTEX_4, 1.0
+    else:
+        knots, points, kind, top = P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3, 1.0
+    glu.gluNurbsSurface(n, knots, knots, points, kind)
+    corners = np.array([[[0, 0], [0, top]], [[top, 0], [top, top]]], np.float32)
+    glu.gluNurbsSurface(n, [0, 0, top, top], [0, 0, top, top], corners, gl.GL_MAP2_TEXTURE_COORD_2)
+    glu.gluEndSurface(n)
+    return np.unique(np.round(np.array(st), 5), axis=0)
+
+
+@pytest.mark.parametrize("surface, method, props", [
+    ("rational", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 20.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 3.0, "U_STEP": 20, "V_STEP": 3}),
+    ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("wavy", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("wavy", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 8.0, "U_STEP": 5, "V_STEP": 30}),
+])
+def test_split_patches_are_sampled_at_libglus_parameters(mesa, surface, method, props):
+    """libGLU's sampling split (halving past GLU_U_STEP, each piece's sides and grid):
+    the same (s, t) parameter values, every one, as libGLU evaluates."""
+    from OpenGL import GLU
+    from scipy.spatial import cKDTree
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_sampled_parameters(gl, GLU, surface, method, props)), P.WIDTH, P.HEIGHT)
+    render_softgl(lambda gl: got.append(_sampled_parameters(gl, sglu, surface, method, props)), P.WIDTH, P.HEIGHT)
+    a, b = ref[0], got[0]
+    assert len(a) > 100
+    assert len(b) == len(a)
+    assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
 
 
 def _curve_strips(gl, glu, method, props):
