@@ -19,16 +19,19 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   by ``+ 1`` cells and the bands between it and the sampled sides fanned as libGLU
   fans them (:func:`_monotone`), or fans from the corners where the grid has no inner
   lines;
-- trimmed patches: the same step sizes (:func:`_patch_steps`) and the slicer's grid;
+- trimmed patches: the same steps and splits (:func:`_trimmed_split`); NURBS trimming
+  curves sampled at libGLU's rate (Quilt::findRates, Subdivider::decompose); in each
+  piece the trimmed region is split along s at its reflex t-extrema into t-monotone
+  regions (monosplitInS), the cut lines sampled at the t step, and each region gets
+  the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
+  band between the grid and the trim loops is triangulated by
+  :mod:`softgl.glu_tess_core`, not by libGLU's sampleMonoPoly, so its triangles are not;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
 
 Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
-gluEndTrim) keep the parameter region on their left. A single rectangular outer loop
-is sliced like an untrimmed patch; other loops get the slicer's grid over their box
-with the band to the loops tessellated by :mod:`softgl.glu_tess_core` (the region is
-libGLU's, the band's triangles are not). GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
+gluEndTrim) keep the parameter region on their left. GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
 the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
 loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
 With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
@@ -396,10 +399,36 @@ def _find_span(sp, x):
 
 # --- surfaces ---------------------------------------------------------------------------
 
-def _trim_loops(nurb):
-    """The trim loops as closed (m, 2) float64 polylines in (s, t)."""
+class _TrimCurve:
+    """A NURBS trimming curve (GLU_MAP1_TRIM_2 / _3), kept until the surface's rate is known."""
+
+    def __init__(self, knots, order, points):
+        self.knots, self.order, self.points = knots, order, points
+
+    def polyline(self, geo_step):
+        """libGLU's Subdivider::decompose: each Bezier span in ``floor(size / (geo_step /
+        |P'|))`` equal parameter steps (at least 1), ``size`` the larger side of its control
+        points' box and ``|P'|`` its velocity bound (taken as 1 below 1)."""
+        f32 = np.float32
+        out = []
+        for span, t0, t1 in bs.spans(self.knots, self.order, len(self.points)):
+            net = bs.bezier_net(self.knots, self.order, self.points, span).astype(np.float32)
+            flat = net[:, :2] / net[:, 2:3] if net.shape[1] == 3 else net
+            fastest = f32(_velocity(flat, 0, 1, 1.0))
+            arc_step = f32(1.0) / fastest if fastest > 1 else f32(1.0)
+            size = max(f32(net[:, 0].max() - net[:, 0].min()), f32(net[:, 1].max() - net[:, 1].min()))
+            n = max(1, int(size / (f32(geo_step) * arc_step)))
+            p = bs.curve(self.knots, self.order, self.points, span, t0 + (t1 - t0) * np.arange(n + 1) / n)
+            out.append(p[:, :2] / p[:, 2:3] if p.shape[1] == 3 else p)
+        return np.concatenate(out)
+
+
+def _trim_loops(nurb, geo_step=0.01):
+    """The trim loops as closed (m, 2) float64 polylines in (s, t), NURBS trimming
+    curves sampled at ``geo_step`` (see :func:`_trim_rate`)."""
     loops = []
     for pieces in nurb.trims:
+        pieces = [q.polyline(geo_step) if isinstance(q, _TrimCurve) else q for q in pieces]
         pts = np.concatenate(pieces, 0) if pieces else np.zeros((0, 2))
         if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
             pts = pts[:-1]
@@ -409,6 +438,36 @@ def _trim_loops(nurb):
         if len(pts) >= 3:
             loops.append(pts)
     return loops
+
+
+def _patchspec_steps(nurb, net, s_range, t_range):
+    """Patch::getstepsize's ``(ds, dt)``, side steps ``(bottom, top, left, right)`` and
+    whether s needs a sampling split, for every sampling method."""
+    if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
+        steps, sides, needs = _patch_stepsizes(nurb, net, s_range, t_range)
+        return steps, sides, needs[0]
+    f32 = np.float32
+    ds = f32(s_range) / (f32(nurb.props[GE.GLU_U_STEP]) * f32(s_range))
+    dt = f32(t_range) / (f32(nurb.props[GE.GLU_V_STEP]) * f32(t_range))
+    ds = ds if nurb.props[GE.GLU_U_STEP] * s_range >= 1 else f32(s_range)
+    dt = dt if nurb.props[GE.GLU_V_STEP] * t_range >= 1 else f32(t_range)
+    return (ds, dt), (ds, ds, dt, dt), False
+
+
+def _trim_rate(nurb, geo, s_spans, t_spans):
+    """libGLU's Quilt::findRates: the parameter step NURBS trimming curves are sampled
+    at, the least of ``0.4`` times the domain and each patch's step over its size."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    f32 = np.float32
+    rate_s = f32(0.4) * f32(s_spans[-1][2] - s_spans[0][1])
+    rate_t = f32(0.4) * f32(t_spans[-1][2] - t_spans[0][1])
+    for ss, s0, s1 in s_spans:
+        for ts, t0, t1 in t_spans:
+            net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
+            (ds, dt), _, _ = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
+            rate_s = min(rate_s, f32(ds) / f32(min(s1 - s0, 1.0)))
+            rate_t = min(rate_t, f32(dt) / f32(min(t1 - t0, 1.0)))
+    return float(min(rate_s, rate_t))
 
 
 def _winding(loops, p):
@@ -456,7 +515,7 @@ def _touches(edges, s0, s1, t0, t1):
     return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
 
 
-def _sliced_triangles(loops, box, du, dv):
+def _sliced_triangles(loops, box, du, dv, cells=None):
     """The loops' region inside one patch ``box = (s0, s1, t0, t1)`` as (s, t) triangles,
     counter-clockwise, the way libGLU's slicer lays it out: a grid over the region's
     bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its cells
@@ -468,8 +527,11 @@ def _sliced_triangles(loops, box, du, dv):
         return []
     pts = np.concatenate(parts)
     (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
-    nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
-    nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
+    if cells is not None:
+        nu, nv = cells
+    else:
+        nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
+        nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
     us = u0 + (u1 - u0) * np.arange(nu + 1) / nu
     vs = v0 + (v1 - v0) * np.arange(nv + 1) / nv
     edges = np.concatenate([np.stack([p, np.roll(p, -1, 0)], 1) for p in parts])
@@ -484,6 +546,11 @@ def _sliced_triangles(loops, box, du, dv):
             a0, a1, a2, a3 = (us[i], vs[j + 1]), (us[i], vs[j]), (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
             tris += [[a0, a1, a2], [a2, a1, a3]]
             holes.append([a0, a2, a3, a1])              # clockwise: a hole in the band
+    if holes:
+        # the drawn cells as one outline (every grid point on it kept), clockwise: the
+        # band's hole; many touching cell holes defeat the ear clipper
+        cells_arr, _, outline, _ = tess_core.tessellate([h[::-1] for h in holes], tess_core.POSITIVE)
+        holes = [[tuple(cells_arr.points[k]) for k in loop[::-1]] for loop in outline]
     arr, band, _, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
     return tris + [[arr.points[k] for k in tri] for tri in band]
 
@@ -504,9 +571,10 @@ def _render_surface(nurb, maps):
     has_normal_map = any(m[0] == gl.GL_MAP2_NORMAL for m in attrs)
     want_normals = not has_normal_map and (out.callbacks or gl.glIsEnabled(gl.GL_AUTO_NORMAL))
     mode = nurb.props[GE.GLU_DISPLAY_MODE]
-    loops = _trim_loops(nurb)
     s_spans = bs.spans(s_knots, s_order, points.shape[0])
     t_spans = bs.spans(t_knots, t_order, points.shape[1])
+    loops = _trim_loops(nurb, _trim_rate(nurb, geo[0], s_spans, t_spans)) if nurb.trims else []
+    domain = (s_spans[0][1], s_spans[-1][2], t_spans[0][1], t_spans[-1][2])
     if mode == GE.GLU_OUTLINE_PATCH:
         return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
     for ss, s0, s1 in s_spans:
@@ -516,13 +584,9 @@ def _render_surface(nurb, maps):
                 continue
             ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
             if loops:
-                # libGLU's slicer: a grid inside the trimmed patch, joined to the loops
-                ds, dt = max(ds, (s1 - s0) / nurb.props[GE.GLU_U_STEP]), max(dt, (t1 - t0) / nurb.props[GE.GLU_V_STEP])
-                rect = _rectangle(loops, (s0, s1, t0, t1))
-                if rect is not None:
-                    tri_st = _sliced_patch(rect[1], rect[0], ds, dt)
-                else:
-                    tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
+                tri_st = []
+                for box, sides, steps in _trimmed_split(nurb, net, (s0, s1, t0, t1), domain, MAX_SUBDIVISIONS, 0):
+                    tri_st += _trimmed_piece(loops, box, domain, sides, steps, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
@@ -537,6 +601,128 @@ def _render_surface(nurb, maps):
             s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
             t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
             _grid(out, geo[0], attrs, (ss, ts), s, t, mode, want_normals)
+
+
+def _trimmed_split(nurb, net, box, domain, subdivisions, param, sides=None):
+    """:func:`_sampling_split` for a trimmed patch: ``(box, sides, (du, dv))`` per piece,
+    ``sides`` the side steps each box side was sampled at when the cut that made it was
+    first sampled (None on the domain's edge, where only the trim loops bound it)."""
+    if _culled(nurb, net):
+        return
+    s0, s1, t0, t1 = box
+    steps, side_steps, need = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
+    on_edge = (t0 == domain[2], t1 == domain[3], s0 == domain[0], s1 == domain[1])
+    if sides is None:
+        sides = [None if e else r for e, r in zip(on_edge, side_steps)]
+    sides = [r if x == "cut" else x for x, r in zip(sides, side_steps)]
+    if not need or subdivisions <= 0:
+        yield box, sides, steps
+        return
+    param = 1 - param
+    bottom, top, left, right = sides
+    if param == 0:
+        mid = (s0 + s1) * 0.5
+        low_net, high_net = _halve_patch(net, 0)
+        halves = (((s0, mid, t0, t1), [bottom, top, left, "cut"], low_net),
+                  ((mid, s1, t0, t1), [bottom, top, "cut", right], high_net))
+    else:
+        mid = (t0 + t1) * 0.5
+        low_net, high_net = _halve_patch(net, 1)
+        halves = (((s0, s1, t0, mid), [bottom, "cut", left, right], low_net),
+                  ((s0, s1, mid, t1), ["cut", top, left, right], high_net))
+    for half_box, half_sides, half_net in halves:
+        yield from _trimmed_split(nurb, half_net, half_box, domain, subdivisions - 1, param, half_sides)
+
+
+def _region_loops(loops, box):
+    """The trimmed region inside ``box`` as counter-clockwise boundary loops (each a list
+    of (s, t)), holes cut open where they meet the box."""
+    s0, s1, t0, t1 = box
+    frame = [(s0, t0), (s1, t0), (s1, t1), (s0, t1)]
+    arr, _, boundary, _ = tess_core.tessellate([[tuple(p) for p in lp] for lp in loops] + [frame],
+                                               tess_core.ABS_GEQ_TWO)
+    return [[tuple(arr.points[k]) for k in loop] for loop in boundary if len(loop) >= 3]
+
+
+def _monotone_cuts(region):
+    """libGLU's Subdivider::findIrregularS: the s of each vertex where the boundary turns
+    back in t with the region on the outside of the turn (a reflex extremum in t)."""
+    cuts = set()
+    n = len(region)
+    for k in range(n):
+        a, b, c = region[k - 1], region[k], region[(k + 1) % n]
+        if a[1] == b[1] == c[1]:
+            continue
+        if (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1]):
+            if (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0:
+                cuts.add(b[0])
+    return cuts
+
+
+def _resample_sides(loop, box, sides, cut_lines, dt):
+    """The loop with its edges on the box's sides and on the monotone cut lines sampled
+    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps."""
+    s0, s1, t0, t1 = box
+    f32 = np.float32
+    out = []
+    n = len(loop)
+    for k in range(n):
+        a, b = loop[k], loop[(k + 1) % n]
+        out.append(a)
+        step = None
+        if a[0] == b[0]:
+            if a[0] == s0 and sides[2] is not None:
+                step = sides[2]
+            elif a[0] == s1 and sides[3] is not None:
+                step = sides[3]
+            elif a[0] in cut_lines:
+                step = dt
+            length = abs(b[1] - a[1])
+        elif a[1] == b[1]:
+            if a[1] == t0 and sides[0] is not None:
+                step = sides[0]
+            elif a[1] == t1 and sides[1] is not None:
+                step = sides[1]
+            length = abs(b[0] - a[0])
+        if step is None:
+            continue
+        m = max(1, 1 + int(f32(length) / f32(step)))
+        out += [(a[0] + (b[0] - a[0]) * j / m, a[1] + (b[1] - a[1]) * j / m) for j in range(1, m)]
+    return out
+
+
+def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
+    """One piece of a trimmed patch as libGLU renders it: the trimmed region split along
+    s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
+    s0, s1, t0, t1 = box
+    regions = _region_loops(loops, box)
+    cuts = sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1})
+    tris = []
+    for a, b in zip([s0] + cuts, cuts + [s1]):
+        for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
+            loop = _resample_sides(region, box, sides, set(cuts), steps[1])
+            tris += _slice_loop(loop, steps, u_linear, v_linear)
+    return tris
+
+
+def _slice_loop(loop, steps, u_linear, v_linear):
+    """libGLU's Slicer::slice_new for one trimmed region: a grid of ``3 + floor(range /
+    du)`` by ``2 + floor(range / dv)`` lines over the loop's box, its cells clear of the
+    loop drawn whole, the band between them and the loop triangulated."""
+    f32 = np.float32
+    pts = np.array(loop)
+    (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
+    if u1 == u0:
+        return []
+    du, dv = steps
+    n_u = 2 if du > f32(u1) - f32(u0) else 3 + int((f32(u1) - f32(u0)) / f32(du))
+    n_v = 2 if dv >= f32(v1) - f32(v0) else 2 + int((f32(v1) - f32(v0)) / f32(dv))
+    box = (float(u0), float(u1), float(v0), float(v1))
+    rect = _rectangle([pts], box)
+    if rect is not None:
+        return _slice_rectangle(rect[0], (rect[1][0], rect[1][2], rect[1][3], rect[1][1]), du, dv,
+                                u_linear, v_linear)
+    return _sliced_triangles([pts], box, None, None, cells=(n_u - 1, n_v - 1))
 
 
 def _side_velocities(net, ps, pt, s_range, t_range, side):
@@ -882,7 +1068,10 @@ def _rectangle(loops, box):
     (a0, b0), (a1, b1) = p.min(0), p.max(0)
     on_s = np.isclose(p[:, 0], a0) | np.isclose(p[:, 0], a1)
     on_t = np.isclose(p[:, 1], b0) | np.isclose(p[:, 1], b1)
-    if not np.all(on_s | on_t) or _signed_area_2d(p) <= 0 or a1 <= a0 or b1 <= b0:
+    if not np.all(on_s | on_t) or a1 <= a0 or b1 <= b0:
+        return None
+    # every vertex on the box's edge is not enough: a diagonal edge can cut a corner off
+    if not np.isclose(_signed_area_2d(p), (a1 - a0) * (b1 - b0), rtol=1e-9, atol=0.0):
         return None
     if a0 < box[0] or a1 > box[1] or b0 < box[2] or b1 > box[3]:
         return None
@@ -1103,12 +1292,8 @@ def gluNurbsCurve(nurb, knots, control, type):
         return nurb.error(err)
     points = control[:, :size]
     if nurb.state == "trim":
-        poly = []
-        for span, t0, t1 in bs.spans(knots, order, len(points)):
-            t = t0 + (t1 - t0) * np.arange(33) / 32
-            p = bs.curve(knots, order, points, span, t)
-            poly.append(p[:, :2] / p[:, 2:3] if size == 3 else p)
-        nurb.trim.append(np.concatenate(poly))
+        # sampled at gluEndSurface, at the rate the surface gives (libGLU's decompose)
+        nurb.trim.append(_TrimCurve(knots, order, points))
         return None
     nurb.maps.append((type, knots, order, points))
 

@@ -54,17 +54,18 @@ def _drawn(img):
 
 
 TRIMMED = {
-    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.92),
-    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.90),
-    "round_piece": (P.surface(trim=P.disc_only), 0.97),
+    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.94),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.965),
+    "round_piece": (P.surface(trim=P.disc_only), 0.98),
 }
 
 
 @pytest.mark.parametrize("name", list(TRIMMED))
 def test_trim_curves_cut_the_surface_where_libglu_does(mesa, name):
     """The trimmed region covers the same pixels (>= 99.5% agree on covered or not); the
-    band between the grid and a curved trim loop is triangulated otherwise than by
-    libGLU's monotone partition, so the shading agrees on less (the second share)."""
+    vertices are libGLU's (test_trimmed_patches_are_sampled_at_libglus_parameters), but
+    the band between the grid and a curved trim loop is triangulated otherwise than by
+    libGLU's sampleMonoPoly, so the shading agrees on less (the second share)."""
     from OpenGL import GLU
     draw, share = TRIMMED[name]
     ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
@@ -142,7 +143,7 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
 
 
-def _sampled_parameters(gl, glu, surface, method, props):
+def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     """The (s, t) of every vertex a GLU_NURBS_TESSELLATOR renderer sends back, read
     through an identity GL_MAP2_TEXTURE_COORD_2 map over the surface's domain."""
     P._scene(gl)
@@ -163,6 +164,8 @@ def _sampled_parameters(gl, glu, surface, method, props):
     glu.gluNurbsSurface(n, knots, knots, points, kind)
     corners = np.array([[[0, 0], [0, top]], [[top, 0], [top, top]]], np.float32)
     glu.gluNurbsSurface(n, [0, 0, top, top], [0, 0, top, top], corners, gl.GL_MAP2_TEXTURE_COORD_2)
+    if trim is not None:
+        trim(glu, n)
     glu.gluEndSurface(n)
     return np.unique(np.round(np.array(st), 5), axis=0)
 
@@ -185,6 +188,28 @@ def test_split_patches_are_sampled_at_libglus_parameters(mesa, surface, method, 
     render_softgl(lambda gl: got.append(_sampled_parameters(gl, sglu, surface, method, props)), P.WIDTH, P.HEIGHT)
     a, b = ref[0], got[0]
     assert len(a) > 100
+    assert len(b) == len(a)
+    assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
+
+
+@pytest.mark.parametrize("trim, method, props", [
+    ("red_book_trim", "DOMAIN_DISTANCE", {"U_STEP": 12, "V_STEP": 12}),
+    ("red_book_trim", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 4}),
+    ("disc_only", "DOMAIN_DISTANCE", {"U_STEP": 12, "V_STEP": 12}),
+])
+def test_trimmed_patches_are_sampled_at_libglus_parameters(mesa, trim, method, props):
+    """A trimmed patch's vertices are libGLU's: the NURBS trim curve sampled at the
+    surface's rate (Quilt::findRates, Subdivider::decompose), the region cut along s at
+    its reflex t-extrema (monosplitInS) with the cut lines sampled at the t step, and
+    each region's own slicer grid."""
+    from OpenGL import GLU
+    from scipy.spatial import cKDTree
+    cut = getattr(P, trim)
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_sampled_parameters(gl, GLU, "hill", method, props, cut)), P.WIDTH, P.HEIGHT)
+    render_softgl(lambda gl: got.append(_sampled_parameters(gl, sglu, "hill", method, props, cut)), P.WIDTH, P.HEIGHT)
+    a, b = ref[0], got[0]
+    assert len(a) > 20
     assert len(b) == len(a)
     assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
 
