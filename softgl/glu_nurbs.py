@@ -24,8 +24,10 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   piece the trimmed region is split along s at its reflex t-extrema into t-monotone
   regions (monosplitInS), the cut lines sampled at the t step, and each region gets
   the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
-  band between the grid and the trim loops is triangulated by
-  :mod:`softgl.glu_tess_core`, not by libGLU's sampleMonoPoly, so its triangles are not;
+  band between the grid and the trim loops is cut into t-monotone pieces by a plane
+  sweep and each fanned from the top down (:func:`_monotone_triangles`), in the spirit
+  of libGLU's sampleMonoPoly but without its corner and grid-step rules, so part of
+  its triangles differ;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
@@ -551,8 +553,184 @@ def _sliced_triangles(loops, box, du, dv, cells=None):
         # band's hole; many touching cell holes defeat the ear clipper
         cells_arr, _, outline, _ = tess_core.tessellate([h[::-1] for h in holes], tess_core.POSITIVE)
         holes = [[tuple(cells_arr.points[k]) for k in loop[::-1]] for loop in outline]
-    arr, band, _, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
-    return tris + [[arr.points[k] for k in tri] for tri in band]
+    arr, band, boundary, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
+    # the band cut into t-monotone pieces and fanned from the top down, as libGLU's
+    # sampleMonoPoly does in spirit (its own corners and steps are not reproduced);
+    # tess_core's ear clipping where the sweep meets a degenerate band
+    loops_st = [[arr.points[k] for k in loop] for loop in boundary]
+    swept = _ccw(_monotone_triangles(loops_st))
+    want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
+    got = sum(_signed_area_2d(np.array(t)) for t in swept)
+    if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
+        swept = [[arr.points[k] for k in tri] for tri in band]
+    return tris + swept
+
+
+# --- the band between a trimmed region's grid and its loops ---------------------------
+
+def _above(p, q):
+    """The sweep's order: higher t first, then lower s."""
+    return p[1] > q[1] or (p[1] == q[1] and p[0] < q[0])
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _monotone_triangles(loops):
+    """Triangles of the region bounded by ``loops`` (outer counter-clockwise, holes
+    clockwise; interior on the left of every edge): the region cut into t-monotone
+    pieces by the plane sweep, each piece triangulated from the top down."""
+    pts, nxt, prv = [], [], []
+    for loop in loops:
+        base = len(pts)
+        n = len(loop)
+        for k, p in enumerate(loop):
+            pts.append((float(p[0]), float(p[1])))
+            nxt.append(base + (k + 1) % n)
+            prv.append(base + (k - 1) % n)
+    order = sorted(range(len(pts)), key=lambda i: (-pts[i][1], pts[i][0]))
+    diagonals = []
+    status = {}                                  # edge (i -> nxt[i]) -> helper vertex
+    kind = {}
+
+    def classify(i):
+        p, v, n = pts[prv[i]], pts[i], pts[nxt[i]]
+        convex = _cross(p, v, n) > 0
+        if _above(v, p) and _above(v, n):
+            return "start" if convex else "split"
+        if _above(p, v) and _above(n, v):
+            return "end" if convex else "merge"
+        return "regular"
+
+    def left_edge(v):
+        best, best_u = None, -math.inf
+        for e in status:
+            a, b = pts[e], pts[nxt[e]]
+            if a[1] == b[1]:
+                continue
+            u = a[0] + (v[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])
+            if u <= v[0] and u > best_u:
+                best, best_u = e, u
+        return best
+
+    for i in order:
+        kind[i] = classify(i)
+    for i in order:
+        v, k = pts[i], kind[i]
+        if k == "start":
+            status[i] = i
+        elif k == "end":
+            h = status.pop(prv[i], None)
+            if h is not None and kind[h] == "merge":
+                diagonals.append((i, h))
+        elif k == "split":
+            e = left_edge(v)
+            if e is not None:
+                diagonals.append((i, status[e]))
+                status[e] = i
+            status[i] = i
+        elif k == "merge":
+            h = status.pop(prv[i], None)
+            if h is not None and kind[h] == "merge":
+                diagonals.append((i, h))
+            e = left_edge(v)
+            if e is not None:
+                if kind[status[e]] == "merge":
+                    diagonals.append((i, status[e]))
+                status[e] = i
+        else:
+            if _above(pts[prv[i]], v):           # the interior is to the right of v
+                h = status.pop(prv[i], None)
+                if h is not None and kind[h] == "merge":
+                    diagonals.append((i, h))
+                status[i] = i
+            else:
+                e = left_edge(v)
+                if e is not None:
+                    if kind[status[e]] == "merge":
+                        diagonals.append((i, status[e]))
+                    status[e] = i
+    # faces of the loops with the diagonals
+    out = {i: [nxt[i]] for i in range(len(pts))}
+    for a, b in diagonals:
+        out[a].append(b)
+        out[b].append(a)
+    # half-edges: boundary edges one way, diagonals both ways
+    half = [(i, nxt[i]) for i in range(len(pts))] + diagonals + [(b, a) for a, b in diagonals]
+    outgoing = {}
+    for a, b in half:
+        outgoing.setdefault(a, []).append(b)
+
+    def next_half(a, b):
+        # at b, the outgoing edge turning most to the left... interior on the left: take the
+        # outgoing edge that is the first clockwise from the reverse direction (b -> a)
+        cand = outgoing[b]
+        ang_in = math.atan2(pts[a][1] - pts[b][1], pts[a][0] - pts[b][0])
+        best, best_d = None, None
+        for c in cand:
+            if c == a and len(cand) > 1:
+                continue
+            ang = math.atan2(pts[c][1] - pts[b][1], pts[c][0] - pts[b][0])
+            d = (ang_in - ang) % (2 * math.pi)
+            if d == 0:
+                d = 2 * math.pi
+            if best_d is None or d < best_d:
+                best, best_d = c, d
+        return best
+
+    seen = set()
+    tris = []
+    for h in half:
+        if h in seen:
+            continue
+        face, cur = [], h
+        while cur not in seen:
+            seen.add(cur)
+            face.append(cur[0])
+            cur = (cur[1], next_half(*cur))
+        if len(face) >= 3:
+            tris += _triangulate_monotone([pts[k] for k in face])
+    return tris
+
+
+def _triangulate_monotone(poly):
+    """The classic stack triangulation of a t-monotone polygon (counter-clockwise)."""
+    n = len(poly)
+    top = min(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    bot = max(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    side = {}
+    i = top
+    while i != bot:                              # counter-clockwise from the top: the left chain
+        side[i] = 0
+        i = (i + 1) % n
+    i = (top - 1) % n
+    while i != bot:
+        side[i] = 1
+        i = (i - 1) % n
+    side[top] = side[bot] = 2
+    order = sorted(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    stack = [order[0], order[1]]
+    tris = []
+    for k in order[2:-1]:
+        if side[k] != side[stack[-1]]:
+            for a, b in zip(stack[:-1], stack[1:]):
+                tris.append([poly[k], poly[a], poly[b]])
+            stack = [stack[-1], k]
+        else:
+            last = stack.pop()
+            while stack:
+                c = _cross(poly[stack[-1]], poly[last], poly[k])
+                if (side[k] == 0 and c > 0) or (side[k] == 1 and c < 0):
+                    tris.append([poly[k], poly[last], poly[stack[-1]]])
+                    last = stack.pop()
+                else:
+                    break
+            stack += [last, k]
+    b = order[-1]
+    for a, c in zip(stack[:-1], stack[1:]):
+        tris.append([poly[b], poly[a], poly[c]])
+    return tris
 
 
 def _surface_normals(d_s, d_t):

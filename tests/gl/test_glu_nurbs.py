@@ -54,9 +54,9 @@ def _drawn(img):
 
 
 TRIMMED = {
-    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.94),
-    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.965),
-    "round_piece": (P.surface(trim=P.disc_only), 0.98),
+    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.955),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.99),
+    "round_piece": (P.surface(trim=P.disc_only), 0.985),
 }
 
 
@@ -362,3 +362,26 @@ def test_sampling_matrices_replace_the_gl_ones_when_auto_load_is_off():
         sglu.gluEndSurface(n)
         return len(seen)
     assert count(True) < count(False) / 4
+
+
+def _area(poly):
+    p = np.asarray(poly, float)
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
+@pytest.mark.parametrize("loops", [
+    [[(0, 0), (4, 0), (4, 4), (0, 4)]],
+    [[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 3), (3, 3), (3, 1)]],
+    [[(0, 0), (5, 0), (5, 5), (3, 2), (2, 5), (0, 5)]],
+    [[(np.cos(a), np.sin(a)) for a in np.linspace(0, 2 * np.pi, 23)[:-1]]],
+    [[(0, 0), (6, 0), (6, 6), (0, 6)], [(1, 1), (1, 2), (2, 2), (2, 1)], [(3, 3), (3, 5), (5, 5), (5, 3)]],
+])
+def test_monotone_band_triangulation_covers_the_region(loops):
+    """The band triangulator: counter-clockwise triangles whose areas add up to the
+    region's (outer loop less its holes), built from the loops' own vertices."""
+    from softgl.glu_nurbs import _ccw, _monotone_triangles
+    tris = _ccw(_monotone_triangles(loops))
+    assert all(_area(t) > 0 for t in tris)
+    assert sum(_area(t) for t in tris) == pytest.approx(sum(_area(lp) for lp in loops), rel=1e-12)
+    corners = {tuple(map(float, p)) for lp in loops for p in lp}
+    assert {tuple(map(float, p)) for t in tris for p in t} <= corners
