@@ -24,10 +24,11 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   piece the trimmed region is split along s at its reflex t-extrema into t-monotone
   regions (monosplitInS), the cut lines sampled at the t step, and each region gets
   the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
-  band between the grid and the trim loops is cut into t-monotone pieces by a plane
-  sweep and each fanned from the top down (:func:`_monotone_triangles`), in the spirit
-  of libGLU's sampleMonoPoly but without its corner and grid-step rules, so part of
-  its triangles differ;
+  band between the grid and the trim loops is cut as sampleMonoPoly cuts it, into a top
+  and a bottom cap fanned along s and a left and a right strip fanned along t
+  (:func:`_band_pieces`; other bands by a plane sweep, :func:`_monotone_triangles`),
+  without sampleMonoPoly's finer corner and grid-step rules, so part of its triangles
+  differ;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
@@ -558,7 +559,10 @@ def _sliced_triangles(loops, box, du, dv, cells=None):
     # sampleMonoPoly does in spirit (its own corners and steps are not reproduced);
     # tess_core's ear clipping where the sweep meets a degenerate band
     loops_st = [[arr.points[k] for k in loop] for loop in boundary]
-    swept = _ccw(_monotone_triangles(loops_st))
+    swept = None
+    if len(parts) == 1 and len(holes) == 1:
+        swept = _band_pieces([tuple(map(float, p)) for p in parts[0]], [tuple(map(float, p)) for p in holes[0]])
+    swept = _ccw(swept if swept is not None else _monotone_triangles(loops_st))
     want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
     got = sum(_signed_area_2d(np.array(t)) for t in swept)
     if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
@@ -731,6 +735,56 @@ def _triangulate_monotone(poly):
     for a, c in zip(stack[:-1], stack[1:]):
         tris.append([poly[b], poly[a], poly[c]])
     return tris
+
+
+def _band_pieces(outer, hole):
+    """The band between a t-monotone region (``outer``, counter-clockwise) and its grid
+    blocks (``hole``, clockwise) cut as libGLU's sampleMonoPoly cuts it: a top and a
+    bottom cap between the trim loop and the blocks' top and bottom grid lines, fanned
+    along s, and a left and a right strip between the loop and the blocks' sides,
+    fanned along t. The lowest loop vertex at or above a grid line is the cap's corner
+    on each side. None where the region does not split so."""
+    def index(points, key):
+        return max(range(len(points)), key=lambda i: key(points[i]))
+    n, m = len(outer), len(hole)
+    top = index(outer, lambda p: (p[1], p[0]))
+    bot = index(outer, lambda p: (-p[1], -p[0]))
+    h_tl = index(hole, lambda p: (p[1], -p[0]))
+    h_tr = index(hole, lambda p: (p[1], p[0]))
+    h_bl = index(hole, lambda p: (-p[1], -p[0]))
+    h_br = index(hole, lambda p: (-p[1], p[0]))
+    left = [(top + k) % n for k in range((bot - top) % n + 1)]
+    right = [(top - k) % n for k in range((top - bot) % n + 1)]
+    for chain in (left, right):
+        if any(outer[a][1] < outer[b][1] for a, b in zip(chain, chain[1:])):
+            return None                              # not t-monotone
+    high_v, low_v = hole[h_tl][1], hole[h_bl][1]
+    up_l = max((k for k, i in enumerate(left) if outer[i][1] >= high_v), default=None)
+    up_r = max((k for k, i in enumerate(right) if outer[i][1] >= high_v), default=None)
+    down_l = min((k for k, i in enumerate(left) if outer[i][1] <= low_v), default=None)
+    down_r = min((k for k, i in enumerate(right) if outer[i][1] <= low_v), default=None)
+    if None in (up_l, up_r, down_l, down_r) or up_l >= down_l or up_r >= down_r:
+        return None
+
+    def walk(points, a, b):
+        size = len(points)
+        return [points[(a + k) % size] for k in range((b - a) % size + 1)]
+    ul, dl, ur, dr = left[up_l], left[down_l], right[up_r], right[down_r]
+    top_cap = walk(outer, top, ul) + walk(hole, h_tl, h_tr) + walk(outer, ur, top)[:-1]
+    left_strip = walk(outer, ul, dl) + walk(hole, h_bl, h_tl)
+    bottom_cap = walk(outer, dl, dr) + walk(hole, h_br, h_bl)
+    right_strip = walk(outer, dr, ur) + walk(hole, h_tr, h_br)
+    turn = lambda poly: [(p[1], -p[0]) for p in poly]        # noqa: E731  (s becomes the sweep axis)
+    back = lambda tris: [[(-q[1], q[0]) for q in t] for t in tris]  # noqa: E731
+    tris = []
+    for piece, along_s in ((top_cap, True), (left_strip, False), (bottom_cap, True), (right_strip, False)):
+        piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
+        if len(piece) < 3:
+            continue
+        tris += back(_triangulate_monotone(turn(piece))) if along_s else _triangulate_monotone(piece)
+    want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
+    got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
+    return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
 
 
 def _surface_normals(d_s, d_t):
