@@ -25,10 +25,11 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   regions (monosplitInS), the cut lines sampled at the t step, and each region gets
   the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
   band between the grid and the trim loops is cut as sampleMonoPoly cuts it, into a top
-  and a bottom cap fanned along s and a left and a right strip fanned along t
-  (:func:`_band_pieces`; other bands by a plane sweep, :func:`_monotone_triangles`),
-  without sampleMonoPoly's finer corner and grid-step rules, so part of its triangles
-  differ;
+  and a bottom cap fanned along s (the top one from its west end, the bottom one from
+  its east end, each vertex that changes side fanned to those since the last change)
+  and a left and a right strip triangulated along t (:func:`_band_pieces`; other bands
+  by a plane sweep, :func:`_monotone_triangles`), without sampleMonoPoly's finer
+  corner and grid-step rules, so part of its triangles differ;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
@@ -737,6 +738,29 @@ def _triangulate_monotone(poly):
     return tris
 
 
+def _fan_monotone(poly):
+    """A monotone polygon (counter-clockwise) fanned as libGLU fans its strips
+    (:func:`_monotone`): the vertices in sweep order, each that changes chain fanned to
+    all the vertices since the last change."""
+    n = len(poly)
+    key = lambda p: (-p[1], p[0])             # noqa: E731
+    top = min(range(n), key=lambda i: key(poly[i]))
+    bot = max(range(n), key=lambda i: key(poly[i]))
+    down = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]
+    up = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]
+    return _monotone(down, up, key)
+
+
+def _covers(poly, tris):
+    """Whether ``tris`` tile the polygon: their areas add up to its area and each lies
+    inside it (a fan across a concave chain fails)."""
+    area = _signed_area_2d(np.array(poly))
+    if not np.isclose(sum(abs(_signed_area_2d(np.array(t))) for t in tris), area, rtol=1e-9, atol=1e-12):
+        return False
+    ring = [np.array(poly)]
+    return all(_winding(ring, tuple(np.mean(np.array(t), 0))) > 0 for t in tris)
+
+
 def _band_pieces(outer, hole):
     """The band between a t-monotone region (``outer``, counter-clockwise) and its grid
     blocks (``hole``, clockwise) cut as libGLU's sampleMonoPoly cuts it: a top and a
@@ -774,14 +798,24 @@ def _band_pieces(outer, hole):
     left_strip = walk(outer, ul, dl) + walk(hole, h_bl, h_tl)
     bottom_cap = walk(outer, dl, dr) + walk(hole, h_br, h_bl)
     right_strip = walk(outer, dr, ur) + walk(hole, h_tr, h_br)
-    turn = lambda poly: [(p[1], -p[0]) for p in poly]        # noqa: E731  (s becomes the sweep axis)
-    back = lambda tris: [[(-q[1], q[0]) for q in t] for t in tris]  # noqa: E731
+    # the caps are swept along s, the top one from its west end, the bottom one from its
+    # east end (so that its fans close at the west end, as libGLU's do)
+    frames = {
+        "top": (lambda p: (p[1], -p[0]), lambda q: (-q[1], q[0])),
+        "bottom": (lambda p: (-p[1], p[0]), lambda q: (q[1], -q[0])),
+        "strip": (lambda p: p, lambda q: q),
+    }
     tris = []
-    for piece, along_s in ((top_cap, True), (left_strip, False), (bottom_cap, True), (right_strip, False)):
+    for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
         if len(piece) < 3:
             continue
-        tris += back(_triangulate_monotone(turn(piece))) if along_s else _triangulate_monotone(piece)
+        to_local, from_local = frames[frame]
+        local = [to_local(p) for p in piece]
+        got_piece = _fan_monotone(local) if frame != "strip" else None
+        if got_piece is None or not _covers(local, got_piece):
+            got_piece = _triangulate_monotone(local)
+        tris += [[from_local(q) for q in t] for t in got_piece]
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
     got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None

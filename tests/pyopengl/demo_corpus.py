@@ -109,9 +109,6 @@ NOT_PASSING = {
     "NeHe/lesson11.py": "glPolygonMode(GL_FRONT, GL_LINE) over back faces filled, on a non-planar "
                         "quad mesh: where a front face's edge lines lie on the filled back faces softgl "
                         "keeps other pixels than llvmpipe (96.2% agree, max 128)",
-    "proesch/nurbs/nurbs.py": "a lit NURBS surface trimmed by PWL and NURBS loops (a square and a circular "
-                              "hole): softgl samples libGLU's vertices but triangulates the band next to "
-                              "the holes otherwise than libGLU's sampleMonoPoly (99.48% agree, max 255)",
     "da/dots.py": "glVertexPointerd points: 99.2% of the drawn pixels agree (max 255)",
     "NeHe/lesson42.py": "fails on the reference too: numpy 2 has no ndarray.tostring",
     "NeHe/lesson43/lesson43.py": "fails on the reference too: PIL's raqm_layout() fails on Test.ttf",
