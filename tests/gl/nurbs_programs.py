@@ -122,6 +122,22 @@ def disc_only(glu, n):
     glu.gluEndTrim(n)
 
 
+def two_holes(glu, n):
+    """proesch's nurbs.py trims: the outer loop, a clockwise square PWL hole and a
+    clockwise circular NURBS hole (a closed quartic through 16 points), made larger."""
+    outer_edge(glu, n)
+    glu.gluBeginTrim(n)
+    glu.gluPwlCurve(n, [[0.2, 0.2], [0.2, 0.4], [0.4, 0.4], [0.4, 0.2], [0.2, 0.2]], glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+    a = [-2 * np.pi * k / 16 for k in range(16)]
+    ring = [[0.62 + 0.2 * np.cos(x), 0.62 + 0.2 * np.sin(x)] for x in a]
+    ring += ring[:3]
+    glu.gluBeginTrim(n)
+    glu.gluNurbsCurve(n, [k / (len(ring) + 3) for k in range(len(ring) + 4)], np.array(ring, np.float32),
+                      glu.GLU_MAP1_TRIM_2)
+    glu.gluEndTrim(n)
+
+
 def curve(method="DOMAIN_DISTANCE", steps=40, rational=False):
     def draw(gl, glu):
         _scene(gl, lit=False, turn=(0.0, 0.0, 0.0))
