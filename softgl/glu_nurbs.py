@@ -765,12 +765,13 @@ def _band_pieces(outer, hole):
     """The band between a t-monotone region (``outer``, counter-clockwise) and its grid
     blocks (``hole``, clockwise) cut as libGLU's sampleMonoPoly cuts it: a top and a
     bottom cap between the trim loop and the blocks' top and bottom grid lines, fanned
-    along s, and a left and a right strip between the loop and the blocks' sides,
-    fanned along t. The lowest loop vertex at or above a grid line is the cap's corner
-    on each side. None where the region does not split so."""
+    along s (:func:`_fan_monotone`), and a left and a right strip between the loop and
+    the blocks' sides, triangulated along t (:func:`_triangulate_monotone`). The lowest
+    loop vertex at or above the top line (the highest at or below the bottom one) is a
+    cap's corner on each side. None where the region does not split so."""
     def index(points, key):
         return max(range(len(points)), key=lambda i: key(points[i]))
-    n, m = len(outer), len(hole)
+    n = len(outer)
     top = index(outer, lambda p: (p[1], p[0]))
     bot = index(outer, lambda p: (-p[1], -p[0]))
     h_tl = index(hole, lambda p: (p[1], -p[0]))
