@@ -25,9 +25,9 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   regions (monosplitInS), the cut lines sampled at the t step, and each region gets
   the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
   band between the grid and the trim loops is cut as sampleMonoPoly cuts it, into a top
-  and a bottom cap fanned along s (the top one from its west end, the bottom one from
-  its east end, each vertex that changes side fanned to those since the last change)
-  and a left and a right strip triangulated along t (:func:`_band_pieces`; other bands
+  and a bottom cap fanned along s toward their apex (the corner nearer the cap's far
+  side), each vertex that changes side fanned to those since the last change, and a
+  left and a right strip triangulated along t (:func:`_band_pieces`; other bands
   by a plane sweep, :func:`_monotone_triangles`), without sampleMonoPoly's finer
   corner and grid-step rules, so part of its triangles differ;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
@@ -799,11 +799,14 @@ def _band_pieces(outer, hole):
     left_strip = walk(outer, ul, dl) + walk(hole, h_bl, h_tl)
     bottom_cap = walk(outer, dl, dr) + walk(hole, h_br, h_bl)
     right_strip = walk(outer, dr, ur) + walk(hole, h_tr, h_br)
-    # the caps are swept along s, the top one from its west end, the bottom one from its
-    # east end (so that its fans close at the west end, as libGLU's do)
+    # the caps are swept along s toward their apex, the corner nearer the cap's far side
+    # (the higher one for the top cap, east on a tie; the lower one for the bottom cap,
+    # west on a tie), where libGLU closes their fans
+    east = (lambda p: (p[1], -p[0]), lambda q: (-q[1], q[0]))
+    west = (lambda p: (-p[1], p[0]), lambda q: (q[1], -q[0]))
     frames = {
-        "top": (lambda p: (p[1], -p[0]), lambda q: (-q[1], q[0])),
-        "bottom": (lambda p: (-p[1], p[0]), lambda q: (q[1], -q[0])),
+        "top": east if outer[ur][1] >= outer[ul][1] else west,
+        "bottom": west if outer[dl][1] <= outer[dr][1] else east,
         "strip": (lambda p: p, lambda q: q),
     }
     tris = []
