@@ -22,7 +22,8 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
 - trimmed patches: the same steps and splits (:func:`_trimmed_split`); NURBS trimming
   curves sampled at libGLU's rate (Quilt::findRates, Subdivider::decompose); in each
   piece the trimmed region is split along s at its reflex t-extrema into t-monotone
-  regions (monosplitInS), the cut lines sampled at the t step, and each region gets
+  regions (monosplitInS), the cut lines sampled at the t step and the patch's sides
+  (where no trim edge runs along them) at its side steps, and each region gets
   the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
   band between the grid and the trim loops is cut as sampleMonoPoly cuts it, into a top
   and a bottom cap fanned along s toward their apex (the corner nearer the cap's far
@@ -876,14 +877,13 @@ def _render_surface(nurb, maps):
 def _trimmed_split(nurb, net, box, domain, subdivisions, param, sides=None):
     """:func:`_sampling_split` for a trimmed patch: ``(box, sides, (du, dv))`` per piece,
     ``sides`` the side steps each box side was sampled at when the cut that made it was
-    first sampled (None on the domain's edge, where only the trim loops bound it)."""
+    first sampled (the patch's own sides by the patch)."""
     if _culled(nurb, net):
         return
     s0, s1, t0, t1 = box
     steps, side_steps, need = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
-    on_edge = (t0 == domain[2], t1 == domain[3], s0 == domain[0], s1 == domain[1])
     if sides is None:
-        sides = [None if e else r for e, r in zip(on_edge, side_steps)]
+        sides = list(side_steps)
     sides = [r if x == "cut" else x for x, r in zip(sides, side_steps)]
     if not need or subdivisions <= 0:
         yield box, sides, steps
@@ -929,7 +929,24 @@ def _monotone_cuts(region):
     return cuts
 
 
-def _resample_sides(loop, box, sides, cut_lines, dt):
+def _user_edges(loops):
+    """The trim loops' edges along s and along t: ``({s: [(t_lo, t_hi)]}, {t: [(s_lo, s_hi)]})``."""
+    along_t, along_s = {}, {}
+    for lp in loops:
+        for a, b in zip(lp, np.roll(lp, -1, 0)):
+            if a[0] == b[0] and a[1] != b[1]:
+                along_t.setdefault(float(a[0]), []).append((min(a[1], b[1]), max(a[1], b[1])))
+            elif a[1] == b[1] and a[0] != b[0]:
+                along_s.setdefault(float(a[1]), []).append((min(a[0], b[0]), max(a[0], b[0])))
+    return along_t, along_s
+
+
+def _on_user_edge(edges, at, lo, hi):
+    """Whether the segment from ``lo`` to ``hi`` at ``at`` lies on one of the trim's ``edges``."""
+    return any(a <= lo + 1e-12 and hi <= b + 1e-12 for a, b in edges.get(float(at), ()))
+
+
+def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
     """The loop with its edges on the box's sides and on the monotone cut lines sampled
     as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps."""
     s0, s1, t0, t1 = box
@@ -940,6 +957,10 @@ def _resample_sides(loop, box, sides, cut_lines, dt):
         a, b = loop[k], loop[(k + 1) % n]
         out.append(a)
         step = None
+        if a[0] == b[0] and _on_user_edge(user[0], a[0], min(a[1], b[1]), max(a[1], b[1])):
+            continue                                 # the trim's own edge: as given
+        if a[1] == b[1] and _on_user_edge(user[1], a[1], min(a[0], b[0]), max(a[0], b[0])):
+            continue
         if a[0] == b[0]:
             if a[0] == s0 and sides[2] is not None:
                 step = sides[2]
@@ -966,11 +987,12 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
     s0, s1, t0, t1 = box
     regions = _region_loops(loops, box)
+    user = _user_edges(loops)
     cuts = sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1})
     tris = []
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
-            loop = _resample_sides(region, box, sides, set(cuts), steps[1])
+            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
             tris += _slice_loop(loop, steps, u_linear, v_linear)
     return tris
 
