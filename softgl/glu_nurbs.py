@@ -438,7 +438,8 @@ def _trim_loops(nurb, geo_step=0.01):
         if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
             pts = pts[:-1]
         keep = np.ones(len(pts), bool)
-        keep[1:] = np.any(pts[1:] != pts[:-1], axis=1)
+        # the spans of a trim curve meet at points evaluated twice, a rounding apart
+        keep[1:] = np.abs(pts[1:] - pts[:-1]).max(1) > 1e-12
         pts = pts[keep]
         if len(pts) >= 3:
             loops.append(pts)
