@@ -518,7 +518,10 @@ def _touches(edges, s0, s1, t0, t1):
     a, d = e[:, 0], e[:, 1] - e[:, 0]
     corners = np.array([(s0, t0), (s1, t0), (s1, t1), (s0, t1)])
     side = d[:, None, 0] * (corners[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (corners[None, :, 0] - a[:, None, 0])
-    return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
+    # a corner a rounding off the edge is on it: libGLU's grid takes only points strictly
+    # inside the loop
+    eps = 1e-12
+    return bool(np.any((side.min(1) <= eps) & (side.max(1) >= -eps)))
 
 
 def _sliced_triangles(loops, box, du, dv, cells=None):
