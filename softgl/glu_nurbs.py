@@ -9,21 +9,34 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   ``floor(GLU_V_STEP * span)`` steps (at least 1), drawn as glEvalMesh2 draws libGLU's
   grid: one triangle strip per row, from the high-t edge down;
 - GLU_PATH_LENGTH (the default, tolerance 50 pixels) and GLU_PARAMETRIC_ERROR (0.5
-  pixels), and trimmed patches: libGLU's slicer. The patch's Bezier net in window
-  pixels (the sampling matrices: the GL ones while GLU_AUTO_LOAD_MATRIX is on, else
-  gluLoadSamplingMatrices') bounds its derivatives and gives step sizes
-  (:func:`_patch_steps`); a patch needing more than GLU_U_STEP / GLU_V_STEP steps is
-  halved (:func:`_split`); each piece gets a grid of ``floor(range / step) + 2`` by
-  ``+ 1`` cells whose inner lines are kept, and the bands between that grid and the
-  piece's sampled sides are fanned as libGLU fans them (:func:`_monotone`);
+  pixels), untrimmed: libGLU's Subdivider::samplingSplit (:func:`_sampling_split`). The
+  patch's Bezier net in window pixels (the sampling matrices: the GL ones while
+  GLU_AUTO_LOAD_MATRIX is on, else gluLoadSamplingMatrices') bounds its derivatives
+  and gives its step sizes and its sides' steps (:func:`_patch_stepsizes`, libGLU's
+  Patch::getstepsize); the sides are sampled, and the patch is halved while its s step
+  is below ``range / GLU_U_STEP``; each piece is sliced as libGLU's Slicer::slice_new
+  slices a rectangle (:func:`_slice_rectangle`): a grid of ``floor(range / step) + 2``
+  by ``+ 1`` cells and the bands between it and the sampled sides fanned as libGLU
+  fans them (:func:`_monotone`), or fans from the corners where the grid has no inner
+  lines;
+- trimmed patches: the same steps and splits (:func:`_trimmed_split`); NURBS trimming
+  curves sampled at libGLU's rate (Quilt::findRates, Subdivider::decompose); in each
+  piece the trimmed region is split along s at its reflex t-extrema into t-monotone
+  regions (monosplitInS), the cut lines sampled at the t step and the patch's sides
+  (where no trim edge runs along them) at its side steps, and each region gets
+  the slicer's grid over its box (:func:`_slice_loop`). The vertices are libGLU's; the
+  band between the grid and the trim loops is cut as sampleMonoPoly cuts it, into a top
+  and a bottom cap fanned along s toward their apex (the corner nearer the cap's far
+  side), each vertex that changes side fanned to those since the last change, and a
+  left and a right strip triangulated along t (:func:`_band_pieces`; other bands
+  by a plane sweep, :func:`_monotone_triangles`), without sampleMonoPoly's finer
+  corner and grid-step rules, so part of its triangles differ;
 - GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
-- curves: one line strip per span, ``ceil(|P'| / tol)`` (or the domain-distance) steps.
+- curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
+  step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
 
 Trimming loops (gluBeginTrim ... gluPwlCurve / gluNurbsCurve(GLU_MAP1_TRIM_2/3) ...
-gluEndTrim) keep the parameter region on their left. A single rectangular outer loop
-is sliced like an untrimmed patch; other loops get the slicer's grid over their box
-with the band to the loops tessellated by :mod:`softgl.glu_tess_core` (the region is
-libGLU's, the band's triangles are not). GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
+gluEndTrim) keep the parameter region on their left. GLU_DISPLAY_MODE GLU_OUTLINE_POLYGON draws
 the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
 loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
 With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
@@ -48,6 +61,7 @@ from . import glu_tess_core as tess_core
 from .glu_strings import NURBS_ERROR_BASE
 
 MAX_ORDER = 8
+MAX_SUBDIVISIONS = 6        # libGLU's Renderhints: how often a sampling split may halve
 
 _CURVE_MAPS = {gl.GL_MAP1_VERTEX_3: 3, gl.GL_MAP1_VERTEX_4: 4, gl.GL_MAP1_NORMAL: 3, gl.GL_MAP1_COLOR_4: 4,
                gl.GL_MAP1_INDEX: 1, gl.GL_MAP1_TEXTURE_COORD_1: 1, gl.GL_MAP1_TEXTURE_COORD_2: 2,
@@ -215,24 +229,6 @@ def _sampling_net(nurb, net):
     return _object_net(net)
 
 
-def _curve_steps(nurb, net, span, rate, least=1):
-    """Steps across a curve span (or a patch's side, at least 2 there): libGLU's arc
-    sampling, ``ceil(|P'| / tol)`` for the path-length methods and
-    ``ceil(sqrt(|P''| / (2 tol)))`` for the parametric-error ones (as measured against
-    libGLU 9)."""
-    method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method == GE.GLU_DOMAIN_DISTANCE:
-        return max(1, int(math.floor(rate * span + 1e-9)))
-    pts = _sampling_net(nurb, net)
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
-        d = _velocity(pts, 0, 1, 1.0)
-        n = d / nurb.props[GE.GLU_SAMPLING_TOLERANCE]
-    else:
-        d = _velocity(pts, 0, 2, 1.0)
-        n = math.sqrt(d / (2.0 * nurb.props[GE.GLU_PARAMETRIC_TOLERANCE]))
-    return max(least, min(int(math.ceil(n - 1e-9)), int(rate * span) if rate * span >= 1 else 1 << 16, 1 << 16))
-
-
 def _patch_steps(nurb, net, s_span, t_span):
     """Step sizes ``(ds, dt)`` in parameter units for one Bezier patch (libGLU's
     Patch::getstepsize, as measured against libGLU 9): ``1 / GLU_U_STEP`` for
@@ -336,13 +332,57 @@ def _render_curve(nurb, maps):
     out = _Output(nurb, attrs)
     for span, t0, t1 in bs.spans(knots, order, len(points)):
         net = bs.bezier_net(knots, order, points, span)
-        if _culled(nurb, net):
-            continue
-        n = _curve_steps(nurb, net, t1 - t0, rate)
-        t = t0 + (t1 - t0) * np.arange(n + 1) / n
-        pos = _dehomogenize(bs.curve(knots, order, points, span, t))
-        values = [(a[0], _eval_curve_attr(a[1:], t)) for a in attrs]
-        out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+        for a, b, n in _curve_pieces(nurb, net, t0, t1, rate, MAX_SUBDIVISIONS):
+            t = a + (b - a) * np.arange(n + 1) / n
+            pos = _dehomogenize(bs.curve(knots, order, points, span, t))
+            values = [(m[0], _eval_curve_attr(m[1:], t)) for m in attrs]
+            out.primitive(gl.GL_LINE_STRIP, range(n + 1), pos, None, values)
+
+
+def _halve_curve(net):
+    """de Casteljau at the middle: the Bezier nets of the lower and upper halves."""
+    rows = [net]
+    while len(rows[-1]) > 1:
+        rows.append(0.5 * (rows[-1][:-1] + rows[-1][1:]))
+    return np.array([r[0] for r in rows]), np.array([r[-1] for r in rows[::-1]])
+
+
+def _curve_pieces(nurb, net, t0, t1, rate, subdivisions):
+    """libGLU's Subdivider::samplingSplit for curves: ``(t0, t1, steps)`` per piece.
+
+    The piece's step is ``tol / |P'|`` (path length) or ``sqrt(8 tol / |P''|)``
+    (parametric error, GLU_SAMPLING_TOLERANCE again: libGLU's curves read its pixel
+    tolerance there too), the derivative bounds from the window-space Bezier net
+    (Mapdesc::calcPartialVelocity); while the step is below ``range / GLU_U_STEP``
+    the piece is halved (at most six times), lower half first; a piece is drawn with
+    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``.
+    Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
+    if _culled(nurb, net):
+        return
+    f32 = np.float32
+    span = f32(t1) - f32(t0)
+    method = nurb.props[GE.GLU_SAMPLING_METHOD]
+    if method == GE.GLU_DOMAIN_DISTANCE:
+        n_rate = f32(rate) * span
+        step = span / n_rate if n_rate >= 1 else span
+        yield t0, t1, 1 + int(span / step)
+        return
+    pts = _sampling_net(nurb, net).astype(np.float32)
+    tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
+    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+        d = f32(_velocity(pts, 0, 1, float(span)))
+        step = tol / d if d > 0 else span
+    else:
+        d = f32(_velocity(pts, 0, 2, float(span)))
+        step = f32(math.sqrt(8.0 * tol / d)) if d > 0 else span
+    least = span / f32(rate) if rate > 0 else f32(0)
+    if step < least and subdivisions > 0:
+        low, high = _halve_curve(net)
+        mid = (t0 + t1) * 0.5
+        yield from _curve_pieces(nurb, low, t0, mid, rate, subdivisions - 1)
+        yield from _curve_pieces(nurb, high, mid, t1, rate, subdivisions - 1)
+        return
+    yield t0, t1, 1 + int(span / min(step, span))          # Curvelist: never above the range
 
 
 def _eval_curve_attr(m, t):
@@ -364,19 +404,76 @@ def _find_span(sp, x):
 
 # --- surfaces ---------------------------------------------------------------------------
 
-def _trim_loops(nurb):
-    """The trim loops as closed (m, 2) float64 polylines in (s, t)."""
+class _TrimCurve:
+    """A NURBS trimming curve (GLU_MAP1_TRIM_2 / _3), kept until the surface's rate is known."""
+
+    def __init__(self, knots, order, points):
+        self.knots, self.order, self.points = knots, order, points
+
+    def polyline(self, geo_step):
+        """libGLU's Subdivider::decompose: each Bezier span in ``floor(size / (geo_step /
+        |P'|))`` equal parameter steps (at least 1), ``size`` the larger side of its control
+        points' box and ``|P'|`` its velocity bound (taken as 1 below 1)."""
+        f32 = np.float32
+        out = []
+        for span, t0, t1 in bs.spans(self.knots, self.order, len(self.points)):
+            net = bs.bezier_net(self.knots, self.order, self.points, span).astype(np.float32)
+            flat = net[:, :2] / net[:, 2:3] if net.shape[1] == 3 else net
+            fastest = f32(_velocity(flat, 0, 1, 1.0))
+            arc_step = f32(1.0) / fastest if fastest > 1 else f32(1.0)
+            size = max(f32(net[:, 0].max() - net[:, 0].min()), f32(net[:, 1].max() - net[:, 1].min()))
+            n = max(1, int(size / (f32(geo_step) * arc_step)))
+            p = bs.curve(self.knots, self.order, self.points, span, t0 + (t1 - t0) * np.arange(n + 1) / n)
+            out.append(p[:, :2] / p[:, 2:3] if p.shape[1] == 3 else p)
+        return np.concatenate(out)
+
+
+def _trim_loops(nurb, geo_step=0.01):
+    """The trim loops as closed (m, 2) float64 polylines in (s, t), NURBS trimming
+    curves sampled at ``geo_step`` (see :func:`_trim_rate`)."""
     loops = []
     for pieces in nurb.trims:
+        pieces = [q.polyline(geo_step) if isinstance(q, _TrimCurve) else q for q in pieces]
         pts = np.concatenate(pieces, 0) if pieces else np.zeros((0, 2))
         if len(pts) > 1 and np.allclose(pts[0], pts[-1]):
             pts = pts[:-1]
         keep = np.ones(len(pts), bool)
-        keep[1:] = np.any(pts[1:] != pts[:-1], axis=1)
+        # the spans of a trim curve meet at points evaluated twice, a rounding apart
+        keep[1:] = np.abs(pts[1:] - pts[:-1]).max(1) > 1e-12
         pts = pts[keep]
         if len(pts) >= 3:
             loops.append(pts)
     return loops
+
+
+def _patchspec_steps(nurb, net, s_range, t_range):
+    """Patch::getstepsize's ``(ds, dt)``, side steps ``(bottom, top, left, right)`` and
+    whether s needs a sampling split, for every sampling method."""
+    if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
+        steps, sides, needs = _patch_stepsizes(nurb, net, s_range, t_range)
+        return steps, sides, needs[0]
+    f32 = np.float32
+    ds = f32(s_range) / (f32(nurb.props[GE.GLU_U_STEP]) * f32(s_range))
+    dt = f32(t_range) / (f32(nurb.props[GE.GLU_V_STEP]) * f32(t_range))
+    ds = ds if nurb.props[GE.GLU_U_STEP] * s_range >= 1 else f32(s_range)
+    dt = dt if nurb.props[GE.GLU_V_STEP] * t_range >= 1 else f32(t_range)
+    return (ds, dt), (ds, ds, dt, dt), False
+
+
+def _trim_rate(nurb, geo, s_spans, t_spans):
+    """libGLU's Quilt::findRates: the parameter step NURBS trimming curves are sampled
+    at, the least of ``0.4`` times the domain and each patch's step over its size."""
+    kind, (s_knots, t_knots), (s_order, t_order), points = geo
+    f32 = np.float32
+    rate_s = f32(0.4) * f32(s_spans[-1][2] - s_spans[0][1])
+    rate_t = f32(0.4) * f32(t_spans[-1][2] - t_spans[0][1])
+    for ss, s0, s1 in s_spans:
+        for ts, t0, t1 in t_spans:
+            net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
+            (ds, dt), _, _ = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
+            rate_s = min(rate_s, f32(ds) / f32(min(s1 - s0, 1.0)))
+            rate_t = min(rate_t, f32(dt) / f32(min(t1 - t0, 1.0)))
+    return float(min(rate_s, rate_t))
 
 
 def _winding(loops, p):
@@ -421,10 +518,13 @@ def _touches(edges, s0, s1, t0, t1):
     a, d = e[:, 0], e[:, 1] - e[:, 0]
     corners = np.array([(s0, t0), (s1, t0), (s1, t1), (s0, t1)])
     side = d[:, None, 0] * (corners[None, :, 1] - a[:, None, 1]) - d[:, None, 1] * (corners[None, :, 0] - a[:, None, 0])
-    return bool(np.any((side.min(1) <= 0) & (side.max(1) >= 0)))
+    # a corner a rounding off the edge is on it: libGLU's grid takes only points strictly
+    # inside the loop
+    eps = 1e-12
+    return bool(np.any((side.min(1) <= eps) & (side.max(1) >= -eps)))
 
 
-def _sliced_triangles(loops, box, du, dv):
+def _sliced_triangles(loops, box, du, dv, cells=None):
     """The loops' region inside one patch ``box = (s0, s1, t0, t1)`` as (s, t) triangles,
     counter-clockwise, the way libGLU's slicer lays it out: a grid over the region's
     bounding box with ``floor(range / step) + 2`` steps in s and ``+ 1`` in t, its cells
@@ -436,8 +536,11 @@ def _sliced_triangles(loops, box, du, dv):
         return []
     pts = np.concatenate(parts)
     (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
-    nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
-    nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
+    if cells is not None:
+        nu, nv = cells
+    else:
+        nu = int(math.floor((u1 - u0) / du + 1e-9)) + 2
+        nv = int(math.floor((v1 - v0) / dv + 1e-9)) + 1
     us = u0 + (u1 - u0) * np.arange(nu + 1) / nu
     vs = v0 + (v1 - v0) * np.arange(nv + 1) / nv
     edges = np.concatenate([np.stack([p, np.roll(p, -1, 0)], 1) for p in parts])
@@ -452,8 +555,279 @@ def _sliced_triangles(loops, box, du, dv):
             a0, a1, a2, a3 = (us[i], vs[j + 1]), (us[i], vs[j]), (us[i + 1], vs[j + 1]), (us[i + 1], vs[j])
             tris += [[a0, a1, a2], [a2, a1, a3]]
             holes.append([a0, a2, a3, a1])              # clockwise: a hole in the band
-    arr, band, _, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
-    return tris + [[arr.points[k] for k in tri] for tri in band]
+    if holes:
+        # the drawn cells as one outline (every grid point on it kept), clockwise: the
+        # band's hole; many touching cell holes defeat the ear clipper
+        cells_arr, _, outline, _ = tess_core.tessellate([h[::-1] for h in holes], tess_core.POSITIVE)
+        holes = [[tuple(cells_arr.points[k]) for k in loop[::-1]] for loop in outline]
+    arr, band, boundary, _ = tess_core.tessellate([[tuple(p) for p in c] for c in parts] + holes, tess_core.POSITIVE)
+    # the band cut into t-monotone pieces and fanned from the top down, as libGLU's
+    # sampleMonoPoly does in spirit (its own corners and steps are not reproduced);
+    # tess_core's ear clipping where the sweep meets a degenerate band
+    loops_st = [[arr.points[k] for k in loop] for loop in boundary]
+    swept = None
+    if len(parts) == 1 and len(holes) == 1:
+        swept = _band_pieces([tuple(map(float, p)) for p in parts[0]], [tuple(map(float, p)) for p in holes[0]])
+    swept = _ccw(swept if swept is not None else _monotone_triangles(loops_st))
+    want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
+    got = sum(_signed_area_2d(np.array(t)) for t in swept)
+    if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
+        swept = [[arr.points[k] for k in tri] for tri in band]
+    return tris + swept
+
+
+# --- the band between a trimmed region's grid and its loops ---------------------------
+
+def _above(p, q):
+    """The sweep's order: higher t first, then lower s."""
+    return p[1] > q[1] or (p[1] == q[1] and p[0] < q[0])
+
+
+def _cross(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def _monotone_triangles(loops):
+    """Triangles of the region bounded by ``loops`` (outer counter-clockwise, holes
+    clockwise; interior on the left of every edge): the region cut into t-monotone
+    pieces by the plane sweep, each piece triangulated from the top down."""
+    pts, nxt, prv = [], [], []
+    for loop in loops:
+        base = len(pts)
+        n = len(loop)
+        for k, p in enumerate(loop):
+            pts.append((float(p[0]), float(p[1])))
+            nxt.append(base + (k + 1) % n)
+            prv.append(base + (k - 1) % n)
+    order = sorted(range(len(pts)), key=lambda i: (-pts[i][1], pts[i][0]))
+    diagonals = []
+    status = {}                                  # edge (i -> nxt[i]) -> helper vertex
+    kind = {}
+
+    def classify(i):
+        p, v, n = pts[prv[i]], pts[i], pts[nxt[i]]
+        convex = _cross(p, v, n) > 0
+        if _above(v, p) and _above(v, n):
+            return "start" if convex else "split"
+        if _above(p, v) and _above(n, v):
+            return "end" if convex else "merge"
+        return "regular"
+
+    def left_edge(v):
+        best, best_u = None, -math.inf
+        for e in status:
+            a, b = pts[e], pts[nxt[e]]
+            if a[1] == b[1]:
+                continue
+            u = a[0] + (v[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1])
+            if u <= v[0] and u > best_u:
+                best, best_u = e, u
+        return best
+
+    for i in order:
+        kind[i] = classify(i)
+    for i in order:
+        v, k = pts[i], kind[i]
+        if k == "start":
+            status[i] = i
+        elif k == "end":
+            h = status.pop(prv[i], None)
+            if h is not None and kind[h] == "merge":
+                diagonals.append((i, h))
+        elif k == "split":
+            e = left_edge(v)
+            if e is not None:
+                diagonals.append((i, status[e]))
+                status[e] = i
+            status[i] = i
+        elif k == "merge":
+            h = status.pop(prv[i], None)
+            if h is not None and kind[h] == "merge":
+                diagonals.append((i, h))
+            e = left_edge(v)
+            if e is not None:
+                if kind[status[e]] == "merge":
+                    diagonals.append((i, status[e]))
+                status[e] = i
+        else:
+            if _above(pts[prv[i]], v):           # the interior is to the right of v
+                h = status.pop(prv[i], None)
+                if h is not None and kind[h] == "merge":
+                    diagonals.append((i, h))
+                status[i] = i
+            else:
+                e = left_edge(v)
+                if e is not None:
+                    if kind[status[e]] == "merge":
+                        diagonals.append((i, status[e]))
+                    status[e] = i
+    # faces of the loops with the diagonals
+    out = {i: [nxt[i]] for i in range(len(pts))}
+    for a, b in diagonals:
+        out[a].append(b)
+        out[b].append(a)
+    # half-edges: boundary edges one way, diagonals both ways
+    half = [(i, nxt[i]) for i in range(len(pts))] + diagonals + [(b, a) for a, b in diagonals]
+    outgoing = {}
+    for a, b in half:
+        outgoing.setdefault(a, []).append(b)
+
+    def next_half(a, b):
+        # at b, the outgoing edge turning most to the left... interior on the left: take the
+        # outgoing edge that is the first clockwise from the reverse direction (b -> a)
+        cand = outgoing[b]
+        ang_in = math.atan2(pts[a][1] - pts[b][1], pts[a][0] - pts[b][0])
+        best, best_d = None, None
+        for c in cand:
+            if c == a and len(cand) > 1:
+                continue
+            ang = math.atan2(pts[c][1] - pts[b][1], pts[c][0] - pts[b][0])
+            d = (ang_in - ang) % (2 * math.pi)
+            if d == 0:
+                d = 2 * math.pi
+            if best_d is None or d < best_d:
+                best, best_d = c, d
+        return best
+
+    seen = set()
+    tris = []
+    for h in half:
+        if h in seen:
+            continue
+        face, cur = [], h
+        while cur not in seen:
+            seen.add(cur)
+            face.append(cur[0])
+            cur = (cur[1], next_half(*cur))
+        if len(face) >= 3:
+            tris += _triangulate_monotone([pts[k] for k in face])
+    return tris
+
+
+def _triangulate_monotone(poly):
+    """The classic stack triangulation of a t-monotone polygon (counter-clockwise)."""
+    n = len(poly)
+    top = min(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    bot = max(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    side = {}
+    i = top
+    while i != bot:                              # counter-clockwise from the top: the left chain
+        side[i] = 0
+        i = (i + 1) % n
+    i = (top - 1) % n
+    while i != bot:
+        side[i] = 1
+        i = (i - 1) % n
+    side[top] = side[bot] = 2
+    order = sorted(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    stack = [order[0], order[1]]
+    tris = []
+    for k in order[2:-1]:
+        if side[k] != side[stack[-1]]:
+            for a, b in zip(stack[:-1], stack[1:]):
+                tris.append([poly[k], poly[a], poly[b]])
+            stack = [stack[-1], k]
+        else:
+            last = stack.pop()
+            while stack:
+                c = _cross(poly[stack[-1]], poly[last], poly[k])
+                if (side[k] == 0 and c > 0) or (side[k] == 1 and c < 0):
+                    tris.append([poly[k], poly[last], poly[stack[-1]]])
+                    last = stack.pop()
+                else:
+                    break
+            stack += [last, k]
+    b = order[-1]
+    for a, c in zip(stack[:-1], stack[1:]):
+        tris.append([poly[b], poly[a], poly[c]])
+    return tris
+
+
+def _fan_monotone(poly):
+    """A monotone polygon (counter-clockwise) fanned as libGLU fans its strips
+    (:func:`_monotone`): the vertices in sweep order, each that changes chain fanned to
+    all the vertices since the last change."""
+    n = len(poly)
+    key = lambda p: (-p[1], p[0])             # noqa: E731
+    top = min(range(n), key=lambda i: key(poly[i]))
+    bot = max(range(n), key=lambda i: key(poly[i]))
+    down = [poly[(top + k) % n] for k in range((bot - top) % n + 1)]
+    up = [poly[(top - k) % n] for k in range((top - bot) % n + 1)]
+    return _monotone(down, up, key)
+
+
+def _covers(poly, tris):
+    """Whether ``tris`` tile the polygon: their areas add up to its area and each lies
+    inside it (a fan across a concave chain fails)."""
+    area = _signed_area_2d(np.array(poly))
+    if not np.isclose(sum(abs(_signed_area_2d(np.array(t))) for t in tris), area, rtol=1e-9, atol=1e-12):
+        return False
+    ring = [np.array(poly)]
+    return all(_winding(ring, tuple(np.mean(np.array(t), 0))) > 0 for t in tris)
+
+
+def _band_pieces(outer, hole):
+    """The band between a t-monotone region (``outer``, counter-clockwise) and its grid
+    blocks (``hole``, clockwise) cut as libGLU's sampleMonoPoly cuts it: a top and a
+    bottom cap between the trim loop and the blocks' top and bottom grid lines, fanned
+    along s (:func:`_fan_monotone`), and a left and a right strip between the loop and
+    the blocks' sides, triangulated along t (:func:`_triangulate_monotone`). The lowest
+    loop vertex at or above the top line (the highest at or below the bottom one) is a
+    cap's corner on each side. None where the region does not split so."""
+    def index(points, key):
+        return max(range(len(points)), key=lambda i: key(points[i]))
+    n = len(outer)
+    top = index(outer, lambda p: (p[1], p[0]))
+    bot = index(outer, lambda p: (-p[1], -p[0]))
+    h_tl = index(hole, lambda p: (p[1], -p[0]))
+    h_tr = index(hole, lambda p: (p[1], p[0]))
+    h_bl = index(hole, lambda p: (-p[1], -p[0]))
+    h_br = index(hole, lambda p: (-p[1], p[0]))
+    left = [(top + k) % n for k in range((bot - top) % n + 1)]
+    right = [(top - k) % n for k in range((top - bot) % n + 1)]
+    for chain in (left, right):
+        if any(outer[a][1] < outer[b][1] for a, b in zip(chain, chain[1:])):
+            return None                              # not t-monotone
+    high_v, low_v = hole[h_tl][1], hole[h_bl][1]
+    up_l = max((k for k, i in enumerate(left) if outer[i][1] >= high_v), default=None)
+    up_r = max((k for k, i in enumerate(right) if outer[i][1] >= high_v), default=None)
+    down_l = min((k for k, i in enumerate(left) if outer[i][1] <= low_v), default=None)
+    down_r = min((k for k, i in enumerate(right) if outer[i][1] <= low_v), default=None)
+    if None in (up_l, up_r, down_l, down_r) or up_l >= down_l or up_r >= down_r:
+        return None
+
+    def walk(points, a, b):
+        size = len(points)
+        return [points[(a + k) % size] for k in range((b - a) % size + 1)]
+    ul, dl, ur, dr = left[up_l], left[down_l], right[up_r], right[down_r]
+    top_cap = walk(outer, top, ul) + walk(hole, h_tl, h_tr) + walk(outer, ur, top)[:-1]
+    left_strip = walk(outer, ul, dl) + walk(hole, h_bl, h_tl)
+    bottom_cap = walk(outer, dl, dr) + walk(hole, h_br, h_bl)
+    right_strip = walk(outer, dr, ur) + walk(hole, h_tr, h_br)
+    # the caps are swept along s toward their apex, the corner nearer the cap's far side
+    # (the higher one for the top cap, east on a tie; the lower one for the bottom cap,
+    # west on a tie), where libGLU closes their fans
+    east = (lambda p: (p[1], -p[0]), lambda q: (-q[1], q[0]))
+    west = (lambda p: (-p[1], p[0]), lambda q: (q[1], -q[0]))
+    frames = {
+        "top": east if outer[ur][1] >= outer[ul][1] else west,
+        "bottom": west if outer[dl][1] <= outer[dr][1] else east,
+        "strip": (lambda p: p, lambda q: q),
+    }
+    tris = []
+    for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
+        piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
+        if len(piece) < 3:
+            continue
+        to_local, from_local = frames[frame]
+        local = [to_local(p) for p in piece]
+        got_piece = _fan_monotone(local) if frame != "strip" else None
+        if got_piece is None or not _covers(local, got_piece):
+            got_piece = _triangulate_monotone(local)
+        tris += [[from_local(q) for q in t] for t in got_piece]
+    want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
+    got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
+    return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
 
 
 def _surface_normals(d_s, d_t):
@@ -472,9 +846,10 @@ def _render_surface(nurb, maps):
     has_normal_map = any(m[0] == gl.GL_MAP2_NORMAL for m in attrs)
     want_normals = not has_normal_map and (out.callbacks or gl.glIsEnabled(gl.GL_AUTO_NORMAL))
     mode = nurb.props[GE.GLU_DISPLAY_MODE]
-    loops = _trim_loops(nurb)
     s_spans = bs.spans(s_knots, s_order, points.shape[0])
     t_spans = bs.spans(t_knots, t_order, points.shape[1])
+    loops = _trim_loops(nurb, _trim_rate(nurb, geo[0], s_spans, t_spans)) if nurb.trims else []
+    domain = (s_spans[0][1], s_spans[-1][2], t_spans[0][1], t_spans[-1][2])
     if mode == GE.GLU_OUTLINE_PATCH:
         return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
     for ss, s0, s1 in s_spans:
@@ -484,34 +859,16 @@ def _render_surface(nurb, maps):
                 continue
             ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
             if loops:
-                # libGLU's slicer: a grid inside the trimmed patch, joined to the loops
-                ds, dt = max(ds, (s1 - s0) / nurb.props[GE.GLU_U_STEP]), max(dt, (t1 - t0) / nurb.props[GE.GLU_V_STEP])
-                rect = _rectangle(loops, (s0, s1, t0, t1))
-                if rect is not None:
-                    tri_st = _sliced_patch(rect[1], rect[0], ds, dt)
-                else:
-                    tri_st = _sliced_triangles(loops, (s0, s1, t0, t1), ds, dt)
+                tri_st = []
+                for box, sides, steps in _trimmed_split(nurb, net, (s0, s1, t0, t1), domain, MAX_SUBDIVISIONS, 0):
+                    tri_st += _trimmed_piece(loops, box, domain, sides, steps, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
                 tri_st = []
-                # the patch's own sides are sampled once, whole; the sides a split makes,
-                # piece by piece
-                whole = _patch_edge_steps(nurb, net, s1 - s0, t1 - t0)
-                outer = [_ticks(a, b, n) for (a, b), n in zip(((s0, s1), (t0, t1), (s0, s1), (t0, t1)), whole)]
-                lines = []
-                pieces = list(_split(nurb, geo[0], (ss, ts), (s0, s1, t0, t1), net, lines))
-                for box, sub in pieces:
-                    ds, dt = _patch_steps(nurb, sub, box[1] - box[0], box[3] - box[2])
-                    a0, a1, b0, b1 = box
-                    sides = []
-                    for k, (lo, hi, on_edge, key) in enumerate(((a0, a1, b0 == t0, ("t", b0)), (b0, b1, a1 == s1, ("s", a1)),
-                                                                (a0, a1, b1 == t1, ("t", b1)), (b0, b1, a0 == s0, ("s", a0)))):
-                        if on_edge:
-                            sides.append([lo] + [x for x in outer[k] if lo < x < hi] + [hi])
-                        else:
-                            sides.append(_line_ticks(lines, key, lo, hi))
-                    tri_st += _sliced_patch(sides, box, ds, dt)
+                for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
+                                                            MAX_SUBDIVISIONS, 0):
+                    tri_st += _slice_rectangle(box, sides, du, dv, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
             ns = max(1, int(math.floor((s1 - s0) / ds + 1e-9)))
@@ -519,6 +876,388 @@ def _render_surface(nurb, maps):
             s = s0 + (s1 - s0) * np.arange(ns + 1) / ns
             t = t1 - (t1 - t0) * np.arange(nt + 1) / nt          # libGLU's grid runs t downwards
             _grid(out, geo[0], attrs, (ss, ts), s, t, mode, want_normals)
+
+
+def _trimmed_split(nurb, net, box, domain, subdivisions, param, sides=None):
+    """:func:`_sampling_split` for a trimmed patch: ``(box, sides, (du, dv))`` per piece,
+    ``sides`` the side steps each box side was sampled at when the cut that made it was
+    first sampled (the patch's own sides by the patch)."""
+    if _culled(nurb, net):
+        return
+    s0, s1, t0, t1 = box
+    steps, side_steps, need = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
+    if sides is None:
+        sides = list(side_steps)
+    sides = [r if x == "cut" else x for x, r in zip(sides, side_steps)]
+    if not need or subdivisions <= 0:
+        yield box, sides, steps
+        return
+    param = 1 - param
+    bottom, top, left, right = sides
+    if param == 0:
+        mid = (s0 + s1) * 0.5
+        low_net, high_net = _halve_patch(net, 0)
+        halves = (((s0, mid, t0, t1), [bottom, top, left, "cut"], low_net),
+                  ((mid, s1, t0, t1), [bottom, top, "cut", right], high_net))
+    else:
+        mid = (t0 + t1) * 0.5
+        low_net, high_net = _halve_patch(net, 1)
+        halves = (((s0, s1, t0, mid), [bottom, "cut", left, right], low_net),
+                  ((s0, s1, mid, t1), ["cut", top, left, right], high_net))
+    for half_box, half_sides, half_net in halves:
+        yield from _trimmed_split(nurb, half_net, half_box, domain, subdivisions - 1, param, half_sides)
+
+
+def _region_loops(loops, box):
+    """The trimmed region inside ``box`` as counter-clockwise boundary loops (each a list
+    of (s, t)), holes cut open where they meet the box."""
+    s0, s1, t0, t1 = box
+    frame = [(s0, t0), (s1, t0), (s1, t1), (s0, t1)]
+    arr, _, boundary, _ = tess_core.tessellate([[tuple(p) for p in lp] for lp in loops] + [frame],
+                                               tess_core.ABS_GEQ_TWO)
+    return [[tuple(arr.points[k]) for k in loop] for loop in boundary if len(loop) >= 3]
+
+
+def _monotone_cuts(region):
+    """libGLU's Subdivider::findIrregularS: the s of each vertex where the boundary turns
+    back in t with the region on the outside of the turn (a reflex extremum in t)."""
+    cuts = set()
+    n = len(region)
+    for k in range(n):
+        a, b, c = region[k - 1], region[k], region[(k + 1) % n]
+        if a[1] == b[1] == c[1]:
+            continue
+        if (b[1] <= a[1] and b[1] <= c[1]) or (b[1] >= a[1] and b[1] >= c[1]):
+            if (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]) < 0:
+                cuts.add(b[0])
+    return cuts
+
+
+def _user_edges(loops):
+    """The trim loops' edges along s and along t: ``({s: [(t_lo, t_hi)]}, {t: [(s_lo, s_hi)]})``."""
+    along_t, along_s = {}, {}
+    for lp in loops:
+        for a, b in zip(lp, np.roll(lp, -1, 0)):
+            if a[0] == b[0] and a[1] != b[1]:
+                along_t.setdefault(float(a[0]), []).append((min(a[1], b[1]), max(a[1], b[1])))
+            elif a[1] == b[1] and a[0] != b[0]:
+                along_s.setdefault(float(a[1]), []).append((min(a[0], b[0]), max(a[0], b[0])))
+    return along_t, along_s
+
+
+def _on_user_edge(edges, at, lo, hi):
+    """Whether the segment from ``lo`` to ``hi`` at ``at`` lies on one of the trim's ``edges``."""
+    return any(a <= lo + 1e-12 and hi <= b + 1e-12 for a, b in edges.get(float(at), ()))
+
+
+def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
+    """The loop with its edges on the box's sides and on the monotone cut lines sampled
+    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps."""
+    s0, s1, t0, t1 = box
+    f32 = np.float32
+    out = []
+    n = len(loop)
+    for k in range(n):
+        a, b = loop[k], loop[(k + 1) % n]
+        out.append(a)
+        step = None
+        if a[0] == b[0] and _on_user_edge(user[0], a[0], min(a[1], b[1]), max(a[1], b[1])):
+            continue                                 # the trim's own edge: as given
+        if a[1] == b[1] and _on_user_edge(user[1], a[1], min(a[0], b[0]), max(a[0], b[0])):
+            continue
+        if a[0] == b[0]:
+            if a[0] == s0 and sides[2] is not None:
+                step = sides[2]
+            elif a[0] == s1 and sides[3] is not None:
+                step = sides[3]
+            elif a[0] in cut_lines:
+                step = dt
+            length = abs(b[1] - a[1])
+        elif a[1] == b[1]:
+            if a[1] == t0 and sides[0] is not None:
+                step = sides[0]
+            elif a[1] == t1 and sides[1] is not None:
+                step = sides[1]
+            length = abs(b[0] - a[0])
+        if step is None:
+            continue
+        m = max(1, 1 + int(f32(length) / f32(step)))
+        out += [(a[0] + (b[0] - a[0]) * j / m, a[1] + (b[1] - a[1]) * j / m) for j in range(1, m)]
+    return out
+
+
+def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
+    """One piece of a trimmed patch as libGLU renders it: the trimmed region split along
+    s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
+    s0, s1, t0, t1 = box
+    regions = _region_loops(loops, box)
+    user = _user_edges(loops)
+    cuts = sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1})
+    tris = []
+    for a, b in zip([s0] + cuts, cuts + [s1]):
+        for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
+            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
+            tris += _slice_loop(loop, steps, u_linear, v_linear)
+    return tris
+
+
+def _slice_loop(loop, steps, u_linear, v_linear):
+    """libGLU's Slicer::slice_new for one trimmed region: a grid of ``3 + floor(range /
+    du)`` by ``2 + floor(range / dv)`` lines over the loop's box, its cells clear of the
+    loop drawn whole, the band between them and the loop triangulated."""
+    f32 = np.float32
+    pts = np.array(loop)
+    (u0, v0), (u1, v1) = pts.min(0), pts.max(0)
+    if u1 == u0:
+        return []
+    du, dv = steps
+    n_u = 2 if du > f32(u1) - f32(u0) else 3 + int((f32(u1) - f32(u0)) / f32(du))
+    n_v = 2 if dv >= f32(v1) - f32(v0) else 2 + int((f32(v1) - f32(v0)) / f32(dv))
+    box = (float(u0), float(u1), float(v0), float(v1))
+    rect = _rectangle([pts], box)
+    if rect is not None:
+        return _slice_rectangle(rect[0], (rect[1][0], rect[1][2], rect[1][3], rect[1][1]), du, dv,
+                                u_linear, v_linear)
+    return _sliced_triangles([pts], box, None, None, cells=(n_u - 1, n_v - 1))
+
+
+def _side_velocities(net, ps, pt, s_range, t_range, side):
+    """libGLU's two-variable Mapdesc::calcPartialVelocity with its side bounds: the
+    bound on the (ps, pt) partial over the whole net and, for ``side`` 0, over its first
+    and last columns (the t = t0 and t = t1 sides), for ``side`` 1 over its first and
+    last rows (the s = s0 and s = s1 sides). float32, as libGLU computes."""
+    d = net.astype(np.float32)
+    for _ in range(ps):
+        d = np.diff(d, axis=0)
+    for _ in range(pt):
+        d = np.diff(d, axis=1)
+    mag = (d * d).sum(-1)
+    fac = np.float32(1.0)
+    for order, p, r in ((net.shape[0], ps, s_range), (net.shape[1], pt, t_range)):
+        for k in range(order - 1, order - 1 - p, -1):
+            fac *= np.float32(k) * (np.float32(1.0) / np.float32(r))
+    whole = fac * np.sqrt(np.float32(mag.max()))
+    if side == 0:
+        ends = (mag[:, 0].max(), mag[:, -1].max())
+    else:
+        ends = (mag[0, :].max(), mag[-1, :].max())
+    return whole, tuple(fac * np.sqrt(np.float32(e)) for e in ends)
+
+
+def _patch_stepsizes(nurb, net, s_range, t_range):
+    """libGLU's Patch::getstepsize for the path-length and parametric-error methods:
+    ``(ds, dt)``, the side steps ``(bottom, top, left, right)`` the unsampled sides are
+    cut at, and whether s and t need a sampling split (a step below ``range / GLU_U_STEP``
+    or ``range / GLU_V_STEP``)."""
+    f32 = np.float32
+    pts = _sampling_net(nurb, net)
+    sr, tr = f32(s_range), f32(t_range)
+    u_rate, v_rate = f32(nurb.props[GE.GLU_U_STEP]), f32(nurb.props[GE.GLU_V_STEP])
+    min_s = sr / u_rate if u_rate > 0 else f32(0)
+    min_t = tr / v_rate if v_rate > 0 else f32(0)
+    ds = dt = None
+    side_s, side_t = [sr, sr], [tr, tr]
+    if nurb.props[GE.GLU_SAMPLING_METHOD] in (GE.GLU_PARAMETRIC_ERROR, GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        tol = f32(nurb.props[GE.GLU_PARAMETRIC_TOLERANCE])
+        ss, ssv = _side_velocities(pts, 2, 0, sr, tr, 0)
+        st, _ = _side_velocities(pts, 1, 1, sr, tr, 0)
+        tt, ttv = _side_velocities(pts, 0, 2, sr, tr, 1)
+        s_cut, t_cut = f32(2.0) * tol / (sr * sr), f32(2.0) * tol / (tr * tr)
+        side = lambda v, cut, r: np.sqrt(f32(2.0) * tol / v) if v > cut else r  # noqa: E731
+        if ss != 0 and tt != 0:
+            ttq, ssq = np.sqrt(ss), np.sqrt(tt)
+            ds = np.sqrt(f32(4) * tol * ttq / (ss * ttq + st * ssq))
+            dt = np.sqrt(f32(4) * tol * ssq / (tt * ssq + st * ttq))
+            side_s = [side(v, s_cut, sr) for v in ssv]
+            side_t = [side(v, t_cut, tr) for v in ttv]
+        elif ss != 0:
+            x = tr * st
+            ds = (np.sqrt(x * x + f32(8) * tol * ss) - x) / ss
+            side_s = [side(v, s_cut, sr) for v in ssv]
+            dt = tr
+        elif tt != 0:
+            x = sr * st
+            dt = (np.sqrt(x * x + f32(8) * tol * tt) - x) / tt
+            side_t = [side(v, t_cut, tr) for v in ttv]
+            ds = sr
+        elif f32(4) * tol > st * sr * tr:
+            ds, dt = sr, tr
+        else:
+            area = f32(4) * tol / st
+            ds, dt = np.sqrt(area * sr / tr), np.sqrt(area * tr / sr)
+    else:
+        tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
+        ms, msv = _side_velocities(pts, 1, 0, sr, tr, 0)
+        mt, mtv = _side_velocities(pts, 0, 1, sr, tr, 1)
+        side = lambda v, r: tol / v if v * r > tol else r  # noqa: E731
+        if ms != 0 and mt != 0:
+            ds, dt = tol / (f32(2) * ms), tol / (f32(2) * mt)
+            side_s = [side(v, sr) for v in msv]
+            side_t = [side(v, tr) for v in mtv]
+        elif ms != 0:
+            ds = tol / ms if tol < ms * sr else sr
+            side_s = [side(v, sr) for v in msv]
+            dt = tr
+        elif mt != 0:
+            dt = tol / mt if tol < mt * tr else tr
+            side_t = [side(v, tr) for v in mtv]
+            ds = sr
+        else:
+            ds, dt = sr, tr
+    ds, dt = min(ds, sr), min(dt, tr)
+    return (ds, dt), (side_s[0], side_s[1], side_t[0], side_t[1]), (ds < min_s, dt < min_t)
+
+
+def _side_ticks(a, b, rate):
+    """ArcTessellator::pwl_bottom and the others: ``max(1, 1 + floor(len / rate))``
+    equal steps from ``a`` to ``b``."""
+    f32 = np.float32
+    n = max(1, 1 + int((f32(b) - f32(a)) / f32(rate)))
+    return [a + (b - a) * k / n for k in range(n)] + [b]
+
+
+def _cut_side(ticks, mid):
+    """A sampled side cut at ``mid``: its part below and its part above (both ending
+    at ``mid``)."""
+    low = [x for x in ticks if x < mid] + [mid]
+    high = [mid] + [x for x in ticks if x > mid]
+    return low, high
+
+
+def _halve_patch(net, axis):
+    """de Casteljau at the middle along ``axis``: the lower and upper Bezier nets."""
+    net = np.moveaxis(net, axis, 0)
+    low, high = _halve_curve(net)
+    return np.moveaxis(low, 0, axis), np.moveaxis(high, 0, axis)
+
+
+def _sampling_split(nurb, net, box, sides, subdivisions, param):
+    """libGLU's Subdivider::samplingSplit for an untrimmed Bezier patch: yields
+    ``(box, sides, (du, dv))`` for each piece it draws.
+
+    ``sides`` holds the sampled parameter values of the piece's bottom, top, left and
+    right sides (s, s, t, t, increasing), None where a side is not sampled yet. Each
+    piece first samples its unsampled sides at its own side steps; then, while a step
+    is below ``range / GLU_U_STEP`` (``GLU_V_STEP``) and subdivisions are left, it is
+    halved, in t and s by turns (t first), while its s step is below ``range /
+    GLU_U_STEP`` and subdivisions are left (libGLU's Patchlist::needsSamplingSubdivision
+    reads the s flag for both directions); the sampled sides are cut at the middle
+    and the cut line left for each half to sample."""
+    if _culled(nurb, net):
+        return
+    s0, s1, t0, t1 = box
+    steps, side_steps, needs = _patch_stepsizes(nurb, net, s1 - s0, t1 - t0)
+    ends = ((s0, s1), (s0, s1), (t0, t1), (t0, t1))
+    sides = [x if x is not None else _side_ticks(a, b, r) for x, (a, b), r in zip(sides, ends, side_steps)]
+    # libGLU's Patchlist::needsSamplingSubdivision reads the s flag for both directions,
+    # so only a step too small in s splits, and the cuts alternate, t first
+    if not needs[0] or subdivisions <= 0:
+        yield box, sides, steps
+        return
+    param = 1 - param
+    bottom, top, left, right = sides
+    if param == 0:
+        mid = (s0 + s1) * 0.5
+        low_net, high_net = _halve_patch(net, 0)
+        (b_low, b_high), (t_low, t_high) = _cut_side(bottom, mid), _cut_side(top, mid)
+        halves = (((s0, mid, t0, t1), [b_low, t_low, left, None], low_net),
+                  ((mid, s1, t0, t1), [b_high, t_high, None, right], high_net))
+    else:
+        mid = (t0 + t1) * 0.5
+        low_net, high_net = _halve_patch(net, 1)
+        (l_low, l_high), (r_low, r_high) = _cut_side(left, mid), _cut_side(right, mid)
+        halves = (((s0, s1, t0, mid), [bottom, None, l_low, r_low], low_net),
+                  ((s0, s1, mid, t1), [None, top, l_high, r_high], high_net))
+    for half_box, half_sides, half_net in halves:
+        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param)
+
+
+def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
+    """libGLU's Slicer::slice_new for a rectangular piece: ``3 + floor(range / du)``
+    u lines and ``2 + floor(range / dv)`` v lines (2 where the step spans the piece);
+    with only the boundary lines in either direction the rectangle is fanned from its
+    sides (triangulateRect), else the grid and its bands (triangulateRectGen)."""
+    s0, s1, t0, t1 = box
+    f32 = np.float32
+    su, sv = f32(s1) - f32(s0), f32(t1) - f32(t0)
+    n_u = 2 if du > su else 3 + int(su / f32(du))
+    n_v = 2 if dv >= sv else 2 + int(sv / f32(dv))
+    bottom, top, left, right = sides
+    if n_u > 2 and n_v > 2:
+        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1))
+    # the loop's arcs counter-clockwise from the top: top (s falling), left (t
+    # falling), bottom (s rising), right (t rising)
+    a = [(x, t1) for x in top[::-1]]
+    b = [(s0, y) for y in left[::-1]]
+    c = [(x, t0) for x in bottom]
+    d = [(s1, y) for y in right]
+    if v_linear:
+        order = (a, b, c, d)
+    elif u_linear:
+        order = (b, c, d, a)
+    elif len(a) + len(c) < len(b) + len(d):
+        order = (b, c, d, a)
+    else:
+        order = (a, b, c, d)
+    return _rect_fans(*order)
+
+
+def _rect_fans(top, left, bot, right):
+    """libGLU's triangulateRectAux: a rectangle whose four sides (counter-clockwise,
+    ``top`` first) are sampled, as fans at the corners and a quad strip between ``top``
+    and ``bot``. Returns counter-clockwise (s, t) triangles."""
+    fans = []
+    if len(top) == 2:
+        fans.append([top[0]] + left + bot[1:-1])
+        fans.append([bot[-2]] + right)
+    elif len(bot) == 2:
+        fans.append([bot[0]] + right + top[1:-1])
+        fans.append([top[-2]] + left)
+    else:
+        d = len(left) // 2
+        fans.append([top[-2]] + left[:d + 1])
+        fans.append([bot[1], top[-2]] + left[d:])
+        d = len(right) // 2
+        if d < len(right) - 1:
+            fans.append([top[1]] + right[d:])
+        fans.append([bot[-2]] + right[:d + 1] + [top[1]])
+        top_left, top_right = len(top) - 2, 1
+        bot_left, bot_right = 1, len(bot) - 2
+        if len(top) < len(bot):
+            delta = len(bot) - len(top)
+            u = delta // 2
+            bot_left, bot_right = 1 + u, len(bot) - 2 - (delta - u)
+            if bot_left > 1:
+                fans.append([top[-2]] + bot[1:bot_left + 1])
+            if bot_right < len(bot) - 2:
+                fans.append([top[1]] + bot[bot_right:len(bot) - 1])
+        elif len(top) > len(bot):
+            delta = len(top) - len(bot)
+            u = delta // 2
+            top_left, top_right = len(top) - 2 - u, 1 + delta - u
+            if top_left < len(top) - 2:
+                fans.append([bot[1]] + top[top_left:len(top) - 1])
+            if top_right > 1:
+                fans.append([bot[-2]] + top[1:top_right + 1])
+        if top_left > top_right:
+            strip = []
+            for k, i in enumerate(range(top_left, top_right - 1, -1)):
+                strip += [top[i], bot[bot_left + k]]
+            tris = [strip[k:k + 3] for k in range(len(strip) - 2)]
+            return _ccw(sum(([[f[0], f[k], f[k + 1]] for k in range(1, len(f) - 1)] for f in fans), []) + tris)
+    return _ccw(sum(([[f[0], f[k], f[k + 1]] for k in range(1, len(f) - 1)] for f in fans), []))
+
+
+def _ccw(tris):
+    """The triangles turned counter-clockwise in (s, t), degenerate ones dropped."""
+    out = []
+    for a, b, c in tris:
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
 
 
 def _evaluate(geo, attrs, spans_st, s, t, want_normals):
@@ -587,50 +1326,6 @@ def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
 
 
-def _split(nurb, geo, spans_st, box, net, lines, depth=0):
-    """libGLU's sampling split: a patch needing more than GLU_V_STEP (GLU_U_STEP) steps
-    across is cut in half that way, t first, again until each piece needs no more.
-    Yields ``(box, Bezier net of the piece)``; each cut's line is sampled when it is made,
-    as an isoparametric curve of the piece it cuts, into ``lines``."""
-    s0, s1, t0, t1 = box
-    ds, dt = _patch_steps(nurb, net, s1 - s0, t1 - t0)
-    kind, (s_knots, t_knots), (s_order, t_order), points = geo
-    cut = lambda half: bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, *spans_st, box=half)  # noqa: E731
-    if depth < 12 and (t1 - t0) / dt > nurb.props[GE.GLU_V_STEP] + 1e-9:
-        m = (t0 + t1) / 2
-        halves = ((s0, s1, t0, m), (s0, s1, m, t1))
-        low = cut(halves[0])
-        n = _curve_steps(nurb, low[:, -1], s1 - s0, nurb.props[GE.GLU_U_STEP], 2)
-        lines.append((("t", m), s0, s1, _ticks(s0, s1, n)))
-    elif depth < 12 and (s1 - s0) / ds > nurb.props[GE.GLU_U_STEP] + 1e-9:
-        m = (s0 + s1) / 2
-        halves = ((s0, m, t0, t1), (m, s1, t0, t1))
-        low = cut(halves[0])
-        n = _curve_steps(nurb, low[-1, :], t1 - t0, nurb.props[GE.GLU_V_STEP], 2)
-        lines.append((("s", m), t0, t1, _ticks(t0, t1, n)))
-    else:
-        yield box, net
-        return
-    for half in halves:
-        yield from _split(nurb, geo, spans_st, half, cut(half), lines, depth + 1)
-
-
-def _line_ticks(lines, axis_value, lo, hi):
-    """The samples a cut line has between ``lo`` and ``hi`` (both kept)."""
-    for key, a, b, ticks in lines:
-        if key == axis_value and a <= lo + 1e-12 and hi <= b + 1e-12:
-            return [lo] + [x for x in ticks if lo < x < hi] + [hi]
-    return [lo, hi]
-
-
-def _patch_edge_steps(nurb, net, s_span, t_span):
-    """Samples along the untrimmed patch's four sides (bottom, right, top, left), each
-    side sampled as libGLU samples that boundary curve."""
-    rate_s, rate_t = nurb.props[GE.GLU_U_STEP], nurb.props[GE.GLU_V_STEP]
-    return (_curve_steps(nurb, net[:, 0], s_span, rate_s, 2), _curve_steps(nurb, net[-1, :], t_span, rate_t, 2),
-            _curve_steps(nurb, net[:, -1], s_span, rate_s, 2), _curve_steps(nurb, net[0, :], t_span, rate_t, 2))
-
-
 def _monotone(chain_a, chain_b, key):
     """Triangulate the band between two straight chains (a patch side and a grid line;
     both run in increasing ``key`` and share their first and last vertices) as libGLU's
@@ -669,7 +1364,10 @@ def _rectangle(loops, box):
     (a0, b0), (a1, b1) = p.min(0), p.max(0)
     on_s = np.isclose(p[:, 0], a0) | np.isclose(p[:, 0], a1)
     on_t = np.isclose(p[:, 1], b0) | np.isclose(p[:, 1], b1)
-    if not np.all(on_s | on_t) or _signed_area_2d(p) <= 0 or a1 <= a0 or b1 <= b0:
+    if not np.all(on_s | on_t) or a1 <= a0 or b1 <= b0:
+        return None
+    # every vertex on the box's edge is not enough: a diagonal edge can cut a corner off
+    if not np.isclose(_signed_area_2d(p), (a1 - a0) * (b1 - b0), rtol=1e-9, atol=0.0):
         return None
     if a0 < box[0] or a1 > box[1] or b0 < box[2] or b1 > box[3]:
         return None
@@ -687,18 +1385,17 @@ def _signed_area_2d(p):
     return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
-def _ticks(a, b, n):
-    return [a + (b - a) * k / n for k in range(n + 1)]
-
-
-def _sliced_patch(sides, box, du, dv):
+def _sliced_patch(sides, box, du=None, dv=None, cells=None):
     """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
     ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
     four bands between the grid's outer ring and the sampled sides, each triangulated as a
     monotone polygon (along s for the bottom and top, along t for the sides)."""
     s0, s1, t0, t1 = box
-    nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
-    nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
+    if cells is not None:
+        nu, nv = cells
+    else:
+        nu = int(math.floor((s1 - s0) / du + 1e-9)) + 2
+        nv = int(math.floor((t1 - t0) / dv + 1e-9)) + 1
     us = [s0 + (s1 - s0) * k / nu for k in range(1, nu)]
     vs = [t0 + (t1 - t0) * k / nv for k in range(1, nv)]
     b_s, r_t, t_s, l_t = sides          # parameter values along each side, increasing
@@ -891,12 +1588,8 @@ def gluNurbsCurve(nurb, knots, control, type):
         return nurb.error(err)
     points = control[:, :size]
     if nurb.state == "trim":
-        poly = []
-        for span, t0, t1 in bs.spans(knots, order, len(points)):
-            t = t0 + (t1 - t0) * np.arange(33) / 32
-            p = bs.curve(knots, order, points, span, t)
-            poly.append(p[:, :2] / p[:, 2:3] if size == 3 else p)
-        nurb.trim.append(np.concatenate(poly))
+        # sampled at gluEndSurface, at the rate the surface gives (libGLU's decompose)
+        nurb.trim.append(_TrimCurve(knots, order, points))
         return None
     nurb.maps.append((type, knots, order, points))
 

@@ -22,14 +22,16 @@ SURFACES = {
     "path_length_default_tolerance": (P.surface(method="PATH_LENGTH"), 0.995),
     "path_length_25_split": (P.surface(method="PATH_LENGTH", tolerance=25.0), 0.995),
     "parametric_tolerance_5": (P.surface(method="PARAMETRIC_ERROR", tolerance=5.0), 0.995),
-    "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.99),
+    "parametric_tolerance_0_5_split": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5), 0.995),
     "wavy_parametric_tolerance": (P.surface(method="PARAMETRIC_ERROR", tolerance=0.5, wavy=True), 0.995),
     "outer_trim_loop": (P.surface(trim=P.outer_edge), 0.995),
     "rational_vertex_4": (P.surface(rational=True), 0.995),
     "rational_vertex_4_path_length": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0,
                                                 steps=(100, 100)), 0.995),
-    # halved four ways and more: libGLU's choice of cuts is matched only in part
-    "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.985),
+    # halved four ways and more (libGLU's cuts: t and s by turns while the s step is short)
+    "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.995),
+    "wavy_path_length_split": (P.surface(wavy=True, method="PATH_LENGTH", tolerance=8.0, steps=(5, 30)), 0.995),
+    "path_length_split_deep": (P.surface(method="PATH_LENGTH", tolerance=3.0, steps=(20, 3)), 0.995),
     "colour_map": (P.coloured_surface(), 0.995),
     "texture_coordinate_map": (P.coloured_surface(True), 0.995),
     "texture_coordinate_map_path_length": (P.coloured_surface(True, "PATH_LENGTH"), 0.995),
@@ -52,17 +54,20 @@ def _drawn(img):
 
 
 TRIMMED = {
-    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.92),
-    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.90),
-    "round_piece": (P.surface(trim=P.disc_only), 0.97),
+    "red_book_hole": (P.surface(trim=P.red_book_trim), 0.995),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.994),
+    "round_piece": (P.surface(trim=P.disc_only), 0.995),
+    "two_holes": (P.surface(trim=P.two_holes), 0.985),
+    "two_holes_path_length": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.two_holes), 0.995),
 }
 
 
 @pytest.mark.parametrize("name", list(TRIMMED))
 def test_trim_curves_cut_the_surface_where_libglu_does(mesa, name):
     """The trimmed region covers the same pixels (>= 99.5% agree on covered or not); the
-    band between the grid and a curved trim loop is triangulated otherwise than by
-    libGLU's monotone partition, so the shading agrees on less (the second share)."""
+    vertices are libGLU's (test_trimmed_patches_are_sampled_at_libglus_parameters), but
+    the band between the grid and a curved trim loop is triangulated otherwise than by
+    libGLU's sampleMonoPoly, so the shading agrees on less (the second share)."""
     from OpenGL import GLU
     draw, share = TRIMMED[name]
     ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
@@ -138,6 +143,127 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     # libGLU evaluates in float32 (a few of its points differ in the 4th decimal, so the
     # rounded sets differ in size): every point of each within 1e-3 of one of the other
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
+
+
+def _sampled_parameters(gl, glu, surface, method, props, trim=None):
+    """The (s, t) of every vertex a GLU_NURBS_TESSELLATOR renderer sends back, read
+    through an identity GL_MAP2_TEXTURE_COORD_2 map over the surface's domain."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    st = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD, lambda v: st.append([float(v[0]), float(v[1])]))
+    glu.gluBeginSurface(n)
+    if surface == "wavy":
+        knots, points, kind, top = P.WAVY_KNOTS, P.wavy_points(), gl.GL_MAP2_VERTEX_3, 4.0
+    elif surface == "rational":
+        knots, points, kind, top = P.KNOTS, P.rational_hill(), gl.GL_MAP2_VERTEX_4, 1.0
+    else:
+        knots, points, kind, top = P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3, 1.0
+    glu.gluNurbsSurface(n, knots, knots, points, kind)
+    corners = np.array([[[0, 0], [0, top]], [[top, 0], [top, top]]], np.float32)
+    glu.gluNurbsSurface(n, [0, 0, top, top], [0, 0, top, top], corners, gl.GL_MAP2_TEXTURE_COORD_2)
+    if trim is not None:
+        trim(glu, n)
+    glu.gluEndSurface(n)
+    return np.unique(np.round(np.array(st), 5), axis=0)
+
+
+@pytest.mark.parametrize("surface, method, props", [
+    ("rational", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 20.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 3.0, "U_STEP": 20, "V_STEP": 3}),
+    ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("wavy", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("wavy", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 8.0, "U_STEP": 5, "V_STEP": 30}),
+])
+def test_split_patches_are_sampled_at_libglus_parameters(mesa, surface, method, props):
+    """libGLU's sampling split (halving past GLU_U_STEP, each piece's sides and grid):
+    the same (s, t) parameter values, every one, as libGLU evaluates."""
+    from OpenGL import GLU
+    from scipy.spatial import cKDTree
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_sampled_parameters(gl, GLU, surface, method, props)), P.WIDTH, P.HEIGHT)
+    render_softgl(lambda gl: got.append(_sampled_parameters(gl, sglu, surface, method, props)), P.WIDTH, P.HEIGHT)
+    a, b = ref[0], got[0]
+    assert len(a) > 100
+    assert len(b) == len(a)
+    assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
+
+
+@pytest.mark.parametrize("trim, method, props", [
+    ("red_book_trim", "DOMAIN_DISTANCE", {"U_STEP": 12, "V_STEP": 12}),
+    ("red_book_trim", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 4}),
+    ("disc_only", "DOMAIN_DISTANCE", {"U_STEP": 12, "V_STEP": 12}),
+])
+def test_trimmed_patches_are_sampled_at_libglus_parameters(mesa, trim, method, props):
+    """A trimmed patch's vertices are libGLU's: the NURBS trim curve sampled at the
+    surface's rate (Quilt::findRates, Subdivider::decompose), the region cut along s at
+    its reflex t-extrema (monosplitInS) with the cut lines sampled at the t step, and
+    each region's own slicer grid."""
+    from OpenGL import GLU
+    from scipy.spatial import cKDTree
+    cut = getattr(P, trim)
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_sampled_parameters(gl, GLU, "hill", method, props, cut)), P.WIDTH, P.HEIGHT)
+    render_softgl(lambda gl: got.append(_sampled_parameters(gl, sglu, "hill", method, props, cut)), P.WIDTH, P.HEIGHT)
+    a, b = ref[0], got[0]
+    assert len(a) > 20
+    assert len(b) == len(a)
+    assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
+
+
+def _curve_strips(gl, glu, method, props):
+    """The line strips a GLU_NURBS_TESSELLATOR renderer sends back for proesch's
+    nurbsCurve.py curve (a closed cubic through five points on the unit circle), as
+    (n, 3) arrays, one per strip."""
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.0577, 0.0577, -0.0577, 0.0577, 0.1, 50.0)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.0, 0.0, -2.0)
+    gl.glRotatef(0.3, 0.0, 0.0, 1.0)
+    angles = [2 * np.pi * i / 5 for i in range(5)]
+    ctl = [[np.cos(a), np.sin(a), 0.0] for a in angles + angles[:2]]
+    knots = [i / 9.0 for i in range(10)]
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    strips = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda mode: strips.append([]))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, lambda v: strips[-1].append([float(x) for x in v[:3]]))
+    glu.gluBeginCurve(n)
+    glu.gluNurbsCurve(n, knots, np.array(ctl, np.float32), gl.GL_MAP1_VERTEX_3)
+    glu.gluEndCurve(n)
+    return [np.array(s) for s in strips]
+
+
+@pytest.mark.parametrize("method, props", [
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 1.0}),          # nurbsCurve.py: each span halved once
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 5.0}),
+    ("PATH_LENGTH", {"SAMPLING_TOLERANCE": 3.0, "U_STEP": 30}),
+    ("PATH_LENGTH", {}),
+    ("PARAMETRIC_ERROR", {"SAMPLING_TOLERANCE": 1.0}),
+    ("PARAMETRIC_ERROR", {}),
+    ("DOMAIN_DISTANCE", {"U_STEP": 18}),
+    ("DOMAIN_DISTANCE", {"U_STEP": 45}),
+])
+def test_curve_samples_are_libglus_value_by_value(mesa, method, props):
+    """libGLU's curve sampling (Subdivider::samplingSplit): the same line strips, of the
+    same lengths, through the same points (float32 evaluation aside)."""
+    from OpenGL import GLU
+    ref, got = [], []
+    mesa.render(lambda gl: ref.extend(_curve_strips(gl, GLU, method, props)), 250, 250)
+    render_softgl(lambda gl: got.extend(_curve_strips(gl, sglu, method, props)), 250, 250)
+    assert len(ref) >= 5
+    assert [len(s) for s in got] == [len(s) for s in ref]
+    assert max(float(np.abs(a - b).max()) for a, b in zip(ref, got)) < 1e-5
 
 
 ERRORS = {
@@ -238,3 +364,26 @@ def test_sampling_matrices_replace_the_gl_ones_when_auto_load_is_off():
         sglu.gluEndSurface(n)
         return len(seen)
     assert count(True) < count(False) / 4
+
+
+def _area(poly):
+    p = np.asarray(poly, float)
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
+@pytest.mark.parametrize("loops", [
+    [[(0, 0), (4, 0), (4, 4), (0, 4)]],
+    [[(0, 0), (4, 0), (4, 4), (0, 4)], [(1, 1), (1, 3), (3, 3), (3, 1)]],
+    [[(0, 0), (5, 0), (5, 5), (3, 2), (2, 5), (0, 5)]],
+    [[(np.cos(a), np.sin(a)) for a in np.linspace(0, 2 * np.pi, 23)[:-1]]],
+    [[(0, 0), (6, 0), (6, 6), (0, 6)], [(1, 1), (1, 2), (2, 2), (2, 1)], [(3, 3), (3, 5), (5, 5), (5, 3)]],
+])
+def test_monotone_band_triangulation_covers_the_region(loops):
+    """The band triangulator: counter-clockwise triangles whose areas add up to the
+    region's (outer loop less its holes), built from the loops' own vertices."""
+    from softgl.glu_nurbs import _ccw, _monotone_triangles
+    tris = _ccw(_monotone_triangles(loops))
+    assert all(_area(t) > 0 for t in tris)
+    assert sum(_area(t) for t in tris) == pytest.approx(sum(_area(lp) for lp in loops), rel=1e-12)
+    corners = {tuple(map(float, p)) for lp in loops for p in lp}
+    assert {tuple(map(float, p)) for t in tris for p in t} <= corners
