@@ -472,6 +472,7 @@ def make_handler(app):
 
         def _body(self):
             """The request's JSON object, or None once a refusal has been sent."""
+            asked = self.close_connection               # what the request's protocol and Connection ask
             self.close_connection = True                # until the body is known to be read whole
             if self.headers.get("Transfer-Encoding") is not None:
                 return self._fail(400, "a message must have a Content-Length, not a Transfer-Encoding")
@@ -485,7 +486,7 @@ def make_handler(app):
             if len(body) < length:
                 log_closed(self.client_address, f"POST {self.path}", ConnectionAbortedError())
                 return None                             # the client left: nothing to apply, nobody to tell
-            self.close_connection = False
+            self.close_connection = asked
             if json_depth(body) > MAX_DEPTH:
                 return self._fail(400, f"a message may nest at most {MAX_DEPTH} deep")
             try:

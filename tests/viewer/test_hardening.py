@@ -256,3 +256,20 @@ def test_a_stderr_nobody_reads_does_not_block_the_server(srv, monkeypatch):
         assert threading.active_count() <= baseline + 1    # + the log writer, blocked on stderr
     finally:
         blocked.release.set()
+
+
+@pytest.mark.parametrize("message", [{"orbit": [10, 5]}, {"zoom": 2, "teleport": 1}])
+def test_a_post_asking_connection_close_is_closed_once_answered(srv, message):
+    """The server closes the connection after its answer when the request says
+    ``Connection: close``, accepted or refused, instead of holding it until the idle timeout."""
+    srv.request_timeout = 600.0                  # a connection left open would outlast the client
+    port = srv.server_address[1]
+    body = json.dumps(message).encode()
+    head = (f"POST /input HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nConnection: close\r\n"
+            f"Content-Type: application/json\r\nX-Softgl-Token: {srv.token}\r\nContent-Length: {len(body)}\r\n\r\n")
+    with socket.create_connection(("127.0.0.1", port), timeout=60) as sock:
+        sock.sendall(head.encode() + body)
+        reply = b""
+        while chunk := sock.recv(65536):         # ends at the server's close; a timeout fails the test
+            reply += chunk
+    assert reply.split(b" ", 2)[1] in (b"200", b"400")
