@@ -123,15 +123,37 @@ def gallery(tmp_path_factory):
     return SimpleNamespace(path=out, stdout=p.stdout, stderr=p.stderr)
 
 
+def _kernels_with_several_signatures():
+    """The report of kernels this process used with two sets of argument types, or ''."""
+    if "softgl.core.kernel_cache" not in sys.modules:
+        return ""
+    several = sys.modules["softgl.core.kernel_cache"].versions_in_this_process()
+    return "\n".join(f"  {name}:\n" + "\n".join(f"    {s[:200]}" for s in sigs) for name, sigs in several.items())
+
+
+_WORKER_REPORTS = []          # in the controller of a pytest-xdist run: what each worker found
+
+
+def pytest_testnodedown(node, error):
+    """(pytest-xdist, in the controller) a worker's report, for pytest_sessionfinish."""
+    report = getattr(node, "workeroutput", {}).get("several_signatures")
+    if report:
+        _WORKER_REPORTS.append(report)
+
+
 def pytest_sessionfinish(session, exitstatus):
     """Fail the run when a kernel was used with two sets of argument types: each kernel
-    compiles once, for inputs normalised before they reach it (issue: compile once)."""
-    if "softgl.core.kernel_cache" not in sys.modules:
+    compiles once, for inputs normalised before they reach it (issue: compile once). A
+    pytest-xdist worker hands its report to the controller, which fails the run."""
+    text = _kernels_with_several_signatures()
+    workeroutput = getattr(session.config, "workeroutput", None)
+    if workeroutput is not None:
+        if text:
+            workeroutput["several_signatures"] = text
         return
-    several = sys.modules["softgl.core.kernel_cache"].versions_in_this_process()
-    if several:
+    text = "\n".join(r for r in [text, *_WORKER_REPORTS] if r)
+    if text:
         reporter = session.config.pluginmanager.get_plugin("terminalreporter")
-        text = "\n".join(f"  {name}:\n" + "\n".join(f"    {s[:200]}" for s in sigs) for name, sigs in several.items())
         message = f"kernels used with more than one set of argument types (normalise their inputs):\n{text}"
         if reporter:
             reporter.write_line(message, red=True)
