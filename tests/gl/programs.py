@@ -81,3 +81,13 @@ def error_code(GL, call, *args):
             raise
         return int(e.err)
     return int(GL.glGetError())
+
+
+def answers_on_both(mesa, answers, width=4, height=4, api=None):
+    """``(Mesa's, softgl's)`` results of ``answers(GL)``, each run on a fresh context of its
+    side: PyOpenGL on Mesa, and ``api`` (default ``softgl.gl``) on softgl."""
+    from softgl import gl
+    got = {}
+    mesa.render(lambda GL: got.setdefault("mesa", answers(GL)), width, height)
+    gl.create_context(width, height)
+    return got["mesa"], answers(api if api is not None else gl)

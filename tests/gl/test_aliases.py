@@ -6,6 +6,8 @@ import pytest
 
 from softgl import gl
 
+from .programs import answers_on_both
+
 
 def _lit_scene(GL):
     GL.glClearColor(0.1, 0.1, 0.2, 1.0)
@@ -177,11 +179,8 @@ def _textures(GL):
 
 
 def test_typed_texture_calls_match_mesa_value_by_value(mesa):
-    got = {}
-    mesa.render(lambda GL: got.setdefault("mesa", _textures(GL)), 4, 4)
-    gl.create_context(4, 4)
-    ours = _textures(gl)
-    for key, expected in got["mesa"].items():
+    theirs, ours = answers_on_both(mesa, _textures)
+    for key, expected in theirs.items():
         if key[0] == "upload":
             assert ours[key] == expected, key
             continue

@@ -11,6 +11,8 @@ import pytest
 from softgl import gl
 from softgl.gl import _enums as E
 
+from .programs import answers_on_both
+
 KINDS = ["VERTEX", "NORMAL", "COLOR", "TEXTURE_COORD", "EDGE_FLAG", "INDEX", "SECONDARY_COLOR", "FOG_COORD"]
 QUERIES = [f"GL_{k}_ARRAY{p}" for k in KINDS for p in ("", "_SIZE", "_TYPE", "_STRIDE", "_BUFFER_BINDING")
            if hasattr(E, f"GL_{k}_ARRAY{p}")]
@@ -90,11 +92,8 @@ def stages(GL):
 
 
 def test_array_queries_and_client_attrib_stack_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda GL: got.setdefault("mesa", stages(GL)), 4, 4)
-    gl.create_context(4, 4)
-    ours = stages(gl)
-    for (stage, want), (_, have) in zip(got["mesa"], ours):
+    theirs, ours = answers_on_both(mesa, stages)
+    for (stage, want), (_, have) in zip(theirs, ours):
         diff = {q: (have[q], want[q]) for q in want if have[q] != want[q]}
         assert not diff, f"{stage}: softgl, Mesa: {diff}"
 

@@ -4,8 +4,9 @@ are GL_INVALID_ENUM for a copy (GL 2.1 section 3.8.2 lists only the enums), and 
 unknown value is GL_INVALID_ENUM for a copy where glTexImage gives GL_INVALID_VALUE."""
 import pytest
 
-from softgl import gl
 from softgl.gl import _enums as E
+
+from .programs import answers_on_both
 
 FORMATS = ["GL_ALPHA", "GL_ALPHA4", "GL_ALPHA8", "GL_ALPHA12", "GL_ALPHA16", "GL_LUMINANCE", "GL_LUMINANCE4",
            "GL_LUMINANCE8", "GL_LUMINANCE16", "GL_LUMINANCE_ALPHA", "GL_LUMINANCE4_ALPHA4", "GL_LUMINANCE8_ALPHA8",
@@ -45,9 +46,7 @@ def answers(GL, internalformat):
 
 @pytest.mark.parametrize("name, value", VALUES, ids=[v[0] for v in VALUES])
 def test_copy_and_tex_image_formats_match_mesa(mesa, name, value):
-    got = {}
-    mesa.render(lambda GL: got.setdefault("mesa", answers(GL, value)), 4, 4)
-    gl.create_context(4, 4)
-    assert answers(gl, value) == got["mesa"]
+    want, have = answers_on_both(mesa, lambda GL: answers(GL, value))
+    assert have == want
     if value in (1, 2, 3, 4):
-        assert [a[1] for a in got["mesa"]] == [E.GL_INVALID_ENUM, E.GL_INVALID_ENUM, 0, 0]
+        assert [a[1] for a in want] == [E.GL_INVALID_ENUM, E.GL_INVALID_ENUM, 0, 0]

@@ -10,6 +10,8 @@ import pytest
 from softgl import gl
 from softgl.pyopengl import gl_namespace
 
+from ..gl.programs import answers_on_both
+
 
 class Namespace:
     def __init__(self, names):
@@ -97,11 +99,8 @@ def results(GL):
 
 
 def test_read_backs_return_what_pyopengl_returns(mesa):
-    got = {}
-    mesa.render(lambda GL: got.setdefault("mesa", results(GL)), 4, 4)
-    gl.create_context(4, 4)
-    ours = results(CHECKED)
-    for (name, _), want, have in zip(CALLS, got["mesa"], ours):
+    theirs, ours = answers_on_both(mesa, results, api=CHECKED)
+    for (name, _), want, have in zip(CALLS, theirs, ours):
         if isinstance(want, ctypes.Array):      # a list given: a ctypes array of the type, filled
             assert isinstance(have, ctypes.Array) and have._type_ is want._type_, name
             assert list(have) == list(want), name
