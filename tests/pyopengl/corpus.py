@@ -31,6 +31,7 @@ CORPUS = {
     "glerror_handling": (3, [{"frame": 1, "key": "x"}, {"frame": 2, "key": "q"}], 3),
     "unchecked_errors": (1, [], 0),
     "numpy_arrays": (1, [], 0),
+    "nehe11_wave_edge": (1, [], 0),
     "glut_shapes_fog": (5, [{"frame": 1, "key": "s"}, {"frame": 2, "key": "f"}, {"frame": 3, "key": "w"},
                             {"frame": 4, "key": "\x1b"}], 0),
 }

@@ -106,9 +106,6 @@ BLANK = {"NeHe/lesson1.py", "GLUT/tom/text.py"}
 
 # programs of DEMOS that do not yet agree (run by the driver, not by test_demo_corpus): why
 NOT_PASSING = {
-    "NeHe/lesson11.py": "glPolygonMode(GL_FRONT, GL_LINE) over back faces filled, on a non-planar "
-                        "quad mesh: where a front face's edge lines lie on the filled back faces softgl "
-                        "keeps other pixels than llvmpipe (96.2% agree, max 128)",
     "proesch/nurbs/nurbs.py": "a lit NURBS surface trimmed by PWL and NURBS loops (a square and a circular "
                               "hole): softgl's slicer triangulates the trimmed patches otherwise than "
                               "libGLU and the shading streaks (91% agree, max 255)",

@@ -9,7 +9,7 @@ loop: ``glutMainLoop`` runs softgl.glut_window's offscreen loop over the same vi
 clock (reshape once and the visibility callbacks; then each frame: due timers, that frame's events, idle, and the
 display function when a redisplay is posted), so both sides draw the same frames.
 The window draws into a framebuffer object of its size (no pixel-ownership test under
-Xvfb); each ``glutSwapBuffers`` (or the end of a display function that never swaps)
+Xvfb), turned y-down as the window's own buffer is (flip_window_y); each ``glutSwapBuffers`` (or the end of a display function that never swaps)
 keeps a frame. The npz holds ``frames`` (N, H, W, 4) uint8, top row first, the
 renderer string and the program's exit code.
 """
@@ -33,6 +33,20 @@ if len(sys.argv) > 4 and "OpenGL.ERROR_CHECKING = False" in Path(sys.argv[4]).re
 from OpenGL import GL, GLUT  # noqa: E402
 
 FRAME_MS = 1000.0 / 60.0
+FRAMEBUFFER_FLIP_Y_MESA = 0x8BBB      # GL_MESA_framebuffer_flip_y
+
+
+def flip_window_y(GL):
+    """Make the bound framebuffer object draw as a window does on Mesa.
+
+    llvmpipe rasterizes a window-system buffer (a GLUT window, an OSMesa buffer) y-down, with
+    the viewport flipped, and a framebuffer object y-up: the same program then puts ties (a
+    pixel centre on an edge, a line end on a pixel edge, equal depths) on other pixels.
+    GL_MESA_framebuffer_flip_y gives the object a window's orientation, so the frames are
+    the ones a real freeglut window on llvmpipe shows (checked: identical to OSMesa's)."""
+    if b"GL_MESA_framebuffer_flip_y" not in GL.glGetString(GL.GL_EXTENSIONS):
+        raise RuntimeError("the reference needs GL_MESA_framebuffer_flip_y (Mesa 18.3 or later)")
+    GL.glFramebufferParameteri(GL.GL_FRAMEBUFFER, FRAMEBUFFER_FLIP_Y_MESA, 1)
 
 
 class Loop:
@@ -56,6 +70,7 @@ class Loop:
         GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH24_STENCIL8, self.width, self.height)
         GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
         assert GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) == GL.GL_FRAMEBUFFER_COMPLETE
+        flip_window_y(GL)
         GL.glViewport(0, 0, self.width, self.height)
         return window
 
