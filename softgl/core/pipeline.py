@@ -260,7 +260,7 @@ def float32_window_fused(p_object, geometry, fb_height):
     return np.stack([x, y], 1)
 
 
-FUSED_WINDOW = {assembly.KIND_POINTS: False, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
+FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
 
 
 def mesa_window_xy(win, p_object, geometry, fb_height, fused):
@@ -326,8 +326,9 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        # Lines agree with Mesa with a fused viewport transform, points and triangles without:
-        # measured against llvmpipe (whole, half and quarter-pixel vertices), not derived
+        # Lines and points agree with Mesa with a fused viewport transform, triangles without:
+        # measured against llvmpipe (whole, half and quarter-pixel vertices; for points, a
+        # 1/512 pixel off the half-pixel ties of even sizes), not derived
         mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]])
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 

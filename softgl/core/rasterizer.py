@@ -34,6 +34,7 @@ from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods,
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
+from .point_pixels import llvmpipe_point_centres
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
@@ -696,6 +697,7 @@ def point_sizes(var, points, fstate):
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
 
+    Each point's pixels are those llvmpipe's point set-up picks (:func:`llvmpipe_point_centres`).
     Attenuated points (:func:`point_sizes`) are drawn in order, each run of points of one
     drawn size as one kernel call."""
     keep = _drawable(win, points)
@@ -707,6 +709,7 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
     sizes = point_sizes(var, points, fstate)
     if istate[I_POINT_SPRITE] & 1:
         return _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes)
+    win = llvmpipe_point_centres(win, points, fb.color.shape[0])
     with stage("raster"):
         if sizes is None:
             _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
