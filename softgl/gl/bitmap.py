@@ -28,6 +28,20 @@ ORIGIN_EPSILON = 0.0001
 FAR = 2.0 ** 30
 
 
+def bitmap_corner(raster, origin):
+    """The pixel column (or row) of a bitmap's lower-left corner, as Mesa's _mesa_Bitmap
+    computes it: ``IFLOOR(raster + epsilon - origin)`` in float32. IFLOOR's float trick
+    (the difference of two biased floats' bits) gives 0 for NaN, so a NaN raster position
+    or origin puts the corner at 0 (checked: a NaN yorig draws the bitmap from row 0); None
+    where the corner is so far off that no framebuffer holds a pixel of it."""
+    f = np.float32
+    with np.errstate(all="ignore"):
+        corner = (f(raster) + f(ORIGIN_EPSILON)) - f(origin)
+    if np.isnan(corner):
+        return 0
+    return int(np.floor(corner)) if abs(corner) < FAR else None
+
+
 class RasterPosition:
     """GL's current raster position (GL 2.1 table 6.5), initially (0, 0, 0, 1), valid, white."""
 
@@ -208,12 +222,11 @@ def draw_bitmaps(c, bitmaps):
     xs, ys = [], []
     x, y = r.window[0], r.window[1]
     for xorig, yorig, xmove, ymove, bits in bitmaps:
-        x0, y0 = x - xorig + ORIGIN_EPSILON, y - yorig + ORIGIN_EPSILON
-        # a non-finite or far-off origin puts every fragment outside any framebuffer
-        if bits is not None and bits.size and abs(x0) < FAR and abs(y0) < FAR:
+        x0, y0 = bitmap_corner(x, xorig), bitmap_corner(y, yorig)
+        if bits is not None and bits.size and x0 is not None and y0 is not None:
             j, i = np.nonzero(bits)
-            xs.append(int(np.floor(x0)) + i)
-            ys.append(int(np.floor(y0)) + j)
+            xs.append(x0 + i)
+            ys.append(y0 + j)
         x, y = x + xmove, y + ymove
     r.window = (x, y) + tuple(r.window[2:])
     if xs:

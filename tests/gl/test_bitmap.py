@@ -131,3 +131,37 @@ def test_non_finite_bitmap_arguments_are_no_error_as_on_mesa(mesa):
     mesa.render(lambda gl: got.setdefault("mesa", calls(gl)), 8, 8)
     sgl.create_context(8, 8)
     assert calls(sgl) == got["mesa"] == 0
+
+
+NAN, INF = float("nan"), float("inf")
+# name: (xorig, yorig, moves before the bitmap, its pixels on the 16x16 buffer). A NaN corner
+# coordinate is 0 on Mesa (IFLOOR of NaN), an infinite or far-off one draws nothing
+# (tools/fuzz_gl.py found the NaN yorig)
+NON_FINITE_ORIGINS = {
+    "nan_yorig": (0, NAN, [], 28),
+    "nan_xorig": (NAN, 0, [], 28),
+    "nan_x_move": (0, 0, [(NAN, 0)], 28),
+    "nan_y_move_then_more": (0, 0, [(2, NAN), (3, 1)], 20),     # columns 10..17 of 16
+    "inf_minus_inf_move": (1, 0, [(INF, 0), (-INF, 0)], 28),
+    "inf_yorig": (0, INF, [], 0),
+    "far_xorig": (-3e9, 0, [], 0),
+}
+
+
+@pytest.mark.parametrize("name", list(NON_FINITE_ORIGINS))
+def test_non_finite_bitmap_origins_draw_where_mesa_draws(mesa, name):
+    xorig, yorig, moves, pixels = NON_FINITE_ORIGINS[name]
+
+    def draw(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(0, 16, 0, 16, -1, 1)
+        gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
+        gl.glColor3f(1.0, 0.8, 0.3)
+        gl.glRasterPos2f(5.0, 6.0)
+        for xmove, ymove in moves:
+            gl.glBitmap(0, 0, 0, 0, xmove, ymove, None)
+        gl.glBitmap(8, 7, xorig, yorig, 0, 0, bytes([0xff, 0x81, 0xc3, 0xe7, 0x18, 0x3c, 0x11]))
+
+    ref, got = mesa.render(draw, 16, 16), render_softgl(draw, 16, 16)
+    np.testing.assert_array_equal(got[..., :3], ref[..., :3])
+    assert (ref[..., :3] > 0).any(axis=2).sum() == pixels
