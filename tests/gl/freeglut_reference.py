@@ -5,7 +5,8 @@
 Run by tests/gl/test_shapes.py in a subprocess: freeglut's shapes need glutInit and a
 current GLUT window, hence an X display (Xvfb), and LIBGL_ALWAYS_SOFTWARE=1 makes its GL
 llvmpipe. Each program (tests/gl/shape_programs.GLUT) gets a fresh window and context
-and draws into a framebuffer object of its size (no pixel-ownership test to fail); the
+and draws into a framebuffer object of its size (no pixel-ownership test to fail),
+turned y-down as a window's buffer is (flip_window_y); the
 pixels are saved as ``(h, w, 4) uint8``, top row first, under the program's name.
 ``--programs text_programs`` draws tests/gl/text_programs.GLUT instead and also saves
 its font metrics (``metrics`` there) under ``metric:NAME``; ``--state MODULE`` runs
@@ -49,6 +50,22 @@ class FreeGLUT:
         return func
 
 
+FRAMEBUFFER_FLIP_Y_MESA = 0x8BBB      # GL_MESA_framebuffer_flip_y
+
+
+def flip_window_y(GL):
+    """Make the bound framebuffer object draw as a window does on Mesa.
+
+    llvmpipe rasterizes a window-system buffer (a GLUT window, an OSMesa buffer) y-down, with
+    the viewport flipped, and a framebuffer object y-up: the same program then puts ties (a
+    pixel centre on an edge, a line end on a pixel edge, equal depths) on other pixels.
+    GL_MESA_framebuffer_flip_y gives the object a window's orientation, so the pixels are
+    the ones a real freeglut window on llvmpipe shows (checked: identical to OSMesa's)."""
+    if b"GL_MESA_framebuffer_flip_y" not in GL.glGetString(GL.GL_EXTENSIONS):
+        raise RuntimeError("the reference needs GL_MESA_framebuffer_flip_y (Mesa 18.3 or later)")
+    GL.glFramebufferParameteri(GL.GL_FRAMEBUFFER, FRAMEBUFFER_FLIP_Y_MESA, 1)
+
+
 def render(draw, width, height):
     GLUT.glutInitWindowSize(width, height)
     window = GLUT.glutCreateWindow(b"softgl reference")
@@ -64,6 +81,7 @@ def render(draw, width, height):
         GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_STENCIL_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
         if GL.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER) != GL.GL_FRAMEBUFFER_COMPLETE:
             raise RuntimeError("the reference framebuffer is incomplete")
+        flip_window_y(GL)
         GL.glViewport(0, 0, width, height)
         draw(GL, GLU, FreeGLUT())
         GL.glFinish()
