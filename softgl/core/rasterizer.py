@@ -490,10 +490,13 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
 
 @njit(cache=True)
 def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil, texels, levels, ui, uf):
-    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major).
+    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major), as
+    llvmpipe draws a line: a parallelogram w pixels across.
 
     Along the major axis a pixel is drawn when its centre lies in [start, end): the
-    half-open rule that makes connected strips draw each shared endpoint once.
+    half-open rule that makes connected strips draw each shared endpoint once. Across it,
+    a centre exactly on one of the parallelogram's long edges is drawn for the edge that
+    llvmpipe's fill rule takes (see the run's set-up below), decided on the 1/256 grid.
     """
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
@@ -519,10 +522,21 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
         # only the part of the major axis inside the clip rectangle
         i0 = max(math.ceil(lo - 0.5), cx0 if x_major else cy0)
         i1 = min(math.ceil(hi - 0.5), cx1 if x_major else cy1)
+        # the run across the line, exactly on the 1/256 grid: centres c with
+        # -w/2 <= c - v < w/2, or -w/2 < c - v <= w/2 for an x-major line rising to the right,
+        # whose upper edge llvmpipe's fill rule takes (its edges' dcdx < 0)
+        pu, pv = np.int64(u0 * SUBPIXEL), np.int64((ay if x_major else ax) * SUBPIXEL)
+        span = np.int64(du * SUBPIXEL)
+        rise = np.int64(((by - ay) if x_major else (bx - ax)) * SUBPIXEL)
+        if span < 0:
+            span, rise = -span, -rise
+        upper = x_major and rise > 0
+        half_w = np.int64(width) * HALF * span
+        step = SUBPIXEL * span
         for i in range(i0, i1):
             t = (i + 0.5 - u0) / du
-            v = (ay + t * dy) if x_major else (ax + t * dx)
-            j0 = math.ceil(v - width * 0.5 - 0.5)
+            n = ((np.int64(i) << SUBPIXEL_BITS) + HALF - pu) * rise + (pv - HALF) * span - half_w
+            j0 = n // step + 1 if upper else -((-n) // step)
             # Perspective-correct parameter
             pa, pb = (1.0 - t) * win[a, 3], t * win[b, 3]
             q = pb / (pa + pb)

@@ -62,3 +62,45 @@ def test_line_ends_match_llvmpipe(mesa, name):
         differ += int((either & (d > 2)).sum())
     assert drawn > 300
     assert differ == 0, f"{name}: {differ} of {drawn} drawn pixels differ from llvmpipe"
+
+
+def _lines(segments, colours, width, transform=None, size=(SIZE, SIZE)):
+    def draw(gl):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, size[0], 0, size[1], -1, 1)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        if transform:
+            transform(gl)
+        gl.glLineWidth(width)
+        gl.glBegin(gl.GL_LINES)
+        for (a, b), c in zip(segments, colours):
+            gl.glColor3f(*(float(v) for v in c))
+            gl.glVertex2f(*(float(v) for v in a))
+            gl.glVertex2f(*(float(v) for v in b))
+        gl.glEnd()
+    return draw
+
+
+def _differing(mesa, draw, size=(SIZE, SIZE)):
+    ref, got = mesa.render(draw, *size), render_softgl(draw, *size)
+    either = (ref[..., :3].max(axis=2) > 0) | (got[..., :3].max(axis=2) > 0)
+    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(axis=2)
+    return int(either.sum()), int((either & (d > 2)).sum())
+
+
+@pytest.mark.parametrize("width", [1, 2, 3, 4])
+def test_line_runs_on_pixel_centre_ties_match_llvmpipe(mesa, width):
+    """Lines from whole, half, quarter and eighth-pixel end points, whose long edges pass
+    exactly through pixel centres: llvmpipe's fill rule takes the upper centre of an
+    x-major line rising to the right and the lower one otherwise (softgl.core.rasterizer)."""
+    rng = np.random.default_rng(width)
+    drawn = differ = 0
+    for _ in range(20):
+        ends = rng.integers(4, SIZE - 4, (6, 2, 2)) + rng.choice([0.0, 0.5, 0.25, 0.125], (6, 2, 2))
+        d, n = _differing(mesa, _lines(ends, rng.uniform(0.3, 1.0, (6, 3)), width))
+        drawn, differ = drawn + d, differ + n
+    assert drawn > 1000
+    assert differ == 0, f"{differ} of {drawn} drawn pixels differ from llvmpipe"
