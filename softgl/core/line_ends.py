@@ -47,6 +47,10 @@ def llvmpipe_line_ends(win, var, segs, height=None):
     -------
     win, var : the inputs with 2 S rows appended (each segment's moved end points)
     segs : (S, 2) int64, indices of those rows (int64, as the kernels index vertices)
+    x_major : (S,) uint8, 1 where llvmpipe draws the segment x-major: ``|dx| >= |dy|`` of its
+        float32 end points before they move. Moved and snapped, a line within a rounding
+        error of 45 degrees can lean the other way; the major axis decides which pixels the
+        rest of its length draws (a 2-pixel-wide line's run is two rows, or two columns).
     """
     a, b = segs[:, 0].astype(np.int64), segs[:, 1].astype(np.int64)
     y_win = win[:, 1] if height is None else height - win[:, 1]
@@ -123,4 +127,4 @@ def llvmpipe_line_ends(win, var, segs, height=None):
     win2 = np.concatenate([win, ends[0][0], ends[1][0]])
     var2 = np.concatenate([var, ends[0][1], ends[1][1]])
     segs2 = np.stack([np.arange(n, n + count), np.arange(n + count, n + 2 * count)], axis=1).astype(np.int64)
-    return win2, var2, segs2
+    return win2, var2, segs2, x_major.astype(np.uint8)

@@ -489,9 +489,9 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
 
 
 @njit(cache=True)
-def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil, texels, levels, ui, uf):
-    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major), as
-    llvmpipe draws a line: a parallelogram w pixels across.
+def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth, stencil, texels, levels, ui, uf):
+    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major, where
+    ``x_majors[s]`` is 0), as llvmpipe draws a line: a parallelogram w pixels across.
 
     Along the major axis a pixel is drawn when its centre lies in [start, end): the
     half-open rule that makes connected strips draw each shared endpoint once. Across it,
@@ -513,7 +513,7 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
         back = ist[I_TWO_SIDED] != 0 and facing[s] == 0
         col = V_BACK if back else V_FRONT
         spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
-        x_major = abs(dx) >= abs(dy)
+        x_major = x_majors[s] != 0
         if x_major:
             u0, u1, du = ax, bx, dx
         else:
@@ -688,10 +688,11 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
         segs, prov, facing = segs[moving], prov[moving], facing[moving]
     fstate = _sizes_clamped(fstate)
     if len(segs):
-        win, var, segs = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
+        win, var, segs, x_major = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
         win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
-            _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+            _raster_lines(win, var, segs, prov, facing, x_major, istate, fstate, fb.color, fb.depth, fb.stencil,
+                          *textures)
 
 
 def point_sizes(var, points, fstate):

@@ -104,3 +104,20 @@ def test_line_runs_on_pixel_centre_ties_match_llvmpipe(mesa, width):
         drawn, differ = drawn + d, differ + n
     assert drawn > 1000
     assert differ == 0, f"{differ} of {drawn} drawn pixels differ from llvmpipe"
+
+
+def test_a_line_a_rounding_error_from_45_degrees_keeps_llvmpipes_major_axis(mesa):
+    """The first stroke of GLUT_STROKE_MONO_ROMAN's 'n' in tests/gl/text_programs.py's
+    stroke_characters (two glyph advances and a 0.12 scale on a 240 x 120 window): |dx| >=
+    |dy| in float32, so llvmpipe draws it x-major, two rows per column, though its snapped,
+    moved ends lean the other way."""
+    def transform(gl):
+        gl.glTranslatef(8.0, 8.0, 0.0)
+        gl.glScalef(0.12, 0.12, 1.0)
+        gl.glTranslatef(104.76200103759766, 0.0, 0.0)
+        gl.glTranslatef(104.76200103759766, 0.0, 0.0)
+    size = (240, 120)
+    draw = _lines([((26.1905, 47.619), (40.4762, 61.9048))], [(1, 1, 1)], 2, transform, size)
+    drawn, differ = _differing(mesa, draw, size)
+    assert drawn >= 4
+    assert differ == 0

@@ -63,12 +63,13 @@ def _near(a, b):
 
 @pytest.mark.parametrize("name", STROKE_PROGRAMS)
 def test_stroke_text_matches_freeglut(freeglut_text, name):
-    """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule
+    """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule and major axis
     (softgl.core.line_ends). Every pixel either side draws is at most one pixel from one
-    the other draws; pixel for pixel a few line ends still differ where Mesa's float32
-    transforms put an end point on the other side of a pixel's diamond than softgl's
-    float64 ones (measured 99.82%, 99.68% and, for the rotated and 2-pixel-wide lines,
-    99.13% of the drawn pixels alike: 4, 7 and 7 pixels)."""
+    the other draws; pixel for pixel the two upright pages agree exactly, and the rotated,
+    2-pixel-wide lines on 99.25% of the drawn pixels (6 of 801 differ, measured), where
+    Mesa's float32 modelview, summing glutStrokeCharacter's translations, puts a line
+    within a rounding error of 45 degrees on the other major axis than softgl's float64
+    one."""
     ref, got = freeglut_text[name], _softgl(name)
     assert_sparse_match(f"glut_text_{name}", ref, got, min_share=0.99)
     bg = ref[0, 0, :3].astype(int)
