@@ -112,7 +112,6 @@ NOT_PASSING = {
     "proesch/nurbsCurve/nurbsCurve.py": "a 2-pixel-wide NURBS curve at GLU_SAMPLING_TOLERANCE: a few pixels "
                                         "off at the polyline's joints; 91.9% of the drawn pixels agree "
                                         "(99.7% of the frame)",
-    "da/dots.py": "glVertexPointerd points: 99.2% of the drawn pixels agree (max 255)",
     "NeHe/lesson42.py": "fails on the reference too: numpy 2 has no ndarray.tostring",
     "NeHe/lesson43/lesson43.py": "fails on the reference too: PIL's raqm_layout() fails on Test.ttf",
 }
