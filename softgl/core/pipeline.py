@@ -175,9 +175,10 @@ def _facing(win, tris, front_ccw):
 
 
 def _edges_of(tris, eflags):
-    """Boundary edges of triangles as segments, and the triangle each came from, in order."""
+    """Boundary edges of triangles as segments, and the triangle each came from, in the order
+    Mesa's unfilled stage draws them: triangle by triangle, edges v2-v0, v0-v1, v1-v2."""
     segs, src = [], []
-    for k in range(3):
+    for k in (2, 0, 1):
         sel = np.flatnonzero(eflags & (1 << k))
         segs.append(np.stack([tris[sel, k], tris[sel, (k + 1) % 3]], 1))
         src.append(sel)
@@ -409,11 +410,14 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
     if geometry.cull & CULL_BACK:
         keep &= facing == 1
     tris, prov, eflags, facing = tris[keep], prov[keep], eflags[keep], facing[keep]
+    if len(tris) == 0:
+        return
     face_mode = np.where(facing == 1, mode_front, mode_back)
-    for mode in (FILL, LINE, POINT):
-        sel = face_mode == mode
-        if not sel.any():
-            continue
+    # in primitive order, as Mesa's unfilled stage sends each triangle on: a filled back face
+    # drawn after a front face's lines covers them; each run of one mode is one draw
+    cuts = np.flatnonzero(np.diff(face_mode)) + 1
+    for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(face_mode)]):
+        mode, sel = face_mode[lo], slice(lo, hi)
         if mode == FILL:
             istate_fill = istate.copy()
             istate_fill[I_CULL] = 0
@@ -428,7 +432,7 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
                 continue
             segs, src = _edges_of(tris[sel], eflags[sel])
             rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
-        else:
+        elif mode == POINT:
             t = tris[sel]
             flags = eflags[sel]
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])

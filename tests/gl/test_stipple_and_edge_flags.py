@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from .programs import setup_2d, coloured_shape
+from ..conftest import render_softgl
 
 STAR = [(48 + 30 * np.cos(a), 36 + 30 * np.sin(a)) for a in np.linspace(0, 2 * np.pi, 9)[:-1]]
 ZIGZAG = [(8 + 10 * k, 16 + 36 * (k % 2)) for k in range(9)]
@@ -179,6 +180,34 @@ def test_quads_split_as_mesa_in_each_polygon_mode(compare, front, back):
         gl.glPolygonMode(gl.GL_BACK, getattr(gl, back))
         _quads_both_faces(gl)
     compare(draw)
+
+
+def _overlapping_quads(gl):
+    # front (lines), back (filled) over its lines, front again (lines) over the fill
+    gl.glBegin(gl.GL_QUADS)
+    for colour, corners in (((1, 0, 0), ((4, 4), (40, 4), (40, 40), (4, 40))),
+                            ((0, 0, 1), ((20, 20), (20, 60), (60, 60), (60, 20))),
+                            ((0, 1, 0), ((30, 2), (90, 2), (90, 36), (30, 36)))):
+        gl.glColor3f(*colour)
+        for x, y in corners:
+            gl.glVertex2f(x + 0.3, y + 0.3)
+    gl.glEnd()
+
+
+@pytest.mark.parametrize("front, back", [("GL_LINE", "GL_FILL"), ("GL_POINT", "GL_FILL"), ("GL_LINE", "GL_POINT")])
+def test_faces_of_different_modes_draw_in_primitive_order(mesa, front, back):
+    """Mesa's unfilled stage sends each triangle on as its face's mode says, in order: a
+    filled back face drawn after a front face's lines covers them (no depth test); softgl
+    drew all filled faces first. Compared pixel for pixel."""
+    def draw(gl):
+        setup_2d(gl)
+        gl.glPointSize(3.0)
+        gl.glPolygonMode(gl.GL_FRONT, getattr(gl, front))
+        gl.glPolygonMode(gl.GL_BACK, getattr(gl, back))
+        _overlapping_quads(gl)
+    ref, got = mesa.render(draw, 96, 72), render_softgl(draw, 96, 72)
+    assert (ref[..., 2] > 0).sum() >= 36      # the blue quad: four 3 x 3 points, or its fill
+    np.testing.assert_array_equal(got[..., :3], ref[..., :3])
 
 
 def _flagged_polygons(gl, use_array=False, offset=0.0):
