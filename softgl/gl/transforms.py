@@ -28,23 +28,19 @@ def float32_product(a, b):
     return p.astype(np.float64)
 
 
-# Mesa keeps its matrix stacks in float32 and multiplies them in float32. Where a pixel
-# centre falls on a texel edge the last bit of the texture matrix decides the texel (cos 90
-# degrees is -4.4e-8 in float32, not 0), so the texture stack holds the float32 values Mesa
-# holds. The modelview and projection stacks stay float64: the window positions that decide
-# ties are recomputed in Mesa's float32 where they matter (softgl.core.stipple.float32_window),
-# and the line-end rules are matched to float64 positions of whole-pixel vertices.
-def _float32_stack(c):
-    return c.matrix_mode == E.GL_TEXTURE
-
-
+# Mesa keeps its matrix stacks in float32 and multiplies them in float32, and so does softgl,
+# every stack. Where a pixel centre falls on a texel edge the last bit of the texture matrix
+# decides the texel (cos 90 degrees is -4.4e-8 in float32, not 0); where a line lies within a
+# rounding error of 45 degrees, or an end point on a pixel's diamond, the last bit of the
+# modelview decides its pixels: glutStrokeCharacter's text sums one glTranslatef per glyph,
+# and float64 sums put a rotated page's lines elsewhere than freeglut's on llvmpipe.
 def _load(c, m):
-    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64) if _float32_stack(c) else m
+    c.stack()[-1] = np.asarray(m, np.float32).astype(np.float64)
 
 
 def _mult(c, m):
     s = c.stack()
-    s[-1] = float32_product(s[-1], m) if _float32_stack(c) else s[-1] @ m
+    s[-1] = float32_product(s[-1], m)
 
 
 @glfunc()

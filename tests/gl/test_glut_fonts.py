@@ -51,31 +51,14 @@ def test_bitmap_text_matches_freeglut(freeglut_text, name):
     assert_sparse_match(f"glut_text_{name}", freeglut_text[name], _softgl(name))
 
 
-def _near(a, b):
-    """Pixels of ``a`` with a pixel of ``b`` in their 3 x 3 neighbourhood."""
-    padded = np.pad(b, 1)
-    grown = np.zeros_like(b)
-    for dy in (0, 1, 2):
-        for dx in (0, 1, 2):
-            grown |= padded[dy:dy + b.shape[0], dx:dx + b.shape[1]]
-    return a & grown
-
-
 @pytest.mark.parametrize("name", STROKE_PROGRAMS)
 def test_stroke_text_matches_freeglut(freeglut_text, name):
-    """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule and major axis
-    (softgl.core.line_ends). Every pixel either side draws is at most one pixel from one
-    the other draws; pixel for pixel the two upright pages agree exactly, and the rotated,
-    2-pixel-wide lines on 99.25% of the drawn pixels (6 of 801 differ, measured), where
-    Mesa's float32 modelview, summing glutStrokeCharacter's translations, puts a line
-    within a rounding error of 45 degrees on the other major axis than softgl's float64
-    one."""
+    """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule, major axis and
+    fill rule (softgl.core.line_ends, softgl.core.rasterizer) from the float32 modelview
+    that glutStrokeCharacter's translations sum up (softgl.gl.transforms): pixel for pixel
+    as freeglut draws them, the rotated 2-pixel-wide text included."""
     ref, got = freeglut_text[name], _softgl(name)
-    assert_sparse_match(f"glut_text_{name}", ref, got, min_share=0.99)
-    bg = ref[0, 0, :3].astype(int)
-    a = np.abs(ref[..., :3].astype(int) - bg).max(axis=2) > 0
-    b = np.abs(got[..., :3].astype(int) - bg).max(axis=2) > 0
-    assert _near(a, b).sum() == a.sum() and _near(b, a).sum() == b.sum()
+    assert_sparse_match(f"glut_text_{name}", ref, got, tol=0, min_share=1.0)
 
 
 def test_font_metrics_match_freeglut(freeglut_text):

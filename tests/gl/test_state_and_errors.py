@@ -210,3 +210,30 @@ def test_read_pixels_formats():
     assert d.shape == (4, 2) and (d == 1).all()
     gl.glReadPixels(0, 0, 1, 1, gl.GL_TRIANGLES, gl.GL_FLOAT)
     assert gl.glGetError() == gl.GL_INVALID_ENUM
+
+
+def test_matrix_stacks_hold_mesas_float32_values(mesa):
+    """Mesa's stacks are float32, each call multiplied in float32: glutStrokeCharacter's
+    glyph-by-glyph translations and a rotated, scaled page read back bit for bit alike."""
+    def calls(gl):
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glOrtho(0, 240, 0, 120, -1, 1)
+        gl.glFrustum(-1.1, 0.9, -0.7, 1.3, 1.5, 37.0)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(10.0, 30.0, 0.0)
+        gl.glRotatef(12.0, 0, 0, 1)
+        gl.glScalef(0.18, 0.18, 1.0)
+        for advance in (104.762, 104.762, 71.4286, 90.4762, 33.3333, 104.762, 52.381):
+            gl.glTranslatef(advance, 0.0, 0.0)
+        gl.glRotatef(33.0, 0.3, 1.0, 0.2)
+        gl.glMultMatrixf([1, 0.1, 0, 0, 0.2, 1, 0, 0, 0, 0, 1, 0, 0.3, 0.7, 0.1, 1])
+        return [np.asarray(gl.glGetFloatv(m), np.float32).reshape(-1)
+                for m in (gl.GL_MODELVIEW_MATRIX, gl.GL_PROJECTION_MATRIX)]
+
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", calls(gl)), 8, 8)
+    gl.create_context(8, 8)
+    for ours, theirs in zip(calls(gl), got["mesa"]):
+        np.testing.assert_array_equal(ours, theirs)
