@@ -4,7 +4,7 @@ by real PyOpenGL + freeglut on Mesa llvmpipe: both exit 0 with the same frames, 
 >= 99.5% of pixels within 2/255 (over the pixels either side draws, for sparse drawings).
 
 The suite runs IN_SUITE, one program of each kind (NeHe, Red Book, GLUT, proesch, da), so
-that it stays within its ten minutes: the 47 that pass take about 4.5 minutes on two cores.
+that it stays within its ten minutes: the 49 that pass take 4.5 minutes or more on two cores.
 ``python tests/pyopengl/demo_corpus.py`` runs every one and prints the table. The programs of
 the package not run, and why, are demo_corpus.LEFT_OUT and NOT_PASSING;
 test_every_program_is_run_or_listed keeps the lists whole.
