@@ -7,7 +7,8 @@ float32), x from the left and y down from the top of the window-system buffer, t
 y one subpixel up (its bottom-edge fill rule), and takes the pixel holding the snapped
 position (odd sizes) or the pixel corner nearest it (even sizes). A point at window
 x = 7.999999 is therefore drawn in column 8, and a point a hair below a pixel row's edge
-(counted down) in the row below it.
+(counted down) in the row below it. Its size in whole pixels rounds half down (2.5 draws
+2 x 2 pixels), as :func:`llvmpipe_point_width` computes.
 """
 import numpy as np
 
@@ -37,3 +38,13 @@ def llvmpipe_point_centres(win, points, fb_height):
         win[v, 0] = _iround32(x * sub) / SUBPIXEL
         win[v, 1] = fb_height - (_iround32(y_down * sub) - 1 + 0.5) / SUBPIXEL
     return win
+
+
+def llvmpipe_point_width(size):
+    """The whole-pixel side of a legacy point of ``size`` (a float or an array), as llvmpipe's
+    point set-up rounds it: ``(util_iround(256 size) + 127) & ~255``, at least one pixel, so
+    a half-integer size rounds down (1.5 draws one pixel, 2.5 two) and 2.502 rounds up. NaN
+    draws one pixel; sizes are at most 255 (the caller's clamp)."""
+    size = np.nan_to_num(np.asarray(size, np.float32), nan=1.0, posinf=255.0, neginf=1.0)
+    snapped = _iround32(np.clip(size, np.float32(0.0), np.float32(255.0)) * np.float32(SUBPIXEL))
+    return np.maximum((snapped + SUBPIXEL // 2 - 1) >> 8, 1).astype(np.float64)

@@ -34,7 +34,7 @@ from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods,
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
-from .point_pixels import llvmpipe_point_centres
+from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
@@ -712,9 +712,9 @@ def point_sizes(var, points, fstate):
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
 
-    Each point's pixels are those llvmpipe's point set-up picks (:func:`llvmpipe_point_centres`).
-    Attenuated points (:func:`point_sizes`) are drawn in order, each run of points of one
-    drawn size as one kernel call."""
+    Each point's pixels are those llvmpipe's point set-up picks (:func:`llvmpipe_point_centres`,
+    :func:`llvmpipe_point_width`). Attenuated points (:func:`point_sizes`) are drawn in order,
+    each run of points of one drawn size as one kernel call."""
     keep = _drawable(win, points)
     if keep is not None:
         points = points[keep]
@@ -726,13 +726,10 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
         return _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes)
     win = llvmpipe_point_centres(win, points, fb.color.shape[0])
     with stage("raster"):
-        if sizes is None:
-            _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
-            return
-        # whole pixels, within llvmpipe's point size range (1..255); a NaN size draws 1 pixel
-        drawn = np.clip(np.nan_to_num(np.floor(sizes + 0.5), nan=1.0), 1.0, 255.0)
-        cuts = np.flatnonzero(np.diff(drawn)) + 1
         size = fstate[F_POINT_SIZE]
+        # whole pixels as llvmpipe rounds them (1..255); attenuated points in runs of one size
+        drawn = llvmpipe_point_width(np.full(len(points), size) if sizes is None else sizes)
+        cuts = np.flatnonzero(np.diff(drawn)) + 1
         try:
             for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(points)]):
                 fstate[F_POINT_SIZE] = drawn[lo]      # in place: an occlusion query's counts follow F_COUNT

@@ -77,3 +77,15 @@ def test_point_a_float32_hair_left_of_a_pixel_edge(mesa):
     lit_ref, lit_got = np.argwhere(ref[..., 0] > 0), np.argwhere(got[..., 0] > 0)
     assert lit_ref.tolist() == lit_got.tolist()
     assert lit_ref[:, 1].tolist() == [8]
+
+
+@pytest.mark.parametrize("size, side", [(1.5, 1), (2.5, 2), (3.5, 3), (2.498, 2), (2.502, 3), (0.3, 1)])
+def test_point_sizes_round_half_down_as_llvmpipe(mesa, size, side):
+    """llvmpipe rounds a legacy point's size as (iround(256 size) + 127) & ~255: a half-integer
+    size draws the smaller square (GL 2.1 leaves the rounding to the implementation)."""
+    rng = np.random.default_rng(int(size * 1000))
+    xy = rng.uniform(4, SIZE - 4, (12, 2))
+    drawn, differ = _differ(mesa, _points(xy, size, rng.uniform(0.3, 1.0, (12, 3))))
+    assert differ == 0, f"{differ} of {drawn} drawn pixels differ from llvmpipe"
+    one = render_softgl(_points(xy[:1], size), SIZE, SIZE)
+    assert (one[..., :3].max(axis=2) > 0).sum() == side * side
