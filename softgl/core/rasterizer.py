@@ -34,6 +34,7 @@ from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods,
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
+from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
     PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
@@ -488,11 +489,14 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
 
 
 @njit(cache=True)
-def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil, texels, levels, ui, uf):
-    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major).
+def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth, stencil, texels, levels, ui, uf):
+    """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major, where
+    ``x_majors[s]`` is 0), as llvmpipe draws a line: a parallelogram w pixels across.
 
     Along the major axis a pixel is drawn when its centre lies in [start, end): the
-    half-open rule that makes connected strips draw each shared endpoint once.
+    half-open rule that makes connected strips draw each shared endpoint once. Across it,
+    a centre exactly on one of the parallelogram's long edges is drawn for the edge that
+    llvmpipe's fill rule takes (see the run's set-up below), decided on the 1/256 grid.
     """
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
@@ -509,7 +513,7 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
         back = ist[I_TWO_SIDED] != 0 and facing[s] == 0
         col = V_BACK if back else V_FRONT
         spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
-        x_major = abs(dx) >= abs(dy)
+        x_major = x_majors[s] != 0
         if x_major:
             u0, u1, du = ax, bx, dx
         else:
@@ -518,10 +522,21 @@ def _raster_lines(win, var, segs, prov, facing, ist, fst, color, depth, stencil,
         # only the part of the major axis inside the clip rectangle
         i0 = max(math.ceil(lo - 0.5), cx0 if x_major else cy0)
         i1 = min(math.ceil(hi - 0.5), cx1 if x_major else cy1)
+        # the run across the line, exactly on the 1/256 grid: centres c with
+        # -w/2 <= c - v < w/2, or -w/2 < c - v <= w/2 for an x-major line rising to the right,
+        # whose upper edge llvmpipe's fill rule takes (its edges' dcdx < 0)
+        pu, pv = np.int64(u0 * SUBPIXEL), np.int64((ay if x_major else ax) * SUBPIXEL)
+        span = np.int64(du * SUBPIXEL)
+        rise = np.int64(((by - ay) if x_major else (bx - ax)) * SUBPIXEL)
+        if span < 0:
+            span, rise = -span, -rise
+        upper = x_major and rise > 0
+        half_w = np.int64(width) * HALF * span
+        step = SUBPIXEL * span
         for i in range(i0, i1):
             t = (i + 0.5 - u0) / du
-            v = (ay + t * dy) if x_major else (ax + t * dx)
-            j0 = math.ceil(v - width * 0.5 - 0.5)
+            n = ((np.int64(i) << SUBPIXEL_BITS) + HALF - pu) * rise + (pv - HALF) * span - half_w
+            j0 = n // step + 1 if upper else -((-n) // step)
             # Perspective-correct parameter
             pa, pb = (1.0 - t) * win[a, 3], t * win[b, 3]
             q = pb / (pa + pb)
@@ -673,10 +688,11 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
         segs, prov, facing = segs[moving], prov[moving], facing[moving]
     fstate = _sizes_clamped(fstate)
     if len(segs):
-        win, var, segs = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
+        win, var, segs, x_major = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
         win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
-            _raster_lines(win, var, segs, prov, facing, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
+            _raster_lines(win, var, segs, prov, facing, x_major, istate, fstate, fb.color, fb.depth, fb.stencil,
+                          *textures)
 
 
 def point_sizes(var, points, fstate):
@@ -696,8 +712,9 @@ def point_sizes(var, points, fstate):
 def rasterize_points(fb, win, var, points, istate, fstate, textures):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
 
-    Attenuated points (:func:`point_sizes`) are drawn in order, each run of points of one
-    drawn size as one kernel call."""
+    Each point's pixels are those llvmpipe's point set-up picks (:func:`llvmpipe_point_centres`,
+    :func:`llvmpipe_point_width`). Attenuated points (:func:`point_sizes`) are drawn in order,
+    each run of points of one drawn size as one kernel call."""
     keep = _drawable(win, points)
     if keep is not None:
         points = points[keep]
@@ -707,14 +724,12 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
     sizes = point_sizes(var, points, fstate)
     if istate[I_POINT_SPRITE] & 1:
         return _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes)
+    win = llvmpipe_point_centres(win, points, fb.color.shape[0])
     with stage("raster"):
-        if sizes is None:
-            _raster_points(win, var, points, istate, fstate, fb.color, fb.depth, fb.stencil, *textures)
-            return
-        # whole pixels, within llvmpipe's point size range (1..255); a NaN size draws 1 pixel
-        drawn = np.clip(np.nan_to_num(np.floor(sizes + 0.5), nan=1.0), 1.0, 255.0)
-        cuts = np.flatnonzero(np.diff(drawn)) + 1
         size = fstate[F_POINT_SIZE]
+        # whole pixels as llvmpipe rounds them (1..255); attenuated points in runs of one size
+        drawn = llvmpipe_point_width(np.full(len(points), size) if sizes is None else sizes)
+        cuts = np.flatnonzero(np.diff(drawn)) + 1
         try:
             for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(points)]):
                 fstate[F_POINT_SIZE] = drawn[lo]      # in place: an occlusion query's counts follow F_COUNT

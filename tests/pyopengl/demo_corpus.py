@@ -106,10 +106,6 @@ BLANK = {"NeHe/lesson1.py", "GLUT/tom/text.py"}
 
 # programs of DEMOS that do not yet agree (run by the driver, not by test_demo_corpus): why
 NOT_PASSING = {
-    "NeHe/lesson11.py": "glPolygonMode(GL_FRONT, GL_LINE) over back faces filled, on a non-planar "
-                        "quad mesh: where a front face's edge lines lie on the filled back faces softgl "
-                        "keeps other pixels than llvmpipe (96.2% agree, max 128)",
-    "da/dots.py": "glVertexPointerd points: 99.2% of the drawn pixels agree (max 255)",
     "NeHe/lesson42.py": "fails on the reference too: numpy 2 has no ndarray.tostring",
     "NeHe/lesson43/lesson43.py": "fails on the reference too: PIL's raqm_layout() fails on Test.ttf",
 }
