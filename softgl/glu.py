@@ -20,6 +20,7 @@ from .glu_nurbs import (GLUnurbs, gluNewNurbsRenderer, gluDeleteNurbsRenderer, g
                         gluGetNurbsProperty, gluLoadSamplingMatrices, gluNurbsCallback, gluNurbsCallbackData,
                         gluNurbsCallbackDataEXT, gluBeginCurve, gluEndCurve, gluNurbsCurve, gluBeginSurface,
                         gluEndSurface, gluNurbsSurface, gluBeginTrim, gluEndTrim, gluPwlCurve)
+from .glu_struct import GLUStruct
 from .glu_strings import gluErrorString, gluGetString, gluCheckExtension  # noqa: F401
 from .glu_mipmaps import (gluBuild1DMipmaps, gluBuild2DMipmaps, gluBuild1DMipmapLevels,  # noqa: F401
                           gluBuild2DMipmapLevels, gluBuild3DMipmaps, gluBuild3DMipmapLevels, gluScaleImage)
@@ -114,7 +115,7 @@ def gluPickMatrix(x, y, delX, delY, viewport=None):
     gl.glScalef(v[2] / delX, v[3] / delY, 1.0)
 
 
-class GLUquadric:
+class GLUquadric(GLUStruct):
     """Drawing options of a quadric (gluQuadricDrawStyle, Normals, Orientation, Texture)
     and its GLU_ERROR callback."""
 
@@ -231,5 +232,9 @@ def gluPartialDisk(quad, inner, outer, slices, loops, start, sweep):
     _draw_quadric(quad, quadrics.partial_disk, inner, outer, slices, loops, float(start), float(sweep),
                   valid=slices >= 2 and loops >= 1 and outer > 0 and 0 <= inner <= outer)
 
+
+# modules PyOpenGL's GLU namespace has and its `import *` brings
+from . import glu_struct as glustruct  # noqa: E402
+from .pyopengl import glunurbs  # noqa: E402
 
 __all__ = [n for n in dir() if n.startswith(("glu", "GLU"))]

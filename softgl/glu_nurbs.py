@@ -59,6 +59,7 @@ from . import _glu_enums as GE
 from . import glu_bspline as bs
 from . import glu_tess_core as tess_core
 from .glu_strings import NURBS_ERROR_BASE
+from .glu_struct import GLUStruct
 
 MAX_ORDER = 8
 MAX_SUBDIVISIONS = 6        # libGLU's Renderhints: how often a sampling split may halve
@@ -103,7 +104,7 @@ E_PROPERTY = 26
 E_NOTHING_DRAWN, E_TRIM_MISSING, E_TYPE = 9, 18, 35
 
 
-class GLUnurbs:
+class GLUnurbs(GLUStruct):
     """One NURBS renderer: its properties, callbacks and the object being described."""
 
     def __init__(self):

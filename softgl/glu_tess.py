@@ -26,6 +26,7 @@ import numpy as np
 from . import gl
 from . import _glu_enums as GE
 from . import glu_tess_core as core
+from .glu_struct import GLUStruct
 
 MAX_COORD = 1.0e150
 MAX_CACHE = 100                    # libGLU's TESS_MAX_CACHE
@@ -39,7 +40,7 @@ _CALLBACKS = {GE.GLU_TESS_BEGIN, GE.GLU_TESS_BEGIN_DATA, GE.GLU_TESS_EDGE_FLAG, 
 DORMANT, IN_POLYGON, IN_CONTOUR = range(3)
 
 
-class GLUtesselator:
+class GLUtesselator(GLUStruct):
     """One tessellator's properties, callbacks and the polygon being described."""
 
     def __init__(self):

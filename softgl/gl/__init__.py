@@ -149,3 +149,7 @@ def swap_buffers():
     from .context import current
     from .draw_buffers import swap_buffers as swap
     swap(current())
+
+
+# PyOpenGL's module of the glGet* calls, which its `from OpenGL.GL import *` also brings
+from . import glget  # noqa: E402,F401
