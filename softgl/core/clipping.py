@@ -1,15 +1,22 @@
-"""Clipping in homogeneous coordinates (GL 2.1 section 2.12).
+"""Clipping in homogeneous coordinates (GL 2.1 section 2.12), as Mesa's draw module clips.
 
-Every vertex carries one signed distance per clip plane, ``dist (N, P)``, non-negative
-inside. The planes are the view volume's near and far planes (``w + z``, ``w - z``),
-its four side planes widened to a guard band (a triangle poking out of the viewport
-sideways is not cut, only scissored by the rasterizer, as llvmpipe does) and the
-user's glClipPlane planes (``plane . p_eye``). Clipping interpolates the clip-space
-position, the varyings and the distances linearly, which keeps the perspective-
-correct interpolation of what survives exact.
+Every vertex carries one signed distance per clip plane, ``dist (N, P) float32``,
+non-negative inside. The planes come in Mesa's order (draw_pipe_clip.c takes them lowest
+bit first): the view volume's right, left, top and bottom sides (``w - x``, ``w + x``,
+``w - y``, ``w + y``), widened for triangles to a guard band (a triangle poking out of the
+viewport sideways is not cut, only scissored by the rasterizer, as llvmpipe does), its near
+and far planes (``w + z``, ``w - z``) and the user's glClipPlane planes (``plane . p_eye``).
 
-A new vertex on an edge is computed from the edge's two end points in index order,
-so the two triangles sharing a clipped edge get the same point and leave no crack.
+Mesa clips in float32, and where a pixel centre falls exactly on a texel edge next to a
+vertex that clipping made, float32 rounding decides the texel. So the clipper works on
+Mesa's float32 clip coordinates and varyings and copies draw_pipe_clip.c's arithmetic: a
+distance is the float32 sum ``w + z`` (and so on); a new vertex is interpolated from the
+end of the edge nearer the plane, ``t = -d_near / (d_far - d_near)``, ``v = v_near + t *
+(v_far - v_near)`` in float32 (interp(), LINTERP), which gives both triangles sharing an
+edge the same point (no crack); the view volume's distances of the new vertex are
+computed again from its position; only the planes some vertex of the primitive is outside
+of cut it; a clipped polygon goes out as the fan ``(v[i-1], v[i], v[0])`` (emit_poly(),
+provoking vertex last), which decides the vertex llvmpipe's attribute planes start from.
 """
 import numpy as np
 from numba import njit, prange
@@ -32,24 +39,32 @@ def _guard_band(viewport_size):
 
 
 @njit(cache=True, inline="always")
-def _distance(p_clip, p_eye, planes, gx, gy, i, p):
-    """Signed distance of vertex i to plane p: near, far, the four guard-band sides, then the user planes."""
+def _volume_distance(p_clip, gx, gy, i, p):
+    """float32 distance of vertex i to view-volume plane p (0-5): right, left, top, bottom
+    (widened by ``gx``, ``gy``), near, far; Mesa's dot4 with a plane of 0s and 1s is the
+    float32 sum or difference of two coordinates."""
     w = p_clip[i, 3]
     if p == 0:
-        return w + p_clip[i, 2]
+        return np.float32(gx * w - p_clip[i, 0])
     if p == 1:
-        return w - p_clip[i, 2]
+        return np.float32(gx * w + p_clip[i, 0])
     if p == 2:
-        return gx * w + p_clip[i, 0]
+        return np.float32(gy * w - p_clip[i, 1])
     if p == 3:
-        return gx * w - p_clip[i, 0]
+        return np.float32(gy * w + p_clip[i, 1])
     if p == 4:
-        return gy * w + p_clip[i, 1]
-    if p == 5:
-        return gy * w - p_clip[i, 1]
+        return w + p_clip[i, 2]
+    return w - p_clip[i, 2]
+
+
+@njit(cache=True, inline="always")
+def _distance(p_clip, p_eye, planes, gx, gy, i, p):
+    """float32 signed distance of vertex i to plane p: the view volume's six, then the user planes."""
+    if p < 6:
+        return _volume_distance(p_clip, gx, gy, i, p)
     u = p - 6
-    return (planes[u, 0] * p_eye[i, 0] + planes[u, 1] * p_eye[i, 1]
-            + planes[u, 2] * p_eye[i, 2] + planes[u, 3] * p_eye[i, 3])
+    return np.float32(planes[u, 0] * p_eye[i, 0] + planes[u, 1] * p_eye[i, 1]
+                      + planes[u, 2] * p_eye[i, 2] + planes[u, 3] * p_eye[i, 3])
 
 
 @njit(cache=True, parallel=True)
@@ -96,49 +111,71 @@ def _classify(codes, prims):
 
 
 def _grown(name, a, room):
-    """``a`` with ``room`` uninitialised rows after it, in scratch buffer ``name``."""
-    out = scratch.array(name, (len(a) + room,) + a.shape[1:])
+    """``a`` as float32 with ``room`` uninitialised rows after it, in scratch buffer ``name``."""
+    out = scratch.array(name, (len(a) + room,) + a.shape[1:], np.float32)
     out[:len(a)] = a
     return out
 
 
-def _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, room):
-    """The clip-space positions, varyings and plane distances (``(N, 6 + U)``, non-negative
-    inside) of the vertices, each with ``room`` rows after them for the vertices clipping makes."""
-    n0 = len(p_clip)
+def _clip_buffers(p_clip32, p_eye, var, user_planes, gx, gy, room):
+    """float32 clip-space positions, varyings and plane distances (``(N, 6 + U)``,
+    non-negative inside) of the vertices, each with ``room`` rows after them for the
+    vertices clipping makes."""
+    n0 = len(p_clip32)
     planes = _user_planes(user_planes)
-    dist = scratch.array("clip_dist", (n0 + room, 6 + len(planes)))
-    _distances(p_clip, p_eye, planes, *_guard_band(viewport_size), dist[:n0])
-    return _grown("clip_p", p_clip, room), _grown("clip_var", var, room), dist
+    dist = scratch.array("clip_dist", (n0 + room, 6 + len(planes)), np.float32)
+    _distances(p_clip32, p_eye, planes, gx, gy, dist[:n0])
+    return _grown("clip_p", p_clip32, room), _grown("clip_var", var, room), dist
+
+
+def _with_new_rows(a, new32):
+    """``a`` (float64) with the float32 rows clipping made appended."""
+    return np.concatenate([a, new32.astype(np.float64)]) if len(new32) else a
+
+
+def _mesa_clip(p_clip32):
+    """Mesa's float32 clip coordinates, C-contiguous."""
+    p = np.ascontiguousarray(p_clip32, np.float32)
+    if p.ndim != 2 or p.shape[1] != 4:
+        raise ValueError(f"p_clip32 must be (N, 4), got {p.shape}")
+    return p
 
 
 # Distances for a pass that only drops primitives and reads none.
-NO_DISTANCES = np.empty((0, 6))
+NO_DISTANCES = np.empty((0, 6), np.float32)
+NO_CLIP = np.empty((0, 4), np.float32)
+NO_VAR = np.empty((0, 1), np.float32)
 
 
-def _codes(p_clip, p_eye, user_planes, viewport_size):
-    return _outcodes(p_clip, p_eye, _user_planes(user_planes), *_guard_band(viewport_size))
+def _codes(p_clip32, p_eye, user_planes, gx, gy):
+    return _outcodes(p_clip32, p_eye, _user_planes(user_planes), gx, gy)
 
 
 @njit(cache=True)
-def _new_vertex(a, b, p, clip, var, dist, n):
-    """Append the point where edge a-b meets plane p (interpolated in index order)."""
-    if a > b:
-        a, b = b, a
-    t = dist[a, p] / (dist[a, p] - dist[b, p])
+def _new_vertex(a, b, p, clip, var, dist, gx, gy, n):
+    """Append the point where edge a-b meets plane p as Mesa's interp() makes it (float32):
+    from the outside end when it is strictly nearer the plane, else from the inside end."""
+    if dist[a, p] < 0.0:
+        a, b = b, a                 # a inside, b outside
+    if -dist[b, p] < dist[a, p]:
+        a, b = b, a                 # interpolate from the nearer end
+    t = -dist[a, p] / (dist[b, p] - dist[a, p])
     for k in range(4):
         clip[n, k] = clip[a, k] + t * (clip[b, k] - clip[a, k])
     for k in range(var.shape[1]):
         var[n, k] = var[a, k] + t * (var[b, k] - var[a, k])
     for k in range(dist.shape[1]):
-        dist[n, k] = dist[a, k] + t * (dist[b, k] - dist[a, k])
+        if k < 6:
+            dist[n, k] = _volume_distance(clip, gx, gy, n, k)
+        else:
+            dist[n, k] = dist[a, k] + t * (dist[b, k] - dist[a, k])
     dist[n, p] = 0.0
 
 
 @njit(cache=True)
-def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0, n_keep, n_clip):
+def _clip_polygons(tris, prov, eflags, cls, codes, clip, var, dist, gx, gy, n0, n_keep, n_clip):
     """Keep the triangles marked 0 in ``cls``, clip those marked 2, in submission order;
-    ``clip/var/dist`` have room past row n0."""
+    ``clip/var/dist`` (float32) have room past row n0."""
     P = dist.shape[1]
     maxv = 3 + P
     out_t = np.empty((n_keep + n_clip * (maxv - 2), 3), np.int32)
@@ -160,10 +197,14 @@ def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0, n_keep, n_clip)
         if cls[i] != 2:
             continue
         m = 3
+        outside = 0
         for k in range(3):
             poly[k] = tris[i, k]
             pe[k] = (eflags[i] >> k) & 1
+            outside |= codes[tris[i, k]]
         for p in range(P):
+            if not (outside >> p) & 1:
+                continue            # Mesa cuts only by the planes a vertex of the triangle is outside of
             mm = 0
             for k in range(m):
                 a, b = poly[k], poly[(k + 1) % m]
@@ -173,13 +214,13 @@ def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0, n_keep, n_clip)
                     ne[mm] = pe[k]
                     mm += 1
                     if db < 0.0:
-                        _new_vertex(a, b, p, clip, var, dist, n)
+                        _new_vertex(a, b, p, clip, var, dist, gx, gy, n)
                         nxt[mm] = n
                         ne[mm] = 0      # the edge along the clip plane is not a boundary edge
                         mm += 1
                         n += 1
                 elif db >= 0.0:
-                    _new_vertex(a, b, p, clip, var, dist, n)
+                    _new_vertex(a, b, p, clip, var, dist, gx, gy, n)
                     nxt[mm] = n
                     ne[mm] = pe[k]
                     mm += 1
@@ -192,38 +233,47 @@ def _clip_polygons(tris, prov, eflags, cls, clip, var, dist, n0, n_keep, n_clip)
                 break
         if m < 3:
             continue
+        # Mesa's fan (v[k], v[k+1], v[0]); edge j runs from vertex j to vertex j + 1
         for k in range(1, m - 1):
-            out_t[nt, 0], out_t[nt, 1], out_t[nt, 2] = poly[0], poly[k], poly[k + 1]
+            out_t[nt, 0], out_t[nt, 1], out_t[nt, 2] = poly[k], poly[k + 1], poly[0]
             out_p[nt] = prov[i]
-            e = pe[k] << 1
-            if k == 1:
-                e |= pe[0]
+            e = pe[k]
             if k == m - 2:
-                e |= pe[m - 1] << 2
+                e |= pe[m - 1] << 1
+            if k == 1:
+                e |= pe[0] << 2
             out_e[nt] = e
             nt += 1
     return out_t[:nt], out_p[:nt], out_e[:nt], n
 
 
-def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport_size):
+def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport_size, p_clip32=None):
     """Clip triangles to the view volume (sides widened to the guard band) and the user planes.
 
-    ``user_planes (U, 4)`` are eye-space planes, ``viewport_size`` (width, height) sizes
-    the guard band. Returns ``(p_clip, var, tris, prov, eflags)`` where new vertices are appended to the
-    vertex arrays and triangles entirely outside are gone. ``eflags`` bit k marks edge
-    k (v_k -> v_k+1) as a polygon boundary edge, for glPolygonMode(GL_LINE).
+    ``p_clip (N, 4)`` are the vertices' clip coordinates and ``p_clip32 (N, 4) float32`` the
+    same as Mesa computes them in float32 (``p_clip`` rounded when not given), which decide
+    what is cut and where. ``user_planes (U, 4)`` are eye-space planes, ``viewport_size``
+    (width, height) sizes the guard band. Returns ``(p_clip, var, tris, prov, eflags)``
+    where new vertices (float32 values, see the module's notes) are appended to the vertex
+    arrays and triangles entirely outside are gone. ``eflags`` bit k marks edge k
+    (v_k -> v_k+1) as a polygon boundary edge, for glPolygonMode(GL_LINE).
     """
-    cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), tris)
+    p32 = _mesa_clip(p_clip if p_clip32 is None else p_clip32)
+    gx, gy = _guard_band(viewport_size)
+    codes = _codes(p32, p_eye, user_planes, gx, gy)
+    cls = _classify(codes, tris)
     n_keep, n_clip = _census(cls)
     if n_keep == len(tris):
         return p_clip, var, tris, prov, eflags
+    n0 = len(p_clip)
     if n_clip == 0:   # only dropping: nothing is cut
-        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, p_clip, var, NO_DISTANCES, len(p_clip), n_keep, 0)
+        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, codes, NO_CLIP, NO_VAR, NO_DISTANCES,
+                                    gx, gy, n0, n_keep, 0)
         return p_clip, var, t, p, e
     room = n_clip * 2 * (6 + len(_user_planes(user_planes))) + 8
-    clip2, var2, dist = _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, room)
-    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, clip2, var2, dist, len(p_clip), n_keep, n_clip)
-    return clip2[:n], var2[:n], t, p, e
+    clip2, var2, dist = _clip_buffers(p32, p_eye, var, user_planes, gx, gy, room)
+    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, codes, clip2, var2, dist, gx, gy, n0, n_keep, n_clip)
+    return _with_new_rows(p_clip, clip2[n0:n]), _with_new_rows(var, var2[n0:n]), t, p, e
 
 
 @njit(cache=True)
@@ -237,12 +287,24 @@ def _census(cls):
 
 
 @njit(cache=True)
-def _clip_segments(segs, cls, clip, var, dist, n0):
-    """Keep the segments marked 0 in ``cls``, clip those marked 2, in order; returns them,
-    the index of the segment each came from, and the vertex count."""
+def _line_end(o, i, t, clip, var, n):
+    """Mesa's interp() for a line end: ``v_o + t * (v_i - v_o)`` in float32, into row n."""
+    for k in range(4):
+        clip[n, k] = clip[o, k] + t * (clip[i, k] - clip[o, k])
+    for k in range(var.shape[1]):
+        var[n, k] = var[o, k] + t * (var[i, k] - var[o, k])
+
+
+@njit(cache=True)
+def _clip_segments(segs, cls, codes, clip, var, dist, n0):
+    """Keep the segments marked 0 in ``cls``, clip those marked 2 as Mesa's do_clip_line()
+    does (float32; each end that is outside a plane moves by the largest cut from its own
+    side), in order; returns them, the index of the segment each came from, and the vertex
+    count."""
     out = np.empty((segs.shape[0], 2), np.int32)
     src = np.empty(segs.shape[0], np.int64)
     n, ns = n0, 0
+    zero = np.float32(0.0)
     for i in range(segs.shape[0]):
         if cls[i] == 0:
             out[ns, 0], out[ns, 1] = segs[i, 0], segs[i, 1]
@@ -252,29 +314,28 @@ def _clip_segments(segs, cls, clip, var, dist, n0):
         if cls[i] != 2:
             continue
         a, b = segs[i, 0], segs[i, 1]
-        t0, t1 = 0.0, 1.0
+        t0, t1 = zero, zero
+        gone = False
         for p in range(dist.shape[1]):
             da, db = dist[a, p], dist[b, p]
-            if da < 0.0 and db < 0.0:
-                t0, t1 = 1.0, 0.0
-                break
+            if db < 0.0:
+                t1 = max(t1, db / (db - da))
             if da < 0.0:
                 t0 = max(t0, da / (da - db))
-            elif db < 0.0:
-                t1 = min(t1, da / (da - db))
-        if t0 >= t1:
+            if t0 + t1 >= 1.0:
+                gone = True
+                break
+        if gone:
             continue
         ends = np.empty(2, np.int64)
-        for e in range(2):
-            t = t0 if e == 0 else t1
-            if (e == 0 and t == 0.0) or (e == 1 and t == 1.0):
-                ends[e] = a if e == 0 else b
-                continue
-            for k in range(4):
-                clip[n, k] = clip[a, k] + t * (clip[b, k] - clip[a, k])
-            for k in range(var.shape[1]):
-                var[n, k] = var[a, k] + t * (var[b, k] - var[a, k])
-            ends[e] = n
+        ends[0], ends[1] = a, b
+        if codes[a] != 0:
+            _line_end(a, b, t0, clip, var, n)
+            ends[0] = n
+            n += 1
+        if codes[b] != 0:
+            _line_end(b, a, t1, clip, var, n)
+            ends[1] = n
             n += 1
         out[ns, 0], out[ns, 1] = ends[0], ends[1]
         src[ns] = i
@@ -282,24 +343,29 @@ def _clip_segments(segs, cls, clip, var, dist, n0):
     return out[:ns], src[:ns], n
 
 
-def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_size):
-    """Clip line segments ``segs (S, 2)``; returns ``(p_clip, var, segs, prov, facing)``."""
-    cls = _classify(_codes(p_clip, p_eye, user_planes, viewport_size), segs)
+def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_size, p_clip32=None):
+    """Clip line segments ``segs (S, 2)``; returns ``(p_clip, var, segs, prov, facing)``.
+    ``p_clip32`` as for :func:`clip_triangles`."""
+    p32 = _mesa_clip(p_clip if p_clip32 is None else p_clip32)
+    gx, gy = _guard_band(viewport_size)
+    codes = _codes(p32, p_eye, user_planes, gx, gy)
+    cls = _classify(codes, segs)
     n_keep, n_clip = _census(cls)
     if n_keep == len(segs):
         return p_clip, var, segs, prov, facing
     n0 = len(p_clip)
     if n_clip == 0:   # only dropping: nothing is cut
-        s, src, _ = _clip_segments(segs, cls, p_clip, var, NO_DISTANCES, n0)
+        s, src, _ = _clip_segments(segs, cls, codes, NO_CLIP, NO_VAR, NO_DISTANCES, n0)
     else:
-        clip2, var2, dist = _clip_buffers(p_clip, p_eye, var, user_planes, viewport_size, 2 * n_clip)
-        s, src, n = _clip_segments(segs, cls, clip2, var2, dist, n0)
-        p_clip, var = clip2[:n], var2[:n]
+        clip2, var2, dist = _clip_buffers(p32, p_eye, var, user_planes, gx, gy, 2 * n_clip)
+        s, src, n = _clip_segments(segs, cls, codes, clip2, var2, dist, n0)
+        p_clip, var = _with_new_rows(p_clip, clip2[n0:n]), _with_new_rows(var, var2[n0:n])
     # a clipped segment keeps its provoking vertex and facing
     return p_clip, var, s, prov[src], facing[src]
 
 
-def clip_points(p_clip, p_eye, points, user_planes):
-    """Keep the points whose vertex is inside the view volume and every user plane."""
-    codes = _outcodes(p_clip, p_eye, _user_planes(user_planes), 1.0, 1.0)
+def clip_points(p_clip, p_eye, points, user_planes, p_clip32=None):
+    """Keep the points whose vertex is inside the view volume and every user plane
+    (``p_clip32`` as for :func:`clip_triangles`)."""
+    codes = _codes(_mesa_clip(p_clip if p_clip32 is None else p_clip32), p_eye, user_planes, 1.0, 1.0)
     return points[codes[points] == 0]

@@ -229,14 +229,12 @@ def _fma32(a, b, c):
     return (a.astype(np.float64) * b.astype(np.float64) + c.astype(np.float64)).astype(np.float32)
 
 
-def float32_window_fused(p_object, geometry, fb_height):
-    """Window x, y of the draw's vertices as Mesa's draw module computes them: ``(N, 2)
-    float32``, y counted down from the top of the ``fb_height`` buffer (Mesa's window-system
-    buffers are y-down). The modelview-projection product is float32 summed left to right
-    (Mesa's matmul4); the vertex program multiplies and then fuses multiply-adds over the
-    matrix columns; the viewport is a fused multiply-add (x_ndc * scale + translate). The
-    fused viewport puts y = 215 of a 217-pixel glOrtho at 2.0000036 from the top, not 2,
-    which decides where llvmpipe's line ends and point squares fall."""
+def float32_clip(p_object, geometry, fused):
+    """Clip coordinates of the draw's vertices as Mesa's vertex program computes them: ``(N, 4)
+    float32``. The modelview-projection product is float32 summed left to right (Mesa's
+    matmul4); the vertex transform multiplies and then, ``fused``, fuses multiply-adds over the
+    matrix columns (as lines measure), or adds the products left to right (as triangles and
+    points measure; :func:`softgl.core.stipple.float32_window` does the same)."""
     f = np.float32
     mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
     mvp = proj[:, 0:1] * mv[0:1, :]
@@ -244,26 +242,55 @@ def float32_window_fused(p_object, geometry, fb_height):
         mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
     p = np.asarray(p_object, f)
     cols = [p[:, 0], p[:, 1], p[:, 2], p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)]
-    clip = []
-    for r in (0, 1, 3):
-        acc = cols[0] * mvp[r, 0]
-        for k in range(1, 4):
-            acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
-        clip.append(acc)
+    clip = np.empty((len(p), 4), f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        for r in range(4):
+            acc = cols[0] * mvp[r, 0]
+            for k in range(1, 4):
+                acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc) if fused else acc + mvp[r, k] * cols[k]
+            clip[:, r] = acc
+    return clip
+
+
+def float32_window_fused(p_object, geometry, fb_height):
+    """Window x, y of the draw's vertices as Mesa's draw module computes them: ``(N, 2)
+    float32``, y counted down from the top of the ``fb_height`` buffer (Mesa's window-system
+    buffers are y-down). The clip coordinates are :func:`float32_clip` fused; the viewport is
+    a fused multiply-add (x_ndc * scale + translate). The fused viewport puts y = 215 of a
+    217-pixel glOrtho at 2.0000036 from the top, not 2, which decides where llvmpipe's line
+    ends and point squares fall."""
+    f = np.float32
+    clip = float32_clip(p_object, geometry, True)
+    n = len(clip)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inv_w = f(1.0) / clip[2]
+        inv_w = f(1.0) / clip[:, 3]
         vx, vy, vw, vh = (f(v) for v in geometry.viewport)
         half_w, half_h = vw * f(0.5), vh * f(0.5)
-        n = len(p)
-        x = _fma32(clip[0] * inv_w, np.full(n, half_w, f), np.full(n, vx + half_w, f))
-        y = _fma32(clip[1] * inv_w, np.full(n, -half_h, f), np.full(n, f(fb_height) - (vy + half_h), f))
+        x = _fma32(clip[:, 0] * inv_w, np.full(n, half_w, f), np.full(n, vx + half_w, f))
+        y = _fma32(clip[:, 1] * inv_w, np.full(n, -half_h, f), np.full(n, f(fb_height) - (vy + half_h), f))
     return np.stack([x, y], 1)
+
+
+def clipped_window(p_clip, viewport, fb_height):
+    """Window x, y (y counted down from the top of the ``fb_height`` buffer) and 1/w of the
+    vertices clipping made, as Mesa's clipper computes them (draw_pipe_clip.c, interp()): in
+    float32, ``oow = 1 / w``, ``x = x_clip * oow * scale + translate``, not fused. ``(M, 3)
+    float32``."""
+    f = np.float32
+    clip = np.asarray(p_clip, f)
+    vx, vy, vw, vh = (f(v) for v in viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        oow = f(1.0) / clip[:, 3]
+        x = clip[:, 0] * oow * half_w + (vx + half_w)
+        y = clip[:, 1] * oow * -half_h + (f(fb_height) - (vy + half_h))
+    return np.stack([x, y, oow], 1)
 
 
 FUSED_WINDOW = {assembly.KIND_POINTS: False, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
 
 
-def mesa_window_xy(win, p_object, geometry, fb_height, fused):
+def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
     """``win`` with its x, y replaced by the float32 window positions Mesa computes, in place.
 
     llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
@@ -272,16 +299,23 @@ def mesa_window_xy(win, p_object, geometry, fb_height, fused):
     other edge; a point or a line end moves to the next pixel. The draw's own vertices (the
     first ``len(p_object)`` rows) take Mesa's float32 transform
     (:func:`float32_window_fused` with ``fused``, else :func:`softgl.core.stipple.float32_window`);
-    vertices that clipping made are rounded to float32.
+    vertices that clipping made take x, y and 1/w from their clip coordinates ``p_clip`` as
+    Mesa's clipper computes them (:func:`clipped_window`), or are rounded to float32 without
+    ``p_clip``.
     """
     n0 = len(p_object)
     with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
         xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
+        if p_clip is not None and len(win) > n0:
+            made = clipped_window(p_clip[n0:], geometry.viewport, fb_height).astype(np.float64)
+            xy = np.vstack([xy, made[:, :2]])
+            win[n0:, 3] = np.where(np.isfinite(made[:, 2]), made[:, 2], win[n0:, 3])
+        else:
+            win[n0:, :2] = win[n0:, :2].astype(np.float32)
     mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
     ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
     rows = np.nonzero(ok)[0]
     win[rows, 0], win[rows, 1] = xy[rows, 0], mesa_y_up[rows]
-    win[n0:, :2] = win[n0:, :2].astype(np.float32)
     return win
 
 
@@ -328,8 +362,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
             lengths_from = float32_window(call.positions, geometry, fb.height)
         # Lines agree with Mesa with a fused viewport transform, points and triangles without:
         # measured against llvmpipe (whole, half and quarter-pixel vertices), not derived
-        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]])
-        _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
+        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]], clipped[6])
+        _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
 def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, raster=None):
@@ -356,7 +390,8 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, rast
 
 
 def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
-    """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra)``
+    """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra,
+    p_clip)`` (``p_clip`` with the vertices clipping made appended)
     where extra is the edge flags of triangles and the restart flags of segments (1 where the
     line stipple starts over); None when nothing is left."""
     prims, prov, eflags = _primitives(call, geometry.quads_v1_v3)
@@ -364,22 +399,24 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
         return None
     kind = assembly.kind_of(call.mode)
     planes, vsize = geometry.user_planes, (geometry.viewport[2], geometry.viewport[3])
+    # Mesa's float32 clip coordinates decide what is cut and where
+    p32 = float32_clip(call.positions, geometry, FUSED_WINDOW[kind])
     if kind == assembly.KIND_POINTS:
-        prims = clipping.clip_points(p_clip, p_eye, prims, planes)
+        prims = clipping.clip_points(p_clip, p_eye, prims, planes, p32)
         extra = None
     elif kind == assembly.KIND_LINES:
         # the segments' restart flags (line stipple) go through clipping in the facing slot; lines
         # clip to the view volume itself, no guard band, as Mesa's draw module clips them (a wide
         # line past the window's edge draws only its part inside the volume)
         p_clip, var, prims, prov, extra = clipping.clip_lines(p_clip, p_eye, var, prims, prov, eflags, planes,
-                                                              clipping.NO_GUARD_BAND)
+                                                              clipping.NO_GUARD_BAND, p32)
     else:
         count_triangles(len(prims))
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
-                                                                  vsize)
+                                                                  clipping.NO_GUARD_BAND, p32)
     if len(prims) == 0:
         return None
-    return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra
+    return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra, p_clip
 
 
 def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None):

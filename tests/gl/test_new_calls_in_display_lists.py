@@ -21,9 +21,8 @@ def draw_list(GL):
     GL.glCompressedTexImage2D(GL.GL_TEXTURE_2D, 0, C.GL_COMPRESSED_RGB_S3TC_DXT1_EXT, 8, 8, 0, data)
     GL.glEnable(GL.GL_TEXTURE_2D)
     GL.glBegin(GL.GL_QUADS)
-    # inside the frustum: where clipping makes the vertices, texel-edge ties still fall as
-    # softgl's float64 clipper puts them, not as Mesa's (tests/gl/test_texel_edge_ties.py)
-    for s, t, x, y in ((0, 0, -1.0, -0.7), (1, 0, 0.2, -0.7), (1, 1, 0.2, 0.7), (0, 1, -1.0, 0.7)):
+    # past the left, top and bottom clip planes: texel-edge ties at the vertices clipping makes
+    for s, t, x, y in ((0, 0, -1.2, -0.8), (1, 0, 0.2, -0.8), (1, 1, 0.2, 0.8), (0, 1, -1.2, 0.8)):
         GL.glTexCoord2f(s, t)
         GL.glVertex3f(x, y, 0)
     GL.glEnd()
