@@ -3,9 +3,12 @@
 Every vertex carries one signed distance per clip plane, ``dist (N, P) float32``,
 non-negative inside. The planes come in Mesa's order (draw_pipe_clip.c takes them lowest
 bit first): the view volume's right, left, top and bottom sides (``w - x``, ``w + x``,
-``w - y``, ``w + y``), widened for triangles to a guard band (a triangle poking out of the
-viewport sideways is not cut, only scissored by the rasterizer, as llvmpipe does), its near
-and far planes (``w + z``, ``w - z``) and the user's glClipPlane planes (``plane . p_eye``).
+``w - y``, ``w + y``), optionally widened to a guard band of ``GUARD_BAND_PIXELS`` (a
+triangle poking out of the viewport sideways is then not cut, only scissored), its near and
+far planes (``w + z``, ``w - z``) and the user's glClipPlane planes (``plane . p_eye``).
+llvmpipe asks for the guard band only when the framebuffer has no depth buffer
+(lp_state_derived.c, check_linear_rasterizer), so GL draws clip to the volume itself
+(:data:`NO_GUARD_BAND`).
 
 Mesa clips in float32, and where a pixel centre falls exactly on a texel edge next to a
 vertex that clipping made, float32 rounding decides the texel. So the clipper works on

@@ -412,6 +412,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
                                                               clipping.NO_GUARD_BAND, p32)
     else:
         count_triangles(len(prims))
+        # no guard band: llvmpipe has one only without a depth buffer, and softgl's has one
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
                                                                   clipping.NO_GUARD_BAND, p32)
     if len(prims) == 0:
