@@ -30,7 +30,7 @@ from numba import njit, prange, get_num_threads
 from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8
-from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LODS
+from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, quad_lods_llvmpipe, NO_LODS
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
@@ -352,6 +352,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     height = color.shape[0]
     planes = np.empty((1 + 4 * n_units, 3), np.float32)     # llvmpipe's texture coordinate planes
     tc = np.zeros((1, tex_col + 4 * n_units), np.float64)    # one fragment's texture coordinates
+    tcq = np.zeros((3, tex_col + 4 * n_units), np.float64)   # a quad's, at its LOD's three pixels
     for y in range(y0, y1 + 1):
         for x in range(x0, x1 + 1):
             t = ids[y - ylo, x - cx0]
@@ -404,7 +405,13 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                     w_ref = _persp_weights(e_a, e_b, e_c, inv_area, wa, wb, wc)
                     w_right = _persp_weights(e_a + step_xa, e_b + step_xb, e_c + step_xc, inv_area, wa, wb, wc)
                     w_below = _persp_weights(e_a - step_ya, e_b - step_yb, e_c - step_yc, inv_area, wa, wb, wc)
-                    lods = quad_lods(var, a, b, c, w_ref, w_right, w_below, tex_col, n_units, levels, ui, uf)
+                    # llvmpipe differences its float32 coordinates there (rows counted down)
+                    qrow = height - 1 - qy
+                    _llvmpipe_texcoords(planes, qx, qrow, n_units, tex_col, ui, tcq[0:1])
+                    _llvmpipe_texcoords(planes, qx + 1, qrow, n_units, tex_col, ui, tcq[1:2])
+                    _llvmpipe_texcoords(planes, qx, qrow + 1, n_units, tex_col, ui, tcq[2:3])
+                    lods = quad_lods_llvmpipe(tcq, var, a, b, c, w_ref, w_right, w_below, tex_col, n_units,
+                                              levels, ui, uf)
                 _llvmpipe_texcoords(planes, x, height - 1 - y, n_units, tex_col, ui, tc)
                 r, g, bl, al = apply_textures(r, g, bl, al, tc, 0, 0, 0, (1.0, 0.0, 0.0), lods, tex_col,
                                               n_units, texels, levels, ui, uf)

@@ -8,6 +8,7 @@ depth) shared by all units.
 """
 import math
 
+import numpy as np
 from numba import njit
 
 from .texture import (
@@ -250,19 +251,23 @@ def level_of_detail(levels, dsdx, dtdx, drdx, dsdy, dtdy, drdy, u, ui, uf):
 
     Returns ``(lambda, samples, ds, dt)``: the sample count and the (s, t) span they cover.
     """
+    # rho^2 in float32 as lp_build_rho computes it: each derivative times the level's size,
+    # squared, s + t (+ r); at lambda n + 0.5 its last bit picks the mip level
+    f32 = np.float32
     row = ui[u, U_LEVEL_ROW]
-    w, h = levels[row, 1], levels[row, 2]
-    ux, vx, uy, vy = dsdx * w, dtdx * h, dsdy * w, dtdy * h
+    w, h = f32(levels[row, 1]), f32(levels[row, 2])
+    ux, vx, uy, vy = f32(dsdx) * w, f32(dtdx) * h, f32(dsdy) * w, f32(dtdy) * h
     target = ui[u, U_TARGET]
     if target == TEX_1D:
-        vx = vy = 0.0
+        vx = vy = f32(0.0)
     px2 = ux * ux + vx * vx
     py2 = uy * uy + vy * vy
     if target == TEX_3D:
-        d = levels[row, 3]
-        px2 += drdx * d * drdx * d
-        py2 += drdy * d * drdy * d
-    rho2 = max(px2, py2)
+        d = f32(levels[row, 3])
+        rx, ry = f32(drdx) * d, f32(drdy) * d
+        px2 = px2 + rx * rx
+        py2 = py2 + ry * ry
+    rho2 = np.float64(max(px2, py2))
     # As llvmpipe: an exact log2 where only its rounding matters (no mipmap blending, no bias
     # or LOD clamps), its piecewise-linear log2 otherwise
     mf = ui[u, U_MIN_FILTER]

@@ -11,6 +11,7 @@ weights. The level of detail is computed once per 2x2 quad, as llvmpipe does, fr
 coordinates at the quad's reference pixel and its right and lower neighbours
 (:func:`quad_lods`); every fragment of the quad then samples with it.
 """
+import numpy as np
 from numba import njit
 
 from .sampling import sample, cube_face, level_of_detail
@@ -80,6 +81,30 @@ def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
     s1, t1, r1 = _face_coords(var, ia, ib, ic, wx, col, cube)
     s2, t2, r2 = _face_coords(var, ia, ib, ic, wy, col, cube)
     return level_of_detail(levels, s1 - s0, t1 - t0, r1 - r0, s2 - s0, t2 - t0, r2 - r0, u, ui, uf)
+
+
+@njit(cache=True)
+def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
+    """:func:`quad_lods` from llvmpipe's float32 texture coordinates: ``tcq (3, K)`` holds the
+    projected (s, t, r, q) of every unit (columns from ``col0`` on) at the quad's reference
+    pixel, the pixel right of it and the one below, and the derivatives are their float32
+    differences (lp_build_packed_ddx_ddy). Where rho^2 lands exactly on an odd power of two
+    (lambda n + 0.5, a texture at 45 degrees), their rounding picks the mip level. Cube maps
+    take the derivatives of their face coordinates as :func:`quad_lods` does."""
+    f32 = np.float32
+    lods = NO_LODS
+    for u in range(n_units):
+        if ui[u, U_ENABLED] == 0 or ui[u, U_NEEDS_LOD] == 0:
+            continue
+        if ui[u, U_TARGET] == TEX_CUBE:
+            lod = _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf)
+        else:
+            c = col0 + 4 * u
+            s0, t0, r0 = f32(tcq[0, c]), f32(tcq[0, c + 1]), f32(tcq[0, c + 2])
+            lod = level_of_detail(levels, f32(tcq[1, c]) - s0, f32(tcq[1, c + 1]) - t0, f32(tcq[1, c + 2]) - r0,
+                                  f32(tcq[2, c]) - s0, f32(tcq[2, c + 1]) - t0, f32(tcq[2, c + 2]) - r0, u, ui, uf)
+        lods = _with(lods, u, lod)
+    return lods
 
 
 @njit(cache=True)
