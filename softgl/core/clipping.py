@@ -367,6 +367,13 @@ def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_siz
     return p_clip, var, s, prov[src], facing[src]
 
 
+def any_outside(p_clip, p_eye, user_planes, p_clip32=None):
+    """Whether any vertex is outside the view volume or a user plane (``p_clip32`` as for
+    :func:`clip_triangles`): Mesa's draw module then runs its pipeline for the whole draw."""
+    codes = _codes(_mesa_clip(p_clip if p_clip32 is None else p_clip32), p_eye, user_planes, 1.0, 1.0)
+    return bool(np.any(codes != 0))
+
+
 def clip_points(p_clip, p_eye, points, user_planes, p_clip32=None):
     """Keep the points whose vertex is inside the view volume and every user plane
     (``p_clip32`` as for :func:`clip_triangles`)."""

@@ -61,6 +61,9 @@ class DrawCall:
     assembled : (prims, prov, eflags) or None
         Primitives already assembled (:func:`softgl.core.assembly.assemble`'s result), for
         merged draws; ``mode`` then only gives their kind and ``elements`` is unused.
+    assembled_v1_v3 : (prims, prov, eflags) or None
+        The same primitives as ``assemble(..., quads_v1_v3=True)`` gives them, for merged
+        draws whose quads or polygons that decomposition changes (see :func:`_primitives`).
     edge_flags : (N,) uint8 or None
         glEdgeFlag of each vertex (None: all 1). An edge of a GL_TRIANGLES, GL_QUADS or
         GL_POLYGON polygon is a boundary edge only when its first vertex's flag is 1.
@@ -78,6 +81,7 @@ class DrawCall:
     texcoords: list = field(default_factory=list)
     assembled: tuple = None
     edge_flags: np.ndarray = None
+    assembled_v1_v3: tuple = None
     secondary_colors: np.ndarray = None
     fog_coords: np.ndarray = None
 
@@ -96,11 +100,15 @@ def _texcoords(call, u):
 EDGE_FLAG_MODES = (assembly.TRIANGLES, assembly.QUADS, assembly.POLYGON)
 
 
+# the modes whose decomposition into triangles Mesa's draw pipeline changes
+PIPELINE_SPLIT_MODES = (assembly.QUADS, assembly.QUAD_STRIP, assembly.POLYGON)
+
+
 def _primitives(call, quads_v1_v3=False):
     """``(prims, prov, eflags)`` of a draw call (:func:`softgl.core.assembly.assemble`), its
     edge flags applied; ``quads_v1_v3`` as :attr:`Geometry.quads_v1_v3`."""
     if call.assembled is not None:
-        return call.assembled
+        return call.assembled_v1_v3 if quads_v1_v3 and call.assembled_v1_v3 is not None else call.assembled
     elements = np.arange(len(call.positions), dtype=np.int32) if call.elements is None else call.elements
     prims, prov, eflags = assembly.assemble(call.mode, elements, quads_v1_v3)
     if call.edge_flags is not None and call.mode in EDGE_FLAG_MODES and len(prims):
@@ -124,6 +132,11 @@ def merge_draws(calls, quads_v1_v3=False):
         prims.append(p + np.int32(off))
         prov.append(v + np.int32(off))
         eflags.append(e)
+    v1_v3 = None
+    if not quads_v1_v3 and any(c.mode in PIPELINE_SPLIT_MODES for c in calls):
+        parts = [_primitives(c, True) for c in calls]
+        v1_v3 = tuple(np.concatenate([part[k] + (np.int32(off) if k < 2 else 0) for part, off in zip(parts, offsets)])
+                      for k in range(3))
 
     def column(values):
         """Per-vertex rows, or the single row every vertex shares when all calls share it."""
@@ -143,6 +156,7 @@ def merge_draws(calls, quads_v1_v3=False):
                     normals=column([c.normals for c in calls]), colors=column([c.colors for c in calls]),
                     material_index=np.concatenate([c.material_index for c in calls]), texcoords=texcoords,
                     assembled=(np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)),
+                    assembled_v1_v3=v1_v3,
                     secondary_colors=optional([c.secondary_colors for c in calls], NO_SECONDARY),
                     fog_coords=optional([c.fog_coords for c in calls], NO_FOG_COORD))
 
@@ -401,6 +415,12 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     planes, vsize = geometry.user_planes, (geometry.viewport[2], geometry.viewport[3])
     # Mesa's float32 clip coordinates decide what is cut and where
     p32 = float32_clip(call.positions, geometry, FUSED_WINDOW[kind])
+    if (kind == assembly.KIND_TRIANGLES and not geometry.quads_v1_v3
+            and (call.mode in PIPELINE_SPLIT_MODES or call.assembled_v1_v3 is not None)
+            and clipping.any_outside(p_clip, p_eye, planes, p32)):
+        # Mesa's draw module sends a draw with a vertex outside the view volume through its
+        # pipeline (draw_pt_fetch_shade_pipeline.c), which splits quads along v1-v3
+        prims, prov, eflags = _primitives(call, True)
     if kind == assembly.KIND_POINTS:
         prims = clipping.clip_points(p_clip, p_eye, prims, planes, p32)
         extra = None
