@@ -16,12 +16,15 @@ Pixel transfer (softgl.gl.pixel_transfer) applies as Mesa 22 applies it, which d
 from GL 2.1 in three places: glDrawPixels neither shifts nor offsets colour and stencil
 indices, glCopyPixels of depth skips GL_DEPTH_SCALE and _BIAS, and the colour maps are
 looked up at a 256-texel texture's index. A centre exactly on the edge between two
-zoomed source pixels goes where llvmpipe's float interpolation sends it; the rules in
-:func:`zoom_span` are the ones measured, and zooms that put centres on edges (halves,
-quarters) can still differ from Mesa in a few pixels.
+zoomed source pixels goes where llvmpipe sends it: Mesa draws the image (and glCopyPixels'
+block) as a textured quad (st_cb_drawpixels.c) and :func:`llvmpipe_sources` picks each
+pixel's source pixel with that quad's float32 arithmetic; :func:`zoom_span` decides which
+pixels are covered.
 """
 import numpy as np
 
+from ..core import clipping
+from ..core.pipeline import clipped_window
 from . import _enums as E
 from . import pixels
 from .bitmap import raster, raster_fragments, unpack_bitmap
@@ -35,6 +38,7 @@ DRAW_FORMATS = set(pixels.FORMAT_COMPONENTS) | {E.GL_DEPTH_COMPONENT, *INDEX_FOR
 PLAIN_TYPES = (E.GL_UNSIGNED_BYTE, E.GL_BYTE, E.GL_UNSIGNED_SHORT, E.GL_SHORT, E.GL_UNSIGNED_INT,
                E.GL_INT, E.GL_FLOAT)
 COPY_TYPES = (E.GL_COLOR, E.GL_DEPTH, E.GL_STENCIL)
+NO_PLANES = np.zeros((0, 4))
 
 
 class PixelZoom:
@@ -87,6 +91,84 @@ def zoom_span(origin, factor, n, limit, flipped=False):
     return p, np.clip(src, 0, n - 1)
 
 
+def _fma32(a, b, c):
+    """float32 fused multiply-add of float32 arrays (their float64 product is exact)."""
+    return (np.float64(a) * np.float64(b) + np.float64(c)).astype(np.float32)
+
+
+def llvmpipe_sources(x, y, zoom_x, zoom_y, width, height, fb_width, fb_height, px, py):
+    """Source pixel ``(i, j)`` of each window pixel ``(px[k], py[l])`` as llvmpipe's textured
+    quad picks it: two ``(len(py), len(px)) int64`` arrays.
+
+    Mesa's glDrawPixels (st_cb_drawpixels.c, draw_textured_quad) draws the image as a
+    NEAREST texture on a quad from ``(x, y)`` to ``(x + width * zoom_x, y + height *
+    zoom_y)``: corners in float32, to clip coordinates ``x / fb_width * 2 - 1``, through the
+    draw module's viewport (a fused multiply-add, y down), as st_draw_quad's triangle fan
+    (lower-left, lower-right, upper-right, upper-left of the clip rectangle, ``s`` 0 to 1
+    along x and ``t`` 0 to 1 from ``y`` on) with llvmpipe's float32 attribute planes
+    (:func:`softgl.core.rasterizer._llvmpipe_planes`); the texel is ``(floor(s * width),
+    floor(t * height))``, rows bottom first.
+    Where a pixel centre falls exactly on the edge between two zoomed source pixels, that
+    rounding decides which one it shows. A quad reaching past the window goes through
+    Mesa's clipper (:func:`softgl.core.clipping.clip_triangles`) first. Pixels no triangle
+    holds get -1; None when the corners are not finite.
+    """
+    from ..core.rasterizer import _llvmpipe_planes
+    f32 = np.float32
+    zx, zy = f32(zoom_x), f32(zoom_y)
+    x0, y0 = f32(x), f32(y)
+    x1, y1 = x0 + f32(width) * zx, y0 + f32(height) * zy
+    with np.errstate(over="ignore", invalid="ignore"):
+        clip = [(v / f32(n)) * f32(2.0) - f32(1.0) for v, n in ((x0, fb_width), (y0, fb_height),
+                                                                    (x1, fb_width), (y1, fb_height))]
+        half_w, half_h = f32(0.5) * f32(fb_width), f32(0.5) * f32(fb_height)
+        wx0, wx1 = (_fma32(c, half_w, half_w) for c in (clip[0], clip[2]))
+        wy0, wy1 = (_fma32(c, -half_h, half_h) for c in (clip[1], clip[3]))
+    # st_draw_quad's vertices (clip x, clip y, window x, window y down, s, t)
+    corners = ((clip[0], clip[3], wx0, wy1, 0.0, 1.0), (clip[2], clip[3], wx1, wy1, 1.0, 1.0),
+               (clip[2], clip[1], wx1, wy0, 1.0, 0.0), (clip[0], clip[1], wx0, wy0, 0.0, 0.0))
+    win = np.array([[float(v[2]), fb_height - float(v[3]), 0.0, 1.0] for v in corners])
+    var = np.array([[v[4], v[5]] for v in corners])
+    if not np.all(np.isfinite(win)):
+        return None
+    tris = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
+    p_clip = np.array([[float(v[0]), float(v[1]), 0.0, 1.0] for v in corners])
+    if clipping.any_outside(p_clip, np.zeros_like(p_clip), NO_PLANES):
+        # past the window the quad goes through Mesa's clipper, which makes new corners
+        p_clip, var, tris, _, _ = clipping.clip_triangles(
+            p_clip, np.zeros_like(p_clip), var, tris, np.zeros(2, np.int32), np.zeros(2, np.uint8), NO_PLANES,
+            clipping.NO_GUARD_BAND)
+        made = clipped_window(p_clip[4:], (0, 0, fb_width, fb_height), fb_height).astype(np.float64)
+        win = np.vstack([win, np.stack([made[:, 0], fb_height - made[:, 1], np.zeros(len(made)), made[:, 2]], 1)])
+    cols = np.asarray(px, np.float64)[None, :]
+    centres_y = np.asarray(py, np.float64)[:, None] + 0.5
+    rows = (fb_height - 1 - np.asarray(py, np.float64))[:, None]          # llvmpipe's rows, y down
+    si = np.zeros((len(py), len(px)), np.int64)
+    sj = np.zeros_like(si)
+    todo = np.ones(si.shape, bool)
+    planes = np.empty((3, 3), np.float32)
+    for a, b, c in tris.tolist():
+        (xa, ya), (xb, yb), (xc, yc) = win[a, :2], win[b, :2], win[c, :2]
+        area = (xb - xa) * (yc - ya) - (xc - xa) * (yb - ya)
+        if area == 0:
+            continue
+        # the pixels whose centres the triangle holds (edges shared with a neighbour go to
+        # the first triangle; zoom_span has already decided the rectangle's own edges)
+        edges = [(ex1 - ex0) * (centres_y - ey0) - (ey1 - ey0) * (cols + 0.5 - ex0)
+                 for (ex0, ey0), (ex1, ey1) in (((xa, ya), (xb, yb)), ((xb, yb), (xc, yc)), ((xc, yc), (xa, ya)))]
+        mine = todo & np.all([e * np.sign(area) >= 0 for e in edges], axis=0)
+        if not mine.any():
+            continue
+        _llvmpipe_planes(win, var, *((b, a, c) if area < 0 else (a, b, c)), fb_height, 0, planes)
+        s = _fma32(planes[1, 2], rows, _fma32(planes[1, 1], cols, planes[1, 0]))
+        t = _fma32(planes[2, 2], rows, _fma32(planes[2, 1], cols, planes[2, 0]))
+        si[mine] = np.clip(np.floor(s * f32(width)), 0, width - 1).astype(np.int64)[mine]
+        sj[mine] = np.clip(np.floor(t * f32(height)), 0, height - 1).astype(np.int64)[mine]
+        todo &= ~mine
+    si[todo] = sj[todo] = -1
+    return si, sj
+
+
 def _scissor(c, xs, ys):
     if E.GL_SCISSOR_TEST not in c.enabled:
         return np.ones(len(xs), bool)
@@ -98,7 +180,9 @@ def _scissor(c, xs, ys):
 def draw_image(c, kind, image):
     """Draw ``image`` (rows bottom first) at the raster position under the zoom: ``kind``
     is GL_COLOR (``(h, w, 4)`` RGBA in [0, 1]), GL_DEPTH (``(h, w)`` in [0, 1]) or
-    GL_STENCIL (``(h, w)`` integer indices). Pixel transfer has been applied already."""
+    GL_STENCIL (``(h, w)`` integer indices). Pixel transfer has been applied already.
+    :func:`zoom_span` says which pixels are drawn, :func:`llvmpipe_sources` which source
+    pixel each shows (Mesa draws glDrawPixels and glCopyPixels as textured quads)."""
     r = raster(c)
     if not r.valid:
         return
@@ -112,7 +196,14 @@ def draw_image(c, kind, image):
         return
     xs = np.tile(px, len(py))
     ys = np.repeat(py, len(px))
-    values = image[sj][:, si].reshape((len(xs),) + image.shape[2:])
+    cols, rows = np.meshgrid(si, sj)
+    # at zoom +-1 no pixel centre is on an edge between source pixels: zoom_span's rule is exact
+    picked = None if abs(z.x) == 1.0 and abs(z.y) == 1.0 else llvmpipe_sources(
+        x, y, z.x, z.y, w, h, fb.width, fb.height, px, py)
+    if picked is not None:
+        held = picked[0] >= 0          # elsewhere (a centre on the rectangle's edge) zoom_span's rule
+        cols, rows = np.where(held, picked[0], cols), np.where(held, picked[1], rows)
+    values = image[rows, cols].reshape((len(xs),) + image.shape[2:])
     if kind == E.GL_COLOR:
         raster_fragments(c, xs, ys, colors=np.clip(values, 0.0, 1.0), fog_distance=0.0)
     elif kind == E.GL_DEPTH:
