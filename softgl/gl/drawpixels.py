@@ -117,8 +117,8 @@ def llvmpipe_sources(x, y, zoom_x, zoom_y, width, height, fb_width, fb_height, p
     f32 = np.float32
     zx, zy = f32(zoom_x), f32(zoom_y)
     x0, y0 = f32(x), f32(y)
-    x1, y1 = x0 + f32(width) * zx, y0 + f32(height) * zy
     with np.errstate(over="ignore", invalid="ignore"):
+        x1, y1 = x0 + f32(width) * zx, y0 + f32(height) * zy
         clip = [(v / f32(n)) * f32(2.0) - f32(1.0) for v, n in ((x0, fb_width), (y0, fb_height),
                                                                     (x1, fb_width), (y1, fb_height))]
         half_w, half_h = f32(0.5) * f32(fb_width), f32(0.5) * f32(fb_height)
