@@ -31,7 +31,10 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   left and a right strip triangulated along t (:func:`_band_pieces`; other bands
   by a plane sweep, :func:`_monotone_triangles`), without sampleMonoPoly's finer
   corner and grid-step rules, so part of its triangles differ;
-- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
+- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same for surfaces with
+  libGLU's identity sampling matrix (object units, no viewport scale); curves get
+  GLU_U_STEP steps a Bezier span, as libGLU's Curve::getstepsize has no object-space
+  branch;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
 
@@ -111,6 +114,7 @@ class GLUnurbs:
         self.callbacks = {}
         self.user_data = None
         self.sampling = None            # (model, proj, viewport) from gluLoadSamplingMatrices
+        self.identity_sampling = False  # libGLU's setSamplingMatrixIdentity: object units
         self.state = None               # None, "curve", "surface", "trim"
         self.maps = []                  # (type, knots, order, points) of the curve or surface
         self.trims = []                 # loops, each a list of (m, 2) polylines
@@ -222,11 +226,13 @@ def _partial(net, ps, pt):
 
 
 def _sampling_net(nurb, net):
-    method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
-        m, view = nurb.clip_from_object()
-        return _window_net(net, m, view)
-    return _object_net(net)
+    """The net as libGLU's sampling matrix maps it: the identity (object units) after an
+    object-space GLU_SAMPLING_METHOD turned GLU_AUTO_LOAD_MATRIX off, else window pixels
+    (whatever the method: libGLU's method picks only the formula)."""
+    if nurb.identity_sampling and not nurb.props[GE.GLU_AUTO_LOAD_MATRIX]:
+        return _object_net(net)
+    m, view = nurb.clip_from_object()
+    return _window_net(net, m, view)
 
 
 def _patch_steps(nurb, net, s_span, t_span):
@@ -355,21 +361,24 @@ def _curve_pieces(nurb, net, t0, t1, rate, subdivisions):
     tolerance there too), the derivative bounds from the window-space Bezier net
     (Mapdesc::calcPartialVelocity); while the step is below ``range / GLU_U_STEP``
     the piece is halved (at most six times), lower half first; a piece is drawn with
-    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``.
-    Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
+    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``,
+    the object-space methods ``range / GLU_U_STEP`` (libGLU samples no curve by its
+    object-space tolerance). Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
     if _culled(nurb, net):
         return
     f32 = np.float32
     span = f32(t1) - f32(t0)
     method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method == GE.GLU_DOMAIN_DISTANCE:
-        n_rate = f32(rate) * span
+    if method in (GE.GLU_DOMAIN_DISTANCE, GE.GLU_OBJECT_PATH_LENGTH, GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        # Curve::getstepsize: the object-space methods have no curve branch and fall
+        # to setstepsize(maxrate), GLU_U_STEP steps a span whatever its length
+        n_rate = f32(rate) * span if method == GE.GLU_DOMAIN_DISTANCE else f32(rate)
         step = span / n_rate if n_rate >= 1 else span
         yield t0, t1, 1 + int(span / step)
         return
     pts = _sampling_net(nurb, net).astype(np.float32)
     tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+    if method == GE.GLU_PATH_LENGTH:
         d = f32(_velocity(pts, 0, 1, float(span)))
         step = tol / d if d > 0 else span
     else:
@@ -1485,6 +1494,13 @@ def gluNurbsProperty(nurb, property, value):
     if not math.isfinite(value) or not spec[1](value):
         return nurb.error(GE.GLU_INVALID_VALUE - NURBS_ERROR_BASE)
     nurb.props[property] = value
+    if property == GE.GLU_SAMPLING_METHOD and value in (GE.GLU_OBJECT_PATH_LENGTH,
+                                                         GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        # libGLU's gluNurbsProperty: setautoloadmode(0) and setSamplingMatrixIdentity()
+        nurb.props[GE.GLU_AUTO_LOAD_MATRIX] = 0.0
+        nurb.identity_sampling = True
+    elif property == GE.GLU_AUTO_LOAD_MATRIX and value:
+        nurb.identity_sampling = False      # the GL matrices load at the next begin
 
 
 def gluGetNurbsProperty(nurb, property, data=None):
@@ -1511,6 +1527,7 @@ def gluLoadSamplingMatrices(nurb, model, perspective, view):
     if len(v) != 4:
         raise ValueError("gluLoadSamplingMatrices: the viewport needs 4 numbers")
     nurb.sampling = (matrix_from_gl(model), matrix_from_gl(perspective), v)
+    nurb.identity_sampling = False
 
 
 def gluNurbsCallback(nurb, which, CallBackFunc):

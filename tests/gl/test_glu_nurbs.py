@@ -32,6 +32,13 @@ SURFACES = {
     "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.995),
     "wavy_path_length_split": (P.surface(wavy=True, method="PATH_LENGTH", tolerance=8.0, steps=(5, 30)), 0.995),
     "path_length_split_deep": (P.surface(method="PATH_LENGTH", tolerance=3.0, steps=(20, 3)), 0.995),
+    # object space: libGLU's identity sampling matrix (tolerances in object units)
+    "object_path_length": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.5), 0.995),
+    "object_path_length_split": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.1), 0.995),
+    "object_path_length_rational": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.3, rational=True), 0.995),
+    "object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.05), 0.995),
+    "wavy_object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.005, wavy=True),
+                                     0.995),
     "colour_map": (P.coloured_surface(), 0.995),
     "texture_coordinate_map": (P.coloured_surface(True), 0.995),
     "texture_coordinate_map_path_length": (P.coloured_surface(True, "PATH_LENGTH"), 0.995),
@@ -59,6 +66,10 @@ TRIMMED = {
     "round_piece": (P.surface(trim=P.disc_only), 0.995),
     "two_holes": (P.surface(trim=P.two_holes), 0.985),
     "two_holes_path_length": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.two_holes), 0.995),
+    "red_book_hole_object_path_length": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.5,
+                                                   trim=P.red_book_trim), 0.995),
+    "two_holes_object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.05,
+                                                    trim=P.two_holes), 0.995),
 }
 
 
@@ -86,6 +97,9 @@ LINES = {
     "outline_patch": P.surface(display="OUTLINE_PATCH", lit=False),
     "curve_domain_distance": P.curve(),
     "curve_path_length": P.curve(method="PATH_LENGTH"),
+    "curve_object_path_length": P.curve(method="OBJECT_PATH_LENGTH"),
+    "curve_object_parametric_error": P.curve(method="OBJECT_PARAMETRIC_ERROR", steps=6),
+    "rational_circle_object_path_length": P.curve(method="OBJECT_PATH_LENGTH", steps=5, rational=True),
     "rational_circle": P.curve(rational=True),
 }
 
@@ -152,8 +166,8 @@ def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     n = glu.gluNewNurbsRenderer()
     glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
     glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
-    for k, v in props.items():
-        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    for k, v in props.items():      # a str value names a GLU enum (a second sampling method)
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), getattr(glu, f"GLU_{v}") if isinstance(v, str) else v)
     st = []
     glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD, lambda v: st.append([float(v[0]), float(v[1])]))
     glu.gluBeginSurface(n)
@@ -179,6 +193,16 @@ def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
     ("wavy", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
     ("wavy", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 8.0, "U_STEP": 5, "V_STEP": 30}),
+    ("hill", "OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("rational", "OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.6, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.05}),
+    ("wavy", "OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.02, "U_STEP": 12, "V_STEP": 12}),
+    # an object-space method turns GLU_AUTO_LOAD_MATRIX off and loads an identity sampling
+    # matrix, which stays for a later GLU_PATH_LENGTH; turned back on, the GL matrices sample
+    ("hill", "OBJECT_PATH_LENGTH", {"SAMPLING_METHOD": "PATH_LENGTH", "SAMPLING_TOLERANCE": 0.5,
+                                    "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "OBJECT_PATH_LENGTH", {"AUTO_LOAD_MATRIX": 1.0, "SAMPLING_TOLERANCE": 25.0,
+                                    "U_STEP": 12, "V_STEP": 12}),
 ])
 def test_split_patches_are_sampled_at_libglus_parameters(mesa, surface, method, props):
     """libGLU's sampling split (halving past GLU_U_STEP, each piece's sides and grid):
@@ -253,6 +277,12 @@ def _curve_strips(gl, glu, method, props):
     ("PARAMETRIC_ERROR", {}),
     ("DOMAIN_DISTANCE", {"U_STEP": 18}),
     ("DOMAIN_DISTANCE", {"U_STEP": 45}),
+    # libGLU's Curve::getstepsize has no object-space branch: GLU_U_STEP steps a span
+    ("OBJECT_PATH_LENGTH", {}),
+    ("OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.1}),
+    ("OBJECT_PATH_LENGTH", {"U_STEP": 7}),
+    ("OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.01}),
+    ("OBJECT_PARAMETRIC_ERROR", {"U_STEP": 12}),
 ])
 def test_curve_samples_are_libglus_value_by_value(mesa, method, props):
     """libGLU's curve sampling (Subdivider::samplingSplit): the same line strips, of the
@@ -305,6 +335,25 @@ def test_nurbs_misuse_reaches_the_error_callback_as_in_libglu(mesa, name):
     assert ref[0], "libGLU reports nothing for this script"
     assert got[0] == ref[0]
     assert all(sglu.gluErrorString(e) == GLU.gluErrorString(e) for e in got[0])
+
+
+def test_object_space_method_turns_auto_load_off_as_libglu_does(mesa):
+    """libGLU's gluNurbsProperty(GLU_SAMPLING_METHOD, GLU_OBJECT_*) calls
+    setautoloadmode(0): GLU_AUTO_LOAD_MATRIX reads back false."""
+    from OpenGL import GLU
+
+    def auto_load(glu, method):
+        n = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+        if glu is sglu:
+            return sglu.gluGetNurbsProperty(n, sglu.GLU_AUTO_LOAD_MATRIX)
+        d = np.zeros(1, np.float32)
+        glu.gluGetNurbsProperty(n, glu.GLU_AUTO_LOAD_MATRIX, d)
+        return float(d[0])
+    for method in ("OBJECT_PATH_LENGTH", "OBJECT_PARAMETRIC_ERROR", "PATH_LENGTH"):
+        ref = []
+        mesa.render(lambda gl: ref.append(auto_load(GLU, method)), 8, 8)
+        assert auto_load(sglu, method) == ref[0] == (1.0 if method == "PATH_LENGTH" else 0.0)
 
 
 def test_nurbs_properties_default_and_round_trip():
