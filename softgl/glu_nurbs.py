@@ -1000,14 +1000,29 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
     s0, s1, t0, t1 = box
     regions = _region_loops(loops, box)
+    cuts = []
+    for c in sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1}):
+        if not cuts or c - cuts[-1] > 1e-12:
+            cuts.append(c)
+    if cuts:
+        # extrema a rounding apart (a circle's lowest and highest points) make one cut
+        # line, not two with a sliver between that leaves one side's line unsampled
+        loops = [_snap_s(lp, cuts) for lp in loops]
     user = _user_edges(loops)
-    cuts = sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1})
     tris = []
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
             loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
             tris += _slice_loop(loop, steps, u_linear, v_linear)
     return tris
+
+
+def _snap_s(loop, cuts):
+    """The loop with each vertex within 1e-12 of a cut line in s moved onto it."""
+    pts = np.array(loop, float)
+    for c in cuts:
+        pts[np.abs(pts[:, 0] - c) <= 1e-12, 0] = c
+    return pts
 
 
 def _slice_loop(loop, steps, u_linear, v_linear):

@@ -64,7 +64,7 @@ TRIMMED = {
     "red_book_hole": (P.surface(trim=P.red_book_trim), 0.995),
     "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.994),
     "round_piece": (P.surface(trim=P.disc_only), 0.995),
-    "two_holes": (P.surface(trim=P.two_holes), 0.985),
+    "two_holes": (P.surface(trim=P.two_holes), 0.995),
     "two_holes_path_length": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.two_holes), 0.995),
     "red_book_hole_object_path_length": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.5,
                                                    trim=P.red_book_trim), 0.995),
