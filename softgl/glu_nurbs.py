@@ -823,11 +823,19 @@ def _band_pieces(outer, hole):
         "bottom": west if outer[dl][1] <= outer[dr][1] else east,
         "strip": (lambda p: p, lambda q: q),
     }
+    # the top cap's trim arc and grid line, west to east, for the zipper (the bottom cap
+    # keeps the fan: a zipper mirrored east to west loses to it on every test trim)
+    top_arc, top_line = walk(outer, ur, ul)[::-1], walk(hole, h_tl, h_tr)
     tris = []
     for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
         if len(piece) < 3:
             continue
+        if frame == "top":
+            zipped = _zip_cap(top_arc, top_line)
+            if zipped and _covers(piece, zipped):
+                tris += zipped
+                continue
         to_local, from_local = frames[frame]
         local = [to_local(p) for p in piece]
         got_piece = _fan_monotone(local) if frame != "strip" else None
@@ -837,6 +845,33 @@ def _band_pieces(outer, hole):
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
     got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
+
+
+def _zip_cap(trim, grid):
+    """The top cap between a trim arc and a grid line (both west to east) zipped along
+    s as libGLU's output shows it: the grid line advances while its vertex is not east
+    of the arc's, else the arc advances (so a long arc edge takes the grid vertices
+    after its west end, not the fan from the cap's apex); counter-clockwise triangles,
+    None where the arc turns back in s."""
+    trim = [p for k, p in enumerate(trim) if k == 0 or p != trim[k - 1]]
+    grid = [p for k, p in enumerate(grid) if k == 0 or p != grid[k - 1]]
+    if any(b[0] < a[0] for a, b in zip(trim, trim[1:])):
+        return None
+    i = j = 0
+    out = []
+    while i < len(trim) - 1 or j < len(grid) - 1:
+        if j < len(grid) - 1 and (i == len(trim) - 1 or grid[j][0] <= trim[i][0]):
+            a, b, c = trim[i], grid[j], grid[j + 1]
+            j += 1
+        else:
+            a, b, c = trim[i], trim[i + 1], grid[j]
+            i += 1
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
 
 
 def _surface_normals(d_s, d_t):

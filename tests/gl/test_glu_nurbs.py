@@ -62,7 +62,7 @@ def _drawn(img):
 
 TRIMMED = {
     "red_book_hole": (P.surface(trim=P.red_book_trim), 0.995),
-    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.994),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.995),
     "round_piece": (P.surface(trim=P.disc_only), 0.995),
     "two_holes": (P.surface(trim=P.two_holes), 0.995),
     "two_holes_path_length": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.two_holes), 0.995),
