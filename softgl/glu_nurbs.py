@@ -896,6 +896,9 @@ def _render_surface(nurb, maps):
     domain = (s_spans[0][1], s_spans[-1][2], t_spans[0][1], t_spans[-1][2])
     if mode == GE.GLU_OUTLINE_PATCH:
         return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
+    if out.callbacks:
+        # libGLU's subdivider hands its Bezier patches on from the high s and t end
+        s_spans, t_spans = s_spans[::-1], t_spans[::-1]
     for ss, s0, s1 in s_spans:
         for ts, t0, t1 in t_spans:
             net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
@@ -1363,6 +1366,24 @@ def _grid(out, geo, attrs, spans_st, s, t, mode, want_normals):
             out.primitive(gl.GL_LINE_STRIP, [at(i, j) for i in range(ns + 1)], pos, normals, values)
         for i in range(ns + 1):
             out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
+        return
+    if out.callbacks:
+        # libGLU's untrimmed domain-distance mesh (OpenGLSurfaceEvaluator::mapmesh2f with
+        # output_triangles): quad strips across the direction with more steps, one per
+        # step of it; along t upwards when s has as many steps or more, else rows from
+        # the top down, each east to west
+        if ns >= nt:
+            for i in range(ns):
+                rows = []
+                for j in range(nt, -1, -1):
+                    rows += [at(i, j), at(i + 1, j)]
+                out.primitive(gl.GL_QUAD_STRIP, rows, pos, normals, values)
+        else:
+            for j in range(nt):
+                rows = []
+                for i in range(ns, -1, -1):
+                    rows += [at(i, j + 1), at(i, j)]
+                out.primitive(gl.GL_QUAD_STRIP, rows, pos, normals, values)
         return
     # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
     for j in range(nt):

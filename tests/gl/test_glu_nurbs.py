@@ -159,6 +159,46 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
 
 
+def _primitive_stream(gl, glu, surface, method, props):
+    """The GLU_NURBS_BEGIN modes and the vertices between each begin and end a
+    GLU_NURBS_TESSELLATOR renderer sends for an untrimmed surface: [(mode, (n, 3))]."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    out = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda m: out.append((int(m), [])))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, lambda v: out[-1][1].append([float(x) for x in v[:3]]))
+    glu.gluBeginSurface(n)
+    if surface == "wavy":
+        glu.gluNurbsSurface(n, P.WAVY_KNOTS, P.WAVY_KNOTS, P.wavy_points(), gl.GL_MAP2_VERTEX_3)
+    else:
+        glu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+    glu.gluEndSurface(n)
+    return [(m, np.array(v)) for m, v in out]
+
+
+@pytest.mark.parametrize("surface, props", [
+    ("hill", {"U_STEP": 4, "V_STEP": 3}),           # more s steps: strips along t, west to east
+    ("hill", {"U_STEP": 3, "V_STEP": 5}),           # more t steps: rows from the top down
+    ("hill", {"U_STEP": 4, "V_STEP": 4}),
+    ("wavy", {"U_STEP": 3, "V_STEP": 2}),           # 16 patches, from the high s and t end
+    ("wavy", {"U_STEP": 1, "V_STEP": 3}),
+])
+def test_domain_distance_mesh_is_libglus_callback_stream(mesa, surface, props):
+    """GLU_NURBS_TESSELLATOR with GLU_DOMAIN_DISTANCE, untrimmed: libGLU's quad strips,
+    the same begin/end grouping and the same vertices in the same order."""
+    from OpenGL import GLU
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_primitive_stream(gl, GLU, surface, "DOMAIN_DISTANCE", props)), 128, 128)
+    render_softgl(lambda gl: got.append(_primitive_stream(gl, sglu, surface, "DOMAIN_DISTANCE", props)), 128, 128)
+    assert len(ref[0]) >= 3
+    assert [(m, len(v)) for m, v in got[0]] == [(m, len(v)) for m, v in ref[0]]
+    assert max(float(np.abs(a - b).max()) for (_, a), (_, b) in zip(ref[0], got[0])) < 1e-5
+
+
 def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     """The (s, t) of every vertex a GLU_NURBS_TESSELLATOR renderer sends back, read
     through an identity GL_MAP2_TEXTURE_COORD_2 map over the surface's domain."""
