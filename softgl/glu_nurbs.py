@@ -43,8 +43,10 @@ gluEndTrim) keep the parameter region on their left. GLU_DISPLAY_MODE GLU_OUTLIN
 the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
 loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
 With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
-VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL,
-as triangle strips and triangles where libGLU sends quad strips and fans.
+VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL:
+an untrimmed patch libGLU does not split as libGLU groups it (domain-distance quad
+strips; the slicer's band fans and grid quad strips), split pieces and trimmed patches
+with their rectangle fans and bands as GL_TRIANGLES.
 
 Normals in GLU_NURBS_RENDERER mode come from a GL_MAP2_NORMAL map, else, as with GL
 evaluators, only when GL_AUTO_NORMAL is enabled: ``normalize(dP/ds x dP/dt)``.
@@ -911,6 +913,14 @@ def _render_surface(nurb, maps):
                     tri_st += _trimmed_piece(loops, box, domain, sides, steps, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
                 continue
+            if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE and out.callbacks \
+                    and mode == GE.GLU_FILL:
+                # the callbacks get libGLU's fans and quad strips
+                for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
+                                                            MAX_SUBDIVISIONS, 0):
+                    for prim, st in _slice_rectangle(box, sides, du, dv, s_order == 2, t_order == 2, True):
+                        _primitive_st(out, geo[0], attrs, (ss, ts), prim, st, want_normals)
+                continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
                 tri_st = []
                 for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
@@ -1234,7 +1244,7 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
         yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param)
 
 
-def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
+def _slice_rectangle(box, sides, du, dv, u_linear, v_linear, prims=False):
     """libGLU's Slicer::slice_new for a rectangular piece: ``3 + floor(range / du)``
     u lines and ``2 + floor(range / dv)`` v lines (2 where the step spans the piece);
     with only the boundary lines in either direction the rectangle is fanned from its
@@ -1246,7 +1256,7 @@ def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
     n_v = 2 if dv >= sv else 2 + int(sv / f32(dv))
     bottom, top, left, right = sides
     if n_u > 2 and n_v > 2:
-        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1))
+        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1), prims=prims)
     # the loop's arcs counter-clockwise from the top: top (s falling), left (t
     # falling), bottom (s rising), right (t rising)
     a = [(x, t1) for x in top[::-1]]
@@ -1261,7 +1271,8 @@ def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
         order = (b, c, d, a)
     else:
         order = (a, b, c, d)
-    return _rect_fans(*order)
+    tris = _rect_fans(*order)
+    return [(gl.GL_TRIANGLES, [p for t in tris for p in t])] if prims else tris
 
 
 def _rect_fans(top, left, bot, right):
@@ -1406,24 +1417,45 @@ def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
 
 
-def _monotone(chain_a, chain_b, key):
+def _primitive_st(out, geo, attrs, spans_st, mode, st, want_normals):
+    """One primitive of (s, t) vertices evaluated on the patch and sent."""
+    if len(st) < 3:
+        return
+    st = np.array(st, np.float64).reshape(-1, 2)
+    pos, normals, values = _evaluate_points(geo, attrs, spans_st, st, want_normals)
+    out.primitive(mode, range(len(st)), pos, normals, values)
+
+
+def _monotone(chain_a, chain_b, key, fans=False, key_b=None):
     """Triangulate the band between two straight chains (a patch side and a grid line;
     both run in increasing ``key`` and share their first and last vertices) as libGLU's
     slicer does: the vertices in ``key`` order, and each that changes chain fans to all
-    the vertices since the last change. Returns counter-clockwise (s, t) triangles."""
-    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key(p), 1, p) for p in chain_b[1:-1]],
+    the vertices since the last change. Returns counter-clockwise (s, t) triangles, or
+    with ``fans`` the fans as libGLU sends them (apex first, then the others in sweep
+    order, reversed where that runs clockwise)."""
+    key_b = key if key_b is None else key_b
+    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key_b(p), 1, p) for p in chain_b[1:-1]],
                    key=lambda e: e[0])
     tris = []
     if not order:
         return tris
     stack = [(chain_a[0], None), (order[0][2], order[0][1])]
+    fan_list = []
     for _, side, p in order[1:] + [(None, None, chain_a[-1])]:
         if side is None or side != stack[-1][1]:
             for k in range(len(stack) - 1):
                 tris.append((p, stack[k][0], stack[k + 1][0]))
+            fan_list.append([p] + [q for q, _ in stack])
             stack = [stack[-1], (p, side)]
         else:
             stack.append((p, side))
+    if fans:
+        out = []
+        for f in fan_list:
+            area = _signed_area_2d(np.array(f, float))
+            if area != 0:
+                out.append(f if area > 0 else [f[0]] + f[:0:-1])
+        return out
     out = []
     for a, b, c in tris:
         area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
@@ -1465,11 +1497,24 @@ def _signed_area_2d(p):
     return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
-def _sliced_patch(sides, box, du=None, dv=None, cells=None):
+def _f32_lines(a, b, n):
+    """The inner grid lines from ``a`` to ``b`` in ``n`` steps as libGLU reaches them, a
+    float32 step added up: ``{line: float32 value}``."""
+    f32 = np.float32
+    step, x, out = (f32(b) - f32(a)) / f32(n), f32(a), {}
+    for k in range(1, n):
+        x = f32(x + step)
+        out[a + (b - a) * k / n] = x
+    return out
+
+
+def _sliced_patch(sides, box, du=None, dv=None, cells=None, prims=False):
     """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
     ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
     four bands between the grid's outer ring and the sampled sides, each triangulated as a
-    monotone polygon (along s for the bottom and top, along t for the sides)."""
+    monotone polygon (along s for the bottom and top, along t for the sides). With
+    ``prims``: ``[(mode, vertices)]`` as libGLU's callbacks get them, the bands' fans
+    and then one quad strip per grid column, up t, west to east."""
     s0, s1, t0, t1 = box
     if cells is not None:
         nu, nv = cells
@@ -1483,13 +1528,36 @@ def _sliced_patch(sides, box, du=None, dv=None, cells=None):
     top = [(x, t1) for x in t_s]
     left = [(s0, y) for y in l_t]
     right = [(s1, y) for y in r_t]
-    by_s = lambda p: (p[0], -p[1])          # noqa: E731  (libGLU's order: s, then t downwards)
-    by_t = lambda p: (p[1], p[0])           # noqa: E731
+    # libGLU's sweep order: along s for the top and bottom bands, along t for the side
+    # bands, its grid lines float32 sums of their step (where one ties with a side's
+    # vertex, the side's first in the top and left bands, the grid's in the others)
+    f32 = np.float32
+    u32, v32 = _f32_lines(s0, s1, nu), _f32_lines(t0, t1, nv)
+    side_s = lambda p: (f32(p[0]), 0)       # noqa: E731
+    side_t = lambda p: (f32(p[1]), 0)       # noqa: E731
+    late_s = lambda p: (f32(p[0]), 2)       # noqa: E731
+    late_t = lambda p: (f32(p[1]), 2)       # noqa: E731
+    grid_s = lambda p: (u32.get(p[0], f32(p[0])), 1)     # noqa: E731
+    grid_t = lambda p: (v32.get(p[1], f32(p[1])), 1)     # noqa: E731
+    bands = ((top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], side_s, grid_s),
+             (bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], late_s, grid_s),
+             (left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], side_t, grid_t),
+             (right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], late_t, grid_t))
+    if prims:
+        out = [(gl.GL_TRIANGLE_FAN, f) for chain, line, key, key_b in bands
+               for f in _monotone(chain, line, key, True, key_b)]
+        # the grid as mapmesh2f strips it: columns up t, west to east, where it has as
+        # many s lines as t lines or more, else rows from the top down, east to west
+        if len(us) >= len(vs):
+            for i in range(len(us) - 1):
+                out.append((gl.GL_QUAD_STRIP, [p for v in vs for p in ((us[i], v), (us[i + 1], v))]))
+        else:
+            for j in range(len(vs) - 1, 0, -1):
+                out.append((gl.GL_QUAD_STRIP, [p for u in us[::-1] for p in ((u, vs[j - 1]), (u, vs[j]))]))
+        return out
     tris = []
-    tris += _monotone(top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], by_s)
-    tris += _monotone(bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], by_s)
-    tris += _monotone(left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], by_t)
-    tris += _monotone(right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], by_t)
+    for chain, line, key, key_b in bands:
+        tris += _monotone(chain, line, key, key_b=key_b)
     for j in range(len(vs) - 1):
         for i in range(len(us) - 1):
             # the diagonal of glEvalMesh2's strips: (s_i, t_j) to (s_i+1, t_j+1)

@@ -180,20 +180,25 @@ def _primitive_stream(gl, glu, surface, method, props):
     return [(m, np.array(v)) for m, v in out]
 
 
-@pytest.mark.parametrize("surface, props", [
-    ("hill", {"U_STEP": 4, "V_STEP": 3}),           # more s steps: strips along t, west to east
-    ("hill", {"U_STEP": 3, "V_STEP": 5}),           # more t steps: rows from the top down
-    ("hill", {"U_STEP": 4, "V_STEP": 4}),
-    ("wavy", {"U_STEP": 3, "V_STEP": 2}),           # 16 patches, from the high s and t end
-    ("wavy", {"U_STEP": 1, "V_STEP": 3}),
+@pytest.mark.parametrize("surface, method, props", [
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 3}),    # more s steps: strips along t
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 3, "V_STEP": 5}),    # more t steps: rows, top down
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 4}),
+    ("wavy", "DOMAIN_DISTANCE", {"U_STEP": 3, "V_STEP": 2}),    # 16 patches, from the high end
+    ("wavy", "DOMAIN_DISTANCE", {"U_STEP": 1, "V_STEP": 3}),
+    # the slicer, unsplit: the bands' fans (float32 grid lines order their ties) and the
+    # grid's quad strips, columns or rows
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 60.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0}),
+    ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 2.0}),
 ])
-def test_domain_distance_mesh_is_libglus_callback_stream(mesa, surface, props):
-    """GLU_NURBS_TESSELLATOR with GLU_DOMAIN_DISTANCE, untrimmed: libGLU's quad strips,
-    the same begin/end grouping and the same vertices in the same order."""
+def test_untrimmed_mesh_is_libglus_callback_stream(mesa, surface, method, props):
+    """GLU_NURBS_TESSELLATOR, an untrimmed surface libGLU does not split: its quad
+    strips and fans, the same begin/end grouping and the same vertices in order."""
     from OpenGL import GLU
     ref, got = [], []
-    mesa.render(lambda gl: ref.append(_primitive_stream(gl, GLU, surface, "DOMAIN_DISTANCE", props)), 128, 128)
-    render_softgl(lambda gl: got.append(_primitive_stream(gl, sglu, surface, "DOMAIN_DISTANCE", props)), 128, 128)
+    mesa.render(lambda gl: ref.append(_primitive_stream(gl, GLU, surface, method, props)), 128, 128)
+    render_softgl(lambda gl: got.append(_primitive_stream(gl, sglu, surface, method, props)), 128, 128)
     assert len(ref[0]) >= 3
     assert [(m, len(v)) for m, v in got[0]] == [(m, len(v)) for m, v in ref[0]]
     assert max(float(np.abs(a - b).max()) for (_, a), (_, b) in zip(ref[0], got[0])) < 1e-5
