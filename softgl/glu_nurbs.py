@@ -915,9 +915,14 @@ def _render_surface(nurb, maps):
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE and out.callbacks \
                     and mode == GE.GLU_FILL:
-                # the callbacks get libGLU's fans and quad strips
+                # the callbacks get libGLU's fans and quad strips, and the zero-area fans
+                # it sends where a cut meets a sampled high side
+                seams = []
                 for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
-                                                            MAX_SUBDIVISIONS, 0):
+                                                            MAX_SUBDIVISIONS, 0, seams):
+                    while seams:
+                        _primitive_st(out, geo[0], attrs, (ss, ts), gl.GL_TRIANGLE_FAN, seams.pop(0),
+                                      want_normals)
                     for prim, st in _slice_rectangle(box, sides, du, dv, s_order == 2, t_order == 2, True):
                         _primitive_st(out, geo[0], attrs, (ss, ts), prim, st, want_normals)
                 continue
@@ -1203,7 +1208,7 @@ def _halve_patch(net, axis):
     return np.moveaxis(low, 0, axis), np.moveaxis(high, 0, axis)
 
 
-def _sampling_split(nurb, net, box, sides, subdivisions, param):
+def _sampling_split(nurb, net, box, sides, subdivisions, param, seams=None):
     """libGLU's Subdivider::samplingSplit for an untrimmed Bezier patch: yields
     ``(box, sides, (du, dv))`` for each piece it draws.
 
@@ -1214,7 +1219,10 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
     halved, in t and s by turns (t first), while its s step is below ``range /
     GLU_U_STEP`` and subdivisions are left (libGLU's Patchlist::needsSamplingSubdivision
     reads the s flag for both directions); the sampled sides are cut at the middle
-    and the cut line left for each half to sample."""
+    and the cut line left for each half to sample. ``seams``, a list, gets (in stream
+    order, as ``(len(pieces so far), st)``) the zero-area fan libGLU's callbacks get
+    where a cut meets the patch's high side (right for a cut in t, top for one in s)
+    between two of its samples."""
     if _culled(nurb, net):
         return
     s0, s1, t0, t1 = box
@@ -1228,6 +1236,14 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
         return
     param = 1 - param
     bottom, top, left, right = sides
+    if seams is not None:
+        high, at = (top, lambda x: (x, t1)) if param == 0 else (right, lambda y: (s1, y))
+        mid = (s0 + s1) * 0.5 if param == 0 else (t0 + t1) * 0.5
+        below = [x for x in high if x < mid]
+        above = [x for x in high if x > mid]
+        if below and above and mid not in high:
+            fan = [at(below[-1]), at(mid), at(above[0])]
+            seams.append(fan if param == 0 else fan[::-1])
     if param == 0:
         mid = (s0 + s1) * 0.5
         low_net, high_net = _halve_patch(net, 0)
@@ -1241,7 +1257,7 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
         halves = (((s0, s1, t0, mid), [bottom, None, l_low, r_low], low_net),
                   ((s0, s1, mid, t1), [None, top, l_high, r_high], high_net))
     for half_box, half_sides, half_net in halves:
-        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param)
+        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param, seams)
 
 
 def _slice_rectangle(box, sides, du, dv, u_linear, v_linear, prims=False):

@@ -191,10 +191,15 @@ def _primitive_stream(gl, glu, surface, method, props):
     ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 60.0, "U_STEP": 12, "V_STEP": 12}),
     ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0}),
     ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 2.0}),
+    # halved once and twice: the pieces in libGLU's order, and its zero-area fans where
+    # a cut meets the patch's high side between two samples
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 10.0}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0, "U_STEP": 12, "V_STEP": 12}),
 ])
 def test_untrimmed_mesh_is_libglus_callback_stream(mesa, surface, method, props):
-    """GLU_NURBS_TESSELLATOR, an untrimmed surface libGLU does not split: its quad
-    strips and fans, the same begin/end grouping and the same vertices in order."""
+    """GLU_NURBS_TESSELLATOR, an untrimmed surface: libGLU's quad strips and fans, the
+    same begin/end grouping and the same vertices in order (deeper splits are not
+    matched yet: libGLU adds zero-area fans on every side and cut line there)."""
     from OpenGL import GLU
     ref, got = [], []
     mesa.render(lambda gl: ref.append(_primitive_stream(gl, GLU, surface, method, props)), 128, 128)
