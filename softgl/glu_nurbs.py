@@ -31,7 +31,10 @@ measured against libGLU 9's GLU_NURBS_TESSELLATOR output and reproduce its verti
   left and a right strip triangulated along t (:func:`_band_pieces`; other bands
   by a plane sweep, :func:`_monotone_triangles`), without sampleMonoPoly's finer
   corner and grid-step rules, so part of its triangles differ;
-- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same in object space;
+- GLU_OBJECT_PATH_LENGTH / GLU_OBJECT_PARAMETRIC_ERROR: the same for surfaces with
+  libGLU's identity sampling matrix (object units, no viewport scale); curves get
+  GLU_U_STEP steps a Bezier span, as libGLU's Curve::getstepsize has no object-space
+  branch;
 - curves: libGLU's curve samplingSplit (:func:`_curve_pieces`): a span halved while its
   step is below ``range / GLU_U_STEP``, each piece ``1 + floor(range / step)`` steps.
 
@@ -40,8 +43,10 @@ gluEndTrim) keep the parameter region on their left. GLU_DISPLAY_MODE GLU_OUTLIN
 the grid (or the triangles) as lines, GLU_OUTLINE_PATCH the domain's edge or the trim
 loops. GLU_CULLING skips patches whose control points all lie outside one clip plane.
 With GLU_NURBS_MODE = GLU_NURBS_TESSELLATOR the primitives go to the GLU_NURBS_BEGIN /
-VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL,
-as triangle strips and triangles where libGLU sends quad strips and fans.
+VERTEX / NORMAL / COLOR / TEXTURE_COORD / END callbacks (normals always) instead of GL:
+an untrimmed patch libGLU does not split as libGLU groups it (domain-distance quad
+strips; the slicer's band fans and grid quad strips), split pieces and trimmed patches
+with their rectangle fans and bands as GL_TRIANGLES.
 
 Normals in GLU_NURBS_RENDERER mode come from a GL_MAP2_NORMAL map, else, as with GL
 evaluators, only when GL_AUTO_NORMAL is enabled: ``normalize(dP/ds x dP/dt)``.
@@ -112,6 +117,7 @@ class GLUnurbs(GLUStruct):
         self.callbacks = {}
         self.user_data = None
         self.sampling = None            # (model, proj, viewport) from gluLoadSamplingMatrices
+        self.identity_sampling = False  # libGLU's setSamplingMatrixIdentity: object units
         self.state = None               # None, "curve", "surface", "trim"
         self.maps = []                  # (type, knots, order, points) of the curve or surface
         self.trims = []                 # loops, each a list of (m, 2) polylines
@@ -223,11 +229,13 @@ def _partial(net, ps, pt):
 
 
 def _sampling_net(nurb, net):
-    method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_PARAMETRIC_ERROR):
-        m, view = nurb.clip_from_object()
-        return _window_net(net, m, view)
-    return _object_net(net)
+    """The net as libGLU's sampling matrix maps it: the identity (object units) after an
+    object-space GLU_SAMPLING_METHOD turned GLU_AUTO_LOAD_MATRIX off, else window pixels
+    (whatever the method: libGLU's method picks only the formula)."""
+    if nurb.identity_sampling and not nurb.props[GE.GLU_AUTO_LOAD_MATRIX]:
+        return _object_net(net)
+    m, view = nurb.clip_from_object()
+    return _window_net(net, m, view)
 
 
 def _patch_steps(nurb, net, s_span, t_span):
@@ -356,21 +364,24 @@ def _curve_pieces(nurb, net, t0, t1, rate, subdivisions):
     tolerance there too), the derivative bounds from the window-space Bezier net
     (Mapdesc::calcPartialVelocity); while the step is below ``range / GLU_U_STEP``
     the piece is halved (at most six times), lower half first; a piece is drawn with
-    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``.
-    Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
+    ``1 + floor(range / step)`` steps. GLU_DOMAIN_DISTANCE takes ``1 / GLU_U_STEP``,
+    the object-space methods ``range / GLU_U_STEP`` (libGLU samples no curve by its
+    object-space tolerance). Pieces wholly outside one clip plane are dropped under GLU_CULLING."""
     if _culled(nurb, net):
         return
     f32 = np.float32
     span = f32(t1) - f32(t0)
     method = nurb.props[GE.GLU_SAMPLING_METHOD]
-    if method == GE.GLU_DOMAIN_DISTANCE:
-        n_rate = f32(rate) * span
+    if method in (GE.GLU_DOMAIN_DISTANCE, GE.GLU_OBJECT_PATH_LENGTH, GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        # Curve::getstepsize: the object-space methods have no curve branch and fall
+        # to setstepsize(maxrate), GLU_U_STEP steps a span whatever its length
+        n_rate = f32(rate) * span if method == GE.GLU_DOMAIN_DISTANCE else f32(rate)
         step = span / n_rate if n_rate >= 1 else span
         yield t0, t1, 1 + int(span / step)
         return
     pts = _sampling_net(nurb, net).astype(np.float32)
     tol = f32(nurb.props[GE.GLU_SAMPLING_TOLERANCE])
-    if method in (GE.GLU_PATH_LENGTH, GE.GLU_OBJECT_PATH_LENGTH):
+    if method == GE.GLU_PATH_LENGTH:
         d = f32(_velocity(pts, 0, 1, float(span)))
         step = tol / d if d > 0 else span
     else:
@@ -815,11 +826,19 @@ def _band_pieces(outer, hole):
         "bottom": west if outer[dl][1] <= outer[dr][1] else east,
         "strip": (lambda p: p, lambda q: q),
     }
+    # the top cap's trim arc and grid line, west to east, for the zipper (the bottom cap
+    # keeps the fan: a zipper mirrored east to west loses to it on every test trim)
+    top_arc, top_line = walk(outer, ur, ul)[::-1], walk(hole, h_tl, h_tr)
     tris = []
     for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
         if len(piece) < 3:
             continue
+        if frame == "top":
+            zipped = _zip_cap(top_arc, top_line)
+            if zipped and _covers(piece, zipped):
+                tris += zipped
+                continue
         to_local, from_local = frames[frame]
         local = [to_local(p) for p in piece]
         got_piece = _fan_monotone(local) if frame != "strip" else None
@@ -829,6 +848,33 @@ def _band_pieces(outer, hole):
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
     got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
+
+
+def _zip_cap(trim, grid):
+    """The top cap between a trim arc and a grid line (both west to east) zipped along
+    s as libGLU's output shows it: the grid line advances while its vertex is not east
+    of the arc's, else the arc advances (so a long arc edge takes the grid vertices
+    after its west end, not the fan from the cap's apex); counter-clockwise triangles,
+    None where the arc turns back in s."""
+    trim = [p for k, p in enumerate(trim) if k == 0 or p != trim[k - 1]]
+    grid = [p for k, p in enumerate(grid) if k == 0 or p != grid[k - 1]]
+    if any(b[0] < a[0] for a, b in zip(trim, trim[1:])):
+        return None
+    i = j = 0
+    out = []
+    while i < len(trim) - 1 or j < len(grid) - 1:
+        if j < len(grid) - 1 and (i == len(trim) - 1 or grid[j][0] <= trim[i][0]):
+            a, b, c = trim[i], grid[j], grid[j + 1]
+            j += 1
+        else:
+            a, b, c = trim[i], trim[i + 1], grid[j]
+            i += 1
+        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+        if area > 0:
+            out.append([a, b, c])
+        elif area < 0:
+            out.append([a, c, b])
+    return out
 
 
 def _surface_normals(d_s, d_t):
@@ -853,6 +899,9 @@ def _render_surface(nurb, maps):
     domain = (s_spans[0][1], s_spans[-1][2], t_spans[0][1], t_spans[-1][2])
     if mode == GE.GLU_OUTLINE_PATCH:
         return _outline_patch(nurb, out, geo[0], attrs, loops, s_spans, t_spans, want_normals)
+    if out.callbacks:
+        # libGLU's subdivider hands its Bezier patches on from the high s and t end
+        s_spans, t_spans = s_spans[::-1], t_spans[::-1]
     for ss, s0, s1 in s_spans:
         for ts, t0, t1 in t_spans:
             net = bs.bezier_patch_net(s_knots, s_order, t_knots, t_order, points, ss, ts)
@@ -864,6 +913,19 @@ def _render_surface(nurb, maps):
                 for box, sides, steps in _trimmed_split(nurb, net, (s0, s1, t0, t1), domain, MAX_SUBDIVISIONS, 0):
                     tri_st += _trimmed_piece(loops, box, domain, sides, steps, s_order == 2, t_order == 2)
                 _triangles(out, geo[0], attrs, (ss, ts), tri_st, mode, want_normals)
+                continue
+            if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE and out.callbacks \
+                    and mode == GE.GLU_FILL:
+                # the callbacks get libGLU's fans and quad strips, and the zero-area fans
+                # it sends where a cut meets a sampled high side
+                seams = []
+                for box, sides, (du, dv) in _sampling_split(nurb, net, (s0, s1, t0, t1), [None] * 4,
+                                                            MAX_SUBDIVISIONS, 0, seams):
+                    while seams:
+                        _primitive_st(out, geo[0], attrs, (ss, ts), gl.GL_TRIANGLE_FAN, seams.pop(0),
+                                      want_normals)
+                    for prim, st in _slice_rectangle(box, sides, du, dv, s_order == 2, t_order == 2, True):
+                        _primitive_st(out, geo[0], attrs, (ss, ts), prim, st, want_normals)
                 continue
             if nurb.props[GE.GLU_SAMPLING_METHOD] != GE.GLU_DOMAIN_DISTANCE:
                 tri_st = []
@@ -992,14 +1054,29 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
     s0, s1, t0, t1 = box
     regions = _region_loops(loops, box)
+    cuts = []
+    for c in sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1}):
+        if not cuts or c - cuts[-1] > 1e-12:
+            cuts.append(c)
+    if cuts:
+        # extrema a rounding apart (a circle's lowest and highest points) make one cut
+        # line, not two with a sliver between that leaves one side's line unsampled
+        loops = [_snap_s(lp, cuts) for lp in loops]
     user = _user_edges(loops)
-    cuts = sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1})
     tris = []
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
             loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
             tris += _slice_loop(loop, steps, u_linear, v_linear)
     return tris
+
+
+def _snap_s(loop, cuts):
+    """The loop with each vertex within 1e-12 of a cut line in s moved onto it."""
+    pts = np.array(loop, float)
+    for c in cuts:
+        pts[np.abs(pts[:, 0] - c) <= 1e-12, 0] = c
+    return pts
 
 
 def _slice_loop(loop, steps, u_linear, v_linear):
@@ -1132,7 +1209,7 @@ def _halve_patch(net, axis):
     return np.moveaxis(low, 0, axis), np.moveaxis(high, 0, axis)
 
 
-def _sampling_split(nurb, net, box, sides, subdivisions, param):
+def _sampling_split(nurb, net, box, sides, subdivisions, param, seams=None):
     """libGLU's Subdivider::samplingSplit for an untrimmed Bezier patch: yields
     ``(box, sides, (du, dv))`` for each piece it draws.
 
@@ -1143,7 +1220,10 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
     halved, in t and s by turns (t first), while its s step is below ``range /
     GLU_U_STEP`` and subdivisions are left (libGLU's Patchlist::needsSamplingSubdivision
     reads the s flag for both directions); the sampled sides are cut at the middle
-    and the cut line left for each half to sample."""
+    and the cut line left for each half to sample. ``seams``, a list, gets (in stream
+    order, as ``(len(pieces so far), st)``) the zero-area fan libGLU's callbacks get
+    where a cut meets the patch's high side (right for a cut in t, top for one in s)
+    between two of its samples."""
     if _culled(nurb, net):
         return
     s0, s1, t0, t1 = box
@@ -1157,6 +1237,14 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
         return
     param = 1 - param
     bottom, top, left, right = sides
+    if seams is not None:
+        high, at = (top, lambda x: (x, t1)) if param == 0 else (right, lambda y: (s1, y))
+        mid = (s0 + s1) * 0.5 if param == 0 else (t0 + t1) * 0.5
+        below = [x for x in high if x < mid]
+        above = [x for x in high if x > mid]
+        if below and above and mid not in high:
+            fan = [at(below[-1]), at(mid), at(above[0])]
+            seams.append(fan if param == 0 else fan[::-1])
     if param == 0:
         mid = (s0 + s1) * 0.5
         low_net, high_net = _halve_patch(net, 0)
@@ -1170,10 +1258,10 @@ def _sampling_split(nurb, net, box, sides, subdivisions, param):
         halves = (((s0, s1, t0, mid), [bottom, None, l_low, r_low], low_net),
                   ((s0, s1, mid, t1), [None, top, l_high, r_high], high_net))
     for half_box, half_sides, half_net in halves:
-        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param)
+        yield from _sampling_split(nurb, half_net, half_box, half_sides, subdivisions - 1, param, seams)
 
 
-def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
+def _slice_rectangle(box, sides, du, dv, u_linear, v_linear, prims=False):
     """libGLU's Slicer::slice_new for a rectangular piece: ``3 + floor(range / du)``
     u lines and ``2 + floor(range / dv)`` v lines (2 where the step spans the piece);
     with only the boundary lines in either direction the rectangle is fanned from its
@@ -1185,7 +1273,7 @@ def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
     n_v = 2 if dv >= sv else 2 + int(sv / f32(dv))
     bottom, top, left, right = sides
     if n_u > 2 and n_v > 2:
-        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1))
+        return _sliced_patch((bottom, right, top, left), box, cells=(n_u - 1, n_v - 1), prims=prims)
     # the loop's arcs counter-clockwise from the top: top (s falling), left (t
     # falling), bottom (s rising), right (t rising)
     a = [(x, t1) for x in top[::-1]]
@@ -1200,7 +1288,8 @@ def _slice_rectangle(box, sides, du, dv, u_linear, v_linear):
         order = (b, c, d, a)
     else:
         order = (a, b, c, d)
-    return _rect_fans(*order)
+    tris = _rect_fans(*order)
+    return [(gl.GL_TRIANGLES, [p for t in tris for p in t])] if prims else tris
 
 
 def _rect_fans(top, left, bot, right):
@@ -1306,6 +1395,24 @@ def _grid(out, geo, attrs, spans_st, s, t, mode, want_normals):
         for i in range(ns + 1):
             out.primitive(gl.GL_LINE_STRIP, [at(i, j) for j in range(nt + 1)], pos, normals, values)
         return
+    if out.callbacks:
+        # libGLU's untrimmed domain-distance mesh (OpenGLSurfaceEvaluator::mapmesh2f with
+        # output_triangles): quad strips across the direction with more steps, one per
+        # step of it; along t upwards when s has as many steps or more, else rows from
+        # the top down, each east to west
+        if ns >= nt:
+            for i in range(ns):
+                rows = []
+                for j in range(nt, -1, -1):
+                    rows += [at(i, j), at(i + 1, j)]
+                out.primitive(gl.GL_QUAD_STRIP, rows, pos, normals, values)
+        else:
+            for j in range(nt):
+                rows = []
+                for i in range(ns, -1, -1):
+                    rows += [at(i, j + 1), at(i, j)]
+                out.primitive(gl.GL_QUAD_STRIP, rows, pos, normals, values)
+        return
     # glEvalMesh2(GL_FILL): one triangle strip per row of the grid
     for j in range(nt):
         rows = []
@@ -1327,24 +1434,45 @@ def _triangles(out, geo, attrs, spans_st, tri_st, mode, want_normals):
     out.primitive(gl.GL_TRIANGLES, range(len(st)), pos, normals, values)
 
 
-def _monotone(chain_a, chain_b, key):
+def _primitive_st(out, geo, attrs, spans_st, mode, st, want_normals):
+    """One primitive of (s, t) vertices evaluated on the patch and sent."""
+    if len(st) < 3:
+        return
+    st = np.array(st, np.float64).reshape(-1, 2)
+    pos, normals, values = _evaluate_points(geo, attrs, spans_st, st, want_normals)
+    out.primitive(mode, range(len(st)), pos, normals, values)
+
+
+def _monotone(chain_a, chain_b, key, fans=False, key_b=None):
     """Triangulate the band between two straight chains (a patch side and a grid line;
     both run in increasing ``key`` and share their first and last vertices) as libGLU's
     slicer does: the vertices in ``key`` order, and each that changes chain fans to all
-    the vertices since the last change. Returns counter-clockwise (s, t) triangles."""
-    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key(p), 1, p) for p in chain_b[1:-1]],
+    the vertices since the last change. Returns counter-clockwise (s, t) triangles, or
+    with ``fans`` the fans as libGLU sends them (apex first, then the others in sweep
+    order, reversed where that runs clockwise)."""
+    key_b = key if key_b is None else key_b
+    order = sorted([(key(p), 0, p) for p in chain_a[1:-1]] + [(key_b(p), 1, p) for p in chain_b[1:-1]],
                    key=lambda e: e[0])
     tris = []
     if not order:
         return tris
     stack = [(chain_a[0], None), (order[0][2], order[0][1])]
+    fan_list = []
     for _, side, p in order[1:] + [(None, None, chain_a[-1])]:
         if side is None or side != stack[-1][1]:
             for k in range(len(stack) - 1):
                 tris.append((p, stack[k][0], stack[k + 1][0]))
+            fan_list.append([p] + [q for q, _ in stack])
             stack = [stack[-1], (p, side)]
         else:
             stack.append((p, side))
+    if fans:
+        out = []
+        for f in fan_list:
+            area = _signed_area_2d(np.array(f, float))
+            if area != 0:
+                out.append(f if area > 0 else [f[0]] + f[:0:-1])
+        return out
     out = []
     for a, b, c in tris:
         area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
@@ -1386,11 +1514,24 @@ def _signed_area_2d(p):
     return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
 
 
-def _sliced_patch(sides, box, du=None, dv=None, cells=None):
+def _f32_lines(a, b, n):
+    """The inner grid lines from ``a`` to ``b`` in ``n`` steps as libGLU reaches them, a
+    float32 step added up: ``{line: float32 value}``."""
+    f32 = np.float32
+    step, x, out = (f32(b) - f32(a)) / f32(n), f32(a), {}
+    for k in range(1, n):
+        x = f32(x + step)
+        out[a + (b - a) * k / n] = x
+    return out
+
+
+def _sliced_patch(sides, box, du=None, dv=None, cells=None, prims=False):
     """An untrimmed patch through libGLU's slicer: a grid of ``floor(range / du) + 2`` by
     ``floor(range / dv) + 1`` cells whose inner lines are kept, its cells drawn whole, and
     four bands between the grid's outer ring and the sampled sides, each triangulated as a
-    monotone polygon (along s for the bottom and top, along t for the sides)."""
+    monotone polygon (along s for the bottom and top, along t for the sides). With
+    ``prims``: ``[(mode, vertices)]`` as libGLU's callbacks get them, the bands' fans
+    and then one quad strip per grid column, up t, west to east."""
     s0, s1, t0, t1 = box
     if cells is not None:
         nu, nv = cells
@@ -1404,13 +1545,36 @@ def _sliced_patch(sides, box, du=None, dv=None, cells=None):
     top = [(x, t1) for x in t_s]
     left = [(s0, y) for y in l_t]
     right = [(s1, y) for y in r_t]
-    by_s = lambda p: (p[0], -p[1])          # noqa: E731  (libGLU's order: s, then t downwards)
-    by_t = lambda p: (p[1], p[0])           # noqa: E731
+    # libGLU's sweep order: along s for the top and bottom bands, along t for the side
+    # bands, its grid lines float32 sums of their step (where one ties with a side's
+    # vertex, the side's first in the top and left bands, the grid's in the others)
+    f32 = np.float32
+    u32, v32 = _f32_lines(s0, s1, nu), _f32_lines(t0, t1, nv)
+    side_s = lambda p: (f32(p[0]), 0)       # noqa: E731
+    side_t = lambda p: (f32(p[1]), 0)       # noqa: E731
+    late_s = lambda p: (f32(p[0]), 2)       # noqa: E731
+    late_t = lambda p: (f32(p[1]), 2)       # noqa: E731
+    grid_s = lambda p: (u32.get(p[0], f32(p[0])), 1)     # noqa: E731
+    grid_t = lambda p: (v32.get(p[1], f32(p[1])), 1)     # noqa: E731
+    bands = ((top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], side_s, grid_s),
+             (bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], late_s, grid_s),
+             (left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], side_t, grid_t),
+             (right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], late_t, grid_t))
+    if prims:
+        out = [(gl.GL_TRIANGLE_FAN, f) for chain, line, key, key_b in bands
+               for f in _monotone(chain, line, key, True, key_b)]
+        # the grid as mapmesh2f strips it: columns up t, west to east, where it has as
+        # many s lines as t lines or more, else rows from the top down, east to west
+        if len(us) >= len(vs):
+            for i in range(len(us) - 1):
+                out.append((gl.GL_QUAD_STRIP, [p for v in vs for p in ((us[i], v), (us[i + 1], v))]))
+        else:
+            for j in range(len(vs) - 1, 0, -1):
+                out.append((gl.GL_QUAD_STRIP, [p for u in us[::-1] for p in ((u, vs[j - 1]), (u, vs[j]))]))
+        return out
     tris = []
-    tris += _monotone(top, [top[0]] + [(u, vs[-1]) for u in us] + [top[-1]], by_s)
-    tris += _monotone(bottom, [bottom[0]] + [(u, vs[0]) for u in us] + [bottom[-1]], by_s)
-    tris += _monotone(left, [left[0]] + [(us[0], v) for v in vs] + [left[-1]], by_t)
-    tris += _monotone(right, [right[0]] + [(us[-1], v) for v in vs] + [right[-1]], by_t)
+    for chain, line, key, key_b in bands:
+        tris += _monotone(chain, line, key, key_b=key_b)
     for j in range(len(vs) - 1):
         for i in range(len(us) - 1):
             # the diagonal of glEvalMesh2's strips: (s_i, t_j) to (s_i+1, t_j+1)
@@ -1486,6 +1650,13 @@ def gluNurbsProperty(nurb, property, value):
     if not math.isfinite(value) or not spec[1](value):
         return nurb.error(GE.GLU_INVALID_VALUE - NURBS_ERROR_BASE)
     nurb.props[property] = value
+    if property == GE.GLU_SAMPLING_METHOD and value in (GE.GLU_OBJECT_PATH_LENGTH,
+                                                         GE.GLU_OBJECT_PARAMETRIC_ERROR):
+        # libGLU's gluNurbsProperty: setautoloadmode(0) and setSamplingMatrixIdentity()
+        nurb.props[GE.GLU_AUTO_LOAD_MATRIX] = 0.0
+        nurb.identity_sampling = True
+    elif property == GE.GLU_AUTO_LOAD_MATRIX and value:
+        nurb.identity_sampling = False      # the GL matrices load at the next begin
 
 
 def gluGetNurbsProperty(nurb, property, data=None):
@@ -1512,6 +1683,7 @@ def gluLoadSamplingMatrices(nurb, model, perspective, view):
     if len(v) != 4:
         raise ValueError("gluLoadSamplingMatrices: the viewport needs 4 numbers")
     nurb.sampling = (matrix_from_gl(model), matrix_from_gl(perspective), v)
+    nurb.identity_sampling = False
 
 
 def gluNurbsCallback(nurb, which, CallBackFunc):

@@ -32,6 +32,13 @@ SURFACES = {
     "rational_vertex_4_path_length_split": (P.surface(rational=True, method="PATH_LENGTH", tolerance=20.0), 0.995),
     "wavy_path_length_split": (P.surface(wavy=True, method="PATH_LENGTH", tolerance=8.0, steps=(5, 30)), 0.995),
     "path_length_split_deep": (P.surface(method="PATH_LENGTH", tolerance=3.0, steps=(20, 3)), 0.995),
+    # object space: libGLU's identity sampling matrix (tolerances in object units)
+    "object_path_length": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.5), 0.995),
+    "object_path_length_split": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.1), 0.995),
+    "object_path_length_rational": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.3, rational=True), 0.995),
+    "object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.05), 0.995),
+    "wavy_object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.005, wavy=True),
+                                     0.995),
     "colour_map": (P.coloured_surface(), 0.995),
     "texture_coordinate_map": (P.coloured_surface(True), 0.995),
     "texture_coordinate_map_path_length": (P.coloured_surface(True, "PATH_LENGTH"), 0.995),
@@ -55,10 +62,14 @@ def _drawn(img):
 
 TRIMMED = {
     "red_book_hole": (P.surface(trim=P.red_book_trim), 0.995),
-    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.994),
+    "red_book_hole_path_length": (P.surface(method="PATH_LENGTH", tolerance=25.0, trim=P.red_book_trim), 0.995),
     "round_piece": (P.surface(trim=P.disc_only), 0.995),
-    "two_holes": (P.surface(trim=P.two_holes), 0.985),
+    "two_holes": (P.surface(trim=P.two_holes), 0.995),
     "two_holes_path_length": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.two_holes), 0.995),
+    "red_book_hole_object_path_length": (P.surface(method="OBJECT_PATH_LENGTH", tolerance=0.5,
+                                                   trim=P.red_book_trim), 0.995),
+    "two_holes_object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.05,
+                                                    trim=P.two_holes), 0.995),
 }
 
 
@@ -86,6 +97,9 @@ LINES = {
     "outline_patch": P.surface(display="OUTLINE_PATCH", lit=False),
     "curve_domain_distance": P.curve(),
     "curve_path_length": P.curve(method="PATH_LENGTH"),
+    "curve_object_path_length": P.curve(method="OBJECT_PATH_LENGTH"),
+    "curve_object_parametric_error": P.curve(method="OBJECT_PARAMETRIC_ERROR", steps=6),
+    "rational_circle_object_path_length": P.curve(method="OBJECT_PATH_LENGTH", steps=5, rational=True),
     "rational_circle": P.curve(rational=True),
 }
 
@@ -145,6 +159,56 @@ def test_tessellator_mode_sends_libglus_vertices_and_normals(mesa, method, props
     assert cKDTree(b).query(a)[0].max() < 1e-3 and cKDTree(a).query(b)[0].max() < 1e-3
 
 
+def _primitive_stream(gl, glu, surface, method, props):
+    """The GLU_NURBS_BEGIN modes and the vertices between each begin and end a
+    GLU_NURBS_TESSELLATOR renderer sends for an untrimmed surface: [(mode, (n, 3))]."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    out = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda m: out.append((int(m), [])))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_VERTEX, lambda v: out[-1][1].append([float(x) for x in v[:3]]))
+    glu.gluBeginSurface(n)
+    if surface == "wavy":
+        glu.gluNurbsSurface(n, P.WAVY_KNOTS, P.WAVY_KNOTS, P.wavy_points(), gl.GL_MAP2_VERTEX_3)
+    else:
+        glu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+    glu.gluEndSurface(n)
+    return [(m, np.array(v)) for m, v in out]
+
+
+@pytest.mark.parametrize("surface, method, props", [
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 3}),    # more s steps: strips along t
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 3, "V_STEP": 5}),    # more t steps: rows, top down
+    ("hill", "DOMAIN_DISTANCE", {"U_STEP": 4, "V_STEP": 4}),
+    ("wavy", "DOMAIN_DISTANCE", {"U_STEP": 3, "V_STEP": 2}),    # 16 patches, from the high end
+    ("wavy", "DOMAIN_DISTANCE", {"U_STEP": 1, "V_STEP": 3}),
+    # the slicer, unsplit: the bands' fans (float32 grid lines order their ties) and the
+    # grid's quad strips, columns or rows
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 60.0, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0}),
+    ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 2.0}),
+    # halved once and twice: the pieces in libGLU's order, and its zero-area fans where
+    # a cut meets the patch's high side between two samples
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 10.0}),
+    ("hill", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 25.0, "U_STEP": 12, "V_STEP": 12}),
+])
+def test_untrimmed_mesh_is_libglus_callback_stream(mesa, surface, method, props):
+    """GLU_NURBS_TESSELLATOR, an untrimmed surface: libGLU's quad strips and fans, the
+    same begin/end grouping and the same vertices in order (deeper splits are not
+    matched yet: libGLU adds zero-area fans on every side and cut line there)."""
+    from OpenGL import GLU
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_primitive_stream(gl, GLU, surface, method, props)), 128, 128)
+    render_softgl(lambda gl: got.append(_primitive_stream(gl, sglu, surface, method, props)), 128, 128)
+    assert len(ref[0]) >= 3
+    assert [(m, len(v)) for m, v in got[0]] == [(m, len(v)) for m, v in ref[0]]
+    assert max(float(np.abs(a - b).max()) for (_, a), (_, b) in zip(ref[0], got[0])) < 1e-5
+
+
 def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     """The (s, t) of every vertex a GLU_NURBS_TESSELLATOR renderer sends back, read
     through an identity GL_MAP2_TEXTURE_COORD_2 map over the surface's domain."""
@@ -152,8 +216,8 @@ def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     n = glu.gluNewNurbsRenderer()
     glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
     glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
-    for k, v in props.items():
-        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    for k, v in props.items():      # a str value names a GLU enum (a second sampling method)
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), getattr(glu, f"GLU_{v}") if isinstance(v, str) else v)
     st = []
     glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD, lambda v: st.append([float(v[0]), float(v[1])]))
     glu.gluBeginSurface(n)
@@ -179,6 +243,16 @@ def _sampled_parameters(gl, glu, surface, method, props, trim=None):
     ("hill", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
     ("wavy", "PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
     ("wavy", "PATH_LENGTH", {"SAMPLING_TOLERANCE": 8.0, "U_STEP": 5, "V_STEP": 30}),
+    ("hill", "OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.5, "U_STEP": 12, "V_STEP": 12}),
+    ("rational", "OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.6, "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.05}),
+    ("wavy", "OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.02, "U_STEP": 12, "V_STEP": 12}),
+    # an object-space method turns GLU_AUTO_LOAD_MATRIX off and loads an identity sampling
+    # matrix, which stays for a later GLU_PATH_LENGTH; turned back on, the GL matrices sample
+    ("hill", "OBJECT_PATH_LENGTH", {"SAMPLING_METHOD": "PATH_LENGTH", "SAMPLING_TOLERANCE": 0.5,
+                                    "U_STEP": 12, "V_STEP": 12}),
+    ("hill", "OBJECT_PATH_LENGTH", {"AUTO_LOAD_MATRIX": 1.0, "SAMPLING_TOLERANCE": 25.0,
+                                    "U_STEP": 12, "V_STEP": 12}),
 ])
 def test_split_patches_are_sampled_at_libglus_parameters(mesa, surface, method, props):
     """libGLU's sampling split (halving past GLU_U_STEP, each piece's sides and grid):
@@ -253,6 +327,12 @@ def _curve_strips(gl, glu, method, props):
     ("PARAMETRIC_ERROR", {}),
     ("DOMAIN_DISTANCE", {"U_STEP": 18}),
     ("DOMAIN_DISTANCE", {"U_STEP": 45}),
+    # libGLU's Curve::getstepsize has no object-space branch: GLU_U_STEP steps a span
+    ("OBJECT_PATH_LENGTH", {}),
+    ("OBJECT_PATH_LENGTH", {"SAMPLING_TOLERANCE": 0.1}),
+    ("OBJECT_PATH_LENGTH", {"U_STEP": 7}),
+    ("OBJECT_PARAMETRIC_ERROR", {"PARAMETRIC_TOLERANCE": 0.01}),
+    ("OBJECT_PARAMETRIC_ERROR", {"U_STEP": 12}),
 ])
 def test_curve_samples_are_libglus_value_by_value(mesa, method, props):
     """libGLU's curve sampling (Subdivider::samplingSplit): the same line strips, of the
@@ -305,6 +385,25 @@ def test_nurbs_misuse_reaches_the_error_callback_as_in_libglu(mesa, name):
     assert ref[0], "libGLU reports nothing for this script"
     assert got[0] == ref[0]
     assert all(sglu.gluErrorString(e) == GLU.gluErrorString(e) for e in got[0])
+
+
+def test_object_space_method_turns_auto_load_off_as_libglu_does(mesa):
+    """libGLU's gluNurbsProperty(GLU_SAMPLING_METHOD, GLU_OBJECT_*) calls
+    setautoloadmode(0): GLU_AUTO_LOAD_MATRIX reads back false."""
+    from OpenGL import GLU
+
+    def auto_load(glu, method):
+        n = glu.gluNewNurbsRenderer()
+        glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, getattr(glu, f"GLU_{method}"))
+        if glu is sglu:
+            return sglu.gluGetNurbsProperty(n, sglu.GLU_AUTO_LOAD_MATRIX)
+        d = np.zeros(1, np.float32)
+        glu.gluGetNurbsProperty(n, glu.GLU_AUTO_LOAD_MATRIX, d)
+        return float(d[0])
+    for method in ("OBJECT_PATH_LENGTH", "OBJECT_PARAMETRIC_ERROR", "PATH_LENGTH"):
+        ref = []
+        mesa.render(lambda gl: ref.append(auto_load(GLU, method)), 8, 8)
+        assert auto_load(sglu, method) == ref[0] == (1.0 if method == "PATH_LENGTH" else 0.0)
 
 
 def test_nurbs_properties_default_and_round_trip():
