@@ -869,12 +869,8 @@ def _zip_cap(trim, grid):
         else:
             a, b, c = trim[i], trim[i + 1], grid[j]
             i += 1
-        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-        if area > 0:
-            out.append([a, b, c])
-        elif area < 0:
-            out.append([a, c, b])
-    return out
+        out.append((a, b, c))
+    return _ccw(out)
 
 
 def _surface_normals(d_s, d_t):
@@ -1473,14 +1469,7 @@ def _monotone(chain_a, chain_b, key, fans=False, key_b=None):
             if area != 0:
                 out.append(f if area > 0 else [f[0]] + f[:0:-1])
         return out
-    out = []
-    for a, b, c in tris:
-        area = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
-        if area > 0:
-            out.append([a, b, c])
-        elif area < 0:
-            out.append([a, c, b])
-    return out
+    return _ccw(tris)
 
 
 def _rectangle(loops, box):
