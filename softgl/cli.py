@@ -484,6 +484,17 @@ def _bench(args):
 def _run(args):
     """``softgl run``: a PyOpenGL program on softgl (:mod:`softgl.pyopengl.run`). Its own
     errors and exit code are the program's; only softgl run's arguments end in exit 2."""
+    from . import glut_window
+    from .pyopengl.run import RUN_SETTING_NAMES
+    saved = dict(glut_window.SETTING_NAMES)
+    glut_window.SETTING_NAMES.update(RUN_SETTING_NAMES)    # messages name softgl run's options
+    try:
+        return _run_program(args)
+    finally:
+        glut_window.SETTING_NAMES.update(saved)
+
+
+def _run_program(args):
     from .pyopengl.run import check_program, events_setting, glut_environment, run_program
     check_program(args.program)
     offscreen = args.offscreen
@@ -492,14 +503,13 @@ def _run(args):
         raise UsageError(f"{given[0]} is for --offscreen runs; the viewer page shows the window live")
     if args.frames is not None and not 1 <= args.frames <= 100000:
         raise UsageError(f"--frames must be 1 to 100000, got {args.frames}")
-    events = events_setting(args.events) if args.events is not None else None
+    events = events_setting(args.events, args.frames or 1) if args.events is not None else None
     if offscreen and args.out is not None and args.out.lower() != "none":     # none: write no frames
         from .glut_window import frames_folder
         try:
             frames_folder(args.out, force=args.force)
         except FileExistsError as e:
-            raise UsageError(str(e).replace("set SOFTGL_GLUT_OUT to another folder, or SOFTGL_GLUT_FORCE=1",
-                                            "give another --out, or --force")) from None
+            raise UsageError(str(e)) from None
     env = glut_environment(offscreen, frames=args.frames, out=args.out, events=events, force=args.force,
                            port=args.port, browser=not args.no_browser)
     return run_program(args.program, args.args, env)

@@ -537,11 +537,12 @@ def frames_folder(out=None, force=False):
     if out:
         folder = Path(out)
         if folder.exists() and not folder.is_dir():
-            raise FileExistsError(f"SOFTGL_GLUT_OUT={out} is a file, not a folder")
+            raise FileExistsError(f"{_setting('SOFTGL_GLUT_OUT', out)} is a file, not a folder")
         old = _existing_frames(folder)
         if old and not force:
             raise FileExistsError(f"{folder} already holds {_count(len(old), 'frame')} ({old[0].name}...); remove them, "
-                                  f"set SOFTGL_GLUT_OUT to another folder, or SOFTGL_GLUT_FORCE=1 to replace them")
+                                  f"give {_setting('SOFTGL_GLUT_OUT')} another folder, or {_setting('SOFTGL_GLUT_FORCE')} "
+                                  "to replace them")
         return folder
     folder, k = Path(DEFAULT_FOLDER), 1
     while (folder.exists() and not folder.is_dir()) or _existing_frames(folder):
@@ -564,13 +565,74 @@ def write_frames(images, folder):
         return batch.commit()
 
 
+# how the settings are named in messages: the environment variables, or the options of the
+# command that set them (`softgl run` puts its own: --frames, --events, --out, --force)
+SETTING_NAMES = {"program": "softgl glut", "SOFTGL_GLUT_FRAMES": "SOFTGL_GLUT_FRAMES",
+                 "SOFTGL_GLUT_EVENTS": "SOFTGL_GLUT_EVENTS", "SOFTGL_GLUT_OUT": "SOFTGL_GLUT_OUT",
+                 "SOFTGL_GLUT_FORCE": "SOFTGL_GLUT_FORCE=1"}
+
+
+def _setting(var, value=None):
+    """``var`` as the user set it: ``SOFTGL_GLUT_OUT=x``, or ``--out x`` under softgl run."""
+    name = SETTING_NAMES[var]
+    if value is None:
+        return name
+    return f"{name} {value}" if name.startswith("--") else f"{name}={value}"
+
+
 EVENT_KINDS = ("key", "keyup", "special", "specialup", "mouse", "wheel", "motion", "passive", "entry",
                "visibility", "status", "reshape", "close", "menu")
 EVENT_OPTIONS = {"frame", "x", "y", "window", "modifiers", "button"}
 
 
+# an event's value: the number of whole numbers in its list, or the kind of its one value
+EVENT_LISTS = {"mouse": "[button, state, x, y]", "wheel": "[wheel, direction, x, y]", "motion": "[x, y]",
+               "passive": "[x, y]", "reshape": "[width, height]"}
+EVENT_NUMBERS = {"special", "specialup", "entry", "visibility", "status", "frame", "x", "y", "window",
+                 "modifiers", "button"}
+
+
+def _whole(v):
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def event_error(e):
+    """What is wrong with one offscreen event (a dict), or None."""
+    kinds = [k for k in e if k in EVENT_KINDS]
+    unknown = sorted(set(e) - set(EVENT_KINDS) - EVENT_OPTIONS)
+    if len(kinds) != 1 or unknown:
+        return (f"each event needs exactly one of {', '.join(EVENT_KINDS)} (and optionally "
+                f"{', '.join(sorted(EVENT_OPTIONS))})")
+    kind = kinds[0]
+    for name in EVENT_NUMBERS & set(e):
+        if not _whole(e[name]):
+            return f"{name} must be a whole number"
+    if e.get("frame", 0) < 0:
+        return "frame must be a whole number >= 0"
+    if e.get("window", 1) < 1:
+        return "window must be a whole number >= 1"
+    if kind in EVENT_LISTS:
+        v = e[kind]
+        if not (isinstance(v, list) and len(v) == EVENT_LISTS[kind].count(",") + 1 and all(map(_whole, v))):
+            return f"{kind} is {EVENT_LISTS[kind]}, whole numbers"
+        if kind == "reshape" and not all(1 <= n <= 16384 for n in v):
+            return "reshape's width and height must be from 1 to 16384"
+    elif kind in ("key", "keyup"):
+        v = e[kind]
+        if not ((isinstance(v, str) and len(v) == 1 and ord(v) < 256) or (_whole(v) and 0 <= v < 256)):
+            return f"{kind} is one character (or its code, 0 to 255), such as \"a\""
+    elif kind == "close" and e[kind] is not True:
+        return "close is true"
+    elif kind == "menu":
+        menu = e[kind]
+        if not (isinstance(menu, str) or (isinstance(menu, list) and menu and all(isinstance(m, str) for m in menu))):
+            return ("menu is an entry's label or a list of labels (submenus, then the entry), "
+                    "such as {\"menu\": [\"Colour\", \"Red\"]}")
+    return None
+
+
 def _bad_setting(message):
-    print(f"softgl glut: error: {message}", file=sys.stderr, flush=True)
+    print(f"{SETTING_NAMES['program']}: error: {message}", file=sys.stderr, flush=True)
     raise SystemExit(EXIT_BAD_INPUT)
 
 
@@ -583,28 +645,23 @@ def _offscreen_settings():
     except ValueError:
         frames = -1
     if not 1 <= frames <= 100000:
-        _bad_setting(f"SOFTGL_GLUT_FRAMES must be a whole number from 1 to 100000, got {text!r}")
+        _bad_setting(f"{_setting('SOFTGL_GLUT_FRAMES')} must be a whole number from 1 to 100000, got {text!r}")
     text = os.environ.get("SOFTGL_GLUT_EVENTS", "[]")
     try:
         events = json.loads(text)
     except ValueError as e:
-        _bad_setting(f"SOFTGL_GLUT_EVENTS is not JSON ({e}); it is a list such as "
+        _bad_setting(f"{_setting('SOFTGL_GLUT_EVENTS')} is not JSON ({e}); it is a list such as "
                      '[{"frame": 2, "key": "w"}, {"frame": 5, "special": 100}]')
     if not isinstance(events, list) or not all(isinstance(e, dict) for e in events):
-        _bad_setting('SOFTGL_GLUT_EVENTS must be a JSON list of objects, such as [{"frame": 2, "key": "w"}]')
+        _bad_setting(f"{_setting('SOFTGL_GLUT_EVENTS')} must be a JSON list of objects, such as "
+                     '[{"frame": 2, "key": "w"}]')
     for e in events:
-        kinds = [k for k in e if k in EVENT_KINDS]
-        unknown = sorted(set(e) - set(EVENT_KINDS) - EVENT_OPTIONS)
-        if len(kinds) != 1 or unknown:
-            _bad_setting(f"SOFTGL_GLUT_EVENTS: each event needs exactly one of {', '.join(EVENT_KINDS)} "
-                         f"(and optionally {', '.join(sorted(EVENT_OPTIONS))}); got {json.dumps(e)}")
-        menu = e.get("menu")
-        if "menu" in e and not (isinstance(menu, str) or (isinstance(menu, list) and menu
-                                                          and all(isinstance(m, str) for m in menu))):
-            _bad_setting(f"SOFTGL_GLUT_EVENTS: menu is an entry's label or a list of labels (submenus, then "
-                         f"the entry), such as {{\"menu\": [\"Colour\", \"Red\"]}}; got {json.dumps(e)}")
-        if not isinstance(e.get("frame", 0), int) or e.get("frame", 0) < 0:
-            _bad_setting(f"SOFTGL_GLUT_EVENTS: frame must be a whole number >= 0, got {json.dumps(e)}")
+        error = event_error(e)
+        if error:
+            _bad_setting(f"{_setting('SOFTGL_GLUT_EVENTS')}: {error}; got {json.dumps(e)}")
+        if e.get("frame", 0) >= frames:
+            _bad_setting(f"{_setting('SOFTGL_GLUT_EVENTS')}: an event at frame {e['frame']} never happens: "
+                         f"{_setting('SOFTGL_GLUT_FRAMES', frames)} shows frames 0 to {frames - 1}")
     return frames, events
 
 
@@ -630,7 +687,7 @@ def _offscreen_folder():
     try:
         return frames_folder(out, force=os.environ.get("SOFTGL_GLUT_FORCE", "0") == "1")
     except FileExistsError as e:
-        print(f"softgl glut: error: {e}", file=sys.stderr, flush=True)
+        print(f"{SETTING_NAMES['program']}: error: {e}", file=sys.stderr, flush=True)
         raise SystemExit(EXIT_BAD_INPUT) from None
 
 

@@ -18,9 +18,16 @@ from pathlib import Path
 from . import install, uninstall
 
 
-def events_setting(text):
+# the names softgl run's messages give the GLUT settings it makes from its options
+RUN_SETTING_NAMES = {"program": "softgl run", "SOFTGL_GLUT_FRAMES": "--frames", "SOFTGL_GLUT_EVENTS": "--events",
+                     "SOFTGL_GLUT_OUT": "--out", "SOFTGL_GLUT_FORCE": "--force"}
+
+
+def events_setting(text, frames=1):
     """``--events``: a JSON list, or ``@FILE`` / a ``.json`` file holding one, as the JSON text
-    SOFTGL_GLUT_EVENTS takes. Raises ValueError saying what is wrong."""
+    SOFTGL_GLUT_EVENTS takes; each event checked, and its frame one of the ``frames`` shown.
+    Raises ValueError saying what is wrong."""
+    from ..glut_window import event_error
     if text.startswith("@") or (text.endswith(".json") and not text.lstrip().startswith("[")):
         path = Path(text[1:] if text.startswith("@") else text)
         try:
@@ -34,6 +41,13 @@ def events_setting(text):
                          '\'[{"frame": 2, "key": "w"}, {"frame": 5, "special": 100}]\' or @events.json') from None
     if not isinstance(events, list) or not all(isinstance(e, dict) for e in events):
         raise ValueError('--events must be a JSON list of objects, such as [{"frame": 2, "key": "w"}]')
+    for e in events:
+        error = event_error(e)
+        if error:
+            raise ValueError(f"--events: {error}; got {json.dumps(e)}")
+        if e.get("frame", 0) >= frames:
+            raise ValueError(f"--events: an event at frame {e['frame']} never happens: --frames {frames} "
+                             f"shows frames 0 to {frames - 1}")
     return json.dumps(events)
 
 

@@ -252,6 +252,13 @@ def test_glut_errors(monkeypatch):
     ("SOFTGL_GLUT_EVENTS", '{"key": "a"}', "must be a JSON list of objects"),
     ("SOFTGL_GLUT_EVENTS", '[{"frame": 1, "kee": "w"}]', "each event needs exactly one of"),
     ("SOFTGL_GLUT_EVENTS", '[{"frame": -1, "key": "w"}]', "frame must be a whole number"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "mouse": [0, 0]}]', "mouse is [button, state, x, y]"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "motion": [1, "a"]}]', "motion is [x, y]"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "key": "ab"}]', "key is one character"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "special": "F1"}]', "special must be a whole number"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "reshape": [0, 10]}]', "width and height must be from 1"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 0, "close": 1}]', "close is true"),
+    ("SOFTGL_GLUT_EVENTS", '[{"frame": 1, "key": "w"}]', "an event at frame 1 never happens"),
 ])
 def test_bad_offscreen_settings_are_one_line_and_exit_2(name, value, says, monkeypatch, capsys):
     from softgl import glut

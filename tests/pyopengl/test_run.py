@@ -147,11 +147,17 @@ def test_default_folder_is_a_fresh_one(tmp_path):
     (["--offscreen", "--events", "[1]", "PROG"], "list of objects"),
     (["--offscreen", "--events", "@nothere.json", "PROG"], "cannot read"),
     (["--offscreen", "--frames", "x", "PROG"], "invalid int value"),
+    (["--offscreen", "--events", '[{"frame": 0, "mouse": [0, 0]}]', "PROG"],
+     "--events: mouse is [button, state, x, y]"),
+    (["--offscreen", "--frames", "2", "--events", '[{"frame": 2, "key": "a"}]', "PROG"],
+     "--events: an event at frame 2 never happens: --frames 2 shows frames 0 to 1"),
+    (["--offscreen", "--out", "PROG", "PROG"], "is a file, not a folder"),
 ])
 def test_bad_arguments_are_one_line_and_exit_2(tmp_path, args, says):
     prog = write(tmp_path, GLUT_PROGRAM)
     code, out, err = softgl_run(*[str(prog) if a == "PROG" else a for a in args], cwd=tmp_path)
     assert code == 2 and says in err and err.count("\n") == 1, err
+    assert "SOFTGL_" not in err and err.startswith("softgl run: error: "), err   # softgl run's own words
 
 
 def test_unknown_opengl_modules_are_import_errors(tmp_path):
