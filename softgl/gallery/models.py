@@ -45,8 +45,8 @@ FIGURES = [
     Figure("models_formats", SECTION, "OBJ + MTL with a texture, glTF binary (GLB), PLY with vertex colours and "
            "STL, each loaded alone with softgl.load: framed automatically and lit by the default lights.",
            render=_model_row, width=600, height=150, labels=("OBJ + MTL", "glTF binary (GLB)", "PLY", "STL")),
-    Figure("models_still_life", SECTION, "still_life.toml: a scene file placing the four models and a textured "
-           "floor, with a point and a directional light, linear fog and material overrides.",
+    Figure("models_still_life", SECTION, "still_life.toml: a scene file placing three model files (OBJ, PLY, STL) "
+           "on a textured floor, with a point and a directional light, linear fog and material overrides.",
            render=_file("still_life.toml"), width=480, height=300),
     Figure("models_gltf", SECTION, "pedestal.gltf: a glTF node hierarchy with its own camera, a "
            "KHR_lights_punctual sun and spot, metallic-roughness materials mapped onto Phong, and a "

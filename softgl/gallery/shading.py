@@ -214,9 +214,10 @@ FIGURES = [
            "gold and red plastic; ACES tone mapping, sRGB output, 2x2 supersampling.",
            render=_environment_row, width=720, height=200,
            labels=("mirror", "glass, ior 1.5", "gold (metallic)", "red plastic")),
-    Figure("shading_ambient_occlusion", SECTION, "Ambient light alone, without and with screen-space ambient "
-           "occlusion: creases and contact points darken.", render=_ambient_occlusion, width=720, height=240,
-           labels=("ambient only", "with SSAO (32 samples)")),
+    Figure("shading_ambient_occlusion", SECTION, "Strong ambient light and a dim directional light, without and "
+           "with screen-space ambient occlusion, which darkens only the ambient term: creases and contact points "
+           "darken.", render=_ambient_occlusion, width=720, height=240,
+           labels=("no occlusion", "with SSAO (32 samples)")),
     Figure("shading_shadows", SECTION, "Shadow maps with 3x3 PCF from a directional light, a spot light and a "
            "point light (a cube shadow map).", render=_shadows, width=720, height=240,
            labels=("directional", "spot", "point (cube map)")),
