@@ -182,6 +182,8 @@ def _gl_namespace(checked):
     wrap = errors.checked if checked else errors.taking_ctypes_scalars
     for name, value in list(ns.items()):
         if name.startswith("gl") and callable(value) and name != "glGetError":
+            if errors.takes_numbers_only(name):       # ctypes' ArgumentError for a str, None ...
+                value = errors.refusing_non_numbers(value, name)
             ns[name] = wrap(value, name)
     if checked:
         ns["glBegin"] = errors.checked_begin(gl.glBegin)

@@ -11,6 +11,7 @@ glEnd checks what the block recorded, as PyOpenGL's ``onBegin``/``onEnd`` do.
 """
 import ctypes
 import functools
+import re
 import threading
 from ctypes import ArgumentError  # noqa: F401  (OpenGL.error exports it)
 
@@ -111,6 +112,45 @@ def ctypes_values(args):
 # is drawn: their ctypes scalars are turned into values at once
 QUEUED = ("glVertex", "glColor", "glNormal", "glTexCoord", "glMultiTexCoord", "glEvalCoord", "glIndex",
           "glEdgeFlag", "glSecondaryColor", "glFogCoord")
+
+
+# the calls whose arguments are all C numbers in PyOpenGL (GLfloat, GLdouble, GLenum ...):
+# the scalar f/d variants and these; ctypes refuses anything else (a str, None, a list)
+NUMBER_CALLS = ("glClearColor", "glClearDepth", "glClearAccum", "glClearIndex", "glDepthRange", "glPolygonOffset",
+                "glLineWidth", "glPointSize", "glAlphaFunc", "glBlendColor", "glPixelZoom", "glFrustum", "glOrtho",
+                "glSampleCoverage", "glMinSampleShading")
+_NUMBER_TYPES = (int, float, bool)
+
+
+_NUMBER_CALL = re.compile(r"gl(?:(?:Vertex|Color|Normal|TexCoord|MultiTexCoord|RasterPos|WindowPos|EvalCoord|MapGrid"
+                          r"|SecondaryColor)[1-4]|Fog|Light|LightModel|Material|TexEnv|TexGen|TexParameter"
+                          r"|PixelTransfer|PointParameter|Index|FogCoord|Rect|Translate|Rotate|Scale)[fd]")
+
+
+def takes_numbers_only(name):
+    """Whether PyOpenGL's ``name`` takes C numbers only: the scalar f/d forms (glVertex3f,
+    glTranslated, glFogf ...; not the v forms) and :data:`NUMBER_CALLS`."""
+    return name in NUMBER_CALLS or _NUMBER_CALL.fullmatch(name) is not None
+
+
+def refusing_non_numbers(func, name=None):
+    """``func`` raising ctypes' ``ArgumentError`` ("argument 1: TypeError: wrong type") for
+    an argument that is not a number, as PyOpenGL's ctypes call does (a str, None, a
+    list); ints, floats, bools, NumPy and ctypes scalars pass."""
+    @functools.wraps(func)
+    def call(*args, **kwargs):
+        for i, a in enumerate(args):
+            if a.__class__ not in _NUMBER_TYPES and not _is_number(a):
+                raise ArgumentError(f"argument {i + 1}: TypeError: wrong type")
+        return func(*args, **kwargs)
+    call.__name__ = call.__qualname__ = name or func.__name__
+    return call
+
+
+def _is_number(a):
+    import numpy as np
+    return isinstance(a, (int, float, np.number, np.bool_, CTYPES_SCALARS)) and not isinstance(a, (ctypes.c_char_p,
+                                                                                                 ctypes.c_wchar_p))
 
 
 def taking_ctypes_scalars(func, name=None):
