@@ -206,6 +206,23 @@ def final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst):
     return _clamp01(r), _clamp01(g), _clamp01(b), _clamp01(a)
 
 
+Z24_MAX = 16777215.0     # 2**24 - 1, the largest value of a 24-bit unsigned normalised depth
+
+
+@njit(cache=True, inline="always")
+def z24_depth(z):
+    """The depth ``z`` in [0, 1] as Mesa's 24-bit depth buffer holds it, as a float32.
+
+    llvmpipe converts a fragment's float32 z to unorm24 by a float32 multiply by 2**24 - 1
+    rounded to the nearest integer k (ties to even; lp_build_clamped_float_to_unsigned_norm,
+    gallivm/lp_bld_conv.c) and compares the integers. The float32 k / (2**24 - 1) (as Mesa
+    computes it, times the double reciprocal: what glReadPixels(GL_FLOAT) returns) is one
+    to one with k and in its order, so comparing these floats is comparing the integers.
+    """
+    k = np.rint(np.float32(z) * np.float32(Z24_MAX))
+    return np.float32(k * (1.0 / Z24_MAX))
+
+
 @njit(cache=True)
 def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
@@ -227,7 +244,7 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
             _stencil_update(ist[I_STENCIL_FAIL], stencil, x, y, ist)
             return
     # Depth test
-    zf = np.float32(_clamp01(z))
+    zf = z24_depth(_clamp01(z))
     if ist[I_DEPTH_TEST]:
         if not compare(ist[I_DEPTH_FUNC], zf, depth[y, x]):
             if ist[I_STENCIL_TEST]:

@@ -8,13 +8,42 @@ def unorm8(values):
     return np.rint(v).astype(np.uint8)
 
 
+Z24_MAX = 0xFFFFFF      # the largest 24-bit depth: Mesa's OSMesa depth buffer is Z24_S8
+
+
+def z24_to_depth(k):
+    """24-bit depths ``k`` (integers) as the float32 values the depth plane holds,
+    ``float32(k * (1 / (2**24 - 1)))`` as Mesa unpacks Z24 (u_format_zs.c
+    z24_unorm_to_z32_float): these are what glReadPixels(GL_FLOAT) returns."""
+    return (np.asarray(k, np.float64) * (1.0 / Z24_MAX)).astype(np.float32)
+
+
+def depth_to_z24(depth):
+    """The 24-bit integers (uint32) behind depth-plane values made by :func:`z24_to_depth`
+    (or by the fragment stage's ``z24_depth``): the inverse of that one-to-one map."""
+    d = np.asarray(depth, np.float32)
+    k = np.clip(np.floor(d.astype(np.float64) * Z24_MAX), 0, Z24_MAX).astype(np.int64)
+    # float32 rounding may put the value just under k / (2**24 - 1): of k and k + 1 the one
+    # that maps back to the stored value is the integer
+    k = np.where((z24_to_depth(k) != d) & (k < Z24_MAX), k + 1, k)
+    return k.astype(np.uint32)
+
+
+def clear_depth_value(depth):
+    """glClearDepth's value as Mesa stores it: the nearest 24-bit depth (util_pack_z's
+    lrint(z * (2**24 - 1)) in double), as a depth-plane float32."""
+    z = min(max(float(depth), 0.0), 1.0)
+    return z24_to_depth(np.rint(z * Z24_MAX))[()]
+
+
 class Framebuffer:
     """An offscreen framebuffer of ``width`` x ``height`` pixels.
 
     Attributes
     ----------
     color : (H, W, 4) uint8
-    depth : (H, W) float32, window depth in [0, 1]
+    depth : (H, W) float32, window depth in [0, 1]; from GL, one of the 2**24 values
+        k / (2**24 - 1) of Mesa's 24-bit depth buffer (:func:`z24_to_depth`)
     stencil : (H, W) uint8
     Row 0 is the bottom row, as GL's window coordinates count.
     """
@@ -48,7 +77,7 @@ class Framebuffer:
                     if color_mask[k]:
                         region[..., k] = c[k]
         if depth is not None:
-            self.depth[y0:y1, x0:x1] = np.float32(min(max(depth, 0.0), 1.0))
+            self.depth[y0:y1, x0:x1] = clear_depth_value(depth)
         if stencil is not None:
             m = stencil_mask & 0xFF
             region = self.stencil[y0:y1, x0:x1]
