@@ -9,6 +9,7 @@ from .context import (CAPABILITIES, UNIT_CAPABILITIES, COMPARE_FUNCS, FOG_MODES,
 from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .draw_buffers import read_color_plane, reads_nothing
 from .pixel_transfer import transfer
+from ..core.framebuffer import depth_to_z24, z24_to_depth
 
 
 @glfunc()
@@ -341,6 +342,39 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     return read_back(result, type, shape, array, outputType)
 
 
+def _mesa_depth_values(c, depth, type):
+    """The depth plane's values read back as ``type``, as Mesa reads its Z24 buffer.
+
+    Without GL_DEPTH_SCALE / _BIAS, GL_UNSIGNED_INT copies the 24 bits with the top 8
+    repeated below them (u_format_zs.c z24_unorm_to_z32_unorm). Otherwise each depth is
+    unpacked to float32 k / (2**24 - 1), scaled, biased and clamped, and packed by
+    _mesa_pack_depth_span's macros: truncating for GL_UNSIGNED_BYTE (X * 255.0F), GL_BYTE
+    ((int(255.0F * X) - 1) / 2), GL_SHORT ((int(65535.0F * X) - 1) / 2), GL_UNSIGNED_INT
+    (X * 4294967295.0) and GL_INT (2147483647.0 * X); GL_UNSIGNED_SHORT rounds to even.
+    """
+    k = depth_to_z24(depth).astype(np.int64)
+    t = transfer(c)
+    plain = t.params[E.GL_DEPTH_SCALE] == 1.0 and t.params[E.GL_DEPTH_BIAS] == 0.0
+    if type == E.GL_UNSIGNED_INT and plain:
+        return ((k << 8) | (k >> 16)).astype(np.uint32)
+    f = z24_to_depth(k)
+    if not plain:
+        f = t.apply_depth(f).astype(np.float32)
+    f32 = np.float32
+    if type == E.GL_FLOAT:
+        return f
+    if type == E.GL_UNSIGNED_BYTE:
+        return np.trunc(f * f32(255.0)).astype(np.uint8)
+    if type == E.GL_UNSIGNED_SHORT:
+        return np.rint(f * f32(65535.0)).astype(np.uint16)
+    if type in (E.GL_BYTE, E.GL_SHORT):
+        scaled = np.trunc(f * f32(255.0 if type == E.GL_BYTE else 65535.0)).astype(np.int64)
+        return np.trunc((scaled - 1) / 2.0).astype(pixels.TYPE_DTYPES[type])    # C's division
+    if type == E.GL_UNSIGNED_INT:
+        return np.trunc(f.astype(np.float64) * 4294967295.0).astype(np.uint32)
+    return np.trunc(f.astype(np.float64) * 2147483647.0).astype(np.int32)     # GL_INT
+
+
 @glfunc(listable=False)
 def _read_pixels(c, x, y, width, height, format, type):
     packed = type in pixels.PACKED_TYPES
@@ -357,6 +391,11 @@ def _read_pixels(c, x, y, width, height, format, type):
     fb = c.fb
     ncomp = READ_FORMATS[format]
     # pixels outside the framebuffer read as zeros (undefined in GL)
+    if format == E.GL_DEPTH_COMPONENT and not packed:
+        values = _mesa_depth_values(c, pixels.read_block(fb.depth, x, y, width, height), type)
+        if type != E.GL_UNSIGNED_BYTE:
+            return values.reshape(width, height)
+        return _pad_rows(values, width, 1, height, c.pack_alignment)
     if format == E.GL_DEPTH_COMPONENT:
         depth = pixels.read_block(fb.depth, x, y, width, height)
         out = transfer(c).apply_depth(depth)[..., None].astype(np.float64)
@@ -387,8 +426,13 @@ def _read_pixels(c, x, y, width, height, format, type):
         data = out.astype(np.uint8)
     else:
         data = np.round(out * 255.0).astype(np.uint8)
+    return _pad_rows(data, width, ncomp, height, c.pack_alignment)
+
+
+def _pad_rows(data, width, ncomp, height, alignment):
+    """uint8 pixel rows as bytes, each padded to a multiple of GL_PACK_ALIGNMENT."""
     row = width * ncomp
-    pad = (-row) % c.pack_alignment
+    pad = (-row) % alignment
     if pad:
         data = np.concatenate([data.reshape(height, row), np.zeros((height, pad), np.uint8)], 1)
     return data.tobytes()
