@@ -230,6 +230,26 @@ def _fma32(a, b, c):
     return (a.astype(np.float64) * b.astype(np.float64) + c.astype(np.float64)).astype(np.float32)
 
 
+def _float32_clip(p_object, geometry, rows):
+    """Rows ``rows`` of the draw's clip coordinates as Mesa computes them, each ``(N,)
+    float32``: the modelview-projection product float32 summed left to right (Mesa's
+    matmul4), then the vertex program's multiply and fused multiply-adds over its columns."""
+    f = np.float32
+    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
+    mvp = proj[:, 0:1] * mv[0:1, :]
+    for k in range(1, 4):
+        mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
+    p = np.asarray(p_object, f)
+    cols = [p[:, 0], p[:, 1], p[:, 2], p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)]
+    clip = []
+    for r in rows:
+        acc = cols[0] * mvp[r, 0]
+        for k in range(1, 4):
+            acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
+        clip.append(acc)
+    return clip
+
+
 def float32_window_fused(p_object, geometry, fb_height):
     """Window x, y of the draw's vertices as Mesa's draw module computes them: ``(N, 2)
     float32``, y counted down from the top of the ``fb_height`` buffer (Mesa's window-system
@@ -239,18 +259,8 @@ def float32_window_fused(p_object, geometry, fb_height):
     fused viewport puts y = 215 of a 217-pixel glOrtho at 2.0000036 from the top, not 2,
     which decides where llvmpipe's line ends and point squares fall."""
     f = np.float32
-    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
-    mvp = proj[:, 0:1] * mv[0:1, :]
-    for k in range(1, 4):
-        mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
     p = np.asarray(p_object, f)
-    cols = [p[:, 0], p[:, 1], p[:, 2], p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)]
-    clip = []
-    for r in (0, 1, 3):
-        acc = cols[0] * mvp[r, 0]
-        for k in range(1, 4):
-            acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
-        clip.append(acc)
+    clip = _float32_clip(p_object, geometry, (0, 1, 3))
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         inv_w = f(1.0) / clip[2]
         vx, vy, vw, vh = (f(v) for v in geometry.viewport)
@@ -261,11 +271,32 @@ def float32_window_fused(p_object, geometry, fb_height):
     return np.stack([x, y], 1)
 
 
-FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
+def float32_window_z(p_object, geometry):
+    """Window z of the draw's vertices as Mesa's draw module computes them: ``(N,) float32``.
+
+    The clip z and w as :func:`float32_window_fused` makes x and y (from the float32 vertex
+    that glVertex*f / *d leave in Mesa's vertex buffer), z / w times the reciprocal of w, and
+    the viewport's fused multiply-add with scale (f - n) / 2 and translate n + (f - n) / 2
+    (_mesa_get_viewport_xform, from the float32 depth range). llvmpipe's depth plane starts
+    from these values; a float64 z is up to half a float32 step away, which moves the
+    24-bit depth of pixels far from the plane's origin by several steps.
+    """
+    f = np.float32
+    p = np.asarray(p_object, f)
+    clip = _float32_clip(p_object, geometry, (2, 3))
+    near, far = (float(f(v)) for v in geometry.depth_range)
+    half_depth = (far - near) / 2.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inv_w = f(1.0) / clip[1]
+        n = len(p)
+        return _fma32(clip[0] * inv_w, np.full(n, half_depth, f), np.full(n, near + half_depth, f))
+
+
+FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: True}
 
 
 def mesa_window_xy(win, p_object, geometry, fb_height, fused):
-    """``win`` with its x, y replaced by the float32 window positions Mesa computes, in place.
+    """``win`` with its x, y and z replaced by the float32 window positions Mesa computes, in place.
 
     llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
     pixel centre or edge can sit a hair beside it in float32. A texture coordinate that is 0
@@ -278,11 +309,12 @@ def mesa_window_xy(win, p_object, geometry, fb_height, fused):
     n0 = len(p_object)
     with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
         xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
+        z = float32_window_z(p_object, geometry).astype(np.float64)
     mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
-    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
+    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up) & np.isfinite(z)
     rows = np.nonzero(ok)[0]
-    win[rows, 0], win[rows, 1] = xy[rows, 0], mesa_y_up[rows]
-    win[n0:, :2] = win[n0:, :2].astype(np.float32)
+    win[rows, 0], win[rows, 1], win[rows, 2] = xy[rows, 0], mesa_y_up[rows], z[rows]
+    win[n0:, :3] = win[n0:, :3].astype(np.float32)
     return win
 
 
@@ -327,9 +359,10 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        # Lines and points agree with Mesa with a fused viewport transform, triangles without:
+        # Lines, points and triangles agree with Mesa with a fused viewport transform:
         # measured against llvmpipe (whole, half and quarter-pixel vertices; for points, a
-        # 1/512 pixel off the half-pixel ties of even sizes), not derived
+        # 1/512 pixel off the half-pixel ties of even sizes; for triangles, the 24-bit depth
+        # of random triangles, which the unfused x, y move by up to 5 steps), not derived
         mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]])
         _rasterize(fb, geometry, clipped, istate, fstate, packed[:4], phong_lighting, lengths_from)
 

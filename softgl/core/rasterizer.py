@@ -29,7 +29,7 @@ from numba import njit, prange, get_num_threads
 
 from . import scratch
 from .profile import stage
-from .fragment import compare, final_colour, process_fragment, to_unorm8
+from .fragment import compare, final_colour, process_fragment, to_unorm8, z24_depth
 from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, NO_LODS
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
@@ -180,28 +180,6 @@ def _bias(dx, dy):
 
 
 @njit(cache=True, inline="always")
-def _z_offset(win, a, b, c, ist, fst):
-    """Polygon offset (GL 2.1 section 3.5.5): factor * max(|dz/dx|, |dz/dy|) + units * r."""
-    if not ist[I_OFFSET_FILL]:
-        return 0.0
-    za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
-    fx_ab, fy_ab = win[b, 0] - win[a, 0], win[b, 1] - win[a, 1]
-    fx_ac, fy_ac = win[c, 0] - win[a, 0], win[c, 1] - win[a, 1]
-    fa = fx_ab * fy_ac - fx_ac * fy_ab
-    z_offset = 0.0
-    if fa != 0.0:
-        dzdx = ((zb - za) * fy_ac - (zc - za) * fy_ab) / fa
-        dzdy = ((zc - za) * fx_ab - (zb - za) * fx_ac) / fa
-        z_offset = fst[F_OFFSET_FACTOR] * max(abs(dzdx), abs(dzdy))
-    return z_offset + fst[F_OFFSET_UNITS] * DEPTH_MRD
-
-
-@njit(cache=True, inline="always")
-def _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset):
-    return ea * inv_area * za + eb * inv_area * zb + ec * inv_area * zc + z_offset
-
-
-@njit(cache=True, inline="always")
 def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
     """Find triangle t's pixels in rows [ylo, yhi) and mark each with t in ``ids``.
 
@@ -211,7 +189,7 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
     empty when x0 > x1.
     """
     cx0 = ist[I_CLIP_X0]
-    a, b, c, xa, ya, xb, yb, xc, yc, area, _ = _setup(t, fix, tris)
+    a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = _setup(t, fix, tris)
     if area == 0:
         return 1, 0, 0, 0
     x0 = max(_first_pixel(min(xa, min(xb, xc))), cx0)
@@ -224,11 +202,13 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
     ea_row, eb_row, ec_row = _edges((np.int64(x0) << SUBPIXEL_BITS) + HALF, (np.int64(y0) << SUBPIXEL_BITS) + HALF,
                                     xa, ya, xb, yb, xc, yc)
     (step_xa, step_xb, step_xc), (step_ya, step_yb, step_yc) = _steps(xa, ya, xb, yb, xc, yc)
-    inv_area = 1.0 / area
-    za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
-    z_offset = _z_offset(win, a, b, c, ist, fst)
     early_z = ist[I_DEPTH_TEST] != 0 and ist[I_STENCIL_TEST] == 0
     depth_func = ist[I_DEPTH_FUNC]
+    height = depth.shape[0]
+    za0 = dzdx = dzdy = z_offset = np.float32(0.0)
+    if early_z:
+        t0, t1, t2 = _llvmpipe_order(t, tris, ccw)
+        za0, dzdx, dzdy, z_offset = _llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
     rx0, rx1 = x1 + 1, x0 - 1
     for y in range(y0, y1 + 1):
         ea, eb, ec = ea_row + bias_a, eb_row + bias_b, ec_row + bias_c
@@ -238,8 +218,8 @@ def _cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
                 inside = True
                 mark = True
                 if early_z:
-                    z = _depth_at(ea - bias_a, eb - bias_b, ec - bias_c, inv_area, za, zb, zc, z_offset)
-                    zf = np.float32(min(max(z, 0.0), 1.0))
+                    z = _llvmpipe_z(za0, dzdx, dzdy, z_offset, x, height - 1 - y)
+                    zf = z24_depth(min(max(z, 0.0), 1.0))
                     mark = compare(depth_func, zf, depth[y, x])
                     if mark and deferred:
                         depth[y, x] = zf
@@ -299,6 +279,50 @@ def _llvmpipe_planes(win, var, v0, v1, v2, height, col0, planes):
 
 
 @njit(cache=True, inline="always")
+def _llvmpipe_order(t, tris, ccw):
+    """Triangle t's vertices in llvmpipe's order: counter-clockwise as given, clockwise
+    with v0 and v1 swapped."""
+    t0, t1, t2 = tris[t, 0], tris[t, 1], tris[t, 2]
+    return (t0, t1, t2) if ccw else (t1, t0, t2)
+
+
+@njit(cache=True, inline="always")
+def _llvmpipe_z_plane(win, v0, v1, v2, height, ist, fst):
+    """(a0, dzdx, dzdy, z_offset) in float32: the plane of window z for the triangle
+    (v0, v1, v2) in llvmpipe's order, as its set-up computes the position's plane
+    (lp_state_setup.c calc_coef4: the arithmetic of :func:`_llvmpipe_planes` without 1/w),
+    and the polygon offset (GL 2.1 section 3.5.5), as lp_do_offset_tri computes it:
+    factor * max(|dz/dx|, |dz/dy|) + units * 2 / (2**24 - 1) (llvmpipe's units are twice
+    the 24-bit step: measured, and lp_state_setup.c's ``offset_units * mrd * 2``), zero
+    unless GL_POLYGON_OFFSET_FILL is on. The offset is added to the interpolated z."""
+    f32 = np.float32
+    half = f32(0.5)
+    x0, y0 = f32(win[v0, 0]), f32(height - win[v0, 1])
+    x1, y1 = f32(win[v1, 0]), f32(height - win[v1, 1])
+    x2, y2 = f32(win[v2, 0]), f32(height - win[v2, 1])
+    z0, z1, z2 = f32(win[v0, 2]), f32(win[v1, 2]), f32(win[v2, 2])
+    dx01, dy01, dz01, dx20, dy20, dz20 = x0 - x1, y0 - y1, z0 - z1, x2 - x0, y2 - y0, z2 - z0
+    ooa = f32(1.0) / (dx01 * dy20 - dy01 * dx20)
+    z_offset = f32(0.0)
+    if ist[I_OFFSET_FILL]:
+        dzdx_abs = abs((dz20 * dy01 - dy20 * dz01) * ooa)
+        dzdy_abs = abs((dx20 * dz01 - dz20 * dx01) * ooa)
+        steepest = dzdx_abs if dzdx_abs > dzdy_abs else dzdy_abs
+        z_offset = f32(fst[F_OFFSET_UNITS] * DEPTH_MRD * 2.0) + steepest * f32(fst[F_OFFSET_FACTOR])
+    dx01, dy01, dx20, dy20 = dx01 * ooa, dy01 * ooa, dx20 * ooa, dy20 * ooa
+    dzdx = dz01 * dy20 - dz20 * dy01
+    dzdy = dz20 * dx01 - dz01 * dx20
+    return z0 - (dzdx * (x0 - half) + dzdy * (y0 - half)), dzdx, dzdy, z_offset
+
+
+@njit(cache=True, inline="always")
+def _llvmpipe_z(a0, dzdx, dzdy, z_offset, px, py):
+    """Window z at pixel index (px, py) (y down) from its float32 plane and polygon offset,
+    as llvmpipe's interpolation (lp_bld_interp.c) evaluates it."""
+    return _fma32(dzdy, np.float32(py), _fma32(dzdx, np.float32(px), a0)) + z_offset
+
+
+@njit(cache=True, inline="always")
 def _llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
     """Write each unit's (s, t, r, q) at pixel index (px, py) (y down) into row 0 of ``tc``
     from column ``col0`` on, projected by q (except cube maps) so that q is 1."""
@@ -347,7 +371,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     last = -1
     a = b = c = pv = col = spec_col = 0
     xa = ya = xb = yb = xc = yc = np.int64(0)
-    inv_area = wa = wb = wc = za = zb = zc = z_offset = 0.0
+    inv_area = wa = wb = wc = 0.0
+    za0 = dzdx = dzdy = z_offset = np.float32(0.0)
+    t0 = t1 = t2 = 0
     step_xa = step_xb = step_xc = step_ya = step_yb = step_yc = np.int64(0)
     quad = np.int64(-1)
     height = color.shape[0]
@@ -364,8 +390,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = _setup(t, fix, tris)
                 inv_area = 1.0 / area
                 wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
-                za, zb, zc = win[a, 2], win[b, 2], win[c, 2]
-                z_offset = _z_offset(win, a, b, c, ist, fst)
+                t0, t1, t2 = _llvmpipe_order(t, tris, ccw)
+                za0, dzdx, dzdy, z_offset = _llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
                 back = ist[I_TWO_SIDED] != 0 and ccw != front_ccw
                 col = V_BACK if back else V_FRONT
                 spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
@@ -373,14 +399,10 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 (step_xa, step_xb, step_xc), (step_ya, step_yb, step_yc) = _steps(xa, ya, xb, yb, xc, yc)
                 quad = -1
                 if n_units:
-                    # llvmpipe's order: counter-clockwise as given, clockwise with v0 and v1 swapped
-                    t0, t1, t2 = tris[t, 0], tris[t, 1], tris[t, 2]
-                    if not ccw:
-                        t0, t1 = t1, t0
                     _llvmpipe_planes(win, var, t0, t1, t2, height, tex_col, planes)
             ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
                                 xa, ya, xb, yb, xc, yc)
-            z = _depth_at(ea, eb, ec, inv_area, za, zb, zc, z_offset)
+            z = _llvmpipe_z(za0, dzdx, dzdy, z_offset, x, height - 1 - y)
             pa, pb, pc = _persp_weights(ea, eb, ec, inv_area, wa, wb, wc)
             if phong:
                 r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,

@@ -82,8 +82,9 @@ def varying_width(long_layout, n_tex, phong=False):
     base = (V_LONG if long_layout else V_SHORT) + (PHONG_SIZE if phong else 0)
     return base + 4 * n_tex, base
 
-# Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r).
-DEPTH_MRD = 1.0 / (1 << 24)
+# Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r), as
+# gallium's util_get_depth_format_mrd gives it for a unorm24 depth: 1 / (2**24 - 1).
+DEPTH_MRD = 1.0 / ((1 << 24) - 1)
 
 
 @dataclass
