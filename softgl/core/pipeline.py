@@ -302,11 +302,32 @@ def clipped_window(p_clip, viewport, fb_height):
     return np.stack([x, y, oow], 1)
 
 
+def float32_window_z(p_object, geometry):
+    """Window z of the draw's vertices as Mesa's draw module computes them: ``(N,) float32``.
+
+    The clip z and w as :func:`float32_window_fused` makes x and y (from the float32 vertex
+    that glVertex*f / *d leave in Mesa's vertex buffer), z / w times the reciprocal of w, and
+    the viewport's fused multiply-add with scale (f - n) / 2 and translate n + (f - n) / 2
+    (_mesa_get_viewport_xform, from the float32 depth range). llvmpipe's depth plane starts
+    from these values; a float64 z is up to half a float32 step away, which moves the
+    24-bit depth of pixels far from the plane's origin by several steps.
+    """
+    f = np.float32
+    p = np.asarray(p_object, f)
+    clip = float32_clip(p_object, geometry, True)[:, 2:4].T
+    near, far = (float(f(v)) for v in geometry.depth_range)
+    half_depth = (far - near) / 2.0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        inv_w = f(1.0) / clip[1]
+        n = len(p)
+        return _fma32(clip[0] * inv_w, np.full(n, half_depth, f), np.full(n, near + half_depth, f))
+
+
 FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
 
 
 def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
-    """``win`` with its x, y replaced by the float32 window positions Mesa computes, in place.
+    """``win`` with its x, y and z replaced by the float32 window positions Mesa computes, in place.
 
     llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
     pixel centre or edge can sit a hair beside it in float32. A texture coordinate that is 0
@@ -327,10 +348,15 @@ def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
             win[n0:, 3] = np.where(np.isfinite(made[:, 2]), made[:, 2], win[n0:, 3])
         else:
             win[n0:, :2] = win[n0:, :2].astype(np.float32)
+        z = float32_window_z(p_object, geometry).astype(np.float64)
+        if len(xy) > n0:                       # clipping's vertices: their float32 z
+            z = np.concatenate([z, win[n0:, 2].astype(np.float32).astype(np.float64)])
+        else:
+            win[n0:, 2] = win[n0:, 2].astype(np.float32)
     mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
-    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up)
+    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up) & np.isfinite(z)
     rows = np.nonzero(ok)[0]
-    win[rows, 0], win[rows, 1] = xy[rows, 0], mesa_y_up[rows]
+    win[rows, 0], win[rows, 1], win[rows, 2] = xy[rows, 0], mesa_y_up[rows], z[rows]
     return win
 
 
@@ -377,7 +403,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
             lengths_from = float32_window(call.positions, geometry, fb.height)
         # Lines and points agree with Mesa with a fused viewport transform, triangles without:
         # measured against llvmpipe (whole, half and quarter-pixel vertices; for points, a
-        # 1/512 pixel off the half-pixel ties of even sizes), not derived
+        # 1/512 pixel off the half-pixel ties of even sizes), not derived; the depth plane starts
+        # from Mesa's float32 window z (float32_window_z)
         mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]], clipped[6])
         _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from)
 
