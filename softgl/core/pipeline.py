@@ -323,7 +323,7 @@ def float32_window_z(p_object, geometry):
         return _fma32(clip[0] * inv_w, np.full(n, half_depth, f), np.full(n, near + half_depth, f))
 
 
-FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: False}
+FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: True}
 
 
 def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
@@ -401,9 +401,10 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        # Lines and points agree with Mesa with a fused viewport transform, triangles without:
+        # Lines, points and triangles agree with Mesa with a fused viewport transform:
         # measured against llvmpipe (whole, half and quarter-pixel vertices; for points, a
-        # 1/512 pixel off the half-pixel ties of even sizes), not derived; the depth plane starts
+        # 1/512 pixel off the half-pixel ties of even sizes; for triangles, the 24-bit depth of random
+        # triangles, which unfused x, y move by up to 5 steps), not derived; the depth plane starts
         # from Mesa's float32 window z (float32_window_z)
         mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]], clipped[6])
         _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from)
