@@ -578,14 +578,44 @@ def _sliced_triangles(loops, box, du, dv, cells=None):
     # tess_core's ear clipping where the sweep meets a degenerate band
     loops_st = [[arr.points[k] for k in loop] for loop in boundary]
     swept = None
+    if len(parts) == 1 and len(holes) == 2:
+        # two blocks one above the other that a grid column clear of the loop joins are one
+        # connected component to libGLU's sampleMonoPoly (its inner grid intervals overlap
+        # from row to row, if only in that column): one hole with the column in it
+        joined = _join_blocks(holes, edges, vs)
+        holes = [joined] if joined is not None else holes
     if len(parts) == 1 and len(holes) == 1:
         swept = _band_pieces([tuple(map(float, p)) for p in parts[0]], [tuple(map(float, p)) for p in holes[0]])
-    swept = _ccw(swept if swept is not None else _monotone_triangles(loops_st))
+    if swept is None:
+        # with no grid cells libGLU's monoTriangulation sweeps in compV2InY's order, the
+        # east vertex first on a tie in t
+        swept = _monotone_triangles(loops_st, east_first=not holes)
+    swept = _ccw(swept)
     want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
     got = sum(_signed_area_2d(np.array(t)) for t in swept)
     if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
         swept = [[arr.points[k] for k in tri] for tri in band]
     return tris + swept
+
+
+def _join_blocks(holes, edges, vs):
+    """Two clockwise grid-block outlines, one above the other, as one clockwise outline
+    through the grid column between them that meets no trim edge (the westmost such
+    column; the grid points on it between the blocks kept), or None where there is none."""
+    upper, lower = sorted(holes, key=lambda h: -min(p[1] for p in h))
+    bottom, top = min(p[1] for p in upper), max(p[1] for p in lower)
+    if bottom <= top:
+        return None
+    rows = [v for v in vs if top < v < bottom]
+    columns = sorted({p[0] for p in upper if p[1] == bottom} & {p[0] for p in lower if p[1] == top})
+    for u in columns:
+        if _touches(edges, u, u, top, bottom):
+            continue
+        i1 = next(k for k, p in enumerate(upper) if p == (u, bottom))
+        i2 = next(k for k, p in enumerate(lower) if p == (u, top))
+        down = [(u, v) for v in sorted(rows, reverse=True)]
+        return upper[:i1 + 1] + down + lower[i2:] + lower[:i2 + 1] + down[::-1] + upper[i1:]
+    return None
 
 
 # --- the band between a trimmed region's grid and its loops ---------------------------
@@ -599,7 +629,7 @@ def _cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
-def _monotone_triangles(loops):
+def _monotone_triangles(loops, east_first=False):
     """Triangles of the region bounded by ``loops`` (outer counter-clockwise, holes
     clockwise; interior on the left of every edge): the region cut into t-monotone
     pieces by the plane sweep, each piece triangulated from the top down."""
@@ -712,15 +742,17 @@ def _monotone_triangles(loops):
             face.append(cur[0])
             cur = (cur[1], next_half(*cur))
         if len(face) >= 3:
-            tris += _triangulate_monotone([pts[k] for k in face])
+            tris += _triangulate_monotone([pts[k] for k in face], east_first)
     return tris
 
 
-def _triangulate_monotone(poly):
-    """The classic stack triangulation of a t-monotone polygon (counter-clockwise)."""
+def _triangulate_monotone(poly, east_first=False):
+    """The classic stack triangulation of a t-monotone polygon (counter-clockwise), swept
+    down t, west first on a tie (east first with ``east_first``)."""
     n = len(poly)
-    top = min(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
-    bot = max(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    sign = -1 if east_first else 1
+    top = min(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
+    bot = max(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
     side = {}
     i = top
     while i != bot:                              # counter-clockwise from the top: the left chain
@@ -731,7 +763,7 @@ def _triangulate_monotone(poly):
         side[i] = 1
         i = (i - 1) % n
     side[top] = side[bot] = 2
-    order = sorted(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    order = sorted(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
     stack = [order[0], order[1]]
     tris = []
     for k in order[2:-1]:
@@ -829,8 +861,12 @@ def _band_pieces(outer, hole):
     # the top cap's trim arc and grid line, west to east, for the zipper (the bottom cap
     # keeps the fan: a zipper mirrored east to west loses to it on every test trim)
     top_arc, top_line = walk(outer, ur, ul)[::-1], walk(hole, h_tl, h_tr)
+    # the strips' trim arcs and grid boundaries, top down, for sampleLeft/RightStrip's cuts
+    strip_chains = {id(left_strip): (walk(outer, ul, dl), walk(hole, h_bl, h_tl)[::-1], False),
+                    id(right_strip): (walk(outer, dr, ur)[::-1], walk(hole, h_tr, h_br), True)}
     tris = []
     for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
+        chains = strip_chains.get(id(piece))
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
         if len(piece) < 3:
             continue
@@ -838,6 +874,11 @@ def _band_pieces(outer, hole):
             zipped = _zip_cap(top_arc, top_line)
             if zipped and _covers(piece, zipped):
                 tris += zipped
+                continue
+        if chains is not None:
+            cut = _zip_strip(*chains)
+            if cut and _covers(piece, cut):
+                tris += cut
                 continue
         to_local, from_local = frames[frame]
         local = [to_local(p) for p in piece]
@@ -848,6 +889,64 @@ def _band_pieces(outer, hole):
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
     got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
+
+
+def _zip_strip(trim, grid, east):
+    """A side strip between a trim arc and the grid's boundary (both top down; the arc to
+    the west of the grid, or with ``east`` to the east) cut as libGLU's sampleLeftStrip and
+    sampleRightStrip cut it: each grid row's point nearest the arc joined to both ends of
+    the arc edge that spans the row (the edge from the vertex above the row to the one at
+    or below it); an edge spanning several rows fanned from its upper end over the grid
+    points, the pieces between rows triangulated as monotone polygons."""
+    dedupe = lambda c: [p for k, p in enumerate(c) if k == 0 or p != c[k - 1]]   # noqa: E731
+    trim, grid = dedupe(trim), dedupe(grid)
+    if len(trim) < 2 or len(grid) < 1:
+        return None
+    near = {}                                        # row t -> its grid point nearest the arc
+    toward_arc = (lambda p: p[0]) if east else (lambda p: -p[0])     # noqa: E731
+    for g, p in enumerate(grid):
+        if p[1] not in near or toward_arc(p) > toward_arc(grid[near[p[1]]]):
+            near[p[1]] = g
+    # cuts: (trim index, grid index) pairs, non-decreasing in both, from the top corner down;
+    # the rows an edge spans: (edge, first row's point), (edge, last row's), (edge + 1, last)
+    spans = []
+    for row in sorted(near, reverse=True):
+        edge = next((i for i in range(len(trim) - 1) if trim[i + 1][1] <= row < trim[i][1]), None)
+        if edge is None:
+            continue
+        if spans and spans[-1][0] == edge:
+            spans[-1][2] = near[row]
+        else:
+            spans.append([edge, near[row], near[row]])
+    cuts, fans = [(0, 0)], set()
+    for edge, g0, g1 in spans:
+        for cut in ((edge, g0), (edge, g1), (edge + 1, g1)):
+            if cut != cuts[-1]:
+                if cut[0] < cuts[-1][0] or cut[1] < cuts[-1][1]:
+                    return None
+                if cut == (edge, g1) and g1 != g0:
+                    fans.add(len(cuts) - 1)
+                cuts.append(cut)
+    cuts.append((len(trim) - 1, len(grid) - 1))
+    tris = []
+    for k, ((ta, ga), (tb, gb)) in enumerate(zip(cuts, cuts[1:])):
+        piece = trim[ta:tb + 1] + grid[ga:gb + 1][::-1]
+        piece = [p for j, p in enumerate(piece) if p != piece[j - 1]]
+        if len(piece) < 3:
+            continue
+        if k in fans:                                # an edge's fan from its upper end
+            tris += [[trim[ta], grid[g], grid[g + 1]] for g in range(ga, gb)]
+        elif gb == ga:
+            tris += [[grid[ga], trim[t], trim[t + 1]] for t in range(ta, tb)]
+        else:
+            poly = piece if _signed_area_2d(np.array(piece)) > 0 else piece[::-1]
+            # a grid step's piece fans from its top (west on a tie) in a right strip, from
+            # its top trim vertex in a left strip, as libGLU's output shows
+            top = min(range(len(poly)), key=lambda k: (-poly[k][1], poly[k][0])) if east else poly.index(trim[ta])
+            ring = poly[top:] + poly[:top]
+            fanned = [[ring[0], ring[k], ring[k + 1]] for k in range(1, len(ring) - 1)]
+            tris += fanned if _covers(poly, fanned) else _triangulate_monotone(poly)
+    return _ccw(tris)
 
 
 def _zip_cap(trim, grid):
