@@ -70,6 +70,10 @@ TRIMMED = {
                                                    trim=P.red_book_trim), 0.995),
     "two_holes_object_parametric_error": (P.surface(method="OBJECT_PARAMETRIC_ERROR", tolerance=0.05,
                                                     trim=P.two_holes), 0.995),
+    # a coarse grid: the left and right regions' two blocks of cells joined by one clear
+    # grid column (one component to sampleMonoPoly), the strips cut at every grid row
+    "red_book_hole_step_4": (P.surface(steps=(4, 4), trim=P.red_book_trim), 0.995),
+    "two_holes_step_20": (P.surface(steps=(20, 20), trim=P.two_holes), 0.995),
 }
 
 
