@@ -586,11 +586,11 @@ def _sliced_triangles(loops, box, du, dv, cells=None):
         holes = [joined] if joined is not None else holes
     if len(parts) == 1 and len(holes) == 1:
         swept = _band_pieces([tuple(map(float, p)) for p in parts[0]], [tuple(map(float, p)) for p in holes[0]])
-    if swept is None:
-        # with no grid cells libGLU's monoTriangulation sweeps in compV2InY's order, the
-        # east vertex first on a tie in t
-        swept = _monotone_triangles(loops_st, east_first=not holes)
-    swept = _ccw(swept)
+    if swept is not None:
+        return tris + _ccw(swept)              # its pieces' areas checked by _band_pieces
+    # with no grid cells libGLU's monoTriangulation sweeps in compV2InY's order, the
+    # east vertex first on a tie in t
+    swept = _ccw(_monotone_triangles(loops_st, east_first=not holes))
     want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
     got = sum(_signed_area_2d(np.array(t)) for t in swept)
     if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
@@ -864,7 +864,7 @@ def _band_pieces(outer, hole):
     # the strips' trim arcs and grid boundaries, top down, for sampleLeft/RightStrip's cuts
     strip_chains = {id(left_strip): (walk(outer, ul, dl), walk(hole, h_bl, h_tl)[::-1], False),
                     id(right_strip): (walk(outer, dr, ur)[::-1], walk(hole, h_tr, h_br), True)}
-    tris = []
+    tris, area, checked = [], 0.0, set()        # checked: the strips' triangles, area verified
     for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
         chains = strip_chains.get(id(piece))
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
@@ -877,8 +877,10 @@ def _band_pieces(outer, hole):
                 continue
         if chains is not None:
             cut = _zip_strip(*chains)
-            if cut and _covers(piece, cut):
+            if cut:
+                checked.update(range(len(tris), len(tris) + len(cut)))
                 tris += cut
+                area += abs(_signed_area_2d(np.array(piece)))
                 continue
         to_local, from_local = frames[frame]
         local = [to_local(p) for p in piece]
@@ -887,7 +889,7 @@ def _band_pieces(outer, hole):
             got_piece = _triangulate_monotone(local)
         tris += [[from_local(q) for q in t] for t in got_piece]
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
-    got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
+    got = area + sum(abs(_signed_area_2d(np.array(t))) for k, t in enumerate(tris) if k not in checked)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
 
 
@@ -909,23 +911,23 @@ def _zip_strip(trim, grid, east):
             near[p[1]] = g
     # cuts: (trim index, grid index) pairs, non-decreasing in both, from the top corner down;
     # the rows an edge spans: (edge, first row's point), (edge, last row's), (edge + 1, last)
-    spans = []
+    spans = []                                       # [edge, [the rows' grid points]]
     for row in sorted(near, reverse=True):
         edge = next((i for i in range(len(trim) - 1) if trim[i + 1][1] <= row < trim[i][1]), None)
         if edge is None:
             continue
         if spans and spans[-1][0] == edge:
-            spans[-1][2] = near[row]
+            spans[-1][1].append(near[row])
         else:
-            spans.append([edge, near[row], near[row]])
-    cuts, fans = [(0, 0)], set()
-    for edge, g0, g1 in spans:
-        for cut in ((edge, g0), (edge, g1), (edge + 1, g1)):
+            spans.append([edge, [near[row]]])
+    cuts, regions = [(0, 0)], {}
+    for edge, rows in spans:
+        for cut in ((edge, rows[0]), (edge + 1, rows[-1])):
             if cut != cuts[-1]:
                 if cut[0] < cuts[-1][0] or cut[1] < cuts[-1][1]:
                     return None
-                if cut == (edge, g1) and g1 != g0:
-                    fans.add(len(cuts) - 1)
+                if cut[0] == edge + 1:
+                    regions[len(cuts) - 1] = rows
                 cuts.append(cut)
     cuts.append((len(trim) - 1, len(grid) - 1))
     tris = []
@@ -934,19 +936,60 @@ def _zip_strip(trim, grid, east):
         piece = [p for j, p in enumerate(piece) if p != piece[j - 1]]
         if len(piece) < 3:
             continue
-        if k in fans:                                # an edge's fan from its upper end
-            tris += [[trim[ta], grid[g], grid[g + 1]] for g in range(ga, gb)]
-        elif gb == ga:
-            tris += [[grid[ga], trim[t], trim[t + 1]] for t in range(ta, tb)]
+        if k in regions:
+            # sampleLeft/RightSingleTrimEdgeRegion: each step of the grid boundary between
+            # two rows fanned on its own (leftEndFan / rightEndFan), then the edge and the
+            # rows' points triangulated as one monotone polygon (monoTriangulation2)
+            rows = regions[k]
+            for a, b in zip(rows, rows[1:]):
+                if b - a < 2:
+                    continue
+                apex = a if grid[a + 1][0] == grid[a][0] else b
+                fan = [[grid[apex], grid[g], grid[g + 1]] for g in range(a, b) if apex not in (g, g + 1)]
+                if not _same_area(fan, grid[a:b + 1]):
+                    return None
+                tris += fan
+            region = [trim[ta], trim[tb]] + [grid[g] for g in rows[::-1]]
+            poly = region if _signed_area_2d(np.array(region)) > 0 else region[::-1]
+            swept = _triangulate_monotone(poly)
+            if not _same_area(swept, poly):
+                return None
+            tris += swept
+            continue
+        if gb == ga:
+            swept = [[grid[ga], trim[t], trim[t + 1]] for t in range(ta, tb)]
         else:
-            poly = piece if _signed_area_2d(np.array(piece)) > 0 else piece[::-1]
-            # a grid step's piece fans from its top (west on a tie) in a right strip, from
-            # its top trim vertex in a left strip, as libGLU's output shows
-            top = min(range(len(poly)), key=lambda k: (-poly[k][1], poly[k][0])) if east else poly.index(trim[ta])
-            ring = poly[top:] + poly[:top]
-            fanned = [[ring[0], ring[k], ring[k + 1]] for k in range(1, len(ring) - 1)]
-            tris += fanned if _covers(poly, fanned) else _triangulate_monotone(poly)
+            swept = _grid_step(piece, trim[ta], east)
+        if not _same_area(swept, piece):
+            return None
+        tris += swept
     return _ccw(tris)
+
+
+def _same_area(tris, poly):
+    """Whether the triangles' areas add up to the polygon's."""
+    got = sum(abs(_signed_area_2d(np.array(t, float))) for t in tris)
+    return np.isclose(got, abs(_signed_area_2d(np.array(poly, float))), rtol=1e-9, atol=1e-12)
+
+
+def _grid_step(piece, first_trim, east):
+    """The piece of a side strip between two grid rows with trim vertices between them,
+    as libGLU's sampleLeft/RightOneGridStep triangulates it (monoTriangulationOpt): swept
+    along s from its east end where it is monotone in s; else fanned from its top (west
+    on a tie) in a right strip, from its top trim vertex in a left strip."""
+    poly = piece if _signed_area_2d(np.array(piece)) > 0 else piece[::-1]
+    steps = [b[0] - a[0] for a, b in zip(poly, poly[1:] + poly[:1]) if b[0] != a[0]]
+    turns = sum((x > 0) != (y > 0) for x, y in zip(steps, steps[1:] + steps[:1]))
+    if turns == 2:
+        # s for t: the sweep down s, the higher t first on a tie (compV2InX)
+        local = [(p[1], p[0]) for p in poly][::-1]
+        swept = [[(q[1], q[0]) for q in t] for t in _triangulate_monotone(local, east_first=True)]
+        if _covers(poly, _ccw(swept)):
+            return swept
+    top = min(range(len(poly)), key=lambda i: (-poly[i][1], poly[i][0])) if east else poly.index(first_trim)
+    ring = poly[top:] + poly[:top]
+    fanned = [[ring[0], ring[i], ring[i + 1]] for i in range(1, len(ring) - 1)]
+    return fanned if _covers(poly, fanned) else _triangulate_monotone(poly)
 
 
 def _zip_cap(trim, grid):
