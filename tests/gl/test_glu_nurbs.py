@@ -74,15 +74,19 @@ TRIMMED = {
     # grid column (one component to sampleMonoPoly), the strips cut at every grid row
     "red_book_hole_step_4": (P.surface(steps=(4, 4), trim=P.red_book_trim), 0.995),
     "two_holes_step_20": (P.surface(steps=(20, 20), trim=P.two_holes), 0.995),
+    # below the bar (98.99%): halved under path length, the disc's pieces sample their
+    # cut lines (s = 0.5, t = 0.25, 0.5, 0.75) at other steps than libGLU's, so the
+    # vertices there differ (the unsplit disc agrees on every pixel)
+    "round_piece_path_length_split": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.disc_only), 0.989),
 }
 
 
 @pytest.mark.parametrize("name", list(TRIMMED))
 def test_trim_curves_cut_the_surface_where_libglu_does(mesa, name):
-    """The trimmed region covers the same pixels (>= 99.5% agree on covered or not); the
-    vertices are libGLU's (test_trimmed_patches_are_sampled_at_libglus_parameters), but
-    the band between the grid and a curved trim loop is triangulated otherwise than by
-    libGLU's sampleMonoPoly, so the shading agrees on less (the second share)."""
+    """The trimmed region covers the same pixels (>= 99.5% agree on covered or not) and
+    is shaded as libGLU's (the second share): its vertices
+    (test_trimmed_patches_are_sampled_at_libglus_parameters) and the band between the grid
+    and the trim loops cut as sampleMonoPoly cuts it (test_trim_bands_are_libglus_triangles)."""
     from OpenGL import GLU
     draw, share = TRIMMED[name]
     ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
@@ -292,6 +296,57 @@ def test_trimmed_patches_are_sampled_at_libglus_parameters(mesa, trim, method, p
     assert len(a) > 20
     assert len(b) == len(a)
     assert cKDTree(b).query(a)[0].max() < 1e-4 and cKDTree(a).query(b)[0].max() < 1e-4
+
+
+def _triangles_st(gl, glu, props, trim):
+    """The (s, t) triangles a GLU_NURBS_TESSELLATOR renderer sends back for the trimmed
+    hill (fans, strips and triangles unpacked; zero-area ones dropped), each as a sorted
+    tuple of its corners rounded to 1e-4."""
+    P._scene(gl)
+    n = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(n, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
+    glu.gluNurbsProperty(n, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
+    for k, v in props.items():
+        glu.gluNurbsProperty(n, getattr(glu, f"GLU_{k}"), v)
+    prims = []
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_BEGIN, lambda mode: prims.append((int(mode), [])))
+    glu.gluNurbsCallback(n, glu.GLU_NURBS_TEXTURE_COORD, lambda v: prims[-1][1].append((float(v[0]), float(v[1]))))
+    glu.gluBeginSurface(n)
+    glu.gluNurbsSurface(n, P.KNOTS, P.KNOTS, P.hill_points(), gl.GL_MAP2_VERTEX_3)
+    corners = np.array([[[0, 0], [0, 1]], [[1, 0], [1, 1]]], np.float32)
+    glu.gluNurbsSurface(n, [0, 0, 1, 1], [0, 0, 1, 1], corners, gl.GL_MAP2_TEXTURE_COORD_2)
+    trim(glu, n)
+    glu.gluEndSurface(n)
+    tris = []
+    for mode, v in prims:
+        if mode == gl.GL_TRIANGLES:
+            tris += [v[k:k + 3] for k in range(0, len(v) - 2, 3)]
+        elif mode == gl.GL_TRIANGLE_FAN:
+            tris += [[v[0], v[k], v[k + 1]] for k in range(1, len(v) - 1)]
+        else:                                   # GL_TRIANGLE_STRIP, GL_QUAD_STRIP
+            tris += [v[k:k + 3] for k in range(len(v) - 2)]
+    out = set()
+    for t in tris:
+        (a, b), (c, d), (e, f) = t
+        if abs((c - a) * (f - b) - (d - b) * (e - a)) > 1e-7:
+            # a grid line's value differs in the last float32 bit between libGLU's strips
+            # and fans: corners on a 1e-4 lattice, nudged off the rounding edge
+            out.add(tuple(sorted((round(x + 1e-6, 4), round(y + 1e-6, 4)) for x, y in t)))
+    return out
+
+
+@pytest.mark.parametrize("steps", [4, 12])
+def test_trim_bands_are_libglus_triangles(mesa, steps):
+    """trim.c's hole under GLU_DOMAIN_DISTANCE: the band between the grid and the trim
+    loops cut as sampleMonoPoly cuts it (caps, strips cut at every grid row, blocks
+    joined through a clear grid column), triangle for triangle."""
+    from OpenGL import GLU
+    props = {"U_STEP": steps, "V_STEP": steps}
+    ref, got = [], []
+    mesa.render(lambda gl: ref.append(_triangles_st(gl, GLU, props, P.red_book_trim)), P.WIDTH, P.HEIGHT)
+    render_softgl(lambda gl: got.append(_triangles_st(gl, sglu, props, P.red_book_trim)), P.WIDTH, P.HEIGHT)
+    assert len(ref[0]) > 50
+    assert got[0] == ref[0]
 
 
 def _curve_strips(gl, glu, method, props):
