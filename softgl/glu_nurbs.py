@@ -1089,7 +1089,10 @@ def _trimmed_split(nurb, net, box, domain, subdivisions, param, sides=None):
     steps, side_steps, need = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
     if sides is None:
         sides = list(side_steps)
-    sides = [r if x == "cut" else x for x, r in zip(sides, side_steps)]
+    # a cut side keeps the step and the extent along it it had when the cut was made:
+    # libGLU samples the cut's arcs then, and later cuts across them keep those samples
+    extents = ((s0, s1), (s0, s1), (t0, t1), (t0, t1))
+    sides = [(r, *e) if x == "cut" else x for x, r, e in zip(sides, side_steps, extents)]
     if not need or subdivisions <= 0:
         yield box, sides, steps
         return
@@ -1151,9 +1154,43 @@ def _on_user_edge(edges, at, lo, hi):
     return any(a <= lo + 1e-12 and hi <= b + 1e-12 for a, b in edges.get(float(at), ()))
 
 
-def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
+def _arc_samples(loops, axis, at, lo, hi, step):
+    """The samples libGLU put on the line ``(s, t)[axis] == at`` between ``lo`` and ``hi``
+    when a cut made it: each stretch of it inside the trim ``loops`` in ``max(1, 1 +
+    floor(len / step))`` equal steps; the inner samples' other coordinates."""
+    f32 = np.float32
+    other = 1 - axis
+    stops = {lo, hi}
+    for lp in loops:
+        for p, q in zip(lp, np.roll(lp, -1, 0)):
+            if abs(p[axis] - at) <= 1e-12 and lo < p[other] < hi:
+                stops.add(float(p[other]))          # a loop vertex on the line
+            elif (p[axis] - at) * (q[axis] - at) < 0 and abs(q[axis] - at) > 1e-12:
+                x = p[other] + (at - p[axis]) * (q[other] - p[other]) / (q[axis] - p[axis])
+                if lo < x < hi:
+                    stops.add(float(x))
+    stops = sorted(stops)
+    inside = []
+    for a, b in zip(stops, stops[1:]):
+        mid = [0.0, 0.0]
+        mid[axis], mid[other] = at, (a + b) / 2
+        if _winding(loops, mid) > 0:
+            if inside and inside[-1][1] == a:
+                inside[-1][1] = b
+            else:
+                inside.append([a, b])
+    out = []
+    for a, b in inside:
+        m = max(1, 1 + int(f32(b - a) / f32(step)))
+        out += [a + (b - a) * j / m for j in range(1, m)]
+    return out
+
+
+def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {}), trims=None):
     """The loop with its edges on the box's sides and on the monotone cut lines sampled
-    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps."""
+    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps; a side a
+    cut made, ``(step, lo, hi)``, at the samples that cut put on it (:func:`_arc_samples`
+    over the trim loops ``trims``)."""
     s0, s1, t0, t1 = box
     f32 = np.float32
     out = []
@@ -1182,6 +1219,15 @@ def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
             length = abs(b[0] - a[0])
         if step is None:
             continue
+        if isinstance(step, tuple):
+            step, lo, hi = step
+            if trims is not None:
+                axis = 0 if a[0] == b[0] else 1
+                e0, e1 = sorted((a[1 - axis], b[1 - axis]))
+                xs = [x for x in _arc_samples(trims, axis, a[axis], lo, hi, step) if e0 < x < e1]
+                xs = xs if a[1 - axis] < b[1 - axis] else xs[::-1]
+                out += [(a[0], x) if axis == 0 else (x, a[1]) for x in xs]
+                continue
         m = max(1, 1 + int(f32(length) / f32(step)))
         out += [(a[0] + (b[0] - a[0]) * j / m, a[1] + (b[1] - a[1]) * j / m) for j in range(1, m)]
     return out
@@ -1191,6 +1237,12 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     """One piece of a trimmed patch as libGLU renders it: the trimmed region split along
     s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
     s0, s1, t0, t1 = box
+    # a loop vertex a rounding off a side of the box (a circle's lowest point on a cut at
+    # s = 0.5) lies on it, so the edge from it along the side is sampled as the side
+    loops = [_snap_s(lp, [s0, s1]) for lp in loops]
+    for lp in loops:
+        for t in (t0, t1):
+            lp[np.abs(lp[:, 1] - t) <= 1e-12, 1] = t
     regions = _region_loops(loops, box)
     cuts = []
     for c in sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1}):
@@ -1204,7 +1256,7 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     tris = []
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
-            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
+            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user, loops)
             tris += _slice_loop(loop, steps, u_linear, v_linear)
     return tris
 
