@@ -74,10 +74,8 @@ TRIMMED = {
     # grid column (one component to sampleMonoPoly), the strips cut at every grid row
     "red_book_hole_step_4": (P.surface(steps=(4, 4), trim=P.red_book_trim), 0.995),
     "two_holes_step_20": (P.surface(steps=(20, 20), trim=P.two_holes), 0.995),
-    # below the bar (98.99%): halved under path length, the disc's pieces sample their
-    # cut lines (s = 0.5, t = 0.25, 0.5, 0.75) at other steps than libGLU's, so the
-    # vertices there differ (the unsplit disc agrees on every pixel)
-    "round_piece_path_length_split": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.disc_only), 0.989),
+    # halved under path length: the cut lines keep the samples their cut put on them
+    "round_piece_path_length_split": (P.surface(method="PATH_LENGTH", tolerance=10.0, trim=P.disc_only), 0.995),
 }
 
 
