@@ -896,10 +896,12 @@ def _band_pieces(outer, hole):
 def _zip_strip(trim, grid, east):
     """A side strip between a trim arc and the grid's boundary (both top down; the arc to
     the west of the grid, or with ``east`` to the east) cut as libGLU's sampleLeftStrip and
-    sampleRightStrip cut it: each grid row's point nearest the arc joined to both ends of
-    the arc edge that spans the row (the edge from the vertex above the row to the one at
-    or below it); an edge spanning several rows fanned from its upper end over the grid
-    points, the pieces between rows triangulated as monotone polygons."""
+    sampleRightStrip cut it: the arc edge that spans one or more grid rows (from the vertex
+    above them to the one at or below the last) with the rows' points nearest the arc is
+    one piece (the boundary's steps between rows fanned on their own), the trim vertices
+    between two rows with the boundary there another (:func:`_grid_step`). Counter-
+    clockwise triangles (where libGLU's fans fold over, the folded ones too), or None
+    where a piece's triangles do not add up to it."""
     dedupe = lambda c: [p for k, p in enumerate(c) if k == 0 or p != c[k - 1]]   # noqa: E731
     trim, grid = dedupe(trim), dedupe(grid)
     if len(trim) < 2 or len(grid) < 1:
@@ -910,7 +912,7 @@ def _zip_strip(trim, grid, east):
         if p[1] not in near or toward_arc(p) > toward_arc(grid[near[p[1]]]):
             near[p[1]] = g
     # cuts: (trim index, grid index) pairs, non-decreasing in both, from the top corner down;
-    # the rows an edge spans: (edge, first row's point), (edge, last row's), (edge + 1, last)
+    # the rows an edge spans: (edge, first row's point), (edge + 1, last row's point)
     spans = []                                       # [edge, [the rows' grid points]]
     for row in sorted(near, reverse=True):
         edge = next((i for i in range(len(trim) - 1) if trim[i + 1][1] <= row < trim[i][1]), None)
