@@ -578,14 +578,44 @@ def _sliced_triangles(loops, box, du, dv, cells=None):
     # tess_core's ear clipping where the sweep meets a degenerate band
     loops_st = [[arr.points[k] for k in loop] for loop in boundary]
     swept = None
+    if len(parts) == 1 and len(holes) == 2:
+        # two blocks one above the other that a grid column clear of the loop joins are one
+        # connected component to libGLU's sampleMonoPoly (its inner grid intervals overlap
+        # from row to row, if only in that column): one hole with the column in it
+        joined = _join_blocks(holes, edges, vs)
+        holes = [joined] if joined is not None else holes
     if len(parts) == 1 and len(holes) == 1:
         swept = _band_pieces([tuple(map(float, p)) for p in parts[0]], [tuple(map(float, p)) for p in holes[0]])
-    swept = _ccw(swept if swept is not None else _monotone_triangles(loops_st))
+    if swept is not None:
+        return tris + _ccw(swept)              # its pieces' areas checked by _band_pieces
+    # with no grid cells libGLU's monoTriangulation sweeps in compV2InY's order, the
+    # east vertex first on a tie in t
+    swept = _ccw(_monotone_triangles(loops_st, east_first=not holes))
     want = sum(_signed_area_2d(np.array(lp)) for lp in loops_st)
     got = sum(_signed_area_2d(np.array(t)) for t in swept)
     if not np.isclose(got, want, rtol=1e-9, atol=1e-12):
         swept = [[arr.points[k] for k in tri] for tri in band]
     return tris + swept
+
+
+def _join_blocks(holes, edges, vs):
+    """Two clockwise grid-block outlines, one above the other, as one clockwise outline
+    through the grid column between them that meets no trim edge (the westmost such
+    column; the grid points on it between the blocks kept), or None where there is none."""
+    upper, lower = sorted(holes, key=lambda h: -min(p[1] for p in h))
+    bottom, top = min(p[1] for p in upper), max(p[1] for p in lower)
+    if bottom <= top:
+        return None
+    rows = [v for v in vs if top < v < bottom]
+    columns = sorted({p[0] for p in upper if p[1] == bottom} & {p[0] for p in lower if p[1] == top})
+    for u in columns:
+        if _touches(edges, u, u, top, bottom):
+            continue
+        i1 = next(k for k, p in enumerate(upper) if p == (u, bottom))
+        i2 = next(k for k, p in enumerate(lower) if p == (u, top))
+        down = [(u, v) for v in sorted(rows, reverse=True)]
+        return upper[:i1 + 1] + down + lower[i2:] + lower[:i2 + 1] + down[::-1] + upper[i1:]
+    return None
 
 
 # --- the band between a trimmed region's grid and its loops ---------------------------
@@ -599,7 +629,7 @@ def _cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
-def _monotone_triangles(loops):
+def _monotone_triangles(loops, east_first=False):
     """Triangles of the region bounded by ``loops`` (outer counter-clockwise, holes
     clockwise; interior on the left of every edge): the region cut into t-monotone
     pieces by the plane sweep, each piece triangulated from the top down."""
@@ -712,15 +742,17 @@ def _monotone_triangles(loops):
             face.append(cur[0])
             cur = (cur[1], next_half(*cur))
         if len(face) >= 3:
-            tris += _triangulate_monotone([pts[k] for k in face])
+            tris += _triangulate_monotone([pts[k] for k in face], east_first)
     return tris
 
 
-def _triangulate_monotone(poly):
-    """The classic stack triangulation of a t-monotone polygon (counter-clockwise)."""
+def _triangulate_monotone(poly, east_first=False):
+    """The classic stack triangulation of a t-monotone polygon (counter-clockwise), swept
+    down t, west first on a tie (east first with ``east_first``)."""
     n = len(poly)
-    top = min(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
-    bot = max(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    sign = -1 if east_first else 1
+    top = min(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
+    bot = max(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
     side = {}
     i = top
     while i != bot:                              # counter-clockwise from the top: the left chain
@@ -731,7 +763,7 @@ def _triangulate_monotone(poly):
         side[i] = 1
         i = (i - 1) % n
     side[top] = side[bot] = 2
-    order = sorted(range(n), key=lambda i: (-poly[i][1], poly[i][0]))
+    order = sorted(range(n), key=lambda i: (-poly[i][1], sign * poly[i][0]))
     stack = [order[0], order[1]]
     tris = []
     for k in order[2:-1]:
@@ -829,8 +861,12 @@ def _band_pieces(outer, hole):
     # the top cap's trim arc and grid line, west to east, for the zipper (the bottom cap
     # keeps the fan: a zipper mirrored east to west loses to it on every test trim)
     top_arc, top_line = walk(outer, ur, ul)[::-1], walk(hole, h_tl, h_tr)
-    tris = []
+    # the strips' trim arcs and grid boundaries, top down, for sampleLeft/RightStrip's cuts
+    strip_chains = {id(left_strip): (walk(outer, ul, dl), walk(hole, h_bl, h_tl)[::-1], False),
+                    id(right_strip): (walk(outer, dr, ur)[::-1], walk(hole, h_tr, h_br), True)}
+    tris, area, checked = [], 0.0, set()        # checked: the strips' triangles, area verified
     for piece, frame in ((top_cap, "top"), (left_strip, "strip"), (bottom_cap, "bottom"), (right_strip, "strip")):
+        chains = strip_chains.get(id(piece))
         piece = [p for k, p in enumerate(piece) if p != piece[k - 1]]
         if len(piece) < 3:
             continue
@@ -839,6 +875,13 @@ def _band_pieces(outer, hole):
             if zipped and _covers(piece, zipped):
                 tris += zipped
                 continue
+        if chains is not None:
+            cut = _zip_strip(*chains)
+            if cut:
+                checked.update(range(len(tris), len(tris) + len(cut)))
+                tris += cut
+                area += abs(_signed_area_2d(np.array(piece)))
+                continue
         to_local, from_local = frames[frame]
         local = [to_local(p) for p in piece]
         got_piece = _fan_monotone(local) if frame != "strip" else None
@@ -846,8 +889,109 @@ def _band_pieces(outer, hole):
             got_piece = _triangulate_monotone(local)
         tris += [[from_local(q) for q in t] for t in got_piece]
     want = _signed_area_2d(np.array(outer)) + _signed_area_2d(np.array(hole))
-    got = sum(abs(_signed_area_2d(np.array(t))) for t in tris)
+    got = area + sum(abs(_signed_area_2d(np.array(t))) for k, t in enumerate(tris) if k not in checked)
     return tris if np.isclose(got, want, rtol=1e-9, atol=1e-12) else None
+
+
+def _zip_strip(trim, grid, east):
+    """A side strip between a trim arc and the grid's boundary (both top down; the arc to
+    the west of the grid, or with ``east`` to the east) cut as libGLU's sampleLeftStrip and
+    sampleRightStrip cut it: the arc edge that spans one or more grid rows (from the vertex
+    above them to the one at or below the last) with the rows' points nearest the arc is
+    one piece (the boundary's steps between rows fanned on their own), the trim vertices
+    between two rows with the boundary there another (:func:`_grid_step`). Counter-
+    clockwise triangles (where libGLU's fans fold over, the folded ones too), or None
+    where a piece's triangles do not add up to it."""
+    dedupe = lambda c: [p for k, p in enumerate(c) if k == 0 or p != c[k - 1]]   # noqa: E731
+    trim, grid = dedupe(trim), dedupe(grid)
+    if len(trim) < 2 or len(grid) < 1:
+        return None
+    near = {}                                        # row t -> its grid point nearest the arc
+    toward_arc = (lambda p: p[0]) if east else (lambda p: -p[0])     # noqa: E731
+    for g, p in enumerate(grid):
+        if p[1] not in near or toward_arc(p) > toward_arc(grid[near[p[1]]]):
+            near[p[1]] = g
+    # cuts: (trim index, grid index) pairs, non-decreasing in both, from the top corner down;
+    # the rows an edge spans: (edge, first row's point), (edge + 1, last row's point)
+    spans = []                                       # [edge, [the rows' grid points]]
+    for row in sorted(near, reverse=True):
+        edge = next((i for i in range(len(trim) - 1) if trim[i + 1][1] <= row < trim[i][1]), None)
+        if edge is None:
+            continue
+        if spans and spans[-1][0] == edge:
+            spans[-1][1].append(near[row])
+        else:
+            spans.append([edge, [near[row]]])
+    cuts, regions = [(0, 0)], {}
+    for edge, rows in spans:
+        for cut in ((edge, rows[0]), (edge + 1, rows[-1])):
+            if cut != cuts[-1]:
+                if cut[0] < cuts[-1][0] or cut[1] < cuts[-1][1]:
+                    return None
+                if cut[0] == edge + 1:
+                    regions[len(cuts) - 1] = rows
+                cuts.append(cut)
+    cuts.append((len(trim) - 1, len(grid) - 1))
+    tris = []
+    for k, ((ta, ga), (tb, gb)) in enumerate(zip(cuts, cuts[1:])):
+        piece = trim[ta:tb + 1] + grid[ga:gb + 1][::-1]
+        piece = [p for j, p in enumerate(piece) if p != piece[j - 1]]
+        if len(piece) < 3:
+            continue
+        if k in regions:
+            # sampleLeft/RightSingleTrimEdgeRegion: each step of the grid boundary between
+            # two rows fanned on its own (leftEndFan / rightEndFan), then the edge and the
+            # rows' points triangulated as one monotone polygon (monoTriangulation2)
+            rows = regions[k]
+            for a, b in zip(rows, rows[1:]):
+                if b - a < 2:
+                    continue
+                apex = a if grid[a + 1][0] == grid[a][0] else b
+                fan = [[grid[apex], grid[g], grid[g + 1]] for g in range(a, b) if apex not in (g, g + 1)]
+                if not _same_area(fan, grid[a:b + 1]):
+                    return None
+                tris += fan
+            region = [trim[ta], trim[tb]] + [grid[g] for g in rows[::-1]]
+            poly = region if _signed_area_2d(np.array(region)) > 0 else region[::-1]
+            swept = _triangulate_monotone(poly)
+            if not _same_area(swept, poly):
+                return None
+            tris += swept
+            continue
+        if gb == ga:
+            swept = [[grid[ga], trim[t], trim[t + 1]] for t in range(ta, tb)]
+        else:
+            swept = _grid_step(piece, trim[ta], east)
+        if not _same_area(swept, piece):
+            return None
+        tris += swept
+    return _ccw(tris)
+
+
+def _same_area(tris, poly):
+    """Whether the triangles' areas add up to the polygon's."""
+    got = sum(abs(_signed_area_2d(np.array(t, float))) for t in tris)
+    return np.isclose(got, abs(_signed_area_2d(np.array(poly, float))), rtol=1e-9, atol=1e-12)
+
+
+def _grid_step(piece, first_trim, east):
+    """The piece of a side strip between two grid rows with trim vertices between them,
+    as libGLU's sampleLeft/RightOneGridStep triangulates it (monoTriangulationOpt): swept
+    along s from its east end where it is monotone in s; else fanned from its top (west
+    on a tie) in a right strip, from its top trim vertex in a left strip."""
+    poly = piece if _signed_area_2d(np.array(piece)) > 0 else piece[::-1]
+    steps = [b[0] - a[0] for a, b in zip(poly, poly[1:] + poly[:1]) if b[0] != a[0]]
+    turns = sum((x > 0) != (y > 0) for x, y in zip(steps, steps[1:] + steps[:1]))
+    if turns == 2:
+        # s for t: the sweep down s, the higher t first on a tie (compV2InX)
+        local = [(p[1], p[0]) for p in poly][::-1]
+        swept = [[(q[1], q[0]) for q in t] for t in _triangulate_monotone(local, east_first=True)]
+        if _covers(poly, _ccw(swept)):
+            return swept
+    top = min(range(len(poly)), key=lambda i: (-poly[i][1], poly[i][0])) if east else poly.index(first_trim)
+    ring = poly[top:] + poly[:top]
+    fanned = [[ring[0], ring[i], ring[i + 1]] for i in range(1, len(ring) - 1)]
+    return fanned if _covers(poly, fanned) else _triangulate_monotone(poly)
 
 
 def _zip_cap(trim, grid):
@@ -947,7 +1091,10 @@ def _trimmed_split(nurb, net, box, domain, subdivisions, param, sides=None):
     steps, side_steps, need = _patchspec_steps(nurb, net, s1 - s0, t1 - t0)
     if sides is None:
         sides = list(side_steps)
-    sides = [r if x == "cut" else x for x, r in zip(sides, side_steps)]
+    # a cut side keeps the step and the extent along it it had when the cut was made:
+    # libGLU samples the cut's arcs then, and later cuts across them keep those samples
+    extents = ((s0, s1), (s0, s1), (t0, t1), (t0, t1))
+    sides = [(r, *e) if x == "cut" else x for x, r, e in zip(sides, side_steps, extents)]
     if not need or subdivisions <= 0:
         yield box, sides, steps
         return
@@ -1009,9 +1156,43 @@ def _on_user_edge(edges, at, lo, hi):
     return any(a <= lo + 1e-12 and hi <= b + 1e-12 for a, b in edges.get(float(at), ()))
 
 
-def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
+def _arc_samples(loops, axis, at, lo, hi, step):
+    """The samples libGLU put on the line ``(s, t)[axis] == at`` between ``lo`` and ``hi``
+    when a cut made it: each stretch of it inside the trim ``loops`` in ``max(1, 1 +
+    floor(len / step))`` equal steps; the inner samples' other coordinates."""
+    f32 = np.float32
+    other = 1 - axis
+    stops = {lo, hi}
+    for lp in loops:
+        for p, q in zip(lp, np.roll(lp, -1, 0)):
+            if abs(p[axis] - at) <= 1e-12 and lo < p[other] < hi:
+                stops.add(float(p[other]))          # a loop vertex on the line
+            elif (p[axis] - at) * (q[axis] - at) < 0 and abs(q[axis] - at) > 1e-12:
+                x = p[other] + (at - p[axis]) * (q[other] - p[other]) / (q[axis] - p[axis])
+                if lo < x < hi:
+                    stops.add(float(x))
+    stops = sorted(stops)
+    inside = []
+    for a, b in zip(stops, stops[1:]):
+        mid = [0.0, 0.0]
+        mid[axis], mid[other] = at, (a + b) / 2
+        if _winding(loops, mid) > 0:
+            if inside and inside[-1][1] == a:
+                inside[-1][1] = b
+            else:
+                inside.append([a, b])
+    out = []
+    for a, b in inside:
+        m = max(1, 1 + int(f32(b - a) / f32(step)))
+        out += [a + (b - a) * j / m for j in range(1, m)]
+    return out
+
+
+def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {}), trims=None):
     """The loop with its edges on the box's sides and on the monotone cut lines sampled
-    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps."""
+    as libGLU samples those arcs: ``max(1, 1 + floor(len / step))`` equal steps; a side a
+    cut made, ``(step, lo, hi)``, at the samples that cut put on it (:func:`_arc_samples`
+    over the trim loops ``trims``)."""
     s0, s1, t0, t1 = box
     f32 = np.float32
     out = []
@@ -1040,6 +1221,15 @@ def _resample_sides(loop, box, sides, cut_lines, dt, user=({}, {})):
             length = abs(b[0] - a[0])
         if step is None:
             continue
+        if isinstance(step, tuple):
+            step, lo, hi = step
+            if trims is not None:
+                axis = 0 if a[0] == b[0] else 1
+                e0, e1 = sorted((a[1 - axis], b[1 - axis]))
+                xs = [x for x in _arc_samples(trims, axis, a[axis], lo, hi, step) if e0 < x < e1]
+                xs = xs if a[1 - axis] < b[1 - axis] else xs[::-1]
+                out += [(a[0], x) if axis == 0 else (x, a[1]) for x in xs]
+                continue
         m = max(1, 1 + int(f32(length) / f32(step)))
         out += [(a[0] + (b[0] - a[0]) * j / m, a[1] + (b[1] - a[1]) * j / m) for j in range(1, m)]
     return out
@@ -1049,6 +1239,12 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     """One piece of a trimmed patch as libGLU renders it: the trimmed region split along
     s into t-monotone regions (monosplitInS), each sliced by :func:`_slice_loop`."""
     s0, s1, t0, t1 = box
+    # a loop vertex a rounding off a side of the box (a circle's lowest point on a cut at
+    # s = 0.5) lies on it, so the edge from it along the side is sampled as the side
+    loops = [_snap_s(lp, [s0, s1]) for lp in loops]
+    for lp in loops:
+        for t in (t0, t1):
+            lp[np.abs(lp[:, 1] - t) <= 1e-12, 1] = t
     regions = _region_loops(loops, box)
     cuts = []
     for c in sorted({c for r in regions for c in _monotone_cuts(r)} - {s0, s1}):
@@ -1062,7 +1258,7 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     tris = []
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
-            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user)
+            loop = _resample_sides(region, box, sides, set(cuts), steps[1], user, loops)
             tris += _slice_loop(loop, steps, u_linear, v_linear)
     return tris
 
