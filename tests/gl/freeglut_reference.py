@@ -50,20 +50,9 @@ class FreeGLUT:
         return func
 
 
-FRAMEBUFFER_FLIP_Y_MESA = 0x8BBB      # GL_MESA_framebuffer_flip_y
-
-
-def flip_window_y(GL):
-    """Make the bound framebuffer object draw as a window does on Mesa.
-
-    llvmpipe rasterizes a window-system buffer (a GLUT window, an OSMesa buffer) y-down, with
-    the viewport flipped, and a framebuffer object y-up: the same program then puts ties (a
-    pixel centre on an edge, a line end on a pixel edge, equal depths) on other pixels.
-    GL_MESA_framebuffer_flip_y gives the object a window's orientation, so the pixels are
-    the ones a real freeglut window on llvmpipe shows (checked: identical to OSMesa's)."""
-    if b"GL_MESA_framebuffer_flip_y" not in GL.glGetString(GL.GL_EXTENSIONS):
-        raise RuntimeError("the reference needs GL_MESA_framebuffer_flip_y (Mesa 18.3 or later)")
-    GL.glFramebufferParameteri(GL.GL_FRAMEBUFFER, FRAMEBUFFER_FLIP_Y_MESA, 1)
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))   # tests/, for mesa_window
+from mesa_window import flip_window_y  # noqa: E402
+del sys.path[0]                          # the program run later sees its own path only
 
 
 def render(draw, width, height):
