@@ -244,12 +244,13 @@ def _fma32(a, b, c):
     return (a.astype(np.float64) * b.astype(np.float64) + c.astype(np.float64)).astype(np.float32)
 
 
-def float32_clip(p_object, geometry, fused):
+def float32_clip(p_object, geometry):
     """Clip coordinates of the draw's vertices as Mesa's vertex program computes them: ``(N, 4)
     float32``. The modelview-projection product is float32 summed left to right (Mesa's
-    matmul4); the vertex transform multiplies and then, ``fused``, fuses multiply-adds over the
-    matrix columns (as lines measure), or adds the products left to right (as triangles and
-    points measure; :func:`softgl.core.stipple.float32_window` does the same)."""
+    matmul4); the vertex transform multiplies and then fuses multiply-adds over the matrix
+    columns: points, lines and triangles all measure so against llvmpipe (line ends and point
+    squares at whole, half and quarter pixels; the 24-bit depths of random triangles, which
+    unfused x, y move by up to 5 steps)."""
     f = np.float32
     mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
     mvp = proj[:, 0:1] * mv[0:1, :]
@@ -262,7 +263,7 @@ def float32_clip(p_object, geometry, fused):
         for r in range(4):
             acc = cols[0] * mvp[r, 0]
             for k in range(1, 4):
-                acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc) if fused else acc + mvp[r, k] * cols[k]
+                acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
             clip[:, r] = acc
     return clip
 
@@ -275,7 +276,7 @@ def float32_window_fused(p_object, geometry, fb_height):
     217-pixel glOrtho at 2.0000036 from the top, not 2, which decides where llvmpipe's line
     ends and point squares fall."""
     f = np.float32
-    clip = float32_clip(p_object, geometry, True)
+    clip = float32_clip(p_object, geometry)
     n = len(clip)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         inv_w = f(1.0) / clip[:, 3]
@@ -314,7 +315,7 @@ def float32_window_z(p_object, geometry):
     """
     f = np.float32
     p = np.asarray(p_object, f)
-    clip = float32_clip(p_object, geometry, True)[:, 2:4].T
+    clip = float32_clip(p_object, geometry)[:, 2:4].T
     near, far = (float(f(v)) for v in geometry.depth_range)
     half_depth = (far - near) / 2.0
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -323,10 +324,7 @@ def float32_window_z(p_object, geometry):
         return _fma32(clip[0] * inv_w, np.full(n, half_depth, f), np.full(n, near + half_depth, f))
 
 
-FUSED_WINDOW = {assembly.KIND_POINTS: True, assembly.KIND_LINES: True, assembly.KIND_TRIANGLES: True}
-
-
-def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
+def mesa_window_xy(win, p_object, geometry, fb_height, p_clip=None):
     """``win`` with its x, y and z replaced by the float32 window positions Mesa computes, in place.
 
     llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
@@ -334,14 +332,14 @@ def mesa_window_xy(win, p_object, geometry, fb_height, fused, p_clip=None):
     at the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
     other edge; a point or a line end moves to the next pixel. The draw's own vertices (the
     first ``len(p_object)`` rows) take Mesa's float32 transform
-    (:func:`float32_window_fused` with ``fused``, else :func:`softgl.core.stipple.float32_window`);
+    (:func:`float32_window_fused`, and :func:`float32_window_z` for z);
     vertices that clipping made take x, y and 1/w from their clip coordinates ``p_clip`` as
     Mesa's clipper computes them (:func:`clipped_window`), or are rounded to float32 without
     ``p_clip``.
     """
     n0 = len(p_object)
     with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
-        xy = (float32_window_fused if fused else float32_window)(p_object, geometry, fb_height).astype(np.float64)
+        xy = float32_window_fused(p_object, geometry, fb_height).astype(np.float64)
         if p_clip is not None and len(win) > n0:
             made = clipped_window(p_clip[n0:], geometry.viewport, fb_height).astype(np.float64)
             xy = np.vstack([xy, made[:, :2]])
@@ -401,12 +399,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        # Lines, points and triangles agree with Mesa with a fused viewport transform:
-        # measured against llvmpipe (whole, half and quarter-pixel vertices; for points, a
-        # 1/512 pixel off the half-pixel ties of even sizes; for triangles, the 24-bit depth of random
-        # triangles, which unfused x, y move by up to 5 steps), not derived; the depth plane starts
-        # from Mesa's float32 window z (float32_window_z)
-        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, FUSED_WINDOW[clipped[0]], clipped[6])
+        # Mesa's float32 window positions (fused transform, as measured; see float32_clip)
+        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, clipped[6])
         _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from)
 
 
@@ -442,9 +436,9 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     if len(prims) == 0:
         return None
     kind = assembly.kind_of(call.mode)
-    planes, vsize = geometry.user_planes, (geometry.viewport[2], geometry.viewport[3])
+    planes = geometry.user_planes
     # Mesa's float32 clip coordinates decide what is cut and where
-    p32 = float32_clip(call.positions, geometry, FUSED_WINDOW[kind])
+    p32 = float32_clip(call.positions, geometry)
     if (kind == assembly.KIND_TRIANGLES and not geometry.quads_v1_v3
             and (call.mode in PIPELINE_SPLIT_MODES or call.assembled_v1_v3 is not None)
             and clipping.any_outside(p_clip, p_eye, planes, p32)):
