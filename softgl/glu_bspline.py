@@ -78,26 +78,26 @@ def surface(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, de
     ``points`` is ``(n_s, n_t, c)``; returns ``(len(s), len(t), c)`` values, and with
     ``derivative`` the partial derivatives along s and along t too.
     """
-    block = points[s_span - s_order + 1:s_span + 1, t_span - t_order + 1:t_span + 1]
-    bs, dbs = basis(s_knots, s_order, s_span, s, True)
-    bt, dbt = basis(t_knots, t_order, t_span, t, True)
-    value = np.einsum("ai,bj,ijc->abc", bs, bt, block)
-    if not derivative:
-        return value
-    return value, np.einsum("ai,bj,ijc->abc", dbs, bt, block), np.einsum("ai,bj,ijc->abc", bs, dbt, block)
+    return _piece(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, derivative, "ai,bj,ijc->abc")
 
 
 def surface_points(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, derivative=False):
     """Like :func:`surface` at scattered parameters: the points ``(s[k], t[k])`` (``s`` and
     ``t`` of one length N) of the piece on ``(s_span, t_span)``; returns ``(N, c)`` values,
     and with ``derivative`` the partial derivatives along s and along t too."""
+    return _piece(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, derivative, "ai,aj,ijc->ac")
+
+
+def _piece(s_knots, s_order, t_knots, t_order, points, s_span, t_span, s, t, derivative, subscripts):
+    """The piece on ``(s_span, t_span)`` at ``s`` and ``t`` combined by ``subscripts``
+    (einsum's: the grid ``s x t``, or the points ``(s[k], t[k])``)."""
     block = points[s_span - s_order + 1:s_span + 1, t_span - t_order + 1:t_span + 1]
     bs, dbs = basis(s_knots, s_order, s_span, s, True)
     bt, dbt = basis(t_knots, t_order, t_span, t, True)
-    value = np.einsum("ai,aj,ijc->ac", bs, bt, block)
+    value = np.einsum(subscripts, bs, bt, block)
     if not derivative:
         return value
-    return value, np.einsum("ai,aj,ijc->ac", dbs, bt, block), np.einsum("ai,aj,ijc->ac", bs, dbt, block)
+    return value, np.einsum(subscripts, dbs, bt, block), np.einsum(subscripts, bs, dbt, block)
 
 
 def bezier_net(knots, order, points, span):

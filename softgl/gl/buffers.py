@@ -228,29 +228,34 @@ def glBufferSubData(c, target, offset, size=None, data=None):
         size, data = None, size
     if size is None:
         size = _byte_count(data)
+    buf, offset, size = _bound_range(c, target, offset, size)
+    if buf is not None:
+        buf.data[offset:offset + size] = _as_bytes(data, size)
+
+
+def _bound_range(c, target, offset, size):
+    """``(buffer, offset, size)`` of the buffer bound to ``target`` when bytes [offset,
+    offset + size) lie in it and it is not mapped; else ``(None, 0, 0)`` with GL's error set."""
     buf = _target_buffer(c, target)
     if buf is None:
-        return None
+        return None, 0, 0
     offset, size = int(offset), int(size)
     if offset < 0 or size < 0 or offset + size > len(buf.data):
-        return invalid_value(c)
+        invalid_value(c)
+        return None, 0, 0
     if buf.mapped:
-        return invalid_operation(c)
-    buf.data[offset:offset + size] = _as_bytes(data, size)
+        invalid_operation(c)
+        return None, 0, 0
+    return buf, offset, size
 
 
 @glfunc(listable=False)
 def glGetBufferSubData(c, target, offset, size, data=None):
     """Bytes [offset, offset + size) of the bound buffer as a uint8 array (as PyOpenGL
     returns them); also copied into ``data`` when given."""
-    buf = _target_buffer(c, target)
+    buf, offset, size = _bound_range(c, target, offset, size)
     if buf is None:
         return None
-    offset, size = int(offset), int(size)
-    if offset < 0 or size < 0 or offset + size > len(buf.data):
-        return invalid_value(c)
-    if buf.mapped:
-        return invalid_operation(c)
     out = buf.data[offset:offset + size].copy()
     if data is not None:
         ctypes.memmove(np.asarray(data).ctypes.data if isinstance(data, np.ndarray) else data, out.ctypes.data, size)

@@ -212,26 +212,25 @@ def glGetPixelMapfv(c, map_, values=None):
 @glfunc(listable=False)
 def glGetPixelMapuiv(c, map_, values=None):
     """The table of ``map_`` as uint32: indices as they are, colours times 2**32 - 1."""
-    table = _get_map(c, map_)
-    if table is None:
-        return None
-    if map_ in INDEX_MAPS:
-        out = table.astype(np.float64).astype(np.int64).astype(np.uint32)
-    else:
-        out = (table.astype(np.float64) * 4294967295.0).astype(np.uint32)
-    return _fill(values, out)
+    return _get_map_as(c, map_, values, np.uint32, lambda t: (t.astype(np.float64) * 4294967295.0))
 
 
 @glfunc(listable=False)
 def glGetPixelMapusv(c, map_, values=None):
     """The table of ``map_`` as uint16: indices as they are, colours times 65535, rounded (as Mesa)."""
+    return _get_map_as(c, map_, values, np.uint16, lambda t: np.rint(t * np.float32(65535.0)))
+
+
+def _get_map_as(c, map_, values, dtype, colour_scale):
+    """The table of ``map_`` as the unsigned ``dtype``: an index map's entries as whole numbers,
+    a colour map's through ``colour_scale`` (``values``, if given, is filled as well)."""
     table = _get_map(c, map_)
     if table is None:
         return None
     if map_ in INDEX_MAPS:
-        out = table.astype(np.float64).astype(np.int64).astype(np.uint16)
+        out = table.astype(np.float64).astype(np.int64).astype(dtype)
     else:
-        out = np.rint(table * np.float32(65535.0)).astype(np.uint16)
+        out = colour_scale(table).astype(dtype)
     return _fill(values, out)
 
 
