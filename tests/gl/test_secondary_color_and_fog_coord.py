@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from .texture_programs import ortho, make_texture, pattern
+from .programs import answers_on_both
 
 FOG_MODES = ["GL_LINEAR", "GL_EXP", "GL_EXP2"]
 
@@ -286,10 +287,12 @@ def _state_program(out):
     return draw
 
 
+def _state(GL):
+    out = {}
+    _state_program(out)(GL)
+    return out
+
+
 def test_state_and_errors_as_mesa(mesa):
-    ref, got = {}, {}
-    mesa.render(_state_program(ref), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    _state_program(got)(gl)
+    ref, got = answers_on_both(mesa, _state, 8, 8)
     assert got == ref

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 
 from .texture_programs import ortho, MIP_COLOURS
+from .programs import answers_on_both
 
 W, H = 96, 72
 WRAPS = ["GL_REPEAT", "GL_MIRRORED_REPEAT", "GL_CLAMP_TO_EDGE", "GL_CLAMP_TO_BORDER", "GL_CLAMP"]
@@ -275,12 +276,14 @@ def _state_program(out):
     return draw
 
 
+def _state(GL):
+    out = {}
+    _state_program(out)(GL)
+    return out
+
+
 def test_state_and_errors_as_mesa(mesa):
-    ref, got = {}, {}
-    mesa.render(_state_program(ref), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    _state_program(got)(gl)
+    ref, got = answers_on_both(mesa, _state, 8, 8)
     assert got == ref
 
 
