@@ -403,7 +403,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                     _llvmpipe_planes(win, var, t0, t1, t2, height, tex_col, planes)
             ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
                                 xa, ya, xb, yb, xc, yc)
-            z = _llvmpipe_z(za0, dzdx, dzdy, z_offset, x, height - 1 - y)
+            # float64, as lines and points pass it, so that process_fragment compiles once (exact:
+            # it goes back to float32 for the 24-bit depth)
+            z = np.float64(_llvmpipe_z(za0, dzdx, dzdy, z_offset, x, height - 1 - y))
             pa, pb, pc = _persp_weights(ea, eb, ec, inv_area, wa, wb, wc)
             if phong:
                 r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,
