@@ -28,7 +28,12 @@ from .accum import *  # noqa: F401,F403
 from .draw_buffers import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
-from .textures import *  # noqa: F401,F403
+from .textures.objects import *  # noqa: F401,F403
+from .textures.images import *  # noqa: F401,F403
+from .textures.volumes import *  # noqa: F401,F403
+from .textures.parameters import *  # noqa: F401,F403
+from .textures.texenv import *  # noqa: F401,F403
+from .textures.texgen import *  # noqa: F401,F403
 from .bitmap import *  # noqa: F401,F403
 from .attrib import *  # noqa: F401,F403
 from .stipple import *  # noqa: F401,F403

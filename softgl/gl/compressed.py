@@ -17,7 +17,7 @@ import ctypes
 import numpy as np
 
 from . import _enums as E
-from . import textures
+from .textures import images
 from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
 from .queries import EXTRA_STATE, STRINGS
 
@@ -149,12 +149,12 @@ def _records(c):
     return c.compressed_levels
 
 
-@textures.reads_client_image
+@images.reads_client_image
 @glfunc(listable=False)
 def glCompressedTexImage2D(c, target, level, internalformat, width, height, border, *size_and_data):
     """Specify a level from compressed data; see the module docstring for formats and errors."""
     size, data = _split_size(size_and_data)
-    spec = textures._image_target(target, 2)
+    spec = images.image_target(target, 2)
     if spec is None or internalformat not in FORMATS:
         return invalid_enum(c)
     tex_target, face, proxy = spec
@@ -168,7 +168,7 @@ def glCompressedTexImage2D(c, target, level, internalformat, width, height, bord
     if proxy:
         return None
     img = decode(internalformat, raw, width, height)
-    textures.glTexImage2D.impl(c, target, level, FORMATS[internalformat][1], width, height, 0,
+    images.glTexImage2D.impl(c, target, level, FORMATS[internalformat][1], width, height, 0,
                                E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
     tex = c.bound_texture(tex_target)
     _records(c)[(id(tex), face, level)] = (tex, int(internalformat), bytearray(raw[:need]), width, height,
@@ -176,7 +176,7 @@ def glCompressedTexImage2D(c, target, level, internalformat, width, height, bord
 
 
 def _record(c, target, level):
-    spec = textures._image_target(target, 2)
+    spec = images.image_target(target, 2)
     if spec is None:
         return None, None
     tex = c.bound_texture(spec[0])
@@ -189,13 +189,13 @@ def _record(c, target, level):
     return key, rec
 
 
-@textures.reads_client_image
+@images.reads_client_image
 @glfunc(listable=False)
 def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, *size_and_data):
     """Replace 4x4-block-aligned texels of a compressed level (GL_INVALID_OPERATION when the
     region is not block aligned or the format is not the level's, as Mesa)."""
     size, data = _split_size(size_and_data)
-    if textures._image_target(target, 2) is None or format not in FORMATS:
+    if images.image_target(target, 2) is None or format not in FORMATS:
         return invalid_enum(c)
     key, rec = _record(c, target, level)
     x, y, w, h = int(xoffset), int(yoffset), int(width), int(height)
@@ -211,7 +211,7 @@ def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height,
     if (size if size is not None else len(raw)) != need or len(raw) < need:
         return invalid_value(c)
     img = decode(fmt, raw, w, h)
-    textures.glTexSubImage2D.impl(c, target, level, x, y, w, h, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
+    images.glTexSubImage2D.impl(c, target, level, x, y, w, h, E.GL_RGBA, E.GL_UNSIGNED_BYTE, img)
     bs, bw = FORMATS[fmt][0], (lw + 3) // 4
     src = np.frombuffer(raw, np.uint8, need).reshape((h + 3) // 4, (w + 3) // 4, bs)
     dst = np.frombuffer(blocks, np.uint8).reshape(-1, bw, bs)
@@ -222,8 +222,8 @@ def glCompressedTexSubImage2D(c, target, level, xoffset, yoffset, width, height,
 def level_parameters(c, target, level):
     """glGetTexLevelParameter's answers for what this module keeps: GL_TEXTURE_COMPRESSED of
     any 2D level, and for a compressed one its image size and internal format."""
-    spec = textures._image_target(target, 2)
-    if spec is None or spec[2]:         # proxies: textures.py answers for them
+    spec = images.image_target(target, 2)
+    if spec is None or spec[2]:         # proxies: textures.images answers for them
         return {}
     _, rec = _record(c, target, level)
     if rec is None:
@@ -236,7 +236,7 @@ def level_parameters(c, target, level):
 def glGetCompressedTexImage(c, target, level, img=None):
     """A compressed level's bytes as a uint8 array (GL_INVALID_OPERATION for a level that is
     not compressed)."""
-    if textures._image_target(target, 2) is None:
+    if images.image_target(target, 2) is None:
         return invalid_enum(c)
     _, rec = _record(c, target, level)
     if rec is None:

@@ -127,7 +127,7 @@ def _state_values(c, pname):
         return (pname in en,)
     if pname in UNIT_CAPABILITIES:
         return (pname in c.units[c.active_texture].enabled,)
-    from .textures import texture_state_values
+    from .textures.objects import texture_state_values
     v = texture_state_values(c, pname)
     if v is not None:
         return v
