@@ -9,7 +9,7 @@ from ...core import texture as T
 from .. import _enums as E
 from ..context import TEXTURE_TARGETS
 from ..dispatch import glfunc, invalid_enum, invalid_value
-from .values import as_enum, query_answer, scalar_or_vector
+from .values import as_enum, clamped_rgba, query_answer, scalar_or_vector
 
 MAX_ANISOTROPY = 16.0
 
@@ -64,11 +64,10 @@ def _tex_parameter(c, target, pname, param):
             return invalid_enum(c)
         s.mag_filter = MAG_FILTERS[enum]
     elif pname == E.GL_TEXTURE_BORDER_COLOR:
-        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
-            vector = tuple(vector) + (0.0,)
-        if vector is None or len(vector) < 4:
+        rgba = clamped_rgba(vector)
+        if rgba is None:
             return invalid_value(c)
-        s.border_color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])  # NaN: 0, as Mesa
+        s.border_color = rgba
     elif pname == E.GL_TEXTURE_MIN_LOD:
         s.min_lod = value
     elif pname == E.GL_TEXTURE_MAX_LOD:

@@ -6,7 +6,7 @@ from ...core import texture as T
 from .. import _enums as E
 from ..context import MAX_TEXTURE_UNITS
 from ..dispatch import glfunc, invalid_enum, invalid_value
-from .values import as_enum, query_answer, scalar_or_vector
+from .values import as_enum, clamped_rgba, query_answer, scalar_or_vector
 
 ENV_MODES = {E.GL_REPLACE: T.ENV_REPLACE, E.GL_MODULATE: T.ENV_MODULATE, E.GL_DECAL: T.ENV_DECAL,
              E.GL_BLEND: T.ENV_BLEND, E.GL_ADD: T.ENV_ADD, E.GL_COMBINE: T.ENV_COMBINE}
@@ -58,11 +58,10 @@ def _tex_env(c, target, pname, param):
             return invalid_enum(c)
         env.mode = ENV_MODES[enum]
     elif pname == E.GL_TEXTURE_ENV_COLOR:
-        if vector is not None and len(vector) == 3:      # PyOpenGL passes 3 on; Mesa reads a 0 after them
-            vector = tuple(vector) + (0.0,)
-        if vector is None or len(vector) < 4:
+        rgba = clamped_rgba(vector)
+        if rgba is None:
             return invalid_value(c)
-        env.color = tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])   # NaN: 0, as Mesa
+        env.color = rgba
     elif pname in COMBINE_PNAMES:
         field, index, values = COMBINE_PNAMES[pname]
         if enum not in values:

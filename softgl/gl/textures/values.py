@@ -14,6 +14,17 @@ def scalar_or_vector(param):
     return (v[0] if v else 0.0), v
 
 
+def clamped_rgba(vector):
+    """A colour parameter (GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_ENV_COLOR) as four floats in
+    [0, 1], NaN as 0 (as Mesa), or None when it has fewer than three components. PyOpenGL
+    passes three on, and Mesa reads a 0 after them."""
+    if vector is not None and len(vector) == 3:
+        vector = tuple(vector) + (0.0,)
+    if vector is None or len(vector) < 4:
+        return None
+    return tuple(0.0 if v != v else min(max(v, 0.0), 1.0) for v in vector[:4])
+
+
 def as_enum(value):
     """``value`` as the enum it names, or None where it is no whole number (NaN, inf, 0.5)."""
     return int(value) if math.isfinite(value) and value == int(value) else None
