@@ -19,7 +19,10 @@ import threading
 
 from ._enums import *  # noqa: F401,F403
 from .context import Context, GLError, CURRENT
-from .vertices import *  # noqa: F401,F403
+from .immediate import *  # noqa: F401,F403
+from .client_arrays import *  # noqa: F401,F403
+from .display_lists import *  # noqa: F401,F403
+from .primitives import *  # noqa: F401,F403
 from .transforms import *  # noqa: F401,F403
 from .lighting import *  # noqa: F401,F403
 from .pixel_transfer import *  # noqa: F401,F403
@@ -48,7 +51,7 @@ from .multisample import *  # noqa: F401,F403
 from .color_index import *  # noqa: F401,F403
 from .compressed import *  # noqa: F401,F403
 from .imaging import *  # noqa: F401,F403
-from .vertices import draw_primitives  # noqa: F401
+from .primitives import draw_primitives  # noqa: F401
 from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases
 

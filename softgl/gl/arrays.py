@@ -13,7 +13,8 @@ from . import _enums as E
 from .buffers import BufferOffset, offset_of, source
 from .dispatch import glfunc, invalid_enum, invalid_value
 from .queries import STRINGS
-from .vertices import INDEX_TYPES, PRIMITIVES, glDrawArrays, glDrawElements
+from .client_arrays import INDEX_TYPES, glDrawArrays, glDrawElements
+from .immediate import PRIMITIVES
 
 F = 4   # sizeof(GLfloat); C (four unsigned bytes) rounds up to it too
 

@@ -1,6 +1,6 @@
 """The colour-index calls (GL 1.0-1.1) in softgl's RGBA context, as Mesa's RGBA context takes
 them: the current index, index mask, clear index and index array (glIndexPointer, in
-softgl.gl.vertices) are kept and queried, and change nothing drawn (an RGBA framebuffer has
+softgl.gl.client_arrays) are kept and queried, and change nothing drawn (an RGBA framebuffer has
 no index bits; GL_INDEX_BITS is 0)."""
 import math
 

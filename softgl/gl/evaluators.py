@@ -255,7 +255,7 @@ def _evaluate_enabled(c, two_d, u, v):
 
 def _send(c, rows):
     """Issue the evaluated points as the attribute and vertex calls they stand for."""
-    from .vertices import glColor4f, glNormal3f, glTexCoord4f, glVertex4f
+    from .immediate import glColor4f, glNormal3f, glTexCoord4f, glVertex4f
     color, tex, normal, vertex = rows
     compiling, c.compiling = c.compiling, None      # expanded at execution, never recorded
     try:
@@ -334,7 +334,7 @@ def _grid_steps(n, start, end, i1, count):
 
 
 def _begin_end(c, mode, rows):
-    from .vertices import glBegin, glEnd
+    from .immediate import glBegin, glEnd
     compiling, c.compiling = c.compiling, None
     try:
         glBegin(mode)

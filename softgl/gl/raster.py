@@ -38,7 +38,7 @@ def glIsEnabled(c, cap):
         return cap in c.units[c.active_texture].enabled
     if cap in CAPABILITIES:
         return cap in c.enabled
-    from .vertices import ARRAY_KINDS, _array_key
+    from .client_arrays import ARRAY_KINDS, _array_key
     if cap in ARRAY_KINDS:
         return _array_key(c, ARRAY_KINDS[cap]) in c.client_state
     invalid_enum(c)

@@ -10,7 +10,8 @@ import numpy as np
 from . import _enums as E
 from .dispatch import glfunc, invalid_value
 from .queries import EXTRA_STATE
-from .vertices import _attr, _set_pointer
+from .client_arrays import _set_pointer
+from .immediate import _attr
 
 
 @glfunc()

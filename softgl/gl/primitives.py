@@ -1,0 +1,79 @@
+"""Shapes (GLU quadrics, GLUT solids) drawn through the facade: a list of
+:class:`softgl.shapes.primitive.Primitive` becomes draw calls with the current state."""
+import numpy as np
+
+from ..core.pipeline import DrawCall
+from . import _enums as E
+from .context import CURRENT, MAX_TEXTURE_UNITS, current
+from .dispatch import invalid_operation
+from .immediate import DEFAULT_SECONDARY, _optional_rows
+
+_CUR = CURRENT
+
+
+def draw_primitives(primitives, immediate=False):
+    """Draw a list of :class:`softgl.shapes.primitive.Primitive` with the current state, as
+    the library that made them would through GL: one draw per primitive, each vertex
+    without a normal or texture coordinate of its own taking the current one.
+
+    ``immediate`` True: they stand for glBegin/glEnd calls (GLU), so afterwards the current
+    normal and texture coordinate are the last ones sent, as they would be. Recorded into
+    a display list being compiled, like any other draw.
+    """
+    c = _CUR.ctx or current()
+    if c.compiling is not None:
+        c.compiling.append((_replay_primitives, (primitives, immediate)))
+        if c.compile_mode == E.GL_COMPILE:
+            return
+    if c.prim_mode is not None:
+        return invalid_operation(c)
+    _replay_primitives(primitives, immediate)
+
+
+def _replay_primitives(primitives, immediate):
+    c = _CUR.ctx
+    if c.prim_mode is not None:
+        return invalid_operation(c)
+    color = np.array([c.color], np.float64)
+    others = [np.array([c.texcoord[u]], np.float64) for u in range(1, MAX_TEXTURE_UNITS)]
+    extra = (_optional_rows(None, c.secondary_color, DEFAULT_SECONDARY), _optional_rows(None, (c.fog_coord,), (0.0,)))
+    queue = E.GL_COLOR_MATERIAL not in c.enabled
+    if not queue and c.pending:
+        c.flush()
+    for prim in primitives:
+        nrm = _with_current(prim.normals, c.normal)
+        tex = prim.texcoords
+        if tex is None:
+            tex = np.array([c.texcoord[0]], np.float64)
+        else:
+            tex = _with_current(np.concatenate([tex, np.zeros((len(tex), 1), tex.dtype),
+                                                np.ones((len(tex), 1), tex.dtype)], 1), c.texcoord[0])
+        pos = np.ones((len(prim.positions), 4), np.float64)     # (x, y, z, 1), as glVertex3f gives
+        pos[:, :3] = prim.positions
+        call = DrawCall(mode=prim.mode, positions=pos, normals=nrm, colors=color,
+                        material_index=np.zeros(len(prim.positions), np.int32), elements=prim.elements,
+                        texcoords=[tex] + others, secondary_colors=extra[0], fog_coords=extra[1])
+        if queue and prim.elements is None:
+            c.queue(call)
+        else:
+            if c.pending:
+                c.flush()
+            c.submit(call)
+        if immediate:
+            if prim.normals is not None and not np.isnan(prim.normals[-1, 0]):
+                c.normal = tuple(float(v) for v in prim.normals[-1])
+            if prim.texcoords is not None and not np.isnan(prim.texcoords[-1, 0]):
+                c.texcoord[0] = tuple(float(v) for v in tex[-1])
+
+
+def _with_current(rows, value):
+    """Per-vertex rows, float64, NaN rows (no value sent yet) replaced by the current ``value``;
+    None gives the current value alone."""
+    if rows is None:
+        return np.array([value], np.float64)
+    out = np.asarray(rows, np.float64)
+    missing = np.isnan(out[:, 0])
+    if missing.any():
+        out = out.copy()
+        out[missing] = value
+    return out
