@@ -12,6 +12,20 @@ from .context import CURRENT, current
 NUMERIC_FAILURES = (ArithmeticError, np.linalg.LinAlgError)
 
 
+def record(c, call, args=()):
+    """Append ``call(*args)`` to the display list that ``c`` is compiling, if any.
+
+    Returns True when the caller must do nothing more now (GL_COMPILE), False when it runs
+    as well: no list is being compiled, or GL_COMPILE_AND_EXECUTE. A list is replayed with
+    nothing being compiled (:func:`softgl.gl.display_lists.glCallList`), so a call that
+    records itself simply runs when it is replayed.
+    """
+    if c.compiling is None:
+        return False
+    c.compiling.append((call, args))
+    return c.compile_mode == E.GL_COMPILE
+
+
 def glfunc(listable=True, inside_begin=False, queues=False):
     """Make ``impl(ctx, *args)`` a GL entry point ``name(*args)``.
 
@@ -25,10 +39,9 @@ def glfunc(listable=True, inside_begin=False, queues=False):
         @functools.wraps(impl)
         def entry(*args):
             c = CURRENT.ctx or current()
-            if listable and c.compiling is not None:
-                c.compiling.append((entry, args))
-                if c.compile_mode == E.GL_COMPILE:
-                    return None
+            # the test of c.compiling first spares every call outside a list a function call
+            if listable and c.compiling is not None and record(c, entry, args):
+                return None
             if not inside_begin and c.prim_mode is not None:
                 c.set_error(E.GL_INVALID_OPERATION)
                 return None

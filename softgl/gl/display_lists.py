@@ -1,7 +1,8 @@
-"""Display lists: glNewList/glEndList record calls, glCallList(s) replay them (GL 2.1
-section 5.4). A list is a Python list of ``(function, args)``; what each call records is
-:func:`softgl.gl.dispatch.glfunc`'s business (or the recording of the few calls that copy
-client data or run without it)."""
+"""Display lists: between glNewList and glEndList calls are recorded, glCallList(s) replay
+them (GL 2.1 section 5.4). A list is a Python list of ``(call, args)``, appended by
+:func:`softgl.gl.dispatch.record`: for a GL entry point by :func:`~softgl.gl.dispatch.glfunc`,
+and by the calls that record something else (glVertex, the current attributes, a draw
+from client arrays or a client image, copied when the list is compiled)."""
 import numpy as np
 
 from . import _enums as E

@@ -11,7 +11,7 @@ import numpy as np
 from ..core.pipeline import DrawCall
 from . import _enums as E
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
-from .dispatch import glfunc, invalid_enum, invalid_operation
+from .dispatch import glfunc, invalid_enum, invalid_operation, record
 
 _CUR = CURRENT
 PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
@@ -121,10 +121,8 @@ def glEnd(c):
 
 def _emit(c, p):
     """Append one vertex with the current attributes (the glVertex hot path)."""
-    if c.compiling is not None:
-        c.compiling.append((_replay_vertex, (p,)))
-        if c.compile_mode == E.GL_COMPILE:
-            return
+    if c.compiling is not None and record(c, glVertex4f, p):     # tested first: the hot path makes no call
+        return
     if c.prim_mode is None:
         return  # glVertex outside glBegin/glEnd: undefined in GL, ignored here as in Mesa
     c.v_pos += p
@@ -147,15 +145,6 @@ def _emit(c, p):
         c.v_mat.append(len(c.materials_in_begin) - 1)
     if c.v_edge is not None:
         c.v_edge.append(c.edge_flag)
-
-
-def _replay_vertex(p):
-    c = _CUR.ctx
-    compiling, c.compiling = c.compiling, None
-    try:
-        _emit(c, p)
-    finally:
-        c.compiling = compiling
 
 
 def glVertex2f(x, y):
@@ -187,15 +176,8 @@ def glVertex4fv(v):
 def _attr(setter):
     """Run ``setter(ctx)`` now, and record it in a display list being compiled."""
     c = _CUR.ctx or current()
-    if c.compiling is not None:
-        c.compiling.append((_replay_attr, (setter,)))
-        if c.compile_mode == E.GL_COMPILE:
-            return
-    setter(c)
-
-
-def _replay_attr(setter):
-    setter(_CUR.ctx)
+    if not record(c, _attr, (setter,)):
+        setter(c)
 
 
 def _set_color(r, g, b, a):

@@ -5,7 +5,7 @@ import numpy as np
 from ..core.pipeline import DrawCall
 from . import _enums as E
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
-from .dispatch import invalid_operation
+from .dispatch import invalid_operation, record
 from .immediate import DEFAULT_SECONDARY, _optional_rows
 
 _CUR = CURRENT
@@ -21,19 +21,14 @@ def draw_primitives(primitives, immediate=False):
     a display list being compiled, like any other draw.
     """
     c = _CUR.ctx or current()
-    if c.compiling is not None:
-        c.compiling.append((_replay_primitives, (primitives, immediate)))
-        if c.compile_mode == E.GL_COMPILE:
-            return
+    if record(c, draw_primitives, (primitives, immediate)):
+        return
     if c.prim_mode is not None:
         return invalid_operation(c)
-    _replay_primitives(primitives, immediate)
+    _draw_primitives(c, primitives, immediate)
 
 
-def _replay_primitives(primitives, immediate):
-    c = _CUR.ctx
-    if c.prim_mode is not None:
-        return invalid_operation(c)
+def _draw_primitives(c, primitives, immediate):
     color = np.array([c.color], np.float64)
     others = [np.array([c.texcoord[u]], np.float64) for u in range(1, MAX_TEXTURE_UNITS)]
     extra = (_optional_rows(None, c.secondary_color, DEFAULT_SECONDARY), _optional_rows(None, (c.fog_coord,), (0.0,)))

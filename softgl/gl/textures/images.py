@@ -12,7 +12,7 @@ from .. import _enums as E
 from .. import pixels
 from ..pixel_transfer import copied_block
 from ..context import CURRENT, TEXTURE_TARGETS, current
-from ..dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
+from ..dispatch import glfunc, invalid_enum, invalid_value, invalid_operation, record
 
 MAX_TEXTURE_SIZE = T.MAX_TEXTURE_SIZE
 MAX_LEVELS = int(math.log2(MAX_TEXTURE_SIZE)) + 1
@@ -121,8 +121,7 @@ def reads_client_image(entry):
         # a proxy target's glTexImage is executed, never compiled (GL 2.1 section 5.4)
         if c.compiling is not None and not (args and args[0] in PROXIES):
             args = args[:-1] + (_copied(args[-1]),)
-            c.compiling.append((_replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))))
-            if c.compile_mode == E.GL_COMPILE:
+            if record(c, _replay_unpacked, (entry, args, (dict(c.pixel_store), c.unpack_alignment))):
                 return None
         return entry(*args)
     return call
