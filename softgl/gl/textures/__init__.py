@@ -9,5 +9,6 @@ sampling lives in :mod:`softgl.core`.
 - :mod:`.parameters`: glTexParameter and glGetTexParameter (section 3.8.4).
 - :mod:`.texenv`: the texture environment and its combine functions (section 3.8.13).
 - :mod:`.texgen`: texture-coordinate generation (section 2.12.4).
-- :mod:`.values`: how these calls read a scalar-or-vector argument and answer a query.
+- :mod:`.values`: how these calls read a scalar-or-vector argument or a colour, and answer
+  a query.
 """
