@@ -7,8 +7,9 @@ glInterleavedArrays and the rest, are in :mod:`.arrays`.
 import numpy as np
 
 from . import _enums as E
+from . import dispatch
 from .context import CURRENT, MAX_TEXTURE_UNITS
-from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation, record
+from .dispatch import glfunc, invalid_enum, invalid_value, invalid_operation
 from .buffers import BufferOffset, bound, offset_of, source
 from .queries import EXTRA_STATE
 from .immediate import (PRIMITIVES, _draw, _emit, _start_color, _start_normal, _start_texcoord, glColor4f,
@@ -239,7 +240,7 @@ def _arrays_draw(c, mode, n, elements, first=0):
         # display lists keep the vertex data as it is now, not a reference to the client array
         copies = (mode, pos.copy(), nrm.copy(), col.copy(), [t.copy() for t in tex],
                   None if elements is None else elements.copy(), edges, tuple(a.copy() for a in extra))
-        if record(c, _replay_draw, copies):
+        if dispatch.record(c, _replay_draw, copies):
             return
     _draw(c, mode, pos, nrm, col, tex, elements=elements, edge_flags=edges, extra=extra)
 

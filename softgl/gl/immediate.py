@@ -10,8 +10,9 @@ import numpy as np
 
 from ..core.pipeline import DrawCall
 from . import _enums as E
+from . import dispatch
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
-from .dispatch import glfunc, invalid_enum, invalid_operation, record
+from .dispatch import glfunc, invalid_enum, invalid_operation
 
 _CUR = CURRENT
 PRIMITIVES = {E.GL_POINTS, E.GL_LINES, E.GL_LINE_LOOP, E.GL_LINE_STRIP, E.GL_TRIANGLES,
@@ -121,7 +122,7 @@ def glEnd(c):
 
 def _emit(c, p):
     """Append one vertex with the current attributes (the glVertex hot path)."""
-    if c.compiling is not None and record(c, glVertex4f, p):     # tested first: the hot path makes no call
+    if c.compiling is not None and dispatch.record(c, glVertex4f, p):     # tested first: the hot path makes no call
         return
     if c.prim_mode is None:
         return  # glVertex outside glBegin/glEnd: undefined in GL, ignored here as in Mesa
@@ -176,7 +177,7 @@ def glVertex4fv(v):
 def _attr(setter):
     """Run ``setter(ctx)`` now, and record it in a display list being compiled."""
     c = _CUR.ctx or current()
-    if not record(c, _attr, (setter,)):
+    if not dispatch.record(c, _attr, (setter,)):
         setter(c)
 
 

@@ -4,8 +4,9 @@ import numpy as np
 
 from ..core.pipeline import DrawCall
 from . import _enums as E
+from . import dispatch
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
-from .dispatch import invalid_operation, record
+from .dispatch import invalid_operation
 from .immediate import DEFAULT_SECONDARY, _optional_rows
 
 _CUR = CURRENT
@@ -21,7 +22,7 @@ def draw_primitives(primitives, immediate=False):
     a display list being compiled, like any other draw.
     """
     c = _CUR.ctx or current()
-    if record(c, draw_primitives, (primitives, immediate)):
+    if dispatch.record(c, draw_primitives, (primitives, immediate)):
         return
     if c.prim_mode is not None:
         return invalid_operation(c)
