@@ -25,6 +25,35 @@ def fastest(fn, frames):
     return 1e3 * min(times)
 
 
+def million_triangle_sphere(material=None):
+    """A UV sphere of 1000 x 500 quads (999,000 triangles) under one point light, seen from +z.
+
+    ``material`` defaults to GL's per-vertex Phong with a white highlight (shininess 30)."""
+    from softgl.scene import Material, Mesh, PerspectiveCamera, PointLight, Scene
+    if material is None:
+        material = Material(specular=(1, 1, 1), shininess=30)
+    scene = Scene()
+    scene.add(Mesh.sphere(1.0, 1000, 500, material=material))
+    scene.add(PointLight((2.0, 3.0, 4.0)))
+    scene.add(PerspectiveCamera(fov=40).look_at((0, 0, 3.5)))
+    return scene
+
+
+def pbr_spheres():
+    """Nine glTF PBR spheres (3 x 3; metallic 0..1, roughness 0.2..0.84) on a Lambertian plane,
+    one directional light casting shadows: the per-pixel frame of issue 16."""
+    from softgl.scene import DirectionalLight, Material, Mesh, PerspectiveCamera, Scene, transform as T
+    pbr = Scene(ambient=(0.05, 0.05, 0.05, 1))
+    for k in range(9):
+        pbr.add(Mesh.sphere(0.45, 64, 32, material=Material(model="gltf_pbr", diffuse=(0.8, 0.5, 0.3), metallic=k / 8,
+                                                            roughness=0.2 + 0.08 * k)),
+                T.translate(-2.0 + (k % 3) * 2.0, 1.0 - (k // 3) * 1.0, 0))
+    pbr.add(Mesh.plane(8, material=Material(model="lambert", diffuse=(0.6, 0.6, 0.6))), T.translate(0, -1.6, 0))
+    pbr.add(DirectionalLight((-0.4, -1, -0.5), shadows=True))
+    pbr.add(PerspectiveCamera(fov=40).look_at((0, 1.0, 6.0), (0, 0, 0)))
+    return pbr
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--frames", type=int, default=5)
@@ -32,13 +61,9 @@ def main():
     import softgl
     from softgl import gl
     from softgl.gallery.models import data_path
-    from softgl.scene import Material, Mesh, PerspectiveCamera, PointLight, Scene
 
-    sphere = Mesh.sphere(1.0, 1000, 500, material=Material(specular=(1, 1, 1), shininess=30))
-    scene = Scene()
-    scene.add(sphere)
-    scene.add(PointLight((2.0, 3.0, 4.0)))
-    scene.add(PerspectiveCamera(fov=40).look_at((0, 0, 3.5)))
+    scene = million_triangle_sphere()
+    sphere = scene.nodes[0].mesh
     rows = {"triangles": len(sphere.indices)}
     rows["scene_color_ms"] = fastest(lambda: softgl.render(scene, 1920, 1080), args.frames)
     rows["scene_color_and_outputs_ms"] = fastest(lambda: softgl.render(scene, 1920, 1080).depth, args.frames)
@@ -72,16 +97,8 @@ def main():
     rows["gl_facade_ms"] = fastest(gl_frame, args.frames)
 
     from softgl.gallery.shading import sky
-    from softgl.scene import DirectionalLight, transform as T
     from softgl.scene.ambient_occlusion import AmbientOcclusion
-    pbr = Scene(ambient=(0.05, 0.05, 0.05, 1))
-    for k in range(9):
-        pbr.add(Mesh.sphere(0.45, 64, 32, material=Material(model="gltf_pbr", diffuse=(0.8, 0.5, 0.3), metallic=k / 8,
-                                                            roughness=0.2 + 0.08 * k)),
-                T.translate(-2.0 + (k % 3) * 2.0, 1.0 - (k // 3) * 1.0, 0))
-    pbr.add(Mesh.plane(8, material=Material(model="lambert", diffuse=(0.6, 0.6, 0.6))), T.translate(0, -1.6, 0))
-    pbr.add(DirectionalLight((-0.4, -1, -0.5), shadows=True))
-    pbr.add(PerspectiveCamera(fov=40).look_at((0, 1.0, 6.0), (0, 0, 0)))
+    pbr = pbr_spheres()
     rows["per_pixel_pbr_shadow_1080p_ms"] = fastest(lambda: softgl.render(pbr, 1920, 1080), args.frames)
     pbr.environment, pbr.tone_mapping, pbr.srgb = sky(), "aces", True
     pbr.ambient_occlusion = AmbientOcclusion()
