@@ -11,7 +11,7 @@ frame (it uploads the meshes and compiles the shaders), then ``--frames`` timed 
 ``OffscreenRenderer.render``, which always returns the colour and the depth. The last line of
 stdout is JSON: ``{"renderer": GL_RENDERER, "versions": {...}, "scenes": {NAME: {"WxH":
 {"ms": fastest, "times_ms": [...]}}}}``. With ``--images`` the last colour of each scene and
-size is written to ``DIR/NAME_WxH_pyrender.png``.
+size is written to ``DIR/NAME_WxH_pyrender.png`` and its depth to ``NAME_WxH_pyrender_depth.npy``.
 
 This file imports nothing of softgl: pyrender's interpreter need not have it.
 """
@@ -79,6 +79,7 @@ def time_scene(scene, flags, width, height, frames, image_path=None):
         if image_path is not None:
             from PIL import Image
             Image.fromarray(color).save(image_path)
+            np.save(image_path[:-len(".png")] + "_depth.npy", depth)
         return {"ms": min(times), "times_ms": times}, renderer
     finally:
         r.delete()

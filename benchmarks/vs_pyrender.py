@@ -62,7 +62,8 @@ point light falls off as ``1 / d^2`` where GL's default does not.
 
 ``--images DIR`` writes ``NAME_WxH_softgl.png``, ``NAME_WxH_pyrender.png`` and
 ``NAME_WxH_side_by_side.png`` (softgl left) and adds to the table the share of pixels whose
-channels all agree within 8/255.
+channels all agree within 8/255 (``agree8``) and the 99th percentile of the depths' relative
+difference where both drew (``depth p99``; both are the distance along the view axis).
 """
 import argparse
 import json
@@ -229,15 +230,24 @@ def agreement(a, b, tolerance=8):
     return float(np.mean(np.all(np.abs(a.astype(int) - b.astype(int)) <= tolerance, axis=-1)))
 
 
-def compare_images(folder, name, w, h, color):
-    """Write softgl's image and a side-by-side with pyrender's; the share agreeing within 8/255."""
+def depth_difference(ours, theirs):
+    """The 99th percentile of ``|ours - theirs| / theirs`` where both drew (pyrender: 0 empty)."""
+    both = np.isfinite(ours) & (ours > 0) & (theirs > 0)
+    if not both.any():
+        return float("nan")
+    return float(np.percentile(np.abs(ours[both] - theirs[both]) / theirs[both], 99))
+
+
+def compare_images(folder, name, w, h, color, depth):
+    """Write softgl's image and a side-by-side with pyrender's; ``(share of pixels within 8/255,
+    depth_difference)``."""
     from PIL import Image
+    stem = os.path.join(folder, f"{name}_{w}x{h}")
     ours = np.ascontiguousarray(color[..., :3])
-    Image.fromarray(ours).save(os.path.join(folder, f"{name}_{w}x{h}_softgl.png"))
-    theirs = np.asarray(Image.open(os.path.join(folder, f"{name}_{w}x{h}_pyrender.png")).convert("RGB"))
-    side_by_side = np.concatenate([ours, theirs], axis=1)
-    Image.fromarray(side_by_side).save(os.path.join(folder, f"{name}_{w}x{h}_side_by_side.png"))
-    return agreement(ours, theirs)
+    Image.fromarray(ours).save(f"{stem}_softgl.png")
+    theirs = np.asarray(Image.open(f"{stem}_pyrender.png").convert("RGB"))
+    Image.fromarray(np.concatenate([ours, theirs], axis=1)).save(f"{stem}_side_by_side.png")
+    return agreement(ours, theirs), depth_difference(depth, np.load(f"{stem}_pyrender_depth.npy"))
 
 
 
@@ -289,25 +299,25 @@ def main(argv=None):
     for name, scene in scenes.items():
         for w, h in sizes:
             color_ms, color_times, result = fastest(lambda: softgl.render(scene, w, h).color, args.frames)
-            both_ms, both_times, _ = fastest(lambda: color_and_depth(scene, w, h), args.frames)
+            both_ms, both_times, (_, depth) = fastest(lambda: color_and_depth(scene, w, h), args.frames)
             py = theirs["scenes"][name][f"{w}x{h}"]
             row = {"scene": name, "size": f"{w}x{h}", "softgl_color_ms": color_ms, "softgl_color_depth_ms": both_ms,
                    "pyrender_ms": py["ms"], "ratio_color": color_ms / py["ms"], "ratio_color_depth": both_ms / py["ms"],
                    "softgl_color_times_ms": color_times, "softgl_color_depth_times_ms": both_times,
                    "pyrender_times_ms": py["times_ms"]}
             if args.images:
-                row["agree_8"] = compare_images(args.images, name, w, h, result)
+                row["agree_8"], row["depth_p99"] = compare_images(args.images, name, w, h, result, depth)
             rows.append(row)
             print(f"softgl {name} {w}x{h}: {color_ms:.1f} ms, with depth {both_ms:.1f} ms", file=sys.stderr)
 
     print(f"pyrender {theirs['versions']['pyrender']} on {theirs['renderer']}; {args.frames} frame(s), fastest kept")
     head = f"{'scene':16s} {'size':>9s} {'softgl ms':>10s} {'+depth ms':>10s} {'pyrender ms':>12s} " \
-           f"{'ratio':>6s} {'+depth':>7s}" + (f" {'agree8':>7s}" if args.images else "")
+           f"{'ratio':>6s} {'+depth':>7s}" + (f" {'agree8':>7s} {'depth p99':>9s}" if args.images else "")
     print(head)
     for r in rows:
         print(f"{r['scene']:16s} {r['size']:>9s} {r['softgl_color_ms']:10.1f} {r['softgl_color_depth_ms']:10.1f} "
               f"{r['pyrender_ms']:12.1f} {r['ratio_color']:6.2f} {r['ratio_color_depth']:7.2f}"
-              + (f" {100 * r['agree_8']:6.1f}%" if args.images else ""))
+              + (f" {100 * r['agree_8']:6.1f}% {100 * r['depth_p99']:8.3f}%" if args.images else ""))
     out = {"frames": args.frames, "linear": args.linear, "pyrender": theirs, "rows": rows}
     if args.json:
         with open(args.json, "w") as f:

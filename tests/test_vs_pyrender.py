@@ -118,3 +118,19 @@ def test_unsupported_material_model_is_refused():
 def test_bad_arguments_are_refused_before_any_work(argv, message):
     with pytest.raises(SystemExit, match=message):
         vs_pyrender.main(argv)
+
+
+def test_agreement_counts_pixels_with_every_channel_within_tolerance():
+    a = np.zeros((2, 2, 3), np.uint8)
+    b = a.copy()
+    b[0, 0] = (8, 8, 8)           # within
+    b[0, 1] = (0, 9, 0)           # one channel past
+    b[1, 0] = (255, 0, 0)
+    assert vs_pyrender.agreement(a, b) == 0.5
+
+
+def test_depth_difference_skips_what_either_left_empty():
+    ours = np.array([[2.0, np.inf], [4.0, 1.0]], np.float32)       # softgl: inf where empty
+    theirs = np.array([[2.2, 0.0], [4.0, 0.0]], np.float32)        # pyrender: 0 where empty
+    assert vs_pyrender.depth_difference(ours, theirs) == pytest.approx(np.percentile([0.2 / 2.2, 0.0], 99))
+    assert np.isnan(vs_pyrender.depth_difference(np.full((1, 1), np.inf), np.zeros((1, 1))))
