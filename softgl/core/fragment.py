@@ -229,27 +229,28 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
 
     ``(r, g, b, a)`` is the primary colour after texturing, ``(sr, sg, sb)`` the secondary
     colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the window
-    depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
+    depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x). Returns whether the fragment
+    passed the alpha, stencil and depth tests.
     """
     r, g, b, a = final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst)
     # Alpha test
     if ist[I_ALPHA_TEST]:
         ref = _clamp01(fst[F_ALPHA_REF])
         if not compare(ist[I_ALPHA_FUNC], np.float32(a), np.float32(ref)):
-            return
+            return False
     # Stencil test
     if ist[I_STENCIL_TEST]:
         vm = ist[I_STENCIL_VALUE_MASK]
         if not compare(ist[I_STENCIL_FUNC], ist[I_STENCIL_REF] & vm & 255, np.int64(stencil[y, x]) & vm):
             _stencil_update(ist[I_STENCIL_FAIL], stencil, x, y, ist)
-            return
+            return False
     # Depth test
     zf = z24_depth(_clamp01(z))
     if ist[I_DEPTH_TEST]:
         if not compare(ist[I_DEPTH_FUNC], zf, depth[y, x]):
             if ist[I_STENCIL_TEST]:
                 _stencil_update(ist[I_STENCIL_ZFAIL], stencil, x, y, ist)
-            return
+            return False
         if ist[I_DEPTH_WRITE]:
             depth[y, x] = zf
     if ist[I_STENCIL_TEST]:
@@ -266,7 +267,7 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
         for k in range(4):
             if mask & (1 << k):
                 color[y, x, k] = np.uint8(logic_op(op, np.int64(src[k]), np.int64(color[y, x, k])))
-        return
+        return True
     # Blending
     if ist[I_BLEND]:
         r, g, b, a = blend(r, g, b, a, color[y, x, 0] / 255.0, color[y, x, 1] / 255.0,
@@ -280,3 +281,4 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
         color[y, x, 2] = to_unorm8(b)
     if mask & 8:
         color[y, x, 3] = to_unorm8(a)
+    return True

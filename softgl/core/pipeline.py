@@ -11,7 +11,8 @@ from numba import njit, prange
 from . import assembly, clipping, rasterizer, scratch, texgen
 from .stipple import edges_in_draw_order, float32_window, polygon_stipple, stipple_segments
 from .profile import stage, count_triangles
-from .state import I_CULL, PHONG_SIZE
+from .gbuffer import NO_TARGET, Target, varying_columns
+from .state import I_CULL, PHONG_SIZE, GB_OFF
 from .texture import pack_units
 from .vertex import run_vertex_stage, normal_matrix
 
@@ -71,6 +72,9 @@ class DrawCall:
         glSecondaryColor per vertex, which the colour sum adds when unlit (None: black).
     fog_coords : (N, 1) or (1, 1) float64 or None
         glFogCoord per vertex, the fog distance under GL_FOG_COORDINATE (None: 0).
+    attributes : (N, A) float64 or None
+        The caller's own vertex attributes, interpolated as varyings after the texture
+        coordinates (a G-buffer's ``SRC_ATTRIBUTE`` channels read them).
     """
     mode: int
     positions: np.ndarray
@@ -84,6 +88,7 @@ class DrawCall:
     assembled_v1_v3: tuple = None
     secondary_colors: np.ndarray = None
     fog_coords: np.ndarray = None
+    attributes: np.ndarray = None
 
 
 NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets
@@ -358,7 +363,7 @@ def mesa_window_xy(win, p_object, geometry, fb_height, p_clip=None):
     return win
 
 
-def draw(fb, call, geometry, lighting, raster, textures=()):
+def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
     """Render one draw call into ``fb``.
 
     Parameters
@@ -371,6 +376,8 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
         Its ``clip_rect`` is the pixel rectangle the draw may touch (viewport ∩ scissor ∩ buffer).
     textures : sequence of :class:`softgl.core.texture.TextureUnit`, unit 0 first
         Units whose ``texture`` is None do nothing.
+    gbuffer : :class:`softgl.core.gbuffer.GBuffer` or None
+        Where filled triangles record their fragments, as ``raster.gbuffer`` says.
     """
     packed = pack_units(list(textures)) if textures else NO_TEXTURES
     n_units = packed[4]
@@ -378,8 +385,20 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     # points, and polygons drawn as lines or points, stay lit per vertex
     phong = (raster.phong and lighting.enabled and assembly.kind_of(call.mode) == assembly.KIND_TRIANGLES
              and tuple(geometry.polygon_mode) == (FILL, FILL))
+    recording = gbuffer is not None and raster.gbuffer != GB_OFF and assembly.kind_of(call.mode) != \
+        assembly.KIND_LINES and tuple(geometry.polygon_mode) == (FILL, FILL)
+    eye_block = recording and gbuffer.needs_eye_space()
     with stage("vertex"):
-        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong, raster)
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong, raster,
+                                                       eye_block)
+    target = NO_TARGET
+    if recording:
+        n_attr = 0 if call.attributes is None else call.attributes.shape[1]
+        columns = varying_columns(gbuffer.layout, tex_column - PHONG_SIZE if (phong or eye_block) else 0,
+                                  tex_column if n_units else -1, tex_column + 4 * n_units, n_attr)
+        target = Target(gbuffer.attrs, gbuffer.ids, columns, NO_TARGET.origin)
+    else:
+        raster.gbuffer = GB_OFF
     raster.tex_units = n_units
     raster.var_tex = tex_column
     raster.phong_col = tex_column - PHONG_SIZE if phong else 0
@@ -394,17 +413,19 @@ def draw(fb, call, geometry, lighting, raster, textures=()):
     raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
     istate, fstate = raster.pack()
     with stage("clipping"):
-        clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var)
+        clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var, recording)
     if clipped is not None:
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
         # Mesa's float32 window positions (fused transform, as measured; see float32_clip)
         mesa_window_xy(clipped[1], call.positions, geometry, fb.height, clipped[6])
-        _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from)
+        if recording and clipped[7] is not None:
+            target = target._replace(origin=clipped[7])
+        _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from, target)
 
 
-def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, raster=None):
+def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, raster=None, eye_block=False):
     """The vertex stage and texture coordinates of a draw; with ``raster``, also the colour
     sum's secondary colour (unlit; lit, it is the specular term) and the fog coordinates its
     state asks for (``raster.separate_specular`` then says the varyings carry the colour)."""
@@ -419,7 +440,10 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, rast
         call.positions, call.normals, call.colors, call.material_index,
         geometry.eye_from_object, geometry.clip_from_eye, lighting,
         normalize=geometry.normalize, rescale=geometry.rescale_normal, n_tex=n_units, phong=phong,
-        secondary_colors=secondary, fog_coords=fog_coords)
+        secondary_colors=secondary, fog_coords=fog_coords, eye_block=eye_block,
+        n_extra=0 if call.attributes is None else call.attributes.shape[1])
+    if call.attributes is not None:
+        var[:, tex_column + 4 * n_units:] = call.attributes
     if n_units:
         for u, tc in enumerate(texture_coordinates(call, textures[:n_units], p_eye, geometry)):
             cols = slice(tex_column + 4 * u, tex_column + 4 * u + 4)
@@ -427,9 +451,11 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, rast
     return p_eye, p_clip, var, tex_column
 
 
-def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
+def _assemble_and_clip(call, geometry, p_eye, p_clip, var, origins=False):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra,
-    p_clip)`` (``p_clip`` with the vertices clipping made appended)
+    p_clip, origin)`` (``p_clip`` with the vertices clipping made appended; with ``origins``, for
+    triangles, ``origin (T,) int32`` the index among the draw's assembled primitives that each
+    comes from, else None)
     where extra is the edge flags of triangles and the restart flags of segments (1 where the
     line stipple starts over); None when nothing is left."""
     prims, prov, eflags = _primitives(call, geometry.quads_v1_v3)
@@ -445,6 +471,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
         # Mesa's draw module sends a draw with a vertex outside the view volume through its
         # pipeline (draw_pt_fetch_shade_pipeline.c), which splits quads along v1-v3
         prims, prov, eflags = _primitives(call, True)
+    origin = None
     if kind == assembly.KIND_POINTS:
         prims = clipping.clip_points(p_clip, p_eye, prims, planes, p32)
         extra = None
@@ -457,17 +484,25 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var):
     else:
         count_triangles(len(prims))
         # no guard band: llvmpipe has one only without a depth buffer, and softgl's has one
+        # (the triangles' own indices ride through clipping in the provoking-vertex slot)
+        provoking = prov
+        if origins:
+            prov = np.arange(len(prims), dtype=np.int32)
         p_clip, var, prims, prov, extra = clipping.clip_triangles(p_clip, p_eye, var, prims, prov, eflags, planes,
                                                                   clipping.NO_GUARD_BAND, p32)
+        if origins:
+            origin, prov = prov, np.ascontiguousarray(provoking[prov])
     if len(prims) == 0:
         return None
-    return kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra, p_clip
+    return (kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra, p_clip,
+            origin)
 
 
-def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None):
+def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None,
+               gbuffer=NO_TARGET):
     kind, win, var, prims, prov, extra = clipped
     if kind == assembly.KIND_POINTS:
-        rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args)
+        rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args, gbuffer)
         return
     if kind == assembly.KIND_LINES:
         facing = np.ones(len(prims), np.uint8)      # lines are front-facing
@@ -480,7 +515,8 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
         with polygon_stipple(fb, geometry.polygon_stipple, istate):
-            rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting)
+            rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting,
+                                           gbuffer)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)

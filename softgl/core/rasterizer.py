@@ -41,8 +41,9 @@ from .state import (
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_POINT_SPRITE,
     I_OFFSET_POINT, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
     F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, V_FRONT, V_BACK,
-    V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, raster_size,
+    V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, I_GBUFFER, I_OBJECT, GB_ONLY, raster_size,
 )
+from .gbuffer import NO_TARGET, ID_OBJECT, ID_PRIMITIVE
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
@@ -342,8 +343,30 @@ def _llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
 
 
 @njit(cache=True, inline="always")
+def _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist):
+    """Record the fragment at (x, y) in the G-buffer: its varyings at the perspective-correct
+    weights, the draw's object id and the triangle's index among the draw's primitives."""
+    cols = gb.columns
+    for k in range(cols.shape[0]):
+        col = cols[k]
+        gb.attrs[y, x, k] = pa * var[a, col] + pb * var[b, col] + pc * var[c, col] if col >= 0 else 0.0
+    gb.ids[y, x, ID_OBJECT] = ist[I_OBJECT]
+    gb.ids[y, x, ID_PRIMITIVE] = gb.origin[t] if gb.origin.shape[0] else t
+
+
+@njit(cache=True, inline="always")
+def _write_gbuffer_point(gb, x, y, var, v, ist):
+    """Record a point's fragment: its vertex's varyings, the object id and the vertex's index."""
+    cols = gb.columns
+    for k in range(cols.shape[0]):
+        gb.attrs[y, x, k] = var[v, cols[k]] if cols[k] >= 0 else 0.0
+    gb.ids[y, x, ID_OBJECT] = ist[I_OBJECT]
+    gb.ids[y, x, ID_PRIMITIVE] = v
+
+
+@njit(cache=True, inline="always")
 def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-           texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
+           texels, levels, ui, uf, lights, materials, scene_ambient, deferred, gb):
     """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
 
     A pixel's triangle gives its perspective-correct attributes; with Phong shading
@@ -353,9 +376,12 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     secondary colour is read when ``I_SEPARATE_SPECULAR`` says the varyings carry one
     (separate specular, or glSecondaryColor under GL_COLOR_SUM). Deferred, the depth test
     is already done and the colour sum, fog and store remain; otherwise the fragment runs
-    through the whole fragment stage.
+    through the whole fragment stage. With ``I_GBUFFER`` the fragments that are kept are
+    recorded in the G-buffer ``gb``; with ``GB_ONLY`` and deferred, only recorded.
     """
     cx0 = ist[I_CLIP_X0]
+    gmode = ist[I_GBUFFER]
+    gb_only = deferred and gmode == GB_ONLY
     front_ccw = ist[I_FRONT_CCW] != 0
     sep = ist[I_SEPARATE_SPECULAR] != 0
     flat = ist[I_FLAT] != 0
@@ -407,6 +433,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
             # it goes back to float32 for the 24-bit depth)
             z = np.float64(_llvmpipe_z(za0, dzdx, dzdy, z_offset, x, height - 1 - y))
             pa, pb, pc = _persp_weights(ea, eb, ec, inv_area, wa, wb, wc)
+            if gb_only:
+                _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
+                continue
             if phong:
                 r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,
                                                            lights, materials, scene_ambient, local_viewer, sep, ist)
@@ -447,8 +476,10 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 color[y, x, 1] = to_unorm8(g)
                 color[y, x, 2] = to_unorm8(bl)
                 color[y, x, 3] = to_unorm8(al)
-            else:
-                process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil)
+                if gmode:
+                    _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
+            elif process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, depth, stencil) and gmode:
+                _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
 
 
 @njit(cache=True)
@@ -482,7 +513,7 @@ def _deferrable(ist):
 
 @njit(cache=True)
 def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-                 texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
+                 texels, levels, ui, uf, lights, materials, scene_ambient, deferred, gb):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
 
     The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
@@ -498,13 +529,13 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
             bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
         if bx0 <= bx1 and (not deferred or j == end):
             _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
-                   texels, levels, ui, uf, lights, materials, scene_ambient, deferred)
+                   texels, levels, ui, uf, lights, materials, scene_ambient, deferred, gb)
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
 
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, depth, stencil, nchunks, band_h,
-                      texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
+                      texels, levels, ui, uf, lights, materials, scene_ambient, deferred, gb):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
@@ -516,7 +547,7 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
                 ylo = cy0 + band * band_h
                 _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
                              tris, prov, ist, fst, color, depth, stencil, texels, levels, ui, uf, lights, materials,
-                             scene_ambient, deferred)
+                             scene_ambient, deferred, gb)
 
 
 @njit(cache=True)
@@ -599,9 +630,11 @@ def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth
 
 
 @njit(cache=True)
-def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, levels, ui, uf):
+def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, levels, ui, uf, gb):
     """Aliased square points (GL 2.1 section 3.4): a size x size block of pixels centred on
-    the pixel holding the vertex for odd sizes, on the nearest pixel corner for even sizes."""
+    the pixel holding the vertex for odd sizes, on the nearest pixel corner for even sizes;
+    with ``I_GBUFFER``, the kept fragments recorded in ``gb`` (primitive: the vertex index)."""
+    gmode = ist[I_GBUFFER]
     cx0, cy0, cx1, cy1 = ist[I_CLIP_X0], ist[I_CLIP_Y0], ist[I_CLIP_X1], ist[I_CLIP_Y1]
     size = int(max(1.0, math.floor(fst[F_POINT_SIZE] + 0.5)))
     sep = ist[I_SEPARATE_SPECULAR] != 0
@@ -626,8 +659,9 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
             j0 = int(math.floor(py + 0.5)) - size // 2
         for j in range(max(j0, cy0), min(j0 + size, cy1)):
             for i in range(max(i0, cx0), min(i0 + size, cx1)):
-                process_fragment(i, j, win[v, 2], r, g, b, a, sr, sg, sb, var[v, V_FOG], ist, fst,
-                                 color, depth, stencil)
+                if process_fragment(i, j, win[v, 2], r, g, b, a, sr, sg, sb, var[v, V_FOG], ist, fst,
+                                    color, depth, stencil) and gmode:
+                    _write_gbuffer_point(gb, i, j, var, v, ist)
 
 
 # The kernels scan pixel ranges from window x and y snapped to int64 on the 1/256 grid;
@@ -660,7 +694,7 @@ NO_MATERIALS = np.zeros((1, 2, MATERIAL_SIZE))
 NO_AMBIENT = np.zeros(4)
 
 
-def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None):
+def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):
     """Scan-convert filled triangles into ``fb``, culling by ``istate[I_CULL]``.
 
     Parameters
@@ -679,10 +713,15 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
     lighting : (lights, materials, scene_ambient) or None
         For Phong shading (``istate[I_PHONG]``): the enabled lights, the material table and
         GL_LIGHT_MODEL_AMBIENT, as :class:`softgl.core.vertex.Lighting` holds them.
+    gbuffer : :class:`softgl.core.gbuffer.Target`
+        Where ``istate[I_GBUFFER]`` records the kept fragments: the G-buffer's planes, the
+        varying column of each channel and each triangle's index among the draw's primitives.
     """
     keep = _drawable(win, tris)
     if keep is not None:
         tris, prov = tris[keep], prov[keep]
+        if len(gbuffer.origin):
+            gbuffer = gbuffer._replace(origin=np.ascontiguousarray(gbuffer.origin[keep]))
     if len(tris) == 0:
         return
     cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
@@ -698,7 +737,8 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
         _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                           fb.color, fb.depth, fb.stencil, CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
                           *textures, *(lighting or (NO_LIGHTS, NO_MATERIALS, NO_AMBIENT)),
-                          _deferrable(istate) and len(fstate) == F_COUNT)   # an occlusion query counts every pass
+                          _deferrable(istate) and len(fstate) == F_COUNT,   # an occlusion query counts every pass
+                          gbuffer)
 
 
 def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
@@ -740,7 +780,7 @@ def point_sizes(var, points, fstate):
     return np.clip(sizes, fstate[F_POINT_SIZE_MIN], fstate[F_POINT_SIZE_MAX])
 
 
-def rasterize_points(fb, win, var, points, istate, fstate, textures):
+def rasterize_points(fb, win, var, points, istate, fstate, textures, gbuffer=NO_TARGET):
     """Draw aliased square points ``points (P,) int32`` into ``fb``; see :func:`rasterize_triangles`.
 
     Each point's pixels are those llvmpipe's point set-up picks (:func:`llvmpipe_point_centres`,
@@ -765,7 +805,7 @@ def rasterize_points(fb, win, var, points, istate, fstate, textures):
             for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(points)]):
                 fstate[F_POINT_SIZE] = drawn[lo]      # in place: an occlusion query's counts follow F_COUNT
                 _raster_points(win, var, np.ascontiguousarray(points[lo:hi]), istate, fstate, fb.color, fb.depth,
-                               fb.stencil, *textures)
+                               fb.stencil, *textures, gbuffer)
         finally:
             fstate[F_POINT_SIZE] = size
 
@@ -801,4 +841,5 @@ def _rasterize_sprites(fb, win, var, points, istate, fstate, textures, sizes):
     ist = istate.copy()
     ist[I_CULL], ist[I_FRONT_CCW], ist[I_TWO_SIDED] = 0, 1, 0
     ist[I_OFFSET_FILL] = istate[I_OFFSET_POINT]
+    ist[I_GBUFFER] = 0          # sprites are not recorded
     rasterize_triangles(fb, quad_win, np.ascontiguousarray(quad_var), tris, prov, ist, fstate, textures)

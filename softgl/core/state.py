@@ -48,7 +48,14 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_LOGIC_OP,                                          # GL_COLOR_LOGIC_OP: 1 + (op - GL_CLEAR), 0 off
  I_POINT_SPRITE,                                      # bit 0 GL_POINT_SPRITE on, bit 1 + u unit u's
                                                       # GL_COORD_REPLACE, bit 5 the origin upper left
- I_COUNT) = range(43)
+ I_GBUFFER,                                           # GB_OFF, GB_WITH_COLOR or GB_ONLY (core.gbuffer)
+ I_OBJECT,                                            # the object id a G-buffer write records
+ I_COUNT) = range(45)
+
+# What a filled triangle's fragments write to a G-buffer (softgl.core.gbuffer): nothing; the
+# G-buffer beside the colour; the G-buffer alone, where the depth test alone decides (the
+# colour is then a later stage's, which shades each pixel once).
+GB_OFF, GB_WITH_COLOR, GB_ONLY = 0, 1, 2
 
 # Float slots.
 (F_FOG_R, F_FOG_G, F_FOG_B, F_FOG_A, F_FOG_START, F_FOG_END, F_FOG_DENSITY,
@@ -142,6 +149,8 @@ class RasterState:
     logic_op: int = -1              # GL_COLOR_LOGIC_OP's op as 0 (CLEAR) .. 15 (SET), -1 off
     point_sprite: tuple = (False, (), True)   # enabled, GL_COORD_REPLACE per unit, origin upper left
     count_rows: int = 0             # an occlusion query is active: the framebuffer's height, else 0
+    gbuffer: int = GB_OFF           # what filled triangles write to a G-buffer (GB_*)
+    object_id: int = 0              # the object id they record there
     samples = None                  # after pack() with count_rows: the per-row sample counts
 
     def pack(self):
@@ -176,6 +185,7 @@ class RasterState:
         f[F_POINT_SIZE_MIN], f[F_POINT_SIZE_MAX] = self.point_size_min, self.point_size_max
         f[F_POINT_ATTENUATION:F_POINT_ATTENUATION + 3] = self.point_attenuation
         i[I_LOGIC_OP] = self.logic_op + 1
+        i[I_GBUFFER], i[I_OBJECT] = self.gbuffer, self.object_id
         on, replace, upper_left = self.point_sprite
         i[I_POINT_SPRITE] = (on | sum(2 << u for u, r in enumerate(replace) if r) | (upper_left << 5)) if on else 0
         self.samples = f[F_COUNT:] if self.count_rows else None

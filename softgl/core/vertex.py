@@ -47,7 +47,7 @@ class Lighting:
 @njit(cache=True, parallel=True)
 def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, clip_from_eye,
                    normal_matrix, normalize, lit, lights, scene_ambient, cm_mode, cm_faces,
-                   local_viewer, two_sided, separate, phong_col, p_eye, p_clip, var):
+                   local_viewer, two_sided, separate, phong_col, per_fragment, p_eye, p_clip, var):
     n = p_obj.shape[0]
     has_w = p_obj.shape[1] == 4
     normal_step = 1 if n_obj.shape[0] > 1 else 0   # one row: every vertex has it
@@ -65,13 +65,13 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
         var[i, V_FOG] = abs(p_eye[i, 2])
         ci = i * color_step
         nx = ny = nz = 0.0
-        if lit:
+        if lit or phong_col > 0:
             ni = i * normal_step
             nx = normal_matrix[0, 0] * n_obj[ni, 0] + normal_matrix[0, 1] * n_obj[ni, 1] + normal_matrix[0, 2] * n_obj[ni, 2]
             ny = normal_matrix[1, 0] * n_obj[ni, 0] + normal_matrix[1, 1] * n_obj[ni, 1] + normal_matrix[1, 2] * n_obj[ni, 2]
             nz = normal_matrix[2, 0] * n_obj[ni, 0] + normal_matrix[2, 1] * n_obj[ni, 1] + normal_matrix[2, 2] * n_obj[ni, 2]
         if phong_col > 0:
-            # Phong shading: the fragments light themselves from these
+            # the eye-space block: Phong shading's fragments light themselves from it
             w = p_eye[i, 3]
             for k in range(3):
                 var[i, phong_col + PHONG_POSITION + k] = p_eye[i, k] / w if w != 0.0 else 0.0
@@ -79,7 +79,7 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
             var[i, phong_col + PHONG_NORMAL + 1] = ny
             var[i, phong_col + PHONG_NORMAL + 2] = nz
             var[i, phong_col + PHONG_MATERIAL] = mat_idx[i]
-        if not lit or phong_col > 0:
+        if not lit or per_fragment:
             for k in range(4):
                 c = min(max(colors[ci, k], 0.0), 1.0)
                 var[i, V_FRONT + k] = c
@@ -135,7 +135,7 @@ def normal_matrix(eye_from_object, rescale=False):
 
 def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object, clip_from_eye,
                      lighting, normalize=False, rescale=False, n_tex=0, phong=False, secondary_colors=None,
-                     fog_coords=None):
+                     fog_coords=None, eye_block=False, n_extra=0):
     """Transform and light ``N`` vertices.
 
     Parameters
@@ -158,6 +158,11 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
         Phong shading: the varyings carry the eye-space position, normal and material
         (columns from the returned ``tex_column - PHONG_SIZE``) and the vertex colour
         unlit, for lighting per fragment.
+    eye_block : bool
+        The varyings carry the eye-space position, normal and material as with ``phong``,
+        lit or not as ``lighting`` says (for a G-buffer).
+    n_extra : int
+        Columns after the texture coordinates for the caller's own vertex attributes.
     secondary_colors : (N, 3+) or (1, 3+) float64, or None
         The secondary colour (glSecondaryColor) the colour sum adds unlit (GL_COLOR_SUM,
         GL 2.1 section 3.9); ignored when lit, where it is the specular term or zero.
@@ -175,7 +180,9 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     """
     n = len(p_object)
     colour_sum = secondary_colors is not None and not lighting.enabled
-    width, tex_column = varying_width(lighting.long_varyings or colour_sum, n_tex, phong)
+    block = phong or eye_block
+    width, tex_column = varying_width(lighting.long_varyings or colour_sum, n_tex, block)
+    width += n_extra
     p_eye = scratch.array("p_eye", (n, 4))
     p_clip = scratch.array("p_clip", (n, 4))
     var = scratch.array("var", (n, width))
@@ -188,7 +195,7 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
                    nm, normalize, lighting.enabled, np.ascontiguousarray(lighting.lights, np.float64),
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,
                    lighting.color_material_faces, lighting.local_viewer, lighting.two_sided,
-                   lighting.separate_specular, tex_column - PHONG_SIZE if phong else 0, p_eye, p_clip, var)
+                   lighting.separate_specular, tex_column - PHONG_SIZE if block else 0, phong, p_eye, p_clip, var)
     if colour_sum:
         # unlit, the kernel leaves the long layout's columns alone: one face, its colour and the secondary
         secondary = np.clip(np.asarray(secondary_colors, np.float64)[:, :3], 0.0, 1.0)
