@@ -1,88 +1,456 @@
-"""Per-pixel lighting: GL's lighting sum with any :mod:`softgl.core.brdf` model, evaluated at
-each visible point (deferred shading over a G-buffer of covered pixels).
+"""The deferred stage: each pixel a G-buffer recorded (:mod:`softgl.core.gbuffer`) shaded
+once, after every opaque draw, by its object's shading model.
 
-    colour = emission + ambient (a_scene + sum_i att_i spot_i a_i)
+    colour = emission + ambient ao (a_scene + sum_i att_i spot_i a_i)
            + sum_i att_i spot_i vis_i (d (x) diffuse_i + s (x) specular_i)
+           [+ image-based light] -> fog -> exposure, tone curve, sRGB -> blend or store
 
-``att`` and ``spot`` are GL's (GL 2.1 section 2.14.1, the same terms as
-:func:`softgl.core.lighting.light_vertex`), ``(d, s)`` the model's two lobes and ``vis``
-the light's shadow visibility at the pixel (1 unshadowed). With the Blinn-Phong model and
-the material's GL colours this is GL's equation evaluated per pixel (Phong shading).
+``att`` and ``spot`` are GL's (:func:`softgl.core.lighting.light_direction`, the term the
+vertex stage uses), ``(d, s)`` the model's two lobes (:func:`softgl.core.brdf.shade`),
+``vis`` the light's shadow-map visibility (:mod:`softgl.core.shadow_map`) and ``ao`` the
+screen-space ambient occlusion. A material marked ``MF_GL_EQUATION`` is lit by GL's own
+equation (:func:`softgl.core.lighting.light_vertex`, what GL_PHONG_WIN runs per fragment),
+its lights' diffuse and specular dimmed by their visibility. Textures are read through the
+core's sampler (:mod:`softgl.core.sampling`), their level of detail from the texture
+coordinates of the neighbouring pixels of the same object.
+
+Objects are rows of a material table (``MT_*`` slots), indexed by the G-buffer's object id.
 """
+from collections import namedtuple
 import math
 
 import numpy as np
 from numba import njit, prange
 
-from .brdf import shade
-from .lighting import L_AMBIENT, L_DIFFUSE, L_SPECULAR, light_direction
+from . import brdf
+from .fragment import blend, fog_factor, to_unorm8
+from .image_light import EnvironmentLight, irradiance, prefiltered, radiance, split_sum
+from .lighting import L_AMBIENT, L_DIFFUSE, L_SPECULAR, LIGHT_SIZE, CM_AMBIENT_AND_DIFFUSE, CM_OFF, light_direction, \
+    light_vertex
+from .sampling import level_of_detail, sample
+from .shadow_map import ShadowMaps, visibility
+from .tone import display
+
+# --- the material table ------------------------------------------------------------------
+MT_PARAMS = 0                               # the brdf parameter row, brdf.P_COUNT slots
+MT_FLAGS = brdf.P_COUNT                     # MF_* bits
+MT_AMBIENT = MT_FLAGS + 1                   # RGB
+MT_EMISSION = MT_AMBIENT + 3                # RGB
+MT_ROUGHNESS, MT_METALLIC, MT_IOR, MT_REFLECTION, MT_NORMAL_SCALE, MT_BUMP_HEIGHT, MT_IBL = range(MT_EMISSION + 3,
+                                                                                              MT_EMISSION + 10)
+MT_TEXTURES = MT_IBL + 1                    # TEXTURE_SLOTS slots of TS_SIZE
+# texture slots: which texture plays which part
+(TEX_BASE, TEX_EMISSION, TEX_ALPHA, TEX_METALLIC_ROUGHNESS, TEX_OCCLUSION, TEX_NORMAL, TEX_BUMP,
+ TEXTURE_SLOTS) = range(8)
+TS_UNIT, TS_SCALE_S, TS_SCALE_T, TS_OFFSET_S, TS_OFFSET_T, TS_ALPHA_CHANNEL, TS_SIZE = range(7)
+MT_TANGENT_FROM = MT_TEXTURES + TEXTURE_SLOTS * TS_SIZE     # 3x3: eye from object, for tangents
+MT_BUMP_STEP_S, MT_BUMP_STEP_T = MT_TANGENT_FROM + 9, MT_TANGENT_FROM + 10   # one texel of the bump map
+MT_COUNT = MT_TANGENT_FROM + 11
+
+# MT_FLAGS bits
+MF_SHADED = 1             # the deferred stage shades this object's pixels
+MF_DOUBLE_SIDED = 2       # the normal is turned towards the viewer
+MF_GL_EQUATION = 4        # GL's lighting equation, not the brdf sum
+MF_VERTEX_COLORS = 8      # the recorded colour is the ambient and diffuse reflectance
+MF_AMBIENT_FROM_BASE = 16  # the model reflects ambient light with its base colour
+MF_SEPARATE_SPECULAR = 32  # GL's equation: specular added after the base texture
+
+# MT_IBL: how image-based light reaches the model
+IBL_NONE, IBL_GLTF, IBL_COOK_TORRANCE, IBL_DIFFUSE = range(4)
+
+# --- the frame's grouped inputs ------------------------------------------------------------
+# where the G-buffer's channels start (-1: absent)
+Channels = namedtuple("Channels", "position normal color texcoord tangent")
+# the camera: matrices, whether it is a parallel projection, GL's local viewer
+View = namedtuple("View", "clip_from_eye eye_from_clip world_from_eye parallel local_viewer")
+# the lights (eye space), the scene's ambient light and the shadow maps
+Lights = namedtuple("Lights", "rows scene_ambient maps")
+# packed textures (softgl.core.texture.pack_units)
+Textures = namedtuple("Textures", "texels levels ui uf")
+# screen-space ambient occlusion: sample directions and lengths (none: off), radius, strength, and
+# the frame's linear depth (-z_eye, rows bottom first, inf where nothing is; made by resolve)
+Occlusion = namedtuple("Occlusion", "dirs scales radius strength depth")
+# fog (softgl.core.state FOG_*), display encoding, and what to do with the result
+Finish = namedtuple("Finish", "fog_mode fog_start fog_end fog_density fog_color exposure curve srgb background "
+                              "blend_ist blend_fst blending")
+
+NO_OCCLUSION = Occlusion(np.zeros((0, 3)), np.zeros(0), 1.0, 0.0, np.zeros((1, 1)))
+
+
+@njit(cache=True, inline="always")
+def _normalized(x, y, z):
+    n = math.sqrt(x * x + y * y + z * z)
+    return (x / n, y / n, z / n) if n > 0.0 else (x, y, z)
+
+
+@njit(cache=True, inline="always")
+def _same(ids, x, y, o):
+    return 0 <= y < ids.shape[0] and 0 <= x < ids.shape[1] and ids[y, x, 0] == o
+
+
+@njit(cache=True, inline="always")
+def _difference(attrs, ids, x, y, dx, dy, o, col, value):
+    """The change of channel ``col`` one pixel along (dx, dy): forward where that pixel is the
+    object's, else backward, else 0."""
+    if _same(ids, x + dx, y + dy, o):
+        return attrs[y + dy, x + dx, col] - value
+    if _same(ids, x - dx, y - dy, o):
+        return value - attrs[y - dy, x - dx, col]
+    return 0.0
+
+
+@njit(cache=True)
+def _texel(tex, row, slot, s, t, dsdx, dtdx, dsdy, dtdy):
+    """RGBA of the material's texture in ``slot`` at (s, t), through its texture matrix."""
+    base = MT_TEXTURES + slot * TS_SIZE
+    u = int(row[base + TS_UNIT])
+    ks, kt = row[base + TS_SCALE_S], row[base + TS_SCALE_T]
+    lod = level_of_detail(tex.levels, dsdx * ks, dtdx * kt, 0.0, dsdy * ks, dtdy * kt, 0.0, u, tex.ui, tex.uf)
+    return sample(tex.texels, tex.levels, s * ks + row[base + TS_OFFSET_S], t * kt + row[base + TS_OFFSET_T], 0.0,
+                  lod, u, tex.ui, tex.uf)
+
+
+@njit(cache=True, inline="always")
+def _has(row, slot):
+    return row[MT_TEXTURES + slot * TS_SIZE + TS_UNIT] >= 0.0
+
+
+@njit(cache=True)
+def _occlusion(ao, view, px, py, pz, nx, ny, nz):
+    """The share of SSAO's hemisphere samples around the eye-space point that land in front
+    of the depth buffer's surface (or behind it by more than the radius)."""
+    k = ao.dirs.shape[0]
+    H, W = ao.depth.shape
+    P = view.clip_from_eye
+    hits = 0
+    for s in range(k):
+        dx, dy, dz = ao.dirs[s, 0], ao.dirs[s, 1], ao.dirs[s, 2]
+        if dx * nx + dy * ny + dz * nz < 0.0:
+            dx, dy, dz = -dx, -dy, -dz
+        qx, qy, qz = px + dx * ao.scales[s], py + dy * ao.scales[s], pz + dz * ao.scales[s]
+        cx = P[0, 0] * qx + P[0, 1] * qy + P[0, 2] * qz + P[0, 3]
+        cy = P[1, 0] * qx + P[1, 1] * qy + P[1, 2] * qz + P[1, 3]
+        cw = P[3, 0] * qx + P[3, 1] * qy + P[3, 2] * qz + P[3, 3]
+        if cw <= 0.0:
+            continue
+        x = int((cx / cw + 1.0) * 0.5 * W)
+        y = int((cy / cw + 1.0) * 0.5 * H)           # rows bottom first, as the depth buffer's
+        if x < 0 or x >= W or y < 0 or y >= H:
+            continue
+        scene = ao.depth[y, x]
+        if scene < -qz - 0.02 * ao.radius and -qz - scene < ao.radius:
+            hits += 1
+    return 1.0 - ao.strength * hits / k
+
+
+@njit(cache=True)
+def _brdf_sum(row, lights, vis, px, py, pz, nx, ny, nz, vx, vy, vz, br, bg, bb, ar, ag, ab, er, eg, eb,
+              rough, metal):
+    """The lighting sum of the module's docstring (without image-based light)."""
+    sa = lights.scene_ambient
+    r, g, b = er + ar * sa[0], eg + ag * sa[1], eb + ab * sa[2]
+    for k in range(lights.rows.shape[0]):
+        L = lights.rows[k]
+        lx, ly, lz, att = light_direction(L, px, py, pz)
+        if att < 0.0:
+            continue
+        r += att * ar * L[L_AMBIENT]
+        g += att * ag * L[L_AMBIENT + 1]
+        b += att * ab * L[L_AMBIENT + 2]
+        v = vis[k] * att
+        if v <= 0.0:
+            continue
+        dr, dg, db, sr, sg, sb = brdf.shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, row, br, bg, bb, rough, metal)   # MT_PARAMS is 0
+        r += v * (dr * L[L_DIFFUSE] + sr * L[L_SPECULAR])
+        g += v * (dg * L[L_DIFFUSE + 1] + sg * L[L_SPECULAR + 1])
+        b += v * (db * L[L_DIFFUSE + 2] + sb * L[L_SPECULAR + 2])
+    return r, g, b
+
+
+@njit(cache=True)
+def _gl_equation(gl_row, lights, vis, dimmed, px, py, pz, nx, ny, nz, colour, vertex_colors, local, separate):
+    """GL's equation at the point, each light's diffuse and specular times its visibility."""
+    for k in range(lights.rows.shape[0]):
+        for j in range(LIGHT_SIZE):
+            dimmed[k, j] = lights.rows[k, j]
+        for j in range(4):
+            dimmed[k, L_DIFFUSE + j] *= vis[k]
+            dimmed[k, L_SPECULAR + j] *= vis[k]
+    cm = CM_AMBIENT_AND_DIFFUSE if vertex_colors else CM_OFF
+    return light_vertex(px, py, pz, nx, ny, nz, gl_row, colour, cm, dimmed, lights.scene_ambient, local, separate)
+
+
+@njit(cache=True)
+def _image_light(env, row, r, g, b, br, bg, bb, nx, ny, nz, vx, vy, vz, ao, rough, metal):
+    """Image-based light added (or, for a reflective or refractive material, mixed in), all in
+    world space."""
+    kind = int(row[MT_IBL])
+    nv = min(max(nx * vx + ny * vy + nz * vz, 1e-4), 1.0)
+    rx, ry, rz = 2.0 * nv * nx - vx, 2.0 * nv * ny - vy, 2.0 * nv * nz - vz
+    if kind == IBL_GLTF or kind == IBL_COOK_TORRANCE:
+        if kind == IBL_GLTF:
+            f0r, f0g, f0b = (0.04 * (1 - metal) + br * metal, 0.04 * (1 - metal) + bg * metal,
+                             0.04 * (1 - metal) + bb * metal)
+            cr, cg, cb = br * (1 - metal), bg * (1 - metal), bb * (1 - metal)
+        else:
+            f0r, f0g, f0b = row[brdf.P_SPEC_R], row[brdf.P_SPEC_G], row[brdf.P_SPEC_B]
+            cr, cg, cb = (1 - f0r) * br, (1 - f0g) * bg, (1 - f0b) * bb
+            rough = math.sqrt(rough)                # Cook-Torrance's roughness is alpha
+        er, eg, eb = irradiance(env, nx, ny, nz)
+        sr, sg, sb = prefiltered(env, rx, ry, rz, rough)
+        A, B = split_sum(env, nv, rough)
+        r += cr * er / math.pi * ao + sr * (f0r * A + B)
+        g += cg * eg / math.pi * ao + sg * (f0g * A + B)
+        b += cb * eb / math.pi * ao + sb * (f0b * A + B)
+    elif kind == IBL_DIFFUSE:
+        er, eg, eb = irradiance(env, nx, ny, nz)
+        r += br * er / math.pi * ao
+        g += bg * eg / math.pi * ao
+        b += bb * eb / math.pi * ao
+    ior = row[MT_IOR]
+    if ior > 0.0:
+        F = brdf.schlick(((ior - 1) / (ior + 1)) ** 2, nv)
+        eta = 1.0 / ior                              # from air into the surface
+        cos_t2 = 1 - eta * eta * (1 - nv * nv)
+        mr, mg, mb = radiance(env, rx, ry, rz)
+        if cos_t2 > 0.0:
+            k = eta * nv - math.sqrt(cos_t2)
+            tr, tg, tb = radiance(env, -eta * vx + k * nx, -eta * vy + k * ny, -eta * vz + k * nz)
+        else:
+            tr, tg, tb = mr, mg, mb
+        return F * mr + (1 - F) * br * tr, F * mg + (1 - F) * bg * tg, F * mb + (1 - F) * bb * tb
+    if row[MT_REFLECTION] > 0.0:
+        w = brdf.schlick(row[MT_REFLECTION], nv)
+        mr, mg, mb = radiance(env, rx, ry, rz)
+        return r * (1 - w) + w * mr, g * (1 - w) + w * mg, b * (1 - w) + w * mb
+    return r, g, b
+
+
+@njit(cache=True)
+def _store(color, x, y, r, g, b, a, finish):
+    """Fog is done: display-encode and write (or blend over) the pixel."""
+    r = display(r, finish.exposure, finish.curve, finish.srgb)
+    g = display(g, finish.exposure, finish.curve, finish.srgb)
+    b = display(b, finish.exposure, finish.curve, finish.srgb)
+    a = min(max(a, 0.0), 1.0)
+    if finish.blending:
+        r, g, b, a = blend(r, g, b, a, color[y, x, 0] / 255.0, color[y, x, 1] / 255.0, color[y, x, 2] / 255.0,
+                           color[y, x, 3] / 255.0, finish.blend_ist, finish.blend_fst)
+    color[y, x, 0], color[y, x, 1], color[y, x, 2], color[y, x, 3] = to_unorm8(r), to_unorm8(g), to_unorm8(b), \
+        to_unorm8(a)
+
+
+@njit(cache=True)
+def _background(color, x, y, env, view, finish):
+    """The environment along the pixel's view ray, where nothing was drawn."""
+    H, W = color.shape[0], color.shape[1]
+    if view.parallel:
+        dx, dy, dz = 0.0, 0.0, -1.0
+    else:
+        m = view.eye_from_clip
+        nx, ny = (x + 0.5) / W * 2.0 - 1.0, (y + 0.5) / H * 2.0 - 1.0
+        ew = m[3, 0] * nx + m[3, 1] * ny + m[3, 2] + m[3, 3]
+        dx = (m[0, 0] * nx + m[0, 1] * ny + m[0, 2] + m[0, 3]) / ew
+        dy = (m[1, 0] * nx + m[1, 1] * ny + m[1, 2] + m[1, 3]) / ew
+        dz = (m[2, 0] * nx + m[2, 1] * ny + m[2, 2] + m[2, 3]) / ew
+    R = view.world_from_eye
+    r, g, b = radiance(env, R[0, 0] * dx + R[0, 1] * dy + R[0, 2] * dz, R[1, 0] * dx + R[1, 1] * dy + R[1, 2] * dz,
+                       R[2, 0] * dx + R[2, 1] * dy + R[2, 2] * dz)
+    _store(color, x, y, r, g, b, 1.0, finish)
 
 
 @njit(cache=True, parallel=True)
-def _shade_pixels(p_eye, n_eye, base, ambient, emission, rough_metal, mat_idx, params, lights, visibility,
-                  scene_ambient, local_viewer, out):
-    for i in prange(p_eye.shape[0]):
-        px, py, pz = p_eye[i, 0], p_eye[i, 1], p_eye[i, 2]
-        nx, ny, nz = n_eye[i, 0], n_eye[i, 1], n_eye[i, 2]
-        if local_viewer:
-            d = math.sqrt(px * px + py * py + pz * pz)
-            vx, vy, vz = (-px / d, -py / d, -pz / d) if d > 0.0 else (0.0, 0.0, 1.0)
+def _resolve(color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, finish):
+    # a parallel loop takes arrays and numbers: the groups are taken apart here and put
+    # together again in each row's call
+    c0, c1, c2, c3, c4 = ch
+    rows, ambient, maps = lights
+    s0, s1, s2, s3, s4, s5, s6, s7, s8, s9 = maps
+    e0, e1, e2, e3 = env
+    t0, t1, t2, t3 = tex
+    v0, v1, v2, v3, v4 = view
+    o0, o1, o2, o3, o4 = ao
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11 = finish
+    for y in prange(ids.shape[0]):
+        _resolve_row(y, color, attrs, ids, Channels(c0, c1, c2, c3, c4), mats, gl_mats,
+                     Lights(rows, ambient, ShadowMaps(s0, s1, s2, s3, s4, s5, s6, s7, s8, s9)),
+                     EnvironmentLight(e0, e1, e2, e3), Textures(t0, t1, t2, t3), View(v0, v1, v2, v3, v4),
+                     Occlusion(o0, o1, o2, o3, o4), Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11))
+
+
+@njit(cache=True)
+def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, finish):
+    """Shade row ``y``."""
+    W = ids.shape[1]
+    n_lights = lights.rows.shape[0]
+    has_env = env.levels.shape[0] > 0
+    R = view.world_from_eye
+    vis = np.ones(max(n_lights, 1))
+    dimmed = np.empty((max(n_lights, 1), LIGHT_SIZE))
+    colour = np.empty(4)
+    for x in range(W):
+        o = ids[y, x, 0]
+        if o == 0:
+            if has_env and finish.background:
+                _background(color, x, y, env, view, finish)
+            continue
+        row = mats[o]
+        flags = int(row[MT_FLAGS])
+        if not flags & MF_SHADED:
+            continue
+        A = attrs[y, x]
+        px, py, pz = np.float64(A[ch.position]), np.float64(A[ch.position + 1]), np.float64(A[ch.position + 2])
+        nx, ny, nz = _normalized(np.float64(A[ch.normal]), np.float64(A[ch.normal + 1]),
+                                 np.float64(A[ch.normal + 2]))
+        back = False
+        if flags & MF_DOUBLE_SIDED:     # the face towards the eye (along the view axis, parallel)
+            facing = nz if view.parallel else -(nx * px + ny * py + nz * pz)
+            if facing < 0.0:
+                nx, ny, nz, back = -nx, -ny, -nz, True
+        for k in range(4):
+            colour[k] = A[ch.color + k]
+        if flags & MF_VERTEX_COLORS:
+            ar, ag, ab = colour[0], colour[1], colour[2]
+        else:
+            ar, ag, ab = row[MT_AMBIENT], row[MT_AMBIENT + 1], row[MT_AMBIENT + 2]
+        er, eg, eb = row[MT_EMISSION], row[MT_EMISSION + 1], row[MT_EMISSION + 2]
+        rough, metal = row[MT_ROUGHNESS], row[MT_METALLIC]
+        occluded = 1.0
+        tr = tg = tb = 1.0             # the base texture, for GL's equation
+        if ch.texcoord >= 0:
+            s, t = np.float64(A[ch.texcoord]), np.float64(A[ch.texcoord + 1])
+            dsdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord, s)
+            dtdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord + 1, t)
+            dsdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord, s)
+            dtdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord + 1, t)
+            if _has(row, TEX_BASE):
+                tr, tg, tb, ta = _texel(tex, row, TEX_BASE, s, t, dsdx, dtdx, dsdy, dtdy)
+                if not flags & MF_GL_EQUATION:
+                    colour[0], colour[1], colour[2] = colour[0] * tr, colour[1] * tg, colour[2] * tb
+                    ar, ag, ab = ar * tr, ag * tg, ab * tb
+                colour[3] *= ta
+            if _has(row, TEX_EMISSION):
+                r, g, b, _ = _texel(tex, row, TEX_EMISSION, s, t, dsdx, dtdx, dsdy, dtdy)
+                er, eg, eb = er * r, eg * g, eb * b
+            if _has(row, TEX_ALPHA):      # as the core's GL_ALPHA unit: its alpha, or luminance
+                r, g, b, a = _texel(tex, row, TEX_ALPHA, s, t, dsdx, dtdx, dsdy, dtdy)
+                alpha_channel = row[MT_TEXTURES + TEX_ALPHA * TS_SIZE + TS_ALPHA_CHANNEL] > 0.0
+                colour[3] *= a if alpha_channel else (r + g + b) / 3.0
+            if _has(row, TEX_METALLIC_ROUGHNESS):      # glTF: roughness in G, metallic in B
+                _, g, b, _ = _texel(tex, row, TEX_METALLIC_ROUGHNESS, s, t, dsdx, dtdx, dsdy, dtdy)
+                rough, metal = rough * g, metal * b
+            if _has(row, TEX_OCCLUSION):               # glTF: occlusion in R
+                occluded = _texel(tex, row, TEX_OCCLUSION, s, t, dsdx, dtdx, dsdy, dtdy)[0]
+            if ch.tangent >= 0 and (_has(row, TEX_NORMAL) or _has(row, TEX_BUMP)):
+                nx, ny, nz = _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy)
+        if flags & MF_AMBIENT_FROM_BASE:
+            ar, ag, ab = colour[0], colour[1], colour[2]
+        # world space, for the shadow maps and the environment
+        wx = R[0, 0] * px + R[0, 1] * py + R[0, 2] * pz + R[0, 3]
+        wy = R[1, 0] * px + R[1, 1] * py + R[1, 2] * pz + R[1, 3]
+        wz = R[2, 0] * px + R[2, 1] * py + R[2, 2] * pz + R[2, 3]
+        mx = R[0, 0] * nx + R[0, 1] * ny + R[0, 2] * nz
+        my = R[1, 0] * nx + R[1, 1] * ny + R[1, 2] * nz
+        mz = R[2, 0] * nx + R[2, 1] * ny + R[2, 2] * nz
+        for k in range(n_lights):
+            vis[k] = visibility(lights.maps, k, wx, wy, wz, mx, my, mz)
+        if ao.dirs.shape[0]:
+            occluded *= _occlusion(ao, view, px, py, pz, nx, ny, nz)
+        # towards the viewer: the eye for a perspective camera's local viewer, else the view axis
+        if view.local_viewer and not view.parallel:
+            vx, vy, vz = _normalized(-px, -py, -pz)
         else:
             vx, vy, vz = 0.0, 0.0, 1.0
-        p = params[mat_idx[i]]
-        ar, ag, ab = ambient[i, 0], ambient[i, 1], ambient[i, 2]
-        r = emission[i, 0] + ar * scene_ambient[0]
-        g = emission[i, 1] + ag * scene_ambient[1]
-        b = emission[i, 2] + ab * scene_ambient[2]
-        for k in range(lights.shape[0]):
-            L = lights[k]
-            lx, ly, lz, att = light_direction(L, px, py, pz)
-            if att < 0.0:
-                continue
-            r += att * ar * L[L_AMBIENT]
-            g += att * ag * L[L_AMBIENT + 1]
-            b += att * ab * L[L_AMBIENT + 2]
-            v = visibility[k, i] * att
-            if v <= 0.0:
-                continue
-            dr, dg, db, sr, sg, sb = shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, base[i, 0], base[i, 1], base[i, 2],
-                                           rough_metal[i, 0], rough_metal[i, 1])
-            r += v * (dr * L[L_DIFFUSE] + sr * L[L_SPECULAR])
-            g += v * (dg * L[L_DIFFUSE + 1] + sg * L[L_SPECULAR + 1])
-            b += v * (db * L[L_DIFFUSE + 2] + sb * L[L_SPECULAR + 2])
-        out[i, 0], out[i, 1], out[i, 2] = r, g, b
+        if flags & MF_GL_EQUATION:
+            separate = (flags & MF_SEPARATE_SPECULAR) != 0
+            r, g, b, _, sr, sg, sb = _gl_equation(gl_mats[o, 1 if back else 0], lights, vis, dimmed, px, py, pz,
+                                                  nx, ny, nz, colour, (flags & MF_VERTEX_COLORS) != 0,
+                                                  view.local_viewer, separate)
+            r, g, b = r * tr + sr, g * tg + sg, b * tb + sb
+        else:
+            r, g, b = _brdf_sum(row, lights, vis, px, py, pz, nx, ny, nz, vx, vy, vz, colour[0], colour[1],
+                                colour[2], ar * occluded, ag * occluded, ab * occluded, er, eg, eb, rough, metal)
+        if has_env and (int(row[MT_IBL]) != IBL_NONE or row[MT_IOR] > 0.0 or row[MT_REFLECTION] > 0.0):
+            ux = R[0, 0] * vx + R[0, 1] * vy + R[0, 2] * vz
+            uy = R[1, 0] * vx + R[1, 1] * vy + R[1, 2] * vz
+            uz = R[2, 0] * vx + R[2, 1] * vy + R[2, 2] * vz
+            r, g, b = _image_light(env, row, r, g, b, colour[0], colour[1], colour[2], mx, my, mz, ux, uy, uz,
+                                   occluded, rough, metal)
+        if finish.fog_mode:
+            f = fog_factor(finish.fog_mode, abs(pz), finish.fog_start, finish.fog_end, finish.fog_density)
+            fc = finish.fog_color
+            r, g, b = f * r + (1.0 - f) * fc[0], f * g + (1.0 - f) * fc[1], f * b + (1.0 - f) * fc[2]
+        _store(color, x, y, r, g, b, colour[3], finish)
 
 
-def shade_pixels(p_eye, n_eye, base, ambient, emission, rough_metal, mat_idx, params, lights, visibility,
-                 scene_ambient, local_viewer=True):
-    """Light ``P`` visible points.
+@njit(cache=True)
+def _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy):
+    """The normal bent by the material's normal map (tangent space) or bump map (the height
+    image's differences along s and t, ``MT_BUMP_HEIGHT`` high)."""
+    M = row[MT_TANGENT_FROM:MT_TANGENT_FROM + 9]
+    ox, oy, oz, sign = (np.float64(A[ch.tangent]), np.float64(A[ch.tangent + 1]), np.float64(A[ch.tangent + 2]),
+                        np.float64(A[ch.tangent + 3]))
+    tx, ty, tz = M[0] * ox + M[1] * oy + M[2] * oz, M[3] * ox + M[4] * oy + M[5] * oz, M[6] * ox + M[7] * oy + M[8] * oz
+    d = tx * nx + ty * ny + tz * nz
+    tx, ty, tz = _normalized(tx - d * nx, ty - d * ny, tz - d * nz)
+    sign = -1.0 if sign < 0.0 else 1.0
+    bx, by, bz = (ny * tz - nz * ty) * sign, (nz * tx - nx * tz) * sign, (nx * ty - ny * tx) * sign
+    if _has(row, TEX_NORMAL):
+        r, g, b, _ = _texel(tex, row, TEX_NORMAL, s, t, dsdx, dtdx, dsdy, dtdy)
+        k = row[MT_NORMAL_SCALE]
+        u, v, w = (2.0 * r - 1.0) * k, (2.0 * g - 1.0) * k, 2.0 * b - 1.0
+        return _normalized(tx * u + bx * v + nx * w, ty * u + by * v + ny * w, tz * u + bz * v + nz * w)
+    # the height's change along s and t, from the texels a step (one texel of level 0) away
+    step_s, step_t = row[MT_BUMP_STEP_S], row[MT_BUMP_STEP_T]
+    h0 = _height(tex, row, s, t)
+    dh_ds = (_height(tex, row, s + step_s, t) - h0) / step_s
+    dh_dt = (_height(tex, row, s, t + step_t) - h0) / step_t
+    k = row[MT_BUMP_HEIGHT]
+    return _normalized(nx - k * (dh_ds * tx + dh_dt * bx), ny - k * (dh_ds * ty + dh_dt * by),
+                       nz - k * (dh_ds * tz + dh_dt * bz))
+
+
+@njit(cache=True)
+def _height(tex, row, s, t):
+    """The bump map's height at (s, t): its level 0's mean of R, G and B."""
+    base = MT_TEXTURES + TEX_BUMP * TS_SIZE
+    u = int(row[base + TS_UNIT])
+    lod = level_of_detail(tex.levels, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, u, tex.ui, tex.uf)     # magnified: level 0
+    r, g, b, _ = sample(tex.texels, tex.levels, s * row[base + TS_SCALE_S] + row[base + TS_OFFSET_S],
+                        t * row[base + TS_SCALE_T] + row[base + TS_OFFSET_T], 0.0, lod, u, tex.ui, tex.uf)
+    return (r + g + b) / 3.0
+
+
+def linear_depth(window_depth, clip_from_eye):
+    """``-z_eye`` from window depths in [0, 1] (the default depth range); inf where it is 1."""
+    P = clip_from_eye
+    ndc = 2.0 * window_depth.astype(np.float64) - 1.0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        z_eye = (P[2, 3] - ndc * P[3, 3]) / (ndc * P[3, 2] - P[2, 2])
+    return np.ascontiguousarray(np.where(window_depth >= 1.0, np.inf, -z_eye))
+
+
+def resolve(fb, gbuffer, channels, materials, gl_materials, lights, environment, textures, view,
+            occlusion=NO_OCCLUSION, finish=None):
+    """Shade every pixel of ``gbuffer`` whose object's material row has ``MF_SHADED`` into
+    ``fb`` (and, with an environment shown as background, the pixels where nothing is).
 
     Parameters
     ----------
-    p_eye, n_eye : (P, 3) float64
-        Eye-space positions and unit normals (facing the viewer).
-    base, ambient, emission : (P, 3) float64
-        Per point: the model's base (diffuse) colour, the ambient reflectance, the emitted colour.
-    rough_metal : (P, 2) float64
-        Per point: roughness and metallic (for the models that read them).
-    mat_idx : (P,) int32
-        Rows of ``params``.
-    params : (M, brdf.P_COUNT) float64
-    lights : (L, LIGHT_SIZE) float64, eye space (:func:`softgl.core.lighting.pack_light`).
-    visibility : (L, P) float32, each light's shadow visibility in [0, 1].
-    scene_ambient : (3,) float64
-
-    Returns
-    -------
-    (P, 3) float64, linear and unclamped.
+    fb : Framebuffer
+        Its colour is written; its depth (after every opaque draw) is what SSAO reads.
+    gbuffer : :class:`softgl.core.gbuffer.GBuffer`
+    channels : :class:`Channels`
+    materials : (objects + 1, MT_COUNT) float64, row 0 unused
+    gl_materials : (objects + 1, 2, MATERIAL_SIZE) float64, GL's rows (front, back)
+    lights : :class:`Lights`
+    environment : :class:`softgl.core.image_light.EnvironmentLight`
+    textures : :class:`Textures`
+    view : :class:`View`
+    occlusion : :class:`Occlusion`
+    finish : :class:`Finish`
     """
-    out = np.empty((len(p_eye), 3))
-    if len(p_eye):
-        _shade_pixels(np.ascontiguousarray(p_eye, np.float64), np.ascontiguousarray(n_eye, np.float64),
-                      np.ascontiguousarray(base, np.float64), np.ascontiguousarray(ambient, np.float64),
-                      np.ascontiguousarray(emission, np.float64), np.ascontiguousarray(rough_metal, np.float64),
-                      np.ascontiguousarray(mat_idx, np.int32),
-                      np.ascontiguousarray(params, np.float64), np.ascontiguousarray(lights, np.float64),
-                      np.ascontiguousarray(visibility, np.float32), np.asarray(scene_ambient, np.float64)[:3],
-                      bool(local_viewer), out)
-    return out
+    if occlusion.dirs.shape[0]:
+        occlusion = occlusion._replace(depth=linear_depth(fb.depth, view.clip_from_eye))
+    _resolve(fb.color, gbuffer.attrs, gbuffer.ids, channels, np.ascontiguousarray(materials, np.float64),
+             np.ascontiguousarray(gl_materials, np.float64), lights, environment, textures, view, occlusion, finish)

@@ -340,8 +340,8 @@ def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
     return SHORTCUT_NONE
 
 
-def pack_units(units):
-    """Pack up to MAX_TEXTURE_UNITS :class:`TextureUnit` for the kernels.
+def pack_units(units, count=MAX_TEXTURE_UNITS):
+    """Pack up to ``count`` (GL's MAX_TEXTURE_UNITS) :class:`TextureUnit` for the kernels.
 
     All units share one texel array and one level table (the kernels index them by the
     unit's U_LEVEL_ROW; a level row holds absolute texel offsets), so no per-unit array
@@ -351,11 +351,11 @@ def pack_units(units):
     -------
     texels : (T, 4) uint8
     levels : (L, 4) int64, rows of (first texel, width, height, depth)
-    unit_i : (MAX_TEXTURE_UNITS, U_I_COUNT) int64
-    unit_f : (MAX_TEXTURE_UNITS, U_F_COUNT) float64
+    unit_i : (count, U_I_COUNT) int64
+    unit_f : (count, U_F_COUNT) float64
     n_units : int, one past the last enabled unit (0: no texturing)
     """
-    n = MAX_TEXTURE_UNITS
+    n = count
     ui = np.zeros((n, U_I_COUNT), np.int64)
     uf = np.zeros((n, U_F_COUNT), np.float64)
     n_units = 0
