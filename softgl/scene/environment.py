@@ -52,12 +52,8 @@ def uv_to_directions(u, v):
 
 def _lookup(img, d):
     """Bilinear radiance ``(..., 3)`` of ``img`` along directions ``d (..., 3)``."""
-    from ._kernels import equirect_lookup
-    flat = np.ascontiguousarray(np.asarray(d, np.float64).reshape(-1, 3))
-    out = np.empty((len(flat), 3))
-    if len(flat):
-        equirect_lookup(np.ascontiguousarray(img, np.float64), flat, out)
-    return out.reshape(np.shape(d)[:-1] + (3,))
+    from ..core.image_light import lookup
+    return lookup(img, d).reshape(np.shape(d)[:-1] + (3,))
 
 
 def _grid(h, w):
@@ -125,20 +121,9 @@ class Environment:
         env = cls(out, **kwargs)
         return env
 
-    def sample(self, d, roughness=None):
-        """Radiance ``(P, 3)`` arriving from world directions ``d (P, 3)``; with ``roughness
-        (P,)``, prefiltered for a GGX lobe of that roughness."""
-        if roughness is None:
-            return _lookup(self.radiance, d)
-        levels = self.prefiltered()
-        x = np.clip(np.asarray(roughness), 0.0, 1.0) * (len(levels) - 1)
-        k = np.minimum(np.floor(x).astype(int), len(levels) - 2)
-        f = (x - k)[:, None]
-        out = np.empty((len(d), 3))
-        for level in np.unique(k):
-            sel = k == level
-            out[sel] = _lookup(levels[level], d[sel]) * (1 - f[sel]) + _lookup(levels[level + 1], d[sel]) * f[sel]
-        return out
+    def sample(self, d):
+        """Radiance ``(P, 3)`` arriving from world directions ``d (P, 3)``."""
+        return _lookup(self.radiance, d)
 
     # --- diffuse: irradiance from 9 spherical harmonics ---------------------------------
     def _sh_coefficients(self):
@@ -154,11 +139,12 @@ class Environment:
             self._sh = basis.T @ (img.reshape(-1, 3) * solid)       # (9, 3)
         return self._sh
 
-    def irradiance(self, n):
-        """``E(n) = integral of L(w) max(0, n . w) dw``, ``(P, 3)``, for unit normals ``n (P, 3)``."""
+    def irradiance_sh(self):
+        """``(9, 3)``: the irradiance's coefficients, ``E(n) = sum_k Y_k(n) c_k`` (each band's
+        cosine-lobe factor applied): what :func:`softgl.core.image_light.irradiance` reads."""
         a = np.array([math.pi, 2 * math.pi / 3, 2 * math.pi / 3, 2 * math.pi / 3,
                       math.pi / 4, math.pi / 4, math.pi / 4, math.pi / 4, math.pi / 4])
-        return np.maximum(_sh_basis(n) @ (self._sh_coefficients() * a[:, None]), 0.0)
+        return self._sh_coefficients() * a[:, None]
 
     # --- specular: GGX-prefiltered levels ----------------------------------------------
     def prefiltered(self, samples=48):
@@ -244,18 +230,9 @@ def _dfg_table(samples=512):
     return A / samples, B / samples
 
 
-def env_brdf(f0, roughness, n_dot_v):
-    """``F0 A + B`` per point from the split-sum DFG table (:func:`_dfg_table`); ``f0 (P, 3)``."""
+def dfg_table():
+    """The split-sum table ``(A, B)``, made once (:func:`_dfg_table`)."""
     global _DFG
     if _DFG is None:
         _DFG = _dfg_table()
-    A, B = _DFG
-    x = np.clip(n_dot_v * DFG_SIZE - 0.5, 0, DFG_SIZE - 1)
-    y = np.clip(roughness * DFG_SIZE - 0.5, 0, DFG_SIZE - 1)
-    x0, y0 = np.minimum(x.astype(int), DFG_SIZE - 2), np.minimum(y.astype(int), DFG_SIZE - 2)
-    fx, fy = x - x0, y - y0
-
-    def bilinear(t):
-        return (t[x0, y0] * (1 - fx) * (1 - fy) + t[x0 + 1, y0] * fx * (1 - fy) + t[x0, y0 + 1] * (1 - fx) * fy
-                + t[x0 + 1, y0 + 1] * fx * fy)
-    return f0 * bilinear(A)[:, None] + bilinear(B)[:, None]
+    return _DFG

@@ -6,6 +6,7 @@ import numpy as np
 from .camera import Camera, PerspectiveCamera
 from .light import AmbientLight, Light
 from .mesh import Mesh
+from .settings import ShadowSettings
 from ._checks import rgba as _rgba
 from .transform import as_matrix
 
@@ -100,6 +101,9 @@ class Scene:
         GL_LIGHT_MODEL_LOCAL_VIEWER; default True (what a camera in a scene implies; GL's
         default is False).
 
+    ``srgb`` (attribute): None (default) encodes the colour as sRGB when a material is
+    physically based, True or False always or never (see :meth:`encodes_srgb`).
+
     A scene without lights is drawn under :meth:`default_lights` (a key, fill and rim light
     that move with the camera), so a loaded model alone shows its shape.
     """
@@ -118,13 +122,23 @@ class Scene:
         self.fog = fog
         self.local_viewer = bool(local_viewer)
         self.name = name
-        from .shadows import ShadowSettings
         self.shadow_settings = ShadowSettings()
         self.environment = None           # an Environment: reflections, refraction, image-based light
         self.ambient_occlusion = None     # an AmbientOcclusion: screen-space AO, off by default
         self.tone_mapping = "clamp"       # "clamp", "reinhard" or "aces" (the per-pixel path)
         self.exposure = 1.0
-        self.srgb = False                 # encode the per-pixel path's output as sRGB
+        self.srgb = None                  # sRGB output: True, False, or None: if a material is physically based
+
+    PHYSICAL_MODELS = ("gltf_pbr", "cook_torrance")
+
+    def encodes_srgb(self):
+        """Whether the frame's colour is sRGB-encoded: ``srgb`` when set, else when a material is
+        physically based (a linear workflow, as glTF viewers and pyrender have it). GL's
+        fixed-function materials alone keep GL's output, which is not encoded."""
+        if self.srgb is not None:
+            return bool(self.srgb)
+        return any(node.mesh.material.lit and node.mesh.material.model in self.PHYSICAL_MODELS
+                   for node, _, _ in self.instances())
 
     def add(self, item, transform=None, pose=None, name=None, id=None, parent_node=None):
         """Add a :class:`Mesh` or :class:`Node`, a light or a camera; returns what was added (a

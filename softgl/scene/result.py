@@ -6,7 +6,6 @@ import os
 import numpy as np
 
 from ..core.kernel_lock import KERNELS
-from . import _kernels
 
 OUTPUTS = ("color", "depth", "normals", "ids")
 
@@ -32,15 +31,17 @@ class RenderResult:
     mask : (H, W) bool
         Where a mesh is.
 
-    ``depth``, ``normals``, ``ids``, ``primitive_ids`` and ``mask`` come from one extra pass
-    that records the triangle seen at each pixel centre and solves for the point exactly
-    (float64), so they are exact where the colour is an 8-bit image of the same coverage.
-    It runs on the first access, with the meshes as they are then.
+    ``depth``, ``normals``, ``ids``, ``primitive_ids`` and ``mask`` come from the G-buffer
+    that the colour's pass records (:mod:`softgl.core.gbuffer`): the perspective-correct
+    eye-space position and normal of the fragment each pixel kept, the mesh and its
+    triangle (or point). With ``supersample``, whose colour is drawn larger, a G-buffer pass
+    at the output size makes them on first access.
     """
 
-    def __init__(self, color, frame, depth_empty=np.inf):
+    def __init__(self, color, frame, depth_empty=np.inf, gbuffer=None):
         self.color = color
         self._frame = frame
+        self._gbuffer = gbuffer             # a GBuffer, or a function that makes one
         self._visible = None
         self.depth_empty = float(depth_empty)
 
@@ -53,46 +54,49 @@ class RenderResult:
         return self.color.shape[0]
 
     # --- the visible point per pixel ------------------------------------------------------
-    def _solve(self):
-        from .render import triangle_buffer
-        if self._visible is not None:
-            return self._visible
-        with KERNELS:
-            self._visible = self._visible_points(triangle_buffer)
+    def _planes(self):
+        """The G-buffer's planes top row first: attributes, object slots, primitive indices."""
+        if self._visible is None:
+            gb = self._gbuffer
+            if callable(gb):
+                with KERNELS:
+                    gb = gb()
+            self._visible = (gb.attrs[::-1], gb.ids[::-1, :, 0], gb.ids[::-1, :, 1])
+            self._cache = {}
         return self._visible
 
-    def _visible_points(self, triangle_buffer):
-        frame = self._frame
-        H, W = frame.height, frame.width
-        key = triangle_buffer(frame)
-        depth = np.full((H, W), np.inf, np.float32)     # the kernel writes where key > 0
-        normals = np.zeros((H, W, 3), np.float32)
-        ids = np.zeros((H, W), np.int32)
-        prims = np.full((H, W), -1, np.int32)
-        if frame.instances:
-            _kernels.visible_points(key, W, H, *_frame_arrays(frame), depth, normals, ids, prims)
-        depth[key == 0] = self.depth_empty
-        return depth, normals, ids, prims
-
-    @property
-    def depth(self):
-        return self._solve()[0]
-
-    @property
-    def normals(self):
-        return self._solve()[1]
-
-    @property
-    def ids(self):
-        return self._solve()[2]
-
-    @property
-    def primitive_ids(self):
-        return self._solve()[3]
+    def _cached(self, name, make):
+        attrs, slots, prims = self._planes()
+        if name not in self._cache:
+            self._cache[name] = make(attrs, slots, prims)
+        return self._cache[name]
 
     @property
     def mask(self):
-        return self._solve()[2] != 0
+        return self._cached("mask", lambda attrs, slots, prims: slots > 0)
+
+    @property
+    def depth(self):
+        return self._cached("depth", lambda attrs, slots, prims: np.where(
+            slots > 0, -attrs[..., 2], np.float32(self.depth_empty)).astype(np.float32))
+
+    @property
+    def normals(self):
+        def make(attrs, slots, prims):
+            world_from_eye = np.linalg.inv(self._frame.eye_from_world)[:3, :3].astype(np.float32)
+            n = np.ascontiguousarray(attrs[..., 3:6]) @ world_from_eye.T
+            n /= np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), np.float32(1e-30))
+            n[slots == 0] = 0.0
+            return n
+        return self._cached("normals", make)
+
+    @property
+    def ids(self):
+        return self._cached("ids", lambda attrs, slots, prims: self._frame.object_ids[slots])
+
+    @property
+    def primitive_ids(self):
+        return self._cached("primitive_ids", lambda attrs, slots, prims: np.where(slots > 0, prims, -1).astype(np.int32))
 
     def output(self, name):
         """One output by name: ``"color"``, ``"depth"``, ``"normals"`` or ``"ids"``."""
@@ -166,25 +170,3 @@ class RenderResult:
 
     def __repr__(self):
         return f"RenderResult({self.width}x{self.height})"
-
-
-def _frame_arrays(frame, instances=None):
-    """The frame's meshes end to end, numbered as :func:`triangle_buffer` numbers their triangles:
-    clip-space positions, eye-space z and world normals per vertex; corners, object id and
-    index within the mesh per triangle."""
-    p_clip, z_eye, n_world, tris, tri_object, tri_local = [], [], [], [], [], []
-    first = 0
-    for mesh, world, oid in frame.instances if instances is None else instances:
-        p = np.concatenate([mesh.positions, np.ones((len(mesh.positions), 1))], 1)
-        p_eye = p @ (frame.eye_from_world @ world).T
-        p_clip.append(p_eye @ frame.clip_from_eye.T)
-        z_eye.append(p_eye[:, 2])
-        n_world.append(mesh.normals @ np.linalg.inv(world[:3, :3]))     # the inverse transpose, applied to rows
-        # a point is a triangle with three equal corners: it solves to its own vertex
-        corners = np.repeat(np.arange(len(mesh.positions))[:, None], 3, 1) if mesh.mode == "points" else mesh.indices
-        tris.append(corners + first)
-        tri_object.append(np.full(len(corners), oid, np.int32))
-        tri_local.append(np.arange(len(corners), dtype=np.int32))
-        first += len(mesh.positions)
-    return (np.concatenate(p_clip), np.concatenate(z_eye), np.concatenate(n_world),
-            np.concatenate(tris).astype(np.int64), np.concatenate(tri_object), np.concatenate(tri_local))

@@ -6,13 +6,11 @@ pipeline from its own point of view, and shaded points compare their depth in th
 - Spot lights: a perspective view down the spot direction, ``2 * spot_cutoff`` wide.
 - Point lights: a cube of six 90-degree views (cube shadow map).
 
-The lookup is percentage-closer filtering (PCF): the share of the ``(2 r + 1)^2`` texels
+The lookup (:mod:`softgl.core.shadow_map`, in the deferred stage) is percentage-closer filtering (PCF): the share of the ``(2 r + 1)^2`` texels
 around the point that are not nearer the light than the point, minus ``bias`` (in window
 depth). The depth pass also uses glPolygonOffset(``offset_factor``, ``offset_units``), as
 GL programs do, against self-shadowing acne.
 """
-from dataclasses import dataclass
-
 import numpy as np
 
 from ..core import state as cs
@@ -22,28 +20,11 @@ from ..core.pipeline import DrawCall, Geometry, draw
 from ..core.vertex import Lighting
 from .camera import OrthographicCamera, PerspectiveCamera
 from .light import DirectionalLight, SpotLight
+from .settings import ShadowSettings  # noqa: F401  (its home before settings.py)
 from .transform import look_at
 
 
 NORMAL_OFFSET_TEXELS = 1.5
-
-
-@dataclass
-class ShadowSettings:
-    """Shadow map size in texels, PCF radius in texels, depth bias and polygon offset."""
-    size: int = 1024
-    pcf: int = 1
-    bias: float = 2e-4
-    offset_factor: float = 2.0
-    offset_units: float = 4.0
-
-    def __post_init__(self):
-        if isinstance(self.size, bool) or not isinstance(self.size, (int, np.integer)) or not 16 <= self.size <= 8192:
-            raise ValueError(f"shadow map size must be an integer from 16 to 8192, got {self.size!r}")
-        if isinstance(self.pcf, bool) or not isinstance(self.pcf, (int, np.integer)) or not 0 <= self.pcf <= 8:
-            raise ValueError(f"shadow pcf radius must be an integer from 0 to 8, got {self.pcf!r}")
-        if not 0.0 <= float(self.bias) < 0.1:
-            raise ValueError(f"shadow bias must be in [0, 0.1) (window depth units), got {self.bias!r}")
 
 
 class _View:
@@ -117,30 +98,3 @@ def shadow_views(light, eye_from_world, box, instances, settings):
             views.append(_depth_pass(instances, _perspective(90.0, near, far) @ view, settings, 2.0 / settings.size,
                                      True))
     return views
-
-
-def _lookup(view, p_world, n_world, settings):
-    from ._kernels import shadow_lookup
-    out = np.empty(len(p_world))
-    if len(p_world):
-        shadow_lookup(np.ascontiguousarray(p_world, np.float64), np.ascontiguousarray(n_world, np.float64),
-                      np.ascontiguousarray(view.clip_from_world, np.float64), view.depth, float(view.texel),
-                      bool(view.perspective), NORMAL_OFFSET_TEXELS, float(settings.bias), int(settings.pcf), out)
-    return out
-
-
-def visibility(views, light, eye_from_world, p_world, n_world, settings):
-    """``(P,)`` share of ``light`` reaching each point (1: unshadowed); ``n_world`` are the
-    points' unit normals."""
-    if len(views) == 1:
-        return _lookup(views[0], p_world, n_world, settings)
-    world_from = light._world_from(eye_from_world)
-    to_point = p_world - (world_from @ np.append(light.position, 1.0))[:3]
-    axis = np.argmax(np.abs(to_point), axis=1)
-    face = 2 * axis + (np.take_along_axis(to_point, axis[:, None], 1)[:, 0] < 0)
-    out = np.ones(len(p_world))
-    for k, view in enumerate(views):
-        sel = face == k
-        if sel.any():
-            out[sel] = _lookup(view, p_world[sel], n_world[sel], settings)
-    return out
