@@ -36,6 +36,7 @@ def mitsuba_image(bsdf):
 
 def softgl_image(material):
     scene = Scene(ambient=(0, 0, 0, 1), background=(0, 0, 0, 1))
+    scene.srgb = False          # linear radiance, as Mitsuba's film holds it
     scene.add(Mesh.sphere(1.0, 256, 128, material=material))
     scene.add(DirectionalLight(LIGHT, diffuse=(1, 1, 1), specular=(1, 1, 1)))
     scene.add(OrthographicCamera(height=2.4, width=2.4).look_at((0, 0, 5)))

@@ -23,11 +23,19 @@ def test_depth_and_normals_of_a_tilted_plane_are_exact():
     ys, xs = np.nonzero(r.mask)
     assert len(ys) > 0.5 * W * H
     tan = math.tan(math.radians(25))
-    dx = ((xs + 0.5) / W * 2 - 1) * tan * W / H
-    dy = (1 - (ys + 0.5) / H * 2) * tan
-    rays = np.stack([dx, dy, -np.ones_like(dx)], 1)            # points on the ray have -z = t
-    t = (p0 @ n_world) / (rays @ n_world)
-    assert np.allclose(r.depth[ys, xs], t, rtol=1e-5)
+
+    def ray_depth(ox, oy):
+        """Where the ray through the pixel centre moved by (ox, oy) pixels meets the plane."""
+        dx = ((xs + 0.5 + ox) / W * 2 - 1) * tan * W / H
+        dy = (1 - (ys + 0.5 + oy) / H * 2) * tan
+        rays = np.stack([dx, dy, -np.ones_like(dx)], 1)            # points on the ray have -z = t
+        return (p0 @ n_world) / (rays @ n_world)
+    # the rasterizer puts vertices on a 1/256-pixel grid: the depth is the ray's at the centre
+    # within half a grid step either way (and float32's rounding)
+    near = [ray_depth(ox, oy) for ox in (-1 / 512, 1 / 512) for oy in (-1 / 512, 1 / 512)]
+    lo, hi = np.min(near, axis=0) * (1 - 1e-6), np.max(near, axis=0) * (1 + 1e-6)
+    assert np.all((r.depth[ys, xs] >= lo) & (r.depth[ys, xs] <= hi))
+    assert np.allclose(r.depth[ys, xs], ray_depth(0, 0), rtol=1e-4)
     sign = np.sign(r.normals[ys[0], xs[0]] @ n_world)
     assert np.allclose(r.normals[ys, xs], sign * n_world, atol=1e-5)
     assert np.all(np.isinf(r.depth[~r.mask])) and not r.normals[~r.mask].any()

@@ -95,7 +95,10 @@ def gl_program(scene):
             gl.glPushMatrix()
             gl.glMultMatrixf(world.T.astype(np.float32))
             gl.glEnable(gl.GL_LIGHTING)
-            gl.glShadeModel(gl.GL_FLAT if m.shading == "flat" else gl.GL_SMOOTH)
+            if m.shading == "phong":
+                gl.glShadeModel(gl.GL_PHONG_WIN)          # softgl.gl's (Mesa has no Phong shading)
+            else:
+                gl.glShadeModel(gl.GL_FLAT if m.shading == "flat" else gl.GL_SMOOTH)
             face = gl.GL_FRONT_AND_BACK
             gl.glMaterialfv(face, gl.GL_AMBIENT, m.ambient)
             gl.glMaterialfv(face, gl.GL_DIFFUSE, [*m.diffuse[:3], m.diffuse[3] * m.alpha])
@@ -154,6 +157,22 @@ def test_scene_matches_the_gl_program_pixel_for_pixel():
     assert len(np.unique(ref[..., :3].reshape(-1, 3), axis=0)) > 100, "the GL image is nearly blank"
     d = np.abs(got.astype(int) - ref.astype(int)).max()
     assert d == 0, f"scene API and softgl.gl differ by up to {d}/255"
+
+
+def test_phong_shading_is_gl_phong_win_pixel_for_pixel():
+    """``Material(shading="phong")`` runs the function GL_PHONG_WIN runs in the rasterizer: GL's
+    equation per fragment, so the scene and the facade give the same pixels (and differ from
+    Gouraud shading)."""
+    scene = build_scene()
+    gouraud = softgl.render(scene, W, H).color
+    for node, _, _ in scene.instances():
+        if node.mesh.material.shading == "smooth":
+            node.mesh.material.shading = "phong"
+    got = softgl.render(scene, W, H).color
+    ref = render_softgl(gl_program(scene), W, H)
+    d = np.abs(got.astype(int) - ref.astype(int)).max()
+    assert d == 0, f"scene API and softgl.gl's GL_PHONG_WIN differ by up to {d}/255"
+    assert (np.abs(got.astype(int) - gouraud.astype(int)).max(axis=2) > 4).sum() > 100
 
 
 def test_the_gl_program_matches_mesa(mesa):
