@@ -18,6 +18,8 @@ os.environ["PYTHONPATH"] = os.pathsep.join([str(REPO)] + [p for p in os.environ.
 import numpy as np
 import pytest
 
+from .pixel_agreement import agreement, clear_colour_bytes
+
 FAILURES = Path(os.environ.get("SOFTGL_TEST_OUT", Path(__file__).resolve().parent.parent / "test-failures"))
 
 
@@ -79,16 +81,24 @@ def save_failure(name, expected, actual):
     return FAILURES / f"{name}.diff.png"
 
 
-def assert_images_match(name, expected, actual, tol=2, min_share=0.995):
-    """At least ``min_share`` of pixels within ``tol`` of 255 in every RGB channel."""
+def assert_images_match(name, expected, actual, tol=2, min_share=0.995, background=None, allow_blank=False):
+    """At least ``min_share`` of the pixels either image draws within ``tol`` of 255 in every
+    RGB channel (tests/pixel_agreement.py: the share is over the union of the pixels that
+    differ from ``background``, by default the colour of the reference's corners). When
+    neither image draws anything the test fails, unless ``allow_blank`` (drawing nothing is
+    the point), where both images must then be the background alone."""
     assert expected.shape == actual.shape, f"{name}: shape {actual.shape} != {expected.shape}"
-    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
-    share = float((d <= tol).mean())
-    if share < min_share:
+    a = agreement(expected, actual, tol, background)
+    if a.drawn == 0:
+        if allow_blank:
+            return 1.0
+        pytest.fail(f"{name}: neither image draws anything: every pixel is the background {a.background}")
+    if a.share < min_share:
         where = save_failure(name, expected, actual)
-        pytest.fail(f"{name}: {share:.4%} of pixels within {tol}/255 (need {min_share:.1%}), "
-                    f"max difference {d.max()}; images in {where.parent}")
-    return share
+        pytest.fail(f"{name}: {a.share:.4%} of the {a.drawn} pixels either image draws (on background "
+                    f"{a.background}) within {tol}/255 (need {min_share:.1%}): {a.mismatched} differ, "
+                    f"max difference {a.max_difference}; images in {where.parent}")
+    return a.share
 
 
 @pytest.fixture(scope="session")
@@ -100,13 +110,21 @@ def mesa():
 def compare(mesa, request):
     """``compare(draw, w, h)``: draw on Mesa and softgl, assert they agree; returns both images."""
     def run(draw, width=96, height=72, tol=2, min_share=0.995, name=None, allow_blank=False):
-        ref = mesa.render(draw, width, height)
+        clear = {}
+
+        def draw_and_note_clear(GL):
+            draw(GL)
+            clear["rgba"] = GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE)
+
+        ref = mesa.render(draw_and_note_clear, width, height)
         got = render_softgl(draw, width, height)
         # a program whose reference is one flat colour would pass whatever softgl drew, unless
         # drawing nothing is the point (GL_NEVER); then softgl must draw nothing too
         if not allow_blank:
             assert len(np.unique(ref[..., :3].reshape(-1, 3), axis=0)) > 1, "the reference image is blank"
-        assert_images_match(name or request.node.name, ref, got, tol, min_share)
+        # the background the union of drawn pixels is taken against: the program's clear colour
+        assert_images_match(name or request.node.name, ref, got, tol, min_share,
+                            background=clear_colour_bytes(clear["rgba"]), allow_blank=allow_blank)
         return ref, got
     return run
 

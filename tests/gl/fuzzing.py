@@ -12,7 +12,7 @@ both sides. The comparison, per sequence:
 * the state after the sequence: every ``glGetIntegerv``/``glGetFloatv``/``glGetBooleanv`` name
   softgl answers, ``glIsEnabled`` of every capability (and client state), every light, material,
   clip-plane, texture-environment, texgen, texture-parameter and level-parameter query;
-* the framebuffer, when the sequence drew: >= 99.5% of pixels within 2/255.
+* the framebuffer, when the sequence drew: >= 99.5% of the pixels either side draws within 2/255.
 
 ALLOWED lists the differences kept on purpose, each with its reason. tools/fuzz_gl.py runs the
 long version of the suite's fixed set.
@@ -24,6 +24,8 @@ import numpy as np
 from hypothesis import strategies as st
 
 from softgl.gl import _enums as E
+
+from ..pixel_agreement import agreement
 
 SIZE = 16                       # framebuffer width and height of every sequence
 VERTICES = 64                   # client-array elements: every draw reads fewer
@@ -765,10 +767,12 @@ def compare(calls, mesa, names):
         if not _same(g, w) and not allowed(k, g, w, (got["state"], want["state"])):
             diffs.append(f"state {k}: softgl {g}, mesa {w}")
     if want["drew"]:
-        d = np.abs(want["image"][..., :3].astype(int) - got["image"][..., :3].astype(int)).max(axis=2)
-        share = float((d <= 2).mean())
-        if share < 0.995:
-            diffs.append(f"image: {share:.1%} of pixels within 2/255, max difference {d.max()}")
+        # over the pixels either side draws; a random sequence may draw nothing visible
+        # (degenerate or clipped primitives), and then both images are the background alone
+        a = agreement(want["image"], got["image"])
+        if a.drawn and a.share < 0.995:
+            diffs.append(f"image: {a.share:.1%} of the {a.drawn} drawn pixels within 2/255, "
+                         f"max difference {a.max_difference}")
     return diffs
 
 

@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from ..conftest import render_softgl, save_failure
+from ..pixel_agreement import agreement
 from . import accum_programs as ap
 
 
@@ -30,13 +31,13 @@ def test_accum_matches_mesa(mesa, name):
     draw = ap.PROGRAMS[name]
     ref = render_mesa_with_accum(mesa, draw, ap.WIDTH, ap.HEIGHT)
     got = render_softgl(draw, ap.WIDTH, ap.HEIGHT)
-    d = np.abs(ref.astype(int) - got.astype(int)).max(axis=2)
     # the triangles' own rasterization may differ in a few edge pixels; everything the
-    # accumulation buffer adds must not
-    share = float((d == 0).mean())
-    if share < 0.995 or d.max() > 2:
+    # accumulation buffer adds must not: RGBA bytes over the pixels either side draws
+    a = agreement(ref, got, tol=0, channels=4)
+    if a.drawn == 0 or a.share < 0.995 or a.max_difference > 2:
         where = save_failure(f"accum_{name}", ref, got)
-        pytest.fail(f"{name}: {share:.4%} of pixels byte-exact, max difference {d.max()}; images in {where.parent}")
+        pytest.fail(f"{name}: {a.share:.4%} of the {a.drawn} pixels either side draws (on {a.background}) "
+                    f"byte-exact, max difference {a.max_difference}; images in {where.parent}")
 
 
 def test_accum_flat_values_exact(mesa):

@@ -4,24 +4,17 @@ compared value by value, and the error codes."""
 import numpy as np
 import pytest
 
-from ..conftest import render_softgl, save_failure
+from ..conftest import assert_images_match, render_softgl
+from ..pixel_agreement import agreement
 from . import bitmap_programs as bp
 
 
 def assert_sparse_match(name, expected, actual, tol=2, min_share=0.995):
-    """At least ``min_share`` of the pixels that either image draws (differs from the
-    background, the corner pixel of the reference) within ``tol`` in every RGB channel."""
-    bg = expected[0, 0, :3].astype(int)
-    drawn = ((np.abs(expected[..., :3].astype(int) - bg).max(axis=2) > 0)
-             | (np.abs(actual[..., :3].astype(int) - bg).max(axis=2) > 0))
-    assert drawn.sum() > 50, f"{name}: almost nothing drawn ({drawn.sum()} pixels)"
-    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
-    share = float((d[drawn] <= tol).mean())
-    if share < min_share:
-        where = save_failure(name, expected, actual)
-        pytest.fail(f"{name}: {share:.4%} of {drawn.sum()} drawn pixels within {tol}/255 "
-                    f"(need {min_share:.1%}), max difference {d.max()}; images in {where.parent}")
-    return share
+    """:func:`assert_images_match` (over the pixels either image draws, on the reference's
+    corner colour) of a drawing that covers more than 50 pixels."""
+    drawn = agreement(expected, actual, tol).drawn
+    assert drawn > 50, f"{name}: almost nothing drawn ({drawn} pixels)"
+    return assert_images_match(name, expected, actual, tol, min_share)
 
 
 @pytest.mark.parametrize("name", list(bp.PROGRAMS))

@@ -1,6 +1,6 @@
 """softgl against Mesa llvmpipe: the same GL program on both, compared pixel by pixel.
 
-Every test passes when at least 99.5% of pixels agree within 2/255 per channel.
+Every test passes when at least 99.5% of the pixels either side draws agree within 2/255 per channel.
 """
 import math
 

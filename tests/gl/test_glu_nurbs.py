@@ -9,6 +9,7 @@ import pytest
 from softgl import glu as sglu
 
 from ..conftest import assert_images_match, render_softgl, save_failure
+from ..pixel_agreement import agreement
 from . import nurbs_programs as P
 
 SURFACES = {
@@ -91,10 +92,12 @@ def test_trim_curves_cut_the_surface_where_libglu_does(mesa, name):
     got = render_softgl(lambda gl: draw(gl, sglu), P.WIDTH, P.HEIGHT)
     full = render_softgl(lambda gl: P.surface()(gl, sglu), P.WIDTH, P.HEIGHT)
     assert _drawn(full).sum() - _drawn(ref).sum() > 80, "the trim removes nothing"
-    coverage = float((_drawn(ref) == _drawn(got)).mean())
+    # over the pixels either side covers
+    covered = _drawn(ref) | _drawn(got)
+    coverage = float((_drawn(ref) == _drawn(got))[covered].mean())
     if coverage < 0.995:
         save_failure(f"nurbs_trim_{name}", ref, got)
-    assert coverage >= 0.995, f"{coverage:.3%} of pixels agree on being covered"
+    assert coverage >= 0.995, f"{coverage:.3%} of the {covered.sum()} covered pixels agree on being covered"
     assert_images_match(f"nurbs_trim_{name}", ref, got, min_share=share)
 
 
@@ -117,12 +120,11 @@ def test_nurbs_lines_match_libglu(mesa, name):
     draw = LINES[name]
     ref = mesa.render(lambda gl: draw(gl, GLU), P.WIDTH, P.HEIGHT)
     got = render_softgl(lambda gl: draw(gl, sglu), P.WIDTH, P.HEIGHT)
-    drawn = _drawn(ref) | _drawn(got)
-    assert drawn.sum() > 60
-    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(-1)[drawn]
-    if (d <= 2).mean() < 0.97:
+    a = agreement(ref, got)
+    assert a.drawn > 60
+    if a.share < 0.97:
         save_failure(f"nurbs_{name}", ref, got)
-    assert (d <= 2).mean() >= 0.97, f"{(d <= 2).mean():.3%} of the drawn pixels agree"
+    assert a.share >= 0.97, f"{a.share:.3%} of the {a.drawn} drawn pixels agree"
 
 
 def _tessellated(gl, glu, method, **props):

@@ -11,6 +11,7 @@ import pytest
 from softgl import glu as sglu
 
 from ..conftest import assert_images_match, render_softgl
+from ..pixel_agreement import agreement
 
 
 def _star(n, step, r=0.9, cx=0.0, cy=0.0):
@@ -119,11 +120,9 @@ def test_boundary_only_outlines_match_libglu(mesa, name, rule):
     either side draws agree."""
     draw = lambda gl, glu, log: _program(POLYGONS[name], rule, boundary=True)(gl, glu)
     ref, got, _, _ = _both(mesa, draw)
-    drawn = (np.abs(ref[..., :3].astype(int) - ref[0, 0, :3]).max(-1) > 0) | \
-            (np.abs(got[..., :3].astype(int) - got[0, 0, :3]).max(-1) > 0)
-    assert drawn.sum() > 50
-    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(-1)[drawn]
-    assert (d <= 2).mean() >= 0.95, f"{(d <= 2).mean():.3%} of the outline pixels agree"
+    a = agreement(ref, got)
+    assert a.drawn > 50
+    assert a.share >= 0.95, f"{a.share:.3%} of the {a.drawn} outline pixels agree"
 
 
 def _flagged(glu, contours, rule):

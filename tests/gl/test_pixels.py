@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from ..conftest import render_softgl, assert_images_match
+from ..pixel_agreement import agreement
 from . import pixel_programs as pp
 
 
@@ -142,9 +143,9 @@ def test_map_color_red_green_match_mesa(mesa):
     and not compared."""
     ref = mesa.render(map_color_draw, pp.WIDTH, pp.HEIGHT)
     got = render_softgl(map_color_draw, pp.WIDTH, pp.HEIGHT)
-    d = np.abs(ref[..., :2].astype(int) - got[..., :2].astype(int)).max(axis=2)
-    assert (ref[..., :2] != ref[0, 0, :2]).any(axis=2).sum() > 500
-    assert float((d <= 2).mean()) >= 0.995, f"max difference {d.max()}"
+    a = agreement(ref, got, channels=2)
+    assert a.drawn > 500
+    assert a.share >= 0.995, f"{a.share:.4%} of the {a.drawn} drawn pixels agree, max difference {a.max_difference}"
 
 
 def _read_with_transfer(gl):

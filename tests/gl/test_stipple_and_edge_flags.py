@@ -14,17 +14,13 @@ STIPPLE = bytes(((0xF0 if (y // 4) % 2 else 0x0F) ^ (0x81 if y % 8 == k else 0))
 
 
 def compare_sparse(mesa, draw, w=96, h=72, tol=2, min_share=0.995, min_drawn=20):
-    """Compare over the pixels either side draws (lines and points are sparse)."""
-    from ..conftest import render_softgl, save_failure
+    """Compare over the pixels either side draws, at least ``min_drawn`` of them."""
+    from ..conftest import assert_images_match, render_softgl
+    from ..pixel_agreement import agreement
     ref, got = mesa.render(draw, w, h), render_softgl(draw, w, h)
-    drawn = (ref[..., :3].max(2) > 0) | (got[..., :3].max(2) > 0)
-    assert drawn.sum() >= min_drawn, f"only {drawn.sum()} pixels drawn"
-    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(2)[drawn]
-    share = float((d <= tol).mean())
-    if share < min_share:
-        save_failure("sparse", ref, got)
-        pytest.fail(f"{share:.4%} of the {drawn.sum()} drawn pixels within {tol}/255")
-    return share
+    drawn = agreement(ref, got, tol).drawn
+    assert drawn >= min_drawn, f"only {drawn} pixels drawn"
+    return assert_images_match("sparse", ref, got, tol, min_share)
 
 
 @pytest.mark.parametrize("mode", ["GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])

@@ -13,6 +13,11 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+if __package__:
+    from .. import pixel_agreement
+else:                           # run as a script
+    sys.path.insert(0, str(HERE.parent))
+    import pixel_agreement
 PROGRAMS = HERE / "programs"
 REPO = HERE.parent.parent
 
@@ -71,9 +76,10 @@ def run_mesa(name, out):
 
 
 def agreement(expected, actual, tol=2):
-    """The share of pixels within ``tol`` in every RGB channel, and the largest difference."""
-    d = np.abs(expected[..., :3].astype(int) - actual[..., :3].astype(int)).max(axis=2)
-    return float((d <= tol).mean()), int(d.max())
+    """The share of the pixels either frame draws (on the reference's corner colour) within
+    ``tol`` in every RGB channel, and the largest difference (tests/pixel_agreement.py)."""
+    a = pixel_agreement.agreement(expected, actual, tol)
+    return a.share, a.max_difference
 
 
 def main(names):

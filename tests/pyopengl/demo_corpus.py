@@ -17,6 +17,11 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
+if __package__:
+    from .. import pixel_agreement
+else:                           # run as a script
+    sys.path.insert(0, str(HERE.parent))
+    import pixel_agreement
 REPO = HERE.parent.parent
 
 # program (path inside OpenGL_Demo): (loop frames, events[, command-line arguments])
@@ -171,32 +176,15 @@ def run_mesa(program, out, frames, events, timeout=600, args=()):
     return list(data["frames"]), int(data["code"]), p.stderr, str(data["renderer"])
 
 
-def agreement(expected, actual, tol=2, background=None):
-    """The share of pixels within ``tol`` in every RGB channel, and the largest difference.
-    With ``background`` (an RGB triple) the share is over the pixels either side draws
-    (differs from it), as sparse drawings (lines, points, text) are compared."""
-    a, b = expected[..., :3].astype(int), actual[..., :3].astype(int)
-    d = np.abs(a - b).max(axis=2)
-    if background is not None:
-        drawn = (a != background).any(axis=2) | (b != background).any(axis=2)
-        if drawn.any():
-            return float((d[drawn] <= tol).mean()), int(d.max())
-    return float((d <= tol).mean()), int(d.max())
-
-
-SPARSE = 0.2      # a frame whose reference draws on fewer pixels than this share is sparse
-
-
 def frame_agreement(expected, actual):
-    """:func:`agreement` of one frame, over the whole frame, or, for a sparse drawing (lines,
-    points, text: the reference draws over less than SPARSE of it, its top-left pixel taken as
-    the background), over the pixels either side draws."""
+    """The share of the pixels either frame draws (on the reference's corner colour) within
+    2/255 in every RGB channel, and the largest difference (tests/pixel_agreement.py); a
+    frame of another shape agrees nowhere. The share is 0.0 for two frames that draw
+    nothing (BLANK programs are judged by the largest difference alone)."""
     if expected.shape != actual.shape:
         return 0.0, 255
-    background = expected[0, 0, :3]
-    if (expected[..., :3] != background).any(axis=2).mean() < SPARSE:
-        return agreement(expected, actual, background=background)
-    return agreement(expected, actual)
+    a = pixel_agreement.agreement(expected, actual)
+    return a.share, a.max_difference
 
 
 def compare(program, timeout=600):

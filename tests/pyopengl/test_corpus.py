@@ -1,6 +1,6 @@
 """Each program of the PyOpenGL corpus (tests/pyopengl/programs), unmodified, run by
 ``softgl run --offscreen`` and by real PyOpenGL + freeglut on Mesa llvmpipe: the same
-frames, each >= 99.5% of pixels within 2/255, and the same exit code."""
+frames, each >= 99.5% of the pixels either side draws within 2/255, and the same exit code."""
 import numpy as np
 import pytest
 

@@ -1,7 +1,7 @@
 """The GLUT programs of PyOpenGL-Demo 3.1.1 (``pip install PyOpenGL-Demo``; other authors'
 NeHe lessons, redbook and GLUT examples), unmodified, run by ``softgl run --offscreen`` and
 by real PyOpenGL + freeglut on Mesa llvmpipe: both exit 0 with the same frames, each
->= 99.5% of pixels within 2/255 (over the pixels either side draws, for sparse drawings).
+>= 99.5% of the pixels either side draws within 2/255.
 
 The suite runs IN_SUITE, one program of each kind (NeHe, Red Book, GLUT, proesch, da), so
 that it stays within its ten minutes: the 51 that pass take about 5 minutes on two cores.
@@ -32,7 +32,7 @@ def test_demo_frames_match_mesa(program):
             assert worst <= 2, f"frame {k}: softgl draws where Mesa's frame is flat (max difference {worst})"
             continue
         assert len(np.unique(a[..., :3].reshape(-1, 3), axis=0)) > 1, f"frame {k} of the reference is blank"
-        assert share >= 0.995, f"frame {k}: {share:.4%} of pixels within 2/255 (max difference {worst})"
+        assert share >= 0.995, f"frame {k}: {share:.4%} of the pixels either side draws within 2/255 (max difference {worst})"
 
 
 def test_every_program_is_run_or_listed():
