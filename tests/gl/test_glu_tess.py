@@ -92,13 +92,30 @@ def _both(mesa, draw, size=(96, 96)):
     return ref, got, ref_log, got_log
 
 
+# rules that keep no region of a polygon: its winding numbers (taken against the normal
+# libGLU picks, which makes the largest region wind positive) are never negative, or never
+# of magnitude 2 or more; both sides must draw nothing at all
+KEEPS_NOTHING = {(name, "NEGATIVE") for name in POLYGONS if name != "bowtie"} | {
+    ("square_with_hole", "ABS_GEQ_TWO"), ("concave_arrow", "ABS_GEQ_TWO"), ("bowtie", "ABS_GEQ_TWO")}
+# contours given clockwise: the triangles come out clockwise on screen and GL_CULL_FACE
+# drops them all (on both sides, as the orientation must be libGLU's), so the region kept is
+# compared again without culling
+CLOCKWISE = {"star_clockwise"}
+
+
 @pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("name", list(POLYGONS))
 def test_tessellated_region_matches_libglu(mesa, name, rule):
     def draw(gl, glu, log):
         _program(POLYGONS[name], rule, log=log, cull=True)(gl, glu)
     ref, got, ref_log, got_log = _both(mesa, draw)
-    assert_images_match(f"tess_{name}_{rule}", ref, got)
+    blank = (name, rule) in KEEPS_NOTHING or name in CLOCKWISE
+    if blank:
+        assert agreement(ref, ref).drawn == 0, f"libGLU keeps a region of {name} under {rule}"
+    assert_images_match(f"tess_{name}_{rule}", ref, got, allow_blank=blank)
+    if name in CLOCKWISE and (name, rule) not in KEEPS_NOTHING:
+        ref_kept, got_kept, _, _ = _both(mesa, lambda gl, glu, log: _program(POLYGONS[name], rule)(gl, glu))
+        assert_images_match(f"tess_{name}_{rule}_unculled", ref_kept, got_kept)
     # the crossings are libGLU's; which piece of an edge cut several times a crossing
     # combines depends on the order libGLU's sweep finds them, matched where no edge is
     # cut more than twice
