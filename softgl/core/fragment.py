@@ -232,10 +232,10 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
     depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x).
     """
     r, g, b, a = final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst)
-    # Alpha test
+    # Alpha test, in the colour buffer's 8 bits: llvmpipe converts both alpha and the
+    # reference to unorm8 before comparing (lp_build_alpha_test, llvmpipe/lp_bld_alpha.c)
     if ist[I_ALPHA_TEST]:
-        ref = _clamp01(fst[F_ALPHA_REF])
-        if not compare(ist[I_ALPHA_FUNC], np.float32(a), np.float32(ref)):
+        if not compare(ist[I_ALPHA_FUNC], np.int64(to_unorm8(a)), np.int64(to_unorm8(fst[F_ALPHA_REF]))):
             return
     # Stencil test
     if ist[I_STENCIL_TEST]:

@@ -92,6 +92,24 @@ def test_alpha_test_functions_on_texture_alpha(compare, func):
     compare(draw, 64, 48, allow_blank=func == "GL_NEVER")
 
 
+# alphas each side of where 0.5 and 0.3 round to 8 bits (x 255: 127.5 -> 128, 76.5 -> 76)
+NEAR_THRESHOLD = (0.4990, 0.5, 0.5009, 0.5020, 0.5039, 0.5040, 0.2950, 0.2980, 0.2995, 0.3, 0.3010)
+
+
+@pytest.mark.parametrize("func, ref", [("GL_GREATER", 0.5), ("GL_EQUAL", 0.5), ("GL_LESS", 0.3), ("GL_GEQUAL", 0.3)])
+def test_alpha_test_compares_in_8_bits(compare, func, ref):
+    """llvmpipe rounds the fragment's alpha and the reference to unorm8 (half to even) before
+    comparing: alpha 0.5009 is not GREATER than 0.5 (both 128), 0.504 (129) is."""
+    def draw(gl):
+        ortho(gl, x1=len(NEAR_THRESHOLD), clear=(0.0, 0.0, 0.0))
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(getattr(gl, func), ref)
+        for k, alpha in enumerate(NEAR_THRESHOLD):
+            gl.glColor4f(1.0, 1.0, 1.0, alpha)
+            gl.glRectf(k, 0, k + 1, 1)
+    compare(draw, 8 * len(NEAR_THRESHOLD), 8)
+
+
 @pytest.mark.parametrize("func", FUNCS)
 def test_stencil_functions(compare, func):
     def draw(gl):
