@@ -33,27 +33,16 @@ def edges_in_draw_order(tris, eflags):
 
 
 def float32_window(p_object, geometry, fb_height):
-    """Window x, y of a draw's vertices as Mesa computes them, in float32 throughout (the
-    modelview-projection product, the vertex transform, the viewport, with y counted from the
-    top of the ``fb_height`` buffer as Mesa's window-system buffers count it): ``(N, 2)
-    float32``. Line stipple counts whole pixels of a segment's length rounded up, so where
-    float32 puts a vertex a hair off a whole pixel, the pattern along the rest of a strip
-    moves by one."""
-    f = np.float32
-    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
-    mvp = np.zeros((4, 4), f)
-    for k in range(4):
-        mvp += proj[:, k:k + 1] * mv[k:k + 1, :]
-    p = np.asarray(p_object, f)
-    w_obj = p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)
-    clip = [((mvp[r, 0] * p[:, 0] + mvp[r, 1] * p[:, 1]) + mvp[r, 2] * p[:, 2]) + mvp[r, 3] * w_obj
-            for r in (0, 1, 3)]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        inv_w = f(1.0) / clip[2]
-    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
-    half_w, half_h = vw * f(0.5), vh * f(0.5)
-    top = f(fb_height) - (vy + half_h)
-    return np.stack([(clip[0] * inv_w) * half_w + (vx + half_w), (clip[1] * inv_w) * -half_h + top], 1)
+    """Window x, y of a draw's vertices as Mesa's draw module computes them, in float32, y
+    counted from the top of the ``fb_height`` buffer: ``(N, 2) float32``, the positions the
+    stipple stage measures (:func:`softgl.core.pipeline.float32_window_fused`: the fused
+    vertex transform and viewport, which llvmpipe's line ends and depths measure). Line
+    stipple counts whole pixels of a segment's length rounded up, and Mesa subtracts these
+    float32 positions in float32: a vertex a hair off a whole pixel (x = 8.00000095 and
+    28.0000019 in a 96-pixel glOrtho) makes a length of 20.00000095 that float32 rounds to
+    20, not 21, and the pattern along the rest of a strip or polygon moves by one otherwise."""
+    from .pipeline import float32_window_fused    # the pipeline imports this module
+    return float32_window_fused(p_object, geometry, fb_height)
 
 
 def stipple_segments(win, var, segs, prov, facing, restart, factor, pattern, lengths_from=None):

@@ -79,9 +79,9 @@ def test_line_stipple_restarts_per_primitive_and_wide(compare):
 @pytest.mark.parametrize("mode", ["GL_QUADS", "GL_POLYGON", "GL_TRIANGLE_FAN", "GL_TRIANGLES", "GL_QUAD_STRIP"])
 def test_line_stipple_on_polygon_edges(mesa, mode):
     """Polygons drawn as lines are stippled as one path around each polygon (each triangle of
-    the triangle modes), from where Mesa's draw module starts it. The zigzag's thin triangles
-    and quads have edges whose float32 lengths in Mesa land a pixel over what softgl's
-    emulation of its arithmetic gives, so there the whole image is held to 99.5%."""
+    the triangle modes), from where Mesa's draw module starts it. The zigzag's first vertices
+    sit a hair off whole pixels in float32 (x = 8.00000095, 28.0000019), where the length
+    Mesa counts is its float32 difference (20.00000095 rounds to 20: 20 pixels, not 21)."""
     def draw(gl):
         setup_2d(gl)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
@@ -90,11 +90,7 @@ def test_line_stipple_on_polygon_edges(mesa, mode):
         verts = {"GL_POLYGON": OCTAGON, "GL_TRIANGLE_FAN": [(48, 36)] + OCTAGON + [OCTAGON[0]],
                  "GL_QUADS": [(10, 10), (40, 8), (44, 40), (12, 36), (50, 30), (90, 34), (86, 66), (52, 60)]}
         coloured_shape(gl, getattr(gl, mode), verts.get(mode, ZIGZAG))
-    if mode in ("GL_TRIANGLES", "GL_QUAD_STRIP"):
-        from ..conftest import assert_images_match, render_softgl
-        assert_images_match(f"polygon_edges_{mode}", mesa.render(draw, 96, 72), render_softgl(draw, 96, 72))
-    else:
-        compare_sparse(mesa, draw)
+    compare_sparse(mesa, draw)
 
 
 @pytest.mark.parametrize("mode", ["GL_TRIANGLES", "GL_QUADS", "GL_POLYGON"])
