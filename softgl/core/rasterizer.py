@@ -342,6 +342,21 @@ def _llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
 
 
 @njit(cache=True, inline="always")
+def _llvmpipe_rgba(planes, px, py):
+    """The four varyings of ``planes (5, 3)`` (1/w, then a colour's r, g, b, a times 1/w) at
+    pixel index (px, py) (y down), as llvmpipe interpolates colours: like texture coordinates,
+    float32 planes times 1/(the 1/w plane). A float64 barycentric blend rounds a few pixels
+    of a smooth-shaded triangle to the other side of an 8-bit step."""
+    fx, fy = np.float32(px), np.float32(py)
+    oow = np.float32(1.0) / _fma32(planes[0, 2], fy, _fma32(planes[0, 1], fx, planes[0, 0]))
+    # float64 out, as the other shading paths give the fragment stage its colour
+    return (np.float64(_fma32(planes[1, 2], fy, _fma32(planes[1, 1], fx, planes[1, 0])) * oow),
+            np.float64(_fma32(planes[2, 2], fy, _fma32(planes[2, 1], fx, planes[2, 0])) * oow),
+            np.float64(_fma32(planes[3, 2], fy, _fma32(planes[3, 1], fx, planes[3, 0])) * oow),
+            np.float64(_fma32(planes[4, 2], fy, _fma32(planes[4, 1], fx, planes[4, 0])) * oow))
+
+
+@njit(cache=True, inline="always")
 def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color, depth, stencil,
            texels, levels, ui, uf, lights, materials, scene_ambient, deferred):
     """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
@@ -378,6 +393,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
     quad = np.int64(-1)
     height = color.shape[0]
     planes = np.empty((1 + 4 * n_units, 3), np.float32)     # llvmpipe's texture coordinate planes
+    colour_planes = np.empty((5, 3), np.float32)             # and those of the primary colour
+    spec_planes = np.empty((5, 3), np.float32)               # and of the secondary colour
     tc = np.zeros((1, tex_col + 4 * n_units), np.float64)    # one fragment's texture coordinates
     tcq = np.zeros((3, tex_col + 4 * n_units), np.float64)   # a quad's, at its LOD's three pixels
     for y in range(y0, y1 + 1):
@@ -401,6 +418,10 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 quad = -1
                 if n_units:
                     _llvmpipe_planes(win, var, t0, t1, t2, height, tex_col, planes)
+                if not (phong or flat):
+                    _llvmpipe_planes(win, var, t0, t1, t2, height, col, colour_planes)
+                    if sep:
+                        _llvmpipe_planes(win, var, t0, t1, t2, height, spec_col, spec_planes)
             ea, eb, ec = _edges((np.int64(x) << SUBPIXEL_BITS) + HALF, (np.int64(y) << SUBPIXEL_BITS) + HALF,
                                 xa, ya, xb, yb, xc, yc)
             # float64, as lines and points pass it, so that process_fragment compiles once (exact:
@@ -415,9 +436,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 if sep:
                     sr, sg, sb, _ = _rgba(var, pv, spec_col)
             else:
-                r, g, bl, al = interpolate(var, a, b, c, (pa, pb, pc), col)
+                r, g, bl, al = _llvmpipe_rgba(colour_planes, x, height - 1 - y)
                 if sep:
-                    sr, sg, sb, _ = interpolate(var, a, b, c, (pa, pb, pc), spec_col)
+                    sr, sg, sb, _ = _llvmpipe_rgba(spec_planes, x, height - 1 - y)
             if n_units:
                 key = ((np.int64(y) >> 1) << 32) | (np.int64(x) >> 1)
                 if need_lod and key != quad:

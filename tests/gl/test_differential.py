@@ -390,3 +390,41 @@ def test_fog_modes(compare, mode):
         gl.glTranslatef(0, 0, -6)
         sphere(gl, 1.0)
     compare(draw)
+
+
+@pytest.mark.parametrize("projection", ["ortho", "perspective"])
+@pytest.mark.parametrize("secondary", [False, True])
+def test_smooth_colours_are_llvmpipes_bytes(compare, projection, secondary):
+    """llvmpipe interpolates colours as it does texture coordinates: float32 planes of c/w
+    times 1/(the 1/w plane). A float64 barycentric blend of the same colours puts ~1% of a
+    smooth triangle's pixels on the other side of an 8-bit step, so this compares bytes."""
+    def draw(gl):
+        gl.glClearColor(0.1, 0.1, 0.1, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        if projection == "ortho":
+            gl.glOrtho(-1, 1, -1, 1, -1, 1)
+        else:
+            gl.glFrustum(-1, 1, -1, 1, 1, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        if secondary:
+            gl.glEnable(gl.GL_COLOR_SUM)
+        for k, angle in enumerate((0.0, 17.0, 41.0, 64.0)):
+            gl.glLoadIdentity()
+            if projection == "perspective":
+                gl.glTranslatef(0.0, 0.0, -2.5)
+                gl.glRotatef(angle, 1.0, 0.3, 0.0)
+            gl.glTranslatef(-0.5 + (k % 2), -0.5 + (k // 2), 0.0)
+            gl.glRotatef(angle, 0.0, 0.0, 1.0)
+            gl.glScalef(0.45, 0.45, 0.45)
+            gl.glBegin(gl.GL_TRIANGLES)
+            for c, s, v in (((1.0, 0.2, 0.1), (0.0, 0.1, 0.3), (-0.9, -0.8, 0.0)),
+                            ((0.1, 0.9, 0.3), (0.2, 0.0, 0.1), (0.9, -0.6, 0.3)),
+                            ((0.2, 0.3, 1.0), (0.1, 0.3, 0.0), (-0.1, 0.9, -0.2))):
+                gl.glColor3f(*c)
+                gl.glSecondaryColor3f(*s)
+                gl.glVertex3f(*v)
+            gl.glEnd()
+    compare(draw, 120, 96, tol=0, min_share=0.999)
