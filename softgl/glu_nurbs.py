@@ -1259,8 +1259,23 @@ def _trimmed_piece(loops, box, domain, sides, steps, u_linear, v_linear):
     for a, b in zip([s0] + cuts, cuts + [s1]):
         for region in (_region_loops(loops, (a, b, t0, t1)) if cuts else regions):
             loop = _resample_sides(region, box, sides, set(cuts), steps[1], user, loops)
-            tris += _slice_loop(loop, steps, u_linear, v_linear)
+            tris += _slice_loop(loop, steps, u_linear, v_linear, loops)
     return tris
+
+
+def _side_has_trim_corner(pts, trims):
+    """Whether a rectangular region's sides run through a trim loop's vertex that is not
+    one of the rectangle's corners (a hole's corner on a cut line): libGLU's is_rect
+    counts the loop's arcs, and a side made of a cut arc and a trim arc is two."""
+    (a0, b0), (a1, b1) = pts.min(0), pts.max(0)
+    corners = {(a0, b0), (a0, b1), (a1, b0), (a1, b1)}
+    for lp in trims:
+        for p in np.asarray(lp, float):
+            on_side = ((abs(p[0] - a0) <= 1e-12 or abs(p[0] - a1) <= 1e-12) and b0 <= p[1] <= b1) or \
+                      ((abs(p[1] - b0) <= 1e-12 or abs(p[1] - b1) <= 1e-12) and a0 <= p[0] <= a1)
+            if on_side and (float(p[0]), float(p[1])) not in corners:
+                return True
+    return False
 
 
 def _snap_s(loop, cuts):
@@ -1271,7 +1286,7 @@ def _snap_s(loop, cuts):
     return pts
 
 
-def _slice_loop(loop, steps, u_linear, v_linear):
+def _slice_loop(loop, steps, u_linear, v_linear, trims=()):
     """libGLU's Slicer::slice_new for one trimmed region: a grid of ``3 + floor(range /
     du)`` by ``2 + floor(range / dv)`` lines over the loop's box, its cells clear of the
     loop drawn whole, the band between them and the loop triangulated."""
@@ -1285,6 +1300,8 @@ def _slice_loop(loop, steps, u_linear, v_linear):
     n_v = 2 if dv >= f32(v1) - f32(v0) else 2 + int((f32(v1) - f32(v0)) / f32(dv))
     box = (float(u0), float(u1), float(v0), float(v1))
     rect = _rectangle([pts], box)
+    if rect is not None and _side_has_trim_corner(pts, trims):
+        rect = None
     if rect is not None:
         return _slice_rectangle(rect[0], (rect[1][0], rect[1][2], rect[1][3], rect[1][1]), du, dv,
                                 u_linear, v_linear)
