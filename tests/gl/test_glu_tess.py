@@ -11,6 +11,7 @@ import pytest
 from softgl import glu as sglu
 
 from ..conftest import assert_images_match, render_softgl
+from ..pixel_agreement import agreement
 
 
 def _star(n, step, r=0.9, cx=0.0, cy=0.0):
@@ -91,13 +92,30 @@ def _both(mesa, draw, size=(96, 96)):
     return ref, got, ref_log, got_log
 
 
+# rules that keep no region of a polygon: its winding numbers (taken against the normal
+# libGLU picks, which makes the largest region wind positive) are never negative, or never
+# of magnitude 2 or more; both sides must draw nothing at all
+KEEPS_NOTHING = {(name, "NEGATIVE") for name in POLYGONS if name != "bowtie"} | {
+    ("square_with_hole", "ABS_GEQ_TWO"), ("concave_arrow", "ABS_GEQ_TWO"), ("bowtie", "ABS_GEQ_TWO")}
+# contours given clockwise: the triangles come out clockwise on screen and GL_CULL_FACE
+# drops them all (on both sides, as the orientation must be libGLU's), so the region kept is
+# compared again without culling
+CLOCKWISE = {"star_clockwise"}
+
+
 @pytest.mark.parametrize("rule", RULES)
 @pytest.mark.parametrize("name", list(POLYGONS))
 def test_tessellated_region_matches_libglu(mesa, name, rule):
     def draw(gl, glu, log):
         _program(POLYGONS[name], rule, log=log, cull=True)(gl, glu)
     ref, got, ref_log, got_log = _both(mesa, draw)
-    assert_images_match(f"tess_{name}_{rule}", ref, got)
+    blank = (name, rule) in KEEPS_NOTHING or name in CLOCKWISE
+    if blank:
+        assert agreement(ref, ref).drawn == 0, f"libGLU keeps a region of {name} under {rule}"
+    assert_images_match(f"tess_{name}_{rule}", ref, got, allow_blank=blank)
+    if name in CLOCKWISE and (name, rule) not in KEEPS_NOTHING:
+        ref_kept, got_kept, _, _ = _both(mesa, lambda gl, glu, log: _program(POLYGONS[name], rule)(gl, glu))
+        assert_images_match(f"tess_{name}_{rule}_unculled", ref_kept, got_kept)
     # the crossings are libGLU's; which piece of an edge cut several times a crossing
     # combines depends on the order libGLU's sweep finds them, matched where no edge is
     # cut more than twice
@@ -119,11 +137,9 @@ def test_boundary_only_outlines_match_libglu(mesa, name, rule):
     either side draws agree."""
     draw = lambda gl, glu, log: _program(POLYGONS[name], rule, boundary=True)(gl, glu)
     ref, got, _, _ = _both(mesa, draw)
-    drawn = (np.abs(ref[..., :3].astype(int) - ref[0, 0, :3]).max(-1) > 0) | \
-            (np.abs(got[..., :3].astype(int) - got[0, 0, :3]).max(-1) > 0)
-    assert drawn.sum() > 50
-    d = np.abs(ref[..., :3].astype(int) - got[..., :3].astype(int)).max(-1)[drawn]
-    assert (d <= 2).mean() >= 0.95, f"{(d <= 2).mean():.3%} of the outline pixels agree"
+    a = agreement(ref, got)
+    assert a.drawn > 50
+    assert a.share >= 0.95, f"{a.share:.3%} of the {a.drawn} outline pixels agree"
 
 
 def _flagged(glu, contours, rule):
