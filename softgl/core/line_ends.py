@@ -128,3 +128,43 @@ def llvmpipe_line_ends(win, var, segs, height=None):
     var2 = np.concatenate([var, ends[0][1], ends[1][1]])
     segs2 = np.stack([np.arange(n, n + count), np.arange(n + count, n + 2 * count)], axis=1).astype(np.int64)
     return win2, var2, segs2, x_major.astype(np.uint8)
+
+
+def llvmpipe_line_z_planes(win, segs, height):
+    """Window z of each segment as llvmpipe's line set-up makes it (lp_setup_line.c,
+    setup_line_coefficients): a plane ``z = a0 + dzdx * px + dzdy * py`` at the integer
+    pixel index (px, py), py counted down from the top of the ``height``-row buffer, from
+    the original float32 end points (not the moved ones), in float32 throughout.
+
+    The plane steps along the major axis only ("the preferred wide-lines formula":
+    ``dx * (1 + (dy/dx)^2) / (dx^2 + dy^2)``, which is ``1 / dx``) and starts from an end
+    point: ``a0 = z1 - (dzdx * (x1 - 0.5) + dzdy * (y1 - 0.5))``. Two copies of an edge
+    drawn in opposite directions (a wire shape's faces) so differ in the last bits, and the
+    24-bit depth test keeps one copy or the other where llvmpipe does. Measured against
+    freeglut's wire shapes on llvmpipe (not read from the source, where both cases start
+    from the first vertex): an x-major line starts from its first vertex, a y-major one
+    from its upper end (its copies then tie, and the first drawn stays).
+
+    Returns ``(S, 3) float32``: a0, dzdx, dzdy per segment.
+    """
+    f = np.float32
+    a, b = segs[:, 0].astype(np.int64), segs[:, 1].astype(np.int64)
+    x1, y1, z1 = win[a, 0].astype(f), (height - win[a, 1]).astype(f), win[a, 2].astype(f)
+    x2, y2, z2 = win[b, 0].astype(f), (height - win[b, 1]).astype(f), win[b, 2].astype(f)
+    x_major = np.abs(x1 - x2) >= np.abs(y1 - y2)
+    lower_first = ~x_major & (y1 > y2)
+    x1, x2 = np.where(lower_first, x2, x1), np.where(lower_first, x1, x2)
+    y1, y2 = np.where(lower_first, y2, y1), np.where(lower_first, y1, y2)
+    z1, z2 = np.where(lower_first, z2, z1), np.where(lower_first, z1, z2)
+    dx, dy = x1 - x2, y1 - y2
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        one_over_area = f(1.0) / (dx * dx + dy * dy)
+        dydx, dxdy = dy / dx, dx / dy
+        info_dx = np.where(x_major, dx * (f(1.0) + dydx * dydx), f(0.0)).astype(f)
+        info_dy = np.where(x_major, f(0.0), dy * (f(1.0) + dxdy * dxdy)).astype(f)
+        dz21 = z1 - z2
+        dzdx = dz21 * info_dx * one_over_area
+        dzdy = dz21 * info_dy * one_over_area
+        a0 = z1 - (dzdx * (x1 - f(0.5)) + dzdy * (y1 - f(0.5)))
+    planes = np.stack([a0, dzdx, dzdy], 1).astype(f)
+    return np.where(np.isfinite(planes), planes, f(0.0)).astype(f)

@@ -33,7 +33,7 @@ from .fragment import compare, final_colour, process_fragment, to_unorm8, z24_de
 from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, quad_lods_llvmpipe, NO_LODS
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
-from .line_ends import llvmpipe_line_ends
+from .line_ends import llvmpipe_line_ends, llvmpipe_line_z_planes
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
@@ -541,7 +541,8 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, color, 
 
 
 @njit(cache=True)
-def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth, stencil, texels, levels, ui, uf):
+def _raster_lines(win, var, segs, prov, facing, x_majors, z_planes, ist, fst, color, depth, stencil, texels, levels,
+                  ui, uf):
     """Width-w aliased lines: one run of w pixels per column (x-major) or row (y-major, where
     ``x_majors[s]`` is 0), as llvmpipe draws a line: a parallelogram w pixels across.
 
@@ -592,7 +593,9 @@ def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth
             # Perspective-correct parameter
             pa, pb = (1.0 - t) * win[a, 3], t * win[b, 3]
             q = pb / (pa + pb)
-            z = (1.0 - t) * win[a, 2] + t * win[b, 2]
+            # llvmpipe's float32 z plane of the original segment, along the major axis only
+            z = np.float64(_llvmpipe_z(z_planes[s, 0], z_planes[s, 1], z_planes[s, 2], np.float32(0.0),
+                                       i if x_major else 0, 0 if x_major else color.shape[0] - 1 - i))
             if flat:
                 r, g, bl, al = _rgba(var, prov[s], col)
                 if sep:
@@ -740,11 +743,12 @@ def rasterize_lines(fb, win, var, segs, prov, facing, istate, fstate, textures):
         segs, prov, facing = segs[moving], prov[moving], facing[moving]
     fstate = _sizes_clamped(fstate)
     if len(segs):
+        z_planes = llvmpipe_line_z_planes(win, segs, fb.color.shape[0])
         win, var, segs, x_major = llvmpipe_line_ends(win, var, segs, fb.color.shape[0])
         win[:, :2] = np.floor(win[:, :2] * SUBPIXEL + 0.5) / SUBPIXEL
         with stage("raster"):
-            _raster_lines(win, var, segs, prov, facing, x_major, istate, fstate, fb.color, fb.depth, fb.stencil,
-                          *textures)
+            _raster_lines(win, var, segs, prov, facing, x_major, z_planes, istate, fstate, fb.color, fb.depth,
+                          fb.stencil, *textures)
 
 
 def point_sizes(var, points, fstate):
