@@ -54,6 +54,7 @@ MF_GL_EQUATION = 4        # GL's lighting equation, not the brdf sum
 MF_VERTEX_COLORS = 8      # the recorded colour is the ambient and diffuse reflectance
 MF_AMBIENT_FROM_BASE = 16  # the model reflects ambient light with its base colour
 MF_SEPARATE_SPECULAR = 32  # GL's equation: specular added after the base texture
+MF_TEXTURED = 64          # some texture slot is in use
 
 # MT_IBL: how image-based light reaches the model
 IBL_NONE, IBL_GLTF, IBL_COOK_TORRANCE, IBL_DIFFUSE = range(4)
@@ -317,7 +318,7 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
         rough, metal = row[MT_ROUGHNESS], row[MT_METALLIC]
         occluded = 1.0
         tr = tg = tb = 1.0             # the base texture, for GL's equation
-        if ch.texcoord >= 0:
+        if ch.texcoord >= 0 and flags & MF_TEXTURED:
             s, t = np.float64(A[ch.texcoord]), np.float64(A[ch.texcoord + 1])
             dsdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord, s)
             dtdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord + 1, t)

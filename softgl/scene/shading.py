@@ -114,7 +114,6 @@ def material_row(material, mesh, eye_from_object, textures, shaded):
         flags |= cd.MF_VERTEX_COLORS
     if m.pixel_model in BASE_AMBIENT_MODELS:
         flags |= cd.MF_AMBIENT_FROM_BASE
-    row[cd.MT_FLAGS] = flags
     row[cd.MT_AMBIENT:cd.MT_AMBIENT + 3] = m.ambient[:3]
     row[cd.MT_EMISSION:cd.MT_EMISSION + 3] = m.emission[:3]
     row[cd.MT_ROUGHNESS] = 0.5 if m.roughness is None else m.roughness
@@ -140,6 +139,9 @@ def material_row(material, mesh, eye_from_object, textures, shaded):
         if m.bump_texture is not None:
             w, h = m.bump_texture.size
             row[cd.MT_BUMP_STEP_S], row[cd.MT_BUMP_STEP_T] = 1.0 / w, 1.0 / h
+    if any(row[cd.MT_TEXTURES + k * cd.TS_SIZE + cd.TS_UNIT] >= 0 for k in range(cd.TEXTURE_SLOTS)):
+        flags |= cd.MF_TEXTURED
+    row[cd.MT_FLAGS] = flags
     return row
 
 
