@@ -15,7 +15,7 @@ import numpy as np
 
 from . import assembly
 from .pipeline import _vertex_stage, _texcoords, NO_TEXTURES, FILL, LINE, CULL_FRONT, CULL_BACK
-from .state import V_BACK, V_FRONT
+from .varyings import V_BACK, V_FRONT
 from .texture import pack_units
 
 POINT_EVENT, LINE_EVENT, POLYGON_EVENT, RESET_EVENT = "point", "line", "polygon", "reset"

@@ -14,7 +14,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from .state import PHONG_NORMAL, PHONG_POSITION, V_FRONT
+from .varyings import PHONG_NORMAL, PHONG_POSITION, V_FRONT
 
 # Varying sources: the eye-space position and normal (the vertex stage's Phong block), the
 # primary colour, texture unit 0's coordinates and the draw's extra vertex attributes.

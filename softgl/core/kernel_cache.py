@@ -37,7 +37,7 @@ _PACKAGE = os.path.join(_PACKAGE_PARENT, "softgl")
 KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.deferred", "softgl.core.fragment",
                   "softgl.core.image_light", "softgl.core.lighting", "softgl.core.pipeline", "softgl.core.rasterizer",
                   "softgl.core.sampling", "softgl.core.shadow_map", "softgl.core.texenv", "softgl.core.tone",
-                  "softgl.core.vertex")
+                  "softgl.core.varyings", "softgl.core.vertex")
 
 
 def _module_file(package_dir, dotted):

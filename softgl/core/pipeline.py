@@ -12,8 +12,9 @@ from . import assembly, clipping, rasterizer, scratch, texgen
 from .stipple import edges_in_draw_order, float32_window, polygon_stipple, stipple_segments
 from .profile import stage, count_triangles
 from .gbuffer import NO_TARGET, Target, varying_columns
-from .state import I_CULL, PHONG_SIZE, GB_OFF
+from .state import I_CULL, GB_OFF
 from .texture import pack_units
+from .varyings import PHONG_SIZE
 from .vertex import run_vertex_stage, normal_matrix
 
 CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3

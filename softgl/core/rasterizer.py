@@ -20,7 +20,7 @@ overdraw. Otherwise each triangle's marks are shaded, through the whole fragment
 stage, before the next triangle is marked.
 
 Inputs are the post-clip vertices: ``win (N, 4) float64`` = window x, y, z and 1/w_clip,
-and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.state`).
+and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.varyings`).
 """
 import math
 
@@ -30,20 +30,22 @@ from numba import njit, prange, get_num_threads
 from . import scratch
 from .profile import stage
 from .fragment import compare, final_colour, process_fragment, to_unorm8, z24_depth
-from .texenv import apply_textures, apply_textures_call, interpolate, quad_lods, quad_lods_llvmpipe, NO_LODS
+from .texenv import apply_textures, apply_textures_call, quad_lods, quad_lods_llvmpipe, NO_LODS
 from .texture import U_NEEDS_LOD, U_TARGET, TEX_CUBE
 from .lighting import light_vertex, CM_OFF, LIGHT_SIZE, MATERIAL_SIZE
 from .line_ends import llvmpipe_line_ends
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .state import (
-    I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, PHONG_POSITION, PHONG_NORMAL,
-    PHONG_MATERIAL, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1, I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
+    I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1,
+    I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND, I_COLOR_MASK, I_LOGIC_OP, I_POINT_SPRITE,
     I_OFFSET_POINT, I_STENCIL_TEST, I_OFFSET_FILL, I_CULL, I_FRONT_CCW, F_OFFSET_FACTOR, F_OFFSET_UNITS,
-    F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, V_FRONT, V_BACK,
-    V_FRONT_SPEC, V_BACK_SPEC, V_FOG, DEPTH_MRD, I_GBUFFER, I_OBJECT, GB_ONLY, raster_size,
+    F_POINT_SIZE, F_LINE_WIDTH, F_POINT_SIZE_MIN, F_POINT_SIZE_MAX, F_POINT_ATTENUATION, F_COUNT, DEPTH_MRD,
+    I_GBUFFER, I_OBJECT, GB_ONLY, raster_size,
 )
 from .gbuffer import NO_TARGET, ID_OBJECT, ID_PRIMITIVE
+from .varyings import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_POSITION, PHONG_NORMAL, \
+    PHONG_MATERIAL, interpolate, vertex_rgba
 
 SUBPIXEL_BITS = 8
 SUBPIXEL = 1 << SUBPIXEL_BITS
@@ -128,11 +130,6 @@ def _bin(bands, nbands, nparts):
                 items[fill[p, b]] = t
                 fill[p, b] += 1
     return start, items
-
-
-@njit(cache=True, inline="always")
-def _rgba(var, v, col):
-    return var[v, col], var[v, col + 1], var[v, col + 2], var[v, col + 3]
 
 
 @njit(cache=True, inline="always")
@@ -440,9 +437,9 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, color,
                 r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,
                                                            lights, materials, scene_ambient, local_viewer, sep, ist)
             elif flat:
-                r, g, bl, al = _rgba(var, pv, col)
+                r, g, bl, al = vertex_rgba(var, pv, col)
                 if sep:
-                    sr, sg, sb, _ = _rgba(var, pv, spec_col)
+                    sr, sg, sb, _ = vertex_rgba(var, pv, spec_col)
             else:
                 r, g, bl, al = interpolate(var, a, b, c, (pa, pb, pc), col)
                 if sep:
@@ -604,9 +601,9 @@ def _raster_lines(win, var, segs, prov, facing, x_majors, ist, fst, color, depth
             q = pb / (pa + pb)
             z = (1.0 - t) * win[a, 2] + t * win[b, 2]
             if flat:
-                r, g, bl, al = _rgba(var, prov[s], col)
+                r, g, bl, al = vertex_rgba(var, prov[s], col)
                 if sep:
-                    sr, sg, sb, _ = _rgba(var, prov[s], spec_col)
+                    sr, sg, sb, _ = vertex_rgba(var, prov[s], spec_col)
             else:
                 r, g, bl, al = interpolate(var, a, b, b, (1.0 - q, q, 0.0), col)
                 if sep:
@@ -643,9 +640,9 @@ def _raster_points(win, var, points, ist, fst, color, depth, stencil, texels, le
     for p in range(points.shape[0]):
         v = np.int64(points[p])     # an int64 index, as the lines and triangles pass (int() keeps int32)
         px, py = win[v, 0], win[v, 1]
-        r, g, b, a = _rgba(var, v, V_FRONT)
+        r, g, b, a = vertex_rgba(var, v, V_FRONT)
         if sep:
-            sr, sg, sb, _ = _rgba(var, v, V_FRONT_SPEC)
+            sr, sg, sb, _ = vertex_rgba(var, v, V_FRONT_SPEC)
         if n_units:
             w = (1.0, 0.0, 0.0)
             lods = quad_lods(var, v, v, v, w, w, w, tex_col, n_units, levels, ui, uf)

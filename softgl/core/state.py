@@ -9,6 +9,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .varyings import V_SHORT
+
 # Comparison functions (depth, alpha, stencil): GL_NEVER + k.
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
 
@@ -66,28 +68,6 @@ GB_OFF, GB_WITH_COLOR, GB_ONLY = 0, 1, 2
  F_POINT_SIZE_MIN, F_POINT_SIZE_MAX,                          # glPointParameter
  F_POINT_ATTENUATION, F_POINT_ATTENUATION_B, F_POINT_ATTENUATION_C,  # its distance attenuation a, b, c
  F_COUNT) = range(22)
-
-# Columns of the Phong block (from ISTATE[I_PHONG]): eye-space position, normal, material row.
-PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_SIZE = 0, 3, 6, 7
-
-# Varying columns that every vertex carries after the vertex stage. The short layout
-# (V_SHORT columns) has the front colour and the fog distance; the long one (V_LONG)
-# adds the back colour and the secondary colours, for two-sided lighting or separate
-# specular. Texture coordinates follow, 4 per unit, from column ISTATE[I_VAR_TEX].
-V_FRONT = 0          # front primary colour, RGBA
-V_FOG = 4            # fog distance |z_eye|
-V_BACK = 5           # back primary colour (two-sided lighting), RGBA
-V_FRONT_SPEC = 9     # front secondary colour, RGB + unused
-V_BACK_SPEC = 13     # back secondary colour
-V_SHORT = 5
-V_LONG = 17
-
-
-def varying_width(long_layout, n_tex, phong=False):
-    """Columns of the varyings array, and the first texture-coordinate column (after the
-    Phong block when ``phong``; the block starts at ``V_LONG`` or ``V_SHORT``)."""
-    base = (V_LONG if long_layout else V_SHORT) + (PHONG_SIZE if phong else 0)
-    return base + 4 * n_tex, base
 
 # Smallest resolvable depth difference of a 24-bit depth buffer (glPolygonOffset's r), as
 # gallium's util_get_depth_format_mrd gives it for a unorm24 depth: 1 / (2**24 - 1).
@@ -206,3 +186,4 @@ def raster_size(size):
     """A point size or line width as drawn: clamped to [1, 255], 1 for NaN."""
     size = float(size)
     return MIN_RASTER_SIZE if not size >= MIN_RASTER_SIZE else min(size, MAX_RASTER_SIZE)
+

@@ -23,15 +23,7 @@ from .texture import (
     OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
 )
 
-
-@njit(cache=True, inline="always")
-def interpolate(var, ia, ib, ic, w, col):
-    """Four varying columns from ``col`` on, weighted by the 3-tuple ``w`` over vertex rows ia, ib, ic."""
-    wa, wb, wc = w
-    return (wa * var[ia, col] + wb * var[ib, col] + wc * var[ic, col],
-            wa * var[ia, col + 1] + wb * var[ib, col + 1] + wc * var[ic, col + 1],
-            wa * var[ia, col + 2] + wb * var[ib, col + 2] + wc * var[ic, col + 2],
-            wa * var[ia, col + 3] + wb * var[ib, col + 3] + wc * var[ic, col + 3])
+from .varyings import interpolate
 
 
 @njit(cache=True, inline="always")

@@ -11,7 +11,7 @@ from numba import njit, prange
 
 from . import scratch
 from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, LIGHT_SIZE
-from .state import (V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_MATERIAL, PHONG_NORMAL,
+from .varyings import (V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_MATERIAL, PHONG_NORMAL,
                     PHONG_POSITION, PHONG_SIZE, varying_width)
 
 
@@ -175,7 +175,7 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     Returns
     -------
     p_eye, p_clip : (N, 4) float64
-    var : (N, K) float64, K from :func:`softgl.core.state.varying_width`
+    var : (N, K) float64, K from :func:`softgl.core.varyings.varying_width`
     tex_column : int, the first texture-coordinate column of ``var``
     """
     n = len(p_object)

@@ -84,7 +84,7 @@ def gl_cases(v):
 def core_cases(v):
     """softgl.core.pipeline.draw with such positions and matrices, and window coordinates
     handed straight to the rasterizer's functions."""
-    from softgl.core import framebuffer, pipeline, rasterizer, state, vertex
+    from softgl.core import framebuffer, pipeline, rasterizer, state, varyings, vertex
     fb = framebuffer.Framebuffer(W, H)
     pos = np.array([[0, 0, 0, 1], [v, 0.5, 0, 1], [0.5, v, 0, 1], [-0.5, 0.2, v, 1], [0.1, 0.1, 0, v],
                     [0.3, -0.3, 0, 1]], np.float64)
@@ -99,7 +99,7 @@ def core_cases(v):
     ist, fst = state.RasterState(clip_rect=(0, 0, W, H)).pack()
     fst[state.F_POINT_SIZE] = fst[state.F_LINE_WIDTH] = v      # sizes the packer never gives
     win = np.array([[v, 1, 0.5, 1], [10, v, 0.5, 1], [-v, -v, v, v], [5, 5, 0.5, 1], [v, v, 0.5, 1]], np.float64)
-    var = np.zeros((len(win), state.varying_width(False, 0)[0]))
+    var = np.zeros((len(win), varyings.varying_width(False, 0)[0]))
     tex = pipeline.pack_units([])[:4]
     tris = np.array([[0, 1, 2], [0, 1, 3], [2, 3, 0], [3, 4, 1]], np.int32)
     segs = np.array([[0, 1], [2, 3], [1, 3], [3, 4]], np.int32)
