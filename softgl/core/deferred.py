@@ -29,6 +29,7 @@ from .lighting import L_AMBIENT, L_DIFFUSE, L_SPECULAR, LIGHT_SIZE, CM_AMBIENT_A
     light_vertex
 from .sampling import level_of_detail, sample
 from .shadow_map import ShadowMaps, visibility
+from .texture import Textures
 from .tone import display
 
 # --- the material table ------------------------------------------------------------------
@@ -65,8 +66,6 @@ Channels = namedtuple("Channels", "position normal color texcoord tangent")
 View = namedtuple("View", "clip_from_eye eye_from_clip world_from_eye parallel local_viewer")
 # the lights (eye space), the scene's ambient light and the shadow maps
 Lights = namedtuple("Lights", "rows scene_ambient maps")
-# packed textures (softgl.core.texture.pack_units)
-Textures = namedtuple("Textures", "texels levels ui uf")
 # screen-space ambient occlusion: sample directions and lengths (none: off), radius, strength, and
 # the frame's linear depth (-z_eye, rows bottom first, inf where nothing is; made by resolve)
 Occlusion = namedtuple("Occlusion", "dirs scales radius strength depth")

@@ -1,5 +1,11 @@
 """The framebuffer: RGBA8 colour, float depth and 8-bit stencil, rows bottom first (GL window order)."""
+from collections import namedtuple
+
 import numpy as np
+
+# The planes a kernel writes fragments to (a Framebuffer's, as arrays):
+# colour (H, W, 4) uint8, depth (H, W) float32, stencil (H, W) uint8
+Buffers = namedtuple("Buffers", "color depth stencil")
 
 
 def unorm8(values):

@@ -13,6 +13,7 @@ Lights are rows of a ``(L, LIGHT_SIZE) float64`` array and materials rows of a
 ``(M, 2, MATERIAL_SIZE)`` array (front, back); the slot names are below.
 """
 import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit
@@ -28,6 +29,11 @@ LIGHT_SIZE = 24
 # Material slots.
 M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS = 0, 4, 8, 12, 16
 MATERIAL_SIZE = 17
+
+# What lighting per fragment (GL_PHONG_WIN) reads: the enabled lights (L, LIGHT_SIZE), the
+# material table (M, 2, MATERIAL_SIZE) and GL_LIGHT_MODEL_AMBIENT (4,), all float64
+PhongLights = namedtuple("PhongLights", "lights materials scene_ambient")
+NO_PHONG_LIGHTS = PhongLights(np.zeros((0, LIGHT_SIZE)), np.zeros((1, 2, MATERIAL_SIZE)), np.zeros(4))
 
 # glColorMaterial modes.
 CM_OFF, CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION, CM_AMBIENT_AND_DIFFUSE = range(6)

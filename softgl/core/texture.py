@@ -7,6 +7,7 @@ from its base format the way the texture environment sees it (GL 2.1 table 3.20)
 ALPHA -> (0, 0, 0, A), LUMINANCE -> (L, L, L, 1), LUMINANCE_ALPHA -> (L, L, L, A),
 INTENSITY -> (I, I, I, I), RGB -> (R, G, B, 1). So the kernels need no format logic.
 """
+from collections import namedtuple
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -338,6 +339,10 @@ def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
     if mode_rgb == mode_a == C_REPLACE and colour_ops and src_rgb[0] == src_a[0] == SRC_TEXTURE:
         return SHORTCUT_REPLACE
     return SHORTCUT_NONE
+
+
+# The packed textures as the kernels take them: the first four of :func:`pack_units`' results
+Textures = namedtuple("Textures", "texels levels ui uf")
 
 
 def pack_units(units, count=MAX_TEXTURE_UNITS):
