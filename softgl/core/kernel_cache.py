@@ -34,10 +34,11 @@ _PACKAGE_PARENT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspat
 _PACKAGE = os.path.join(_PACKAGE_PARENT, "softgl")
 
 # every module that defines kernels (tests/core/test_kernel_cache.py checks the list is whole)
-KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.deferred", "softgl.core.fragment",
-                  "softgl.core.image_light", "softgl.core.lighting", "softgl.core.pipeline", "softgl.core.rasterizer",
-                  "softgl.core.sampling", "softgl.core.shadow_map", "softgl.core.texenv", "softgl.core.tone",
-                  "softgl.core.varyings", "softgl.core.vertex")
+KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.coverage", "softgl.core.deferred",
+                  "softgl.core.fragment", "softgl.core.image_light", "softgl.core.lighting", "softgl.core.lines",
+                  "softgl.core.pipeline", "softgl.core.points", "softgl.core.sampling", "softgl.core.shadow_map",
+                  "softgl.core.texenv", "softgl.core.tone", "softgl.core.triangles", "softgl.core.varyings",
+                  "softgl.core.vertex")
 
 
 def _module_file(package_dir, dotted):

@@ -8,12 +8,15 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit, prange
 
-from . import assembly, clipping, rasterizer, scratch, texgen
+from . import assembly, clipping, scratch, texgen
 from .stipple import edges_in_draw_order, float32_window, polygon_stipple, stipple_segments
 from .profile import stage, count_triangles
 from .gbuffer import NO_TARGET, Target, varying_columns
+from .lines import rasterize_lines
+from .points import rasterize_points
 from .state import I_CULL, GB_OFF
 from .texture import pack_units
+from .triangles import rasterize_triangles
 from .varyings import PHONG_SIZE
 from .vertex import run_vertex_stage, normal_matrix
 
@@ -503,21 +506,20 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
                gbuffer=NO_TARGET):
     kind, win, var, prims, prov, extra = clipped
     if kind == assembly.KIND_POINTS:
-        rasterizer.rasterize_points(fb, win, var, prims, istate, fstate, tex_args, gbuffer)
+        rasterize_points(fb, win, var, prims, istate, fstate, tex_args, gbuffer)
         return
     if kind == assembly.KIND_LINES:
         facing = np.ones(len(prims), np.uint8)      # lines are front-facing
         if geometry.line_stipple is not None:
             win, var, prims, prov, facing = stipple_segments(win, var, prims, prov, facing, extra,
                                                              *geometry.line_stipple, lengths_from)
-        rasterizer.rasterize_lines(fb, win, var, prims, prov, facing, istate, fstate, tex_args)
+        rasterize_lines(fb, win, var, prims, prov, facing, istate, fstate, tex_args)
         return
     tris, eflags = prims, extra
     mode_front, mode_back = geometry.polygon_mode
     if mode_front == FILL and mode_back == FILL:
         with polygon_stipple(fb, geometry.polygon_stipple, istate):
-            rasterizer.rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting,
-                                           gbuffer)
+            rasterize_triangles(fb, win, var, tris, prov, istate, fstate, tex_args, phong_lighting, gbuffer)
         return
     # Polygon modes: cull, then draw each triangle as its face's mode says
     facing = _facing(win, tris, geometry.front_ccw)
@@ -539,22 +541,22 @@ def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=N
             istate_fill = istate.copy()
             istate_fill[I_CULL] = 0
             with polygon_stipple(fb, geometry.polygon_stipple, istate):
-                rasterizer.rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
+                rasterize_triangles(fb, win, var, tris[sel], prov[sel], istate_fill, fstate, tex_args)
         elif mode == LINE:
             if geometry.line_stipple is not None:
                 segs, src, restart = edges_in_draw_order(tris[sel], eflags[sel])
                 w2, v2, s2, p2, f2 = stipple_segments(win, var, segs, prov[sel][src], facing[sel][src], restart,
                                                       *geometry.line_stipple, lengths_from)
-                rasterizer.rasterize_lines(fb, w2, v2, s2, p2, f2, istate, fstate, tex_args)
+                rasterize_lines(fb, w2, v2, s2, p2, f2, istate, fstate, tex_args)
                 continue
             segs, src = _edges_of(tris[sel], eflags[sel])
-            rasterizer.rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
+            rasterize_lines(fb, win, var, segs, prov[sel][src], facing[sel][src], istate, fstate, tex_args)
         elif mode == POINT:
             t = tris[sel]
             flags = eflags[sel]
             pts = np.concatenate([t[flags & (1 << k) != 0, k] for k in range(3)])
             # a vertex shared by several polygons is drawn once; points take the front colour
-            rasterizer.rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate, tex_args)
+            rasterize_points(fb, win, var, np.unique(pts).astype(np.int32), istate, fstate, tex_args)
 
 
 

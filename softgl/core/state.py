@@ -187,3 +187,11 @@ def raster_size(size):
     size = float(size)
     return MIN_RASTER_SIZE if not size >= MIN_RASTER_SIZE else min(size, MAX_RASTER_SIZE)
 
+
+def sizes_as_drawn(fstate):
+    """``fstate`` with the point size and line width as drawn (:func:`raster_size`), whoever
+    packed it: the kernels loop over that many pixels."""
+    size, width = raster_size(fstate[F_POINT_SIZE]), raster_size(fstate[F_LINE_WIDTH])
+    # in place, not a copy: an occlusion query's counts (after F_COUNT) must reach the packer's array
+    fstate[F_POINT_SIZE], fstate[F_LINE_WIDTH] = size, width
+    return fstate

@@ -22,7 +22,6 @@ from .texture import (
     SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0, MAX_TEXTURE_UNITS,
     OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
 )
-
 from .varyings import interpolate
 
 
@@ -64,7 +63,8 @@ def _with(units, u, value):
 
 
 @njit(cache=True, inline="always")
-def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
+def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, textures):
+    levels, ui, uf = textures.levels, textures.ui, textures.uf
     if ui[u, U_ENABLED] == 0 or ui[u, U_NEEDS_LOD] == 0:
         return NO_LOD
     col = col0 + 4 * u
@@ -76,7 +76,7 @@ def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf):
 
 
 @njit(cache=True)
-def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
+def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, textures):
     """:func:`quad_lods` from llvmpipe's float32 texture coordinates: ``tcq (3, K)`` holds the
     projected (s, t, r, q) of every unit (columns from ``col0`` on) at the quad's reference
     pixel, the pixel right of it and the one below, and the derivatives are their float32
@@ -84,12 +84,13 @@ def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, 
     (lambda n + 0.5, a texture at 45 degrees), their rounding picks the mip level. Cube maps
     take the derivatives of their face coordinates as :func:`quad_lods` does."""
     f32 = np.float32
+    levels, ui, uf = textures.levels, textures.ui, textures.uf
     lods = NO_LODS
     for u in range(n_units):
         if ui[u, U_ENABLED] == 0 or ui[u, U_NEEDS_LOD] == 0:
             continue
         if ui[u, U_TARGET] == TEX_CUBE:
-            lod = _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf)
+            lod = _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, textures)
         else:
             c = col0 + 4 * u
             s0, t0, r0 = f32(tcq[0, c]), f32(tcq[0, c + 1]), f32(tcq[0, c + 2])
@@ -100,25 +101,25 @@ def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, 
 
 
 @njit(cache=True)
-def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, levels, ui, uf):
+def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, textures):
     """Level of detail of every unit for one quad, from the coordinates at its reference
     pixel (weights ``wr``), the pixel right of it (``wx``) and the one below (``wy``).
     Returns MAX_TEXTURE_UNITS ``(lambda, samples, ds, dt)`` tuples."""
     lods = NO_LODS
     for u in range(n_units):
-        lods = _with(lods, u, _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, levels, ui, uf))
+        lods = _with(lods, u, _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, textures))
     return lods
 
 
 @njit(cache=True, inline="always")
-def _unit_texel(u, var, ia, ib, ic, w, lod, col0, texels, levels, ui, uf):
+def _unit_texel(u, var, ia, ib, ic, w, lod, col0, textures):
     """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
     col = col0 + 4 * u
     s, t, r, q = interpolate(var, ia, ib, ic, w, col)
-    if ui[u, U_TARGET] != TEX_CUBE and q != 1.0:
+    if textures.ui[u, U_TARGET] != TEX_CUBE and q != 1.0:
         inv_q = 1.0 / q if q != 0.0 else 0.0
         s, t, r = s * inv_q, t * inv_q, r * inv_q
-    return sample(texels, levels, s, t, r, lod, u, ui, uf)
+    return sample(textures.texels, textures.levels, s, t, r, lod, u, textures.ui, textures.uf)
 
 
 @njit(cache=True, inline="always")
@@ -175,7 +176,7 @@ def _clamp01(v):
 
 
 @njit(cache=True, inline="always")
-def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf):
+def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, textures):
     """Run the fragment's primary colour ``(r, g, b, a)`` through texture units 0..n_units-1.
 
     Parameters
@@ -184,13 +185,14 @@ def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, 
     ia, ib, ic : vertex rows to interpolate from (a line passes ic = ib with weight 0).
     w : 3-tuple of perspective-correct weights at the fragment.
     lods : from :func:`quad_lods` for the fragment's quad.
-    texels, levels, ui, uf : from :func:`softgl.core.texture.pack_units`.
+    textures : :class:`softgl.core.texture.Textures`, from :func:`softgl.core.texture.pack_units`.
     """
+    ui, uf = textures.ui, textures.uf
     zero = (0.0, 0.0, 0.0, 0.0)
     texs = (zero, zero, zero, zero, zero, zero, zero, zero)
     for u in range(n_units):
         if ui[u, U_ENABLED]:
-            texs = _with(texs, u, _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, texels, levels, ui, uf))
+            texs = _with(texs, u, _unit_texel(u, var, ia, ib, ic, w, lods[u], col0, textures))
     prim = (r, g, b, a)
     prev = prim
     for u in range(n_units):
@@ -232,7 +234,7 @@ def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, 
 
 
 @njit(cache=True)
-def apply_textures_call(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf):
+def apply_textures_call(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, textures):
     """:func:`apply_textures` as a called function, for the rasterizers whose fragment loops
     are not hot enough to inline it (lines and points)."""
-    return apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, texels, levels, ui, uf)
+    return apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, textures)

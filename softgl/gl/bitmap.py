@@ -15,7 +15,7 @@ import numpy as np
 from ..core import texture as core_texture
 from ..core.kernel_lock import KERNELS
 from ..core.pipeline import window_coordinates, NO_TEXTURES
-from ..core.rasterizer import rasterize_points
+from ..core.points import rasterize_points
 from ..core.varyings import V_SHORT, V_FRONT, V_FOG
 from ..core.vertex import run_vertex_stage
 from . import _enums as E

@@ -107,14 +107,14 @@ def llvmpipe_sources(x, y, zoom_x, zoom_y, width, height, fb_width, fb_height, p
     draw module's viewport (a fused multiply-add, y down), as st_draw_quad's triangle fan
     (lower-left, lower-right, upper-right, upper-left of the clip rectangle, ``s`` 0 to 1
     along x and ``t`` 0 to 1 from ``y`` on) with llvmpipe's float32 attribute planes
-    (:func:`softgl.core.rasterizer._llvmpipe_planes`); the texel is ``(floor(s * width),
+    (:func:`softgl.core.coverage.llvmpipe_planes`); the texel is ``(floor(s * width),
     floor(t * height))``, rows bottom first.
     Where a pixel centre falls exactly on the edge between two zoomed source pixels, that
     rounding decides which one it shows. A quad reaching past the window goes through
     Mesa's clipper (:func:`softgl.core.clipping.clip_triangles`) first. Pixels no triangle
     holds get -1; None when the corners are not finite.
     """
-    from ..core.rasterizer import _llvmpipe_planes
+    from ..core.coverage import llvmpipe_planes
     f32 = np.float32
     zx, zy = f32(zoom_x), f32(zoom_y)
     x0, y0 = f32(x), f32(y)
@@ -160,7 +160,7 @@ def llvmpipe_sources(x, y, zoom_x, zoom_y, width, height, fb_width, fb_height, p
         mine = todo & np.all([e * np.sign(area) >= 0 for e in edges], axis=0)
         if not mine.any():
             continue
-        _llvmpipe_planes(win, var, *((b, a, c) if area < 0 else (a, b, c)), fb_height, 0, planes)
+        llvmpipe_planes(win, var, *((b, a, c) if area < 0 else (a, b, c)), fb_height, 0, planes)
         s = _fma32(planes[1, 2], rows, _fma32(planes[1, 1], cols, planes[1, 0]))
         t = _fma32(planes[2, 2], rows, _fma32(planes[2, 1], cols, planes[2, 0]))
         si[mine] = np.clip(np.floor(s * f32(width)), 0, width - 1).astype(np.int64)[mine]

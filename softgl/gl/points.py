@@ -2,10 +2,10 @@
 
 With GL_POINT_DISTANCE_ATTENUATION (a, b, c) other than (1, 0, 0) each point's size is
 ``clamp(size / sqrt(a + b d + c d^2), GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX)`` with d the
-eye-space distance |z_eye|, as Mesa computes it (:func:`softgl.core.rasterizer.point_sizes`).
+eye-space distance |z_eye|, as Mesa computes it (:func:`softgl.core.points.point_sizes`).
 With GL_POINT_SPRITE enabled a point is a window-aligned square of its size, and texture
 units with GL_COORD_REPLACE (glTexEnv(GL_POINT_SPRITE, ...)) get (s, t) across it, from
-the corner GL_POINT_SPRITE_COORD_ORIGIN names (:func:`softgl.core.rasterizer._rasterize_sprites`).
+the corner GL_POINT_SPRITE_COORD_ORIGIN names (:func:`softgl.core.points._rasterize_sprites`).
 GL_POINT_FADE_THRESHOLD_SIZE is kept and queried and changes nothing drawn: the fade
 applies to multisampled points only, as in Mesa's single-sample context.
 """

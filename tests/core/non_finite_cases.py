@@ -84,7 +84,7 @@ def gl_cases(v):
 def core_cases(v):
     """softgl.core.pipeline.draw with such positions and matrices, and window coordinates
     handed straight to the rasterizer's functions."""
-    from softgl.core import framebuffer, pipeline, rasterizer, state, varyings, vertex
+    from softgl.core import framebuffer, lines, pipeline, points, state, triangles, varyings, vertex
     fb = framebuffer.Framebuffer(W, H)
     pos = np.array([[0, 0, 0, 1], [v, 0.5, 0, 1], [0.5, v, 0, 1], [-0.5, 0.2, v, 1], [0.1, 0.1, 0, v],
                     [0.3, -0.3, 0, 1]], np.float64)
@@ -103,10 +103,10 @@ def core_cases(v):
     tex = pipeline.pack_units([])[:4]
     tris = np.array([[0, 1, 2], [0, 1, 3], [2, 3, 0], [3, 4, 1]], np.int32)
     segs = np.array([[0, 1], [2, 3], [1, 3], [3, 4]], np.int32)
-    rasterizer.rasterize_triangles(fb, win, var, tris, np.zeros(len(tris), np.int32), ist, fst, tex)
-    rasterizer.rasterize_lines(fb, win, var, segs, np.zeros(len(segs), np.int32), np.ones(len(segs), np.uint8),
-                               ist, fst, tex)
-    rasterizer.rasterize_points(fb, win, var, np.arange(len(win), dtype=np.int32), ist, fst, tex)
+    triangles.rasterize_triangles(fb, win, var, tris, np.zeros(len(tris), np.int32), ist, fst, tex)
+    lines.rasterize_lines(fb, win, var, segs, np.zeros(len(segs), np.int32), np.ones(len(segs), np.uint8),
+                          ist, fst, tex)
+    points.rasterize_points(fb, win, var, np.arange(len(win), dtype=np.int32), ist, fst, tex)
     yield "rasterizer"
 
 

@@ -58,9 +58,9 @@ def test_an_edit_to_an_imported_module_files_kernels_anew(tmp_path):
         after = kernel_cache._source_hash(kernels)
         assert after != before, name
         before = after
-    from softgl.core import rasterizer
-    assert Path(rasterizer._raster_triangles._cache._cache_path).name == \
-        f"rasterizer-{kernel_cache._source_hash(rasterizer.__file__)}"
+    from softgl.core import triangles
+    assert Path(triangles._raster_triangles._cache._cache_path).name == \
+        f"triangles-{kernel_cache._source_hash(triangles.__file__)}"
 
 
 def test_first_compile_announces_and_counts(tmp_path):

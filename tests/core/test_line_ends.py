@@ -95,7 +95,7 @@ def _differing(mesa, draw, size=(SIZE, SIZE)):
 def test_line_runs_on_pixel_centre_ties_match_llvmpipe(mesa, width):
     """Lines from whole, half, quarter and eighth-pixel end points, whose long edges pass
     exactly through pixel centres: llvmpipe's fill rule takes the upper centre of an
-    x-major line rising to the right and the lower one otherwise (softgl.core.rasterizer)."""
+    x-major line rising to the right and the lower one otherwise (softgl.core.lines)."""
     rng = np.random.default_rng(width)
     drawn = differ = 0
     for _ in range(20):

@@ -50,14 +50,14 @@ def test_sizes_are_clamped_as_drawn():
 
 
 def test_a_primitive_with_an_unusable_window_coordinate_is_dropped_and_the_rest_drawn():
-    from softgl.core import framebuffer, pipeline, rasterizer, state, varyings
+    from softgl.core import framebuffer, pipeline, state, triangles, varyings
     fb = framebuffer.Framebuffer(8, 8)
     ist, fst = state.RasterState(clip_rect=(0, 0, 8, 8)).pack()
     win = np.array([[0, 0, 0.5, 1], [8, 0, 0.5, 1], [0, 8, 0.5, 1], [np.nan, 4, 0.5, 1], [1e18, 4, 0.5, 1]])
     var = np.zeros((5, varyings.varying_width(False, 0)[0]))
     var[:, varyings.V_FRONT:varyings.V_FRONT + 4] = (1.0, 1.0, 1.0, 1.0)
     tris = np.array([[0, 3, 2], [0, 1, 2], [4, 1, 2]], np.int32)
-    rasterizer.rasterize_triangles(fb, win, var, tris, np.zeros(3, np.int32), ist, fst, pipeline.pack_units([])[:4])
+    triangles.rasterize_triangles(fb, win, var, tris, np.zeros(3, np.int32), ist, fst, pipeline.pack_units([])[:4])
     lit = fb.color[..., 0] == 255
     # the lower-left half-square of triangle 1, 36 of 64 pixel centres (x + y < 8), and nothing else
     y, x = np.mgrid[0:8, 0:8]

@@ -2,7 +2,7 @@
 
 glEnd queues its draw and consecutive draws are merged until the next state change
 (softgl/gl/context.py); with the depth test on and nothing that reads the losing
-fragments, each pixel is shaded once per band (softgl/core/rasterizer.py). These
+fragments, each pixel is shaded once per band (softgl/core/triangles.py). These
 programs are built to break either if it were wrong: state changes between queued
 draws, reads with no glFinish, overdraw in arbitrary depth order.
 """
@@ -155,15 +155,15 @@ def test_deferred_path_with_texture_fog_two_sided_and_separate_specular(compare)
 def test_deferred_and_forward_shading_give_the_same_pixels():
     """The same triangles through both paths of the band rasterizer give identical images."""
     from softgl import gl
-    from softgl.core import rasterizer
+    from softgl.core import triangles
 
     captured = []
-    real = rasterizer._raster_triangles
+    real = triangles._raster_triangles
 
     def both(*args):
         *rest, deferred = args
         assert deferred, "this scene should take the deferred path"
-        color, depth = args[9], args[10]
+        color, depth = args[9].color, args[9].depth      # the Buffers
         c0, d0 = color.copy(), depth.copy()
         real(*rest, False)
         captured.append((color.copy(), depth.copy()))
@@ -171,7 +171,7 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
         real(*rest, True)
         captured.append((color.copy(), depth.copy()))
 
-    rasterizer._raster_triangles = both
+    triangles._raster_triangles = both
     try:
         gl.create_context(80, 60)
         setup_3d(gl)
@@ -185,7 +185,7 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
             gl.glPopMatrix()
         gl.glFinish()
     finally:
-        rasterizer._raster_triangles = real
+        triangles._raster_triangles = real
     assert len(captured) == 6     # one draw per sphere: the matrix calls between them flush the queue
     for (fc, fd), (dc, dd) in zip(captured[::2], captured[1::2]):
         assert np.array_equal(fc, dc) and np.array_equal(fd, dd)

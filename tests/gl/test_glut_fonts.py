@@ -54,7 +54,7 @@ def test_bitmap_text_matches_freeglut(freeglut_text, name):
 @pytest.mark.parametrize("name", STROKE_PROGRAMS)
 def test_stroke_text_matches_freeglut(freeglut_text, name):
     """Stroke glyphs are GL lines, drawn with llvmpipe's end-point rule, major axis and
-    fill rule (softgl.core.line_ends, softgl.core.rasterizer) from the float32 modelview
+    fill rule (softgl.core.line_ends, softgl.core.lines) from the float32 modelview
     that glutStrokeCharacter's translations sum up (softgl.gl.transforms): pixel for pixel
     as freeglut draws them, the rotated 2-pixel-wide text included."""
     ref, got = freeglut_text[name], _softgl(name)
