@@ -54,7 +54,6 @@ def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
     return pa * s, pb * s, pc * s
 
 
-
 @njit(cache=True, inline="always")
 def _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist):
     """Record the fragment at (x, y) in the G-buffer: its varyings at the perspective-correct
@@ -65,8 +64,6 @@ def _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist):
         gb.attrs[y, x, k] = pa * var[a, col] + pb * var[b, col] + pc * var[c, col] if col >= 0 else 0.0
     gb.ids[y, x, ID_OBJECT] = ist[I_OBJECT]
     gb.ids[y, x, ID_PRIMITIVE] = gb.origin[t] if gb.origin.shape[0] else t
-
-
 
 
 @njit(cache=True, inline="always")
