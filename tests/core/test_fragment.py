@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from softgl.core import framebuffer, fragment, rasterizer, state as S
+from softgl.core import framebuffer, fragment, rasterizer, state as S, varyings as V
 from softgl.core.texture import pack_units
 
 W, H = 8, 6
@@ -25,9 +25,9 @@ def _draw(fb, raster, colour=(1.0, 1.0, 1.0, 1.0), z=0.5, fog=(0.0, 0.0)):
     """A quad over the whole framebuffer in ``colour`` at window depth ``z``; its fog
     distance runs from fog[0] at x = 0 to fog[1] at x = W."""
     win = np.array([[0, 0, z, 1], [W, 0, z, 1], [W, H, z, 1], [0, H, z, 1]], np.float64)
-    var = np.zeros((4, S.varying_width(False, 0)[0]))
-    var[:, S.V_FRONT:S.V_FRONT + 4] = colour
-    var[:, S.V_FOG] = [fog[0], fog[1], fog[1], fog[0]]
+    var = np.zeros((4, V.varying_width(False, 0)[0]))
+    var[:, V.V_FRONT:V.V_FRONT + 4] = colour
+    var[:, V.V_FOG] = [fog[0], fog[1], fog[1], fog[0]]
     raster.clip_rect = (0, 0, W, H)
     ist, fst = raster.pack()
     rasterizer.rasterize_triangles(fb, win, var, QUAD, np.full(2, 3, np.int32), ist, fst, NO_TEXTURES)

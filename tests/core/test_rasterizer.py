@@ -7,7 +7,7 @@ GL_ALWAYS."""
 import numpy as np
 import pytest
 
-from softgl.core import framebuffer, rasterizer, state
+from softgl.core import framebuffer, rasterizer, state, varyings
 from softgl.core.texture import pack_units
 
 W, H = 40, 32
@@ -20,8 +20,8 @@ def _counts(xy, tris, width=W, height=H):
     xy = np.asarray(xy, np.float64)
     win = np.zeros((len(xy), 4))
     win[:, :2], win[:, 2], win[:, 3] = xy, 0.5, 1.0
-    var = np.zeros((len(xy), state.varying_width(False, 0)[0]))
-    var[:, state.V_FRONT:state.V_FRONT + 4] = 1.0
+    var = np.zeros((len(xy), varyings.varying_width(False, 0)[0]))
+    var[:, varyings.V_FRONT:varyings.V_FRONT + 4] = 1.0
     tris = np.asarray(tris, np.int32).reshape(-1, 3)
     raster = state.RasterState(clip_rect=(0, 0, width, height), stencil_test=True, stencil_func=state.ALWAYS,
                                stencil_ops=(state.SO_KEEP, state.SO_KEEP, state.SO_INCR))
