@@ -248,9 +248,48 @@ def texture_coordinates(call, units, p_eye, geometry):
     return out
 
 
-def _fma32(a, b, c):
-    """float32 fused multiply-add of float32 arrays (their float64 product is exact)."""
-    return (a.astype(np.float64) * b.astype(np.float64) + c.astype(np.float64)).astype(np.float32)
+@njit(cache=True, parallel=True, error_model="numpy")
+def _mesa_transform(p, mvp, k, clip, xy, z):
+    """The float32 arithmetic of :func:`float32_clip`, :func:`float32_window_fused` and
+    :func:`float32_window_z` in one pass; ``k`` = (x scale, x offset, y scale, y offset,
+    z scale, z offset) of the viewport, float32."""
+    f = np.float32
+    has_w = p.shape[1] == 4
+    for i in prange(p.shape[0]):
+        c0, c1, c2 = f(p[i, 0]), f(p[i, 1]), f(p[i, 2])
+        c3 = f(p[i, 3]) if has_w else f(1.0)
+        for r in range(4):
+            acc = c0 * mvp[r, 0]
+            acc = f(np.float64(c1) * np.float64(mvp[r, 1]) + np.float64(acc))
+            acc = f(np.float64(c2) * np.float64(mvp[r, 2]) + np.float64(acc))
+            acc = f(np.float64(c3) * np.float64(mvp[r, 3]) + np.float64(acc))
+            clip[i, r] = acc
+        inv_w = f(1.0) / clip[i, 3]
+        xy[i, 0] = f(np.float64(clip[i, 0] * inv_w) * np.float64(k[0]) + np.float64(k[1]))
+        xy[i, 1] = f(np.float64(clip[i, 1] * inv_w) * np.float64(k[2]) + np.float64(k[3]))
+        z[i] = f(np.float64(clip[i, 2] * inv_w) * np.float64(k[4]) + np.float64(k[5]))
+
+
+def mesa_transform(p_object, geometry, fb_height=0):
+    """``(clip (N, 4), xy (N, 2), z (N,))`` float32: the draw's vertices as Mesa's vertex program
+    and draw module compute them (:func:`float32_clip`, :func:`float32_window_fused`,
+    :func:`float32_window_z`)."""
+    f = np.float32
+    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
+    mvp = proj[:, 0:1] * mv[0:1, :]
+    for k in range(1, 4):
+        mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
+    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    near, far = (float(f(v)) for v in geometry.depth_range)
+    half_depth = (far - near) / 2.0
+    k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h), half_depth, near + half_depth], f)
+    p = np.ascontiguousarray(p_object, np.float64)     # exact for float32 input: rounded back in the kernel
+    n = len(p)
+    clip, xy, z = np.empty((n, 4), f), np.empty((n, 2), f), np.empty(n, f)
+    if n:
+        _mesa_transform(p, np.ascontiguousarray(mvp), k, clip, xy, z)
+    return clip, xy, z
 
 
 def float32_clip(p_object, geometry):
@@ -260,21 +299,7 @@ def float32_clip(p_object, geometry):
     columns: points, lines and triangles all measure so against llvmpipe (line ends and point
     squares at whole, half and quarter pixels; the 24-bit depths of random triangles, which
     unfused x, y move by up to 5 steps)."""
-    f = np.float32
-    mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
-    mvp = proj[:, 0:1] * mv[0:1, :]
-    for k in range(1, 4):
-        mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
-    p = np.asarray(p_object, f)
-    cols = [p[:, 0], p[:, 1], p[:, 2], p[:, 3] if p.shape[1] == 4 else np.ones(len(p), f)]
-    clip = np.empty((len(p), 4), f)
-    with np.errstate(over="ignore", invalid="ignore"):
-        for r in range(4):
-            acc = cols[0] * mvp[r, 0]
-            for k in range(1, 4):
-                acc = _fma32(cols[k], np.full(len(p), mvp[r, k], f), acc)
-            clip[:, r] = acc
-    return clip
+    return mesa_transform(p_object, geometry)[0]
 
 
 def float32_window_fused(p_object, geometry, fb_height):
@@ -284,16 +309,7 @@ def float32_window_fused(p_object, geometry, fb_height):
     a fused multiply-add (x_ndc * scale + translate). The fused viewport puts y = 215 of a
     217-pixel glOrtho at 2.0000036 from the top, not 2, which decides where llvmpipe's line
     ends and point squares fall."""
-    f = np.float32
-    clip = float32_clip(p_object, geometry)
-    n = len(clip)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inv_w = f(1.0) / clip[:, 3]
-        vx, vy, vw, vh = (f(v) for v in geometry.viewport)
-        half_w, half_h = vw * f(0.5), vh * f(0.5)
-        x = _fma32(clip[:, 0] * inv_w, np.full(n, half_w, f), np.full(n, vx + half_w, f))
-        y = _fma32(clip[:, 1] * inv_w, np.full(n, -half_h, f), np.full(n, f(fb_height) - (vy + half_h), f))
-    return np.stack([x, y], 1)
+    return mesa_transform(p_object, geometry, fb_height)[1]
 
 
 def clipped_window(p_clip, viewport, fb_height):
@@ -322,15 +338,7 @@ def float32_window_z(p_object, geometry):
     from these values; a float64 z is up to half a float32 step away, which moves the
     24-bit depth of pixels far from the plane's origin by several steps.
     """
-    f = np.float32
-    p = np.asarray(p_object, f)
-    clip = float32_clip(p_object, geometry)[:, 2:4].T
-    near, far = (float(f(v)) for v in geometry.depth_range)
-    half_depth = (far - near) / 2.0
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        inv_w = f(1.0) / clip[1]
-        n = len(p)
-        return _fma32(clip[0] * inv_w, np.full(n, half_depth, f), np.full(n, near + half_depth, f))
+    return mesa_transform(p_object, geometry)[2]
 
 
 def mesa_window_xy(win, p_object, geometry, fb_height, p_clip=None):
@@ -348,14 +356,15 @@ def mesa_window_xy(win, p_object, geometry, fb_height, p_clip=None):
     """
     n0 = len(p_object)
     with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
-        xy = float32_window_fused(p_object, geometry, fb_height).astype(np.float64)
+        _, xy32, z32 = mesa_transform(p_object, geometry, fb_height)
+        xy = xy32.astype(np.float64)
         if p_clip is not None and len(win) > n0:
             made = clipped_window(p_clip[n0:], geometry.viewport, fb_height).astype(np.float64)
             xy = np.vstack([xy, made[:, :2]])
             win[n0:, 3] = np.where(np.isfinite(made[:, 2]), made[:, 2], win[n0:, 3])
         else:
             win[n0:, :2] = win[n0:, :2].astype(np.float32)
-        z = float32_window_z(p_object, geometry).astype(np.float64)
+        z = z32.astype(np.float64)
         if len(xy) > n0:                       # clipping's vertices: their float32 z
             z = np.concatenate([z, win[n0:, 2].astype(np.float32).astype(np.float64)])
         else:
