@@ -67,14 +67,15 @@ Channels = namedtuple("Channels", "position normal color texcoord tangent")
 View = namedtuple("View", "clip_from_eye eye_from_clip world_from_eye parallel local_viewer")
 # the lights (eye space), the scene's ambient light and the shadow maps
 Lights = namedtuple("Lights", "rows scene_ambient maps")
-# screen-space ambient occlusion: sample directions and lengths (none: off), radius, strength, and
-# the frame's linear depth (-z_eye, rows bottom first, inf where nothing is; made by resolve)
-Occlusion = namedtuple("Occlusion", "dirs scales radius strength depth")
+# screen-space ambient occlusion: unit sample directions (none: off) and their lengths, radius,
+# strength; made by resolve: each direction times its length projected, ((P d)_x, (P d)_y,
+# (P d)_w, d_z), and the frame's linear depth (-z_eye, rows bottom first, inf where nothing is)
+Occlusion = namedtuple("Occlusion", "dirs lengths radius strength steps depth")
 # fog (softgl.core.state FOG_*), display encoding, and what to do with the result
 Finish = namedtuple("Finish", "fog_mode fog_start fog_end fog_density fog_color exposure curve srgb background "
                               "blend_ist blend_fst blending")
 
-NO_OCCLUSION = Occlusion(np.zeros((0, 3)), np.zeros(0), 1.0, 0.0, np.zeros((1, 1)))
+NO_OCCLUSION = Occlusion(np.zeros((0, 3)), np.zeros(0), 1.0, 0.0, np.zeros((0, 4)), np.zeros((1, 1), np.float32))
 
 
 @njit(cache=True, inline="always")
@@ -118,27 +119,31 @@ def _has(row, slot):
 @njit(cache=True)
 def _occlusion(ao, view, px, py, pz, nx, ny, nz):
     """The share of SSAO's hemisphere samples around the eye-space point that land in front
-    of the depth buffer's surface (or behind it by more than the radius)."""
+    of the depth buffer's surface (or behind it by more than the radius). A sample is the
+    point plus a direction (flipped into the normal's side) times its length; its clip
+    position is the point's plus the direction's projection (``ao.steps``, made once)."""
     k = ao.dirs.shape[0]
     H, W = ao.depth.shape
     P = view.clip_from_eye
+    cx0 = P[0, 0] * px + P[0, 1] * py + P[0, 2] * pz + P[0, 3]
+    cy0 = P[1, 0] * px + P[1, 1] * py + P[1, 2] * pz + P[1, 3]
+    cw0 = P[3, 0] * px + P[3, 1] * py + P[3, 2] * pz + P[3, 3]
+    near = 0.02 * ao.radius
     hits = 0
     for s in range(k):
-        dx, dy, dz = ao.dirs[s, 0], ao.dirs[s, 1], ao.dirs[s, 2]
-        if dx * nx + dy * ny + dz * nz < 0.0:
-            dx, dy, dz = -dx, -dy, -dz
-        qx, qy, qz = px + dx * ao.scales[s], py + dy * ao.scales[s], pz + dz * ao.scales[s]
-        cx = P[0, 0] * qx + P[0, 1] * qy + P[0, 2] * qz + P[0, 3]
-        cy = P[1, 0] * qx + P[1, 1] * qy + P[1, 2] * qz + P[1, 3]
-        cw = P[3, 0] * qx + P[3, 1] * qy + P[3, 2] * qz + P[3, 3]
+        st = ao.steps[s]
+        sign = -1.0 if ao.dirs[s, 0] * nx + ao.dirs[s, 1] * ny + ao.dirs[s, 2] * nz < 0.0 else 1.0
+        cw = cw0 + sign * st[2]
         if cw <= 0.0:
             continue
-        x = int((cx / cw + 1.0) * 0.5 * W)
-        y = int((cy / cw + 1.0) * 0.5 * H)           # rows bottom first, as the depth buffer's
+        inv = 1.0 / cw
+        x = int(((cx0 + sign * st[0]) * inv + 1.0) * 0.5 * W)
+        y = int(((cy0 + sign * st[1]) * inv + 1.0) * 0.5 * H)       # rows bottom first, as the depth buffer's
         if x < 0 or x >= W or y < 0 or y >= H:
             continue
+        behind = -(pz + sign * st[3])                                   # the sample's -z_eye
         scene = ao.depth[y, x]
-        if scene < -qz - 0.02 * ao.radius and -qz - scene < ao.radius:
+        if scene < behind - near and behind - scene < ao.radius:
             hits += 1
     return 1.0 - ao.strength * hits / k
 
@@ -269,13 +274,13 @@ def _resolve(color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, f
     e0, e1, e2, e3 = env
     t0, t1, t2, t3 = tex
     v0, v1, v2, v3, v4 = view
-    o0, o1, o2, o3, o4 = ao
+    o0, o1, o2, o3, o4, o5 = ao
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11 = finish
     for y in prange(ids.shape[0]):
         _resolve_row(y, color, attrs, ids, Channels(c0, c1, c2, c3, c4), mats, gl_mats,
                      Lights(rows, ambient, ShadowMaps(s0, s1, s2, s3, s4, s5, s6, s7, s8, s9)),
                      EnvironmentLight(e0, e1, e2, e3), Textures(t0, t1, t2, t3), View(v0, v1, v2, v3, v4),
-                     Occlusion(o0, o1, o2, o3, o4), Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11))
+                     Occlusion(o0, o1, o2, o3, o4, o5), Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11))
 
 
 @njit(cache=True)
@@ -427,7 +432,7 @@ def linear_depth(window_depth, clip_from_eye):
     ndc = 2.0 * window_depth.astype(np.float64) - 1.0
     with np.errstate(divide="ignore", invalid="ignore"):
         z_eye = (P[2, 3] - ndc * P[3, 3]) / (ndc * P[3, 2] - P[2, 2])
-    return np.ascontiguousarray(np.where(window_depth >= 1.0, np.inf, -z_eye))
+    return np.ascontiguousarray(np.where(window_depth >= 1.0, np.inf, -z_eye), np.float32)
 
 
 def resolve(fb, gbuffer, channels, materials, gl_materials, lights, environment, textures, view,
@@ -451,6 +456,9 @@ def resolve(fb, gbuffer, channels, materials, gl_materials, lights, environment,
     finish : :class:`Finish`
     """
     if occlusion.dirs.shape[0]:
-        occlusion = occlusion._replace(depth=linear_depth(fb.depth, view.clip_from_eye))
+        P = view.clip_from_eye
+        d = occlusion.dirs * occlusion.lengths[:, None]
+        steps = np.ascontiguousarray(np.concatenate([d @ P[[0, 1, 3], :3].T, d[:, 2:3]], 1))
+        occlusion = occlusion._replace(steps=steps, depth=linear_depth(fb.depth, P))
     _resolve(fb.color, gbuffer.attrs, gbuffer.ids, channels, np.ascontiguousarray(materials, np.float64),
              np.ascontiguousarray(gl_materials, np.float64), lights, environment, textures, view, occlusion, finish)

@@ -10,10 +10,14 @@ import numpy as np
 
 from ..core import brdf, deferred as cd, state as cs
 from ..core import texture as ct
+from ..core.fragment import to_unorm8
+from ..core.gbuffer import SRC_ATTRIBUTE, SRC_COLOR, SRC_NORMAL, SRC_POSITION, Channel
 from ..core.image_light import NO_ENVIRONMENT, EnvironmentLight
 from ..core.lighting import MATERIAL_SIZE
 from ..core.shadow_map import ShadowMaps, no_shadow_maps
-from ..core.tone import TONE_NAMES
+from ..core.tone import TONE_NAMES, display
+from .environment import dfg_table
+from .shadows import NORMAL_OFFSET_TEXELS
 
 MODEL_IDS = {name: k for k, name in enumerate(brdf.MODEL_NAMES)}
 PBR_MODELS = ("gltf_pbr", "cook_torrance")
@@ -21,6 +25,12 @@ PBR_MODELS = ("gltf_pbr", "cook_torrance")
 BASE_AMBIENT_MODELS = ("gltf_pbr", "cook_torrance", "lambert", "oren_nayar", "minnaert", "wrap", "toon", "gooch")
 DIFFUSE_IBL_MODELS = ("lambert", "oren_nayar", "minnaert", "wrap", "blinn_phong", "phong")
 TONE_MAPPINGS = TONE_NAMES
+FOG = {"linear": cs.FOG_LINEAR, "exp": cs.FOG_EXP, "exp2": cs.FOG_EXP2}
+
+# the G-buffer of a frame with meshes the deferred stage shades, and of one without
+SHADED_LAYOUT = (Channel(SRC_POSITION, 3), Channel(SRC_NORMAL, 3), Channel(SRC_COLOR, 4), Channel(SRC_ATTRIBUTE, 6))
+SHADED_CHANNELS = cd.Channels(position=0, normal=3, color=6, texcoord=10, tangent=12)
+OUTPUT_LAYOUT = (Channel(SRC_POSITION, 3), Channel(SRC_NORMAL, 3))
 BUMP_HEIGHT = 0.02     # a bump map's full range (0 to 1) is this high, in texture-space units, at bump_scale 1
 
 
@@ -151,7 +161,6 @@ def gl_rows(material):
 
 def shadow_maps(frame, casters, settings):
     """The frame's lights' shadow maps as one :class:`softgl.core.shadow_map.ShadowMaps`."""
-    from .shadows import NORMAL_OFFSET_TEXELS
     lights = frame.light_objects
     views = frame.shadow_maps(casters, settings)
     if not any(v for v in views):
@@ -181,7 +190,6 @@ def environment_light(env):
         return NO_ENVIRONMENT
     packed = getattr(env, "_packed", None)
     if packed is None:
-        from .environment import dfg_table
         levels = list(env.prefiltered()) + [env.radiance]
         rows, texels, first = [], [], 0
         for img in levels:
@@ -205,7 +213,8 @@ def occlusion(settings):
     dirs = rng.normal(size=(k, 3))
     dirs /= np.linalg.norm(dirs, axis=1, keepdims=True)
     scales = (0.1 + 0.9 * ((np.arange(k) + 1) / k) ** 2) * settings.radius
-    return cd.Occlusion(dirs, scales, float(settings.radius), float(settings.strength), np.zeros((1, 1)))
+    return cd.NO_OCCLUSION._replace(dirs=dirs, lengths=scales, radius=float(settings.radius),
+                                    strength=float(settings.strength))
 
 
 BLEND_OVER = cs.RasterState(blend=True, blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst_rgb=cs.BF_ONE_MINUS_SRC_ALPHA,
@@ -214,7 +223,6 @@ BLEND_OVER = cs.RasterState(blend=True, blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst
 
 def finish(scene, blending=False):
     fog = scene.fog
-    from .frame import FOG
     return cd.Finish(FOG[fog.mode] if fog is not None else cs.FOG_OFF, fog.start if fog else 0.0,
                      fog.end if fog else 1.0, fog.density if fog else 1.0,
                      np.asarray(fog.color if fog else (0.0, 0.0, 0.0, 0.0), np.float64)[:3],
@@ -235,7 +243,6 @@ class Stage:
     run of blended ones. ``casters`` cast the shadows (the frame's opaque meshes)."""
 
     def __init__(self, frame, casters):
-        from .frame import SHADED_CHANNELS
         scene = frame.scene
         self.frame, self.channels = frame, SHADED_CHANNELS
         textures = TextureTable()
@@ -292,7 +299,5 @@ def outline(fb, gbuffer, frame):
 
 def display_value(c, scene):
     """One linear channel value as the deferred stage stores it (8-bit)."""
-    from ..core.tone import display
-    from ..core.fragment import to_unorm8
     return int(to_unorm8(display(float(c), float(scene.exposure), TONE_NAMES.index(scene.tone_mapping),
                                  bool(scene.encodes_srgb()))))
