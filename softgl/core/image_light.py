@@ -21,15 +21,19 @@ NO_ENVIRONMENT = EnvironmentLight(np.zeros((1, 3)), np.zeros((0, 3), np.int64), 
                                   np.zeros((2, 2, 2)))
 
 
-@njit(cache=True)
-def equirect(texels, levels, k, x, y, z):
-    """Bilinear radiance of level ``k`` along the direction (x, y, z): u wraps, v clamps."""
-    off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
+@njit(cache=True, inline="always")
+def direction_uv(x, y, z):
+    """The equirectangular (u, v) in [0, 1] of the direction (x, y, z)."""
     n = math.sqrt(x * x + y * y + z * z)
     if n > 0.0:
         x, y, z = x / n, y / n, z / n
-    u = 0.5 + math.atan2(x, -z) / (2.0 * math.pi)
-    v = math.acos(min(max(y, -1.0), 1.0)) / math.pi
+    return 0.5 + math.atan2(x, -z) / (2.0 * math.pi), math.acos(min(max(y, -1.0), 1.0)) / math.pi
+
+
+@njit(cache=True)
+def equirect_at(texels, levels, k, u, v):
+    """Bilinear radiance of level ``k`` at (u, v): u wraps, v clamps."""
+    off, w, h = levels[k, 0], levels[k, 1], levels[k, 2]
     fx, fy = u * w - 0.5, v * h - 0.5
     x0, y0 = int(math.floor(fx)), int(math.floor(fy))
     ax, ay = fx - x0, fy - y0
@@ -40,6 +44,13 @@ def equirect(texels, levels, k, x, y, z):
     g = (texels[i00, 1] * (1 - ax) + texels[i10, 1] * ax) * (1 - ay) + (texels[i01, 1] * (1 - ax) + texels[i11, 1] * ax) * ay
     b = (texels[i00, 2] * (1 - ax) + texels[i10, 2] * ax) * (1 - ay) + (texels[i01, 2] * (1 - ax) + texels[i11, 2] * ax) * ay
     return r, g, b
+
+
+@njit(cache=True, inline="always")
+def equirect(texels, levels, k, x, y, z):
+    """Bilinear radiance of level ``k`` along the direction (x, y, z)."""
+    u, v = direction_uv(x, y, z)
+    return equirect_at(texels, levels, k, u, v)
 
 
 @njit(cache=True, inline="always")
@@ -56,8 +67,9 @@ def prefiltered(env, x, y, z, roughness):
     f = min(max(roughness, 0.0), 1.0) * top
     k = min(int(math.floor(f)), top - 1)
     f -= k
-    r0, g0, b0 = equirect(env.texels, env.levels, k, x, y, z)
-    r1, g1, b1 = equirect(env.texels, env.levels, k + 1, x, y, z)
+    u, v = direction_uv(x, y, z)           # once for both levels
+    r0, g0, b0 = equirect_at(env.texels, env.levels, k, u, v)
+    r1, g1, b1 = equirect_at(env.texels, env.levels, k + 1, u, v)
     return r0 * (1 - f) + r1 * f, g0 * (1 - f) + g1 * f, b0 * (1 - f) + b1 * f
 
 
