@@ -144,7 +144,7 @@ def _environment_row(width, height):
 def _ambient_occlusion(width, height):
     from .. import render
     from ..scene import DirectionalLight, Material, Mesh, PerspectiveCamera, Scene, transform as T
-    from ..scene.ambient_occlusion import AmbientOcclusion
+    from ..scene.settings import AmbientOcclusion
     w = width // 2
     panels = []
     for ao in (None, AmbientOcclusion(radius=0.5, samples=32)):

@@ -228,10 +228,10 @@ def load_scene_file(path, allow=(), _parents=()):
         scene.environment = build("environment", Environment, image,
                                   intensity=env.get("intensity", 1.0), background=env.get("background", True))
     if "ambient_occlusion" in data:
-        from ..scene.ambient_occlusion import AmbientOcclusion
+        from ..scene.settings import AmbientOcclusion
         scene.ambient_occlusion = build("ambient_occlusion", AmbientOcclusion, **data["ambient_occlusion"])
     if "shadows" in data:
-        from ..scene.shadows import ShadowSettings
+        from ..scene.settings import ShadowSettings
         scene.shadow_settings = build("shadows", ShadowSettings, **data["shadows"])
     cam = data.get("camera")
     if cam is not None:

@@ -12,7 +12,7 @@ It compiles to the same core pipeline as ``softgl.gl``::
     result = softgl.render(scene, 640, 480)
     result.save("sphere.png"); result.depth; result.normals; result.ids
 """
-from .ambient_occlusion import AmbientOcclusion
+from .settings import AmbientOcclusion, ShadowSettings
 from .camera import Camera, IntrinsicsCamera, OrthographicCamera, PerspectiveCamera
 from .graph import Fog, Node, Scene
 from .light import AmbientLight, DirectionalLight, PointLight, SpotLight
@@ -21,7 +21,6 @@ from .environment import Environment
 from .mesh import Mesh
 from .render import render
 from .result import RenderResult
-from .shadows import ShadowSettings
 from .texture import Texture
 from . import transform
 

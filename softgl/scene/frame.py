@@ -13,22 +13,15 @@ import numpy as np
 from ..core import state as cs
 from ..core import texture as ct
 from ..core.assembly import POINTS, TRIANGLES
-from ..core.gbuffer import SRC_ATTRIBUTE, SRC_COLOR, SRC_NORMAL, SRC_POSITION, Channel
-from ..core.deferred import Channels
 from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
 from ..core.vertex import Lighting
 from .graph import Scene
 from .light import AmbientLight
-from .shading import relit, through_core_phong
+from . import shadows
+from .shading import FOG, relit, through_core_phong
 
-FOG = {"linear": cs.FOG_LINEAR, "exp": cs.FOG_EXP, "exp2": cs.FOG_EXP2}
 MAX_TRIANGLES = (1 << 31) - 1
-
-# the G-buffer of a frame with meshes the deferred stage shades, and of one without
-SHADED_LAYOUT = (Channel(SRC_POSITION, 3), Channel(SRC_NORMAL, 3), Channel(SRC_COLOR, 4), Channel(SRC_ATTRIBUTE, 6))
-SHADED_CHANNELS = Channels(position=0, normal=3, color=6, texcoord=10, tangent=12)
-OUTPUT_LAYOUT = (Channel(SRC_POSITION, 3), Channel(SRC_NORMAL, 3))
 
 
 class Frame:
@@ -60,7 +53,6 @@ class Frame:
     def shadow_maps(self, casters, settings):
         """Per light, its shadow depth maps over ``casters`` (None for lights without shadows);
         made once per frame."""
-        from . import shadows
         if self._shadow_maps is None:
             box = self.scene.bounds()
             self._shadow_maps = [shadows.shadow_views(l, self.eye_from_world, box, casters, settings)

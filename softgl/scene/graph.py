@@ -4,7 +4,7 @@ import copy
 import numpy as np
 
 from .camera import Camera, PerspectiveCamera
-from .light import AmbientLight, Light
+from .light import AmbientLight, DirectionalLight, Light
 from .mesh import Mesh
 from .settings import ShadowSettings
 from ._checks import rgba as _rgba
@@ -325,7 +325,6 @@ class Scene:
     def default_lights():
         """Three lights in the camera's frame: a key light above left, a dimmer fill from the
         right and a rim light from behind."""
-        from .light import DirectionalLight
         return [DirectionalLight((0.5, -0.6, -1.0), color=(0.8, 0.8, 0.8), frame="camera"),
                 DirectionalLight((-0.8, -0.2, -0.6), diffuse=(0.35, 0.35, 0.4), specular=(0, 0, 0), frame="camera"),
                 DirectionalLight((0.0, -0.5, 1.0), diffuse=(0.25, 0.25, 0.25), specular=(0, 0, 0), frame="camera")]

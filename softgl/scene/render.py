@@ -18,7 +18,8 @@ from ..core.framebuffer import Framebuffer
 from ..core.gbuffer import GBuffer
 from ..core.kernel_lock import serialised
 from . import shading
-from .frame import FOG, OUTPUT_LAYOUT, SHADED_LAYOUT, Frame  # noqa: F401  (FOG: its home before frame.py)
+from .frame import Frame
+from .shading import OUTPUT_LAYOUT, SHADED_LAYOUT
 from .graph import Scene
 from .result import RenderResult
 
