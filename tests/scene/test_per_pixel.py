@@ -216,3 +216,27 @@ def test_blended_per_pixel_material_is_shaded_by_its_model_and_blended():
     opaque, blended = scene("opaque"), scene("blend")
     expected = 0.4 * opaque[20, 20] + 0.6 * 255
     assert np.abs(blended[20, 20] - expected).max() <= 1.5
+
+
+@pytest.mark.parametrize("mode, start, end, density", [("linear", 2.0, 7.0, 1.0), ("exp", 0.0, 1.0, 0.25),
+                                                       ("exp2", 0.0, 1.0, 0.2)])
+def test_per_pixel_fog_is_gls_formula(mode, start, end, density):
+    """The deferred stage fogs each pixel by GL's factor of its own eye distance (GL 2.1
+    section 3.10): an emissive floor, shaded per pixel, against f c + (1 - f) c_fog with f from
+    the pixel's depth."""
+    from softgl.scene import Fog
+    fog_rgb = np.array([0.2, 0.4, 0.9])
+    scene = Scene(ambient=(0, 0, 0, 1), fog=Fog(mode, color=(*fog_rgb, 1.0), start=start, end=end, density=density))
+    scene.add(Mesh.plane(20.0, material=Material(model="lambert", diffuse=(0, 0, 0), emission=(1.0, 0.8, 0.3))))
+    scene.add(PointLight((0, 5, 0), diffuse=(0, 0, 0), specular=(0, 0, 0)))
+    scene.add(PerspectiveCamera(fov=60, near=0.1, far=50).look_at((0, 1.5, 0), (0, 0, -6)))
+    r = softgl.render(scene, W, H)
+    ys, xs = np.nonzero(r.mask)
+    assert len(ys) > 0.3 * W * H
+    d = r.depth[ys, xs].astype(np.float64)          # |z_eye|, GL's fog distance
+    f = {"linear": (end - d) / (end - start), "exp": np.exp(-density * d), "exp2": np.exp(-(density * d) ** 2)}[mode]
+    f = np.clip(f, 0, 1)[:, None]
+    want = f * np.array([1.0, 0.8, 0.3]) + (1 - f) * fog_rgb
+    got = r.color[ys, xs, :3] / 255.0
+    assert np.abs(got - want).max() * 255 <= 1.0 + 1e-6
+    assert np.ptp(f) > 0.3, "the floor should run through the fog"
