@@ -19,7 +19,7 @@ from ..core.vertex import Lighting
 from .graph import Scene
 from .light import AmbientLight
 from . import shadows
-from .shading import FOG, relit, through_core_phong
+from .shading import FOG, OVER, relit, through_core_phong
 
 MAX_TRIANGLES = (1 << 31) - 1
 
@@ -89,8 +89,7 @@ class Frame:
             fog_color=tuple(fog.color) if fog else (0.0, 0.0, 0.0, 0.0),
             fog_start=fog.start if fog else 0.0, fog_end=fog.end if fog else 1.0,
             fog_density=fog.density if fog else 1.0,
-            blend=blended, blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst_rgb=cs.BF_ONE_MINUS_SRC_ALPHA,
-            blend_src_alpha=cs.BF_ONE, blend_dst_alpha=cs.BF_ONE_MINUS_SRC_ALPHA,
+            blend=blended, **OVER,
             alpha_test=material.alpha_mode == "mask", alpha_func=cs.GEQUAL, alpha_ref=material.alpha_cutoff)
 
     def draw(self, fb, gbuffer, item, triangles=None, shaded=None, blending=True):

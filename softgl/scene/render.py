@@ -14,7 +14,7 @@ Depth, normals and object ids are the G-buffer the same pass records (see
 """
 import numpy as np
 
-from ..core.framebuffer import Framebuffer
+from ..core.framebuffer import Framebuffer, unorm8
 from ..core.gbuffer import GBuffer
 from ..core.kernel_lock import serialised
 from . import shading
@@ -160,7 +160,7 @@ def _multisample(frame, fine, k):
     H, W = frame.height, frame.width
     coarse = frame.gbuffer.ids[::-1, :, 0]                      # (H, W)
     samples = object_slots(fine).reshape(H, k, W, k)            # (H, k, W, k)
-    background = (frame.scene.background * 255).astype(np.float32)
+    background = unorm8(frame.scene.background).astype(np.float32)    # as the clear wrote it
     out = np.zeros((H, W, 4), np.float32)
     for sy in range(k):
         for sx in range(k):

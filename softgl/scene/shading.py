@@ -217,8 +217,10 @@ def occlusion(settings):
                                     strength=float(settings.strength))
 
 
-BLEND_OVER = cs.RasterState(blend=True, blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst_rgb=cs.BF_ONE_MINUS_SRC_ALPHA,
-                            blend_src_alpha=cs.BF_ONE, blend_dst_alpha=cs.BF_ONE_MINUS_SRC_ALPHA).pack()
+# blended materials are drawn "over": GL's SRC_ALPHA, ONE_MINUS_SRC_ALPHA, alpha accumulating
+OVER = dict(blend_src_rgb=cs.BF_SRC_ALPHA, blend_dst_rgb=cs.BF_ONE_MINUS_SRC_ALPHA, blend_src_alpha=cs.BF_ONE,
+            blend_dst_alpha=cs.BF_ONE_MINUS_SRC_ALPHA)
+BLEND_OVER = cs.RasterState(blend=True, **OVER).pack()
 
 
 def finish(scene, blending=False):
