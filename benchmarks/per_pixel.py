@@ -16,10 +16,8 @@ from scene_api import fastest, million_triangle_sphere, pbr_spheres
 
 
 def scenes():
-    import softgl
     from softgl.gallery.shading import sky
-    from softgl.scene import Material
-    AmbientOcclusion = getattr(softgl.scene, "AmbientOcclusion")
+    from softgl.scene import AmbientOcclusion, Material
     plain = pbr_spheres()
     plain.srgb = False
     ibl = pbr_spheres()
