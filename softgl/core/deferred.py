@@ -102,7 +102,8 @@ def _difference(attrs, ids, x, y, dx, dy, o, col, value):
 
 @njit(cache=True)
 def _texel(tex, row, slot, s, t, dsdx, dtdx, dsdy, dtdy):
-    """RGBA of the material's texture in ``slot`` at (s, t), through its texture matrix."""
+    """RGBA of the material's texture in ``slot`` at (s, t), through its texture matrix (callers
+    pass the slot as np.int64: a bare constant would compile a version per slot)."""
     base = MT_TEXTURES + slot * TS_SIZE
     u = int(row[base + TS_UNIT])
     ks, kt = row[base + TS_SCALE_S], row[base + TS_SCALE_T]
@@ -277,7 +278,7 @@ def _resolve(color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, f
     o0, o1, o2, o3, o4, o5 = ao
     f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11 = finish
     for y in prange(ids.shape[0]):
-        _resolve_row(y, color, attrs, ids, Channels(c0, c1, c2, c3, c4), mats, gl_mats,
+        _resolve_row(np.int64(y), color, attrs, ids, Channels(c0, c1, c2, c3, c4), mats, gl_mats,
                      Lights(rows, ambient, ShadowMaps(s0, s1, s2, s3, s4, s5, s6, s7, s8, s9)),
                      EnvironmentLight(e0, e1, e2, e3), Textures(t0, t1, t2, t3), View(v0, v1, v2, v3, v4),
                      Occlusion(o0, o1, o2, o3, o4, o5), Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11))
@@ -329,23 +330,23 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
             dsdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord, s)
             dtdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord + 1, t)
             if _has(row, TEX_BASE):
-                tr, tg, tb, ta = _texel(tex, row, TEX_BASE, s, t, dsdx, dtdx, dsdy, dtdy)
+                tr, tg, tb, ta = _texel(tex, row, np.int64(TEX_BASE), s, t, dsdx, dtdx, dsdy, dtdy)
                 if not flags & MF_GL_EQUATION:
                     colour[0], colour[1], colour[2] = colour[0] * tr, colour[1] * tg, colour[2] * tb
                     ar, ag, ab = ar * tr, ag * tg, ab * tb
                 colour[3] *= ta
             if _has(row, TEX_EMISSION):
-                r, g, b, _ = _texel(tex, row, TEX_EMISSION, s, t, dsdx, dtdx, dsdy, dtdy)
+                r, g, b, _ = _texel(tex, row, np.int64(TEX_EMISSION), s, t, dsdx, dtdx, dsdy, dtdy)
                 er, eg, eb = er * r, eg * g, eb * b
             if _has(row, TEX_ALPHA):      # as the core's GL_ALPHA unit: its alpha, or luminance
-                r, g, b, a = _texel(tex, row, TEX_ALPHA, s, t, dsdx, dtdx, dsdy, dtdy)
+                r, g, b, a = _texel(tex, row, np.int64(TEX_ALPHA), s, t, dsdx, dtdx, dsdy, dtdy)
                 alpha_channel = row[MT_TEXTURES + TEX_ALPHA * TS_SIZE + TS_ALPHA_CHANNEL] > 0.0
                 colour[3] *= a if alpha_channel else (r + g + b) / 3.0
             if _has(row, TEX_METALLIC_ROUGHNESS):      # glTF: roughness in G, metallic in B
-                _, g, b, _ = _texel(tex, row, TEX_METALLIC_ROUGHNESS, s, t, dsdx, dtdx, dsdy, dtdy)
+                _, g, b, _ = _texel(tex, row, np.int64(TEX_METALLIC_ROUGHNESS), s, t, dsdx, dtdx, dsdy, dtdy)
                 rough, metal = rough * g, metal * b
             if _has(row, TEX_OCCLUSION):               # glTF: occlusion in R
-                occluded = _texel(tex, row, TEX_OCCLUSION, s, t, dsdx, dtdx, dsdy, dtdy)[0]
+                occluded = _texel(tex, row, np.int64(TEX_OCCLUSION), s, t, dsdx, dtdx, dsdy, dtdy)[0]
             if ch.tangent >= 0 and (_has(row, TEX_NORMAL) or _has(row, TEX_BUMP)):
                 nx, ny, nz = _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy)
         if flags & MF_AMBIENT_FROM_BASE:
@@ -401,7 +402,7 @@ def _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy):
     sign = -1.0 if sign < 0.0 else 1.0
     bx, by, bz = (ny * tz - nz * ty) * sign, (nz * tx - nx * tz) * sign, (nx * ty - ny * tx) * sign
     if _has(row, TEX_NORMAL):
-        r, g, b, _ = _texel(tex, row, TEX_NORMAL, s, t, dsdx, dtdx, dsdy, dtdy)
+        r, g, b, _ = _texel(tex, row, np.int64(TEX_NORMAL), s, t, dsdx, dtdx, dsdy, dtdy)
         k = row[MT_NORMAL_SCALE]
         u, v, w = (2.0 * r - 1.0) * k, (2.0 * g - 1.0) * k, 2.0 * b - 1.0
         return _normalized(tx * u + bx * v + nx * w, ty * u + by * v + ny * w, tz * u + bz * v + nz * w)
