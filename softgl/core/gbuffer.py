@@ -33,13 +33,8 @@ class GBuffer:
 
     def __init__(self, width, height, layout):
         self.layout = tuple(layout)
-        self.offsets = {}
-        c = 0
-        for ch in self.layout:
-            self.offsets.setdefault(ch.source, c)
-            c += ch.size
-        self.channels = c
-        self.attrs = np.zeros((height, width, max(c, 1)), np.float32)
+        self.channels = sum(ch.size for ch in self.layout)
+        self.attrs = np.zeros((height, width, max(self.channels, 1)), np.float32)
         self.ids = np.zeros((height, width, 2), np.int32)
 
     @property
@@ -49,10 +44,6 @@ class GBuffer:
     @property
     def height(self):
         return self.ids.shape[0]
-
-    def offset(self, source):
-        """The first channel of ``source``, or None when the layout lacks it."""
-        return self.offsets.get(source)
 
     def needs_eye_space(self):
         return any(ch.source in (SRC_POSITION, SRC_NORMAL) for ch in self.layout)

@@ -132,26 +132,25 @@ def _shade_blended(fb, gb, frame, stage, item, triangles):
     gb.attrs[covered], gb.ids[covered] = own.attrs[covered], own.ids[covered]
 
 
-def object_slots(frame):
-    """``(H, W) int32``: per pixel, the object slot (1 + its index in ``frame.instances``) of the
-    mesh it shows, 0 for none (top row first): a G-buffer pass without attributes."""
+def _visible_pass(frame, layout):
+    """A G-buffer of every mesh's visible points alone (no colour computed where it need not be)."""
     fb = Framebuffer(frame.width, frame.height)
     fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
-    gb = GBuffer(frame.width, frame.height, ())
-    for item in frame.draw_order():
-        frame.draw(fb, gb, item, shaded=True, blending=False)
-    return gb.ids[::-1, :, 0]
-
-
-def outputs_pass(frame):
-    """The frame's G-buffer of visible points alone (no colour), for outputs at a size the
-    colour was not drawn at."""
-    fb = Framebuffer(frame.width, frame.height)
-    fb.clear((0, 0, frame.width, frame.height), color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
-    gb = GBuffer(frame.width, frame.height, OUTPUT_LAYOUT)
+    gb = GBuffer(frame.width, frame.height, layout)
     for item in frame.draw_order():
         frame.draw(fb, gb, item, shaded=True, blending=False)
     return gb
+
+
+def object_slots(frame):
+    """``(H, W) int32``: per pixel, the object slot (1 + its index in ``frame.instances``) of the
+    mesh it shows, 0 for none (top row first)."""
+    return _visible_pass(frame, ()).ids[::-1, :, 0]
+
+
+def outputs_pass(frame):
+    """The frame's G-buffer of visible points, for outputs at a size the colour was not drawn at."""
+    return _visible_pass(frame, OUTPUT_LAYOUT)
 
 
 def _multisample(frame, fine, k):

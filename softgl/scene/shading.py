@@ -24,7 +24,6 @@ PBR_MODELS = ("gltf_pbr", "cook_torrance")
 # the models that reflect ambient light with their base colour
 BASE_AMBIENT_MODELS = ("gltf_pbr", "cook_torrance", "lambert", "oren_nayar", "minnaert", "wrap", "toon", "gooch")
 DIFFUSE_IBL_MODELS = ("lambert", "oren_nayar", "minnaert", "wrap", "blinn_phong", "phong")
-TONE_MAPPINGS = TONE_NAMES
 FOG = {"linear": cs.FOG_LINEAR, "exp": cs.FOG_EXP, "exp2": cs.FOG_EXP2}
 
 # the G-buffer of a frame with meshes the deferred stage shades, and of one without
