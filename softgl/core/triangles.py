@@ -35,7 +35,7 @@ from .profile import stage
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1,
     I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR, I_DEPTH_TEST, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND,
-    I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_FRONT_CCW, I_GBUFFER, I_OBJECT, F_COUNT, GB_ONLY,
+    I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_FRONT_CCW, I_GBUFFER, I_OBJECT, F_COUNT, GB_OFF, GB_ONLY,
 )
 from .texenv import apply_textures, quad_lods_llvmpipe, NO_LODS
 from .texture import U_NEEDS_LOD, Textures
@@ -212,31 +212,48 @@ def _light_fragment(var, a, b, c, w, pv, back, phong, lighting, local_viewer, se
                         lighting.scene_ambient, local_viewer, separate)
 
 
-def _deferrable(ist):
-    """Whether a pixel's final colour depends only on the last fragment to pass the depth test,
-    so that only that one need be shaded: depth test and writes on, nothing that reads or
-    keeps the losers (stencil, alpha test, blending, logic op, colour masks)."""
-    return bool(ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
-                and not ist[I_BLEND] and ist[I_COLOR_MASK] == 15 and not ist[I_LOGIC_OP])
+# How a draw's fragments are shaded (the rasterizer's ``mode``)
+SHADE_EACH = 0     # every fragment as its triangle is drawn, through the whole fragment stage
+SHADE_ONCE = 1     # the depth test in coverage; each pixel's last winner shaded once per band
+DEPTH_ONLY = 2     # the depth test in coverage, and nothing else to do (no colour is written)
+
+
+def fragment_mode(ist, fst):
+    """``SHADE_ONCE`` where a pixel's final colour depends only on the last fragment to pass
+    the depth test, so that only that one need be shaded: depth test and writes on, nothing
+    that reads or keeps the losers (stencil, alpha test, blending, logic op, colour masks, an
+    occlusion query's count). ``DEPTH_ONLY`` where, on the same terms, no colour channel is
+    written and no G-buffer recorded (a shadow map's pass, a depth pre-pass): the depth test
+    and write are the whole fragment stage. Otherwise ``SHADE_EACH``."""
+    if not (ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
+            and len(fst) == F_COUNT):
+        return SHADE_EACH
+    if ist[I_COLOR_MASK] == 0 and ist[I_GBUFFER] == GB_OFF:
+        return DEPTH_ONLY
+    if not ist[I_BLEND] and ist[I_COLOR_MASK] == 15 and not ist[I_LOGIC_OP]:
+        return SHADE_ONCE
+    return SHADE_EACH
 
 
 @njit(cache=True)
 def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
-                 deferred, gb):
+                 mode, gb):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
 
     The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
-    indices. Deferred, the band is shaded once at the end, so each pixel is shaded once;
-    otherwise each triangle's pixels are shaded as it is drawn.
+    indices. With ``SHADE_ONCE`` the band is shaded once at the end, so each pixel is shaded
+    once; with ``SHADE_EACH`` each triangle's pixels are shaded as it is drawn; with
+    ``DEPTH_ONLY`` coverage's depth test is all.
     """
     j = first
+    deferred = mode == SHADE_ONCE
     bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
     while j < end:
-        x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, buffers.depth, ids, deferred)
+        x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, buffers.depth, ids, mode != SHADE_EACH)
         j += 1
         if x0 <= x1:
             bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
-        if bx0 <= bx1 and (not deferred or j == end):
+        if bx0 <= bx1 and mode != DEPTH_ONLY and (not deferred or j == end):
             _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
                    deferred, gb)
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
@@ -244,7 +261,7 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers, nchunks, band_h, textures, lighting,
-                      deferred, gb):
+                      mode, gb):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
@@ -255,7 +272,7 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers
             if start[band] < start[band + 1]:
                 ylo = cy0 + band * band_h
                 _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
-                             tris, prov, ist, fst, buffers, textures, lighting, deferred, gb)
+                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb)
 
 
 def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):
@@ -303,6 +320,6 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
                           Buffers(fb.color, fb.depth, fb.stencil), CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
                           Textures(*textures),
                           NO_PHONG_LIGHTS if lighting is None else PhongLights(*lighting),
-                          _deferrable(istate) and len(fstate) == F_COUNT,   # an occlusion query counts every pass
+                          np.int64(fragment_mode(istate, fstate)),
                           gbuffer)
 

@@ -161,14 +161,14 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
     real = triangles._raster_triangles
 
     def both(*args):
-        *rest, deferred, gbuffer = args
-        assert deferred, "this scene should take the deferred path"
+        *rest, mode, gbuffer = args
+        assert mode == triangles.SHADE_ONCE, "this scene should take the deferred path"
         color, depth = args[9].color, args[9].depth      # the Buffers
         c0, d0 = color.copy(), depth.copy()
-        real(*rest, False, gbuffer)
+        real(*rest, np.int64(triangles.SHADE_EACH), gbuffer)
         captured.append((color.copy(), depth.copy()))
         color[:], depth[:] = c0, d0
-        real(*rest, True, gbuffer)
+        real(*rest, mode, gbuffer)
         captured.append((color.copy(), depth.copy()))
 
     triangles._raster_triangles = both

@@ -178,3 +178,34 @@ def test_fragment_order_alpha_before_stencil_before_depth(compare):
         gl.glColor3f(1, 1, 1)
         gl.glRectf(0, 0, 1, 1)
     compare(draw, 64, 48)
+
+
+@pytest.mark.parametrize("func", ["GL_LEQUAL", "GL_EQUAL", "GL_LESS"])
+@pytest.mark.parametrize("offset", [False, True])
+def test_depth_pre_pass(compare, func, offset):
+    """A depth-only pass (all colour channels masked: the rasterizer's depth-only mode) of two
+    crossing tilted quads, then the colour drawn against that depth: EQUAL and LEQUAL draw the
+    nearest surface, LESS nothing; with an offset pushing the pre-pass away, LESS and LEQUAL
+    draw it and EQUAL nothing."""
+    def quads(gl, c1, c2):
+        gl.glBegin(gl.GL_QUADS)
+        gl.glColor3f(*c1)
+        gl.glVertex3f(0.05, 0.1, -0.2); gl.glVertex3f(0.9, 0.1, 0.6); gl.glVertex3f(0.9, 0.8, 0.6); gl.glVertex3f(0.05, 0.8, -0.2)
+        gl.glColor3f(*c2)
+        gl.glVertex3f(0.1, 0.2, 0.5); gl.glVertex3f(0.95, 0.2, -0.4); gl.glVertex3f(0.95, 0.95, -0.4); gl.glVertex3f(0.1, 0.95, 0.5)
+        gl.glEnd()
+
+    def draw(gl):
+        ortho(gl, clear=(0.0, 0.0, 0.0))
+        gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glColorMask(False, False, False, False)
+        if offset:
+            gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+            gl.glPolygonOffset(2.0, 4.0)
+        quads(gl, (1, 1, 1), (1, 1, 1))
+        gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+        gl.glColorMask(True, True, True, True)
+        gl.glDepthFunc(getattr(gl, func))
+        quads(gl, (1.0, 0.5, 0.0), (0.0, 0.6, 1.0))
+    compare(draw, 64, 48, allow_blank=func == ("GL_EQUAL" if offset else "GL_LESS"))
