@@ -2,7 +2,10 @@
 (IEC 61966-2-1), per colour channel."""
 import math
 
+import numpy as np
 from numba import njit
+
+from .fragment import to_unorm8
 
 TONE_CLAMP, TONE_REINHARD, TONE_ACES = 0, 1, 2
 TONE_NAMES = ("clamp", "reinhard", "aces")
@@ -31,3 +34,46 @@ def display(c, exposure, curve, srgb):
     """A linear channel value as displayed: exposure, tone curve, then sRGB when asked."""
     c = tone_curve(curve, c * exposure)
     return srgb_encode(c) if srgb else c
+
+
+@njit(cache=True)
+def _srgb_thresholds():
+    # bisection on the compiled curve itself, so the table and the formula agree to the bit
+    out = np.empty(256)
+    out[0] = -np.inf
+    for k in range(1, 256):
+        lo, hi = 0.0, 1.0
+        for _ in range(1100):           # enough halvings to reach adjacent doubles anywhere in [0, 1]
+            mid = 0.5 * (lo + hi)
+            if mid == lo or mid == hi:
+                break
+            if to_unorm8(srgb_encode(mid)) >= k:
+                hi = mid
+            else:
+                lo = mid
+        out[k] = hi
+    return out
+
+
+_SRGB = []
+
+
+def srgb_thresholds():
+    """``(256,) float64``: entry ``k`` the least linear value that encodes to byte ``k`` or more
+    (entry 0 is -inf), for :func:`srgb_byte`; made once per process."""
+    if not _SRGB:
+        _SRGB.append(_srgb_thresholds())
+    return _SRGB[0]
+
+
+@njit(cache=True, inline="always")
+def srgb_byte(thresholds, c):
+    """``to_unorm8(srgb_encode(c))`` by a binary search of :func:`srgb_thresholds`: eight
+    comparisons in place of a ``pow`` (NaN gives 0, as ``to_unorm8`` has it)."""
+    k = 0
+    step = 128
+    while step:
+        if c >= thresholds[k + step]:
+            k += step
+        step >>= 1
+    return np.uint8(k)
