@@ -194,3 +194,10 @@ def _gltf_channel(base, metallic, v_dot_h, D, V, n_dot_l):
     ``f = (1 - F) c_diff / pi + F D V``; returned as ``pi f (n . l)``, diffuse and specular apart."""
     F = schlick(0.04 * (1.0 - metallic) + base * metallic, v_dot_h)
     return (1.0 - F) * base * (1.0 - metallic) * n_dot_l, math.pi * F * D * V * n_dot_l
+
+
+@njit(cache=True, inline="always")
+def model_lobes(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb, sr, sg, sb, shininess, roughness, metallic):
+    """:func:`shade` as the lobes of :func:`softgl.core.lighting.light_sum` (the model's row
+    ``p`` holds its specular colour and shininess; those arguments go unread)."""
+    return shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, p, br, bg, bb, roughness, metallic)

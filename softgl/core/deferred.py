@@ -5,8 +5,8 @@ once, after every opaque draw, by its object's shading model.
            + sum_i att_i spot_i vis_i (d (x) diffuse_i + s (x) specular_i)
            [+ image-based light] -> fog -> exposure, tone curve, sRGB -> blend or store
 
-``att`` and ``spot`` are GL's (:func:`softgl.core.lighting.light_direction`, the term the
-vertex stage uses), ``(d, s)`` the model's two lobes (:func:`softgl.core.brdf.shade`),
+the sum being :func:`softgl.core.lighting.light_sum`, the vertex stage's (``att`` and
+``spot`` GL's), ``(d, s)`` the model's two lobes (:func:`softgl.core.brdf.shade`),
 ``vis`` the light's shadow-map visibility (:mod:`softgl.core.shadow_map`) and ``ao`` the
 screen-space ambient occlusion. A material marked ``MF_GL_EQUATION`` is lit by GL's own
 equation (:func:`softgl.core.lighting.light_vertex`, what GL_PHONG_WIN runs per fragment),
@@ -25,12 +25,11 @@ from numba import njit, prange
 from . import brdf
 from .fragment import blend, fog_factor, to_unorm8
 from .image_light import EnvironmentLight, irradiance, prefiltered, radiance, split_sum
-from .lighting import L_AMBIENT, L_DIFFUSE, L_SPECULAR, LIGHT_SIZE, CM_AMBIENT_AND_DIFFUSE, CM_OFF, light_direction, \
-    light_vertex
+from .lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, light_sum, light_vertex
 from .sampling import level_of_detail, sample
 from .shadow_map import ShadowMaps, visibility
 from .texture import Textures
-from .tone import display
+from .tone import display, srgb_byte, srgb_thresholds, tone_curve
 
 # --- the material table ------------------------------------------------------------------
 MT_PARAMS = 0                               # the brdf parameter row, brdf.P_COUNT slots
@@ -72,8 +71,9 @@ Lights = namedtuple("Lights", "rows scene_ambient maps")
 # (P d)_w, d_z), and the frame's linear depth (-z_eye, rows bottom first, inf where nothing is)
 Occlusion = namedtuple("Occlusion", "dirs lengths radius strength steps depth")
 # fog (softgl.core.state FOG_*), display encoding, and what to do with the result
+# (srgb_bytes: softgl.core.tone.srgb_thresholds, for an sRGB store without blending)
 Finish = namedtuple("Finish", "fog_mode fog_start fog_end fog_density fog_color exposure curve srgb background "
-                              "blend_ist blend_fst blending")
+                              "blend_ist blend_fst blending srgb_bytes")
 
 NO_OCCLUSION = Occlusion(np.zeros((0, 3)), np.zeros(0), 1.0, 0.0, np.zeros((0, 4)), np.zeros((1, 1), np.float32))
 
@@ -117,77 +117,42 @@ def _has(row, slot):
     return row[MT_TEXTURES + slot * TS_SIZE + TS_UNIT] >= 0.0
 
 
+# The helpers below run per pixel. They take the arrays they read rather than the frame's
+# groups: a compiled call passes every array of a group by value, with its reference count,
+# which cost more than the shading itself. _resolve_row takes the groups apart once per row.
+
 @njit(cache=True)
-def _occlusion(ao, view, px, py, pz, nx, ny, nz):
+def _occlusion(dirs, steps, depth, radius, strength, P, px, py, pz, nx, ny, nz):
     """The share of SSAO's hemisphere samples around the eye-space point that land in front
     of the depth buffer's surface (or behind it by more than the radius). A sample is the
     point plus a direction (flipped into the normal's side) times its length; its clip
-    position is the point's plus the direction's projection (``ao.steps``, made once)."""
-    k = ao.dirs.shape[0]
-    H, W = ao.depth.shape
-    P = view.clip_from_eye
+    position is the point's plus the direction's projection (``steps``, made once)."""
+    k = dirs.shape[0]
+    H, W = depth.shape
     cx0 = P[0, 0] * px + P[0, 1] * py + P[0, 2] * pz + P[0, 3]
     cy0 = P[1, 0] * px + P[1, 1] * py + P[1, 2] * pz + P[1, 3]
     cw0 = P[3, 0] * px + P[3, 1] * py + P[3, 2] * pz + P[3, 3]
-    near = 0.02 * ao.radius
+    near = 0.02 * radius
     hits = 0
     for s in range(k):
-        st = ao.steps[s]
-        sign = -1.0 if ao.dirs[s, 0] * nx + ao.dirs[s, 1] * ny + ao.dirs[s, 2] * nz < 0.0 else 1.0
-        cw = cw0 + sign * st[2]
+        sign = -1.0 if dirs[s, 0] * nx + dirs[s, 1] * ny + dirs[s, 2] * nz < 0.0 else 1.0
+        cw = cw0 + sign * steps[s, 2]
         if cw <= 0.0:
             continue
         inv = 1.0 / cw
-        x = int(((cx0 + sign * st[0]) * inv + 1.0) * 0.5 * W)
-        y = int(((cy0 + sign * st[1]) * inv + 1.0) * 0.5 * H)       # rows bottom first, as the depth buffer's
+        x = int(((cx0 + sign * steps[s, 0]) * inv + 1.0) * 0.5 * W)
+        y = int(((cy0 + sign * steps[s, 1]) * inv + 1.0) * 0.5 * H)     # rows bottom first, as the depth buffer's
         if x < 0 or x >= W or y < 0 or y >= H:
             continue
-        behind = -(pz + sign * st[3])                                   # the sample's -z_eye
-        scene = ao.depth[y, x]
-        if scene < behind - near and behind - scene < ao.radius:
+        behind = -(pz + sign * steps[s, 3])                                # the sample's -z_eye
+        scene = depth[y, x]
+        if scene < behind - near and behind - scene < radius:
             hits += 1
-    return 1.0 - ao.strength * hits / k
+    return 1.0 - strength * hits / k
 
 
 @njit(cache=True)
-def _brdf_sum(row, lights, vis, px, py, pz, nx, ny, nz, vx, vy, vz, br, bg, bb, ar, ag, ab, er, eg, eb,
-              rough, metal):
-    """The lighting sum of the module's docstring (without image-based light)."""
-    sa = lights.scene_ambient
-    r, g, b = er + ar * sa[0], eg + ag * sa[1], eb + ab * sa[2]
-    for k in range(lights.rows.shape[0]):
-        L = lights.rows[k]
-        lx, ly, lz, att = light_direction(L, px, py, pz)
-        if att < 0.0:
-            continue
-        r += att * ar * L[L_AMBIENT]
-        g += att * ag * L[L_AMBIENT + 1]
-        b += att * ab * L[L_AMBIENT + 2]
-        v = vis[k] * att
-        if v <= 0.0:
-            continue
-        dr, dg, db, sr, sg, sb = brdf.shade(nx, ny, nz, lx, ly, lz, vx, vy, vz, row, br, bg, bb, rough, metal)   # MT_PARAMS is 0
-        r += v * (dr * L[L_DIFFUSE] + sr * L[L_SPECULAR])
-        g += v * (dg * L[L_DIFFUSE + 1] + sg * L[L_SPECULAR + 1])
-        b += v * (db * L[L_DIFFUSE + 2] + sb * L[L_SPECULAR + 2])
-    return r, g, b
-
-
-@njit(cache=True)
-def _gl_equation(gl_row, lights, vis, dimmed, px, py, pz, nx, ny, nz, colour, vertex_colors, local, separate):
-    """GL's equation at the point, each light's diffuse and specular times its visibility."""
-    for k in range(lights.rows.shape[0]):
-        for j in range(LIGHT_SIZE):
-            dimmed[k, j] = lights.rows[k, j]
-        for j in range(4):
-            dimmed[k, L_DIFFUSE + j] *= vis[k]
-            dimmed[k, L_SPECULAR + j] *= vis[k]
-    cm = CM_AMBIENT_AND_DIFFUSE if vertex_colors else CM_OFF
-    return light_vertex(px, py, pz, nx, ny, nz, gl_row, colour, cm, dimmed, lights.scene_ambient, local, separate)
-
-
-@njit(cache=True)
-def _image_light(env, row, r, g, b, br, bg, bb, nx, ny, nz, vx, vy, vz, ao, rough, metal):
+def _image_light(texels, levels, sh, dfg, row, r, g, b, br, bg, bb, nx, ny, nz, vx, vy, vz, ao, rough, metal):
     """Image-based light added (or, for a reflective or refractive material, mixed in), all in
     world space."""
     kind = int(row[MT_IBL])
@@ -202,14 +167,14 @@ def _image_light(env, row, r, g, b, br, bg, bb, nx, ny, nz, vx, vy, vz, ao, roug
             f0r, f0g, f0b = row[brdf.P_SPEC_R], row[brdf.P_SPEC_G], row[brdf.P_SPEC_B]
             cr, cg, cb = (1 - f0r) * br, (1 - f0g) * bg, (1 - f0b) * bb
             rough = math.sqrt(rough)                # Cook-Torrance's roughness is alpha
-        er, eg, eb = irradiance(env, nx, ny, nz)
-        sr, sg, sb = prefiltered(env, rx, ry, rz, rough)
-        A, B = split_sum(env, nv, rough)
+        er, eg, eb = irradiance(sh, nx, ny, nz)
+        sr, sg, sb = prefiltered(texels, levels, rx, ry, rz, rough)
+        A, B = split_sum(dfg, nv, rough)
         r += cr * er / math.pi * ao + sr * (f0r * A + B)
         g += cg * eg / math.pi * ao + sg * (f0g * A + B)
         b += cb * eb / math.pi * ao + sb * (f0b * A + B)
     elif kind == IBL_DIFFUSE:
-        er, eg, eb = irradiance(env, nx, ny, nz)
+        er, eg, eb = irradiance(sh, nx, ny, nz)
         r += br * er / math.pi * ao
         g += bg * eg / math.pi * ao
         b += bb * eb / math.pi * ao
@@ -218,51 +183,65 @@ def _image_light(env, row, r, g, b, br, bg, bb, nx, ny, nz, vx, vy, vz, ao, roug
         F = brdf.schlick(((ior - 1) / (ior + 1)) ** 2, nv)
         eta = 1.0 / ior                              # from air into the surface
         cos_t2 = 1 - eta * eta * (1 - nv * nv)
-        mr, mg, mb = radiance(env, rx, ry, rz)
+        mr, mg, mb = radiance(texels, levels, rx, ry, rz)
         if cos_t2 > 0.0:
             k = eta * nv - math.sqrt(cos_t2)
-            tr, tg, tb = radiance(env, -eta * vx + k * nx, -eta * vy + k * ny, -eta * vz + k * nz)
+            tr, tg, tb = radiance(texels, levels, -eta * vx + k * nx, -eta * vy + k * ny, -eta * vz + k * nz)
         else:
             tr, tg, tb = mr, mg, mb
         return F * mr + (1 - F) * br * tr, F * mg + (1 - F) * bg * tg, F * mb + (1 - F) * bb * tb
     if row[MT_REFLECTION] > 0.0:
         w = brdf.schlick(row[MT_REFLECTION], nv)
-        mr, mg, mb = radiance(env, rx, ry, rz)
+        mr, mg, mb = radiance(texels, levels, rx, ry, rz)
         return r * (1 - w) + w * mr, g * (1 - w) + w * mg, b * (1 - w) + w * mb
     return r, g, b
 
 
-@njit(cache=True)
-def _store(color, x, y, r, g, b, a, finish):
-    """Fog is done: display-encode and write (or blend over) the pixel."""
-    r = display(r, finish.exposure, finish.curve, finish.srgb)
-    g = display(g, finish.exposure, finish.curve, finish.srgb)
-    b = display(b, finish.exposure, finish.curve, finish.srgb)
+@njit(cache=True, inline="always")
+def _store(color, x, y, r, g, b, a, exposure, curve, srgb, srgb_bytes, blending, blend_ist, blend_fst):
+    """Fog is done: display-encode and write (or blend over) the pixel. Stored without
+    blending, an sRGB channel's byte comes from the table (what ``to_unorm8`` of
+    ``srgb_encode`` gives, without its ``pow``)."""
     a = min(max(a, 0.0), 1.0)
-    if finish.blending:
+    if blending:
+        r = display(r, exposure, curve, srgb)
+        g = display(g, exposure, curve, srgb)
+        b = display(b, exposure, curve, srgb)
         r, g, b, a = blend(r, g, b, a, color[y, x, 0] / 255.0, color[y, x, 1] / 255.0, color[y, x, 2] / 255.0,
-                           color[y, x, 3] / 255.0, finish.blend_ist, finish.blend_fst)
+                           color[y, x, 3] / 255.0, blend_ist, blend_fst)
+    elif srgb:
+        color[y, x, 0] = srgb_byte(srgb_bytes, tone_curve(curve, r * exposure))
+        color[y, x, 1] = srgb_byte(srgb_bytes, tone_curve(curve, g * exposure))
+        color[y, x, 2] = srgb_byte(srgb_bytes, tone_curve(curve, b * exposure))
+        color[y, x, 3] = to_unorm8(a)
+        return
+    else:
+        r, g, b = tone_curve(curve, r * exposure), tone_curve(curve, g * exposure), tone_curve(curve, b * exposure)
     color[y, x, 0], color[y, x, 1], color[y, x, 2], color[y, x, 3] = to_unorm8(r), to_unorm8(g), to_unorm8(b), \
         to_unorm8(a)
 
 
 @njit(cache=True)
-def _background(color, x, y, env, view, finish):
-    """The environment along the pixel's view ray, where nothing was drawn."""
+def _resolve_background(y, color, ids, texels, levels, view, finish):
+    """Row ``y``'s pixels where nothing was drawn: the environment along their view rays."""
     H, W = color.shape[0], color.shape[1]
-    if view.parallel:
-        dx, dy, dz = 0.0, 0.0, -1.0
-    else:
-        m = view.eye_from_clip
-        nx, ny = (x + 0.5) / W * 2.0 - 1.0, (y + 0.5) / H * 2.0 - 1.0
-        ew = m[3, 0] * nx + m[3, 1] * ny + m[3, 2] + m[3, 3]
-        dx = (m[0, 0] * nx + m[0, 1] * ny + m[0, 2] + m[0, 3]) / ew
-        dy = (m[1, 0] * nx + m[1, 1] * ny + m[1, 2] + m[1, 3]) / ew
-        dz = (m[2, 0] * nx + m[2, 1] * ny + m[2, 2] + m[2, 3]) / ew
-    R = view.world_from_eye
-    r, g, b = radiance(env, R[0, 0] * dx + R[0, 1] * dy + R[0, 2] * dz, R[1, 0] * dx + R[1, 1] * dy + R[1, 2] * dz,
-                       R[2, 0] * dx + R[2, 1] * dy + R[2, 2] * dz)
-    _store(color, x, y, r, g, b, 1.0, finish)
+    m, R = view.eye_from_clip, view.world_from_eye
+    ny = (y + 0.5) / H * 2.0 - 1.0
+    for x in range(W):
+        if ids[y, x, 0] != 0:
+            continue
+        if view.parallel:
+            dx, dy, dz = 0.0, 0.0, -1.0
+        else:
+            nx = (x + 0.5) / W * 2.0 - 1.0
+            ew = m[3, 0] * nx + m[3, 1] * ny + m[3, 2] + m[3, 3]
+            dx = (m[0, 0] * nx + m[0, 1] * ny + m[0, 2] + m[0, 3]) / ew
+            dy = (m[1, 0] * nx + m[1, 1] * ny + m[1, 2] + m[1, 3]) / ew
+            dz = (m[2, 0] * nx + m[2, 1] * ny + m[2, 2] + m[2, 3]) / ew
+        r, g, b = radiance(texels, levels, R[0, 0] * dx + R[0, 1] * dy + R[0, 2] * dz,
+                           R[1, 0] * dx + R[1, 1] * dy + R[1, 2] * dz, R[2, 0] * dx + R[2, 1] * dy + R[2, 2] * dz)
+        _store(color, x, y, r, g, b, 1.0, finish.exposure, finish.curve, finish.srgb, finish.srgb_bytes,
+               finish.blending, finish.blend_ist, finish.blend_fst)
 
 
 @njit(cache=True, parallel=True)
@@ -276,45 +255,55 @@ def _resolve(color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, f
     t0, t1, t2, t3 = tex
     v0, v1, v2, v3, v4 = view
     o0, o1, o2, o3, o4, o5 = ao
-    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11 = finish
+    f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12 = finish
     for y in prange(ids.shape[0]):
         _resolve_row(np.int64(y), color, attrs, ids, Channels(c0, c1, c2, c3, c4), mats, gl_mats,
                      Lights(rows, ambient, ShadowMaps(s0, s1, s2, s3, s4, s5, s6, s7, s8, s9)),
                      EnvironmentLight(e0, e1, e2, e3), Textures(t0, t1, t2, t3), View(v0, v1, v2, v3, v4),
-                     Occlusion(o0, o1, o2, o3, o4, o5), Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11))
+                     Occlusion(o0, o1, o2, o3, o4, o5),
+                     Finish(f0, f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12))
 
 
 @njit(cache=True)
 def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view, ao, finish):
     """Shade row ``y``."""
     W = ids.shape[1]
-    n_lights = lights.rows.shape[0]
-    has_env = env.levels.shape[0] > 0
-    R = view.world_from_eye
+    light_rows, scene_ambient, maps = lights.rows, lights.scene_ambient, lights.maps
+    n_lights = light_rows.shape[0]
+    texels, levels, sh, dfg = env.texels, env.levels, env.sh, env.dfg
+    has_env = levels.shape[0] > 0
+    if has_env and finish.background:
+        _resolve_background(y, color, ids, texels, levels, view, finish)
+    R, P = view.world_from_eye, view.clip_from_eye
+    parallel, local_viewer = view.parallel, view.local_viewer
+    exposure, curve, srgb, srgb_bytes = finish.exposure, finish.curve, finish.srgb, finish.srgb_bytes
+    blending, blend_ist, blend_fst = finish.blending, finish.blend_ist, finish.blend_fst
+    fog_mode, fog_color = finish.fog_mode, finish.fog_color
+    ao_dirs, ao_steps, ao_depth = ao.dirs, ao.steps, ao.depth
+    cp, cn, cc, ct, ctan = ch.position, ch.normal, ch.color, ch.texcoord, ch.tangent
     vis = np.ones(max(n_lights, 1))
-    dimmed = np.empty((max(n_lights, 1), LIGHT_SIZE))
     colour = np.empty(4)
+    last = -1
+    row = mats[0]
     for x in range(W):
         o = ids[y, x, 0]
         if o == 0:
-            if has_env and finish.background:
-                _background(color, x, y, env, view, finish)
             continue
-        row = mats[o]
+        if o != last:                    # a row view once per run of one object's pixels
+            row, last = mats[o], o
         flags = int(row[MT_FLAGS])
         if not flags & MF_SHADED:
             continue
-        A = attrs[y, x]
-        px, py, pz = np.float64(A[ch.position]), np.float64(A[ch.position + 1]), np.float64(A[ch.position + 2])
-        nx, ny, nz = _normalized(np.float64(A[ch.normal]), np.float64(A[ch.normal + 1]),
-                                 np.float64(A[ch.normal + 2]))
+        px, py, pz = np.float64(attrs[y, x, cp]), np.float64(attrs[y, x, cp + 1]), np.float64(attrs[y, x, cp + 2])
+        nx, ny, nz = _normalized(np.float64(attrs[y, x, cn]), np.float64(attrs[y, x, cn + 1]),
+                                 np.float64(attrs[y, x, cn + 2]))
         back = False
         if flags & MF_DOUBLE_SIDED:     # the face towards the eye (along the view axis, parallel)
-            facing = nz if view.parallel else -(nx * px + ny * py + nz * pz)
+            facing = nz if parallel else -(nx * px + ny * py + nz * pz)
             if facing < 0.0:
                 nx, ny, nz, back = -nx, -ny, -nz, True
         for k in range(4):
-            colour[k] = A[ch.color + k]
+            colour[k] = attrs[y, x, cc + k]
         if flags & MF_VERTEX_COLORS:
             ar, ag, ab = colour[0], colour[1], colour[2]
         else:
@@ -323,12 +312,12 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
         rough, metal = row[MT_ROUGHNESS], row[MT_METALLIC]
         occluded = 1.0
         tr = tg = tb = 1.0             # the base texture, for GL's equation
-        if ch.texcoord >= 0 and flags & MF_TEXTURED:
-            s, t = np.float64(A[ch.texcoord]), np.float64(A[ch.texcoord + 1])
-            dsdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord, s)
-            dtdx = _difference(attrs, ids, x, y, 1, 0, o, ch.texcoord + 1, t)
-            dsdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord, s)
-            dtdy = _difference(attrs, ids, x, y, 0, 1, o, ch.texcoord + 1, t)
+        if ct >= 0 and flags & MF_TEXTURED:
+            s, t = np.float64(attrs[y, x, ct]), np.float64(attrs[y, x, ct + 1])
+            dsdx = _difference(attrs, ids, x, y, 1, 0, o, ct, s)
+            dtdx = _difference(attrs, ids, x, y, 1, 0, o, ct + 1, t)
+            dsdy = _difference(attrs, ids, x, y, 0, 1, o, ct, s)
+            dtdy = _difference(attrs, ids, x, y, 0, 1, o, ct + 1, t)
             if _has(row, TEX_BASE):
                 tr, tg, tb, ta = _texel(tex, row, np.int64(TEX_BASE), s, t, dsdx, dtdx, dsdy, dtdy)
                 if not flags & MF_GL_EQUATION:
@@ -347,8 +336,8 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
                 rough, metal = rough * g, metal * b
             if _has(row, TEX_OCCLUSION):               # glTF: occlusion in R
                 occluded = _texel(tex, row, np.int64(TEX_OCCLUSION), s, t, dsdx, dtdx, dsdy, dtdy)[0]
-            if ch.tangent >= 0 and (_has(row, TEX_NORMAL) or _has(row, TEX_BUMP)):
-                nx, ny, nz = _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy)
+            if ctan >= 0 and (_has(row, TEX_NORMAL) or _has(row, TEX_BUMP)):
+                nx, ny, nz = _bent_normal(row, tex, attrs[y, x], ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy)
         if flags & MF_AMBIENT_FROM_BASE:
             ar, ag, ab = colour[0], colour[1], colour[2]
         # world space, for the shadow maps and the environment
@@ -359,34 +348,38 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
         my = R[1, 0] * nx + R[1, 1] * ny + R[1, 2] * nz
         mz = R[2, 0] * nx + R[2, 1] * ny + R[2, 2] * nz
         for k in range(n_lights):
-            vis[k] = visibility(lights.maps, k, wx, wy, wz, mx, my, mz)
-        if ao.dirs.shape[0]:
-            occluded *= _occlusion(ao, view, px, py, pz, nx, ny, nz)
+            vis[k] = visibility(maps, k, wx, wy, wz, mx, my, mz)
+        if ao_dirs.shape[0]:
+            occluded *= _occlusion(ao_dirs, ao_steps, ao_depth, ao.radius, ao.strength, P, px, py, pz, nx, ny, nz)
         # towards the viewer: the eye for a perspective camera's local viewer, else the view axis
-        if view.local_viewer and not view.parallel:
+        if local_viewer and not parallel:
             vx, vy, vz = _normalized(-px, -py, -pz)
         else:
             vx, vy, vz = 0.0, 0.0, 1.0
         if flags & MF_GL_EQUATION:
-            separate = (flags & MF_SEPARATE_SPECULAR) != 0
-            r, g, b, _, sr, sg, sb = _gl_equation(gl_mats[o, 1 if back else 0], lights, vis, dimmed, px, py, pz,
-                                                  nx, ny, nz, colour, (flags & MF_VERTEX_COLORS) != 0,
-                                                  view.local_viewer, separate)
+            cm = CM_AMBIENT_AND_DIFFUSE if flags & MF_VERTEX_COLORS else CM_OFF
+            r, g, b, _, sr, sg, sb = light_vertex(px, py, pz, nx, ny, nz, gl_mats[o, 1 if back else 0], colour, cm,
+                                                  light_rows, vis, scene_ambient, local_viewer,
+                                                  (flags & MF_SEPARATE_SPECULAR) != 0)
             r, g, b = r * tr + sr, g * tg + sg, b * tb + sb
         else:
-            r, g, b = _brdf_sum(row, lights, vis, px, py, pz, nx, ny, nz, vx, vy, vz, colour[0], colour[1],
-                                colour[2], ar * occluded, ag * occluded, ab * occluded, er, eg, eb, rough, metal)
+            ar, ag, ab = ar * occluded, ag * occluded, ab * occluded
+            r, g, b, sr, sg, sb = light_sum(brdf.model_lobes, light_rows, vis, row, px, py, pz, nx, ny, nz,
+                                            vx, vy, vz, ar, ag, ab, colour[0], colour[1], colour[2], 0.0, 0.0, 0.0,
+                                            0.0, rough, metal)       # MT_PARAMS is 0: the row is the brdf's
+            r += er + ar * scene_ambient[0] + sr
+            g += eg + ag * scene_ambient[1] + sg
+            b += eb + ab * scene_ambient[2] + sb
         if has_env and (int(row[MT_IBL]) != IBL_NONE or row[MT_IOR] > 0.0 or row[MT_REFLECTION] > 0.0):
             ux = R[0, 0] * vx + R[0, 1] * vy + R[0, 2] * vz
             uy = R[1, 0] * vx + R[1, 1] * vy + R[1, 2] * vz
             uz = R[2, 0] * vx + R[2, 1] * vy + R[2, 2] * vz
-            r, g, b = _image_light(env, row, r, g, b, colour[0], colour[1], colour[2], mx, my, mz, ux, uy, uz,
-                                   occluded, rough, metal)
-        if finish.fog_mode:
-            f = fog_factor(finish.fog_mode, abs(pz), finish.fog_start, finish.fog_end, finish.fog_density)
-            fc = finish.fog_color
-            r, g, b = f * r + (1.0 - f) * fc[0], f * g + (1.0 - f) * fc[1], f * b + (1.0 - f) * fc[2]
-        _store(color, x, y, r, g, b, colour[3], finish)
+            r, g, b = _image_light(texels, levels, sh, dfg, row, r, g, b, colour[0], colour[1], colour[2],
+                                   mx, my, mz, ux, uy, uz, occluded, rough, metal)
+        if fog_mode:
+            f = fog_factor(fog_mode, abs(pz), finish.fog_start, finish.fog_end, finish.fog_density)
+            r, g, b = f * r + (1.0 - f) * fog_color[0], f * g + (1.0 - f) * fog_color[1], f * b + (1.0 - f) * fog_color[2]
+        _store(color, x, y, r, g, b, colour[3], exposure, curve, srgb, srgb_bytes, blending, blend_ist, blend_fst)
 
 
 @njit(cache=True)

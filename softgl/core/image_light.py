@@ -53,30 +53,31 @@ def equirect(texels, levels, k, x, y, z):
     return equirect_at(texels, levels, k, u, v)
 
 
+# (the lookups per pixel take the arrays they read, not the EnvironmentLight: a compiled call
+# passes each array of a group by value, and the deferred stage makes several per pixel)
 @njit(cache=True, inline="always")
-def radiance(env, x, y, z):
+def radiance(texels, levels, x, y, z):
     """The environment's radiance along (x, y, z)."""
-    return equirect(env.texels, env.levels, env.levels.shape[0] - 1, x, y, z)
+    return equirect(texels, levels, levels.shape[0] - 1, x, y, z)
 
 
 @njit(cache=True)
-def prefiltered(env, x, y, z, roughness):
+def prefiltered(texels, levels, x, y, z, roughness):
     """Radiance along (x, y, z) prefiltered for a GGX lobe of ``roughness``: the two nearest
     prefiltered levels, blended."""
-    top = env.levels.shape[0] - 2           # the last prefiltered level
+    top = levels.shape[0] - 2               # the last prefiltered level
     f = min(max(roughness, 0.0), 1.0) * top
     k = min(int(math.floor(f)), top - 1)
     f -= k
     u, v = direction_uv(x, y, z)           # once for both levels
-    r0, g0, b0 = equirect_at(env.texels, env.levels, k, u, v)
-    r1, g1, b1 = equirect_at(env.texels, env.levels, k + 1, u, v)
+    r0, g0, b0 = equirect_at(texels, levels, k, u, v)
+    r1, g1, b1 = equirect_at(texels, levels, k + 1, u, v)
     return r0 * (1 - f) + r1 * f, g0 * (1 - f) + g1 * f, b0 * (1 - f) + b1 * f
 
 
 @njit(cache=True)
-def irradiance(env, x, y, z):
+def irradiance(sh, x, y, z):
     """``E(n) = integral of L(w) max(0, n . w) dw`` for the unit normal (x, y, z)."""
-    sh = env.sh
     basis = (0.282095, 0.488603 * y, 0.488603 * z, 0.488603 * x, 1.092548 * x * y, 1.092548 * y * z,
              0.315392 * (3.0 * z * z - 1.0), 1.092548 * x * z, 0.546274 * (x * x - y * y))
     r = g = b = 0.0
@@ -88,10 +89,9 @@ def irradiance(env, x, y, z):
 
 
 @njit(cache=True)
-def split_sum(env, n_dot_v, roughness):
+def split_sum(dfg, n_dot_v, roughness):
     """``(A, B)`` of the split-sum table at (n . v, roughness), bilinear: ``F0 A + B`` is the
     directional albedo of the specular lobe for Schlick's Fresnel."""
-    dfg = env.dfg
     size = dfg.shape[1]
     x = min(max(n_dot_v * size - 0.5, 0.0), size - 1.0)
     y = min(max(roughness * size - 0.5, 0.0), size - 1.0)

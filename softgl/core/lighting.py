@@ -11,6 +11,11 @@ specular sum is returned apart, as the secondary colour.
 
 Lights are rows of a ``(L, LIGHT_SIZE) float64`` array and materials rows of a
 ``(M, 2, MATERIAL_SIZE)`` array (front, back); the slot names are below.
+
+The sum over the lights is :func:`light_sum`, written once: GL's equation
+(:func:`light_vertex`, per vertex and for GL_PHONG_WIN per fragment) and every per-pixel
+shading model of :mod:`softgl.core.brdf` (the deferred stage) go through it, with
+:func:`light_direction` the one attenuation and spot term.
 """
 import math
 from collections import namedtuple
@@ -22,18 +27,20 @@ from numba import njit
 L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION = 0, 4, 8, 12   # RGBA, RGBA, RGBA, eye-space xyzw
 L_SPOT_DIRECTION = 16      # eye-space xyz, normalised
 L_SPOT_EXPONENT = 19
-L_SPOT_COS_CUTOFF = 20     # cos(cutoff); -2 marks cutoff 180 (no spot)
+L_SPOT_COS_CUTOFF = 20     # cos(cutoff), read where L_SPOT is set
 L_CONSTANT_ATTENUATION, L_LINEAR_ATTENUATION, L_QUADRATIC_ATTENUATION = 21, 22, 23
-LIGHT_SIZE = 24
+L_SPOT = 24                # 1: a spot light (cutoff below 180); 0: light in every direction
+LIGHT_SIZE = 25
 
 # Material slots.
 M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS = 0, 4, 8, 12, 16
 MATERIAL_SIZE = 17
 
 # What lighting per fragment (GL_PHONG_WIN) reads: the enabled lights (L, LIGHT_SIZE), the
-# material table (M, 2, MATERIAL_SIZE) and GL_LIGHT_MODEL_AMBIENT (4,), all float64
-PhongLights = namedtuple("PhongLights", "lights materials scene_ambient")
-NO_PHONG_LIGHTS = PhongLights(np.zeros((0, LIGHT_SIZE)), np.zeros((1, 2, MATERIAL_SIZE)), np.zeros(4))
+# material table (M, 2, MATERIAL_SIZE), GL_LIGHT_MODEL_AMBIENT (4,) and each light's
+# visibility (L,) (ones: GL has no shadows), all float64
+PhongLights = namedtuple("PhongLights", "lights materials scene_ambient visibility")
+NO_PHONG_LIGHTS = PhongLights(np.zeros((0, LIGHT_SIZE)), np.zeros((1, 2, MATERIAL_SIZE)), np.zeros(4), np.ones(1))
 
 # glColorMaterial modes.
 CM_OFF, CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION, CM_AMBIENT_AND_DIFFUSE = range(6)
@@ -54,7 +61,8 @@ def pack_light(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1)
     norm = np.linalg.norm(d)
     row[L_SPOT_DIRECTION:L_SPOT_DIRECTION + 3] = d / norm if norm > 0 else d
     row[L_SPOT_EXPONENT] = spot_exponent
-    row[L_SPOT_COS_CUTOFF] = -2.0 if spot_cutoff == 180.0 else math.cos(math.radians(spot_cutoff))
+    row[L_SPOT] = 0.0 if spot_cutoff == 180.0 else 1.0
+    row[L_SPOT_COS_CUTOFF] = math.cos(math.radians(spot_cutoff))
     row[L_CONSTANT_ATTENUATION] = constant_attenuation
     row[L_LINEAR_ATTENUATION] = linear_attenuation
     row[L_QUADRATIC_ATTENUATION] = quadratic_attenuation
@@ -74,39 +82,95 @@ def _param(mat, vcolor, from_color, slot, k):
 
 
 @njit(cache=True, inline="always")
-def light_direction(L, vx, vy, vz):
-    """Towards light ``L`` from the eye-space point ``v``: the unit vector ``l`` and GL's
-    ``att * spot`` factor; -1 outside a spot light's cone (the light adds nothing there,
-    not even its ambient term)."""
-    pw = L[L_POSITION + 3]
+def light_direction(lights, i, vx, vy, vz):
+    """Towards light ``i`` of ``lights`` from the eye-space point ``v``: the unit vector ``l``
+    and GL's ``att * spot`` factor; -1 outside a spot light's cone (the light adds nothing
+    there, not even its ambient term). (The row is indexed in place: a row view per light
+    and point costs a reference count in a compiled loop.)"""
+    pw = lights[i, L_POSITION + 3]
     att = 1.0
     if pw != 0.0:
-        lx, ly, lz = L[L_POSITION] / pw - vx, L[L_POSITION + 1] / pw - vy, L[L_POSITION + 2] / pw - vz
+        lx = lights[i, L_POSITION] / pw - vx
+        ly = lights[i, L_POSITION + 1] / pw - vy
+        lz = lights[i, L_POSITION + 2] / pw - vz
         d = math.sqrt(lx * lx + ly * ly + lz * lz)
         if d > 0.0:
             lx, ly, lz = lx / d, ly / d, lz / d
-        att = 1.0 / (L[L_CONSTANT_ATTENUATION] + L[L_LINEAR_ATTENUATION] * d + L[L_QUADRATIC_ATTENUATION] * d * d)
+        att = 1.0 / (lights[i, L_CONSTANT_ATTENUATION] + lights[i, L_LINEAR_ATTENUATION] * d
+                     + lights[i, L_QUADRATIC_ATTENUATION] * d * d)
     else:
-        lx, ly, lz = L[L_POSITION], L[L_POSITION + 1], L[L_POSITION + 2]
+        lx, ly, lz = lights[i, L_POSITION], lights[i, L_POSITION + 1], lights[i, L_POSITION + 2]
         d = math.sqrt(lx * lx + ly * ly + lz * lz)
         if d > 0.0:
             lx, ly, lz = lx / d, ly / d, lz / d
-    cos_cutoff = L[L_SPOT_COS_CUTOFF]
-    if cos_cutoff > -1.5:
-        s_dot = -(lx * L[L_SPOT_DIRECTION] + ly * L[L_SPOT_DIRECTION + 1] + lz * L[L_SPOT_DIRECTION + 2])
-        if s_dot < cos_cutoff:
+    if lights[i, L_SPOT] != 0.0:
+        s_dot = -(lx * lights[i, L_SPOT_DIRECTION] + ly * lights[i, L_SPOT_DIRECTION + 1]
+                  + lz * lights[i, L_SPOT_DIRECTION + 2])
+        if s_dot < lights[i, L_SPOT_COS_CUTOFF]:
             return lx, ly, lz, -1.0
-        att *= max(s_dot, 0.0) ** L[L_SPOT_EXPONENT]
+        att *= max(s_dot, 0.0) ** lights[i, L_SPOT_EXPONENT]
     return lx, ly, lz, att
 
 
 @njit(cache=True, inline="always")
-def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_ambient, local_viewer, separate):
-    """Evaluate the lighting equation for one vertex and one face.
+def gl_lobes(nx, ny, nz, lx, ly, lz, ex, ey, ez, p, dr, dg, db, sr, sg, sb, shininess, roughness, metallic):
+    """GL's two lobes for :func:`light_sum` (GL 2.1 section 2.14.1): ``(n . l) d`` and
+    ``f (n . h)^shininess s``, ``h`` the half vector of ``l`` and the viewer ``e``; ``f`` is 1
+    where ``n . l > 0``, and both are 0 elsewhere. ``p``, the roughness and metallic go unread."""
+    n_dot_l = nx * lx + ny * ly + nz * lz
+    if n_dot_l <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    hx, hy, hz = lx + ex, ly + ey, lz + ez
+    hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+    spec = _spec_power((nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0, shininess)
+    return n_dot_l * dr, n_dot_l * dg, n_dot_l * db, spec * sr, spec * sg, spec * sb
+
+
+@njit(cache=True, inline="always")
+def light_sum(lobes, lights, vis, p, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag, ab, dr, dg, db, sr, sg, sb,
+              shininess, roughness, metallic):
+    """The lighting sum, the one every lit point of softgl goes through:
+
+        sum_i att_i spot_i (a (x) a_i + vis_i (d_i (x) diffuse_i + s_i (x) specular_i))
+
+    at the eye-space point ``v`` with unit normal ``n``, towards the viewer ``e``, each
+    light's diffuse and specular dimmed by its visibility ``vis[i]`` (1 unshadowed). The
+    lobes ``(d_i, s_i)`` are the compiled function ``lobes`` of (n, l, e, the parameter row
+    ``p``, the diffuse colour ``d``, the specular colour ``s``, shininess, roughness,
+    metallic): :func:`gl_lobes` for GL's equation, :func:`softgl.core.brdf.model_lobes` for
+    the per-pixel models (a caller compiles only the lobes it passes). Returns the ambient
+    and diffuse sum and the specular sum apart, RGB each.
+    """
+    r = g = b = qr = qg = qb = 0.0
+    for i in range(lights.shape[0]):
+        lx, ly, lz, att = light_direction(lights, i, vx, vy, vz)
+        if att < 0.0:
+            continue
+        r += att * ar * lights[i, L_AMBIENT]
+        g += att * ag * lights[i, L_AMBIENT + 1]
+        b += att * ab * lights[i, L_AMBIENT + 2]
+        w = att * vis[i]
+        if w <= 0.0:
+            continue
+        kr, kg, kb, jr, jg, jb = lobes(nx, ny, nz, lx, ly, lz, ex, ey, ez, p, dr, dg, db, sr, sg, sb, shininess,
+                                       roughness, metallic)
+        r += w * kr * lights[i, L_DIFFUSE]
+        g += w * kg * lights[i, L_DIFFUSE + 1]
+        b += w * kb * lights[i, L_DIFFUSE + 2]
+        qr += w * jr * lights[i, L_SPECULAR]
+        qg += w * jg * lights[i, L_SPECULAR + 1]
+        qb += w * jb * lights[i, L_SPECULAR + 2]
+    return r, g, b, qr, qg, qb
+
+
+@njit(cache=True, inline="always")
+def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, vis, scene_ambient, local_viewer, separate):
+    """GL's lighting equation (the module's docstring) at one vertex or fragment and face.
 
     ``(vx, vy, vz)`` is the eye-space position, ``n`` the (already face-oriented)
     eye-space normal, ``mat`` the face's ``(MATERIAL_SIZE,)`` row and ``vcolor`` the vertex
-    colour, which stands in for the ``cm_mode`` material parameter (glColorMaterial).
+    colour, which stands in for the ``cm_mode`` material parameter (glColorMaterial);
+    ``vis`` each light's visibility (ones but where shadow maps dim a light).
     Returns ``(r, g, b, a, sr, sg, sb)``: the primary colour and, when ``separate``, the
     specular sum apart (else it is in the primary colour and the last three are 0).
     """
@@ -118,35 +182,17 @@ def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, scene_amb
     dr, dg, db = _param(mat, vcolor, c_dif, M_DIFFUSE, 0), _param(mat, vcolor, c_dif, M_DIFFUSE, 1), _param(mat, vcolor, c_dif, M_DIFFUSE, 2)
     da = _param(mat, vcolor, c_dif, M_DIFFUSE, 3)
     pr, pg, pb = _param(mat, vcolor, c_spe, M_SPECULAR, 0), _param(mat, vcolor, c_spe, M_SPECULAR, 1), _param(mat, vcolor, c_spe, M_SPECULAR, 2)
-    shininess = mat[M_SHININESS]
-    r = _param(mat, vcolor, c_emi, M_EMISSION, 0) + ar * scene_ambient[0]
-    g = _param(mat, vcolor, c_emi, M_EMISSION, 1) + ag * scene_ambient[1]
-    b = _param(mat, vcolor, c_emi, M_EMISSION, 2) + ab * scene_ambient[2]
-    sr = sg = sb = 0.0
     # Direction to the viewer for a local viewer
     if local_viewer:
         vlen = math.sqrt(vx * vx + vy * vy + vz * vz)
         ex, ey, ez = (-vx / vlen, -vy / vlen, -vz / vlen) if vlen > 0.0 else (0.0, 0.0, 1.0)
     else:
         ex, ey, ez = 0.0, 0.0, 1.0
-    for i in range(lights.shape[0]):
-        L = lights[i]
-        lx, ly, lz, att = light_direction(L, vx, vy, vz)
-        if att < 0.0:
-            continue
-        n_dot_l = nx * lx + ny * ly + nz * lz
-        dif = max(n_dot_l, 0.0)
-        r += att * (ar * L[L_AMBIENT] + dif * dr * L[L_DIFFUSE])
-        g += att * (ag * L[L_AMBIENT + 1] + dif * dg * L[L_DIFFUSE + 1])
-        b += att * (ab * L[L_AMBIENT + 2] + dif * db * L[L_DIFFUSE + 2])
-        if n_dot_l > 0.0:
-            hx, hy, hz = lx + ex, ly + ey, lz + ez
-            hl = math.sqrt(hx * hx + hy * hy + hz * hz)
-            n_dot_h = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
-            p = att * _spec_power(n_dot_h, shininess)
-            sr += p * pr * L[L_SPECULAR]
-            sg += p * pg * L[L_SPECULAR + 1]
-            sb += p * pb * L[L_SPECULAR + 2]
+    lr, lg, lb, sr, sg, sb = light_sum(gl_lobes, lights, vis, mat, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag, ab,
+                                       dr, dg, db, pr, pg, pb, mat[M_SHININESS], 0.0, 0.0)
+    r = _param(mat, vcolor, c_emi, M_EMISSION, 0) + ar * scene_ambient[0] + lr
+    g = _param(mat, vcolor, c_emi, M_EMISSION, 1) + ag * scene_ambient[1] + lg
+    b = _param(mat, vcolor, c_emi, M_EMISSION, 2) + ab * scene_ambient[2] + lb
     if not separate:
         r, g, b = r + sr, g + sg, b + sb
         sr = sg = sb = 0.0

@@ -422,7 +422,7 @@ def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
         raster.cm_mode, raster.cm_faces = lighting.color_material, lighting.color_material_faces
         phong_lighting = (np.ascontiguousarray(lighting.lights, np.float64),
                           np.ascontiguousarray(lighting.materials, np.float64),
-                          np.asarray(lighting.scene_ambient, np.float64))
+                          np.asarray(lighting.scene_ambient, np.float64), np.ones(max(len(lighting.lights), 1)))
     raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
     istate, fstate = raster.pack()
     with stage("clipping"):

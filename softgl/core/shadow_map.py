@@ -23,24 +23,24 @@ def no_shadow_maps(n_lights):
 
 
 @njit(cache=True)
-def _pcf(maps, k, px, py, pz, nx, ny, nz):
+def _pcf(depth, clip_from_world, k, texel, perspective, bias, radius, offset_texels, px, py, pz, nx, ny, nz):
     """The lit share of the ``(2 r + 1)^2`` texels of map ``k`` around the world point ``p``
-    moved ``offset_texels`` texels along its normal ``n``; 1 outside the map."""
-    m = maps.clip_from_world[k]
-    depth = maps.depth[k]
-    size = depth.shape[0]
-    radius = maps.radius
-    w0 = m[3, 0] * px + m[3, 1] * py + m[3, 2] * pz + m[3, 3]
-    step = maps.offset_texels * maps.texel[k] * (abs(w0) if maps.perspective[k] else 1.0)
+    moved ``offset_texels`` texels along its normal ``n``; 1 outside the map. (It takes the
+    arrays it reads, not the ShadowMaps: a compiled call passes each array of a group by
+    value, and this one is made per pixel and light.)"""
+    size = depth.shape[1]
+    m = clip_from_world
+    w0 = m[k, 3, 0] * px + m[k, 3, 1] * py + m[k, 3, 2] * pz + m[k, 3, 3]
+    step = offset_texels * texel * (abs(w0) if perspective else 1.0)
     px, py, pz = px + nx * step, py + ny * step, pz + nz * step
-    w = m[3, 0] * px + m[3, 1] * py + m[3, 2] * pz + m[3, 3]
+    w = m[k, 3, 0] * px + m[k, 3, 1] * py + m[k, 3, 2] * pz + m[k, 3, 3]
     if w <= 0.0:
         return 1.0
-    x = (m[0, 0] * px + m[0, 1] * py + m[0, 2] * pz + m[0, 3]) / w
-    y = (m[1, 0] * px + m[1, 1] * py + m[1, 2] * pz + m[1, 3]) / w
+    x = (m[k, 0, 0] * px + m[k, 0, 1] * py + m[k, 0, 2] * pz + m[k, 0, 3]) / w
+    y = (m[k, 1, 0] * px + m[k, 1, 1] * py + m[k, 1, 2] * pz + m[k, 1, 3]) / w
     if abs(x) > 1.0 or abs(y) > 1.0:
         return 1.0
-    z = 0.5 * (m[2, 0] * px + m[2, 1] * py + m[2, 2] * pz + m[2, 3]) / w + 0.5 - maps.bias
+    z = 0.5 * (m[k, 2, 0] * px + m[k, 2, 1] * py + m[k, 2, 2] * pz + m[k, 2, 3]) / w + 0.5 - bias
     ix = int(np.floor((x * 0.5 + 0.5) * size))
     iy = int(np.floor((y * 0.5 + 0.5) * size))
     lit = 0
@@ -48,7 +48,7 @@ def _pcf(maps, k, px, py, pz, nx, ny, nz):
         yy = min(max(iy + dy, 0), size - 1)
         for dx in range(-radius, radius + 1):
             xx = min(max(ix + dx, 0), size - 1)
-            if z <= depth[yy, xx]:
+            if z <= depth[k, yy, xx]:
                 lit += 1
     return lit / ((2 * radius + 1) * (2 * radius + 1))
 
@@ -70,4 +70,5 @@ def visibility(maps, light, px, py, pz, nx, ny, nz):
             k += 2 if dy >= 0.0 else 3
         else:
             k += 4 if dz >= 0.0 else 5
-    return _pcf(maps, k, px, py, pz, nx, ny, nz)
+    return _pcf(maps.depth, maps.clip_from_world, k, maps.texel[k], maps.perspective[k], maps.bias, maps.radius,
+                maps.offset_texels, px, py, pz, nx, ny, nz)

@@ -209,7 +209,7 @@ def _light_fragment(var, a, b, c, w, pv, back, phong, lighting, local_viewer, se
     m = int(var[pv, phong + PHONG_MATERIAL])
     cm = ist[I_CM_MODE] if ist[I_CM_FACES] & (2 if back else 1) else CM_OFF
     return light_vertex(px, py, pz, nx, ny, nz, lighting.materials[m, face], vcolor, cm, lighting.lights,
-                        lighting.scene_ambient, local_viewer, separate)
+                        lighting.visibility, lighting.scene_ambient, local_viewer, separate)
 
 
 # How a draw's fragments are shaded (the rasterizer's ``mode``)

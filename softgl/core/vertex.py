@@ -53,6 +53,7 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
     normal_step = 1 if n_obj.shape[0] > 1 else 0   # one row: every vertex has it
     color_step = 1 if colors.shape[0] > 1 else 0
     long_layout = lit and (two_sided or separate)     # as Lighting.long_varyings: the back and secondary colours
+    unshadowed = np.ones(max(lights.shape[0], 1))      # every light's visibility (GL has no shadows)
     for i in prange(n):
         # Object -> eye -> clip
         pw = p_obj[i, 3] if has_w else 1.0
@@ -96,7 +97,7 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
         vx, vy, vz = (p_eye[i, 0] / w, p_eye[i, 1] / w, p_eye[i, 2] / w) if w != 0.0 else (0.0, 0.0, 0.0)
         m = mat_idx[i]
         r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, nx, ny, nz, materials[m, 0], colors[ci],
-                                              cm_mode if cm_faces & 1 else CM_OFF, lights, scene_ambient,
+                                              cm_mode if cm_faces & 1 else CM_OFF, lights, unshadowed, scene_ambient,
                                               local_viewer, separate)
         var[i, V_FRONT], var[i, V_FRONT + 1], var[i, V_FRONT + 2], var[i, V_FRONT + 3] = r, g, b, a
         if long_layout:
@@ -104,8 +105,8 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
             var[i, V_FRONT_SPEC + 3] = 0.0
             if two_sided:
                 r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, -nx, -ny, -nz, materials[m, 1], colors[ci],
-                                                      cm_mode if cm_faces & 2 else CM_OFF, lights, scene_ambient,
-                                                      local_viewer, separate)
+                                                      cm_mode if cm_faces & 2 else CM_OFF, lights, unshadowed,
+                                                      scene_ambient, local_viewer, separate)
             var[i, V_BACK], var[i, V_BACK + 1], var[i, V_BACK + 2], var[i, V_BACK + 3] = r, g, b, a
             var[i, V_BACK_SPEC], var[i, V_BACK_SPEC + 1], var[i, V_BACK_SPEC + 2] = sr, sg, sb
             var[i, V_BACK_SPEC + 3] = 0.0

@@ -15,7 +15,7 @@ from ..core.gbuffer import SRC_ATTRIBUTE, SRC_COLOR, SRC_NORMAL, SRC_POSITION, C
 from ..core.image_light import NO_ENVIRONMENT, EnvironmentLight
 from ..core.lighting import MATERIAL_SIZE
 from ..core.shadow_map import ShadowMaps, no_shadow_maps
-from ..core.tone import TONE_NAMES, display
+from ..core.tone import TONE_NAMES, display, srgb_thresholds
 from .environment import dfg_table
 from .shadows import NORMAL_OFFSET_TEXELS
 
@@ -229,7 +229,7 @@ def finish(scene, blending=False):
                      np.asarray(fog.color if fog else (0.0, 0.0, 0.0, 0.0), np.float64)[:3],
                      float(scene.exposure), TONE_NAMES.index(scene.tone_mapping), bool(scene.encodes_srgb()),
                      scene.environment is not None and scene.environment.background and not blending,
-                     BLEND_OVER[0], BLEND_OVER[1], blending)
+                     BLEND_OVER[0], BLEND_OVER[1], blending, srgb_thresholds())
 
 
 def view(frame):
