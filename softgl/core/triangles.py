@@ -67,7 +67,9 @@ def _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist):
     gb.ids[y, x, ID_PRIMITIVE] = gb.origin[t] if gb.origin.shape[0] else t
 
 
-@njit(cache=True, inline="always")
+# compiled apart, not inlined into _raster_band: the two as one function took LLVM 71 s of a
+# first GL program's 128 s on a cold cache (38 s apart); it runs once per band, so the call is free
+@njit(cache=True)
 def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting, deferred, gb):
     """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
 
