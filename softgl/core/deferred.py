@@ -133,6 +133,7 @@ def _occlusion(dirs, steps, depth, radius, strength, P, px, py, pz, nx, ny, nz):
     cy0 = P[1, 0] * px + P[1, 1] * py + P[1, 2] * pz + P[1, 3]
     cw0 = P[3, 0] * px + P[3, 1] * py + P[3, 2] * pz + P[3, 3]
     near = 0.02 * radius
+    hw, hh = 0.5 * W, 0.5 * H
     hits = 0
     for s in range(k):
         sign = -1.0 if dirs[s, 0] * nx + dirs[s, 1] * ny + dirs[s, 2] * nz < 0.0 else 1.0
@@ -140,8 +141,8 @@ def _occlusion(dirs, steps, depth, radius, strength, P, px, py, pz, nx, ny, nz):
         if cw <= 0.0:
             continue
         inv = 1.0 / cw
-        x = int(((cx0 + sign * steps[s, 0]) * inv + 1.0) * 0.5 * W)
-        y = int(((cy0 + sign * steps[s, 1]) * inv + 1.0) * 0.5 * H)     # rows bottom first, as the depth buffer's
+        x = int((cx0 + sign * steps[s, 0]) * inv * hw + hw)
+        y = int((cy0 + sign * steps[s, 1]) * inv * hh + hh)              # rows bottom first, as the depth buffer's
         if x < 0 or x >= W or y < 0 or y >= H:
             continue
         behind = -(pz + sign * steps[s, 3])                                # the sample's -z_eye
@@ -234,10 +235,11 @@ def _resolve_background(y, color, ids, texels, levels, view, finish):
             dx, dy, dz = 0.0, 0.0, -1.0
         else:
             nx = (x + 0.5) / W * 2.0 - 1.0
-            ew = m[3, 0] * nx + m[3, 1] * ny + m[3, 2] + m[3, 3]
-            dx = (m[0, 0] * nx + m[0, 1] * ny + m[0, 2] + m[0, 3]) / ew
-            dy = (m[1, 0] * nx + m[1, 1] * ny + m[1, 2] + m[1, 3]) / ew
-            dz = (m[2, 0] * nx + m[2, 1] * ny + m[2, 2] + m[2, 3]) / ew
+            # the far plane's point, up to its w: only its direction is read, so only w's sign
+            side = 1.0 if m[3, 0] * nx + m[3, 1] * ny + m[3, 2] + m[3, 3] >= 0.0 else -1.0
+            dx = side * (m[0, 0] * nx + m[0, 1] * ny + m[0, 2] + m[0, 3])
+            dy = side * (m[1, 0] * nx + m[1, 1] * ny + m[1, 2] + m[1, 3])
+            dz = side * (m[2, 0] * nx + m[2, 1] * ny + m[2, 2] + m[2, 3])
         r, g, b = radiance(texels, levels, R[0, 0] * dx + R[0, 1] * dy + R[0, 2] * dz,
                            R[1, 0] * dx + R[1, 1] * dy + R[1, 2] * dz, R[2, 0] * dx + R[2, 1] * dy + R[2, 2] * dz)
         _store(color, x, y, r, g, b, 1.0, finish.exposure, finish.curve, finish.srgb, finish.srgb_bytes,

@@ -25,9 +25,8 @@ NO_ENVIRONMENT = EnvironmentLight(np.zeros((1, 3)), np.zeros((0, 3), np.int64), 
 def direction_uv(x, y, z):
     """The equirectangular (u, v) in [0, 1] of the direction (x, y, z)."""
     n = math.sqrt(x * x + y * y + z * z)
-    if n > 0.0:
-        x, y, z = x / n, y / n, z / n
-    return 0.5 + math.atan2(x, -z) / (2.0 * math.pi), math.acos(min(max(y, -1.0), 1.0)) / math.pi
+    cos_v = y / n if n > 0.0 else y            # atan2 needs no unit vector, acos does
+    return 0.5 + math.atan2(x, -z) / (2.0 * math.pi), math.acos(min(max(cos_v, -1.0), 1.0)) / math.pi
 
 
 @njit(cache=True)
