@@ -44,15 +44,16 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
  I_FRONT_CCW,
  I_VAR_TEX,                                           # first varying column of texture unit 0
  I_TEX_UNITS,                                         # texture units to run (one past the last enabled)
- I_PHONG,                                             # Phong shading: first varying column of the eye-space
-                                                      # position, normal and material (0: off)
+ I_PHONG_SHADING,                                     # 1: lighting per fragment (GL_PHONG_WIN)
+ I_PHONG_COLUMN,                                      # its first varying column: the eye-space position,
+                                                      # normal and material
  I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES,               # the light model, for lighting per fragment
  I_LOGIC_OP,                                          # GL_COLOR_LOGIC_OP: 1 + (op - GL_CLEAR), 0 off
  I_POINT_SPRITE,                                      # bit 0 GL_POINT_SPRITE on, bit 1 + u unit u's
                                                       # GL_COORD_REPLACE, bit 5 the origin upper left
  I_GBUFFER,                                           # GB_OFF, GB_WITH_COLOR or GB_ONLY (core.gbuffer)
  I_OBJECT,                                            # the object id a G-buffer write records
- I_COUNT) = range(45)
+ I_COUNT) = range(46)
 
 # What a filled triangle's fragments write to a G-buffer (softgl.core.gbuffer): nothing; the
 # G-buffer beside the colour; the G-buffer alone, where the depth test alone decides (the
@@ -154,8 +155,8 @@ class RasterState:
         i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
         i[I_CULL], i[I_FRONT_CCW], i[I_VAR_TEX] = self.cull, self.front_ccw, self.var_tex
         i[I_TEX_UNITS] = self.tex_units
-        i[I_PHONG], i[I_LOCAL_VIEWER], i[I_CM_MODE], i[I_CM_FACES] = (self.phong_col, self.local_viewer,
-                                                                     self.cm_mode, self.cm_faces)
+        i[I_PHONG_SHADING], i[I_PHONG_COLUMN] = self.phong_col > 0, self.phong_col
+        i[I_LOCAL_VIEWER], i[I_CM_MODE], i[I_CM_FACES] = self.local_viewer, self.cm_mode, self.cm_faces
         f[F_FOG_R:F_FOG_A + 1] = self.fog_color
         f[F_FOG_START], f[F_FOG_END], f[F_FOG_DENSITY] = self.fog_start, self.fog_end, self.fog_density
         f[F_ALPHA_REF] = self.alpha_ref

@@ -33,7 +33,8 @@ from .gbuffer import NO_TARGET, ID_OBJECT, ID_PRIMITIVE
 from .lighting import light_vertex, CM_OFF, NO_PHONG_LIGHTS, PhongLights
 from .profile import stage
 from .state import (
-    I_TEX_UNITS, I_VAR_TEX, I_PHONG, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, I_CLIP_X0, I_CLIP_Y0, I_CLIP_X1,
+    I_TEX_UNITS, I_VAR_TEX, I_PHONG_SHADING, I_PHONG_COLUMN, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, I_CLIP_X0,
+    I_CLIP_Y0, I_CLIP_X1,
     I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR, I_DEPTH_TEST, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND,
     I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_FRONT_CCW, I_GBUFFER, I_OBJECT, F_COUNT, GB_OFF, GB_ONLY,
 )
@@ -74,7 +75,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
     """Shade every pixel marked in ``ids`` inside the rectangle, and unmark it.
 
     A pixel's triangle gives its perspective-correct attributes; with Phong shading
-    (``I_PHONG``) those include the eye-space position and normal, and the fragment is lit
+    (``I_PHONG_SHADING``) those include the eye-space position and normal, and the fragment is lit
     by GL's equation (:func:`softgl.core.lighting.light_vertex`) itself. Textures take
     their LOD from the pixel's 2x2 quad (in 3D, from the derivatives of s, t and r). The
     secondary colour is read when ``I_SEPARATE_SPECULAR`` says the varyings carry one
@@ -92,7 +93,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
     flat = ist[I_FLAT] != 0
     fog = ist[I_FOG] != 0
     n_units, tex_col = ist[I_TEX_UNITS], ist[I_VAR_TEX]
-    phong = ist[I_PHONG]
+    phong = ist[I_PHONG_SHADING] != 0
+    phong_col = ist[I_PHONG_COLUMN]
     local_viewer = ist[I_LOCAL_VIEWER] != 0
     need_lod = False
     for u in range(n_units):
@@ -148,7 +150,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
                 _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
                 continue
             if phong:
-                r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong,
+                r, g, bl, al, sr, sg, sb = _light_fragment(var, a, b, c, (pa, pb, pc), pv, col == V_BACK, phong_col,
                                                            lighting, local_viewer, sep, ist)
             elif flat:
                 r, g, bl, al = vertex_rgba(var, pv, col)
@@ -195,12 +197,12 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
 
 
 @njit(cache=True)
-def _light_fragment(var, a, b, c, w, pv, back, phong, lighting, local_viewer, separate, ist):
+def _light_fragment(var, a, b, c, w, pv, back, phong_col, lighting, local_viewer, separate, ist):
     """GL's lighting equation at one fragment from its interpolated eye-space position and
     (renormalised) normal; the back face's material and the flipped normal for two-sided
     lighting. Returns ``(r, g, b, a, sr, sg, sb)`` as :func:`light_vertex` does."""
-    px, py, pz, _ = interpolate(var, a, b, c, w, phong + PHONG_POSITION)
-    nx, ny, nz, _ = interpolate(var, a, b, c, w, phong + PHONG_NORMAL)
+    px, py, pz, _ = interpolate(var, a, b, c, w, phong_col + PHONG_POSITION)
+    nx, ny, nz, _ = interpolate(var, a, b, c, w, phong_col + PHONG_NORMAL)
     length = math.sqrt(nx * nx + ny * ny + nz * nz)
     if length > 0.0:
         nx, ny, nz = nx / length, ny / length, nz / length
@@ -208,7 +210,7 @@ def _light_fragment(var, a, b, c, w, pv, back, phong, lighting, local_viewer, se
         nx, ny, nz = -nx, -ny, -nz
     vcolor = interpolate(var, a, b, c, w, V_FRONT)
     face = 1 if back else 0
-    m = int(var[pv, phong + PHONG_MATERIAL])
+    m = int(var[pv, phong_col + PHONG_MATERIAL])
     cm = ist[I_CM_MODE] if ist[I_CM_FACES] & (2 if back else 1) else CM_OFF
     return light_vertex(px, py, pz, nx, ny, nz, lighting.materials[m, face], vcolor, cm, lighting.lights,
                         lighting.visibility, lighting.scene_ambient, local_viewer, separate)
@@ -295,7 +297,7 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
     textures : :class:`softgl.core.texture.Textures`
         (texels, levels, unit_i, unit_f) from :func:`softgl.core.texture.pack_units`.
     lighting : :class:`softgl.core.lighting.PhongLights` (lights, materials, scene_ambient) or None
-        For Phong shading (``istate[I_PHONG]``): the enabled lights, the material table and
+        For Phong shading (``istate[I_PHONG_SHADING]``): the enabled lights, the material table and
         GL_LIGHT_MODEL_AMBIENT, as :class:`softgl.core.vertex.Lighting` holds them.
     gbuffer : :class:`softgl.core.gbuffer.Target`
         Where ``istate[I_GBUFFER]`` records the kept fragments: the G-buffer's planes, the

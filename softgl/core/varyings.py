@@ -6,7 +6,7 @@ vertex; the rasterizer weights three rows by a fragment's barycentrics.
 """
 from numba import njit
 
-# Columns of the Phong block (from ISTATE[I_PHONG]): eye-space position, normal, material row.
+# Columns of the Phong block (from ISTATE[I_PHONG_COLUMN]): eye-space position, normal, material row.
 PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_SIZE = 0, 3, 6, 7
 
 # Varying columns that every vertex carries after the vertex stage. The short layout
