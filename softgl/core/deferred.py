@@ -38,12 +38,12 @@ MT_AMBIENT = MT_FLAGS + 1                   # RGB
 MT_EMISSION = MT_AMBIENT + 3                # RGB
 MT_ROUGHNESS, MT_METALLIC, MT_IOR, MT_REFLECTION, MT_NORMAL_SCALE, MT_BUMP_HEIGHT, MT_IBL = range(MT_EMISSION + 3,
                                                                                               MT_EMISSION + 10)
-MT_TEXTURES = MT_IBL + 1                    # TEXTURE_SLOTS slots of TS_SIZE
+MT_TEXTURES = MT_IBL + 1                    # TEX_COUNT slots of TS_COUNT
 # texture slots: which texture plays which part
 (TEX_BASE, TEX_EMISSION, TEX_ALPHA, TEX_METALLIC_ROUGHNESS, TEX_OCCLUSION, TEX_NORMAL, TEX_BUMP,
- TEXTURE_SLOTS) = range(8)
-TS_UNIT, TS_SCALE_S, TS_SCALE_T, TS_OFFSET_S, TS_OFFSET_T, TS_ALPHA_CHANNEL, TS_SIZE = range(7)
-MT_TANGENT_FROM = MT_TEXTURES + TEXTURE_SLOTS * TS_SIZE     # 3x3: eye from object, for tangents
+ TEX_COUNT) = range(8)
+TS_UNIT, TS_SCALE_S, TS_SCALE_T, TS_OFFSET_S, TS_OFFSET_T, TS_ALPHA_CHANNEL, TS_COUNT = range(7)
+MT_TANGENT_FROM = MT_TEXTURES + TEX_COUNT * TS_COUNT     # 3x3: eye from object, for tangents
 MT_BUMP_STEP_S, MT_BUMP_STEP_T = MT_TANGENT_FROM + 9, MT_TANGENT_FROM + 10   # one texel of the bump map
 MT_COUNT = MT_TANGENT_FROM + 11
 
@@ -104,7 +104,7 @@ def _difference(attrs, ids, x, y, dx, dy, o, col, value):
 def _texel(tex, row, slot, s, t, dsdx, dtdx, dsdy, dtdy):
     """RGBA of the material's texture in ``slot`` at (s, t), through its texture matrix (callers
     pass the slot as np.int64: a bare constant would compile a version per slot)."""
-    base = MT_TEXTURES + slot * TS_SIZE
+    base = MT_TEXTURES + slot * TS_COUNT
     u = int(row[base + TS_UNIT])
     ks, kt = row[base + TS_SCALE_S], row[base + TS_SCALE_T]
     lod = level_of_detail(tex.levels, dsdx * ks, dtdx * kt, 0.0, dsdy * ks, dtdy * kt, 0.0, u, tex.ui, tex.uf)
@@ -114,7 +114,7 @@ def _texel(tex, row, slot, s, t, dsdx, dtdx, dsdy, dtdy):
 
 @njit(cache=True, inline="always")
 def _has(row, slot):
-    return row[MT_TEXTURES + slot * TS_SIZE + TS_UNIT] >= 0.0
+    return row[MT_TEXTURES + slot * TS_COUNT + TS_UNIT] >= 0.0
 
 
 # The helpers below run per pixel. They take the arrays they read rather than the frame's
@@ -331,7 +331,7 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
                 er, eg, eb = er * r, eg * g, eb * b
             if _has(row, TEX_ALPHA):      # as the core's GL_ALPHA unit: its alpha, or luminance
                 r, g, b, a = _texel(tex, row, np.int64(TEX_ALPHA), s, t, dsdx, dtdx, dsdy, dtdy)
-                alpha_channel = row[MT_TEXTURES + TEX_ALPHA * TS_SIZE + TS_ALPHA_CHANNEL] > 0.0
+                alpha_channel = row[MT_TEXTURES + TEX_ALPHA * TS_COUNT + TS_ALPHA_CHANNEL] > 0.0
                 colour[3] *= a if alpha_channel else (r + g + b) / 3.0
             if _has(row, TEX_METALLIC_ROUGHNESS):      # glTF: roughness in G, metallic in B
                 _, g, b, _ = _texel(tex, row, np.int64(TEX_METALLIC_ROUGHNESS), s, t, dsdx, dtdx, dsdy, dtdy)
@@ -414,7 +414,7 @@ def _bent_normal(row, tex, A, ch, nx, ny, nz, s, t, dsdx, dtdx, dsdy, dtdy):
 @njit(cache=True)
 def _height(tex, row, s, t):
     """The bump map's height at (s, t): its level 0's mean of R, G and B."""
-    base = MT_TEXTURES + TEX_BUMP * TS_SIZE
+    base = MT_TEXTURES + TEX_BUMP * TS_COUNT
     u = int(row[base + TS_UNIT])
     lod = level_of_detail(tex.levels, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, u, tex.ui, tex.uf)     # magnified: level 0
     r, g, b, _ = sample(tex.texels, tex.levels, s * row[base + TS_SCALE_S] + row[base + TS_OFFSET_S],
@@ -443,7 +443,7 @@ def resolve(fb, gbuffer, channels, materials, gl_materials, lights, environment,
     gbuffer : :class:`softgl.core.gbuffer.GBuffer`
     channels : :class:`Channels`
     materials : (objects + 1, MT_COUNT) float64, row 0 unused
-    gl_materials : (objects + 1, 2, MATERIAL_SIZE) float64, GL's rows (front, back)
+    gl_materials : (objects + 1, 2, M_COUNT) float64, GL's rows (front, back)
     lights : :class:`Lights`
     environment : :class:`softgl.core.image_light.EnvironmentLight`
     textures : :class:`Textures`

@@ -9,8 +9,8 @@ with ``att = 1 / (k_c + k_l d + k_q d^2)`` for positional lights (1 for directio
 viewer or ``normalize(l - normalize(V))`` for a local one. With separate specular the
 specular sum is returned apart, as the secondary colour.
 
-Lights are rows of a ``(L, LIGHT_SIZE) float64`` array and materials rows of a
-``(M, 2, MATERIAL_SIZE)`` array (front, back); the slot names are below.
+Lights are rows of a ``(L, L_COUNT) float64`` array and materials rows of a
+``(M, 2, M_COUNT)`` array (front, back); the slot names are below.
 
 The sum over the lights is :func:`light_sum`, written once: GL's equation
 (:func:`light_vertex`, per vertex and for GL_PHONG_WIN per fragment) and every per-pixel
@@ -30,17 +30,17 @@ L_SPOT_EXPONENT = 19
 L_SPOT_COS_CUTOFF = 20     # cos(cutoff), read where L_SPOT is set
 L_CONSTANT_ATTENUATION, L_LINEAR_ATTENUATION, L_QUADRATIC_ATTENUATION = 21, 22, 23
 L_SPOT = 24                # 1: a spot light (cutoff below 180); 0: light in every direction
-LIGHT_SIZE = 25
+L_COUNT = 25
 
 # Material slots.
 M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS = 0, 4, 8, 12, 16
-MATERIAL_SIZE = 17
+M_COUNT = 17
 
-# What lighting per fragment (GL_PHONG_WIN) reads: the enabled lights (L, LIGHT_SIZE), the
-# material table (M, 2, MATERIAL_SIZE), GL_LIGHT_MODEL_AMBIENT (4,) and each light's
+# What lighting per fragment (GL_PHONG_WIN) reads: the enabled lights (L, L_COUNT), the
+# material table (M, 2, M_COUNT), GL_LIGHT_MODEL_AMBIENT (4,) and each light's
 # visibility (L,) (ones: GL has no shadows), all float64
 PhongLights = namedtuple("PhongLights", "lights materials scene_ambient visibility")
-NO_PHONG_LIGHTS = PhongLights(np.zeros((0, LIGHT_SIZE)), np.zeros((1, 2, MATERIAL_SIZE)), np.zeros(4), np.ones(1))
+NO_PHONG_LIGHTS = PhongLights(np.zeros((0, L_COUNT)), np.zeros((1, 2, M_COUNT)), np.zeros(4), np.ones(1))
 
 # glColorMaterial modes.
 CM_OFF, CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR, CM_EMISSION, CM_AMBIENT_AND_DIFFUSE = range(6)
@@ -51,8 +51,8 @@ DEFAULT_MATERIAL = np.array([0.2, 0.2, 0.2, 1.0, 0.8, 0.8, 0.8, 1.0, 0, 0, 0, 1,
 def pack_light(ambient=(0, 0, 0, 1), diffuse=(0, 0, 0, 1), specular=(0, 0, 0, 1),
                position=(0, 0, 1, 0), spot_direction=(0, 0, -1), spot_exponent=0.0, spot_cutoff=180.0,
                constant_attenuation=1.0, linear_attenuation=0.0, quadratic_attenuation=0.0):
-    """One light as a ``(LIGHT_SIZE,)`` row; position and direction already in eye space."""
-    row = np.zeros(LIGHT_SIZE)
+    """One light as a ``(L_COUNT,)`` row; position and direction already in eye space."""
+    row = np.zeros(L_COUNT)
     row[L_AMBIENT:L_AMBIENT + 4] = ambient
     row[L_DIFFUSE:L_DIFFUSE + 4] = diffuse
     row[L_SPECULAR:L_SPECULAR + 4] = specular
@@ -135,13 +135,13 @@ def light_sum(lobes, lights, vis, p, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag,
 
     at the eye-space point ``v`` with unit normal ``n``, towards the viewer ``e``, each
     light's diffuse and specular dimmed by its visibility ``vis[i]`` (1 unshadowed). The
-    lobes ``(d_i, s_i)`` are the compiled function ``lobes`` of (n, l, e, the parameter row
+    lobes ``(d_i, s_i)`` (``kd``, ``ks`` below) are the compiled function ``lobes`` of (n, l, e, the parameter row
     ``p``, the diffuse colour ``d``, the specular colour ``s``, shininess, roughness,
     metallic): :func:`gl_lobes` for GL's equation, :func:`softgl.core.brdf.model_lobes` for
     the per-pixel models (a caller compiles only the lobes it passes). Returns the ambient
     and diffuse sum and the specular sum apart, RGB each.
     """
-    r = g = b = qr = qg = qb = 0.0
+    r = g = b = spec_r = spec_g = spec_b = 0.0       # the ambient and diffuse sum; the specular sum
     for i in range(lights.shape[0]):
         lx, ly, lz, att = light_direction(lights, i, vx, vy, vz)
         if att < 0.0:
@@ -152,15 +152,16 @@ def light_sum(lobes, lights, vis, p, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag,
         w = att * vis[i]
         if w <= 0.0:
             continue
-        kr, kg, kb, jr, jg, jb = lobes(nx, ny, nz, lx, ly, lz, ex, ey, ez, p, dr, dg, db, sr, sg, sb, shininess,
-                                       roughness, metallic)
-        r += w * kr * lights[i, L_DIFFUSE]
-        g += w * kg * lights[i, L_DIFFUSE + 1]
-        b += w * kb * lights[i, L_DIFFUSE + 2]
-        qr += w * jr * lights[i, L_SPECULAR]
-        qg += w * jg * lights[i, L_SPECULAR + 1]
-        qb += w * jb * lights[i, L_SPECULAR + 2]
-    return r, g, b, qr, qg, qb
+        # kd: the diffuse lobe, ks: the specular lobe (RGB each)
+        kdr, kdg, kdb, ksr, ksg, ksb = lobes(nx, ny, nz, lx, ly, lz, ex, ey, ez, p, dr, dg, db, sr, sg, sb,
+                                             shininess, roughness, metallic)
+        r += w * kdr * lights[i, L_DIFFUSE]
+        g += w * kdg * lights[i, L_DIFFUSE + 1]
+        b += w * kdb * lights[i, L_DIFFUSE + 2]
+        spec_r += w * ksr * lights[i, L_SPECULAR]
+        spec_g += w * ksg * lights[i, L_SPECULAR + 1]
+        spec_b += w * ksb * lights[i, L_SPECULAR + 2]
+    return r, g, b, spec_r, spec_g, spec_b
 
 
 @njit(cache=True, inline="always")
@@ -168,7 +169,7 @@ def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, vis, scen
     """GL's lighting equation (the module's docstring) at one vertex or fragment and face.
 
     ``(vx, vy, vz)`` is the eye-space position, ``n`` the (already face-oriented)
-    eye-space normal, ``mat`` the face's ``(MATERIAL_SIZE,)`` row and ``vcolor`` the vertex
+    eye-space normal, ``mat`` the face's ``(M_COUNT,)`` row and ``vcolor`` the vertex
     colour, which stands in for the ``cm_mode`` material parameter (glColorMaterial);
     ``vis`` each light's visibility (ones but where shadow maps dim a light).
     Returns ``(r, g, b, a, sr, sg, sb)``: the primary colour and, when ``separate``, the

@@ -17,7 +17,7 @@ from .points import rasterize_points
 from .state import I_CULL, GB_OFF
 from .texture import pack_units
 from .triangles import rasterize_triangles
-from .varyings import PHONG_SIZE
+from .varyings import PHONG_COUNT
 from .vertex import run_vertex_stage, normal_matrix
 
 CULL_FRONT, CULL_BACK, CULL_FRONT_AND_BACK = 1, 2, 3
@@ -407,14 +407,14 @@ def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
     target = NO_TARGET
     if recording:
         n_attr = 0 if call.attributes is None else call.attributes.shape[1]
-        columns = varying_columns(gbuffer.layout, tex_column - PHONG_SIZE if (phong or eye_block) else 0,
+        columns = varying_columns(gbuffer.layout, tex_column - PHONG_COUNT if (phong or eye_block) else 0,
                                   tex_column if n_units else -1, tex_column + 4 * n_units, n_attr)
         target = Target(gbuffer.attrs, gbuffer.ids, columns, NO_TARGET.origin)
     else:
         raster.gbuffer = GB_OFF
     raster.tex_units = n_units
     raster.var_tex = tex_column
-    raster.phong_col = tex_column - PHONG_SIZE if phong else 0
+    raster.phong_col = tex_column - PHONG_COUNT if phong else 0
     phong_lighting = None
     if phong:
         raster.flat = False

@@ -7,7 +7,7 @@ vertex; the rasterizer weights three rows by a fragment's barycentrics.
 from numba import njit
 
 # Columns of the Phong block (from ISTATE[I_PHONG_COLUMN]): eye-space position, normal, material row.
-PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_SIZE = 0, 3, 6, 7
+PHONG_POSITION, PHONG_NORMAL, PHONG_MATERIAL, PHONG_COUNT = 0, 3, 6, 7
 
 # Varying columns that every vertex carries after the vertex stage. The short layout
 # (V_SHORT columns) has the front colour and the fog distance; the long one (V_LONG)
@@ -25,7 +25,7 @@ V_LONG = 17
 def varying_width(long_layout, n_tex, phong=False):
     """Columns of the varyings array, and the first texture-coordinate column (after the
     Phong block when ``phong``; the block starts at ``V_LONG`` or ``V_SHORT``)."""
-    base = (V_LONG if long_layout else V_SHORT) + (PHONG_SIZE if phong else 0)
+    base = (V_LONG if long_layout else V_SHORT) + (PHONG_COUNT if phong else 0)
     return base + 4 * n_tex, base
 
 

@@ -10,9 +10,9 @@ import numpy as np
 from numba import njit, prange
 
 from . import scratch
-from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, LIGHT_SIZE
+from .lighting import light_vertex, CM_OFF, DEFAULT_MATERIAL, L_COUNT
 from .varyings import (V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_MATERIAL, PHONG_NORMAL,
-                    PHONG_POSITION, PHONG_SIZE, varying_width)
+                    PHONG_POSITION, PHONG_COUNT, varying_width)
 
 
 @dataclass
@@ -21,15 +21,15 @@ class Lighting:
 
     Attributes
     ----------
-    lights : (L, LIGHT_SIZE) float64
+    lights : (L, L_COUNT) float64
         Enabled lights, eye space (:func:`softgl.core.lighting.pack_light`).
-    materials : (M, 2, MATERIAL_SIZE) float64
+    materials : (M, 2, M_COUNT) float64
         Material table, front and back; vertices index it with ``material_index``.
     scene_ambient : (4,) float64, GL_LIGHT_MODEL_AMBIENT, default (0.2, 0.2, 0.2, 1).
     color_material : int, a ``CM_*`` mode; ``color_material_faces`` bit 0 front, bit 1 back.
     """
     enabled: bool = False
-    lights: np.ndarray = field(default_factory=lambda: np.zeros((0, LIGHT_SIZE)))
+    lights: np.ndarray = field(default_factory=lambda: np.zeros((0, L_COUNT)))
     materials: np.ndarray = field(default_factory=lambda: np.stack([DEFAULT_MATERIAL, DEFAULT_MATERIAL])[None])
     scene_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
     local_viewer: bool = False
@@ -157,7 +157,7 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
         Texture units whose coordinates the caller fills in after this stage.
     phong : bool
         Phong shading: the varyings carry the eye-space position, normal and material
-        (columns from the returned ``tex_column - PHONG_SIZE``) and the vertex colour
+        (columns from the returned ``tex_column - PHONG_COUNT``) and the vertex colour
         unlit, for lighting per fragment.
     eye_block : bool
         The varyings carry the eye-space position, normal and material as with ``phong``,
@@ -196,7 +196,7 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
                    nm, normalize, lighting.enabled, np.ascontiguousarray(lighting.lights, np.float64),
                    np.asarray(lighting.scene_ambient, np.float64), lighting.color_material,
                    lighting.color_material_faces, lighting.local_viewer, lighting.two_sided,
-                   lighting.separate_specular, tex_column - PHONG_SIZE if block else 0, phong, p_eye, p_clip, var)
+                   lighting.separate_specular, tex_column - PHONG_COUNT if block else 0, phong, p_eye, p_clip, var)
     if colour_sum:
         # unlit, the kernel leaves the long layout's columns alone: one face, its colour and the secondary
         secondary = np.clip(np.asarray(secondary_colors, np.float64)[:, :3], 0.0, 1.0)

@@ -276,7 +276,7 @@ class Context:
         faces = {E.GL_FRONT: 1, E.GL_BACK: 2, E.GL_FRONT_AND_BACK: 3}[self.color_material_face]
         return Lighting(
             enabled=on,
-            lights=np.array(lights) if lights else np.zeros((0, core_lighting.LIGHT_SIZE)),
+            lights=np.array(lights) if lights else np.zeros((0, core_lighting.L_COUNT)),
             materials=self.material[None] if materials is None else materials,
             scene_ambient=tuple(self.scene_ambient),
             local_viewer=self.local_viewer,

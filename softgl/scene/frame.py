@@ -13,7 +13,7 @@ import numpy as np
 from ..core import state as cs
 from ..core import texture as ct
 from ..core.assembly import POINTS, TRIANGLES
-from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, LIGHT_SIZE
+from ..core.lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, L_COUNT
 from ..core.pipeline import CULL_BACK, DrawCall, Geometry, draw
 from ..core.vertex import Lighting
 from .graph import Scene
@@ -38,7 +38,7 @@ class Frame:
             lights = Scene.default_lights()
         self.light_objects = lights
         rows = [l.packed(self.eye_from_world) for l in lights]
-        self.lights = np.array(rows) if rows else np.zeros((0, LIGHT_SIZE))
+        self.lights = np.array(rows) if rows else np.zeros((0, L_COUNT))
         self.ambient = scene.ambient + sum((l.color for l in scene.lights if isinstance(l, AmbientLight)),
                                            np.zeros(4))
         self.ambient[3] = scene.ambient[3]

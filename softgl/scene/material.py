@@ -70,7 +70,7 @@ SHADINGS = ("smooth", "flat", "phong")
 MODELS = ("lambert", "phong", "blinn_phong", "oren_nayar", "minnaert", "cook_torrance", "gltf_pbr", "wrap", "toon",
           "gooch")
 DISTRIBUTIONS = ("ggx", "beckmann")
-TEXTURE_SLOTS = ("diffuse_texture", "alpha_texture", "specular_texture", "emission_texture",
+TEX_COUNT = ("diffuse_texture", "alpha_texture", "specular_texture", "emission_texture",
                  "normal_texture", "bump_texture", "metallic_roughness_texture", "occlusion_texture")
 MAX_SHININESS = 128.0
 
@@ -100,7 +100,7 @@ class Material:
               "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
               "model", "sigma", "minnaert_k", "distribution", "wrap", "scatter_color", "toon_bands", "outline",
               "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale", "reflection", "ior",
-              *TEXTURE_SLOTS)
+              *TEX_COUNT)
 
     def __init__(self, color=None, **params):
         self.name = None
@@ -125,7 +125,7 @@ class Material:
         self.gooch_alpha, self.gooch_beta = 0.2, 0.6
         self.normal_scale = 1.0
         self.reflection, self.ior = 0.0, None
-        for slot in TEXTURE_SLOTS:
+        for slot in TEX_COUNT:
             setattr(self, slot, None)
         if color is not None:
             params.setdefault("ambient", color)
@@ -211,7 +211,7 @@ class Material:
             return bool(value)
         if key == "bump_scale":
             return _number(value, key)
-        if key in TEXTURE_SLOTS:
+        if key in TEX_COUNT:
             if value is None or isinstance(value, Texture):
                 return value
             return Texture(value)
@@ -233,9 +233,9 @@ class Material:
         return self.model or "blinn_phong"
 
     def gl_rows(self):
-        """``(2, MATERIAL_SIZE)``: the front and back material rows of the core's table."""
-        from ..core.lighting import MATERIAL_SIZE, M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS
-        row = np.zeros(MATERIAL_SIZE)
+        """``(2, M_COUNT)``: the front and back material rows of the core's table."""
+        from ..core.lighting import M_COUNT, M_AMBIENT, M_DIFFUSE, M_SPECULAR, M_EMISSION, M_SHININESS
+        row = np.zeros(M_COUNT)
         row[M_AMBIENT:M_AMBIENT + 4] = self.ambient
         row[M_DIFFUSE:M_DIFFUSE + 4] = self.diffuse
         row[M_DIFFUSE + 3] = self.diffuse[3] * self.alpha

@@ -13,7 +13,7 @@ from ..core import texture as ct
 from ..core.fragment import to_unorm8
 from ..core.gbuffer import SRC_ATTRIBUTE, SRC_COLOR, SRC_NORMAL, SRC_POSITION, Channel
 from ..core.image_light import NO_ENVIRONMENT, EnvironmentLight
-from ..core.lighting import MATERIAL_SIZE
+from ..core.lighting import M_COUNT
 from ..core.shadow_map import ShadowMaps, no_shadow_maps
 from ..core.tone import TONE_NAMES, display, srgb_thresholds
 from .environment import dfg_table
@@ -98,7 +98,7 @@ class TextureTable:
 
 
 def _texture_slot(row, slot, unit, texture, alpha_channel=False):
-    base = cd.MT_TEXTURES + slot * cd.TS_SIZE
+    base = cd.MT_TEXTURES + slot * cd.TS_COUNT
     row[base + cd.TS_UNIT] = unit
     row[base + cd.TS_SCALE_S], row[base + cd.TS_SCALE_T] = texture.scale
     row[base + cd.TS_OFFSET_S], row[base + cd.TS_OFFSET_T] = texture.offset
@@ -110,8 +110,8 @@ def material_row(material, mesh, eye_from_object, textures, shaded):
     m = material
     row = np.zeros(cd.MT_COUNT)
     row[cd.MT_PARAMS:cd.MT_PARAMS + brdf.P_COUNT] = material_params(m)
-    for k in range(cd.TEXTURE_SLOTS):
-        row[cd.MT_TEXTURES + k * cd.TS_SIZE + cd.TS_UNIT] = -1
+    for k in range(cd.TEX_COUNT):
+        row[cd.MT_TEXTURES + k * cd.TS_COUNT + cd.TS_UNIT] = -1
     flags = cd.MF_SHADED if shaded else 0
     if m.double_sided:
         flags |= cd.MF_DOUBLE_SIDED
@@ -148,14 +148,14 @@ def material_row(material, mesh, eye_from_object, textures, shaded):
         if m.bump_texture is not None:
             w, h = m.bump_texture.size
             row[cd.MT_BUMP_STEP_S], row[cd.MT_BUMP_STEP_T] = 1.0 / w, 1.0 / h
-    if any(row[cd.MT_TEXTURES + k * cd.TS_SIZE + cd.TS_UNIT] >= 0 for k in range(cd.TEXTURE_SLOTS)):
+    if any(row[cd.MT_TEXTURES + k * cd.TS_COUNT + cd.TS_UNIT] >= 0 for k in range(cd.TEX_COUNT)):
         flags |= cd.MF_TEXTURED
     row[cd.MT_FLAGS] = flags
     return row
 
 
 def gl_rows(material):
-    return material.gl_rows() if material.lit else np.zeros((2, MATERIAL_SIZE))
+    return material.gl_rows() if material.lit else np.zeros((2, M_COUNT))
 
 
 def shadow_maps(frame, casters, settings):
@@ -249,7 +249,7 @@ class Stage:
         textures = TextureTable()
         n = len(frame.instances) + 1
         self.materials = np.zeros((n, cd.MT_COUNT))
-        self.gl_materials = np.zeros((n, 2, MATERIAL_SIZE))
+        self.gl_materials = np.zeros((n, 2, M_COUNT))
         for item in frame.instances:
             mesh, world, _ = item
             k = frame.slots[id(item)]
