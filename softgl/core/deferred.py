@@ -29,7 +29,7 @@ from .lighting import CM_AMBIENT_AND_DIFFUSE, CM_OFF, light_sum, light_vertex
 from .sampling import level_of_detail, sample
 from .shadow_map import ShadowMaps, visibility
 from .texture import Textures
-from .tone import display, srgb_byte, srgb_thresholds, tone_curve
+from .tone import display, srgb_byte, tone_curve
 
 # --- the material table ------------------------------------------------------------------
 MT_PARAMS = 0                               # the brdf parameter row, brdf.P_COUNT slots

@@ -1,5 +1,6 @@
 """Display encoding of linear radiance: exposure, a tone curve and the sRGB transfer function
 (IEC 61966-2-1), per colour channel."""
+import functools
 import math
 
 import numpy as np
@@ -55,15 +56,11 @@ def _srgb_thresholds():
     return out
 
 
-_SRGB = []
-
-
+@functools.cache
 def srgb_thresholds():
     """``(256,) float64``: entry ``k`` the least linear value that encodes to byte ``k`` or more
     (entry 0 is -inf), for :func:`srgb_byte`; made once per process."""
-    if not _SRGB:
-        _SRGB.append(_srgb_thresholds())
-    return _SRGB[0]
+    return _srgb_thresholds()
 
 
 @njit(cache=True, inline="always")
