@@ -360,7 +360,7 @@ def _resolve_row(y, color, attrs, ids, ch, mats, gl_mats, lights, env, tex, view
             vx, vy, vz = 0.0, 0.0, 1.0
         if flags & MF_GL_EQUATION:
             cm = CM_AMBIENT_AND_DIFFUSE if flags & MF_VERTEX_COLORS else CM_OFF
-            r, g, b, _, sr, sg, sb = light_vertex(px, py, pz, nx, ny, nz, gl_mats[o, 1 if back else 0], colour, cm,
+            r, g, b, _, sr, sg, sb = light_vertex(px, py, pz, nx, ny, nz, gl_mats, o, 1 if back else 0, colour, cm,
                                                   light_rows, vis, scene_ambient, local_viewer,
                                                   (flags & MF_SEPARATE_SPECULAR) != 0)
             r, g, b = r * tr + sr, g * tg + sg, b * tb + sb

@@ -77,8 +77,8 @@ def _spec_power(n_dot_h, shininess):
 
 
 @njit(cache=True, inline="always")
-def _param(mat, vcolor, from_color, slot, k):
-    return vcolor[k] if from_color else mat[slot + k]
+def _param(mats, m, face, vcolor, from_color, slot, k):
+    return vcolor[k] if from_color else mats[m, face, slot + k]
 
 
 @njit(cache=True, inline="always")
@@ -165,11 +165,13 @@ def light_sum(lobes, lights, vis, p, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag,
 
 
 @njit(cache=True, inline="always")
-def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, vis, scene_ambient, local_viewer, separate):
+def light_vertex(vx, vy, vz, nx, ny, nz, mats, m, face, vcolor, cm_mode, lights, vis, scene_ambient, local_viewer,
+                 separate):
     """GL's lighting equation (the module's docstring) at one vertex or fragment and face.
 
     ``(vx, vy, vz)`` is the eye-space position, ``n`` the (already face-oriented)
-    eye-space normal, ``mat`` the face's ``(M_COUNT,)`` row and ``vcolor`` the vertex
+    eye-space normal, ``mats[m, face]`` the face's ``(M_COUNT,)`` material row (indexed in
+    place: a row view per vertex costs two atomic reference counts) and ``vcolor`` the vertex
     colour, which stands in for the ``cm_mode`` material parameter (glColorMaterial);
     ``vis`` each light's visibility (ones but where shadow maps dim a light).
     Returns ``(r, g, b, a, sr, sg, sb)``: the primary colour and, when ``separate``, the
@@ -179,21 +181,21 @@ def light_vertex(vx, vy, vz, nx, ny, nz, mat, vcolor, cm_mode, lights, vis, scen
     c_dif = cm_mode == CM_DIFFUSE or cm_mode == CM_AMBIENT_AND_DIFFUSE
     c_spe = cm_mode == CM_SPECULAR
     c_emi = cm_mode == CM_EMISSION
-    ar, ag, ab = _param(mat, vcolor, c_amb, M_AMBIENT, 0), _param(mat, vcolor, c_amb, M_AMBIENT, 1), _param(mat, vcolor, c_amb, M_AMBIENT, 2)
-    dr, dg, db = _param(mat, vcolor, c_dif, M_DIFFUSE, 0), _param(mat, vcolor, c_dif, M_DIFFUSE, 1), _param(mat, vcolor, c_dif, M_DIFFUSE, 2)
-    da = _param(mat, vcolor, c_dif, M_DIFFUSE, 3)
-    pr, pg, pb = _param(mat, vcolor, c_spe, M_SPECULAR, 0), _param(mat, vcolor, c_spe, M_SPECULAR, 1), _param(mat, vcolor, c_spe, M_SPECULAR, 2)
+    ar, ag, ab = _param(mats, m, face, vcolor, c_amb, M_AMBIENT, 0), _param(mats, m, face, vcolor, c_amb, M_AMBIENT, 1), _param(mats, m, face, vcolor, c_amb, M_AMBIENT, 2)
+    dr, dg, db = _param(mats, m, face, vcolor, c_dif, M_DIFFUSE, 0), _param(mats, m, face, vcolor, c_dif, M_DIFFUSE, 1), _param(mats, m, face, vcolor, c_dif, M_DIFFUSE, 2)
+    da = _param(mats, m, face, vcolor, c_dif, M_DIFFUSE, 3)
+    pr, pg, pb = _param(mats, m, face, vcolor, c_spe, M_SPECULAR, 0), _param(mats, m, face, vcolor, c_spe, M_SPECULAR, 1), _param(mats, m, face, vcolor, c_spe, M_SPECULAR, 2)
     # Direction to the viewer for a local viewer
     if local_viewer:
         vlen = math.sqrt(vx * vx + vy * vy + vz * vz)
         ex, ey, ez = (-vx / vlen, -vy / vlen, -vz / vlen) if vlen > 0.0 else (0.0, 0.0, 1.0)
     else:
         ex, ey, ez = 0.0, 0.0, 1.0
-    lr, lg, lb, sr, sg, sb = light_sum(gl_lobes, lights, vis, mat, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag, ab,
-                                       dr, dg, db, pr, pg, pb, mat[M_SHININESS], 0.0, 0.0)
-    r = _param(mat, vcolor, c_emi, M_EMISSION, 0) + ar * scene_ambient[0] + lr
-    g = _param(mat, vcolor, c_emi, M_EMISSION, 1) + ag * scene_ambient[1] + lg
-    b = _param(mat, vcolor, c_emi, M_EMISSION, 2) + ab * scene_ambient[2] + lb
+    lr, lg, lb, sr, sg, sb = light_sum(gl_lobes, lights, vis, mats, vx, vy, vz, nx, ny, nz, ex, ey, ez, ar, ag, ab,
+                                       dr, dg, db, pr, pg, pb, mats[m, face, M_SHININESS], 0.0, 0.0)
+    r = _param(mats, m, face, vcolor, c_emi, M_EMISSION, 0) + ar * scene_ambient[0] + lr
+    g = _param(mats, m, face, vcolor, c_emi, M_EMISSION, 1) + ag * scene_ambient[1] + lg
+    b = _param(mats, m, face, vcolor, c_emi, M_EMISSION, 2) + ab * scene_ambient[2] + lb
     if not separate:
         r, g, b = r + sr, g + sg, b + sb
         sr = sg = sb = 0.0

@@ -212,7 +212,7 @@ def _light_fragment(var, a, b, c, w, pv, back, phong_col, lighting, local_viewer
     face = 1 if back else 0
     m = int(var[pv, phong_col + PHONG_MATERIAL])
     cm = ist[I_CM_MODE] if ist[I_CM_FACES] & (2 if back else 1) else CM_OFF
-    return light_vertex(px, py, pz, nx, ny, nz, lighting.materials[m, face], vcolor, cm, lighting.lights,
+    return light_vertex(px, py, pz, nx, ny, nz, lighting.materials, m, face, vcolor, cm, lighting.lights,
                         lighting.visibility, lighting.scene_ambient, local_viewer, separate)
 
 

@@ -44,17 +44,34 @@ class Lighting:
         return self.enabled and (self.two_sided or self.separate_specular)
 
 
+# Vertices per call of the serial range kernel. A parallel loop's body goes through
+# Numba's parfor passes, which copy and simplify it: with the lighting inlined there they
+# took 12 of the kernel's 22 s of compile; the serial kernel compiles in 3.
+VERTEX_CHUNK = 4096
+
+
 @njit(cache=True, parallel=True)
 def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, clip_from_eye,
                    normal_matrix, normalize, lit, lights, scene_ambient, cm_mode, cm_faces,
                    local_viewer, two_sided, separate, phong_col, per_fragment, p_eye, p_clip, var):
     n = p_obj.shape[0]
+    for c in prange((n + VERTEX_CHUNK - 1) // VERTEX_CHUNK):
+        _vertex_range(c * VERTEX_CHUNK, min(n, (c + 1) * VERTEX_CHUNK), p_obj, n_obj, colors, mat_idx, materials,
+                      eye_from_object, clip_from_eye, normal_matrix, normalize, lit, lights, scene_ambient, cm_mode,
+                      cm_faces, local_viewer, two_sided, separate, phong_col, per_fragment, p_eye, p_clip, var)
+
+
+@njit(cache=True)
+def _vertex_range(lo, hi, p_obj, n_obj, colors, mat_idx, materials, eye_from_object, clip_from_eye,
+                  normal_matrix, normalize, lit, lights, scene_ambient, cm_mode, cm_faces,
+                  local_viewer, two_sided, separate, phong_col, per_fragment, p_eye, p_clip, var):
+    """Vertices ``lo`` to ``hi`` of :func:`_vertex_kernel`."""
     has_w = p_obj.shape[1] == 4
     normal_step = 1 if n_obj.shape[0] > 1 else 0   # one row: every vertex has it
     color_step = 1 if colors.shape[0] > 1 else 0
     long_layout = lit and (two_sided or separate)     # as Lighting.long_varyings: the back and secondary colours
     unshadowed = np.ones(max(lights.shape[0], 1))      # every light's visibility (GL has no shadows)
-    for i in prange(n):
+    for i in range(lo, hi):
         # Object -> eye -> clip
         pw = p_obj[i, 3] if has_w else 1.0
         for r in range(4):
@@ -96,20 +113,19 @@ def _vertex_kernel(p_obj, n_obj, colors, mat_idx, materials, eye_from_object, cl
         w = p_eye[i, 3]
         vx, vy, vz = (p_eye[i, 0] / w, p_eye[i, 1] / w, p_eye[i, 2] / w) if w != 0.0 else (0.0, 0.0, 0.0)
         m = mat_idx[i]
-        r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, nx, ny, nz, materials[m, 0], colors[ci],
-                                              cm_mode if cm_faces & 1 else CM_OFF, lights, unshadowed, scene_ambient,
-                                              local_viewer, separate)
-        var[i, V_FRONT], var[i, V_FRONT + 1], var[i, V_FRONT + 2], var[i, V_FRONT + 3] = r, g, b, a
-        if long_layout:
-            var[i, V_FRONT_SPEC], var[i, V_FRONT_SPEC + 1], var[i, V_FRONT_SPEC + 2] = sr, sg, sb
-            var[i, V_FRONT_SPEC + 3] = 0.0
-            if two_sided:
-                r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, -nx, -ny, -nz, materials[m, 1], colors[ci],
-                                                      cm_mode if cm_faces & 2 else CM_OFF, lights, unshadowed,
-                                                      scene_ambient, local_viewer, separate)
-            var[i, V_BACK], var[i, V_BACK + 1], var[i, V_BACK + 2], var[i, V_BACK + 3] = r, g, b, a
-            var[i, V_BACK_SPEC], var[i, V_BACK_SPEC + 1], var[i, V_BACK_SPEC + 2] = sr, sg, sb
-            var[i, V_BACK_SPEC + 3] = 0.0
+        vcolor = (colors[ci, 0], colors[ci, 1], colors[ci, 2], colors[ci, 3])
+        for face in range(2 if long_layout else 1):
+            # the back face, two-sided, is lit with the flipped normal; one-sided it takes the front's colours
+            if face == 0 or two_sided:
+                sign = 1.0 - 2.0 * face
+                r, g, b, a, sr, sg, sb = light_vertex(vx, vy, vz, sign * nx, sign * ny, sign * nz, materials, m, face,
+                                                      vcolor, cm_mode if cm_faces & (1 << face) else CM_OFF,
+                                                      lights, unshadowed, scene_ambient, local_viewer, separate)
+            col = V_BACK if face else V_FRONT
+            var[i, col], var[i, col + 1], var[i, col + 2], var[i, col + 3] = r, g, b, a
+            if long_layout:
+                spec = V_BACK_SPEC if face else V_FRONT_SPEC
+                var[i, spec], var[i, spec + 1], var[i, spec + 2], var[i, spec + 3] = sr, sg, sb, 0.0
 
 
 def normal_matrix(eye_from_object, rescale=False):
