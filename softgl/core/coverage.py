@@ -16,6 +16,7 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from . import scratch
 from .fragment import compare, z24_depth
 from .texture import U_TARGET, TEX_CUBE
 from .state import (
@@ -326,11 +327,26 @@ def llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
 MAX_WINDOW_COORD = float(1 << 40)
 
 
+@njit(cache=True, parallel=True)
+def _drawable_vertices(win, ok):
+    """``ok[i]``: vertex i's window coordinates and 1 / w are finite and x, y within
+    MAX_WINDOW_COORD. Returns how many are not."""
+    bad = 0
+    for i in prange(win.shape[0]):
+        x, y = win[i, 0], win[i, 1]
+        good = (abs(x) <= MAX_WINDOW_COORD and abs(y) <= MAX_WINDOW_COORD and np.isfinite(win[i, 2])
+                and np.isfinite(win[i, 3]))       # NaN fails the comparisons
+        ok[i] = good
+        if not good:
+            bad += 1
+    return bad
+
+
 def drawable(win, prims):
     """``prims`` (P, k) or (P,) vertex indices, True where every vertex has finite window
     coordinates and 1 / w, and x, y within MAX_WINDOW_COORD; None when all are."""
-    ok = np.isfinite(win).all(axis=1) & (np.abs(win[:, :2]) <= MAX_WINDOW_COORD).all(axis=1)
-    if ok.all():
+    ok = scratch.array("drawable", (len(win),), np.bool_)
+    if _drawable_vertices(np.ascontiguousarray(win, np.float64), ok) == 0:
         return None
     return ok[prims].all(axis=1) if prims.ndim == 2 else ok[prims]
 

@@ -256,8 +256,8 @@ def _mesa_transform(p, mvp, k, clip, xy, z):
     f = np.float32
     has_w = p.shape[1] == 4
     for i in prange(p.shape[0]):
-        c0, c1, c2 = f(p[i, 0]), f(p[i, 1]), f(p[i, 2])
-        c3 = f(p[i, 3]) if has_w else f(1.0)
+        c0, c1, c2 = p[i, 0], p[i, 1], p[i, 2]
+        c3 = p[i, 3] if has_w else f(1.0)
         for r in range(4):
             acc = c0 * mvp[r, 0]
             acc = f(np.float64(c1) * np.float64(mvp[r, 1]) + np.float64(acc))
@@ -284,7 +284,7 @@ def mesa_transform(p_object, geometry, fb_height=0):
     near, far = (float(f(v)) for v in geometry.depth_range)
     half_depth = (far - near) / 2.0
     k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h), half_depth, near + half_depth], f)
-    p = np.ascontiguousarray(p_object, np.float64)     # exact for float32 input: rounded back in the kernel
+    p = np.ascontiguousarray(p_object, np.float32)     # the kernel's first step: Mesa's vertex buffer is float32
     n = len(p)
     clip, xy, z = np.empty((n, 4), f), np.empty((n, 2), f), np.empty(n, f)
     if n:
@@ -341,38 +341,58 @@ def float32_window_z(p_object, geometry):
     return mesa_transform(p_object, geometry)[2]
 
 
-def mesa_window_xy(win, p_object, geometry, fb_height, p_clip=None):
-    """``win`` with its x, y and z replaced by the float32 window positions Mesa computes, in place.
+@njit(cache=True, parallel=True, error_model="numpy")
+def _mesa_window_kernel(p_clip, xy32, z32, k, view, fb_height, win):
+    """:func:`mesa_window`'s rows. ``k``: Mesa's float32 viewport (x scale, x offset, y scale,
+    y offset) as :func:`mesa_transform` has it; ``view``: GL's (x, y, width, height, near, far)."""
+    f = np.float32
+    n0 = xy32.shape[0]
+    vx, vy, vw, vh, near, far = view[0], view[1], view[2], view[3], view[4], view[5]
+    for i in prange(p_clip.shape[0]):
+        w = p_clip[i, 3]
+        inv_w = 1.0 / w if w != 0.0 else 0.0
+        win[i, 3] = inv_w
+        gz = p_clip[i, 2] * inv_w * (0.5 * (far - near)) + 0.5 * (near + far)
+        if i < n0:
+            x, y, z = np.float64(xy32[i, 0]), np.float64(xy32[i, 1]), np.float64(z32[i])
+        else:
+            # a vertex clipping made: x, y and 1/w as Mesa's clipper computes them (float32,
+            # unfused), z GL's rounded to float32
+            oow = f(1.0) / f(w)
+            x = np.float64(f(f(p_clip[i, 0]) * oow) * k[0] + k[1])
+            y = np.float64(f(f(p_clip[i, 1]) * oow) * k[2] + k[3])
+            z = np.float64(f(gz))
+            if np.isfinite(oow):
+                win[i, 3] = np.float64(oow)
+        y_up = fb_height - y                  # Mesa counts from the top; exact in float64
+        if np.isfinite(x) and np.isfinite(y_up) and np.isfinite(z):
+            win[i, 0], win[i, 1], win[i, 2] = x, y_up, z
+        else:                                 # far off or w = 0: GL's float64 arithmetic, inf or NaN
+            win[i, 0] = (p_clip[i, 0] * inv_w + 1.0) * (0.5 * vw) + vx
+            win[i, 1] = (p_clip[i, 1] * inv_w + 1.0) * (0.5 * vh) + vy
+            win[i, 2] = gz
+
+
+def mesa_window(p_clip, mesa, geometry, fb_height):
+    """Window coordinates ``(N, 4)`` float64 (x, y, z, 1 / w_clip) of the draw's vertices, as
+    llvmpipe has them, from their clip coordinates ``p_clip`` (the vertices clipping made
+    after the draw's own) and ``mesa``, the draw's :func:`mesa_transform`.
 
     llvmpipe works from float32 vertex positions: a vertex that float64 puts exactly on a
     pixel centre or edge can sit a hair beside it in float32. A texture coordinate that is 0
     at the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
-    other edge; a point or a line end moves to the next pixel. The draw's own vertices (the
-    first ``len(p_object)`` rows) take Mesa's float32 transform
-    (:func:`float32_window_fused`, and :func:`float32_window_z` for z);
-    vertices that clipping made take x, y and 1/w from their clip coordinates ``p_clip`` as
-    Mesa's clipper computes them (:func:`clipped_window`), or are rounded to float32 without
-    ``p_clip``.
+    other edge; a point or a line end moves to the next pixel. The draw's own vertices take
+    Mesa's float32 transform (:func:`float32_window_fused`, :func:`float32_window_z`);
+    vertices that clipping made take x, y and 1/w as Mesa's clipper computes them
+    (:func:`clipped_window`) and GL's z rounded to float32. 1 / w is GL's, float64.
     """
-    n0 = len(p_object)
-    with np.errstate(all="ignore"):           # far-off or w = 0 vertices: inf or NaN, left as they were
-        _, xy32, z32 = mesa_transform(p_object, geometry, fb_height)
-        xy = xy32.astype(np.float64)
-        if p_clip is not None and len(win) > n0:
-            made = clipped_window(p_clip[n0:], geometry.viewport, fb_height).astype(np.float64)
-            xy = np.vstack([xy, made[:, :2]])
-            win[n0:, 3] = np.where(np.isfinite(made[:, 2]), made[:, 2], win[n0:, 3])
-        else:
-            win[n0:, :2] = win[n0:, :2].astype(np.float32)
-        z = z32.astype(np.float64)
-        if len(xy) > n0:                       # clipping's vertices: their float32 z
-            z = np.concatenate([z, win[n0:, 2].astype(np.float32).astype(np.float64)])
-        else:
-            win[n0:, 2] = win[n0:, 2].astype(np.float32)
-    mesa_y_up = fb_height - xy[:, 1]          # counted from the top, exact in float64
-    ok = np.isfinite(xy[:, 0]) & np.isfinite(mesa_y_up) & np.isfinite(z)
-    rows = np.nonzero(ok)[0]
-    win[rows, 0], win[rows, 1], win[rows, 2] = xy[rows, 0], mesa_y_up[rows], z[rows]
+    f = np.float32
+    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h)], f)
+    view = np.array([*geometry.viewport, *geometry.depth_range], np.float64)
+    win = scratch.array("win", (len(p_clip), 4))
+    _mesa_window_kernel(p_clip, mesa[1], mesa[2], k, view, float(fb_height), win)
     return win
 
 
@@ -426,13 +446,11 @@ def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
     raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
     istate, fstate = raster.pack()
     with stage("clipping"):
-        clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var, recording)
+        clipped = _assemble_and_clip(call, geometry, p_eye, p_clip, var, fb.height, recording)
     if clipped is not None:
         lengths_from = None
         if geometry.line_stipple is not None and (clipped[0] == assembly.KIND_LINES or LINE in geometry.polygon_mode):
             lengths_from = float32_window(call.positions, geometry, fb.height)
-        # Mesa's float32 window positions (fused transform, as measured; see float32_clip)
-        mesa_window_xy(clipped[1], call.positions, geometry, fb.height, clipped[6])
         if recording and clipped[7] is not None:
             target = target._replace(origin=clipped[7])
         _rasterize(fb, geometry, clipped[:6], istate, fstate, packed[:4], phong_lighting, lengths_from, target)
@@ -464,7 +482,7 @@ def _vertex_stage(call, geometry, lighting, textures, n_units, phong=False, rast
     return p_eye, p_clip, var, tex_column
 
 
-def _assemble_and_clip(call, geometry, p_eye, p_clip, var, origins=False):
+def _assemble_and_clip(call, geometry, p_eye, p_clip, var, fb_height, origins=False):
     """Primitives that survive clipping, in window coordinates: ``(kind, win, var, prims, prov, extra,
     p_clip, origin)`` (``p_clip`` with the vertices clipping made appended; with ``origins``, for
     triangles, ``origin (T,) int32`` the index among the draw's assembled primitives that each
@@ -476,8 +494,10 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var, origins=False):
         return None
     kind = assembly.kind_of(call.mode)
     planes = geometry.user_planes
-    # Mesa's float32 clip coordinates decide what is cut and where
-    p32 = float32_clip(call.positions, geometry)
+    # Mesa's float32 clip coordinates decide what is cut and where; its window positions
+    # (fused transform, as measured; see float32_clip) are where the vertices fall
+    mesa = mesa_transform(call.positions, geometry, fb_height)
+    p32 = mesa[0]
     if (kind == assembly.KIND_TRIANGLES and not geometry.quads_v1_v3
             and (call.mode in PIPELINE_SPLIT_MODES or call.assembled_v1_v3 is not None)
             and clipping.any_outside(p_clip, p_eye, planes, p32)):
@@ -507,8 +527,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var, origins=False):
             origin, prov = prov, np.ascontiguousarray(provoking[prov])
     if len(prims) == 0:
         return None
-    return (kind, window_coordinates(p_clip, geometry.viewport, geometry.depth_range), var, prims, prov, extra, p_clip,
-            origin)
+    return kind, mesa_window(p_clip, mesa, geometry, fb_height), var, prims, prov, extra, p_clip, origin
 
 
 def _rasterize(fb, geometry, clipped, istate, fstate, tex_args, phong_lighting=None, lengths_from=None,
