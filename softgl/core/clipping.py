@@ -132,8 +132,13 @@ def _clip_buffers(p_clip32, p_eye, var, user_planes, gx, gy, room):
 
 
 def _with_new_rows(a, new32):
-    """``a`` (float64) with the float32 rows clipping made appended."""
-    return np.concatenate([a, new32.astype(np.float64)]) if len(new32) else a
+    """``a`` (float64) with the float32 rows clipping made appended (in place in the draw's
+    scratch buffer when it has room: copying a million vertices' varyings cost 30 ms)."""
+    if not len(new32):
+        return a
+    out = scratch.with_rows(a, len(new32))
+    out[len(a):] = new32
+    return out
 
 
 def _mesa_clip(p_clip32):

@@ -27,6 +27,29 @@ def array(name, shape, dtype=np.float64):
     return buf[:count].reshape(shape)
 
 
+def with_rows(a, rows):
+    """``a`` (C-contiguous) with ``rows`` uninitialised rows after its own, which are kept.
+
+    When ``a`` is the start of one of this thread's buffers the result is that buffer's
+    memory: no copy where the buffer has room, else a larger buffer that keeps the room
+    for the next draw. Any other array is copied into a new one.
+    """
+    shape = (len(a) + rows,) + a.shape[1:]
+    count = int(np.prod(shape))
+    address = a.__array_interface__["data"][0]
+    pool = getattr(_local, "pool", {})
+    for name, buf in pool.items():
+        if buf.__array_interface__["data"][0] == address and buf.dtype == a.dtype and a.flags.c_contiguous:
+            if buf.size < count:
+                grown = pool[name] = np.empty(count, buf.dtype)
+                grown[:a.size] = a.reshape(-1)
+                buf = grown
+            return buf[:count].reshape(shape)
+    out = np.empty(shape, a.dtype)
+    out[:len(a)] = a
+    return out
+
+
 def release():
     """Free this thread's buffers (they are reallocated by the next draw that needs them)."""
     _local.pool = {}
