@@ -229,6 +229,7 @@ class Context:
         self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
         self.v_tex = [None] * MAX_TEXTURE_UNITS
         self.v_secondary = self.v_fog = None
+        self.v_rare = False         # a buffer other than position, normal and colour is started
         self.materials_in_begin = None
         # Attribute stacks (softgl.gl.attrib)
         self.attrib_stack = []

@@ -58,6 +58,7 @@ def _start_color(c):
 def _start_texcoord(c, unit):
     if c.prim_mode is not None and c.v_tex[unit] is None:
         c.v_tex[unit] = list(c.texcoord[unit]) * (len(c.v_pos) // 4)
+        c.v_rare = True
 
 
 def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None,
@@ -83,6 +84,7 @@ def glBegin(c, mode):
     c.v_mat = None
     c.v_edge = None
     c.v_secondary = c.v_fog = None
+    c.v_rare = False
     c.materials_in_begin = None
 
 
@@ -131,6 +133,12 @@ def _emit(c, p):
         c.v_normal += c.normal
     if c.v_color is not None:
         c.v_color += c.color
+    if c.v_rare:
+        _emit_rare(c)
+
+
+def _emit_rare(c):
+    """The per-vertex buffers that only some glBegin/glEnd pairs start (``c.v_rare``)."""
     if c.v_secondary is not None:
         c.v_secondary += c.secondary_color
     if c.v_fog is not None:
@@ -153,7 +161,16 @@ def glVertex2f(x, y):
 
 
 def glVertex3f(x, y, z):
-    _emit(_CUR.ctx or current(), (x, y, z, 1.0))
+    c = _CUR.ctx
+    if c is not None and c.prim_mode is not None and c.compiling is None and not c.v_rare:
+        # _emit's common case written out: the course's sphere makes 100k of these a frame
+        c.v_pos += (x, y, z, 1.0)
+        if c.v_normal is not None:
+            c.v_normal += c.normal
+        if c.v_color is not None:
+            c.v_color += c.color
+        return
+    _emit(c or current(), (x, y, z, 1.0))
 
 
 def glVertex4f(x, y, z, w):
@@ -284,6 +301,7 @@ def _set_secondary(r, g, b):
     def s(c):
         if c.prim_mode is not None and c.v_secondary is None:
             c.v_secondary = list(c.secondary_color) * (len(c.v_pos) // 4)
+            c.v_rare = True
         c.secondary_color = (float(r), float(g), float(b), 1.0)
     _attr(s)
 
@@ -299,6 +317,7 @@ def glFogCoordf(coord):
     def s(c):
         if c.prim_mode is not None and c.v_fog is None:
             c.v_fog = [c.fog_coord] * (len(c.v_pos) // 4)
+            c.v_rare = True
         c.fog_coord = float(coord)
     _attr(s)
 

@@ -86,6 +86,7 @@ def _set_material(c, faces, pname, values):
         if c.materials_in_begin is None:
             c.materials_in_begin = [c.material.copy()]
             c.v_mat = [0] * (len(c.v_pos) // 4)
+            c.v_rare = True
     for f in faces:
         if pname == E.GL_SHININESS:
             c.material[f, M_SHININESS] = values

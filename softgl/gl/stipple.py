@@ -63,6 +63,7 @@ def _set_edge_flag(flag):
     def s(c):
         if c.prim_mode is not None and c.v_edge is None and flag != c.edge_flag:
             c.v_edge = [c.edge_flag] * (len(c.v_pos) // 4)
+            c.v_rare = True
         c.edge_flag = flag
     _attr(s)
 
