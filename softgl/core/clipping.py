@@ -159,32 +159,58 @@ def _codes(p_clip32, p_eye, user_planes, gx, gy):
     return _outcodes(p_clip32, p_eye, _user_planes(user_planes), gx, gy)
 
 
+@njit(cache=True, inline="always")
+def _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, i, p):
+    """Vertex i's distance to plane p: computed for the draw's own vertices, kept for those
+    clipping made (rows of ``new_dist`` from n0 on)."""
+    if i < n0:
+        return _distance(p32, p_eye, planes, gx, gy, i, p)
+    return new_dist[i - n0, p]
+
+
+@njit(cache=True, inline="always")
+def _row_at(a, new, n0, i, k):
+    """Column k of vertex i as float32: from ``a`` for the draw's own vertices, from ``new``
+    for those clipping made."""
+    return np.float32(a[i, k]) if i < n0 else new[i - n0, k]
+
+
 @njit(cache=True)
-def _new_vertex(a, b, p, clip, var, dist, gx, gy, n):
-    """Append the point where edge a-b meets plane p as Mesa's interp() makes it (float32):
+def _new_vertex(a, b, p, p32, var, p_eye, planes, gx, gy, new_clip, new_var, new_dist, n0, n):
+    """Append vertex n, where edge a-b meets plane p, as Mesa's interp() makes it (float32):
     from the outside end when it is strictly nearer the plane, else from the inside end."""
-    if dist[a, p] < 0.0:
+    if _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, a, p) < 0.0:
         a, b = b, a                 # a inside, b outside
-    if -dist[b, p] < dist[a, p]:
-        a, b = b, a                 # interpolate from the nearer end
-    t = -dist[a, p] / (dist[b, p] - dist[a, p])
+    da = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, a, p)
+    db = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, b, p)
+    if -db < da:
+        a, b, da, db = b, a, db, da     # interpolate from the nearer end
+    t = -da / (db - da)
+    m = n - n0
     for k in range(4):
-        clip[n, k] = clip[a, k] + t * (clip[b, k] - clip[a, k])
-    for k in range(var.shape[1]):
-        var[n, k] = var[a, k] + t * (var[b, k] - var[a, k])
-    for k in range(dist.shape[1]):
+        ca, cb = _row_at(p32, new_clip, n0, a, k), _row_at(p32, new_clip, n0, b, k)
+        new_clip[m, k] = ca + t * (cb - ca)
+    for k in range(new_var.shape[1]):
+        va, vb = _row_at(var, new_var, n0, a, k), _row_at(var, new_var, n0, b, k)
+        new_var[m, k] = va + t * (vb - va)
+    for k in range(new_dist.shape[1]):
         if k < 6:
-            dist[n, k] = _volume_distance(clip, gx, gy, n, k)
+            new_dist[m, k] = _volume_distance(new_clip, gx, gy, m, k)
         else:
-            dist[n, k] = dist[a, k] + t * (dist[b, k] - dist[a, k])
-    dist[n, p] = 0.0
+            dka = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, a, k)
+            dkb = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, b, k)
+            new_dist[m, k] = dka + t * (dkb - dka)
+    new_dist[m, p] = 0.0
 
 
 @njit(cache=True)
-def _clip_polygons(tris, prov, eflags, cls, codes, clip, var, dist, gx, gy, n0, n_keep, n_clip):
-    """Keep the triangles marked 0 in ``cls``, clip those marked 2, in submission order;
-    ``clip/var/dist`` (float32) have room past row n0."""
-    P = dist.shape[1]
+def _clip_polygons(tris, prov, eflags, cls, codes, p32, var, p_eye, planes, gx, gy, new_clip, new_var, new_dist,
+                   n_keep, n_clip):
+    """Keep the triangles marked 0 in ``cls``, clip those marked 2, in submission order. The
+    vertices clipping makes go to the float32 rows of ``new_clip``, ``new_var`` and
+    ``new_dist`` and are numbered from ``len(p32)`` on."""
+    n0 = p32.shape[0]
+    P = 6 + planes.shape[0]
     maxv = 3 + P
     out_t = np.empty((n_keep + n_clip * (maxv - 2), 3), np.int32)
     out_p = np.empty(out_t.shape[0], np.int32)
@@ -216,19 +242,20 @@ def _clip_polygons(tris, prov, eflags, cls, codes, clip, var, dist, gx, gy, n0, 
             mm = 0
             for k in range(m):
                 a, b = poly[k], poly[(k + 1) % m]
-                da, db = dist[a, p], dist[b, p]
+                da = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, a, p)
+                db = _dist_at(p32, p_eye, planes, gx, gy, new_dist, n0, b, p)
                 if da >= 0.0:
                     nxt[mm] = a
                     ne[mm] = pe[k]
                     mm += 1
                     if db < 0.0:
-                        _new_vertex(a, b, p, clip, var, dist, gx, gy, n)
+                        _new_vertex(a, b, p, p32, var, p_eye, planes, gx, gy, new_clip, new_var, new_dist, n0, n)
                         nxt[mm] = n
                         ne[mm] = 0      # the edge along the clip plane is not a boundary edge
                         mm += 1
                         n += 1
                 elif db >= 0.0:
-                    _new_vertex(a, b, p, clip, var, dist, gx, gy, n)
+                    _new_vertex(a, b, p, p32, var, p_eye, planes, gx, gy, new_clip, new_var, new_dist, n0, n)
                     nxt[mm] = n
                     ne[mm] = pe[k]
                     mm += 1
@@ -252,7 +279,7 @@ def _clip_polygons(tris, prov, eflags, cls, codes, clip, var, dist, gx, gy, n0, 
                 e |= pe[0] << 2
             out_e[nt] = e
             nt += 1
-    return out_t[:nt], out_p[:nt], out_e[:nt], n
+    return out_t[:nt], out_p[:nt], out_e[:nt], n - n0
 
 
 def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport_size, p_clip32=None):
@@ -273,15 +300,15 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
     n_keep, n_clip = _census(cls)
     if n_keep == len(tris):
         return p_clip, var, tris, prov, eflags
-    n0 = len(p_clip)
-    if n_clip == 0:   # only dropping: nothing is cut
-        t, p, e, _ = _clip_polygons(tris, prov, eflags, cls, codes, NO_CLIP, NO_VAR, NO_DISTANCES,
-                                    gx, gy, n0, n_keep, 0)
-        return p_clip, var, t, p, e
-    room = n_clip * 2 * (6 + len(_user_planes(user_planes))) + 8
-    clip2, var2, dist = _clip_buffers(p32, p_eye, var, user_planes, gx, gy, room)
-    t, p, e, n = _clip_polygons(tris, prov, eflags, cls, codes, clip2, var2, dist, gx, gy, n0, n_keep, n_clip)
-    return _with_new_rows(p_clip, clip2[n0:n]), _with_new_rows(var, var2[n0:n]), t, p, e
+    planes = _user_planes(user_planes)
+    room = n_clip * 2 * (6 + len(planes)) + 8 if n_clip else 0      # only dropping: nothing is cut
+    new_clip = scratch.array("clip_p", (room, 4), np.float32)
+    new_var = scratch.array("clip_var", (room, var.shape[1]), np.float32)
+    new_dist = scratch.array("clip_dist", (room, 6 + len(planes)), np.float32)
+    t, p, e, made = _clip_polygons(tris, prov, eflags, cls, codes, p32, np.ascontiguousarray(var, np.float64),
+                                   np.ascontiguousarray(p_eye, np.float64), planes, gx, gy, new_clip, new_var,
+                                   new_dist, n_keep, n_clip)
+    return _with_new_rows(p_clip, new_clip[:made]), _with_new_rows(var, new_var[:made]), t, p, e
 
 
 @njit(cache=True)
