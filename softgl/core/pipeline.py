@@ -149,8 +149,9 @@ def merge_draws(calls, quads_v1_v3=False):
 
     def column(values):
         """Per-vertex rows, or the single row every vertex shares when all calls share it."""
-        if all(len(v) == 1 and np.array_equal(v, values[0]) for v in values):
-            return values[0]
+        if all(len(v) == 1 for v in values):
+            rows = np.concatenate(values)       # one comparison for all, not one per call
+            return values[0] if (rows == rows[0]).all() else np.repeat(rows, sizes, axis=0)
         return np.concatenate([np.broadcast_to(v, (n, v.shape[1])) for v, n in zip(values, sizes)])
 
     def optional(values, default):
