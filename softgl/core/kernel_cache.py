@@ -20,6 +20,7 @@ adds three things to Numba's own caching:
   tests use it to prove that a program compiles nothing new after ``softgl demo``).
 """
 import ast
+import functools
 import hashlib
 import importlib
 import os
@@ -50,8 +51,11 @@ def _module_file(package_dir, dotted):
     return None
 
 
+@functools.cache
 def _softgl_imports(path):
-    """The files of the softgl modules that the module at ``path`` imports."""
+    """The files of the softgl modules that the module at ``path`` imports (parsed once per
+    process: every kernel of a module asks, and parsing them all again took 2 s of a first
+    frame)."""
     with open(path, "rb") as f:
         tree = ast.parse(f.read(), path)
     found = []
@@ -71,9 +75,10 @@ def _softgl_imports(path):
             sub = _module_file(package, ".".join(filter(None, (node.module, alias.name))))
             if sub is not None:
                 found.append(sub)
-    return found
+    return tuple(found)
 
 
+@functools.cache
 def _source_hash(path):
     """A hash of the module's source and of every softgl module it imports, transitively: a
     kernel bakes in the constants it imports (``core.state``'s slots, the texture layout), so
@@ -125,7 +130,7 @@ def _kernels():
             if (isinstance(value, numba.core.registry.CPUDispatcher) and value.py_func.__module__ == name
                     and value.targetoptions.get("inline", "never") != "always"):
                 found.append(value)
-    return found
+    return tuple(found)
 
 
 def _is_cached(kernel):

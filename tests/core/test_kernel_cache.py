@@ -50,12 +50,20 @@ def test_an_edit_to_an_imported_module_files_kernels_anew(tmp_path):
     (pkg / "sub" / "deep.py").write_text("B = 1\n")
     (pkg / "unrelated.py").write_text("U = 1\n")
     kernels = str(pkg / "kernels.py")
-    before = kernel_cache._source_hash(kernels)
+
+    def source_hash():
+        # a process reads each module's source once (the hashes are memoised); here the
+        # files change within one process, as they do between two processes
+        kernel_cache._source_hash.cache_clear()
+        kernel_cache._softgl_imports.cache_clear()
+        return kernel_cache._source_hash(kernels)
+
+    before = source_hash()
     (pkg / "unrelated.py").write_text("U = 2\n")
-    assert kernel_cache._source_hash(kernels) == before
+    assert source_hash() == before
     for name in ("slots.py", "helper.py", "sub/deep.py"):
         (pkg / name).write_text((pkg / name).read_text() + "# edited\n")
-        after = kernel_cache._source_hash(kernels)
+        after = source_hash()
         assert after != before, name
         before = after
     from softgl.core import triangles
