@@ -285,7 +285,8 @@ def mesa_transform(p_object, geometry, fb_height=0):
     near, far = (float(f(v)) for v in geometry.depth_range)
     half_depth = (far - near) / 2.0
     k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h), half_depth, near + half_depth], f)
-    p = np.ascontiguousarray(p_object, np.float32)     # the kernel's first step: Mesa's vertex buffer is float32
+    with np.errstate(over="ignore"):                   # far-off vertices: inf in float32, as in Mesa's buffer
+        p = np.ascontiguousarray(p_object, np.float32)  # the kernel's first step: Mesa's vertex buffer is float32
     n = len(p)
     clip, xy, z = np.empty((n, 4), f), np.empty((n, 2), f), np.empty(n, f)
     if n:
