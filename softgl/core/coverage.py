@@ -107,7 +107,7 @@ def bin_triangles(bands, nbands, nparts):
     return start, items
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def setup_triangle(t, fix, tris):
     """Triangle t's vertices, counter-clockwise on the 1/256 grid (so every edge function is
     >= 0 inside), its doubled area and whether it was counter-clockwise as given."""
@@ -122,7 +122,7 @@ def setup_triangle(t, fix, tris):
     return a, b, c, xa, ya, xb, yb, xc, yc, area, ccw
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def edge_functions(px, py, xa, ya, xb, yb, xc, yc):
     """The edge functions opposite a, b and c at the point (px, py) of the 1/256 grid."""
     return ((xc - xb) * (py - yb) - (yc - yb) * (px - xb),
@@ -130,14 +130,14 @@ def edge_functions(px, py, xa, ya, xb, yb, xc, yc):
             (xb - xa) * (py - ya) - (yb - ya) * (px - xa))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def edge_steps(xa, ya, xb, yb, xc, yc):
     """How the three edge functions change one pixel right, and one pixel up."""
     return ((-(yc - yb) * SUBPIXEL, -(ya - yc) * SUBPIXEL, -(yb - ya) * SUBPIXEL),
             ((xc - xb) * SUBPIXEL, (xa - xc) * SUBPIXEL, (xb - xa) * SUBPIXEL))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _bias(dx, dy):
     """Tie rule: a centre exactly on an edge counts only for left edges (going down) and bottom edges."""
     return 0 if (dy < 0 or (dy == 0 and dx > 0)) else -1
@@ -208,13 +208,13 @@ def cover(t, win, fix, tris, ist, fst, ylo, yhi, depth, ids, deferred):
 # down from the top of the buffer, origin at pixel (0, 0)'s centre), each attribute first
 # multiplied by its vertex's 1/w; per pixel, the plane (fused multiply-adds at the integer
 # pixel index) times 1/(the 1/w plane), then s, t, r times 1/q.
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _fma32(a, b, c):
     """float32 fused multiply-add (the float64 product of two float32 values is exact)."""
     return np.float32(np.float64(a) * np.float64(b) + np.float64(c))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_planes(win, var, v0, v1, v2, height, col0, planes):
     """Fill ``planes (1 + K, 3) float32`` with (a0, dadx, dady) of 1/w (row 0) and of the K
     varying columns from ``col0`` on, for the triangle (v0, v1, v2) in llvmpipe's order."""
@@ -242,7 +242,7 @@ def llvmpipe_planes(win, var, v0, v1, v2, height, col0, planes):
         planes[k, 2] = dady
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_rgba(planes, px, py):
     """The four varyings of ``planes (5, 3)`` (1/w, then a colour's r, g, b, a times 1/w) at
     pixel index (px, py) (y down), as llvmpipe interpolates colours: like texture coordinates,
@@ -257,7 +257,7 @@ def llvmpipe_rgba(planes, px, py):
             np.float64(_fma32(planes[4, 2], fy, _fma32(planes[4, 1], fx, planes[4, 0])) * oow))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_order(t, tris, ccw):
     """Triangle t's vertices in llvmpipe's order: counter-clockwise as given, clockwise
     with v0 and v1 swapped."""
@@ -265,7 +265,7 @@ def llvmpipe_order(t, tris, ccw):
     return (t0, t1, t2) if ccw else (t1, t0, t2)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_z_plane(win, v0, v1, v2, height, ist, fst):
     """(a0, dzdx, dzdy, z_offset) in float32: the plane of window z for the triangle
     (v0, v1, v2) in llvmpipe's order, as its set-up computes the position's plane
@@ -294,14 +294,14 @@ def llvmpipe_z_plane(win, v0, v1, v2, height, ist, fst):
     return z0 - (dzdx * (x0 - half) + dzdy * (y0 - half)), dzdx, dzdy, z_offset
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_z(a0, dzdx, dzdy, z_offset, px, py):
     """Window z at pixel index (px, py) (y down) from its float32 plane and polygon offset,
     as llvmpipe's interpolation (lp_bld_interp.c) evaluates it."""
     return _fma32(dzdy, np.float32(py), _fma32(dzdx, np.float32(px), a0)) + z_offset
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def llvmpipe_texcoords(planes, px, py, n_units, col0, ui, tc):
     """Write each unit's (s, t, r, q) at pixel index (px, py) (y down) into row 0 of ``tc``
     from column ``col0`` on, projected by q (except cube maps) so that q is 1."""

@@ -78,18 +78,18 @@ Finish = namedtuple("Finish", "fog_mode fog_start fog_end fog_density fog_color 
 NO_OCCLUSION = Occlusion(np.zeros((0, 3)), np.zeros(0), 1.0, 0.0, np.zeros((0, 4)), np.zeros((1, 1), np.float32))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _normalized(x, y, z):
     n = math.sqrt(x * x + y * y + z * z)
     return (x / n, y / n, z / n) if n > 0.0 else (x, y, z)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _same(ids, x, y, o):
     return 0 <= y < ids.shape[0] and 0 <= x < ids.shape[1] and ids[y, x, 0] == o
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _difference(attrs, ids, x, y, dx, dy, o, col, value):
     """The change of channel ``col`` one pixel along (dx, dy): forward where that pixel is the
     object's, else backward, else 0."""
@@ -112,7 +112,7 @@ def _texel(tex, row, slot, s, t, dsdx, dtdx, dsdy, dtdy):
                   lod, u, tex.ui, tex.uf)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _has(row, slot):
     return row[MT_TEXTURES + slot * TS_COUNT + TS_UNIT] >= 0.0
 
@@ -198,7 +198,7 @@ def _image_light(texels, levels, sh, dfg, row, r, g, b, br, bg, bb, nx, ny, nz, 
     return r, g, b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _store(color, x, y, r, g, b, a, exposure, curve, srgb, srgb_bytes, blending, blend_ist, blend_fst):
     """Fog is done: display-encode and write (or blend over) the pixel. Stored without
     blending, an sRGB channel's byte comes from the table (what ``to_unorm8`` of

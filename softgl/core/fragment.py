@@ -29,7 +29,7 @@ from .state import (
 )
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def compare(func, a, b):
     """GL's comparison functions: does ``a func b`` pass?"""
     if func == LESS:
@@ -64,7 +64,7 @@ def fog_factor(mode, c, start, end, density):
     return min(max(f, 0.0), 1.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _stencil_op(op, s, ref):
     if op == SO_KEEP:
         return s
@@ -91,7 +91,7 @@ def _stencil_update(op, stencil, x, y, ist):
     stencil[y, x] = np.uint8((s & ~wm) | (new & wm))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _factor(f, sc, sa, dc, da, cc, ca):
     """One channel's blend factor (GL 2.1 table 4.2); sc/dc/cc are that channel's values."""
     if f == BF_ZERO:
@@ -125,7 +125,7 @@ def _factor(f, sc, sa, dc, da, cc, ca):
     return min(sa, 1.0 - da)  # SRC_ALPHA_SATURATE
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _equation(eq, s, d, fs, fd):
     if eq == BE_ADD:
         v = s * fs + d * fd
@@ -159,7 +159,7 @@ def blend(sr, sg, sb, sa, dr, dg, db, da, ist, fst):
     return r, g, b, a
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def logic_op(op, s, d):
     """GL's logic op ``op`` (GL_CLEAR + op) on 8-bit values: bit k of ``op`` says whether the
     result bit is set where (s, d) is (1, 1), (1, 0), (0, 1), (0, 0) for k = 0 .. 3."""
@@ -175,7 +175,7 @@ def logic_op(op, s, d):
     return v & 255
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def to_unorm8(c):
     """Float -> 8-bit as llvmpipe converts: clamp, multiply by 255 in float32, round half to
     even (0.3 -> 76, 0.5 -> 128, 0.7 -> 178); NaN gives 0."""
@@ -184,12 +184,12 @@ def to_unorm8(c):
     return np.uint8(int(np.rint(np.float32(min(c, 1.0)) * np.float32(255.0))))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _clamp01(v):
     return min(max(v, 0.0), 1.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst):
     """The colour sum (GL 2.1 section 3.9), then fog (3.10; alpha is not fogged).
 
@@ -209,7 +209,7 @@ def final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst):
 Z24_MAX = 16777215.0     # 2**24 - 1, the largest value of a 24-bit unsigned normalised depth
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def z24_depth(z):
     """The depth ``z`` in [0, 1] as Mesa's 24-bit depth buffer holds it, as a float32.
 

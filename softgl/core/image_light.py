@@ -21,7 +21,7 @@ NO_ENVIRONMENT = EnvironmentLight(np.zeros((1, 3)), np.zeros((0, 3), np.int64), 
                                   np.zeros((2, 2, 2)))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def direction_uv(x, y, z):
     """The equirectangular (u, v) in [0, 1] of the direction (x, y, z)."""
     n = math.sqrt(x * x + y * y + z * z)
@@ -54,7 +54,7 @@ def equirect(texels, levels, k, x, y, z):
 
 # (the lookups per pixel take the arrays they read, not the EnvironmentLight: a compiled call
 # passes each array of a group by value, and the deferred stage makes several per pixel)
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def radiance(texels, levels, x, y, z):
     """The environment's radiance along (x, y, z)."""
     return equirect(texels, levels, levels.shape[0] - 1, x, y, z)

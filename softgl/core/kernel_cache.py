@@ -18,6 +18,16 @@ adds three things to Numba's own caching:
   ``SOFTGL_QUIET_COMPILE=1`` silences it.
 - **Counts.** :func:`compiled_in_this_process` lists what this process compiled (the
   tests use it to prove that a program compiles nothing new after ``softgl demo``).
+
+Helpers are inlined one of two ways. ``forceinline=True`` (LLVM's alwaysinline) is the
+default: Numba types and compiles the helper once per argument types and LLVM inlines the
+machine code, where ``inline="always"`` copies the helper's Numba IR into every call site
+and types each copy again; for the triangle rasterizer's fragment loop that was 27 of its
+30 s of compile. ``inline="always"`` stays where it measures faster or is needed: helpers
+called in a ``prange`` body (Numba's parallel loops; as calls there the clipping stage ran
+1.8x slower), ``coverage.cover`` (once per triangle; 3% of the raster stage), and the
+lighting sum, whose lobes are a function argument that only IR inlining resolves to a
+direct call.
 """
 import ast
 import functools
@@ -121,16 +131,25 @@ if _PackageLocator not in caching.CacheImpl._locator_classes:
     caching.CacheImpl._locator_classes.insert(0, _PackageLocator)
 
 
+def _is_helper(dispatcher):
+    """Whether ``dispatcher`` is a helper its callers inline: into their Numba IR
+    (``inline="always"``) or, by LLVM, into their machine code (``forceinline=True``). A
+    helper has no life of its own: it is compiled as part of each caller, for whatever
+    argument types that caller passes."""
+    options = dispatcher.targetoptions
+    return options.get("inline", "never") == "always" or bool(options.get("forceinline", False))
+
+
 def _kernels():
-    """Every softgl kernel Numba compiles on its own (not those inlined into their callers)."""
+    """Every softgl kernel Numba compiles on its own (not the helpers inlined into them)."""
     found = []
     for name in KERNEL_MODULES:
         module = importlib.import_module(name)
         for value in vars(module).values():
             if (isinstance(value, numba.core.registry.CPUDispatcher) and value.py_func.__module__ == name
-                    and value.targetoptions.get("inline", "never") != "always"):
+                    and not _is_helper(value)):
                 found.append(value)
-    return tuple(found)
+    return found
 
 
 def _is_cached(kernel):
@@ -185,7 +204,7 @@ class _Progress(event.Listener):
             return
         name = f"{dispatcher.py_func.__module__}.{dispatcher.py_func.__name__}"
         _compiled.append((name, tuple(ev.data["args"])))
-        if os.environ.get("SOFTGL_QUIET_COMPILE") or name in self.started:
+        if os.environ.get("SOFTGL_QUIET_COMPILE") or name in self.started or _is_helper(dispatcher):
             return
         if self.cached_before is None:
             self.cached_before, self.total = cache_status()

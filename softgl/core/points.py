@@ -23,7 +23,7 @@ from .triangles import rasterize_triangles
 from .varyings import V_FRONT, V_FRONT_SPEC, V_FOG, vertex_rgba
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _write_gbuffer_point(gb, x, y, var, v, ist):
     """Record a point's fragment: its vertex's varyings, the object id and the vertex's index."""
     cols = gb.columns

@@ -21,19 +21,19 @@ from .texture import (
 INV255 = 1.0 / 255.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _mirror(s):
     """GL's mirror(): the coordinate folded into [0, 1], every other period reversed."""
     f = s - 2.0 * math.floor(s * 0.5)
     return 2.0 - f if f > 1.0 else f
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _clamped_texel(s, n):
     return int(min(max(math.floor(s * n), 0.0), n - 1.0))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def wrap_nearest(mode, s, n):
     """Texel index of coordinate ``s`` on an axis of ``n`` texels; -1 means the border."""
     if mode == WRAP_REPEAT:
@@ -58,7 +58,7 @@ def _wrap_nearest_other(mode, s, n):
     return _clamped_texel(s, n)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def wrap_linear(mode, s, n):
     """The two texel indices LINEAR blends and the weight of the second; -1 means the border."""
     if mode == WRAP_REPEAT:
@@ -74,7 +74,7 @@ def wrap_linear(mode, s, n):
     return _wrap_linear_other(mode, s, n)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _clamped_pair(s, n):
     """LINEAR's two texels at ``s``, clamped to the image, and the weight of the second."""
     u = s * n - 0.5
@@ -101,7 +101,7 @@ def _wrap_linear_other(mode, s, n):
     return (i0 if 0 <= i0 < n else -1), (i1 if 0 <= i1 < n else -1), frac
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _texel(texels, off, w, i, j, uf, u):
     if i < 0 or j < 0:
         return uf[u, UF_BORDER], uf[u, UF_BORDER + 1], uf[u, UF_BORDER + 2], uf[u, UF_BORDER + 3]
@@ -109,7 +109,7 @@ def _texel(texels, off, w, i, j, uf, u):
     return (texels[k, 0] * INV255, texels[k, 1] * INV255, texels[k, 2] * INV255, texels[k, 3] * INV255)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def sample_level(texels, levels, row, linear, s, t, u, ui, uf):
     """NEAREST or LINEAR sample of one level (row ``row`` of the level table) at (s, t)."""
     off, w, h = levels[row, 0], levels[row, 1], levels[row, 2]
@@ -175,7 +175,7 @@ def _sample_level_3d(texels, levels, row, linear, s, t, r, u, ui, uf):
     return _lerp4(c, c0, c1)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def cube_face(rx, ry, rz):
     """GL 2.1 table 3.19: the face a direction hits and its (s, t) on that face."""
     ax, ay, az = abs(rx), abs(ry), abs(rz)
@@ -199,13 +199,13 @@ def cube_face(rx, ry, rz):
     return face, 0.5 * (sc / ma + 1.0), 0.5 * (tc / ma + 1.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _lerp4(f, a, b):
     return (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]),
             a[2] + f * (b[2] - a[2]), a[3] + f * (b[3] - a[3]))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _levels_for(lam, u, ui):
     """Minification / magnification switch and mip level selection (GL 2.1 sections
     3.8.8-3.8.9) for a lambda with bias and clamps applied: ``(linear, first level,
@@ -230,7 +230,7 @@ def _levels_for(lam, u, ui):
     return linear, d1, d1 + 1, lam - d1
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def fast_log2(x):
     """llvmpipe's log2 for the level of detail: floor(log2 x) plus the mantissa's fraction,
     piecewise linear and exact at powers of two."""
@@ -238,7 +238,7 @@ def fast_log2(x):
     return e - 2.0 + 2.0 * m
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def level_of_detail(levels, dsdx, dtdx, drdx, dsdy, dtdy, drdy, u, ui, uf):
     """lambda and the anisotropic footprint from the screen-space derivatives of (s, t, r).
 
@@ -291,7 +291,7 @@ def level_of_detail(levels, dsdx, dtdx, drdx, dsdy, dtdy, drdy, u, ui, uf):
     return lam, n_aniso, dsdy, dtdy
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def sample(texels, levels, s, t, r, lod, u, ui, uf):
     """Sample unit ``u`` at (s, t, r) with ``lod`` from :func:`level_of_detail`; for cube
     maps (s, t, r) is a direction."""

@@ -53,7 +53,7 @@ def _pcf(depth, clip_from_world, k, texel, perspective, bias, radius, offset_tex
     return lit / ((2 * radius + 1) * (2 * radius + 1))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def visibility(maps, light, px, py, pz, nx, ny, nz):
     """The share of ``light`` reaching the world point ``p`` with unit normal ``n`` (1 for a
     light without maps)."""

@@ -25,7 +25,7 @@ from .texture import (
 from .varyings import interpolate
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _face_coords(var, ia, ib, ic, w, col, cube):
     """(s, t, r) that the sampler looks up: projected by q, or (s, t) on the cube face and 0."""
     s, t, r, q = interpolate(var, ia, ib, ic, w, col)
@@ -41,7 +41,7 @@ NO_LOD = (-1000.0, 1.0, 0.0, 0.0)
 NO_LODS = (NO_LOD,) * MAX_TEXTURE_UNITS
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _with(units, u, value):
     """The MAX_TEXTURE_UNITS-tuple ``units`` (one entry per unit) with entry u set to ``value``."""
     a, b, c, d, e, f, g, h = units
@@ -62,7 +62,7 @@ def _with(units, u, value):
     return a, b, c, d, e, f, g, value
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, textures):
     levels, ui, uf = textures.levels, textures.ui, textures.uf
     if ui[u, U_ENABLED] == 0 or ui[u, U_NEEDS_LOD] == 0:
@@ -111,7 +111,7 @@ def quad_lods(var, ia, ib, ic, wr, wx, wy, col0, n_units, textures):
     return lods
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _unit_texel(u, var, ia, ib, ic, w, lod, col0, textures):
     """The filtered texel of unit ``u`` at the fragment with weights ``w``."""
     col = col0 + 4 * u
@@ -122,7 +122,7 @@ def _unit_texel(u, var, ia, ib, ic, w, lod, col0, textures):
     return sample(textures.texels, textures.levels, s, t, r, lod, u, textures.ui, textures.uf)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _source(src, u, texs, prev, prim, uf):
     if src == SRC_TEXTURE:
         return texs[u]
@@ -138,7 +138,7 @@ def _source(src, u, texs, prev, prim, uf):
     return prev
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _operand_rgb(op, c):
     if op == OP_SRC_COLOR:
         return c[0], c[1], c[2]
@@ -149,12 +149,12 @@ def _operand_rgb(op, c):
     return 1.0 - c[3], 1.0 - c[3], 1.0 - c[3]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _operand_alpha(op, c):
     return c[3] if op == OP_SRC_ALPHA else 1.0 - c[3]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _combine(mode, x0, x1, x2):
     """GL 2.1 table 3.21 for one channel."""
     if mode == C_REPLACE:
@@ -170,12 +170,12 @@ def _combine(mode, x0, x1, x2):
     return x0 - x1   # SUBTRACT
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _clamp01(v):
     return min(max(v, 0.0), 1.0)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, textures):
     """Run the fragment's primary colour ``(r, g, b, a)`` through texture units 0..n_units-1.
 

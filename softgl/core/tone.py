@@ -12,14 +12,14 @@ TONE_CLAMP, TONE_REINHARD, TONE_ACES = 0, 1, 2
 TONE_NAMES = ("clamp", "reinhard", "aces")
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def srgb_encode(c):
     """Linear [0, 1] to sRGB-encoded [0, 1] (values outside are clamped first)."""
     c = min(max(c, 0.0), 1.0)
     return c * 12.92 if c <= 0.0031308 else 1.055 * c ** (1.0 / 2.4) - 0.055
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def tone_curve(curve, c):
     """One channel through ``curve``: clamp; Reinhard's c / (1 + c); Narkowicz's fit of the
     ACES filmic curve."""
@@ -30,7 +30,7 @@ def tone_curve(curve, c):
     return min(max(c, 0.0), 1.0) if not math.isnan(c) else 0.0
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def display(c, exposure, curve, srgb):
     """A linear channel value as displayed: exposure, tone curve, then sRGB when asked."""
     c = tone_curve(curve, c * exposure)
@@ -63,7 +63,7 @@ def srgb_thresholds():
     return _srgb_thresholds()
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def srgb_byte(thresholds, c):
     """``to_unorm8(srgb_encode(c))`` by a binary search of :func:`srgb_thresholds`: eight
     comparisons in place of a ``pow`` (NaN gives 0, as ``to_unorm8`` has it)."""

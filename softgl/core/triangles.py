@@ -47,7 +47,7 @@ BAND_HEIGHT = 16
 CHUNKS_PER_THREAD = 2   # interleaved band sets per thread; more balances uneven scenes
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
     """Perspective-correct barycentrics from the three edge functions at a pixel."""
     pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
@@ -56,7 +56,7 @@ def _persp_weights(ea, eb, ec, inv_area, wa, wb, wc):
     return pa * s, pb * s, pc * s
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist):
     """Record the fragment at (x, y) in the G-buffer: its varyings at the perspective-correct
     weights, the draw's object id and the triangle's index among the draw's primitives."""

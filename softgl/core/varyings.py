@@ -29,7 +29,7 @@ def varying_width(long_layout, n_tex, phong=False):
     return base + 4 * n_tex, base
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def interpolate(var, ia, ib, ic, w, col):
     """Four varying columns from ``col`` on, weighted by the 3-tuple ``w`` over vertex rows ia, ib, ic."""
     wa, wb, wc = w
@@ -39,7 +39,7 @@ def interpolate(var, ia, ib, ic, w, col):
             wa * var[ia, col + 3] + wb * var[ib, col + 3] + wc * var[ic, col + 3])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, forceinline=True)
 def vertex_rgba(var, v, col):
     """Four varying columns from ``col`` on of vertex row v (a flat-shaded or point colour)."""
     return var[v, col], var[v, col + 1], var[v, col + 2], var[v, col + 3]
