@@ -25,9 +25,9 @@ machine code, where ``inline="always"`` copies the helper's Numba IR into every 
 and types each copy again; for the triangle rasterizer's fragment loop that was 27 of its
 30 s of compile. ``inline="always"`` stays where it measures faster or is needed: helpers
 called in a ``prange`` body (Numba's parallel loops; as calls there the clipping stage ran
-1.8x slower), ``coverage.cover`` (once per triangle; 3% of the raster stage), and the
-lighting sum, whose lobes are a function argument that only IR inlining resolves to a
-direct call.
+1.8x slower) and ``coverage.cover`` (once per triangle; 3% of the raster stage). The
+lighting sum and the BRDF lobes keep it too: as LLVM-inlined helpers they compiled and ran
+no differently.
 """
 import ast
 import functools
