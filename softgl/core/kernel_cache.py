@@ -208,7 +208,7 @@ class _Progress(event.Listener):
             return
         if self.cached_before is None:
             self.cached_before, self.total = cache_status()
-            print(f"softgl: compiling rendering kernels for this machine, once (about 3 minutes for all of "
+            print(f"softgl: compiling rendering kernels for this machine, once (about a minute for all of "
                   f"them on two cores; later runs load them from {kernel_cache_dir()})", file=sys.stderr, flush=True)
         self.started.add(name)
         n = min(self.cached_before + len(self.started), self.total)
