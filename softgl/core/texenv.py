@@ -75,7 +75,7 @@ def _unit_lod(u, var, ia, ib, ic, wr, wx, wy, col0, textures):
     return level_of_detail(levels, s1 - s0, t1 - t0, r1 - r0, s2 - s0, t2 - t0, r2 - r0, u, ui, uf)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def quad_lods_llvmpipe(tcq, var, ia, ib, ic, wr, wx, wy, col0, n_units, textures):
     """:func:`quad_lods` from llvmpipe's float32 texture coordinates: ``tcq (3, K)`` holds the
     projected (s, t, r, q) of every unit (columns from ``col0`` on) at the quad's reference

@@ -196,7 +196,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
                 _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def _light_fragment(var, a, b, c, w, pv, back, phong_col, lighting, local_viewer, separate, ist):
     """GL's lighting equation at one fragment from its interpolated eye-space position and
     (renormalised) normal; the back face's material and the flipped normal for two-sided
