@@ -140,7 +140,7 @@ def _equation(eq, s, d, fs, fd):
     return min(max(v, 0.0), 1.0)
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def blend(sr, sg, sb, sa, dr, dg, db, da, ist, fst):
     """GL 2.1 section 4.1.8: blend a source colour (clamped to [0, 1]) with the destination's.
 
@@ -223,7 +223,7 @@ def z24_depth(z):
     return np.float32(k * (1.0 / Z24_MAX))
 
 
-@njit(cache=True)
+@njit(cache=True, forceinline=True)
 def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
 
