@@ -1,7 +1,7 @@
 """Clipping in homogeneous coordinates (GL 2.1 section 2.12), as Mesa's draw module clips.
 
-Every vertex carries one signed distance per clip plane, ``dist (N, P) float32``,
-non-negative inside. The planes come in Mesa's order (draw_pipe_clip.c takes them lowest
+Every vertex has one signed distance per clip plane, float32, non-negative inside
+(computed where the clipper needs it; the vertices it makes keep theirs). The planes come in Mesa's order (draw_pipe_clip.c takes them lowest
 bit first): the view volume's right, left, top and bottom sides (``w - x``, ``w + x``,
 ``w - y``, ``w + y``), optionally widened to a guard band of ``GUARD_BAND_PIXELS`` (a
 triangle poking out of the viewport sideways is then not cut, only scissored), its near and
@@ -70,13 +70,6 @@ def _distance(p_clip, p_eye, planes, gx, gy, i, p):
                       + planes[u, 2] * p_eye[i, 2] + planes[u, 3] * p_eye[i, 3])
 
 
-@njit(cache=True, parallel=True)
-def _distances(p_clip, p_eye, planes, gx, gy, out):
-    for i in prange(p_clip.shape[0]):
-        for p in range(out.shape[1]):
-            out[i, p] = _distance(p_clip, p_eye, planes, gx, gy, i, p)
-
-
 def _user_planes(user_planes):
     return np.ascontiguousarray(user_planes, np.float64).reshape(-1, 4)
 
@@ -113,22 +106,11 @@ def _classify(codes, prims):
     return out
 
 
-def _grown(name, a, room):
-    """``a`` as float32 with ``room`` uninitialised rows after it, in scratch buffer ``name``."""
-    out = scratch.array(name, (len(a) + room,) + a.shape[1:], np.float32)
-    out[:len(a)] = a
-    return out
-
-
-def _clip_buffers(p_clip32, p_eye, var, user_planes, gx, gy, room):
-    """float32 clip-space positions, varyings and plane distances (``(N, 6 + U)``,
-    non-negative inside) of the vertices, each with ``room`` rows after them for the
-    vertices clipping makes."""
-    n0 = len(p_clip32)
-    planes = _user_planes(user_planes)
-    dist = scratch.array("clip_dist", (n0 + room, 6 + len(planes)), np.float32)
-    _distances(p_clip32, p_eye, planes, gx, gy, dist[:n0])
-    return _grown("clip_p", p_clip32, room), _grown("clip_var", var, room), dist
+def _new_rows(room, n_var, n_planes):
+    """float32 rows for up to ``room`` vertices that clipping makes: clip coordinates,
+    varyings and plane distances (``6 + n_planes`` of them, non-negative inside)."""
+    return (scratch.array("clip_p", (room, 4), np.float32), scratch.array("clip_var", (room, n_var), np.float32),
+            scratch.array("clip_dist", (room, 6 + n_planes), np.float32))
 
 
 def _with_new_rows(a, new32):
@@ -147,12 +129,6 @@ def _mesa_clip(p_clip32):
     if p.ndim != 2 or p.shape[1] != 4:
         raise ValueError(f"p_clip32 must be (N, 4), got {p.shape}")
     return p
-
-
-# Distances for a pass that only drops primitives and reads none.
-NO_DISTANCES = np.empty((0, 6), np.float32)
-NO_CLIP = np.empty((0, 4), np.float32)
-NO_VAR = np.empty((0, 1), np.float32)
 
 
 def _codes(p_clip32, p_eye, user_planes, gx, gy):
@@ -302,9 +278,7 @@ def clip_triangles(p_clip, p_eye, var, tris, prov, eflags, user_planes, viewport
         return p_clip, var, tris, prov, eflags
     planes = _user_planes(user_planes)
     room = n_clip * 2 * (6 + len(planes)) + 8 if n_clip else 0      # only dropping: nothing is cut
-    new_clip = scratch.array("clip_p", (room, 4), np.float32)
-    new_var = scratch.array("clip_var", (room, var.shape[1]), np.float32)
-    new_dist = scratch.array("clip_dist", (room, 6 + len(planes)), np.float32)
+    new_clip, new_var, new_dist = _new_rows(room, var.shape[1], len(planes))
     t, p, e, made = _clip_polygons(tris, prov, eflags, cls, codes, p32, np.ascontiguousarray(var, np.float64),
                                    np.ascontiguousarray(p_eye, np.float64), planes, gx, gy, new_clip, new_var,
                                    new_dist, n_keep, n_clip)
@@ -322,20 +296,24 @@ def _census(cls):
 
 
 @njit(cache=True)
-def _line_end(o, i, t, clip, var, n):
-    """Mesa's interp() for a line end: ``v_o + t * (v_i - v_o)`` in float32, into row n."""
+def _line_end(o, i, t, p32, var, new_clip, new_var, m):
+    """Mesa's interp() for a line end: ``v_o + t * (v_i - v_o)`` in float32, into new row m
+    (a line's ends are always the draw's own vertices)."""
     for k in range(4):
-        clip[n, k] = clip[o, k] + t * (clip[i, k] - clip[o, k])
+        new_clip[m, k] = p32[o, k] + t * (p32[i, k] - p32[o, k])
     for k in range(var.shape[1]):
-        var[n, k] = var[o, k] + t * (var[i, k] - var[o, k])
+        vo, vi = np.float32(var[o, k]), np.float32(var[i, k])
+        new_var[m, k] = vo + t * (vi - vo)
 
 
 @njit(cache=True)
-def _clip_segments(segs, cls, codes, clip, var, dist, n0):
+def _clip_segments(segs, cls, codes, p32, var, p_eye, planes, gx, gy, new_clip, new_var):
     """Keep the segments marked 0 in ``cls``, clip those marked 2 as Mesa's do_clip_line()
     does (float32; each end that is outside a plane moves by the largest cut from its own
-    side), in order; returns them, the index of the segment each came from, and the vertex
-    count."""
+    side), in order; returns them, the index of the segment each came from, and how many
+    vertices clipping made (rows of ``new_clip`` and ``new_var``, numbered from
+    ``len(p32)`` on)."""
+    n0 = p32.shape[0]
     out = np.empty((segs.shape[0], 2), np.int32)
     src = np.empty(segs.shape[0], np.int64)
     n, ns = n0, 0
@@ -351,8 +329,9 @@ def _clip_segments(segs, cls, codes, clip, var, dist, n0):
         a, b = segs[i, 0], segs[i, 1]
         t0, t1 = zero, zero
         gone = False
-        for p in range(dist.shape[1]):
-            da, db = dist[a, p], dist[b, p]
+        for p in range(6 + planes.shape[0]):
+            da = _distance(p32, p_eye, planes, gx, gy, a, p)
+            db = _distance(p32, p_eye, planes, gx, gy, b, p)
             if db < 0.0:
                 t1 = max(t1, db / (db - da))
             if da < 0.0:
@@ -365,17 +344,17 @@ def _clip_segments(segs, cls, codes, clip, var, dist, n0):
         ends = np.empty(2, np.int64)
         ends[0], ends[1] = a, b
         if codes[a] != 0:
-            _line_end(a, b, t0, clip, var, n)
+            _line_end(a, b, t0, p32, var, new_clip, new_var, n - n0)
             ends[0] = n
             n += 1
         if codes[b] != 0:
-            _line_end(b, a, t1, clip, var, n)
+            _line_end(b, a, t1, p32, var, new_clip, new_var, n - n0)
             ends[1] = n
             n += 1
         out[ns, 0], out[ns, 1] = ends[0], ends[1]
         src[ns] = i
         ns += 1
-    return out[:ns], src[:ns], n
+    return out[:ns], src[:ns], n - n0
 
 
 def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_size, p_clip32=None):
@@ -388,13 +367,11 @@ def clip_lines(p_clip, p_eye, var, segs, prov, facing, user_planes, viewport_siz
     n_keep, n_clip = _census(cls)
     if n_keep == len(segs):
         return p_clip, var, segs, prov, facing
-    n0 = len(p_clip)
-    if n_clip == 0:   # only dropping: nothing is cut
-        s, src, _ = _clip_segments(segs, cls, codes, NO_CLIP, NO_VAR, NO_DISTANCES, n0)
-    else:
-        clip2, var2, dist = _clip_buffers(p32, p_eye, var, user_planes, gx, gy, 2 * n_clip)
-        s, src, n = _clip_segments(segs, cls, codes, clip2, var2, dist, n0)
-        p_clip, var = _with_new_rows(p_clip, clip2[n0:n]), _with_new_rows(var, var2[n0:n])
+    planes = _user_planes(user_planes)
+    new_clip, new_var, _ = _new_rows(2 * n_clip, var.shape[1], len(planes))
+    s, src, made = _clip_segments(segs, cls, codes, p32, np.ascontiguousarray(var, np.float64),
+                                  np.ascontiguousarray(p_eye, np.float64), planes, gx, gy, new_clip, new_var)
+    p_clip, var = _with_new_rows(p_clip, new_clip[:made]), _with_new_rows(var, new_var[:made])
     # a clipped segment keeps its provoking vertex and facing
     return p_clip, var, s, prov[src], facing[src]
 

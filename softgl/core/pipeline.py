@@ -171,15 +171,19 @@ def merge_draws(calls, quads_v1_v3=False):
                     fog_coords=optional([c.fog_coords for c in calls], NO_FOG_COORD))
 
 
+@njit(cache=True, inline="always")
+def _gl_window(p_clip, i, vx, vy, vw, vh, n, f):
+    """GL's perspective division and viewport transform of vertex i, float64: (x, y, z, 1 / w)."""
+    w = p_clip[i, 3]
+    inv_w = 1.0 / w if w != 0.0 else 0.0
+    return ((p_clip[i, 0] * inv_w + 1.0) * (0.5 * vw) + vx, (p_clip[i, 1] * inv_w + 1.0) * (0.5 * vh) + vy,
+            p_clip[i, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f), inv_w)
+
+
 @njit(cache=True, parallel=True)
 def _window_kernel(p_clip, vx, vy, vw, vh, n, f, win):
     for i in prange(p_clip.shape[0]):
-        w = p_clip[i, 3]
-        inv_w = 1.0 / w if w != 0.0 else 0.0
-        win[i, 0] = (p_clip[i, 0] * inv_w + 1.0) * (0.5 * vw) + vx
-        win[i, 1] = (p_clip[i, 1] * inv_w + 1.0) * (0.5 * vh) + vy
-        win[i, 2] = p_clip[i, 2] * inv_w * (0.5 * (f - n)) + 0.5 * (n + f)
-        win[i, 3] = inv_w
+        win[i, 0], win[i, 1], win[i, 2], win[i, 3] = _gl_window(p_clip, i, vx, vy, vw, vh, n, f)
 
 
 def window_coordinates(p_clip, viewport, depth_range):
@@ -251,8 +255,7 @@ def texture_coordinates(call, units, p_eye, geometry):
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def _mesa_transform(p, mvp, k, clip, xy, z):
-    """The float32 arithmetic of :func:`float32_clip`, :func:`float32_window_fused` and
-    :func:`float32_window_z` in one pass; ``k`` = (x scale, x offset, y scale, y offset,
+    """:func:`mesa_transform`'s arithmetic; ``k`` = (x scale, x offset, y scale, y offset,
     z scale, z offset) of the viewport, float32."""
     f = np.float32
     has_w = p.shape[1] == 4
@@ -273,18 +276,29 @@ def _mesa_transform(p, mvp, k, clip, xy, z):
 
 def mesa_transform(p_object, geometry, fb_height=0):
     """``(clip (N, 4), xy (N, 2), z (N,))`` float32: the draw's vertices as Mesa's vertex program
-    and draw module compute them (:func:`float32_clip`, :func:`float32_window_fused`,
-    :func:`float32_window_z`)."""
+    and draw module compute them, from the float32 vertex that glVertex*f / *d leave in Mesa's
+    vertex buffer.
+
+    - clip: the modelview-projection product is float32 summed left to right (Mesa's
+      matmul4); the vertex transform multiplies and then fuses multiply-adds over the matrix
+      columns: points, lines and triangles all measure so against llvmpipe (line ends and
+      point squares at whole, half and quarter pixels; the 24-bit depths of random
+      triangles, which unfused x, y move by up to 5 steps).
+    - xy: :func:`float32_window_fused`, y counted down from the top of the ``fb_height`` buffer.
+    - z: z / w times the reciprocal of w, and the viewport's fused multiply-add with scale
+      (f - n) / 2 and translate n + (f - n) / 2 (_mesa_get_viewport_xform, from the float32
+      depth range). llvmpipe's depth plane starts from these values; a float64 z is up to
+      half a float32 step away, which moves the 24-bit depth of pixels far from the plane's
+      origin by several steps.
+    """
     f = np.float32
     mv, proj = np.asarray(geometry.eye_from_object, f), np.asarray(geometry.clip_from_eye, f)
     mvp = proj[:, 0:1] * mv[0:1, :]
     for k in range(1, 4):
         mvp = mvp + proj[:, k:k + 1] * mv[k:k + 1, :]
-    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
-    half_w, half_h = vw * f(0.5), vh * f(0.5)
     near, far = (float(f(v)) for v in geometry.depth_range)
     half_depth = (far - near) / 2.0
-    k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h), half_depth, near + half_depth], f)
+    k = np.concatenate([_mesa_viewport(geometry.viewport, fb_height), np.array([half_depth, near + half_depth], f)])
     with np.errstate(over="ignore"):                   # far-off vertices: inf in float32, as in Mesa's buffer
         p = np.ascontiguousarray(p_object, np.float32)  # the kernel's first step: Mesa's vertex buffer is float32
     n = len(p)
@@ -294,85 +308,74 @@ def mesa_transform(p_object, geometry, fb_height=0):
     return clip, xy, z
 
 
-def float32_clip(p_object, geometry):
-    """Clip coordinates of the draw's vertices as Mesa's vertex program computes them: ``(N, 4)
-    float32``. The modelview-projection product is float32 summed left to right (Mesa's
-    matmul4); the vertex transform multiplies and then fuses multiply-adds over the matrix
-    columns: points, lines and triangles all measure so against llvmpipe (line ends and point
-    squares at whole, half and quarter pixels; the 24-bit depths of random triangles, which
-    unfused x, y move by up to 5 steps)."""
-    return mesa_transform(p_object, geometry)[0]
+def _mesa_viewport(viewport, fb_height):
+    """Mesa's float32 viewport for y counted down from the top of the ``fb_height`` buffer:
+    (x scale, x offset, y scale, y offset)."""
+    f = np.float32
+    vx, vy, vw, vh = (f(v) for v in viewport)
+    half_w, half_h = vw * f(0.5), vh * f(0.5)
+    return np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h)], f)
 
 
 def float32_window_fused(p_object, geometry, fb_height):
     """Window x, y of the draw's vertices as Mesa's draw module computes them: ``(N, 2)
     float32``, y counted down from the top of the ``fb_height`` buffer (Mesa's window-system
-    buffers are y-down). The clip coordinates are :func:`float32_clip` fused; the viewport is
+    buffers are y-down). The clip coordinates are :func:`mesa_transform`'s; the viewport is
     a fused multiply-add (x_ndc * scale + translate). The fused viewport puts y = 215 of a
     217-pixel glOrtho at 2.0000036 from the top, not 2, which decides where llvmpipe's line
     ends and point squares fall."""
     return mesa_transform(p_object, geometry, fb_height)[1]
 
 
+@njit(cache=True, inline="always")
+def _clipper_window(p_clip, i, k):
+    """Window x, y and 1/w of vertex i as Mesa's clipper computes them (draw_pipe_clip.c,
+    interp()): in float32, ``oow = 1 / w``, ``x = x_clip * oow * scale + translate``, not
+    fused; ``k`` from :func:`_mesa_viewport`."""
+    f = np.float32
+    oow = f(1.0) / f(p_clip[i, 3])
+    return f(f(p_clip[i, 0]) * oow) * k[0] + k[1], f(f(p_clip[i, 1]) * oow) * k[2] + k[3], oow
+
+
+@njit(cache=True, error_model="numpy")
+def _clipped_window_kernel(p_clip, k, out):
+    for i in range(p_clip.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2] = _clipper_window(p_clip, i, k)
+
+
 def clipped_window(p_clip, viewport, fb_height):
     """Window x, y (y counted down from the top of the ``fb_height`` buffer) and 1/w of the
-    vertices clipping made, as Mesa's clipper computes them (draw_pipe_clip.c, interp()): in
-    float32, ``oow = 1 / w``, ``x = x_clip * oow * scale + translate``, not fused. ``(M, 3)
-    float32``."""
-    f = np.float32
-    clip = np.asarray(p_clip, f)
-    vx, vy, vw, vh = (f(v) for v in viewport)
-    half_w, half_h = vw * f(0.5), vh * f(0.5)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        oow = f(1.0) / clip[:, 3]
-        x = clip[:, 0] * oow * half_w + (vx + half_w)
-        y = clip[:, 1] * oow * -half_h + (f(fb_height) - (vy + half_h))
-    return np.stack([x, y, oow], 1)
+    vertices clipping made, as Mesa's clipper computes them (:func:`_clipper_window`):
+    ``(M, 3) float32``."""
+    out = np.empty((len(p_clip), 3), np.float32)
+    _clipped_window_kernel(np.ascontiguousarray(p_clip, np.float64), _mesa_viewport(viewport, fb_height), out)
+    return out
 
 
-def float32_window_z(p_object, geometry):
-    """Window z of the draw's vertices as Mesa's draw module computes them: ``(N,) float32``.
-
-    The clip z and w as :func:`float32_window_fused` makes x and y (from the float32 vertex
-    that glVertex*f / *d leave in Mesa's vertex buffer), z / w times the reciprocal of w, and
-    the viewport's fused multiply-add with scale (f - n) / 2 and translate n + (f - n) / 2
-    (_mesa_get_viewport_xform, from the float32 depth range). llvmpipe's depth plane starts
-    from these values; a float64 z is up to half a float32 step away, which moves the
-    24-bit depth of pixels far from the plane's origin by several steps.
-    """
-    return mesa_transform(p_object, geometry)[2]
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def _mesa_window_kernel(p_clip, xy32, z32, k, view, fb_height, win):
     """:func:`mesa_window`'s rows. ``k``: Mesa's float32 viewport (x scale, x offset, y scale,
     y offset) as :func:`mesa_transform` has it; ``view``: GL's (x, y, width, height, near, far)."""
-    f = np.float32
     n0 = xy32.shape[0]
     vx, vy, vw, vh, near, far = view[0], view[1], view[2], view[3], view[4], view[5]
     for i in prange(p_clip.shape[0]):
-        w = p_clip[i, 3]
-        inv_w = 1.0 / w if w != 0.0 else 0.0
+        gx, gy, gz, inv_w = _gl_window(p_clip, i, vx, vy, vw, vh, near, far)
         win[i, 3] = inv_w
-        gz = p_clip[i, 2] * inv_w * (0.5 * (far - near)) + 0.5 * (near + far)
         if i < n0:
             x, y, z = np.float64(xy32[i, 0]), np.float64(xy32[i, 1]), np.float64(z32[i])
         else:
-            # a vertex clipping made: x, y and 1/w as Mesa's clipper computes them (float32,
-            # unfused), z GL's rounded to float32
-            oow = f(1.0) / f(w)
-            x = np.float64(f(f(p_clip[i, 0]) * oow) * k[0] + k[1])
-            y = np.float64(f(f(p_clip[i, 1]) * oow) * k[2] + k[3])
-            z = np.float64(f(gz))
+            # a vertex clipping made: the clipper's x, y and 1/w, GL's z rounded to float32
+            cx, cy, oow = _clipper_window(p_clip, i, k)
+            x, y, z = np.float64(cx), np.float64(cy), np.float64(np.float32(gz))
             if np.isfinite(oow):
                 win[i, 3] = np.float64(oow)
         y_up = fb_height - y                  # Mesa counts from the top; exact in float64
         if np.isfinite(x) and np.isfinite(y_up) and np.isfinite(z):
             win[i, 0], win[i, 1], win[i, 2] = x, y_up, z
         else:                                 # far off or w = 0: GL's float64 arithmetic, inf or NaN
-            win[i, 0] = (p_clip[i, 0] * inv_w + 1.0) * (0.5 * vw) + vx
-            win[i, 1] = (p_clip[i, 1] * inv_w + 1.0) * (0.5 * vh) + vy
-            win[i, 2] = gz
+            win[i, 0], win[i, 1], win[i, 2] = gx, gy, gz
 
 
 def mesa_window(p_clip, mesa, geometry, fb_height):
@@ -384,14 +387,11 @@ def mesa_window(p_clip, mesa, geometry, fb_height):
     pixel centre or edge can sit a hair beside it in float32. A texture coordinate that is 0
     at the vertex is then a hair below 0 at that pixel, which GL_REPEAT wraps to the texture's
     other edge; a point or a line end moves to the next pixel. The draw's own vertices take
-    Mesa's float32 transform (:func:`float32_window_fused`, :func:`float32_window_z`);
+    Mesa's float32 transform (:func:`mesa_transform`);
     vertices that clipping made take x, y and 1/w as Mesa's clipper computes them
     (:func:`clipped_window`) and GL's z rounded to float32. 1 / w is GL's, float64.
     """
-    f = np.float32
-    vx, vy, vw, vh = (f(v) for v in geometry.viewport)
-    half_w, half_h = vw * f(0.5), vh * f(0.5)
-    k = np.array([half_w, vx + half_w, -half_h, f(fb_height) - (vy + half_h)], f)
+    k = _mesa_viewport(geometry.viewport, fb_height)
     view = np.array([*geometry.viewport, *geometry.depth_range], np.float64)
     win = scratch.array("win", (len(p_clip), 4))
     _mesa_window_kernel(p_clip, mesa[1], mesa[2], k, view, float(fb_height), win)
@@ -497,7 +497,7 @@ def _assemble_and_clip(call, geometry, p_eye, p_clip, var, fb_height, origins=Fa
     kind = assembly.kind_of(call.mode)
     planes = geometry.user_planes
     # Mesa's float32 clip coordinates decide what is cut and where; its window positions
-    # (fused transform, as measured; see float32_clip) are where the vertices fall
+    # (fused transform, as measured; see mesa_transform) are where the vertices fall
     mesa = mesa_transform(call.positions, geometry, fb_height)
     p32 = mesa[0]
     if (kind == assembly.KIND_TRIANGLES and not geometry.quads_v1_v3
