@@ -48,7 +48,7 @@ _PACKAGE = os.path.join(_PACKAGE_PARENT, "softgl")
 KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.coverage", "softgl.core.deferred",
                   "softgl.core.fragment", "softgl.core.image_light", "softgl.core.lighting", "softgl.core.lines",
                   "softgl.core.pipeline", "softgl.core.points", "softgl.core.sampling", "softgl.core.shadow_map",
-                  "softgl.core.texenv", "softgl.core.tone", "softgl.core.triangles", "softgl.core.varyings",
+                  "softgl.core.spans", "softgl.core.texenv", "softgl.core.tone", "softgl.core.triangles", "softgl.core.varyings",
                   "softgl.core.vertex")
 
 

@@ -17,6 +17,7 @@ Inputs are the post-clip vertices: ``win (N, 4) float64`` = window x, y, z and 1
 and ``var (N, K) float64`` = the varyings (column layout in :mod:`softgl.core.varyings`).
 """
 import math
+import sys
 
 import numpy as np
 from numba import njit, prange, get_num_threads
@@ -32,6 +33,7 @@ from .framebuffer import Buffers
 from .gbuffer import NO_TARGET, ID_OBJECT, ID_PRIMITIVE
 from .lighting import light_vertex, CM_OFF, NO_PHONG_LIGHTS, PhongLights
 from .profile import stage
+from .spans import shade_spans, span_shadable
 from .state import (
     I_TEX_UNITS, I_VAR_TEX, I_PHONG_SHADING, I_PHONG_COLUMN, I_LOCAL_VIEWER, I_CM_MODE, I_CM_FACES, I_CLIP_X0,
     I_CLIP_Y0, I_CLIP_X1,
@@ -232,6 +234,10 @@ def _light_fragment(var, a, b, c, w, pv, back, phong_col, lighting, local_viewer
 SHADE_EACH = 0     # every fragment as its triangle is drawn, through the whole fragment stage
 SHADE_ONCE = 1     # the depth test in coverage; each pixel's last winner shaded once per band
 DEPTH_ONLY = 2     # the depth test in coverage, and nothing else to do (no colour is written)
+SHADE_SPANS = 3    # as SHADE_ONCE, the band shaded in lanes by softgl.core.spans.shade_spans
+NO_WORDS = np.zeros((0, 0), np.uint32)     # the colour plane as RGBA words, for SHADE_SPANS only
+LITTLE_ENDIAN = sys.byteorder == "little"  # an RGBA word's first byte is its red
+SPAN_SHADING = True     # SHADE_SPANS where span_shadable allows (off: the scalar _shade, to compare)
 
 
 def fragment_mode(ist, fst):
@@ -253,7 +259,7 @@ def fragment_mode(ist, fst):
 
 @njit(cache=True)
 def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
-                 mode, gb):
+                 mode, gb, color_words):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
 
     The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
@@ -262,14 +268,16 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
     ``DEPTH_ONLY`` coverage's depth test is all.
     """
     j = first
-    deferred = mode == SHADE_ONCE
+    deferred = mode == SHADE_ONCE or mode == SHADE_SPANS
     bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
     while j < end:
         x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, buffers.depth, ids, mode != SHADE_EACH)
         j += 1
         if x0 <= x1:
             bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
-        if bx0 <= bx1 and mode != DEPTH_ONLY and (not deferred or j == end):
+        if bx0 <= bx1 and mode == SHADE_SPANS and j == end:
+            shade_spans(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, ist, fst, color_words, textures)
+        elif bx0 <= bx1 and mode != DEPTH_ONLY and (not deferred or j == end):
             _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
                    deferred, gb)
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
@@ -277,7 +285,7 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers, nchunks, band_h, textures, lighting,
-                      mode, gb):
+                      mode, gb, color_words):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
@@ -288,7 +296,7 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers
             if start[band] < start[band + 1]:
                 ylo = cy0 + band * band_h
                 _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
-                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb)
+                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb, color_words)
 
 
 def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):
@@ -331,11 +339,15 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
         bands = scratch.array("bands", (len(tris), 2), np.int32)
         setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
         start, items = bin_triangles(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
+    mode = fragment_mode(istate, fstate)
+    color_words = NO_WORDS
+    if mode == SHADE_ONCE and SPAN_SHADING and LITTLE_ENDIAN and fb.color.flags.c_contiguous and span_shadable(istate, *textures[2:4]):
+        mode = SHADE_SPANS
+        color_words = fb.color.view(np.uint32)[..., 0]
     with stage("raster"):
         _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
                           Buffers(fb.color, fb.depth, fb.stencil), CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
                           Textures(*textures),
                           NO_PHONG_LIGHTS if lighting is None else PhongLights(*lighting),
-                          np.int64(fragment_mode(istate, fstate)),
-                          gbuffer)
+                          np.int64(mode), gbuffer, color_words)
 

@@ -153,7 +153,8 @@ def test_deferred_path_with_texture_fog_two_sided_and_separate_specular(compare)
 
 
 def test_deferred_and_forward_shading_give_the_same_pixels():
-    """The same triangles through both paths of the band rasterizer give identical images."""
+    """The same triangles through the three paths of the band rasterizer (each fragment
+    shaded, each pixel's last shaded once in scalars, and in spans) give identical images."""
     from softgl import gl
     from softgl.core import triangles
 
@@ -161,15 +162,15 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
     real = triangles._raster_triangles
 
     def both(*args):
-        *rest, mode, gbuffer = args
-        assert mode == triangles.SHADE_ONCE, "this scene should take the deferred path"
+        *rest, mode, gbuffer, words = args
+        assert mode == triangles.SHADE_SPANS, "this scene should take the deferred path, in spans"
         color, depth = args[9].color, args[9].depth      # the Buffers
         c0, d0 = color.copy(), depth.copy()
-        real(*rest, np.int64(triangles.SHADE_EACH), gbuffer)
-        captured.append((color.copy(), depth.copy()))
-        color[:], depth[:] = c0, d0
-        real(*rest, mode, gbuffer)
-        captured.append((color.copy(), depth.copy()))
+        for each_mode, each_words in ((triangles.SHADE_EACH, triangles.NO_WORDS),
+                                      (triangles.SHADE_ONCE, triangles.NO_WORDS), (mode, words)):
+            color[:], depth[:] = c0, d0
+            real(*rest, np.int64(each_mode), gbuffer, each_words)
+            captured.append((color.copy(), depth.copy()))
 
     triangles._raster_triangles = both
     try:
@@ -186,7 +187,9 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
         gl.glFinish()
     finally:
         triangles._raster_triangles = real
-    assert len(captured) == 6     # one draw per sphere: the matrix calls between them flush the queue
-    for (fc, fd), (dc, dd) in zip(captured[::2], captured[1::2]):
+    assert len(captured) == 9     # one draw per sphere: the matrix calls between them flush the queue
+    for k in range(0, 9, 3):
+        (fc, fd), (dc, dd), (sc, sd) = captured[k:k + 3]
         assert np.array_equal(fc, dc) and np.array_equal(fd, dd)
+        assert np.array_equal(fc, sc) and np.array_equal(fd, sd)
     assert len(np.unique(captured[-1][0].reshape(-1, 4), axis=0)) > 50
