@@ -242,12 +242,13 @@ SPAN_SHADING = True     # SHADE_SPANS where span_shadable allows (off: the scala
 
 def fragment_mode(ist, fst):
     """``SHADE_ONCE`` where a pixel's final colour depends only on the last fragment to pass
-    the depth test, so that only that one need be shaded: depth test and writes on, nothing
+    the depth test, so that only that one need be shaded: depth test and writes on, or the
+    depth test off (the last fragment drawn wins: most 2D and course programs), nothing
     that reads or keeps the losers (stencil, alpha test, blending, logic op, colour masks, an
     occlusion query's count). ``DEPTH_ONLY`` where, on the same terms, no colour channel is
     written and no G-buffer recorded (a shadow map's pass, a depth pre-pass): the depth test
     and write are the whole fragment stage. Otherwise ``SHADE_EACH``."""
-    if not (ist[I_DEPTH_TEST] and ist[I_DEPTH_WRITE] and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
+    if not ((ist[I_DEPTH_WRITE] or not ist[I_DEPTH_TEST]) and not ist[I_STENCIL_TEST] and not ist[I_ALPHA_TEST]
             and len(fst) == F_COUNT):
         return SHADE_EACH
     if ist[I_COLOR_MASK] == 0 and ist[I_GBUFFER] == GB_OFF:

@@ -148,6 +148,7 @@ CASES = {
     "exp2 fog": dict(fog="GL_EXP2"),
     "two-sided lighting": dict(two_sided=True),
     "projective texture coordinates": dict(projective=True),
+    "no depth test": dict(depth=False),
     "untextured": dict(textured=False),
 }
 
@@ -163,7 +164,7 @@ def test_span_path_draws_the_scalar_paths_pixels(case):
 
 
 @pytest.mark.parametrize("case", ["filter linear_mipmap_linear", "filter nearest_mipmap_nearest", "wrap clamp_to_edge",
-                                  "two-sided lighting"])
+                                  "two-sided lighting", "no depth test"])
 def test_span_path_draws_as_mesa_draws(compare, case):
     compare(_draw(**CASES[case]), W, H)
 
