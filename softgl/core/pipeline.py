@@ -127,6 +127,22 @@ def _primitives(call, quads_v1_v3=False):
     return prims, prov, eflags
 
 
+def _alike(calls, sizes):
+    """Whether every call assembles the same primitives from its own vertices: one mode, one
+    vertex count, no element indices, edge flags or primitives assembled already."""
+    first = calls[0]
+    return all(c.mode == first.mode and n == sizes[0] and c.elements is None and c.edge_flags is None
+               and c.assembled is None for c, n in zip(calls, sizes))
+
+
+def _offset_copies(assembled, offsets):
+    """``(prims, prov, eflags)`` of one call repeated for calls starting at vertex ``offsets``."""
+    prims, prov, eflags = assembled
+    shift = offsets.astype(np.int32)
+    return ((prims[None] + shift.reshape((-1,) + (1,) * prims.ndim)).reshape((-1,) + prims.shape[1:]),
+            (prov[None] + shift[:, None]).reshape(-1), np.tile(eflags, len(offsets)))
+
+
 def merge_draws(calls, quads_v1_v3=False):
     """One :class:`DrawCall` that draws ``calls``, all of one primitive kind and the same
     position width, in order: their vertices end to end, their primitives pre-assembled
@@ -135,17 +151,25 @@ def merge_draws(calls, quads_v1_v3=False):
         return calls[0]
     sizes = [len(c.positions) for c in calls]
     offsets = np.cumsum([0] + sizes[:-1])
-    prims, prov, eflags = [], [], []
-    for c, off in zip(calls, offsets):
-        p, v, e = _primitives(c, quads_v1_v3)
-        prims.append(p + np.int32(off))
-        prov.append(v + np.int32(off))
-        eflags.append(e)
-    v1_v3 = None
-    if not quads_v1_v3 and any(c.mode in PIPELINE_SPLIT_MODES for c in calls):
-        parts = [_primitives(c, True) for c in calls]
-        v1_v3 = tuple(np.concatenate([part[k] + (np.int32(off) if k < 2 else 0) for part, off in zip(parts, offsets)])
-                      for k in range(3))
+    if _alike(calls, sizes):
+        # the same primitives in every call (a sphere's strips): assembled once, then offset
+        assembled = _offset_copies(_primitives(calls[0], quads_v1_v3), offsets)
+        v1_v3 = None
+        if not quads_v1_v3 and calls[0].mode in PIPELINE_SPLIT_MODES:
+            v1_v3 = _offset_copies(_primitives(calls[0], True), offsets)
+    else:
+        prims, prov, eflags = [], [], []
+        for c, off in zip(calls, offsets):
+            p, v, e = _primitives(c, quads_v1_v3)
+            prims.append(p + np.int32(off))
+            prov.append(v + np.int32(off))
+            eflags.append(e)
+        assembled = np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)
+        v1_v3 = None
+        if not quads_v1_v3 and any(c.mode in PIPELINE_SPLIT_MODES for c in calls):
+            parts = [_primitives(c, True) for c in calls]
+            v1_v3 = tuple(np.concatenate([part[k] + (np.int32(off) if k < 2 else 0)
+                                          for part, off in zip(parts, offsets)]) for k in range(3))
 
     def column(values):
         """Per-vertex rows, or the single row every vertex shares when all calls share it."""
@@ -165,8 +189,7 @@ def merge_draws(calls, quads_v1_v3=False):
     return DrawCall(mode=calls[0].mode, positions=np.concatenate([c.positions for c in calls]),
                     normals=column([c.normals for c in calls]), colors=column([c.colors for c in calls]),
                     material_index=np.concatenate([c.material_index for c in calls]), texcoords=texcoords,
-                    assembled=(np.concatenate(prims), np.concatenate(prov), np.concatenate(eflags)),
-                    assembled_v1_v3=v1_v3,
+                    assembled=assembled, assembled_v1_v3=v1_v3,
                     secondary_colors=optional([c.secondary_colors for c in calls], NO_SECONDARY),
                     fog_coords=optional([c.fog_coords for c in calls], NO_FOG_COORD))
 
