@@ -31,6 +31,7 @@ def _per_vertex(buffer, value):
 
 
 DEFAULT_SECONDARY = (0.0, 0.0, 0.0, 1.0)
+DEFAULT_TEXCOORD = (0.0, 0.0, 0.0, 1.0)
 
 
 def _optional_rows(buffer, value, default):
@@ -102,7 +103,12 @@ def glEnd(c):
         materials = np.array(c.materials_in_begin)
         mat_idx = np.array(c.v_mat, np.int32)
         c.materials_in_begin = None
-    tex = [_per_vertex(t, c.texcoord[u]) for u, t in enumerate(c.v_tex)]
+    # units past the last with coordinates other than the default (0, 0, 0, 1) are left out:
+    # the core gives a missing unit that default, and has fewer columns to merge
+    units = len(c.v_tex)
+    while units and c.v_tex[units - 1] is None and tuple(c.texcoord[units - 1]) == DEFAULT_TEXCOORD:
+        units -= 1
+    tex = [_per_vertex(c.v_tex[u], c.texcoord[u]) for u in range(units)]
     normals, colors = _per_vertex(c.v_normal, c.normal), _per_vertex(c.v_color, c.color)
     if c.v_edge is not None:
         edges = np.array(c.v_edge, np.uint8)
@@ -163,12 +169,16 @@ def glVertex2f(x, y):
 def glVertex3f(x, y, z):
     c = _CUR.ctx
     if c is not None and c.prim_mode is not None and c.compiling is None and not c.v_rare:
-        # _emit's common case written out: the course's sphere makes 100k of these a frame
-        c.v_pos += (x, y, z, 1.0)
-        if c.v_normal is not None:
-            c.v_normal += c.normal
-        if c.v_color is not None:
-            c.v_color += c.color
+        # _emit's common case written out: the course's sphere makes 100k of these a frame.
+        # Extended through locals: ``c.v_pos += ...`` would store the attribute back each time
+        buf = c.v_pos
+        buf += (x, y, z, 1.0)
+        buf = c.v_normal
+        if buf is not None:
+            buf += c.normal
+        buf = c.v_color
+        if buf is not None:
+            buf += c.color
         return
     _emit(c or current(), (x, y, z, 1.0))
 
@@ -225,6 +235,13 @@ def glColor4f(r, g, b, a):
         _set_color(r, g, b, a)
 
 
+def _set_normal(x, y, z):
+    def s(c):
+        _start_normal(c)
+        c.normal = (x, y, z)
+    _attr(s)
+
+
 def glNormal3f(x, y, z):
     c = _CUR.ctx
     if c is not None and c.compiling is None:
@@ -232,10 +249,7 @@ def glNormal3f(x, y, z):
             _start_normal(c)
         c.normal = (x, y, z)
     else:
-        def s(c):
-            _start_normal(c)
-            c.normal = (x, y, z)
-        _attr(s)
+        _set_normal(x, y, z)     # apart: a closure here would make x, y and z cells on every call
 
 
 def _set_texcoord(unit, s_, t, r, q):
