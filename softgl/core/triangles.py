@@ -234,10 +234,8 @@ def _light_fragment(var, a, b, c, w, pv, back, phong_col, lighting, local_viewer
 SHADE_EACH = 0     # every fragment as its triangle is drawn, through the whole fragment stage
 SHADE_ONCE = 1     # the depth test in coverage; each pixel's last winner shaded once per band
 DEPTH_ONLY = 2     # the depth test in coverage, and nothing else to do (no colour is written)
-SHADE_SPANS = 3    # as SHADE_ONCE, the band shaded in lanes by softgl.core.spans.shade_spans
-NO_WORDS = np.zeros((0, 0), np.uint32)     # the colour plane as RGBA words, for SHADE_SPANS only
 LITTLE_ENDIAN = sys.byteorder == "little"  # an RGBA word's first byte is its red
-SPAN_SHADING = True     # SHADE_SPANS where span_shadable allows (off: the scalar _shade, to compare)
+SPAN_SHADING = True     # SHADE_ONCE draws span_shadable allows shaded by shade_spans (off: by _shade, to compare)
 
 
 def fragment_mode(ist, fst):
@@ -260,7 +258,7 @@ def fragment_mode(ist, fst):
 
 @njit(cache=True)
 def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
-                 mode, gb, color_words):
+                 mode, gb):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi), in order.
 
     The triangles mark the pixels they win in ``ids``, a band-sized buffer of triangle
@@ -269,16 +267,14 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
     ``DEPTH_ONLY`` coverage's depth test is all.
     """
     j = first
-    deferred = mode == SHADE_ONCE or mode == SHADE_SPANS
+    deferred = mode == SHADE_ONCE
     bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
     while j < end:
         x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, buffers.depth, ids, mode != SHADE_EACH)
         j += 1
         if x0 <= x1:
             bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
-        if bx0 <= bx1 and mode == SHADE_SPANS and j == end:
-            shade_spans(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, ist, fst, color_words, textures)
-        elif bx0 <= bx1 and mode != DEPTH_ONLY and (not deferred or j == end):
+        if bx0 <= bx1 and mode != DEPTH_ONLY and (not deferred or j == end):
             _shade(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, prov, ist, fst, buffers, textures, lighting,
                    deferred, gb)
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
@@ -286,7 +282,7 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
 
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers, nchunks, band_h, textures, lighting,
-                      mode, gb, color_words):
+                      mode, gb):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
     cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
     width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
@@ -297,7 +293,42 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers
             if start[band] < start[band + 1]:
                 ylo = cy0 + band * band_h
                 _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
-                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb, color_words)
+                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb)
+
+
+# The span path's own two kernels, not a mode of the two above: a kernel compiles with all it
+# calls linked in and optimised again, so one chain for both shaders made a first frame on a cold
+# cache compile both (53 s against 34 before the span path); apart, each draw compiles its own
+
+
+@njit(cache=True)
+def _raster_band_spans(ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, depth, textures, color_words):
+    """:func:`_raster_band` for the span path (``SHADE_ONCE`` only): the band's triangles mark
+    their pixels with the depth test, then :func:`softgl.core.spans.shade_spans` shades them."""
+    bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
+    for j in range(first, end):
+        x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, depth, ids, True)
+        if x0 <= x1:
+            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+    if bx0 <= bx1:
+        shade_spans(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, ist, fst, color_words, textures)
+
+
+@njit(cache=True, parallel=True)
+def _raster_triangles_spans(win, fix, var, tris, start, items, ist, fst, depth, nchunks, band_h, textures,
+                            color_words):
+    """:func:`_raster_triangles` for the span path; ``depth`` is the depth plane, ``color_words``
+    the colour plane as ``(H, W)`` RGBA words."""
+    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
+    width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
+    nbands = start.shape[0] - 1
+    for chunk in prange(nchunks):
+        ids = np.full((band_h, width), -1, np.int32)
+        for band in range(chunk, nbands, nchunks):
+            if start[band] < start[band + 1]:
+                ylo = cy0 + band * band_h
+                _raster_band_spans(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix,
+                                   var, tris, ist, fst, depth, textures, color_words)
 
 
 def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):
@@ -341,14 +372,14 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
         setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
         start, items = bin_triangles(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
     mode = fragment_mode(istate, fstate)
-    color_words = NO_WORDS
-    if mode == SHADE_ONCE and SPAN_SHADING and LITTLE_ENDIAN and fb.color.flags.c_contiguous and span_shadable(istate, *textures[2:4]):
-        mode = SHADE_SPANS
-        color_words = fb.color.view(np.uint32)[..., 0]
+    nchunks = CHUNKS_PER_THREAD * get_num_threads()
     with stage("raster"):
-        _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
-                          Buffers(fb.color, fb.depth, fb.stencil), CHUNKS_PER_THREAD * get_num_threads(), BAND_HEIGHT,
-                          Textures(*textures),
-                          NO_PHONG_LIGHTS if lighting is None else PhongLights(*lighting),
-                          np.int64(mode), gbuffer, color_words)
+        if (mode == SHADE_ONCE and SPAN_SHADING and LITTLE_ENDIAN and fb.color.flags.c_contiguous
+                and span_shadable(istate, *textures[2:4])):
+            _raster_triangles_spans(win, fix, var, tris, start, items, istate, fstate, fb.depth, nchunks, BAND_HEIGHT,
+                                    Textures(*textures), fb.color.view(np.uint32)[..., 0])
+        else:
+            _raster_triangles(win, fix, var, tris, prov, start, items, istate, fstate,
+                              Buffers(fb.color, fb.depth, fb.stencil), nchunks, BAND_HEIGHT, Textures(*textures),
+                              NO_PHONG_LIGHTS if lighting is None else PhongLights(*lighting), np.int64(mode), gbuffer)
 

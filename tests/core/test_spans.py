@@ -103,8 +103,8 @@ def _render(draw, spans_on):
 
 
 def _took_spans(draw):
-    """Whether the draw's triangles went through shade_spans (counted by a wrapper of the
-    rasterizer's mode choice)."""
+    """Whether the draw's triangles went through shade_spans (seen by a wrapper of the
+    rasterizer's choice)."""
     seen = []
     original = triangles.span_shadable
 
@@ -197,10 +197,10 @@ def test_non_finite_texture_coordinates_read_inside_the_texture():
 
 
 def _shade_spans_signature():
-    """shade_spans' argument types for the draws of this module (as _raster_triangles passes them)."""
+    """shade_spans' argument types for the draws of this module (as _raster_triangles_spans passes them)."""
     _render(_draw(), True)
-    sig = triangles._raster_triangles.signatures[-1]
-    win, fix, var, tris, ist, fst, words, textures = sig[0], sig[1], sig[2], sig[3], sig[7], sig[8], sig[16], sig[12]
+    sig = triangles._raster_triangles_spans.signatures[-1]
+    win, fix, var, tris, ist, fst, textures, words = sig[0], sig[1], sig[2], sig[3], sig[6], sig[7], sig[11], sig[12]
     assert isinstance(textures, types.NamedTuple) and textures.instance_class is Textures
     return (types.int64,) * 5 + (types.Array(types.int32, 2, "C"), win, fix, var, tris, ist, fst, words, textures)
 

@@ -152,28 +152,21 @@ def test_deferred_path_with_texture_fog_two_sided_and_separate_specular(compare)
     compare(draw)
 
 
-def test_deferred_and_forward_shading_give_the_same_pixels():
-    """The same triangles through the three paths of the band rasterizer (each fragment
-    shaded, each pixel's last shaded once in scalars, and in spans) give identical images."""
+def test_deferred_and_forward_shading_give_the_same_pixels(monkeypatch):
+    """The same program through the three paths of the band rasterizer (each fragment
+    shaded, each pixel's last shaded once in scalars, and in spans) gives identical images."""
     from softgl import gl
-    from softgl.core import triangles
+    from softgl.core import spans, triangles
 
-    captured = []
-    real = triangles._raster_triangles
+    chosen = []
+    real_mode, real_shadable = triangles.fragment_mode, triangles.span_shadable
 
-    def both(*args):
-        *rest, mode, gbuffer, words = args
-        assert mode == triangles.SHADE_SPANS, "this scene should take the deferred path, in spans"
-        color, depth = args[9].color, args[9].depth      # the Buffers
-        c0, d0 = color.copy(), depth.copy()
-        for each_mode, each_words in ((triangles.SHADE_EACH, triangles.NO_WORDS),
-                                      (triangles.SHADE_ONCE, triangles.NO_WORDS), (mode, words)):
-            color[:], depth[:] = c0, d0
-            real(*rest, np.int64(each_mode), gbuffer, each_words)
-            captured.append((color.copy(), depth.copy()))
-
-    triangles._raster_triangles = both
-    try:
+    def run(path):
+        monkeypatch.setattr(triangles, "fragment_mode", lambda i, f: triangles.SHADE_EACH if path == "each"
+                            else chosen.append(real_mode(i, f)) or chosen[-1])
+        monkeypatch.setattr(triangles, "SPAN_SHADING", path == "spans")
+        monkeypatch.setattr(triangles, "span_shadable",
+                            lambda *a: chosen.append(("spans", real_shadable(*a))) or chosen[-1][1])
         gl.create_context(80, 60)
         setup_3d(gl)
         gl.glEnable(gl.GL_LIGHTING)
@@ -185,11 +178,11 @@ def test_deferred_and_forward_shading_give_the_same_pixels():
             sphere(gl, radius=0.9, stacks=10, slices=12)
             gl.glPopMatrix()
         gl.glFinish()
-    finally:
-        triangles._raster_triangles = real
-    assert len(captured) == 9     # one draw per sphere: the matrix calls between them flush the queue
-    for k in range(0, 9, 3):
-        (fc, fd), (dc, dd), (sc, sd) = captured[k:k + 3]
-        assert np.array_equal(fc, dc) and np.array_equal(fd, dd)
-        assert np.array_equal(fc, sc) and np.array_equal(fd, sd)
-    assert len(np.unique(captured[-1][0].reshape(-1, 4), axis=0)) > 50
+        return gl.read_image().copy(), gl.glReadPixels(0, 0, 80, 60, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+
+    each, once, in_spans = run("each"), run("once"), run("spans")
+    assert chosen.count(triangles.SHADE_ONCE) == 6, chosen   # one draw per sphere, twice
+    assert chosen.count(("spans", True)) == 3, chosen
+    for a, b in ((each, once), (each, in_spans)):
+        assert np.array_equal(a[0], b[0]) and np.array_equal(np.asarray(a[1]), np.asarray(b[1]))
+    assert len(np.unique(each[0].reshape(-1, 4), axis=0)) > 50
