@@ -127,8 +127,9 @@ def _plane(lf32, p, fx, fy, i):
 
 @njit(cache=True, forceinline=True, error_model="numpy")
 def _texcoords(lf32, fx, fy, i):
-    """Unit 0's projected (s, t) at pixel index (fx, fy): :func:`softgl.core.texenv.texcoords_2d`
-    without its branch (multiplying by 1/q = 1 changes nothing)."""
+    """Unit 0's projected (s, t) at pixel index (fx, fy):
+    :func:`softgl.core.coverage.llvmpipe_texcoords` without its branch (multiplying by 1/q = 1
+    changes nothing)."""
     f32 = np.float32
     oow = f32(1.0) / _plane(lf32, P_OOW, fx, fy, i)
     q = _plane(lf32, P_Q, fx, fy, i) * oow

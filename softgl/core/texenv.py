@@ -14,14 +14,12 @@ coordinates at the quad's reference pixel and its right and lower neighbours
 import numpy as np
 from numba import njit
 
-from .coverage import _fma32
 from .sampling import sample, cube_face, level_of_detail
 from .texture import (
-    TEX_CUBE, TEX_2D, U_ENABLED, U_SHORTCUT, SHORTCUT_NONE, SHORTCUT_MODULATE, SHORTCUT_REPLACE, U_TARGET, U_NEEDS_LOD,
-    U_COMBINE_RGB, U_COMBINE_ALPHA,
+    TEX_CUBE, U_ENABLED, U_SHORTCUT, SHORTCUT_MODULATE, SHORTCUT_REPLACE, U_TARGET, U_NEEDS_LOD, U_COMBINE_RGB, U_COMBINE_ALPHA,
     U_SRC_RGB, U_OP_RGB, U_SRC_ALPHA, U_OP_ALPHA, UF_ENV, UF_RGB_SCALE, UF_ALPHA_SCALE,
     C_REPLACE, C_MODULATE, C_ADD, C_ADD_SIGNED, C_INTERPOLATE, C_DOT3_RGB, C_DOT3_RGBA,
-    SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0, MAX_TEXTURE_UNITS, UF_MAX_ANISOTROPY,
+    SRC_PREVIOUS, SRC_PRIMARY_COLOR, SRC_CONSTANT, SRC_TEXTURE, SRC_TEXTURE0, MAX_TEXTURE_UNITS,
     OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA,
 )
 from .varyings import interpolate
@@ -240,48 +238,3 @@ def apply_textures_call(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, tex
     """:func:`apply_textures` as a called function, for the rasterizers whose fragment loops
     are not hot enough to inline it (lines and points)."""
     return apply_textures(r, g, b, a, var, ia, ib, ic, w, lods, col0, n_units, textures)
-
-
-@njit(cache=True, forceinline=True)
-def simple_unit(ui, uf):
-    """Unit 0 is a 2D texture under MODULATE or REPLACE without anisotropy: with no other
-    unit on, the triangle rasterizer textures through :func:`apply_texture_2d` in scalars.
-    The general path carries a tuple per unit, indexed by the unit's number, which LLVM
-    keeps in memory: on bench_textured_fog the raster stage ran in 104 ms that way, 80 this."""
-    return (ui[0, U_ENABLED] != 0 and ui[0, U_TARGET] == TEX_2D and ui[0, U_SHORTCUT] != SHORTCUT_NONE
-            and uf[0, UF_MAX_ANISOTROPY] <= 1.0)
-
-
-@njit(cache=True, forceinline=True)
-def texcoords_2d(planes, px, py):
-    """Unit 0's (s, t) at pixel index (px, py) (y down), as :func:`llvmpipe_texcoords`."""
-    f32 = np.float32
-    fx, fy = f32(px), f32(py)
-    oow = f32(1.0) / _fma32(planes[0, 2], fy, _fma32(planes[0, 1], fx, planes[0, 0]))
-    s = _fma32(planes[1, 2], fy, _fma32(planes[1, 1], fx, planes[1, 0])) * oow
-    t = _fma32(planes[2, 2], fy, _fma32(planes[2, 1], fx, planes[2, 0])) * oow
-    q = _fma32(planes[4, 2], fy, _fma32(planes[4, 1], fx, planes[4, 0])) * oow
-    if q != f32(1.0):
-        inv_q = f32(1.0) / q if q != f32(0.0) else f32(0.0)
-        s, t = s * inv_q, t * inv_q
-    return s, t
-
-
-@njit(cache=True, forceinline=True)
-def quad_lod_2d(planes, qx, qrow, textures):
-    """Unit 0's level of detail for the quad whose reference pixel is (qx, qrow) (y down), as
-    :func:`quad_lods_llvmpipe` computes it."""
-    s0, t0 = texcoords_2d(planes, qx, qrow)
-    s1, t1 = texcoords_2d(planes, qx + 1, qrow)
-    s2, t2 = texcoords_2d(planes, qx, qrow + 1)
-    z = np.float32(0.0)
-    return level_of_detail(textures.levels, s1 - s0, t1 - t0, z, s2 - s0, t2 - t0, z, 0, textures.ui, textures.uf)
-
-
-@njit(cache=True, forceinline=True)
-def apply_texture_2d(r, g, b, a, s, t, lod, textures):
-    """:func:`apply_textures` for a :func:`simple_unit` at (s, t) with ``lod`` (:func:`quad_lod_2d`)."""
-    c = sample(textures.texels, textures.levels, np.float64(s), np.float64(t), 0.0, lod, 0, textures.ui, textures.uf)
-    if textures.ui[0, U_SHORTCUT] == SHORTCUT_MODULATE:
-        return r * c[0], g * c[1], b * c[2], a * c[3]
-    return c

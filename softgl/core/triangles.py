@@ -40,9 +40,7 @@ from .state import (
     I_CLIP_Y1, I_FLAT, I_TWO_SIDED, I_SEPARATE_SPECULAR, I_DEPTH_TEST, I_DEPTH_WRITE, I_FOG, I_ALPHA_TEST, I_BLEND,
     I_COLOR_MASK, I_LOGIC_OP, I_STENCIL_TEST, I_FRONT_CCW, I_GBUFFER, I_OBJECT, F_COUNT, GB_OFF, GB_ONLY,
 )
-from .texenv import (
-    apply_textures, apply_texture_2d, quad_lods_llvmpipe, quad_lod_2d, simple_unit, texcoords_2d, NO_LOD, NO_LODS,
-)
+from .texenv import apply_textures, quad_lods_llvmpipe, NO_LODS
 from .texture import U_NEEDS_LOD, Textures
 from .varyings import V_FRONT, V_BACK, V_FRONT_SPEC, V_BACK_SPEC, V_FOG, PHONG_POSITION, PHONG_NORMAL, \
     PHONG_MATERIAL, interpolate, vertex_rgba
@@ -104,8 +102,6 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
     for u in range(n_units):
         need_lod = need_lod or ui[u, U_NEEDS_LOD] != 0
     lods = NO_LODS
-    lod0 = NO_LOD
-    one_unit = n_units == 1 and simple_unit(ui, textures.uf)
     sr = sg = sb = 0.0
     last = -1
     a = b = c = pv = col = spec_col = 0
@@ -166,15 +162,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
                 r, g, bl, al = llvmpipe_rgba(colour_planes, x, height - 1 - y)
                 if sep:
                     sr, sg, sb, _ = llvmpipe_rgba(spec_planes, x, height - 1 - y)
-            if one_unit:
-                # the common case in scalars: tuples indexed by a unit number stay in memory
-                key = ((np.int64(y) >> 1) << 32) | (np.int64(x) >> 1)
-                if need_lod and key != quad:
-                    quad = key
-                    lod0 = quad_lod_2d(planes, x & ~1, height - 2 - (y & ~1), textures)
-                ts, tt = texcoords_2d(planes, x, height - 1 - y)
-                r, g, bl, al = apply_texture_2d(r, g, bl, al, ts, tt, lod0, textures)
-            elif n_units:
+            if n_units:
                 key = ((np.int64(y) >> 1) << 32) | (np.int64(x) >> 1)
                 if need_lod and key != quad:
                     # The quad's reference (upper-left in llvmpipe's y-down rows), right and
