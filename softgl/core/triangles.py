@@ -293,7 +293,9 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers
 def _raster_band_spans(ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, depth, textures, color_words):
     """:func:`_raster_band` for the span path (``SHADE_ONCE`` only): the band's triangles mark
     their pixels with the depth test, then :func:`softgl.core.spans.shade_spans` shades them."""
-    bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
+    # int64 from the start: literals here made Numba compile shade_spans a second time for them
+    none, big = np.int64(-1), np.int64(1 << 30)
+    bx0, bx1, by0, by1 = big, none, big, none
     for j in range(first, end):
         x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, depth, ids, True)
         if x0 <= x1:
