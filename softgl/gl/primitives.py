@@ -2,7 +2,8 @@
 :class:`softgl.shapes.primitive.Primitive` becomes draw calls with the current state."""
 import numpy as np
 
-from ..core.pipeline import DrawCall
+from ..core.assembly import assemble, kind_of
+from ..core.pipeline import DrawCall, PIPELINE_SPLIT_MODES
 from . import _enums as E
 from . import dispatch
 from .context import CURRENT, MAX_TEXTURE_UNITS, current
@@ -36,7 +37,9 @@ def _draw_primitives(c, primitives, immediate):
     queue = E.GL_COLOR_MATERIAL not in c.enabled
     if not queue and c.pending:
         c.flush()
-    for prim in primitives:
+    v1_v3 = c.geometry_state().quads_v1_v3     # as merge_draws assembles queued draws
+    for run in _shared_vertex_runs(primitives, c.render_mode == E.GL_RENDER):
+        prim = run[-1]
         nrm = _with_current(prim.normals, c.normal)
         tex = prim.texcoords
         if tex is None:
@@ -48,7 +51,9 @@ def _draw_primitives(c, primitives, immediate):
         pos[:, :3] = prim.positions
         call = DrawCall(mode=prim.mode, positions=pos, normals=nrm, colors=color,
                         material_index=np.zeros(len(prim.positions), np.int32), elements=prim.elements,
-                        texcoords=[tex] + others, secondary_colors=extra[0], fog_coords=extra[1])
+                        texcoords=[tex] + others, secondary_colors=extra[0], fog_coords=extra[1],
+                        assembled=_assembled(run, v1_v3), assembled_v1_v3=None if v1_v3 or not any(
+                            p.mode in PIPELINE_SPLIT_MODES for p in run) else _assembled(run, True))
         if queue and prim.elements is None:
             c.queue(call)
         else:
@@ -60,6 +65,32 @@ def _draw_primitives(c, primitives, immediate):
                 c.normal = tuple(float(v) for v in prim.normals[-1])
             if prim.texcoords is not None and not np.isnan(prim.texcoords[-1, 0]):
                 c.texcoord[0] = tuple(float(v) for v in tex[-1])
+
+
+def _shared_vertex_runs(primitives, merge):
+    """The primitives in runs that one draw call can carry: with ``merge``, consecutive indexed
+    primitives over the same vertex arrays (a GLUT sphere's stacks: one strip each over one
+    array) whose modes draw one kind, so that the arrays go through the vertex stage once
+    and the pipeline runs once, not once per stack; else one primitive a run."""
+    run = []
+    for prim in primitives:
+        if run and not (merge and prim.elements is not None and run[0].elements is not None
+                        and prim.positions is run[0].positions and prim.normals is run[0].normals
+                        and prim.texcoords is run[0].texcoords and kind_of(prim.mode) == kind_of(run[0].mode)):
+            yield run
+            run = []
+        run.append(prim)
+    if run:
+        yield run
+
+
+def _assembled(run, quads_v1_v3):
+    """A run's primitives, assembled and end to end (:func:`softgl.core.assembly.assemble`);
+    None for a run of one, which the pipeline assembles itself."""
+    if len(run) == 1:
+        return None
+    parts = [assemble(p.mode, p.elements, quads_v1_v3) for p in run]
+    return tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
 
 
 def _with_current(rows, value):

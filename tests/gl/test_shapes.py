@@ -137,3 +137,49 @@ def test_glu_quadrics_face_outward():
         t = triangles(p)
         a, b, c = (p.positions[t[:, k]] for k in range(3))
         assert (np.cross(b - a, c - a)[:, 2] >= -1e-9).all()
+
+
+@pytest.mark.parametrize("name", ["sphere", "cone", "cylinder", "torus", "sphere as stippled lines"])
+def test_a_shapes_stacks_go_down_the_pipeline_as_one_draw(monkeypatch, name):
+    """The stacks of a shape, each an indexed strip over the shape's one vertex array, are
+    one draw call (the vertex stage and the pipeline run once), with the pixels of one draw
+    per stack."""
+    from softgl.gl import context, primitives
+
+    def draw(GL):
+        GL.glClearColor(0.1, 0.1, 0.15, 1)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glEnable(GL.GL_LIGHTING)
+        GL.glEnable(GL.GL_LIGHT0)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glTranslatef(0, 0, -3.5)
+        GL.glRotatef(35, 1, 1, 0)
+        if name == "sphere as stippled lines":     # the edge and stipple-restart flags of each stack
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
+            GL.glEnable(GL.GL_LINE_STIPPLE)
+            GL.glLineStipple(1, 0x0F0F)
+            sglut.glutSolidSphere(1.0, 12, 9)
+        else:
+            {"sphere": lambda: sglut.glutSolidSphere(1.0, 16, 12), "cone": lambda: sglut.glutSolidCone(0.8, 1.5, 12, 5),
+             "cylinder": lambda: sglut.glutSolidCylinder(0.7, 1.2, 12, 4),
+             "torus": lambda: sglut.glutSolidTorus(0.3, 0.8, 10, 16)}[name]()
+
+    draws = []
+    real = context.draw
+
+    def counted(*args, **kwargs):
+        draws.append(1)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(context, "draw", counted)
+    merged = render_softgl(draw, 96, 72)
+    n_merged = len(draws)
+    real_runs = primitives._shared_vertex_runs
+    monkeypatch.setattr(primitives, "_shared_vertex_runs", lambda prims, merge: real_runs(prims, False))
+    draws.clear()
+    apart = render_softgl(draw, 96, 72)
+    assert len(draws) > n_merged
+    assert np.array_equal(merged, apart)
+    assert len(np.unique(merged.reshape(-1, 4), axis=0)) > 10
