@@ -4,7 +4,7 @@ The scalar fragment loop (:func:`softgl.core.triangles._shade`) handles every dr
 draws most programs make take this path instead: the depth test decides alone which
 fragment a pixel keeps (``SHADE_ONCE``), colours are smooth-shaded (not flat, not Phong),
 there is no secondary colour and no G-buffer, and at most unit 0 textures, a 2D texture
-under MODULATE or REPLACE, REPEAT or CLAMP_TO_EDGE on both axes, without anisotropy, whose
+under MODULATE or REPLACE (of any base format), REPEAT or CLAMP_TO_EDGE on both axes, without anisotropy, whose
 minification and magnification filters are both LINEAR-kind or both NEAREST-kind
 (:func:`span_shadable`).
 
@@ -38,9 +38,9 @@ from .state import (
 )
 from .texture import (
     LINEAR, LINEAR_MIPMAP_LINEAR, LINEAR_MIPMAP_NEAREST, NEAREST, NEAREST_MIPMAP_LINEAR, NEAREST_MIPMAP_NEAREST,
-    SHORTCUT_MODULATE, SHORTCUT_REPLACE, TEX_2D, U_ENABLED, U_LAST_LEVEL, U_LEVEL_ROW, U_MAG_FILTER, U_MIN_FILTER,
-    U_NEEDS_LOD, U_SHORTCUT, U_TARGET, U_WRAP_S, U_WRAP_T, UF_LOD_BIAS, UF_MAX_ANISOTROPY, UF_MAX_LOD, UF_MIN_LOD,
-    WRAP_CLAMP_TO_EDGE, WRAP_REPEAT,
+    SHORTCUT_MODULATE, SHORTCUT_MODULATE_RGB, SHORTCUT_REPLACE, SHORTCUT_REPLACE_RGB, TEX_2D, U_ENABLED,
+    U_LAST_LEVEL, U_LEVEL_ROW, U_MAG_FILTER, U_MIN_FILTER, U_NEEDS_LOD, U_SHORTCUT, U_TARGET, U_WRAP_S, U_WRAP_T,
+    UF_LOD_BIAS, UF_MAX_ANISOTROPY, UF_MAX_LOD, UF_MIN_LOD, WRAP_CLAMP_TO_EDGE, WRAP_REPEAT,
 )
 from .varyings import V_BACK, V_FOG, V_FRONT
 
@@ -81,7 +81,7 @@ def span_shadable(ist, ui, uf):
         return True
     if n_units != 1 or not ui[0, U_ENABLED] or ui[0, U_TARGET] != TEX_2D or uf[0, UF_MAX_ANISOTROPY] > 1.0:
         return False
-    if ui[0, U_SHORTCUT] not in (SHORTCUT_MODULATE, SHORTCUT_REPLACE):
+    if ui[0, U_SHORTCUT] not in (SHORTCUT_MODULATE, SHORTCUT_REPLACE, SHORTCUT_MODULATE_RGB, SHORTCUT_REPLACE_RGB):
         return False
     if ui[0, U_WRAP_S] not in (WRAP_REPEAT, WRAP_CLAMP_TO_EDGE) or ui[0, U_WRAP_T] not in (WRAP_REPEAT,
                                                                                            WRAP_CLAMP_TO_EDGE):
@@ -321,14 +321,24 @@ def _texture(n, ui, levels, texels, lf32, lf, li):
             for k in range(4):
                 c = lf[L_TR + k, i]
                 lf[L_TR + k, i] = c if f == 0.0 else c + f * (lf[L_UR + k, i] - c)
-    if ui[0, U_SHORTCUT] == SHORTCUT_MODULATE:
+    shortcut = ui[0, U_SHORTCUT]
+    if shortcut == SHORTCUT_MODULATE:
         for i in range(n):
             for k in range(4):
                 lf[L_R + k, i] = lf[L_R + k, i] * lf[L_TR + k, i]
-    else:
+    elif shortcut == SHORTCUT_REPLACE:
         for i in range(n):
             for k in range(4):
                 lf[L_R + k, i] = lf[L_TR + k, i]
+    else:
+        # the *_RGB shortcuts as the scalar loop's combiner computes them: each result clamped,
+        # the alpha the previous one's
+        modulate = shortcut == SHORTCUT_MODULATE_RGB
+        for i in range(n):
+            for k in range(3):
+                t = lf[L_TR + k, i]
+                lf[L_R + k, i] = _clamp01(lf[L_R + k, i] * t if modulate else t)
+            lf[L_A, i] = _clamp01(lf[L_A, i])
 
 
 @njit(cache=True, forceinline=True, error_model="numpy")

@@ -60,7 +60,9 @@ SRC_TEXTURE0 = 4        # + n: the texel of unit n
 OP_SRC_COLOR, OP_ONE_MINUS_SRC_COLOR, OP_SRC_ALPHA, OP_ONE_MINUS_SRC_ALPHA = range(4)
 
 # Combiner setups the kernel computes directly (the common legacy modes)
-SHORTCUT_NONE, SHORTCUT_MODULATE, SHORTCUT_REPLACE = range(3)
+# (the *_RGB ones: colour modulated or replaced, the previous alpha kept, as GL_MODULATE and
+# GL_REPLACE treat RGB and luminance textures; the scalar loop runs them as combiners)
+SHORTCUT_NONE, SHORTCUT_MODULATE, SHORTCUT_REPLACE, SHORTCUT_MODULATE_RGB, SHORTCUT_REPLACE_RGB = range(5)
 
 # Legacy environment modes
 ENV_REPLACE, ENV_MODULATE, ENV_DECAL, ENV_BLEND, ENV_ADD, ENV_COMBINE = range(6)
@@ -329,7 +331,8 @@ EMPTY_LEVELS = np.zeros((1, 4), np.int64)
 
 def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
     """SHORTCUT_MODULATE for previous x texel in all four channels, SHORTCUT_REPLACE for
-    the texel in all four, else SHORTCUT_NONE (the general combiner)."""
+    the texel in all four, SHORTCUT_MODULATE_RGB / SHORTCUT_REPLACE_RGB for the same in
+    colour with the previous alpha kept, else SHORTCUT_NONE (the general combiner)."""
     if env.rgb_scale != 1.0 or env.alpha_scale != 1.0:
         return SHORTCUT_NONE
     colour_ops = op_rgb[:2] == (OP_SRC_COLOR, OP_SRC_COLOR) and op_a[:2] == (OP_SRC_ALPHA, OP_SRC_ALPHA)
@@ -338,6 +341,12 @@ def _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env):
         return SHORTCUT_MODULATE
     if mode_rgb == mode_a == C_REPLACE and colour_ops and src_rgb[0] == src_a[0] == SRC_TEXTURE:
         return SHORTCUT_REPLACE
+    keeps_alpha = mode_a == C_REPLACE and src_a[0] == SRC_PREVIOUS and op_a[0] == OP_SRC_ALPHA
+    if keeps_alpha and mode_rgb == C_MODULATE and op_rgb[:2] == (OP_SRC_COLOR, OP_SRC_COLOR) and set(
+            src_rgb[:2]) == {SRC_PREVIOUS, SRC_TEXTURE}:
+        return SHORTCUT_MODULATE_RGB
+    if keeps_alpha and mode_rgb == C_REPLACE and op_rgb[0] == OP_SRC_COLOR and src_rgb[0] == SRC_TEXTURE:
+        return SHORTCUT_REPLACE_RGB
     return SHORTCUT_NONE
 
 

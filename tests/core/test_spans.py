@@ -15,9 +15,9 @@ from softgl.core.texture import Textures
 W, H = 120, 90
 
 
-def _texture(GL, min_filter, mag_filter, wrap):
-    """A 32x32 RGBA texture of coloured cells with hand-made mip levels (each a colour of
-    its own, so that a wrong level shows)."""
+def _texture(GL, min_filter, mag_filter, wrap, fmt="GL_RGBA"):
+    """A 32x32 texture of random texels (RGBA, RGB or luminance) with hand-made mip levels
+    (each random on its own, so that a wrong level shows)."""
     tex = GL.glGenTextures(1)
     GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
     size, level = 32, 0
@@ -25,7 +25,11 @@ def _texture(GL, min_filter, mag_filter, wrap):
     while size >= 1:
         img = rng.integers(0, 256, (size, size, 4), dtype=np.uint8)
         img[..., 3] = rng.integers(96, 256, (size, size), dtype=np.uint8)
-        GL.glTexImage2D(GL.GL_TEXTURE_2D, level, GL.GL_RGBA, size, size, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, img)
+        channels = {"GL_RGBA": 4, "GL_RGB": 3, "GL_LUMINANCE": 1}[fmt]
+        data = np.ascontiguousarray(img[..., :channels])
+        GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, level, getattr(GL, fmt), size, size, 0, getattr(GL, fmt),
+                        GL.GL_UNSIGNED_BYTE, data)
         size //= 2
         level += 1
     GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, min_filter)
@@ -35,7 +39,7 @@ def _texture(GL, min_filter, mag_filter, wrap):
 
 
 def scene(GL, textured=True, min_filter=None, mag_filter=None, wrap=None, env=None, fog=None, depth=True,
-          two_sided=False, projective=False, extra=None):
+          two_sided=False, projective=False, extra=None, fmt="GL_RGBA"):
     """A lit, textured floor in perspective (magnified near, minified far, texture
     coordinates well outside [0, 1]) and a tilted quad seen from both sides."""
     GL.glClearColor(0.2, 0.25, 0.3, 1)
@@ -61,7 +65,7 @@ def scene(GL, textured=True, min_filter=None, mag_filter=None, wrap=None, env=No
         GL.glFogfv(GL.GL_FOG_COLOR, (0.5, 0.6, 0.7, 1))
     if textured:
         GL.glEnable(GL.GL_TEXTURE_2D)
-        _texture(GL, min_filter, mag_filter, wrap)
+        _texture(GL, min_filter, mag_filter, wrap, fmt)
         GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, env)
     if extra is not None:
         extra(GL)
@@ -143,6 +147,9 @@ CASES = {
     **{f"filter {name}": dict(filters=name) for name in FILTERS},
     **{f"wrap {name}": dict(wrap=name) for name in WRAPS},
     "replace": dict(env="GL_REPLACE"),
+    "rgb texture": dict(fmt="GL_RGB"),
+    "rgb texture, replace": dict(fmt="GL_RGB", env="GL_REPLACE"),
+    "luminance texture": dict(fmt="GL_LUMINANCE", fog=None),
     "no fog": dict(fog=None),
     "linear fog": dict(fog="GL_LINEAR"),
     "exp2 fog": dict(fog="GL_EXP2"),
@@ -164,7 +171,7 @@ def test_span_path_draws_the_scalar_paths_pixels(case):
 
 
 @pytest.mark.parametrize("case", ["filter linear_mipmap_linear", "filter nearest_mipmap_nearest", "wrap clamp_to_edge",
-                                  "two-sided lighting", "no depth test"])
+                                  "two-sided lighting", "no depth test", "rgb texture"])
 def test_span_path_draws_as_mesa_draws(compare, case):
     compare(_draw(**CASES[case]), W, H)
 
