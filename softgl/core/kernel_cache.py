@@ -208,8 +208,9 @@ class _Progress(event.Listener):
             return
         if self.cached_before is None:
             self.cached_before, self.total = cache_status()
-            print(f"softgl: compiling rendering kernels for this machine, once (about a minute for all of "
-                  f"them on two cores; later runs load them from {kernel_cache_dir()})", file=sys.stderr, flush=True)
+            print(f"softgl: compiling rendering kernels for this machine, once (a minute or two on two cores; "
+                  f"each line counts against all {self.total} of softgl's kernels, of which a program compiles "
+                  f"those it uses; later runs load them from {kernel_cache_dir()})", file=sys.stderr, flush=True)
         self.started.add(name)
         n = min(self.cached_before + len(self.started), self.total)
         print(f"softgl: compiling kernel {n}/{self.total} ({dispatcher.py_func.__name__}) ...",
