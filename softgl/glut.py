@@ -912,6 +912,29 @@ def glutStrokeHeight(font):
 
 # --- shapes (softgl.shapes.glut_solids) ----------------------------------------------
 
+_SHAPES = {}             # (maker, arguments) -> the primitives it made (nothing writes them)
+_MAX_SHAPES = 256
+
+
+def _shape(make, *args, **kwargs):
+    """``make(*args, **kwargs)``, a shape's primitives, made once for each set of arguments:
+    a program that draws the same shapes every frame reuses them. (Their arrays are not
+    flagged read-only: a read-only array is another type to the kernels, another compile.)
+    Unhashable arguments (a sponge's offset list) make the shape anew."""
+    try:
+        key = (make, args, tuple(sorted(kwargs.items())))
+        hash(key)
+    except TypeError:
+        return make(*args, **kwargs)
+    found = _SHAPES.get(key)
+    if found is None:
+        found = make(*args, **kwargs)
+        if len(_SHAPES) >= _MAX_SHAPES:
+            _SHAPES.clear()
+        _SHAPES[key] = found
+    return found
+
+
 def _draw(primitives, texcoords=False):
     """Draw a shape as freeglut does: from its client arrays, which it then disables."""
     gl.draw_primitives(primitives)
@@ -922,68 +945,68 @@ def _draw(primitives, texcoords=False):
 
 
 def glutSolidSphere(radius, slices, stacks):
-    _draw(glut_solids.sphere(radius, slices, stacks))
+    _draw(_shape(glut_solids.sphere, radius, slices, stacks))
 
 
 def glutWireSphere(radius, slices, stacks):
-    _draw(glut_solids.sphere(radius, slices, stacks, wire=True))
+    _draw(_shape(glut_solids.sphere, radius, slices, stacks, wire=True))
 
 
 def glutSolidCube(size):
-    _draw(glut_solids.cube(size))
+    _draw(_shape(glut_solids.cube, size))
 
 
 def glutWireCube(size):
-    _draw(glut_solids.cube(size, wire=True))
+    _draw(_shape(glut_solids.cube, size, wire=True))
 
 
 def glutSolidCone(base, height, slices, stacks):
-    _draw(glut_solids.cone(base, height, slices, stacks))
+    _draw(_shape(glut_solids.cone, base, height, slices, stacks))
 
 
 def glutWireCone(base, height, slices, stacks):
-    _draw(glut_solids.cone(base, height, slices, stacks, wire=True))
+    _draw(_shape(glut_solids.cone, base, height, slices, stacks, wire=True))
 
 
 def glutSolidCylinder(radius, height, slices, stacks):
-    _draw(glut_solids.cylinder(radius, height, slices, stacks))
+    _draw(_shape(glut_solids.cylinder, radius, height, slices, stacks))
 
 
 def glutWireCylinder(radius, height, slices, stacks):
-    _draw(glut_solids.cylinder(radius, height, slices, stacks, wire=True))
+    _draw(_shape(glut_solids.cylinder, radius, height, slices, stacks, wire=True))
 
 
 def glutSolidTorus(inner_radius, outer_radius, sides, rings):
-    _draw(glut_solids.torus(inner_radius, outer_radius, sides, rings))
+    _draw(_shape(glut_solids.torus, inner_radius, outer_radius, sides, rings))
 
 
 def glutWireTorus(inner_radius, outer_radius, sides, rings):
-    _draw(glut_solids.torus(inner_radius, outer_radius, sides, rings, wire=True))
+    _draw(_shape(glut_solids.torus, inner_radius, outer_radius, sides, rings, wire=True))
 
 
 def glutSolidTeapot(size):
     """The Utah teapot as freeglut 3 tessellates it, with its texture coordinates."""
-    _draw(glut_solids.teapot(size), texcoords=True)
+    _draw(_shape(glut_solids.teapot, size), texcoords=True)
 
 
 def glutWireTeapot(size):
-    _draw(glut_solids.teapot(size, wire=True))
+    _draw(_shape(glut_solids.teapot, size, wire=True))
 
 
 def glutSolidTeacup(size):
-    _draw(glut_solids.teacup(size), texcoords=True)
+    _draw(_shape(glut_solids.teacup, size), texcoords=True)
 
 
 def glutWireTeacup(size):
-    _draw(glut_solids.teacup(size, wire=True))
+    _draw(_shape(glut_solids.teacup, size, wire=True))
 
 
 def glutSolidTeaspoon(size):
-    _draw(glut_solids.teaspoon(size), texcoords=True)
+    _draw(_shape(glut_solids.teaspoon, size), texcoords=True)
 
 
 def glutWireTeaspoon(size):
-    _draw(glut_solids.teaspoon(size, wire=True))
+    _draw(_shape(glut_solids.teaspoon, size, wire=True))
 
 
 def _polyhedron(make):
@@ -1003,11 +1026,11 @@ glutSolidRhombicDodecahedron, glutWireRhombicDodecahedron = _polyhedron(glut_sol
 
 
 def glutSolidSierpinskiSponge(num_levels, offset, scale):
-    _draw(glut_solids.sierpinski_sponge(num_levels, offset, scale))
+    _draw(_shape(glut_solids.sierpinski_sponge, num_levels, offset, scale))
 
 
 def glutWireSierpinskiSponge(num_levels, offset, scale):
-    _draw(glut_solids.sierpinski_sponge(num_levels, offset, scale, wire=True))
+    _draw(_shape(glut_solids.sierpinski_sponge, num_levels, offset, scale, wire=True))
 
 
 __all__ = [n for n in dir() if n.startswith(("glut", "GLUT"))]

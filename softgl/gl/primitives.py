@@ -84,13 +84,27 @@ def _shared_vertex_runs(primitives, merge):
         yield run
 
 
+_ASSEMBLED = {}          # (id of a run's first primitive, quads_v1_v3) -> (the run, its primitives)
+_MAX_ASSEMBLED = 256
+
+
 def _assembled(run, quads_v1_v3):
     """A run's primitives, assembled and end to end (:func:`softgl.core.assembly.assemble`);
-    None for a run of one, which the pipeline assembles itself."""
+    None for a run of one, which the pipeline assembles itself. Remembered for the same run
+    of primitive objects (softgl.glut keeps its shapes', which come back every frame); the
+    pipeline only reads the arrays."""
     if len(run) == 1:
         return None
+    key = (id(run[0]), quads_v1_v3)
+    hit = _ASSEMBLED.get(key)
+    if hit is not None and len(hit[0]) == len(run) and all(a is b for a, b in zip(hit[0], run)):
+        return hit[1]
     parts = [assemble(p.mode, p.elements, quads_v1_v3) for p in run]
-    return tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
+    result = tuple(np.concatenate([part[k] for part in parts]) for k in range(3))
+    if len(_ASSEMBLED) >= _MAX_ASSEMBLED:
+        _ASSEMBLED.clear()
+    _ASSEMBLED[key] = (tuple(run), result)     # the run is kept alive with it: its ids stay its own
+    return result
 
 
 def _with_current(rows, value):

@@ -183,3 +183,34 @@ def test_a_shapes_stacks_go_down_the_pipeline_as_one_draw(monkeypatch, name):
     assert len(draws) > n_merged
     assert np.array_equal(merged, apart)
     assert len(np.unique(merged.reshape(-1, 4), axis=0)) > 10
+
+
+def test_a_shape_drawn_again_reuses_its_primitives_and_their_assembly():
+    """A GLUT shape is made once per set of arguments and its stacks assembled once: the
+    second frame draws from the same objects, and the same pixels, clipped by the near plane."""
+    from softgl import gl
+    from softgl.gl import primitives
+
+    def frame():
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0, 0, -2.2)          # the sphere crosses the near plane: clipping runs
+        sglut.glutSolidSphere(1.0, 16, 12)
+        gl.glFinish()
+        return gl.read_image().copy()
+
+    gl.create_context(96, 72)
+    first = frame()
+    made = sglut._shape(glut_solids.sphere, 1.0, 16, 12)
+    assembled = primitives._ASSEMBLED[(id(made[0]), False)][1]
+    again = frame()
+    assert sglut._shape(glut_solids.sphere, 1.0, 16, 12) is made
+    assert primitives._ASSEMBLED[(id(made[0]), False)][1] is assembled
+    assert np.array_equal(first, again) and len(np.unique(first.reshape(-1, 4), axis=0)) > 10
