@@ -268,20 +268,32 @@ def _raster_band(ylo, yhi, first, end, items, ids, win, fix, var, tris, prov, is
             bx0, bx1, by0, by1 = 1 << 30, -1, 1 << 30, -1
 
 
+# the band geometry both rasterizer kernels share (inlined into their parallel loops)
+@njit(cache=True, inline="always")
+def _band_buffer(ist, band_h):
+    """A chunk's band-sized buffer of triangle indices, unmarked (-1)."""
+    return np.full((band_h, ist[I_CLIP_X1] - ist[I_CLIP_X0]), -1, np.int32)
+
+
+@njit(cache=True, inline="always")
+def _band_rows(ist, band, band_h):
+    """The rows [ylo, yhi) of band ``band`` of the clip rectangle."""
+    ylo = ist[I_CLIP_Y0] + band * band_h
+    return ylo, min(ylo + band_h, ist[I_CLIP_Y1])
+
+
 @njit(cache=True, parallel=True)
 def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers, nchunks, band_h, textures, lighting,
                       mode, gb):
     """Each chunk owns an interleaved set of bands and one buffer of triangle indices."""
-    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
-    width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
-        ids = np.full((band_h, width), -1, np.int32)
+        ids = _band_buffer(ist, band_h)
         for band in range(chunk, nbands, nchunks):
             if start[band] < start[band + 1]:
-                ylo = cy0 + band * band_h
-                _raster_band(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix, var,
-                             tris, prov, ist, fst, buffers, textures, lighting, mode, gb)
+                ylo, yhi = _band_rows(ist, band, band_h)
+                _raster_band(ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris, prov, ist, fst,
+                             buffers, textures, lighting, mode, gb)
 
 
 # The span path's own two kernels, not a mode of the two above: a kernel compiles with all it
@@ -309,16 +321,14 @@ def _raster_triangles_spans(win, fix, var, tris, start, items, ist, fst, depth, 
                             color_words):
     """:func:`_raster_triangles` for the span path; ``depth`` is the depth plane, ``color_words``
     the colour plane as ``(H, W)`` RGBA words."""
-    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
-    width = ist[I_CLIP_X1] - ist[I_CLIP_X0]
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
-        ids = np.full((band_h, width), -1, np.int32)
+        ids = _band_buffer(ist, band_h)
         for band in range(chunk, nbands, nchunks):
             if start[band] < start[band + 1]:
-                ylo = cy0 + band * band_h
-                _raster_band_spans(ylo, min(ylo + band_h, cy1), start[band], start[band + 1], items, ids, win, fix,
-                                   var, tris, ist, fst, depth, textures, color_words)
+                ylo, yhi = _band_rows(ist, band, band_h)
+                _raster_band_spans(ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris, ist, fst,
+                                   depth, textures, color_words)
 
 
 def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):

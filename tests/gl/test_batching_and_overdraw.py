@@ -156,7 +156,7 @@ def test_deferred_and_forward_shading_give_the_same_pixels(monkeypatch):
     """The same program through the three paths of the band rasterizer (each fragment
     shaded, each pixel's last shaded once in scalars, and in spans) gives identical images."""
     from softgl import gl
-    from softgl.core import spans, triangles
+    from softgl.core import triangles
 
     chosen = []
     real_mode, real_shadable = triangles.fragment_mode, triangles.span_shadable

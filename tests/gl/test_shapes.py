@@ -21,6 +21,7 @@ from softgl.shapes.primitive import triangles
 
 from ..conftest import assert_images_match, render_softgl
 from . import shape_programs
+from .programs import setup_3d
 
 HERE = Path(__file__).resolve().parent
 
@@ -147,15 +148,9 @@ def test_a_shapes_stacks_go_down_the_pipeline_as_one_draw(monkeypatch, name):
     from softgl.gl import context, primitives
 
     def draw(GL):
-        GL.glClearColor(0.1, 0.1, 0.15, 1)
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
-        GL.glEnable(GL.GL_DEPTH_TEST)
+        setup_3d(GL, distance=3.5)
         GL.glEnable(GL.GL_LIGHTING)
         GL.glEnable(GL.GL_LIGHT0)
-        GL.glMatrixMode(GL.GL_PROJECTION)
-        GL.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
-        GL.glMatrixMode(GL.GL_MODELVIEW)
-        GL.glTranslatef(0, 0, -3.5)
         GL.glRotatef(35, 1, 1, 0)
         if name == "sphere as stippled lines":     # the edge and stipple-restart flags of each stack
             GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_LINE)
@@ -192,16 +187,9 @@ def test_a_shape_drawn_again_reuses_its_primitives_and_their_assembly():
     from softgl.gl import primitives
 
     def frame():
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
-        gl.glEnable(gl.GL_DEPTH_TEST)
+        setup_3d(gl, distance=2.2)           # the sphere crosses the near plane: clipping runs
         gl.glEnable(gl.GL_LIGHTING)
         gl.glEnable(gl.GL_LIGHT0)
-        gl.glMatrixMode(gl.GL_PROJECTION)
-        gl.glLoadIdentity()
-        gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 20)
-        gl.glMatrixMode(gl.GL_MODELVIEW)
-        gl.glLoadIdentity()
-        gl.glTranslatef(0, 0, -2.2)          # the sphere crosses the near plane: clipping runs
         sglut.glutSolidSphere(1.0, 16, 12)
         gl.glFinish()
         return gl.read_image().copy()
