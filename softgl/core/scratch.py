@@ -14,8 +14,13 @@ import numpy as np
 _local = threading.local()
 
 
-def array(name, shape, dtype=np.float64):
-    """An uninitialised C-contiguous array of ``shape`` and ``dtype`` from buffer ``name``."""
+def array(name, shape, dtype=np.float64, room=0):
+    """An uninitialised C-contiguous array of ``shape`` and ``dtype`` from buffer ``name``.
+
+    ``room``: rows after the array's own that a new buffer allocates too, for
+    :func:`with_rows` to fill without a copy while the array is still in use. Rows never
+    written are never resident: the room costs address space, not memory.
+    """
     pool = getattr(_local, "pool", None)
     if pool is None:
         pool = _local.pool = {}
@@ -23,7 +28,8 @@ def array(name, shape, dtype=np.float64):
     count = int(np.prod(shape))
     buf = pool.get(name)
     if buf is None or buf.dtype != dtype or buf.size < count:
-        buf = pool[name] = np.empty(max(count, 1), dtype)
+        row = count // shape[0] if np.ndim(shape) and shape[0] else 0
+        buf = pool[name] = np.empty(max(count + room * row, 1), dtype)
     return buf[:count].reshape(shape)
 
 

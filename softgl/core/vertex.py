@@ -201,8 +201,11 @@ def run_vertex_stage(p_object, normals, colors, material_index, eye_from_object,
     width, tex_column = varying_width(lighting.long_varyings or colour_sum, n_tex, block)
     width += n_extra
     p_eye = scratch.array("p_eye", (n, 4))
-    p_clip = scratch.array("p_clip", (n, 4))
-    var = scratch.array("var", (n, width))
+    # room for the vertices clipping makes: appending them to a full buffer would copy it
+    # while the draw still holds the old one, 145 MB more at the peak of a 2M-vertex draw
+    room = n // 4 + 64
+    p_clip = scratch.array("p_clip", (n, 4), room=room)
+    var = scratch.array("var", (n, width), room=room)
     nm = normal_matrix(eye_from_object, rescale and not normalize)
     # one version of the kernel: every input C-ordered float64 / int32, whatever the caller had
     p_object, normals, colors = (np.ascontiguousarray(a, np.float64) for a in (p_object, normals, colors))

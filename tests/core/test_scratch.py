@@ -36,3 +36,35 @@ def test_with_rows_of_a_view_past_the_start_copies():
     out = scratch.with_rows(tail, 5)
     assert out.shape == (95, 2) and (out[:90] == 3.0).all()
     assert out.__array_interface__["data"][0] != a.__array_interface__["data"][0]
+
+
+def test_room_lets_the_first_draw_append_without_a_copy():
+    scratch.release()
+    a = scratch.array("t_room", (1000, 5), room=250)
+    a[:] = 1.0
+    out = scratch.with_rows(a, 250)                  # within the room: the same memory
+    assert out.__array_interface__["data"][0] == a.__array_interface__["data"][0]
+    assert out.shape == (1250, 5) and (out[:1000] == 1.0).all()
+    past = scratch.with_rows(a, 251)                 # past it: a larger buffer
+    assert past.__array_interface__["data"][0] != a.__array_interface__["data"][0]
+    assert (past[:1000] == 1.0).all()
+
+
+def test_a_first_draw_appends_clipped_vertices_without_growing_its_buffers():
+    from softgl import gl
+    gl.create_context(64, 64)
+    scratch.release()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glBegin(gl.GL_TRIANGLES)                      # crosses the near plane: clipping makes vertices
+    for x, y, z in ((-1, -1, -0.5), (1, -1, -5), (0, 1, -5)):
+        gl.glVertex3f(x, y, z)
+    gl.glEnd()
+    gl.glFinish()
+    pool = scratch._local.pool
+    assert pool["clip_var"].size > 0                 # the draw did clip
+    # the vertex stage's buffer, 3 rows and its room, not one regrown to the rows used
+    assert pool["p_clip"].size == 4 * (3 + 64)
