@@ -54,6 +54,8 @@ class Framebuffer:
     Row 0 is the bottom row, as GL's window coordinates count.
     """
 
+    has_alpha = True    # False for a framebuffer object drawing into an RGB image: alpha is not written
+
     def __init__(self, width, height):
         width, height = int(width), int(height)
         if width <= 0 or height <= 0:

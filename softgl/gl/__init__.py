@@ -29,6 +29,7 @@ from .pixel_transfer import *  # noqa: F401,F403
 from .drawpixels import *  # noqa: F401,F403
 from .accum import *  # noqa: F401,F403
 from .draw_buffers import *  # noqa: F401,F403
+from .framebuffer_objects import *  # noqa: F401,F403
 from .raster import *  # noqa: F401,F403
 from .queries import *  # noqa: F401,F403
 from .textures.objects import *  # noqa: F401,F403

@@ -132,6 +132,8 @@ class Context:
 
     def __init__(self, width, height):
         self._fb = Framebuffer(width, height)
+        self.fbo = None             # softgl.gl.framebuffer_objects state, made on first use
+        self.fbo_incomplete = False  # an incomplete framebuffer object is bound for drawing
         self.owner_thread = None    # the thread it is current in; see softgl.gl.make_current
         self.pending = []           # glBegin/glEnd draws not yet drawn; see queue()
         self.pending_vertices = 0
@@ -326,7 +328,7 @@ class Context:
         sf, sref, smask = self.stencil_func
         return cs.RasterState(
             clip_rect=self.draw_rect(),
-            depth_test=E.GL_DEPTH_TEST in en,
+            depth_test=E.GL_DEPTH_TEST in en and (self.fbo is None or self._fbo_has("depth")),
             depth_func=COMPARE_FUNCS[self.depth_func],
             depth_write=self.depth_mask,
             flat=self.shade_model == E.GL_FLAT,
@@ -338,14 +340,14 @@ class Context:
             fog=FOG_MODES[self.fog_mode] if E.GL_FOG in en else cs.FOG_OFF,
             fog_color=tuple(self.fog_color), fog_start=self.fog_start, fog_end=self.fog_end,
             fog_density=self.fog_density,
-            color_mask=self.color_mask,
+            color_mask=self.color_mask if self._fb.has_alpha else self.color_mask[:3] + (False,),
             blend=E.GL_BLEND in en,
             blend_src_rgb=BLEND_FACTORS[self.blend_func[0]], blend_dst_rgb=BLEND_FACTORS[self.blend_func[1]],
             blend_src_alpha=BLEND_FACTORS[self.blend_func[2]], blend_dst_alpha=BLEND_FACTORS[self.blend_func[3]],
             blend_eq_rgb=BLEND_EQUATIONS[self.blend_equation[0]], blend_eq_alpha=BLEND_EQUATIONS[self.blend_equation[1]],
             blend_color=self.blend_color,
             alpha_test=E.GL_ALPHA_TEST in en, alpha_func=COMPARE_FUNCS[self.alpha_func[0]], alpha_ref=self.alpha_func[1],
-            stencil_test=E.GL_STENCIL_TEST in en, stencil_func=COMPARE_FUNCS[sf], stencil_ref=sref,
+            stencil_test=E.GL_STENCIL_TEST in en and (self.fbo is None or self._fbo_has("stencil")), stencil_func=COMPARE_FUNCS[sf], stencil_ref=sref,
             stencil_value_mask=smask & 0xFF, stencil_write_mask=self.stencil_writemask & 0xFF,
             stencil_ops=tuple(STENCIL_OPS[o] for o in self.stencil_op),
             offset_enables=(E.GL_POLYGON_OFFSET_FILL in en, E.GL_POLYGON_OFFSET_LINE in en,
@@ -429,6 +431,8 @@ class Context:
                 record(self, call, materials)
             except np.linalg.LinAlgError:
                 pass        # a non-finite transform: every vertex is clipped away, nothing is reported
+        elif self.fbo is not None and self.drawing_nowhere():
+            return
         elif not (np.isfinite(self.modelview).all() and np.isfinite(self.projection).all()):
             # a NaN or inf in a transform makes every vertex's clip position non-finite, which
             # GL's clipping discards (Mesa draws nothing); the rasterizer is never given them
@@ -451,6 +455,19 @@ class Context:
                     return
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
+
+    def drawing_nowhere(self):
+        """With a framebuffer object bound: bring its planes up to date, and whether it is
+        incomplete (then GL_INVALID_FRAMEBUFFER_OPERATION is set, and nothing is drawn)."""
+        from .framebuffer_objects import refresh
+        refresh(self)
+        if self.fbo_incomplete:
+            self.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
+        return self.fbo_incomplete
+
+    def _fbo_has(self, plane):
+        from . import framebuffer_objects
+        return (framebuffer_objects.has_depth if plane == "depth" else framebuffer_objects.has_stencil)(self)
 
     def track_color_material(self, rgba):
         """GL_COLOR_MATERIAL: the chosen material parameter follows the current colour."""

@@ -121,7 +121,12 @@ def _check(c, name):
 def glDrawBuffer(c, mode):
     """Choose the colour buffer(s) drawn into: GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT,
     GL_FRONT_LEFT, GL_BACK_LEFT or GL_NONE (a right or aux buffer: GL_INVALID_OPERATION)."""
-    if _check(c, mode):
+    if c.fbo is not None and c.fbo.installed is not None:
+        if mode not in BUFFER_NAMES and not E.GL_COLOR_ATTACHMENT0 <= mode < E.GL_COLOR_ATTACHMENT0 + 8:
+            return invalid_enum(c)
+        from .framebuffer_objects import set_buffer
+        set_buffer(c, "draw", mode)
+    elif _check(c, mode):
         color_buffers(c)
         c.draw_buffer = mode
         select_buffers(c)
@@ -130,14 +135,25 @@ def glDrawBuffer(c, mode):
 @glfunc()
 def glReadBuffer(c, mode):
     """Choose the colour buffer glReadPixels, glCopyPixels, glCopyTexImage and glAccum read."""
-    if _check(c, mode):
+    if c.fbo is not None and c.fbo.installed is not None:
+        if mode not in BUFFER_NAMES and not E.GL_COLOR_ATTACHMENT0 <= mode < E.GL_COLOR_ATTACHMENT0 + 8:
+            return invalid_enum(c)
+        from .framebuffer_objects import set_buffer
+        set_buffer(c, "read", mode)
+    elif _check(c, mode):
         color_buffers(c)
         c.read_buffer = mode
 
 
 def read_color_plane(c):
-    """The ``(H, W, 4) uint8`` plane of the read buffer (zeros under GL_NONE)."""
+    """The ``(H, W, 4) uint8`` plane of the read buffer (zeros under GL_NONE), of the
+    framebuffer object bound for reading if one is (:mod:`softgl.gl.framebuffer_objects`)."""
     fb = c.fb
+    if c.fbo is not None:
+        from .framebuffer_objects import read_plane
+        plane = read_plane(c)
+        if plane is not None:
+            return plane
     b = color_buffers(c)
     plane = b.plane(c.read_buffer)
     return np.zeros_like(fb.color) if plane is None else plane
@@ -147,12 +163,17 @@ def reads_nothing(c):
     """Whether the read buffer is GL_NONE (glReadPixels and glCopyPixels of colour then set
     GL_INVALID_OPERATION, as in Mesa)."""
     color_buffers(c)
+    s = c.fbo
+    if s is not None and s.read != s.draw:
+        return (s.objects[s.read].read_buffer if s.read else s.window.read_buffer) == E.GL_NONE
     return c.read_buffer == E.GL_NONE
 
 
 def front_plane(c):
-    """The front buffer's plane: what a window shows."""
+    """The front buffer's plane: what a window shows (whatever framebuffer object is bound)."""
     c.fb
+    if c.fbo is not None and c.fbo.window is not None:
+        return c.fbo.window.buffers.front
     return color_buffers(c).front
 
 

@@ -97,6 +97,9 @@ def glEnd(c):
     n = len(c.v_pos) // 4
     if n == 0:
         return
+    if c.fbo_incomplete and c.render_mode == E.GL_RENDER:
+        # Mesa refuses the glBegin; as the draw is queued here, its error is set now
+        return c.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
     pos = _rows(c.v_pos, 4)
     materials = mat_idx = None
     if c.materials_in_begin is not None:

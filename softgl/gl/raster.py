@@ -79,6 +79,8 @@ def glClear(c, mask):
         return invalid_value(c)
     if c.render_mode != E.GL_RENDER:
         return          # selection and feedback touch no pixels (Mesa clears only when rendering)
+    if c.fbo is not None and c.drawing_nowhere():
+        return
     rect = (0, 0, c.fb.width, c.fb.height)
     if E.GL_SCISSOR_TEST in c.enabled:
         sx, sy, sw, sh = c.scissor_box
@@ -88,7 +90,8 @@ def glClear(c, mask):
         clear_accum(c)
     from .draw_buffers import each_draw_plane
     each_draw_plane(c, lambda: c.fb.clear(
-        rect, color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None, color_mask=c.color_mask,
+        rect, color=c.clear_color if mask & E.GL_COLOR_BUFFER_BIT else None,
+        color_mask=c.color_mask if c.fb.has_alpha else c.color_mask[:3] + (False,),
         depth=c.clear_depth if mask & E.GL_DEPTH_BUFFER_BIT and c.depth_mask else None,
         stencil=c.clear_stencil if mask & E.GL_STENCIL_BUFFER_BIT else None,
         stencil_mask=c.stencil_writemask & 0xFF))
@@ -385,10 +388,14 @@ def _read_pixels(c, x, y, width, height, format, type):
         error = E.GL_INVALID_ENUM
     if error:
         return c.set_error(error)
+    if c.fbo is not None:
+        from .framebuffer_objects import read_framebuffer, read_incomplete
+        if read_incomplete(c):
+            return c.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
     if format not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX) and reads_nothing(c):
         return invalid_operation(c)
     x, y, width, height = int(x), int(y), int(width), int(height)
-    fb = c.fb
+    fb = c.fb if c.fbo is None else read_framebuffer(c)
     ncomp = READ_FORMATS[format]
     # pixels outside the framebuffer read as zeros (undefined in GL)
     if format == E.GL_DEPTH_COMPONENT and not packed:

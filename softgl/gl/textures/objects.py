@@ -60,7 +60,10 @@ def _names(args):
 def glDeleteTextures(c, *args):
     for name in _names(args):
         if name and name in c.textures:
-            del c.textures[name]
+            tex = c.textures.pop(name)
+            if c.fbo is not None and tex is not None:
+                from ..framebuffer_objects import texture_deleted
+                texture_deleted(c, tex)
             for st in c.units:            # a deleted bound texture reverts to the default
                 for target, bound in st.bound.items():
                     if bound == name:

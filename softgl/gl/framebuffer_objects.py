@@ -1,0 +1,706 @@
+"""Framebuffer objects: drawing into textures and renderbuffers (GL 3.0 section 4.4,
+ARB_framebuffer_object; the EXT_framebuffer_object names are the same calls).
+
+A framebuffer object gathers attachments: a level of a 2D texture (or a cube-map face) or a
+renderbuffer at GL_COLOR_ATTACHMENT0..7, GL_DEPTH_ATTACHMENT, GL_STENCIL_ATTACHMENT or
+GL_DEPTH_STENCIL_ATTACHMENT. Bound to GL_DRAW_FRAMEBUFFER (or GL_FRAMEBUFFER, both
+bindings), it takes the place of the window's buffers for every draw, clear and pixel
+write; bound to GL_READ_FRAMEBUFFER, glReadPixels and glCopyTexImage read from it.
+
+**No copies.** The pipeline draws into a :class:`softgl.core.framebuffer.Framebuffer`'s
+planes. A bound framebuffer object is one whose planes *are* the attached images: the
+texture level's ``(h, w, 4) uint8`` array, the renderbuffer's depth or stencil array. So
+a draw writes the texture directly; when the object is unbound its textures are marked
+changed, so that the next draw sampling them packs the new texels. An attachment with no
+image of its kind (no depth attachment, say) is a plane of the object's own that nothing
+reads: the depth or stencil test is then off, as GL says for a missing buffer.
+
+**Completeness** is checked as Mesa checks it with ARB_framebuffer_object (the draw and read
+buffers are not checked, as with ARB_ES2_compatibility): no attachment is
+GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT, an attachment without an image or of the
+wrong kind (a colour renderbuffer at the depth point, a missing level) is
+GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT. Two restrictions of softgl's are
+GL_FRAMEBUFFER_UNSUPPORTED, which GL allows an implementation: attachments of different
+sizes (Mesa draws into their common rectangle), and colour textures of base format other
+than RGB and RGBA (Mesa also draws into GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA and
+GL_INTENSITY textures). Drawing, clearing or reading with an incomplete framebuffer sets
+GL_INVALID_FRAMEBUFFER_OPERATION and does nothing.
+
+**Orientation.** Mesa rasterizes a framebuffer object y-up, and its window (OSMesa's
+buffer) y-down; softgl draws both as Mesa draws the window. The images agree within
+piglit's tolerance, but an edge pixel's coverage or a depth's last bit or two may differ
+from Mesa's in a framebuffer object.
+
+Not yet: depth textures (and so a shadow map rendered into a texture), several colour
+attachments drawn at once (glDrawBuffers), multisample renderbuffers, 1D and 3D texture
+attachments.
+"""
+import numpy as np
+
+from ..core import texture as T
+from ..core.framebuffer import Framebuffer
+from . import _enums as E
+from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
+from .queries import EXTRA_STATE
+from .textures.images import CUBE_FACES, MAX_TEXTURE_SIZE
+
+MAX_COLOR_ATTACHMENTS = 8
+MAX_RENDERBUFFER_SIZE = MAX_TEXTURE_SIZE
+COLOR_ATTACHMENTS = tuple(E.GL_COLOR_ATTACHMENT0 + k for k in range(MAX_COLOR_ATTACHMENTS))
+ATTACHMENTS = COLOR_ATTACHMENTS + (E.GL_DEPTH_ATTACHMENT, E.GL_STENCIL_ATTACHMENT)
+DRAW_TARGETS = (E.GL_FRAMEBUFFER, E.GL_DRAW_FRAMEBUFFER)
+TARGETS = DRAW_TARGETS + (E.GL_READ_FRAMEBUFFER,)
+
+# Renderbuffer internal formats -> (kind, bits): what the image holds
+COLOR, DEPTH, STENCIL, DEPTH_STENCIL = "color", "depth", "stencil", "depth_stencil"
+_RB_COLOR = (E.GL_RGBA, E.GL_RGBA8, E.GL_RGBA4, E.GL_RGB5_A1, E.GL_RGBA2, E.GL_RGB10_A2, E.GL_RGBA12,
+             E.GL_RGBA16, E.GL_RGB, E.GL_RGB8, E.GL_R3_G3_B2, E.GL_RGB4, E.GL_RGB5, E.GL_RGB10, E.GL_RGB12,
+             E.GL_RGB16)
+RENDERBUFFER_FORMATS = {
+    **{f: COLOR for f in _RB_COLOR},
+    E.GL_DEPTH_COMPONENT: DEPTH, E.GL_DEPTH_COMPONENT16: DEPTH, E.GL_DEPTH_COMPONENT24: DEPTH,
+    E.GL_DEPTH_COMPONENT32: DEPTH,
+    E.GL_STENCIL_INDEX: STENCIL, E.GL_STENCIL_INDEX1: STENCIL, E.GL_STENCIL_INDEX4: STENCIL,
+    E.GL_STENCIL_INDEX8: STENCIL, E.GL_STENCIL_INDEX16: STENCIL,
+    E.GL_DEPTH_STENCIL: DEPTH_STENCIL, E.GL_DEPTH24_STENCIL8: DEPTH_STENCIL,
+}
+_RGB_ONLY = {E.GL_RGB, E.GL_RGB8, E.GL_R3_G3_B2, E.GL_RGB4, E.GL_RGB5, E.GL_RGB10, E.GL_RGB12, E.GL_RGB16}
+
+
+class Renderbuffer:
+    """A renderbuffer's image: ``color (h, w, 4) uint8`` or ``depth (h, w) float32`` and/or
+    ``stencil (h, w) uint8``, as the internal format says (no image before glRenderbufferStorage)."""
+
+    def __init__(self):
+        self.internal_format = E.GL_RGBA
+        self.width = self.height = 0
+        self.color = self.depth = self.stencil = None
+
+    @property
+    def kind(self):
+        return RENDERBUFFER_FORMATS[self.internal_format]
+
+    def allocate(self, internal_format, width, height):
+        self.internal_format, self.width, self.height = internal_format, width, height
+        kind = self.kind
+        self.color = np.zeros((height, width, 4), np.uint8) if kind == COLOR else None
+        if kind == COLOR and internal_format in _RGB_ONLY:
+            self.color[..., 3] = 255
+        self.depth = np.zeros((height, width), np.float32) if kind in (DEPTH, DEPTH_STENCIL) else None
+        self.stencil = np.zeros((height, width), np.uint8) if kind in (STENCIL, DEPTH_STENCIL) else None
+
+
+class Attachment:
+    """What one attachment point holds: a texture's level (and cube face) or a renderbuffer."""
+
+    def __init__(self, texture=None, texture_name=0, level=0, face=0, renderbuffer=None, renderbuffer_name=0):
+        self.texture, self.texture_name, self.level, self.face = texture, texture_name, level, face
+        self.renderbuffer, self.renderbuffer_name = renderbuffer, renderbuffer_name
+
+    def color_image(self):
+        """The ``(h, w, 4) uint8`` image drawn into at a colour point, else None."""
+        if self.renderbuffer is not None:
+            return self.renderbuffer.color
+        return self.texture.level(self.level, self.face)
+
+    def size(self):
+        if self.renderbuffer is not None:
+            rb = self.renderbuffer
+            return (rb.height, rb.width) if rb.width and rb.height else None
+        img = self.texture.level(self.level, self.face)
+        return None if img is None else img.shape[:2]
+
+    def has_alpha(self):
+        if self.renderbuffer is not None:
+            return self.renderbuffer.internal_format not in _RGB_ONLY
+        return self.texture.base_format(self.level, self.face) != T.BASE_RGB
+
+
+class FramebufferObject:
+    """Attachments, the draw and read buffers, and (while complete) the Framebuffer whose
+    planes are the attached images."""
+
+    def __init__(self):
+        self.attachments = {}
+        self.draw_buffer = self.read_buffer = E.GL_COLOR_ATTACHMENT0
+        self.planes = None          # (Framebuffer, has depth, has stencil, images) when complete
+        self._spare = {}            # planes of the object's own where nothing is attached
+
+    def status(self):
+        """GL's completeness status of the attachments as they are now."""
+        if not self.attachments:
+            return E.GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
+        sizes = set()
+        for point, a in self.attachments.items():
+            size = a.size()
+            if size is None or 0 in size:
+                return E.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+            if a.renderbuffer is not None:
+                kind = a.renderbuffer.kind
+                fits = {E.GL_DEPTH_ATTACHMENT: kind in (DEPTH, DEPTH_STENCIL),
+                        E.GL_STENCIL_ATTACHMENT: kind in (STENCIL, DEPTH_STENCIL)}.get(point, kind == COLOR)
+            else:
+                fits = point in COLOR_ATTACHMENTS    # no depth or stencil textures yet
+                if fits and a.texture.base_format(a.level, a.face) not in (T.BASE_RGB, T.BASE_RGBA):
+                    return E.GL_FRAMEBUFFER_UNSUPPORTED
+            if not fits:
+                return E.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
+            sizes.add(tuple(size))
+        if len(sizes) > 1:
+            return E.GL_FRAMEBUFFER_UNSUPPORTED
+        return E.GL_FRAMEBUFFER_COMPLETE
+
+    def images(self):
+        """``[(point, array, ...)]``: the arrays the attachments hold now, to tell when one was
+        attached, detached or specified again."""
+        out = []
+        for point, a in self.attachments.items():
+            if a.renderbuffer is not None:
+                out.append((point, a.renderbuffer.color, a.renderbuffer.depth, a.renderbuffer.stencil))
+            else:
+                out.append((point, a.texture.level(a.level, a.face)))
+        return out
+
+    def changed(self):
+        """Whether the attachments or their images differ from those the planes were made of."""
+        if self.planes is None:
+            return True
+        now, then = self.images(), self.planes[3]
+        return len(now) != len(then) or any(x[0] != y[0] or len(x) != len(y) or
+                                            any(u is not v for u, v in zip(x[1:], y[1:]))
+                                            for x, y in zip(now, then))
+
+    def build(self):
+        """The Framebuffer drawn into, or None when the object is not complete."""
+        if self.status() != E.GL_FRAMEBUFFER_COMPLETE:
+            self.planes = None
+            return None
+        h, w = next(iter(self.attachments.values())).size()
+        fb = Framebuffer.__new__(Framebuffer)
+        fb.width, fb.height = w, h
+        color_point = self.attachments.get(self.draw_buffer)
+        # the draw buffer's image; GL_NONE or a point with nothing attached draws into a plane
+        # nothing reads
+        fb.color = self._own(color_point.color_image()) if color_point is not None else self._spare_plane("color", h, w)
+        fb.has_alpha = color_point.has_alpha() if color_point is not None else True
+        depth = self.attachments.get(E.GL_DEPTH_ATTACHMENT)
+        stencil = self.attachments.get(E.GL_STENCIL_ATTACHMENT)
+        fb.depth = depth.renderbuffer.depth if depth is not None else self._spare_plane("depth", h, w)
+        fb.stencil = stencil.renderbuffer.stencil if stencil is not None else self._spare_plane("stencil", h, w)
+        self.planes = (fb, depth is not None, stencil is not None, self.images())
+        return fb
+
+    def _own(self, image):
+        """A texture level drawn into must be the texture's own writable array."""
+        for a in self.attachments.values():
+            if a.texture is not None and a.texture.level(a.level, a.face) is image and not (
+                    image.flags.owndata and image.flags.writeable and image.flags.c_contiguous):
+                image = np.array(image)
+                a.texture.set_level(a.level, image, a.texture.base_format(a.level, a.face), a.face)
+        return image
+
+    def _spare_plane(self, kind, h, w):
+        plane = self._spare.get(kind)
+        if plane is None or plane.shape[:2] != (h, w):
+            shape, dtype = {"color": ((h, w, 4), np.uint8), "depth": ((h, w), np.float32),
+                            "stencil": ((h, w), np.uint8)}[kind]
+            plane = self._spare[kind] = np.zeros(shape, dtype)
+        return plane
+
+    def touch_textures(self):
+        """Mark the attached textures changed: the next draw that samples them packs the
+        texels drawn into them."""
+        for a in self.attachments.values():
+            if a.texture is not None:
+                a.texture.touch()
+
+
+# --- binding: the context draws into the bound object's planes ------------------------------
+
+class _Window:
+    """The window's framebuffer and buffer choices, kept while an object is bound."""
+
+    def __init__(self, c):
+        from .draw_buffers import color_buffers
+        self.fb, self.buffers = c._fb, color_buffers(c)
+        self.draw_buffer, self.read_buffer = c.draw_buffer, c.read_buffer
+
+
+def _state(c):
+    """The context's framebuffer-object state, made on first use."""
+    s = c.fbo
+    if s is None:
+        s = c.fbo = _State()
+    return s
+
+
+class _State:
+    def __init__(self):
+        self.objects = {}           # name -> FramebufferObject (None: generated, never bound)
+        self.renderbuffers = {}     # name -> Renderbuffer (None likewise)
+        self.next_name = self.next_rb_name = 1
+        self.draw = self.read = 0   # bound names
+        self.renderbuffer = 0
+        self.window = None          # _Window while an object is bound for drawing
+        self.installed = None       # the FramebufferObject whose planes the context draws into
+
+
+def _uninstall(c, s):
+    """Put the window's buffers back (and keep the object's buffer choices)."""
+    fbo = s.installed
+    if fbo is None:
+        return
+    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+    fbo.touch_textures()
+    w = s.window
+    c._fb, c.color_buffers, c.draw_buffer, c.read_buffer = w.fb, w.buffers, w.draw_buffer, w.read_buffer
+    s.installed = s.window = None
+    c.fbo_incomplete = False
+
+
+def _install(c, s, fbo):
+    """Draw into ``fbo``: its attached images become the context's planes."""
+    from .draw_buffers import ColorBuffers
+    if s.window is None:
+        s.window = _Window(c)
+    s.installed = fbo
+    fb = fbo.build()
+    c.fbo_incomplete = fb is None
+    if fb is None:          # nothing is drawn (GL_INVALID_FRAMEBUFFER_OPERATION); a plane to point at
+        fb = Framebuffer(1, 1)
+        fb.has_alpha = True
+    c._fb = fb
+    buffers = ColorBuffers(fb)
+    buffers.selected = fbo.draw_buffer
+    c.color_buffers, c.draw_buffer, c.read_buffer = buffers, fbo.draw_buffer, fbo.read_buffer
+
+
+def refresh(c):
+    """Rebuild the bound object's planes when its attachments' images changed (a texture
+    level specified again, a renderbuffer's storage); called before each draw and pixel
+    operation while an object is bound."""
+    s = c.fbo
+    fbo = None if s is None else s.installed
+    if fbo is None:
+        return
+    if fbo.changed():
+        fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+        _install(c, s, fbo)
+
+
+def has_depth(c):
+    """Whether the framebuffer drawn into has a depth buffer (the window always has)."""
+    s = getattr(c, "fbo", None)
+    return s is None or s.installed is None or (s.installed.planes is not None and s.installed.planes[1])
+
+
+def has_stencil(c):
+    s = getattr(c, "fbo", None)
+    return s is None or s.installed is None or (s.installed.planes is not None and s.installed.planes[2])
+
+
+def window_front(c):
+    """The window's front colour plane, whatever is bound (what :func:`softgl.gl.read_image` shows)."""
+    s = getattr(c, "fbo", None)
+    if s is not None and s.window is not None:
+        return s.window.buffers.front
+    return None
+
+
+def _names_of(args):
+    """glDeleteFramebuffers(n, names) or (names): the names as ints."""
+    names = args[-1]
+    if isinstance(names, (int, np.integer)):
+        names = [int(names)]
+    else:
+        names = [int(x) for x in np.asarray(names).reshape(-1)]
+    return names[:int(args[0])] if len(args) == 2 else names
+
+
+def _gen(c, n, table, counter):
+    n = int(n)
+    if n < 0:
+        invalid_value(c)
+        return None
+    s = _state(c)
+    names = []
+    while len(names) < n:
+        name = getattr(s, counter)
+        setattr(s, counter, name + 1)
+        if name not in table:
+            table[name] = None
+            names.append(name)
+    return np.uint32(names[0]) if n == 1 else np.array(names, np.uint32)
+
+
+@glfunc(listable=False)
+def glGenFramebuffers(c, n):
+    """``n`` unused framebuffer names: one int for n = 1, else a uint32 array (as PyOpenGL)."""
+    return _gen(c, n, _state(c).objects, "next_name")
+
+
+@glfunc(listable=False)
+def glGenRenderbuffers(c, n):
+    return _gen(c, n, _state(c).renderbuffers, "next_rb_name")
+
+
+@glfunc(listable=False)
+def glIsFramebuffer(c, framebuffer):
+    return _state(c).objects.get(int(framebuffer)) is not None
+
+
+@glfunc(listable=False)
+def glIsRenderbuffer(c, renderbuffer):
+    return _state(c).renderbuffers.get(int(renderbuffer)) is not None
+
+
+@glfunc(listable=False)
+def glBindFramebuffer(c, target, framebuffer):
+    """Draw into (GL_DRAW_FRAMEBUFFER), read from (GL_READ_FRAMEBUFFER) or both
+    (GL_FRAMEBUFFER) the object ``framebuffer``; 0 is the window. An unused name makes an
+    object, as the compatibility profile allows."""
+    if target not in TARGETS:
+        return invalid_enum(c)
+    s = _state(c)
+    name = int(framebuffer)
+    fbo = None
+    if name:
+        fbo = s.objects.get(name)
+        if fbo is None:
+            fbo = s.objects[name] = FramebufferObject()
+    if target in DRAW_TARGETS:
+        if s.installed is not None:
+            _uninstall(c, s)
+        s.draw = name
+        if fbo is not None:
+            _install(c, s, fbo)
+    if target in (E.GL_FRAMEBUFFER, E.GL_READ_FRAMEBUFFER):
+        s.read = name
+
+
+@glfunc(listable=False)
+def glDeleteFramebuffers(c, *args):
+    s = _state(c)
+    for name in _names_of(args):
+        if not name or name not in s.objects:
+            continue
+        if s.draw == name:
+            _uninstall(c, s)
+            s.draw = 0
+        if s.read == name:
+            s.read = 0
+        del s.objects[name]
+
+
+@glfunc(listable=False)
+def glBindRenderbuffer(c, target, renderbuffer):
+    if target != E.GL_RENDERBUFFER:
+        return invalid_enum(c)
+    s = _state(c)
+    name = int(renderbuffer)
+    if name and s.renderbuffers.get(name) is None:
+        s.renderbuffers[name] = Renderbuffer()
+    s.renderbuffer = name
+
+
+@glfunc(listable=False)
+def glDeleteRenderbuffers(c, *args):
+    s = _state(c)
+    for name in _names_of(args):
+        rb = s.renderbuffers.get(name)
+        if not name or name not in s.renderbuffers:
+            continue
+        if s.renderbuffer == name:
+            s.renderbuffer = 0
+        # GL 3.0 section 4.4.2.2: detached from the bound framebuffers
+        for bound in {s.draw, s.read} - {0}:
+            fbo = s.objects[bound]
+            for point in [p for p, a in fbo.attachments.items() if rb is not None and a.renderbuffer is rb]:
+                del fbo.attachments[point]
+        del s.renderbuffers[name]
+    refresh(c)
+
+
+@glfunc(listable=False)
+def glRenderbufferStorage(c, target, internalformat, width, height):
+    if target != E.GL_RENDERBUFFER or int(internalformat) not in RENDERBUFFER_FORMATS:
+        return invalid_enum(c)
+    width, height = int(width), int(height)
+    if not (0 <= width <= MAX_RENDERBUFFER_SIZE and 0 <= height <= MAX_RENDERBUFFER_SIZE):
+        return invalid_value(c)
+    s = _state(c)
+    if not s.renderbuffer:
+        return invalid_operation(c)
+    s.renderbuffers[s.renderbuffer].allocate(int(internalformat), width, height)
+    refresh(c)
+
+
+def _bound_object(c, target):
+    """The object bound to ``target`` for attaching, or None with GL's error set."""
+    if target not in TARGETS:
+        invalid_enum(c)
+        return None
+    s = _state(c)
+    name = s.read if target == E.GL_READ_FRAMEBUFFER else s.draw
+    if not name:
+        invalid_operation(c)        # the window's attachments cannot change
+        return None
+    return s.objects[name]
+
+
+def _attachment_points(c, attachment):
+    """The points an attachment name sets, or None (GL_INVALID_OPERATION for a colour point
+    past the last, GL_INVALID_ENUM for no attachment name: Mesa's errors)."""
+    attachment = int(attachment)
+    if attachment == E.GL_DEPTH_STENCIL_ATTACHMENT:
+        return (E.GL_DEPTH_ATTACHMENT, E.GL_STENCIL_ATTACHMENT)
+    if attachment in ATTACHMENTS:
+        return (attachment,)
+    if E.GL_COLOR_ATTACHMENT0 <= attachment <= E.GL_COLOR_ATTACHMENT0 + 31:
+        invalid_operation(c)
+    else:
+        invalid_enum(c)
+    return None
+
+
+def _attach(c, fbo, points, attachment):
+    for point in points:
+        if attachment is None:
+            fbo.attachments.pop(point, None)
+        else:
+            fbo.attachments[point] = attachment
+    refresh(c)
+
+
+@glfunc(listable=False)
+def glFramebufferTexture2D(c, target, attachment, textarget, texture, level):
+    """Attach level ``level`` of 2D texture ``texture`` (or of a cube-map face) to
+    ``attachment`` of the framebuffer bound to ``target``; texture 0 detaches."""
+    fbo = _bound_object(c, target)
+    if fbo is None:
+        return
+    points = _attachment_points(c, attachment)
+    if points is None:
+        return
+    name, level, textarget = int(texture), int(level), int(textarget)
+    if not name:
+        return _attach(c, fbo, points, None)
+    if textarget != E.GL_TEXTURE_2D and textarget not in CUBE_FACES:
+        return invalid_enum(c)
+    tex = c.textures.get(name)
+    if tex is None:
+        return invalid_operation(c)
+    wanted = T.TEX_CUBE if textarget in CUBE_FACES else T.TEX_2D
+    if tex.target != wanted:
+        return invalid_operation(c)
+    if not 0 <= level < 15:
+        return invalid_value(c)
+    _attach(c, fbo, points, Attachment(texture=tex, texture_name=name, level=level,
+                                       face=CUBE_FACES.get(textarget, 0)))
+
+
+@glfunc(listable=False)
+def glFramebufferRenderbuffer(c, target, attachment, renderbuffertarget, renderbuffer):
+    fbo = _bound_object(c, target)
+    if fbo is None:
+        return
+    points = _attachment_points(c, attachment)
+    if points is None:
+        return
+    if int(renderbuffertarget) != E.GL_RENDERBUFFER:
+        return invalid_enum(c)
+    name = int(renderbuffer)
+    if not name:
+        return _attach(c, fbo, points, None)
+    rb = _state(c).renderbuffers.get(name)
+    if rb is None:
+        return invalid_operation(c)
+    _attach(c, fbo, points, Attachment(renderbuffer=rb, renderbuffer_name=name))
+
+
+@glfunc(listable=False)
+def glCheckFramebufferStatus(c, target):
+    """GL_FRAMEBUFFER_COMPLETE or why not (0 and GL_INVALID_ENUM for a bad target)."""
+    if target not in TARGETS:
+        invalid_enum(c)
+        return 0
+    s = _state(c)
+    name = s.read if target == E.GL_READ_FRAMEBUFFER else s.draw
+    return E.GL_FRAMEBUFFER_COMPLETE if not name else s.objects[name].status()
+
+
+@glfunc(listable=False)
+def glGenerateMipmap(c, target):
+    """Fill a texture's levels past its base from the base level (a texture drawn into, say)."""
+    if target not in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP):
+        return invalid_enum(c)
+    tex = c.bound_texture(target)
+    if tex.level(tex.sampler.base_level) is None:
+        return
+    tex.generate_mipmaps()
+    refresh(c)
+
+
+_RB_PARAMETERS = {E.GL_RENDERBUFFER_WIDTH, E.GL_RENDERBUFFER_HEIGHT, E.GL_RENDERBUFFER_INTERNAL_FORMAT,
+                  E.GL_RENDERBUFFER_RED_SIZE, E.GL_RENDERBUFFER_GREEN_SIZE, E.GL_RENDERBUFFER_BLUE_SIZE,
+                  E.GL_RENDERBUFFER_ALPHA_SIZE, E.GL_RENDERBUFFER_DEPTH_SIZE, E.GL_RENDERBUFFER_STENCIL_SIZE,
+                  E.GL_RENDERBUFFER_SAMPLES}
+
+
+@glfunc(listable=False)
+def glGetRenderbufferParameteriv(c, target, pname):
+    if target != E.GL_RENDERBUFFER or pname not in _RB_PARAMETERS:
+        invalid_enum(c)
+        return None
+    s = _state(c)
+    if not s.renderbuffer:
+        invalid_operation(c)
+        return None
+    rb = s.renderbuffers[s.renderbuffer]
+    kind = rb.kind if rb.width else None
+    rgb = 8 if kind == COLOR else 0
+    value = {E.GL_RENDERBUFFER_WIDTH: rb.width, E.GL_RENDERBUFFER_HEIGHT: rb.height,
+             E.GL_RENDERBUFFER_INTERNAL_FORMAT: rb.internal_format,
+             E.GL_RENDERBUFFER_RED_SIZE: rgb, E.GL_RENDERBUFFER_GREEN_SIZE: rgb, E.GL_RENDERBUFFER_BLUE_SIZE: rgb,
+             E.GL_RENDERBUFFER_ALPHA_SIZE: rgb if rb.internal_format not in _RGB_ONLY else 0,
+             E.GL_RENDERBUFFER_DEPTH_SIZE: 24 if kind in (DEPTH, DEPTH_STENCIL) else 0,
+             E.GL_RENDERBUFFER_STENCIL_SIZE: 8 if kind in (STENCIL, DEPTH_STENCIL) else 0,
+             E.GL_RENDERBUFFER_SAMPLES: 0}[pname]
+    return np.int32(value)
+
+
+@glfunc(listable=False)
+def glGetFramebufferAttachmentParameteriv(c, target, attachment, pname):
+    fbo = _bound_object(c, target)
+    if fbo is None:
+        return None
+    points = _attachment_points(c, attachment)
+    if points is None:
+        return None
+    a = fbo.attachments.get(points[0])
+    kind = E.GL_NONE if a is None else (E.GL_RENDERBUFFER if a.renderbuffer is not None else E.GL_TEXTURE)
+    if pname == E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
+        return np.int32(kind)
+    if a is None:
+        invalid_enum(c) if pname != E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME else None
+        return np.int32(0) if pname == E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME else None
+    values = {E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME: a.renderbuffer_name if a.renderbuffer is not None
+              else a.texture_name}
+    if a.texture is not None:
+        values[E.GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL] = a.level
+        values[E.GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE] = (
+            E.GL_TEXTURE_CUBE_MAP_POSITIVE_X + a.face if a.texture.target == T.TEX_CUBE else 0)
+    if pname not in values:
+        invalid_enum(c)
+        return None
+    return np.int32(values[pname])
+
+
+def _read_object(c):
+    """The object bound for reading when it is not the one drawn into, else None."""
+    s = c.fbo
+    if s is None or s.read == s.draw or not s.read:
+        return None
+    return s.objects[s.read]
+
+
+def read_incomplete(c):
+    """Whether the framebuffer pixel reads take is incomplete (GL_INVALID_FRAMEBUFFER_OPERATION)."""
+    s = c.fbo
+    if s is None:
+        return False
+    name = s.read
+    return bool(name) and s.objects[name].status() != E.GL_FRAMEBUFFER_COMPLETE
+
+
+def read_framebuffer(c):
+    """The framebuffer whose depth and stencil pixel reads take: the object bound to
+    GL_READ_FRAMEBUFFER, else the one drawn into (the window when the read binding is 0)."""
+    s = c.fbo
+    if s is None or s.read == s.draw:
+        return c.fb
+    if not s.read:
+        return s.window.fb
+    fbo = s.objects[s.read]
+    return fbo.build() or c.fb
+
+
+def read_plane(c):
+    """The colour plane pixel reads take while an object is bound (None: the window's own
+    choice applies): the read buffer's attachment, zeros where it has none."""
+    s = c.fbo
+    if s is None or (s.read == 0 and s.window is None):
+        return None
+    if not s.read:
+        w = s.window
+        plane = w.buffers.plane(w.read_buffer)
+        return plane if plane is not None else np.zeros_like(w.fb.color)
+    fbo = s.objects[s.read]
+    fb = read_framebuffer(c)
+    point = c.read_buffer if fbo is s.installed else fbo.read_buffer
+    a = fbo.attachments.get(point)
+    plane = a.color_image() if a is not None else None
+    return plane if plane is not None else np.zeros_like(fb.color)
+
+
+def set_buffer(c, which, mode):
+    """glDrawBuffer / glReadBuffer while an object is bound for drawing: GL_NONE or a colour
+    attachment point (GL_INVALID_OPERATION for a window buffer's name). Returns False when
+    no object is bound (the window's rules apply)."""
+    s = c.fbo
+    if s is None or s.installed is None:
+        return False
+    if mode != E.GL_NONE and mode not in COLOR_ATTACHMENTS:
+        invalid_operation(c)
+        return True
+    fbo = s.installed
+    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+    if which == "draw":
+        fbo.draw_buffer = mode
+    else:
+        fbo.read_buffer = mode
+    _install(c, s, fbo)
+    return True
+
+
+def texture_deleted(c, tex):
+    """Detach a deleted texture from the bound objects (GL 3.0 section 4.4.2.3)."""
+    s = c.fbo
+    if s is None:
+        return
+    for name in {s.draw, s.read} - {0}:
+        fbo = s.objects[name]
+        for point in [p for p, a in fbo.attachments.items() if a.texture is tex]:
+            del fbo.attachments[point]
+    refresh(c)
+
+
+def framebuffer_state_values(c, pname):
+    s = getattr(c, "fbo", None)
+    table = {E.GL_FRAMEBUFFER_BINDING: s.draw if s else 0, E.GL_READ_FRAMEBUFFER_BINDING: s.read if s else 0,
+             E.GL_RENDERBUFFER_BINDING: s.renderbuffer if s else 0,
+             E.GL_MAX_COLOR_ATTACHMENTS: MAX_COLOR_ATTACHMENTS, E.GL_MAX_RENDERBUFFER_SIZE: MAX_RENDERBUFFER_SIZE}
+    return (table[pname],) if pname in table else None
+
+
+EXTRA_STATE.append(framebuffer_state_values)
+
+# The EXT_framebuffer_object and ARB names PyOpenGL programs use: the same calls
+_CALLS = ("glGenFramebuffers", "glGenRenderbuffers", "glIsFramebuffer", "glIsRenderbuffer", "glBindFramebuffer",
+          "glDeleteFramebuffers", "glBindRenderbuffer", "glDeleteRenderbuffers", "glRenderbufferStorage",
+          "glFramebufferTexture2D", "glFramebufferRenderbuffer", "glCheckFramebufferStatus", "glGenerateMipmap",
+          "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv")
+for _name in _CALLS:
+    globals()[_name + "EXT"] = globals()[_name]
+_ENUMS = ("GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH_ATTACHMENT", "GL_STENCIL_ATTACHMENT",
+          "GL_FRAMEBUFFER_COMPLETE", "GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT",
+          "GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT", "GL_FRAMEBUFFER_UNSUPPORTED",
+          "GL_FRAMEBUFFER_BINDING", "GL_RENDERBUFFER_BINDING", "GL_MAX_COLOR_ATTACHMENTS",
+          "GL_MAX_RENDERBUFFER_SIZE", "GL_INVALID_FRAMEBUFFER_OPERATION", "GL_RENDERBUFFER_WIDTH",
+          "GL_RENDERBUFFER_HEIGHT", "GL_RENDERBUFFER_INTERNAL_FORMAT", "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE",
+          "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME", "GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL",
+          "GL_DEPTH24_STENCIL8", "GL_DEPTH_STENCIL") + tuple(f"GL_COLOR_ATTACHMENT{k}" for k in range(8))
+for _name in _ENUMS:
+    globals()[_name + "_EXT"] = getattr(E, _name)
+
+__all__ = [*_CALLS, *(n + "EXT" for n in _CALLS), *(n + "_EXT" for n in _ENUMS)]

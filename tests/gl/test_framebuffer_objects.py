@@ -1,0 +1,394 @@
+"""Framebuffer objects (softgl.gl.framebuffer_objects) against Mesa's llvmpipe in the same
+test: drawing into textures and renderbuffers, reading them back, completeness and errors."""
+import numpy as np
+import pytest
+
+from ..conftest import render_softgl
+
+W, H = 96, 72
+
+
+def _scene(gl, size):
+    """Two intersecting smooth-shaded triangles, depth tested, in a ``size`` square viewport."""
+    gl.glViewport(0, 0, size, size)
+    gl.glClearColor(0.2, 0.3, 0.5, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0, 0, -3)
+    gl.glRotatef(30, 1, 1, 0)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex3f(-1, -1, 0.5)
+    gl.glColor3f(0, 1, 0)
+    gl.glVertex3f(1, -1, -0.5)
+    gl.glColor3f(0, 0, 1)
+    gl.glVertex3f(0, 1, 0)
+    gl.glColor4f(1, 1, 0, 0.5)
+    gl.glVertex3f(-1, 0.8, -0.5)
+    gl.glVertex3f(1, 0.8, 0.5)
+    gl.glVertex3f(0, -1, 0)
+    gl.glEnd()
+    gl.glDisable(gl.GL_DEPTH_TEST)
+
+
+def _window_quads(gl, quads):
+    """Back in the window: clear, and draw the bound 2D texture (REPLACE) on each
+    ``(x0, y0, x1, y1)`` rectangle of a W x H glOrtho."""
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, W, 0, H, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    for x0, y0, x1, y1 in quads:
+        gl.glBegin(gl.GL_QUADS)
+        for (x, y), (s, t) in zip(((x0, y0), (x1, y0), (x1, y1), (x0, y1)), ((0, 0), (1, 0), (1, 1), (0, 1))):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+
+
+def _texture(gl, size, internal=None, min_filter=None):
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, internal or gl.GL_RGBA, size, size, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, min_filter or gl.GL_LINEAR)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR)
+    return tex
+
+
+def _depth_renderbuffer(gl, size, internal=None):
+    rb = gl.glGenRenderbuffers(1)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, rb)
+    gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, internal or gl.GL_DEPTH_COMPONENT24, size, size)
+    return rb
+
+
+def render_to_texture(gl):
+    """The scene into a 64x64 texture with a depth renderbuffer, then the texture on two
+    quads (magnified and minified)."""
+    tex = _texture(gl, 64)
+    rb = _depth_renderbuffer(gl, 64)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, rb)
+    assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_COMPLETE
+    _scene(gl, 64)
+    _window_quads(gl, [(4, 4, 60, 60), (64, 40, 92, 68)])
+
+
+def test_render_to_texture_matches_mesa(compare):
+    compare(render_to_texture, W, H)
+
+
+def _ext(gl):
+    """EXT_framebuffer_object's names: PyOpenGL's OpenGL.GL.EXT.framebuffer_object module,
+    softgl.gl itself."""
+    if gl.__name__.startswith("OpenGL"):
+        from OpenGL.GL.EXT import framebuffer_object
+        return framebuffer_object
+    return gl
+
+
+def render_to_texture_ext_names(gl):
+    """The same through EXT_framebuffer_object's names, with mipmaps generated from the
+    drawn level and a minifying trilinear quad."""
+    tex = _texture(gl, 64, min_filter=gl.GL_LINEAR_MIPMAP_LINEAR)
+    x = _ext(gl)
+    rb = x.glGenRenderbuffersEXT(1)
+    x.glBindRenderbufferEXT(x.GL_RENDERBUFFER_EXT, rb)
+    x.glRenderbufferStorageEXT(x.GL_RENDERBUFFER_EXT, gl.GL_DEPTH_COMPONENT, 64, 64)
+    fbo = x.glGenFramebuffersEXT(1)
+    x.glBindFramebufferEXT(x.GL_FRAMEBUFFER_EXT, fbo)
+    x.glFramebufferTexture2DEXT(x.GL_FRAMEBUFFER_EXT, x.GL_COLOR_ATTACHMENT0_EXT, gl.GL_TEXTURE_2D, tex, 0)
+    x.glFramebufferRenderbufferEXT(x.GL_FRAMEBUFFER_EXT, x.GL_DEPTH_ATTACHMENT_EXT, x.GL_RENDERBUFFER_EXT, rb)
+    _scene(gl, 64)
+    x.glBindFramebufferEXT(x.GL_FRAMEBUFFER_EXT, 0)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    x.glGenerateMipmapEXT(gl.GL_TEXTURE_2D)
+    _window_quads(gl, [(2, 2, 66, 66), (70, 4, 86, 20), (70, 30, 78, 38)])
+
+
+def test_ext_names_and_generated_mipmaps_match_mesa(compare):
+    compare(render_to_texture_ext_names, W, H)
+
+
+def rgb_texture_and_blending(gl):
+    """An RGB texture drawn into with blending on: its alpha is 1 for blending and sampling
+    alike (an RGB image has no alpha to write)."""
+    tex = _texture(gl, 32, internal=gl.GL_RGB)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glViewport(0, 0, 32, 32)
+    gl.glClearColor(0.6, 0.2, 0.1, 0.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_DST_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor4f(0.1, 0.9, 0.4, 0.3)
+    gl.glVertex2f(-0.9, -0.9)
+    gl.glVertex2f(0.9, -0.6)
+    gl.glVertex2f(0.0, 0.9)
+    gl.glEnd()
+    gl.glDisable(gl.GL_BLEND)
+    _window_quads(gl, [(4, 4, 68, 68)])
+    # the texture's alpha, sampled under MODULATE against a half-transparent colour, blended
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glEnable(gl.GL_BLEND)
+    gl.glBlendFunc(gl.GL_SRC_ALPHA, gl.GL_ONE_MINUS_SRC_ALPHA)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    gl.glColor4f(1, 1, 1, 0.5)
+    gl.glBegin(gl.GL_QUADS)
+    for (x, y), (s, t) in zip(((70, 10), (94, 10), (94, 60), (70, 60)), ((0, 0), (1, 0), (1, 1), (0, 1))):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_BLEND)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+
+
+def test_rgb_texture_keeps_alpha_one_as_mesa(compare):
+    compare(rgb_texture_and_blending, W, H)
+
+
+def renderbuffers_and_read_binding(gl):
+    """A colour renderbuffer drawn into without a depth buffer (the depth test is then off),
+    read back with glReadPixels through GL_READ_FRAMEBUFFER while the window is drawn into,
+    and copied to a texture with glCopyTexSubImage2D."""
+    color = gl.glGenRenderbuffers(1)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
+    gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, 40, 40)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)
+    gl.glDepthFunc(gl.GL_NEVER)      # no depth buffer: as if the test were off
+    _scene(gl, 40)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glColor3f(1, 1, 1)
+    gl.glVertex2f(-1, -1)
+    gl.glVertex2f(-0.5, -1)
+    gl.glVertex2f(-1, -0.5)
+    gl.glEnd()
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_LESS)
+    gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    pixels = gl.glReadPixels(0, 0, 40, 40, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)   # from the object
+    gl.glWindowPos2i(2, 2)
+    gl.glDrawPixels(40, 40, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels)
+    tex = _texture(gl, 32)
+    gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, 32, 32)         # from the object too
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(0, W, 0, H, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glBegin(gl.GL_QUADS)
+    for (x, y), (s, t) in zip(((50, 10), (90, 10), (90, 50), (50, 50)), ((0, 0), (1, 0), (1, 1), (0, 1))):
+        gl.glTexCoord2f(s, t)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_2D)
+
+
+def test_renderbuffer_and_read_binding_match_mesa(compare):
+    compare(renderbuffers_and_read_binding, W, H)
+
+
+def depth_values(gl):
+    """Depths drawn into a depth renderbuffer with no colour drawn (glDrawBuffer(GL_NONE)),
+    read back as floats."""
+    rb = _depth_renderbuffer(gl, 32)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, rb)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glReadBuffer(gl.GL_NONE)
+    _scene(gl, 32)
+    depths = np.asarray(gl.glReadPixels(0, 0, 32, 32, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT), np.float64)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    return depths
+
+
+def test_depth_only_framebuffer_depths_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", depth_values(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    mine = depth_values(gl)
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    assert (mine < 1).sum() > 50                        # the triangles are there
+    assert np.array_equal(mine < 1, got["mesa"] < 1)
+    # Mesa draws a framebuffer object y-up and the window y-down; softgl draws both as the
+    # window, so a depth may be off by a step or two of the 24 bits (see the module's notes)
+    assert np.abs(mine - got["mesa"]).max() <= 3 / (2 ** 24 - 1)
+
+
+def _answers(gl):
+    """Per API case: the error it sets and what it answers, PyOpenGL's GLError caught."""
+    from OpenGL import error
+    out = []
+
+    def call(name, *args):
+        try:
+            value = getattr(gl, name)(*args)
+            err = int(gl.glGetError())
+        except error.GLError as e:
+            value, err = None, int(e.err)
+        out.append((name, err))
+        return value
+
+    def status():
+        out.append(("status", hex(int(gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER)))))
+
+    fbo = call("glGenFramebuffers", 1)
+    out.append(("is before bind", bool(gl.glIsFramebuffer(fbo))))
+    call("glBindFramebuffer", gl.GL_FRAMEBUFFER, fbo)
+    out.append(("is after bind", bool(gl.glIsFramebuffer(fbo))))
+    status()
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    for fmt in (gl.GL_RGBA, gl.GL_RGB, gl.GL_RGBA8):
+        gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, fmt, 16, 16, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+        call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+        status()
+    rb = call("glGenRenderbuffers", 1)
+    call("glBindRenderbuffer", gl.GL_RENDERBUFFER, rb)
+    for fmt in (gl.GL_DEPTH_COMPONENT, gl.GL_DEPTH_COMPONENT24, gl.GL_DEPTH24_STENCIL8, gl.GL_RGBA):
+        call("glRenderbufferStorage", gl.GL_RENDERBUFFER, fmt, 16, 16)
+        call("glFramebufferRenderbuffer", gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, rb)
+        status()
+        out.append(("rb size", int(gl.glGetRenderbufferParameteriv(gl.GL_RENDERBUFFER, gl.GL_RENDERBUFFER_WIDTH))))
+    call("glRenderbufferStorage", gl.GL_RENDERBUFFER, gl.GL_DEPTH_COMPONENT24, 16, 16)
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, 0, 0)
+    status()                                                          # depth alone is complete
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, 12345, 0)
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0 + 9, gl.GL_TEXTURE_2D, tex, 0)
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 1)
+    status()                                                          # level 1 has no image
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    status()
+    out.append(("attachment type", int(gl.glGetFramebufferAttachmentParameteriv(
+        gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE))))
+    out.append(("attachment name", int(gl.glGetFramebufferAttachmentParameteriv(
+        gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME))))
+    call("glBindFramebuffer", gl.GL_FRAMEBUFFER, 0)
+    call("glBindFramebuffer", gl.GL_FRAMEBUFFER, 777)               # an unused name makes an object
+    out.append(("is 777", bool(gl.glIsFramebuffer(777))))
+    call("glBindFramebuffer", gl.GL_TEXTURE_2D, 0)
+    call("glClear", gl.GL_COLOR_BUFFER_BIT)                          # 777 has no attachment
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glVertex2f(0, 0)
+    gl.glVertex2f(1, 0)
+    gl.glVertex2f(0, 1)
+    call("glEnd")
+    call("glReadPixels", 0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    call("glDrawBuffer", gl.GL_BACK)
+    call("glDrawBuffer", gl.GL_COLOR_ATTACHMENT0 + 1)
+    out.append(("draw buffer", hex(int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER)))))
+    out.append(("bindings", int(gl.glGetIntegerv(gl.GL_FRAMEBUFFER_BINDING)),
+                int(gl.glGetIntegerv(gl.GL_READ_FRAMEBUFFER_BINDING)), int(gl.glGetIntegerv(gl.GL_RENDERBUFFER_BINDING))))
+    out.append(("limits", int(gl.glGetIntegerv(gl.GL_MAX_COLOR_ATTACHMENTS)),
+                int(gl.glGetIntegerv(gl.GL_MAX_RENDERBUFFER_SIZE))))
+    call("glDeleteFramebuffers", 1, [777])
+    out.append(("binding after delete", int(gl.glGetIntegerv(gl.GL_FRAMEBUFFER_BINDING))))
+    out.append(("draw buffer after delete", hex(int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER)))))
+    status()
+    call("glCheckFramebufferStatus", gl.GL_TEXTURE_2D)
+    call("glRenderbufferStorage", gl.GL_RENDERBUFFER, gl.GL_DEPTH_COMPONENT, -1, 4)
+    call("glRenderbufferStorage", gl.GL_RENDERBUFFER, gl.GL_DEPTH_COMPONENT, 100000, 4)
+    call("glRenderbufferStorage", gl.GL_RENDERBUFFER, gl.GL_TEXTURE_2D, 4, 4)
+    call("glBindRenderbuffer", gl.GL_RENDERBUFFER, 0)
+    call("glRenderbufferStorage", gl.GL_RENDERBUFFER, gl.GL_DEPTH_COMPONENT, 4, 4)
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    call("glGenerateMipmap", gl.GL_TEXTURE_2D)
+    call("glGenerateMipmap", gl.GL_RGBA)
+    return out
+
+
+def test_api_answers_and_errors_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _answers(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    mine = _answers(gl)
+    assert [(a, b) for a, b in zip(mine, got["mesa"]) if a != b] == [] and len(mine) == len(got["mesa"])
+
+
+def test_restrictions_are_reported_unsupported():
+    """What softgl does not draw into, and Mesa does: GL_FRAMEBUFFER_UNSUPPORTED, which GL
+    allows, and drawing then sets GL_INVALID_FRAMEBUFFER_OPERATION."""
+    from softgl import gl
+    gl.create_context(8, 8)
+    tex = _texture(gl, 16, internal=gl.GL_LUMINANCE)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_UNSUPPORTED
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert gl.glGetError() == gl.GL_INVALID_FRAMEBUFFER_OPERATION
+    rgba = _texture(gl, 16)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, rgba, 0)
+    _depth_renderbuffer(gl, 32)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER,
+                                 gl.glGetIntegerv(gl.GL_RENDERBUFFER_BINDING))
+    assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_UNSUPPORTED   # 16 and 32
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def test_the_window_is_kept_while_an_object_is_bound():
+    """read_image shows the window whatever is bound, and the window's pixels come back
+    when the object is unbound; a texture drawn into has the drawn texels."""
+    from softgl import gl
+    gl.create_context(16, 16)
+    gl.glClearColor(0, 1, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    tex = _texture(gl, 8)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glClearColor(1, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    assert (gl.read_image()[..., :3] == (0, 255, 0)).all()
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    assert (render_readback(gl, 16) == (0, 255, 0, 255)).all()
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    texels = np.frombuffer(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8)
+    assert (texels.reshape(-1, 4) == (255, 0, 0, 255)).all()
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glDeleteTextures([tex])                                         # bound: its image is detached
+    assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    assert gl.glGetError() == gl.GL_NO_ERROR
+
+
+def render_readback(gl, size):
+    return np.frombuffer(gl.glReadPixels(0, 0, size, size, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8).reshape(-1, 4)
+
+
+@pytest.mark.parametrize("draw", [render_to_texture, rgb_texture_and_blending])
+def test_framebuffer_programs_draw_without_errors(draw):
+    img = render_softgl(draw, W, H)
+    assert len(np.unique(img.reshape(-1, 4), axis=0)) > 10
