@@ -391,9 +391,13 @@ class Context:
 
     @property
     def fb(self):
-        """The framebuffer, with every queued draw in it."""
+        """The framebuffer, with every queued draw in it (a framebuffer object's planes
+        bottom row first: see softgl.gl.framebuffer_objects)."""
         if self.pending:
             self.flush()
+        if self.fbo is not None and self.fbo.installed is not None:
+            from .framebuffer_objects import upright
+            upright(self)
         return self._fb
 
     # Immediate mode draws many small primitives. As Mesa's vbo module does, glEnd queues
@@ -440,10 +444,14 @@ class Context:
         else:
             from .draw_buffers import each_draw_plane
             raster = self.raster_state()
+            geometry = self.geometry_state()
+            if self.fbo is not None and self.fbo.installed is not None:
+                from .framebuffer_objects import as_drawn
+                geometry, raster = as_drawn(self, geometry, raster)
             with KERNELS:
                 try:
                     def draw_once():
-                        draw(self._fb, call, self.geometry_state(), self.lighting_state(materials), raster,
+                        draw(self._fb, call, geometry, self.lighting_state(materials), raster,
                              self.texture_units())
                         return raster.samples_passed()
                     samples = each_draw_plane(self, draw_once)     # GL_FRONT_AND_BACK: both buffers

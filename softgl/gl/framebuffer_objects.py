@@ -26,10 +26,15 @@ than RGB and RGBA (Mesa also draws into GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALP
 GL_INTENSITY textures). Drawing, clearing or reading with an incomplete framebuffer sets
 GL_INVALID_FRAMEBUFFER_OPERATION and does nothing.
 
-**Orientation.** Mesa rasterizes a framebuffer object y-up, and its window (OSMesa's
-buffer) y-down; softgl draws both as Mesa draws the window. The images agree within
-piglit's tolerance, but an edge pixel's coverage or a depth's last bit or two may differ
-from Mesa's in a framebuffer object.
+**Orientation.** llvmpipe rasterizes in the order of a buffer's rows in memory: its
+window (OSMesa's buffer) top row first, a framebuffer object bottom row first, as GL
+numbers texture rows. Which pixel an edge covers and a depth's last bits depend on it.
+softgl's pipeline draws as llvmpipe draws the window; to draw into an object as llvmpipe
+does, a draw sees the object upside down: its planes held top row first (one copy, made
+before the first draw after anything else touched them, copied back when anything else
+does, :meth:`FramebufferObject.upright`), with the viewport, the projection's y, the
+winding, the scissor rectangle, the polygon stipple and the point-sprite origin mirrored
+to match (:func:`as_drawn`). The pipeline then computes what llvmpipe computes, row for row.
 
 Not yet: depth textures (and so a shadow map rendered into a texture), several colour
 attachments drawn at once (glDrawBuffers), multisample renderbuffers, 1D and 3D texture
@@ -125,6 +130,8 @@ class FramebufferObject:
         self.draw_buffer = self.read_buffer = E.GL_COLOR_ATTACHMENT0
         self.planes = None          # (Framebuffer, has depth, has stencil, images) when complete
         self._spare = {}            # planes of the object's own where nothing is attached
+        self._upright = None        # while drawn upside down: the planes' own arrays
+        self._flipped = {}          # the upside-down copies
 
     def status(self):
         """GL's completeness status of the attachments as they are now."""
@@ -207,6 +214,36 @@ class FramebufferObject:
             plane = self._spare[kind] = np.zeros(shape, dtype)
         return plane
 
+    def upside_down(self):
+        """Hold the planes top row first, for a draw (see the module's notes)."""
+        if self._upright is not None or self.planes is None:
+            return
+        fb, has_depth, has_stencil = self.planes[:3]
+        self._upright = (fb.color, fb.depth, fb.stencil)
+        # a plane nothing is attached to holds nothing anyone reads: it stays as it is
+        kept = (self.draw_buffer in self.attachments, has_depth, has_stencil)
+        flipped = []
+        for kind, plane, attached in zip(("color", "depth", "stencil"), self._upright, kept):
+            if attached:
+                copy = self._flipped.get(kind)
+                if copy is None or copy.shape != plane.shape:
+                    copy = self._flipped[kind] = np.empty_like(plane)
+                np.copyto(copy, plane[::-1])
+                plane = copy
+            flipped.append(plane)
+        fb.color, fb.depth, fb.stencil = flipped
+
+    def upright(self):
+        """Put the planes back bottom row first, into the attached images."""
+        if self._upright is None:
+            return
+        fb = self.planes[0]
+        for plane, copy in zip(self._upright, (fb.color, fb.depth, fb.stencil)):
+            if copy is not plane:
+                np.copyto(plane, copy[::-1])
+        fb.color, fb.depth, fb.stencil = self._upright
+        self._upright = None
+
     def touch_textures(self):
         """Mark the attached textures changed: the next draw that samples them packs the
         texels drawn into them."""
@@ -250,6 +287,7 @@ def _uninstall(c, s):
     fbo = s.installed
     if fbo is None:
         return
+    fbo.upright()
     fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
     fbo.touch_textures()
     w = s.window
@@ -284,8 +322,38 @@ def refresh(c):
     if fbo is None:
         return
     if fbo.changed():
+        fbo.upright()
         fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
         _install(c, s, fbo)
+
+
+def upright(c):
+    """Before anything but a draw touches the bound object's planes: bottom row first."""
+    fbo = c.fbo.installed
+    if fbo is not None:
+        fbo.upright()
+
+
+def as_drawn(c, geometry, raster):
+    """The bound object's planes upside down, and the draw's state mirrored to match:
+    ``(geometry, raster)`` for the pipeline (see the module's notes)."""
+    fbo = c.fbo.installed
+    fbo.upside_down()
+    h = c._fb.height
+    vx, vy, vw, vh = geometry.viewport
+    geometry.viewport = (vx, h - vy - vh, vw, vh)
+    proj = np.array(geometry.clip_from_eye, np.float64)
+    proj[1] = -proj[1]              # negated exactly, in float64 and in Mesa's float32 alike
+    geometry.clip_from_eye = proj
+    geometry.front_ccw = not geometry.front_ccw
+    if geometry.polygon_stipple is not None:
+        rows = (h - 1 - np.arange(32)) % 32
+        geometry.polygon_stipple = np.ascontiguousarray(geometry.polygon_stipple[rows])
+    x0, y0, x1, y1 = raster.clip_rect
+    raster.clip_rect = (x0, h - y1, x1, h - y0)
+    on, replace, upper_left = raster.point_sprite
+    raster.point_sprite = (on, replace, not upper_left)
+    return geometry, raster
 
 
 def has_depth(c):
@@ -654,6 +722,7 @@ def set_buffer(c, which, mode):
         invalid_operation(c)
         return True
     fbo = s.installed
+    fbo.upright()
     fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
     if which == "draw":
         fbo.draw_buffer = mode

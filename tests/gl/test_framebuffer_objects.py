@@ -90,7 +90,94 @@ def render_to_texture(gl):
 
 
 def test_render_to_texture_matches_mesa(compare):
-    compare(render_to_texture, W, H)
+    # (the window's linear magnification rounds some texels 1/255 off llvmpipe's)
+    compare(render_to_texture, W, H, tol=1, min_share=1.0)
+
+
+def mirrored_state(gl):
+    """What depends on which way up the rows run, drawn into a 64x48 texture: a scissor box
+    off the middle, back faces culled under glFrontFace(GL_CW), two-sided lighting, the
+    polygon stipple, wide points and lines, and point sprites with an upper-left origin."""
+    tex = _texture(gl, 64)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 64, 48, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glViewport(3, 5, 58, 41)
+    gl.glClearColor(0.1, 0.1, 0.1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-1, 1, -1, 1, -1, 1)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(6, 9, 50, 30)
+    gl.glEnable(gl.GL_CULL_FACE)
+    gl.glFrontFace(gl.GL_CW)
+    gl.glBegin(gl.GL_TRIANGLES)                       # clockwise: front, drawn
+    gl.glColor3f(0.9, 0.2, 0.2)
+    gl.glVertex2f(-0.9, -0.9)
+    gl.glVertex2f(-0.6, 0.9)
+    gl.glVertex2f(-0.1, -0.7)
+    gl.glColor3f(0.2, 0.9, 0.2)                       # counter-clockwise: back, culled
+    gl.glVertex2f(-0.9, 0.9)
+    gl.glVertex2f(-0.9, 0.5)
+    gl.glVertex2f(-0.5, 0.9)
+    gl.glEnd()
+    gl.glDisable(gl.GL_CULL_FACE)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (0.9, 0.7, 0.1, 1))
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0.1, 0.4, 0.9, 1))
+    gl.glNormal3f(0, 0, 1)
+    gl.glBegin(gl.GL_TRIANGLES)
+    for x, y in ((0.0, -0.9), (0.0, 0.2), (0.4, -0.9), (0.45, 0.9), (0.05, 0.3), (0.45, 0.3)):
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_POLYGON_STIPPLE)
+    gl.glPolygonStipple(bytes((0xF0, 0x0F, 0x33, 0xCC) * 8 + (0x81, 0x42, 0x24, 0x18) * 24))
+    gl.glColor3f(0.3, 0.8, 0.9)
+    gl.glRectf(0.5, -0.9, 0.95, 0.9)
+    gl.glDisable(gl.GL_POLYGON_STIPPLE)
+    gl.glPointSize(5)
+    gl.glLineWidth(3)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glColor3f(1, 1, 1)
+    gl.glVertex2f(-0.3, 0.6)
+    gl.glVertex2f(0.7, 0.55)
+    gl.glEnd()
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1, 0.5, 0)
+    gl.glVertex2f(-0.95, 0.0)
+    gl.glVertex2f(0.9, 0.7)
+    gl.glEnd()
+    sprite = _texture(gl, 4, min_filter=gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    bytes((255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255)))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glEnable(gl.GL_POINT_SPRITE)
+    gl.glTexEnvi(gl.GL_POINT_SPRITE, gl.GL_COORD_REPLACE, gl.GL_TRUE)
+    gl.glPointSize(12)
+    gl.glBegin(gl.GL_POINTS)
+    gl.glVertex2f(-0.2, -0.2)
+    gl.glEnd()
+    gl.glDisable(gl.GL_POINT_SPRITE)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    gl.glPointSize(1)
+    gl.glLineWidth(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    _window_quads(gl, [(0, 0, 64, 48)])
+
+
+def test_what_depends_on_row_order_matches_mesa_exactly(compare):
+    compare(mirrored_state, W, H, tol=0, min_share=1.0)
 
 
 def _ext(gl):
@@ -239,10 +326,7 @@ def test_depth_only_framebuffer_depths_match_mesa(mesa):
     mine = depth_values(gl)
     assert gl.glGetError() == gl.GL_NO_ERROR
     assert (mine < 1).sum() > 50                        # the triangles are there
-    assert np.array_equal(mine < 1, got["mesa"] < 1)
-    # Mesa draws a framebuffer object y-up and the window y-down; softgl draws both as the
-    # window, so a depth may be off by a step or two of the 24 bits (see the module's notes)
-    assert np.abs(mine - got["mesa"]).max() <= 3 / (2 ** 24 - 1)
+    assert np.array_equal(mine, got["mesa"])        # drawn as llvmpipe draws an object: bottom row first
 
 
 def _answers(gl):
