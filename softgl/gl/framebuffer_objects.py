@@ -744,6 +744,80 @@ def texture_deleted(c, tex):
     refresh(c)
 
 
+_BLIT_BITS = E.GL_COLOR_BUFFER_BIT | E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT
+
+
+@glfunc(listable=False)
+def glBlitFramebuffer(c, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1, mask, filter):
+    """Copy a rectangle of the read framebuffer to one of the draw framebuffer, scaled
+    (GL_NEAREST, or GL_LINEAR for colour) and mirrored where a rectangle's ends are swapped
+    (GL 3.0 section 4.3.2). Each destination pixel takes the source at its centre, mapped
+    as llvmpipe's blit maps it: ``src0 + (x + 0.5 - dst0) * (src1 - src0) / (dst1 - dst0)``;
+    linear filtering clamps at the source buffer's edges. The scissor box limits what is
+    written; nothing else of the fragment stage applies.
+
+    llvmpipe blits by drawing a textured rectangle, whose interpolated texture coordinate
+    can fall a hair either side of a texel edge where this mapping lands on it exactly
+    (a 1.5x scale, say): a scaled nearest blit may then take the neighbouring texel for
+    such a row or column, and linear blits differ from llvmpipe's fixed-point filtering by
+    up to 2/255."""
+    mask = int(mask)
+    if mask & ~_BLIT_BITS:
+        return invalid_value(c)
+    if filter not in (E.GL_NEAREST, E.GL_LINEAR):
+        return invalid_enum(c)
+    if filter == E.GL_LINEAR and mask & (E.GL_DEPTH_BUFFER_BIT | E.GL_STENCIL_BUFFER_BIT):
+        return invalid_operation(c)
+    if c.fbo is not None and (read_incomplete(c) or c.fbo_incomplete):
+        return c.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
+    src = [int(v) for v in (srcX0, srcY0, srcX1, srcY1)]
+    dst = [int(v) for v in (dstX0, dstY0, dstX1, dstY1)]
+    if not mask or src[0] == src[2] or src[1] == src[3] or dst[0] == dst[2] or dst[1] == dst[3]:
+        return None
+    from .draw_buffers import read_color_plane
+    target = c.fb
+    source = read_framebuffer(c) if c.fbo is not None else target
+    x0, x1 = sorted((dst[0], dst[2]))
+    y0, y1 = sorted((dst[1], dst[3]))
+    x0, y0, x1, y1 = max(x0, 0), max(y0, 0), min(x1, target.width), min(y1, target.height)
+    if E.GL_SCISSOR_TEST in c.enabled:
+        sx, sy, sw, sh = c.scissor_box
+        x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+    if x1 <= x0 or y1 <= y0:
+        return None
+    # the source coordinate of each destination pixel's centre, float32 as the blit shader has it
+    f = np.float32
+    xs = f(src[0]) + (np.arange(x0, x1, dtype=f) + f(0.5) - f(dst[0])) * (f(src[2] - src[0]) / f(dst[2] - dst[0]))
+    ys = f(src[1]) + (np.arange(y0, y1, dtype=f) + f(0.5) - f(dst[1])) * (f(src[3] - src[1]) / f(dst[3] - dst[1]))
+    planes = []
+    if mask & E.GL_COLOR_BUFFER_BIT:
+        planes.append((read_color_plane(c), target.color, filter))
+    if mask & E.GL_DEPTH_BUFFER_BIT and has_depth(c):
+        planes.append((source.depth, target.depth, E.GL_NEAREST))
+    if mask & E.GL_STENCIL_BUFFER_BIT and has_stencil(c):
+        planes.append((source.stencil, target.stencil, E.GL_NEAREST))
+    for src_plane, dst_plane, how in planes:
+        h, w = src_plane.shape[:2]
+        if how == E.GL_NEAREST:
+            ix, iy = np.floor(xs).astype(np.int64), np.floor(ys).astype(np.int64)
+            inside_x, inside_y = (ix >= 0) & (ix < w), (iy >= 0) & (iy < h)
+            block = src_plane[np.clip(iy, 0, h - 1)][:, np.clip(ix, 0, w - 1)]
+            keep = inside_y[:, None] & inside_x[None, :]      # outside the source: left as it was
+            region = dst_plane[y0:y1, x0:x1]
+            region[keep] = block[keep]
+        else:
+            u, v = xs - f(0.5), ys - f(0.5)
+            i0, j0 = np.floor(u).astype(np.int64), np.floor(v).astype(np.int64)
+            a, b = (u - i0).astype(f)[None, :, None], (v - j0).astype(f)[:, None, None]
+            xi = [np.clip(i0, 0, w - 1), np.clip(i0 + 1, 0, w - 1)]
+            yj = [np.clip(j0, 0, h - 1), np.clip(j0 + 1, 0, h - 1)]
+            t = src_plane.astype(f)
+            top = t[yj[0]][:, xi[0]] * (1 - a) + t[yj[0]][:, xi[1]] * a
+            bottom = t[yj[1]][:, xi[0]] * (1 - a) + t[yj[1]][:, xi[1]] * a
+            value = top * (1 - b) + bottom * b
+            dst_plane[y0:y1, x0:x1] = np.clip(np.rint(value), 0, 255).astype(np.uint8)
+
+
 def framebuffer_state_values(c, pname):
     s = getattr(c, "fbo", None)
     table = {E.GL_FRAMEBUFFER_BINDING: s.draw if s else 0, E.GL_READ_FRAMEBUFFER_BINDING: s.read if s else 0,
@@ -758,7 +832,7 @@ EXTRA_STATE.append(framebuffer_state_values)
 _CALLS = ("glGenFramebuffers", "glGenRenderbuffers", "glIsFramebuffer", "glIsRenderbuffer", "glBindFramebuffer",
           "glDeleteFramebuffers", "glBindRenderbuffer", "glDeleteRenderbuffers", "glRenderbufferStorage",
           "glFramebufferTexture2D", "glFramebufferRenderbuffer", "glCheckFramebufferStatus", "glGenerateMipmap",
-          "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv")
+          "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv", "glBlitFramebuffer")
 for _name in _CALLS:
     globals()[_name + "EXT"] = globals()[_name]
 _ENUMS = ("GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH_ATTACHMENT", "GL_STENCIL_ATTACHMENT",

@@ -476,3 +476,64 @@ def render_readback(gl, size):
 def test_framebuffer_programs_draw_without_errors(draw):
     img = render_softgl(draw, W, H)
     assert len(np.unique(img.reshape(-1, 4), axis=0)) > 10
+
+
+def blits(gl):
+    """The scene drawn into a 48x48 renderbuffer, blitted to the window 1:1, scaled up 1.5x
+    and 2x (nearest), mirrored, and scaled down by 2 and by 3 (linear), with the scissor on
+    for one."""
+    color = gl.glGenRenderbuffers(1)
+    gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
+    gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, 48, 48)
+    depth = _depth_renderbuffer(gl, 48)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)
+    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, depth)
+    _scene(gl, 48)
+    gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    blit = gl.glBlitFramebuffer
+    blit(0, 0, 48, 48, 0, 0, 48, 48, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+    blit(8, 8, 32, 32, 48, 0, 84, 36, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+    blit(0, 0, 48, 48, 95, 71, 47, 23, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_SCISSOR_TEST)
+    gl.glScissor(0, 48, 20, 20)
+    blit(0, 0, 48, 48, 0, 48, 24, 72, gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR)
+    gl.glDisable(gl.GL_SCISSOR_TEST)
+    blit(0, 0, 48, 48, 24, 56, 40, 72, gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR)
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+
+
+def test_blits_match_mesa(compare):
+    compare(blits, W, H)
+
+
+def _blit_errors(gl):
+    from OpenGL import error
+    out = []
+    fbo = gl.glGenFramebuffers(1)
+    for args in ((0x10, gl.GL_NEAREST), (gl.GL_COLOR_BUFFER_BIT, gl.GL_RGBA),
+                 (gl.GL_DEPTH_BUFFER_BIT, gl.GL_LINEAR), (gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR)):
+        try:
+            gl.glBlitFramebuffer(0, 0, 4, 4, 0, 0, 8, 8, *args)
+            out.append(int(gl.glGetError()))
+        except error.GLError as e:
+            out.append(int(e.err))
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, fbo)                 # incomplete: nothing attached
+    try:
+        gl.glBlitFramebuffer(0, 0, 4, 4, 0, 0, 8, 8, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+        out.append(int(gl.glGetError()))
+    except error.GLError as e:
+        out.append(int(e.err))
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
+    return out
+
+
+def test_blit_errors_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _blit_errors(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    assert _blit_errors(gl) == got["mesa"]
