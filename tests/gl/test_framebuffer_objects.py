@@ -537,3 +537,60 @@ def test_blit_errors_match_mesa(mesa):
     from softgl import gl
     gl.create_context(8, 8)
     assert _blit_errors(gl) == got["mesa"]
+
+
+def dynamic_cube_map(gl):
+    """An environment map drawn into each face of a cube map (one framebuffer object, its
+    colour attachment moved from face to face), then a reflective quad sampling it."""
+    cube = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_CUBE_MAP, cube)
+    for face in range(6):
+        gl.glTexImage2D(gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, gl.GL_RGBA, 16, 16, 0, gl.GL_RGBA,
+                        gl.GL_UNSIGNED_BYTE, None)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_CUBE_MAP, pname, gl.GL_NEAREST)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glViewport(0, 0, 16, 16)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    for face in range(6):
+        gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face,
+                                  cube, 0)
+        gl.glClearColor(0.15 * face, 1 - 0.15 * face, 0.5, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glBegin(gl.GL_TRIANGLES)                 # a mark in each face's lower left
+        gl.glColor3f(1, 1, 0.2 * face)
+        gl.glVertex2f(-1, -1)
+        gl.glVertex2f(0.2, -1)
+        gl.glVertex2f(-1, 0.3)
+        gl.glEnd()
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslatef(0, 0, -2.2)
+    gl.glRotatef(35, 1, 0.6, 0)
+    gl.glEnable(gl.GL_TEXTURE_CUBE_MAP)
+    for coord in (gl.GL_S, gl.GL_T, gl.GL_R):
+        gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_REFLECTION_MAP)
+    for gen in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R):
+        gl.glEnable(gen)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    gl.glBegin(gl.GL_QUADS)
+    for x, y in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+        gl.glNormal3f(0.4 * x, 0.4 * y, 1)
+        gl.glVertex3f(x, y, 0)
+    gl.glEnd()
+    for gen in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R):
+        gl.glDisable(gen)
+    gl.glDisable(gl.GL_TEXTURE_CUBE_MAP)
+
+
+def test_dynamic_cube_map_matches_mesa(compare):
+    compare(dynamic_cube_map, W, H)
