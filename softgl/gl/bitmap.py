@@ -219,6 +219,8 @@ def draw_bitmaps(c, bitmaps):
     r = raster(c)
     if not r.valid:
         return
+    if c.fbo is not None and c.render_mode == E.GL_RENDER and c.drawing_nowhere(E.GL_INVALID_OPERATION):
+        return                      # Mesa leaves the raster position where it was
     xs, ys = [], []
     x, y = r.window[0], r.window[1]
     for xorig, yorig, xmove, ymove, bits in bitmaps:

@@ -464,13 +464,14 @@ class Context:
         if E.GL_COLOR_MATERIAL in self.enabled and len(call.colors):
             self.track_color_material(call.colors[-1])
 
-    def drawing_nowhere(self):
+    def drawing_nowhere(self, code=E.GL_INVALID_FRAMEBUFFER_OPERATION):
         """With a framebuffer object bound: bring its planes up to date, and whether it is
-        incomplete (then GL_INVALID_FRAMEBUFFER_OPERATION is set, and nothing is drawn)."""
+        incomplete (then ``code`` is set, and nothing is drawn: Mesa sets
+        GL_INVALID_OPERATION for glDrawPixels, glCopyPixels and glBitmap)."""
         from .framebuffer_objects import refresh
         refresh(self)
         if self.fbo_incomplete:
-            self.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
+            self.set_error(code)
         return self.fbo_incomplete
 
     def _fbo_has(self, plane):

@@ -185,7 +185,7 @@ def draw_image(c, kind, image):
     :func:`zoom_span` says which pixels are drawn, :func:`llvmpipe_sources` which source
     pixel each shows (Mesa draws glDrawPixels and glCopyPixels as textured quads)."""
     r = raster(c)
-    if not r.valid:
+    if not r.valid or (c.fbo is not None and c.drawing_nowhere(E.GL_INVALID_OPERATION)):
         return
     fb = c.fb
     h, w = image.shape[:2]
@@ -312,6 +312,11 @@ def glCopyPixels(c, x, y, width, height, type):
     if c.render_mode != E.GL_RENDER:
         return feed_raster_position(c, E.GL_COPY_PIXEL_TOKEN)
     fb = c.fb
+    if c.fbo is not None:               # the source is the read framebuffer's
+        from .framebuffer_objects import read_framebuffer, read_incomplete
+        if read_incomplete(c) or c.fbo_incomplete:
+            return c.set_error(E.GL_INVALID_OPERATION)       # as Mesa
+        fb = read_framebuffer(c)
     t = transfer(c)
     if type == E.GL_COLOR:
         rgba = pixels.read_block(read_color(c), x, y, width, height).astype(np.float32) / np.float32(255.0)

@@ -154,7 +154,7 @@ def mirrored_state(gl):
     gl.glVertex2f(-0.95, 0.0)
     gl.glVertex2f(0.9, 0.7)
     gl.glEnd()
-    sprite = _texture(gl, 4, min_filter=gl.GL_NEAREST)
+    _texture(gl, 4, min_filter=gl.GL_NEAREST)        # the sprite, bound
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
                     bytes((255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255)))
@@ -281,7 +281,7 @@ def renderbuffers_and_read_binding(gl):
     pixels = gl.glReadPixels(0, 0, 40, 40, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)   # from the object
     gl.glWindowPos2i(2, 2)
     gl.glDrawPixels(40, 40, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, pixels)
-    tex = _texture(gl, 32)
+    _texture(gl, 32)                                                   # bound: the copy goes here
     gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, 32, 32)         # from the object too
     gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
     gl.glMatrixMode(gl.GL_PROJECTION)
@@ -594,3 +594,64 @@ def dynamic_cube_map(gl):
 
 def test_dynamic_cube_map_matches_mesa(compare):
     compare(dynamic_cube_map, W, H)
+
+
+def _pixel_calls_into_incomplete(gl):
+    """glDrawPixels, glBitmap, glCopyPixels and glBlitFramebuffer with an incomplete object
+    bound: the error each sets, and the raster position after glBitmap."""
+    from OpenGL import error
+    out = []
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glWindowPos2i(1, 1)
+    for name, args in (("glDrawPixels", (1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))),
+                       ("glBitmap", (8, 1, 0, 0, 3, 2, bytes(4))),
+                       ("glCopyPixels", (0, 0, 1, 1, gl.GL_COLOR)),
+                       ("glCopyPixels", (0, 0, 1, 1, gl.GL_DEPTH))):
+        try:
+            getattr(gl, name)(*args)
+            out.append((name, int(gl.glGetError())))
+        except error.GLError as e:
+            out.append((name, int(e.err)))
+    out.append(("raster position", [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)][:2]))
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    return out
+
+
+def test_pixel_calls_into_an_incomplete_object_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _pixel_calls_into_incomplete(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    assert _pixel_calls_into_incomplete(gl) == got["mesa"]
+
+
+def pixels_into_an_object(gl):
+    """glDrawPixels (zoomed too), glBitmap and glCopyPixels drawn into a texture, then shown."""
+    tex = _texture(gl, 48)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glClearColor(0.1, 0.1, 0.3, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    ramp = np.zeros((6, 9, 4), np.uint8)
+    ramp[..., 0] = np.arange(9) * 28
+    ramp[..., 1] = (np.arange(6) * 40)[:, None]
+    ramp[..., 3] = 255
+    gl.glWindowPos2i(2, 3)
+    gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, ramp.tobytes())
+    gl.glPixelZoom(1.5, -2.0)
+    gl.glWindowPos2i(20, 40)
+    gl.glDrawPixels(9, 6, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, ramp.tobytes())
+    gl.glPixelZoom(1, 1)
+    gl.glColor3f(1, 1, 0)
+    gl.glWindowPos2i(5, 30)
+    gl.glBitmap(8, 3, 0, 0, 10, 1, bytes((0xA5, 0, 0, 0, 0xFF, 0, 0, 0, 0x3C, 0, 0, 0)))
+    gl.glBitmap(8, 3, 0, 0, 10, 1, bytes((0xA5, 0, 0, 0, 0xFF, 0, 0, 0, 0x3C, 0, 0, 0)))
+    gl.glWindowPos2i(30, 2)
+    gl.glCopyPixels(2, 3, 9, 6, gl.GL_COLOR)
+    _window_quads(gl, [(0, 0, 48, 48)])
+
+
+def test_pixel_rectangles_into_an_object_match_mesa(compare):
+    compare(pixels_into_an_object, W, H)
