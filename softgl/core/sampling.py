@@ -15,6 +15,8 @@ from .texture import (
     TEX_1D, TEX_CUBE, TEX_3D, WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP,
     NEAREST, LINEAR, NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST, LINEAR_MIPMAP_LINEAR,
     U_TARGET, U_WRAP_S, U_WRAP_T, U_WRAP_R, U_MIN_FILTER, U_MAG_FILTER, U_LAST_LEVEL, U_LEVEL_ROW,
+    U_DEPTH, U_COMPARE, U_DEPTH_MODE, BASE_ALPHA, BASE_INTENSITY,
+    COMPARE_NEVER, COMPARE_LESS, COMPARE_EQUAL, COMPARE_LEQUAL, COMPARE_GREATER, COMPARE_NOTEQUAL, COMPARE_GEQUAL,
     UF_BORDER, UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_MAX_ANISOTROPY,
 )
 
@@ -301,6 +303,8 @@ def sample(texels, levels, s, t, r, lod, u, ui, uf):
         face_row += face * (ui[u, U_LAST_LEVEL] + 1)
     lam, n_aniso, _, _ = lod
     linear, d1, d2, frac = _levels_for(lam, u, ui)
+    if ui[u, U_DEPTH]:
+        return _sample_depth(texels, levels, face_row, linear, d1, d2, frac, s, t, r, u, ui, uf)
     if ui[u, U_TARGET] == TEX_3D:
         c = _sample_level_3d(texels, levels, face_row + d1, linear, s, t, r, u, ui, uf)
         if frac == 0.0:
@@ -336,3 +340,76 @@ def _sample_anisotropic(texels, levels, face_row, linear, d1, d2, frac, s, t, lo
             aa += weight * c[3]
     inv = 1.0 / n
     return ar * inv, ag * inv, ab * inv, aa * inv
+
+
+@njit(cache=True)
+def _depth_texel(texels, off, w, i, j, ref, u, ui, uf):
+    """One depth texel (ARB_depth_texture), or its comparison with ``ref`` (ARB_shadow):
+    1.0 where ``ref <func> depth``. Outside the image (GL_CLAMP_TO_BORDER) the depth is the
+    border colour's red."""
+    if i < 0 or j < 0:
+        d = np.float32(min(max(uf[u, UF_BORDER], 0.0), 1.0))
+    else:
+        k = off + j * w + i
+        z = (np.int64(texels[k, 0]) << 16) | (np.int64(texels[k, 1]) << 8) | np.int64(texels[k, 2])
+        d = np.float32(z * (1.0 / 0xFFFFFF))
+    func = ui[u, U_COMPARE]
+    if func < 0:
+        return np.float64(d)
+    if func == COMPARE_LEQUAL:
+        passed = ref <= d
+    elif func == COMPARE_GEQUAL:
+        passed = ref >= d
+    elif func == COMPARE_LESS:
+        passed = ref < d
+    elif func == COMPARE_GREATER:
+        passed = ref > d
+    elif func == COMPARE_EQUAL:
+        passed = ref == d
+    elif func == COMPARE_NOTEQUAL:
+        passed = ref != d
+    else:
+        passed = func != COMPARE_NEVER          # GL_ALWAYS
+    return 1.0 if passed else 0.0
+
+
+@njit(cache=True)
+def _depth_level(texels, levels, row, linear, s, t, ref, u, ui, uf):
+    """NEAREST, or LINEAR over the four texels' values (comparisons, with ARB_shadow: the
+    percentage closer filter llvmpipe's shadow samplers make), of one level."""
+    off, w, h = levels[row, 0], levels[row, 1], levels[row, 2]
+    one_d = ui[u, U_TARGET] == TEX_1D
+    ws, wt = ui[u, U_WRAP_S], ui[u, U_WRAP_T]
+    if not linear:
+        i = wrap_nearest(ws, s, w)
+        j = 0 if one_d else wrap_nearest(wt, t, h)
+        return _depth_texel(texels, off, w, i, j, ref, u, ui, uf)
+    i0, i1, a = wrap_linear(ws, s, w)
+    if one_d:
+        j0, j1, b = 0, 0, 0.0
+    else:
+        j0, j1, b = wrap_linear(wt, t, h)
+    v00 = _depth_texel(texels, off, w, i0, j0, ref, u, ui, uf)
+    v10 = _depth_texel(texels, off, w, i1, j0, ref, u, ui, uf)
+    v01 = _depth_texel(texels, off, w, i0, j1, ref, u, ui, uf)
+    v11 = _depth_texel(texels, off, w, i1, j1, ref, u, ui, uf)
+    return (1.0 - b) * ((1.0 - a) * v00 + a * v10) + b * ((1.0 - a) * v01 + a * v11)
+
+
+@njit(cache=True)
+def _sample_depth(texels, levels, face_row, linear, d1, d2, frac, s, t, r, u, ui, uf):
+    """A depth texture's sample: its depth, or (GL_COMPARE_R_TO_TEXTURE) the filtered
+    comparison of r, clamped to [0, 1] as for a fixed-point depth format, with the depths;
+    returned as GL_DEPTH_TEXTURE_MODE says (LUMINANCE: (c, c, c, 1), INTENSITY: c in all
+    four, ALPHA: (0, 0, 0, c))."""
+    ref = np.float32(min(max(r, 0.0), 1.0))
+    c = _depth_level(texels, levels, face_row + d1, linear, s, t, ref, u, ui, uf)
+    if frac != 0.0:
+        c2 = _depth_level(texels, levels, face_row + d2, linear, s, t, ref, u, ui, uf)
+        c = c + frac * (c2 - c)
+    mode = ui[u, U_DEPTH_MODE]
+    if mode == BASE_INTENSITY:
+        return c, c, c, c
+    if mode == BASE_ALPHA:
+        return 0.0, 0.0, 0.0, c
+    return c, c, c, 1.0

@@ -17,7 +17,37 @@ TEX_1D, TEX_2D, TEX_CUBE, TEX_3D = 1, 2, 3, 4
 CUBE_FACES = 6          # +x, -x, +y, -y, +z, -z, GL's order
 
 # Base formats
-(BASE_ALPHA, BASE_LUMINANCE, BASE_LUMINANCE_ALPHA, BASE_INTENSITY, BASE_RGB, BASE_RGBA) = range(6)
+(BASE_ALPHA, BASE_LUMINANCE, BASE_LUMINANCE_ALPHA, BASE_INTENSITY, BASE_RGB, BASE_RGBA, BASE_DEPTH) = range(7)
+
+# Depth textures (ARB_depth_texture) store each texel's 24-bit depth k (Mesa's Z24) in its
+# R, G and B bytes, most significant first (A is 255), so that they share the RGBA8 texel
+# array; the sampler reads k / (2**24 - 1). Comparison functions (ARB_shadow), GL's order
+# from GL_NEVER:
+(COMPARE_NEVER, COMPARE_LESS, COMPARE_EQUAL, COMPARE_LEQUAL, COMPARE_GREATER, COMPARE_NOTEQUAL,
+ COMPARE_GEQUAL, COMPARE_ALWAYS) = range(8)
+
+
+def depth_texels(depth, of_plane=False):
+    """``(h, w, 4) uint8`` depth texels of ``depth`` ((h, w) in [0, 1], clamped) as Mesa
+    stores a Z24 texture: ``trunc(float32 depth * (2**24 - 1))`` in double
+    (z24_unorm_pack_z_float); ``of_plane``: values of a depth plane, each one of the 2**24
+    depths it holds, stored as that depth (:func:`softgl.core.framebuffer.depth_to_z24`)."""
+    if of_plane:
+        from .framebuffer import depth_to_z24
+        k = depth_to_z24(depth)
+    else:
+        d = np.clip(np.nan_to_num(np.asarray(depth, np.float32).astype(np.float64)), 0.0, 1.0)
+        k = np.floor(d * 0xFFFFFF).astype(np.uint32)
+    out = np.empty(k.shape + (4,), np.uint8)
+    out[..., 0], out[..., 1], out[..., 2], out[..., 3] = k >> 16, (k >> 8) & 0xFF, k & 0xFF, 255
+    return out
+
+
+def texel_depths(texels):
+    """The depths ((h, w) float32, k / (2**24 - 1)) that :func:`depth_texels` stored."""
+    t = np.asarray(texels).astype(np.uint32)
+    k = (t[..., 0] << 16) | (t[..., 1] << 8) | t[..., 2]
+    return (k.astype(np.float64) * (1.0 / 0xFFFFFF)).astype(np.float32)
 
 # Wrap modes
 WRAP_REPEAT, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP = range(5)
@@ -46,7 +76,10 @@ MAX_TEXTURE_LOD_BIAS = 16.0
  U_COMBINE_RGB, U_COMBINE_ALPHA,
  U_SRC_RGB, U_SRC_RGB1, U_SRC_RGB2, U_OP_RGB, U_OP_RGB1, U_OP_RGB2,
  U_SRC_ALPHA, U_SRC_ALPHA1, U_SRC_ALPHA2, U_OP_ALPHA, U_OP_ALPHA1, U_OP_ALPHA2,
- U_I_COUNT) = range(26)
+ U_DEPTH,                             # a depth texture: texels hold 24-bit depths (see DEPTH_TEXELS)
+ U_COMPARE,                           # with U_DEPTH: the GL_TEXTURE_COMPARE_FUNC (COMPARE_*), or -1 for none
+ U_DEPTH_MODE,                        # with U_DEPTH: GL_DEPTH_TEXTURE_MODE as a base format (L, I or A)
+ U_I_COUNT) = range(29)
 (UF_BORDER, UF_BORDER_G, UF_BORDER_B, UF_BORDER_A,
  UF_ENV, UF_ENV_G, UF_ENV_B, UF_ENV_A,
  UF_LOD_BIAS, UF_MIN_LOD, UF_MAX_LOD, UF_RGB_SCALE, UF_ALPHA_SCALE, UF_MAX_ANISOTROPY,
@@ -104,6 +137,18 @@ def box_downsample(img):
     return ((a + 2) // 4).astype(np.uint8)
 
 
+def _depth_downsample(texels):
+    """One mip level of a depth texture: the 2x2 mean of the depths, stored again."""
+    d = texel_depths(texels).astype(np.float64)
+    h, w = d.shape
+    d = d[:max(h // 2, 1) * (2 if h > 1 else 1), :max(w // 2, 1) * (2 if w > 1 else 1)]
+    if h > 1:
+        d = (d[0::2] + d[1::2]) / 2
+    if w > 1:
+        d = (d[:, 0::2] + d[:, 1::2]) / 2
+    return depth_texels(d)
+
+
 def box_downsample_3d(img):
     """One mip level of a volume ``(d, h, w, 4)`` from the one above: 2x2x2 box filter,
     rounded (an axis of one texel is not halved, as GL's level sizes say)."""
@@ -131,6 +176,9 @@ class Sampler:
     lod_bias: float = 0.0
     max_anisotropy: float = 1.0
     generate_mipmap: bool = False
+    compare: int = -1                   # GL_TEXTURE_COMPARE_MODE R_TO_TEXTURE: its COMPARE_* function
+    compare_func: int = COMPARE_LEQUAL   # GL_TEXTURE_COMPARE_FUNC, kept while the mode is GL_NONE
+    depth_mode: int = BASE_LUMINANCE     # GL_DEPTH_TEXTURE_MODE
 
 
 class Texture:
@@ -186,6 +234,8 @@ class Texture:
             fmt = self.base_formats[face][base]
             k = base
             downsample = box_downsample_3d if self.dims == 3 else box_downsample
+            if fmt == BASE_DEPTH:       # the depths averaged, not their bytes
+                downsample = _depth_downsample
             while max(img.shape[:-1]) > 1 and k < self.sampler.max_level:
                 img = downsample(img)
                 k += 1
@@ -387,7 +437,11 @@ def pack_units(units, count=MAX_TEXTURE_UNITS):
         tables.append(table)
         s = tex.sampler
         env = unit.env
-        mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a = env.combiner(tex.base_format())
+        base = tex.base_format()
+        depth = base == BASE_DEPTH
+        if depth:                   # the texture environment sees a depth texture as its depth mode
+            base = tex.sampler.depth_mode
+        mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a = env.combiner(base)
         ui[u, U_ENABLED] = 1
         ui[u, U_TARGET] = tex.target
         ui[u, U_WRAP_S:U_WRAP_R + 1] = s.wrap
@@ -401,6 +455,9 @@ def pack_units(units, count=MAX_TEXTURE_UNITS):
         ui[u, U_SRC_ALPHA:U_SRC_ALPHA2 + 1] = src_a
         ui[u, U_OP_ALPHA:U_OP_ALPHA2 + 1] = op_a
         ui[u, U_SHORTCUT] = _shortcut(mode_rgb, mode_a, src_rgb, op_rgb, src_a, op_a, env)
+        ui[u, U_DEPTH] = depth
+        ui[u, U_COMPARE] = s.compare if depth else -1
+        ui[u, U_DEPTH_MODE] = s.depth_mode
         uf[u, UF_BORDER:UF_BORDER_A + 1] = s.border_color
         uf[u, UF_ENV:UF_ENV_A + 1] = env.color
         bias = s.lod_bias + env.lod_bias

@@ -36,9 +36,12 @@ does, :meth:`FramebufferObject.upright`), with the viewport, the projection's y,
 winding, the scissor rectangle, the polygon stipple and the point-sprite origin mirrored
 to match (:func:`as_drawn`). The pipeline then computes what llvmpipe computes, row for row.
 
-Not yet: depth textures (and so a shadow map rendered into a texture), several colour
-attachments drawn at once (glDrawBuffers), multisample renderbuffers, 1D and 3D texture
-attachments.
+A depth texture at GL_DEPTH_ATTACHMENT (a shadow map) is drawn into as a float plane of the
+object's, made from its texels when the object is bound and stored back into them when it
+is unbound (its texels hold 24-bit depths; see :mod:`softgl.core.texture`).
+
+Not yet: several colour attachments drawn at once (glDrawBuffers), multisample
+renderbuffers, stencil textures, 1D and 3D texture attachments.
 """
 import numpy as np
 
@@ -132,6 +135,7 @@ class FramebufferObject:
         self._spare = {}            # planes of the object's own where nothing is attached
         self._upright = None        # while drawn upside down: the planes' own arrays
         self._flipped = {}          # the upside-down copies
+        self._depth_texture = None  # (level, plane): a depth texture's texels and the plane drawn
 
     def status(self):
         """GL's completeness status of the attachments as they are now."""
@@ -147,9 +151,15 @@ class FramebufferObject:
                 fits = {E.GL_DEPTH_ATTACHMENT: kind in (DEPTH, DEPTH_STENCIL),
                         E.GL_STENCIL_ATTACHMENT: kind in (STENCIL, DEPTH_STENCIL)}.get(point, kind == COLOR)
             else:
-                fits = point in COLOR_ATTACHMENTS    # no depth or stencil textures yet
-                if fits and a.texture.base_format(a.level, a.face) not in (T.BASE_RGB, T.BASE_RGBA):
-                    return E.GL_FRAMEBUFFER_UNSUPPORTED
+                base = a.texture.base_format(a.level, a.face)
+                if point == E.GL_DEPTH_ATTACHMENT:
+                    fits = base == T.BASE_DEPTH
+                elif point == E.GL_STENCIL_ATTACHMENT:
+                    fits = False                     # no stencil textures
+                else:
+                    fits = base != T.BASE_DEPTH
+                    if base not in (T.BASE_RGB, T.BASE_RGBA):
+                        return E.GL_FRAMEBUFFER_UNSUPPORTED
             if not fits:
                 return E.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
             sizes.add(tuple(size))
@@ -192,7 +202,14 @@ class FramebufferObject:
         fb.has_alpha = color_point.has_alpha() if color_point is not None else True
         depth = self.attachments.get(E.GL_DEPTH_ATTACHMENT)
         stencil = self.attachments.get(E.GL_STENCIL_ATTACHMENT)
-        fb.depth = depth.renderbuffer.depth if depth is not None else self._spare_plane("depth", h, w)
+        if depth is None:
+            fb.depth = self._spare_plane("depth", h, w)
+        elif depth.renderbuffer is not None:
+            fb.depth = depth.renderbuffer.depth
+        else:                       # a depth texture: its depths drawn into a plane, stored back
+            level = depth.texture.level(depth.level, depth.face)
+            fb.depth = T.texel_depths(level)
+            self._depth_texture = (level, fb.depth)
         fb.stencil = stencil.renderbuffer.stencil if stencil is not None else self._spare_plane("stencil", h, w)
         self.planes = (fb, depth is not None, stencil is not None, self.images())
         return fb
@@ -244,9 +261,18 @@ class FramebufferObject:
         fb.color, fb.depth, fb.stencil = self._upright
         self._upright = None
 
+    def store_depths(self):
+        """Store the depths drawn into an attached depth texture's plane in its texels."""
+        if self._depth_texture is not None:
+            level, plane = self._depth_texture
+            if level.shape[:2] == plane.shape:
+                level[...] = T.depth_texels(plane, of_plane=True)
+            self._depth_texture = None
+
     def touch_textures(self):
         """Mark the attached textures changed: the next draw that samples them packs the
         texels drawn into them."""
+        self.store_depths()
         for a in self.attachments.values():
             if a.texture is not None:
                 a.texture.touch()
@@ -323,6 +349,7 @@ def refresh(c):
         return
     if fbo.changed():
         fbo.upright()
+        fbo.store_depths()
         fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
         _install(c, s, fbo)
 
@@ -597,18 +624,6 @@ def glCheckFramebufferStatus(c, target):
     return E.GL_FRAMEBUFFER_COMPLETE if not name else s.objects[name].status()
 
 
-@glfunc(listable=False)
-def glGenerateMipmap(c, target):
-    """Fill a texture's levels past its base from the base level (a texture drawn into, say)."""
-    if target not in (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP):
-        return invalid_enum(c)
-    tex = c.bound_texture(target)
-    if tex.level(tex.sampler.base_level) is None:
-        return
-    tex.generate_mipmaps()
-    refresh(c)
-
-
 _RB_PARAMETERS = {E.GL_RENDERBUFFER_WIDTH, E.GL_RENDERBUFFER_HEIGHT, E.GL_RENDERBUFFER_INTERNAL_FORMAT,
                   E.GL_RENDERBUFFER_RED_SIZE, E.GL_RENDERBUFFER_GREEN_SIZE, E.GL_RENDERBUFFER_BLUE_SIZE,
                   E.GL_RENDERBUFFER_ALPHA_SIZE, E.GL_RENDERBUFFER_DEPTH_SIZE, E.GL_RENDERBUFFER_STENCIL_SIZE,
@@ -723,6 +738,7 @@ def set_buffer(c, which, mode):
         return True
     fbo = s.installed
     fbo.upright()
+    fbo.store_depths()
     fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
     if which == "draw":
         fbo.draw_buffer = mode
@@ -831,7 +847,7 @@ EXTRA_STATE.append(framebuffer_state_values)
 # The EXT_framebuffer_object and ARB names PyOpenGL programs use: the same calls
 _CALLS = ("glGenFramebuffers", "glGenRenderbuffers", "glIsFramebuffer", "glIsRenderbuffer", "glBindFramebuffer",
           "glDeleteFramebuffers", "glBindRenderbuffer", "glDeleteRenderbuffers", "glRenderbufferStorage",
-          "glFramebufferTexture2D", "glFramebufferRenderbuffer", "glCheckFramebufferStatus", "glGenerateMipmap",
+          "glFramebufferTexture2D", "glFramebufferRenderbuffer", "glCheckFramebufferStatus",
           "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv", "glBlitFramebuffer")
 for _name in _CALLS:
     globals()[_name + "EXT"] = globals()[_name]

@@ -655,3 +655,160 @@ def pixels_into_an_object(gl):
 
 def test_pixel_rectangles_into_an_object_match_mesa(compare):
     compare(pixels_into_an_object, W, H)
+
+
+def _shadow_scene(gl):
+    """A floor and a box above it, world coordinates."""
+    gl.glBegin(gl.GL_QUADS)
+    gl.glColor3f(0.8, 0.8, 0.8)
+    for x, z in ((-2, -2), (2, -2), (2, 2), (-2, 2)):
+        gl.glVertex3f(x, 0, z)
+    gl.glColor3f(0.9, 0.4, 0.2)
+    for y in (0.8, 1.2):                                   # the box's top and bottom
+        for x, z in ((-0.5, -0.5), (-0.5, 0.5), (0.5, 0.5), (0.5, -0.5)):
+            gl.glVertex3f(x, y, z)
+    for x0, z0, x1, z1 in ((-0.5, -0.5, 0.5, -0.5), (0.5, -0.5, 0.5, 0.5), (0.5, 0.5, -0.5, 0.5),
+                           (-0.5, 0.5, -0.5, -0.5)):
+        gl.glVertex3f(x0, 0.8, z0)
+        gl.glVertex3f(x1, 0.8, z1)
+        gl.glVertex3f(x1, 1.2, z1)
+        gl.glVertex3f(x0, 1.2, z0)
+    gl.glEnd()
+
+
+def _light_view(gl):
+    """The light's projection and view, multiplied onto the current matrix."""
+    gl.glOrtho(-2.5, 2.5, -2.5, 2.5, 0.5, 8)
+    gl.glTranslatef(0, 0, -4)
+    gl.glRotatef(60, 1, 0, 0)
+    gl.glRotatef(20, 0, 1, 0)
+
+
+def shadow_map(gl, compare=True, copy=False):
+    """Fixed-function shadow mapping (ARB_depth_texture, ARB_shadow): the scene's depths from
+    the light drawn into a depth texture attached to a framebuffer object (or, with
+    ``copy``, into the window and copied with glCopyTexSubImage2D), then the scene from the
+    camera with the texture compared against each fragment's depth from the light
+    (GL_COMPARE_R_TO_TEXTURE, linear filtering), through object-linear texgen and the texture
+    matrix. ``compare=False`` shows the depths themselves, as luminance."""
+    size = 64
+    depth = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, depth)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, size, size, 0, gl.GL_DEPTH_COMPONENT,
+                    gl.GL_FLOAT, None)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_LINEAR)
+    for pname in (gl.GL_TEXTURE_WRAP_S, gl.GL_TEXTURE_WRAP_T):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, gl.GL_CLAMP_TO_EDGE)
+    if not copy:
+        fbo = gl.glGenFramebuffers(1)
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+        gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_TEXTURE_2D, depth, 0)
+        gl.glDrawBuffer(gl.GL_NONE)
+        gl.glReadBuffer(gl.GL_NONE)
+        assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_COMPLETE
+    gl.glViewport(0, 0, size, size)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glPolygonOffset(2.0, 4.0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    _light_view(gl)
+    _shadow_scene(gl)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    if copy:
+        gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 0, 0, size, size)
+    else:
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0.1, 0.1, 0.2, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(-0.8, 0.8, -0.6, 0.6, 1.5, 12)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    gl.glTranslatef(0, -0.6, -5)
+    gl.glRotatef(30, 1, 0, 0)
+    gl.glRotatef(-30, 0, 1, 0)
+    gl.glMatrixMode(gl.GL_TEXTURE)                          # object -> light clip -> [0, 1]
+    gl.glLoadIdentity()
+    gl.glTranslatef(0.5, 0.5, 0.5)
+    gl.glScalef(0.5, 0.5, 0.5)
+    _light_view(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    for coord, gen, plane in ((gl.GL_S, gl.GL_TEXTURE_GEN_S, (1, 0, 0, 0)), (gl.GL_T, gl.GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
+                              (gl.GL_R, gl.GL_TEXTURE_GEN_R, (0, 0, 1, 0)), (gl.GL_Q, gl.GL_TEXTURE_GEN_Q, (0, 0, 0, 1))):
+        gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
+        gl.glTexGenfv(coord, gl.GL_OBJECT_PLANE, plane)
+        gl.glEnable(gen)
+    if compare:
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_LEQUAL)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_LUMINANCE)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+    _shadow_scene(gl)
+    for gen in (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q):
+        gl.glDisable(gen)
+    gl.glDisable(gl.GL_TEXTURE_2D)
+    gl.glMatrixMode(gl.GL_TEXTURE)
+    gl.glLoadIdentity()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+
+
+@pytest.mark.parametrize("compare_mode,copy", [(True, False), (False, False), (True, True)],
+                         ids=["shadow through an object", "depths as luminance", "shadow copied from the window"])
+def test_shadow_mapping_matches_mesa(compare, compare_mode, copy):
+    compare(lambda gl: shadow_map(gl, compare_mode, copy), W, H)
+
+
+def _depth_texture_answers(gl):
+    """Depth textures' errors, parameters and texels read back, PyOpenGL's GLError caught."""
+    from OpenGL import error
+    out = []
+
+    def call(name, *args):
+        try:
+            value = getattr(gl, name)(*args)
+            out.append((name, int(gl.glGetError())))
+            return value
+        except error.GLError as e:
+            out.append((name, int(e.err)))
+            return None
+
+    tex = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    depths = np.linspace(0, 1, 12, dtype=np.float32).reshape(3, 4)
+    call("glTexImage2D", gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, 4, 3, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    call("glTexImage2D", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 4, 3, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, None)
+    call("glTexImage2D", gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, 4, 3, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT,
+         depths.tobytes())
+    out.append(("depth size", int(gl.glGetTexLevelParameteriv(gl.GL_TEXTURE_2D, 0, gl.GL_TEXTURE_DEPTH_SIZE))))
+    for kind in (gl.GL_FLOAT, gl.GL_UNSIGNED_SHORT, gl.GL_UNSIGNED_INT):
+        values = call("glGetTexImage", gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, kind)
+        out.append(("texels", np.asarray(values).reshape(-1).tolist()))
+    call("glGetTexImage", gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
+    call("glTexSubImage2D", gl.GL_TEXTURE_2D, 0, 1, 1, 2, 1, gl.GL_DEPTH_COMPONENT, gl.GL_UNSIGNED_SHORT,
+         np.array([1000, 60000], np.uint16).tobytes())
+    out.append(("after sub", np.asarray(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT,
+                                                         gl.GL_FLOAT)).reshape(-1).tolist()))
+    call("glTexSubImage2D", gl.GL_TEXTURE_2D, 0, 0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
+    for pname, value in ((gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE), (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_GEQUAL),
+                         (gl.GL_DEPTH_TEXTURE_MODE, gl.GL_ALPHA), (gl.GL_TEXTURE_COMPARE_MODE, gl.GL_RGBA),
+                         (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_RGBA), (gl.GL_DEPTH_TEXTURE_MODE, gl.GL_RGB)):
+        call("glTexParameteri", gl.GL_TEXTURE_2D, pname, value)
+        out.append(("parameter", hex(int(gl.glGetTexParameteriv(gl.GL_TEXTURE_2D, pname)))))
+    return out
+
+
+def test_depth_texture_answers_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _depth_texture_answers(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    mine = _depth_texture_answers(gl)
+    assert [(a, b) for a, b in zip(mine, got["mesa"]) if a != b] == [] and len(mine) == len(got["mesa"])

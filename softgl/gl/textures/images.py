@@ -10,7 +10,7 @@ import numpy as np
 from ...core import texture as T
 from .. import _enums as E
 from .. import pixels
-from ..pixel_transfer import copied_block
+from ..pixel_transfer import copied_block, transfer
 from ..context import CURRENT, TEXTURE_TARGETS, current
 from ..dispatch import glfunc, invalid_enum, invalid_value, invalid_operation, record
 
@@ -57,10 +57,17 @@ def _check_image(level, width, height, border, dims, cube):
     return not (cube and width != height)
 
 
+# ARB_depth_texture's internal formats: 24-bit depths, as Mesa stores them (T.depth_texels)
+DEPTH_INTERNAL_FORMATS = (E.GL_DEPTH_COMPONENT, E.GL_DEPTH_COMPONENT16, E.GL_DEPTH_COMPONENT24,
+                          E.GL_DEPTH_COMPONENT32)
+
+
 def _new_level(c, tex_target, internalformat, level, width, height, border, dims):
     """``(base format, level, width, height, border)`` as ints for a level about to be
     specified, or None (and GL_INVALID_VALUE) when the format or size breaks GL's rules."""
     base = pixels.INTERNAL_FORMATS.get(int(internalformat))
+    if int(internalformat) in DEPTH_INTERNAL_FORMATS:
+        base = T.BASE_DEPTH
     level, width, height, border = int(level), int(width), int(height), int(border)
     if base is None or not _check_image(level, width, height, border, dims, tex_target == E.GL_TEXTURE_CUBE_MAP):
         invalid_value(c)
@@ -134,16 +141,25 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
     tex_target, face, proxy = spec
     if not 0 <= int(level) < MAX_LEVELS or int(width) < 0 or int(height) < 0 or int(border) not in (0, 1):
         return invalid_value(c)         # Mesa checks the level and sizes before the format and type
-    error = pixels.format_type_error(fmt, gltype)
+    error = pixels.format_type_error(fmt, gltype, _IMAGE_FORMATS)
     if error:
         return c.set_error(error)
+    # a depth image only for a depth internal format, and that only in 1D, 2D and cube maps
+    depth = int(internalformat) in DEPTH_INTERNAL_FORMATS
+    if (fmt == E.GL_DEPTH_COMPONENT) != depth or (depth and (dims == 3 or gltype in pixels.PACKED_TYPES)):
+        return invalid_operation(c)
     if proxy:
         return _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
     if checked is None:
         return None
     base, level, width, height, border = checked
-    if data is None:
+    if depth:
+        try:
+            img = T.depth_texels(_client_depths(c, width, height, gltype, data))
+        except pixels.ShortData:
+            return invalid_operation(c)
+    elif data is None:
         img = T.expand_to_rgba(np.zeros((height, width, 4), np.uint8), base)
     else:
         try:
@@ -151,6 +167,18 @@ def _tex_image(c, dims, target, level, internalformat, width, height, border, fm
         except pixels.ShortData:
             return invalid_operation(c)
     _store_level(c, tex_target, face, level, img, base, border, dims, internalformat)
+
+
+_IMAGE_FORMATS = {*pixels.FORMAT_COMPONENTS, E.GL_DEPTH_COMPONENT}
+
+
+def _client_depths(c, width, height, gltype, data):
+    """A depth image's values in [0, 1] from client data (None: zeros), through the unpack
+    state, GL_DEPTH_SCALE and GL_DEPTH_BIAS."""
+    if data is None:
+        return np.zeros((height, width))
+    values = pixels.unpack(c, width, height, E.GL_RED, gltype, data)[..., 0]
+    return transfer(c).apply_depth(pixels.to_unit_float(values, gltype))
 
 
 def _proxy_image(c, target, tex_target, level, internalformat, width, height, border, dims):
@@ -228,13 +256,21 @@ def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, d
     # Mesa's order: sizes, then the level, then format and type
     if int(level) >= 0 and image_target(target, dims) is not None and (int(width) < 0 or int(height) < 0):
         return invalid_value(c)
-    if _level_for_update(c, dims, target, level) is None:
+    found = _level_for_update(c, dims, target, level)
+    if found is None:
         return None
-    error = pixels.format_type_error(fmt, gltype)
+    error = pixels.format_type_error(fmt, gltype, _IMAGE_FORMATS)
     if error:
         return c.set_error(error)
-    _replace_block(c, dims, target, level, xoff, yoff, width, height,
-                   lambda base, w, h: pixels.client_to_texels(c, w, h, fmt, gltype, data, base))
+    tex, face, _ = found
+    if (fmt == E.GL_DEPTH_COMPONENT) != (tex.base_formats[face][int(level)] == T.BASE_DEPTH):
+        return invalid_operation(c)
+
+    def block(base, w, h):
+        if base == T.BASE_DEPTH:
+            return T.depth_texels(_client_depths(c, w, h, gltype, data))
+        return pixels.client_to_texels(c, w, h, fmt, gltype, data, base)
+    _replace_block(c, dims, target, level, xoff, yoff, width, height, block)
 
 
 @reads_client_image
@@ -256,14 +292,34 @@ def _copy_image(c, dims, target, level, internalformat, x, y, width, height, bor
     tex_target, face, _ = spec
     # Mesa: a copy's unknown internal format is a bad enum, and so are the component
     # counts 1-4 glTexImage takes (GL 2.1 section 3.8.2 names only the format enums)
-    if int(level) >= 0 and (int(internalformat) not in pixels.INTERNAL_FORMATS or int(internalformat) in (1, 2, 3, 4)):
+    depth = int(internalformat) in DEPTH_INTERNAL_FORMATS
+    if int(level) >= 0 and not depth and (int(internalformat) not in pixels.INTERNAL_FORMATS
+                                          or int(internalformat) in (1, 2, 3, 4)):
         return invalid_enum(c)
     checked = _new_level(c, tex_target, internalformat, level, width, height, border, dims)
     if checked is None:
         return None
     base, level, width, height, border = checked
-    rgba = copied_block(c, int(x), int(y), width, height)
-    _store_level(c, tex_target, face, level, T.expand_to_rgba(rgba, base), base, border, dims, internalformat)
+    if depth:
+        img = T.depth_texels(*_copied_depths(c, int(x), int(y), width, height))
+    else:
+        img = T.expand_to_rgba(copied_block(c, int(x), int(y), width, height), base)
+    _store_level(c, tex_target, face, level, img, base, border, dims, internalformat)
+
+
+def _copied_depths(c, x, y, width, height):
+    """The read framebuffer's depths in a block (glCopyTexImage of a depth texture: the
+    shadow map of a program without framebuffer objects) through GL_DEPTH_SCALE and _BIAS,
+    and whether they are the buffer's own (:func:`softgl.core.texture.depth_texels`)."""
+    fb = c.fb
+    if c.fbo is not None:
+        from ..framebuffer_objects import read_framebuffer
+        fb = read_framebuffer(c)
+    block = pixels.read_block(fb.depth, x, y, width, height)
+    t = transfer(c)
+    if t.params[E.GL_DEPTH_SCALE] == 1.0 and t.params[E.GL_DEPTH_BIAS] == 0.0:
+        return block, True              # the buffer's own 24-bit depths
+    return t.apply_depth(block), False
 
 
 @glfunc()
@@ -278,8 +334,11 @@ def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, bord
 
 
 def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
-    _replace_block(c, dims, target, level, xoff, yoff, width, height,
-                   lambda base, w, h: T.expand_to_rgba(copied_block(c, int(x), int(y), w, h), base))
+    def block(base, w, h):
+        if base == T.BASE_DEPTH:
+            return T.depth_texels(*_copied_depths(c, int(x), int(y), w, h))
+        return T.expand_to_rgba(copied_block(c, int(x), int(y), w, h), base)
+    _replace_block(c, dims, target, level, xoff, yoff, width, height, block)
 
 
 @glfunc()
@@ -327,7 +386,7 @@ def _get_tex_image(c, target, level, format, type):
         return invalid_enum(c)
     if not 0 <= int(level) < (MAX_3D_LEVELS if dims == 3 else MAX_LEVELS):
         return invalid_value(c)
-    error = pixels.format_type_error(format, type)
+    error = pixels.format_type_error(format, type, _IMAGE_FORMATS)
     if error:
         c.set_error(error)
         return None
@@ -339,7 +398,20 @@ def _get_tex_image(c, target, level, format, type):
     volume = img.shape[:3]
     if dims == 3:      # a volume converts as one tall image: its slices' rows follow each other
         img = img.reshape(-1, *img.shape[2:])
-    out = pixels.texels_to_client(img, tex.base_formats[face][int(level)], format, type)
+    base = tex.base_formats[face][int(level)]
+    if (format == E.GL_DEPTH_COMPONENT) != (base == T.BASE_DEPTH):
+        return invalid_operation(c)
+    if base == T.BASE_DEPTH:                # the depths as glReadPixels gives a depth buffer's
+        from ..raster import _mesa_depth_values
+        depths = T.texel_depths(img)
+        if type == E.GL_UNSIGNED_INT:   # Mesa packs a texture's float depths, not its bits
+            values = np.trunc(depths.astype(np.float64) * 4294967295.0).astype(np.uint32)
+        else:
+            values = _mesa_depth_values(c, depths, type)
+        if type == E.GL_UNSIGNED_BYTE:
+            return np.ascontiguousarray(values).tobytes()
+        return np.ascontiguousarray(values).reshape(img.shape[1], img.shape[0])
+    out = pixels.texels_to_client(img, base, format, type)
     if type == E.GL_UNSIGNED_BYTE:
         return out.tobytes()
     ncomp = 1 if type in pixels.PACKED_TYPES else pixels.FORMAT_COMPONENTS[format]
@@ -364,7 +436,8 @@ _R, _G, _B, _A = E.GL_TEXTURE_RED_SIZE, E.GL_TEXTURE_GREEN_SIZE, E.GL_TEXTURE_BL
 _L, _I = E.GL_TEXTURE_LUMINANCE_SIZE, E.GL_TEXTURE_INTENSITY_SIZE
 # the GL_TEXTURE_*_SIZE queries that are non-zero for each base format
 COMPONENT_SIZES = {None: set(), T.BASE_ALPHA: {_A}, T.BASE_LUMINANCE: {_L}, T.BASE_LUMINANCE_ALPHA: {_L, _A},
-                   T.BASE_INTENSITY: {_I}, T.BASE_RGB: {_R, _G, _B}, T.BASE_RGBA: {_R, _G, _B, _A}}
+                   T.BASE_INTENSITY: {_I}, T.BASE_RGB: {_R, _G, _B}, T.BASE_RGBA: {_R, _G, _B, _A},
+                   T.BASE_DEPTH: set()}
 
 
 @glfunc(listable=False)
@@ -400,6 +473,8 @@ def glGetTexLevelParameteriv(c, target, level, pname):
         return int(table[pname])
     if pname in (_R, _G, _B, _A, _L, _I):
         return 8 if pname in COMPONENT_SIZES[base] else 0   # every component is stored in 8 bits
+    if pname == E.GL_TEXTURE_DEPTH_SIZE:
+        return 24 if base == T.BASE_DEPTH else 0
     return invalid_enum(c)
 
 

@@ -22,6 +22,9 @@ MIN_FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR,
                E.GL_NEAREST_MIPMAP_LINEAR: T.NEAREST_MIPMAP_LINEAR,
                E.GL_LINEAR_MIPMAP_LINEAR: T.LINEAR_MIPMAP_LINEAR}
 MAG_FILTERS = {E.GL_NEAREST: T.NEAREST, E.GL_LINEAR: T.LINEAR}
+# ARB_shadow's comparison functions and ARB_depth_texture's depth modes
+COMPARE_FUNCS = {E.GL_NEVER + k: k for k in range(8)}
+DEPTH_MODES = {E.GL_LUMINANCE: T.BASE_LUMINANCE, E.GL_INTENSITY: T.BASE_INTENSITY, E.GL_ALPHA: T.BASE_ALPHA}
 
 INT_MAX = 2 ** 31 - 1
 
@@ -90,8 +93,20 @@ def _tex_parameter(c, target, pname, param):
         s.generate_mipmap = bool(value)
     elif pname == E.GL_TEXTURE_PRIORITY:
         tex.priority = min(max(value, 0.0), 1.0)
-    elif pname in (E.GL_DEPTH_TEXTURE_MODE, E.GL_TEXTURE_COMPARE_MODE, E.GL_TEXTURE_COMPARE_FUNC):
-        pass   # depth textures are not supported; accepted so programs run
+    elif pname == E.GL_TEXTURE_COMPARE_MODE:
+        if enum not in (E.GL_NONE, E.GL_COMPARE_R_TO_TEXTURE):
+            return invalid_enum(c)
+        s.compare = s.compare_func if enum == E.GL_COMPARE_R_TO_TEXTURE else -1
+    elif pname == E.GL_TEXTURE_COMPARE_FUNC:
+        if enum not in COMPARE_FUNCS:
+            return invalid_enum(c)
+        s.compare_func = COMPARE_FUNCS[enum]
+        if s.compare >= 0:
+            s.compare = s.compare_func
+    elif pname == E.GL_DEPTH_TEXTURE_MODE:
+        if enum not in DEPTH_MODES:
+            return invalid_enum(c)
+        s.depth_mode = DEPTH_MODES[enum]
     else:
         return invalid_enum(c)
     tex.touch()
@@ -126,6 +141,9 @@ def _tex_parameter_values(c, target, pname):
         E.GL_TEXTURE_LOD_BIAS: (s.lod_bias,), E.GL_TEXTURE_MAX_ANISOTROPY_EXT: (s.max_anisotropy,),
         E.GL_GENERATE_MIPMAP: (int(s.generate_mipmap),), E.GL_TEXTURE_PRIORITY: (tex.priority,),
         E.GL_TEXTURE_RESIDENT: (1,),
+        E.GL_TEXTURE_COMPARE_MODE: (E.GL_COMPARE_R_TO_TEXTURE if s.compare >= 0 else E.GL_NONE,),
+        E.GL_TEXTURE_COMPARE_FUNC: (E.GL_NEVER + s.compare_func,),
+        E.GL_DEPTH_TEXTURE_MODE: ({v: k for k, v in DEPTH_MODES.items()}[s.depth_mode],),
     }
     return table.get(pname)
 
