@@ -558,6 +558,15 @@ def _attachment_points(c, attachment):
     return None
 
 
+def _points_of(c, target, attachment):
+    """``(object, attachment points)`` an attaching call changes, or None with GL's error set."""
+    fbo = _bound_object(c, target)
+    if fbo is None:
+        return None
+    points = _attachment_points(c, attachment)
+    return None if points is None else (fbo, points)
+
+
 def _attach(c, fbo, points, attachment):
     for point in points:
         if attachment is None:
@@ -571,12 +580,10 @@ def _attach(c, fbo, points, attachment):
 def glFramebufferTexture2D(c, target, attachment, textarget, texture, level):
     """Attach level ``level`` of 2D texture ``texture`` (or of a cube-map face) to
     ``attachment`` of the framebuffer bound to ``target``; texture 0 detaches."""
-    fbo = _bound_object(c, target)
-    if fbo is None:
+    found = _points_of(c, target, attachment)
+    if found is None:
         return
-    points = _attachment_points(c, attachment)
-    if points is None:
-        return
+    fbo, points = found
     name, level, textarget = int(texture), int(level), int(textarget)
     if not name:
         return _attach(c, fbo, points, None)
@@ -596,12 +603,10 @@ def glFramebufferTexture2D(c, target, attachment, textarget, texture, level):
 
 @glfunc(listable=False)
 def glFramebufferRenderbuffer(c, target, attachment, renderbuffertarget, renderbuffer):
-    fbo = _bound_object(c, target)
-    if fbo is None:
+    found = _points_of(c, target, attachment)
+    if found is None:
         return
-    points = _attachment_points(c, attachment)
-    if points is None:
-        return
+    fbo, points = found
     if int(renderbuffertarget) != E.GL_RENDERBUFFER:
         return invalid_enum(c)
     name = int(renderbuffer)

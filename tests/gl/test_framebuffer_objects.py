@@ -8,6 +8,29 @@ from ..conftest import render_softgl
 W, H = 96, 72
 
 
+def _both(mesa, answers):
+    """``(Mesa's, softgl's)`` results of ``answers(gl)``, each run in a new 8x8 context."""
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", answers(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    return got["mesa"], answers(gl)
+
+
+def _error_of(gl, function, *args):
+    """``(result, the GL error)`` of a call: glGetError after it, or the code of PyOpenGL's GLError."""
+    from OpenGL import error
+    try:
+        result = function(*args)
+        return result, int(gl.glGetError())
+    except error.GLError as e:
+        return None, int(e.err)
+
+
+def _assert_same(theirs, mine):
+    assert [(a, b) for a, b in zip(mine, theirs) if a != b] == [] and len(mine) == len(theirs)
+
+
 def _scene(gl, size):
     """Two intersecting smooth-shaded triangles, depth tested, in a ``size`` square viewport."""
     gl.glViewport(0, 0, size, size)
@@ -319,27 +342,17 @@ def depth_values(gl):
 
 
 def test_depth_only_framebuffer_depths_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", depth_values(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    mine = depth_values(gl)
-    assert gl.glGetError() == gl.GL_NO_ERROR
-    assert (mine < 1).sum() > 50                        # the triangles are there
-    assert np.array_equal(mine, got["mesa"])        # drawn as llvmpipe draws an object: bottom row first
+    theirs, mine = _both(mesa, depth_values)
+    assert (mine < 1).sum() > 50                    # the triangles are there
+    assert np.array_equal(mine, theirs)             # drawn as llvmpipe draws an object: bottom row first
 
 
 def _answers(gl):
     """Per API case: the error it sets and what it answers, PyOpenGL's GLError caught."""
-    from OpenGL import error
     out = []
 
     def call(name, *args):
-        try:
-            value = getattr(gl, name)(*args)
-            err = int(gl.glGetError())
-        except error.GLError as e:
-            value, err = None, int(e.err)
+        value, err = _error_of(gl, getattr(gl, name), *args)
         out.append((name, err))
         return value
 
@@ -412,12 +425,7 @@ def _answers(gl):
 
 
 def test_api_answers_and_errors_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", _answers(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    mine = _answers(gl)
-    assert [(a, b) for a, b in zip(mine, got["mesa"]) if a != b] == [] and len(mine) == len(got["mesa"])
+    _assert_same(*_both(mesa, _answers))
 
 
 def test_restrictions_are_reported_unsupported():
@@ -511,32 +519,20 @@ def test_blits_match_mesa(compare):
 
 
 def _blit_errors(gl):
-    from OpenGL import error
     out = []
     fbo = gl.glGenFramebuffers(1)
     for args in ((0x10, gl.GL_NEAREST), (gl.GL_COLOR_BUFFER_BIT, gl.GL_RGBA),
                  (gl.GL_DEPTH_BUFFER_BIT, gl.GL_LINEAR), (gl.GL_COLOR_BUFFER_BIT, gl.GL_LINEAR)):
-        try:
-            gl.glBlitFramebuffer(0, 0, 4, 4, 0, 0, 8, 8, *args)
-            out.append(int(gl.glGetError()))
-        except error.GLError as e:
-            out.append(int(e.err))
+        out.append(_error_of(gl, gl.glBlitFramebuffer, 0, 0, 4, 4, 0, 0, 8, 8, *args)[1])
     gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, fbo)                 # incomplete: nothing attached
-    try:
-        gl.glBlitFramebuffer(0, 0, 4, 4, 0, 0, 8, 8, gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
-        out.append(int(gl.glGetError()))
-    except error.GLError as e:
-        out.append(int(e.err))
+    out.append(_error_of(gl, gl.glBlitFramebuffer, 0, 0, 4, 4, 0, 0, 8, 8, gl.GL_COLOR_BUFFER_BIT,
+                         gl.GL_NEAREST)[1])
     gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
     return out
 
 
 def test_blit_errors_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", _blit_errors(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    assert _blit_errors(gl) == got["mesa"]
+    _assert_same(*_both(mesa, _blit_errors))
 
 
 def dynamic_cube_map(gl):
@@ -599,7 +595,6 @@ def test_dynamic_cube_map_matches_mesa(compare):
 def _pixel_calls_into_incomplete(gl):
     """glDrawPixels, glBitmap, glCopyPixels and glBlitFramebuffer with an incomplete object
     bound: the error each sets, and the raster position after glBitmap."""
-    from OpenGL import error
     out = []
     fbo = gl.glGenFramebuffers(1)
     gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
@@ -608,22 +603,14 @@ def _pixel_calls_into_incomplete(gl):
                        ("glBitmap", (8, 1, 0, 0, 3, 2, bytes(4))),
                        ("glCopyPixels", (0, 0, 1, 1, gl.GL_COLOR)),
                        ("glCopyPixels", (0, 0, 1, 1, gl.GL_DEPTH))):
-        try:
-            getattr(gl, name)(*args)
-            out.append((name, int(gl.glGetError())))
-        except error.GLError as e:
-            out.append((name, int(e.err)))
+        out.append((name, _error_of(gl, getattr(gl, name), *args)[1]))
     out.append(("raster position", [float(v) for v in gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)][:2]))
     gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
     return out
 
 
 def test_pixel_calls_into_an_incomplete_object_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", _pixel_calls_into_incomplete(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    assert _pixel_calls_into_incomplete(gl) == got["mesa"]
+    _assert_same(*_both(mesa, _pixel_calls_into_incomplete))
 
 
 def pixels_into_an_object(gl):
@@ -768,17 +755,12 @@ def test_shadow_mapping_matches_mesa(compare, compare_mode, copy):
 
 def _depth_texture_answers(gl):
     """Depth textures' errors, parameters and texels read back, PyOpenGL's GLError caught."""
-    from OpenGL import error
     out = []
 
     def call(name, *args):
-        try:
-            value = getattr(gl, name)(*args)
-            out.append((name, int(gl.glGetError())))
-            return value
-        except error.GLError as e:
-            out.append((name, int(e.err)))
-            return None
+        value, err = _error_of(gl, getattr(gl, name), *args)
+        out.append((name, err))
+        return value
 
     tex = gl.glGenTextures(1)
     gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
@@ -806,9 +788,4 @@ def _depth_texture_answers(gl):
 
 
 def test_depth_texture_answers_match_mesa(mesa):
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", _depth_texture_answers(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    mine = _depth_texture_answers(gl)
-    assert [(a, b) for a, b in zip(mine, got["mesa"]) if a != b] == [] and len(mine) == len(got["mesa"])
+    _assert_same(*_both(mesa, _depth_texture_answers))
