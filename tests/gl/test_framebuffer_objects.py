@@ -27,6 +27,15 @@ def _error_of(gl, function, *args):
         return None, int(e.err)
 
 
+def _recorder(gl, out):
+    """``call(name, *args)``: calls ``gl.name``, appends (name, its GL error) to ``out``."""
+    def call(name, *args):
+        value, err = _error_of(gl, getattr(gl, name), *args)
+        out.append((name, err))
+        return value
+    return call
+
+
 def _assert_same(theirs, mine):
     assert [(a, b) for a, b in zip(mine, theirs) if a != b] == [] and len(mine) == len(theirs)
 
@@ -350,11 +359,7 @@ def test_depth_only_framebuffer_depths_match_mesa(mesa):
 def _answers(gl):
     """Per API case: the error it sets and what it answers, PyOpenGL's GLError caught."""
     out = []
-
-    def call(name, *args):
-        value, err = _error_of(gl, getattr(gl, name), *args)
-        out.append((name, err))
-        return value
+    call = _recorder(gl, out)
 
     def status():
         out.append(("status", hex(int(gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER)))))
@@ -756,11 +761,7 @@ def test_shadow_mapping_matches_mesa(compare, compare_mode, copy):
 def _depth_texture_answers(gl):
     """Depth textures' errors, parameters and texels read back, PyOpenGL's GLError caught."""
     out = []
-
-    def call(name, *args):
-        value, err = _error_of(gl, getattr(gl, name), *args)
-        out.append((name, err))
-        return value
+    call = _recorder(gl, out)
 
     tex = gl.glGenTextures(1)
     gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
