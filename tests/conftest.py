@@ -8,6 +8,9 @@ import sys
 from pathlib import Path
 
 os.environ["PYOPENGL_PLATFORM"] = "osmesa"
+# Mesa answers a shader it compiled before from its disk cache, with an empty info log: the
+# GLSL tests compare the logs, so every compile must be a real one
+os.environ["MESA_SHADER_CACHE_DISABLE"] = "true"
 
 # the tests, and the programs they start, import this checkout's softgl, whatever is installed
 REPO = Path(__file__).resolve().parent.parent
