@@ -17,7 +17,7 @@ The operations cover the window, or the scissor box under GL_SCISSOR_TEST.
 import numpy as np
 
 from . import _enums as E
-from .dispatch import glfunc, invalid_enum
+from .dispatch import glfunc, invalid_enum, invalid_operation
 
 ACCUM_BITS = 16
 OPS = (E.GL_ACCUM, E.GL_LOAD, E.GL_RETURN, E.GL_MULT, E.GL_ADD)
@@ -82,6 +82,8 @@ def glAccum(c, op, value):
     """
     if op not in OPS:
         return invalid_enum(c)
+    if c.fbo is not None and c.fbo.installed is not None:
+        return invalid_operation(c)     # a framebuffer object has no accumulation buffer (Mesa)
     from .draw_buffers import read_color_plane
     value = np.float32(value)
     plane = accum_plane(c)

@@ -21,7 +21,7 @@ depth and stencil, as Mesa's one pass into two colour buffers does.
 import numpy as np
 
 from . import _enums as E
-from .dispatch import glfunc, invalid_enum, invalid_operation
+from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
 
 FRONT_NAMES = (E.GL_FRONT, E.GL_FRONT_LEFT)
 BACK_NAMES = (E.GL_BACK, E.GL_BACK_LEFT)
@@ -108,6 +108,9 @@ def each_draw_plane(c, draw):
 
 
 def _check(c, name):
+    if E.GL_COLOR_ATTACHMENT0 <= name < E.GL_COLOR_ATTACHMENT0 + 8:
+        invalid_operation(c)            # an object's buffer named for the window (Mesa)
+        return False
     if name not in BUFFER_NAMES:
         invalid_enum(c)
         return False
@@ -143,6 +146,28 @@ def glReadBuffer(c, mode):
     elif _check(c, mode):
         color_buffers(c)
         c.read_buffer = mode
+
+
+MAX_DRAW_BUFFERS = 1        # fragments go to one colour buffer (GL 2.0's minimum; Mesa has 8)
+_DRAW_BUFFERS_NAMES = (E.GL_NONE, E.GL_FRONT_LEFT, E.GL_FRONT_RIGHT, E.GL_BACK_LEFT, E.GL_BACK_RIGHT,
+                       *(E.GL_AUX0 + i for i in range(4)), *(E.GL_COLOR_ATTACHMENT0 + i for i in range(8)))
+
+
+@glfunc()
+def glDrawBuffers(c, *args):
+    """glDrawBuffers(n, bufs) or (bufs): the colour buffers fragments are written to, at most
+    GL_MAX_DRAW_BUFFERS (1) of them; one buffer is glDrawBuffer's choice. The names
+    glDrawBuffer takes for several buffers (GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_AND_BACK)
+    are GL_INVALID_ENUM here (GL 2.1 section 4.2.1)."""
+    bufs = args[-1]
+    names = [int(bufs)] if isinstance(bufs, (int, np.integer)) else [int(b) for b in np.asarray(bufs).reshape(-1)]
+    n = int(args[0]) if len(args) == 2 else len(names)
+    if n < 0 or n > MAX_DRAW_BUFFERS or n > len(names):
+        return invalid_value(c)
+    names = names[:n]
+    if any(name not in _DRAW_BUFFERS_NAMES for name in names):
+        return invalid_enum(c)
+    glDrawBuffer.impl(c, names[0] if names else E.GL_NONE)
 
 
 def read_color_plane(c):
@@ -189,8 +214,13 @@ def swap_buffers(c):
 
 def buffer_state_values(c, pname):
     b = color_buffers(c)
-    return {E.GL_DRAW_BUFFER: (c.draw_buffer,), E.GL_READ_BUFFER: (c.read_buffer,), E.GL_DOUBLEBUFFER: (int(b.double),),
+    read = c.read_buffer
+    s = c.fbo
+    if s is not None and s.read != s.draw:          # the read framebuffer's own choice
+        read = s.objects[s.read].read_buffer if s.read else s.window.read_buffer
+    return {E.GL_DRAW_BUFFER: (c.draw_buffer,), E.GL_DRAW_BUFFER0: (c.draw_buffer,),
+            E.GL_MAX_DRAW_BUFFERS: (MAX_DRAW_BUFFERS,), E.GL_READ_BUFFER: (read,), E.GL_DOUBLEBUFFER: (int(b.double),),
             E.GL_AUX_BUFFERS: (0,), E.GL_STEREO: (0,)}.get(pname)
 
 
-__all__ = ["glDrawBuffer", "glReadBuffer"]
+__all__ = ["glDrawBuffer", "glReadBuffer", "glDrawBuffers"]

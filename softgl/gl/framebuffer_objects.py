@@ -40,8 +40,12 @@ A depth texture at GL_DEPTH_ATTACHMENT (a shadow map) is drawn into as a float p
 object's, made from its texels when the object is bound and stored back into them when it
 is unbound (its texels hold 24-bit depths; see :mod:`softgl.core.texture`).
 
-Not yet: several colour attachments drawn at once (glDrawBuffers), multisample
-renderbuffers, stencil textures, 1D and 3D texture attachments.
+Levels of 1D textures and slices of 3D textures attach too (glFramebufferTexture1D,
+glFramebufferTexture3D, glFramebufferTextureLayer).
+
+Not yet: several colour buffers drawn at once (GL_MAX_DRAW_BUFFERS is 1, so glDrawBuffers
+takes one), multisample renderbuffers (GL_MAX_SAMPLES is 0), stencil textures, and the
+precision of a 16-bit depth renderbuffer (it keeps 24 bits, as the window's buffer).
 """
 import numpy as np
 
@@ -54,6 +58,7 @@ from .textures.images import CUBE_FACES, MAX_TEXTURE_SIZE
 
 MAX_COLOR_ATTACHMENTS = 8
 MAX_RENDERBUFFER_SIZE = MAX_TEXTURE_SIZE
+MAX_SAMPLES = 0             # no multisample renderbuffers
 COLOR_ATTACHMENTS = tuple(E.GL_COLOR_ATTACHMENT0 + k for k in range(MAX_COLOR_ATTACHMENTS))
 ATTACHMENTS = COLOR_ATTACHMENTS + (E.GL_DEPTH_ATTACHMENT, E.GL_STENCIL_ATTACHMENT)
 DRAW_TARGETS = (E.GL_FRAMEBUFFER, E.GL_DRAW_FRAMEBUFFER)
@@ -101,21 +106,27 @@ class Renderbuffer:
 class Attachment:
     """What one attachment point holds: a texture's level (and cube face) or a renderbuffer."""
 
-    def __init__(self, texture=None, texture_name=0, level=0, face=0, renderbuffer=None, renderbuffer_name=0):
+    def __init__(self, texture=None, texture_name=0, level=0, face=0, renderbuffer=None, renderbuffer_name=0,
+                 layer=None):
         self.texture, self.texture_name, self.level, self.face = texture, texture_name, level, face
         self.renderbuffer, self.renderbuffer_name = renderbuffer, renderbuffer_name
+        self.layer = layer          # a 3D texture's slice (its level is (d, h, w, 4))
 
     def color_image(self):
-        """The ``(h, w, 4) uint8`` image drawn into at a colour point, else None."""
+        """The ``(h, w, 4) uint8`` image drawn into at a colour point, else None (a 3D
+        texture's slice is a view of its volume, drawn into in place)."""
         if self.renderbuffer is not None:
             return self.renderbuffer.color
-        return self.texture.level(self.level, self.face)
+        img = self.texture.level(self.level, self.face)
+        if img is None or self.layer is None:
+            return img
+        return img[self.layer] if 0 <= self.layer < img.shape[0] else None
 
     def size(self):
         if self.renderbuffer is not None:
             rb = self.renderbuffer
             return (rb.height, rb.width) if rb.width and rb.height else None
-        img = self.texture.level(self.level, self.face)
+        img = self.color_image()
         return None if img is None else img.shape[:2]
 
     def has_alpha(self):
@@ -158,7 +169,7 @@ class FramebufferObject:
                     fits = False                     # no stencil textures
                 else:
                     fits = base != T.BASE_DEPTH
-                    if base not in (T.BASE_RGB, T.BASE_RGBA):
+                    if fits and base not in (T.BASE_RGB, T.BASE_RGBA):
                         return E.GL_FRAMEBUFFER_UNSUPPORTED
             if not fits:
                 return E.GL_FRAMEBUFFER_INCOMPLETE_ATTACHMENT
@@ -173,9 +184,9 @@ class FramebufferObject:
         out = []
         for point, a in self.attachments.items():
             if a.renderbuffer is not None:
-                out.append((point, a.renderbuffer.color, a.renderbuffer.depth, a.renderbuffer.stencil))
+                out.append((point, a, a.renderbuffer.color, a.renderbuffer.depth, a.renderbuffer.stencil))
             else:
-                out.append((point, a.texture.level(a.level, a.face)))
+                out.append((point, a, a.texture.level(a.level, a.face)))
         return out
 
     def changed(self):
@@ -262,12 +273,12 @@ class FramebufferObject:
         self._upright = None
 
     def store_depths(self):
-        """Store the depths drawn into an attached depth texture's plane in its texels."""
+        """Store the depths drawn into an attached depth texture's plane in its texels (the
+        plane stays the one drawn into)."""
         if self._depth_texture is not None:
             level, plane = self._depth_texture
             if level.shape[:2] == plane.shape:
                 level[...] = T.depth_texels(plane, of_plane=True)
-            self._depth_texture = None
 
     def touch_textures(self):
         """Mark the attached textures changed: the next draw that samples them packs the
@@ -361,6 +372,21 @@ def upright(c):
         fbo.upright()
 
 
+def sync_textures(c):
+    """Before a texture call reads or replaces a texture's images while an object is bound:
+    the attached textures hold what was drawn (a texture drawn into and then read with
+    glGetTexImage or filtered with glGenerateMipmap before the object is unbound)."""
+    fbo = c.fbo.installed if c.fbo is not None else None
+    if fbo is not None:
+        if c.pending:
+            c.flush()
+        fbo.upright()
+        fbo.store_depths()
+        for a in fbo.attachments.values():
+            if a.texture is not None:
+                a.texture.touch()
+
+
 def as_drawn(c, geometry, raster):
     """The bound object's planes upside down, and the draw's state mirrored to match:
     ``(geometry, raster)`` for the pipeline (see the module's notes)."""
@@ -403,12 +429,14 @@ def window_front(c):
 
 
 def _names_of(args):
-    """glDeleteFramebuffers(n, names) or (names): the names as ints."""
+    """glDeleteFramebuffers(n, names) or (names): the names as ints (None for a negative n)."""
     names = args[-1]
     if isinstance(names, (int, np.integer)):
         names = [int(names)]
     else:
         names = [int(x) for x in np.asarray(names).reshape(-1)]
+    if len(args) == 2 and int(args[0]) < 0:
+        return None
     return names[:int(args[0])] if len(args) == 2 else names
 
 
@@ -476,7 +504,10 @@ def glBindFramebuffer(c, target, framebuffer):
 @glfunc(listable=False)
 def glDeleteFramebuffers(c, *args):
     s = _state(c)
-    for name in _names_of(args):
+    names = _names_of(args)
+    if names is None:
+        return invalid_value(c)
+    for name in names:
         if not name or name not in s.objects:
             continue
         if s.draw == name:
@@ -501,7 +532,10 @@ def glBindRenderbuffer(c, target, renderbuffer):
 @glfunc(listable=False)
 def glDeleteRenderbuffers(c, *args):
     s = _state(c)
-    for name in _names_of(args):
+    names = _names_of(args)
+    if names is None:
+        return invalid_value(c)
+    for name in names:
         rb = s.renderbuffers.get(name)
         if not name or name not in s.renderbuffers:
             continue
@@ -587,6 +621,8 @@ def glFramebufferTexture2D(c, target, attachment, textarget, texture, level):
     name, level, textarget = int(texture), int(level), int(textarget)
     if not name:
         return _attach(c, fbo, points, None)
+    if textarget in (E.GL_TEXTURE_1D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP):
+        return invalid_operation(c)         # a texture target, not a 2D image's: Mesa's error
     if textarget != E.GL_TEXTURE_2D and textarget not in CUBE_FACES:
         return invalid_enum(c)
     tex = c.textures.get(name)
@@ -599,6 +635,59 @@ def glFramebufferTexture2D(c, target, attachment, textarget, texture, level):
         return invalid_value(c)
     _attach(c, fbo, points, Attachment(texture=tex, texture_name=name, level=level,
                                        face=CUBE_FACES.get(textarget, 0)))
+
+
+@glfunc(listable=False)
+def glFramebufferTexture1D(c, target, attachment, textarget, texture, level):
+    """Attach a level of 1D texture ``texture`` (an image one texel high)."""
+    _attach_texture(c, target, attachment, textarget, texture, level, E.GL_TEXTURE_1D, T.TEX_1D)
+
+
+@glfunc(listable=False)
+def glFramebufferTexture3D(c, target, attachment, textarget, texture, level, zoffset):
+    """Attach slice ``zoffset`` of a level of 3D texture ``texture``."""
+    _attach_texture(c, target, attachment, textarget, texture, level, E.GL_TEXTURE_3D, T.TEX_3D, zoffset)
+
+
+@glfunc(listable=False)
+def glFramebufferTextureLayer(c, target, attachment, texture, level, layer):
+    """Attach layer ``layer`` of a level of 3D texture ``texture`` (the only layered kind here)."""
+    tex = c.textures.get(int(texture)) if int(texture) else None
+    if int(texture) and tex is None:
+        return invalid_operation(c)
+    if tex is not None and tex.target != T.TEX_3D:
+        return invalid_operation(c)
+    _attach_texture(c, target, attachment, E.GL_TEXTURE_3D, texture, level, E.GL_TEXTURE_3D, T.TEX_3D, layer)
+
+
+def _attach_texture(c, target, attachment, textarget, texture, level, wanted_target, wanted_kind, layer=None):
+    found = _points_of(c, target, attachment)
+    if found is None:
+        return None
+    fbo, points = found
+    name, level, layer = int(texture), int(level), None if layer is None else int(layer)
+    if not name:
+        return _attach(c, fbo, points, None)
+    if int(textarget) != wanted_target:
+        return invalid_operation(c) if int(textarget) in TEXTURE_KINDS else invalid_enum(c)
+    tex = c.textures.get(name)
+    if tex is None or tex.target != wanted_kind:
+        return invalid_operation(c)
+    if not 0 <= level < 15 or (layer is not None and layer < 0):
+        return invalid_value(c)
+    _attach(c, fbo, points, Attachment(texture=tex, texture_name=name, level=level, layer=layer))
+
+
+TEXTURE_KINDS = (E.GL_TEXTURE_1D, E.GL_TEXTURE_2D, E.GL_TEXTURE_3D, E.GL_TEXTURE_CUBE_MAP, *CUBE_FACES)
+
+
+@glfunc(listable=False)
+def glRenderbufferStorageMultisample(c, target, samples, internalformat, width, height):
+    """Storage with ``samples`` samples a pixel: softgl has no multisample buffers
+    (GL_MAX_SAMPLES is 0), so 0 is glRenderbufferStorage and more is GL_INVALID_VALUE."""
+    if int(samples) < 0 or int(samples) > MAX_SAMPLES:
+        return invalid_value(c)
+    glRenderbufferStorage.impl(c, target, internalformat, width, height)
 
 
 @glfunc(listable=False)
@@ -669,11 +758,23 @@ def glGetFramebufferAttachmentParameteriv(c, target, attachment, pname):
     kind = E.GL_NONE if a is None else (E.GL_RENDERBUFFER if a.renderbuffer is not None else E.GL_TEXTURE)
     if pname == E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE:
         return np.int32(kind)
-    if a is None:
-        invalid_enum(c) if pname != E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME else None
-        return np.int32(0) if pname == E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME else None
+    if a is None:               # only the type and the name of nothing can be asked (Mesa)
+        if pname == E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME:
+            return np.int32(0)
+        invalid_operation(c)
+        return None
     values = {E.GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME: a.renderbuffer_name if a.renderbuffer is not None
               else a.texture_name}
+    color = points[0] in COLOR_ATTACHMENTS
+    depth_bits = 24 if points[0] == E.GL_DEPTH_ATTACHMENT else 0
+    stencil_bits = 8 if points[0] == E.GL_STENCIL_ATTACHMENT else 0
+    values.update({E.GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE: 8 * color, E.GL_FRAMEBUFFER_ATTACHMENT_GREEN_SIZE: 8 * color,
+                   E.GL_FRAMEBUFFER_ATTACHMENT_BLUE_SIZE: 8 * color,
+                   E.GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE: 8 * (color and a.has_alpha()),
+                   E.GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE: depth_bits,
+                   E.GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE: stencil_bits,
+                   E.GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE: E.GL_UNSIGNED_NORMALIZED,
+                   E.GL_FRAMEBUFFER_ATTACHMENT_COLOR_ENCODING: E.GL_LINEAR})
     if a.texture is not None:
         values[E.GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL] = a.level
         values[E.GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_CUBE_MAP_FACE] = (
@@ -699,6 +800,21 @@ def read_incomplete(c):
         return False
     name = s.read
     return bool(name) and s.objects[name].status() != E.GL_FRAMEBUFFER_COMPLETE
+
+
+def read_lacks(c, format):
+    """Whether the object bound for reading has no image for a read of ``format``: no depth
+    or stencil attachment, or nothing at the read buffer's point (GL_INVALID_OPERATION)."""
+    s = c.fbo
+    if s is None or not s.read:
+        return False
+    fbo = s.objects[s.read]
+    if format == E.GL_DEPTH_COMPONENT:
+        return E.GL_DEPTH_ATTACHMENT not in fbo.attachments
+    if format == E.GL_STENCIL_INDEX:
+        return E.GL_STENCIL_ATTACHMENT not in fbo.attachments
+    point = c.read_buffer if fbo is s.installed else fbo.read_buffer
+    return point != E.GL_NONE and point not in fbo.attachments
 
 
 def read_framebuffer(c):
@@ -839,11 +955,36 @@ def glBlitFramebuffer(c, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1,
             dst_plane[y0:y1, x0:x1] = np.clip(np.rint(value), 0, 255).astype(np.uint8)
 
 
+_COLOR_BITS = (E.GL_RED_BITS, E.GL_GREEN_BITS, E.GL_BLUE_BITS)
+_ACCUM_BITS = (E.GL_ACCUM_RED_BITS, E.GL_ACCUM_GREEN_BITS, E.GL_ACCUM_BLUE_BITS, E.GL_ACCUM_ALPHA_BITS)
+
+
+def buffer_bits(c, pname):
+    """GL_RED_BITS ... GL_STENCIL_BITS and the accumulation bits of the bound object (the
+    draw buffer's image, the attachments; none of an incomplete one), else None."""
+    fbo = c.fbo.installed
+    if pname in _ACCUM_BITS:
+        return (0,)
+    if pname not in _COLOR_BITS + (E.GL_ALPHA_BITS, E.GL_DEPTH_BITS, E.GL_STENCIL_BITS):
+        return None
+    if fbo.planes is None:
+        return (0,)
+    color = fbo.attachments.get(c.draw_buffer)
+    if pname in _COLOR_BITS:
+        return (8 if color is not None else 0,)
+    if pname == E.GL_ALPHA_BITS:
+        return (8 if color is not None and color.has_alpha() else 0,)
+    if pname == E.GL_DEPTH_BITS:
+        return (24 if fbo.planes[1] else 0,)
+    return (8 if fbo.planes[2] else 0,)
+
+
 def framebuffer_state_values(c, pname):
     s = getattr(c, "fbo", None)
     table = {E.GL_FRAMEBUFFER_BINDING: s.draw if s else 0, E.GL_READ_FRAMEBUFFER_BINDING: s.read if s else 0,
              E.GL_RENDERBUFFER_BINDING: s.renderbuffer if s else 0,
-             E.GL_MAX_COLOR_ATTACHMENTS: MAX_COLOR_ATTACHMENTS, E.GL_MAX_RENDERBUFFER_SIZE: MAX_RENDERBUFFER_SIZE}
+             E.GL_MAX_COLOR_ATTACHMENTS: MAX_COLOR_ATTACHMENTS, E.GL_MAX_RENDERBUFFER_SIZE: MAX_RENDERBUFFER_SIZE,
+             E.GL_MAX_SAMPLES: MAX_SAMPLES}
     return (table[pname],) if pname in table else None
 
 
@@ -853,7 +994,9 @@ EXTRA_STATE.append(framebuffer_state_values)
 _CALLS = ("glGenFramebuffers", "glGenRenderbuffers", "glIsFramebuffer", "glIsRenderbuffer", "glBindFramebuffer",
           "glDeleteFramebuffers", "glBindRenderbuffer", "glDeleteRenderbuffers", "glRenderbufferStorage",
           "glFramebufferTexture2D", "glFramebufferRenderbuffer", "glCheckFramebufferStatus",
-          "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv", "glBlitFramebuffer")
+          "glGetRenderbufferParameteriv", "glGetFramebufferAttachmentParameteriv", "glBlitFramebuffer",
+          "glFramebufferTexture1D", "glFramebufferTexture3D", "glFramebufferTextureLayer",
+          "glRenderbufferStorageMultisample")
 for _name in _CALLS:
     globals()[_name + "EXT"] = globals()[_name]
 _ENUMS = ("GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH_ATTACHMENT", "GL_STENCIL_ATTACHMENT",
@@ -863,8 +1006,24 @@ _ENUMS = ("GL_FRAMEBUFFER", "GL_RENDERBUFFER", "GL_DEPTH_ATTACHMENT", "GL_STENCI
           "GL_MAX_RENDERBUFFER_SIZE", "GL_INVALID_FRAMEBUFFER_OPERATION", "GL_RENDERBUFFER_WIDTH",
           "GL_RENDERBUFFER_HEIGHT", "GL_RENDERBUFFER_INTERNAL_FORMAT", "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE",
           "GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME", "GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL",
-          "GL_DEPTH24_STENCIL8", "GL_DEPTH_STENCIL") + tuple(f"GL_COLOR_ATTACHMENT{k}" for k in range(8))
+          "GL_DEPTH24_STENCIL8", "GL_DEPTH_STENCIL", "GL_READ_FRAMEBUFFER", "GL_DRAW_FRAMEBUFFER",
+          "GL_READ_FRAMEBUFFER_BINDING", "GL_DRAW_FRAMEBUFFER_BINDING", "GL_MAX_SAMPLES",
+          "GL_FRAMEBUFFER_INCOMPLETE_DRAW_BUFFER", "GL_FRAMEBUFFER_INCOMPLETE_READ_BUFFER",
+          "GL_RENDERBUFFER_SAMPLES") + tuple(f"GL_COLOR_ATTACHMENT{k}" for k in range(8))
 for _name in _ENUMS:
     globals()[_name + "_EXT"] = getattr(E, _name)
 
 __all__ = [*_CALLS, *(n + "EXT" for n in _CALLS), *(n + "_EXT" for n in _ENUMS)]
+
+# The names of PyOpenGL's extension modules for these (OpenGL.GL.EXT.framebuffer_object, ...),
+# which `softgl run` gives a program that imports them
+_BLIT = ("glBlitFramebuffer", "GL_READ_FRAMEBUFFER", "GL_DRAW_FRAMEBUFFER", "GL_READ_FRAMEBUFFER_BINDING",
+         "GL_DRAW_FRAMEBUFFER_BINDING")
+EXTENSION_NAMES = {
+    "GL_EXT_framebuffer_object": tuple(n + "EXT" for n in _CALLS if n != "glBlitFramebuffer")
+    + tuple(n + "_EXT" for n in _ENUMS if n + "_EXT" != "GL_INVALID_FRAMEBUFFER_OPERATION_EXT")
+    + ("GL_INVALID_FRAMEBUFFER_OPERATION_EXT",),
+    "GL_EXT_framebuffer_blit": tuple(n + ("EXT" if n.startswith("gl") else "_EXT") for n in _BLIT),
+    "GL_EXT_packed_depth_stencil": ("GL_DEPTH24_STENCIL8_EXT", "GL_DEPTH_STENCIL_EXT"),
+    "GL_ARB_framebuffer_object": _CALLS + _ENUMS + _BLIT[1:],
+}

@@ -25,7 +25,8 @@ STRINGS = {
     E.GL_VERSION: f"2.1 softgl {__version__}".encode(),
     E.GL_SHADING_LANGUAGE_VERSION: b"",
     E.GL_EXTENSIONS: b"GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract "
-                     b"GL_WIN_phong_shading",
+                     b"GL_ARB_depth_texture GL_ARB_shadow GL_EXT_framebuffer_object GL_EXT_framebuffer_blit "
+                     b"GL_EXT_packed_depth_stencil GL_WIN_phong_shading",
 }
 
 
@@ -55,6 +56,11 @@ EXTRA_STATE = []
 def _state_values(c, pname):
     """Every gettable value as a flat tuple of numbers, or None for an unknown pname."""
     en = c.enabled
+    if c.fbo is not None and c.fbo.installed is not None:
+        from .framebuffer_objects import buffer_bits
+        bits = buffer_bits(c, pname)
+        if bits is not None:
+            return bits
     fixed = {
         E.GL_MAX_LIGHTS: (MAX_LIGHTS,), E.GL_MAX_CLIP_PLANES: (MAX_CLIP_PLANES,),
         E.GL_MAX_MODELVIEW_STACK_DEPTH: (STACK_DEPTHS[E.GL_MODELVIEW],),

@@ -389,9 +389,11 @@ def _read_pixels(c, x, y, width, height, format, type):
     if error:
         return c.set_error(error)
     if c.fbo is not None:
-        from .framebuffer_objects import read_framebuffer, read_incomplete
+        from .framebuffer_objects import read_framebuffer, read_incomplete, read_lacks
         if read_incomplete(c):
             return c.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
+        if read_lacks(c, format):
+            return invalid_operation(c)
     if format not in (E.GL_DEPTH_COMPONENT, E.GL_STENCIL_INDEX) and reads_nothing(c):
         return invalid_operation(c)
     x, y, width, height = int(x), int(y), int(width), int(height)

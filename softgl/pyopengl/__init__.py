@@ -257,8 +257,11 @@ def extension_namespace(vendor, name, checked):
     ext = f"GL_{vendor}_{name}"
     if ext not in EXTENSIONS:
         return None
+    from ..gl.framebuffer_objects import EXTENSION_NAMES
     ns = dict(_public(ctypes_types))
-    for alias, value in aliases.extension_aliases(gl, [ext]).items():
+    names = aliases.extension_aliases(gl, [ext])
+    names.update({n: getattr(gl, n) for n in EXTENSION_NAMES.get(ext, ()) if hasattr(gl, n)})
+    for alias, value in names.items():
         ns[alias] = errors.checked(value, alias) if checked and alias.startswith("gl") else value
     init = EXTENSIONS[ext][0]
 

@@ -536,6 +536,8 @@ ALLOWED = {
     "GL_NUM_COMPRESSED_TEXTURE_FORMATS": "the formats each decodes: softgl DXT1/3/5 (RGTC is not listed, as on "
                                          "Mesa), Mesa also FXT1, ETC2 and ASTC, which softgl refuses",
     "GL_COMPRESSED_TEXTURE_FORMATS": "see GL_NUM_COMPRESSED_TEXTURE_FORMATS",
+    "GL_MAX_DRAW_BUFFERS": "an implementation limit: softgl writes fragments to one colour buffer, Mesa to 8",
+    "GL_MAX_SAMPLES": "an implementation limit: softgl has no multisample renderbuffers, Mesa 4 samples",
 }
 ALLOWED_STATE = {getattr(E, n) for n in ALLOWED if hasattr(E, n)}
 

@@ -790,3 +790,122 @@ def _depth_texture_answers(gl):
 
 def test_depth_texture_answers_match_mesa(mesa):
     _assert_same(*_both(mesa, _depth_texture_answers))
+
+
+def _texture_object(gl, internal=None, size=8):
+    tex = _texture(gl, size, internal=internal)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    gl.glViewport(0, 0, size, size)
+    return tex, fbo
+
+
+def _while_bound(gl):
+    """What a newcomer's review found: textures read while their object is still bound,
+    the buffers' bits, and more calls' errors and answers."""
+    out = []
+    call = _recorder(gl, out)
+    tex, fbo = _texture_object(gl)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    gl.glColor3f(1, 0, 0)
+    gl.glRectf(-1, -1, 1, 1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, tex)
+    out.append(("level 0 while bound", list(bytes(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA,
+                                                                    gl.GL_UNSIGNED_BYTE))[:4])))
+    gl.glGenerateMipmap(gl.GL_TEXTURE_2D)
+    out.append(("level 1 after", list(bytes(gl.glGetTexImage(gl.GL_TEXTURE_2D, 1, gl.GL_RGBA,
+                                                              gl.GL_UNSIGNED_BYTE))[:4])))
+    out.append(("bits", [int(gl.glGetIntegerv(p)) for p in (gl.GL_RED_BITS, gl.GL_ALPHA_BITS, gl.GL_DEPTH_BITS,
+                                                            gl.GL_STENCIL_BITS, gl.GL_ACCUM_RED_BITS)]))
+    out.append(("attachment sizes", [int(gl.glGetFramebufferAttachmentParameteriv(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, p))
+                                     for p in (gl.GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
+                                               gl.GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE)]))
+    call("glAccum", gl.GL_ACCUM, 1.0)
+    call("glReadPixels", 0, 0, 1, 1, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
+    call("glDeleteFramebuffers", -1, [1])
+    call("glFramebufferTexture2D", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_1D, tex, 0)
+    call("glGetFramebufferAttachmentParameteriv", gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT1,
+         gl.GL_FRAMEBUFFER_ATTACHMENT_TEXTURE_LEVEL)
+    call("glDrawBuffers", 1, [gl.GL_COLOR_ATTACHMENT0])
+    call("glDrawBuffers", 1, [gl.GL_BACK])
+    call("glRenderbufferStorageMultisample", gl.GL_RENDERBUFFER, 0, gl.GL_RGBA8, 4, 4)
+    gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)                   # draw: the object, read: the window
+    out.append(("read buffer", hex(int(gl.glGetIntegerv(gl.GL_READ_BUFFER)))))
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    call("glDrawBuffer", gl.GL_COLOR_ATTACHMENT0)
+    call("glDrawBuffers", 1, [gl.GL_FRONT_LEFT])
+    depth = gl.glGenTextures(1)                                        # a depth texture: cleared while bound
+    gl.glBindTexture(gl.GL_TEXTURE_2D, depth)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, 8, 8, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT, None)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, depth, 0)
+    out.append(("depth texture at a colour point", hex(int(gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER)))))
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, 0, 0)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_TEXTURE_2D, depth, 0)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glClearDepth(0.25)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    out.append(("depth while bound", round(float(np.asarray(gl.glGetTexImage(
+        gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)).ravel()[0]), 6)))
+    gl.glClearDepth(1.0)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    return out
+
+
+def test_textures_and_state_while_an_object_is_bound_match_mesa(mesa):
+    _assert_same(*_both(mesa, _while_bound))
+
+
+def other_texture_kinds(gl):
+    """A 1D texture's level and a slice of a 3D texture drawn into, then shown."""
+    one_d = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_1D, one_d)
+    gl.glTexImage1D(gl.GL_TEXTURE_1D, 0, gl.GL_RGBA, 32, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_1D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    volume = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_3D, volume)
+    gl.glTexImage3D(gl.GL_TEXTURE_3D, 0, gl.GL_RGBA, 16, 16, 4, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
+    for pname in (gl.GL_TEXTURE_MIN_FILTER, gl.GL_TEXTURE_MAG_FILTER):
+        gl.glTexParameteri(gl.GL_TEXTURE_3D, pname, gl.GL_NEAREST)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture1D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_1D, one_d, 0)
+    gl.glViewport(0, 0, 32, 1)
+    gl.glBegin(gl.GL_LINES)
+    gl.glColor3f(1, 0, 0)
+    gl.glVertex2f(-1, 0)
+    gl.glColor3f(0, 0, 1)
+    gl.glVertex2f(1, 0)
+    gl.glEnd()
+    for layer in range(4):
+        gl.glFramebufferTextureLayer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, volume, 0, layer)
+        gl.glViewport(0, 0, 16, 16)
+        gl.glClearColor(0.2 * layer, 0.3, 1 - 0.2 * layer, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+        gl.glColor3f(1, 1, 0)
+        gl.glRectf(-0.5 + 0.2 * layer, -0.5, 0.5, 0.2 * layer)
+    _window_quads(gl, [])
+    gl.glEnable(gl.GL_TEXTURE_1D)
+    gl.glBegin(gl.GL_QUADS)
+    for (x, y), s in zip(((4, 4), (92, 4), (92, 14), (4, 14)), (0, 1, 1, 0)):
+        gl.glTexCoord1f(s)
+        gl.glVertex2f(x, y)
+    gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_1D)
+    gl.glEnable(gl.GL_TEXTURE_3D)
+    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    for layer in range(4):
+        gl.glBegin(gl.GL_QUADS)
+        x0 = 4 + 22 * layer
+        for (x, y), (s, t) in zip(((x0, 20), (x0 + 20, 20), (x0 + 20, 40), (x0, 40)), ((0, 0), (1, 0), (1, 1), (0, 1))):
+            gl.glTexCoord3f(s, t, (layer + 0.5) / 4)
+            gl.glVertex2f(x, y)
+        gl.glEnd()
+    gl.glDisable(gl.GL_TEXTURE_3D)
+
+
+def test_1d_levels_and_3d_slices_drawn_into_match_mesa(compare):
+    compare(other_texture_kinds, W, H)

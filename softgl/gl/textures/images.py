@@ -134,7 +134,25 @@ def reads_client_image(entry):
     return call
 
 
+def _synced(c):
+    """Texture images as drawn into, when a framebuffer object is bound."""
+    if c.fbo is not None:
+        from ..framebuffer_objects import sync_textures
+        sync_textures(c)
+
+
+def _reads_incomplete(c):
+    """A copy from an incomplete read framebuffer: GL_INVALID_FRAMEBUFFER_OPERATION."""
+    if c.fbo is not None:
+        from ..framebuffer_objects import read_incomplete
+        if read_incomplete(c):
+            c.set_error(E.GL_INVALID_FRAMEBUFFER_OPERATION)
+            return True
+    return False
+
+
 def _tex_image(c, dims, target, level, internalformat, width, height, border, fmt, gltype, data):
+    _synced(c)
     spec = image_target(target, dims)
     if spec is None:
         return invalid_enum(c)
@@ -253,6 +271,7 @@ def _replace_block(c, dims, target, level, xoff, yoff, width, height, block_of):
 
 
 def _sub_image(c, dims, target, level, xoff, yoff, width, height, fmt, gltype, data):
+    _synced(c)
     # Mesa's order: sizes, then the level, then format and type
     if int(level) >= 0 and image_target(target, dims) is not None and (int(width) < 0 or int(height) < 0):
         return invalid_value(c)
@@ -286,6 +305,9 @@ def glTexSubImage2D(c, target, level, xoffset, yoffset, width, height, format, t
 
 
 def _copy_image(c, dims, target, level, internalformat, x, y, width, height, border):
+    _synced(c)
+    if _reads_incomplete(c):
+        return None
     spec = image_target(target, dims)
     if spec is None or spec[2]:
         return invalid_enum(c)
@@ -334,6 +356,9 @@ def glCopyTexImage2D(c, target, level, internalformat, x, y, width, height, bord
 
 
 def _copy_sub_image(c, dims, target, level, xoff, yoff, x, y, width, height):
+    _synced(c)
+    if _reads_incomplete(c):
+        return
     def block(base, w, h):
         if base == T.BASE_DEPTH:
             return T.depth_texels(*_copied_depths(c, int(x), int(y), w, h))
@@ -380,6 +405,7 @@ def _level_shape(target, level, nbytes):
 
 @glfunc(listable=False)
 def _get_tex_image(c, target, level, format, type):
+    _synced(c)
     dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
     spec = image_target(target, dims)
     if spec is None or spec[2]:             # Mesa: the target, the level, then format and type
@@ -421,6 +447,7 @@ def _get_tex_image(c, target, level, format, type):
 
 @glfunc()
 def glGenerateMipmap(c, target):
+    _synced(c)
     if target not in TEXTURE_TARGETS:
         return invalid_enum(c)
     tex = c.bound_texture(target)
