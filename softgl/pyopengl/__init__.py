@@ -274,6 +274,26 @@ def extension_namespace(vendor, name, checked):
     return ns
 
 
+def _framebufferobjects_namespace(checked):
+    """``OpenGL.GL.framebufferobjects``: the core and EXT names of framebuffer objects and
+    PyOpenGL's ``checkFramebufferStatus()``, which raises GLError unless the bound
+    framebuffer is complete."""
+    from .. import gl
+    ns = {}
+    for ext in ("GL_ARB_framebuffer_object", "GL_EXT_framebuffer_object", "GL_EXT_framebuffer_blit"):
+        ns.update(extension_namespace(ext.split("_")[1], ext.split("_", 2)[2], checked))
+
+    def checkFramebufferStatus():
+        """True when the bound framebuffer is complete, else GLError with its status."""
+        status = gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER)
+        if status == gl.GL_FRAMEBUFFER_COMPLETE:
+            return True
+        raise errors.GLError(err=int(status), result=int(status), baseOperation=gl.glCheckFramebufferStatus,
+                             description=str(int(status)))
+    ns["checkFramebufferStatus"] = checkFramebufferStatus
+    return ns
+
+
 def constant_namespace():
     class Constant:
         """A named GL value (PyOpenGL's ``OpenGL.constant.Constant``): ``Constant('GL_X', 1)``."""
@@ -342,6 +362,8 @@ def namespace(fullname):
         ns = extension_namespace(rest[1], rest[2], _checking())
         if ns is not None:
             return ns, False
+    if rest == ["GL", "framebufferobjects"]:
+        return _framebufferobjects_namespace(_checking()), False
     if rest == ["GLU"]:
         return glu_namespace(), True
     if rest == ["GLUT"]:

@@ -167,9 +167,9 @@ def test_unknown_opengl_modules_are_import_errors(tmp_path):
         except ImportError as e:
             print("no shaders:", e.name)
         try:
-            import OpenGL.GL.framebufferobjects
+            import OpenGL.GL.NV.fence
         except ModuleNotFoundError as e:
-            print("no fbo:", e.name)
+            print("no fence:", e.name)
         from OpenGL.arrays.vbo import VBO   # answered: softgl.pyopengl.vbo
         print(VBO.__module__)
         from OpenGL.GL.ARB.multitexture import glInitMultitextureARB
@@ -178,8 +178,41 @@ def test_unknown_opengl_modules_are_import_errors(tmp_path):
         """)
     code, out, err = softgl_run(prog)
     assert code == 0, err
-    assert out.splitlines() == ["no shaders: OpenGL.GL", "no fbo: OpenGL.GL.framebufferobjects",
+    assert out.splitlines() == ["no shaders: OpenGL.GL", "no fence: OpenGL.GL.NV",
                                 "softgl.pyopengl.vbo", "True False"]
+
+
+def test_framebuffer_object_modules(tmp_path):
+    """PyOpenGL's modules for framebuffer objects, as tutorials import them."""
+    prog = write(tmp_path, """
+        from OpenGL.GL import *
+        from OpenGL.GL.EXT.framebuffer_object import *
+        from OpenGL.GL.EXT.framebuffer_blit import GL_READ_FRAMEBUFFER_EXT, glBlitFramebufferEXT
+        from OpenGL.GL.EXT.packed_depth_stencil import GL_DEPTH24_STENCIL8_EXT
+        from OpenGL.GL.ARB.depth_texture import glInitDepthTextureARB
+        from OpenGL.GL.ARB.shadow import glInitShadowARB, GL_COMPARE_R_TO_TEXTURE_ARB
+        from OpenGL.GL import framebufferobjects as fbos
+        from OpenGL.GLUT import *
+        glutInit()
+        glutCreateWindow(b"fbo")
+        print(glInitFramebufferObjectEXT(), glInitDepthTextureARB(), glInitShadowARB())
+        print(b"GL_EXT_framebuffer_object" in glGetString(GL_EXTENSIONS).split())
+        fbo = fbos.glGenFramebuffers(1)
+        fbos.glBindFramebuffer(GL_FRAMEBUFFER, fbo)
+        try:
+            fbos.checkFramebufferStatus()
+        except Exception as e:
+            print(type(e).__name__, e.err == GL_FRAMEBUFFER_INCOMPLETE_MISSING_ATTACHMENT_EXT)
+        rb = glGenRenderbuffersEXT(1)
+        glBindRenderbufferEXT(GL_RENDERBUFFER_EXT, rb)
+        glRenderbufferStorageEXT(GL_RENDERBUFFER_EXT, GL_DEPTH24_STENCIL8_EXT, 8, 8)
+        glFramebufferRenderbufferEXT(GL_FRAMEBUFFER_EXT, GL_DEPTH_ATTACHMENT_EXT, GL_RENDERBUFFER_EXT, rb)
+        print(fbos.checkFramebufferStatus(), GL_READ_FRAMEBUFFER_EXT == GL_READ_FRAMEBUFFER)
+        glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, 0)
+        """)
+    code, out, err = softgl_run(prog)
+    assert code == 0, err
+    assert out.splitlines() == ["True True True", "True", "GLError True", "True True"]
 
 
 def test_error_checking_switches(tmp_path):
