@@ -458,6 +458,135 @@ def projective_texture(gl):
         gl.glMatrixMode(gl.GL_MODELVIEW)
 
 
+SHADOW_LIGHT = (-1.5, 4.5, 2.0)
+SHADOW_MAP = 256
+
+
+def _shadow_objects(gl):
+    _ground(gl)
+    _box(gl, 0.2, -1.0, -1.2, 1.4, 0.4, 0.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.7, -0.3, 0.4)
+    _sphere(gl, glu.gluNewQuadric(), 0.7)
+    gl.glPopMatrix()
+
+
+def _light_view(gl):
+    glu.gluPerspective(50.0, 1.0, 3.0, 9.0)
+    glu.gluLookAt(*SHADOW_LIGHT, 0.0, -1.0, 0.0, 0, 1, 0)
+
+
+def _depth_map(gl):
+    """The scene's depths from the light into a GL_DEPTH_COMPONENT texture through a
+    framebuffer object (no colour: glDrawBuffer(GL_NONE)); returns the texture."""
+    depth = gl.glGenTextures(1)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, depth)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT24, SHADOW_MAP, SHADOW_MAP, 0, gl.GL_DEPTH_COMPONENT,
+                    gl.GL_FLOAT, None)
+    for pname, value in ((gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR), (gl.GL_TEXTURE_MAG_FILTER, gl.GL_LINEAR),
+                         (gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_EDGE), (gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_EDGE)):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, pname, value)
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_TEXTURE_2D, depth, 0)
+    gl.glDrawBuffer(gl.GL_NONE)
+    gl.glReadBuffer(gl.GL_NONE)
+    viewport = gl.glGetIntegerv(gl.GL_VIEWPORT)
+    gl.glViewport(0, 0, SHADOW_MAP, SHADOW_MAP)
+    gl.glClear(gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_POLYGON_OFFSET_FILL)          # against shadow acne: the map a little behind
+    gl.glPolygonOffset(4.0, 8.0)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    _light_view(gl)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPushMatrix()
+    gl.glLoadIdentity()
+    _shadow_objects(gl)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glPopMatrix()
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glDisable(gl.GL_POLYGON_OFFSET_FILL)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glDeleteFramebuffers(1, [fbo])
+    gl.glViewport(*viewport)
+    return depth
+
+
+def shadow_mapping(gl):
+    """Fixed-function shadow mapping (ARB_depth_texture, ARB_shadow): the depth map, then the
+    scene in two passes, ambient everywhere and the light where a fragment's depth from the
+    light passes GL_COMPARE_R_TO_TEXTURE (the result in alpha, kept by the alpha test)."""
+    gl.glClearColor(0.1, 0.1, 0.12, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    depth = _depth_map(gl)
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.85, 0.8, 0.7, 1.0))
+    for i in _panels(gl, 2):
+        gl.glLoadIdentity()
+        glu.gluLookAt(1.5, 2.5, 6.0, 0, -0.3, 0, 0, 1, 0)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, depth)
+        if i == 0:                                  # the depths themselves, as luminance
+            gl.glDisable(gl.GL_LIGHTING)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_NONE)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_LUMINANCE)
+            gl.glMatrixMode(gl.GL_PROJECTION)
+            gl.glLoadIdentity()
+            gl.glOrtho(0, 1, 0, 1, -1, 1)
+            gl.glMatrixMode(gl.GL_MODELVIEW)
+            gl.glLoadIdentity()
+            gl.glEnable(gl.GL_TEXTURE_2D)
+            gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+            gl.glBegin(gl.GL_QUADS)
+            for x, y in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                gl.glTexCoord2f(x, y)
+                gl.glVertex2f(0.1 + 0.8 * x, 0.05 + 0.9 * y)
+            gl.glEnd()
+            gl.glDisable(gl.GL_TEXTURE_2D)
+            gl.glEnable(gl.GL_LIGHTING)
+            continue
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (*SHADOW_LIGHT, 1.0))
+        gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.25, 0.25, 0.3, 1.0))   # pass 1: ambient only
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.0, 0.0, 0.0, 1.0))
+        _shadow_objects(gl)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.9, 0.9, 0.85, 1.0))   # pass 2: lit where not shadowed
+        gens = (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q)
+        for coord, gen, plane in zip((gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q), gens, np.eye(4)):
+            gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_EYE_LINEAR)
+            gl.glTexGenfv(coord, gl.GL_EYE_PLANE, tuple(plane))      # world coordinates, given under the camera
+            gl.glEnable(gen)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glLoadIdentity()
+        gl.glTranslatef(0.5, 0.5, 0.5)
+        gl.glScalef(0.5, 0.5, 0.5)
+        _light_view(gl)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_LEQUAL)
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_DEPTH_TEXTURE_MODE, gl.GL_ALPHA)
+        gl.glEnable(gl.GL_TEXTURE_2D)
+        gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_MODULATE)
+        gl.glEnable(gl.GL_ALPHA_TEST)
+        gl.glAlphaFunc(gl.GL_GEQUAL, 0.99)
+        gl.glDepthFunc(gl.GL_LEQUAL)
+        _shadow_objects(gl)
+        gl.glDepthFunc(gl.GL_LESS)
+        gl.glDisable(gl.GL_ALPHA_TEST)
+        gl.glDisable(gl.GL_TEXTURE_2D)
+        for gen in gens:
+            gl.glDisable(gen)
+        gl.glMatrixMode(gl.GL_TEXTURE)
+        gl.glLoadIdentity()
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
+    gl.glDeleteTextures([depth])
+
+
 ANISOTROPY = (1.0, 4.0, 16.0)
 
 
@@ -517,6 +646,15 @@ FIGURES = [
            "has no occlusion: the mouth lands on the sphere and on the floor behind it (shadows need a depth test "
            "against the projector, a shadow map).",
            projective_texture, 480, 300),
+    Figure("shadow_mapping", SECTION_ADVANCED,
+           "Shadow mapping in the fixed-function pipeline: the scene's depths seen from the light, drawn into a "
+           "GL_DEPTH_COMPONENT texture through a framebuffer object (left, shown as luminance: near is dark); then "
+           "the scene from the camera twice, lit by ambient light alone and by the point light where each "
+           "fragment's depth from the light (texgen and the texture matrix, as for the slide projector above) "
+           "passes GL_COMPARE_R_TO_TEXTURE against the map: the comparison lands in alpha, the alpha test keeps "
+           "the lit fragments, and the box and the sphere cast shadows (blurred at the edges by GL_LINEAR: the "
+           "comparisons of four texels blended).",
+           shadow_mapping, 720, 300, labels=("depth map from the light", "shadows")),
     Figure("alpha_blending", SECTION_ADVANCED,
            "Alpha blending, glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA): three quads of alpha 0.5 over dark "
            "stripes (where they overlap the later one dominates), and a texture whose alpha varies per texel "
