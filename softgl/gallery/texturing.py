@@ -413,6 +413,16 @@ def _ground(gl, y=-1.0, size=4.0, n=32):
 PROJECTOR = (-1.0, 4.5, 2.5)
 
 
+def _floor_box_sphere(gl):
+    """The projector's and the shadow map's scene: the ground, a box and a sphere on it."""
+    _ground(gl)
+    _box(gl, 0.2, -1.0, -1.2, 1.4, 0.4, 0.0)
+    gl.glPushMatrix()
+    gl.glTranslatef(-0.7, -0.3, 0.4)
+    _sphere(gl, glu.gluNewQuadric(), 0.7)
+    gl.glPopMatrix()
+
+
 def projective_texture(gl):
     """A slide projector: GL_EYE_LINEAR texgen with the identity planes given under the
     camera's view, so (s, t, r, q) start as world coordinates, then a texture matrix
@@ -445,12 +455,7 @@ def projective_texture(gl):
         glu.gluLookAt(*PROJECTOR, 0.0, -1.0, 0.0, 0, 1, 0)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glMaterialfv(gl.GL_FRONT, gl.GL_AMBIENT_AND_DIFFUSE, (0.9, 0.9, 0.9, 1.0))
-        _ground(gl)
-        _box(gl, 0.2, -1.0, -1.2, 1.4, 0.4, 0.0)
-        gl.glPushMatrix()
-        gl.glTranslatef(-0.7, -0.3, 0.4)
-        _sphere(gl, glu.gluNewQuadric(), 0.7)
-        gl.glPopMatrix()
+        _floor_box_sphere(gl)
         for gen in gens:
             gl.glDisable(gen)
         gl.glMatrixMode(gl.GL_TEXTURE)
@@ -460,15 +465,6 @@ def projective_texture(gl):
 
 SHADOW_LIGHT = (-1.5, 4.5, 2.0)
 SHADOW_MAP = 256
-
-
-def _shadow_objects(gl):
-    _ground(gl)
-    _box(gl, 0.2, -1.0, -1.2, 1.4, 0.4, 0.0)
-    gl.glPushMatrix()
-    gl.glTranslatef(-0.7, -0.3, 0.4)
-    _sphere(gl, glu.gluNewQuadric(), 0.7)
-    gl.glPopMatrix()
 
 
 def _light_view(gl):
@@ -503,7 +499,7 @@ def _depth_map(gl):
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glPushMatrix()
     gl.glLoadIdentity()
-    _shadow_objects(gl)
+    _floor_box_sphere(gl)
     gl.glPopMatrix()
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glPopMatrix()
@@ -553,7 +549,7 @@ def shadow_mapping(gl):
         gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0.0, 0.0, 0.0, 1.0))
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_AMBIENT, (0.25, 0.25, 0.3, 1.0))   # pass 1: ambient only
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.0, 0.0, 0.0, 1.0))
-        _shadow_objects(gl)
+        _floor_box_sphere(gl)
         gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, (0.9, 0.9, 0.85, 1.0))   # pass 2: lit where not shadowed
         gens = (gl.GL_TEXTURE_GEN_S, gl.GL_TEXTURE_GEN_T, gl.GL_TEXTURE_GEN_R, gl.GL_TEXTURE_GEN_Q)
         for coord, gen, plane in zip((gl.GL_S, gl.GL_T, gl.GL_R, gl.GL_Q), gens, np.eye(4)):
@@ -574,7 +570,7 @@ def shadow_mapping(gl):
         gl.glEnable(gl.GL_ALPHA_TEST)
         gl.glAlphaFunc(gl.GL_GEQUAL, 0.99)
         gl.glDepthFunc(gl.GL_LEQUAL)
-        _shadow_objects(gl)
+        _floor_box_sphere(gl)
         gl.glDepthFunc(gl.GL_LESS)
         gl.glDisable(gl.GL_ALPHA_TEST)
         gl.glDisable(gl.GL_TEXTURE_2D)

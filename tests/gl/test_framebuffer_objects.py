@@ -68,13 +68,8 @@ def _scene(gl, size):
     gl.glDisable(gl.GL_DEPTH_TEST)
 
 
-def _window_quads(gl, quads):
-    """Back in the window: clear, and draw the bound 2D texture (REPLACE) on each
-    ``(x0, y0, x1, y1)`` rectangle of a W x H glOrtho."""
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
-    gl.glViewport(0, 0, W, H)
-    gl.glClearColor(0, 0, 0, 1)
-    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+def _window_pixels_replace(gl):
+    """A W x H glOrtho in pixels, 2D texturing on under GL_REPLACE."""
     gl.glMatrixMode(gl.GL_PROJECTION)
     gl.glLoadIdentity()
     gl.glOrtho(0, W, 0, H, -1, 1)
@@ -82,6 +77,16 @@ def _window_quads(gl, quads):
     gl.glLoadIdentity()
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+
+
+def _window_quads(gl, quads):
+    """Back in the window: clear, and draw the bound 2D texture (REPLACE) on each
+    ``(x0, y0, x1, y1)`` rectangle of a W x H glOrtho."""
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glViewport(0, 0, W, H)
+    gl.glClearColor(0, 0, 0, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    _window_pixels_replace(gl)
     for x0, y0, x1, y1 in quads:
         gl.glBegin(gl.GL_QUADS)
         for (x, y), (s, t) in zip(((x0, y0), (x1, y0), (x1, y1), (x0, y1)), ((0, 0), (1, 0), (1, 1), (0, 1))):
@@ -316,13 +321,7 @@ def renderbuffers_and_read_binding(gl):
     _texture(gl, 32)                                                   # bound: the copy goes here
     gl.glCopyTexSubImage2D(gl.GL_TEXTURE_2D, 0, 0, 0, 4, 4, 32, 32)         # from the object too
     gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, 0)
-    gl.glMatrixMode(gl.GL_PROJECTION)
-    gl.glLoadIdentity()
-    gl.glOrtho(0, W, 0, H, -1, 1)
-    gl.glMatrixMode(gl.GL_MODELVIEW)
-    gl.glLoadIdentity()
-    gl.glEnable(gl.GL_TEXTURE_2D)
-    gl.glTexEnvi(gl.GL_TEXTURE_ENV, gl.GL_TEXTURE_ENV_MODE, gl.GL_REPLACE)
+    _window_pixels_replace(gl)
     gl.glBegin(gl.GL_QUADS)
     for (x, y), (s, t) in zip(((50, 10), (90, 10), (90, 50), (50, 50)), ((0, 0), (1, 0), (1, 1), (0, 1))):
         gl.glTexCoord2f(s, t)
