@@ -120,6 +120,21 @@ def glPushAttrib(c, mask):
     c.attrib_stack.append(entry)
 
 
+def _buffers_of_this_framebuffer(c, fields):
+    """``fields`` less a saved draw or read buffer the bound framebuffer cannot take (a colour
+    attachment saved in an object, restored into the window, or the reverse): Mesa's
+    glPopAttrib leaves the buffer as it is then."""
+    fbo = c.fbo.installed is not None
+    out = dict(fields)
+    for name in ("draw_buffer", "read_buffer"):
+        if name in out:
+            value = out[name]
+            attachment = E.GL_COLOR_ATTACHMENT0 <= value < E.GL_COLOR_ATTACHMENT0 + 8
+            if value != E.GL_NONE and attachment != fbo:
+                del out[name]
+    return out
+
+
 @glfunc()
 def glPopAttrib(c):
     """Restore the groups the matching glPushAttrib saved; GL_STACK_UNDERFLOW on an empty stack."""
@@ -135,14 +150,20 @@ def glPopAttrib(c):
                 u.enabled = set(en)
             continue
         fields, enables = saved[0], saved[1]
+        if c.fbo is not None:
+            fields = _buffers_of_this_framebuffer(c, fields)
         _restore_fields(c, fields)
         for cap, on in enables.items():
             (c.enabled.add if on else c.enabled.discard)(cap)
         if bit == E.GL_TEXTURE_BIT:
             _pop_textures(c, saved[2])
-        if bit == E.GL_COLOR_BUFFER_BIT:
-            from .draw_buffers import select_buffers
-            select_buffers(c)           # draw into the restored draw buffer
+        if bit == E.GL_COLOR_BUFFER_BIT:    # draw into the restored draw buffer
+            if c.fbo is not None and c.fbo.installed is not None:
+                from .framebuffer_objects import set_buffer
+                set_buffer(c, "draw", c.draw_buffer)
+            else:
+                from .draw_buffers import select_buffers
+                select_buffers(c)
 
 
 @glfunc(listable=False)

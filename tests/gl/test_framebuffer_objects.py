@@ -850,6 +850,18 @@ def _while_bound(gl):
         gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)).ravel()[0]), 6)))
     gl.glClearDepth(1.0)
     gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    # glPopAttrib of a draw buffer saved under another framebuffer: left as it is
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glDrawBuffer(gl.GL_COLOR_ATTACHMENT0)
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    gl.glPopAttrib()
+    out.append(("window's draw buffer after the pop", hex(int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER)))))
+    gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    gl.glPopAttrib()
+    out.append(("object's draw buffer after the pop", hex(int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER)))))
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
     return out
 
 
