@@ -295,6 +295,27 @@ def glFlush(c):
     pass
 
 
+# What PyOpenGL's reads set before reading into an array of their own (OpenGL.images'
+# SetupPixelRead: setupDefaultTransferMode, then rankPacking(rank) for an image of rank - 1
+# dimensions); the state stays so after
+_PYOPENGL_RANK_PACKING = {
+    2: ((E.GL_PACK_ROW_LENGTH, 0), (E.GL_PACK_SKIP_ROWS, 0), (E.GL_PACK_ALIGNMENT, 1)),
+    3: ((E.GL_PACK_SKIP_IMAGES, 0), (E.GL_PACK_IMAGE_HEIGHT, 0), (E.GL_PACK_ALIGNMENT, 1)),
+    4: ((E.GL_PACK_ALIGNMENT, 1),),
+}
+
+
+def pyopengl_pack_state(type, rank=3):
+    """Set the pack state as PyOpenGL's glReadPixels and glGetTexImage do when they make the
+    array they return (for a ``type`` PyOpenGL has an array type for): rows tightly packed
+    (GL_PACK_ALIGNMENT 1, which the program then reads back), as PyOpenGL returns 3 x 2 RGB
+    pixels in 18 bytes."""
+    if type not in pixels.TYPE_DTYPES and type not in pixels.PACKED_TYPES:
+        return
+    for pname, value in ((E.GL_PACK_SWAP_BYTES, 0), (E.GL_PACK_LSB_FIRST, 0)) + _PYOPENGL_RANK_PACKING[rank]:
+        glPixelStorei(pname, value)
+
+
 @glfunc(listable=False)
 def glPixelStorei(c, pname, param):
     if pname in (E.GL_PACK_ALIGNMENT, E.GL_UNPACK_ALIGNMENT):
@@ -325,8 +346,8 @@ READ_TYPES = {E.GL_UNSIGNED_BYTE, E.GL_FLOAT, E.GL_BYTE, E.GL_SHORT, E.GL_UNSIGN
 def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes):
     """Read a block of pixels, as PyOpenGL returns it.
 
-    GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed unless
-    GL_PACK_ALIGNMENT pads them); GL_FLOAT gives a float32 array, the other integer
+    GL_UNSIGNED_BYTE gives ``bytes`` (rows bottom first, tightly packed: without ``array``
+    the call sets GL_PACK_ALIGNMENT to 1 first, as PyOpenGL's does); GL_FLOAT gives a float32 array, the other integer
     types (GL_BYTE ... GL_UNSIGNED_INT) an array of that type, each component
     ``round(c * max)`` for the type's largest value, and a packed type
     (GL_UNSIGNED_SHORT_5_6_5, ...) an array of its elements. As in PyOpenGL, an array holds
@@ -337,6 +358,8 @@ def glReadPixels(x, y, width, height, format, type, array=None, outputType=bytes
     are taken as there (:func:`softgl.gl.aliases.read_back`).
     """
     from .aliases import read_back
+    if array is None:
+        pyopengl_pack_state(type)
     result = _read_pixels(x, y, width, height, format, type)
     if result is None:
         return None

@@ -404,14 +404,15 @@ class Player:
             target, level, x, y, w, h, fmt, gltype = args
             return self.gl("glTexSubImage2D")(target, level, x, y, w, h, fmt, gltype,
                                               client_bytes(E.GL_UNSIGNED_BYTE, TEX_BYTES))
+        # both read into an array of the caller's: PyOpenGL overruns one of its own where the
+        # pack state pads rows, and one it makes sets GL_PACK_ALIGNMENT to 1 first (as softgl's
+        # does: tests/pyopengl/test_read_back.py)
         if name == "glReadPixels":
-            if self.mesa:
-                return self.gl(name)(*args, np.zeros(TEX_BYTES, np.uint8))
-            return G.glReadPixels(*args)
+            return self.gl(name)(*args, np.zeros(TEX_BYTES, np.uint8)) if self.mesa else \
+                G.glReadPixels(*args, np.zeros(TEX_BYTES, np.uint8))
         if name == "glGetTexImage":
-            if self.mesa:
-                return self.gl(name)(*args, np.zeros(TEX_BYTES * 4, np.uint8))
-            return G.glGetTexImage(*args)
+            return self.gl(name)(*args, np.zeros(TEX_BYTES * 4, np.uint8)) if self.mesa else \
+                G.glGetTexImage(*args, np.zeros(TEX_BYTES * 4, np.uint8))
         if name == "glGetString":
             return self.gl(name)(*args)
         if name == "glBitmap":

@@ -4,17 +4,14 @@ import numpy as np
 import pytest
 
 from ..conftest import render_softgl
+from .programs import answers_on_both
 
 W, H = 96, 72
 
 
 def _both(mesa, answers):
     """``(Mesa's, softgl's)`` results of ``answers(gl)``, each run in a new 8x8 context."""
-    got = {}
-    mesa.render(lambda gl: got.setdefault("mesa", answers(gl)), 8, 8)
-    from softgl import gl
-    gl.create_context(8, 8)
-    return got["mesa"], answers(gl)
+    return answers_on_both(mesa, answers, 8, 8)
 
 
 def _error_of(gl, function, *args):

@@ -203,7 +203,8 @@ def test_read_pixels_formats():
     rgba = gl.glReadPixels(0, 0, 32, 24, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
     assert isinstance(rgba, bytes) and len(rgba) == 32 * 24 * 4 and rgba[:4] == bytes([255, 128, 0, 255])
     rgb = gl.glReadPixels(0, 0, 3, 1, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
-    assert len(rgb) == 12                       # 9 bytes padded to GL_PACK_ALIGNMENT 4
+    assert len(rgb) == 9                        # as PyOpenGL's: GL_PACK_ALIGNMENT set to 1 first
+    assert gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT) == 1
     f = gl.glReadPixels(0, 0, 32, 24, gl.GL_RGBA, gl.GL_FLOAT)
     assert f.shape == (32, 24, 4) and f.dtype == np.float32
     d = gl.glReadPixels(0, 0, 4, 2, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)

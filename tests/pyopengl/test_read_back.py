@@ -164,3 +164,31 @@ def test_unsigned_byte_images_as_arrays_when_the_flag_is_off(mesa):
         assert isinstance(want, np.ndarray) and isinstance(have, np.ndarray), name
         assert (have.dtype, have.shape) == (want.dtype, want.shape), name
         assert (have == want).all(), name
+
+
+def _read_sizes_and_pack_state(GL):
+    """Bytes PyOpenGL's reads return for rows that GL_PACK_ALIGNMENT would pad, and the pack
+    state after them: without an array of the caller's, PyOpenGL sets the alignment to 1
+    first (OpenGL.images.SetupPixelRead), with one it leaves it."""
+    out = []
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 8)
+    for fmt in (GL.GL_RGB, GL.GL_LUMINANCE, GL.GL_DEPTH_COMPONENT, GL.GL_STENCIL_INDEX):
+        out.append(len(GL.glReadPixels(0, 0, 3, 2, fmt, GL.GL_UNSIGNED_BYTE)))
+    out.append(int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT)))
+    tex = GL.glGenTextures(1)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, 3, 2, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, bytes(range(18)))
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+    out.append(list(GL.glGetTexImage(GL.GL_TEXTURE_2D, 0, GL.GL_RGB, GL.GL_UNSIGNED_BYTE)))
+    out.append(int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT)))
+    GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4)
+    mine = np.zeros(64, np.uint8)
+    GL.glReadPixels(0, 0, 3, 2, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, mine)
+    out.append(int(GL.glGetIntegerv(GL.GL_PACK_ALIGNMENT)))
+    return out
+
+
+def test_reads_pack_tightly_as_pyopengls_do(mesa):
+    theirs, ours = answers_on_both(mesa, _read_sizes_and_pack_state)
+    assert ours == theirs

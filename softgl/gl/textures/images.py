@@ -385,6 +385,14 @@ def glGetTexImage(target, level, format, type, array=None, outputType=bytes):
     (:func:`softgl.gl.aliases.read_back`; a given array's bytes come back for
     GL_UNSIGNED_BYTE, as PyOpenGL's untyped glGetTexImage returns them)."""
     from ..aliases import read_back
+    if array is None:
+        # PyOpenGL asks the level's size first (glGetTexLevelParameteriv: a bad target or level
+        # raises there), then sets the pack state for an image of that many dimensions
+        dims = {E.GL_TEXTURE_1D: 1, E.GL_TEXTURE_3D: 3}.get(target, 2)
+        spec = image_target(target, dims)
+        if spec is not None and not spec[2] and 0 <= int(level) < (MAX_3D_LEVELS if dims == 3 else MAX_LEVELS):
+            from ..raster import pyopengl_pack_state
+            pyopengl_pack_state(type, 2 if target == E.GL_TEXTURE_1D else 3 if target == E.GL_TEXTURE_2D else 4)
     result = _get_tex_image(target, level, format, type)
     if result is None:
         return None
