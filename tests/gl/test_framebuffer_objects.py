@@ -406,7 +406,8 @@ def _answers(gl):
     call("glDrawBuffer", gl.GL_COLOR_ATTACHMENT0 + 1)
     out.append(("draw buffer", hex(int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER)))))
     out.append(("bindings", int(gl.glGetIntegerv(gl.GL_FRAMEBUFFER_BINDING)),
-                int(gl.glGetIntegerv(gl.GL_READ_FRAMEBUFFER_BINDING)), int(gl.glGetIntegerv(gl.GL_RENDERBUFFER_BINDING))))
+                int(gl.glGetIntegerv(gl.GL_READ_FRAMEBUFFER_BINDING)),
+                int(gl.glGetIntegerv(gl.GL_RENDERBUFFER_BINDING))))
     out.append(("limits", int(gl.glGetIntegerv(gl.GL_MAX_COLOR_ATTACHMENTS)),
                 int(gl.glGetIntegerv(gl.GL_MAX_RENDERBUFFER_SIZE))))
     call("glDeleteFramebuffers", 1, [777])
@@ -728,8 +729,10 @@ def shadow_map(gl, compare=True, copy=False):
     gl.glScalef(0.5, 0.5, 0.5)
     _light_view(gl)
     gl.glMatrixMode(gl.GL_MODELVIEW)
-    for coord, gen, plane in ((gl.GL_S, gl.GL_TEXTURE_GEN_S, (1, 0, 0, 0)), (gl.GL_T, gl.GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
-                              (gl.GL_R, gl.GL_TEXTURE_GEN_R, (0, 0, 1, 0)), (gl.GL_Q, gl.GL_TEXTURE_GEN_Q, (0, 0, 0, 1))):
+    for coord, gen, plane in ((gl.GL_S, gl.GL_TEXTURE_GEN_S, (1, 0, 0, 0)),
+                              (gl.GL_T, gl.GL_TEXTURE_GEN_T, (0, 1, 0, 0)),
+                              (gl.GL_R, gl.GL_TEXTURE_GEN_R, (0, 0, 1, 0)),
+                              (gl.GL_Q, gl.GL_TEXTURE_GEN_Q, (0, 0, 0, 1))):
         gl.glTexGeni(coord, gl.GL_TEXTURE_GEN_MODE, gl.GL_OBJECT_LINEAR)
         gl.glTexGenfv(coord, gl.GL_OBJECT_PLANE, plane)
         gl.glEnable(gen)
@@ -776,7 +779,8 @@ def _depth_texture_answers(gl):
     out.append(("after sub", np.asarray(gl.glGetTexImage(gl.GL_TEXTURE_2D, 0, gl.GL_DEPTH_COMPONENT,
                                                          gl.GL_FLOAT)).reshape(-1).tolist()))
     call("glTexSubImage2D", gl.GL_TEXTURE_2D, 0, 0, 0, 1, 1, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, bytes(4))
-    for pname, value in ((gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE), (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_GEQUAL),
+    for pname, value in ((gl.GL_TEXTURE_COMPARE_MODE, gl.GL_COMPARE_R_TO_TEXTURE),
+                         (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_GEQUAL),
                          (gl.GL_DEPTH_TEXTURE_MODE, gl.GL_ALPHA), (gl.GL_TEXTURE_COMPARE_MODE, gl.GL_RGBA),
                          (gl.GL_TEXTURE_COMPARE_FUNC, gl.GL_RGBA), (gl.GL_DEPTH_TEXTURE_MODE, gl.GL_RGB)):
         call("glTexParameteri", gl.GL_TEXTURE_2D, pname, value)
@@ -815,7 +819,8 @@ def _while_bound(gl):
                                                               gl.GL_UNSIGNED_BYTE))[:4])))
     out.append(("bits", [int(gl.glGetIntegerv(p)) for p in (gl.GL_RED_BITS, gl.GL_ALPHA_BITS, gl.GL_DEPTH_BITS,
                                                             gl.GL_STENCIL_BITS, gl.GL_ACCUM_RED_BITS)]))
-    out.append(("attachment sizes", [int(gl.glGetFramebufferAttachmentParameteriv(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, p))
+    out.append(("attachment sizes", [int(gl.glGetFramebufferAttachmentParameteriv(gl.GL_FRAMEBUFFER,
+                                                                                  gl.GL_COLOR_ATTACHMENT0, p))
                                      for p in (gl.GL_FRAMEBUFFER_ATTACHMENT_RED_SIZE,
                                                gl.GL_FRAMEBUFFER_ATTACHMENT_ALPHA_SIZE)]))
     call("glAccum", gl.GL_ACCUM, 1.0)
