@@ -28,8 +28,8 @@ def array(name, shape, dtype=np.float64, room=0):
     count = int(np.prod(shape))
     buf = pool.get(name)
     if buf is None or buf.dtype != dtype or buf.size < count:
-        row = count // shape[0] if np.ndim(shape) and shape[0] else 0
-        buf = pool[name] = np.empty(max(count + room * row, 1), dtype)
+        extra = room * (count // shape[0]) if room and shape[0] else 0
+        buf = pool[name] = np.empty(max(count + extra, 1), dtype)
     return buf[:count].reshape(shape)
 
 

@@ -476,8 +476,8 @@ class Context:
         return self.fbo_incomplete
 
     def _fbo_has(self, plane):
-        from . import framebuffer_objects
-        return (framebuffer_objects.has_depth if plane == "depth" else framebuffer_objects.has_stencil)(self)
+        from .framebuffer_objects import has_plane
+        return has_plane(self, plane)
 
     def track_color_material(self, rgba):
         """GL_COLOR_MATERIAL: the chosen material parameter follows the current colour."""

@@ -125,8 +125,6 @@ def glDrawBuffer(c, mode):
     """Choose the colour buffer(s) drawn into: GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT,
     GL_FRONT_LEFT, GL_BACK_LEFT or GL_NONE (a right or aux buffer: GL_INVALID_OPERATION)."""
     if c.fbo is not None and c.fbo.installed is not None:
-        if mode not in BUFFER_NAMES and not E.GL_COLOR_ATTACHMENT0 <= mode < E.GL_COLOR_ATTACHMENT0 + 8:
-            return invalid_enum(c)
         from .framebuffer_objects import set_buffer
         set_buffer(c, "draw", mode)
     elif _check(c, mode):
@@ -139,8 +137,6 @@ def glDrawBuffer(c, mode):
 def glReadBuffer(c, mode):
     """Choose the colour buffer glReadPixels, glCopyPixels, glCopyTexImage and glAccum read."""
     if c.fbo is not None and c.fbo.installed is not None:
-        if mode not in BUFFER_NAMES and not E.GL_COLOR_ATTACHMENT0 <= mode < E.GL_COLOR_ATTACHMENT0 + 8:
-            return invalid_enum(c)
         from .framebuffer_objects import set_buffer
         set_buffer(c, "read", mode)
     elif _check(c, mode):

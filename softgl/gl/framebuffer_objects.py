@@ -280,9 +280,11 @@ class FramebufferObject:
             if level.shape[:2] == plane.shape:
                 level[...] = T.depth_texels(plane, of_plane=True)
 
-    def touch_textures(self):
-        """Mark the attached textures changed: the next draw that samples them packs the
-        texels drawn into them."""
+    def settle(self):
+        """What was drawn, into the attached images: the planes bottom row first, a depth
+        texture's depths in its texels, and the textures marked changed, so that the next
+        draw sampling them packs the drawn texels."""
+        self.upright()
         self.store_depths()
         for a in self.attachments.values():
             if a.texture is not None:
@@ -324,9 +326,8 @@ def _uninstall(c, s):
     fbo = s.installed
     if fbo is None:
         return
-    fbo.upright()
+    fbo.settle()
     fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
-    fbo.touch_textures()
     w = s.window
     c._fb, c.color_buffers, c.draw_buffer, c.read_buffer = w.fb, w.buffers, w.draw_buffer, w.read_buffer
     s.installed = s.window = None
@@ -343,7 +344,6 @@ def _install(c, s, fbo):
     c.fbo_incomplete = fb is None
     if fb is None:          # nothing is drawn (GL_INVALID_FRAMEBUFFER_OPERATION); a plane to point at
         fb = Framebuffer(1, 1)
-        fb.has_alpha = True
     c._fb = fb
     buffers = ColorBuffers(fb)
     buffers.selected = fbo.draw_buffer
@@ -359,10 +359,19 @@ def refresh(c):
     if fbo is None:
         return
     if fbo.changed():
-        fbo.upright()
-        fbo.store_depths()
-        fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
-        _install(c, s, fbo)
+        _reinstall(c, s, fbo)
+
+
+def _reinstall(c, s, fbo, which=None, mode=None):
+    """Install ``fbo`` again (new images, or ``which`` buffer, "draw" or "read", now ``mode``),
+    what was drawn settled into its images first."""
+    fbo.settle()
+    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+    if which == "draw":
+        fbo.draw_buffer = mode
+    elif which == "read":
+        fbo.read_buffer = mode
+    _install(c, s, fbo)
 
 
 def upright(c):
@@ -378,13 +387,7 @@ def sync_textures(c):
     glGetTexImage or filtered with glGenerateMipmap before the object is unbound)."""
     fbo = c.fbo.installed if c.fbo is not None else None
     if fbo is not None:
-        if c.pending:
-            c.flush()
-        fbo.upright()
-        fbo.store_depths()
-        for a in fbo.attachments.values():
-            if a.texture is not None:
-                a.texture.touch()
+        fbo.settle()
 
 
 def as_drawn(c, geometry, raster):
@@ -409,23 +412,14 @@ def as_drawn(c, geometry, raster):
     return geometry, raster
 
 
-def has_depth(c):
-    """Whether the framebuffer drawn into has a depth buffer (the window always has)."""
-    s = getattr(c, "fbo", None)
-    return s is None or s.installed is None or (s.installed.planes is not None and s.installed.planes[1])
-
-
-def has_stencil(c):
-    s = getattr(c, "fbo", None)
-    return s is None or s.installed is None or (s.installed.planes is not None and s.installed.planes[2])
-
-
-def window_front(c):
-    """The window's front colour plane, whatever is bound (what :func:`softgl.gl.read_image` shows)."""
-    s = getattr(c, "fbo", None)
-    if s is not None and s.window is not None:
-        return s.window.buffers.front
-    return None
+def has_plane(c, plane):
+    """Whether the framebuffer drawn into has a ``plane`` ("depth" or "stencil") buffer (the
+    window always has)."""
+    s = c.fbo
+    if s is None or s.installed is None:
+        return True
+    planes = s.installed.planes
+    return planes is not None and planes[1 if plane == "depth" else 2]
 
 
 def _names_of(args):
@@ -848,25 +842,13 @@ def read_plane(c):
 
 
 def set_buffer(c, which, mode):
-    """glDrawBuffer / glReadBuffer while an object is bound for drawing: GL_NONE or a colour
-    attachment point (GL_INVALID_OPERATION for a window buffer's name). Returns False when
-    no object is bound (the window's rules apply)."""
-    s = c.fbo
-    if s is None or s.installed is None:
-        return False
+    """glDrawBuffer / glReadBuffer (``which``: "draw" or "read") while an object is bound for
+    drawing: GL_NONE or a colour attachment point; a window buffer's name is
+    GL_INVALID_OPERATION, anything else GL_INVALID_ENUM."""
+    from .draw_buffers import BUFFER_NAMES
     if mode != E.GL_NONE and mode not in COLOR_ATTACHMENTS:
-        invalid_operation(c)
-        return True
-    fbo = s.installed
-    fbo.upright()
-    fbo.store_depths()
-    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
-    if which == "draw":
-        fbo.draw_buffer = mode
-    else:
-        fbo.read_buffer = mode
-    _install(c, s, fbo)
-    return True
+        return invalid_operation(c) if mode in BUFFER_NAMES else invalid_enum(c)
+    _reinstall(c, c.fbo, c.fbo.installed, which, mode)
 
 
 def texture_deleted(c, tex):
@@ -929,9 +911,9 @@ def glBlitFramebuffer(c, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1,
     planes = []
     if mask & E.GL_COLOR_BUFFER_BIT:
         planes.append((read_color_plane(c), target.color, filter))
-    if mask & E.GL_DEPTH_BUFFER_BIT and has_depth(c):
+    if mask & E.GL_DEPTH_BUFFER_BIT and has_plane(c, "depth"):
         planes.append((source.depth, target.depth, E.GL_NEAREST))
-    if mask & E.GL_STENCIL_BUFFER_BIT and has_stencil(c):
+    if mask & E.GL_STENCIL_BUFFER_BIT and has_plane(c, "stencil"):
         planes.append((source.stencil, target.stencil, E.GL_NEAREST))
     for src_plane, dst_plane, how in planes:
         h, w = src_plane.shape[:2]

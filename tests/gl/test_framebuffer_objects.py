@@ -109,15 +109,36 @@ def _depth_renderbuffer(gl, size, internal=None):
     return rb
 
 
+def _object_with(gl, texture=None, color_renderbuffer=None, depth=None):
+    """A new framebuffer object, bound, with a 2D texture or a renderbuffer at colour
+    attachment 0 and a depth renderbuffer, as given."""
+    fbo = gl.glGenFramebuffers(1)
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+    if texture is not None:
+        gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, texture, 0)
+    if color_renderbuffer is not None:
+        gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER,
+                                     color_renderbuffer)
+    if depth is not None:
+        gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, depth)
+    return fbo
+
+
+def _texture_object(gl, internal=None, size=8):
+    """A ``size`` square texture at colour attachment 0 of a new bound object, and the
+    viewport on it: ``(texture, object)``."""
+    tex = _texture(gl, size, internal=internal)
+    fbo = _object_with(gl, texture=tex)
+    gl.glViewport(0, 0, size, size)
+    return tex, fbo
+
+
 def render_to_texture(gl):
     """The scene into a 64x64 texture with a depth renderbuffer, then the texture on two
     quads (magnified and minified)."""
     tex = _texture(gl, 64)
     rb = _depth_renderbuffer(gl, 64)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
-    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, rb)
+    _object_with(gl, texture=tex, depth=rb)
     assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_COMPLETE
     _scene(gl, 64)
     _window_quads(gl, [(4, 4, 60, 60), (64, 40, 92, 68)])
@@ -134,9 +155,7 @@ def mirrored_state(gl):
     polygon stipple, wide points and lines, and point sprites with an upper-left origin."""
     tex = _texture(gl, 64)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 64, 48, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, None)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    _object_with(gl, texture=tex)
     gl.glViewport(3, 5, 58, 41)
     gl.glClearColor(0.1, 0.1, 0.1, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -250,9 +269,7 @@ def rgb_texture_and_blending(gl):
     """An RGB texture drawn into with blending on: its alpha is 1 for blending and sampling
     alike (an RGB image has no alpha to write)."""
     tex = _texture(gl, 32, internal=gl.GL_RGB)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    _object_with(gl, texture=tex)
     gl.glViewport(0, 0, 32, 32)
     gl.glClearColor(0.6, 0.2, 0.1, 0.0)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
@@ -294,9 +311,7 @@ def renderbuffers_and_read_binding(gl):
     color = gl.glGenRenderbuffers(1)
     gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
     gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, 40, 40)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)
+    _object_with(gl, color_renderbuffer=color)
     gl.glDepthFunc(gl.GL_NEVER)      # no depth buffer: as if the test were off
     _scene(gl, 40)
     gl.glEnable(gl.GL_DEPTH_TEST)
@@ -335,9 +350,7 @@ def depth_values(gl):
     """Depths drawn into a depth renderbuffer with no colour drawn (glDrawBuffer(GL_NONE)),
     read back as floats."""
     rb = _depth_renderbuffer(gl, 32)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, rb)
+    _object_with(gl, depth=rb)
     gl.glDrawBuffer(gl.GL_NONE)
     gl.glReadBuffer(gl.GL_NONE)
     _scene(gl, 32)
@@ -436,9 +449,7 @@ def test_restrictions_are_reported_unsupported():
     from softgl import gl
     gl.create_context(8, 8)
     tex = _texture(gl, 16, internal=gl.GL_LUMINANCE)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    _object_with(gl, texture=tex)
     assert gl.glCheckFramebufferStatus(gl.GL_FRAMEBUFFER) == gl.GL_FRAMEBUFFER_UNSUPPORTED
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     assert gl.glGetError() == gl.GL_INVALID_FRAMEBUFFER_OPERATION
@@ -460,9 +471,7 @@ def test_the_window_is_kept_while_an_object_is_bound():
     gl.glClearColor(0, 1, 0, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     tex = _texture(gl, 8)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    fbo = _object_with(gl, texture=tex)
     gl.glClearColor(1, 0, 0, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     assert (gl.read_image()[..., :3] == (0, 255, 0)).all()
@@ -496,10 +505,7 @@ def blits(gl):
     gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, color)
     gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, 48, 48)
     depth = _depth_renderbuffer(gl, 48)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_RENDERBUFFER, color)
-    gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, gl.GL_DEPTH_ATTACHMENT, gl.GL_RENDERBUFFER, depth)
+    _object_with(gl, color_renderbuffer=color, depth=depth)
     _scene(gl, 48)
     gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
     gl.glClearColor(0, 0, 0, 1)
@@ -618,9 +624,7 @@ def test_pixel_calls_into_an_incomplete_object_match_mesa(mesa):
 def pixels_into_an_object(gl):
     """glDrawPixels (zoomed too), glBitmap and glCopyPixels drawn into a texture, then shown."""
     tex = _texture(gl, 48)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
+    _object_with(gl, texture=tex)
     gl.glClearColor(0.1, 0.1, 0.3, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT)
     ramp = np.zeros((6, 9, 4), np.uint8)
@@ -790,15 +794,6 @@ def _depth_texture_answers(gl):
 
 def test_depth_texture_answers_match_mesa(mesa):
     _assert_same(*_both(mesa, _depth_texture_answers))
-
-
-def _texture_object(gl, internal=None, size=8):
-    tex = _texture(gl, size, internal=internal)
-    fbo = gl.glGenFramebuffers(1)
-    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
-    gl.glFramebufferTexture2D(gl.GL_FRAMEBUFFER, gl.GL_COLOR_ATTACHMENT0, gl.GL_TEXTURE_2D, tex, 0)
-    gl.glViewport(0, 0, size, size)
-    return tex, fbo
 
 
 def _while_bound(gl):
