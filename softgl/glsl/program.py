@@ -1,0 +1,305 @@
+"""Shaders and programs: compiling a shader's source, linking a program's stages, and the
+Numba module of a linked program's kernels.
+
+:func:`compile_shader` preprocesses, parses and checks one shader (its info log names
+``0:LINE(COLUMN)`` as Mesa's does). :func:`link` compiles a program's stages together: the
+fragment shader first, so that its varyings fix the columns the vertex shader writes;
+then it generates Python source for both, with the drivers of
+:mod:`softgl.glsl.raster_template`, writes it into the kernel cache (one file per program
+text, so a second run, or a second program with the same shaders, compiles nothing) and
+imports it.
+"""
+import hashlib
+import importlib.util
+import os
+import sys
+import threading
+from dataclasses import dataclass, field
+
+from . import syntax
+from .compiler import Compiler, GLSLError, MAX_VERTEX_ATTRIBS
+from .preprocessor import preprocess
+from .types import Type
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+# what a fragment shader's built-in inputs read of the vertex shader's outputs
+FRAGMENT_FROM_VERTEX = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSecondaryColor"}
+CLAMPED_OUTPUTS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor")
+
+# the stage a program lacks runs these (fixed-function stand-ins without lighting or texenv)
+DEFAULT_VERTEX = """
+void main() {
+    gl_Position = ftransform();
+    gl_FrontColor = gl_Color;
+    gl_FrontSecondaryColor = gl_SecondaryColor;
+    gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;
+    gl_TexCoord[1] = gl_TextureMatrix[1] * gl_MultiTexCoord1;
+    gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);
+}
+"""
+DEFAULT_FRAGMENT = "void main() { gl_FragColor = gl_Color; }\n"
+
+
+@dataclass
+class Unit:
+    """One compiled shader: its tree, GLSL version and the preprocessed text's line numbers."""
+    stage: str
+    tree: object
+    version: int
+    lines: list
+
+
+def _message(lines, line, col, message, kind="error"):
+    number = lines[line] if 0 <= line < len(lines) else (lines[-1] if lines else line + 1)
+    return f"0:{number}({col}): {kind}: {message}"
+
+
+def compile_shader(stage, source):
+    """Compile one shader. Returns ``(unit or None, info log)``; a unit is the shader's
+    checked tree, linked later with the program's other shaders."""
+    pre = preprocess(source, stage)
+    log = list(pre.log)
+    if not pre.ok:
+        return None, "\n".join(log) + "\n"
+    try:
+        tree = syntax.parse(pre.text)
+    except syntax.SyntaxProblem as e:
+        log.append(_message(pre.lines, e.line, e.col, e.message))
+        return None, "\n".join(log) + "\n"
+    for name, behaviour in pre.extensions.items():
+        if behaviour in ("require",):
+            log.append(f"0:1(1): error: extension `{name}' unsupported in {stage} shader")
+            return None, "\n".join(log) + "\n"
+    unit = Unit(stage, tree, pre.version, pre.lines)
+    try:
+        c = Compiler(stage, pre.version)
+        c.compile_unit(tree)
+    except GLSLError as e:
+        log.append(_message(pre.lines, e.line, e.col, e.message))
+        return None, "\n".join(log) + "\n"
+    except RecursionError:
+        log.append("0:1(1): error: expression nesting too deep")
+        return None, "\n".join(log) + "\n"
+    return unit, ("\n".join(log) + "\n") if log else ""
+
+
+class LinkError(Exception):
+    pass
+
+
+@dataclass
+class Leaf:
+    """One uniform location: a scalar, vector or matrix (or one element of an array of them)."""
+    name: str            # as glGetUniformLocation takes it: "light.color", "weights[2]"
+    type: Type           # the element's type
+    offset: int          # into U
+    array_name: str      # the whole array's name ("weights") or the name itself
+    index: int           # element index in its array (0 when not an array)
+    length: int          # the array's length (1 when not an array)
+
+
+@dataclass
+class Linked:
+    """A linked program: its uniform layout, attributes, varying layout and kernels."""
+    uniform_width: int
+    uniforms: dict               # name -> (Type, offset), the user's
+    builtin_uniforms: dict       # name -> (Type, offset), GL state
+    leaves: list                 # [Leaf], index = uniform location
+    attributes: dict             # name -> (Type, column in ATTR)
+    attribute_width: int
+    locations: dict              # attribute name -> generic location
+    var_width: int
+    samplers: dict               # uniform offset -> sampler Type
+    writes_depth: bool
+    module: object = None
+    source: str = ""
+
+
+def _leaves(name, t, offset, out):
+    if t.is_struct and not t.is_array:
+        for fname, ft in t.fields:
+            off, _ = t.field(fname)
+            _leaves(f"{name}.{fname}", ft, offset + off, out)
+        return
+    if t.is_array:
+        et = t.element
+        for k in range(t.array):
+            if et.is_struct:
+                _leaves(f"{name}[{k}]", et, offset + k * et.size, out)
+            else:
+                out.append(Leaf(f"{name}[{k}]", et, offset + k * et.size, name, k, t.array))
+        return
+    out.append(Leaf(name, t, offset, name, 0, 1))
+
+
+def _stage(stage, units, uniform_layout, input_layout=None):
+    version = max(u.version for u in units)
+    c = Compiler(stage, version, uniform_layout=uniform_layout, input_layout=input_layout,
+                 depth=2 if stage == "vertex" else 1)
+    for u in units:
+        try:
+            c.compile_unit(u.tree)
+        except GLSLError as e:
+            raise LinkError(_message(u.lines, e.line, e.col, e.message)) from None
+    try:
+        c.run_main()
+    except GLSLError as e:
+        if "main() not defined" in e.message:
+            raise LinkError(f"error: {stage} shader lacks `main'") from None
+        raise LinkError(_message(units[-1].lines, e.line, e.col, e.message)) from None
+    return c
+
+
+def link(vertex_units, fragment_units, bindings=None):
+    """Link a program. ``bindings``: glBindAttribLocation's name -> location. Returns a
+    :class:`Linked`; raises :class:`LinkError` with the log's text."""
+    bindings = bindings or {}
+    if not vertex_units:
+        vertex_units = [compile_shader("vertex", DEFAULT_VERTEX)[0]]
+    if not fragment_units:
+        fragment_units = [compile_shader("fragment", DEFAULT_FRAGMENT)[0]]
+    for units, stage in ((vertex_units, "vertex"), (fragment_units, "fragment")):
+        if len({u.version for u in units}) > 1:
+            raise LinkError(f"error: {stage} shaders of different GLSL versions")
+    uniform_layout = {}
+    try:
+        frag = _stage("fragment", fragment_units, uniform_layout)
+        # the varyings' columns: the fragment shader's inputs; a vertex output feeds the input
+        # it names (gl_FrontColor feeds gl_Color)
+        var_columns = {FRAGMENT_FROM_VERTEX.get(name, name): col for name, (t, col) in frag.interface.inputs.items()}
+        vert = _stage("vertex", vertex_units, uniform_layout)
+    except RecursionError:
+        raise LinkError("error: expression nesting too deep") from None
+    for name, (t, col) in frag.interface.inputs.items():
+        if name.startswith("gl_"):
+            continue
+        out = vert.interface.outputs.get(name)
+        if out is None:
+            raise LinkError(f"error: fragment shader varying {name} not written by vertex shader\n.")
+        if out.type != t:
+            raise LinkError(f"error: vertex shader output `{name}' declared as type `{out.type}', but fragment "
+                            f"shader input declared as type `{t}'")
+    attributes = vert.interface.inputs
+    locations = _attribute_locations(attributes, bindings)
+    uniforms = {**frag.interface.uniforms, **vert.interface.uniforms}
+    builtin = {**frag.interface.builtin_uniforms, **vert.interface.builtin_uniforms}
+    width = max([off + t.size for t, off in uniform_layout.values()], default=0)
+    leaves = []
+    for name, (t, off) in uniforms.items():
+        if not t.is_sampler or True:
+            _leaves(name, t, off, leaves)
+    samplers = {}
+    for leaf in leaves:
+        if leaf.type.is_sampler:
+            samplers[leaf.offset] = leaf.type
+    source = _source(vert, frag, var_columns)
+    linked = Linked(width, uniforms, builtin, leaves, attributes, vert.interface.input_width, locations,
+                    max(frag.interface.input_width, 1), samplers, "gl_FragDepth" in frag.interface.written,
+                    source=source)
+    linked.module = _load(source)
+    return linked
+
+
+def _attribute_locations(attributes, bindings):
+    """Generic locations of the user's attributes: glBindAttribLocation's, else the lowest free
+    from 1 (0 is gl_Vertex's alias)."""
+    locations = {}
+    used = {0} if "gl_Vertex" in attributes else set()
+    for name in attributes:
+        if name.startswith("gl_"):
+            continue
+        if name in bindings:
+            locations[name] = bindings[name]
+            used.add(bindings[name])
+    for name in attributes:
+        if name.startswith("gl_") or name in locations:
+            continue
+        loc = next((k for k in range(MAX_VERTEX_ATTRIBS) if k not in used and (k or not attributes_alias(name))),
+                   None)
+        if loc is None:
+            raise LinkError("error: too many vertex attributes")
+        locations[name] = loc
+        used.add(loc)
+    return locations
+
+
+def attributes_alias(name):
+    return False
+
+
+HEADER = """\
+import math
+import numpy as np
+from numba import njit
+from softgl.glsl.runtime import (_idiv, _to_int, _sqrt, _inversesqrt, _inv, _div, _log, _log2, _asin, _acos, _pow,
+                                 _sign, _smoothstep, _quad_lod, _fixed_lod, _texel)
+"""
+
+
+def _source(vert, frag, var_columns):
+    lines = [HEADER, "", "@njit(cache=True, error_model=\"numpy\")",
+             "def vertex_shader_range(lo, hi, ATTR, U, TX, TL, TUI, TUF, CLIP, VAR):",
+             "    for i in range(lo, hi):", "        IN0 = ATTR[i]"]
+    lines += vert.prologue.lines + vert.code.lines
+    outs = vert.interface.outputs
+    pos = outs.get("gl_Position")
+    for k in range(4):
+        lines.append(f"        CLIP[i, {k}] = {pos.comps[k][0] if pos is not None else '0.0'}")
+    for name, col in var_columns.items():
+        val = outs.get(name)
+        if val is None:
+            continue
+        for c in range(val.type.size):
+            atom = val.comps[c][0]
+            if name in CLAMPED_OUTPUTS:
+                atom = f"min(max({atom}, 0.0), 1.0)"
+            lines.append(f"        VAR[i, {col + c}] = {atom}")
+    lines += ["", "", "@njit(cache=True, error_model=\"numpy\")",
+              "def fragment_shader(IN0, IN1, IN2, IN3, FC0, FC1, FC2, FC3, FF, U, TX, TL, TUI, TUF, OUT):"]
+    lines += frag.prologue.lines + frag.code.lines
+    fouts = frag.interface.outputs
+    color = fouts.get("gl_FragColor") or fouts.get("gl_FragData")
+    depth = fouts.get("gl_FragDepth")
+    for l in range(4):
+        for k in range(4):
+            lines.append(f"    OUT[{l}, {k}] = {color.comps[k][l] if color is not None else '0.0'}")
+        lines.append(f"    OUT[{l}, 4] = {depth.comps[0][l] if depth is not None else f'FC{l}[2]'}")
+        alive = frag.alive[l] if frag.alive is not None else "True"
+        lines.append(f"    OUT[{l}, 5] = 1.0 if {alive} else 0.0")
+    with open(os.path.join(HERE, "raster_template.py")) as f:
+        template = f.read().split("# ---- template: everything below is appended to a generated module ----", 1)[1]
+    return "\n".join(lines) + "\n\n" + template
+
+
+_MODULES = {}
+_LOCK = threading.Lock()
+
+
+def _runtime_hash():
+    from ..core.kernel_cache import _source_hash
+    return _source_hash(os.path.join(HERE, "runtime.py")) + _source_hash(os.path.join(HERE, "raster_template.py"))
+
+
+def _load(source):
+    """Import ``source`` as a module filed in the kernel cache under its hash."""
+    from .. import kernel_cache_dir
+    key = hashlib.sha256((_runtime_hash() + source).encode()).hexdigest()[:20]
+    with _LOCK:
+        if key in _MODULES:
+            return _MODULES[key]
+        folder = os.path.join(kernel_cache_dir(), "glsl")
+        os.makedirs(folder, exist_ok=True)
+        path = os.path.join(folder, f"program_{key}.py")
+        if not os.path.exists(path):
+            tmp = f"{path}.{os.getpid()}.tmp"
+            with open(tmp, "w") as f:
+                f.write(source)
+            os.replace(tmp, path)
+        name = f"softgl_glsl_program_{key}"
+        spec = importlib.util.spec_from_file_location(name, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+        _MODULES[key] = module
+        return module
