@@ -79,6 +79,9 @@ class DrawCall:
     attributes : (N, A) float64 or None
         The caller's own vertex attributes, interpolated as varyings after the texture
         coordinates (a G-buffer's ``SRC_ATTRIBUTE`` channels read them).
+    generic : dict or None
+        GL 2.0's generic vertex attributes given per vertex: location -> (N, 4) float64
+        (a GLSL program's ``attribute`` inputs; the others take the current values).
     """
     mode: int
     positions: np.ndarray
@@ -93,6 +96,7 @@ class DrawCall:
     secondary_colors: np.ndarray = None
     fog_coords: np.ndarray = None
     attributes: np.ndarray = None
+    generic: dict = None
 
 
 NO_TEXCOORD = np.array([[0.0, 0.0, 0.0, 1.0]])   # what a unit without coordinates gets

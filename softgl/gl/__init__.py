@@ -52,6 +52,7 @@ from .multisample import *  # noqa: F401,F403
 from .color_index import *  # noqa: F401,F403
 from .compressed import *  # noqa: F401,F403
 from .imaging import *  # noqa: F401,F403
+from .shaders import *  # noqa: F401,F403
 from .primitives import draw_primitives  # noqa: F401
 from .ctypes_types import *  # noqa: F401,F403
 from . import aliases as _aliases

@@ -233,6 +233,11 @@ class Context:
         self.v_pos, self.v_normal, self.v_color, self.v_mat = [], None, None, None
         self.v_tex = [None] * MAX_TEXTURE_UNITS
         self.v_secondary = self.v_fog = None
+        self.v_generic = None
+        # GLSL (softgl.gl.shaders): shader and program objects, the current program, the
+        # current values of the generic vertex attributes
+        self.glsl_objects, self.glsl_next, self.program = {}, 1, 0
+        self.generic_current = {}
         self.v_rare = False         # a buffer other than position, normal and colour is started
         self.materials_in_begin = None
         # Attribute stacks (softgl.gl.attrib)
@@ -452,8 +457,12 @@ class Context:
             with KERNELS:
                 try:
                     def draw_once():
-                        draw(self._fb, call, geometry, self.lighting_state(materials), raster,
-                             self.texture_units())
+                        if self.program:
+                            from .shaders import draw_with_program
+                            draw_with_program(self, call, geometry, raster)
+                        else:
+                            draw(self._fb, call, geometry, self.lighting_state(materials), raster,
+                                 self.texture_units())
                         return raster.samples_passed()
                     samples = each_draw_plane(self, draw_once)     # GL_FRONT_AND_BACK: both buffers
                     if self.active_query is not None:

@@ -85,6 +85,7 @@ def glBegin(c, mode):
     c.v_mat = None
     c.v_edge = None
     c.v_secondary = c.v_fog = None
+    c.v_generic = None
     c.v_rare = False
     c.materials_in_begin = None
 
@@ -120,6 +121,17 @@ def glEnd(c):
     c.v_edge = None
     extra = (_optional_rows(c.v_secondary, c.secondary_color, DEFAULT_SECONDARY),
              _optional_rows(c.v_fog, (c.fog_coord,), (0.0,)))
+    if c.v_generic:
+        # GL 2.0's generic attributes given per vertex (a GLSL program's): drawn now, not merged
+        generic = {loc: _generic_rows(rows, c.generic_current[loc]) for loc, rows in c.v_generic.items()}
+        c.v_generic = None
+        if c.pending:
+            c.flush()
+        c.submit(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
+                          material_index=np.zeros(n, np.int32) if mat_idx is None else mat_idx, texcoords=tex,
+                          edge_flags=edges, secondary_colors=extra[0], fog_coords=extra[1], generic=generic),
+                 materials)
+        return
     if materials is None and E.GL_COLOR_MATERIAL not in c.enabled:
         # nothing here changes state: the draw can wait to be merged with the next ones
         c.queue(DrawCall(mode=mode, positions=pos, normals=normals, colors=colors,
@@ -129,6 +141,11 @@ def glEnd(c):
     if c.pending:
         c.flush()    # the queued draws came first
     _draw(c, mode, pos, normals, colors, tex, mat_idx, materials, edge_flags=edges, extra=extra)
+
+
+def _generic_rows(rows, last):
+    """A generic attribute's per-vertex rows as an ``(N, 4)`` array."""
+    return np.array(rows, np.float64).reshape(-1, 4)
 
 
 def _emit(c, p):
@@ -163,6 +180,9 @@ def _emit_rare(c):
         c.v_mat.append(len(c.materials_in_begin) - 1)
     if c.v_edge is not None:
         c.v_edge.append(c.edge_flag)
+    if c.v_generic:
+        for loc, rows in c.v_generic.items():
+            rows.append(c.generic_current[loc])
 
 
 def glVertex2f(x, y):

@@ -1,0 +1,744 @@
+"""GL 2.0's shader and program objects, uniforms and generic vertex attributes, with the
+ARB_shader_objects names PyOpenGL programs also use (GL 2.1 section 2.15).
+
+The GLSL work is :mod:`softgl.glsl`: glCompileShader compiles and checks one shader,
+glLinkProgram links a program's shaders into kernels; a draw with a program current goes
+through :func:`softgl.core.programmable.draw_program`. Objects live in the context's
+``glsl_objects`` (shaders and programs share one name space, as in GL).
+"""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..glsl import program as glsl_program
+from ..glsl.compiler import MAX_VERTEX_ATTRIBS
+from . import _enums as E
+from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
+
+STAGES = {E.GL_VERTEX_SHADER: "vertex", E.GL_FRAGMENT_SHADER: "fragment"}
+MAX_COMBINED_TEXTURE_IMAGE_UNITS = 8      # samplers address the context's 8 texture units
+
+
+@dataclass
+class ShaderObject:
+    kind: int
+    source: str = None
+    unit: object = None
+    compiled: bool = False
+    log: str = ""
+    delete_pending: bool = False
+    attached_to: set = field(default_factory=set)
+
+
+@dataclass
+class ProgramObject:
+    shaders: list = field(default_factory=list)
+    linked: object = None            # softgl.glsl.program.Linked, once linked
+    link_status: bool = False
+    validate_status: bool = False
+    log: str = ""
+    bindings: dict = field(default_factory=dict)
+    uniforms: np.ndarray = None      # the user's uniform values, float64
+    delete_pending: bool = False
+
+
+def _objects(c):
+    return c.glsl_objects
+
+
+def _name(value):
+    try:
+        n = int(value)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return n
+
+
+def _shader(c, name):
+    """The shader ``name``; GL_INVALID_VALUE for no object, GL_INVALID_OPERATION for a program."""
+    obj = _objects(c).get(_name(name))
+    if obj is None:
+        invalid_value(c)
+        return None
+    if not isinstance(obj, ShaderObject):
+        invalid_operation(c)
+        return None
+    return obj
+
+
+def _program(c, name):
+    obj = _objects(c).get(_name(name))
+    if obj is None:
+        invalid_value(c)
+        return None
+    if not isinstance(obj, ProgramObject):
+        invalid_operation(c)
+        return None
+    return obj
+
+
+def _text(value):
+    if isinstance(value, bytes):
+        return value.decode("utf-8", "replace")
+    if isinstance(value, str):
+        return value
+    if isinstance(value, (list, tuple)):
+        return "".join(_text(v) for v in value)
+    raise TypeError(f"shader source must be str, bytes or a sequence of them, not {type(value).__name__}")
+
+
+def _new(c, obj):
+    objs = _objects(c)
+    name = c.glsl_next
+    c.glsl_next += 1
+    objs[name] = obj
+    return name
+
+
+@glfunc(listable=False)
+def glCreateShader(c, shader_type):
+    if shader_type not in STAGES:
+        invalid_enum(c)
+        return 0
+    return _new(c, ShaderObject(int(shader_type)))
+
+
+@glfunc(listable=False)
+def glShaderSource(c, shader, *args):
+    """PyOpenGL's ``glShaderSource(shader, source)`` (a string or a list of strings) or C's
+    ``glShaderSource(shader, count, strings, lengths)``."""
+    if len(args) == 1:
+        strings = args[0]
+    elif len(args) in (2, 3):
+        count, strings = args[0], args[1]
+        if _name(count) is None or int(count) < 0:
+            return invalid_value(c)
+        if isinstance(strings, (list, tuple)):
+            strings = list(strings)[:int(count)]
+            lengths = args[2] if len(args) == 3 else None
+            if lengths is not None:
+                strings = [s[:int(n)] if n is not None and int(n) >= 0 else s for s, n in zip(strings, lengths)]
+    else:
+        raise TypeError("glShaderSource(shader, source) or glShaderSource(shader, count, strings, lengths)")
+    obj = _shader(c, shader)
+    if obj is None:
+        return None
+    try:
+        obj.source = _text(strings)
+    except TypeError:
+        return invalid_value(c)
+    return None
+
+
+@glfunc(listable=False)
+def glCompileShader(c, shader):
+    obj = _shader(c, shader)
+    if obj is None:
+        return
+    unit, log = glsl_program.compile_shader(STAGES[obj.kind], obj.source or "")
+    obj.unit, obj.compiled, obj.log = unit, unit is not None, log
+
+
+@glfunc(listable=False)
+def glCreateProgram(c):
+    return _new(c, ProgramObject())
+
+
+@glfunc(listable=False)
+def glAttachShader(c, program, shader):
+    p = _program(c, program)
+    if p is None:
+        return
+    s = _shader(c, shader)
+    if s is None:
+        return
+    if int(shader) in p.shaders:
+        return invalid_operation(c)
+    p.shaders.append(int(shader))
+    s.attached_to.add(int(program))
+
+
+@glfunc(listable=False)
+def glDetachShader(c, program, shader):
+    p = _program(c, program)
+    if p is None:
+        return
+    s = _shader(c, shader)
+    if s is None:
+        return
+    if int(shader) not in p.shaders:
+        return invalid_operation(c)
+    p.shaders.remove(int(shader))
+    s.attached_to.discard(int(program))
+    if s.delete_pending and not s.attached_to:
+        del _objects(c)[int(shader)]
+
+
+@glfunc(listable=False)
+def glBindAttribLocation(c, program, index, name):
+    p = _program(c, program)
+    if p is None:
+        return
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    name = _text(name)
+    if name.startswith("gl_"):
+        return invalid_operation(c)
+    p.bindings[name] = int(index)
+
+
+@glfunc(listable=False)
+def glLinkProgram(c, program):
+    p = _program(c, program)
+    if p is None:
+        return
+    objs = _objects(c)
+    shaders = [objs[s] for s in p.shaders]
+    if any(not s.compiled for s in shaders):
+        p.link_status, p.linked, p.log = False, None, "error: linking with uncompiled/unspecialized shader\n"
+        return
+    units = {"vertex": [s.unit for s in shaders if s.kind == E.GL_VERTEX_SHADER],
+             "fragment": [s.unit for s in shaders if s.kind == E.GL_FRAGMENT_SHADER]}
+    if not units["vertex"] and not units["fragment"]:
+        p.link_status, p.linked, p.log = False, None, "error: program has no shaders attached\n"
+        return
+    try:
+        linked = glsl_program.link(units["vertex"], units["fragment"], p.bindings)
+    except glsl_program.LinkError as e:
+        p.link_status, p.linked, p.log = False, None, str(e).rstrip("\n") + "\n"
+        return
+    p.linked, p.link_status, p.log = linked, True, ""
+    p.uniforms = np.zeros(max(linked.uniform_width, 1), np.float64)
+
+
+@glfunc(listable=False)
+def glUseProgram(c, program):
+    _objects(c)
+    if _name(program) is None:
+        return invalid_value(c)
+    if int(program) == 0:
+        _release(c)
+        c.program = 0
+        return
+    p = _program(c, program)
+    if p is None:
+        return
+    if not p.link_status:
+        return invalid_operation(c)
+    _release(c)
+    c.program = int(program)
+
+
+def _release(c):
+    old = _objects(c).get(c.program)
+    if isinstance(old, ProgramObject) and old.delete_pending:
+        _delete_program(c, c.program)
+
+
+def _delete_program(c, name):
+    objs = _objects(c)
+    p = objs.pop(name)
+    for s in p.shaders:
+        sh = objs.get(s)
+        if sh is not None:
+            sh.attached_to.discard(name)
+            if sh.delete_pending and not sh.attached_to:
+                del objs[s]
+
+
+@glfunc(listable=False)
+def glDeleteShader(c, shader):
+    if _name(shader) == 0:
+        return
+    s = _shader(c, shader)
+    if s is None:
+        return
+    if s.attached_to:
+        s.delete_pending = True
+    else:
+        del _objects(c)[int(shader)]
+
+
+@glfunc(listable=False)
+def glDeleteProgram(c, program):
+    if _name(program) == 0:
+        return
+    p = _program(c, program)
+    if p is None:
+        return
+    if c.program == int(program):
+        p.delete_pending = True
+    else:
+        _delete_program(c, int(program))
+
+
+@glfunc(listable=False)
+def glIsShader(c, shader):
+    return isinstance(_objects(c).get(_name(shader)), ShaderObject)
+
+
+@glfunc(listable=False)
+def glIsProgram(c, program):
+    return isinstance(_objects(c).get(_name(program)), ProgramObject)
+
+
+@glfunc(listable=False)
+def glValidateProgram(c, program):
+    p = _program(c, program)
+    if p is None:
+        return
+    problem = _sampler_conflict(c, p) if p.link_status else "program not linked"
+    p.validate_status = problem is None
+    p.log = "" if problem is None else f"error: {problem}\n"
+
+
+def _result(value, params):
+    if params is not None:
+        try:
+            params[0] = value
+        except (TypeError, IndexError):
+            pass
+        return None
+    return value
+
+
+@glfunc(listable=False)
+def glGetShaderiv(c, shader, pname, params=None):
+    s = _shader(c, shader)
+    if s is None:
+        return None
+    values = {E.GL_SHADER_TYPE: s.kind, E.GL_DELETE_STATUS: int(s.delete_pending),
+              E.GL_COMPILE_STATUS: int(s.compiled), E.GL_INFO_LOG_LENGTH: len(s.log) + 1 if s.log else 0,
+              E.GL_SHADER_SOURCE_LENGTH: len(s.source) + 1 if s.source else 0}
+    if pname not in values:
+        return invalid_enum(c)
+    return _result(values[pname], params)
+
+
+def _active_uniforms(p):
+    """[(name, size, GL type)] of the program's active uniforms, arrays as name[0]."""
+    out, seen = [], set()
+    if p.linked is None:
+        return out
+    for leaf in p.linked.leaves:
+        if leaf.array_name in seen and leaf.length > 1:
+            continue
+        seen.add(leaf.array_name)
+        name = f"{leaf.array_name}[0]" if leaf.length > 1 else leaf.name
+        out.append((name, leaf.length, _gl_type(leaf.type)))
+    return out
+
+
+def _active_attributes(p):
+    if p.linked is None:
+        return []
+    return [(name, 1, _gl_type(t)) for name, (t, col) in p.linked.attributes.items()]
+
+
+def _gl_type(t):
+    if t.is_sampler:
+        return {"sampler1D": E.GL_SAMPLER_1D, "sampler2D": E.GL_SAMPLER_2D, "sampler3D": E.GL_SAMPLER_3D,
+                "samplerCube": E.GL_SAMPLER_CUBE, "sampler1DShadow": E.GL_SAMPLER_1D_SHADOW,
+                "sampler2DShadow": E.GL_SAMPLER_2D_SHADOW}[t.base]
+    if t.is_matrix:
+        if t.cols == t.rows:
+            return getattr(E, f"GL_FLOAT_MAT{t.cols}")
+        return getattr(E, f"GL_FLOAT_MAT{t.cols}x{t.rows}")
+    prefix = {"float": "GL_FLOAT", "int": "GL_INT", "bool": "GL_BOOL"}[t.base]
+    return getattr(E, prefix if t.rows == 1 else f"{prefix}_VEC{t.rows}")
+
+
+@glfunc(listable=False)
+def glGetProgramiv(c, program, pname, params=None):
+    p = _program(c, program)
+    if p is None:
+        return None
+    uniforms, attributes = _active_uniforms(p), _active_attributes(p)
+    values = {E.GL_DELETE_STATUS: int(p.delete_pending), E.GL_LINK_STATUS: int(p.link_status),
+              E.GL_VALIDATE_STATUS: int(p.validate_status), E.GL_INFO_LOG_LENGTH: len(p.log) + 1 if p.log else 0,
+              E.GL_ATTACHED_SHADERS: len(p.shaders), E.GL_ACTIVE_UNIFORMS: len(uniforms),
+              E.GL_ACTIVE_UNIFORM_MAX_LENGTH: max([len(n) + 1 for n, _, _ in uniforms], default=0),
+              E.GL_ACTIVE_ATTRIBUTES: len(attributes),
+              E.GL_ACTIVE_ATTRIBUTE_MAX_LENGTH: max([len(n) + 1 for n, _, _ in attributes], default=0)}
+    if pname not in values:
+        return invalid_enum(c)
+    return _result(values[pname], params)
+
+
+def _log_result(log, max_length=None):
+    data = log.encode()
+    if max_length is not None and _name(max_length) is not None and int(max_length) > 0:
+        data = data[:int(max_length) - 1]
+    return data
+
+
+@glfunc(listable=False)
+def glGetShaderInfoLog(c, shader, max_length=None, *rest):
+    s = _shader(c, shader)
+    return b"" if s is None else _log_result(s.log, max_length)
+
+
+@glfunc(listable=False)
+def glGetProgramInfoLog(c, program, max_length=None, *rest):
+    p = _program(c, program)
+    return b"" if p is None else _log_result(p.log, max_length)
+
+
+@glfunc(listable=False)
+def glGetShaderSource(c, shader, max_length=None, *rest):
+    s = _shader(c, shader)
+    return b"" if s is None else _log_result(s.source or "", max_length)
+
+
+@glfunc(listable=False)
+def glGetAttachedShaders(c, program, *rest):
+    p = _program(c, program)
+    return [] if p is None else list(p.shaders)
+
+
+@glfunc(listable=False)
+def glGetActiveUniform(c, program, index, *rest):
+    p = _program(c, program)
+    if p is None:
+        return None
+    uniforms = _active_uniforms(p)
+    if _name(index) is None or not 0 <= int(index) < len(uniforms):
+        return invalid_value(c)
+    name, size, gl_type = uniforms[int(index)]
+    return name.encode(), size, gl_type
+
+
+@glfunc(listable=False)
+def glGetActiveAttrib(c, program, index, *rest):
+    p = _program(c, program)
+    if p is None:
+        return None
+    attributes = _active_attributes(p)
+    if _name(index) is None or not 0 <= int(index) < len(attributes):
+        return invalid_value(c)
+    name, size, gl_type = attributes[int(index)]
+    return name.encode(), size, gl_type
+
+
+@glfunc(listable=False)
+def glGetAttribLocation(c, program, name):
+    p = _program(c, program)
+    if p is None:
+        return -1
+    if not p.link_status:
+        invalid_operation(c)
+        return -1
+    name = _text(name)
+    if name == "gl_Vertex" or name.startswith("gl_"):
+        return -1
+    return p.linked.locations.get(name, -1)
+
+
+@glfunc(listable=False)
+def glGetUniformLocation(c, program, name):
+    p = _program(c, program)
+    if p is None:
+        return -1
+    if not p.link_status:
+        invalid_operation(c)
+        return -1
+    name = _text(name).strip()
+    if name.startswith("gl_"):
+        return -1
+    for loc, leaf in enumerate(p.linked.leaves):
+        if leaf.name == name or (leaf.index == 0 and leaf.length > 1 and leaf.array_name == name):
+            return loc
+    return -1
+
+
+# ----- uniforms -----
+
+def _current_program(c):
+    _objects(c)
+    p = _objects(c).get(c.program) if c.program else None
+    if p is None:
+        invalid_operation(c)
+        return None
+    return p
+
+
+def _set_uniform(c, location, values, kind, size, count=1, columns=1, transpose=False):
+    """Write ``count`` elements of ``size`` components (``columns`` of them for matrices)
+    from ``values`` at ``location`` of the current program, with GL's checks."""
+    p = _current_program(c)
+    if p is None:
+        return
+    loc = _name(location)
+    if loc is None:
+        return invalid_value(c)
+    if loc == -1:
+        return
+    if not 0 <= loc < len(p.linked.leaves) or count < 0:
+        return invalid_operation(c) if count >= 0 else invalid_value(c)
+    leaf = p.linked.leaves[loc]
+    t = leaf.type
+    if kind == "matrix":
+        ok = t.is_matrix and t.cols == columns and t.rows == size
+    elif kind == "f":
+        ok = t.base in ("float", "bool") and not t.is_matrix and t.rows == size and not t.is_sampler
+    else:
+        ok = (t.base in ("int", "bool") and t.rows == size) or (t.is_sampler and size == 1)
+    if not ok or (count > 1 and leaf.length == 1):
+        return invalid_operation(c)
+    try:
+        flat = np.asarray(values, np.float64).ravel()
+    except (TypeError, ValueError):
+        return invalid_value(c)
+    per = size * columns
+    n = min(count, leaf.length - leaf.index)
+    if len(flat) < per * n:
+        n = len(flat) // per
+    if t.is_sampler and (flat[:n] < 0).any() | (flat[:n] >= MAX_COMBINED_TEXTURE_IMAGE_UNITS).any():
+        return invalid_value(c)
+    for k in range(n):
+        v = flat[k * per:(k + 1) * per]
+        if kind == "matrix" and transpose:
+            v = v.reshape(size, columns).T.ravel()       # given row by row
+        if t.base == "bool":
+            v = (v != 0).astype(np.float64)
+        elif t.base == "float":
+            with np.errstate(over="ignore"):
+                v = v.astype(np.float32).astype(np.float64)
+        off = leaf.offset + k * t.size
+        p.uniforms[off:off + per] = v
+
+
+def _uniform_entry(kind, size):
+    def scalar_form(c, location, *values):
+        if len(values) != size:
+            raise TypeError(f"expected {size} values")
+        _set_uniform(c, location, values, kind, size)
+
+    def vector_form(c, location, count, value=None):
+        if value is None:
+            # PyOpenGL also takes glUniform*v(location, array) with the count from the array
+            value, count = count, max(len(np.asarray(count).ravel()) // size, 1)
+        if _name(count) is None:
+            return invalid_value(c)
+        _set_uniform(c, location, value, kind, size, int(count))
+    return scalar_form, vector_form
+
+
+for _size in (1, 2, 3, 4):
+    for _kind in ("f", "i"):
+        _s, _v = _uniform_entry(_kind, _size)
+        _s.__name__ = _s.__qualname__ = f"glUniform{_size}{_kind}"
+        _v.__name__ = _v.__qualname__ = f"glUniform{_size}{_kind}v"
+        globals()[_s.__name__] = glfunc(listable=False)(_s)
+        globals()[_v.__name__] = glfunc(listable=False)(_v)
+
+
+def _matrix_entry(cols, rows):
+    def matrix_form(c, location, count, transpose, value=None):
+        if value is None:
+            value, transpose, count = transpose, count, None
+            count = max(len(np.asarray(value).ravel()) // (cols * rows), 1)
+        if _name(count) is None:
+            return invalid_value(c)
+        _set_uniform(c, location, value, "matrix", rows, int(count), cols, bool(transpose))
+    return matrix_form
+
+
+for _cols in (2, 3, 4):
+    for _rows in (2, 3, 4):
+        _m = _matrix_entry(_cols, _rows)
+        _m.__name__ = _m.__qualname__ = (f"glUniformMatrix{_cols}fv" if _cols == _rows
+                                         else f"glUniformMatrix{_cols}x{_rows}fv")
+        globals()[_m.__name__] = glfunc(listable=False)(_m)
+
+
+@glfunc(listable=False)
+def glGetUniformfv(c, program, location, params=None):
+    p = _program(c, program)
+    if p is None:
+        return None
+    if not p.link_status or _name(location) is None or not 0 <= int(location) < len(p.linked.leaves):
+        return invalid_operation(c)
+    leaf = p.linked.leaves[int(location)]
+    v = p.uniforms[leaf.offset:leaf.offset + leaf.type.size].copy()
+    if params is not None:
+        params[:len(v)] = v
+        return None
+    return v.astype(np.float32)
+
+
+@glfunc(listable=False)
+def glGetUniformiv(c, program, location, params=None):
+    v = glGetUniformfv.impl(c, program, location)
+    if v is None:
+        return None
+    v = v.astype(np.int32)
+    if params is not None:
+        params[:len(v)] = v
+        return None
+    return v
+
+
+# ----- generic vertex attributes -----
+
+def _attrib(c, index, values):
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    v = [float(x) for x in values] + [0.0, 0.0, 0.0, 1.0][len(values):]
+    if int(index) == 0:
+        from .immediate import _emit
+        return _emit(c, tuple(v))
+    _objects(c)
+    before = c.generic_current.get(int(index), (0.0, 0.0, 0.0, 1.0))
+    c.generic_current[int(index)] = tuple(v)
+    if c.prim_mode is not None:
+        if c.v_generic is None:
+            c.v_generic = {}
+        if int(index) not in c.v_generic:
+            c.v_generic[int(index)] = [before] * (len(c.v_pos) // 4)
+        c.v_rare = True
+
+
+def _attrib_entry(n, suffix):
+    def scalar_form(c, index, *values):
+        if len(values) != n:
+            raise TypeError(f"expected {n} values")
+        _attrib(c, index, values)
+
+    def vector_form(c, index, values):
+        _attrib(c, index, list(np.asarray(values, np.float64).ravel()[:n]))
+    return scalar_form, vector_form
+
+
+for _n in (1, 2, 3, 4):
+    for _suffix in ("f", "d", "s"):
+        _s, _v = _attrib_entry(_n, _suffix)
+        _s.__name__ = _s.__qualname__ = f"glVertexAttrib{_n}{_suffix}"
+        _v.__name__ = _v.__qualname__ = f"glVertexAttrib{_n}{_suffix}v"
+        globals()[_s.__name__] = glfunc(inside_begin=True, queues=True)(_s)
+        globals()[_v.__name__] = glfunc(inside_begin=True, queues=True)(_v)
+
+
+# ----- drawing -----
+
+def _sampler_conflict(c, p):
+    """Why a draw with ``p`` is invalid (two samplers of different types on one unit), or None."""
+    targets = {}
+    for off, t in p.linked.samplers.items():
+        unit = int(p.uniforms[off])
+        kind = t.base.replace("Shadow", "")
+        if targets.setdefault(unit, kind) != kind:
+            return f"samplers of different types use texture unit {unit}"
+    return None
+
+
+SAMPLER_TARGETS = {"sampler1D": E.GL_TEXTURE_1D, "sampler2D": E.GL_TEXTURE_2D, "sampler3D": E.GL_TEXTURE_3D,
+                   "samplerCube": E.GL_TEXTURE_CUBE_MAP, "sampler1DShadow": E.GL_TEXTURE_1D,
+                   "sampler2DShadow": E.GL_TEXTURE_2D}
+
+
+def program_textures(c, p):
+    """The texture units a program's samplers read, packed for the kernels: each unit's
+    texture of the sampler's target, enabled or not (GL 2.0 section 3.8.10's samplers
+    ignore the enables), if complete."""
+    from ..core import texture as core_texture
+    units = [core_texture.TextureUnit(env=st.env) for st in c.units]
+    for off, t in p.linked.samplers.items():
+        u = int(p.uniforms[off])
+        tex = c.bound_texture(SAMPLER_TARGETS[t.base], u)
+        if tex.is_complete():
+            units[u].texture = tex
+    while units and units[-1].texture is None:
+        units.pop()
+    return core_texture.pack_units(units)[:4] if units else core_texture.pack_units([])[:4]
+
+
+def current_program(c):
+    """The linked program draws use, or None for the fixed function."""
+    if not getattr(c, "program", 0):
+        return None
+    return _objects(c).get(c.program)
+
+
+def draw_with_program(c, call, geometry, raster):
+    """Draw ``call`` with the current program; GL_INVALID_OPERATION where it can't validate."""
+    from ..core.programmable import draw_program
+    from ..glsl.state import fill
+    p = current_program(c)
+    if _sampler_conflict(c, p) is not None:
+        return c.set_error(E.GL_INVALID_OPERATION)
+    uniforms = fill(c, p.linked, p.uniforms.copy())
+    draw_program(c._fb, call, geometry, raster, p.linked, uniforms, program_textures(c, p), c.generic_current)
+
+
+# ARB_shader_objects: one name space of "handles" for shaders and programs
+def _arb(f):
+    def entry(*args):
+        return f(*args)
+    return entry
+
+
+glCreateShaderObjectARB = _arb(glCreateShader)
+glShaderSourceARB = _arb(glShaderSource)
+glCompileShaderARB = _arb(glCompileShader)
+glCreateProgramObjectARB = _arb(glCreateProgram)
+glAttachObjectARB = _arb(glAttachShader)
+glDetachObjectARB = _arb(glDetachShader)
+glLinkProgramARB = _arb(glLinkProgram)
+glUseProgramObjectARB = _arb(glUseProgram)
+glValidateProgramARB = _arb(glValidateProgram)
+glGetUniformLocationARB = _arb(glGetUniformLocation)
+glGetAttribLocationARB = _arb(glGetAttribLocation)
+glBindAttribLocationARB = _arb(glBindAttribLocation)
+glGetActiveUniformARB = _arb(glGetActiveUniform)
+glGetActiveAttribARB = _arb(glGetActiveAttrib)
+glGetShaderSourceARB = _arb(glGetShaderSource)
+glGetUniformfvARB = _arb(glGetUniformfv)
+glGetUniformivARB = _arb(glGetUniformiv)
+for _name_ in [n for n in list(globals()) if n.startswith(("glUniform", "glVertexAttrib")) and not n.endswith("ARB")]:
+    globals()[_name_ + "ARB"] = globals()[_name_]
+
+
+@glfunc(listable=False)
+def glDeleteObjectARB(c, obj):
+    o = _objects(c).get(_name(obj))
+    if isinstance(o, ShaderObject):
+        return glDeleteShader.impl(c, obj)
+    if isinstance(o, ProgramObject):
+        return glDeleteProgram.impl(c, obj)
+    if _name(obj) != 0:
+        invalid_value(c)
+
+
+@glfunc(listable=False)
+def glGetObjectParameterivARB(c, obj, pname, params=None):
+    o = _objects(c).get(_name(obj))
+    if isinstance(o, ShaderObject):
+        if pname == E.GL_OBJECT_TYPE_ARB:
+            return _result(E.GL_SHADER_OBJECT_ARB, params)
+        return glGetShaderiv.impl(c, obj, pname, params)
+    if isinstance(o, ProgramObject):
+        if pname == E.GL_OBJECT_TYPE_ARB:
+            return _result(E.GL_PROGRAM_OBJECT_ARB, params)
+        return glGetProgramiv.impl(c, obj, pname, params)
+    return invalid_value(c)
+
+
+@glfunc(listable=False)
+def glGetInfoLogARB(c, obj, max_length=None, *rest):
+    o = _objects(c).get(_name(obj))
+    if o is None:
+        invalid_value(c)
+        return b""
+    return _log_result(o.log, max_length)
+
+
+@glfunc(listable=False)
+def glGetHandleARB(c, pname):
+    if pname != E.GL_PROGRAM_OBJECT_ARB:
+        return invalid_enum(c)
+    _objects(c)
+    return c.program
+
+
+__all__ = [n for n in globals() if n.startswith("gl")]
