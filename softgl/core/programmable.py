@@ -61,7 +61,7 @@ def pack_attributes(call, linked, generic):
     return attr
 
 
-def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current):
+def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down=False):
     """Draw ``call`` with the linked program ``linked`` into ``fb``.
 
     Parameters
@@ -77,6 +77,10 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     textures : the first four of :func:`softgl.core.texture.pack_units`' results.
     generic_current : dict, location -> 4-tuple
         The current values of the generic attributes the call does not give per vertex.
+    upside_down : bool
+        ``fb`` is a framebuffer object's planes, drawn upside down (``geometry`` and
+        ``raster`` mirrored to match: :func:`softgl.gl.framebuffer_objects.as_drawn`): the
+        shader's clip y is negated, and gl_FragCoord and dFdy see the object's own rows.
     """
     module = linked.module
     n = len(call.positions)
@@ -88,6 +92,8 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
         var = np.zeros((n, linked.var_width), np.float64)
         tx, tl, tui, tuf = textures
         module.vertex_kernel(attr, uniforms, tx, tl, tui, tuf, clip, var)
+        if upside_down:
+            clip[:, 1] = -clip[:, 1]
     # clipping and the viewport as for any draw, from the shader's clip coordinates
     identity = dataclasses.replace(geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4),
                                    user_planes=np.zeros((0, 4)))
@@ -106,10 +112,10 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     cover_ist = ist.copy()
     if linked.writes_depth:
         cover_ist[I_DEPTH_TEST] = 0          # no early depth test when the shader moves the depth
-    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, textures, module)
+    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, textures, module, upside_down)
 
 
-def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, module):
+def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, module, upside_down):
     keep = drawable(win, tris)
     if keep is not None:
         tris = tris[keep]
@@ -128,7 +134,23 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, modu
     tx, tl, tui, tuf = textures
     with stage("raster"):
         module.raster_kernel(win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
-                             fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf)
+                             fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf,
+                             bool(upside_down))
 
 
 EMPTY_TEXTURES = NO_TEXTURES[:4]
+
+
+def compile_kernels(linked):
+    """Compile (or load from the cache) a linked program's kernels, by drawing one triangle
+    into a 4x4 framebuffer with the argument types every draw passes: glLinkProgram then
+    reports a failure, and the first draw does not wait."""
+    from .framebuffer import Framebuffer
+    from .pipeline import DrawCall, Geometry
+    from .state import RasterState
+    fb = Framebuffer(4, 4)
+    call = DrawCall(mode=assembly.TRIANGLES, positions=np.array([[-1.0, -1, 0, 1], [1, -1, 0, 1], [0, 1, 0, 1]]),
+                    normals=np.array([[0.0, 0.0, 1.0]]), colors=np.array([[1.0, 1.0, 1.0, 1.0]]),
+                    material_index=np.zeros(3, np.int32))
+    draw_program(fb, call, Geometry(viewport=(0, 0, 4, 4)), RasterState(clip_rect=(0, 0, 4, 4)), linked,
+                 np.zeros(max(linked.uniform_width, 1)), EMPTY_TEXTURES, {})

@@ -668,7 +668,12 @@ def draw_with_program(c, call, geometry, raster):
     if _sampler_conflict(c, p) is not None:
         return c.set_error(E.GL_INVALID_OPERATION)
     uniforms = fill(c, p.linked, p.uniforms.copy())
-    draw_program(c._fb, call, geometry, raster, p.linked, uniforms, program_textures(c, p), c.generic_current)
+    upside_down = c.fbo is not None and c.fbo.installed is not None
+    try:
+        draw_program(c._fb, call, geometry, raster, p.linked, uniforms, program_textures(c, p), c.generic_current,
+                     upside_down)
+    except Exception:           # an internal failure is GL's error, never a traceback out of a GL call
+        c.set_error(E.GL_INVALID_OPERATION)
 
 
 # ARB_shader_objects: one name space of "handles" for shaders and programs

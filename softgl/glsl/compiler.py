@@ -501,7 +501,8 @@ class Compiler:
 
     def memory(self, t, off, array, readonly, per_lane=False):
         arrays = tuple(f"{array}{l}" if per_lane else array for l in range(self.L))
-        comps = [tuple(f"{arrays[l]}[{off + c}]" for l in range(self.L)) for c in range(t.size)]
+        comps = [tuple(_typed_load(_base_of(t, c), f"{arrays[l]}[{off + c}]") for l in range(self.L))
+                 for c in range(t.size)]
         return Val(t, comps, mem=(arrays, (str(off),) * self.L), readonly=readonly)
 
     def input(self, name, t, readonly):
@@ -933,7 +934,8 @@ class Compiler:
             idx = self.temp(INT, [tuple(f"min(max({index.comps[0][l]}, 0), {count - 1}) * {size} + {offs[l]}"
                                         for l in range(self.L))])
             ks = idx.comps[0]
-            comps = [tuple(f"{arrays[l]}[{ks[l]} + {c}]" for l in range(self.L)) for c in range(size)]
+            comps = [tuple(_typed_load(_base_of(et, c), f"{arrays[l]}[{ks[l]} + {c}]") for l in range(self.L))
+                     for c in range(size)]
             return Val(et, comps, mem=(arrays, ks), readonly=base.readonly)
         comps = []
         for c in range(size):
@@ -1139,6 +1141,15 @@ def _base_of(t, c):
             return _base_of(ft, c)
         c -= ft.size
     return "float"
+
+
+def _typed_load(base, atom):
+    """A component read from a float64 array as its GLSL type."""
+    if base == "int":
+        return f"int({atom})"
+    if base == "bool":
+        return f"({atom} != 0.0)"
+    return atom
 
 
 def _slice(base, off, t):

@@ -9,9 +9,9 @@ def _cast(base, src_base, atom):
     if base == src_base:
         return atom
     if base == "float":
-        return f"float({atom})"
+        return f"(1.0 if {atom} else 0.0)" if src_base == "bool" else f"float({atom})"
     if base == "int":
-        return f"_to_int({atom})" if src_base == "float" else f"int({atom})"
+        return f"_to_int({atom})" if src_base == "float" else f"(1 if {atom} else 0)"
     return f"({atom} != 0)"
 
 

@@ -5,7 +5,7 @@ Numba module of a linked program's kernels.
 ``0:LINE(COLUMN)`` as Mesa's does). :func:`link` compiles a program's stages together: the
 fragment shader first, so that its varyings fix the columns the vertex shader writes;
 then it generates Python source for both, with the drivers of
-:mod:`softgl.glsl.raster_template`, writes it into the kernel cache (one file per program
+``softgl/glsl/drivers.py.in``, writes it into the kernel cache (one file per program
 text, so a second run, or a second program with the same shaders, compiles nothing) and
 imports it.
 """
@@ -197,7 +197,12 @@ def link(vertex_units, fragment_units, bindings=None):
     linked = Linked(width, uniforms, builtin, leaves, attributes, vert.interface.input_width, locations,
                     max(frag.interface.input_width, 1), samplers, "gl_FragDepth" in frag.interface.written,
                     source=source)
-    linked.module = _load(source)
+    try:
+        linked.module = _load(source)
+        from ..core.programmable import compile_kernels
+        compile_kernels(linked)
+    except Exception as e:          # a shader the code generator got wrong: a log, never a crash
+        raise LinkError(f"error: internal compiler error: {type(e).__name__}: {str(e)[:2000]}") from None
     return linked
 
 
@@ -267,7 +272,7 @@ def _source(vert, frag, var_columns):
         lines.append(f"    OUT[{l}, 4] = {depth.comps[0][l] if depth is not None else f'FC{l}[2]'}")
         alive = frag.alive[l] if frag.alive is not None else "True"
         lines.append(f"    OUT[{l}, 5] = 1.0 if {alive} else 0.0")
-    with open(os.path.join(HERE, "raster_template.py")) as f:
+    with open(os.path.join(HERE, "drivers.py.in")) as f:
         template = f.read().split("# ---- template: everything below is appended to a generated module ----", 1)[1]
     return "\n".join(lines) + "\n\n" + template
 
@@ -278,7 +283,11 @@ _LOCK = threading.Lock()
 
 def _runtime_hash():
     from ..core.kernel_cache import _source_hash
-    return _source_hash(os.path.join(HERE, "runtime.py")) + _source_hash(os.path.join(HERE, "raster_template.py"))
+    with open(os.path.join(HERE, "drivers.py.in"), "rb") as f:
+        drivers = hashlib.sha256(f.read()).hexdigest()[:16]
+    # the drivers import these; their kernels are inlined into each program's
+    core = [_source_hash(os.path.join(HERE, "..", "core", m)) for m in ("coverage.py", "fragment.py")]
+    return _source_hash(os.path.join(HERE, "runtime.py")) + drivers + "".join(core)
 
 
 def _load(source):
