@@ -108,7 +108,7 @@ def lit_scene(gl, n_lights, tessellation):
 
 def phong_program(n_lights, tessellation=(10, 6)):
     def draw(gl):
-        if hasattr(gl, "glCreateShader"):            # PyOpenGL on Mesa: the equation in GLSL
+        if not gl.__name__.startswith("softgl"):     # PyOpenGL on Mesa: the equation in GLSL
             from OpenGL.GL import shaders
             program = shaders.compileProgram(shaders.compileShader(VERTEX, gl.GL_VERTEX_SHADER),
                                              shaders.compileShader(FRAGMENT, gl.GL_FRAGMENT_SHADER))
