@@ -2,22 +2,150 @@
 stage, the same clipping and triangle set-up, its fragment shader in place of texturing,
 the colour sum and fog, then GL's per-fragment operations.
 
-The program's kernels come from :mod:`softgl.glsl.program` (one generated module per
-program); this module feeds them: the vertex attributes packed as the program's inputs
-are laid out, the clipped triangles binned into bands as :mod:`softgl.core.triangles`
-bins them.
+A program is a pair of C-callable functions of :data:`VERTEX_SIGNATURE` and
+:data:`FRAGMENT_SIGNATURE` (:mod:`softgl.glsl.program` generates them from GLSL); the
+drivers here, compiled once for all programs, call them: the vertex stage over ranges of
+vertices in parallel, the fragment stage per 2x2 quad of each triangle, band by band in
+primitive order as :mod:`softgl.core.triangles` draws.
 """
 import dataclasses
 
 import numpy as np
-from numba import get_num_threads
+from numba import get_num_threads, njit, prange, types
 
 from . import assembly, scratch
-from .coverage import bin_triangles, drawable, setup_bands, snap_vertices
+from .coverage import (bin_triangles, cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane,
+                       setup_bands, setup_triangle, snap_vertices, HALF, SUBPIXEL_BITS)
+from .fragment import process_fragment
 from .pipeline import NO_TEXTURES, _assemble_and_clip
 from .profile import stage
-from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1
+from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1, I_FRONT_CCW
 from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD
+
+# The shader seam: a program's two stages are C-callable functions of these signatures
+# (Numba cfuncs), so that the drivers below compile once for every program.
+#
+# vertex(lo, hi, n, attr, attr_width, uniforms, n_uniforms, texels, n_texels, levels, n_levels,
+#        unit_i, unit_f, clip, var, var_width): vertices lo..hi-1 of attr (n, attr_width) into
+#        clip (n, 4) and var (n, var_width)
+# fragment(inputs, width, frag_coord, front_facing, uniforms, n_uniforms, texels, n_texels, levels,
+#          n_levels, unit_i, unit_f, out): one 2x2 quad, inputs (4, width) and frag_coord (4, 4)
+#          per lane, out (4, 6) = RGBA, window depth, 1 if kept (0 if discarded)
+F64, I64 = types.CPointer(types.float64), types.CPointer(types.int64)
+VERTEX_SIGNATURE = types.void(types.int64, types.int64, types.int64, F64, types.int64, F64, types.int64,
+                              types.CPointer(types.uint8), types.int64, I64, types.int64, I64, F64, F64, F64,
+                              types.int64)
+FRAGMENT_SIGNATURE = types.void(F64, types.int64, F64, types.int64, F64, types.int64, types.CPointer(types.uint8),
+                                types.int64, I64, types.int64, I64, F64, F64)
+VERTEX_RANGE = 2048
+
+
+@njit(cache=True)
+def _vertex_range(vertex, lo, hi, attr, uniforms, tx, tl, tui, tuf, clip, var):
+    vertex(lo, hi, attr.shape[0], attr.ctypes, attr.shape[1], uniforms.ctypes, uniforms.shape[0], tx.ctypes,
+           tx.shape[0], tl.ctypes, tl.shape[0], tui.ctypes, tuf.ctypes, clip.ctypes, var.ctypes, var.shape[1])
+
+
+@njit(cache=True, parallel=True)
+def _vertex_kernel(vertex, attr, uniforms, tx, tl, tui, tuf, clip, var):
+    n = attr.shape[0]
+    for k in prange((n + VERTEX_RANGE - 1) // VERTEX_RANGE):
+        lo = np.int64(k) * VERTEX_RANGE
+        _vertex_range(vertex, lo, min(n, lo + VERTEX_RANGE), attr, uniforms, tx, tl, tui, tuf, clip, var)
+
+
+@njit(cache=True, forceinline=True)
+def _clamp01(v):
+    return min(max(v, 0.0), 1.0)
+
+
+@njit(cache=True, forceinline=True)
+def _lane_pixel(qx, qy, lane, flip):
+    """Pixel of lane 0 (top left), 1 (top right), 2 (bottom left) or 3 (bottom right) of the
+    quad at (qx, qy) (GL's y up; in a framebuffer object, drawn upside down, the lower row is the top)."""
+    return qx + (lane & 1), (qy + (lane >> 1)) if flip else (qy + 1 - (lane >> 1))
+
+
+@njit(cache=True)
+def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color, depth,
+                stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip):
+    """Draw triangles ``items[first:end]`` in rows [ylo, yhi): each marks the pixels it covers,
+    then every quad with a covered pixel runs the fragment shader on its four pixels (the
+    uncovered ones as helpers, for derivatives) and the covered, kept ones go through GL's
+    per-fragment operations."""
+    height = color.shape[0]
+    cx0 = ist[I_CLIP_X0]
+    front_ccw = ist[I_FRONT_CCW] != 0
+    k_var = var.shape[1]
+    for j in range(first, end):
+        t = items[j]
+        x0, x1, y0, y1 = cover(t, win, fix, tris, cover_ist, fst, ylo, yhi, depth, ids, False)
+        if x0 > x1:
+            continue
+        a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = setup_triangle(t, fix, tris)
+        inv_area = 1.0 / area
+        wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
+        t0, t1, t2 = llvmpipe_order(t, tris, ccw)
+        za0, dzdx, dzdy, z_offset = llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
+        front = np.int64(1) if ccw == front_ccw else np.int64(0)
+        for qy in range(y0 & ~1, y1 + 1, 2):
+            for qx in range(x0 & ~1, x1 + 1, 2):
+                any_covered = False
+                for lane in range(4):
+                    px, py = _lane_pixel(qx, qy, lane, flip)
+                    inside = ylo <= py < yhi and x0 <= px <= x1 and ids[py - ylo, px - cx0] == t
+                    covered[lane] = inside
+                    any_covered = any_covered or inside
+                if not any_covered:
+                    continue
+                for lane in range(4):
+                    # perspective-correct weights at the pixel centre, inside the triangle or not
+                    px, py = _lane_pixel(qx, qy, lane, flip)
+                    ea, eb, ec = edge_functions((np.int64(px) << SUBPIXEL_BITS) + HALF,
+                                                (np.int64(py) << SUBPIXEL_BITS) + HALF, xa, ya, xb, yb, xc, yc)
+                    pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
+                    total = pa + pb + pc
+                    s = 1.0 / total if total != 0.0 else 0.0
+                    pa, pb, pc = pa * s, pb * s, pc * s
+                    for k in range(k_var):
+                        inputs[lane, k] = pa * var[a, k] + pb * var[b, k] + pc * var[c, k]
+                    frag_coord[lane, 0] = px + 0.5
+                    frag_coord[lane, 1] = (height - py - 0.5) if flip else (py + 0.5)
+                    frag_coord[lane, 2] = np.float64(llvmpipe_z(za0, dzdx, dzdy, z_offset, px, height - 1 - py))
+                    frag_coord[lane, 3] = total
+                fragment(inputs.ctypes, inputs.shape[1], frag_coord.ctypes, front, uniforms.ctypes,
+                         uniforms.shape[0], tx.ctypes, tx.shape[0], tl.ctypes, tl.shape[0], tui.ctypes, tuf.ctypes,
+                         out.ctypes)
+                for lane in range(4):
+                    if not covered[lane]:
+                        continue
+                    px, py = _lane_pixel(qx, qy, lane, flip)
+                    ids[py - ylo, px - cx0] = -1
+                    if out[lane, 5] == 0.0:
+                        continue
+                    process_fragment(px, py, _clamp01(out[lane, 4]), _clamp01(out[lane, 0]), _clamp01(out[lane, 1]),
+                                     _clamp01(out[lane, 2]), _clamp01(out[lane, 3]), 0.0, 0.0, 0.0, 0.0, ist, fst,
+                                     color, depth, stencil)
+
+
+@njit(cache=True, parallel=True)
+def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, color, depth, stencil, nchunks,
+                   band_h, uniforms, tx, tl, tui, tuf, flip):
+    """Each chunk owns an interleaved set of bands, as :func:`softgl.core.triangles._raster_triangles`."""
+    nbands = start.shape[0] - 1
+    for chunk in prange(nchunks):
+        ids = np.full((band_h, ist[I_CLIP_X1] - ist[I_CLIP_X0]), -1, np.int32)
+        inputs = np.zeros((4, max(var.shape[1], 1)), np.float64)
+        frag_coord = np.zeros((4, 4), np.float64)
+        out = np.zeros((4, 6), np.float64)
+        covered = np.zeros(4, np.bool_)
+        for band in range(chunk, nbands, nchunks):
+            if start[band] < start[band + 1]:
+                ylo = ist[I_CLIP_Y0] + band * band_h
+                yhi = min(ylo + band_h, ist[I_CLIP_Y1])
+                _shade_band(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris, ist,
+                            fst, cover_ist, color, depth, stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord,
+                            out, covered, flip)
 
 NO_ROW = np.array([[0.0, 0.0, 0.0, 1.0]])
 
@@ -82,7 +210,6 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
         ``raster`` mirrored to match: :func:`softgl.gl.framebuffer_objects.as_drawn`): the
         shader's clip y is negated, and gl_FragCoord and dFdy see the object's own rows.
     """
-    module = linked.module
     n = len(call.positions)
     if n == 0:
         return
@@ -90,8 +217,8 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
         attr = pack_attributes(call, linked, generic_current)
         clip = np.zeros((n, 4), np.float64)
         var = np.zeros((n, linked.var_width), np.float64)
-        tx, tl, tui, tuf = textures
-        module.vertex_kernel(attr, uniforms, tx, tl, tui, tuf, clip, var)
+        tx, tl, tui, tuf = (np.ascontiguousarray(a) for a in textures)
+        _vertex_kernel(linked.vertex, attr, uniforms, tx, tl, tui, tuf, clip, var)
         if upside_down:
             clip[:, 1] = -clip[:, 1]
     # clipping and the viewport as for any draw, from the shader's clip coordinates
@@ -112,10 +239,10 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     cover_ist = ist.copy()
     if linked.writes_depth:
         cover_ist[I_DEPTH_TEST] = 0          # no early depth test when the shader moves the depth
-    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, textures, module, upside_down)
+    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, (tx, tl, tui, tuf), linked.fragment, upside_down)
 
 
-def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, module, upside_down):
+def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down):
     keep = drawable(win, tris)
     if keep is not None:
         tris = tris[keep]
@@ -133,9 +260,8 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, modu
     nchunks = CHUNKS_PER_THREAD * get_num_threads()
     tx, tl, tui, tuf = textures
     with stage("raster"):
-        module.raster_kernel(win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
-                             fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf,
-                             bool(upside_down))
+        _raster_kernel(fragment, win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
+                       fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down))
 
 
 EMPTY_TEXTURES = NO_TEXTURES[:4]

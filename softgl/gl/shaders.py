@@ -366,6 +366,8 @@ def glGetProgramiv(c, program, pname, params=None):
 
 
 def _log_result(log, max_length=None):
+    if not log:
+        return ""           # as PyOpenGL gives an empty log: a str
     data = log.encode()
     if max_length is not None and _name(max_length) is not None and int(max_length) > 0:
         data = data[:int(max_length) - 1]

@@ -22,7 +22,8 @@ from .syntax import named, text
 from .types import BOOL, BUILTIN_TYPES, FLOAT, INT, VOID, Type, with_base
 
 LOOP_LIMIT = 65535
-MAX_ARRAY = 4096           # elements of a local array; more is refused (they are unrolled into locals)
+MAX_LOCAL_ARRAY = 64       # elements of a local array: each is a local per lane, chosen among by index
+MAX_UNIFORM_COMPONENTS = 4096   # per stage, as GL_MAX_*_UNIFORM_COMPONENTS
 MAX_TEXTURE_COORDS = 8
 MAX_LIGHTS = 8
 MAX_CLIP_PLANES = 6
@@ -36,7 +37,7 @@ class GLSLError(Exception):
     def __init__(self, node_or_line, message, col=None):
         super().__init__(message)
         if isinstance(node_or_line, int):
-            self.line, self.col = node_or_line, col or 1
+            self.line, self.col = node_or_line, 1 if col is None else col
         else:
             self.line, self.col = node_or_line.start_point[0], node_or_line.start_point[1] + 1
         self.message = message
@@ -283,12 +284,14 @@ class Compiler:
                 return scope[name]
         return None
 
-    def declare(self, node, name, item):
+    def declare(self, node, name, item, decl=None):
+        """Declare ``name`` in the innermost scope; ``node`` its identifier, ``decl`` its
+        declaration (Mesa places the reserved-prefix error there)."""
         scope = self.scopes[-1]
         if name in scope and not (isinstance(scope[name], list)):
             raise GLSLError(node, f"`{name}' redeclared")
         if name.startswith("gl_") and not isinstance(item, list):
-            raise GLSLError(node, f"identifier `{name}' uses reserved `gl_' prefix")
+            raise GLSLError(decl or node, f"identifier `{name}' uses reserved `gl_' prefix")
         if "__" in name:
             pass                                   # reserved, Mesa warns only
         scope[name] = item
@@ -442,7 +445,7 @@ class Compiler:
                             "samplers must be declared uniform")
         if storage == "attribute":
             if self.stage != "vertex":
-                raise GLSLError(dnode, "`attribute' variables may only be declared in vertex shaders")
+                raise GLSLError(node, "`attribute' variables may not be declared in the fragment shader")
             if t.base != "float" or t.is_array:
                 raise GLSLError(dnode, f"attribute variables of type `{t}' are not allowed")
         if storage == "varying" and (t.base != "float" or t.is_struct):
@@ -456,9 +459,13 @@ class Compiler:
             raise GLSLError(init, f"cannot initialize {storage}s" if storage != "uniform" or self.version < 120
                             else "uniform initializers are not supported")
         if storage == "const" and init is None:
-            raise GLSLError(dnode, f"const declaration of `{name}' must be initialized")
-        if t.is_array and not storage and t.array > MAX_ARRAY:
-            raise GLSLError(dnode, f"array `{name}' of {t.array} elements is too large")
+            raise GLSLError(node, f"const declaration of `{name}' must be initialized")
+        if t.is_array and storage in ("", "const") and t.array > MAX_LOCAL_ARRAY:
+            raise GLSLError(dnode, f"array `{name}' of {t.array} elements is too large (softgl keeps at most "
+                                   f"{MAX_LOCAL_ARRAY} elements in a variable)")
+        if storage == "uniform" and t.size > MAX_UNIFORM_COMPONENTS:
+            raise GLSLError(dnode, f"uniform `{name}' has {t.size} components; at most {MAX_UNIFORM_COMPONENTS} "
+                                   "are allowed")
         if storage == "uniform":
             val = self.uniform(dnode, name, t)
         elif storage == "attribute":
@@ -474,7 +481,7 @@ class Compiler:
                 value = self.expr(init)
                 if t.is_array and t.array == 0:
                     t = value.type if value.type.is_array and value.type.element == t.element else t
-                value = self.convert(init, value, t, f"initializer of type {value.type} cannot be assigned to "
+                value = self.convert(node, value, t, f"initializer of type {value.type} cannot be assigned to "
                                                      f"variable of type {t}")
             if storage == "const":
                 if value.const is None:
@@ -484,14 +491,16 @@ class Compiler:
                 val = self.local(t)
                 if value is not None:
                     self.store(val.lv, value, init)
-        self.declare(dnode, name, Variable(name, t, val, storage))
+        self.declare(dnode, name, Variable(name, t, val, storage), node)
 
     def uniform(self, node, name, t):
         layout = self.uniform_layout
         if name in layout:
             ut, off = layout[name]
             if ut != t:
-                raise GLSLError(node, f"uniform `{name}' declared as type `{ut}' and type `{t}'")
+                e = GLSLError(node, f"uniform `{name}' declared as type `{ut}' and type `{t}'")
+                e.at_link = True                    # a link error, reported without a place
+                raise e
         else:
             off = sum(ut.size for ut, _ in layout.values())
             off = max([o + ut.size for ut, o in layout.values()], default=0)
@@ -610,7 +619,8 @@ class Compiler:
     def call_function(self, fn, args, node):
         """Inline ``fn``'s body; ``args`` None checks it with its parameters unset."""
         if fn in self.calls:
-            raise GLSLError(node, f"function `{fn.name}' has static recursion")
+            raise GLSLError(0, f"function `{fn.ret} {fn.name}({', '.join(str(t) for t in fn.signature)})' has "
+                               "static recursion", col=0)
         if fn.body is None:
             raise GLSLError(node, f"no function with name '{fn.name}' defined (only a prototype)")
         if _contains(fn.body, "discard") and self.stage == "fragment":
@@ -686,7 +696,7 @@ class Compiler:
             self.return_statement(node)
         elif kind == "break_statement":
             if not self.loops:
-                raise GLSLError(node, "break may only appear in a loop")
+                raise GLSLError(node, "break may only appear in a loop or a switch")
             self.turn_off(self.loops[-1][0])
         elif kind == "continue_statement":
             if not self.loops:
@@ -710,18 +720,17 @@ class Compiler:
             self.push_factor(self.alive)
         self.turn_off(self.alive)
 
-    def condition(self, node):
+    def condition(self, node, what="loop condition"):
         v = self.expr(node)
         if v.type != BOOL:
-            raise GLSLError(node, "if-statement condition must be scalar boolean" if node.parent.type == "if_statement"
-                            else "loop condition must be scalar boolean")
+            raise GLSLError(node, f"{what} must be scalar boolean")
         return v.comps[0]
 
     def if_statement(self, node):
         cond_node = node.child_by_field_name("condition")
         if cond_node.type == "parenthesized_expression":
             cond_node = named(cond_node)[0]
-        cond = self.condition(cond_node)
+        cond = self.condition(cond_node, "if-statement condition")
         m = self.mask()
         then_lanes = self.flag(tuple(_and(m[l], cond[l]) for l in range(self.L)))
         alt = node.child_by_field_name("alternative")
@@ -819,7 +828,7 @@ class Compiler:
             v = self.expr(kids[0])
             if fn.ret == VOID:
                 raise GLSLError(node, f"`return` with a value, in function `{fn.name}' returning void")
-            v = self.convert(kids[0], v, fn.ret, f"`return' with wrong type {v.type}, in function `{fn.name}' "
+            v = self.convert(node, v, fn.ret, f"`return' with wrong type {v.type}, in function `{fn.name}' "
                                                    f"returning {fn.ret}")
             self.store(ret.lv, v)
         elif fn.ret != VOID:
@@ -925,8 +934,7 @@ class Compiler:
         if index.const is not None:
             k = int(index.const[0])
             if not 0 <= k < count:
-                raise GLSLError(index_node, f"array index must be < {count}" if k >= 0 else
-                                "array index must be >= 0")
+                raise GLSLError(node, f"array index must be < {count}" if k >= 0 else "array index must be >= 0")
             return _slice(base, k * size, et)
         # a dynamic index: from memory by offset, from locals by a choice of elements
         if base.mem is not None:
@@ -996,7 +1004,7 @@ class Compiler:
         if v.lv is None:
             what = v.readonly or "non-lvalue"
             if what in ("uniform", "attribute", "varying", "const"):
-                raise GLSLError(node, f"assignment to read-only variable `{text(node)}'")
+                raise GLSLError(node, f"assignment to read-only variable '{text(node)}'")
             raise GLSLError(node, f"non-lvalue in assignment")
 
     def x_update_expression(self, node):

@@ -69,7 +69,8 @@ def binary(c, node, op, a, b):
             const = [_int32(int(v)) for v in const]
         return c.temp(t, comps, const)
     if op == "%":
-        raise GLSLError(node, "operator '%' is reserved in GLSL 1.10/1.20")
+        raise GLSLError(node, f"operator '%' is reserved in GLSL {c.version // 100}.{c.version % 100:02d} "
+                              "(GLSL 1.30 or GLSL ES 3.00 required)")
     if op in ("<", ">", "<=", ">="):
         if ta.base != tb.base:
             a, b = c.balance(node, a, b, op)

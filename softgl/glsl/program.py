@@ -1,15 +1,16 @@
 """Shaders and programs: compiling a shader's source, linking a program's stages, and the
-Numba module of a linked program's kernels.
+Numba module of a linked program's two stages.
 
 :func:`compile_shader` preprocesses, parses and checks one shader (its info log names
 ``0:LINE(COLUMN)`` as Mesa's does). :func:`link` compiles a program's stages together: the
 fragment shader first, so that its varyings fix the columns the vertex shader writes;
-then it generates Python source for both, with the drivers of
-``softgl/glsl/drivers.py.in``, writes it into the kernel cache (one file per program
-text, so a second run, or a second program with the same shaders, compiles nothing) and
-imports it.
+then it generates Python source for both, as the two C-callable functions of the shader
+seam (:mod:`softgl.core.programmable`, whose drivers call them), writes it into the kernel
+cache (one file per program text, so a second run, or a second program with the same
+shaders, compiles nothing) and imports it.
 """
 import hashlib
+import re
 import importlib.util
 import os
 import sys
@@ -22,6 +23,7 @@ from .preprocessor import preprocess
 from .types import Type
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+_SPACES = re.compile(r"[ \t\r\f\v]+")
 
 # what a fragment shader's built-in inputs read of the vertex shader's outputs
 FRAGMENT_FROM_VERTEX = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSecondaryColor"}
@@ -51,6 +53,8 @@ class Unit:
 
 
 def _message(lines, line, col, message, kind="error"):
+    if line == 0 and col == 0:                  # no place in the source (Mesa's 0:0(0))
+        return f"0:0(0): {kind}: {message}"
     number = lines[line] if 0 <= line < len(lines) else (lines[-1] if lines else line + 1)
     return f"0:{number}({col}): {kind}: {message}"
 
@@ -62,8 +66,10 @@ def compile_shader(stage, source):
     log = list(pre.log)
     if not pre.ok:
         return None, "\n".join(log) + "\n"
+    # glcpp writes each run of white space as one space: Mesa's columns count in its output
+    text = "\n".join(_SPACES.sub(" ", line) for line in pre.text.split("\n"))
     try:
-        tree = syntax.parse(pre.text)
+        tree = syntax.parse(text)
     except syntax.SyntaxProblem as e:
         log.append(_message(pre.lines, e.line, e.col, e.message))
         return None, "\n".join(log) + "\n"
@@ -114,6 +120,8 @@ class Linked:
     writes_depth: bool
     module: object = None
     source: str = ""
+    vertex: object = None        # the stages as cfuncs of softgl.core.programmable's signatures
+    fragment: object = None
 
 
 def _leaves(name, t, offset, out):
@@ -141,6 +149,8 @@ def _stage(stage, units, uniform_layout, input_layout=None):
         try:
             c.compile_unit(u.tree)
         except GLSLError as e:
+            if getattr(e, "at_link", False):
+                raise LinkError(f"error: {e.message}") from None
             raise LinkError(_message(u.lines, e.line, e.col, e.message)) from None
     try:
         c.run_main()
@@ -199,6 +209,7 @@ def link(vertex_units, fragment_units, bindings=None):
                     source=source)
     try:
         linked.module = _load(source)
+        linked.vertex, linked.fragment = linked.module.vertex_shader, linked.module.fragment_shader
         from ..core.programmable import compile_kernels
         compile_kernels(linked)
     except Exception as e:          # a shader the code generator got wrong: a log, never a crash
@@ -236,15 +247,29 @@ def attributes_alias(name):
 HEADER = """\
 import math
 import numpy as np
-from numba import njit
+from numba import carray, cfunc
+from softgl.core.programmable import VERTEX_SIGNATURE, FRAGMENT_SIGNATURE
+from softgl.core.texture import U_I_COUNT, U_F_COUNT, MAX_TEXTURE_UNITS
 from softgl.glsl.runtime import (_idiv, _to_int, _sqrt, _inversesqrt, _inv, _div, _log, _log2, _asin, _acos, _pow,
                                  _sign, _smoothstep, _quad_lod, _fixed_lod, _texel)
 """
 
+_ARRAYS = """\
+    U = carray(U_p, (n_uniforms,))
+    TX = carray(TX_p, (n_texels, 4))
+    TL = carray(TL_p, (n_levels, 4))
+    TUI = carray(TUI_p, (MAX_TEXTURE_UNITS, U_I_COUNT))
+    TUF = carray(TUF_p, (MAX_TEXTURE_UNITS, U_F_COUNT))"""
+
 
 def _source(vert, frag, var_columns):
-    lines = [HEADER, "", "@njit(cache=True, error_model=\"numpy\")",
-             "def vertex_shader_range(lo, hi, ATTR, U, TX, TL, TUI, TUF, CLIP, VAR):",
+    """The Python of a program's two stages, as cfuncs of the shader seam's signatures
+    (:mod:`softgl.core.programmable`)."""
+    lines = [HEADER, "", "@cfunc(VERTEX_SIGNATURE, cache=True, error_model=\"numpy\")",
+             "def vertex_shader(lo, hi, n, ATTR_p, attr_width, U_p, n_uniforms, TX_p, n_texels, TL_p, n_levels, "
+             "TUI_p, TUF_p, CLIP_p, VAR_p, var_width):",
+             "    ATTR = carray(ATTR_p, (n, attr_width))", "    CLIP = carray(CLIP_p, (n, 4))",
+             "    VAR = carray(VAR_p, (n, var_width))", _ARRAYS,
              "    for i in range(lo, hi):", "        IN0 = ATTR[i]"]
     lines += vert.prologue.lines + vert.code.lines
     outs = vert.interface.outputs
@@ -260,8 +285,12 @@ def _source(vert, frag, var_columns):
             if name in CLAMPED_OUTPUTS:
                 atom = f"min(max({atom}, 0.0), 1.0)"
             lines.append(f"        VAR[i, {col + c}] = {atom}")
-    lines += ["", "", "@njit(cache=True, error_model=\"numpy\")",
-              "def fragment_shader(IN0, IN1, IN2, IN3, FC0, FC1, FC2, FC3, FF, U, TX, TL, TUI, TUF, OUT):"]
+    lines += ["", "", "@cfunc(FRAGMENT_SIGNATURE, cache=True, error_model=\"numpy\")",
+              "def fragment_shader(IN_p, in_width, FC_p, front_facing, U_p, n_uniforms, TX_p, n_texels, TL_p, "
+              "n_levels, TUI_p, TUF_p, OUT_p):",
+              "    IN = carray(IN_p, (4, in_width))", "    FCS = carray(FC_p, (4, 4))", "    OUT = carray(OUT_p, (4, 6))",
+              "    IN0, IN1, IN2, IN3 = IN[0], IN[1], IN[2], IN[3]", "    FC0, FC1, FC2, FC3 = FCS[0], FCS[1], FCS[2], FCS[3]",
+              "    FF = front_facing != 0", _ARRAYS]
     lines += frag.prologue.lines + frag.code.lines
     fouts = frag.interface.outputs
     color = fouts.get("gl_FragColor") or fouts.get("gl_FragData")
@@ -272,9 +301,7 @@ def _source(vert, frag, var_columns):
         lines.append(f"    OUT[{l}, 4] = {depth.comps[0][l] if depth is not None else f'FC{l}[2]'}")
         alive = frag.alive[l] if frag.alive is not None else "True"
         lines.append(f"    OUT[{l}, 5] = 1.0 if {alive} else 0.0")
-    with open(os.path.join(HERE, "drivers.py.in")) as f:
-        template = f.read().split("# ---- template: everything below is appended to a generated module ----", 1)[1]
-    return "\n".join(lines) + "\n\n" + template
+    return "\n".join(lines) + "\n"
 
 
 _MODULES = {}
@@ -282,12 +309,10 @@ _LOCK = threading.Lock()
 
 
 def _runtime_hash():
+    """A hash of what generated modules import (the helpers and the seam's signatures)."""
     from ..core.kernel_cache import _source_hash
-    with open(os.path.join(HERE, "drivers.py.in"), "rb") as f:
-        drivers = hashlib.sha256(f.read()).hexdigest()[:16]
-    # the drivers import these; their kernels are inlined into each program's
-    core = [_source_hash(os.path.join(HERE, "..", "core", m)) for m in ("coverage.py", "fragment.py")]
-    return _source_hash(os.path.join(HERE, "runtime.py")) + drivers + "".join(core)
+    return _source_hash(os.path.join(HERE, "runtime.py")) + _source_hash(os.path.join(HERE, "..", "core",
+                                                                                      "programmable.py"))
 
 
 def _load(source):

@@ -43,19 +43,56 @@ def parse(text):
     1-based column) at its first syntax error."""
     text = _CONST_IN.sub(lambda m: " " * (len("const") + len(m.group(1))) + m.group(2), text)
     tree = tree_sitter.Parser(LANGUAGE).parse(text.encode("utf-8", "replace"))
+    if not any(c.type != "comment" for c in tree.root_node.named_children) and not tree.root_node.has_error:
+        last = text.rstrip("\n").count("\n")
+        raise SyntaxProblem(0, 1, "syntax error, unexpected end of file")
     bad = _first_error(tree.root_node)
     if bad is not None:
         line, col = bad.start_point
         if bad.is_missing:
-            raise SyntaxProblem(line, col + 1, f"syntax error, unexpected token, expecting {bad.type}")
+            # bison reports the token after the gap: the next one in the text
+            after = _next_token(tree.root_node, bad.end_byte)
+            expecting = "',' or ';'" if bad.type == ";" else f"'{bad.type}'"
+            if after is None:
+                raise SyntaxProblem(line, col + 1, f"syntax error, unexpected end of file, expecting {expecting}")
+            line, col = after.start_point
+            raise SyntaxProblem(line, col + 1, f"syntax error, unexpected {_token_name(after)}, expecting {expecting}")
         first = bad.children[0] if bad.children else bad
         while first.children:
             first = first.children[0]
-        token = first.text.decode("utf-8", "replace") or "end of file"
         line, col = first.start_point
-        raise SyntaxProblem(line, col + 1, f"syntax error, unexpected {token!r}" if token != "end of file"
-                            else "syntax error, unexpected end of file")
+        if not first.text:
+            raise SyntaxProblem(line, col + 1, "syntax error, unexpected end of file")
+        raise SyntaxProblem(line, col + 1, f"syntax error, unexpected {_token_name(first)}")
     return tree
+
+
+def _token_name(node):
+    """A token as bison's messages name it: IDENTIFIER, INTCONSTANT, FLOATCONSTANT or '{text}'."""
+    t = node.text.decode("utf-8", "replace")
+    if node.type in ("identifier", "field_identifier", "type_identifier"):
+        return "IDENTIFIER"
+    if node.type == "number_literal":
+        return "FLOATCONSTANT" if any(ch in t.lower() for ch in ".ef") and not t.lower().startswith("0x") \
+            else "INTCONSTANT"
+    return repr(t) if len(t) <= 3 else t
+
+
+def _next_token(root, offset):
+    """The first leaf token starting at or after byte ``offset``."""
+    best = None
+    stack = [root]
+    while stack:
+        n = stack.pop()
+        if n.end_byte <= offset and n.child_count:
+            continue
+        if n.child_count == 0:
+            if n.start_byte >= offset and not n.is_missing and n.end_byte > n.start_byte:
+                if best is None or n.start_byte < best.start_byte:
+                    best = n
+            continue
+        stack.extend(n.children)
+    return best
 
 
 def text(node):
