@@ -189,9 +189,10 @@ def _expand(rows, width, fill):
     return out
 
 
-def _gather_arrays(c, n):
-    """Positions, normals, colours and texcoords for vertices 0..n-1 from the client arrays."""
-    pos = _read_array(c, "vertex", n)
+def _gather_arrays(c, n, pos=None):
+    """Positions, normals, colours and texcoords for vertices 0..n-1 from the client arrays
+    (the positions ``pos`` when given: generic attribute 0's)."""
+    pos = _read_array(c, "vertex", n) if pos is None else pos
     if pos is None:
         return None
     if pos.shape[1] == 2:
@@ -223,6 +224,17 @@ def _arrays_draw(c, mode, n, elements, first=0):
         extra = _extra_attributes(c, first + n if elements is None else n) if arrays is not None else None
     except ValueError as e:
         raise ValueError(f"glDraw*: {e}") from None
+    generic = None
+    if c.generic_arrays:
+        from .shaders import generic_arrays
+        try:
+            generic = generic_arrays(c, first + n if elements is None else n)
+        except ValueError as e:
+            raise ValueError(f"glDraw*: {e}") from None
+        if arrays is None and 0 in generic:
+            # generic attribute 0 is the vertex position (GL 2.0 section 2.7)
+            arrays = _gather_arrays(c, first + n if elements is None else n, generic[0])
+            extra = _extra_attributes(c, first + n if elements is None else n)
     if arrays is None:
         return  # no vertex array enabled: nothing is drawn
     pos, nrm, col, tex = arrays
@@ -234,6 +246,8 @@ def _arrays_draw(c, mode, n, elements, first=0):
         tex = [t if len(t) == 1 else t[first:] for t in tex]
         edges = None if edges is None else edges[first:]
         extra = tuple(a if len(a) == 1 else a[first:] for a in extra)
+        if generic:
+            generic = {loc: rows[first:] for loc, rows in generic.items()}
     if edges is None and not c.edge_flag:
         edges = np.zeros(len(pos), np.uint8)
     if c.compiling is not None:
@@ -242,7 +256,7 @@ def _arrays_draw(c, mode, n, elements, first=0):
                   None if elements is None else elements.copy(), edges, tuple(a.copy() for a in extra))
         if dispatch.record(c, _replay_draw, copies):
             return
-    _draw(c, mode, pos, nrm, col, tex, elements=elements, edge_flags=edges, extra=extra)
+    _draw(c, mode, pos, nrm, col, tex, elements=elements, edge_flags=edges, extra=extra, generic=generic or None)
 
 
 def _replay_draw(mode, pos, nrm, col, tex, elements, edges=None, extra=(None, None)):

@@ -238,6 +238,7 @@ class Context:
         # current values of the generic vertex attributes
         self.glsl_objects, self.glsl_next, self.program = {}, 1, 0
         self.generic_current = {}
+        self.generic_arrays = {}        # location -> normalized, for glVertexAttribPointer's arrays
         self.v_rare = False         # a buffer other than position, normal and colour is started
         self.materials_in_begin = None
         # Attribute stacks (softgl.gl.attrib)

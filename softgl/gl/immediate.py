@@ -63,14 +63,16 @@ def _start_texcoord(c, unit):
 
 
 def _draw(c, mode, positions, normals, colors, texcoords, material_index=None, materials=None, elements=None,
-          edge_flags=None, extra=(None, None)):
-    """``extra``: the secondary colours and fog coordinates (:func:`_extra_attributes`)."""
+          edge_flags=None, extra=(None, None), generic=None):
+    """``extra``: the secondary colours and fog coordinates (:func:`_extra_attributes`);
+    ``generic``: GL 2.0's generic attributes by location, (N, 4) rows each."""
     n = len(positions)
     if material_index is None:
         material_index = np.zeros(n, np.int32)
     c.submit(DrawCall(mode=mode, positions=positions, normals=normals, colors=colors,
                       material_index=material_index, elements=elements, texcoords=texcoords,
-                      edge_flags=edge_flags, secondary_colors=extra[0], fog_coords=extra[1]), materials)
+                      edge_flags=edge_flags, secondary_colors=extra[0], fog_coords=extra[1], generic=generic),
+             materials)
 
 
 # --- glBegin / glEnd ---------------------------------------------------------------

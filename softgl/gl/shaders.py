@@ -621,6 +621,60 @@ for _n in (1, 2, 3, 4):
         globals()[_v.__name__] = glfunc(inside_begin=True, queues=True)(_v)
 
 
+GENERIC_TYPES = (E.GL_BYTE, E.GL_UNSIGNED_BYTE, E.GL_SHORT, E.GL_UNSIGNED_SHORT, E.GL_INT, E.GL_UNSIGNED_INT,
+                 E.GL_FLOAT, E.GL_DOUBLE)
+
+
+@glfunc(listable=False)
+def glVertexAttribPointer(c, index, size, type, normalized, stride, pointer):
+    """A generic attribute array: ``size`` (1-4) values of ``type`` per vertex, ``stride``
+    bytes apart, from ``pointer`` (an array, or an offset into the GL_ARRAY_BUFFER buffer)."""
+    from .buffers import source
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    if size not in (1, 2, 3, 4) or stride < 0:
+        return invalid_value(c)
+    if type not in GENERIC_TYPES:
+        return invalid_enum(c)
+    c.pointers[("generic", int(index))] = (int(size), type, int(stride), source(c, E.GL_ARRAY_BUFFER, pointer))
+    c.generic_arrays[int(index)] = bool(normalized)
+
+
+@glfunc(listable=False)
+def glEnableVertexAttribArray(c, index):
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    c.client_state.add(("generic", int(index)))
+    c.generic_arrays.setdefault(int(index), False)
+
+
+@glfunc(listable=False)
+def glDisableVertexAttribArray(c, index):
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    c.client_state.discard(("generic", int(index)))
+
+
+def generic_arrays(c, n):
+    """Location -> (n, 4) float64 rows of every enabled generic attribute array (GL's
+    (0, 0, 0, 1) filling the components an array lacks; normalized integers to [0, 1] or [-1, 1])."""
+    from .client_arrays import _read_array, GL_TYPES
+    out = {}
+    for loc, normalized in c.generic_arrays.items():
+        rows = _read_array(c, ("generic", loc), n)
+        if rows is None:
+            continue
+        rows = np.asarray(rows, np.float64)
+        gltype = c.pointers[("generic", loc)][1]
+        if normalized and gltype not in (E.GL_FLOAT, E.GL_DOUBLE):
+            info = np.iinfo(GL_TYPES[gltype])
+            rows = rows / float(info.max) if info.min == 0 else np.maximum(rows / float(info.max), -1.0)
+        full = np.tile(np.array([0.0, 0.0, 0.0, 1.0]), (len(rows), 1))
+        full[:, :rows.shape[1]] = rows
+        out[loc] = full
+    return out
+
+
 # ----- drawing -----
 
 def _sampler_conflict(c, p):

@@ -799,3 +799,50 @@ def fixed_function(GL):
     GL.glEnable(GL.GL_LIGHT0)
     sphere(GL)
     GL.glDisable(GL.GL_LIGHTING)
+
+
+ATTRIBUTE_VS = """
+uniform float tween;
+attribute vec3 position;
+attribute vec3 tweened;
+attribute vec3 color;
+varying vec4 base_color;
+void main() {
+    gl_Position = gl_ModelViewProjectionMatrix * mix(vec4(position, 1.0), vec4(tweened, 1.0), tween);
+    base_color = vec4(color, 1.0);
+}
+"""
+ATTRIBUTE_FS = "varying vec4 base_color;\nvoid main() { gl_FragColor = base_color; }\n"
+# (position, tweened, colour) per vertex, interleaved, as in Mike Fletcher's PyOpenGL shader tutorials
+TUTORIAL_VERTICES = [
+    [0, 1, 0, 1, 3, 0, 0, 1, 0], [-1, -1, 0, -3, -1, 0, 1, 1, 0], [1, -1, 0, 1, -1, 0, 0, 1, 1],
+    [2, -1, 0, 2, -1, 0, 1, 0, 0], [4, -1, 0, 4, -1, 0, 0, 1, 0], [4, 1, 0, 4, 9, 0, 0, 0, 1],
+    [2, -1, 0, 2, -1, 0, 1, 0, 0], [4, 1, 0, 1, 3, 0, 0, 0, 1], [2, 1, 0, 1, -1, 0, 0, 1, 1]]
+
+
+def attribute_arrays(GL):
+    """Generic attributes from an interleaved buffer object (glVertexAttribPointer offsets)."""
+    import ctypes
+    import numpy as np
+    GL.glClearColor(0.1, 0.1, 0.1, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(-5, 5, -3, 4, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    prog = build(GL, ATTRIBUTE_VS, ATTRIBUTE_FS)
+    data = np.array(TUTORIAL_VERTICES, np.float32)
+    buf = GL.glGenBuffers(1)
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, buf)
+    GL.glBufferData(GL.GL_ARRAY_BUFFER, data.nbytes, data, GL.GL_STATIC_DRAW)
+    GL.glUniform1f(GL.glGetUniformLocation(prog, "tween"), 0.35)
+    for name, offset in (("position", 0), ("tweened", 12), ("color", 24)):
+        loc = GL.glGetAttribLocation(prog, name)
+        GL.glEnableVertexAttribArray(loc)
+        GL.glVertexAttribPointer(loc, 3, GL.GL_FLOAT, GL.GL_FALSE, 36, ctypes.c_void_p(offset))
+    GL.glDrawArrays(GL.GL_TRIANGLES, 0, 9)
+    for name in ("position", "tweened", "color"):
+        GL.glDisableVertexAttribArray(GL.glGetAttribLocation(prog, name))
+    GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
+    GL.glUseProgram(0)
