@@ -294,6 +294,73 @@ def _framebufferobjects_namespace(checked):
     return ns
 
 
+def _shaders_namespace(checked):
+    """``OpenGL.GL.shaders``: GL 2.0's shader calls (and their ARB names) and PyOpenGL's
+    ``compileShader``, ``compileProgram`` and ``ShaderProgram``, which raise on a compile, link
+    or validation failure with the info log."""
+    ns = dict(gl_namespace(checked))
+    from .. import gl
+
+    class ShaderCompilationError(RuntimeError):
+        """A shader failed to compile: ``args`` = (message, source, shader type)."""
+
+    class ShaderValidationError(RuntimeError):
+        """A program failed glValidateProgram."""
+
+    class ShaderLinkError(RuntimeError):
+        """A program failed to link."""
+
+    class ShaderProgram(int):
+        """A linked program's name, with PyOpenGL's checks."""
+        def check_validate(self):
+            gl.glValidateProgram(self)
+            if not gl.glGetProgramiv(self, gl.GL_VALIDATE_STATUS):
+                raise ShaderValidationError(f"Validation failure ({0!r}): {gl.glGetProgramInfoLog(self)!r}")
+            return self
+
+        def check_linked(self):
+            if not gl.glGetProgramiv(self, gl.GL_LINK_STATUS):
+                raise ShaderLinkError(f"Link failure ({0!r}): {gl.glGetProgramInfoLog(self)!r}")
+            return self
+
+        def retrieve(self):
+            raise NotImplementedError("softgl keeps no program binaries (GL_ARB_get_program_binary)")
+
+        def load(self, format, binary, validate=True):
+            raise NotImplementedError("softgl keeps no program binaries (GL_ARB_get_program_binary)")
+
+    def compileShader(source, shaderType):
+        """Compile ``source`` (a string or a list of strings) as a ``shaderType`` shader; its name."""
+        if isinstance(source, (bytes, str)):
+            source = [source]
+        shader = gl.glCreateShader(shaderType)
+        gl.glShaderSource(shader, source)
+        gl.glCompileShader(shader)
+        if not gl.glGetShaderiv(shader, gl.GL_COMPILE_STATUS):
+            log = gl.glGetShaderInfoLog(shader)
+            raise ShaderCompilationError(f"Shader compile failure ({0}): {log}", source, shaderType)
+        return shader
+
+    def compileProgram(*shaders, **named):
+        """Link ``shaders`` into a program, validate it (``validate=False`` to skip) and
+        delete the shaders, as PyOpenGL's does; a :class:`ShaderProgram`."""
+        program = ShaderProgram(gl.glCreateProgram())
+        for shader in shaders:
+            gl.glAttachShader(program, shader)
+        gl.glLinkProgram(program)
+        if named.get("validate", True):
+            program.check_validate()
+        program.check_linked()
+        for shader in shaders:
+            gl.glDeleteShader(shader)
+        return program
+
+    ns.update(ShaderCompilationError=ShaderCompilationError, ShaderValidationError=ShaderValidationError,
+              ShaderLinkError=ShaderLinkError, ShaderProgram=ShaderProgram, compileShader=compileShader,
+              compileProgram=compileProgram)
+    return ns
+
+
 def constant_namespace():
     class Constant:
         """A named GL value (PyOpenGL's ``OpenGL.constant.Constant``): ``Constant('GL_X', 1)``."""
@@ -364,6 +431,8 @@ def namespace(fullname):
             return ns, False
     if rest == ["GL", "framebufferobjects"]:
         return _framebufferobjects_namespace(_checking()), False
+    if rest == ["GL", "shaders"]:
+        return _shaders_namespace(_checking()), False
     if rest == ["GLU"]:
         return glu_namespace(), True
     if rest == ["GLUT"]:

@@ -39,6 +39,8 @@ CORPUS = {
     "nehe11_wave_edge": (1, [], 0),
     "glut_shapes_fog": (5, [{"frame": 1, "key": "s"}, {"frame": 2, "key": "f"}, {"frame": 3, "key": "w"},
                             {"frame": 4, "key": "\x1b"}], 0),
+    "shader_tutorial": (3, [], 0),
+    "glsl_toon_teapot": (3, [{"frame": 1, "special": 102}, {"frame": 2, "special": 100}], 0),
 }
 
 
