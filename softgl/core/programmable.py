@@ -18,6 +18,7 @@ from .coverage import (bin_triangles, cover, drawable, edge_functions, llvmpipe_
                        setup_bands, setup_triangle, snap_vertices, HALF, SUBPIXEL_BITS)
 from .fragment import process_fragment
 from .pipeline import NO_TEXTURES, _assemble_and_clip
+from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .profile import stage
 from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1, I_FRONT_CCW
 from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD
@@ -68,7 +69,7 @@ def _lane_pixel(qx, qy, lane, flip):
 
 @njit(cache=True)
 def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color, depth,
-                stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip):
+                stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip, two_side):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi): each marks the pixels it covers,
     then every quad with a covered pixel runs the fragment shader on its four pixels (the
     uncovered ones as helpers, for derivatives) and the covered, kept ones go through GL's
@@ -109,6 +110,10 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
                     pa, pb, pc = pa * s, pb * s, pc * s
                     for k in range(k_var):
                         inputs[lane, k] = pa * var[a, k] + pb * var[b, k] + pc * var[c, k]
+                    if front == 0:
+                        for r in range(two_side.shape[0]):          # the back colours, for back faces
+                            for k in range(two_side[r, 2]):
+                                inputs[lane, two_side[r, 0] + k] = inputs[lane, two_side[r, 1] + k]
                     frag_coord[lane, 0] = px + 0.5
                     frag_coord[lane, 1] = (height - py - 0.5) if flip else (py + 0.5)
                     frag_coord[lane, 2] = np.float64(llvmpipe_z(za0, dzdx, dzdy, z_offset, px, height - 1 - py))
@@ -130,7 +135,7 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
 
 @njit(cache=True, parallel=True)
 def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, color, depth, stencil, nchunks,
-                   band_h, uniforms, tx, tl, tui, tuf, flip):
+                   band_h, uniforms, tx, tl, tui, tuf, flip, two_side):
     """Each chunk owns an interleaved set of bands, as :func:`softgl.core.triangles._raster_triangles`."""
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
@@ -145,7 +150,7 @@ def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_
                 yhi = min(ylo + band_h, ist[I_CLIP_Y1])
                 _shade_band(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris, ist,
                             fst, cover_ist, color, depth, stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord,
-                            out, covered, flip)
+                            out, covered, flip, two_side)
 
 NO_ROW = np.array([[0.0, 0.0, 0.0, 1.0]])
 
@@ -189,7 +194,8 @@ def pack_attributes(call, linked, generic):
     return attr
 
 
-def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down=False):
+def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down=False,
+                 point_size_from_shader=False, two_side=False):
     """Draw ``call`` with the linked program ``linked`` into ``fb``.
 
     Parameters
@@ -209,6 +215,12 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
         ``fb`` is a framebuffer object's planes, drawn upside down (``geometry`` and
         ``raster`` mirrored to match: :func:`softgl.gl.framebuffer_objects.as_drawn`): the
         shader's clip y is negated, and gl_FragCoord and dFdy see the object's own rows.
+    point_size_from_shader : bool
+        GL_VERTEX_PROGRAM_POINT_SIZE: points take the vertex shader's gl_PointSize, not
+        ``raster.point_size``.
+    two_side : bool
+        GL_VERTEX_PROGRAM_TWO_SIDE: back-facing triangles read gl_BackColor (and the back
+        secondary colour) as gl_Color.
     """
     n = len(call.positions)
     if n == 0:
@@ -230,19 +242,93 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     if clipped is None:
         return
     kind, win, var, prims, prov, extra, _, _ = clipped
-    if kind != assembly.KIND_TRIANGLES:
-        return                      # points and lines with a program: not drawn yet
+    front_ccw, cull = geometry.front_ccw, geometry.cull
+    if kind == assembly.KIND_POINTS:
+        sizes = None
+        if point_size_from_shader and linked.point_size_column is not None:
+            sizes = var[prims, linked.point_size_column]
+        sizes = np.full(len(prims), raster.point_size) if sizes is None else sizes
+        if not raster.point_sprite[0]:
+            # without GL_POINT_SPRITE llvmpipe draws legacy points: its snapped centre, whole pixels
+            win = llvmpipe_point_centres(win, prims, fb.height)
+            sizes = llvmpipe_point_width(np.clip(sizes, 1.0, 255.0))
+            win = win.copy()
+            odd = sizes % 2 == 1
+            win[prims, 0] = np.where(odd, np.floor(win[prims, 0]) + 0.5, np.floor(win[prims, 0] + 0.5))
+            win[prims, 1] = np.where(odd, np.floor(win[prims, 1]) + 0.5, np.floor(win[prims, 1] + 0.5))
+        win, var, prims = points_as_triangles(win, var, prims, sizes, linked.point_coord_column,
+                                              raster.point_sprite[2] != upside_down)
+        front_ccw, cull = True, 0
+    elif kind == assembly.KIND_LINES:
+        win, var, prims = lines_as_triangles(win, var, prims, raster.line_width)
+        front_ccw, cull = True, 0
     raster = dataclasses.replace(raster, fog=FOG_OFF, separate_specular=False, color_sum=False, phong=False,
                                  flat=False, gbuffer=GB_OFF, tex_units=0)
-    raster.cull, raster.front_ccw = geometry.cull, geometry.front_ccw
+    raster.cull, raster.front_ccw = cull, front_ccw
     ist, fst = raster.pack()
     cover_ist = ist.copy()
     if linked.writes_depth:
         cover_ist[I_DEPTH_TEST] = 0          # no early depth test when the shader moves the depth
-    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, (tx, tl, tui, tuf), linked.fragment, upside_down)
+    swaps = linked.two_side if two_side and kind == assembly.KIND_TRIANGLES else NO_SWAPS
+    _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, (tx, tl, tui, tuf), linked.fragment, upside_down,
+               swaps)
 
 
-def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down):
+NO_SWAPS = np.zeros((0, 3), np.int64)
+
+
+CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
+QUAD_TRIANGLES = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
+
+
+def _quads(win, var, corners_win):
+    """Window vertices ``corners_win (Q, 4, 4)`` and their varyings ``var (Q, K)`` (each
+    corner the primitive's own, unchanged across it) as two triangles per quad."""
+    q = len(corners_win)
+    first = 4 * np.arange(q, dtype=np.int32)[:, None, None]
+    tris = (first + QUAD_TRIANGLES[None]).reshape(-1, 3).astype(np.int32)
+    return np.ascontiguousarray(corners_win.reshape(-1, 4)), np.ascontiguousarray(np.repeat(var, 4, axis=0)), tris
+
+
+def points_as_triangles(win, var, points, size, coord_column, upper_left):
+    """Points as window-aligned squares of ``size`` (one value, or one per point), two
+    triangles each, as llvmpipe rasterizes a program's points; gl_PointCoord (at varying
+    column ``coord_column``, or None) runs 0..1 across, t from the top with ``upper_left``."""
+    n = len(points)
+    size = np.clip(np.nan_to_num(np.broadcast_to(np.asarray(size, np.float64), (n,)), nan=1.0), 1.0, 255.0)
+    corners = np.repeat(win[points][:, None, :], 4, axis=1).copy()
+    corners[:, :, :2] += CORNERS[None] * size[:, None, None]
+    qwin, qvar, tris = _quads(win, var[points], corners)
+    if coord_column is not None:
+        c = np.tile(CORNERS, (n, 1))
+        qvar[:, coord_column] = c[:, 0] + 0.5
+        qvar[:, coord_column + 1] = (0.5 - c[:, 1]) if upper_left else (c[:, 1] + 0.5)
+    return qwin, qvar, tris
+
+
+def lines_as_triangles(win, var, segments, width):
+    """Segments as quads of ``width`` pixels, spread vertically for x-major lines and
+    sideways for y-major ones (GL 2.1 section 3.4.2's aliased wide lines), two triangles
+    each; the varyings run along the segment."""
+    a, b = win[segments[:, 0]], win[segments[:, 1]]
+    d = b[:, :2] - a[:, :2]
+    x_major = np.abs(d[:, 0]) >= np.abs(d[:, 1])
+    spread = np.where(x_major[:, None], np.array([[0.0, 1.0]]), np.array([[1.0, 0.0]])) * (0.5 * max(width, 1.0))
+    corners = np.stack([a, b, b, a], axis=1).copy()
+    corners[:, 0, :2] -= spread
+    corners[:, 1, :2] -= spread
+    corners[:, 2, :2] += spread
+    corners[:, 3, :2] += spread
+    n = len(segments)
+    qwin = np.ascontiguousarray(corners.reshape(-1, 4))
+    ends = np.stack([segments[:, 0], segments[:, 1], segments[:, 1], segments[:, 0]], axis=1).reshape(-1)
+    qvar = np.ascontiguousarray(var[ends])
+    first = 4 * np.arange(n, dtype=np.int32)[:, None, None]
+    tris = (first + QUAD_TRIANGLES[None]).reshape(-1, 3).astype(np.int32)
+    return qwin, qvar, tris
+
+
+def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps):
     keep = drawable(win, tris)
     if keep is not None:
         tris = tris[keep]
@@ -261,7 +347,8 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, frag
     tx, tl, tui, tuf = textures
     with stage("raster"):
         _raster_kernel(fragment, win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
-                       fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down))
+                       fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down),
+                       swaps)
 
 
 EMPTY_TEXTURES = NO_TEXTURES[:4]

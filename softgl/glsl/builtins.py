@@ -128,7 +128,7 @@ class Builtins:
             elif name == "gl_FrontFacing":
                 from .compiler import Val
                 val = Val(BOOL, [("FF",) * c.L], readonly="gl_FrontFacing")
-            elif name in FRAGMENT_INPUTS:
+            elif name in FRAGMENT_INPUTS and (name != "gl_PointCoord" or c.version >= 120):
                 val = c.input(name, FRAGMENT_INPUTS[name], readonly="varying")
             elif name in FRAGMENT_OUTPUTS:
                 val = c.output(name, FRAGMENT_OUTPUTS[name])

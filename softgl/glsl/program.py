@@ -15,6 +15,8 @@ import importlib.util
 import os
 import sys
 import threading
+
+import numpy as np
 from dataclasses import dataclass, field
 
 from . import syntax
@@ -122,6 +124,9 @@ class Linked:
     source: str = ""
     vertex: object = None        # the stages as cfuncs of softgl.core.programmable's signatures
     fragment: object = None
+    point_size_column: int = None    # the varying column of gl_PointSize, when the vertex shader writes it
+    point_coord_column: int = None   # of gl_PointCoord, when the fragment shader reads it
+    two_side: object = None          # (k, 3) int64: front column, back column, width (two-sided colour)
 
 
 def _leaves(name, t, offset, out):
@@ -190,6 +195,21 @@ def link(vertex_units, fragment_units, bindings=None):
         if out.type != t:
             raise LinkError(f"error: vertex shader output `{name}' declared as type `{out.type}', but fragment "
                             f"shader input declared as type `{t}'")
+    var_width = max(frag.interface.input_width, 1)
+    point_size_column = None
+    if "gl_PointSize" in vert.interface.outputs:
+        point_size_column = var_width
+        var_columns["gl_PointSize"] = var_width
+        var_width += 1
+    # GL_VERTEX_PROGRAM_TWO_SIDE: back faces read the back colours in the front colours' place
+    two_side = []
+    for front, back, reads in (("gl_FrontColor", "gl_BackColor", "gl_Color"),
+                               ("gl_FrontSecondaryColor", "gl_BackSecondaryColor", "gl_SecondaryColor")):
+        if back in vert.interface.outputs and reads in frag.interface.inputs:
+            var_columns[back] = var_width
+            two_side.append((var_columns[front], var_width, 4))
+            var_width += 4
+    point_coord = frag.interface.inputs.get("gl_PointCoord")
     attributes = vert.interface.inputs
     locations = _attribute_locations(attributes, bindings)
     uniforms = {**frag.interface.uniforms, **vert.interface.uniforms}
@@ -205,8 +225,10 @@ def link(vertex_units, fragment_units, bindings=None):
             samplers[leaf.offset] = leaf.type
     source = _source(vert, frag, var_columns)
     linked = Linked(width, uniforms, builtin, leaves, attributes, vert.interface.input_width, locations,
-                    max(frag.interface.input_width, 1), samplers, "gl_FragDepth" in frag.interface.written,
-                    source=source)
+                    var_width, samplers, "gl_FragDepth" in frag.interface.written, source=source,
+                    point_size_column=point_size_column,
+                    point_coord_column=point_coord[1] if point_coord is not None else None,
+                    two_side=np.array(two_side, np.int64).reshape(-1, 3))
     try:
         linked.module = _load(source)
         linked.vertex, linked.fragment = linked.module.vertex_shader, linked.module.fragment_shader

@@ -846,3 +846,89 @@ def attribute_arrays(GL):
         GL.glDisableVertexAttribArray(GL.glGetAttribLocation(prog, name))
     GL.glBindBuffer(GL.GL_ARRAY_BUFFER, 0)
     GL.glUseProgram(0)
+
+
+POINTS_VS = """
+uniform float scale;
+void main() {
+    gl_FrontColor = gl_Color;
+    gl_PointSize = scale * (1.0 + gl_Vertex.x * 0.5 + 0.5);
+    gl_Position = ftransform();
+}
+"""
+POINTS_FS = """#version 120
+void main() {
+    vec2 d = gl_PointCoord - vec2(0.5);
+    if (dot(d, d) > 0.25) discard;
+    gl_FragColor = vec4(gl_Color.rgb * (1.0 - dot(d, d) * 2.0), 1.0);
+}
+"""
+
+
+def points_and_lines(GL):
+    """Points sized by gl_PointSize, round through gl_PointCoord, and lines, with a program."""
+    GL.glClearColor(0.1, 0.1, 0.1, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glEnable(GL.GL_VERTEX_PROGRAM_POINT_SIZE)
+    GL.glEnable(GL.GL_POINT_SPRITE)
+    prog = build(GL, POINTS_VS, POINTS_FS)
+    GL.glUniform1f(GL.glGetUniformLocation(prog, "scale"), 9.0)
+    GL.glBegin(GL.GL_POINTS)
+    for k in range(5):
+        GL.glColor3f(0.3 + 0.15 * k, 0.9 - 0.15 * k, 0.5)
+        GL.glVertex2f(-0.8 + 0.4 * k + 0.013, 0.45 + 0.011 * k)
+    GL.glEnd()
+    GL.glDisable(GL.GL_POINT_SPRITE)
+    GL.glDisable(GL.GL_VERTEX_PROGRAM_POINT_SIZE)
+    build(GL, TEXCOORD_VS, PASS_FS)
+    # legacy points (no sprite): whole-pixel squares of glPointSize at llvmpipe's snapped centres
+    for k in range(5):
+        GL.glPointSize(1.0 + 1.5 * k)
+        GL.glBegin(GL.GL_POINTS)
+        GL.glColor3f(0.9, 0.3 + 0.1 * k, 0.2)
+        GL.glVertex2f(-0.8 + 0.4 * k + 0.021 * k, 0.05 + 0.013 * k)
+        GL.glEnd()
+    GL.glPointSize(1.0)
+    GL.glLineWidth(3.0)
+    GL.glBegin(GL.GL_LINES)
+    GL.glColor3f(1.0, 0.5, 0.2)
+    GL.glVertex2f(-0.9, -0.1)
+    GL.glColor3f(0.2, 0.5, 1.0)
+    GL.glVertex2f(0.9, -0.3)
+    GL.glColor3f(0.9, 0.9, 0.3)
+    GL.glVertex2f(-0.5, -0.9)
+    GL.glVertex2f(-0.3, 0.1)
+    GL.glEnd()
+    GL.glLineWidth(1.0)
+    GL.glUseProgram(0)
+
+
+TWO_SIDE_VS = """
+void main() {
+    gl_FrontColor = vec4(0.9, 0.6, 0.2, 1.0) * (0.5 + 0.5 * gl_Vertex.y);
+    gl_BackColor = vec4(0.2, 0.5, 0.9, 1.0);
+    gl_Position = ftransform();
+}
+"""
+
+
+def two_sided_colour(GL):
+    """GL_VERTEX_PROGRAM_TWO_SIDE: back faces get gl_BackColor as gl_Color."""
+    GL.glClearColor(0, 0, 0, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glEnable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
+    build(GL, TWO_SIDE_VS, PASS_FS)
+    GL.glBegin(GL.GL_TRIANGLES)
+    for v in ((-0.9, -0.9), (0.0, -0.9), (-0.45, 0.8), (0.1, -0.9), (0.5, 0.8), (0.9, -0.9)):
+        GL.glVertex2f(*v)
+    GL.glEnd()
+    GL.glDisable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
+    GL.glUseProgram(0)
