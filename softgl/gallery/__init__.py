@@ -50,9 +50,9 @@ def side_by_side(panels, width):
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import buffers, lighting, models, shading, texturing
+    from . import buffers, lighting, models, programmable, shading, texturing
     return (list(lighting.FIGURES) + list(texturing.FIGURES) + list(buffers.FIGURES) + list(shading.FIGURES)
-            + list(models.FIGURES))
+            + list(programmable.FIGURES) + list(models.FIGURES))
 
 
 def render_picture(fig, scale=1.0):

@@ -162,10 +162,12 @@ def test_bad_arguments_are_one_line_and_exit_2(tmp_path, args, says):
 
 def test_unknown_opengl_modules_are_import_errors(tmp_path):
     prog = write(tmp_path, """
+        from OpenGL.GL import shaders       # answered: GL 2.0's shaders
+        print(shaders.compileProgram.__name__)
         try:
-            from OpenGL.GL import shaders
+            from OpenGL.GL import tessellation
         except ImportError as e:
-            print("no shaders:", e.name)
+            print("no tessellation:", e.name)
         try:
             import OpenGL.GL.NV.fence
         except ModuleNotFoundError as e:
@@ -178,7 +180,7 @@ def test_unknown_opengl_modules_are_import_errors(tmp_path):
         """)
     code, out, err = softgl_run(prog)
     assert code == 0, err
-    assert out.splitlines() == ["no shaders: OpenGL.GL", "no fence: OpenGL.GL.NV",
+    assert out.splitlines() == ["compileProgram", "no tessellation: OpenGL.GL", "no fence: OpenGL.GL.NV",
                                 "softgl.pyopengl.vbo", "True False"]
 
 
