@@ -675,6 +675,89 @@ def generic_arrays(c, n):
     return out
 
 
+_INTEGER_TYPES = {"b": np.int8, "ub": np.uint8, "s": np.int16, "us": np.uint16, "i": np.int32, "ui": np.uint32}
+
+
+def _integer_attrib_entry(suffix, normalized):
+    """glVertexAttrib4{b,ub,s,us,i,ui}v and their normalized N forms (to [0, 1] unsigned,
+    [-1, 1] signed, as GL 2.0 table 2.9 converts them)."""
+    dtype = _INTEGER_TYPES[suffix]
+
+    def vector_form(c, index, values):
+        v = np.asarray(values).ravel()[:4].astype(np.float64)
+        if normalized:
+            info = np.iinfo(dtype)
+            v = v / float(info.max) if info.min == 0 else np.maximum(v / float(info.max), -1.0)
+        _attrib(c, index, list(v))
+    return vector_form
+
+
+for _suffix in _INTEGER_TYPES:
+    for _normalized in (False, True):
+        _v = _integer_attrib_entry(_suffix, _normalized)
+        _v.__name__ = _v.__qualname__ = f"glVertexAttrib4{'N' if _normalized else ''}{_suffix}v"
+        globals()[_v.__name__] = glfunc(inside_begin=True, queues=True)(_v)
+
+
+@glfunc(inside_begin=True, queues=True)
+def glVertexAttrib4Nub(c, index, x, y, z, w):
+    _attrib(c, index, [v / 255.0 for v in (x, y, z, w)])
+
+
+def _attrib_state(c, index, pname):
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        invalid_value(c)
+        return None
+    index = int(index)
+    if pname == E.GL_CURRENT_VERTEX_ATTRIB:
+        if index == 0:
+            invalid_operation(c)         # attribute 0 is the vertex: it has no current value
+            return None
+        return np.array(c.generic_current.get(index, (0.0, 0.0, 0.0, 1.0)), np.float64)
+    pointer = c.pointers.get(("generic", index))
+    values = {E.GL_VERTEX_ATTRIB_ARRAY_ENABLED: int(("generic", index) in c.client_state),
+              E.GL_VERTEX_ATTRIB_ARRAY_SIZE: pointer[0] if pointer else 4,
+              E.GL_VERTEX_ATTRIB_ARRAY_STRIDE: pointer[2] if pointer else 0,
+              E.GL_VERTEX_ATTRIB_ARRAY_TYPE: pointer[1] if pointer else E.GL_FLOAT,
+              E.GL_VERTEX_ATTRIB_ARRAY_NORMALIZED: int(c.generic_arrays.get(index, False)),
+              E.GL_VERTEX_ATTRIB_ARRAY_BUFFER_BINDING: getattr(pointer[3], "buffer", 0) if pointer else 0}
+    if pname not in values:
+        invalid_enum(c)
+        return None
+    return values[pname]
+
+
+def _attrib_getter(dtype):
+    def getter(c, index, pname, params=None):
+        v = _attrib_state(c, index, pname)
+        if v is None:
+            return None
+        v = np.atleast_1d(np.asarray(v)).astype(dtype)
+        if params is not None:
+            params[:len(v)] = v
+            return None
+        return v
+    return getter
+
+
+glGetVertexAttribfv = glfunc(listable=False)(_attrib_getter(np.float32))
+glGetVertexAttribdv = glfunc(listable=False)(_attrib_getter(np.float64))
+glGetVertexAttribiv = glfunc(listable=False)(_attrib_getter(np.int32))
+for _g, _n in ((glGetVertexAttribfv, "glGetVertexAttribfv"), (glGetVertexAttribdv, "glGetVertexAttribdv"),
+               (glGetVertexAttribiv, "glGetVertexAttribiv")):
+    _g.__name__ = _g.__qualname__ = _n
+
+
+@glfunc(listable=False)
+def glGetVertexAttribPointerv(c, index, pname, *rest):
+    if _name(index) is None or not 0 <= int(index) < MAX_VERTEX_ATTRIBS:
+        return invalid_value(c)
+    if pname != E.GL_VERTEX_ATTRIB_ARRAY_POINTER:
+        return invalid_enum(c)
+    pointer = c.pointers.get(("generic", int(index)))
+    return None if pointer is None else getattr(pointer[3], "offset", pointer[3])
+
+
 # ----- drawing -----
 
 def _sampler_conflict(c, p):
