@@ -13,15 +13,15 @@ import dataclasses
 import numpy as np
 from numba import get_num_threads, njit, prange, types
 
-from . import assembly, scratch
-from .coverage import (bin_triangles, cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane,
-                       setup_bands, setup_triangle, snap_vertices, HALF, SUBPIXEL_BITS)
+from . import assembly
+from .coverage import (cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane, setup_triangle,
+                       HALF, SUBPIXEL_BITS)
 from .fragment import process_fragment
 from .pipeline import NO_TEXTURES, _assemble_and_clip
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .profile import stage
 from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1, I_FRONT_CCW
-from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD
+from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD, bin_into_bands
 
 # The shader seam: a program's two stages are C-callable functions of these signatures
 # (Numba cfuncs), so that the drivers below compile once for every program.
@@ -281,13 +281,14 @@ CORNERS = np.array([[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]])
 QUAD_TRIANGLES = np.array([[0, 1, 2], [0, 2, 3]], np.int32)
 
 
-def _quads(win, var, corners_win):
-    """Window vertices ``corners_win (Q, 4, 4)`` and their varyings ``var (Q, K)`` (each
-    corner the primitive's own, unchanged across it) as two triangles per quad."""
+def _quads(corners_win, corners_var):
+    """Quads of window vertices ``corners_win (Q, 4, 4)`` and varyings ``corners_var (Q, 4, K)``
+    as two triangles each: ``(win (4Q, 4), var (4Q, K), tris (2Q, 3))``."""
     q = len(corners_win)
     first = 4 * np.arange(q, dtype=np.int32)[:, None, None]
     tris = (first + QUAD_TRIANGLES[None]).reshape(-1, 3).astype(np.int32)
-    return np.ascontiguousarray(corners_win.reshape(-1, 4)), np.ascontiguousarray(np.repeat(var, 4, axis=0)), tris
+    return (np.ascontiguousarray(corners_win.reshape(-1, 4)),
+            np.ascontiguousarray(corners_var.reshape(q * 4, -1)), tris)
 
 
 def points_as_triangles(win, var, points, size, coord_column, upper_left):
@@ -298,7 +299,7 @@ def points_as_triangles(win, var, points, size, coord_column, upper_left):
     size = np.clip(np.nan_to_num(np.broadcast_to(np.asarray(size, np.float64), (n,)), nan=1.0), 1.0, 255.0)
     corners = np.repeat(win[points][:, None, :], 4, axis=1).copy()
     corners[:, :, :2] += CORNERS[None] * size[:, None, None]
-    qwin, qvar, tris = _quads(win, var[points], corners)
+    qwin, qvar, tris = _quads(corners, np.repeat(var[points][:, None, :], 4, axis=1))
     if coord_column is not None:
         c = np.tile(CORNERS, (n, 1))
         qvar[:, coord_column] = c[:, 0] + 0.5
@@ -319,13 +320,8 @@ def lines_as_triangles(win, var, segments, width):
     corners[:, 1, :2] -= spread
     corners[:, 2, :2] += spread
     corners[:, 3, :2] += spread
-    n = len(segments)
-    qwin = np.ascontiguousarray(corners.reshape(-1, 4))
-    ends = np.stack([segments[:, 0], segments[:, 1], segments[:, 1], segments[:, 0]], axis=1).reshape(-1)
-    qvar = np.ascontiguousarray(var[ends])
-    first = 4 * np.arange(n, dtype=np.int32)[:, None, None]
-    tris = (first + QUAD_TRIANGLES[None]).reshape(-1, 3).astype(np.int32)
-    return qwin, qvar, tris
+    ends = np.stack([segments[:, 0], segments[:, 1], segments[:, 1], segments[:, 0]], axis=1)
+    return _quads(corners, var[ends])
 
 
 def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps):
@@ -334,15 +330,9 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, frag
         tris = tris[keep]
     if len(tris) == 0:
         return
-    cy0, cy1 = ist[I_CLIP_Y0], ist[I_CLIP_Y1]
-    if cy1 <= cy0 or ist[I_CLIP_X1] <= ist[I_CLIP_X0]:
+    if ist[I_CLIP_Y1] <= ist[I_CLIP_Y0] or ist[I_CLIP_X1] <= ist[I_CLIP_X0]:
         return
-    with stage("binning"):
-        fix = scratch.array("fix", (len(win), 2), np.int64)
-        snap_vertices(win, fix)
-        bands = scratch.array("bands", (len(tris), 2), np.int32)
-        setup_bands(fix, tris, ist, BAND_HEIGHT, bands)
-        start, items = bin_triangles(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
+    fix, start, items = bin_into_bands(win, tris, ist)
     nchunks = CHUNKS_PER_THREAD * get_num_threads()
     tx, tl, tui, tuf = textures
     with stage("raster"):

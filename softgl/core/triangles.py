@@ -331,6 +331,19 @@ def _raster_triangles_spans(win, fix, var, tris, start, items, ist, fst, depth, 
                                    depth, textures, color_words)
 
 
+def bin_into_bands(win, tris, istate):
+    """``(fix, start, items)``: the vertices on the 1/256-pixel grid and the triangles binned, in
+    submission order, into the BAND_HEIGHT-row bands of the clip rectangle they touch."""
+    cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
+    with stage("binning"):
+        fix = scratch.array("fix", (len(win), 2), np.int64)
+        snap_vertices(win, fix)
+        bands = scratch.array("bands", (len(tris), 2), np.int32)
+        setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
+        start, items = bin_triangles(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
+    return fix, start, items
+
+
 def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, lighting=None, gbuffer=NO_TARGET):
     """Scan-convert filled triangles into ``fb``, culling by ``istate[I_CULL]``.
 
@@ -365,12 +378,7 @@ def rasterize_triangles(fb, win, var, tris, prov, istate, fstate, textures, ligh
     cy0, cy1 = istate[I_CLIP_Y0], istate[I_CLIP_Y1]
     if cy1 <= cy0 or istate[I_CLIP_X1] <= istate[I_CLIP_X0]:
         return
-    with stage("binning"):
-        fix = scratch.array("fix", (len(win), 2), np.int64)
-        snap_vertices(win, fix)
-        bands = scratch.array("bands", (len(tris), 2), np.int32)
-        setup_bands(fix, tris, istate, BAND_HEIGHT, bands)
-        start, items = bin_triangles(bands, (cy1 - cy0 + BAND_HEIGHT - 1) // BAND_HEIGHT, 4 * get_num_threads())
+    fix, start, items = bin_into_bands(win, tris, istate)
     mode = fragment_mode(istate, fstate)
     nchunks = CHUNKS_PER_THREAD * get_num_threads()
     with stage("raster"):

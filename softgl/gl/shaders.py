@@ -54,27 +54,25 @@ def _name(value):
     return n
 
 
-def _shader(c, name):
-    """The shader ``name``; GL_INVALID_VALUE for no object, GL_INVALID_OPERATION for a program."""
+def _object(c, name, kind):
+    """The object ``name`` of ``kind`` (ShaderObject or ProgramObject); GL_INVALID_VALUE for no
+    object, GL_INVALID_OPERATION for one of the other kind, and None then."""
     obj = _objects(c).get(_name(name))
     if obj is None:
         invalid_value(c)
         return None
-    if not isinstance(obj, ShaderObject):
+    if not isinstance(obj, kind):
         invalid_operation(c)
         return None
     return obj
+
+
+def _shader(c, name):
+    return _object(c, name, ShaderObject)
 
 
 def _program(c, name):
-    obj = _objects(c).get(_name(name))
-    if obj is None:
-        invalid_value(c)
-        return None
-    if not isinstance(obj, ProgramObject):
-        invalid_operation(c)
-        return None
-    return obj
+    return _object(c, name, ProgramObject)
 
 
 def _text(value):
