@@ -16,12 +16,12 @@ from numba import get_num_threads, njit, prange, types
 from . import assembly
 from .coverage import (cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane, setup_triangle,
                        HALF, SUBPIXEL_BITS)
-from .fragment import process_fragment
+from .fragment import process_fragment, to_unorm8
 from .pipeline import NO_TEXTURES, _assemble_and_clip
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .profile import stage
 from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1, I_FRONT_CCW
-from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD, bin_into_bands
+from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD, SHADE_ONCE, bin_into_bands, fragment_mode
 
 # The shader seam: a program's two stages are C-callable functions of these signatures
 # (Numba cfuncs), so that the drivers below compile once for every program.
@@ -67,6 +67,46 @@ def _lane_pixel(qx, qy, lane, flip):
     return qx + (lane & 1), (qy + (lane >> 1)) if flip else (qy + 1 - (lane >> 1))
 
 
+@njit(cache=True, forceinline=True)
+def _triangle(t, win, fix, tris, height, ist, fst):
+    """Triangle t's set-up: its vertices on the grid, 1/area, the 1/w at each vertex, the
+    float32 depth plane and whether it faces front (1) or back (0)."""
+    a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = setup_triangle(t, fix, tris)
+    t0, t1, t2 = llvmpipe_order(t, tris, ccw)
+    za0, dzdx, dzdy, z_offset = llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
+    front = np.int64(1) if ccw == (ist[I_FRONT_CCW] != 0) else np.int64(0)
+    return (a, b, c, xa, ya, xb, yb, xc, yc, 1.0 / area, win[a, 3], win[b, 3], win[c, 3], za0, dzdx, dzdy, z_offset,
+            front)
+
+
+@njit(cache=True, forceinline=True)
+def _shade_quad(fragment, tri, qx, qy, flip, var, height, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out,
+                two_side):
+    """Run the fragment shader on the quad at (qx, qy) for triangle ``tri`` (:func:`_triangle`):
+    each lane's varyings at perspective-correct weights, inside the triangle or not (helpers)."""
+    a, b, c, xa, ya, xb, yb, xc, yc, inv_area, wa, wb, wc, za0, dzdx, dzdy, z_offset, front = tri
+    for lane in range(4):
+        px, py = _lane_pixel(qx, qy, lane, flip)
+        ea, eb, ec = edge_functions((np.int64(px) << SUBPIXEL_BITS) + HALF, (np.int64(py) << SUBPIXEL_BITS) + HALF,
+                                    xa, ya, xb, yb, xc, yc)
+        pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
+        total = pa + pb + pc
+        s = 1.0 / total if total != 0.0 else 0.0
+        pa, pb, pc = pa * s, pb * s, pc * s
+        for k in range(var.shape[1]):
+            inputs[lane, k] = pa * var[a, k] + pb * var[b, k] + pc * var[c, k]
+        if front == 0:
+            for r in range(two_side.shape[0]):          # the back colours, for back faces
+                for k in range(two_side[r, 2]):
+                    inputs[lane, two_side[r, 0] + k] = inputs[lane, two_side[r, 1] + k]
+        frag_coord[lane, 0] = px + 0.5
+        frag_coord[lane, 1] = (height - py - 0.5) if flip else (py + 0.5)
+        frag_coord[lane, 2] = np.float64(llvmpipe_z(za0, dzdx, dzdy, z_offset, px, height - 1 - py))
+        frag_coord[lane, 3] = total
+    fragment(inputs.ctypes, inputs.shape[1], frag_coord.ctypes, front, uniforms.ctypes, uniforms.shape[0],
+             tx.ctypes, tx.shape[0], tl.ctypes, tl.shape[0], tui.ctypes, tuf.ctypes, out.ctypes)
+
+
 @njit(cache=True)
 def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color, depth,
                 stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip, two_side):
@@ -76,19 +116,12 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
     per-fragment operations."""
     height = color.shape[0]
     cx0 = ist[I_CLIP_X0]
-    front_ccw = ist[I_FRONT_CCW] != 0
-    k_var = var.shape[1]
     for j in range(first, end):
         t = items[j]
         x0, x1, y0, y1 = cover(t, win, fix, tris, cover_ist, fst, ylo, yhi, depth, ids, False)
         if x0 > x1:
             continue
-        a, b, c, xa, ya, xb, yb, xc, yc, area, ccw = setup_triangle(t, fix, tris)
-        inv_area = 1.0 / area
-        wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
-        t0, t1, t2 = llvmpipe_order(t, tris, ccw)
-        za0, dzdx, dzdy, z_offset = llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
-        front = np.int64(1) if ccw == front_ccw else np.int64(0)
+        tri = _triangle(t, win, fix, tris, height, ist, fst)
         for qy in range(y0 & ~1, y1 + 1, 2):
             for qx in range(x0 & ~1, x1 + 1, 2):
                 any_covered = False
@@ -99,28 +132,8 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
                     any_covered = any_covered or inside
                 if not any_covered:
                     continue
-                for lane in range(4):
-                    # perspective-correct weights at the pixel centre, inside the triangle or not
-                    px, py = _lane_pixel(qx, qy, lane, flip)
-                    ea, eb, ec = edge_functions((np.int64(px) << SUBPIXEL_BITS) + HALF,
-                                                (np.int64(py) << SUBPIXEL_BITS) + HALF, xa, ya, xb, yb, xc, yc)
-                    pa, pb, pc = ea * inv_area * wa, eb * inv_area * wb, ec * inv_area * wc
-                    total = pa + pb + pc
-                    s = 1.0 / total if total != 0.0 else 0.0
-                    pa, pb, pc = pa * s, pb * s, pc * s
-                    for k in range(k_var):
-                        inputs[lane, k] = pa * var[a, k] + pb * var[b, k] + pc * var[c, k]
-                    if front == 0:
-                        for r in range(two_side.shape[0]):          # the back colours, for back faces
-                            for k in range(two_side[r, 2]):
-                                inputs[lane, two_side[r, 0] + k] = inputs[lane, two_side[r, 1] + k]
-                    frag_coord[lane, 0] = px + 0.5
-                    frag_coord[lane, 1] = (height - py - 0.5) if flip else (py + 0.5)
-                    frag_coord[lane, 2] = np.float64(llvmpipe_z(za0, dzdx, dzdy, z_offset, px, height - 1 - py))
-                    frag_coord[lane, 3] = total
-                fragment(inputs.ctypes, inputs.shape[1], frag_coord.ctypes, front, uniforms.ctypes,
-                         uniforms.shape[0], tx.ctypes, tx.shape[0], tl.ctypes, tl.shape[0], tui.ctypes, tuf.ctypes,
-                         out.ctypes)
+                _shade_quad(fragment, tri, qx, qy, flip, var, height, uniforms, tx, tl, tui, tuf, inputs, frag_coord,
+                            out, two_side)
                 for lane in range(4):
                     if not covered[lane]:
                         continue
@@ -133,9 +146,53 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
                                      color, depth, stencil)
 
 
+@njit(cache=True)
+def _shade_band_once(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color,
+                     depth, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, owner, flip, two_side):
+    """:func:`_shade_band` where a pixel's colour is its last depth-test winner's alone (no
+    blending, stencil, alpha test, discard or gl_FragDepth): the band's triangles first mark
+    the pixels they win, with the depth test, then each quad runs the fragment shader once
+    for each triangle that kept one of its pixels, its lanes all that triangle's (so
+    derivatives stay within a triangle, as GL's), and only the winners are shaded."""
+    height = color.shape[0]
+    cx0 = ist[I_CLIP_X0]
+    none, big = np.int64(-1), np.int64(1 << 30)
+    bx0, bx1, by0, by1 = big, none, big, none
+    for j in range(first, end):
+        x0, x1, y0, y1 = cover(items[j], win, fix, tris, cover_ist, fst, ylo, yhi, depth, ids, True)
+        if x0 <= x1:
+            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+    if bx0 > bx1:
+        return
+    last = np.int64(-1)
+    tri = _triangle(0, win, fix, tris, height, ist, fst)
+    for qy in range(by0 & ~1, by1 + 1, 2):
+        for qx in range(bx0 & ~1, bx1 + 1, 2):
+            for lane in range(4):
+                px, py = _lane_pixel(qx, qy, lane, flip)
+                owner[lane] = ids[py - ylo, px - cx0] if ylo <= py < yhi and bx0 <= px <= bx1 else -1
+            for first_lane in range(4):
+                t = owner[first_lane]
+                if t < 0:
+                    continue
+                if t != last:
+                    tri = _triangle(t, win, fix, tris, height, ist, fst)
+                    last = t
+                _shade_quad(fragment, tri, qx, qy, flip, var, height, uniforms, tx, tl, tui, tuf, inputs, frag_coord,
+                            out, two_side)
+                for lane in range(first_lane, 4):
+                    if owner[lane] != t:
+                        continue
+                    owner[lane] = -1
+                    px, py = _lane_pixel(qx, qy, lane, flip)
+                    ids[py - ylo, px - cx0] = -1
+                    for k in range(4):
+                        color[py, px, k] = to_unorm8(_clamp01(out[lane, k]))
+
+
 @njit(cache=True, parallel=True)
 def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, color, depth, stencil, nchunks,
-                   band_h, uniforms, tx, tl, tui, tuf, flip, two_side):
+                   band_h, uniforms, tx, tl, tui, tuf, flip, two_side, once):
     """Each chunk owns an interleaved set of bands, as :func:`softgl.core.triangles._raster_triangles`."""
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
@@ -144,13 +201,19 @@ def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_
         frag_coord = np.zeros((4, 4), np.float64)
         out = np.zeros((4, 6), np.float64)
         covered = np.zeros(4, np.bool_)
+        owner = np.zeros(4, np.int64)
         for band in range(chunk, nbands, nchunks):
             if start[band] < start[band + 1]:
                 ylo = ist[I_CLIP_Y0] + band * band_h
                 yhi = min(ylo + band_h, ist[I_CLIP_Y1])
-                _shade_band(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris, ist,
-                            fst, cover_ist, color, depth, stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord,
-                            out, covered, flip, two_side)
+                if once:
+                    _shade_band_once(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var,
+                                     tris, ist, fst, cover_ist, color, depth, uniforms, tx, tl, tui, tuf, inputs,
+                                     frag_coord, out, owner, flip, two_side)
+                else:
+                    _shade_band(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris,
+                                ist, fst, cover_ist, color, depth, stencil, uniforms, tx, tl, tui, tuf, inputs,
+                                frag_coord, out, covered, flip, two_side)
 
 NO_ROW = np.array([[0.0, 0.0, 0.0, 1.0]])
 
@@ -270,8 +333,9 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     if linked.writes_depth:
         cover_ist[I_DEPTH_TEST] = 0          # no early depth test when the shader moves the depth
     swaps = linked.two_side if two_side and kind == assembly.KIND_TRIANGLES else NO_SWAPS
+    once = fragment_mode(ist, fst) == SHADE_ONCE and not linked.discards and not linked.writes_depth
     _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, (tx, tl, tui, tuf), linked.fragment, upside_down,
-               swaps)
+               swaps, once)
 
 
 NO_SWAPS = np.zeros((0, 3), np.int64)
@@ -324,7 +388,7 @@ def lines_as_triangles(win, var, segments, width):
     return _quads(corners, var[ends])
 
 
-def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps):
+def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps, once):
     keep = drawable(win, tris)
     if keep is not None:
         tris = tris[keep]
@@ -338,7 +402,7 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, frag
     with stage("raster"):
         _raster_kernel(fragment, win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
                        fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down),
-                       swaps)
+                       swaps, bool(once))
 
 
 EMPTY_TEXTURES = NO_TEXTURES[:4]

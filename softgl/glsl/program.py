@@ -127,6 +127,7 @@ class Linked:
     point_size_column: int = None    # the varying column of gl_PointSize, when the vertex shader writes it
     point_coord_column: int = None   # of gl_PointCoord, when the fragment shader reads it
     two_side: object = None          # (k, 3) int64: front column, back column, width (two-sided colour)
+    discards: bool = False           # the fragment shader may discard
 
 
 def _leaves(name, t, offset, out):
@@ -228,7 +229,7 @@ def link(vertex_units, fragment_units, bindings=None):
                     var_width, samplers, "gl_FragDepth" in frag.interface.written, source=source,
                     point_size_column=point_size_column,
                     point_coord_column=point_coord[1] if point_coord is not None else None,
-                    two_side=np.array(two_side, np.int64).reshape(-1, 3))
+                    two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards)
     try:
         linked.module = _load(source)
         linked.vertex, linked.fragment = linked.module.vertex_shader, linked.module.fragment_shader
