@@ -458,8 +458,8 @@ class Context:
             with KERNELS:
                 try:
                     def draw_once():
-                        if self.program:
-                            from .shaders import draw_with_program
+                        from .shaders import current_program, draw_with_program
+                        if self.program and current_program(self) is not None:
                             draw_with_program(self, call, geometry, raster)
                         else:
                             draw(self._fb, call, geometry, self.lighting_state(materials), raster,

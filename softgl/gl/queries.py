@@ -23,10 +23,11 @@ STRINGS = {
     E.GL_VENDOR: b"softgl",
     E.GL_RENDERER: b"softgl (NumPy + Numba CPU rasterizer)",
     E.GL_VERSION: f"2.1 softgl {__version__}".encode(),
-    E.GL_SHADING_LANGUAGE_VERSION: b"",
+    E.GL_SHADING_LANGUAGE_VERSION: b"1.20",
     E.GL_EXTENSIONS: b"GL_ARB_multitexture GL_EXT_blend_color GL_EXT_blend_minmax GL_EXT_blend_subtract "
                      b"GL_ARB_depth_texture GL_ARB_shadow GL_EXT_framebuffer_object GL_EXT_framebuffer_blit "
-                     b"GL_EXT_packed_depth_stencil GL_WIN_phong_shading",
+                     b"GL_EXT_packed_depth_stencil GL_ARB_shader_objects GL_ARB_vertex_shader GL_ARB_fragment_shader "
+                     b"GL_ARB_shading_language_100 GL_WIN_phong_shading",
 }
 
 
@@ -147,7 +148,8 @@ def _state_values(c, pname):
         v = values(c, pname)
         if v is not None:
             return v
-    if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT):
+    if pname in c.hints or pname in (E.GL_FOG_HINT, E.GL_PERSPECTIVE_CORRECTION_HINT, E.GL_LINE_SMOOTH_HINT,
+                                     E.GL_FRAGMENT_SHADER_DERIVATIVE_HINT):
         return (c.hints.get(pname, E.GL_DONT_CARE),)
     return None
 

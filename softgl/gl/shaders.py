@@ -14,9 +14,16 @@ from ..glsl import program as glsl_program
 from ..glsl.compiler import MAX_VERTEX_ATTRIBS
 from . import _enums as E
 from .dispatch import glfunc, invalid_enum, invalid_operation, invalid_value
+from .queries import EXTRA_STATE
 
 STAGES = {E.GL_VERTEX_SHADER: "vertex", E.GL_FRAGMENT_SHADER: "fragment"}
 MAX_COMBINED_TEXTURE_IMAGE_UNITS = 8      # samplers address the context's 8 texture units
+# GL 2.0's implementation limits, as glGet gives them (the compiler holds shaders to them)
+LIMITS = {E.GL_MAX_VERTEX_ATTRIBS: MAX_VERTEX_ATTRIBS, E.GL_MAX_VARYING_FLOATS: 64,
+          E.GL_MAX_VERTEX_UNIFORM_COMPONENTS: 4096, E.GL_MAX_FRAGMENT_UNIFORM_COMPONENTS: 4096,
+          E.GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS: MAX_COMBINED_TEXTURE_IMAGE_UNITS,
+          E.GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS: MAX_COMBINED_TEXTURE_IMAGE_UNITS,
+          E.GL_MAX_TEXTURE_IMAGE_UNITS: MAX_COMBINED_TEXTURE_IMAGE_UNITS}
 
 
 @dataclass
@@ -198,7 +205,9 @@ def glLinkProgram(c, program):
     units = {"vertex": [s.unit for s in shaders if s.kind == E.GL_VERTEX_SHADER],
              "fragment": [s.unit for s in shaders if s.kind == E.GL_FRAGMENT_SHADER]}
     if not units["vertex"] and not units["fragment"]:
-        p.link_status, p.linked, p.log = False, None, "error: program has no shaders attached\n"
+        # as Mesa's compatibility profile: it links, and draws with it use the fixed function
+        p.link_status, p.linked, p.log = True, None, ""
+        p.uniforms = np.zeros(1)
         return
     try:
         linked = glsl_program.link(units["vertex"], units["fragment"], p.bindings)
@@ -324,7 +333,15 @@ def _active_uniforms(p):
         seen.add(leaf.array_name)
         name = f"{leaf.array_name}[0]" if leaf.length > 1 else leaf.name
         out.append((name, leaf.length, _gl_type(leaf.type)))
+    for name, (t, _) in sorted(p.linked.builtin_uniforms.items()):     # GL's state the program reads
+        if not t.is_struct and not (t.is_array and t.element.is_struct):
+            out.append((f"{name}[0]" if t.is_array else name, t.array or 1, _gl_type(t.element)))
     return out
+
+
+def _leaves(p):
+    """The uniform locations of a linked program (none for one without shaders)."""
+    return p.linked.leaves if p.linked is not None else []
 
 
 def _active_attributes(p):
@@ -429,7 +446,7 @@ def glGetAttribLocation(c, program, name):
         invalid_operation(c)
         return -1
     name = _text(name)
-    if name == "gl_Vertex" or name.startswith("gl_"):
+    if name.startswith("gl_") or p.linked is None:
         return -1
     return p.linked.locations.get(name, -1)
 
@@ -445,7 +462,7 @@ def glGetUniformLocation(c, program, name):
     name = _text(name).strip()
     if name.startswith("gl_"):
         return -1
-    for loc, leaf in enumerate(p.linked.leaves):
+    for loc, leaf in enumerate(_leaves(p)):
         if leaf.name == name or (leaf.index == 0 and leaf.length > 1 and leaf.array_name == name):
             return loc
     return -1
@@ -473,7 +490,7 @@ def _set_uniform(c, location, values, kind, size, count=1, columns=1, transpose=
         return invalid_value(c)
     if loc == -1:
         return
-    if not 0 <= loc < len(p.linked.leaves) or count < 0:
+    if not 0 <= loc < len(_leaves(p)) or count < 0:
         return invalid_operation(c) if count >= 0 else invalid_value(c)
     leaf = p.linked.leaves[loc]
     t = leaf.type
@@ -557,7 +574,7 @@ def glGetUniformfv(c, program, location, params=None):
     p = _program(c, program)
     if p is None:
         return None
-    if not p.link_status or _name(location) is None or not 0 <= int(location) < len(p.linked.leaves):
+    if not p.link_status or _name(location) is None or not 0 <= int(location) < len(_leaves(p)):
         return invalid_operation(c)
     leaf = p.linked.leaves[int(location)]
     v = p.uniforms[leaf.offset:leaf.offset + leaf.type.size].copy()
@@ -761,6 +778,8 @@ def glGetVertexAttribPointerv(c, index, pname, *rest):
 def _sampler_conflict(c, p):
     """Why a draw with ``p`` is invalid (two samplers of different types on one unit), or None."""
     targets = {}
+    if p.linked is None:
+        return None
     for off, t in p.linked.samplers.items():
         unit = int(p.uniforms[off])
         kind = t.base.replace("Shadow", "")
@@ -792,9 +811,10 @@ def program_textures(c, p):
 
 def current_program(c):
     """The linked program draws use, or None for the fixed function."""
-    if not getattr(c, "program", 0):
+    if not c.program:
         return None
-    return _objects(c).get(c.program)
+    p = _objects(c).get(c.program)
+    return p if p is not None and p.linked is not None else None
 
 
 def draw_with_program(c, call, geometry, raster):
@@ -811,6 +831,18 @@ def draw_with_program(c, call, geometry, raster):
                      upside_down, E.GL_VERTEX_PROGRAM_POINT_SIZE in c.enabled, E.GL_VERTEX_PROGRAM_TWO_SIDE in c.enabled)
     except Exception:           # an internal failure is GL's error, never a traceback out of a GL call
         c.set_error(E.GL_INVALID_OPERATION)
+
+
+def shader_state_values(c, pname):
+    """glGet of GL 2.0's program state and limits, or None for other names."""
+    if pname == E.GL_CURRENT_PROGRAM:
+        return (c.program,)
+    if pname in LIMITS:
+        return (LIMITS[pname],)
+    return None
+
+
+EXTRA_STATE.append(shader_state_values)
 
 
 # ARB_shader_objects: one name space of "handles" for shaders and programs

@@ -213,6 +213,8 @@ class Builtins:
             if c.stage != "vertex" or args:
                 raise self.no_match(node, name, args)
             mvp = self.variable(node, "gl_ModelViewProjectionMatrix").val
+            if not c.checking:
+                c.interface.used.update(("gl_ModelViewProjectionMatrix", "gl_Vertex"))
             return c.binary(node, "*", mvp, self.variable(node, "gl_Vertex").val)
         if name == "faceforward":
             n, i, nref = self.floats(node, name, args, 3)

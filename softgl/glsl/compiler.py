@@ -93,6 +93,7 @@ class Interface:
     builtin_uniforms: dict = field(default_factory=dict)
     uniform_width: int = 0
     written: set = field(default_factory=set)       # outputs the stage assigns
+    used: set = field(default_factory=set)          # uniforms and inputs the stage's code reads or writes
     discards: bool = False
     has_main: bool = False
     derivatives: bool = False
@@ -163,7 +164,9 @@ class Compiler:
         self.input_layout = input_layout or {}
         self.builtins = builtins.Builtins(self)
         self.alive = None
-        self.prologue_done = False
+        self.checking = False       # checking a function's body where it is defined: nothing used yet
+        self.recover = False        # report every error, statement by statement (a compile's log)
+        self.errors = []
 
     # ----- names, temporaries and masks -----
     def fresh(self, prefix="t"):
@@ -298,9 +301,25 @@ class Compiler:
 
     # ----- translation units -----
     def compile_unit(self, tree):
-        """Check and compile the top level of one translation unit."""
+        """Check and compile the top level of one translation unit; with ``recover``, an error
+        is noted in ``errors`` and the next declaration or function goes on, as Mesa's do."""
         for node in named(tree.root_node):
-            self.external(node)
+            self.attempt(self.external, node)
+
+    def attempt(self, step, node):
+        """``step(node)``; with ``recover``, a GLSLError is kept and the state put back."""
+        if not self.recover:
+            return step(node)
+        saved = len(self.factors), len(self.loops), len(self.scopes), self.code.depth, self.calls[:], self.returns[:]
+        try:
+            step(node)
+        except GLSLError as e:
+            self.errors.append(e)
+            del self.factors[saved[0]:]
+            del self.loops[saved[1]:]
+            del self.scopes[saved[2]:]
+            self.code.depth, self.calls[:], self.returns[:] = saved[3], saved[4], saved[5]
+            self.invalidate()
 
     def external(self, node):
         kind = node.type
@@ -478,7 +497,12 @@ class Compiler:
         else:
             value = None
             if init is not None:
-                value = self.expr(init)
+                try:
+                    value = self.expr(init)
+                except GLSLError:
+                    if self.recover and not t.is_array:     # declared all the same, as Mesa: no follow-on errors
+                        self.declare(dnode, name, Variable(name, t, self.local(t), storage), node)
+                    raise
                 if t.is_array and t.array == 0:
                     t = value.type if value.type.is_array and value.type.element == t.element else t
                 value = self.convert(node, value, t, f"initializer of type {value.type} cannot be assigned to "
@@ -609,12 +633,12 @@ class Compiler:
         if fn.name == "main" and self.stage == "fragment" and _contains(fn.body, "discard"):
             self.interface.discards = True
         # check the body now, where its errors belong, into code that is thrown away
-        saved = self.code, self.factors, self._mask
-        self.code, self.factors, self._mask = Code(), [], None
+        saved = self.code, self.factors, self._mask, self.checking
+        self.code, self.factors, self._mask, self.checking = Code(), [], None, True
         try:
             self.call_function(fn, None, node)
         finally:
-            self.code, self.factors, self._mask = saved
+            self.code, self.factors, self._mask, self.checking = saved
 
     def call_function(self, fn, args, node):
         """Inline ``fn``'s body; ``args`` None checks it with its parameters unset."""
@@ -669,7 +693,7 @@ class Compiler:
             self.scopes.append({})
         try:
             for s in named(node):
-                self.statement(s)
+                self.attempt(self.statement, s)
         finally:
             if new_scope:
                 self.scopes.pop()
@@ -881,6 +905,8 @@ class Compiler:
             raise GLSLError(node, f"`{name}' undeclared")
         if isinstance(found, Type):
             raise GLSLError(node, f"syntax error, unexpected TYPE_NAME `{name}'")
+        if not self.checking and found.qualifier in ("uniform", "varying", "attribute", "builtin"):
+            self.interface.used.add(name)
         return found.val
 
     def x_field_expression(self, node):
@@ -992,6 +1018,7 @@ class Compiler:
         op = text(node.child_by_field_name("operator"))
         left = self.expr(left_node)
         self.writable(left_node, left)
+        self.note_write(left_node)
         right = self.expr(right_node)
         if op != "=":
             right = self.binary(node, op[:-1], left, right)
@@ -999,6 +1026,13 @@ class Compiler:
                              f"value of type {right.type} cannot be assigned to variable of type {left.type}")
         self.store(left.lv, right, node)
         return self.temp(left.type, right.comps)
+
+    def note_write(self, node):
+        """Record that the code writes the output ``node`` names (through fields and indices)."""
+        while node.type in ("field_expression", "subscript_expression", "parenthesized_expression"):
+            node = node.child_by_field_name("argument") or named(node)[0]
+        if node.type == "identifier" and not self.checking and text(node) in self.interface.outputs:
+            self.interface.written.add(text(node))
 
     def writable(self, node, v):
         if v.lv is None:
@@ -1016,6 +1050,7 @@ class Compiler:
         if v.lv is None:
             raise GLSLError(arg_node, f"assignment to read-only variable `{text(arg_node)}'" if v.readonly
                             else "non-lvalue in assignment")
+        self.note_write(arg_node)
         old = self.temp(v.type, v.comps)
         one = "1.0" if v.type.base == "float" else "1"
         sign = "+" if op == "++" else "-"
@@ -1112,6 +1147,8 @@ class Compiler:
                 for (pname, pt, q), a, an in zip(fn.params, args, arg_nodes):
                     if q in ("out", "inout") and a.lv is None:
                         raise GLSLError(an, f"function parameter '{q} {pname}' references a non-lvalue")
+                    if q in ("out", "inout"):
+                        self.note_write(an)
                 converted = [a if q != "in" else self.convert(an, a, pt, "") for (pname, pt, q), a, an
                              in zip(fn.params, args, arg_nodes)]
                 return self.call_function(fn, converted, node)

@@ -82,7 +82,11 @@ def compile_shader(stage, source):
     unit = Unit(stage, tree, pre.version, pre.lines)
     try:
         c = Compiler(stage, pre.version)
+        c.recover = True
         c.compile_unit(tree)
+        if c.errors:
+            log += [_message(pre.lines, e.line, e.col, e.message) for e in c.errors]
+            return None, "\n".join(log) + "\n"
     except GLSLError as e:
         log.append(_message(pre.lines, e.line, e.col, e.message))
         return None, "\n".join(log) + "\n"
@@ -191,9 +195,10 @@ def link(vertex_units, fragment_units, bindings=None):
         if name.startswith("gl_"):
             continue
         out = vert.interface.outputs.get(name)
-        if out is None:
+        # as Mesa: a varying the fragment shader reads must be one the vertex shader writes
+        if name in frag.interface.used and (out is None or name not in vert.interface.written):
             raise LinkError(f"error: fragment shader varying {name} not written by vertex shader\n.")
-        if out.type != t:
+        if out is not None and out.type != t:
             raise LinkError(f"error: vertex shader output `{name}' declared as type `{out.type}', but fragment "
                             f"shader input declared as type `{t}'")
     var_width = max(frag.interface.input_width, 1)
@@ -214,11 +219,13 @@ def link(vertex_units, fragment_units, bindings=None):
     attributes = vert.interface.inputs
     locations = _attribute_locations(attributes, bindings)
     uniforms = {**frag.interface.uniforms, **vert.interface.uniforms}
-    builtin = {**frag.interface.builtin_uniforms, **vert.interface.builtin_uniforms}
+    used = frag.interface.used | vert.interface.used
+    builtin = {name: v for name, v in {**frag.interface.builtin_uniforms, **vert.interface.builtin_uniforms}.items()
+               if name in used}
     width = max([off + t.size for t, off in uniform_layout.values()], default=0)
     leaves = []
     for name, (t, off) in uniforms.items():
-        if not t.is_sampler or True:
+        if name in used:                # as Mesa, a uniform the code never reads is not active
             _leaves(name, t, off, leaves)
     samplers = {}
     for leaf in leaves:

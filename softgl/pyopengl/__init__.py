@@ -355,6 +355,8 @@ def _shaders_namespace(checked):
             gl.glDeleteShader(shader)
         return program
 
+    for cls in (ShaderCompilationError, ShaderValidationError, ShaderLinkError, ShaderProgram):
+        cls.__module__, cls.__qualname__ = "OpenGL.GL.shaders", cls.__name__    # as PyOpenGL's print
     ns.update(ShaderCompilationError=ShaderCompilationError, ShaderValidationError=ShaderValidationError,
               ShaderLinkError=ShaderLinkError, ShaderProgram=ShaderProgram, compileShader=compileShader,
               compileProgram=compileProgram)

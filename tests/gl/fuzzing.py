@@ -531,8 +531,13 @@ ALLOWED = {
     "GL_ALIASED_POINT_SIZE_RANGE": "an implementation limit",
     "GL_ALIASED_LINE_WIDTH_RANGE": "an implementation limit",
     "GL_SUBPIXEL_BITS": "an implementation limit (Mesa 4 bits, softgl 8)",
-    "GL_MAX_TEXTURE_IMAGE_UNITS": "Mesa's 32 are fragment-shader samplers; softgl has no shaders, its 8 "
-                                  "fixed-function units are GL_MAX_TEXTURE_UNITS (the same as Mesa's)",
+    "GL_MAX_TEXTURE_IMAGE_UNITS": "an implementation limit: softgl's samplers read its 8 texture units "
+                                  "(GL_MAX_TEXTURE_UNITS, the same as Mesa's), Mesa's 32",
+    "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS": "an implementation limit (softgl 8, Mesa 192)",
+    "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS": "an implementation limit (softgl 8, Mesa 32)",
+    "GL_MAX_VARYING_FLOATS": "an implementation limit (softgl 64, Mesa 128)",
+    "GL_MAX_VERTEX_UNIFORM_COMPONENTS": "an implementation limit (softgl 4096, Mesa 16384)",
+    "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS": "an implementation limit (softgl 4096, Mesa 16384)",
     "GL_DOUBLEBUFFER": "OSMesa's buffer is single; an implementation property",
     "GL_NUM_COMPRESSED_TEXTURE_FORMATS": "the formats each decodes: softgl DXT1/3/5 (RGTC is not listed, as on "
                                          "Mesa), Mesa also FXT1, ETC2 and ASTC, which softgl refuses",
