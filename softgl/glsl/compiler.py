@@ -17,7 +17,6 @@ Names in the generated code: ``U`` the uniform array (float64; ints and bools as
 import math
 from dataclasses import dataclass, field
 
-from . import syntax
 from .syntax import named, text
 from .types import BOOL, BUILTIN_TYPES, FLOAT, INT, VOID, Type, with_base
 
@@ -163,7 +162,7 @@ class Compiler:
         self.uniform_layout = uniform_layout if uniform_layout is not None else {}
         self.input_layout = input_layout or {}
         self.builtins = builtins.Builtins(self)
-        self.alive = None
+        self.alive = None               # per-lane flags of the fragments not discarded
         self.checking = False       # checking a function's body where it is defined: nothing used yet
         self.recover = False        # report every error, statement by statement (a compile's log)
         self.errors = []
@@ -186,7 +185,7 @@ class Compiler:
         for c, lanes in enumerate(comps):
             row = []
             for l, expr in enumerate(lanes):
-                if l > 0 and expr == lanes[0] and _is_uniform_atom(expr):
+                if l > 0 and expr == lanes[0]:       # the same in every lane (a uniform, a constant)
                     row.append(row[0])
                     continue
                 v = f"{name}_{c}_{l}"
@@ -367,7 +366,7 @@ class Compiler:
         if t == VOID and not allow_void:
             raise GLSLError(node, "`void' type is not allowed here")
         if self.version < 120 and t.cols > 1 and t.cols != t.rows:
-            raise GLSLError(node, f"non-square matrices require GLSL 1.20")
+            raise GLSLError(node, "non-square matrices require GLSL 1.20")
         return t
 
     def struct_type(self, node):
@@ -526,7 +525,6 @@ class Compiler:
                 e.at_link = True                    # a link error, reported without a place
                 raise e
         else:
-            off = sum(ut.size for ut, _ in layout.values())
             off = max([o + ut.size for ut, o in layout.values()], default=0)
             layout[name] = (t, off)
         self.interface.uniforms[name] = (t, off)
@@ -615,7 +613,8 @@ class Compiler:
                     other.body, other.node, other.params = fn.body, fn.node, fn.params
                 return other
         if fn.name == "main" and (fn.params or fn.ret != VOID):
-            raise GLSLError(node, "main() must return void" if fn.ret != VOID else "main() must not take any parameters")
+            raise GLSLError(node, "main() must return void" if fn.ret != VOID
+                            else "main() must not take any parameters")
         overloads.append(fn)
         return fn
 
@@ -955,7 +954,7 @@ class Compiler:
         elif t.is_vector:
             et, count = Type(t.base), t.rows
         else:
-            raise GLSLError(arg_node, f"cannot dereference non-array / non-matrix / non-vector")
+            raise GLSLError(arg_node, "cannot dereference non-array / non-matrix / non-vector")
         size = et.size
         if index.const is not None:
             k = int(index.const[0])
@@ -1039,7 +1038,7 @@ class Compiler:
             what = v.readonly or "non-lvalue"
             if what in ("uniform", "attribute", "varying", "const"):
                 raise GLSLError(node, f"assignment to read-only variable '{text(node)}'")
-            raise GLSLError(node, f"non-lvalue in assignment")
+            raise GLSLError(node, "non-lvalue in assignment")
 
     def x_update_expression(self, node):
         arg_node = node.child_by_field_name("argument")
@@ -1212,10 +1211,6 @@ def _slice(base, off, t):
 
 def _is_name(atom):
     return atom.isidentifier()
-
-
-def _is_uniform_atom(expr):
-    return expr.startswith("U[") or not any(ch.isalpha() for ch in expr.replace("math.", "").replace("e", ""))
 
 
 def _contains(node, word):

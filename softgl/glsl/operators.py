@@ -37,7 +37,7 @@ def binary(c, node, op, a, b):
     ta, tb = a.type, b.type
     if op in ARITHMETIC:
         if not (ta.is_numeric and tb.is_numeric) or ta.is_array or tb.is_array:
-            raise GLSLError(node, f"operands to arithmetic operators must be numeric")
+            raise GLSLError(node, "operands to arithmetic operators must be numeric")
         if ta.base != tb.base:
             a, b = c.balance(node, a, b, op)
             ta, tb = a.type, b.type
@@ -53,7 +53,7 @@ def binary(c, node, op, a, b):
         elif tb.is_scalar:
             t = ta
         else:
-            raise GLSLError(node, f"vector size mismatch for arithmetic operator")
+            raise GLSLError(node, "vector size mismatch for arithmetic operator")
         n = t.size
         comps, const = [], []
         for k in range(n):

@@ -17,7 +17,7 @@ import sys
 import threading
 
 import numpy as np
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from . import syntax
 from .compiler import Compiler, GLSLError, MAX_VERTEX_ATTRIBS
@@ -261,17 +261,12 @@ def _attribute_locations(attributes, bindings):
     for name in attributes:
         if name.startswith("gl_") or name in locations:
             continue
-        loc = next((k for k in range(MAX_VERTEX_ATTRIBS) if k not in used and (k or not attributes_alias(name))),
-                   None)
+        loc = next((k for k in range(MAX_VERTEX_ATTRIBS) if k not in used), None)
         if loc is None:
             raise LinkError("error: too many vertex attributes")
         locations[name] = loc
         used.add(loc)
     return locations
-
-
-def attributes_alias(name):
-    return False
 
 
 HEADER = """\
@@ -318,8 +313,9 @@ def _source(vert, frag, var_columns):
     lines += ["", "", "@cfunc(FRAGMENT_SIGNATURE, cache=True, error_model=\"numpy\")",
               "def fragment_shader(IN_p, in_width, FC_p, front_facing, U_p, n_uniforms, TX_p, n_texels, TL_p, "
               "n_levels, TUI_p, TUF_p, OUT_p):",
-              "    IN = carray(IN_p, (4, in_width))", "    FCS = carray(FC_p, (4, 4))", "    OUT = carray(OUT_p, (4, 6))",
-              "    IN0, IN1, IN2, IN3 = IN[0], IN[1], IN[2], IN[3]", "    FC0, FC1, FC2, FC3 = FCS[0], FCS[1], FCS[2], FCS[3]",
+              "    IN = carray(IN_p, (4, in_width))", "    FCS = carray(FC_p, (4, 4))",
+              "    OUT = carray(OUT_p, (4, 6))", "    IN0, IN1, IN2, IN3 = IN[0], IN[1], IN[2], IN[3]",
+              "    FC0, FC1, FC2, FC3 = FCS[0], FCS[1], FCS[2], FCS[3]",
               "    FF = front_facing != 0", _ARRAYS]
     lines += frag.prologue.lines + frag.code.lines
     fouts = frag.interface.outputs

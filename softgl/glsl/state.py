@@ -24,7 +24,6 @@ def _inverse(m):
 
 
 def _matrices(name, m):
-    base = name[:-len("Matrix")] if name.endswith("Matrix") else name
     return {f"{name}": m, f"{name}Inverse": _inverse(m), f"{name}Transpose": m.T,
             f"{name}InverseTranspose": _inverse(m).T}
 

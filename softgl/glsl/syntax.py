@@ -44,7 +44,6 @@ def parse(text):
     text = _CONST_IN.sub(lambda m: " " * (len("const") + len(m.group(1))) + m.group(2), text)
     tree = tree_sitter.Parser(LANGUAGE).parse(text.encode("utf-8", "replace"))
     if not any(c.type != "comment" for c in tree.root_node.named_children) and not tree.root_node.has_error:
-        last = text.rstrip("\n").count("\n")
         raise SyntaxProblem(0, 1, "syntax error, unexpected end of file")
     bad = _first_error(tree.root_node)
     if bad is not None:

@@ -3,7 +3,8 @@ bad names, objects of the wrong kind, unlinked programs, uniforms of the wrong t
 bad attribute indices."""
 from . import shader_programs as programs
 
-VS = "attribute vec3 tangent;\nuniform vec3 v3;\nvoid main() { gl_Position = ftransform() + vec4(tangent + v3, 0.0); }\n"
+VS = ("attribute vec3 tangent;\nuniform vec3 v3;\n"
+      "void main() { gl_Position = ftransform() + vec4(tangent + v3, 0.0); }\n")
 FS = ("uniform float f;\nuniform int i;\nuniform float fa[3];\nuniform mat3 m;\nuniform sampler2D s;\n"
       "void main() { gl_FragColor = vec4(f + float(i) + fa[2] + m[1][1]) + texture2D(s, vec2(0.5)); }\n")
 
