@@ -173,6 +173,6 @@ FIGURES = [
            expressive_in_glsl, 480, 240, labels=("toon, discard outlines", "Gooch")),
     Figure("glsl_procedural", SECTION,
            "Procedural textures, computed per fragment with no image: the Orange Book's bricks (fract, step, mix "
-           "on the texture coordinates) and wood rings antialiased by fwidth, the derivative the 2x2 pixel quad "
-           "gives.", procedural_in_glsl, 480, 240, labels=("bricks", "rings with fwidth")),
+           "on the model's x and y, seen through the sphere) and wood rings antialiased by fwidth, the "
+           "derivative the 2x2 pixel quad gives.", procedural_in_glsl, 480, 240, labels=("bricks", "rings with fwidth")),
 ]
