@@ -165,7 +165,9 @@ def _shade_band_once(fragment, ylo, yhi, first, end, items, ids, win, fix, var, 
     if bx0 > bx1:
         return
     last = np.int64(-1)
-    tri = _triangle(0, win, fix, tris, height, ist, fst)
+    # set up on each owner's first quad; until then a placeholder of the same types
+    i0, z0 = np.int64(0), np.float32(0.0)
+    tri = (tris[0, 0], tris[0, 1], tris[0, 2], i0, i0, i0, i0, i0, i0, 0.0, 0.0, 0.0, 0.0, z0, z0, z0, z0, i0)
     for qy in range(by0 & ~1, by1 + 1, 2):
         for qx in range(bx0 & ~1, bx1 + 1, 2):
             for lane in range(4):
@@ -296,12 +298,16 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
         _vertex_kernel(linked.vertex, attr, uniforms, tx, tl, tui, tuf, clip, var)
         if upside_down:
             clip[:, 1] = -clip[:, 1]
-    # clipping and the viewport as for any draw, from the shader's clip coordinates
-    identity = dataclasses.replace(geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4),
-                                   user_planes=np.zeros((0, 4)))
+    # clipping and the viewport as for any draw, from the shader's clip coordinates; the user's
+    # clip planes (eye space) against gl_ClipVertex where the shader writes it
+    planes, p_eye = np.zeros((0, 4)), clip
+    if linked.clip_vertex_column is not None and len(geometry.user_planes):
+        planes = geometry.user_planes
+        p_eye = np.ascontiguousarray(var[:, linked.clip_vertex_column:linked.clip_vertex_column + 4])
+    identity = dataclasses.replace(geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4), user_planes=planes)
     as_clip = dataclasses.replace(call, positions=clip)
     with stage("clipping"):
-        clipped = _assemble_and_clip(as_clip, identity, clip, clip, var, fb.height)
+        clipped = _assemble_and_clip(as_clip, identity, p_eye, clip, var, fb.height)
     if clipped is None:
         return
     kind, win, var, prims, prov, extra, _, _ = clipped
@@ -400,7 +406,9 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, frag
     nchunks = CHUNKS_PER_THREAD * get_num_threads()
     tx, tl, tui, tuf = textures
     with stage("raster"):
-        _raster_kernel(fragment, win, fix, np.ascontiguousarray(var), tris, start, items, ist, fst, cover_ist, fb.color,
+        # contiguous, whatever clipping left: one version of the kernel for every draw
+        win, var, tris = (np.ascontiguousarray(a) for a in (win, var, tris))
+        _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, fb.color,
                        fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down),
                        swaps, bool(once))
 

@@ -132,6 +132,7 @@ class Linked:
     point_coord_column: int = None   # of gl_PointCoord, when the fragment shader reads it
     two_side: object = None          # (k, 3) int64: front column, back column, width (two-sided colour)
     discards: bool = False           # the fragment shader may discard
+    clip_vertex_column: int = None   # of gl_ClipVertex, when the vertex shader writes it (user clip planes)
 
 
 def _leaves(name, t, offset, out):
@@ -202,6 +203,11 @@ def link(vertex_units, fragment_units, bindings=None):
             raise LinkError(f"error: vertex shader output `{name}' declared as type `{out.type}', but fragment "
                             f"shader input declared as type `{t}'")
     var_width = max(frag.interface.input_width, 1)
+    clip_vertex_column = None
+    if "gl_ClipVertex" in vert.interface.written:
+        clip_vertex_column = var_width
+        var_columns["gl_ClipVertex"] = var_width
+        var_width += 4
     point_size_column = None
     if "gl_PointSize" in vert.interface.outputs:
         point_size_column = var_width
@@ -236,7 +242,8 @@ def link(vertex_units, fragment_units, bindings=None):
                     var_width, samplers, "gl_FragDepth" in frag.interface.written, source=source,
                     point_size_column=point_size_column,
                     point_coord_column=point_coord[1] if point_coord is not None else None,
-                    two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards)
+                    two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards,
+                    clip_vertex_column=clip_vertex_column)
     try:
         linked.module = _load(source)
         linked.vertex, linked.fragment = linked.module.vertex_shader, linked.module.fragment_shader

@@ -4,7 +4,7 @@ The grammar is C's with GLSL's keywords; :func:`parse` returns its tree and the 
 syntax error as Mesa words it (``syntax error, unexpected ...``), with the line and column
 of the preprocessed text. Two GLSL forms the grammar does not take are rewritten first,
 column for column: ``const in`` parameter qualifiers (``const`` only forbids writes) and
-nothing else yet; ``float[3] a`` declarations of GLSL 1.20 are not parsed.
+GLSL 1.20's array types in declarations (``float[3] a`` becomes ``float a[3]``).
 """
 import re
 import warnings
@@ -17,12 +17,25 @@ with warnings.catch_warnings():
     LANGUAGE = tree_sitter.Language(tree_sitter_glsl.language())
 
 _CONST_IN = re.compile(r"\bconst(\s+)(in|out|inout)\b")
+# GLSL 1.20's array types in declarations, ``float[3] a``: C's grammar takes ``float a[3]``
+_ARRAY_TYPE = re.compile(r"\b([A-Za-z_][A-Za-z0-9_]*)(\s*)\[(\s*[A-Za-z0-9_]+\s*)\](\s+)([A-Za-z_][A-Za-z0-9_]*)"
+                         r"(?=\s*[;=,)])")
+_NOT_TYPES = {"return", "else", "case"}
 
 
 class SyntaxProblem(Exception):
     def __init__(self, line, col, message):
         super().__init__(message)
         self.line, self.col, self.message = line, col, message
+
+
+def _array_declarator(m):
+    """``T[n] name`` as ``T name[n]``, the same length, so later columns stay where they were."""
+    type_name, space, size, gap, name = m.groups()
+    if type_name in _NOT_TYPES:
+        return m.group(0)
+    moved = f"{type_name}{space}{gap}{name}[{size}]"
+    return moved + " " * (len(m.group(0)) - len(moved))
 
 
 def _first_error(node):
@@ -42,6 +55,7 @@ def parse(text):
     """The tree of preprocessed GLSL ``text``; raises :class:`SyntaxProblem` (0-based line,
     1-based column) at its first syntax error."""
     text = _CONST_IN.sub(lambda m: " " * (len("const") + len(m.group(1))) + m.group(2), text)
+    text = _ARRAY_TYPE.sub(_array_declarator, text)
     tree = tree_sitter.Parser(LANGUAGE).parse(text.encode("utf-8", "replace"))
     if not any(c.type != "comment" for c in tree.root_node.named_children) and not tree.root_node.has_error:
         raise SyntaxProblem(0, 1, "syntax error, unexpected end of file")

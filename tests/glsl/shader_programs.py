@@ -934,3 +934,51 @@ def two_sided_colour(GL):
     GL.glEnd()
     GL.glDisable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
     GL.glUseProgram(0)
+
+
+ARRAY_TYPES_FS = """#version 120
+uniform vec2[2] offsets;
+struct Band { float edge; vec3 colour; };
+void main() {
+    float[3] w = float[3](0.2, 0.5, 0.3);
+    Band[2] bands;
+    bands[0] = Band(0.4, vec3(0.9, 0.3, 0.2));
+    bands[1] = Band(0.7, vec3(0.2, 0.6, 0.9));
+    float x = (gl_FragCoord.x - 0.5) / 95.0 + offsets[1].x;
+    vec3 c = vec3(w[0] + w.length() * 0.1);
+    for (int i = 0; i < 2; i++)
+        if (x > bands[i].edge) c = bands[i].colour * w[i + 1] * 2.0;
+    gl_FragColor = vec4(c, 1.0);
+}
+"""
+
+
+def array_types(GL):
+    """GLSL 1.20's array types (``float[3] w``), array constructors, .length(), arrays of structs."""
+    GL.glClearColor(0, 0, 0, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    prog = build(GL, None, ARRAY_TYPES_FS)
+    GL.glUniform2fv(GL.glGetUniformLocation(prog, "offsets"), 2, [0.0, 0.0, 0.05, 0.0])
+    _screen_quad(GL)
+    GL.glUseProgram(0)
+
+
+CLIP_VERTEX_VS = """
+void main() {
+    gl_ClipVertex = gl_ModelViewMatrix * gl_Vertex;
+    gl_FrontColor = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+
+
+def clip_vertex(GL):
+    """User clip planes against gl_ClipVertex."""
+    lit_scene(GL)
+    GL.glClipPlane(GL.GL_CLIP_PLANE0, (1.0, 0.3, 0.0, 0.1))
+    GL.glEnable(GL.GL_CLIP_PLANE0)
+    build(GL, CLIP_VERTEX_VS, PASS_FS)
+    GL.glColor3f(0.8, 0.6, 0.2)
+    sphere(GL)
+    GL.glUseProgram(0)
+    GL.glDisable(GL.GL_CLIP_PLANE0)

@@ -8,7 +8,8 @@ from ..conftest import assert_images_match, render_softgl
 
 PROGRAMS = ["gouraud", "phong", "toon", "blinn_phong", "cook_torrance", "gooch", "brick", "normal_map",
             "multitexture", "cube_reflection", "shadow_map", "blur", "derivatives", "frag_depth", "facing_and_coord",
-            "fixed_function_in_glsl", "attribute_arrays", "points_and_lines", "two_sided_colour"]
+            "fixed_function_in_glsl", "attribute_arrays", "points_and_lines", "two_sided_colour", "array_types",
+            "clip_vertex"]
 
 
 @pytest.mark.parametrize("name", PROGRAMS)
