@@ -413,28 +413,27 @@ def glGetAttachedShaders(c, program, *rest):
     return [] if p is None else list(p.shaders)
 
 
-@glfunc(listable=False)
-def glGetActiveUniform(c, program, index, *rest):
+def _active(c, program, index, listing):
+    """Entry ``index`` of a program's ``listing`` (active uniforms or attributes) as PyOpenGL
+    returns it, ``(name bytes, size, GL type)``."""
     p = _program(c, program)
     if p is None:
         return None
-    uniforms = _active_uniforms(p)
-    if _name(index) is None or not 0 <= int(index) < len(uniforms):
+    entries = listing(p)
+    if _name(index) is None or not 0 <= int(index) < len(entries):
         return invalid_value(c)
-    name, size, gl_type = uniforms[int(index)]
+    name, size, gl_type = entries[int(index)]
     return name.encode(), size, gl_type
+
+
+@glfunc(listable=False)
+def glGetActiveUniform(c, program, index, *rest):
+    return _active(c, program, index, _active_uniforms)
 
 
 @glfunc(listable=False)
 def glGetActiveAttrib(c, program, index, *rest):
-    p = _program(c, program)
-    if p is None:
-        return None
-    attributes = _active_attributes(p)
-    if _name(index) is None or not 0 <= int(index) < len(attributes):
-        return invalid_value(c)
-    name, size, gl_type = attributes[int(index)]
-    return name.encode(), size, gl_type
+    return _active(c, program, index, _active_attributes)
 
 
 @glfunc(listable=False)

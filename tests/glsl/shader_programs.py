@@ -597,6 +597,16 @@ def _colour_target(GL, width, height):
     return fbo, tex
 
 
+def _flat_view(GL, grey=0.0):
+    """Clear the colour buffer to ``grey`` and draw in normalised device coordinates."""
+    GL.glClearColor(grey, grey, grey, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+
+
 def _screen_quad(GL):
     GL.glMatrixMode(GL.GL_PROJECTION)
     GL.glLoadIdentity()
@@ -869,12 +879,7 @@ void main() {
 
 def points_and_lines(GL):
     """Points sized by gl_PointSize, round through gl_PointCoord, and lines, with a program."""
-    GL.glClearColor(0.1, 0.1, 0.1, 1)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
+    _flat_view(GL, 0.1)
     GL.glEnable(GL.GL_VERTEX_PROGRAM_POINT_SIZE)
     GL.glEnable(GL.GL_POINT_SPRITE)
     prog = build(GL, POINTS_VS, POINTS_FS)
@@ -920,12 +925,7 @@ void main() {
 
 def two_sided_colour(GL):
     """GL_VERTEX_PROGRAM_TWO_SIDE: back faces get gl_BackColor as gl_Color."""
-    GL.glClearColor(0, 0, 0, 1)
-    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-    GL.glMatrixMode(GL.GL_PROJECTION)
-    GL.glLoadIdentity()
-    GL.glMatrixMode(GL.GL_MODELVIEW)
-    GL.glLoadIdentity()
+    _flat_view(GL, 0.0)
     GL.glEnable(GL.GL_VERTEX_PROGRAM_TWO_SIDE)
     build(GL, TWO_SIDE_VS, PASS_FS)
     GL.glBegin(GL.GL_TRIANGLES)
