@@ -8,6 +8,8 @@ in the same pass that draws the colour: depth, normals and ids come from there. 
 that the deferred stage shades (:func:`softgl.scene.shading.relit`) records, in place of a
 colour, what that stage reads: its base colour and its texture coordinates and tangents.
 """
+import dataclasses
+
 import numpy as np
 
 from ..core import state as cs
@@ -66,9 +68,11 @@ class Frame:
         return solid + [i for i in self.instances if i[0].material.blended]
 
     def shaded(self, item):
-        """Whether the deferred stage shades this instance's pixels."""
-        return item[0].mode == "triangles" and relit(item[0].material, self.scene) and \
-            not through_core_phong(item[0].material, self.scene)
+        """Whether the deferred stage shades this instance's pixels (not a GLSL material's:
+        its fragment shader does)."""
+        material = item[0].material
+        return item[0].mode == "triangles" and material.fragment_shader is None and relit(material, self.scene) and \
+            not through_core_phong(material, self.scene)
 
     def geometry(self, world, material):
         return Geometry(eye_from_object=self.eye_from_world @ world, clip_from_eye=self.clip_from_eye,
@@ -129,7 +133,25 @@ class Frame:
         call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals, colors=colors,
                         material_index=np.zeros(len(mesh.positions), np.int32), elements=indices.ravel(),
                         texcoords=coords, attributes=_attributes(mesh) if shaded else None)
+        if material.fragment_shader is not None and raster.gbuffer != cs.GB_ONLY:
+            self._draw_with_shader(fb, gbuffer, call, geometry, raster, lighting, units, world, mesh)
+            return
         draw(fb, call, geometry, lighting, raster, units, gbuffer)
+
+    def _draw_with_shader(self, fb, gbuffer, call, geometry, raster, lighting, units, world, mesh):
+        """A GLSL material's draw: its visible points into the G-buffer first (the outputs read
+        them), against a copy of the depth buffer, then its program's colours into ``fb``."""
+        from ..core.framebuffer import Framebuffer
+        from ..core.texture import pack_units
+        from . import programs
+        record = Framebuffer(fb.width, fb.height)
+        record.depth[...] = fb.depth
+        gb_raster = dataclasses.replace(raster, gbuffer=cs.GB_ONLY, blend=False, depth_write=True)
+        draw(record, call, geometry, dataclasses.replace(lighting, enabled=False), gb_raster, units, gbuffer)
+        # the shader reads the mesh's own texture coordinates (gl_MultiTexCoord0), textured or not
+        if mesh.texcoords is not None:
+            call = dataclasses.replace(call, texcoords=[_texcoords4(mesh)])
+        programs.draw(fb, call, geometry, raster, self, world, mesh.material, pack_units(list(units))[:4])
 
 
 def _separate_specular(material):

@@ -56,6 +56,17 @@ parameter                  default               meaning
 ``bump_scale``             1                     height scale of ``bump_texture``
 ``metallic``,              None                  glTF metallic-roughness factors, kept from
 ``roughness``                                    the file (the Phong colours are derived)
+``fragment_shader``        None                  GLSL 1.10/1.20 fragment shader source in place
+                                                 of the lighting: it reads the varyings
+                                                 ``position``, ``normal`` (eye space, vec3),
+                                                 ``uv`` (vec2) and ``color`` (vec4) it declares,
+                                                 GL's built-in state (``gl_LightSource[]`` are
+                                                 the scene's lights, ``gl_FrontMaterial`` this
+                                                 material) and writes ``gl_FragColor``; checked
+                                                 when set (a bad source is a ValueError with
+                                                 the compiler's log)
+``uniforms``               {}                    the shader's uniforms: name -> number or
+                                                 sequence (``"base": (0.9, 0.5, 0.2)``)
 =========================  ====================  =============================================
 """
 import math
@@ -100,7 +111,7 @@ class Material:
               "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
               "model", "sigma", "minnaert_k", "distribution", "wrap", "scatter_color", "toon_bands", "outline",
               "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale", "reflection", "ior",
-              *TEX_COUNT)
+              "fragment_shader", "uniforms", *TEX_COUNT)
 
     def __init__(self, color=None, **params):
         self.name = None
@@ -125,6 +136,7 @@ class Material:
         self.gooch_alpha, self.gooch_beta = 0.2, 0.6
         self.normal_scale = 1.0
         self.reflection, self.ior = 0.0, None
+        self.fragment_shader, self.uniforms = None, {}
         for slot in TEX_COUNT:
             setattr(self, slot, None)
         if color is not None:
@@ -148,6 +160,24 @@ class Material:
 
     @staticmethod
     def _checked(key, value):
+        if key == "fragment_shader":
+            if value is None:
+                return None
+            if not isinstance(value, str):
+                raise ValueError(f"material fragment_shader must be GLSL source (a str), got {type(value).__name__}")
+            from .programs import check_fragment_shader
+            check_fragment_shader(value)
+            return value
+        if key == "uniforms":
+            if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+                raise ValueError(f"material uniforms must be a dict of names to numbers or sequences, got {value!r}")
+            out = {}
+            for k, v in value.items():
+                arr = np.asarray(v, np.float64).ravel() if not isinstance(v, (str, bytes)) else None
+                if arr is None or not np.isfinite(arr).all() or arr.size == 0:
+                    raise ValueError(f"material uniform {k!r} must be a finite number or sequence, got {v!r}")
+                out[k] = arr
+            return out
         if key in ("ambient", "diffuse", "specular", "emission", "scatter_color", "outline_color", "gooch_warm",
                    "gooch_cool"):
             return _rgba(value, f"material {key}")

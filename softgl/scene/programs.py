@@ -1,0 +1,111 @@
+"""Materials with a GLSL fragment shader (``Material(fragment_shader=...)``): the program that
+draws them, through the same shader seam as the GL facade's programs.
+
+The vertex stage is :data:`VERTEX`: it hands the fragment shader the eye-space ``position``
+and ``normal``, the texture coordinates ``uv`` and the vertex ``color``, whichever it
+declares. GL's built-in state comes from the frame: the camera's matrices, the scene's
+lights (``gl_LightSource[0..7]``, eye space), the material's colours as
+``gl_FrontMaterial`` and the light products.
+"""
+import math
+from types import SimpleNamespace
+
+import numpy as np
+
+from ..core.lighting import (L_AMBIENT, L_DIFFUSE, L_SPECULAR, L_POSITION, L_SPOT_DIRECTION, L_SPOT_EXPONENT,
+                             L_SPOT_COS_CUTOFF, L_CONSTANT_ATTENUATION, L_SPOT)
+from ..glsl import program as glsl_program
+from ..glsl.state import fill
+
+VERTEX = """
+varying vec3 position;
+varying vec3 normal;
+varying vec2 uv;
+varying vec4 color;
+void main() {
+    position = vec3(gl_ModelViewMatrix * gl_Vertex);
+    normal = gl_NormalMatrix * gl_Normal;
+    uv = gl_MultiTexCoord0.st;
+    color = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+MAX_LIGHTS = 8
+_PROGRAMS = {}
+
+
+def check_fragment_shader(source):
+    """Compile ``source`` as a fragment shader; a ValueError with the compiler's log if it fails."""
+    unit, log = glsl_program.compile_shader("fragment", source)
+    if unit is None:
+        raise ValueError(f"material fragment_shader does not compile:\n{log.rstrip()}")
+    return unit
+
+
+def program_for(source):
+    """The linked program of the standard vertex stage and fragment shader ``source`` (cached)."""
+    linked = _PROGRAMS.get(source)
+    if linked is None:
+        vertex, log = glsl_program.compile_shader("vertex", VERTEX)
+        try:
+            linked = glsl_program.link([vertex], [check_fragment_shader(source)])
+        except glsl_program.LinkError as e:
+            raise ValueError(f"material fragment_shader does not link:\n{e}") from None
+        _PROGRAMS[source] = linked
+    return linked
+
+
+def _light(row):
+    """A packed eye-space light (:func:`softgl.core.lighting.pack_light`) as glLight's parameters."""
+    cutoff = math.degrees(math.acos(min(max(row[L_SPOT_COS_CUTOFF], -1.0), 1.0))) if row[L_SPOT] else 180.0
+    return SimpleNamespace(ambient=row[L_AMBIENT:L_AMBIENT + 4], diffuse=row[L_DIFFUSE:L_DIFFUSE + 4],
+                           specular=row[L_SPECULAR:L_SPECULAR + 4], position=row[L_POSITION:L_POSITION + 4],
+                           spot_direction=row[L_SPOT_DIRECTION:L_SPOT_DIRECTION + 3],
+                           spot_exponent=row[L_SPOT_EXPONENT], spot_cutoff=cutoff,
+                           attenuation=row[L_CONSTANT_ATTENUATION:L_CONSTANT_ATTENUATION + 3])
+
+
+_DARK = SimpleNamespace(ambient=np.array([0.0, 0, 0, 1]), diffuse=np.array([0.0, 0, 0, 1]),
+                        specular=np.array([0.0, 0, 0, 1]), position=np.array([0.0, 0, 1, 0]),
+                        spot_direction=np.array([0.0, 0, -1]), spot_exponent=0.0, spot_cutoff=180.0,
+                        attenuation=np.array([1.0, 0, 0]))
+
+
+def frame_state(frame, world, material):
+    """The GL state :func:`softgl.glsl.state.state_values` reads, from a frame, an instance's
+    world transform and its material."""
+    unit = SimpleNamespace(env=SimpleNamespace(color=np.zeros(4)), eye_planes=np.zeros((4, 4)),
+                           object_planes=np.zeros((4, 4)))
+    lights = [_light(row) for row in frame.lights[:MAX_LIGHTS]]
+    fog = frame.scene.fog
+    return SimpleNamespace(
+        modelview=frame.eye_from_world @ world, projection=frame.clip_from_eye,
+        texture_stacks=[[np.eye(4)]] * 8, depth_range=(0.0, 1.0), clip_planes=[np.zeros(4)] * 6,
+        point_size=1.0, point_size_min=0.0, point_size_max=255.0, point_fade_threshold=1.0,
+        point_attenuation=(1.0, 0.0, 0.0), material=material.gl_rows(),
+        lights=lights + [_DARK] * (MAX_LIGHTS - len(lights)),
+        scene_ambient=np.asarray(frame.ambient, np.float64), units=[unit] * 8,
+        fog_color=np.asarray(fog.color if fog else np.zeros(4), np.float64),
+        fog_density=fog.density if fog else 1.0, fog_start=fog.start if fog else 0.0, fog_end=fog.end if fog else 1.0)
+
+
+def draw(fb, call, geometry, raster, frame, world, material, textures):
+    """Draw ``call`` with the material's program into ``fb``."""
+    from ..core.programmable import draw_program
+    linked = program_for(material.fragment_shader)
+    uniforms = uniform_values(linked, material, frame_state(frame, world, material))
+    draw_program(fb, call, geometry, raster, linked, uniforms, textures, {})
+
+
+def uniform_values(linked, material, state):
+    """The program's uniform array: GL's state, then the material's ``uniforms`` by name (a
+    name the shader does not read is left out; a wrong size is an error naming it)."""
+    values = fill(state, linked, np.zeros(max(linked.uniform_width, 1)))
+    for name, value in material.uniforms.items():
+        if name not in linked.uniforms:
+            continue
+        t, off = linked.uniforms[name]
+        if value.size != t.size:
+            raise ValueError(f"material uniform {name!r} has {value.size} values; the shader's {t} takes {t.size}")
+        values[off:off + t.size] = value.astype(np.float32)
+    return values
