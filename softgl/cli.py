@@ -32,6 +32,7 @@ The camera, background and lights of ``render`` and ``turntable``:
   ``render.ambient``, else GL's 0.2) stays in every mode.
 """
 import argparse
+import os
 import sys
 import warnings
 from pathlib import Path
@@ -437,6 +438,12 @@ def _view(args):
             raise UsageError(f"--allow-host: {e}") from None
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     session = Session(scene, source=args.input, width=width, height=height)     # named relative to the cwd
+    if args.shader is not None:
+        from .viewer.shader_watch import ShaderWatch
+        if not os.path.isfile(args.shader):
+            raise UsageError(f"--shader {args.shader}: no such file")
+        session.shader = ShaderWatch(args.shader)
+        session.shader.poll(scene)
     serve(SceneApp(session), host=args.host, port=args.port, open_browser=not args.no_browser,
           allow_remote=args.allow_remote, allow_hosts=args.allow_host or ())
     return 0
@@ -594,6 +601,9 @@ def parser():
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    v.add_argument("--shader", metavar="FILE.frag", default=None,
+                   help="a GLSL fragment shader for every material, compiled again when the file changes "
+                        "(its log in the page)")
     _allow_option(v)
     v.set_defaults(run=_view)
     i = sub.add_parser("info", help="describe a model or scene: counts, bounds, materials, lights",

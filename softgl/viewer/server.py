@@ -242,6 +242,7 @@ class SceneApp:
     def frame(self, query):
         w = int(query.get("w", [self.session.width])[0])
         h = int(query.get("h", [self.session.height])[0])
+        self.poll_shader()
         with self.slots["small" if w * h <= SMALL_FRAME else "large"], self.state.read():
             t = time.perf_counter()
             img = self.session.frame(w, h)
@@ -259,6 +260,20 @@ class SceneApp:
     def scene_json(self):
         with self.state.read():
             return self.session.scene_file()
+
+    def poll_shader(self):
+        """Recompile the watched shader file if it changed (``softgl view --shader``)."""
+        watch = getattr(self.session, "shader", None)
+        if watch is not None:
+            with self.state.write():
+                watch.poll(self.session.scene)
+
+    def shader_json(self):
+        """The watched shader's path, log and version, or ``{"watching": false}``."""
+        self.poll_shader()
+        watch = getattr(self.session, "shader", None)
+        with self.state.read():
+            return watch.status() if watch is not None else {"watching": False}
 
     def input(self, message):
         """Apply ``message`` whole or not at all (a ``BadRequest``/``ValueError`` says why)."""
@@ -459,6 +474,8 @@ def make_handler(app):
                     self._send(200, png, "image/png", {"X-Frame-Ms": f"{ms:.1f}"})
                 elif url.path == "/params.json":
                     self._send(200, app.params())
+                elif url.path == "/shader.json":
+                    self._send(200, app.shader_json() if hasattr(app, "shader_json") else {"watching": False})
                 elif url.path == "/scene.json":
                     self._send(200, app.scene_json(), headers={"Content-Disposition": "attachment; filename=scene.json"})
                 else:

@@ -88,6 +88,7 @@ class Session:
         self.yaw = math.degrees(math.atan2(offset[0], offset[2]))
         self.pitch = math.degrees(math.asin(max(-1.0, min(1.0, offset[1] / self.distance))))
         self.overrides = {}            # material keys changed, for the saved scene file
+        self.shader = None             # a ShaderWatch: softgl view --shader FILE
         self.last_frame_ms = 0.0
         self._place_camera()
 

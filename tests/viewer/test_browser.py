@@ -186,3 +186,44 @@ def test_a_glut_menu_opens_on_its_button_and_picks(browser):
         page.close()
         srv.shutdown()
         srv.server_close()
+
+
+RED = "void main() { gl_FragColor = vec4(0.9, 0.1, 0.1, 1.0); }\n"
+GREEN = "void main() { gl_FragColor = vec4(0.1, 0.9, 0.1, 1.0); }\n"
+
+
+def test_a_watched_shader_file_reloads_with_its_log_in_the_page(browser, tmp_path):
+    """softgl view --shader: editing the file recompiles it; the picture follows a shader that
+    compiles, the page shows the compiler's log of one that does not (the last good one stays)."""
+    import os
+    from softgl.viewer.shader_watch import ShaderWatch
+    path = tmp_path / "toon.frag"
+    path.write_text(RED)
+    session = Session(softgl.load(data_path("torus_knot.ply")), source=data_path("torus_knot.ply"),
+                      width=160, height=120)
+    session.shader = ShaderWatch(path)
+    srv = start(SceneApp(session))
+    page = browser.new_page(viewport={"width": 900, "height": 600})
+    try:
+        page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")
+        wait_for_new_frames(page, 0)
+        page.wait_for_function("document.getElementById('shader-log').textContent.includes('compiled')")
+        red = shown(page)
+        assert (np.abs(red - [230, 26, 26]).max(axis=-1) <= 2).sum() > 500
+        n = frames(page)
+        path.write_text(GREEN)
+        os.utime(path, ns=(time.time_ns() + 10**9, time.time_ns() + 10**9))    # a new mtime, whatever the clock
+        wait_for_new_frames(page, n, timeout=30)
+        assert (np.abs(shown(page) - [26, 230, 26]).max(axis=-1) <= 2).sum() > 500
+        path.write_text("void main() { gl_FragColor = vec4(colr); }\n")
+        os.utime(path, ns=(time.time_ns() + 2 * 10**9, time.time_ns() + 2 * 10**9))
+        page.wait_for_function("document.getElementById('shader-log').textContent.includes('undeclared')",
+                               timeout=30000)
+        log = page.locator("#shader-log")
+        assert "0:1(35): error: `colr' undeclared" in log.text_content()
+        assert log.get_attribute("class") == "failed"
+        assert (np.abs(shown(page) - [26, 230, 26]).max(axis=-1) <= 2).sum() > 500     # the last good shader
+    finally:
+        page.close()
+        srv.shutdown()
+        srv.server_close()

@@ -273,3 +273,19 @@ def test_a_post_asking_connection_close_is_closed_once_answered(srv, message):
         while chunk := sock.recv(65536):         # ends at the server's close; a timeout fails the test
             reply += chunk
     assert reply.split(b" ", 2)[1] in (b"200", b"400")
+
+
+def test_view_shader_must_be_a_file(capsys, tmp_path):
+    assert main(["view", data_path("brick_cube.obj"), "--shader", str(tmp_path / "none.frag"), "--no-browser"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--shader" in err and "no such file" in err and "Traceback" not in err
+
+
+def test_shader_json_says_when_nothing_is_watched(app):
+    server = start(app)
+    try:
+        status, body = request(server, "GET", "/shader.json")[:2]
+        assert status == 200 and b'"watching": false' in body
+    finally:
+        server.shutdown()
+        server.server_close()
