@@ -133,6 +133,7 @@ class Linked:
     two_side: object = None          # (k, 3) int64: front column, back column, width (two-sided colour)
     discards: bool = False           # the fragment shader may discard
     clip_vertex_column: int = None   # of gl_ClipVertex, when the vertex shader writes it (user clip planes)
+    fragment_inputs: dict = None     # the fragment shader's inputs: name -> varying column
 
 
 def _leaves(name, t, offset, out):
@@ -243,7 +244,8 @@ def link(vertex_units, fragment_units, bindings=None):
                     point_size_column=point_size_column,
                     point_coord_column=point_coord[1] if point_coord is not None else None,
                     two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards,
-                    clip_vertex_column=clip_vertex_column)
+                    clip_vertex_column=clip_vertex_column,
+                    fragment_inputs={name: col for name, (t, col) in frag.interface.inputs.items()})
     try:
         linked.module = _load(source)
         linked.vertex, linked.fragment = linked.module.vertex_shader, linked.module.fragment_shader

@@ -71,7 +71,7 @@ class Frame:
         """Whether the deferred stage shades this instance's pixels (not a GLSL material's:
         its fragment shader does)."""
         material = item[0].material
-        return item[0].mode == "triangles" and material.fragment_shader is None and relit(material, self.scene) and \
+        return item[0].mode == "triangles" and not material.programmed and relit(material, self.scene) and \
             not through_core_phong(material, self.scene)
 
     def geometry(self, world, material):
@@ -133,7 +133,7 @@ class Frame:
         call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals, colors=colors,
                         material_index=np.zeros(len(mesh.positions), np.int32), elements=indices.ravel(),
                         texcoords=coords, attributes=_attributes(mesh) if shaded else None)
-        if material.fragment_shader is not None and raster.gbuffer != cs.GB_ONLY:
+        if material.programmed and raster.gbuffer != cs.GB_ONLY:
             self._draw_with_shader(fb, gbuffer, call, geometry, raster, lighting, units, world, mesh)
             return
         draw(fb, call, geometry, lighting, raster, units, gbuffer)

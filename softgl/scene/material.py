@@ -67,6 +67,11 @@ parameter                  default               meaning
                                                  the compiler's log)
 ``uniforms``               {}                    the shader's uniforms: name -> number or
                                                  sequence (``"base": (0.9, 0.5, 0.2)``)
+``fragment_function``      None                  a Python function in place of the shader,
+                                                 compiled by Numba: ``f(position, normal, uv,
+                                                 color, lights) -> (r, g, b, a)``, tuples of
+                                                 floats (eye space) and the scene's lights as
+                                                 :func:`softgl.core.lighting.pack_light` rows
 =========================  ====================  =============================================
 """
 import math
@@ -110,8 +115,8 @@ class Material:
     FIELDS = ("name", "ambient", "diffuse", "specular", "emission", "shininess", "alpha", "alpha_mode",
               "alpha_cutoff", "double_sided", "shading", "lit", "bump_scale", "metallic", "roughness",
               "model", "sigma", "minnaert_k", "distribution", "wrap", "scatter_color", "toon_bands", "outline",
-              "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale", "reflection", "ior",
-              "fragment_shader", "uniforms", *TEX_COUNT)
+              "outline_color", "gooch_warm", "gooch_cool", "gooch_alpha", "gooch_beta", "normal_scale", "reflection",
+              "ior", "fragment_shader", "uniforms", "fragment_function", *TEX_COUNT)
 
     def __init__(self, color=None, **params):
         self.name = None
@@ -136,7 +141,7 @@ class Material:
         self.gooch_alpha, self.gooch_beta = 0.2, 0.6
         self.normal_scale = 1.0
         self.reflection, self.ior = 0.0, None
-        self.fragment_shader, self.uniforms = None, {}
+        self.fragment_shader, self.uniforms, self.fragment_function = None, {}, None
         for slot in TEX_COUNT:
             setattr(self, slot, None)
         if color is not None:
@@ -167,6 +172,10 @@ class Material:
                 raise ValueError(f"material fragment_shader must be GLSL source (a str), got {type(value).__name__}")
             from .programs import check_fragment_shader
             check_fragment_shader(value)
+            return value
+        if key == "fragment_function":
+            if value is not None and not callable(value):
+                raise ValueError(f"material fragment_function must be a Python function, got {type(value).__name__}")
             return value
         if key == "uniforms":
             if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
@@ -250,6 +259,11 @@ class Material:
     @property
     def blended(self):
         return self.alpha_mode == "blend"
+
+    @property
+    def programmed(self):
+        """Whether a fragment shader or a Python shading function colours the material."""
+        return self.fragment_shader is not None or self.fragment_function is not None
 
     @property
     def per_pixel(self):

@@ -55,6 +55,70 @@ def program_for(source):
     return linked
 
 
+# a fragment shader that reads every varying of VERTEX: the layout a Python shading function gets
+CARRIER = """
+varying vec3 position;
+varying vec3 normal;
+varying vec2 uv;
+varying vec4 color;
+void main() { gl_FragColor = vec4(position + normal, 1.0) + vec4(uv, 0.0, 0.0) + color; }
+"""
+_FUNCTIONS = {}
+
+
+def function_program(function):
+    """A program whose fragment stage calls the Python ``function(position, normal, uv, color,
+    lights) -> (r, g, b, a)`` (compiled by Numba) for each fragment: ``position`` and ``normal``
+    eye-space 3-tuples, ``uv`` a 2-tuple, ``color`` a 4-tuple and ``lights`` the scene's lights
+    as :func:`softgl.core.lighting.pack_light` rows, eye space, ``(L, L_COUNT)`` float64."""
+    linked = _FUNCTIONS.get(function)
+    if linked is not None:
+        return linked
+    import dataclasses
+    from numba import carray, cfunc, njit
+    from ..core.lighting import L_COUNT
+    from ..core.programmable import FRAGMENT_SIGNATURE
+    carrier = program_for(CARRIER)
+    base = carrier.uniform_width           # the lights follow the vertex stage's built-in uniforms
+    inputs = carrier.fragment_inputs
+    pc, nc, uc, cc = (inputs[name] for name in ("position", "normal", "uv", "color"))
+    shade = njit(function)
+
+    def fragment(in_p, in_width, fc_p, front_facing, u_p, n_uniforms, tx_p, n_texels, tl_p, n_levels, tui_p, tuf_p,
+                 out_p):
+        inputs = carray(in_p, (4, in_width))
+        frag_coord = carray(fc_p, (4, 4))
+        out = carray(out_p, (4, 6))
+        u = carray(u_p, (n_uniforms,))
+        n = int(u[base])
+        lights = u[base + 1:base + 1 + n * L_COUNT].reshape((n, L_COUNT))
+        for lane in range(4):
+            v = inputs[lane]
+            r, g, b, a = shade((v[pc], v[pc + 1], v[pc + 2]), (v[nc], v[nc + 1], v[nc + 2]), (v[uc], v[uc + 1]),
+                               (v[cc], v[cc + 1], v[cc + 2], v[cc + 3]), lights)
+            out[lane, 0], out[lane, 1], out[lane, 2], out[lane, 3] = r, g, b, a
+            out[lane, 4], out[lane, 5] = frag_coord[lane, 2], 1.0
+    try:
+        compiled = cfunc(FRAGMENT_SIGNATURE, error_model="numpy")(fragment)
+    except Exception as e:              # Numba's typing errors: the function does not fit
+        raise ValueError(f"material fragment_function {getattr(function, '__name__', function)!r} does not "
+                         f"compile with Numba: {str(e).splitlines()[0] if str(e) else type(e).__name__}") from None
+    linked = dataclasses.replace(carrier, fragment=compiled, uniform_width=base + 1 + MAX_LIGHTS * L_COUNT)
+    _FUNCTIONS[function] = linked
+    return linked
+
+
+def function_uniforms(linked, state, lights):
+    """The uniform array a Python shading function's program reads: the vertex stage's built-in
+    uniforms, then the light count and the lights' rows."""
+    values = fill(state, linked, np.zeros(linked.uniform_width))
+    base = linked.uniform_width - 1 - MAX_LIGHTS * lights.shape[1]
+    lights = lights[:MAX_LIGHTS]
+    values[base] = len(lights)
+    values[base + 1:base + 1 + lights.size] = lights.ravel()
+    return values
+
+
 def _light(row):
     """A packed eye-space light (:func:`softgl.core.lighting.pack_light`) as glLight's parameters."""
     cutoff = math.degrees(math.acos(min(max(row[L_SPOT_COS_CUTOFF], -1.0), 1.0))) if row[L_SPOT] else 180.0
@@ -92,8 +156,12 @@ def frame_state(frame, world, material):
 def draw(fb, call, geometry, raster, frame, world, material, textures):
     """Draw ``call`` with the material's program into ``fb``."""
     from ..core.programmable import draw_program
-    linked = program_for(material.fragment_shader)
-    uniforms = uniform_values(linked, material, frame_state(frame, world, material))
+    if material.fragment_function is not None:
+        linked = function_program(material.fragment_function)
+        uniforms = function_uniforms(linked, frame_state(frame, world, material), frame.lights)
+    else:
+        linked = program_for(material.fragment_shader)
+        uniforms = uniform_values(linked, material, frame_state(frame, world, material))
     draw_program(fb, call, geometry, raster, linked, uniforms, textures, {})
 
 

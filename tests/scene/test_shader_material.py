@@ -81,3 +81,32 @@ def test_bad_shaders_are_value_errors_with_the_log():
     with pytest.raises(ValueError, match="does not link"):       # reads a varying the vertex stage lacks
         render(_scene(Mesh.sphere(1.0, 8, 4, material=Material(
             fragment_shader="varying vec3 other;\nvoid main() { gl_FragColor = vec4(other, 1.0); }"))), 16, 12)
+
+
+def lambert(position, normal, uv, color, lights):
+    """A Python shading function: Lambert under the first light, from its packed row."""
+    nx, ny, nz = normal
+    length = (nx * nx + ny * ny + nz * nz) ** 0.5
+    lx, ly, lz = lights[0, 12] - position[0], lights[0, 13] - position[1], lights[0, 14] - position[2]
+    ll = (lx * lx + ly * ly + lz * lz) ** 0.5
+    d = max((nx * lx + ny * ly + nz * lz) / (length * ll), 0.0)
+    return 0.8 * d, 0.3 * d, 0.2 * d, 1.0
+
+
+LAMBERT_GLSL = """
+varying vec3 position;
+varying vec3 normal;
+void main() {
+    float d = max(dot(normalize(normal), normalize(gl_LightSource[0].position.xyz - position)), 0.0);
+    gl_FragColor = vec4(vec3(0.8, 0.3, 0.2) * d, 1.0);
+}
+"""
+
+
+def test_a_python_shading_function_draws_what_the_same_glsl_draws():
+    py = render(_scene(Mesh.sphere(1.0, 32, 16, material=Material(fragment_function=lambert))), 96, 72)
+    glsl = render(_scene(Mesh.sphere(1.0, 32, 16, material=Material(fragment_shader=LAMBERT_GLSL))), 96, 72)
+    d = np.abs(py.color[..., :3].astype(int) - glsl.color[..., :3].astype(int)).max(axis=2)
+    assert d.max() <= 1 and np.ptp(py.color[..., 0]) > 100
+    with pytest.raises(ValueError, match="must be a Python function"):
+        Material(fragment_function="lambert")
