@@ -845,6 +845,24 @@ def shader_state_values(c, pname):
 EXTRA_STATE.append(shader_state_values)
 
 
+# ARB_shader_objects' own values (the others are GL 2.0's under an _ARB name)
+GL_PROGRAM_OBJECT_ARB = 0x8B40
+GL_SHADER_OBJECT_ARB = 0x8B48
+GL_OBJECT_TYPE_ARB = 0x8B4E
+GL_OBJECT_SUBTYPE_ARB = E.GL_SHADER_TYPE
+GL_OBJECT_DELETE_STATUS_ARB = E.GL_DELETE_STATUS
+GL_OBJECT_COMPILE_STATUS_ARB = E.GL_COMPILE_STATUS
+GL_OBJECT_LINK_STATUS_ARB = E.GL_LINK_STATUS
+GL_OBJECT_VALIDATE_STATUS_ARB = E.GL_VALIDATE_STATUS
+GL_OBJECT_INFO_LOG_LENGTH_ARB = E.GL_INFO_LOG_LENGTH
+GL_OBJECT_ATTACHED_OBJECTS_ARB = E.GL_ATTACHED_SHADERS
+GL_OBJECT_ACTIVE_UNIFORMS_ARB = E.GL_ACTIVE_UNIFORMS
+GL_OBJECT_ACTIVE_UNIFORM_MAX_LENGTH_ARB = E.GL_ACTIVE_UNIFORM_MAX_LENGTH
+GL_OBJECT_SHADER_SOURCE_LENGTH_ARB = E.GL_SHADER_SOURCE_LENGTH
+GL_OBJECT_ACTIVE_ATTRIBUTES_ARB = E.GL_ACTIVE_ATTRIBUTES
+GL_OBJECT_ACTIVE_ATTRIBUTE_MAX_LENGTH_ARB = E.GL_ACTIVE_ATTRIBUTE_MAX_LENGTH
+
+
 # ARB_shader_objects: one name space of "handles" for shaders and programs
 def _arb(f):
     def entry(*args):
@@ -869,6 +887,13 @@ glGetActiveAttribARB = _arb(glGetActiveAttrib)
 glGetShaderSourceARB = _arb(glGetShaderSource)
 glGetUniformfvARB = _arb(glGetUniformfv)
 glGetUniformivARB = _arb(glGetUniformiv)
+glGetAttachedObjectsARB = _arb(glGetAttachedShaders)
+glEnableVertexAttribArrayARB = _arb(glEnableVertexAttribArray)
+glDisableVertexAttribArrayARB = _arb(glDisableVertexAttribArray)
+glGetVertexAttribfvARB = _arb(glGetVertexAttribfv)
+glGetVertexAttribdvARB = _arb(glGetVertexAttribdv)
+glGetVertexAttribivARB = _arb(glGetVertexAttribiv)
+glGetVertexAttribPointervARB = _arb(glGetVertexAttribPointerv)
 for _name_ in [n for n in list(globals()) if n.startswith(("glUniform", "glVertexAttrib")) and not n.endswith("ARB")]:
     globals()[_name_ + "ARB"] = globals()[_name_]
 
@@ -888,14 +913,20 @@ def glDeleteObjectARB(c, obj):
 def glGetObjectParameterivARB(c, obj, pname, params=None):
     o = _objects(c).get(_name(obj))
     if isinstance(o, ShaderObject):
-        if pname == E.GL_OBJECT_TYPE_ARB:
-            return _result(E.GL_SHADER_OBJECT_ARB, params)
+        if pname == GL_OBJECT_TYPE_ARB:
+            return _result(GL_SHADER_OBJECT_ARB, params)
         return glGetShaderiv.impl(c, obj, pname, params)
     if isinstance(o, ProgramObject):
-        if pname == E.GL_OBJECT_TYPE_ARB:
-            return _result(E.GL_PROGRAM_OBJECT_ARB, params)
+        if pname == GL_OBJECT_TYPE_ARB:
+            return _result(GL_PROGRAM_OBJECT_ARB, params)
         return glGetProgramiv.impl(c, obj, pname, params)
     return invalid_value(c)
+
+
+@glfunc(listable=False)
+def glGetObjectParameterfvARB(c, obj, pname, params=None):
+    v = glGetObjectParameterivARB.impl(c, obj, pname)
+    return None if v is None else _result(float(v), params)
 
 
 @glfunc(listable=False)
@@ -909,10 +940,55 @@ def glGetInfoLogARB(c, obj, max_length=None, *rest):
 
 @glfunc(listable=False)
 def glGetHandleARB(c, pname):
-    if pname != E.GL_PROGRAM_OBJECT_ARB:
+    if pname != GL_PROGRAM_OBJECT_ARB:
         return invalid_enum(c)
     _objects(c)
     return c.program
 
 
-__all__ = [n for n in globals() if n.startswith("gl")]
+__all__ = [n for n in globals() if n.startswith(("gl", "GL_"))]
+
+# The names PyOpenGL's OpenGL.GL.ARB.shader_objects, vertex_shader and fragment_shader modules
+# give: these modules' own, and GL 2.0's values under their _ARB names
+_CORE_VALUES = {
+    "GL_ARB_shader_objects": ("GL_BOOL", "GL_BOOL_VEC2", "GL_BOOL_VEC3", "GL_BOOL_VEC4", "GL_FLOAT_MAT2",
+                              "GL_FLOAT_MAT3", "GL_FLOAT_MAT4", "GL_FLOAT_VEC2", "GL_FLOAT_VEC3", "GL_FLOAT_VEC4",
+                              "GL_INFO_LOG_LENGTH", "GL_INT_VEC2", "GL_INT_VEC3", "GL_INT_VEC4", "GL_SAMPLER_1D",
+                              "GL_SAMPLER_1D_SHADOW", "GL_SAMPLER_2D", "GL_SAMPLER_2D_SHADOW", "GL_SAMPLER_3D",
+                              "GL_SAMPLER_CUBE"),
+    "GL_ARB_vertex_shader": ("GL_CURRENT_VERTEX_ATTRIB", "GL_FLOAT_MAT2", "GL_FLOAT_MAT3", "GL_FLOAT_MAT4",
+                             "GL_FLOAT_VEC2", "GL_FLOAT_VEC3", "GL_FLOAT_VEC4", "GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS",
+                             "GL_MAX_TEXTURE_COORDS", "GL_MAX_TEXTURE_IMAGE_UNITS", "GL_MAX_VARYING_FLOATS",
+                             "GL_MAX_VERTEX_ATTRIBS", "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS",
+                             "GL_MAX_VERTEX_UNIFORM_COMPONENTS", "GL_VERTEX_ATTRIB_ARRAY_ENABLED",
+                             "GL_VERTEX_ATTRIB_ARRAY_NORMALIZED", "GL_VERTEX_ATTRIB_ARRAY_POINTER",
+                             "GL_VERTEX_ATTRIB_ARRAY_SIZE", "GL_VERTEX_ATTRIB_ARRAY_STRIDE",
+                             "GL_VERTEX_ATTRIB_ARRAY_TYPE", "GL_VERTEX_PROGRAM_POINT_SIZE",
+                             "GL_VERTEX_PROGRAM_TWO_SIDE", "GL_VERTEX_SHADER"),
+    "GL_ARB_fragment_shader": ("GL_FRAGMENT_SHADER", "GL_FRAGMENT_SHADER_DERIVATIVE_HINT",
+                               "GL_MAX_FRAGMENT_UNIFORM_COMPONENTS"),
+}
+for _names in _CORE_VALUES.values():
+    for _core in _names:
+        globals()[_core + "_ARB"] = getattr(E, _core)
+        __all__.append(_core + "_ARB")
+
+
+def arb_module_names(extension):
+    """The names of PyOpenGL's module for ``extension`` (one of :data:`_CORE_VALUES`), or ()."""
+    if extension not in _CORE_VALUES:
+        return ()
+    own = [n for n in __all__ if n.endswith("ARB")]
+    if extension == "GL_ARB_shader_objects":
+        return [n for n in own if not n.startswith(("glVertexAttrib", "glGetVertexAttrib", "glBindAttrib",
+                                                     "glGetAttrib", "glGetActiveAttrib", "glEnableVertexAttrib",
+                                                     "glDisableVertexAttrib"))
+                and (n.startswith("gl") or n.startswith(("GL_OBJECT", "GL_PROGRAM_OBJECT", "GL_SHADER_OBJECT"))
+                     or n[:-4] in _CORE_VALUES[extension])]
+    if extension == "GL_ARB_vertex_shader":
+        return [n for n in own if n.startswith(("glVertexAttrib", "glGetVertexAttrib", "glBindAttribLocation",
+                                                "glGetAttribLocation", "glGetActiveAttrib", "glEnableVertexAttrib",
+                                                "glDisableVertexAttrib", "glGetObjectParameteriv",
+                                                "GL_OBJECT_ACTIVE_ATTRIBUTE"))
+                or n[:-4] in _CORE_VALUES[extension]]
+    return [n for n in own if n[:-4] in _CORE_VALUES[extension]]

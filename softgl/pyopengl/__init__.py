@@ -261,6 +261,8 @@ def extension_namespace(vendor, name, checked):
     ns = dict(_public(ctypes_types))
     names = aliases.extension_aliases(gl, [ext])
     names.update({n: getattr(gl, n) for n in EXTENSION_NAMES.get(ext, ()) if hasattr(gl, n)})
+    from ..gl.shaders import arb_module_names
+    names.update({n: getattr(gl, n) for n in arb_module_names(ext) if hasattr(gl, n)})
     for alias, value in names.items():
         ns[alias] = errors.checked(value, alias) if checked and alias.startswith("gl") else value
     init = EXTENSIONS[ext][0]

@@ -27,6 +27,7 @@ REPO = HERE.parent.parent
 # program (path inside OpenGL_Demo): (loop frames, events[, command-line arguments])
 DEMOS = {
     "GLUT/gears.py": (3, []),
+    "GLUT/shader_test.py": (3, []),
     "GLUT/glutplane.py": (3, []),
     "GLUT/gluttimerfunc_testCase.py": (3, []),
     "GLUT/molehill.py": (2, []),
@@ -71,6 +72,8 @@ DEMOS = {
                                                 {"frame": 2, "motion": [140, 120]}]),
     "proesch/simple/simpleQuad.py": (1, []),
     "proesch/simpleTexture/texturedQuad.py": (2, []),
+    "proesch/shaderProg/textureShader.py": (3, []),
+    "proesch/shaderProg/torusShader.py": (3, []),
     "proesch/stereo/stereoDemo.py": (2, [], ["ANAGLYPH"]),
     "redbook/cube.py": (1, []),
     "redbook/double.py": (3, [{"frame": 1, "mouse": [0, 0, 10, 10]}]),
@@ -86,10 +89,7 @@ DEMOS = {
 
 # program: why it is left out
 LEFT_OUT = {
-    "GLUT/shader_test.py": "GLSL shaders (issue 18)",
-    "proesch/shaderProg/textureShader.py": "GLSL shaders (issue 18)",
-    "proesch/shaderProg/torusShader.py": "GLSL shaders (issue 18)",
-    "proesch/shaderProg/shaderProg.py": "GLSL shaders (issue 18); a module, not a program",
+    "proesch/shaderProg/shaderProg.py": "a module (the shader programs' helper class), not a program",
     "GLE/maintest.py": "GLE (libgle's tubing and extrusion), which softgl does not offer",
     "GLE/cone.py": "GLE, drawn in a Togl/Tk window",
     "GLE/helix.py": "GLE, drawn in a Togl/Tk window",

@@ -18,7 +18,7 @@ from .demo_corpus import BLANK, DEMOS, LEFT_OUT, NOT_PASSING, compare, demo_root
 IN_SUITE = ("NeHe/lesson5.py", "NeHe/lesson16.py", "NeHe/lesson45.py", "redbook/teapots.py", "redbook/fog.py",
             "redbook/lines.py", "GLUT/gears.py", "GLUT/tom/lorentz.py", "proesch/bezier/bezier.py",
             "proesch/simpleTexture/texturedQuad.py", "proesch/stereo/stereoDemo.py", "NeHe/lesson48/NeHeGL.py",
-            "proesch/nurbsCurve/nurbsCurve.py")
+            "proesch/nurbsCurve/nurbsCurve.py", "GLUT/shader_test.py", "proesch/shaderProg/torusShader.py")
 
 
 @pytest.mark.parametrize("program", IN_SUITE)
