@@ -52,6 +52,7 @@ class Unit:
     tree: object
     version: int
     lines: list
+    uniforms: dict = None      # the uniforms it declares: name -> Type
 
 
 def _message(lines, line, col, message, kind="error"):
@@ -87,6 +88,7 @@ def compile_shader(stage, source):
         if c.errors:
             log += [_message(pre.lines, e.line, e.col, e.message) for e in c.errors]
             return None, "\n".join(log) + "\n"
+        unit.uniforms = {name: t for name, (t, _) in c.uniform_layout.items()}
     except GLSLError as e:
         log.append(_message(pre.lines, e.line, e.col, e.message))
         return None, "\n".join(log) + "\n"

@@ -154,7 +154,17 @@ class Material:
         for key, value in params.items():
             if key not in self.FIELDS:
                 raise ValueError(f"unknown material key {key!r}; known keys: {', '.join(self.FIELDS)}")
-            setattr(self, key, self._checked(key, value))
+        checked = {key: self._checked(key, value) for key, value in params.items()}
+        if {"fragment_shader", "fragment_function", "uniforms"} & set(checked):
+            shader = checked.get("fragment_shader", self.fragment_shader)
+            function = checked.get("fragment_function", self.fragment_function)
+            if shader is not None and function is not None:
+                raise ValueError("a material takes a fragment_shader or a fragment_function, not both")
+            if shader is not None:
+                from .programs import check_uniforms
+                check_uniforms(shader, checked.get("uniforms", self.uniforms))
+        for key, value in checked.items():
+            setattr(self, key, value)
         return self
 
     def copy(self, **params):
@@ -174,8 +184,10 @@ class Material:
             check_fragment_shader(value)
             return value
         if key == "fragment_function":
-            if value is not None and not callable(value):
-                raise ValueError(f"material fragment_function must be a Python function, got {type(value).__name__}")
+            import inspect
+            if value is not None and not inspect.isfunction(value):
+                raise ValueError("material fragment_function must be a Python function (def or lambda) that Numba "
+                                 f"can compile, got {type(value).__name__}")
             return value
         if key == "uniforms":
             if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):

@@ -8,6 +8,8 @@ lights (``gl_LightSource[0..7]``, eye space), the material's colours as
 ``gl_FrontMaterial`` and the light products.
 """
 import math
+import re
+import sys
 from types import SimpleNamespace
 
 import numpy as np
@@ -40,6 +42,22 @@ def check_fragment_shader(source):
     if unit is None:
         raise ValueError(f"material fragment_shader does not compile:\n{log.rstrip()}")
     return unit
+
+
+def check_uniforms(source, uniforms):
+    """A ValueError naming any of ``uniforms`` (name -> values) that the fragment shader
+    ``source`` does not declare, or whose size is not its type's."""
+    declared = check_fragment_shader(source).uniforms
+    for name, value in uniforms.items():
+        if name not in declared:
+            raise ValueError(f"material uniform {name!r} is not declared by the fragment shader "
+                             f"(it declares: {', '.join(sorted(declared)) or 'none'})")
+        t = declared[name]
+        if t.is_sampler:
+            if value.size != 1 or value[0] != int(value[0]) or not 0 <= value[0] < 8:
+                raise ValueError(f"material uniform {name!r} is a {t}: a texture unit 0-7, got {value.tolist()}")
+        elif value.size != t.size:
+            raise ValueError(f"material uniform {name!r} has {value.size} values; the shader's {t} takes {t.size}")
 
 
 def program_for(source):
@@ -101,8 +119,10 @@ def function_program(function):
     try:
         compiled = cfunc(FRAGMENT_SIGNATURE, error_model="numpy")(fragment)
     except Exception as e:              # Numba's typing errors: the function does not fit
-        raise ValueError(f"material fragment_function {getattr(function, '__name__', function)!r} does not "
-                         f"compile with Numba: {str(e).splitlines()[0] if str(e) else type(e).__name__}") from None
+        text = re.sub(r"\x1b\[[0-9;]*m", "", str(e)).strip() or type(e).__name__
+        raise ValueError(f"material fragment_function {function.__name__!r} does not compile with Numba "
+                         f"(it takes position, normal, uv, color, lights and returns (r, g, b, a)):\n"
+                         f"{text[:3000]}") from None
     linked = dataclasses.replace(carrier, fragment=compiled, uniform_width=base + 1 + MAX_LIGHTS * L_COUNT)
     _FUNCTIONS[function] = linked
     return linked
@@ -156,13 +176,25 @@ def frame_state(frame, world, material):
 def draw(fb, call, geometry, raster, frame, world, material, textures):
     """Draw ``call`` with the material's program into ``fb``."""
     from ..core.programmable import draw_program
-    if material.fragment_function is not None:
-        linked = function_program(material.fragment_function)
-        uniforms = function_uniforms(linked, frame_state(frame, world, material), frame.lights)
-    else:
+    if material.fragment_function is None:
         linked = program_for(material.fragment_shader)
-        uniforms = uniform_values(linked, material, frame_state(frame, world, material))
-    draw_program(fb, call, geometry, raster, linked, uniforms, textures, {})
+        draw_program(fb, call, geometry, raster, linked, uniform_values(linked, material, frame_state(frame, world,
+                     material)), textures, {})
+        return
+    linked = function_program(material.fragment_function)
+    uniforms = function_uniforms(linked, frame_state(frame, world, material), frame.lights)
+    # an exception the function raises can't leave Numba's compiled code: Python reports it as
+    # "unraisable"; the first is kept here and raised once the draw is done
+    raised = []
+    hook = sys.unraisablehook
+    sys.unraisablehook = lambda report: raised.append(report.exc_value) if not raised else None
+    try:
+        draw_program(fb, call, geometry, raster, linked, uniforms, textures, {})
+    finally:
+        sys.unraisablehook = hook
+    if raised:
+        raise ValueError(f"material fragment_function {material.fragment_function.__name__!r} raised "
+                         f"{raised[0]!r} while shading")
 
 
 def uniform_values(linked, material, state):

@@ -110,3 +110,27 @@ def test_a_python_shading_function_draws_what_the_same_glsl_draws():
     assert d.max() <= 1 and np.ptp(py.color[..., 0]) > 100
     with pytest.raises(ValueError, match="must be a Python function"):
         Material(fragment_function="lambert")
+
+
+def _raises_on_the_right(position, normal, uv, color, lights):
+    if position[0] > 0.0:
+        raise ValueError("boom")
+    return 1.0, 1.0, 1.0, 1.0
+
+
+def _three_values(position, normal, uv, color, lights):
+    return 1.0, 1.0, 1.0
+
+
+def test_a_users_mistakes_are_value_errors_that_say_what():
+    flat = "uniform vec3 base;\nvoid main() { gl_FragColor = vec4(base, 1.0); }\n"
+    with pytest.raises(ValueError, match="'bsae' is not declared by the fragment shader"):
+        Material(fragment_shader=flat, uniforms={"bsae": (1, 0, 0)})
+    with pytest.raises(ValueError, match="not both"):
+        Material(fragment_shader=flat, fragment_function=lambert)
+    with pytest.raises(ValueError, match="def or lambda"):
+        Material(fragment_function=print)
+    with pytest.raises(ValueError, match="expected 4, got 3"):
+        render(_scene(Mesh.sphere(1.0, 8, 4, material=Material(fragment_function=_three_values))), 16, 12)
+    with pytest.raises(ValueError, match=r"raised ValueError\('boom'\) while shading"):
+        render(_scene(Mesh.sphere(1.0, 8, 4, material=Material(fragment_function=_raises_on_the_right))), 16, 12)
