@@ -1,5 +1,6 @@
 """Gallery figures for the programmable pipeline: the lighting chapter's models written as GLSL
 vertex and fragment shaders, drawn through ``softgl.gl`` as a course lab draws them."""
+from ..glsl import link_program
 from . import Figure
 from .lighting import _begin, _panels, _sphere
 
@@ -101,21 +102,6 @@ void main() {
 """
 
 
-def _program(gl, vertex, fragment):
-    prog = gl.glCreateProgram()
-    for source, kind in ((vertex, gl.GL_VERTEX_SHADER), (fragment, gl.GL_FRAGMENT_SHADER)):
-        shader = gl.glCreateShader(kind)
-        gl.glShaderSource(shader, source)
-        gl.glCompileShader(shader)
-        if not gl.glGetShaderiv(shader, gl.GL_COMPILE_STATUS):
-            raise RuntimeError(gl.glGetShaderInfoLog(shader))
-        gl.glAttachShader(prog, shader)
-    gl.glLinkProgram(prog)
-    if not gl.glGetProgramiv(prog, gl.GL_LINK_STATUS):
-        raise RuntimeError(gl.glGetProgramInfoLog(prog))
-    return prog
-
-
 def _spheres(gl, programs, colour=(0.85, 0.45, 0.2, 1.0), coarse=False, light=(2.0, 2.0, 3.0, 0.0),
              outline=()):
     """One sphere per program (None: the fixed function) in side-by-side panels; the panels in
@@ -146,16 +132,16 @@ def _spheres(gl, programs, colour=(0.85, 0.45, 0.2, 1.0), coarse=False, light=(2
 def lighting_in_glsl(gl):
     """The fixed function, the same lighting per vertex in GLSL, and per fragment in GLSL, on a
     coarse sphere; then expressive models no fixed function has."""
-    _spheres(gl, [None, _program(gl, PER_VERTEX, PASS_COLOUR), _program(gl, EYE_SPACE, PHONG)], coarse=True)
+    _spheres(gl, [None, link_program(gl, PER_VERTEX, PASS_COLOUR), link_program(gl, EYE_SPACE, PHONG)], coarse=True)
 
 
 def expressive_in_glsl(gl):
-    _spheres(gl, [_program(gl, EYE_SPACE, TOON), _program(gl, EYE_SPACE, GOOCH)], colour=(0.8, 0.5, 0.3, 1.0),
+    _spheres(gl, [link_program(gl, EYE_SPACE, TOON), link_program(gl, EYE_SPACE, GOOCH)], colour=(0.8, 0.5, 0.3, 1.0),
              light=(-3.0, 1.5, 1.0, 0.0), outline=(0, 1))
 
 
 def procedural_in_glsl(gl):
-    _spheres(gl, [_program(gl, EYE_SPACE, BRICK), _program(gl, EYE_SPACE, RINGS)])
+    _spheres(gl, [link_program(gl, EYE_SPACE, BRICK), link_program(gl, EYE_SPACE, RINGS)])
 
 
 FIGURES = [

@@ -149,14 +149,21 @@ def glCreateProgram(c):
     return _new(c, ProgramObject())
 
 
-@glfunc(listable=False)
-def glAttachShader(c, program, shader):
+def _program_and_shader(c, program, shader):
+    """``(program, shader)`` objects, or None after GL's error for a bad name or kind."""
     p = _program(c, program)
     if p is None:
-        return
+        return None
     s = _shader(c, shader)
-    if s is None:
+    return None if s is None else (p, s)
+
+
+@glfunc(listable=False)
+def glAttachShader(c, program, shader):
+    found = _program_and_shader(c, program, shader)
+    if found is None:
         return
+    p, s = found
     if int(shader) in p.shaders:
         return invalid_operation(c)
     p.shaders.append(int(shader))
@@ -165,12 +172,10 @@ def glAttachShader(c, program, shader):
 
 @glfunc(listable=False)
 def glDetachShader(c, program, shader):
-    p = _program(c, program)
-    if p is None:
+    found = _program_and_shader(c, program, shader)
+    if found is None:
         return
-    s = _shader(c, shader)
-    if s is None:
-        return
+    p, s = found
     if int(shader) not in p.shaders:
         return invalid_operation(c)
     p.shaders.remove(int(shader))

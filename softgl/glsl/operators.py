@@ -114,6 +114,13 @@ def _compare(op, x, y):
     return {"<": x < y, ">": x > y, "<=": x <= y, ">=": x >= y}[op]
 
 
+def _product(c, a_at, b_at, rows, inner, cols):
+    """Components (column-major) of the ``rows`` x ``cols`` product of A and B, ``a_at(r, k)``
+    and ``b_at(k, j)`` their elements' lane atoms."""
+    return [tuple(" + ".join(f"{a_at(r, k)[l]} * {b_at(k, j)[l]}" for k in range(inner)) for l in range(c.L))
+            for j in range(cols) for r in range(rows)]
+
+
 def _linear_product(c, node, a, b):
     """matrix * vector, vector * matrix, matrix * matrix (column-major components)."""
     from .compiler import GLSLError
@@ -121,22 +128,17 @@ def _linear_product(c, node, a, b):
     if ta.is_matrix and tb.is_vector:
         if ta.cols != tb.rows:
             raise GLSLError(node, "matrix and vector sizes don't match for `*'")
-        comps = [tuple(" + ".join(f"{a.comps[k * ta.rows + r][l]} * {b.comps[k][l]}" for k in range(ta.cols))
-                       for l in range(c.L)) for r in range(ta.rows)]
+        comps = _product(c, lambda r, k: a.comps[k * ta.rows + r], lambda k, j: b.comps[k], ta.rows, ta.cols, 1)
         return c.temp(Type("float", ta.rows), comps)
     if ta.is_vector and tb.is_matrix:
         if ta.rows != tb.rows:
             raise GLSLError(node, "vector and matrix sizes don't match for `*'")
-        comps = [tuple(" + ".join(f"{a.comps[k][l]} * {b.comps[j * tb.rows + k][l]}" for k in range(tb.rows))
-                       for l in range(c.L)) for j in range(tb.cols)]
+        comps = _product(c, lambda r, k: a.comps[k], lambda k, j: b.comps[j * tb.rows + k], 1, tb.rows, tb.cols)
         return c.temp(Type("float", tb.cols), comps)
     if ta.is_matrix and tb.is_matrix:
         if ta.cols != tb.rows:
             raise GLSLError(node, "matrix sizes don't match for `*'")
-        comps = []
-        for j in range(tb.cols):
-            for r in range(ta.rows):
-                comps.append(tuple(" + ".join(f"{a.comps[k * ta.rows + r][l]} * {b.comps[j * tb.rows + k][l]}"
-                                              for k in range(ta.cols)) for l in range(c.L)))
+        comps = _product(c, lambda r, k: a.comps[k * ta.rows + r], lambda k, j: b.comps[j * tb.rows + k],
+                         ta.rows, ta.cols, tb.cols)
         return c.temp(Type("float", ta.rows, tb.cols), comps)
     raise GLSLError(node, "operands to `*' must be matrices, vectors or scalars")

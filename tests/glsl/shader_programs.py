@@ -5,6 +5,8 @@ PyOpenGL on OSMesa) and draws; it raises if a shader fails to compile or link, w
 """
 import math
 
+from softgl.glsl import link_program
+
 GOURAUD_VS = """
 void main() {
     vec3 n = normalize(gl_NormalMatrix * gl_Normal);
@@ -61,19 +63,7 @@ void main() {
 
 def build(GL, vs, fs):
     """A linked program of the two sources (either may be None), made current."""
-    prog = GL.glCreateProgram()
-    for src, kind in ((vs, GL.GL_VERTEX_SHADER), (fs, GL.GL_FRAGMENT_SHADER)):
-        if src is None:
-            continue
-        sh = GL.glCreateShader(kind)
-        GL.glShaderSource(sh, src)
-        GL.glCompileShader(sh)
-        if not GL.glGetShaderiv(sh, GL.GL_COMPILE_STATUS):
-            raise RuntimeError(GL.glGetShaderInfoLog(sh))
-        GL.glAttachShader(prog, sh)
-    GL.glLinkProgram(prog)
-    if not GL.glGetProgramiv(prog, GL.GL_LINK_STATUS):
-        raise RuntimeError(GL.glGetProgramInfoLog(prog))
+    prog = link_program(GL, vs, fs)
     GL.glUseProgram(prog)
     return prog
 
