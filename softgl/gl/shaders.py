@@ -441,13 +441,20 @@ def glGetActiveAttrib(c, program, index, *rest):
     return _active(c, program, index, _active_attributes)
 
 
+def _linked(c, program):
+    """The program ``program`` if it linked; else None, after GL_INVALID_VALUE or
+    GL_INVALID_OPERATION (the location queries' errors)."""
+    p = _program(c, program)
+    if p is not None and not p.link_status:
+        invalid_operation(c)
+        return None
+    return p
+
+
 @glfunc(listable=False)
 def glGetAttribLocation(c, program, name):
-    p = _program(c, program)
+    p = _linked(c, program)
     if p is None:
-        return -1
-    if not p.link_status:
-        invalid_operation(c)
         return -1
     name = _text(name)
     if name.startswith("gl_") or p.linked is None:
@@ -457,11 +464,8 @@ def glGetAttribLocation(c, program, name):
 
 @glfunc(listable=False)
 def glGetUniformLocation(c, program, name):
-    p = _program(c, program)
+    p = _linked(c, program)
     if p is None:
-        return -1
-    if not p.link_status:
-        invalid_operation(c)
         return -1
     name = _text(name).strip()
     if name.startswith("gl_"):
