@@ -25,7 +25,7 @@ from .state import (
     I_STENCIL_VALUE_MASK, I_STENCIL_WRITE_MASK, I_STENCIL_FAIL, I_STENCIL_ZFAIL, I_STENCIL_ZPASS,
     I_DEPTH_TEST, I_DEPTH_FUNC, I_DEPTH_WRITE, I_BLEND, I_BLEND_SRC_RGB, I_BLEND_DST_RGB,
     I_BLEND_SRC_A, I_BLEND_DST_A, I_BLEND_EQ_RGB, I_BLEND_EQ_A, I_COLOR_MASK, I_LOGIC_OP,
-    F_FOG_R, F_FOG_START, F_FOG_END, F_FOG_DENSITY, F_ALPHA_REF, F_BLEND_R, F_COUNT,
+    STENCIL_BACK, F_FOG_R, F_FOG_START, F_FOG_END, F_FOG_DENSITY, F_ALPHA_REF, F_BLEND_R, F_COUNT,
 )
 
 
@@ -84,10 +84,10 @@ def _stencil_op(op, s, ref):
 
 
 @njit(cache=True)
-def _stencil_update(op, stencil, x, y, ist):
+def _stencil_update(op, stencil, x, y, ist, face):
     s = np.int64(stencil[y, x])
-    new = _stencil_op(op, s, ist[I_STENCIL_REF] & 255)
-    wm = ist[I_STENCIL_WRITE_MASK]
+    new = _stencil_op(op, s, ist[I_STENCIL_REF + face] & 255)
+    wm = ist[I_STENCIL_WRITE_MASK + face]
     stencil[y, x] = np.uint8((s & ~wm) | (new & wm))
 
 
@@ -224,12 +224,13 @@ def z24_depth(z):
 
 
 @njit(cache=True, forceinline=True)
-def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil):
+def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, depth, stencil, back=False):
     """Run one fragment through the colour sum, fog and the per-fragment operations.
 
     ``(r, g, b, a)`` is the primary colour after texturing, ``(sr, sg, sb)`` the secondary
     colour (zero unless separate specular), ``fog_c`` the fog distance, ``z`` the window
-    depth. Writes ``color`` / ``depth`` / ``stencil`` at (y, x). Returns whether the fragment
+    depth; ``back``: the fragment is a back-facing polygon's, tested against the back stencil
+    state. Writes ``color`` / ``depth`` / ``stencil`` at (y, x). Returns whether the fragment
     passed the alpha, stencil and depth tests.
     """
     r, g, b, a = final_colour(r, g, b, a, sr, sg, sb, fog_c, ist, fst)
@@ -239,22 +240,23 @@ def process_fragment(x, y, z, r, g, b, a, sr, sg, sb, fog_c, ist, fst, color, de
         if not compare(ist[I_ALPHA_FUNC], np.int64(to_unorm8(a)), np.int64(to_unorm8(fst[F_ALPHA_REF]))):
             return False
     # Stencil test
+    face = STENCIL_BACK if back else 0
     if ist[I_STENCIL_TEST]:
-        vm = ist[I_STENCIL_VALUE_MASK]
-        if not compare(ist[I_STENCIL_FUNC], ist[I_STENCIL_REF] & vm & 255, np.int64(stencil[y, x]) & vm):
-            _stencil_update(ist[I_STENCIL_FAIL], stencil, x, y, ist)
+        vm = ist[I_STENCIL_VALUE_MASK + face]
+        if not compare(ist[I_STENCIL_FUNC + face], ist[I_STENCIL_REF + face] & vm & 255, np.int64(stencil[y, x]) & vm):
+            _stencil_update(ist[I_STENCIL_FAIL + face], stencil, x, y, ist, face)
             return False
     # Depth test
     zf = z24_depth(_clamp01(z))
     if ist[I_DEPTH_TEST]:
         if not compare(ist[I_DEPTH_FUNC], zf, depth[y, x]):
             if ist[I_STENCIL_TEST]:
-                _stencil_update(ist[I_STENCIL_ZFAIL], stencil, x, y, ist)
+                _stencil_update(ist[I_STENCIL_ZFAIL + face], stencil, x, y, ist, face)
             return False
         if ist[I_DEPTH_WRITE]:
             depth[y, x] = zf
     if ist[I_STENCIL_TEST]:
-        _stencil_update(ist[I_STENCIL_ZPASS], stencil, x, y, ist)
+        _stencil_update(ist[I_STENCIL_ZPASS + face], stencil, x, y, ist, face)
     if fst.shape[0] > F_COUNT:
         # an occlusion query counts the fragments that got here (GL 1.5 section 4.1.7), per
         # row: a row is drawn by one thread

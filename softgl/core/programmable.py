@@ -143,7 +143,7 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
                         continue
                     process_fragment(px, py, _clamp01(out[lane, 4]), _clamp01(out[lane, 0]), _clamp01(out[lane, 1]),
                                      _clamp01(out[lane, 2]), _clamp01(out[lane, 3]), 0.0, 0.0, 0.0, 0.0, ist, fst,
-                                     color, depth, stencil)
+                                     color, depth, stencil, tri[17] == 0)
 
 
 @njit(cache=True)

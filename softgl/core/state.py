@@ -53,7 +53,12 @@ SO_KEEP, SO_ZERO, SO_REPLACE, SO_INCR, SO_DECR, SO_INVERT, SO_INCR_WRAP, SO_DECR
                                                       # GL_COORD_REPLACE, bit 5 the origin upper left
  I_GBUFFER,                                           # GB_OFF, GB_WITH_COLOR or GB_ONLY (core.gbuffer)
  I_OBJECT,                                            # the object id a G-buffer write records
- I_COUNT) = range(46)
+ I_STENCIL_BACK) = range(46)                          # 7 slots: the back faces' I_STENCIL_FUNC .. ZPASS
+I_COUNT = I_STENCIL_BACK + 7
+
+# Back-facing polygons test and update the stencil with the slots I_STENCIL_FUNC .. I_STENCIL_ZPASS
+# moved by this much (GL 2.0 section 4.1.5: every other primitive uses the front's)
+STENCIL_BACK = I_STENCIL_BACK - I_STENCIL_FUNC
 
 # What a filled triangle's fragments write to a G-buffer (softgl.core.gbuffer): nothing; the
 # G-buffer beside the colour; the G-buffer alone, where the depth test alone decides (the
@@ -110,6 +115,7 @@ class RasterState:
     stencil_value_mask: int = 0xFF
     stencil_write_mask: int = 0xFF
     stencil_ops: tuple = (SO_KEEP, SO_KEEP, SO_KEEP)   # sfail, dpfail, dppass
+    stencil_back: tuple = None      # back faces' (func, ref, value mask, write mask, ops); None: the front's
     offset_enables: tuple = (False, False, False)    # FILL, LINE, POINT
     offset_factor: float = 0.0
     offset_units: float = 0.0
@@ -152,6 +158,11 @@ class RasterState:
         i[I_STENCIL_TEST], i[I_STENCIL_FUNC], i[I_STENCIL_REF] = self.stencil_test, self.stencil_func, self.stencil_ref
         i[I_STENCIL_VALUE_MASK], i[I_STENCIL_WRITE_MASK] = self.stencil_value_mask, self.stencil_write_mask
         i[I_STENCIL_FAIL:I_STENCIL_ZPASS + 1] = self.stencil_ops
+        if self.stencil_back is None:
+            i[I_STENCIL_BACK:I_STENCIL_BACK + 7] = i[I_STENCIL_FUNC:I_STENCIL_ZPASS + 1]
+        else:
+            func, ref, value_mask, write_mask, ops = self.stencil_back
+            i[I_STENCIL_BACK:I_STENCIL_BACK + 7] = (func, ref, value_mask, write_mask, *ops)
         i[I_OFFSET_FILL:I_OFFSET_POINT + 1] = self.offset_enables
         i[I_CULL], i[I_FRONT_CCW], i[I_VAR_TEX] = self.cull, self.front_ccw, self.var_tex
         i[I_TEX_UNITS] = self.tex_units

@@ -105,6 +105,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
     sr = sg = sb = 0.0
     last = -1
     a = b = c = pv = col = spec_col = 0
+    facing_back = False
     xa = ya = xb = yb = xc = yc = np.int64(0)
     inv_area = wa = wb = wc = 0.0
     za0 = dzdx = dzdy = z_offset = np.float32(0.0)
@@ -130,7 +131,8 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
                 wa, wb, wc = win[a, 3], win[b, 3], win[c, 3]
                 t0, t1, t2 = llvmpipe_order(t, tris, ccw)
                 za0, dzdx, dzdy, z_offset = llvmpipe_z_plane(win, t0, t1, t2, height, ist, fst)
-                back = ist[I_TWO_SIDED] != 0 and ccw != front_ccw
+                facing_back = ccw != front_ccw
+                back = ist[I_TWO_SIDED] != 0 and facing_back
                 col = V_BACK if back else V_FRONT
                 spec_col = V_BACK_SPEC if back else V_FRONT_SPEC
                 pv = prov[t]
@@ -194,7 +196,7 @@ def _shade(ylo, x0, x1, y0, y1, ids, win, fix, var, tris, prov, ist, fst, buffer
                 if gmode:
                     _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
             elif process_fragment(x, y, z, r, g, bl, al, sr, sg, sb, fog_c, ist, fst, color, buffers.depth,
-                                      buffers.stencil) and gmode:
+                                  buffers.stencil, facing_back) and gmode:
                 _write_gbuffer(gb, x, y, var, a, b, c, pa, pb, pc, t, ist)
 
 

@@ -197,9 +197,10 @@ class Context:
         self.blend_equation = (E.GL_FUNC_ADD, E.GL_FUNC_ADD)
         self.blend_color = (0.0, 0.0, 0.0, 0.0)
         self.alpha_func = (E.GL_ALWAYS, 0.0)
-        self.stencil_func = (E.GL_ALWAYS, 0, 0xFF)
-        self.stencil_op = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
-        self.stencil_writemask = 0xFF
+        # the front faces' (and every primitive but a polygon's), and the back faces'
+        self.stencil_func = self.stencil_back_func = (E.GL_ALWAYS, 0, 0xFF)
+        self.stencil_op = self.stencil_back_op = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
+        self.stencil_writemask = self.stencil_back_writemask = 0xFF
         self.logic_op = E.GL_COPY
         self.point_size_min, self.point_size_max = 0.0, 255.0
         self.point_fade_threshold = 1.0
@@ -357,6 +358,9 @@ class Context:
             stencil_func=COMPARE_FUNCS[sf], stencil_ref=sref,
             stencil_value_mask=smask & 0xFF, stencil_write_mask=self.stencil_writemask & 0xFF,
             stencil_ops=tuple(STENCIL_OPS[o] for o in self.stencil_op),
+            stencil_back=(COMPARE_FUNCS[self.stencil_back_func[0]], self.stencil_back_func[1],
+                          self.stencil_back_func[2] & 0xFF, self.stencil_back_writemask & 0xFF,
+                          tuple(STENCIL_OPS[o] for o in self.stencil_back_op)),
             offset_enables=(E.GL_POLYGON_OFFSET_FILL in en, E.GL_POLYGON_OFFSET_LINE in en,
                             E.GL_POLYGON_OFFSET_POINT in en),
             offset_factor=self.polygon_offset[0], offset_units=self.polygon_offset[1],

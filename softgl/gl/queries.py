@@ -121,6 +121,11 @@ def _state_values(c, pname):
         E.GL_STENCIL_REF: (c.stencil_func[1],), E.GL_STENCIL_VALUE_MASK: (c.stencil_func[2],),
         E.GL_STENCIL_WRITEMASK: (c.stencil_writemask,), E.GL_STENCIL_FAIL: (c.stencil_op[0],),
         E.GL_STENCIL_PASS_DEPTH_FAIL: (c.stencil_op[1],), E.GL_STENCIL_PASS_DEPTH_PASS: (c.stencil_op[2],),
+        E.GL_STENCIL_BACK_FUNC: (c.stencil_back_func[0],), E.GL_STENCIL_BACK_REF: (c.stencil_back_func[1],),
+        E.GL_STENCIL_BACK_VALUE_MASK: (c.stencil_back_func[2],),
+        E.GL_STENCIL_BACK_WRITEMASK: (c.stencil_back_writemask,),
+        E.GL_STENCIL_BACK_FAIL: (c.stencil_back_op[0],), E.GL_STENCIL_BACK_PASS_DEPTH_FAIL: (c.stencil_back_op[1],),
+        E.GL_STENCIL_BACK_PASS_DEPTH_PASS: (c.stencil_back_op[2],),
         E.GL_LIST_INDEX: (c.compile_index if c.compiling is not None else 0,),
         E.GL_LIST_MODE: (c.compile_mode if c.compiling is not None else 0,), E.GL_LIST_BASE: (c.list_base,),
         E.GL_ACTIVE_TEXTURE: (E.GL_TEXTURE0 + c.active_texture,),
@@ -158,7 +163,8 @@ LINEAR_TO_INT = {E.GL_CURRENT_COLOR, E.GL_COLOR_CLEAR_VALUE, E.GL_FOG_COLOR, E.G
                  E.GL_BLEND_COLOR, E.GL_DEPTH_RANGE, E.GL_DEPTH_CLEAR_VALUE, E.GL_ALPHA_TEST_REF,
                  E.GL_CURRENT_NORMAL, E.GL_CURRENT_RASTER_COLOR, E.GL_ACCUM_CLEAR_VALUE,
                  E.GL_CURRENT_SECONDARY_COLOR}
-UNSIGNED_STATE = {E.GL_STENCIL_WRITEMASK, E.GL_STENCIL_VALUE_MASK}
+UNSIGNED_STATE = {E.GL_STENCIL_WRITEMASK, E.GL_STENCIL_VALUE_MASK, E.GL_STENCIL_BACK_WRITEMASK,
+                  E.GL_STENCIL_BACK_VALUE_MASK}
 
 
 def _get(c, pname, dtype):

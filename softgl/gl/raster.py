@@ -265,23 +265,63 @@ def glBlendColor(c, r, g, b, a):
     c.blend_color = tuple(_clamp01(v) for v in (r, g, b, a))
 
 
+STENCIL_FACES = {E.GL_FRONT: ("",), E.GL_BACK: ("back_",), E.GL_FRONT_AND_BACK: ("", "back_")}
+
+
+def _stencil_faces(c, face):
+    """The prefixes of the context's stencil state of ``face`` (GL_FRONT, GL_BACK or
+    GL_FRONT_AND_BACK; anything else sets GL_INVALID_ENUM and gives none)."""
+    faces = STENCIL_FACES.get(face)
+    if faces is None:
+        invalid_enum(c)
+        return ()
+    return faces
+
+
 @glfunc()
-def glStencilFunc(c, func, ref, mask):
+def glStencilFuncSeparate(c, face, func, ref, mask):
+    """The stencil test of front-facing polygons and every other primitive (GL_FRONT), of
+    back-facing polygons (GL_BACK) or of both (GL 2.0 section 4.1.5)."""
+    faces = _stencil_faces(c, face)
+    if not faces:
+        return
     if func not in COMPARE_FUNCS:
         return invalid_enum(c)
-    c.stencil_func = (func, min(max(int(ref), 0), 255), int(mask) & 0xFFFFFFFF)
+    for prefix in faces:
+        setattr(c, f"stencil_{prefix}func", (func, min(max(int(ref), 0), 255), int(mask) & 0xFFFFFFFF))
+
+
+@glfunc()
+def glStencilOpSeparate(c, face, sfail, dpfail, dppass):
+    faces = _stencil_faces(c, face)
+    if not faces:
+        return
+    if any(o not in STENCIL_OPS for o in (sfail, dpfail, dppass)):
+        return invalid_enum(c)
+    for prefix in faces:
+        setattr(c, f"stencil_{prefix}op", (sfail, dpfail, dppass))
+
+
+@glfunc()
+def glStencilMaskSeparate(c, face, mask):
+    for prefix in _stencil_faces(c, face):
+        # kept whole for glGet, as Mesa; 8 bits are used
+        setattr(c, f"stencil_{prefix}writemask", int(mask) & 0xFFFFFFFF)
+
+
+@glfunc()
+def glStencilFunc(c, func, ref, mask):
+    glStencilFuncSeparate.impl(c, E.GL_FRONT_AND_BACK, func, ref, mask)
 
 
 @glfunc()
 def glStencilOp(c, sfail, dpfail, dppass):
-    if any(o not in STENCIL_OPS for o in (sfail, dpfail, dppass)):
-        return invalid_enum(c)
-    c.stencil_op = (sfail, dpfail, dppass)
+    glStencilOpSeparate.impl(c, E.GL_FRONT_AND_BACK, sfail, dpfail, dppass)
 
 
 @glfunc()
 def glStencilMask(c, mask):
-    c.stencil_writemask = int(mask) & 0xFFFFFFFF     # kept whole for glGet, as Mesa; 8 bits are used
+    glStencilMaskSeparate.impl(c, E.GL_FRONT_AND_BACK, mask)
 
 
 # --- whole-frame calls ----------------------------------------------------------------
