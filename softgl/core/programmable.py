@@ -31,7 +31,8 @@ from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD, SHADE_ONCE, bin_into_band
 #        clip (n, 4) and var (n, var_width)
 # fragment(inputs, width, frag_coord, front_facing, uniforms, n_uniforms, texels, n_texels, levels,
 #          n_levels, unit_i, unit_f, out): one 2x2 quad, inputs (4, width) and frag_coord (4, 4)
-#          per lane, out (4, 6) = RGBA, window depth, 1 if kept (0 if discarded)
+#          per lane, out (4, OUT_WIDTH) = RGBA (gl_FragColor or gl_FragData[0]), window depth,
+#          1 if kept (0 if discarded), then RGBA of gl_FragData[1] .. gl_FragData[7]
 F64, I64 = types.CPointer(types.float64), types.CPointer(types.int64)
 VERTEX_SIGNATURE = types.void(types.int64, types.int64, types.int64, F64, types.int64, F64, types.int64,
                               types.CPointer(types.uint8), types.int64, I64, types.int64, I64, F64, F64, F64,
@@ -39,6 +40,13 @@ VERTEX_SIGNATURE = types.void(types.int64, types.int64, types.int64, F64, types.
 FRAGMENT_SIGNATURE = types.void(F64, types.int64, F64, types.int64, F64, types.int64, types.CPointer(types.uint8),
                                 types.int64, I64, types.int64, I64, F64, F64)
 VERTEX_RANGE = 2048
+MAX_DRAW_BUFFERS = 8
+OUT_WIDTH = 6 + 4 * (MAX_DRAW_BUFFERS - 1)
+
+
+def output_column(k):
+    """The first column of ``out`` that holds gl_FragData[k]."""
+    return 0 if k == 0 else 6 + 4 * (k - 1)
 
 
 @njit(cache=True)
@@ -109,11 +117,11 @@ def _shade_quad(fragment, tri, qx, qy, flip, var, height, uniforms, tx, tl, tui,
 
 @njit(cache=True)
 def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color, depth,
-                stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip, two_side):
+                stencil, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, covered, flip, two_side, oc):
     """Draw triangles ``items[first:end]`` in rows [ylo, yhi): each marks the pixels it covers,
     then every quad with a covered pixel runs the fragment shader on its four pixels (the
     uncovered ones as helpers, for derivatives) and the covered, kept ones go through GL's
-    per-fragment operations."""
+    per-fragment operations, with the colour of ``out``'s columns ``oc`` .. ``oc + 3``."""
     height = color.shape[0]
     cx0 = ist[I_CLIP_X0]
     for j in range(first, end):
@@ -141,14 +149,15 @@ def _shade_band(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris,
                     ids[py - ylo, px - cx0] = -1
                     if out[lane, 5] == 0.0:
                         continue
-                    process_fragment(px, py, _clamp01(out[lane, 4]), _clamp01(out[lane, 0]), _clamp01(out[lane, 1]),
-                                     _clamp01(out[lane, 2]), _clamp01(out[lane, 3]), 0.0, 0.0, 0.0, 0.0, ist, fst,
-                                     color, depth, stencil, tri[17] == 0)
+                    process_fragment(px, py, _clamp01(out[lane, 4]), _clamp01(out[lane, oc]),
+                                     _clamp01(out[lane, oc + 1]), _clamp01(out[lane, oc + 2]),
+                                     _clamp01(out[lane, oc + 3]), 0.0, 0.0, 0.0, 0.0, ist, fst, color, depth, stencil,
+                                     tri[17] == 0)
 
 
 @njit(cache=True)
 def _shade_band_once(fragment, ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, cover_ist, color,
-                     depth, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, owner, flip, two_side):
+                     depth, uniforms, tx, tl, tui, tuf, inputs, frag_coord, out, owner, flip, two_side, oc):
     """:func:`_shade_band` where a pixel's colour is its last depth-test winner's alone (no
     blending, stencil, alpha test, discard or gl_FragDepth): the band's triangles first mark
     the pixels they win, with the depth test, then each quad runs the fragment shader once
@@ -189,19 +198,19 @@ def _shade_band_once(fragment, ylo, yhi, first, end, items, ids, win, fix, var, 
                     px, py = _lane_pixel(qx, qy, lane, flip)
                     ids[py - ylo, px - cx0] = -1
                     for k in range(4):
-                        color[py, px, k] = to_unorm8(_clamp01(out[lane, k]))
+                        color[py, px, k] = to_unorm8(_clamp01(out[lane, oc + k]))
 
 
 @njit(cache=True, parallel=True)
 def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, color, depth, stencil, nchunks,
-                   band_h, uniforms, tx, tl, tui, tuf, flip, two_side, once):
+                   band_h, uniforms, tx, tl, tui, tuf, flip, two_side, once, oc):
     """Each chunk owns an interleaved set of bands, as :func:`softgl.core.triangles._raster_triangles`."""
     nbands = start.shape[0] - 1
     for chunk in prange(nchunks):
         ids = np.full((band_h, ist[I_CLIP_X1] - ist[I_CLIP_X0]), -1, np.int32)
         inputs = np.zeros((4, max(var.shape[1], 1)), np.float64)
         frag_coord = np.zeros((4, 4), np.float64)
-        out = np.zeros((4, 6), np.float64)
+        out = np.zeros((4, OUT_WIDTH), np.float64)
         covered = np.zeros(4, np.bool_)
         owner = np.zeros(4, np.int64)
         for band in range(chunk, nbands, nchunks):
@@ -211,11 +220,11 @@ def _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_
                 if once:
                     _shade_band_once(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var,
                                      tris, ist, fst, cover_ist, color, depth, uniforms, tx, tl, tui, tuf, inputs,
-                                     frag_coord, out, owner, flip, two_side)
+                                     frag_coord, out, owner, flip, two_side, oc)
                 else:
                     _shade_band(fragment, ylo, yhi, start[band], start[band + 1], items, ids, win, fix, var, tris,
                                 ist, fst, cover_ist, color, depth, stencil, uniforms, tx, tl, tui, tuf, inputs,
-                                frag_coord, out, covered, flip, two_side)
+                                frag_coord, out, covered, flip, two_side, oc)
 
 NO_ROW = np.array([[0.0, 0.0, 0.0, 1.0]])
 
@@ -260,7 +269,7 @@ def pack_attributes(call, linked, generic):
 
 
 def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down=False,
-                 point_size_from_shader=False, two_side=False):
+                 point_size_from_shader=False, two_side=False, output=0):
     """Draw ``call`` with the linked program ``linked`` into ``fb``.
 
     Parameters
@@ -286,6 +295,9 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     two_side : bool
         GL_VERTEX_PROGRAM_TWO_SIDE: back-facing triangles read gl_BackColor (and the back
         secondary colour) as gl_Color.
+    output : int
+        The draw buffer ``fb.color`` is: its colour is the shader's gl_FragData[output] (or
+        its gl_FragColor, whatever the buffer).
     """
     n = len(call.positions)
     if n == 0:
@@ -341,7 +353,7 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     swaps = linked.two_side if two_side and kind == assembly.KIND_TRIANGLES else NO_SWAPS
     once = fragment_mode(ist, fst) == SHADE_ONCE and not linked.discards and not linked.writes_depth
     _rasterize(fb, win, var, prims, ist, fst, cover_ist, uniforms, (tx, tl, tui, tuf), linked.fragment, upside_down,
-               swaps, once)
+               swaps, once, linked.output_column(output))
 
 
 NO_SWAPS = np.zeros((0, 3), np.int64)
@@ -394,7 +406,8 @@ def lines_as_triangles(win, var, segments, width):
     return _quads(corners, var[ends])
 
 
-def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps, once):
+def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, fragment, upside_down, swaps, once,
+               column):
     keep = drawable(win, tris)
     if keep is not None:
         tris = tris[keep]
@@ -410,7 +423,7 @@ def _rasterize(fb, win, var, tris, ist, fst, cover_ist, uniforms, textures, frag
         win, var, tris = (np.ascontiguousarray(a) for a in (win, var, tris))
         _raster_kernel(fragment, win, fix, var, tris, start, items, ist, fst, cover_ist, fb.color,
                        fb.depth, fb.stencil, nchunks, BAND_HEIGHT, uniforms, tx, tl, tui, tuf, bool(upside_down),
-                       swaps, bool(once))
+                       swaps, bool(once), np.int64(column))
 
 
 EMPTY_TEXTURES = NO_TEXTURES[:4]

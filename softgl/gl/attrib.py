@@ -43,7 +43,8 @@ GROUPS = {
     E.GL_TRANSFORM_BIT: (("matrix_mode", "clip_planes"), (E.GL_NORMALIZE, E.GL_RESCALE_NORMAL) + CLIP_PLANES),
     E.GL_ENABLE_BIT: ((), None),     # every enable: see _enables
     E.GL_COLOR_BUFFER_BIT: (("alpha_func", "blend_func", "blend_equation", "blend_color", "clear_color",
-                             "color_mask", "draw_buffer", "logic_op", "index_writemask", "clear_index"),
+                             "color_mask", "draw_buffer", "more_draw_buffers", "logic_op", "index_writemask",
+                             "clear_index"),
                             (E.GL_ALPHA_TEST, E.GL_BLEND, E.GL_DITHER, E.GL_COLOR_LOGIC_OP, E.GL_INDEX_LOGIC_OP)),
     E.GL_HINT_BIT: (("hints",), ()),
     E.GL_EVAL_BIT: (("map_grid1", "map_grid2"), MAPS + (E.GL_AUTO_NORMAL,)),
@@ -133,6 +134,8 @@ def _buffers_of_this_framebuffer(c, fields):
             attachment = E.GL_COLOR_ATTACHMENT0 <= value < E.GL_COLOR_ATTACHMENT0 + 8
             if value != E.GL_NONE and attachment != fbo:
                 del out[name]
+                if name == "draw_buffer":
+                    out.pop("more_draw_buffers", None)
     return out
 
 
@@ -161,7 +164,7 @@ def glPopAttrib(c):
         if bit == E.GL_COLOR_BUFFER_BIT:    # draw into the restored draw buffer
             if c.fbo is not None and c.fbo.installed is not None:
                 from .framebuffer_objects import set_buffer
-                set_buffer(c, "draw", c.draw_buffer)
+                set_buffer(c, "draw", (c.draw_buffer,) + c.more_draw_buffers)
             else:
                 from .draw_buffers import select_buffers
                 select_buffers(c)

@@ -201,6 +201,10 @@ class Context:
         self.stencil_func = self.stencil_back_func = (E.GL_ALWAYS, 0, 0xFF)
         self.stencil_op = self.stencil_back_op = (E.GL_KEEP, E.GL_KEEP, E.GL_KEEP)
         self.stencil_writemask = self.stencil_back_writemask = 0xFF
+        # glDrawBuffers' buffers after the first (c.draw_buffer), and while a draw writes one of
+        # them, the fragment shader output it takes (softgl.gl.draw_buffers.each_draw_plane)
+        self.more_draw_buffers = ()
+        self.draw_output = 0
         self.logic_op = E.GL_COPY
         self.point_size_min, self.point_size_max = 0.0, 255.0
         self.point_fade_threshold = 1.0

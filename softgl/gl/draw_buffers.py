@@ -87,23 +87,54 @@ def select_buffers(c):
     b.selected = name
 
 
-def each_draw_plane(c, draw):
-    """Run ``draw()``, which writes colour into ``c.fb.color``, into every plane the draw
-    buffer names, and return its result (the first pass's). Under GL_FRONT_AND_BACK of a
-    double-buffered context: into the back, then, with depth and stencil as they were
-    before, into the front; otherwise once."""
+def draw_planes(c):
+    """``[(plane, output)]``: the colour planes a draw writes, each with the fragment shader
+    output it takes (``gl_FragData[output]``; everything else writes the same colour to
+    each): the draw buffers glDrawBuffers named, in order, less those that are GL_NONE or
+    name an attachment point with nothing attached; GL_FRONT_AND_BACK of a double-buffered
+    window is its back and its front plane."""
     b = color_buffers(c)
+    fbo = c.fbo.installed if c.fbo is not None else None
+    if fbo is not None:
+        return fbo.draw_planes()
+    out = []
+    for k, name in enumerate((c.draw_buffer,) + c.more_draw_buffers):
+        if name == E.GL_NONE:
+            continue
+        if b.double and name in BOTH_NAMES:
+            out += [(b.back, k), (b.front, k)]
+        else:
+            out.append((b.plane(name), k))
+    return out
+
+
+def each_draw_plane(c, draw):
+    """Run ``draw()``, which writes colour into ``c.fb.color``, once into every plane of
+    :func:`draw_planes`, with ``c.draw_output`` the shader output that plane takes, and
+    return the first pass's result. Each pass after the first starts from the depth and
+    stencil the first did (GL 2.1 section 4.2.1: the depth and stencil tests and writes
+    happen once per fragment, and their results never depend on the colour buffer), so
+    the last leaves them as one pass into every buffer would. With no plane, a single pass
+    into ``c.fb.color`` (a plane nothing reads) still tests and writes depth and stencil."""
+    planes = draw_planes(c)
     fb = c._fb
-    if not (b.double and c.draw_buffer in BOTH_NAMES):
+    if not planes:
+        planes = [(fb.color, 0)]
+    if len(planes) == 1 and planes[0] == (fb.color, 0):
         return draw()
-    depth, stencil = fb.depth.copy(), fb.stencil.copy()
-    result = draw()
-    fb.depth[...], fb.stencil[...] = depth, stencil
-    fb.color = b.front
+    first = fb.color
+    saved = (fb.depth.copy(), fb.stencil.copy()) if len(planes) > 1 else None
+    result = None
     try:
-        draw()
+        for k, (plane, output) in enumerate(planes):
+            if k:
+                fb.depth[...], fb.stencil[...] = saved
+            fb.color, c.draw_output = plane, output
+            done = draw()
+            if k == 0:
+                result = done
     finally:
-        fb.color = b.back
+        fb.color, c.draw_output = first, 0
     return result
 
 
@@ -129,7 +160,7 @@ def glDrawBuffer(c, mode):
         set_buffer(c, "draw", mode)
     elif _check(c, mode):
         color_buffers(c)
-        c.draw_buffer = mode
+        c.draw_buffer, c.more_draw_buffers = mode, ()
         select_buffers(c)
 
 
@@ -144,26 +175,57 @@ def glReadBuffer(c, mode):
         c.read_buffer = mode
 
 
-MAX_DRAW_BUFFERS = 1        # fragments go to one colour buffer (GL 2.0's minimum; Mesa has 8)
+MAX_DRAW_BUFFERS = 8        # as Mesa's llvmpipe
 _DRAW_BUFFERS_NAMES = (E.GL_NONE, E.GL_FRONT_LEFT, E.GL_FRONT_RIGHT, E.GL_BACK_LEFT, E.GL_BACK_RIGHT,
-                       *(E.GL_AUX0 + i for i in range(4)), *(E.GL_COLOR_ATTACHMENT0 + i for i in range(8)))
+                       *(E.GL_AUX0 + i for i in range(4)), *(E.GL_COLOR_ATTACHMENT0 + i for i in range(16)))
+_COLOR_ATTACHMENTS = tuple(E.GL_COLOR_ATTACHMENT0 + i for i in range(MAX_DRAW_BUFFERS))
 
 
 @glfunc()
 def glDrawBuffers(c, *args):
     """glDrawBuffers(n, bufs) or (bufs): the colour buffers fragments are written to, at most
-    GL_MAX_DRAW_BUFFERS (1) of them; one buffer is glDrawBuffer's choice. The names
-    glDrawBuffer takes for several buffers (GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_AND_BACK)
-    are GL_INVALID_ENUM here (GL 2.1 section 4.2.1)."""
+    GL_MAX_DRAW_BUFFERS (8): buffer k takes a fragment shader's ``gl_FragData[k]``, and
+    everything else (``gl_FragColor``, the fixed-function pipeline, glClear) writes the same
+    colour into each (GL 2.1 section 4.2.1). A framebuffer object's buffers are its colour
+    attachment points, the window's GL_FRONT_LEFT and GL_BACK_LEFT; GL_NONE writes nowhere.
+    The names glDrawBuffer takes for several buffers (GL_FRONT, GL_LEFT, GL_FRONT_AND_BACK;
+    GL_BACK but as the window's one buffer) are GL_INVALID_ENUM; a buffer named twice, an
+    attachment point for the window or a window buffer for an object is
+    GL_INVALID_OPERATION, as in Mesa."""
     bufs = args[-1]
     names = [int(bufs)] if isinstance(bufs, (int, np.integer)) else [int(b) for b in np.asarray(bufs).reshape(-1)]
     n = int(args[0]) if len(args) == 2 else len(names)
     if n < 0 or n > MAX_DRAW_BUFFERS or n > len(names):
         return invalid_value(c)
     names = names[:n]
-    if any(name not in _DRAW_BUFFERS_NAMES for name in names):
-        return invalid_enum(c)
-    glDrawBuffer.impl(c, names[0] if names else E.GL_NONE)
+    fbo = c.fbo is not None and c.fbo.installed is not None
+    b = color_buffers(c)
+    seen = []
+    for name in names:
+        if name == E.GL_BACK and not fbo:       # the window's back buffer, alone (GL 4.5 section 17.4.1)
+            if n != 1:
+                return invalid_operation(c)
+            continue
+        if name not in _DRAW_BUFFERS_NAMES:
+            return invalid_enum(c)
+        if name == E.GL_NONE:
+            continue
+        attachment = name >= E.GL_COLOR_ATTACHMENT0
+        if attachment != fbo or (attachment and name not in _COLOR_ATTACHMENTS) or name in MISSING_NAMES:
+            return invalid_operation(c)
+        # a buffer named twice; in a single-buffered window GL_FRONT_LEFT and GL_BACK_LEFT are one
+        same = name if fbo else id(b.plane(name))
+        if same in seen:
+            return invalid_operation(c)
+        seen.append(same)
+    names = tuple(names) or (E.GL_NONE,)
+    if fbo:
+        from .framebuffer_objects import set_buffer
+        set_buffer(c, "draw", names)
+    else:
+        color_buffers(c)
+        c.draw_buffer, c.more_draw_buffers = names[0], names[1:]
+        select_buffers(c)
 
 
 def read_color_plane(c):
@@ -214,7 +276,11 @@ def buffer_state_values(c, pname):
     s = c.fbo
     if s is not None and s.read != s.draw:          # the read framebuffer's own choice
         read = s.objects[s.read].read_buffer if s.read else s.window.read_buffer
-    return {E.GL_DRAW_BUFFER: (c.draw_buffer,), E.GL_DRAW_BUFFER0: (c.draw_buffer,),
+    if E.GL_DRAW_BUFFER0 <= pname < E.GL_DRAW_BUFFER0 + MAX_DRAW_BUFFERS:
+        names = (c.draw_buffer,) + c.more_draw_buffers
+        k = pname - E.GL_DRAW_BUFFER0
+        return (names[k] if k < len(names) else E.GL_NONE,)
+    return {E.GL_DRAW_BUFFER: (c.draw_buffer,),
             E.GL_MAX_DRAW_BUFFERS: (MAX_DRAW_BUFFERS,), E.GL_READ_BUFFER: (read,), E.GL_DOUBLEBUFFER: (int(b.double),),
             E.GL_AUX_BUFFERS: (0,), E.GL_STEREO: (0,)}.get(pname)
 

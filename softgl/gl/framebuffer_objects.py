@@ -43,8 +43,10 @@ is unbound (its texels hold 24-bit depths; see :mod:`softgl.core.texture`).
 Levels of 1D textures and slices of 3D textures attach too (glFramebufferTexture1D,
 glFramebufferTexture3D, glFramebufferTextureLayer).
 
-Not yet: several colour buffers drawn at once (GL_MAX_DRAW_BUFFERS is 1, so glDrawBuffers
-takes one), multisample renderbuffers (GL_MAX_SAMPLES is 0), stencil textures, and the
+Several draw buffers (glDrawBuffers) are several colour attachments drawn at once, each
+turned upside down for a draw as the first is (:mod:`softgl.gl.draw_buffers`).
+
+Not yet: multisample renderbuffers (GL_MAX_SAMPLES is 0), stencil textures, and the
 precision of a 16-bit depth renderbuffer (it keeps 24 bits, as the window's buffer).
 """
 import numpy as np
@@ -142,6 +144,8 @@ class FramebufferObject:
     def __init__(self):
         self.attachments = {}
         self.draw_buffer = self.read_buffer = E.GL_COLOR_ATTACHMENT0
+        self.more_draw_buffers = ()  # glDrawBuffers' points after the first
+        self.more_colors = []       # their images as drawn (None where nothing is attached)
         self.planes = None          # (Framebuffer, has depth, has stencil, images) when complete
         self._spare = {}            # planes of the object's own where nothing is attached
         self._upright = None        # while drawn upside down: the planes' own arrays
@@ -210,6 +214,8 @@ class FramebufferObject:
         # the draw buffer's image; GL_NONE or a point with nothing attached draws into a plane
         # nothing reads
         fb.color = self._own(color_point.color_image()) if color_point is not None else self._spare_plane("color", h, w)
+        points = [self.attachments.get(name) for name in self.more_draw_buffers]
+        self.more_colors = [self._own(p.color_image()) if p is not None else None for p in points]
         fb.has_alpha = color_point.has_alpha() if color_point is not None else True
         depth = self.attachments.get(E.GL_DEPTH_ATTACHMENT)
         stencil = self.attachments.get(E.GL_STENCIL_ATTACHMENT)
@@ -242,16 +248,27 @@ class FramebufferObject:
             plane = self._spare[kind] = np.zeros(shape, dtype)
         return plane
 
+    def draw_planes(self):
+        """``[(plane, output)]`` of :func:`softgl.gl.draw_buffers.draw_planes`: the images of
+        the attachment points the draw buffers name, as drawn now."""
+        fb = self.planes[0] if self.planes is not None else None
+        if fb is None:
+            return []
+        out = [(fb.color, 0)] if self.draw_buffer in self.attachments else []
+        return out + [(plane, k + 1) for k, plane in enumerate(self.more_colors) if plane is not None]
+
     def upside_down(self):
         """Hold the planes top row first, for a draw (see the module's notes)."""
         if self._upright is not None or self.planes is None:
             return
         fb, has_depth, has_stencil = self.planes[:3]
-        self._upright = (fb.color, fb.depth, fb.stencil)
+        self._upright = (fb.color, fb.depth, fb.stencil, *self.more_colors)
         # a plane nothing is attached to holds nothing anyone reads: it stays as it is
-        kept = (self.draw_buffer in self.attachments, has_depth, has_stencil)
+        kept = (self.draw_buffer in self.attachments, has_depth, has_stencil,
+                *(plane is not None for plane in self.more_colors))
+        kinds = ("color", "depth", "stencil", *((f"color{k + 1}" for k in range(len(self.more_colors)))))
         flipped = []
-        for kind, plane, attached in zip(("color", "depth", "stencil"), self._upright, kept):
+        for kind, plane, attached in zip(kinds, self._upright, kept):
             if attached:
                 copy = self._flipped.get(kind)
                 if copy is None or copy.shape != plane.shape:
@@ -259,17 +276,19 @@ class FramebufferObject:
                 np.copyto(copy, plane[::-1])
                 plane = copy
             flipped.append(plane)
-        fb.color, fb.depth, fb.stencil = flipped
+        fb.color, fb.depth, fb.stencil = flipped[:3]
+        self.more_colors = flipped[3:]
 
     def upright(self):
         """Put the planes back bottom row first, into the attached images."""
         if self._upright is None:
             return
         fb = self.planes[0]
-        for plane, copy in zip(self._upright, (fb.color, fb.depth, fb.stencil)):
+        for plane, copy in zip(self._upright, (fb.color, fb.depth, fb.stencil, *self.more_colors)):
             if copy is not plane:
                 np.copyto(plane, copy[::-1])
-        fb.color, fb.depth, fb.stencil = self._upright
+        fb.color, fb.depth, fb.stencil = self._upright[:3]
+        self.more_colors = list(self._upright[3:])
         self._upright = None
 
     def store_depths(self):
@@ -300,6 +319,7 @@ class _Window:
         from .draw_buffers import color_buffers
         self.fb, self.buffers = c._fb, color_buffers(c)
         self.draw_buffer, self.read_buffer = c.draw_buffer, c.read_buffer
+        self.more_draw_buffers = c.more_draw_buffers
 
 
 def _state(c):
@@ -327,9 +347,10 @@ def _uninstall(c, s):
     if fbo is None:
         return
     fbo.settle()
-    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+    fbo.draw_buffer, fbo.read_buffer, fbo.more_draw_buffers = c.draw_buffer, c.read_buffer, c.more_draw_buffers
     w = s.window
     c._fb, c.color_buffers, c.draw_buffer, c.read_buffer = w.fb, w.buffers, w.draw_buffer, w.read_buffer
+    c.more_draw_buffers = w.more_draw_buffers
     s.installed = s.window = None
     c.fbo_incomplete = False
 
@@ -348,6 +369,7 @@ def _install(c, s, fbo):
     buffers = ColorBuffers(fb)
     buffers.selected = fbo.draw_buffer
     c.color_buffers, c.draw_buffer, c.read_buffer = buffers, fbo.draw_buffer, fbo.read_buffer
+    c.more_draw_buffers = fbo.more_draw_buffers
 
 
 def refresh(c):
@@ -363,12 +385,12 @@ def refresh(c):
 
 
 def _reinstall(c, s, fbo, which=None, mode=None):
-    """Install ``fbo`` again (new images, or ``which`` buffer, "draw" or "read", now ``mode``),
-    what was drawn settled into its images first."""
+    """Install ``fbo`` again (new images, or ``which`` buffer, "draw" or "read", now ``mode``:
+    the draw buffers' names, the read buffer's), what was drawn settled into its images first."""
     fbo.settle()
-    fbo.draw_buffer, fbo.read_buffer = c.draw_buffer, c.read_buffer
+    fbo.draw_buffer, fbo.read_buffer, fbo.more_draw_buffers = c.draw_buffer, c.read_buffer, c.more_draw_buffers
     if which == "draw":
-        fbo.draw_buffer = mode
+        fbo.draw_buffer, fbo.more_draw_buffers = mode[0], tuple(mode[1:])
     elif which == "read":
         fbo.read_buffer = mode
     _install(c, s, fbo)
@@ -844,11 +866,14 @@ def read_plane(c):
 def set_buffer(c, which, mode):
     """glDrawBuffer / glReadBuffer (``which``: "draw" or "read") while an object is bound for
     drawing: GL_NONE or a colour attachment point; a window buffer's name is
-    GL_INVALID_OPERATION, anything else GL_INVALID_ENUM."""
+    GL_INVALID_OPERATION, anything else GL_INVALID_ENUM. glDrawBuffers' ``mode`` is the
+    tuple of its (checked) names."""
     from .draw_buffers import BUFFER_NAMES
+    if isinstance(mode, tuple):
+        return _reinstall(c, c.fbo, c.fbo.installed, which, mode)
     if mode != E.GL_NONE and mode not in COLOR_ATTACHMENTS:
         return invalid_operation(c) if mode in BUFFER_NAMES else invalid_enum(c)
-    _reinstall(c, c.fbo, c.fbo.installed, which, mode)
+    _reinstall(c, c.fbo, c.fbo.installed, which, (mode,) if which == "draw" else mode)
 
 
 def texture_deleted(c, tex):
@@ -893,7 +918,7 @@ def glBlitFramebuffer(c, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1,
     dst = [int(v) for v in (dstX0, dstY0, dstX1, dstY1)]
     if not mask or src[0] == src[2] or src[1] == src[3] or dst[0] == dst[2] or dst[1] == dst[3]:
         return None
-    from .draw_buffers import read_color_plane
+    from .draw_buffers import draw_planes, read_color_plane
     target = c.fb
     source = read_framebuffer(c) if c.fbo is not None else target
     x0, x1 = sorted((dst[0], dst[2]))
@@ -910,7 +935,8 @@ def glBlitFramebuffer(c, srcX0, srcY0, srcX1, srcY1, dstX0, dstY0, dstX1, dstY1,
     ys = f(src[1]) + (np.arange(y0, y1, dtype=f) + f(0.5) - f(dst[1])) * (f(src[3] - src[1]) / f(dst[3] - dst[1]))
     planes = []
     if mask & E.GL_COLOR_BUFFER_BIT:
-        planes.append((read_color_plane(c), target.color, filter))
+        source_color = read_color_plane(c)
+        planes += [(source_color, plane, filter) for plane, _ in draw_planes(c)]
     if mask & E.GL_DEPTH_BUFFER_BIT and has_plane(c, "depth"):
         planes.append((source.depth, target.depth, E.GL_NEAREST))
     if mask & E.GL_STENCIL_BUFFER_BIT and has_plane(c, "stencil"):

@@ -837,7 +837,7 @@ def draw_with_program(c, call, geometry, raster):
     try:
         draw_program(c._fb, call, geometry, raster, p.linked, uniforms, program_textures(c, p), c.generic_current,
                      upside_down, E.GL_VERTEX_PROGRAM_POINT_SIZE in c.enabled,
-                     E.GL_VERTEX_PROGRAM_TWO_SIDE in c.enabled)
+                     E.GL_VERTEX_PROGRAM_TWO_SIDE in c.enabled, c.draw_output)
     except Exception:           # an internal failure is GL's error, never a traceback out of a GL call
         c.set_error(E.GL_INVALID_OPERATION)
 

@@ -53,7 +53,7 @@ STATE_UNIFORMS = _state_uniforms()
 CONSTANTS = {"gl_MaxLights": 8, "gl_MaxClipPlanes": 6, "gl_MaxTextureUnits": 8, "gl_MaxTextureCoords": 8,
              "gl_MaxVertexAttribs": 16, "gl_MaxVertexUniformComponents": 4096, "gl_MaxVaryingFloats": 64,
              "gl_MaxVertexTextureImageUnits": 16, "gl_MaxCombinedTextureImageUnits": 32,
-             "gl_MaxTextureImageUnits": 16, "gl_MaxFragmentUniformComponents": 4096, "gl_MaxDrawBuffers": 1}
+             "gl_MaxTextureImageUnits": 16, "gl_MaxFragmentUniformComponents": 4096, "gl_MaxDrawBuffers": 8}
 
 VERTEX_ATTRIBUTES = {"gl_Vertex": VEC4, "gl_Normal": VEC3, "gl_Color": VEC4, "gl_SecondaryColor": VEC4,
                      "gl_FogCoord": FLOAT, **{f"gl_MultiTexCoord{i}": VEC4 for i in range(8)}}
@@ -62,7 +62,7 @@ VERTEX_OUTPUTS = {"gl_Position": VEC4, "gl_PointSize": FLOAT, "gl_ClipVertex": V
                   "gl_TexCoord": VEC4.of_array(8), "gl_FogFragCoord": FLOAT}
 FRAGMENT_INPUTS = {"gl_Color": VEC4, "gl_SecondaryColor": VEC4, "gl_TexCoord": VEC4.of_array(8),
                    "gl_FogFragCoord": FLOAT, "gl_PointCoord": VEC2}
-FRAGMENT_OUTPUTS = {"gl_FragColor": VEC4, "gl_FragData": VEC4.of_array(1), "gl_FragDepth": FLOAT}
+FRAGMENT_OUTPUTS = {"gl_FragColor": VEC4, "gl_FragData": VEC4.of_array(8), "gl_FragDepth": FLOAT}
 
 _UNARY = {
     "radians": "({x} * 0.017453292519943295)", "degrees": "({x} * 57.29577951308232)",

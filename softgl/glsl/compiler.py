@@ -26,7 +26,7 @@ MAX_UNIFORM_COMPONENTS = 4096   # per stage, as GL_MAX_*_UNIFORM_COMPONENTS
 MAX_TEXTURE_COORDS = 8
 MAX_LIGHTS = 8
 MAX_CLIP_PLANES = 6
-MAX_DRAW_BUFFERS = 1
+MAX_DRAW_BUFFERS = 8
 MAX_VERTEX_ATTRIBS = 16
 
 
@@ -304,6 +304,11 @@ class Compiler:
         is noted in ``errors`` and the next declaration or function goes on, as Mesa's do."""
         for node in named(tree.root_node):
             self.attempt(self.external, node)
+        if self.stage == "fragment" and {"gl_FragColor", "gl_FragData"} <= self.interface.written:
+            error = GLSLError(0, "fragment shader writes to both `gl_FragColor' and `gl_FragData'", col=0)
+            if not self.recover:
+                raise error
+            self.errors.append(error)
 
     def attempt(self, step, node):
         """``step(node)``; with ``recover``, a GLSLError is kept and the state put back."""

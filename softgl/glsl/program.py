@@ -19,6 +19,7 @@ import threading
 import numpy as np
 from dataclasses import dataclass
 
+from ..core.programmable import OUT_WIDTH, output_column
 from . import syntax
 from .compiler import Compiler, GLSLError, MAX_VERTEX_ATTRIBS
 from .preprocessor import preprocess
@@ -136,6 +137,13 @@ class Linked:
     discards: bool = False           # the fragment shader may discard
     clip_vertex_column: int = None   # of gl_ClipVertex, when the vertex shader writes it (user clip planes)
     fragment_inputs: dict = None     # the fragment shader's inputs: name -> varying column
+    writes_data: bool = False        # the fragment shader writes gl_FragData[], one colour per draw buffer,
+                                     # not gl_FragColor, one for all
+
+    def output_column(self, k):
+        """The fragment shader's output column (:data:`softgl.core.programmable.OUT_WIDTH`)
+        of draw buffer k's colour."""
+        return output_column(k) if self.writes_data else 0
 
 
 def _leaves(name, t, offset, out):
@@ -243,6 +251,7 @@ def link(vertex_units, fragment_units, bindings=None):
     source = _source(vert, frag, var_columns)
     linked = Linked(width, uniforms, builtin, leaves, attributes, vert.interface.input_width, locations,
                     var_width, samplers, "gl_FragDepth" in frag.interface.written, source=source,
+                    writes_data="gl_FragData" in frag.interface.outputs,
                     point_size_column=point_size_column,
                     point_coord_column=point_coord[1] if point_coord is not None else None,
                     two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards,
@@ -325,16 +334,19 @@ def _source(vert, frag, var_columns):
               "def fragment_shader(IN_p, in_width, FC_p, front_facing, U_p, n_uniforms, TX_p, n_texels, TL_p, "
               "n_levels, TUI_p, TUF_p, OUT_p):",
               "    IN = carray(IN_p, (4, in_width))", "    FCS = carray(FC_p, (4, 4))",
-              "    OUT = carray(OUT_p, (4, 6))", "    IN0, IN1, IN2, IN3 = IN[0], IN[1], IN[2], IN[3]",
+              f"    OUT = carray(OUT_p, (4, {OUT_WIDTH}))", "    IN0, IN1, IN2, IN3 = IN[0], IN[1], IN[2], IN[3]",
               "    FC0, FC1, FC2, FC3 = FCS[0], FCS[1], FCS[2], FCS[3]",
               "    FF = front_facing != 0", _ARRAYS]
     lines += frag.prologue.lines + frag.code.lines
     fouts = frag.interface.outputs
     color = fouts.get("gl_FragColor") or fouts.get("gl_FragData")
     depth = fouts.get("gl_FragDepth")
+    outputs = len(color.comps) // 4 if color is not None else 1
     for l in range(4):
-        for k in range(4):
-            lines.append(f"    OUT[{l}, {k}] = {color.comps[k][l] if color is not None else '0.0'}")
+        for o in range(outputs):
+            for k in range(4):
+                atom = color.comps[4 * o + k][l] if color is not None else '0.0'
+                lines.append(f"    OUT[{l}, {output_column(o) + k}] = {atom}")
         lines.append(f"    OUT[{l}, 4] = {depth.comps[0][l] if depth is not None else f'FC{l}[2]'}")
         alive = frag.alive[l] if frag.alive is not None else "True"
         lines.append(f"    OUT[{l}, 5] = 1.0 if {alive} else 0.0")

@@ -95,7 +95,7 @@ def function_program(function):
     import dataclasses
     from numba import carray, cfunc, njit
     from ..core.lighting import L_COUNT
-    from ..core.programmable import FRAGMENT_SIGNATURE
+    from ..core.programmable import FRAGMENT_SIGNATURE, OUT_WIDTH
     carrier = program_for(CARRIER)
     base = carrier.uniform_width           # the lights follow the vertex stage's built-in uniforms
     inputs = carrier.fragment_inputs
@@ -106,7 +106,7 @@ def function_program(function):
                  out_p):
         inputs = carray(in_p, (4, in_width))
         frag_coord = carray(fc_p, (4, 4))
-        out = carray(out_p, (4, 6))
+        out = carray(out_p, (4, OUT_WIDTH))
         u = carray(u_p, (n_uniforms,))
         n = int(u[base])
         lights = u[base + 1:base + 1 + n * L_COUNT].reshape((n, L_COUNT))

@@ -139,3 +139,74 @@ def test_read_buffer_none_errors_match_mesa(mesa, case):
     gl.glReadBuffer(gl.GL_NONE)
     NONE_CASES[case](gl)
     assert gl.glGetError() == got["mesa"]
+
+
+def _draw_buffers_answers(gl):
+    """glDrawBuffers into the window and into a framebuffer object: per call, the error it
+    sets and GL_DRAW_BUFFER0..3 after it; GL_MAX_DRAW_BUFFERS; glPushAttrib's round trip."""
+    from OpenGL import error
+
+    def state():
+        return [int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER0 + k)) for k in range(4)] + [
+            int(gl.glGetIntegerv(gl.GL_DRAW_BUFFER))]
+
+    out = [("max", int(gl.glGetIntegerv(gl.GL_MAX_DRAW_BUFFERS)))]
+
+    def call(*names, n=None):
+        try:
+            gl.glDrawBuffers(len(names) if n is None else n, list(names) or [gl.GL_NONE])
+            err = int(gl.glGetError())
+        except error.GLError as e:
+            err = int(e.err)
+        out.append((names, n, err, state()))
+
+    A = [gl.GL_COLOR_ATTACHMENT0 + k for k in range(10)]
+    for target in ("window", "object"):
+        if target == "object":
+            fbo = gl.glGenFramebuffers(1)
+            gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, fbo)
+            for k in range(3):
+                rb = gl.glGenRenderbuffers(1)
+                gl.glBindRenderbuffer(gl.GL_RENDERBUFFER, rb)
+                gl.glRenderbufferStorage(gl.GL_RENDERBUFFER, gl.GL_RGBA8, 8, 8)
+                gl.glFramebufferRenderbuffer(gl.GL_FRAMEBUFFER, A[k], gl.GL_RENDERBUFFER, rb)
+        out.append((target, state()))
+        call(gl.GL_FRONT_LEFT)
+        call(gl.GL_NONE, gl.GL_FRONT_LEFT)
+        call(gl.GL_BACK_LEFT)
+        call(gl.GL_FRONT_LEFT, gl.GL_BACK_LEFT)
+        call(gl.GL_BACK)
+        call(gl.GL_FRONT_AND_BACK)
+        call(gl.GL_LEFT)
+        call(gl.GL_FRONT_RIGHT)
+        call(gl.GL_AUX0)
+        call(A[0], A[2], A[1])
+        call(A[1], gl.GL_NONE, A[0])
+        call(A[1], A[1])
+        call(gl.GL_NONE, gl.GL_NONE)
+        call(A[8])
+        call(gl.GL_TEXTURE_2D)
+        call(A[0], n=-1)
+        call(*A[:9])
+        call(*A[:8])
+        call(A[2], A[0])
+        gl.glPushAttrib(gl.GL_COLOR_BUFFER_BIT)
+        gl.glDrawBuffer(A[0] if target == "object" else gl.GL_FRONT)
+        out.append(("changed", state()))
+        gl.glPopAttrib()
+        out.append(("popped", state()))
+        gl.glDrawBuffer(A[1] if target == "object" else gl.GL_FRONT)
+        out.append(("glDrawBuffer", int(gl.glGetError()), state()))
+    gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
+    out.append(("window again", state()))
+    return out
+
+
+def test_draw_buffers_names_errors_and_state_match_mesa(mesa):
+    got = {}
+    mesa.render(lambda gl: got.setdefault("mesa", _draw_buffers_answers(gl)), 8, 8)
+    from softgl import gl
+    gl.create_context(8, 8)
+    mine = _draw_buffers_answers(gl)
+    assert [m for m, r in zip(mine, got["mesa"]) if m != r] == []
+    assert mine == got["mesa"]

@@ -972,3 +972,204 @@ def clip_vertex(GL):
     sphere(GL)
     GL.glUseProgram(0)
     GL.glDisable(GL.GL_CLIP_PLANE0)
+
+
+# Multiple render targets: a deferred-shading lab. The first pass writes a G-buffer of three
+# colour attachments at once (albedo, the eye-space normal, the eye-space position), the
+# second lights each pixel from it; the window then shows the result beside the three buffers
+GBUFFER_VS = """
+varying vec3 normal;
+varying vec3 position;
+void main() {
+    normal = gl_NormalMatrix * gl_Normal;
+    position = (gl_ModelViewMatrix * gl_Vertex).xyz;
+    gl_FrontColor = gl_Color;
+    gl_Position = ftransform();
+}
+"""
+GBUFFER_FS = """
+varying vec3 normal;
+varying vec3 position;
+void main() {
+    gl_FragData[0] = vec4(gl_Color.rgb, 1.0);
+    gl_FragData[1] = vec4(normalize(normal) * 0.5 + 0.5, 1.0);
+    gl_FragData[2] = vec4(position * vec3(0.5, 0.5, 0.25) + vec3(0.5, 0.5, 1.0), 1.0);
+}
+"""
+DEFERRED_FS = """
+uniform sampler2D albedo, normals, positions;
+void main() {
+    vec2 uv = gl_TexCoord[0].st;
+    vec3 a = texture2D(albedo, uv).rgb;
+    vec3 n = normalize(texture2D(normals, uv).xyz * 2.0 - 1.0);
+    vec3 p = (texture2D(positions, uv).xyz - vec3(0.5, 0.5, 1.0)) / vec3(0.5, 0.5, 0.25);
+    vec3 l = normalize(vec3(1.5, 2.0, 1.0) - p);
+    vec3 h = normalize(l + normalize(-p));
+    float lit = texture2D(normals, uv).a;
+    vec3 c = a * (0.15 + max(dot(n, l), 0.0)) + vec3(0.6) * pow(max(dot(n, h), 0.0), 24.0);
+    gl_FragColor = vec4(mix(vec3(0.1, 0.1, 0.2), c, lit), 1.0);
+}
+"""
+
+
+def _targets(GL, width, height, count):
+    """A framebuffer object of ``count`` RGBA8 colour textures and a depth renderbuffer."""
+    fbo = GL.glGenFramebuffers(1)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo)
+    textures = []
+    for k in range(count):
+        tex = GL.glGenTextures(1)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, width, height, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, None)
+        for pname, value in ((GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST), (GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST),
+                             (GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE), (GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE)):
+            GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, value)
+        GL.glFramebufferTexture2D(GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0 + k, GL.GL_TEXTURE_2D, tex, 0)
+        textures.append(tex)
+    depth = GL.glGenRenderbuffers(1)
+    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, depth)
+    GL.glRenderbufferStorage(GL.GL_RENDERBUFFER, GL.GL_DEPTH_COMPONENT24, width, height)
+    GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT, GL.GL_RENDERBUFFER, depth)
+    return fbo, textures
+
+
+def _gbuffer_scene(GL):
+    """A sphere, a box and a floor in colours of their own."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glFrustum(-0.6, 0.6, -0.45, 0.45, 1.0, 10.0)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glTranslatef(0.0, 0.1, -2.4)
+    GL.glRotatef(25, 1, 0, 0)
+    GL.glColor3f(0.9, 0.4, 0.2)
+    sphere(GL, radius=0.6)
+    GL.glColor3f(0.3, 0.8, 0.4)
+    GL.glPushMatrix()
+    GL.glTranslatef(0.9, 0.0, 0.2)
+    GL.glRotatef(30, 0, 1, 0)
+    _box(GL, -0.25, -0.6, -0.25, 0.25, 0.1, 0.25)
+    GL.glPopMatrix()
+    GL.glColor3f(0.6, 0.6, 0.7)
+    GL.glBegin(GL.GL_QUADS)
+    GL.glNormal3f(0, 1, 0)
+    for x, z in ((-1.6, -1.4), (-1.6, 1.0), (1.6, 1.0), (1.6, -1.4)):
+        GL.glVertex3f(x, -0.6, z)
+    GL.glEnd()
+
+
+def _panel(GL, x, y, w, h):
+    GL.glViewport(x, y, w, h)
+    _screen_quad(GL)
+
+
+def deferred_shading(GL, width=96, height=72):
+    size_w, size_h = width // 2, height // 2
+    fbo, (albedo, normals, positions) = _targets(GL, size_w, size_h, 3)
+    GL.glDrawBuffers(3, [GL.GL_COLOR_ATTACHMENT0, GL.GL_COLOR_ATTACHMENT1, GL.GL_COLOR_ATTACHMENT2])
+    GL.glViewport(0, 0, size_w, size_h)
+    GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)       # clears all three
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    build(GL, GBUFFER_VS, GBUFFER_FS)
+    _gbuffer_scene(GL)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glClearColor(0.2, 0.2, 0.2, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    prog = build(GL, TEXCOORD_VS, DEFERRED_FS)
+    for unit, (name, tex) in enumerate((("albedo", albedo), ("normals", normals), ("positions", positions))):
+        GL.glActiveTexture(GL.GL_TEXTURE0 + unit)
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        GL.glUniform1i(GL.glGetUniformLocation(prog, name), unit)
+    _panel(GL, 0, size_h, size_w, size_h)           # lit, top left
+    GL.glUseProgram(0)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    for tex, x, y in ((albedo, size_w, size_h), (normals, 0, 0), (positions, size_w, 0)):
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        _panel(GL, x, y, size_w, size_h)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glViewport(0, 0, width, height)
+
+
+MRT_ORDER_FS = """
+void main() {
+    vec2 p = gl_FragCoord.xy / vec2(32.0, 72.0);
+    gl_FragData[0] = vec4(p, 0.2, 1.0);
+    gl_FragData[1] = vec4(1.0 - p.x, 0.3, p.y, 1.0);
+    gl_FragData[2] = vec4(0.8, p.yx, 0.5);
+}
+"""
+MRT_COLOR_FS = """
+void main() { gl_FragColor = vec4(gl_Color.rgb * 0.8, 0.6); }
+"""
+
+
+def _show(GL, textures, width, height):
+    """The textures side by side in the window, left to right."""
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+    GL.glUseProgram(0)
+    GL.glDisable(GL.GL_BLEND)
+    GL.glDisable(GL.GL_DEPTH_TEST)
+    GL.glClearColor(0.2, 0.2, 0.2, 1)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    w = width // len(textures)
+    for k, tex in enumerate(textures):
+        GL.glBindTexture(GL.GL_TEXTURE_2D, tex)
+        _panel(GL, k * w, 0, w, height)
+    GL.glDisable(GL.GL_TEXTURE_2D)
+    GL.glViewport(0, 0, width, height)
+
+
+def mrt_order_and_none(GL, width=96, height=72):
+    """glDrawBuffers in another order, with a GL_NONE: gl_FragData[k] goes to the k-th name."""
+    fbo, textures = _targets(GL, width // 3, height, 3)
+    GL.glClearColor(0.1, 0.1, 0.1, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)                  # attachment 0 only: the draw buffer
+    GL.glDrawBuffers(3, [GL.GL_COLOR_ATTACHMENT2, GL.GL_NONE, GL.GL_COLOR_ATTACHMENT1])
+    GL.glViewport(0, 0, width // 3, height)
+    GL.glClearColor(0.0, 0.5, 0.0, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)                  # attachments 2 and 1
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    build(GL, TEXCOORD_VS, MRT_ORDER_FS)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glVertex2f(-0.9, -0.9); GL.glVertex2f(0.9, -0.6); GL.glVertex2f(-0.2, 0.9)
+    GL.glEnd()
+    _show(GL, textures, width, height)
+
+
+def mrt_fragcolor_fixed_function_and_blending(GL, width=96, height=72):
+    """gl_FragColor, the fixed function and glClear write every draw buffer; blending reads
+    each buffer's own colour."""
+    fbo, textures = _targets(GL, width // 2, height, 2)
+    GL.glDrawBuffers(2, [GL.GL_COLOR_ATTACHMENT0, GL.GL_COLOR_ATTACHMENT1])
+    GL.glViewport(0, 0, width // 2, height)
+    GL.glClearColor(0.1, 0.2, 0.6, 1.0)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glDrawBuffer(GL.GL_COLOR_ATTACHMENT1)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glColor3f(0.9, 0.9, 0.1)
+    GL.glRectf(-1, -1, 0, 1)                            # one buffer differs from the other
+    GL.glDrawBuffers(2, [GL.GL_COLOR_ATTACHMENT0, GL.GL_COLOR_ATTACHMENT1])
+    GL.glColor3f(0.8, 0.2, 0.3)
+    GL.glRectf(-0.8, -0.8, 0.8, -0.2)                   # the fixed function, into both
+    GL.glEnable(GL.GL_BLEND)
+    GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+    build(GL, None, MRT_COLOR_FS)
+    GL.glBegin(GL.GL_TRIANGLES)
+    GL.glColor3f(0.2, 1.0, 0.6); GL.glVertex2f(-0.9, 0.0)
+    GL.glColor3f(1.0, 0.5, 0.1); GL.glVertex2f(0.9, 0.1)
+    GL.glColor3f(0.6, 0.3, 1.0); GL.glVertex2f(0.1, 0.95)
+    GL.glEnd()
+    _show(GL, textures, width, height)

@@ -37,6 +37,9 @@ CASES = {
     "unsupported_version": ("fragment", "#version 300\nvoid main() {\n  gl_FragColor = vec4(1.0);\n}\n"),
     "empty": ("fragment", ""),
     "tabs_and_spaces": ("fragment", "void main() {\n\t\t  gl_FragColor =   vec4(  y);\n}\n"),
+    "frag_color_and_data": ("fragment",
+                            "void main() {\n  gl_FragColor = vec4(1.0);\n  gl_FragData[1] = vec4(0.5);\n}\n"),
+    "frag_data_out_of_range": ("fragment", "void main() {\n  gl_FragData[gl_MaxDrawBuffers] = vec4(1.0);\n}\n"),
 }
 PREFIX_ONLY = {"no_matching_function": "; candidates are:", "unsupported_version": " Supported versions are:"}
 
