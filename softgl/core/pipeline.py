@@ -425,7 +425,7 @@ def mesa_window(p_clip, mesa, geometry, fb_height):
     return win
 
 
-def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
+def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None, vertex_stage=None):
     """Render one draw call into ``fb``.
 
     Parameters
@@ -440,19 +440,26 @@ def draw(fb, call, geometry, lighting, raster, textures=(), gbuffer=None):
         Units whose ``texture`` is None do nothing.
     gbuffer : :class:`softgl.core.gbuffer.GBuffer` or None
         Where filled triangles record their fragments, as ``raster.gbuffer`` says.
+    vertex_stage : callable or None
+        In place of GL's vertex processing (a GLSL program's vertex shader): ``n_units`` ->
+        ``(p_eye, p_clip, var, tex_column)`` as the fixed-function stage returns them, the
+        varyings in the long layout.
     """
     packed = pack_units(list(textures)) if textures else NO_TEXTURES
     n_units = packed[4]
     # Phong shading (GL_WIN_phong_shading) lights filled triangles per fragment; lines and
     # points, and polygons drawn as lines or points, stay lit per vertex
     phong = (raster.phong and lighting.enabled and assembly.kind_of(call.mode) == assembly.KIND_TRIANGLES
-             and tuple(geometry.polygon_mode) == (FILL, FILL))
+             and tuple(geometry.polygon_mode) == (FILL, FILL) and vertex_stage is None)
     recording = gbuffer is not None and raster.gbuffer != GB_OFF and assembly.kind_of(call.mode) != \
-        assembly.KIND_LINES and tuple(geometry.polygon_mode) == (FILL, FILL)
+        assembly.KIND_LINES and tuple(geometry.polygon_mode) == (FILL, FILL) and vertex_stage is None
     eye_block = recording and gbuffer.needs_eye_space()
     with stage("vertex"):
-        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong, raster,
-                                                       eye_block)
+        if vertex_stage is not None:
+            p_eye, p_clip, var, tex_column = vertex_stage(n_units)
+        else:
+            p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, lighting, textures, n_units, phong,
+                                                           raster, eye_block)
     target = NO_TARGET
     if recording:
         n_attr = 0 if call.attributes is None else call.attributes.shape[1]

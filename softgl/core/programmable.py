@@ -17,11 +17,13 @@ from . import assembly
 from .coverage import (cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane, setup_triangle,
                        HALF, SUBPIXEL_BITS)
 from .fragment import process_fragment, to_unorm8
-from .pipeline import NO_TEXTURES, _assemble_and_clip
+from .pipeline import NO_TEXTURES, _assemble_and_clip, draw as draw_fixed
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
 from .profile import stage
 from .state import FOG_OFF, GB_OFF, I_DEPTH_TEST, I_CLIP_X0, I_CLIP_X1, I_CLIP_Y0, I_CLIP_Y1, I_FRONT_CCW
 from .triangles import BAND_HEIGHT, CHUNKS_PER_THREAD, SHADE_ONCE, bin_into_bands, fragment_mode
+from .varyings import V_BACK, V_BACK_SPEC, V_FOG, V_FRONT, V_FRONT_SPEC, V_LONG
+from .vertex import Lighting
 
 # The shader seam: a program's two stages are C-callable functions of these signatures
 # (Numba cfuncs), so that the drivers below compile once for every program.
@@ -268,8 +270,100 @@ def pack_attributes(call, linked, generic):
     return attr
 
 
+@dataclasses.dataclass
+class FixedFunction:
+    """GL's fixed-function stages, for a program without a vertex or a fragment shader (GL 2.0
+    section 2.15): ``vertex(call)`` lights and transforms a draw's vertices as
+    :func:`softgl.core.pipeline._vertex_stage` does and returns ``(p_eye, p_clip, var,
+    tex_column, coordinate units)``; ``units`` are the texture units the fixed-function
+    fragment stage applies."""
+    vertex: object = None
+    units: list = dataclasses.field(default_factory=list)
+
+
+# a program's vertex outputs in the fixed-function stage's varying columns, and back
+_FIXED_COLUMNS = (("gl_FrontColor", V_FRONT), ("gl_BackColor", V_BACK), ("gl_FrontSecondaryColor", V_FRONT_SPEC),
+                  ("gl_BackSecondaryColor", V_BACK_SPEC))
+
+
+def fixed_varyings(linked, fixed_var, tex_column, coords):
+    """The fixed-function vertex stage's varyings (:mod:`softgl.core.varyings`' layout, the
+    texture coordinates of ``coords`` units from ``tex_column``) in ``linked``'s columns."""
+    var = np.zeros((len(fixed_var), linked.var_width), np.float64)
+    long_layout = tex_column >= V_LONG
+    for name, src in _FIXED_COLUMNS:
+        col = linked.columns.get(name)
+        if col is None:
+            continue
+        if not long_layout:         # one colour, no secondary: both faces' colour is the front's
+            src = V_FRONT if src in (V_FRONT, V_BACK) else None
+        if src is not None:
+            var[:, col:col + 4] = fixed_var[:, src:src + 4]
+    if "gl_FogFragCoord" in linked.columns:
+        var[:, linked.columns["gl_FogFragCoord"]] = fixed_var[:, V_FOG]
+    tc = linked.columns.get("gl_TexCoord")
+    if tc is not None:
+        for u in range(min(coords, 8)):
+            var[:, tc + 4 * u:tc + 4 * u + 4] = fixed_var[:, tex_column + 4 * u:tex_column + 4 * u + 4]
+    return var
+
+
+def _run_vertex_shader(call, linked, uniforms, textures, generic_current, upside_down):
+    """The program's vertex shader over ``call``'s vertices: ``(clip, var)``, clip y negated
+    for a framebuffer object drawn upside down."""
+    n = len(call.positions)
+    attr = pack_attributes(call, linked, generic_current)
+    clip = np.zeros((n, 4), np.float64)
+    var = np.zeros((n, linked.var_width), np.float64)
+    tx, tl, tui, tuf = (np.ascontiguousarray(a) for a in textures)
+    _vertex_kernel(linked.vertex, attr, uniforms, tx, tl, tui, tuf, clip, var)
+    if upside_down:
+        clip[:, 1] = -clip[:, 1]
+    return clip, var
+
+
+def _clip_space(call, geometry, linked, clip, var):
+    """``(call, geometry, p_eye)`` that clip a draw whose vertices are in clip space already:
+    the user's clip planes (eye space) against gl_ClipVertex where the shader writes it."""
+    planes, p_eye = np.zeros((0, 4)), clip
+    if linked.clip_vertex_column is not None and len(geometry.user_planes):
+        planes = geometry.user_planes
+        p_eye = np.ascontiguousarray(var[:, linked.clip_vertex_column:linked.clip_vertex_column + 4])
+    identity = dataclasses.replace(geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4), user_planes=planes)
+    return dataclasses.replace(call, positions=clip), identity, p_eye
+
+
+def _draw_fixed_fragment(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down,
+                         units, two_side):
+    """A program without a fragment shader: its vertex shader's outputs through GL's
+    texturing, colour sum and fog (the pipeline's fixed-function fragment stage)."""
+    clip, var = _run_vertex_shader(call, linked, uniforms, textures, generic_current, upside_down)
+    as_clip, identity, p_eye = _clip_space(call, geometry, linked, clip, var)
+
+    def vertex_stage(n_units):
+        out = np.zeros((len(clip), V_LONG + 4 * n_units), np.float64)
+        front = linked.columns.get("gl_FrontColor")
+        for name, dst in _FIXED_COLUMNS:
+            col = linked.columns.get(name)
+            if col is None and name == "gl_BackColor":
+                col = front
+            if col is not None:
+                out[:, dst:dst + 4] = var[:, col:col + 4]
+        if "gl_FogFragCoord" in linked.columns:
+            out[:, V_FOG] = var[:, linked.columns["gl_FogFragCoord"]]
+        tc = linked.columns.get("gl_TexCoord")
+        if tc is not None:
+            for u in range(min(n_units, 8)):
+                out[:, V_LONG + 4 * u:V_LONG + 4 * u + 4] = var[:, tc + 4 * u:tc + 4 * u + 4]
+        return p_eye, clip, out, V_LONG
+
+    raster = dataclasses.replace(raster, two_sided=two_side, separate_specular=raster.color_sum, phong=False,
+                                 gbuffer=GB_OFF)
+    draw_fixed(fb, as_clip, identity, Lighting(), raster, units, vertex_stage=vertex_stage)
+
+
 def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic_current, upside_down=False,
-                 point_size_from_shader=False, two_side=False, output=0):
+                 point_size_from_shader=False, two_side=False, output=0, fixed=None):
     """Draw ``call`` with the linked program ``linked`` into ``fb``.
 
     Parameters
@@ -298,26 +392,31 @@ def draw_program(fb, call, geometry, raster, linked, uniforms, textures, generic
     output : int
         The draw buffer ``fb.color`` is: its colour is the shader's gl_FragData[output] (or
         its gl_FragColor, whatever the buffer).
+    fixed : :class:`FixedFunction` or None
+        GL's fixed-function stages, which run in place of a stage the program has no shader of.
     """
     n = len(call.positions)
     if n == 0:
         return
+    tx, tl, tui, tuf = (np.ascontiguousarray(a) for a in textures)
+    if linked.fixed_fragment and fixed is not None:
+        with stage("vertex"):
+            return _draw_fixed_fragment(fb, call, geometry, raster, linked, uniforms, textures, generic_current,
+                                        upside_down, fixed.units, two_side)
     with stage("vertex"):
-        attr = pack_attributes(call, linked, generic_current)
-        clip = np.zeros((n, 4), np.float64)
-        var = np.zeros((n, linked.var_width), np.float64)
-        tx, tl, tui, tuf = (np.ascontiguousarray(a) for a in textures)
-        _vertex_kernel(linked.vertex, attr, uniforms, tx, tl, tui, tuf, clip, var)
-        if upside_down:
-            clip[:, 1] = -clip[:, 1]
-    # clipping and the viewport as for any draw, from the shader's clip coordinates; the user's
-    # clip planes (eye space) against gl_ClipVertex where the shader writes it
-    planes, p_eye = np.zeros((0, 4)), clip
-    if linked.clip_vertex_column is not None and len(geometry.user_planes):
-        planes = geometry.user_planes
-        p_eye = np.ascontiguousarray(var[:, linked.clip_vertex_column:linked.clip_vertex_column + 4])
-    identity = dataclasses.replace(geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4), user_planes=planes)
-    as_clip = dataclasses.replace(call, positions=clip)
+        if linked.fixed_vertex and fixed is not None:
+            # GL's vertex processing, in the geometry's transforms (already mirrored for an object)
+            p_eye, clip, fixed_var, tex_column, coords = fixed.vertex(call)
+            clip = np.ascontiguousarray(clip, np.float64)
+            var = fixed_varyings(linked, fixed_var, tex_column, coords)
+        else:
+            clip, var = _run_vertex_shader(call, linked, uniforms, textures, generic_current, upside_down)
+    # clipping and the viewport as for any draw, from the clip coordinates
+    if linked.fixed_vertex and fixed is not None:
+        as_clip, identity = dataclasses.replace(call, positions=clip), dataclasses.replace(
+            geometry, eye_from_object=np.eye(4), clip_from_eye=np.eye(4))
+    else:
+        as_clip, identity, p_eye = _clip_space(call, geometry, linked, clip, var)
     with stage("clipping"):
         clipped = _assemble_and_clip(as_clip, identity, p_eye, clip, var, fb.height)
     if clipped is None:

@@ -394,15 +394,20 @@ class Context:
                     unit.texture = self.bound_texture(target, u)
                     break
             if unit.texture is not None:
-                unit.gen_modes = tuple(GEN_MODES[st.gen_mode[k]] if GEN_ENABLES[k] in st.enabled else 0
-                                       for k in range(4))
-                unit.object_planes, unit.eye_planes = st.object_planes, st.eye_planes
-                m = self.texture_stacks[u][-1]
-                unit.matrix = None if np.array_equal(m, np.eye(4)) else m
+                self.coordinate_state(u, unit)
             units.append(unit)
         while units and units[-1].texture is None:
             units.pop()
         return units
+
+    def coordinate_state(self, u, unit):
+        """Fill ``unit`` (a TextureUnit) with unit u's texture coordinate generation and matrix."""
+        st = self.units[u]
+        unit.gen_modes = tuple(GEN_MODES[st.gen_mode[k]] if GEN_ENABLES[k] in st.enabled else 0 for k in range(4))
+        unit.object_planes, unit.eye_planes = st.object_planes, st.eye_planes
+        m = self.texture_stacks[u][-1]
+        unit.matrix = None if np.array_equal(m, np.eye(4)) else m
+        return unit
 
     @property
     def fb(self):

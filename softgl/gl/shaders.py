@@ -6,6 +6,7 @@ glLinkProgram links a program's shaders into kernels; a draw with a program curr
 through :func:`softgl.core.programmable.draw_program`. Objects live in the context's
 ``glsl_objects`` (shaders and programs share one name space, as in GL).
 """
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -825,6 +826,31 @@ def current_program(c):
     return p if p is not None and p.linked is not None else None
 
 
+# a texture unit whose coordinates the fixed-function vertex stage computes for a fragment
+# shader, textured or not (softgl.core.pipeline.texture_coordinates skips a unit without one)
+COORDINATES_ONLY = object()
+
+
+def fixed_function(c, linked, geometry, raster):
+    """The :class:`softgl.core.programmable.FixedFunction` stages a program without a vertex
+    or fragment shader runs, from the context's state (None for a program with both)."""
+    from ..core.pipeline import _vertex_stage
+    from ..core.programmable import FixedFunction
+    from ..core.texture import TextureUnit
+    if not (linked.fixed_vertex or linked.fixed_fragment):
+        return None
+    coords = []
+    if linked.fixed_vertex and "gl_TexCoord" in linked.columns:
+        coords = [c.coordinate_state(u, TextureUnit(texture=COORDINATES_ONLY)) for u in range(min(len(c.units), 8))]
+
+    def vertex(call):
+        p_eye, p_clip, var, tex_column = _vertex_stage(call, geometry, c.lighting_state(), coords, len(coords),
+                                                       raster=dataclasses.replace(raster))
+        return p_eye, p_clip, var, tex_column, len(coords)
+
+    return FixedFunction(vertex=vertex, units=c.texture_units() if linked.fixed_fragment else [])
+
+
 def draw_with_program(c, call, geometry, raster):
     """Draw ``call`` with the current program; GL_INVALID_OPERATION where it can't validate."""
     from ..core.programmable import draw_program
@@ -834,10 +860,12 @@ def draw_with_program(c, call, geometry, raster):
         return c.set_error(E.GL_INVALID_OPERATION)
     uniforms = fill(c, p.linked, p.uniforms.copy())
     upside_down = c.fbo is not None and c.fbo.installed is not None
+    linked = p.linked
+    two_side = raster.two_sided if linked.fixed_vertex else E.GL_VERTEX_PROGRAM_TWO_SIDE in c.enabled
     try:
-        draw_program(c._fb, call, geometry, raster, p.linked, uniforms, program_textures(c, p), c.generic_current,
-                     upside_down, E.GL_VERTEX_PROGRAM_POINT_SIZE in c.enabled,
-                     E.GL_VERTEX_PROGRAM_TWO_SIDE in c.enabled, c.draw_output)
+        draw_program(c._fb, call, geometry, raster, linked, uniforms, program_textures(c, p), c.generic_current,
+                     upside_down, E.GL_VERTEX_PROGRAM_POINT_SIZE in c.enabled, two_side, c.draw_output,
+                     fixed_function(c, linked, geometry, raster))
     except Exception:           # an internal failure is GL's error, never a traceback out of a GL call
         c.set_error(E.GL_INVALID_OPERATION)
 

@@ -32,18 +32,26 @@ _SPACES = re.compile(r"[ \t\r\f\v]+")
 FRAGMENT_FROM_VERTEX = {"gl_Color": "gl_FrontColor", "gl_SecondaryColor": "gl_FrontSecondaryColor"}
 CLAMPED_OUTPUTS = ("gl_FrontColor", "gl_BackColor", "gl_FrontSecondaryColor", "gl_BackSecondaryColor")
 
-# the stage a program lacks runs these (fixed-function stand-ins without lighting or texenv)
+# A program without a vertex (or fragment) shader runs GL's fixed-function vertex (or fragment)
+# processing (GL 2.0 section 2.15): these stand-ins give the varying layout the two meet in, and
+# write (or read) every built-in varying; their code never runs (softgl.core.programmable)
 DEFAULT_VERTEX = """
 void main() {
     gl_Position = ftransform();
     gl_FrontColor = gl_Color;
+    gl_BackColor = gl_Color;
     gl_FrontSecondaryColor = gl_SecondaryColor;
-    gl_TexCoord[0] = gl_TextureMatrix[0] * gl_MultiTexCoord0;
-    gl_TexCoord[1] = gl_TextureMatrix[1] * gl_MultiTexCoord1;
-    gl_FogFragCoord = abs((gl_ModelViewMatrix * gl_Vertex).z);
+    gl_BackSecondaryColor = gl_SecondaryColor;
+    for (int i = 0; i < 8; i++)
+        gl_TexCoord[i] = vec4(0.0);
+    gl_FogFragCoord = 0.0;
 }
 """
-DEFAULT_FRAGMENT = "void main() { gl_FragColor = gl_Color; }\n"
+DEFAULT_FRAGMENT = """
+void main() {
+    gl_FragColor = gl_Color + gl_SecondaryColor + gl_TexCoord[0] * gl_FogFragCoord;
+}
+"""
 
 
 @dataclass
@@ -139,6 +147,9 @@ class Linked:
     fragment_inputs: dict = None     # the fragment shader's inputs: name -> varying column
     writes_data: bool = False        # the fragment shader writes gl_FragData[], one colour per draw buffer,
                                      # not gl_FragColor, one for all
+    fixed_vertex: bool = False       # no vertex shader: GL's fixed-function vertex processing runs
+    fixed_fragment: bool = False     # no fragment shader: GL's texturing, colour sum and fog run
+    columns: dict = None             # varying name (the vertex stage's, gl_FrontColor ...) -> column
 
     def output_column(self, k):
         """The fragment shader's output column (:data:`softgl.core.programmable.OUT_WIDTH`)
@@ -187,9 +198,10 @@ def link(vertex_units, fragment_units, bindings=None):
     """Link a program. ``bindings``: glBindAttribLocation's name -> location. Returns a
     :class:`Linked`; raises :class:`LinkError` with the log's text."""
     bindings = bindings or {}
-    if not vertex_units:
+    fixed_vertex, fixed_fragment = not vertex_units, not fragment_units
+    if fixed_vertex:
         vertex_units = [compile_shader("vertex", DEFAULT_VERTEX)[0]]
-    if not fragment_units:
+    if fixed_fragment:
         fragment_units = [compile_shader("fragment", DEFAULT_FRAGMENT)[0]]
     for units, stage in ((vertex_units, "vertex"), (fragment_units, "fragment")):
         if len({u.version for u in units}) > 1:
@@ -252,6 +264,7 @@ def link(vertex_units, fragment_units, bindings=None):
     linked = Linked(width, uniforms, builtin, leaves, attributes, vert.interface.input_width, locations,
                     var_width, samplers, "gl_FragDepth" in frag.interface.written, source=source,
                     writes_data="gl_FragData" in frag.interface.outputs,
+                    fixed_vertex=fixed_vertex, fixed_fragment=fixed_fragment, columns=dict(var_columns),
                     point_size_column=point_size_column,
                     point_coord_column=point_coord[1] if point_coord is not None else None,
                     two_side=np.array(two_side, np.int64).reshape(-1, 3), discards=frag.interface.discards,

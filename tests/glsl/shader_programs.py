@@ -1173,3 +1173,85 @@ def mrt_fragcolor_fixed_function_and_blending(GL, width=96, height=72):
     GL.glColor3f(0.6, 0.3, 1.0); GL.glVertex2f(0.1, 0.95)
     GL.glEnd()
     _show(GL, textures, width, height)
+
+
+# A program with one shader: GL's fixed-function processing runs the other stage (GL 2.0
+# section 2.15). A fragment shader alone reads what GL's lighting, texture coordinate
+# generation and fog coordinate give; a vertex shader alone feeds GL's texturing and fog
+FRAGMENT_ONLY_FS = """
+void main() {
+    float bands = floor(gl_Color.r * 4.0) / 4.0;
+    vec2 st = gl_TexCoord[1].st;
+    float ring = step(0.5, fract(st.s * 6.0)) * 0.25;
+    gl_FragColor = vec4(bands + ring, gl_Color.g, gl_SecondaryColor.b + gl_FogFragCoord * 0.1, 1.0);
+}
+"""
+
+
+def fragment_only(GL):
+    """Two-sided lighting by two lights (one a spot), sphere-map texture coordinates on unit 1
+    and the fog distance, all from GL's fixed-function vertex stage."""
+    lit_scene(GL)
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glEnable(GL.GL_LIGHT0)
+    GL.glEnable(GL.GL_LIGHT1)
+    GL.glLightfv(GL.GL_LIGHT1, GL.GL_POSITION, (-1.0, 0.5, 1.0, 1.0))
+    GL.glLightfv(GL.GL_LIGHT1, GL.GL_SPOT_DIRECTION, (0.5, -0.2, -1.0))
+    GL.glLightf(GL.GL_LIGHT1, GL.GL_SPOT_CUTOFF, 30.0)
+    GL.glLightfv(GL.GL_LIGHT1, GL.GL_DIFFUSE, (0.2, 0.9, 0.4, 1.0))
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_TWO_SIDE, GL.GL_TRUE)
+    GL.glLightModeli(GL.GL_LIGHT_MODEL_COLOR_CONTROL, GL.GL_SEPARATE_SPECULAR_COLOR)
+    GL.glMaterialfv(GL.GL_BACK, GL.GL_DIFFUSE, (0.1, 0.2, 0.9, 1.0))
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glTexGeni(GL.GL_S, GL.GL_TEXTURE_GEN_MODE, GL.GL_SPHERE_MAP)
+    GL.glTexGeni(GL.GL_T, GL.GL_TEXTURE_GEN_MODE, GL.GL_SPHERE_MAP)
+    GL.glEnable(GL.GL_TEXTURE_GEN_S)
+    GL.glEnable(GL.GL_TEXTURE_GEN_T)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    build(GL, None, FRAGMENT_ONLY_FS)
+    sphere(GL)
+    GL.glDisable(GL.GL_CULL_FACE)
+    GL.glBegin(GL.GL_TRIANGLES)         # a back face: the back material
+    GL.glNormal3f(0, 0, 1)
+    GL.glVertex3f(-1.0, -0.8, 0.5); GL.glVertex3f(-0.6, -0.2, 0.5); GL.glVertex3f(-0.2, -0.8, 0.5)
+    GL.glEnd()
+    GL.glUseProgram(0)
+
+
+VERTEX_ONLY_VS = """
+void main() {
+    vec4 p = gl_Vertex;
+    p.z += 0.15 * sin(p.x * 4.0);
+    gl_Position = gl_ModelViewProjectionMatrix * p;
+    float d = max(dot(normalize(gl_NormalMatrix * gl_Normal), vec3(0.0, 0.0, 1.0)), 0.0);
+    gl_FrontColor = vec4(vec3(0.3 + 0.7 * d), 1.0);
+    gl_FrontSecondaryColor = vec4(0.0, 0.0, 0.3 * d * d, 0.0);
+    gl_TexCoord[0] = gl_MultiTexCoord0 * 2.0;
+    gl_TexCoord[1] = vec4(gl_Vertex.xy * 0.5 + 0.5, 0.0, 1.0);
+    gl_FogFragCoord = length((gl_ModelViewMatrix * p).xyz) - 1.5;
+}
+"""
+
+
+def vertex_only(GL):
+    """A vertex shader's colours and coordinates through GL's texture environments on two
+    units (MODULATE, then ADD), the colour sum and linear fog."""
+    lit_scene(GL)
+    _texture(GL, 0, _checker(), wrap=GL.GL_REPEAT)
+    _texture(GL, 1, _gradient())
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_MODULATE)
+    GL.glActiveTexture(GL.GL_TEXTURE1)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_ADD)
+    GL.glActiveTexture(GL.GL_TEXTURE0)
+    GL.glEnable(GL.GL_COLOR_SUM)
+    GL.glEnable(GL.GL_FOG)
+    GL.glFogi(GL.GL_FOG_MODE, GL.GL_LINEAR)
+    GL.glFogf(GL.GL_FOG_START, 0.5)
+    GL.glFogf(GL.GL_FOG_END, 2.5)
+    GL.glFogfv(GL.GL_FOG_COLOR, (0.5, 0.1, 0.3, 1.0))
+    build(GL, VERTEX_ONLY_VS, None)
+    sphere(GL)
+    GL.glUseProgram(0)

@@ -9,7 +9,8 @@ from ..conftest import assert_images_match, render_softgl
 PROGRAMS = ["gouraud", "phong", "toon", "blinn_phong", "cook_torrance", "gooch", "brick", "normal_map",
             "multitexture", "cube_reflection", "shadow_map", "blur", "derivatives", "frag_depth", "facing_and_coord",
             "fixed_function_in_glsl", "attribute_arrays", "points_and_lines", "two_sided_colour", "array_types",
-            "clip_vertex", "deferred_shading", "mrt_order_and_none", "mrt_fragcolor_fixed_function_and_blending"]
+            "clip_vertex", "deferred_shading", "mrt_order_and_none", "mrt_fragcolor_fixed_function_and_blending",
+            "fragment_only", "vertex_only"]
 
 
 @pytest.mark.parametrize("name", PROGRAMS)
