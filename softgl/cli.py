@@ -522,6 +522,36 @@ def _run_program(args):
     return run_program(args.program, args.args, env)
 
 
+def _batch(args):
+    from .batch import check_folder, load_spec, run_sweep
+    from .io import LoadError
+    try:
+        sweep = load_spec(args.spec)
+    except LoadError as e:
+        raise UsageError(str(e)) from None
+    if args.workers < 1:
+        raise UsageError(f"--workers must be at least 1, got {args.workers}")
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {out} is a file, not a folder")
+    try:
+        check_folder(str(out), sweep.jobs, args.force)
+    except FileExistsError as e:
+        raise UsageError(str(e)) from None
+    backend = "ray" if args.ray is not None else "process"
+    address = args.ray or None
+    try:
+        rendered, kept, failed = run_sweep(sweep, str(out), workers=args.workers, backend=backend,
+                                           progress=not args.quiet, address=address)
+    except KeyboardInterrupt:
+        print("softgl batch: interrupted; run the same command again to render what is missing", file=sys.stderr)
+        return 130
+    if not args.quiet:
+        print(f"{rendered} views rendered, {kept} kept from an earlier run, {failed} failed; "
+              f"manifest: {out / 'manifest.jsonl'}")
+    return 1 if failed else 0
+
+
 def _look_options(p):
     """--view or --camera-pose, --background and --lights."""
     g = p.add_mutually_exclusive_group()
@@ -645,6 +675,19 @@ def parser():
     g.add_argument("program", metavar="PROGRAM.py")
     g.add_argument("args", nargs=argparse.REMAINDER, metavar="ARGS", help="the program's own arguments")
     g.set_defaults(run=_run)
+    sb = sub.add_parser("batch", help="render a sweep of views (models x cameras x variations) into a dataset",
+                        description="Render every view a sweep spec (TOML or JSON) describes: colour, depth, "
+                                    "normals and ids per view, and manifest.jsonl with each view's camera. A rerun "
+                                    "keeps the views already complete and renders the rest.")
+    sb.add_argument("spec", metavar="SPEC")
+    sb.add_argument("--out", required=True, metavar="DIR", help="the output folder (made if missing)")
+    sb.add_argument("--workers", type=int, default=os.cpu_count() or 1,
+                    help="worker processes, or CPUs asked of Ray (default: this machine's cores)")
+    sb.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
+                    help="run on Ray: a cluster's ADDRESS, or a local cluster without one (pip install softgl[ray])")
+    sb.add_argument("--force", action="store_true", help="replace another sweep's outputs in DIR")
+    sb.add_argument("--quiet", action="store_true", help="no progress line, no summary")
+    sb.set_defaults(run=_batch)
     b = sub.add_parser("bench", help="time the benchmark scenes on softgl and, if available, Mesa llvmpipe",
                        description="Time each benchmark scene on softgl and Mesa llvmpipe in fresh processes.")
     b.add_argument("--frames", type=int, default=4, help="frames per scene; steady = fastest after the first")
