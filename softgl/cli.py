@@ -543,6 +543,8 @@ def _batch(args):
     try:
         rendered, kept, failed = run_sweep(sweep, str(out), workers=args.workers, backend=backend,
                                            progress=not args.quiet, address=address)
+    except RuntimeError as e:          # Ray missing, or a cluster whose workers cannot run softgl
+        raise UsageError(str(e)) from None
     except KeyboardInterrupt:
         print("softgl batch: interrupted; run the same command again to render what is missing", file=sys.stderr)
         return 130

@@ -192,15 +192,28 @@ class _RayBackend:
         self.ray = ray
         self.started = not ray.is_initialized()
         if self.started:
-            # no runtime_env: one makes Ray start an agent that costs tens of seconds
             if address:
-                ray.init(address=address, log_to_driver=False)
-            else:
+                # a cluster's workers run this driver's softgl, shipped with the job (its other
+                # packages, NumPy and Numba, must be on the nodes)
+                ray.init(address=address, log_to_driver=False,
+                         runtime_env={"py_modules": [os.path.dirname(os.path.dirname(os.path.abspath(__file__)))]})
+            else:       # no runtime_env here: one makes Ray start an agent, tens of seconds
                 ray.init(num_cpus=workers, include_dashboard=False, log_to_driver=False,
                          _node_ip_address="127.0.0.1")
+        self._check_workers()
         self.threads = threads if address else _threads_per_worker(workers, threads)
         self.remote = ray.remote(num_cpus=1, max_retries=0)(_ray_task)
         self.scenes = {}
+
+    def _check_workers(self):
+        """One task first: a worker that cannot import softgl.batch fails the run at once, in one line."""
+        from . import __name__ as here
+        try:
+            self.ray.get(self.ray.remote(num_cpus=1, max_retries=0)(_probe).remote(), timeout=600)
+        except Exception as e:
+            self.close()
+            raise RuntimeError(f"the Ray workers cannot run {here} ({' '.join(str(e).split())[-300:]}): install "
+                               "softgl's dependencies (pip install 'softgl[ray]') on every node") from None
 
     def submit(self, job, out):
         key = job.name
@@ -227,6 +240,11 @@ class _RayBackend:
     def close(self, now=False):
         if self.started:
             self.ray.shutdown()
+
+
+def _probe():
+    from .. import __version__
+    return __version__
 
 
 def _ray_task(job, out, scene, threads):

@@ -198,6 +198,8 @@ def base_row(job, view):
     return {"id": view_id(job.name, view), "model": job.source if job.source is not None else job.name,
             "job": job.name, "index": view.index, "view": view.describe(), "width": w, "height": h,
             "outputs": list(job.outputs), "depth_scale": DEPTH_SCALE if "depth" in job.outputs else None,
+            "settings": {"background": list(job.background) if job.background is not None else None,
+                         "supersample": job.supersample},
             "key": view_key(job, view)}
 
 
