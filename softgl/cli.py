@@ -289,9 +289,15 @@ def _render(args):
                          "(GIF and MP4 are for softgl turntable)")
     _check_writable([p for ps in paths.values() for p in ps], args.force)
     camera = _look(scene, args, width / height)
-    result = render(scene, width, height, camera=camera,
-                    supersample=args.supersample or settings.get("supersample", 1),
-                    multisample=args.multisample or settings.get("multisample", 1))
+    if args.integrator == "path" and (args.supersample or args.multisample):
+        raise UsageError("--integrator path anti-aliases by its samples: leave out --supersample and --multisample")
+    path = dict(spp=args.spp, max_depth=args.max_depth, seed=args.seed) if args.integrator == "path" else {}
+    aa = {} if path else dict(supersample=args.supersample or settings.get("supersample", 1),
+                              multisample=args.multisample or settings.get("multisample", 1))
+    try:
+        result = render(scene, width, height, camera=camera, integrator=args.integrator, **aa, **path)
+    except RuntimeError as e:          # the path tracer without Embree
+        raise UsageError(str(e)) from None
     for name, ps in paths.items():
         for p in ps:
             result.save(p, name, overwrite=args.force)
@@ -595,6 +601,13 @@ def parser():
                    help="anti-aliasing: N x N coverage samples per pixel, shaded once (not with --supersample)")
     r.add_argument("--pbr", action="store_true",
                    help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
+    r.add_argument("--integrator", choices=("raster", "path"), default="raster",
+                   help="raster (default): the real-time pipeline; path: a path tracer over the same scene "
+                        "(pip install 'softgl[path]')")
+    r.add_argument("--spp", type=int, default=64, help="with --integrator path: samples per pixel (default 64)")
+    r.add_argument("--max-depth", type=int, default=8,
+                   help="with --integrator path: bounces per path, 0 (emitters only) to 64 (default 8)")
+    r.add_argument("--seed", type=int, default=0, help="with --integrator path: the random numbers' seed (default 0)")
     _look_options(r)
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")

@@ -74,3 +74,16 @@ def srgb_byte(thresholds, c):
             k += step
         step >>= 1
     return np.uint8(k)
+
+
+@njit(cache=True)
+def display_bytes(radiance, exposure, curve, srgb):
+    """``(H, W, 3)`` linear radiance as displayed, in bytes: :func:`display` per channel, then
+    GL's unorm8 rounding, as the rasterizer's per-pixel stage writes it."""
+    h, w, _ = radiance.shape
+    out = np.empty((h, w, 3), np.uint8)
+    for y in range(h):
+        for x in range(w):
+            for k in range(3):
+                out[y, x, k] = to_unorm8(display(radiance[y, x, k], exposure, curve, srgb))
+    return out

@@ -32,8 +32,12 @@ def _check_size(width, height):
             raise ValueError(f"render {name} must be an integer from 1 to {MAX_SIZE}, got {v!r}")
 
 
+INTEGRATORS = ("raster", "path")
+
+
 @serialised
-def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf):
+def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf,
+           integrator="raster", spp=64, max_depth=8, seed=0):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -55,6 +59,12 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
     depth_empty : float
         The ``depth`` of pixels where nothing is: ``inf`` (default), or ``0.0`` as pyrender's
         ``OffscreenRenderer.render`` returns it (``result.mask`` tells empty pixels either way).
+    integrator : "raster" or "path"
+        ``"raster"`` (default): the real-time pipeline. ``"path"``: pre-computed, a path tracer
+        over the same scene (:mod:`softgl.path`): ``spp`` paths per pixel of at most
+        ``max_depth`` bounces from random numbers of ``seed``; its linear radiance is
+        ``result.radiance`` and its colour goes through the scene's exposure, tone curve and
+        sRGB choice as the rasterizer's does (depth, normals and ids come from the rasterizer).
 
     Returns
     -------
@@ -76,7 +86,11 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         raise ValueError(f"depth_empty must be a number (inf or 0.0, say), got {depth_empty!r}") from None
     if np.isnan(depth_empty):
         raise ValueError("depth_empty must not be NaN")
+    if integrator not in INTEGRATORS:
+        raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {integrator!r}")
     camera = camera or scene.camera or scene.frame(width / height)
+    if integrator == "path":
+        return _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample)
     frame = Frame(scene, camera, width, height)
     if multisample > 1:
         fine = Frame(scene, camera, width * multisample, height * multisample, pixel_scale=multisample)
@@ -87,6 +101,21 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
     big = _color(Frame(scene, camera, width * k, height * k, pixel_scale=k)).astype(np.float32)
     small = big.reshape(height, k, width, k, 4).mean(axis=(1, 3))
     return RenderResult(np.rint(small).astype(np.uint8), frame, depth_empty, lambda: outputs_pass(frame))
+
+
+def _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample):
+    from ..core.tone import TONE_NAMES, display_bytes
+    from ..path import render_path
+    if supersample > 1 or multisample > 1:
+        raise ValueError("the path tracer anti-aliases by its samples: no supersample or multisample")
+    radiance = render_path(scene, width, height, camera=camera, spp=spp, max_depth=max_depth, seed=seed)
+    curve, srgb = TONE_NAMES.index(scene.tone_mapping), scene.encodes_srgb()
+    shown = display_bytes(np.ascontiguousarray(radiance), float(scene.exposure), curve, bool(srgb))
+    rgba = np.concatenate([shown, np.full((height, width, 1), 255, np.uint8)], -1)
+    frame = Frame(scene, camera, width, height)
+    result = RenderResult(rgba, frame, depth_empty, lambda: outputs_pass(frame))
+    result.radiance = radiance.astype(np.float32)
+    return result
 
 
 def _color(frame):

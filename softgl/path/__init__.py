@@ -1,0 +1,371 @@
+"""Pre-computed rendering: a unidirectional path tracer over the rasterizer's scenes.
+
+``render_path(scene, width, height, spp=64, max_depth=8, seed=0)`` traces ``spp`` paths per
+pixel through the scene's triangles, intersected by Intel Embree (``embreex``, the binding
+trimesh uses) in large batches, wavefront-style: every live path advances one bounce per
+step, its rays generated and shaded by NumPy over the whole batch.
+
+- **Estimator.** Each bounce samples one light (next-event estimation: an emissive triangle
+  chosen by its area times its emitted luminance, or a point, spot or directional light) and
+  the surface's BSDF, combined by multiple importance sampling with the power heuristic;
+  a path that hits an emitter after a BSDF sample takes the MIS weight of that sample
+  against the light sampling that could have made it. Russian roulette after the third
+  bounce. The random numbers come from one Philox stream per (seed, pass): the same image
+  every run.
+- **Units: the rasterizer's.** A material's ``emission`` is the radiance an emissive mesh
+  gives off (the rasterizer draws it as that colour), its ``diffuse`` the Lambertian albedo.
+  A GL light of colour ``C`` gives a surface facing it the irradiance ``pi C`` times GL's
+  attenuation (``softgl.core.brdf``'s convention, which makes Lambert's ``b / pi`` reflect
+  GL's diffuse term ``b C (n . l)``), so a direct-only path render of a Lambertian scene is
+  the rasterizer's per-pixel frame without its ambient term. Ambient light is not traced:
+  light bouncing off other surfaces takes its place. A scene with no lights and no emitters is
+  lit by the rasterizer's three default lights, as it is when rasterized.
+
+Camera rays that miss see the scene's background colour; it lights nothing. Surfaces take
+the material's diffuse colour, or their vertex colours, times the diffuse texture.
+
+Not yet (the issue "Pre-computed rendering" lists them): BSDFs other than Lambert (mirrors,
+glass, the rough conductors of ``core/brdf.py``), normal maps, spot lights' cones, the
+environment as a light, the viewer's progressive mode, denoising, EXR output.
+"""
+import math
+import warnings
+
+import numpy as np
+
+MAX_DEPTH = 64
+MAX_SPP = 1 << 16
+RAYS_PER_BATCH = 1 << 18
+EPSILON = 1e-4           # of the scene's size: how far a ray starts from the surface it leaves
+
+
+def _need_embree():
+    try:
+        from embreex import rtcore_scene
+        from embreex.mesh_construction import TriangleMesh
+    except ImportError:
+        raise RuntimeError("the path tracer needs Intel Embree's Python binding: pip install 'softgl[path]' "
+                           "(embreex)") from None
+    return rtcore_scene, TriangleMesh
+
+
+class Triangles:
+    """A scene's meshes as world-space triangles for ray queries: vertices ``(T, 3, 3)``,
+    vertex normals ``(T, 3, 3)``, and per triangle its albedo and emitted radiance."""
+
+    def __init__(self, scene):
+        verts, normals, albedo, emission, colors, uvs, texture = [], [], [], [], [], [], []
+        self.textures = []          # (image (h, w, 3) float, wrap s, wrap t, offset, scale)
+        seen = {}
+        for node, world, _ in scene.instances():
+            mesh = node.mesh
+            if len(mesh.indices) == 0 or getattr(mesh, "mode", "triangles") != "triangles":
+                continue
+            p = mesh.positions @ world[:3, :3].T + world[:3, 3]
+            normal_matrix = np.linalg.inv(world[:3, :3]).T
+            n = mesh.normals @ normal_matrix.T
+            n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+            idx = mesh.indices
+            verts.append(p[idx])
+            normals.append(n[idx])
+            m = mesh.material
+            count = len(idx)
+            albedo.append(np.tile(np.clip(m.diffuse[:3], 0.0, 1.0), (count, 1)))
+            emission.append(np.tile(np.maximum(m.emission[:3], 0.0), (count, 1)))
+            # vertex colours stand for the diffuse colour, as glColorMaterial has them
+            colors.append(mesh.colors[idx][..., :3] if mesh.colors is not None else np.full((count, 3, 3), np.nan))
+            uvs.append(mesh.texcoords[idx] if mesh.texcoords is not None else np.zeros((count, 3, 2)))
+            tex = m.diffuse_texture if mesh.texcoords is not None else None
+            if tex is not None and id(tex) not in seen:
+                seen[id(tex)] = len(self.textures)
+                img = tex.image.astype(np.float64) / 255.0
+                img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
+                self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
+            texture.append(np.full(count, seen[id(tex)] if tex is not None else -1))
+        if not verts:
+            raise ValueError("the scene has no triangles to trace")
+        self.verts = np.concatenate(verts).astype(np.float64)
+        self.normals = np.concatenate(normals)
+        self.albedo = np.concatenate(albedo)
+        self.emission = np.concatenate(emission)
+        self.colors = np.concatenate(colors)
+        self.uvs = np.concatenate(uvs)
+        self.texture = np.concatenate(texture)
+        e1, e2 = self.verts[:, 1] - self.verts[:, 0], self.verts[:, 2] - self.verts[:, 0]
+        cross = np.cross(e1, e2)
+        self.area = 0.5 * np.linalg.norm(cross, axis=1)
+        self.face_normal = cross / np.maximum(2.0 * self.area[:, None], 1e-300)
+        lo, hi = self.verts.reshape(-1, 3).min(0), self.verts.reshape(-1, 3).max(0)
+        self.size = float(np.linalg.norm(hi - lo)) or 1.0
+        # emitters, chosen by area x luminance
+        power = self.area * (self.emission @ np.array([0.2126, 0.7152, 0.0722]))
+        self.emitters = np.flatnonzero(power > 0)
+        self.emitter_cdf = np.cumsum(power[self.emitters])
+        self.emitter_total = float(self.emitter_cdf[-1]) if len(self.emitters) else 0.0
+        self.emitter_prob = np.zeros(len(self.verts))
+        if self.emitter_total > 0:
+            self.emitter_prob[self.emitters] = power[self.emitters] / self.emitter_total
+        rtcs, TriangleMesh = _need_embree()
+        self._scene = rtcs.EmbreeScene()
+        self._mesh = TriangleMesh(self._scene, self.verts.astype(np.float32))
+
+    def surface_albedo(self, prim, w0, w1, w2):
+        """The diffuse albedo at hits (triangle, barycentric weights): the material's, or the
+        vertex colours', times the diffuse texture (bilinear, its wrap, offset and scale)."""
+        albedo = self.albedo[prim].copy()
+        vc = self.colors[prim]
+        has = ~np.isnan(vc[:, 0, 0])
+        if np.any(has):
+            albedo[has] = (vc[has, 0] * w0[has, None] + vc[has, 1] * w1[has, None] + vc[has, 2] * w2[has, None])
+        tex = self.texture[prim]
+        for k, (img, wrap_s, wrap_t, offset, scale) in enumerate(self.textures):
+            sel = np.flatnonzero(tex == k)
+            if len(sel) == 0:
+                continue
+            uv = self.uvs[prim[sel]]
+            st = uv[:, 0] * w0[sel, None] + uv[:, 1] * w1[sel, None] + uv[:, 2] * w2[sel, None]
+            st = st * scale + offset
+            albedo[sel] *= _bilinear(img, st[:, 0], st[:, 1], wrap_s, wrap_t)
+        return albedo
+
+    def intersect(self, origins, dirs):
+        """``(triangle index or -1, distance, barycentric u, v)`` of each ray's first hit."""
+        out = self._scene.run(np.ascontiguousarray(origins, np.float32), np.ascontiguousarray(dirs, np.float32),
+                              output=1)
+        return out["primID"].astype(np.int64), out["tfar"].astype(np.float64), out["u"], out["v"]
+
+    def occluded(self, origins, dirs, dist):
+        """Whether something lies between each origin and ``dist`` along its direction."""
+        prim, t, _, _ = self.intersect(origins, dirs)
+        return (prim >= 0) & (t < dist)
+
+
+def _wrap(i, n, mode):
+    if mode in ("clamp", "clamp_to_edge", "clamp_to_border"):
+        return np.clip(i, 0, n - 1)
+    if mode == "mirrored_repeat":
+        i = np.mod(i, 2 * n)
+        return np.where(i < n, i, 2 * n - 1 - i)
+    return np.mod(i, n)
+
+
+def _bilinear(img, s, t, wrap_s, wrap_t):
+    """Texels at (s, t) ((0, 0) the lower left corner; ``img`` top row first), bilinear."""
+    h, w, _ = img.shape
+    x, y = s * w - 0.5, (1.0 - t) * h - 0.5
+    x0, y0 = np.floor(x), np.floor(y)
+    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
+    x0, y0 = x0.astype(np.int64), y0.astype(np.int64)
+    xa, xb = _wrap(x0, w, wrap_s), _wrap(x0 + 1, w, wrap_s)
+    ya, yb = _wrap(y0, h, wrap_t), _wrap(y0 + 1, h, wrap_t)
+    return ((img[ya, xa] * (1 - fx) + img[ya, xb] * fx) * (1 - fy) + (img[yb, xa] * (1 - fx) + img[yb, xb] * fx) * fy)
+
+
+def _lights(scene, camera):
+    """The scene's point and directional lights as arrays in world space: ``(points, dirs)``,
+    points ``[(position, pi C, attenuation)]``, dirs ``[(towards light, pi C)]``."""
+    from ..scene import AmbientLight, DirectionalLight, PointLight, SpotLight
+    lights = list(scene.lights) or scene.default_lights()
+    eye_from_world = camera.eye_from_world
+    points, dirs, skipped = [], [], []
+    for light in lights:
+        if isinstance(light, AmbientLight):
+            continue
+        world_from = light._world_from(eye_from_world)
+        c = math.pi * np.asarray(light.diffuse[:3], np.float64)
+        if isinstance(light, SpotLight):
+            skipped.append("spot")
+            continue
+        if isinstance(light, PointLight):
+            p = (world_from @ np.append(light.position, 1.0))[:3]
+            points.append((p, c, np.asarray(light.attenuation, np.float64)))
+        elif isinstance(light, DirectionalLight):
+            d = world_from[:3, :3] @ np.asarray(light.direction, np.float64)
+            dirs.append((-d / np.linalg.norm(d), c))
+    if skipped:
+        warnings.warn("the path tracer does not trace spot lights yet; they are left out", UserWarning)
+    return points, dirs
+
+
+def _camera_rays(camera, width, height, px, py, jx, jy):
+    """World-space rays through pixel (px, py) at offsets (jx, jy) in [0, 1) (y down)."""
+    from ..scene import IntrinsicsCamera, PerspectiveCamera
+    aspect = width / height
+    if isinstance(camera, IntrinsicsCamera):
+        x = ((px + jx) - camera.cx * width / camera.width) / (camera.fx * width / camera.width)
+        y = -((py + jy) - camera.cy * height / camera.height) / (camera.fy * height / camera.height)
+    elif isinstance(camera, PerspectiveCamera):
+        t = math.tan(math.radians(camera.fov) / 2)
+        a = camera.aspect if camera.aspect is not None else aspect
+        x = (2.0 * (px + jx) / width - 1.0) * t * a
+        y = (1.0 - 2.0 * (py + jy) / height) * t
+    else:
+        raise ValueError("the path tracer takes perspective and intrinsics cameras, not "
+                         f"{type(camera).__name__}")
+    d = np.stack([x, y, -np.ones_like(x)], -1)
+    pose = np.asarray(camera.pose, np.float64)
+    d = d @ pose[:3, :3].T
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    o = np.broadcast_to(pose[:3, 3], d.shape).copy()
+    return o, d
+
+
+def _cosine_hemisphere(n, u1, u2):
+    """Directions about unit normals ``n`` with pdf cos / pi."""
+    r, phi = np.sqrt(u1), 2.0 * math.pi * u2
+    x, y, z = r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1.0 - u1))
+    # an orthonormal basis about n (Duff et al. 2017)
+    sign = np.where(n[:, 2] >= 0, 1.0, -1.0)
+    a = -1.0 / (sign + n[:, 2])
+    b = n[:, 0] * n[:, 1] * a
+    t = np.stack([1.0 + sign * n[:, 0] * n[:, 0] * a, sign * b, -sign * n[:, 0]], -1)
+    s = np.stack([b, sign + n[:, 1] * n[:, 1] * a, -n[:, 1]], -1)
+    return x[:, None] * t + y[:, None] * s + z[:, None] * n
+
+
+def _power(a, b):
+    a2, b2 = a * a, b * b
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return np.where(a2 + b2 > 0, a2 / (a2 + b2), 0.0)
+
+
+def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
+    """Radiance ``(N, 3)`` along rays ``(o, d)`` (the wavefront: all rays advance together)."""
+    n_rays = len(o)
+    radiance = np.zeros((n_rays, 3))
+    throughput = np.ones((n_rays, 3))
+    alive = np.arange(n_rays)
+    bsdf_pdf = np.full(n_rays, np.inf)          # the camera ray: no light sampling could have made it
+    eps = EPSILON * tri.size
+    for depth in range(max_depth + 1):
+        if len(alive) == 0:
+            break
+        prim, t, bu, bv = tri.intersect(o, d)
+        hit = prim >= 0
+        if depth == 0 and background is not None:      # the camera sees the background where it misses
+            radiance[alive[~hit]] += background
+        alive, o, d, prim, t, bu, bv = alive[hit], o[hit], d[hit], prim[hit], t[hit], bu[hit], bv[hit]
+        throughput, bsdf_pdf = throughput[hit], bsdf_pdf[hit]
+        if len(alive) == 0:
+            break
+        p = o + t[:, None] * d
+        ng = tri.face_normal[prim]
+        front = np.einsum("ij,ij->i", ng, d) < 0
+        gn = np.where(front[:, None], ng, -ng)              # the geometric normal, on the ray's side
+        # the shading normal: the vertex normals interpolated (the rasterizer's), on that side too
+        vn = tri.normals[prim]
+        w0 = (1.0 - bu - bv).astype(np.float64)
+        sn = vn[:, 0] * w0[:, None] + vn[:, 1] * bu[:, None] + vn[:, 2] * bv[:, None]
+        sn /= np.maximum(np.linalg.norm(sn, axis=1, keepdims=True), 1e-30)
+        sn = np.where(front[:, None], sn, -sn)
+        n = np.where((np.einsum("ij,ij->i", sn, gn) > 0)[:, None], sn, gn)
+        # emitted light reached by a BSDF sample (or seen directly), MIS against light sampling
+        le = tri.emission[prim] * front[:, None]
+        if tri.emitter_total > 0 and np.any(le):
+            cos_l = np.abs(np.einsum("ij,ij->i", ng, d))
+            with np.errstate(divide="ignore", invalid="ignore"):
+                light_pdf = tri.emitter_prob[prim] / tri.area[prim] * t * t / np.maximum(cos_l, 1e-12)
+            w = np.where(np.isinf(bsdf_pdf), 1.0, _power(bsdf_pdf, light_pdf))
+            radiance[alive] += throughput * le * w[:, None]
+        if depth == max_depth:
+            break
+        albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
+        f = albedo / math.pi
+        start = p + gn * eps
+        # next-event estimation: one emissive triangle, and every point and directional light
+        if tri.emitter_total > 0:
+            u = rng.random((len(alive), 3))
+            k = np.minimum(np.searchsorted(tri.emitter_cdf, u[:, 0] * tri.emitter_total, side="right"),
+                           len(tri.emitters) - 1)
+            e = tri.emitters[k]
+            su = np.sqrt(u[:, 1])
+            b0, b1 = 1.0 - su, u[:, 2] * su
+            v = tri.verts[e]
+            q = v[:, 0] * b0[:, None] + v[:, 1] * b1[:, None] + v[:, 2] * (1.0 - b0 - b1)[:, None]
+            to = q - start
+            dist = np.linalg.norm(to, axis=1)
+            l = to / np.maximum(dist, 1e-300)[:, None]
+            cos_s = np.einsum("ij,ij->i", n, l)
+            nq = tri.face_normal[e]
+            cos_q = -np.einsum("ij,ij->i", nq, l)
+            ok = (cos_s > 0) & (cos_q > 0) & (dist > eps) & (np.einsum("ij,ij->i", gn, l) > 0)
+            if np.any(ok):
+                idx = np.flatnonzero(ok)
+                blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps)
+                idx = idx[~blocked]
+                lp = tri.emitter_prob[e[idx]] / tri.area[e[idx]] * dist[idx] ** 2 / cos_q[idx]
+                bp = cos_s[idx] / math.pi
+                w = _power(lp, bp)
+                radiance[alive[idx]] += (throughput[idx] * f[idx] * tri.emission[e[idx]]
+                                         * (cos_s[idx] / lp * w)[:, None])
+        for pos, power, att in points:
+            to = pos - start
+            dist = np.linalg.norm(to, axis=1)
+            l = to / np.maximum(dist, 1e-300)[:, None]
+            cos_s = np.einsum("ij,ij->i", n, l)
+            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0))
+            if len(idx):
+                idx = idx[~tri.occluded(start[idx], l[idx], dist[idx])]
+                falloff = 1.0 / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
+                radiance[alive[idx]] += throughput[idx] * f[idx] * power * (cos_s[idx] * falloff)[:, None]
+        for towards, power in dirs:
+            cos_s = n @ towards
+            idx = np.flatnonzero((cos_s > 0) & (gn @ towards > 0))
+            if len(idx):
+                l = np.broadcast_to(towards, (len(idx), 3))
+                idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf))]
+                radiance[alive[idx]] += throughput[idx] * f[idx] * power * cos_s[idx][:, None]
+        # the next bounce: a cosine-weighted sample of the Lambertian lobe (f cos / pdf = albedo)
+        u = rng.random((len(alive), 3))
+        d = _cosine_hemisphere(n, u[:, 0], u[:, 1])
+        bsdf_pdf = np.maximum(np.einsum("ij,ij->i", n, d), 0.0) / math.pi
+        # a direction below the geometric surface (the shading normal tilts past it) ends the path
+        throughput = throughput * albedo * (np.einsum("ij,ij->i", gn, d) > 0)[:, None]
+        o = start
+        if depth >= 2:          # Russian roulette
+            keep = np.minimum(throughput.max(1), 0.95)
+            live = u[:, 2] < keep
+            throughput = throughput[live] / keep[live][:, None]
+            alive, o, d, bsdf_pdf = alive[live], o[live], d[live], bsdf_pdf[live]
+        live = throughput.max(1) > 0
+        alive, o, d, bsdf_pdf, throughput = alive[live], o[live], d[live], bsdf_pdf[live], throughput[live]
+    return radiance
+
+
+def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0):
+    """Path-trace ``scene``: ``(H, W, 3)`` float64 linear radiance, top row first.
+
+    ``spp`` paths per pixel (1 to 65536), each at most ``max_depth`` bounces (0: emitters
+    only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image)."""
+    from ..scene import Scene
+    if not isinstance(scene, Scene):
+        raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
+    for name, value, lo, hi in (("width", width, 1, 16384), ("height", height, 1, 16384), ("spp", spp, 1, MAX_SPP),
+                                ("max_depth", max_depth, 0, MAX_DEPTH)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
+            raise ValueError(f"{name} must be an integer from {lo} to {hi}, got {value!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    camera = camera or scene.camera or scene.frame(width / height)
+    tri = Triangles(scene)
+    points, dirs = _lights(scene, camera) if (scene.lights or tri.emitter_total == 0) else ([], [])
+    if scene.lights and tri.emitter_total == 0 and not points and not dirs:
+        warnings.warn("the scene has no light the path tracer traces (ambient and spot lights are not): "
+                      "the image is black", UserWarning)
+    # the background colour where camera rays miss (it lights nothing: only the environment,
+    # not yet traced, would)
+    background = np.asarray(scene.background[:3], np.float64)
+    py, px = np.mgrid[0:height, 0:width]
+    px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
+    total = np.zeros((width * height, 3))
+    per_batch = max(1, RAYS_PER_BATCH // (width * height))
+    done = 0
+    while done < spp:
+        n = min(per_batch, spp - done)
+        rng = np.random.Generator(np.random.Philox(key=seed, counter=done))
+        j = rng.random((n, width * height, 2))
+        o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
+                            j[..., 1].reshape(-1))
+        total += _trace(tri, points, dirs, o, d, rng, max_depth, background).reshape(n, -1, 3).sum(0)
+        done += n
+    return (total / spp).reshape(height, width, 3)

@@ -1,0 +1,115 @@
+"""The path tracer (softgl.path) against Mitsuba 3 on the same Cornell box, and checked where a
+formula gives the answer: the white furnace, N against 4N samples, a direct-only render
+against the rasterizer's per-pixel frame, and bad input."""
+import math
+import tempfile
+
+import numpy as np
+import pytest
+
+from softgl.path import render_path
+from softgl.scene import Material, Mesh, PerspectiveCamera, PointLight, Scene, render
+
+from ..conftest import save_failure
+from . import cornell
+
+
+def _display(a):
+    return (np.clip(a, 0.0, 1.0) * 255).round().astype(np.uint8)
+
+
+def test_cornell_box_matches_mitsuba():
+    import mitsuba as mi
+    mi.set_variant("scalar_rgb")
+    w, h, spp, depth = 40, 40, 1024, 6
+    ours = render_path(cornell.scene(), w, h, spp=spp, max_depth=depth, seed=1)
+    with tempfile.TemporaryDirectory() as folder:
+        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth)), spp=spp,
+                                    seed=1))[..., :3]
+    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
+    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
+    if not (mae <= 1.0 and p99 <= 8.0):
+        save_failure("path_cornell_vs_mitsuba", _display(theirs), _display(ours))
+    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
+    assert ours[h // 2, :w // 4, 0] .mean() > 2 * ours[h // 2, :w // 4, 1].mean()     # the red wall bleeds red
+
+
+def _inside_out_sphere(albedo, emission):
+    m = Mesh.sphere(1.0, 24, 12, material=Material(diffuse=(albedo,) * 3, emission=(emission,) * 3))
+    return Mesh(m.positions, m.indices[:, ::-1].copy(), normals=-m.normals, material=m.material)
+
+
+@pytest.mark.parametrize("albedo", [0.0, 0.5, 0.8])
+def test_white_furnace(albedo):
+    """Inside a closed sphere that emits 1 and reflects ``albedo``, every direction sees
+    1 / (1 - albedo)."""
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0))
+    s.add(_inside_out_sphere(albedo, 1.0))
+    s.add(PerspectiveCamera(fov=60.0, near=0.01, far=10.0).look_at((0.0, 0.0, 0.3), (0.0, 0.0, -1.0)))
+    img = render_path(s, 16, 12, spp=64, max_depth=64, seed=2)
+    expected = 1.0 / (1.0 - albedo)
+    assert abs(img.mean() - expected) < 0.01 * expected, img.mean()
+    assert np.all(img > 0) and img.std() < 0.2 * expected
+
+
+def test_n_and_4n_samples_agree_within_their_standard_errors():
+    """Independent renders of the box at N samples give a mean and its standard error; one
+    at 4N samples (another seed) lies within 4 of them."""
+    w, h, n = 16, 16, 16
+    means = np.array([render_path(cornell.scene(), w, h, spp=n, max_depth=4, seed=10 + k).mean((0, 1))
+                      for k in range(8)])
+    four = render_path(cornell.scene(), w, h, spp=4 * n, max_depth=4, seed=99).mean((0, 1))
+    se = np.sqrt(means.var(0, ddof=1) / len(means) + means.var(0, ddof=1) / 4)
+    assert np.all(np.abs(four - means.mean(0)) < 4 * se), (four, means.mean(0), se)
+
+
+def test_direct_light_equals_the_rasterizers_per_pixel_frame():
+    """One bounce of a Lambertian sphere lit by a point light is GL's diffuse term, b C (n . l),
+    as the rasterizer draws it per pixel (no ambient, no specular)."""
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 64, 32, material=Material(diffuse=(0.8, 0.5, 0.3), specular=(0, 0, 0), model="lambert")))
+    s.add(PointLight((2.0, 2.5, 3.0), color=(0.9, 0.9, 0.9), ambient=(0, 0, 0, 1)))
+    s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 0.0, 4.0)))
+    raster = render(s, 64, 48).color[..., :3].astype(np.float64)
+    traced = render_path(s, 64, 48, spp=16, max_depth=1, seed=3)
+    inside = raster.max(-1) > 0
+    # pixels away from the silhouette (a pixel's samples there cover the background too)
+    core = inside & np.roll(inside, 1, 0) & np.roll(inside, -1, 0) & np.roll(inside, 1, 1) & np.roll(inside, -1, 1)
+    diff = np.abs(_display(traced).astype(np.float64) - raster)[core]
+    if diff.max() > 3:
+        save_failure("path_direct_vs_raster", raster.astype(np.uint8), _display(traced))
+    assert core.sum() > 500 and diff.max() <= 3 and diff.mean() < 1.0, (diff.max(), diff.mean())
+
+
+def test_a_scene_without_lights_is_lit_as_the_rasterizer_lights_it():
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 16, 8))
+    img = render_path(s, 16, 12, spp=4, max_depth=2, seed=0)
+    assert img.max() > 0.3                      # the three default lights
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    (dict(spp=0), "spp must be an integer from 1"), (dict(spp=-4), "spp must be an integer from 1"),
+    (dict(max_depth=65), "max_depth must be an integer from 0 to 64"), (dict(max_depth=1.5), "max_depth"),
+    (dict(seed=-1), "seed must be a non-negative integer"), (dict(width=0), "width must be an integer"),
+])
+def test_bad_arguments_are_value_errors(kwargs, message):
+    s = Scene()
+    s.add(Mesh.sphere(1.0, 8, 4))
+    args = dict(width=8, height=8)
+    args.update(kwargs)
+    with pytest.raises(ValueError, match=message):
+        render_path(s, **args)
+
+
+def test_a_scene_without_triangles_is_a_value_error():
+    with pytest.raises(ValueError, match="no triangles"):
+        render_path(Scene(), 8, 8, spp=1)
+
+
+def test_the_same_seed_gives_the_same_image():
+    a = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=5)
+    b = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=5)
+    c = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=6)
+    assert np.array_equal(a, b) and not np.array_equal(a, c)
+    assert math.isfinite(a.sum())
