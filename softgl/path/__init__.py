@@ -9,7 +9,7 @@ step, its rays generated and shaded by NumPy over the whole batch.
   chosen by its area times its emitted luminance, or a point, spot or directional light) and
   the surface's BSDF, combined by multiple importance sampling with the power heuristic;
   a path that hits an emitter after a BSDF sample takes the MIS weight of that sample
-  against the light sampling that could have made it. Russian roulette after the third
+  against the light sampling that could have made it. Russian roulette from the fifth
   bounce. The random numbers come from one Philox stream per (seed, pass): the same image
   every run.
 - **Units: the rasterizer's.** A material's ``emission`` is the radiance an emissive mesh
@@ -24,15 +24,20 @@ step, its rays generated and shaded by NumPy over the whole batch.
 Camera rays that miss see the scene's background colour; it lights nothing. Surfaces take
 the material's diffuse colour, or their vertex colours, times the diffuse texture.
 
-Not yet (the issue "Pre-computed rendering" lists them): BSDFs other than Lambert (mirrors,
-glass, the rough conductors of ``core/brdf.py``), normal maps, spot lights' cones, the
-environment as a light, the viewer's progressive mode, denoising, EXR output.
+Specular surfaces: a material with ``ior`` is smooth glass (the dielectric Fresnel term,
+refraction, total internal reflection, its transmission tinted by the diffuse colour); one
+with ``reflection`` a mirror coat over its diffuse lobe (Schlick's F with F0 = reflection).
+
+Not yet (the issue "Pre-computed rendering" lists them): rough BSDFs (the models of
+``core/brdf.py`` beyond Lambert), normal maps, spot lights' cones, fog, the environment as
+a light, the viewer's progressive mode, denoising, EXR output.
 """
 import math
 import warnings
 
 import numpy as np
 
+DIFFUSE, MIRROR, GLASS = 0, 1, 2
 MAX_DEPTH = 64
 MAX_SPP = 1 << 16
 RAYS_PER_BATCH = 1 << 18
@@ -54,7 +59,7 @@ class Triangles:
     vertex normals ``(T, 3, 3)``, and per triangle its albedo and emitted radiance."""
 
     def __init__(self, scene):
-        verts, normals, albedo, emission, colors, uvs, texture = [], [], [], [], [], [], []
+        verts, normals, albedo, emission, colors, uvs, texture, kind, param = [], [], [], [], [], [], [], [], []
         self.textures = []          # (image (h, w, 3) float, wrap s, wrap t, offset, scale)
         seen = {}
         for node, world, _ in scene.instances():
@@ -82,6 +87,13 @@ class Triangles:
                 img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
                 self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
             texture.append(np.full(count, seen[id(tex)] if tex is not None else -1))
+            # glass (ior), a mirror coat over the diffuse colour (reflection: Schlick's F0), or diffuse
+            if m.ior is not None:
+                kind.append(np.full(count, GLASS)), param.append(np.full(count, float(m.ior)))
+            elif m.reflection > 0:
+                kind.append(np.full(count, MIRROR)), param.append(np.full(count, float(m.reflection)))
+            else:
+                kind.append(np.full(count, DIFFUSE)), param.append(np.zeros(count))
         if not verts:
             raise ValueError("the scene has no triangles to trace")
         self.verts = np.concatenate(verts).astype(np.float64)
@@ -91,6 +103,8 @@ class Triangles:
         self.colors = np.concatenate(colors)
         self.uvs = np.concatenate(uvs)
         self.texture = np.concatenate(texture)
+        self.kind = np.concatenate(kind)
+        self.param = np.concatenate(param)
         e1, e2 = self.verts[:, 1] - self.verts[:, 0], self.verts[:, 2] - self.verts[:, 0]
         cross = np.cross(e1, e2)
         self.area = 0.5 * np.linalg.norm(cross, axis=1)
@@ -223,6 +237,39 @@ def _cosine_hemisphere(n, u1, u2):
     return x[:, None] * t + y[:, None] * s + z[:, None] * n
 
 
+def _specular(d, n, gn, p, glass, ior, tint, choice, eps, front):
+    """Specular bounces at hits ``p``: ``(direction, throughput factor, start)``. Mirror coats
+    reflect (white); glass reflects with probability F (the dielectric's Fresnel term, 1 in
+    total internal reflection) or refracts, its transmission tinted by ``tint`` (the diffuse
+    colour) and scaled by (eta_i / eta_t)^2, as radiance is when it crosses into another index."""
+    cos_i = -np.einsum("ij,ij->i", n, d)                 # > 0: n is on the incoming side
+    reflect = d + 2.0 * cos_i[:, None] * n
+    out_d = reflect.copy()
+    factor = np.ones((len(d), 3))
+    start = p + gn * eps
+    g = np.flatnonzero(glass)
+    if len(g):
+        # entering where the ray meets a triangle's front (the face normal points out)
+        entering = front[g]
+        eta = np.where(entering, 1.0 / ior[g], ior[g])   # eta_i / eta_t
+        ci = np.clip(cos_i[g], 0.0, 1.0)
+        sin2_t = eta * eta * (1.0 - ci * ci)
+        tir = sin2_t >= 1.0
+        ct = np.sqrt(np.maximum(0.0, 1.0 - sin2_t))
+        rs = (eta * ci - ct) / (eta * ci + ct)
+        rp = (ci - eta * ct) / (ci + eta * ct)
+        fresnel = np.where(tir, 1.0, 0.5 * (rs * rs + rp * rp))
+        refract = ~tir & (choice[g] >= fresnel)
+        k = g[refract]
+        if len(k):
+            e, c, t = eta[refract], ci[refract], ct[refract]
+            out_d[k] = e[:, None] * d[k] + (e * c - t)[:, None] * n[k]
+            out_d[k] /= np.linalg.norm(out_d[k], axis=1, keepdims=True)
+            factor[k] = tint[k] * (e * e)[:, None]
+            start[k] = p[k] - gn[k] * eps                  # through the surface
+    return out_d, factor, start
+
+
 def _power(a, b):
     a2, b2 = a * a, b * b
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -270,6 +317,26 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
         if depth == max_depth:
             break
         albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
+        # specular surfaces: a mirror coat reflects with Schlick's F (else the diffuse lobe
+        # below it goes on as below); glass reflects with the dielectric's Fresnel F or refracts
+        kind = tri.kind[prim]
+        choice = rng.random(len(alive))
+        cos_o = np.clip(-np.einsum("ij,ij->i", n, d), 0.0, 1.0)
+        mirror = np.zeros(len(alive), bool)
+        coat = kind == MIRROR
+        if np.any(coat):
+            f0 = tri.param[prim[coat]]
+            fresnel = f0 + (1.0 - f0) * (1.0 - cos_o[coat]) ** 5
+            mirror[coat] = choice[coat] < fresnel
+        glass = kind == GLASS
+        specular = mirror | glass
+        spec_idx = np.flatnonzero(specular)
+        spec_d = spec_tp = None
+        if len(spec_idx):
+            spec_d, spec_tp, spec_start = _specular(d[spec_idx], n[spec_idx], gn[spec_idx], p[spec_idx],
+                                                    glass[spec_idx], tri.param[prim[spec_idx]],
+                                                    albedo[spec_idx], choice[spec_idx], eps, front[spec_idx])
+        # the rest: Lambert's lobe, with next-event estimation
         f = albedo / math.pi
         start = p + gn * eps
         # next-event estimation: one emissive triangle, and every point and directional light
@@ -288,7 +355,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
             cos_s = np.einsum("ij,ij->i", n, l)
             nq = tri.face_normal[e]
             cos_q = -np.einsum("ij,ij->i", nq, l)
-            ok = (cos_s > 0) & (cos_q > 0) & (dist > eps) & (np.einsum("ij,ij->i", gn, l) > 0)
+            ok = (cos_s > 0) & (cos_q > 0) & (dist > eps) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular
             if np.any(ok):
                 idx = np.flatnonzero(ok)
                 blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps)
@@ -303,26 +370,31 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
             dist = np.linalg.norm(to, axis=1)
             l = to / np.maximum(dist, 1e-300)[:, None]
             cos_s = np.einsum("ij,ij->i", n, l)
-            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0))
+            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular)
             if len(idx):
                 idx = idx[~tri.occluded(start[idx], l[idx], dist[idx])]
                 falloff = 1.0 / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
                 radiance[alive[idx]] += throughput[idx] * f[idx] * power * (cos_s[idx] * falloff)[:, None]
         for towards, power in dirs:
             cos_s = n @ towards
-            idx = np.flatnonzero((cos_s > 0) & (gn @ towards > 0))
+            idx = np.flatnonzero((cos_s > 0) & (gn @ towards > 0) & ~specular)
             if len(idx):
                 l = np.broadcast_to(towards, (len(idx), 3))
                 idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf))]
                 radiance[alive[idx]] += throughput[idx] * f[idx] * power * cos_s[idx][:, None]
         # the next bounce: a cosine-weighted sample of the Lambertian lobe (f cos / pdf = albedo)
+        throughput_before = throughput
         u = rng.random((len(alive), 3))
         d = _cosine_hemisphere(n, u[:, 0], u[:, 1])
         bsdf_pdf = np.maximum(np.einsum("ij,ij->i", n, d), 0.0) / math.pi
         # a direction below the geometric surface (the shading normal tilts past it) ends the path
         throughput = throughput * albedo * (np.einsum("ij,ij->i", gn, d) > 0)[:, None]
         o = start
-        if depth >= 2:          # Russian roulette
+        if len(spec_idx):           # a specular bounce: no light sampling could have made it
+            d[spec_idx], o[spec_idx] = spec_d, spec_start
+            throughput[spec_idx] = throughput_before[spec_idx] * spec_tp
+            bsdf_pdf[spec_idx] = np.inf
+        if depth >= 4:          # Russian roulette, from the fifth bounce (as Mitsuba's rr_depth)
             keep = np.minimum(throughput.max(1), 0.95)
             live = u[:, 2] < keep
             throughput = throughput[live] / keep[live][:, None]

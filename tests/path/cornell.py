@@ -98,3 +98,43 @@ def mitsuba_scene(folder, width, height, spp, max_depth):
             shape["emitter"] = {"type": "area", "radiance": {"type": "rgb", "value": list(emission)}}
         d[name] = shape
     return d
+
+
+def sphere_parts():
+    """The box with a glass and a mirror sphere in place of the two blocks: ``[(name, v, t,
+    albedo, emission, kind)]``, kind "diffuse", "glass" or "mirror"."""
+    from softgl.scene import Mesh
+    out = [(*p, "diffuse") for p in parts() if p[0] not in ("tall", "short")]
+    for name, centre, kind in (("glass", (-0.4, 0.4, -0.2), "glass"), ("mirror", (0.45, 0.35, 0.3), "mirror")):
+        m = Mesh.sphere(0.35 if kind == "mirror" else 0.4, 32, 16)
+        out.append((name, m.positions + np.array(centre), m.indices.copy(), (1.0, 1.0, 1.0), None, kind))
+    return out
+
+
+def sphere_scene():
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    for name, v, t, albedo, emission, kind in sphere_parts():
+        extra = {"glass": {"ior": 1.5}, "mirror": {"reflection": 1.0}}.get(kind, {})
+        m = Material(diffuse=albedo, specular=(0, 0, 0), emission=emission or (0.0, 0.0, 0.0), **extra)
+        mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=m)
+        s.add(mesh)
+    cam = PerspectiveCamera(fov=CAMERA["fov"], near=0.1, far=20.0)
+    s.add(cam.look_at(CAMERA["position"], CAMERA["target"]))
+    return s
+
+
+def mitsuba_sphere_scene(folder, width, height, spp, max_depth):
+    d = mitsuba_scene(folder, width, height, spp, max_depth)
+    for key in ("tall", "short"):
+        del d[key]
+    for name, v, t, albedo, emission, kind in sphere_parts():
+        if kind == "diffuse":
+            continue
+        path = f"{folder}/{name}.obj"
+        with open(path, "w") as f:
+            f.writelines("v %r %r %r\n" % tuple(map(float, p)) for p in v)
+            f.writelines("f %d %d %d\n" % tuple(int(i) + 1 for i in tri) for tri in t)
+        bsdf = ({"type": "dielectric", "int_ior": 1.5, "ext_ior": 1.0} if kind == "glass"
+                else {"type": "conductor", "material": "none"})
+        d[name] = {"type": "obj", "filename": path, "face_normals": True, "bsdf": bsdf}
+    return d

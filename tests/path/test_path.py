@@ -31,7 +31,26 @@ def test_cornell_box_matches_mitsuba():
     if not (mae <= 1.0 and p99 <= 8.0):
         save_failure("path_cornell_vs_mitsuba", _display(theirs), _display(ours))
     assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
+    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
     assert ours[h // 2, :w // 4, 0] .mean() > 2 * ours[h // 2, :w // 4, 1].mean()     # the red wall bleeds red
+
+
+def test_glass_and_mirror_spheres_match_mitsuba():
+    """The box with a dielectric sphere (ior 1.5: Fresnel reflection, refraction, total internal
+    reflection; its caustic) and a perfect mirror, against Mitsuba's dielectric and conductor."""
+    import mitsuba as mi
+    mi.set_variant("scalar_rgb")
+    w, h, spp, depth = 16, 16, 12288, 8
+    ours = render_path(cornell.sphere_scene(), w, h, spp=spp, max_depth=depth, seed=1)
+    with tempfile.TemporaryDirectory() as folder:
+        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_sphere_scene(folder, w, h, spp, depth)), spp=spp,
+                                    seed=1))[..., :3]
+    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
+    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
+    if not (mae <= 1.0 and p99 <= 8.0):
+        save_failure("path_spheres_vs_mitsuba", _display(theirs), _display(ours))
+    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
+    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
 
 
 def _inside_out_sphere(albedo, emission):
