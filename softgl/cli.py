@@ -554,6 +554,15 @@ def _batch(args):
     except KeyboardInterrupt:
         print("softgl batch: interrupted; run the same command again to render what is missing", file=sys.stderr)
         return 130
+    if failed:      # the first few errors, even with --quiet: the rest are in the manifest
+        import json
+        rows = [json.loads(line) for line in (out / "manifest.jsonl").read_text().splitlines()]
+        bad = [r for r in rows if r.get("status") == "failed"]
+        for r in bad[:3]:
+            print(f"softgl batch: {r['id']} ({r['model']}) failed: {r['error']}", file=sys.stderr)
+        if len(bad) > 3:
+            print(f"softgl batch: ... and {len(bad) - 3} more failed views (\"status\": \"failed\" in the manifest)",
+                  file=sys.stderr)
     if not args.quiet:
         print(f"{rendered} views rendered, {kept} kept from an earlier run, {failed} failed; "
               f"manifest: {out / 'manifest.jsonl'}")
@@ -727,6 +736,9 @@ def _join_negative_values(argv):
     for i in range(len(out) - 2, -1, -1):
         if out[i] in ("--view", "--camera-pose") and out[i + 1].startswith("-"):
             out[i:i + 2] = [f"{out[i]}={out[i + 1]}"]
+        # batch's --ray takes an optional address: a spec file after it is the spec, not an address
+        elif out[i] == "--ray" and out[i + 1].lower().endswith((".toml", ".json")):
+            out[i] = "--ray="
     return out
 
 

@@ -218,15 +218,25 @@ class _RayBackend:
     def submit(self, job, out):
         key = job.name
         if key not in self.scenes:
-            self.scenes[key] = self.ray.put(_scene_of(dataclasses.replace(job, views=[])))
+            try:
+                self.scenes[key] = self.ray.put(_scene_of(dataclasses.replace(job, views=[])))
+            except Exception as e:          # a model that does not load fails its views, not the run
+                self.scenes[key] = _Failed(_error(e))
+        if isinstance(self.scenes[key], _Failed):
+            return _Failed(self.scenes[key].error)
         return self.remote.remote(dataclasses.replace(job, scene=None), out, self.scenes[key], self.threads)
 
     def wait(self, pending):
+        failed = [h for h in pending if isinstance(h, _Failed)]
+        if failed:
+            return failed
         done, _ = self.ray.wait(list(pending), num_returns=1)
         return done
 
     def result(self, handle):
         from ray.exceptions import RayTaskError
+        if isinstance(handle, _Failed):
+            raise _TaskFailed(handle.error)
         try:
             return self.ray.get(handle)
         except RayTaskError as e:
@@ -267,6 +277,17 @@ def _use_threads(threads):
 
 class WorkerDied(Exception):
     """A worker ended while running a task."""
+
+
+class _TaskFailed(Exception):
+    """A task that could not run, with its error's text."""
+
+
+class _Failed:
+    """A task handle that stands for a scene the driver could not load."""
+
+    def __init__(self, error):
+        self.error = error
 
 
 # --- progress -------------------------------------------------------------------------------
@@ -383,6 +404,8 @@ def render_many(jobs, workers=1, backend="process", out=None, ordered=False, pro
                     if engine.one_death_ends_all:
                         for other in [h for h in running if not engine.finished(h)]:
                             queue.append(running.pop(other))
+                    results = [(v.index, None, None, str(e), False) for v in task.views]
+                except _TaskFailed as e:
                     results = [(v.index, None, None, str(e), False) for v in task.views]
                 except Exception as e:
                     results = [(v.index, None, None, _error(e), False) for v in task.views]

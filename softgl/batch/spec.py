@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..io import READERS
 from ..io.common import LoadError
 from ..io.files import FileRefused, read_regular_file, resolve_reference
 from ..io.scenefile import COLOR, MATERIAL, NUMBER, _material_params, _parse, _schema_error
@@ -151,9 +152,17 @@ def _models(path, base, patterns):
         matches = sorted(glob.glob(os.path.join(base, pattern), recursive=True)) if glob.has_magic(pattern) \
             else [os.path.join(base, pattern)]
         matches = [m for m in matches if not os.path.isdir(m)]
+        if glob.has_magic(pattern):         # a glob takes the model and scene files it matches
+            matches = [m for m in matches if os.path.splitext(m)[1].lower() in READERS]
         if not matches:
-            raise LoadError(path, f"{pattern!r} matches no file" if glob.has_magic(pattern) else
+            raise LoadError(path, f"{pattern!r} matches no model or scene file" if glob.has_magic(pattern) else
                             f"no such file {pattern!r}", place)
+        for m in matches:
+            if not os.path.isfile(m):
+                raise LoadError(path, f"no such file {pattern!r}", place)
+            if os.path.splitext(m)[1].lower() not in READERS:
+                raise LoadError(path, f"{pattern!r} is not a model or scene file (softgl reads "
+                                      f"{', '.join(sorted(READERS))})", place)
         for m in matches:
             try:
                 resolved = resolve_reference(base, os.path.relpath(m, base or "."), ())
@@ -161,6 +170,13 @@ def _models(path, base, patterns):
                 raise LoadError(path, str(e), place) from None
             if not os.path.isfile(resolved):
                 raise LoadError(path, f"no such file {os.path.relpath(m, base or '.')!r}", place)
+            if resolved.lower().endswith((".toml", ".json")):      # a scene file: its schema now
+                from ..io.scenefile import read
+                try:
+                    read(resolved)
+                except LoadError as e:
+                    raise LoadError(path, f"{os.path.relpath(m, base or '.')!r} is not a scene file: {e}",
+                                    place) from None
             if resolved not in found:
                 found.append(resolved)
     return found
@@ -234,8 +250,9 @@ def load_spec(path):
         orbit = data["orbit"]
         azimuths = _angles(orbit["azimuth"])
         elevations = _angles(orbit.get("elevation", [20.0]))
-        if any(not -90.0 <= e <= 90.0 for e in elevations):
-            raise LoadError(path, "an elevation is between -90 and 90 degrees", "orbit.elevation")
+        bad = [e for e in elevations if not -90.0 <= e <= 90.0]
+        if bad:
+            raise LoadError(path, f"an elevation is between -90 and 90 degrees, got {bad[0]:g}", "orbit.elevation")
         distances = orbit.get("distance", [None])
         cameras = [("orbit", (a, e, d)) for d in distances for e in elevations for a in azimuths]
         jitter = orbit.get("jitter", {})

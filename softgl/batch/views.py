@@ -89,7 +89,8 @@ def prepare(scene, job, view):
     scene = copy.copy(scene)
     scene.lights = list(scene.lights)
     if job.background is not None:
-        scene.background = np.array(job.background, np.float64)
+        bg = [float(v) for v in job.background]
+        scene.background = np.array(bg + [1.0] * (4 - len(bg)), np.float64)      # RGB: opaque
     apply_lights(scene, view.lighting)
     if view.material is not None:
         params = job.materials[view.material]

@@ -171,11 +171,13 @@ def test_an_interrupted_run_resumes_with_what_was_missing(tmp_path):
     (("[orbit]", "[orbit]\nazimuths = [1]"), "spec.toml:orbit.azimuths: unknown key 'azimuths'"),
     (('models = ["models/*.obj"]', 'models = ["models/*.obj", "models/missing.obj"]'),
      "spec.toml:sweep.models[1]: no such file 'models/missing.obj'"),
-    (('models = ["models/*.obj"]', 'models = ["scenes/*.toml"]'), "sweep.models[0]: 'scenes/*.toml' matches no file"),
+    (('models = ["models/*.obj"]', 'models = ["scenes/*.toml"]'), "sweep.models[0]: 'scenes/*.toml' matches no model or scene file"),
     (("azimuth = { start = 0, stop = 360, count = 10 }", "azimuth = []"),
      "spec.toml:orbit.azimuth: [] should be non-empty"),
     (("size = [32, 24]", "size = [-32, 24]"), "spec.toml:sweep.size[0]: -32 is less than the minimum of 1"),
     (('models = ["models/*.obj"]', 'models = ["../outside.obj"]'), "must be a path inside the spec's folder"),
+    (('models = ["models/*.obj"]', 'models = ["spec.toml"]'), "'spec.toml' is not a scene file: "),
+    (('models = ["models/*.obj"]', 'models = ["models/cube.obj", "spec.toml.bak"]'), "no such file"),
 ])
 def test_bad_specs_fail_before_rendering_naming_the_place(tmp_path, change, message):
     spec = _spec(tmp_path, 40)
