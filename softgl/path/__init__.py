@@ -29,7 +29,7 @@ refraction, total internal reflection, its transmission tinted by the diffuse co
 with ``reflection`` a mirror coat over its diffuse lobe (Schlick's F with F0 = reflection).
 
 Not yet (the issue "Pre-computed rendering" lists them): rough BSDFs (the models of
-``core/brdf.py`` beyond Lambert), normal maps, spot lights' cones, fog, the environment as
+``core/brdf.py`` beyond Lambert), normal maps, fog, the environment as
 a light, the viewer's progressive mode, denoising, EXR output.
 """
 import math
@@ -177,27 +177,27 @@ def _bilinear(img, s, t, wrap_s, wrap_t):
 
 def _lights(scene, camera):
     """The scene's point and directional lights as arrays in world space: ``(points, dirs)``,
-    points ``[(position, pi C, attenuation)]``, dirs ``[(towards light, pi C)]``."""
+    points ``[(position, pi C, attenuation, spot cone or None)]``, dirs ``[(towards light, pi C)]``."""
     from ..scene import AmbientLight, DirectionalLight, PointLight, SpotLight
     lights = list(scene.lights) or scene.default_lights()
     eye_from_world = camera.eye_from_world
-    points, dirs, skipped = [], [], []
+    points, dirs = [], []
     for light in lights:
         if isinstance(light, AmbientLight):
             continue
         world_from = light._world_from(eye_from_world)
         c = math.pi * np.asarray(light.diffuse[:3], np.float64)
-        if isinstance(light, SpotLight):
-            skipped.append("spot")
-            continue
         if isinstance(light, PointLight):
             p = (world_from @ np.append(light.position, 1.0))[:3]
-            points.append((p, c, np.asarray(light.attenuation, np.float64)))
+            spot = None
+            if isinstance(light, SpotLight):        # GL's cone: (-l . d)^exponent inside the cutoff
+                axis = world_from[:3, :3] @ np.asarray(light.direction, np.float64)
+                spot = (axis / np.linalg.norm(axis), math.cos(math.radians(light.spot_cutoff)),
+                        float(light.spot_exponent))
+            points.append((p, c, np.asarray(light.attenuation, np.float64), spot))
         elif isinstance(light, DirectionalLight):
             d = world_from[:3, :3] @ np.asarray(light.direction, np.float64)
             dirs.append((-d / np.linalg.norm(d), c))
-    if skipped:
-        warnings.warn("the path tracer does not trace spot lights yet; they are left out", UserWarning)
     return points, dirs
 
 
@@ -365,15 +365,20 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
                 w = _power(lp, bp)
                 radiance[alive[idx]] += (throughput[idx] * f[idx] * tri.emission[e[idx]]
                                          * (cos_s[idx] / lp * w)[:, None])
-        for pos, power, att in points:
+        for pos, power, att, spot in points:
             to = pos - start
             dist = np.linalg.norm(to, axis=1)
             l = to / np.maximum(dist, 1e-300)[:, None]
             cos_s = np.einsum("ij,ij->i", n, l)
-            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular)
+            cone = np.ones(len(l))
+            if spot is not None:
+                axis, cos_cutoff, exponent = spot
+                c = -(l @ axis)
+                cone = np.where(c >= cos_cutoff, np.maximum(c, 0.0) ** exponent, 0.0)
+            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular & (cone > 0))
             if len(idx):
                 idx = idx[~tri.occluded(start[idx], l[idx], dist[idx])]
-                falloff = 1.0 / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
+                falloff = cone[idx] / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
                 radiance[alive[idx]] += throughput[idx] * f[idx] * power * (cos_s[idx] * falloff)[:, None]
         for towards, power in dirs:
             cos_s = n @ towards
@@ -422,7 +427,7 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
     tri = Triangles(scene)
     points, dirs = _lights(scene, camera) if (scene.lights or tri.emitter_total == 0) else ([], [])
     if scene.lights and tri.emitter_total == 0 and not points and not dirs:
-        warnings.warn("the scene has no light the path tracer traces (ambient and spot lights are not): "
+        warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
                       "the image is black", UserWarning)
     # the background colour where camera rays miss (it lights nothing: only the environment,
     # not yet traced, would)

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from softgl.path import render_path
-from softgl.scene import Material, Mesh, PerspectiveCamera, PointLight, Scene, render
+from softgl.scene import (DirectionalLight, Material, Mesh, PerspectiveCamera, PointLight, Scene, SpotLight,
+                          render)
 
 from ..conftest import save_failure
 from . import cornell
@@ -82,22 +83,35 @@ def test_n_and_4n_samples_agree_within_their_standard_errors():
     assert np.all(np.abs(four - means.mean(0)) < 4 * se), (four, means.mean(0), se)
 
 
-def test_direct_light_equals_the_rasterizers_per_pixel_frame():
-    """One bounce of a Lambertian sphere lit by a point light is GL's diffuse term, b C (n . l),
-    as the rasterizer draws it per pixel (no ambient, no specular)."""
+LIGHTS = {
+    "point": lambda: PointLight((2.0, 2.5, 3.0), color=(0.9, 0.9, 0.9), ambient=(0, 0, 0, 1)),
+    "point_attenuated": lambda: PointLight((1.5, 1.0, 2.5), color=(1.0, 0.9, 0.8), ambient=(0, 0, 0, 1),
+                                           attenuation=(0.3, 0.2, 0.1)),
+    "spot": lambda: SpotLight((0.5, 3.0, 2.0), direction=(-0.2, -1.0, -0.7), spot_cutoff=25.0, spot_exponent=8.0,
+                              color=(1.0, 1.0, 1.0), ambient=(0, 0, 0, 1)),
+    "directional": lambda: DirectionalLight((-0.5, -0.4, -1.0), color=(0.8, 0.9, 1.0), ambient=(0, 0, 0, 1)),
+}
+
+
+@pytest.mark.parametrize("light", sorted(LIGHTS))
+def test_direct_light_equals_the_rasterizers_per_pixel_frame(light):
+    """One bounce of a Lambertian sphere is GL's diffuse term, b C (n . l) times the
+    attenuation and spot cone, as the rasterizer draws it per pixel (no ambient, no specular)."""
     s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
     s.add(Mesh.sphere(1.0, 64, 32, material=Material(diffuse=(0.8, 0.5, 0.3), specular=(0, 0, 0), model="lambert")))
-    s.add(PointLight((2.0, 2.5, 3.0), color=(0.9, 0.9, 0.9), ambient=(0, 0, 0, 1)))
+    s.add(LIGHTS[light]())
     s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 0.0, 4.0)))
     raster = render(s, 64, 48).color[..., :3].astype(np.float64)
     traced = render_path(s, 64, 48, spp=16, max_depth=1, seed=3)
     inside = raster.max(-1) > 0
     # pixels away from the silhouette (a pixel's samples there cover the background too)
     core = inside & np.roll(inside, 1, 0) & np.roll(inside, -1, 0) & np.roll(inside, 1, 1) & np.roll(inside, -1, 1)
+    # the rasterizer shades each pixel's centre, the tracer averages over the pixel: where the
+    # light falls off steeply (near a point light) the two differ by a few levels
     diff = np.abs(_display(traced).astype(np.float64) - raster)[core]
-    if diff.max() > 3:
-        save_failure("path_direct_vs_raster", raster.astype(np.uint8), _display(traced))
-    assert core.sum() > 500 and diff.max() <= 3 and diff.mean() < 1.0, (diff.max(), diff.mean())
+    if diff.max() > 4:
+        save_failure(f"path_direct_vs_raster_{light}", raster.astype(np.uint8), _display(traced))
+    assert core.sum() > 500 and diff.max() <= 4 and diff.mean() < 1.0, (diff.max(), diff.mean())
 
 
 def test_a_scene_without_lights_is_lit_as_the_rasterizer_lights_it():
