@@ -120,6 +120,7 @@ class Triangles:
         if self.emitter_total > 0:
             self.emitter_prob[self.emitters] = power[self.emitters] / self.emitter_total
         rtcs, TriangleMesh = _need_embree()
+        self.rays = 0               # rays traced (first hits and shadow rays)
         self._scene = rtcs.EmbreeScene()
         self._mesh = TriangleMesh(self._scene, self.verts.astype(np.float32))
 
@@ -144,6 +145,7 @@ class Triangles:
 
     def intersect(self, origins, dirs):
         """``(triangle index or -1, distance, barycentric u, v)`` of each ray's first hit."""
+        self.rays += len(origins)
         out = self._scene.run(np.ascontiguousarray(origins, np.float32), np.ascontiguousarray(dirs, np.float32),
                               output=1)
         return out["primID"].astype(np.int64), out["tfar"].astype(np.float64), out["u"], out["v"]
@@ -409,11 +411,14 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
     return radiance
 
 
-def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0):
+def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
     """Path-trace ``scene``: ``(H, W, 3)`` float64 linear radiance, top row first.
 
     ``spp`` paths per pixel (1 to 65536), each at most ``max_depth`` bounces (0: emitters
-    only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image)."""
+    only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image).
+    ``stats``, a dict, gets ``rays`` (every ray traced, shadow rays included) and ``seconds``."""
+    import time
+    started = time.perf_counter()
     from ..scene import Scene
     if not isinstance(scene, Scene):
         raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
@@ -445,4 +450,6 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
                             j[..., 1].reshape(-1))
         total += _trace(tri, points, dirs, o, d, rng, max_depth, background).reshape(n, -1, 3).sum(0)
         done += n
+    if stats is not None:
+        stats.update(rays=tri.rays, seconds=time.perf_counter() - started)
     return (total / spp).reshape(height, width, 3)
