@@ -274,7 +274,7 @@ def _allow_option(p):
                         "(default: only the model's own folder); may be repeated")
 
 
-IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff")
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff", ".exr")
 
 
 def _render(args):

@@ -133,7 +133,8 @@ class RenderResult:
 
     def save(self, path, output="color", overwrite=True):
         """Write an output to ``path``: ``.png`` (the colour image, or :meth:`preview` of the
-        others) or ``.npy`` (the array itself). Returns the path.
+        others), ``.npy`` (the array itself) or, for the colour, ``.exr`` (32-bit float: the
+        path tracer's linear radiance, HDR; a rasterized frame's colour / 255). Returns the path.
 
         The file is written whole or not at all (through a temporary file beside it, renamed
         into place: :mod:`softgl.files`). ``overwrite`` (default True, as for ``open(path,
@@ -149,6 +150,16 @@ class RenderResult:
 
             def write(tmp):
                 np.save(tmp, data)
+        elif ext == ".exr":
+            if output != "color":
+                raise ValueError(f"save: an .exr file holds the colour (linear), not {output!r}; use .npy")
+            from ..exr import exr_bytes
+            radiance = getattr(self, "radiance", None)
+            data = exr_bytes(radiance if radiance is not None else self.color[..., :3] / np.float32(255))
+
+            def write(tmp):
+                with open(tmp, "wb") as f:
+                    f.write(data)
         elif ext in (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff"):
             img = self.preview(output)
             if ext in (".jpg", ".jpeg") and img.ndim == 3 and img.shape[2] == 4:
@@ -157,7 +168,7 @@ class RenderResult:
             def write(tmp):
                 Image.fromarray(img).save(tmp)
         else:
-            raise ValueError(f"save: {path!r} should end in .png (or another image type) or .npy")
+            raise ValueError(f"save: {path!r} should end in .png (or another image type), .exr or .npy")
         refuse_existing([path], overwrite, "pass overwrite=True to replace it")
         write_file(path, write)
         return path

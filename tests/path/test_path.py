@@ -146,3 +146,35 @@ def test_the_same_seed_gives_the_same_image():
     c = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=6)
     assert np.array_equal(a, b) and not np.array_equal(a, c)
     assert math.isfinite(a.sum())
+
+
+def test_exr_holds_the_radiance_as_another_reader_reads_it(tmp_path):
+    """An .exr of a path render is its float radiance, HDR values included, as Mitsuba's own
+    EXR reader (mi.Bitmap) reads it; RGBA too."""
+    import mitsuba as mi
+    from softgl.exr import exr_bytes
+    mi.set_variant("scalar_rgb")
+    result = render(cornell.scene(), 20, 16, integrator="path", spp=4, max_depth=2)
+    path = result.save(tmp_path / "box.exr")
+    back = np.array(mi.Bitmap(str(path)))
+    assert back.shape == (16, 20, 3) and np.array_equal(back, result.radiance) and back.max() > 1.0
+    rgba = np.random.default_rng(0).random((3, 5, 4)).astype(np.float32)
+    (tmp_path / "rgba.exr").write_bytes(exr_bytes(rgba))
+    assert np.array_equal(np.array(mi.Bitmap(str(tmp_path / "rgba.exr"))), rgba)
+    with pytest.raises(ValueError, match="holds the colour"):
+        result.save(tmp_path / "depth.exr", "depth")
+
+
+def test_the_command_line_path_tracer(tmp_path):
+    import subprocess
+    import sys
+    from ..conftest import REPO
+    out = tmp_path / "gear.png"
+    cmd = [sys.executable, "-m", "softgl", "render", str(REPO / "softgl" / "data" / "gear.stl"), "-o", str(out),
+           "--integrator", "path", "--spp", "4", "--max-depth", "2", "--size", "32x24"]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and out.exists(), r.stderr
+    bad = subprocess.run(cmd[:-6] + ["--spp", "0", "--force"], capture_output=True, text=True, timeout=300)
+    assert bad.returncode == 2 and "spp must be an integer from 1" in bad.stderr
+    aa = subprocess.run(cmd + ["--force", "--supersample", "2"], capture_output=True, text=True, timeout=300)
+    assert aa.returncode == 2 and "anti-aliases by its samples" in aa.stderr
