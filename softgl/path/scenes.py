@@ -1,0 +1,72 @@
+"""Scenes for pre-computed rendering: the Cornell box, with two blocks or with a glass and a
+mirror sphere, as softgl Scenes (the tests draw the same triangles in Mitsuba 3)."""
+import numpy as np
+
+WHITE, RED, GREEN = (0.73, 0.73, 0.73), (0.65, 0.05, 0.05), (0.12, 0.45, 0.15)
+LIGHT = (17.0, 12.0, 4.0)           # the ceiling light's radiance
+LIGHT_CENTRE = (0.0, 1.98, 0.0)
+CAMERA = dict(position=(0.0, 1.0, 3.4), target=(0.0, 1.0, 0.0), fov=40.0)
+
+
+def _quad(a, b, c, d):
+    """Two triangles a b c, a c d (counter-clockwise seen from the side the normal points to)."""
+    return np.array([a, b, c, d], np.float64), np.array([[0, 1, 2], [0, 2, 3]])
+
+
+def _box(centre, size, turn):
+    """A block on the floor turned ``turn`` degrees about y, its faces wound outwards."""
+    cx, cy, cz = centre
+    sx, sy, sz = size
+    c, s = np.cos(np.radians(turn)), np.sin(np.radians(turn))
+    v = np.array([(cx + c * x + s * z, cy + y, cz - s * x + c * z)
+                  for x in (-sx / 2, sx / 2) for y in (0.0, sy) for z in (-sz / 2, sz / 2)])
+    tris = []
+    for a, b, cc, d in ((0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)):
+        tris += [(a, b, cc), (a, cc, d)]
+    t = np.array(tris)
+    centre_v = v.mean(0)
+    for k, (a, b, cc) in enumerate(t):
+        if np.dot(np.cross(v[b] - v[a], v[cc] - v[a]), v[[a, b, cc]].mean(0) - centre_v) < 0:
+            t[k] = (a, cc, b)
+    return v, t
+
+
+def cornell_parts(spheres=False):
+    """``[(name, positions, triangles, albedo, emission, kind)]``; kind "diffuse", "glass" or
+    "mirror". ``spheres``: a glass and a mirror sphere in place of the two blocks."""
+    out = [("floor", *_quad((-1, 0, 1), (1, 0, 1), (1, 0, -1), (-1, 0, -1)), WHITE, None, "diffuse"),
+           ("ceiling", *_quad((-1, 2, 1), (-1, 2, -1), (1, 2, -1), (1, 2, 1)), WHITE, None, "diffuse"),
+           ("back", *_quad((-1, 0, -1), (1, 0, -1), (1, 2, -1), (-1, 2, -1)), WHITE, None, "diffuse"),
+           ("left", *_quad((-1, 0, 1), (-1, 0, -1), (-1, 2, -1), (-1, 2, 1)), RED, None, "diffuse"),
+           ("right", *_quad((1, 0, -1), (1, 0, 1), (1, 2, 1), (1, 2, -1)), GREEN, None, "diffuse"),
+           ("light", *_quad((-0.25, 1.98, 0.25), (-0.25, 1.98, -0.25), (0.25, 1.98, -0.25), (0.25, 1.98, 0.25)),
+            (0.0, 0.0, 0.0), LIGHT, "diffuse")]
+    if spheres:
+        from ..scene import Mesh
+        for name, centre, radius in (("glass", (-0.4, 0.4, -0.2), 0.4), ("mirror", (0.45, 0.35, 0.3), 0.35)):
+            m = Mesh.sphere(radius, 32, 16)
+            out.append((name, m.positions + np.array(centre), m.indices.copy(), (1.0, 1.0, 1.0), None, name))
+    else:
+        out += [("tall", *_box((-0.35, 0.0, -0.3), (0.6, 1.2, 0.6), 17.0), WHITE, None, "diffuse"),
+                ("short", *_box((0.4, 0.0, 0.35), (0.6, 0.6, 0.6), -18.0), WHITE, None, "diffuse")]
+    return out
+
+
+def cornell_box(spheres=False, flat=True, smooth_spheres=False):
+    """The Cornell box as a Scene: each part a mesh (``flat``: no vertex shared between
+    triangles, so every face is flat as Mitsuba's face normals; ``smooth_spheres`` keeps the
+    spheres' vertex normals), its light an emissive quad, and the camera looking in."""
+    from ..scene import Material, Mesh, PerspectiveCamera, Scene
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    for name, v, t, albedo, emission, kind in cornell_parts(spheres):
+        extra = {"glass": {"ior": 1.5}, "mirror": {"reflection": 1.0}}.get(kind, {})
+        m = Material(diffuse=albedo, specular=(0, 0, 0), emission=emission or (0.0, 0.0, 0.0), **extra)
+        if flat and not (smooth_spheres and kind != "diffuse"):
+            mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=m)
+        else:
+            mesh = Mesh(v, t, material=m)
+        mesh.name = name
+        s.add(mesh)
+    cam = PerspectiveCamera(fov=CAMERA["fov"], near=0.1, far=20.0)
+    s.add(cam.look_at(CAMERA["position"], CAMERA["target"]))
+    return s
