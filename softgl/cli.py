@@ -611,8 +611,7 @@ def parser():
     r.add_argument("--pbr", action="store_true",
                    help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
     r.add_argument("--integrator", choices=("raster", "path"), default="raster",
-                   help="raster (default): the real-time pipeline; path: a path tracer over the same scene "
-                        "(pip install 'softgl[path]')")
+                   help="raster (default): the real-time pipeline; path: a path tracer over the same scene")
     r.add_argument("--spp", type=int, default=64, help="with --integrator path: samples per pixel (default 64)")
     r.add_argument("--max-depth", type=int, default=8,
                    help="with --integrator path: bounces per path, 0 (emitters only) to 64 (default 8)")

@@ -19,7 +19,8 @@ class Figure:
     """One gallery figure: a picture of ``width`` x ``height`` px made by ``draw(gl)`` (a GL
     program on a fresh context) or ``render(width, height) -> (H, W, 4) uint8`` (the scene
     API), and named in its image by ``labels`` (one per equal-width panel, left to right)
-    and ``row_labels`` (one per equal-height row, top to bottom)."""
+    and ``row_labels`` (one per equal-height row, top to bottom). A ``render`` may return
+    ``(image, labels)`` to name its panels with what only the rendering knows (its times)."""
     name: str
     section: str
     caption: str
@@ -50,9 +51,9 @@ def side_by_side(panels, width):
 
 def figures():
     """Every figure of the gallery, in the course's order."""
-    from . import buffers, lighting, models, programmable, shading, texturing
+    from . import buffers, lighting, models, precomputed, programmable, shading, texturing
     return (list(lighting.FIGURES) + list(texturing.FIGURES) + list(buffers.FIGURES) + list(shading.FIGURES)
-            + list(programmable.FIGURES) + list(models.FIGURES))
+            + list(programmable.FIGURES) + list(models.FIGURES) + list(precomputed.FIGURES))
 
 
 def render_picture(fig, scale=1.0):
@@ -72,8 +73,10 @@ def render_figure(fig, scale=1.0):
     """One figure's image as the gallery shows it: its picture (:func:`render_picture`) with
     its panel labels in strips under and left of it (:func:`.label.label_panels`)."""
     from .label import LABEL_SIZE, label_panels
-    return label_panels(render_picture(fig, scale), fig.labels, fig.row_labels,
-                        size=max(1, round(LABEL_SIZE * scale)))
+    picture, labels = render_picture(fig, scale), fig.labels
+    if isinstance(picture, tuple):
+        picture, labels = picture
+    return label_panels(picture, labels, fig.row_labels, size=max(1, round(LABEL_SIZE * scale)))
 
 
 PAGE_STYLE = """

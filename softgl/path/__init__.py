@@ -49,8 +49,8 @@ def _need_embree():
         from embreex import rtcore_scene
         from embreex.mesh_construction import TriangleMesh
     except ImportError:
-        raise RuntimeError("the path tracer needs Intel Embree's Python binding: pip install 'softgl[path]' "
-                           "(embreex)") from None
+        raise RuntimeError("the path tracer needs Intel Embree's Python binding, a dependency of softgl's: "
+                           "pip install 'embreex>=4.3,<5'") from None
     return rtcore_scene, TriangleMesh
 
 
