@@ -7,7 +7,7 @@ import time
 from . import Figure, side_by_side
 
 SECTION = "Real-time and pre-computed"
-SPP = 64
+SPP = 48
 
 
 def _raster_version(scene):

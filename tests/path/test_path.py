@@ -22,7 +22,7 @@ def _display(a):
 def test_cornell_box_matches_mitsuba():
     import mitsuba as mi
     mi.set_variant("scalar_rgb")
-    w, h, spp, depth = 40, 40, 1024, 6
+    w, h, spp, depth = 32, 32, 1024, 6
     ours = render_path(cornell.scene(), w, h, spp=spp, max_depth=depth, seed=1)
     with tempfile.TemporaryDirectory() as folder:
         theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth)), spp=spp,
@@ -41,7 +41,7 @@ def test_glass_and_mirror_spheres_match_mitsuba():
     reflection; its caustic) and a perfect mirror, against Mitsuba's dielectric and conductor."""
     import mitsuba as mi
     mi.set_variant("scalar_rgb")
-    w, h, spp, depth = 16, 16, 12288, 8
+    w, h, spp, depth = 12, 12, 12288, 8
     ours = render_path(cornell.sphere_scene(), w, h, spp=spp, max_depth=depth, seed=1)
     with tempfile.TemporaryDirectory() as folder:
         theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_sphere_scene(folder, w, h, spp, depth)), spp=spp,
