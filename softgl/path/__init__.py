@@ -205,8 +205,16 @@ def _lights(scene, camera):
 
 def _camera_rays(camera, width, height, px, py, jx, jy):
     """World-space rays through pixel (px, py) at offsets (jx, jy) in [0, 1) (y down)."""
-    from ..scene import IntrinsicsCamera, PerspectiveCamera
+    from ..scene import IntrinsicsCamera, OrthographicCamera, PerspectiveCamera
     aspect = width / height
+    pose = np.asarray(camera.pose, np.float64)
+    if isinstance(camera, OrthographicCamera):     # parallel rays from the image plane, down -z
+        w = camera.width or camera.height * aspect
+        x = (2.0 * (px + jx) / width - 1.0) * w / 2
+        y = (1.0 - 2.0 * (py + jy) / height) * camera.height / 2
+        o = np.stack([x, y, np.zeros_like(x)], -1) @ pose[:3, :3].T + pose[:3, 3]
+        d = np.broadcast_to(-pose[:3, 2], o.shape).copy()
+        return o, d
     if isinstance(camera, IntrinsicsCamera):
         x = ((px + jx) - camera.cx * width / camera.width) / (camera.fx * width / camera.width)
         y = -((py + jy) - camera.cy * height / camera.height) / (camera.fy * height / camera.height)
@@ -216,10 +224,9 @@ def _camera_rays(camera, width, height, px, py, jx, jy):
         x = (2.0 * (px + jx) / width - 1.0) * t * a
         y = (1.0 - 2.0 * (py + jy) / height) * t
     else:
-        raise ValueError("the path tracer takes perspective and intrinsics cameras, not "
+        raise ValueError("the path tracer takes perspective, orthographic and intrinsics cameras, not "
                          f"{type(camera).__name__}")
     d = np.stack([x, y, -np.ones_like(x)], -1)
-    pose = np.asarray(camera.pose, np.float64)
     d = d @ pose[:3, :3].T
     d /= np.linalg.norm(d, axis=1, keepdims=True)
     o = np.broadcast_to(pose[:3, 3], d.shape).copy()

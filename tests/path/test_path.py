@@ -178,3 +178,15 @@ def test_the_command_line_path_tracer(tmp_path):
     assert bad.returncode == 2 and "spp must be an integer from 1" in bad.stderr
     aa = subprocess.run(cmd + ["--force", "--supersample", "2"], capture_output=True, text=True, timeout=300)
     assert aa.returncode == 2 and "anti-aliases by its samples" in aa.stderr
+
+
+def test_an_orthographic_camera_sees_what_the_rasterizer_sees():
+    """The same orthographic view, rasterized and path traced direct-only: the same silhouette."""
+    from softgl.scene import OrthographicCamera
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 48, 24, material=Material(diffuse=(0.8, 0.8, 0.8), specular=(0, 0, 0), model="lambert")))
+    s.add(DirectionalLight((0.0, 0.0, -1.0), color=(1.0, 1.0, 1.0), ambient=(0, 0, 0, 1)))
+    s.add(OrthographicCamera(height=3.0).look_at((0.0, 0.0, 5.0)))
+    raster = render(s, 48, 32).color[..., 0] > 0
+    traced = render_path(s, 48, 32, spp=4, max_depth=1, seed=0)[..., 0] > 0.5 / 255
+    assert raster.sum() > 200 and np.mean(raster != traced) < 0.03
