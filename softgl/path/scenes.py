@@ -5,6 +5,7 @@ import numpy as np
 WHITE, RED, GREEN = (0.73, 0.73, 0.73), (0.65, 0.05, 0.05), (0.12, 0.45, 0.15)
 LIGHT = (17.0, 12.0, 4.0)           # the ceiling light's radiance
 LIGHT_CENTRE = (0.0, 1.98, 0.0)
+ROUGHNESS = 0.3            # the rough metal's GGX alpha
 CAMERA = dict(position=(0.0, 1.0, 3.4), target=(0.0, 1.0, 0.0), fov=40.0)
 
 
@@ -32,8 +33,9 @@ def _box(centre, size, turn):
 
 
 def cornell_parts(spheres=False):
-    """``[(name, positions, triangles, albedo, emission, kind)]``; kind "diffuse", "glass" or
-    "mirror". ``spheres``: a glass and a mirror sphere in place of the two blocks."""
+    """``[(name, positions, triangles, albedo, emission, kind)]``; kind "diffuse", "glass",
+    "mirror" or "rough" (a rough metal). ``spheres``: a glass and a mirror sphere in place of
+    the two blocks; "rough": a rough metal sphere and a diffuse one."""
     out = [("floor", *_quad((-1, 0, 1), (1, 0, 1), (1, 0, -1), (-1, 0, -1)), WHITE, None, "diffuse"),
            ("ceiling", *_quad((-1, 2, 1), (-1, 2, -1), (1, 2, -1), (1, 2, 1)), WHITE, None, "diffuse"),
            ("back", *_quad((-1, 0, -1), (1, 0, -1), (1, 2, -1), (-1, 2, -1)), WHITE, None, "diffuse"),
@@ -43,9 +45,11 @@ def cornell_parts(spheres=False):
             (0.0, 0.0, 0.0), LIGHT, "diffuse")]
     if spheres:
         from ..scene import Mesh
-        for name, centre, radius in (("glass", (-0.4, 0.4, -0.2), 0.4), ("mirror", (0.45, 0.35, 0.3), 0.35)):
+        kinds = (("rough", "diffuse") if spheres == "rough" else ("glass", "mirror"))
+        for name, centre, radius in ((kinds[0], (-0.4, 0.4, -0.2), 0.4), (kinds[1], (0.45, 0.35, 0.3), 0.35)):
             m = Mesh.sphere(radius, 32, 16)
-            out.append((name, m.positions + np.array(centre), m.indices.copy(), (1.0, 1.0, 1.0), None, name))
+            albedo = WHITE if name == "diffuse" else (1.0, 1.0, 1.0)
+            out.append((name + "_sphere", m.positions + np.array(centre), m.indices.copy(), albedo, None, name))
     else:
         out += [("tall", *_box((-0.35, 0.0, -0.3), (0.6, 1.2, 0.6), 17.0), WHITE, None, "diffuse"),
                 ("short", *_box((0.4, 0.0, 0.35), (0.6, 0.6, 0.6), -18.0), WHITE, None, "diffuse")]
@@ -59,8 +63,11 @@ def cornell_box(spheres=False, flat=True, smooth_spheres=False):
     from ..scene import Material, Mesh, PerspectiveCamera, Scene
     s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
     for name, v, t, albedo, emission, kind in cornell_parts(spheres):
-        extra = {"glass": {"ior": 1.5}, "mirror": {"reflection": 1.0}}.get(kind, {})
-        m = Material(diffuse=albedo, specular=(0, 0, 0), emission=emission or (0.0, 0.0, 0.0), **extra)
+        extra = {"glass": {"ior": 1.5}, "mirror": {"reflection": 1.0},
+                 "rough": {"model": "cook_torrance", "specular": (1.0, 1.0, 1.0), "roughness": ROUGHNESS}}.get(kind, {})
+        params = dict(diffuse=albedo, specular=(0, 0, 0), emission=emission or (0.0, 0.0, 0.0))
+        params.update(extra)
+        m = Material(**params)
         if flat and not (smooth_spheres and kind != "diffuse"):
             mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=m)
         else:

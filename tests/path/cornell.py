@@ -1,6 +1,6 @@
 """The Cornell box of :mod:`softgl.path.scenes` as softgl draws it and as a Mitsuba 3 scene
 dict of the same triangles (written as OBJ files), materials and camera."""
-from softgl.path.scenes import CAMERA, cornell_box, cornell_parts
+from softgl.path.scenes import CAMERA, ROUGHNESS, cornell_box, cornell_parts  # noqa: F401 - cornell_box for the tests
 
 
 def scene():
@@ -28,7 +28,9 @@ def mitsuba_scene(folder, width, height, spp, max_depth, spheres=False):
             f.writelines("v %r %r %r\n" % tuple(map(float, p)) for p in v)
             f.writelines("f %d %d %d\n" % tuple(int(i) + 1 for i in tri) for tri in t)
         bsdf = {"glass": {"type": "dielectric", "int_ior": 1.5, "ext_ior": 1.0},
-                "mirror": {"type": "conductor", "material": "none"}}.get(
+                "mirror": {"type": "conductor", "material": "none"},
+                "rough": {"type": "roughconductor", "material": "none", "distribution": "ggx",
+                          "alpha": ROUGHNESS}}.get(
             kind, {"type": "diffuse", "reflectance": {"type": "rgb", "value": list(albedo)}})
         shape = {"type": "obj", "filename": path, "face_normals": True, "bsdf": bsdf}
         if emission is not None:

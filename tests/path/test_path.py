@@ -190,3 +190,57 @@ def test_an_orthographic_camera_sees_what_the_rasterizer_sees():
     raster = render(s, 48, 32).color[..., 0] > 0
     traced = render_path(s, 48, 32, spp=4, max_depth=1, seed=0)[..., 0] > 0.5 / 255
     assert raster.sum() > 200 and np.mean(raster != traced) < 0.03
+
+
+def _lobes(alpha, cos_o, kd=0.0, ks=1.0, n=200_000):
+    from softgl.path import Lobes
+    normal = np.tile([0.0, 0.0, 1.0], (n, 1))
+    wo = np.tile([math.sqrt(1 - cos_o ** 2), 0.0, cos_o], (n, 1))
+    return Lobes(normal, wo, np.full((n, 3), kd), np.full((n, 3), ks), np.full(n, alpha))
+
+
+@pytest.mark.parametrize("alpha", [0.05, 0.3, 0.8])
+@pytest.mark.parametrize("cos_o", [0.2, 0.7, 1.0])
+@pytest.mark.parametrize("kd", [0.0, 0.5])
+def test_the_sampling_pdf_integrates_to_one_and_matches_the_samples(alpha, cos_o, kd):
+    """Each lobe mixture's pdf over the hemisphere integrates to 1 less the share of its
+    samples that fall below the horizon (GGX reflects some grazing views' samples there; they
+    end the path), estimated with uniform directions; and the weight of its own samples, f cos
+    / pdf, averages to the directional albedo that uniform sampling of f cos estimates."""
+    rng = np.random.default_rng(7)
+    lobes = _lobes(alpha, cos_o, kd=kd)
+    n = len(lobes.n)
+    u = rng.random((n, 2))
+    z = u[:, 0]
+    r = np.sqrt(1 - z * z)
+    uniform = np.stack([r * np.cos(2 * math.pi * u[:, 1]), r * np.sin(2 * math.pi * u[:, 1]), z], -1)
+    f, pdf = lobes.eval(np.arange(n), uniform)
+    integral = (pdf * 2 * math.pi).mean()
+    albedo_uniform = (f[:, 0] * z * 2 * math.pi).mean()
+    wi, weight, spdf = lobes.sample(rng.random((n, 3)))
+    below = np.mean(np.einsum("ij,ij->i", lobes.n, wi) <= 0)
+    # a narrow lobe has a pdf far from uniform: its uniform estimate is noisier
+    assert abs(integral - (1.0 - below)) < (0.08 if alpha < 0.1 else 0.02), (integral, below)
+    assert np.all(np.isfinite(weight)) and np.all(weight >= 0)
+    assert abs(weight[:, 0].mean() - albedo_uniform) < (0.08 if alpha < 0.1 else 0.02) * max(albedo_uniform, 0.1)
+    fs, ps = lobes.eval(np.arange(n), wi)
+    ok = spdf > 0
+    assert np.allclose(ps[ok], spdf[ok]) and np.allclose(
+        weight[ok], fs[ok] * (np.einsum("ij,ij->i", lobes.n, wi)[ok] / ps[ok])[:, None])
+
+
+def test_a_rough_metal_sphere_matches_mitsuba():
+    """GGX (alpha 0.3) on a sphere of F0 = 1 against Mitsuba's roughconductor (material none)."""
+    import mitsuba as mi
+    mi.set_variant("scalar_rgb")
+    w, h, spp, depth = 16, 16, 4096, 6
+    ours = render_path(cornell.cornell_box(spheres="rough"), w, h, spp=spp, max_depth=depth, seed=1)
+    with tempfile.TemporaryDirectory() as folder:
+        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth, spheres="rough")),
+                                    spp=spp, seed=1))[..., :3]
+    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
+    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
+    if not (mae <= 1.0 and p99 <= 8.0):
+        save_failure("path_rough_vs_mitsuba", _display(theirs), _display(ours))
+    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
+    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
