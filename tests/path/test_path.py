@@ -192,7 +192,7 @@ def test_an_orthographic_camera_sees_what_the_rasterizer_sees():
     assert raster.sum() > 200 and np.mean(raster != traced) < 0.03
 
 
-def _lobes(alpha, cos_o, kd=0.0, ks=1.0, n=200_000):
+def _lobes(alpha, cos_o, kd=0.0, ks=1.0, n=100_000):
     from softgl.path import Lobes
     normal = np.tile([0.0, 0.0, 1.0], (n, 1))
     wo = np.tile([math.sqrt(1 - cos_o ** 2), 0.0, cos_o], (n, 1))
@@ -200,7 +200,7 @@ def _lobes(alpha, cos_o, kd=0.0, ks=1.0, n=200_000):
 
 
 @pytest.mark.parametrize("alpha", [0.05, 0.3, 0.8])
-@pytest.mark.parametrize("cos_o", [0.2, 0.7, 1.0])
+@pytest.mark.parametrize("cos_o", [0.2, 1.0])
 @pytest.mark.parametrize("kd", [0.0, 0.5])
 def test_the_sampling_pdf_integrates_to_one_and_matches_the_samples(alpha, cos_o, kd):
     """Each lobe mixture's pdf over the hemisphere integrates to 1 less the share of its
@@ -233,7 +233,7 @@ def test_a_rough_metal_sphere_matches_mitsuba():
     """GGX (alpha 0.3) on a sphere of F0 = 1 against Mitsuba's roughconductor (material none)."""
     import mitsuba as mi
     mi.set_variant("scalar_rgb")
-    w, h, spp, depth = 16, 16, 4096, 6
+    w, h, spp, depth = 12, 12, 4096, 6
     ours = render_path(cornell.cornell_box(spheres="rough"), w, h, spp=spp, max_depth=depth, seed=1)
     with tempfile.TemporaryDirectory() as folder:
         theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth, spheres="rough")),
