@@ -34,6 +34,7 @@ The camera, background and lights of ``render`` and ``turntable``:
 import argparse
 import os
 import sys
+import time
 import warnings
 from pathlib import Path
 
@@ -314,20 +315,35 @@ def _render(args):
 
 
 class Progress:
-    """A one-line progress bar on stderr."""
+    """A one-line progress bar on stderr. With ``rate``, it also shows the throughput and the
+    time left, and is redrawn at most twice a second (and at the end)."""
 
-    def __init__(self, total, label, quiet=False):
-        self.total, self.label, self.quiet = total, label, quiet or total <= 0
+    def __init__(self, total, label, quiet=False, rate=False, stream=None):
+        self.total, self.label, self.quiet, self.rate = total, label, quiet or total <= 0, rate
+        self.stream = stream or sys.stderr
+        self.start = time.perf_counter()
+        self.last = 0.0
 
-    def update(self, done):
+    def update(self, done, failed=0):
         if self.quiet:
             return
+        now = time.perf_counter()
+        if self.rate and done < self.total and (done == 0 or now - self.last < 0.5):
+            return
+        self.last = now
         width = 30
         fill = int(width * done / self.total)
-        sys.stderr.write(f"\r{self.label} [{'#' * fill}{'.' * (width - fill)}] {done}/{self.total}")
-        if done == self.total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
+        text = f"\r{self.label} [{'#' * fill}{'.' * (width - fill)}] {done}/{self.total}"
+        if failed:
+            text += f", {failed} failed"
+        if self.rate:
+            per_second = done / max(now - self.start, 1e-9)
+            text += f" {per_second:.1f}/s, {(self.total - done) / per_second:.0f} s left "
+        self.stream.write(text)
+        if done >= self.total:
+            self.stream.write("\n")
+            self.quiet = True            # the last line is written once
+        self.stream.flush()
 
 
 def turntable_frames(scene, frames, width, height, progress=None, camera=None):

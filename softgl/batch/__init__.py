@@ -25,8 +25,6 @@ import collections
 import dataclasses
 import json
 import os
-import sys
-import time
 import traceback
 
 from .spec import Job, Sweep, View, load_spec, OUTPUTS  # noqa: F401 - the package's names
@@ -290,39 +288,6 @@ class _Failed:
         self.error = error
 
 
-# --- progress -------------------------------------------------------------------------------
-
-class Progress:
-    """One line on stderr: views done of the total, throughput and time left."""
-
-    def __init__(self, total, enabled=True, stream=None):
-        self.total, self.done, self.failed = total, 0, 0
-        self.stream = stream or sys.stderr
-        self.enabled = enabled and total > 0
-        self.start = time.perf_counter()
-        self.last = 0.0
-
-    def update(self, done, failed, force=False):
-        self.done, self.failed = done, failed
-        now = time.perf_counter()
-        if not self.enabled or (not force and (now - self.last < 0.5 or done == 0) and done < self.total):
-            return
-        self.last = now
-        elapsed = now - self.start
-        rate = done / elapsed if elapsed > 0 else 0.0
-        left = (self.total - done) / rate if rate > 0 else float("nan")
-        width = 28
-        fill = int(width * done / self.total)
-        failed_text = f", {failed} failed" if failed else ""
-        left_text = f"{left:.0f} s left" if left == left else "-- s left"
-        self.stream.write(f"\rviews [{'#' * fill}{'.' * (width - fill)}] {done}/{self.total}{failed_text} "
-                          f"{rate:.1f}/s, {left_text} ")
-        if done >= self.total:
-            self.stream.write("\n")
-            self.enabled = False            # the last line is written once
-        self.stream.flush()
-
-
 # --- the driver -----------------------------------------------------------------------------
 
 def _tasks(jobs, views_per_task):
@@ -375,7 +340,8 @@ def render_many(jobs, workers=1, backend="process", out=None, ordered=False, pro
         out = os.fspath(out)
         os.makedirs(out, exist_ok=True)
     total = sum(len(j.views) for j in jobs)
-    bar = Progress(total, progress)
+    from ..cli import Progress
+    bar = Progress(total, "views", quiet=not progress, rate=True)
     if threads is not None and (not isinstance(threads, int) or threads < 1):
         raise ValueError(f"threads must be a positive integer, got {threads!r}")
     engine = _ProcessBackend(workers, threads) if backend == "process" else _RayBackend(workers, address, threads)
@@ -432,7 +398,6 @@ def render_many(jobs, workers=1, backend="process", out=None, ordered=False, pro
                 while ordered and next_out < len(order) and order[next_out] in waiting:
                     yield waiting.pop(order[next_out])
                     next_out += 1
-        bar.update(done, failed, force=True)
     except BaseException:
         engine.close(now=True)
         raise
@@ -475,8 +440,8 @@ def _check_jobs(jobs):
 def write_manifest(out, rows):
     """``manifest.jsonl`` in ``out``: one JSON object per line, written whole."""
     from ..files import write_file
-    text = "".join(json.dumps(r, sort_keys=True) + "\n" for r in rows)
-    write_file(os.path.join(out, MANIFEST), lambda tmp: open(tmp, "w", encoding="utf-8").write(text))
+    text = "".join(json.dumps(r, sort_keys=True) + "\n" for r in rows).encode()
+    write_file(os.path.join(out, MANIFEST), lambda tmp: V.write_bytes(tmp, text))
 
 
 def check_folder(out, jobs, force=False):
@@ -487,15 +452,10 @@ def check_folder(out, jobs, force=False):
         return
     for job in jobs:
         for view in job.views:
-            record = V.record_path(out, job, view)
+            record = V.read_record(out, job, view)
             files = [os.path.join(out, p) for ps in V.output_files(job, view).values() for p in ps]
-            if os.path.exists(record):
-                try:
-                    with open(record, encoding="utf-8") as f:
-                        key = json.load(f).get("key")
-                except (OSError, ValueError):
-                    key = None
-                if key != V.view_key(job, view):
+            if record is not None:
+                if record.get("key") != V.view_key(job, view):
                     raise FileExistsError(f"{out} holds view {V.view_id(job.name, view)} of another sweep "
                                           "(other parameters); add --force to replace it, or use a new folder")
             elif any(os.path.exists(f) for f in files):

@@ -158,25 +158,22 @@ def _models(path, base, patterns):
             raise LoadError(path, f"{pattern!r} matches no model or scene file" if glob.has_magic(pattern) else
                             f"no such file {pattern!r}", place)
         for m in matches:
+            rel = os.path.relpath(m, base or ".")
             if not os.path.isfile(m):
                 raise LoadError(path, f"no such file {pattern!r}", place)
             if os.path.splitext(m)[1].lower() not in READERS:
                 raise LoadError(path, f"{pattern!r} is not a model or scene file (softgl reads "
                                       f"{', '.join(sorted(READERS))})", place)
-        for m in matches:
             try:
-                resolved = resolve_reference(base, os.path.relpath(m, base or "."), ())
+                resolved = resolve_reference(base, rel, ())
             except FileRefused as e:
                 raise LoadError(path, str(e), place) from None
-            if not os.path.isfile(resolved):
-                raise LoadError(path, f"no such file {os.path.relpath(m, base or '.')!r}", place)
             if resolved.lower().endswith((".toml", ".json")):      # a scene file: its schema now
                 from ..io.scenefile import read
                 try:
                     read(resolved)
                 except LoadError as e:
-                    raise LoadError(path, f"{os.path.relpath(m, base or '.')!r} is not a scene file: {e}",
-                                    place) from None
+                    raise LoadError(path, f"{rel!r} is not a scene file: {e}", place) from None
             if resolved not in found:
                 found.append(resolved)
     return found

@@ -63,16 +63,24 @@ def _sha256(path):
     return h.hexdigest()
 
 
-def complete_record(out, job, view):
-    """The view's record if the view is complete (its record names this view's parameters and
-    every file it names is there with its hash), else None."""
+def read_record(out, job, view):
+    """The view's record as written (``{}`` for one that cannot be read), or None if there is none."""
     path = record_path(out, job, view)
+    if not os.path.exists(path):
+        return None
     try:
         with open(path, encoding="utf-8") as f:
             record = json.load(f)
     except (OSError, ValueError):
-        return None
-    if record.get("key") != view_key(job, view) or record.get("status") != "ok":
+        return {}
+    return record if isinstance(record, dict) else {}
+
+
+def complete_record(out, job, view):
+    """The view's record if the view is complete (its record names this view's parameters and
+    every file it names is there with its hash), else None."""
+    record = read_record(out, job, view)
+    if not record or record.get("key") != view_key(job, view) or record.get("status") != "ok":
         return None
     for rel, digest in record.get("sha256", {}).items():
         try:
@@ -213,21 +221,21 @@ def write_view(out, job, view, arrays, camera):
     record_file = record_path(out, job, view)
     os.makedirs(os.path.dirname(record_file), exist_ok=True)
     pending = json.dumps({"key": view_key(job, view), "status": "writing"}).encode()
-    write_file(record_file, lambda tmp: _write_bytes(tmp, pending))
+    write_file(record_file, lambda tmp: write_bytes(tmp, pending))
     with Batch() as batch:
         for rel, data in files.items():
             target = os.path.join(out, rel)
             os.makedirs(os.path.dirname(target), exist_ok=True)
-            batch.write(target, lambda tmp, data=data: _write_bytes(tmp, data))
+            batch.write(target, lambda tmp, data=data: write_bytes(tmp, data))
         batch.commit()
     record = {**base_row(job, view), **camera, "status": "ok",
               "files": {name: paths for name, paths in output_files(job, view).items()},
               "sha256": {rel: hashlib.sha256(data).hexdigest() for rel, data in files.items()}}
     text = json.dumps(record, sort_keys=True)
-    write_file(record_file, lambda tmp: _write_bytes(tmp, text.encode()))
+    write_file(record_file, lambda tmp: write_bytes(tmp, text.encode()))
     return record
 
 
-def _write_bytes(path, data):
+def write_bytes(path, data):
     with open(path, "wb") as f:
         f.write(data)

@@ -350,3 +350,17 @@ def drawable(win, prims):
         return None
     return ok[prims].all(axis=1) if prims.ndim == 2 else ok[prims]
 
+
+@njit(cache=True)
+def cover_band(first, end, items, win, fix, tris, ist, fst, ylo, yhi, depth, ids):
+    """:func:`cover` with the depth test for triangles ``items[first:end]`` in rows [ylo, yhi),
+    each marking the pixels it wins in ``ids``: the rectangle ``(x0, x1, y0, y1)`` they cover
+    (x0 > x1 where none covers any pixel), int64 throughout (literals would make its callers
+    compile again for other integer types)."""
+    none, big = np.int64(-1), np.int64(1 << 30)
+    bx0, bx1, by0, by1 = big, none, big, none
+    for j in range(first, end):
+        x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, depth, ids, True)
+        if x0 <= x1:
+            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+    return bx0, bx1, by0, by1

@@ -14,8 +14,8 @@ import numpy as np
 from numba import get_num_threads, njit, prange, types
 
 from . import assembly
-from .coverage import (cover, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane, setup_triangle,
-                       HALF, SUBPIXEL_BITS)
+from .coverage import (cover, cover_band, drawable, edge_functions, llvmpipe_order, llvmpipe_z, llvmpipe_z_plane,
+                       setup_triangle, HALF, SUBPIXEL_BITS)
 from .fragment import process_fragment, to_unorm8
 from .pipeline import NO_TEXTURES, _assemble_and_clip, draw as draw_fixed
 from .point_pixels import llvmpipe_point_centres, llvmpipe_point_width
@@ -167,12 +167,7 @@ def _shade_band_once(fragment, ylo, yhi, first, end, items, ids, win, fix, var, 
     derivatives stay within a triangle, as GL's), and only the winners are shaded."""
     height = color.shape[0]
     cx0 = ist[I_CLIP_X0]
-    none, big = np.int64(-1), np.int64(1 << 30)
-    bx0, bx1, by0, by1 = big, none, big, none
-    for j in range(first, end):
-        x0, x1, y0, y1 = cover(items[j], win, fix, tris, cover_ist, fst, ylo, yhi, depth, ids, True)
-        if x0 <= x1:
-            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+    bx0, bx1, by0, by1 = cover_band(first, end, items, win, fix, tris, cover_ist, fst, ylo, yhi, depth, ids)
     if bx0 > bx1:
         return
     last = np.int64(-1)

@@ -24,8 +24,8 @@ from numba import njit, prange, get_num_threads
 
 from . import scratch
 from .coverage import (
-    SUBPIXEL_BITS, HALF, bin_triangles, cover, drawable, edge_functions, edge_steps, llvmpipe_order, llvmpipe_planes,
-    llvmpipe_rgba,
+    SUBPIXEL_BITS, HALF, bin_triangles, cover, cover_band, drawable, edge_functions, edge_steps, llvmpipe_order,
+    llvmpipe_planes, llvmpipe_rgba,
     llvmpipe_texcoords, llvmpipe_z, llvmpipe_z_plane, setup_bands, setup_triangle, snap_vertices,
 )
 from .fragment import final_colour, process_fragment, to_unorm8
@@ -307,13 +307,7 @@ def _raster_triangles(win, fix, var, tris, prov, start, items, ist, fst, buffers
 def _raster_band_spans(ylo, yhi, first, end, items, ids, win, fix, var, tris, ist, fst, depth, textures, color_words):
     """:func:`_raster_band` for the span path (``SHADE_ONCE`` only): the band's triangles mark
     their pixels with the depth test, then :func:`softgl.core.spans.shade_spans` shades them."""
-    # int64 from the start: literals here made Numba compile shade_spans a second time for them
-    none, big = np.int64(-1), np.int64(1 << 30)
-    bx0, bx1, by0, by1 = big, none, big, none
-    for j in range(first, end):
-        x0, x1, y0, y1 = cover(items[j], win, fix, tris, ist, fst, ylo, yhi, depth, ids, True)
-        if x0 <= x1:
-            bx0, bx1, by0, by1 = min(bx0, x0), max(bx1, x1), min(by0, y0), max(by1, y1)
+    bx0, bx1, by0, by1 = cover_band(first, end, items, win, fix, tris, ist, fst, ylo, yhi, depth, ids)
     if bx0 <= bx1:
         shade_spans(ylo, bx0, bx1, by0, by1, ids, win, fix, var, tris, ist, fst, color_words, textures)
 

@@ -440,7 +440,6 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
         glass = kind == GLASS
         specular = mirror | glass
         spec_idx = np.flatnonzero(specular)
-        spec_d = spec_tp = None
         if len(spec_idx):
             spec_d, spec_tp, spec_start = _specular(d[spec_idx], n[spec_idx], gn[spec_idx], p[spec_idx],
                                                     glass[spec_idx], tri.param[prim[spec_idx]],
