@@ -27,12 +27,12 @@ the material's diffuse colour, or their vertex colours, times the diffuse textur
 Specular surfaces: a material with ``ior`` is smooth glass (the dielectric Fresnel term,
 refraction, total internal reflection, its transmission tinted by the diffuse colour); one
 with ``reflection`` a mirror coat over its diffuse lobe (Schlick's F with F0 = reflection).
-``model="cook_torrance"`` is :mod:`softgl.core.brdf`'s Cook-Torrance with GGX: a microfacet
-lobe of F0 = ``specular`` and alpha = ``roughness`` over a ``(1 - F0)`` diffuse one
-(:class:`Lobes`, sampled through GGX's visible normals). Every other material is Lambertian.
+Every other surface reflects by its material's model of :mod:`softgl.core.brdf` (GL's
+Blinn-Phong when it names none), evaluated by ``brdf.shade`` itself and importance sampled
+(:mod:`softgl.path.bsdf`); the expressive models (toon, Gooch) and wrap lighting are traced
+as Lambert, with a warning.
 
-Not yet (the issue "Pre-computed rendering" lists them): the other models of
-``core/brdf.py`` (Beckmann, Oren-Nayar, glTF PBR ...), normal maps, fog, the environment as
+Not yet (the issue "Pre-computed rendering" lists them): normal maps, fog, the environment as
 a light, the viewer's progressive mode, denoising.
 """
 import math
@@ -40,7 +40,10 @@ import warnings
 
 import numpy as np
 
+from .bsdf import Lobes
+
 DIFFUSE, MIRROR, GLASS = 0, 1, 2
+EXPRESSIVE = ("toon", "gooch", "wrap")     # no reflectance to transport light by: traced as Lambert
 MAX_DEPTH = 64
 MAX_SPP = 1 << 16
 RAYS_PER_BATCH = 1 << 18
@@ -62,10 +65,14 @@ class Triangles:
     vertex normals ``(T, 3, 3)``, and per triangle its albedo and emitted radiance."""
 
     def __init__(self, scene):
+        from ..core import brdf
+        from ..scene.shading import material_params
         verts, normals, albedo, emission, colors, uvs, texture, kind, param = [], [], [], [], [], [], [], [], []
-        ks, alpha = [], []
+        mat = []
         self.textures = []          # (image (h, w, 3) float, wrap s, wrap t, offset, scale)
-        seen = {}
+        self.params = []            # core.brdf parameter rows, one per material
+        self.untraceable = set()    # the expressive models, traced as Lambert
+        seen, materials = {}, {}
         for node, world, _ in scene.instances():
             mesh = node.mesh
             if len(mesh.indices) == 0 or getattr(mesh, "mode", "triangles") != "triangles":
@@ -91,10 +98,14 @@ class Triangles:
                 img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
                 self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
             texture.append(np.full(count, seen[id(tex)] if tex is not None else -1))
-            # Cook-Torrance: a GGX lobe of F0 = specular and alpha = roughness over (1 - F0) diffuse
-            rough = m.model == "cook_torrance"
-            ks.append(np.tile(np.clip(m.specular[:3], 0.0, 1.0) if rough else np.zeros(3), (count, 1)))
-            alpha.append(np.full(count, min(max(float(m.roughness if m.roughness is not None else 0.5), 1e-3), 1.0)))
+            if id(m) not in materials:
+                materials[id(m)] = len(self.params)
+                row = material_params(m)
+                if m.pixel_model in EXPRESSIVE:
+                    self.untraceable.add(m.pixel_model)
+                    row[brdf.P_MODEL] = brdf.MODEL_LAMBERT
+                self.params.append(row)
+            mat.append(np.full(count, materials[id(m)]))
             # glass (ior), a mirror coat over the diffuse colour (reflection: Schlick's F0), or diffuse
             if m.ior is not None:
                 kind.append(np.full(count, GLASS)), param.append(np.full(count, float(m.ior)))
@@ -113,8 +124,8 @@ class Triangles:
         self.texture = np.concatenate(texture)
         self.kind = np.concatenate(kind)
         self.param = np.concatenate(param)
-        self.ks = np.concatenate(ks)
-        self.alpha = np.concatenate(alpha)
+        self.mat = np.concatenate(mat).astype(np.int64)
+        self.params = np.array(self.params, np.float64)
         e1, e2 = self.verts[:, 1] - self.verts[:, 0], self.verts[:, 2] - self.verts[:, 0]
         cross = np.cross(e1, e2)
         self.area = 0.5 * np.linalg.norm(cross, axis=1)
@@ -243,109 +254,6 @@ def _camera_rays(camera, width, height, px, py, jx, jy):
     return o, d
 
 
-def _frame(n):
-    """Unit tangents ``(t, s)`` completing unit normals ``n`` to a right-handed basis (Duff et al. 2017)."""
-    sign = np.where(n[:, 2] >= 0, 1.0, -1.0)
-    a = -1.0 / (sign + n[:, 2])
-    b = n[:, 0] * n[:, 1] * a
-    t = np.stack([1.0 + sign * n[:, 0] * n[:, 0] * a, sign * b, -sign * n[:, 0]], -1)
-    s = np.stack([b, sign + n[:, 1] * n[:, 1] * a, -n[:, 1]], -1)
-    return t, s
-
-
-def _ggx_d(cos_h, alpha):
-    a2 = alpha * alpha
-    k = cos_h * cos_h * (a2 - 1.0) + 1.0
-    return a2 / (math.pi * k * k)
-
-
-def _ggx_g1(cos_v, alpha):
-    a2 = alpha * alpha
-    return 2.0 * cos_v / (cos_v + np.sqrt(a2 + (1.0 - a2) * cos_v * cos_v))
-
-
-class Lobes:
-    """The non-delta BSDF at hits: a Lambertian lobe ``kd / pi`` plus, where ``ks`` > 0, a GGX
-    microfacet lobe (Walter et al. 2007: ``F D G1(o) G1(i) / (4 cos_o cos_i)``, Schlick's F of
-    F0 = ks), picked for sampling by their reflectances; directions are sampled from the
-    cosine lobe or from GGX's visible normals (Heitz 2018). ``wo`` points to the viewer."""
-
-    def __init__(self, n, wo, kd, ks, alpha):
-        self.n, self.wo, self.kd, self.ks, self.alpha = n, wo, kd, ks, alpha
-        lum = np.array([0.2126, 0.7152, 0.0722])
-        wd, ws = kd @ lum, ks @ lum
-        with np.errstate(invalid="ignore", divide="ignore"):
-            self.p_spec = np.where(ws > 0, ws / (wd + ws), 0.0)
-        self.cos_o = np.clip(np.einsum("ij,ij->i", n, wo), 1e-6, 1.0)
-
-    def eval(self, idx, wi):
-        """``(f (k, 3), pdf (k,))`` at hits ``idx`` towards unit directions ``wi`` (k, 3)."""
-        n, wo = self.n[idx], self.wo[idx]
-        cos_i = np.clip(np.einsum("ij,ij->i", n, wi), 0.0, 1.0)
-        f = self.kd[idx] / math.pi
-        pdf = (1.0 - self.p_spec[idx]) * cos_i / math.pi
-        spec = np.flatnonzero(self.p_spec[idx] > 0)
-        if len(spec):
-            k = idx[spec]
-            a, co, ci = self.alpha[k], self.cos_o[k], np.maximum(cos_i[spec], 1e-6)
-            h = wo[spec] + wi[spec]
-            h /= np.maximum(np.linalg.norm(h, axis=1, keepdims=True), 1e-30)
-            cos_h = np.clip(np.einsum("ij,ij->i", n[spec], h), 0.0, 1.0)
-            d = _ggx_d(cos_h, a)
-            g1o = _ggx_g1(co, a)
-            fresnel = self.ks[k] + (1.0 - self.ks[k]) * ((1.0 - np.clip(np.einsum("ij,ij->i", wi[spec], h), 0, 1))
-                                                         ** 5)[:, None]
-            f[spec] = f[spec] + fresnel * (d * g1o * _ggx_g1(ci, a) / (4.0 * co * ci))[:, None]
-            pdf[spec] += self.p_spec[k] * d * g1o / (4.0 * co)
-        return f, pdf
-
-    def sample(self, u):
-        """Directions ``(N, 3)``, their weight ``f cos / pdf`` and pdf, for uniform ``u (N, 3)``."""
-        n = self.n
-        wi = _cosine_hemisphere(n, u[:, 0], u[:, 1])
-        spec = np.flatnonzero(u[:, 2] < self.p_spec)
-        if len(spec):
-            t, s = _frame(n[spec])
-            wo = self.wo[spec]
-            a = self.alpha[spec][:, None]
-            local = np.stack([np.einsum("ij,ij->i", wo, t), np.einsum("ij,ij->i", wo, s), self.cos_o[spec]], -1)
-            vh = local * np.concatenate([a, a, np.ones_like(a)], 1)
-            vh /= np.linalg.norm(vh, axis=1, keepdims=True)
-            lensq = vh[:, 0] ** 2 + vh[:, 1] ** 2
-            with np.errstate(invalid="ignore", divide="ignore"):
-                t1 = np.where((lensq > 0)[:, None], np.stack([-vh[:, 1], vh[:, 0], np.zeros(len(vh))], -1)
-                              / np.sqrt(lensq)[:, None], np.array([1.0, 0.0, 0.0]))
-            t2 = np.cross(vh, t1)
-            # the visible normal from the first pair (the cosine sample made of it is dropped here;
-            # u[:, 2] chose the lobe)
-            r = np.sqrt(u[spec, 0])
-            phi = 2.0 * math.pi * u[spec, 1]
-            p1, p2 = r * np.cos(phi), r * np.sin(phi)
-            blend = 0.5 * (1.0 + vh[:, 2])
-            p2 = (1.0 - blend) * np.sqrt(np.maximum(0.0, 1.0 - p1 * p1)) + blend * p2
-            nh = p1[:, None] * t1 + p2[:, None] * t2 + np.sqrt(np.maximum(0.0, 1.0 - p1 * p1 - p2 * p2))[:, None] * vh
-            m = nh * np.concatenate([a, a, np.ones_like(a)], 1)
-            m[:, 2] = np.maximum(m[:, 2], 1e-6)
-            m /= np.linalg.norm(m, axis=1, keepdims=True)
-            mw = m[:, 0:1] * t + m[:, 1:2] * s + m[:, 2:3] * n[spec]
-            wi[spec] = 2.0 * np.einsum("ij,ij->i", wo, mw)[:, None] * mw - wo
-        all_idx = np.arange(len(n))
-        f, pdf = self.eval(all_idx, wi)
-        cos_i = np.einsum("ij,ij->i", n, wi)
-        ok = (cos_i > 0) & (pdf > 0)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            weight = np.where(ok[:, None], f * (np.maximum(cos_i, 0.0) / np.where(ok, pdf, 1.0))[:, None], 0.0)
-        return wi, weight, np.where(ok, pdf, 0.0)
-
-
-def _cosine_hemisphere(n, u1, u2):
-    """Directions about unit normals ``n`` with pdf cos / pi."""
-    r, phi = np.sqrt(u1), 2.0 * math.pi * u2
-    x, y, z = r * np.cos(phi), r * np.sin(phi), np.sqrt(np.maximum(0.0, 1.0 - u1))
-    t, s = _frame(n)
-    return x[:, None] * t + y[:, None] * s + z[:, None] * n
-
-
 def _specular(d, n, gn, p, glass, ior, tint, choice, eps, front):
     """Specular bounces at hits ``p``: ``(direction, throughput factor, start)``. Mirror coats
     reflect (white); glass reflects with probability F (the dielectric's Fresnel term, 1 in
@@ -445,8 +353,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
                                                     glass[spec_idx], tri.param[prim[spec_idx]],
                                                     albedo[spec_idx], choice[spec_idx], eps, front[spec_idx])
         # the rest: the Lambertian (and GGX) lobes, with next-event estimation
-        ks = tri.ks[prim]
-        lobes = Lobes(n, -d, albedo * (1.0 - ks), ks, tri.alpha[prim])
+        lobes = Lobes(n, -d, albedo, tri.mat[prim], tri.params)
         start = p + gn * eps
         # next-event estimation: one emissive triangle, and every point and directional light
         if tri.emitter_total > 0:
@@ -470,10 +377,9 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
                 blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps)
                 idx = idx[~blocked]
                 lp = tri.emitter_prob[e[idx]] / tri.area[e[idx]] * dist[idx] ** 2 / cos_q[idx]
-                f, bp = lobes.eval(idx, l[idx])
+                fcos, bp = lobes.eval(idx, l[idx])
                 w = _power(lp, bp)
-                radiance[alive[idx]] += (throughput[idx] * f * tri.emission[e[idx]]
-                                         * (cos_s[idx] / lp * w)[:, None])
+                radiance[alive[idx]] += throughput[idx] * fcos * tri.emission[e[idx]] * (w / lp)[:, None]
         for pos, power, att, spot in points:
             to = pos - start
             dist = np.linalg.norm(to, axis=1)
@@ -488,16 +394,16 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
             if len(idx):
                 idx = idx[~tri.occluded(start[idx], l[idx], dist[idx])]
                 falloff = cone[idx] / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
-                f, _ = lobes.eval(idx, l[idx])
-                radiance[alive[idx]] += throughput[idx] * f * power * (cos_s[idx] * falloff)[:, None]
+                fcos, _ = lobes.eval(idx, l[idx])
+                radiance[alive[idx]] += throughput[idx] * fcos * power * falloff[:, None]
         for towards, power in dirs:
             cos_s = n @ towards
             idx = np.flatnonzero((cos_s > 0) & (gn @ towards > 0) & ~specular)
             if len(idx):
                 l = np.broadcast_to(towards, (len(idx), 3))
                 idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf))]
-                f, _ = lobes.eval(idx, np.broadcast_to(towards, (len(idx), 3)))
-                radiance[alive[idx]] += throughput[idx] * f * power * cos_s[idx][:, None]
+                fcos, _ = lobes.eval(idx, l[:len(idx)])
+                radiance[alive[idx]] += throughput[idx] * fcos * power
         # the next bounce: a sample of the lobes (its weight f cos / pdf)
         throughput_before = throughput
         u = rng.random((len(alive), 3))
@@ -539,6 +445,9 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
     camera = camera or scene.camera or scene.frame(width / height)
     tri = Triangles(scene)
     points, dirs = _lights(scene, camera) if (scene.lights or tri.emitter_total == 0) else ([], [])
+    if tri.untraceable:
+        warnings.warn(f"the path tracer traces {', '.join(sorted(tri.untraceable))} as Lambert: an expressive "
+                      "model is no reflectance for light to be transported by", UserWarning)
     if scene.lights and tri.emitter_total == 0 and not points and not dirs:
         warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
                       "the image is black", UserWarning)

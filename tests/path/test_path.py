@@ -192,43 +192,6 @@ def test_an_orthographic_camera_sees_what_the_rasterizer_sees():
     assert raster.sum() > 200 and np.mean(raster != traced) < 0.03
 
 
-def _lobes(alpha, cos_o, kd=0.0, ks=1.0, n=100_000):
-    from softgl.path import Lobes
-    normal = np.tile([0.0, 0.0, 1.0], (n, 1))
-    wo = np.tile([math.sqrt(1 - cos_o ** 2), 0.0, cos_o], (n, 1))
-    return Lobes(normal, wo, np.full((n, 3), kd), np.full((n, 3), ks), np.full(n, alpha))
-
-
-@pytest.mark.parametrize("alpha", [0.05, 0.3, 0.8])
-@pytest.mark.parametrize("cos_o", [0.2, 1.0])
-@pytest.mark.parametrize("kd", [0.0, 0.5])
-def test_the_sampling_pdf_integrates_to_one_and_matches_the_samples(alpha, cos_o, kd):
-    """Each lobe mixture's pdf over the hemisphere integrates to 1 less the share of its
-    samples that fall below the horizon (GGX reflects some grazing views' samples there; they
-    end the path), estimated with uniform directions; and the weight of its own samples, f cos
-    / pdf, averages to the directional albedo that uniform sampling of f cos estimates."""
-    rng = np.random.default_rng(7)
-    lobes = _lobes(alpha, cos_o, kd=kd)
-    n = len(lobes.n)
-    u = rng.random((n, 2))
-    z = u[:, 0]
-    r = np.sqrt(1 - z * z)
-    uniform = np.stack([r * np.cos(2 * math.pi * u[:, 1]), r * np.sin(2 * math.pi * u[:, 1]), z], -1)
-    f, pdf = lobes.eval(np.arange(n), uniform)
-    integral = (pdf * 2 * math.pi).mean()
-    albedo_uniform = (f[:, 0] * z * 2 * math.pi).mean()
-    wi, weight, spdf = lobes.sample(rng.random((n, 3)))
-    below = np.mean(np.einsum("ij,ij->i", lobes.n, wi) <= 0)
-    # a narrow lobe has a pdf far from uniform: its uniform estimate is noisier
-    assert abs(integral - (1.0 - below)) < (0.08 if alpha < 0.1 else 0.02), (integral, below)
-    assert np.all(np.isfinite(weight)) and np.all(weight >= 0)
-    assert abs(weight[:, 0].mean() - albedo_uniform) < (0.08 if alpha < 0.1 else 0.02) * max(albedo_uniform, 0.1)
-    fs, ps = lobes.eval(np.arange(n), wi)
-    ok = spdf > 0
-    assert np.allclose(ps[ok], spdf[ok]) and np.allclose(
-        weight[ok], fs[ok] * (np.einsum("ij,ij->i", lobes.n, wi)[ok] / ps[ok])[:, None])
-
-
 def test_a_rough_metal_sphere_matches_mitsuba():
     """GGX (alpha 0.3) on a sphere of F0 = 1 against Mitsuba's roughconductor (material none)."""
     import mitsuba as mi
