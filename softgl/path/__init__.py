@@ -21,7 +21,10 @@ step, its rays generated and shaded by NumPy over the whole batch.
   light bouncing off other surfaces takes its place. A scene with no lights and no emitters is
   lit by the rasterizer's three default lights, as it is when rasterized.
 
-Camera rays that miss see the scene's background colour; it lights nothing. Surfaces take
+The scene's environment is a light, importance sampled by its image's luminance
+(:mod:`softgl.path.environment`) and reached by BSDF samples, the two combined by MIS;
+camera rays that miss see it (or the background colour, which lights nothing, where the
+environment is not shown as background or there is none). Surfaces take
 the material's diffuse colour, or their vertex colours, times the diffuse texture.
 
 Specular surfaces: a material with ``ior`` is smooth glass (the dielectric Fresnel term,
@@ -32,8 +35,8 @@ Blinn-Phong when it names none), evaluated by ``brdf.shade`` itself and importan
 (:mod:`softgl.path.bsdf`); the expressive models (toon, Gooch) and wrap lighting are traced
 as Lambert, with a warning.
 
-Not yet (the issue "Pre-computed rendering" lists them): normal maps, fog, the environment as
-a light, the viewer's progressive mode, denoising.
+Not yet (the issue "Pre-computed rendering" lists them): normal maps, fog, the viewer's
+progressive mode, denoising.
 """
 import math
 import warnings
@@ -293,8 +296,10 @@ def _power(a, b):
         return np.where(a2 + b2 > 0, a2 / (a2 + b2), 0.0)
 
 
-def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
-    """Radiance ``(N, 3)`` along rays ``(o, d)`` (the wavefront: all rays advance together)."""
+def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, env_background=False):
+    """Radiance ``(N, 3)`` along rays ``(o, d)`` (the wavefront: all rays advance together).
+    Camera rays that miss see ``background``, or the environment ``env`` where
+    ``env_background``; later rays that miss see ``env``."""
     n_rays = len(o)
     radiance = np.zeros((n_rays, 3))
     throughput = np.ones((n_rays, 3))
@@ -306,8 +311,13 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
             break
         prim, t, bu, bv = tri.intersect(o, d)
         hit = prim >= 0
-        if depth == 0 and background is not None:      # the camera sees the background where it misses
+        if depth == 0 and background is not None and not (env is not None and env_background):
             radiance[alive[~hit]] += background
+        elif env is not None and not np.all(hit):
+            # the environment, reached by a BSDF sample, MIS against its own sampling
+            m = np.flatnonzero(~hit)
+            w = np.where(np.isinf(bsdf_pdf[m]), 1.0, _power(bsdf_pdf[m], env.pdf(d[m])))
+            radiance[alive[m]] += throughput[m] * env.radiance(d[m]) * w[:, None]
         alive, o, d, prim, t, bu, bv = alive[hit], o[hit], d[hit], prim[hit], t[hit], bu[hit], bv[hit]
         throughput, bsdf_pdf = throughput[hit], bsdf_pdf[hit]
         if len(alive) == 0:
@@ -404,6 +414,15 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None):
                 idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf))]
                 fcos, _ = lobes.eval(idx, l[:len(idx)])
                 radiance[alive[idx]] += throughput[idx] * fcos * power
+        if env is not None:
+            l, lp = env.sample(rng.random((len(alive), 3)))
+            cos_s = np.einsum("ij,ij->i", n, l)
+            idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular & (lp > 0))
+            if len(idx):
+                idx = idx[~tri.occluded(start[idx], l[idx], np.full(len(idx), np.inf))]
+                fcos, bp = lobes.eval(idx, l[idx])
+                w = _power(lp[idx], bp)
+                radiance[alive[idx]] += throughput[idx] * fcos * env.radiance(l[idx]) * (w / lp[idx])[:, None]
         # the next bounce: a sample of the lobes (its weight f cos / pdf)
         throughput_before = throughput
         u = rng.random((len(alive), 3))
@@ -444,15 +463,21 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
     camera = camera or scene.camera or scene.frame(width / height)
     tri = Triangles(scene)
-    points, dirs = _lights(scene, camera) if (scene.lights or tri.emitter_total == 0) else ([], [])
+    env = None
+    if scene.environment is not None:
+        from .environment import EnvironmentLight
+        env = EnvironmentLight(scene.environment)
+        env = env if env.power > 0 else None
+    # GL's default lights light a scene with no light of its own, as the rasterizer has it
+    unlit = tri.emitter_total == 0 and env is None
+    points, dirs = _lights(scene, camera) if (scene.lights or unlit) else ([], [])
     if tri.untraceable:
         warnings.warn(f"the path tracer traces {', '.join(sorted(tri.untraceable))} as Lambert: an expressive "
                       "model is no reflectance for light to be transported by", UserWarning)
-    if scene.lights and tri.emitter_total == 0 and not points and not dirs:
+    if scene.lights and unlit and not points and not dirs:
         warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
                       "the image is black", UserWarning)
-    # the background colour where camera rays miss (it lights nothing: only the environment,
-    # not yet traced, would)
+    # the background colour where camera rays miss (it lights nothing: the environment does)
     background = np.asarray(scene.background[:3], np.float64)
     py, px = np.mgrid[0:height, 0:width]
     px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
@@ -465,7 +490,8 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
         j = rng.random((n, width * height, 2))
         o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
                             j[..., 1].reshape(-1))
-        total += _trace(tri, points, dirs, o, d, rng, max_depth, background).reshape(n, -1, 3).sum(0)
+        total += _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
+                        env is not None and scene.environment.background).reshape(n, -1, 3).sum(0)
         done += n
     if stats is not None:
         stats.update(rays=tri.rays, seconds=time.perf_counter() - started)

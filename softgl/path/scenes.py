@@ -77,3 +77,52 @@ def cornell_box(spheres=False, flat=True, smooth_spheres=False):
     cam = PerspectiveCamera(fov=CAMERA["fov"], near=0.1, far=20.0)
     s.add(cam.look_at(CAMERA["position"], CAMERA["target"]))
     return s
+
+
+SKY_SUN = (0.5, 0.7, -0.5)          # towards the sky image's sun
+SKY_CAMERA = dict(position=(0.0, 1.3, 4.2), target=(0.0, 0.45, 0.0), fov=35.0)
+
+
+def sky(height=64):
+    """An equirectangular HDR sky ``(height, 2 height, 3)``: a blue gradient brighter towards
+    +x, a brown ground below the horizon and a sun of radiance about 40 some 10 degrees wide."""
+    from ..scene.environment import uv_to_directions
+    w = 2 * height
+    v, u = (np.arange(height)[:, None] + 0.5) / height, (np.arange(w)[None, :] + 0.5) / w
+    d = uv_to_directions(u * np.ones((height, 1)), v * np.ones((1, w)))
+    up = d[..., 1:2]
+    img = np.where(up > 0, np.array([0.3, 0.5, 0.9]) * (0.4 + 0.6 * up), np.array([0.35, 0.25, 0.15]))
+    img = img * (1.0 + 0.5 * d[..., 0:1])
+    sun = np.array(SKY_SUN) / np.linalg.norm(SKY_SUN)
+    return img + np.array([40.0, 36.0, 28.0]) * np.exp((d @ sun - 1.0)[..., None] / 0.01)
+
+
+def sky_parts():
+    """``[(name, positions, triangles, albedo, kind)]`` of three spheres on a ground square:
+    a diffuse one, a rough metal one (GGX alpha ``ROUGHNESS``) and a glass one (ior 1.5)."""
+    from ..scene import Mesh
+    out = [("ground", *_quad((-3, 0, 3), (3, 0, 3), (3, 0, -3), (-3, 0, -3)), (0.5, 0.5, 0.5), "diffuse")]
+    for name, centre, albedo, kind in (("diffuse", (-1.1, 0.45, 0.0), (0.8, 0.3, 0.2), "diffuse"),
+                                       ("rough", (0.0, 0.45, -0.3), (1.0, 1.0, 1.0), "rough"),
+                                       ("glass", (1.1, 0.45, 0.0), (1.0, 1.0, 1.0), "glass")):
+        m = Mesh.sphere(0.45, 32, 16)
+        out.append((name + "_sphere", m.positions + np.array(centre), m.indices.copy(), albedo, kind))
+    return out
+
+
+def sky_scene(height=64):
+    """:func:`sky_parts` lit by :func:`sky` alone (flat faces, as Mitsuba's face normals)."""
+    from ..scene import Environment, Material, Mesh, PerspectiveCamera, Scene
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    for name, v, t, albedo, kind in sky_parts():
+        extra = {"glass": {"ior": 1.5},
+                 "rough": {"model": "cook_torrance", "specular": (1.0, 1.0, 1.0), "roughness": ROUGHNESS}}.get(kind, {})
+        params = dict(diffuse=albedo, specular=(0, 0, 0))
+        params.update(extra)
+        mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=Material(**params))
+        mesh.name = name
+        s.add(mesh)
+    s.environment = Environment(sky(height))
+    cam = PerspectiveCamera(fov=SKY_CAMERA["fov"], near=0.1, far=50.0)
+    s.add(cam.look_at(SKY_CAMERA["position"], SKY_CAMERA["target"]))
+    return s
