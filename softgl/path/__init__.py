@@ -35,7 +35,10 @@ Blinn-Phong when it names none), evaluated by ``brdf.shade`` itself and importan
 (:mod:`softgl.path.bsdf`); the expressive models (toon, Gooch) and wrap lighting are traced
 as Lambert, with a warning.
 
-Not yet (the issue "Pre-computed rendering" lists them): normal maps, fog, the viewer's
+GL's fog (linear, exp, exp2) blends what each camera ray first meets with the fog colour by
+its eye-space depth, as the rasterizer blends each fragment; light is not scattered by it.
+
+Not yet (the issue "Pre-computed rendering" lists them): normal maps, the viewer's
 progressive mode, denoising.
 """
 import math
@@ -299,13 +302,15 @@ def _power(a, b):
 def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, env_background=False):
     """Radiance ``(N, 3)`` along rays ``(o, d)`` (the wavefront: all rays advance together).
     Camera rays that miss see ``background``, or the environment ``env`` where
-    ``env_background``; later rays that miss see ``env``."""
+    ``env_background``; later rays that miss see ``env``. Also returns how far each ray went
+    to its first hit (inf where it missed)."""
     n_rays = len(o)
     radiance = np.zeros((n_rays, 3))
     throughput = np.ones((n_rays, 3))
     alive = np.arange(n_rays)
     bsdf_pdf = np.full(n_rays, np.inf)          # the camera ray: no light sampling could have made it
     eps = EPSILON * tri.size
+    first = np.full(n_rays, np.inf)
     for depth in range(max_depth + 1):
         if len(alive) == 0:
             break
@@ -319,6 +324,8 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
             w = np.where(np.isinf(bsdf_pdf[m]), 1.0, _power(bsdf_pdf[m], env.pdf(d[m])))
             radiance[alive[m]] += throughput[m] * env.radiance(d[m]) * w[:, None]
         alive, o, d, prim, t, bu, bv = alive[hit], o[hit], d[hit], prim[hit], t[hit], bu[hit], bv[hit]
+        if depth == 0:
+            first[alive] = t
         throughput, bsdf_pdf = throughput[hit], bsdf_pdf[hit]
         if len(alive) == 0:
             break
@@ -441,7 +448,18 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
             alive, o, d, bsdf_pdf = alive[live], o[live], d[live], bsdf_pdf[live]
         live = throughput.max(1) > 0
         alive, o, d, bsdf_pdf, throughput = alive[live], o[live], d[live], bsdf_pdf[live], throughput[live]
-    return radiance
+    return radiance, first
+
+
+def _fog(fog, z):
+    """GL's fog factor (the share of the colour kept) at eye-space depths ``z``."""
+    if fog.mode == "linear":
+        f = (fog.end - z) / (fog.end - fog.start) if fog.end != fog.start else np.ones_like(z)
+    elif fog.mode == "exp":
+        f = np.exp(-fog.density * z)
+    else:
+        f = np.exp(-(fog.density * z) ** 2)
+    return np.clip(f, 0.0, 1.0)
 
 
 def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
@@ -490,8 +508,13 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
         j = rng.random((n, width * height, 2))
         o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
                             j[..., 1].reshape(-1))
-        total += _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
-                        env is not None and scene.environment.background).reshape(n, -1, 3).sum(0)
+        radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
+                                 env is not None and scene.environment.background)
+        if scene.fog is not None:            # GL's fog over what the camera sees first, by its eye depth
+            hit = np.isfinite(first)
+            f = _fog(scene.fog, first[hit] * (d[hit] @ -np.asarray(camera.pose, np.float64)[:3, 2]))[:, None]
+            radiance[hit] = f * radiance[hit] + (1.0 - f) * np.asarray(scene.fog.color[:3], np.float64)
+        total += radiance.reshape(n, -1, 3).sum(0)
         done += n
     if stats is not None:
         stats.update(rays=tri.rays, seconds=time.perf_counter() - started)

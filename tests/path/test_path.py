@@ -114,6 +114,27 @@ def test_direct_light_equals_the_rasterizers_per_pixel_frame(light):
     assert core.sum() > 500 and diff.max() <= 4 and diff.mean() < 1.0, (diff.max(), diff.mean())
 
 
+@pytest.mark.parametrize("mode", ["linear", "exp", "exp2"])
+def test_fog_blends_as_the_rasterizer_blends(mode):
+    """GL's fog over a direct-only render: the rasterizer's per-pixel frame with the same fog."""
+    from softgl.scene import Fog
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 64, 32, material=Material(diffuse=(0.8, 0.5, 0.3), specular=(0, 0, 0), model="lambert")))
+    s.add(LIGHTS["directional"]())
+    s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 0.0, 4.0)))
+    s.fog = Fog(mode, start=3.0, end=4.5, density=0.3, color=(0.2, 0.4, 0.6))
+    raster = render(s, 64, 48).color[..., :3].astype(np.float64)
+    traced = render_path(s, 64, 48, spp=16, max_depth=1, seed=3)
+    inside = raster.max(-1) > 0
+    core = inside & np.roll(inside, 1, 0) & np.roll(inside, -1, 0) & np.roll(inside, 1, 1) & np.roll(inside, -1, 1)
+    core &= np.abs(raster - (np.array([0.2, 0.4, 0.6]) * 255).round()).max(-1) > 0     # not the background
+    diff = np.abs(_display(traced).astype(np.float64) - raster)[core]
+    if diff.max() > 4:
+        save_failure(f"path_fog_{mode}", raster.astype(np.uint8), _display(traced))
+    assert core.sum() > 500 and diff.max() <= 4 and diff.mean() < 1.0, (diff.max(), diff.mean())
+    assert np.allclose(traced[0, 0], 0.0)           # the background is not fogged
+
+
 def test_a_scene_without_lights_is_lit_as_the_rasterizer_lights_it():
     s = Scene(background=(0.0, 0.0, 0.0, 1.0))
     s.add(Mesh.sphere(1.0, 16, 8))
