@@ -83,9 +83,13 @@ SKY_SUN = (0.5, 0.7, -0.5)          # towards the sky image's sun
 SKY_CAMERA = dict(position=(0.0, 1.3, 4.2), target=(0.0, 0.45, 0.0), fov=35.0)
 
 
-def sky(height=64):
+SUN_RADIANCE, SUN_WIDTH = np.array([40.0, 36.0, 28.0]), 0.01     # exp((cos - 1) / width) about SKY_SUN
+
+
+def sky(height=64, sun=True):
     """An equirectangular HDR sky ``(height, 2 height, 3)``: a blue gradient brighter towards
-    +x, a brown ground below the horizon and a sun of radiance about 40 some 10 degrees wide."""
+    +x, a brown ground below the horizon and (``sun``) a sun of radiance about 40 some 10
+    degrees wide."""
     from ..scene.environment import uv_to_directions
     w = 2 * height
     v, u = (np.arange(height)[:, None] + 0.5) / height, (np.arange(w)[None, :] + 0.5) / w
@@ -93,8 +97,19 @@ def sky(height=64):
     up = d[..., 1:2]
     img = np.where(up > 0, np.array([0.3, 0.5, 0.9]) * (0.4 + 0.6 * up), np.array([0.35, 0.25, 0.15]))
     img = img * (1.0 + 0.5 * d[..., 0:1])
-    sun = np.array(SKY_SUN) / np.linalg.norm(SKY_SUN)
-    return img + np.array([40.0, 36.0, 28.0]) * np.exp((d @ sun - 1.0)[..., None] / 0.01)
+    if not sun:
+        return img
+    towards = np.array(SKY_SUN) / np.linalg.norm(SKY_SUN)
+    return img + SUN_RADIANCE * np.exp((d @ towards - 1.0)[..., None] / SUN_WIDTH)
+
+
+def sun_light(shadows=True):
+    """The sky's sun as a directional light of the same irradiance (``2 pi width`` steradians
+    of its radiance, over pi in the rasterizer's units), for the rasterizer's version."""
+    from ..scene import DirectionalLight
+    irradiance = SUN_RADIANCE * 2 * np.pi * SUN_WIDTH
+    return DirectionalLight(-np.array(SKY_SUN), color=tuple(irradiance / np.pi), ambient=(0, 0, 0, 1),
+                            shadows=shadows)
 
 
 def sky_parts():
@@ -110,8 +125,9 @@ def sky_parts():
     return out
 
 
-def sky_scene(height=64):
-    """:func:`sky_parts` lit by :func:`sky` alone (flat faces, as Mitsuba's face normals)."""
+def sky_scene(height=64, flat=True):
+    """:func:`sky_parts` lit by :func:`sky` alone (``flat``: flat faces, as Mitsuba's face
+    normals; else the spheres keep their vertex normals)."""
     from ..scene import Environment, Material, Mesh, PerspectiveCamera, Scene
     s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
     for name, v, t, albedo, kind in sky_parts():
@@ -119,7 +135,10 @@ def sky_scene(height=64):
                  "rough": {"model": "cook_torrance", "specular": (1.0, 1.0, 1.0), "roughness": ROUGHNESS}}.get(kind, {})
         params = dict(diffuse=albedo, specular=(0, 0, 0))
         params.update(extra)
-        mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=Material(**params))
+        if flat:
+            mesh = Mesh(v[t].reshape(-1, 3), np.arange(3 * len(t)).reshape(-1, 3), material=Material(**params))
+        else:
+            mesh = Mesh(v, t, material=Material(**params))
         mesh.name = name
         s.add(mesh)
     s.environment = Environment(sky(height))
