@@ -38,8 +38,10 @@ as Lambert, with a warning.
 GL's fog (linear, exp, exp2) blends what each camera ray first meets with the fog colour by
 its eye-space depth, as the rasterizer blends each fragment; light is not scattered by it.
 
-Not yet (the issue "Pre-computed rendering" lists them): normal maps, the viewer's
-progressive mode, denoising.
+Normal maps and bump maps bend the shading normal as the rasterizer's per-pixel stage does.
+
+Not yet (the issue "Pre-computed rendering" lists them): the viewer's progressive mode,
+denoising.
 """
 import math
 import warnings
@@ -74,11 +76,21 @@ class Triangles:
         from ..core import brdf
         from ..scene.shading import material_params
         verts, normals, albedo, emission, colors, uvs, texture, kind, param = [], [], [], [], [], [], [], [], []
-        mat = []
+        mat, relief, tangents, relief_k = [], [], [], []
         self.textures = []          # (image (h, w, 3) float, wrap s, wrap t, offset, scale)
         self.params = []            # core.brdf parameter rows, one per material
         self.untraceable = set()    # the expressive models, traced as Lambert
         seen, materials = {}, {}
+
+        def slot(tex):
+            """The index of a texture in ``self.textures`` (added once)."""
+            if id(tex) not in seen:
+                seen[id(tex)] = len(self.textures)
+                img = tex.image.astype(np.float64) / 255.0
+                img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
+                self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
+            return seen[id(tex)]
+
         for node, world, _ in scene.instances():
             mesh = node.mesh
             if len(mesh.indices) == 0 or getattr(mesh, "mode", "triangles") != "triangles":
@@ -98,12 +110,23 @@ class Triangles:
             colors.append(mesh.colors[idx][..., :3] if mesh.colors is not None else np.full((count, 3, 3), np.nan))
             uvs.append(mesh.texcoords[idx] if mesh.texcoords is not None else np.zeros((count, 3, 2)))
             tex = m.diffuse_texture if mesh.texcoords is not None else None
-            if tex is not None and id(tex) not in seen:
-                seen[id(tex)] = len(self.textures)
-                img = tex.image.astype(np.float64) / 255.0
-                img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
-                self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
-            texture.append(np.full(count, seen[id(tex)] if tex is not None else -1))
+            texture.append(np.full(count, slot(tex) if tex is not None else -1))
+            # a normal map (tangent space) or else a bump map bends the shading normal, in the
+            # frame of the vertex tangents (the mesh's, or made from its texture coordinates)
+            bent = None if mesh.texcoords is None else m.normal_texture or m.bump_texture
+            if bent is not None:
+                from ..scene.frame import vertex_tangents
+                from ..scene.shading import BUMP_HEIGHT
+                tan = mesh.tangents if mesh.tangents is not None else vertex_tangents(mesh)
+                t = tan[:, :3] @ world[:3, :3].T
+                tangents.append(np.concatenate([t, np.sign(tan[:, 3:4]) + (tan[:, 3:4] == 0)], 1)[idx])
+                normal_map = m.normal_texture is not None
+                relief.append(np.full(count, 2 * slot(bent) + (0 if normal_map else 1)))
+                relief_k.append(np.full(count, m.normal_scale if normal_map else m.bump_scale * BUMP_HEIGHT))
+            else:
+                tangents.append(np.zeros((count, 3, 4)))
+                relief.append(np.full(count, -1))
+                relief_k.append(np.zeros(count))
             if id(m) not in materials:
                 materials[id(m)] = len(self.params)
                 row = material_params(m)
@@ -128,6 +151,9 @@ class Triangles:
         self.colors = np.concatenate(colors)
         self.uvs = np.concatenate(uvs)
         self.texture = np.concatenate(texture)
+        self.relief = np.concatenate(relief)       # 2 x texture + (0 normal map, 1 bump map), or -1
+        self.tangents = np.concatenate(tangents)
+        self.relief_k = np.concatenate(relief_k)
         self.kind = np.concatenate(kind)
         self.param = np.concatenate(param)
         self.mat = np.concatenate(mat).astype(np.int64)
@@ -169,6 +195,43 @@ class Triangles:
             st = st * scale + offset
             albedo[sel] *= _bilinear(img, st[:, 0], st[:, 1], wrap_s, wrap_t)
         return albedo
+
+    def bent_normals(self, prim, w0, w1, w2, n):
+        """The shading normals ``n`` bent by the normal or bump maps at hits (the rasterizer's
+        ``_bent_normal``: the map's xy scaled by ``normal_scale``; a bump map's height change
+        over one texel, ``bump_scale`` x 0.02 high)."""
+        relief = self.relief[prim]
+        for k, (img, wrap_s, wrap_t, offset, scale) in enumerate(self.textures):
+            for bump in (0, 1):
+                sel = np.flatnonzero(relief == 2 * k + bump)
+                if len(sel) == 0:
+                    continue
+                q = prim[sel]
+                a, b, c = w0[sel, None], w1[sel, None], w2[sel, None]
+                st = self.uvs[q, 0] * a + self.uvs[q, 1] * b + self.uvs[q, 2] * c
+                tan = self.tangents[q]
+                t = tan[:, 0, :3] * a + tan[:, 1, :3] * b + tan[:, 2, :3] * c
+                nn = n[sel]
+                t -= nn * np.einsum("ij,ij->i", t, nn)[:, None]
+                t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-30)
+                bt = np.cross(nn, t) * np.where(tan[:, 0, 3] < 0, -1.0, 1.0)[:, None]
+                kk = self.relief_k[q][:, None]
+                if not bump:
+                    texel = _bilinear(img, *(st * scale + offset).T, wrap_s, wrap_t)
+                    m = 2.0 * texel - 1.0
+                    bent = t * (m[:, 0:1] * kk) + bt * (m[:, 1:2] * kk) + nn * m[:, 2:3]
+                else:
+                    h, w = img.shape[:2]
+
+                    def height(s_, t_):
+                        return _bilinear(img, s_ * scale[0] + offset[0], t_ * scale[1] + offset[1], wrap_s,
+                                         wrap_t).mean(1)
+                    h0 = height(st[:, 0], st[:, 1])
+                    ds = (height(st[:, 0] + 1.0 / w, st[:, 1]) - h0) * w
+                    dt = (height(st[:, 0], st[:, 1] + 1.0 / h) - h0) * h
+                    bent = nn - kk * (ds[:, None] * t + dt[:, None] * bt)
+                n[sel] = bent / np.maximum(np.linalg.norm(bent, axis=1, keepdims=True), 1e-30)
+        return n
 
     def intersect(self, origins, dirs):
         """``(triangle index or -1, distance, barycentric u, v)`` of each ray's first hit."""
@@ -338,6 +401,8 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         w0 = (1.0 - bu - bv).astype(np.float64)
         sn = vn[:, 0] * w0[:, None] + vn[:, 1] * bu[:, None] + vn[:, 2] * bv[:, None]
         sn /= np.maximum(np.linalg.norm(sn, axis=1, keepdims=True), 1e-30)
+        if np.any(tri.relief >= 0):
+            sn = tri.bent_normals(prim, w0, bu.astype(np.float64), bv.astype(np.float64), sn)
         sn = np.where(front[:, None], sn, -sn)
         n = np.where((np.einsum("ij,ij->i", sn, gn) > 0)[:, None], sn, gn)
         # emitted light reached by a BSDF sample (or seen directly), MIS against light sampling

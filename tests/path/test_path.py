@@ -135,6 +135,52 @@ def test_fog_blends_as_the_rasterizer_blends(mode):
     assert np.allclose(traced[0, 0], 0.0)           # the background is not fogged
 
 
+def _relief_maps(n=32):
+    """A tangent-space normal map of a grid of round bumps and its height image."""
+    y, x = (np.mgrid[0:n, 0:n] + 0.5) / n * 4 % 1.0 - 0.5
+    height = np.clip(0.2 - x * x - y * y, 0.0, None) / 0.2
+    gx, gy = np.gradient(height * 0.25)
+    normal = np.stack([-gy * n / 4, gx * n / 4, np.ones_like(height)], -1)
+    normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    return ((normal * 0.5 + 0.5) * 255).round().astype(np.uint8), np.repeat((height * 255).astype(np.uint8)[..., None],
+                                                                              3, 2)
+
+
+@pytest.mark.parametrize("shape", ["plane", "sphere"])
+@pytest.mark.parametrize("relief", ["normal", "bump"])
+def test_normal_and_bump_maps_bend_as_the_rasterizers(relief, shape):
+    """A direct-only render of a normal- or bump-mapped surface against the rasterizer's
+    per-pixel frame (the same tangents, texels and scale)."""
+    from softgl.scene import Texture
+    normal_map, height = _relief_maps()
+    linear = dict(min_filter="linear", mag_filter="linear")         # level 0 only: the tracer has no mipmaps
+    maps = (dict(normal_texture=Texture(normal_map, **linear), normal_scale=1.5) if relief == "normal"
+            else dict(bump_texture=Texture(height, **linear), bump_scale=2.0))
+    m = Material(diffuse=(0.8, 0.8, 0.8), specular=(0, 0, 0), model="lambert", **maps)
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.plane(2.0, material=m) if shape == "plane" else Mesh.sphere(1.0, 64, 32, material=m))
+    # from near the camera: where the surface turns away from the light the rasterizer lights
+    # bent normals the tracer finds in the surface's own shadow
+    s.add(DirectionalLight((-0.6, -0.8, -0.4) if shape == "plane" else (-0.3, -0.4, -1.0), color=(1.0, 1.0, 1.0),
+                           ambient=(0, 0, 0, 1)))
+    s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 2.5, 2.0) if shape == "plane" else (0.0, 0.0, 3.5)))
+    W, H = 200, 150       # small pixels: each one's samples see about one slope of the bumps
+    raster = render(s, W, H).color[..., :3].astype(np.float64)
+    m.normal_texture = m.bump_texture = None
+    flat = render(s, W, H).color[..., :3].astype(np.float64)
+    m.__dict__.update({k: v for k, v in maps.items() if k.endswith("texture")})
+    traced = render_path(s, W, H, spp=16, max_depth=1, seed=3)
+    inside = raster.max(-1) > 0
+    core = inside & np.roll(inside, 1, 0) & np.roll(inside, -1, 0) & np.roll(inside, 1, 1) & np.roll(inside, -1, 1)
+    diff = np.abs(_display(traced).astype(np.float64) - raster)[core]
+    if diff.mean() > 1.0:
+        save_failure(f"path_{relief}_map_{shape}", raster.astype(np.uint8), _display(traced))
+    assert np.abs(flat - raster)[core].mean() > 5
+    # the rasterizer samples each pixel's centre, the tracer averages over it: along the bumps'
+    # edges the two differ by more than elsewhere
+    assert core.sum() > 3000 and diff.mean() < 1.0 and np.percentile(diff, 95) <= 3, (diff.mean(), diff.max())
+
+
 def test_a_scene_without_lights_is_lit_as_the_rasterizer_lights_it():
     s = Scene(background=(0.0, 0.0, 0.0, 1.0))
     s.add(Mesh.sphere(1.0, 16, 8))
