@@ -527,60 +527,90 @@ def _fog(fog, z):
     return np.clip(f, 0.0, 1.0)
 
 
-def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
-    """Path-trace ``scene``: ``(H, W, 3)`` float64 linear radiance, top row first.
-
-    ``spp`` paths per pixel (1 to 65536), each at most ``max_depth`` bounces (0: emitters
-    only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image).
-    ``stats``, a dict, gets ``rays`` (every ray traced, shadow rays included) and ``seconds``."""
-    import time
-    started = time.perf_counter()
-    from ..scene import Scene
-    if not isinstance(scene, Scene):
-        raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
+def _check_arguments(width, height, spp, max_depth, seed):
     for name, value, lo, hi in (("width", width, 1, 16384), ("height", height, 1, 16384), ("spp", spp, 1, MAX_SPP),
                                 ("max_depth", max_depth, 0, MAX_DEPTH)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
             raise ValueError(f"{name} must be an integer from {lo} to {hi}, got {value!r}")
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    camera = camera or scene.camera or scene.frame(width / height)
-    tri = Triangles(scene)
-    env = None
-    if scene.environment is not None:
-        from .environment import EnvironmentLight
-        env = EnvironmentLight(scene.environment)
-        env = env if env.power > 0 else None
-    # GL's default lights light a scene with no light of its own, as the rasterizer has it
-    unlit = tri.emitter_total == 0 and env is None
-    points, dirs = _lights(scene, camera) if (scene.lights or unlit) else ([], [])
-    if tri.untraceable:
-        warnings.warn(f"the path tracer traces {', '.join(sorted(tri.untraceable))} as Lambert: an expressive "
-                      "model is no reflectance for light to be transported by", UserWarning)
-    if scene.lights and unlit and not points and not dirs:
-        warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
-                      "the image is black", UserWarning)
-    # the background colour where camera rays miss (it lights nothing: the environment does)
-    background = np.asarray(scene.background[:3], np.float64)
-    py, px = np.mgrid[0:height, 0:width]
-    px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
-    total = np.zeros((width * height, 3))
-    per_batch = max(1, RAYS_PER_BATCH // (width * height))
-    done = 0
-    while done < spp:
-        n = min(per_batch, spp - done)
-        rng = np.random.Generator(np.random.Philox(key=seed, counter=done))
-        j = rng.random((n, width * height, 2))
-        o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
-                            j[..., 1].reshape(-1))
-        radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
-                                 env is not None and scene.environment.background)
-        if scene.fog is not None:            # GL's fog over what the camera sees first, by its eye depth
-            hit = np.isfinite(first)
-            f = _fog(scene.fog, first[hit] * (d[hit] @ -np.asarray(camera.pose, np.float64)[:3, 2]))[:, None]
-            radiance[hit] = f * radiance[hit] + (1.0 - f) * np.asarray(scene.fog.color[:3], np.float64)
-        total += radiance.reshape(n, -1, 3).sum(0)
-        done += n
+
+
+class Tracer:
+    """A scene made ready for tracing (its triangles in Embree, its materials, textures and
+    environment light), to render many frames of it: the viewer's progressive passes, a
+    camera moving through it. The scene's geometry and materials are read once; lights and
+    the camera at each :meth:`render`."""
+
+    def __init__(self, scene):
+        from ..scene import Scene
+        if not isinstance(scene, Scene):
+            raise ValueError(f"the path tracer needs a softgl Scene, got {type(scene).__name__}")
+        self.scene = scene
+        self.triangles = Triangles(scene)
+        env = None
+        if scene.environment is not None:
+            from .environment import EnvironmentLight
+            env = EnvironmentLight(scene.environment)
+            env = env if env.power > 0 else None
+        self.env = env
+        if self.triangles.untraceable:
+            warnings.warn(f"the path tracer traces {', '.join(sorted(self.triangles.untraceable))} as Lambert: an "
+                          "expressive model is no reflectance for light to be transported by", UserWarning)
+
+    def render(self, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
+        """``(H, W, 3)`` float64 linear radiance, top row first (see :func:`render_path`)."""
+        import time
+        started = time.perf_counter()
+        _check_arguments(width, height, spp, max_depth, seed)
+        scene, tri, env = self.scene, self.triangles, self.env
+        camera = camera or scene.camera or scene.frame(width / height)
+        # GL's default lights light a scene with no light of its own, as the rasterizer has it
+        unlit = tri.emitter_total == 0 and env is None
+        points, dirs = _lights(scene, camera) if (scene.lights or unlit) else ([], [])
+        if scene.lights and unlit and not points and not dirs:
+            warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
+                          "the image is black", UserWarning)
+        # the background colour where camera rays miss (it lights nothing: the environment does)
+        background = np.asarray(scene.background[:3], np.float64)
+        py, px = np.mgrid[0:height, 0:width]
+        px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
+        total = np.zeros((width * height, 3))
+        per_batch = max(1, RAYS_PER_BATCH // (width * height))
+        rays_before, done = tri.rays, 0
+        while done < spp:
+            n = min(per_batch, spp - done)
+            rng = np.random.Generator(np.random.Philox(key=seed, counter=done))
+            j = rng.random((n, width * height, 2))
+            o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
+                                j[..., 1].reshape(-1))
+            radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
+                                     env is not None and scene.environment.background)
+            if scene.fog is not None:            # GL's fog over what the camera sees first, by its eye depth
+                hit = np.isfinite(first)
+                f = _fog(scene.fog, first[hit] * (d[hit] @ -np.asarray(camera.pose, np.float64)[:3, 2]))[:, None]
+                radiance[hit] = f * radiance[hit] + (1.0 - f) * np.asarray(scene.fog.color[:3], np.float64)
+            total += radiance.reshape(n, -1, 3).sum(0)
+            done += n
+        if stats is not None:
+            stats.update(rays=tri.rays - rays_before, seconds=time.perf_counter() - started)
+        return (total / spp).reshape(height, width, 3)
+
+
+def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
+    """Path-trace ``scene``: ``(H, W, 3)`` float64 linear radiance, top row first.
+
+    ``spp`` paths per pixel (1 to 65536), each at most ``max_depth`` bounces (0: emitters
+    only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image).
+    ``stats``, a dict, gets ``rays`` (every ray traced, shadow rays included) and ``seconds``.
+    To render a scene many times, make a :class:`Tracer` of it once."""
+    import time
+    started = time.perf_counter()
+    from ..scene import Scene
+    if not isinstance(scene, Scene):
+        raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
+    _check_arguments(width, height, spp, max_depth, seed)
+    radiance = Tracer(scene).render(width, height, camera, spp, max_depth, seed, stats)
     if stats is not None:
-        stats.update(rays=tri.rays, seconds=time.perf_counter() - started)
-    return (total / spp).reshape(height, width, 3)
+        stats["seconds"] = time.perf_counter() - started
+    return radiance
