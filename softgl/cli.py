@@ -458,8 +458,13 @@ def _view(args):
             Server._name(name)
         except ValueError as e:
             raise UsageError(f"--allow-host: {e}") from None
+    if not 1 <= args.spp <= 65536:
+        raise UsageError(f"--spp must be 1 to 65536, got {args.spp}")
+    if not 0 <= args.max_depth <= 64:
+        raise UsageError(f"--max-depth must be 0 to 64, got {args.max_depth}")
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
-    session = Session(scene, source=args.input, width=width, height=height)     # named relative to the cwd
+    session = Session(scene, source=args.input, width=width, height=height,     # named relative to the cwd
+                      integrator=args.integrator, spp=args.spp, max_depth=args.max_depth)
     if args.shader is not None:
         from .viewer.shader_watch import ShaderWatch
         if not os.path.isfile(args.shader):
@@ -670,6 +675,12 @@ def parser():
     v.add_argument("--size", type=_size, default=None, help="frame size WIDTHxHEIGHT (default 640x480)")
     v.add_argument("--pbr", action="store_true", help="glTF materials on the glTF metallic-roughness model")
     v.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    v.add_argument("--integrator", choices=("raster", "path"), default="raster",
+                   help="raster (default): the rasterizer's frames; path: the path tracer's, refined while the view "
+                        "is still and restarted on every change")
+    v.add_argument("--spp", type=int, default=1024, help="path: stop refining at this many samples per pixel "
+                                                          "(default 1024)")
+    v.add_argument("--max-depth", type=int, default=6, help="path: bounces per path (default 6)")
     v.add_argument("--shader", metavar="FILE.frag", default=None,
                    help="a GLSL fragment shader for every material, compiled again when the file changes "
                         "(its log in the page)")

@@ -104,18 +104,24 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
 
 
 def _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample):
-    from ..core.tone import TONE_NAMES, display_bytes
     from ..path import render_path
     if supersample > 1 or multisample > 1:
         raise ValueError("the path tracer anti-aliases by its samples: no supersample or multisample")
     radiance = render_path(scene, width, height, camera=camera, spp=spp, max_depth=max_depth, seed=seed)
-    curve, srgb = TONE_NAMES.index(scene.tone_mapping), scene.encodes_srgb()
-    shown = display_bytes(np.ascontiguousarray(radiance), float(scene.exposure), curve, bool(srgb))
-    rgba = np.concatenate([shown, np.full((height, width, 1), 255, np.uint8)], -1)
+    rgba = displayed(scene, radiance)
     frame = Frame(scene, camera, width, height)
     result = RenderResult(rgba, frame, depth_empty, lambda: outputs_pass(frame))
     result.radiance = radiance.astype(np.float32)
     return result
+
+
+def displayed(scene, radiance):
+    """Linear radiance ``(H, W, 3)`` as the scene's frame shows it: its exposure and tone
+    curve, sRGB-encoded where the scene is; ``(H, W, 4) uint8``, opaque."""
+    from ..core.tone import TONE_NAMES, display_bytes
+    curve, srgb = TONE_NAMES.index(scene.tone_mapping), scene.encodes_srgb()
+    shown = display_bytes(np.ascontiguousarray(radiance, np.float64), float(scene.exposure), curve, bool(srgb))
+    return np.concatenate([shown, np.full(shown.shape[:2] + (1,), 255, np.uint8)], -1)
 
 
 def _color(frame):

@@ -239,6 +239,11 @@ class SceneApp:
         self.slots = {"small": threading.BoundedSemaphore(max(2, os.cpu_count() or 2)), "large": threading.Lock()}
         self.title = "softgl view"
 
+    @property
+    def page_size(self):
+        """The page's frame size: the session's (``softgl view --size``)."""
+        return self.session.width, self.session.height
+
     def frame(self, query):
         w = int(query.get("w", [self.session.width])[0])
         h = int(query.get("h", [self.session.height])[0])
@@ -247,7 +252,11 @@ class SceneApp:
             t = time.perf_counter()
             img = self.session.frame(w, h)
             ms = 1e3 * (time.perf_counter() - t)
-        return _png(img), ms
+        if self.session.integrator != "path":
+            return _png(img), ms
+        # the page asks again while the path tracer refines
+        return _png(img), ms, {"X-Frame-Samples": str(self.session.samples),
+                               "X-Frame-Refining": "1" if self.session.refining else "0"}
 
     def params(self):
         from .session import PARAMETERS
@@ -467,11 +476,13 @@ def make_handler(app):
             try:
                 if url.path == "/":
                     page = resources.files("softgl.viewer").joinpath(PAGE).read_text()
+                    width, height = getattr(app, "page_size", (640, 480))
                     page = page.replace("{{token}}", self.server.token).replace("{{title}}", html.escape(app.title))
+                    page = page.replace("{{width}}", str(int(width))).replace("{{height}}", str(int(height)))
                     self._send(200, page, "text/html; charset=utf-8")
                 elif url.path == "/frame.png":
-                    png, ms = app.frame(parse_qs(url.query))
-                    self._send(200, png, "image/png", {"X-Frame-Ms": f"{ms:.1f}"})
+                    png, ms, *more = app.frame(parse_qs(url.query))
+                    self._send(200, png, "image/png", {"X-Frame-Ms": f"{ms:.1f}", **(more[0] if more else {})})
                 elif url.path == "/params.json":
                     self._send(200, app.params())
                 elif url.path == "/shader.json":

@@ -6,6 +6,7 @@ naming it) before it touches the scene, so a bad message changes nothing.
 """
 import math
 import os
+import threading
 import time
 
 import numpy as np
@@ -73,8 +74,19 @@ def check(name, value):
 class Session:
     """A scene under an orbiting camera, and the changes made to it."""
 
-    def __init__(self, scene, source=None, width=640, height=480, folder=None):
+    def __init__(self, scene, source=None, width=640, height=480, folder=None, integrator="raster", spp=1024,
+                 max_depth=6):
+        if integrator not in ("raster", "path"):
+            raise ValueError(f"integrator must be raster or path, got {integrator!r}")
         self.scene, self.source = scene, source
+        # the path tracer refines while nothing changes: every change of the view restarts its
+        # sum of passes, every change of the scene also its Tracer
+        self.integrator, self.max_spp, self.max_depth = integrator, spp, max_depth
+        self.samples, self.refining = 0, False
+        self._views, self._scenes = 0, 0
+        self._tracer = self._tracer_key = self._sum = self._sum_key = None
+        self._pass_spp = 1
+        self._path_lock = threading.Lock()
         self.folder = os.getcwd() if folder is None else os.fspath(folder)    # where the viewer started
         self.width, self.height = width, height
         if not scene.lights:
@@ -94,6 +106,7 @@ class Session:
 
     # --- the camera -------------------------------------------------------------------
     def _place_camera(self):
+        self._views += 1
         y, p = math.radians(self.yaw), math.radians(self.pitch)
         eye = self.target + self.distance * np.array([math.cos(p) * math.sin(y), math.sin(p), math.cos(p) * math.cos(y)])
         self.camera.look_at(eye, self.target, (0.0, 1.0, 0.0))
@@ -125,6 +138,7 @@ class Session:
     def apply(self, name, value):
         """Change one parameter (checked first; see :data:`PARAMETERS`)."""
         value = check(name, value)
+        self._views, self._scenes = self._views + 1, self._scenes + 1
         group, _, key = name.partition(".")
         if group == "light":
             self._set_light(key, value)
@@ -226,6 +240,7 @@ class Session:
             o.__dict__.update(attributes)
         self.yaw, self.pitch, self.distance, self.target = camera
         self.overrides = overrides
+        self._scenes += 1
         self._place_camera()
 
     def values(self):
@@ -270,9 +285,34 @@ class Session:
         if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
             raise ValueError(f"frame size must be 1 to {MAX_SIZE} a side, got {w}x{h}")
         t = time.perf_counter()
-        img = render(self.scene, w, h, camera=self.camera).color
+        if self.integrator == "path":
+            img = self._refined(w, h)
+        else:
+            img = render(self.scene, w, h, camera=self.camera).color
         self.last_frame_ms = 1e3 * (time.perf_counter() - t)
         return img
+
+    def _refined(self, w, h):
+        """One more pass of the path tracer over the sum of those since the last change, shown:
+        1 sample per pixel after a change, then twice as many each pass while a pass takes
+        under a quarter of a second, until ``max_spp``; ``refining`` says whether more will come."""
+        from ..path import Tracer
+        from ..scene.render import displayed
+        with self._path_lock:
+            if self._tracer is None or self._tracer_key != self._scenes:
+                self._tracer, self._tracer_key = Tracer(self.scene), self._scenes
+            if self._sum_key != (self._views, w, h):
+                self._sum, self._sum_key, self.samples, self._pass_spp = np.zeros((h, w, 3)), (self._views, w, h), 0, 1
+            if self.samples < self.max_spp:
+                n = min(self._pass_spp, self.max_spp - self.samples)
+                t = time.perf_counter()
+                self._sum += n * self._tracer.render(w, h, camera=self.camera, spp=n, max_depth=self.max_depth,
+                                                     seed=self.samples)
+                self.samples += n
+                if time.perf_counter() - t < 0.25:
+                    self._pass_spp = min(2 * self._pass_spp, 64)
+            self.refining = self.samples < self.max_spp
+            return displayed(self.scene, self._sum / self.samples)
 
     def scene_file(self):
         """A scene file (as a dict) that reproduces the current picture from the source file,
