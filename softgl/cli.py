@@ -292,7 +292,10 @@ def _render(args):
     camera = _look(scene, args, width / height)
     if args.integrator == "path" and (args.supersample or args.multisample):
         raise UsageError("--integrator path anti-aliases by its samples: leave out --supersample and --multisample")
-    path = dict(spp=args.spp, max_depth=args.max_depth, seed=args.seed) if args.integrator == "path" else {}
+    if args.denoise and args.integrator != "path":
+        raise UsageError("--denoise filters the path tracer's image: add --integrator path")
+    path = (dict(spp=args.spp, max_depth=args.max_depth, seed=args.seed, denoise=args.denoise)
+            if args.integrator == "path" else {})
     aa = {} if path else dict(supersample=args.supersample or settings.get("supersample", 1),
                               multisample=args.multisample or settings.get("multisample", 1))
     try:
@@ -460,11 +463,19 @@ def _view(args):
             raise UsageError(f"--allow-host: {e}") from None
     if not 1 <= args.spp <= 65536:
         raise UsageError(f"--spp must be 1 to 65536, got {args.spp}")
+    if args.denoise:
+        if args.integrator != "path":
+            raise UsageError("--denoise filters the path tracer's image: add --integrator path")
+        from .path.denoise import need_oidn
+        try:
+            need_oidn()
+        except RuntimeError as e:
+            raise UsageError(str(e)) from None
     if not 0 <= args.max_depth <= 64:
         raise UsageError(f"--max-depth must be 0 to 64, got {args.max_depth}")
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     session = Session(scene, source=args.input, width=width, height=height,     # named relative to the cwd
-                      integrator=args.integrator, spp=args.spp, max_depth=args.max_depth)
+                      integrator=args.integrator, spp=args.spp, max_depth=args.max_depth, denoise=args.denoise)
     if args.shader is not None:
         from .viewer.shader_watch import ShaderWatch
         if not os.path.isfile(args.shader):
@@ -637,6 +648,9 @@ def parser():
     r.add_argument("--max-depth", type=int, default=8,
                    help="with --integrator path: bounces per path, 0 (emitters only) to 64 (default 8)")
     r.add_argument("--seed", type=int, default=0, help="with --integrator path: the random numbers' seed (default 0)")
+    r.add_argument("--denoise", action="store_true",
+                   help="with --integrator path: filter the image with Intel Open Image Denoise, guided by albedo "
+                        "and normals (pip install 'softgl[denoise]')")
     _look_options(r)
     r.add_argument("--force", action="store_true", help="overwrite existing output files")
     r.add_argument("--quiet", action="store_true", help="print nothing on success")
@@ -681,6 +695,8 @@ def parser():
     v.add_argument("--spp", type=int, default=1024, help="path: stop refining at this many samples per pixel "
                                                           "(default 1024)")
     v.add_argument("--max-depth", type=int, default=6, help="path: bounces per path (default 6)")
+    v.add_argument("--denoise", action="store_true", help="path: show each refinement through Intel Open Image "
+                                                          "Denoise (pip install 'softgl[denoise]')")
     v.add_argument("--shader", metavar="FILE.frag", default=None,
                    help="a GLSL fragment shader for every material, compiled again when the file changes "
                         "(its log in the page)")

@@ -40,8 +40,9 @@ its eye-space depth, as the rasterizer blends each fragment; light is not scatte
 
 Normal maps and bump maps bend the shading normal as the rasterizer's per-pixel stage does.
 
-Not yet (the issue "Pre-computed rendering" lists them): the viewer's progressive mode,
-denoising.
+``render_path(..., denoise=True)`` filters the image with Intel Open Image Denoise
+(:mod:`softgl.path.denoise`); :class:`Tracer` renders one scene many times (the viewer's
+progressive passes).
 """
 import math
 import warnings
@@ -362,11 +363,12 @@ def _power(a, b):
         return np.where(a2 + b2 > 0, a2 / (a2 + b2), 0.0)
 
 
-def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, env_background=False):
+def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, env_background=False, aux=None):
     """Radiance ``(N, 3)`` along rays ``(o, d)`` (the wavefront: all rays advance together).
     Camera rays that miss see ``background``, or the environment ``env`` where
     ``env_background``; later rays that miss see ``env``. Also returns how far each ray went
-    to its first hit (inf where it missed)."""
+    to its first hit (inf where it missed). ``aux``, two ``(N, 3)`` arrays, gets the albedo and
+    shading normal of each camera ray's first hit (the denoiser's guides; 0 where it missed)."""
     n_rays = len(o)
     radiance = np.zeros((n_rays, 3))
     throughput = np.ones((n_rays, 3))
@@ -413,9 +415,11 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
                 light_pdf = tri.emitter_prob[prim] / tri.area[prim] * t * t / np.maximum(cos_l, 1e-12)
             w = np.where(np.isinf(bsdf_pdf), 1.0, _power(bsdf_pdf, light_pdf))
             radiance[alive] += throughput * le * w[:, None]
+        albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
+        if depth == 0 and aux is not None:
+            aux[0][alive], aux[1][alive] = albedo, n
         if depth == max_depth:
             break
-        albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
         # specular surfaces: a mirror coat reflects with Schlick's F (else the diffuse lobe
         # below it goes on as below); glass reflects with the dielectric's Fresnel F or refracts
         kind = tri.kind[prim]
@@ -558,8 +562,10 @@ class Tracer:
             warnings.warn(f"the path tracer traces {', '.join(sorted(self.triangles.untraceable))} as Lambert: an "
                           "expressive model is no reflectance for light to be transported by", UserWarning)
 
-    def render(self, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
-        """``(H, W, 3)`` float64 linear radiance, top row first (see :func:`render_path`)."""
+    def render(self, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None, guides=None):
+        """``(H, W, 3)`` float64 linear radiance, top row first (see :func:`render_path`).
+        ``guides``, a dict, gets ``albedo`` and ``normal`` ``(H, W, 3)``: the mean over each
+        pixel's samples of what its camera rays first hit (world-space normals)."""
         import time
         started = time.perf_counter()
         _check_arguments(width, height, spp, max_depth, seed)
@@ -576,6 +582,7 @@ class Tracer:
         py, px = np.mgrid[0:height, 0:width]
         px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
         total = np.zeros((width * height, 3))
+        albedo_sum, normal_sum = np.zeros((width * height, 3)), np.zeros((width * height, 3))
         per_batch = max(1, RAYS_PER_BATCH // (width * height))
         rays_before, done = tri.rays, 0
         while done < spp:
@@ -584,8 +591,12 @@ class Tracer:
             j = rng.random((n, width * height, 2))
             o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
                                 j[..., 1].reshape(-1))
+            aux = (np.zeros((len(o), 3)), np.zeros((len(o), 3))) if guides is not None else None
             radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
-                                     env is not None and scene.environment.background)
+                                     env is not None and scene.environment.background, aux)
+            if aux is not None:
+                albedo_sum += aux[0].reshape(n, -1, 3).sum(0)
+                normal_sum += aux[1].reshape(n, -1, 3).sum(0)
             if scene.fog is not None:            # GL's fog over what the camera sees first, by its eye depth
                 hit = np.isfinite(first)
                 f = _fog(scene.fog, first[hit] * (d[hit] @ -np.asarray(camera.pose, np.float64)[:3, 2]))[:, None]
@@ -594,15 +605,20 @@ class Tracer:
             done += n
         if stats is not None:
             stats.update(rays=tri.rays - rays_before, seconds=time.perf_counter() - started)
+        if guides is not None:
+            guides.update(albedo=(albedo_sum / spp).reshape(height, width, 3),
+                          normal=(normal_sum / spp).reshape(height, width, 3))
         return (total / spp).reshape(height, width, 3)
 
 
-def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None):
+def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None, denoise=False):
     """Path-trace ``scene``: ``(H, W, 3)`` float64 linear radiance, top row first.
 
     ``spp`` paths per pixel (1 to 65536), each at most ``max_depth`` bounces (0: emitters
     only; 1: direct light; up to 64), from ``seed`` (the same numbers, the same image).
     ``stats``, a dict, gets ``rays`` (every ray traced, shadow rays included) and ``seconds``.
+    ``denoise``: filter the result with Intel Open Image Denoise, guided by the albedo and
+    normal of what each pixel sees first (:func:`softgl.path.denoise.denoise`).
     To render a scene many times, make a :class:`Tracer` of it once."""
     import time
     started = time.perf_counter()
@@ -610,7 +626,14 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
     if not isinstance(scene, Scene):
         raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
     _check_arguments(width, height, spp, max_depth, seed)
-    radiance = Tracer(scene).render(width, height, camera, spp, max_depth, seed, stats)
+    if denoise:
+        from .denoise import need_oidn
+        need_oidn()                 # before the render: a missing binding is an error at once
+    guides = {} if denoise else None
+    radiance = Tracer(scene).render(width, height, camera, spp, max_depth, seed, stats, guides)
+    if denoise:
+        from .denoise import denoise as filtered
+        radiance = filtered(radiance, guides["albedo"], guides["normal"])
     if stats is not None:
         stats["seconds"] = time.perf_counter() - started
     return radiance

@@ -37,7 +37,7 @@ INTEGRATORS = ("raster", "path")
 
 @serialised
 def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf,
-           integrator="raster", spp=64, max_depth=8, seed=0):
+           integrator="raster", spp=64, max_depth=8, seed=0, denoise=False):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -65,6 +65,9 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         ``max_depth`` bounces from random numbers of ``seed``; its linear radiance is
         ``result.radiance`` and its colour goes through the scene's exposure, tone curve and
         sRGB choice as the rasterizer's does (depth, normals and ids come from the rasterizer).
+    denoise : bool
+        With ``integrator="path"``: filter the radiance with Intel Open Image Denoise, guided
+        by the albedo and normals the camera rays first meet (``pip install 'softgl[denoise]'``).
 
     Returns
     -------
@@ -90,7 +93,10 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {integrator!r}")
     camera = camera or scene.camera or scene.frame(width / height)
     if integrator == "path":
-        return _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample)
+        return _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample,
+                            denoise)
+    if denoise:
+        raise ValueError("denoise filters the path tracer's image: it needs integrator='path'")
     frame = Frame(scene, camera, width, height)
     if multisample > 1:
         fine = Frame(scene, camera, width * multisample, height * multisample, pixel_scale=multisample)
@@ -103,11 +109,12 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
     return RenderResult(np.rint(small).astype(np.uint8), frame, depth_empty, lambda: outputs_pass(frame))
 
 
-def _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample):
+def _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample, denoise):
     from ..path import render_path
     if supersample > 1 or multisample > 1:
         raise ValueError("the path tracer anti-aliases by its samples: no supersample or multisample")
-    radiance = render_path(scene, width, height, camera=camera, spp=spp, max_depth=max_depth, seed=seed)
+    radiance = render_path(scene, width, height, camera=camera, spp=spp, max_depth=max_depth, seed=seed,
+                           denoise=bool(denoise))
     rgba = displayed(scene, radiance)
     frame = Frame(scene, camera, width, height)
     result = RenderResult(rgba, frame, depth_empty, lambda: outputs_pass(frame))

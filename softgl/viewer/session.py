@@ -75,16 +75,16 @@ class Session:
     """A scene under an orbiting camera, and the changes made to it."""
 
     def __init__(self, scene, source=None, width=640, height=480, folder=None, integrator="raster", spp=1024,
-                 max_depth=6):
+                 max_depth=6, denoise=False):
         if integrator not in ("raster", "path"):
             raise ValueError(f"integrator must be raster or path, got {integrator!r}")
         self.scene, self.source = scene, source
         # the path tracer refines while nothing changes: every change of the view restarts its
         # sum of passes, every change of the scene also its Tracer
-        self.integrator, self.max_spp, self.max_depth = integrator, spp, max_depth
+        self.integrator, self.max_spp, self.max_depth, self.denoise = integrator, spp, max_depth, bool(denoise)
         self.samples, self.refining = 0, False
         self._views, self._scenes = 0, 0
-        self._tracer = self._tracer_key = self._sum = self._sum_key = None
+        self._tracer = self._tracer_key = self._sum = self._sum_key = self._guides = None
         self._pass_spp = 1
         self._path_lock = threading.Lock()
         self.folder = os.getcwd() if folder is None else os.fspath(folder)    # where the viewer started
@@ -295,7 +295,8 @@ class Session:
     def _refined(self, w, h):
         """One more pass of the path tracer over the sum of those since the last change, shown:
         1 sample per pixel after a change, then twice as many each pass while a pass takes
-        under a quarter of a second, until ``max_spp``; ``refining`` says whether more will come."""
+        under a quarter of a second, until ``max_spp``; ``refining`` says whether more will come.
+        With ``denoise`` the sum so far is shown through OIDN, guided by its albedo and normals."""
         from ..path import Tracer
         from ..scene.render import displayed
         with self._path_lock:
@@ -303,16 +304,25 @@ class Session:
                 self._tracer, self._tracer_key = Tracer(self.scene), self._scenes
             if self._sum_key != (self._views, w, h):
                 self._sum, self._sum_key, self.samples, self._pass_spp = np.zeros((h, w, 3)), (self._views, w, h), 0, 1
+                self._guides = {"albedo": np.zeros((h, w, 3)), "normal": np.zeros((h, w, 3))}
             if self.samples < self.max_spp:
                 n = min(self._pass_spp, self.max_spp - self.samples)
                 t = time.perf_counter()
+                guides = {} if self.denoise else None
                 self._sum += n * self._tracer.render(w, h, camera=self.camera, spp=n, max_depth=self.max_depth,
-                                                     seed=self.samples)
+                                                     seed=self.samples, guides=guides)
+                for name, image in (guides or {}).items():
+                    self._guides[name] += n * image
                 self.samples += n
                 if time.perf_counter() - t < 0.25:
                     self._pass_spp = min(2 * self._pass_spp, 64)
             self.refining = self.samples < self.max_spp
-            return displayed(self.scene, self._sum / self.samples)
+            radiance = self._sum / self.samples
+            if self.denoise:
+                from ..path.denoise import denoise
+                radiance = denoise(radiance, self._guides["albedo"] / self.samples,
+                                   self._guides["normal"] / self.samples)
+            return displayed(self.scene, radiance)
 
     def scene_file(self):
         """A scene file (as a dict) that reproduces the current picture from the source file,

@@ -47,6 +47,15 @@ def test_frames_refine_while_still_and_restart_on_a_change():
         Session(cornell_box(), integrator="photon")
 
 
+def test_denoised_refinement_shows_the_filtered_sum():
+    s = _session(spp=4, denoise=True)
+    noisy = _session(spp=4)
+    reference = render_path(s.scene, 24, 24, camera=s.camera, spp=512, max_depth=3, seed=99)
+    shown = displayed(s.scene, reference)[..., :3].astype(float)
+    a, b = s.frame()[..., :3].astype(float), noisy.frame()[..., :3].astype(float)
+    assert np.abs(a - shown).mean() < 0.6 * np.abs(b - shown).mean()
+
+
 def _get(url):
     with urllib.request.urlopen(url, timeout=60) as r:
         return r.headers, r.read()
