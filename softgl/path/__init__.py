@@ -50,6 +50,7 @@ import warnings
 import numpy as np
 
 from .bsdf import Lobes
+from .kernels import emitter_samples, hit_frames, oriented
 
 DIFFUSE, MIRROR, GLASS = 0, 1, 2
 EXPRESSIVE = ("toon", "gooch", "wrap")     # no reflectance to transport light by: traced as Lambert
@@ -155,6 +156,7 @@ class Triangles:
         self.relief = np.concatenate(relief)       # 2 x texture + (0 normal map, 1 bump map), or -1
         self.tangents = np.concatenate(tangents)
         self.relief_k = np.concatenate(relief_k)
+        self.has_relief = bool(np.any(self.relief >= 0))
         self.kind = np.concatenate(kind)
         self.param = np.concatenate(param)
         self.mat = np.concatenate(mat).astype(np.int64)
@@ -394,23 +396,16 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         throughput, bsdf_pdf = throughput[hit], bsdf_pdf[hit]
         if len(alive) == 0:
             break
-        p = o + t[:, None] * d
-        ng = tri.face_normal[prim]
-        front = np.einsum("ij,ij->i", ng, d) < 0
-        gn = np.where(front[:, None], ng, -ng)              # the geometric normal, on the ray's side
-        # the shading normal: the vertex normals interpolated (the rasterizer's), on that side too
-        vn = tri.normals[prim]
-        w0 = (1.0 - bu - bv).astype(np.float64)
-        sn = vn[:, 0] * w0[:, None] + vn[:, 1] * bu[:, None] + vn[:, 2] * bv[:, None]
-        sn /= np.maximum(np.linalg.norm(sn, axis=1, keepdims=True), 1e-30)
-        if np.any(tri.relief >= 0):
+        # the geometric normal on the ray's side, and the shading normal: the vertex normals
+        # interpolated (the rasterizer's), bent by a normal or bump map, on that side too
+        p, front, gn, sn, w0 = hit_frames(tri.verts, tri.normals, tri.face_normal, prim, t, bu, bv, o, d)
+        if tri.has_relief:
             sn = tri.bent_normals(prim, w0, bu.astype(np.float64), bv.astype(np.float64), sn)
-        sn = np.where(front[:, None], sn, -sn)
-        n = np.where((np.einsum("ij,ij->i", sn, gn) > 0)[:, None], sn, gn)
+        n = oriented(sn, gn, front)
         # emitted light reached by a BSDF sample (or seen directly), MIS against light sampling
         le = tri.emission[prim] * front[:, None]
         if tri.emitter_total > 0 and np.any(le):
-            cos_l = np.abs(np.einsum("ij,ij->i", ng, d))
+            cos_l = np.abs(np.einsum("ij,ij->i", gn, d))
             with np.errstate(divide="ignore", invalid="ignore"):
                 light_pdf = tri.emitter_prob[prim] / tri.area[prim] * t * t / np.maximum(cos_l, 1e-12)
             w = np.where(np.isinf(bsdf_pdf), 1.0, _power(bsdf_pdf, light_pdf))
@@ -443,21 +438,9 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         start = p + gn * eps
         # next-event estimation: one emissive triangle, and every point and directional light
         if tri.emitter_total > 0:
-            u = rng.random((len(alive), 3))
-            k = np.minimum(np.searchsorted(tri.emitter_cdf, u[:, 0] * tri.emitter_total, side="right"),
-                           len(tri.emitters) - 1)
-            e = tri.emitters[k]
-            su = np.sqrt(u[:, 1])
-            b0, b1 = 1.0 - su, u[:, 2] * su
-            v = tri.verts[e]
-            q = v[:, 0] * b0[:, None] + v[:, 1] * b1[:, None] + v[:, 2] * (1.0 - b0 - b1)[:, None]
-            to = q - start
-            dist = np.linalg.norm(to, axis=1)
-            l = to / np.maximum(dist, 1e-300)[:, None]
-            cos_s = np.einsum("ij,ij->i", n, l)
-            nq = tri.face_normal[e]
-            cos_q = -np.einsum("ij,ij->i", nq, l)
-            ok = (cos_s > 0) & (cos_q > 0) & (dist > eps) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular
+            e, l, dist, cos_s, cos_q, ok = emitter_samples(rng.random((len(alive), 3)), tri.emitter_cdf, tri.emitters,
+                                                           tri.verts, tri.face_normal, start, n, gn, eps)
+            ok &= ~specular
             if np.any(ok):
                 idx = np.flatnonzero(ok)
                 blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps)

@@ -1,0 +1,84 @@
+"""Numba kernels of the wavefront's per-hit work: the frame at each hit, and next-event
+estimation's sample of an emissive triangle. Each loops over a batch of hits once, in
+place of a dozen NumPy passes with their temporaries."""
+import math
+
+import numpy as np
+from numba import njit
+
+
+@njit(cache=True)
+def hit_frames(verts, normals, face_normal, prim, t, bu, bv, o, d):
+    """At each hit ``(triangle, distance, barycentrics)`` of rays ``(o, d)``: the point ``p``,
+    whether the ray met the triangle's front, the geometric normal on the ray's side ``gn``,
+    the interpolated vertex normal ``sn`` (unit, not yet turned to the ray's side) and the
+    first barycentric weight ``w0``."""
+    k = len(prim)
+    p, gn, sn = np.empty((k, 3)), np.empty((k, 3)), np.empty((k, 3))
+    front, w0 = np.empty(k, np.bool_), np.empty(k)
+    for i in range(k):
+        f = prim[i]
+        b1, b2 = np.float64(bu[i]), np.float64(bv[i])
+        b0 = 1.0 - b1 - b2
+        w0[i] = b0
+        nx, ny, nz = face_normal[f, 0], face_normal[f, 1], face_normal[f, 2]
+        facing = nx * d[i, 0] + ny * d[i, 1] + nz * d[i, 2] < 0.0
+        front[i] = facing
+        s = 1.0 if facing else -1.0
+        length = 0.0
+        for c in range(3):
+            p[i, c] = o[i, c] + t[i] * d[i, c]
+            gn[i, c] = s * face_normal[f, c]
+            sn[i, c] = normals[f, 0, c] * b0 + normals[f, 1, c] * b1 + normals[f, 2, c] * b2
+            length += sn[i, c] * sn[i, c]
+        length = max(math.sqrt(length), 1e-30)
+        for c in range(3):
+            sn[i, c] /= length
+    return p, front, gn, sn, w0
+
+
+@njit(cache=True)
+def oriented(sn, gn, front):
+    """The shading normal on the ray's side, or the geometric one where it tilts past it."""
+    k = len(sn)
+    n = np.empty((k, 3))
+    for i in range(k):
+        s = 1.0 if front[i] else -1.0
+        dot = s * (sn[i, 0] * gn[i, 0] + sn[i, 1] * gn[i, 1] + sn[i, 2] * gn[i, 2])
+        for c in range(3):
+            n[i, c] = s * sn[i, c] if dot > 0.0 else gn[i, c]
+    return n
+
+
+@njit(cache=True)
+def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
+    """A point on one emissive triangle per hit, picked by ``cdf`` (area x luminance) with
+    ``u[:, 0]`` and uniform on it with ``u[:, 1:]``: the triangle, the unit direction to the
+    point, its distance, the cosines at the hit (shading normal) and at the emitter, and
+    whether the sample can light the hit (both facing, above the geometric surface)."""
+    k = len(u)
+    e = np.empty(k, np.int64)
+    l, dist, cos_s, cos_q = np.empty((k, 3)), np.empty(k), np.empty(k), np.empty(k)
+    ok = np.empty(k, np.bool_)
+    total = cdf[-1]
+    for i in range(k):
+        j = min(np.searchsorted(cdf, u[i, 0] * total, side="right"), len(emitters) - 1)
+        f = emitters[j]
+        e[i] = f
+        su = math.sqrt(u[i, 1])
+        b0, b1 = 1.0 - su, u[i, 2] * su
+        b2 = 1.0 - b0 - b1
+        r = 0.0
+        for c in range(3):
+            l[i, c] = verts[f, 0, c] * b0 + verts[f, 1, c] * b1 + verts[f, 2, c] * b2 - start[i, c]
+            r += l[i, c] * l[i, c]
+        r = math.sqrt(r)
+        dist[i] = r
+        inv = 1.0 / max(r, 1e-300)
+        for c in range(3):
+            l[i, c] *= inv
+        cos_s[i] = n[i, 0] * l[i, 0] + n[i, 1] * l[i, 1] + n[i, 2] * l[i, 2]
+        cos_q[i] = -(face_normal[f, 0] * l[i, 0] + face_normal[f, 1] * l[i, 1] + face_normal[f, 2] * l[i, 2])
+        above = gn[i, 0] * l[i, 0] + gn[i, 1] * l[i, 1] + gn[i, 2] * l[i, 2] > 0.0
+        ok[i] = cos_s[i] > 0.0 and cos_q[i] > 0.0 and r > eps and above
+    return e, l, dist, cos_s, cos_q, ok
