@@ -10,12 +10,16 @@ from softgl.gallery.label import STRIP_RGBA, label_panels
 
 @pytest.mark.parametrize("fig", figures(), ids=lambda f: f.name)
 def test_figure_renders(fig):
-    img = render_figure(fig)
+    # the path-traced figures at a quarter of their size (16 times fewer paths): the session's
+    # softgl demo (the gallery fixture, tests/test_gallery_page.py) draws them at full size
+    scale = 0.25 if fig.section == "Real-time and pre-computed" else 1.0
+    img = render_figure(fig, scale)
     if fig.draw is not None:                 # a GL program; the others use the scene API
         assert gl.glGetError() == gl.GL_NO_ERROR
     height, width = img.shape[:2]
-    assert (height > fig.height) == bool(fig.labels) and (width > fig.width) == bool(fig.row_labels)
-    picture = img[:fig.height, width - fig.width:]
+    fh, fw = round(fig.height * scale), round(fig.width * scale)
+    assert (height > fh) == bool(fig.labels) and (width > fw) == bool(fig.row_labels)
+    picture = img[:fh, width - fw:]
     # a figure shows something: several colours, not a cleared screen (the nearest-filtered
     # wrap-mode figure has six)
     assert len(np.unique(picture[..., :3].reshape(-1, 3), axis=0)) >= 6

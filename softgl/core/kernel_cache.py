@@ -49,7 +49,8 @@ KERNEL_MODULES = ("softgl.core.brdf", "softgl.core.clipping", "softgl.core.cover
                   "softgl.core.fragment", "softgl.core.image_light", "softgl.core.lighting", "softgl.core.lines",
                   "softgl.core.pipeline", "softgl.core.points", "softgl.core.sampling", "softgl.core.shadow_map",
                   "softgl.core.spans", "softgl.core.texenv", "softgl.core.tone", "softgl.core.triangles", "softgl.core.varyings",
-                  "softgl.core.vertex", "softgl.core.programmable", "softgl.glsl.runtime")
+                  "softgl.core.vertex", "softgl.core.programmable", "softgl.glsl.runtime", "softgl.path.bsdf",
+                  "softgl.path.kernels")
 
 
 def _module_file(package_dir, dotted):

@@ -562,6 +562,8 @@ class Tracer:
                           "the image is black", UserWarning)
         # the background colour where camera rays miss (it lights nothing: the environment does)
         background = np.asarray(scene.background[:3], np.float64)
+        if scene.environment is not None and scene.environment.background and env is None:
+            background = np.zeros(3)            # an environment of no light, shown: black
         py, px = np.mgrid[0:height, 0:width]
         px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
         total = np.zeros((width * height, 3))

@@ -78,6 +78,9 @@ class Session:
                  max_depth=6, denoise=False):
         if integrator not in ("raster", "path"):
             raise ValueError(f"integrator must be raster or path, got {integrator!r}")
+        for name, value, lo, hi in (("spp", spp, 1, 65536), ("max_depth", max_depth, 0, 64)):
+            if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
+                raise ValueError(f"{name} must be an integer from {lo} to {hi}, got {value!r}")
         self.scene, self.source = scene, source
         # the path tracer refines while nothing changes: every change of the view restarts its
         # sum of passes, every change of the scene also its Tracer

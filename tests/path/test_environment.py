@@ -52,6 +52,8 @@ def test_a_convex_diffuse_sphere_under_a_uniform_sky_has_its_albedo_as_radiance(
     s.background = (0.1, 0.2, 0.3, 1.0)
     img = render_path(s, 24, 24, spp=4, max_depth=4, seed=0)
     assert np.allclose(img[0, 0], (0.1, 0.2, 0.3)) and img[12, 12].min() > 0.15     # lit, not seen
+    s.environment = Environment(np.zeros((8, 16, 3)))                   # no light, shown: black
+    assert np.allclose(render_path(s, 8, 8, spp=1, max_depth=1, seed=0)[0, 0], 0.0)
 
 
 def test_spheres_lit_by_a_sky_match_mitsuba():

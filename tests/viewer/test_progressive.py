@@ -45,6 +45,10 @@ def test_frames_refine_while_still_and_restart_on_a_change():
     assert s.samples == 1 and s._tracer is not tracer
     with pytest.raises(ValueError, match="integrator must be raster or path"):
         Session(cornell_box(), integrator="photon")
+    with pytest.raises(ValueError, match="spp must be an integer from 1 to 65536"):
+        Session(cornell_box(), integrator="path", spp=0)
+    with pytest.raises(ValueError, match="max_depth must be an integer from 0 to 64"):
+        Session(cornell_box(), integrator="path", max_depth=65)
 
 
 def test_denoised_refinement_shows_the_filtered_sum():
