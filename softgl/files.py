@@ -137,24 +137,38 @@ def removing_temporaries_on_signals(label):
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = {}
-
-    def on_signal(signum, frame):
-        remove_temporaries()
-        try:
-            sys.stdout.flush()
-            sys.stderr.write(f"{label}: interrupted by {signal.Signals(signum).name}; no partial file left\n")
-            sys.stderr.flush()
-        except (OSError, ValueError):
-            pass
-        os._exit(128 + signum)
-
-    for name in SIGNALS:
-        sig = getattr(signal, name, None)
-        if sig is not None and signal.getsignal(sig) is not signal.SIG_IGN:
-            previous[sig] = signal.signal(sig, on_signal)
+    previous = _install(label)
     try:
         yield
     finally:
         for sig, handler in previous.items():
             signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+
+
+def _install(label):
+    """Handlers for :data:`SIGNALS` that remove this process's temporaries and end it (a line
+    on stderr unless ``label`` is None); returns the handlers they replace."""
+    def on_signal(signum, frame):
+        remove_temporaries()
+        if label is not None:
+            try:
+                sys.stdout.flush()
+                sys.stderr.write(f"{label}: interrupted by {signal.Signals(signum).name}; no partial file left\n")
+                sys.stderr.flush()
+            except (OSError, ValueError):
+                pass
+        os._exit(128 + signum)
+
+    previous = {}
+    for name in SIGNALS:
+        sig = getattr(signal, name, None)
+        if sig is not None and signal.getsignal(sig) is not signal.SIG_IGN:
+            previous[sig] = signal.signal(sig, on_signal)
+    return previous
+
+
+def remove_temporaries_on_signals_quietly():
+    """For the rest of this process (a worker of ``softgl batch``, in its main thread): the
+    signals remove its temporaries and end it without a word (its parent reports)."""
+    if threading.current_thread() is threading.main_thread():
+        _install(None)

@@ -135,7 +135,7 @@ class _ProcessBackend:
         import multiprocessing
         # the pool starts its processes as tasks arrive: each sets its thread count first
         self.pool = concurrent.futures.ProcessPoolExecutor(
-            self.workers, mp_context=multiprocessing.get_context("spawn"), initializer=_use_threads,
+            self.workers, mp_context=multiprocessing.get_context("spawn"), initializer=_start_worker,
             initargs=(_threads_per_worker(self.workers, self.threads),))
 
     def submit(self, job, out):
@@ -259,6 +259,15 @@ def _ray_task(job, out, scene, threads):
     if threads:         # a local cluster's workers share this machine's cores
         _use_threads(threads)
     return run_task(job, out, scene)
+
+
+def _start_worker(threads):
+    """A local worker: its kernels on ``threads`` threads, and a signal (Ctrl-C reaches the
+    whole process group; the driver ends its pool with SIGTERM) removes the temporaries of
+    the files it was writing before it ends."""
+    from ..files import remove_temporaries_on_signals_quietly
+    remove_temporaries_on_signals_quietly()
+    _use_threads(threads)
 
 
 def _use_threads(threads):
