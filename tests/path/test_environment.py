@@ -2,7 +2,6 @@
 convex diffuse object under a uniform sky (radiance = albedo), and three spheres lit by an HDR
 sky with a sun against Mitsuba 3's envmap."""
 import math
-import tempfile
 
 import numpy as np
 
@@ -11,7 +10,6 @@ from softgl.path.environment import EnvironmentLight
 from softgl.path.scenes import sky, sky_scene
 from softgl.scene import Environment, Material, Mesh, PerspectiveCamera, Scene
 
-from ..conftest import save_failure
 from . import cornell
 
 
@@ -60,17 +58,7 @@ def test_spheres_lit_by_a_sky_match_mitsuba():
     """A diffuse, a rough metal (GGX alpha 0.3) and a glass sphere on a diffuse ground, lit
     only by an HDR sky with a sun (its caustic through the glass on the ground), against
     Mitsuba's envmap of the same image."""
-    import mitsuba as mi
-    mi.set_variant("scalar_rgb")
     w, h, spp, depth = 16, 12, 12288, 6
     ours = render_path(sky_scene(), w, h, spp=spp, max_depth=depth, seed=1)
-    with tempfile.TemporaryDirectory() as folder:
-        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_sky_scene(folder, w, h, spp, depth)), spp=spp,
-                                    seed=1))[..., :3]
-    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
-    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
-    if not (mae <= 1.0 and p99 <= 8.0):
-        shown = [(np.clip(a, 0, 1) * 255).round().astype(np.uint8) for a in (theirs, ours)]
-        save_failure("path_sky_vs_mitsuba", *shown)
-    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
-    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
+    cornell.assert_matches("path_sky_vs_mitsuba", ours, cornell.mitsuba_render(cornell.mitsuba_sky_scene, w, h, spp,
+                                                                               depth))

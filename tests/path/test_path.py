@@ -2,7 +2,6 @@
 formula gives the answer: the white furnace, N against 4N samples, a direct-only render
 against the rasterizer's per-pixel frame, and bad input."""
 import math
-import tempfile
 
 import numpy as np
 import pytest
@@ -20,38 +19,20 @@ def _display(a):
 
 
 def test_cornell_box_matches_mitsuba():
-    import mitsuba as mi
-    mi.set_variant("scalar_rgb")
     w, h, spp, depth = 32, 32, 1024, 6
     ours = render_path(cornell.scene(), w, h, spp=spp, max_depth=depth, seed=1)
-    with tempfile.TemporaryDirectory() as folder:
-        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth)), spp=spp,
-                                    seed=1))[..., :3]
-    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
-    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
-    if not (mae <= 1.0 and p99 <= 8.0):
-        save_failure("path_cornell_vs_mitsuba", _display(theirs), _display(ours))
-    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
-    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
+    cornell.assert_matches("path_cornell_vs_mitsuba", ours, cornell.mitsuba_render(cornell.mitsuba_scene, w, h, spp,
+                                                                                   depth))
     assert ours[h // 2, :w // 4, 0] .mean() > 2 * ours[h // 2, :w // 4, 1].mean()     # the red wall bleeds red
 
 
 def test_glass_and_mirror_spheres_match_mitsuba():
     """The box with a dielectric sphere (ior 1.5: Fresnel reflection, refraction, total internal
     reflection; its caustic) and a perfect mirror, against Mitsuba's dielectric and conductor."""
-    import mitsuba as mi
-    mi.set_variant("scalar_rgb")
     w, h, spp, depth = 12, 12, 12288, 8
     ours = render_path(cornell.sphere_scene(), w, h, spp=spp, max_depth=depth, seed=1)
-    with tempfile.TemporaryDirectory() as folder:
-        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_sphere_scene(folder, w, h, spp, depth)), spp=spp,
-                                    seed=1))[..., :3]
-    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
-    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
-    if not (mae <= 1.0 and p99 <= 8.0):
-        save_failure("path_spheres_vs_mitsuba", _display(theirs), _display(ours))
-    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
-    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
+    cornell.assert_matches("path_spheres_vs_mitsuba", ours,
+                           cornell.mitsuba_render(cornell.mitsuba_sphere_scene, w, h, spp, depth))
 
 
 def _inside_out_sphere(albedo, emission):
@@ -261,16 +242,9 @@ def test_an_orthographic_camera_sees_what_the_rasterizer_sees():
 
 def test_a_rough_metal_sphere_matches_mitsuba():
     """GGX (alpha 0.3) on a sphere of F0 = 1 against Mitsuba's roughconductor (material none)."""
-    import mitsuba as mi
-    mi.set_variant("scalar_rgb")
     w, h, spp, depth = 12, 12, 4096, 6
     ours = render_path(cornell.cornell_box(spheres="rough"), w, h, spp=spp, max_depth=depth, seed=1)
-    with tempfile.TemporaryDirectory() as folder:
-        theirs = np.array(mi.render(mi.load_dict(cornell.mitsuba_scene(folder, w, h, spp, depth, spheres="rough")),
-                                    spp=spp, seed=1))[..., :3]
-    err = np.abs(np.clip(ours, 0, 1) - np.clip(theirs, 0, 1))
-    mae, p99 = err.mean() * 255, np.percentile(err, 99) * 255
-    if not (mae <= 1.0 and p99 <= 8.0):
-        save_failure("path_rough_vs_mitsuba", _display(theirs), _display(ours))
-    assert mae <= 1.0 and p99 <= 8.0, (mae, p99)
-    print(f"MAE {mae:.2f}/255, p99 {p99:.2f}/255")
+
+    def rough(folder, *args):
+        return cornell.mitsuba_scene(folder, *args, spheres="rough")
+    cornell.assert_matches("path_rough_vs_mitsuba", ours, cornell.mitsuba_render(rough, w, h, spp, depth))
