@@ -7,9 +7,13 @@
   steps) against a reference (``scalar_rgb`` at 1024 samples, another seed) after 16, 64 and
   256 samples per pixel, and the time each renderer needs to reach 2/255.
 
-Each Mitsuba render runs in a process of its own, so a variant that cannot run here (Dr.Jit's
-LLVM back end aborts on some CPUs) is reported and the rest go on. Times are the render
-calls' alone (scene loading and, for softgl, kernel compilation excluded).
+Each Mitsuba render runs in a process of its own, so a variant that cannot run here is
+reported and the rest go on. ``llvm_ad_rgb`` needs an LLVM of version 17 or later: Dr.Jit
+loads the system's ``libLLVM``, and Debian 12's default (15) aborts on the ``fminimum`` its
+kernels use ("LLVM ERROR: Cannot select"). The benchmark points ``DRJIT_LIBLLVM_PATH`` at the
+newest ``libLLVM`` it finds (``apt-get install libllvm19``) unless it is set. Times are the
+render calls' alone (scene loading and, for softgl, kernel compilation excluded; for
+``llvm_ad_rgb`` the second of two renders, its kernels compiled by the first).
 """
 import subprocess
 import os
@@ -31,6 +35,8 @@ import mitsuba as mi
 mi.set_variant({variant!r})
 from tests.path import cornell
 scene = mi.load_dict(cornell.mitsuba_scene({folder!r}, {w}, {h}, {spp}, {depth}))
+if {variant!r}.startswith("llvm"):
+    mi.render(scene, spp={spp}, seed={seed})          # its kernels compiled (and cached) here
 t = time.perf_counter()
 img = np.array(mi.render(scene, spp={spp}, seed={seed}))[..., :3]
 np.save({out!r}, img)
@@ -43,11 +49,26 @@ def _mitsuba(variant, spp, folder, seed=0):
     out = os.path.join(folder, f"{variant}_{spp}_{seed}.npy")
     repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     code = CHILD.format(repo=repo, variant=variant, folder=folder, w=W, h=H, spp=spp, depth=DEPTH, seed=seed, out=out)
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800)
+    env = dict(os.environ)
+    if variant.startswith("llvm") and "DRJIT_LIBLLVM_PATH" not in env and _newest_llvm():
+        env["DRJIT_LIBLLVM_PATH"] = _newest_llvm()
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=1800, env=env)
     if r.returncode != 0:
         last = (r.stderr.strip().splitlines() or ["no output"])[0][:120]
         return None, f"failed here (exit {r.returncode}: {last})"
     return np.load(out), float(r.stdout.strip().splitlines()[-1])
+
+
+def _newest_llvm():
+    """The newest system ``libLLVM`` of version 17 or later, or None."""
+    import glob
+    import re
+    found = []
+    for path in glob.glob("/usr/lib/*/libLLVM*.so*") + glob.glob("/usr/lib/llvm-*/lib/libLLVM*.so*"):
+        m = re.search(r"libLLVM[-.](?:so\.)?(\d+)", os.path.basename(path))
+        if m and int(m.group(1)) >= 17:
+            found.append((int(m.group(1)), path))
+    return max(found)[1] if found else None
 
 
 def _mae(a, ref):
@@ -93,9 +114,11 @@ def main():
             continue
         t = _time_to(points)
         print(f"{name:11s}: MAE 2/255 in {t:.2f} s" if t else f"{name:11s}: MAE 2/255 not reached by 256 spp")
-    ours, theirs = _time_to(rows["softgl"]), _time_to(rows["scalar_rgb"])
-    if ours and theirs:
-        print(f"softgl / scalar_rgb time to 2/255: {ours / theirs:.1f}x")
+    ours = _time_to(rows["softgl"])
+    for variant in ("scalar_rgb", "llvm_ad_rgb"):
+        theirs = _time_to(rows[variant]) if rows[variant] else None
+        if ours and theirs:
+            print(f"softgl / {variant} time to 2/255: {ours / theirs:.1f}x")
 
 
 if __name__ == "__main__":
