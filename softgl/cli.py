@@ -292,10 +292,9 @@ def _render(args):
     camera = _look(scene, args, width / height)
     if args.integrator == "path" and (args.supersample or args.multisample):
         raise UsageError("--integrator path anti-aliases by its samples: leave out --supersample and --multisample")
-    if args.denoise and args.integrator != "path":
-        raise UsageError("--denoise filters the path tracer's image: add --integrator path")
-    path = (dict(spp=args.spp, max_depth=args.max_depth, seed=args.seed, denoise=args.denoise)
-            if args.integrator == "path" else {})
+    _path_options(args, ("spp", "max_depth", "seed", "denoise"))
+    path = (dict(spp=64 if args.spp is None else args.spp, max_depth=8 if args.max_depth is None else args.max_depth,
+                 seed=args.seed or 0, denoise=args.denoise) if args.integrator == "path" else {})
     aa = {} if path else dict(supersample=args.supersample or settings.get("supersample", 1),
                               multisample=args.multisample or settings.get("multisample", 1))
     try:
@@ -448,6 +447,18 @@ def describe(scene):
     return lines
 
 
+def _path_options(args, names):
+    """The path tracer's options are refused without ``--integrator path`` (else a typo'd
+    command would render something else in silence)."""
+    if args.integrator == "path":
+        return
+    given = [name for name in names if getattr(args, name) not in (None, False)]
+    if given:
+        flag = "--" + given[0].replace("_", "-")
+        what = "filters the path tracer's image" if given[0] == "denoise" else "is the path tracer's"
+        raise UsageError(f"{flag} {what}: add --integrator path")
+
+
 def _view(args):
     from .viewer.server import SceneApp, Server, is_loopback, serve
     from .viewer.session import Session
@@ -461,11 +472,12 @@ def _view(args):
             Server._name(name)
         except ValueError as e:
             raise UsageError(f"--allow-host: {e}") from None
+    _path_options(args, ("spp", "max_depth", "denoise"))
+    args.spp = 1024 if args.spp is None else args.spp
+    args.max_depth = 6 if args.max_depth is None else args.max_depth
     if not 1 <= args.spp <= 65536:
         raise UsageError(f"--spp must be 1 to 65536, got {args.spp}")
     if args.denoise:
-        if args.integrator != "path":
-            raise UsageError("--denoise filters the path tracer's image: add --integrator path")
         from .path.denoise import need_oidn
         try:
             need_oidn()
@@ -644,10 +656,11 @@ def parser():
                    help="glTF materials lit per pixel by the glTF metallic-roughness model (default: GL's Phong)")
     r.add_argument("--integrator", choices=("raster", "path"), default="raster",
                    help="raster (default): the real-time pipeline; path: a path tracer over the same scene")
-    r.add_argument("--spp", type=int, default=64, help="with --integrator path: samples per pixel (default 64)")
-    r.add_argument("--max-depth", type=int, default=8,
+    r.add_argument("--spp", type=int, default=None, help="with --integrator path: samples per pixel (default 64)")
+    r.add_argument("--max-depth", type=int, default=None,
                    help="with --integrator path: bounces per path, 0 (emitters only) to 64 (default 8)")
-    r.add_argument("--seed", type=int, default=0, help="with --integrator path: the random numbers' seed (default 0)")
+    r.add_argument("--seed", type=int, default=None,
+                   help="with --integrator path: the random numbers' seed (default 0)")
     r.add_argument("--denoise", action="store_true",
                    help="with --integrator path: filter the image with Intel Open Image Denoise, guided by albedo "
                         "and normals (pip install 'softgl[denoise]')")
@@ -692,9 +705,9 @@ def parser():
     v.add_argument("--integrator", choices=("raster", "path"), default="raster",
                    help="raster (default): the rasterizer's frames; path: the path tracer's, refined while the view "
                         "is still and restarted on every change")
-    v.add_argument("--spp", type=int, default=1024, help="path: stop refining at this many samples per pixel "
+    v.add_argument("--spp", type=int, default=None, help="path: stop refining at this many samples per pixel "
                                                           "(default 1024)")
-    v.add_argument("--max-depth", type=int, default=6, help="path: bounces per path (default 6)")
+    v.add_argument("--max-depth", type=int, default=None, help="path: bounces per path (default 6)")
     v.add_argument("--denoise", action="store_true", help="path: show each refinement through Intel Open Image "
                                                           "Denoise (pip install 'softgl[denoise]')")
     v.add_argument("--shader", metavar="FILE.frag", default=None,

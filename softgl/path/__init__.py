@@ -514,7 +514,13 @@ def _fog(fog, z):
     return np.clip(f, 0.0, 1.0)
 
 
-def _check_arguments(width, height, spp, max_depth, seed):
+def _check_arguments(width, height, spp, max_depth, seed, camera=None, stats=None, guides=None):
+    from ..scene.camera import Camera
+    if camera is not None and not isinstance(camera, Camera):
+        raise ValueError(f"camera must be a softgl Camera or None, got {type(camera).__name__}")
+    for name, value in (("stats", stats), ("guides", guides)):
+        if value is not None and not isinstance(value, dict):
+            raise ValueError(f"{name} must be a dict to fill, or None; got {type(value).__name__}")
     for name, value, lo, hi in (("width", width, 1, 16384), ("height", height, 1, 16384), ("spp", spp, 1, MAX_SPP),
                                 ("max_depth", max_depth, 0, MAX_DEPTH)):
         if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not lo <= value <= hi:
@@ -551,7 +557,7 @@ class Tracer:
         pixel's samples of what its camera rays first hit (world-space normals)."""
         import time
         started = time.perf_counter()
-        _check_arguments(width, height, spp, max_depth, seed)
+        _check_arguments(width, height, spp, max_depth, seed, camera, stats, guides)
         scene, tri, env = self.scene, self.triangles, self.env
         camera = camera or scene.camera or scene.frame(width / height)
         # GL's default lights light a scene with no light of its own, as the rasterizer has it
@@ -559,7 +565,7 @@ class Tracer:
         points, dirs = _lights(scene, camera) if (scene.lights or unlit) else ([], [])
         if scene.lights and unlit and not points and not dirs:
             warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
-                          "the image is black", UserWarning)
+                          "nothing is lit, only the background shows", UserWarning)
         # the background colour where camera rays miss (it lights nothing: the environment does)
         background = np.asarray(scene.background[:3], np.float64)
         if scene.environment is not None and scene.environment.background and env is None:
@@ -610,7 +616,9 @@ def render_path(scene, width=640, height=480, camera=None, spp=64, max_depth=8, 
     from ..scene import Scene
     if not isinstance(scene, Scene):
         raise ValueError(f"render_path needs a softgl Scene, got {type(scene).__name__}")
-    _check_arguments(width, height, spp, max_depth, seed)
+    _check_arguments(width, height, spp, max_depth, seed, camera, stats)
+    if not isinstance(denoise, (bool, np.bool_)):
+        raise ValueError(f"denoise must be True or False, got {denoise!r}")
     if denoise:
         from .denoise import need_oidn
         need_oidn()                 # before the render: a missing binding is an error at once

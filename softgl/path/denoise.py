@@ -33,6 +33,8 @@ def denoise(radiance, albedo=None, normal=None):
         image = np.asarray(image)
         if image.shape != color.shape:
             raise ValueError(f"the {name} guide must have the radiance's shape {color.shape}, got {image.shape}")
+        if not np.all(np.isfinite(image)):
+            raise ValueError(f"the {name} guide must be finite")
         guides[name] = np.ascontiguousarray(np.clip(image, lo, 1.0), np.float32)
     if "normal" in guides and "albedo" not in guides:
         raise ValueError("OIDN takes a normal guide only with an albedo guide")

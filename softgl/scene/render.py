@@ -37,7 +37,7 @@ INTEGRATORS = ("raster", "path")
 
 @serialised
 def render(scene, width=640, height=480, camera=None, supersample=1, multisample=1, depth_empty=np.inf,
-           integrator="raster", spp=64, max_depth=8, seed=0, denoise=False):
+           integrator="raster", spp=None, max_depth=None, seed=None, denoise=False):
     """Render ``scene`` into a ``width`` x ``height`` image.
 
     Parameters
@@ -61,8 +61,8 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         ``OffscreenRenderer.render`` returns it (``result.mask`` tells empty pixels either way).
     integrator : "raster" or "path"
         ``"raster"`` (default): the real-time pipeline. ``"path"``: pre-computed, a path tracer
-        over the same scene (:mod:`softgl.path`): ``spp`` paths per pixel of at most
-        ``max_depth`` bounces from random numbers of ``seed``; its linear radiance is
+        over the same scene (:mod:`softgl.path`): ``spp`` paths per pixel (default 64) of at most
+        ``max_depth`` bounces (default 8) from random numbers of ``seed`` (default 0); its linear radiance is
         ``result.radiance`` and its colour goes through the scene's exposure, tone curve and
         sRGB choice as the rasterizer's does (depth, normals and ids come from the rasterizer).
     denoise : bool
@@ -93,10 +93,14 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {integrator!r}")
     camera = camera or scene.camera or scene.frame(width / height)
     if integrator == "path":
-        return _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed, supersample, multisample,
-                            denoise)
+        return _render_path(scene, width, height, camera, depth_empty, 64 if spp is None else spp,
+                            8 if max_depth is None else max_depth, 0 if seed is None else seed, supersample,
+                            multisample, denoise)
     if denoise:
         raise ValueError("denoise filters the path tracer's image: it needs integrator='path'")
+    given = [name for name, value in (("spp", spp), ("max_depth", max_depth), ("seed", seed)) if value is not None]
+    if given:
+        raise ValueError(f"{given[0]} is the path tracer's: it needs integrator='path'")
     frame = Frame(scene, camera, width, height)
     if multisample > 1:
         fine = Frame(scene, camera, width * multisample, height * multisample, pixel_scale=multisample)

@@ -245,8 +245,8 @@ class SceneApp:
         return self.session.width, self.session.height
 
     def frame(self, query):
-        w = int(query.get("w", [self.session.width])[0])
-        h = int(query.get("h", [self.session.height])[0])
+        w, h = (_size_value(query, key, default) for key, default in (("w", self.session.width),
+                                                                       ("h", self.session.height)))
         self.poll_shader()
         with self.slots["small" if w * h <= SMALL_FRAME else "large"], self.state.read():
             t = time.perf_counter()
@@ -296,6 +296,14 @@ class SceneApp:
             except BaseException:
                 s.restore(saved)
                 raise
+
+
+def _size_value(query, key, default):
+    value = query.get(key, [default])[0]
+    try:
+        return int(value)
+    except (TypeError, ValueError):
+        raise BadRequest(f"{key} must be a whole number of pixels, got {value!r}") from None
 
 
 def _input_step(key, value):

@@ -87,7 +87,7 @@ class Session:
         self.integrator, self.max_spp, self.max_depth, self.denoise = integrator, spp, max_depth, bool(denoise)
         self.samples, self.refining = 0, False
         self._views, self._scenes = 0, 0
-        self._tracer = self._tracer_key = self._sum = self._sum_key = self._guides = None
+        self._tracer = self._tracer_key = self._sum = self._sum_key = self._guides = self._shown = None
         self._pass_spp = 1
         self._path_lock = threading.Lock()
         self.folder = os.getcwd() if folder is None else os.fspath(folder)    # where the viewer started
@@ -284,7 +284,7 @@ class Session:
     def frame(self, width=None, height=None):
         """The current image, ``(H, W, 4) uint8``; its render time is ``last_frame_ms``."""
         from .. import render
-        w, h = int(width or self.width), int(height or self.height)
+        w, h = int(self.width if width is None else width), int(self.height if height is None else height)
         if not (1 <= w <= MAX_SIZE and 1 <= h <= MAX_SIZE):
             raise ValueError(f"frame size must be 1 to {MAX_SIZE} a side, got {w}x{h}")
         t = time.perf_counter()
@@ -308,6 +308,9 @@ class Session:
             if self._sum_key != (self._views, w, h):
                 self._sum, self._sum_key, self.samples, self._pass_spp = np.zeros((h, w, 3)), (self._views, w, h), 0, 1
                 self._guides = {"albedo": np.zeros((h, w, 3)), "normal": np.zeros((h, w, 3))}
+                self._shown = None
+            if self.samples >= self.max_spp and self._shown is not None:
+                return self._shown                      # done: the last picture, not filtered again
             if self.samples < self.max_spp:
                 n = min(self._pass_spp, self.max_spp - self.samples)
                 t = time.perf_counter()
@@ -325,7 +328,8 @@ class Session:
                 from ..path.denoise import denoise
                 radiance = denoise(radiance, self._guides["albedo"] / self.samples,
                                    self._guides["normal"] / self.samples)
-            return displayed(self.scene, radiance)
+            self._shown = displayed(self.scene, radiance)
+            return self._shown
 
     def scene_file(self):
         """A scene file (as a dict) that reproduces the current picture from the source file,

@@ -47,6 +47,8 @@ def test_bad_input_is_a_value_error():
         denoise(img, normal=np.ones((8, 8, 3)))
     with pytest.raises(ValueError, match="finite, non-negative"):
         denoise(-img)
+    with pytest.raises(ValueError, match="the albedo guide must be finite"):
+        denoise(img, albedo=np.full((8, 8, 3), np.nan))
     with pytest.raises(ValueError, match="takes \\(H, W, 3\\) radiance"):
         denoise(np.ones((8, 8)))
     with pytest.raises(ValueError, match="needs integrator='path'"):

@@ -183,6 +183,19 @@ def test_bad_arguments_are_value_errors(kwargs, message):
         render_path(s, **args)
 
 
+def test_wrong_types_and_raster_with_path_arguments_are_value_errors():
+    s = Scene()
+    s.add(Mesh.sphere(1.0, 8, 4))
+    for kwargs, message in ((dict(camera="x"), "camera must be a softgl Camera"),
+                            (dict(stats=[]), "stats must be a dict"), (dict(denoise="yes"), "denoise must be True")):
+        with pytest.raises(ValueError, match=message):
+            render_path(s, 8, 8, spp=1, **kwargs)
+    with pytest.raises(ValueError, match="spp is the path tracer's: it needs integrator='path'"):
+        render(s, 8, 8, spp=4)
+    with pytest.raises(ValueError, match="seed is the path tracer's"):
+        render(s, 8, 8, seed=1)
+
+
 def test_a_scene_without_triangles_is_a_value_error():
     with pytest.raises(ValueError, match="no triangles"):
         render_path(Scene(), 8, 8, spp=1)
@@ -226,6 +239,9 @@ def test_the_command_line_path_tracer(tmp_path):
     assert bad.returncode == 2 and "spp must be an integer from 1" in bad.stderr
     aa = subprocess.run(cmd + ["--force", "--supersample", "2"], capture_output=True, text=True, timeout=300)
     assert aa.returncode == 2 and "anti-aliases by its samples" in aa.stderr
+    raster = [c for c in cmd if c not in ("--integrator", "path")]             # path options, no path
+    no_path = subprocess.run(raster + ["--force"], capture_output=True, text=True, timeout=300)
+    assert no_path.returncode == 2 and "--spp is the path tracer's: add --integrator path" in no_path.stderr
 
 
 def test_an_orthographic_camera_sees_what_the_rasterizer_sees():

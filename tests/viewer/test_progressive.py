@@ -3,6 +3,7 @@ changes and starts over on every change; the server tells the page to ask again 
 refines; the page, in headless Chromium, keeps asking until the last sample."""
 import io
 import time
+import urllib.error
 import urllib.request
 
 import numpy as np
@@ -73,6 +74,10 @@ def test_the_server_says_whether_more_samples_will_come():
         assert [h["X-Frame-Samples"] for h in seen] == ["1", "3", "3"]
         assert [h["X-Frame-Refining"] for h in seen] == ["1", "0", "0"]
         assert Image.open(io.BytesIO(_get(url)[1])).size == (16, 16)
+        for query, message in (("w=0&h=16", "frame size must be 1 to"), ("w=abc", "w must be a whole number")):
+            with pytest.raises(urllib.error.HTTPError) as e:
+                _get(url.split("?")[0] + "?" + query)
+            assert e.value.code == 400 and message in e.value.read().decode()
     finally:
         srv.shutdown()
         srv.server_close()
