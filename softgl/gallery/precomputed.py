@@ -79,10 +79,13 @@ def _both(make_scene, raster_version, spp=SPP, max_depth=6):
             from ..scene.shading import environment_light
             t = time.perf_counter()
             environment_light(raster_scene.environment)
-            prefilter = f" (+ {time.perf_counter() - t:.1f} s to prefilter the sky)"
+            prefilter = f" (+{time.perf_counter() - t:.1f} s IBL)"
+        render_scene(raster_scene, 4, 4)                  # kernels loaded, as the tracer's below
         t = time.perf_counter()
         raster = render_scene(raster_scene, w, height).color
         t_raster = time.perf_counter() - t
+        # a first frame compiles the tracer's kernels (once per machine, then loads them): not timed
+        render_scene(scene, 4, 4, integrator="path", spp=1, max_depth=max_depth, seed=1)
         t = time.perf_counter()
         traced = render_scene(scene, w, height, integrator="path", spp=spp, max_depth=max_depth, seed=1).color
         t_path = time.perf_counter() - t
