@@ -151,7 +151,8 @@ def test_an_interrupted_run_resumes_with_what_was_missing(tmp_path):
     cmd = [sys.executable, "-m", "softgl", "batch", str(spec), "--out", str(out), "--workers", "1", "--quiet"]
     proc = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE, text=True, start_new_session=True)
     deadline = time.time() + 120
-    while len(_records(out)) < 10 and time.time() < deadline and proc.poll() is None:
+    # ten views finished (a view being written has a "writing" record: not yet one of them)
+    while len(_records(out, complete=True)) < 10 and time.time() < deadline and proc.poll() is None:
         time.sleep(0.05)
     assert proc.poll() is None, "the run ended before it could be interrupted"
     os.killpg(proc.pid, signal.SIGINT)          # Ctrl-C reaches the whole process group
