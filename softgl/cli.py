@@ -475,16 +475,17 @@ def _view(args):
     _path_options(args, ("spp", "max_depth", "denoise"))
     args.spp = 1024 if args.spp is None else args.spp
     args.max_depth = 6 if args.max_depth is None else args.max_depth
-    if not 1 <= args.spp <= 65536:
-        raise UsageError(f"--spp must be 1 to 65536, got {args.spp}")
+    from .path import MAX_DEPTH, MAX_SPP
+    if not 1 <= args.spp <= MAX_SPP:
+        raise UsageError(f"--spp must be 1 to {MAX_SPP}, got {args.spp}")
     if args.denoise:
         from .path.denoise import need_oidn
         try:
             need_oidn()
         except RuntimeError as e:
             raise UsageError(str(e)) from None
-    if not 0 <= args.max_depth <= 64:
-        raise UsageError(f"--max-depth must be 0 to 64, got {args.max_depth}")
+    if not 0 <= args.max_depth <= MAX_DEPTH:
+        raise UsageError(f"--max-depth must be 0 to {MAX_DEPTH}, got {args.max_depth}")
     scene = _load(args.input, pbr=args.pbr, allow=args.allow)
     session = Session(scene, source=args.input, width=width, height=height,     # named relative to the cwd
                       integrator=args.integrator, spp=args.spp, max_depth=args.max_depth, denoise=args.denoise)

@@ -50,7 +50,7 @@ import warnings
 import numpy as np
 
 from .bsdf import Lobes
-from .kernels import emitter_samples, hit_frames, oriented
+from .kernels import emitter_samples, fog_factors, hit_frames, oriented
 
 DIFFUSE, MIRROR, GLASS = 0, 1, 2
 EXPRESSIVE = ("toon", "gooch", "wrap")     # no reflectance to transport light by: traced as Lambert
@@ -410,8 +410,11 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
                 light_pdf = tri.emitter_prob[prim] / tri.area[prim] * t * t / np.maximum(cos_l, 1e-12)
             w = np.where(np.isinf(bsdf_pdf), 1.0, _power(bsdf_pdf, light_pdf))
             radiance[alive] += throughput * le * w[:, None]
+        guide = depth == 0 and aux is not None
+        if depth == max_depth and not guide:
+            break
         albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
-        if depth == 0 and aux is not None:
+        if guide:
             aux[0][alive], aux[1][alive] = albedo, n
         if depth == max_depth:
             break
@@ -504,14 +507,11 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
 
 
 def _fog(fog, z):
-    """GL's fog factor (the share of the colour kept) at eye-space depths ``z``."""
-    if fog.mode == "linear":
-        f = (fog.end - z) / (fog.end - fog.start) if fog.end != fog.start else np.ones_like(z)
-    elif fog.mode == "exp":
-        f = np.exp(-fog.density * z)
-    else:
-        f = np.exp(-(fog.density * z) ** 2)
-    return np.clip(f, 0.0, 1.0)
+    """GL's fog factor (the share of the colour kept) at eye-space depths ``z``: the
+    fragment stage's own formula (``core.fragment.fog_factor``)."""
+    from ..scene.shading import FOG
+    return fog_factors(FOG[fog.mode], np.ascontiguousarray(z, np.float64), float(fog.start), float(fog.end),
+                       float(fog.density))
 
 
 def _check_arguments(width, height, spp, max_depth, seed, camera=None, stats=None, guides=None):

@@ -6,6 +6,8 @@ import math
 import numpy as np
 from numba import njit
 
+from ..core.fragment import fog_factor
+
 
 @njit(cache=True)
 def hit_frames(verts, normals, face_normal, prim, t, bu, bv, o, d):
@@ -82,3 +84,12 @@ def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
         above = gn[i, 0] * l[i, 0] + gn[i, 1] * l[i, 1] + gn[i, 2] * l[i, 2] > 0.0
         ok[i] = cos_s[i] > 0.0 and cos_q[i] > 0.0 and r > eps and above
     return e, l, dist, cos_s, cos_q, ok
+
+
+@njit(cache=True)
+def fog_factors(mode, z, start, end, density):
+    """GL's fog factor at each eye-space depth ``z`` (mode: ``core.state``'s FOG_*)."""
+    out = np.empty(len(z))
+    for i in range(len(z)):
+        out[i] = fog_factor(mode, z[i], start, end, density)
+    return out

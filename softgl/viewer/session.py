@@ -78,7 +78,8 @@ class Session:
                  max_depth=6, denoise=False):
         if integrator not in ("raster", "path"):
             raise ValueError(f"integrator must be raster or path, got {integrator!r}")
-        for name, value, lo, hi in (("spp", spp, 1, 65536), ("max_depth", max_depth, 0, 64)):
+        from ..path import MAX_DEPTH, MAX_SPP
+        for name, value, lo, hi in (("spp", spp, 1, MAX_SPP), ("max_depth", max_depth, 0, MAX_DEPTH)):
             if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
                 raise ValueError(f"{name} must be an integer from {lo} to {hi}, got {value!r}")
         self.scene, self.source = scene, source
