@@ -213,21 +213,28 @@ def sample(n, wo, u, mat, params, base, wi, weight, pdf):
         pdf[i] = q
 
 
+def _kernel_input(a, dtype):
+    """``a`` as a C-contiguous, writable array of ``dtype``: the one signature the kernels
+    compile for (a read-only view, such as a broadcast or a frozen array, is copied)."""
+    a = np.ascontiguousarray(a, dtype)
+    return a if a.flags.writeable else a.copy()
+
+
 class Lobes:
     """The non-delta BSDF at a batch of hits (see the module): ``n`` shading normals, ``wo``
     towards the viewer, ``base`` colours, ``mat`` rows of ``params``."""
 
     def __init__(self, n, wo, base, mat, params):
-        self.n, self.wo = np.ascontiguousarray(n, np.float64), np.ascontiguousarray(wo, np.float64)
-        self.base = np.ascontiguousarray(base, np.float64)
-        self.mat = np.ascontiguousarray(mat, np.int64)
-        self.params = np.ascontiguousarray(params, np.float64)
+        self.n, self.wo = _kernel_input(n, np.float64), _kernel_input(wo, np.float64)
+        self.base = _kernel_input(base, np.float64)
+        self.mat = _kernel_input(mat, np.int64)
+        self.params = _kernel_input(params, np.float64)
 
     def eval(self, idx, wi):
         """``(f cos (k, 3), pdf (k,))`` at hits ``idx`` towards unit directions ``wi (k, 3)``."""
         k = len(idx)
         fcos, pdf = np.empty((k, 3)), np.empty(k)
-        evaluate(self.n[idx], self.wo[idx], np.ascontiguousarray(wi, np.float64), self.mat[idx], self.params,
+        evaluate(self.n[idx], self.wo[idx], _kernel_input(wi, np.float64), self.mat[idx], self.params,
                  self.base[idx], fcos, pdf)
         return fcos, pdf
 
@@ -235,6 +242,6 @@ class Lobes:
         """``(wi, weight, pdf)`` of one sample per hit, for uniform ``u (N, 3)``."""
         k = len(self.n)
         wi, weight, pdf = np.empty((k, 3)), np.empty((k, 3)), np.empty(k)
-        sample(self.n, self.wo, np.ascontiguousarray(u, np.float64), self.mat, self.params, self.base, wi, weight,
+        sample(self.n, self.wo, _kernel_input(u, np.float64), self.mat, self.params, self.base, wi, weight,
                pdf)
         return wi, weight, pdf

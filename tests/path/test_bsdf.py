@@ -113,3 +113,16 @@ def test_expressive_models_are_traced_as_lambert_and_say_so():
     assert any("traces toon as Lambert" in str(w.message) for w in caught)
     s.instances()[0][0].mesh.material.model = "lambert"
     assert np.array_equal(toon, render_path(s, 16, 12, spp=2, max_depth=1, seed=0))
+
+
+def test_a_read_only_direction_compiles_no_second_kernel():
+    """A directional light's one shadowed-in hit reaches eval as a (1, 3) broadcast of its
+    direction: read-only and C-contiguous. It must not make Numba compile a second version."""
+    from softgl.path import bsdf
+    lobes, _ = _lobes("lambert", 0.8, 4)
+    lobes.eval(np.arange(2), np.tile([0.0, 0.0, 1.0], (2, 1)))
+    before = len(bsdf.evaluate.signatures)
+    towards = np.broadcast_to(np.array([0.0, 0.6, 0.8]), (1, 3))
+    fcos, pdf = lobes.eval(np.arange(1), towards)
+    assert len(bsdf.evaluate.signatures) == before
+    assert fcos[0] == pytest.approx(np.array(BASE) / math.pi * 0.8)
