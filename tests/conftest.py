@@ -133,15 +133,29 @@ def compare(mesa, request):
 
 
 @pytest.fixture(scope="session")
-def gallery(tmp_path_factory):
-    """``softgl demo`` run once for the session, as a user runs it: its folder and output."""
+def gallery(tmp_path_factory, worker_id):
+    """``softgl demo`` run once for the whole run, as a user runs it: its folder and output.
+    Under pytest-xdist the first worker to ask runs it in the run's shared temporary folder
+    and the others wait for it and read the same folder (each running it would cost a demo
+    per worker, and compile the same kernels in each at once on a cold cache)."""
+    import fcntl
+    import json
     import subprocess
     from types import SimpleNamespace
-    out = tmp_path_factory.mktemp("gallery") / "softgl-gallery"
-    p = subprocess.run([sys.executable, "-m", "softgl.cli", "demo", "--out", str(out)], capture_output=True,
-                       text=True, timeout=1800)
-    assert p.returncode == 0, f"softgl demo failed (exit {p.returncode}):\n{p.stderr[-3000:]}"
-    return SimpleNamespace(path=out, stdout=p.stdout, stderr=p.stderr)
+    root = tmp_path_factory.getbasetemp()
+    root = root if worker_id == "master" else root.parent
+    out, record = root / "gallery" / "softgl-gallery", root / "gallery.json"
+    with open(root / "gallery.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)            # released when the file closes
+        if not record.exists():
+            out.parent.mkdir(exist_ok=True)
+            p = subprocess.run([sys.executable, "-m", "softgl.cli", "demo", "--out", str(out)], capture_output=True,
+                               text=True, timeout=1800)
+            record.write_text(json.dumps(dict(returncode=p.returncode, stdout=p.stdout, stderr=p.stderr)))
+        result = json.loads(record.read_text())
+    assert result["returncode"] == 0, \
+        f"softgl demo failed (exit {result['returncode']}):\n{result['stderr'][-3000:]}"
+    return SimpleNamespace(path=out, stdout=result["stdout"], stderr=result["stderr"])
 
 
 def _kernels_with_several_signatures():
