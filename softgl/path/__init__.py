@@ -27,6 +27,17 @@ camera rays that miss see it (or the background colour, which lights nothing, wh
 environment is not shown as background or there is none). Surfaces take
 the material's diffuse colour, or their vertex colours, times the diffuse texture.
 
+Textures are read as the rasterizer reads them (:class:`_Map`: level 0, bilinear, GL's wrap
+modes and border colour): the diffuse texture, glTF's metallic-roughness texture (its G and
+B scale the roughness and metallic the BSDF takes at each hit) and the emission texture (it
+scales ``emission`` wherever the surface is seen or sampled as a light). The occlusion
+texture is not: traced light finds its own occlusion. Alpha lets rays through as the
+rasterizer lets fragments through (:meth:`Triangles.hits`): a ``mask`` material where its
+alpha is under ``alpha_cutoff``, a ``blend`` one with probability 1 - alpha; camera and
+shadow rays alike. An unlit material (``lit=False``) gives off its colour, from both faces,
+and reflects nothing. A material with a fragment shader or function is traced by its
+parameters, with a warning.
+
 Specular surfaces: a material with ``ior`` is smooth glass (the dielectric Fresnel term,
 refraction, total internal reflection, its transmission tinted by the diffuse colour); one
 with ``reflection`` a mirror coat over its diffuse lobe (Schlick's F with F0 = reflection).
@@ -52,7 +63,13 @@ import numpy as np
 from .bsdf import Lobes
 from .kernels import emitter_samples, fog_factors, hit_frames, oriented
 
-DIFFUSE, MIRROR, GLASS = 0, 1, 2
+DIFFUSE, MIRROR, GLASS, UNLIT = 0, 1, 2, 3
+COVER_MODES = ("opaque", "mask", "blend")     # Material.alpha_mode
+COVER_OPAQUE, COVER_MASK, COVER_BLEND = range(3)
+MAX_LAYERS = 64          # surfaces a ray passes through by their alpha before the next counts as hit
+# a texture role of the tracer: the Material attribute that holds it
+MAPS = {"base": "diffuse_texture", "emission": "emission_texture", "metallic_roughness": "metallic_roughness_texture",
+        "alpha": "alpha_texture"}
 EXPRESSIVE = ("toon", "gooch", "wrap")     # no reflectance to transport light by: traced as Lambert
 MAX_DEPTH = 64
 MAX_SPP = 1 << 16
@@ -77,20 +94,19 @@ class Triangles:
     def __init__(self, scene):
         from ..core import brdf
         from ..scene.shading import material_params
-        verts, normals, albedo, emission, colors, uvs, texture, kind, param = [], [], [], [], [], [], [], [], []
-        mat, relief, tangents, relief_k = [], [], [], []
-        self.textures = []          # (image (h, w, 3) float, wrap s, wrap t, offset, scale)
+        verts, normals, albedo, emission, colors, uvs, kind, param = [], [], [], [], [], [], [], []
+        mat, relief, tangents, relief_k, opacity, cover, cutoff = [], [], [], [], [], [], []
+        maps = {role: [] for role in MAPS}
+        self.textures = []          # _Map of each texture a material holds
         self.params = []            # core.brdf parameter rows, one per material
-        self.untraceable = set()    # the expressive models, traced as Lambert
+        self.untraceable = set()    # what is traced otherwise than it is rasterized (see Tracer)
         seen, materials = {}, {}
 
         def slot(tex):
             """The index of a texture in ``self.textures`` (added once)."""
             if id(tex) not in seen:
                 seen[id(tex)] = len(self.textures)
-                img = tex.image.astype(np.float64) / 255.0
-                img = np.repeat(img, 3, axis=2) if img.shape[2] < 3 else img[..., :3]
-                self.textures.append((img, tex.wrap[0], tex.wrap[1], np.asarray(tex.offset), np.asarray(tex.scale)))
+                self.textures.append(_Map(tex))
             return seen[id(tex)]
 
         for node, world, _ in scene.instances():
@@ -107,12 +123,20 @@ class Triangles:
             m = mesh.material
             count = len(idx)
             albedo.append(np.tile(np.clip(m.diffuse[:3], 0.0, 1.0), (count, 1)))
-            emission.append(np.tile(np.maximum(m.emission[:3], 0.0), (count, 1)))
+            # an unlit material shows its colour: traced, it gives that off and reflects nothing
+            glow = m.emission[:3] if m.lit else m.diffuse[:3]
+            emission.append(np.tile(np.maximum(glow, 0.0), (count, 1)))
             # vertex colours stand for the diffuse colour, as glColorMaterial has them
-            colors.append(mesh.colors[idx][..., :3] if mesh.colors is not None else np.full((count, 3, 3), np.nan))
+            colors.append(mesh.colors[idx] if mesh.colors is not None else np.full((count, 3, 4), np.nan))
             uvs.append(mesh.texcoords[idx] if mesh.texcoords is not None else np.zeros((count, 3, 2)))
-            tex = m.diffuse_texture if mesh.texcoords is not None else None
-            texture.append(np.full(count, slot(tex) if tex is not None else -1))
+            textured = mesh.texcoords is not None
+            for role, attr in MAPS.items():
+                tex = getattr(m, attr) if textured else None
+                maps[role].append(np.full(count, slot(tex) if tex is not None else -1))
+            # the alpha the rasterizer tests (mask) or blends by (blend); opaque ignores it
+            opacity.append(np.full(count, float(m.diffuse[3] * m.alpha)))
+            cover.append(np.full(count, COVER_MODES.index(m.alpha_mode)))
+            cutoff.append(np.full(count, float(m.alpha_cutoff)))
             # a normal map (tangent space) or else a bump map bends the shading normal, in the
             # frame of the vertex tangents (the mesh's, or made from its texture coordinates)
             bent = None if mesh.texcoords is None else m.normal_texture or m.bump_texture
@@ -133,12 +157,17 @@ class Triangles:
                 materials[id(m)] = len(self.params)
                 row = material_params(m)
                 if m.pixel_model in EXPRESSIVE:
-                    self.untraceable.add(m.pixel_model)
+                    self.untraceable.add(f"{m.pixel_model} as Lambert")
                     row[brdf.P_MODEL] = brdf.MODEL_LAMBERT
+                if m.fragment_shader is not None or m.fragment_function is not None:
+                    self.untraceable.add("a material's fragment shader by the material's own parameters")
                 self.params.append(row)
             mat.append(np.full(count, materials[id(m)]))
-            # glass (ior), a mirror coat over the diffuse colour (reflection: Schlick's F0), or diffuse
-            if m.ior is not None:
+            # glass (ior), a mirror coat over the diffuse colour (reflection: Schlick's F0), diffuse,
+            # or an unlit surface that only gives off its colour
+            if not m.lit:
+                kind.append(np.full(count, UNLIT)), param.append(np.zeros(count))
+            elif m.ior is not None:
                 kind.append(np.full(count, GLASS)), param.append(np.full(count, float(m.ior)))
             elif m.reflection > 0:
                 kind.append(np.full(count, MIRROR)), param.append(np.full(count, float(m.reflection)))
@@ -152,7 +181,11 @@ class Triangles:
         self.emission = np.concatenate(emission)
         self.colors = np.concatenate(colors)
         self.uvs = np.concatenate(uvs)
-        self.texture = np.concatenate(texture)
+        self.maps = {role: np.concatenate(slots) for role, slots in maps.items()}
+        self.opacity, self.cover, self.cutoff = np.concatenate(opacity), np.concatenate(cover), np.concatenate(cutoff)
+        self.cover[(self.cover == COVER_BLEND) & (self.opacity >= 1.0) & (self.maps["alpha"] < 0)
+                   & (self.maps["base"] < 0) & np.isnan(self.colors[:, 0, 0])] = COVER_OPAQUE
+        self.has_cover = bool(np.any(self.cover != COVER_OPAQUE))
         self.relief = np.concatenate(relief)       # 2 x texture + (0 normal map, 1 bump map), or -1
         self.tangents = np.concatenate(tangents)
         self.relief_k = np.concatenate(relief_k)
@@ -180,31 +213,77 @@ class Triangles:
         self._scene = rtcs.EmbreeScene()
         self._mesh = TriangleMesh(self._scene, self.verts.astype(np.float32))
 
+    def texels(self, role, prim, w0, w1, w2):
+        """``(k, 4)`` RGBA of the ``role`` map (a key of ``MAPS``) at hits (triangle,
+        barycentric weights), bilinear with its wrap, offset and scale; 1 where there is none."""
+        out = np.ones((len(prim), 4))
+        slots = self.maps[role][prim]
+        for k in np.unique(slots[slots >= 0]):
+            sel = np.flatnonzero(slots == k)
+            uv = self.uvs[prim[sel]]
+            out[sel] = self.textures[k].at(uv[:, 0] * w0[sel, None] + uv[:, 1] * w1[sel, None]
+                                           + uv[:, 2] * w2[sel, None])
+        return out
+
+    def _vertex_colors(self, prim, w0, w1, w2):
+        """``(rows with vertex colours, their (k, 4) colours)`` at hits."""
+        vc = self.colors[prim]
+        has = np.flatnonzero(~np.isnan(vc[:, 0, 0]))
+        vc = vc[has]
+        return has, vc[:, 0] * w0[has, None] + vc[:, 1] * w1[has, None] + vc[:, 2] * w2[has, None]
+
     def surface_albedo(self, prim, w0, w1, w2):
         """The diffuse albedo at hits (triangle, barycentric weights): the material's, or the
         vertex colours', times the diffuse texture (bilinear, its wrap, offset and scale)."""
         albedo = self.albedo[prim].copy()
-        vc = self.colors[prim]
-        has = ~np.isnan(vc[:, 0, 0])
-        if np.any(has):
-            albedo[has] = (vc[has, 0] * w0[has, None] + vc[has, 1] * w1[has, None] + vc[has, 2] * w2[has, None])
-        tex = self.texture[prim]
-        for k, (img, wrap_s, wrap_t, offset, scale) in enumerate(self.textures):
-            sel = np.flatnonzero(tex == k)
-            if len(sel) == 0:
-                continue
-            uv = self.uvs[prim[sel]]
-            st = uv[:, 0] * w0[sel, None] + uv[:, 1] * w1[sel, None] + uv[:, 2] * w2[sel, None]
-            st = st * scale + offset
-            albedo[sel] *= _bilinear(img, st[:, 0], st[:, 1], wrap_s, wrap_t)
+        has, vc = self._vertex_colors(prim, w0, w1, w2)
+        albedo[has] = vc[:, :3]
+        if len(self.textures):
+            albedo *= self.texels("base", prim, w0, w1, w2)[:, :3]
         return albedo
+
+    def emitted(self, prim, w0, w1, w2):
+        """The radiance given off at hits: ``emission`` times the emission texture, or an unlit
+        surface's colour (its albedo)."""
+        le = self.emission[prim].copy()
+        if len(self.textures):
+            le *= self.texels("emission", prim, w0, w1, w2)[:, :3]
+        unlit = np.flatnonzero(self.kind[prim] == UNLIT)
+        if len(unlit):
+            le[unlit] = self.surface_albedo(prim[unlit], w0[unlit], w1[unlit], w2[unlit])
+        return le
+
+    def roughness_metallic(self, prim, w0, w1, w2):
+        """``(k, 2)`` roughness and metallic at hits: the material's, times the G and B of its
+        metallic-roughness texture (glTF's channels), as the rasterizer's per-pixel stage has them."""
+        from ..core import brdf
+        rm = self.params[self.mat[prim]][:, [brdf.P_ROUGHNESS, brdf.P_METALLIC]]
+        if len(self.textures):
+            rm *= self.texels("metallic_roughness", prim, w0, w1, w2)[:, 1:3]
+        return rm
+
+    def coverage(self, prim, w0, w1, w2):
+        """The alpha at hits, as the rasterizer has it: the material's ``diffuse`` alpha times
+        ``alpha``, the vertex colours' alpha, the diffuse texture's and the alpha texture's (its
+        alpha, or its luminance where it has no alpha channel)."""
+        a = self.opacity[prim].copy()
+        has, vc = self._vertex_colors(prim, w0, w1, w2)
+        a[has] *= vc[:, 3]
+        if len(self.textures):
+            a *= self.texels("base", prim, w0, w1, w2)[:, 3]
+            slots = self.maps["alpha"][prim]
+            if np.any(slots >= 0):
+                t = self.texels("alpha", prim, w0, w1, w2)
+                own = np.array([m.has_alpha for m in self.textures])[np.maximum(slots, 0)]
+                a *= np.where(slots < 0, 1.0, np.where(own, t[:, 3], t[:, :3].mean(1)))
+        return a
 
     def bent_normals(self, prim, w0, w1, w2, n):
         """The shading normals ``n`` bent by the normal or bump maps at hits (the rasterizer's
         ``_bent_normal``: the map's xy scaled by ``normal_scale``; a bump map's height change
         over one texel, ``bump_scale`` x 0.02 high)."""
         relief = self.relief[prim]
-        for k, (img, wrap_s, wrap_t, offset, scale) in enumerate(self.textures):
+        for k, relief_map in enumerate(self.textures):
             for bump in (0, 1):
                 sel = np.flatnonzero(relief == 2 * k + bump)
                 if len(sel) == 0:
@@ -220,18 +299,13 @@ class Triangles:
                 bt = np.cross(nn, t) * np.where(tan[:, 0, 3] < 0, -1.0, 1.0)[:, None]
                 kk = self.relief_k[q][:, None]
                 if not bump:
-                    texel = _bilinear(img, *(st * scale + offset).T, wrap_s, wrap_t)
-                    m = 2.0 * texel - 1.0
+                    m = 2.0 * relief_map.at(st) - 1.0
                     bent = t * (m[:, 0:1] * kk) + bt * (m[:, 1:2] * kk) + nn * m[:, 2:3]
                 else:
-                    h, w = img.shape[:2]
-
-                    def height(s_, t_):
-                        return _bilinear(img, s_ * scale[0] + offset[0], t_ * scale[1] + offset[1], wrap_s,
-                                         wrap_t).mean(1)
-                    h0 = height(st[:, 0], st[:, 1])
-                    ds = (height(st[:, 0] + 1.0 / w, st[:, 1]) - h0) * w
-                    dt = (height(st[:, 0], st[:, 1] + 1.0 / h) - h0) * h
+                    h, w = relief_map.image.shape[:2]
+                    h0 = relief_map.at(st)[:, :3].mean(1)
+                    ds = (relief_map.at(st + [1.0 / w, 0.0])[:, :3].mean(1) - h0) * w
+                    dt = (relief_map.at(st + [0.0, 1.0 / h])[:, :3].mean(1) - h0) * h
                     bent = nn - kk * (ds[:, None] * t + dt[:, None] * bt)
                 n[sel] = bent / np.maximum(np.linalg.norm(bent, axis=1, keepdims=True), 1e-30)
         return n
@@ -243,31 +317,106 @@ class Triangles:
                               output=1)
         return out["primID"].astype(np.int64), out["tfar"].astype(np.float64), out["u"], out["v"]
 
-    def occluded(self, origins, dirs, dist):
+    def hits(self, origins, dirs, rng, limit=None):
+        """:meth:`intersect`, through the surfaces alpha lets light pass: a ``mask``
+        material's where its alpha is under the cutoff, a ``blend`` one's with probability
+        1 - alpha (the stochastic form of the rasterizer's blend: the surface in front with
+        weight alpha, what lies behind with the rest). Rays stop at ``limit`` if given."""
+        prim, t, bu, bv = self.intersect(origins, dirs)
+        if not self.has_cover:
+            return prim, t, bu, bv
+        t = t.copy()
+        eps = EPSILON * self.size
+        todo = np.flatnonzero(prim >= 0)
+        for _ in range(MAX_LAYERS):
+            todo = todo[self.cover[prim[todo]] != COVER_OPAQUE]
+            if limit is not None:
+                todo = todo[t[todo] < limit[todo]]
+            if len(todo) == 0:
+                break
+            q, b1, b2 = prim[todo], bu[todo].astype(np.float64), bv[todo].astype(np.float64)
+            a = self.coverage(q, 1.0 - b1 - b2, b1, b2)
+            passes = np.where(self.cover[q] == COVER_MASK, a < self.cutoff[q], rng.random(len(todo)) >= a)
+            todo = todo[passes]
+            if len(todo) == 0:
+                break
+            start = t[todo] + eps
+            p2, t2, u2, v2 = self.intersect(origins[todo] + dirs[todo] * start[:, None], dirs[todo])
+            prim[todo], bu[todo], bv[todo] = p2, u2, v2
+            t[todo] = np.where(p2 >= 0, start + t2, np.inf)
+            todo = todo[p2 >= 0]
+        return prim, t, bu, bv
+
+    def occluded(self, origins, dirs, dist, rng):
         """Whether something lies between each origin and ``dist`` along its direction."""
-        prim, t, _, _ = self.intersect(origins, dirs)
+        prim, t, _, _ = self.hits(origins, dirs, rng, dist)
         return (prim >= 0) & (t < dist)
 
 
+def _rgba(image):
+    """A texture's ``(h, w, 1 to 4)`` uint8 image as ``(h, w, 4)`` float32 RGBA in [0, 1]
+    (luminance stands for RGB, and alpha is 1 where the image has none)."""
+    img = image.astype(np.float32) / np.float32(255.0)
+    c = img.shape[2]
+    rgb = np.repeat(img[..., :1], 3, axis=2) if c < 3 else img[..., :3]
+    alpha = img[..., c - 1:c] if c in (2, 4) else np.ones_like(img[..., :1])
+    return np.ascontiguousarray(np.concatenate([rgb, alpha], axis=2))
+
+
+class _Map:
+    """A texture as the tracer samples it: level 0, bilinear, with its wrap modes, border
+    colour, offset and scale (no mipmaps: a pixel's many samples average its footprint)."""
+
+    def __init__(self, texture):
+        self.image = _rgba(texture.image)
+        self.wrap = texture.wrap
+        self.border = np.asarray(texture.border_color, np.float64)
+        self.offset, self.scale = np.asarray(texture.offset, np.float64), np.asarray(texture.scale, np.float64)
+        self.has_alpha = texture.image.shape[2] in (2, 4)
+
+    def at(self, st):
+        """``(k, 4)`` RGBA at texture coordinates ``st (k, 2)`` ((0, 0) the image's lower left)."""
+        st = st * self.scale + self.offset
+        return _bilinear(self.image, st[:, 0], st[:, 1], self.wrap[0], self.wrap[1], self.border)
+
+
 def _wrap(i, n, mode):
-    if mode in ("clamp", "clamp_to_edge", "clamp_to_border"):
-        return np.clip(i, 0, n - 1)
+    """Texel indices ``i`` wrapped into [0, n), and where a border mode puts them on the
+    border (None for the other modes)."""
+    if mode in ("clamp", "clamp_to_border"):
+        return np.clip(i, 0, n - 1), (i < 0) | (i >= n)
+    if mode == "clamp_to_edge":
+        return np.clip(i, 0, n - 1), None
     if mode == "mirrored_repeat":
         i = np.mod(i, 2 * n)
-        return np.where(i < n, i, 2 * n - 1 - i)
-    return np.mod(i, n)
+        return np.where(i < n, i, 2 * n - 1 - i), None
+    return np.mod(i, n), None
 
 
-def _bilinear(img, s, t, wrap_s, wrap_t):
-    """Texels at (s, t) ((0, 0) the lower left corner; ``img`` top row first), bilinear."""
+def _bilinear(img, s, t, wrap_s, wrap_t, border):
+    """Texels at (s, t) ((0, 0) the lower left corner; ``img`` top row first), bilinear, as
+    GL filters level 0 with GL_LINEAR: GL_CLAMP clamps the coordinates to [0, 1] and then
+    mixes in the border colour, as GL_CLAMP_TO_BORDER does past them."""
     h, w, _ = img.shape
+    if wrap_s == "clamp":
+        s = np.clip(s, 0.0, 1.0)
+    if wrap_t == "clamp":
+        t = np.clip(t, 0.0, 1.0)
     x, y = s * w - 0.5, (1.0 - t) * h - 0.5
     x0, y0 = np.floor(x), np.floor(y)
     fx, fy = (x - x0)[:, None], (y - y0)[:, None]
     x0, y0 = x0.astype(np.int64), y0.astype(np.int64)
-    xa, xb = _wrap(x0, w, wrap_s), _wrap(x0 + 1, w, wrap_s)
-    ya, yb = _wrap(y0, h, wrap_t), _wrap(y0 + 1, h, wrap_t)
-    return ((img[ya, xa] * (1 - fx) + img[ya, xb] * fx) * (1 - fy) + (img[yb, xa] * (1 - fx) + img[yb, xb] * fx) * fy)
+    (xa, oa), (xb, ob) = _wrap(x0, w, wrap_s), _wrap(x0 + 1, w, wrap_s)
+    (ya, pa), (yb, pb) = _wrap(y0, h, wrap_t), _wrap(y0 + 1, h, wrap_t)
+
+    def texel(yy, py, xx, ox):
+        v = img[yy, xx]
+        out = [m for m in (py, ox) if m is not None]
+        if out:
+            v = np.where((out[0] | out[-1])[:, None], border, v)
+        return v
+    return ((texel(ya, pa, xa, oa) * (1 - fx) + texel(ya, pa, xb, ob) * fx) * (1 - fy)
+            + (texel(yb, pb, xa, oa) * (1 - fx) + texel(yb, pb, xb, ob) * fx) * fy)
 
 
 def _lights(scene, camera):
@@ -381,7 +530,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
     for depth in range(max_depth + 1):
         if len(alive) == 0:
             break
-        prim, t, bu, bv = tri.intersect(o, d)
+        prim, t, bu, bv = tri.hits(o, d, rng)
         hit = prim >= 0
         if depth == 0 and background is not None and not (env is not None and env_background):
             radiance[alive[~hit]] += background
@@ -402,9 +551,12 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         if tri.has_relief:
             sn = tri.bent_normals(prim, w0, bu.astype(np.float64), bv.astype(np.float64), sn)
         n = oriented(sn, gn, front)
+        w1, w2 = bu.astype(np.float64), bv.astype(np.float64)
         # emitted light reached by a BSDF sample (or seen directly), MIS against light sampling
-        le = tri.emission[prim] * front[:, None]
-        if tri.emitter_total > 0 and np.any(le):
+        # (an unlit surface, seen from both sides and not picked by light sampling, has light pdf 0:
+        # weight 1)
+        le = tri.emitted(prim, w0, w1, w2) * (front | (tri.kind[prim] == UNLIT))[:, None]
+        if np.any(le):
             cos_l = np.abs(np.einsum("ij,ij->i", gn, d))
             with np.errstate(divide="ignore", invalid="ignore"):
                 light_pdf = tri.emitter_prob[prim] / tri.area[prim] * t * t / np.maximum(cos_l, 1e-12)
@@ -413,14 +565,22 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         guide = depth == 0 and aux is not None
         if depth == max_depth and not guide:
             break
-        albedo = tri.surface_albedo(prim, w0, bu.astype(np.float64), bv.astype(np.float64))
+        albedo = tri.surface_albedo(prim, w0, w1, w2)
         if guide:
             aux[0][alive], aux[1][alive] = albedo, n
         if depth == max_depth:
             break
+        kind = tri.kind[prim]
+        if np.any(kind == UNLIT):           # it reflects nothing: the path ends there
+            keep = kind != UNLIT
+            alive, d, prim, t, kind, throughput, bsdf_pdf = (alive[keep], d[keep], prim[keep], t[keep], kind[keep],
+                                                             throughput[keep], bsdf_pdf[keep])
+            p, front, gn, n, w0, w1, w2, albedo = (p[keep], front[keep], gn[keep], n[keep], w0[keep], w1[keep],
+                                                   w2[keep], albedo[keep])
+            if len(alive) == 0:
+                break
         # specular surfaces: a mirror coat reflects with Schlick's F (else the diffuse lobe
         # below it goes on as below); glass reflects with the dielectric's Fresnel F or refracts
-        kind = tri.kind[prim]
         choice = rng.random(len(alive))
         cos_o = np.clip(-np.einsum("ij,ij->i", n, d), 0.0, 1.0)
         mirror = np.zeros(len(alive), bool)
@@ -437,21 +597,24 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
                                                     glass[spec_idx], tri.param[prim[spec_idx]],
                                                     albedo[spec_idx], choice[spec_idx], eps, front[spec_idx])
         # the rest: the Lambertian (and GGX) lobes, with next-event estimation
-        lobes = Lobes(n, -d, albedo, tri.mat[prim], tri.params)
+        lobes = Lobes(n, -d, albedo, tri.mat[prim], tri.params, tri.roughness_metallic(prim, w0, w1, w2))
         start = p + gn * eps
         # next-event estimation: one emissive triangle, and every point and directional light
         if tri.emitter_total > 0:
-            e, l, dist, cos_s, cos_q, ok = emitter_samples(rng.random((len(alive), 3)), tri.emitter_cdf, tri.emitters,
-                                                           tri.verts, tri.face_normal, start, n, gn, eps)
+            e, bary, l, dist, cos_s, cos_q, ok = emitter_samples(rng.random((len(alive), 3)), tri.emitter_cdf,
+                                                                 tri.emitters, tri.verts, tri.face_normal, start, n,
+                                                                 gn, eps)
             ok &= ~specular
             if np.any(ok):
                 idx = np.flatnonzero(ok)
-                blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps)
+                blocked = tri.occluded(start[idx], l[idx], dist[idx] * (1 - 1e-6) - eps, rng)
                 idx = idx[~blocked]
                 lp = tri.emitter_prob[e[idx]] / tri.area[e[idx]] * dist[idx] ** 2 / cos_q[idx]
                 fcos, bp = lobes.eval(idx, l[idx])
                 w = _power(lp, bp)
-                radiance[alive[idx]] += throughput[idx] * fcos * tri.emission[e[idx]] * (w / lp)[:, None]
+                b1, b2 = bary[idx, 0], bary[idx, 1]
+                le = tri.emitted(e[idx], 1.0 - b1 - b2, b1, b2)
+                radiance[alive[idx]] += throughput[idx] * fcos * le * (w / lp)[:, None]
         for pos, power, att, spot in points:
             to = pos - start
             dist = np.linalg.norm(to, axis=1)
@@ -464,7 +627,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
                 cone = np.where(c >= cos_cutoff, np.maximum(c, 0.0) ** exponent, 0.0)
             idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular & (cone > 0))
             if len(idx):
-                idx = idx[~tri.occluded(start[idx], l[idx], dist[idx])]
+                idx = idx[~tri.occluded(start[idx], l[idx], dist[idx], rng)]
                 falloff = cone[idx] / (att[0] + att[1] * dist[idx] + att[2] * dist[idx] ** 2)
                 fcos, _ = lobes.eval(idx, l[idx])
                 radiance[alive[idx]] += throughput[idx] * fcos * power * falloff[:, None]
@@ -473,7 +636,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
             idx = np.flatnonzero((cos_s > 0) & (gn @ towards > 0) & ~specular)
             if len(idx):
                 l = np.broadcast_to(towards, (len(idx), 3))
-                idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf))]
+                idx = idx[~tri.occluded(start[idx], l, np.full(len(idx), np.inf), rng)]
                 fcos, _ = lobes.eval(idx, l[:len(idx)])
                 radiance[alive[idx]] += throughput[idx] * fcos * power
         if env is not None:
@@ -481,7 +644,7 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
             cos_s = np.einsum("ij,ij->i", n, l)
             idx = np.flatnonzero((cos_s > 0) & (np.einsum("ij,ij->i", gn, l) > 0) & ~specular & (lp > 0))
             if len(idx):
-                idx = idx[~tri.occluded(start[idx], l[idx], np.full(len(idx), np.inf))]
+                idx = idx[~tri.occluded(start[idx], l[idx], np.full(len(idx), np.inf), rng)]
                 fcos, bp = lobes.eval(idx, l[idx])
                 w = _power(lp[idx], bp)
                 radiance[alive[idx]] += throughput[idx] * fcos * env.radiance(l[idx]) * (w / lp[idx])[:, None]
@@ -548,8 +711,9 @@ class Tracer:
             env = env if env.power > 0 else None
         self.env = env
         if self.triangles.untraceable:
-            warnings.warn(f"the path tracer traces {', '.join(sorted(self.triangles.untraceable))} as Lambert: an "
-                          "expressive model is no reflectance for light to be transported by", UserWarning)
+            warnings.warn(f"the path tracer traces {'; '.join(sorted(self.triangles.untraceable))}: an expressive "
+                          "model is no reflectance for light to be transported by, and a shader runs only in the "
+                          "rasterizer", UserWarning)
 
     def render(self, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None, guides=None):
         """``(H, W, 3)`` float64 linear radiance, top row first (see :func:`render_path`).

@@ -45,8 +45,9 @@ def _lum(r, g, b):
 
 
 @njit(cache=True)
-def lobe(p, br, bg, bb):
-    """``(kind, exponent or alpha, p_glossy)`` of a material row and base colour."""
+def lobe(p, br, bg, bb, rough, metal):
+    """``(kind, exponent or alpha, p_glossy)`` of a material row, base colour, roughness and
+    metallic (the row's, or scaled by a metallic-roughness texture at the hit)."""
     model = int(p[brdf.P_MODEL])
     spec = _lum(p[brdf.P_SPEC_R], p[brdf.P_SPEC_G], p[brdf.P_SPEC_B])
     base = _lum(br, bg, bb)
@@ -56,12 +57,12 @@ def lobe(p, br, bg, bb):
     if model == brdf.MODEL_COOK_TORRANCE:
         kind = LOBE_GGX if int(p[brdf.P_DISTRIBUTION]) == brdf.DIST_GGX else LOBE_BECKMANN
         diffuse = _lum((1.0 - p[brdf.P_SPEC_R]) * br, (1.0 - p[brdf.P_SPEC_G]) * bg, (1.0 - p[brdf.P_SPEC_B]) * bb)
-        return kind, max(p[brdf.P_ROUGHNESS], 1e-3), spec / (diffuse + spec) if spec > 0.0 else 0.0
+        return kind, max(rough, 1e-3), spec / (diffuse + spec) if spec > 0.0 else 0.0
     if model == brdf.MODEL_GLTF:
-        m = p[brdf.P_METALLIC]
+        m = metal
         f0 = 0.04 * (1.0 - m) + base * m
         # Fresnel brightens the glossy lobe towards grazing: give it at least a quarter
-        return LOBE_GGX, max(p[brdf.P_ROUGHNESS], 1e-3) ** 2, max(f0 / (base * (1.0 - m) + f0), 0.25)
+        return LOBE_GGX, max(rough, 1e-3) ** 2, max(f0 / (base * (1.0 - m) + f0), 0.25)
     return LOBE_NONE, 0.0, 0.0
 
 
@@ -164,38 +165,37 @@ def _sample_lobe(kind, e, nx, ny, nz, ox, oy, oz, u0, u1):
 
 
 @njit(cache=True)
-def _eval_one(p, nx, ny, nz, ox, oy, oz, ix, iy, iz, br, bg, bb):
+def _eval_one(p, nx, ny, nz, ox, oy, oz, ix, iy, iz, br, bg, bb, rough, metal):
     """``(f cos r, g, b, pdf)`` of one hit towards ``wi``."""
-    kind, e, pg = lobe(p, br, bg, bb)
+    kind, e, pg = lobe(p, br, bg, bb, rough, metal)
     cos_i = nx * ix + ny * iy + nz * iz
     pdf = (1.0 - pg) * max(cos_i, 0.0) / math.pi
     if pg > 0.0:
         pdf += pg * lobe_pdf(kind, e, nx, ny, nz, ox, oy, oz, ix, iy, iz)
     if cos_i <= 0.0:
         return 0.0, 0.0, 0.0, pdf
-    dr, dg, db, sr, sg, sb = brdf.shade(nx, ny, nz, ix, iy, iz, ox, oy, oz, p, br, bg, bb,
-                                        p[brdf.P_ROUGHNESS], p[brdf.P_METALLIC])
+    dr, dg, db, sr, sg, sb = brdf.shade(nx, ny, nz, ix, iy, iz, ox, oy, oz, p, br, bg, bb, rough, metal)
     return (dr + sr) / math.pi, (dg + sg) / math.pi, (db + sb) / math.pi, pdf
 
 
 @njit(cache=True)
-def evaluate(n, wo, wi, mat, params, base, fcos, pdf):
+def evaluate(n, wo, wi, mat, params, base, rm, fcos, pdf):
     """``fcos (k, 3)`` and ``pdf (k,)`` of hits towards unit directions ``wi (k, 3)``."""
     for i in range(len(n)):
         r, g, b, q = _eval_one(params[mat[i]], n[i, 0], n[i, 1], n[i, 2], wo[i, 0], wo[i, 1], wo[i, 2],
-                               wi[i, 0], wi[i, 1], wi[i, 2], base[i, 0], base[i, 1], base[i, 2])
+                               wi[i, 0], wi[i, 1], wi[i, 2], base[i, 0], base[i, 1], base[i, 2], rm[i, 0], rm[i, 1])
         fcos[i, 0], fcos[i, 1], fcos[i, 2], pdf[i] = r, g, b, q
 
 
 @njit(cache=True)
-def sample(n, wo, u, mat, params, base, wi, weight, pdf):
+def sample(n, wo, u, mat, params, base, rm, wi, weight, pdf):
     """Directions ``wi (k, 3)`` for uniform ``u (k, 3)``, their weight ``f cos / pdf`` and pdf.
     A sample below the surface has weight 0; a lost one (see :func:`_sample_lobe`) pdf 0 too."""
     for i in range(len(n)):
         p = params[mat[i]]
         nx, ny, nz, ox, oy, oz = n[i, 0], n[i, 1], n[i, 2], wo[i, 0], wo[i, 1], wo[i, 2]
         br, bg, bb = base[i, 0], base[i, 1], base[i, 2]
-        kind, e, pg = lobe(p, br, bg, bb)
+        kind, e, pg = lobe(p, br, bg, bb, rm[i, 0], rm[i, 1])
         if u[i, 2] < pg:
             ix, iy, iz, found = _sample_lobe(kind, e, nx, ny, nz, ox, oy, oz, u[i, 0], u[i, 1])
             if not found:
@@ -206,7 +206,7 @@ def sample(n, wo, u, mat, params, base, wi, weight, pdf):
             ix, iy, iz = _about(nx, ny, nz, math.sqrt(max(0.0, 1.0 - u[i, 0])), TWO_PI * u[i, 1])
         norm = math.sqrt(ix * ix + iy * iy + iz * iz)
         ix, iy, iz = ix / norm, iy / norm, iz / norm
-        r, g, b, q = _eval_one(p, nx, ny, nz, ox, oy, oz, ix, iy, iz, br, bg, bb)
+        r, g, b, q = _eval_one(p, nx, ny, nz, ox, oy, oz, ix, iy, iz, br, bg, bb, rm[i, 0], rm[i, 1])
         wi[i, 0], wi[i, 1], wi[i, 2] = ix, iy, iz
         ok = q > 0.0 and nx * ix + ny * iy + nz * iz > 0.0
         weight[i, 0], weight[i, 1], weight[i, 2] = (r / q, g / q, b / q) if ok else (0.0, 0.0, 0.0)
@@ -222,26 +222,30 @@ def _kernel_input(a, dtype):
 
 class Lobes:
     """The non-delta BSDF at a batch of hits (see the module): ``n`` shading normals, ``wo``
-    towards the viewer, ``base`` colours, ``mat`` rows of ``params``."""
+    towards the viewer, ``base`` colours, ``mat`` rows of ``params``; ``rm`` each hit's
+    roughness and metallic (by default its row's)."""
 
-    def __init__(self, n, wo, base, mat, params):
+    def __init__(self, n, wo, base, mat, params, rm=None):
         self.n, self.wo = _kernel_input(n, np.float64), _kernel_input(wo, np.float64)
         self.base = _kernel_input(base, np.float64)
         self.mat = _kernel_input(mat, np.int64)
         self.params = _kernel_input(params, np.float64)
+        if rm is None:
+            rm = self.params[self.mat][:, [brdf.P_ROUGHNESS, brdf.P_METALLIC]]
+        self.rm = _kernel_input(rm, np.float64)
 
     def eval(self, idx, wi):
         """``(f cos (k, 3), pdf (k,))`` at hits ``idx`` towards unit directions ``wi (k, 3)``."""
         k = len(idx)
         fcos, pdf = np.empty((k, 3)), np.empty(k)
         evaluate(self.n[idx], self.wo[idx], _kernel_input(wi, np.float64), self.mat[idx], self.params,
-                 self.base[idx], fcos, pdf)
+                 self.base[idx], self.rm[idx], fcos, pdf)
         return fcos, pdf
 
     def sample(self, u):
         """``(wi, weight, pdf)`` of one sample per hit, for uniform ``u (N, 3)``."""
         k = len(self.n)
         wi, weight, pdf = np.empty((k, 3)), np.empty((k, 3)), np.empty(k)
-        sample(self.n, self.wo, _kernel_input(u, np.float64), self.mat, self.params, self.base, wi, weight,
-               pdf)
+        sample(self.n, self.wo, _kernel_input(u, np.float64), self.mat, self.params, self.base, self.rm,
+               wi, weight, pdf)
         return wi, weight, pdf

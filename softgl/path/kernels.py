@@ -55,11 +55,12 @@ def oriented(sn, gn, front):
 @njit(cache=True)
 def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
     """A point on one emissive triangle per hit, picked by ``cdf`` (area x luminance) with
-    ``u[:, 0]`` and uniform on it with ``u[:, 1:]``: the triangle, the unit direction to the
-    point, its distance, the cosines at the hit (shading normal) and at the emitter, and
+    ``u[:, 0]`` and uniform on it with ``u[:, 1:]``: the triangle, the point's barycentric
+    weights ``(b1, b2)``, the unit direction to the point, its distance, the cosines at the hit (shading normal) and at the emitter, and
     whether the sample can light the hit (both facing, above the geometric surface)."""
     k = len(u)
     e = np.empty(k, np.int64)
+    bary = np.empty((k, 2))
     l, dist, cos_s, cos_q = np.empty((k, 3)), np.empty(k), np.empty(k), np.empty(k)
     ok = np.empty(k, np.bool_)
     total = cdf[-1]
@@ -70,6 +71,7 @@ def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
         su = math.sqrt(u[i, 1])
         b0, b1 = 1.0 - su, u[i, 2] * su
         b2 = 1.0 - b0 - b1
+        bary[i, 0], bary[i, 1] = b1, b2
         r = 0.0
         for c in range(3):
             l[i, c] = verts[f, 0, c] * b0 + verts[f, 1, c] * b1 + verts[f, 2, c] * b2 - start[i, c]
@@ -83,7 +85,7 @@ def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
         cos_q[i] = -(face_normal[f, 0] * l[i, 0] + face_normal[f, 1] * l[i, 1] + face_normal[f, 2] * l[i, 2])
         above = gn[i, 0] * l[i, 0] + gn[i, 1] * l[i, 1] + gn[i, 2] * l[i, 2] > 0.0
         ok[i] = cos_s[i] > 0.0 and cos_q[i] > 0.0 and r > eps and above
-    return e, l, dist, cos_s, cos_q, ok
+    return e, bary, l, dist, cos_s, cos_q, ok
 
 
 @njit(cache=True)
