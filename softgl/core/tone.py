@@ -87,3 +87,20 @@ def display_bytes(radiance, exposure, curve, srgb):
             for k in range(3):
                 out[y, x, k] = to_unorm8(display(radiance[y, x, k], exposure, curve, srgb))
     return out
+
+
+def undisplayed(color, exposure, curve, srgb):
+    """The linear radiance :func:`display` shows as ``color`` (RGB in [0, 1]): a colour given
+    for the display, such as a background the rasterizer clears to, as a path tracer's
+    radiance. Where the tone curve never reaches a channel's value (Reinhard's 1), the
+    radiance that shows 254.75/255."""
+    c = np.clip(np.asarray(color, np.float64), 0.0, 1.0)
+    if srgb:
+        c = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    if curve == TONE_REINHARD:
+        c = np.minimum(c, 254.75 / 255.0)
+        c = c / (1.0 - c)
+    elif curve == TONE_ACES:          # the positive root of Narkowicz's fit solved for its input
+        a, b = 2.51 - 2.43 * c, 0.03 - 0.59 * c
+        c = (-b + np.sqrt(b * b + 4.0 * a * 0.14 * c)) / (2.0 * a)
+    return c / exposure

@@ -730,8 +730,12 @@ class Tracer:
         if scene.lights and unlit and not points and not dirs:
             warnings.warn("the scene has no light the path tracer traces (ambient light is not): "
                           "nothing is lit, only the background shows", UserWarning)
-        # the background colour where camera rays miss (it lights nothing: the environment does)
-        background = np.asarray(scene.background[:3], np.float64)
+        # the background colour where camera rays miss (it lights nothing: the environment does),
+        # as the radiance the scene's display shows as that colour: the rasterizer clears to it
+        # and leaves it unencoded
+        from ..core.tone import TONE_NAMES, undisplayed
+        background = undisplayed(scene.background[:3], float(scene.exposure), TONE_NAMES.index(scene.tone_mapping),
+                                 scene.encodes_srgb())
         if scene.environment is not None and scene.environment.background and env is None:
             background = np.zeros(3)            # an environment of no light, shown: black
         py, px = np.mgrid[0:height, 0:width]

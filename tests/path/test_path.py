@@ -264,3 +264,19 @@ def test_a_rough_metal_sphere_matches_mitsuba():
     def rough(folder, *args):
         return cornell.mitsuba_scene(folder, *args, spheres="rough")
     cornell.assert_matches("path_rough_vs_mitsuba", ours, cornell.mitsuba_render(rough, w, h, spp, depth))
+
+
+@pytest.mark.parametrize("tone, exposure", [("clamp", 1.0), ("aces", 2.0), ("reinhard", 0.5)])
+def test_the_background_shows_as_the_rasterizer_shows_it(tone, exposure):
+    """The background is a colour for the display: the rasterizer clears to it, unencoded,
+    whatever the scene's sRGB, exposure and tone curve. The tracer's pixels that see only
+    the background show the same bytes."""
+    s = Scene(background=(0.1, 0.35, 0.9, 1.0))
+    s.tone_mapping, s.exposure = tone, exposure
+    s.add(Mesh.sphere(0.5, 16, 8, material=Material(diffuse=(0.8, 0.8, 0.8), model="gltf_pbr")))
+    assert s.encodes_srgb()
+    raster = render(s, 24, 16).color
+    traced = render(s, 24, 16, integrator="path", spp=4, max_depth=2).color
+    corner = (slice(0, 3), slice(0, 3))
+    assert (raster[corner][..., :3] == (26, 89, 230)).all()
+    assert np.array_equal(traced[corner], raster[corner])
