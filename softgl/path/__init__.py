@@ -194,6 +194,8 @@ class Triangles:
         self.param = np.concatenate(param)
         self.mat = np.concatenate(mat).astype(np.int64)
         self.params = np.array(self.params, np.float64)
+        self.rm = self.params[self.mat][:, [brdf.P_ROUGHNESS, brdf.P_METALLIC]]     # per triangle
+        self.has_colors = bool(not np.all(np.isnan(self.colors[:, 0, 0])))
         e1, e2 = self.verts[:, 1] - self.verts[:, 0], self.verts[:, 2] - self.verts[:, 0]
         cross = np.cross(e1, e2)
         self.area = 0.5 * np.linalg.norm(cross, axis=1)
@@ -227,9 +229,10 @@ class Triangles:
 
     def _vertex_colors(self, prim, w0, w1, w2):
         """``(rows with vertex colours, their (k, 4) colours)`` at hits."""
-        vc = self.colors[prim]
-        has = np.flatnonzero(~np.isnan(vc[:, 0, 0]))
-        vc = vc[has]
+        if not self.has_colors:
+            return np.empty(0, np.int64), np.empty((0, 4))
+        has = np.flatnonzero(~np.isnan(self.colors[prim, 0, 0]))
+        vc = self.colors[prim[has]]
         return has, vc[:, 0] * w0[has, None] + vc[:, 1] * w1[has, None] + vc[:, 2] * w2[has, None]
 
     def surface_albedo(self, prim, w0, w1, w2):
@@ -256,8 +259,7 @@ class Triangles:
     def roughness_metallic(self, prim, w0, w1, w2):
         """``(k, 2)`` roughness and metallic at hits: the material's, times the G and B of its
         metallic-roughness texture (glTF's channels), as the rasterizer's per-pixel stage has them."""
-        from ..core import brdf
-        rm = self.params[self.mat[prim]][:, [brdf.P_ROUGHNESS, brdf.P_METALLIC]]
+        rm = self.rm[prim]
         if len(self.textures):
             rm *= self.texels("metallic_roughness", prim, w0, w1, w2)[:, 1:3]
         return rm
