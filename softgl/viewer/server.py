@@ -684,7 +684,17 @@ def start(app, host="127.0.0.1", port=0, allow_remote=False, allow_hosts=(), max
 
 def serve(app, host="127.0.0.1", port=8765, open_browser=True, allow_remote=False, allow_hosts=()):
     """Serve ``app`` until interrupted, printing the page's address."""
-    server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
+    import errno
+    try:
+        server = Server((host, port), make_handler(app), allow_remote, allow_hosts)
+    except OSError as e:
+        if e.errno == errno.EADDRINUSE:
+            raise OSError(f"port {port} on {host or 'every address'} is in use by another program "
+                          "(--port to choose another, --port 0 for any free one)") from None
+        if e.errno == errno.EACCES:
+            raise OSError(f"port {port} on {host or 'every address'} is not open to this user "
+                          "(ports below 1024 need privileges; --port to choose another)") from None
+        raise
     shown = "127.0.0.1" if is_loopback(host) or host in WILDCARDS else server._name(host)
     url = f"http://{shown}:{server.server_address[1]}/"
     if not is_loopback(host):

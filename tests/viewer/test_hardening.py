@@ -289,3 +289,14 @@ def test_shader_json_says_when_nothing_is_watched(app):
     finally:
         server.shutdown()
         server.server_close()
+
+
+def test_a_port_in_use_is_one_line_naming_it(capsys):
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        assert main(["view", data_path("brick_cube.obj"), "--port", str(port), "--no-browser"]) == 2
+    err = capsys.readouterr().err
+    assert err == (f"softgl view: error: port {port} on 127.0.0.1 is in use by another program "
+                   "(--port to choose another, --port 0 for any free one)\n")
