@@ -109,9 +109,13 @@ class Triangles:
                 self.textures.append(_Map(tex))
             return seen[id(tex)]
 
+        self.left_out = 0           # meshes of points: no surface for a ray to meet
         for node, world, _ in scene.instances():
             mesh = node.mesh
-            if len(mesh.indices) == 0 or getattr(mesh, "mode", "triangles") != "triangles":
+            if getattr(mesh, "mode", "triangles") != "triangles":
+                self.left_out += 1
+                continue
+            if len(mesh.indices) == 0:
                 continue
             p = mesh.positions @ world[:3, :3].T + world[:3, 3]
             normal_matrix = np.linalg.inv(world[:3, :3]).T
@@ -174,7 +178,8 @@ class Triangles:
             else:
                 kind.append(np.full(count, DIFFUSE)), param.append(np.zeros(count))
         if not verts:
-            raise ValueError("the scene has no triangles to trace")
+            points = f" (only {self.left_out} mesh{'es' if self.left_out > 1 else ''} of points)" if self.left_out else ""
+            raise ValueError(f"the scene has no triangles to trace{points}")
         self.verts = np.concatenate(verts).astype(np.float64)
         self.normals = np.concatenate(normals)
         self.albedo = np.concatenate(albedo)
@@ -716,6 +721,10 @@ class Tracer:
             warnings.warn(f"the path tracer traces {'; '.join(sorted(self.triangles.untraceable))}: an expressive "
                           "model is no reflectance for light to be transported by, and a shader runs only in the "
                           "rasterizer", UserWarning)
+        if self.triangles.left_out:
+            count = self.triangles.left_out
+            warnings.warn(f"the path tracer leaves out {count} mesh{'es' if count > 1 else ''} of points: it traces "
+                          "triangles only", UserWarning)
 
     def render(self, width=640, height=480, camera=None, spp=64, max_depth=8, seed=0, stats=None, guides=None):
         """``(H, W, 3)`` float64 linear radiance, top row first (see :func:`render_path`).

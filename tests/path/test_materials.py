@@ -182,3 +182,15 @@ def test_texels_wrap_as_gl_filters_level_zero(wrap, s, expected):
     from softgl.path import _Map
     texel = _Map(Texture(np.full((2, 2, 4), 255, np.uint8), wrap=wrap, **LINEAR)).at(np.array([[s, 0.5]]))
     assert np.allclose(texel, expected)
+
+
+def test_meshes_of_points_are_left_out_and_said_to_be():
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 16, 8))
+    s.add(Mesh.from_points(np.random.default_rng(0).random((50, 3))))
+    with pytest.warns(UserWarning, match="leaves out 1 mesh of points: it traces triangles only"):
+        render_path(s, 8, 8, spp=1, max_depth=1)
+    only = Scene()
+    only.add(Mesh.from_points(np.zeros((4, 3))))
+    with pytest.raises(ValueError, match=r"no triangles to trace \(only 1 mesh of points\)"):
+        render_path(only, 8, 8, spp=1)
