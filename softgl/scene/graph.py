@@ -321,6 +321,24 @@ class Scene:
         cam = PerspectiveCamera(fov=fov, near=max(distance - radius * 1.01, distance * 1e-3), far=distance + radius * 1.01)
         return cam.look_at(centre + distance * d, centre, up)
 
+    def _get_background(self):
+        return self._background
+
+    def _set_background(self, value):
+        self._background = _rgba(value, "background")
+
+    background = property(_get_background, _set_background, doc="RGBA clear colour (3 values: alpha 1), checked "
+                          "when set")
+
+    def _get_ambient(self):
+        return self._ambient
+
+    def _set_ambient(self, value):
+        self._ambient = _rgba(value, "ambient")
+
+    ambient = property(_get_ambient, _set_ambient, doc="RGBA scene ambient light (GL_LIGHT_MODEL_AMBIENT), checked "
+                       "when set")
+
     @staticmethod
     def default_lights():
         """Three lights in the camera's frame: a key light above left, a dimmer fill from the

@@ -177,3 +177,15 @@ def test_texture_from_an_image_file(tmp_path):
     scene.add(OrthographicCamera(height=2.0, width=2.0).look_at((0, 0, 1)))
     r = softgl.render(scene, 16, 8)
     assert tuple(r.color[0, 0, :3]) == (255, 0, 0) and not r.color[-1, -1, :3].any()    # (0, 1) is the top left
+
+
+def test_background_and_ambient_are_checked_when_set():
+    """As the constructor checks them: RGB gets alpha 1, anything else names the problem."""
+    s = Scene()
+    s.background = (0.2, 0.3, 0.4)
+    assert np.array_equal(s.background, (0.2, 0.3, 0.4, 1.0))
+    assert tuple(softgl.render(s, 4, 4).color[0, 0]) == (51, 76, 102, 255)
+    s.ambient = [0.1, 0.1, 0.1, 1.0]
+    for name, bad in (("background", (0.2, 0.3)), ("background", "red"), ("ambient", (0.1, float("nan"), 0.1))):
+        with pytest.raises(ValueError, match=f"{name} must be 3 or 4 finite numbers"):
+            setattr(s, name, bad)
