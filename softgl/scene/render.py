@@ -91,6 +91,8 @@ def render(scene, width=640, height=480, camera=None, supersample=1, multisample
         raise ValueError("depth_empty must not be NaN")
     if integrator not in INTEGRATORS:
         raise ValueError(f"integrator must be one of {', '.join(INTEGRATORS)}, got {integrator!r}")
+    if not isinstance(denoise, (bool, np.bool_)):
+        raise ValueError(f"denoise must be True or False, got {denoise!r}")
     camera = camera or scene.camera or scene.frame(width / height)
     if integrator == "path":
         return _render_path(scene, width, height, camera, depth_empty, 64 if spp is None else spp,
@@ -118,7 +120,7 @@ def _render_path(scene, width, height, camera, depth_empty, spp, max_depth, seed
     if supersample > 1 or multisample > 1:
         raise ValueError("the path tracer anti-aliases by its samples: no supersample or multisample")
     radiance = render_path(scene, width, height, camera=camera, spp=spp, max_depth=max_depth, seed=seed,
-                           denoise=bool(denoise))
+                           denoise=denoise)
     rgba = displayed(scene, radiance)
     frame = Frame(scene, camera, width, height)
     result = RenderResult(rgba, frame, depth_empty, lambda: outputs_pass(frame))

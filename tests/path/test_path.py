@@ -280,3 +280,10 @@ def test_the_background_shows_as_the_rasterizer_shows_it(tone, exposure):
     corner = (slice(0, 3), slice(0, 3))
     assert (raster[corner][..., :3] == (26, 89, 230)).all()
     assert np.array_equal(traced[corner], raster[corner])
+
+
+def test_denoise_must_be_a_boolean_on_either_integrator():
+    s = cornell.scene()
+    for integrator in ("path", "raster"):
+        with pytest.raises(ValueError, match="denoise must be True or False, got 'False'"):
+            render(s, 8, 8, integrator=integrator, denoise="False")
