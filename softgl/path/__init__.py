@@ -371,11 +371,13 @@ def _rgba(image):
 
 
 class _Map:
-    """A texture as the tracer samples it: level 0, bilinear, with its wrap modes, border
-    colour, offset and scale (no mipmaps: a pixel's many samples average its footprint)."""
+    """A texture as the tracer samples it: level 0, with its wrap modes, border colour,
+    offset and scale; bilinear, or the nearest texel where the texture magnifies so (no
+    mipmaps: a pixel's many samples average its footprint)."""
 
     def __init__(self, texture):
         self.image = _rgba(texture.image)
+        self.nearest = texture.mag_filter == "nearest"
         self.wrap = texture.wrap
         self.border = np.asarray(texture.border_color, np.float64)
         self.offset, self.scale = np.asarray(texture.offset, np.float64), np.asarray(texture.scale, np.float64)
@@ -384,6 +386,8 @@ class _Map:
     def at(self, st):
         """``(k, 4)`` RGBA at texture coordinates ``st (k, 2)`` ((0, 0) the image's lower left)."""
         st = st * self.scale + self.offset
+        if self.nearest:
+            return _nearest(self.image, st[:, 0], st[:, 1], self.wrap[0], self.wrap[1], self.border)
         return _bilinear(self.image, st[:, 0], st[:, 1], self.wrap[0], self.wrap[1], self.border)
 
 
@@ -398,6 +402,23 @@ def _wrap(i, n, mode):
         i = np.mod(i, 2 * n)
         return np.where(i < n, i, 2 * n - 1 - i), None
     return np.mod(i, n), None
+
+
+def _nearest(img, s, t, wrap_s, wrap_t, border):
+    """The texel holding (s, t), as GL_NEAREST picks it: GL_CLAMP clamps the coordinates to
+    [0, 1] (so never the border), GL_CLAMP_TO_BORDER gives the border colour past them."""
+    h, w, _ = img.shape
+    if wrap_s == "clamp":
+        s = np.clip(s, 0.0, 1.0)
+    if wrap_t == "clamp":
+        t = np.clip(t, 0.0, 1.0)
+    (x, ox), (y, oy) = _wrap(np.floor(s * w).astype(np.int64), w, wrap_s), \
+        _wrap(np.floor((1.0 - t) * h).astype(np.int64), h, wrap_t)
+    v = img[y, x].astype(np.float64)
+    for outside, mode in ((ox, wrap_s), (oy, wrap_t)):
+        if outside is not None and mode == "clamp_to_border":
+            v[outside] = border
+    return v
 
 
 def _bilinear(img, s, t, wrap_s, wrap_t, border):

@@ -194,3 +194,15 @@ def test_meshes_of_points_are_left_out_and_said_to_be():
     only.add(Mesh.from_points(np.zeros((4, 3))))
     with pytest.raises(ValueError, match=r"no triangles to trace \(only 1 mesh of points\)"):
         render_path(only, 8, 8, spp=1)
+
+
+@pytest.mark.parametrize("wrap, s, expected", [
+    ("clamp", -0.25, 1.0), ("clamp", 0.99, 0.0), ("clamp_to_border", -0.25, 0.5), ("repeat", -0.25, 0.0),
+    ("clamp_to_edge", 1.5, 0.0), ("mirrored_repeat", 1.25, 0.0)])
+def test_a_nearest_texture_gives_whole_texels(wrap, s, expected):
+    """Columns white then black, a grey border: GL_NEAREST picks one texel, GL_CLAMP never the border."""
+    from softgl.path import _Map
+    img = np.zeros((2, 2, 4), np.uint8)
+    img[:, 0], img[..., 3] = 255, 255
+    m = _Map(Texture(img, wrap=wrap, min_filter="nearest", mag_filter="nearest", border_color=(0.5, 0.5, 0.5, 0.5)))
+    assert np.allclose(m.at(np.array([[s, 0.5]]))[0, 0], expected)
