@@ -214,11 +214,15 @@ def pose_camera(scene, world_from_camera):
 
 
 def apply_lights(scene, mode):
-    """Set ``scene``'s lights for ``--lights``: ``default`` leaves them (the renderer adds
-    its three default lights to a scene with none), ``camera`` puts one white headlight in
-    their place, ``file`` keeps only the file's (none, when it has none)."""
+    """Set ``scene``'s lights for ``--lights``: ``default`` gives a scene with none the three
+    default lights (the rasterizer's for such a scene; set here, so that the path tracer,
+    which lights a scene by its emissive surfaces where it has any, uses them too),
+    ``camera`` puts one white headlight in their place, ``file`` keeps only the file's (none,
+    when it has none: the path tracer then has only the emitters and the environment)."""
     from .scene import AmbientLight, DirectionalLight
-    if mode == "camera":
+    if mode == "default" and not scene.lights:
+        scene.lights = scene.default_lights()
+    elif mode == "camera":
         scene.lights = [DirectionalLight((0.0, 0.0, -1.0), color=(1.0, 1.0, 1.0), frame="camera", name="headlight")]
     elif mode == "file" and not scene.lights:
         warnings.warn("--lights file: the file has no lights, so only ambient light and emission show", UserWarning)
@@ -630,9 +634,10 @@ def _look_options(p):
                    help="background colour: R,G,B[,A] from 0 to 1 or #rrggbb[aa] (default: the scene file's, "
                         "else black)")
     p.add_argument("--lights", choices=LIGHTS, default="default",
-                   help="default: the file's lights, or three default lights when it has none; camera: one "
-                        "white headlight moving with the camera instead; file: only the file's lights (none "
-                        "for a model without lights: ambient and emission only)")
+                   help="default: the file's lights, or three default lights when it has none (on both "
+                        "integrators); camera: one white headlight moving with the camera instead; file: only "
+                        "the file's lights (none for a model without lights: ambient and emission only, and "
+                        "for the path tracer its emitters and environment)")
 
 
 def parser():

@@ -287,3 +287,28 @@ def test_denoise_must_be_a_boolean_on_either_integrator():
     for integrator in ("path", "raster"):
         with pytest.raises(ValueError, match="denoise must be True or False, got 'False'"):
             render(s, 8, 8, integrator=integrator, denoise="False")
+
+
+def test_the_command_line_lights_a_model_without_lights_as_the_rasterizer_does(tmp_path):
+    """A model file with an emissive part and no lights: ``--lights default`` (the default)
+    gives it the three default lights on both integrators, as its help says; ``--lights
+    file`` leaves the path tracer its emitter alone."""
+    import subprocess
+    import sys
+    from PIL import Image
+    (tmp_path / "m.mtl").write_text("newmtl floor\nKd 0.8 0.8 0.8\nnewmtl glow\nKd 0 0 0\nKe 1 1 1\n")
+    (tmp_path / "m.obj").write_text(
+        "mtllib m.mtl\nv -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -0.1 0.5 -0.1\nv 0.1 0.5 -0.1\nv 0.1 0.5 0.1\n"
+        "v -0.1 0.5 0.1\nusemtl floor\nf 1 4 3 2\nusemtl glow\nf 5 6 7 8\n")
+
+    def floor(*extra):
+        out = tmp_path / f"out{len(extra)}{extra[-1] if extra else ''}.png"
+        cmd = [sys.executable, "-m", "softgl", "render", str(tmp_path / "m.obj"), "-o", str(out), "--size", "48x36",
+               "--view", "30,40", *extra]
+        r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
+        assert r.returncode == 0, r.stderr
+        img = np.asarray(Image.open(out))[..., :3].astype(np.float64)
+        return img[24:30, 18:30].mean()
+    path = ("--integrator", "path", "--spp", "8", "--max-depth", "2")
+    raster, traced, emitter_only = floor(), floor(*path), floor(*path, "--lights", "file")
+    assert raster > 60 and traced > 0.6 * raster and emitter_only < 0.5 * traced, (raster, traced, emitter_only)
