@@ -200,4 +200,7 @@ def read_image(source, formats=("PNG", "JPEG", "TGA", "BMP"), max_pixels=MAX_IMA
 
 
 def _one_line(e):
-    return " ".join(str(e).split())[:200]
+    """An exception's message on one line, without the repr Pillow gives an image read from bytes."""
+    import re
+    text = re.sub(r"\s*<_io\.BytesIO object at 0x[0-9a-fA-F]+>", "", str(e))
+    return " ".join(text.split())[:200]

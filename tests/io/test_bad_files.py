@@ -164,3 +164,10 @@ def test_json_scene_file_syntax_error_has_line_and_column(tmp_path):
 def test_scene_file_with_a_missing_object_file(tmp_path):
     (tmp_path / "s.toml").write_text('[[objects]]\nfile = "gone.obj"\n')
     assert "s.toml:objects[0]:" in error_of(tmp_path / "s.toml") and "gone.obj: no such file" in error_of(tmp_path / "s.toml")
+
+
+def test_an_image_that_is_not_one_is_named_without_pillows_stream_repr():
+    from softgl.io.files import read_image
+    with pytest.raises(ValueError) as e:
+        read_image(b"not an image at all")
+    assert str(e.value) == "is not a readable image (cannot identify image file)"
