@@ -5,7 +5,7 @@ file; this module turns accessors into arrays and the document into a
 :class:`softgl.scene.Scene`: the default scene's node hierarchy (``matrix`` or TRS),
 meshes (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN primitives, and POINTS as point meshes of
 1 pixel, unlit without normals; POSITION, NORMAL, TEXCOORD_0,
-COLOR_0, TANGENT; indices), the first camera met in the hierarchy, KHR_lights_punctual
+COLOR_0, TANGENT; indices), the first camera met in the hierarchy, KHR_materials_unlit, KHR_lights_punctual
 lights, materials with their textures and samplers.
 
 The metallic-roughness material maps onto Phong for the per-vertex pipeline as
@@ -498,6 +498,8 @@ class _Builder:
             m.normal_scale = float(gm.normalTexture.scale)      # the tangent-space xy scale
         m.occlusion_texture = r.texture(gm.occlusionTexture, where + ".occlusionTexture")
         m.emission_texture = r.texture(gm.emissiveTexture, where + ".emissiveTexture")
+        if "KHR_materials_unlit" in (getattr(gm, "extensions", None) or {}):
+            m.update(lit=False, diffuse=base)       # the base colour (times its texture), no lighting
         self._materials[index] = m
         return m
 

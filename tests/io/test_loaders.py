@@ -225,3 +225,13 @@ def test_gltf_points_are_point_meshes(tmp_path):
     scene.add(PerspectiveCamera(fov=40, near=0.5, far=20).look_at((0, 0, 3)))
     image = softgl.render(scene, W, H).color[..., :3].astype(int)
     assert (image == [255, 0, 0]).all(2).sum() == 1 and (image == [0, 0, 255]).all(2).sum() == 1
+
+
+def test_khr_materials_unlit_shows_the_base_colour_unlit(tmp_path):
+    """KHR_materials_unlit: the base colour (times its texture) as it is, lit by nothing."""
+    g, _ = gltf_scene_doc()
+    g.doc["materials"][0]["extensions"] = {"KHR_materials_unlit": {}}
+    g.doc["extensionsUsed"] = ["KHR_lights_punctual", "KHR_materials_unlit"]
+    g.write_glb(tmp_path / "unlit.glb")
+    m = softgl.load(tmp_path / "unlit.glb").instances()[0][0].mesh.material
+    assert not m.lit and np.allclose(m.diffuse, (1.0, 0.9, 0.8, 1.0)) and m.diffuse_texture is not None
