@@ -433,7 +433,8 @@ def describe(scene):
     lines.append(f"materials: {len(mats)}")
     for m in mats.values():
         maps = [slot for slot in ("diffuse_texture", "alpha_texture", "specular_texture", "normal_texture",
-                                  "bump_texture", "emission_texture") if getattr(m, slot) is not None]
+                                  "bump_texture", "emission_texture", "metallic_roughness_texture",
+                                  "occlusion_texture") if getattr(m, slot) is not None]
         lines.append(f"  {m.name or '(unnamed)'}: diffuse {np.round(m.diffuse[:3], 3).tolist()} specular "
                      f"{np.round(m.specular[:3], 3).tolist()} shininess {m.shininess:g} alpha {m.alpha:g} "
                      f"{m.alpha_mode}" + (f" maps: {', '.join(maps)}" if maps else ""))
