@@ -9,8 +9,11 @@ pipeline from its own point of view, and shaded points compare their depth in th
 The lookup (:mod:`softgl.core.shadow_map`, in the deferred stage) is percentage-closer filtering (PCF): the share of the ``(2 r + 1)^2`` texels
 around the point that are not nearer the light than the point, minus ``bias`` (in window
 depth). The depth pass also uses glPolygonOffset(``offset_factor``, ``offset_units``), as
-GL programs do, against self-shadowing acne.
+GL programs do, against self-shadowing acne, and a masked material's alpha test (its holes
+cast no shadow); a blended material casts a whole shadow.
 """
+import dataclasses
+
 import numpy as np
 
 from ..core import state as cs
@@ -55,14 +58,23 @@ def _depth_pass(instances, clip_from_world, settings, texel, perspective):
     raster = cs.RasterState(clip_rect=(0, 0, size, size), depth_test=True, color_mask=(False,) * 4,
                             offset_enables=(True, True, True), offset_factor=settings.offset_factor,
                             offset_units=settings.offset_units)
+    masked = dataclasses.replace(raster, alpha_test=True, alpha_func=cs.GEQUAL)
     for mesh, world, _ in instances:
         if len(mesh.indices) == 0:
             continue
+        material = mesh.material
         call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=np.zeros((1, 3)), colors=np.ones((1, 4)),
                         material_index=np.zeros(len(mesh.positions), np.int32), elements=mesh.indices.ravel())
+        state, units = raster, []
+        if material.alpha_mode == "mask":
+            # the alpha test the mesh is drawn with: its holes let the light through
+            from .frame import _base_colors, _texture_units
+            units, coords = _texture_units(mesh, material, alpha_only=True)
+            call = dataclasses.replace(call, colors=_base_colors(mesh, material), texcoords=coords)
+            state = dataclasses.replace(masked, alpha_ref=material.alpha_cutoff)
         # the light's "eye" is folded into clip_from_eye so the core sees one projection
         draw(fb, call, Geometry(eye_from_object=world, clip_from_eye=clip_from_world, viewport=(0, 0, size, size)),
-             Lighting(), raster)
+             Lighting(), state, units)
     return _View(clip_from_world, fb.depth.copy(), texel, perspective)
 
 

@@ -206,3 +206,32 @@ def test_a_nearest_texture_gives_whole_texels(wrap, s, expected):
     img[:, 0], img[..., 3] = 255, 255
     m = _Map(Texture(img, wrap=wrap, min_filter="nearest", mag_filter="nearest", border_color=(0.5, 0.5, 0.5, 0.5)))
     assert np.allclose(m.at(np.array([[s, 0.5]]))[0, 0], expected)
+
+
+def test_a_masked_surface_casts_the_shadow_the_tracer_traces():
+    """The rasterizer's shadow map alpha-tests a masked material as its draw does: light
+    falls through the holes onto the floor, where the tracer's shadow rays pass too."""
+    stripes = np.full((16, 16, 4), 255, np.uint8)
+    stripes[:, ::4, 3] = stripes[:, 1::4, 3] = 0
+    screen = Material(diffuse=(0.9, 0.8, 0.3), specular=(0, 0, 0), model="lambert", alpha_mode="mask",
+                      double_sided=True, diffuse_texture=Texture(stripes, wrap="clamp_to_edge", **LINEAR))
+    floor = Material(diffuse=(0.7, 0.7, 0.7), specular=(0, 0, 0), model="lambert")
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.plane(1.2, material=screen), transform=translate(0.0, 0.5, 0.0))
+    s.add(Mesh.plane(4.0, material=floor))
+    s.add(DirectionalLight((0.5, -1.0, 0.0), color=(1.0, 1.0, 1.0), ambient=(0, 0, 0, 1)))
+    s.lights[0].shadows = True
+    s.shadow_settings.size, s.shadow_settings.pcf = 1024, 0
+    s.add(PerspectiveCamera(fov=40.0).look_at((1.6, 3.0, 2.4), (0.6, 0.0, 0.0)))
+    W, H = 96, 72
+    raster = render(s, W, H).color[..., :3].astype(np.float64)
+    traced = _display(render_path(s, W, H, spp=16, max_depth=1, seed=3)).astype(np.float64)
+    lit_floor = np.array([0.7, 0.7, 0.7]) * 255 / np.sqrt(1.25)        # n . l of the light's direction
+    shadowed = (raster.max(-1) < 8) & (traced.max(-1) < 8)
+    assert 0.05 < shadowed.mean() and ((np.abs(raster - lit_floor).max(-1) <= 2).mean() > 0.2)
+    inner = _interior(raster, 2)
+    diff = np.abs(traced - raster)[inner]
+    if diff.mean() > 1.0:
+        save_failure("path_masked_shadow", raster.astype(np.uint8), traced.astype(np.uint8))
+    assert inner.sum() > 2000 and diff.mean() < 1.0 and np.percentile(diff, 99) <= 3, \
+        (diff.mean(), np.percentile(diff, 99))
