@@ -2,16 +2,19 @@
 
 ``render_path(scene, width, height, spp=64, max_depth=8, seed=0)`` traces ``spp`` paths per
 pixel through the scene's triangles, intersected by Intel Embree (``embreex``, the binding
-trimesh uses) in large batches, wavefront-style: every live path advances one bounce per
-step, its rays generated and shaded by NumPy over the whole batch.
+trimesh uses) in large batches, wavefront-style: the ``spp x pixels`` camera rays are cut
+into chunks of ``CHUNK_RAYS``, and in each chunk every live path advances one bounce per
+step, its rays shaded by Numba kernels and NumPy over the whole chunk. A thread per core
+(``softgl.set_num_threads``) traces chunks side by side (NumPy and the kernels release the
+GIL).
 
 - **Estimator.** Each bounce samples one light (next-event estimation: an emissive triangle
   chosen by its area times its emitted luminance, or a point, spot or directional light) and
   the surface's BSDF, combined by multiple importance sampling with the power heuristic;
   a path that hits an emitter after a BSDF sample takes the MIS weight of that sample
   against the light sampling that could have made it. Russian roulette from the fifth
-  bounce. The random numbers come from one Philox stream per (seed, pass): the same image
-  every run.
+  bounce. The random numbers come from one Philox stream per (seed, chunk), and chunks are
+  summed in order: the same image every run, on any number of threads.
 - **Units: the rasterizer's.** A material's ``emission`` is the radiance an emissive mesh
   gives off (the rasterizer draws it as that colour), its ``diffuse`` the Lambertian albedo.
   A GL light of colour ``C`` gives a surface facing it the irradiance ``pi C`` times GL's
@@ -55,7 +58,10 @@ Normal maps and bump maps bend the shading normal as the rasterizer's per-pixel 
 (:mod:`softgl.path.denoise`); :class:`Tracer` renders one scene many times (the viewer's
 progressive passes).
 """
+import concurrent.futures
+import contextlib
 import math
+import threading
 import warnings
 
 import numpy as np
@@ -73,7 +79,7 @@ MAPS = {"base": "diffuse_texture", "emission": "emission_texture", "metallic_rou
 EXPRESSIVE = ("toon", "gooch", "wrap")     # no reflectance to transport light by: traced as Lambert
 MAX_DEPTH = 64
 MAX_SPP = 1 << 16
-RAYS_PER_BATCH = 1 << 18
+CHUNK_RAYS = 1 << 16     # camera rays a thread traces together (a wavefront), and the unit of random streams
 EPSILON = 1e-4           # of the scene's size: how far a ray starts from the surface it leaves
 
 
@@ -216,7 +222,8 @@ class Triangles:
         if self.emitter_total > 0:
             self.emitter_prob[self.emitters] = power[self.emitters] / self.emitter_total
         rtcs, TriangleMesh = _need_embree()
-        self.rays = 0               # rays traced (first hits and shadow rays)
+        self.rays = 0               # rays traced (first hits and shadow rays), by every thread
+        self._count_lock = threading.Lock()
         self._scene = rtcs.EmbreeScene()
         self._mesh = TriangleMesh(self._scene, self.verts.astype(np.float32))
 
@@ -319,7 +326,8 @@ class Triangles:
 
     def intersect(self, origins, dirs):
         """``(triangle index or -1, distance, barycentric u, v)`` of each ray's first hit."""
-        self.rays += len(origins)
+        with self._count_lock:
+            self.rays += len(origins)
         out = self._scene.run(np.ascontiguousarray(origins, np.float32), np.ascontiguousarray(dirs, np.float32),
                               output=1)
         return out["primID"].astype(np.int64), out["tfar"].astype(np.float64), out["u"], out["v"]
@@ -534,6 +542,21 @@ def _specular(d, n, gn, p, glass, ior, tint, choice, eps, front):
             factor[k] = tint[k] * (e * e)[:, None]
             start[k] = p[k] - gn[k] * eps                  # through the surface
     return out_d, factor, start
+
+
+def _stream(seed, chunk):
+    """The random numbers of one chunk of rays: Philox keyed by the seed, the chunk in the
+    counter's third word. Draws count up from the first word, so no chunk's stream runs into
+    another's (counting chunks in the first word would make chunk 1's numbers chunk 0's,
+    four along)."""
+    return np.random.Generator(np.random.Philox(key=seed, counter=[0, 0, chunk, 0]))
+
+
+def _num_threads():
+    """The threads a render traces on: softgl's (``softgl.set_num_threads``, one per core by
+    default; a batch worker's share of them)."""
+    import numba
+    return numba.get_num_threads()
 
 
 def _power(a, b):
@@ -770,30 +793,48 @@ class Tracer:
                                  scene.encodes_srgb())
         if scene.environment is not None and scene.environment.background and env is None:
             background = np.zeros(3)            # an environment of no light, shown: black
-        py, px = np.mgrid[0:height, 0:width]
-        px, py = px.reshape(-1).astype(np.float64), py.reshape(-1).astype(np.float64)
-        total = np.zeros((width * height, 3))
-        albedo_sum, normal_sum = np.zeros((width * height, 3)), np.zeros((width * height, 3))
-        per_batch = max(1, RAYS_PER_BATCH // (width * height))
-        rays_before, done = tri.rays, 0
-        while done < spp:
-            n = min(per_batch, spp - done)
-            rng = np.random.Generator(np.random.Philox(key=seed, counter=done))
-            j = rng.random((n, width * height, 2))
-            o, d = _camera_rays(camera, width, height, np.tile(px, n), np.tile(py, n), j[..., 0].reshape(-1),
-                                j[..., 1].reshape(-1))
+        pixels = width * height
+        fog_colour = None if scene.fog is None else np.asarray(scene.fog.color[:3], np.float64)
+        view_axis = -np.asarray(camera.pose, np.float64)[:3, 2]
+        env_background = env is not None and scene.environment.background
+
+        def chunk(c):
+            """Rays ``c * CHUNK_RAYS`` on of all ``spp x pixels`` (sample-major): their pixels and
+            radiance, and the guides. Its own random stream, so a chunk's numbers do not depend on
+            which thread traces it, or how many there are."""
+            rng = _stream(seed, c)
+            ray = np.arange(c * CHUNK_RAYS, min((c + 1) * CHUNK_RAYS, spp * pixels))
+            pix = ray % pixels
+            j = rng.random((len(ray), 2))
+            o, d = _camera_rays(camera, width, height, (pix % width).astype(np.float64),
+                                (pix // width).astype(np.float64), j[:, 0], j[:, 1])
             aux = (np.zeros((len(o), 3)), np.zeros((len(o), 3))) if guides is not None else None
-            radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env,
-                                     env is not None and scene.environment.background, aux)
-            if aux is not None:
-                albedo_sum += aux[0].reshape(n, -1, 3).sum(0)
-                normal_sum += aux[1].reshape(n, -1, 3).sum(0)
-            if scene.fog is not None:            # GL's fog over what the camera sees first, by its eye depth
+            radiance, first = _trace(tri, points, dirs, o, d, rng, max_depth, background, env, env_background, aux)
+            if fog_colour is not None:           # GL's fog over what the camera sees first, by its eye depth
                 hit = np.isfinite(first)
-                f = _fog(scene.fog, first[hit] * (d[hit] @ -np.asarray(camera.pose, np.float64)[:3, 2]))[:, None]
-                radiance[hit] = f * radiance[hit] + (1.0 - f) * np.asarray(scene.fog.color[:3], np.float64)
-            total += radiance.reshape(n, -1, 3).sum(0)
-            done += n
+                f = _fog(scene.fog, first[hit] * (d[hit] @ view_axis))[:, None]
+                radiance[hit] = f * radiance[hit] + (1.0 - f) * fog_colour
+            return pix, radiance, aux
+
+        def add(into, pix, values):
+            for k in range(3):
+                into[:, k] += np.bincount(pix, values[:, k], minlength=pixels)
+
+        total = np.zeros((pixels, 3))
+        albedo_sum, normal_sum = np.zeros((pixels, 3)), np.zeros((pixels, 3))
+        rays_before = tri.rays
+        chunks = -(-spp * pixels // CHUNK_RAYS)
+        threads = max(1, min(_num_threads(), chunks))
+        # NumPy and the kernels release the GIL: a thread per core traces chunks side by side;
+        # they are summed in chunk order, so the image is the same whatever the thread count
+        with concurrent.futures.ThreadPoolExecutor(threads) if threads > 1 else contextlib.nullcontext() as pool:
+            for first_chunk in range(0, chunks, 2 * threads):
+                wave = range(first_chunk, min(first_chunk + 2 * threads, chunks))
+                for pix, radiance, aux in (pool.map(chunk, wave) if pool is not None else map(chunk, wave)):
+                    add(total, pix, radiance)
+                    if aux is not None:
+                        add(albedo_sum, pix, aux[0])
+                        add(normal_sum, pix, aux[1])
         if stats is not None:
             stats.update(rays=tri.rays - rays_before, seconds=time.perf_counter() - started)
         if guides is not None:

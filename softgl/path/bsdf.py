@@ -178,7 +178,7 @@ def _eval_one(p, nx, ny, nz, ox, oy, oz, ix, iy, iz, br, bg, bb, rough, metal):
     return (dr + sr) / math.pi, (dg + sg) / math.pi, (db + sb) / math.pi, pdf
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def evaluate(n, wo, wi, mat, params, base, rm, fcos, pdf):
     """``fcos (k, 3)`` and ``pdf (k,)`` of hits towards unit directions ``wi (k, 3)``."""
     for i in range(len(n)):
@@ -187,7 +187,7 @@ def evaluate(n, wo, wi, mat, params, base, rm, fcos, pdf):
         fcos[i, 0], fcos[i, 1], fcos[i, 2], pdf[i] = r, g, b, q
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def sample(n, wo, u, mat, params, base, rm, wi, weight, pdf):
     """Directions ``wi (k, 3)`` for uniform ``u (k, 3)``, their weight ``f cos / pdf`` and pdf.
     A sample below the surface has weight 0; a lost one (see :func:`_sample_lobe`) pdf 0 too."""

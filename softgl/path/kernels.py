@@ -1,6 +1,7 @@
 """Numba kernels of the wavefront's per-hit work: the frame at each hit, and next-event
 estimation's sample of an emissive triangle. Each loops over a batch of hits once, in
-place of a dozen NumPy passes with their temporaries."""
+place of a dozen NumPy passes with their temporaries, without the GIL (a render traces its
+chunks of rays on several threads)."""
 import math
 
 import numpy as np
@@ -9,7 +10,7 @@ from numba import njit
 from ..core.fragment import fog_factor
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def hit_frames(verts, normals, face_normal, prim, t, bu, bv, o, d):
     """At each hit ``(triangle, distance, barycentrics)`` of rays ``(o, d)``: the point ``p``,
     whether the ray met the triangle's front, the geometric normal on the ray's side ``gn``,
@@ -39,7 +40,7 @@ def hit_frames(verts, normals, face_normal, prim, t, bu, bv, o, d):
     return p, front, gn, sn, w0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def oriented(sn, gn, front):
     """The shading normal on the ray's side, or the geometric one where it tilts past it."""
     k = len(sn)
@@ -52,7 +53,7 @@ def oriented(sn, gn, front):
     return n
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
     """A point on one emissive triangle per hit, picked by ``cdf`` (area x luminance) with
     ``u[:, 0]`` and uniform on it with ``u[:, 1:]``: the triangle, the point's barycentric
@@ -88,7 +89,7 @@ def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
     return e, bary, l, dist, cos_s, cos_q, ok
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def fog_factors(mode, z, start, end, density):
     """GL's fog factor at each eye-space depth ``z`` (mode: ``core.state``'s FOG_*)."""
     out = np.empty(len(z))

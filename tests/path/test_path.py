@@ -201,6 +201,27 @@ def test_a_scene_without_triangles_is_a_value_error():
         render_path(Scene(), 8, 8, spp=1)
 
 
+def test_the_image_does_not_depend_on_the_thread_count(monkeypatch):
+    """Chunks of rays are traced on a thread per core, each with its own random stream, and
+    summed in order: one thread or three give the same bytes."""
+    import softgl.path as path
+    images = []
+    for threads in (1, 3):
+        monkeypatch.setattr(path, "_num_threads", lambda: threads)
+        images.append(render_path(cornell.scene(), 160, 120, spp=4, max_depth=3, seed=5))   # 77 thousand rays
+    assert np.array_equal(*images)
+
+
+def test_chunks_draw_independent_numbers():
+    """No chunk's random stream runs into another's: the next chunk's first numbers are
+    nowhere in this one's first hundred thousand."""
+    from softgl.path import _stream
+    first = _stream(7, 0).random(100_000)
+    for c in (1, 2, 1000):
+        assert not np.isin(_stream(7, c).random(1000), first).any()
+    assert not np.isin(_stream(8, 0).random(1000), first).any()
+
+
 def test_the_same_seed_gives_the_same_image():
     a = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=5)
     b = render_path(cornell.scene(), 12, 12, spp=4, max_depth=3, seed=5)
