@@ -101,7 +101,7 @@ class Triangles:
         from ..core import brdf
         from ..scene.shading import material_params
         verts, normals, albedo, emission, colors, uvs, kind, param = [], [], [], [], [], [], [], []
-        mat, relief, tangents, relief_k, opacity, cover, cutoff = [], [], [], [], [], [], []
+        mat, relief, tangents, relief_k, opacity, cover, cutoff, one_sided = [], [], [], [], [], [], [], []
         maps = {role: [] for role in MAPS}
         self.textures = []          # _Map of each texture a material holds
         self.params = []            # core.brdf parameter rows, one per material
@@ -146,6 +146,7 @@ class Triangles:
             # the alpha the rasterizer tests (mask) or blends by (blend); opaque ignores it
             opacity.append(np.full(count, float(m.diffuse[3] * m.alpha)))
             cover.append(np.full(count, COVER_MODES.index(m.alpha_mode)))
+            one_sided.append(np.full(count, not m.double_sided))
             cutoff.append(np.full(count, float(m.alpha_cutoff)))
             # a normal map (tangent space) or else a bump map bends the shading normal, in the
             # frame of the vertex tangents (the mesh's, or made from its texture coordinates)
@@ -194,6 +195,7 @@ class Triangles:
         self.uvs = np.concatenate(uvs)
         self.maps = {role: np.concatenate(slots) for role, slots in maps.items()}
         self.opacity, self.cover, self.cutoff = np.concatenate(opacity), np.concatenate(cover), np.concatenate(cutoff)
+        self.one_sided = np.concatenate(one_sided)
         self.cover[(self.cover == COVER_BLEND) & (self.opacity >= 1.0) & (self.maps["alpha"] < 0)
                    & (self.maps["base"] < 0) & np.isnan(self.colors[:, 0, 0])] = COVER_OPAQUE
         self.has_cover = bool(np.any(self.cover != COVER_OPAQUE))
@@ -336,7 +338,8 @@ class Triangles:
         """:meth:`intersect`, through the surfaces alpha lets light pass: a ``mask``
         material's where its alpha is under the cutoff, a ``blend`` one's with probability
         1 - alpha (the stochastic form of the rasterizer's blend: the surface in front with
-        weight alpha, what lies behind with the rest). Rays stop at ``limit`` if given."""
+        weight alpha, what lies behind with the rest), and either one's back faces where it is
+        one-sided (the rasterizer culls them). Rays stop at ``limit`` if given."""
         prim, t, bu, bv = self.intersect(origins, dirs)
         if not self.has_cover:
             return prim, t, bu, bv
@@ -352,6 +355,8 @@ class Triangles:
             q, b1, b2 = prim[todo], bu[todo].astype(np.float64), bv[todo].astype(np.float64)
             a = self.coverage(q, 1.0 - b1 - b2, b1, b2)
             passes = np.where(self.cover[q] == COVER_MASK, a < self.cutoff[q], rng.random(len(todo)) >= a)
+            # the rasterizer culls a one-sided material's back faces: there it lets everything through
+            passes |= self.one_sided[q] & (np.einsum("ij,ij->i", self.face_normal[q], dirs[todo]) > 0.0)
             todo = todo[passes]
             if len(todo) == 0:
                 break

@@ -85,6 +85,24 @@ def test_metallic_roughness_and_emission_textures_are_read_as_the_rasterizer_rea
         (diff.mean(), np.percentile(diff, 95))
 
 
+def test_a_blended_sphere_is_blended_once_as_the_rasterizer_culls_its_back():
+    """A one-sided blended sphere: the rasterizer draws its front faces only (its back faces
+    are culled), so what lies behind shows through one layer of alpha, not two."""
+    ball = Material(diffuse=(0.9, 0.8, 0.3), specular=(0, 0, 0), model="lambert", alpha_mode="blend", alpha=0.5)
+    lower = Material(diffuse=(0.1, 0.3, 0.8), lit=False)
+    s = _overhead((Mesh.sphere(0.6, 48, 24, material=ball), translate(0.0, 0.7, 0.0)),
+                  (Mesh.plane(4.0, material=lower), None))
+    W, H = 32, 24
+    raster = render(s, W, H).color[..., :3].astype(np.float64)
+    traced = _display(render_path(s, W, H, spp=2048, max_depth=1, seed=3)).astype(np.float64)
+    inner = _core((np.abs(raster - np.array([0.1, 0.3, 0.8]) * 255).max(-1) > 3)[..., None])      # on the ball
+    diff = (traced - raster)[inner]
+    if abs(diff.mean()) > 1.0:
+        save_failure("path_alpha_blended_sphere", raster.astype(np.uint8), traced.astype(np.uint8))
+    assert inner.sum() > 60 and abs(diff.mean()) < 1.0 and np.abs(diff).mean() < 3.0, \
+        (diff.mean(), np.abs(diff).mean())
+
+
 @pytest.mark.parametrize("how", ["mask_texture", "mask_alpha_texture", "blend_material", "blend_texture"])
 def test_alpha_lets_through_what_the_rasterizer_lets_through(how):
     """A lit plane over an unlit one: the alpha test's holes (mask) show the plane below, and
