@@ -85,6 +85,18 @@ class Fog:
             raise ValueError(f"fog density must be >= 0 (GL_INVALID_VALUE otherwise), got {density!r}")
 
 
+def _rgba_property(name, doc):
+    """An RGBA attribute checked (and RGB given alpha 1) whenever it is set, as on creation."""
+    key = "_" + name
+
+    def get(self):
+        return getattr(self, key)
+
+    def set(self, value):
+        setattr(self, key, _rgba(value, name))
+    return property(get, set, doc=doc + ", checked when set")
+
+
 class Scene:
     """Meshes in a node hierarchy, lights, a camera, fog and a background colour.
 
@@ -321,23 +333,8 @@ class Scene:
         cam = PerspectiveCamera(fov=fov, near=max(distance - radius * 1.01, distance * 1e-3), far=distance + radius * 1.01)
         return cam.look_at(centre + distance * d, centre, up)
 
-    def _get_background(self):
-        return self._background
-
-    def _set_background(self, value):
-        self._background = _rgba(value, "background")
-
-    background = property(_get_background, _set_background, doc="RGBA clear colour (3 values: alpha 1), checked "
-                          "when set")
-
-    def _get_ambient(self):
-        return self._ambient
-
-    def _set_ambient(self, value):
-        self._ambient = _rgba(value, "ambient")
-
-    ambient = property(_get_ambient, _set_ambient, doc="RGBA scene ambient light (GL_LIGHT_MODEL_AMBIENT), checked "
-                       "when set")
+    background = _rgba_property("background", "RGBA clear colour (3 values: alpha 1)")
+    ambient = _rgba_property("ambient", "RGBA scene ambient light (GL_LIGHT_MODEL_AMBIENT)")
 
     @staticmethod
     def default_lights():
