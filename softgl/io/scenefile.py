@@ -42,6 +42,7 @@ import numpy as np
 
 from .common import LoadError, reading
 from .files import MAX_NODE_DEPTH, FileRefused, read_image, read_regular_file, resolve_reference
+from ..scene.material import SHADINGS
 
 NUMBER = {"type": "number"}
 VEC3 = {"type": "array", "items": NUMBER, "minItems": 3, "maxItems": 3}
@@ -56,7 +57,7 @@ TEXTURE = {"oneOf": [{"type": "string"}, {
 MATERIAL = {"type": "object", "additionalProperties": False, "properties": {
     "name": {"type": "string"}, "color": COLOR, "ambient": COLOR, "diffuse": COLOR, "specular": COLOR,
     "emission": COLOR, "shininess": NUMBER, "alpha": NUMBER, "alpha_mode": {"enum": ["opaque", "mask", "blend"]},
-    "alpha_cutoff": NUMBER, "double_sided": {"type": "boolean"}, "shading": {"enum": ["smooth", "flat"]},
+    "alpha_cutoff": NUMBER, "double_sided": {"type": "boolean"}, "shading": {"enum": list(SHADINGS)},
     "lit": {"type": "boolean"}, "bump_scale": NUMBER, "metallic": NUMBER, "roughness": NUMBER,
     "model": {"enum": ["lambert", "phong", "blinn_phong", "oren_nayar", "minnaert", "cook_torrance", "gltf_pbr",
                        "wrap", "toon", "gooch"]},

@@ -104,3 +104,20 @@ def test_the_cli_names_the_source_as_given_relative_to_its_cwd(start_folder, mon
     monkeypatch.chdir(start_folder)
     assert main(["view", str(start_folder / "models" / "brick_cube.obj"), "--no-browser", "--port", "0"]) == 0
     assert opened[0].session.scene_file()["objects"][0]["file"] == "models/brick_cube.obj"
+
+
+def test_every_choice_the_panel_offers_saves_a_file_that_loads(served, start_folder):
+    """Each value of each choice parameter, set in the viewer, writes a scene file the
+    scene-file schema accepts (a saved 'phong' shading was once refused on loading)."""
+    from softgl.viewer.session import PARAMETERS
+    srv, _ = served
+    for name, (kind, options) in PARAMETERS.items():
+        if kind != "choice":
+            continue
+        for value in options:
+            assert http(srv, "POST", "/input", json.dumps({"set": {name: value}}).encode())[0] == 200, (name, value)
+            (start_folder / "saved.json").write_bytes(http(srv, "GET", "/scene.json")[1])
+            try:
+                softgl.load(start_folder / "saved.json")
+            except Exception as e:
+                raise AssertionError(f"{name}={value!r} saves a file that does not load: {e}") from None
