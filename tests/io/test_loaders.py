@@ -235,3 +235,18 @@ def test_khr_materials_unlit_shows_the_base_colour_unlit(tmp_path):
     g.write_glb(tmp_path / "unlit.glb")
     m = softgl.load(tmp_path / "unlit.glb").instances()[0][0].mesh.material
     assert not m.lit and np.allclose(m.diffuse, (1.0, 0.9, 0.8, 1.0)) and m.diffuse_texture is not None
+
+
+@pytest.mark.parametrize("name", ["brick_cube.obj", "torus_knot.ply", "gear.stl", "pedestal.glb"])
+def test_the_sample_models_wind_their_faces_as_their_normals_point(name):
+    """GL culls the faces wound clockwise: a sample model whose winding disagrees with its
+    normals shows its inside, dark (the torus knot once did)."""
+    from softgl.gallery.models import data_path
+    for node, _, _ in softgl.load(data_path(name)).instances():
+        m = node.mesh
+        p = m.positions[m.indices]
+        face = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+        area = np.linalg.norm(face, axis=1)
+        face = face[area > 1e-6 * area.max()]          # the fans' degenerate triangles face nowhere
+        agree = np.einsum("ij,ij->i", m.normals[m.indices][area > 1e-6 * area.max()].mean(1), face) > 0
+        assert agree.mean() > 0.95, (node.mesh.name, agree.mean())
