@@ -479,7 +479,7 @@ def _view(args):
             raise UsageError(f"--allow-host: {e}") from None
     _path_options(args, ("spp", "max_depth", "denoise"))
     args.spp = 1024 if args.spp is None else args.spp
-    args.max_depth = 6 if args.max_depth is None else args.max_depth
+    args.max_depth = 8 if args.max_depth is None else args.max_depth
     from .path import MAX_DEPTH, MAX_SPP
     if not 1 <= args.spp <= MAX_SPP:
         raise UsageError(f"--spp must be 1 to {MAX_SPP}, got {args.spp}")
@@ -714,7 +714,8 @@ def parser():
                         "is still and restarted on every change")
     v.add_argument("--spp", type=int, default=None, help="path: stop refining at this many samples per pixel "
                                                           "(default 1024)")
-    v.add_argument("--max-depth", type=int, default=None, help="path: bounces per path (default 6)")
+    v.add_argument("--max-depth", type=int, default=None,
+                   help="path: bounces per path, 0 (emitters only) to 64 (default 8, as render's)")
     v.add_argument("--denoise", action="store_true", help="path: show each refinement through Intel Open Image "
                                                           "Denoise (pip install 'softgl[denoise]')")
     v.add_argument("--shader", metavar="FILE.frag", default=None,

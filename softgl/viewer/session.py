@@ -75,7 +75,7 @@ class Session:
     """A scene under an orbiting camera, and the changes made to it."""
 
     def __init__(self, scene, source=None, width=640, height=480, folder=None, integrator="raster", spp=1024,
-                 max_depth=6, denoise=False):
+                 max_depth=8, denoise=False):
         if integrator not in ("raster", "path"):
             raise ValueError(f"integrator must be raster or path, got {integrator!r}")
         from ..path import MAX_DEPTH, MAX_SPP
