@@ -52,7 +52,9 @@ as Lambert, with a warning.
 GL's fog (linear, exp, exp2) blends what each camera ray first meets with the fog colour by
 its eye-space depth, as the rasterizer blends each fragment; light is not scattered by it.
 
-Normal maps and bump maps bend the shading normal as the rasterizer's per-pixel stage does.
+Normal maps and bump maps bend the shading normal as the rasterizer's per-pixel stage does;
+a flat-shaded material (``shading="flat"``) shades each face by the normal of its provoking
+vertex (GL's last), as GL's flat shading lights it.
 
 ``render_path(..., denoise=True)`` filters the image with Intel Open Image Denoise
 (:mod:`softgl.path.denoise`); :class:`Tracer` renders one scene many times (the viewer's
@@ -101,7 +103,7 @@ class Triangles:
         from ..core import brdf
         from ..scene.shading import material_params
         verts, normals, albedo, emission, colors, uvs, kind, param = [], [], [], [], [], [], [], []
-        mat, relief, tangents, relief_k, opacity, cover, cutoff, one_sided = [], [], [], [], [], [], [], []
+        mat, relief, tangents, relief_k, opacity, cover, cutoff, one_sided, flat = [], [], [], [], [], [], [], [], []
         maps = {role: [] for role in MAPS}
         self.textures = []          # _Map of each texture a material holds
         self.params = []            # core.brdf parameter rows, one per material
@@ -147,6 +149,7 @@ class Triangles:
             opacity.append(np.full(count, float(m.diffuse[3] * m.alpha)))
             cover.append(np.full(count, COVER_MODES.index(m.alpha_mode)))
             one_sided.append(np.full(count, not m.double_sided))
+            flat.append(np.full(count, m.shading == "flat"))
             cutoff.append(np.full(count, float(m.alpha_cutoff)))
             # a normal map (tangent space) or else a bump map bends the shading normal, in the
             # frame of the vertex tangents (the mesh's, or made from its texture coordinates)
@@ -196,6 +199,8 @@ class Triangles:
         self.maps = {role: np.concatenate(slots) for role, slots in maps.items()}
         self.opacity, self.cover, self.cutoff = np.concatenate(opacity), np.concatenate(cover), np.concatenate(cutoff)
         self.one_sided = np.concatenate(one_sided)
+        self.flat = np.concatenate(flat)           # flat shading: the provoking (last) vertex's normal
+        self.has_flat = bool(np.any(self.flat))
         self.cover[(self.cover == COVER_BLEND) & (self.opacity >= 1.0) & (self.maps["alpha"] < 0)
                    & (self.maps["base"] < 0) & np.isnan(self.colors[:, 0, 0])] = COVER_OPAQUE
         self.has_cover = bool(np.any(self.cover != COVER_OPAQUE))
@@ -604,6 +609,9 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         # the geometric normal on the ray's side, and the shading normal: the vertex normals
         # interpolated (the rasterizer's), bent by a normal or bump map, on that side too
         p, front, gn, sn, w0 = hit_frames(tri.verts, tri.normals, tri.face_normal, prim, t, bu, bv, o, d)
+        if tri.has_flat:
+            faceted = np.flatnonzero(tri.flat[prim])
+            sn[faceted] = tri.normals[prim[faceted], 2]
         if tri.has_relief:
             sn = tri.bent_normals(prim, w0, bu.astype(np.float64), bv.astype(np.float64), sn)
         n = oriented(sn, gn, front)

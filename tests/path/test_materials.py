@@ -253,3 +253,22 @@ def test_a_masked_surface_casts_the_shadow_the_tracer_traces():
         save_failure("path_masked_shadow", raster.astype(np.uint8), traced.astype(np.uint8))
     assert inner.sum() > 2000 and diff.mean() < 1.0 and np.percentile(diff, 99) <= 3, \
         (diff.mean(), np.percentile(diff, 99))
+
+
+def test_flat_shading_shades_by_the_faces_normals():
+    """A flat-shaded sphere traced direct-only: each face one colour, as GL's flat shading
+    draws it (lit by the provoking vertex's normal, not the interpolated ones)."""
+    m = Material(diffuse=(0.8, 0.6, 0.4), specular=(0, 0, 0), shading="flat")
+    s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+    s.add(Mesh.sphere(1.0, 12, 6, material=m))
+    s.add(DirectionalLight((-0.3, -0.5, -1.0), color=(1.0, 1.0, 1.0), ambient=(0, 0, 0, 1)))
+    s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 0.0, 3.5)))
+    W, H = 96, 72
+    raster = render(s, W, H).color[..., :3].astype(np.float64)
+    traced = _display(render_path(s, W, H, spp=16, max_depth=1, seed=3)).astype(np.float64)
+    inner = _interior(raster, 2) & (raster.max(-1) > 0)
+    diff = np.abs(traced - raster)[inner]
+    if diff.mean() > 1.0:
+        save_failure("path_flat_shading", raster.astype(np.uint8), traced.astype(np.uint8))
+    assert inner.sum() > 1500 and diff.mean() < 1.0 and np.percentile(diff, 99) <= 3, \
+        (diff.mean(), np.percentile(diff, 99))
