@@ -133,6 +133,8 @@ class Frame:
         call = DrawCall(mode=TRIANGLES, positions=mesh.positions, normals=mesh.normals, colors=colors,
                         material_index=np.zeros(len(mesh.positions), np.int32), elements=indices.ravel(),
                         texcoords=coords, attributes=_attributes(mesh) if shaded else None)
+        if shaded and material.shading == "flat":
+            call = _faceted(call, indices)
         if material.programmed and raster.gbuffer != cs.GB_ONLY:
             self._draw_with_shader(fb, gbuffer, call, geometry, raster, lighting, units, world, mesh)
             return
@@ -152,6 +154,22 @@ class Frame:
         if mesh.texcoords is not None:
             call = dataclasses.replace(call, texcoords=[_texcoords4(mesh)])
         programs.draw(fb, call, geometry, raster, self, world, mesh.material, pack_units(list(units))[:4])
+
+
+def _faceted(call, indices):
+    """A draw whose triangles each carry their provoking (last) vertex's normal at every
+    corner: flat shading for the deferred stage, which lights the normals it interpolates
+    (GL's flat shading of a per-vertex colour does the same with the colour)."""
+    tri = np.asarray(indices).reshape(-1, 3)
+    corners = tri.ravel()
+
+    def split(a):
+        return a if a is None or len(a) != len(call.positions) else a[corners]
+    return dataclasses.replace(
+        call, positions=call.positions[corners], normals=np.repeat(call.normals[tri[:, 2]], 3, axis=0),
+        colors=split(call.colors), material_index=np.zeros(len(corners), np.int32),
+        elements=np.arange(len(corners), dtype=call.elements.dtype),
+        texcoords=[split(c) for c in call.texcoords], attributes=split(call.attributes))
 
 
 def _separate_specular(material):

@@ -240,3 +240,19 @@ def test_per_pixel_fog_is_gls_formula(mode, start, end, density):
     got = r.color[ys, xs, :3] / 255.0
     assert np.abs(got - want).max() * 255 <= 1.0 + 1e-6
     assert np.ptp(f) > 0.3, "the floor should run through the fog"
+
+
+def test_flat_shading_facets_the_per_pixel_models_as_gl_facets_its_own():
+    """shading="flat" with a per-pixel model lights each triangle by its provoking (last)
+    vertex's normal, so a Lambertian sphere shows GL's flat facets: the same colours."""
+    def draw(model):
+        m = Material(diffuse=(0.8, 0.6, 0.4), specular=(0, 0, 0), model=model, shading="flat")
+        s = Scene(background=(0.0, 0.0, 0.0, 1.0), ambient=(0.0, 0.0, 0.0, 1.0))
+        s.add(Mesh.sphere(1.0, 12, 6, material=m))
+        s.add(DirectionalLight((-0.3, -0.5, -1.0), color=(1.0, 1.0, 1.0), ambient=(0, 0, 0, 1)))
+        s.add(PerspectiveCamera(fov=40.0).look_at((0.0, 0.0, 3.5)))
+        return softgl.render(s, 96, 72).color[..., :3].astype(int)
+    gl, lambert = draw(None), draw("lambert")
+    smooth = np.abs(np.diff(lambert, axis=1)).max(-1)
+    assert np.abs(gl - lambert).max() <= 1
+    assert (smooth[lambert[:, 1:].max(-1) > 0] == 0).mean() > 0.8       # most neighbours share a facet's colour
