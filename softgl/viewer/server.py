@@ -256,7 +256,8 @@ class SceneApp:
             return _png(img), ms
         # the page asks again while the path tracer refines
         return _png(img), ms, {"X-Frame-Samples": str(self.session.samples),
-                               "X-Frame-Refining": "1" if self.session.refining else "0"}
+                               "X-Frame-Refining": "1" if self.session.refining else "0",
+                               "X-Frame-Denoised": "1" if self.session.denoise else "0"}
 
     def params(self):
         from .session import PARAMETERS

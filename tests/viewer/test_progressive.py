@@ -2,6 +2,7 @@
 changes and starts over on every change; the server tells the page to ask again while it
 refines; the page, in headless Chromium, keeps asking until the last sample."""
 import io
+import re
 import time
 import urllib.error
 import urllib.request
@@ -73,6 +74,7 @@ def test_the_server_says_whether_more_samples_will_come():
         seen = [_get(url)[0] for _ in range(3)]
         assert [h["X-Frame-Samples"] for h in seen] == ["1", "3", "3"]
         assert [h["X-Frame-Refining"] for h in seen] == ["1", "0", "0"]
+        assert [h["X-Frame-Denoised"] for h in seen] == ["0", "0", "0"]
         assert Image.open(io.BytesIO(_get(url)[1])).size == (16, 16)
         for query, message in (("w=0&h=16", "frame size must be 1 to"), ("w=abc", "w must be a whole number")):
             with pytest.raises(urllib.error.HTTPError) as e:
@@ -90,12 +92,17 @@ def test_the_page_keeps_asking_until_the_last_sample(browser):
     try:
         page.goto(f"http://127.0.0.1:{srv.server_address[1]}/")
         assert page.locator("#frame").get_attribute("width") == "24"       # the session's size
+        # before its first frame the image is a blank one (1 x 1), not a broken image's icon and
+        # alt text (complete with no width); after, the frame
+        assert page.locator("#frame").evaluate("i => i.complete && i.naturalWidth") in (1, 24)
+        served = urllib.request.urlopen(f"http://127.0.0.1:{srv.server_address[1]}/").read().decode()
+        assert re.search(r'<img id="frame"[^>]*\ssrc="data:image/gif;base64,', served)
         deadline = time.time() + 120
         while session.refining or session.samples == 0:
             assert time.time() < deadline, "the page stopped asking before the last sample"
             page.wait_for_timeout(100)
         page.wait_for_timeout(300)
-        assert frames(page) >= 4 and "32 spp" in page.locator("#status").text_content()
+        assert frames(page) >= 4 and "32 spp, done" in page.locator("#status").text_content()
         n = frames(page)
         page.wait_for_timeout(500)
         assert frames(page) == n                               # and then stops
