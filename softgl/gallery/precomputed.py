@@ -68,11 +68,24 @@ def _sky():
     return sky_scene(flat=False)
 
 
-def _both(make_scene, raster_version, spp=SPP, max_depth=6):
+def _fitted(camera, framed_for, aspect):
+    """``camera`` (perspective, framed for the aspect ``framed_for``) with its vertical field of
+    view widened to show the same width at the narrower ``aspect``: a panel shows it whole."""
+    import copy
+    import math
+    cam = copy.copy(camera)
+    if framed_for > aspect:
+        cam.fov = math.degrees(2 * math.atan(math.tan(math.radians(camera.fov) / 2) * framed_for / aspect))
+    return cam
+
+
+def _both(make_scene, raster_version, spp=SPP, max_depth=6, framed_for=None):
     def render(width, height):
         from ..scene import render as render_scene
         w = width // 2
         scene = make_scene()
+        if framed_for is not None:          # the scene's camera frames a wider picture than a panel
+            scene.camera = _fitted(scene.camera, framed_for, w / height)
         raster_scene = raster_version(scene)
         prefilter = ""
         if raster_scene.environment is not None:        # an asset's one-time cost, not the frame's
@@ -110,12 +123,13 @@ FIGURES = [
            "Real-time: image-based light from the sky (spherical harmonics for the diffuse light, prefiltered "
            "reflections for the metal and the glass) and its sun as a directional light with a shadow map. "
            "Pre-computed: the sky is the only light, sampled by its brightness; the glass focuses the sun into a "
-           "caustic on the ground and the spheres see each other.", render=_both(_sky, _sky_raster_version),
+           "caustic on the ground and the spheres see each other.",
+           render=_both(_sky, _sky_raster_version, framed_for=1.5),
            width=400, height=200, labels=("rasterized", "path traced")),
     Figure("precomputed_still_life", SECTION, "still_life.toml, a textured still life (bricks.png on the ground, "
            "brick_cube.obj, a glossy torus knot and a gear), two ways. Real-time: GL's lights, the point light "
            "with a shadow map, an ambient term. Pre-computed: the same lights and fog, with the light the "
            "bricks pass on to the models traced (the glossy knot reflects the ground).",
-           render=_both(_still_life, _still_life_raster_version), width=400, height=200,
+           render=_both(_still_life, _still_life_raster_version, framed_for=1.3), width=400, height=200,
            labels=("rasterized", "path traced")),
 ]

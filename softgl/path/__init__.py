@@ -188,7 +188,8 @@ class Triangles:
             else:
                 kind.append(np.full(count, DIFFUSE)), param.append(np.zeros(count))
         if not verts:
-            points = f" (only {self.left_out} mesh{'es' if self.left_out > 1 else ''} of points)" if self.left_out else ""
+            count = self.left_out
+            points = f" (only {count} mesh{'es' if count > 1 else ''} of points)" if count else ""
             raise ValueError(f"the scene has no triangles to trace{points}")
         self.verts = np.concatenate(verts).astype(np.float64)
         self.normals = np.concatenate(normals)

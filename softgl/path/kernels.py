@@ -57,8 +57,9 @@ def oriented(sn, gn, front):
 def emitter_samples(u, cdf, emitters, verts, face_normal, start, n, gn, eps):
     """A point on one emissive triangle per hit, picked by ``cdf`` (area x luminance) with
     ``u[:, 0]`` and uniform on it with ``u[:, 1:]``: the triangle, the point's barycentric
-    weights ``(b1, b2)``, the unit direction to the point, its distance, the cosines at the hit (shading normal) and at the emitter, and
-    whether the sample can light the hit (both facing, above the geometric surface)."""
+    weights ``(b1, b2)``, the unit direction to the point, its distance, the cosines at the hit
+    (shading normal) and at the emitter, and whether the sample can light the hit (both
+    facing, above the geometric surface)."""
     k = len(u)
     e = np.empty(k, np.int64)
     bary = np.empty((k, 2))
