@@ -30,8 +30,8 @@ camera rays that miss see it (or the background colour, which lights nothing, wh
 environment is not shown as background or there is none). Surfaces take
 the material's diffuse colour, or their vertex colours, times the diffuse texture.
 
-Textures are read as the rasterizer reads them (:class:`_Map`: level 0, bilinear, GL's wrap
-modes and border colour): the diffuse texture, glTF's metallic-roughness texture (its G and
+Textures are read as the rasterizer reads them (:class:`_Maps`: level 0, its magnification
+filter, GL's wrap modes and border colour): the diffuse texture, glTF's metallic-roughness texture (its G and
 B scale the roughness and metallic the BSDF takes at each hit) and the emission texture (it
 scales ``emission`` wherever the surface is seen or sampled as a light). The occlusion
 texture is not: traced light finds its own occlusion. Alpha lets rays through as the
@@ -69,7 +69,7 @@ import warnings
 import numpy as np
 
 from .bsdf import Lobes
-from .kernels import emitter_samples, fog_factors, hit_frames, oriented
+from .kernels import emitter_samples, fog_factors, hit_frames, oriented, texels_at
 
 DIFFUSE, MIRROR, GLASS, UNLIT = 0, 1, 2, 3
 COVER_MODES = ("opaque", "mask", "blend")     # Material.alpha_mode
@@ -105,17 +105,10 @@ class Triangles:
         verts, normals, albedo, emission, colors, uvs, kind, param = [], [], [], [], [], [], [], []
         mat, relief, tangents, relief_k, opacity, cover, cutoff, one_sided, flat = [], [], [], [], [], [], [], [], []
         maps = {role: [] for role in MAPS}
-        self.textures = []          # _Map of each texture a material holds
+        self.textures = _Maps()     # every texture a material holds
         self.params = []            # core.brdf parameter rows, one per material
         self.untraceable = set()    # what is traced otherwise than it is rasterized (see Tracer)
-        seen, materials = {}, {}
-
-        def slot(tex):
-            """The index of a texture in ``self.textures`` (added once)."""
-            if id(tex) not in seen:
-                seen[id(tex)] = len(self.textures)
-                self.textures.append(_Map(tex))
-            return seen[id(tex)]
+        materials = {}
 
         self.left_out = 0           # meshes of points: no surface for a ray to meet
         for node, world, _ in scene.instances():
@@ -144,7 +137,8 @@ class Triangles:
             textured = mesh.texcoords is not None
             for role, attr in MAPS.items():
                 tex = getattr(m, attr) if textured else None
-                maps[role].append(np.full(count, slot(tex) if tex is not None else -1))
+                unit = -1 if tex is None else self.textures.slot(tex, as_alpha=role == "alpha")
+                maps[role].append(np.full(count, unit))
             # the alpha the rasterizer tests (mask) or blends by (blend); opaque ignores it
             opacity.append(np.full(count, float(m.diffuse[3] * m.alpha)))
             cover.append(np.full(count, COVER_MODES.index(m.alpha_mode)))
@@ -161,7 +155,7 @@ class Triangles:
                 t = tan[:, :3] @ world[:3, :3].T
                 tangents.append(np.concatenate([t, np.sign(tan[:, 3:4]) + (tan[:, 3:4] == 0)], 1)[idx])
                 normal_map = m.normal_texture is not None
-                relief.append(np.full(count, 2 * slot(bent) + (0 if normal_map else 1)))
+                relief.append(np.full(count, 2 * self.textures.slot(bent) + (0 if normal_map else 1)))
                 relief_k.append(np.full(count, m.normal_scale if normal_map else m.bump_scale * BUMP_HEIGHT))
             else:
                 tangents.append(np.zeros((count, 3, 4)))
@@ -197,6 +191,7 @@ class Triangles:
         self.emission = np.concatenate(emission)
         self.colors = np.concatenate(colors)
         self.uvs = np.concatenate(uvs)
+        self.textures.pack()
         self.maps = {role: np.concatenate(slots) for role, slots in maps.items()}
         self.opacity, self.cover, self.cutoff = np.concatenate(opacity), np.concatenate(cover), np.concatenate(cutoff)
         self.one_sided = np.concatenate(one_sided)
@@ -239,12 +234,12 @@ class Triangles:
         """``(k, 4)`` RGBA of the ``role`` map (a key of ``MAPS``) at hits (triangle,
         barycentric weights), bilinear with its wrap, offset and scale; 1 where there is none."""
         out = np.ones((len(prim), 4))
-        slots = self.maps[role][prim]
-        for k in np.unique(slots[slots >= 0]):
-            sel = np.flatnonzero(slots == k)
+        units = self.maps[role][prim]
+        sel = np.flatnonzero(units >= 0)
+        if len(sel):
             uv = self.uvs[prim[sel]]
-            out[sel] = self.textures[k].at(uv[:, 0] * w0[sel, None] + uv[:, 1] * w1[sel, None]
-                                           + uv[:, 2] * w2[sel, None])
+            out[sel] = self.textures.at(units[sel], uv[:, 0] * w0[sel, None] + uv[:, 1] * w1[sel, None]
+                                        + uv[:, 2] * w2[sel, None])
         return out
 
     def _vertex_colors(self, prim, w0, w1, w2):
@@ -261,7 +256,7 @@ class Triangles:
         albedo = self.albedo[prim].copy()
         has, vc = self._vertex_colors(prim, w0, w1, w2)
         albedo[has] = vc[:, :3]
-        if len(self.textures):
+        if self.textures:
             albedo *= self.texels("base", prim, w0, w1, w2)[:, :3]
         return albedo
 
@@ -269,7 +264,7 @@ class Triangles:
         """The radiance given off at hits: ``emission`` times the emission texture, or an unlit
         surface's colour (its albedo)."""
         le = self.emission[prim].copy()
-        if len(self.textures):
+        if self.textures:
             le *= self.texels("emission", prim, w0, w1, w2)[:, :3]
         unlit = np.flatnonzero(self.kind[prim] == UNLIT)
         if len(unlit):
@@ -280,24 +275,19 @@ class Triangles:
         """``(k, 2)`` roughness and metallic at hits: the material's, times the G and B of its
         metallic-roughness texture (glTF's channels), as the rasterizer's per-pixel stage has them."""
         rm = self.rm[prim]
-        if len(self.textures):
+        if self.textures:
             rm *= self.texels("metallic_roughness", prim, w0, w1, w2)[:, 1:3]
         return rm
 
     def coverage(self, prim, w0, w1, w2):
         """The alpha at hits, as the rasterizer has it: the material's ``diffuse`` alpha times
-        ``alpha``, the vertex colours' alpha, the diffuse texture's and the alpha texture's (its
-        alpha, or its luminance where it has no alpha channel)."""
+        ``alpha``, the vertex colours' alpha, the diffuse texture's and the alpha texture's (a
+        GL_ALPHA texture of its alpha, or its luminance where it has no alpha channel)."""
         a = self.opacity[prim].copy()
         has, vc = self._vertex_colors(prim, w0, w1, w2)
         a[has] *= vc[:, 3]
-        if len(self.textures):
-            a *= self.texels("base", prim, w0, w1, w2)[:, 3]
-            slots = self.maps["alpha"][prim]
-            if np.any(slots >= 0):
-                t = self.texels("alpha", prim, w0, w1, w2)
-                own = np.array([m.has_alpha for m in self.textures])[np.maximum(slots, 0)]
-                a *= np.where(slots < 0, 1.0, np.where(own, t[:, 3], t[:, :3].mean(1)))
+        if self.textures:
+            a *= self.texels("base", prim, w0, w1, w2)[:, 3] * self.texels("alpha", prim, w0, w1, w2)[:, 3]
         return a
 
     def bent_normals(self, prim, w0, w1, w2, n):
@@ -305,31 +295,32 @@ class Triangles:
         ``_bent_normal``: the map's xy scaled by ``normal_scale``; a bump map's height change
         over one texel, ``bump_scale`` x 0.02 high)."""
         relief = self.relief[prim]
-        for k, relief_map in enumerate(self.textures):
-            for bump in (0, 1):
-                sel = np.flatnonzero(relief == 2 * k + bump)
-                if len(sel) == 0:
-                    continue
-                q = prim[sel]
-                a, b, c = w0[sel, None], w1[sel, None], w2[sel, None]
-                st = self.uvs[q, 0] * a + self.uvs[q, 1] * b + self.uvs[q, 2] * c
-                tan = self.tangents[q]
-                t = tan[:, 0, :3] * a + tan[:, 1, :3] * b + tan[:, 2, :3] * c
-                nn = n[sel]
-                t -= nn * np.einsum("ij,ij->i", t, nn)[:, None]
-                t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-30)
-                bt = np.cross(nn, t) * np.where(tan[:, 0, 3] < 0, -1.0, 1.0)[:, None]
-                kk = self.relief_k[q][:, None]
-                if not bump:
-                    m = 2.0 * relief_map.at(st) - 1.0
-                    bent = t * (m[:, 0:1] * kk) + bt * (m[:, 1:2] * kk) + nn * m[:, 2:3]
-                else:
-                    h, w = relief_map.image.shape[:2]
-                    h0 = relief_map.at(st)[:, :3].mean(1)
-                    ds = (relief_map.at(st + [1.0 / w, 0.0])[:, :3].mean(1) - h0) * w
-                    dt = (relief_map.at(st + [0.0, 1.0 / h])[:, :3].mean(1) - h0) * h
-                    bent = nn - kk * (ds[:, None] * t + dt[:, None] * bt)
-                n[sel] = bent / np.maximum(np.linalg.norm(bent, axis=1, keepdims=True), 1e-30)
+        sel = np.flatnonzero(relief >= 0)
+        if len(sel) == 0:
+            return n
+        units, bump = relief[sel] // 2, relief[sel] % 2 == 1
+        q = prim[sel]
+        a, b, c = w0[sel, None], w1[sel, None], w2[sel, None]
+        st = self.uvs[q, 0] * a + self.uvs[q, 1] * b + self.uvs[q, 2] * c
+        tan = self.tangents[q]
+        t = tan[:, 0, :3] * a + tan[:, 1, :3] * b + tan[:, 2, :3] * c
+        nn = n[sel]
+        t -= nn * np.einsum("ij,ij->i", t, nn)[:, None]
+        t /= np.maximum(np.linalg.norm(t, axis=1, keepdims=True), 1e-30)
+        bt = np.cross(nn, t) * np.where(tan[:, 0, 3] < 0, -1.0, 1.0)[:, None]
+        kk = self.relief_k[q][:, None]
+        bent = np.empty_like(nn)
+        m = ~bump
+        texel = 2.0 * self.textures.at(units[m], st[m]) - 1.0
+        bent[m] = t[m] * (texel[:, 0:1] * kk[m]) + bt[m] * (texel[:, 1:2] * kk[m]) + nn[m] * texel[:, 2:3]
+        if np.any(bump):
+            u, at = units[bump], st[bump]
+            size = self.textures.size[u]                   # (w, h): a step of one texel
+            h0 = self.textures.at(u, at)[:, :3].mean(1)
+            ds = (self.textures.at(u, at + [1.0, 0.0] / size)[:, :3].mean(1) - h0) * size[:, 0]
+            dt = (self.textures.at(u, at + [0.0, 1.0] / size)[:, :3].mean(1) - h0) * size[:, 1]
+            bent[bump] = nn[bump] - kk[bump] * (ds[:, None] * t[bump] + dt[:, None] * bt[bump])
+        n[sel] = bent / np.maximum(np.linalg.norm(bent, axis=1, keepdims=True), 1e-30)
         return n
 
     def intersect(self, origins, dirs):
@@ -379,91 +370,39 @@ class Triangles:
         return (prim >= 0) & (t < dist)
 
 
-def _rgba(image):
-    """A texture's ``(h, w, 1 to 4)`` uint8 image as ``(h, w, 4)`` float32 RGBA in [0, 1]
-    (luminance stands for RGB, and alpha is 1 where the image has none)."""
-    img = image.astype(np.float32) / np.float32(255.0)
-    c = img.shape[2]
-    rgb = np.repeat(img[..., :1], 3, axis=2) if c < 3 else img[..., :3]
-    alpha = img[..., c - 1:c] if c in (2, 4) else np.ones_like(img[..., :1])
-    return np.ascontiguousarray(np.concatenate([rgb, alpha], axis=2))
+class _Maps:
+    """The textures a scene's materials hold, packed as the rasterizer's per-pixel stage packs
+    them (a unit each, :class:`softgl.scene.shading.TextureTable`; an alpha map as the GL_ALPHA
+    texture of its alpha or luminance) and sampled by its kernels (``core.sampling``: GL's wrap
+    modes, border colour and magnification filter) at level 0, after each one's offset and
+    scale."""
 
+    def __init__(self):
+        from ..scene.shading import TextureTable
+        self.table, self._placing = TextureTable(), []
+        self.packed = None
 
-class _Map:
-    """A texture as the tracer samples it: level 0, with its wrap modes, border colour,
-    offset and scale; bilinear, or the nearest texel where the texture magnifies so (no
-    mipmaps: a pixel's many samples average its footprint)."""
+    def __bool__(self):
+        return bool(self._placing)
 
-    def __init__(self, texture):
-        self.image = _rgba(texture.image)
-        self.nearest = texture.mag_filter == "nearest"
-        self.wrap = texture.wrap
-        self.border = np.asarray(texture.border_color, np.float64)
-        self.offset, self.scale = np.asarray(texture.offset, np.float64), np.asarray(texture.scale, np.float64)
-        self.has_alpha = texture.image.shape[2] in (2, 4)
+    def slot(self, texture, as_alpha=False):
+        """The unit of ``texture`` (added once)."""
+        unit = self.table.slot(texture, as_alpha)
+        if unit == len(self._placing):
+            self._placing.append((*texture.scale, *texture.offset, *texture.size))
+        return unit
 
-    def at(self, st):
-        """``(k, 4)`` RGBA at texture coordinates ``st (k, 2)`` ((0, 0) the image's lower left)."""
-        st = st * self.scale + self.offset
-        if self.nearest:
-            return _nearest(self.image, st[:, 0], st[:, 1], self.wrap[0], self.wrap[1], self.border)
-        return _bilinear(self.image, st[:, 0], st[:, 1], self.wrap[0], self.wrap[1], self.border)
+    def pack(self):
+        placing = np.array(self._placing, np.float64).reshape(-1, 6)
+        self.scale, self.offset, self.size = placing[:, 0:2], placing[:, 2:4], placing[:, 4:6]
+        self.packed = self.table.packed() if self._placing else None
 
-
-def _wrap(i, n, mode):
-    """Texel indices ``i`` wrapped into [0, n), and where a border mode puts them on the
-    border (None for the other modes)."""
-    if mode in ("clamp", "clamp_to_border"):
-        return np.clip(i, 0, n - 1), (i < 0) | (i >= n)
-    if mode == "clamp_to_edge":
-        return np.clip(i, 0, n - 1), None
-    if mode == "mirrored_repeat":
-        i = np.mod(i, 2 * n)
-        return np.where(i < n, i, 2 * n - 1 - i), None
-    return np.mod(i, n), None
-
-
-def _nearest(img, s, t, wrap_s, wrap_t, border):
-    """The texel holding (s, t), as GL_NEAREST picks it: GL_CLAMP clamps the coordinates to
-    [0, 1] (so never the border), GL_CLAMP_TO_BORDER gives the border colour past them."""
-    h, w, _ = img.shape
-    if wrap_s == "clamp":
-        s = np.clip(s, 0.0, 1.0)
-    if wrap_t == "clamp":
-        t = np.clip(t, 0.0, 1.0)
-    (x, ox), (y, oy) = _wrap(np.floor(s * w).astype(np.int64), w, wrap_s), \
-        _wrap(np.floor((1.0 - t) * h).astype(np.int64), h, wrap_t)
-    v = img[y, x].astype(np.float64)
-    for outside, mode in ((ox, wrap_s), (oy, wrap_t)):
-        if outside is not None and mode == "clamp_to_border":
-            v[outside] = border
-    return v
-
-
-def _bilinear(img, s, t, wrap_s, wrap_t, border):
-    """Texels at (s, t) ((0, 0) the lower left corner; ``img`` top row first), bilinear, as
-    GL filters level 0 with GL_LINEAR: GL_CLAMP clamps the coordinates to [0, 1] and then
-    mixes in the border colour, as GL_CLAMP_TO_BORDER does past them."""
-    h, w, _ = img.shape
-    if wrap_s == "clamp":
-        s = np.clip(s, 0.0, 1.0)
-    if wrap_t == "clamp":
-        t = np.clip(t, 0.0, 1.0)
-    x, y = s * w - 0.5, (1.0 - t) * h - 0.5
-    x0, y0 = np.floor(x), np.floor(y)
-    fx, fy = (x - x0)[:, None], (y - y0)[:, None]
-    x0, y0 = x0.astype(np.int64), y0.astype(np.int64)
-    (xa, oa), (xb, ob) = _wrap(x0, w, wrap_s), _wrap(x0 + 1, w, wrap_s)
-    (ya, pa), (yb, pb) = _wrap(y0, h, wrap_t), _wrap(y0 + 1, h, wrap_t)
-
-    def texel(yy, py, xx, ox):
-        v = img[yy, xx]
-        out = [m for m in (py, ox) if m is not None]
-        if out:
-            v = np.where((out[0] | out[-1])[:, None], border, v)
-        return v
-    return ((texel(ya, pa, xa, oa) * (1 - fx) + texel(ya, pa, xb, ob) * fx) * (1 - fy)
-            + (texel(yb, pb, xa, oa) * (1 - fx) + texel(yb, pb, xb, ob) * fx) * fy)
+    def at(self, units, st):
+        """``(k, 4)`` RGBA of ``units`` at texture coordinates ``st (k, 2)`` ((0, 0) the image's
+        lower left), before their offset and scale."""
+        p = self.packed
+        st = np.ascontiguousarray(st * self.scale[units] + self.offset[units], np.float64)
+        return texels_at(p.texels, p.levels, p.ui, p.uf, np.ascontiguousarray(units, np.int64), st)
 
 
 def _lights(scene, camera):
@@ -610,13 +549,13 @@ def _trace(tri, points, dirs, o, d, rng, max_depth, background=None, env=None, e
         # the geometric normal on the ray's side, and the shading normal: the vertex normals
         # interpolated (the rasterizer's), bent by a normal or bump map, on that side too
         p, front, gn, sn, w0 = hit_frames(tri.verts, tri.normals, tri.face_normal, prim, t, bu, bv, o, d)
+        w1, w2 = bu.astype(np.float64), bv.astype(np.float64)
         if tri.has_flat:
             faceted = np.flatnonzero(tri.flat[prim])
             sn[faceted] = tri.normals[prim[faceted], 2]
         if tri.has_relief:
-            sn = tri.bent_normals(prim, w0, bu.astype(np.float64), bv.astype(np.float64), sn)
+            sn = tri.bent_normals(prim, w0, w1, w2, sn)
         n = oriented(sn, gn, front)
-        w1, w2 = bu.astype(np.float64), bv.astype(np.float64)
         # emitted light reached by a BSDF sample (or seen directly), MIS against light sampling
         # (an unlit surface, seen from both sides and not picked by light sampling, has light pdf 0:
         # weight 1)

@@ -8,6 +8,8 @@ import numpy as np
 from numba import njit
 
 from ..core.fragment import fog_factor
+from ..core.sampling import sample_level
+from ..core.texture import LINEAR, U_LEVEL_ROW, U_MAG_FILTER
 
 
 @njit(cache=True, nogil=True)
@@ -96,4 +98,19 @@ def fog_factors(mode, z, start, end, density):
     out = np.empty(len(z))
     for i in range(len(z)):
         out[i] = fog_factor(mode, z[i], start, end, density)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def texels_at(texels, levels, ui, uf, units, st):
+    """``(k, 4)`` RGBA of texture unit ``units[i]`` at ``st[i]``: level 0 filtered by the
+    unit's magnification filter, with its wrap modes and border (the rasterizer's sampling;
+    no mipmaps: a pixel's many samples average its footprint)."""
+    k = len(units)
+    out = np.empty((k, 4))
+    for i in range(k):
+        u = units[i]
+        r, g, b, a = sample_level(texels, levels, ui[u, U_LEVEL_ROW], ui[u, U_MAG_FILTER] == LINEAR, st[i, 0],
+                                  st[i, 1], u, ui, uf)
+        out[i, 0], out[i, 1], out[i, 2], out[i, 3] = r, g, b, a
     return out

@@ -48,6 +48,15 @@ def _interior(raster, levels=3):
     return inner
 
 
+def _sampled(texture, s):
+    """The tracer's ``(1, 4)`` texel of ``texture`` at ``(s, 0.5)``."""
+    from softgl.path import _Maps
+    maps = _Maps()
+    unit = maps.slot(texture)
+    maps.pack()
+    return maps.at(np.array([unit]), np.array([[s, 0.5]]))
+
+
 def _core(raster):
     inside = raster.max(-1) > 0
     return inside & np.roll(inside, 1, 0) & np.roll(inside, -1, 0) & np.roll(inside, 1, 1) & np.roll(inside, -1, 1)
@@ -197,8 +206,7 @@ def test_a_shader_material_is_traced_by_its_parameters_and_says_so():
     ("clamp_to_edge", -0.25, 1.0), ("repeat", 0.0, 1.0), ("mirrored_repeat", -0.25, 1.0)])
 def test_texels_wrap_as_gl_filters_level_zero(wrap, s, expected):
     """A white 2 x 2 texture with a black, transparent border, filtered GL_LINEAR at its edge."""
-    from softgl.path import _Map
-    texel = _Map(Texture(np.full((2, 2, 4), 255, np.uint8), wrap=wrap, **LINEAR)).at(np.array([[s, 0.5]]))
+    texel = _sampled(Texture(np.full((2, 2, 4), 255, np.uint8), wrap=wrap, **LINEAR), s)
     assert np.allclose(texel, expected)
 
 
@@ -219,11 +227,11 @@ def test_meshes_of_points_are_left_out_and_said_to_be():
     ("clamp_to_edge", 1.5, 0.0), ("mirrored_repeat", 1.25, 0.0)])
 def test_a_nearest_texture_gives_whole_texels(wrap, s, expected):
     """Columns white then black, a grey border: GL_NEAREST picks one texel, GL_CLAMP never the border."""
-    from softgl.path import _Map
     img = np.zeros((2, 2, 4), np.uint8)
     img[:, 0], img[..., 3] = 255, 255
-    m = _Map(Texture(img, wrap=wrap, min_filter="nearest", mag_filter="nearest", border_color=(0.5, 0.5, 0.5, 0.5)))
-    assert np.allclose(m.at(np.array([[s, 0.5]]))[0, 0], expected)
+    texel = _sampled(Texture(img, wrap=wrap, min_filter="nearest", mag_filter="nearest",
+                             border_color=(0.5, 0.5, 0.5, 0.5)), s)
+    assert np.allclose(texel[0, 0], expected)
 
 
 def test_a_masked_surface_casts_the_shadow_the_tracer_traces():
