@@ -19,6 +19,12 @@ def srgb_encode(c):
     return c * 12.92 if c <= 0.0031308 else 1.055 * c ** (1.0 / 2.4) - 0.055
 
 
+def srgb_to_linear(c):
+    """sRGB-encoded values in [0, 1] (arrays) as linear ones: the inverse of :func:`srgb_encode`."""
+    c = np.asarray(c, np.float64)
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
 @njit(cache=True, forceinline=True)
 def tone_curve(curve, c):
     """One channel through ``curve``: clamp; Reinhard's c / (1 + c); Narkowicz's fit of the
@@ -96,7 +102,7 @@ def undisplayed(color, exposure, curve, srgb):
     radiance that shows 254.75/255."""
     c = np.clip(np.asarray(color, np.float64), 0.0, 1.0)
     if srgb:
-        c = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+        c = srgb_to_linear(c)
     if curve == TONE_REINHARD:
         c = np.minimum(c, 254.75 / 255.0)
         c = c / (1.0 - c)

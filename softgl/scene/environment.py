@@ -12,14 +12,10 @@ import math
 
 import numpy as np
 
+from ..core.tone import srgb_to_linear
 from .texture import image_array
 
 PREFILTER_ROUGHNESS = (0.0, 0.2, 0.4, 0.6, 0.8, 1.0)
-
-
-def srgb_to_linear(c):
-    c = np.asarray(c, np.float64)
-    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
 
 
 def linear_to_srgb(c):
